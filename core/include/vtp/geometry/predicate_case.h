@@ -1,0 +1,55 @@
+#pragma once
+// PredicateCase: one connection and its obstacle ball(s), the unit of the Predicate Lab
+// and of `vtp predicate`. evaluate() runs every strategy on it. Thread-safe (pure).
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "vtp/geometry/connection_test.h"
+#include "vtp/geometry/shadow_frustum.h"
+
+namespace vtp {
+
+enum class CaseKind { PointPoint, PointCircle, CircleCircle, SegmentFrustum };
+std::string_view kindName(CaseKind k);  // "point-point", ..., "segment-frustum"
+std::optional<CaseKind> caseKindFromName(std::string_view name);
+
+struct PredicateCase {
+  std::string id;
+  CaseKind kind = CaseKind::CircleCircle;
+  // End points; for the circle kinds a or b is a disk (radius > 0) instead.
+  Vec3 pointA, pointB;
+  Disk diskA, diskB;
+  Ball ball;                     // connection kinds: the (already inflated) obstacle
+  std::optional<Ball> parent;    // connection kinds: the edge's parent sphere
+  std::optional<Vec3> focus;     // segment-frustum (required), others: optional frustum
+  std::vector<Ball> balls;       // segment-frustum: the occluders
+};
+
+// The connection of a connection-kind case (not for SegmentFrustum).
+Connection connectionOf(const PredicateCase& c);
+
+struct StrategyVerdict {
+  bool intersects = false;
+};
+
+struct PredicateResult {
+  std::string id;
+  CaseKind kind = CaseKind::CircleCircle;
+  // Connection kinds.
+  bool overlapping = false;  // circle-circle: D1 ∩ D2 non-empty
+  int pointRegion = 0;       // region (0 to 4) of the ball's center; 0 outside the volume
+  ThesisVerdict thesis;
+  bool regions13 = false;
+  bool hull = false;
+  double gap = 0.0;
+  bool segment = false;
+  std::optional<bool> sphere;  // present when the case has a parent
+  // SegmentFrustum.
+  CoveredFraction covered;
+};
+
+PredicateResult evaluate(const PredicateCase& c, ThesisTrace* trace = nullptr);
+
+}  // namespace vtp

@@ -1,0 +1,43 @@
+#pragma once
+// Segment{a, b}: a closed line segment, the point-to-point connection (thesis 3.2).
+// Robustness: naive floating point; a zero-length segment is the point a.
+
+#include <optional>
+
+#include "vtp/geometry/ball.h"
+#include "vtp/geometry/vec3.h"
+
+namespace vtp {
+
+struct Segment {
+  Vec3 a;
+  Vec3 b;
+};
+
+// Parameter t in [0, 1] of the segment point closest to p.
+double closestParameter(const Segment& s, const Vec3& p);
+inline Vec3 closestPoint(const Segment& s, const Vec3& p) {
+  return lerp(s.a, s.b, closestParameter(s, p));
+}
+inline double distance(const Segment& s, const Vec3& p) { return distance(closestPoint(s, p), p); }
+
+// Exact segment against ball: the closest segment point lies in the ball. Touching counts.
+bool intersects(const Segment& s, const Ball& b);
+
+// The thesis's three steps (3.2.1): an end point inside, else the line's two crossings of
+// the sphere, one of them within [0, 1]. Returns the step (1 to 3) that decided.
+struct SegmentThesisResult {
+  bool intersects = false;
+  int step = 0;  // 1: an end point inside; 2: the line misses; 3: crossing parameters
+};
+SegmentThesisResult thesisSegmentTest(const Segment& s, const Ball& b);
+
+// Parameters [t0, t1] (unclamped, t0 <= t1) where the segment's line is inside the ball;
+// nullopt when the line misses it or the segment has zero length.
+struct LineInterval {
+  double t0 = 0.0;
+  double t1 = 0.0;
+};
+std::optional<LineInterval> lineBallInterval(const Segment& s, const Ball& b);
+
+}  // namespace vtp
