@@ -21,6 +21,8 @@ inline bool intersects(const Ball& a, const Ball& b) {
   return distanceSquared(a.center, b.center) <= r * r;
 }
 
-inline Ball inflated(const Ball& b, double by) { return {b.center, b.radius + by}; }
+inline Ball inflated(const Ball& b, double by) {
+  return {b.center, b.radius + by};
+}
 
 }  // namespace vtp

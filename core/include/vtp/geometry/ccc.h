@@ -29,7 +29,9 @@ inline constexpr double kParallelSine = 1e-9;
 
 // Whether the two filled disks share a point (robustness: epsilon 1e-12 of the scale).
 bool overlapping(const Disk& a, const Disk& b);
-inline bool overlapping(const Ccc& c) { return overlapping(c.a, c.b); }
+inline bool overlapping(const Ccc& c) {
+  return overlapping(c.a, c.b);
+}
 
 // Whether V is cut into four regions (overlapping disks on non-parallel planes).
 bool hasRegions(const Ccc& c);
@@ -43,17 +45,34 @@ std::array<ClippedDisk, 2> regionPieces(const Ccc& c, int k);
 
 Ball boundingBall(const Ccc& c);
 
+// What the tests need of a CCC that does not depend on the obstacle, computed once per
+// roadmap edge and reused for every obstacle (the planner keeps one per edge).
+struct PreparedCcc {
+  Ccc ccc;
+  Ball bound;              // boundingBall(ccc)
+  double maxRadius = 0.0;  // max(r1, r2)
+  bool regions = false;    // hasRegions(ccc)
+  double sigma1 = 1.0;     // region 1's sign of plane 1 (and of plane 2 below)
+  double sigma2 = 1.0;
+  std::array<ClippedDisk, 2> region1;  // regionPieces(ccc, 1) and (ccc, 3)
+  std::array<ClippedDisk, 2> region3;
+};
+PreparedCcc prepare(const Ccc& c);
+
 // `hull`: exact option-1 volume, conv(D1 ∪ D2) (robustness: epsilon, hull_distance.h).
 bool intersectsHull(const Ccc& c, const Ball& b);
+bool intersectsHull(const PreparedCcc& c, const Ball& b);
 // Distance from the ball's surface to V; 0 when they touch or overlap.
 double gap(const Ccc& c, const Ball& b);
 
 // `regions13`: exact option-2 volume, regions 1 ∪ 3 (V itself without regions).
 bool intersectsRegions13(const Ccc& c, const Ball& b);
+bool intersectsRegions13(const PreparedCcc& c, const Ball& b);
 
 // The thesis's 8 steps (3.4.1, A.1 to A.3), naive floating point.
 // Guarantees (tested): negative at step 1 and positive at steps 2 to 6 are always correct
 // for the hull volume; steps 7 and 8 decide on the ball's center alone.
 ThesisVerdict thesisTest(const Ccc& c, const Ball& b, ThesisTrace* trace = nullptr);
+ThesisVerdict thesisTest(const PreparedCcc& c, const Ball& b, ThesisTrace* trace = nullptr);
 
 }  // namespace vtp

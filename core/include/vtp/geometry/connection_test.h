@@ -16,8 +16,8 @@
 namespace vtp {
 
 enum class Strategy { Thesis, Regions13, Hull, Sphere, Segment };
-inline constexpr Strategy kAllStrategies[] = {Strategy::Thesis, Strategy::Regions13,
-                                              Strategy::Hull, Strategy::Sphere, Strategy::Segment};
+inline constexpr Strategy kAllStrategies[] = {Strategy::Thesis, Strategy::Regions13, Strategy::Hull,
+                                              Strategy::Sphere, Strategy::Segment};
 
 std::string_view name(Strategy s);
 std::optional<Strategy> strategyFromName(std::string_view name);
@@ -45,9 +45,9 @@ Ball boundingBall(const Connection& c);
 
 struct TestResult {
   bool intersects = false;
-  int step = 0;            // thesis only: the deciding step
-  int region = 0;          // thesis only: region found at step 8 (0 when not reached)
-  double gap = 0.0;        // hull only, when asked: ball surface to volume, 0 when they meet
+  int step = 0;      // thesis only: the deciding step
+  int region = 0;    // thesis only: region found at step 8 (0 when not reached)
+  double gap = 0.0;  // hull only, when asked: ball surface to volume, 0 when they meet
 };
 
 // Tests the ball (already inflated by the camera radius) against the connection's volume

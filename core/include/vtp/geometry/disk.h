@@ -14,7 +14,16 @@ struct Disk {
 };
 
 // Signed distance of p from the disk's plane, positive on the normal's side.
-inline double planeOffset(const Disk& d, const Vec3& p) { return dot(d.normal, p - d.center); }
+inline double planeOffset(const Disk& d, const Vec3& p) {
+  return dot(d.normal, p - d.center);
+}
+
+// The component of v in the plane with unit normal n. Projected twice, so that the result
+// has no normal component beyond rounding even when v is almost parallel to n.
+inline Vec3 inPlaneComponent(const Vec3& n, const Vec3& v) {
+  const Vec3 once = v - n * dot(v, n);
+  return once - n * dot(once, n);
+}
 
 // Projection of p onto the disk's plane.
 inline Vec3 projectToPlane(const Disk& d, const Vec3& p) {
@@ -28,7 +37,9 @@ Vec3 closestPointOnRim(const Disk& d, const Vec3& p);
 // The point of the filled disk closest to p.
 Vec3 closestPoint(const Disk& d, const Vec3& p);
 
-inline double distance(const Disk& d, const Vec3& p) { return distance(closestPoint(d, p), p); }
+inline double distance(const Disk& d, const Vec3& p) {
+  return distance(closestPoint(d, p), p);
+}
 
 // Disk against ball (thesis A.2): the ball's cut with the disk's plane is a circle of
 // radius sqrt(r² - h²); the two coplanar circles meet when their centers are no farther

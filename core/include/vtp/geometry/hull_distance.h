@@ -6,10 +6,11 @@
 //
 // Method: GJK (Gilbert, Johnson, Keerthi 1988) on the support map of the union, with
 // Johnson's sub-algorithm done by Voronoi-region tests (Ericson, RTCD 9.5).
-// Robustness: epsilon. Iteration stops when the duality gap |v| - v·w/|v| falls below
-// kHullTolerance times the scene scale (largest coordinate magnitude of the pieces,
-// at least 1); the reported distance is then within that tolerance of the true one.
-// Points within the tolerance of the volume have distance 0.
+// Robustness: epsilon. The scale s is the largest of 1, the pieces' radii and their
+// distances from the query point. Iteration stops when the duality gap |v| - v·w/|v|
+// falls below kHullTolerance s. Distances below kTouchTolerance s are reported as 0 and
+// count as touching: near curved rims double precision cannot resolve the hull's
+// boundary more finely (measured: GJK stalls at about 3e-8 s for points just inside).
 
 #include "vtp/geometry/disk.h"
 #include "vtp/geometry/vec3.h"
@@ -17,6 +18,7 @@
 namespace vtp {
 
 inline constexpr double kHullTolerance = 1e-10;
+inline constexpr double kTouchTolerance = 1e-7;
 
 // A disk, optionally intersected with the half-plane {x : dot(clipDir, x - center) <= clipOffset}
 // of its own plane (clipDir is a unit vector in the plane). Radius 0 gives a point.
@@ -44,7 +46,10 @@ struct HullDistance {
 // Distance from q to conv(a ∪ b). An empty piece is left out; both empty gives +infinity.
 HullDistance distanceToHull(const ClippedDisk& a, const ClippedDisk& b, const Vec3& q);
 
-// Whether dist(q, conv(a ∪ b)) <= radius; stops as soon as a bound decides.
-bool hullWithin(const ClippedDisk& a, const ClippedDisk& b, const Vec3& q, double radius);
+// Whether dist(q, conv(a ∪ b)) <= radius + kTouchTolerance s; stops as soon as a bound
+// decides. `start`, when given, is a point of the hull to start from (a good guess of the
+// closest point saves iterations).
+bool hullWithin(const ClippedDisk& a, const ClippedDisk& b, const Vec3& q, double radius,
+                const Vec3* start = nullptr);
 
 }  // namespace vtp

@@ -21,10 +21,10 @@ struct PredicateCase {
   // End points; for the circle kinds a or b is a disk (radius > 0) instead.
   Vec3 pointA, pointB;
   Disk diskA, diskB;
-  Ball ball;                     // connection kinds: the (already inflated) obstacle
-  std::optional<Ball> parent;    // connection kinds: the edge's parent sphere
-  std::optional<Vec3> focus;     // segment-frustum (required), others: optional frustum
-  std::vector<Ball> balls;       // segment-frustum: the occluders
+  Ball ball;                   // connection kinds: the (already inflated) obstacle
+  std::optional<Ball> parent;  // connection kinds: the edge's parent sphere
+  std::optional<Vec3> focus;   // segment-frustum (required), others: optional frustum
+  std::vector<Ball> balls;     // segment-frustum: the occluders
 };
 
 // The connection of a connection-kind case (not for SegmentFrustum).

@@ -23,8 +23,8 @@ class Rng {
   double uniform(double lo, double hi);  // [lo, hi)
   double normal();                       // standard normal (Box-Muller)
   Vec3 unitVector();
-  Vec3 inBall(double radius);            // uniform in the ball of that radius around 0
-  int below(int n);                      // uniform in [0, n)
+  Vec3 inBall(double radius);  // uniform in the ball of that radius around 0
+  int below(int n);            // uniform in [0, n)
 
  private:
   std::uint64_t state_;

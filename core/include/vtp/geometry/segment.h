@@ -19,7 +19,9 @@ double closestParameter(const Segment& s, const Vec3& p);
 inline Vec3 closestPoint(const Segment& s, const Vec3& p) {
   return lerp(s.a, s.b, closestParameter(s, p));
 }
-inline double distance(const Segment& s, const Vec3& p) { return distance(closestPoint(s, p), p); }
+inline double distance(const Segment& s, const Vec3& p) {
+  return distance(closestPoint(s, p), p);
+}
 
 // Exact segment against ball: the closest segment point lies in the ball. Touching counts.
 bool intersects(const Segment& s, const Ball& b);
@@ -39,5 +41,15 @@ struct LineInterval {
   double t1 = 0.0;
 };
 std::optional<LineInterval> lineBallInterval(const Segment& s, const Ball& b);
+
+// Whether the segment's infinite line meets the ball (a zero-length segment: its point).
+inline bool lineMeetsBall(const Segment& s, const Ball& b) {
+  const Vec3 d = s.b - s.a, m = b.center - s.a;
+  const double dd = lengthSquared(d);
+  const double r2 = b.radius * b.radius;
+  if (dd <= 0.0) return lengthSquared(m) <= r2;
+  const double along = dot(m, d);
+  return lengthSquared(m) * dd - along * along <= r2 * dd;
+}
 
 }  // namespace vtp

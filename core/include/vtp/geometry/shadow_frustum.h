@@ -10,6 +10,7 @@
 
 #include "vtp/geometry/ball.h"
 #include "vtp/geometry/cone.h"
+#include "vtp/geometry/disk.h"
 #include "vtp/geometry/segment.h"
 
 namespace vtp {

@@ -1,0 +1,46 @@
+# app/: the executables. Thin: every computation lives in vtp_core or vtp_widgets.
+
+# --- vtp: the command-line tool (predicate lab in batch, screenshot comparison) ---------
+find_package(CLI11 REQUIRED)
+
+add_executable(vtp
+  cli/main.cpp
+  cli/predicate_command.cpp
+  cli/compare_command.cpp
+  cli/demo_cases.cpp
+)
+target_link_libraries(vtp PRIVATE vtp_core CLI11::CLI11 vtp_warnings)
+target_compile_definitions(vtp PRIVATE VTP_VERSION="${PROJECT_VERSION}")
+# `vtp compare` needs VTK (vtkImageDifference), so it comes with the GUI build only;
+# without it the subcommand says it is unavailable.
+if(VTP_BUILD_GUI)
+  target_link_libraries(vtp PRIVATE vtp_widgets)
+  target_compile_definitions(vtp PRIVATE VTP_HAVE_WIDGETS)
+endif()
+
+# --- vtp-studio: the GUI (main window, Predicate Lab) ------------------------------------
+if(VTP_BUILD_GUI)
+  find_package(Qt5 REQUIRED COMPONENTS Widgets)
+  find_package(VTK REQUIRED COMPONENTS GUISupportQt RenderingOpenGL2 InteractionWidgets
+                                       InteractionStyle)
+  # The window and panels as a library, so the Qt Test drives the same code as the app.
+  add_library(vtp_studio_lib STATIC
+    studio/case_panel.cpp
+    studio/disagreement.cpp
+    studio/main_window.cpp
+    studio/studio_options.cpp
+    studio/verdict_panel.cpp
+  )
+  set_target_properties(vtp_studio_lib PROPERTIES AUTOMOC ON)
+  target_include_directories(vtp_studio_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/studio)
+  target_link_libraries(vtp_studio_lib
+    PUBLIC vtp_widgets Qt5::Widgets VTK::GUISupportQt VTK::InteractionWidgets
+    PRIVATE vtp_warnings)
+  target_compile_definitions(vtp_studio_lib PRIVATE
+    VTP_DATASETS_DIR="${PROJECT_SOURCE_DIR}/datasets")
+  vtk_module_autoinit(TARGETS vtp_studio_lib MODULES ${VTK_LIBRARIES})
+
+  add_executable(vtp-studio studio/main.cpp)
+  set_target_properties(vtp-studio PROPERTIES AUTOMOC ON)
+  target_link_libraries(vtp-studio PRIVATE vtp_studio_lib vtp_warnings)
+endif()

@@ -1,0 +1,47 @@
+#include "compare_command.h"
+
+#include <ostream>
+
+#include "exit_codes.h"
+
+#ifdef VTP_HAVE_WIDGETS
+#include "vtp/widgets/image_compare.h"
+#endif
+
+namespace vtp::cli {
+
+#ifdef VTP_HAVE_WIDGETS
+
+bool compareAvailable() {
+  return true;
+}
+
+int runCompare(const CompareOptions& options, std::ostream& out, std::ostream& err) {
+  try {
+    const double threshold = options.threshold.value_or(kDefaultImageThreshold);
+    const ImageComparison result =
+        compareImages(options.imageA, options.imageB, threshold, options.diffPath);
+    out << "score " << result.score << " threshold " << threshold << ": "
+        << (result.passed ? "within threshold" : "DIFFERENT") << '\n';
+    return result.passed ? kExitOk : kExitDifferent;
+  } catch (const std::exception& e) {
+    err << "vtp compare: " << e.what() << '\n';
+    return kExitError;
+  }
+}
+
+#else
+
+bool compareAvailable() {
+  return false;
+}
+
+int runCompare(const CompareOptions&, std::ostream&, std::ostream& err) {
+  err << "vtp compare: unavailable in this build (it needs VTK; configure with "
+         "-DVTP_BUILD_GUI=ON)\n";
+  return kExitError;
+}
+
+#endif
+
+}  // namespace vtp::cli

@@ -1,0 +1,26 @@
+#pragma once
+// `vtp predicate`: evaluates predicate cases with every strategy (issue 2, section 3), or
+// writes seeded random cases in the same schema.
+
+#include <cstdint>
+#include <iosfwd>
+#include <optional>
+#include <string>
+
+namespace vtp::cli {
+
+struct PredicateOptions {
+  // Exactly one source: a cases file, the built-in demo cases, or random cases.
+  std::string casesPath;
+  bool demo = false;
+  std::optional<int> randomCount;
+  std::uint64_t seed = 1;   // random: case i is randomCase(seed * 1'000'003 + i, kind)
+  std::string kind;         // random: a case kind name; empty for any connection kind
+  bool printCases = false;  // print the cases (input schema) instead of evaluating them
+  std::string outPath;      // empty: standard output
+};
+
+// Runs the subcommand; returns kExitOk, or kExitError after a message on err.
+int runPredicate(const PredicateOptions& options, std::ostream& out, std::ostream& err);
+
+}  // namespace vtp::cli

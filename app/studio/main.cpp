@@ -1,0 +1,43 @@
+// vtp-studio: the GUI (main window with the Predicate Lab), or with --screenshot a
+// headless renderer of the same view for the screenshot tests.
+
+#include <QVTKOpenGLNativeWidget.h>
+#include <QApplication>
+#include <QSurfaceFormat>
+
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "main_window.h"
+#include "studio_options.h"
+#include "vtp/widgets/offscreen.h"
+
+int main(int argc, char** argv) {
+  using namespace vtp::studio;
+  StudioOptions options;
+  try {
+    options = parseOptions(std::vector<std::string>(argv + 1, argv + argc));
+  } catch (const UsageError& e) {
+    std::cerr << "vtp-studio: " << e.what() << '\n' << usage();
+    return 2;
+  }
+  if (options.help) {
+    std::cout << usage();
+    return 0;
+  }
+  if (!options.screenshot.empty()) return runScreenshot(options, std::cerr);
+
+  // Before any window and before QApplication (STACK-NOTES).
+  vtp::disableMultisampling();
+  QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
+  QApplication app(argc, argv);
+  QApplication::setApplicationName("VTP Studio");
+  MainWindow window;
+  if (!options.scenario.empty())
+    window.openCaseFile(QString::fromStdString(options.scenario),
+                        QString::fromStdString(options.caseId));
+  window.setStep(options.step);
+  window.show();
+  return QApplication::exec();
+}

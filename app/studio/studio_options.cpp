@@ -1,0 +1,93 @@
+#include "studio_options.h"
+
+#include <charconv>
+#include <ostream>
+
+#include "vtp/io/predicate_json.h"
+#include "vtp/widgets/offscreen.h"
+
+namespace vtp::studio {
+namespace {
+
+int toInt(const std::string& s, const std::string& option) {
+  int v = 0;
+  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+  if (ec != std::errc() || end != s.data() + s.size())
+    throw UsageError(option + ": expected an integer, got \"" + s + "\"");
+  return v;
+}
+
+}  // namespace
+
+std::string usage() {
+  return "usage: vtp-studio [FILE] [--scenario FILE] [--case ID] [--stage predicate] [--step N]\n"
+         "                  [--screenshot OUT.png] [--size WxH]\n"
+         "  --screenshot renders the view headless to OUT.png (needs an X server) and exits.\n";
+}
+
+StudioOptions parseOptions(const std::vector<std::string>& args) {
+  StudioOptions o;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    auto value = [&]() -> const std::string& {
+      if (i + 1 >= args.size()) throw UsageError(a + ": missing value");
+      return args[++i];
+    };
+    if (a == "--help" || a == "-h") {
+      o.help = true;
+    } else if (a == "--scenario") {
+      o.scenario = value();
+    } else if (a == "--case") {
+      o.caseId = value();
+    } else if (a == "--stage") {
+      o.stage = value();
+    } else if (a == "--step") {
+      o.step = toInt(value(), a);
+      if (o.step < 0) throw UsageError("--step: must be 0 or more");
+    } else if (a == "--screenshot") {
+      o.screenshot = value();
+    } else if (a == "--size") {
+      const std::string& s = value();
+      const auto x = s.find('x');
+      if (x == std::string::npos) throw UsageError("--size: expected WxH, got \"" + s + "\"");
+      o.width = toInt(s.substr(0, x), a);
+      o.height = toInt(s.substr(x + 1), a);
+      if (o.width < 16 || o.height < 16 || o.width > 8192 || o.height > 8192)
+        throw UsageError("--size: " + s + " is out of range (16 to 8192)");
+    } else if (!a.empty() && a[0] == '-') {
+      // Qt's own options (-platform, -style, ...) pass through in GUI mode.
+      if (a.rfind("--", 0) == 0) throw UsageError("unknown option " + a);
+    } else if (o.scenario.empty()) {
+      o.scenario = a;
+    } else {
+      throw UsageError("unexpected argument " + a);
+    }
+  }
+  if (o.stage != "predicate")
+    throw UsageError("--stage " + o.stage + ": only the predicate stage exists in this version");
+  if (!o.screenshot.empty() && o.scenario.empty())
+    throw UsageError("--screenshot needs --scenario FILE");
+  return o;
+}
+
+PredicateCase loadCase(const std::string& path, const std::string& id) {
+  const std::vector<PredicateCase> cases = readPredicateCases(path);
+  if (cases.empty()) throw UsageError(path + ": the file has no cases");
+  for (const PredicateCase& c : cases)
+    if (id.empty() || c.id == id) return c;
+  throw UsageError(path + ": no case with id \"" + id + "\"");
+}
+
+int runScreenshot(const StudioOptions& o, std::ostream& err) {
+  try {
+    const PredicateCase c = loadCase(o.scenario, o.caseId);
+    disableMultisampling();
+    renderCaseToPng(c, o.step, o.width, o.height, o.screenshot);
+    return 0;
+  } catch (const std::exception& e) {
+    err << "vtp-studio: " << e.what() << '\n';
+    return 1;
+  }
+}
+
+}  // namespace vtp::studio

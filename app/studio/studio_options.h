@@ -1,0 +1,44 @@
+#pragma once
+// Command line of vtp-studio:
+//   vtp-studio [FILE] [--scenario FILE] [--case ID] [--stage predicate] [--step N]
+//              [--screenshot OUT.png] [--size WxH]
+// With --screenshot it renders headless exactly what the view shows, then exits.
+
+#include <iosfwd>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "vtp/geometry/predicate_case.h"
+
+namespace vtp::studio {
+
+struct StudioOptions {
+  std::string scenario;  // a predicate cases file (the CLI's schema)
+  std::string caseId;    // empty: the first case
+  std::string stage = "predicate";
+  int step = 0;            // highlighted thesis step; 0 = none
+  std::string screenshot;  // headless mode when set
+  int width = 800;
+  int height = 600;
+  bool help = false;
+};
+
+class UsageError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Throws UsageError with a message on unknown options or bad values.
+StudioOptions parseOptions(const std::vector<std::string>& args);
+std::string usage();
+
+// The case `id` of the file (the first one when id is empty). Throws InputError (bad
+// file) or UsageError (no such case, or a segment-frustum file for the connection lab).
+PredicateCase loadCase(const std::string& path, const std::string& id);
+
+// Headless screenshot mode: 0 on success, 1 after a message on err.
+int runScreenshot(const StudioOptions& options, std::ostream& err);
+
+}  // namespace vtp::studio

@@ -1,0 +1,96 @@
+#include "verdict_panel.h"
+
+#include <QFontDatabase>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QListWidget>
+#include <QPushButton>
+#include <QVBoxLayout>
+
+#include "vtp/widgets/color.h"
+#include "vtp/widgets/verdict_text.h"
+
+namespace vtp::studio {
+
+VerdictPanel::VerdictPanel(QWidget* parent) : QWidget(parent) {
+  auto* layout = new QVBoxLayout(this);
+  verdicts_ = new QLabel(this);
+  verdicts_->setObjectName("verdicts");
+  verdicts_->setFont(QFontDatabase::systemFont(QFontDatabase::FixedFont));
+  verdicts_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  verdicts_->setTextFormat(Qt::RichText);
+  layout->addWidget(verdicts_);
+
+  layout->addWidget(
+      new QLabel("<b>Thesis steps</b> (select one to highlight what it computed)", this));
+  steps_ = new QListWidget(this);
+  steps_->setObjectName("steps");
+  layout->addWidget(steps_, 1);
+  stepInfo_ = new QLabel(this);
+  stepInfo_->setWordWrap(true);
+  layout->addWidget(stepInfo_);
+
+  auto* buttons = new QHBoxLayout;
+  back_ = new QPushButton("< Back", this);
+  back_->setObjectName("stepBack");
+  none_ = new QPushButton("None", this);
+  none_->setObjectName("stepNone");
+  forward_ = new QPushButton("Forward >", this);
+  forward_->setObjectName("stepForward");
+  back_->setShortcut(QKeySequence("Ctrl+Left"));
+  forward_->setShortcut(QKeySequence("Ctrl+Right"));
+  buttons->addWidget(back_);
+  buttons->addWidget(none_);
+  buttons->addWidget(forward_);
+  layout->addLayout(buttons);
+
+  connect(back_, &QPushButton::clicked, this,
+          [this] { emit stepRequested(std::max(0, step_ - 1)); });
+  connect(forward_, &QPushButton::clicked, this,
+          [this] { emit stepRequested(std::min(count_, step_ + 1)); });
+  connect(none_, &QPushButton::clicked, this, [this] { emit stepRequested(0); });
+  connect(steps_, &QListWidget::currentRowChanged, this, [this](int row) {
+    if (!updating_ && row >= 0) emit stepRequested(row + 1);
+  });
+}
+
+void VerdictPanel::showResult(const PredicateResult& r, const ThesisTrace& trace, int step) {
+  updating_ = true;
+  step_ = step;
+  count_ = static_cast<int>(trace.size());
+
+  // Verdict lines, HIT in the palette's hit colour.
+  QString lines = QString::fromStdString(verdictLines(r)).toHtmlEscaped();
+  lines.replace(" ", "&nbsp;").replace("\n", "<br>");
+  lines.replace("HIT&nbsp;", QString("<span style='color:%1'><b>HIT</b></span>&nbsp;")
+                                 .arg(QString::fromStdString(hexName(palette::kHit))));
+  lines.replace("miss", QString("<span style='color:%1'>miss</span>")
+                            .arg(QString::fromStdString(hexName(palette::kMiss))));
+  QString head;
+  if (r.kind == CaseKind::CircleCircle)
+    head += QString("disks %1<br>").arg(r.overlapping ? "overlap" : "are disjoint");
+  if (r.kind != CaseKind::SegmentFrustum)
+    head += r.pointRegion > 0 ? QString("ball center in region %1<br>").arg(r.pointRegion)
+                              : QString("ball center outside the volume<br>");
+  verdicts_->setText("<div style='font-family:monospace'>" + head + lines + "</div>");
+
+  steps_->clear();
+  for (const ThesisStep& s : trace) {
+    QString t = QString("%1. %2").arg(s.number).arg(QString::fromUtf8(s.title));
+    if (s.decided) t += s.result ? "  => HIT" : "  => miss";
+    steps_->addItem(t);
+  }
+  steps_->setCurrentRow(step - 1);
+  stepInfo_->setText(step > 0 ? QString::fromStdString(stepText(trace, step))
+                              : QString("No step highlighted (%1 steps).").arg(count_));
+  back_->setEnabled(step > 0);
+  forward_->setEnabled(step < count_);
+  none_->setEnabled(step > 0);
+  updating_ = false;
+}
+
+QString VerdictPanel::verdictText() const {
+  return verdicts_->text();
+}
+
+}  // namespace vtp::studio

@@ -1,0 +1,44 @@
+# cmake -P runner of one screenshot test (see ScreenshotTest.cmake for the arguments).
+
+get_filename_component(out_dir "${OUTPUT}" DIRECTORY)
+file(MAKE_DIRECTORY "${out_dir}")
+file(REMOVE "${OUTPUT}" "${DIFF}")
+
+# Render.
+set(case_args)
+if(CASE)
+  set(case_args --case "${CASE}")
+endif()
+execute_process(
+  COMMAND "${STUDIO}" --scenario "${SCENARIO}" --stage "${STAGE}" --step "${STEP}"
+          ${case_args} --screenshot "${OUTPUT}" --size "${SIZE}"
+  RESULT_VARIABLE render_rc
+  OUTPUT_VARIABLE render_out
+  ERROR_VARIABLE render_err)
+if(NOT render_rc EQUAL 0 OR NOT EXISTS "${OUTPUT}")
+  message(FATAL_ERROR "vtp-studio failed to render ${SCENARIO} (exit ${render_rc}):\n"
+                      "${render_out}${render_err}")
+endif()
+
+# A missing baseline: keep the output for a person to look at and commit.
+if(NOT EXISTS "${BASELINE}")
+  message(FATAL_ERROR "No baseline ${BASELINE}.\n"
+                      "The output is ${OUTPUT}; look at it, then copy it there and commit it.")
+endif()
+
+# Compare: exit 0 within the threshold, 1 beyond it, anything else an error.
+execute_process(
+  COMMAND "${COMPARE}" compare "${OUTPUT}" "${BASELINE}" --threshold "${THRESHOLD}"
+          --diff "${DIFF}"
+  RESULT_VARIABLE compare_rc
+  OUTPUT_VARIABLE compare_out
+  ERROR_VARIABLE compare_err)
+if(compare_rc EQUAL 0)
+  message(STATUS "${compare_out}")
+  file(REMOVE "${DIFF}")
+elseif(compare_rc EQUAL 1)
+  message(FATAL_ERROR "Screenshot differs from ${BASELINE}: ${compare_out}"
+                      "Output: ${OUTPUT}\nDifference image: ${DIFF}")
+else()
+  message(FATAL_ERROR "vtp compare failed (exit ${compare_rc}): ${compare_out}${compare_err}")
+endif()

@@ -1,0 +1,89 @@
+#include "vtp/geometry/oblique_cone.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "thesis_trace.h"
+#include "vtp/geometry/segment.h"
+
+namespace vtp {
+
+Ball boundingBall(const ObliqueCone& c) {
+  const Vec3 m = (c.apex + c.base.center) * 0.5;
+  const double half = distance(c.apex, c.base.center) * 0.5;
+  return {m, half + c.base.radius};
+}
+
+bool intersects(const ObliqueCone& c, const Ball& b) {
+  if (!intersects(boundingBall(c), b)) return false;
+  return hullWithin(ClippedDisk::point(c.apex), ClippedDisk::whole(c.base), b.center, b.radius);
+}
+
+double gap(const ObliqueCone& c, const Ball& b) {
+  const double d =
+      distanceToHull(ClippedDisk::point(c.apex), ClippedDisk::whole(c.base), b.center).distance;
+  return d - b.radius <= kTouchTolerance * std::max(1.0, d) ? 0.0 : d - b.radius;
+}
+
+ThesisVerdict thesisTest(const ObliqueCone& c, const Ball& b, ThesisTrace* trace) {
+  detail::TraceRecorder rec(trace);
+  const Disk& disk = c.base;
+
+  // Step 1: bounding sphere of the whole cone.
+  rec.begin(1, "Bounding sphere of the cone against the obstacle");
+  const Ball bound = boundingBall(c);
+  rec.ball(bound);
+  if (!intersects(bound, b)) return rec.decide(1, false);
+
+  // Step 2: the apex inside the obstacle.
+  rec.begin(2, "Apex inside the obstacle");
+  rec.point(c.apex);
+  if (contains(b, c.apex)) return rec.decide(2, true);
+
+  // Step 3: segment from the apex to the rim point closest to the obstacle (A.1); when
+  // the line meets the sphere outside the segment, the disk itself (A.2).
+  rec.begin(3, "Segment apex to closest rim point");
+  const Vec3 rim = closestPointOnRim(disk, b.center);
+  rec.point(rim);
+  rec.segment(c.apex, rim);
+  const Segment toRim{c.apex, rim};
+  if (intersects(toRim, b)) return rec.decide(3, true);
+  if (lineMeetsBall(toRim, b) && intersects(disk, b)) {
+    rec.disk(detail::planeCut(disk, b));
+    return rec.decide(3, true);
+  }
+
+  // Step 4: the obstacle crosses the circle's plane with its cut center inside the circle.
+  rec.begin(4, "Obstacle cuts the circle's plane inside the circle");
+  const double h = planeOffset(disk, b.center);
+  const Disk cut = detail::planeCut(disk, b);
+  rec.disk(cut);
+  rec.point(cut.center);
+  if (std::abs(h) <= b.radius && distance(cut.center, disk.center) <= disk.radius) {
+    return rec.decide(4, true);
+  }
+
+  // Steps 5 and 6: the ray from the apex through the obstacle's center meets the base
+  // plane at apex + s * w; the center is in the (single, infinite) cone when s > 0 and
+  // the hit lies in the disk.
+  rec.begin(5, "Vectors apex to center and apex to base plane");
+  const Vec3 w = b.center - c.apex;
+  const double wn = dot(w, disk.normal);
+  const double toPlane = dot(disk.center - c.apex, disk.normal);
+  const double s = wn != 0.0 ? toPlane / wn : -1.0;
+  const Vec3 hit = c.apex + w * s;
+  rec.segment(c.apex, b.center);
+  if (s > 0.0) rec.point(hit);
+
+  rec.begin(6, "Obstacle center inside the infinite cone");
+  if (!(s > 0.0) || distanceSquared(hit, disk.center) > disk.radius * disk.radius) {
+    return rec.decide(6, false);
+  }
+
+  // Step 7: on the apex's side of the circle (not beyond the cut).
+  rec.begin(7, "Obstacle center between apex and circle");
+  rec.point(b.center);
+  return rec.decide(7, s >= 1.0);
+}
+
+}  // namespace vtp

@@ -1,0 +1,248 @@
+#include "vtp/io/predicate_json.h"
+
+#include <unistd.h>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+namespace vtp {
+
+using nlohmann::json;
+
+namespace {
+
+// Reads fields of one case, naming the case and the dotted field path in every error.
+class CaseReader {
+ public:
+  explicit CaseReader(std::string caseName) : caseName_(std::move(caseName)) {}
+
+  [[noreturn]] void fail(const std::string& field, const std::string& what) const {
+    throw InputError("case " + caseName_ + ": field \"" + field + "\": " + what);
+  }
+
+  const json& member(const json& obj, const std::string& key, const std::string& path) const {
+    if (!obj.is_object()) fail(path, "expected an object");
+    const auto it = obj.find(key);
+    if (it == obj.end()) fail(path.empty() ? key : path + "." + key, "missing");
+    return *it;
+  }
+
+  double number(const json& j, const std::string& path) const {
+    if (!j.is_number()) fail(path, "expected a number");
+    const double v = j.get<double>();
+    if (!std::isfinite(v)) fail(path, "not a finite number");
+    return v;
+  }
+
+  Vec3 vec3(const json& j, const std::string& path) const {
+    if (!j.is_array() || j.size() != 3) fail(path, "expected an array of 3 numbers");
+    return {number(j[0], path + "[0]"), number(j[1], path + "[1]"), number(j[2], path + "[2]")};
+  }
+
+  double radius(const json& obj, const std::string& path) const {
+    const double r = number(member(obj, "radius", path), path + ".radius");
+    if (r < 0.0) fail(path + ".radius", "expected a non-negative number");
+    return r;
+  }
+
+  Disk disk(const json& obj, const std::string& path) const {
+    Disk d;
+    d.center = vec3(member(obj, "center", path), path + ".center");
+    const Vec3 n = vec3(member(obj, "normal", path), path + ".normal");
+    if (!(length(n) > 1e-300)) fail(path + ".normal", "zero vector");
+    d.normal = normalized(n);
+    d.radius = radius(obj, path);
+    return d;
+  }
+
+  Ball ball(const json& obj, const std::string& path) const {
+    return {vec3(member(obj, "center", path), path + ".center"), radius(obj, path)};
+  }
+
+  Vec3 point(const json& obj, const std::string& path) const {
+    return vec3(member(obj, "point", path), path + ".point");
+  }
+
+ private:
+  std::string caseName_;
+};
+
+json toJson(const Vec3& v) {
+  return json::array({v.x, v.y, v.z});
+}
+json toJson(const Ball& b) {
+  return {{"center", toJson(b.center)}, {"radius", b.radius}};
+}
+json toJson(const Disk& d) {
+  return {{"center", toJson(d.center)}, {"normal", toJson(d.normal)}, {"radius", d.radius}};
+}
+json pointJson(const Vec3& p) {
+  return {{"point", toJson(p)}};
+}
+
+}  // namespace
+
+std::vector<PredicateCase> parsePredicateCases(const std::string& text) {
+  json root;
+  try {
+    root = json::parse(text);
+  } catch (const json::parse_error& e) {
+    throw InputError(std::string("malformed JSON: ") + e.what());
+  }
+  if (!root.is_object() || !root.contains("cases") || !root["cases"].is_array()) {
+    throw InputError("expected an object with an array \"cases\"");
+  }
+  std::vector<PredicateCase> out;
+  int index = 0;
+  for (const json& j : root["cases"]) {
+    PredicateCase c;
+    c.id = j.is_object() && j.contains("id") && j["id"].is_string() ? j["id"].get<std::string>()
+                                                                    : std::to_string(index);
+    const CaseReader r("\"" + c.id + "\" (#" + std::to_string(index) + ")");
+    const json& kindJson = r.member(j, "kind", "");
+    if (!kindJson.is_string()) r.fail("kind", "expected a string");
+    const auto kind = caseKindFromName(kindJson.get<std::string>());
+    if (!kind) {
+      r.fail("kind", "unknown kind \"" + kindJson.get<std::string>() +
+                         "\" (point-point, point-circle, circle-circle, segment-frustum)");
+    }
+    c.kind = *kind;
+    const json& a = r.member(j, "a", "");
+    const json& b = r.member(j, "b", "");
+    switch (c.kind) {
+      case CaseKind::CircleCircle:
+        c.diskA = r.disk(a, "a");
+        c.diskB = r.disk(b, "b");
+        break;
+      case CaseKind::PointCircle:
+        c.pointA = r.point(a, "a");
+        c.diskB = r.disk(b, "b");
+        break;
+      case CaseKind::PointPoint:
+      case CaseKind::SegmentFrustum:
+        c.pointA = r.point(a, "a");
+        c.pointB = r.point(b, "b");
+        break;
+    }
+    if (c.kind == CaseKind::SegmentFrustum) {
+      c.focus = r.vec3(r.member(j, "focus", ""), "focus");
+      const json& balls = r.member(j, "balls", "");
+      if (!balls.is_array()) r.fail("balls", "expected an array of balls");
+      for (std::size_t i = 0; i < balls.size(); ++i) {
+        c.balls.push_back(r.ball(balls[i], "balls[" + std::to_string(i) + "]"));
+      }
+    } else {
+      c.ball = r.ball(r.member(j, "ball", ""), "ball");
+      if (j.contains("parent")) c.parent = r.ball(j["parent"], "parent");
+      if (j.contains("focus")) c.focus = r.vec3(j["focus"], "focus");
+    }
+    out.push_back(std::move(c));
+    ++index;
+  }
+  return out;
+}
+
+std::vector<PredicateCase> readPredicateCases(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError("cannot open \"" + path + "\"");
+  std::ostringstream text;
+  text << in.rdbuf();
+  try {
+    return parsePredicateCases(text.str());
+  } catch (const InputError& e) {
+    throw InputError(path + ": " + e.what());
+  }
+}
+
+std::string toJson(const std::vector<PredicateCase>& cases) {
+  json arr = json::array();
+  for (const PredicateCase& c : cases) {
+    json j = {{"id", c.id}, {"kind", std::string(kindName(c.kind))}};
+    switch (c.kind) {
+      case CaseKind::CircleCircle:
+        j["a"] = toJson(c.diskA);
+        j["b"] = toJson(c.diskB);
+        break;
+      case CaseKind::PointCircle:
+        j["a"] = pointJson(c.pointA);
+        j["b"] = toJson(c.diskB);
+        break;
+      default:
+        j["a"] = pointJson(c.pointA);
+        j["b"] = pointJson(c.pointB);
+        break;
+    }
+    if (c.kind == CaseKind::SegmentFrustum) {
+      j["focus"] = toJson(*c.focus);
+      j["balls"] = json::array();
+      for (const Ball& b : c.balls)
+        j["balls"].push_back(toJson(b));
+    } else {
+      j["ball"] = toJson(c.ball);
+      if (c.parent) j["parent"] = toJson(*c.parent);
+      if (c.focus) j["focus"] = toJson(*c.focus);
+    }
+    arr.push_back(std::move(j));
+  }
+  return json{{"cases", arr}}.dump(2) + "\n";
+}
+
+std::string toJson(const std::vector<PredicateResult>& results) {
+  json arr = json::array();
+  for (const PredicateResult& r : results) {
+    json j = {{"id", r.id}, {"kind", std::string(kindName(r.kind))}};
+    if (r.kind == CaseKind::SegmentFrustum) {
+      j["fraction"] = r.covered.fraction;
+      j["intervals"] = json::array();
+      for (const ConeInterval& i : r.covered.intervals) {
+        j["intervals"].push_back(json::array({i.t0, i.t1}));
+      }
+    } else {
+      j["overlapping"] = r.overlapping;
+      j["point_region"] = r.pointRegion;
+      j["thesis"] = {{"intersects", r.thesis.intersects},
+                     {"step", r.thesis.step},
+                     {"region", r.thesis.region}};
+      j["regions13"] = {{"intersects", r.regions13}};
+      j["hull"] = {{"intersects", r.hull}, {"gap", r.gap}};
+      j["segment"] = {{"intersects", r.segment}};
+      if (r.sphere) j["sphere"] = {{"intersects", *r.sphere}};
+    }
+    arr.push_back(std::move(j));
+  }
+  return json{{"results", arr}}.dump(2) + "\n";
+}
+
+void writeFileAtomically(const std::string& path, const std::string& text) {
+  namespace fs = std::filesystem;
+  const fs::path target(path);
+  const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
+  std::string tmpName = target.filename().string();
+  tmpName.insert(0, 1, '.');
+  tmpName.append(".tmp").append(std::to_string(getpid()));
+  const fs::path tmp = dir / tmpName;
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out)
+      throw InputError("cannot write \"" + path + "\" (cannot create a file in " + dir.string() +
+                       ")");
+    out << text;
+    out.flush();
+    if (!out) {
+      std::error_code ec;
+      fs::remove(tmp, ec);
+      throw InputError("cannot write \"" + path + "\" (write failed; disk full?)");
+    }
+  }
+  std::error_code ec;
+  fs::rename(tmp, target, ec);
+  if (ec) {
+    fs::remove(tmp, ec);
+    throw InputError("cannot write \"" + path + "\": " + ec.message());
+  }
+}
+
+}  // namespace vtp

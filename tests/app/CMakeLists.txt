@@ -1,0 +1,34 @@
+# vtp-studio: screenshot tests (label `screenshot`) and a Qt Test driving the Predicate
+# Lab (label `gui`). Both need an X server: run ctest under
+#   xvfb-run -a -s "-screen 0 1280x1024x24" ctest ...
+include(ScreenshotTest)
+
+set(cases ${PROJECT_SOURCE_DIR}/datasets/predicate)
+add_screenshot_test(ccc_disjoint ${cases}/ccc-disjoint.json predicate 0)
+add_screenshot_test(ccc_four_regions ${cases}/ccc-four-regions.json predicate 0)
+add_screenshot_test(ball_in_region_1 ${cases}/ball-in-region-1.json predicate 0)
+add_screenshot_test(ball_in_region_2 ${cases}/ball-in-region-2.json predicate 0)
+add_screenshot_test(ball_in_region_3 ${cases}/ball-in-region-3.json predicate 0)
+add_screenshot_test(ball_in_region_4 ${cases}/ball-in-region-4.json predicate 0)
+add_screenshot_test(point_circle_cone ${cases}/point-circle-cone.json predicate 0)
+add_screenshot_test(shadow_frustum ${cases}/shadow-frustum.json predicate 0)
+add_screenshot_test(thesis_step_3 ${cases}/ball-in-region-1.json predicate 3)
+add_screenshot_test(segment_frustum ${cases}/segment-frustum.json predicate 0)
+add_screenshot_test(coplanar_disks ${cases}/coplanar-disks.json predicate 0)
+add_screenshot_test(tangent_ball_small ${cases}/tangent-ball.json predicate 1 SIZE 400x300)
+
+# The headless mode's errors: a bad file or option exits non-zero with a message.
+add_test(NAME studio.screenshot_bad_file
+  COMMAND vtp-studio --scenario ${CMAKE_CURRENT_SOURCE_DIR}/no-such-file.json
+          --screenshot ${CMAKE_BINARY_DIR}/Testing/Temporary/never.png)
+set_tests_properties(studio.screenshot_bad_file PROPERTIES WILL_FAIL TRUE LABELS gui)
+add_test(NAME studio.bad_stage COMMAND vtp-studio --stage spheres --scenario x.json --screenshot y.png)
+set_tests_properties(studio.bad_stage PROPERTIES WILL_FAIL TRUE LABELS gui)
+
+find_package(Qt5 REQUIRED COMPONENTS Test)
+add_executable(vtp_predicate_lab_test predicate_lab_test.cpp)
+set_target_properties(vtp_predicate_lab_test PROPERTIES AUTOMOC ON)
+target_link_libraries(vtp_predicate_lab_test PRIVATE vtp_studio_lib Qt5::Test vtp_warnings)
+add_test(NAME gui.predicate_lab COMMAND vtp_predicate_lab_test)
+set_tests_properties(gui.predicate_lab PROPERTIES LABELS gui TIMEOUT 300
+  ENVIRONMENT "VTP_DATASETS=${PROJECT_SOURCE_DIR}/datasets")

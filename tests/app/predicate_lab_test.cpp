@@ -1,0 +1,220 @@
+// Drives the Predicate Lab like a user: opens an example, edits a spin box, undoes,
+// steps through the thesis steps, checks the verdict panel and grabs a screenshot.
+
+#include <QVTKOpenGLNativeWidget.h>
+#include <QApplication>
+#include <QDir>
+#include <QDoubleSpinBox>
+#include <QLabel>
+#include <QListWidget>
+#include <QMenu>
+#include <QMenuBar>
+#include <QPushButton>
+#include <QSet>
+#include <QSurfaceFormat>
+#include <QTemporaryDir>
+#include <QUndoStack>
+#include <QtTest>
+
+#include <vtkCommand.h>
+
+#include <fstream>
+
+#include "case_panel.h"
+#include "disagreement.h"
+#include "main_window.h"
+#include "verdict_panel.h"
+#include "vtp/widgets/offscreen.h"
+#include "vtp/widgets/predicate_view.h"
+#include "vtp/widgets/verdict_text.h"
+
+using namespace vtp;
+using namespace vtp::studio;
+
+class PredicateLabTest : public QObject {
+  Q_OBJECT
+
+ private slots:
+  void init();
+  void cleanup();
+  void editingAValueChangesTheVerdicts();
+  void steppingHighlightsTheSteps();
+  void screenshotIsNotTrivial();
+  void badFilesAreRefusedWithoutACrash();
+  void saveAndReopen();
+  void findDisagreementFindsOne();
+  void draggingAHandleIsOneUndoStep();
+  void examplesMenuListsTheDatasets();
+
+ private:
+  QString example(const QString& name) const { return QDir(examplesFolder()).filePath(name); }
+  QString verdicts() const { return window_->findChild<QLabel*>("verdicts")->text(); }
+  MainWindow* window_ = nullptr;
+};
+
+void PredicateLabTest::init() {
+  window_ = new MainWindow;
+  window_->setQuiet(true);
+  window_->resize(1200, 800);
+  window_->show();
+  QVERIFY(QTest::qWaitForWindowExposed(window_));
+  QVERIFY(window_->openCaseFile(example("ball-in-region-1.json")));
+}
+
+void PredicateLabTest::cleanup() {
+  delete window_;
+  window_ = nullptr;
+}
+
+void PredicateLabTest::editingAValueChangesTheVerdicts() {
+  const QString before = verdicts();
+  QVERIFY(before.contains("region 1"));
+  QVERIFY(before.contains("HIT"));
+  const int undoBefore = window_->undoStack()->count();
+
+  // Move the ball far away along x: every strategy misses.
+  QDoubleSpinBox* x = window_->findChild<QDoubleSpinBox*>("ball.x");
+  QVERIFY(x);
+  x->setValue(5.0);
+  QCOMPARE(window_->currentCase().ball.center.x, 5.0);
+  const QString after = verdicts();
+  QVERIFY(after != before);
+  QVERIFY(after.contains("outside"));
+  QVERIFY(!after.contains("HIT"));
+  QCOMPARE(window_->undoStack()->count(), undoBefore + 1);
+
+  // Undo restores the case, the panel and the verdicts; redo repeats the edit.
+  window_->undoStack()->undo();
+  QCOMPARE(window_->currentCase().ball.center.x, 0.0);
+  QCOMPARE(x->value(), 0.0);
+  QCOMPARE(verdicts(), before);
+  window_->undoStack()->redo();
+  QCOMPARE(x->value(), 5.0);
+}
+
+void PredicateLabTest::steppingHighlightsTheSteps() {
+  auto* forward = window_->findChild<QPushButton*>("stepForward");
+  auto* back = window_->findChild<QPushButton*>("stepBack");
+  auto* steps = window_->findChild<QListWidget*>("steps");
+  QVERIFY(forward && back && steps);
+  const int count = window_->predicateView().stepCount();
+  QVERIFY(count >= 2);
+  QCOMPARE(steps->count(), count);
+  QCOMPARE(window_->step(), 0);
+  QVERIFY(!back->isEnabled());
+
+  QTest::mouseClick(forward, Qt::LeftButton);
+  QCOMPARE(window_->step(), 1);
+  QCOMPARE(steps->currentRow(), 0);
+  QTest::mouseClick(forward, Qt::LeftButton);
+  QCOMPARE(window_->step(), 2);
+  QCOMPARE(steps->currentRow(), 1);
+  QTest::mouseClick(back, Qt::LeftButton);
+  QCOMPARE(window_->step(), 1);
+
+  // Selecting a row in the list highlights that step; forward stops at the last one.
+  steps->setCurrentRow(count - 1);
+  QCOMPARE(window_->step(), count);
+  QVERIFY(!forward->isEnabled());
+}
+
+void PredicateLabTest::screenshotIsNotTrivial() {
+  window_->setStep(3);
+  const QImage image = window_->grabView().convertToFormat(QImage::Format_RGB32);
+  QVERIFY(!image.isNull());
+  QVERIFY(image.width() > 200 && image.height() > 200);
+  QSet<QRgb> colours;
+  int yellowish = 0;
+  for (int y = 0; y < image.height(); y += 2)
+    for (int x = 0; x < image.width(); x += 2) {
+      const QRgb c = image.pixel(x, y);
+      colours.insert(c);
+      if (qRed(c) > 180 && qGreen(c) > 170 && qBlue(c) < 120) ++yellowish;
+    }
+  QVERIFY2(colours.size() > 200, qPrintable(QString("only %1 colours").arg(colours.size())));
+  QVERIFY2(yellowish > 20, "the highlighted step (yellow) is not in the picture");
+
+  // The whole window, for a person to look at (not compared).
+  window_->grab().save("predicate_lab_window.png");
+
+  QTemporaryDir dir;
+  const QString path = dir.filePath("shot.png");
+  QVERIFY(window_->exportScreenshot(path));
+  QVERIFY(QImage(path).size() == image.size());
+}
+
+void PredicateLabTest::badFilesAreRefusedWithoutACrash() {
+  QTemporaryDir dir;
+  const QString bad = dir.filePath("bad.json");
+  std::ofstream(bad.toStdString()) << R"({"cases": [{"id": "q", "kind": "circle-circle"}]})";
+  const PredicateCase before = window_->currentCase();
+  QVERIFY(!window_->openCaseFile(bad));
+  QVERIFY(window_->lastError().contains("bad.json"));
+  QVERIFY(!window_->openCaseFile(dir.filePath("missing.json")));
+  QVERIFY(!window_->openCaseFile(example("ball-in-region-1.json"), "no-such-id"));
+  QCOMPARE(window_->currentCase().ball.radius, before.ball.radius);
+}
+
+void PredicateLabTest::saveAndReopen() {
+  window_->findChild<QDoubleSpinBox*>("ball.radius")->setValue(0.4);
+  QTemporaryDir dir;
+  const QString path = dir.filePath("saved.json");
+  QVERIFY(window_->saveCaseFile(path));
+  QVERIFY(window_->openCaseFile(example("ccc-disjoint.json")));
+  QVERIFY(window_->openCaseFile(path));
+  QCOMPARE(window_->currentCase().ball.radius, 0.4);
+  QCOMPARE(window_->currentCase().id, std::string("ball-in-region-1"));
+}
+
+void PredicateLabTest::findDisagreementFindsOne() {
+  const auto found = findDisagreement(Strategy::Hull, Strategy::Segment, 7, 10'000);
+  QVERIFY(found.has_value());
+  QVERIFY(strategiesDisagree(evaluate(found->found), Strategy::Hull, Strategy::Segment));
+  window_->loadCase(found->found, "Find a disagreement");
+  QVERIFY(strategiesDisagree(window_->predicateView().result(), Strategy::Hull, Strategy::Segment));
+  // Deterministic in the seed.
+  const auto again = findDisagreement(Strategy::Hull, Strategy::Segment, 7, 10'000);
+  QCOMPARE(again->tries, found->tries);
+}
+
+void PredicateLabTest::draggingAHandleIsOneUndoStep() {
+  const int undoBefore = window_->undoStack()->count();
+  const double start[3] = {0.0, 0.0, 0.3};
+  window_->handleMoved(HandleRole::Ball, vtkCommand::StartInteractionEvent, start);
+  for (int i = 1; i <= 5; ++i) {
+    const double p[3] = {0.3 * i, 0.0, 0.3};
+    window_->handleMoved(HandleRole::Ball, vtkCommand::InteractionEvent, p);
+  }
+  QCOMPARE(window_->findChild<QDoubleSpinBox*>("ball.x")->value(), 1.5);
+  const double end[3] = {1.5, 0.0, 0.3};
+  window_->handleMoved(HandleRole::Ball, vtkCommand::EndInteractionEvent, end);
+  QCOMPARE(window_->undoStack()->count(), undoBefore + 1);
+  QCOMPARE(window_->currentCase().ball.center.x, 1.5);
+  window_->undoStack()->undo();
+  QCOMPARE(window_->currentCase().ball.center.x, 0.0);
+}
+
+void PredicateLabTest::examplesMenuListsTheDatasets() {
+  QMenu* examples = nullptr;
+  for (QAction* a : window_->menuBar()->actions())
+    if (a->text().remove('&') == "Examples") examples = a->menu();
+  QVERIFY(examples);
+  const QStringList files = QDir(examplesFolder()).entryList({"*.json"}, QDir::Files);
+  QVERIFY(files.size() >= 10);
+  QCOMPARE(examples->actions().size(), files.size());
+  for (QAction* a : examples->actions()) {
+    a->trigger();
+    QVERIFY2(window_->lastError().isEmpty(), qPrintable(a->text() + ": " + window_->lastError()));
+    QCOMPARE(QString::fromStdString(window_->currentCase().id), a->text());
+  }
+}
+
+int main(int argc, char** argv) {
+  vtp::disableMultisampling();
+  QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
+  QApplication app(argc, argv);
+  PredicateLabTest test;
+  return QTest::qExec(&test, argc, argv);
+}
+
+#include "predicate_lab_test.moc"

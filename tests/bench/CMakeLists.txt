@@ -1,0 +1,15 @@
+# Google Benchmark programs: ns per test of the geometry queries, and libccd's GJK/MPR on
+# the same cases for the hull test. Run in a Release build:
+#   build/release/tests/bench/vtp_bench_geometry
+find_package(benchmark REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CCD REQUIRED IMPORTED_TARGET ccd)
+
+add_executable(vtp_bench_geometry geometry_bench.cpp)
+target_link_libraries(vtp_bench_geometry PRIVATE
+  vtp_core benchmark::benchmark PkgConfig::CCD vtp_warnings)
+
+# Not a measurement: proves the benchmarks run (every query, a few ms each).
+add_test(NAME vtp_bench_geometry_smoke
+  COMMAND vtp_bench_geometry --benchmark_min_time=0.01)
+set_tests_properties(vtp_bench_geometry_smoke PROPERTIES LABELS slow)

@@ -1,0 +1,38 @@
+# Tests of the `vtp` executable, run as a child process the way a user or a script runs it.
+find_package(nlohmann_json 3 REQUIRED)
+
+set(VTP_CLI_TEST_DEFINITIONS
+  VTP_CLI_EXE="$<TARGET_FILE:vtp>"
+  VTP_CLI_FIXTURES="${CMAKE_CURRENT_SOURCE_DIR}/fixtures")
+if(VTP_BUILD_GUI)
+  list(APPEND VTP_CLI_TEST_DEFINITIONS VTP_HAVE_WIDGETS)
+endif()
+
+# Output schema, exit codes, messages, --random read back.
+vtp_add_test(vtp_cli_test
+  SOURCES predicate_cli_test.cpp run_vtp.cpp
+  LABELS unit
+  LIBS nlohmann_json::nlohmann_json)
+
+# The hull verdicts of random cases against an independent dense-sampling oracle.
+vtp_add_test(vtp_cli_oracle_test
+  SOURCES hull_oracle_cli_test.cpp hull_oracle.cpp run_vtp.cpp
+  LABELS unit
+  LIBS nlohmann_json::nlohmann_json)
+
+set(VTP_CLI_TESTS vtp_cli_test vtp_cli_oracle_test)
+
+# `vtp compare` exists only with the GUI (it needs VTK); its test draws PNGs with VTK.
+if(VTP_BUILD_GUI)
+  find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel IOImage)
+  vtp_add_test(vtp_cli_compare_test
+    SOURCES compare_cli_test.cpp run_vtp.cpp
+    LABELS unit
+    LIBS ${VTK_LIBRARIES})
+  list(APPEND VTP_CLI_TESTS vtp_cli_compare_test)
+endif()
+
+foreach(t IN LISTS VTP_CLI_TESTS)
+  target_compile_definitions(${t} PRIVATE ${VTP_CLI_TEST_DEFINITIONS})
+  add_dependencies(${t} vtp)
+endforeach()

@@ -1,0 +1,228 @@
+// `vtp predicate` as a user runs it: the output schema of issue 2 section 3 on a fixture,
+// exit code 2 with a message naming case and field on malformed files, and random cases
+// that `vtp predicate` reads back.
+
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+#include <set>
+#include <string>
+
+#include "run_vtp.h"
+
+namespace vtp::test {
+namespace {
+
+using nlohmann::json;
+
+json parseOutput(const ProcessResult& r) {
+  EXPECT_EQ(r.exitCode, 0) << r.err;
+  return json::parse(r.out);
+}
+
+const json& resultById(const json& results, const std::string& id) {
+  for (const json& r : results) {
+    if (r.at("id") == id) return r;
+  }
+  throw std::runtime_error("no result with id " + id);
+}
+
+// Every field of the issue's output schema, with its type.
+void expectConnectionSchema(const json& r) {
+  ASSERT_TRUE(r.at("overlapping").is_boolean()) << r;
+  ASSERT_TRUE(r.at("point_region").is_number_integer()) << r;
+  const int region = r["point_region"];
+  EXPECT_GE(region, 0);
+  EXPECT_LE(region, 4);
+  ASSERT_TRUE(r.at("thesis").at("intersects").is_boolean()) << r;
+  ASSERT_TRUE(r["thesis"].at("step").is_number_integer()) << r;
+  ASSERT_TRUE(r["thesis"].at("region").is_number_integer()) << r;
+  ASSERT_TRUE(r.at("regions13").at("intersects").is_boolean()) << r;
+  ASSERT_TRUE(r.at("hull").at("intersects").is_boolean()) << r;
+  ASSERT_TRUE(r["hull"].at("gap").is_number()) << r;
+  EXPECT_GE(r["hull"]["gap"].get<double>(), 0.0);
+  ASSERT_TRUE(r.at("segment").at("intersects").is_boolean()) << r;
+}
+
+TEST(PredicateCli, FixtureGivesEveryStrategysVerdict) {
+  const json out = parseOutput(runVtp({"predicate", fixture("cases.json")}));
+  const json& results = out.at("results");
+  ASSERT_EQ(results.size(), 8u);
+  EXPECT_EQ(results[0]["id"], "pipe-center");  // the order of the file
+  for (const json& r : results) {
+    if (r["id"] != "shadow") expectConnectionSchema(r);
+  }
+
+  // A ball on the axis of a pipe of two parallel disks: every strategy sees it.
+  const json& center = resultById(results, "pipe-center");
+  EXPECT_FALSE(center["overlapping"].get<bool>());
+  EXPECT_EQ(center["point_region"], 1);
+  EXPECT_TRUE(center["thesis"]["intersects"].get<bool>());
+  EXPECT_TRUE(center["regions13"]["intersects"].get<bool>());
+  EXPECT_TRUE(center["hull"]["intersects"].get<bool>());
+  EXPECT_EQ(center["hull"]["gap"].get<double>(), 0.0);
+  EXPECT_TRUE(center["segment"]["intersects"].get<bool>());
+  ASSERT_TRUE(center.contains("sphere"));
+  EXPECT_TRUE(center["sphere"]["intersects"].get<bool>());
+
+  // Far from the pipe (cylinder of radius 1): gap = 5 - 1 - 1; no parent, no sphere verdict.
+  const json& far = resultById(results, "pipe-far");
+  EXPECT_EQ(far["point_region"], 0);
+  EXPECT_FALSE(far["thesis"]["intersects"].get<bool>());
+  EXPECT_FALSE(far["regions13"]["intersects"].get<bool>());
+  EXPECT_FALSE(far["hull"]["intersects"].get<bool>());
+  EXPECT_NEAR(far["hull"]["gap"].get<double>(), 3.0, 1e-6);
+  EXPECT_FALSE(far["segment"]["intersects"].get<bool>());
+  EXPECT_FALSE(far.contains("sphere"));
+
+  // Crossing disks: a small ball in region 3 (option 2 keeps it) and in region 2 (only
+  // the hull, option 1, has it).
+  const json& r3 = resultById(results, "x-region3");
+  EXPECT_TRUE(r3["overlapping"].get<bool>());
+  EXPECT_EQ(r3["point_region"], 3);
+  EXPECT_TRUE(r3["regions13"]["intersects"].get<bool>());
+  EXPECT_TRUE(r3["hull"]["intersects"].get<bool>());
+  EXPECT_FALSE(r3["segment"]["intersects"].get<bool>());
+  const json& r2 = resultById(results, "x-region2");
+  EXPECT_TRUE(r2["overlapping"].get<bool>());
+  EXPECT_EQ(r2["point_region"], 2);
+  EXPECT_FALSE(r2["regions13"]["intersects"].get<bool>());
+  EXPECT_TRUE(r2["hull"]["intersects"].get<bool>());
+  EXPECT_FALSE(r2["segment"]["intersects"].get<bool>());
+
+  // The cone conv({(0,0,2)} ∪ D): inside, and beside it (nearest point the rim (1,0,0)).
+  const json& coneIn = resultById(results, "cone-inside");
+  EXPECT_TRUE(coneIn["thesis"]["intersects"].get<bool>());
+  EXPECT_TRUE(coneIn["hull"]["intersects"].get<bool>());
+  EXPECT_EQ(coneIn["point_region"], 1);
+  const json& coneFar = resultById(results, "cone-far");
+  EXPECT_FALSE(coneFar["thesis"]["intersects"].get<bool>());
+  EXPECT_FALSE(coneFar["hull"]["intersects"].get<bool>());
+  EXPECT_NEAR(coneFar["hull"]["gap"].get<double>(), std::sqrt(5.0) - 0.5, 1e-6);
+
+  // A segment passing 0.3 from the ball's center, radius 0.25.
+  const json& seg = resultById(results, "segment-near-miss");
+  EXPECT_FALSE(seg["segment"]["intersects"].get<bool>());
+  EXPECT_FALSE(seg["hull"]["intersects"].get<bool>());
+  EXPECT_NEAR(seg["hull"]["gap"].get<double>(), 0.05, 1e-6);
+
+  // The shadow of a ball of radius 0.25 at distance 2 covers |x| <= 4 tan(asin(1/8)).
+  const json& shadow = resultById(results, "shadow");
+  const double half = 4.0 * 0.125 / std::sqrt(1.0 - 0.125 * 0.125);
+  EXPECT_NEAR(shadow.at("fraction").get<double>(), half, 1e-9);
+  ASSERT_EQ(shadow.at("intervals").size(), 1u);
+  EXPECT_NEAR(shadow["intervals"][0][0].get<double>(), 0.5 - half / 2.0, 1e-9);
+  EXPECT_NEAR(shadow["intervals"][0][1].get<double>(), 0.5 + half / 2.0, 1e-9);
+}
+
+TEST(PredicateCli, DemoNeedsNoFile) {
+  const json out = parseOutput(runVtp({"predicate", "--demo"}));
+  EXPECT_EQ(out.at("results").size(), 5u);
+  // --print-cases gives the input schema, which evaluates to the same results.
+  const std::string dir = freshTempDir("demo");
+  const ProcessResult cases = runVtp({"predicate", "--demo", "--print-cases"});
+  ASSERT_EQ(cases.exitCode, 0) << cases.err;
+  writeText(dir + "/demo.json", cases.out);
+  EXPECT_EQ(parseOutput(runVtp({"predicate", dir + "/demo.json"})), out);
+}
+
+TEST(PredicateCli, NegativeRadiusNamesCaseAndField) {
+  const ProcessResult r = runVtp({"predicate", fixture("bad_radius.json")});
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_TRUE(r.out.empty()) << r.out;
+  EXPECT_NE(r.err.find("bad-radius"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("ball.radius"), std::string::npos) << r.err;
+}
+
+TEST(PredicateCli, IllTypedNormalNamesCaseAndField) {
+  const ProcessResult r = runVtp({"predicate", fixture("bad_normal.json")});
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_NE(r.err.find("bad-normal"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("a.normal"), std::string::npos) << r.err;
+}
+
+TEST(PredicateCli, TruncatedJsonIsExitCode2) {
+  const ProcessResult r = runVtp({"predicate", fixture("truncated.json")});
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_FALSE(r.err.empty());
+}
+
+TEST(PredicateCli, MissingFileIsExitCode2) {
+  const ProcessResult r = runVtp({"predicate", "/nonexistent/cases.json"});
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_NE(r.err.find("/nonexistent/cases.json"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("no such file"), std::string::npos) << r.err;
+}
+
+TEST(PredicateCli, UsageErrorsAreExitCode2) {
+  EXPECT_EQ(runVtp({}).exitCode, 2);
+  EXPECT_EQ(runVtp({"predicate"}).exitCode, 2);
+  EXPECT_EQ(runVtp({"predicate", "--random", "3", "--kind", "circle-square"}).exitCode, 2);
+  EXPECT_EQ(runVtp({"predicate", "--demo", "--random", "3"}).exitCode, 2);
+  EXPECT_EQ(runVtp({"predicate", "--seed", "3", "--demo"}).exitCode, 2);
+}
+
+TEST(PredicateCli, VersionAndHelp) {
+  const ProcessResult v = runVtp({"--version"});
+  EXPECT_EQ(v.exitCode, 0);
+  EXPECT_NE(v.out.find("vtp "), std::string::npos) << v.out;
+  const ProcessResult h = runVtp({"predicate", "--help"});
+  EXPECT_EQ(h.exitCode, 0);
+  EXPECT_NE(h.out.find("--random"), std::string::npos) << h.out;
+}
+
+TEST(PredicateCli, RandomCasesAreReadBack) {
+  const std::string dir = freshTempDir("random");
+  const std::string path = dir + "/cases.json";
+  const ProcessResult w = runVtp({"predicate", "--random", "50", "--seed", "5", "--out", path});
+  ASSERT_EQ(w.exitCode, 0) << w.err;
+  EXPECT_TRUE(w.out.empty());
+
+  const json cases = json::parse(readText(path)).at("cases");
+  ASSERT_EQ(cases.size(), 50u);
+  std::set<std::string> ids;
+  for (const json& c : cases)
+    ids.insert(c.at("id").get<std::string>());
+  EXPECT_EQ(ids.size(), 50u) << "ids must be unique";
+
+  const json results = parseOutput(runVtp({"predicate", path})).at("results");
+  ASSERT_EQ(results.size(), 50u);
+  for (std::size_t i = 0; i < results.size(); ++i) {
+    EXPECT_EQ(results[i]["id"], cases[i]["id"]);
+    if (cases[i]["kind"] != "segment-frustum") expectConnectionSchema(results[i]);
+    EXPECT_EQ(results[i].contains("sphere"), cases[i].contains("parent")) << results[i];
+  }
+
+  // Same seed, same cases, also on standard output.
+  const ProcessResult again = runVtp({"predicate", "--random", "50", "--seed", "5"});
+  ASSERT_EQ(again.exitCode, 0);
+  EXPECT_EQ(json::parse(again.out).at("cases"), cases);
+}
+
+TEST(PredicateCli, RandomCasesOfOneKind) {
+  for (const char* kind : {"point-point", "point-circle", "circle-circle", "segment-frustum"}) {
+    const ProcessResult r = runVtp({"predicate", "--random", "20", "--seed", "9", "--kind", kind});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const json cases = json::parse(r.out).at("cases");
+    EXPECT_EQ(cases.size(), 20u);
+    for (const json& c : cases)
+      EXPECT_EQ(c.at("kind"), kind);
+  }
+}
+
+TEST(PredicateCli, ZeroRandomCasesIsAnEmptyList) {
+  const ProcessResult r = runVtp({"predicate", "--random", "0"});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_TRUE(json::parse(r.out).at("cases").empty());
+}
+
+#ifndef VTP_HAVE_WIDGETS
+TEST(CompareCli, UnavailableWithoutTheGui) {
+  const ProcessResult r = runVtp({"compare", "a.png", "b.png"});
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_NE(r.err.find("unavailable"), std::string::npos) << r.err;
+}
+#endif
+
+}  // namespace
+}  // namespace vtp::test

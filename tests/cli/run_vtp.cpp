@@ -1,0 +1,75 @@
+#include "run_vtp.h"
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+namespace vtp::test {
+namespace {
+
+std::string shellQuote(const std::string& s) {
+  std::string q = "'";
+  for (char ch : s) {
+    if (ch == '\'') {
+      q += "'\\''";
+    } else {
+      q += ch;
+    }
+  }
+  return q + "'";
+}
+
+}  // namespace
+
+std::string readText(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error("cannot read " + path);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+void writeText(const std::string& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary);
+  out << text;
+  if (!out) throw std::runtime_error("cannot write " + path);
+}
+
+std::string freshTempDir(const std::string& name) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() /
+                                    ("vtp_cli_test_" + std::to_string(::getpid()) + "_" + name);
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir.string();
+}
+
+std::string fixture(const std::string& name) {
+  return std::string(VTP_CLI_FIXTURES) + "/" + name;
+}
+
+ProcessResult runVtp(const std::vector<std::string>& args) {
+  // Output goes to files: both streams are kept apart and nothing can block on a pipe.
+  static int counter = 0;
+  const std::string dir = freshTempDir("run" + std::to_string(counter++));
+  const std::string outPath = dir + "/stdout";
+  const std::string errPath = dir + "/stderr";
+  std::string command = shellQuote(VTP_CLI_EXE);
+  for (const std::string& a : args)
+    command += " " + shellQuote(a);
+  command += " >" + shellQuote(outPath) + " 2>" + shellQuote(errPath);
+
+  ProcessResult r;
+  const int status = std::system(command.c_str());
+  r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.out = readText(outPath);
+  r.err = readText(errPath);
+  std::filesystem::remove_all(dir);
+  return r;
+}
+
+}  // namespace vtp::test

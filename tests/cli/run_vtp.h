@@ -1,0 +1,27 @@
+#pragma once
+// Runs the `vtp` executable under test as a child process and captures what it printed.
+
+#include <string>
+#include <vector>
+
+namespace vtp::test {
+
+struct ProcessResult {
+  int exitCode = -1;
+  std::string out;  // standard output
+  std::string err;  // standard error
+};
+
+// Runs `vtp ARGS...` (each argument is quoted for the shell).
+ProcessResult runVtp(const std::vector<std::string>& args);
+
+// A fresh, empty folder for one test's files.
+std::string freshTempDir(const std::string& name);
+
+std::string readText(const std::string& path);
+void writeText(const std::string& path, const std::string& text);
+
+// Where the test fixtures live (tests/cli/fixtures).
+std::string fixture(const std::string& name);
+
+}  // namespace vtp::test

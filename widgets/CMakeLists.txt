@@ -1,0 +1,24 @@
+# vtp_widgets: core records as VTK layers (Polyscope-like), the PredicateView of the lab,
+# and the screenshot comparison shared by the screenshot tests and `vtp compare`.
+# Knows no Qt: the Qt panels live in app/studio.
+find_package(VTK REQUIRED COMPONENTS
+  CommonCore CommonDataModel CommonColor
+  RenderingCore RenderingOpenGL2 RenderingFreeType RenderingAnnotation RenderingUI
+  FiltersSources FiltersGeometry FiltersCore FiltersGeneral
+  InteractionStyle InteractionWidgets
+  IOImage ImagingCore ImagingGeneral)
+
+add_library(vtp_widgets
+  src/color.cpp
+  src/convex_hull.cpp
+  src/image_compare.cpp
+  src/layers.cpp
+  src/predicate_view.cpp
+  src/verdict_text.cpp
+  src/offscreen.cpp
+)
+add_library(vtp::widgets ALIAS vtp_widgets)
+target_include_directories(vtp_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(vtp_widgets PUBLIC vtp_core ${VTK_LIBRARIES} PRIVATE vtp_warnings)
+target_compile_features(vtp_widgets PUBLIC cxx_std_20)
+vtk_module_autoinit(TARGETS vtp_widgets MODULES ${VTK_LIBRARIES})

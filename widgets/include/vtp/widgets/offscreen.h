@@ -1,0 +1,26 @@
+#pragma once
+// Off-screen rendering of a PredicateView to a PNG file: the headless screenshot mode of
+// vtp-studio and the widgets tests. Needs an X server (Debian's VTK has no EGL/OSMesa).
+// Multisampling must be off for reproducible images: call disableMultisampling() before
+// the first window is created.
+
+#include <string>
+
+#include "vtp/geometry/predicate_case.h"
+
+namespace vtp {
+
+class PredicateView;
+
+// vtkOpenGLRenderWindow::SetGlobalMaximumNumberOfMultiSamples(0).
+void disableMultisampling();
+
+// Renders the view at width x height with the case's camera and writes RGB PNG to path
+// (atomically). Throws std::runtime_error on failure.
+void renderToPng(PredicateView& view, int width, int height, const std::string& path);
+
+// Convenience: a fresh view of the case at the given thesis step.
+void renderCaseToPng(const PredicateCase& c, int step, int width, int height,
+                     const std::string& path);
+
+}  // namespace vtp
