@@ -8,8 +8,15 @@ add_executable(vtp
   cli/predicate_command.cpp
   cli/compare_command.cpp
   cli/demo_cases.cpp
+  cli/scene_source.cpp
+  cli/progress_bar.cpp
+  cli/build_command.cpp
+  cli/export_command.cpp
+  cli/bench_rays_command.cpp
 )
-target_link_libraries(vtp PRIVATE vtp_core CLI11::CLI11 vtp_warnings)
+find_package(TBB REQUIRED)
+target_link_libraries(vtp PRIVATE vtp_core CLI11::CLI11 vtp_warnings nlohmann_json::nlohmann_json
+                                  TBB::tbb)
 target_compile_definitions(vtp PRIVATE VTP_VERSION="${PROJECT_VERSION}")
 # `vtp compare` needs VTK (vtkImageDifference), so it comes with the GUI build only;
 # without it the subcommand says it is unavailable.
@@ -28,6 +35,7 @@ if(VTP_BUILD_GUI)
     studio/case_panel.cpp
     studio/disagreement.cpp
     studio/main_window.cpp
+    studio/scene_document.cpp
     studio/studio_options.cpp
     studio/verdict_panel.cpp
   )

@@ -11,8 +11,26 @@ add_library(vtp_core
   src/geometry/predicate_case.cpp
   src/geometry/random_cases.cpp
   src/io/predicate_json.cpp
+  src/io/scenario.cpp
+  src/scene/triangle_mesh.cpp
+  src/scene/scene_loader.cpp
+  src/scene/ray_scene.cpp
+  src/scene/procedural.cpp
+  src/roadmap/sphere_sampler.cpp
+  src/roadmap/portal_graph.cpp
+  src/roadmap/build_roadmap.cpp
+  src/visibility/visibility_table.cpp
+  src/visibility/visibility_builder.cpp
+  src/io/roadmap_file.cpp
 )
 add_library(vtp::core ALIAS vtp_core)
 target_include_directories(vtp_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(vtp_core PRIVATE vtp_warnings nlohmann_json::nlohmann_json)
 target_compile_features(vtp_core PUBLIC cxx_std_20)
+
+# Scenes: assimp (loading), Embree (rays, point queries), TBB. PRIVATE: no public header
+# includes them.
+find_package(assimp REQUIRED)
+find_package(embree 3 REQUIRED)
+find_package(TBB REQUIRED)
+target_link_libraries(vtp_core PRIVATE assimp::assimp embree TBB::tbb)

@@ -6,7 +6,7 @@
 
 namespace vtp::cli {
 
-// The cases as JSON text in the schema of `vtp predicate` (issue 2, section 3).
+// The cases as JSON text in the schema of `vtp predicate` (README.md, "Predicate case schema").
 std::string_view demoCasesJson();
 
 }  // namespace vtp::cli

@@ -4,8 +4,11 @@
 #include <CLI/CLI.hpp>
 #include <iostream>
 
+#include "bench_rays_command.h"
+#include "build_command.h"
 #include "compare_command.h"
 #include "exit_codes.h"
+#include "export_command.h"
 #include "predicate_command.h"
 
 #ifndef VTP_VERSION
@@ -19,7 +22,8 @@ constexpr const char* kPredicateHelp =
     "  vtp predicate CASES.json           print every strategy's verdict as JSON\n"
     "  vtp predicate --demo               the same on the built-in example cases\n"
     "  vtp predicate --random N --seed S  write N random cases in the input schema\n"
-    "Schema: issue 2, section 3 ({\"cases\": [...]} in, {\"results\": [...]} out).\n"
+    "Schema: README.md, \"Predicate case schema\" ({\"cases\": [...]} in, {\"results\": [...]} "
+    "out).\n"
     "Exit code 0 on success, 2 on a missing or malformed file (the message names the case "
     "and the field).";
 
@@ -73,6 +77,80 @@ void addCompare(CLI::App& app, vtp::cli::CompareOptions& o) {
   cmd->add_option("--diff", o.diffPath, "Write the difference image to D.png")->type_name("D.png");
 }
 
+constexpr const char* kBuildHelp =
+    "Build the roadmap of SPEC 2 (spheres, portals, graph, visibility table) and write it\n"
+    "to a roadmap file. SCENE_OR_SCENARIO: a mesh file (OBJ, PLY, STL, OFF, glTF, DAE, ...),\n"
+    "a procedural scene (city, maze, pillars, rooms; or gen:NAME[:SEED]) or a scenario file\n"
+    "(.json; its scene, domain, build parameters and camera radius; options override them).\n"
+    "--json prints {\"spheres\",\"portals\",\"edges\",\"components\",\"coverage\",\n"
+    "\"time_s\":{\"sampling\",\"portals\",\"visibility\",\"total\"},\"rays\",\"rays_per_s\"}.\n"
+    "Exit code 0 on success, 2 on bad input (the message says what).";
+
+constexpr const char* kExportHelp =
+    "Write a roadmap file as JSON: {\"spheres\": [{\"center\", \"radius\"}], \"portals\":\n"
+    "[{\"spheres\": [i, j], \"center\", \"normal\", \"radius\"}], \"edges\": [[portal_a,\n"
+    "portal_b, sphere]], \"visibility\": {\"rays\": K, \"pairs\": [[i, j, v]]}} with i < j\n"
+    "(V is symmetric and V[i][i] = 1). All pairs, or N distinct random pairs with --pairs.\n"
+    "Exit code 2 on an unreadable, truncated, corrupted or newer-version roadmap file.";
+
+constexpr const char* kBenchRaysHelp =
+    "Raw Embree occlusion throughput of the visibility table's ray distribution (segments\n"
+    "between uniform points of random pairs of roadmap spheres), and the table's own rate\n"
+    "on the same spheres and threads in the same run; prints both and their ratio.\n"
+    "Spheres from --map MAP, or from a quick coarse sampler run (r_min 0.2, coverage 0.6).";
+
+void addBuild(CLI::App& app, vtp::cli::BuildOptions& o) {
+  CLI::App* cmd = app.add_subcommand("build", kBuildHelp);
+  cmd->add_option("scene", o.scene, "Mesh file, scenario file or procedural scene")
+      ->type_name("SCENE_OR_SCENARIO")
+      ->required();
+  cmd->add_option("--out", o.outPath, "Roadmap file to write (atomically)")
+      ->type_name("MAP")
+      ->required();
+  cmd->add_option("--r-min", o.rMin, "Smallest sphere radius in m (default 0.05)")->type_name("R");
+  cmd->add_option("--r-max", o.rMax, "Largest sphere radius in m (default 2)")->type_name("R");
+  cmd->add_option("--coverage", o.coverage, "Target fraction of free volume covered (default 0.95)")
+      ->type_name("C");
+  cmd->add_option("--seed", o.seed, "Seed of the sampler and the visibility rays (default 1)")
+      ->type_name("S");
+  cmd->add_option("--rejection-budget", o.rejectionBudget,
+                  "Stop after this many consecutive rejected candidates")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--visibility-rays", o.visibilityRays,
+                  "K rays per sphere pair (default 32; 0: no table)")
+      ->type_name("K");
+  cmd->add_option("--threads", o.threads, "Threads (0: all cores)")->capture_default_str();
+  cmd->add_option("--camera-radius", o.cameraRadius,
+                  "Portals narrower than this are dropped, in m (default 0.1)")
+      ->type_name("R");
+  cmd->add_flag("--json", o.json, "Print the summary as JSON");
+}
+
+void addExport(CLI::App& app, vtp::cli::ExportOptions& o) {
+  CLI::App* cmd = app.add_subcommand("export", kExportHelp);
+  cmd->add_option("map", o.mapPath, "Roadmap file")->type_name("MAP")->required();
+  cmd->add_option("--json", o.jsonPath, "JSON file to write (atomically)")
+      ->type_name("OUT")
+      ->required();
+  cmd->add_option("--pairs", o.pairs, "Export N distinct random visibility pairs, not all")
+      ->type_name("N");
+  cmd->add_option("--seed", o.seed, "Seed of the random pairs")->capture_default_str();
+}
+
+void addBenchRays(CLI::App& app, vtp::cli::BenchRaysOptions& o) {
+  CLI::App* cmd = app.add_subcommand("bench-rays", kBenchRaysHelp);
+  cmd->add_option("scene", o.scene, "Mesh file or procedural scene")
+      ->type_name("SCENE")
+      ->required();
+  cmd->add_option("--map", o.mapPath, "Roadmap file of that scene (its spheres are used)")
+      ->type_name("MAP");
+  cmd->add_option("--rays", o.rays, "Rays per measurement")->capture_default_str();
+  cmd->add_option("--threads", o.threads, "Threads (0: all cores)")->capture_default_str();
+  cmd->add_option("--seed", o.seed, "Seed of the pairs and rays")->capture_default_str();
+  cmd->add_flag("--json", o.json, "Print the figures as JSON");
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -85,6 +163,12 @@ int main(int argc, char** argv) {
   vtp::cli::CompareOptions compare;
   addPredicate(app, predicate);
   addCompare(app, compare);
+  vtp::cli::BuildOptions build;
+  vtp::cli::ExportOptions exportOptions;
+  vtp::cli::BenchRaysOptions benchRays;
+  addBuild(app, build);
+  addExport(app, exportOptions);
+  addBenchRays(app, benchRays);
 
   try {
     app.parse(argc, argv);
@@ -97,5 +181,9 @@ int main(int argc, char** argv) {
   if (app.got_subcommand("predicate")) {
     return vtp::cli::runPredicate(predicate, std::cout, std::cerr);
   }
+  if (app.got_subcommand("build")) return vtp::cli::runBuild(build, std::cout, std::cerr);
+  if (app.got_subcommand("export")) return vtp::cli::runExport(exportOptions, std::cout, std::cerr);
+  if (app.got_subcommand("bench-rays"))
+    return vtp::cli::runBenchRays(benchRays, std::cout, std::cerr);
   return vtp::cli::runCompare(compare, std::cout, std::cerr);
 }

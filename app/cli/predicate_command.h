@@ -1,5 +1,5 @@
 #pragma once
-// `vtp predicate`: evaluates predicate cases with every strategy (issue 2, section 3), or
+// `vtp predicate`: evaluates predicate cases with every strategy (README.md, "Predicate case schema"), or
 // writes seeded random cases in the same schema.
 
 #include <cstdint>

@@ -23,7 +23,7 @@ QDoubleSpinBox* makeSpin(QWidget* parent, double lo, double hi) {
   s->setDecimals(4);
   s->setSingleStep(0.05);
   s->setKeyboardTracking(false);
-  s->setMinimumWidth(78);
+  s->setMinimumWidth(64);
   return s;
 }
 

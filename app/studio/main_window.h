@@ -1,16 +1,29 @@
 #pragma once
-// MainWindow of vtp-studio: the 3D view (PredicateView on a QVTKOpenGLNativeWidget) with
-// draggable handles, the case panel and the verdict panel as docks, menus (File, Edit
-// with undo/redo, Examples from datasets/predicate/, Tools with "Find a disagreement"),
-// and a status bar with the verdicts. Every edit goes through one QUndoStack.
+// MainWindow of vtp-studio. One 3D view (a QVTKOpenGLNativeWidget) shows either the
+// Predicate Lab (stage `predicate`: PredicateView with draggable handles, the case and
+// verdict docks, undo/redo) or a roadmap stage (`scene`, `spheres`, `portals`, `graph`,
+// `visibility`: RoadmapView with the roadmap parameters, inspector and layer docks). A
+// stage bar selects the stage and plays its steps. Menus: File (cases, scenes, scenarios,
+// roadmaps, recent files, screenshots), Edit, Scenes (procedural scenes and the scenarios
+// of datasets/scenarios/), Examples, Tools, View. Files can be dropped on the window.
+// Roadmaps are built on a worker thread with a progress dialog and Cancel.
 
 #include <QMainWindow>
+#include <QStringList>
 
 #include <memory>
 #include <vector>
 
+#include "scene_document.h"
 #include "vtp/geometry/predicate_case.h"
+#include "vtp/widgets/roadmap_view.h"
 
+class QDockWidget;
+class QDragEnterEvent;
+class QDropEvent;
+class QPlainTextEdit;
+class QProgressDialog;
+class QSettings;
 class QUndoStack;
 class QVTKOpenGLNativeWidget;
 class QMenu;
@@ -23,7 +36,11 @@ namespace vtp::studio {
 
 class CasePanel;
 class VerdictPanel;
+class RoadmapBuilder;
+class RoadmapPanel;
+class StageBar;
 struct ViewHandles;
+struct PickObserver;
 
 // Which point of the case a view handle moves.
 enum class HandleRole { EndA, EndB, Ball, Focus };
@@ -47,8 +64,38 @@ class MainWindow : public QMainWindow {
   // Shows c everywhere, no undo entry (the undo commands call this).
   void applyCase(const PredicateCase& c, bool resetCamera);
 
+  // The current stage's step (the thesis step in the predicate stage).
   void setStep(int step);
   int step() const;
+
+  // Stages: "predicate" or a roadmap stage (SPEC 7 names).
+  void setStage(const QString& name);
+  const QString& stage() const { return stage_; }
+
+  // Scenes, scenarios and roadmaps; on error a message box (or, when quiet, lastError())
+  // and false. A new scene clears the roadmap and shows the `scene` stage.
+  bool openSceneFile(const QString& path);
+  bool openProceduralScene(const QString& name, std::uint64_t seed = 1);
+  bool openScenarioFile(const QString& path);
+  bool saveScenarioFile(const QString& path);
+  bool openRoadmapFile(const QString& path);
+  bool saveRoadmapFile(const QString& path);
+  // By content: a roadmap file (magic), a JSON scenario or predicate cases, else a mesh.
+  bool openAnyFile(const QString& path);
+
+  // Builds the current scene's roadmap with the panel's parameters on a worker thread;
+  // false (with a message) when there is no scene, the parameters are bad or a build runs.
+  bool startBuild();
+  void cancelBuild();
+  bool isBuilding() const;
+  void setRoadmap(std::shared_ptr<const Roadmap> map);
+  const std::shared_ptr<const Roadmap>& roadmap() const { return roadmap_; }
+  const SceneDocument& document() const { return doc_; }
+
+  // Picks at a display point of the view (VTK pixels, origin bottom left), shows it in
+  // the inspector; in the visibility stage a picked sphere becomes the source.
+  RoadmapPick pickAt(int x, int y);
+  QStringList recentFiles() const;
   const PredicateCase& currentCase() const { return case_; }
 
   // For tests and tools.
@@ -56,6 +103,11 @@ class MainWindow : public QMainWindow {
   VerdictPanel* verdictPanel() const { return verdictPanel_; }
   QVTKOpenGLNativeWidget* viewWidget() const { return vtkWidget_; }
   PredicateView& predicateView() const { return *view_; }
+  RoadmapView& roadmapView() const { return *roadmapView_; }
+  RoadmapPanel* roadmapPanel() const { return roadmapPanel_; }
+  StageBar* stageBar() const { return stageBar_; }
+  QProgressDialog* progressDialog() const { return progress_; }
+  QPlainTextEdit* inspector() const { return inspector_; }
   QUndoStack* undoStack() const { return undo_; }
   QImage grabView();
   // Errors go to lastError() and the status bar instead of message boxes.
@@ -65,7 +117,23 @@ class MainWindow : public QMainWindow {
   // Handle drags (called by the handle observers).
   void handleMoved(HandleRole role, unsigned long event, const double position[3]);
 
+ protected:
+  void dragEnterEvent(QDragEnterEvent* event) override;
+  void dropEvent(QDropEvent* event) override;
+
  private:
+  void buildRoadmapDocks();
+  void buildScenesMenu(QMenu* menu);
+  void rebuildRecentMenu();
+  void addRecent(const QString& path);
+  bool loadDocument(SceneDocument doc, const QString& path);
+  void updateStageBar();
+  void updateDocks();
+  void resetRoadmapCamera();
+  void showRoadmapStatus();
+  void onBuildProgress(double fraction, const QString& stage);
+  void onBuildFinished(std::shared_ptr<const Roadmap> map, const BuildStats& stats);
+  void onBuildEnded(const QString& message);
   void buildMenus();
   void buildExamplesMenu(QMenu* menu);
   void openDialog();
@@ -87,7 +155,31 @@ class MainWindow : public QMainWindow {
   QString currentPath_;
   QString lastError_;
   bool quiet_ = false;
+
+  // Roadmap stages.
+  QString stage_ = "predicate";
+  SceneDocument doc_;
+  std::shared_ptr<const Roadmap> roadmap_;
+  std::unique_ptr<RoadmapView> roadmapView_;
+  std::unique_ptr<PickObserver> pickObserver_;
+  RoadmapBuilder* builder_ = nullptr;
+  int buildGeneration_ = 0;  // a build started for an older scene is discarded
+  int generation_ = 0;
+  QProgressDialog* progress_ = nullptr;
+  RoadmapPanel* roadmapPanel_ = nullptr;
+  StageBar* stageBar_ = nullptr;
+  QPlainTextEdit* inspector_ = nullptr;
+  QDockWidget* caseDock_ = nullptr;
+  QDockWidget* verdictDock_ = nullptr;
+  QDockWidget* roadmapDock_ = nullptr;
+  QDockWidget* inspectorDock_ = nullptr;
+  QDockWidget* layersDock_ = nullptr;
+  QMenu* recentMenu_ = nullptr;
+  QSettings* settings_ = nullptr;
 };
+
+// The folder of the scenario files (datasets/scenarios), like examplesFolder().
+QString scenariosFolder();
 
 // The folder of the example cases (datasets/predicate): $VTP_DATASETS/predicate when set,
 // else the source tree's.

@@ -3,8 +3,10 @@
 #include <charconv>
 #include <ostream>
 
+#include "scene_document.h"
 #include "vtp/io/predicate_json.h"
 #include "vtp/widgets/offscreen.h"
+#include "vtp/widgets/roadmap_view.h"
 
 namespace vtp::studio {
 namespace {
@@ -20,8 +22,11 @@ int toInt(const std::string& s, const std::string& option) {
 }  // namespace
 
 std::string usage() {
-  return "usage: vtp-studio [FILE] [--scenario FILE] [--case ID] [--stage predicate] [--step N]\n"
+  return "usage: vtp-studio [FILE] [--scenario FILE] [--case ID] [--stage STAGE] [--step N]\n"
          "                  [--screenshot OUT.png] [--size WxH]\n"
+         "  STAGE: predicate (FILE: predicate cases) or scene, spheres, portals, graph,\n"
+         "         visibility (FILE: a scenario; its roadmap is loaded or built from its\n"
+         "         build parameters, deterministically).\n"
          "  --screenshot renders the view headless to OUT.png (needs an X server) and exits.\n";
 }
 
@@ -63,8 +68,15 @@ StudioOptions parseOptions(const std::vector<std::string>& args) {
       throw UsageError("unexpected argument " + a);
     }
   }
-  if (o.stage != "predicate")
-    throw UsageError("--stage " + o.stage + ": only the predicate stage exists in this version");
+  if (o.stage != "predicate" && !isRoadmapStage(o.stage)) {
+    static const char* later[] = {"search", "obstacles", "cones", "smoothing", "camera"};
+    for (const char* l : later)
+      if (o.stage == l)
+        throw UsageError("--stage " + o.stage + ": not available in this version (stages: " +
+                         "predicate, scene, spheres, portals, graph, visibility)");
+    throw UsageError("--stage " + o.stage +
+                     ": unknown stage (predicate, scene, spheres, portals, graph, visibility)");
+  }
   if (!o.screenshot.empty() && o.scenario.empty())
     throw UsageError("--screenshot needs --scenario FILE");
   return o;
@@ -78,8 +90,42 @@ PredicateCase loadCase(const std::string& path, const std::string& id) {
   throw UsageError(path + ": no case with id \"" + id + "\"");
 }
 
+bool isRoadmapStage(const std::string& stage) {
+  return roadmapStageFromName(stage).has_value();
+}
+
+namespace {
+
+// A roadmap stage of a scenario, rendered off screen.
+void renderRoadmapScreenshot(const StudioOptions& o) {
+  const SceneDocument doc = scenarioDocument(o.scenario);
+  auto map = std::make_shared<const Roadmap>(scenarioRoadmap(doc));
+  RoadmapView view;
+  view.setScene(*doc.mesh, doc.domain, doc.name);
+  view.setRoadmap(map);
+  view.setStage(*roadmapStageFromName(o.stage));
+  if (o.step > view.lastStep())
+    throw UsageError("--step " + std::to_string(o.step) + ": the " + o.stage + " stage of " +
+                     o.scenario + " has steps 0 to " + std::to_string(view.lastStep()));
+  view.setStep(o.step);
+  if (doc.scenario && doc.scenario->view) {
+    const ScenarioView& v = *doc.scenario->view;
+    view.setCamera(v.position, v.focalPoint, v.up);
+  } else {
+    view.resetCamera(static_cast<double>(o.width) / o.height);
+  }
+  renderToPng(view, o.width, o.height, o.screenshot);
+}
+
+}  // namespace
+
 int runScreenshot(const StudioOptions& o, std::ostream& err) {
   try {
+    if (isRoadmapStage(o.stage)) {
+      disableMultisampling();
+      renderRoadmapScreenshot(o);
+      return 0;
+    }
     const PredicateCase c = loadCase(o.scenario, o.caseId);
     disableMultisampling();
     renderCaseToPng(c, o.step, o.width, o.height, o.screenshot);

@@ -1,8 +1,11 @@
 #pragma once
 // Command line of vtp-studio:
-//   vtp-studio [FILE] [--scenario FILE] [--case ID] [--stage predicate] [--step N]
+//   vtp-studio [FILE] [--scenario FILE] [--case ID] [--stage STAGE] [--step N]
 //              [--screenshot OUT.png] [--size WxH]
-// With --screenshot it renders headless exactly what the view shows, then exits.
+// STAGE is `predicate` (FILE is a predicate cases file) or one of the roadmap stages
+// `scene`, `spheres`, `portals`, `graph`, `visibility` (FILE is a scenario: its roadmap
+// file, or a deterministic build with its parameters). With --screenshot it renders
+// headless exactly what the view shows, then exits.
 
 #include <iosfwd>
 #include <optional>
@@ -15,10 +18,10 @@
 namespace vtp::studio {
 
 struct StudioOptions {
-  std::string scenario;  // a predicate cases file (the CLI's schema)
+  std::string scenario;  // a predicate cases file (stage predicate) or a scenario file
   std::string caseId;    // empty: the first case
   std::string stage = "predicate";
-  int step = 0;            // highlighted thesis step; 0 = none
+  int step = 0;            // the stage's step (thesis step for predicate; 0 = none)
   std::string screenshot;  // headless mode when set
   int width = 800;
   int height = 600;
@@ -37,6 +40,9 @@ std::string usage();
 // The case `id` of the file (the first one when id is empty). Throws InputError (bad
 // file) or UsageError (no such case, or a segment-frustum file for the connection lab).
 PredicateCase loadCase(const std::string& path, const std::string& id);
+
+// Whether the stage is one of the roadmap stages (not `predicate`).
+bool isRoadmapStage(const std::string& stage);
 
 // Headless screenshot mode: 0 on success, 1 after a message on err.
 int runScreenshot(const StudioOptions& options, std::ostream& err);

@@ -13,3 +13,10 @@ target_link_libraries(vtp_bench_geometry PRIVATE
 add_test(NAME vtp_bench_geometry_smoke
   COMMAND vtp_bench_geometry --benchmark_min_time=0.01)
 set_tests_properties(vtp_bench_geometry_smoke PROPERTIES LABELS slow)
+
+# Roadmap precomputation on willowgarage_office.dae: table vs raw ray rate, time and
+# memory at 4 sizes (see the header of roadmap_bench.cpp).
+add_executable(vtp_bench_roadmap roadmap_bench.cpp)
+target_link_libraries(vtp_bench_roadmap PRIVATE vtp_core benchmark::benchmark vtp_warnings)
+target_compile_definitions(vtp_bench_roadmap PRIVATE
+  VTP_SCENES_DIR="${PROJECT_SOURCE_DIR}/../shared/datasets/scenes")

@@ -20,7 +20,13 @@ vtp_add_test(vtp_cli_oracle_test
   LABELS unit
   LIBS nlohmann_json::nlohmann_json)
 
-set(VTP_CLI_TESTS vtp_cli_test vtp_cli_oracle_test)
+# `vtp build`, `vtp export`, `vtp bench-rays` (issue 3, section 5).
+vtp_add_test(vtp_cli_roadmap_test
+  SOURCES roadmap_cli_test.cpp run_vtp.cpp
+  LABELS unit
+  LIBS nlohmann_json::nlohmann_json)
+
+set(VTP_CLI_TESTS vtp_cli_test vtp_cli_oracle_test vtp_cli_roadmap_test)
 
 # `vtp compare` exists only with the GUI (it needs VTK); its test draws PNGs with VTK.
 if(VTP_BUILD_GUI)

@@ -70,7 +70,9 @@ OracleTally checkAgainstOracle(const json& cases, const json& output) {
 
     // Clear of the radius by the margin (or certainly inside), or undecided.
     const DistanceBracket d = oracle::hullDistanceBracket(a, b, q);
-    const double margin = 1e-8 * scaleOf(a, b, q);
+    // core counts distances below 1e-7 times the scale as touching (kTouchTolerance in
+    // hull_distance.h); this test links no core code, so the figure is restated here.
+    const double margin = 1e-6 * scaleOf(a, b, q);
     EXPECT_LE(d.lower, d.upper + 1e-9 * scaleOf(a, b, q)) << id << ": oracle bracket is empty";
     std::optional<bool> expected;
     if (d.upper <= radius - margin || d.depthLower >= margin) expected = true;

@@ -21,3 +21,32 @@ vtp_add_test(vtp_io_test
   SOURCES io/predicate_json_test.cpp geometry/random_cases_test.cpp
   LABELS unit
   LIBS vtp_core)
+
+# Scenes (assimp, Embree), procedural scenes and scenario files. The real scenes come from
+# ../shared/datasets/scenes (tests skip when it is absent).
+vtp_add_test(vtp_scene_test
+  SOURCES
+    scene/scene_loader_test.cpp
+    scene/ray_scene_test.cpp
+    scene/procedural_test.cpp
+    io/scenario_test.cpp
+  LABELS unit
+  LIBS vtp_core)
+target_compile_definitions(vtp_scene_test PRIVATE
+  VTP_SHARED_SCENES_DIR="${PROJECT_SOURCE_DIR}/../shared/datasets/scenes"
+  VTP_DATASETS_DIR="${PROJECT_SOURCE_DIR}/datasets")
+
+# Roadmap, visibility table and roadmap files (issue 3): invariants on the procedural
+# scenes and on real scenes from ../shared/datasets/scenes (skipped when absent), checked
+# against independent methods (CGAL AABB tree distances in cgal_distance.cpp only).
+find_package(CGAL REQUIRED)
+vtp_add_test(vtp_roadmap_test
+  SOURCES
+    roadmap/roadmap_test.cpp
+    roadmap/cgal_distance.cpp
+    visibility/visibility_test.cpp
+    io/roadmap_file_test.cpp
+  LABELS unit
+  LIBS vtp_core CGAL::CGAL)
+target_compile_definitions(vtp_roadmap_test PRIVATE
+  VTP_SCENES_DIR="${PROJECT_SOURCE_DIR}/../shared/datasets/scenes")

@@ -11,6 +11,7 @@
 #include <stdexcept>
 
 #include "vtp/widgets/predicate_view.h"
+#include "vtp/widgets/roadmap_view.h"
 
 namespace vtp {
 
@@ -18,7 +19,11 @@ void disableMultisampling() {
   vtkOpenGLRenderWindow::SetGlobalMaximumNumberOfMultiSamples(0);
 }
 
-void renderToPng(PredicateView& view, int width, int height, const std::string& path) {
+namespace {
+
+// One off-screen render of the renderers `attach` adds, written to path atomically.
+template <typename View, typename Prepare>
+void renderViewToPng(View& view, int width, int height, const std::string& path, Prepare prepare) {
   if (width <= 0 || height <= 0 || width > 8192 || height > 8192)
     throw std::runtime_error("image size " + std::to_string(width) + "x" + std::to_string(height) +
                              " is out of range");
@@ -27,7 +32,7 @@ void renderToPng(PredicateView& view, int width, int height, const std::string& 
   window->SetMultiSamples(0);
   window->SetSize(width, height);
   view.attach(window);
-  view.resetCamera(static_cast<double>(width) / height);
+  prepare();
   window->Render();
 
   vtkNew<vtkWindowToImageFilter> grab;
@@ -48,6 +53,17 @@ void renderToPng(PredicateView& view, int width, int height, const std::string& 
     throw std::runtime_error("cannot write " + path);
   std::filesystem::rename(tmp, path, ec);
   if (ec) throw std::runtime_error("cannot write " + path + ": " + ec.message());
+}
+
+}  // namespace
+
+void renderToPng(PredicateView& view, int width, int height, const std::string& path) {
+  renderViewToPng(view, width, height, path,
+                  [&] { view.resetCamera(static_cast<double>(width) / height); });
+}
+
+void renderToPng(RoadmapView& view, int width, int height, const std::string& path) {
+  renderViewToPng(view, width, height, path, [] {});
 }
 
 void renderCaseToPng(const PredicateCase& c, int step, int width, int height,

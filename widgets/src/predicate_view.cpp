@@ -174,7 +174,8 @@ void PredicateView::Impl::onSceneStart(vtkObject*, unsigned long, void* self, vo
 
   // Text scales with the window height (designed at 600 pixels).
   const int* size = impl->scene->GetSize();
-  const double k = std::clamp(size[1] / 600.0, 0.6, 2.0);
+  const double w = std::max(size[0], 1), h = std::max(size[1], 1);
+  const double k = std::clamp(std::min(h / 600.0, w / 800.0), 0.65, 2.0);
   auto fit = [k](vtkTextProperty* tp, int base) {
     const int want = static_cast<int>(std::lround(base * k));
     if (tp->GetFontSize() != want) tp->SetFontSize(want);
@@ -182,6 +183,11 @@ void PredicateView::Impl::onSceneStart(vtkObject*, unsigned long, void* self, vo
   fit(impl->title->GetTextProperty(), 17);
   fit(impl->stepLabel->GetTextProperty(), 15);
   fit(impl->caption->GetTextProperty(), 14);
+
+  // The legend keeps its size in pixels, in the top right corner.
+  const double lw = 190.0 * k, lh = (22.0 * impl->legend->GetNumberOfEntries() + 10.0) * k;
+  impl->legend->GetPositionCoordinate()->SetValue(1.0 - (lw + 8.0) / w, 1.0 - (lh + 8.0) / h);
+  impl->legend->GetPosition2Coordinate()->SetValue(lw / w, lh / h);
 }
 
 // Everything the view must keep in frame: the volume, the ball, the focus.
@@ -370,10 +376,7 @@ void PredicateView::Impl::rebuildLegend() {
     double rgbv[3] = {entries[i].color.r, entries[i].color.g, entries[i].color.b};
     legend->SetEntry(i, square->GetOutput(), entries[i].text.c_str(), rgbv);
   }
-  const double h = 0.045 * static_cast<double>(entries.size()) + 0.02;
-  legend->GetPositionCoordinate()->SetValue(0.765, 0.985 - h);
-  legend->GetPosition2Coordinate()->SetValue(0.225, h);
-  legend->SetVisibility(showLegend);
+  legend->SetVisibility(showLegend);  // placed and sized at render time (onSceneStart)
 }
 
 PredicateView::PredicateView() : impl_(std::make_unique<Impl>()) {}
@@ -463,7 +466,9 @@ void PredicateView::resetCamera(double aspect) {
   // Disks without a crossing line (parallel, coplanar) and cones are seen from higher up,
   // so their faces do not collapse to lines.
   const bool crossingView = c.kind == CaseKind::CircleCircle && !c.focus && length(crossing) > 1e-6;
-  cam->Azimuth(-12.0);
+  // Looking along the crossing line, no azimuth: both disks stay almost edge-on, so all
+  // four regions show as the thesis's X.
+  cam->Azimuth(crossingView ? 0.0 : -12.0);
   cam->Elevation(crossingView || c.focus ? 10.0 : 32.0);
   cam->OrthogonalizeViewUp();
   impl_->scene->ResetCameraClippingRange();

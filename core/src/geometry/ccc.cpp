@@ -11,10 +11,6 @@ namespace vtp {
 
 namespace {
 
-double scaleOf(const Ccc& c) {
-  return std::max({1.0, c.a.radius, c.b.radius, length(c.a.center), length(c.b.center)});
-}
-
 // Chord [lo, hi] of disk d on the line p0 + t u (u unit, in d's plane); empty when lo > hi.
 std::pair<double, double> chordOnLine(const Disk& d, const Vec3& p0, const Vec3& u) {
   const double t = dot(d.center - p0, u);
@@ -260,8 +256,9 @@ ThesisVerdict thesisTest(const PreparedCcc& prepared, const Ball& b, ThesisTrace
   }
 
   // Step 7: midpoint test (A.3). P is the center's foot on the axis c1 -> c2, l2 the line
-  // P -> center, l1 the line through the rim points, Q their closest approach. The center
-  // is inside when |P m| < |P Q| with Q on the center's side of the axis.
+  // P -> center, l1 the line through the rim points, Q their closest approach (the midpoint
+  // of the shortest segment between the lines, A.3). The center is inside when
+  // |P m| < |P Q| (condition A.1, taken literally: Q may lie on either side of the axis).
   rec.begin(7, "Midpoint test: obstacle center inside the volume");
   const Vec3 axis = c2.center - c1.center;
   const double axisLength2 = lengthSquared(axis);
@@ -286,7 +283,7 @@ ThesisVerdict thesisTest(const PreparedCcc& prepared, const Ball& b, ThesisTrace
       const Vec3 q = ((p1 + e * s) + (foot + radial * t)) * 0.5;
       rec.point(q);
       rec.segment(foot, q);
-      inside = dot(q - foot, radial) > 0.0 && radial2 < distanceSquared(foot, q);
+      inside = radial2 < distanceSquared(foot, q);
     }
   }
   if (!inside) return rec.decide(7, false);

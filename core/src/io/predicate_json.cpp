@@ -1,6 +1,7 @@
 #include "vtp/io/predicate_json.h"
 
 #include <unistd.h>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -52,8 +53,11 @@ class CaseReader {
     Disk d;
     d.center = vec3(member(obj, "center", path), path + ".center");
     const Vec3 n = vec3(member(obj, "normal", path), path + ".normal");
-    if (!(length(n) > 1e-300)) fail(path + ".normal", "zero vector");
-    d.normal = normalized(n);
+    const double big = std::max({std::abs(n.x), std::abs(n.y), std::abs(n.z)});
+    if (!(big > 0.0)) fail(path + ".normal", "zero vector");
+    // |n|² of a tiny or huge n under- or overflows: then scale by the largest component.
+    const double l = length(n);
+    d.normal = l > 1e-150 && l < 1e150 ? normalized(n) : normalized(n / big);
     d.radius = radius(obj, path);
     return d;
   }
@@ -89,7 +93,7 @@ std::vector<PredicateCase> parsePredicateCases(const std::string& text) {
   json root;
   try {
     root = json::parse(text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // parse_error, and out_of_range for 1e309
     throw InputError(std::string("malformed JSON: ") + e.what());
   }
   if (!root.is_object() || !root.contains("cases") || !root["cases"].is_array()) {

@@ -28,7 +28,9 @@ void expectNear(const Vec3& got, const Vec3& want, double tol = kEps) {
 const Disk kUnit{{0, 0, 0}, {0, 0, 1}, 1.0};
 
 // The unit disk cut to x <= offset.
-ClippedDisk unitCutAt(double offset) { return {kUnit, true, {1, 0, 0}, offset}; }
+ClippedDisk unitCutAt(double offset) {
+  return {kUnit, true, {1, 0, 0}, offset};
+}
 
 double dist(const ClippedDisk& a, const ClippedDisk& b, const Vec3& q) {
   return distanceToHull(a, b, q).distance;
@@ -183,12 +185,12 @@ TEST(HullWithin, TangentBallCountsAndOneMicronFartherDoesNot) {
 TEST(HullWithin, CylinderWallAndFace) {
   const auto a = ClippedDisk::whole(kUnit);
   const auto b = ClippedDisk::whole(Disk{{0, 0, 2}, {0, 0, 1}, 1.0});
-  EXPECT_TRUE(hullWithin(a, b, {2, 0, 1}, 1.0));           // touches the wall
-  EXPECT_FALSE(hullWithin(a, b, {2, 0, 1}, 1.0 - 1e-6));   // 1e-6 short
-  EXPECT_TRUE(hullWithin(a, b, {0, 0, 3}, 1.0));           // touches the top face
+  EXPECT_TRUE(hullWithin(a, b, {2, 0, 1}, 1.0));          // touches the wall
+  EXPECT_FALSE(hullWithin(a, b, {2, 0, 1}, 1.0 - 1e-6));  // 1e-6 short
+  EXPECT_TRUE(hullWithin(a, b, {0, 0, 3}, 1.0));          // touches the top face
   EXPECT_FALSE(hullWithin(a, b, {0, 0, 3 + 1e-6}, 1.0));
-  EXPECT_TRUE(hullWithin(a, b, {0, 0, 1}, 0.0));           // inside, zero radius
-  EXPECT_TRUE(hullWithin(a, b, {0, 0, 1}, 100.0));         // ball contains the volume
+  EXPECT_TRUE(hullWithin(a, b, {0, 0, 1}, 0.0));    // inside, zero radius
+  EXPECT_TRUE(hullWithin(a, b, {0, 0, 1}, 100.0));  // ball contains the volume
 }
 
 // --- A local brute-force bracket for conv(D1 ∪ D2) of whole disks. ---
@@ -248,7 +250,8 @@ double upperBound(const Disk& a, const Disk& b, const Vec3& q) {
   double best = std::min(pointDiskDistance(a, q), pointDiskDistance(b, q));
   const auto ra = rim(a, kRim), rb = rim(b, kRim);
   for (const Vec3& x : ra) {
-    for (const Vec3& y : rb) best = std::min(best, pointSegmentDistance(q, x, y));
+    for (const Vec3& y : rb)
+      best = std::min(best, pointSegmentDistance(q, x, y));
   }
   return best;
 }

@@ -166,7 +166,6 @@ double lineCertificate(const Piece2& from, const Piece2& to, const Vec3& q, doub
     return pieceDistance(to, p, &nearest) / sParam;  // p is in to's plane: distance to the piece
   };
   double best = std::numeric_limits<double>::infinity(), b1 = 0.0, b2 = 0.0;
-  bool strict = false;
   const int grid = from.r > 0.0 ? 20 : 1;
   for (int i = 0; i < grid; ++i) {
     for (int j = 0; j < grid; ++j) {
@@ -222,7 +221,8 @@ const std::vector<Vec3>& fibonacciDirections() {
 
 }  // namespace
 
-Bracket hullDistance(const ClippedDisk& a, const ClippedDisk& b, const Vec3& q) {
+Bracket hullDistance(const ClippedDisk& a, const ClippedDisk& b, const Vec3& q,
+                     const double* decideRadius, double band) {
   std::vector<Piece2> pieces;
   for (const ClippedDisk* p : {&a, &b}) {
     Piece2 f = toFrame(*p);
@@ -249,6 +249,23 @@ Bracket hullDistance(const ClippedDisk& a, const ClippedDisk& b, const Vec3& q) 
     if (d < up) {
       up = d;
       upPoint = x;
+    }
+  }
+
+  // Cheap decisions when asked about one radius: every piece lies in its bounding ball
+  // (center plus radius), so their union's hull lies in the ball around their midpoint.
+  if (decideRadius) {
+    Vec3 mid;
+    for (const Piece2& f : pieces)
+      mid += f.c * (1.0 / pieces.size());
+    double reach = 0.0;
+    for (const Piece2& f : pieces)
+      reach = std::max(reach, length(f.c - mid) + f.r);
+    const double far = length(q - mid) - reach;
+    if (far > *decideRadius + band || up <= *decideRadius - band) {
+      br.lower = far;  // <= distance to the bounding ball <= distance to the hull
+      br.upper = up;
+      return br;
     }
   }
   if (pieces.size() == 2) {

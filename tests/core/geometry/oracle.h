@@ -17,8 +17,11 @@ struct Bracket {
   bool inside = false;  // certified: q = (1 - t) a + t b with a, b strictly inside the pieces
 };
 
-// Bracket of the distance from q to conv(a ∪ b). Empty pieces are left out.
-Bracket hullDistance(const ClippedDisk& a, const ClippedDisk& b, const Vec3& q);
+// Bracket of the distance from q to conv(a ∪ b). Empty pieces are left out. With
+// decideRadius, returns early (with a loose but valid bracket) as soon as cheap bounds
+// put the distance farther than `band` from that radius.
+Bracket hullDistance(const ClippedDisk& a, const ClippedDisk& b, const Vec3& q,
+                     const double* decideRadius = nullptr, double band = 0.0);
 
 // Verdict of "dist(q, conv) <= r" from a bracket: +1 yes, 0 no, -1 undecided within band.
 int verdict(const Bracket& br, double r, double band);

@@ -28,13 +28,20 @@ std::uint64_t seedOf(int i) {
   return kBaseSeed + static_cast<std::uint64_t>(i);
 }
 
+// The oracle for case i: a full bracket for every 8th case (its distance is checked
+// too), otherwise one that may stop at cheap bounds when they decide the verdict.
+oracle::Bracket bracketFor(int i, const ClippedDisk& a, const ClippedDisk& b, const Ball& ball) {
+  if (i % 8 == 0) return oracle::hullDistance(a, b, ball.center);
+  return oracle::hullDistance(a, b, ball.center, &ball.radius, kBand);
+}
+
 struct Tally {
   int decided = 0;
   int undecided = 0;
   int disagreements = 0;
   void report(const char* what) const {
     std::printf("[ %s ] decided %d, undecided (within %.0e of touching) %d, disagreements %d\n",
-                what, decided, undecided, kBand, disagreements);
+                what, decided, kBand, undecided, disagreements);
   }
 };
 
@@ -64,8 +71,7 @@ TEST(HullProperty, CircleCircleAgainstOracle) {
     const auto seed = seedOf(i);
     const PredicateCase c = randomCase(seed, CaseKind::CircleCircle);
     const Ccc ccc{c.diskA, c.diskB};
-    const auto br = oracle::hullDistance(ClippedDisk::whole(c.diskA), ClippedDisk::whole(c.diskB),
-                                         c.ball.center);
+    const auto br = bracketFor(i, ClippedDisk::whole(c.diskA), ClippedDisk::whole(c.diskB), c.ball);
     const double d =
         distanceToHull(ClippedDisk::whole(c.diskA), ClippedDisk::whole(c.diskB), c.ball.center)
             .distance;
@@ -82,7 +88,7 @@ TEST(HullProperty, PointCircleAgainstOracle) {
     const auto seed = seedOf(i);
     const PredicateCase c = randomCase(seed, CaseKind::PointCircle);
     const auto a = ClippedDisk::point(c.pointA), b = ClippedDisk::whole(c.diskB);
-    const auto br = oracle::hullDistance(a, b, c.ball.center);
+    const auto br = bracketFor(i, a, b, c.ball);
     const double d = distanceToHull(a, b, c.ball.center).distance;
     judge(t, br, c.ball.radius, intersects(ObliqueCone{c.pointA, c.diskB}, c.ball), d, seed,
           "cone");
@@ -98,7 +104,7 @@ TEST(HullProperty, PointPointAgainstOracle) {
     const auto seed = seedOf(i);
     const PredicateCase c = randomCase(seed, CaseKind::PointPoint);
     const auto a = ClippedDisk::point(c.pointA), b = ClippedDisk::point(c.pointB);
-    const auto br = oracle::hullDistance(a, b, c.ball.center);
+    const auto br = bracketFor(i, a, b, c.ball);
     judge(t, br, c.ball.radius, intersects(Segment{c.pointA, c.pointB}, c.ball),
           distanceToHull(a, b, c.ball.center).distance, seed, "segment");
     if (t.disagreements > 20) break;
@@ -125,8 +131,9 @@ TEST(RegionProperty, RegionOfPointsAndRegionHulls) {
     const PredicateCase c = randomCase(seed, CaseKind::CircleCircle);
     const Ccc ccc{c.diskA, c.diskB};
     const Vec3 p = c.ball.center;
-    const auto br =
-        oracle::hullDistance(ClippedDisk::whole(c.diskA), ClippedDisk::whole(c.diskB), p);
+    const double zero = 0.0;
+    const auto br = oracle::hullDistance(ClippedDisk::whole(c.diskA), ClippedDisk::whole(c.diskB),
+                                         p, &zero, kBand);
     const int got = region(ccc, p);
     // Outside V by a margin: region 0. Inside by a margin: 1 without regions, else the signs.
     if (br.lower > kBand) {
@@ -166,13 +173,19 @@ TEST(Regions13Property, AgainstOracle) {
     const Ccc ccc{c.diskA, c.diskB};
     oracle::Bracket br;
     if (!hasRegions(ccc)) {
-      br = oracle::hullDistance(ClippedDisk::whole(c.diskA), ClippedDisk::whole(c.diskB),
-                                c.ball.center);
+      br = bracketFor(i, ClippedDisk::whole(c.diskA), ClippedDisk::whole(c.diskB), c.ball);
     } else {
       const auto r1 = regionPieces(ccc, 1), r3 = regionPieces(ccc, 3);
-      const auto b1 = oracle::hullDistance(r1[0], r1[1], c.ball.center);
-      const auto b3 = oracle::hullDistance(r3[0], r3[1], c.ball.center);
-      br = {std::min(b1.lower, b3.lower), std::min(b1.upper, b3.upper)};
+      const auto b1 = bracketFor(i, r1[0], r1[1], c.ball);
+      const auto b3 = bracketFor(i, r3[0], r3[1], c.ball);
+      // The union meets the ball when either region does; it misses when both miss.
+      const int v1 = oracle::verdict(b1, c.ball.radius, kBand);
+      const int v3 = oracle::verdict(b3, c.ball.radius, kBand);
+      br = v1 == 1 ? b1 : (v3 == 1 ? b3 : (v1 == 0 && v3 == 0 ? b1 : oracle::Bracket{}));
+      if (v1 != 1 && v3 != 1 && !(v1 == 0 && v3 == 0)) {
+        br.lower = -1.0;  // undecided: a bracket that straddles every radius
+        br.upper = 1e300;
+      }
     }
     judge(t, br, c.ball.radius, intersectsRegions13(ccc, c.ball), -1.0, seed, "regions13");
     if (t.disagreements > 20) break;
@@ -237,10 +250,15 @@ TEST(ThesisProperty, GuaranteesAndDisagreementRates) {
       const PredicateCase c = randomCase(seed, CaseKind::CircleCircle);
       const Ccc v{c.diskA, c.diskB};
       const ThesisVerdict th = thesisTest(v, c.ball);
-      const auto br = oracle::hullDistance(ClippedDisk::whole(c.diskA), ClippedDisk::whole(c.diskB),
-                                           c.ball.center);
-      const int want = oracle::verdict(br, c.ball.radius, kBand);
-      if (th.step == 1) EXPECT_NE(want, 1) << "step 1 rejected a real hit, seed " << seed;
+      // The guarantees concern steps 1 to 6; the oracle is consulted for those.
+      const int want = th.step <= 6
+                           ? oracle::verdict(bracketFor(1, ClippedDisk::whole(c.diskA),
+                                                        ClippedDisk::whole(c.diskB), c.ball),
+                                             c.ball.radius, kBand)
+                           : -1;
+      if (th.step == 1) {
+        EXPECT_NE(want, 1) << "step 1 rejected a real hit, seed " << seed;
+      }
       if (th.step >= 2 && th.step <= 6) {
         EXPECT_TRUE(th.intersects);
         EXPECT_NE(want, 0) << "step " << th.step << " claimed a hit that is none, seed " << seed;
@@ -258,10 +276,14 @@ TEST(ThesisProperty, GuaranteesAndDisagreementRates) {
       const PredicateCase c = randomCase(seed, CaseKind::PointCircle);
       const ObliqueCone k{c.pointA, c.diskB};
       const ThesisVerdict th = thesisTest(k, c.ball);
-      const auto br = oracle::hullDistance(ClippedDisk::point(c.pointA),
-                                           ClippedDisk::whole(c.diskB), c.ball.center);
-      const int want = oracle::verdict(br, c.ball.radius, kBand);
-      if (th.step == 1) EXPECT_NE(want, 1) << "cone step 1 rejected a real hit, seed " << seed;
+      const int want = th.step <= 4
+                           ? oracle::verdict(bracketFor(1, ClippedDisk::point(c.pointA),
+                                                        ClippedDisk::whole(c.diskB), c.ball),
+                                             c.ball.radius, kBand)
+                           : -1;
+      if (th.step == 1) {
+        EXPECT_NE(want, 1) << "cone step 1 rejected a real hit, seed " << seed;
+      }
       if (th.step >= 2 && th.step <= 4) {
         EXPECT_NE(want, 0) << "cone step " << th.step << " claimed a false hit, seed " << seed;
       }

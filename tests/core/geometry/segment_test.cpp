@@ -118,15 +118,14 @@ TEST(SegmentThesis, StepThreeCrossings) {
 
 TEST(SegmentThesis, AgreesWithTheExactTestAwayFromTangency) {
   // The three steps are exact up to rounding for segments.
-  const std::vector<Ball> balls = {
-      {{2, 0, 0}, 0.5},  {{2, 0.9, 0}, 1.0}, {{2, 1.1, 0}, 1.0}, {{-1, 0, 0}, 0.5},
-      {{-1, 0, 0}, 1.5}, {{4.5, 0.5, 0}, 1}, {{1, 1, 1}, 1.5},   {{3, -2, 2}, 2.0},
-      {{3, -2, 2}, 3.0}, {{0, 0, 0}, 0.0},   {{2, 0, 0.3}, 0.2}, {{100, 0, 0}, 1.0}};
+  const std::vector<Ball> balls = {{{2, 0, 0}, 0.5},  {{2, 0.9, 0}, 1.0}, {{2, 1.1, 0}, 1.0},
+                                   {{-1, 0, 0}, 0.5}, {{-1, 0, 0}, 1.5},  {{4.5, 0.5, 0}, 1},
+                                   {{1, 1, 1}, 1.5},  {{3, -2, 2}, 2.0},  {{3, -2, 2}, 3.0},
+                                   {{0, 0, 0}, 0.0},  {{2, 0, 0.3}, 0.2}, {{100, 0, 0}, 1.0}};
   for (const Ball& b : balls) {
     const auto r = thesisSegmentTest(kSeg, b);
     EXPECT_EQ(r.intersects, intersects(kSeg, b))
-        << "ball (" << b.center.x << ", " << b.center.y << ", " << b.center.z << ") r "
-        << b.radius;
+        << "ball (" << b.center.x << ", " << b.center.y << ", " << b.center.z << ") r " << b.radius;
     EXPECT_GE(r.step, 1);
     EXPECT_LE(r.step, 3);
   }

@@ -1,5 +1,5 @@
 #pragma once
-// The predicate case schema (issue 2, section 3) as JSON text. Errors name the case and
+// The predicate case schema (README.md, "Predicate case schema") as JSON text. Errors name the case and
 // the field: `case "a": field "ball.radius": expected a non-negative number`.
 
 #include <stdexcept>

@@ -2,6 +2,7 @@
 // Colours of the lab. The four CCC regions use the Okabe-Ito palette (distinct under the
 // common colour-vision deficiencies); every layer takes its colour from here.
 
+#include <cstddef>
 #include <string>
 
 namespace vtp {
@@ -37,11 +38,26 @@ inline constexpr Color kCovered = rgb(0xF0E442);    // covered part of a segment
 inline constexpr Color kText = rgb(0xF0F0F0);
 inline constexpr Color kHit = rgb(0xFF8C69);
 inline constexpr Color kMiss = rgb(0x8FD19E);
+inline constexpr Color kMesh = rgb(0x8C9096);       // scene geometry, flat grey
+inline constexpr Color kMeshBack = rgb(0x5A5E66);   // its back faces, darker
+inline constexpr Color kDomain = rgb(0xC8C8C8);     // sampling domain box
+inline constexpr Color kPortal = rgb(0x56B4E9);     // portal disks, sky blue
+inline constexpr Color kNode = rgb(0xF2F2F2);       // graph nodes
 inline constexpr Color kBackgroundTop = rgb(0x2B3038);
 inline constexpr Color kBackgroundBottom = rgb(0x14161A);
 }  // namespace palette
 
 // "#rrggbb", for Qt rich text.
 std::string hexName(const Color& c);
+
+// Sequential colour maps (perceptually uniform, readable under colour-vision
+// deficiencies), sampled at t in [0, 1] (clamped) by linear interpolation of their
+// published control points.
+Color viridis(double t);  // visibility: dark purple (0) to yellow (1)
+Color plasma(double t);   // sphere radius: deep blue (small) to yellow (large)
+
+// Distinct colours for connected components (Okabe-Ito without yellow, which marks the
+// current step); index k cycles.
+Color componentColor(std::size_t k);
 
 }  // namespace vtp

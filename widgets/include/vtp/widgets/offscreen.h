@@ -11,6 +11,7 @@
 namespace vtp {
 
 class PredicateView;
+class RoadmapView;
 
 // vtkOpenGLRenderWindow::SetGlobalMaximumNumberOfMultiSamples(0).
 void disableMultisampling();
@@ -18,6 +19,10 @@ void disableMultisampling();
 // Renders the view at width x height with the case's camera and writes RGB PNG to path
 // (atomically). Throws std::runtime_error on failure.
 void renderToPng(PredicateView& view, int width, int height, const std::string& path);
+
+// Renders the roadmap view at width x height with its current camera (call resetCamera()
+// or setCamera() first) and writes RGB PNG to path (atomically). Throws on failure.
+void renderToPng(RoadmapView& view, int width, int height, const std::string& path);
 
 // Convenience: a fresh view of the case at the given thesis step.
 void renderCaseToPng(const PredicateCase& c, int step, int width, int height,

@@ -1,0 +1,73 @@
+#include "scene_source.h"
+
+#include <algorithm>
+#include <filesystem>
+
+#include "vtp/io/predicate_json.h"
+#include "vtp/scene/procedural.h"
+#include "vtp/scene/scene_loader.h"
+
+namespace vtp::cli {
+namespace {
+
+bool isProceduralName(const std::string& name) {
+  const std::vector<std::string> names = proceduralSceneNames();
+  return std::find(names.begin(), names.end(), name) != names.end();
+}
+
+SceneSource procedural(const std::string& name, std::uint64_t seed) {
+  SceneSource s;
+  s.mesh = makeProceduralScene(name, seed);  // throws SceneError listing the names
+  s.description = "procedural \"" + name + "\" seed " + std::to_string(seed);
+  return s;
+}
+
+}  // namespace
+
+SceneSource resolveScene(const std::string& arg) {
+  // gen:NAME[:SEED]
+  if (arg.rfind("gen:", 0) == 0) {
+    const std::string rest = arg.substr(4);
+    const std::size_t colon = rest.find(':');
+    std::uint64_t seed = 1;
+    if (colon != std::string::npos) {
+      const std::string seedText = rest.substr(colon + 1);
+      try {
+        std::size_t used = 0;
+        seed = std::stoull(seedText, &used);
+        if (used != seedText.size()) throw std::invalid_argument(seedText);
+      } catch (const std::exception&) {
+        throw InputError("\"" + arg + "\": the seed after the second ':' must be a number");
+      }
+    }
+    return procedural(rest.substr(0, colon), seed);
+  }
+  std::error_code ec;
+  if (!std::filesystem::exists(arg, ec)) {
+    if (isProceduralName(arg)) return procedural(arg, 1);
+    std::string names;
+    for (const std::string& n : proceduralSceneNames())
+      names += (names.empty() ? "" : ", ") + n;
+    throw InputError("\"" + arg + "\": no such file, and not a procedural scene (" + names +
+                     "; or gen:NAME[:SEED])");
+  }
+  if (std::filesystem::is_directory(arg, ec)) throw InputError("\"" + arg + "\": is a folder");
+  SceneSource s;
+  LoadReport report;
+  const std::string ext = std::filesystem::path(arg).extension().string();
+  if (ext == ".json" || ext == ".JSON") {
+    const Scenario scenario = readScenario(arg);
+    s.mesh = loadScenarioScene(scenario, &report);
+    s.domain = scenario.domain;
+    s.build = scenario.roadmap.build;
+    s.cameraRadius = scenario.cameraRadius;
+    s.description =
+        "scenario \"" + arg + "\" (" + std::to_string(s.mesh.triangles.size()) + " triangles)";
+    return s;
+  }
+  s.mesh = loadScene(arg, {}, &report);
+  s.description = "file \"" + arg + "\" (" + std::to_string(report.triangles) + " triangles)";
+  return s;
+}
+
+}  // namespace vtp::cli

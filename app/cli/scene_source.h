@@ -1,0 +1,28 @@
+#pragma once
+// SCENE_OR_SCENARIO of `vtp build` and `vtp bench-rays`: a mesh file (vtp::loadScene), a
+// procedural scene `NAME` or `gen:NAME[:SEED]` (vtp::makeProceduralScene, seed 1 by
+// default), or a scenario JSON file (`.json`, vtp::readScenario): its scene, domain,
+// roadmap build parameters and camera radius.
+
+#include <optional>
+#include <string>
+
+#include "vtp/io/scenario.h"
+#include "vtp/scene/aabb.h"
+#include "vtp/scene/triangle_mesh.h"
+
+namespace vtp::cli {
+
+struct SceneSource {
+  TriangleMesh mesh;
+  std::optional<Aabb> domain;  // from a scenario file; default: the mesh bounds
+  std::string description;     // e.g. `procedural "maze" seed 1`, `file "x.dae"`
+  // From a scenario file: its roadmap build parameters and camera radius.
+  std::optional<ScenarioBuild> build;
+  std::optional<double> cameraRadius;
+};
+
+// Throws InputError or SceneError with a message naming the argument.
+SceneSource resolveScene(const std::string& arg);
+
+}  // namespace vtp::cli

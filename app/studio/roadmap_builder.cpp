@@ -1,0 +1,88 @@
+#include "roadmap_builder.h"
+
+#include <QMetaObject>
+#include <QPointer>
+
+#include <algorithm>
+#include <cmath>
+#include <exception>
+
+namespace vtp::studio {
+
+RoadmapBuilder::RoadmapBuilder(QObject* parent) : QObject(parent) {}
+
+RoadmapBuilder::~RoadmapBuilder() {
+  cancel_ = true;
+  if (worker_.joinable()) worker_.join();
+}
+
+double RoadmapBuilder::overallFraction(double f, const QString& stage) {
+  f = std::clamp(f, 0.0, 1.0);
+  if (stage == "spheres") return 0.15 * f;
+  if (stage == "portals") return 0.15 + 0.03 * f;
+  if (stage == "graph") return 0.18 + 0.02 * f;
+  if (stage == "visibility") return 0.2 + 0.8 * f;
+  return 0.0;
+}
+
+bool RoadmapBuilder::start(const SceneDocument& doc, const BuildSettings& settings) {
+  if (running_) return false;
+  if (worker_.joinable()) worker_.join();
+  running_ = true;
+  cancel_ = false;
+  lastPermille_ = -1;
+  // The worker owns copies (the mesh is shared, read-only) and only posts results back.
+  worker_ = std::thread([this, doc, settings] {
+    Progress progress;
+    progress.cancel = &cancel_;
+    progress.report = [this](double fraction, std::string_view stage) {
+      const QString name = QString::fromUtf8(stage.data(), static_cast<int>(stage.size()));
+      const double overall = overallFraction(fraction, name);
+      const int permille = static_cast<int>(std::lround(overall * 1000.0));
+      if (lastPermille_.exchange(permille) == permille) return;  // throttle the event queue
+      QMetaObject::invokeMethod(
+          this, [this, overall, name] { emit progressed(overall, name); }, Qt::QueuedConnection);
+    };
+    try {
+      BuildStats stats;
+      auto map = std::make_shared<const Roadmap>(
+          buildDocumentRoadmap(doc, settings, &progress, &stats));
+      QMetaObject::invokeMethod(
+          this,
+          [this, map, stats] {
+            done();
+            emit finished(map, stats);
+          },
+          Qt::QueuedConnection);
+    } catch (const BuildCancelled&) {
+      QMetaObject::invokeMethod(
+          this,
+          [this] {
+            done();
+            emit cancelled();
+          },
+          Qt::QueuedConnection);
+    } catch (const std::exception& e) {
+      const QString message = QString::fromUtf8(e.what());
+      QMetaObject::invokeMethod(
+          this,
+          [this, message] {
+            done();
+            emit failed(message);
+          },
+          Qt::QueuedConnection);
+    }
+  });
+  return true;
+}
+
+void RoadmapBuilder::cancel() {
+  if (running_) cancel_ = true;
+}
+
+void RoadmapBuilder::done() {
+  if (worker_.joinable()) worker_.join();  // it has posted its last event and is ending
+  running_ = false;
+}
+
+}  // namespace vtp::studio

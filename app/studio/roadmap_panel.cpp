@@ -1,0 +1,113 @@
+#include "roadmap_panel.h"
+
+#include <QDoubleSpinBox>
+#include <QFormLayout>
+#include <QLabel>
+#include <QPushButton>
+#include <QSpinBox>
+#include <QThread>
+#include <QVBoxLayout>
+
+namespace vtp::studio {
+namespace {
+
+QDoubleSpinBox* doubleBox(QWidget* parent, const char* name, double lo, double hi, double step,
+                          int decimals, const QString& suffix, const QString& tip) {
+  auto* b = new QDoubleSpinBox(parent);
+  b->setObjectName(name);
+  b->setRange(lo, hi);
+  b->setSingleStep(step);
+  b->setDecimals(decimals);
+  b->setSuffix(suffix);
+  b->setToolTip(tip);
+  b->setKeyboardTracking(false);
+  return b;
+}
+
+QSpinBox* intBox(QWidget* parent, const char* name, int lo, int hi, const QString& tip) {
+  auto* b = new QSpinBox(parent);
+  b->setObjectName(name);
+  b->setRange(lo, hi);
+  b->setToolTip(tip);
+  b->setKeyboardTracking(false);
+  return b;
+}
+
+}  // namespace
+
+RoadmapPanel::RoadmapPanel(QWidget* parent) : QWidget(parent) {
+  rMin_ = doubleBox(this, "param.rMin", 0.001, 100.0, 0.05, 3, " m",
+                    "Spheres smaller than this are rejected (r_min).");
+  rMax_ = doubleBox(this, "param.rMax", 0.001, 1000.0, 0.1, 3, " m", "Radius cap (r_max).");
+  coverage_ = doubleBox(this, "param.coverage", 0.01, 1.0, 0.05, 2, "",
+                        "Target fraction of free domain volume inside a sphere.");
+  seed_ = intBox(this, "param.seed", 0, 2'000'000'000, "Seed of the candidate sequence.");
+  budget_ = intBox(this, "param.rejectionBudget", 1, 100'000'000,
+                   "Stop after this many consecutive rejected candidates.");
+  cameraRadius_ = doubleBox(this, "param.cameraRadius", 0.0, 100.0, 0.05, 3, " m",
+                            "Portals narrower than the camera radius are dropped.");
+  rays_ = intBox(this, "param.visibilityRays", 0, 65536,
+                 "Visibility rays K per sphere pair (0 skips the table).");
+  threads_ = intBox(this, "param.threads", 0, 1024,
+                    "Worker threads (0: all cores); the roadmap does not depend on it.");
+  threads_->setSpecialValueText("all cores");
+
+  auto* form = new QFormLayout;
+  form->addRow("r min", rMin_);
+  form->addRow("r max", rMax_);
+  form->addRow("coverage", coverage_);
+  form->addRow("seed", seed_);
+  form->addRow("rejection budget", budget_);
+  form->addRow("camera radius", cameraRadius_);
+  form->addRow("visibility rays K", rays_);
+  form->addRow("threads", threads_);
+  build_ = new QPushButton("&Build roadmap", this);
+  build_->setObjectName("buildButton");
+  build_->setToolTip("Build the roadmap of the current scene in the background (Ctrl+B).");
+  summary_ = new QLabel(this);
+  summary_->setObjectName("buildSummary");
+  summary_->setWordWrap(true);
+  summary_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  auto* layout = new QVBoxLayout(this);
+  layout->addLayout(form);
+  layout->addWidget(build_);
+  layout->addWidget(summary_);
+  layout->addStretch(1);
+  connect(build_, &QPushButton::clicked, this, &RoadmapPanel::buildRequested);
+  setSettings(BuildSettings{});
+}
+
+BuildSettings RoadmapPanel::settings() const {
+  BuildSettings s;
+  s.sampler.rMin = rMin_->value();
+  s.sampler.rMax = rMax_->value();
+  s.sampler.coverage = coverage_->value();
+  s.sampler.seed = static_cast<std::uint64_t>(seed_->value());
+  s.sampler.rejectionBudget = budget_->value();
+  s.cameraRadius = cameraRadius_->value();
+  s.visibilityRays = rays_->value();
+  s.threads = threads_->value();
+  return s;
+}
+
+void RoadmapPanel::setSettings(const BuildSettings& s) {
+  rMin_->setValue(s.sampler.rMin);
+  rMax_->setValue(s.sampler.rMax);
+  coverage_->setValue(s.sampler.coverage);
+  seed_->setValue(static_cast<int>(std::min<std::uint64_t>(s.sampler.seed, 2'000'000'000)));
+  budget_->setValue(s.sampler.rejectionBudget);
+  cameraRadius_->setValue(s.cameraRadius);
+  rays_->setValue(s.visibilityRays);
+  threads_->setValue(s.threads);
+}
+
+void RoadmapPanel::setBuilding(bool building) {
+  build_->setEnabled(!building);
+  build_->setText(building ? "Building..." : "&Build roadmap");
+}
+
+void RoadmapPanel::setSummary(const QString& text) {
+  summary_->setText(text);
+}
+
+}  // namespace vtp::studio

@@ -1,0 +1,46 @@
+#pragma once
+// RoadmapPanel: the roadmap build parameters (r_min, r_max, coverage, seed, rejection
+// budget, camera radius, visibility rays K, threads) and the Build button. Widgets are
+// named "param.<field>" and "buildButton" for tests.
+
+#include <QWidget>
+
+#include "scene_document.h"
+
+class QDoubleSpinBox;
+class QLabel;
+class QPushButton;
+class QSpinBox;
+
+namespace vtp::studio {
+
+class RoadmapPanel : public QWidget {
+  Q_OBJECT
+
+ public:
+  explicit RoadmapPanel(QWidget* parent = nullptr);
+
+  BuildSettings settings() const;
+  void setSettings(const BuildSettings& s);
+  // While a build runs the button is disabled.
+  void setBuilding(bool building);
+  // One line under the button: the last build's figures, or an error.
+  void setSummary(const QString& text);
+
+ signals:
+  void buildRequested();
+
+ private:
+  QDoubleSpinBox* rMin_;
+  QDoubleSpinBox* rMax_;
+  QDoubleSpinBox* coverage_;
+  QSpinBox* seed_;
+  QSpinBox* budget_;
+  QDoubleSpinBox* cameraRadius_;
+  QSpinBox* rays_;
+  QSpinBox* threads_;
+  QPushButton* build_;
+  QLabel* summary_;
+};
+
+}  // namespace vtp::studio

@@ -1,0 +1,108 @@
+#include "scene_document.h"
+
+#include <filesystem>
+
+#include "vtp/io/roadmap_file.h"
+#include "vtp/scene/procedural.h"
+#include "vtp/scene/ray_scene.h"
+#include "vtp/scene/scene_loader.h"
+
+namespace vtp::studio {
+
+namespace fs = std::filesystem;
+
+SceneDocument proceduralDocument(const std::string& generator, std::uint64_t seed) {
+  SceneDocument d;
+  d.mesh = std::make_shared<const TriangleMesh>(makeProceduralScene(generator, seed));
+  d.name = generator;
+  d.generator = generator;
+  d.seed = seed;
+  d.domain = d.mesh->bounds();
+  return d;
+}
+
+SceneDocument meshDocument(const std::string& path) {
+  SceneDocument d;
+  d.mesh = std::make_shared<const TriangleMesh>(loadScene(path));
+  d.name = fs::path(path).filename().string();
+  d.meshPath = path;
+  d.domain = d.mesh->bounds();
+  return d;
+}
+
+SceneDocument scenarioDocument(const std::string& path) {
+  SceneDocument d;
+  Scenario s = readScenario(path);
+  d.mesh = std::make_shared<const TriangleMesh>(loadScenarioScene(s));
+  d.name = fs::path(path).stem().string();
+  d.scenarioPath = path;
+  d.generator = s.scene.generator;
+  d.seed = s.scene.seed;
+  d.meshPath = s.scene.resolvedFile;
+  d.domainFromScenario = s.domain.has_value();
+  d.domain = s.domain.value_or(d.mesh->bounds());
+  d.scenario = std::move(s);
+  return d;
+}
+
+BuildSettings buildSettingsOf(const Scenario& s) {
+  BuildSettings b;
+  const ScenarioBuild p = s.roadmap.build.value_or(ScenarioBuild{});
+  b.sampler.rMin = p.rMin;
+  b.sampler.rMax = p.rMax;
+  b.sampler.coverage = p.coverage;
+  b.sampler.seed = p.seed;
+  b.visibilityRays = p.visibilityRays;
+  b.cameraRadius = s.cameraRadius;
+  return b;
+}
+
+Scenario scenarioOf(const SceneDocument& doc, const BuildSettings& settings) {
+  Scenario s;
+  if (doc.scenario) {
+    s = *doc.scenario;
+  } else {
+    const Vec3 c = doc.domain.empty() ? Vec3{} : doc.domain.center();
+    s.focus = s.start = s.goal = c;
+  }
+  s.scene = {};
+  if (!doc.generator.empty()) {
+    s.scene.generator = doc.generator;
+    s.scene.seed = doc.seed;
+  } else {
+    s.scene.file = doc.meshPath;
+    s.scene.resolvedFile = doc.meshPath;
+    if (doc.scenario) s.scene.load = doc.scenario->scene.load;
+  }
+  ScenarioBuild b;
+  b.rMin = settings.sampler.rMin;
+  b.rMax = settings.sampler.rMax;
+  b.coverage = settings.sampler.coverage;
+  b.seed = settings.sampler.seed;
+  b.visibilityRays = std::max(1, settings.visibilityRays);
+  s.roadmap = {};
+  s.roadmap.build = b;
+  s.cameraRadius = settings.cameraRadius;
+  if (doc.domainFromScenario) s.domain = doc.domain;
+  return s;
+}
+
+Roadmap buildDocumentRoadmap(const SceneDocument& doc, const BuildSettings& settings,
+                             Progress* progress, BuildStats* stats) {
+  if (!doc.mesh) throw SceneError("no scene loaded");
+  const RayScene scene(*doc.mesh);
+  SamplerParams params = settings.sampler;
+  params.domain = doc.domain;
+  return buildRoadmap(scene, *doc.mesh, params, settings.cameraRadius, settings.visibilityRays,
+                      settings.threads, progress, stats);
+}
+
+Roadmap scenarioRoadmap(const SceneDocument& doc) {
+  if (doc.scenario && !doc.scenario->roadmap.file.empty())
+    return readRoadmap(doc.scenario->roadmap.resolvedFile, doc.mesh->hash());
+  const BuildSettings settings =
+      doc.scenario ? buildSettingsOf(*doc.scenario) : BuildSettings{};
+  return buildDocumentRoadmap(doc, settings);
+}
+
+}  // namespace vtp::studio

@@ -1,0 +1,60 @@
+#pragma once
+// SceneDocument: what the roadmap stages of vtp-studio work on — the static geometry, its
+// sampling domain, where it came from (procedural scene, mesh file or scenario) and the
+// roadmap build settings. No Qt: the headless screenshot mode and the window share it.
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "vtp/io/scenario.h"
+#include "vtp/roadmap/build_roadmap.h"
+#include "vtp/roadmap/roadmap.h"
+#include "vtp/scene/triangle_mesh.h"
+
+namespace vtp::studio {
+
+// Everything buildRoadmap takes besides the scene.
+struct BuildSettings {
+  SamplerParams sampler;     // sampler.domain is set from the document when building
+  double cameraRadius = 0.1;
+  int visibilityRays = 32;   // K; 0 skips the table
+  int threads = 0;           // <= 0: all cores (the result does not depend on it)
+};
+
+struct SceneDocument {
+  std::shared_ptr<const TriangleMesh> mesh;
+  std::string name;          // for titles: "maze", "office.dae", "maze-small"
+  Aabb domain;               // the sampling domain (scenario's, else the mesh bounds)
+  bool domainFromScenario = false;
+  std::optional<Scenario> scenario;  // when opened from a scenario file
+  std::string scenarioPath;
+  std::string meshPath;              // when opened from a mesh file
+  std::string generator;             // when procedural
+  std::uint64_t seed = 1;
+};
+
+// Loaders; throw SceneError or InputError with a message naming the file.
+SceneDocument proceduralDocument(const std::string& generator, std::uint64_t seed = 1);
+SceneDocument meshDocument(const std::string& path);
+SceneDocument scenarioDocument(const std::string& path);
+
+// The scenario's build parameters and camera radius (defaults where it has none).
+BuildSettings buildSettingsOf(const Scenario& s);
+
+// A scenario describing the document and the settings, to save: the loaded scenario's
+// query and obstacles are kept; a document without one gets the domain's center as focus,
+// start and goal.
+Scenario scenarioOf(const SceneDocument& doc, const BuildSettings& settings);
+
+// buildRoadmap on the document's scene (its RayScene is built here). Throws BuildCancelled,
+// CapacityError, SceneError.
+Roadmap buildDocumentRoadmap(const SceneDocument& doc, const BuildSettings& settings,
+                             Progress* progress = nullptr, BuildStats* stats = nullptr);
+
+// The scenario's roadmap: its file (checked against the scene) or a build with its
+// parameters. Throws RoadmapFileError and the errors of buildDocumentRoadmap.
+Roadmap scenarioRoadmap(const SceneDocument& doc);
+
+}  // namespace vtp::studio

@@ -1,0 +1,130 @@
+#include "stage_bar.h"
+
+#include <QComboBox>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QSignalBlocker>
+#include <QSlider>
+#include <QSpinBox>
+#include <QStyle>
+#include <QTimer>
+#include <QToolButton>
+
+#include <algorithm>
+
+namespace vtp::studio {
+
+StageBar::StageBar(QWidget* parent) : QWidget(parent) {
+  stages_ = new QComboBox(this);
+  stages_->setObjectName("stageCombo");
+  stages_->setToolTip("Stage (SPEC 7): the predicate lab or a stage of the roadmap");
+  for (const char* s : {"predicate", "scene", "spheres", "portals", "graph", "visibility"})
+    stages_->addItem(s);
+  slider_ = new QSlider(Qt::Horizontal, this);
+  slider_->setObjectName("stepSlider");
+  slider_->setMinimumWidth(200);
+  spin_ = new QSpinBox(this);
+  spin_->setObjectName("stepSpin");
+  spin_->setKeyboardTracking(false);
+  play_ = new QToolButton(this);
+  play_->setObjectName("playButton");
+  play_->setCheckable(true);
+  play_->setIcon(style()->standardIcon(QStyle::SP_MediaPlay));
+  play_->setToolTip("Play / pause the steps");
+  of_ = new QLabel(this);
+  of_->setObjectName("stepOf");
+  of_->setMinimumWidth(110);
+  timer_ = new QTimer(this);
+  timer_->setInterval(100);
+
+  auto* layout = new QHBoxLayout(this);
+  layout->setContentsMargins(4, 2, 4, 2);
+  layout->addWidget(new QLabel("Stage", this));
+  layout->addWidget(stages_);
+  layout->addSpacing(8);
+  layout->addWidget(play_);
+  layout->addWidget(slider_, 1);
+  layout->addWidget(spin_);
+  layout->addWidget(of_);
+
+  connect(stages_, &QComboBox::currentTextChanged, this, [this](const QString& s) {
+    setPlaying(false);
+    emit stageChanged(s);
+  });
+  connect(slider_, &QSlider::valueChanged, this, [this](int v) {
+    if (!updating_) setStep(v);
+  });
+  connect(spin_, qOverload<int>(&QSpinBox::valueChanged), this, [this](int v) {
+    if (!updating_) setStep(v);
+  });
+  connect(play_, &QToolButton::toggled, this, &StageBar::setPlaying);
+  connect(timer_, &QTimer::timeout, this, &StageBar::tick);
+  setRange(0, 0);
+}
+
+QString StageBar::stage() const {
+  return stages_->currentText();
+}
+
+void StageBar::setStage(const QString& name) {
+  const int i = stages_->findText(name);
+  if (i >= 0) stages_->setCurrentIndex(i);
+}
+
+int StageBar::step() const {
+  return spin_->value();
+}
+
+void StageBar::showStep(int step) {
+  updating_ = true;
+  slider_->setValue(step);
+  spin_->setValue(step);
+  of_->setText(QString("%1 of %2").arg(step).arg(slider_->maximum()));
+  updating_ = false;
+}
+
+void StageBar::setRange(int last, int step) {
+  updating_ = true;
+  slider_->setRange(0, std::max(0, last));
+  spin_->setRange(0, std::max(0, last));
+  slider_->setPageStep(std::max(1, last / 20));
+  updating_ = false;
+  showStep(std::clamp(step, 0, std::max(0, last)));
+  slider_->setEnabled(last > 0);
+  spin_->setEnabled(last > 0);
+  play_->setEnabled(last > 0);
+}
+
+void StageBar::setStep(int step) {
+  step = std::clamp(step, 0, slider_->maximum());
+  const bool changed = step != spin_->value() || step != slider_->value();
+  showStep(step);
+  if (changed) emit stepChanged(step);
+}
+
+bool StageBar::playing() const {
+  return timer_->isActive();
+}
+
+void StageBar::setPlaying(bool on) {
+  if (on && step() >= slider_->maximum()) setStep(0);  // replay from the start
+  if (on)
+    timer_->start();
+  else
+    timer_->stop();
+  const QSignalBlocker block(play_);
+  play_->setChecked(on);
+  play_->setIcon(style()->standardIcon(on ? QStyle::SP_MediaPause : QStyle::SP_MediaPlay));
+}
+
+int StageBar::playStride() const {
+  return std::max(1, slider_->maximum() / 200);
+}
+
+void StageBar::tick() {
+  const int next = step() + playStride();
+  setStep(next);
+  if (next >= slider_->maximum()) setPlaying(false);
+}
+
+}  // namespace vtp::studio

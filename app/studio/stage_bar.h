@@ -1,0 +1,50 @@
+#pragma once
+// StageBar: the step player of SPEC 7 — a stage selector, a step slider, a step spin box,
+// play/pause (a QTimer that advances the step) and "k of n". Widgets are named
+// "stageCombo", "stepSlider", "stepSpin", "playButton", "stepOf" for tests.
+
+#include <QWidget>
+
+class QComboBox;
+class QLabel;
+class QSlider;
+class QSpinBox;
+class QTimer;
+class QToolButton;
+
+namespace vtp::studio {
+
+class StageBar : public QWidget {
+  Q_OBJECT
+
+ public:
+  explicit StageBar(QWidget* parent = nullptr);
+
+  QString stage() const;
+  void setStage(const QString& name);  // emits stageChanged when it changes
+  int step() const;
+  // The range 0..last and the current step, without emitting stepChanged.
+  void setRange(int last, int step);
+  void setStep(int step);  // emits stepChanged when it changes
+  bool playing() const;
+  void setPlaying(bool on);
+  // Steps per timer tick while playing (a play of a stage takes about 200 ticks).
+  int playStride() const;
+
+ signals:
+  void stageChanged(const QString& name);
+  void stepChanged(int step);
+
+ private:
+  void tick();
+  void showStep(int step);
+  QComboBox* stages_;
+  QSlider* slider_;
+  QSpinBox* spin_;
+  QToolButton* play_;
+  QLabel* of_;
+  QTimer* timer_;
+  bool updating_ = false;
+};
+
+}  // namespace vtp::studio

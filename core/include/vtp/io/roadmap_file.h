@@ -1,0 +1,69 @@
+#pragma once
+// Roadmap files (SPEC 2.5): a versioned, checksummed little-endian binary format.
+//
+// Layout (version 1):
+//   header, 64 bytes
+//     0  char[8]  magic "VTPROADM"
+//     8  u32      format version                  } offsets 0..15 are the same in every
+//     12 u32      header size (64)                } version, so any reader can tell them
+//     16 u64      scene hash (TriangleMesh::hash())
+//     24 u64      payload size in bytes
+//     32 u32      section count
+//     36 u32      CRC-32 of the payload (IEEE 802.3, as zlib's crc32)
+//     40 u8[20]   reserved, zero
+//     60 u32      CRC-32 of header bytes 0..59
+//   payload: sections, each { u32 tag, u32 0, u64 size, size bytes }; tags:
+//     1 PARM  sampler parameters, camera radius, K, k0, domain, both coverage figures
+//     2 SPHR  u32 n, n x {f64 x, y, z, r}
+//     3 INSR  u32 n, n x {u64 candidate, u32 rejectedBefore, f32 coverage} + sampler counts
+//     4 PORT  u32 n, n x {f64 center[3], normal[3], radius, u32 sphereA, sphereB}
+//     5 EDGE  u32 n, n x {u32 portalA, portalB, sphere, f64 length}
+//     6 COMP  u32 count, u32 n, n x u32 component
+//     7 VISI  u32 n spheres, then n (n - 1) / 2 bytes (VisibilityTable::data())
+//   Unknown tags are skipped, so a version-1 reader reads files with added sections.
+//
+// Reading checks, in this order, and throws RoadmapFileError with the kind that failed:
+// Io (cannot open), Truncated (shorter than the header or header + payload), NotRoadmap
+// (magic), Corrupted (header CRC, payload CRC, trailing bytes, malformed section),
+// NewerVersion (version > kVersion), WrongScene (hash differs from the expected one).
+// Writing is atomic: a temporary file in the same folder, then rename.
+
+#include <cstdint>
+#include <optional>
+#include <stdexcept>
+#include <string>
+
+#include "vtp/roadmap/roadmap.h"
+
+namespace vtp {
+
+class RoadmapFileError : public std::runtime_error {
+ public:
+  enum class Kind { Io, Truncated, NotRoadmap, Corrupted, NewerVersion, WrongScene };
+  RoadmapFileError(Kind kind, const std::string& message)
+      : std::runtime_error(message), kind_(kind) {}
+  Kind kind() const { return kind_; }
+
+ private:
+  Kind kind_;
+};
+
+const char* roadmapFileErrorName(RoadmapFileError::Kind kind);  // "truncated", ...
+
+inline constexpr std::uint32_t kRoadmapFileVersion = 1;
+inline constexpr std::size_t kRoadmapHeaderSize = 64;
+
+// The file's bytes, and back. `source` names the file in messages.
+std::string encodeRoadmap(const Roadmap& map);
+Roadmap decodeRoadmap(const std::string& bytes, const std::string& source,
+                      std::optional<std::uint64_t> expectedSceneHash = std::nullopt);
+
+// Throws RoadmapFileError(Io) when the file cannot be written.
+void writeRoadmap(const std::string& path, const Roadmap& map);
+Roadmap readRoadmap(const std::string& path,
+                    std::optional<std::uint64_t> expectedSceneHash = std::nullopt);
+
+// CRC-32 (IEEE, reflected, as zlib's crc32), exposed for tests.
+std::uint32_t crc32(const void* data, std::size_t size, std::uint32_t crc = 0);
+
+}  // namespace vtp

@@ -1,0 +1,98 @@
+#pragma once
+// Scenario files (datasets/README.md, "Scenario files"): a scene, a roadmap (a file or build
+// parameters), the query (focus, start, goal, camera radius, alpha, strategy), moving
+// obstacles and a view. JSON text; errors name the field:
+// `scenario "maze.json": field "obstacles[1].radius": expected a non-negative number`.
+// Relative paths are resolved against the scenario file's folder. Plain values and free
+// functions: no shared state, safe on any thread.
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "vtp/geometry/connection_test.h"
+#include "vtp/geometry/vec3.h"
+#include "vtp/io/predicate_json.h"  // InputError
+#include "vtp/scene/aabb.h"
+#include "vtp/scene/scene_loader.h"
+
+namespace vtp {
+
+// Exactly one of generator (a procedural scene) or file.
+struct ScenarioScene {
+  std::string generator;     // "maze", ...; empty when file is set
+  std::uint64_t seed = 1;    // generator seed
+  std::string file;          // as written in the scenario
+  std::string resolvedFile;  // file resolved against the scenario's folder
+  LoadOptions load;          // "scale", "up"
+};
+
+// Roadmap build parameters (they map onto SamplerParams and the visibility table's K).
+struct ScenarioBuild {
+  double rMin = 0.05;
+  double rMax = 2.0;
+  double coverage = 0.95;
+  std::uint64_t seed = 1;
+  int visibilityRays = 32;
+};
+
+// Exactly one of file or build.
+struct ScenarioRoadmap {
+  std::string file;  // as written; empty when build is set
+  std::string resolvedFile;
+  std::optional<ScenarioBuild> build;
+};
+
+struct Keyframe {
+  double t = 0.0;  // seconds
+  Vec3 center;
+};
+
+// A moving obstacle ball: keyframes (piecewise linear, held before the first and after the
+// last) when present, else center + velocity * t.
+struct ScenarioObstacle {
+  Vec3 center;
+  double radius = 0.0;
+  Vec3 velocity;
+  std::vector<Keyframe> keyframes;  // strictly increasing t
+  Vec3 centerAt(double t) const;
+};
+
+struct ScenarioView {
+  Vec3 position;
+  Vec3 focalPoint;
+  Vec3 up{0, 1, 0};
+};
+
+struct Scenario {
+  ScenarioScene scene;
+  ScenarioRoadmap roadmap;
+  std::optional<Aabb> domain;  // sampling domain; default: the scene bounds
+  double cameraRadius = 0.1;
+  Vec3 focus;
+  Vec3 start;
+  Vec3 goal;
+  double alpha = 1.0;
+  Strategy strategy = Strategy::Hull;
+  std::vector<ScenarioObstacle> obstacles;
+  std::optional<ScenarioView> view;
+};
+
+// Throws InputError naming the field. baseDir resolves relative paths ("" = the current
+// directory); name labels the messages.
+Scenario parseScenario(const std::string& jsonText, const std::string& baseDir = "",
+                       const std::string& name = "scenario");
+// Reads and parses a file; relative paths resolve against its folder.
+Scenario readScenario(const std::string& path);
+
+// JSON text of a scenario; paths as written (scene.file, roadmap.file).
+std::string toJson(const Scenario& scenario);
+// Writes atomically; relative paths are rewritten relative to the new file's folder.
+void writeScenario(const std::string& path, const Scenario& scenario);
+
+// The scenario's static geometry: the generator's mesh or the loaded file.
+// Throws SceneError.
+TriangleMesh loadScenarioScene(const Scenario& scenario, LoadReport* report = nullptr);
+
+}  // namespace vtp

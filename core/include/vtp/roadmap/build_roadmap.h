@@ -1,0 +1,33 @@
+#pragma once
+// buildRoadmap: the whole precomputation of SPEC 2 (spheres, portals, graph, components,
+// independent coverage, visibility table) with stage timings.
+
+#include <cstdint>
+
+#include "vtp/roadmap/progress.h"
+#include "vtp/roadmap/roadmap.h"
+
+namespace vtp {
+
+class RayScene;
+struct TriangleMesh;
+
+struct BuildStats {
+  double samplingS = 0.0;  // spheres + both coverage estimates
+  double portalsS = 0.0;   // portals, graph, components
+  double visibilityS = 0.0;
+  double totalS = 0.0;
+  std::uint64_t rays = 0;  // occlusion rays cast for the visibility table
+  double raysPerS = 0.0;   // rays / visibilityS
+  std::uint64_t pairsStoppedEarly = 0;
+  std::uint64_t tableBytes = 0;
+};
+
+// threads <= 0: all cores. visibilityRays = K of SPEC 2.4 (0 skips the table).
+// Throws CapacityError when the sampler produced more spheres than the table supports
+// (VisibilityTable::kMaxSpheres), BuildCancelled when progress->cancel is set.
+Roadmap buildRoadmap(const RayScene& scene, const TriangleMesh& mesh, const SamplerParams& params,
+                     double cameraRadius, int visibilityRays, int threads,
+                     Progress* progress = nullptr, BuildStats* stats = nullptr);
+
+}  // namespace vtp

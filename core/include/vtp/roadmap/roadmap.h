@@ -1,0 +1,83 @@
+#pragma once
+// Roadmap: the precomputed structure of SPEC 2 — spheres of free space, the portals where
+// they meet, the graph over the portals and the sphere-to-sphere visibility table.
+
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "vtp/geometry/ball.h"
+#include "vtp/geometry/disk.h"
+#include "vtp/scene/aabb.h"
+#include "vtp/visibility/visibility_table.h"
+
+namespace vtp {
+
+struct SamplerParams {
+  double rMin = 0.05;      // smaller spheres are rejected
+  double rMax = 2.0;       // radius cap
+  double coverage = 0.95;  // target fraction of free domain volume
+  std::uint64_t seed = 1;
+  int rejectionBudget = 20000;  // stop after this many consecutive rejections
+  double centerEpsilon = 1e-6;  // radius <= distance to nearest center - eps
+  // radius <= distance to geometry - clearanceEpsilon: absorbs the single-precision
+  // rounding of Embree's closest-point query (about 1e-7 of the coordinates).
+  double clearanceEpsilon = 1e-5;
+  std::optional<Aabb> domain;   // default: the scene bounds
+  int coverageSamples = 20000;  // Monte Carlo points of the coverage estimate
+};
+
+// One step of the `spheres` stage (SPEC 7): the sampler accepted candidate `candidate`
+// as sphere `Roadmap::spheres[k]` for the k-th record. Add-only, in insertion order.
+struct SphereInsertion {
+  std::uint64_t candidate = 0;       // index in the low-discrepancy candidate sequence
+  std::uint32_t rejectedBefore = 0;  // candidates rejected since the previous insertion
+  float coverageEstimate = 0.0f;     // the stopping estimate after this insertion
+};
+
+// Why candidates were rejected, over the whole run.
+struct SamplerCounts {
+  std::uint64_t candidates = 0;
+  std::uint64_t insideSphere = 0;    // inside an existing sphere
+  std::uint64_t insideGeometry = 0;  // RayScene::inside
+  std::uint64_t tooSmall = 0;        // radius below r_min
+  enum class StopReason : std::uint8_t {
+    Coverage,
+    RejectionBudget,
+    MaxSpheres
+  } stop = StopReason::Coverage;
+};
+
+struct Portal {
+  Disk disk;                  // normal points from sphereA to sphereB
+  std::uint32_t sphereA = 0;  // the two parent spheres, sphereA < sphereB
+  std::uint32_t sphereB = 0;
+};
+
+struct GraphEdge {
+  std::uint32_t portalA = 0;  // portalA < portalB
+  std::uint32_t portalB = 0;
+  std::uint32_t sphere = 0;  // the parent sphere both portals share
+  double length = 0.0;       // distance between the portal centers
+};
+
+struct Roadmap {
+  SamplerParams params;
+  double cameraRadius = 0.1;  // portals narrower than this are dropped
+  std::uint64_t sceneHash = 0;
+  Aabb domain;
+  std::vector<Ball> spheres;                // in insertion order
+  std::vector<SphereInsertion> insertions;  // one per sphere, same order
+  SamplerCounts counts;
+  std::vector<Portal> portals;           // sorted by (sphereA, sphereB)
+  std::vector<GraphEdge> edges;          // sorted by (sphere, portalA, portalB)
+  std::vector<std::uint32_t> component;  // per portal: connected component id (0-based)
+  std::uint32_t componentCount = 0;
+  double coverage = 0.0;          // independent Monte Carlo estimate
+  double stoppingCoverage = 0.0;  // the sampler's own estimate when it stopped
+  int visibilityRays = 0;         // K of the table (0: no table)
+  int earlyStopRays = 0;          // k0 of the early-stopping rule (0: never)
+  VisibilityTable visibility;
+};
+
+}  // namespace vtp

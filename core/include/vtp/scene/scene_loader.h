@@ -1,0 +1,50 @@
+#pragma once
+// Loading static geometry with assimp (every format it reads: OBJ, PLY, STL, OFF,
+// glTF/GLB, COLLADA, FBX, ...) into one triangle soup (SPEC 1).
+// - Node transforms are multiplied down the node tree, so instanced meshes appear once per
+//   instance; a mirroring transform (negative determinant) has its windings swapped so
+//   outward faces stay outward.
+// - The file's unit and up axis as assimp applies them: COLLADA <unit> and <up_axis>
+//   (Gazebo's Z-up files come out Y-up), FBX converted to metres. World up is +Y.
+// - Then the user's up axis (rotated to +Y), then the user's scale.
+// - Points and lines are ignored; degenerate triangles (non-finite corners, repeated
+//   corners, or area <= 1e-12 x the longest edge squared) are dropped and counted.
+// - Only the vertices of kept triangles are kept (bounds are the triangles' bounds).
+// Thread-safety: loadScene may run on several threads at once (one assimp importer per call).
+
+#include <optional>
+#include <stdexcept>
+#include <string>
+
+#include "vtp/scene/triangle_mesh.h"
+
+namespace vtp {
+
+class SceneError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+enum class UpAxis { X, Y, Z };
+
+struct LoadOptions {
+  double scale = 1.0;        // applied after the file's own unit
+  // The axis that is up in the geometry as assimp delivers it, when the file's own up axis
+  // is wrong or missing (e.g. hospital_floor1_walls.dae needs Z); rotated to +Y. Unset: +Y.
+  std::optional<UpAxis> up;
+};
+
+struct LoadReport {
+  std::size_t triangles = 0;          // kept
+  std::size_t degenerateDropped = 0;  // zero-area or non-finite triangles
+  std::size_t meshes = 0;             // mesh instances visited (after instancing)
+  Aabb bounds;                        // of the kept triangles, in world units
+};
+
+// Throws SceneError naming the file and what is wrong: not found, a directory, empty
+// (0 bytes), unreadable or broken (assimp's message included), no triangles. A PLY file
+// without "end_header" is refused before assimp reads it (assimp 5.2 loops forever on it).
+TriangleMesh loadScene(const std::string& path, const LoadOptions& options = {},
+                       LoadReport* report = nullptr);
+
+}  // namespace vtp

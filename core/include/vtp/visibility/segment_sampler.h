@@ -1,0 +1,90 @@
+#pragma once
+// The ray distribution of the visibility table (SPEC 2.4): segments between a uniform
+// point of ball a and a uniform point of ball b. Each pair (i, j) seeds its own generator
+// with pairSeed(seed, i, j), so a table does not depend on the order or thread that
+// computes its pairs. `vtp bench-rays` draws the same segments.
+//
+// Points of a segment: one 64-bit draw picks two of kBallPoints fixed points of the unit
+// ball (4096 float points: the first kBallPoints points of the R3 low-discrepancy sequence in [-1,
+// 1]^3 that fall in the ball), scaled into the two balls. A discrete stand-in for the uniform
+// distribution whose discrepancy is far below the K-ray noise (a volume fraction of the
+// ball is reproduced to a few 1e-3); it makes a segment cost a few ns instead of the
+// 40-60 ns of rejection sampling, which matters next to 70-150 ns per Embree ray. The
+// visibility tests check it against exact uniform sampling (Rng::inBall).
+// Deterministic on every platform.
+
+#include <array>
+#include <cstdint>
+
+#include "vtp/geometry/ball.h"
+
+namespace vtp {
+
+class SegmentSampler {
+ public:
+  explicit SegmentSampler(std::uint64_t seed) : state_(seed) {}
+
+  std::uint64_t next() {  // SplitMix64
+    std::uint64_t z = (state_ += 0x9e3779b97f4a7c15ULL);
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+    return z ^ (z >> 31);
+  }
+  double uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }  // [0, 1)
+  double symmetric() { return 2.0 * uniform() - 1.0; }                        // [-1, 1)
+
+  Vec3 inBall(const Ball& b) {
+    for (;;) {
+      const Vec3 u{symmetric(), symmetric(), symmetric()};
+      if (lengthSquared(u) <= 1.0) return b.center + u * b.radius;
+    }
+  }
+  static constexpr int kBallBits = 12;
+  static constexpr std::uint32_t kBallPoints = 1u << kBallBits;
+  struct UnitPoint {
+    float x, y, z;
+  };
+  static const std::array<UnitPoint, kBallPoints>& ballPoints();  // 48 KB: stays in cache
+
+  void segment(const Ball& a, const Ball& b, Vec3& pa, Vec3& pb) {
+    const std::array<UnitPoint, kBallPoints>& u = ballPoints();
+    const std::uint64_t r = next();
+    const UnitPoint& ua = u[r & (kBallPoints - 1)];
+    const UnitPoint& ub = u[(r >> kBallBits) & (kBallPoints - 1)];
+    pa = a.center + Vec3{ua.x, ua.y, ua.z} * a.radius;
+    pb = b.center + Vec3{ub.x, ub.y, ub.z} * b.radius;
+  }
+  std::uint64_t state() const { return state_; }
+
+ private:
+  std::uint64_t state_;
+};
+
+inline const std::array<SegmentSampler::UnitPoint, SegmentSampler::kBallPoints>&
+SegmentSampler::ballPoints() {
+  static const std::array<UnitPoint, kBallPoints> points = [] {
+    // R3 generators 1/phi^k (phi the plastic number) in 64-bit fixed point.
+    constexpr std::uint64_t alpha[3] = {0xd1b54a32d192ed03ULL, 0xabc98388fb8fac02ULL,
+                                        0x8cb92ba72f3d8dd7ULL};
+    std::array<UnitPoint, kBallPoints> out{};
+    std::uint64_t x[3] = {0x8000000000000000ULL, 0x8000000000000000ULL, 0x8000000000000000ULL};
+    for (std::uint32_t k = 0; k < kBallPoints;) {
+      for (int d = 0; d < 3; ++d)
+        x[d] += alpha[d];
+      const auto c = [](std::uint64_t v) { return static_cast<double>(v >> 11) * 0x1.0p-52 - 1.0; };
+      const Vec3 p{c(x[0]), c(x[1]), c(x[2])};
+      if (lengthSquared(p) <= 1.0) {
+        out[k++] = {static_cast<float>(p.x), static_cast<float>(p.y), static_cast<float>(p.z)};
+      }
+    }
+    return out;
+  }();
+  return points;
+}
+
+inline std::uint64_t pairSeed(std::uint64_t seed, std::uint32_t i, std::uint32_t j) {
+  SegmentSampler mix(seed ^ ((static_cast<std::uint64_t>(i) << 32) | j) * 0xd1b54a32d192ed03ULL);
+  return mix.next();
+}
+
+}  // namespace vtp

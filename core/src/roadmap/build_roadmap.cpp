@@ -1,0 +1,80 @@
+#include "vtp/roadmap/build_roadmap.h"
+
+#include <chrono>
+
+#include "vtp/roadmap/portal_graph.h"
+#include "vtp/roadmap/sphere_sampler.h"
+#include "vtp/scene/ray_scene.h"
+#include "vtp/scene/triangle_mesh.h"
+#include "vtp/visibility/visibility_builder.h"
+
+namespace vtp {
+namespace {
+
+double secondsSince(std::chrono::steady_clock::time_point t) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+}
+
+}  // namespace
+
+Roadmap buildRoadmap(const RayScene& scene, const TriangleMesh& mesh, const SamplerParams& params,
+                     double cameraRadius, int visibilityRays, int threads, Progress* progress,
+                     BuildStats* stats) {
+  const auto start = std::chrono::steady_clock::now();
+  BuildStats local;
+  Roadmap map;
+  map.params = params;
+  map.cameraRadius = cameraRadius;
+  map.sceneHash = mesh.hash();
+  map.domain = params.domain ? *params.domain : mesh.bounds();
+
+  // Stage `spheres`, then the independent coverage sample (stream 2).
+  SamplerResult sampled =
+      sampleSpheres(scene, map.domain, params, threads, progress, VisibilityTable::kMaxSpheres + 1);
+  if (sampled.spheres.size() > VisibilityTable::kMaxSpheres && visibilityRays > 0) {
+    throw CapacityError("the sampler reached " + std::to_string(sampled.spheres.size()) +
+                        " spheres; the visibility table supports at most " +
+                        std::to_string(VisibilityTable::kMaxSpheres) +
+                        ": raise r_min or lower the coverage target");
+  }
+  map.spheres = std::move(sampled.spheres);
+  map.insertions = std::move(sampled.insertions);
+  map.counts = sampled.counts;
+  map.stoppingCoverage = sampled.stoppingCoverage;
+  map.coverage = estimateCoverage(scene, map.domain, map.spheres, params.coverageSamples,
+                                  params.seed, 2, threads);
+  local.samplingS = secondsSince(start);
+
+  // Stages `portals` and `graph`.
+  const auto tPortals = std::chrono::steady_clock::now();
+  if (progress != nullptr && progress->cancelled()) throw BuildCancelled();
+  if (progress != nullptr && progress->report) progress->report(0.0, "portals");
+  map.portals = computePortals(map.spheres, cameraRadius);
+  if (progress != nullptr && progress->report) progress->report(1.0, "portals");
+  map.edges = computeEdges(map.spheres, map.portals);
+  map.componentCount = connectedComponents(map.portals.size(), map.edges, map.component);
+  if (progress != nullptr && progress->report) progress->report(1.0, "graph");
+  local.portalsS = secondsSince(tPortals);
+
+  // Stage `visibility`.
+  if (visibilityRays > 0) {
+    VisibilityParams vp;
+    vp.rays = visibilityRays;
+    vp.earlyStopRays = visibilityRays >= 2 ? visibilityRays / 2 : 0;
+    vp.seed = params.seed;
+    VisibilityStats vs;
+    map.visibility = computeVisibility(scene, map.spheres, vp, threads, progress, &vs);
+    map.visibilityRays = vp.rays;
+    map.earlyStopRays = vp.earlyStopRays;
+    local.visibilityS = vs.seconds;
+    local.rays = vs.rays;
+    local.raysPerS = vs.raysPerS;
+    local.pairsStoppedEarly = vs.stoppedEarly;
+    local.tableBytes = VisibilityTable::bytesFor(map.spheres.size());
+  }
+  local.totalS = secondsSince(start);
+  if (stats != nullptr) *stats = local;
+  return map;
+}
+
+}  // namespace vtp

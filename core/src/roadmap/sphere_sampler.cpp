@@ -1,0 +1,252 @@
+#include "vtp/roadmap/sphere_sampler.h"
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/parallel_reduce.h>
+#include <tbb/task_arena.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "sphere_grid.h"
+#include "vtp/scene/ray_scene.h"
+#include "vtp/visibility/segment_sampler.h"
+
+namespace vtp {
+namespace {
+
+// Candidates evaluated per parallel batch. Fixed (not derived from the thread count), so
+// the batches and hence the result are the same for every thread count.
+constexpr std::size_t kBatch = 512;
+
+// R3 generators 1/phi^k (phi = 1.2207440846..., the plastic number) as 64-bit fixed point,
+// so that point n is exact for every n.
+constexpr std::uint64_t kAlpha[3] = {0xd1b54a32d192ed03ULL, 0xabc98388fb8fac02ULL,
+                                     0x8cb92ba72f3d8dd7ULL};
+
+int threadCount(int threads) {
+  return threads > 0 ? threads : tbb::this_task_arena::max_concurrency();
+}
+
+std::uint64_t fixedPoint(double u) {
+  return static_cast<std::uint64_t>(u * 0x1.0p64);
+}
+
+Vec3 inDomain(const Aabb& d, const Vec3& u) {
+  const Vec3 s = d.size();
+  return {d.lo.x + u.x * s.x, d.lo.y + u.y * s.y, d.lo.z + u.z * s.z};
+}
+
+// The stream-th independent sample of the seed: uniform pseudo-random domain points.
+std::vector<Vec3> uniformPoints(const Aabb& d, int count, std::uint64_t seed,
+                                std::uint64_t stream) {
+  SegmentSampler rng(pairSeed(seed, 0xc0febabeu, static_cast<std::uint32_t>(stream)));
+  std::vector<Vec3> points(static_cast<std::size_t>(std::max(0, count)));
+  for (Vec3& p : points) {
+    const double x = rng.uniform(), y = rng.uniform(), z = rng.uniform();
+    p = inDomain(d, {x, y, z});
+  }
+  return points;
+}
+
+std::vector<std::uint8_t> freeFlags(const RayScene& scene, const std::vector<Vec3>& points,
+                                    tbb::task_arena& arena) {
+  std::vector<std::uint8_t> free(points.size(), 0);
+  arena.execute([&] {
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, points.size(), 256),
+                      [&](const tbb::blocked_range<std::size_t>& r) {
+                        for (std::size_t k = r.begin(); k != r.end(); ++k)
+                          free[k] = scene.inside(points[k]) ? 0 : 1;
+                      });
+  });
+  return free;
+}
+
+struct Candidate {
+  Vec3 p;
+  bool insideSphere = false;
+  bool insideGeometry = false;
+  double clearance = 0.0;
+};
+
+}  // namespace
+
+Vec3 r3Shift(std::uint64_t seed) {
+  SegmentSampler rng(pairSeed(seed, 0x5eedu, 0x3u));
+  const double x = rng.uniform(), y = rng.uniform(), z = rng.uniform();
+  return {x, y, z};
+}
+
+Vec3 r3Point(std::uint64_t n, const Vec3& shift) {
+  const auto coord = [n](double s, std::uint64_t alpha) {
+    const std::uint64_t v = fixedPoint(s) + n * alpha;  // wraps: the fractional part
+    return static_cast<double>(v >> 11) * 0x1.0p-53;
+  };
+  return {coord(shift.x, kAlpha[0]), coord(shift.y, kAlpha[1]), coord(shift.z, kAlpha[2])};
+}
+
+SamplerResult sampleSpheres(const RayScene& scene, const Aabb& domain, const SamplerParams& params,
+                            int threads, Progress* progress, std::uint32_t maxSpheres) {
+  SamplerResult out;
+  if (domain.empty() || !(params.rMax > 0.0) || params.rMin > params.rMax) return out;
+  tbb::task_arena arena(threadCount(threads));
+
+  // The stopping estimate: a fixed sample of free points (stream 1), covered flags.
+  const std::vector<Vec3> samples = uniformPoints(domain, params.coverageSamples, params.seed, 1);
+  const std::vector<std::uint8_t> sampleFree = freeFlags(scene, samples, arena);
+  std::vector<std::uint8_t> covered(samples.size(), 0);
+  std::size_t freeCount = 0, coveredCount = 0;
+  const double cell = params.rMax + params.centerEpsilon;
+  detail::PointGrid sampleGrid(cell);
+  for (std::size_t k = 0; k < samples.size(); ++k) {
+    if (!sampleFree[k]) continue;
+    ++freeCount;
+    sampleGrid.insert(static_cast<std::uint32_t>(k), samples[k]);
+  }
+  const auto coverage = [&] {
+    return freeCount == 0 ? 1.0 : static_cast<double>(coveredCount) / freeCount;
+  };
+  if (coverage() >= params.coverage) {
+    out.counts.stop = SamplerCounts::StopReason::Coverage;
+    out.stoppingCoverage = coverage();
+    return out;
+  }
+
+  // Centers, for containment (radius <= rMax <= cell) and nearest-center queries.
+  detail::PointGrid centers(cell);
+  const auto insideSphere = [&](const Vec3& p) {
+    bool inside = false;
+    centers.forEachNear(p, [&](std::uint32_t id) {
+      if (!inside && contains(out.spheres[id], p)) inside = true;
+    });
+    return inside;
+  };
+
+  const Vec3 shift = r3Shift(params.seed);
+  std::vector<Candidate> batch(kBatch);
+  std::uint64_t next = 0;
+  std::uint32_t consecutive = 0;
+  std::uint32_t rejectedSinceLast = 0;
+  int batchesSinceReport = 0;
+  for (;;) {
+    if (progress != nullptr && progress->cancelled()) throw BuildCancelled();
+    // Geometry queries of the batch, in parallel; the sphere state is read-only here.
+    arena.execute([&] {
+      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, kBatch, 16),
+                        [&](const tbb::blocked_range<std::size_t>& r) {
+                          for (std::size_t k = r.begin(); k != r.end(); ++k) {
+                            Candidate& c = batch[k];
+                            c = Candidate{inDomain(domain, r3Point(next + k, shift))};
+                            c.insideSphere = insideSphere(c.p);
+                            if (c.insideSphere) continue;
+                            c.insideGeometry = scene.inside(c.p);
+                            if (c.insideGeometry) continue;
+                            c.clearance = scene.distanceToGeometry(
+                                c.p, params.rMax + params.clearanceEpsilon);
+                          }
+                        });
+    });
+
+    // Accept or reject in candidate order.
+    for (std::size_t k = 0; k < kBatch; ++k) {
+      const Candidate& c = batch[k];
+      ++out.counts.candidates;
+      bool accepted = false;
+      if (c.insideSphere || insideSphere(c.p)) {
+        ++out.counts.insideSphere;
+      } else if (c.insideGeometry) {
+        ++out.counts.insideGeometry;
+      } else {
+        double r = std::min(c.clearance - params.clearanceEpsilon, params.rMax);
+        centers.forEachNear(c.p, [&](std::uint32_t id) {
+          r = std::min(r, distance(out.spheres[id].center, c.p) - params.centerEpsilon);
+        });
+        if (r >= params.rMin && r > 0.0) {
+          accepted = true;
+          const auto id = static_cast<std::uint32_t>(out.spheres.size());
+          out.spheres.push_back({c.p, r});
+          centers.insert(id, c.p);
+          sampleGrid.forEachNear(c.p, [&](std::uint32_t s) {
+            if (!covered[s] && contains(out.spheres.back(), samples[s])) {
+              covered[s] = 1;
+              ++coveredCount;
+            }
+          });
+          out.insertions.push_back({next + k, rejectedSinceLast, static_cast<float>(coverage())});
+          rejectedSinceLast = 0;
+          consecutive = 0;
+        } else {
+          ++out.counts.tooSmall;
+        }
+      }
+      if (!accepted) {
+        ++consecutive;
+        ++rejectedSinceLast;
+      }
+      // Stopping rules.
+      if (accepted && coverage() >= params.coverage) {
+        out.counts.stop = SamplerCounts::StopReason::Coverage;
+      } else if (consecutive >= static_cast<std::uint32_t>(std::max(1, params.rejectionBudget))) {
+        out.counts.stop = SamplerCounts::StopReason::RejectionBudget;
+      } else if (out.spheres.size() >= maxSpheres) {
+        out.counts.stop = SamplerCounts::StopReason::MaxSpheres;
+      } else {
+        continue;
+      }
+      out.stoppingCoverage = coverage();
+      if (progress != nullptr && progress->report) progress->report(1.0, "spheres");
+      return out;
+    }
+    next += kBatch;
+
+    if (progress != nullptr && progress->report && ++batchesSinceReport >= 8) {
+      batchesSinceReport = 0;
+      const double budget = static_cast<double>(consecutive) / std::max(1, params.rejectionBudget);
+      progress->report(std::clamp(std::max(coverage() / params.coverage, budget), 0.0, 0.999),
+                       "spheres");
+    }
+  }
+}
+
+double estimateCoverage(const RayScene& scene, const Aabb& domain, const std::vector<Ball>& spheres,
+                        int samples, std::uint64_t seed, std::uint64_t stream, int threads) {
+  if (samples <= 0 || domain.empty()) return 0.0;
+  double maxRadius = 0.0;
+  for (const Ball& b : spheres)
+    maxRadius = std::max(maxRadius, b.radius);
+  detail::PointGrid grid(maxRadius > 0.0 ? maxRadius : 1.0);
+  for (std::size_t k = 0; k < spheres.size(); ++k)
+    grid.insert(static_cast<std::uint32_t>(k), spheres[k].center);
+
+  const std::vector<Vec3> points = uniformPoints(domain, samples, seed, stream);
+  tbb::task_arena arena(threadCount(threads));
+  struct Counts {
+    std::size_t free = 0, covered = 0;
+  };
+  const Counts total = arena.execute([&] {
+    return tbb::parallel_reduce(
+        tbb::blocked_range<std::size_t>(0, points.size(), 256), Counts{},
+        [&](const tbb::blocked_range<std::size_t>& r, Counts c) {
+          for (std::size_t k = r.begin(); k != r.end(); ++k) {
+            const Vec3& p = points[k];
+            if (scene.inside(p)) continue;
+            ++c.free;
+            bool in = false;
+            grid.forEachNear(p, [&](std::uint32_t id) {
+              if (!in && contains(spheres[id], p)) in = true;
+            });
+            if (in) ++c.covered;
+          }
+          return c;
+        },
+        [](Counts a, const Counts& b) {
+          a.free += b.free;
+          a.covered += b.covered;
+          return a;
+        });
+  });
+  return total.free == 0 ? 1.0 : static_cast<double>(total.covered) / total.free;
+}
+
+}  // namespace vtp

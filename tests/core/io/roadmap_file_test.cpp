@@ -1,0 +1,224 @@
+// Roadmap files (SPEC 2.5): round trips and every refusal (truncated, corrupted, wrong
+// scene, newer version, not a roadmap, missing).
+
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+
+#include "vtp/io/roadmap_file.h"
+#include "vtp/roadmap/build_roadmap.h"
+#include "vtp/scene/procedural.h"
+#include "vtp/scene/ray_scene.h"
+
+namespace vtp {
+namespace {
+
+using Kind = RoadmapFileError::Kind;
+
+const Roadmap& sampleMap() {
+  static const Roadmap map = [] {
+    const TriangleMesh mesh = makeProceduralScene("rooms", 1);
+    const RayScene scene(mesh);
+    SamplerParams p;
+    p.rMin = 0.3;
+    p.coverage = 0.5;
+    Aabb d = mesh.bounds();
+    d.hi.y = 2.0;
+    p.domain = d;
+    return buildRoadmap(scene, mesh, p, 0.1, 8, 2);
+  }();
+  return map;
+}
+
+Kind decodeKind(const std::string& bytes, std::optional<std::uint64_t> hash = std::nullopt,
+                std::string* message = nullptr) {
+  try {
+    decodeRoadmap(bytes, "test.vtpmap", hash);
+  } catch (const RoadmapFileError& e) {
+    if (message) *message = e.what();
+    return e.kind();
+  }
+  ADD_FAILURE() << "accepted";
+  return Kind::Io;
+}
+
+void putU32(std::string& s, std::size_t at, std::uint32_t v) {
+  std::memcpy(s.data() + at, &v, 4);  // the test host is little-endian, like the format
+}
+
+void resealHeader(std::string& s) {
+  putU32(s, kRoadmapHeaderSize - 4, crc32(s.data(), kRoadmapHeaderSize - 4));
+}
+
+void expectEqual(const Roadmap& a, const Roadmap& b) {
+  EXPECT_EQ(a.sceneHash, b.sceneHash);
+  EXPECT_EQ(a.params.rMin, b.params.rMin);
+  EXPECT_EQ(a.params.rMax, b.params.rMax);
+  EXPECT_EQ(a.params.coverage, b.params.coverage);
+  EXPECT_EQ(a.params.seed, b.params.seed);
+  EXPECT_EQ(a.params.rejectionBudget, b.params.rejectionBudget);
+  EXPECT_EQ(a.params.domain.has_value(), b.params.domain.has_value());
+  EXPECT_EQ(a.params.domain->hi, b.params.domain->hi);
+  EXPECT_EQ(a.cameraRadius, b.cameraRadius);
+  EXPECT_EQ(a.domain.lo, b.domain.lo);
+  EXPECT_EQ(a.domain.hi, b.domain.hi);
+  EXPECT_EQ(a.coverage, b.coverage);
+  EXPECT_EQ(a.stoppingCoverage, b.stoppingCoverage);
+  EXPECT_EQ(a.visibilityRays, b.visibilityRays);
+  EXPECT_EQ(a.earlyStopRays, b.earlyStopRays);
+  ASSERT_EQ(a.spheres.size(), b.spheres.size());
+  for (std::size_t k = 0; k < a.spheres.size(); ++k) {
+    EXPECT_EQ(a.spheres[k].center, b.spheres[k].center);
+    EXPECT_EQ(a.spheres[k].radius, b.spheres[k].radius);
+    EXPECT_EQ(a.insertions[k].candidate, b.insertions[k].candidate);
+    EXPECT_EQ(a.insertions[k].rejectedBefore, b.insertions[k].rejectedBefore);
+    EXPECT_EQ(a.insertions[k].coverageEstimate, b.insertions[k].coverageEstimate);
+  }
+  EXPECT_EQ(a.counts.candidates, b.counts.candidates);
+  EXPECT_EQ(a.counts.tooSmall, b.counts.tooSmall);
+  EXPECT_EQ(a.counts.stop, b.counts.stop);
+  ASSERT_EQ(a.portals.size(), b.portals.size());
+  for (std::size_t k = 0; k < a.portals.size(); ++k) {
+    EXPECT_EQ(a.portals[k].disk.center, b.portals[k].disk.center);
+    EXPECT_EQ(a.portals[k].disk.normal, b.portals[k].disk.normal);
+    EXPECT_EQ(a.portals[k].disk.radius, b.portals[k].disk.radius);
+    EXPECT_EQ(a.portals[k].sphereA, b.portals[k].sphereA);
+    EXPECT_EQ(a.portals[k].sphereB, b.portals[k].sphereB);
+  }
+  ASSERT_EQ(a.edges.size(), b.edges.size());
+  for (std::size_t k = 0; k < a.edges.size(); ++k) {
+    EXPECT_EQ(a.edges[k].portalA, b.edges[k].portalA);
+    EXPECT_EQ(a.edges[k].portalB, b.edges[k].portalB);
+    EXPECT_EQ(a.edges[k].sphere, b.edges[k].sphere);
+    EXPECT_EQ(a.edges[k].length, b.edges[k].length);
+  }
+  EXPECT_EQ(a.component, b.component);
+  EXPECT_EQ(a.componentCount, b.componentCount);
+  EXPECT_EQ(a.visibility.size(), b.visibility.size());
+  EXPECT_TRUE(a.visibility.data() == b.visibility.data());
+}
+
+TEST(RoadmapFile, Crc32MatchesZlib) {
+  EXPECT_EQ(crc32("123456789", 9), 0xcbf43926u);
+  EXPECT_EQ(crc32("", 0), 0u);
+}
+
+TEST(RoadmapFile, RoundTripInMemoryAndOnDisk) {
+  const Roadmap& map = sampleMap();
+  ASSERT_GT(map.spheres.size(), 10u);
+  ASSERT_GT(map.visibility.size(), 0u);
+  const std::string bytes = encodeRoadmap(map);
+  EXPECT_EQ(bytes.substr(0, 8), "VTPROADM");
+  expectEqual(map, decodeRoadmap(bytes, "mem", map.sceneHash));
+  EXPECT_EQ(encodeRoadmap(decodeRoadmap(bytes, "mem")), bytes);
+
+  const auto dir = std::filesystem::temp_directory_path() / "vtp_roadmap_file_test";
+  std::filesystem::create_directories(dir);
+  const std::string path = (dir / "rooms.vtpmap").string();
+  writeRoadmap(path, map);
+  writeRoadmap(path, map);  // overwrite
+  expectEqual(map, readRoadmap(path, map.sceneHash));
+  // Atomic: no temporary left next to it.
+  int files = 0;
+  for ([[maybe_unused]] const auto& e : std::filesystem::directory_iterator(dir))
+    ++files;
+  EXPECT_EQ(files, 1);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(RoadmapFile, EmptyRoadmapRoundTrips) {
+  Roadmap map;
+  map.sceneHash = 42;
+  const std::string bytes = encodeRoadmap(map);
+  const Roadmap back = decodeRoadmap(bytes, "mem", 42);
+  EXPECT_TRUE(back.spheres.empty());
+  EXPECT_EQ(back.visibility.size(), 0u);
+}
+
+TEST(RoadmapFile, TruncatedAtEveryKindOfOffset) {
+  const std::string bytes = encodeRoadmap(sampleMap());
+  for (const std::size_t size :
+       {std::size_t{0}, std::size_t{5}, std::size_t{8}, std::size_t{15}, std::size_t{16},
+        std::size_t{40}, std::size_t{63}, std::size_t{64}, std::size_t{65}, std::size_t{100},
+        bytes.size() / 3, bytes.size() / 2, bytes.size() - 100, bytes.size() - 1}) {
+    std::string message;
+    EXPECT_EQ(decodeKind(bytes.substr(0, size), std::nullopt, &message), Kind::Truncated)
+        << "size " << size << ": " << message;
+    EXPECT_NE(message.find("truncated"), std::string::npos) << message;
+  }
+}
+
+TEST(RoadmapFile, FlippedBytesAreCorrupted) {
+  const std::string bytes = encodeRoadmap(sampleMap());
+  // Payload bytes (sections, sphere data, the table's last byte) and header bytes.
+  for (const std::size_t at : {std::size_t{64}, std::size_t{70}, std::size_t{200}, bytes.size() / 2,
+                               bytes.size() - 1, std::size_t{16}, std::size_t{24}, std::size_t{33},
+                               std::size_t{36}, std::size_t{45}, std::size_t{60}}) {
+    std::string bad = bytes;
+    bad[at] = static_cast<char>(bad[at] ^ 0x10);
+    std::string message;
+    const Kind kind = decodeKind(bad, std::nullopt, &message);
+    // A flipped payload-size byte can make the file look short: that is a truncation.
+    if (at >= 24 && at < 32) {
+      EXPECT_TRUE(kind == Kind::Corrupted || kind == Kind::Truncated) << at << ": " << message;
+    } else {
+      EXPECT_EQ(kind, Kind::Corrupted) << "byte " << at << ": " << message;
+      EXPECT_NE(message.find("checksum"), std::string::npos) << message;
+    }
+  }
+  std::string longer = bytes + "x";
+  EXPECT_EQ(decodeKind(longer), Kind::Corrupted);
+}
+
+TEST(RoadmapFile, WrongSceneNewerVersionAndNotARoadmap) {
+  const Roadmap& map = sampleMap();
+  const std::string bytes = encodeRoadmap(map);
+  std::string message;
+  EXPECT_EQ(decodeKind(bytes, map.sceneHash + 1, &message), Kind::WrongScene);
+  EXPECT_NE(message.find("another scene"), std::string::npos) << message;
+
+  std::string newer = bytes;
+  putU32(newer, 8, kRoadmapFileVersion + 1);
+  resealHeader(newer);
+  EXPECT_EQ(decodeKind(newer, map.sceneHash, &message), Kind::NewerVersion);
+  EXPECT_NE(message.find("version 2 is newer"), std::string::npos) << message;
+  // A newer version may have a longer header; still recognised as newer.
+  std::string longerHeader =
+      bytes.substr(0, 60) + std::string(64, '\0') + "crc!" + bytes.substr(kRoadmapHeaderSize);
+  putU32(longerHeader, 8, kRoadmapFileVersion + 1);
+  putU32(longerHeader, 12, 128);
+  putU32(longerHeader, 124, crc32(longerHeader.data(), 124));
+  EXPECT_EQ(decodeKind(longerHeader), Kind::NewerVersion);
+  // The version field flipped without a valid header checksum is corruption.
+  std::string flipped = bytes;
+  putU32(flipped, 8, kRoadmapFileVersion + 1);
+  EXPECT_EQ(decodeKind(flipped), Kind::Corrupted);
+
+  std::string other = bytes;
+  other[0] = 'X';
+  EXPECT_EQ(decodeKind(other, std::nullopt, &message), Kind::NotRoadmap);
+  EXPECT_EQ(decodeKind("PK\x03\x04 a zip file"), Kind::NotRoadmap);
+  EXPECT_EQ(decodeKind("VTP"), Kind::Truncated);
+  EXPECT_EQ(decodeKind("xy"), Kind::NotRoadmap);
+}
+
+TEST(RoadmapFile, MissingFileAndUnwritablePath) {
+  try {
+    readRoadmap("/nonexistent/dir/map.vtpmap");
+    FAIL();
+  } catch (const RoadmapFileError& e) {
+    EXPECT_EQ(e.kind(), Kind::Io);
+    EXPECT_NE(std::string(e.what()).find("no such file"), std::string::npos);
+  }
+  try {
+    writeRoadmap("/nonexistent/dir/map.vtpmap", sampleMap());
+    FAIL();
+  } catch (const RoadmapFileError& e) {
+    EXPECT_EQ(e.kind(), Kind::Io);
+  }
+}
+
+}  // namespace
+}  // namespace vtp

@@ -1,0 +1,192 @@
+// Scenario files: parsing, errors naming the field, round trips, and the shipped scenarios
+// (datasets/scenarios) placing focus, start and goal in free space.
+#include "vtp/io/scenario.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "vtp/scene/ray_scene.h"
+
+namespace vtp {
+namespace {
+
+namespace fs = std::filesystem;
+
+const char* kMinimal = R"({
+  "scene": {"generator": "maze", "seed": 4},
+  "camera_radius": 0.3,
+  "focus": [1, 2, 3], "start": [4, 5, 6], "goal": [7, 8, 9]
+})";
+
+TEST(Scenario, MinimalWithDefaults) {
+  const Scenario s = parseScenario(kMinimal);
+  EXPECT_EQ(s.scene.generator, "maze");
+  EXPECT_EQ(s.scene.seed, 4u);
+  ASSERT_TRUE(s.roadmap.build.has_value());
+  EXPECT_EQ(s.roadmap.build->visibilityRays, 32);
+  EXPECT_EQ(s.cameraRadius, 0.3);
+  EXPECT_EQ(s.goal, Vec3(7, 8, 9));
+  EXPECT_EQ(s.alpha, 1.0);
+  EXPECT_EQ(s.strategy, Strategy::Hull);
+  EXPECT_TRUE(s.obstacles.empty());
+  EXPECT_FALSE(s.view.has_value());
+  EXPECT_FALSE(s.domain.has_value());
+}
+
+TEST(Scenario, FileSceneResolvesAgainstTheScenarioFolder) {
+  const Scenario s = parseScenario(R"({
+    "scene": {"file": "../scenes/office.dae", "scale": 0.5, "up": "z"},
+    "roadmap": {"file": "office.vtpmap"},
+    "camera_radius": 0.2, "focus": [0,0,0], "start": [0,0,0], "goal": [0,0,0]})",
+                                   "/data/scenarios");
+  EXPECT_EQ(s.scene.file, "../scenes/office.dae");
+  EXPECT_EQ(s.scene.resolvedFile, "/data/scenes/office.dae");
+  EXPECT_EQ(s.scene.load.scale, 0.5);
+  EXPECT_EQ(s.scene.load.up, UpAxis::Z);
+  EXPECT_EQ(s.roadmap.resolvedFile, "/data/scenarios/office.vtpmap");
+  EXPECT_FALSE(s.roadmap.build.has_value());
+  const Scenario abs = parseScenario(R"({"scene": {"file": "/x/y.obj"}, "camera_radius": 0.2,
+    "focus": [0,0,0], "start": [0,0,0], "goal": [0,0,0]})",
+                                     "/data");
+  EXPECT_EQ(abs.scene.resolvedFile, "/x/y.obj");
+}
+
+TEST(Scenario, KeyframesAndVelocity) {
+  const Scenario s = parseScenario(R"({"scene": {"generator": "city"}, "camera_radius": 0.2,
+    "focus": [0,0,0], "start": [0,0,0], "goal": [0,0,0],
+    "obstacles": [{"center": [1,0,0], "radius": 0.5, "velocity": [1,0,0]},
+                  {"center": [0,0,0], "radius": 1,
+                   "keyframes": [{"t": 0, "center": [0,0,0]}, {"t": 2, "center": [2,0,4]}]}]})");
+  ASSERT_EQ(s.obstacles.size(), 2u);
+  EXPECT_EQ(s.obstacles[0].centerAt(2.0), Vec3(3, 0, 0));
+  EXPECT_EQ(s.obstacles[1].centerAt(1.0), Vec3(1, 0, 2));
+  EXPECT_EQ(s.obstacles[1].centerAt(-1.0), Vec3(0, 0, 0));
+  EXPECT_EQ(s.obstacles[1].centerAt(9.0), Vec3(2, 0, 4));
+}
+
+void expectError(const std::string& text, const std::string& field) {
+  try {
+    parseScenario(text, "", "t.json");
+    ADD_FAILURE() << "no InputError for field " << field;
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("\"" + field + "\""), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("t.json"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Scenario, ErrorsNameTheField) {
+  const std::string q =
+      R"("camera_radius": 0.2, "focus": [0,0,0], "start": [0,0,0], "goal": [0,0,0])";
+  expectError(
+      R"({"scene": {"generator": "maze"}, "focus": [0,0,0], "start": [0,0,0], "goal": [0,0,0]})",
+      "camera_radius");
+  expectError(R"({"scene": {"generator": "castle"}, )" + q + "}", "scene.generator");
+  expectError(R"({"scene": {"generator": "maze", "file": "a.obj"}, )" + q + "}", "scene");
+  expectError(R"({"scene": {"generator": "maze", "seed": -1}, )" + q + "}", "scene.seed");
+  expectError(R"({"scene": {"file": "a.obj", "up": "w"}, )" + q + "}", "scene.up");
+  expectError(R"({"scene": {"file": "a.obj", "scale": 0}, )" + q + "}", "scene.scale");
+  expectError(
+      R"({"scene": {"generator": "maze"}, "camera_radius": 0.2, "focus": [0,0], "start": [0,0,0], "goal": [0,0,0]})",
+      "focus");
+  expectError(R"({"scene": {"generator": "maze"}, "strategy": "magic", )" + q + "}", "strategy");
+  expectError(R"({"scene": {"generator": "maze"}, "alpha": -1, )" + q + "}", "alpha");
+  expectError(R"({"scene": {"generator": "maze"}, "obstacles": [{"center": [0,0,0], "radius": 1},
+    {"center": [0,0,0], "radius": -1}], )" +
+                  q + "}",
+              "obstacles[1].radius");
+  expectError(R"({"scene": {"generator": "maze"}, "obstacles": [{"center": [0,0,0], "radius": 1,
+    "keyframes": [{"t": 1, "center": [0,0,0]}, {"t": 1, "center": [1,0,0]}]}], )" +
+                  q + "}",
+              "obstacles[0].keyframes[1].t");
+  expectError(
+      R"({"scene": {"generator": "maze"}, "roadmap": {"build": {"r_min": 1, "r_max": 0.5}}, )" + q +
+          "}",
+      "roadmap.build.r_max");
+  expectError(
+      R"({"scene": {"generator": "maze"}, "roadmap": {"build": {"coverage": 1.5}}, )" + q + "}",
+      "roadmap.build.coverage");
+  expectError(R"({"scene": {"generator": "maze"}, "camra_radius": 1, )" + q + "}", "camra_radius");
+  expectError(
+      R"({"scene": {"generator": "maze"}, "domain": {"lo": [0,0,0], "hi": [1,-1,1]}, )" + q + "}",
+      "domain");
+  expectError(
+      R"({"scene": {"generator": "maze"}, "view": {"position": [0,0,0], "focal_point": [1,0,0], "up": [0,0,0]}, )" +
+          q + "}",
+      "view.up");
+  EXPECT_THROW(parseScenario("{ not json"), InputError);
+  EXPECT_THROW(readScenario("/nonexistent/x.json"), InputError);
+}
+
+TEST(Scenario, WriteReadRoundTripRebasesPaths) {
+  const fs::path dir = fs::temp_directory_path() / "vtp_scenario_roundtrip";
+  fs::remove_all(dir);
+  fs::create_directories(dir / "a" / "b");
+  {
+    std::ofstream(dir / "a" / "s.json") << R"({
+      "scene": {"file": "mesh.obj", "up": "z"}, "roadmap": {"file": "m.vtpmap"},
+      "domain": {"lo": [0,0,0], "hi": [1,2,3]},
+      "camera_radius": 0.25, "focus": [1,2,3], "start": [0.5,0.5,0.5], "goal": [0.1,0.2,0.3],
+      "alpha": 3, "strategy": "thesis",
+      "obstacles": [{"center": [1,1,1], "radius": 0.4, "velocity": [0,0,1]},
+                    {"center": [0,0,0], "radius": 1, "keyframes": [{"t": 0, "center": [0,0,0]}, {"t": 1, "center": [1,1,1]}]}],
+      "view": {"position": [9,9,9], "focal_point": [0,0,0], "up": [0,1,0]}})";
+  }
+  const Scenario s = readScenario((dir / "a" / "s.json").string());
+  writeScenario((dir / "a" / "b" / "t.json").string(), s);
+  const Scenario t = readScenario((dir / "a" / "b" / "t.json").string());
+  EXPECT_EQ(t.scene.file, "../mesh.obj");
+  EXPECT_EQ(fs::path(t.scene.resolvedFile).lexically_normal(),
+            fs::path(s.scene.resolvedFile).lexically_normal());
+  EXPECT_EQ(t.roadmap.file, "../m.vtpmap");
+  EXPECT_EQ(t.scene.load.up, UpAxis::Z);
+  EXPECT_EQ(t.domain->hi, Vec3(1, 2, 3));
+  EXPECT_EQ(t.cameraRadius, 0.25);
+  EXPECT_EQ(t.focus, s.focus);
+  EXPECT_EQ(t.start, s.start);
+  EXPECT_EQ(t.goal, s.goal);
+  EXPECT_EQ(t.alpha, 3.0);
+  EXPECT_EQ(t.strategy, Strategy::Thesis);
+  ASSERT_EQ(t.obstacles.size(), 2u);
+  EXPECT_EQ(t.obstacles[0].velocity, Vec3(0, 0, 1));
+  EXPECT_EQ(t.obstacles[1].keyframes.size(), 2u);
+  EXPECT_EQ(t.view->position, Vec3(9, 9, 9));
+  EXPECT_EQ(toJson(parseScenario(toJson(t))), toJson(t)) << "text round trip is stable";
+  fs::remove_all(dir);
+}
+
+// The shipped scenarios: they parse, and focus, start and goal lie in free space with
+// clearance at least the camera radius, inside the sampling domain.
+TEST(Scenario, ShippedScenariosAreInFreeSpace) {
+  const fs::path dir = fs::path(VTP_DATASETS_DIR) / "scenarios";
+  for (const char* name : {"city", "maze", "rooms", "pillars"}) {
+    SCOPED_TRACE(name);
+    const Scenario s = readScenario((dir / (std::string(name) + ".json")).string());
+    EXPECT_EQ(s.scene.generator, name);
+    ASSERT_TRUE(s.roadmap.build.has_value());
+    EXPECT_GE(s.obstacles.size(), 2u);
+    EXPECT_LE(s.obstacles.size(), 4u);
+    ASSERT_TRUE(s.view.has_value());
+    LoadReport report;
+    const TriangleMesh mesh = loadScenarioScene(s, &report);
+    EXPECT_EQ(report.triangles, mesh.triangles.size());
+    const RayScene scene(mesh);
+    const Aabb domain = s.domain.value_or(mesh.bounds());
+    for (const auto& [label, p] :
+         {std::pair{"focus", s.focus}, std::pair{"start", s.start}, std::pair{"goal", s.goal}}) {
+      EXPECT_TRUE(domain.contains(p)) << label;
+      EXPECT_FALSE(scene.inside(p)) << label;
+      const double clearance = scene.distanceToGeometry(p, 100.0);
+      EXPECT_GE(clearance, s.cameraRadius) << label << " clearance " << clearance;
+      std::printf("[ scenario ] %-8s %-5s clearance %.2f m (camera radius %.2f)\n", name, label,
+                  clearance, s.cameraRadius);
+    }
+    for (std::size_t i = 0; i < s.obstacles.size(); ++i) {
+      EXPECT_TRUE(domain.contains(s.obstacles[i].centerAt(0.0))) << "obstacle " << i;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace vtp

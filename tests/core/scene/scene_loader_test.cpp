@@ -1,0 +1,357 @@
+// Loading scenes with assimp: real datasets, every common format, user transforms, errors.
+#include "vtp/scene/scene_loader.h"
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <optional>
+#include <sstream>
+#include <string>
+
+namespace vtp {
+namespace {
+
+namespace fs = std::filesystem;
+
+// A box (0,0,0)-(1,2,3): 8 corners, 12 outward triangles (right-hand rule).
+const Vec3 kCorners[8] = {{0, 0, 0}, {1, 0, 0}, {1, 2, 0}, {0, 2, 0},
+                          {0, 0, 3}, {1, 0, 3}, {1, 2, 3}, {0, 2, 3}};
+const int kFaces[12][3] = {{0, 2, 1}, {0, 3, 2}, {4, 5, 6}, {4, 6, 7}, {0, 1, 5}, {0, 5, 4},
+                           {3, 7, 6}, {3, 6, 2}, {0, 4, 7}, {0, 7, 3}, {1, 2, 6}, {1, 6, 5}};
+
+class TempDir {
+ public:
+  TempDir() {
+    path_ = fs::temp_directory_path() /
+            ("vtp_scene_test_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
+             "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(path_);
+    fs::create_directories(path_);
+  }
+  ~TempDir() {
+    std::error_code ec;
+    fs::remove_all(path_, ec);
+  }
+  std::string file(const std::string& name, const std::string& text) const {
+    const fs::path p = path_ / name;
+    std::ofstream(p, std::ios::binary) << text;
+    return p.string();
+  }
+  std::string path(const std::string& name) const { return (path_ / name).string(); }
+
+ private:
+  fs::path path_;
+};
+
+std::string cubeObj() {
+  std::ostringstream s;
+  s << "# box\n";
+  for (const Vec3& v : kCorners)
+    s << "v " << v.x << " " << v.y << " " << v.z << "\n";
+  for (const auto& f : kFaces)
+    s << "f " << f[0] + 1 << " " << f[1] + 1 << " " << f[2] + 1 << "\n";
+  return s.str();
+}
+
+std::string cubePly() {
+  std::ostringstream s;
+  s << "ply\nformat ascii 1.0\nelement vertex 8\nproperty float x\nproperty float y\n"
+       "property float z\nelement face 12\nproperty list uchar int vertex_indices\nend_header\n";
+  for (const Vec3& v : kCorners)
+    s << v.x << " " << v.y << " " << v.z << "\n";
+  for (const auto& f : kFaces)
+    s << "3 " << f[0] << " " << f[1] << " " << f[2] << "\n";
+  return s.str();
+}
+
+std::string cubeOff() {
+  std::ostringstream s;
+  s << "OFF\n8 12 0\n";
+  for (const Vec3& v : kCorners)
+    s << v.x << " " << v.y << " " << v.z << "\n";
+  for (const auto& f : kFaces)
+    s << "3 " << f[0] << " " << f[1] << " " << f[2] << "\n";
+  return s.str();
+}
+
+std::string cubeStl() {
+  std::ostringstream s;
+  s << "solid box\n";
+  for (const auto& f : kFaces) {
+    const Vec3 n =
+        normalized(cross(kCorners[f[1]] - kCorners[f[0]], kCorners[f[2]] - kCorners[f[0]]));
+    s << " facet normal " << n.x << " " << n.y << " " << n.z << "\n  outer loop\n";
+    for (int k = 0; k < 3; ++k) {
+      const Vec3& v = kCorners[f[k]];
+      s << "   vertex " << v.x << " " << v.y << " " << v.z << "\n";
+    }
+    s << "  endloop\n endfacet\n";
+  }
+  s << "endsolid box\n";
+  return s.str();
+}
+
+std::string base64(const std::string& bytes) {
+  static const char* t = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  std::size_t i = 0;
+  for (; i + 2 < bytes.size(); i += 3) {
+    const unsigned v = (static_cast<unsigned char>(bytes[i]) << 16) |
+                       (static_cast<unsigned char>(bytes[i + 1]) << 8) |
+                       static_cast<unsigned char>(bytes[i + 2]);
+    out += {t[(v >> 18) & 63], t[(v >> 12) & 63], t[(v >> 6) & 63], t[v & 63]};
+  }
+  if (i + 1 == bytes.size()) {
+    const unsigned v = static_cast<unsigned char>(bytes[i]) << 16;
+    out += {t[(v >> 18) & 63], t[(v >> 12) & 63], '=', '='};
+  } else if (i + 2 == bytes.size()) {
+    const unsigned v = (static_cast<unsigned char>(bytes[i]) << 16) |
+                       (static_cast<unsigned char>(bytes[i + 1]) << 8);
+    out += {t[(v >> 18) & 63], t[(v >> 12) & 63], t[(v >> 6) & 63], '='};
+  }
+  return out;
+}
+
+// glTF 2.0 with the buffer as a data URI: 8 float3 positions then 36 uint16 indices.
+std::string cubeGltf() {
+  std::string bin;
+  for (const Vec3& v : kCorners) {
+    const float f[3] = {static_cast<float>(v.x), static_cast<float>(v.y), static_cast<float>(v.z)};
+    bin.append(reinterpret_cast<const char*>(f), sizeof f);
+  }
+  for (const auto& f : kFaces) {
+    for (int k = 0; k < 3; ++k) {
+      const auto i = static_cast<std::uint16_t>(f[k]);
+      bin.append(reinterpret_cast<const char*>(&i), 2);
+    }
+  }
+  std::ostringstream s;
+  s << R"({"asset":{"version":"2.0"},"scene":0,"scenes":[{"nodes":[0]}],"nodes":[{"mesh":0}],)"
+    << R"("meshes":[{"primitives":[{"attributes":{"POSITION":0},"indices":1,"mode":4}]}],)"
+    << R"("buffers":[{"byteLength":)" << bin.size()
+    << R"(,"uri":"data:application/octet-stream;base64,)" << base64(bin) << R"("}],)"
+    << R"("bufferViews":[{"buffer":0,"byteOffset":0,"byteLength":96},)"
+    << R"({"buffer":0,"byteOffset":96,"byteLength":72}],)"
+    << R"("accessors":[{"bufferView":0,"componentType":5126,"count":8,"type":"VEC3",)"
+    << R"("min":[0,0,0],"max":[1,2,3]},)"
+    << R"({"bufferView":1,"componentType":5123,"count":36,"type":"SCALAR"}]})";
+  return s.str();
+}
+
+// COLLADA with a unit and an up axis, and the box instanced by two nodes.
+std::string cubeDae(const std::string& up, double meter) {
+  std::ostringstream pos, idx;
+  for (const Vec3& v : kCorners)
+    pos << v.x << " " << v.y << " " << v.z << " ";
+  for (const auto& f : kFaces)
+    idx << f[0] << " " << f[1] << " " << f[2] << " ";
+  std::ostringstream s;
+  s << R"(<?xml version="1.0" encoding="utf-8"?>
+<COLLADA xmlns="http://www.collada.org/2005/11/COLLADASchema" version="1.4.1">
+  <asset><unit name="u" meter=")"
+    << meter << R"("/><up_axis>)" << up << R"(</up_axis></asset>
+  <library_geometries><geometry id="box"><mesh>
+    <source id="box-pos"><float_array id="box-pos-a" count="24">)"
+    << pos.str() << R"(</float_array>
+      <technique_common><accessor source="#box-pos-a" count="8" stride="3">
+        <param name="X" type="float"/><param name="Y" type="float"/><param name="Z" type="float"/>
+      </accessor></technique_common></source>
+    <vertices id="box-v"><input semantic="POSITION" source="#box-pos"/></vertices>
+    <triangles count="12"><input semantic="VERTEX" source="#box-v" offset="0"/><p>)"
+    << idx.str() << R"(</p></triangles>
+  </mesh></geometry></library_geometries>
+  <library_visual_scenes><visual_scene id="s">
+    <node id="a"><instance_geometry url="#box"/></node>
+    <node id="b"><translate>10 0 0</translate><instance_geometry url="#box"/></node>
+  </visual_scene></library_visual_scenes>
+  <scene><instance_visual_scene url="#s"/></scene>
+</COLLADA>
+)";
+  return s.str();
+}
+
+void expectBox(const Aabb& b, const Vec3& lo, const Vec3& hi, double tol = 1e-6) {
+  EXPECT_NEAR(b.lo.x, lo.x, tol);
+  EXPECT_NEAR(b.lo.y, lo.y, tol);
+  EXPECT_NEAR(b.lo.z, lo.z, tol);
+  EXPECT_NEAR(b.hi.x, hi.x, tol);
+  EXPECT_NEAR(b.hi.y, hi.y, tol);
+  EXPECT_NEAR(b.hi.z, hi.z, tol);
+}
+
+// Signed volume (divergence theorem): positive for a closed outward-oriented mesh.
+double signedVolume(const TriangleMesh& m) {
+  double v = 0.0;
+  for (const auto& t : m.triangles)
+    v += dot(m.vertices[t[0]], cross(m.vertices[t[1]], m.vertices[t[2]])) / 6.0;
+  return v;
+}
+
+TEST(SceneLoader, EveryFormatLoadsTheSameBox) {
+  const TempDir dir;
+  const std::map<std::string, std::string> files = {{"box.obj", cubeObj()},
+                                                    {"box.ply", cubePly()},
+                                                    {"box.off", cubeOff()},
+                                                    {"box.stl", cubeStl()},
+                                                    {"box.gltf", cubeGltf()}};
+  for (const auto& [name, text] : files) {
+    SCOPED_TRACE(name);
+    LoadReport report;
+    const TriangleMesh m = loadScene(dir.file(name, text), {}, &report);
+    EXPECT_EQ(m.triangles.size(), 12u);
+    EXPECT_EQ(report.triangles, 12u);
+    EXPECT_EQ(report.degenerateDropped, 0u);
+    expectBox(report.bounds, {0, 0, 0}, {1, 2, 3});
+    expectBox(m.bounds(), {0, 0, 0}, {1, 2, 3});
+    EXPECT_NEAR(signedVolume(m), 6.0, 1e-9) << "winding must survive the import";
+  }
+}
+
+TEST(SceneLoader, ColladaUnitUpAxisAndInstancing) {
+  const TempDir dir;
+  // Y-up, metres: the box and its instance 10 m along x.
+  {
+    const TriangleMesh m = loadScene(dir.file("y.dae", cubeDae("Y_UP", 1.0)));
+    EXPECT_EQ(m.triangles.size(), 24u) << "both node instances";
+    expectBox(m.bounds(), {0, 0, 0}, {11, 2, 3});
+    EXPECT_NEAR(signedVolume(m), 12.0, 1e-9);
+  }
+  // Z-up, centimetres: assimp applies both (file z becomes +y, file y becomes -z).
+  {
+    const TriangleMesh m = loadScene(dir.file("z.dae", cubeDae("Z_UP", 0.01)));
+    EXPECT_EQ(m.triangles.size(), 24u);
+    expectBox(m.bounds(), {0, 0, -0.02}, {0.11, 0.03, 0});
+    EXPECT_NEAR(signedVolume(m), 12.0e-6, 1e-9 * 12.0e-6 + 1e-11);  // float vertices
+  }
+}
+
+TEST(SceneLoader, UserScaleAndUpAxis) {
+  const TempDir dir;
+  const std::string obj = dir.file("box.obj", cubeObj());
+  LoadOptions o;
+  o.scale = 2.0;
+  expectBox(loadScene(obj, o).bounds(), {0, 0, 0}, {2, 4, 6});
+  o.scale = 1.0;
+  o.up = UpAxis::Z;  // file z becomes +y, file y becomes -z
+  TriangleMesh m = loadScene(obj, o);
+  expectBox(m.bounds(), {0, 0, -2}, {1, 3, 0});
+  EXPECT_NEAR(signedVolume(m), 6.0, 1e-9) << "a rotation keeps the orientation";
+  o.up = UpAxis::X;  // file x becomes +y, file y becomes -x
+  m = loadScene(obj, o);
+  expectBox(m.bounds(), {-2, 0, 0}, {0, 1, 3});
+  EXPECT_NEAR(signedVolume(m), 6.0, 1e-9);
+  o.up = UpAxis::Y;
+  expectBox(loadScene(obj, o).bounds(), {0, 0, 0}, {1, 2, 3});
+  o.scale = 0.0;
+  EXPECT_THROW(loadScene(obj, o), SceneError);
+}
+
+TEST(SceneLoader, DegenerateTrianglesAreDroppedAndCounted) {
+  const TempDir dir;
+  std::string obj = cubeObj();
+  obj += "v 5 5 5\nv 6 6 6\nv 7 7 7\nf 9 10 11\n";  // collinear: zero area
+  obj += "f 1 1 2\n";                               // repeated corner
+  LoadReport report;
+  const TriangleMesh m = loadScene(dir.file("degenerate.obj", obj), {}, &report);
+  EXPECT_EQ(m.triangles.size(), 12u);
+  EXPECT_GE(report.degenerateDropped, 1u);
+  expectBox(m.bounds(), {0, 0, 0}, {1, 2, 3});  // vertices of dropped triangles do not count
+}
+
+void expectSceneError(const std::string& path, const std::string& needle) {
+  try {
+    loadScene(path);
+    ADD_FAILURE() << "no SceneError for " << path;
+  } catch (const SceneError& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find(path), std::string::npos) << msg;
+    EXPECT_NE(msg.find(needle), std::string::npos) << msg;
+  }
+}
+
+TEST(SceneLoader, ClearErrors) {
+  const TempDir dir;
+  expectSceneError(dir.path("missing.obj"), "not found");
+  expectSceneError(dir.file("empty.obj", ""), "empty");
+  expectSceneError(dir.file("comments.obj", "# nothing here\n"), "");
+  expectSceneError(dir.file("broken.dae", "<COLLADA><library_geometries><geom"), "cannot read");
+  // A PLY header without end_header made assimp 5.2 loop forever.
+  expectSceneError(dir.file("garbage.ply", "ply\nformat ascii 1.0\nelement vertex 3\nbogus\n"),
+                   "end_header");
+  expectSceneError(dir.file("truncated.ply", "ply\nformat ascii 1.0\n"), "end_header");
+  expectSceneError(dir.file("short.ply",
+                            "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n"
+                            "property float y\nproperty float z\nelement face 1\n"
+                            "property list uchar int vertex_indices\nend_header\n0 0 0\n1 0\n"),
+                   "no triangles");
+  expectSceneError(dir.file("truncated.off", "OFF\n8 12 0\n0 0 0\n1 0"), "cannot read");
+  expectSceneError(dir.file("index.obj", "v 0 0 0\nv 1 0 0\nf 1 2 3\n"), "cannot read");
+  expectSceneError(dir.file("truncated.gltf", R"({"asset":{"version":"2.0"},"meshes":[)"), "");
+  expectSceneError(dir.file("unknown.xyz123", "hello"), "");
+  expectSceneError(dir.path(""), "");  // the folder itself
+  // Only lines and points: no triangles.
+  expectSceneError(dir.file("lines.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nl 1 2\nl 2 3\n"),
+                   "no triangles");
+}
+
+// --- the shared real scenes (../shared/datasets/scenes, datasets/README.md there) ---------
+struct RealScene {
+  const char* file;
+  std::size_t triangles;  // triangle faces in the file, after instancing
+  Vec3 extent;            // after assimp's unit and up axis (and `up`)
+  std::optional<UpAxis> up;
+};
+
+// The README counts faces: willowgarage_office's 13,861 include 22 line segments, so
+// 13,839 triangles. cafe: 12,308 faces in 77 meshes become 23,834 after instancing.
+// hospital_floor1_walls declares Y_UP but its height is along Z: it needs "up": "z".
+const RealScene kRealScenes[] = {
+    {"willowgarage_office.dae", 13839, {58.6, 2.84, 48.6}, {}},
+    {"cafe.dae", 23834, {10.2, 2.9, 24.4}, {}},
+    {"parking_garage.dae", 6413, {60.5, 45.9, 41.5}, {}},
+    {"truss_bridge.dae", 3404, {8.5, 4.9, 15.6}, {}},
+    {"hospital_floor1_walls.dae", 5081, {25.1, 6.0, 56.1}, UpAxis::Z},
+    {"small_house_walls.dae", 241, {19, 3, 11.4}, {}},
+};
+
+TEST(SceneLoader, SharedRealScenes) {
+  const fs::path root = VTP_SHARED_SCENES_DIR;
+  if (!fs::exists(root)) GTEST_SKIP() << root << " is absent";
+  for (const RealScene& s : kRealScenes) {
+    SCOPED_TRACE(s.file);
+    const fs::path p = root / s.file;
+    if (!fs::exists(p)) {
+      ADD_FAILURE() << p << " missing";
+      continue;
+    }
+    LoadReport report;
+    const auto t0 = std::chrono::steady_clock::now();
+    LoadOptions options;
+    options.up = s.up;
+    const TriangleMesh m = loadScene(p.string(), options, &report);
+    const double ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    const Vec3 e = report.bounds.size();
+    std::printf(
+        "[ scene    ] %-26s %6zu triangles (%zu degenerate dropped) in %3zu meshes, "
+        "extent %.2f x %.2f x %.2f, y %.2f..%.2f, %.0f ms\n",
+        s.file, report.triangles, report.degenerateDropped, report.meshes, e.x, e.y, e.z,
+        report.bounds.lo.y, report.bounds.hi.y, ms);
+    EXPECT_EQ(report.triangles + report.degenerateDropped, s.triangles);
+    EXPECT_EQ(m.triangles.size(), report.triangles);
+    EXPECT_NEAR(e.x, s.extent.x, 0.1);
+    EXPECT_NEAR(e.y, s.extent.y, 0.1);
+    EXPECT_NEAR(e.z, s.extent.z, 0.1);
+  }
+  // The README's orientation fact: the office's height is Y, from 0 to 2.84.
+  const TriangleMesh office = loadScene((root / "willowgarage_office.dae").string());
+  EXPECT_NEAR(office.bounds().lo.y, 0.0, 0.01);
+  EXPECT_NEAR(office.bounds().hi.y, 2.84, 0.01);
+}
+
+}  // namespace
+}  // namespace vtp
