@@ -35,7 +35,10 @@ if(VTP_BUILD_GUI)
     studio/case_panel.cpp
     studio/disagreement.cpp
     studio/main_window.cpp
+    studio/roadmap_builder.cpp
+    studio/roadmap_panel.cpp
     studio/scene_document.cpp
+    studio/stage_bar.cpp
     studio/studio_options.cpp
     studio/verdict_panel.cpp
   )

@@ -107,9 +107,9 @@ void addBuild(CLI::App& app, vtp::cli::BuildOptions& o) {
   cmd->add_option("--out", o.outPath, "Roadmap file to write (atomically)")
       ->type_name("MAP")
       ->required();
-  cmd->add_option("--r-min", o.rMin, "Smallest sphere radius in m (default 0.05)")->type_name("R");
+  cmd->add_option("--r-min", o.rMin, "Smallest sphere radius in m (default 0.25)")->type_name("R");
   cmd->add_option("--r-max", o.rMax, "Largest sphere radius in m (default 2)")->type_name("R");
-  cmd->add_option("--coverage", o.coverage, "Target fraction of free volume covered (default 0.95)")
+  cmd->add_option("--coverage", o.coverage, "Target fraction of free volume covered (default 0.9)")
       ->type_name("C");
   cmd->add_option("--seed", o.seed, "Seed of the sampler and the visibility rays (default 1)")
       ->type_name("S");

@@ -33,10 +33,15 @@ int main(int argc, char** argv) {
   QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
   QApplication app(argc, argv);
   QApplication::setApplicationName("VTP Studio");
+  QApplication::setOrganizationName("vtp");  // QSettings: recent files
   MainWindow window;
-  if (!options.scenario.empty())
+  if (isRoadmapStage(options.stage)) {
+    if (!options.scenario.empty()) window.openAnyFile(QString::fromStdString(options.scenario));
+    window.setStage(QString::fromStdString(options.stage));
+  } else if (!options.scenario.empty()) {
     window.openCaseFile(QString::fromStdString(options.scenario),
                         QString::fromStdString(options.caseId));
+  }
   window.setStep(options.step);
   window.show();
   return QApplication::exec();

@@ -3,7 +3,19 @@
 #include <QVTKOpenGLNativeWidget.h>
 #include <QAction>
 #include <QApplication>
+#include <QCheckBox>
 #include <QComboBox>
+#include <QDragEnterEvent>
+#include <QDropEvent>
+#include <QFile>
+#include <QFontDatabase>
+#include <QMimeData>
+#include <QPlainTextEdit>
+#include <QProgressDialog>
+#include <QSettings>
+#include <QToolBar>
+#include <QUrl>
+#include <QVBoxLayout>
 #include <QDialog>
 #include <QDialogButtonBox>
 #include <QDir>
@@ -18,6 +30,7 @@
 #include <QStatusBar>
 #include <QUndoStack>
 
+#include <vtkCallbackCommand.h>
 #include <vtkCommand.h>
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkHandleWidget.h>
@@ -33,6 +46,11 @@
 
 #include "case_panel.h"
 #include "disagreement.h"
+#include "roadmap_builder.h"
+#include "roadmap_panel.h"
+#include "stage_bar.h"
+#include "vtp/io/roadmap_file.h"
+#include "vtp/scene/procedural.h"
 #include "studio_options.h"
 #include "verdict_panel.h"
 #include "vtp/io/predicate_json.h"
@@ -145,6 +163,27 @@ const char* roleName(HandleRole r) {
 
 }  // namespace
 
+// A click (press and release within a few pixels) in the view picks in roadmap stages.
+struct PickObserver {
+  vtkNew<vtkCallbackCommand> command;
+  MainWindow* window = nullptr;
+  int pressX = 0;
+  int pressY = 0;
+  static void onEvent(vtkObject* caller, unsigned long event, void* self, void*) {
+    auto* o = static_cast<PickObserver*>(self);
+    auto* rwi = vtkRenderWindowInteractor::SafeDownCast(caller);
+    if (!rwi || !o->window) return;
+    const int* p = rwi->GetEventPosition();
+    if (event == vtkCommand::LeftButtonPressEvent) {
+      o->pressX = p[0];
+      o->pressY = p[1];
+    } else if (event == vtkCommand::LeftButtonReleaseEvent && o->window->stage() != "predicate" &&
+               std::abs(p[0] - o->pressX) + std::abs(p[1] - o->pressY) <= 3) {
+      o->window->pickAt(p[0], p[1]);
+    }
+  }
+};
+
 struct ViewHandles {
   struct Handle {
     HandleRole role;
@@ -159,6 +198,12 @@ QString examplesFolder() {
   const QByteArray env = qgetenv("VTP_DATASETS");
   if (!env.isEmpty()) return QDir(QString::fromLocal8Bit(env)).filePath("predicate");
   return QDir(QStringLiteral(VTP_DATASETS_DIR)).filePath("predicate");
+}
+
+QString scenariosFolder() {
+  const QByteArray env = qgetenv("VTP_DATASETS");
+  if (!env.isEmpty()) return QDir(QString::fromLocal8Bit(env)).filePath("scenarios");
+  return QDir(QStringLiteral(VTP_DATASETS_DIR)).filePath("scenarios");
 }
 
 PredicateCase defaultCase() {
@@ -177,9 +222,14 @@ PredicateCase defaultCase() {
 MainWindow::MainWindow(QWidget* parent)
     : QMainWindow(parent),
       view_(std::make_unique<PredicateView>()),
-      handles_(std::make_unique<ViewHandles>()) {
+      handles_(std::make_unique<ViewHandles>()),
+      roadmapView_(std::make_unique<RoadmapView>()),
+      pickObserver_(std::make_unique<PickObserver>()) {
   setWindowTitle("VTP Studio - Predicate Lab");
+  setAcceptDrops(true);
   undo_ = new QUndoStack(this);
+  settings_ = new QSettings(this);
+  builder_ = new RoadmapBuilder(this);
 
   // The 3D view.
   vtkWidget_ = new QVTKOpenGLNativeWidget(this);
@@ -188,6 +238,12 @@ MainWindow::MainWindow(QWidget* parent)
   view_->attach(window);
   vtkNew<vtkInteractorStyleTrackballCamera> style;
   vtkWidget_->interactor()->SetInteractorStyle(style);
+  pickObserver_->window = this;
+  pickObserver_->command->SetCallback(&PickObserver::onEvent);
+  pickObserver_->command->SetClientData(pickObserver_.get());
+  vtkWidget_->interactor()->AddObserver(vtkCommand::LeftButtonPressEvent, pickObserver_->command);
+  vtkWidget_->interactor()->AddObserver(vtkCommand::LeftButtonReleaseEvent,
+                                        pickObserver_->command);
   setCentralWidget(vtkWidget_);
 
   // Handles for the draggable points; colours say what they move.
@@ -219,14 +275,17 @@ MainWindow::MainWindow(QWidget* parent)
   // Docks.
   casePanel_ = new CasePanel(this);
   auto* caseDock = new QDockWidget("Case", this);
+  caseDock_ = caseDock;
   caseDock->setObjectName("caseDock");
   caseDock->setWidget(casePanel_);
   addDockWidget(Qt::LeftDockWidgetArea, caseDock);
   verdictPanel_ = new VerdictPanel(this);
   auto* verdictDock = new QDockWidget("Verdicts", this);
+  verdictDock_ = verdictDock;
   verdictDock->setObjectName("verdictDock");
   verdictDock->setWidget(verdictPanel_);
   addDockWidget(Qt::RightDockWidgetArea, verdictDock);
+  buildRoadmapDocks();
   connect(casePanel_, &CasePanel::caseEdited, this,
           [this](const PredicateCase& c) { editCase(c, "Edit case"); });
   connect(verdictPanel_, &VerdictPanel::stepRequested, this, &MainWindow::setStep);
@@ -235,14 +294,28 @@ MainWindow::MainWindow(QWidget* parent)
   QMenu* viewMenu = menuBar()->addMenu("&View");
   viewMenu->addAction(caseDock->toggleViewAction());
   viewMenu->addAction(verdictDock->toggleViewAction());
-  viewMenu->addAction("Reset camera", this, [this] { applyCase(case_, true); });
+  viewMenu->addAction(roadmapDock_->toggleViewAction());
+  viewMenu->addAction(inspectorDock_->toggleViewAction());
+  viewMenu->addAction(layersDock_->toggleViewAction());
+  viewMenu->addAction("Reset camera", this, [this] {
+    if (stage_ == "predicate") {
+      applyCase(case_, true);
+    } else {
+      resetRoadmapCamera();
+      render();
+    }
+  });
 
   resize(1400, 860);
+  updateDocks();
   applyCase(defaultCase(), true);
   statusBar()->showMessage("Ready. " + QString::fromStdString(verdictSummary(view_->result())));
 }
 
 MainWindow::~MainWindow() {
+  delete builder_;  // cancels a running build and waits for its worker
+  builder_ = nullptr;
+  vtkWidget_->interactor()->RemoveObserver(pickObserver_->command);
   for (auto& h : handles_->handles) {
     h.widget->EnabledOff();
     h.widget->RemoveAllObservers();
@@ -251,6 +324,37 @@ MainWindow::~MainWindow() {
 
 void MainWindow::buildMenus() {
   QMenu* file = menuBar()->addMenu("&File");
+  addItem(file, "Open &scene...", QKeySequence("Ctrl+Shift+O"), this, [this] {
+    const QString path = QFileDialog::getOpenFileName(
+        this, "Open scene", {},
+        "Meshes (*.obj *.ply *.stl *.off *.gltf *.glb *.dae *.fbx *.3ds *.blend *.x3d);;"
+        "All files (*)");
+    if (!path.isEmpty()) openSceneFile(path);
+  });
+  addItem(file, "Open sce&nario...", QKeySequence("Ctrl+Shift+N"), this, [this] {
+    const QString path = QFileDialog::getOpenFileName(this, "Open scenario", scenariosFolder(),
+                                                      "Scenarios (*.json);;All files (*)");
+    if (!path.isEmpty()) openScenarioFile(path);
+  });
+  addItem(file, "Save scenario...", QKeySequence(), this, [this] {
+    const QString path = QFileDialog::getSaveFileName(
+        this, "Save scenario", QString::fromStdString(doc_.name) + ".json", "Scenarios (*.json)");
+    if (!path.isEmpty()) saveScenarioFile(path);
+  });
+  addItem(file, "Open &roadmap...", QKeySequence("Ctrl+Shift+R"), this, [this] {
+    const QString path = QFileDialog::getOpenFileName(this, "Open roadmap", {},
+                                                      "Roadmaps (*.vtpmap);;All files (*)");
+    if (!path.isEmpty()) openRoadmapFile(path);
+  });
+  addItem(file, "Save roadm&ap...", QKeySequence(), this, [this] {
+    const QString path = QFileDialog::getSaveFileName(
+        this, "Save roadmap", QString::fromStdString(doc_.name) + ".vtpmap",
+        "Roadmaps (*.vtpmap)");
+    if (!path.isEmpty()) saveRoadmapFile(path);
+  });
+  recentMenu_ = file->addMenu("Recent &files");
+  rebuildRecentMenu();
+  file->addSeparator();
   addItem(file, "&Open case...", QKeySequence::Open, this, &MainWindow::openDialog);
   addItem(file, "&Save case...", QKeySequence::Save, this, &MainWindow::saveDialog);
   addItem(file, "&Export screenshot...", QKeySequence("Ctrl+E"), this, &MainWindow::exportDialog);
@@ -265,9 +369,11 @@ void MainWindow::buildMenus() {
   edit->addAction(undo);
   edit->addAction(redo);
 
+  buildScenesMenu(menuBar()->addMenu("S&cenes"));
   buildExamplesMenu(menuBar()->addMenu("E&xamples"));
 
   QMenu* tools = menuBar()->addMenu("&Tools");
+  addItem(tools, "&Build roadmap", QKeySequence("Ctrl+B"), this, [this] { startBuild(); });
   addItem(tools, "Find a &disagreement...", QKeySequence("Ctrl+D"), this,
           &MainWindow::findDisagreementDialog);
   addItem(tools, "Step &forward", QKeySequence("Ctrl+Right"), this,
@@ -311,7 +417,9 @@ bool MainWindow::openCaseFile(const QString& path, const QString& caseId) {
     }
     const PredicateCase c = studio::loadCase(path.toStdString(), id.toStdString());
     currentPath_ = path;
+    setStage("predicate");
     loadCase(c, "Open " + QFileInfo(path).fileName());
+    addRecent(path);
     statusBar()->showMessage("Opened " + path + "   " +
                              QString::fromStdString(verdictSummary(view_->result())));
     return true;
@@ -440,12 +548,21 @@ void MainWindow::applyCase(const PredicateCase& c, bool resetCamera) {
   casePanel_->setCase(c);
   verdictPanel_->showResult(view_->result(), view_->trace(), view_->step());
   statusBar()->showMessage(QString::fromStdString(verdictSummary(view_->result())));
+  if (stage_ == "predicate") stageBar_->setRange(view_->stepCount(), view_->step());
   updateHandles();
   render();
 }
 
 void MainWindow::setStep(int step) {
+  if (stage_ != "predicate") {
+    roadmapView_->setStep(step);
+    stageBar_->setRange(roadmapView_->lastStep(), roadmapView_->step());
+    showRoadmapStatus();
+    render();
+    return;
+  }
   view_->setStep(step);
+  stageBar_->setRange(view_->stepCount(), view_->step());
   verdictPanel_->showResult(view_->result(), view_->trace(), view_->step());
   const std::string t = stepText(view_->trace(), view_->step());
   if (!t.empty()) statusBar()->showMessage(QString::fromStdString(t));
@@ -453,12 +570,13 @@ void MainWindow::setStep(int step) {
 }
 
 int MainWindow::step() const {
-  return view_->step();
+  return stage_ == "predicate" ? view_->step() : roadmapView_->step();
 }
 
 void MainWindow::updateHandles() {
   for (auto& h : handles_->handles) {
-    const bool on = h.role != HandleRole::Focus || case_.focus.has_value();
+    const bool on =
+        stage_ == "predicate" && (h.role != HandleRole::Focus || case_.focus.has_value());
     const Vec3 p = handlePosition(case_, h.role);
     double pos[3] = {p.x, p.y, p.z};
     h.rep->SetWorldPosition(pos);
@@ -491,6 +609,457 @@ void MainWindow::handleMoved(HandleRole role, unsigned long event, const double 
 
 void MainWindow::render() {
   vtkWidget_->renderWindow()->Render();
+}
+
+
+// --- Roadmap stages ----------------------------------------------------------------------
+
+void MainWindow::buildRoadmapDocks() {
+  // The stage bar above the view.
+  stageBar_ = new StageBar(this);
+  auto* bar = new QToolBar("Stages", this);
+  bar->setObjectName("stageToolBar");
+  bar->setMovable(false);
+  bar->addWidget(stageBar_);
+  addToolBar(Qt::TopToolBarArea, bar);
+  connect(stageBar_, &StageBar::stageChanged, this, &MainWindow::setStage);
+  connect(stageBar_, &StageBar::stepChanged, this, &MainWindow::setStep);
+
+  roadmapPanel_ = new RoadmapPanel(this);
+  roadmapDock_ = new QDockWidget("Roadmap parameters", this);
+  roadmapDock_->setObjectName("roadmapDock");
+  roadmapDock_->setWidget(roadmapPanel_);
+  addDockWidget(Qt::LeftDockWidgetArea, roadmapDock_);
+  connect(roadmapPanel_, &RoadmapPanel::buildRequested, this, [this] { startBuild(); });
+
+  inspector_ = new QPlainTextEdit(this);
+  inspector_->setObjectName("inspector");
+  inspector_->setReadOnly(true);
+  inspector_->setFont(QFontDatabase::systemFont(QFontDatabase::FixedFont));
+  inspector_->setPlaceholderText("Click a sphere, portal or edge in the view.");
+  inspectorDock_ = new QDockWidget("Inspector", this);
+  inspectorDock_->setObjectName("inspectorDock");
+  inspectorDock_->setWidget(inspector_);
+  addDockWidget(Qt::RightDockWidgetArea, inspectorDock_);
+
+  // Layer toggles and display options.
+  auto* layers = new QWidget(this);
+  auto* box = new QVBoxLayout(layers);
+  for (const std::string& name : roadmapLayerNames()) {
+    auto* check = new QCheckBox(QString::fromStdString(name), layers);
+    check->setObjectName("layer." + QString::fromStdString(name));
+    check->setChecked(true);
+    connect(check, &QCheckBox::toggled, this, [this, name](bool on) {
+      roadmapView_->setLayerVisible(name, on);
+      render();
+    });
+    box->addWidget(check);
+  }
+  auto* wire = new QCheckBox("spheres as wireframe", layers);
+  wire->setObjectName("sphereWireframe");
+  connect(wire, &QCheckBox::toggled, this, [this](bool on) {
+    roadmapView_->setSphereStyle(on ? SphereStyle::Wireframe : SphereStyle::Translucent);
+    render();
+  });
+  auto* meshWire = new QCheckBox("mesh edges", layers);
+  meshWire->setObjectName("meshWireframe");
+  connect(meshWire, &QCheckBox::toggled, this, [this](bool on) {
+    roadmapView_->setMeshWireframe(on);
+    render();
+  });
+  auto* peel = new QCheckBox("depth peeling (slow on llvmpipe)", layers);
+  peel->setObjectName("depthPeeling");
+  connect(peel, &QCheckBox::toggled, this, [this](bool on) {
+    roadmapView_->setDepthPeeling(on);
+    render();
+  });
+  box->addSpacing(6);
+  box->addWidget(wire);
+  box->addWidget(meshWire);
+  box->addWidget(peel);
+  box->addStretch(1);
+  layersDock_ = new QDockWidget("Layers", this);
+  layersDock_->setObjectName("layersDock");
+  layersDock_->setWidget(layers);
+  addDockWidget(Qt::RightDockWidgetArea, layersDock_);
+
+  connect(builder_, &RoadmapBuilder::progressed, this, &MainWindow::onBuildProgress);
+  connect(builder_, &RoadmapBuilder::finished, this, &MainWindow::onBuildFinished);
+  connect(builder_, &RoadmapBuilder::cancelled, this,
+          [this] { onBuildEnded("Build cancelled; the previous roadmap is kept."); });
+  connect(builder_, &RoadmapBuilder::failed, this, [this](const QString& m) {
+    onBuildEnded("Build failed: " + m);
+    showError("Build failed", m);
+  });
+}
+
+// Procedural scenes (seed 1) and the scenario files of datasets/scenarios.
+void MainWindow::buildScenesMenu(QMenu* menu) {
+  for (const std::string& name : proceduralSceneNames()) {
+    const QString n = QString::fromStdString(name);
+    menu->addAction(n + " (procedural)", this, [this, n] { openProceduralScene(n); });
+  }
+  menu->addSeparator();
+  const QDir dir(scenariosFolder());
+  const QStringList files = dir.entryList({"*.json"}, QDir::Files, QDir::Name);
+  if (files.isEmpty()) menu->addAction("(no scenarios in " + dir.path() + ")")->setEnabled(false);
+  for (const QString& f : files) {
+    const QString path = dir.filePath(f);
+    menu->addAction(QFileInfo(f).completeBaseName() + " (scenario)", this,
+                    [this, path] { openScenarioFile(path); });
+  }
+}
+
+QStringList MainWindow::recentFiles() const {
+  return settings_->value("recentFiles").toStringList();
+}
+
+void MainWindow::addRecent(const QString& path) {
+  const QString abs = QFileInfo(path).absoluteFilePath();
+  QStringList list = recentFiles();
+  list.removeAll(abs);
+  list.prepend(abs);
+  while (list.size() > 10)
+    list.removeLast();
+  settings_->setValue("recentFiles", list);
+  rebuildRecentMenu();
+}
+
+void MainWindow::rebuildRecentMenu() {
+  if (!recentMenu_) return;
+  recentMenu_->clear();
+  const QStringList list = recentFiles();
+  if (list.isEmpty()) recentMenu_->addAction("(none)")->setEnabled(false);
+  for (const QString& f : list)
+    recentMenu_->addAction(QFileInfo(f).fileName() + "   " + QFileInfo(f).path(), this,
+                           [this, f] { openAnyFile(f); });
+  if (!list.isEmpty()) {
+    recentMenu_->addSeparator();
+    recentMenu_->addAction("Clear list", this, [this] {
+      settings_->remove("recentFiles");
+      rebuildRecentMenu();
+    });
+  }
+}
+
+void MainWindow::setStage(const QString& name) {
+  if (name != "predicate" && !roadmapStageFromName(name.toStdString())) {
+    showError("Stage", "unknown stage \"" + name + "\"");
+    return;
+  }
+  vtkRenderWindow* window = vtkWidget_->renderWindow();
+  const bool wasPredicate = stage_ == "predicate";
+  const bool toPredicate = name == "predicate";
+  if (wasPredicate != toPredicate) {
+    if (wasPredicate) {
+      view_->detach(window);
+      roadmapView_->attach(window);
+    } else {
+      roadmapView_->detach(window);
+      view_->attach(window);
+    }
+    vtkWidget_->interactor()->GetInteractorStyle()->SetDefaultRenderer(
+        toPredicate ? view_->renderer() : roadmapView_->renderer());
+  }
+  stage_ = name;
+  if (!toPredicate) roadmapView_->setStage(*roadmapStageFromName(name.toStdString()));
+  setWindowTitle(toPredicate ? "VTP Studio - Predicate Lab"
+                             : "VTP Studio - " + QString::fromStdString(doc_.name.empty()
+                                                                           ? "no scene"
+                                                                           : doc_.name));
+  {
+    const QSignalBlocker block(stageBar_);
+    stageBar_->setStage(name);
+  }
+  updateStageBar();
+  updateDocks();
+  updateHandles();
+  if (!toPredicate) showRoadmapStatus();
+  render();
+}
+
+void MainWindow::updateStageBar() {
+  if (stage_ == "predicate")
+    stageBar_->setRange(view_->stepCount(), view_->step());
+  else
+    stageBar_->setRange(roadmapView_->lastStep(), roadmapView_->step());
+}
+
+void MainWindow::updateDocks() {
+  const bool predicate = stage_ == "predicate";
+  caseDock_->setVisible(predicate);
+  verdictDock_->setVisible(predicate);
+  roadmapDock_->setVisible(!predicate);
+  inspectorDock_->setVisible(!predicate);
+  layersDock_->setVisible(!predicate);
+}
+
+void MainWindow::resetRoadmapCamera() {
+  if (doc_.scenario && doc_.scenario->view) {
+    const ScenarioView& v = *doc_.scenario->view;
+    roadmapView_->setCamera(v.position, v.focalPoint, v.up);
+  } else {
+    roadmapView_->resetCamera(std::max(1, vtkWidget_->width()) /
+                              static_cast<double>(std::max(1, vtkWidget_->height())));
+  }
+}
+
+void MainWindow::showRoadmapStatus() {
+  statusBar()->showMessage(QString::fromStdString(roadmapView_->stepText()));
+}
+
+bool MainWindow::loadDocument(SceneDocument doc, const QString& path) {
+  if (isBuilding()) cancelBuild();
+  ++generation_;
+  doc_ = std::move(doc);
+  roadmap_.reset();
+  roadmapView_->setScene(*doc_.mesh, doc_.domain, doc_.name);
+  inspector_->clear();
+  if (doc_.scenario) roadmapPanel_->setSettings(buildSettingsOf(*doc_.scenario));
+  roadmapPanel_->setSummary(QString("%1 triangles. Press Build to compute the roadmap.")
+                                .arg(doc_.mesh->triangles.size()));
+  if (!path.isEmpty()) addRecent(path);
+  setStage("scene");
+  resetRoadmapCamera();
+  statusBar()->showMessage("Opened " + QString::fromStdString(doc_.name) + ": " +
+                           QString::number(doc_.mesh->triangles.size()) + " triangles");
+  render();
+  // A scenario that names a roadmap file: open it too.
+  if (doc_.scenario && !doc_.scenario->roadmap.file.empty())
+    openRoadmapFile(QString::fromStdString(doc_.scenario->roadmap.resolvedFile));
+  return true;
+}
+
+bool MainWindow::openSceneFile(const QString& path) {
+  try {
+    return loadDocument(meshDocument(path.toStdString()), path);
+  } catch (const std::exception& e) {
+    showError("Cannot open scene", QString::fromUtf8(e.what()));
+    return false;
+  }
+}
+
+bool MainWindow::openProceduralScene(const QString& name, std::uint64_t seed) {
+  try {
+    return loadDocument(proceduralDocument(name.toStdString(), seed), {});
+  } catch (const std::exception& e) {
+    showError("Cannot make scene", QString::fromUtf8(e.what()));
+    return false;
+  }
+}
+
+bool MainWindow::openScenarioFile(const QString& path) {
+  try {
+    return loadDocument(scenarioDocument(path.toStdString()), path);
+  } catch (const std::exception& e) {
+    showError("Cannot open scenario", QString::fromUtf8(e.what()));
+    return false;
+  }
+}
+
+bool MainWindow::saveScenarioFile(const QString& path) {
+  if (!doc_.mesh) {
+    showError("Cannot save scenario", "There is no scene: open a scene or a scenario first.");
+    return false;
+  }
+  try {
+    writeScenario(path.toStdString(), scenarioOf(doc_, roadmapPanel_->settings()));
+    statusBar()->showMessage("Saved scenario " + path);
+    addRecent(path);
+    return true;
+  } catch (const std::exception& e) {
+    showError("Cannot save scenario", QString::fromUtf8(e.what()));
+    return false;
+  }
+}
+
+bool MainWindow::openRoadmapFile(const QString& path) {
+  if (!doc_.mesh) {
+    showError("Cannot open roadmap",
+              "Open the roadmap's scene first (File > Open scene, or the Scenes menu).");
+    return false;
+  }
+  try {
+    auto map =
+        std::make_shared<const Roadmap>(readRoadmap(path.toStdString(), doc_.mesh->hash()));
+    BuildSettings s = roadmapPanel_->settings();
+    s.sampler.rMin = map->params.rMin;
+    s.sampler.rMax = map->params.rMax;
+    s.sampler.coverage = map->params.coverage;
+    s.sampler.seed = map->params.seed;
+    s.sampler.rejectionBudget = map->params.rejectionBudget;
+    s.cameraRadius = map->cameraRadius;
+    s.visibilityRays = map->visibilityRays;
+    roadmapPanel_->setSettings(s);
+    setRoadmap(map);
+    addRecent(path);
+    statusBar()->showMessage("Opened roadmap " + path);
+    return true;
+  } catch (const std::exception& e) {
+    showError("Cannot open roadmap", QString::fromUtf8(e.what()));
+    return false;
+  }
+}
+
+bool MainWindow::saveRoadmapFile(const QString& path) {
+  if (!roadmap_) {
+    showError("Cannot save roadmap", "There is no roadmap: build one first.");
+    return false;
+  }
+  try {
+    writeRoadmap(path.toStdString(), *roadmap_);
+    statusBar()->showMessage("Saved roadmap " + path);
+    addRecent(path);
+    return true;
+  } catch (const std::exception& e) {
+    showError("Cannot save roadmap", QString::fromUtf8(e.what()));
+    return false;
+  }
+}
+
+bool MainWindow::openAnyFile(const QString& path) {
+  QFile f(path);
+  if (!f.open(QIODevice::ReadOnly)) {
+    showError("Cannot open file", path + ": " + f.errorString());
+    return false;
+  }
+  const QByteArray head = f.read(4096);
+  f.close();
+  if (head.startsWith("VTPROADM")) return openRoadmapFile(path);
+  if (path.endsWith(".json", Qt::CaseInsensitive)) {
+    if (head.contains("\"cases\"")) return openCaseFile(path);
+    return openScenarioFile(path);
+  }
+  return openSceneFile(path);
+}
+
+void MainWindow::dragEnterEvent(QDragEnterEvent* event) {
+  if (event->mimeData()->hasUrls())
+    for (const QUrl& u : event->mimeData()->urls())
+      if (u.isLocalFile()) {
+        event->acceptProposedAction();
+        return;
+      }
+}
+
+void MainWindow::dropEvent(QDropEvent* event) {
+  for (const QUrl& u : event->mimeData()->urls())
+    if (u.isLocalFile()) {
+      openAnyFile(u.toLocalFile());
+      event->acceptProposedAction();
+      return;
+    }
+}
+
+bool MainWindow::startBuild() {
+  if (isBuilding()) {
+    showError("Build roadmap", "A build is running; cancel it first.");
+    return false;
+  }
+  if (!doc_.mesh) {
+    showError("Build roadmap", "There is no scene: open a scene or a scenario first.");
+    return false;
+  }
+  const BuildSettings s = roadmapPanel_->settings();
+  if (!(s.sampler.rMax >= s.sampler.rMin)) {
+    showError("Build roadmap", "r max must be at least r min.");
+    return false;
+  }
+  if (!builder_->start(doc_, s)) return false;
+  buildGeneration_ = generation_;
+  roadmapPanel_->setBuilding(true);
+  if (!progress_) {
+    progress_ = new QProgressDialog(this);
+    progress_->setObjectName("buildProgress");
+    progress_->setWindowTitle("Building roadmap");
+    progress_->setRange(0, 1000);
+    progress_->setWindowModality(Qt::NonModal);  // the window stays usable
+    progress_->setMinimumDuration(0);
+    progress_->setAutoClose(false);
+    progress_->setAutoReset(false);
+    connect(progress_, &QProgressDialog::canceled, this, &MainWindow::cancelBuild);
+  }
+  progress_->setLabelText("Building the roadmap of " + QString::fromStdString(doc_.name) + "...");
+  progress_->setValue(0);
+  progress_->show();
+  statusBar()->showMessage("Building the roadmap of " + QString::fromStdString(doc_.name) + "...");
+  return true;
+}
+
+void MainWindow::cancelBuild() {
+  if (!isBuilding()) return;
+  builder_->cancel();
+  if (progress_) progress_->setLabelText("Cancelling...");
+  statusBar()->showMessage("Cancelling the build...");
+}
+
+bool MainWindow::isBuilding() const {
+  return builder_ && builder_->running();
+}
+
+void MainWindow::onBuildProgress(double fraction, const QString& stage) {
+  if (!progress_ || builder_->cancelRequested()) return;
+  progress_->setValue(static_cast<int>(std::lround(fraction * 1000.0)));
+  const QString what = stage == "visibility" ? "visibility table" : stage;
+  progress_->setLabelText(QString("Building the roadmap of %1: %2 (%3 %)")
+                              .arg(QString::fromStdString(doc_.name), what)
+                              .arg(fraction * 100.0, 0, 'f', 0));
+}
+
+void MainWindow::onBuildEnded(const QString& message) {
+  roadmapPanel_->setBuilding(false);
+  if (progress_) progress_->hide();
+  statusBar()->showMessage(message);
+  roadmapPanel_->setSummary(message);
+}
+
+void MainWindow::onBuildFinished(std::shared_ptr<const Roadmap> map, const BuildStats& stats) {
+  if (buildGeneration_ != generation_) {
+    onBuildEnded("A build for the previous scene finished; it was discarded.");
+    return;
+  }
+  const QString text =
+      QString("Built: %1 spheres, %2 portals, %3 edges, %4 components, coverage %5, in %6 s "
+              "(visibility %7 s, %8 Mrays/s).")
+          .arg(map->spheres.size())
+          .arg(map->portals.size())
+          .arg(map->edges.size())
+          .arg(map->componentCount)
+          .arg(map->coverage, 0, 'f', 3)
+          .arg(stats.totalS, 0, 'f', 2)
+          .arg(stats.visibilityS, 0, 'f', 2)
+          .arg(stats.raysPerS / 1e6, 0, 'f', 1);
+  setRoadmap(std::move(map));
+  onBuildEnded(text);
+}
+
+void MainWindow::setRoadmap(std::shared_ptr<const Roadmap> map) {
+  roadmap_ = std::move(map);
+  roadmapView_->setRoadmap(roadmap_);
+  inspector_->clear();
+  if (stage_ == "predicate" || stage_ == "scene") setStage("spheres");
+  // A new roadmap shows the whole stage (every sphere, portal, edge).
+  if (roadmapView_->stage() != RoadmapStage::Visibility)
+    roadmapView_->setStep(roadmapView_->lastStep());
+  updateStageBar();
+  showRoadmapStatus();
+  render();
+}
+
+RoadmapPick MainWindow::pickAt(int x, int y) {
+  if (stage_ == "predicate") return {};
+  const RoadmapPick p = roadmapView_->pick(x, y);
+  if (p.kind == RoadmapPick::Kind::Sphere && roadmapView_->stage() == RoadmapStage::Visibility) {
+    setStep(static_cast<int>(p.index));
+  }
+  roadmapView_->setSelection(p);
+  inspector_->setPlainText(roadmap_ ? QString::fromStdString(describePick(*roadmap_, p)) : "");
+  if (p.kind == RoadmapPick::Kind::None)
+    statusBar()->showMessage("Nothing picked there.");
+  else
+    statusBar()->showMessage("Picked " + inspector_->toPlainText().section('\n', 0, 0));
+  render();
+  return p;
 }
 
 }  // namespace vtp::studio

@@ -28,7 +28,7 @@ class SceneError : public std::runtime_error {
 enum class UpAxis { X, Y, Z };
 
 struct LoadOptions {
-  double scale = 1.0;        // applied after the file's own unit
+  double scale = 1.0;  // applied after the file's own unit
   // The axis that is up in the geometry as assimp delivers it, when the file's own up axis
   // is wrong or missing (e.g. hospital_floor1_walls.dae needs Z); rotated to +Y. Unset: +Y.
   std::optional<UpAxis> up;

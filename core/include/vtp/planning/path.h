@@ -1,0 +1,43 @@
+#pragma once
+// The coarse path of the visibility-aware A* (SPEC 3): a sequence of nodes from start to
+// goal; inner nodes are portal centers (their disks bound how far smoothing may move them).
+
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "vtp/geometry/ball.h"
+#include "vtp/geometry/disk.h"
+
+namespace vtp {
+
+inline constexpr std::uint32_t kNoIndex = 0xffffffffu;
+
+struct PathNode {
+  Vec3 point;                       // the node (portal center, start or goal)
+  std::uint32_t portal = kNoIndex;  // roadmap portal, kNoIndex for start and goal
+  std::optional<Disk> disk;         // the portal's disk (not for start and goal)
+  // Parent sphere of the segment from this node to the next one (kNoIndex when the
+  // segment leaves the roadmap: an attachment outside every sphere).
+  std::uint32_t sphereToNext = kNoIndex;
+};
+
+struct CoarsePath {
+  std::vector<PathNode> nodes;  // nodes.front() is the start, nodes.back() the goal
+  double cost = 0.0;
+};
+
+// A moving obstacle: a ball that moves with constant velocity, or along keyframes
+// (piecewise linear in time, clamped at the ends).
+struct Keyframe {
+  double t = 0.0;
+  Vec3 center;
+};
+struct Obstacle {
+  Ball ball;                       // at time 0 (the radius is constant)
+  Vec3 velocity;                   // used when keyframes is empty
+  std::vector<Keyframe> keyframes; // sorted by t
+  Ball at(double time) const;
+};
+
+}  // namespace vtp
