@@ -22,6 +22,13 @@ add_library(vtp_core
   src/visibility/visibility_table.cpp
   src/visibility/visibility_builder.cpp
   src/io/roadmap_file.cpp
+  src/smoothing/occlusion_map.cpp
+  src/smoothing/smoother.cpp
+  src/camera/camera_controller.cpp
+  src/planning/path.cpp
+  src/planning/planner.cpp
+  src/planning/metrics.cpp
+  src/planning/flight.cpp
 )
 add_library(vtp::core ALIAS vtp_core)
 target_include_directories(vtp_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -8,5 +8,7 @@ inline constexpr int kExitOk = 0;
 inline constexpr int kExitDifferent = 1;
 // Any error: bad usage, a missing or malformed file, an image size mismatch.
 inline constexpr int kExitError = 2;
+// `vtp plan`: the query has no path (status "no_path"; the JSON is printed all the same).
+inline constexpr int kExitNoPath = 3;
 
 }  // namespace vtp::cli

@@ -9,6 +9,7 @@
 #include "compare_command.h"
 #include "exit_codes.h"
 #include "export_command.h"
+#include "plan_command.h"
 #include "predicate_command.h"
 
 #ifndef VTP_VERSION
@@ -151,6 +152,51 @@ void addBenchRays(CLI::App& app, vtp::cli::BenchRaysOptions& o) {
   cmd->add_flag("--json", o.json, "Print the figures as JSON");
 }
 
+constexpr const char* kPlanHelp =
+    "Plan a scenario's query (SPEC 3), smooth the path (SPEC 4), follow it with the camera\n"
+    "(SPEC 5) and print the metrics of SPEC 6. The roadmap: the scenario's roadmap file (or\n"
+    "--cache MAP) when it exists and matches the scene and camera radius, else built from\n"
+    "the scenario's build parameters (and written to that file when one is named).\n"
+    "--json prints {\"status\": \"ok\" | \"no_path\", \"reason\", \"coarse\": [[x,y,z],...],\n"
+    "\"path\": [[x,y,z],...], \"cost\", \"metrics\": {\"length\", \"visibility\",\n"
+    "\"clearance_static\", \"clearance_obstacles\", \"smoothness\", \"expanded\",\n"
+    "\"edges_tested\", \"edges_blocked\", \"time_ms\": {\"search\", \"smoothing\", \"total\"}},\n"
+    "\"coarse_metrics\": {...}}; clearance_obstacles is null without obstacles.\n"
+    "--time T plays the moving obstacles for T seconds, replanning at 5 Hz from the camera's\n"
+    "position; \"path\" and \"metrics\" are then those of the whole flight (camera frames),\n"
+    "\"coarse\" the first plan's, plus \"flight\": {\"time\", \"replans\",\n"
+    "\"failed_replans\", \"frames\"}.\n"
+    "Exit code 0 with a path, 3 when there is none (status no_path, the reason names start,\n"
+    "goal or focus when one is the problem), 2 on bad input.";
+
+void addPlan(CLI::App& app, vtp::cli::PlanOptions& o) {
+  CLI::App* cmd = app.add_subcommand("plan", kPlanHelp);
+  cmd->add_option("scenario", o.scenario, "Scenario file (datasets/README.md)")
+      ->type_name("SCENARIO")
+      ->required();
+  cmd->add_option("--strategy", o.strategy,
+                  "Obstacle test: thesis, regions13, hull, sphere, segment (default: the "
+                  "scenario's)")
+      ->type_name("S");
+  cmd->add_option("--alpha", o.alpha, "Visibility weight >= 0 (default: the scenario's)")
+      ->type_name("A");
+  cmd->add_flag("--json", o.json, "Print the result as JSON");
+  cmd->add_option("--trajectory", o.trajectoryPath,
+                  "Write the camera trajectory as CSV (t,x,y,z,look_x,look_y,look_z)")
+      ->type_name("OUT.csv");
+  cmd->add_option("--time", o.playTime,
+                  "Play the moving obstacles for T seconds, replanning at 5 Hz")
+      ->type_name("T");
+  cmd->add_option("--duration", o.duration,
+                  "Transition time of the camera in s (default 5; with --time: T)")
+      ->type_name("D");
+  cmd->add_option("--cache", o.cachePath,
+                  "Roadmap file: loaded when it matches, else built and written there")
+      ->type_name("MAP");
+  cmd->add_option("--threads", o.threads, "Roadmap build threads (0: all cores)")
+      ->capture_default_str();
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -169,6 +215,8 @@ int main(int argc, char** argv) {
   addBuild(app, build);
   addExport(app, exportOptions);
   addBenchRays(app, benchRays);
+  vtp::cli::PlanOptions plan;
+  addPlan(app, plan);
 
   try {
     app.parse(argc, argv);
@@ -181,6 +229,7 @@ int main(int argc, char** argv) {
   if (app.got_subcommand("predicate")) {
     return vtp::cli::runPredicate(predicate, std::cout, std::cerr);
   }
+  if (app.got_subcommand("plan")) return vtp::cli::runPlan(plan, std::cout, std::cerr);
   if (app.got_subcommand("build")) return vtp::cli::runBuild(build, std::cout, std::cerr);
   if (app.got_subcommand("export")) return vtp::cli::runExport(exportOptions, std::cout, std::cerr);
   if (app.got_subcommand("bench-rays"))

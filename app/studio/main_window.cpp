@@ -5,30 +5,30 @@
 #include <QApplication>
 #include <QCheckBox>
 #include <QComboBox>
-#include <QDragEnterEvent>
-#include <QDropEvent>
-#include <QFile>
-#include <QFontDatabase>
-#include <QMimeData>
-#include <QPlainTextEdit>
-#include <QProgressDialog>
-#include <QSettings>
-#include <QToolBar>
-#include <QUrl>
-#include <QVBoxLayout>
 #include <QDialog>
 #include <QDialogButtonBox>
 #include <QDir>
 #include <QDockWidget>
+#include <QDragEnterEvent>
+#include <QDropEvent>
+#include <QFile>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QFontDatabase>
 #include <QFormLayout>
 #include <QInputDialog>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QMimeData>
+#include <QPlainTextEdit>
+#include <QProgressDialog>
+#include <QSettings>
 #include <QSpinBox>
 #include <QStatusBar>
+#include <QToolBar>
 #include <QUndoStack>
+#include <QUrl>
+#include <QVBoxLayout>
 
 #include <vtkCallbackCommand.h>
 #include <vtkCommand.h>
@@ -49,11 +49,11 @@
 #include "roadmap_builder.h"
 #include "roadmap_panel.h"
 #include "stage_bar.h"
-#include "vtp/io/roadmap_file.h"
-#include "vtp/scene/procedural.h"
 #include "studio_options.h"
 #include "verdict_panel.h"
 #include "vtp/io/predicate_json.h"
+#include "vtp/io/roadmap_file.h"
+#include "vtp/scene/procedural.h"
 #include "vtp/widgets/color.h"
 #include "vtp/widgets/predicate_view.h"
 #include "vtp/widgets/verdict_text.h"
@@ -242,8 +242,7 @@ MainWindow::MainWindow(QWidget* parent)
   pickObserver_->command->SetCallback(&PickObserver::onEvent);
   pickObserver_->command->SetClientData(pickObserver_.get());
   vtkWidget_->interactor()->AddObserver(vtkCommand::LeftButtonPressEvent, pickObserver_->command);
-  vtkWidget_->interactor()->AddObserver(vtkCommand::LeftButtonReleaseEvent,
-                                        pickObserver_->command);
+  vtkWidget_->interactor()->AddObserver(vtkCommand::LeftButtonReleaseEvent, pickObserver_->command);
   setCentralWidget(vtkWidget_);
 
   // Handles for the draggable points; colours say what they move.
@@ -348,8 +347,7 @@ void MainWindow::buildMenus() {
   });
   addItem(file, "Save roadm&ap...", QKeySequence(), this, [this] {
     const QString path = QFileDialog::getSaveFileName(
-        this, "Save roadmap", QString::fromStdString(doc_.name) + ".vtpmap",
-        "Roadmaps (*.vtpmap)");
+        this, "Save roadmap", QString::fromStdString(doc_.name) + ".vtpmap", "Roadmaps (*.vtpmap)");
     if (!path.isEmpty()) saveRoadmapFile(path);
   });
   recentMenu_ = file->addMenu("Recent &files");
@@ -611,7 +609,6 @@ void MainWindow::render() {
   vtkWidget_->renderWindow()->Render();
 }
 
-
 // --- Roadmap stages ----------------------------------------------------------------------
 
 void MainWindow::buildRoadmapDocks() {
@@ -764,9 +761,8 @@ void MainWindow::setStage(const QString& name) {
   stage_ = name;
   if (!toPredicate) roadmapView_->setStage(*roadmapStageFromName(name.toStdString()));
   setWindowTitle(toPredicate ? "VTP Studio - Predicate Lab"
-                             : "VTP Studio - " + QString::fromStdString(doc_.name.empty()
-                                                                           ? "no scene"
-                                                                           : doc_.name));
+                             : "VTP Studio - " + QString::fromStdString(
+                                                     doc_.name.empty() ? "no scene" : doc_.name));
   {
     const QSignalBlocker block(stageBar_);
     stageBar_->setStage(name);
@@ -880,8 +876,7 @@ bool MainWindow::openRoadmapFile(const QString& path) {
     return false;
   }
   try {
-    auto map =
-        std::make_shared<const Roadmap>(readRoadmap(path.toStdString(), doc_.mesh->hash()));
+    auto map = std::make_shared<const Roadmap>(readRoadmap(path.toStdString(), doc_.mesh->hash()));
     BuildSettings s = roadmapPanel_->settings();
     s.sampler.rMin = map->params.rMin;
     s.sampler.rMax = map->params.rMax;
@@ -1019,8 +1014,9 @@ void MainWindow::onBuildFinished(std::shared_ptr<const Roadmap> map, const Build
     return;
   }
   const QString text =
-      QString("Built: %1 spheres, %2 portals, %3 edges, %4 components, coverage %5, in %6 s "
-              "(visibility %7 s, %8 Mrays/s).")
+      QString(
+          "Built: %1 spheres, %2 portals, %3 edges, %4 components, coverage %5, in %6 s "
+          "(visibility %7 s, %8 Mrays/s).")
           .arg(map->spheres.size())
           .arg(map->portals.size())
           .arg(map->edges.size())

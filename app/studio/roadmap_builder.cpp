@@ -45,8 +45,8 @@ bool RoadmapBuilder::start(const SceneDocument& doc, const BuildSettings& settin
     };
     try {
       BuildStats stats;
-      auto map = std::make_shared<const Roadmap>(
-          buildDocumentRoadmap(doc, settings, &progress, &stats));
+      auto map =
+          std::make_shared<const Roadmap>(buildDocumentRoadmap(doc, settings, &progress, &stats));
       QMetaObject::invokeMethod(
           this,
           [this, map, stats] {

@@ -100,8 +100,7 @@ Roadmap buildDocumentRoadmap(const SceneDocument& doc, const BuildSettings& sett
 Roadmap scenarioRoadmap(const SceneDocument& doc) {
   if (doc.scenario && !doc.scenario->roadmap.file.empty())
     return readRoadmap(doc.scenario->roadmap.resolvedFile, doc.mesh->hash());
-  const BuildSettings settings =
-      doc.scenario ? buildSettingsOf(*doc.scenario) : BuildSettings{};
+  const BuildSettings settings = doc.scenario ? buildSettingsOf(*doc.scenario) : BuildSettings{};
   return buildDocumentRoadmap(doc, settings);
 }
 

@@ -17,21 +17,21 @@ namespace vtp::studio {
 
 // Everything buildRoadmap takes besides the scene.
 struct BuildSettings {
-  SamplerParams sampler;     // sampler.domain is set from the document when building
+  SamplerParams sampler;  // sampler.domain is set from the document when building
   double cameraRadius = 0.1;
-  int visibilityRays = 32;   // K; 0 skips the table
-  int threads = 0;           // <= 0: all cores (the result does not depend on it)
+  int visibilityRays = 32;  // K; 0 skips the table
+  int threads = 0;          // <= 0: all cores (the result does not depend on it)
 };
 
 struct SceneDocument {
   std::shared_ptr<const TriangleMesh> mesh;
-  std::string name;          // for titles: "maze", "office.dae", "maze-small"
-  Aabb domain;               // the sampling domain (scenario's, else the mesh bounds)
+  std::string name;  // for titles: "maze", "office.dae", "maze-small"
+  Aabb domain;       // the sampling domain (scenario's, else the mesh bounds)
   bool domainFromScenario = false;
   std::optional<Scenario> scenario;  // when opened from a scenario file
   std::string scenarioPath;
-  std::string meshPath;              // when opened from a mesh file
-  std::string generator;             // when procedural
+  std::string meshPath;   // when opened from a mesh file
+  std::string generator;  // when procedural
   std::uint64_t seed = 1;
 };
 

@@ -17,13 +17,30 @@ add_screenshot_test(segment_frustum ${cases}/segment-frustum.json predicate 0)
 add_screenshot_test(coplanar_disks ${cases}/coplanar-disks.json predicate 0)
 add_screenshot_test(tangent_ball_small ${cases}/tangent-ball.json predicate 1 SIZE 400x300)
 
+# The roadmap stages on the small maze scenario (coarse spheres: builds in well under a
+# second). Each renders one stage at one step; see SPEC 7 for the step semantics.
+set(scenarios ${PROJECT_SOURCE_DIR}/datasets/scenarios)
+add_screenshot_test(roadmap_scene ${scenarios}/maze-small.json scene 0)
+add_screenshot_test(roadmap_spheres ${scenarios}/maze-small.json spheres 50)
+add_screenshot_test(roadmap_portals ${scenarios}/maze-small.json portals 100)
+add_screenshot_test(roadmap_graph ${scenarios}/maze-small.json graph 400)
+add_screenshot_test(roadmap_visibility ${scenarios}/maze-small.json visibility 60)
+add_screenshot_test(roadmap_spheres_narrow ${scenarios}/maze-small.json spheres 118 SIZE 480x600)
+
 # The headless mode's errors: a bad file or option exits non-zero with a message.
 add_test(NAME studio.screenshot_bad_file
   COMMAND vtp-studio --scenario ${CMAKE_CURRENT_SOURCE_DIR}/no-such-file.json
           --screenshot ${CMAKE_BINARY_DIR}/Testing/Temporary/never.png)
 set_tests_properties(studio.screenshot_bad_file PROPERTIES WILL_FAIL TRUE LABELS gui)
-add_test(NAME studio.bad_stage COMMAND vtp-studio --stage spheres --scenario x.json --screenshot y.png)
+add_test(NAME studio.bad_stage COMMAND vtp-studio --stage nonsense --scenario x.json --screenshot y.png)
 set_tests_properties(studio.bad_stage PROPERTIES WILL_FAIL TRUE LABELS gui)
+add_test(NAME studio.later_stage
+  COMMAND vtp-studio --stage smoothing --scenario ${scenarios}/maze-small.json --screenshot y.png)
+set_tests_properties(studio.later_stage PROPERTIES WILL_FAIL TRUE LABELS gui)
+add_test(NAME studio.step_out_of_range
+  COMMAND vtp-studio --stage spheres --step 100000 --scenario ${scenarios}/maze-small.json
+          --screenshot ${CMAKE_BINARY_DIR}/Testing/Temporary/never.png)
+set_tests_properties(studio.step_out_of_range PROPERTIES WILL_FAIL TRUE LABELS gui)
 
 find_package(Qt5 REQUIRED COMPONENTS Test)
 add_executable(vtp_predicate_lab_test predicate_lab_test.cpp)
@@ -31,4 +48,11 @@ set_target_properties(vtp_predicate_lab_test PROPERTIES AUTOMOC ON)
 target_link_libraries(vtp_predicate_lab_test PRIVATE vtp_studio_lib Qt5::Test vtp_warnings)
 add_test(NAME gui.predicate_lab COMMAND vtp_predicate_lab_test)
 set_tests_properties(gui.predicate_lab PROPERTIES LABELS gui TIMEOUT 300
+  ENVIRONMENT "VTP_DATASETS=${PROJECT_SOURCE_DIR}/datasets")
+
+add_executable(vtp_roadmap_gui_test roadmap_gui_test.cpp)
+set_target_properties(vtp_roadmap_gui_test PROPERTIES AUTOMOC ON)
+target_link_libraries(vtp_roadmap_gui_test PRIVATE vtp_studio_lib Qt5::Test vtp_warnings)
+add_test(NAME gui.roadmap COMMAND vtp_roadmap_gui_test)
+set_tests_properties(gui.roadmap PROPERTIES LABELS gui TIMEOUT 300
   ENVIRONMENT "VTP_DATASETS=${PROJECT_SOURCE_DIR}/datasets")

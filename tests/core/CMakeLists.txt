@@ -50,3 +50,35 @@ vtp_add_test(vtp_roadmap_test
   LIBS vtp_core CGAL::CGAL)
 target_compile_definitions(vtp_roadmap_test PRIVATE
   VTP_SCENES_DIR="${PROJECT_SOURCE_DIR}/../shared/datasets/scenes")
+
+# Planner and metrics (issue 4, sections 1, 4, 7): the contract every strategy passes on
+# the procedural scenes, obstacle safety, visibility weighting, no-path reasons, metrics.
+vtp_add_test(vtp_planning_test
+  SOURCES
+    planning/planning_fixtures.cpp
+    planning/planner_test.cpp
+    planning/metrics_test.cpp
+  LABELS unit
+  LIBS vtp_core)
+target_compile_definitions(vtp_planning_test PRIVATE
+  VTP_SCENES_DIR="${PROJECT_SOURCE_DIR}/../shared/datasets/scenes")
+
+# Smoothing and camera (issue 4, SPEC 4 and 5): occlusion maps against direct ray casts and
+# frustum tests, smoothing on constructed paths and on a procedural maze roadmap, the camera.
+vtp_add_test(vtp_smoothing_test
+  SOURCES
+    smoothing/occlusion_map_test.cpp
+    smoothing/smoother_test.cpp
+    camera/camera_controller_test.cpp
+  LABELS unit
+  LIBS vtp_core nlohmann_json::nlohmann_json)
+
+# 1,000 seeded queries with 1 to 30 obstacles per strategy (about 5 s per strategy).
+vtp_add_test(vtp_planning_slow_test
+  SOURCES
+    planning/planning_fixtures.cpp
+    planning/planner_safety_test.cpp
+  LABELS slow
+  LIBS vtp_core)
+target_compile_definitions(vtp_planning_slow_test PRIVATE
+  VTP_SCENES_DIR="${PROJECT_SOURCE_DIR}/../shared/datasets/scenes")

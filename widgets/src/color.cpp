@@ -32,8 +32,8 @@ Color viridis(double t) {
 }
 
 Color plasma(double t) {
-  static constexpr unsigned kPoints[] = {0x0D0887, 0x5302A3, 0x8B0AA5, 0xB83289, 0xDB5C68,
-                                         0xF48849, 0xFEBC2A, 0xF0F921};
+  static constexpr unsigned kPoints[] = {0x0D0887, 0x5302A3, 0x8B0AA5, 0xB83289,
+                                         0xDB5C68, 0xF48849, 0xFEBC2A, 0xF0F921};
   return sample(kPoints, 8, t);
 }
 

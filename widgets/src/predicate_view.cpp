@@ -184,9 +184,24 @@ void PredicateView::Impl::onSceneStart(vtkObject*, unsigned long, void* self, vo
   fit(impl->stepLabel->GetTextProperty(), 15);
   fit(impl->caption->GetTextProperty(), 14);
 
-  // The legend keeps its size in pixels, in the top right corner.
+  // The legend keeps its size in pixels, in the top right corner; when the title or the
+  // step line would run into it (narrow views), it moves down below them.
   const double lw = 190.0 * k, lh = (22.0 * impl->legend->GetNumberOfEntries() + 10.0) * k;
-  impl->legend->GetPositionCoordinate()->SetValue(1.0 - (lw + 8.0) / w, 1.0 - (lh + 8.0) / h);
+  const double lx = w - lw - 8.0;
+  double ly = h - lh - 8.0;
+  double textBottom = h;
+  bool overlaps = false;
+  for (vtkTextActor* t : {impl->title.Get(), impl->stepLabel.Get()}) {
+    if (!t->GetVisibility() || t->GetInput() == nullptr || *t->GetInput() == '\0') continue;
+    // The bounding box is relative to the text's anchor.
+    double bb[4];
+    t->GetBoundingBox(impl->scene, bb);
+    const int* anchor = t->GetPositionCoordinate()->GetComputedDisplayValue(impl->scene);
+    textBottom = std::min(textBottom, anchor[1] + bb[2]);
+    overlaps = overlaps || anchor[0] + bb[1] + 8.0 > lx;
+  }
+  if (overlaps) ly = textBottom - lh - 6.0;
+  impl->legend->GetPositionCoordinate()->SetValue(lx / w, ly / h);
   impl->legend->GetPosition2Coordinate()->SetValue(lw / w, lh / h);
 }
 

@@ -2,10 +2,10 @@
 
 #include <vtkActor.h>
 #include <vtkAxesActor.h>
+#include <vtkBox.h>
 #include <vtkCallbackCommand.h>
 #include <vtkCamera.h>
 #include <vtkCaptionActor2D.h>
-#include <vtkBox.h>
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkCellPicker.h>
@@ -72,7 +72,8 @@ std::optional<RoadmapStage> roadmapStageFromName(std::string_view name) {
 
 std::vector<std::string> roadmapLayerNames() {
   using namespace roadmap_layer;
-  return {kMesh, kDomain, kSpheres, kPortals, kNodes, kEdges, kHighlight, kColorBar, kLegend, kText};
+  return {kMesh,  kDomain,    kSpheres,  kPortals, kNodes,
+          kEdges, kHighlight, kColorBar, kLegend,  kText};
 }
 
 namespace {
@@ -357,6 +358,8 @@ RoadmapView::Impl::Impl() {
   colorBar->UnconstrainedFontSizeOn();
   colorBar->SetBarRatio(0.3);
   colorBar->SetTextPositionToPrecedeScalarBar();
+  colorBar->SetVerticalTitleSeparation(8);
+  colorBar->SetMaximumWidthInPixels(140);
   styleText(colorBar->GetTitleTextProperty(), 14, palette::kText, true);
   styleText(colorBar->GetLabelTextProperty(), 13, palette::kText, false);
   colorBar->GetTitleTextProperty()->SetShadow(false);
@@ -413,13 +416,14 @@ void RoadmapView::Impl::onSceneStart(vtkObject*, unsigned long, void* self, void
   // The legend keeps its size in pixels at the top right; when the window is too narrow
   // for it beside the text block, it moves below the text (never over the title).
   const int entries = impl->legend->GetNumberOfEntries();
-  const double lw = (6.9 * static_cast<double>(impl->legendChars) + 30.0) * k;
+  // Width from the longest entry, a little under the text's natural width, so that the
+  // height per entry (not the width) sets the font: the same size in every stage.
+  const double chars = static_cast<double>(std::max<std::size_t>(impl->legendChars, 8));
+  const double lw = (6.6 * chars + 30.0) * k;
   const double lh = (19.0 * entries + 8.0) * k;
-  double lx = w - lw - margin, ly = h - lh - margin;
-  if (lx < textRight + margin) {
-    lx = margin;
-    ly = textBottom - lh - margin;
-  }
+  const double lx = w - lw - margin;
+  double ly = h - lh - margin;
+  if (lx < textRight + margin) ly = textBottom - lh - margin;
   impl->legend->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
   impl->legend->GetPosition2Coordinate()->SetCoordinateSystemToNormalizedViewport();
   impl->legend->GetPositionCoordinate()->SetValue(lx / w, ly / h);
@@ -428,7 +432,7 @@ void RoadmapView::Impl::onSceneStart(vtkObject*, unsigned long, void* self, void
   // The colour bar on the right, below the legend when that is at the top right, above
   // the axes marker.
   const double bw = 110.0 * k;
-  const double top = (lx > margin ? ly : h) - margin;
+  const double top = (impl->legend->GetVisibility() ? ly : h) - margin;
   const double bottom = std::max(0.18 * h, margin);
   const double bh = std::clamp(top - bottom, 60.0 * k, 300.0 * k);
   impl->colorBar->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
@@ -493,9 +497,9 @@ void RoadmapView::Impl::applyVisibility() {
   stepLabel->SetVisibility(text);
   counts->SetVisibility(text);
   const bool hl = wants(kHighlight);
-  for (const std::string& n : {std::string("step"), std::string("step parent a"),
-                               std::string("step parent b"), std::string("step label"),
-                               std::string("selection"), std::string("selection label")})
+  for (const std::string& n :
+       {std::string("step"), std::string("step parent a"), std::string("step parent b"),
+        std::string("step label"), std::string("selection"), std::string("selection label")})
     if (Layer* l = layers.find(n)) l->visible(n.rfind("selection", 0) == 0 || hl);
 }
 
@@ -536,8 +540,8 @@ void RoadmapView::Impl::fillSpheres(std::size_t count, bool byVisibility) {
     const auto id = static_cast<vtkIdType>(i);
     pts->SetPoint(id, b.center.x, b.center.y, b.center.z);
     radius->SetValue(id, b.radius);
-    value->SetValue(id, table ? map->visibility.get(source, static_cast<std::uint32_t>(i))
-                              : b.radius);
+    value->SetValue(id,
+                    table ? map->visibility.get(source, static_cast<std::uint32_t>(i)) : b.radius);
   }
   sphereData->Initialize();
   sphereData->SetPoints(pts);
@@ -582,7 +586,7 @@ void RoadmapView::Impl::fillSpheres(std::size_t count, bool byVisibility) {
     sphereMapper->ScalarVisibilityOn();
     sphereMapper->SetLookupTable(radiusTable);
     colorBar->SetLookupTable(radiusTable);
-    colorBar->SetTitle("sphere\nradius (m)");
+    colorBar->SetTitle("sphere radius\n(m)");
   }
 }
 
@@ -817,8 +821,8 @@ std::string RoadmapView::Impl::stepLine() const {
       if (map->visibility.size() != map->spheres.size())
         return of + ": no visibility table (built with K = 0)";
       return "step " + std::to_string(step) + " of " + std::to_string(lastStep()) +
-             ": visibility from sphere " + std::to_string(step) + " (K = " +
-             std::to_string(map->visibilityRays) + " rays per pair)";
+             ": visibility from sphere " + std::to_string(step) +
+             " (K = " + std::to_string(map->visibilityRays) + " rays per pair)";
   }
   return of;
 }
@@ -1154,7 +1158,8 @@ RoadmapPick RoadmapView::pick(double x, double y) const {
         project(b, bx, by);
         const double vx = bx - ax, vy = by - ay;
         const double l2 = vx * vx + vy * vy;
-        const double u = l2 > 0.0 ? std::clamp(((x - ax) * vx + (y - ay) * vy) / l2, 0.0, 1.0) : 0.0;
+        const double u =
+            l2 > 0.0 ? std::clamp(((x - ax) * vx + (y - ay) * vy) / l2, 0.0, 1.0) : 0.0;
         const double dpx = std::hypot(ax + u * vx - x, ay + u * vy - y);
         const Vec3 p = lerp(a, b, u);
         if (dpx < bestPx && depthOk(p)) {

@@ -2,7 +2,26 @@
 // Camera controller (SPEC 5): a point moves along the path by arc length with an
 // ease-in/ease-out profile over the transition time; the camera follows it with a
 // critically damped spring and looks at the focus through a second damped spring.
+//
+// - The moving point g(t) follows the polyline itself (no curve fitting, so it never leaves
+//   the smoothed path's clearance); its arc length is s(t) = L * q(t / duration) with the
+//   quintic smootherstep q(x) = 6x^5 - 15x^4 + 10x^3: zero speed and zero acceleration at
+//   both ends, peak speed 1.875 L / duration at mid-time.
+// - Position spring, critically damped with the target's velocity fed forward:
+//   x'' = w^2 (g - x) + 2 w (g' - x'), so the error e = x - g obeys e'' + 2 w e' + w^2 e = -g''.
+//   Between two frames g is taken as linear (the chord of the path between the frames), and
+//   the error is advanced in closed form, e(t) = (e0 + (e0' + w e0) t) exp(-w t): exact for
+//   that target and stable for any dt. Corners are rounded by the spring (the error decays
+//   with the half-life), instead of being cut by a lagging camera.
+// - Look-at spring: the same update with a target at rest at the focus (no feed-forward).
+// - Half-life h: (1 + w h) exp(-w h) = 1/2, i.e. w = 1.6783469900166603 / h.
+// - Frames at t = k / frameRate for t in [0, duration], then on past the duration (the
+//   settle phase) until both the position is within settleTolerance of the goal and the
+//   look-at within settleTolerance of the focus, or for at most maxSettle seconds. The last
+//   frame is the first that meets the tolerance.
+// Thread-safety: pure functions.
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -10,23 +29,52 @@
 
 namespace vtp {
 
+// Spring state, e.g. to continue a flight across a replan without a jump.
+struct CameraState {
+  Vec3 position;
+  Vec3 velocity;
+  Vec3 lookAt;
+  Vec3 lookVelocity;
+};
+
 struct CameraParams {
-  double duration = 5.0;        // transition time (s)
-  double frameRate = 30.0;      // frames per second
+  double duration = 5.0;           // transition time (s)
+  double frameRate = 30.0;         // frames per second
   double positionHalfLife = 0.15;  // spring response (s) of the position
   double lookHalfLife = 0.25;      // spring response (s) of the look-at point
+  double settleTolerance = 1e-4;   // metres
+  double maxSettle = 3.0;          // seconds sampled past the duration at most
+  // Where the springs start; default: at rest, the position at the path's start and the
+  // look-at on the focus.
+  std::optional<CameraState> initial;
 };
 
 struct CameraFrame {
   double t = 0.0;
   Vec3 position;
   Vec3 lookAt;
+  Vec3 target;    // the eased point on the path at time t
+  Vec3 velocity;  // of the camera position
 };
 
+// Empty path: no frames. Non-positive duration: the target sits at the goal from t = 0.
 std::vector<CameraFrame> followPath(const std::vector<Vec3>& path, const Vec3& focus,
                                     const CameraParams& params = {});
 
+// The spring state at a frame (to continue a flight from it).
+CameraState stateAt(const CameraFrame& frame, const Vec3& lookVelocity = {});
+
+// Arc length of the polyline and the point at arc length s (clamped to [0, length]).
+double polylineLength(const std::vector<Vec3>& path);
+Vec3 pointAtArcLength(const std::vector<Vec3>& path, double s);
+
+// The ease profile q(x) on [0, 1] (clamped outside) and its derivative.
+double easeProfile(double x);
+double easeProfileDerivative(double x);
+
+// CSV: header "t,x,y,z,look_x,look_y,look_z", one line per frame, %.9g.
 std::string trajectoryCsv(const std::vector<CameraFrame>& frames);
+// JSON: {"frames": [{"t": t, "position": [x, y, z], "look_at": [x, y, z]}, ...]}.
 std::string trajectoryJson(const std::vector<CameraFrame>& frames);
 
 }  // namespace vtp

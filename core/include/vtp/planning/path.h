@@ -28,16 +28,20 @@ struct CoarsePath {
 };
 
 // A moving obstacle: a ball that moves with constant velocity, or along keyframes
-// (piecewise linear in time, clamped at the ends).
-struct Keyframe {
+// (piecewise linear in time, held before the first and after the last). Named
+// ObstacleKeyframe so that it does not clash with io/scenario.h's Keyframe.
+struct ObstacleKeyframe {
   double t = 0.0;
   Vec3 center;
 };
 struct Obstacle {
-  Ball ball;                       // at time 0 (the radius is constant)
-  Vec3 velocity;                   // used when keyframes is empty
-  std::vector<Keyframe> keyframes; // sorted by t
+  Ball ball;                               // at time 0 (the radius is constant)
+  Vec3 velocity;                           // used when keyframes is empty
+  std::vector<ObstacleKeyframe> keyframes; // strictly increasing t
   Ball at(double time) const;
 };
+
+// The obstacles' balls at one time.
+std::vector<Ball> obstaclesAt(const std::vector<Obstacle>& obstacles, double time);
 
 }  // namespace vtp

@@ -4,6 +4,19 @@
 // penalties, the cost length * (1 + alpha * (1 - v)), A* with the Euclidean heuristic and
 // deterministic tie-breaking. Thread-safety: plan() is const and may run on many threads
 // at once; the roadmap and scene must outlive the planner.
+//
+// Choices where SPEC 3 leaves room:
+// - Attachment of a point outside every sphere: to the kAttachPortals nearest portals
+//   whose straight segment is not occluded and keeps clearance rc (distance samples every
+//   rc / 2); such an edge has no parent sphere: `sphere` tests its cone's bounding ball and
+//   v_static is that of the portal's parent sphere nearer to the point.
+// - Open-set order: smaller f, then smaller g, then smaller node index.
+// - Obstacle tests run lazily when an edge is relaxed, only against the obstacles whose
+//   inflated ball meets the edge's parent sphere (the connection volume lies inside it);
+//   cones likewise only against the frusta that can reach the parent sphere.
+// - No path: start or goal inside geometry or closer than rc to it, inside an inflated
+//   obstacle, the focus inside geometry, start or goal not attachable, every attachment
+//   blocked, different components, or obstacles cutting every path; `reason` says which.
 
 #include <cstdint>
 #include <memory>
@@ -11,11 +24,17 @@
 #include <vector>
 
 #include "vtp/geometry/connection_test.h"
+#include "vtp/geometry/shadow_frustum.h"
 #include "vtp/planning/path.h"
 #include "vtp/roadmap/roadmap.h"
 #include "vtp/scene/ray_scene.h"
 
 namespace vtp {
+
+// Outside every sphere a start or goal attaches to at most this many portals, chosen
+// nearest first among kAttachCandidates nearest.
+inline constexpr int kAttachPortals = 8;
+inline constexpr int kAttachCandidates = 64;
 
 struct Query {
   Vec3 focus;
@@ -28,15 +47,21 @@ struct Query {
 };
 
 // Add-only records of the search (SPEC 7 stage `search`, `obstacles`, `cones`).
+// Search nodes: 0 .. P-1 are the roadmap's portals, P is the start, P + 1 the goal
+// (P = roadmap.portals.size(); see startNode and goalNode).
 struct SearchRecord {
+  std::uint32_t startNode = 0;
+  std::uint32_t goalNode = 0;
   struct Expansion {
     std::uint32_t node = 0;     // search node (portal index, or start/goal pseudo nodes)
     double g = 0.0, f = 0.0;
   };
   struct EdgeTest {
-    std::uint32_t from = 0, to = 0, sphere = 0;
+    std::uint32_t from = 0, to = 0;
+    std::uint32_t sphere = 0;   // parent sphere, kNoIndex for an attachment outside every sphere
     bool blocked = false;
-    int thesisStep = 0;         // when the strategy is thesis
+    int obstacle = -1;          // the first obstacle found to block it, -1 when free
+    int thesisStep = 0;         // when the strategy is thesis: the step that decided the block
     double penalty = 1.0;       // 1 - covered fraction by frusta
   };
   std::vector<Expansion> expansions;
@@ -49,10 +74,16 @@ struct PlanResult {
   std::string reason;           // for NoPath: which of start, goal, focus is the problem, or why
   CoarsePath coarse;
   std::uint64_t expanded = 0;
-  std::uint64_t edgesTested = 0;
-  std::uint64_t edgesBlocked = 0;
-  double searchMs = 0.0;
+  std::uint64_t edgesTested = 0;   // edges whose obstacle tests ran (attachments included)
+  std::uint64_t edgesBlocked = 0;  // of those, blocked by an inflated obstacle
+  double searchMs = 0.0;           // the whole plan() call
+  std::uint32_t focusSphere = kNoIndex;
+  std::vector<ShadowFrustum> frusta;  // of the uninflated obstacles from the focus
 };
+
+// The shadow frusta of the (uninflated) obstacles seen from the focus; balls that contain
+// the focus cast none.
+std::vector<ShadowFrustum> shadowFrusta(const Vec3& focus, const std::vector<Ball>& obstacles);
 
 class Planner {
  public:
@@ -62,6 +93,13 @@ class Planner {
   Planner& operator=(const Planner&) = delete;
 
   PlanResult plan(const Query& q, SearchRecord* record = nullptr) const;
+
+  // SPEC 3 "Focus sphere": the sphere containing p whose center is nearest, else the sphere
+  // whose surface is nearest; kNoIndex when the roadmap has no spheres.
+  std::uint32_t focusSphere(const Vec3& p) const;
+
+  const Roadmap& roadmap() const;
+  const RayScene& scene() const;
 
  private:
   struct Impl;

@@ -2,6 +2,26 @@
 // Path post-processing (SPEC 4, thesis ch. 5): occlusion maps per portal, regular
 // smoothing within the disks, the skip rule, the adapted smoothing with the recursive
 // subDivide and frozen inserted points, the thesis's cases 1 to 3.
+//
+// Per iteration, for every non-frozen inner point n_i with neighbours n_{i-1}, n_{i+1}:
+//  - case 4 (neither neighbour inside a frustum) and the direct connection n_{i-1}n_{i+1}
+//    meets an inflated obstacle or a frustum: adapted smoothing, subDivide on n_i's
+//    occlusion map; the points it yields replace n_i and are frozen;
+//  - otherwise regular smoothing: skip n_i when the direct connection keeps static
+//    clearance rc, meets no inflated obstacle and (case 4 only) enters no frustum; else move
+//    n_i within its disk to the minimiser of |n_{i-1} - x| + |x - n_{i+1}|, restricted to
+//    visible texels when the node has an occlusion map that restricts it.
+// Every move, skip and subDivide result is checked on its new segments: static clearance
+// at least rc - clearanceStep, or, when the segments it replaces were already closer, at least
+// their clearance (so a coarse path that starts closer than rc never gets worse); no inflated
+// obstacle met deeper than before (none when the old segments met none); and (outside cases
+// 1 to 3) no more frustum-covered length than before (plus adaptedFrustumSlack for subDivide). A
+// rejected move is halved toward the old position up to 4 times, then the old position is kept.
+// Occlusion maps are computed lazily, only for nodes whose parent spheres (of the segments
+// before and after) are partially visible from the focus sphere (0 < V < 1) or whose disk a
+// frustum may cut, and for any node subDivide needs.
+// Robustness: clearance is checked by sphere tracing along each segment with
+// RayScene::distanceToGeometry (guaranteed to within clearanceStep / 2).
 // Thread-safety: smoothPath is a pure function of its arguments (the scene is read-only).
 
 #include <cstdint>
@@ -11,45 +31,78 @@
 #include "vtp/planning/path.h"
 #include "vtp/roadmap/roadmap.h"
 #include "vtp/scene/ray_scene.h"
+#include "vtp/smoothing/occlusion_map.h"
 
 namespace vtp {
 
 struct SmoothingParams {
-  int texels = 32;             // occlusion map resolution (texels per side)
-  double threshold = 1e-3;     // stop when the largest move is below this (metres)
+  int texels = 32;          // occlusion map resolution (texels per side)
+  double threshold = 1e-3;  // stop when the largest move is below this (metres)
   int maxIterations = 50;
-  int subdivideDepth = 4;      // recursion cap of subDivide
+  int subdivideDepth = 4;            // recursion cap of subDivide
+  double subdivideMinLength = 1e-2;  // subDivide's "threshold reached": shorter halves stop
+  double clearanceStep = 2e-3;       // smallest sphere-tracing step; also the tolerance below rc
+  // Frustum-covered length (metres) a subDivide result may add: the thesis accepts "some
+  // smaller segment parts still intersecting the cone" (texel resolution, chords).
+  double adaptedFrustumSlack = 0.05;
+  bool allowSkips = true;
+  bool alwaysMap = false;  // compute an occlusion map for every inner node (tests, GUI)
 };
 
 struct SmoothingContext {
-  const Roadmap* roadmap = nullptr;
-  const RayScene* scene = nullptr;
+  const Roadmap* roadmap = nullptr;  // may be null: no static visibility (V treated as 1)
+  const RayScene* scene = nullptr;   // may be null: no static clearance or occlusion
   Vec3 focus;
-  std::vector<Ball> obstacles;          // inflated by the camera radius
-  std::vector<ShadowFrustum> frusta;    // of the (uninflated) obstacles from the focus
+  std::vector<Ball> obstacles;        // inflated by the camera radius
+  std::vector<ShadowFrustum> frusta;  // of the (uninflated) obstacles from the focus
   double cameraRadius = 0.1;
+  // The focus sphere of SPEC 3; kNoIndex: found here (the containing sphere with the
+  // nearest center, else the nearest sphere).
+  std::uint32_t focusSphere = kNoIndex;
 };
 
 // Add-only records for the `smoothing` stage (iterations and subDivide calls).
 struct SmoothingRecord {
   struct Step {
     int iteration = 0;
-    int node = 0;                // index into the path being smoothed
-    enum class Kind { Move, Skip, SubDivide } kind = Kind::Move;
-    Vec3 before, after;
-    int depth = 0;               // subDivide recursion depth
+    int node = 0;  // index into the path being smoothed (at that moment)
+    enum class Kind { Move, Skip, SubDivide, Reject } kind = Kind::Move;
+    Vec3 before, after;  // SubDivide: before = the midpoint, after = its projection
+    Vec3 candidate;      // Move: the unrestricted minimiser on the disk
+    int depth = 0;       // subDivide recursion depth (1 for the first call)
+    int owner = -1;      // index of the coarse node the point belongs to
+  };
+  struct Map {
+    int owner = -1;  // coarse node index
+    std::uint32_t portal = kNoIndex;
+    OcclusionMap map;
   };
   std::vector<Step> steps;
+  std::vector<Vec3> initial;                  // the coarse path's points
   std::vector<std::vector<Vec3>> iterations;  // the path after each iteration
+  std::vector<Map> maps;                      // every occlusion map computed
 };
 
 struct SmoothedPath {
-  std::vector<Vec3> points;   // the final polyline, start to goal
+  std::vector<Vec3> points;  // the final polyline, start to goal
+  std::vector<int> owner;    // per point: the coarse node it belongs to
+  std::vector<bool> frozen;  // per point: inserted by subDivide (never moved again)
   int iterations = 0;
+  int subdivisions = 0;  // accepted subDivide results
   double ms = 0.0;
 };
 
 SmoothedPath smoothPath(const CoarsePath& coarse, const SmoothingContext& context,
                         const SmoothingParams& params = {}, SmoothingRecord* record = nullptr);
+
+// The point of the disk minimising |a - x| + |x - b|: the crossing of segment ab (or of a
+// to b mirrored through the plane when both lie on one side) when it lies in the disk, else
+// the best rim point (dense sampling, then golden-section refinement; to about 1e-12 rad).
+Vec3 minimiseOnDisk(const Disk& d, const Vec3& a, const Vec3& b);
+
+// Smallest distance from the segment to the static geometry, traced up to `enough` (the
+// answer is min(true distance, enough) to within step / 2).
+double segmentClearance(const RayScene& scene, const Vec3& a, const Vec3& b, double enough,
+                        double step);
 
 }  // namespace vtp

@@ -38,11 +38,11 @@ inline constexpr Color kCovered = rgb(0xF0E442);    // covered part of a segment
 inline constexpr Color kText = rgb(0xF0F0F0);
 inline constexpr Color kHit = rgb(0xFF8C69);
 inline constexpr Color kMiss = rgb(0x8FD19E);
-inline constexpr Color kMesh = rgb(0x8C9096);       // scene geometry, flat grey
-inline constexpr Color kMeshBack = rgb(0x5A5E66);   // its back faces, darker
-inline constexpr Color kDomain = rgb(0xC8C8C8);     // sampling domain box
-inline constexpr Color kPortal = rgb(0x56B4E9);     // portal disks, sky blue
-inline constexpr Color kNode = rgb(0xF2F2F2);       // graph nodes
+inline constexpr Color kMesh = rgb(0x8C9096);      // scene geometry, flat grey
+inline constexpr Color kMeshBack = rgb(0x5A5E66);  // its back faces, darker
+inline constexpr Color kDomain = rgb(0xC8C8C8);    // sampling domain box
+inline constexpr Color kPortal = rgb(0x56B4E9);    // portal disks, sky blue
+inline constexpr Color kNode = rgb(0xF2F2F2);      // graph nodes
 inline constexpr Color kBackgroundTop = rgb(0x2B3038);
 inline constexpr Color kBackgroundBottom = rgb(0x14161A);
 }  // namespace palette

@@ -1,0 +1,146 @@
+#include "vtp/camera/camera_controller.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <nlohmann/json.hpp>
+
+namespace vtp {
+
+namespace {
+
+constexpr double kHalfLifeOmega = 1.6783469900166603;  // (1 + u) exp(-u) = 1/2
+
+double omegaFor(double halfLife) {
+  return halfLife > 0.0 ? kHalfLifeOmega / halfLife : 0.0;  // 0: no spring (snap)
+}
+
+// Cumulative arc length at each vertex.
+std::vector<double> cumulative(const std::vector<Vec3>& path) {
+  std::vector<double> c(path.size(), 0.0);
+  for (std::size_t k = 1; k < path.size(); ++k)
+    c[k] = c[k - 1] + distance(path[k - 1], path[k]);
+  return c;
+}
+
+Vec3 pointAt(const std::vector<Vec3>& path, const std::vector<double>& cum, double s) {
+  if (path.empty()) return {};
+  if (s <= 0.0) return path.front();
+  if (s >= cum.back()) return path.back();
+  const auto it = std::upper_bound(cum.begin(), cum.end(), s);
+  const auto k = static_cast<std::size_t>(it - cum.begin());  // cum[k-1] <= s < cum[k]
+  const double seg = cum[k] - cum[k - 1];
+  return seg > 0.0 ? lerp(path[k - 1], path[k], (s - cum[k - 1]) / seg) : path[k];
+}
+
+// Critically damped spring toward a target moving linearly from g0 to g1 over dt, with the
+// target's velocity fed forward; closed form in the error e = x - g.
+void springStep(Vec3& x, Vec3& v, const Vec3& g0, const Vec3& g1, double dt, double omega) {
+  const Vec3 vg = (g1 - g0) / dt;
+  if (!(omega > 0.0)) {
+    x = g1;
+    v = vg;
+    return;
+  }
+  const Vec3 e0 = x - g0, de0 = v - vg;
+  const Vec3 c = de0 + e0 * omega;
+  const double decay = std::exp(-omega * dt);
+  x = g1 + (e0 + c * dt) * decay;
+  v = vg + (de0 - c * (omega * dt)) * decay;
+}
+
+}  // namespace
+
+double polylineLength(const std::vector<Vec3>& path) {
+  return path.empty() ? 0.0 : cumulative(path).back();
+}
+
+Vec3 pointAtArcLength(const std::vector<Vec3>& path, double s) {
+  return pointAt(path, cumulative(path), s);
+}
+
+double easeProfile(double x) {
+  x = std::clamp(x, 0.0, 1.0);
+  return x * x * x * (x * (6.0 * x - 15.0) + 10.0);
+}
+
+double easeProfileDerivative(double x) {
+  if (x <= 0.0 || x >= 1.0) return 0.0;
+  return 30.0 * x * x * (x - 1.0) * (x - 1.0);
+}
+
+CameraState stateAt(const CameraFrame& frame, const Vec3& lookVelocity) {
+  return {frame.position, frame.velocity, frame.lookAt, lookVelocity};
+}
+
+std::vector<CameraFrame> followPath(const std::vector<Vec3>& path, const Vec3& focus,
+                                    const CameraParams& params) {
+  std::vector<CameraFrame> frames;
+  if (path.empty()) return frames;
+  const std::vector<double> cum = cumulative(path);
+  const double length = cum.back();
+  const double duration = std::max(0.0, params.duration);
+  const double fps = params.frameRate > 0.0 ? params.frameRate : 30.0;
+  const double dt = 1.0 / fps;
+  const double wPos = omegaFor(params.positionHalfLife), wLook = omegaFor(params.lookHalfLife);
+
+  // The eased point on the path at time t.
+  const auto target = [&](double t) {
+    if (!(duration > 0.0)) return path.back();
+    return pointAt(path, cum, length * easeProfile(t / duration));
+  };
+
+  CameraState s = params.initial.value_or(CameraState{path.front(), {}, focus, {}});
+  CameraFrame f;
+  f.t = 0.0;
+  f.position = s.position;
+  f.lookAt = s.lookAt;
+  f.target = target(0.0);
+  f.velocity = s.velocity;
+  frames.push_back(f);
+
+  // Fixed frame count for [0, duration], then the settle phase.
+  const auto last =
+      static_cast<long>(std::ceil((duration + std::max(0.0, params.maxSettle)) * fps));
+  Vec3 g0 = f.target;
+  for (long k = 1; k <= last; ++k) {
+    const double t = static_cast<double>(k) * dt;
+    const Vec3 g1 = target(t);
+    springStep(s.position, s.velocity, g0, g1, dt, wPos);
+    springStep(s.lookAt, s.lookVelocity, focus, focus, dt, wLook);
+    g0 = g1;
+    f.t = t;
+    f.position = s.position;
+    f.lookAt = s.lookAt;
+    f.target = g1;
+    f.velocity = s.velocity;
+    frames.push_back(f);
+    if (t >= duration && distance(s.position, path.back()) <= params.settleTolerance &&
+        distance(s.lookAt, focus) <= params.settleTolerance)
+      break;
+  }
+  return frames;
+}
+
+std::string trajectoryCsv(const std::vector<CameraFrame>& frames) {
+  std::string out = "t,x,y,z,look_x,look_y,look_z\n";
+  char line[256];
+  for (const CameraFrame& f : frames) {
+    std::snprintf(line, sizeof line, "%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g\n", f.t, f.position.x,
+                  f.position.y, f.position.z, f.lookAt.x, f.lookAt.y, f.lookAt.z);
+    out += line;
+  }
+  return out;
+}
+
+std::string trajectoryJson(const std::vector<CameraFrame>& frames) {
+  nlohmann::json list = nlohmann::json::array();
+  for (const CameraFrame& f : frames) {
+    list.push_back({{"t", f.t},
+                    {"position", {f.position.x, f.position.y, f.position.z}},
+                    {"look_at", {f.lookAt.x, f.lookAt.y, f.lookAt.z}}});
+  }
+  return nlohmann::json{{"frames", list}}.dump();
+}
+
+}  // namespace vtp

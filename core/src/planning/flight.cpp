@@ -1,0 +1,125 @@
+#include "vtp/planning/flight.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace vtp {
+
+SmoothingContext smoothingContext(const Planner& planner, const Query& query) {
+  SmoothingContext c;
+  c.roadmap = &planner.roadmap();
+  c.scene = &planner.scene();
+  c.focus = query.focus;
+  c.cameraRadius = query.cameraRadius;
+  for (const Ball& b : query.obstacles) c.obstacles.push_back(inflated(b, query.cameraRadius));
+  c.frusta = shadowFrusta(query.focus, query.obstacles);
+  c.focusSphere = planner.focusSphere(query.focus);
+  return c;
+}
+
+namespace {
+
+struct Leg {
+  std::vector<Vec3> path;
+  double length = 0.0;
+  double q0 = 0.0;  // ease progress when the leg started
+};
+
+}  // namespace
+
+FlightResult fly(const Planner& planner, const Query& query, const std::vector<Obstacle>& obstacles,
+                 const FlightParams& params) {
+  FlightResult out;
+  const double duration = std::max(params.duration, 1e-6);
+  const double frameDt = 1.0 / std::max(params.frameRate, 1e-3);
+  const double replanDt = 1.0 / std::max(params.replanRate, 1e-3);
+  auto progress = [&](double t) { return easeProfile(t / duration); };
+
+  // Plans from `from` at time t; fills leg when a path is found.
+  auto planLeg = [&](const Vec3& from, double t, Leg& leg, PlanResult* keep) {
+    Query q = query;
+    q.start = from;
+    q.obstacles = obstaclesAt(obstacles, t);
+    PlanResult r = planner.plan(q);
+    out.expanded += r.expanded;
+    out.edgesTested += r.edgesTested;
+    out.edgesBlocked += r.edgesBlocked;
+    out.searchMs += r.searchMs;
+    const bool ok = r.status == PlanResult::Status::Ok;
+    if (ok) {
+      std::vector<Vec3> pts;
+      if (params.smooth) {
+        const SmoothedPath s = smoothPath(r.coarse, smoothingContext(planner, q), params.smoothing);
+        out.smoothingMs += s.ms;
+        pts = s.points;
+      } else {
+        for (const PathNode& n : r.coarse.nodes) pts.push_back(n.point);
+      }
+      leg.path = std::move(pts);
+      leg.length = polylineLength(leg.path);
+      leg.q0 = progress(t);
+    }
+    if (keep != nullptr) *keep = std::move(r);
+    return ok;
+  };
+
+  Leg leg;
+  out.started = planLeg(query.start, 0.0, leg, &out.firstPlan);
+  if (out.started) out.firstPath = leg.path;
+  auto carrotAt = [&](double t) {
+    if (!out.started) return query.start;
+    const double remaining = 1.0 - leg.q0;
+    const double u = remaining > 1e-12 ? (progress(t) - leg.q0) / remaining : 1.0;
+    return pointAtArcLength(leg.path, std::clamp(u, 0.0, 1.0) * leg.length);
+  };
+
+  // Camera: critically damped spring on the carrot with its velocity fed forward, advanced
+  // in closed form per frame (the carrot taken as linear between frames).
+  const double w = params.positionHalfLife > 0.0 ? 1.6783469900166603 / params.positionHalfLife : 0.0;
+  Vec3 position = query.start, velocity{};
+  Vec3 carrot = query.start;
+  double nextReplan = replanDt;
+  const int frames = static_cast<int>(std::floor(params.playTime / frameDt + 1e-9));
+  for (int k = 0; k <= frames; ++k) {
+    const double t = k * frameDt;
+    if (k > 0) {
+      // Replans due in (t0, t]: from the carrot's position at the replan time.
+      while (out.started && nextReplan <= t + 1e-12) {
+        const Vec3 from = carrotAt(nextReplan);
+        Leg fresh;
+        ++out.replans;
+        if (planLeg(from, nextReplan, fresh, nullptr))
+          leg = std::move(fresh);
+        else
+          ++out.failedReplans;
+        nextReplan += replanDt;
+      }
+      const Vec3 next = carrotAt(t);
+      const Vec3 carrotVelocity = (next - carrot) / frameDt;
+      if (w > 0.0) {
+        // Error e = x - g with e'' + 2 w e' + w^2 e = 0 for a linear target.
+        const Vec3 e0 = position - carrot, v0 = velocity - carrotVelocity;
+        const double decay = std::exp(-w * frameDt);
+        const Vec3 c1 = v0 + e0 * w;
+        const Vec3 e = (e0 + c1 * frameDt) * decay;
+        const Vec3 ev = (c1 - (e0 + c1 * frameDt) * w) * decay;
+        position = next + e;
+        velocity = carrotVelocity + ev;
+      } else {
+        position = next;
+        velocity = carrotVelocity;
+      }
+      carrot = next;
+    }
+    CameraFrame f;
+    f.t = t;
+    f.position = position;
+    f.lookAt = query.focus;
+    f.target = carrot;
+    f.velocity = velocity;
+    out.frames.push_back(f);
+  }
+  return out;
+}
+
+}  // namespace vtp

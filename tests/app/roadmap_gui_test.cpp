@@ -1,0 +1,260 @@
+// Drives the roadmap stages like a user: opens the small maze scenario, sets parameters,
+// clicks Build and waits for the worker; cancels a second, larger build from the progress
+// dialog; steps the spheres stage; picks a sphere; refuses a corrupt roadmap file.
+
+#include <QVTKOpenGLNativeWidget.h>
+#include <QApplication>
+#include <QComboBox>
+#include <QDir>
+#include <QDoubleSpinBox>
+#include <QElapsedTimer>
+#include <QLabel>
+#include <QPlainTextEdit>
+#include <QProgressDialog>
+#include <QPushButton>
+#include <QSlider>
+#include <QSpinBox>
+#include <QStatusBar>
+#include <QSurfaceFormat>
+#include <QTemporaryDir>
+#include <QTimer>
+#include <QToolButton>
+#include <QtTest>
+
+#include <vtkRenderer.h>
+
+#include <fstream>
+
+#include "main_window.h"
+#include "roadmap_panel.h"
+#include "stage_bar.h"
+#include "vtp/io/roadmap_file.h"
+#include "vtp/widgets/offscreen.h"
+#include "vtp/widgets/predicate_view.h"
+#include "vtp/widgets/roadmap_view.h"
+
+using namespace vtp;
+using namespace vtp::studio;
+
+class RoadmapGuiTest : public QObject {
+  Q_OBJECT
+
+ private slots:
+  void init();
+  void cleanup();
+  void buildsThroughTheGuiAndCancelsALargerBuild();
+  void stepsTheSpheresStage();
+  void pickingShowsTheSphereInTheInspector();
+  void badRoadmapFilesAreRefused();
+  void scenarioRoundTrip();
+
+ private:
+  QString scenario() const { return QDir(scenariosFolder()).filePath("maze-small.json"); }
+  template <typename T>
+  T* child(const char* name) const {
+    T* w = window_->findChild<T*>(name);
+    if (!w) qFatal("no widget %s", name);
+    return w;
+  }
+  void buildSmall();
+  MainWindow* window_ = nullptr;
+};
+
+void RoadmapGuiTest::init() {
+  window_ = new MainWindow;
+  window_->setQuiet(true);
+  window_->resize(1200, 800);
+  window_->show();
+  QVERIFY(QTest::qWaitForWindowExposed(window_));
+  QVERIFY2(window_->openScenarioFile(scenario()), qPrintable(window_->lastError()));
+  QCOMPARE(window_->stage(), QString("scene"));
+}
+
+void RoadmapGuiTest::cleanup() {
+  delete window_;
+  window_ = nullptr;
+}
+
+// Parameters set in the panel, Build clicked, the worker's result shown.
+void RoadmapGuiTest::buildSmall() {
+  child<QDoubleSpinBox>("param.rMin")->setValue(0.4);
+  child<QDoubleSpinBox>("param.coverage")->setValue(0.6);
+  child<QSpinBox>("param.visibilityRays")->setValue(16);
+  QTest::mouseClick(child<QPushButton>("buildButton"), Qt::LeftButton);
+  QVERIFY(window_->isBuilding() || window_->roadmap());
+  QTRY_VERIFY_WITH_TIMEOUT(!window_->isBuilding(), 60000);
+  QVERIFY2(window_->roadmap(), qPrintable(window_->statusBar()->currentMessage()));
+}
+
+void RoadmapGuiTest::buildsThroughTheGuiAndCancelsALargerBuild() {
+  buildSmall();
+  const std::shared_ptr<const Roadmap> first = window_->roadmap();
+  QVERIFY(first->spheres.size() > 20);
+  QCOMPARE(first->params.rMin, 0.4);
+  QCOMPARE(first->visibilityRays, 16);
+  QVERIFY(window_->statusBar()->currentMessage().startsWith("Built:"));
+  QCOMPARE(window_->stage(), QString("spheres"));
+  QCOMPARE(window_->roadmapView().shown().spheres, first->spheres.size());
+
+  // A much larger build: fine spheres, high coverage, many rays.
+  child<QDoubleSpinBox>("param.rMin")->setValue(0.05);
+  child<QDoubleSpinBox>("param.coverage")->setValue(0.97);
+  child<QSpinBox>("param.visibilityRays")->setValue(256);
+  QTest::mouseClick(child<QPushButton>("buildButton"), Qt::LeftButton);
+  QVERIFY(window_->isBuilding());
+  QVERIFY(!child<QPushButton>("buildButton")->isEnabled());
+  QProgressDialog* dialog = window_->progressDialog();
+  QVERIFY(dialog);
+  QTRY_VERIFY_WITH_TIMEOUT(dialog->isVisible(), 5000);
+
+  // The window stays responsive: timers fire and the step player works during the build.
+  bool fired = false;
+  QTimer::singleShot(50, [&] { fired = true; });
+  QTRY_VERIFY_WITH_TIMEOUT(fired, 2000);
+  window_->stageBar()->setStep(5);
+  QCOMPARE(window_->roadmapView().shown().spheres, std::size_t{5});
+  QVERIFY(window_->isBuilding());
+
+  // Cancel from the dialog's button.
+  QPushButton* cancel = dialog->findChild<QPushButton*>();
+  QVERIFY(cancel);
+  QTest::mouseClick(cancel, Qt::LeftButton);
+  QElapsedTimer clock;
+  clock.start();
+  QTRY_VERIFY_WITH_TIMEOUT(!window_->isBuilding(), 20000);
+  qInfo("cancelled after %lld ms", static_cast<long long>(clock.elapsed()));
+  QCOMPARE(window_->roadmap().get(), first.get());  // no roadmap replaced
+  QVERIFY(window_->statusBar()->currentMessage().contains("cancelled"));
+  QVERIFY(!dialog->isVisible());
+  QVERIFY(child<QPushButton>("buildButton")->isEnabled());
+}
+
+void RoadmapGuiTest::stepsTheSpheresStage() {
+  buildSmall();
+  const std::size_t n = window_->roadmap()->spheres.size();
+  window_->stageBar()->setStage("spheres");
+  QCOMPARE(window_->stage(), QString("spheres"));
+  auto* spin = child<QSpinBox>("stepSpin");
+  auto* slider = child<QSlider>("stepSlider");
+  QCOMPARE(spin->maximum(), static_cast<int>(n));
+  spin->setValue(10);
+  QCOMPARE(window_->step(), 10);
+  QCOMPARE(slider->value(), 10);
+  QCOMPARE(window_->roadmapView().shown().spheres, std::size_t{10});
+  QCOMPARE(child<QLabel>("stepOf")->text(), QString("10 of %1").arg(n));
+  QVERIFY(QString::fromStdString(window_->roadmapView().stepText()).startsWith("step 10 of"));
+  slider->setValue(0);
+  QCOMPARE(window_->roadmapView().shown().spheres, std::size_t{0});
+
+  // Play advances the step; pause stops it.
+  QTest::mouseClick(child<QToolButton>("playButton"), Qt::LeftButton);
+  QVERIFY(window_->stageBar()->playing());
+  QTRY_VERIFY_WITH_TIMEOUT(window_->step() >= 3, 5000);
+  QTest::mouseClick(child<QToolButton>("playButton"), Qt::LeftButton);
+  QVERIFY(!window_->stageBar()->playing());
+  const int paused = window_->step();
+  QTest::qWait(300);
+  QCOMPARE(window_->step(), paused);
+
+  // Every roadmap stage is selectable and has its step range.
+  const int lasts[] = {0, static_cast<int>(n), static_cast<int>(window_->roadmap()->portals.size()),
+                       static_cast<int>(window_->roadmap()->edges.size()), static_cast<int>(n) - 1};
+  int k = 0;
+  for (const char* s : {"scene", "spheres", "portals", "graph", "visibility"}) {
+    child<QComboBox>("stageCombo")->setCurrentText(s);
+    QCOMPARE(window_->stage(), QString(s));
+    QCOMPARE(spin->maximum(), lasts[k++]);
+  }
+  // Back to the Predicate Lab.
+  child<QComboBox>("stageCombo")->setCurrentText("predicate");
+  QCOMPARE(window_->stage(), QString("predicate"));
+  QVERIFY(window_->predicateView().stepCount() > 0);
+}
+
+void RoadmapGuiTest::pickingShowsTheSphereInTheInspector() {
+  buildSmall();
+  window_->setStage("visibility");
+  window_->grabView();  // a rendered frame for the pick
+  // Project a sphere's center to the display and click there.
+  const Roadmap& map = *window_->roadmap();
+  vtkRenderer* ren = window_->roadmapView().renderer();
+  std::optional<RoadmapPick> hit;
+  for (std::uint32_t i = 0; i < map.spheres.size() && !hit; ++i) {
+    const Vec3 c = map.spheres[i].center;
+    ren->SetWorldPoint(c.x, c.y, c.z, 1.0);
+    ren->WorldToDisplay();
+    const double* d = ren->GetDisplayPoint();
+    const RoadmapPick p = window_->pickAt(static_cast<int>(d[0]), static_cast<int>(d[1]));
+    if (p.kind == RoadmapPick::Kind::Sphere) hit = p;
+  }
+  QVERIFY(hit);
+  const QString text = window_->inspector()->toPlainText();
+  QVERIFY2(text.startsWith(QString("sphere %1\n").arg(hit->index)), qPrintable(text));
+  QVERIFY(text.contains("radius"));
+  QVERIFY(text.contains("visibility row"));
+  QCOMPARE(window_->step(), static_cast<int>(hit->index));  // the new visibility source
+  QCOMPARE(window_->roadmapView().shown().visibilitySource,
+           std::optional<std::uint32_t>(hit->index));
+}
+
+void RoadmapGuiTest::badRoadmapFilesAreRefused() {
+  buildSmall();
+  const auto before = window_->roadmap();
+  QTemporaryDir dir;
+  const QString good = dir.filePath("small.vtpmap");
+  QVERIFY(window_->saveRoadmapFile(good));
+  QVERIFY(window_->openRoadmapFile(good));
+  QCOMPARE(window_->roadmap()->spheres.size(), before->spheres.size());
+
+  // Flip a payload byte: corrupted.
+  std::string bytes;
+  {
+    std::ifstream in(good.toStdString(), std::ios::binary);
+    bytes.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  bytes[bytes.size() / 2] ^= 0x5a;
+  const QString bad = dir.filePath("bad.vtpmap");
+  std::ofstream(bad.toStdString(), std::ios::binary) << bytes;
+  const auto current = window_->roadmap();
+  QVERIFY(!window_->openRoadmapFile(bad));
+  QVERIFY2(window_->lastError().contains("corrupt", Qt::CaseInsensitive),
+           qPrintable(window_->lastError()));
+  QCOMPARE(window_->roadmap().get(), current.get());
+
+  // The same file against another scene: wrong scene.
+  QVERIFY(window_->openProceduralScene("pillars"));
+  QVERIFY(!window_->openRoadmapFile(good));
+  QVERIFY(!window_->lastError().isEmpty());
+  QVERIFY(!window_->roadmap());
+
+  // Through openAnyFile (drag and drop, recent files) by content.
+  QVERIFY(!window_->openAnyFile(dir.filePath("missing.obj")));
+  QVERIFY(window_->openAnyFile(scenario()));
+  QVERIFY(window_->openAnyFile(good));
+  QVERIFY(window_->roadmap());
+  QVERIFY(window_->recentFiles().contains(QFileInfo(good).absoluteFilePath()));
+}
+
+void RoadmapGuiTest::scenarioRoundTrip() {
+  child<QDoubleSpinBox>("param.rMin")->setValue(0.45);
+  QTemporaryDir dir;
+  const QString path = dir.filePath("saved.json");
+  QVERIFY2(window_->saveScenarioFile(path), qPrintable(window_->lastError()));
+  QVERIFY(window_->openProceduralScene("rooms"));
+  child<QDoubleSpinBox>("param.rMin")->setValue(0.2);
+  QVERIFY(window_->openScenarioFile(path));
+  QCOMPARE(child<QDoubleSpinBox>("param.rMin")->value(), 0.45);
+  QVERIFY(window_->document().domainFromScenario);
+  QCOMPARE(window_->document().generator, std::string("maze"));
+}
+
+int main(int argc, char** argv) {
+  vtp::disableMultisampling();
+  QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
+  QApplication app(argc, argv);
+  QApplication::setOrganizationName("vtp-studio-tests");  // keeps the user's recent files
+  RoadmapGuiTest test;
+  return QTest::qExec(&test, argc, argv);
+}
+
+#include "roadmap_gui_test.moc"

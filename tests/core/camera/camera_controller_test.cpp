@@ -1,0 +1,157 @@
+// Camera controller (SPEC 5): start and end, the ease profile, continuity, the look-at
+// spring, stability for large steps, and the CSV and JSON exports.
+
+#include "vtp/camera/camera_controller.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "vtp/geometry/segment.h"
+
+namespace vtp {
+namespace {
+
+const std::vector<Vec3> kPath{{0, 0, 0}, {4, 0, 0}, {4, 3, 0}, {6, 3, 2}};  // corners
+const Vec3 kFocus{2, 5, 1};
+
+double maxSpeed(const std::vector<Vec3>& path, const CameraParams& p) {
+  return 1.875 * polylineLength(path) / p.duration;  // peak of the quintic profile
+}
+
+TEST(Camera, StartsAtTheStartAndSettlesAtTheGoal) {
+  const CameraParams p;
+  const auto frames = followPath(kPath, kFocus, p);
+  ASSERT_GT(frames.size(), 2u);
+  EXPECT_EQ(frames.front().t, 0.0);
+  EXPECT_EQ(frames.front().position, kPath.front());
+  EXPECT_LE(distance(frames.back().position, kPath.back()), 1e-3);
+  EXPECT_LE(distance(frames.back().position, kPath.back()), p.settleTolerance);
+  EXPECT_GE(frames.back().t, p.duration);
+  EXPECT_LE(frames.back().t, p.duration + p.maxSettle + 1e-9);
+  // Uniform frame times.
+  for (std::size_t k = 1; k < frames.size(); ++k)
+    EXPECT_NEAR(frames[k].t - frames[k - 1].t, 1.0 / p.frameRate, 1e-12);
+  std::printf("settled %.3f s after the duration (%zu frames)\n", frames.back().t - p.duration,
+              frames.size());
+}
+
+TEST(Camera, SpeedProfileEases) {
+  const CameraParams p;
+  const auto frames = followPath(kPath, kFocus, p);
+  const double vmax = maxSpeed(kPath, p), dt = 1.0 / p.frameRate;
+  const auto speed = [&](std::size_t k) {
+    return distance(frames[k].position, frames[k - 1].position) / dt;
+  };
+  EXPECT_LT(speed(1), 0.05 * vmax);
+  // Around mid-time the camera moves near the peak speed.
+  const std::size_t mid = static_cast<std::size_t>(0.5 * p.duration * p.frameRate);
+  EXPECT_GT(speed(mid), 0.5 * vmax);
+  const std::size_t end = static_cast<std::size_t>(p.duration * p.frameRate);
+  EXPECT_LT(speed(end), 0.05 * vmax);
+  // The eased target itself.
+  EXPECT_EQ(easeProfile(0.0), 0.0);
+  EXPECT_EQ(easeProfile(1.0), 1.0);
+  EXPECT_NEAR(easeProfile(0.5), 0.5, 1e-15);
+  EXPECT_NEAR(easeProfileDerivative(0.5), 1.875, 1e-15);
+  EXPECT_EQ(easeProfileDerivative(0.0), 0.0);
+}
+
+TEST(Camera, ContinuousAndCloseToThePath) {
+  for (const double fps : {30.0, 60.0, 144.0}) {
+    CameraParams p;
+    p.frameRate = fps;
+    const auto frames = followPath(kPath, kFocus, p);
+    const double vmax = maxSpeed(kPath, p), dt = 1.0 / fps;
+    double worstJump = 0.0, farthest = 0.0;
+    for (std::size_t k = 1; k < frames.size(); ++k) {
+      const double jump = distance(frames[k].position, frames[k - 1].position);
+      worstJump = std::max(worstJump, jump / (vmax * dt));
+      EXPECT_LE(jump, 2.0 * vmax * dt) << "frame " << k;
+    }
+    for (const CameraFrame& f : frames) {
+      double d = std::numeric_limits<double>::infinity();
+      for (std::size_t k = 1; k < kPath.size(); ++k)
+        d = std::min(d, distance(Segment{kPath[k - 1], kPath[k]}, f.position));
+      farthest = std::max(farthest, d);
+    }
+    EXPECT_LT(farthest, 0.2);  // corners rounded by the spring, not cut far
+    std::printf("fps %.0f: largest step %.3f x vmax dt, farthest from the path %.4f m\n", fps,
+                worstJump, farthest);
+  }
+}
+
+TEST(Camera, LookAtConvergesToTheFocus) {
+  CameraParams p;
+  p.initial = CameraState{kPath.front(), {}, kFocus + Vec3{3, -2, 1}, {}};
+  const auto frames = followPath(kPath, kFocus, p);
+  double last = std::numeric_limits<double>::infinity();
+  for (const CameraFrame& f : frames) {
+    const double d = distance(f.lookAt, kFocus);
+    EXPECT_LE(d, last + 1e-12);  // critically damped from rest: no overshoot
+    last = d;
+  }
+  EXPECT_LE(last, 1e-3);
+  // Without an initial state the look-at stays on the focus.
+  for (const CameraFrame& f : followPath(kPath, kFocus))
+    EXPECT_LE(distance(f.lookAt, kFocus), 1e-12);
+}
+
+TEST(Camera, StableForLargeSteps) {
+  CameraParams p;
+  p.frameRate = 2.0;  // dt far above the half-lives
+  p.maxSettle = 10.0;
+  const auto frames = followPath(kPath, kFocus, p);
+  for (const CameraFrame& f : frames)
+    EXPECT_TRUE(isFinite(f.position));
+  EXPECT_LE(distance(frames.back().position, kPath.back()), 1e-3);
+}
+
+TEST(Camera, ContinuesFromAState) {
+  const auto first = followPath(kPath, kFocus);
+  const CameraFrame& mid = first[first.size() / 3];
+  CameraParams p;
+  p.initial = stateAt(mid);
+  const std::vector<Vec3> replanned{mid.position, {5, 1, 1}, {6, 3, 2}};
+  const auto second = followPath(replanned, kFocus, p);
+  EXPECT_EQ(second.front().position, mid.position);
+  EXPECT_LE(distance(second[1].position, second[0].position), 2.0 * 1.875 * 5 / 5.0 / 30.0 * 3);
+}
+
+TEST(Camera, DegeneratePaths) {
+  EXPECT_TRUE(followPath({}, kFocus).empty());
+  const auto single = followPath({{1, 2, 3}}, kFocus);
+  ASSERT_FALSE(single.empty());
+  for (const CameraFrame& f : single)
+    EXPECT_EQ(f.position, Vec3(1, 2, 3));
+  CameraParams p;
+  p.duration = 0.0;
+  const auto instant = followPath(kPath, kFocus, p);
+  EXPECT_LE(distance(instant.back().position, kPath.back()), 1e-3);
+}
+
+TEST(Camera, CsvAndJson) {
+  const auto frames = followPath(kPath, kFocus);
+  const std::string csv = trajectoryCsv(frames);
+  std::istringstream in(csv);
+  std::string line;
+  std::getline(in, line);
+  EXPECT_EQ(line, "t,x,y,z,look_x,look_y,look_z");
+  std::size_t rows = 0;
+  while (std::getline(in, line)) {
+    ++rows;
+    EXPECT_EQ(std::count(line.begin(), line.end(), ','), 6);
+  }
+  EXPECT_EQ(rows, frames.size());
+
+  const auto j = nlohmann::json::parse(trajectoryJson(frames));
+  ASSERT_EQ(j.at("frames").size(), frames.size());
+  EXPECT_DOUBLE_EQ(j["frames"].back()["position"][0].get<double>(), frames.back().position.x);
+  EXPECT_DOUBLE_EQ(j["frames"][3]["t"].get<double>(), frames[3].t);
+}
+
+}  // namespace
+}  // namespace vtp

@@ -1,0 +1,62 @@
+#pragma once
+// Shared worlds (scene + coarse roadmap + planner) and seeded query generators for the
+// planning tests. Worlds are built once per process and cached.
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "vtp/planning/planner.h"
+#include "vtp/roadmap/roadmap.h"
+#include "vtp/scene/ray_scene.h"
+#include "vtp/scene/triangle_mesh.h"
+
+namespace vtp::testing_support {
+
+// splitmix64: a tiny, portable, seeded generator (the same numbers on every platform).
+class Rng {
+ public:
+  explicit Rng(std::uint64_t seed) : s_(seed) {}
+  std::uint64_t next() {
+    std::uint64_t z = (s_ += 0x9e3779b97f4a7c15ull);
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+    return z ^ (z >> 31);
+  }
+  double uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
+  double uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
+  int integer(int lo, int hi) { return lo + static_cast<int>(next() % (hi - lo + 1)); }
+
+ private:
+  std::uint64_t s_;
+};
+
+struct World {
+  std::string name;
+  TriangleMesh mesh;
+  std::unique_ptr<RayScene> scene;
+  Roadmap map;
+  std::unique_ptr<Planner> planner;
+  double rc = 0.1;
+};
+
+// Procedural scene NAME (seed 1) or a file of ../shared/datasets/scenes (nullptr when the
+// file is absent). Coarse roadmap: r_min 0.2, r_max 2, coverage 0.7, K = 8, rc 0.1.
+const World* world(const std::string& name, bool file = false, int threads = 2);
+SamplerParams coarseParams();
+// A procedural scene (seed 1) with other roadmap parameters (cached by name and parameters).
+const World* worldWith(const std::string& name, const SamplerParams& params, double rc,
+                       int visibilityRays);
+
+// A free point: not inside geometry, at least `margin` from it, inside a roadmap sphere.
+Vec3 freePoint(const World& w, Rng& rng, double margin);
+
+// Random obstacles in free space that keep `keepClear` (inflated by rc) away from the points.
+std::vector<Ball> randomObstacles(const World& w, Rng& rng, int count, double rMin, double rMax,
+                                  const std::vector<Vec3>& keepClear);
+
+// Smallest distance from the polyline to the static geometry, sampled every `step`.
+double staticClearance(const RayScene& scene, const std::vector<Vec3>& path, double step);
+
+}  // namespace vtp::testing_support
