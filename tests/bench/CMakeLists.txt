@@ -20,3 +20,11 @@ add_executable(vtp_bench_roadmap roadmap_bench.cpp)
 target_link_libraries(vtp_bench_roadmap PRIVATE vtp_core benchmark::benchmark vtp_warnings)
 target_compile_definitions(vtp_bench_roadmap PRIVATE
   VTP_SCENES_DIR="${PROJECT_SOURCE_DIR}/../shared/datasets/scenes")
+
+# Runtime planning on willowgarage_office.dae: plan() and plan() + smoothPath() latencies
+# (p50, p99) per strategy with 20 obstacles over 1,000 seeded queries, and plan() with 1,
+# 10, 100 obstacles (see the header of planning_bench.cpp).
+add_executable(vtp_bench_planning planning_bench.cpp)
+target_link_libraries(vtp_bench_planning PRIVATE vtp_core vtp_warnings)
+target_compile_definitions(vtp_bench_planning PRIVATE
+  VTP_SCENES_DIR="${PROJECT_SOURCE_DIR}/../shared/datasets/scenes")

@@ -141,7 +141,9 @@ int quickHullTest(const PreparedCcc& p, const Ball& b, Vec3* start) {
   const Ccc& c = p.ccc;
   const Segment axis{c.a.center, c.b.center};
   const double axisDist2 = distanceSquared(closestPoint(axis, b.center), b.center);
-  const double reach = b.radius + p.maxRadius;
+  // The rejection keeps GJK's touching tolerance (hull_distance.h).
+  const double reach = b.radius + p.maxRadius +
+                       4.0 * kTouchTolerance * std::max(1.0, p.bound.radius + b.radius);
   if (axisDist2 > reach * reach) return 0;
   const double r2 = b.radius * b.radius;
   if (axisDist2 <= r2) return 1;

@@ -15,8 +15,22 @@ Ball boundingBall(const ObliqueCone& c) {
 }
 
 bool intersects(const ObliqueCone& c, const Ball& b) {
-  if (!intersects(boundingBall(c), b)) return false;
-  return hullWithin(ClippedDisk::point(c.apex), ClippedDisk::whole(c.base), b.center, b.radius);
+  const Ball bound = boundingBall(c);
+  if (!intersects(bound, b)) return false;
+  // Cheap bounds: the cone lies within base.radius of its axis segment apex -> center
+  // (each point (1 - t) p + t x is within t r of (1 - t) p + t c); a ball meeting the
+  // axis or the base meets the cone. The rejection keeps GJK's touching tolerance.
+  const Segment axis{c.apex, c.base.center};
+  const double axisDist2 = distanceSquared(closestPoint(axis, b.center), b.center);
+  const double reach = b.radius + c.base.radius +
+                       4.0 * kTouchTolerance * std::max(1.0, bound.radius + b.radius);
+  if (axisDist2 > reach * reach) return false;
+  const double r2 = b.radius * b.radius;
+  if (axisDist2 <= r2) return true;
+  const Vec3 onBase = closestPoint(c.base, b.center);
+  if (distanceSquared(onBase, b.center) <= r2) return true;
+  return hullWithin(ClippedDisk::point(c.apex), ClippedDisk::whole(c.base), b.center, b.radius,
+                    &onBase);
 }
 
 double gap(const ObliqueCone& c, const Ball& b) {

@@ -432,7 +432,7 @@ TEST_F(MazeSmoothing, KeepsClearanceAndObstaclesAndShortens) {
   std::uniform_int_distribution<std::uint32_t> pick(
       0, static_cast<std::uint32_t>(m.portals.size() - 1));
   int paths = 0, withObstacles = 0, partialMaps = 0;
-  double worstMargin = std::numeric_limits<double>::infinity(), sumRatio = 0.0;
+  double worstMargin = std::numeric_limits<double>::infinity(), sumRatio = 0.0, sumMs = 0.0;
   for (int attempt = 0; attempt < 200 && paths < 20; ++attempt) {
     const std::uint32_t a = pick(rng), b = pick(rng);
     if (m.component[a] != m.component[b] || a == b) continue;
@@ -461,6 +461,7 @@ TEST_F(MazeSmoothing, KeepsClearanceAndObstaclesAndShortens) {
     for (const auto& map : record.maps)
       partialMaps += map.map.visibleFraction() > 0.0 && map.map.visibleFraction() < 1.0 ? 1 : 0;
     ++paths;
+    sumMs += s.ms;
     const double cBefore = clearance(before), cAfter = clearance(s.points);
     const double required = std::min(kRc, cBefore);
     worstMargin = std::min(worstMargin, cAfter - required);
@@ -474,8 +475,8 @@ TEST_F(MazeSmoothing, KeepsClearanceAndObstaclesAndShortens) {
   ASSERT_GE(paths, 10);
   std::printf(
       "maze: %d paths (%d with obstacles), mean length ratio %.3f, worst clearance "
-      "margin %.4f m, %d partial occlusion maps\n",
-      paths, withObstacles, sumRatio / paths, worstMargin, partialMaps);
+      "margin %.4f m, %d partial occlusion maps, %.2f ms per smoothing\n",
+      paths, withObstacles, sumRatio / paths, worstMargin, partialMaps, sumMs / paths);
 }
 
 }  // namespace

@@ -1,0 +1,207 @@
+// Runtime planning on willowgarage_office.dae (../shared/datasets/scenes): 1,000 seeded
+// queries (start, goal, focus: free points of the roadmap; 20 obstacles in free space that
+// keep clear of start and goal), on a roadmap built here with
+//   r_min 0.2, r_max 2, coverage 0.7, seed 7, rejection budget 5000, K = 16, rc 0.1
+// (about 20 s on 2 threads). Reports, per strategy, the latencies of plan() (obstacle tests
+// and cones included) as p50 / p99 / max in ms, of plan() + smoothPath() as p50 / p99, and
+// the growth of plan() with 1, 10 and 100 obstacles (hull). Plain program (no Google
+// Benchmark loop: percentiles over fixed queries are the figures wanted):
+//   build-plan/tests/bench/vtp_bench_planning [--queries N] [--threads T]
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "vtp/planning/flight.h"
+#include "vtp/planning/planner.h"
+#include "vtp/roadmap/build_roadmap.h"
+#include "vtp/scene/ray_scene.h"
+#include "vtp/scene/scene_loader.h"
+#include "vtp/smoothing/smoother.h"
+
+#ifndef VTP_SCENES_DIR
+#define VTP_SCENES_DIR ""
+#endif
+
+namespace {
+
+using namespace vtp;
+using Clock = std::chrono::steady_clock;
+
+class Rng {
+ public:
+  explicit Rng(std::uint64_t seed) : s_(seed) {}
+  std::uint64_t next() {
+    std::uint64_t z = (s_ += 0x9e3779b97f4a7c15ull);
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+    return z ^ (z >> 31);
+  }
+  double uniform(double lo, double hi) {
+    return lo + (hi - lo) * (static_cast<double>(next() >> 11) * 0x1.0p-53);
+  }
+
+ private:
+  std::uint64_t s_;
+};
+
+Vec3 freePoint(const Roadmap& map, const RayScene& scene, Rng& rng, double margin) {
+  const Aabb& d = map.domain;
+  for (int tries = 0; tries < 100000; ++tries) {
+    const Vec3 p{rng.uniform(d.lo.x, d.hi.x), rng.uniform(d.lo.y, d.hi.y),
+                 rng.uniform(d.lo.z, d.hi.z)};
+    bool in = false;
+    for (const Ball& b : map.spheres)
+      if (contains(b, p)) {
+        in = true;
+        break;
+      }
+    if (in && !scene.inside(p) && scene.distanceToGeometry(p, margin) >= margin) return p;
+  }
+  return map.spheres.front().center;
+}
+
+// Component of the roadmap around p (-1: no sphere with a portal contains it).
+long componentOf(const Roadmap& map, const std::vector<long>& sphereComponent, const Vec3& p) {
+  for (std::uint32_t s = 0; s < map.spheres.size(); ++s)
+    if (sphereComponent[s] >= 0 && contains(map.spheres[s], p)) return sphereComponent[s];
+  return -1;
+}
+
+std::vector<Query> makeQueries(const Roadmap& map, const RayScene& scene, int count, int obstacles,
+                               double rc) {
+  std::vector<long> sphereComponent(map.spheres.size(), -1);
+  for (std::uint32_t k = 0; k < map.portals.size(); ++k) {
+    sphereComponent[map.portals[k].sphereA] = map.component[k];
+    sphereComponent[map.portals[k].sphereB] = map.component[k];
+  }
+  std::vector<Query> out;
+  for (int i = 0; i < count; ++i) {
+    Rng rng(900000 + static_cast<std::uint64_t>(i));
+    Query q;
+    q.cameraRadius = rc;
+    q.alpha = 2.0;
+    q.start = freePoint(map, scene, rng, 0.2);
+    // The goal in the start's component (pairs across components fail at once).
+    const long c = componentOf(map, sphereComponent, q.start);
+    q.goal = freePoint(map, scene, rng, 0.2);
+    for (int tries = 0; tries < 500 && componentOf(map, sphereComponent, q.goal) != c; ++tries)
+      q.goal = freePoint(map, scene, rng, 0.2);
+    q.focus = freePoint(map, scene, rng, 0.0);
+    for (int k = 0, tries = 0; k < obstacles && tries < 100 * obstacles; ++tries) {
+      const Ball b{freePoint(map, scene, rng, 0.0), rng.uniform(0.2, 0.6)};
+      if (distance(b.center, q.start) <= b.radius + rc || distance(b.center, q.goal) <= b.radius + rc)
+        continue;
+      q.obstacles.push_back(b);
+      ++k;
+    }
+    out.push_back(q);
+  }
+  return out;
+}
+
+double percentile(std::vector<double> v, double p) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const std::size_t k = std::min(v.size() - 1, static_cast<std::size_t>(p * (v.size() - 1) + 0.5));
+  return v[k];
+}
+
+double ms(Clock::time_point a, Clock::time_point b) {
+  return std::chrono::duration<double, std::milli>(b - a).count();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int queries = 1000, threads = 2;
+  double coverage = 0.9, rMin = 0.15;
+  for (int i = 1; i + 1 < argc; ++i) {
+    if (std::strcmp(argv[i], "--queries") == 0) queries = std::atoi(argv[i + 1]);
+    if (std::strcmp(argv[i], "--threads") == 0) threads = std::atoi(argv[i + 1]);
+    if (std::strcmp(argv[i], "--coverage") == 0) coverage = std::atof(argv[i + 1]);
+    if (std::strcmp(argv[i], "--r-min") == 0) rMin = std::atof(argv[i + 1]);
+  }
+  const std::string path = std::string(VTP_SCENES_DIR) + "/willowgarage_office.dae";
+  if (!std::filesystem::exists(path)) {
+    std::printf("skipped: %s not found\n", path.c_str());
+    return 0;
+  }
+  const TriangleMesh mesh = loadScene(path);
+  const RayScene scene(mesh);
+  SamplerParams p;
+  p.rMin = rMin;
+  p.rMax = 2.0;
+  p.coverage = coverage;
+  p.seed = 7;
+  p.rejectionBudget = 5000;
+  const double rc = 0.1;
+  BuildStats stats;
+  const auto tb = Clock::now();
+  const Roadmap map = buildRoadmap(scene, mesh, p, rc, 16, threads, nullptr, &stats);
+  const auto tp = Clock::now();
+  const Planner planner(map, scene);
+  std::printf("roadmap: %zu spheres, %zu portals, %zu edges, %u components; built in %.1f s, "
+              "planner index %.1f ms\n",
+              map.spheres.size(), map.portals.size(), map.edges.size(), map.componentCount,
+              stats.totalS, ms(tp, Clock::now()));
+  (void)tb;
+  std::printf("parameters: r_min %.3g, r_max 2, coverage %.3g, seed 7, rejection budget 5000, "
+              "K 16, rc 0.1, %d threads\n",
+              rMin, coverage, threads);
+
+  // Per strategy, 20 obstacles: search (obstacle tests + cones), search + smoothing.
+  const std::vector<Query> base = makeQueries(map, scene, queries, 20, rc);
+  std::printf("\n%d queries, 20 obstacles, alpha 2\n", queries);
+  std::printf("%-10s %8s %8s %8s %8s | %10s %10s | %6s %9s %9s\n", "strategy", "p50 ms", "p99 ms",
+              "max ms", "mean ms", "+smooth50", "+smooth99", "ok", "expanded", "tested");
+  for (Strategy s : kAllStrategies) {
+    std::vector<double> search, total;
+    int ok = 0;
+    double expanded = 0, tested = 0;
+    for (Query q : base) {
+      q.strategy = s;
+      const auto t0 = Clock::now();
+      const PlanResult r = planner.plan(q);
+      const auto t1 = Clock::now();
+      search.push_back(ms(t0, t1));
+      expanded += static_cast<double>(r.expanded);
+      tested += static_cast<double>(r.edgesTested);
+      if (r.status != PlanResult::Status::Ok) continue;
+      ++ok;
+      const SmoothedPath sm = smoothPath(r.coarse, smoothingContext(planner, q));
+      total.push_back(ms(t0, Clock::now()));
+      (void)sm;
+    }
+    double mean = 0;
+    for (double v : search) mean += v;
+    mean /= static_cast<double>(search.size());
+    std::printf("%-10s %8.3f %8.3f %8.3f %8.3f | %10.3f %10.3f | %6d %9.0f %9.0f\n",
+                std::string(name(s)).c_str(), percentile(search, 0.5), percentile(search, 0.99),
+                percentile(search, 1.0), mean, percentile(total, 0.5), percentile(total, 0.99), ok,
+                expanded / queries, tested / queries);
+  }
+
+  // Growth with the number of obstacles (hull).
+  std::printf("\nhull, search only, by obstacle count\n%-10s %8s %8s %8s\n", "obstacles", "p50 ms",
+              "p99 ms", "mean ms");
+  for (int n : {0, 1, 10, 20, 100}) {
+    const std::vector<Query> qs = makeQueries(map, scene, queries, n, rc);
+    std::vector<double> t;
+    double mean = 0;
+    for (const Query& q : qs) {
+      const auto t0 = Clock::now();
+      const PlanResult r = planner.plan(q);
+      t.push_back(ms(t0, Clock::now()));
+      mean += t.back();
+      (void)r;
+    }
+    std::printf("%-10d %8.3f %8.3f %8.3f\n", n, percentile(t, 0.5), percentile(t, 0.99),
+                mean / queries);
+  }
+  return 0;
+}
