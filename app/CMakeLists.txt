@@ -36,6 +36,9 @@ if(VTP_BUILD_GUI)
     studio/case_panel.cpp
     studio/disagreement.cpp
     studio/main_window.cpp
+    studio/plan_controller.cpp
+    studio/plan_panel.cpp
+    studio/plan_runner.cpp
     studio/roadmap_builder.cpp
     studio/roadmap_panel.cpp
     studio/scene_document.cpp

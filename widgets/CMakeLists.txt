@@ -14,6 +14,7 @@ add_library(vtp_widgets
   src/image_compare.cpp
   src/layers.cpp
   src/predicate_view.cpp
+  src/plan_view.cpp
   src/roadmap_view.cpp
   src/verdict_text.cpp
   src/offscreen.cpp

@@ -28,7 +28,8 @@ double msSince(std::chrono::steady_clock::time_point t) {
 
 Json points(const std::vector<Vec3>& pts) {
   Json a = Json::array();
-  for (const Vec3& p : pts) a.push_back({p.x, p.y, p.z});
+  for (const Vec3& p : pts)
+    a.push_back({p.x, p.y, p.z});
   return a;
 }
 
@@ -53,7 +54,8 @@ std::vector<Obstacle> obstaclesOf(const Scenario& s) {
     Obstacle ob;
     ob.ball = {o.center, o.radius};
     ob.velocity = o.velocity;
-    for (const Keyframe& k : o.keyframes) ob.keyframes.push_back({k.t, k.center});
+    for (const Keyframe& k : o.keyframes)
+      ob.keyframes.push_back({k.t, k.center});
     out.push_back(ob);
   }
   return out;
@@ -186,8 +188,8 @@ int runPlan(const PlanOptions& o, std::ostream& out, std::ostream& err) {
     j["cost"] = ok ? Json(plan.coarse.cost) : Json(nullptr);
     Json m = ok ? metricsJson(measurePath(path, measure)) : Json::object();
     if (!ok) {
-      for (const char* k : {"length", "visibility", "clearance_static", "clearance_obstacles",
-                            "smoothness"})
+      for (const char* k :
+           {"length", "visibility", "clearance_static", "clearance_obstacles", "smoothness"})
         m[k] = nullptr;
     }
     m["expanded"] = expanded;
@@ -224,10 +226,9 @@ int runPlan(const PlanOptions& o, std::ostream& out, std::ostream& err) {
               << " frames\n";
       }
       out << "search: " << expanded << " expansions, " << tested << " edges tested, " << blocked
-          << " blocked; time " << searchMs << " ms search, " << smoothingMs
-          << " ms smoothing, " << m["time_ms"]["total"] << " ms total\n";
-      if (!o.trajectoryPath.empty() && !frames.empty())
-        out << "wrote " << o.trajectoryPath << '\n';
+          << " blocked; time " << searchMs << " ms search, " << smoothingMs << " ms smoothing, "
+          << m["time_ms"]["total"] << " ms total\n";
+      if (!o.trajectoryPath.empty() && !frames.empty()) out << "wrote " << o.trajectoryPath << '\n';
     }
     return ok ? kExitOk : kExitNoPath;
   } catch (const std::exception& e) {

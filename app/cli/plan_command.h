@@ -12,11 +12,11 @@ struct PlanOptions {
   std::optional<std::string> strategy;  // overrides the scenario's
   std::optional<double> alpha;          // overrides the scenario's
   bool json = false;
-  std::string trajectoryPath;           // CSV of the camera frames
-  std::optional<double> playTime;       // --time T: play the moving obstacles for T s
-  std::optional<double> duration;       // transition time (s)
-  std::string cachePath;                // roadmap cache (load when it matches, else write)
-  int threads = 0;                      // roadmap build threads (0: all cores)
+  std::string trajectoryPath;      // CSV of the camera frames
+  std::optional<double> playTime;  // --time T: play the moving obstacles for T s
+  std::optional<double> duration;  // transition time (s)
+  std::string cachePath;           // roadmap cache (load when it matches, else write)
+  int threads = 0;                 // roadmap build threads (0: all cores)
 };
 
 int runPlan(const PlanOptions& o, std::ostream& out, std::ostream& err);

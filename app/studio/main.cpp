@@ -38,6 +38,13 @@ int main(int argc, char** argv) {
   if (isRoadmapStage(options.stage)) {
     if (!options.scenario.empty()) window.openAnyFile(QString::fromStdString(options.scenario));
     window.setStage(QString::fromStdString(options.stage));
+  } else if (isPlanStage(options.stage)) {
+    // The plan stages need the roadmap: a scenario without a roadmap file is built (the
+    // plan follows when the build ends).
+    if (!options.scenario.empty() && window.openAnyFile(QString::fromStdString(options.scenario)) &&
+        !window.roadmap())
+      window.startBuild();
+    window.setStage(QString::fromStdString(options.stage));
   } else if (!options.scenario.empty()) {
     window.openCaseFile(QString::fromStdString(options.scenario),
                         QString::fromStdString(options.caseId));

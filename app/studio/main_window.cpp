@@ -48,6 +48,9 @@
 #include "disagreement.h"
 #include "roadmap_builder.h"
 #include "roadmap_panel.h"
+#include "plan_controller.h"
+#include "plan_panel.h"
+#include "plan_runner.h"
 #include "stage_bar.h"
 #include "studio_options.h"
 #include "verdict_panel.h"
@@ -284,7 +287,9 @@ MainWindow::MainWindow(QWidget* parent)
   verdictDock->setObjectName("verdictDock");
   verdictDock->setWidget(verdictPanel_);
   addDockWidget(Qt::RightDockWidgetArea, verdictDock);
+  planController_ = new PlanController(*roadmapView_, vtkWidget_->interactor(), this);
   buildRoadmapDocks();
+  buildPlanDock();
   connect(casePanel_, &CasePanel::caseEdited, this,
           [this](const PredicateCase& c) { editCase(c, "Edit case"); });
   connect(verdictPanel_, &VerdictPanel::stepRequested, this, &MainWindow::setStep);
@@ -296,6 +301,7 @@ MainWindow::MainWindow(QWidget* parent)
   viewMenu->addAction(roadmapDock_->toggleViewAction());
   viewMenu->addAction(inspectorDock_->toggleViewAction());
   viewMenu->addAction(layersDock_->toggleViewAction());
+  viewMenu->addAction(planDock_->toggleViewAction());
   viewMenu->addAction("Reset camera", this, [this] {
     if (stage_ == "predicate") {
       applyCase(case_, true);
@@ -314,6 +320,8 @@ MainWindow::MainWindow(QWidget* parent)
 MainWindow::~MainWindow() {
   delete builder_;  // cancels a running build and waits for its worker
   builder_ = nullptr;
+  delete planController_;  // waits for its worker; draws on roadmapView_, so goes first
+  planController_ = nullptr;
   vtkWidget_->interactor()->RemoveObserver(pickObserver_->command);
   for (auto& h : handles_->handles) {
     h.widget->EnabledOff();
@@ -552,6 +560,14 @@ void MainWindow::applyCase(const PredicateCase& c, bool resetCamera) {
 }
 
 void MainWindow::setStep(int step) {
+  if (isPlanStage()) {
+    PlanView& pv = planController_->view();
+    pv.setStep(step);
+    stageBar_->setRange(pv.lastStep(), pv.step());
+    statusBar()->showMessage(QString::fromStdString(pv.stepText()));
+    render();
+    return;
+  }
   if (stage_ != "predicate") {
     roadmapView_->setStep(step);
     stageBar_->setRange(roadmapView_->lastStep(), roadmapView_->step());
@@ -567,7 +583,12 @@ void MainWindow::setStep(int step) {
   render();
 }
 
+bool MainWindow::isPlanStage() const {
+  return planStageFromName(stage_.toStdString()).has_value();
+}
+
 int MainWindow::step() const {
+  if (isPlanStage()) return planController_->view().step();
   return stage_ == "predicate" ? view_->step() : roadmapView_->step();
 }
 
@@ -581,6 +602,7 @@ void MainWindow::updateHandles() {
     h.rep->SetPlaceFactor(1.0);
     h.widget->SetEnabled(on ? 1 : 0);
   }
+  planController_->setHandlesEnabled(isPlanStage());
 }
 
 void MainWindow::handleMoved(HandleRole role, unsigned long event, const double position[3]) {
@@ -740,7 +762,8 @@ void MainWindow::rebuildRecentMenu() {
 }
 
 void MainWindow::setStage(const QString& name) {
-  if (name != "predicate" && !roadmapStageFromName(name.toStdString())) {
+  const auto planStage = planStageFromName(name.toStdString());
+  if (name != "predicate" && !roadmapStageFromName(name.toStdString()) && !planStage) {
     showError("Stage", "unknown stage \"" + name + "\"");
     return;
   }
@@ -759,7 +782,19 @@ void MainWindow::setStage(const QString& name) {
         toPredicate ? view_->renderer() : roadmapView_->renderer());
   }
   stage_ = name;
-  if (!toPredicate) roadmapView_->setStage(*roadmapStageFromName(name.toStdString()));
+  PlanView& pv = planController_->view();
+  if (planStage) {
+    roadmapView_->setStage(RoadmapStage::Scene);
+    pv.setShown(true);
+    pv.setStage(*planStage);
+    if (!pv.plan() && planController_->canPlan() && !planController_->busy())
+      planController_->requestPlan();
+    if (!planController_->canPlan())
+      statusBar()->showMessage("Build or open the roadmap first (Roadmap parameters > Build).");
+  } else {
+    pv.setShown(false);
+    if (!toPredicate) roadmapView_->setStage(*roadmapStageFromName(name.toStdString()));
+  }
   setWindowTitle(toPredicate ? "VTP Studio - Predicate Lab"
                              : "VTP Studio - " + QString::fromStdString(
                                                      doc_.name.empty() ? "no scene" : doc_.name));
@@ -770,12 +805,17 @@ void MainWindow::setStage(const QString& name) {
   updateStageBar();
   updateDocks();
   updateHandles();
-  if (!toPredicate) showRoadmapStatus();
+  if (planStage)
+    statusBar()->showMessage(QString::fromStdString(pv.stepText()));
+  else if (!toPredicate)
+    showRoadmapStatus();
   render();
 }
 
 void MainWindow::updateStageBar() {
-  if (stage_ == "predicate")
+  if (isPlanStage())
+    stageBar_->setRange(planController_->view().lastStep(), planController_->view().step());
+  else if (stage_ == "predicate")
     stageBar_->setRange(view_->stepCount(), view_->step());
   else
     stageBar_->setRange(roadmapView_->lastStep(), roadmapView_->step());
@@ -786,8 +826,9 @@ void MainWindow::updateDocks() {
   caseDock_->setVisible(predicate);
   verdictDock_->setVisible(predicate);
   roadmapDock_->setVisible(!predicate);
-  inspectorDock_->setVisible(!predicate);
-  layersDock_->setVisible(!predicate);
+  layersDock_->setVisible(!predicate && !isPlanStage());
+  inspectorDock_->setVisible(!predicate && !isPlanStage());
+  planDock_->setVisible(isPlanStage());
 }
 
 void MainWindow::resetRoadmapCamera() {
@@ -810,6 +851,8 @@ bool MainWindow::loadDocument(SceneDocument doc, const QString& path) {
   doc_ = std::move(doc);
   roadmap_.reset();
   roadmapView_->setScene(*doc_.mesh, doc_.domain, doc_.name);
+  planController_->setScene(doc_.mesh);
+  resetPlanQuery();
   inspector_->clear();
   if (doc_.scenario) roadmapPanel_->setSettings(buildSettingsOf(*doc_.scenario));
   roadmapPanel_->setSummary(QString("%1 triangles. Press Build to compute the roadmap.")
@@ -1032,7 +1075,19 @@ void MainWindow::onBuildFinished(std::shared_ptr<const Roadmap> map, const Build
 void MainWindow::setRoadmap(std::shared_ptr<const Roadmap> map) {
   roadmap_ = std::move(map);
   roadmapView_->setRoadmap(roadmap_);
+  try {
+    planController_->setRoadmap(roadmap_);
+  } catch (const std::exception& e) {
+    showError("Planner", QString::fromStdString(e.what()));
+  }
   inspector_->clear();
+  if (isPlanStage()) {
+    planController_->requestPlan();
+    roadmapView_->setStage(RoadmapStage::Scene);
+    updateStageBar();
+    render();
+    return;
+  }
   if (stage_ == "predicate" || stage_ == "scene") setStage("spheres");
   // A new roadmap shows the whole stage (every sphere, portal, edge).
   if (roadmapView_->stage() != RoadmapStage::Visibility)
@@ -1040,6 +1095,72 @@ void MainWindow::setRoadmap(std::shared_ptr<const Roadmap> map) {
   updateStageBar();
   showRoadmapStatus();
   render();
+}
+
+// --- Plan stages -------------------------------------------------------------------------
+
+void MainWindow::buildPlanDock() {
+  planPanel_ = new PlanPanel(this);
+  planDock_ = new QDockWidget("Plan", this);
+  planDock_->setObjectName("planDock");
+  planDock_->setWidget(planPanel_);
+  addDockWidget(Qt::RightDockWidgetArea, planDock_);
+  PlanController* pc = planController_;
+  connect(planPanel_, &PlanPanel::planRequested, this, [this] {
+    if (!planController_->requestPlan())
+      showError("Plan", "There is no roadmap to plan on: build or open one first.");
+    planPanel_->showRecords(planController_->latest().get(), planController_->busy());
+  });
+  connect(planPanel_, &PlanPanel::parametersChanged, this,
+          [pc](Strategy s, double alpha, double rc) {
+            Query q = pc->query();
+            q.strategy = s;
+            q.alpha = alpha;
+            q.cameraRadius = rc;
+            pc->setQuery(q, pc->obstacles());
+          });
+  connect(planPanel_, &PlanPanel::addObstacleRequested, pc, &PlanController::addObstacle);
+  connect(planPanel_, &PlanPanel::deleteObstacleRequested, this, [this](int k) {
+    if (!planController_->deleteObstacle(k)) showError("Delete obstacle", "No obstacle selected.");
+  });
+  connect(planPanel_, &PlanPanel::obstacleEdited, this,
+          [this](int k, double radius, const Vec3& velocity) {
+            if (!planController_->setObstacle(k, radius, velocity))
+              showError("Obstacle", "The radius must be positive.");
+          });
+  connect(pc, &PlanController::queryChanged, this, [this] {
+    planPanel_->setQuery(planController_->query(), planController_->obstacles());
+    planPanel_->showRecords(planController_->latest().get(), planController_->busy());
+    render();
+  });
+  connect(pc, &PlanController::planned, this, [this] { onPlanned(); });
+}
+
+void MainWindow::onPlanned() {
+  planPanel_->showRecords(planController_->latest().get(), planController_->busy());
+  if (!isPlanStage()) return;
+  PlanView& pv = planController_->view();
+  // A new plan shows its whole stage; the camera stage starts at frame 0.
+  if (pv.stage() != PlanStage::Camera && pv.stage() != PlanStage::Cones) pv.setStep(pv.lastStep());
+  updateStageBar();
+  statusBar()->showMessage(QString::fromStdString(pv.countsText()));
+  render();
+}
+
+void MainWindow::resetPlanQuery() {
+  Query q;
+  std::vector<Obstacle> obstacles;
+  if (doc_.scenario) {
+    q = scenarioQuery(*doc_.scenario);
+    obstacles = scenarioObstacles(*doc_.scenario);
+  } else {
+    const Vec3 c = (doc_.domain.lo + doc_.domain.hi) * 0.5;
+    const Vec3 d = doc_.domain.hi - doc_.domain.lo;
+    q.focus = c;
+    q.start = c - Vec3{d.x * 0.4, 0.0, 0.0};
+    q.goal = c + Vec3{d.x * 0.4, 0.0, 0.0};
+  }
+  planController_->setQuery(q, obstacles);
 }
 
 RoadmapPick MainWindow::pickAt(int x, int y) {

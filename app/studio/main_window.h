@@ -2,7 +2,9 @@
 // MainWindow of vtp-studio. One 3D view (a QVTKOpenGLNativeWidget) shows either the
 // Predicate Lab (stage `predicate`: PredicateView with draggable handles, the case and
 // verdict docks, undo/redo) or a roadmap stage (`scene`, `spheres`, `portals`, `graph`,
-// `visibility`: RoadmapView with the roadmap parameters, inspector and layer docks). A
+// `visibility`: RoadmapView with the roadmap parameters, inspector and layer docks) or a
+// plan stage (`search`, `obstacles`, `cones`, `smoothing`, `camera`: PlanView over the
+// roadmap view, the Plan dock, handles for focus, start, goal and obstacles, live replans). A
 // stage bar selects the stage and plays its steps. Menus: File (cases, scenes, scenarios,
 // roadmaps, recent files, screenshots), Edit, Scenes (procedural scenes and the scenarios
 // of datasets/scenarios/), Examples, Tools, View. Files can be dropped on the window.
@@ -35,6 +37,8 @@ class PredicateView;
 namespace vtp::studio {
 
 class CasePanel;
+class PlanController;
+class PlanPanel;
 class VerdictPanel;
 class RoadmapBuilder;
 class RoadmapPanel;
@@ -68,7 +72,7 @@ class MainWindow : public QMainWindow {
   void setStep(int step);
   int step() const;
 
-  // Stages: "predicate" or a roadmap stage (SPEC 7 names).
+  // Stages: "predicate", a roadmap stage or a plan stage (SPEC 7 names).
   void setStage(const QString& name);
   const QString& stage() const { return stage_; }
 
@@ -106,6 +110,9 @@ class MainWindow : public QMainWindow {
   RoadmapView& roadmapView() const { return *roadmapView_; }
   RoadmapPanel* roadmapPanel() const { return roadmapPanel_; }
   StageBar* stageBar() const { return stageBar_; }
+  PlanController* planController() const { return planController_; }
+  PlanPanel* planPanel() const { return planPanel_; }
+  bool isPlanStage() const;
   QProgressDialog* progressDialog() const { return progress_; }
   QPlainTextEdit* inspector() const { return inspector_; }
   QUndoStack* undoStack() const { return undo_; }
@@ -123,6 +130,10 @@ class MainWindow : public QMainWindow {
 
  private:
   void buildRoadmapDocks();
+  void buildPlanDock();
+  void onPlanned();
+  // The scenario's query (or one in the middle of the domain) for a new scene.
+  void resetPlanQuery();
   void buildScenesMenu(QMenu* menu);
   void rebuildRecentMenu();
   void addRecent(const QString& path);
@@ -174,6 +185,9 @@ class MainWindow : public QMainWindow {
   QDockWidget* roadmapDock_ = nullptr;
   QDockWidget* inspectorDock_ = nullptr;
   QDockWidget* layersDock_ = nullptr;
+  QDockWidget* planDock_ = nullptr;
+  PlanController* planController_ = nullptr;
+  PlanPanel* planPanel_ = nullptr;
   QMenu* recentMenu_ = nullptr;
   QSettings* settings_ = nullptr;
 };

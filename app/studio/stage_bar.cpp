@@ -17,8 +17,9 @@ namespace vtp::studio {
 StageBar::StageBar(QWidget* parent) : QWidget(parent) {
   stages_ = new QComboBox(this);
   stages_->setObjectName("stageCombo");
-  stages_->setToolTip("Stage (SPEC 7): the predicate lab or a stage of the roadmap");
-  for (const char* s : {"predicate", "scene", "spheres", "portals", "graph", "visibility"})
+  stages_->setToolTip("Stage (SPEC 7): the predicate lab, a stage of the roadmap or of the plan");
+  for (const char* s : {"predicate", "scene", "spheres", "portals", "graph", "visibility", "search",
+                        "obstacles", "cones", "smoothing", "camera"})
     stages_->addItem(s);
   slider_ = new QSlider(Qt::Horizontal, this);
   slider_->setObjectName("stepSlider");

@@ -3,7 +3,10 @@
 #include <charconv>
 #include <ostream>
 
+#include "plan_runner.h"
 #include "scene_document.h"
+#include "vtp/scene/ray_scene.h"
+#include "vtp/widgets/plan_view.h"
 #include "vtp/io/predicate_json.h"
 #include "vtp/widgets/offscreen.h"
 #include "vtp/widgets/roadmap_view.h"
@@ -25,8 +28,9 @@ std::string usage() {
   return "usage: vtp-studio [FILE] [--scenario FILE] [--case ID] [--stage STAGE] [--step N]\n"
          "                  [--screenshot OUT.png] [--size WxH]\n"
          "  STAGE: predicate (FILE: predicate cases) or scene, spheres, portals, graph,\n"
-         "         visibility (FILE: a scenario; its roadmap is loaded or built from its\n"
-         "         build parameters, deterministically).\n"
+         "         visibility, or search, obstacles, cones, smoothing, camera (FILE: a\n"
+         "         scenario; its roadmap is loaded or built from its build parameters,\n"
+         "         deterministically; the plan stages plan its query).\n"
          "  --screenshot renders the view headless to OUT.png (needs an X server) and exits.\n";
 }
 
@@ -68,15 +72,10 @@ StudioOptions parseOptions(const std::vector<std::string>& args) {
       throw UsageError("unexpected argument " + a);
     }
   }
-  if (o.stage != "predicate" && !isRoadmapStage(o.stage)) {
-    static const char* later[] = {"search", "obstacles", "cones", "smoothing", "camera"};
-    for (const char* l : later)
-      if (o.stage == l)
-        throw UsageError("--stage " + o.stage + ": not available in this version (stages: " +
-                         "predicate, scene, spheres, portals, graph, visibility)");
+  if (o.stage != "predicate" && !isRoadmapStage(o.stage) && !isPlanStage(o.stage))
     throw UsageError("--stage " + o.stage +
-                     ": unknown stage (predicate, scene, spheres, portals, graph, visibility)");
-  }
+                     ": unknown stage (predicate, scene, spheres, portals, graph, visibility, "
+                     "search, obstacles, cones, smoothing, camera)");
   if (!o.screenshot.empty() && o.scenario.empty())
     throw UsageError("--screenshot needs --scenario FILE");
   return o;
@@ -94,7 +93,38 @@ bool isRoadmapStage(const std::string& stage) {
   return roadmapStageFromName(stage).has_value();
 }
 
+bool isPlanStage(const std::string& stage) { return planStageFromName(stage).has_value(); }
+
 namespace {
+
+// A plan stage of a scenario: its roadmap, its query planned, the stage's step rendered.
+void renderPlanScreenshot(const StudioOptions& o) {
+  const SceneDocument doc = scenarioDocument(o.scenario);
+  if (!doc.scenario) throw UsageError(o.scenario + ": the plan stages need a scenario file");
+  auto map = std::make_shared<const Roadmap>(scenarioRoadmap(doc));
+  const RayScene scene(*doc.mesh);
+  const Planner planner(*map, scene);
+  const auto records = runPlan(planner, scenarioQuery(*doc.scenario), scenarioObstacles(*doc.scenario));
+  RoadmapView base;
+  base.setScene(*doc.mesh, doc.domain, doc.name);
+  base.setRoadmap(map);
+  base.setStage(RoadmapStage::Scene);
+  PlanView view(base);
+  view.setShown(true);
+  view.setStage(*planStageFromName(o.stage));
+  view.setPlan(records);
+  if (o.step > view.lastStep())
+    throw UsageError("--step " + std::to_string(o.step) + ": the " + o.stage + " stage of " +
+                     o.scenario + " has steps 0 to " + std::to_string(view.lastStep()));
+  view.setStep(o.step);
+  if (doc.scenario->view) {
+    const ScenarioView& v = *doc.scenario->view;
+    base.setCamera(v.position, v.focalPoint, v.up);
+  } else {
+    base.resetCamera(static_cast<double>(o.width) / o.height);
+  }
+  renderToPng(base, o.width, o.height, o.screenshot);
+}
 
 // A roadmap stage of a scenario, rendered off screen.
 void renderRoadmapScreenshot(const StudioOptions& o) {
@@ -121,6 +151,11 @@ void renderRoadmapScreenshot(const StudioOptions& o) {
 
 int runScreenshot(const StudioOptions& o, std::ostream& err) {
   try {
+    if (isPlanStage(o.stage)) {
+      disableMultisampling();
+      renderPlanScreenshot(o);
+      return 0;
+    }
     if (isRoadmapStage(o.stage)) {
       disableMultisampling();
       renderRoadmapScreenshot(o);

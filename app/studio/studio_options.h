@@ -4,7 +4,8 @@
 //              [--screenshot OUT.png] [--size WxH]
 // STAGE is `predicate` (FILE is a predicate cases file) or one of the roadmap stages
 // `scene`, `spheres`, `portals`, `graph`, `visibility` (FILE is a scenario: its roadmap
-// file, or a deterministic build with its parameters). With --screenshot it renders
+// file, or a deterministic build with its parameters), or one of the plan stages `search`,
+// `obstacles`, `cones`, `smoothing`, `camera` (the scenario's query planned on it). With --screenshot it renders
 // headless exactly what the view shows, then exits.
 
 #include <iosfwd>
@@ -43,6 +44,9 @@ PredicateCase loadCase(const std::string& path, const std::string& id);
 
 // Whether the stage is one of the roadmap stages (not `predicate`).
 bool isRoadmapStage(const std::string& stage);
+
+// Whether the stage is one of the plan stages (search, obstacles, cones, smoothing, camera).
+bool isPlanStage(const std::string& stage);
 
 // Headless screenshot mode: 0 on success, 1 after a message on err.
 int runScreenshot(const StudioOptions& options, std::ostream& err);

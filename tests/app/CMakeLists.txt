@@ -27,6 +27,15 @@ add_screenshot_test(roadmap_graph ${scenarios}/maze-small.json graph 400)
 add_screenshot_test(roadmap_visibility ${scenarios}/maze-small.json visibility 60)
 add_screenshot_test(roadmap_spheres_narrow ${scenarios}/maze-small.json spheres 118 SIZE 480x600)
 
+# The plan stages on maze-plan (maze-small's cells, a connected roadmap, two obstacles near
+# the path): A* after 60 expansions, the first 400 edge tests, every frustum, smoothing
+# step 10 with an occlusion map, camera frame 60.
+add_screenshot_test(plan_search ${scenarios}/maze-plan.json search 60)
+add_screenshot_test(plan_obstacles ${scenarios}/maze-plan.json obstacles 400)
+add_screenshot_test(plan_cones ${scenarios}/maze-plan.json cones 0)
+add_screenshot_test(plan_smoothing ${scenarios}/maze-plan.json smoothing 10)
+add_screenshot_test(plan_camera ${scenarios}/maze-plan.json camera 60)
+
 # The headless mode's errors: a bad file or option exits non-zero with a message.
 add_test(NAME studio.screenshot_bad_file
   COMMAND vtp-studio --scenario ${CMAKE_CURRENT_SOURCE_DIR}/no-such-file.json
@@ -34,9 +43,11 @@ add_test(NAME studio.screenshot_bad_file
 set_tests_properties(studio.screenshot_bad_file PROPERTIES WILL_FAIL TRUE LABELS gui)
 add_test(NAME studio.bad_stage COMMAND vtp-studio --stage nonsense --scenario x.json --screenshot y.png)
 set_tests_properties(studio.bad_stage PROPERTIES WILL_FAIL TRUE LABELS gui)
-add_test(NAME studio.later_stage
-  COMMAND vtp-studio --stage smoothing --scenario ${scenarios}/maze-small.json --screenshot y.png)
-set_tests_properties(studio.later_stage PROPERTIES WILL_FAIL TRUE LABELS gui)
+# A plan stage's step past the end is refused.
+add_test(NAME studio.plan_step_out_of_range
+  COMMAND vtp-studio --stage camera --step 100000 --scenario ${scenarios}/maze-plan.json
+          --screenshot ${CMAKE_BINARY_DIR}/Testing/Temporary/never.png)
+set_tests_properties(studio.plan_step_out_of_range PROPERTIES WILL_FAIL TRUE LABELS gui)
 add_test(NAME studio.step_out_of_range
   COMMAND vtp-studio --stage spheres --step 100000 --scenario ${scenarios}/maze-small.json
           --screenshot ${CMAKE_BINARY_DIR}/Testing/Temporary/never.png)
@@ -55,4 +66,11 @@ set_target_properties(vtp_roadmap_gui_test PROPERTIES AUTOMOC ON)
 target_link_libraries(vtp_roadmap_gui_test PRIVATE vtp_studio_lib Qt5::Test vtp_warnings)
 add_test(NAME gui.roadmap COMMAND vtp_roadmap_gui_test)
 set_tests_properties(gui.roadmap PROPERTIES LABELS gui TIMEOUT 300
+  ENVIRONMENT "VTP_DATASETS=${PROJECT_SOURCE_DIR}/datasets")
+
+add_executable(vtp_plan_gui_test plan_gui_test.cpp)
+set_target_properties(vtp_plan_gui_test PROPERTIES AUTOMOC ON)
+target_link_libraries(vtp_plan_gui_test PRIVATE vtp_studio_lib Qt5::Test vtp_warnings)
+add_test(NAME gui.plan COMMAND vtp_plan_gui_test)
+set_tests_properties(gui.plan PROPERTIES LABELS gui TIMEOUT 300
   ENVIRONMENT "VTP_DATASETS=${PROJECT_SOURCE_DIR}/datasets")

@@ -1,11 +1,13 @@
 // Runtime planning on willowgarage_office.dae (../shared/datasets/scenes): 1,000 seeded
 // queries (start, goal, focus: free points of the roadmap; 20 obstacles in free space that
-// keep clear of start and goal), on a roadmap built here with
-//   r_min 0.2, r_max 2, coverage 0.7, seed 7, rejection budget 5000, K = 16, rc 0.1
-// (about 20 s on 2 threads). Reports, per strategy, the latencies of plan() (obstacle tests
-// and cones included) as p50 / p99 / max in ms, of plan() + smoothPath() as p50 / p99, and
-// the growth of plan() with 1, 10 and 100 obstacles (hull). Plain program (no Google
-// Benchmark loop: percentiles over fixed queries are the figures wanted):
+// keep clear of start and goal; goal in the start's roadmap component), alpha 2, on a
+// roadmap built here with
+//   r_min 0.25, r_max 2, coverage 0.8, seed 7, rejection budget 5000, K = 16, rc 0.1
+// (7,761 spheres, 21,218 portals, 153,528 edges; 15 s on 2 threads; --r-min, --coverage
+// change them: r_min 0.15, coverage 0.9 gives 93k portals in 157 s). Reports, per strategy, the
+// latencies of plan() (obstacle tests and cones included) as p50 / p99 / max in ms, of plan() +
+// smoothPath() as p50 / p99, and the growth of plan() with 1, 10 and 100 obstacles (hull). Plain
+// program (no Google Benchmark loop: percentiles over fixed queries are the figures wanted):
 //   build-plan/tests/bench/vtp_bench_planning [--queries N] [--threads T]
 
 #include <algorithm>
@@ -94,7 +96,8 @@ std::vector<Query> makeQueries(const Roadmap& map, const RayScene& scene, int co
     q.focus = freePoint(map, scene, rng, 0.0);
     for (int k = 0, tries = 0; k < obstacles && tries < 100 * obstacles; ++tries) {
       const Ball b{freePoint(map, scene, rng, 0.0), rng.uniform(0.2, 0.6)};
-      if (distance(b.center, q.start) <= b.radius + rc || distance(b.center, q.goal) <= b.radius + rc)
+      if (distance(b.center, q.start) <= b.radius + rc ||
+          distance(b.center, q.goal) <= b.radius + rc)
         continue;
       q.obstacles.push_back(b);
       ++k;
@@ -119,7 +122,7 @@ double ms(Clock::time_point a, Clock::time_point b) {
 
 int main(int argc, char** argv) {
   int queries = 1000, threads = 2;
-  double coverage = 0.9, rMin = 0.15;
+  double coverage = 0.8, rMin = 0.25;
   for (int i = 1; i + 1 < argc; ++i) {
     if (std::strcmp(argv[i], "--queries") == 0) queries = std::atoi(argv[i + 1]);
     if (std::strcmp(argv[i], "--threads") == 0) threads = std::atoi(argv[i + 1]);
@@ -145,14 +148,16 @@ int main(int argc, char** argv) {
   const Roadmap map = buildRoadmap(scene, mesh, p, rc, 16, threads, nullptr, &stats);
   const auto tp = Clock::now();
   const Planner planner(map, scene);
-  std::printf("roadmap: %zu spheres, %zu portals, %zu edges, %u components; built in %.1f s, "
-              "planner index %.1f ms\n",
-              map.spheres.size(), map.portals.size(), map.edges.size(), map.componentCount,
-              stats.totalS, ms(tp, Clock::now()));
+  std::printf(
+      "roadmap: %zu spheres, %zu portals, %zu edges, %u components; built in %.1f s, "
+      "planner index %.1f ms\n",
+      map.spheres.size(), map.portals.size(), map.edges.size(), map.componentCount, stats.totalS,
+      ms(tp, Clock::now()));
   (void)tb;
-  std::printf("parameters: r_min %.3g, r_max 2, coverage %.3g, seed 7, rejection budget 5000, "
-              "K 16, rc 0.1, %d threads\n",
-              rMin, coverage, threads);
+  std::printf(
+      "parameters: r_min %.3g, r_max 2, coverage %.3g, seed 7, rejection budget 5000, "
+      "K 16, rc 0.1, %d threads\n",
+      rMin, coverage, threads);
 
   // Per strategy, 20 obstacles: search (obstacle tests + cones), search + smoothing.
   const std::vector<Query> base = makeQueries(map, scene, queries, 20, rc);
@@ -178,7 +183,8 @@ int main(int argc, char** argv) {
       (void)sm;
     }
     double mean = 0;
-    for (double v : search) mean += v;
+    for (double v : search)
+      mean += v;
     mean /= static_cast<double>(search.size());
     std::printf("%-10s %8.3f %8.3f %8.3f %8.3f | %10.3f %10.3f | %6d %9.0f %9.0f\n",
                 std::string(name(s)).c_str(), percentile(search, 0.5), percentile(search, 0.99),

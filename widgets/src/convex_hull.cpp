@@ -235,4 +235,17 @@ double meshVolume(const HullMesh& m) {
   return v / 6.0;
 }
 
+std::vector<RegionMesh> cccRegionMeshes(const Ccc& c, int rimSamples) {
+  std::vector<RegionMesh> out;
+  if (hasRegions(c)) {
+    for (int k = 1; k <= 4; ++k) {
+      const auto pieces = regionPieces(c, k);
+      out.push_back({k, hullOfPieces(pieces[0], pieces[1], rimSamples)});
+    }
+  } else {
+    out.push_back({1, hullOfPieces(ClippedDisk::whole(c.a), ClippedDisk::whole(c.b), rimSamples)});
+  }
+  return out;
+}
+
 }  // namespace vtp

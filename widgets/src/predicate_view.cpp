@@ -246,14 +246,7 @@ void PredicateView::Impl::rebuildConnection(const Vec3& up) {
   switch (c.kind) {
     case CaseKind::CircleCircle: {
       const Ccc ccc{c.diskA, c.diskB};
-      if (hasRegions(ccc)) {
-        for (int k = 1; k <= 4; ++k) {
-          const auto pieces = regionPieces(ccc, k);
-          addRegion(k, hullOfPieces(pieces[0], pieces[1]));
-        }
-      } else {
-        addRegion(1, hullOfPieces(ClippedDisk::whole(c.diskA), ClippedDisk::whole(c.diskB)));
-      }
+      for (const RegionMesh& r : cccRegionMeshes(ccc)) addRegion(r.region, r.mesh);
       layers.addDisk("disk A", c.diskA).color(palette::kDisk);
       layers.addDisk("disk B", c.diskB).color(palette::kDisk);
       layers.addLabel("label A", rimPoint(c.diskA, up), "D1");

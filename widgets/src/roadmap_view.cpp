@@ -46,6 +46,8 @@
 #include "vtp/widgets/color.h"
 #include "vtp/widgets/layers.h"
 
+#include "view_text.h"
+
 namespace vtp {
 
 const char* stageName(RoadmapStage s) {
@@ -76,44 +78,17 @@ std::vector<std::string> roadmapLayerNames() {
           kEdges, kHighlight, kColorBar, kLegend,  kText};
 }
 
+using view_text::fixed;
+using view_text::makeTable;
+using view_text::styleText;
+using view_text::vec;
+
 namespace {
 
 constexpr double kSphereOpacity = 0.35;
 constexpr double kVisibilityOpacity = 0.55;
 constexpr int kSphereTheta = 16;  // low resolution: thousands of glyphs on llvmpipe
 constexpr int kSpherePhi = 10;
-
-void styleText(vtkTextProperty* tp, int size, const Color& c, bool bold) {
-  tp->SetFontSize(size);
-  tp->SetColor(c.r, c.g, c.b);
-  tp->SetShadow(true);
-  tp->SetBold(bold);
-  tp->SetFontFamilyToArial();
-}
-
-std::string fixed(double v, int digits = 2) {
-  char b[64];
-  std::snprintf(b, sizeof b, "%.*f", digits, v);
-  return b;
-}
-
-std::string vec(const Vec3& v) {
-  return "(" + fixed(v.x) + ", " + fixed(v.y) + ", " + fixed(v.z) + ")";
-}
-
-// A lookup table sampled from a colour map function.
-vtkSmartPointer<vtkLookupTable> makeTable(Color (*map)(double), double lo, double hi) {
-  auto t = vtkSmartPointer<vtkLookupTable>::New();
-  constexpr int n = 256;
-  t->SetNumberOfTableValues(n);
-  for (int i = 0; i < n; ++i) {
-    const Color c = map(i / (n - 1.0));
-    t->SetTableValue(i, c.r, c.g, c.b, 1.0);
-  }
-  t->SetTableRange(lo, hi > lo ? hi : lo + 1e-9);
-  t->Build();
-  return t;
-}
 
 // Ray parameter of the first entry into the ball (or 0 when the origin is inside).
 std::optional<double> rayBall(const Vec3& o, const Vec3& d, const Ball& b) {

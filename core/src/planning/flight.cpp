@@ -11,7 +11,8 @@ SmoothingContext smoothingContext(const Planner& planner, const Query& query) {
   c.scene = &planner.scene();
   c.focus = query.focus;
   c.cameraRadius = query.cameraRadius;
-  for (const Ball& b : query.obstacles) c.obstacles.push_back(inflated(b, query.cameraRadius));
+  for (const Ball& b : query.obstacles)
+    c.obstacles.push_back(inflated(b, query.cameraRadius));
   c.frusta = shadowFrusta(query.focus, query.obstacles);
   c.focusSphere = planner.focusSphere(query.focus);
   return c;
@@ -53,7 +54,8 @@ FlightResult fly(const Planner& planner, const Query& query, const std::vector<O
         out.smoothingMs += s.ms;
         pts = s.points;
       } else {
-        for (const PathNode& n : r.coarse.nodes) pts.push_back(n.point);
+        for (const PathNode& n : r.coarse.nodes)
+          pts.push_back(n.point);
       }
       leg.path = std::move(pts);
       leg.length = polylineLength(leg.path);
@@ -75,7 +77,8 @@ FlightResult fly(const Planner& planner, const Query& query, const std::vector<O
 
   // Camera: critically damped spring on the carrot with its velocity fed forward, advanced
   // in closed form per frame (the carrot taken as linear between frames).
-  const double w = params.positionHalfLife > 0.0 ? 1.6783469900166603 / params.positionHalfLife : 0.0;
+  const double w =
+      params.positionHalfLife > 0.0 ? 1.6783469900166603 / params.positionHalfLife : 0.0;
   Vec3 position = query.start, velocity{};
   Vec3 carrot = query.start;
   double nextReplan = replanDt;

@@ -45,7 +45,8 @@ double closestApproach(const Vec3& a0, const Vec3& a1, const Vec3& b0, const Vec
 std::vector<Vec3> pathPoints(const CoarsePath& path) {
   std::vector<Vec3> out;
   out.reserve(path.nodes.size());
-  for (const PathNode& n : path.nodes) out.push_back(n.point);
+  for (const PathNode& n : path.nodes)
+    out.push_back(n.point);
   return out;
 }
 
@@ -97,7 +98,8 @@ PathMetrics measurePath(std::span<const Vec3> path, const MetricsInput& in,
   // Static clearance: dense samples along the arc and every vertex.
   const double cap = params.clearanceCap;
   double minStatic = cap;
-  for (const Vec3& p : path) minStatic = std::min(minStatic, scene.distanceToGeometry(p, cap));
+  for (const Vec3& p : path)
+    minStatic = std::min(minStatic, scene.distanceToGeometry(p, cap));
   if (m.length > 0.0) {
     const int c = std::clamp(static_cast<int>(std::ceil(m.length / params.clearanceStep)), 1,
                              std::max(1, params.maxClearanceSamples));

@@ -9,9 +9,8 @@ Ball Obstacle::at(double time) const {
   // Held before the first keyframe and after the last, linear in between.
   if (time <= keyframes.front().t) return {keyframes.front().center, ball.radius};
   if (time >= keyframes.back().t) return {keyframes.back().center, ball.radius};
-  const auto next = std::upper_bound(
-      keyframes.begin(), keyframes.end(), time,
-      [](double t, const ObstacleKeyframe& k) { return t < k.t; });
+  const auto next = std::upper_bound(keyframes.begin(), keyframes.end(), time,
+                                     [](double t, const ObstacleKeyframe& k) { return t < k.t; });
   const ObstacleKeyframe& b = *next;
   const ObstacleKeyframe& a = *(next - 1);
   const double span = b.t - a.t;
@@ -22,7 +21,8 @@ Ball Obstacle::at(double time) const {
 std::vector<Ball> obstaclesAt(const std::vector<Obstacle>& obstacles, double time) {
   std::vector<Ball> out;
   out.reserve(obstacles.size());
-  for (const Obstacle& o : obstacles) out.push_back(o.at(time));
+  for (const Obstacle& o : obstacles)
+    out.push_back(o.at(time));
   return out;
 }
 

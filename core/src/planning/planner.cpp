@@ -99,7 +99,8 @@ struct PlannerIndex {
       ++count[p.sphereB];
     }
     spherePortalBegin.assign(n + 1, 0);
-    for (std::size_t i = 0; i < n; ++i) spherePortalBegin[i + 1] = spherePortalBegin[i] + count[i];
+    for (std::size_t i = 0; i < n; ++i)
+      spherePortalBegin[i + 1] = spherePortalBegin[i] + count[i];
     spherePortals.resize(spherePortalBegin[n]);
     std::vector<std::uint32_t> fill(spherePortalBegin.begin(), spherePortalBegin.end() - 1);
     for (std::uint32_t k = 0; k < portalCount; ++k) {
@@ -355,7 +356,8 @@ std::vector<Attachment> Search::attach(const Vec3& p, bool isStart) {
     std::uint32_t vs = sphere;
     if (vs == kNoIndex) {
       const Portal& po = map_.portals[portal];
-      vs = distance(map_.spheres[po.sphereA].center, p) <= distance(map_.spheres[po.sphereB].center, p)
+      vs = distance(map_.spheres[po.sphereA].center, p) <=
+                   distance(map_.spheres[po.sphereB].center, p)
                ? po.sphereA
                : po.sphereB;
     }
@@ -440,8 +442,8 @@ bool Search::validate() {
   for (const auto& [label, p] : ends) {
     for (std::size_t k = 0; k < inflated_.size(); ++k) {
       if (distance(inflated_[k].center, p) < inflated_[k].radius) {
-        fail(std::string(label) + " " + pointText(p) + " is inside obstacle " +
-             std::to_string(k) + " (inflated by the camera radius)");
+        fail(std::string(label) + " " + pointText(p) + " is inside obstacle " + std::to_string(k) +
+             " (inflated by the camera radius)");
         return false;
       }
     }
@@ -458,7 +460,8 @@ void Search::run() {
   }
   // Obstacles inflated by rc (tests), frusta of the uninflated balls (cones).
   inflated_.reserve(q_.obstacles.size());
-  for (const Ball& b : q_.obstacles) inflated_.push_back(inflated(b, q_.cameraRadius));
+  for (const Ball& b : q_.obstacles)
+    inflated_.push_back(inflated(b, q_.cameraRadius));
   if (!validate()) return;
   frusta_ = shadowFrusta(q_.focus, q_.obstacles);
   result_.frusta = frusta_;
@@ -478,8 +481,8 @@ void Search::run() {
     const double pen = blocker >= 0 ? 1.0 : penalty(seg, s, nullptr);
     direct.sphere = s;
     direct.blocked = blocker >= 0;
-    direct.cost =
-        distance(q_.start, q_.goal) * (1.0 + q_.alpha * (1.0 - impl_.vStatic(focusSphere_, s) * pen));
+    direct.cost = distance(q_.start, q_.goal) *
+                  (1.0 + q_.alpha * (1.0 - impl_.vStatic(focusSphere_, s) * pen));
     recordEdge(startNode, goalNode, s, blocker, step, pen);
     break;
   }
@@ -539,7 +542,7 @@ void Search::run() {
         goalEdge[k] = static_cast<std::int32_t>(i);
     }
   auto h = [&](std::uint32_t node) {
-    const Vec3& p = node == startNode ? q_.start
+    const Vec3& p = node == startNode  ? q_.start
                     : node == goalNode ? q_.goal
                                        : map_.portals[node].disk.center;
     return distance(p, q_.goal);
@@ -599,7 +602,8 @@ void Search::run() {
 
   // The coarse path, start to goal.
   std::vector<std::uint32_t> chain;
-  for (std::uint32_t n = goalNode; n != kNoIndex; n = parent[n]) chain.push_back(n);
+  for (std::uint32_t n = goalNode; n != kNoIndex; n = parent[n])
+    chain.push_back(n);
   std::reverse(chain.begin(), chain.end());
   CoarsePath& path = result_.coarse;
   path.nodes.reserve(chain.size());

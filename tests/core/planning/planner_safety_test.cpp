@@ -9,8 +9,8 @@
 
 #include "planning_fixtures.h"
 #include "vtp/geometry/segment.h"
-#include "vtp/planning/metrics.h"
 #include "vtp/planning/flight.h"
+#include "vtp/planning/metrics.h"
 #include "vtp/planning/planner.h"
 #include "vtp/smoothing/smoother.h"
 

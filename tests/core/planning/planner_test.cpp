@@ -56,8 +56,10 @@ std::string caseName(const testing::TestParamInfo<ContractCase>& info) {
 std::vector<ContractCase> contractCases() {
   std::vector<ContractCase> out;
   for (const std::string& n : proceduralSceneNames())
-    for (Strategy s : kAllStrategies) out.push_back({n, false, s});
-  for (Strategy s : kAllStrategies) out.push_back({"willowgarage_office.dae", true, s});
+    for (Strategy s : kAllStrategies)
+      out.push_back({n, false, s});
+  for (Strategy s : kAllStrategies)
+    out.push_back({"willowgarage_office.dae", true, s});
   return out;
 }
 
@@ -91,8 +93,7 @@ TEST_P(PlannerContract, ConnectsKeepsClearanceAndIsDeterministic) {
     // Start and goal in one component of the roadmap (others give "different components").
     q.start = freePoint(*w, rng, 1.5 * w->rc);
     q.goal = freePoint(*w, rng, 1.5 * w->rc);
-    for (int tries = 0; tries < 200 && componentOf(*w, q.goal) != componentOf(*w, q.start);
-         ++tries)
+    for (int tries = 0; tries < 200 && componentOf(*w, q.goal) != componentOf(*w, q.start); ++tries)
       q.goal = freePoint(*w, rng, 1.5 * w->rc);
     q.focus = freePoint(*w, rng, 0.0);
     q.obstacles = randomObstacles(*w, rng, i % 6, 0.2, 0.8, {q.start, q.goal});
@@ -119,8 +120,8 @@ TEST_P(PlannerContract, ConnectsKeepsClearanceAndIsDeterministic) {
       EXPECT_TRUE((a.sphereA == s || a.sphereB == s) && (b.sphereA == s || b.sphereB == s));
     }
     const double clearance = staticClearance(*w->scene, pts, 0.02);
-    EXPECT_GE(clearance, w->rc - 1e-3) << "coarse path comes within " << clearance
-                                       << " m of the geometry";
+    EXPECT_GE(clearance, w->rc - 1e-3)
+        << "coarse path comes within " << clearance << " m of the geometry";
   }
   std::printf("[ contract ] %s %s: %d ok, %d no path\n", c.scene.c_str(),
               std::string(name(c.strategy)).c_str(), ok, noPath);

@@ -25,21 +25,21 @@
 namespace vtp {
 
 struct FlightParams {
-  double playTime = 10.0;    // seconds played
-  double duration = 10.0;    // transition time of the ease profile (s)
-  double replanRate = 5.0;   // replans per second
+  double playTime = 10.0;   // seconds played
+  double duration = 10.0;   // transition time of the ease profile (s)
+  double replanRate = 5.0;  // replans per second
   double frameRate = 30.0;
   double positionHalfLife = 0.15;
-  bool smooth = true;        // smooth each plan (smoothPath) before following it
+  bool smooth = true;  // smooth each plan (smoothPath) before following it
   SmoothingParams smoothing;
 };
 
 struct FlightResult {
-  bool started = false;           // the first plan found a path
-  PlanResult firstPlan;           // the plan at t = 0
-  std::vector<Vec3> firstPath;    // its smoothed polyline
+  bool started = false;         // the first plan found a path
+  PlanResult firstPlan;         // the plan at t = 0
+  std::vector<Vec3> firstPath;  // its smoothed polyline
   std::vector<CameraFrame> frames;
-  int replans = 0;                // plans after the first
+  int replans = 0;  // plans after the first
   int failedReplans = 0;
   std::uint64_t expanded = 0, edgesTested = 0, edgesBlocked = 0;  // over every plan
   double searchMs = 0.0, smoothingMs = 0.0;                       // over every plan

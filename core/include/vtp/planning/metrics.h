@@ -16,7 +16,7 @@ struct MetricsParams {
   int maxVisibilitySamples = 2000;  // the step grows so that the count stays within this
   double clearanceStep = 0.02;      // arc length between static-clearance samples (m)
   int maxClearanceSamples = 20000;
-  double clearanceCap = 1e3;        // distances beyond this are reported as this (m)
+  double clearanceCap = 1e3;  // distances beyond this are reported as this (m)
 };
 
 struct PathMetrics {

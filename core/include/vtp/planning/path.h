@@ -35,9 +35,9 @@ struct ObstacleKeyframe {
   Vec3 center;
 };
 struct Obstacle {
-  Ball ball;                               // at time 0 (the radius is constant)
-  Vec3 velocity;                           // used when keyframes is empty
-  std::vector<ObstacleKeyframe> keyframes; // strictly increasing t
+  Ball ball;                                // at time 0 (the radius is constant)
+  Vec3 velocity;                            // used when keyframes is empty
+  std::vector<ObstacleKeyframe> keyframes;  // strictly increasing t
   Ball at(double time) const;
 };
 

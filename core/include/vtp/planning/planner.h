@@ -42,8 +42,8 @@ struct Query {
   Vec3 goal;
   std::vector<Ball> obstacles;  // at the query's time, NOT inflated (the planner adds rc)
   Strategy strategy = Strategy::Hull;
-  double alpha = 1.0;           // visibility weight >= 0
-  double cameraRadius = 0.1;    // rc
+  double alpha = 1.0;         // visibility weight >= 0
+  double cameraRadius = 0.1;  // rc
 };
 
 // Add-only records of the search (SPEC 7 stage `search`, `obstacles`, `cones`).
@@ -53,16 +53,16 @@ struct SearchRecord {
   std::uint32_t startNode = 0;
   std::uint32_t goalNode = 0;
   struct Expansion {
-    std::uint32_t node = 0;     // search node (portal index, or start/goal pseudo nodes)
+    std::uint32_t node = 0;  // search node (portal index, or start/goal pseudo nodes)
     double g = 0.0, f = 0.0;
   };
   struct EdgeTest {
     std::uint32_t from = 0, to = 0;
-    std::uint32_t sphere = 0;   // parent sphere, kNoIndex for an attachment outside every sphere
+    std::uint32_t sphere = 0;  // parent sphere, kNoIndex for an attachment outside every sphere
     bool blocked = false;
-    int obstacle = -1;          // the first obstacle found to block it, -1 when free
-    int thesisStep = 0;         // when the strategy is thesis: the step that decided the block
-    double penalty = 1.0;       // 1 - covered fraction by frusta
+    int obstacle = -1;     // the first obstacle found to block it, -1 when free
+    int thesisStep = 0;    // when the strategy is thesis: the step that decided the block
+    double penalty = 1.0;  // 1 - covered fraction by frusta
   };
   std::vector<Expansion> expansions;
   std::vector<EdgeTest> edgeTests;
@@ -71,7 +71,7 @@ struct SearchRecord {
 struct PlanResult {
   enum class Status { Ok, NoPath };
   Status status = Status::NoPath;
-  std::string reason;           // for NoPath: which of start, goal, focus is the problem, or why
+  std::string reason;  // for NoPath: which of start, goal, focus is the problem, or why
   CoarsePath coarse;
   std::uint64_t expanded = 0;
   std::uint64_t edgesTested = 0;   // edges whose obstacle tests ran (attachments included)

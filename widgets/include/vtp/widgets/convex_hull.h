@@ -10,6 +10,7 @@
 #include <span>
 #include <vector>
 
+#include "vtp/geometry/ccc.h"
 #include "vtp/geometry/hull_distance.h"
 #include "vtp/geometry/vec3.h"
 
@@ -30,6 +31,15 @@ std::vector<Vec3> boundarySamples(const ClippedDisk& piece, int rimSamples = 96)
 
 // The hull of two pieces, sampled.
 HullMesh hullOfPieces(const ClippedDisk& a, const ClippedDisk& b, int rimSamples = 96);
+
+// The connection volume of a CCC for display: for overlapping disks on non-parallel planes
+// regions 1 to 4 (index k = region k), else region 1 = conv(D1 ∪ D2) alone. Shared by the
+// Predicate Lab and the plan view's `obstacles` stage.
+struct RegionMesh {
+  int region = 1;
+  HullMesh mesh;
+};
+std::vector<RegionMesh> cccRegionMeshes(const Ccc& c, int rimSamples = 96);
 
 // Volume of a closed hull mesh (0 for flat ones); for tests.
 double meshVolume(const HullMesh& m);

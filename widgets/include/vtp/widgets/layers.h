@@ -78,6 +78,11 @@ class Layers {
   Layer& addLabel(const std::string& name, const Vec3& p, const std::string& text,
                   const Color& c = palette::kText);
 
+  // Any VTK props as one layer (e.g. a coloured polydata built by a view).
+  Layer& addProps(const std::string& name, std::vector<vtkSmartPointer<vtkProp>> props) {
+    return add(name, std::move(props));
+  }
+
   Layer* find(const std::string& name);
   void remove(const std::string& name);
   void clear();

@@ -1,0 +1,98 @@
+#pragma once
+// PlanController: the plan stages of the window — the PlanView over the roadmap view, the
+// query (focus, start, goal, obstacles with velocities, strategy, alpha, camera radius),
+// handles to drag its points, and planning on a worker thread. Latest request wins: a
+// request while a plan runs replaces any pending one (a generation counter orders them),
+// and a result older than the one shown is dropped, so the view never freezes during a
+// drag and always ends on the last query. Use from the GUI thread.
+
+#include <QObject>
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <thread>
+#include <vector>
+
+#include "vtp/planning/planner.h"
+#include "vtp/scene/triangle_mesh.h"
+#include "vtp/widgets/plan_view.h"
+
+class vtkRenderWindowInteractor;
+
+namespace vtp {
+class RoadmapView;
+}
+
+namespace vtp::studio {
+
+// Which point of the query a handle moves (index: the obstacle).
+enum class PlanHandle { Focus, Start, Goal, Obstacle };
+
+struct PlanHandles;
+
+class PlanController : public QObject {
+  Q_OBJECT
+
+ public:
+  PlanController(RoadmapView& base, vtkRenderWindowInteractor* interactor,
+                 QObject* parent = nullptr);
+  ~PlanController() override;
+
+  PlanView& view() { return *view_; }
+
+  // The scene and its roadmap (nullptr clears); a new roadmap makes a new planner.
+  void setScene(std::shared_ptr<const TriangleMesh> mesh);
+  void setRoadmap(std::shared_ptr<const Roadmap> map);
+  bool canPlan() const { return static_cast<bool>(setup_); }
+
+  // The query; setQuery replans when a roadmap is there.
+  void setQuery(const Query& q, const std::vector<Obstacle>& obstacles);
+  const Query& query() const { return query_; }
+  const std::vector<Obstacle>& obstacles() const { return obstacles_; }
+
+  // Starts (or queues) a plan of the current query; false without a roadmap.
+  bool requestPlan();
+  bool busy() const { return running_; }
+  std::uint64_t requestedGeneration() const { return requested_; }
+  const std::shared_ptr<const PlanRecords>& latest() const { return latest_; }
+
+  // Query edits (each replans).
+  void addObstacle();  // a ball at the middle of the current path (or of start and goal)
+  bool deleteObstacle(int k);
+  bool setObstacle(int k, double radius, const Vec3& velocity);
+
+  // Handles: on in the plan stages.
+  void setHandlesEnabled(bool on);
+  // A handle drag (the handle observers call this; tests too): Start/Interaction/End.
+  void handleMoved(PlanHandle role, int index, unsigned long event, const double position[3]);
+
+ signals:
+  void planned(std::shared_ptr<const PlanRecords> records);
+  void queryChanged();
+
+ private:
+  struct Setup;
+  void startWorker(std::uint64_t generation);
+  void onFinished(std::shared_ptr<PlanRecords> records);
+  void rebuildHandles();
+  void placeHandles();
+
+  RoadmapView& base_;
+  vtkRenderWindowInteractor* interactor_;
+  std::unique_ptr<PlanView> view_;
+  std::unique_ptr<PlanHandles> handles_;
+  std::shared_ptr<const TriangleMesh> mesh_;
+  std::shared_ptr<const Setup> setup_;
+  Query query_;
+  std::vector<Obstacle> obstacles_;
+  std::shared_ptr<const PlanRecords> latest_;
+  std::thread worker_;
+  bool running_ = false;
+  bool pending_ = false;
+  bool handlesOn_ = false;
+  std::uint64_t requested_ = 0;
+  std::uint64_t shown_ = 0;
+};
+
+}  // namespace vtp::studio

@@ -1,0 +1,200 @@
+#include "plan_panel.h"
+
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QFormLayout>
+#include <QGroupBox>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QListWidget>
+#include <QPushButton>
+#include <QSignalBlocker>
+#include <QVBoxLayout>
+
+#include <cmath>
+
+namespace vtp::studio {
+
+namespace {
+
+QDoubleSpinBox* spin(QWidget* parent, const char* name, double lo, double hi, double step,
+                     int decimals) {
+  auto* s = new QDoubleSpinBox(parent);
+  s->setObjectName(name);
+  s->setRange(lo, hi);
+  s->setSingleStep(step);
+  s->setDecimals(decimals);
+  s->setKeyboardTracking(false);
+  return s;
+}
+
+QString num(double v, int digits = 2) {
+  if (std::isinf(v)) return "none";
+  return QString::number(v, 'f', digits);
+}
+
+}  // namespace
+
+PlanPanel::PlanPanel(QWidget* parent) : QWidget(parent) {
+  strategy_ = new QComboBox(this);
+  strategy_->setObjectName("plan.strategy");
+  for (Strategy s : kAllStrategies) strategy_->addItem(QString::fromUtf8(name(s).data(), static_cast<int>(name(s).size())));
+  strategy_->setToolTip("Obstacle test of every edge (SPEC 3.2)");
+  alpha_ = spin(this, "plan.alpha", 0.0, 100.0, 0.5, 2);
+  alpha_->setToolTip("Visibility weight: cost = length * (1 + alpha * (1 - v))");
+  radius_ = spin(this, "plan.cameraRadius", 0.01, 10.0, 0.05, 2);
+  radius_->setToolTip("Camera radius rc: obstacles are inflated by it");
+  plan_ = new QPushButton("Plan", this);
+  plan_->setObjectName("plan.planButton");
+
+  auto* query = new QGroupBox("Query", this);
+  auto* form = new QFormLayout(query);
+  form->addRow("strategy", strategy_);
+  form->addRow("alpha", alpha_);
+  form->addRow("camera radius (m)", radius_);
+  form->addRow(plan_);
+
+  obstacles_ = new QListWidget(this);
+  obstacles_->setObjectName("plan.obstacles");
+  obstacles_->setMaximumHeight(110);
+  obstacleRadius_ = spin(this, "plan.obstacleRadius", 0.01, 20.0, 0.05, 2);
+  auto* vel = new QHBoxLayout;
+  const char* vnames[3] = {"plan.vx", "plan.vy", "plan.vz"};
+  for (int i = 0; i < 3; ++i) {
+    velocity_[i] = spin(this, vnames[i], -50.0, 50.0, 0.1, 2);
+    vel->addWidget(velocity_[i]);
+  }
+  add_ = new QPushButton("Add obstacle", this);
+  add_->setObjectName("plan.addObstacle");
+  delete_ = new QPushButton("Delete obstacle", this);
+  delete_->setObjectName("plan.deleteObstacle");
+  auto* buttons = new QHBoxLayout;
+  buttons->addWidget(add_);
+  buttons->addWidget(delete_);
+  auto* obs = new QGroupBox("Obstacles (drag the orange handles)", this);
+  auto* obsForm = new QFormLayout(obs);
+  obsForm->addRow(obstacles_);
+  obsForm->addRow("radius (m)", obstacleRadius_);
+  obsForm->addRow("velocity (m/s)", vel);
+  obsForm->addRow(buttons);
+
+  metrics_ = new QLabel(this);
+  metrics_->setObjectName("plan.metrics");
+  metrics_->setTextFormat(Qt::RichText);
+  metrics_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  metrics_->setWordWrap(true);
+  metrics_->setText("No plan yet.");
+  auto* metricsBox = new QGroupBox("Metrics (SPEC 6)", this);
+  auto* mb = new QVBoxLayout(metricsBox);
+  mb->addWidget(metrics_);
+
+  auto* layout = new QVBoxLayout(this);
+  layout->addWidget(query);
+  layout->addWidget(obs);
+  layout->addWidget(metricsBox);
+  layout->addStretch(1);
+
+  connect(plan_, &QPushButton::clicked, this, &PlanPanel::planRequested);
+  connect(strategy_, &QComboBox::currentTextChanged, this, [this] { emitParameters(); });
+  connect(alpha_, qOverload<double>(&QDoubleSpinBox::valueChanged), this, [this] { emitParameters(); });
+  connect(radius_, qOverload<double>(&QDoubleSpinBox::valueChanged), this, [this] { emitParameters(); });
+  connect(obstacles_, &QListWidget::currentRowChanged, this, [this](int k) { showObstacle(k); });
+  connect(obstacleRadius_, qOverload<double>(&QDoubleSpinBox::valueChanged), this, [this] { emitObstacle(); });
+  for (auto* v : velocity_)
+    connect(v, qOverload<double>(&QDoubleSpinBox::valueChanged), this, [this] { emitObstacle(); });
+  connect(add_, &QPushButton::clicked, this, &PlanPanel::addObstacleRequested);
+  connect(delete_, &QPushButton::clicked, this, [this] {
+    if (obstacles_->currentRow() >= 0) emit deleteObstacleRequested(obstacles_->currentRow());
+  });
+}
+
+void PlanPanel::setQuery(const Query& q, const std::vector<Obstacle>& obstacles) {
+  updating_ = true;
+  strategy_->setCurrentText(QString::fromUtf8(name(q.strategy).data(), static_cast<int>(name(q.strategy).size())));
+  alpha_->setValue(q.alpha);
+  radius_->setValue(q.cameraRadius);
+  const int row = obstacles_->currentRow();
+  shownObstacles_ = obstacles;
+  obstacles_->clear();
+  for (std::size_t k = 0; k < obstacles.size(); ++k) {
+    const Vec3& c = obstacles[k].ball.center;
+    obstacles_->addItem(QString("O%1  (%2, %3, %4)  r %5")
+                            .arg(k)
+                            .arg(c.x, 0, 'f', 2)
+                            .arg(c.y, 0, 'f', 2)
+                            .arg(c.z, 0, 'f', 2)
+                            .arg(obstacles[k].ball.radius, 0, 'f', 2));
+  }
+  const int n = static_cast<int>(obstacles.size());
+  obstacles_->setCurrentRow(n == 0 ? -1 : std::min(std::max(row, 0), n - 1));
+  showObstacle(obstacles_->currentRow());
+  delete_->setEnabled(n > 0);
+  updating_ = false;
+}
+
+void PlanPanel::showObstacle(int k) {
+  const bool was = updating_;
+  updating_ = true;
+  const bool on = k >= 0 && k < static_cast<int>(shownObstacles_.size());
+  obstacleRadius_->setEnabled(on);
+  for (auto* v : velocity_) v->setEnabled(on);
+  if (on) {
+    const Obstacle& o = shownObstacles_[static_cast<std::size_t>(k)];
+    obstacleRadius_->setValue(o.ball.radius);
+    velocity_[0]->setValue(o.velocity.x);
+    velocity_[1]->setValue(o.velocity.y);
+    velocity_[2]->setValue(o.velocity.z);
+  }
+  updating_ = was;
+}
+
+int PlanPanel::selectedObstacle() const { return obstacles_->currentRow(); }
+
+void PlanPanel::emitParameters() {
+  if (updating_) return;
+  const auto s = strategyFromName(strategy_->currentText().toStdString());
+  emit parametersChanged(s.value_or(Strategy::Hull), alpha_->value(), radius_->value());
+}
+
+void PlanPanel::emitObstacle() {
+  if (updating_ || obstacles_->currentRow() < 0) return;
+  emit obstacleEdited(obstacles_->currentRow(), obstacleRadius_->value(),
+                      Vec3{velocity_[0]->value(), velocity_[1]->value(), velocity_[2]->value()});
+}
+
+QString metricsHtml(const PlanRecords& r) {
+  const PlanResult& p = r.result;
+  if (p.status != PlanResult::Status::Ok)
+    return "<b>No path</b>: " + QString::fromStdString(p.reason).toHtmlEscaped();
+  const PathMetrics& c = r.coarseMetrics;
+  const PathMetrics& s = r.smoothedMetrics;
+  auto row = [](const QString& n, const QString& a, const QString& b) {
+    return "<tr><td>" + n + "</td><td align=right>" + a + "</td><td align=right>" + b + "</td></tr>";
+  };
+  QString h = "<table cellspacing=3><tr><th></th><th>coarse</th><th>smoothed</th></tr>";
+  h += row("length (m)", num(c.length), num(s.length));
+  h += row("visibility", num(c.visibility * 100, 1) + " %", num(s.visibility * 100, 1) + " %");
+  h += row("clearance static (m)", num(c.clearanceStatic, 3), num(s.clearanceStatic, 3));
+  h += row("clearance obstacles (m)", num(c.clearanceObstacles, 3), num(s.clearanceObstacles, 3));
+  h += row("smoothness (rad/m)", num(c.smoothness, 3), num(s.smoothness, 3));
+  h += "</table><p>";
+  h += QString("expanded %1, edges tested %2, blocked %3<br>")
+           .arg(p.expanded)
+           .arg(p.edgesTested)
+           .arg(p.edgesBlocked);
+  h += QString("search %1 ms, smoothing %2 ms (%3 iterations, %4 subDivide), total %5 ms")
+           .arg(p.searchMs, 0, 'f', 2)
+           .arg(r.smoothed.ms, 0, 'f', 2)
+           .arg(r.smoothed.iterations)
+           .arg(r.smoothed.subdivisions)
+           .arg(r.totalMs, 0, 'f', 1);
+  return h;
+}
+
+void PlanPanel::showRecords(const PlanRecords* records, bool busy) {
+  QString t = records ? metricsHtml(*records) : QString("No plan yet.");
+  if (busy) t = "<i>planning...</i><br>" + t;
+  metrics_->setText(t);
+}
+
+}  // namespace vtp::studio

@@ -1,0 +1,62 @@
+#pragma once
+// PlanPanel: the plan stages' dock — strategy (the five of SPEC 3.2), alpha, camera radius,
+// Plan; the obstacles (list, radius, velocity, Add, Delete); the metrics of the shown plan
+// (SPEC 6), coarse against smoothed. Widgets are named "plan.*" for tests.
+
+#include <QWidget>
+
+#include <memory>
+#include <vector>
+
+#include "vtp/planning/planner.h"
+#include "vtp/widgets/plan_view.h"
+
+class QComboBox;
+class QDoubleSpinBox;
+class QLabel;
+class QListWidget;
+class QPushButton;
+
+namespace vtp::studio {
+
+class PlanPanel : public QWidget {
+  Q_OBJECT
+
+ public:
+  explicit PlanPanel(QWidget* parent = nullptr);
+
+  // Shows the query's parameters and obstacles (no signals).
+  void setQuery(const Query& q, const std::vector<Obstacle>& obstacles);
+  void showRecords(const PlanRecords* records, bool busy);
+  int selectedObstacle() const;
+
+ signals:
+  void planRequested();
+  void parametersChanged(Strategy strategy, double alpha, double cameraRadius);
+  void addObstacleRequested();
+  void deleteObstacleRequested(int index);
+  void obstacleEdited(int index, double radius, const Vec3& velocity);
+
+ private:
+  void showObstacle(int k);
+  void emitParameters();
+  void emitObstacle();
+
+  QComboBox* strategy_;
+  QDoubleSpinBox* alpha_;
+  QDoubleSpinBox* radius_;
+  QPushButton* plan_;
+  QListWidget* obstacles_;
+  QDoubleSpinBox* obstacleRadius_;
+  QDoubleSpinBox* velocity_[3];
+  QPushButton* add_;
+  QPushButton* delete_;
+  QLabel* metrics_;
+  std::vector<Obstacle> shownObstacles_;
+  bool updating_ = false;
+};
+
+// Rich-text table of a plan's metrics (SPEC 6), coarse against smoothed.
+QString metricsHtml(const PlanRecords& r);
+
+}  // namespace vtp::studio

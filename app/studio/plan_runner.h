@@ -1,0 +1,26 @@
+#pragma once
+// PlanRunner: one query from the planner to the camera (plan with records, smooth, follow,
+// measure), as the GUI's worker and the headless screenshot mode run it. No Qt.
+// Thread-safety: runPlan is a pure function of its arguments (planner is read-only).
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "vtp/io/scenario.h"
+#include "vtp/planning/planner.h"
+#include "vtp/widgets/plan_view.h"
+
+namespace vtp::studio {
+
+// The scenario's query (obstacles at time 0) and its moving obstacles.
+Query scenarioQuery(const Scenario& s);
+std::vector<Obstacle> scenarioObstacles(const Scenario& s);
+
+// Plans q (records on), smooths (every occlusion map kept for display), samples the camera
+// and measures coarse and smoothed paths. obstacles: q.obstacles with velocities (may be
+// empty: then q.obstacles at rest).
+std::shared_ptr<PlanRecords> runPlan(const Planner& planner, const Query& q,
+                                     std::vector<Obstacle> obstacles, std::uint64_t generation = 0);
+
+}  // namespace vtp::studio

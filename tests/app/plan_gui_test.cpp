@@ -1,0 +1,200 @@
+// Drives the plan stages like a user: opens the maze-plan scenario, builds its roadmap,
+// plans its query, drags an obstacle (through the handle callback's code path) onto an edge
+// of the current path, waits for the live replan and checks that the path changed and keeps
+// clear of the obstacle; steps every plan stage; adds and deletes obstacles.
+
+#include <QVTKOpenGLNativeWidget.h>
+#include <QApplication>
+#include <QComboBox>
+#include <QDir>
+#include <QDoubleSpinBox>
+#include <QLabel>
+#include <QListWidget>
+#include <QPushButton>
+#include <QSpinBox>
+#include <QStatusBar>
+#include <QSurfaceFormat>
+#include <QtTest>
+
+#include <vtkCommand.h>
+
+#include "main_window.h"
+#include "plan_controller.h"
+#include "plan_panel.h"
+#include "stage_bar.h"
+#include "vtp/geometry/segment.h"
+#include "vtp/planning/metrics.h"
+#include "vtp/widgets/offscreen.h"
+#include "vtp/widgets/plan_view.h"
+
+using namespace vtp;
+using namespace vtp::studio;
+
+namespace {
+
+// Distance from a point to a segment.
+double pointSegment(const Vec3& p, const Vec3& a, const Vec3& b) {
+  const Vec3 d = b - a;
+  const double l2 = dot(d, d);
+  const double t = l2 > 0.0 ? std::clamp(dot(p - a, d) / l2, 0.0, 1.0) : 0.0;
+  return distance(p, a + d * t);
+}
+
+double pathDistance(const std::vector<Vec3>& path, const Vec3& p) {
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i + 1 < path.size(); ++i)
+    best = std::min(best, pointSegment(p, path[i], path[i + 1]));
+  return best;
+}
+
+}  // namespace
+
+class PlanGuiTest : public QObject {
+  Q_OBJECT
+
+ private slots:
+  void init();
+  void cleanup();
+  void dragAnObstacleAcrossAnEdgeReplans();
+  void stepsEveryPlanStage();
+  void addsAndDeletesObstacles();
+
+ private:
+  QString scenario() const { return QDir(scenariosFolder()).filePath("maze-plan.json"); }
+  template <typename T>
+  T* child(const char* name) const {
+    T* w = window_->findChild<T*>(name);
+    if (!w) qFatal("no widget %s", name);
+    return w;
+  }
+  // Waits until the newest request's plan is shown.
+  void waitForPlan();
+  MainWindow* window_ = nullptr;
+};
+
+void PlanGuiTest::init() {
+  window_ = new MainWindow;
+  window_->setQuiet(true);
+  window_->resize(1200, 800);
+  window_->show();
+  QVERIFY(QTest::qWaitForWindowExposed(window_));
+  QVERIFY2(window_->openScenarioFile(scenario()), qPrintable(window_->lastError()));
+  QVERIFY(window_->startBuild());
+  QTRY_VERIFY_WITH_TIMEOUT(!window_->isBuilding(), 60000);
+  QVERIFY2(window_->roadmap(), qPrintable(window_->statusBar()->currentMessage()));
+  window_->stageBar()->setStage("search");
+  QCOMPARE(window_->stage(), QString("search"));
+  waitForPlan();
+}
+
+void PlanGuiTest::cleanup() {
+  delete window_;
+  window_ = nullptr;
+}
+
+void PlanGuiTest::waitForPlan() {
+  PlanController* pc = window_->planController();
+  QTRY_VERIFY_WITH_TIMEOUT(!pc->busy() && pc->latest() &&
+                               pc->latest()->generation == pc->requestedGeneration(),
+                           30000);
+}
+
+void PlanGuiTest::dragAnObstacleAcrossAnEdgeReplans() {
+  PlanController* pc = window_->planController();
+  const auto before = pc->latest();
+  QVERIFY2(before->result.status == PlanResult::Status::Ok, before->result.reason.c_str());
+  const std::vector<Vec3> oldPath = pathPoints(before->result.coarse);
+  QVERIFY(oldPath.size() >= 4);
+  QVERIFY(!pc->query().obstacles.empty());
+
+  // Obstacle 0 dragged in steps onto the middle of an inner edge of the path (the live
+  // replans run while it moves; the latest request wins).
+  const std::size_t i = oldPath.size() / 3;  // an edge with a way around it (maze-plan)
+  const Vec3 target = (oldPath[i - 1] + oldPath[i]) * 0.5;
+  const Vec3 from = pc->query().obstacles[0].center;
+  double p[3] = {from.x, from.y, from.z};
+  pc->handleMoved(PlanHandle::Obstacle, 0, vtkCommand::StartInteractionEvent, p);
+  constexpr int kMoves = 12;
+  for (int k = 1; k <= kMoves; ++k) {
+    const Vec3 q = from + (target - from) * (static_cast<double>(k) / kMoves);
+    p[0] = q.x;
+    p[1] = q.y;
+    p[2] = q.z;
+    pc->handleMoved(PlanHandle::Obstacle, 0, vtkCommand::InteractionEvent, p);
+    QTest::qWait(5);
+  }
+  pc->handleMoved(PlanHandle::Obstacle, 0, vtkCommand::EndInteractionEvent, p);
+  QCOMPARE(pc->query().obstacles[0].center.x, target.x);
+  waitForPlan();
+
+  const auto after = pc->latest();
+  QVERIFY(after.get() != before.get());
+  QCOMPARE(after->query.obstacles[0].center.z, target.z);
+  QVERIFY2(after->result.status == PlanResult::Status::Ok, after->result.reason.c_str());
+  const std::vector<Vec3> newPath = pathPoints(after->result.coarse);
+  QVERIFY(newPath != oldPath);
+  // The old path went through the obstacle's center; the new one keeps clear of the ball
+  // inflated by the camera radius (hull strategy: conservative).
+  QVERIFY(pathDistance(oldPath, target) < 1e-6);
+  const Ball& b = after->query.obstacles[0];
+  const double d = pathDistance(newPath, b.center);
+  qInfo("new coarse path keeps %.3f m from the obstacle center (radius %.2f, rc %.2f)", d,
+        b.radius, after->query.cameraRadius);
+  QVERIFY(d > b.radius);
+  QVERIFY(d >= b.radius + after->query.cameraRadius - 1e-6);
+  QVERIFY(after->result.edgesBlocked > 0);
+  // The panel shows the new metrics.
+  QVERIFY(child<QLabel>("plan.metrics")->text().contains("smoothed"));
+  if (qEnvironmentVariableIsSet("SNAP")) window_->grab().save(qEnvironmentVariable("SNAP"));
+}
+
+void PlanGuiTest::stepsEveryPlanStage() {
+  for (const char* s : {"search", "obstacles", "cones", "smoothing", "camera"}) {
+    window_->stageBar()->setStage(s);
+    QCOMPARE(window_->stage(), QString(s));
+    PlanView& pv = window_->planController()->view();
+    QVERIFY2(pv.lastStep() > 0 || std::string(s) == "cones", s);
+    auto* spin = child<QSpinBox>("stepSpin");
+    QCOMPARE(spin->maximum(), pv.lastStep());
+    spin->setValue(pv.lastStep() / 2);
+    QCOMPARE(pv.step(), pv.lastStep() / 2);
+    QVERIFY(!pv.stepText().empty());
+    QVERIFY(!window_->grabView().isNull());
+  }
+  // Back to a roadmap stage: the plan layers go away.
+  window_->stageBar()->setStage("graph");
+  QVERIFY(!window_->planController()->view().shown());
+}
+
+void PlanGuiTest::addsAndDeletesObstacles() {
+  PlanController* pc = window_->planController();
+  const std::size_t n = pc->query().obstacles.size();
+  QTest::mouseClick(child<QPushButton>("plan.addObstacle"), Qt::LeftButton);
+  QCOMPARE(pc->query().obstacles.size(), n + 1);
+  QCOMPARE(child<QListWidget>("plan.obstacles")->count(), static_cast<int>(n + 1));
+  waitForPlan();
+  // A velocity edit is kept with the obstacle.
+  child<QListWidget>("plan.obstacles")->setCurrentRow(static_cast<int>(n));
+  child<QDoubleSpinBox>("plan.vx")->setValue(0.5);
+  QCOMPARE(pc->obstacles()[n].velocity.x, 0.5);
+  QTest::mouseClick(child<QPushButton>("plan.deleteObstacle"), Qt::LeftButton);
+  QCOMPARE(pc->query().obstacles.size(), n);
+  waitForPlan();
+  // Strategy and alpha from the panel replan.
+  const auto g = pc->requestedGeneration();
+  child<QComboBox>("plan.strategy")->setCurrentText("segment");
+  QVERIFY(pc->requestedGeneration() > g);
+  waitForPlan();
+  QCOMPARE(pc->latest()->query.strategy, Strategy::Segment);
+}
+
+int main(int argc, char** argv) {
+  vtp::disableMultisampling();
+  QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
+  QApplication app(argc, argv);
+  QApplication::setOrganizationName("vtp-studio-tests");
+  PlanGuiTest test;
+  return QTest::qExec(&test, argc, argv);
+}
+
+#include "plan_gui_test.moc"

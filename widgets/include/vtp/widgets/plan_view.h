@@ -1,0 +1,121 @@
+#pragma once
+// PlanView: one planned query (SPEC 3 to 5) drawn over a RoadmapView's scene mesh, the
+// stages `search`, `obstacles`, `cones`, `smoothing` and `camera` of SPEC 7:
+//
+//   RoadmapView base;  base.setScene(mesh, domain, "maze");  base.setRoadmap(map);
+//   PlanView view(base);
+//   view.setPlan(records);             // what the planner, smoother and camera recorded
+//   view.setStage(PlanStage::Search);
+//   view.setStep(20);                  // after 20 expansions
+//
+// Always shown: focus (marker + label), start, goal, obstacles (balls; the ball inflated
+// by the camera radius as a faint shell). Step semantics (one step = one add-only record):
+//   search     step N: after N expansions — closed set grey, open set blue, the best path
+//              to the N-th expanded node yellow (0 = before the first expansion)
+//   obstacles  step N: the first N edge tests, blocked ones vermillion, free ones green;
+//              the N-th (or the selected one) with its CCC regions 1 to 4 and, for the
+//              thesis strategy, the deciding step in the caption
+//   cones      step N: the first N shadow frusta (0 = all), edges tested coloured by
+//              penalty (colour bar), the coarse path
+//   smoothing  step N: the path after smoothing-record step N (0 = the coarse path), the
+//              moved node highlighted, subDivide points marked, the selected portal's
+//              occlusion map drawn on its disk
+//   camera     step N: frame N — the trajectory, the camera position, its view direction
+//
+// While shown, the view hides the base view's own texts, legend and colour bar and draws
+// its own; setShown(false) gives them back. Not thread-safe: use from the render thread.
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "vtp/camera/camera_controller.h"
+#include "vtp/planning/metrics.h"
+#include "vtp/planning/path.h"
+#include "vtp/planning/planner.h"
+#include "vtp/smoothing/smoother.h"
+
+namespace vtp {
+
+class RoadmapView;
+
+enum class PlanStage { Search, Obstacles, Cones, Smoothing, Camera };
+inline constexpr PlanStage kPlanStages[] = {PlanStage::Search, PlanStage::Obstacles,
+                                            PlanStage::Cones, PlanStage::Smoothing,
+                                            PlanStage::Camera};
+// SPEC 7 names: "search", "obstacles", "cones", "smoothing", "camera".
+const char* stageName(PlanStage s);
+std::optional<PlanStage> planStageFromName(std::string_view name);
+
+// Everything one plan recorded, for display (immutable once built; shared between the
+// worker that makes it and the view).
+struct PlanRecords {
+  Query query;
+  std::vector<Obstacle> obstacles;  // the query's obstacles with their velocities
+  PlanResult result;
+  SearchRecord search;
+  SmoothedPath smoothed;
+  SmoothingRecord smoothing;
+  std::vector<CameraFrame> frames;
+  PathMetrics coarseMetrics;
+  PathMetrics smoothedMetrics;
+  double totalMs = 0.0;
+  std::uint64_t generation = 0;  // the request that made it (latest request wins)
+};
+
+// The search state after `expansions` expansions, replayed from the record: closed and
+// open search nodes and the best path (search nodes, start first) to the last expanded
+// node. Node costs are recomputed from the roadmap's visibility and the tests' penalties.
+struct SearchState {
+  std::vector<std::uint32_t> closed;
+  std::vector<std::uint32_t> open;
+  std::vector<std::uint32_t> bestPath;
+};
+SearchState searchStateAt(const Roadmap& map, const PlanRecords& plan, int expansions);
+
+// The position of a search node (portal center, start, goal).
+Vec3 searchNodePoint(const Roadmap& map, const PlanRecords& plan, std::uint32_t node);
+
+class PlanView {
+ public:
+  // Draws on base's renderer (its scene mesh and camera stay base's). base must outlive
+  // the view.
+  explicit PlanView(RoadmapView& base);
+  ~PlanView();
+  PlanView(const PlanView&) = delete;
+  PlanView& operator=(const PlanView&) = delete;
+
+  // The plan to show (nullptr clears). Keeps the stage, clamps the step.
+  void setPlan(std::shared_ptr<const PlanRecords> plan);
+  const PlanRecords* plan() const;
+  // Only the markers of the query (focus, start, goal, obstacles) while a plan is pending.
+  void setQueryPreview(const Query& q);
+
+  void setShown(bool on);
+  bool shown() const;
+
+  void setStage(PlanStage s);
+  PlanStage stage() const;
+  int lastStep() const;
+  int step() const;
+  void setStep(int step);  // clamped
+
+  // Selections: an edge test (obstacles stage; -1 = the current step's) and an occlusion
+  // map (smoothing stage; index into SmoothingRecord::maps, -1 = the one of the moved
+  // node or the first).
+  void setSelectedEdge(int edgeTest);
+  void setSelectedMap(int map);
+
+  std::string titleText() const;
+  std::string stepText() const;
+  std::string countsText() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace vtp

@@ -1,0 +1,885 @@
+#include "vtp/widgets/plan_view.h"
+
+#include <vtkActor.h>
+#include <vtkActor2D.h>
+#include <vtkPolyDataMapper2D.h>
+#include <vtkCallbackCommand.h>
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkCoordinate.h>
+#include <vtkDoubleArray.h>
+#include <vtkLegendBoxActor.h>
+#include <vtkLookupTable.h>
+#include <vtkNew.h>
+#include <vtkPlaneSource.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkProperty.h>
+#include <vtkProperty2D.h>
+#include <vtkRenderer.h>
+#include <vtkScalarBarActor.h>
+#include <vtkTextActor.h>
+#include <vtkTextProperty.h>
+#include <vtkUnsignedCharArray.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+
+#include "vtp/geometry/ccc.h"
+#include "vtp/widgets/color.h"
+#include "vtp/widgets/convex_hull.h"
+#include "vtp/widgets/layers.h"
+#include "vtp/widgets/roadmap_view.h"
+
+#include "view_text.h"
+
+namespace vtp {
+
+using view_text::fixed;
+using view_text::makeTable;
+using view_text::styleText;
+
+namespace {
+
+// Plan colours (Okabe-Ito where they carry meaning).
+constexpr Color kClosed = rgb(0x9A9A9A);
+constexpr Color kOpen = rgb(0x0072B2);
+constexpr Color kBlocked = rgb(0xD55E00);
+constexpr Color kFree = rgb(0x009E73);
+constexpr Color kFocusMark = rgb(0xCC79A7);
+constexpr Color kEnds = rgb(0xF2F2F2);
+constexpr Color kPath = rgb(0xF0F0F0);
+constexpr Color kTrajectory = rgb(0x56B4E9);
+constexpr Color kTexelVisible = rgb(0x009E73);
+constexpr Color kTexelStatic = rgb(0x4A4A4A);
+constexpr Color kTexelFrustum = rgb(0xE69F00);
+constexpr Color kSubDivide = rgb(0xCC79A7);
+
+double vStatic(const Roadmap& map, std::uint32_t focusSphere, std::uint32_t sphere) {
+  if (focusSphere == kNoIndex || sphere == kNoIndex) return 1.0;
+  if (map.visibility.size() != map.spheres.size()) return 1.0;
+  return map.visibility.get(focusSphere, sphere);
+}
+
+// Ray exit distance from the box (the ray starts inside), else the farthest corner.
+double clipToBox(const Vec3& o, const Vec3& d, const Aabb& box) {
+  double tExit = std::numeric_limits<double>::infinity();
+  const double oc[3] = {o.x, o.y, o.z}, dc[3] = {d.x, d.y, d.z};
+  const double lo[3] = {box.lo.x, box.lo.y, box.lo.z}, hi[3] = {box.hi.x, box.hi.y, box.hi.z};
+  bool inside = true;
+  for (int k = 0; k < 3; ++k) {
+    if (oc[k] < lo[k] || oc[k] > hi[k]) inside = false;
+    if (std::abs(dc[k]) < 1e-12) continue;
+    const double t = ((dc[k] > 0 ? hi[k] : lo[k]) - oc[k]) / dc[k];
+    tExit = std::min(tExit, t);
+  }
+  if (inside && std::isfinite(tExit)) return tExit;
+  return distance(box.lo, box.hi);
+}
+
+std::vector<Vec3> polylineEnds(const std::vector<Vec3>& pts) {
+  std::vector<Vec3> ends;
+  for (std::size_t i = 0; i + 1 < pts.size(); ++i) {
+    ends.push_back(pts[i]);
+    ends.push_back(pts[i + 1]);
+  }
+  return ends;
+}
+
+}  // namespace
+
+const char* stageName(PlanStage s) {
+  switch (s) {
+    case PlanStage::Search:
+      return "search";
+    case PlanStage::Obstacles:
+      return "obstacles";
+    case PlanStage::Cones:
+      return "cones";
+    case PlanStage::Smoothing:
+      return "smoothing";
+    case PlanStage::Camera:
+      return "camera";
+  }
+  return "search";
+}
+
+std::optional<PlanStage> planStageFromName(std::string_view name) {
+  for (PlanStage s : kPlanStages)
+    if (name == stageName(s)) return s;
+  return std::nullopt;
+}
+
+Vec3 searchNodePoint(const Roadmap& map, const PlanRecords& plan, std::uint32_t node) {
+  if (node < map.portals.size()) return map.portals[node].disk.center;
+  if (node == plan.search.startNode) return plan.query.start;
+  return plan.query.goal;
+}
+
+SearchState searchStateAt(const Roadmap& map, const PlanRecords& plan, int expansions) {
+  SearchState out;
+  const SearchRecord& rec = plan.search;
+  const std::size_t nodes = map.portals.size() + 2;
+  const int n = std::clamp(expansions, 0, static_cast<int>(rec.expansions.size()));
+  std::vector<std::vector<std::size_t>> into(nodes), from(nodes);
+  for (std::size_t k = 0; k < rec.edgeTests.size(); ++k) {
+    const auto& t = rec.edgeTests[k];
+    if (t.blocked || t.from >= nodes || t.to >= nodes) continue;
+    into[t.to].push_back(k);
+    from[t.from].push_back(k);
+  }
+  std::vector<double> g(nodes, std::numeric_limits<double>::infinity());
+  std::vector<std::uint32_t> parent(nodes, kNoIndex);
+  std::vector<std::uint8_t> closed(nodes, 0), open(nodes, 0);
+  auto cost = [&](const SearchRecord::EdgeTest& t) {
+    const double len =
+        distance(searchNodePoint(map, plan, t.from), searchNodePoint(map, plan, t.to));
+    const double v = vStatic(map, plan.result.focusSphere, t.sphere) * t.penalty;
+    return len * (1.0 + plan.query.alpha * (1.0 - v));
+  };
+  // Replay: each expansion's parent is the closed node whose edge explains its g best.
+  for (int k = 0; k < n; ++k) {
+    const auto& e = rec.expansions[static_cast<std::size_t>(k)];
+    if (e.node >= nodes) continue;
+    double best = std::numeric_limits<double>::infinity();
+    for (std::size_t i : into[e.node]) {
+      const auto& t = rec.edgeTests[i];
+      if (!closed[t.from]) continue;
+      const double err = std::abs(g[t.from] + cost(t) - e.g);
+      if (err < best) {
+        best = err;
+        parent[e.node] = t.from;
+      }
+    }
+    closed[e.node] = 1;
+    g[e.node] = e.g;
+    for (std::size_t i : from[e.node]) open[rec.edgeTests[i].to] = 1;
+  }
+  for (std::uint32_t v = 0; v < nodes; ++v) {
+    if (closed[v]) out.closed.push_back(v);
+    else if (open[v]) out.open.push_back(v);
+  }
+  if (n > 0) {
+    std::uint32_t v = rec.expansions[static_cast<std::size_t>(n - 1)].node;
+    for (std::size_t guard = 0; v != kNoIndex && guard < nodes; ++guard) {
+      out.bestPath.push_back(v);
+      v = parent[v];
+    }
+    std::reverse(out.bestPath.begin(), out.bestPath.end());
+  }
+  return out;
+}
+
+struct PlanView::Impl {
+  explicit Impl(RoadmapView& b) : base(b), layers(b.renderer()) {}
+
+  RoadmapView& base;
+  Layers layers;
+  std::shared_ptr<const PlanRecords> plan;
+  std::optional<Query> preview;
+  bool shown = false;
+  PlanStage stage = PlanStage::Search;
+  int step = 0;
+  int selectedEdge = -1;
+  int selectedMap = -1;
+  vtkNew<vtkTextActor> title;
+  vtkNew<vtkTextActor> stepLabel;
+  vtkNew<vtkTextActor> counts;
+  vtkNew<vtkTextActor> caption;
+  vtkNew<vtkLegendBoxActor> legend;
+  vtkNew<vtkScalarBarActor> colorBar;
+  vtkSmartPointer<vtkLookupTable> penaltyTable;
+  struct Entry {
+    std::string text;
+    Color color;
+  };
+  std::vector<Entry> entries;
+  std::size_t legendChars = 8;
+  std::string stepLine, countsLine, captionLine;
+  vtkNew<vtkCallbackCommand> onStart;
+  unsigned long startTag = 0;
+
+  // Text, legend and colour bar placed in pixels at render time (designed at 800 x 600,
+  // scaled with the viewport like RoadmapView's).
+  static void layoutCallback(vtkObject*, unsigned long, void* self, void*) {
+    static_cast<Impl*>(self)->layout();
+  }
+  void layout();
+
+  void setup();
+  void rebuild();
+  void drawQuery(const Query& q);
+  void drawSearch();
+  void drawObstacles();
+  void drawCones();
+  void drawSmoothing();
+  void drawCamera();
+  void drawPolyline(const std::string& name, const std::vector<Vec3>& pts, const Color& c,
+                    double width);
+  void updateTexts();
+  int lastStep() const;
+  double scale() const;
+  const Roadmap* map() const { return base.roadmap(); }
+};
+
+void PlanView::Impl::setup() {
+  vtkRenderer* ren = base.renderer();
+  const double ys[4] = {0.985, 0.945, 0.91, 0.02};
+  vtkTextActor* texts[4] = {title.Get(), stepLabel.Get(), counts.Get(), caption.Get()};
+  for (int i = 0; i < 4; ++i) {
+    texts[i]->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
+    texts[i]->GetPositionCoordinate()->SetValue(0.012, ys[i]);
+    texts[i]->GetTextProperty()->SetVerticalJustificationToTop();
+    texts[i]->PickableOff();
+    texts[i]->SetVisibility(false);
+    ren->AddViewProp(texts[i]);
+  }
+  caption->GetTextProperty()->SetVerticalJustificationToBottom();
+  caption->GetPositionCoordinate()->SetValue(0.012, 0.02);
+  styleText(title->GetTextProperty(), 17, palette::kText, true);
+  styleText(stepLabel->GetTextProperty(), 15, palette::kHighlight, false);
+  styleText(counts->GetTextProperty(), 14, palette::kText, false);
+  styleText(caption->GetTextProperty(), 14, palette::kText, false);
+
+  legend->UseBackgroundOn();
+  legend->SetBackgroundColor(0.08, 0.09, 0.11);
+  legend->SetBackgroundOpacity(0.75);
+  legend->BorderOff();
+  legend->LockBorderOff();
+  legend->ScalarVisibilityOff();
+  legend->SetPadding(4);
+  styleText(legend->GetEntryTextProperty(), 14, palette::kText, false);
+  legend->GetEntryTextProperty()->SetShadow(false);
+  legend->PickableOff();
+  legend->SetVisibility(false);
+  ren->AddViewProp(legend);
+
+  penaltyTable = makeTable(&viridis, 0.0, 1.0);
+  colorBar->SetLookupTable(penaltyTable);
+  colorBar->SetTitle("cone penalty\n(1 - covered)");
+  colorBar->SetOrientationToVertical();
+  colorBar->SetNumberOfLabels(5);
+  colorBar->SetLabelFormat("%.2f");
+  colorBar->UnconstrainedFontSizeOn();
+  colorBar->SetBarRatio(0.3);
+  colorBar->SetTextPositionToPrecedeScalarBar();
+  colorBar->SetMaximumWidthInPixels(140);
+  styleText(colorBar->GetTitleTextProperty(), 14, palette::kText, true);
+  styleText(colorBar->GetLabelTextProperty(), 13, palette::kText, false);
+  colorBar->GetTitleTextProperty()->SetShadow(false);
+  colorBar->GetLabelTextProperty()->SetShadow(false);
+  colorBar->DrawBackgroundOn();
+  colorBar->GetBackgroundProperty()->SetColor(0.08, 0.09, 0.11);
+  colorBar->GetBackgroundProperty()->SetOpacity(0.75);
+  colorBar->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
+  colorBar->GetPositionCoordinate()->SetValue(0.85, 0.2);
+  colorBar->SetWidth(0.14);
+  colorBar->SetHeight(0.4);
+  colorBar->PickableOff();
+  colorBar->SetVisibility(false);
+  ren->AddViewProp(colorBar);
+  onStart->SetCallback(&Impl::layoutCallback);
+  onStart->SetClientData(this);
+  startTag = ren->AddObserver(vtkCommand::StartEvent, onStart);
+}
+
+double PlanView::Impl::scale() const {
+  if (const Roadmap* m = map()) {
+    const double d = distance(m->domain.lo, m->domain.hi);
+    if (d > 0.0) return d * 0.008;
+  }
+  return 0.05;
+}
+
+int PlanView::Impl::lastStep() const {
+  if (!plan) return 0;
+  switch (stage) {
+    case PlanStage::Search:
+      return static_cast<int>(plan->search.expansions.size());
+    case PlanStage::Obstacles:
+      return static_cast<int>(plan->search.edgeTests.size());
+    case PlanStage::Cones:
+      return static_cast<int>(plan->result.frusta.size());
+    case PlanStage::Smoothing:
+      return static_cast<int>(plan->smoothing.steps.size());
+    case PlanStage::Camera:
+      return std::max(0, static_cast<int>(plan->frames.size()) - 1);
+  }
+  return 0;
+}
+
+void PlanView::Impl::drawPolyline(const std::string& name, const std::vector<Vec3>& pts,
+                                  const Color& c, double width) {
+  if (pts.size() < 2) return;
+  const std::vector<Vec3> ends = polylineEnds(pts);
+  layers.addSegments(name, ends, width).color(c);
+}
+
+void PlanView::Impl::drawQuery(const Query& q) {
+  const Vec3 f[1] = {q.focus};
+  layers.addPoints("focus", f, 2.2).color(kFocusMark);
+  layers.addLabel("focus label", q.focus, "  focus", kFocusMark);
+  const Vec3 ends[2] = {q.start, q.goal};
+  layers.addPoints("start and goal", ends, 1.8).color(kEnds);
+  layers.addLabel("start label", q.start, "  start", kEnds);
+  layers.addLabel("goal label", q.goal, "  goal", kEnds);
+  for (std::size_t k = 0; k < q.obstacles.size(); ++k) {
+    const Ball& b = q.obstacles[k];
+    const std::string n = "obstacle " + std::to_string(k);
+    layers.addBall(n, b, 32).color(palette::kBall).specular(0.3);
+    layers.addBall(n + " inflated", Ball{b.center, b.radius + q.cameraRadius}, 32)
+        .color(palette::kBall)
+        .opacity(0.15);
+    layers.addLabel(n + " label", b.center + Vec3{0.0, b.radius + q.cameraRadius, 0.0},
+                    "O" + std::to_string(k), palette::kHit);
+  }
+  entries.push_back({"focus", kFocusMark});
+  entries.push_back({"start, goal", kEnds});
+  if (!q.obstacles.empty())
+    entries.push_back({"obstacles (shell: + camera radius)", palette::kBall});
+}
+
+void PlanView::Impl::drawSearch() {
+  const SearchState st = searchStateAt(*map(), *plan, step);
+  std::vector<Vec3> closed, open, best;
+  for (auto v : st.closed) closed.push_back(searchNodePoint(*map(), *plan, v));
+  for (auto v : st.open) open.push_back(searchNodePoint(*map(), *plan, v));
+  for (auto v : st.bestPath) best.push_back(searchNodePoint(*map(), *plan, v));
+  if (!closed.empty()) layers.addPoints("closed set", closed, 0.9).color(kClosed);
+  if (!open.empty()) layers.addPoints("open set", open, 1.1).color(kOpen);
+  drawPolyline("best path", best, palette::kHighlight, 2.2);
+  if (!best.empty()) {
+    const Vec3 cur[1] = {best.back()};
+    layers.addPoints("current node", cur, 1.6).color(palette::kHighlight);
+  }
+  entries.push_back({"closed set (" + std::to_string(closed.size()) + ")", kClosed});
+  entries.push_back({"open set (" + std::to_string(open.size()) + ")", kOpen});
+  entries.push_back({"best path to the expanded node", palette::kHighlight});
+  const auto& ex = plan->search.expansions;
+  if (step > 0 && step <= static_cast<int>(ex.size())) {
+    const auto& e = ex[static_cast<std::size_t>(step - 1)];
+    const std::string node = e.node == plan->search.startNode  ? "start"
+                             : e.node == plan->search.goalNode ? "goal"
+                                                               : "portal " + std::to_string(e.node);
+    stepLine = "step " + std::to_string(step) + " of " + std::to_string(ex.size()) +
+               ": expanded " + node + "  g = " + fixed(e.g) + "  f = " + fixed(e.f);
+  } else {
+    stepLine = "step 0 of " + std::to_string(ex.size()) + ": before the first expansion";
+  }
+}
+
+void PlanView::Impl::drawObstacles() {
+  const auto& tests = plan->search.edgeTests;
+  const int n = std::clamp(step, 0, static_cast<int>(tests.size()));
+  std::vector<Vec3> blocked, freeEnds;
+  for (int k = 0; k < n; ++k) {
+    const auto& t = tests[static_cast<std::size_t>(k)];
+    auto& dst = t.blocked ? blocked : freeEnds;
+    dst.push_back(searchNodePoint(*map(), *plan, t.from));
+    dst.push_back(searchNodePoint(*map(), *plan, t.to));
+  }
+  if (!freeEnds.empty()) layers.addSegments("free edges", freeEnds, 0.8).color(kFree);
+  if (!blocked.empty()) layers.addSegments("blocked edges", blocked, 1.4).color(kBlocked);
+  entries.push_back({"edges tested: free", kFree});
+  entries.push_back({"edges tested: blocked", kBlocked});
+  const int sel = selectedEdge >= 0 && selectedEdge < static_cast<int>(tests.size()) ? selectedEdge
+                                                                                     : n - 1;
+  stepLine = "step " + std::to_string(n) + " of " + std::to_string(tests.size()) + " edge tests";
+  if (sel < 0) return;
+  const auto& t = tests[static_cast<std::size_t>(sel)];
+  const std::size_t P = map()->portals.size();
+  const Vec3 a = searchNodePoint(*map(), *plan, t.from), b = searchNodePoint(*map(), *plan, t.to);
+  if (t.from < P && t.to < P) {
+    const Ccc ccc{map()->portals[t.from].disk, map()->portals[t.to].disk};
+    for (const RegionMesh& r : cccRegionMeshes(ccc, 48))
+      layers.addHull("region " + std::to_string(r.region), r.mesh)
+          .color(palette::kRegion[r.region])
+          .opacity(0.45);
+    layers.addDisk("edge disk A", ccc.a).color(palette::kDisk);
+    layers.addDisk("edge disk B", ccc.b).color(palette::kDisk);
+    if (hasRegions(ccc)) {
+      entries.push_back({"region 1 (axis)", palette::kRegion[1]});
+      entries.push_back({"region 2 (behind D1)", palette::kRegion[2]});
+      entries.push_back({"region 3 (opposite 1)", palette::kRegion[3]});
+      entries.push_back({"region 4 (behind D2)", palette::kRegion[4]});
+    } else {
+      entries.push_back({"CCC volume (disjoint disks)", palette::kRegion[1]});
+    }
+  } else if (t.from < P || t.to < P) {
+    const std::uint32_t portal = t.from < P ? t.from : t.to;
+    const Vec3 p = t.from < P ? b : a;
+    layers.addHull("region 1", hullOfPieces(ClippedDisk::point(p),
+                                            ClippedDisk::whole(map()->portals[portal].disk), 48))
+        .color(palette::kRegion[1])
+        .opacity(0.45);
+    layers.addDisk("edge disk", map()->portals[portal].disk).color(palette::kDisk);
+    entries.push_back({"oblique cone (point to circle)", palette::kRegion[1]});
+  }
+  const Vec3 ends[2] = {a, b};
+  layers.addSegments("selected edge", ends, 2.0).color(palette::kHighlight);
+  auto nodeName = [&](std::uint32_t v) {
+    return v == plan->search.startNode  ? std::string("start")
+           : v == plan->search.goalNode ? std::string("goal")
+                                        : "portal " + std::to_string(v);
+  };
+  captionLine = "edge test " + std::to_string(sel + 1) + ": " + nodeName(t.from) + " -> " +
+                nodeName(t.to) + (t.blocked ? ", blocked by O" + std::to_string(t.obstacle) : ", free");
+  if (t.blocked && plan->query.strategy == Strategy::Thesis && t.thesisStep > 0)
+    captionLine += " (decided at thesis step " + std::to_string(t.thesisStep) + ")";
+  captionLine += "  strategy " + std::string(name(plan->query.strategy));
+}
+
+void PlanView::Impl::drawCones() {
+  const auto& frusta = plan->result.frusta;
+  const int n = step == 0 ? static_cast<int>(frusta.size())
+                          : std::clamp(step, 0, static_cast<int>(frusta.size()));
+  for (int k = 0; k < n; ++k) {
+    const ShadowFrustum& s = frusta[static_cast<std::size_t>(k)];
+    const double len = clipToBox(s.cone.vertex, s.cone.axis, map()->domain);
+    layers.addFrustum("frustum " + std::to_string(k), s, len)
+        .color(palette::kFrustum)
+        .opacity(k + 1 == step ? 0.5 : 0.35);
+  }
+  if (n > 0) entries.push_back({"shadow frusta", palette::kFrustum});
+  // Edges tested (free ones) coloured by penalty.
+  vtkNew<vtkPoints> pts;
+  vtkNew<vtkCellArray> lines;
+  vtkNew<vtkDoubleArray> pen;
+  for (const auto& t : plan->search.edgeTests) {
+    if (t.blocked || t.penalty > 0.999) continue;  // only the edges the cones touch
+    const Vec3 a = searchNodePoint(*map(), *plan, t.from), b = searchNodePoint(*map(), *plan, t.to);
+    const vtkIdType i0 = pts->InsertNextPoint(a.x, a.y, a.z);
+    const vtkIdType i1 = pts->InsertNextPoint(b.x, b.y, b.z);
+    const vtkIdType ids[2] = {i0, i1};
+    lines->InsertNextCell(2, ids);
+    pen->InsertNextValue(t.penalty);
+  }
+  if (lines->GetNumberOfCells() > 0) {
+    vtkNew<vtkPolyData> poly;
+    poly->SetPoints(pts);
+    poly->SetLines(lines);
+    poly->GetCellData()->SetScalars(pen);
+    vtkNew<vtkPolyDataMapper> mapper;
+    mapper->SetInputData(poly);
+    mapper->SetLookupTable(penaltyTable);
+    mapper->SetScalarRange(0.0, 1.0);
+    mapper->SetScalarModeToUseCellData();
+    mapper->ScalarVisibilityOn();
+    vtkNew<vtkActor> actor;
+    actor->SetMapper(mapper);
+    actor->GetProperty()->SetLineWidth(3.0);
+    actor->GetProperty()->LightingOff();
+    actor->PickableOff();
+    layers.addProps("edges by penalty", {vtkSmartPointer<vtkProp>(actor.Get())});
+  }
+  drawPolyline("coarse path", pathPoints(plan->result.coarse), palette::kHighlight, 1.8);
+  entries.push_back({"coarse path", palette::kHighlight});
+  entries.push_back({"edges in shadow (by penalty)", viridis(0.3)});
+  colorBar->SetVisibility(true);
+  stepLine = step == 0 ? "all " + std::to_string(frusta.size()) + " frusta"
+                       : "frustum " + std::to_string(n) + " of " + std::to_string(frusta.size());
+}
+
+void PlanView::Impl::drawSmoothing() {
+  const SmoothingRecord& rec = plan->smoothing;
+  const int n = std::clamp(step, 0, static_cast<int>(rec.steps.size()));
+  std::vector<Vec3> path = rec.initial;
+  std::vector<Vec3> subdivided;
+  const SmoothingRecord::Step* current = nullptr;
+  if (n > 0) {
+    current = &rec.steps[static_cast<std::size_t>(n - 1)];
+    const int it = current->iteration;
+    const bool lastOfIteration = n == static_cast<int>(rec.steps.size()) ||
+                                 rec.steps[static_cast<std::size_t>(n)].iteration != it;
+    if (lastOfIteration && it >= 0 && it < static_cast<int>(rec.iterations.size())) {
+      path = rec.iterations[static_cast<std::size_t>(it)];
+    } else {
+      if (it > 0 && it - 1 < static_cast<int>(rec.iterations.size()))
+        path = rec.iterations[static_cast<std::size_t>(it - 1)];
+      bool exact = true;  // indices stay valid until a subDivide inserts points
+      for (int k = 0; k < n; ++k) {
+        const auto& s = rec.steps[static_cast<std::size_t>(k)];
+        if (s.iteration != it || !exact) continue;
+        const auto i = static_cast<std::size_t>(s.node);
+        if (s.kind == SmoothingRecord::Step::Kind::Move && i < path.size()) path[i] = s.after;
+        else if (s.kind == SmoothingRecord::Step::Kind::Skip && i < path.size())
+          path.erase(path.begin() + static_cast<std::ptrdiff_t>(i));
+        else if (s.kind == SmoothingRecord::Step::Kind::SubDivide) exact = false;
+      }
+    }
+    for (int k = 0; k < n; ++k) {
+      const auto& s = rec.steps[static_cast<std::size_t>(k)];
+      if (s.kind == SmoothingRecord::Step::Kind::SubDivide) subdivided.push_back(s.after);
+    }
+  }
+  drawPolyline("coarse path", rec.initial, kClosed, 0.8);
+  drawPolyline("smoothed path", path, palette::kHighlight, 2.0);
+  entries.push_back({"coarse path", kClosed});
+  entries.push_back({"path after this step", palette::kHighlight});
+  if (!subdivided.empty()) {
+    layers.addPoints("subDivide points", subdivided, 1.2).color(kSubDivide);
+    entries.push_back({"subDivide points", kSubDivide});
+  }
+  static const char* kinds[] = {"move", "skip", "subDivide", "rejected move"};
+  if (current != nullptr) {
+    const Vec3 moved[2] = {current->before, current->after};
+    layers.addPoints("moved node", std::span<const Vec3>(moved + 1, 1), 1.8).color(palette::kHit);
+    layers.addSegments("move", moved, 1.2).color(palette::kHit);
+    entries.push_back({"this step's node", palette::kHit});
+    stepLine = "step " + std::to_string(n) + " of " + std::to_string(rec.steps.size()) +
+               ": iteration " + std::to_string(current->iteration + 1) + ", " +
+               kinds[static_cast<int>(current->kind)] + " of node " + std::to_string(current->node);
+    if (current->kind == SmoothingRecord::Step::Kind::SubDivide)
+      stepLine += " (depth " + std::to_string(current->depth) + ")";
+  } else {
+    stepLine = "step 0 of " + std::to_string(rec.steps.size()) + ": the coarse path";
+  }
+  // The selected occlusion map, on its disk.
+  int m = selectedMap;
+  if (m < 0 || m >= static_cast<int>(rec.maps.size())) {
+    m = rec.maps.empty() ? -1 : 0;
+    // Prefer the most informative map: cut by a frustum, partly visible.
+    int bestScore = -1;
+    for (std::size_t k = 0; k < rec.maps.size(); ++k) {
+      const OcclusionMap& om = rec.maps[k].map;
+      const int score = 2 * om.frustumCount() +
+                        std::min(om.visibleCount(), om.usedCount() - om.visibleCount());
+      if (score > bestScore) {
+        bestScore = score;
+        m = static_cast<int>(k);
+      }
+    }
+    if (current != nullptr && current->kind == SmoothingRecord::Step::Kind::SubDivide)
+      for (std::size_t k = 0; k < rec.maps.size(); ++k)
+        if (rec.maps[k].owner == current->owner) m = static_cast<int>(k);
+  }
+  if (m < 0) return;
+  const OcclusionMap& om = rec.maps[static_cast<std::size_t>(m)].map;
+  vtkNew<vtkPoints> pts;
+  vtkNew<vtkCellArray> quads;
+  vtkNew<vtkUnsignedCharArray> colors;
+  colors->SetNumberOfComponents(3);
+  colors->SetName("rgb");
+  const double h = om.texelSize() * 0.5;
+  const Vec3 lift = om.disk().normal * (h * 0.05);
+  for (int j = 0; j < om.texels(); ++j)
+    for (int i = 0; i < om.texels(); ++i) {
+      const TexelState st = om.state(i, j);
+      if (st == TexelState::Outside) continue;
+      const MapPoint c{(i + 0.5) * 2.0 * h - om.disk().radius, (j + 0.5) * 2.0 * h - om.disk().radius};
+      vtkIdType ids[4];
+      const double du[4] = {-h, h, h, -h}, dv[4] = {-h, -h, h, h};
+      for (int q = 0; q < 4; ++q) {
+        const Vec3 p = om.fromMap(MapPoint{c.u + du[q], c.v + dv[q]}) + lift;
+        ids[q] = pts->InsertNextPoint(p.x, p.y, p.z);
+      }
+      quads->InsertNextCell(4, ids);
+      const Color col = st == TexelState::Visible  ? kTexelVisible
+                        : st == TexelState::Static ? kTexelStatic
+                                                   : kTexelFrustum;
+      colors->InsertNextTuple3(col.r * 255, col.g * 255, col.b * 255);
+    }
+  vtkNew<vtkPolyData> poly;
+  poly->SetPoints(pts);
+  poly->SetPolys(quads);
+  poly->GetCellData()->SetScalars(colors);
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputData(poly);
+  mapper->SetColorModeToDirectScalars();
+  mapper->SetScalarModeToUseCellData();
+  vtkNew<vtkActor> actor;
+  actor->SetMapper(mapper);
+  actor->GetProperty()->LightingOff();
+  actor->PickableOff();
+  layers.addProps("occlusion map", {vtkSmartPointer<vtkProp>(actor.Get())});
+  // The same map face-on as a 2D inset at the bottom left (pixels), with the points the
+  // smoothing chose for its node.
+  {
+    constexpr double kInset = 170.0, kX0 = 12.0, kY0 = 40.0;
+    const double cell = kInset / om.texels();
+    vtkNew<vtkPoints> p2;
+    vtkNew<vtkCellArray> q2;
+    vtkNew<vtkUnsignedCharArray> c2;
+    c2->SetNumberOfComponents(3);
+    auto quad = [&](double x, double y, double w, const Color& col) {
+      vtkIdType ids[4];
+      const double dx[4] = {0, w, w, 0}, dy[4] = {0, 0, w, w};
+      for (int q = 0; q < 4; ++q) ids[q] = p2->InsertNextPoint(x + dx[q], y + dy[q], 0.0);
+      q2->InsertNextCell(4, ids);
+      c2->InsertNextTuple3(col.r * 255, col.g * 255, col.b * 255);
+    };
+    quad(kX0 - 3, kY0 - 3, kInset + 6, rgb(0x15171B));
+    for (int j = 0; j < om.texels(); ++j)
+      for (int i = 0; i < om.texels(); ++i) {
+        const TexelState st = om.state(i, j);
+        if (st == TexelState::Outside) continue;
+        quad(kX0 + i * cell, kY0 + j * cell, cell, st == TexelState::Visible  ? kTexelVisible
+                                                   : st == TexelState::Static ? kTexelStatic
+                                                                              : kTexelFrustum);
+      }
+    // Candidate (white) and chosen (yellow) points of the moves of this map's node.
+    const int owner = rec.maps[static_cast<std::size_t>(m)].owner;
+    for (int k = 0; k < n; ++k) {
+      const auto& st = rec.steps[static_cast<std::size_t>(k)];
+      if (st.owner != owner || st.kind != SmoothingRecord::Step::Kind::Move) continue;
+      for (int which = 0; which < 2; ++which) {
+        const MapPoint mp = om.toMap(which == 0 ? st.candidate : st.after);
+        const double x = kX0 + (mp.u + om.disk().radius) / (2.0 * om.disk().radius) * kInset;
+        const double y = kY0 + (mp.v + om.disk().radius) / (2.0 * om.disk().radius) * kInset;
+        quad(x - 3, y - 3, 6, which == 0 ? kEnds : palette::kHighlight);
+      }
+    }
+    vtkNew<vtkPolyData> poly2;
+    poly2->SetPoints(p2);
+    poly2->SetPolys(q2);
+    poly2->GetCellData()->SetScalars(c2);
+    vtkNew<vtkPolyDataMapper2D> mapper2;
+    mapper2->SetInputData(poly2);
+    mapper2->SetColorModeToDirectScalars();
+    mapper2->SetScalarModeToUseCellData();
+    vtkNew<vtkActor2D> inset;
+    inset->SetMapper(mapper2);
+    inset->PickableOff();
+    vtkNew<vtkTextActor> insetTitle;
+    insetTitle->SetInput(("occlusion map, portal " +
+                          std::to_string(rec.maps[static_cast<std::size_t>(m)].portal))
+                             .c_str());
+    insetTitle->SetPosition(kX0, kY0 + kInset + 6);
+    styleText(insetTitle->GetTextProperty(), 13, palette::kText, true);
+    layers.addProps("occlusion map inset", {vtkSmartPointer<vtkProp>(inset.Get()),
+                                            vtkSmartPointer<vtkProp>(insetTitle.Get())});
+  }
+  entries.push_back({"map: visible texels", kTexelVisible});
+  entries.push_back({"map: blocked by geometry", rgb(0x8A8A8A)});
+  entries.push_back({"map: in a frustum", kTexelFrustum});
+  entries.push_back({"map: candidate, chosen point", palette::kHighlight});
+  captionLine = "occlusion map of portal " +
+                std::to_string(rec.maps[static_cast<std::size_t>(m)].portal) + ": " +
+                std::to_string(om.visibleCount()) + " of " + std::to_string(om.usedCount()) +
+                " texels visible, " + std::to_string(om.frustumCount()) + " in frusta";
+}
+
+void PlanView::Impl::drawCamera() {
+  const auto& frames = plan->frames;
+  drawPolyline("smoothed path", plan->smoothed.points, kClosed, 0.8);
+  entries.push_back({"smoothed path", kClosed});
+  if (frames.empty()) {
+    stepLine = "no frames";
+    return;
+  }
+  std::vector<Vec3> traj;
+  for (const auto& f : frames) traj.push_back(f.position);
+  drawPolyline("trajectory", traj, kTrajectory, 1.4);
+  const auto& f = frames[static_cast<std::size_t>(std::clamp(step, 0, lastStep()))];
+  const Vec3 cam[1] = {f.position};
+  layers.addPoints("camera", cam, 2.0).color(palette::kHighlight);
+  const Vec3 dir = f.lookAt - f.position;
+  const double len = std::min(length(dir), scale() * 25.0);
+  const Vec3 tip = length(dir) > 0.0 ? f.position + dir * (len / length(dir)) : f.position;
+  const Vec3 view[2] = {f.position, tip};
+  layers.addSegments("view direction", view, 2.0).color(palette::kHighlight);
+  const Vec3 sight[2] = {tip, f.lookAt};
+  layers.addSegments("line of sight", sight, 0.5).color(kFocusMark);
+  entries.push_back({"camera trajectory", kTrajectory});
+  entries.push_back({"camera, view direction", palette::kHighlight});
+  stepLine = "frame " + std::to_string(step) + " of " + std::to_string(frames.size() - 1) +
+             ": t = " + fixed(f.t) + " s";
+}
+
+void PlanView::Impl::updateTexts() {
+  vtkTextActor* texts[4] = {title.Get(), stepLabel.Get(), counts.Get(), caption.Get()};
+  for (vtkTextActor* t : texts) t->SetVisibility(shown);
+  legend->SetVisibility(shown && !entries.empty());
+  if (!shown) {
+    colorBar->SetVisibility(false);
+    return;
+  }
+  title->SetInput(("" + std::string(stageName(stage)) + " stage").c_str());
+  std::string sceneName = base.titleText();
+  if (auto c = sceneName.find(':'); c != std::string::npos) sceneName = sceneName.substr(0, c);
+  std::string t = sceneName + ": " + stageName(stage);
+  if (plan)
+    t += "  (" + std::string(name(plan->query.strategy)) + ", alpha " + fixed(plan->query.alpha, 1) +
+         ", rc " + fixed(plan->query.cameraRadius) + ")";
+  title->SetInput(t.c_str());
+  stepLabel->SetInput(stepLine.c_str());
+  counts->SetInput(countsLine.c_str());
+  caption->SetInput(captionLine.c_str());
+  vtkNew<vtkPlaneSource> square;
+  square->Update();
+  legend->SetNumberOfEntries(static_cast<int>(entries.size()));
+  std::size_t chars = 8;
+  for (int i = 0; i < static_cast<int>(entries.size()); ++i) {
+    double c[3] = {entries[i].color.r, entries[i].color.g, entries[i].color.b};
+    legend->SetEntry(i, square->GetOutput(), entries[i].text.c_str(), c);
+    chars = std::max(chars, entries[i].text.size());
+  }
+  legendChars = chars;
+}
+
+void PlanView::Impl::layout() {
+  vtkRenderer* ren = base.renderer();
+  const int* size = ren->GetSize();
+  const double w = std::max(size[0], 1), h = std::max(size[1], 1);
+  const double k = std::clamp(std::min(h / 600.0, w / 800.0), 0.65, 2.0);
+  auto fit = [k](vtkTextProperty* tp, int base) {
+    const int want = static_cast<int>(std::lround(base * k));
+    if (tp->GetFontSize() != want) tp->SetFontSize(want);
+  };
+  fit(title->GetTextProperty(), 17);
+  fit(stepLabel->GetTextProperty(), 15);
+  fit(counts->GetTextProperty(), 14);
+  fit(caption->GetTextProperty(), 14);
+  fit(legend->GetEntryTextProperty(), 14);
+  fit(colorBar->GetTitleTextProperty(), 14);
+  fit(colorBar->GetLabelTextProperty(), 13);
+  const double margin = 8.0 * k;
+  const double lineH[3] = {24.0 * k, 22.0 * k, 21.0 * k};
+  double y = h - margin;
+  vtkTextActor* lines[3] = {title.Get(), stepLabel.Get(), counts.Get()};
+  for (int i = 0; i < 3; ++i) {
+    lines[i]->GetPositionCoordinate()->SetCoordinateSystemToDisplay();
+    lines[i]->GetPositionCoordinate()->SetValue(margin, y);
+    y -= lineH[i];
+  }
+  caption->GetPositionCoordinate()->SetCoordinateSystemToDisplay();
+  caption->GetPositionCoordinate()->SetValue(margin, margin);
+  // The legend at the right below the text block, the colour bar below it.
+  const double entriesN = static_cast<double>(legend->GetNumberOfEntries());
+  const double lw = std::min((6.6 * static_cast<double>(legendChars) + 30.0) * k, 0.5 * w);
+  const double lh = (19.0 * entriesN + 8.0) * k;
+  const double top = y - margin;
+  legend->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
+  legend->GetPosition2Coordinate()->SetCoordinateSystemToNormalizedViewport();
+  legend->GetPositionCoordinate()->SetValue((w - lw - margin) / w, (top - lh) / h);
+  legend->GetPosition2Coordinate()->SetValue(lw / w, lh / h);
+  const double bw = 120.0 * k;
+  const double barTop = top - lh - margin;
+  const double bh = std::clamp(barTop - 0.18 * h, 60.0 * k, 260.0 * k);
+  colorBar->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
+  colorBar->GetPositionCoordinate()->SetValue((w - bw - margin) / w, (barTop - bh) / h);
+  colorBar->SetWidth(bw / w);
+  colorBar->SetHeight(bh / h);
+}
+
+void PlanView::Impl::rebuild() {
+  layers.clear();
+  entries.clear();
+  stepLine.clear();
+  countsLine.clear();
+  captionLine.clear();
+  colorBar->SetVisibility(false);
+  if (!shown) {
+    updateTexts();
+    return;
+  }
+  layers.setGlyphScale(scale());
+  if (plan) drawQuery(plan->query);
+  else if (preview) drawQuery(*preview);
+  if (plan && map() != nullptr) {
+    const PlanResult& r = plan->result;
+    if (r.status == PlanResult::Status::Ok || stage == PlanStage::Search ||
+        stage == PlanStage::Obstacles) {
+      switch (stage) {
+        case PlanStage::Search:
+          drawSearch();
+          break;
+        case PlanStage::Obstacles:
+          drawObstacles();
+          break;
+        case PlanStage::Cones:
+          drawCones();
+          break;
+        case PlanStage::Smoothing:
+          drawSmoothing();
+          break;
+        case PlanStage::Camera:
+          drawCamera();
+          break;
+      }
+    }
+    if (r.status == PlanResult::Status::Ok) {
+      const PathMetrics& m = plan->smoothedMetrics;
+      countsLine = "length " + fixed(m.length) + " m   visibility " + fixed(m.visibility * 100, 0) +
+                   " %   expanded " + std::to_string(r.expanded) + "   edges " +
+                   std::to_string(r.edgesTested) + " tested, " + std::to_string(r.edgesBlocked) +
+                   " blocked";
+    } else {
+      countsLine = "no path: " + r.reason;
+    }
+  } else if (!plan) {
+    stepLine = preview ? "planning..." : "no plan: set a query and press Plan";
+  }
+  updateTexts();
+}
+
+PlanView::PlanView(RoadmapView& base) : impl_(std::make_unique<Impl>(base)) { impl_->setup(); }
+
+PlanView::~PlanView() {
+  impl_->layers.clear();
+  vtkRenderer* ren = impl_->base.renderer();
+  ren->RemoveObserver(impl_->startTag);
+  for (vtkProp* p : {static_cast<vtkProp*>(impl_->title.Get()), static_cast<vtkProp*>(impl_->stepLabel.Get()),
+                     static_cast<vtkProp*>(impl_->counts.Get()), static_cast<vtkProp*>(impl_->caption.Get()),
+                     static_cast<vtkProp*>(impl_->legend.Get()), static_cast<vtkProp*>(impl_->colorBar.Get())})
+    ren->RemoveViewProp(p);
+}
+
+void PlanView::setPlan(std::shared_ptr<const PlanRecords> plan) {
+  impl_->plan = std::move(plan);
+  if (impl_->plan) impl_->preview.reset();
+  impl_->step = std::clamp(impl_->step, 0, impl_->lastStep());
+  impl_->rebuild();
+}
+
+const PlanRecords* PlanView::plan() const { return impl_->plan.get(); }
+
+void PlanView::setQueryPreview(const Query& q) {
+  impl_->preview = q;
+  impl_->plan.reset();
+  impl_->rebuild();
+}
+
+void PlanView::setShown(bool on) {
+  if (impl_->shown == on) return;
+  impl_->shown = on;
+  for (const char* l : {roadmap_layer::kText, roadmap_layer::kLegend, roadmap_layer::kColorBar})
+    impl_->base.setLayerVisible(l, !on);
+  impl_->rebuild();
+}
+
+bool PlanView::shown() const { return impl_->shown; }
+
+void PlanView::setStage(PlanStage s) {
+  impl_->stage = s;
+  impl_->step = std::clamp(impl_->step, 0, impl_->lastStep());
+  impl_->rebuild();
+}
+
+PlanStage PlanView::stage() const { return impl_->stage; }
+int PlanView::lastStep() const { return impl_->lastStep(); }
+int PlanView::step() const { return impl_->step; }
+
+void PlanView::setStep(int step) {
+  impl_->step = std::clamp(step, 0, impl_->lastStep());
+  impl_->rebuild();
+}
+
+void PlanView::setSelectedEdge(int edgeTest) {
+  impl_->selectedEdge = edgeTest;
+  impl_->rebuild();
+}
+
+void PlanView::setSelectedMap(int map) {
+  impl_->selectedMap = map;
+  impl_->rebuild();
+}
+
+std::string PlanView::titleText() const { return impl_->title->GetInput() ? impl_->title->GetInput() : ""; }
+std::string PlanView::stepText() const { return impl_->stepLine; }
+std::string PlanView::countsText() const { return impl_->countsLine; }
+
+}  // namespace vtp
