@@ -46,11 +46,11 @@
 
 #include "case_panel.h"
 #include "disagreement.h"
-#include "roadmap_builder.h"
-#include "roadmap_panel.h"
 #include "plan_controller.h"
 #include "plan_panel.h"
 #include "plan_runner.h"
+#include "roadmap_builder.h"
+#include "roadmap_panel.h"
 #include "stage_bar.h"
 #include "studio_options.h"
 #include "verdict_panel.h"

@@ -95,7 +95,8 @@ void PlanController::setQuery(const Query& q, const std::vector<Obstacle>& obsta
   query_ = q;
   obstacles_ = obstacles;
   obstacles_.resize(query_.obstacles.size());
-  for (std::size_t k = 0; k < obstacles_.size(); ++k) obstacles_[k].ball = query_.obstacles[k];
+  for (std::size_t k = 0; k < obstacles_.size(); ++k)
+    obstacles_[k].ball = query_.obstacles[k];
   if (countChanged || handles_->handles.empty()) rebuildHandles();
   placeHandles();
   emit queryChanged();
@@ -131,7 +132,8 @@ void PlanController::startWorker(std::uint64_t generation) {
       r->result.reason = std::string("planning failed: ") + e.what();
     }
     // Queued to the GUI thread; dropped if the controller is gone (it joins first).
-    QMetaObject::invokeMethod(this, [this, r] { onFinished(r); }, Qt::QueuedConnection);
+    QMetaObject::invokeMethod(
+        this, [this, r] { onFinished(r); }, Qt::QueuedConnection);
   });
 }
 

@@ -38,7 +38,8 @@ QString num(double v, int digits = 2) {
 PlanPanel::PlanPanel(QWidget* parent) : QWidget(parent) {
   strategy_ = new QComboBox(this);
   strategy_->setObjectName("plan.strategy");
-  for (Strategy s : kAllStrategies) strategy_->addItem(QString::fromUtf8(name(s).data(), static_cast<int>(name(s).size())));
+  for (Strategy s : kAllStrategies)
+    strategy_->addItem(QString::fromUtf8(name(s).data(), static_cast<int>(name(s).size())));
   strategy_->setToolTip("Obstacle test of every edge (SPEC 3.2)");
   alpha_ = spin(this, "plan.alpha", 0.0, 100.0, 0.5, 2);
   alpha_->setToolTip("Visibility weight: cost = length * (1 + alpha * (1 - v))");
@@ -96,10 +97,13 @@ PlanPanel::PlanPanel(QWidget* parent) : QWidget(parent) {
 
   connect(plan_, &QPushButton::clicked, this, &PlanPanel::planRequested);
   connect(strategy_, &QComboBox::currentTextChanged, this, [this] { emitParameters(); });
-  connect(alpha_, qOverload<double>(&QDoubleSpinBox::valueChanged), this, [this] { emitParameters(); });
-  connect(radius_, qOverload<double>(&QDoubleSpinBox::valueChanged), this, [this] { emitParameters(); });
+  connect(alpha_, qOverload<double>(&QDoubleSpinBox::valueChanged), this,
+          [this] { emitParameters(); });
+  connect(radius_, qOverload<double>(&QDoubleSpinBox::valueChanged), this,
+          [this] { emitParameters(); });
   connect(obstacles_, &QListWidget::currentRowChanged, this, [this](int k) { showObstacle(k); });
-  connect(obstacleRadius_, qOverload<double>(&QDoubleSpinBox::valueChanged), this, [this] { emitObstacle(); });
+  connect(obstacleRadius_, qOverload<double>(&QDoubleSpinBox::valueChanged), this,
+          [this] { emitObstacle(); });
   for (auto* v : velocity_)
     connect(v, qOverload<double>(&QDoubleSpinBox::valueChanged), this, [this] { emitObstacle(); });
   connect(add_, &QPushButton::clicked, this, &PlanPanel::addObstacleRequested);
@@ -110,7 +114,8 @@ PlanPanel::PlanPanel(QWidget* parent) : QWidget(parent) {
 
 void PlanPanel::setQuery(const Query& q, const std::vector<Obstacle>& obstacles) {
   updating_ = true;
-  strategy_->setCurrentText(QString::fromUtf8(name(q.strategy).data(), static_cast<int>(name(q.strategy).size())));
+  strategy_->setCurrentText(
+      QString::fromUtf8(name(q.strategy).data(), static_cast<int>(name(q.strategy).size())));
   alpha_->setValue(q.alpha);
   radius_->setValue(q.cameraRadius);
   const int row = obstacles_->currentRow();
@@ -137,7 +142,8 @@ void PlanPanel::showObstacle(int k) {
   updating_ = true;
   const bool on = k >= 0 && k < static_cast<int>(shownObstacles_.size());
   obstacleRadius_->setEnabled(on);
-  for (auto* v : velocity_) v->setEnabled(on);
+  for (auto* v : velocity_)
+    v->setEnabled(on);
   if (on) {
     const Obstacle& o = shownObstacles_[static_cast<std::size_t>(k)];
     obstacleRadius_->setValue(o.ball.radius);
@@ -148,7 +154,9 @@ void PlanPanel::showObstacle(int k) {
   updating_ = was;
 }
 
-int PlanPanel::selectedObstacle() const { return obstacles_->currentRow(); }
+int PlanPanel::selectedObstacle() const {
+  return obstacles_->currentRow();
+}
 
 void PlanPanel::emitParameters() {
   if (updating_) return;
@@ -169,7 +177,8 @@ QString metricsHtml(const PlanRecords& r) {
   const PathMetrics& c = r.coarseMetrics;
   const PathMetrics& s = r.smoothedMetrics;
   auto row = [](const QString& n, const QString& a, const QString& b) {
-    return "<tr><td>" + n + "</td><td align=right>" + a + "</td><td align=right>" + b + "</td></tr>";
+    return "<tr><td>" + n + "</td><td align=right>" + a + "</td><td align=right>" + b +
+           "</td></tr>";
   };
   QString h = "<table cellspacing=3><tr><th></th><th>coarse</th><th>smoothed</th></tr>";
   h += row("length (m)", num(c.length), num(s.length));

@@ -17,7 +17,8 @@ Query scenarioQuery(const Scenario& s) {
   q.strategy = s.strategy;
   q.alpha = s.alpha;
   q.cameraRadius = s.cameraRadius;
-  for (const ScenarioObstacle& o : s.obstacles) q.obstacles.push_back(Ball{o.centerAt(0.0), o.radius});
+  for (const ScenarioObstacle& o : s.obstacles)
+    q.obstacles.push_back(Ball{o.centerAt(0.0), o.radius});
   return q;
 }
 
@@ -27,7 +28,8 @@ std::vector<Obstacle> scenarioObstacles(const Scenario& s) {
     Obstacle ob;
     ob.ball = Ball{o.centerAt(0.0), o.radius};
     ob.velocity = o.velocity;
-    for (const Keyframe& k : o.keyframes) ob.keyframes.push_back({k.t, k.center});
+    for (const Keyframe& k : o.keyframes)
+      ob.keyframes.push_back({k.t, k.center});
     out.push_back(ob);
   }
   return out;
@@ -41,7 +43,8 @@ std::shared_ptr<PlanRecords> runPlan(const Planner& planner, const Query& q,
   r->query = q;
   if (obstacles.size() != q.obstacles.size()) {
     obstacles.clear();
-    for (const Ball& b : q.obstacles) obstacles.push_back(Obstacle{b, {}, {}});
+    for (const Ball& b : q.obstacles)
+      obstacles.push_back(Obstacle{b, {}, {}});
   }
   // The plan's obstacles are where the query has them (a drag moves them).
   for (std::size_t k = 0; k < obstacles.size(); ++k) {
@@ -58,12 +61,14 @@ std::shared_ptr<PlanRecords> runPlan(const Planner& planner, const Query& q,
     MetricsInput mi;
     mi.scene = &planner.scene();
     mi.focus = q.focus;
-    for (const Ball& b : q.obstacles) mi.obstacles.push_back(Obstacle{b, {}, {}});
+    for (const Ball& b : q.obstacles)
+      mi.obstacles.push_back(Obstacle{b, {}, {}});
     const std::vector<Vec3> coarse = pathPoints(r->result.coarse);
     r->coarseMetrics = measurePath(coarse, mi);
     r->smoothedMetrics = measurePath(r->smoothed.points, mi);
   }
-  r->totalMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  r->totalMs =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   return r;
 }
 

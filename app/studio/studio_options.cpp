@@ -5,10 +5,10 @@
 
 #include "plan_runner.h"
 #include "scene_document.h"
-#include "vtp/scene/ray_scene.h"
-#include "vtp/widgets/plan_view.h"
 #include "vtp/io/predicate_json.h"
+#include "vtp/scene/ray_scene.h"
 #include "vtp/widgets/offscreen.h"
+#include "vtp/widgets/plan_view.h"
 #include "vtp/widgets/roadmap_view.h"
 
 namespace vtp::studio {
@@ -93,7 +93,9 @@ bool isRoadmapStage(const std::string& stage) {
   return roadmapStageFromName(stage).has_value();
 }
 
-bool isPlanStage(const std::string& stage) { return planStageFromName(stage).has_value(); }
+bool isPlanStage(const std::string& stage) {
+  return planStageFromName(stage).has_value();
+}
 
 namespace {
 
@@ -104,7 +106,8 @@ void renderPlanScreenshot(const StudioOptions& o) {
   auto map = std::make_shared<const Roadmap>(scenarioRoadmap(doc));
   const RayScene scene(*doc.mesh);
   const Planner planner(*map, scene);
-  const auto records = runPlan(planner, scenarioQuery(*doc.scenario), scenarioObstacles(*doc.scenario));
+  const auto records =
+      runPlan(planner, scenarioQuery(*doc.scenario), scenarioObstacles(*doc.scenario));
   RoadmapView base;
   base.setScene(*doc.mesh, doc.domain, doc.name);
   base.setRoadmap(map);
@@ -120,6 +123,13 @@ void renderPlanScreenshot(const StudioOptions& o) {
   if (doc.scenario->view) {
     const ScenarioView& v = *doc.scenario->view;
     base.setCamera(v.position, v.focalPoint, v.up);
+    // The obstacles stage looks closely at its edge test, from the scenario's direction.
+    // (Looking along the disks' crossing line would show the X of the regions, but inside a
+    // maze the walls hide it; the Predicate Lab shows that view.)
+    if (const auto e = view.shownEdgeExtent()) {
+      const Vec3 dir = normalized(v.position - v.focalPoint);
+      base.setCamera(e->center + dir * (e->radius * 6.0), e->center, v.up);
+    }
   } else {
     base.resetCamera(static_cast<double>(o.width) / o.height);
   }

@@ -5,8 +5,8 @@
 // STAGE is `predicate` (FILE is a predicate cases file) or one of the roadmap stages
 // `scene`, `spheres`, `portals`, `graph`, `visibility` (FILE is a scenario: its roadmap
 // file, or a deterministic build with its parameters), or one of the plan stages `search`,
-// `obstacles`, `cones`, `smoothing`, `camera` (the scenario's query planned on it). With --screenshot it renders
-// headless exactly what the view shows, then exits.
+// `obstacles`, `cones`, `smoothing`, `camera` (the scenario's query planned on it). With
+// --screenshot it renders headless exactly what the view shows, then exits.
 
 #include <iosfwd>
 #include <optional>

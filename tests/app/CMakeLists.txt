@@ -28,12 +28,13 @@ add_screenshot_test(roadmap_visibility ${scenarios}/maze-small.json visibility 6
 add_screenshot_test(roadmap_spheres_narrow ${scenarios}/maze-small.json spheres 118 SIZE 480x600)
 
 # The plan stages on maze-plan (maze-small's cells, a connected roadmap, two obstacles near
-# the path): A* after 60 expansions, the first 400 edge tests, every frustum, smoothing
-# step 10 with an occlusion map, camera frame 60.
+# the path): A* after 60 expansions; edge test 396 (a blocked CCC, the camera zoomed on it);
+# every frustum with the edges they shade; smoothing step 5 (a subDivide) with an occlusion
+# map; camera frame 60.
 add_screenshot_test(plan_search ${scenarios}/maze-plan.json search 60)
-add_screenshot_test(plan_obstacles ${scenarios}/maze-plan.json obstacles 400)
+add_screenshot_test(plan_obstacles ${scenarios}/maze-plan.json obstacles 396)
 add_screenshot_test(plan_cones ${scenarios}/maze-plan.json cones 0)
-add_screenshot_test(plan_smoothing ${scenarios}/maze-plan.json smoothing 10)
+add_screenshot_test(plan_smoothing ${scenarios}/maze-plan.json smoothing 5)
 add_screenshot_test(plan_camera ${scenarios}/maze-plan.json camera 60)
 
 # The headless mode's errors: a bad file or option exits non-zero with a message.

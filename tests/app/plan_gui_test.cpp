@@ -94,9 +94,8 @@ void PlanGuiTest::cleanup() {
 
 void PlanGuiTest::waitForPlan() {
   PlanController* pc = window_->planController();
-  QTRY_VERIFY_WITH_TIMEOUT(!pc->busy() && pc->latest() &&
-                               pc->latest()->generation == pc->requestedGeneration(),
-                           30000);
+  QTRY_VERIFY_WITH_TIMEOUT(
+      !pc->busy() && pc->latest() && pc->latest()->generation == pc->requestedGeneration(), 30000);
 }
 
 void PlanGuiTest::dragAnObstacleAcrossAnEdgeReplans() {
@@ -138,8 +137,8 @@ void PlanGuiTest::dragAnObstacleAcrossAnEdgeReplans() {
   QVERIFY(pathDistance(oldPath, target) < 1e-6);
   const Ball& b = after->query.obstacles[0];
   const double d = pathDistance(newPath, b.center);
-  qInfo("new coarse path keeps %.3f m from the obstacle center (radius %.2f, rc %.2f)", d,
-        b.radius, after->query.cameraRadius);
+  qInfo("new coarse path keeps %.3f m from the obstacle center (radius %.2f, rc %.2f)", d, b.radius,
+        after->query.cameraRadius);
   QVERIFY(d > b.radius);
   QVERIFY(d >= b.radius + after->query.cameraRadius - 1e-6);
   QVERIFY(after->result.edgesBlocked > 0);

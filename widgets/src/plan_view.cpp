@@ -2,7 +2,6 @@
 
 #include <vtkActor.h>
 #include <vtkActor2D.h>
-#include <vtkPolyDataMapper2D.h>
 #include <vtkCallbackCommand.h>
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
@@ -15,6 +14,7 @@
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
+#include <vtkPolyDataMapper2D.h>
 #include <vtkProperty.h>
 #include <vtkProperty2D.h>
 #include <vtkRenderer.h>
@@ -119,6 +119,47 @@ Vec3 searchNodePoint(const Roadmap& map, const PlanRecords& plan, std::uint32_t 
   return plan.query.goal;
 }
 
+std::optional<PredicateCase> edgeTestCase(const Roadmap& map, const PlanRecords& plan,
+                                          int edgeTest) {
+  const auto& tests = plan.search.edgeTests;
+  if (edgeTest < 0 || edgeTest >= static_cast<int>(tests.size()) || plan.query.obstacles.empty())
+    return std::nullopt;
+  const auto& t = tests[static_cast<std::size_t>(edgeTest)];
+  const std::size_t P = map.portals.size();
+  PredicateCase c;
+  c.id = "edge-test-" + std::to_string(edgeTest + 1);
+  const Vec3 a = searchNodePoint(map, plan, t.from), b = searchNodePoint(map, plan, t.to);
+  if (t.from < P && t.to < P) {
+    c.kind = CaseKind::CircleCircle;
+    c.diskA = map.portals[t.from].disk;
+    c.diskB = map.portals[t.to].disk;
+  } else if (t.from < P || t.to < P) {
+    c.kind = CaseKind::PointCircle;
+    c.pointA = t.from < P ? b : a;
+    c.diskB = map.portals[t.from < P ? t.from : t.to].disk;
+  } else {
+    c.kind = CaseKind::PointPoint;
+    c.pointB = b;
+  }
+  if (c.kind != CaseKind::PointCircle)
+    c.pointA = c.kind == CaseKind::PointPoint ? a : c.diskA.center;
+  if (c.kind != CaseKind::PointPoint) c.pointB = c.diskB.center;
+  std::size_t k = 0;
+  if (t.obstacle >= 0 && t.obstacle < static_cast<int>(plan.query.obstacles.size())) {
+    k = static_cast<std::size_t>(t.obstacle);
+  } else {
+    const Vec3 mid = (a + b) * 0.5;
+    for (std::size_t i = 1; i < plan.query.obstacles.size(); ++i)
+      if (distance(plan.query.obstacles[i].center, mid) <
+          distance(plan.query.obstacles[k].center, mid))
+        k = i;
+  }
+  const Ball& o = plan.query.obstacles[k];
+  c.ball = Ball{o.center, o.radius + plan.query.cameraRadius};
+  if (t.sphere != kNoIndex && t.sphere < map.spheres.size()) c.parent = map.spheres[t.sphere];
+  return c;
+}
+
 SearchState searchStateAt(const Roadmap& map, const PlanRecords& plan, int expansions) {
   SearchState out;
   const SearchRecord& rec = plan.search;
@@ -156,11 +197,14 @@ SearchState searchStateAt(const Roadmap& map, const PlanRecords& plan, int expan
     }
     closed[e.node] = 1;
     g[e.node] = e.g;
-    for (std::size_t i : from[e.node]) open[rec.edgeTests[i].to] = 1;
+    for (std::size_t i : from[e.node])
+      open[rec.edgeTests[i].to] = 1;
   }
   for (std::uint32_t v = 0; v < nodes; ++v) {
-    if (closed[v]) out.closed.push_back(v);
-    else if (open[v]) out.open.push_back(v);
+    if (closed[v])
+      out.closed.push_back(v);
+    else if (open[v])
+      out.open.push_back(v);
   }
   if (n > 0) {
     std::uint32_t v = rec.expansions[static_cast<std::size_t>(n - 1)].node;
@@ -345,9 +389,12 @@ void PlanView::Impl::drawQuery(const Query& q) {
 void PlanView::Impl::drawSearch() {
   const SearchState st = searchStateAt(*map(), *plan, step);
   std::vector<Vec3> closed, open, best;
-  for (auto v : st.closed) closed.push_back(searchNodePoint(*map(), *plan, v));
-  for (auto v : st.open) open.push_back(searchNodePoint(*map(), *plan, v));
-  for (auto v : st.bestPath) best.push_back(searchNodePoint(*map(), *plan, v));
+  for (auto v : st.closed)
+    closed.push_back(searchNodePoint(*map(), *plan, v));
+  for (auto v : st.open)
+    open.push_back(searchNodePoint(*map(), *plan, v));
+  for (auto v : st.bestPath)
+    best.push_back(searchNodePoint(*map(), *plan, v));
   if (!closed.empty()) layers.addPoints("closed set", closed, 0.9).color(kClosed);
   if (!open.empty()) layers.addPoints("open set", open, 1.1).color(kOpen);
   drawPolyline("best path", best, palette::kHighlight, 2.2);
@@ -364,8 +411,8 @@ void PlanView::Impl::drawSearch() {
     const std::string node = e.node == plan->search.startNode  ? "start"
                              : e.node == plan->search.goalNode ? "goal"
                                                                : "portal " + std::to_string(e.node);
-    stepLine = "step " + std::to_string(step) + " of " + std::to_string(ex.size()) +
-               ": expanded " + node + "  g = " + fixed(e.g) + "  f = " + fixed(e.f);
+    stepLine = "step " + std::to_string(step) + " of " + std::to_string(ex.size()) + ": expanded " +
+               node + "  g = " + fixed(e.g) + "  f = " + fixed(e.f);
   } else {
     stepLine = "step 0 of " + std::to_string(ex.size()) + ": before the first expansion";
   }
@@ -385,8 +432,8 @@ void PlanView::Impl::drawObstacles() {
   if (!blocked.empty()) layers.addSegments("blocked edges", blocked, 1.4).color(kBlocked);
   entries.push_back({"edges tested: free", kFree});
   entries.push_back({"edges tested: blocked", kBlocked});
-  const int sel = selectedEdge >= 0 && selectedEdge < static_cast<int>(tests.size()) ? selectedEdge
-                                                                                     : n - 1;
+  const int sel =
+      selectedEdge >= 0 && selectedEdge < static_cast<int>(tests.size()) ? selectedEdge : n - 1;
   stepLine = "step " + std::to_string(n) + " of " + std::to_string(tests.size()) + " edge tests";
   if (sel < 0) return;
   const auto& t = tests[static_cast<std::size_t>(sel)];
@@ -397,7 +444,7 @@ void PlanView::Impl::drawObstacles() {
     for (const RegionMesh& r : cccRegionMeshes(ccc, 48))
       layers.addHull("region " + std::to_string(r.region), r.mesh)
           .color(palette::kRegion[r.region])
-          .opacity(0.45);
+          .opacity(0.6);
     layers.addDisk("edge disk A", ccc.a).color(palette::kDisk);
     layers.addDisk("edge disk B", ccc.b).color(palette::kDisk);
     if (hasRegions(ccc)) {
@@ -411,8 +458,9 @@ void PlanView::Impl::drawObstacles() {
   } else if (t.from < P || t.to < P) {
     const std::uint32_t portal = t.from < P ? t.from : t.to;
     const Vec3 p = t.from < P ? b : a;
-    layers.addHull("region 1", hullOfPieces(ClippedDisk::point(p),
-                                            ClippedDisk::whole(map()->portals[portal].disk), 48))
+    layers
+        .addHull("region 1", hullOfPieces(ClippedDisk::point(p),
+                                          ClippedDisk::whole(map()->portals[portal].disk), 48))
         .color(palette::kRegion[1])
         .opacity(0.45);
     layers.addDisk("edge disk", map()->portals[portal].disk).color(palette::kDisk);
@@ -426,10 +474,19 @@ void PlanView::Impl::drawObstacles() {
                                         : "portal " + std::to_string(v);
   };
   captionLine = "edge test " + std::to_string(sel + 1) + ": " + nodeName(t.from) + " -> " +
-                nodeName(t.to) + (t.blocked ? ", blocked by O" + std::to_string(t.obstacle) : ", free");
-  if (t.blocked && plan->query.strategy == Strategy::Thesis && t.thesisStep > 0)
-    captionLine += " (decided at thesis step " + std::to_string(t.thesisStep) + ")";
-  captionLine += "  strategy " + std::string(name(plan->query.strategy));
+                nodeName(t.to) +
+                (t.blocked ? ", blocked by O" + std::to_string(t.obstacle) : ", free");
+  captionLine += " (" + std::string(name(plan->query.strategy)) + ")";
+  // The thesis procedure on the same edge and ball: which step decides, and where.
+  if (const auto pc = edgeTestCase(*map(), *plan, sel)) {
+    const PredicateResult pr = evaluate(*pc);
+    captionLine += "\nthesis: step " + std::to_string(pr.thesis.step) + " decides " +
+                   (pr.thesis.intersects ? "hit" : "miss");
+    if (pr.thesis.region > 0)
+      captionLine += " (ball center in region " + std::to_string(pr.thesis.region) + ")";
+    captionLine +=
+        ";  hull: " + std::string(pr.hull ? "hit" : "miss") + ", gap " + fixed(pr.gap, 3) + " m";
+  }
 }
 
 void PlanView::Impl::drawCones() {
@@ -504,10 +561,12 @@ void PlanView::Impl::drawSmoothing() {
         const auto& s = rec.steps[static_cast<std::size_t>(k)];
         if (s.iteration != it || !exact) continue;
         const auto i = static_cast<std::size_t>(s.node);
-        if (s.kind == SmoothingRecord::Step::Kind::Move && i < path.size()) path[i] = s.after;
+        if (s.kind == SmoothingRecord::Step::Kind::Move && i < path.size())
+          path[i] = s.after;
         else if (s.kind == SmoothingRecord::Step::Kind::Skip && i < path.size())
           path.erase(path.begin() + static_cast<std::ptrdiff_t>(i));
-        else if (s.kind == SmoothingRecord::Step::Kind::SubDivide) exact = false;
+        else if (s.kind == SmoothingRecord::Step::Kind::SubDivide)
+          exact = false;
       }
     }
     for (int k = 0; k < n; ++k) {
@@ -545,8 +604,8 @@ void PlanView::Impl::drawSmoothing() {
     int bestScore = -1;
     for (std::size_t k = 0; k < rec.maps.size(); ++k) {
       const OcclusionMap& om = rec.maps[k].map;
-      const int score = 2 * om.frustumCount() +
-                        std::min(om.visibleCount(), om.usedCount() - om.visibleCount());
+      const int score =
+          2 * om.frustumCount() + std::min(om.visibleCount(), om.usedCount() - om.visibleCount());
       if (score > bestScore) {
         bestScore = score;
         m = static_cast<int>(k);
@@ -569,7 +628,8 @@ void PlanView::Impl::drawSmoothing() {
     for (int i = 0; i < om.texels(); ++i) {
       const TexelState st = om.state(i, j);
       if (st == TexelState::Outside) continue;
-      const MapPoint c{(i + 0.5) * 2.0 * h - om.disk().radius, (j + 0.5) * 2.0 * h - om.disk().radius};
+      const MapPoint c{(i + 0.5) * 2.0 * h - om.disk().radius,
+                       (j + 0.5) * 2.0 * h - om.disk().radius};
       vtkIdType ids[4];
       const double du[4] = {-h, h, h, -h}, dv[4] = {-h, -h, h, h};
       for (int q = 0; q < 4; ++q) {
@@ -607,7 +667,8 @@ void PlanView::Impl::drawSmoothing() {
     auto quad = [&](double x, double y, double w, const Color& col) {
       vtkIdType ids[4];
       const double dx[4] = {0, w, w, 0}, dy[4] = {0, 0, w, w};
-      for (int q = 0; q < 4; ++q) ids[q] = p2->InsertNextPoint(x + dx[q], y + dy[q], 0.0);
+      for (int q = 0; q < 4; ++q)
+        ids[q] = p2->InsertNextPoint(x + dx[q], y + dy[q], 0.0);
       q2->InsertNextCell(4, ids);
       c2->InsertNextTuple3(col.r * 255, col.g * 255, col.b * 255);
     };
@@ -616,9 +677,10 @@ void PlanView::Impl::drawSmoothing() {
       for (int i = 0; i < om.texels(); ++i) {
         const TexelState st = om.state(i, j);
         if (st == TexelState::Outside) continue;
-        quad(kX0 + i * cell, kY0 + j * cell, cell, st == TexelState::Visible  ? kTexelVisible
-                                                   : st == TexelState::Static ? kTexelStatic
-                                                                              : kTexelFrustum);
+        quad(kX0 + i * cell, kY0 + j * cell, cell,
+             st == TexelState::Visible  ? kTexelVisible
+             : st == TexelState::Static ? kTexelStatic
+                                        : kTexelFrustum);
       }
     // Candidate (white) and chosen (yellow) points of the moves of this map's node.
     const int owner = rec.maps[static_cast<std::size_t>(m)].owner;
@@ -644,9 +706,9 @@ void PlanView::Impl::drawSmoothing() {
     inset->SetMapper(mapper2);
     inset->PickableOff();
     vtkNew<vtkTextActor> insetTitle;
-    insetTitle->SetInput(("occlusion map, portal " +
-                          std::to_string(rec.maps[static_cast<std::size_t>(m)].portal))
-                             .c_str());
+    insetTitle->SetInput(
+        ("occlusion map, portal " + std::to_string(rec.maps[static_cast<std::size_t>(m)].portal))
+            .c_str());
     insetTitle->SetPosition(kX0, kY0 + kInset + 6);
     styleText(insetTitle->GetTextProperty(), 13, palette::kText, true);
     layers.addProps("occlusion map inset", {vtkSmartPointer<vtkProp>(inset.Get()),
@@ -671,7 +733,8 @@ void PlanView::Impl::drawCamera() {
     return;
   }
   std::vector<Vec3> traj;
-  for (const auto& f : frames) traj.push_back(f.position);
+  for (const auto& f : frames)
+    traj.push_back(f.position);
   drawPolyline("trajectory", traj, kTrajectory, 1.4);
   const auto& f = frames[static_cast<std::size_t>(std::clamp(step, 0, lastStep()))];
   const Vec3 cam[1] = {f.position};
@@ -691,7 +754,8 @@ void PlanView::Impl::drawCamera() {
 
 void PlanView::Impl::updateTexts() {
   vtkTextActor* texts[4] = {title.Get(), stepLabel.Get(), counts.Get(), caption.Get()};
-  for (vtkTextActor* t : texts) t->SetVisibility(shown);
+  for (vtkTextActor* t : texts)
+    t->SetVisibility(shown);
   legend->SetVisibility(shown && !entries.empty());
   if (!shown) {
     colorBar->SetVisibility(false);
@@ -702,8 +766,8 @@ void PlanView::Impl::updateTexts() {
   if (auto c = sceneName.find(':'); c != std::string::npos) sceneName = sceneName.substr(0, c);
   std::string t = sceneName + ": " + stageName(stage);
   if (plan)
-    t += "  (" + std::string(name(plan->query.strategy)) + ", alpha " + fixed(plan->query.alpha, 1) +
-         ", rc " + fixed(plan->query.cameraRadius) + ")";
+    t += "  (" + std::string(name(plan->query.strategy)) + ", alpha " +
+         fixed(plan->query.alpha, 1) + ", rc " + fixed(plan->query.cameraRadius) + ")";
   title->SetInput(t.c_str());
   stepLabel->SetInput(stepLine.c_str());
   counts->SetInput(countsLine.c_str());
@@ -725,8 +789,8 @@ void PlanView::Impl::layout() {
   const int* size = ren->GetSize();
   const double w = std::max(size[0], 1), h = std::max(size[1], 1);
   const double k = std::clamp(std::min(h / 600.0, w / 800.0), 0.65, 2.0);
-  auto fit = [k](vtkTextProperty* tp, int base) {
-    const int want = static_cast<int>(std::lround(base * k));
+  auto fit = [k](vtkTextProperty* tp, int designed) {
+    const int want = static_cast<int>(std::lround(designed * k));
     if (tp->GetFontSize() != want) tp->SetFontSize(want);
   };
   fit(title->GetTextProperty(), 17);
@@ -777,8 +841,10 @@ void PlanView::Impl::rebuild() {
     return;
   }
   layers.setGlyphScale(scale());
-  if (plan) drawQuery(plan->query);
-  else if (preview) drawQuery(*preview);
+  if (plan)
+    drawQuery(plan->query);
+  else if (preview)
+    drawQuery(*preview);
   if (plan && map() != nullptr) {
     const PlanResult& r = plan->result;
     if (r.status == PlanResult::Status::Ok || stage == PlanStage::Search ||
@@ -816,15 +882,18 @@ void PlanView::Impl::rebuild() {
   updateTexts();
 }
 
-PlanView::PlanView(RoadmapView& base) : impl_(std::make_unique<Impl>(base)) { impl_->setup(); }
+PlanView::PlanView(RoadmapView& base) : impl_(std::make_unique<Impl>(base)) {
+  impl_->setup();
+}
 
 PlanView::~PlanView() {
   impl_->layers.clear();
   vtkRenderer* ren = impl_->base.renderer();
   ren->RemoveObserver(impl_->startTag);
-  for (vtkProp* p : {static_cast<vtkProp*>(impl_->title.Get()), static_cast<vtkProp*>(impl_->stepLabel.Get()),
-                     static_cast<vtkProp*>(impl_->counts.Get()), static_cast<vtkProp*>(impl_->caption.Get()),
-                     static_cast<vtkProp*>(impl_->legend.Get()), static_cast<vtkProp*>(impl_->colorBar.Get())})
+  for (vtkProp* p :
+       {static_cast<vtkProp*>(impl_->title.Get()), static_cast<vtkProp*>(impl_->stepLabel.Get()),
+        static_cast<vtkProp*>(impl_->counts.Get()), static_cast<vtkProp*>(impl_->caption.Get()),
+        static_cast<vtkProp*>(impl_->legend.Get()), static_cast<vtkProp*>(impl_->colorBar.Get())})
     ren->RemoveViewProp(p);
 }
 
@@ -835,7 +904,9 @@ void PlanView::setPlan(std::shared_ptr<const PlanRecords> plan) {
   impl_->rebuild();
 }
 
-const PlanRecords* PlanView::plan() const { return impl_->plan.get(); }
+const PlanRecords* PlanView::plan() const {
+  return impl_->plan.get();
+}
 
 void PlanView::setQueryPreview(const Query& q) {
   impl_->preview = q;
@@ -851,7 +922,9 @@ void PlanView::setShown(bool on) {
   impl_->rebuild();
 }
 
-bool PlanView::shown() const { return impl_->shown; }
+bool PlanView::shown() const {
+  return impl_->shown;
+}
 
 void PlanView::setStage(PlanStage s) {
   impl_->stage = s;
@@ -859,9 +932,15 @@ void PlanView::setStage(PlanStage s) {
   impl_->rebuild();
 }
 
-PlanStage PlanView::stage() const { return impl_->stage; }
-int PlanView::lastStep() const { return impl_->lastStep(); }
-int PlanView::step() const { return impl_->step; }
+PlanStage PlanView::stage() const {
+  return impl_->stage;
+}
+int PlanView::lastStep() const {
+  return impl_->lastStep();
+}
+int PlanView::step() const {
+  return impl_->step;
+}
 
 void PlanView::setStep(int step) {
   impl_->step = std::clamp(step, 0, impl_->lastStep());
@@ -878,8 +957,41 @@ void PlanView::setSelectedMap(int map) {
   impl_->rebuild();
 }
 
-std::string PlanView::titleText() const { return impl_->title->GetInput() ? impl_->title->GetInput() : ""; }
-std::string PlanView::stepText() const { return impl_->stepLine; }
-std::string PlanView::countsText() const { return impl_->countsLine; }
+int PlanView::shownEdgeTest() const {
+  const Impl& i = *impl_;
+  if (!i.plan || i.stage != PlanStage::Obstacles) return -1;
+  const int n = static_cast<int>(i.plan->search.edgeTests.size());
+  if (i.selectedEdge >= 0 && i.selectedEdge < n) return i.selectedEdge;
+  return std::min(i.step, n) - 1;
+}
+
+std::optional<Ball> PlanView::shownEdgeExtent() const {
+  const int k = shownEdgeTest();
+  if (k < 0 || impl_->map() == nullptr) return std::nullopt;
+  const auto c = edgeTestCase(*impl_->map(), *impl_->plan, k);
+  if (!c) return std::nullopt;
+  // Bounding box of the end pieces and the ball.
+  Vec3 lo = c->ball.center - Vec3{c->ball.radius, c->ball.radius, c->ball.radius};
+  Vec3 hi = c->ball.center + Vec3{c->ball.radius, c->ball.radius, c->ball.radius};
+  auto grow = [&](const Vec3& p, double r) {
+    lo = Vec3{std::min(lo.x, p.x - r), std::min(lo.y, p.y - r), std::min(lo.z, p.z - r)};
+    hi = Vec3{std::max(hi.x, p.x + r), std::max(hi.y, p.y + r), std::max(hi.z, p.z + r)};
+  };
+  grow(c->kind == CaseKind::CircleCircle ? c->diskA.center : c->pointA,
+       c->kind == CaseKind::CircleCircle ? c->diskA.radius : 0.0);
+  grow(c->kind == CaseKind::PointPoint ? c->pointB : c->diskB.center,
+       c->kind == CaseKind::PointPoint ? 0.0 : c->diskB.radius);
+  return Ball{(lo + hi) * 0.5, 0.5 * distance(lo, hi)};
+}
+
+std::string PlanView::titleText() const {
+  return impl_->title->GetInput() ? impl_->title->GetInput() : "";
+}
+std::string PlanView::stepText() const {
+  return impl_->stepLine;
+}
+std::string PlanView::countsText() const {
+  return impl_->countsLine;
+}
 
 }  // namespace vtp

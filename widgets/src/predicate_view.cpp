@@ -246,7 +246,8 @@ void PredicateView::Impl::rebuildConnection(const Vec3& up) {
   switch (c.kind) {
     case CaseKind::CircleCircle: {
       const Ccc ccc{c.diskA, c.diskB};
-      for (const RegionMesh& r : cccRegionMeshes(ccc)) addRegion(r.region, r.mesh);
+      for (const RegionMesh& r : cccRegionMeshes(ccc))
+        addRegion(r.region, r.mesh);
       layers.addDisk("disk A", c.diskA).color(palette::kDisk);
       layers.addDisk("disk B", c.diskB).color(palette::kDisk);
       layers.addLabel("label A", rimPoint(c.diskA, up), "D1");

@@ -33,6 +33,7 @@
 #include <vector>
 
 #include "vtp/camera/camera_controller.h"
+#include "vtp/geometry/predicate_case.h"
 #include "vtp/planning/metrics.h"
 #include "vtp/planning/path.h"
 #include "vtp/planning/planner.h"
@@ -76,6 +77,12 @@ struct SearchState {
 };
 SearchState searchStateAt(const Roadmap& map, const PlanRecords& plan, int expansions);
 
+// An edge test as a Predicate Lab case: the edge's connection (CCC, point-circle or
+// point-point), its blocking obstacle inflated by the camera radius (for a free edge the
+// nearest obstacle), its parent sphere. nullopt without obstacles or for a bad index.
+std::optional<PredicateCase> edgeTestCase(const Roadmap& map, const PlanRecords& plan,
+                                          int edgeTest);
+
 // The position of a search node (portal center, start, goal).
 Vec3 searchNodePoint(const Roadmap& map, const PlanRecords& plan, std::uint32_t node);
 
@@ -108,6 +115,11 @@ class PlanView {
   // node or the first).
   void setSelectedEdge(int edgeTest);
   void setSelectedMap(int map);
+
+  // The obstacles stage's shown edge test (-1 when none) and a ball around its connection
+  // volume and obstacle, to zoom the camera on.
+  int shownEdgeTest() const;
+  std::optional<Ball> shownEdgeExtent() const;
 
   std::string titleText() const;
   std::string stepText() const;
