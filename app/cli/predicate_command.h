@@ -1,6 +1,6 @@
 #pragma once
-// `vtp predicate`: evaluates predicate cases with every strategy (README.md, "Predicate case schema"), or
-// writes seeded random cases in the same schema.
+// `vtp predicate`: evaluates predicate cases with every strategy (README.md, "Predicate case
+// schema"), or writes seeded random cases in the same schema.
 
 #include <cstdint>
 #include <iosfwd>

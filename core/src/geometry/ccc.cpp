@@ -142,8 +142,8 @@ int quickHullTest(const PreparedCcc& p, const Ball& b, Vec3* start) {
   const Segment axis{c.a.center, c.b.center};
   const double axisDist2 = distanceSquared(closestPoint(axis, b.center), b.center);
   // The rejection keeps GJK's touching tolerance (hull_distance.h).
-  const double reach = b.radius + p.maxRadius +
-                       4.0 * kTouchTolerance * std::max(1.0, p.bound.radius + b.radius);
+  const double reach =
+      b.radius + p.maxRadius + 4.0 * kTouchTolerance * std::max(1.0, p.bound.radius + b.radius);
   if (axisDist2 > reach * reach) return 0;
   const double r2 = b.radius * b.radius;
   if (axisDist2 <= r2) return 1;
@@ -205,58 +205,14 @@ ThesisVerdict thesisTest(const Ccc& c, const Ball& b, ThesisTrace* trace) {
   return thesisTest(p, b, trace);
 }
 
-ThesisVerdict thesisTest(const PreparedCcc& prepared, const Ball& b, ThesisTrace* trace) {
-  detail::TraceRecorder rec(trace);
+namespace {
+
+// Steps 7 and 8, shared by the traced and the untraced path.
+ThesisVerdict midpointAndRegion(const PreparedCcc& prepared, const Ball& b, const Vec3& p1,
+                                const Vec3& p2, detail::TraceRecorder& rec) {
   const Ccc& c = prepared.ccc;
   const Disk& c1 = c.a;
   const Disk& c2 = c.b;
-
-  // Step 1: bounding sphere of the CCC.
-  rec.begin(1, "Bounding sphere of the CCC against the obstacle");
-  rec.ball(prepared.bound);
-  if (!intersects(prepared.bound, b)) return rec.decide(1, false);
-
-  // Steps 2 and 3: the rim points of C1 and C2 closest to the obstacle (A.1).
-  rec.begin(2, "Closest rim point of C1 inside the obstacle");
-  const Vec3 p1 = closestPointOnRim(c1, b.center);
-  rec.point(p1);
-  if (contains(b, p1)) return rec.decide(2, true);
-
-  rec.begin(3, "Closest rim point of C2 inside the obstacle");
-  const Vec3 p2 = closestPointOnRim(c2, b.center);
-  rec.point(p2);
-  if (contains(b, p2)) return rec.decide(3, true);
-
-  // Step 4: the segment between them; when the line meets the sphere outside the
-  // segment, the circle whose plane is nearer to the obstacle (A.2).
-  rec.begin(4, "Segment between the closest rim points");
-  rec.segment(p1, p2);
-  const Segment rims{p1, p2};
-  if (intersects(rims, b)) return rec.decide(4, true);
-  if (lineMeetsBall(rims, b)) {
-    const Disk& nearer =
-        std::abs(planeOffset(c1, b.center)) <= std::abs(planeOffset(c2, b.center)) ? c1 : c2;
-    rec.disk(detail::planeCut(nearer, b));
-    if (intersects(nearer, b)) return rec.decide(4, true);
-  }
-
-  // Steps 5 and 6: the obstacle cuts a circle's plane with its cut center inside the circle.
-  int number = 5;
-  for (const Disk* d : {&c1, &c2}) {
-    rec.begin(number, number == 5 ? "Obstacle cuts C1's plane inside C1"
-                                  : "Obstacle cuts C2's plane inside C2");
-    const double h = planeOffset(*d, b.center);
-    const Vec3 cutCenter = b.center - d->normal * h;
-    if (rec.active()) {
-      rec.disk(detail::planeCut(*d, b));
-      rec.point(cutCenter);
-    }
-    if (std::abs(h) <= b.radius && distanceSquared(cutCenter, d->center) <= d->radius * d->radius) {
-      return rec.decide(number, true);
-    }
-    ++number;
-  }
-
   // Step 7: midpoint test (A.3). P is the center's foot on the axis c1 -> c2, l2 the line
   // P -> center, l1 the line through the rim points, Q their closest approach (the midpoint
   // of the shortest segment between the lines, A.3). The center is inside when
@@ -300,6 +256,105 @@ ThesisVerdict thesisTest(const PreparedCcc& prepared, const Ball& b, ThesisTrace
   const double s2 = sigma.s2 * planeOffset(c2, b.center);
   const int k = (s1 >= 0.0 && s2 >= 0.0) ? 1 : (s1 <= 0.0 && s2 <= 0.0) ? 3 : (s1 < 0.0 ? 2 : 4);
   return rec.decide(8, k == 1 || k == 3, k);
+}
+
+// Point-segment distance test without a division.
+bool segmentWithin(const Vec3& a, const Vec3& bEnd, const Vec3& q, double r2) {
+  const Vec3 d = bEnd - a, m = q - a;
+  const double along = dot(m, d), dd = dot(d, d);
+  if (along <= 0.0) return dot(m, m) <= r2;
+  if (along >= dd) return distanceSquared(bEnd, q) <= r2;
+  return dot(m, m) * dd - along * along <= r2 * dd;
+}
+
+// The same procedure as the traced thesisTest below, for the untraced fast path: steps 2
+// to 6 are evaluated without early exits (their branches are unpredictable on real
+// data), then the first step that holds decides. Tested equal to the traced version.
+ThesisVerdict thesisUntraced(const PreparedCcc& prepared, const Ball& b) {
+  const Ccc& c = prepared.ccc;
+  const Disk& c1 = c.a;
+  const Disk& c2 = c.b;
+  if (!intersects(prepared.bound, b)) return {false, 1, 0};
+  const double r2 = b.radius * b.radius;
+  const Vec3 p1 = closestPointOnRim(c1, b.center);
+  const Vec3 p2 = closestPointOnRim(c2, b.center);
+  const double h1 = planeOffset(c1, b.center), h2 = planeOffset(c2, b.center);
+  const Vec3 cut1 = b.center - c1.normal * h1, cut2 = b.center - c2.normal * h2;
+  const bool step2 = distanceSquared(p1, b.center) <= r2;
+  const bool step3 = distanceSquared(p2, b.center) <= r2;
+  const bool segmentHit = segmentWithin(p1, p2, b.center, r2);
+  const bool step5 =
+      std::abs(h1) <= b.radius && distanceSquared(cut1, c1.center) <= c1.radius * c1.radius;
+  const bool step6 =
+      std::abs(h2) <= b.radius && distanceSquared(cut2, c2.center) <= c2.radius * c2.radius;
+  if (step2) return {true, 2, 0};
+  if (step3) return {true, 3, 0};
+  if (segmentHit) return {true, 4, 0};
+  if (lineMeetsBall(Segment{p1, p2}, b) && intersects(std::abs(h1) <= std::abs(h2) ? c1 : c2, b)) {
+    return {true, 4, 0};
+  }
+  if (step5) return {true, 5, 0};
+  if (step6) return {true, 6, 0};
+  detail::TraceRecorder none(nullptr);
+  return midpointAndRegion(prepared, b, p1, p2, none);
+}
+
+}  // namespace
+
+ThesisVerdict thesisTest(const PreparedCcc& prepared, const Ball& b, ThesisTrace* trace) {
+  detail::TraceRecorder rec(trace);
+  if (!trace) return thesisUntraced(prepared, b);
+  const Ccc& c = prepared.ccc;
+  const Disk& c1 = c.a;
+  const Disk& c2 = c.b;
+
+  // Step 1: bounding sphere of the CCC.
+  rec.begin(1, "Bounding sphere of the CCC against the obstacle");
+  rec.ball(prepared.bound);
+  if (!intersects(prepared.bound, b)) return rec.decide(1, false);
+
+  // Steps 2 and 3: the rim points of C1 and C2 closest to the obstacle (A.1).
+  rec.begin(2, "Closest rim point of C1 inside the obstacle");
+  const Vec3 p1 = closestPointOnRim(c1, b.center);
+  rec.point(p1);
+  if (contains(b, p1)) return rec.decide(2, true);
+
+  rec.begin(3, "Closest rim point of C2 inside the obstacle");
+  const Vec3 p2 = closestPointOnRim(c2, b.center);
+  rec.point(p2);
+  if (contains(b, p2)) return rec.decide(3, true);
+
+  // Step 4: the segment between them; when the line meets the sphere outside the
+  // segment, the circle whose plane is nearer to the obstacle (A.2).
+  rec.begin(4, "Segment between the closest rim points");
+  rec.segment(p1, p2);
+  const Segment rims{p1, p2};
+  if (segmentWithin(p1, p2, b.center, b.radius * b.radius)) return rec.decide(4, true);
+  if (lineMeetsBall(rims, b)) {
+    const Disk& nearer =
+        std::abs(planeOffset(c1, b.center)) <= std::abs(planeOffset(c2, b.center)) ? c1 : c2;
+    rec.disk(detail::planeCut(nearer, b));
+    if (intersects(nearer, b)) return rec.decide(4, true);
+  }
+
+  // Steps 5 and 6: the obstacle cuts a circle's plane with its cut center inside the circle.
+  int number = 5;
+  for (const Disk* d : {&c1, &c2}) {
+    rec.begin(number, number == 5 ? "Obstacle cuts C1's plane inside C1"
+                                  : "Obstacle cuts C2's plane inside C2");
+    const double h = planeOffset(*d, b.center);
+    const Vec3 cutCenter = b.center - d->normal * h;
+    if (rec.active()) {
+      rec.disk(detail::planeCut(*d, b));
+      rec.point(cutCenter);
+    }
+    if (std::abs(h) <= b.radius && distanceSquared(cutCenter, d->center) <= d->radius * d->radius) {
+      return rec.decide(number, true);
+    }
+    ++number;
+  }
+
+  return midpointAndRegion(prepared, b, p1, p2, rec);
 }
 
 }  // namespace vtp

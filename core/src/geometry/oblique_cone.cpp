@@ -22,8 +22,8 @@ bool intersects(const ObliqueCone& c, const Ball& b) {
   // axis or the base meets the cone. The rejection keeps GJK's touching tolerance.
   const Segment axis{c.apex, c.base.center};
   const double axisDist2 = distanceSquared(closestPoint(axis, b.center), b.center);
-  const double reach = b.radius + c.base.radius +
-                       4.0 * kTouchTolerance * std::max(1.0, bound.radius + b.radius);
+  const double reach =
+      b.radius + c.base.radius + 4.0 * kTouchTolerance * std::max(1.0, bound.radius + b.radius);
   if (axisDist2 > reach * reach) return false;
   const double r2 = b.radius * b.radius;
   if (axisDist2 <= r2) return true;

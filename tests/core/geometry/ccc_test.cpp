@@ -429,5 +429,26 @@ TEST(CccThesis, GuaranteesHoldOnRandomCases) {
     EXPECT_GT(reached[step], 0) << "step " << step;
 }
 
+// The untraced fast path evaluates steps 2 to 6 without early exits; it must decide
+// exactly as the traced, step-by-step procedure does.
+TEST(CccThesis, UntracedPathEqualsTracedProcedure) {
+  int differ = 0;
+  for (std::uint64_t seed = 0; seed < 100'000; ++seed) {
+    const PredicateCase c = randomCase(0xfa57'0000 + seed, CaseKind::CircleCircle);
+    const PreparedCcc p = prepare(Ccc{c.diskA, c.diskB});
+    ThesisTrace trace;
+    const ThesisVerdict fast = thesisTest(p, c.ball);
+    const ThesisVerdict traced = thesisTest(p, c.ball, &trace);
+    const ThesisVerdict plain = thesisTest(Ccc{c.diskA, c.diskB}, c.ball);
+    if (fast.intersects != traced.intersects || fast.step != traced.step ||
+        fast.region != traced.region || plain.step != traced.step) {
+      ++differ;
+      ADD_FAILURE() << "seed " << 0xfa57'0000 + seed << ": fast step " << fast.step
+                    << ", traced step " << traced.step;
+      if (differ > 10) break;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace vtp

@@ -1,6 +1,6 @@
 #pragma once
-// The predicate case schema (README.md, "Predicate case schema") as JSON text. Errors name the case and
-// the field: `case "a": field "ball.radius": expected a non-negative number`.
+// The predicate case schema (README.md, "Predicate case schema") as JSON text. Errors name the case
+// and the field: `case "a": field "ball.radius": expected a non-negative number`.
 
 #include <stdexcept>
 #include <string>

@@ -16,9 +16,9 @@ namespace vtp {
 struct SamplerParams {
   // Defaults sized for building-scale scenes in metres: on willowgarage_office (58 x 49 m)
   // they give about 19k spheres; r_min 0.05 would pass the table's 92k-sphere limit.
-  double rMin = 0.25;      // smaller spheres are rejected
-  double rMax = 2.0;       // radius cap
-  double coverage = 0.9;   // target fraction of free domain volume
+  double rMin = 0.25;     // smaller spheres are rejected
+  double rMax = 2.0;      // radius cap
+  double coverage = 0.9;  // target fraction of free domain volume
   std::uint64_t seed = 1;
   int rejectionBudget = 20000;  // stop after this many consecutive rejections
   double centerEpsilon = 1e-6;  // radius <= distance to nearest center - eps
