@@ -28,7 +28,7 @@ endif()
 
 # --- vtp-studio: the GUI (main window, Predicate Lab) ------------------------------------
 if(VTP_BUILD_GUI)
-  find_package(Qt5 REQUIRED COMPONENTS Widgets)
+  find_package(Qt5 REQUIRED COMPONENTS Widgets Charts)
   find_package(VTK REQUIRED COMPONENTS GUISupportQt RenderingOpenGL2 InteractionWidgets
                                        InteractionStyle)
   # The window and panels as a library, so the Qt Test drives the same code as the app.
@@ -39,6 +39,7 @@ if(VTP_BUILD_GUI)
     studio/plan_controller.cpp
     studio/plan_panel.cpp
     studio/plan_runner.cpp
+    studio/plot_panel.cpp
     studio/roadmap_builder.cpp
     studio/roadmap_panel.cpp
     studio/scene_document.cpp
@@ -49,7 +50,7 @@ if(VTP_BUILD_GUI)
   set_target_properties(vtp_studio_lib PROPERTIES AUTOMOC ON)
   target_include_directories(vtp_studio_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/studio)
   target_link_libraries(vtp_studio_lib
-    PUBLIC vtp_widgets Qt5::Widgets VTK::GUISupportQt VTK::InteractionWidgets
+    PUBLIC vtp_widgets Qt5::Widgets Qt5::Charts VTK::GUISupportQt VTK::InteractionWidgets
     PRIVATE vtp_warnings)
   target_compile_definitions(vtp_studio_lib PRIVATE
     VTP_DATASETS_DIR="${PROJECT_SOURCE_DIR}/datasets")

@@ -49,6 +49,7 @@
 #include "plan_controller.h"
 #include "plan_panel.h"
 #include "plan_runner.h"
+#include "plot_panel.h"
 #include "roadmap_builder.h"
 #include "roadmap_panel.h"
 #include "stage_bar.h"
@@ -302,6 +303,7 @@ MainWindow::MainWindow(QWidget* parent)
   viewMenu->addAction(inspectorDock_->toggleViewAction());
   viewMenu->addAction(layersDock_->toggleViewAction());
   viewMenu->addAction(planDock_->toggleViewAction());
+  viewMenu->addAction(plotDock_->toggleViewAction());
   viewMenu->addAction("Reset camera", this, [this] {
     if (stage_ == "predicate") {
       applyCase(case_, true);
@@ -774,7 +776,9 @@ void MainWindow::setStage(const QString& name) {
     if (wasPredicate) {
       view_->detach(window);
       roadmapView_->attach(window);
+      planController_->view().attachCameraView(window);
     } else {
+      planController_->view().detachCameraView(window);
       roadmapView_->detach(window);
       view_->attach(window);
     }
@@ -829,6 +833,7 @@ void MainWindow::updateDocks() {
   layersDock_->setVisible(!predicate && !isPlanStage());
   inspectorDock_->setVisible(!predicate && !isPlanStage());
   planDock_->setVisible(isPlanStage());
+  plotDock_->setVisible(isPlanStage());
 }
 
 void MainWindow::resetRoadmapCamera() {
@@ -902,7 +907,27 @@ bool MainWindow::saveScenarioFile(const QString& path) {
     return false;
   }
   try {
-    writeScenario(path.toStdString(), scenarioOf(doc_, roadmapPanel_->settings()));
+    // The plan's query as edited in the plan stages (handles, panel); the camera radius
+    // stays the build's (the roadmap's portals depend on it).
+    Scenario sc = scenarioOf(doc_, roadmapPanel_->settings());
+    const Query& q = planController_->query();
+    if (doc_.scenario) {
+      sc.focus = q.focus;
+      sc.start = q.start;
+      sc.goal = q.goal;
+      sc.alpha = q.alpha;
+      sc.strategy = q.strategy;
+      sc.obstacles.clear();
+      for (std::size_t k = 0; k < q.obstacles.size(); ++k) {
+        ScenarioObstacle o;
+        o.center = q.obstacles[k].center;
+        o.radius = q.obstacles[k].radius;
+        if (k < planController_->obstacles().size())
+          o.velocity = planController_->obstacles()[k].velocity;
+        sc.obstacles.push_back(o);
+      }
+    }
+    writeScenario(path.toStdString(), sc);
     statusBar()->showMessage("Saved scenario " + path);
     addRecent(path);
     return true;
@@ -1105,7 +1130,15 @@ void MainWindow::buildPlanDock() {
   planDock_->setObjectName("planDock");
   planDock_->setWidget(planPanel_);
   addDockWidget(Qt::RightDockWidgetArea, planDock_);
+  plotPanel_ = new PlotPanel(this);
+  plotDock_ = new QDockWidget("Plots", this);
+  plotDock_->setObjectName("plotDock");
+  plotDock_->setWidget(plotPanel_);
+  addDockWidget(Qt::RightDockWidgetArea, plotDock_);
+  tabifyDockWidget(planDock_, plotDock_);
+  planDock_->raise();
   PlanController* pc = planController_;
+  connect(planPanel_, &PlanPanel::openInLabRequested, this, [this] { openEdgeTestInLab(); });
   connect(planPanel_, &PlanPanel::planRequested, this, [this] {
     if (!planController_->requestPlan())
       showError("Plan", "There is no roadmap to plan on: build or open one first.");
@@ -1134,10 +1167,36 @@ void MainWindow::buildPlanDock() {
     render();
   });
   connect(pc, &PlanController::planned, this, [this] { onPlanned(); });
+  connect(planPanel_, &PlanPanel::compareRequested, this, [this](Strategy st, double alpha) {
+    if (!planController_->requestCompare(st, alpha))
+      showError("Compare", planController_->canPlan()
+                               ? "A comparison is running; wait for it to end."
+                               : "There is no roadmap to plan on: build or open one first.");
+  });
+  connect(pc, &PlanController::compared, this,
+          [this](std::shared_ptr<const PlanRecords> a, std::shared_ptr<const PlanRecords> b) {
+            planPanel_->showComparison(*a, *b);
+          });
+}
+
+bool MainWindow::openEdgeTestInLab() {
+  PlanView& pv = planController_->view();
+  const int k = pv.shownEdgeTest();
+  std::optional<PredicateCase> c;
+  if (k >= 0 && roadmap_ && pv.plan()) c = edgeTestCase(*roadmap_, *pv.plan(), k);
+  if (!c) {
+    showError("Open in Predicate Lab",
+              "Show an edge test first: the obstacles stage, with a plan that has obstacles.");
+    return false;
+  }
+  setStage("predicate");
+  loadCase(*c, "Edge test " + QString::number(k + 1) + " from the plan");
+  return true;
 }
 
 void MainWindow::onPlanned() {
   planPanel_->showRecords(planController_->latest().get(), planController_->busy());
+  plotPanel_->showRecords(planController_->latest().get());
   if (!isPlanStage()) return;
   PlanView& pv = planController_->view();
   // A new plan shows its whole stage; the camera stage starts at frame 0.
@@ -1165,6 +1224,18 @@ void MainWindow::resetPlanQuery() {
 
 RoadmapPick MainWindow::pickAt(int x, int y) {
   if (stage_ == "predicate") return {};
+  if (isPlanStage()) {
+    // The obstacles stage: a click selects an edge test (its CCC and thesis step are shown).
+    PlanView& pv = planController_->view();
+    if (pv.stage() == PlanStage::Obstacles) {
+      const int k = pv.pickEdgeTest(x, y);
+      pv.setSelectedEdge(k);
+      statusBar()->showMessage(k >= 0 ? "Edge test " + QString::number(k + 1) + " selected."
+                                      : "No edge test there; showing the step's.");
+      render();
+    }
+    return {};
+  }
   const RoadmapPick p = roadmapView_->pick(x, y);
   if (p.kind == RoadmapPick::Kind::Sphere && roadmapView_->stage() == RoadmapStage::Visibility) {
     setStep(static_cast<int>(p.index));

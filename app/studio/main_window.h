@@ -39,6 +39,7 @@ namespace vtp::studio {
 class CasePanel;
 class PlanController;
 class PlanPanel;
+class PlotPanel;
 class VerdictPanel;
 class RoadmapBuilder;
 class RoadmapPanel;
@@ -112,6 +113,10 @@ class MainWindow : public QMainWindow {
   StageBar* stageBar() const { return stageBar_; }
   PlanController* planController() const { return planController_; }
   PlanPanel* planPanel() const { return planPanel_; }
+  PlotPanel* plotPanel() const { return plotPanel_; }
+  // The obstacles stage's shown edge test as a case in the Predicate Lab; false (with a
+  // message) when there is none.
+  bool openEdgeTestInLab();
   bool isPlanStage() const;
   QProgressDialog* progressDialog() const { return progress_; }
   QPlainTextEdit* inspector() const { return inspector_; }
@@ -188,6 +193,8 @@ class MainWindow : public QMainWindow {
   QDockWidget* planDock_ = nullptr;
   PlanController* planController_ = nullptr;
   PlanPanel* planPanel_ = nullptr;
+  PlotPanel* plotPanel_ = nullptr;
+  QDockWidget* plotDock_ = nullptr;
   QMenu* recentMenu_ = nullptr;
   QSettings* settings_ = nullptr;
 };

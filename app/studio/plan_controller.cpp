@@ -64,6 +64,7 @@ PlanController::PlanController(RoadmapView& base, vtkRenderWindowInteractor* int
 
 PlanController::~PlanController() {
   if (worker_.joinable()) worker_.join();
+  if (compareWorker_.joinable()) compareWorker_.join();
   for (auto& h : handles_->handles) {
     h.widget->EnabledOff();
     h.widget->RemoveAllObservers();
@@ -74,12 +75,14 @@ void PlanController::setScene(std::shared_ptr<const TriangleMesh> mesh) {
   mesh_ = std::move(mesh);
   setup_.reset();
   latest_.reset();
+  shown_ = requested_;  // a plan still running is of the old scene: dropped when it ends
   view_->setPlan(nullptr);
 }
 
 void PlanController::setRoadmap(std::shared_ptr<const Roadmap> map) {
   setup_.reset();
   latest_.reset();
+  shown_ = requested_;  // a plan still running is of the old roadmap: dropped when it ends
   view_->setPlan(nullptr);
   if (!map || !mesh_) return;
   auto s = std::make_shared<Setup>();
@@ -140,12 +143,43 @@ void PlanController::startWorker(std::uint64_t generation) {
 void PlanController::onFinished(std::shared_ptr<PlanRecords> records) {
   if (worker_.joinable()) worker_.join();
   running_ = false;
-  if (pending_) startWorker(requested_);
+  if (pending_ && setup_) startWorker(requested_);
+  pending_ = false;
   if (records->generation <= shown_) return;  // an older request than the one shown
   shown_ = records->generation;
   latest_ = records;
   view_->setPlan(latest_);
   emit planned(latest_);
+}
+
+bool PlanController::requestCompare(Strategy strategy, double alpha) {
+  if (!setup_ || comparing_) return false;
+  if (compareWorker_.joinable()) compareWorker_.join();
+  comparing_ = true;
+  std::shared_ptr<const Setup> setup = setup_;
+  Query a = query_;
+  Query b = query_;
+  b.strategy = strategy;
+  b.alpha = alpha;
+  const std::vector<Obstacle> obstacles = obstacles_;
+  compareWorker_ = std::thread([this, setup, a, b, obstacles] {
+    std::shared_ptr<const PlanRecords> ra, rb;
+    try {
+      ra = runPlan(*setup->planner, a, obstacles);
+      rb = runPlan(*setup->planner, b, obstacles);
+    } catch (const std::exception&) {
+      ra = rb = nullptr;
+    }
+    QMetaObject::invokeMethod(
+        this,
+        [this, ra, rb] {
+          if (compareWorker_.joinable()) compareWorker_.join();
+          comparing_ = false;
+          if (ra && rb) emit compared(ra, rb);
+        },
+        Qt::QueuedConnection);
+  });
+  return true;
 }
 
 void PlanController::addObstacle() {

@@ -57,6 +57,12 @@ class PlanController : public QObject {
   std::uint64_t requestedGeneration() const { return requested_; }
   const std::shared_ptr<const PlanRecords>& latest() const { return latest_; }
 
+  // Compare mode: the current query planned again with another strategy and alpha, on a
+  // worker; `compared` delivers both plans (the current one first). False without a
+  // roadmap or while a comparison runs.
+  bool requestCompare(Strategy strategy, double alpha);
+  bool comparing() const { return comparing_; }
+
   // Query edits (each replans).
   void addObstacle();  // a ball at the middle of the current path (or of start and goal)
   bool deleteObstacle(int k);
@@ -70,6 +76,7 @@ class PlanController : public QObject {
  signals:
   void planned(std::shared_ptr<const PlanRecords> records);
   void queryChanged();
+  void compared(std::shared_ptr<const PlanRecords> a, std::shared_ptr<const PlanRecords> b);
 
  private:
   struct Setup;
@@ -88,6 +95,8 @@ class PlanController : public QObject {
   std::vector<Obstacle> obstacles_;
   std::shared_ptr<const PlanRecords> latest_;
   std::thread worker_;
+  std::thread compareWorker_;
+  bool comparing_ = false;
   bool running_ = false;
   bool pending_ = false;
   bool handlesOn_ = false;

@@ -54,6 +54,11 @@ PlanPanel::PlanPanel(QWidget* parent) : QWidget(parent) {
   form->addRow("alpha", alpha_);
   form->addRow("camera radius (m)", radius_);
   form->addRow(plan_);
+  auto* lab = new QPushButton("Open shown edge test in the Predicate Lab", this);
+  lab->setObjectName("plan.openInLab");
+  lab->setToolTip("The obstacles stage's edge test, its obstacle and parent sphere as a case");
+  form->addRow(lab);
+  connect(lab, &QPushButton::clicked, this, &PlanPanel::openInLabRequested);
 
   obstacles_ = new QListWidget(this);
   obstacles_->setObjectName("plan.obstacles");
@@ -89,10 +94,34 @@ PlanPanel::PlanPanel(QWidget* parent) : QWidget(parent) {
   auto* mb = new QVBoxLayout(metricsBox);
   mb->addWidget(metrics_);
 
+  compareStrategy_ = new QComboBox(this);
+  compareStrategy_->setObjectName("plan.compareStrategy");
+  for (Strategy st : kAllStrategies)
+    compareStrategy_->addItem(
+        QString::fromUtf8(name(st).data(), static_cast<int>(name(st).size())));
+  compareAlpha_ = spin(this, "plan.compareAlpha", 0.0, 100.0, 0.5, 2);
+  auto* compare = new QPushButton("Compare", this);
+  compare->setObjectName("plan.compareButton");
+  comparison_ = new QLabel(this);
+  comparison_->setObjectName("plan.comparison");
+  comparison_->setTextFormat(Qt::RichText);
+  comparison_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  auto* compareBox = new QGroupBox("Compare (same query, strategy B / alpha B)", this);
+  auto* cf = new QFormLayout(compareBox);
+  cf->addRow("strategy B", compareStrategy_);
+  cf->addRow("alpha B", compareAlpha_);
+  cf->addRow(compare);
+  cf->addRow(comparison_);
+  connect(compare, &QPushButton::clicked, this, [this] {
+    const auto st = strategyFromName(compareStrategy_->currentText().toStdString());
+    emit compareRequested(st.value_or(Strategy::Hull), compareAlpha_->value());
+  });
+
   auto* layout = new QVBoxLayout(this);
   layout->addWidget(query);
   layout->addWidget(obs);
   layout->addWidget(metricsBox);
+  layout->addWidget(compareBox);
   layout->addStretch(1);
 
   connect(plan_, &QPushButton::clicked, this, &PlanPanel::planRequested);
@@ -198,6 +227,41 @@ QString metricsHtml(const PlanRecords& r) {
            .arg(r.smoothed.subdivisions)
            .arg(r.totalMs, 0, 'f', 1);
   return h;
+}
+
+QString comparisonHtml(const PlanRecords& a, const PlanRecords& b) {
+  auto head = [](const PlanRecords& r) {
+    return QString::fromUtf8(name(r.query.strategy).data(),
+                             static_cast<int>(name(r.query.strategy).size())) +
+           QString(", alpha %1").arg(r.query.alpha, 0, 'f', 1);
+  };
+  QString h = "<table cellspacing=3><tr><th></th><th>A: " + head(a) + "</th><th>B: " + head(b) +
+              "</th></tr>";
+  auto ok = [](const PlanRecords& r) { return r.result.status == PlanResult::Status::Ok; };
+  auto cell = [&](const PlanRecords& r, double v, int digits, double scale = 1.0) {
+    return ok(r) ? num(v * scale, digits) : QString("no path");
+  };
+  auto row = [&](const QString& n, double va, double vb, int digits, double scale = 1.0) {
+    h += "<tr><td>" + n + "</td><td align=right>" + cell(a, va, digits, scale) +
+         "</td><td align=right>" + cell(b, vb, digits, scale) + "</td></tr>";
+  };
+  const PathMetrics& ma = a.smoothedMetrics;
+  const PathMetrics& mb = b.smoothedMetrics;
+  row("length (m)", ma.length, mb.length, 2);
+  row("visibility (%)", ma.visibility, mb.visibility, 1, 100.0);
+  row("clearance static (m)", ma.clearanceStatic, mb.clearanceStatic, 3);
+  row("clearance obstacles (m)", ma.clearanceObstacles, mb.clearanceObstacles, 3);
+  row("smoothness (rad/m)", ma.smoothness, mb.smoothness, 3);
+  row("expanded", static_cast<double>(a.result.expanded), static_cast<double>(b.result.expanded),
+      0);
+  row("edges blocked", static_cast<double>(a.result.edgesBlocked),
+      static_cast<double>(b.result.edgesBlocked), 0);
+  row("search (ms)", a.result.searchMs, b.result.searchMs, 2);
+  return h + "</table>";
+}
+
+void PlanPanel::showComparison(const PlanRecords& a, const PlanRecords& b) {
+  comparison_->setText(comparisonHtml(a, b));
 }
 
 void PlanPanel::showRecords(const PlanRecords* records, bool busy) {

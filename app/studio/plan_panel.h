@@ -28,6 +28,8 @@ class PlanPanel : public QWidget {
   // Shows the query's parameters and obstacles (no signals).
   void setQuery(const Query& q, const std::vector<Obstacle>& obstacles);
   void showRecords(const PlanRecords* records, bool busy);
+  // Compare mode: both plans' metrics side by side.
+  void showComparison(const PlanRecords& a, const PlanRecords& b);
   int selectedObstacle() const;
 
  signals:
@@ -36,6 +38,8 @@ class PlanPanel : public QWidget {
   void addObstacleRequested();
   void deleteObstacleRequested(int index);
   void obstacleEdited(int index, double radius, const Vec3& velocity);
+  void openInLabRequested();
+  void compareRequested(Strategy strategy, double alpha);
 
  private:
   void showObstacle(int k);
@@ -52,9 +56,15 @@ class PlanPanel : public QWidget {
   QPushButton* add_;
   QPushButton* delete_;
   QLabel* metrics_;
+  QComboBox* compareStrategy_;
+  QDoubleSpinBox* compareAlpha_;
+  QLabel* comparison_;
   std::vector<Obstacle> shownObstacles_;
   bool updating_ = false;
 };
+
+// Rich-text table of two plans' smoothed-path metrics, side by side.
+QString comparisonHtml(const PlanRecords& a, const PlanRecords& b);
 
 // Rich-text table of a plan's metrics (SPEC 6), coarse against smoothed.
 QString metricsHtml(const PlanRecords& r);

@@ -1,10 +1,13 @@
 #include "plan_runner.h"
 
+#include <algorithm>
 #include <chrono>
+#include <limits>
 
 #include "vtp/camera/camera_controller.h"
 #include "vtp/planning/flight.h"
 #include "vtp/planning/metrics.h"
+#include "vtp/scene/ray_scene.h"
 #include "vtp/smoothing/smoother.h"
 
 namespace vtp::studio {
@@ -35,6 +38,36 @@ std::vector<Obstacle> scenarioObstacles(const Scenario& s) {
   return out;
 }
 
+PathProfile pathProfile(const RayScene& scene, const std::vector<Vec3>& path, const Query& q,
+                        double step, int maxSamples) {
+  PathProfile out;
+  const double total = polylineLength(path);
+  if (path.empty()) return out;
+  const int n = path.size() == 1
+                    ? 1
+                    : std::clamp(static_cast<int>(total / step) + 1, 2, std::max(2, maxSamples));
+  for (int i = 0; i < n; ++i) {
+    const double s = n > 1 ? total * i / (n - 1) : 0.0;
+    const Vec3 p = pointAtArcLength(path, s);
+    bool visible = !scene.occluded(p, q.focus);
+    double obstacle = std::numeric_limits<double>::infinity();
+    for (const Ball& b : q.obstacles) {
+      obstacle = std::min(obstacle, distance(p, b.center) - b.radius);
+      if (!visible || distance(b.center, q.focus) <= b.radius) continue;  // holds the focus
+      // Segment p -> focus against the ball.
+      const Vec3 d = q.focus - p;
+      const double l2 = dot(d, d);
+      const double t = l2 > 0.0 ? std::clamp(dot(b.center - p, d) / l2, 0.0, 1.0) : 0.0;
+      if (distance(p + d * t, b.center) < b.radius) visible = false;
+    }
+    out.s.push_back(s);
+    out.visible.push_back(visible ? 1.0 : 0.0);
+    out.clearanceStatic.push_back(scene.distanceToGeometry(p, 10.0));
+    if (!q.obstacles.empty()) out.clearanceObstacles.push_back(obstacle);
+  }
+  return out;
+}
+
 std::shared_ptr<PlanRecords> runPlan(const Planner& planner, const Query& q,
                                      std::vector<Obstacle> obstacles, std::uint64_t generation) {
   const auto t0 = std::chrono::steady_clock::now();
@@ -58,6 +91,27 @@ std::shared_ptr<PlanRecords> runPlan(const Planner& planner, const Query& q,
     sp.alwaysMap = true;
     r->smoothed = smoothPath(r->result.coarse, smoothingContext(planner, q), sp, &r->smoothing);
     r->frames = followPath(r->smoothed.points, q.focus);
+    // Moving obstacles: the flight, replanning as they move.
+    const bool moving = std::any_of(obstacles.begin(), obstacles.end(), [](const Obstacle& o) {
+      return o.velocity.x != 0.0 || o.velocity.y != 0.0 || o.velocity.z != 0.0;
+    });
+    if (moving) {
+      FlightParams fp;
+      fp.playTime = 6.0;
+      fp.duration = 6.0;
+      const FlightResult flight = fly(planner, q, obstacles, fp);
+      if (flight.started) {
+        r->flightFrames = flight.frames;
+        r->flightReplans = flight.replans;
+        r->flightFailedReplans = flight.failedReplans;
+      }
+    }
+    for (const CameraFrame& f : r->cameraFrames()) {
+      Query at = q;
+      at.obstacles = obstaclesAt(obstacles, f.t);
+      const PathProfile one = pathProfile(planner.scene(), {f.position}, at, 1.0, 1);
+      r->frameFocusVisible.push_back(!one.visible.empty() && one.visible[0] > 0.5 ? 1 : 0);
+    }
     MetricsInput mi;
     mi.scene = &planner.scene();
     mi.focus = q.focus;
@@ -66,6 +120,8 @@ std::shared_ptr<PlanRecords> runPlan(const Planner& planner, const Query& q,
     const std::vector<Vec3> coarse = pathPoints(r->result.coarse);
     r->coarseMetrics = measurePath(coarse, mi);
     r->smoothedMetrics = measurePath(r->smoothed.points, mi);
+    r->coarseProfile = pathProfile(planner.scene(), coarse, q);
+    r->smoothedProfile = pathProfile(planner.scene(), r->smoothed.points, q);
   }
   r->totalMs =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();

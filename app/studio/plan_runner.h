@@ -17,6 +17,11 @@ namespace vtp::studio {
 Query scenarioQuery(const Scenario& s);
 std::vector<Obstacle> scenarioObstacles(const Scenario& s);
 
+// Samples of the path every `step` metres (at most maxSamples): SPEC 6's visibility test and
+// clearances, for the plot panel.
+PathProfile pathProfile(const RayScene& scene, const std::vector<Vec3>& path, const Query& q,
+                        double step = 0.05, int maxSamples = 600);
+
 // Plans q (records on), smooths (every occlusion map kept for display), samples the camera
 // and measures coarse and smoothed paths. obstacles: q.obstacles with velocities (may be
 // empty: then q.obstacles at rest).

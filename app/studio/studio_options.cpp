@@ -133,7 +133,7 @@ void renderPlanScreenshot(const StudioOptions& o) {
   } else {
     base.resetCamera(static_cast<double>(o.width) / o.height);
   }
-  renderToPng(base, o.width, o.height, o.screenshot);
+  renderToPng(base, view, o.width, o.height, o.screenshot);
 }
 
 // A roadmap stage of a scenario, rendered off screen.

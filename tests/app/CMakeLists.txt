@@ -30,7 +30,7 @@ add_screenshot_test(roadmap_spheres_narrow ${scenarios}/maze-small.json spheres 
 # The plan stages on maze-plan (maze-small's cells, a connected roadmap, two obstacles near
 # the path): A* after 60 expansions; edge test 396 (a blocked CCC, the camera zoomed on it);
 # every frustum with the edges they shade; smoothing step 5 (a subDivide) with an occlusion
-# map; camera frame 60.
+# map; camera frame 60 of the flight (O0 moves at 0.2 m/s: replans), with the camera view.
 add_screenshot_test(plan_search ${scenarios}/maze-plan.json search 60)
 add_screenshot_test(plan_obstacles ${scenarios}/maze-plan.json obstacles 396)
 add_screenshot_test(plan_cones ${scenarios}/maze-plan.json cones 0)

@@ -14,15 +14,19 @@
 #include <QSpinBox>
 #include <QStatusBar>
 #include <QSurfaceFormat>
+#include <QTemporaryDir>
 #include <QtTest>
 
 #include <vtkCommand.h>
+#include <vtkRenderer.h>
 
 #include "main_window.h"
 #include "plan_controller.h"
 #include "plan_panel.h"
+#include "plot_panel.h"
 #include "stage_bar.h"
 #include "vtp/geometry/segment.h"
+#include "vtp/io/scenario.h"
 #include "vtp/planning/metrics.h"
 #include "vtp/widgets/offscreen.h"
 #include "vtp/widgets/plan_view.h"
@@ -144,7 +148,6 @@ void PlanGuiTest::dragAnObstacleAcrossAnEdgeReplans() {
   QVERIFY(after->result.edgesBlocked > 0);
   // The panel shows the new metrics.
   QVERIFY(child<QLabel>("plan.metrics")->text().contains("smoothed"));
-  if (qEnvironmentVariableIsSet("SNAP")) window_->grab().save(qEnvironmentVariable("SNAP"));
 }
 
 void PlanGuiTest::stepsEveryPlanStage() {
@@ -160,6 +163,31 @@ void PlanGuiTest::stepsEveryPlanStage() {
     QVERIFY(!pv.stepText().empty());
     QVERIFY(!window_->grabView().isNull());
   }
+  // The plots show coarse and smoothed profiles.
+  QVERIFY(window_->plotPanel()->seriesCount() >= 5);
+  // A click on an edge test in the obstacles stage selects it.
+  window_->stageBar()->setStage("obstacles");
+  PlanView& pv = window_->planController()->view();
+  const PlanRecords& plan = *pv.plan();
+  const int k = pv.step() - 1;
+  QVERIFY(k >= 0);
+  const auto& t = plan.search.edgeTests[static_cast<std::size_t>(k)];
+  const Vec3 mid = (searchNodePoint(*window_->roadmap(), plan, t.from) +
+                    searchNodePoint(*window_->roadmap(), plan, t.to)) *
+                   0.5;
+  QVERIFY(!window_->grabView().isNull());  // rendered: the camera is current
+  vtkRenderer* ren = window_->roadmapView().renderer();
+  ren->SetWorldPoint(mid.x, mid.y, mid.z, 1.0);
+  ren->WorldToDisplay();
+  const double* d = ren->GetDisplayPoint();
+  window_->pickAt(static_cast<int>(std::lround(d[0])), static_cast<int>(std::lround(d[1])));
+  QVERIFY(pv.shownEdgeTest() >= 0);
+  QVERIFY(window_->statusBar()->currentMessage().startsWith("Edge test"));
+  // The shown edge test opens in the Predicate Lab.
+  QVERIFY(pv.shownEdgeTest() >= 0);
+  QTest::mouseClick(child<QPushButton>("plan.openInLab"), Qt::LeftButton);
+  QCOMPARE(window_->stage(), QString("predicate"));
+  QVERIFY(window_->currentCase().id.rfind("edge-test-", 0) == 0);
   // Back to a roadmap stage: the plan layers go away.
   window_->stageBar()->setStage("graph");
   QVERIFY(!window_->planController()->view().shown());
@@ -176,15 +204,36 @@ void PlanGuiTest::addsAndDeletesObstacles() {
   child<QListWidget>("plan.obstacles")->setCurrentRow(static_cast<int>(n));
   child<QDoubleSpinBox>("plan.vx")->setValue(0.5);
   QCOMPARE(pc->obstacles()[n].velocity.x, 0.5);
+  // Saved with the scenario.
+  QTemporaryDir dir;
+  const QString saved = dir.filePath("edited.json");
+  QVERIFY2(window_->saveScenarioFile(saved), qPrintable(window_->lastError()));
+  const Scenario sc = readScenario(saved.toStdString());
+  QCOMPARE(sc.obstacles.size(), n + 1);
+  QCOMPARE(sc.obstacles[n].velocity.x, 0.5);
   QTest::mouseClick(child<QPushButton>("plan.deleteObstacle"), Qt::LeftButton);
   QCOMPARE(pc->query().obstacles.size(), n);
   waitForPlan();
+  // Compare mode: the same query with alpha 0 and the sphere strategy, side by side.
+  child<QComboBox>("plan.compareStrategy")->setCurrentText("sphere");
+  child<QDoubleSpinBox>("plan.compareAlpha")->setValue(0.0);
+  QTest::mouseClick(child<QPushButton>("plan.compareButton"), Qt::LeftButton);
+  QTRY_VERIFY_WITH_TIMEOUT(child<QLabel>("plan.comparison")->text().contains("B: sphere"), 30000);
+  QVERIFY(child<QLabel>("plan.comparison")->text().contains("visibility"));
   // Strategy and alpha from the panel replan.
   const auto g = pc->requestedGeneration();
   child<QComboBox>("plan.strategy")->setCurrentText("segment");
   QVERIFY(pc->requestedGeneration() > g);
   waitForPlan();
   QCOMPARE(pc->latest()->query.strategy, Strategy::Segment);
+  // A new scene while a plan runs: the old plan is dropped, nothing is shown until the new
+  // scene has a roadmap.
+  QVERIFY(pc->requestPlan());
+  QVERIFY(window_->openScenarioFile(QDir(scenariosFolder()).filePath("maze-small.json")));
+  QTRY_VERIFY_WITH_TIMEOUT(!pc->busy(), 30000);
+  QTest::qWait(50);
+  QVERIFY(!pc->latest());
+  QVERIFY(!pc->view().plan());
 }
 
 int main(int argc, char** argv) {

@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "vtp/widgets/plan_view.h"
 #include "vtp/widgets/predicate_view.h"
 #include "vtp/widgets/roadmap_view.h"
 
@@ -23,7 +24,8 @@ namespace {
 
 // One off-screen render of the renderers `attach` adds, written to path atomically.
 template <typename View, typename Prepare>
-void renderViewToPng(View& view, int width, int height, const std::string& path, Prepare prepare) {
+void renderViewToPng(View& view, int width, int height, const std::string& path, Prepare prepare,
+                     PlanView* plan = nullptr) {
   if (width <= 0 || height <= 0 || width > 8192 || height > 8192)
     throw std::runtime_error("image size " + std::to_string(width) + "x" + std::to_string(height) +
                              " is out of range");
@@ -32,6 +34,7 @@ void renderViewToPng(View& view, int width, int height, const std::string& path,
   window->SetMultiSamples(0);
   window->SetSize(width, height);
   view.attach(window);
+  if (plan != nullptr) plan->attachCameraView(window);
   prepare();
   window->Render();
 
@@ -47,6 +50,7 @@ void renderViewToPng(View& view, int width, int height, const std::string& path,
   writer->SetFileName(tmp.c_str());
   writer->SetInputConnection(grab->GetOutputPort());
   writer->Write();
+  if (plan != nullptr) plan->detachCameraView(window);
   view.detach(window);
   std::error_code ec;
   if (writer->GetErrorCode() != 0 || !std::filesystem::exists(tmp, ec))
@@ -64,6 +68,12 @@ void renderToPng(PredicateView& view, int width, int height, const std::string& 
 
 void renderToPng(RoadmapView& view, int width, int height, const std::string& path) {
   renderViewToPng(view, width, height, path, [] {});
+}
+
+void renderToPng(RoadmapView& view, PlanView& plan, int width, int height,
+                 const std::string& path) {
+  renderViewToPng(
+      view, width, height, path, [] {}, &plan);
 }
 
 void renderCaseToPng(const PredicateCase& c, int step, int width, int height,

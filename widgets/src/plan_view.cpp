@@ -3,6 +3,7 @@
 #include <vtkActor.h>
 #include <vtkActor2D.h>
 #include <vtkCallbackCommand.h>
+#include <vtkCamera.h>
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkCoordinate.h>
@@ -15,8 +16,10 @@
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkPolyDataMapper2D.h>
+#include <vtkPropCollection.h>
 #include <vtkProperty.h>
 #include <vtkProperty2D.h>
+#include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 #include <vtkScalarBarActor.h>
 #include <vtkTextActor.h>
@@ -243,6 +246,9 @@ struct PlanView::Impl {
   std::vector<Entry> entries;
   std::size_t legendChars = 8;
   std::string stepLine, countsLine, captionLine;
+  vtkNew<vtkRenderer> cameraView;  // the camera stage's second view
+  vtkNew<vtkTextActor> insetText;
+  vtkNew<vtkActor2D> insetFrame;
   vtkNew<vtkCallbackCommand> onStart;
   unsigned long startTag = 0;
 
@@ -325,6 +331,36 @@ void PlanView::Impl::setup() {
   colorBar->PickableOff();
   colorBar->SetVisibility(false);
   ren->AddViewProp(colorBar);
+  cameraView->SetViewport(0.0, 0.0, 0.34, 0.34);
+  cameraView->SetLayer(0);
+  cameraView->SetBackground(0.06, 0.07, 0.09);
+  cameraView->InteractiveOff();
+  cameraView->SetDraw(false);
+  styleText(insetText->GetTextProperty(), 13, palette::kText, true);
+  insetText->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
+  insetText->GetPositionCoordinate()->SetValue(0.03, 0.9);
+  insetText->GetTextProperty()->SetVerticalJustificationToTop();
+  {
+    // A frame around the second view, in its normalized viewport.
+    vtkNew<vtkPoints> fp;
+    const double xy[5][2] = {
+        {0.002, 0.002}, {0.998, 0.002}, {0.998, 0.998}, {0.002, 0.998}, {0.002, 0.002}};
+    vtkNew<vtkCellArray> fl;
+    fl->InsertNextCell(5);
+    for (const auto& q : xy)
+      fl->InsertCellPoint(fp->InsertNextPoint(q[0], q[1], 0.0));
+    vtkNew<vtkPolyData> frame;
+    frame->SetPoints(fp);
+    frame->SetLines(fl);
+    vtkNew<vtkCoordinate> nv;
+    nv->SetCoordinateSystemToNormalizedViewport();
+    vtkNew<vtkPolyDataMapper2D> fm;
+    fm->SetInputData(frame);
+    fm->SetTransformCoordinate(nv);
+    insetFrame->SetMapper(fm);
+    insetFrame->GetProperty()->SetColor(palette::kText.r, palette::kText.g, palette::kText.b);
+    insetFrame->GetProperty()->SetLineWidth(2.0);
+  }
   onStart->SetCallback(&Impl::layoutCallback);
   onStart->SetClientData(this);
   startTag = ren->AddObserver(vtkCommand::StartEvent, onStart);
@@ -350,7 +386,7 @@ int PlanView::Impl::lastStep() const {
     case PlanStage::Smoothing:
       return static_cast<int>(plan->smoothing.steps.size());
     case PlanStage::Camera:
-      return std::max(0, static_cast<int>(plan->frames.size()) - 1);
+      return std::max(0, static_cast<int>(plan->cameraFrames().size()) - 1);
   }
   return 0;
 }
@@ -725,7 +761,9 @@ void PlanView::Impl::drawSmoothing() {
 }
 
 void PlanView::Impl::drawCamera() {
-  const auto& frames = plan->frames;
+  const auto& frames = plan->cameraFrames();
+  const bool flight = !plan->flightFrames.empty();
+  cameraView->SetDraw(!frames.empty());
   drawPolyline("smoothed path", plan->smoothed.points, kClosed, 0.8);
   entries.push_back({"smoothed path", kClosed});
   if (frames.empty()) {
@@ -750,6 +788,48 @@ void PlanView::Impl::drawCamera() {
   entries.push_back({"camera, view direction", palette::kHighlight});
   stepLine = "frame " + std::to_string(step) + " of " + std::to_string(frames.size() - 1) +
              ": t = " + fixed(f.t) + " s";
+  if (flight) {
+    // The moving obstacles where they are at the frame's time.
+    const std::vector<Ball> now = obstaclesAt(plan->obstacles, f.t);
+    for (std::size_t k = 0; k < now.size(); ++k)
+      layers.addBall("obstacle " + std::to_string(k) + " at t", now[k], 32)
+          .color(palette::kHit)
+          .opacity(0.7);
+    entries.push_back({"obstacles at this frame's time", palette::kHit});
+    stepLine += "  (flight: " + std::to_string(plan->flightReplans) + " replans, " +
+                std::to_string(plan->flightFailedReplans) + " failed)";
+  }
+  // The second view: every 3D actor of the scene seen from the frame's camera.
+  cameraView->RemoveAllViewProps();
+  // (GetViewProps, not GetActors: that one updates billboard labels, which needs a window.)
+  // The camera's own marks (its point, view line, trajectory) would sit in its eye.
+  std::vector<vtkProp*> own;
+  for (const char* n : {"camera", "view direction", "line of sight", "trajectory", "smoothed path"})
+    if (Layer* l = layers.find(n))
+      for (const auto& p : l->props())
+        own.push_back(p.Get());
+  vtkPropCollection* props = base.renderer()->GetViewProps();
+  props->InitTraversal();
+  for (vtkProp* p = props->GetNextProp(); p != nullptr; p = props->GetNextProp())
+    if (auto* a = vtkActor::SafeDownCast(p);
+        a != nullptr && a->GetVisibility() && std::find(own.begin(), own.end(), p) == own.end())
+      cameraView->AddActor(a);
+  const std::size_t fi = static_cast<std::size_t>(std::clamp(step, 0, lastStep()));
+  const bool seen = fi < plan->frameFocusVisible.size() && plan->frameFocusVisible[fi] != 0;
+  insetText->SetInput(seen ? "camera view: focus visible" : "camera view: focus hidden");
+  const Color c = seen ? kFree : kBlocked;
+  insetText->GetTextProperty()->SetColor(c.r, c.g, c.b);
+  cameraView->AddViewProp(insetText);
+  cameraView->AddViewProp(insetFrame);
+  vtkCamera* eye = cameraView->GetActiveCamera();
+  eye->SetPosition(f.position.x, f.position.y, f.position.z);
+  eye->SetFocalPoint(f.lookAt.x, f.lookAt.y, f.lookAt.z);
+  eye->SetViewUp(0.0, 1.0, 0.0);
+  eye->SetViewAngle(60.0);
+  const double far = map() ? distance(map()->domain.lo, map()->domain.hi) * 2.0 : 100.0;
+  eye->SetClippingRange(std::max(plan->query.cameraRadius * 0.5, 0.02), far);
+  captionLine = std::string("focus ") + (seen ? "visible" : "hidden") +
+                " from the camera at frame " + std::to_string(fi);
 }
 
 void PlanView::Impl::updateTexts() {
@@ -810,7 +890,8 @@ void PlanView::Impl::layout() {
     y -= lineH[i];
   }
   caption->GetPositionCoordinate()->SetCoordinateSystemToDisplay();
-  caption->GetPositionCoordinate()->SetValue(margin, margin);
+  caption->GetPositionCoordinate()->SetValue(margin,
+                                             (cameraView->GetDraw() ? 0.34 * h : 0.0) + margin);
   // The legend at the right below the text block, the colour bar below it.
   const double entriesN = static_cast<double>(legend->GetNumberOfEntries());
   const double lw = std::min((6.6 * static_cast<double>(legendChars) + 30.0) * k, 0.5 * w);
@@ -830,6 +911,8 @@ void PlanView::Impl::layout() {
 }
 
 void PlanView::Impl::rebuild() {
+  cameraView->SetDraw(false);
+  cameraView->RemoveAllViewProps();
   layers.clear();
   entries.clear();
   stepLine.clear();
@@ -899,6 +982,8 @@ PlanView::~PlanView() {
 
 void PlanView::setPlan(std::shared_ptr<const PlanRecords> plan) {
   impl_->plan = std::move(plan);
+  impl_->selectedEdge = -1;  // indices of the previous plan's records
+  impl_->selectedMap = -1;
   if (impl_->plan) impl_->preview.reset();
   impl_->step = std::clamp(impl_->step, 0, impl_->lastStep());
   impl_->rebuild();
@@ -955,6 +1040,49 @@ void PlanView::setSelectedEdge(int edgeTest) {
 void PlanView::setSelectedMap(int map) {
   impl_->selectedMap = map;
   impl_->rebuild();
+}
+
+void PlanView::attachCameraView(vtkRenderWindow* window) {
+  if (!window->HasRenderer(impl_->cameraView)) window->AddRenderer(impl_->cameraView);
+}
+
+void PlanView::detachCameraView(vtkRenderWindow* window) {
+  if (window->HasRenderer(impl_->cameraView)) window->RemoveRenderer(impl_->cameraView);
+}
+
+int PlanView::pickEdgeTest(double x, double y) const {
+  const Impl& i = *impl_;
+  vtkRenderer* ren = i.base.renderer();
+  if (!i.plan || i.stage != PlanStage::Obstacles || i.map() == nullptr ||
+      ren->GetRenderWindow() == nullptr)
+    return -1;
+  auto project = [ren](const Vec3& p, double& px, double& py) {
+    ren->SetWorldPoint(p.x, p.y, p.z, 1.0);
+    ren->WorldToDisplay();
+    const double* d = ren->GetDisplayPoint();
+    px = d[0];
+    py = d[1];
+  };
+  constexpr double kPixels = 6.0;
+  double best = kPixels;
+  int found = -1;
+  const auto& tests = i.plan->search.edgeTests;
+  const int n = std::clamp(i.step, 0, static_cast<int>(tests.size()));
+  for (int k = 0; k < n; ++k) {
+    const auto& t = tests[static_cast<std::size_t>(k)];
+    double ax, ay, bx, by;
+    project(searchNodePoint(*i.map(), *i.plan, t.from), ax, ay);
+    project(searchNodePoint(*i.map(), *i.plan, t.to), bx, by);
+    const double dx = bx - ax, dy = by - ay, l2 = dx * dx + dy * dy;
+    const double u = l2 > 0.0 ? std::clamp(((x - ax) * dx + (y - ay) * dy) / l2, 0.0, 1.0) : 0.0;
+    const double d = std::hypot(ax + u * dx - x, ay + u * dy - y);
+    // Ties (shared end points): the later test, as drawn on top.
+    if (d <= best) {
+      best = d;
+      found = k;
+    }
+  }
+  return found;
 }
 
 int PlanView::shownEdgeTest() const {

@@ -10,6 +10,7 @@
 
 namespace vtp {
 
+class PlanView;
 class PredicateView;
 class RoadmapView;
 
@@ -23,6 +24,9 @@ void renderToPng(PredicateView& view, int width, int height, const std::string& 
 // Renders the roadmap view at width x height with its current camera (call resetCamera()
 // or setCamera() first) and writes RGB PNG to path (atomically). Throws on failure.
 void renderToPng(RoadmapView& view, int width, int height, const std::string& path);
+
+// The roadmap view with a plan view drawn over it (and the camera stage's second view).
+void renderToPng(RoadmapView& view, PlanView& plan, int width, int height, const std::string& path);
 
 // Convenience: a fresh view of the case at the given thesis step.
 void renderCaseToPng(const PredicateCase& c, int step, int width, int height,

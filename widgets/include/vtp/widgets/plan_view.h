@@ -39,6 +39,8 @@
 #include "vtp/planning/planner.h"
 #include "vtp/smoothing/smoother.h"
 
+class vtkRenderWindow;
+
 namespace vtp {
 
 class RoadmapView;
@@ -51,6 +53,16 @@ inline constexpr PlanStage kPlanStages[] = {PlanStage::Search, PlanStage::Obstac
 const char* stageName(PlanStage s);
 std::optional<PlanStage> planStageFromName(std::string_view name);
 
+// Samples along a path for the plot panel: arc length, whether the focus is visible (static
+// geometry and obstacle balls, as the metrics), distance to the static geometry and to the
+// nearest obstacle surface.
+struct PathProfile {
+  std::vector<double> s;
+  std::vector<double> visible;  // 1 or 0
+  std::vector<double> clearanceStatic;
+  std::vector<double> clearanceObstacles;  // empty without obstacles
+};
+
 // Everything one plan recorded, for display (immutable once built; shared between the
 // worker that makes it and the view).
 struct PlanRecords {
@@ -61,8 +73,20 @@ struct PlanRecords {
   SmoothedPath smoothed;
   SmoothingRecord smoothing;
   std::vector<CameraFrame> frames;
+  // With moving obstacles (a velocity): the flight (SPEC 5, replanning at a fixed rate from
+  // the camera's position); the camera stage shows its frames instead of `frames`.
+  std::vector<CameraFrame> flightFrames;
+  int flightReplans = 0;
+  int flightFailedReplans = 0;
+  // Per shown camera frame: 1 when the camera sees the focus (obstacles at the frame's time).
+  std::vector<std::uint8_t> frameFocusVisible;
+  const std::vector<CameraFrame>& cameraFrames() const {
+    return flightFrames.empty() ? frames : flightFrames;
+  }
   PathMetrics coarseMetrics;
   PathMetrics smoothedMetrics;
+  PathProfile coarseProfile;
+  PathProfile smoothedProfile;
   double totalMs = 0.0;
   std::uint64_t generation = 0;  // the request that made it (latest request wins)
 };
@@ -116,10 +140,21 @@ class PlanView {
   void setSelectedEdge(int edgeTest);
   void setSelectedMap(int map);
 
+  // The obstacles stage: the edge test (among those the step shows) whose segment passes
+  // within a few pixels of display point (x, y) (pixels, origin bottom left); -1 when none.
+  // Needs a rendered window.
+  int pickEdgeTest(double x, double y) const;
+
   // The obstacles stage's shown edge test (-1 when none) and a ball around its connection
   // volume and obstacle, to zoom the camera on.
   int shownEdgeTest() const;
   std::optional<Ball> shownEdgeExtent() const;
+
+  // The camera stage's second view: what the camera of the current frame sees, with a
+  // focus-visible indicator, as an inset viewport (bottom left) of the window the base view
+  // is attached to. Attach once per window; drawn only in the camera stage.
+  void attachCameraView(vtkRenderWindow* window);
+  void detachCameraView(vtkRenderWindow* window);
 
   std::string titleText() const;
   std::string stepText() const;

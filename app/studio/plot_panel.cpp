@@ -1,0 +1,139 @@
+#include "plot_panel.h"
+
+#include <QtCharts/QChart>
+#include <QtCharts/QChartView>
+#include <QtCharts/QLineSeries>
+#include <QtCharts/QValueAxis>
+
+#include <QVBoxLayout>
+
+#include <algorithm>
+#include <cmath>
+
+namespace vtp::studio {
+
+using namespace QtCharts;
+
+namespace {
+
+QChartView* makeView(QWidget* parent, const char* name, const QString& title) {
+  auto* chart = new QChart;
+  chart->setTitle(title);
+  QFont f;
+  f.setPointSizeF(8.5);
+  f.setBold(true);
+  chart->setTitleFont(f);
+  QFont l;
+  l.setPointSizeF(7.5);
+  chart->legend()->setFont(l);
+  chart->legend()->setAlignment(Qt::AlignBottom);
+  chart->setMargins(QMargins(2, 2, 2, 2));
+  auto* view = new QChartView(chart, parent);
+  view->setObjectName(name);
+  view->setRenderHint(QPainter::Antialiasing);
+  view->setMinimumHeight(170);
+  return view;
+}
+
+// Okabe-Ito colours, as in the 3D view: coarse grey, smoothed yellow-orange.
+QLineSeries* series(const QString& name, const std::vector<double>& s, const std::vector<double>& v,
+                    const QColor& color, bool dashed, double offset = 0.0) {
+  auto* out = new QLineSeries;
+  out->setName(name);
+  QPen pen(color);
+  pen.setWidthF(2.0);
+  if (dashed) pen.setStyle(Qt::DashLine);
+  out->setPen(pen);
+  for (std::size_t i = 0; i < s.size() && i < v.size(); ++i)
+    if (std::isfinite(v[i])) out->append(s[i], v[i] + offset);
+  return out;
+}
+
+void setAxes(QChart* chart, double xMax, double yMin, double yMax, const QString& yTitle) {
+  QFont small;
+  small.setPointSizeF(7.5);
+  auto* x = new QValueAxis;
+  x->setLabelsFont(small);
+  x->setTitleFont(small);
+  x->setRange(0.0, std::max(xMax, 1e-3));
+  x->setTitleText("arc length (m)");
+  x->setLabelFormat("%.0f");
+  auto* y = new QValueAxis;
+  y->setLabelsFont(small);
+  y->setTitleFont(small);
+  y->setLabelFormat("%.1f");
+  y->setRange(yMin, yMax);
+  y->setTitleText(yTitle);
+  chart->addAxis(x, Qt::AlignBottom);
+  chart->addAxis(y, Qt::AlignLeft);
+  for (QAbstractSeries* s : chart->series()) {
+    s->attachAxis(x);
+    s->attachAxis(y);
+  }
+}
+
+void clear(QChart* chart) {
+  chart->removeAllSeries();
+  for (QAbstractAxis* a : chart->axes()) {
+    chart->removeAxis(a);
+    delete a;
+  }
+}
+
+}  // namespace
+
+PlotPanel::PlotPanel(QWidget* parent) : QWidget(parent) {
+  visibility_ = makeView(this, "plot.visibility", "Focus visible along the path");
+  clearance_ = makeView(this, "plot.clearance", "Clearance along the path");
+  auto* layout = new QVBoxLayout(this);
+  layout->setContentsMargins(2, 2, 2, 2);
+  layout->addWidget(visibility_);
+  layout->addWidget(clearance_);
+}
+
+int PlotPanel::seriesCount() const {
+  return static_cast<int>(visibility_->chart()->series().size() +
+                          clearance_->chart()->series().size());
+}
+
+void PlotPanel::showRecords(const PlanRecords* r) {
+  QChart* vc = visibility_->chart();
+  QChart* cc = clearance_->chart();
+  clear(vc);
+  clear(cc);
+  if (r == nullptr || r->result.status != PlanResult::Status::Ok) return;
+  const QColor coarse(0x9A, 0x9A, 0x9A), smoothed(0xE6, 0x9F, 0x00), obstacle(0xD5, 0x5E, 0x00);
+  const PathProfile& c = r->coarseProfile;
+  const PathProfile& s = r->smoothedProfile;
+  // Visibility: 0/1 steps, the coarse one drawn slightly lower so both stay readable.
+  vc->addSeries(series(QString("coarse (%1 %)").arg(r->coarseMetrics.visibility * 100, 0, 'f', 0),
+                       c.s, c.visible, coarse, true, -0.03));
+  vc->addSeries(
+      series(QString("smoothed (%1 %)").arg(r->smoothedMetrics.visibility * 100, 0, 'f', 0), s.s,
+             s.visible, smoothed, false));
+  const double xMax = std::max(c.s.empty() ? 0.0 : c.s.back(), s.s.empty() ? 0.0 : s.s.back());
+  setAxes(vc, xMax, -0.1, 1.1, "visible");
+  // Clearance: static geometry, and obstacles when there are some.
+  double yMax = 0.5;
+  for (const auto* v :
+       {&c.clearanceStatic, &s.clearanceStatic, &c.clearanceObstacles, &s.clearanceObstacles})
+    for (double x : *v)
+      if (std::isfinite(x)) yMax = std::max(yMax, std::min(x, 5.0));
+  cc->addSeries(series("geom. coarse", c.s, c.clearanceStatic, coarse, true));
+  cc->addSeries(series("geom. smoothed", s.s, s.clearanceStatic, smoothed, false));
+  if (!s.clearanceObstacles.empty()) {
+    cc->addSeries(series("obst. coarse", c.s, c.clearanceObstacles, obstacle, true));
+    cc->addSeries(series("obst. smoothed", s.s, s.clearanceObstacles, obstacle, false));
+  }
+  auto* rc = new QLineSeries;
+  rc->setName("rc");
+  QPen pen(QColor(0x56, 0xB4, 0xE9));
+  pen.setStyle(Qt::DotLine);
+  rc->setPen(pen);
+  rc->append(0.0, r->query.cameraRadius);
+  rc->append(xMax, r->query.cameraRadius);
+  cc->addSeries(rc);
+  setAxes(cc, xMax, 0.0, yMax * 1.05, "distance (m)");
+}
+
+}  // namespace vtp::studio
