@@ -866,13 +866,10 @@ void PlanView::Impl::updateTexts() {
 
 void PlanView::Impl::layout() {
   vtkRenderer* ren = base.renderer();
+  const double k = view_text::textScale(ren);
   const int* size = ren->GetSize();
   const double w = std::max(size[0], 1), h = std::max(size[1], 1);
-  const double k = std::clamp(std::min(h / 600.0, w / 800.0), 0.65, 2.0);
-  auto fit = [k](vtkTextProperty* tp, int designed) {
-    const int want = static_cast<int>(std::lround(designed * k));
-    if (tp->GetFontSize() != want) tp->SetFontSize(want);
-  };
+  auto fit = [k](vtkTextProperty* tp, int designed) { view_text::fitFont(tp, designed, k); };
   fit(title->GetTextProperty(), 17);
   fit(stepLabel->GetTextProperty(), 15);
   fit(counts->GetTextProperty(), 14);

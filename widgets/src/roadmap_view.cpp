@@ -348,25 +348,13 @@ RoadmapView::Impl::Impl() {
 
 void RoadmapView::Impl::onSceneStart(vtkObject*, unsigned long, void* self, void*) {
   auto* impl = static_cast<Impl*>(self);
-  vtkCamera* src = impl->scene->GetActiveCamera();
-  vtkCamera* dst = impl->marker->GetActiveCamera();
-  double dop[3], up[3];
-  src->GetDirectionOfProjection(dop);
-  src->GetViewUp(up);
-  dst->SetFocalPoint(0.35, 0.35, 0.35);
-  dst->SetPosition(0.35 - 4.2 * dop[0], 0.35 - 4.2 * dop[1], 0.35 - 4.2 * dop[2]);
-  dst->SetViewUp(up);
-  dst->SetViewAngle(30.0);
-  impl->marker->ResetCameraClippingRange();
+  view_text::syncMarkerCamera(impl->scene, impl->marker);
 
   // Text scales with the window (designed at 800 x 600).
+  const double k = view_text::textScale(impl->scene);
   const int* size = impl->scene->GetSize();
   const double w = std::max(size[0], 1), h = std::max(size[1], 1);
-  const double k = std::clamp(std::min(h / 600.0, w / 800.0), 0.65, 2.0);
-  auto fit = [k](vtkTextProperty* tp, int base) {
-    const int want = static_cast<int>(std::lround(base * k));
-    if (tp->GetFontSize() != want) tp->SetFontSize(want);
-  };
+  auto fit = [k](vtkTextProperty* tp, int base) { view_text::fitFont(tp, base, k); };
   fit(impl->title->GetTextProperty(), 17);
   fit(impl->stepLabel->GetTextProperty(), 15);
   fit(impl->counts->GetTextProperty(), 14);

@@ -6,7 +6,12 @@
 #include <cstdio>
 #include <string>
 
+#include <algorithm>
+#include <cmath>
+
+#include <vtkCamera.h>
 #include <vtkLookupTable.h>
+#include <vtkRenderer.h>
 #include <vtkSmartPointer.h>
 #include <vtkTextProperty.h>
 
@@ -45,6 +50,34 @@ inline vtkSmartPointer<vtkLookupTable> makeTable(Color (*map)(double), double lo
   t->SetTableRange(lo, hi > lo ? hi : lo + 1e-9);
   t->Build();
   return t;
+}
+
+// Scale of the views' texts for the renderer's size (designed at 800 x 600).
+inline double textScale(vtkRenderer* r) {
+  const int* size = r->GetSize();
+  const double w = std::max(size[0], 1), h = std::max(size[1], 1);
+  return std::clamp(std::min(h / 600.0, w / 800.0), 0.65, 2.0);
+}
+
+// Sets the font size to designed * k (rounded) when it differs.
+inline void fitFont(vtkTextProperty* tp, int designed, double k) {
+  const int want = static_cast<int>(std::lround(designed * k));
+  if (tp->GetFontSize() != want) tp->SetFontSize(want);
+}
+
+// Points the orientation marker's camera (axes around (0.35, 0.35, 0.35)) the way the
+// scene's camera looks.
+inline void syncMarkerCamera(vtkRenderer* scene, vtkRenderer* marker) {
+  vtkCamera* src = scene->GetActiveCamera();
+  vtkCamera* dst = marker->GetActiveCamera();
+  double dop[3], up[3];
+  src->GetDirectionOfProjection(dop);
+  src->GetViewUp(up);
+  dst->SetFocalPoint(0.35, 0.35, 0.35);
+  dst->SetPosition(0.35 - 4.2 * dop[0], 0.35 - 4.2 * dop[1], 0.35 - 4.2 * dop[2]);
+  dst->SetViewUp(up);
+  dst->SetViewAngle(30.0);
+  marker->ResetCameraClippingRange();
 }
 
 }  // namespace vtp::view_text
