@@ -28,3 +28,11 @@ add_executable(vtp_bench_planning planning_bench.cpp)
 target_link_libraries(vtp_bench_planning PRIVATE vtp_core vtp_warnings)
 target_compile_definitions(vtp_bench_planning PRIVATE
   VTP_SCENES_DIR="${PROJECT_SOURCE_DIR}/../shared/datasets/scenes")
+
+# Frame time of the roadmap view (needs widgets and an X server; not a ctest test).
+if(VTP_BUILD_GUI)
+  find_package(VTK REQUIRED COMPONENTS RenderingCore RenderingOpenGL2)
+  add_executable(vtp_bench_render render_bench.cpp)
+  target_link_libraries(vtp_bench_render PRIVATE vtp_widgets vtp_core ${VTK_LIBRARIES} vtp_warnings)
+  vtk_module_autoinit(TARGETS vtp_bench_render MODULES ${VTK_LIBRARIES})
+endif()
