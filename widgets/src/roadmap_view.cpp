@@ -89,6 +89,7 @@ constexpr double kSphereOpacity = 0.35;
 constexpr double kVisibilityOpacity = 0.55;
 constexpr int kSphereTheta = 16;  // low resolution: thousands of glyphs on llvmpipe
 constexpr int kSpherePhi = 10;
+constexpr std::size_t kCoarseGlyphsFrom = 1000;  // spheres shown
 
 // Ray parameter of the first entry into the ball (or 0 when the origin is inside).
 std::optional<double> rayBall(const Vec3& o, const Vec3& d, const Ball& b) {
@@ -522,8 +523,11 @@ void RoadmapView::Impl::fillSpheres(std::size_t count, bool byVisibility) {
   } else {
     p->SetRepresentationToSurface();
     p->SetOpacity(byVisibility ? kVisibilityOpacity : kSphereOpacity);
-    sphereSource->SetThetaResolution(kSphereTheta);
-    sphereSource->SetPhiResolution(kSpherePhi);
+    // Frame time on llvmpipe follows the glyph triangles: past kCoarseGlyphsFrom spheres
+    // each glyph gets about a third of them (vtp_bench_render measures both).
+    const bool coarse = count >= kCoarseGlyphsFrom;
+    sphereSource->SetThetaResolution(coarse ? 10 : kSphereTheta);
+    sphereSource->SetPhiResolution(coarse ? 6 : kSpherePhi);
   }
   p->SetSpecular(0.2);
   if (byVisibility) {
