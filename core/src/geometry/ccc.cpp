@@ -121,6 +121,7 @@ PreparedCcc prepareBounds(const Ccc& c) {
 
 PreparedCcc prepare(const Ccc& c) {
   PreparedCcc p = prepareBounds(c);
+  p.regionsKnown = true;
   p.regions = hasRegions(c);
   const Signs sigma = regionSigns(c);
   p.sigma1 = sigma.s1;
@@ -199,10 +200,7 @@ bool intersectsRegions13(const PreparedCcc& p, const Ball& b) {
 
 ThesisVerdict thesisTest(const Ccc& c, const Ball& b, ThesisTrace* trace) {
   // The region data is needed at step 8 only; thesisTest computes it there when missing.
-  PreparedCcc p = prepareBounds(c);
-  p.regions = false;
-  p.sigma1 = 0.0;  // marks "not prepared"
-  return thesisTest(p, b, trace);
+  return thesisTest(prepareBounds(c), b, trace);
 }
 
 namespace {
@@ -245,7 +243,7 @@ ThesisVerdict midpointAndRegion(const PreparedCcc& prepared, const Ball& b, cons
     }
   }
   if (!inside) return rec.decide(7, false);
-  const bool unprepared = prepared.sigma1 == 0.0;
+  const bool unprepared = !prepared.regionsKnown;
   if (unprepared ? !hasRegions(c) : !prepared.regions) return rec.decide(7, true);
 
   // Step 8: overlapping circles: the region of the center decides (regions 1 and 3 count).

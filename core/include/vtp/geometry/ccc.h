@@ -49,10 +49,11 @@ Ball boundingBall(const Ccc& c);
 // roadmap edge and reused for every obstacle (the planner keeps one per edge).
 struct PreparedCcc {
   Ccc ccc;
-  Ball bound;              // boundingBall(ccc)
-  double maxRadius = 0.0;  // max(r1, r2)
-  bool regions = false;    // hasRegions(ccc)
-  double sigma1 = 1.0;     // region 1's sign of plane 1 (and of plane 2 below)
+  Ball bound;                 // boundingBall(ccc)
+  double maxRadius = 0.0;     // max(r1, r2)
+  bool regionsKnown = false;  // regions, sigma1, sigma2 and the region pieces are filled in
+  bool regions = false;       // hasRegions(ccc)
+  double sigma1 = 1.0;        // region 1's sign of plane 1 (and of plane 2 below)
   double sigma2 = 1.0;
   std::array<ClippedDisk, 2> region1;  // regionPieces(ccc, 1) and (ccc, 3)
   std::array<ClippedDisk, 2> region3;
