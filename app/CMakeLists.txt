@@ -34,6 +34,7 @@ if(VTP_BUILD_GUI)
   # The window and panels as a library, so the Qt Test drives the same code as the app.
   add_library(vtp_studio_lib STATIC
     studio/case_panel.cpp
+    studio/compare_widget.cpp
     studio/disagreement.cpp
     studio/main_window.cpp
     studio/plan_controller.cpp
@@ -45,6 +46,7 @@ if(VTP_BUILD_GUI)
     studio/scene_document.cpp
     studio/stage_bar.cpp
     studio/studio_options.cpp
+    studio/timeline_scrub.cpp
     studio/verdict_panel.cpp
   )
   set_target_properties(vtp_studio_lib PROPERTIES AUTOMOC ON)

@@ -9,6 +9,9 @@ set(case_args)
 if(CASE)
   set(case_args --case "${CASE}")
 endif()
+if(PLAN_B)
+  list(APPEND case_args --compare "${PLAN_B}")
+endif()
 execute_process(
   COMMAND "${STUDIO}" --scenario "${SCENARIO}" --stage "${STAGE}" --step "${STEP}"
           ${case_args} --screenshot "${OUTPUT}" --size "${SIZE}"

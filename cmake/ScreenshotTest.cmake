@@ -1,11 +1,13 @@
-# add_screenshot_test(NAME SCENARIO STAGE STEP [THRESHOLD t] [SIZE WxH] [CASE id])
+# add_screenshot_test(NAME SCENARIO STAGE STEP [THRESHOLD t] [SIZE WxH] [CASE id]
+#                     [COMPARE strategy:alpha])
 #
 # Renders SCENARIO (a predicate cases file) headless with
 #   vtp-studio --scenario SCENARIO --stage STAGE --step STEP --screenshot OUT --size WxH
 # to ${CMAKE_BINARY_DIR}/Testing/Temporary/<NAME>.png and compares it with
 # tests/baselines/<NAME>.png by `vtp compare` (vtkImageDifference, Threshold 0,
 # ThresholdedError <= THRESHOLD). A missing baseline writes the output and fails; a
-# failure prints the score and writes the output and <NAME>.diff.png. Labelled
+# failure prints the score and writes the output and <NAME>.diff.png. COMPARE renders a plan
+# stage in compare mode (vtp-studio --compare: plan B with that strategy and alpha). Labelled
 # `screenshot`; needs an X server (run ctest under xvfb-run).
 # Every THRESHOLD above the default carries a comment at the call saying why.
 
@@ -13,7 +15,7 @@ set(VTP_SCREENSHOT_RUNNER "${CMAKE_CURRENT_LIST_DIR}/RunScreenshotTest.cmake")
 set(VTP_BASELINE_DIR "${PROJECT_SOURCE_DIR}/tests/baselines")
 
 function(add_screenshot_test NAME SCENARIO STAGE STEP)
-  cmake_parse_arguments(ARG "" "THRESHOLD;SIZE;CASE" "" ${ARGN})
+  cmake_parse_arguments(ARG "" "THRESHOLD;SIZE;CASE;COMPARE" "" ${ARGN})
   if(NOT ARG_THRESHOLD)
     set(ARG_THRESHOLD 50)
   endif()
@@ -29,6 +31,7 @@ function(add_screenshot_test NAME SCENARIO STAGE STEP)
       -DSTAGE=${STAGE}
       -DSTEP=${STEP}
       -DCASE=${ARG_CASE}
+      -DPLAN_B=${ARG_COMPARE}
       -DSIZE=${ARG_SIZE}
       -DTHRESHOLD=${ARG_THRESHOLD}
       -DOUTPUT=${out_dir}/${NAME}.png

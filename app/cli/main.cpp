@@ -161,7 +161,8 @@ constexpr const char* kPlanHelp =
     "\"path\": [[x,y,z],...], \"cost\", \"metrics\": {\"length\", \"visibility\",\n"
     "\"clearance_static\", \"clearance_obstacles\", \"smoothness\", \"expanded\",\n"
     "\"edges_tested\", \"edges_blocked\", \"time_ms\": {\"search\", \"smoothing\", \"total\"}},\n"
-    "\"coarse_metrics\": {...}}; clearance_obstacles is null without obstacles.\n"
+    "\"coarse_metrics\": {the same keys, of the coarse path}}; clearance_obstacles is null\n"
+    "without obstacles. --heuristic: visibility (default), euclidean or dijkstra.\n"
     "--time T plays the moving obstacles for T seconds, replanning at 5 Hz from the camera's\n"
     "position; \"path\" and \"metrics\" are then those of the whole flight (camera frames),\n"
     "\"coarse\" the first plan's, plus \"flight\": {\"time\", \"replans\",\n"
@@ -180,6 +181,10 @@ void addPlan(CLI::App& app, vtp::cli::PlanOptions& o) {
       ->type_name("S");
   cmd->add_option("--alpha", o.alpha, "Visibility weight >= 0 (default: the scenario's)")
       ->type_name("A");
+  cmd->add_option("--heuristic", o.heuristic,
+                  "A* heuristic: visibility (default), euclidean (SPEC 3) or dijkstra; all "
+                  "three find paths of the same cost")
+      ->type_name("H");
   cmd->add_flag("--json", o.json, "Print the result as JSON");
   cmd->add_option("--trajectory", o.trajectoryPath,
                   "Write the camera trajectory as CSV (t,x,y,z,look_x,look_y,look_z)")

@@ -108,6 +108,14 @@ int runPlan(const PlanOptions& o, std::ostream& out, std::ostream& err) {
         throw InputError("--alpha must be a finite number >= 0");
       s.alpha = *o.alpha;
     }
+    Heuristic heuristic = Heuristic::Visibility;
+    if (o.heuristic == "euclidean")
+      heuristic = Heuristic::Euclidean;
+    else if (o.heuristic == "dijkstra")
+      heuristic = Heuristic::Zero;
+    else if (o.heuristic != "visibility")
+      throw InputError("--heuristic \"" + o.heuristic +
+                       "\": expected visibility, euclidean or dijkstra");
     if (o.playTime && !(*o.playTime > 0.0 && std::isfinite(*o.playTime)))
       throw InputError("--time must be a positive number of seconds");
     if (o.duration && !(*o.duration > 0.0 && std::isfinite(*o.duration)))
@@ -126,6 +134,7 @@ int runPlan(const PlanOptions& o, std::ostream& out, std::ostream& err) {
     q.strategy = s.strategy;
     q.alpha = s.alpha;
     q.cameraRadius = s.cameraRadius;
+    q.heuristic = heuristic;
     q.obstacles = obstaclesAt(obstacles, 0.0);
 
     MetricsInput measure;
@@ -200,7 +209,14 @@ int runPlan(const PlanOptions& o, std::ostream& out, std::ostream& err) {
     if (ok) {
       MetricsInput coarseMeasure = measure;
       coarseMeasure.times.clear();
-      j["coarse_metrics"] = metricsJson(measurePath(coarse, coarseMeasure));
+      // The same keys as "metrics": the search counters are the coarse path's own, and it
+      // took no smoothing.
+      Json cm = metricsJson(measurePath(coarse, coarseMeasure));
+      cm["expanded"] = expanded;
+      cm["edges_tested"] = tested;
+      cm["edges_blocked"] = blocked;
+      cm["time_ms"] = {{"search", searchMs}, {"smoothing", 0.0}, {"total", searchMs}};
+      j["coarse_metrics"] = cm;
     } else {
       j["coarse_metrics"] = nullptr;
     }

@@ -9,8 +9,9 @@ namespace vtp::cli {
 
 struct PlanOptions {
   std::string scenario;
-  std::optional<std::string> strategy;  // overrides the scenario's
-  std::optional<double> alpha;          // overrides the scenario's
+  std::optional<std::string> strategy;   // overrides the scenario's
+  std::optional<double> alpha;           // overrides the scenario's
+  std::string heuristic = "visibility";  // A* heuristic: visibility, euclidean or dijkstra
   bool json = false;
   std::string trajectoryPath;      // CSV of the camera frames
   std::optional<double> playTime;  // --time T: play the moving obstacles for T s

@@ -24,6 +24,7 @@
 #include <QProgressDialog>
 #include <QSettings>
 #include <QSpinBox>
+#include <QStackedWidget>
 #include <QStatusBar>
 #include <QToolBar>
 #include <QUndoStack>
@@ -31,6 +32,7 @@
 #include <QVBoxLayout>
 
 #include <vtkCallbackCommand.h>
+#include <vtkCamera.h>
 #include <vtkCommand.h>
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkHandleWidget.h>
@@ -45,6 +47,7 @@
 #include <cmath>
 
 #include "case_panel.h"
+#include "compare_widget.h"
 #include "disagreement.h"
 #include "plan_controller.h"
 #include "plan_panel.h"
@@ -54,6 +57,7 @@
 #include "roadmap_panel.h"
 #include "stage_bar.h"
 #include "studio_options.h"
+#include "timeline_scrub.h"
 #include "verdict_panel.h"
 #include "vtp/io/predicate_json.h"
 #include "vtp/io/roadmap_file.h"
@@ -247,7 +251,22 @@ MainWindow::MainWindow(QWidget* parent)
   pickObserver_->command->SetClientData(pickObserver_.get());
   vtkWidget_->interactor()->AddObserver(vtkCommand::LeftButtonPressEvent, pickObserver_->command);
   vtkWidget_->interactor()->AddObserver(vtkCommand::LeftButtonReleaseEvent, pickObserver_->command);
-  setCentralWidget(vtkWidget_);
+  // The central area: the single view, or in compare mode plan A and plan B side by side.
+  central_ = new QStackedWidget(this);
+  central_->addWidget(vtkWidget_);
+  compare_ = new CompareWidget(central_);
+  central_->addWidget(compare_);
+  central_->setCurrentWidget(vtkWidget_);
+  setCentralWidget(central_);
+  connect(compare_, &CompareWidget::leaveRequested, this, [this] { setCompareMode(false); });
+  connect(compare_, &CompareWidget::seekRequested, this, [this](int frame) { setStep(frame); });
+  // The camera stage's timeline: click or drag on it to seek.
+  scrub_ = std::make_unique<TimelineScrub>(
+      vtkWidget_->interactor(),
+      [this](int x, int y) {
+        return isPlanStage() && !compareMode_ ? planController_->view().timelineFrameAt(x, y) : -1;
+      },
+      [this](int frame) { setStep(frame); });
 
   // Handles for the draggable points; colours say what they move.
   const std::pair<HandleRole, Color> roles[] = {{HandleRole::EndA, palette::kDisk},
@@ -304,11 +323,32 @@ MainWindow::MainWindow(QWidget* parent)
   viewMenu->addAction(layersDock_->toggleViewAction());
   viewMenu->addAction(planDock_->toggleViewAction());
   viewMenu->addAction(plotDock_->toggleViewAction());
+  compareAction_ = viewMenu->addAction("Compare mode");
+  compareAction_->setCheckable(true);
+  compareAction_->setShortcut(QKeySequence("Ctrl+M"));
+  compareAction_->setToolTip("Plan A and plan B of the same query side by side (plan stages)");
+  connect(compareAction_, &QAction::triggered, this, [this](bool on) {
+    if (!on) {
+      setCompareMode(false);
+    } else if (!compare_->view().plan(0)) {
+      // No comparison yet: run the Plan dock's; compare mode opens when it is done.
+      const QSignalBlocker block(compareAction_);
+      compareAction_->setChecked(false);
+      planPanel_->requestCompare();
+    } else if (!setCompareMode(true)) {
+      const QSignalBlocker block(compareAction_);
+      compareAction_->setChecked(false);
+    }
+  });
   viewMenu->addAction("Reset camera", this, [this] {
     if (stage_ == "predicate") {
       applyCase(case_, true);
     } else {
       resetRoadmapCamera();
+      if (compareMode_)
+        compare_->matchCamera(roadmapView_->renderer()->GetActiveCamera(),
+                              static_cast<double>(std::max(1, vtkWidget_->width())) /
+                                  std::max(1, vtkWidget_->height()));
       render();
     }
   });
@@ -451,6 +491,7 @@ bool MainWindow::saveCaseFile(const QString& path) {
 
 QImage MainWindow::grabView() {
   render();
+  if (compareMode_) return compare_->grab().toImage();  // both views, banner and table
   return vtkWidget_->grabFramebuffer();
 }
 
@@ -565,8 +606,16 @@ void MainWindow::setStep(int step) {
   if (isPlanStage()) {
     PlanView& pv = planController_->view();
     pv.setStep(step);
-    stageBar_->setRange(pv.lastStep(), pv.step());
-    statusBar()->showMessage(QString::fromStdString(pv.stepText()));
+    if (compareMode_) {
+      CompareView& cv = compare_->view();
+      cv.setStep(step);
+      stageBar_->setRange(cv.lastStep(), cv.step());
+      statusBar()->showMessage("A: " + QString::fromStdString(cv.view(0).stepText()) +
+                               "   |   B: " + QString::fromStdString(cv.view(1).stepText()));
+    } else {
+      stageBar_->setRange(pv.lastStep(), pv.step());
+      statusBar()->showMessage(QString::fromStdString(pv.stepText()));
+    }
     render();
     return;
   }
@@ -590,6 +639,7 @@ bool MainWindow::isPlanStage() const {
 }
 
 int MainWindow::step() const {
+  if (isPlanStage() && compareMode_) return compare_->view().step();
   if (isPlanStage()) return planController_->view().step();
   return stage_ == "predicate" ? view_->step() : roadmapView_->step();
 }
@@ -630,7 +680,10 @@ void MainWindow::handleMoved(HandleRole role, unsigned long event, const double 
 }
 
 void MainWindow::render() {
-  vtkWidget_->renderWindow()->Render();
+  if (compareMode_)
+    compare_->render();
+  else
+    vtkWidget_->renderWindow()->Render();
 }
 
 // --- Roadmap stages ----------------------------------------------------------------------
@@ -769,6 +822,7 @@ void MainWindow::setStage(const QString& name) {
     showError("Stage", "unknown stage \"" + name + "\"");
     return;
   }
+  if (compareMode_ && !planStage) setCompareMode(false);  // compare mode is for plan stages
   vtkRenderWindow* window = vtkWidget_->renderWindow();
   const bool wasPredicate = stage_ == "predicate";
   const bool toPredicate = name == "predicate";
@@ -791,6 +845,7 @@ void MainWindow::setStage(const QString& name) {
     roadmapView_->setStage(RoadmapStage::Scene);
     pv.setShown(true);
     pv.setStage(*planStage);
+    if (compareMode_) compare_->view().setStage(*planStage);
     if (!pv.plan() && planController_->canPlan() && !planController_->busy())
       planController_->requestPlan();
     if (!planController_->canPlan())
@@ -799,9 +854,11 @@ void MainWindow::setStage(const QString& name) {
     pv.setShown(false);
     if (!toPredicate) roadmapView_->setStage(*roadmapStageFromName(name.toStdString()));
   }
-  setWindowTitle(toPredicate ? "VTP Studio - Predicate Lab"
-                             : "VTP Studio - " + QString::fromStdString(
-                                                     doc_.name.empty() ? "no scene" : doc_.name));
+  setWindowTitle(toPredicate
+                     ? "VTP Studio - Predicate Lab"
+                     : "VTP Studio - " +
+                           QString::fromStdString(doc_.name.empty() ? "no scene" : doc_.name) +
+                           (compareMode_ ? " - compare mode" : ""));
   {
     const QSignalBlocker block(stageBar_);
     stageBar_->setStage(name);
@@ -817,7 +874,9 @@ void MainWindow::setStage(const QString& name) {
 }
 
 void MainWindow::updateStageBar() {
-  if (isPlanStage())
+  if (isPlanStage() && compareMode_)
+    stageBar_->setRange(compare_->view().lastStep(), compare_->view().step());
+  else if (isPlanStage())
     stageBar_->setRange(planController_->view().lastStep(), planController_->view().step());
   else if (stage_ == "predicate")
     stageBar_->setRange(view_->stepCount(), view_->step());
@@ -829,7 +888,7 @@ void MainWindow::updateDocks() {
   const bool predicate = stage_ == "predicate";
   caseDock_->setVisible(predicate);
   verdictDock_->setVisible(predicate);
-  roadmapDock_->setVisible(!predicate);
+  roadmapDock_->setVisible(!predicate && !compareMode_);
   layersDock_->setVisible(!predicate && !isPlanStage());
   inspectorDock_->setVisible(!predicate && !isPlanStage());
   planDock_->setVisible(isPlanStage());
@@ -1098,6 +1157,7 @@ void MainWindow::onBuildFinished(std::shared_ptr<const Roadmap> map, const Build
 }
 
 void MainWindow::setRoadmap(std::shared_ptr<const Roadmap> map) {
+  if (compareMode_) setCompareMode(false);  // its plans are of the previous roadmap
   roadmap_ = std::move(map);
   roadmapView_->setRoadmap(roadmap_);
   try {
@@ -1168,15 +1228,76 @@ void MainWindow::buildPlanDock() {
   });
   connect(pc, &PlanController::planned, this, [this] { onPlanned(); });
   connect(planPanel_, &PlanPanel::compareRequested, this, [this](Strategy st, double alpha) {
-    if (!planController_->requestCompare(st, alpha))
-      showError("Compare", planController_->canPlan()
-                               ? "A comparison is running; wait for it to end."
-                               : "There is no roadmap to plan on: build or open one first.");
+    if (!planController_->requestCompare(st, alpha)) {
+      showError("Compare", "There is no roadmap to plan on: build or open one first.");
+      return;
+    }
+    compareAsked_ = true;
+    compare_->setBusy(true);
+    statusBar()->showMessage("Comparing: planning the query with " +
+                             QString::fromUtf8(name(st).data()) +
+                             QString(", alpha %1 ...").arg(alpha, 0, 'f', 2));
   });
-  connect(pc, &PlanController::compared, this,
-          [this](std::shared_ptr<const PlanRecords> a, std::shared_ptr<const PlanRecords> b) {
-            planPanel_->showComparison(*a, *b);
-          });
+  connect(pc, &PlanController::compared, this, &MainWindow::onCompared);
+}
+
+void MainWindow::onCompared(std::shared_ptr<const PlanRecords> a,
+                            std::shared_ptr<const PlanRecords> b) {
+  planPanel_->showComparison(*a, *b);
+  compare_->setBusy(planController_->comparing());
+  if (!doc_.mesh || !roadmap_) return;
+  compare_->setScene(doc_.mesh, doc_.domain, doc_.name);
+  compare_->setRoadmap(roadmap_);
+  compare_->showPlans(std::move(a), std::move(b));
+  if (compareAsked_ && isPlanStage()) {
+    compareAsked_ = false;
+    setCompareMode(true);
+    return;
+  }
+  if (compareMode_) {
+    updateStageBar();
+    render();
+  }
+}
+
+bool MainWindow::setCompareMode(bool on) {
+  const auto planStage = planStageFromName(stage_.toStdString());
+  if (on && (!planStage || !compare_->view().plan(0) || !compare_->view().plan(1))) return false;
+  if (on == compareMode_) return true;
+  vtkCamera* single = roadmapView_->renderer()->GetActiveCamera();
+  CompareView& cv = compare_->view();
+  compareMode_ = on;
+  updateDocks();  // compare mode makes room: no roadmap parameters dock
+  if (on) {
+    // The same camera as the single view, the same stage and step.
+    central_->setCurrentWidget(compare_);
+    compare_->matchCamera(single, static_cast<double>(std::max(1, vtkWidget_->width())) /
+                                      std::max(1, vtkWidget_->height()));
+    cv.setStage(*planStage);
+    cv.setStep(planController_->view().step());
+  } else {
+    // Back to the single view, looking the way the comparison was orbited.
+    single->DeepCopy(cv.camera());
+    single->SetViewAngle(compare_->referenceAngle());
+    roadmapView_->renderer()->ResetCameraClippingRange();
+    central_->setCurrentWidget(vtkWidget_);
+  }
+  {
+    const QSignalBlocker block(compareAction_);
+    compareAction_->setChecked(on);
+  }
+  QString title = windowTitle();
+  title.remove(" - compare mode");
+  setWindowTitle(on ? title + " - compare mode" : title);
+  if (on)
+    statusBar()->showMessage("Compare mode: A " + QString::fromStdString(planLabel(*cv.plan(0))) +
+                             " (left) vs B " + QString::fromStdString(planLabel(*cv.plan(1))) +
+                             " (right). Leave compare mode (Esc) for the single view.");
+  else
+    statusBar()->showMessage("Left compare mode.");
+  updateStageBar();
+  render();
+  return true;
 }
 
 bool MainWindow::openEdgeTestInLab() {
@@ -1197,6 +1318,9 @@ bool MainWindow::openEdgeTestInLab() {
 void MainWindow::onPlanned() {
   planPanel_->showRecords(planController_->latest().get(), planController_->busy());
   plotPanel_->showRecords(planController_->latest().get());
+  if (compareMode_ && planController_->requestCompare(planController_->compareStrategy(),
+                                                      planController_->compareAlpha()))
+    compare_->setBusy(true);  // the query changed: compare it again
   if (!isPlanStage()) return;
   PlanView& pv = planController_->view();
   // A new plan shows its whole stage; the camera stage starts at frame 0.
@@ -1227,6 +1351,10 @@ RoadmapPick MainWindow::pickAt(int x, int y) {
   if (isPlanStage()) {
     // The obstacles stage: a click selects an edge test (its CCC and thesis step are shown).
     PlanView& pv = planController_->view();
+    if (const int frame = pv.timelineFrameAt(x, y); frame >= 0) {
+      setStep(frame);  // the camera stage's timeline: seek
+      return {};
+    }
     if (pv.stage() == PlanStage::Obstacles) {
       const int k = pv.pickEdgeTest(x, y);
       pv.setSelectedEdge(k);

@@ -4,7 +4,8 @@
 // verdict docks, undo/redo) or a roadmap stage (`scene`, `spheres`, `portals`, `graph`,
 // `visibility`: RoadmapView with the roadmap parameters, inspector and layer docks) or a
 // plan stage (`search`, `obstacles`, `cones`, `smoothing`, `camera`: PlanView over the
-// roadmap view, the Plan dock, handles for focus, start, goal and obstacles, live replans). A
+// roadmap view, the Plan dock, handles for focus, start, goal and obstacles, live replans;
+// compare mode replaces the view by two plans side by side, setCompareMode). A
 // stage bar selects the stage and plays its steps. Menus: File (cases, scenes, scenarios,
 // roadmaps, recent files, screenshots), Edit, Scenes (procedural scenes and the scenarios
 // of datasets/scenarios/), Examples, Tools, View. Files can be dropped on the window.
@@ -26,17 +27,21 @@ class QDropEvent;
 class QPlainTextEdit;
 class QProgressDialog;
 class QSettings;
+class QStackedWidget;
+class QAction;
 class QUndoStack;
 class QVTKOpenGLNativeWidget;
 class QMenu;
 
 namespace vtp {
 class PredicateView;
-}
+struct PlanRecords;
+}  // namespace vtp
 
 namespace vtp::studio {
 
 class CasePanel;
+class CompareWidget;
 class PlanController;
 class PlanPanel;
 class PlotPanel;
@@ -44,6 +49,7 @@ class VerdictPanel;
 class RoadmapBuilder;
 class RoadmapPanel;
 class StageBar;
+class TimelineScrub;
 struct ViewHandles;
 struct PickObserver;
 
@@ -117,6 +123,14 @@ class MainWindow : public QMainWindow {
   // The obstacles stage's shown edge test as a case in the Predicate Lab; false (with a
   // message) when there is none.
   bool openEdgeTestInLab();
+  // Compare mode (plan stages): the central view becomes plan A and plan B of the last
+  // comparison side by side (CompareWidget), the stage bar steps both; leaving it (button,
+  // Esc, View > Compare mode, or any non-plan stage) shows the single view again with the
+  // camera as it was orbited. Entering needs a comparison (Plan dock > Compare): false
+  // without one, or outside the plan stages.
+  bool setCompareMode(bool on);
+  bool compareMode() const { return compareMode_; }
+  CompareWidget* compareWidget() const { return compare_; }
   bool isPlanStage() const;
   QProgressDialog* progressDialog() const { return progress_; }
   QPlainTextEdit* inspector() const { return inspector_; }
@@ -137,6 +151,7 @@ class MainWindow : public QMainWindow {
   void buildRoadmapDocks();
   void buildPlanDock();
   void onPlanned();
+  void onCompared(std::shared_ptr<const PlanRecords> a, std::shared_ptr<const PlanRecords> b);
   // The scenario's query (or one in the middle of the domain) for a new scene.
   void resetPlanQuery();
   void buildScenesMenu(QMenu* menu);
@@ -197,6 +212,14 @@ class MainWindow : public QMainWindow {
   QDockWidget* plotDock_ = nullptr;
   QMenu* recentMenu_ = nullptr;
   QSettings* settings_ = nullptr;
+
+  // Compare mode and the camera stage's timeline.
+  QStackedWidget* central_ = nullptr;
+  CompareWidget* compare_ = nullptr;
+  QAction* compareAction_ = nullptr;
+  bool compareMode_ = false;
+  bool compareAsked_ = false;  // the user asked for a comparison: show it when it comes
+  std::unique_ptr<TimelineScrub> scrub_;
 };
 
 // The folder of the scenario files (datasets/scenarios), like examplesFolder().

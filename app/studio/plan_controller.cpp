@@ -75,6 +75,8 @@ void PlanController::setScene(std::shared_ptr<const TriangleMesh> mesh) {
   mesh_ = std::move(mesh);
   setup_.reset();
   latest_.reset();
+  ++compareGeneration_;
+  comparePending_ = false;
   shown_ = requested_;  // a plan still running is of the old scene: dropped when it ends
   view_->setPlan(nullptr);
 }
@@ -82,6 +84,8 @@ void PlanController::setScene(std::shared_ptr<const TriangleMesh> mesh) {
 void PlanController::setRoadmap(std::shared_ptr<const Roadmap> map) {
   setup_.reset();
   latest_.reset();
+  ++compareGeneration_;
+  comparePending_ = false;
   shown_ = requested_;  // a plan still running is of the old roadmap: dropped when it ends
   view_->setPlan(nullptr);
   if (!map || !mesh_) return;
@@ -153,16 +157,29 @@ void PlanController::onFinished(std::shared_ptr<PlanRecords> records) {
 }
 
 bool PlanController::requestCompare(Strategy strategy, double alpha) {
-  if (!setup_ || comparing_) return false;
+  if (!setup_) return false;
+  compareStrategy_ = strategy;
+  compareAlpha_ = alpha;
+  if (comparing_) {
+    comparePending_ = true;  // runs with the latest query when the current one ends
+    return true;
+  }
+  startCompare();
+  return true;
+}
+
+void PlanController::startCompare() {
   if (compareWorker_.joinable()) compareWorker_.join();
   comparing_ = true;
+  comparePending_ = false;
   std::shared_ptr<const Setup> setup = setup_;
   Query a = query_;
   Query b = query_;
-  b.strategy = strategy;
-  b.alpha = alpha;
+  b.strategy = compareStrategy_;
+  b.alpha = compareAlpha_;
   const std::vector<Obstacle> obstacles = obstacles_;
-  compareWorker_ = std::thread([this, setup, a, b, obstacles] {
+  const std::uint64_t generation = compareGeneration_;
+  compareWorker_ = std::thread([this, setup, a, b, obstacles, generation] {
     std::shared_ptr<const PlanRecords> ra, rb;
     try {
       ra = runPlan(*setup->planner, a, obstacles);
@@ -172,14 +189,15 @@ bool PlanController::requestCompare(Strategy strategy, double alpha) {
     }
     QMetaObject::invokeMethod(
         this,
-        [this, ra, rb] {
+        [this, ra, rb, generation] {
           if (compareWorker_.joinable()) compareWorker_.join();
           comparing_ = false;
-          if (ra && rb) emit compared(ra, rb);
+          if (comparePending_ && setup_) startCompare();
+          // Plans of an older scene or roadmap are dropped.
+          if (ra && rb && generation == compareGeneration_) emit compared(ra, rb);
         },
         Qt::QueuedConnection);
   });
-  return true;
 }
 
 void PlanController::addObstacle() {

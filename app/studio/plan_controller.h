@@ -58,10 +58,13 @@ class PlanController : public QObject {
   const std::shared_ptr<const PlanRecords>& latest() const { return latest_; }
 
   // Compare mode: the current query planned again with another strategy and alpha, on a
-  // worker; `compared` delivers both plans (the current one first). False without a
-  // roadmap or while a comparison runs.
+  // worker; `compared` delivers both plans (the current one first). A request while a
+  // comparison runs is queued (latest wins); results of an older scene or roadmap are
+  // dropped. False without a roadmap.
   bool requestCompare(Strategy strategy, double alpha);
-  bool comparing() const { return comparing_; }
+  bool comparing() const { return comparing_ || comparePending_; }
+  Strategy compareStrategy() const { return compareStrategy_; }
+  double compareAlpha() const { return compareAlpha_; }
 
   // Query edits (each replans).
   void addObstacle();  // a ball at the middle of the current path (or of start and goal)
@@ -81,6 +84,7 @@ class PlanController : public QObject {
  private:
   struct Setup;
   void startWorker(std::uint64_t generation);
+  void startCompare();
   void onFinished(std::shared_ptr<PlanRecords> records);
   void rebuildHandles();
   void placeHandles();
@@ -97,6 +101,10 @@ class PlanController : public QObject {
   std::thread worker_;
   std::thread compareWorker_;
   bool comparing_ = false;
+  bool comparePending_ = false;
+  Strategy compareStrategy_ = Strategy::Hull;
+  double compareAlpha_ = 1.0;
+  std::uint64_t compareGeneration_ = 0;
   bool running_ = false;
   bool pending_ = false;
   bool handlesOn_ = false;

@@ -13,6 +13,8 @@
 
 #include <cmath>
 
+#include "vtp/widgets/compare_view.h"
+
 namespace vtp::studio {
 
 namespace {
@@ -112,10 +114,10 @@ PlanPanel::PlanPanel(QWidget* parent) : QWidget(parent) {
   cf->addRow("alpha B", compareAlpha_);
   cf->addRow(compare);
   cf->addRow(comparison_);
-  connect(compare, &QPushButton::clicked, this, [this] {
-    const auto st = strategyFromName(compareStrategy_->currentText().toStdString());
-    emit compareRequested(st.value_or(Strategy::Hull), compareAlpha_->value());
-  });
+  compare->setToolTip(
+      "Plan the query again with strategy B and alpha B, and show both plans "
+      "side by side (compare mode)");
+  connect(compare, &QPushButton::clicked, this, &PlanPanel::requestCompare);
 
   auto* layout = new QVBoxLayout(this);
   layout->addWidget(query);
@@ -230,34 +232,22 @@ QString metricsHtml(const PlanRecords& r) {
 }
 
 QString comparisonHtml(const PlanRecords& a, const PlanRecords& b) {
-  auto head = [](const PlanRecords& r) {
-    return QString::fromUtf8(name(r.query.strategy).data(),
-                             static_cast<int>(name(r.query.strategy).size())) +
-           QString(", alpha %1").arg(r.query.alpha, 0, 'f', 1);
+  auto head = [](int side, const PlanRecords& r) {
+    return "<th style='color:" + QString::fromStdString(hexName(kCompareColor[side])) + "'>" +
+           QString(kCompareLabel[side]) + ": " +
+           QString::fromStdString(planLabel(r)).toHtmlEscaped() + "</th>";
   };
-  QString h = "<table cellspacing=3><tr><th></th><th>A: " + head(a) + "</th><th>B: " + head(b) +
-              "</th></tr>";
-  auto ok = [](const PlanRecords& r) { return r.result.status == PlanResult::Status::Ok; };
-  auto cell = [&](const PlanRecords& r, double v, int digits, double scale = 1.0) {
-    return ok(r) ? num(v * scale, digits) : QString("no path");
-  };
-  auto row = [&](const QString& n, double va, double vb, int digits, double scale = 1.0) {
-    h += "<tr><td>" + n + "</td><td align=right>" + cell(a, va, digits, scale) +
-         "</td><td align=right>" + cell(b, vb, digits, scale) + "</td></tr>";
-  };
-  const PathMetrics& ma = a.smoothedMetrics;
-  const PathMetrics& mb = b.smoothedMetrics;
-  row("length (m)", ma.length, mb.length, 2);
-  row("visibility (%)", ma.visibility, mb.visibility, 1, 100.0);
-  row("clearance static (m)", ma.clearanceStatic, mb.clearanceStatic, 3);
-  row("clearance obstacles (m)", ma.clearanceObstacles, mb.clearanceObstacles, 3);
-  row("smoothness (rad/m)", ma.smoothness, mb.smoothness, 3);
-  row("expanded", static_cast<double>(a.result.expanded), static_cast<double>(b.result.expanded),
-      0);
-  row("edges blocked", static_cast<double>(a.result.edgesBlocked),
-      static_cast<double>(b.result.edgesBlocked), 0);
-  row("search (ms)", a.result.searchMs, b.result.searchMs, 2);
+  QString h = "<table cellspacing=3><tr><th></th>" + head(0, a) + head(1, b) + "</tr>";
+  for (const ComparisonRow& r : comparisonRows(a, b))
+    h += "<tr><td>" + QString::fromStdString(r.name).toHtmlEscaped() + "</td><td align=right>" +
+         QString::fromStdString(r.a) + "</td><td align=right>" + QString::fromStdString(r.b) +
+         "</td></tr>";
   return h + "</table>";
+}
+
+void PlanPanel::requestCompare() {
+  const auto st = strategyFromName(compareStrategy_->currentText().toStdString());
+  emit compareRequested(st.value_or(Strategy::Hull), compareAlpha_->value());
 }
 
 void PlanPanel::showComparison(const PlanRecords& a, const PlanRecords& b) {

@@ -7,6 +7,7 @@
 #include "scene_document.h"
 #include "vtp/io/predicate_json.h"
 #include "vtp/scene/ray_scene.h"
+#include "vtp/widgets/compare_view.h"
 #include "vtp/widgets/offscreen.h"
 #include "vtp/widgets/plan_view.h"
 #include "vtp/widgets/roadmap_view.h"
@@ -26,11 +27,14 @@ int toInt(const std::string& s, const std::string& option) {
 
 std::string usage() {
   return "usage: vtp-studio [FILE] [--scenario FILE] [--case ID] [--stage STAGE] [--step N]\n"
-         "                  [--screenshot OUT.png] [--size WxH]\n"
+         "                  [--compare STRATEGY:ALPHA] [--screenshot OUT.png] [--size WxH]\n"
          "  STAGE: predicate (FILE: predicate cases) or scene, spheres, portals, graph,\n"
          "         visibility, or search, obstacles, cones, smoothing, camera (FILE: a\n"
          "         scenario; its roadmap is loaded or built from its build parameters,\n"
          "         deterministically; the plan stages plan its query).\n"
+         "  --compare STRATEGY:ALPHA (plan stages, with --screenshot): compare mode, the\n"
+         "         query planned again with another strategy and/or alpha (\"sphere:0\",\n"
+         "         \"segment\", \":0.5\"), A left and B right.\n"
          "  --screenshot renders the view headless to OUT.png (needs an X server) and exits.\n";
 }
 
@@ -53,6 +57,27 @@ StudioOptions parseOptions(const std::vector<std::string>& args) {
     } else if (a == "--step") {
       o.step = toInt(value(), a);
       if (o.step < 0) throw UsageError("--step: must be 0 or more");
+    } else if (a == "--compare") {
+      const std::string& s = value();
+      const auto colon = s.find(':');
+      const std::string st = s.substr(0, colon);
+      if (!st.empty()) {
+        o.compareStrategy = strategyFromName(st);
+        if (!o.compareStrategy)
+          throw UsageError("--compare: unknown strategy \"" + st +
+                           "\" (thesis, regions13, hull, sphere, segment)");
+      }
+      if (colon != std::string::npos) {
+        const std::string al = s.substr(colon + 1);
+        double v = 0.0;
+        const auto [end, ec] = std::from_chars(al.data(), al.data() + al.size(), v);
+        if (ec != std::errc() || end != al.data() + al.size() || !(v >= 0.0))
+          throw UsageError("--compare: alpha must be a number >= 0, got \"" + al + "\"");
+        o.compareAlpha = v;
+      }
+      if (!o.compareStrategy && !o.compareAlpha)
+        throw UsageError("--compare: expected STRATEGY:ALPHA, STRATEGY or :ALPHA");
+      o.compare = true;
     } else if (a == "--screenshot") {
       o.screenshot = value();
     } else if (a == "--size") {
@@ -78,6 +103,8 @@ StudioOptions parseOptions(const std::vector<std::string>& args) {
                      "search, obstacles, cones, smoothing, camera)");
   if (!o.screenshot.empty() && o.scenario.empty())
     throw UsageError("--screenshot needs --scenario FILE");
+  if (o.compare && !isPlanStage(o.stage))
+    throw UsageError("--compare needs a plan stage (search, obstacles, cones, smoothing, camera)");
   return o;
 }
 
@@ -99,6 +126,38 @@ bool isPlanStage(const std::string& stage) {
 
 namespace {
 
+// Compare mode of a plan stage: plan B is the scenario's query with --compare's strategy
+// and alpha; both sides share the scenario's camera (the obstacles stage: zoomed on A's edge
+// test).
+void renderCompareScreenshot(const StudioOptions& o, const SceneDocument& doc,
+                             const std::shared_ptr<const Roadmap>& map, const Planner& planner,
+                             std::shared_ptr<PlanRecords> a) {
+  Query qb = a->query;
+  if (o.compareStrategy) qb.strategy = *o.compareStrategy;
+  if (o.compareAlpha) qb.alpha = *o.compareAlpha;
+  const auto b = runPlan(planner, qb, scenarioObstacles(*doc.scenario));
+  CompareView view;
+  view.setScene(*doc.mesh, doc.domain, doc.name);
+  view.setRoadmap(map);
+  view.setPlans(std::move(a), b);
+  view.setStage(*planStageFromName(o.stage));
+  if (o.step > view.lastStep())
+    throw UsageError("--step " + std::to_string(o.step) + ": the " + o.stage + " stage of " +
+                     o.scenario + " compared has steps 0 to " + std::to_string(view.lastStep()));
+  view.setStep(o.step);
+  if (doc.scenario->view) {
+    const ScenarioView& v = *doc.scenario->view;
+    view.setCamera(v.position, v.focalPoint, v.up);
+    if (const auto e = view.view(0).shownEdgeExtent()) {
+      const Vec3 dir = normalized(v.position - v.focalPoint);
+      view.setCamera(e->center + dir * (e->radius * 6.0), e->center, v.up);
+    }
+  } else {
+    view.resetCamera(0.5 * o.width / o.height);
+  }
+  renderToPng(view, o.width, o.height, o.screenshot);
+}
+
 // A plan stage of a scenario: its roadmap, its query planned, the stage's step rendered.
 void renderPlanScreenshot(const StudioOptions& o) {
   const SceneDocument doc = scenarioDocument(o.scenario);
@@ -108,6 +167,10 @@ void renderPlanScreenshot(const StudioOptions& o) {
   const Planner planner(*map, scene);
   const auto records =
       runPlan(planner, scenarioQuery(*doc.scenario), scenarioObstacles(*doc.scenario));
+  if (o.compare) {
+    renderCompareScreenshot(o, doc, map, planner, records);
+    return;
+  }
   RoadmapView base;
   base.setScene(*doc.mesh, doc.domain, doc.name);
   base.setRoadmap(map);

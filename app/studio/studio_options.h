@@ -1,12 +1,15 @@
 #pragma once
 // Command line of vtp-studio:
 //   vtp-studio [FILE] [--scenario FILE] [--case ID] [--stage STAGE] [--step N]
-//              [--screenshot OUT.png] [--size WxH]
+//              [--compare STRATEGY:ALPHA] [--screenshot OUT.png] [--size WxH]
 // STAGE is `predicate` (FILE is a predicate cases file) or one of the roadmap stages
 // `scene`, `spheres`, `portals`, `graph`, `visibility` (FILE is a scenario: its roadmap
 // file, or a deterministic build with its parameters), or one of the plan stages `search`,
 // `obstacles`, `cones`, `smoothing`, `camera` (the scenario's query planned on it). With
-// --screenshot it renders headless exactly what the view shows, then exits.
+// --screenshot it renders headless exactly what the view shows, then exits. --compare
+// (plan stages, headless) renders compare mode: the query planned again with another
+// strategy and/or alpha ("sphere:0", "segment", ":0.5"; the omitted part is the
+// scenario's), A left, B right, above the metrics table.
 
 #include <iosfwd>
 #include <optional>
@@ -27,6 +30,10 @@ struct StudioOptions {
   int width = 800;
   int height = 600;
   bool help = false;
+  // --compare: plan B's strategy and alpha (each unset: plan A's).
+  bool compare = false;
+  std::optional<Strategy> compareStrategy;
+  std::optional<double> compareAlpha;
 };
 
 class UsageError : public std::runtime_error {

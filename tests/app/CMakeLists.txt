@@ -26,16 +26,24 @@ add_screenshot_test(roadmap_portals ${scenarios}/maze-small.json portals 100)
 add_screenshot_test(roadmap_graph ${scenarios}/maze-small.json graph 400)
 add_screenshot_test(roadmap_visibility ${scenarios}/maze-small.json visibility 60)
 add_screenshot_test(roadmap_spheres_narrow ${scenarios}/maze-small.json spheres 118 SIZE 480x600)
+# Above the view's impostor threshold (kSphereImpostorsFrom, 500 spheres): all 1,332
+# spheres of maze-dense drawn as sphere impostors instead of glyphs.
+add_screenshot_test(roadmap_spheres_impostors ${scenarios}/maze-dense.json spheres 1332)
 
 # The plan stages on maze-plan (maze-small's cells, a connected roadmap, two obstacles near
 # the path): A* after 60 expansions; edge test 396 (a blocked CCC, the camera zoomed on it);
 # every frustum with the edges they shade; smoothing step 5 (a subDivide) with an occlusion
-# map; camera frame 60 of the flight (O0 moves at 0.2 m/s: replans), with the camera view.
+# map; camera frame 60 of the flight (O0 moves at 0.2 m/s: replans), with the camera view and
+# the timeline. maze-cone: smoothing step 16, the first subDivide call on a map that O1's
+# frustum cuts (the conic in the 2D panel and on the disk). Compare mode: the cones stage
+# of plan A (hull, alpha 2) and plan B (hull, alpha 0) side by side, with the metrics table.
 add_screenshot_test(plan_search ${scenarios}/maze-plan.json search 60)
-add_screenshot_test(plan_obstacles ${scenarios}/maze-plan.json obstacles 396)
+add_screenshot_test(plan_obstacles ${scenarios}/maze-plan.json obstacles 124)
 add_screenshot_test(plan_cones ${scenarios}/maze-plan.json cones 0)
 add_screenshot_test(plan_smoothing ${scenarios}/maze-plan.json smoothing 5)
 add_screenshot_test(plan_camera ${scenarios}/maze-plan.json camera 60)
+add_screenshot_test(plan_smoothing_conic ${scenarios}/maze-cone.json smoothing 16)
+add_screenshot_test(plan_compare ${scenarios}/maze-plan.json cones 0 COMPARE hull:0 SIZE 1400x700)
 
 # The headless mode's errors: a bad file or option exits non-zero with a message.
 add_test(NAME studio.screenshot_bad_file
@@ -49,6 +57,15 @@ add_test(NAME studio.plan_step_out_of_range
   COMMAND vtp-studio --stage camera --step 100000 --scenario ${scenarios}/maze-plan.json
           --screenshot ${CMAKE_BINARY_DIR}/Testing/Temporary/never.png)
 set_tests_properties(studio.plan_step_out_of_range PROPERTIES WILL_FAIL TRUE LABELS gui)
+# --compare needs a known strategy and a plan stage.
+add_test(NAME studio.compare_bad_strategy
+  COMMAND vtp-studio --stage search --compare nonsense:0 --scenario ${scenarios}/maze-plan.json
+          --screenshot ${CMAKE_BINARY_DIR}/Testing/Temporary/never.png)
+set_tests_properties(studio.compare_bad_strategy PROPERTIES WILL_FAIL TRUE LABELS gui)
+add_test(NAME studio.compare_needs_a_plan_stage
+  COMMAND vtp-studio --stage graph --compare hull:0 --scenario ${scenarios}/maze-plan.json
+          --screenshot ${CMAKE_BINARY_DIR}/Testing/Temporary/never.png)
+set_tests_properties(studio.compare_needs_a_plan_stage PROPERTIES WILL_FAIL TRUE LABELS gui)
 add_test(NAME studio.step_out_of_range
   COMMAND vtp-studio --stage spheres --step 100000 --scenario ${scenarios}/maze-small.json
           --screenshot ${CMAKE_BINARY_DIR}/Testing/Temporary/never.png)

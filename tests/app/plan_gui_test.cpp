@@ -1,7 +1,8 @@
 // Drives the plan stages like a user: opens the maze-plan scenario, builds its roadmap,
 // plans its query, drags an obstacle (through the handle callback's code path) onto an edge
 // of the current path, waits for the live replan and checks that the path changed and keeps
-// clear of the obstacle; steps every plan stage; adds and deletes obstacles.
+// clear of the obstacle; steps every plan stage; adds and deletes obstacles; compare mode
+// (two views with one camera, captions, leaving it); the camera stage's timeline seeks.
 
 #include <QVTKOpenGLNativeWidget.h>
 #include <QApplication>
@@ -17,9 +18,12 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include <vtkCamera.h>
 #include <vtkCommand.h>
+#include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 
+#include "compare_widget.h"
 #include "main_window.h"
 #include "plan_controller.h"
 #include "plan_panel.h"
@@ -62,6 +66,8 @@ class PlanGuiTest : public QObject {
   void dragAnObstacleAcrossAnEdgeReplans();
   void stepsEveryPlanStage();
   void addsAndDeletesObstacles();
+  void compareModeShowsTwoSynchronisedViews();
+  void timelineClickSeeksTheFrame();
 
  private:
   QString scenario() const { return QDir(scenariosFolder()).filePath("maze-plan.json"); }
@@ -234,6 +240,122 @@ void PlanGuiTest::addsAndDeletesObstacles() {
   QTest::qWait(50);
   QVERIFY(!pc->latest());
   QVERIFY(!pc->view().plan());
+}
+
+void PlanGuiTest::compareModeShowsTwoSynchronisedViews() {
+  // Compare: the same query with the segment strategy and alpha 0 opens compare mode.
+  QVERIFY(!window_->compareMode());
+  child<QComboBox>("plan.compareStrategy")->setCurrentText("segment");
+  child<QDoubleSpinBox>("plan.compareAlpha")->setValue(0.0);
+  QTest::mouseClick(child<QPushButton>("plan.compareButton"), Qt::LeftButton);
+  QTRY_VERIFY_WITH_TIMEOUT(window_->compareMode(), 30000);
+  CompareWidget* cw = window_->compareWidget();
+  CompareView& cv = cw->view();
+  // Two views side by side, the single view hidden, the mode said in the banner and title.
+  auto* viewA = child<QVTKOpenGLNativeWidget>("compare.viewA");
+  auto* viewB = child<QVTKOpenGLNativeWidget>("compare.viewB");
+  QVERIFY(viewA->isVisible() && viewB->isVisible());
+  QVERIFY(viewA->mapTo(window_, QPoint(0, 0)).x() < viewB->mapTo(window_, QPoint(0, 0)).x());
+  QVERIFY(!window_->viewWidget()->isVisible());
+  QVERIFY(child<QLabel>("compare.banner")->text().contains("Compare mode"));
+  QVERIFY(window_->windowTitle().contains("compare mode"));
+  // Captions: each view's title names its plan; they differ.
+  QVERIFY(cv.plan(0) && cv.plan(1));
+  QCOMPARE(cv.plan(0)->query.strategy, window_->planController()->query().strategy);
+  QCOMPARE(cv.plan(1)->query.strategy, Strategy::Segment);
+  QCOMPARE(cv.plan(1)->query.alpha, 0.0);
+  const std::string ta = cv.view(0).titleText(), tb = cv.view(1).titleText();
+  QVERIFY2(ta != tb, ta.c_str());
+  QVERIFY2(ta.rfind("A: hull", 0) == 0, ta.c_str());
+  QVERIFY2(tb.rfind("B: segment, alpha 0.0", 0) == 0, tb.c_str());
+  QVERIFY(!cv.view(0).countsText().empty() && !cv.view(1).countsText().empty());
+  QVERIFY(child<QLabel>("compare.table")->text().contains("B: segment"));
+  QVERIFY(child<QLabel>("compare.table")->text().contains("visibility"));
+  // One camera: orbiting A moves B, and B is rendered again.
+  vtkCamera* camA = cv.base(0).renderer()->GetActiveCamera();
+  QCOMPARE(camA, cv.base(1).renderer()->GetActiveCamera());
+  QVERIFY(!window_->grabView().isNull());
+  const int synced = cw->syncRenders();
+  double before[3], after[3];
+  camA->GetPosition(before);
+  camA->Azimuth(30.0);
+  viewA->renderWindow()->Render();
+  QTRY_VERIFY(cw->syncRenders() > synced);
+  cv.base(1).renderer()->GetActiveCamera()->GetPosition(after);
+  QVERIFY(std::abs(after[0] - before[0]) + std::abs(after[2] - before[2]) > 1e-3);
+  // The stage bar steps both sides (each clamped to its own steps).
+  window_->stageBar()->setStage("search");
+  QCOMPARE(cv.stage(), PlanStage::Search);
+  auto* spin = child<QSpinBox>("stepSpin");
+  QCOMPARE(spin->maximum(), cv.lastStep());
+  spin->setValue(10);
+  QCOMPARE(cv.view(0).step(), std::min(10, cv.view(0).lastStep()));
+  QCOMPARE(cv.view(1).step(), std::min(10, cv.view(1).lastStep()));
+  window_->stageBar()->setStage("camera");
+  QVERIFY(window_->compareMode());
+  QCOMPARE(cv.view(1).stage(), PlanStage::Camera);
+  QVERIFY(!window_->grabView().isNull());
+  // Leaving: the single view is back, looking the way the comparison was orbited.
+  QTest::mouseClick(child<QPushButton>("compare.leave"), Qt::LeftButton);
+  QVERIFY(!window_->compareMode());
+  QVERIFY(window_->viewWidget()->isVisible());
+  QVERIFY(!viewA->isVisible());
+  QVERIFY(!window_->windowTitle().contains("compare mode"));
+  double single[3];
+  window_->roadmapView().renderer()->GetActiveCamera()->GetPosition(single);
+  QCOMPARE(single[0], after[0]);
+  QCOMPARE(spin->maximum(), window_->planController()->view().lastStep());
+  QVERIFY(window_->planController()->view().shown());
+  QVERIFY(!window_->grabView().isNull());
+  // Back in through View > Compare mode; a roadmap stage leaves it.
+  QVERIFY(window_->setCompareMode(true));
+  QVERIFY(viewB->isVisible());
+  window_->stageBar()->setStage("graph");
+  QVERIFY(!window_->compareMode());
+  QVERIFY(!window_->setCompareMode(true));  // not in a roadmap stage
+}
+
+void PlanGuiTest::timelineClickSeeksTheFrame() {
+  window_->stageBar()->setStage("camera");
+  PlanView& pv = window_->planController()->view();
+  QVERIFY(pv.lastStep() > 20);
+  window_->setStep(0);
+  QVERIFY(!window_->grabView().isNull());  // rendered: the strip is laid out
+  // Find the strip: a display column two thirds along the view, scanning up from the bottom.
+  QVTKOpenGLNativeWidget* w = window_->viewWidget();
+  const int x = w->width() * 2 / 3;
+  int y = -1;
+  for (int yy = 0; yy < 80 && y < 0; ++yy)
+    if (pv.timelineFrameAt(x, yy) >= 0) y = yy + 6;  // inside the strip, not at its edge
+  QVERIFY2(y >= 0, "no timeline strip along the bottom of the camera stage");
+  QCOMPARE(pv.timelineFrameAt(x, 300), -1);  // above the strip: no seek
+  const int frame = pv.timelineFrameAt(x, y);
+  QVERIFY(frame > 0);
+  // Later along the strip is later in the flight.
+  QVERIFY(pv.timelineFrameAt(x + 40, y) > frame);
+  QVERIFY(pv.timelineFrameAt(x - 40, y) < frame);
+  // A click there (Qt's y from the top) seeks, and does not orbit the camera.
+  double before[3], after[3];
+  window_->roadmapView().renderer()->GetActiveCamera()->GetPosition(before);
+  QTest::mouseClick(w, Qt::LeftButton, Qt::NoModifier, QPoint(x, w->height() - 1 - y));
+  QTRY_COMPARE(pv.step(), frame);
+  QCOMPARE(window_->stageBar()->step(), frame);
+  QVERIFY(window_->statusBar()->currentMessage().startsWith("frame " + QString::number(frame)));
+  window_->roadmapView().renderer()->GetActiveCamera()->GetPosition(after);
+  QCOMPARE(after[0], before[0]);
+  QCOMPARE(after[1], before[1]);
+  // The same through a pick (a click released where it was pressed).
+  const int other = pv.timelineFrameAt(x - 60, y);
+  window_->pickAt(x - 60, y);
+  QCOMPARE(pv.step(), other);
+  // The strip shows each frame's focus visibility: both states occur in maze-plan's flight.
+  const auto& seen = pv.plan()->frameFocusVisible;
+  QCOMPARE(seen.size(), pv.plan()->cameraFrames().size());
+  QVERIFY(std::count(seen.begin(), seen.end(), 1) > 0);
+  QVERIFY(std::count(seen.begin(), seen.end(), 0) > 0);
+  // Other stages have no timeline.
+  window_->stageBar()->setStage("search");
+  QCOMPARE(pv.timelineFrameAt(x, y), -1);
 }
 
 int main(int argc, char** argv) {

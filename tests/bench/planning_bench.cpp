@@ -8,16 +8,23 @@
 // latencies of plan() (obstacle tests and cones included) as p50 / p99 / max in ms, of plan() +
 // smoothPath() as p50 / p99, and the growth of plan() with 1, 10 and 100 obstacles (hull). Plain
 // program (no Google Benchmark loop: percentiles over fixed queries are the figures wanted):
-//   build-plan/tests/bench/vtp_bench_planning [--queries N] [--threads T]
+//   build/release/tests/bench/vtp_bench_planning [--queries N] [--threads T] [--repeat R]
+//                                                [--clock wall|cpu] [--cache FILE]
+//                                                [--only strategies|heuristics|obstacles]
+// (--repeat R: each timed call runs R times and the fastest counts; --clock cpu: thread CPU
+// time. Both make the figures robust on a shared machine; the defaults are 1 and wall.)
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <ctime>
 #include <filesystem>
 #include <string>
 #include <vector>
 
+#include "vtp/io/roadmap_file.h"
 #include "vtp/planning/flight.h"
 #include "vtp/planning/planner.h"
 #include "vtp/roadmap/build_roadmap.h"
@@ -118,16 +125,48 @@ double ms(Clock::time_point a, Clock::time_point b) {
   return std::chrono::duration<double, std::milli>(b - a).count();
 }
 
+// --repeat R: every timed call runs R times and the fastest counts (other processes on a
+// shared machine only ever add time).
+// --clock cpu: the calling thread's CPU time instead of wall time (a loaded machine then
+// adds no time spent waiting for a core, only cache contention).
+int gRepeat = 1;
+bool gCpuClock = false;
+
+double nowMs() {
+  if (gCpuClock) {
+    timespec t{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+    return static_cast<double>(t.tv_sec) * 1e3 + static_cast<double>(t.tv_nsec) * 1e-6;
+  }
+  return std::chrono::duration<double, std::milli>(Clock::now().time_since_epoch()).count();
+}
+
+template <class F>
+double fastestMs(F&& f) {
+  double best = 1e300;
+  for (int i = 0; i < gRepeat; ++i) {
+    const double t0 = nowMs();
+    f();
+    best = std::min(best, nowMs() - t0);
+  }
+  return best;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   int queries = 1000, threads = 2;
+  std::string cachePath, only;  // --only strategies|heuristics|obstacles: one table
   double coverage = 0.8, rMin = 0.25;
   for (int i = 1; i + 1 < argc; ++i) {
     if (std::strcmp(argv[i], "--queries") == 0) queries = std::atoi(argv[i + 1]);
     if (std::strcmp(argv[i], "--threads") == 0) threads = std::atoi(argv[i + 1]);
     if (std::strcmp(argv[i], "--coverage") == 0) coverage = std::atof(argv[i + 1]);
     if (std::strcmp(argv[i], "--r-min") == 0) rMin = std::atof(argv[i + 1]);
+    if (std::strcmp(argv[i], "--cache") == 0) cachePath = argv[i + 1];
+    if (std::strcmp(argv[i], "--only") == 0) only = argv[i + 1];
+    if (std::strcmp(argv[i], "--repeat") == 0) gRepeat = std::max(1, std::atoi(argv[i + 1]));
+    if (std::strcmp(argv[i], "--clock") == 0) gCpuClock = std::strcmp(argv[i + 1], "cpu") == 0;
   }
   const std::string path = std::string(VTP_SCENES_DIR) + "/willowgarage_office.dae";
   if (!std::filesystem::exists(path)) {
@@ -145,7 +184,22 @@ int main(int argc, char** argv) {
   const double rc = 0.1;
   BuildStats stats;
   const auto tb = Clock::now();
-  const Roadmap map = buildRoadmap(scene, mesh, p, rc, 16, threads, nullptr, &stats);
+  // --cache FILE: the roadmap is read from FILE when it holds this scene's, else built and
+  // written there (repeated runs then skip the 15 s build).
+  Roadmap map;
+  bool cached = false;
+  if (!cachePath.empty() && std::filesystem::exists(cachePath)) {
+    try {
+      map = readRoadmap(cachePath, mesh.hash());
+      cached = map.params.rMin == p.rMin && map.params.coverage == p.coverage;
+    } catch (const std::exception& e) {
+      std::printf("cache %s not used: %s\n", cachePath.c_str(), e.what());
+    }
+  }
+  if (!cached) {
+    map = buildRoadmap(scene, mesh, p, rc, 16, threads, nullptr, &stats);
+    if (!cachePath.empty()) writeRoadmap(cachePath, map);
+  }
   const auto tp = Clock::now();
   const Planner planner(map, scene);
   std::printf(
@@ -161,26 +215,26 @@ int main(int argc, char** argv) {
 
   // Per strategy, 20 obstacles: search (obstacle tests + cones), search + smoothing.
   const std::vector<Query> base = makeQueries(map, scene, queries, 20, rc);
-  std::printf("\n%d queries, 20 obstacles, alpha 2\n", queries);
+  std::printf("\n%d queries, 20 obstacles, alpha 2; %s clock, fastest of %d\n", queries,
+              gCpuClock ? "thread CPU" : "wall", gRepeat);
   std::printf("%-10s %8s %8s %8s %8s | %10s %10s | %6s %9s %9s\n", "strategy", "p50 ms", "p99 ms",
               "max ms", "mean ms", "+smooth50", "+smooth99", "ok", "expanded", "tested");
   for (Strategy s : kAllStrategies) {
+    if (!only.empty() && only != "strategies") break;
     std::vector<double> search, total;
     int ok = 0;
     double expanded = 0, tested = 0;
     for (Query q : base) {
       q.strategy = s;
-      const auto t0 = Clock::now();
-      const PlanResult r = planner.plan(q);
-      const auto t1 = Clock::now();
-      search.push_back(ms(t0, t1));
+      PlanResult r;
+      const double searchMs = fastestMs([&] { r = planner.plan(q); });
+      search.push_back(searchMs);
       expanded += static_cast<double>(r.expanded);
       tested += static_cast<double>(r.edgesTested);
       if (r.status != PlanResult::Status::Ok) continue;
       ++ok;
-      const SmoothedPath sm = smoothPath(r.coarse, smoothingContext(planner, q));
-      total.push_back(ms(t0, Clock::now()));
-      (void)sm;
+      const SmoothingContext context = smoothingContext(planner, q);
+      total.push_back(searchMs + fastestMs([&] { (void)smoothPath(r.coarse, context); }));
     }
     double mean = 0;
     for (double v : search)
@@ -192,19 +246,47 @@ int main(int argc, char** argv) {
                 expanded / queries, tested / queries);
   }
 
+  // The heuristics (hull, 20 obstacles): same costs, different numbers of expansions.
+  std::printf("\nhull, 20 obstacles, by heuristic\n%-10s %8s %8s %8s %9s %12s\n", "heuristic",
+              "p50 ms", "p99 ms", "mean ms", "expanded", "cost differs");
+  std::vector<double> visibilityCost;
+  for (Heuristic hk : {Heuristic::Visibility, Heuristic::Euclidean, Heuristic::Zero}) {
+    if (!only.empty() && only != "heuristics") break;
+    std::vector<double> t;
+    double mean = 0, expanded = 0;
+    int differs = 0;
+    for (std::size_t i = 0; i < base.size(); ++i) {
+      Query q = base[i];
+      q.strategy = Strategy::Hull;
+      q.heuristic = hk;
+      PlanResult r;
+      t.push_back(fastestMs([&] { r = planner.plan(q); }));
+      mean += t.back();
+      expanded += static_cast<double>(r.expanded);
+      const double cost = r.status == PlanResult::Status::Ok ? r.coarse.cost : -1.0;
+      if (hk == Heuristic::Visibility)
+        visibilityCost.push_back(cost);
+      else if (std::abs(cost - visibilityCost[i]) > 1e-9 * std::max(1.0, std::abs(cost)))
+        ++differs;
+    }
+    const char* label = hk == Heuristic::Visibility  ? "visibility"
+                        : hk == Heuristic::Euclidean ? "euclidean"
+                                                     : "zero";
+    std::printf("%-10s %8.3f %8.3f %8.3f %9.0f %12d\n", label, percentile(t, 0.5),
+                percentile(t, 0.99), mean / queries, expanded / queries, differs);
+  }
+
   // Growth with the number of obstacles (hull).
   std::printf("\nhull, search only, by obstacle count\n%-10s %8s %8s %8s\n", "obstacles", "p50 ms",
               "p99 ms", "mean ms");
   for (int n : {0, 1, 10, 20, 100}) {
+    if (!only.empty() && only != "obstacles") break;
     const std::vector<Query> qs = makeQueries(map, scene, queries, n, rc);
     std::vector<double> t;
     double mean = 0;
     for (const Query& q : qs) {
-      const auto t0 = Clock::now();
-      const PlanResult r = planner.plan(q);
-      t.push_back(ms(t0, Clock::now()));
+      t.push_back(fastestMs([&] { (void)planner.plan(q); }));
       mean += t.back();
-      (void)r;
     }
     std::printf("%-10d %8.3f %8.3f %8.3f\n", n, percentile(t, 0.5), percentile(t, 0.99),
                 mean / queries);

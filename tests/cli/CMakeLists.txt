@@ -26,7 +26,15 @@ vtp_add_test(vtp_cli_roadmap_test
   LABELS unit
   LIBS nlohmann_json::nlohmann_json)
 
-set(VTP_CLI_TESTS vtp_cli_test vtp_cli_oracle_test vtp_cli_roadmap_test)
+# `vtp plan` (issue 4, section 5): schema, heuristics, trajectory, flight, exit codes.
+vtp_add_test(vtp_cli_plan_test
+  SOURCES plan_cli_test.cpp run_vtp.cpp
+  LABELS unit
+  LIBS nlohmann_json::nlohmann_json)
+target_compile_definitions(vtp_cli_plan_test PRIVATE
+  VTP_SCENARIOS_DIR="${PROJECT_SOURCE_DIR}/datasets/scenarios")
+
+set(VTP_CLI_TESTS vtp_cli_test vtp_cli_oracle_test vtp_cli_roadmap_test vtp_cli_plan_test)
 
 # `vtp compare` exists only with the GUI (it needs VTK); its test draws PNGs with VTK.
 if(VTP_BUILD_GUI)

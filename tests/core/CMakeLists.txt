@@ -57,7 +57,9 @@ vtp_add_test(vtp_planning_test
   SOURCES
     planning/planning_fixtures.cpp
     planning/planner_test.cpp
+    planning/heuristic_test.cpp
     planning/metrics_test.cpp
+    planning/search_record_test.cpp
   LABELS unit
   LIBS vtp_core)
 target_compile_definitions(vtp_planning_test PRIVATE
@@ -69,6 +71,7 @@ vtp_add_test(vtp_smoothing_test
   SOURCES
     smoothing/occlusion_map_test.cpp
     smoothing/smoother_test.cpp
+    smoothing/smoothing_record_test.cpp
     camera/camera_controller_test.cpp
   LABELS unit
   LIBS vtp_core nlohmann_json::nlohmann_json)

@@ -1,15 +1,23 @@
 #include "vtp/widgets/offscreen.h"
 
+#include <vtkImageAppend.h>
+#include <vtkImageData.h>
 #include <vtkNew.h>
 #include <vtkOpenGLRenderWindow.h>
 #include <vtkPNGWriter.h>
 #include <vtkRenderWindow.h>
+#include <vtkRenderer.h>
+#include <vtkTextActor.h>
+#include <vtkTextProperty.h>
 #include <vtkWindowToImageFilter.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <stdexcept>
+#include <vector>
 
+#include "vtp/widgets/compare_view.h"
 #include "vtp/widgets/plan_view.h"
 #include "vtp/widgets/predicate_view.h"
 #include "vtp/widgets/roadmap_view.h"
@@ -74,6 +82,115 @@ void renderToPng(RoadmapView& view, PlanView& plan, int width, int height,
                  const std::string& path) {
   renderViewToPng(
       view, width, height, path, [] {}, &plan);
+}
+
+namespace {
+
+// The window rendered and read back as an RGB image.
+vtkSmartPointer<vtkImageData> grabWindow(vtkRenderWindow* window) {
+  window->Render();
+  vtkNew<vtkWindowToImageFilter> grab;
+  grab->SetInput(window);
+  grab->SetInputBufferTypeToRGB();
+  grab->ReadFrontBufferOff();
+  grab->Update();
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->DeepCopy(grab->GetOutput());
+  return image;
+}
+
+vtkNew<vtkRenderWindow> offscreenWindow(int width, int height) {
+  vtkNew<vtkRenderWindow> window;
+  window->SetOffScreenRendering(1);
+  window->SetMultiSamples(0);
+  window->SetSize(width, height);
+  return window;
+}
+
+// The compare picture's bottom strip: a title line and the metrics table in three
+// columns (names, A in A's colour, B in B's), right-aligned numbers.
+vtkSmartPointer<vtkImageData> tableStrip(CompareView& view, int width, int height) {
+  auto window = offscreenWindow(width, height);
+  vtkNew<vtkRenderer> ren;
+  ren->SetBackground(0.08, 0.09, 0.11);
+  window->AddRenderer(ren);
+  const PlanRecords* a = view.plan(0);
+  const PlanRecords* b = view.plan(1);
+  std::vector<ComparisonRow> rows;
+  if (a != nullptr && b != nullptr) rows = comparisonRows(*a, *b, false);
+  const int font = 14;
+  const double cw = 0.62 * font;  // Courier's advance, about
+  std::size_t wn = 0, wa = 0, wb = 0;
+  std::string names, colA = a ? "A: " + planLabel(*a) : "A", colB = b ? "B: " + planLabel(*b) : "B";
+  wa = colA.size();
+  wb = colB.size();
+  for (const auto& r : rows) {
+    wn = std::max(wn, r.name.size());
+    wa = std::max(wa, r.a.size());
+    wb = std::max(wb, r.b.size());
+    names += "\n" + r.name;
+    colA += "\n" + r.a;
+    colB += "\n" + r.b;
+  }
+  const double x0 = 12.0, top = height - 30.0;
+  const double xa = x0 + cw * static_cast<double>(wn + 3 + wa);
+  const double xb = xa + cw * static_cast<double>(3 + wb);
+  auto text = [&](const std::string& s, double x, double y, const Color& c, bool right, bool mono) {
+    vtkNew<vtkTextActor> t;
+    t->SetInput(s.c_str());
+    vtkTextProperty* tp = t->GetTextProperty();
+    tp->SetFontSize(font);
+    tp->SetColor(c.r, c.g, c.b);
+    if (mono) tp->SetFontFamilyToCourier();
+    tp->SetVerticalJustificationToTop();
+    if (right) tp->SetJustificationToRight();
+    t->SetPosition(x, y);
+    ren->AddViewProp(t);
+  };
+  std::string title = "compare mode: the same query planned twice";
+  if (a != nullptr && b != nullptr)
+    title += "; left A (" + planLabel(*a) + "), right B (" + planLabel(*b) + ")";
+  text(title, x0, height - 8.0, palette::kText, false, false);
+  text(names, x0, top, palette::kText, false, true);
+  text(colA, xa, top, kCompareColor[0], true, true);
+  text(colB, xb, top, kCompareColor[1], true, true);
+  return grabWindow(window);
+}
+
+}  // namespace
+
+void renderToPng(CompareView& view, int width, int height, const std::string& path) {
+  if (width < 32 || height < 64 || width > 8192 || height > 8192)
+    throw std::runtime_error("image size " + std::to_string(width) + "x" + std::to_string(height) +
+                             " is out of range");
+  // The strip's height: a title line and the table's rows (header + metrics).
+  const int strip = std::min(height / 2, 40 + 16 * 9);
+  const int viewH = height - strip;
+  const int wa = width / 2, wb = width - wa;
+  vtkNew<vtkImageAppend> sides;
+  sides->SetAppendAxis(0);
+  for (int side = 0; side < 2; ++side) {
+    auto window = offscreenWindow(side == 0 ? wa : wb, viewH);
+    view.attach(side, window);
+    sides->AddInputData(grabWindow(window));
+    view.detach(side, window);
+  }
+  sides->Update();
+  vtkNew<vtkImageAppend> all;
+  all->SetAppendAxis(1);  // image rows go up: the strip first, at the bottom
+  all->AddInputData(tableStrip(view, width, strip));
+  all->AddInputData(sides->GetOutput());
+  all->Update();
+  const std::string tmp = path + ".tmp.png";
+  vtkNew<vtkPNGWriter> writer;
+  writer->SetFileName(tmp.c_str());
+  writer->SetInputData(all->GetOutput());
+  writer->Write();
+  std::error_code ec;
+  if (writer->GetErrorCode() != 0 || !std::filesystem::exists(tmp, ec))
+    throw std::runtime_error("cannot write " + path);
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) throw std::runtime_error("cannot write " + path + ": " + ec.message());
 }
 
 void renderCaseToPng(const PredicateCase& c, int step, int width, int height,

@@ -30,6 +30,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <numbers>
 
 #include "vtp/geometry/ccc.h"
 #include "vtp/widgets/color.h"
@@ -60,12 +61,9 @@ constexpr Color kTexelVisible = rgb(0x009E73);
 constexpr Color kTexelStatic = rgb(0x4A4A4A);
 constexpr Color kTexelFrustum = rgb(0xE69F00);
 constexpr Color kSubDivide = rgb(0xCC79A7);
-
-double vStatic(const Roadmap& map, std::uint32_t focusSphere, std::uint32_t sphere) {
-  if (focusSphere == kNoIndex || sphere == kNoIndex) return 1.0;
-  if (map.visibility.size() != map.spheres.size()) return 1.0;
-  return map.visibility.get(focusSphere, sphere);
-}
+constexpr Color kConic = rgb(0xD55E00);  // a frustum's cut of a disk's plane
+constexpr Color kTimelineSeen = rgb(0x009E73);
+constexpr Color kTimelineHidden = rgb(0xD55E00);
 
 // Ray exit distance from the box (the ray starts inside), else the farthest corner.
 double clipToBox(const Vec3& o, const Vec3& d, const Aabb& box) {
@@ -168,38 +166,21 @@ SearchState searchStateAt(const Roadmap& map, const PlanRecords& plan, int expan
   const SearchRecord& rec = plan.search;
   const std::size_t nodes = map.portals.size() + 2;
   const int n = std::clamp(expansions, 0, static_cast<int>(rec.expansions.size()));
-  std::vector<std::vector<std::size_t>> into(nodes), from(nodes);
+  std::vector<std::vector<std::size_t>> from(nodes);
   for (std::size_t k = 0; k < rec.edgeTests.size(); ++k) {
     const auto& t = rec.edgeTests[k];
     if (t.blocked || t.from >= nodes || t.to >= nodes) continue;
-    into[t.to].push_back(k);
     from[t.from].push_back(k);
   }
-  std::vector<double> g(nodes, std::numeric_limits<double>::infinity());
   std::vector<std::uint32_t> parent(nodes, kNoIndex);
   std::vector<std::uint8_t> closed(nodes, 0), open(nodes, 0);
-  auto cost = [&](const SearchRecord::EdgeTest& t) {
-    const double len =
-        distance(searchNodePoint(map, plan, t.from), searchNodePoint(map, plan, t.to));
-    const double v = vStatic(map, plan.result.focusSphere, t.sphere) * t.penalty;
-    return len * (1.0 + plan.query.alpha * (1.0 - v));
-  };
-  // Replay: each expansion's parent is the closed node whose edge explains its g best.
+  // Replay: each expansion closes its node, with the parent A* reached it from; the free
+  // edges tested from it open their ends.
   for (int k = 0; k < n; ++k) {
     const auto& e = rec.expansions[static_cast<std::size_t>(k)];
     if (e.node >= nodes) continue;
-    double best = std::numeric_limits<double>::infinity();
-    for (std::size_t i : into[e.node]) {
-      const auto& t = rec.edgeTests[i];
-      if (!closed[t.from]) continue;
-      const double err = std::abs(g[t.from] + cost(t) - e.g);
-      if (err < best) {
-        best = err;
-        parent[e.node] = t.from;
-      }
-    }
+    parent[e.node] = e.parent < nodes ? e.parent : kNoIndex;
     closed[e.node] = 1;
-    g[e.node] = e.g;
     for (std::size_t i : from[e.node])
       open[rec.edgeTests[i].to] = 1;
   }
@@ -218,6 +199,166 @@ SearchState searchStateAt(const Roadmap& map, const PlanRecords& plan, int expan
     std::reverse(out.bestPath.begin(), out.bestPath.end());
   }
   return out;
+}
+
+const SmoothingRecord::SubDivision* subdivisionOfStep(const SmoothingRecord& rec, int k) {
+  // Records are pushed in step order: the last one that starts at or before k.
+  const auto it = std::upper_bound(
+      rec.subdivisions.begin(), rec.subdivisions.end(), k,
+      [](int step, const SmoothingRecord::SubDivision& d) { return step < d.firstStep; });
+  if (it == rec.subdivisions.begin()) return nullptr;
+  const SmoothingRecord::SubDivision& d = *std::prev(it);
+  return k < d.firstStep + d.calls ? &d : nullptr;
+}
+
+std::vector<Vec3> smoothingPathAt(const SmoothingRecord& rec, int steps) {
+  using Kind = SmoothingRecord::Step::Kind;
+  const int n = std::clamp(steps, 0, static_cast<int>(rec.steps.size()));
+  if (n == 0) return rec.initial;
+  const int it = rec.steps[static_cast<std::size_t>(n - 1)].iteration;
+  std::vector<Vec3> path = it > 0 && it - 1 < static_cast<int>(rec.iterations.size())
+                               ? rec.iterations[static_cast<std::size_t>(it - 1)]
+                               : rec.initial;
+  int first = n - 1;
+  while (first > 0 && rec.steps[static_cast<std::size_t>(first - 1)].iteration == it)
+    --first;
+  for (int k = first; k < n; ++k) {
+    const auto& s = rec.steps[static_cast<std::size_t>(k)];
+    const auto i = static_cast<std::size_t>(s.node);
+    if (i >= path.size()) continue;
+    if (s.kind == Kind::Move) {
+      path[i] = s.after;
+    } else if (s.kind == Kind::Skip) {
+      path.erase(path.begin() + static_cast<std::ptrdiff_t>(i));
+    } else if (s.kind == Kind::SubDivide) {
+      // The points replace the node after the last call, when the result was accepted.
+      const auto* d = subdivisionOfStep(rec, k);
+      if (d != nullptr && d->accepted && k + 1 == d->firstStep + d->calls) {
+        path.erase(path.begin() + static_cast<std::ptrdiff_t>(i));
+        path.insert(path.begin() + static_cast<std::ptrdiff_t>(i), d->points.begin(),
+                    d->points.end());
+      }
+    }
+  }
+  return path;
+}
+
+std::vector<std::vector<Vec3>> frustumCut(const ShadowFrustum& s, const Disk& d, int samples) {
+  std::vector<std::vector<Vec3>> out;
+  const Vec3 f = s.cone.vertex, a = s.cone.axis, n = d.normal;
+  const double cosA = s.cone.cosHalfAngle, sinA = std::sqrt(std::max(0.0, 1.0 - cosA * cosA));
+  const double h = dot(n, d.center - f);  // the plane: n·(x - f) = h
+  const double tNear = s.nearOffset / cosA;
+  if (std::abs(h) < 1e-12 || cosA <= 0.0) return out;
+  const Vec3 b1 = normalized(anyPerpendicular(a)), b2 = cross(a, b1);
+  // The generator at angle psi meets the plane at x = f + t g (t > 0); the conic's points in
+  // the frustum and the disk are those with t >= tNear and |x - c| <= r.
+  auto hit = [&](double psi, Vec3& x) {
+    const Vec3 g = a * cosA + (b1 * std::cos(psi) + b2 * std::sin(psi)) * sinA;
+    const double ng = dot(n, g);
+    if (std::abs(ng) < 1e-15) return false;
+    const double t = h / ng;
+    if (!(t >= tNear) || !std::isfinite(t)) return false;
+    x = f + g * t;
+    return distanceSquared(x, d.center) <= d.radius * d.radius;
+  };
+  // The boundary between psi values in and out, by bisection (in at `in`).
+  auto edge = [&](double in, double outPsi) {
+    Vec3 p;
+    for (int k = 0; k < 48; ++k) {
+      const double mid = 0.5 * (in + outPsi);
+      if (hit(mid, p))
+        in = mid;
+      else
+        outPsi = mid;
+    }
+    hit(in, p);
+    return p;
+  };
+  const int m = std::max(8, samples);
+  const double step = 2.0 * std::numbers::pi / m;
+  std::vector<Vec3> run;
+  bool prevIn = false, firstAtZero = false;
+  for (int k = 0; k <= m; ++k) {
+    const double psi = k * step;
+    Vec3 x;
+    const bool in = hit(psi, x);
+    if (k == 0) firstAtZero = in;
+    if (in && !prevIn && k > 0) run.push_back(edge(psi, psi - step));
+    if (in) run.push_back(x);
+    if (!in && prevIn) {
+      run.push_back(edge(psi - step, psi));
+      out.push_back(std::move(run));
+      run.clear();
+    }
+    prevIn = in;
+  }
+  if (!run.empty()) {
+    // In at psi = 2 pi, which is psi = 0: the run continues the first one (when that one
+    // was closed at some psi, it started at 0).
+    if (!out.empty() && firstAtZero) {
+      run.pop_back();
+      run.insert(run.end(), out.front().begin(), out.front().end());
+      out.front() = std::move(run);
+    } else {
+      out.push_back(std::move(run));
+    }
+  }
+  // The chord of the touching circle's disk on the plane (the frustum's near cap), clipped
+  // to the disk: the line where the cap plane a·(x - f) = nearOffset meets the disk's plane.
+  const Vec3 u = cross(a, n);
+  const double uu = lengthSquared(u);
+  if (uu > 1e-18) {
+    const double an = dot(a, n);
+    const double h1 = dot(a, f) + s.nearOffset, h2 = dot(n, d.center);
+    const Vec3 x0 = (a * (h1 - h2 * an) + n * (h2 - h1 * an)) * (1.0 / (1.0 - an * an));
+    const Vec3 dir = u * (1.0 / std::sqrt(uu));
+    const Vec3 capCenter = f + a * s.nearOffset;
+    const double capRadius = tNear * sinA;
+    double lo = -std::numeric_limits<double>::infinity(), hi = -lo;
+    auto clip = [&](const Vec3& c, double r) {
+      const Vec3 w = x0 - c;
+      const double b = dot(w, dir), disc = b * b - (lengthSquared(w) - r * r);
+      if (disc <= 0.0) return false;
+      lo = std::max(lo, -b - std::sqrt(disc));
+      hi = std::min(hi, -b + std::sqrt(disc));
+      return true;
+    };
+    if (clip(capCenter, capRadius) && clip(d.center, d.radius) && lo < hi)
+      out.push_back({x0 + dir * lo, x0 + dir * hi});
+  }
+  return out;
+}
+
+std::string planLabel(const PlanRecords& r) {
+  return std::string(name(r.query.strategy)) + ", alpha " + fixed(r.query.alpha, 1);
+}
+
+std::vector<ComparisonRow> comparisonRows(const PlanRecords& a, const PlanRecords& b,
+                                          bool timings) {
+  std::vector<ComparisonRow> rows;
+  auto ok = [](const PlanRecords& r) { return r.result.status == PlanResult::Status::Ok; };
+  auto cell = [&](const PlanRecords& r, double v, int digits) {
+    if (!ok(r)) return std::string("no path");
+    if (std::isinf(v)) return std::string("none");
+    return fixed(v, digits);
+  };
+  auto row = [&](const char* n, double va, double vb, int digits, double scale = 1.0) {
+    rows.push_back({n, cell(a, va * scale, digits), cell(b, vb * scale, digits)});
+  };
+  const PathMetrics& ma = a.smoothedMetrics;
+  const PathMetrics& mb = b.smoothedMetrics;
+  row("length (m)", ma.length, mb.length, 2);
+  row("visibility (%)", ma.visibility, mb.visibility, 1, 100.0);
+  row("clearance static (m)", ma.clearanceStatic, mb.clearanceStatic, 3);
+  row("clearance obstacles (m)", ma.clearanceObstacles, mb.clearanceObstacles, 3);
+  row("smoothness (rad/m)", ma.smoothness, mb.smoothness, 3);
+  row("expanded", static_cast<double>(a.result.expanded), static_cast<double>(b.result.expanded),
+      0);
+  row("edges blocked", static_cast<double>(a.result.edgesBlocked),
+      static_cast<double>(b.result.edgesBlocked), 0);
+  if (timings) row("search (ms)", a.result.searchMs, b.result.searchMs, 2);
+  return rows;
 }
 
 struct PlanView::Impl {
@@ -251,6 +392,21 @@ struct PlanView::Impl {
   vtkNew<vtkActor2D> insetFrame;
   vtkNew<vtkCallbackCommand> onStart;
   unsigned long startTag = 0;
+  // The camera stage's timeline strip, laid out in pixels at render time (layoutTimeline).
+  bool timelineOn = false;
+  vtkNew<vtkPolyData> timelineCells;
+  vtkNew<vtkActor2D> timeline;
+  vtkNew<vtkTextActor> timelineTitle;
+  vtkNew<vtkTextActor> timelineTime;
+  double timelineRect[4] = {0.0, 0.0, 0.0, 0.0};  // x0, y0, x1, y1 (display pixels)
+  // Compare mode: the label before the title and a frame in its colour.
+  std::string compareLabel;
+  Color compareColor;
+  vtkNew<vtkActor2D> compareFrame;
+  // Frame times of the camera stage and the end of the last frame's cell.
+  double frameTime(std::size_t i) const;
+  double timelineEnd() const;
+  void layoutTimeline(double w, double k, double margin);
 
   // Text, legend and colour bar placed in pixels at render time (designed at 800 x 600,
   // scaled with the viewport like RoadmapView's).
@@ -361,9 +517,119 @@ void PlanView::Impl::setup() {
     insetFrame->GetProperty()->SetColor(palette::kText.r, palette::kText.g, palette::kText.b);
     insetFrame->GetProperty()->SetLineWidth(2.0);
   }
+  {
+    // The timeline: cells coloured per frame (direct colours), rebuilt at layout.
+    vtkNew<vtkPolyDataMapper2D> tm;
+    tm->SetInputData(timelineCells);
+    tm->SetColorModeToDirectScalars();
+    tm->SetScalarModeToUseCellData();
+    timeline->SetMapper(tm);
+    timeline->PickableOff();
+    timeline->SetVisibility(false);
+    ren->AddViewProp(timeline);
+    for (vtkTextActor* t : {timelineTitle.Get(), timelineTime.Get()}) {
+      styleText(t->GetTextProperty(), 13, palette::kText, false);
+      t->GetPositionCoordinate()->SetCoordinateSystemToDisplay();
+      t->PickableOff();
+      t->SetVisibility(false);
+      ren->AddViewProp(t);
+    }
+    timelineTitle->SetInput("timeline (click to seek)");
+    timelineTime->GetTextProperty()->SetJustificationToRight();
+  }
+  {
+    // Compare mode's frame around the whole view, in its normalized viewport.
+    vtkNew<vtkPoints> fp;
+    const double xy[5][2] = {
+        {0.002, 0.003}, {0.998, 0.003}, {0.998, 0.997}, {0.002, 0.997}, {0.002, 0.003}};
+    vtkNew<vtkCellArray> fl;
+    fl->InsertNextCell(5);
+    for (const auto& q : xy)
+      fl->InsertCellPoint(fp->InsertNextPoint(q[0], q[1], 0.0));
+    vtkNew<vtkPolyData> frame;
+    frame->SetPoints(fp);
+    frame->SetLines(fl);
+    vtkNew<vtkCoordinate> nv;
+    nv->SetCoordinateSystemToNormalizedViewport();
+    vtkNew<vtkPolyDataMapper2D> fm;
+    fm->SetInputData(frame);
+    fm->SetTransformCoordinate(nv);
+    compareFrame->SetMapper(fm);
+    compareFrame->GetProperty()->SetLineWidth(4.0);
+    compareFrame->PickableOff();
+    compareFrame->SetVisibility(false);
+    ren->AddViewProp(compareFrame);
+  }
   onStart->SetCallback(&Impl::layoutCallback);
   onStart->SetClientData(this);
   startTag = ren->AddObserver(vtkCommand::StartEvent, onStart);
+}
+
+double PlanView::Impl::frameTime(std::size_t i) const {
+  const auto& frames = plan->cameraFrames();
+  return i < frames.size() ? frames[i].t : timelineEnd();
+}
+
+double PlanView::Impl::timelineEnd() const {
+  const auto& frames = plan->cameraFrames();
+  if (frames.empty()) return 0.0;
+  const double dt =
+      frames.size() > 1 ? (frames.back().t - frames.front().t) / (frames.size() - 1.0) : 1.0;
+  return frames.back().t + (dt > 0.0 ? dt : 1.0);
+}
+
+// The strip along the bottom, right of the camera view and left of the axes marker: one cell
+// per run of frames with the same focus visibility, the current frame as a yellow bar.
+void PlanView::Impl::layoutTimeline(double w, double k, double margin) {
+  const auto& frames = plan->cameraFrames();
+  const double x0 = (cameraView->GetDraw() ? 0.34 * w : 0.0) + 2.0 * margin;
+  const double x1 = std::max(x0 + 40.0, 0.86 * w - margin);
+  const double y0 = margin + 2.0 * k, y1 = y0 + 16.0 * k;
+  timelineRect[0] = x0;
+  timelineRect[1] = y0;
+  timelineRect[2] = x1;
+  timelineRect[3] = y1;
+  const double t0 = frames.front().t, t1 = timelineEnd();
+  auto X = [&](double t) { return x0 + (x1 - x0) * (t - t0) / std::max(t1 - t0, 1e-12); };
+  vtkNew<vtkPoints> pts;
+  vtkNew<vtkCellArray> cells;
+  vtkNew<vtkUnsignedCharArray> colors;
+  colors->SetNumberOfComponents(3);
+  auto box = [&](double ax, double ay, double bx, double by, const Color& c) {
+    const vtkIdType ids[4] = {pts->InsertNextPoint(ax, ay, 0.0), pts->InsertNextPoint(bx, ay, 0.0),
+                              pts->InsertNextPoint(bx, by, 0.0), pts->InsertNextPoint(ax, by, 0.0)};
+    cells->InsertNextCell(4, ids);
+    colors->InsertNextTuple3(c.r * 255, c.g * 255, c.b * 255);
+  };
+  box(x0 - 2.0, y0 - 2.0, x1 + 2.0, y1 + 2.0, rgb(0x101010));
+  auto seen = [&](std::size_t i) {
+    return i < plan->frameFocusVisible.size() && plan->frameFocusVisible[i] != 0;
+  };
+  for (std::size_t i = 0; i < frames.size();) {
+    std::size_t j = i + 1;
+    while (j < frames.size() && seen(j) == seen(i))
+      ++j;
+    box(X(frameTime(i)), y0, X(frameTime(j)), y1, seen(i) ? kTimelineSeen : kTimelineHidden);
+    i = j;
+  }
+  // Whole seconds as ticks below the strip.
+  for (double t = std::ceil(t0); t <= t1; t += 1.0)
+    box(X(t) - 0.5, y0 - 2.0 - 4.0 * k, X(t) + 0.5, y0 - 2.0, palette::kText);
+  const auto f = static_cast<std::size_t>(std::clamp(step, 0, lastStep()));
+  const double xc = 0.5 * (X(frameTime(f)) + X(frameTime(f + 1)));
+  const double half = std::max(1.5, 1.5 * k);
+  box(xc - half - 1.5, y0 - 5.0 * k, xc + half + 1.5, y1 + 5.0 * k, rgb(0x101010));
+  box(xc - half, y0 - 4.0 * k, xc + half, y1 + 4.0 * k, palette::kHighlight);
+  timelineCells->SetPoints(pts);
+  timelineCells->SetPolys(cells);
+  timelineCells->GetCellData()->SetScalars(colors);
+  timelineCells->Modified();
+  view_text::fitFont(timelineTitle->GetTextProperty(), 13, k);
+  view_text::fitFont(timelineTime->GetTextProperty(), 13, k);
+  timelineTitle->GetPositionCoordinate()->SetValue(x0, y1 + 5.0 * k);
+  timelineTime->GetPositionCoordinate()->SetValue(x1, y1 + 5.0 * k);
+  timelineTime->SetInput(
+      ("t = " + fixed(frames[f].t) + " of " + fixed(frames.back().t) + " s").c_str());
 }
 
 double PlanView::Impl::scale() const {
@@ -577,66 +843,81 @@ void PlanView::Impl::drawCones() {
 }
 
 void PlanView::Impl::drawSmoothing() {
+  using Kind = SmoothingRecord::Step::Kind;
   const SmoothingRecord& rec = plan->smoothing;
   const int n = std::clamp(step, 0, static_cast<int>(rec.steps.size()));
-  std::vector<Vec3> path = rec.initial;
-  std::vector<Vec3> subdivided;
-  const SmoothingRecord::Step* current = nullptr;
-  if (n > 0) {
-    current = &rec.steps[static_cast<std::size_t>(n - 1)];
-    const int it = current->iteration;
-    const bool lastOfIteration = n == static_cast<int>(rec.steps.size()) ||
-                                 rec.steps[static_cast<std::size_t>(n)].iteration != it;
-    if (lastOfIteration && it >= 0 && it < static_cast<int>(rec.iterations.size())) {
-      path = rec.iterations[static_cast<std::size_t>(it)];
-    } else {
-      if (it > 0 && it - 1 < static_cast<int>(rec.iterations.size()))
-        path = rec.iterations[static_cast<std::size_t>(it - 1)];
-      bool exact = true;  // indices stay valid until a subDivide inserts points
-      for (int k = 0; k < n; ++k) {
-        const auto& s = rec.steps[static_cast<std::size_t>(k)];
-        if (s.iteration != it || !exact) continue;
-        const auto i = static_cast<std::size_t>(s.node);
-        if (s.kind == SmoothingRecord::Step::Kind::Move && i < path.size())
-          path[i] = s.after;
-        else if (s.kind == SmoothingRecord::Step::Kind::Skip && i < path.size())
-          path.erase(path.begin() + static_cast<std::ptrdiff_t>(i));
-        else if (s.kind == SmoothingRecord::Step::Kind::SubDivide)
-          exact = false;
-      }
-    }
-    for (int k = 0; k < n; ++k) {
-      const auto& s = rec.steps[static_cast<std::size_t>(k)];
-      if (s.kind == SmoothingRecord::Step::Kind::SubDivide) subdivided.push_back(s.after);
-    }
-  }
+  const SmoothingRecord::Step* current =
+      n > 0 ? &rec.steps[static_cast<std::size_t>(n - 1)] : nullptr;
+  const SmoothingRecord::SubDivision* call = n > 0 ? subdivisionOfStep(rec, n - 1) : nullptr;
+  const std::vector<Vec3> path = smoothingPathAt(rec, n);
+  // Frozen points: those of the subDivides accepted up to this step.
+  std::vector<Vec3> frozen;
+  for (const auto& d : rec.subdivisions)
+    if (d.accepted && d.firstStep + d.calls <= n && &d != call)
+      frozen.insert(frozen.end(), d.points.begin(), d.points.end());
   drawPolyline("coarse path", rec.initial, kClosed, 0.8);
   drawPolyline("smoothed path", path, palette::kHighlight, 2.0);
   entries.push_back({"coarse path", kClosed});
   entries.push_back({"path after this step", palette::kHighlight});
-  if (!subdivided.empty()) {
-    layers.addPoints("subDivide points", subdivided, 1.2).color(kSubDivide);
-    entries.push_back({"subDivide points", kSubDivide});
+  if (!frozen.empty()) {
+    layers.addPoints("subDivide points", frozen, 1.2).color(kSubDivide);
+    entries.push_back({"points of accepted subDivides (frozen)", kSubDivide});
   }
   static const char* kinds[] = {"move", "skip", "subDivide", "rejected move"};
   if (current != nullptr) {
     const Vec3 moved[2] = {current->before, current->after};
     layers.addPoints("moved node", std::span<const Vec3>(moved + 1, 1), 1.8).color(palette::kHit);
     layers.addSegments("move", moved, 1.2).color(palette::kHit);
-    entries.push_back({"this step's node", palette::kHit});
+    entries.push_back(
+        {current->kind == Kind::SubDivide ? "this call: midpoint -> point" : "this step's node",
+         palette::kHit});
     stepLine = "step " + std::to_string(n) + " of " + std::to_string(rec.steps.size()) +
                ": iteration " + std::to_string(current->iteration + 1) + ", " +
                kinds[static_cast<int>(current->kind)] + " of node " + std::to_string(current->node);
-    if (current->kind == SmoothingRecord::Step::Kind::SubDivide)
-      stepLine += " (depth " + std::to_string(current->depth) + ")";
   } else {
     stepLine = "step 0 of " + std::to_string(rec.steps.size()) + ": the coarse path";
   }
-  // The selected occlusion map, on its disk.
+  if (current != nullptr && call != nullptr) {
+    // This subDivide: its calls so far (midpoint -> point), the points they inserted, and the
+    // chain they make between the node's neighbours (the node's replacement if accepted).
+    const int done = n - call->firstStep;  // calls so far, this one included
+    const bool last = done == call->calls;
+    std::vector<Vec3> calls, inserted;
+    for (int k = call->firstStep; k < n; ++k) {
+      const auto& s = rec.steps[static_cast<std::size_t>(k)];
+      calls.push_back(s.before);
+      calls.push_back(s.after);
+    }
+    for (const Vec3& p : call->points)
+      for (int k = call->firstStep; k < n; ++k)
+        if (rec.steps[static_cast<std::size_t>(k)].after == p) {
+          inserted.push_back(p);
+          break;
+        }
+    if (calls.size() > 2) layers.addSegments("subDivide calls", calls, 0.7).color(kSubDivide);
+    const std::vector<Vec3> before = smoothingPathAt(rec, call->firstStep);
+    const auto i = static_cast<std::size_t>(call->node);
+    if (i > 0 && i + 1 < before.size()) {
+      std::vector<Vec3> chain{before[i - 1]};
+      chain.insert(chain.end(), inserted.begin(), inserted.end());
+      chain.push_back(before[i + 1]);
+      drawPolyline("subDivide chain", chain, kSubDivide, last && call->accepted ? 1.4 : 0.9);
+    }
+    if (!inserted.empty()) {
+      layers.addPoints("subDivide inserted", inserted, 1.5).color(kSubDivide);
+      entries.push_back({"this subDivide: inserted points, chain", kSubDivide});
+    }
+    stepLine += " (call " + std::to_string(done) + " of " + std::to_string(call->calls) +
+                ", depth " + std::to_string(current->depth) +
+                "): " + std::to_string(inserted.size()) + " point" +
+                (inserted.size() == 1 ? "" : "s");
+    if (last) stepLine += call->accepted ? ", accepted" : ", rejected (regular smoothing)";
+  }
+  // The selected occlusion map, on its disk: the current step's node's, else the most
+  // informative one (cut by a frustum, partly visible).
   int m = selectedMap;
   if (m < 0 || m >= static_cast<int>(rec.maps.size())) {
     m = rec.maps.empty() ? -1 : 0;
-    // Prefer the most informative map: cut by a frustum, partly visible.
     int bestScore = -1;
     for (std::size_t k = 0; k < rec.maps.size(); ++k) {
       const OcclusionMap& om = rec.maps[k].map;
@@ -647,7 +928,7 @@ void PlanView::Impl::drawSmoothing() {
         m = static_cast<int>(k);
       }
     }
-    if (current != nullptr && current->kind == SmoothingRecord::Step::Kind::SubDivide)
+    if (current != nullptr && current->kind != Kind::Skip)
       for (std::size_t k = 0; k < rec.maps.size(); ++k)
         if (rec.maps[k].owner == current->owner) m = static_cast<int>(k);
   }
@@ -691,8 +972,31 @@ void PlanView::Impl::drawSmoothing() {
   actor->GetProperty()->LightingOff();
   actor->PickableOff();
   layers.addProps("occlusion map", {vtkSmartPointer<vtkProp>(actor.Get())});
-  // The same map face-on as a 2D inset at the bottom left (pixels), with the points the
-  // smoothing chose for its node.
+  // Every frustum's conic cut of the disk's plane, on the disk.
+  const Disk& disk = om.disk();
+  std::vector<std::vector<Vec3>> cuts;
+  for (const ShadowFrustum& f : plan->result.frusta)
+    for (auto& c : frustumCut(f, disk))
+      cuts.push_back(std::move(c));
+  std::vector<Vec3> cutEnds;
+  for (const auto& c : cuts) {
+    const std::vector<Vec3> e = polylineEnds(c);
+    cutEnds.insert(cutEnds.end(), e.begin(), e.end());
+  }
+  if (!cutEnds.empty()) {
+    layers.addSegments("frustum cut", cutEnds, 0.8).color(kConic);
+    entries.push_back({"frustum cut of the map's disk (conic)", kConic});
+  }
+  const int owner = rec.maps[static_cast<std::size_t>(m)].owner;
+  const bool currentHere = current != nullptr && current->owner == owner;
+  if (currentHere && (current->kind == Kind::Move || current->kind == Kind::Reject)) {
+    const Vec3 cand[1] = {current->candidate};
+    layers.addPoints("candidate", cand, 1.4).color(kEnds);
+    entries.push_back({"candidate (minimiser on the disk)", kEnds});
+  }
+  // The same map face-on as a 2D panel at the bottom left (pixels): texels, the conic cuts,
+  // the candidate and chosen points of its node's steps so far (this step's larger), and the
+  // panel's legend at its right.
   {
     constexpr double kInset = 170.0, kX0 = 12.0, kY0 = 40.0;
     const double cell = kInset / om.texels();
@@ -700,64 +1004,173 @@ void PlanView::Impl::drawSmoothing() {
     vtkNew<vtkCellArray> q2;
     vtkNew<vtkUnsignedCharArray> c2;
     c2->SetNumberOfComponents(3);
-    auto quad = [&](double x, double y, double w, const Color& col) {
+    auto quad = [&](double x, double y, double w, double hh, const Color& col) {
       vtkIdType ids[4];
-      const double dx[4] = {0, w, w, 0}, dy[4] = {0, 0, w, w};
+      const double dx[4] = {0, w, w, 0}, dy[4] = {0, 0, hh, hh};
       for (int q = 0; q < 4; ++q)
         ids[q] = p2->InsertNextPoint(x + dx[q], y + dy[q], 0.0);
       q2->InsertNextCell(4, ids);
       c2->InsertNextTuple3(col.r * 255, col.g * 255, col.b * 255);
     };
-    quad(kX0 - 3, kY0 - 3, kInset + 6, rgb(0x15171B));
+    auto toPanel = [&](const Vec3& p, double& x, double& y) {
+      const MapPoint mp = om.toMap(p);
+      x = kX0 + (mp.u + disk.radius) / (2.0 * disk.radius) * kInset;
+      y = kY0 + (mp.v + disk.radius) / (2.0 * disk.radius) * kInset;
+    };
+    quad(kX0 - 3, kY0 - 3, kInset + 6, kInset + 6, rgb(0x15171B));
     for (int j = 0; j < om.texels(); ++j)
       for (int i = 0; i < om.texels(); ++i) {
         const TexelState st = om.state(i, j);
         if (st == TexelState::Outside) continue;
-        quad(kX0 + i * cell, kY0 + j * cell, cell,
+        quad(kX0 + i * cell, kY0 + j * cell, cell, cell,
              st == TexelState::Visible  ? kTexelVisible
              : st == TexelState::Static ? kTexelStatic
                                         : kTexelFrustum);
       }
-    // Candidate (white) and chosen (yellow) points of the moves of this map's node.
-    const int owner = rec.maps[static_cast<std::size_t>(m)].owner;
-    for (int k = 0; k < n; ++k) {
-      const auto& st = rec.steps[static_cast<std::size_t>(k)];
-      if (st.owner != owner || st.kind != SmoothingRecord::Step::Kind::Move) continue;
-      for (int which = 0; which < 2; ++which) {
-        const MapPoint mp = om.toMap(which == 0 ? st.candidate : st.after);
-        const double x = kX0 + (mp.u + om.disk().radius) / (2.0 * om.disk().radius) * kInset;
-        const double y = kY0 + (mp.v + om.disk().radius) / (2.0 * om.disk().radius) * kInset;
-        quad(x - 3, y - 3, 6, which == 0 ? kEnds : palette::kHighlight);
+    // The conic cuts: a dark outline under a coloured line.
+    vtkNew<vtkPoints> lp;
+    vtkNew<vtkCellArray> ll;
+    for (const auto& c : cuts) {
+      ll->InsertNextCell(static_cast<vtkIdType>(c.size()));
+      for (const Vec3& p : c) {
+        double x, y;
+        toPanel(p, x, y);
+        ll->InsertCellPoint(lp->InsertNextPoint(x, y, 0.0));
       }
     }
-    vtkNew<vtkPolyData> poly2;
-    poly2->SetPoints(p2);
-    poly2->SetPolys(q2);
-    poly2->GetCellData()->SetScalars(c2);
-    vtkNew<vtkPolyDataMapper2D> mapper2;
-    mapper2->SetInputData(poly2);
-    mapper2->SetColorModeToDirectScalars();
-    mapper2->SetScalarModeToUseCellData();
-    vtkNew<vtkActor2D> inset;
-    inset->SetMapper(mapper2);
-    inset->PickableOff();
+    // Markers: a dark square under a coloured one.
+    vtkNew<vtkPoints> mp2;
+    vtkNew<vtkCellArray> mq;
+    vtkNew<vtkUnsignedCharArray> mc;
+    mc->SetNumberOfComponents(3);
+    auto marker = [&](const Vec3& p, double size, const Color& col) {
+      double x, y;
+      toPanel(p, x, y);
+      // A point that projects off the disk (a subDivide midpoint) sits at the panel's edge.
+      x = std::clamp(x, kX0, kX0 + kInset);
+      y = std::clamp(y, kY0, kY0 + kInset);
+      for (int layer = 0; layer < 2; ++layer) {
+        const double w = layer == 0 ? size + 2.0 : size;
+        const Color cc = layer == 0 ? rgb(0x101010) : col;
+        vtkIdType ids[4];
+        const double dx[4] = {-w, w, w, -w}, dy[4] = {-w, -w, w, w};
+        for (int q = 0; q < 4; ++q)
+          ids[q] = mp2->InsertNextPoint(x + dx[q] * 0.5, y + dy[q] * 0.5, 0.0);
+        mq->InsertNextCell(4, ids);
+        mc->InsertNextTuple3(cc.r * 255, cc.g * 255, cc.b * 255);
+      }
+    };
+    for (int k = 0; k < n; ++k) {
+      const auto& st = rec.steps[static_cast<std::size_t>(k)];
+      if (st.owner != owner) continue;
+      const double size = k + 1 == n ? 9.0 : 5.0;
+      if (st.kind == Kind::Move || st.kind == Kind::Reject) {
+        marker(st.candidate, size, kEnds);
+        if (st.kind == Kind::Move) marker(st.after, size, palette::kHighlight);
+      } else if (st.kind == Kind::SubDivide && st.depth == 1) {
+        marker(st.before, size, kSubDivide);  // the midpoint, projected
+        marker(st.after, size, palette::kHighlight);
+      }
+    }
+    auto actor2D = [](vtkPolyData* input, bool cellColors, double width, const Color& col) {
+      vtkNew<vtkPolyDataMapper2D> mapper2;
+      mapper2->SetInputData(input);
+      if (cellColors) {
+        mapper2->SetColorModeToDirectScalars();
+        mapper2->SetScalarModeToUseCellData();
+      } else {
+        mapper2->ScalarVisibilityOff();
+      }
+      auto a = vtkSmartPointer<vtkActor2D>::New();
+      a->SetMapper(mapper2);
+      a->GetProperty()->SetLineWidth(static_cast<float>(width));
+      a->GetProperty()->SetColor(col.r, col.g, col.b);
+      a->PickableOff();
+      return vtkSmartPointer<vtkProp>(a);
+    };
+    vtkNew<vtkPolyData> texels2;
+    texels2->SetPoints(p2);
+    texels2->SetPolys(q2);
+    texels2->GetCellData()->SetScalars(c2);
+    vtkNew<vtkPolyData> lines2;
+    lines2->SetPoints(lp);
+    lines2->SetLines(ll);
+    vtkNew<vtkPolyData> markers2;
+    markers2->SetPoints(mp2);
+    markers2->SetPolys(mq);
+    markers2->GetCellData()->SetScalars(mc);
+    std::vector<vtkSmartPointer<vtkProp>> props = {
+        actor2D(texels2, true, 1.0, kEnds), actor2D(lines2, false, 4.5, rgb(0x101010)),
+        actor2D(lines2, false, 2.0, kConic), actor2D(markers2, true, 1.0, kEnds)};
     vtkNew<vtkTextActor> insetTitle;
-    insetTitle->SetInput(
-        ("occlusion map, portal " + std::to_string(rec.maps[static_cast<std::size_t>(m)].portal))
-            .c_str());
+    insetTitle->SetInput(("occlusion map, portal " +
+                          std::to_string(rec.maps[static_cast<std::size_t>(m)].portal) +
+                          " (face-on)")
+                             .c_str());
     insetTitle->SetPosition(kX0, kY0 + kInset + 6);
     styleText(insetTitle->GetTextProperty(), 13, palette::kText, true);
-    layers.addProps("occlusion map inset", {vtkSmartPointer<vtkProp>(inset.Get()),
-                                            vtkSmartPointer<vtkProp>(insetTitle.Get())});
+    props.push_back(insetTitle);
+    // The panel's legend.
+    struct Row {
+      int swatch;  // 0 texel, 1 line, 2 marker
+      Color color;
+      const char* text;
+    };
+    const Row rows[] = {{0, kTexelVisible, "visible texel"},
+                        {0, kTexelStatic, "blocked by geometry"},
+                        {0, kTexelFrustum, "in a frustum"},
+                        {1, kConic, "frustum cut (conic)"},
+                        {2, kEnds, "candidate"},
+                        {2, palette::kHighlight, "chosen point"},
+                        {2, kSubDivide, "subDivide midpoint"}};
+    constexpr double kRowH = 16.0, kLx = kX0 + kInset + 10.0, kLw = 162.0;
+    const double top = kY0 + kInset + 3.0;
+    const double bottom = top - kRowH * std::size(rows) - 8.0;
+    vtkNew<vtkPoints> gp;
+    vtkNew<vtkCellArray> gq;
+    vtkNew<vtkUnsignedCharArray> gc;
+    gc->SetNumberOfComponents(3);
+    auto box = [&](double x, double y, double w, double hh, const Color& col) {
+      vtkIdType ids[4];
+      const double dx[4] = {0, w, w, 0}, dy[4] = {0, 0, hh, hh};
+      for (int q = 0; q < 4; ++q)
+        ids[q] = gp->InsertNextPoint(x + dx[q], y + dy[q], 0.0);
+      gq->InsertNextCell(4, ids);
+      gc->InsertNextTuple3(col.r * 255, col.g * 255, col.b * 255);
+    };
+    box(kLx, bottom, kLw, top - bottom, rgb(0x15171B));
+    for (std::size_t r = 0; r < std::size(rows); ++r) {
+      const double y = top - 4.0 - kRowH * (static_cast<double>(r) + 1.0) + 3.0;
+      const Row& row = rows[r];
+      if (row.swatch == 0) {
+        box(kLx + 6, y, 12, 10, row.color);
+      } else if (row.swatch == 1) {
+        box(kLx + 5, y + 3, 14, 4, rgb(0x101010));
+        box(kLx + 5, y + 4, 14, 2, row.color);
+      } else {
+        box(kLx + 7, y + 1, 9, 9, rgb(0x101010));
+        box(kLx + 8, y + 2, 7, 7, row.color);
+      }
+      vtkNew<vtkTextActor> t;
+      t->SetInput(row.text);
+      t->SetPosition(kLx + 26, y - 1);
+      styleText(t->GetTextProperty(), 12, palette::kText, false);
+      t->GetTextProperty()->SetShadow(false);
+      props.push_back(t);
+    }
+    vtkNew<vtkPolyData> legend2;
+    legend2->SetPoints(gp);
+    legend2->SetPolys(gq);
+    legend2->GetCellData()->SetScalars(gc);
+    props.insert(props.begin() + 4, actor2D(legend2, true, 1.0, kEnds));
+    layers.addProps("occlusion map inset", std::move(props));
   }
-  entries.push_back({"map: visible texels", kTexelVisible});
-  entries.push_back({"map: blocked by geometry", rgb(0x8A8A8A)});
-  entries.push_back({"map: in a frustum", kTexelFrustum});
-  entries.push_back({"map: candidate, chosen point", palette::kHighlight});
+  entries.push_back({"occlusion map on its disk (panel: face-on)", kTexelVisible});
   captionLine = "occlusion map of portal " +
                 std::to_string(rec.maps[static_cast<std::size_t>(m)].portal) + ": " +
                 std::to_string(om.visibleCount()) + " of " + std::to_string(om.usedCount()) +
-                " texels visible, " + std::to_string(om.frustumCount()) + " in frusta";
+                " texels visible, " + std::to_string(om.frustumCount()) + " in frusta, " +
+                std::to_string(cuts.size()) + " conic cut" + (cuts.size() == 1 ? "" : "s");
 }
 
 void PlanView::Impl::drawCamera() {
@@ -786,6 +1199,9 @@ void PlanView::Impl::drawCamera() {
   layers.addSegments("line of sight", sight, 0.5).color(kFocusMark);
   entries.push_back({"camera trajectory", kTrajectory});
   entries.push_back({"camera, view direction", palette::kHighlight});
+  timelineOn = true;
+  entries.push_back({"timeline: focus visible", kTimelineSeen});
+  entries.push_back({"timeline: focus hidden", kTimelineHidden});
   stepLine = "frame " + std::to_string(step) + " of " + std::to_string(frames.size() - 1) +
              ": t = " + fixed(f.t) + " s";
   if (flight) {
@@ -837,17 +1253,29 @@ void PlanView::Impl::updateTexts() {
   for (vtkTextActor* t : texts)
     t->SetVisibility(shown);
   legend->SetVisibility(shown && !entries.empty());
+  for (vtkProp* p :
+       {static_cast<vtkProp*>(timeline.Get()), static_cast<vtkProp*>(timelineTitle.Get()),
+        static_cast<vtkProp*>(timelineTime.Get())})
+    p->SetVisibility(shown && timelineOn);
+  compareFrame->SetVisibility(shown && !compareLabel.empty());
   if (!shown) {
     colorBar->SetVisibility(false);
     return;
   }
-  title->SetInput(("" + std::string(stageName(stage)) + " stage").c_str());
   std::string sceneName = base.titleText();
   if (auto c = sceneName.find(':'); c != std::string::npos) sceneName = sceneName.substr(0, c);
   std::string t = sceneName + ": " + stageName(stage);
-  if (plan)
+  if (plan && !compareLabel.empty()) {
+    // Compare mode: the plan's label and parameters first, in the label's colour.
+    t = compareLabel + ": " + planLabel(*plan) + "   (" + t + ", rc " +
+        fixed(plan->query.cameraRadius) + ")";
+  } else if (plan) {
     t += "  (" + std::string(name(plan->query.strategy)) + ", alpha " +
          fixed(plan->query.alpha, 1) + ", rc " + fixed(plan->query.cameraRadius) + ")";
+  }
+  const Color tc = compareLabel.empty() ? palette::kText : compareColor;
+  title->GetTextProperty()->SetColor(tc.r, tc.g, tc.b);
+  compareFrame->GetProperty()->SetColor(compareColor.r, compareColor.g, compareColor.b);
   title->SetInput(t.c_str());
   stepLabel->SetInput(stepLine.c_str());
   counts->SetInput(countsLine.c_str());
@@ -905,11 +1333,16 @@ void PlanView::Impl::layout() {
   colorBar->GetPositionCoordinate()->SetValue((w - bw - margin) / w, (barTop - bh) / h);
   colorBar->SetWidth(bw / w);
   colorBar->SetHeight(bh / h);
+  if (shown && timelineOn && plan && !plan->cameraFrames().empty())
+    layoutTimeline(w, k, margin);
+  else
+    std::fill(std::begin(timelineRect), std::end(timelineRect), 0.0);
 }
 
 void PlanView::Impl::rebuild() {
   cameraView->SetDraw(false);
   cameraView->RemoveAllViewProps();
+  timelineOn = false;
   layers.clear();
   entries.clear();
   stepLine.clear();
@@ -973,7 +1406,11 @@ PlanView::~PlanView() {
   for (vtkProp* p :
        {static_cast<vtkProp*>(impl_->title.Get()), static_cast<vtkProp*>(impl_->stepLabel.Get()),
         static_cast<vtkProp*>(impl_->counts.Get()), static_cast<vtkProp*>(impl_->caption.Get()),
-        static_cast<vtkProp*>(impl_->legend.Get()), static_cast<vtkProp*>(impl_->colorBar.Get())})
+        static_cast<vtkProp*>(impl_->legend.Get()), static_cast<vtkProp*>(impl_->colorBar.Get()),
+        static_cast<vtkProp*>(impl_->timeline.Get()),
+        static_cast<vtkProp*>(impl_->timelineTitle.Get()),
+        static_cast<vtkProp*>(impl_->timelineTime.Get()),
+        static_cast<vtkProp*>(impl_->compareFrame.Get())})
     ren->RemoveViewProp(p);
 }
 
@@ -1045,6 +1482,33 @@ void PlanView::attachCameraView(vtkRenderWindow* window) {
 
 void PlanView::detachCameraView(vtkRenderWindow* window) {
   if (window->HasRenderer(impl_->cameraView)) window->RemoveRenderer(impl_->cameraView);
+}
+
+int PlanView::timelineFrameAt(double x, double y) const {
+  const Impl& i = *impl_;
+  const double* r = i.timelineRect;
+  if (!i.shown || !i.plan || i.stage != PlanStage::Camera || !i.timelineOn || r[2] <= r[0])
+    return -1;
+  constexpr double kSlack = 6.0;  // pixels above and below the strip still seek
+  if (x < r[0] - 2.0 || x > r[2] + 2.0 || y < r[1] - kSlack || y > r[3] + kSlack) return -1;
+  const auto& frames = i.plan->cameraFrames();
+  const double t0 = frames.front().t, t1 = i.timelineEnd();
+  const double t = t0 + (t1 - t0) * std::clamp((x - r[0]) / (r[2] - r[0]), 0.0, 1.0);
+  // The frame whose cell [t_k, t_k+1) holds t.
+  const auto it = std::upper_bound(frames.begin(), frames.end(), t,
+                                   [](double v, const CameraFrame& f) { return v < f.t; });
+  const int k = static_cast<int>(it - frames.begin()) - 1;
+  return std::clamp(k, 0, static_cast<int>(frames.size()) - 1);
+}
+
+void PlanView::setCompareLabel(const std::string& label, const Color& color) {
+  impl_->compareLabel = label;
+  impl_->compareColor = color;
+  impl_->rebuild();
+}
+
+const std::string& PlanView::compareLabel() const {
+  return impl_->compareLabel;
 }
 
 int PlanView::pickEdgeTest(double x, double y) const {

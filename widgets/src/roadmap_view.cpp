@@ -15,9 +15,12 @@
 #include <vtkFloatArray.h>
 #include <vtkGlyph3DMapper.h>
 #include <vtkLegendBoxActor.h>
+#include <vtkLightCollection.h>
 #include <vtkLightKit.h>
 #include <vtkLookupTable.h>
 #include <vtkNew.h>
+#include <vtkOpenGLShaderProperty.h>
+#include <vtkOpenGLSphereMapper.h>
 #include <vtkOutlineSource.h>
 #include <vtkPlaneSource.h>
 #include <vtkPointData.h>
@@ -89,7 +92,6 @@ constexpr double kSphereOpacity = 0.35;
 constexpr double kVisibilityOpacity = 0.55;
 constexpr int kSphereTheta = 16;  // low resolution: thousands of glyphs on llvmpipe
 constexpr int kSpherePhi = 10;
-constexpr std::size_t kCoarseGlyphsFrom = 1000;  // spheres shown
 
 // Ray parameter of the first entry into the ball (or 0 when the origin is inside).
 std::optional<double> rayBall(const Vec3& o, const Vec3& d, const Ball& b) {
@@ -111,6 +113,52 @@ std::optional<double> rayDisk(const Vec3& o, const Vec3& d, const Disk& k) {
   if (t < 0.0 || distanceSquared(o + d * t, k.center) > k.radius * k.radius) return std::nullopt;
   return t;
 }
+
+// The lighting of VTK 9.1's fragment shader for `lights` directional lights (its uniforms
+// lightColorN, lightDirectionVCN) with the specular power 1 of the spheres' property folded
+// in: the same colours without one pow() per light and pixel, which cut the impostors'
+// frame time by a sixth to a third on llvmpipe (the light kit has 5 lights). Replaces
+// //VTK::Light::Impl; normalVCVSOutput and vertexVC are the impostor's ray-cast normal and
+// surface point. Assumes what the constructor sets up: directional lights only, all on.
+std::string impostorLighting(vtkLightCollection* lights) {
+  std::string code =
+      "  vec3 diffuse = vec3(0.0);\n"
+      "  vec3 specular = vec3(0.0);\n"
+      "  vec3 toEye = normalize(-vertexVC.xyz);\n";
+  for (int i = 0; i < lights->GetNumberOfItems(); ++i) {
+    const std::string n = std::to_string(i);
+    code += "  {\n    float df = max(0.0, dot(normalVCVSOutput, -lightDirectionVC" + n +
+            "));\n    diffuse += df * lightColor" + n +
+            ";\n    specular += sign(df) * max(0.0, dot(reflect(lightDirectionVC" + n +
+            ", normalVCVSOutput), toEye)) * lightColor" + n + ";\n  }\n";
+  }
+  return code +
+         "  fragOutput0 = vec4(ambientColor + diffuse * diffuseColor + specular * specularColor, "
+         "opacity);\n";
+}
+
+// VTK 9.1's sphere impostor is a triangle around the sphere's circle of radius r at its
+// center, facing the eye: 1.65 times the circle's area, and too small for a sphere near
+// the eye, whose silhouette there has radius r / sqrt(1 - r^2 / d^2). This hexagon
+// around the silhouette has 1.1 times its area. Inserted before the triangle, which it
+// leaves unreached.
+constexpr const char* kImpostorHexagon = R"(
+  float hexR = radiusVCGSOutput;
+  if (cameraParallel == 0) {
+    float rd = radiusVCGSOutput / max(length(gl_in[0].gl_Position.xyz), 1e-30);
+    hexR = radiusVCGSOutput / sqrt(max(1.0 - rd * rd, 0.01));
+  }
+  hexR *= 1.1547;  // the circumradius of a hexagon around the circle
+  const vec2 hexCorner[6] = vec2[6](vec2(1.0, 0.0), vec2(0.5, 0.866025), vec2(0.5, -0.866025),
+                                    vec2(-0.5, 0.866025), vec2(-0.5, -0.866025), vec2(-1.0, 0.0));
+  for (int k = 0; k < 6; ++k) {
+    vertexVCGSOutput = gl_in[0].gl_Position + hexR * (hexCorner[k].x * base1 + hexCorner[k].y * base2);
+    gl_Position = VCDCMatrix * vertexVCGSOutput;
+    EmitVertex();
+  }
+  EndPrimitive();
+  return;
+)";
 
 }  // namespace
 
@@ -134,7 +182,10 @@ struct RoadmapView::Impl {
   vtkNew<vtkPolyData> sphereData;
   vtkNew<vtkSphereSource> sphereSource;
   vtkNew<vtkGlyph3DMapper> sphereMapper;
-  vtkNew<vtkActor> sphereActor;
+  vtkNew<vtkOpenGLSphereMapper> impostorMapper;     // the same data, one impostor per point
+  vtkNew<vtkActor> sphereActor;                     // draws with one of the two
+  vtkSmartPointer<vtkShaderProperty> glyphShading;  // the actor's own, for the glyphs
+  vtkNew<vtkOpenGLShaderProperty> impostorShading;  // cheaper lighting, see Impl()
   vtkNew<vtkPolyData> portalData;
   vtkNew<vtkRegularPolygonSource> diskSource;
   vtkNew<vtkGlyph3DMapper> portalMapper;
@@ -148,6 +199,7 @@ struct RoadmapView::Impl {
   vtkNew<vtkActor> edgeActor;
   vtkSmartPointer<vtkLookupTable> radiusTable;
   vtkSmartPointer<vtkLookupTable> visibilityTable;
+  vtkNew<vtkLookupTable> parentTable;  // one colour: impostors without a visibility table
 
   bool sceneSet = false;
   std::string sceneName;
@@ -159,7 +211,9 @@ struct RoadmapView::Impl {
   RoadmapStage stage = RoadmapStage::Scene;
   int step = 0;
   SphereStyle sphereStyle = SphereStyle::Translucent;
-  std::set<std::string> hidden;  // layers the user switched off
+  SphereRendering sphereRendering = SphereRendering::Auto;
+  std::string spherePath = "none";  // what fillSpheres chose, see sphereRenderingText()
+  std::set<std::string> hidden;     // layers the user switched off
   RoadmapPick selection;
   std::size_t legendChars = 0;  // longest legend entry, for the legend's width
 
@@ -253,8 +307,25 @@ RoadmapView::Impl::Impl() {
   sphereMapper->SelectColorArray("value");
   sphereMapper->ScalarVisibilityOn();
   sphereMapper->UseLookupTableScalarRangeOn();
+  // Impostors of the same points (its scale array must be floats), one actor for both:
+  // fillSpheres picks the mapper and its shader property. Picking never asks the mappers
+  // (pick() casts the ray against the spheres), so it is the same on both paths.
+  impostorMapper->SetInputData(sphereData);
+  impostorMapper->SetScaleArray("radius32");
+  impostorMapper->SetScalarModeToUsePointFieldData();
+  impostorMapper->SelectColorArray("value");
+  impostorMapper->ScalarVisibilityOn();
+  impostorMapper->UseLookupTableScalarRangeOn();
   sphereActor->SetMapper(sphereMapper);
   sphereActor->PickableOff();
+  glyphShading = sphereActor->GetShaderProperty();
+  // Replacements on VTK 9.1's templates; one that finds no text leaves VTK's own code.
+  impostorShading->AddFragmentShaderReplacement("//VTK::Light::Impl", true,
+                                                impostorLighting(scene->GetLights()), false);
+  impostorShading->AddGeometryShaderReplacement("max_vertices = 3", true, "max_vertices = 6",
+                                                false);
+  impostorShading->AddGeometryShaderReplacement("// note 1.73205 = 2.0*cos(30)", true,
+                                                kImpostorHexagon, false);
   scene->AddActor(sphereActor);
 
   // Portals: unit disks (normal +x) oriented along the portal normal, scaled by radius.
@@ -304,6 +375,8 @@ RoadmapView::Impl::Impl() {
 
   radiusTable = makeTable(&plasma, 0.0, 1.0);
   visibilityTable = makeTable(&viridis, 0.0, 1.0);
+  parentTable->SetNumberOfTableValues(1);
+  parentTable->SetTableValue(0, palette::kParent.r, palette::kParent.g, palette::kParent.b, 1.0);
 
   // Texts: title, step line and counts at the top left; legend top right; colour bar on
   // the right below it. Sizes and places are set at render time (onSceneStart).
@@ -491,11 +564,14 @@ void RoadmapView::Impl::fillSpheres(std::size_t count, bool byVisibility) {
   vtkNew<vtkPoints> pts;
   vtkNew<vtkDoubleArray> radius;
   radius->SetName("radius");
+  vtkNew<vtkFloatArray> radius32;
+  radius32->SetName("radius32");
   vtkNew<vtkDoubleArray> value;
   value->SetName("value");
   count = map ? std::min(count, map->spheres.size()) : 0;
   pts->SetNumberOfPoints(static_cast<vtkIdType>(count));
   radius->SetNumberOfValues(static_cast<vtkIdType>(count));
+  radius32->SetNumberOfValues(static_cast<vtkIdType>(count));
   value->SetNumberOfValues(static_cast<vtkIdType>(count));
   const bool table = byVisibility && map && map->visibility.size() == map->spheres.size();
   const auto source = static_cast<std::uint32_t>(step);
@@ -504,41 +580,72 @@ void RoadmapView::Impl::fillSpheres(std::size_t count, bool byVisibility) {
     const auto id = static_cast<vtkIdType>(i);
     pts->SetPoint(id, b.center.x, b.center.y, b.center.z);
     radius->SetValue(id, b.radius);
+    radius32->SetValue(id, static_cast<float>(b.radius));
     value->SetValue(id,
                     table ? map->visibility.get(source, static_cast<std::uint32_t>(i)) : b.radius);
   }
   sphereData->Initialize();
   sphereData->SetPoints(pts);
   sphereData->GetPointData()->AddArray(radius);
+  sphereData->GetPointData()->AddArray(radius32);
   sphereData->GetPointData()->AddArray(value);
   sphereData->Modified();
 
+  // The path: frame time on llvmpipe follows the glyph triangles, an impostor costs one
+  // point and its pixels (vtp_bench_render measures both).
   vtkProperty* p = sphereActor->GetProperty();
-  if (sphereStyle == SphereStyle::Wireframe) {
+  const bool wireframe = sphereStyle == SphereStyle::Wireframe;
+  const bool impostors =
+      !wireframe && count > 0 &&
+      (sphereRendering == SphereRendering::Impostors ||
+       (sphereRendering == SphereRendering::Auto && count >= kSphereImpostorsFrom));
+  sphereActor->SetMapper(impostors ? static_cast<vtkMapper*>(impostorMapper)
+                                   : static_cast<vtkMapper*>(sphereMapper));
+  sphereActor->SetShaderProperty(impostors ? impostorShading.Get() : glyphShading.Get());
+  if (impostors) {
+    // The sphere mapper draws nothing for polydata without cells: one vertex per sphere.
+    vtkNew<vtkCellArray> verts;
+    verts->AllocateExact(static_cast<vtkIdType>(count), static_cast<vtkIdType>(count));
+    for (vtkIdType id = 0; id < static_cast<vtkIdType>(count); ++id)
+      verts->InsertNextCell(1, &id);
+    sphereData->SetVerts(verts);
+  }
+  if (wireframe) {
     p->SetRepresentationToWireframe();
     p->SetOpacity(1.0);
     p->SetLineWidth(1.0);
     sphereSource->SetThetaResolution(12);
     sphereSource->SetPhiResolution(7);
+    spherePath = "glyphs 12x7 wireframe";
   } else {
     p->SetRepresentationToSurface();
     p->SetOpacity(byVisibility ? kVisibilityOpacity : kSphereOpacity);
-    // Frame time on llvmpipe follows the glyph triangles: past kCoarseGlyphsFrom spheres
-    // each glyph gets about a third of them (vtp_bench_render measures both).
+    // Forced glyphs past kCoarseGlyphsFrom spheres: about a third of the triangles each.
     const bool coarse = count >= kCoarseGlyphsFrom;
     sphereSource->SetThetaResolution(coarse ? 10 : kSphereTheta);
     sphereSource->SetPhiResolution(coarse ? 6 : kSpherePhi);
+    spherePath = impostors ? "impostors" : coarse ? "glyphs 10x6" : "glyphs 16x10";
   }
+  // Translucent impostors without culling are drawn twice (back, then front half): twice
+  // the pixels and denser than the glyphs look. Front halves only.
+  p->SetBackfaceCulling(impostors);
+  if (count == 0) spherePath = "none";
   p->SetSpecular(0.2);
   if (byVisibility) {
     if (table) {
       sphereMapper->ScalarVisibilityOn();
       sphereMapper->SetLookupTable(visibilityTable);
+      impostorMapper->ScalarVisibilityOn();
+      impostorMapper->SetLookupTable(visibilityTable);
       colorBar->SetLookupTable(visibilityTable);
       colorBar->SetTitle(("visibility from\nsphere " + std::to_string(source)).c_str());
     } else {
       sphereMapper->ScalarVisibilityOff();
       p->SetColor(palette::kParent.r, palette::kParent.g, palette::kParent.b);
+      // Without scalars the sphere mapper puts the opacity in its colours too, and the
+      // shader multiplies it in again: one colour through a table instead.
+      impostorMapper->ScalarVisibilityOn();
+      impostorMapper->SetLookupTable(parentTable);
     }
   } else {
     const double lo = map ? map->params.rMin : 0.0;
@@ -552,6 +659,8 @@ void RoadmapView::Impl::fillSpheres(std::size_t count, bool byVisibility) {
     radiusTable->SetTableRange(lo, hi > lo ? hi : lo + 1e-6);
     sphereMapper->ScalarVisibilityOn();
     sphereMapper->SetLookupTable(radiusTable);
+    impostorMapper->ScalarVisibilityOn();
+    impostorMapper->SetLookupTable(radiusTable);
     colorBar->SetLookupTable(radiusTable);
     colorBar->SetTitle("sphere radius\n(m)");
   }
@@ -972,6 +1081,15 @@ void RoadmapView::setSphereStyle(SphereStyle s) {
 
 SphereStyle RoadmapView::sphereStyle() const {
   return impl_->sphereStyle;
+}
+
+void RoadmapView::setSphereRendering(SphereRendering r) {
+  impl_->sphereRendering = r;
+  impl_->rebuild();
+}
+
+std::string RoadmapView::sphereRenderingText() const {
+  return impl_->spherePath;
 }
 
 void RoadmapView::setMeshWireframe(bool on) {

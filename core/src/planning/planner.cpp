@@ -6,10 +6,13 @@
 #include <limits>
 #include <numbers>
 #include <queue>
+#include <span>
 #include <sstream>
 #include <string>
 
 #include "vtp/geometry/ccc.h"
+#include "vtp/scene/aabb.h"
+#include "vtp/visibility/visibility_table.h"
 
 namespace vtp {
 namespace {
@@ -51,15 +54,97 @@ struct Attachment {
 // angular extent from the apex overlaps the cone's. Conservative (never rejects wrongly).
 bool frustumMayReach(const ShadowFrustum& s, const Ball& b) {
   const Vec3 d = b.center - s.cone.vertex;
-  if (dot(s.cone.axis, d) + b.radius < s.nearOffset) return false;
-  const double dist = length(d);
-  if (dist <= b.radius) return true;
-  const double ballAngle = std::asin(std::min(1.0, b.radius / dist));
-  const double coneAngle = std::acos(std::clamp(s.cone.cosHalfAngle, -1.0, 1.0));
-  if (ballAngle + coneAngle >= std::numbers::pi) return true;
-  const double between = std::acos(std::clamp(dot(s.cone.axis, d) / dist, -1.0, 1.0));
-  return between <= ballAngle + coneAngle + 1e-9;
+  const double along = dot(s.cone.axis, d);
+  if (along + b.radius < s.nearOffset) return false;
+  const double dist2 = dot(d, d);
+  if (dist2 <= b.radius * b.radius) return true;
+  // The angle between axis and d at most the ball's angular radius plus the cone's half
+  // angle, compared through cosines (no trigonometric calls; this runs per sphere).
+  const double dist = std::sqrt(dist2);
+  const double sinB = b.radius / dist, cosB = std::sqrt(std::max(0.0, 1.0 - sinB * sinB));
+  const double cosC = std::clamp(s.cone.cosHalfAngle, -1.0, 1.0);
+  const double sinC = std::sqrt(std::max(0.0, 1.0 - cosC * cosC));
+  if (cosC <= -cosB) return true;  // the two angles sum to pi or more
+  return along / dist >= cosB * cosC - sinB * sinC - 1e-9;
 }
+
+// A dense uniform grid over balls for point location: every ball is listed in each cell its
+// bounding box overlaps (ids ascending), so the balls containing a point are among the
+// ids of the point's one cell.
+class BallGrid {
+ public:
+  void build(const std::vector<Ball>& balls) {
+    if (balls.empty()) return;
+    Aabb box;
+    double radii = 0.0;
+    for (const Ball& b : balls) {
+      box.extend(b.center - Vec3{b.radius, b.radius, b.radius});
+      box.extend(b.center + Vec3{b.radius, b.radius, b.radius});
+      radii += b.radius;
+    }
+    lo_ = box.lo;
+    const Vec3 ext = box.size();
+    // Cells about the mean diameter, at most kMaxCells of them.
+    double cell = std::max(2.0 * radii / static_cast<double>(balls.size()), 1e-9);
+    auto count = [&](double c) {
+      return (std::floor(ext.x / c) + 1) * (std::floor(ext.y / c) + 1) *
+             (std::floor(ext.z / c) + 1);
+    };
+    while (count(cell) > kMaxCells)
+      cell *= 1.25;
+    inv_ = 1.0 / cell;
+    n_[0] = static_cast<int>(std::floor(ext.x * inv_)) + 1;
+    n_[1] = static_cast<int>(std::floor(ext.y * inv_)) + 1;
+    n_[2] = static_cast<int>(std::floor(ext.z * inv_)) + 1;
+    const std::size_t cells = static_cast<std::size_t>(n_[0]) * n_[1] * n_[2];
+    std::vector<std::uint32_t> fill(cells + 1, 0);
+    auto forCells = [&](const Ball& b, auto&& f) {
+      const Vec3 r{b.radius, b.radius, b.radius};
+      int a[3], z[3];
+      axisRange(b.center - r, b.center + r, a, z);
+      for (int k = a[2]; k <= z[2]; ++k)
+        for (int j = a[1]; j <= z[1]; ++j)
+          for (int i = a[0]; i <= z[0]; ++i)
+            f((static_cast<std::size_t>(k) * n_[1] + j) * n_[0] + i);
+    };
+    for (const Ball& b : balls)
+      forCells(b, [&](std::size_t c) { ++fill[c + 1]; });
+    for (std::size_t c = 0; c < cells; ++c)
+      fill[c + 1] += fill[c];
+    begin_ = fill;
+    ids_.resize(fill[cells]);
+    for (std::uint32_t id = 0; id < balls.size(); ++id)
+      forCells(balls[id], [&](std::size_t c) { ids_[fill[c]++] = id; });
+  }
+
+  // The candidate ids (ascending) for balls containing p; empty outside the grid.
+  std::span<const std::uint32_t> candidates(const Vec3& p) const {
+    if (begin_.empty()) return {};
+    int c[3];
+    const double v[3] = {p.x, p.y, p.z}, l[3] = {lo_.x, lo_.y, lo_.z};
+    for (int a = 0; a < 3; ++a) {
+      const double f = std::floor((v[a] - l[a]) * inv_);
+      if (!(f >= 0.0) || f >= n_[a]) return {};
+      c[a] = static_cast<int>(f);
+    }
+    const std::size_t cell = (static_cast<std::size_t>(c[2]) * n_[1] + c[1]) * n_[0] + c[0];
+    return {ids_.data() + begin_[cell], begin_[cell + 1] - begin_[cell]};
+  }
+
+ private:
+  static constexpr double kMaxCells = 4e6;
+  void axisRange(const Vec3& a, const Vec3& b, int* from, int* to) const {
+    const double x0[3] = {a.x, a.y, a.z}, x1[3] = {b.x, b.y, b.z}, l[3] = {lo_.x, lo_.y, lo_.z};
+    for (int k = 0; k < 3; ++k) {
+      from[k] = std::clamp(static_cast<int>(std::floor((x0[k] - l[k]) * inv_)), 0, n_[k] - 1);
+      to[k] = std::clamp(static_cast<int>(std::floor((x1[k] - l[k]) * inv_)), 0, n_[k] - 1);
+    }
+  }
+  Vec3 lo_;
+  double inv_ = 1.0;
+  int n_[3] = {0, 0, 0};
+  std::vector<std::uint32_t> begin_, ids_;
+};
 
 }  // namespace
 
@@ -75,19 +160,39 @@ std::vector<ShadowFrustum> shadowFrusta(const Vec3& focus, const std::vector<Bal
 namespace detail {
 
 // The planner's query-independent index of the roadmap (Planner::Impl).
+//
+// Search nodes are the portals renumbered in Morton order of their centers ("internal"
+// indices; order[] maps back to roadmap portals, rank[] forward), so that the neighbours
+// of a node, their adjacency lists, centers and landmark rows lie close in memory.
 struct PlannerIndex {
   const Roadmap& map;
   const RayScene& scene;
   std::uint32_t portalCount = 0;
-  // Portals of each sphere (CSR), adjacency of each portal (CSR: edge index, other portal).
+  std::vector<std::uint32_t> order, rank;  // internal -> portal, portal -> internal
+  std::vector<Vec3> centers;               // per internal node: the portal's center
+  // Portals of each sphere (CSR, roadmap portal indices).
   std::vector<std::uint32_t> spherePortalBegin, spherePortals;
+  // Adjacency per internal node (CSR). The edge's length and parent sphere are copied here:
+  // the search reads them for every neighbour.
   struct Adjacent {
-    std::uint32_t edge;
-    std::uint32_t other;
+    double length;
+    std::uint32_t edge;   // roadmap edge index
+    std::uint32_t other;  // internal index of the other portal
+    std::uint32_t sphere;
   };
   std::vector<std::uint32_t> adjacentBegin;
   std::vector<Adjacent> adjacent;
   std::vector<PreparedCcc> prepared;  // one per roadmap edge
+  // Landmarks for the length lower bound (ALT): graph distances (edge lengths) from each
+  // landmark to every node, node-major (landmarkDist[internal * landmarkCount + l]);
+  // infinity where the landmark's component does not reach.
+  static constexpr int kLandmarks = 8;
+  int landmarkCount = 0;
+  std::vector<double> landmarkDist;
+  // Per sphere and landmark, the range of d_l over the sphere's portals (sphere-major,
+  // lo then hi); an empty range (lo > hi) where no portal of the sphere is reached.
+  std::vector<double> sphereLandmarkRange;
+  BallGrid sphereGrid;  // point location: the spheres containing a point
 
   PlannerIndex(const Roadmap& m, const RayScene& s) : map(m), scene(s) {
     portalCount = static_cast<std::uint32_t>(map.portals.size());
@@ -107,11 +212,12 @@ struct PlannerIndex {
       spherePortals[fill[map.portals[k].sphereA]++] = k;
       spherePortals[fill[map.portals[k].sphereB]++] = k;
     }
-    // Adjacency per portal, in edge order (deterministic).
+    buildOrder();
+    // Adjacency per node, in roadmap edge order (deterministic).
     std::vector<std::uint32_t> degree(portalCount + 1, 0);
     for (const GraphEdge& e : map.edges) {
-      ++degree[e.portalA];
-      ++degree[e.portalB];
+      ++degree[rank[e.portalA]];
+      ++degree[rank[e.portalB]];
     }
     adjacentBegin.assign(portalCount + 1, 0);
     for (std::uint32_t k = 0; k < portalCount; ++k)
@@ -120,22 +226,152 @@ struct PlannerIndex {
     std::vector<std::uint32_t> at(adjacentBegin.begin(), adjacentBegin.end() - 1);
     for (std::uint32_t e = 0; e < map.edges.size(); ++e) {
       const GraphEdge& g = map.edges[e];
-      adjacent[at[g.portalA]++] = {e, g.portalB};
-      adjacent[at[g.portalB]++] = {e, g.portalA};
+      const std::uint32_t a = rank[g.portalA], b = rank[g.portalB];
+      adjacent[at[a]++] = {g.length, e, b, g.sphere};
+      adjacent[at[b]++] = {g.length, e, a, g.sphere};
     }
     // One PreparedCcc per edge: the obstacle-independent part of every CCC test.
     prepared.reserve(map.edges.size());
     for (const GraphEdge& e : map.edges)
       prepared.push_back(prepare(Ccc{map.portals[e.portalA].disk, map.portals[e.portalB].disk}));
+    buildLandmarks();
+    sphereGrid.build(map.spheres);
   }
 
-  double vStatic(std::uint32_t focusSphere, std::uint32_t sphere) const {
-    if (focusSphere == kNoIndex || sphere == kNoIndex) return 1.0;
-    if (map.visibility.size() != map.spheres.size()) return 1.0;  // no table: all visible
-    return map.visibility.get(focusSphere, sphere);
+  // Morton (Z-order) numbering of the portal centers on a 2^21 grid per axis; ties by index.
+  void buildOrder() {
+    Aabb box;
+    for (const Portal& p : map.portals)
+      box.extend(p.disk.center);
+    const Vec3 ext = box.size();
+    const double scale = 2097151.0 / std::max({ext.x, ext.y, ext.z, 1e-12});
+    auto spread = [](std::uint64_t v) {  // 21 bits -> every third of 63
+      v &= 0x1fffff;
+      v = (v | v << 32) & 0x1f00000000ffffull;
+      v = (v | v << 16) & 0x1f0000ff0000ffull;
+      v = (v | v << 8) & 0x100f00f00f00f00full;
+      v = (v | v << 4) & 0x10c30c30c30c30c3ull;
+      v = (v | v << 2) & 0x1249249249249249ull;
+      return v;
+    };
+    std::vector<std::pair<std::uint64_t, std::uint32_t>> keys(portalCount);
+    for (std::uint32_t k = 0; k < portalCount; ++k) {
+      const Vec3 c = (map.portals[k].disk.center - box.lo) * scale;
+      const auto q = [](double v) { return static_cast<std::uint64_t>(std::max(0.0, v)); };
+      keys[k] = {spread(q(c.x)) | spread(q(c.y)) << 1 | spread(q(c.z)) << 2, k};
+    }
+    std::sort(keys.begin(), keys.end());
+    order.resize(portalCount);
+    rank.resize(portalCount);
+    centers.resize(portalCount);
+    for (std::uint32_t i = 0; i < portalCount; ++i) {
+      order[i] = keys[i].second;
+      rank[keys[i].second] = i;
+      centers[i] = map.portals[keys[i].second].disk.center;
+    }
+  }
+
+  // The spheres containing p (closed balls), ascending.
+  std::vector<std::uint32_t> spheresContaining(const Vec3& p) const {
+    std::vector<std::uint32_t> out;
+    for (const std::uint32_t s : sphereGrid.candidates(p))
+      if (contains(map.spheres[s], p)) out.push_back(s);
+    return out;
+  }
+
+  // Graph distances (edge lengths) from node `from` to every node (internal indices).
+  std::vector<double> dijkstra(std::uint32_t from) const {
+    std::vector<double> dist(portalCount, kInf);
+    using Item = std::pair<double, std::uint32_t>;
+    std::priority_queue<Item, std::vector<Item>, std::greater<>> heap;
+    dist[from] = 0.0;
+    heap.push({0.0, from});
+    while (!heap.empty()) {
+      const auto [d, u] = heap.top();
+      heap.pop();
+      if (d > dist[u]) continue;
+      for (std::uint32_t i = adjacentBegin[u]; i < adjacentBegin[u + 1]; ++i) {
+        const Adjacent& a = adjacent[i];
+        const double nd = d + a.length;
+        if (nd < dist[a.other]) {
+          dist[a.other] = nd;
+          heap.push({nd, a.other});
+        }
+      }
+    }
+    return dist;
+  }
+
+  // Farthest-point landmarks: each next landmark is the node farthest (in graph distance)
+  // from those chosen, among the components holding at least a tenth of the portals (a
+  // component not reached yet counts as infinitely far). Deterministic: ties to the
+  // smaller index.
+  void buildLandmarks() {
+    if (portalCount == 0) return;
+    std::vector<std::uint32_t> componentSize(map.componentCount + 1, 0);
+    auto componentOf = [&](std::uint32_t k) {
+      return std::min(map.component[order[k]], map.componentCount);
+    };
+    for (std::uint32_t k = 0; k < portalCount; ++k)
+      ++componentSize[componentOf(k)];
+    auto eligible = [&](std::uint32_t k) {
+      return 10 * componentSize[componentOf(k)] >= portalCount;
+    };
+    std::vector<double> nearest(portalCount, kInf);  // distance to the nearest landmark
+    std::vector<std::vector<double>> rows;
+    // Seed: the farthest node from the first eligible one.
+    std::uint32_t seed = 0;
+    while (seed < portalCount && !eligible(seed))
+      ++seed;
+    if (seed == portalCount) return;
+    const std::vector<double> fromSeed = dijkstra(seed);
+    std::uint32_t next = seed;
+    for (std::uint32_t k = 0; k < portalCount; ++k)
+      if (std::isfinite(fromSeed[k]) && fromSeed[k] > fromSeed[next]) next = k;
+    for (int l = 0; l < kLandmarks; ++l) {
+      rows.push_back(dijkstra(next));
+      const std::vector<double>& row = rows.back();
+      for (std::uint32_t k = 0; k < portalCount; ++k)
+        nearest[k] = std::min(nearest[k], row[k]);
+      std::uint32_t best = kNoIndex;
+      for (std::uint32_t k = 0; k < portalCount; ++k) {
+        if (!eligible(k) || nearest[k] == 0.0) continue;
+        if (best == kNoIndex || nearest[k] > nearest[best]) best = k;
+      }
+      if (best == kNoIndex) break;
+      next = best;
+    }
+    landmarkCount = static_cast<int>(rows.size());
+    const std::size_t L = rows.size();
+    landmarkDist.assign(static_cast<std::size_t>(portalCount) * L, kInf);
+    for (std::size_t l = 0; l < L; ++l)
+      for (std::uint32_t k = 0; k < portalCount; ++k)
+        landmarkDist[k * L + l] = rows[l][k];
+    const std::size_t n = map.spheres.size();
+    sphereLandmarkRange.resize(2 * n * L);
+    for (std::size_t sp = 0; sp < n; ++sp) {
+      double* range = sphereLandmarkRange.data() + 2 * sp * L;
+      std::fill(range, range + L, kInf);
+      std::fill(range + L, range + 2 * L, -kInf);
+      for (std::uint32_t i = spherePortalBegin[sp]; i < spherePortalBegin[sp + 1]; ++i)
+        for (std::size_t l = 0; l < L; ++l) {
+          const double v = landmarkDist[rank[spherePortals[i]] * L + l];
+          if (!std::isfinite(v)) continue;
+          range[l] = std::min(range[l], v);
+          range[L + l] = std::max(range[L + l], v);
+        }
+    }
   }
 
   std::uint32_t focusSphere(const Vec3& p) const {
+    // Inside some sphere: the one with the nearest center (the grid lists every candidate).
+    std::uint32_t best = kNoIndex;
+    double bestD2 = kInf;
+    for (const std::uint32_t s : sphereGrid.candidates(p)) {
+      const double d2 = distanceSquared(map.spheres[s].center, p);
+      if (d2 <= map.spheres[s].radius * map.spheres[s].radius && d2 < bestD2) bestD2 = d2, best = s;
+    }
+    if (best != kNoIndex) return best;
     std::uint32_t inside = kNoIndex, nearest = kNoIndex;
     double insideD2 = kInf, nearestGap = kInf;
     for (std::uint32_t i = 0; i < map.spheres.size(); ++i) {
@@ -151,17 +387,21 @@ struct PlannerIndex {
     return inside != kNoIndex ? inside : nearest;
   }
 
-  // Whether the straight segment a-b is clear of static geometry with clearance rc.
+  // Whether the straight segment a-b is clear of static geometry with clearance rc:
+  // not occluded, and certified by sphere tracing (steps of at least kTraceStep, so each
+  // sample must clear rc + kTraceStep / 2 for the points between samples to clear rc).
   bool clearSegment(const Vec3& a, const Vec3& b, double rc) const {
     if (scene.occluded(a, b)) return false;
     if (!(rc > 0.0)) return true;
+    constexpr double kTraceStep = 1e-3;
+    const double required = rc + 0.5 * kTraceStep;
     const double len = distance(a, b);
-    const int steps = std::clamp(static_cast<int>(std::ceil(len / (0.5 * rc))), 1, 256);
-    for (int k = 0; k <= steps; ++k) {
-      const Vec3 p = lerp(a, b, static_cast<double>(k) / steps);
-      if (scene.distanceToGeometry(p, rc) < rc) return false;
+    for (double t = 0.0;;) {
+      const double d = scene.distanceToGeometry(len > 0.0 ? lerp(a, b, t / len) : a, 2.0 * rc);
+      if (d < required) return false;
+      if (t >= len) return true;
+      t = std::min(len, t + std::max(d - required, kTraceStep));
     }
-    return true;
   }
 };
 
@@ -187,11 +427,66 @@ std::uint32_t Planner::focusSphere(const Vec3& p) const {
 
 namespace {
 
+// Per-node search state, in one struct so that a relaxation touches one cache line.
+struct NodeState {
+  double g;
+  double h;  // the heuristic, < 0 until computed
+  std::uint32_t parent;
+  std::uint32_t parentSphere;
+  std::int32_t goalEdge;  // index into the goal attachments, -1: none
+  std::uint32_t stamp;    // the query that last reset it
+  std::uint8_t closed;
+};
+
+// Buffers reused by the queries of one thread: a query resets only what it touches (stamps),
+// so a plan() call on a large roadmap allocates and clears nothing in proportion to it.
+class SearchScratch {
+ public:
+  void begin(const void* owner, std::size_t nodes, std::size_t spheres) {
+    if (owner != owner_ || nodes != nodes_.size() || spheres != spheres_.size()) {
+      owner_ = owner;
+      nodes_.assign(nodes, NodeState{});
+      spheres_.assign(spheres, SphereState{});
+      generation_ = 0;
+    }
+    if (++generation_ == 0) {  // wrapped: forget every stamp
+      for (NodeState& n : nodes_)
+        n.stamp = 0;
+      for (SphereState& s : spheres_)
+        s.stamp = 0;
+      generation_ = 1;
+    }
+    heap.clear();
+  }
+  NodeState& node(std::uint32_t i) {
+    NodeState& n = nodes_[i];
+    if (n.stamp != generation_) n = {kInf, -1.0, kNoIndex, kNoIndex, -1, generation_, 0};
+    return n;
+  }
+  std::int32_t& sphereSlot(std::uint32_t s) {
+    SphereState& x = spheres_[s];
+    if (x.stamp != generation_) x = {-1, generation_};
+    return x.slot;
+  }
+  std::vector<OpenEntry> heap;
+
+ private:
+  struct SphereState {
+    std::int32_t slot = -1;
+    std::uint32_t stamp = 0;
+  };
+  const void* owner_ = nullptr;
+  std::uint32_t generation_ = 0;
+  std::vector<NodeState> nodes_;
+  std::vector<SphereState> spheres_;
+};
+
 // Everything one query computes; local to a plan() call.
 class Search {
  public:
-  Search(const detail::PlannerIndex& impl, const Query& q, SearchRecord* record, PlanResult& result)
-      : impl_(impl), map_(impl.map), q_(q), record_(record), result_(result) {}
+  Search(const detail::PlannerIndex& impl, const Query& q, SearchRecord* record, PlanResult& result,
+         SearchScratch& scratch)
+      : impl_(impl), map_(impl.map), q_(q), record_(record), result_(result), scratch_(scratch) {}
 
   void run();
 
@@ -206,7 +501,14 @@ class Search {
   double penalty(const Segment& seg, std::uint32_t sphere, const Ball* region);
   // Tests one connection against the candidate obstacles; returns the blocking obstacle or -1.
   int blockingObstacle(const Connection& c, std::uint32_t sphere, int* step);
-  int blockingObstacleForEdge(std::uint32_t edge, int* step);
+  int blockingObstacleForEdge(std::uint32_t edge, std::uint32_t sphere, int* step);
+  // penalty() of the roadmap edge between internal nodes u and v in `sphere`.
+  double edgePenalty(std::uint32_t u, std::uint32_t v, std::uint32_t sphere) {
+    if (frusta_.empty()) return 1.0;
+    const SphereLists& l = listsOf(sphere);
+    if (l.frustumBegin == l.frustumEnd) return 1.0;
+    return penalty(Segment{impl_.centers[u], impl_.centers[v]}, sphere, nullptr);
+  }
 
   std::vector<Attachment> attach(const Vec3& p, bool isStart);
   bool validate();
@@ -217,23 +519,47 @@ class Search {
     result_.reason = std::move(reason);
   }
 
+  // Static visibility of sphere s from the focus sphere (the table's row, copied once).
+  double vStatic(std::uint32_t s) const {
+    return s == kNoIndex || vRow_.empty() ? 1.0 : VisibilityTable::dequantise(vRow_[s]);
+  }
+  void prepareHeuristic(const std::vector<Attachment>& toGoal);
+  double heuristic(std::uint32_t node) const;  // of an internal node
+
   const detail::PlannerIndex& impl_;
   const Roadmap& map_;
   const Query& q_;
+  std::vector<std::uint8_t> vRow_;  // raw V(focus sphere, s); empty: no table (all visible)
+  // Visibility heuristic (see planner.h): the landmarks usable for this goal (h_l(x) =
+  // max(0, |d_l(x) - mid| + half)) and, per level of kVisibleLevels, A, the ranges of d_l
+  // over U's portals (lo, hi per landmark) and the bound from U to the goal.
+  struct Landmark {
+    int index = 0;
+    double mid = 0.0, half = 0.0;
+  };
+  struct Level {
+    std::uint8_t raw = 255;  // spheres with raw V at least this form U
+    double weight = 0.0;     // A = alpha (1 - level)
+    double goalToU = 0.0;
+    std::vector<double> range;
+  };
+  std::vector<Level> levels_;
+  std::vector<Landmark> landmarks_;
   SearchRecord* record_;
   PlanResult& result_;
 
   std::vector<Ball> inflated_;
   std::vector<ShadowFrustum> frusta_;
   std::uint32_t focusSphere_ = kNoIndex;
-  std::vector<std::int32_t> sphereSlot_;
+  SearchScratch& scratch_;
   std::vector<SphereLists> slots_;
   std::vector<std::uint32_t> obstaclePool_;
   std::vector<ShadowFrustum> frustumPool_;
 };
 
 const Search::SphereLists& Search::listsOf(std::uint32_t s) {
-  if (sphereSlot_[s] >= 0) return slots_[static_cast<std::size_t>(sphereSlot_[s])];
+  std::int32_t& slot = scratch_.sphereSlot(s);
+  if (slot >= 0) return slots_[static_cast<std::size_t>(slot)];
   const Ball& sphere = map_.spheres[s];
   SphereLists l;
   l.obstacleBegin = static_cast<std::uint32_t>(obstaclePool_.size());
@@ -244,7 +570,7 @@ const Search::SphereLists& Search::listsOf(std::uint32_t s) {
   for (const ShadowFrustum& f : frusta_)
     if (frustumMayReach(f, sphere)) frustumPool_.push_back(f);
   l.frustumEnd = static_cast<std::uint32_t>(frustumPool_.size());
-  sphereSlot_[s] = static_cast<std::int32_t>(slots_.size());
+  slot = static_cast<std::int32_t>(slots_.size());
   slots_.push_back(l);
   return slots_.back();
 }
@@ -289,10 +615,10 @@ int Search::blockingObstacle(const Connection& c, std::uint32_t sphere, int* ste
   return -1;
 }
 
-int Search::blockingObstacleForEdge(std::uint32_t edge, int* step) {
+int Search::blockingObstacleForEdge(std::uint32_t edge, std::uint32_t sphere, int* step) {
   if (inflated_.empty()) return -1;
-  const GraphEdge& e = map_.edges[edge];
-  const SphereLists& l = listsOf(e.sphere);
+  const SphereLists& l = listsOf(sphere);
+  if (l.obstacleBegin == l.obstacleEnd) return -1;
   const PreparedCcc& p = impl_.prepared[edge];
   for (std::uint32_t i = l.obstacleBegin; i < l.obstacleEnd; ++i) {
     const std::uint32_t k = obstaclePool_[i];
@@ -321,6 +647,121 @@ int Search::blockingObstacleForEdge(std::uint32_t edge, int* step) {
     if (hit) return static_cast<int>(k);
   }
   return -1;
+}
+
+void Search::prepareHeuristic(const std::vector<Attachment>& toGoal) {
+  levels_.clear();
+  landmarks_.clear();
+  if (q_.heuristic != Heuristic::Visibility) return;
+  const int L = impl_.landmarkCount;
+  const double* dist = impl_.landmarkDist.data();
+  // Landmarks (README, "Planner heuristic"): with a = max(d_l(n) - len_n) and
+  // b = min(d_l(n) + len_n) over the goal's attachments (portal n, length len_n),
+  // h_l(x) = max(0, |d_l(x) - (a + b) / 2| + (b - a) / 2) is 1-Lipschitz along the graph and
+  // at most len_n at every attached portal, so it bounds the length to the goal from below.
+  for (int l = 0; l < L; ++l) {
+    double a = -kInf, b = kInf;
+    for (const Attachment& at : toGoal) {
+      if (at.portal == kNoIndex) continue;
+      const std::uint32_t node = impl_.rank[at.portal];
+      const double len = distance(impl_.centers[node], q_.goal);
+      const double dl = dist[static_cast<std::size_t>(node) * L + l];
+      if (!std::isfinite(dl)) continue;
+      a = std::max(a, dl - len);
+      b = std::min(b, dl + len);
+    }
+    if (std::isfinite(a) && std::isfinite(b))
+      landmarks_.push_back({l, 0.5 * (a + b), 0.5 * (b - a)});
+  }
+  // The visibility part needs the table, alpha > 0 and a goal inside some sphere.
+  if (vRow_.empty() || !(q_.alpha > 0.0)) return;
+  const std::vector<std::uint32_t> goalSpheres = impl_.spheresContaining(q_.goal);
+  if (goalSpheres.empty()) return;
+  const std::size_t M = landmarks_.size();
+  for (const double tau : kVisibleLevels) {
+    Level lv;
+    lv.weight = q_.alpha * (1.0 - tau);
+    // The raw level at and above which a sphere belongs to U (dequantise(q) >= tau).
+    for (int qv = 255; qv >= 0; --qv)
+      if (VisibilityTable::dequantise(static_cast<std::uint8_t>(qv)) >= tau)
+        lv.raw = static_cast<std::uint8_t>(qv);
+    // Ranges over all L landmarks while scanning (contiguous), the usable ones kept below.
+    lv.range.assign(2 * static_cast<std::size_t>(L), kInf);
+    std::fill(lv.range.begin() + L, lv.range.end(), -kInf);
+    levels_.push_back(std::move(lv));
+  }
+  // Per level: the landmark ranges over U's portals, and the Euclidean distance from the
+  // goal to U.
+  std::vector<double> goalToU(levels_.size(), kInf);
+  for (std::uint32_t s = 0; s < map_.spheres.size(); ++s) {
+    const std::uint8_t v = vRow_[s];
+    if (v < levels_.front().raw) continue;  // levels ascend: not in any U
+    const Ball& b = map_.spheres[s];
+    const double gap = std::max(0.0, distance(b.center, q_.goal) - b.radius);
+    const double* range = impl_.sphereLandmarkRange.data() + 2 * static_cast<std::size_t>(s) * L;
+    for (std::size_t k = 0; k < levels_.size(); ++k) {
+      Level& lv = levels_[k];
+      if (v < lv.raw) break;
+      goalToU[k] = std::min(goalToU[k], gap);
+      double* lo = lv.range.data();
+      double* hi = lo + L;
+      for (int l = 0; l < L; ++l) {
+        lo[l] = std::min(lo[l], range[l]);
+        hi[l] = std::max(hi[l], range[L + l]);
+      }
+    }
+  }
+  for (Level& lv : levels_) {
+    std::vector<double> kept(2 * M);
+    for (std::size_t m = 0; m < M; ++m) {
+      kept[2 * m] = lv.range[static_cast<std::size_t>(landmarks_[m].index)];
+      kept[2 * m + 1] = lv.range[static_cast<std::size_t>(L + landmarks_[m].index)];
+    }
+    lv.range = std::move(kept);
+  }
+  // From U's last portal to the goal: nothing when the goal lies in U, else at least the
+  // Euclidean distance and every landmark's bound from the range.
+  for (std::size_t k = 0; k < levels_.size(); ++k) {
+    Level& lv = levels_[k];
+    lv.goalToU = 0.0;
+    if (std::any_of(goalSpheres.begin(), goalSpheres.end(),
+                    [&](std::uint32_t s) { return vRow_[s] >= lv.raw; }))
+      continue;
+    lv.goalToU = goalToU[k];
+    for (std::size_t m = 0; m < M; ++m) {
+      const double lo = lv.range[2 * m], hi = lv.range[2 * m + 1];
+      if (lo <= hi)
+        lv.goalToU =
+            std::max(lv.goalToU, std::max({lo - landmarks_[m].mid, landmarks_[m].mid - hi, 0.0}) +
+                                     landmarks_[m].half);
+    }
+  }
+}
+
+double Search::heuristic(std::uint32_t node) const {
+  if (q_.heuristic == Heuristic::Zero) return 0.0;
+  double d = distance(impl_.centers[node], q_.goal);
+  if (q_.heuristic == Heuristic::Euclidean) return d;
+  const double* row =
+      impl_.landmarkDist.data() + static_cast<std::size_t>(node) * impl_.landmarkCount;
+  const std::size_t M = landmarks_.size();
+  double values[detail::PlannerIndex::kLandmarks];
+  for (std::size_t m = 0; m < M; ++m) {
+    const double v = row[landmarks_[m].index];
+    values[m] = v;
+    if (std::isfinite(v)) d = std::max(d, std::abs(v - landmarks_[m].mid) + landmarks_[m].half);
+  }
+  double best = d;
+  for (const Level& lv : levels_) {
+    double toU = 0.0;  // a lower bound on the graph length from the node to U's portals
+    for (std::size_t m = 0; m < M; ++m) {
+      const double lo = lv.range[2 * m], hi = lv.range[2 * m + 1];
+      if (std::isfinite(values[m]) && lo <= hi)
+        toU = std::max({toU, lo - values[m], values[m] - hi});
+    }
+    best = std::max(best, d + lv.weight * std::min(d, toU + lv.goalToU));
+  }
+  return best;
 }
 
 void Search::recordEdge(std::uint32_t from, std::uint32_t to, std::uint32_t sphere, int obstacle,
@@ -364,15 +805,14 @@ std::vector<Attachment> Search::attach(const Vec3& p, bool isStart) {
     const Segment seg{p, d.center};
     const Ball region{(p + d.center) * 0.5, 0.5 * distance(p, d.center)};
     const double pen = a.blocked ? 1.0 : penalty(seg, sphere, &region);
-    const double v = impl_.vStatic(focusSphere_, vs) * pen;
+    const double v = vStatic(vs) * pen;
     a.cost = distance(p, d.center) * (1.0 + q_.alpha * (1.0 - v));
     recordEdge(isStart ? self : portal, isStart ? portal : self, sphere, blocker, step, pen);
     out.push_back(a);
   };
   // Every portal of every sphere containing p (sphere order, then portal order).
   bool contained = false;
-  for (std::uint32_t s = 0; s < map_.spheres.size(); ++s) {
-    if (!contains(map_.spheres[s], p)) continue;
+  for (const std::uint32_t s : impl_.spheresContaining(p)) {
     contained = true;
     for (std::uint32_t i = impl_.spherePortalBegin[s]; i < impl_.spherePortalBegin[s + 1]; ++i)
       add(impl_.spherePortals[i], s);
@@ -467,22 +907,26 @@ void Search::run() {
   result_.frusta = frusta_;
   focusSphere_ = impl_.focusSphere(q_.focus);
   result_.focusSphere = focusSphere_;
-  sphereSlot_.assign(map_.spheres.size(), -1);
+  if (focusSphere_ != kNoIndex && map_.visibility.size() == map_.spheres.size()) {
+    vRow_.resize(map_.spheres.size());
+    for (std::uint32_t s = 0; s < map_.spheres.size(); ++s)
+      vRow_[s] = map_.visibility.raw(focusSphere_, s);
+  }
+  scratch_.begin(&impl_, impl_.portalCount + 2, map_.spheres.size());
 
   // Attachments, and the direct start-goal connection when they share a sphere.
   const std::vector<Attachment> fromStart = attach(q_.start, true);
   const std::vector<Attachment> toGoal = attach(q_.goal, false);
   Attachment direct;
-  for (std::uint32_t s = 0; s < map_.spheres.size(); ++s) {
-    if (!contains(map_.spheres[s], q_.start) || !contains(map_.spheres[s], q_.goal)) continue;
+  for (const std::uint32_t s : impl_.spheresContaining(q_.start)) {
+    if (!contains(map_.spheres[s], q_.goal)) continue;
     int step = 0;
     const int blocker = blockingObstacle(PointPoint{q_.start, q_.goal}, s, &step);
     const Segment seg{q_.start, q_.goal};
     const double pen = blocker >= 0 ? 1.0 : penalty(seg, s, nullptr);
     direct.sphere = s;
     direct.blocked = blocker >= 0;
-    direct.cost = distance(q_.start, q_.goal) *
-                  (1.0 + q_.alpha * (1.0 - impl_.vStatic(focusSphere_, s) * pen));
+    direct.cost = distance(q_.start, q_.goal) * (1.0 + q_.alpha * (1.0 - vStatic(s) * pen));
     recordEdge(startNode, goalNode, s, blocker, step, pen);
     break;
   }
@@ -528,81 +972,104 @@ void Search::run() {
     }
   }
 
-  // A* over portals + start + goal.
-  const std::uint32_t N = P + 2;
-  std::vector<double> g(N, kInf);
-  std::vector<std::uint32_t> parent(N, kNoIndex), parentSphere(N, kNoIndex);
-  std::vector<std::uint8_t> closed(N, 0);
-  std::vector<std::int32_t> goalEdge(P, -1);
+  // A* over the internal nodes (portals in PlannerIndex order) + start + goal.
+  const std::vector<std::uint32_t>& rank = impl_.rank;
+  auto external = [&](std::uint32_t node) { return node < P ? impl_.order[node] : node; };
+  SearchScratch& sc = scratch_;
   for (std::size_t i = 0; i < toGoal.size(); ++i)
     if (!toGoal[i].blocked) {
-      const std::uint32_t k = toGoal[i].portal;
+      NodeState& n = sc.node(rank[toGoal[i].portal]);
       // Several spheres may offer the same portal: keep the cheaper attachment.
-      if (goalEdge[k] < 0 || toGoal[i].cost < toGoal[static_cast<std::size_t>(goalEdge[k])].cost)
-        goalEdge[k] = static_cast<std::int32_t>(i);
+      if (n.goalEdge < 0 || toGoal[i].cost < toGoal[static_cast<std::size_t>(n.goalEdge)].cost)
+        n.goalEdge = static_cast<std::int32_t>(i);
     }
-  auto h = [&](std::uint32_t node) {
-    const Vec3& p = node == startNode  ? q_.start
-                    : node == goalNode ? q_.goal
-                                       : map_.portals[node].disk.center;
-    return distance(p, q_.goal);
+  prepareHeuristic(toGoal);
+  auto h = [&](std::uint32_t node, NodeState& n) {
+    if (node == goalNode) return 0.0;
+    if (node == startNode)
+      return q_.heuristic == Heuristic::Zero ? 0.0 : distance(q_.start, q_.goal);
+    if (n.h < 0.0) n.h = heuristic(node);
+    return n.h;
   };
-  std::priority_queue<OpenEntry, std::vector<OpenEntry>, std::greater<>> open;
-  auto relax = [&](std::uint32_t from, std::uint32_t to, double cost, std::uint32_t sphere) {
-    const double ng = g[from] + cost;
-    if (ng < g[to]) {
-      g[to] = ng;
-      parent[to] = from;
-      parentSphere[to] = sphere;
-      open.push({ng + h(to), ng, to});
+  std::vector<OpenEntry>& open = sc.heap;
+  auto push = [&](const OpenEntry& e) {
+    open.push_back(e);
+    std::push_heap(open.begin(), open.end(), std::greater<>());
+  };
+  auto relax = [&](std::uint32_t from, double gFrom, std::uint32_t to, NodeState& n, double cost,
+                   std::uint32_t sphere) {
+    const double ng = gFrom + cost;
+    if (ng < n.g) {
+      n.g = ng;
+      n.parent = from;
+      n.parentSphere = sphere;
+      push({ng + h(to, n), ng, to});
     }
   };
-  g[startNode] = 0.0;
-  open.push({h(startNode), 0.0, startNode});
+  {
+    NodeState& s0 = sc.node(startNode);
+    s0.g = 0.0;
+    push({h(startNode, s0), 0.0, startNode});
+  }
   while (!open.empty()) {
-    const OpenEntry top = open.top();
-    open.pop();
-    if (closed[top.node] || top.g > g[top.node]) continue;
-    closed[top.node] = 1;
+    std::pop_heap(open.begin(), open.end(), std::greater<>());
+    const OpenEntry top = open.back();
+    open.pop_back();
+    // The next node's adjacency is a likely cache miss: ask for it while this one runs.
+    if (!open.empty() && open.front().node < P) {
+      const char* next = reinterpret_cast<const char*>(impl_.adjacent.data() +
+                                                       impl_.adjacentBegin[open.front().node]);
+      for (int line = 0; line < 6; ++line)
+        __builtin_prefetch(next + 64 * line);
+    }
+    NodeState& cur = sc.node(top.node);
+    if (cur.closed || top.g > cur.g) continue;
+    cur.closed = 1;
     ++result_.expanded;
-    if (record_ != nullptr) record_->expansions.push_back({top.node, top.g, top.f});
+    if (record_ != nullptr) {
+      record_->expansions.push_back({external(top.node), top.g, top.f,
+                                     cur.parent == kNoIndex ? kNoIndex : external(cur.parent)});
+    }
     if (top.node == goalNode) break;
+    const double gu = cur.g;
     if (top.node == startNode) {
-      for (const Attachment& a : fromStart)
-        if (!a.blocked && !closed[a.portal]) relax(startNode, a.portal, a.cost, a.sphere);
-      if (hasDirect && !direct.blocked) relax(startNode, goalNode, direct.cost, direct.sphere);
+      for (const Attachment& a : fromStart) {
+        if (a.blocked) continue;
+        NodeState& n = sc.node(rank[a.portal]);
+        if (!n.closed) relax(startNode, gu, rank[a.portal], n, a.cost, a.sphere);
+      }
+      if (hasDirect && !direct.blocked)
+        relax(startNode, gu, goalNode, sc.node(goalNode), direct.cost, direct.sphere);
       continue;
     }
     const std::uint32_t u = top.node;
-    if (goalEdge[u] >= 0) {
-      const Attachment& a = toGoal[static_cast<std::size_t>(goalEdge[u])];
-      relax(u, goalNode, a.cost, a.sphere);
+    if (cur.goalEdge >= 0) {
+      const Attachment& a = toGoal[static_cast<std::size_t>(cur.goalEdge)];
+      relax(u, gu, goalNode, sc.node(goalNode), a.cost, a.sphere);
     }
     for (std::uint32_t i = impl_.adjacentBegin[u]; i < impl_.adjacentBegin[u + 1]; ++i) {
-      const auto [edge, v] = impl_.adjacent[i];
-      if (closed[v]) continue;
-      const GraphEdge& e = map_.edges[edge];
+      const detail::PlannerIndex::Adjacent& e = impl_.adjacent[i];
+      const std::uint32_t v = e.other;
+      NodeState& n = sc.node(v);
+      if (n.closed) continue;
       int step = 0;
-      const int blocker = blockingObstacleForEdge(edge, &step);
+      const int blocker = blockingObstacleForEdge(e.edge, e.sphere, &step);
       double pen = 1.0;
-      if (blocker < 0) {
-        pen = penalty(Segment{map_.portals[u].disk.center, map_.portals[v].disk.center}, e.sphere,
-                      nullptr);
-      }
-      recordEdge(u, v, e.sphere, blocker, step, pen);
+      if (blocker < 0) pen = edgePenalty(u, v, e.sphere);
+      recordEdge(external(u), external(v), e.sphere, blocker, step, pen);
       if (blocker >= 0) continue;
-      const double vis = impl_.vStatic(focusSphere_, e.sphere) * pen;
-      relax(u, v, e.length * (1.0 + q_.alpha * (1.0 - vis)), e.sphere);
+      const double vis = vStatic(e.sphere) * pen;
+      relax(u, gu, v, n, e.length * (1.0 + q_.alpha * (1.0 - vis)), e.sphere);
     }
   }
-  if (!closed[goalNode]) {
+  if (!sc.node(goalNode).closed) {
     fail("obstacles block every path from start to goal");
     return;
   }
 
   // The coarse path, start to goal.
   std::vector<std::uint32_t> chain;
-  for (std::uint32_t n = goalNode; n != kNoIndex; n = parent[n])
+  for (std::uint32_t n = goalNode; n != kNoIndex; n = sc.node(n).parent)
     chain.push_back(n);
   std::reverse(chain.begin(), chain.end());
   CoarsePath& path = result_.coarse;
@@ -615,14 +1082,15 @@ void Search::run() {
     } else if (n == goalNode) {
       node.point = q_.goal;
     } else {
-      node.point = map_.portals[n].disk.center;
-      node.portal = n;
-      node.disk = map_.portals[n].disk;
+      const std::uint32_t portal = impl_.order[n];
+      node.point = map_.portals[portal].disk.center;
+      node.portal = portal;
+      node.disk = map_.portals[portal].disk;
     }
-    if (i + 1 < chain.size()) node.sphereToNext = parentSphere[chain[i + 1]];
+    if (i + 1 < chain.size()) node.sphereToNext = sc.node(chain[i + 1]).parentSphere;
     path.nodes.push_back(node);
   }
-  path.cost = g[goalNode];
+  path.cost = sc.node(goalNode).g;
   result_.status = PlanResult::Status::Ok;
   result_.reason.clear();
 }
@@ -632,7 +1100,8 @@ void Search::run() {
 PlanResult Planner::plan(const Query& q, SearchRecord* record) const {
   const auto t0 = std::chrono::steady_clock::now();
   PlanResult result;
-  Search search(*impl_, q, record, result);
+  thread_local SearchScratch scratch;
+  Search search(*impl_, q, record, result, scratch);
   search.run();
   result.searchMs =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();

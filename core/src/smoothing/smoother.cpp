@@ -137,7 +137,10 @@ class Smoother {
       pt.movable = k > 0 && k + 1 < n && node.disk.has_value();
       points_.push_back(pt);
     }
-    tolerance_ = params_.clearanceStep;
+    // Sphere tracing with steps of at least clearanceStep certifies a clearance only to
+    // within half a step, so new segments are tested against rc plus that half step: a
+    // segment that passes has a true clearance of at least rc.
+    margin_ = 0.5 * params_.clearanceStep;
   }
 
   SmoothedPath run() {
@@ -280,12 +283,15 @@ class Smoother {
     if (m == nullptr || m->visibleCount() == 0) return 0;
     const Vec3 prev = points_[i - 1].p, next = points_[i + 1].p;
     std::vector<Vec3> list;
+    const std::size_t firstStep = record_ != nullptr ? record_->steps.size() : 0;
     subDivide(*m, prev, next, list, 1, static_cast<int>(i), n.owner);
-    if (list.empty()) return 0;
     std::vector<Vec3> chain{prev};
     chain.insert(chain.end(), list.begin(), list.end());
     chain.push_back(next);
-    if (!acceptable({prev, n.p, next}, chain, true, params_.adaptedFrustumSlack)) return 0;
+    const bool accepted =
+        !list.empty() && acceptable({prev, n.p, next}, chain, true, params_.adaptedFrustumSlack);
+    recordSubDivision(i, n.owner, firstStep, list, accepted);
+    if (!accepted) return 0;
     for (const Vec3& q : list)
       largest = std::max(largest, distance(q, n.p));
     std::vector<Point> inserted;
@@ -296,6 +302,24 @@ class Smoother {
                    inserted.end());
     ++subdivisions_;
     return inserted.size();
+  }
+
+  // The record of one adapted() call: its subDivide steps, the points they yielded and
+  // whether they replaced node i.
+  void recordSubDivision(std::size_t i, int owner, std::size_t firstStep,
+                         const std::vector<Vec3>& list, bool accepted) {
+    if (record_ == nullptr || record_->steps.size() == firstStep) return;
+    SmoothingRecord::SubDivision d;
+    d.iteration = iteration_;
+    d.node = static_cast<int>(i);
+    d.owner = owner;
+    d.firstStep = static_cast<int>(firstStep);
+    d.calls = static_cast<int>(record_->steps.size() - firstStep);
+    for (std::size_t k = firstStep; k < record_->steps.size(); ++k)
+      d.depth = std::max(d.depth, record_->steps[k].depth);
+    d.points = list;
+    d.accepted = accepted;
+    record_->subdivisions.push_back(std::move(d));
   }
 
   // Thesis pseudo-code: new_p = "closest point to mid that is not in the occluded area". At
@@ -428,11 +452,11 @@ class Smoother {
       const double rc = ctx_.cameraRadius;
       std::optional<double> oldClearance;
       for (std::size_t k = 0; k + 1 < after.size(); ++k) {
-        if (clearanceAtLeast(*ctx_.scene, after[k], after[k + 1], rc - tolerance_,
+        if (clearanceAtLeast(*ctx_.scene, after[k], after[k + 1], rc + margin_,
                              params_.clearanceStep))
           continue;
-        // Below rc - tolerance: allowed only when the old segments were already as close
-        // (no tolerance here, so the clearance cannot creep down iteration by iteration).
+        // Not certified at rc: allowed only when the old segments were already closer than
+        // rc, and then only as close as they were (certified at their measured clearance).
         if (!oldClearance) {
           double c = rc;
           for (std::size_t q = 0; q + 1 < before.size(); ++q)
@@ -440,8 +464,8 @@ class Smoother {
                                              params_.clearanceStep));
           oldClearance = c;
         }
-        if (*oldClearance >= rc - tolerance_ ||
-            !clearanceAtLeast(*ctx_.scene, after[k], after[k + 1], *oldClearance,
+        if (*oldClearance >= rc ||
+            !clearanceAtLeast(*ctx_.scene, after[k], after[k + 1], *oldClearance + margin_,
                               params_.clearanceStep))
           return false;
       }
@@ -560,7 +584,7 @@ class Smoother {
   std::vector<std::optional<OcclusionMap>> maps_;
   std::vector<bool> mapDone_;
   std::uint32_t focusSphere_ = kNoIndex;
-  double tolerance_ = 0.0;
+  double margin_ = 0.0;
   int iteration_ = 0;
   int subdivisions_ = 0;
 };

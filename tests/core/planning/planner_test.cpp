@@ -1,5 +1,6 @@
 // The planner contract (every strategy, every procedural scene and willowgarage_office.dae):
-// paths connect start and goal, keep clearance rc from the geometry, are deterministic;
+// paths (coarse and smoothed) connect start and goal, keep clearance rc from the geometry,
+// are deterministic;
 // hull never lets a coarse path meet an inflated obstacle; visibility weighting pays;
 // no-path answers say why.
 
@@ -11,10 +12,12 @@
 #include "planning_fixtures.h"
 #include "vtp/geometry/segment.h"
 #include "vtp/io/roadmap_file.h"
+#include "vtp/planning/flight.h"
 #include "vtp/planning/metrics.h"
 #include "vtp/planning/planner.h"
 #include "vtp/roadmap/build_roadmap.h"
 #include "vtp/scene/procedural.h"
+#include "vtp/smoothing/smoother.h"
 
 namespace vtp {
 namespace {
@@ -122,6 +125,19 @@ TEST_P(PlannerContract, ConnectsKeepsClearanceAndIsDeterministic) {
     const double clearance = staticClearance(*w->scene, pts, 0.02);
     EXPECT_GE(clearance, w->rc - 1e-3)
         << "coarse path comes within " << clearance << " m of the geometry";
+    // The smoothed path: same ends, deterministic, and certified clear by rc wherever the
+    // coarse path is (the samples here only ever overestimate a clearance).
+    const SmoothingContext context = smoothingContext(*w->planner, q);
+    const SmoothedPath smoothed = smoothPath(r.coarse, context);
+    ASSERT_GE(smoothed.points.size(), 2u);
+    EXPECT_EQ(smoothed.points.front(), q.start);
+    EXPECT_EQ(smoothed.points.back(), q.goal);
+    EXPECT_EQ(smoothed.points, smoothPath(r.coarse, context).points) << "not deterministic";
+    const double smoothClearance = staticClearance(*w->scene, smoothed.points, 0.02);
+    if (clearance >= w->rc)
+      EXPECT_GE(smoothClearance, w->rc) << "smoothed path comes within " << smoothClearance;
+    else
+      EXPECT_GE(smoothClearance, clearance - 2.5e-3) << "coarse " << clearance;
   }
   std::printf("[ contract ] %s %s: %d ok, %d no path\n", c.scene.c_str(),
               std::string(name(c.strategy)).c_str(), ok, noPath);

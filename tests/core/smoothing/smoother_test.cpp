@@ -465,7 +465,13 @@ TEST_F(MazeSmoothing, KeepsClearanceAndObstaclesAndShortens) {
     const double cBefore = clearance(before), cAfter = clearance(s.points);
     const double required = std::min(kRc, cBefore);
     worstMargin = std::min(worstMargin, cAfter - required);
-    EXPECT_GE(cAfter, required - 4e-3) << "coarse " << cBefore << " smoothed " << cAfter;
+    // Every accepted segment is certified at rc (or, below it, at the clearance of what it
+    // replaced), so a coarse path clear by rc stays clear by rc; the samples here can only
+    // overestimate a clearance.
+    if (cBefore >= kRc)
+      EXPECT_GE(cAfter, kRc) << "coarse " << cBefore << " smoothed " << cAfter;
+    else
+      EXPECT_GE(cAfter, cBefore - 2.5e-3) << "coarse " << cBefore << " smoothed " << cAfter;
     for (const Ball& o : ctx.obstacles)
       EXPECT_FALSE(chainMeets(s.points, o));
     EXPECT_LE(pathLength(s.points), pathLength(before) + 1e-9);

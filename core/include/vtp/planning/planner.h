@@ -1,8 +1,9 @@
 #pragma once
 // Planner: the runtime query of SPEC 3 on a prebuilt roadmap — focus sphere, start and
 // goal attachment, obstacle tests per edge (one of the five strategies), shadow-frustum
-// penalties, the cost length * (1 + alpha * (1 - v)), A* with the Euclidean heuristic and
-// deterministic tie-breaking. Thread-safety: plan() is const and may run on many threads
+// penalties, the cost length * (1 + alpha * (1 - v)), A* with deterministic tie-breaking
+// and an admissible, consistent heuristic (Heuristic below; every choice finds a path of
+// the same, optimal cost). Thread-safety: plan() is const and may run on many threads
 // at once; the roadmap and scene must outlive the planner.
 //
 // Choices where SPEC 3 leaves room:
@@ -10,7 +11,8 @@
 //   whose straight segment is not occluded and keeps clearance rc (distance samples every
 //   rc / 2); such an edge has no parent sphere: `sphere` tests its cone's bounding ball and
 //   v_static is that of the portal's parent sphere nearer to the point.
-// - Open-set order: smaller f, then smaller g, then smaller node index.
+// - Open-set order: smaller f, then smaller g, then smaller node (portals are numbered in
+//   Morton order of their centers inside the planner, for memory locality).
 // - Obstacle tests run lazily when an edge is relaxed, only against the obstacles whose
 //   inflated ball meets the edge's parent sphere (the connection volume lies inside it);
 //   cones likewise only against the frusta that can reach the parent sphere.
@@ -36,6 +38,23 @@ namespace vtp {
 inline constexpr int kAttachPortals = 8;
 inline constexpr int kAttachCandidates = 64;
 
+// The A* heuristic. All three are consistent, so they find paths of equal (optimal) cost;
+// they differ in how many nodes the search expands (README, "Planner heuristic").
+// - Euclidean: |x - goal| (SPEC 3; admissible because cost >= length).
+// - Visibility (default): a tighter lower bound. L(x) = max(|x - g|, landmark bounds on the
+//   graph length to the goal); for each level t of kVisibleLevels, U_t = the spheres with
+//   V(focus sphere, s) >= t and A_t = alpha (1 - t): an edge whose parent is outside U_t
+//   costs at least (1 + A_t) per metre, and a path either stays outside U_t's portals or
+//   goes there and back, so
+//     h(x) = max_t (L(x) + A_t * min(L(x), e_t(x) + g_t))
+//   with e_t, g_t landmark bounds on the graph length from x to U_t's portals and from
+//   them to the goal (g_t = 0 when the goal lies in U_t). The visibility part is left out
+//   when the roadmap has no visibility table, alpha is 0, or the goal lies outside every
+//   sphere.
+// - Zero: Dijkstra (h = 0), the oracle the tests compare the other two against.
+enum class Heuristic { Visibility, Euclidean, Zero };
+inline constexpr double kVisibleLevels[] = {0.002, 0.25, 0.5};  // t: V > 0, 0.25, 0.5
+
 struct Query {
   Vec3 focus;
   Vec3 start;
@@ -44,6 +63,7 @@ struct Query {
   Strategy strategy = Strategy::Hull;
   double alpha = 1.0;         // visibility weight >= 0
   double cameraRadius = 0.1;  // rc
+  Heuristic heuristic = Heuristic::Visibility;
 };
 
 // Add-only records of the search (SPEC 7 stage `search`, `obstacles`, `cones`).
@@ -55,6 +75,9 @@ struct SearchRecord {
   struct Expansion {
     std::uint32_t node = 0;  // search node (portal index, or start/goal pseudo nodes)
     double g = 0.0, f = 0.0;
+    // The node it was reached from (closed before it; kNoIndex for the start): following
+    // parents from any expansion gives A*'s best path to it, the last one's is the coarse path.
+    std::uint32_t parent = kNoIndex;
   };
   struct EdgeTest {
     std::uint32_t from = 0, to = 0;

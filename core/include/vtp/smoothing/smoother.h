@@ -12,7 +12,7 @@
 //    n_i within its disk to the minimiser of |n_{i-1} - x| + |x - n_{i+1}|, restricted to
 //    visible texels when the node has an occlusion map that restricts it.
 // Every move, skip and subDivide result is checked on its new segments: static clearance
-// at least rc - clearanceStep, or, when the segments it replaces were already closer, at least
+// at least rc, or, when the segments it replaces were already closer, at least
 // their clearance (so a coarse path that starts closer than rc never gets worse); no inflated
 // obstacle met deeper than before (none when the old segments met none); and (outside cases
 // 1 to 3) no more frustum-covered length than before (plus adaptedFrustumSlack for subDivide). A
@@ -21,7 +21,9 @@
 // before and after) are partially visible from the focus sphere (0 < V < 1) or whose disk a
 // frustum may cut, and for any node subDivide needs.
 // Robustness: clearance is checked by sphere tracing along each segment with
-// RayScene::distanceToGeometry (guaranteed to within clearanceStep / 2).
+// RayScene::distanceToGeometry; a trace with steps of at least clearanceStep certifies a
+// clearance to within clearanceStep / 2, so segments are traced against the required
+// clearance plus clearanceStep / 2 and the accepted ones keep at least the clearance required.
 // Thread-safety: smoothPath is a pure function of its arguments (the scene is read-only).
 
 #include <cstdint>
@@ -41,7 +43,7 @@ struct SmoothingParams {
   int maxIterations = 50;
   int subdivideDepth = 4;            // recursion cap of subDivide
   double subdivideMinLength = 1e-2;  // subDivide's "threshold reached": shorter halves stop
-  double clearanceStep = 2e-3;       // smallest sphere-tracing step; also the tolerance below rc
+  double clearanceStep = 2e-3;       // smallest sphere-tracing step (metres)
   // Frustum-covered length (metres) a subDivide result may add: the thesis accepts "some
   // smaller segment parts still intersecting the cone" (texel resolution, chords).
   double adaptedFrustumSlack = 0.05;
@@ -77,7 +79,23 @@ struct SmoothingRecord {
     std::uint32_t portal = kNoIndex;
     OcclusionMap map;
   };
+  // One adapted smoothing of a node (thesis 5.1): its subDivide calls, recursion included,
+  // are steps[firstStep, firstStep + calls); `points` are the points they inserted, in path
+  // order (a call's point is inserted unless it lies closer than subdivideMinLength to an end
+  // of its half). Pushed after the calls, when the result is judged: accepted, the points
+  // replaced node `node` (and are frozen); else the node is smoothed regularly.
+  struct SubDivision {
+    int iteration = 0;
+    int node = 0;    // index into the path being smoothed (at that moment)
+    int owner = -1;  // coarse node index
+    int firstStep = 0;
+    int calls = 0;
+    int depth = 0;  // the deepest call's depth
+    std::vector<Vec3> points;
+    bool accepted = false;
+  };
   std::vector<Step> steps;
+  std::vector<SubDivision> subdivisions;
   std::vector<Vec3> initial;                  // the coarse path's points
   std::vector<std::vector<Vec3>> iterations;  // the path after each iteration
   std::vector<Map> maps;                      // every occlusion map computed

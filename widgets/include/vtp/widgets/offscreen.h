@@ -10,6 +10,7 @@
 
 namespace vtp {
 
+class CompareView;
 class PlanView;
 class PredicateView;
 class RoadmapView;
@@ -27,6 +28,10 @@ void renderToPng(RoadmapView& view, int width, int height, const std::string& pa
 
 // The roadmap view with a plan view drawn over it (and the camera stage's second view).
 void renderToPng(RoadmapView& view, PlanView& plan, int width, int height, const std::string& path);
+
+// Compare mode: plan A's view (left half) and plan B's (right half) with their shared
+// camera, above a strip with both plans' metrics table, as one width x height image.
+void renderToPng(CompareView& view, int width, int height, const std::string& path);
 
 // Convenience: a fresh view of the case at the given thesis step.
 void renderCaseToPng(const PredicateCase& c, int step, int width, int height,

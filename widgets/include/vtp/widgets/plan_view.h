@@ -11,16 +11,27 @@
 // Always shown: focus (marker + label), start, goal, obstacles (balls; the ball inflated
 // by the camera radius as a faint shell). Step semantics (one step = one add-only record):
 //   search     step N: after N expansions — closed set grey, open set blue, the best path
-//              to the N-th expanded node yellow (0 = before the first expansion)
+//              to the N-th expanded node yellow (its recorded parent chain: exact; 0 =
+//              before the first expansion)
 //   obstacles  step N: the first N edge tests, blocked ones vermillion, free ones green;
 //              the N-th (or the selected one) with its CCC regions 1 to 4 and, for the
 //              thesis strategy, the deciding step in the caption
 //   cones      step N: the first N shadow frusta (0 = all), edges tested coloured by
 //              penalty (colour bar), the coarse path
-//   smoothing  step N: the path after smoothing-record step N (0 = the coarse path), the
-//              moved node highlighted, subDivide points marked, the selected portal's
-//              occlusion map drawn on its disk
-//   camera     step N: frame N — the trajectory, the camera position, its view direction
+//   smoothing  step N: the path after smoothing-record step N (0 = the coarse path, replayed
+//              exactly), the moved node highlighted, the frozen points of accepted
+//              subDivides; at a subDivide step its calls so far (midpoint -> point), the
+//              points inserted so far and, at its last call, accepted or rejected. The
+//              selected portal's occlusion map on its disk and face-on in a 2D panel (bottom
+//              left, with its own legend): texels, every frustum's conic cut of the disk's
+//              plane (frustumCut), the node's candidate and chosen points
+//   camera     step N: frame N — the trajectory, the camera position, its view direction,
+//              the second view (attachCameraView) and a timeline strip along the bottom:
+//              time along the flight, per frame focus visible (green) or hidden (red), the
+//              current frame marked (timelineFrameAt: click to seek)
+//
+// Compare mode: two views of two plans of one query (CompareView, compare_view.h) carry a
+// label ("A", "B") in their title and a frame in the label's colour (setCompareLabel).
 //
 // While shown, the view hides the base view's own texts, legend and colour bar and draws
 // its own; setShown(false) gives them back. Not thread-safe: use from the render thread.
@@ -38,6 +49,7 @@
 #include "vtp/planning/path.h"
 #include "vtp/planning/planner.h"
 #include "vtp/smoothing/smoother.h"
+#include "vtp/widgets/color.h"
 
 class vtkRenderWindow;
 
@@ -92,14 +104,41 @@ struct PlanRecords {
 };
 
 // The search state after `expansions` expansions, replayed from the record: closed and
-// open search nodes and the best path (search nodes, start first) to the last expanded
-// node. Node costs are recomputed from the roadmap's visibility and the tests' penalties.
+// open search nodes (open: reached by a free tested edge from a closed node) and the best
+// path (search nodes, start first) to the last expanded node, by the expansions' recorded
+// parents.
 struct SearchState {
   std::vector<std::uint32_t> closed;
   std::vector<std::uint32_t> open;
   std::vector<std::uint32_t> bestPath;
 };
 SearchState searchStateAt(const Roadmap& map, const PlanRecords& plan, int expansions);
+
+// The path after `steps` smoothing-record steps (0 = the coarse path): the previous
+// iteration's path with this iteration's moves, skips and accepted subDivides applied, exact.
+std::vector<Vec3> smoothingPathAt(const SmoothingRecord& rec, int steps);
+
+// The adapted smoothing whose subDivide calls include rec.steps[k]; nullptr for other steps.
+const SmoothingRecord::SubDivision* subdivisionOfStep(const SmoothingRecord& rec, int k);
+
+// A shadow frustum's cut of a disk's plane, clipped to the disk (thesis Fig. 5.1): the
+// conic where the cone's surface meets the plane, beyond the touching circle's plane, and the
+// chord of the touching circle's disk where that plane cuts the disk's plane. Polylines of
+// 3D points in the plane; the conic is sampled along the cone's generators (`samples` per
+// turn), its ends found by bisection. Empty when the frustum misses the disk or the plane
+// holds the apex. Naive floating point.
+std::vector<std::vector<Vec3>> frustumCut(const ShadowFrustum& s, const Disk& d, int samples = 720);
+
+// Compare mode's metrics, one row per metric: name, plan A's value, plan B's ("no path"
+// when a plan has none). Shared by the headless picture (without timings: they differ run
+// to run) and the GUI's table.
+struct ComparisonRow {
+  std::string name, a, b;
+};
+std::vector<ComparisonRow> comparisonRows(const PlanRecords& a, const PlanRecords& b,
+                                          bool timings = true);
+// "hull, alpha 2.0"
+std::string planLabel(const PlanRecords& r);
 
 // An edge test as a Predicate Lab case: the edge's connection (CCC, point-circle or
 // point-point), its blocking obstacle inflated by the camera radius (for a free edge the
@@ -155,6 +194,16 @@ class PlanView {
   // is attached to. Attach once per window; drawn only in the camera stage.
   void attachCameraView(vtkRenderWindow* window);
   void detachCameraView(vtkRenderWindow* window);
+
+  // The camera stage's timeline: the frame under display point (x, y) (pixels, origin bottom
+  // left) when it lies on the strip, else -1. Needs a rendered window (the strip is laid out
+  // at render time).
+  int timelineFrameAt(double x, double y) const;
+
+  // Compare mode: a label ("A") put before the title, and a frame around the view, in the
+  // given colour. An empty label removes both.
+  void setCompareLabel(const std::string& label, const Color& color);
+  const std::string& compareLabel() const;
 
   std::string titleText() const;
   std::string stepText() const;

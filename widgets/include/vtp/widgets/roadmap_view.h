@@ -16,13 +16,16 @@
 //   graph       step N: all nodes, the first N edges, coloured by connected component
 //   visibility  step N: every sphere coloured by V[N][j], sphere N highlighted (0-based)
 //
-// Large roadmaps stay interactive on llvmpipe: spheres, portals and nodes are instanced
-// glyphs (vtkGlyph3DMapper, low-resolution sources), edges one polydata of lines, and
-// depth peeling is off unless setDepthPeeling(true).
+// Large roadmaps stay interactive on llvmpipe: from kSphereImpostorsFrom translucent
+// spheres on, spheres are shaded impostors (vtkOpenGLSphereMapper: one point per sphere,
+// ray-cast per pixel, true depth); fewer spheres and wireframe spheres are instanced
+// glyphs (vtkGlyph3DMapper, low-resolution sources). Portals and nodes are glyphs, edges
+// one polydata of lines, and depth peeling is off unless setDepthPeeling(true).
 //
 // Owns two renderers (scene, axes marker) like PredicateView; attach them to any render
 // window, on or off screen. Not thread-safe: use from the thread that renders.
 
+#include <cstddef>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -49,6 +52,15 @@ const char* stageName(RoadmapStage s);
 std::optional<RoadmapStage> roadmapStageFromName(std::string_view name);
 
 enum class SphereStyle { Translucent, Wireframe };
+
+// How spheres are drawn. Auto: impostors from kSphereImpostorsFrom spheres shown in the
+// translucent style, else glyphs (16 x 10 segments; wireframe 12 x 7). Glyphs and
+// Impostors force one path (benchmarks, comparisons); forced glyphs use 10 x 6 segments
+// from kCoarseGlyphsFrom spheres on. Impostors cannot draw wireframes: the wireframe style
+// always uses glyphs.
+enum class SphereRendering { Auto, Glyphs, Impostors };
+inline constexpr std::size_t kSphereImpostorsFrom = 500;  // spheres shown
+inline constexpr std::size_t kCoarseGlyphsFrom = 1000;    // spheres shown, forced glyphs
 
 // Names of the view's layers, for the layer toggles.
 namespace roadmap_layer {
@@ -114,6 +126,10 @@ class RoadmapView {
   // Display options.
   void setSphereStyle(SphereStyle s);
   SphereStyle sphereStyle() const;
+  void setSphereRendering(SphereRendering r);  // Auto by default
+  // The path the current step draws spheres with: "impostors", "glyphs 16x10",
+  // "glyphs 10x6", "glyphs 12x7 wireframe"; "none" when no sphere is shown.
+  std::string sphereRenderingText() const;
   void setMeshWireframe(bool on);
   void setDepthPeeling(bool on);  // off by default; costly on llvmpipe (STACK-NOTES)
   void setLayerVisible(const std::string& layer, bool on);

@@ -1,0 +1,176 @@
+// `vtp plan` as a user runs it (issue 4, section 5): the JSON schema, the path's ends and
+// clearance, the three heuristics agreeing on the cost, the trajectory CSV, a flight with a
+// moving obstacle (--time), and exit codes 2 (bad input) and 3 (no path) with a message
+// that names the problem.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <functional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "run_vtp.h"
+
+namespace vtp::test {
+namespace {
+
+// The small maze scenario of the screenshot tests, with `edit` applied (a fast roadmap).
+std::string scenario(const std::string& dir, const std::string& name,
+                     const std::function<void(nlohmann::json&)>& edit = {}) {
+  nlohmann::json j = nlohmann::json::parse(readText(VTP_SCENARIOS_DIR "/maze-small.json"));
+  if (edit) edit(j);
+  const std::string path = dir + "/" + name + ".json";
+  writeText(path, j.dump(2));
+  return path;
+}
+
+std::vector<std::string> keysOf(const nlohmann::json& j) {
+  std::vector<std::string> keys;
+  for (const auto& [k, v] : j.items())
+    keys.push_back(k);
+  std::sort(keys.begin(), keys.end());
+  return keys;
+}
+
+double distance3(const nlohmann::json& a, const std::vector<double>& b) {
+  double s = 0.0;
+  for (int i = 0; i < 3; ++i)
+    s += (a[i].get<double>() - b[static_cast<std::size_t>(i)]) *
+         (a[i].get<double>() - b[static_cast<std::size_t>(i)]);
+  return std::sqrt(s);
+}
+
+TEST(PlanCli, JsonHasTheDocumentedSchemaAndAPathBetweenTheEnds) {
+  const std::string dir = freshTempDir("plan_cli_schema");
+  const std::string file = scenario(dir, "maze");
+  const ProcessResult r = runVtp({"plan", file, "--json", "--cache", dir + "/maze.vtpmap"});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(keysOf(j), (std::vector<std::string>{"coarse", "coarse_metrics", "cost", "metrics",
+                                                 "path", "reason", "status"}));
+  EXPECT_EQ(j["status"], "ok");
+  const std::vector<std::string> metricKeys{"clearance_obstacles",
+                                            "clearance_static",
+                                            "edges_blocked",
+                                            "edges_tested",
+                                            "expanded",
+                                            "length",
+                                            "smoothness",
+                                            "time_ms",
+                                            "visibility"};
+  EXPECT_EQ(keysOf(j["metrics"]), metricKeys);
+  EXPECT_EQ(keysOf(j["coarse_metrics"]), metricKeys);
+  EXPECT_EQ(keysOf(j["metrics"]["time_ms"]),
+            (std::vector<std::string>{"search", "smoothing", "total"}));
+  // Both polylines run from the scenario's start to its goal.
+  for (const char* key : {"coarse", "path"}) {
+    const nlohmann::json& p = j[key];
+    ASSERT_GE(p.size(), 2u) << key;
+    EXPECT_LT(distance3(p.front(), {1.65, 1.2, 1.65}), 1e-9) << key;
+    EXPECT_LT(distance3(p.back(), {10.65, 1.2, 10.65}), 1e-9) << key;
+  }
+  // The smoothed path is no longer than the coarse one and keeps the camera radius (0.3)
+  // within the coarse path's own margin.
+  EXPECT_LE(j["metrics"]["length"].get<double>(),
+            j["coarse_metrics"]["length"].get<double>() + 1e-9);
+  EXPECT_GE(j["metrics"]["clearance_static"].get<double>(),
+            std::min(0.3, j["coarse_metrics"]["clearance_static"].get<double>()) - 2.5e-3);
+  EXPECT_GE(j["metrics"]["visibility"].get<double>(), 0.0);
+  EXPECT_LE(j["metrics"]["visibility"].get<double>(), 1.0);
+  EXPECT_GT(j["cost"].get<double>(), j["coarse_metrics"]["length"].get<double>() - 1e-9);
+}
+
+TEST(PlanCli, EveryHeuristicFindsTheSameCost) {
+  const std::string dir = freshTempDir("plan_cli_heuristic");
+  const std::string file = scenario(dir, "maze");
+  double cost[3] = {0, 0, 0};
+  long expanded[3] = {0, 0, 0};
+  const char* names[3] = {"visibility", "euclidean", "dijkstra"};
+  for (int k = 0; k < 3; ++k) {
+    const ProcessResult r = runVtp(
+        {"plan", file, "--json", "--cache", dir + "/maze.vtpmap", "--heuristic", names[k]});
+    ASSERT_EQ(r.exitCode, 0) << names[k] << ": " << r.err;
+    const nlohmann::json j = nlohmann::json::parse(r.out);
+    cost[k] = j["cost"].get<double>();
+    expanded[k] = j["metrics"]["expanded"].get<long>();
+  }
+  EXPECT_NEAR(cost[0], cost[2], 1e-9 * cost[2]);
+  EXPECT_NEAR(cost[1], cost[2], 1e-9 * cost[2]);
+  EXPECT_LE(expanded[0], expanded[1]);
+  EXPECT_LE(expanded[1], expanded[2]);
+}
+
+TEST(PlanCli, TrajectoryCsvAndAFlightWithAMovingObstacle) {
+  const std::string dir = freshTempDir("plan_cli_flight");
+  const std::string file = scenario(dir, "moving", [](nlohmann::json& j) {
+    j["obstacles"] = nlohmann::json::array(
+        {{{"center", {4.65, 1.2, 4.65}}, {"radius", 0.25}, {"velocity", {0.3, 0.0, 0.0}}}});
+  });
+  const std::string csv = dir + "/flight.csv";
+  const ProcessResult r = runVtp({"plan", file, "--json", "--cache", dir + "/maze.vtpmap",
+                                  "--time", "3", "--trajectory", csv});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  ASSERT_TRUE(j.contains("flight")) << r.out;
+  EXPECT_GE(j["flight"]["replans"].get<int>(), 10);  // 5 Hz for 3 s
+  EXPECT_GT(j["flight"]["frames"].get<int>(), 10);
+  EXPECT_FALSE(j["metrics"]["clearance_obstacles"].is_null());
+  // The CSV: a header and one row per frame, seven numbers each, time increasing.
+  std::istringstream in(readText(csv));
+  std::string line;
+  ASSERT_TRUE(std::getline(in, line));
+  EXPECT_EQ(line.rfind("t,x,y,z", 0), 0u) << line;
+  int rows = 0;
+  double last = -1.0;
+  while (std::getline(in, line)) {
+    if (line.empty()) continue;
+    ++rows;
+    EXPECT_EQ(std::count(line.begin(), line.end(), ','), 6) << line;
+    const double t = std::stod(line.substr(0, line.find(',')));
+    EXPECT_GT(t, last);
+    last = t;
+  }
+  EXPECT_EQ(rows, j["flight"]["frames"].get<int>());
+}
+
+TEST(PlanCli, BadInputExitsTwoAndNoPathExitsThree) {
+  const std::string dir = freshTempDir("plan_cli_bad");
+  ProcessResult r = runVtp({"plan", dir + "/missing.json"});
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_NE(r.err.find("missing.json"), std::string::npos) << r.err;
+
+  writeText(dir + "/broken.json", "{\"scene\": {\"generator\": \"maze\"");
+  r = runVtp({"plan", dir + "/broken.json"});
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_NE(r.err.find("broken.json"), std::string::npos) << r.err;
+
+  const std::string file = scenario(dir, "maze");
+  r = runVtp({"plan", file, "--alpha", "-1"});
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_NE(r.err.find("--alpha"), std::string::npos) << r.err;
+  r = runVtp({"plan", file, "--heuristic", "bogus"});
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_NE(r.err.find("--heuristic"), std::string::npos) << r.err;
+  r = runVtp({"plan", file, "--strategy", "nonsense"});
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_NE(r.err.find("--strategy"), std::string::npos) << r.err;
+
+  // The start inside a wall of the maze: no path, and the reason names the start.
+  const std::string walled = scenario(dir, "walled", [](nlohmann::json& j) {
+    j["start"] = {0.05, 1.2, 0.05};
+  });
+  r = runVtp({"plan", walled, "--json", "--cache", dir + "/maze.vtpmap"});
+  EXPECT_EQ(r.exitCode, 3) << r.out << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["status"], "no_path");
+  EXPECT_NE(j["reason"].get<std::string>().find("start"), std::string::npos) << j["reason"];
+}
+
+}  // namespace
+}  // namespace vtp::test

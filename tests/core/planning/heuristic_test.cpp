@@ -1,0 +1,136 @@
+// The A* heuristics (planner.h, Heuristic): Visibility and Euclidean must find paths of the
+// same cost as Dijkstra (Heuristic::Zero, the oracle) on seeded queries of every
+// procedural scene and of willowgarage_office.dae, with obstacles, several alpha values,
+// and starts and goals outside every sphere; an inadmissible or inconsistent heuristic
+// would return a costlier path on some of them. Visibility must also expand fewer nodes.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "planning_fixtures.h"
+#include "vtp/planning/planner.h"
+#include "vtp/scene/procedural.h"
+
+namespace vtp {
+namespace {
+
+using testing_support::freePoint;
+using testing_support::randomObstacles;
+using testing_support::Rng;
+using testing_support::World;
+
+// A free point outside every roadmap sphere (clear of the geometry by `margin`), or the
+// fallback when the domain has none.
+Vec3 pointOutsideSpheres(const World& w, Rng& rng, double margin, const Vec3& fallback) {
+  const Aabb& d = w.map.domain;
+  for (int tries = 0; tries < 20000; ++tries) {
+    const Vec3 p{rng.uniform(d.lo.x, d.hi.x), rng.uniform(d.lo.y, d.hi.y),
+                 rng.uniform(d.lo.z, d.hi.z)};
+    if (std::any_of(w.map.spheres.begin(), w.map.spheres.end(),
+                    [&](const Ball& b) { return contains(b, p); }))
+      continue;
+    if (w.scene->inside(p) || w.scene->distanceToGeometry(p, margin) < margin) continue;
+    return p;
+  }
+  return fallback;
+}
+
+// Component of some portal of a sphere containing p (-1: none).
+long componentOf(const World& w, const Vec3& p) {
+  for (std::uint32_t k = 0; k < w.map.portals.size(); ++k) {
+    const Portal& po = w.map.portals[k];
+    if (contains(w.map.spheres[po.sphereA], p) || contains(w.map.spheres[po.sphereB], p))
+      return static_cast<long>(w.map.component[k]);
+  }
+  return -1;
+}
+
+struct Totals {
+  std::uint64_t visibility = 0, euclidean = 0, zero = 0;
+  int ok = 0, outside = 0;
+};
+
+// Plans `count` seeded queries three times (one per heuristic) and checks that status,
+// reason and cost agree; returns the expansion totals.
+Totals compareHeuristics(const World& w, int count, std::uint64_t seed0) {
+  Totals t;
+  const double alphas[] = {0.0, 0.5, 2.0, 8.0};
+  for (int i = 0; i < count; ++i) {
+    const std::uint64_t seed = seed0 + static_cast<std::uint64_t>(i);
+    Rng rng(seed);
+    Query q;
+    q.cameraRadius = w.rc;
+    q.alpha = alphas[i % 4];
+    q.strategy = i % 3 == 0 ? Strategy::Thesis : Strategy::Hull;
+    q.focus = freePoint(w, rng, 0.0);
+    q.start = freePoint(w, rng, 0.2);
+    q.goal = freePoint(w, rng, 0.2);
+    // Mostly in the start's roadmap component (pairs across components fail at once).
+    const long component = componentOf(w, q.start);
+    for (int tries = 0; tries < 200 && componentOf(w, q.goal) != component; ++tries)
+      q.goal = freePoint(w, rng, 0.2);
+    // Every fifth query: the goal (or the start) outside every sphere, attached by view.
+    if (i % 5 == 1) q.goal = pointOutsideSpheres(w, rng, 0.2, q.goal);
+    if (i % 5 == 3) q.start = pointOutsideSpheres(w, rng, 0.2, q.start);
+    q.obstacles = randomObstacles(w, rng, i % 11, 0.15, 0.5, {q.start, q.goal});
+    PlanResult r[3];
+    const Heuristic kinds[3] = {Heuristic::Visibility, Heuristic::Euclidean, Heuristic::Zero};
+    for (int k = 0; k < 3; ++k) {
+      q.heuristic = kinds[k];
+      r[k] = w.planner->plan(q);
+    }
+    for (int k = 0; k < 2; ++k) {
+      SCOPED_TRACE(w.name + " seed " + std::to_string(seed) + " heuristic " +
+                   (k == 0 ? "visibility" : "euclidean") + " alpha " + std::to_string(q.alpha));
+      EXPECT_EQ(r[k].status, r[2].status) << r[k].reason << " | " << r[2].reason;
+      if (r[k].status != r[2].status) continue;
+      EXPECT_EQ(r[k].reason, r[2].reason);
+      if (r[2].status != PlanResult::Status::Ok) continue;
+      EXPECT_NEAR(r[k].coarse.cost, r[2].coarse.cost, 1e-9 * std::max(1.0, r[2].coarse.cost));
+    }
+    if (r[2].status == PlanResult::Status::Ok) {
+      ++t.ok;
+      if (i % 5 == 1 || i % 5 == 3) ++t.outside;
+    }
+    t.visibility += r[0].expanded;
+    t.euclidean += r[1].expanded;
+    t.zero += r[2].expanded;
+  }
+  return t;
+}
+
+TEST(PlannerHeuristic, SameCostAsDijkstraOnEveryProceduralScene) {
+  for (const std::string& name : proceduralSceneNames()) {
+    const World* w = testing_support::world(name);
+    ASSERT_NE(w, nullptr);
+    const Totals t = compareHeuristics(*w, 120, 7100);
+    std::printf(
+        "%-8s ok %3d (%d with an end outside the spheres)  expanded: visibility %llu, "
+        "euclidean %llu, dijkstra %llu\n",
+        name.c_str(), t.ok, t.outside, static_cast<unsigned long long>(t.visibility),
+        static_cast<unsigned long long>(t.euclidean), static_cast<unsigned long long>(t.zero));
+    EXPECT_GT(t.ok, 60) << name;
+    EXPECT_LE(t.visibility, t.euclidean) << name;
+    EXPECT_LE(t.euclidean, t.zero) << name;
+  }
+}
+
+TEST(PlannerHeuristic, SameCostAsDijkstraOnWillowgarageAndFewerExpansions) {
+  const World* w = testing_support::world("willowgarage_office.dae", true);
+  if (w == nullptr) GTEST_SKIP() << "willowgarage_office.dae not found";
+  const Totals t = compareHeuristics(*w, 80, 9100);
+  std::printf("willowgarage ok %d  expanded: visibility %llu, euclidean %llu, dijkstra %llu\n",
+              t.ok, static_cast<unsigned long long>(t.visibility),
+              static_cast<unsigned long long>(t.euclidean),
+              static_cast<unsigned long long>(t.zero));
+  EXPECT_GT(t.ok, 40);
+  // The visibility bound must pay on a real scene, not only tie.
+  EXPECT_LT(static_cast<double>(t.visibility), 0.9 * static_cast<double>(t.euclidean));
+}
+
+}  // namespace
+}  // namespace vtp

@@ -1,0 +1,167 @@
+// RoadmapView's sphere rendering paths: glyphs below kSphereImpostorsFrom spheres,
+// impostors from there on (translucent style only), and that impostors are drawn where
+// and as large as the spheres are and are picked by sphere id. Renders off screen: needs
+// an X server (xvfb-run).
+
+#include <gtest/gtest.h>
+#include <vtkImageData.h>
+#include <vtkNew.h>
+#include <vtkRenderWindow.h>
+#include <vtkRenderer.h>
+#include <vtkWindowToImageFilter.h>
+
+#include <cstdlib>
+#include <memory>
+
+#include "vtp/widgets/offscreen.h"
+#include "vtp/widgets/roadmap_view.h"
+
+namespace vtp {
+namespace {
+
+constexpr int kSide = 34;  // spheres per row: 1,156 in all, above kCoarseGlyphsFrom
+constexpr double kRadius = 0.3;
+constexpr double kSpacing = 1.0;  // gaps of 0.4 between neighbours
+constexpr int kPixels = 600;
+static_assert(kSide * kSide >= kCoarseGlyphsFrom);
+
+// A floor and one layer of equal spheres on a grid above it, seen from straight above.
+struct Grid {
+  TriangleMesh floor;
+  Aabb domain;
+  std::shared_ptr<Roadmap> map = std::make_shared<Roadmap>();
+
+  Grid() {
+    const double w = kSide * kSpacing;
+    floor.vertices = {{0, 0, 0}, {w, 0, 0}, {w, 0, w}, {0, 0, w}};
+    floor.triangles = {{0, 1, 2}, {0, 2, 3}};
+    domain.extend({0, 0, 0});
+    domain.extend({w, 1, w});
+    map->params.rMin = 0.2;
+    map->params.rMax = 0.5;
+    map->domain = domain;
+    for (int i = 0; i < kSide; ++i)
+      for (int j = 0; j < kSide; ++j)
+        map->spheres.push_back({{(i + 0.5) * kSpacing, 0.5, (j + 0.5) * kSpacing}, kRadius});
+    map->insertions.resize(map->spheres.size());
+  }
+  std::uint32_t middle() const { return (kSide / 2) * kSide + kSide / 2; }
+};
+
+struct Frame {
+  vtkNew<vtkRenderWindow> window;
+  vtkNew<vtkWindowToImageFilter> grab;
+  RoadmapView& view;
+
+  explicit Frame(RoadmapView& v) : view(v) {
+    window->SetOffScreenRendering(1);
+    window->SetMultiSamples(0);
+    window->SetSize(kPixels, kPixels);
+    view.attach(window);
+    const Vec3 c{kSide * kSpacing * 0.5, 0.5, kSide * kSpacing * 0.5};
+    view.setCamera(c + Vec3{0, 60, 0}, c, {0, 0, -1});
+    grab->SetInput(window);
+    grab->SetInputBufferTypeToRGB();
+    grab->ReadFrontBufferOff();
+  }
+  ~Frame() { view.detach(window); }
+  void render() {
+    window->Render();
+    grab->Modified();
+    grab->Update();
+  }
+  // Display coordinates (origin bottom left) of a world point.
+  void project(const Vec3& p, double& x, double& y) const {
+    vtkRenderer* ren = view.renderer();
+    ren->SetWorldPoint(p.x, p.y, p.z, 1.0);
+    ren->WorldToDisplay();
+    x = ren->GetDisplayPoint()[0];
+    y = ren->GetDisplayPoint()[1];
+  }
+  // Sum of the channel differences between the pixels at two world points.
+  int difference(const Vec3& a, const Vec3& b) {
+    double ax, ay, bx, by;
+    project(a, ax, ay);
+    project(b, bx, by);
+    vtkImageData* img = grab->GetOutput();
+    auto* pa = static_cast<unsigned char*>(
+        img->GetScalarPointer(static_cast<int>(ax), static_cast<int>(ay), 0));
+    auto* pb = static_cast<unsigned char*>(
+        img->GetScalarPointer(static_cast<int>(bx), static_cast<int>(by), 0));
+    return std::abs(pa[0] - pb[0]) + std::abs(pa[1] - pb[1]) + std::abs(pa[2] - pb[2]);
+  }
+};
+
+TEST(RoadmapView, SpherePathFollowsTheCountAndStyle) {
+  Grid g;
+  RoadmapView view;
+  view.setScene(g.floor, g.domain, "grid");
+  view.setRoadmap(g.map);
+  view.setStage(RoadmapStage::Spheres);
+  EXPECT_EQ(view.sphereRenderingText(), "none");  // step 0
+  view.setStep(static_cast<int>(kSphereImpostorsFrom) - 1);
+  EXPECT_EQ(view.sphereRenderingText(), "glyphs 16x10");
+  view.setStep(static_cast<int>(kSphereImpostorsFrom));
+  EXPECT_EQ(view.shown().spheres, kSphereImpostorsFrom);
+  EXPECT_EQ(view.sphereRenderingText(), "impostors");
+  view.setSphereStyle(SphereStyle::Wireframe);
+  EXPECT_EQ(view.sphereRenderingText(), "glyphs 12x7 wireframe");
+  view.setSphereStyle(SphereStyle::Translucent);
+  view.setSphereRendering(SphereRendering::Glyphs);
+  EXPECT_EQ(view.sphereRenderingText(), "glyphs 16x10");
+  view.setStep(static_cast<int>(kCoarseGlyphsFrom));
+  EXPECT_EQ(view.sphereRenderingText(), "glyphs 10x6");
+  view.setStep(10);
+  view.setSphereRendering(SphereRendering::Impostors);
+  EXPECT_EQ(view.sphereRenderingText(), "impostors");
+  view.setSphereRendering(SphereRendering::Auto);
+  EXPECT_EQ(view.sphereRenderingText(), "glyphs 16x10");
+  // The visibility stage shows every sphere: impostors.
+  view.setStage(RoadmapStage::Visibility);
+  EXPECT_EQ(view.sphereRenderingText(), "impostors");
+}
+
+// Impostors cover each sphere's disk and not the gaps between them, and a click on one
+// picks that sphere, as with glyphs.
+TEST(RoadmapView, ImpostorsAreDrawnAndPickedWhereTheSpheresAre) {
+  disableMultisampling();
+  Grid g;
+  RoadmapView view;
+  view.setScene(g.floor, g.domain, "grid");
+  view.setRoadmap(g.map);
+  view.setStage(RoadmapStage::Spheres);
+  view.setStep(static_cast<int>(g.map->spheres.size()));
+  ASSERT_EQ(view.sphereRenderingText(), "impostors");
+  Frame f(view);
+  f.render();
+
+  for (const std::uint32_t k : {g.middle(), g.middle() + 5, g.middle() - 3 * kSide}) {
+    SCOPED_TRACE(k);
+    const Vec3 c = g.map->spheres[k].center;
+    const Vec3 gap = c + Vec3{kSpacing * 0.5, 0, kSpacing * 0.5};  // between four spheres
+    // Inside the disk the sphere's colour, outside it (1.4 r) the floor's, as in the gap.
+    EXPECT_GT(f.difference(c, gap), 30);
+    EXPECT_GT(f.difference(c + Vec3{0.8 * kRadius, 0, 0}, gap), 30);
+    EXPECT_GT(f.difference(c + Vec3{0, 0, -0.8 * kRadius}, gap), 30);
+    EXPECT_LT(f.difference(c + Vec3{1.4 * kRadius, 0, 0}, gap), 12);
+    EXPECT_LT(f.difference(c + Vec3{0, 0, 1.4 * kRadius}, gap), 12);
+
+    double x, y;
+    f.project(c, x, y);
+    const RoadmapPick p = view.pick(x, y);
+    EXPECT_EQ(p.kind, RoadmapPick::Kind::Sphere);
+    EXPECT_EQ(p.index, k);
+    f.project(gap, x, y);
+    EXPECT_EQ(view.pick(x, y).kind, RoadmapPick::Kind::None);
+  }
+
+  // The same picks with glyphs: picking does not depend on the path.
+  view.setSphereRendering(SphereRendering::Glyphs);
+  f.render();
+  double x, y;
+  f.project(g.map->spheres[g.middle()].center, x, y);
+  EXPECT_EQ(view.pick(x, y).index, g.middle());
+}
+
+}  // namespace
+}  // namespace vtp
