@@ -12,12 +12,20 @@ endif()
 if(PLAN_B)
   list(APPEND case_args --compare "${PLAN_B}")
 endif()
-execute_process(
-  COMMAND "${STUDIO}" --scenario "${SCENARIO}" --stage "${STAGE}" --step "${STEP}"
-          ${case_args} --screenshot "${OUTPUT}" --size "${SIZE}"
-  RESULT_VARIABLE render_rc
-  OUTPUT_VARIABLE render_out
-  ERROR_VARIABLE render_err)
+# A render that fails before drawing (the X server refusing a connection under load, say)
+# is retried once; its output is printed either way. A picture that differs is not retried.
+foreach(attempt 1 2)
+  execute_process(
+    COMMAND "${STUDIO}" --scenario "${SCENARIO}" --stage "${STAGE}" --step "${STEP}"
+            ${case_args} --screenshot "${OUTPUT}" --size "${SIZE}"
+    RESULT_VARIABLE render_rc
+    OUTPUT_VARIABLE render_out
+    ERROR_VARIABLE render_err)
+  if(render_rc EQUAL 0 AND EXISTS "${OUTPUT}")
+    break()
+  endif()
+  message(STATUS "render attempt ${attempt} failed (exit ${render_rc}):\n${render_out}${render_err}")
+endforeach()
 if(NOT render_rc EQUAL 0 OR NOT EXISTS "${OUTPUT}")
   message(FATAL_ERROR "vtp-studio failed to render ${SCENARIO} (exit ${render_rc}):\n"
                       "${render_out}${render_err}")

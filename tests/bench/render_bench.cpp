@@ -102,7 +102,8 @@ int main(int argc, char** argv) {
       const bool translucent = r.style == vtp::SphereStyle::Translucent;
       char ratio[16] = "";
       if (translucent && !forced) std::snprintf(ratio, sizeof ratio, "%.2fx", glyphMs / ms);
-      const std::string path = view.sphereRenderingText() + (forced ? " (forced)" : "");
+      const bool shown = view.shown().spheres > 0;
+      const std::string path = view.sphereRenderingText() + (forced && shown ? " (forced)" : "");
       std::printf("%8zu %12s %22s %10.1f %8.1f %8.1f %9s\n", view.shown().spheres,
                   translucent ? "translucent" : "wireframe", path.c_str(), ms, t.median,
                   1000.0 / ms, ratio);

@@ -114,13 +114,57 @@ std::optional<double> rayDisk(const Vec3& o, const Vec3& d, const Disk& k) {
   return t;
 }
 
+// Sphere impostors: vtkOpenGLSphereMapper (VTK 9.1) with shader replacements that make it
+// cheaper on llvmpipe. They replace text of VTK 9.1's templates (its //VTK:: tags and two
+// lines of its code); where a line is not found, VTK's own code stays, correct but slower
+// (the tags are in every VTK 9 template). They cut the impostors' frame time by about a
+// third (4,048 spheres alone at 1024 x 768: 68 to 45 ms, 13,552: 94 to 70 ms). A hexagon
+// around the silhouette (1.1 instead of 1.65 times its area) was slower than the
+// triangle: llvmpipe pays per triangle.
+
+// Geometry shader: VTK's triangle surrounds the circle of radius r through the center,
+// facing the eye; a sphere near the eye has a larger silhouette there,
+// r / sqrt(1 - r^2 / d^2), and was cut at the triangle's sides. The same triangle around
+// the silhouette, inserted before VTK's, which it leaves unreached.
+constexpr const char* kImpostorTriangle = R"(
+  float silhouette = radiusVCGSOutput;
+  if (cameraParallel == 0) {
+    float rd = radiusVCGSOutput / max(length(gl_in[0].gl_Position.xyz), 1e-30);
+    silhouette = radiusVCGSOutput / sqrt(max(1.0 - rd * rd, 0.01));
+  }
+  const vec2 corner[3] = vec2[3](vec2(-1.73205, -1.0), vec2(1.73205, -1.0), vec2(0.0, 2.0));
+  for (int k = 0; k < 3; ++k) {
+    vertexVCGSOutput = gl_in[0].gl_Position + silhouette * (corner[k].x * base1 + corner[k].y * base2);
+    gl_Position = VCDCMatrix * vertexVCGSOutput;
+    EmitVertex();
+  }
+  EndPrimitive();
+  return;
+)";
+
+// Fragment shader, in the translucent pass without depth peeling (order-independent
+// blending, no depth writes): the ray cast without VTK's discard and gl_FragDepth. A pixel
+// outside the sphere gets opacity 0 (`cover`), which adds nothing to the blend, and the
+// last discard of that pass (opacity <= 0) is switched off: discarding cost more than
+// blending nothing. The triangle's depth tests against the scene like the sphere's surface:
+// spheres do not enter the geometry, so nothing lies between the two. Replaces
+// //VTK::Depth::Impl with VTK's variables: vertexVC becomes the surface point.
+constexpr const char* kImpostorRay = R"(
+  vec3 rayDir = cameraParallel != 0 ? vec3(0.0, 0.0, -1.0) : normalize(vertexVC.xyz);
+  vec3 fromCenter = (vertexVC.xyz - centerVCVSOutput) / radiusVCVSOutput;
+  float rayB = dot(fromCenter, rayDir);
+  float rayDisc = rayB * rayB - dot(fromCenter, fromCenter) + 1.0;
+  float cover = step(0.0, rayDisc);
+  vec3 normalVCVSOutput = fromCenter - (rayB + sqrt(max(rayDisc, 0.0))) * rayDir;
+  vertexVC.xyz = centerVCVSOutput + radiusVCVSOutput * normalVCVSOutput;
+)";
+
 // The lighting of VTK 9.1's fragment shader for `lights` directional lights (its uniforms
 // lightColorN, lightDirectionVCN) with the specular power 1 of the spheres' property folded
-// in: the same colours without one pow() per light and pixel, which cut the impostors'
-// frame time by a sixth to a third on llvmpipe (the light kit has 5 lights). Replaces
-// //VTK::Light::Impl; normalVCVSOutput and vertexVC are the impostor's ray-cast normal and
-// surface point. Assumes what the constructor sets up: directional lights only, all on.
-std::string impostorLighting(vtkLightCollection* lights) {
+// in: the same colours without one pow() per light and pixel (the light kit has 5 lights).
+// Replaces //VTK::Light::Impl; with `cover`, its opacity is multiplied by cover (see
+// kImpostorRay). Assumes what the constructor sets up: directional lights only, all on.
+std::string impostorLighting(vtkLightCollection* lights, bool cover) {
   std::string code =
       "  vec3 diffuse = vec3(0.0);\n"
       "  vec3 specular = vec3(0.0);\n"
@@ -132,33 +176,21 @@ std::string impostorLighting(vtkLightCollection* lights) {
             ";\n    specular += sign(df) * max(0.0, dot(reflect(lightDirectionVC" + n +
             ", normalVCVSOutput), toEye)) * lightColor" + n + ";\n  }\n";
   }
-  return code +
-         "  fragOutput0 = vec4(ambientColor + diffuse * diffuseColor + specular * specularColor, "
-         "opacity);\n";
+  code += "  fragOutput0 = vec4(ambientColor + diffuse * diffuseColor + specular * specularColor, ";
+  return code + (cover ? "opacity * cover);\n" : "opacity);\n");
 }
 
-// VTK 9.1's sphere impostor is a triangle around the sphere's circle of radius r at its
-// center, facing the eye: 1.65 times the circle's area, and too small for a sphere near
-// the eye, whose silhouette there has radius r / sqrt(1 - r^2 / d^2). This hexagon
-// around the silhouette has 1.1 times its area. Inserted before the triangle, which it
-// leaves unreached.
-constexpr const char* kImpostorHexagon = R"(
-  float hexR = radiusVCGSOutput;
-  if (cameraParallel == 0) {
-    float rd = radiusVCGSOutput / max(length(gl_in[0].gl_Position.xyz), 1e-30);
-    hexR = radiusVCGSOutput / sqrt(max(1.0 - rd * rd, 0.01));
-  }
-  hexR *= 1.1547;  // the circumradius of a hexagon around the circle
-  const vec2 hexCorner[6] = vec2[6](vec2(1.0, 0.0), vec2(0.5, 0.866025), vec2(0.5, -0.866025),
-                                    vec2(-0.5, 0.866025), vec2(-0.5, -0.866025), vec2(-1.0, 0.0));
-  for (int k = 0; k < 6; ++k) {
-    vertexVCGSOutput = gl_in[0].gl_Position + hexR * (hexCorner[k].x * base1 + hexCorner[k].y * base2);
-    gl_Position = VCDCMatrix * vertexVCGSOutput;
-    EmitVertex();
-  }
-  EndPrimitive();
-  return;
-)";
+// The shader replacements of the impostors: exact (VTK's ray cast with discard and
+// gl_FragDepth, for depth peeling) or for order-independent blending (kImpostorRay).
+void setImpostorShading(vtkOpenGLShaderProperty* sp, vtkLightCollection* lights, bool exact) {
+  sp->ClearAllShaderReplacements();
+  sp->AddGeometryShaderReplacement("// note 1.73205 = 2.0*cos(30)", true, kImpostorTriangle, false);
+  sp->AddFragmentShaderReplacement("//VTK::Light::Impl", true, impostorLighting(lights, !exact),
+                                   false);
+  if (exact) return;
+  sp->AddFragmentShaderReplacement("//VTK::Depth::Impl", true, kImpostorRay, false);
+  sp->AddFragmentShaderReplacement("if (fragOutput0.a <= 0.0)", false, "if (false)", false);
+}
 
 }  // namespace
 
@@ -185,7 +217,8 @@ struct RoadmapView::Impl {
   vtkNew<vtkOpenGLSphereMapper> impostorMapper;     // the same data, one impostor per point
   vtkNew<vtkActor> sphereActor;                     // draws with one of the two
   vtkSmartPointer<vtkShaderProperty> glyphShading;  // the actor's own, for the glyphs
-  vtkNew<vtkOpenGLShaderProperty> impostorShading;  // cheaper lighting, see Impl()
+  vtkNew<vtkOpenGLShaderProperty> impostorShading;  // see setImpostorShading()
+  std::optional<bool> impostorExact;                // its `exact`, once set
   vtkNew<vtkPolyData> portalData;
   vtkNew<vtkRegularPolygonSource> diskSource;
   vtkNew<vtkGlyph3DMapper> portalMapper;
@@ -319,13 +352,6 @@ RoadmapView::Impl::Impl() {
   sphereActor->SetMapper(sphereMapper);
   sphereActor->PickableOff();
   glyphShading = sphereActor->GetShaderProperty();
-  // Replacements on VTK 9.1's templates; one that finds no text leaves VTK's own code.
-  impostorShading->AddFragmentShaderReplacement("//VTK::Light::Impl", true,
-                                                impostorLighting(scene->GetLights()), false);
-  impostorShading->AddGeometryShaderReplacement("max_vertices = 3", true, "max_vertices = 6",
-                                                false);
-  impostorShading->AddGeometryShaderReplacement("// note 1.73205 = 2.0*cos(30)", true,
-                                                kImpostorHexagon, false);
   scene->AddActor(sphereActor);
 
   // Portals: unit disks (normal +x) oriented along the portal normal, scaled by radius.
@@ -601,6 +627,12 @@ void RoadmapView::Impl::fillSpheres(std::size_t count, bool byVisibility) {
        (sphereRendering == SphereRendering::Auto && count >= kSphereImpostorsFrom));
   sphereActor->SetMapper(impostors ? static_cast<vtkMapper*>(impostorMapper)
                                    : static_cast<vtkMapper*>(sphereMapper));
+  // Set only when it changes: every change recompiles the shaders.
+  const bool exact = scene->GetUseDepthPeeling();
+  if (impostors && impostorExact != exact) {
+    setImpostorShading(impostorShading, scene->GetLights(), exact);
+    impostorExact = exact;
+  }
   sphereActor->SetShaderProperty(impostors ? impostorShading.Get() : glyphShading.Get());
   if (impostors) {
     // The sphere mapper draws nothing for polydata without cells: one vertex per sphere.
@@ -1098,6 +1130,7 @@ void RoadmapView::setMeshWireframe(bool on) {
 
 void RoadmapView::setDepthPeeling(bool on) {
   impl_->scene->SetUseDepthPeeling(on);
+  impl_->rebuild();  // the impostors' shaders depend on it
 }
 
 void RoadmapView::setLayerVisible(const std::string& layer, bool on) {

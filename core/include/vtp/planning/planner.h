@@ -4,13 +4,15 @@
 // penalties, the cost length * (1 + alpha * (1 - v)), A* with deterministic tie-breaking
 // and an admissible, consistent heuristic (Heuristic below; every choice finds a path of
 // the same, optimal cost). Thread-safety: plan() is const and may run on many threads
-// at once; the roadmap and scene must outlive the planner.
+// at once (each thread keeps its own search buffers, about 40 bytes per portal, reused by
+// its next queries); the roadmap and scene must outlive the planner.
 //
 // Choices where SPEC 3 leaves room:
 // - Attachment of a point outside every sphere: to the kAttachPortals nearest portals
-//   whose straight segment is not occluded and keeps clearance rc (distance samples every
-//   rc / 2); such an edge has no parent sphere: `sphere` tests its cone's bounding ball and
-//   v_static is that of the portal's parent sphere nearer to the point.
+//   whose straight segment is not occluded and keeps clearance rc (certified by sphere
+//   tracing against rc + 0.5 mm with 1 mm steps); such an edge has no parent sphere:
+//   `sphere` tests its cone's bounding ball and v_static is that of the portal's parent
+//   sphere nearer to the point.
 // - Open-set order: smaller f, then smaller g, then smaller node (portals are numbered in
 //   Morton order of their centers inside the planner, for memory locality).
 // - Obstacle tests run lazily when an edge is relaxed, only against the obstacles whose
