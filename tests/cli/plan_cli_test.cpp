@@ -55,15 +55,10 @@ TEST(PlanCli, JsonHasTheDocumentedSchemaAndAPathBetweenTheEnds) {
   EXPECT_EQ(keysOf(j), (std::vector<std::string>{"coarse", "coarse_metrics", "cost", "metrics",
                                                  "path", "reason", "status"}));
   EXPECT_EQ(j["status"], "ok");
-  const std::vector<std::string> metricKeys{"clearance_obstacles",
-                                            "clearance_static",
-                                            "edges_blocked",
-                                            "edges_tested",
-                                            "expanded",
-                                            "length",
-                                            "smoothness",
-                                            "time_ms",
-                                            "visibility"};
+  const std::vector<std::string> metricKeys{
+      "clearance_obstacles", "clearance_static", "edges_blocked",
+      "edges_tested",        "expanded",         "length",
+      "smoothness",          "time_ms",          "visibility"};
   EXPECT_EQ(keysOf(j["metrics"]), metricKeys);
   EXPECT_EQ(keysOf(j["coarse_metrics"]), metricKeys);
   EXPECT_EQ(keysOf(j["metrics"]["time_ms"]),
@@ -93,8 +88,8 @@ TEST(PlanCli, EveryHeuristicFindsTheSameCost) {
   long expanded[3] = {0, 0, 0};
   const char* names[3] = {"visibility", "euclidean", "dijkstra"};
   for (int k = 0; k < 3; ++k) {
-    const ProcessResult r = runVtp(
-        {"plan", file, "--json", "--cache", dir + "/maze.vtpmap", "--heuristic", names[k]});
+    const ProcessResult r =
+        runVtp({"plan", file, "--json", "--cache", dir + "/maze.vtpmap", "--heuristic", names[k]});
     ASSERT_EQ(r.exitCode, 0) << names[k] << ": " << r.err;
     const nlohmann::json j = nlohmann::json::parse(r.out);
     cost[k] = j["cost"].get<double>();
@@ -113,8 +108,8 @@ TEST(PlanCli, TrajectoryCsvAndAFlightWithAMovingObstacle) {
         {{{"center", {4.65, 1.2, 4.65}}, {"radius", 0.25}, {"velocity", {0.3, 0.0, 0.0}}}});
   });
   const std::string csv = dir + "/flight.csv";
-  const ProcessResult r = runVtp({"plan", file, "--json", "--cache", dir + "/maze.vtpmap",
-                                  "--time", "3", "--trajectory", csv});
+  const ProcessResult r = runVtp({"plan", file, "--json", "--cache", dir + "/maze.vtpmap", "--time",
+                                  "3", "--trajectory", csv});
   ASSERT_EQ(r.exitCode, 0) << r.err;
   const nlohmann::json j = nlohmann::json::parse(r.out);
   ASSERT_TRUE(j.contains("flight")) << r.out;
