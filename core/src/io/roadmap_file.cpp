@@ -449,7 +449,8 @@ Roadmap decodeRoadmap(const std::string& bytes, const std::string& source,
         if (n > VisibilityTable::kMaxSpheres) r.fail("more spheres than supported");
         if (VisibilityTable::bytesFor(n) != size - 4) r.fail("table size does not match n");
         VisibilityTable t(n);
-        std::memcpy(t.data().data(), r.bytes(size - 4), size - 4);
+        const char* table = r.bytes(size - 4);
+        if (size > 4) std::memcpy(t.data().data(), table, size - 4);  // empty: no pointer
         map.visibility = std::move(t);
         break;
       }
