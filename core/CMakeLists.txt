@@ -12,6 +12,7 @@ add_library(vtp_core
   src/geometry/random_cases.cpp
   src/io/predicate_json.cpp
   src/io/scenario.cpp
+  src/io/scenario_query.cpp
   src/scene/triangle_mesh.cpp
   src/scene/scene_loader.cpp
   src/scene/ray_scene.cpp

@@ -10,6 +10,7 @@
 #include "vtp/io/predicate_json.h"
 #include "vtp/io/roadmap_file.h"
 #include "vtp/io/scenario.h"
+#include "vtp/io/scenario_query.h"
 #include "vtp/planning/flight.h"
 #include "vtp/planning/metrics.h"
 #include "vtp/planning/planner.h"
@@ -46,19 +47,6 @@ Json metricsJson(const PathMetrics& m) {
   j["clearance_obstacles"] = number(m.clearanceObstacles);
   j["smoothness"] = m.smoothness;
   return j;
-}
-
-std::vector<Obstacle> obstaclesOf(const Scenario& s) {
-  std::vector<Obstacle> out;
-  for (const ScenarioObstacle& o : s.obstacles) {
-    Obstacle ob;
-    ob.ball = {o.center, o.radius};
-    ob.velocity = o.velocity;
-    for (const Keyframe& k : o.keyframes)
-      ob.keyframes.push_back({k.t, k.center});
-    out.push_back(ob);
-  }
-  return out;
 }
 
 // The scenario's roadmap: a roadmap file (scenario or --cache) that exists and matches the
@@ -125,17 +113,10 @@ int runPlan(const PlanOptions& o, std::ostream& out, std::ostream& err) {
     const RayScene scene(mesh);
     const Roadmap map = obtainRoadmap(s, mesh, scene, o, err);
     const Planner planner(map, scene);
-    const std::vector<Obstacle> obstacles = obstaclesOf(s);
+    const std::vector<Obstacle> obstacles = scenarioObstacles(s);
 
-    Query q;
-    q.focus = s.focus;
-    q.start = s.start;
-    q.goal = s.goal;
-    q.strategy = s.strategy;
-    q.alpha = s.alpha;
-    q.cameraRadius = s.cameraRadius;
+    Query q = scenarioQuery(s);
     q.heuristic = heuristic;
-    q.obstacles = obstaclesAt(obstacles, 0.0);
 
     MetricsInput measure;
     measure.scene = &scene;

@@ -8,14 +8,11 @@
 #include <vector>
 
 #include "vtp/io/scenario.h"
+#include "vtp/io/scenario_query.h"
 #include "vtp/planning/planner.h"
 #include "vtp/widgets/plan_view.h"
 
 namespace vtp::studio {
-
-// The scenario's query (obstacles at time 0) and its moving obstacles.
-Query scenarioQuery(const Scenario& s);
-std::vector<Obstacle> scenarioObstacles(const Scenario& s);
 
 // Samples of the path every `step` metres (at most maxSamples): SPEC 6's visibility test and
 // clearances, for the plot panel.

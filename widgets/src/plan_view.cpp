@@ -48,6 +48,25 @@ using view_text::styleText;
 
 namespace {
 
+// Gives `actor` a closed rectangle (x0, y0)-(x1, y1) in its renderer's normalized viewport.
+void setViewportFrame(vtkActor2D* actor, double x0, double y0, double x1, double y1) {
+  vtkNew<vtkPoints> points;
+  const double xy[5][2] = {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}, {x0, y0}};
+  vtkNew<vtkCellArray> lines;
+  lines->InsertNextCell(5);
+  for (const auto& q : xy)
+    lines->InsertCellPoint(points->InsertNextPoint(q[0], q[1], 0.0));
+  vtkNew<vtkPolyData> frame;
+  frame->SetPoints(points);
+  frame->SetLines(lines);
+  vtkNew<vtkCoordinate> normalized;
+  normalized->SetCoordinateSystemToNormalizedViewport();
+  vtkNew<vtkPolyDataMapper2D> mapper;
+  mapper->SetInputData(frame);
+  mapper->SetTransformCoordinate(normalized);
+  actor->SetMapper(mapper);
+}
+
 // Plan colours (Okabe-Ito where they carry meaning).
 constexpr Color kClosed = rgb(0x9A9A9A);
 constexpr Color kOpen = rgb(0x0072B2);
@@ -498,22 +517,7 @@ void PlanView::Impl::setup() {
   insetText->GetTextProperty()->SetVerticalJustificationToTop();
   {
     // A frame around the second view, in its normalized viewport.
-    vtkNew<vtkPoints> fp;
-    const double xy[5][2] = {
-        {0.002, 0.002}, {0.998, 0.002}, {0.998, 0.998}, {0.002, 0.998}, {0.002, 0.002}};
-    vtkNew<vtkCellArray> fl;
-    fl->InsertNextCell(5);
-    for (const auto& q : xy)
-      fl->InsertCellPoint(fp->InsertNextPoint(q[0], q[1], 0.0));
-    vtkNew<vtkPolyData> frame;
-    frame->SetPoints(fp);
-    frame->SetLines(fl);
-    vtkNew<vtkCoordinate> nv;
-    nv->SetCoordinateSystemToNormalizedViewport();
-    vtkNew<vtkPolyDataMapper2D> fm;
-    fm->SetInputData(frame);
-    fm->SetTransformCoordinate(nv);
-    insetFrame->SetMapper(fm);
+    setViewportFrame(insetFrame, 0.002, 0.002, 0.998, 0.998);
     insetFrame->GetProperty()->SetColor(palette::kText.r, palette::kText.g, palette::kText.b);
     insetFrame->GetProperty()->SetLineWidth(2.0);
   }
@@ -539,22 +543,7 @@ void PlanView::Impl::setup() {
   }
   {
     // Compare mode's frame around the whole view, in its normalized viewport.
-    vtkNew<vtkPoints> fp;
-    const double xy[5][2] = {
-        {0.002, 0.003}, {0.998, 0.003}, {0.998, 0.997}, {0.002, 0.997}, {0.002, 0.003}};
-    vtkNew<vtkCellArray> fl;
-    fl->InsertNextCell(5);
-    for (const auto& q : xy)
-      fl->InsertCellPoint(fp->InsertNextPoint(q[0], q[1], 0.0));
-    vtkNew<vtkPolyData> frame;
-    frame->SetPoints(fp);
-    frame->SetLines(fl);
-    vtkNew<vtkCoordinate> nv;
-    nv->SetCoordinateSystemToNormalizedViewport();
-    vtkNew<vtkPolyDataMapper2D> fm;
-    fm->SetInputData(frame);
-    fm->SetTransformCoordinate(nv);
-    compareFrame->SetMapper(fm);
+    setViewportFrame(compareFrame, 0.002, 0.003, 0.998, 0.997);
     compareFrame->GetProperty()->SetLineWidth(4.0);
     compareFrame->PickableOff();
     compareFrame->SetVisibility(false);

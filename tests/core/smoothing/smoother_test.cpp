@@ -3,6 +3,7 @@
 // depth cap, the thesis's cases 1 to 3, and clearance on a procedural scene's roadmap.
 
 #include "vtp/smoothing/smoother.h"
+#include "disk_path.h"
 
 #include <gtest/gtest.h>
 
@@ -48,18 +49,7 @@ double coveredLength(const std::vector<Vec3>& p, const std::vector<ShadowFrustum
   return l;
 }
 
-// Start, inner nodes on disks with normal +x at the given points (radius r), goal.
-CoarsePath diskPath(const Vec3& start, const std::vector<Vec3>& inner, const Vec3& goal, double r) {
-  CoarsePath c;
-  c.nodes.push_back({start, kNoIndex, std::nullopt, kNoIndex});
-  for (std::size_t k = 0; k < inner.size(); ++k) {
-    const Vec3 center{inner[k].x, 0.0, 0.0};
-    c.nodes.push_back(
-        {inner[k], static_cast<std::uint32_t>(k), Disk{center, {1, 0, 0}, r}, kNoIndex});
-  }
-  c.nodes.push_back({goal, kNoIndex, std::nullopt, kNoIndex});
-  return c;
-}
+using testing_support::diskPath;
 
 // Every point owned by an inner node lies in that node's disk (points inserted by subDivide
 // below depth 1 lie between the disks).

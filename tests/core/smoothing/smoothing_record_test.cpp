@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <vector>
 
+#include "disk_path.h"
 #include "vtp/smoothing/smoother.h"
 
 namespace vtp {
@@ -15,18 +16,7 @@ namespace {
 
 using Step = SmoothingRecord::Step;
 
-// Start, inner nodes on disks with normal +x (radius r), goal.
-CoarsePath diskPath(const Vec3& start, const std::vector<Vec3>& inner, const Vec3& goal, double r) {
-  CoarsePath c;
-  c.nodes.push_back({start, kNoIndex, std::nullopt, kNoIndex});
-  for (std::size_t k = 0; k < inner.size(); ++k) {
-    const Vec3 center{inner[k].x, 0.0, 0.0};
-    c.nodes.push_back(
-        {inner[k], static_cast<std::uint32_t>(k), Disk{center, {1, 0, 0}, r}, kNoIndex});
-  }
-  c.nodes.push_back({goal, kNoIndex, std::nullopt, kNoIndex});
-  return c;
-}
+using testing_support::diskPath;
 
 // A focus below the path, an obstacle between, its frustum across the straight line at
 // x = 3 (as smoother_test's FrustumFixture), moved along z by `shift`.
