@@ -96,12 +96,8 @@ int runPlan(const PlanOptions& o, std::ostream& out, std::ostream& err) {
         throw InputError("--alpha must be a finite number >= 0");
       s.alpha = *o.alpha;
     }
-    Heuristic heuristic = Heuristic::Visibility;
-    if (o.heuristic == "euclidean")
-      heuristic = Heuristic::Euclidean;
-    else if (o.heuristic == "dijkstra")
-      heuristic = Heuristic::Zero;
-    else if (o.heuristic != "visibility")
+    const std::optional<Heuristic> heuristic = heuristicFromName(o.heuristic);
+    if (!heuristic)
       throw InputError("--heuristic \"" + o.heuristic +
                        "\": expected visibility, euclidean or dijkstra");
     if (o.playTime && !(*o.playTime > 0.0 && std::isfinite(*o.playTime)))
@@ -116,7 +112,7 @@ int runPlan(const PlanOptions& o, std::ostream& out, std::ostream& err) {
     const std::vector<Obstacle> obstacles = scenarioObstacles(s);
 
     Query q = scenarioQuery(s);
-    q.heuristic = heuristic;
+    q.heuristic = *heuristic;
 
     MetricsInput measure;
     measure.scene = &scene;

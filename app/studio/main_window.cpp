@@ -1212,6 +1212,11 @@ void MainWindow::buildPlanDock() {
             q.cameraRadius = rc;
             pc->setQuery(q, pc->obstacles());
           });
+  connect(planPanel_, &PlanPanel::heuristicChanged, this, [pc](Heuristic h) {
+    Query q = pc->query();
+    q.heuristic = h;
+    pc->setQuery(q, pc->obstacles());
+  });
   connect(planPanel_, &PlanPanel::addObstacleRequested, pc, &PlanController::addObstacle);
   connect(planPanel_, &PlanPanel::deleteObstacleRequested, this, [this](int k) {
     if (!planController_->deleteObstacle(k)) showError("Delete obstacle", "No obstacle selected.");

@@ -43,6 +43,13 @@ PlanPanel::PlanPanel(QWidget* parent) : QWidget(parent) {
   for (Strategy s : kAllStrategies)
     strategy_->addItem(QString::fromUtf8(name(s).data(), static_cast<int>(name(s).size())));
   strategy_->setToolTip("Obstacle test of every edge (SPEC 3.2)");
+  heuristic_ = new QComboBox(this);
+  heuristic_->setObjectName("plan.heuristic");
+  for (Heuristic h : kAllHeuristics)
+    heuristic_->addItem(QString::fromUtf8(name(h).data(), static_cast<int>(name(h).size())));
+  heuristic_->setToolTip(
+      "A* heuristic: all three find paths of the same cost; visibility expands the fewest "
+      "nodes, euclidean is SPEC 3's, dijkstra none (README, Planner heuristic)");
   alpha_ = spin(this, "plan.alpha", 0.0, 100.0, 0.5, 2);
   alpha_->setToolTip("Visibility weight: cost = length * (1 + alpha * (1 - v))");
   radius_ = spin(this, "plan.cameraRadius", 0.01, 10.0, 0.05, 2);
@@ -54,6 +61,7 @@ PlanPanel::PlanPanel(QWidget* parent) : QWidget(parent) {
   auto* form = new QFormLayout(query);
   form->addRow("strategy", strategy_);
   form->addRow("alpha", alpha_);
+  form->addRow("heuristic", heuristic_);
   form->addRow("camera radius (m)", radius_);
   form->addRow(plan_);
   auto* lab = new QPushButton("Open shown edge test in the Predicate Lab", this);
@@ -128,6 +136,10 @@ PlanPanel::PlanPanel(QWidget* parent) : QWidget(parent) {
 
   connect(plan_, &QPushButton::clicked, this, &PlanPanel::planRequested);
   connect(strategy_, &QComboBox::currentTextChanged, this, [this] { emitParameters(); });
+  connect(heuristic_, &QComboBox::currentTextChanged, this, [this](const QString& text) {
+    if (updating_) return;
+    if (const auto h = heuristicFromName(text.toStdString())) emit heuristicChanged(*h);
+  });
   connect(alpha_, qOverload<double>(&QDoubleSpinBox::valueChanged), this,
           [this] { emitParameters(); });
   connect(radius_, qOverload<double>(&QDoubleSpinBox::valueChanged), this,
@@ -148,6 +160,8 @@ void PlanPanel::setQuery(const Query& q, const std::vector<Obstacle>& obstacles)
   strategy_->setCurrentText(
       QString::fromUtf8(name(q.strategy).data(), static_cast<int>(name(q.strategy).size())));
   alpha_->setValue(q.alpha);
+  heuristic_->setCurrentText(
+      QString::fromUtf8(name(q.heuristic).data(), static_cast<int>(name(q.heuristic).size())));
   radius_->setValue(q.cameraRadius);
   const int row = obstacles_->currentRow();
   shownObstacles_ = obstacles;

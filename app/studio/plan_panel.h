@@ -37,6 +37,7 @@ class PlanPanel : public QWidget {
  signals:
   void planRequested();
   void parametersChanged(Strategy strategy, double alpha, double cameraRadius);
+  void heuristicChanged(Heuristic heuristic);
   void addObstacleRequested();
   void deleteObstacleRequested(int index);
   void obstacleEdited(int index, double radius, const Vec3& velocity);
@@ -49,6 +50,7 @@ class PlanPanel : public QWidget {
   void emitObstacle();
 
   QComboBox* strategy_;
+  QComboBox* heuristic_;
   QDoubleSpinBox* alpha_;
   QDoubleSpinBox* radius_;
   QPushButton* plan_;

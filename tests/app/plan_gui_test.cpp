@@ -18,6 +18,8 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include <cmath>
+
 #include <vtkCamera.h>
 #include <vtkCommand.h>
 #include <vtkRenderWindow.h>
@@ -232,6 +234,14 @@ void PlanGuiTest::addsAndDeletesObstacles() {
   QVERIFY(pc->requestedGeneration() > g);
   waitForPlan();
   QCOMPARE(pc->latest()->query.strategy, Strategy::Segment);
+  // The heuristic from the panel replans and finds a path of the same cost.
+  const double cost = pc->latest()->result.coarse.cost;
+  const auto g2 = pc->requestedGeneration();
+  child<QComboBox>("plan.heuristic")->setCurrentText("dijkstra");
+  QVERIFY(pc->requestedGeneration() > g2);
+  waitForPlan();
+  QCOMPARE(pc->latest()->query.heuristic, Heuristic::Zero);
+  QVERIFY(std::abs(pc->latest()->result.coarse.cost - cost) <= 1e-9 * cost);
   // A new scene while a plan runs: the old plan is dropped, nothing is shown until the new
   // scene has a roadmap.
   QVERIFY(pc->requestPlan());

@@ -24,7 +24,9 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "vtp/geometry/connection_test.h"
@@ -55,6 +57,19 @@ inline constexpr int kAttachCandidates = 64;
 //   sphere.
 // - Zero: Dijkstra (h = 0), the oracle the tests compare the other two against.
 enum class Heuristic { Visibility, Euclidean, Zero };
+inline constexpr Heuristic kAllHeuristics[] = {Heuristic::Visibility, Heuristic::Euclidean,
+                                               Heuristic::Zero};
+// "visibility", "euclidean", "dijkstra" (the CLI's --heuristic and the GUI's names).
+constexpr std::string_view name(Heuristic h) {
+  return h == Heuristic::Visibility  ? "visibility"
+         : h == Heuristic::Euclidean ? "euclidean"
+                                     : "dijkstra";
+}
+inline std::optional<Heuristic> heuristicFromName(std::string_view text) {
+  for (Heuristic h : kAllHeuristics)
+    if (text == name(h)) return h;
+  return std::nullopt;
+}
 inline constexpr double kVisibleLevels[] = {0.002, 0.25, 0.5};  // t: V > 0, 0.25, 0.5
 
 struct Query {
