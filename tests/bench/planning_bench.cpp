@@ -11,8 +11,10 @@
 //   build/release/tests/bench/vtp_bench_planning [--queries N] [--threads T] [--repeat R]
 //                                                [--clock wall|cpu] [--cache FILE]
 //                                                [--only strategies|heuristics|obstacles]
+//                                                [--worst N]
 // (--repeat R: each timed call runs R times and the fastest counts; --clock cpu: thread CPU
-// time. Both make the figures robust on a shared machine; the defaults are 1 and wall.)
+// time. Both make the figures robust on a shared machine; the defaults are 1 and wall.
+// --worst N: the N slowest queries per heuristic, with their expansions and costs.)
 
 #include <algorithm>
 #include <chrono>
@@ -155,7 +157,7 @@ double fastestMs(F&& f) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  int queries = 1000, threads = 2;
+  int queries = 1000, threads = 2, worst = 0;
   std::string cachePath, only;  // --only strategies|heuristics|obstacles: one table
   double coverage = 0.8, rMin = 0.25;
   for (int i = 1; i + 1 < argc; ++i) {
@@ -167,6 +169,7 @@ int main(int argc, char** argv) {
     if (std::strcmp(argv[i], "--only") == 0) only = argv[i + 1];
     if (std::strcmp(argv[i], "--repeat") == 0) gRepeat = std::max(1, std::atoi(argv[i + 1]));
     if (std::strcmp(argv[i], "--clock") == 0) gCpuClock = std::strcmp(argv[i + 1], "cpu") == 0;
+    if (std::strcmp(argv[i], "--worst") == 0) worst = std::atoi(argv[i + 1]);
   }
   const std::string path = std::string(VTP_SCENES_DIR) + "/willowgarage_office.dae";
   if (!std::filesystem::exists(path)) {
@@ -252,7 +255,8 @@ int main(int argc, char** argv) {
   std::vector<double> visibilityCost;
   for (Heuristic hk : {Heuristic::Visibility, Heuristic::Euclidean, Heuristic::Zero}) {
     if (!only.empty() && only != "heuristics") break;
-    std::vector<double> t;
+    std::vector<double> t, costOf;
+    std::vector<std::uint64_t> expandedOf;
     double mean = 0, expanded = 0;
     int differs = 0;
     for (std::size_t i = 0; i < base.size(); ++i) {
@@ -264,6 +268,8 @@ int main(int argc, char** argv) {
       mean += t.back();
       expanded += static_cast<double>(r.expanded);
       const double cost = r.status == PlanResult::Status::Ok ? r.coarse.cost : -1.0;
+      expandedOf.push_back(r.expanded);
+      costOf.push_back(cost);
       if (hk == Heuristic::Visibility)
         visibilityCost.push_back(cost);
       else if (std::abs(cost - visibilityCost[i]) > 1e-9 * std::max(1.0, std::abs(cost)))
@@ -274,6 +280,16 @@ int main(int argc, char** argv) {
                                                      : "zero";
     std::printf("%-10s %8.3f %8.3f %8.3f %9.0f %12d\n", label, percentile(t, 0.5),
                 percentile(t, 0.99), mean / queries, expanded / queries, differs);
+    if (worst > 0) {  // --worst N: the N slowest queries of this heuristic
+      std::vector<std::size_t> idx(t.size());
+      for (std::size_t i = 0; i < idx.size(); ++i)
+        idx[i] = i;
+      std::sort(idx.begin(), idx.end(), [&](std::size_t a, std::size_t b) { return t[a] > t[b]; });
+      for (std::size_t k = 0; k < std::min<std::size_t>(worst, idx.size()); ++k)
+        std::printf("  query %4zu  %7.3f ms  %6llu expanded  cost %8.3f  |start - goal| %6.2f\n",
+                    idx[k], t[idx[k]], static_cast<unsigned long long>(expandedOf[idx[k]]),
+                    costOf[idx[k]], distance(base[idx[k]].start, base[idx[k]].goal));
+    }
   }
 
   // Growth with the number of obstacles (hull).

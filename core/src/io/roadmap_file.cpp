@@ -469,6 +469,12 @@ Roadmap decodeRoadmap(const std::string& bytes, const std::string& source,
   for (const GraphEdge& e : map.edges)
     if (e.portalA >= map.portals.size() || e.portalB >= map.portals.size() || e.sphere >= n)
       check.fail("edge names a missing portal or sphere");
+  auto inPortal = [&](std::uint32_t portal, std::uint32_t sphere) {
+    return map.portals[portal].sphereA == sphere || map.portals[portal].sphereB == sphere;
+  };
+  for (const GraphEdge& e : map.edges)
+    if (!inPortal(e.portalA, e.sphere) || !inPortal(e.portalB, e.sphere))
+      check.fail("edge's parent sphere is not a sphere of both its portals");
   if (map.component.size() != map.portals.size()) check.fail("components != portals");
   for (const std::uint32_t c : map.component)
     if (c >= map.componentCount) check.fail("component id out of range");

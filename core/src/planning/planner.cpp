@@ -1,6 +1,7 @@
 #include "vtp/planning/planner.h"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -30,16 +31,58 @@ std::string pointText(const Vec3& p) {
   return "(" + fmt(p.x) + ", " + fmt(p.y) + ", " + fmt(p.z) + ")";
 }
 
-// One open-set entry; ordered by f, then g, then node index (smallest first).
+// One open-set entry; ordered by f, then node index (smallest first).
 struct OpenEntry {
   double f = 0.0;
-  double g = 0.0;
   std::uint32_t node = 0;
-  bool operator>(const OpenEntry& o) const {
-    if (f != o.f) return f > o.f;
-    if (g != o.g) return g > o.g;
-    return node > o.node;
+};
+inline bool before(const OpenEntry& a, const OpenEntry& b) {
+  return a.f < b.f || (a.f == b.f && a.node < b.node);
+}
+
+// A* 's open set: a 4-ary min-heap of 16-byte entries (four children share a cache line;
+// half the depth of a binary heap). Entries equal in f and node are the same node's and
+// interchangeable, so the order in which nodes leave is fully determined.
+class OpenSet {
+ public:
+  bool empty() const { return v_.empty(); }
+  void clear() { v_.clear(); }
+  const OpenEntry& top() const { return v_.front(); }
+  void push(const OpenEntry& e) {
+    std::size_t i = v_.size();
+    v_.push_back(e);
+    while (i > 0) {
+      const std::size_t parent = (i - 1) / 4;
+      if (!before(e, v_[parent])) break;
+      v_[i] = v_[parent];
+      i = parent;
+    }
+    v_[i] = e;
   }
+  OpenEntry pop() {
+    const OpenEntry out = v_.front();
+    const OpenEntry last = v_.back();
+    v_.pop_back();
+    const std::size_t n = v_.size();
+    if (n == 0) return out;
+    std::size_t i = 0;
+    for (;;) {
+      const std::size_t first = 4 * i + 1;
+      if (first >= n) break;
+      const std::size_t end = std::min(first + 4, n);
+      std::size_t best = first;
+      for (std::size_t c = first + 1; c < end; ++c)
+        if (before(v_[c], v_[best])) best = c;
+      if (!before(v_[best], last)) break;
+      v_[i] = v_[best];
+      i = best;
+    }
+    v_[i] = last;
+    return out;
+  }
+
+ private:
+  std::vector<OpenEntry> v_;
 };
 
 // An attachment edge (start to portal, portal to goal, start to goal), tested up front.
@@ -50,23 +93,37 @@ struct Attachment {
   bool blocked = false;
 };
 
-// Whether frustum s can reach ball b at all: b extends beyond the near plane and its
-// angular extent from the apex overlaps the cone's. Conservative (never rejects wrongly).
-bool frustumMayReach(const ShadowFrustum& s, const Ball& b) {
-  const Vec3 d = b.center - s.cone.vertex;
-  const double along = dot(s.cone.axis, d);
-  if (along + b.radius < s.nearOffset) return false;
-  const double dist2 = dot(d, d);
-  if (dist2 <= b.radius * b.radius) return true;
-  // The angle between axis and d at most the ball's angular radius plus the cone's half
-  // angle, compared through cosines (no trigonometric calls; this runs per sphere).
-  const double dist = std::sqrt(dist2);
-  const double sinB = b.radius / dist, cosB = std::sqrt(std::max(0.0, 1.0 - sinB * sinB));
-  const double cosC = std::clamp(s.cone.cosHalfAngle, -1.0, 1.0);
-  const double sinC = std::sqrt(std::max(0.0, 1.0 - cosC * cosC));
-  if (cosC <= -cosB) return true;  // the two angles sum to pi or more
-  return along / dist >= cosB * cosC - sinB * sinC - 1e-9;
-}
+// Whether frustum s can reach ball b at all: b extends beyond the near plane and meets the
+// cone. Conservative (never rejects wrongly), and cheap (no square root or division; this
+// runs per frustum and sphere): the points within r of a cone of half angle C < 90 degrees
+// lie in the same cone with its apex moved back along the axis by r / sin C, so b meets
+// the cone only if its center lies in that one.
+struct Reach {
+  Vec3 vertex, axis;
+  double nearOffset = 0.0, cos2 = 1.0, invSin = 0.0;
+  bool wide = false;  // half angle of 90 degrees or more (never for a shadow): no cone test
+  explicit Reach(const ShadowFrustum& s)
+      : vertex(s.cone.vertex), axis(s.cone.axis), nearOffset(s.nearOffset) {
+    const double c = std::clamp(s.cone.cosHalfAngle, -1.0, 1.0);
+    const double sinC = std::sqrt(std::max(0.0, 1.0 - c * c));
+    wide = !(c > 0.0) || !(sinC > 0.0);
+    cos2 = c * c;
+    invSin = wide ? 0.0 : 1.0 / sinC;
+  }
+  bool mayReach(const Ball& b) const {
+    const Vec3 d = b.center - vertex;
+    const double along = dot(axis, d);
+    if (along + b.radius < nearOffset) return false;
+    if (wide) return true;
+    // Relative to the moved apex: along' = along + r / sin C, |d'|^2 = |d|^2 + 2 along
+    // shift + shift^2; inside the cone when along' >= 0 and along'^2 >= cos^2 C |d'|^2.
+    const double shift = b.radius * invSin;
+    const double a = along + shift;
+    if (a < 0.0) return false;
+    const double d2 = dot(d, d) + 2.0 * along * shift + shift * shift;
+    return a * a >= cos2 * d2 * (1.0 - 1e-12) - 1e-12;
+  }
+};
 
 // A dense uniform grid over balls for point location: every ball is listed in each cell its
 // bounding box overlaps (ids ascending), so the balls containing a point are among the
@@ -172,17 +229,19 @@ struct PlannerIndex {
   std::vector<Vec3> centers;               // per internal node: the portal's center
   // Portals of each sphere (CSR, roadmap portal indices).
   std::vector<std::uint32_t> spherePortalBegin, spherePortals;
-  // Adjacency per internal node (CSR). The edge's length and parent sphere are copied here:
-  // the search reads them for every neighbour.
+  // Adjacency per internal node (CSR), the edge's length copied here (the search reads it
+  // for every neighbour). A portal's edges lie in one of its two spheres: each node's list
+  // holds first the edges in sphere A of its portal, then those in sphere B (adjacentSplit),
+  // so the search looks up per-sphere state once per group, not once per edge.
   struct Adjacent {
     double length;
-    std::uint32_t edge;   // roadmap edge index
     std::uint32_t other;  // internal index of the other portal
-    std::uint32_t sphere;
+    std::uint32_t edge;   // roadmap edge index
   };
-  std::vector<std::uint32_t> adjacentBegin;
+  std::vector<std::uint32_t> adjacentBegin, adjacentSplit;
   std::vector<Adjacent> adjacent;
-  std::vector<PreparedCcc> prepared;  // one per roadmap edge
+  std::vector<std::array<std::uint32_t, 2>> nodeSpheres;  // per internal node: sphere A, B
+  std::vector<PreparedCcc> prepared;                      // one per roadmap edge
   // Landmarks for the length lower bound (ALT): graph distances (edge lengths) from each
   // landmark to every node, node-major (landmarkDist[internal * landmarkCount + l]);
   // infinity where the landmark's component does not reach.
@@ -223,12 +282,22 @@ struct PlannerIndex {
     for (std::uint32_t k = 0; k < portalCount; ++k)
       adjacentBegin[k + 1] = adjacentBegin[k] + degree[k];
     adjacent.resize(adjacentBegin[portalCount]);
+    nodeSpheres.resize(portalCount);
+    for (std::uint32_t k = 0; k < portalCount; ++k)
+      nodeSpheres[k] = {map.portals[order[k]].sphereA, map.portals[order[k]].sphereB};
+    // Two passes over the edges: those in each node's sphere A, then the rest (sphere B).
+    adjacentSplit.assign(portalCount, 0);
     std::vector<std::uint32_t> at(adjacentBegin.begin(), adjacentBegin.end() - 1);
-    for (std::uint32_t e = 0; e < map.edges.size(); ++e) {
-      const GraphEdge& g = map.edges[e];
-      const std::uint32_t a = rank[g.portalA], b = rank[g.portalB];
-      adjacent[at[a]++] = {g.length, e, b, g.sphere};
-      adjacent[at[b]++] = {g.length, e, a, g.sphere};
+    for (int pass = 0; pass < 2; ++pass) {
+      for (std::uint32_t e = 0; e < map.edges.size(); ++e) {
+        const GraphEdge& g = map.edges[e];
+        const std::uint32_t a = rank[g.portalA], b = rank[g.portalB];
+        if ((g.sphere == nodeSpheres[a][0]) == (pass == 0)) adjacent[at[a]++] = {g.length, b, e};
+        if ((g.sphere == nodeSpheres[b][0]) == (pass == 0)) adjacent[at[b]++] = {g.length, a, e};
+      }
+      if (pass == 0)
+        for (std::uint32_t k = 0; k < portalCount; ++k)
+          adjacentSplit[k] = at[k];
     }
     // One PreparedCcc per edge: the obstacle-independent part of every CCC test.
     prepared.reserve(map.edges.size());
@@ -427,15 +496,25 @@ std::uint32_t Planner::focusSphere(const Vec3& p) const {
 
 namespace {
 
-// Per-node search state, in one struct so that a relaxation touches one cache line.
+// Per-node search state, in one 32-byte struct so that a relaxation touches one cache line
+// (the sphere of the edge from the parent is found again for the path's nodes only).
 struct NodeState {
   double g;
   double h;  // the heuristic, < 0 until computed
   std::uint32_t parent;
-  std::uint32_t parentSphere;
   std::int32_t goalEdge;  // index into the goal attachments, -1: none
   std::uint32_t stamp;    // the query that last reset it
   std::uint8_t closed;
+};
+
+// Per query and sphere (computed on first use): the inflated obstacles that meet it and the
+// frusta that can reach it (ranges into the Search's pools), and the cost per metre of an
+// edge in it that no frustum reaches, 1 + alpha (1 - v_static).
+struct SphereLists {
+  std::uint32_t obstacleBegin = 0, obstacleEnd = 0;
+  std::uint32_t frustumBegin = 0, frustumEnd = 0;
+  double factor = 1.0;
+  bool simple() const { return obstacleBegin == obstacleEnd && frustumBegin == frustumEnd; }
 };
 
 // Buffers reused by the queries of one thread: a query resets only what it touches (stamps),
@@ -456,23 +535,25 @@ class SearchScratch {
         s.stamp = 0;
       generation_ = 1;
     }
-    heap.clear();
+    open.clear();
   }
   NodeState& node(std::uint32_t i) {
     NodeState& n = nodes_[i];
-    if (n.stamp != generation_) n = {kInf, -1.0, kNoIndex, kNoIndex, -1, generation_, 0};
+    if (n.stamp != generation_) n = {kInf, -1.0, kNoIndex, -1, generation_, 0};
     return n;
   }
-  std::int32_t& sphereSlot(std::uint32_t s) {
+  // Sphere s's lists, and whether they were set by this query (else the caller fills them).
+  std::pair<SphereLists&, bool> sphere(std::uint32_t s) {
     SphereState& x = spheres_[s];
-    if (x.stamp != generation_) x = {-1, generation_};
-    return x.slot;
+    const bool known = x.stamp == generation_;
+    x.stamp = generation_;
+    return {x.lists, known};
   }
-  std::vector<OpenEntry> heap;
+  OpenSet open;
 
  private:
   struct SphereState {
-    std::int32_t slot = -1;
+    SphereLists lists;
     std::uint32_t stamp = 0;
   };
   const void* owner_ = nullptr;
@@ -491,24 +572,16 @@ class Search {
   void run();
 
  private:
-  // Obstacles and frusta that can reach sphere s (computed on first use).
-  struct SphereLists {
-    std::uint32_t obstacleBegin = 0, obstacleEnd = 0;
-    std::uint32_t frustumBegin = 0, frustumEnd = 0;
-  };
+  // Obstacles and frusta that can reach sphere s, and its factor (computed on first use).
   const SphereLists& listsOf(std::uint32_t s);
 
   double penalty(const Segment& seg, std::uint32_t sphere, const Ball* region);
   // Tests one connection against the candidate obstacles; returns the blocking obstacle or -1.
   int blockingObstacle(const Connection& c, std::uint32_t sphere, int* step);
   int blockingObstacleForEdge(std::uint32_t edge, std::uint32_t sphere, int* step);
-  // penalty() of the roadmap edge between internal nodes u and v in `sphere`.
-  double edgePenalty(std::uint32_t u, std::uint32_t v, std::uint32_t sphere) {
-    if (frusta_.empty()) return 1.0;
-    const SphereLists& l = listsOf(sphere);
-    if (l.frustumBegin == l.frustumEnd) return 1.0;
-    return penalty(Segment{impl_.centers[u], impl_.centers[v]}, sphere, nullptr);
-  }
+  // Relaxes the edges adjacent[begin, end) of internal node u, all in `sphere`.
+  void relaxGroup(std::uint32_t u, double gu, std::uint32_t sphere, std::uint32_t begin,
+                  std::uint32_t end);
 
   std::vector<Attachment> attach(const Vec3& p, bool isStart);
   bool validate();
@@ -542,6 +615,12 @@ class Search {
     double weight = 0.0;     // A = alpha (1 - level)
     double goalToU = 0.0;
     std::vector<double> range;
+    // The landmarks whose range over U's portals is not empty: (m, lo, hi), m into landmarks_.
+    struct Bound {
+      std::size_t m;
+      double lo, hi;
+    };
+    std::vector<Bound> bounds;
   };
   std::vector<Level> levels_;
   std::vector<Landmark> landmarks_;
@@ -550,29 +629,45 @@ class Search {
 
   std::vector<Ball> inflated_;
   std::vector<ShadowFrustum> frusta_;
+  std::vector<Reach> reach_;  // one per frustum
   std::uint32_t focusSphere_ = kNoIndex;
   SearchScratch& scratch_;
-  std::vector<SphereLists> slots_;
   std::vector<std::uint32_t> obstaclePool_;
   std::vector<ShadowFrustum> frustumPool_;
+  // The open set (a binary heap in scratch_) and the heuristic, used by relaxGroup.
+  void push(const OpenEntry& e) { scratch_.open.push(e); }
+  double h(std::uint32_t node, NodeState& n) {
+    if (n.h < 0.0) n.h = heuristic(node);
+    return n.h;
+  }
+  void relax(std::uint32_t from, double gFrom, std::uint32_t to, NodeState& n, double cost) {
+    const double ng = gFrom + cost;
+    if (ng < n.g) {
+      n.g = ng;
+      n.parent = from;
+      push({ng + h(to, n), to});
+    }
+  }
 };
 
-const Search::SphereLists& Search::listsOf(std::uint32_t s) {
-  std::int32_t& slot = scratch_.sphereSlot(s);
-  if (slot >= 0) return slots_[static_cast<std::size_t>(slot)];
+const SphereLists& Search::listsOf(std::uint32_t s) {
+  auto [l, known] = scratch_.sphere(s);
+  if (known) return l;
   const Ball& sphere = map_.spheres[s];
-  SphereLists l;
   l.obstacleBegin = static_cast<std::uint32_t>(obstaclePool_.size());
   for (std::uint32_t k = 0; k < inflated_.size(); ++k)
     if (intersects(sphere, inflated_[k])) obstaclePool_.push_back(k);
   l.obstacleEnd = static_cast<std::uint32_t>(obstaclePool_.size());
   l.frustumBegin = static_cast<std::uint32_t>(frustumPool_.size());
-  for (const ShadowFrustum& f : frusta_)
-    if (frustumMayReach(f, sphere)) frustumPool_.push_back(f);
+  // A sphere the focus does not see at all costs 1 + alpha per metre whatever the frusta
+  // cover (v = v_static * penalty = 0): its frusta matter only to a record's penalties.
+  const double vs = vStatic(s);
+  if (vs > 0.0 || record_ != nullptr)
+    for (std::size_t k = 0; k < frusta_.size(); ++k)
+      if (reach_[k].mayReach(sphere)) frustumPool_.push_back(frusta_[k]);
   l.frustumEnd = static_cast<std::uint32_t>(frustumPool_.size());
-  slot = static_cast<std::int32_t>(slots_.size());
-  slots_.push_back(l);
-  return slots_.back();
+  l.factor = 1.0 + q_.alpha * (1.0 - vs);
+  return l;
 }
 
 double Search::penalty(const Segment& seg, std::uint32_t sphere, const Ball* region) {
@@ -585,8 +680,8 @@ double Search::penalty(const Segment& seg, std::uint32_t sphere, const Ball* reg
     candidates = std::span<const ShadowFrustum>(frustumPool_.data() + l.frustumBegin,
                                                 l.frustumEnd - l.frustumBegin);
   } else {
-    for (const ShadowFrustum& f : frusta_)
-      if (region == nullptr || frustumMayReach(f, *region)) local.push_back(f);
+    for (std::size_t k = 0; k < frusta_.size(); ++k)
+      if (region == nullptr || reach_[k].mayReach(*region)) local.push_back(frusta_[k]);
     candidates = local;
   }
   return 1.0 - coveredFraction(candidates, seg).fraction;
@@ -721,6 +816,10 @@ void Search::prepareHeuristic(const std::vector<Attachment>& toGoal) {
   }
   // From U's last portal to the goal: nothing when the goal lies in U, else at least the
   // Euclidean distance and every landmark's bound from the range.
+  for (Level& lv : levels_)
+    for (std::size_t m = 0; m < M; ++m)
+      if (lv.range[2 * m] <= lv.range[2 * m + 1])
+        lv.bounds.push_back({m, lv.range[2 * m], lv.range[2 * m + 1]});
   for (std::size_t k = 0; k < levels_.size(); ++k) {
     Level& lv = levels_[k];
     lv.goalToU = 0.0;
@@ -745,20 +844,21 @@ double Search::heuristic(std::uint32_t node) const {
   const double* row =
       impl_.landmarkDist.data() + static_cast<std::size_t>(node) * impl_.landmarkCount;
   const std::size_t M = landmarks_.size();
+  // A landmark kept for this goal reaches every attached portal, so d_l(x) = infinity means
+  // that x is in another component than the goal: h = infinity is then exact (and consistent:
+  // no edge joins two components).
   double values[detail::PlannerIndex::kLandmarks];
   for (std::size_t m = 0; m < M; ++m) {
     const double v = row[landmarks_[m].index];
     values[m] = v;
-    if (std::isfinite(v)) d = std::max(d, std::abs(v - landmarks_[m].mid) + landmarks_[m].half);
+    d = std::max(d, std::abs(v - landmarks_[m].mid) + landmarks_[m].half);
   }
+  if (!std::isfinite(d)) return kInf;
   double best = d;
   for (const Level& lv : levels_) {
     double toU = 0.0;  // a lower bound on the graph length from the node to U's portals
-    for (std::size_t m = 0; m < M; ++m) {
-      const double lo = lv.range[2 * m], hi = lv.range[2 * m + 1];
-      if (std::isfinite(values[m]) && lo <= hi)
-        toU = std::max({toU, lo - values[m], values[m] - hi});
-    }
+    for (const Level::Bound& b : lv.bounds)
+      toU = std::max({toU, b.lo - values[b.m], values[b.m] - b.hi});
     best = std::max(best, d + lv.weight * std::min(d, toU + lv.goalToU));
   }
   return best;
@@ -891,6 +991,43 @@ bool Search::validate() {
   return true;
 }
 
+void Search::relaxGroup(std::uint32_t u, double gu, std::uint32_t sphere, std::uint32_t begin,
+                        std::uint32_t end) {
+  if (begin == end) return;
+  const SphereLists& l = listsOf(sphere);
+  SearchScratch& sc = scratch_;
+  const detail::PlannerIndex::Adjacent* adjacent = impl_.adjacent.data();
+  if (l.simple() && record_ == nullptr) {
+    // No obstacle meets the sphere and no frustum reaches it: every edge costs its length
+    // times the sphere's factor (the common case, kept tight).
+    std::uint64_t tested = 0;
+    for (std::uint32_t i = begin; i < end; ++i) {
+      const detail::PlannerIndex::Adjacent& e = adjacent[i];
+      NodeState& n = sc.node(e.other);
+      if (n.closed) continue;
+      ++tested;
+      relax(u, gu, e.other, n, e.length * l.factor);
+    }
+    result_.edgesTested += tested;
+    return;
+  }
+  const double vs = vStatic(sphere);
+  for (std::uint32_t i = begin; i < end; ++i) {
+    const detail::PlannerIndex::Adjacent& e = adjacent[i];
+    const std::uint32_t v = e.other;
+    NodeState& n = sc.node(v);
+    if (n.closed) continue;
+    int step = 0;
+    const int blocker = blockingObstacleForEdge(e.edge, sphere, &step);
+    double pen = 1.0;
+    if (blocker < 0 && l.frustumBegin != l.frustumEnd)
+      pen = penalty(Segment{impl_.centers[u], impl_.centers[v]}, sphere, nullptr);
+    recordEdge(impl_.order[u], impl_.order[v], sphere, blocker, step, pen);
+    if (blocker >= 0) continue;
+    relax(u, gu, v, n, e.length * (1.0 + q_.alpha * (1.0 - vs * pen)));
+  }
+}
+
 void Search::run() {
   const std::uint32_t P = impl_.portalCount;
   const std::uint32_t startNode = P, goalNode = P + 1;
@@ -905,12 +1042,14 @@ void Search::run() {
   if (!validate()) return;
   frusta_ = shadowFrusta(q_.focus, q_.obstacles);
   result_.frusta = frusta_;
+  reach_.reserve(frusta_.size());
+  for (const ShadowFrustum& f : frusta_)
+    reach_.emplace_back(f);
   focusSphere_ = impl_.focusSphere(q_.focus);
   result_.focusSphere = focusSphere_;
   if (focusSphere_ != kNoIndex && map_.visibility.size() == map_.spheres.size()) {
     vRow_.resize(map_.spheres.size());
-    for (std::uint32_t s = 0; s < map_.spheres.size(); ++s)
-      vRow_[s] = map_.visibility.raw(focusSphere_, s);
+    map_.visibility.rawRow(focusSphere_, vRow_.data());
   }
   scratch_.begin(&impl_, impl_.portalCount + 2, map_.spheres.size());
 
@@ -984,50 +1123,31 @@ void Search::run() {
         n.goalEdge = static_cast<std::int32_t>(i);
     }
   prepareHeuristic(toGoal);
-  auto h = [&](std::uint32_t node, NodeState& n) {
-    if (node == goalNode) return 0.0;
-    if (node == startNode)
-      return q_.heuristic == Heuristic::Zero ? 0.0 : distance(q_.start, q_.goal);
-    if (n.h < 0.0) n.h = heuristic(node);
-    return n.h;
-  };
-  std::vector<OpenEntry>& open = sc.heap;
-  auto push = [&](const OpenEntry& e) {
-    open.push_back(e);
-    std::push_heap(open.begin(), open.end(), std::greater<>());
-  };
-  auto relax = [&](std::uint32_t from, double gFrom, std::uint32_t to, NodeState& n, double cost,
-                   std::uint32_t sphere) {
-    const double ng = gFrom + cost;
-    if (ng < n.g) {
-      n.g = ng;
-      n.parent = from;
-      n.parentSphere = sphere;
-      push({ng + h(to, n), ng, to});
-    }
-  };
+  OpenSet& open = sc.open;
   {
     NodeState& s0 = sc.node(startNode);
     s0.g = 0.0;
-    push({h(startNode, s0), 0.0, startNode});
+    s0.h = q_.heuristic == Heuristic::Zero ? 0.0 : distance(q_.start, q_.goal);
+    sc.node(goalNode).h = 0.0;
+    push({s0.h, startNode});
   }
   while (!open.empty()) {
-    std::pop_heap(open.begin(), open.end(), std::greater<>());
-    const OpenEntry top = open.back();
-    open.pop_back();
+    const OpenEntry top = open.pop();
     // The next node's adjacency is a likely cache miss: ask for it while this one runs.
-    if (!open.empty() && open.front().node < P) {
+    if (!open.empty() && open.top().node < P) {
       const char* next = reinterpret_cast<const char*>(impl_.adjacent.data() +
-                                                       impl_.adjacentBegin[open.front().node]);
-      for (int line = 0; line < 6; ++line)
+                                                       impl_.adjacentBegin[open.top().node]);
+      for (int line = 0; line < 4; ++line)
         __builtin_prefetch(next + 64 * line);
     }
+    // An entry left behind by a later improvement of its node pops after the improved one
+    // (a larger f), when the node is closed already.
     NodeState& cur = sc.node(top.node);
-    if (cur.closed || top.g > cur.g) continue;
+    if (cur.closed) continue;
     cur.closed = 1;
     ++result_.expanded;
     if (record_ != nullptr) {
-      record_->expansions.push_back({external(top.node), top.g, top.f,
+      record_->expansions.push_back({external(top.node), cur.g, top.f,
                                      cur.parent == kNoIndex ? kNoIndex : external(cur.parent)});
     }
     if (top.node == goalNode) break;
@@ -1036,37 +1156,38 @@ void Search::run() {
       for (const Attachment& a : fromStart) {
         if (a.blocked) continue;
         NodeState& n = sc.node(rank[a.portal]);
-        if (!n.closed) relax(startNode, gu, rank[a.portal], n, a.cost, a.sphere);
+        if (!n.closed) relax(startNode, gu, rank[a.portal], n, a.cost);
       }
       if (hasDirect && !direct.blocked)
-        relax(startNode, gu, goalNode, sc.node(goalNode), direct.cost, direct.sphere);
+        relax(startNode, gu, goalNode, sc.node(goalNode), direct.cost);
       continue;
     }
     const std::uint32_t u = top.node;
     if (cur.goalEdge >= 0) {
       const Attachment& a = toGoal[static_cast<std::size_t>(cur.goalEdge)];
-      relax(u, gu, goalNode, sc.node(goalNode), a.cost, a.sphere);
+      relax(u, gu, goalNode, sc.node(goalNode), a.cost);
     }
-    for (std::uint32_t i = impl_.adjacentBegin[u]; i < impl_.adjacentBegin[u + 1]; ++i) {
-      const detail::PlannerIndex::Adjacent& e = impl_.adjacent[i];
-      const std::uint32_t v = e.other;
-      NodeState& n = sc.node(v);
-      if (n.closed) continue;
-      int step = 0;
-      const int blocker = blockingObstacleForEdge(e.edge, e.sphere, &step);
-      double pen = 1.0;
-      if (blocker < 0) pen = edgePenalty(u, v, e.sphere);
-      recordEdge(external(u), external(v), e.sphere, blocker, step, pen);
-      if (blocker >= 0) continue;
-      const double vis = vStatic(e.sphere) * pen;
-      relax(u, gu, v, n, e.length * (1.0 + q_.alpha * (1.0 - vis)), e.sphere);
-    }
+    const std::array<std::uint32_t, 2>& spheres = impl_.nodeSpheres[u];
+    relaxGroup(u, gu, spheres[0], impl_.adjacentBegin[u], impl_.adjacentSplit[u]);
+    relaxGroup(u, gu, spheres[1], impl_.adjacentSplit[u], impl_.adjacentBegin[u + 1]);
   }
   if (!sc.node(goalNode).closed) {
     fail("obstacles block every path from start to goal");
     return;
   }
 
+  // The sphere of the edge the search took from node a to its successor b on the path.
+  auto sphereBetween = [&](std::uint32_t a, std::uint32_t b) -> std::uint32_t {
+    if (a == startNode && b == goalNode) return direct.sphere;
+    if (b == goalNode) return toGoal[static_cast<std::size_t>(sc.node(a).goalEdge)].sphere;
+    if (a == startNode) {  // the first free attachment of b at its cost (as relaxed)
+      for (const Attachment& at : fromStart)
+        if (!at.blocked && rank[at.portal] == b && at.cost == sc.node(b).g) return at.sphere;
+      return kNoIndex;
+    }
+    const std::array<std::uint32_t, 2>&sa = impl_.nodeSpheres[a], &sb = impl_.nodeSpheres[b];
+    return sa[0] == sb[0] || sa[0] == sb[1] ? sa[0] : sa[1];
+  };
   // The coarse path, start to goal.
   std::vector<std::uint32_t> chain;
   for (std::uint32_t n = goalNode; n != kNoIndex; n = sc.node(n).parent)
@@ -1087,7 +1208,7 @@ void Search::run() {
       node.portal = portal;
       node.disk = map_.portals[portal].disk;
     }
-    if (i + 1 < chain.size()) node.sphereToNext = sc.node(chain[i + 1]).parentSphere;
+    if (i + 1 < chain.size()) node.sphereToNext = sphereBetween(n, chain[i + 1]);
     path.nodes.push_back(node);
   }
   path.cost = sc.node(goalNode).g;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <new>
 #include <string>
 
@@ -44,6 +45,20 @@ double VisibilityTable::get(std::uint32_t i, std::uint32_t j) const {
 std::uint8_t VisibilityTable::raw(std::uint32_t i, std::uint32_t j) const {
   if (i == j) return 255;
   return q_[index(i, j)];
+}
+
+void VisibilityTable::rawRow(std::uint32_t i, std::uint8_t* out) const {
+  if (i >= n_) return;
+  // Column i of rows j < i: index(j, i) = row j's start + (i - j - 1); row j + 1 starts
+  // n - j - 1 entries after row j.
+  std::uint64_t rowStart = 0;
+  for (std::uint32_t j = 0; j < i; ++j) {
+    out[j] = q_[rowStart + (i - j - 1)];
+    rowStart += n_ - j - 1;
+  }
+  out[i] = 255;
+  // Row i itself, contiguous: entries (i, i + 1) .. (i, n - 1).
+  if (i + 1 < n_) std::memcpy(out + i + 1, q_.data() + rowStart, n_ - i - 1);
 }
 
 void VisibilityTable::set(std::uint32_t i, std::uint32_t j, double v) {

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <set>
+#include <vector>
 
 #include "vtp/geometry/random_cases.h"
 #include "vtp/roadmap/build_roadmap.h"
@@ -40,6 +41,21 @@ double bruteVisibility(const RayScene& scene, const Ball& a, const Ball& b, int 
     free += scene.occluded(pa, pb) ? 0 : 1;
   }
   return static_cast<double>(free) / rays;
+}
+
+TEST(VisibilityTable, RawRowMatchesRaw) {
+  for (const std::uint32_t n : {1u, 2u, 7u, 64u}) {
+    VisibilityTable t(n);
+    for (std::uint32_t i = 0; i < n; ++i)
+      for (std::uint32_t j = i + 1; j < n; ++j)
+        t.setRaw(i, j, static_cast<std::uint8_t>((i * 37 + j * 11) % 251));
+    std::vector<std::uint8_t> row(n, 7);
+    for (std::uint32_t i = 0; i < n; ++i) {
+      t.rawRow(i, row.data());
+      for (std::uint32_t j = 0; j < n; ++j)
+        ASSERT_EQ(row[j], t.raw(i, j)) << "n " << n << " row " << i << " column " << j;
+    }
+  }
 }
 
 TEST(VisibilityTable, IndexQuantiseAndCapacity) {

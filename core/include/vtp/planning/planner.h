@@ -13,7 +13,7 @@
 //   tracing against rc + 0.5 mm with 1 mm steps); such an edge has no parent sphere:
 //   `sphere` tests its cone's bounding ball and v_static is that of the portal's parent
 //   sphere nearer to the point.
-// - Open-set order: smaller f, then smaller g, then smaller node (portals are numbered in
+// - Open-set order: smaller f, then smaller node (portals are numbered in
 //   Morton order of their centers inside the planner, for memory locality).
 // - Obstacle tests run lazily when an edge is relaxed, only against the obstacles whose
 //   inflated ball meets the edge's parent sphere (the connection volume lies inside it);

@@ -31,6 +31,8 @@ class VisibilityTable {
   void set(std::uint32_t i, std::uint32_t j, double v);      // clamps to [0, 1], quantises
   std::uint8_t raw(std::uint32_t i, std::uint32_t j) const;  // 255 on the diagonal
   void setRaw(std::uint32_t i, std::uint32_t j, std::uint8_t q);
+  // raw(i, j) for every j into out[0 .. size()) (one walk, no per-entry index arithmetic).
+  void rawRow(std::uint32_t i, std::uint8_t* out) const;
   const std::vector<std::uint8_t>& data() const { return q_; }
   std::vector<std::uint8_t>& data() { return q_; }
 
