@@ -60,6 +60,7 @@ vtp_add_test(vtp_planning_test
     planning/heuristic_test.cpp
     planning/metrics_test.cpp
     planning/search_record_test.cpp
+    planning/open_set_test.cpp
   LABELS unit
   LIBS vtp_core)
 target_compile_definitions(vtp_planning_test PRIVATE

@@ -12,6 +12,7 @@
 #include <string>
 
 #include "vtp/geometry/ccc.h"
+#include "vtp/planning/open_set.h"
 #include "vtp/scene/aabb.h"
 #include "vtp/visibility/visibility_table.h"
 
@@ -30,60 +31,6 @@ std::string fmt(double v) {
 std::string pointText(const Vec3& p) {
   return "(" + fmt(p.x) + ", " + fmt(p.y) + ", " + fmt(p.z) + ")";
 }
-
-// One open-set entry; ordered by f, then node index (smallest first).
-struct OpenEntry {
-  double f = 0.0;
-  std::uint32_t node = 0;
-};
-inline bool before(const OpenEntry& a, const OpenEntry& b) {
-  return a.f < b.f || (a.f == b.f && a.node < b.node);
-}
-
-// A* 's open set: a 4-ary min-heap of 16-byte entries (four children share a cache line;
-// half the depth of a binary heap). Entries equal in f and node are the same node's and
-// interchangeable, so the order in which nodes leave is fully determined.
-class OpenSet {
- public:
-  bool empty() const { return v_.empty(); }
-  void clear() { v_.clear(); }
-  const OpenEntry& top() const { return v_.front(); }
-  void push(const OpenEntry& e) {
-    std::size_t i = v_.size();
-    v_.push_back(e);
-    while (i > 0) {
-      const std::size_t parent = (i - 1) / 4;
-      if (!before(e, v_[parent])) break;
-      v_[i] = v_[parent];
-      i = parent;
-    }
-    v_[i] = e;
-  }
-  OpenEntry pop() {
-    const OpenEntry out = v_.front();
-    const OpenEntry last = v_.back();
-    v_.pop_back();
-    const std::size_t n = v_.size();
-    if (n == 0) return out;
-    std::size_t i = 0;
-    for (;;) {
-      const std::size_t first = 4 * i + 1;
-      if (first >= n) break;
-      const std::size_t end = std::min(first + 4, n);
-      std::size_t best = first;
-      for (std::size_t c = first + 1; c < end; ++c)
-        if (before(v_[c], v_[best])) best = c;
-      if (!before(v_[best], last)) break;
-      v_[i] = v_[best];
-      i = best;
-    }
-    v_[i] = last;
-    return out;
-  }
-
- private:
-  std::vector<OpenEntry> v_;
-};
 
 // An attachment edge (start to portal, portal to goal, start to goal), tested up front.
 struct Attachment {
@@ -537,11 +484,14 @@ class SearchScratch {
     }
     open.clear();
   }
-  NodeState& node(std::uint32_t i) {
-    NodeState& n = nodes_[i];
-    if (n.stamp != generation_) n = {kInf, -1.0, kNoIndex, -1, generation_, 0};
+  NodeState& node(std::uint32_t i) { return reset(nodes_[i], generation_); }
+  static NodeState& reset(NodeState& n, std::uint32_t generation) {
+    if (n.stamp != generation) n = {kInf, -1.0, kNoIndex, -1, generation, 0};
     return n;
   }
+  // For loops that must not reload them after every write (aliasing).
+  NodeState* nodes() { return nodes_.data(); }
+  std::uint32_t generation() const { return generation_; }
   // Sphere s's lists, and whether they were set by this query (else the caller fills them).
   std::pair<SphereLists&, bool> sphere(std::uint32_t s) {
     SphereState& x = spheres_[s];
@@ -635,7 +585,11 @@ class Search {
   std::vector<std::uint32_t> obstaclePool_;
   std::vector<ShadowFrustum> frustumPool_;
   // The open set (a binary heap in scratch_) and the heuristic, used by relaxGroup.
-  void push(const OpenEntry& e) { scratch_.open.push(e); }
+  // A node with h = infinity cannot reach the goal (see heuristic()): it never enters the
+  // open set.
+  void push(const OpenEntry& e) {
+    if (e.f < kInf) scratch_.open.push(e);
+  }
   double h(std::uint32_t node, NodeState& n) {
     if (n.h < 0.0) n.h = heuristic(node);
     return n.h;
@@ -1001,12 +955,20 @@ void Search::relaxGroup(std::uint32_t u, double gu, std::uint32_t sphere, std::u
     // No obstacle meets the sphere and no frustum reaches it: every edge costs its length
     // times the sphere's factor (the common case, kept tight).
     std::uint64_t tested = 0;
+    NodeState* nodes = sc.nodes();
+    const std::uint32_t generation = sc.generation();
+    const double factor = l.factor;
     for (std::uint32_t i = begin; i < end; ++i) {
       const detail::PlannerIndex::Adjacent& e = adjacent[i];
-      NodeState& n = sc.node(e.other);
+      NodeState& n = SearchScratch::reset(nodes[e.other], generation);
       if (n.closed) continue;
       ++tested;
-      relax(u, gu, e.other, n, e.length * l.factor);
+      const double ng = gu + e.length * factor;
+      if (ng < n.g) {
+        n.g = ng;
+        n.parent = u;
+        push({ng + h(e.other, n), e.other});
+      }
     }
     result_.edgesTested += tested;
     return;
@@ -1133,13 +1095,6 @@ void Search::run() {
   }
   while (!open.empty()) {
     const OpenEntry top = open.pop();
-    // The next node's adjacency is a likely cache miss: ask for it while this one runs.
-    if (!open.empty() && open.top().node < P) {
-      const char* next = reinterpret_cast<const char*>(impl_.adjacent.data() +
-                                                       impl_.adjacentBegin[open.top().node]);
-      for (int line = 0; line < 4; ++line)
-        __builtin_prefetch(next + 64 * line);
-    }
     // An entry left behind by a later improvement of its node pops after the improved one
     // (a larger f), when the node is closed already.
     NodeState& cur = sc.node(top.node);
