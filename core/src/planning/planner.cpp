@@ -565,15 +565,19 @@ class Search {
     double weight = 0.0;     // A = alpha (1 - level)
     double goalToU = 0.0;
     std::vector<double> range;
-    // The landmarks whose range over U's portals is not empty: (m, lo, hi), m into landmarks_.
-    struct Bound {
-      std::size_t m;
-      double lo, hi;
-    };
-    std::vector<Bound> bounds;
+    // Dense over the kLandmarks slots of Dense below: the range of landmark slot m over U's
+    // portals, (-big, +big) where it is empty or the slot unused (then it bounds nothing).
+    std::array<double, detail::PlannerIndex::kLandmarks> lo{}, hi{};
   };
   std::vector<Level> levels_;
   std::vector<Landmark> landmarks_;
+  // landmarks_ laid out in fixed slots so that heuristic()'s loops have a constant trip
+  // count (the compiler unrolls and vectorises them); unused slots read 0 and bound nothing.
+  struct Dense {
+    std::array<std::uint32_t, detail::PlannerIndex::kLandmarks> index{};
+    std::array<double, detail::PlannerIndex::kLandmarks> mid{}, half{};
+    bool identity = false;  // index[m] == m for every slot (all landmarks kept)
+  } dense_;
   SearchRecord* record_;
   PlanResult& result_;
 
@@ -722,6 +726,15 @@ void Search::prepareHeuristic(const std::vector<Attachment>& toGoal) {
     if (std::isfinite(a) && std::isfinite(b))
       landmarks_.push_back({l, 0.5 * (a + b), 0.5 * (b - a)});
   }
+  dense_ = {};
+  dense_.half.fill(-1e300);
+  dense_.identity = static_cast<int>(landmarks_.size()) == L;
+  for (std::size_t m = 0; m < landmarks_.size(); ++m) {
+    dense_.index[m] = static_cast<std::uint32_t>(landmarks_[m].index);
+    dense_.mid[m] = landmarks_[m].mid;
+    dense_.half[m] = landmarks_[m].half;
+    dense_.identity = dense_.identity && landmarks_[m].index == static_cast<int>(m);
+  }
   // The visibility part needs the table, alpha > 0 and a goal inside some sphere.
   if (vRow_.empty() || !(q_.alpha > 0.0)) return;
   const std::vector<std::uint32_t> goalSpheres = impl_.spheresContaining(q_.goal);
@@ -770,10 +783,16 @@ void Search::prepareHeuristic(const std::vector<Attachment>& toGoal) {
   }
   // From U's last portal to the goal: nothing when the goal lies in U, else at least the
   // Euclidean distance and every landmark's bound from the range.
-  for (Level& lv : levels_)
+  constexpr double kBig = 1e300;
+  for (Level& lv : levels_) {
+    lv.lo.fill(-kBig);
+    lv.hi.fill(kBig);
     for (std::size_t m = 0; m < M; ++m)
-      if (lv.range[2 * m] <= lv.range[2 * m + 1])
-        lv.bounds.push_back({m, lv.range[2 * m], lv.range[2 * m + 1]});
+      if (lv.range[2 * m] <= lv.range[2 * m + 1]) {
+        lv.lo[m] = lv.range[2 * m];
+        lv.hi[m] = lv.range[2 * m + 1];
+      }
+  }
   for (std::size_t k = 0; k < levels_.size(); ++k) {
     Level& lv = levels_[k];
     lv.goalToU = 0.0;
@@ -797,22 +816,27 @@ double Search::heuristic(std::uint32_t node) const {
   if (q_.heuristic == Heuristic::Euclidean) return d;
   const double* row =
       impl_.landmarkDist.data() + static_cast<std::size_t>(node) * impl_.landmarkCount;
+  constexpr std::size_t K = detail::PlannerIndex::kLandmarks;
   const std::size_t M = landmarks_.size();
   // A landmark kept for this goal reaches every attached portal, so d_l(x) = infinity means
   // that x is in another component than the goal: h = infinity is then exact (and consistent:
   // no edge joins two components).
-  double values[detail::PlannerIndex::kLandmarks];
-  for (std::size_t m = 0; m < M; ++m) {
-    const double v = row[landmarks_[m].index];
-    values[m] = v;
-    d = std::max(d, std::abs(v - landmarks_[m].mid) + landmarks_[m].half);
+  double v[K] = {};
+  if (dense_.identity && M == K) {
+    for (std::size_t m = 0; m < K; ++m)
+      v[m] = row[m];
+  } else {
+    for (std::size_t m = 0; m < M; ++m)
+      v[m] = row[dense_.index[m]];
   }
+  for (std::size_t m = 0; m < K; ++m)
+    d = std::max(d, std::abs(v[m] - dense_.mid[m]) + dense_.half[m]);
   if (!std::isfinite(d)) return kInf;
   double best = d;
   for (const Level& lv : levels_) {
     double toU = 0.0;  // a lower bound on the graph length from the node to U's portals
-    for (const Level::Bound& b : lv.bounds)
-      toU = std::max({toU, b.lo - values[b.m], values[b.m] - b.hi});
+    for (std::size_t m = 0; m < K; ++m)
+      toU = std::max(toU, std::max(lv.lo[m] - v[m], v[m] - lv.hi[m]));
     best = std::max(best, d + lv.weight * std::min(d, toU + lv.goalToU));
   }
   return best;
