@@ -6,6 +6,8 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <tuple>
+#include <utility>
 
 #include "vtp/io/roadmap_file.h"
 #include "vtp/roadmap/build_roadmap.h"
@@ -170,6 +172,37 @@ TEST(RoadmapFile, FlippedBytesAreCorrupted) {
   }
   std::string longer = bytes + "x";
   EXPECT_EQ(decodeKind(longer), Kind::Corrupted);
+}
+
+// Sections that pass their checksums but contradict each other (a writer's bug, or a file
+// edited and resealed): refused with the reference named, before a planner could index them.
+TEST(RoadmapFile, InconsistentReferencesAreRefused) {
+  const Roadmap& good = sampleMap();
+  ASSERT_FALSE(good.edges.empty());
+  auto refusal = [](const Roadmap& bad) {
+    std::string message;
+    const Kind kind = decodeKind(encodeRoadmap(bad), std::nullopt, &message);
+    return std::make_pair(kind, message);
+  };
+  Roadmap bad = good;
+  const GraphEdge& e = bad.edges.front();
+  const Portal &a = bad.portals[e.portalA], &b = bad.portals[e.portalB];
+  // A sphere of neither portal (one exists: the sample has more than four spheres).
+  std::uint32_t other = 0;
+  while (other == a.sphereA || other == a.sphereB || other == b.sphereA || other == b.sphereB)
+    ++other;
+  ASSERT_LT(other, bad.spheres.size());
+  bad.edges.front().sphere = other;
+  auto [kind, message] = refusal(bad);
+  EXPECT_EQ(kind, Kind::Corrupted) << message;
+  EXPECT_NE(message.find("parent sphere is not a sphere of both its portals"), std::string::npos)
+      << message;
+
+  bad = good;
+  bad.edges.front().sphere = static_cast<std::uint32_t>(bad.spheres.size());
+  std::tie(kind, message) = refusal(bad);
+  EXPECT_EQ(kind, Kind::Corrupted) << message;
+  EXPECT_NE(message.find("edge names a missing portal or sphere"), std::string::npos) << message;
 }
 
 TEST(RoadmapFile, WrongSceneNewerVersionAndNotARoadmap) {
