@@ -453,6 +453,7 @@ struct NodeState {
   std::uint32_t stamp;    // the query that last reset it
   std::uint8_t closed;
 };
+static_assert(sizeof(NodeState) == 32);
 
 // Per query and sphere (computed on first use): the inflated obstacles that meet it and the
 // frusta that can reach it (ranges into the Search's pools), and the cost per metre of an

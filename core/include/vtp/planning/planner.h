@@ -4,8 +4,8 @@
 // penalties, the cost length * (1 + alpha * (1 - v)), A* with deterministic tie-breaking
 // and an admissible, consistent heuristic (Heuristic below; every choice finds a path of
 // the same, optimal cost). Thread-safety: plan() is const and may run on many threads
-// at once (each thread keeps its own search buffers, about 40 bytes per portal, reused by
-// its next queries); the roadmap and scene must outlive the planner.
+// at once (each thread keeps its own search buffers, 32 bytes per portal and per sphere,
+// reused by its next queries); the roadmap and scene must outlive the planner.
 //
 // Choices where SPEC 3 leaves room:
 // - Attachment of a point outside every sphere: to the kAttachPortals nearest portals
