@@ -40,38 +40,6 @@ struct Attachment {
   bool blocked = false;
 };
 
-// Whether frustum s can reach ball b at all: b extends beyond the near plane and meets the
-// cone. Conservative (never rejects wrongly), and cheap (no square root or division; this
-// runs per frustum and sphere): the points within r of a cone of half angle C < 90 degrees
-// lie in the same cone with its apex moved back along the axis by r / sin C, so b meets
-// the cone only if its center lies in that one.
-struct Reach {
-  Vec3 vertex, axis;
-  double nearOffset = 0.0, cos2 = 1.0, invSin = 0.0;
-  bool wide = false;  // half angle of 90 degrees or more (never for a shadow): no cone test
-  explicit Reach(const ShadowFrustum& s)
-      : vertex(s.cone.vertex), axis(s.cone.axis), nearOffset(s.nearOffset) {
-    const double c = std::clamp(s.cone.cosHalfAngle, -1.0, 1.0);
-    const double sinC = std::sqrt(std::max(0.0, 1.0 - c * c));
-    wide = !(c > 0.0) || !(sinC > 0.0);
-    cos2 = c * c;
-    invSin = wide ? 0.0 : 1.0 / sinC;
-  }
-  bool mayReach(const Ball& b) const {
-    const Vec3 d = b.center - vertex;
-    const double along = dot(axis, d);
-    if (along + b.radius < nearOffset) return false;
-    if (wide) return true;
-    // Relative to the moved apex: along' = along + r / sin C, |d'|^2 = |d|^2 + 2 along
-    // shift + shift^2; inside the cone when along' >= 0 and along'^2 >= cos^2 C |d'|^2.
-    const double shift = b.radius * invSin;
-    const double a = along + shift;
-    if (a < 0.0) return false;
-    const double d2 = dot(d, d) + 2.0 * along * shift + shift * shift;
-    return a * a >= cos2 * d2 * (1.0 - 1e-12) - 1e-12;
-  }
-};
-
 // A dense uniform grid over balls for point location: every ball is listed in each cell its
 // bounding box overlaps (ids ascending), so the balls containing a point are among the
 // ids of the point's one cell.
@@ -584,7 +552,7 @@ class Search {
 
   std::vector<Ball> inflated_;
   std::vector<ShadowFrustum> frusta_;
-  std::vector<Reach> reach_;  // one per frustum
+  std::vector<FrustumReach> reach_;  // one per frustum
   std::uint32_t focusSphere_ = kNoIndex;
   SearchScratch& scratch_;
   std::vector<std::uint32_t> obstaclePool_;

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 #include <vector>
 
 namespace vtp {
@@ -186,6 +187,46 @@ TEST(CoveredFraction, FullyCoveredSegment) {
   const std::vector<ShadowFrustum> fr{frustum(kBall)};
   const auto c = coveredFraction(fr, Segment{{-1, 0, 10}, {1, 0, 10}});
   EXPECT_NEAR(c.fraction, 1.0, kEps);
+}
+
+// FrustumReach, the planner's culling prefilter, against dense sampling: a ball holding a
+// sampled point of the frustum is never rejected, and the filter does reject (a filter that
+// always says yes would pass the first check).
+TEST(FrustumReach, NeverRejectsABallThatMeetsTheFrustum) {
+  std::mt19937_64 rng(20261213);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  auto inBall = [&](const Ball& b) {
+    for (;;) {
+      const Vec3 p{u(rng), u(rng), u(rng)};
+      if (dot(p, p) <= 1.0) return b.center + p * b.radius;
+    }
+  };
+  int cases = 0, rejected = 0, meeting = 0;
+  for (int k = 0; k < 3000; ++k) {
+    const Vec3 focus{3 * u(rng), 3 * u(rng), 3 * u(rng)};
+    const Ball occluder{{4 * u(rng), 4 * u(rng), 4 * u(rng)}, 0.1 + 1.5 * (u(rng) + 1.0)};
+    const auto s = makeShadowFrustum(focus, occluder);
+    if (!s) continue;
+    const FrustumReach reach(*s);
+    const Ball b{{8 * u(rng), 8 * u(rng), 8 * u(rng)}, 0.05 + (u(rng) + 1.0)};
+    ++cases;
+    bool meets = contains(*s, b.center);
+    for (int i = 0; i < 600 && !meets; ++i)
+      meets = contains(*s, inBall(b));
+    // Points on the sphere too (the ball may only graze the frustum).
+    for (int i = 0; i < 600 && !meets; ++i) {
+      Vec3 d{u(rng), u(rng), u(rng)};
+      if (length(d) < 1e-9) continue;
+      meets = contains(*s, b.center + normalized(d) * b.radius);
+    }
+    meeting += meets;
+    const bool may = reach.mayReach(b);
+    rejected += !may;
+    ASSERT_TRUE(may || !meets) << "case " << k << ": a ball meeting the frustum was rejected";
+  }
+  ASSERT_GT(cases, 2000);
+  EXPECT_GT(meeting, cases / 20) << "too few meeting cases to mean anything";
+  EXPECT_GT(rejected, cases / 4) << "the filter rejects almost nothing";
 }
 
 }  // namespace
