@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <new>
 #include <numbers>
 #include <queue>
 #include <span>
@@ -20,6 +21,26 @@ namespace vtp {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// Allocates on 64-byte boundaries, so that a 64-byte landmark row or a 32-byte node state
+// never straddles two cache lines (std::vector only guarantees 16).
+template <class T>
+struct CacheAligned {
+  using value_type = T;
+  CacheAligned() = default;
+  template <class U>
+  CacheAligned(const CacheAligned<U>&) {}  // NOLINT: rebinding
+  T* allocate(std::size_t n) {
+    return static_cast<T*>(::operator new (n * sizeof(T), std::align_val_t{64}));
+  }
+  void deallocate(T* p, std::size_t) { ::operator delete (p, std::align_val_t{64}); }
+  template <class U>
+  bool operator==(const CacheAligned<U>&) const {
+    return true;
+  }
+};
+template <class T>
+using AlignedVector = std::vector<T, CacheAligned<T>>;
 
 std::string fmt(double v) {
   std::ostringstream s;
@@ -154,7 +175,7 @@ struct PlannerIndex {
     std::uint32_t edge;   // roadmap edge index
   };
   std::vector<std::uint32_t> adjacentBegin, adjacentSplit;
-  std::vector<Adjacent> adjacent;
+  AlignedVector<Adjacent> adjacent;
   std::vector<std::array<std::uint32_t, 2>> nodeSpheres;  // per internal node: sphere A, B
   std::vector<PreparedCcc> prepared;                      // one per roadmap edge
   // Landmarks for the length lower bound (ALT): graph distances (edge lengths) from each
@@ -162,7 +183,7 @@ struct PlannerIndex {
   // infinity where the landmark's component does not reach.
   static constexpr int kLandmarks = 8;
   int landmarkCount = 0;
-  std::vector<double> landmarkDist;
+  AlignedVector<double> landmarkDist;
   // Per sphere and landmark, the range of d_l over the sphere's portals (sphere-major,
   // lo then hi); an empty range (lo > hi) where no portal of the sphere is reached.
   std::vector<double> sphereLandmarkRange;
@@ -477,8 +498,8 @@ class SearchScratch {
   };
   const void* owner_ = nullptr;
   std::uint32_t generation_ = 0;
-  std::vector<NodeState> nodes_;
-  std::vector<SphereState> spheres_;
+  AlignedVector<NodeState> nodes_;
+  AlignedVector<SphereState> spheres_;
 };
 
 // Everything one query computes; local to a plan() call.
