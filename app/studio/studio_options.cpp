@@ -1,6 +1,7 @@
 #include "studio_options.h"
 
 #include <charconv>
+#include <optional>
 #include <ostream>
 
 #include "plan_runner.h"
@@ -126,6 +127,17 @@ bool isPlanStage(const std::string& stage) {
 
 namespace {
 
+// The scenario's camera; a stage that shows one edge test (obstacles) looks closely at it,
+// from the scenario's direction.
+template <class SetCamera>
+void scenarioCamera(const ScenarioView& v, const std::optional<Ball>& edge, SetCamera setCamera) {
+  setCamera(v.position, v.focalPoint, v.up);
+  if (edge) {
+    const Vec3 dir = normalized(v.position - v.focalPoint);
+    setCamera(edge->center + dir * (edge->radius * 6.0), edge->center, v.up);
+  }
+}
+
 // Compare mode of a plan stage: plan B is the scenario's query with --compare's strategy
 // and alpha; both sides share the scenario's camera (the obstacles stage: zoomed on A's edge
 // test).
@@ -146,12 +158,8 @@ void renderCompareScreenshot(const StudioOptions& o, const SceneDocument& doc,
                      o.scenario + " compared has steps 0 to " + std::to_string(view.lastStep()));
   view.setStep(o.step);
   if (doc.scenario->view) {
-    const ScenarioView& v = *doc.scenario->view;
-    view.setCamera(v.position, v.focalPoint, v.up);
-    if (const auto e = view.view(0).shownEdgeExtent()) {
-      const Vec3 dir = normalized(v.position - v.focalPoint);
-      view.setCamera(e->center + dir * (e->radius * 6.0), e->center, v.up);
-    }
+    scenarioCamera(*doc.scenario->view, view.view(0).shownEdgeExtent(),
+                   [&](const Vec3& p, const Vec3& f, const Vec3& up) { view.setCamera(p, f, up); });
   } else {
     view.resetCamera(0.5 * o.width / o.height);
   }
@@ -184,15 +192,10 @@ void renderPlanScreenshot(const StudioOptions& o) {
                      o.scenario + " has steps 0 to " + std::to_string(view.lastStep()));
   view.setStep(o.step);
   if (doc.scenario->view) {
-    const ScenarioView& v = *doc.scenario->view;
-    base.setCamera(v.position, v.focalPoint, v.up);
-    // The obstacles stage looks closely at its edge test, from the scenario's direction.
     // (Looking along the disks' crossing line would show the X of the regions, but inside a
     // maze the walls hide it; the Predicate Lab shows that view.)
-    if (const auto e = view.shownEdgeExtent()) {
-      const Vec3 dir = normalized(v.position - v.focalPoint);
-      base.setCamera(e->center + dir * (e->radius * 6.0), e->center, v.up);
-    }
+    scenarioCamera(*doc.scenario->view, view.shownEdgeExtent(),
+                   [&](const Vec3& p, const Vec3& f, const Vec3& up) { base.setCamera(p, f, up); });
   } else {
     base.resetCamera(static_cast<double>(o.width) / o.height);
   }

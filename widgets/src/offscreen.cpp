@@ -30,62 +30,6 @@ void disableMultisampling() {
 
 namespace {
 
-// One off-screen render of the renderers `attach` adds, written to path atomically.
-template <typename View, typename Prepare>
-void renderViewToPng(View& view, int width, int height, const std::string& path, Prepare prepare,
-                     PlanView* plan = nullptr) {
-  if (width <= 0 || height <= 0 || width > 8192 || height > 8192)
-    throw std::runtime_error("image size " + std::to_string(width) + "x" + std::to_string(height) +
-                             " is out of range");
-  vtkNew<vtkRenderWindow> window;
-  window->SetOffScreenRendering(1);
-  window->SetMultiSamples(0);
-  window->SetSize(width, height);
-  view.attach(window);
-  if (plan != nullptr) plan->attachCameraView(window);
-  prepare();
-  window->Render();
-
-  vtkNew<vtkWindowToImageFilter> grab;
-  grab->SetInput(window);
-  grab->SetInputBufferTypeToRGB();
-  grab->ReadFrontBufferOff();
-  grab->Update();
-
-  // Written next to the target, then renamed: a crash never leaves half a PNG.
-  const std::string tmp = path + ".tmp.png";
-  vtkNew<vtkPNGWriter> writer;
-  writer->SetFileName(tmp.c_str());
-  writer->SetInputConnection(grab->GetOutputPort());
-  writer->Write();
-  if (plan != nullptr) plan->detachCameraView(window);
-  view.detach(window);
-  std::error_code ec;
-  if (writer->GetErrorCode() != 0 || !std::filesystem::exists(tmp, ec))
-    throw std::runtime_error("cannot write " + path);
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) throw std::runtime_error("cannot write " + path + ": " + ec.message());
-}
-
-}  // namespace
-
-void renderToPng(PredicateView& view, int width, int height, const std::string& path) {
-  renderViewToPng(view, width, height, path,
-                  [&] { view.resetCamera(static_cast<double>(width) / height); });
-}
-
-void renderToPng(RoadmapView& view, int width, int height, const std::string& path) {
-  renderViewToPng(view, width, height, path, [] {});
-}
-
-void renderToPng(RoadmapView& view, PlanView& plan, int width, int height,
-                 const std::string& path) {
-  renderViewToPng(
-      view, width, height, path, [] {}, &plan);
-}
-
-namespace {
-
 // The window rendered and read back as an RGB image.
 vtkSmartPointer<vtkImageData> grabWindow(vtkRenderWindow* window) {
   window->Render();
@@ -106,6 +50,56 @@ vtkNew<vtkRenderWindow> offscreenWindow(int width, int height) {
   window->SetSize(width, height);
   return window;
 }
+
+// Written next to the target, then renamed: a crash never leaves half a PNG.
+void writePngAtomically(vtkImageData* image, const std::string& path) {
+  const std::string tmp = path + ".tmp.png";
+  vtkNew<vtkPNGWriter> writer;
+  writer->SetFileName(tmp.c_str());
+  writer->SetInputData(image);
+  writer->Write();
+  std::error_code ec;
+  if (writer->GetErrorCode() != 0 || !std::filesystem::exists(tmp, ec))
+    throw std::runtime_error("cannot write " + path);
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) throw std::runtime_error("cannot write " + path + ": " + ec.message());
+}
+
+// One off-screen render of the renderers `attach` adds, written to path atomically.
+template <typename View, typename Prepare>
+void renderViewToPng(View& view, int width, int height, const std::string& path, Prepare prepare,
+                     PlanView* plan = nullptr) {
+  if (width <= 0 || height <= 0 || width > 8192 || height > 8192)
+    throw std::runtime_error("image size " + std::to_string(width) + "x" + std::to_string(height) +
+                             " is out of range");
+  auto window = offscreenWindow(width, height);
+  view.attach(window);
+  if (plan != nullptr) plan->attachCameraView(window);
+  prepare();
+  const vtkSmartPointer<vtkImageData> image = grabWindow(window);
+  if (plan != nullptr) plan->detachCameraView(window);
+  view.detach(window);
+  writePngAtomically(image, path);
+}
+
+}  // namespace
+
+void renderToPng(PredicateView& view, int width, int height, const std::string& path) {
+  renderViewToPng(view, width, height, path,
+                  [&] { view.resetCamera(static_cast<double>(width) / height); });
+}
+
+void renderToPng(RoadmapView& view, int width, int height, const std::string& path) {
+  renderViewToPng(view, width, height, path, [] {});
+}
+
+void renderToPng(RoadmapView& view, PlanView& plan, int width, int height,
+                 const std::string& path) {
+  renderViewToPng(
+      view, width, height, path, [] {}, &plan);
+}
+
+namespace {
 
 // The compare picture's bottom strip: a title line and the metrics table in three
 // columns (names, A in A's colour, B in B's), right-aligned numbers.
@@ -181,16 +175,7 @@ void renderToPng(CompareView& view, int width, int height, const std::string& pa
   all->AddInputData(tableStrip(view, width, strip));
   all->AddInputData(sides->GetOutput());
   all->Update();
-  const std::string tmp = path + ".tmp.png";
-  vtkNew<vtkPNGWriter> writer;
-  writer->SetFileName(tmp.c_str());
-  writer->SetInputData(all->GetOutput());
-  writer->Write();
-  std::error_code ec;
-  if (writer->GetErrorCode() != 0 || !std::filesystem::exists(tmp, ec))
-    throw std::runtime_error("cannot write " + path);
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) throw std::runtime_error("cannot write " + path + ": " + ec.message());
+  writePngAtomically(all->GetOutput(), path);
 }
 
 void renderCaseToPng(const PredicateCase& c, int step, int width, int height,

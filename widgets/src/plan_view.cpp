@@ -100,6 +100,40 @@ double clipToBox(const Vec3& o, const Vec3& d, const Aabb& box) {
   return distance(box.lo, box.hi);
 }
 
+// Axis-aligned rectangles, each in its own colour, for a 2D overlay (pixel coordinates).
+class ColoredQuads {
+ public:
+  ColoredQuads() { colors_->SetNumberOfComponents(3); }
+  // The rectangle with corners (ax, ay) and (bx, by).
+  void addCorners(double ax, double ay, double bx, double by, const Color& c) {
+    const vtkIdType ids[4] = {
+        points_->InsertNextPoint(ax, ay, 0.0), points_->InsertNextPoint(bx, ay, 0.0),
+        points_->InsertNextPoint(bx, by, 0.0), points_->InsertNextPoint(ax, by, 0.0)};
+    cells_->InsertNextCell(4, ids);
+    colors_->InsertNextTuple3(c.r * 255, c.g * 255, c.b * 255);
+  }
+  // The rectangle at (x, y) of size w x h.
+  void add(double x, double y, double w, double h, const Color& c) {
+    addCorners(x, y, x + w, y + h, c);
+  }
+  // Sets out's points, polygons and cell colours to these rectangles.
+  void fill(vtkPolyData* out) const {
+    out->SetPoints(points_);
+    out->SetPolys(cells_);
+    out->GetCellData()->SetScalars(colors_);
+  }
+  vtkSmartPointer<vtkPolyData> polyData() const {
+    auto out = vtkSmartPointer<vtkPolyData>::New();
+    fill(out);
+    return out;
+  }
+
+ private:
+  vtkNew<vtkPoints> points_;
+  vtkNew<vtkCellArray> cells_;
+  vtkNew<vtkUnsignedCharArray> colors_;
+};
+
 std::vector<Vec3> polylineEnds(const std::vector<Vec3>& pts) {
   std::vector<Vec3> ends;
   for (std::size_t i = 0; i + 1 < pts.size(); ++i) {
@@ -580,15 +614,9 @@ void PlanView::Impl::layoutTimeline(double w, double k, double margin) {
   timelineRect[3] = y1;
   const double t0 = frames.front().t, t1 = timelineEnd();
   auto X = [&](double t) { return x0 + (x1 - x0) * (t - t0) / std::max(t1 - t0, 1e-12); };
-  vtkNew<vtkPoints> pts;
-  vtkNew<vtkCellArray> cells;
-  vtkNew<vtkUnsignedCharArray> colors;
-  colors->SetNumberOfComponents(3);
+  ColoredQuads quads;
   auto box = [&](double ax, double ay, double bx, double by, const Color& c) {
-    const vtkIdType ids[4] = {pts->InsertNextPoint(ax, ay, 0.0), pts->InsertNextPoint(bx, ay, 0.0),
-                              pts->InsertNextPoint(bx, by, 0.0), pts->InsertNextPoint(ax, by, 0.0)};
-    cells->InsertNextCell(4, ids);
-    colors->InsertNextTuple3(c.r * 255, c.g * 255, c.b * 255);
+    quads.addCorners(ax, ay, bx, by, c);
   };
   box(x0 - 2.0, y0 - 2.0, x1 + 2.0, y1 + 2.0, rgb(0x101010));
   auto seen = [&](std::size_t i) {
@@ -609,9 +637,7 @@ void PlanView::Impl::layoutTimeline(double w, double k, double margin) {
   const double half = std::max(1.5, 1.5 * k);
   box(xc - half - 1.5, y0 - 5.0 * k, xc + half + 1.5, y1 + 5.0 * k, rgb(0x101010));
   box(xc - half, y0 - 4.0 * k, xc + half, y1 + 4.0 * k, palette::kHighlight);
-  timelineCells->SetPoints(pts);
-  timelineCells->SetPolys(cells);
-  timelineCells->GetCellData()->SetScalars(colors);
+  quads.fill(timelineCells);
   timelineCells->Modified();
   view_text::fitFont(timelineTitle->GetTextProperty(), 13, k);
   view_text::fitFont(timelineTime->GetTextProperty(), 13, k);
@@ -989,32 +1015,21 @@ void PlanView::Impl::drawSmoothing() {
   {
     constexpr double kInset = 170.0, kX0 = 12.0, kY0 = 40.0;
     const double cell = kInset / om.texels();
-    vtkNew<vtkPoints> p2;
-    vtkNew<vtkCellArray> q2;
-    vtkNew<vtkUnsignedCharArray> c2;
-    c2->SetNumberOfComponents(3);
-    auto quad = [&](double x, double y, double w, double hh, const Color& col) {
-      vtkIdType ids[4];
-      const double dx[4] = {0, w, w, 0}, dy[4] = {0, 0, hh, hh};
-      for (int q = 0; q < 4; ++q)
-        ids[q] = p2->InsertNextPoint(x + dx[q], y + dy[q], 0.0);
-      q2->InsertNextCell(4, ids);
-      c2->InsertNextTuple3(col.r * 255, col.g * 255, col.b * 255);
-    };
+    ColoredQuads texels;
     auto toPanel = [&](const Vec3& p, double& x, double& y) {
       const MapPoint mp = om.toMap(p);
       x = kX0 + (mp.u + disk.radius) / (2.0 * disk.radius) * kInset;
       y = kY0 + (mp.v + disk.radius) / (2.0 * disk.radius) * kInset;
     };
-    quad(kX0 - 3, kY0 - 3, kInset + 6, kInset + 6, rgb(0x15171B));
+    texels.add(kX0 - 3, kY0 - 3, kInset + 6, kInset + 6, rgb(0x15171B));
     for (int j = 0; j < om.texels(); ++j)
       for (int i = 0; i < om.texels(); ++i) {
         const TexelState st = om.state(i, j);
         if (st == TexelState::Outside) continue;
-        quad(kX0 + i * cell, kY0 + j * cell, cell, cell,
-             st == TexelState::Visible  ? kTexelVisible
-             : st == TexelState::Static ? kTexelStatic
-                                        : kTexelFrustum);
+        texels.add(kX0 + i * cell, kY0 + j * cell, cell, cell,
+                   st == TexelState::Visible  ? kTexelVisible
+                   : st == TexelState::Static ? kTexelStatic
+                                              : kTexelFrustum);
       }
     // The conic cuts: a dark outline under a coloured line.
     vtkNew<vtkPoints> lp;
@@ -1028,10 +1043,7 @@ void PlanView::Impl::drawSmoothing() {
       }
     }
     // Markers: a dark square under a coloured one.
-    vtkNew<vtkPoints> mp2;
-    vtkNew<vtkCellArray> mq;
-    vtkNew<vtkUnsignedCharArray> mc;
-    mc->SetNumberOfComponents(3);
+    ColoredQuads markers;
     auto marker = [&](const Vec3& p, double size, const Color& col) {
       double x, y;
       toPanel(p, x, y);
@@ -1040,13 +1052,7 @@ void PlanView::Impl::drawSmoothing() {
       y = std::clamp(y, kY0, kY0 + kInset);
       for (int layer = 0; layer < 2; ++layer) {
         const double w = layer == 0 ? size + 2.0 : size;
-        const Color cc = layer == 0 ? rgb(0x101010) : col;
-        vtkIdType ids[4];
-        const double dx[4] = {-w, w, w, -w}, dy[4] = {-w, -w, w, w};
-        for (int q = 0; q < 4; ++q)
-          ids[q] = mp2->InsertNextPoint(x + dx[q] * 0.5, y + dy[q] * 0.5, 0.0);
-        mq->InsertNextCell(4, ids);
-        mc->InsertNextTuple3(cc.r * 255, cc.g * 255, cc.b * 255);
+        markers.add(x - 0.5 * w, y - 0.5 * w, w, w, layer == 0 ? rgb(0x101010) : col);
       }
     };
     for (int k = 0; k < n; ++k) {
@@ -1077,20 +1083,12 @@ void PlanView::Impl::drawSmoothing() {
       a->PickableOff();
       return vtkSmartPointer<vtkProp>(a);
     };
-    vtkNew<vtkPolyData> texels2;
-    texels2->SetPoints(p2);
-    texels2->SetPolys(q2);
-    texels2->GetCellData()->SetScalars(c2);
     vtkNew<vtkPolyData> lines2;
     lines2->SetPoints(lp);
     lines2->SetLines(ll);
-    vtkNew<vtkPolyData> markers2;
-    markers2->SetPoints(mp2);
-    markers2->SetPolys(mq);
-    markers2->GetCellData()->SetScalars(mc);
     std::vector<vtkSmartPointer<vtkProp>> props = {
-        actor2D(texels2, true, 1.0, kEnds), actor2D(lines2, false, 4.5, rgb(0x101010)),
-        actor2D(lines2, false, 2.0, kConic), actor2D(markers2, true, 1.0, kEnds)};
+        actor2D(texels.polyData(), true, 1.0, kEnds), actor2D(lines2, false, 4.5, rgb(0x101010)),
+        actor2D(lines2, false, 2.0, kConic), actor2D(markers.polyData(), true, 1.0, kEnds)};
     vtkNew<vtkTextActor> insetTitle;
     insetTitle->SetInput(("occlusion map, portal " +
                           std::to_string(rec.maps[static_cast<std::size_t>(m)].portal) +
@@ -1115,30 +1113,19 @@ void PlanView::Impl::drawSmoothing() {
     constexpr double kRowH = 16.0, kLx = kX0 + kInset + 10.0, kLw = 162.0;
     const double top = kY0 + kInset + 3.0;
     const double bottom = top - kRowH * std::size(rows) - 8.0;
-    vtkNew<vtkPoints> gp;
-    vtkNew<vtkCellArray> gq;
-    vtkNew<vtkUnsignedCharArray> gc;
-    gc->SetNumberOfComponents(3);
-    auto box = [&](double x, double y, double w, double hh, const Color& col) {
-      vtkIdType ids[4];
-      const double dx[4] = {0, w, w, 0}, dy[4] = {0, 0, hh, hh};
-      for (int q = 0; q < 4; ++q)
-        ids[q] = gp->InsertNextPoint(x + dx[q], y + dy[q], 0.0);
-      gq->InsertNextCell(4, ids);
-      gc->InsertNextTuple3(col.r * 255, col.g * 255, col.b * 255);
-    };
-    box(kLx, bottom, kLw, top - bottom, rgb(0x15171B));
+    ColoredQuads legendQuads;
+    legendQuads.add(kLx, bottom, kLw, top - bottom, rgb(0x15171B));
     for (std::size_t r = 0; r < std::size(rows); ++r) {
       const double y = top - 4.0 - kRowH * (static_cast<double>(r) + 1.0) + 3.0;
       const Row& row = rows[r];
       if (row.swatch == 0) {
-        box(kLx + 6, y, 12, 10, row.color);
+        legendQuads.add(kLx + 6, y, 12, 10, row.color);
       } else if (row.swatch == 1) {
-        box(kLx + 5, y + 3, 14, 4, rgb(0x101010));
-        box(kLx + 5, y + 4, 14, 2, row.color);
+        legendQuads.add(kLx + 5, y + 3, 14, 4, rgb(0x101010));
+        legendQuads.add(kLx + 5, y + 4, 14, 2, row.color);
       } else {
-        box(kLx + 7, y + 1, 9, 9, rgb(0x101010));
-        box(kLx + 8, y + 2, 7, 7, row.color);
+        legendQuads.add(kLx + 7, y + 1, 9, 9, rgb(0x101010));
+        legendQuads.add(kLx + 8, y + 2, 7, 7, row.color);
       }
       vtkNew<vtkTextActor> t;
       t->SetInput(row.text);
@@ -1147,11 +1134,7 @@ void PlanView::Impl::drawSmoothing() {
       t->GetTextProperty()->SetShadow(false);
       props.push_back(t);
     }
-    vtkNew<vtkPolyData> legend2;
-    legend2->SetPoints(gp);
-    legend2->SetPolys(gq);
-    legend2->GetCellData()->SetScalars(gc);
-    props.insert(props.begin() + 4, actor2D(legend2, true, 1.0, kEnds));
+    props.insert(props.begin() + 4, actor2D(legendQuads.polyData(), true, 1.0, kEnds));
     layers.addProps("occlusion map inset", std::move(props));
   }
   entries.push_back({"occlusion map on its disk (panel: face-on)", kTexelVisible});

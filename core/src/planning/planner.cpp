@@ -977,12 +977,7 @@ void Search::relaxGroup(std::uint32_t u, double gu, std::uint32_t sphere, std::u
       NodeState& n = SearchScratch::reset(nodes[e.other], generation);
       if (n.closed) continue;
       ++tested;
-      const double ng = gu + e.length * factor;
-      if (ng < n.g) {
-        n.g = ng;
-        n.parent = u;
-        push({ng + h(e.other, n), e.other});
-      }
+      relax(u, gu, e.other, n, e.length * factor);
     }
     result_.edgesTested += tested;
     return;
