@@ -58,6 +58,7 @@ vtp_add_test(vtp_planning_test
     planning/planning_fixtures.cpp
     planning/planner_test.cpp
     planning/heuristic_test.cpp
+    planning/optimality_test.cpp
     planning/metrics_test.cpp
     planning/search_record_test.cpp
     planning/open_set_test.cpp

@@ -441,6 +441,9 @@ struct NodeState {
   std::int32_t goalEdge;  // index into the goal attachments, -1: none
   std::uint32_t stamp;    // the query that last reset it
   std::uint8_t closed;
+  // 1: the edge from the parent lies in a uniform sphere (see Search::uniform), whose
+  // portals the parent relaxed all at once; the node need not relax them again.
+  std::uint8_t uniformParent;
 };
 static_assert(sizeof(NodeState) == 32);
 
@@ -476,7 +479,7 @@ class SearchScratch {
   }
   NodeState& node(std::uint32_t i) { return reset(nodes_[i], generation_); }
   static NodeState& reset(NodeState& n, std::uint32_t generation) {
-    if (n.stamp != generation) n = {kInf, -1.0, kNoIndex, -1, generation, 0};
+    if (n.stamp != generation) n = {kInf, -1.0, kNoIndex, -1, generation, 0, 0};
     return n;
   }
   // For loops that must not reload them after every write (aliasing).
@@ -519,6 +522,15 @@ class Search {
   // Tests one connection against the candidate obstacles; returns the blocking obstacle or -1.
   int blockingObstacle(const Connection& c, std::uint32_t sphere, int* step);
   int blockingObstacleForEdge(std::uint32_t edge, std::uint32_t sphere, int* step);
+  // A sphere is uniform when every edge in it costs its length times l.factor: no obstacle
+  // meets it, and no frustum reaches it or the focus does not see it at all (v_static = 0,
+  // the cost is 1 + alpha per metre whatever the frusta cover). Within a uniform sphere
+  // edge costs satisfy the triangle inequality, so a node reached by an edge in a uniform
+  // sphere cannot improve another portal of that sphere: g(u) + c|uv| >= g(p) + c|pu| +
+  // c|uv| >= g(p) + c|pv|, which its parent p has offered already.
+  static bool uniform(const SphereLists& l, double vs) {
+    return l.obstacleBegin == l.obstacleEnd && (l.frustumBegin == l.frustumEnd || vs == 0.0);
+  }
   // Relaxes the edges adjacent[begin, end) of internal node u, all in `sphere`.
   void relaxGroup(std::uint32_t u, double gu, std::uint32_t sphere, std::uint32_t begin,
                   std::uint32_t end);
@@ -588,11 +600,13 @@ class Search {
     if (n.h < 0.0) n.h = heuristic(node);
     return n.h;
   }
-  void relax(std::uint32_t from, double gFrom, std::uint32_t to, NodeState& n, double cost) {
+  void relax(std::uint32_t from, double gFrom, std::uint32_t to, NodeState& n, double cost,
+             std::uint8_t uniformSphere = 0) {
     const double ng = gFrom + cost;
     if (ng < n.g) {
       n.g = ng;
       n.parent = from;
+      n.uniformParent = uniformSphere;
       push({ng + h(to, n), to});
     }
   }
@@ -977,12 +991,13 @@ void Search::relaxGroup(std::uint32_t u, double gu, std::uint32_t sphere, std::u
       NodeState& n = SearchScratch::reset(nodes[e.other], generation);
       if (n.closed) continue;
       ++tested;
-      relax(u, gu, e.other, n, e.length * factor);
+      relax(u, gu, e.other, n, e.length * factor, 1);
     }
     result_.edgesTested += tested;
     return;
   }
   const double vs = vStatic(sphere);
+  const std::uint8_t uniformSphere = uniform(l, vs) ? 1 : 0;
   for (std::uint32_t i = begin; i < end; ++i) {
     const detail::PlannerIndex::Adjacent& e = adjacent[i];
     const std::uint32_t v = e.other;
@@ -995,7 +1010,7 @@ void Search::relaxGroup(std::uint32_t u, double gu, std::uint32_t sphere, std::u
       pen = penalty(Segment{impl_.centers[u], impl_.centers[v]}, sphere, nullptr);
     recordEdge(impl_.order[u], impl_.order[v], sphere, blocker, step, pen);
     if (blocker >= 0) continue;
-    relax(u, gu, v, n, e.length * (1.0 + q_.alpha * (1.0 - vs * pen)));
+    relax(u, gu, v, n, e.length * (1.0 + q_.alpha * (1.0 - vs * pen)), uniformSphere);
   }
 }
 
@@ -1132,8 +1147,17 @@ void Search::run() {
       relax(u, gu, goalNode, sc.node(goalNode), a.cost);
     }
     const std::array<std::uint32_t, 2>& spheres = impl_.nodeSpheres[u];
-    relaxGroup(u, gu, spheres[0], impl_.adjacentBegin[u], impl_.adjacentSplit[u]);
-    relaxGroup(u, gu, spheres[1], impl_.adjacentSplit[u], impl_.adjacentBegin[u + 1]);
+    // Reached through a uniform sphere from another portal: skip that sphere's edges (see
+    // uniform()); the parent's two spheres, one of which u shares.
+    std::uint32_t via = kNoIndex;
+    if (cur.uniformParent != 0 && cur.parent < P) {
+      const std::array<std::uint32_t, 2>& ps = impl_.nodeSpheres[cur.parent];
+      via = spheres[0] == ps[0] || spheres[0] == ps[1] ? spheres[0] : spheres[1];
+    }
+    if (spheres[0] != via)
+      relaxGroup(u, gu, spheres[0], impl_.adjacentBegin[u], impl_.adjacentSplit[u]);
+    if (spheres[1] != via)
+      relaxGroup(u, gu, spheres[1], impl_.adjacentSplit[u], impl_.adjacentBegin[u + 1]);
   }
   if (!sc.node(goalNode).closed) {
     fail("obstacles block every path from start to goal");

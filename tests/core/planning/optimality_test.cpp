@@ -1,0 +1,213 @@
+// The planner's path costs against a textbook Dijkstra written here from SPEC 3 alone: the
+// graph is the roadmap's portals and edges plus the start and goal attached to every portal
+// of every sphere containing them, each edge priced from the public predicates (the
+// strategy's connection test against every inflated obstacle meeting the edge's sphere, the
+// frusta's covered fraction, the focus sphere's visibility row). The planner prunes (the
+// landmark and visibility heuristic, its closed set, edges of uniform spheres it skips);
+// none of that is here, so a pruning rule that dropped a cheaper path would show as a
+// costlier plan.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <optional>
+#include <queue>
+#include <string>
+#include <vector>
+
+#include "planning_fixtures.h"
+#include "vtp/geometry/connection_test.h"
+#include "vtp/geometry/shadow_frustum.h"
+#include "vtp/planning/planner.h"
+#include "vtp/scene/procedural.h"
+
+namespace vtp {
+namespace {
+
+using testing_support::freePoint;
+using testing_support::randomObstacles;
+using testing_support::Rng;
+using testing_support::World;
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// SPEC 3's cost of one connection lying in sphere s, or infinity when an obstacle blocks it.
+class EdgePricer {
+ public:
+  EdgePricer(const World& w, const Query& q) : w_(w), q_(q) {
+    for (const Ball& b : q.obstacles)
+      inflated_.push_back(inflated(b, q.cameraRadius));
+    frusta_ = shadowFrusta(q.focus, q.obstacles);
+    focus_ = w.planner->focusSphere(q.focus);
+    hasTable_ = w.map.visibility.size() == w.map.spheres.size() && focus_ != kNoIndex;
+  }
+  double cost(const Connection& c, const Segment& seg, std::uint32_t s) const {
+    const Ball& sphere = w_.map.spheres[s];
+    for (const Ball& b : inflated_)
+      if (intersects(sphere, b) && test(q_.strategy, c, b, sphere).intersects) return kInf;
+    const double covered = frusta_.empty() ? 0.0 : coveredFraction(frusta_, seg).fraction;
+    const double v = (hasTable_ ? w_.map.visibility.get(focus_, s) : 1.0) * (1.0 - covered);
+    return distance(seg.a, seg.b) * (1.0 + q_.alpha * (1.0 - v));
+  }
+
+ private:
+  const World& w_;
+  const Query& q_;
+  std::vector<Ball> inflated_;
+  std::vector<ShadowFrustum> frusta_;
+  std::uint32_t focus_ = kNoIndex;
+  bool hasTable_ = false;
+};
+
+// The cheapest start-goal cost over the whole graph (infinity: no path). Nodes: portals,
+// then start (P) and goal (P + 1).
+double dijkstraCost(const World& w, const Query& q) {
+  const Roadmap& m = w.map;
+  const std::uint32_t P = static_cast<std::uint32_t>(m.portals.size());
+  const EdgePricer price(w, q);
+  struct Arc {
+    std::uint32_t to;
+    double cost;
+  };
+  std::vector<std::vector<Arc>> arcs(P + 2);
+  for (const GraphEdge& e : m.edges) {
+    const Disk& a = m.portals[e.portalA].disk;
+    const Disk& b = m.portals[e.portalB].disk;
+    const double c = price.cost(CircleCircle{a, b}, Segment{a.center, b.center}, e.sphere);
+    if (c == kInf) continue;
+    arcs[e.portalA].push_back({e.portalB, c});
+    arcs[e.portalB].push_back({e.portalA, c});
+  }
+  const std::pair<Vec3, std::uint32_t> ends[] = {{q.start, P}, {q.goal, P + 1}};
+  for (const auto& [p, node] : ends)
+    for (std::uint32_t s = 0; s < m.spheres.size(); ++s) {
+      if (!contains(m.spheres[s], p)) continue;
+      for (std::uint32_t k = 0; k < P; ++k) {
+        if (m.portals[k].sphereA != s && m.portals[k].sphereB != s) continue;
+        const Disk& d = m.portals[k].disk;
+        const double c = price.cost(PointCircle{p, d}, Segment{p, d.center}, s);
+        if (c == kInf) continue;
+        arcs[node].push_back({k, c});
+        arcs[k].push_back({node, c});
+      }
+    }
+  std::vector<double> dist(P + 2, kInf);
+  using Item = std::pair<double, std::uint32_t>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<>> heap;
+  dist[P] = 0.0;
+  heap.push({0.0, P});
+  while (!heap.empty()) {
+    const auto [d, u] = heap.top();
+    heap.pop();
+    if (d > dist[u]) continue;
+    if (u == P + 1) return d;
+    for (const Arc& a : arcs[u])
+      if (d + a.cost < dist[a.to]) {
+        dist[a.to] = d + a.cost;
+        heap.push({dist[a.to], a.to});
+      }
+  }
+  return kInf;
+}
+
+// Component of some portal of a sphere containing p (-1: none).
+long componentOf(const World& w, const Vec3& p) {
+  for (std::uint32_t k = 0; k < w.map.portals.size(); ++k) {
+    const Portal& po = w.map.portals[k];
+    if (contains(w.map.spheres[po.sphereA], p) || contains(w.map.spheres[po.sphereB], p))
+      return static_cast<long>(w.map.component[k]);
+  }
+  return -1;
+}
+
+bool inSomeSphere(const World& w, const Vec3& p) {
+  return std::any_of(w.map.spheres.begin(), w.map.spheres.end(),
+                     [&](const Ball& b) { return contains(b, p); });
+}
+bool shareASphere(const World& w, const Vec3& a, const Vec3& b) {
+  return std::any_of(w.map.spheres.begin(), w.map.spheres.end(),
+                     [&](const Ball& s) { return contains(s, a) && contains(s, b); });
+}
+
+struct Counts {
+  int ok = 0, noPath = 0;
+};
+
+// `count` seeded queries (every strategy, alpha 0 to 4, 0 to 12 obstacles, some of them
+// placed on the path so that edges are blocked and frusta cut): the planner's status and
+// cost against the oracle's. Queries whose start and goal share a sphere are redrawn (the
+// direct connection is priced in the planner's sphere order, not part of this check).
+Counts compareWithOracle(const World& w, int count, std::uint64_t seed0) {
+  Counts n;
+  const double alphas[] = {0.0, 1.0, 2.0, 4.0};
+  for (int i = 0; i < count; ++i) {
+    const std::uint64_t seed = seed0 + static_cast<std::uint64_t>(i);
+    Rng rng(seed);
+    Query q;
+    q.cameraRadius = w.rc;
+    q.alpha = alphas[i % 4];
+    q.strategy = kAllStrategies[i % 5];
+    q.focus = freePoint(w, rng, 0.0);
+    q.start = freePoint(w, rng, 0.2);
+    q.goal = freePoint(w, rng, 0.2);
+    // Mostly in the start's component (pairs across components fail at once).
+    const long component = componentOf(w, q.start);
+    for (int tries = 0;
+         tries < 200 && (shareASphere(w, q.start, q.goal) || componentOf(w, q.goal) != component);
+         ++tries)
+      q.goal = freePoint(w, rng, 0.2);
+    if (shareASphere(w, q.start, q.goal) || !inSomeSphere(w, q.start) || !inSomeSphere(w, q.goal))
+      continue;
+    q.obstacles = randomObstacles(w, rng, i % 13, 0.15, 0.6, {q.start, q.goal});
+    // Without obstacles, the plan's path tells where to put some that matter.
+    const PlanResult free = w.planner->plan(q);
+    if (free.status == PlanResult::Status::Ok && i % 2 == 0) {
+      const std::vector<PathNode>& nodes = free.coarse.nodes;
+      for (int k = 1; k <= 3 && nodes.size() > 2; ++k) {
+        const Vec3 c = nodes[nodes.size() * static_cast<std::size_t>(k) / 4].point;
+        const Ball b{c, rng.uniform(0.1, 0.4)};
+        if (distance(c, q.start) > b.radius + 3 * w.rc && distance(c, q.goal) > b.radius + 3 * w.rc)
+          q.obstacles.push_back(b);
+      }
+    }
+    const PlanResult r = w.planner->plan(q);
+    const double oracle = dijkstraCost(w, q);
+    SCOPED_TRACE(w.name + " seed " + std::to_string(seed) + " strategy " +
+                 std::string(name(q.strategy)) + " alpha " + std::to_string(q.alpha) +
+                 " obstacles " + std::to_string(q.obstacles.size()));
+    if (oracle == kInf) {
+      EXPECT_EQ(r.status, PlanResult::Status::NoPath) << "cost " << r.coarse.cost;
+      ++n.noPath;
+      continue;
+    }
+    EXPECT_EQ(r.status, PlanResult::Status::Ok) << r.reason;
+    if (r.status != PlanResult::Status::Ok) continue;
+    EXPECT_NEAR(r.coarse.cost, oracle, 1e-9 * std::max(1.0, oracle));
+    ++n.ok;
+  }
+  return n;
+}
+
+TEST(PlannerOptimality, CostEqualsATextbookDijkstraOnEveryProceduralScene) {
+  for (const std::string& name : proceduralSceneNames()) {
+    const World* w = testing_support::world(name);
+    ASSERT_NE(w, nullptr);
+    const Counts n = compareWithOracle(*w, 60, 31000);
+    std::printf("%-8s %d paths, %d without\n", name.c_str(), n.ok, n.noPath);
+    EXPECT_GT(n.ok, 20) << name;
+  }
+}
+
+TEST(PlannerOptimality, CostEqualsATextbookDijkstraOnWillowgarage) {
+  const World* w = testing_support::world("willowgarage_office.dae", true);
+  if (w == nullptr) GTEST_SKIP() << "willowgarage_office.dae not found";
+  const Counts n = compareWithOracle(*w, 30, 32000);
+  std::printf("willowgarage %d paths, %d without\n", n.ok, n.noPath);
+  EXPECT_GT(n.ok, 15);
+}
+
+}  // namespace
+}  // namespace vtp
