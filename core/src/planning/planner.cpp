@@ -4,6 +4,7 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <new>
 #include <numbers>
@@ -13,6 +14,7 @@
 #include <string>
 
 #include "vtp/geometry/ccc.h"
+#include "vtp/geometry/double2.h"
 #include "vtp/planning/open_set.h"
 #include "vtp/scene/aabb.h"
 #include "vtp/visibility/visibility_table.h"
@@ -584,6 +586,9 @@ class Search {
   PlanResult& result_;
 
   std::vector<Ball> inflated_;
+  // The inflated obstacles' coordinates and radii by component, padded to an even count
+  // with balls that meet nothing (listsOf tests them two at a time).
+  std::vector<double> obstacleX_, obstacleY_, obstacleZ_, obstacleR_;
   std::vector<ShadowFrustum> frusta_;
   std::vector<FrustumReach> reach_;  // one per frustum
   std::uint32_t focusSphere_ = kNoIndex;
@@ -617,8 +622,19 @@ const SphereLists& Search::listsOf(std::uint32_t s) {
   if (known) return l;
   const Ball& sphere = map_.spheres[s];
   l.obstacleBegin = static_cast<std::uint32_t>(obstaclePool_.size());
-  for (std::uint32_t k = 0; k < inflated_.size(); ++k)
-    if (intersects(sphere, inflated_[k])) obstaclePool_.push_back(k);
+  // intersects(sphere, inflated_[k]) for two obstacles at a time, in its operation order
+  // (so bit for bit the same verdicts).
+  const Double2 cx = splat2(sphere.center.x), cy = splat2(sphere.center.y),
+                cz = splat2(sphere.center.z), rs = splat2(sphere.radius);
+  for (std::uint32_t k = 0; k < obstacleX_.size(); k += 2) {
+    const Double2 dx = cx - load2(&obstacleX_[k]), dy = cy - load2(&obstacleY_[k]),
+                  dz = cz - load2(&obstacleZ_[k]);
+    const Double2 r = rs + load2(&obstacleR_[k]);
+    const auto hit = dx * dx + dy * dy + dz * dz <= r * r;
+    if ((hit[0] | hit[1]) == 0) continue;
+    if (hit[0] != 0) obstaclePool_.push_back(k);
+    if (hit[1] != 0) obstaclePool_.push_back(k + 1);
+  }
   l.obstacleEnd = static_cast<std::uint32_t>(obstaclePool_.size());
   l.frustumBegin = static_cast<std::uint32_t>(frustumPool_.size());
   // A sphere the focus does not see at all costs 1 + alpha per metre whatever the frusta
@@ -821,26 +837,35 @@ double Search::heuristic(std::uint32_t node) const {
   const double* row =
       impl_.landmarkDist.data() + static_cast<std::size_t>(node) * impl_.landmarkCount;
   constexpr std::size_t K = detail::PlannerIndex::kLandmarks;
+  static_assert(K % 2 == 0, "landmark slots go in pairs");
   const std::size_t M = landmarks_.size();
   // A landmark kept for this goal reaches every attached portal, so d_l(x) = infinity means
   // that x is in another component than the goal: h = infinity is then exact (and consistent:
-  // no edge joins two components).
+  // no edge joins two components). Unused slots read 0 against half = -1e300, lo = -1e300
+  // and hi = +1e300: they bound nothing.
   double v[K] = {};
   if (dense_.identity && M == K) {
-    for (std::size_t m = 0; m < K; ++m)
-      v[m] = row[m];
+    std::memcpy(v, row, sizeof v);
   } else {
     for (std::size_t m = 0; m < M; ++m)
       v[m] = row[dense_.index[m]];
   }
-  for (std::size_t m = 0; m < K; ++m)
-    d = std::max(d, std::abs(v[m] - dense_.mid[m]) + dense_.half[m]);
+  Double2 x[K / 2];
+  Double2 lm = {-kInf, -kInf};
+  for (std::size_t k = 0; k < K / 2; ++k) {
+    x[k] = load2(v + 2 * k);
+    const Double2 e = x[k] - load2(dense_.mid.data() + 2 * k);
+    lm = max2(lm, max2(e, -e) + load2(dense_.half.data() + 2 * k));  // |v - mid| + half
+  }
+  d = std::max(d, std::max(lm[0], lm[1]));
   if (!std::isfinite(d)) return kInf;
   double best = d;
   for (const Level& lv : levels_) {
-    double toU = 0.0;  // a lower bound on the graph length from the node to U's portals
-    for (std::size_t m = 0; m < K; ++m)
-      toU = std::max(toU, std::max(lv.lo[m] - v[m], v[m] - lv.hi[m]));
+    // A lower bound on the graph length from the node to U's portals (at least 0).
+    Double2 t = {0.0, 0.0};
+    for (std::size_t k = 0; k < K / 2; ++k)
+      t = max2(t, max2(load2(lv.lo.data() + 2 * k) - x[k], x[k] - load2(lv.hi.data() + 2 * k)));
+    const double toU = std::max(t[0], t[1]);
     best = std::max(best, d + lv.weight * std::min(d, toU + lv.goalToU));
   }
   return best;
@@ -1025,6 +1050,18 @@ void Search::run() {
   inflated_.reserve(q_.obstacles.size());
   for (const Ball& b : q_.obstacles)
     inflated_.push_back(inflated(b, q_.cameraRadius));
+  for (const Ball& b : inflated_) {
+    obstacleX_.push_back(b.center.x);
+    obstacleY_.push_back(b.center.y);
+    obstacleZ_.push_back(b.center.z);
+    obstacleR_.push_back(b.radius);
+  }
+  if (inflated_.size() % 2 != 0) {  // at 1e300 the squared distance is infinite
+    obstacleX_.push_back(1e300);
+    obstacleY_.push_back(1e300);
+    obstacleZ_.push_back(1e300);
+    obstacleR_.push_back(0.0);
+  }
   if (!validate()) return;
   frusta_ = shadowFrusta(q_.focus, q_.obstacles);
   result_.frusta = frusta_;
