@@ -21,8 +21,9 @@ inline Double2 load2(const double* p) {
 inline Double2 splat2(double v) {
   return Double2{v, v};
 }
+// std::max(a, b), lane by lane.
 inline Double2 max2(Double2 a, Double2 b) {
-  return a > b ? a : b;
+  return a < b ? b : a;
 }
 
 }  // namespace vtp
