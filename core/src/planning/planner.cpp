@@ -189,7 +189,8 @@ struct PlannerIndex {
   // Per sphere and landmark, the range of d_l over the sphere's portals (sphere-major,
   // lo then hi); an empty range (lo > hi) where no portal of the sphere is reached.
   std::vector<double> sphereLandmarkRange;
-  BallGrid sphereGrid;  // point location: the spheres containing a point
+  BallGrid sphereGrid;                     // point location: the spheres containing a point
+  std::vector<std::uint8_t> sphereMetric;  // per sphere: 1 where its edges are as built
 
   PlannerIndex(const Roadmap& m, const RayScene& s) : map(m), scene(s) {
     portalCount = static_cast<std::uint32_t>(map.portals.size());
@@ -236,6 +237,30 @@ struct PlannerIndex {
       if (pass == 0)
         for (std::uint32_t k = 0; k < portalCount; ++k)
           adjacentSplit[k] = at[k];
+    }
+    // Spheres whose edges are those the roadmap builder makes (every pair of the sphere's
+    // portals once, at the distance of their centers): only there does the triangle
+    // inequality hold along edges, which the uniform-sphere rule needs; a roadmap file may
+    // hold fewer or other edges, and its spheres then relax every edge.
+    {
+      std::vector<std::array<std::uint32_t, 3>> pairs;
+      pairs.reserve(map.edges.size());
+      sphereMetric.assign(n, 1);
+      for (const GraphEdge& g : map.edges) {
+        const double d =
+            distance(map.portals[g.portalA].disk.center, map.portals[g.portalB].disk.center);
+        if (!(g.length == d)) sphereMetric[g.sphere] = 0;
+        pairs.push_back({g.sphere, std::min(g.portalA, g.portalB), std::max(g.portalA, g.portalB)});
+      }
+      std::sort(pairs.begin(), pairs.end());
+      pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
+      std::vector<std::uint64_t> distinct(n, 0);
+      for (const auto& pr : pairs)
+        if (pr[1] != pr[2]) ++distinct[pr[0]];
+      for (std::size_t i = 0; i < n; ++i) {
+        const std::uint64_t k = count[i];
+        if (distinct[i] != k * (k - 1) / 2 || pairs.size() != map.edges.size()) sphereMetric[i] = 0;
+      }
     }
     // One PreparedCcc per edge: the obstacle-independent part of every CCC test.
     prepared.reserve(map.edges.size());
@@ -530,8 +555,10 @@ class Search {
   // edge costs satisfy the triangle inequality, so a node reached by an edge in a uniform
   // sphere cannot improve another portal of that sphere: g(u) + c|uv| >= g(p) + c|pu| +
   // c|uv| >= g(p) + c|pv|, which its parent p has offered already.
-  static bool uniform(const SphereLists& l, double vs) {
-    return l.obstacleBegin == l.obstacleEnd && (l.frustumBegin == l.frustumEnd || vs == 0.0);
+  // (Only in a sphere whose edges are as built: PlannerIndex::sphereMetric.)
+  bool uniform(std::uint32_t s, const SphereLists& l, double vs) const {
+    return impl_.sphereMetric[s] != 0 && l.obstacleBegin == l.obstacleEnd &&
+           (l.frustumBegin == l.frustumEnd || vs == 0.0);
   }
   // Relaxes the edges adjacent[begin, end) of internal node u, all in `sphere`.
   void relaxGroup(std::uint32_t u, double gu, std::uint32_t sphere, std::uint32_t begin,
@@ -1011,18 +1038,19 @@ void Search::relaxGroup(std::uint32_t u, double gu, std::uint32_t sphere, std::u
     NodeState* nodes = sc.nodes();
     const std::uint32_t generation = sc.generation();
     const double factor = l.factor;
+    const std::uint8_t uniformSphere = impl_.sphereMetric[sphere];  // uniform() holds else
     for (std::uint32_t i = begin; i < end; ++i) {
       const detail::PlannerIndex::Adjacent& e = adjacent[i];
       NodeState& n = SearchScratch::reset(nodes[e.other], generation);
       if (n.closed) continue;
       ++tested;
-      relax(u, gu, e.other, n, e.length * factor, 1);
+      relax(u, gu, e.other, n, e.length * factor, uniformSphere);
     }
     result_.edgesTested += tested;
     return;
   }
   const double vs = vStatic(sphere);
-  const std::uint8_t uniformSphere = uniform(l, vs) ? 1 : 0;
+  const std::uint8_t uniformSphere = uniform(sphere, l, vs) ? 1 : 0;
   for (std::uint32_t i = begin; i < end; ++i) {
     const detail::PlannerIndex::Adjacent& e = adjacent[i];
     const std::uint32_t v = e.other;

@@ -22,6 +22,7 @@
 #include "vtp/geometry/connection_test.h"
 #include "vtp/geometry/shadow_frustum.h"
 #include "vtp/planning/planner.h"
+#include "vtp/roadmap/portal_graph.h"
 #include "vtp/scene/procedural.h"
 
 namespace vtp {
@@ -198,6 +199,31 @@ TEST(PlannerOptimality, CostEqualsATextbookDijkstraOnEveryProceduralScene) {
     const Counts n = compareWithOracle(*w, 60, 31000);
     std::printf("%-8s %d paths, %d without\n", name.c_str(), n.ok, n.noPath);
     EXPECT_GT(n.ok, 20) << name;
+  }
+}
+
+// A roadmap file may hold fewer edges than the builder makes: there a portal's neighbours
+// in a sphere differ from its parent's, and the uniform-sphere rule must not apply. With
+// every third edge dropped, the planner must still match the oracle on the thinned graph.
+TEST(PlannerOptimality, CostEqualsATextbookDijkstraOnAThinnedRoadmap) {
+  for (const std::string& name : {std::string("maze"), std::string("pillars")}) {
+    const World* full = testing_support::world(name);
+    ASSERT_NE(full, nullptr);
+    World w;
+    w.name = name + " thinned";
+    w.mesh = full->mesh;
+    w.scene = std::make_unique<RayScene>(w.mesh);
+    w.map = full->map;
+    w.rc = full->rc;
+    std::vector<GraphEdge> kept;
+    for (std::size_t e = 0; e < full->map.edges.size(); ++e)
+      if (e % 3 != 0) kept.push_back(full->map.edges[e]);
+    w.map.edges = kept;
+    w.map.componentCount = connectedComponents(w.map.portals.size(), w.map.edges, w.map.component);
+    w.planner = std::make_unique<Planner>(w.map, *w.scene);
+    const Counts n = compareWithOracle(w, 60, 33000);
+    std::printf("%-16s %d paths, %d without\n", w.name.c_str(), n.ok, n.noPath);
+    EXPECT_GT(n.ok, 15) << w.name;
   }
 }
 

@@ -21,9 +21,11 @@
 // - Uniform spheres: in a sphere that no inflated obstacle meets and no frustum reaches
 //   (or that the focus does not see at all), every edge costs its length times one factor,
 //   so edge costs obey the triangle inequality there; a node reached by such an edge skips
-//   the sphere's other edges, which its parent has offered at no more cost. Exact (paths
-//   and costs are those of the full relaxation; the tests compare with a textbook
-//   Dijkstra); edges skipped this way are not counted in edgesTested.
+//   the sphere's other edges, which its parent has offered at no more cost. Only in
+//   spheres whose edges are those the builder makes (every pair of portals once, at the
+//   distance of their centers; a roadmap file may hold fewer). Exact (paths and costs are
+//   those of the full relaxation; the tests compare with a textbook Dijkstra, on built and
+//   on thinned roadmaps); edges skipped this way are not counted in edgesTested.
 // - No path: start or goal inside geometry or closer than rc to it, inside an inflated
 //   obstacle, the focus inside geometry, start or goal not attachable, every attachment
 //   blocked, different components, or obstacles cutting every path; `reason` says which.
