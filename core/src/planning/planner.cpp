@@ -246,20 +246,22 @@ struct PlannerIndex {
       std::vector<std::array<std::uint32_t, 3>> pairs;
       pairs.reserve(map.edges.size());
       sphereMetric.assign(n, 1);
+      std::vector<std::uint64_t> edgesIn(n, 0), distinct(n, 0);
       for (const GraphEdge& g : map.edges) {
         const double d =
             distance(map.portals[g.portalA].disk.center, map.portals[g.portalB].disk.center);
         if (!(g.length == d)) sphereMetric[g.sphere] = 0;
+        ++edgesIn[g.sphere];
         pairs.push_back({g.sphere, std::min(g.portalA, g.portalB), std::max(g.portalA, g.portalB)});
       }
       std::sort(pairs.begin(), pairs.end());
       pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
-      std::vector<std::uint64_t> distinct(n, 0);
       for (const auto& pr : pairs)
         if (pr[1] != pr[2]) ++distinct[pr[0]];
+      // Every pair once: as many distinct pairs as edges (no repeats, no loops), all of them.
       for (std::size_t i = 0; i < n; ++i) {
         const std::uint64_t k = count[i];
-        if (distinct[i] != k * (k - 1) / 2 || pairs.size() != map.edges.size()) sphereMetric[i] = 0;
+        if (edgesIn[i] != distinct[i] || distinct[i] != k * (k - 1) / 2) sphereMetric[i] = 0;
       }
     }
     // One PreparedCcc per edge: the obstacle-independent part of every CCC test.

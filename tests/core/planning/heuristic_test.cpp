@@ -18,6 +18,7 @@
 namespace vtp {
 namespace {
 
+using testing_support::componentOf;
 using testing_support::freePoint;
 using testing_support::randomObstacles;
 using testing_support::Rng;
@@ -37,16 +38,6 @@ Vec3 pointOutsideSpheres(const World& w, Rng& rng, double margin, const Vec3& fa
     return p;
   }
   return fallback;
-}
-
-// Component of some portal of a sphere containing p (-1: none).
-long componentOf(const World& w, const Vec3& p) {
-  for (std::uint32_t k = 0; k < w.map.portals.size(); ++k) {
-    const Portal& po = w.map.portals[k];
-    if (contains(w.map.spheres[po.sphereA], p) || contains(w.map.spheres[po.sphereB], p))
-      return static_cast<long>(w.map.component[k]);
-  }
-  return -1;
 }
 
 struct Totals {

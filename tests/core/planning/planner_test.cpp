@@ -39,7 +39,7 @@ void PrintTo(const ContractCase& c, std::ostream* os) {
 }
 
 // Component of the roadmap around p: of some portal of a sphere containing p (-1: none).
-long componentOf(const World& w, const Vec3& p) {
+long componentAround(const World& w, const Vec3& p) {
   for (std::uint32_t s = 0; s < w.map.spheres.size(); ++s) {
     if (!contains(w.map.spheres[s], p)) continue;
     for (std::uint32_t k = 0; k < w.map.portals.size(); ++k)
@@ -96,7 +96,8 @@ TEST_P(PlannerContract, ConnectsKeepsClearanceAndIsDeterministic) {
     // Start and goal in one component of the roadmap (others give "different components").
     q.start = freePoint(*w, rng, 1.5 * w->rc);
     q.goal = freePoint(*w, rng, 1.5 * w->rc);
-    for (int tries = 0; tries < 200 && componentOf(*w, q.goal) != componentOf(*w, q.start); ++tries)
+    for (int tries = 0; tries < 200 && componentAround(*w, q.goal) != componentAround(*w, q.start);
+         ++tries)
       q.goal = freePoint(*w, rng, 1.5 * w->rc);
     q.focus = freePoint(*w, rng, 0.0);
     q.obstacles = randomObstacles(*w, rng, i % 6, 0.2, 0.8, {q.start, q.goal});

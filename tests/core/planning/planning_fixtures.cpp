@@ -103,6 +103,15 @@ std::vector<Ball> randomObstacles(const World& w, Rng& rng, int count, double rM
   return out;
 }
 
+long componentOf(const World& w, const Vec3& p) {
+  for (std::uint32_t k = 0; k < w.map.portals.size(); ++k) {
+    const Portal& po = w.map.portals[k];
+    if (contains(w.map.spheres[po.sphereA], p) || contains(w.map.spheres[po.sphereB], p))
+      return static_cast<long>(w.map.component[k]);
+  }
+  return -1;
+}
+
 double staticClearance(const RayScene& scene, const std::vector<Vec3>& path, double step) {
   double best = 1e9;
   for (std::size_t i = 0; i + 1 < path.size() || (i == 0 && path.size() == 1); ++i) {

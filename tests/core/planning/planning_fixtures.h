@@ -56,6 +56,8 @@ Vec3 freePoint(const World& w, Rng& rng, double margin);
 std::vector<Ball> randomObstacles(const World& w, Rng& rng, int count, double rMin, double rMax,
                                   const std::vector<Vec3>& keepClear);
 
+// Component of the first portal (in portal order) with a sphere containing p (-1: none).
+long componentOf(const World& w, const Vec3& p);
 // Smallest distance from the polyline to the static geometry, sampled every `step`.
 double staticClearance(const RayScene& scene, const std::vector<Vec3>& path, double step);
 
