@@ -11,10 +11,12 @@
 //   build/release/tests/bench/vtp_bench_planning [--queries N] [--threads T] [--repeat R]
 //                                                [--clock wall|cpu] [--cache FILE]
 //                                                [--only strategies|heuristics|obstacles]
-//                                                [--worst N]
+//                                                [--worst N] [--refine-after T]
 // (--repeat R: each timed call runs R times and the fastest counts; --clock cpu: thread CPU
 // time. Both make the figures robust on a shared machine; the defaults are 1 and wall.
-// --worst N: the N slowest queries per heuristic, with their expansions and costs.)
+// --worst N: the N slowest queries per heuristic, with their expansions and costs;
+// --refine-after T: Query::staticRefineAfter of the strategy runs and of the heuristics
+// table's first row, default kStaticRefineAfter.)
 
 #include <algorithm>
 #include <chrono>
@@ -159,6 +161,7 @@ double fastestMs(F&& f) {
 
 int main(int argc, char** argv) {
   int queries = 1000, threads = 2, worst = 0;
+  std::uint64_t refineAfter = kStaticRefineAfter;
   std::string cachePath, only;  // --only strategies|heuristics|obstacles: one table
   double coverage = 0.8, rMin = 0.25;
   for (int i = 1; i + 1 < argc; ++i) {
@@ -171,6 +174,8 @@ int main(int argc, char** argv) {
     if (std::strcmp(argv[i], "--repeat") == 0) gRepeat = std::max(1, std::atoi(argv[i + 1]));
     if (std::strcmp(argv[i], "--clock") == 0) gCpuClock = std::strcmp(argv[i + 1], "cpu") == 0;
     if (std::strcmp(argv[i], "--worst") == 0) worst = std::atoi(argv[i + 1]);
+    if (std::strcmp(argv[i], "--refine-after") == 0)
+      refineAfter = std::strtoull(argv[i + 1], nullptr, 10);
   }
   const std::string path = std::string(VTP_SCENES_DIR) + "/willowgarage_office.dae";
   if (!std::filesystem::exists(path)) {
@@ -221,20 +226,23 @@ int main(int argc, char** argv) {
   const std::vector<Query> base = makeQueries(map, scene, queries, 20, rc);
   std::printf("\n%d queries, 20 obstacles, alpha 2; %s clock, fastest of %d\n", queries,
               gCpuClock ? "thread CPU" : "wall", gRepeat);
-  std::printf("%-10s %8s %8s %8s %8s | %10s %10s | %6s %9s %9s\n", "strategy", "p50 ms", "p99 ms",
-              "max ms", "mean ms", "+smooth50", "+smooth99", "ok", "expanded", "tested");
+  std::printf("%-10s %8s %8s %8s %8s | %10s %10s | %6s %9s %9s %8s\n", "strategy", "p50 ms",
+              "p99 ms", "max ms", "mean ms", "+smooth50", "+smooth99", "ok", "expanded", "tested",
+              "settled");
   for (Strategy s : kAllStrategies) {
     if (!only.empty() && only != "strategies") break;
     std::vector<double> search, total;
     int ok = 0;
-    double expanded = 0, tested = 0;
+    double expanded = 0, tested = 0, settled = 0;
     for (Query q : base) {
       q.strategy = s;
+      q.staticRefineAfter = refineAfter;
       PlanResult r;
       const double searchMs = fastestMs([&] { r = planner.plan(q); });
       search.push_back(searchMs);
       expanded += static_cast<double>(r.expanded);
       tested += static_cast<double>(r.edgesTested);
+      settled += static_cast<double>(r.staticSettled);
       if (r.status != PlanResult::Status::Ok) continue;
       ++ok;
       const SmoothingContext context = smoothingContext(planner, q);
@@ -244,52 +252,79 @@ int main(int argc, char** argv) {
     for (double v : search)
       mean += v;
     mean /= static_cast<double>(search.size());
-    std::printf("%-10s %8.3f %8.3f %8.3f %8.3f | %10.3f %10.3f | %6d %9.0f %9.0f\n",
+    std::printf("%-10s %8.3f %8.3f %8.3f %8.3f | %10.3f %10.3f | %6d %9.0f %9.0f %8.0f\n",
                 std::string(name(s)).c_str(), percentile(search, 0.5), percentile(search, 0.99),
                 percentile(search, 1.0), mean, percentile(total, 0.5), percentile(total, 0.99), ok,
-                expanded / queries, tested / queries);
+                expanded / queries, tested / queries, settled / queries);
   }
 
-  // The heuristics (hull, 20 obstacles): same costs, different numbers of expansions.
-  std::printf("\nhull, 20 obstacles, by heuristic\n%-10s %8s %8s %8s %9s %12s\n", "heuristic",
-              "p50 ms", "p99 ms", "mean ms", "expanded", "cost differs");
-  std::vector<double> visibilityCost;
-  for (Heuristic hk : {Heuristic::Visibility, Heuristic::Euclidean, Heuristic::Zero}) {
+  // The heuristics (hull, 20 obstacles): same costs, different numbers of expansions; the
+  // visibility heuristic with its refinement after refineAfter expansions (--refine-after)
+  // and without it.
+  std::printf(
+      "\nhull, 20 obstacles, by heuristic (refinement after %llu expansions)\n%-13s %8s %8s %8s "
+      "%9s %8s %12s\n",
+      static_cast<unsigned long long>(refineAfter), "heuristic", "p50 ms", "p99 ms", "mean ms",
+      "expanded", "settled", "cost differs");
+  struct Row {
+    const char* label;
+    Heuristic heuristic;
+    std::uint64_t refineAfter;
+  };
+  const Row rows[] = {{"visibility", Heuristic::Visibility, refineAfter},
+                      {"unrefined", Heuristic::Visibility, kNeverRefine},
+                      {"euclidean", Heuristic::Euclidean, kNeverRefine},
+                      {"zero", Heuristic::Zero, kNeverRefine}};
+  std::vector<double> firstCost;
+  for (const Row& row : rows) {
     if (!only.empty() && only != "heuristics") break;
     std::vector<double> t, costOf;
-    std::vector<std::uint64_t> expandedOf;
-    double mean = 0, expanded = 0;
+    std::vector<PlanResult> results;
+    double mean = 0, expanded = 0, settled = 0;
     int differs = 0;
     for (std::size_t i = 0; i < base.size(); ++i) {
       Query q = base[i];
       q.strategy = Strategy::Hull;
-      q.heuristic = hk;
+      q.heuristic = row.heuristic;
+      q.staticRefineAfter = row.refineAfter;
       PlanResult r;
       t.push_back(fastestMs([&] { r = planner.plan(q); }));
       mean += t.back();
       expanded += static_cast<double>(r.expanded);
+      settled += static_cast<double>(r.staticSettled);
       const double cost = r.status == PlanResult::Status::Ok ? r.coarse.cost : -1.0;
-      expandedOf.push_back(r.expanded);
       costOf.push_back(cost);
-      if (hk == Heuristic::Visibility)
-        visibilityCost.push_back(cost);
-      else if (std::abs(cost - visibilityCost[i]) > 1e-9 * std::max(1.0, std::abs(cost)))
+      if (&row == rows)
+        firstCost.push_back(cost);
+      else if (std::abs(cost - firstCost[i]) > 1e-9 * std::max(1.0, std::abs(cost)))
         ++differs;
+      r.coarse = {};
+      r.frusta.clear();
+      results.push_back(std::move(r));
     }
-    const char* label = hk == Heuristic::Visibility  ? "visibility"
-                        : hk == Heuristic::Euclidean ? "euclidean"
-                                                     : "zero";
-    std::printf("%-10s %8.3f %8.3f %8.3f %9.0f %12d\n", label, percentile(t, 0.5),
-                percentile(t, 0.99), mean / queries, expanded / queries, differs);
-    if (worst > 0) {  // --worst N: the N slowest queries of this heuristic
+    std::printf("%-13s %8.3f %8.3f %8.3f %9.0f %8.0f %12d\n", row.label, percentile(t, 0.5),
+                percentile(t, 0.99), mean / queries, expanded / queries, settled / queries,
+                differs);
+    std::vector<double> ex;
+    for (const PlanResult& r : results)
+      ex.push_back(static_cast<double>(r.expanded));
+    std::printf("  expanded: p25 %.0f, p50 %.0f, p75 %.0f, p90 %.0f, p99 %.0f\n",
+                percentile(ex, 0.25), percentile(ex, 0.5), percentile(ex, 0.75),
+                percentile(ex, 0.9), percentile(ex, 0.99));
+    if (worst > 0) {  // --worst N: the N slowest queries of this row
       std::vector<std::size_t> idx(t.size());
       for (std::size_t i = 0; i < idx.size(); ++i)
         idx[i] = i;
       std::sort(idx.begin(), idx.end(), [&](std::size_t a, std::size_t b) { return t[a] > t[b]; });
-      for (std::size_t k = 0; k < std::min<std::size_t>(worst, idx.size()); ++k)
-        std::printf("  query %4zu  %7.3f ms  %6llu expanded  cost %8.3f  |start - goal| %6.2f\n",
-                    idx[k], t[idx[k]], static_cast<unsigned long long>(expandedOf[idx[k]]),
-                    costOf[idx[k]], distance(base[idx[k]].start, base[idx[k]].goal));
+      for (std::size_t k = 0; k < std::min<std::size_t>(worst, idx.size()); ++k) {
+        const std::size_t i = idx[k];
+        std::printf(
+            "  query %4zu  %7.3f ms  %6llu expanded  %6llu settled  cost %8.3f  |start - goal| "
+            "%6.2f\n",
+            i, t[i], static_cast<unsigned long long>(results[i].expanded),
+            static_cast<unsigned long long>(results[i].staticSettled), costOf[i],
+            distance(base[i].start, base[i].goal));
+      }
     }
   }
 

@@ -189,6 +189,23 @@ struct PlannerIndex {
   // Per sphere and landmark, the range of d_l over the sphere's portals (sphere-major,
   // lo then hi); an empty range (lo > hi) where no portal of the sphere is reached.
   std::vector<double> sphereLandmarkRange;
+  // The refinement's compact copy of the adjacency (Search::refine reads it for most nodes
+  // of the roadmap): per node its range of edges (sphere A's, then B's) and its spheres,
+  // per edge the other node and the length rounded down to a float (so its costs, a lower
+  // bound on the static ones, keep the heuristic admissible and consistent).
+  struct ReverseNode {
+    std::uint32_t begin = 0, split = 0;
+    std::array<std::uint32_t, 2> spheres{};
+  };
+  struct ReverseEdge {
+    std::uint32_t other;
+    float length;
+  };
+  std::vector<ReverseNode> reverseNodes;  // portalCount + 1 (the last: the end)
+  AlignedVector<ReverseEdge> reverseEdges;
+  // A quarter of the mean edge length: the refinement's bucket width per unit of cost
+  // factor (Search::refine; any width > 0 gives the same costs).
+  double reverseBucketLength = 1.0;
   BallGrid sphereGrid;                     // point location: the spheres containing a point
   std::vector<std::uint8_t> sphereMetric;  // per sphere: 1 where its edges are as built
 
@@ -270,6 +287,21 @@ struct PlannerIndex {
       prepared.push_back(prepare(Ccc{map.portals[e.portalA].disk, map.portals[e.portalB].disk}));
     buildLandmarks();
     sphereGrid.build(map.spheres);
+    reverseNodes.resize(portalCount + 1);
+    for (std::uint32_t k = 0; k < portalCount; ++k)
+      reverseNodes[k] = {adjacentBegin[k], adjacentSplit[k], nodeSpheres[k]};
+    reverseNodes[portalCount].begin = adjacentBegin[portalCount];
+    reverseEdges.resize(adjacent.size());
+    for (std::size_t i = 0; i < adjacent.size(); ++i) {
+      float down = static_cast<float>(adjacent[i].length);
+      if (static_cast<double>(down) > adjacent[i].length) down = std::nextafter(down, 0.0f);
+      reverseEdges[i] = {adjacent[i].other, down};
+    }
+    double total = 0.0;
+    for (const GraphEdge& e : map.edges)
+      total += e.length;
+    if (!map.edges.empty() && total > 0.0 && std::isfinite(total))
+      reverseBucketLength = 0.25 * total / static_cast<double>(map.edges.size());
   }
 
   // Morton (Z-order) numbering of the portal centers on a 2^21 grid per axis; ties by index.
@@ -473,6 +505,7 @@ struct NodeState {
   // 1: the edge from the parent lies in a uniform sphere (see Search::uniform), whose
   // portals the parent relaxed all at once; the node need not relax them again.
   std::uint8_t uniformParent;
+  std::uint8_t rekeyed;  // 1: h is the refined heuristic's (Search::refine)
 };
 static_assert(sizeof(NodeState) == 32);
 
@@ -486,6 +519,44 @@ struct SphereLists {
   bool simple() const { return obstacleBegin == obstacleEnd && frustumBegin == frustumEnd; }
 };
 
+// The refinement's Dijkstra queue (Search::refine): Dial's buckets of width w with label
+// correction, as in delta-stepping. Entries leave a bucket in any order; a node whose cost
+// drops within the bucket being processed is pushed there again and processed again, so
+// once bucket b is empty every cost below (b + 1) w is final (edge costs are >= 0).
+// Cheaper per entry than a heap (a push is an index and a push_back). Costs from bucket
+// kMaxBuckets - 1 up share it (processed the same way, only slower). Memory is kept.
+class BucketQueue {
+ public:
+  struct Entry {
+    double cost;
+    std::uint32_t node;
+  };
+  static constexpr std::size_t kMaxBuckets = std::size_t{1} << 20;
+  void reset(double width) {
+    for (std::size_t b = 0; b < used_; ++b)
+      buckets_[b].clear();
+    used_ = 0;
+    width_ = width;
+    inverse_ = 1.0 / width;
+  }
+  double width() const { return width_; }
+  std::size_t used() const { return used_; }  // buckets 0 to used() - 1 may hold entries
+  void push(double cost, std::uint32_t node) {
+    const double x = cost * inverse_;
+    const std::size_t b =
+        x < static_cast<double>(kMaxBuckets - 1) ? static_cast<std::size_t>(x) : kMaxBuckets - 1;
+    if (b >= buckets_.size()) buckets_.resize(std::max(b + 1, 2 * buckets_.size()));
+    buckets_[b].push_back({cost, node});
+    used_ = std::max(used_, b + 1);
+  }
+  std::vector<Entry>& bucket(std::size_t b) { return buckets_[b]; }
+
+ private:
+  std::vector<std::vector<Entry>> buckets_;
+  std::size_t used_ = 0;
+  double width_ = 1.0, inverse_ = 1.0;
+};
+
 // Buffers reused by the queries of one thread: a query resets only what it touches (stamps),
 // so a plan() call on a large roadmap allocates and clears nothing in proportion to it.
 class SearchScratch {
@@ -494,6 +565,8 @@ class SearchScratch {
     if (owner != owner_ || nodes != nodes_.size() || spheres != spheres_.size()) {
       owner_ = owner;
       nodes_.assign(nodes, NodeState{});
+      reverseCost_.assign(nodes, kInf);
+      reverseVia_.assign(nodes, kNoVia);
       spheres_.assign(spheres, SphereState{});
       generation_ = 0;
     }
@@ -508,9 +581,25 @@ class SearchScratch {
   }
   NodeState& node(std::uint32_t i) { return reset(nodes_[i], generation_); }
   static NodeState& reset(NodeState& n, std::uint32_t generation) {
-    if (n.stamp != generation) n = {kInf, -1.0, kNoIndex, -1, generation, 0, 0};
+    if (n.stamp != generation) n = {kInf, -1.0, kNoIndex, -1, generation, 0, 0, 0};
     return n;
   }
+  // The refinement's static Dijkstra from the goal (Search::refine), reset as a whole when
+  // it starts (a refinement settles most of the roadmap; no stamp test per edge): per node
+  // its tentative cost, and the sphere whose edges it need not relax (the uniform-sphere
+  // rule: under static costs every sphere as built is uniform), | kWanted while it is a
+  // start portal not yet processed, | kFrontier when it is in the search's open set. Valid
+  // only in a query that refined.
+  static constexpr std::uint32_t kWanted = 0x80000000u, kFrontier = 0x40000000u,
+                                 kFlags = kWanted | kFrontier, kNoVia = 0x3fffffffu;
+  void resetReverse() {
+    std::fill(reverseCost_.begin(), reverseCost_.end(), kInf);
+    std::fill(reverseVia_.begin(), reverseVia_.end(), kNoVia);
+  }
+  double* reverseCosts() { return reverseCost_.data(); }
+  std::uint32_t* reverseVias() { return reverseVia_.data(); }
+  double reverseCost(std::uint32_t i) const { return reverseCost_[i]; }
+
   // For loops that must not reload them after every write (aliasing).
   NodeState* nodes() { return nodes_.data(); }
   std::uint32_t generation() const { return generation_; }
@@ -522,6 +611,7 @@ class SearchScratch {
     return {x.lists, known};
   }
   OpenSet open;
+  BucketQueue reverseQueue;  // the refinement's
 
  private:
   struct SphereState {
@@ -531,6 +621,8 @@ class SearchScratch {
   const void* owner_ = nullptr;
   std::uint32_t generation_ = 0;
   AlignedVector<NodeState> nodes_;
+  AlignedVector<double> reverseCost_;
+  std::vector<std::uint32_t> reverseVia_;
   AlignedVector<SphereState> spheres_;
 };
 
@@ -581,6 +673,11 @@ class Search {
   }
   void prepareHeuristic(const std::vector<Attachment>& toGoal);
   double heuristic(std::uint32_t node) const;  // of an internal node
+  // The refinement (Heuristic in planner.h): the static Dijkstra from the goal, then the
+  // open set re-keyed with the refined heuristic.
+  void refine(const std::vector<Attachment>& fromStart, const std::vector<Attachment>& toGoal);
+  bool refined_ = false;
+  double radius_ = 0.0;  // R: every node not settled has C >= R
 
   const detail::PlannerIndex& impl_;
   const Roadmap& map_;
@@ -863,6 +960,10 @@ double Search::heuristic(std::uint32_t node) const {
   if (q_.heuristic == Heuristic::Zero) return 0.0;
   double d = distance(impl_.centers[node], q_.goal);
   if (q_.heuristic == Heuristic::Euclidean) return d;
+  if (refined_) {  // exact where the static Dijkstra has settled the node (C <= R)
+    const double c = scratch_.reverseCost(node);
+    if (c <= radius_) return c;
+  }
   const double* row =
       impl_.landmarkDist.data() + static_cast<std::size_t>(node) * impl_.landmarkCount;
   constexpr std::size_t K = detail::PlannerIndex::kLandmarks;
@@ -897,7 +998,119 @@ double Search::heuristic(std::uint32_t node) const {
     const double toU = std::max(t[0], t[1]);
     best = std::max(best, d + lv.weight * std::min(d, toU + lv.goalToU));
   }
-  return best;
+  return refined_ ? std::max(best, radius_) : best;
+}
+
+void Search::refine(const std::vector<Attachment>& fromStart,
+                    const std::vector<Attachment>& toGoal) {
+  constexpr std::uint32_t kWanted = SearchScratch::kWanted, kFrontier = SearchScratch::kFrontier,
+                          kFlags = SearchScratch::kFlags, kNoVia = SearchScratch::kNoVia;
+  SearchScratch& sc = scratch_;
+  BucketQueue& queue = sc.reverseQueue;
+  // Bucket width: a quarter of the mean edge cost where the focus is hidden (edges cost
+  // between 1 and 1 + alpha times their length).
+  queue.reset(impl_.reverseBucketLength * (1.0 + q_.alpha));
+  sc.resetReverse();
+  double* cost = sc.reverseCosts();
+  std::uint32_t* via = sc.reverseVias();
+  refined_ = true;
+  for (const Attachment& a : toGoal) {
+    if (a.blocked) continue;
+    const std::uint32_t n = impl_.rank[a.portal];
+    if (a.cost < cost[n]) {
+      cost[n] = a.cost;
+      queue.push(a.cost, n);
+    }
+  }
+  std::size_t wanted = 0;  // free start portals not processed yet
+  for (const Attachment& a : fromStart) {
+    if (a.blocked) continue;
+    const std::uint32_t n = impl_.rank[a.portal];
+    if ((via[n] & kWanted) == 0) {
+      via[n] |= kWanted;
+      ++wanted;
+    }
+  }
+  // The search's open nodes (its frontier), and the least g among them.
+  const std::uint32_t P = impl_.portalCount;
+  double frontierG = kInf;
+  sc.open.forEach([&](const OpenEntry& e) {
+    if (e.node >= P) return;
+    const NodeState& n = sc.node(e.node);
+    if (n.closed != 0) return;
+    via[e.node] |= kFrontier;
+    frontierG = std::min(frontierG, n.g);
+  });
+  // The least g + C over the frontier nodes processed so far: once every other frontier
+  // node has g + R at least that, the search's next expansions are all processed nodes
+  // (exact h) and the Dijkstra can stop.
+  double frontierF = kInf;
+  // Static cost per metre in each sphere, 1 + alpha (1 - v_static), by raw visibility.
+  std::array<double, 256> factorOf{};
+  for (int v = 0; v < 256; ++v)
+    factorOf[static_cast<std::size_t>(v)] =
+        1.0 + q_.alpha * (1.0 - VisibilityTable::dequantise(static_cast<std::uint8_t>(v)));
+  auto factor = [&](std::uint32_t sphere) { return vRow_.empty() ? 1.0 : factorOf[vRow_[sphere]]; };
+  // R: the end of the bucket after which the Dijkstra stopped (every cost below it is
+  // final), when it has processed every start portal or covered the frontier; infinity
+  // when the queue runs out first (then every node the Dijkstra can reach is settled, and
+  // the others cannot reach the goal).
+  double radius = wanted == 0 ? 0.0 : kInf;
+  const detail::PlannerIndex::ReverseNode* nodes = impl_.reverseNodes.data();
+  const detail::PlannerIndex::ReverseEdge* edges = impl_.reverseEdges.data();
+  for (std::size_t b = 0; wanted > 0 && b < queue.used(); ++b) {
+    // (The bucket is looked up again each time: a push may grow the list of buckets.)
+    while (!queue.bucket(b).empty()) {
+      const BucketQueue::Entry top = queue.bucket(b).back();
+      queue.bucket(b).pop_back();
+      const std::uint32_t u = top.node;
+      if (top.cost > cost[u]) continue;  // left behind by an improvement
+      ++result_.staticSettled;
+      if ((via[u] & kWanted) != 0) {
+        via[u] &= ~kWanted;
+        --wanted;
+      }
+      if ((via[u] & kFrontier) != 0) frontierF = std::min(frontierF, sc.node(u).g + cost[u]);
+      // Uniform rule: the parent offered this sphere's edges.
+      const std::uint32_t skip = via[u] & ~kFlags;
+      const double cu = cost[u];
+      const detail::PlannerIndex::ReverseNode& nu = nodes[u];
+      const std::uint32_t bounds[3] = {nu.begin, nu.split, nodes[u + 1].begin};
+      for (int side = 0; side < 2; ++side) {
+        const std::uint32_t sphere = nu.spheres[side];
+        if (sphere == skip) continue;
+        const double f = factor(sphere);
+        const std::uint32_t mark = impl_.sphereMetric[sphere] != 0 ? sphere : kNoVia;
+        for (std::uint32_t i = bounds[side]; i < bounds[side + 1]; ++i) {
+          const std::uint32_t v = edges[i].other;
+          const double c = cu + static_cast<double>(edges[i].length) * f;
+          if (c < cost[v]) {
+            cost[v] = c;
+            via[v] = (via[v] & kFlags) | mark;
+            queue.push(c, v);
+          }
+        }
+      }
+    }
+    const double end =
+        b + 1 < BucketQueue::kMaxBuckets ? static_cast<double>(b + 1) * queue.width() : kInf;
+    if (wanted == 0 || (frontierF < kInf && frontierG + end >= frontierF)) {
+      // Just below the bucket's end, so that no rounding of cost / width can have put a cost
+      // below R into a later bucket.
+      radius = end * (1.0 - 1e-12);
+      break;
+    }
+  }
+  radius_ = radius;
+  // The open set re-keyed: each open node once, with its refined heuristic (which is never
+  // smaller); closed nodes and entries left behind by improvements drop out.
+  sc.open.rekey([&](const OpenEntry& e) {
+    NodeState& n = sc.node(e.node);
+    if (n.closed != 0 || n.rekeyed != 0) return kInf;
+    n.rekeyed = 1;
+    if (e.node < P) n.h = heuristic(e.node);  // the goal keeps 0
+    return n.g + n.h;
+  });
 }
 
 void Search::recordEdge(std::uint32_t from, std::uint32_t to, std::uint32_t sphere, int obstacle,
@@ -1184,7 +1397,12 @@ void Search::run() {
     sc.node(goalNode).h = 0.0;
     push({s0.h, startNode});
   }
+  const bool mayRefine = q_.heuristic == Heuristic::Visibility;
   while (!open.empty()) {
+    if (mayRefine && !refined_ && result_.expanded >= q_.staticRefineAfter) {
+      refine(fromStart, toGoal);
+      if (open.empty()) break;
+    }
     const OpenEntry top = open.pop();
     // An entry left behind by a later improvement of its node pops after the improved one
     // (a larger f), when the node is closed already.

@@ -41,13 +41,18 @@ Vec3 pointOutsideSpheres(const World& w, Rng& rng, double margin, const Vec3& fa
 }
 
 struct Totals {
-  std::uint64_t visibility = 0, euclidean = 0, zero = 0;
+  // Expansions; visibility with its refinement after kStaticRefineAfter (the default),
+  // unrefined without it.
+  std::uint64_t visibility = 0, unrefined = 0, euclidean = 0, zero = 0;
+  std::uint64_t settled = 0;  // by the refinements
   int ok = 0, outside = 0;
 };
 
-// Plans `count` seeded queries three times (one per heuristic) and checks that status,
-// reason and cost agree; returns the expansion totals.
-Totals compareHeuristics(const World& w, int count, std::uint64_t seed0) {
+// Plans `count` seeded queries four times (each heuristic, and the visibility one without
+// its refinement, which otherwise starts after refineAfter expansions) and checks that
+// status, reason and cost agree; returns the expansion totals.
+Totals compareHeuristics(const World& w, int count, std::uint64_t seed0,
+                         std::uint64_t refineAfter = kStaticRefineAfter) {
   Totals t;
   const double alphas[] = {0.0, 0.5, 2.0, 8.0};
   for (int i = 0; i < count; ++i) {
@@ -68,28 +73,38 @@ Totals compareHeuristics(const World& w, int count, std::uint64_t seed0) {
     if (i % 5 == 1) q.goal = pointOutsideSpheres(w, rng, 0.2, q.goal);
     if (i % 5 == 3) q.start = pointOutsideSpheres(w, rng, 0.2, q.start);
     q.obstacles = randomObstacles(w, rng, i % 11, 0.15, 0.5, {q.start, q.goal});
-    PlanResult r[3];
-    const Heuristic kinds[3] = {Heuristic::Visibility, Heuristic::Euclidean, Heuristic::Zero};
-    for (int k = 0; k < 3; ++k) {
+    PlanResult r[4];
+    const Heuristic kinds[4] = {Heuristic::Visibility, Heuristic::Visibility, Heuristic::Euclidean,
+                                Heuristic::Zero};
+    const char* labels[4] = {"visibility", "unrefined", "euclidean", "dijkstra"};
+    for (int k = 0; k < 4; ++k) {
       q.heuristic = kinds[k];
+      q.staticRefineAfter = k == 1 ? kNeverRefine : refineAfter;
       r[k] = w.planner->plan(q);
     }
-    for (int k = 0; k < 2; ++k) {
-      SCOPED_TRACE(w.name + " seed " + std::to_string(seed) + " heuristic " +
-                   (k == 0 ? "visibility" : "euclidean") + " alpha " + std::to_string(q.alpha));
-      EXPECT_EQ(r[k].status, r[2].status) << r[k].reason << " | " << r[2].reason;
-      if (r[k].status != r[2].status) continue;
-      EXPECT_EQ(r[k].reason, r[2].reason);
-      if (r[2].status != PlanResult::Status::Ok) continue;
-      EXPECT_NEAR(r[k].coarse.cost, r[2].coarse.cost, 1e-9 * std::max(1.0, r[2].coarse.cost));
+    for (int k = 0; k < 3; ++k) {
+      SCOPED_TRACE(w.name + " seed " + std::to_string(seed) + " heuristic " + labels[k] +
+                   " alpha " + std::to_string(q.alpha));
+      EXPECT_EQ(r[k].status, r[3].status) << r[k].reason << " | " << r[3].reason;
+      if (r[k].status != r[3].status) continue;
+      EXPECT_EQ(r[k].reason, r[3].reason);
+      if (r[3].status != PlanResult::Status::Ok) continue;
+      EXPECT_NEAR(r[k].coarse.cost, r[3].coarse.cost, 1e-9 * std::max(1.0, r[3].coarse.cost));
     }
-    if (r[2].status == PlanResult::Status::Ok) {
+    if (r[3].status == PlanResult::Status::Ok) {
       ++t.ok;
       if (i % 5 == 1 || i % 5 == 3) ++t.outside;
     }
     t.visibility += r[0].expanded;
-    t.euclidean += r[1].expanded;
-    t.zero += r[2].expanded;
+    t.unrefined += r[1].expanded;
+    t.euclidean += r[2].expanded;
+    t.zero += r[3].expanded;
+    t.settled += r[0].staticSettled;
+    EXPECT_EQ(r[1].staticSettled, 0u);
+    // Below refineAfter expansions the refinement never starts: the same search.
+    if (r[1].expanded < refineAfter) {
+      EXPECT_EQ(r[0].expanded, r[1].expanded);
+    }
   }
   return t;
 }
@@ -100,12 +115,14 @@ TEST(PlannerHeuristic, SameCostAsDijkstraOnEveryProceduralScene) {
     ASSERT_NE(w, nullptr);
     const Totals t = compareHeuristics(*w, 120, 7100);
     std::printf(
-        "%-8s ok %3d (%d with an end outside the spheres)  expanded: visibility %llu, "
-        "euclidean %llu, dijkstra %llu\n",
+        "%-8s ok %3d (%d with an end outside the spheres)  expanded: visibility %llu "
+        "(unrefined %llu), euclidean %llu, dijkstra %llu\n",
         name.c_str(), t.ok, t.outside, static_cast<unsigned long long>(t.visibility),
-        static_cast<unsigned long long>(t.euclidean), static_cast<unsigned long long>(t.zero));
+        static_cast<unsigned long long>(t.unrefined), static_cast<unsigned long long>(t.euclidean),
+        static_cast<unsigned long long>(t.zero));
     EXPECT_GT(t.ok, 60) << name;
-    EXPECT_LE(t.visibility, t.euclidean) << name;
+    EXPECT_LE(t.visibility, t.unrefined) << name;
+    EXPECT_LE(t.unrefined, t.euclidean) << name;
     EXPECT_LE(t.euclidean, t.zero) << name;
   }
 }
@@ -113,14 +130,21 @@ TEST(PlannerHeuristic, SameCostAsDijkstraOnEveryProceduralScene) {
 TEST(PlannerHeuristic, SameCostAsDijkstraOnWillowgarageAndFewerExpansions) {
   const World* w = testing_support::world("willowgarage_office.dae", true);
   if (w == nullptr) GTEST_SKIP() << "willowgarage_office.dae not found";
-  const Totals t = compareHeuristics(*w, 80, 9100);
-  std::printf("willowgarage ok %d  expanded: visibility %llu, euclidean %llu, dijkstra %llu\n",
-              t.ok, static_cast<unsigned long long>(t.visibility),
-              static_cast<unsigned long long>(t.euclidean),
-              static_cast<unsigned long long>(t.zero));
+  // (Its test roadmap is coarse: searches end within a few hundred expansions, so the
+  // refinement starts after 50 here.)
+  const Totals t = compareHeuristics(*w, 80, 9100, 50);
+  std::printf(
+      "willowgarage ok %d  expanded: visibility %llu (unrefined %llu; refinements settled "
+      "%llu), euclidean %llu, dijkstra %llu\n",
+      t.ok, static_cast<unsigned long long>(t.visibility),
+      static_cast<unsigned long long>(t.unrefined), static_cast<unsigned long long>(t.settled),
+      static_cast<unsigned long long>(t.euclidean), static_cast<unsigned long long>(t.zero));
   EXPECT_GT(t.ok, 40);
-  // The visibility bound must pay on a real scene, not only tie.
-  EXPECT_LT(static_cast<double>(t.visibility), 0.9 * static_cast<double>(t.euclidean));
+  // The visibility bound must pay on a real scene, not only tie; and its refinement on the
+  // long searches.
+  EXPECT_LT(static_cast<double>(t.unrefined), 0.9 * static_cast<double>(t.euclidean));
+  EXPECT_GT(t.settled, 0u);
+  EXPECT_LT(static_cast<double>(t.visibility), 0.8 * static_cast<double>(t.unrefined));
 }
 
 }  // namespace

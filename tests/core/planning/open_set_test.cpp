@@ -94,5 +94,53 @@ TEST(OpenSet, KeysBelowTheLastAreRaisedAndNegativeZeroIsZero) {
   EXPECT_EQ(open.pop().f, 0.5);
 }
 
+// rekey (the planner's refinement): every entry gets a new key that is not smaller, or
+// leaves; the set then gives them back in the new (f, node) order, with the entries pushed
+// afterwards. forEach visits exactly the entries held.
+TEST(OpenSet, RekeyReordersAndDropsAndForEachSeesEveryEntry) {
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  for (std::uint32_t seed = 1; seed <= 100; ++seed) {
+    std::mt19937_64 rng(seed);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    OpenSet open;
+    std::multiset<std::pair<double, std::uint32_t>> reference;
+    for (std::uint32_t node = 0; node < 60; ++node) {
+      const double f = unit(rng) * 10.0;
+      open.push({f, node});
+      reference.insert({f, node});
+    }
+    // Take a few out, so that the last key is not 0.
+    double last = 0.0;
+    for (int k = 0; k < 10; ++k) {
+      last = open.pop().f;
+      reference.erase(reference.begin());
+    }
+    std::multiset<std::pair<double, std::uint32_t>> seen;
+    open.forEach([&](const OpenEntry& e) { seen.insert({e.f, e.node}); });
+    ASSERT_EQ(seen, reference) << "seed " << seed;
+    // New keys: raised by a node-dependent amount (some by nothing, some a lot), every
+    // fifth node dropped.
+    std::multiset<std::pair<double, std::uint32_t>> rekeyed;
+    auto newKey = [&](const OpenEntry& e) {
+      if (e.node % 5 == 0) return kInf;
+      return e.f + static_cast<double>(e.node % 7) * 0.75;
+    };
+    for (const auto& [f, node] : reference) {
+      const double g = newKey({f, node});
+      if (g < kInf) rekeyed.insert({g, node});
+    }
+    open.rekey(newKey);
+    ASSERT_EQ(open.size(), rekeyed.size()) << "seed " << seed;
+    open.push({last + 0.5, 1000});
+    rekeyed.insert({last + 0.5, 1000});
+    for (const auto& [f, node] : rekeyed) {
+      const OpenEntry e = open.pop();
+      ASSERT_EQ(e.f, f) << "seed " << seed;
+      ASSERT_EQ(e.node, node) << "seed " << seed;
+    }
+    EXPECT_TRUE(open.empty()) << "seed " << seed;
+  }
+}
+
 }  // namespace
 }  // namespace vtp

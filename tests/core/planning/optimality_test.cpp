@@ -3,7 +3,8 @@
 // of every sphere containing them, each edge priced from the public predicates (the
 // strategy's connection test against every inflated obstacle meeting the edge's sphere, the
 // frusta's covered fraction, the focus sphere's visibility row). The planner prunes (the
-// landmark and visibility heuristic, its closed set, edges of uniform spheres it skips);
+// landmark and visibility heuristic and its refinement with the exact static cost to go,
+// its closed set, edges of uniform spheres it skips);
 // none of that is here, so a pruning rule that dropped a cheaper path would show as a
 // costlier plan.
 
@@ -126,6 +127,7 @@ bool shareASphere(const World& w, const Vec3& a, const Vec3& b) {
 
 struct Counts {
   int ok = 0, noPath = 0;
+  int refined = 0;  // plans whose refinement ran (Heuristic in planner.h)
 };
 
 // `count` seeded queries (every strategy, alpha 0 to 4, 0 to 12 obstacles, some of them
@@ -165,20 +167,30 @@ Counts compareWithOracle(const World& w, int count, std::uint64_t seed0) {
           q.obstacles.push_back(b);
       }
     }
-    const PlanResult r = w.planner->plan(q);
     const double oracle = dijkstraCost(w, q);
     SCOPED_TRACE(w.name + " seed " + std::to_string(seed) + " strategy " +
                  std::string(name(q.strategy)) + " alpha " + std::to_string(q.alpha) +
                  " obstacles " + std::to_string(q.obstacles.size()));
-    if (oracle == kInf) {
-      EXPECT_EQ(r.status, PlanResult::Status::NoPath) << "cost " << r.coarse.cost;
-      ++n.noPath;
-      continue;
+    (oracle == kInf ? n.noPath : n.ok) += 1;
+    // As configured (refinement after kStaticRefineAfter expansions), never refined, and
+    // refined before the first expansion, after the first and after a few (the refinement
+    // must leave status and cost unchanged wherever it starts).
+    const std::uint64_t refineAfter[] = {q.staticRefineAfter, kNeverRefine, 0, 1,
+                                         3 + static_cast<std::uint64_t>(i % 60)};
+    for (const std::uint64_t after : refineAfter) {
+      SCOPED_TRACE("refinement after " + std::to_string(after) + " expansions");
+      Query qr = q;
+      qr.staticRefineAfter = after;
+      const PlanResult r = w.planner->plan(qr);
+      if (r.staticSettled > 0) ++n.refined;
+      if (oracle == kInf) {
+        EXPECT_EQ(r.status, PlanResult::Status::NoPath) << "cost " << r.coarse.cost;
+        continue;
+      }
+      EXPECT_EQ(r.status, PlanResult::Status::Ok) << r.reason;
+      if (r.status != PlanResult::Status::Ok) continue;
+      EXPECT_NEAR(r.coarse.cost, oracle, 1e-9 * std::max(1.0, oracle));
     }
-    EXPECT_EQ(r.status, PlanResult::Status::Ok) << r.reason;
-    if (r.status != PlanResult::Status::Ok) continue;
-    EXPECT_NEAR(r.coarse.cost, oracle, 1e-9 * std::max(1.0, oracle));
-    ++n.ok;
   }
   return n;
 }
@@ -188,8 +200,10 @@ TEST(PlannerOptimality, CostEqualsATextbookDijkstraOnEveryProceduralScene) {
     const World* w = testing_support::world(name);
     ASSERT_NE(w, nullptr);
     const Counts n = compareWithOracle(*w, 60, 31000);
-    std::printf("%-8s %d paths, %d without\n", name.c_str(), n.ok, n.noPath);
+    std::printf("%-8s %d paths, %d without, %d plans refined\n", name.c_str(), n.ok, n.noPath,
+                n.refined);
     EXPECT_GT(n.ok, 20) << name;
+    EXPECT_GT(n.refined, 2 * n.ok) << name;
   }
 }
 
@@ -213,8 +227,10 @@ TEST(PlannerOptimality, CostEqualsATextbookDijkstraOnAThinnedRoadmap) {
     w.map.componentCount = connectedComponents(w.map.portals.size(), w.map.edges, w.map.component);
     w.planner = std::make_unique<Planner>(w.map, *w.scene);
     const Counts n = compareWithOracle(w, 60, 33000);
-    std::printf("%-16s %d paths, %d without\n", w.name.c_str(), n.ok, n.noPath);
+    std::printf("%-16s %d paths, %d without, %d plans refined\n", w.name.c_str(), n.ok, n.noPath,
+                n.refined);
     EXPECT_GT(n.ok, 15) << w.name;
+    EXPECT_GT(n.refined, 2 * n.ok) << w.name;
   }
 }
 
@@ -222,8 +238,9 @@ TEST(PlannerOptimality, CostEqualsATextbookDijkstraOnWillowgarage) {
   const World* w = testing_support::world("willowgarage_office.dae", true);
   if (w == nullptr) GTEST_SKIP() << "willowgarage_office.dae not found";
   const Counts n = compareWithOracle(*w, 30, 32000);
-  std::printf("willowgarage %d paths, %d without\n", n.ok, n.noPath);
+  std::printf("willowgarage %d paths, %d without, %d plans refined\n", n.ok, n.noPath, n.refined);
   EXPECT_GT(n.ok, 15);
+  EXPECT_GT(n.refined, 2 * n.ok);
 }
 
 }  // namespace

@@ -20,6 +20,7 @@
 #include <array>
 #include <bit>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 namespace vtp {
@@ -44,6 +45,30 @@ class OpenSet {
     const std::uint64_t key = std::max(std::bit_cast<std::uint64_t>(e.f + 0.0), last_);
     put({key, e.node});
     ++size_;
+  }
+  // Calls f(entry) for every entry, in no particular order.
+  template <class F>
+  void forEach(F&& f) const {
+    for (const std::vector<Item>& b : buckets_)
+      for (const Item& it : b)
+        f(OpenEntry{std::bit_cast<double>(it.key), it.node});
+  }
+  // Gives every entry a new key: newKey(entry) returns it, or infinity to drop the entry.
+  // New keys must not be below the old ones (a heuristic that only grows); one below the
+  // last key taken out is raised to it, as in push().
+  template <class F>
+  void rekey(F&& newKey) {
+    spare_.clear();
+    for (std::vector<Item>& b : buckets_) {
+      spare_.insert(spare_.end(), b.begin(), b.end());
+      b.clear();
+    }
+    occupied_.fill(0);
+    size_ = 0;
+    for (const Item& it : spare_) {
+      const double f = newKey(OpenEntry{std::bit_cast<double>(it.key), it.node});
+      if (f < std::numeric_limits<double>::infinity()) push({f, it.node});
+    }
   }
   // The least entry (f as stored: raised to the last key taken out when pushed below it).
   // Precondition: !empty().
@@ -91,6 +116,7 @@ class OpenSet {
     if (b > 0) occupied_[(b - 1) / 64] |= std::uint64_t{1} << ((b - 1) % 64);
   }
   std::array<std::vector<Item>, 257> buckets_;
+  std::vector<Item> spare_;                  // rekey()'s buffer, kept for the next call
   std::array<std::uint64_t, 4> occupied_{};  // bit b - 1: bucket b (1 to 256) is not empty
   std::size_t size_ = 0;
   std::uint64_t last_ = 0;

@@ -63,6 +63,18 @@ inline constexpr int kAttachCandidates = 64;
 //   them to the goal (g_t = 0 when the goal lies in U_t). The visibility part is left out
 //   when the roadmap has no visibility table, alpha is 0, or the goal lies outside every
 //   sphere.
+//   Refinement: a search still open after Query::staticRefineAfter expansions (the long
+//   ones, whose paths cross much of the roadmap where the focus is hidden, so that h falls
+//   well short) computes C(x), the exact cost to the goal over the static costs (each edge
+//   at length * (1 + alpha (1 - v_static)), which no obstacle or frustum lowers; the goal's
+//   attachments at their costs, edge lengths rounded down to floats): a Dijkstra from the
+//   goal (Dial's buckets with label correction) up to a radius R, where every free start
+//   portal is settled or the search's frontier is covered (each open node settled, or with
+//   g + R at least the least g + C of the settled ones). Then h(x) = C(x) where C(x) <= R,
+//   else max(h(x), R) (C(x) >= R there), consistent again, and the open set is re-keyed.
+//   Costs are unchanged; a search across the roadmap, where the focus is hidden, expands a
+//   few hundred nodes more instead of most of it. What the static costs cannot know (an
+//   obstacle that blocks a passage, a shadow) still costs expansions.
 // - Zero: Dijkstra (h = 0), the oracle the tests compare the other two against.
 enum class Heuristic { Visibility, Euclidean, Zero };
 inline constexpr Heuristic kAllHeuristics[] = {Heuristic::Visibility, Heuristic::Euclidean,
@@ -79,6 +91,9 @@ inline std::optional<Heuristic> heuristicFromName(std::string_view text) {
   return std::nullopt;
 }
 inline constexpr double kVisibleLevels[] = {0.002, 0.25, 0.5};  // t: V > 0, 0.25, 0.5
+// The default Query::staticRefineAfter (README, "Planner heuristic": how it was chosen).
+inline constexpr std::uint64_t kStaticRefineAfter = 2000;
+inline constexpr std::uint64_t kNeverRefine = ~std::uint64_t{0};
 
 struct Query {
   Vec3 focus;
@@ -89,6 +104,9 @@ struct Query {
   double alpha = 1.0;         // visibility weight >= 0
   double cameraRadius = 0.1;  // rc
   Heuristic heuristic = Heuristic::Visibility;
+  // Heuristic::Visibility: expansions before the refinement with the exact static cost to
+  // the goal (see Heuristic); 0 refines before the first, kNeverRefine never.
+  std::uint64_t staticRefineAfter = kStaticRefineAfter;
 };
 
 // Add-only records of the search (SPEC 7 stage `search`, `obstacles`, `cones`).
@@ -124,7 +142,9 @@ struct PlanResult {
   std::uint64_t expanded = 0;
   std::uint64_t edgesTested = 0;   // edges whose obstacle tests ran (attachments included)
   std::uint64_t edgesBlocked = 0;  // of those, blocked by an inflated obstacle
-  double searchMs = 0.0;           // the whole plan() call
+  // Portals the refinement's Dijkstra settled (0: the search ended before it; Heuristic).
+  std::uint64_t staticSettled = 0;
+  double searchMs = 0.0;  // the whole plan() call
   std::uint32_t focusSphere = kNoIndex;
   std::vector<ShadowFrustum> frusta;  // of the uninflated obstacles from the focus
 };
