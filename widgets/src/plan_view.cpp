@@ -1358,6 +1358,11 @@ void PlanView::Impl::rebuild() {
                    " %   expanded " + std::to_string(r.expanded) + "   edges " +
                    std::to_string(r.edgesTested) + " tested, " + std::to_string(r.edgesBlocked) +
                    " blocked";
+      // The heuristic's refinement (planner.h, Heuristic), when the search ran that long.
+      if (r.staticSettled > 0)
+        countsLine += "   exact static h from expansion " +
+                      std::to_string(plan->query.staticRefineAfter) + " (" +
+                      std::to_string(r.staticSettled) + " portals settled)";
     } else {
       countsLine = "no path: " + r.reason;
     }

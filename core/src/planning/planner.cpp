@@ -568,6 +568,7 @@ class SearchScratch {
       reverseCost_.assign(nodes, kInf);
       reverseVia_.assign(nodes, kNoVia);
       spheres_.assign(spheres, SphereState{});
+      obstacleMet_.assign(spheres, 0);
       generation_ = 0;
     }
     if (++generation_ == 0) {  // wrapped: forget every stamp
@@ -575,6 +576,7 @@ class SearchScratch {
         n.stamp = 0;
       for (SphereState& s : spheres_)
         s.stamp = 0;
+      std::fill(obstacleMet_.begin(), obstacleMet_.end(), 0);
       generation_ = 1;
     }
     open.clear();
@@ -599,6 +601,9 @@ class SearchScratch {
   double* reverseCosts() { return reverseCost_.data(); }
   std::uint32_t* reverseVias() { return reverseVia_.data(); }
   double reverseCost(std::uint32_t i) const { return reverseCost_[i]; }
+  // Per sphere: the generation that tested it against the obstacles << 1 | whether one met
+  // it (Search::meetsObstacle).
+  std::uint64_t& obstacleMet(std::uint32_t s) { return obstacleMet_[s]; }
 
   // For loops that must not reload them after every write (aliasing).
   NodeState* nodes() { return nodes_.data(); }
@@ -611,7 +616,8 @@ class SearchScratch {
     return {x.lists, known};
   }
   OpenSet open;
-  BucketQueue reverseQueue;  // the refinement's
+  BucketQueue reverseQueue;                         // the refinement's
+  std::vector<std::pair<double, double>> frontier;  // the refinement's (f, g) of open nodes
 
  private:
   struct SphereState {
@@ -623,6 +629,7 @@ class SearchScratch {
   AlignedVector<NodeState> nodes_;
   AlignedVector<double> reverseCost_;
   std::vector<std::uint32_t> reverseVia_;
+  std::vector<std::uint64_t> obstacleMet_;
   AlignedVector<SphereState> spheres_;
 };
 
@@ -638,6 +645,9 @@ class Search {
  private:
   // Obstacles and frusta that can reach sphere s, and its factor (computed on first use).
   const SphereLists& listsOf(std::uint32_t s);
+  // Whether some inflated obstacle meets sphere s: listsOf's test, without its lists
+  // (remembered per query).
+  bool meetsObstacle(std::uint32_t s);
 
   double penalty(const Segment& seg, std::uint32_t sphere, const Ball* region);
   // Tests one connection against the candidate obstacles; returns the blocking obstacle or -1.
@@ -772,6 +782,26 @@ const SphereLists& Search::listsOf(std::uint32_t s) {
   l.frustumEnd = static_cast<std::uint32_t>(frustumPool_.size());
   l.factor = 1.0 + q_.alpha * (1.0 - vs);
   return l;
+}
+
+bool Search::meetsObstacle(std::uint32_t s) {
+  std::uint64_t& known = scratch_.obstacleMet(s);
+  if ((known >> 1) == scratch_.generation()) return (known & 1) != 0;
+  known = std::uint64_t{scratch_.generation()} << 1;
+  const Ball& sphere = map_.spheres[s];
+  const Double2 cx = splat2(sphere.center.x), cy = splat2(sphere.center.y),
+                cz = splat2(sphere.center.z), rs = splat2(sphere.radius);
+  for (std::uint32_t k = 0; k < obstacleX_.size(); k += 2) {
+    const Double2 dx = cx - load2(&obstacleX_[k]), dy = cy - load2(&obstacleY_[k]),
+                  dz = cz - load2(&obstacleZ_[k]);
+    const Double2 r = rs + load2(&obstacleR_[k]);
+    const auto hit = dx * dx + dy * dy + dz * dz <= r * r;
+    if ((hit[0] | hit[1]) != 0) {
+      known |= 1;
+      return true;
+    }
+  }
+  return false;
 }
 
 double Search::penalty(const Segment& seg, std::uint32_t sphere, const Ball* region) {
@@ -1031,20 +1061,32 @@ void Search::refine(const std::vector<Attachment>& fromStart,
       ++wanted;
     }
   }
-  // The search's open nodes (its frontier), and the least g among them.
+  // The search's open nodes (its frontier) by their present f = g + h (once each), with the
+  // least g among those of smaller f (prefix minima).
   const std::uint32_t P = impl_.portalCount;
-  double frontierG = kInf;
+  std::vector<std::pair<double, double>>& frontier = sc.frontier;  // (f, g)
+  frontier.clear();
   sc.open.forEach([&](const OpenEntry& e) {
     if (e.node >= P) return;
     const NodeState& n = sc.node(e.node);
-    if (n.closed != 0) return;
+    if (n.closed != 0 || (via[e.node] & kFrontier) != 0) return;
     via[e.node] |= kFrontier;
-    frontierG = std::min(frontierG, n.g);
+    frontier.emplace_back(n.g + n.h, n.g);
   });
-  // The least g + C over the frontier nodes processed so far: once every other frontier
-  // node has g + R at least that, the search's next expansions are all processed nodes
-  // (exact h) and the Dijkstra can stop.
+  std::sort(frontier.begin(), frontier.end());
+  for (std::size_t k = 1; k < frontier.size(); ++k)
+    frontier[k].second = std::min(frontier[k].second, frontier[k - 1].second);
+  // F: the least g + C over the frontier nodes processed so far. The Dijkstra may stop at R
+  // once every frontier node not processed has max(f, g + R) >= F (its refined f is at
+  // least that): then the search's next expansions are processed nodes, of exact h. It
+  // suffices that g + R >= F for the least g among the nodes of f < F.
   double frontierF = kInf;
+  auto frontierCovered = [&](double r) {
+    if (!(frontierF < kInf)) return false;
+    const auto it = std::lower_bound(frontier.begin(), frontier.end(),
+                                     std::pair<double, double>{frontierF, -kInf});
+    return it == frontier.begin() || std::prev(it)->second + r >= frontierF;
+  };
   // Static cost per metre in each sphere, 1 + alpha (1 - v_static), by raw visibility.
   std::array<double, 256> factorOf{};
   for (int v = 0; v < 256; ++v)
@@ -1058,6 +1100,10 @@ void Search::refine(const std::vector<Attachment>& fromStart,
   double radius = wanted == 0 ? 0.0 : kInf;
   const detail::PlannerIndex::ReverseNode* nodes = impl_.reverseNodes.data();
   const detail::PlannerIndex::ReverseEdge* edges = impl_.reverseEdges.data();
+  // With `sphere` an obstacle meeting a sphere blocks every edge in it: the Dijkstra leaves
+  // such spheres out, exactly and at no cost per edge (the other strategies block only some
+  // edges there, which only their tests could tell: too slow here).
+  const bool sphereBlocks = q_.strategy == Strategy::Sphere && !inflated_.empty();
   for (std::size_t b = 0; wanted > 0 && b < queue.used(); ++b) {
     // (The bucket is looked up again each time: a push may grow the list of buckets.)
     while (!queue.bucket(b).empty()) {
@@ -1078,7 +1124,7 @@ void Search::refine(const std::vector<Attachment>& fromStart,
       const std::uint32_t bounds[3] = {nu.begin, nu.split, nodes[u + 1].begin};
       for (int side = 0; side < 2; ++side) {
         const std::uint32_t sphere = nu.spheres[side];
-        if (sphere == skip) continue;
+        if (sphere == skip || (sphereBlocks && meetsObstacle(sphere))) continue;
         const double f = factor(sphere);
         const std::uint32_t mark = impl_.sphereMetric[sphere] != 0 ? sphere : kNoVia;
         for (std::uint32_t i = bounds[side]; i < bounds[side + 1]; ++i) {
@@ -1094,7 +1140,7 @@ void Search::refine(const std::vector<Attachment>& fromStart,
     }
     const double end =
         b + 1 < BucketQueue::kMaxBuckets ? static_cast<double>(b + 1) * queue.width() : kInf;
-    if (wanted == 0 || (frontierF < kInf && frontierG + end >= frontierF)) {
+    if (wanted == 0 || frontierCovered(end)) {
       // Just below the bucket's end, so that no rounding of cost / width can have put a cost
       // below R into a later bucket.
       radius = end * (1.0 - 1e-12);

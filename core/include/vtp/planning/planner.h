@@ -68,9 +68,10 @@ inline constexpr int kAttachCandidates = 64;
 //   well short) computes C(x), the exact cost to the goal over the static costs (each edge
 //   at length * (1 + alpha (1 - v_static)), which no obstacle or frustum lowers; the goal's
 //   attachments at their costs, edge lengths rounded down to floats): a Dijkstra from the
-//   goal (Dial's buckets with label correction) up to a radius R, where every free start
-//   portal is settled or the search's frontier is covered (each open node settled, or with
-//   g + R at least the least g + C of the settled ones). Then h(x) = C(x) where C(x) <= R,
+//   goal (Dial's buckets with label correction; with Strategy::Sphere the spheres an
+//   obstacle meets left out, as that test blocks all their edges) up to a radius R, where
+//   every free start portal is settled or the search's frontier is covered (each open
+//   node settled, or with max(f, g + R) at least the least g + C of the settled ones). Then h(x) = C(x) where C(x) <= R,
 //   else max(h(x), R) (C(x) >= R there), consistent again, and the open set is re-keyed.
 //   Costs are unchanged; a search across the roadmap, where the focus is hidden, expands a
 //   few hundred nodes more instead of most of it. What the static costs cannot know (an
@@ -92,7 +93,7 @@ inline std::optional<Heuristic> heuristicFromName(std::string_view text) {
 }
 inline constexpr double kVisibleLevels[] = {0.002, 0.25, 0.5};  // t: V > 0, 0.25, 0.5
 // The default Query::staticRefineAfter (README, "Planner heuristic": how it was chosen).
-inline constexpr std::uint64_t kStaticRefineAfter = 2000;
+inline constexpr std::uint64_t kStaticRefineAfter = 2500;
 inline constexpr std::uint64_t kNeverRefine = ~std::uint64_t{0};
 
 struct Query {
