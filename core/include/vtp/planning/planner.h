@@ -71,8 +71,9 @@ inline constexpr int kAttachCandidates = 64;
 //   goal (Dial's buckets with label correction; with Strategy::Sphere the spheres an
 //   obstacle meets left out, as that test blocks all their edges) up to a radius R, where
 //   every free start portal is settled or the search's frontier is covered (each open
-//   node settled, or with max(f, g + R) at least the least g + C of the settled ones). Then h(x) = C(x) where C(x) <= R,
-//   else max(h(x), R) (C(x) >= R there), consistent again, and the open set is re-keyed.
+//   node settled, or with max(f, g + R) at least the least g + C of the settled ones).
+//   Then h(x) = C(x) where C(x) <= R, else max(h(x), R) (C(x) >= R there), consistent
+//   again, and the open set is re-keyed.
 //   Costs are unchanged; a search across the roadmap, where the focus is hidden, expands a
 //   few hundred nodes more instead of most of it. What the static costs cannot know (an
 //   obstacle that blocks a passage, a shadow) still costs expansions.
