@@ -44,6 +44,9 @@ add_screenshot_test(plan_smoothing ${scenarios}/maze-plan.json smoothing 5)
 add_screenshot_test(plan_camera ${scenarios}/maze-plan.json camera 60)
 add_screenshot_test(plan_smoothing_conic ${scenarios}/maze-cone.json smoothing 16)
 add_screenshot_test(plan_compare ${scenarios}/maze-plan.json cones 0 COMPARE hull:0 SIZE 1400x700)
+# maze.json's long query, the search's last step: the heuristic refined at expansion 2,500
+# (the second counts line), after which the search runs down the corridor to the goal.
+add_screenshot_test(plan_search_refined ${scenarios}/maze.json search 2538)
 
 # The headless mode's errors: a bad file or option exits non-zero with a message.
 add_test(NAME studio.screenshot_bad_file

@@ -440,6 +440,7 @@ struct PlanView::Impl {
   std::vector<Entry> entries;
   std::size_t legendChars = 8;
   std::string stepLine, countsLine, captionLine;
+  std::string refineLine;          // under the counts: the heuristic's refinement, when it ran
   vtkNew<vtkRenderer> cameraView;  // the camera stage's second view
   vtkNew<vtkTextActor> insetText;
   vtkNew<vtkActor2D> insetFrame;
@@ -1250,7 +1251,7 @@ void PlanView::Impl::updateTexts() {
   compareFrame->GetProperty()->SetColor(compareColor.r, compareColor.g, compareColor.b);
   title->SetInput(t.c_str());
   stepLabel->SetInput(stepLine.c_str());
-  counts->SetInput(countsLine.c_str());
+  counts->SetInput((refineLine.empty() ? countsLine : countsLine + "\n" + refineLine).c_str());
   caption->SetInput(captionLine.c_str());
   vtkNew<vtkPlaneSource> square;
   square->Update();
@@ -1319,6 +1320,7 @@ void PlanView::Impl::rebuild() {
   entries.clear();
   stepLine.clear();
   countsLine.clear();
+  refineLine.clear();
   captionLine.clear();
   colorBar->SetVisibility(false);
   if (!shown) {
@@ -1360,9 +1362,10 @@ void PlanView::Impl::rebuild() {
                    " blocked";
       // The heuristic's refinement (planner.h, Heuristic), when the search ran that long.
       if (r.staticSettled > 0)
-        countsLine += "   exact static h from expansion " +
-                      std::to_string(plan->query.staticRefineAfter) + " (" +
-                      std::to_string(r.staticSettled) + " portals settled)";
+        refineLine = "heuristic refined at expansion " +
+                     std::to_string(plan->query.staticRefineAfter) +
+                     ": exact static cost to the goal (" + std::to_string(r.staticSettled) +
+                     " portals settled)";
     } else {
       countsLine = "no path: " + r.reason;
     }
@@ -1557,7 +1560,8 @@ std::string PlanView::stepText() const {
   return impl_->stepLine;
 }
 std::string PlanView::countsText() const {
-  return impl_->countsLine;
+  return impl_->refineLine.empty() ? impl_->countsLine
+                                   : impl_->countsLine + "   " + impl_->refineLine;
 }
 
 }  // namespace vtp
