@@ -189,20 +189,17 @@ struct PlannerIndex {
   // Per sphere and landmark, the range of d_l over the sphere's portals (sphere-major,
   // lo then hi); an empty range (lo > hi) where no portal of the sphere is reached.
   std::vector<double> sphereLandmarkRange;
-  // The refinement's compact copy of the adjacency (Search::refine reads it for most nodes
-  // of the roadmap): per node its range of edges (sphere A's, then B's) and its spheres,
-  // per edge the other node and the length rounded down to a float (so its costs, a lower
-  // bound on the static ones, keep the heuristic admissible and consistent).
+  // The refinement's copy of the adjacency (Search::refine reads it for most nodes of the
+  // roadmap), in separate streams: per node its range of edges (sphere A's, then B's) and
+  // its spheres; per edge the other node, and the length (the same double the search
+  // prices, so that its static costs are the search's own lower bounds, rounding included).
   struct ReverseNode {
     std::uint32_t begin = 0, split = 0;
     std::array<std::uint32_t, 2> spheres{};
   };
-  struct ReverseEdge {
-    std::uint32_t other;
-    float length;
-  };
   std::vector<ReverseNode> reverseNodes;  // portalCount + 1 (the last: the end)
-  AlignedVector<ReverseEdge> reverseEdges;
+  AlignedVector<std::uint32_t> reverseOther;
+  AlignedVector<double> reverseLength;
   // A quarter of the mean edge length: the refinement's bucket width per unit of cost
   // factor (Search::refine; any width > 0 gives the same costs).
   double reverseBucketLength = 1.0;
@@ -291,11 +288,11 @@ struct PlannerIndex {
     for (std::uint32_t k = 0; k < portalCount; ++k)
       reverseNodes[k] = {adjacentBegin[k], adjacentSplit[k], nodeSpheres[k]};
     reverseNodes[portalCount].begin = adjacentBegin[portalCount];
-    reverseEdges.resize(adjacent.size());
+    reverseOther.resize(adjacent.size());
+    reverseLength.resize(adjacent.size());
     for (std::size_t i = 0; i < adjacent.size(); ++i) {
-      float down = static_cast<float>(adjacent[i].length);
-      if (static_cast<double>(down) > adjacent[i].length) down = std::nextafter(down, 0.0f);
-      reverseEdges[i] = {adjacent[i].other, down};
+      reverseOther[i] = adjacent[i].other;
+      reverseLength[i] = adjacent[i].length;
     }
     double total = 0.0;
     for (const GraphEdge& e : map.edges)
@@ -545,7 +542,8 @@ class BucketQueue {
     const double x = cost * inverse_;
     const std::size_t b =
         x < static_cast<double>(kMaxBuckets - 1) ? static_cast<std::size_t>(x) : kMaxBuckets - 1;
-    if (b >= buckets_.size()) buckets_.resize(std::max(b + 1, 2 * buckets_.size()));
+    if (b >= buckets_.size())
+      buckets_.resize(std::max(b + 1, std::min(2 * buckets_.size(), kMaxBuckets)));
     buckets_[b].push_back({cost, node});
     used_ = std::max(used_, b + 1);
   }
@@ -1099,7 +1097,8 @@ void Search::refine(const std::vector<Attachment>& fromStart,
   // the others cannot reach the goal).
   double radius = wanted == 0 ? 0.0 : kInf;
   const detail::PlannerIndex::ReverseNode* nodes = impl_.reverseNodes.data();
-  const detail::PlannerIndex::ReverseEdge* edges = impl_.reverseEdges.data();
+  const std::uint32_t* others = impl_.reverseOther.data();
+  const double* lengths = impl_.reverseLength.data();
   // With `sphere` an obstacle meeting a sphere blocks every edge in it: the Dijkstra leaves
   // such spheres out, exactly and at no cost per edge (the other strategies block only some
   // edges there, which only their tests could tell: too slow here).
@@ -1128,8 +1127,8 @@ void Search::refine(const std::vector<Attachment>& fromStart,
         const double f = factor(sphere);
         const std::uint32_t mark = impl_.sphereMetric[sphere] != 0 ? sphere : kNoVia;
         for (std::uint32_t i = bounds[side]; i < bounds[side + 1]; ++i) {
-          const std::uint32_t v = edges[i].other;
-          const double c = cu + static_cast<double>(edges[i].length) * f;
+          const std::uint32_t v = others[i];
+          const double c = cu + lengths[i] * f;
           if (c < cost[v]) {
             cost[v] = c;
             via[v] = (via[v] & kFlags) | mark;
@@ -1148,8 +1147,9 @@ void Search::refine(const std::vector<Attachment>& fromStart,
     }
   }
   radius_ = radius;
-  // The open set re-keyed: each open node once, with its refined heuristic (which is never
-  // smaller); closed nodes and entries left behind by improvements drop out.
+  // The open set re-keyed: each open node once, with its refined heuristic (never smaller,
+  // up to rounding, which push() absorbs by raising a key below the last one taken out);
+  // closed nodes and entries left behind by improvements drop out.
   sc.open.rekey([&](const OpenEntry& e) {
     NodeState& n = sc.node(e.node);
     if (n.closed != 0 || n.rekeyed != 0) return kInf;

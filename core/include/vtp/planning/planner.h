@@ -67,7 +67,7 @@ inline constexpr int kAttachCandidates = 64;
 //   ones, whose paths cross much of the roadmap where the focus is hidden, so that h falls
 //   well short) computes C(x), the exact cost to the goal over the static costs (each edge
 //   at length * (1 + alpha (1 - v_static)), which no obstacle or frustum lowers; the goal's
-//   attachments at their costs, edge lengths rounded down to floats): a Dijkstra from the
+//   attachments at their costs; the same products the search computes): a Dijkstra from the
 //   goal (Dial's buckets with label correction; with Strategy::Sphere the spheres an
 //   obstacle meets left out, as that test blocks all their edges) up to a radius R, where
 //   every free start portal is settled or the search's frontier is covered (each open
@@ -144,7 +144,8 @@ struct PlanResult {
   std::uint64_t expanded = 0;
   std::uint64_t edgesTested = 0;   // edges whose obstacle tests ran (attachments included)
   std::uint64_t edgesBlocked = 0;  // of those, blocked by an inflated obstacle
-  // Portals the refinement's Dijkstra settled (0: the search ended before it; Heuristic).
+  // Nodes the refinement's Dijkstra processed (0: the search ended before it; Heuristic); a
+  // node whose cost dropped within the bucket being processed counts again.
   std::uint64_t staticSettled = 0;
   double searchMs = 0.0;  // the whole plan() call
   std::uint32_t focusSphere = kNoIndex;
