@@ -125,6 +125,7 @@ int runPlan(const PlanOptions& o, std::ostream& out, std::ostream& err) {
     std::vector<CameraFrame> frames;
     double smoothingMs = 0.0, searchMs = 0.0;
     std::uint64_t expanded = 0, tested = 0, blocked = 0;
+    std::uint64_t refinedProcessed = 0;  // the heuristic's refinement (planner.h, Heuristic)
     PathMetrics flight;
     Json flightExtra;
     if (o.playTime) {
@@ -155,6 +156,7 @@ int runPlan(const PlanOptions& o, std::ostream& out, std::ostream& err) {
       expanded = plan.expanded;
       tested = plan.edgesTested;
       blocked = plan.edgesBlocked;
+      refinedProcessed = plan.staticSettled;
       if (plan.status == PlanResult::Status::Ok) {
         const SmoothedPath sm = smoothPath(plan.coarse, smoothingContext(planner, q));
         smoothingMs = sm.ms;
@@ -218,9 +220,13 @@ int runPlan(const PlanOptions& o, std::ostream& out, std::ostream& err) {
               << flightExtra["failed_replans"] << " without a path), " << frames.size()
               << " frames\n";
       }
-      out << "search: " << expanded << " expansions, " << tested << " edges tested, " << blocked
-          << " blocked; time " << searchMs << " ms search, " << smoothingMs << " ms smoothing, "
-          << m["time_ms"]["total"] << " ms total\n";
+      out << "search: " << expanded << " expansions";
+      if (refinedProcessed > 0)
+        out << " (heuristic refined at " << q.staticRefineAfter << ": " << refinedProcessed
+            << " nodes of the static Dijkstra)";
+      out << ", " << tested << " edges tested, " << blocked << " blocked; time " << searchMs
+          << " ms search, " << smoothingMs << " ms smoothing, " << m["time_ms"]["total"]
+          << " ms total\n";
       if (!o.trajectoryPath.empty() && !frames.empty()) out << "wrote " << o.trajectoryPath << '\n';
     }
     return ok ? kExitOk : kExitNoPath;
