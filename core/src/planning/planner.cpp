@@ -189,17 +189,6 @@ struct PlannerIndex {
   // Per sphere and landmark, the range of d_l over the sphere's portals (sphere-major,
   // lo then hi); an empty range (lo > hi) where no portal of the sphere is reached.
   std::vector<double> sphereLandmarkRange;
-  // The refinement's copy of the adjacency (Search::refine reads it for most nodes of the
-  // roadmap), in separate streams: per node its range of edges (sphere A's, then B's) and
-  // its spheres; per edge the other node, and the length (the same double the search
-  // prices, so that its static costs are the search's own lower bounds, rounding included).
-  struct ReverseNode {
-    std::uint32_t begin = 0, split = 0;
-    std::array<std::uint32_t, 2> spheres{};
-  };
-  std::vector<ReverseNode> reverseNodes;  // portalCount + 1 (the last: the end)
-  AlignedVector<std::uint32_t> reverseOther;
-  AlignedVector<double> reverseLength;
   // A quarter of the mean edge length: the refinement's bucket width per unit of cost
   // factor (Search::refine; any width > 0 gives the same costs).
   double reverseBucketLength = 1.0;
@@ -284,16 +273,6 @@ struct PlannerIndex {
       prepared.push_back(prepare(Ccc{map.portals[e.portalA].disk, map.portals[e.portalB].disk}));
     buildLandmarks();
     sphereGrid.build(map.spheres);
-    reverseNodes.resize(portalCount + 1);
-    for (std::uint32_t k = 0; k < portalCount; ++k)
-      reverseNodes[k] = {adjacentBegin[k], adjacentSplit[k], nodeSpheres[k]};
-    reverseNodes[portalCount].begin = adjacentBegin[portalCount];
-    reverseOther.resize(adjacent.size());
-    reverseLength.resize(adjacent.size());
-    for (std::size_t i = 0; i < adjacent.size(); ++i) {
-      reverseOther[i] = adjacent[i].other;
-      reverseLength[i] = adjacent[i].length;
-    }
     double total = 0.0;
     for (const GraphEdge& e : map.edges)
       total += e.length;
@@ -646,6 +625,23 @@ class Search {
   // Whether some inflated obstacle meets sphere s: listsOf's test, without its lists
   // (remembered per query).
   bool meetsObstacle(std::uint32_t s);
+  // Calls f(k) for each inflated obstacle k meeting the ball, ascending, until f returns
+  // false: intersects(sphere, inflated_[k]) two obstacles at a time, in its operation order
+  // (so bit for bit the same verdicts).
+  template <class F>
+  void forObstaclesMeeting(const Ball& sphere, F&& f) const {
+    const Double2 cx = splat2(sphere.center.x), cy = splat2(sphere.center.y),
+                  cz = splat2(sphere.center.z), rs = splat2(sphere.radius);
+    for (std::uint32_t k = 0; k < obstacleX_.size(); k += 2) {
+      const Double2 dx = cx - load2(&obstacleX_[k]), dy = cy - load2(&obstacleY_[k]),
+                    dz = cz - load2(&obstacleZ_[k]);
+      const Double2 r = rs + load2(&obstacleR_[k]);
+      const auto hit = dx * dx + dy * dy + dz * dz <= r * r;
+      if ((hit[0] | hit[1]) == 0) continue;
+      if (hit[0] != 0 && !f(k)) return;
+      if (hit[1] != 0 && !f(k + 1)) return;
+    }
+  }
 
   double penalty(const Segment& seg, std::uint32_t sphere, const Ball* region);
   // Tests one connection against the candidate obstacles; returns the blocking obstacle or -1.
@@ -756,19 +752,10 @@ const SphereLists& Search::listsOf(std::uint32_t s) {
   if (known) return l;
   const Ball& sphere = map_.spheres[s];
   l.obstacleBegin = static_cast<std::uint32_t>(obstaclePool_.size());
-  // intersects(sphere, inflated_[k]) for two obstacles at a time, in its operation order
-  // (so bit for bit the same verdicts).
-  const Double2 cx = splat2(sphere.center.x), cy = splat2(sphere.center.y),
-                cz = splat2(sphere.center.z), rs = splat2(sphere.radius);
-  for (std::uint32_t k = 0; k < obstacleX_.size(); k += 2) {
-    const Double2 dx = cx - load2(&obstacleX_[k]), dy = cy - load2(&obstacleY_[k]),
-                  dz = cz - load2(&obstacleZ_[k]);
-    const Double2 r = rs + load2(&obstacleR_[k]);
-    const auto hit = dx * dx + dy * dy + dz * dz <= r * r;
-    if ((hit[0] | hit[1]) == 0) continue;
-    if (hit[0] != 0) obstaclePool_.push_back(k);
-    if (hit[1] != 0) obstaclePool_.push_back(k + 1);
-  }
+  forObstaclesMeeting(sphere, [&](std::uint32_t k) {
+    obstaclePool_.push_back(k);
+    return true;
+  });
   l.obstacleEnd = static_cast<std::uint32_t>(obstaclePool_.size());
   l.frustumBegin = static_cast<std::uint32_t>(frustumPool_.size());
   // A sphere the focus does not see at all costs 1 + alpha per metre whatever the frusta
@@ -786,20 +773,11 @@ bool Search::meetsObstacle(std::uint32_t s) {
   std::uint64_t& known = scratch_.obstacleMet(s);
   if ((known >> 1) == scratch_.generation()) return (known & 1) != 0;
   known = std::uint64_t{scratch_.generation()} << 1;
-  const Ball& sphere = map_.spheres[s];
-  const Double2 cx = splat2(sphere.center.x), cy = splat2(sphere.center.y),
-                cz = splat2(sphere.center.z), rs = splat2(sphere.radius);
-  for (std::uint32_t k = 0; k < obstacleX_.size(); k += 2) {
-    const Double2 dx = cx - load2(&obstacleX_[k]), dy = cy - load2(&obstacleY_[k]),
-                  dz = cz - load2(&obstacleZ_[k]);
-    const Double2 r = rs + load2(&obstacleR_[k]);
-    const auto hit = dx * dx + dy * dy + dz * dz <= r * r;
-    if ((hit[0] | hit[1]) != 0) {
-      known |= 1;
-      return true;
-    }
-  }
-  return false;
+  forObstaclesMeeting(map_.spheres[s], [&](std::uint32_t) {
+    known |= 1;
+    return false;
+  });
+  return (known & 1) != 0;
 }
 
 double Search::penalty(const Segment& seg, std::uint32_t sphere, const Ball* region) {
@@ -1096,9 +1074,7 @@ void Search::refine(const std::vector<Attachment>& fromStart,
   // when the queue runs out first (then every node the Dijkstra can reach is settled, and
   // the others cannot reach the goal).
   double radius = wanted == 0 ? 0.0 : kInf;
-  const detail::PlannerIndex::ReverseNode* nodes = impl_.reverseNodes.data();
-  const std::uint32_t* others = impl_.reverseOther.data();
-  const double* lengths = impl_.reverseLength.data();
+  const detail::PlannerIndex::Adjacent* adjacent = impl_.adjacent.data();
   // With `sphere` an obstacle meeting a sphere blocks every edge in it: the Dijkstra leaves
   // such spheres out, exactly and at no cost per edge (the other strategies block only some
   // edges there, which only their tests could tell: too slow here).
@@ -1119,16 +1095,16 @@ void Search::refine(const std::vector<Attachment>& fromStart,
       // Uniform rule: the parent offered this sphere's edges.
       const std::uint32_t skip = via[u] & ~kFlags;
       const double cu = cost[u];
-      const detail::PlannerIndex::ReverseNode& nu = nodes[u];
-      const std::uint32_t bounds[3] = {nu.begin, nu.split, nodes[u + 1].begin};
+      const std::uint32_t bounds[3] = {impl_.adjacentBegin[u], impl_.adjacentSplit[u],
+                                       impl_.adjacentBegin[u + 1]};
       for (int side = 0; side < 2; ++side) {
-        const std::uint32_t sphere = nu.spheres[side];
+        const std::uint32_t sphere = impl_.nodeSpheres[u][side];
         if (sphere == skip || (sphereBlocks && meetsObstacle(sphere))) continue;
         const double f = factor(sphere);
         const std::uint32_t mark = impl_.sphereMetric[sphere] != 0 ? sphere : kNoVia;
         for (std::uint32_t i = bounds[side]; i < bounds[side + 1]; ++i) {
-          const std::uint32_t v = others[i];
-          const double c = cu + lengths[i] * f;
+          const std::uint32_t v = adjacent[i].other;
+          const double c = cu + adjacent[i].length * f;
           if (c < cost[v]) {
             cost[v] = c;
             via[v] = (via[v] & kFlags) | mark;
