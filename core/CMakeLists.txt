@@ -2,6 +2,7 @@
 add_library(vtp_core
   src/geometry/disk.cpp
   src/geometry/segment.cpp
+  src/geometry/triangle_distance.cpp
   src/geometry/hull_distance.cpp
   src/geometry/oblique_cone.cpp
   src/geometry/ccc.cpp
@@ -16,10 +17,12 @@ add_library(vtp_core
   src/scene/triangle_mesh.cpp
   src/scene/scene_loader.cpp
   src/scene/ray_scene.cpp
+  src/scene/motion_validator.cpp
   src/scene/procedural.cpp
   src/roadmap/sphere_sampler.cpp
   src/roadmap/portal_graph.cpp
   src/roadmap/build_roadmap.cpp
+  src/roadmap/scene_scale.cpp
   src/visibility/visibility_table.cpp
   src/visibility/visibility_builder.cpp
   src/io/roadmap_file.cpp
@@ -29,6 +32,7 @@ add_library(vtp_core
   src/planning/path.cpp
   src/planning/planner.cpp
   src/planning/metrics.cpp
+  src/planning/certificate.cpp
   src/planning/flight.cpp
 )
 add_library(vtp::core ALIAS vtp_core)

@@ -1,6 +1,8 @@
 #include "build_command.h"
 
+#include <cmath>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <ostream>
 
 #include "exit_codes.h"
@@ -9,6 +11,7 @@
 #include "vtp/io/predicate_json.h"
 #include "vtp/io/roadmap_file.h"
 #include "vtp/roadmap/build_roadmap.h"
+#include "vtp/roadmap/scene_scale.h"
 #include "vtp/scene/ray_scene.h"
 
 namespace vtp::cli {
@@ -16,38 +19,75 @@ namespace vtp::cli {
 int runBuild(const BuildOptions& o, std::ostream& out, std::ostream& err) {
   try {
     SceneSource source = resolveScene(o.scene);
-    // Options given on the command line win over the scenario's, which win over defaults.
+    if (!(o.scale > 0.0) || !std::isfinite(o.scale)) throw InputError("--scale must be > 0");
+    if (o.scale != 1.0) {
+      for (Vec3& v : source.mesh.vertices)
+        v *= o.scale;
+      if (source.domain)
+        source.domain = Aabb{source.domain->lo * o.scale, source.domain->hi * o.scale};
+    }
+    const RayScene scene(source.mesh);
+    // Options given on the command line win over the scenario's, which win over defaults
+    // that follow the scene's size.
     SamplerParams params;
     const ScenarioBuild fromScenario = source.build.value_or(ScenarioBuild{});
-    params.rMin = o.rMin.value_or(source.build ? fromScenario.rMin : params.rMin);
-    params.rMax = o.rMax.value_or(source.build ? fromScenario.rMax : params.rMax);
+    params.domain = source.domain;
+    const Aabb domain = source.domain ? *source.domain : source.mesh.bounds();
+    std::optional<double> rMin = o.rMin, rMax = o.rMax, cameraRadius = o.cameraRadius;
+    if (source.build) {
+      rMin = rMin.value_or(fromScenario.rMin * o.scale);
+      rMax = rMax.value_or(fromScenario.rMax * o.scale);
+    }
+    if (source.cameraRadius && !cameraRadius) cameraRadius = *source.cameraRadius * o.scale;
+    std::optional<SceneScale> scale;
+    if (!rMin || !rMax || !cameraRadius) {
+      scale = measureSceneScale(scene, domain, o.seed.value_or(1));
+      if (scale->freeSamples == 0)
+        throw InputError(
+            "the domain has no free space (every sample point is inside geometry); "
+            "give --r-min, --r-max and --camera-radius, or check the domain");
+    }
+    params.rMin = rMin.value_or(scale ? scale->rMin() : params.rMin);
+    params.rMax = rMax.value_or(scale ? scale->rMax() : params.rMax);
     params.coverage = o.coverage.value_or(source.build ? fromScenario.coverage : params.coverage);
     params.seed = o.seed.value_or(source.build ? fromScenario.seed : params.seed);
     params.rejectionBudget = o.rejectionBudget;
-    params.domain = source.domain;
     const int visibilityRays =
         o.visibilityRays.value_or(source.build ? fromScenario.visibilityRays : 32);
-    const double cameraRadius = o.cameraRadius.value_or(source.cameraRadius.value_or(0.1));
-    if (!(params.rMin > 0.0) || !(params.rMax >= params.rMin))
+    const double rc = cameraRadius.value_or(scale ? scale->cameraRadius() : kDefaultCameraRadius);
+    if (!(params.rMin > 0.0) || !(params.rMax >= params.rMin) || !std::isfinite(params.rMax))
       throw InputError("need 0 < --r-min <= --r-max");
     if (!(params.coverage > 0.0 && params.coverage <= 1.0))
       throw InputError("--coverage must be in (0, 1]");
     if (visibilityRays < 0) throw InputError("--visibility-rays must be >= 0");
-    if (!(cameraRadius >= 0.0)) throw InputError("--camera-radius must be >= 0");
-    const RayScene scene(source.mesh);
+    if (!(rc >= 0.0) || !std::isfinite(rc)) throw InputError("--camera-radius must be >= 0");
+    if (scale && !o.json) {
+      out << "scale: median clearance " << scale->medianClearance << " (" << scale->freeSamples
+          << " free samples), unit " << scale->unit << ": r_min " << params.rMin << ", r_max "
+          << params.rMax << ", camera radius " << rc
+          << (rMin && rMax && cameraRadius ? "" : " (the unset ones from the scale)") << '\n';
+    }
 
     BuildStats stats;
     Roadmap map;
     {
       ProgressBar bar;
       Progress progress = bar.progress();
-      map = buildRoadmap(scene, source.mesh, params, cameraRadius, visibilityRays, o.threads,
-                         &progress, &stats);
+      map = buildRoadmap(scene, source.mesh, params, rc, visibilityRays, o.threads, &progress,
+                         &stats);
     }
     writeRoadmap(o.outPath, map);
 
     if (o.json) {
-      nlohmann::ordered_json j;
+      using Json = nlohmann::ordered_json;
+      Json j;
+      j["parameters"] = {
+          {"r_min", params.rMin},
+          {"r_max", params.rMax},
+          {"camera_radius", rc},
+          {"coverage_target", params.coverage},
+          {"unit", scale ? scale->unit : 1.0},
+          {"median_clearance", scale ? Json(scale->medianClearance) : Json(nullptr)}};
       j["spheres"] = map.spheres.size();
       j["portals"] = map.portals.size();
       j["edges"] = map.edges.size();

@@ -11,8 +11,9 @@ namespace vtp::cli {
 struct BuildOptions {
   std::string scene;  // SCENE_OR_SCENARIO
   std::string outPath;
-  // Unset: the scenario file's value, else the defaults of SamplerParams (r_min 0.05,
-  // r_max 2, coverage 0.95, seed 1), K = 32 and camera radius 0.1.
+  // Unset: the scenario file's value, else defaults that follow the scene's size
+  // (scene_scale.h: r_min 0.25 u, r_max 2 u, camera radius 0.1 u with u = 1 for metre
+  // scenes), coverage 0.9, seed 1, K = 32.
   std::optional<double> rMin;
   std::optional<double> rMax;
   std::optional<double> coverage;
@@ -22,6 +23,7 @@ struct BuildOptions {
   int threads = 0;  // 0: all cores
   std::optional<double> cameraRadius;
   bool json = false;
+  double scale = 1.0;  // the scene's coordinates are multiplied by this first
 };
 
 // Returns kExitOk, or kExitError after a message on err.

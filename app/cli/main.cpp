@@ -83,9 +83,17 @@ constexpr const char* kBuildHelp =
     "to a roadmap file. SCENE_OR_SCENARIO: a mesh file (OBJ, PLY, STL, OFF, glTF, DAE, ...),\n"
     "a procedural scene (city, maze, pillars, rooms; or gen:NAME[:SEED]) or a scenario file\n"
     "(.json; its scene, domain, build parameters and camera radius; options override them).\n"
+    "The roadmap lives in the configuration space of a camera of radius rc_b (SPEC 2.0): its\n"
+    "usable balls keep rc_b from the geometry and stay in the domain, and it serves queries\n"
+    "with camera radius <= rc_b.\n"
+    "Defaults follow the scene's size: u is the power of ten nearest to m / 1.2, where m is\n"
+    "the median distance to the geometry of free domain points (u = 1 for scenes in metres);\n"
+    "r_min 0.25 u, r_max 2 u, camera radius 0.1 u, coverage 0.9. The values used are printed.\n"
     "--json prints {\"spheres\",\"portals\",\"edges\",\"components\",\"coverage\",\n"
-    "\"time_s\":{\"sampling\",\"portals\",\"visibility\",\"total\"},\"rays\",\"rays_per_s\"}.\n"
-    "Exit code 0 on success, 2 on bad input (the message says what).";
+    "\"time_s\":{\"sampling\",\"portals\",\"visibility\",\"total\"},\"rays\",\"rays_per_s\"},\n"
+    "and \"parameters\":{\"r_min\",\"r_max\",\"camera_radius\",\"coverage_target\",\"unit\",\n"
+    "\"median_clearance\"}.\n"
+    "Exit code 0 on success, 2 on bad input or an empty roadmap (the message says what).";
 
 constexpr const char* kExportHelp =
     "Write a roadmap file as JSON: {\"spheres\": [{\"center\", \"radius\"}], \"portals\":\n"
@@ -108,8 +116,9 @@ void addBuild(CLI::App& app, vtp::cli::BuildOptions& o) {
   cmd->add_option("--out", o.outPath, "Roadmap file to write (atomically)")
       ->type_name("MAP")
       ->required();
-  cmd->add_option("--r-min", o.rMin, "Smallest sphere radius in m (default 0.25)")->type_name("R");
-  cmd->add_option("--r-max", o.rMax, "Largest sphere radius in m (default 2)")->type_name("R");
+  cmd->add_option("--r-min", o.rMin, "Smallest usable-ball radius (default 0.25 u)")
+      ->type_name("R");
+  cmd->add_option("--r-max", o.rMax, "Largest usable-ball radius (default 2 u)")->type_name("R");
   cmd->add_option("--coverage", o.coverage, "Target fraction of free volume covered (default 0.9)")
       ->type_name("C");
   cmd->add_option("--seed", o.seed, "Seed of the sampler and the visibility rays (default 1)")
@@ -123,8 +132,12 @@ void addBuild(CLI::App& app, vtp::cli::BuildOptions& o) {
       ->type_name("K");
   cmd->add_option("--threads", o.threads, "Threads (0: all cores)")->capture_default_str();
   cmd->add_option("--camera-radius", o.cameraRadius,
-                  "Portals narrower than this are dropped, in m (default 0.1)")
+                  "Camera radius rc_b of the configuration space; serves queries with rc <= "
+                  "rc_b (default 0.1 u)")
       ->type_name("R");
+  cmd->add_option("--scale", o.scale, "Multiply the scene's coordinates by S first")
+      ->type_name("S")
+      ->capture_default_str();
   cmd->add_flag("--json", o.json, "Print the summary as JSON");
 }
 

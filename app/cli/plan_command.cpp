@@ -1,16 +1,21 @@
 #include "plan_command.h"
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <ostream>
+#include <sstream>
 
 #include "exit_codes.h"
+#include "progress_bar.h"
 #include "vtp/camera/camera_controller.h"
 #include "vtp/io/predicate_json.h"
 #include "vtp/io/roadmap_file.h"
 #include "vtp/io/scenario.h"
 #include "vtp/io/scenario_query.h"
+#include "vtp/planning/certificate.h"
 #include "vtp/planning/flight.h"
 #include "vtp/planning/metrics.h"
 #include "vtp/planning/planner.h"
@@ -25,6 +30,13 @@ using Json = nlohmann::ordered_json;
 
 double msSince(std::chrono::steady_clock::time_point t) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
+}
+
+std::string fmtNumber(double v) {
+  std::ostringstream s;
+  s.precision(9);
+  s << v;
+  return s.str();
 }
 
 Json points(const std::vector<Vec3>& pts) {
@@ -49,21 +61,65 @@ Json metricsJson(const PathMetrics& m) {
   return j;
 }
 
-// The scenario's roadmap: a roadmap file (scenario or --cache) that exists and matches the
-// scene and camera radius is loaded; otherwise the roadmap is built (the scenario's build
-// parameters, or the defaults) and written to that file when one is named.
+// Why map cannot serve the scenario (empty when it can): its camera radius rc_b is below
+// the scenario's, or its domain is another.
+std::string misfit(const Roadmap& map, const Scenario& s, const TriangleMesh& mesh) {
+  std::ostringstream m;
+  m.precision(9);
+  if (map.cameraRadius < s.cameraRadius) {
+    m << "it was built for camera radius " << map.cameraRadius
+      << " m and serves queries up to that radius; the scenario's camera radius is "
+      << s.cameraRadius << " m";
+    return m.str();
+  }
+  const Aabb domain = s.domain ? *s.domain : mesh.bounds();
+  if (!(map.domain.lo == domain.lo && map.domain.hi == domain.hi)) {
+    m << "it was built for another domain, (" << map.domain.lo.x << ", " << map.domain.lo.y << ", "
+      << map.domain.lo.z << ") to (" << map.domain.hi.x << ", " << map.domain.hi.y << ", "
+      << map.domain.hi.z << ")";
+    return m.str();
+  }
+  return {};
+}
+
+// The scenario's roadmap (README "vtp plan"):
+// - a file the scenario names is the user's: loaded when it fits, refused (exit 2, with
+//   the command that builds a fitting one) when it does not, never rewritten; built and
+//   written only when it does not exist yet;
+// - a --cache file is the tool's: rebuilt, with a message saying why, when it is missing,
+//   unreadable, of another scene, domain or a smaller camera radius.
 Roadmap obtainRoadmap(const Scenario& s, const TriangleMesh& mesh, const RayScene& scene,
                       const PlanOptions& o, std::ostream& err) {
-  const std::string file = !o.cachePath.empty() ? o.cachePath : s.roadmap.resolvedFile;
+  const bool cache = !o.cachePath.empty();
+  const std::string file = cache ? o.cachePath : s.roadmap.resolvedFile;
+  const std::string buildHint = "build a fitting one with: vtp build " + o.scenario +
+                                " --camera-radius " + fmtNumber(s.cameraRadius) + " --out " +
+                                (file.empty() ? std::string("MAP") : file + ".new");
   if (!file.empty() && std::filesystem::exists(file)) {
+    if (!cache) {
+      Roadmap map;
+      try {
+        map = readRoadmap(file, mesh.hash());
+      } catch (const RoadmapFileError& e) {
+        if (e.kind() != RoadmapFileError::Kind::WrongScene &&
+            e.kind() != RoadmapFileError::Kind::OlderVersion)
+          throw;
+        throw InputError("the scenario's roadmap file " + file + ": " + e.what() +
+                         " (the file is left as it is; " + buildHint + ")");
+      }
+      const std::string why = misfit(map, s, mesh);
+      if (!why.empty())
+        throw InputError("the scenario's roadmap file " + file + " does not fit: " + why +
+                         " (the file is left as it is; " + buildHint + ")");
+      return map;
+    }
     try {
       Roadmap map = readRoadmap(file, mesh.hash());
-      if (map.cameraRadius <= s.cameraRadius + 1e-12) return map;
-      err << "vtp plan: " << file << " was built for camera radius " << map.cameraRadius
-          << " m, the scenario needs " << s.cameraRadius << " m; rebuilding\n";
+      const std::string why = misfit(map, s, mesh);
+      if (why.empty()) return map;
+      err << "vtp plan: rebuilding the cache " << file << ": " << why << '\n';
     } catch (const RoadmapFileError& e) {
-      if (e.kind() != RoadmapFileError::Kind::WrongScene) throw;
-      err << "vtp plan: " << file << " belongs to another scene; rebuilding\n";
+      err << "vtp plan: rebuilding the cache " << file << ": " << e.what() << '\n';
     }
   }
   const ScenarioBuild b = s.roadmap.build.value_or(ScenarioBuild{});
@@ -73,7 +129,12 @@ Roadmap obtainRoadmap(const Scenario& s, const TriangleMesh& mesh, const RayScen
   p.coverage = b.coverage;
   p.seed = b.seed;
   p.domain = s.domain;
-  Roadmap map = buildRoadmap(scene, mesh, p, s.cameraRadius, b.visibilityRays, o.threads);
+  Roadmap map;
+  {
+    ProgressBar bar;
+    Progress progress = bar.progress();
+    map = buildRoadmap(scene, mesh, p, s.cameraRadius, b.visibilityRays, o.threads, &progress);
+  }
   if (!file.empty()) writeRoadmap(file, map);
   return map;
 }
@@ -113,6 +174,7 @@ int runPlan(const PlanOptions& o, std::ostream& out, std::ostream& err) {
 
     Query q = scenarioQuery(s);
     q.heuristic = *heuristic;
+    const MotionValidator validator(scene, map.domain, q.cameraRadius);
 
     MetricsInput measure;
     measure.scene = &scene;
@@ -163,14 +225,72 @@ int runPlan(const PlanOptions& o, std::ostream& out, std::ostream& err) {
         path = sm.points;
         CameraParams cp;
         if (o.duration) cp.duration = *o.duration;
+        cp.validator = &validator;
         frames = followPath(path, s.focus, cp);
       }
     }
-    const bool ok = plan.status == PlanResult::Status::Ok;
+    bool ok = plan.status == PlanResult::Status::Ok;
     const std::vector<Vec3> coarse = pathPoints(plan.coarse);
 
-    j["status"] = ok ? "ok" : "no_path";
-    j["reason"] = plan.reason;
+    // Certification (certificate.h) of everything reported: the coarse path, the smoothed
+    // path and the camera's frames with the obstacles at time 0, or a flight's frames with
+    // the obstacles at each frame's time.
+    std::string status = ok ? "ok" : "no_path";
+    std::string reason = plan.reason;
+    int exitCode = ok ? kExitOk : kExitNoPath;
+    Json certificate = nullptr;
+    if (ok) {
+      std::vector<Vec3> framePoints;
+      for (const CameraFrame& f : frames)
+        framePoints.push_back(f.position);
+      struct Checked {
+        const char* what;
+        PathCertificate c;
+      };
+      std::vector<Checked> checks;
+      if (o.playTime) {
+        checks.push_back({"flight", certifyPath(validator, path, obstacles, measure.times)});
+      } else {
+        checks.push_back({"coarse path", certifyPath(validator, coarse, obstacles, {})});
+        checks.push_back({"smoothed path", certifyPath(validator, path, obstacles, {})});
+        checks.push_back({"camera frames", certifyPath(validator, framePoints, obstacles, {})});
+      }
+      double staticMin = std::numeric_limits<double>::infinity();
+      double obstacleMin = std::numeric_limits<double>::infinity();
+      for (const Checked& c : checks) {
+        staticMin = std::min(staticMin, c.c.clearanceStatic);
+        obstacleMin = std::min(obstacleMin, c.c.clearanceObstacles);
+      }
+      for (const Checked& c : checks) {
+        if (c.c.certified()) continue;
+        const bool obstacle = c.c.verdict == PathCertificate::Verdict::Obstacle;
+        const bool bug = !obstacle || (!o.playTime && q.strategy == Strategy::Hull);
+        if (bug) {
+          status = "internal_error";
+          reason = std::string("internal error: the ") + c.what +
+                   " failed its certification: " + c.c.message +
+                   " (a bug: please report it with the scenario)";
+          exitCode = kExitInternal;
+          break;
+        }
+        if (exitCode == kExitOk) {
+          status = "obstacle_hit";
+          reason = std::string("the ") + c.what + " meets an obstacle: " + c.c.message +
+                   (o.playTime ? " (an obstacle moved into the camera between replans)"
+                               : " (strategy " + std::string(name(q.strategy)) +
+                                     " is not conservative; hull is)");
+          exitCode = kExitObstacleHit;
+        }
+      }
+      certificate = {{"clearance_static", number(staticMin)},
+                     {"clearance_obstacles", number(obstacleMin)},
+                     {"camera_radius", q.cameraRadius},
+                     {"roadmap_camera_radius", map.cameraRadius}};
+    }
+
+    j["status"] = status;
+    j["reason"] = reason;
+    j["certificate"] = certificate;
     j["coarse"] = points(coarse);
     j["path"] = points(path);
     j["cost"] = ok ? Json(plan.coarse.cost) : Json(nullptr);
@@ -207,7 +327,7 @@ int runPlan(const PlanOptions& o, std::ostream& out, std::ostream& err) {
     if (o.json) {
       out << j.dump() << '\n';
     } else {
-      out << "status: " << (ok ? "ok" : "no_path") << (ok ? "" : " (" + plan.reason + ")") << '\n';
+      out << "status: " << status << (reason.empty() ? "" : " (" + reason + ")") << '\n';
       if (ok) {
         const Json& mm = j["metrics"];
         out << "coarse: " << coarse.size() << " nodes, cost " << plan.coarse.cost << '\n'
@@ -229,7 +349,8 @@ int runPlan(const PlanOptions& o, std::ostream& out, std::ostream& err) {
           << " ms total\n";
       if (!o.trajectoryPath.empty() && !frames.empty()) out << "wrote " << o.trajectoryPath << '\n';
     }
-    return ok ? kExitOk : kExitNoPath;
+    if (exitCode == kExitInternal) err << "vtp plan: " << reason << '\n';
+    return exitCode;
   } catch (const std::exception& e) {
     err << "vtp plan: " << e.what() << '\n';
     return kExitError;

@@ -52,8 +52,11 @@ TEST(PlanCli, JsonHasTheDocumentedSchemaAndAPathBetweenTheEnds) {
   const ProcessResult r = runVtp({"plan", file, "--json", "--cache", dir + "/maze.vtpmap"});
   ASSERT_EQ(r.exitCode, 0) << r.err;
   const nlohmann::json j = nlohmann::json::parse(r.out);
-  EXPECT_EQ(keysOf(j), (std::vector<std::string>{"coarse", "coarse_metrics", "cost", "metrics",
-                                                 "path", "reason", "status"}));
+  EXPECT_EQ(keysOf(j), (std::vector<std::string>{"certificate", "coarse", "coarse_metrics", "cost",
+                                                 "metrics", "path", "reason", "status"}));
+  EXPECT_EQ(keysOf(j["certificate"]),
+            (std::vector<std::string>{"camera_radius", "clearance_obstacles", "clearance_static",
+                                      "roadmap_camera_radius"}));
   EXPECT_EQ(j["status"], "ok");
   const std::vector<std::string> metricKeys{
       "clearance_obstacles", "clearance_static", "edges_blocked",
@@ -70,12 +73,12 @@ TEST(PlanCli, JsonHasTheDocumentedSchemaAndAPathBetweenTheEnds) {
     EXPECT_LT(distance3(p.front(), {1.65, 1.2, 1.65}), 1e-9) << key;
     EXPECT_LT(distance3(p.back(), {10.65, 1.2, 10.65}), 1e-9) << key;
   }
-  // The smoothed path is no longer than the coarse one and keeps the camera radius (0.3)
-  // within the coarse path's own margin.
+  // The smoothed path is no longer than the coarse one; both keep the camera radius (0.3).
   EXPECT_LE(j["metrics"]["length"].get<double>(),
             j["coarse_metrics"]["length"].get<double>() + 1e-9);
-  EXPECT_GE(j["metrics"]["clearance_static"].get<double>(),
-            std::min(0.3, j["coarse_metrics"]["clearance_static"].get<double>()) - 2.5e-3);
+  EXPECT_GE(j["metrics"]["clearance_static"].get<double>(), 0.3);
+  EXPECT_GE(j["coarse_metrics"]["clearance_static"].get<double>(), 0.3);
+  EXPECT_GE(j["certificate"]["clearance_static"].get<double>(), 0.3);
   EXPECT_GE(j["metrics"]["visibility"].get<double>(), 0.0);
   EXPECT_LE(j["metrics"]["visibility"].get<double>(), 1.0);
   EXPECT_GT(j["cost"].get<double>(), j["coarse_metrics"]["length"].get<double>() - 1e-9);
@@ -165,6 +168,76 @@ TEST(PlanCli, BadInputExitsTwoAndNoPathExitsThree) {
   const nlohmann::json j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["status"], "no_path");
   EXPECT_NE(j["reason"].get<std::string>().find("start"), std::string::npos) << j["reason"];
+}
+
+// A roadmap file the scenario names is the user's: `vtp plan` loads it when it fits, refuses
+// it (exit 2, naming both radii or the scene, and the command that builds a fitting one)
+// when it does not, and never rewrites it: its bytes are the same after every run.
+TEST(PlanCli, NamedRoadmapFileIsNeverRewritten) {
+  const std::string dir = freshTempDir("plan_cli_named_map");
+  const std::string built = scenario(dir, "build");
+  const std::string map = dir + "/map.vtpmap";
+  ASSERT_EQ(runVtp({"build", built, "--out", map}).exitCode, 0);
+  const std::string bytes = readText(map);
+  auto named = [&](const std::string& name, const std::function<void(nlohmann::json&)>& edit) {
+    return scenario(dir, name, [&](nlohmann::json& j) {
+      j["roadmap"] = {{"file", "map.vtpmap"}};
+      if (edit) edit(j);
+    });
+  };
+  // Fits: the same radius, and a smaller one (a roadmap serves rc <= rc_b).
+  for (double rc : {0.3, 0.1}) {
+    const ProcessResult r =
+        runVtp({"plan", named("fits", [rc](nlohmann::json& j) { j["camera_radius"] = rc; })});
+    EXPECT_EQ(r.exitCode, 0) << "rc " << rc << ": " << r.err;
+    EXPECT_EQ(readText(map), bytes) << "rc " << rc;
+  }
+  // A larger camera than the roadmap's.
+  {
+    const ProcessResult r =
+        runVtp({"plan", named("larger", [](nlohmann::json& j) { j["camera_radius"] = 0.5; })});
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_NE(r.err.find("camera radius 0.3"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("0.5"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("vtp build"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("left as it is"), std::string::npos) << r.err;
+    EXPECT_EQ(readText(map), bytes);
+  }
+  // Another scene naming the same file.
+  {
+    const ProcessResult r = runVtp({"plan", named("other", [](nlohmann::json& j) {
+                                      j["scene"] = {{"generator", "rooms"}, {"seed", 1}};
+                                      j.erase("domain");
+                                    })});
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_NE(r.err.find("another scene"), std::string::npos) << r.err;
+    EXPECT_EQ(readText(map), bytes);
+  }
+  // Another domain.
+  {
+    const ProcessResult r = runVtp({"plan", named("domain", [](nlohmann::json& j) {
+                                      j["domain"]["hi"] = {12.0, 2.5, 12.0};
+                                    })});
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_NE(r.err.find("another domain"), std::string::npos) << r.err;
+    EXPECT_EQ(readText(map), bytes);
+  }
+}
+
+// A --cache file is the tool's: rebuilt for a larger camera, with a message saying why.
+TEST(PlanCli, CacheIsRebuiltForALargerCameraAndSaysWhy) {
+  const std::string dir = freshTempDir("plan_cli_cache_radius");
+  const std::string cache = dir + "/cache.vtpmap";
+  ASSERT_EQ(runVtp({"plan", scenario(dir, "a"), "--cache", cache}).exitCode, 0);
+  const ProcessResult r =
+      runVtp({"plan", scenario(dir, "b", [](nlohmann::json& j) { j["camera_radius"] = 0.35; }),
+              "--cache", cache, "--json"});
+  EXPECT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.err.find("rebuilding the cache"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("camera radius 0.3"), std::string::npos) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["certificate"]["roadmap_camera_radius"], 0.35);
+  EXPECT_GE(j["metrics"]["clearance_static"].get<double>(), 0.35);
 }
 
 }  // namespace

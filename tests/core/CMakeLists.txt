@@ -2,6 +2,7 @@ vtp_add_test(vtp_geometry_test
   SOURCES
     geometry/disk_test.cpp
     geometry/segment_test.cpp
+    geometry/triangle_distance_test.cpp
     geometry/hull_distance_test.cpp
     geometry/oblique_cone_test.cpp
     geometry/ccc_test.cpp
@@ -40,14 +41,16 @@ target_compile_definitions(vtp_scene_test PRIVATE
 # scenes and on real scenes from ../shared/datasets/scenes (skipped when absent), checked
 # against independent methods (CGAL AABB tree distances in cgal_distance.cpp only).
 find_package(CGAL REQUIRED)
+# The one CGAL translation unit of the tests (CGAL compiles slowly): the independent oracle.
+add_library(vtp_cgal_oracle STATIC roadmap/cgal_distance.cpp)
+target_link_libraries(vtp_cgal_oracle PUBLIC vtp_core PRIVATE CGAL::CGAL vtp_warnings)
 vtp_add_test(vtp_roadmap_test
   SOURCES
     roadmap/roadmap_test.cpp
-    roadmap/cgal_distance.cpp
     visibility/visibility_test.cpp
     io/roadmap_file_test.cpp
   LABELS unit
-  LIBS vtp_core CGAL::CGAL)
+  LIBS vtp_core vtp_cgal_oracle)
 target_compile_definitions(vtp_roadmap_test PRIVATE
   VTP_SCENES_DIR="${PROJECT_SOURCE_DIR}/../shared/datasets/scenes")
 
@@ -65,6 +68,17 @@ vtp_add_test(vtp_planning_test
   LABELS unit
   LIBS vtp_core)
 target_compile_definitions(vtp_planning_test PRIVATE
+  VTP_SCENES_DIR="${PROJECT_SOURCE_DIR}/../shared/datasets/scenes")
+
+# The clearance contract (SPEC 2.0, issue 11): coarse, smoothed and camera paths on every
+# shared real scene and procedural scene against CGAL, with and without obstacles.
+vtp_add_test(vtp_contract_test
+  SOURCES
+    planning/planning_fixtures.cpp
+    planning/clearance_contract_test.cpp
+  LABELS unit slow
+  LIBS vtp_core vtp_cgal_oracle)
+target_compile_definitions(vtp_contract_test PRIVATE
   VTP_SCENES_DIR="${PROJECT_SOURCE_DIR}/../shared/datasets/scenes")
 
 # Smoothing and camera (issue 4, SPEC 4 and 5): occlusion maps against direct ray casts and

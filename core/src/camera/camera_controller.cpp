@@ -51,6 +51,22 @@ void springStep(Vec3& x, Vec3& v, const Vec3& g0, const Vec3& g1, double dt, dou
 
 }  // namespace
 
+Vec3 guardedMove(const MotionValidator& v, const std::vector<Vec3>& path, double s0, double s1,
+                 const Vec3& from, const Vec3& to, bool* snapped) {
+  if (snapped != nullptr) *snapped = false;
+  if (v.segmentValid(from, to)) return to;
+  if (snapped != nullptr) *snapped = true;
+  const std::vector<double> cum = cumulative(path);
+  if (path.empty()) return from;
+  std::vector<Vec3> candidates{pointAt(path, cum, s1)};
+  for (std::size_t i = path.size(); i-- > 0;)
+    if (cum[i] > s0 && cum[i] < s1) candidates.push_back(path[i]);
+  candidates.push_back(pointAt(path, cum, s0));
+  for (const Vec3& c : candidates)
+    if (v.segmentValid(from, c)) return c;
+  return from;
+}
+
 double polylineLength(const std::vector<Vec3>& path) {
   return path.empty() ? 0.0 : cumulative(path).back();
 }
@@ -84,11 +100,11 @@ std::vector<CameraFrame> followPath(const std::vector<Vec3>& path, const Vec3& f
   const double dt = 1.0 / fps;
   const double wPos = omegaFor(params.positionHalfLife), wLook = omegaFor(params.lookHalfLife);
 
-  // The eased point on the path at time t.
-  const auto target = [&](double t) {
-    if (!(duration > 0.0)) return path.back();
-    return pointAt(path, cum, length * easeProfile(t / duration));
+  // The eased arc length and point on the path at time t.
+  const auto arc = [&](double t) {
+    return duration > 0.0 ? length * easeProfile(t / duration) : length;
   };
+  const auto target = [&](double t) { return pointAt(path, cum, arc(t)); };
 
   CameraState s = params.initial.value_or(CameraState{path.front(), {}, focus, {}});
   CameraFrame f;
@@ -106,7 +122,14 @@ std::vector<CameraFrame> followPath(const std::vector<Vec3>& path, const Vec3& f
   for (long k = 1; k <= last; ++k) {
     const double t = static_cast<double>(k) * dt;
     const Vec3 g1 = target(t);
+    const Vec3 before = s.position;
     springStep(s.position, s.velocity, g0, g1, dt, wPos);
+    if (params.validator != nullptr) {
+      bool snapped = false;
+      s.position =
+          guardedMove(*params.validator, path, arc(t - dt), arc(t), before, s.position, &snapped);
+      if (snapped) s.velocity = (g1 - g0) / dt;
+    }
     springStep(s.lookAt, s.lookVelocity, focus, focus, dt, wLook);
     g0 = g1;
     f.t = t;

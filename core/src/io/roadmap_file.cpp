@@ -146,6 +146,8 @@ const char* roadmapFileErrorName(RoadmapFileError::Kind kind) {
       return "corrupted";
     case RoadmapFileError::Kind::NewerVersion:
       return "newer version";
+    case RoadmapFileError::Kind::OlderVersion:
+      return "older version";
     case RoadmapFileError::Kind::WrongScene:
       return "wrong scene";
   }
@@ -325,6 +327,12 @@ Roadmap decodeRoadmap(const std::string& bytes, const std::string& source,
                                  std::to_string(kRoadmapFileVersion) + "); update vtp");
   }
   if (version == 0) fail(Kind::Corrupted, "corrupted roadmap file (version 0)");
+  if (version < kRoadmapFileVersion) {
+    fail(Kind::OlderVersion,
+         "roadmap file version " + std::to_string(version) +
+             " was built before the camera's configuration space (its spheres are not usable "
+             "balls, SPEC 2.0); rebuild it with `vtp build`");
+  }
   const std::uint64_t sceneHash = readU64(bytes, 16);
   const std::uint64_t payloadSize = readU64(bytes, 24);
   const std::uint32_t sectionCount = readU32(bytes, 32);
@@ -377,6 +385,7 @@ Roadmap decodeRoadmap(const std::string& bytes, const std::string& source,
         d.hi = r.getVec();
         if (hasDomain) p.domain = d;
         map.cameraRadius = r.get<double>();
+        p.cameraRadius = map.cameraRadius;
         map.visibilityRays = r.get<std::int32_t>();
         map.earlyStopRays = r.get<std::int32_t>();
         map.domain.lo = r.getVec();

@@ -68,17 +68,22 @@ FlightResult fly(const Planner& planner, const Query& query, const std::vector<O
   Leg leg;
   out.started = planLeg(query.start, 0.0, leg, &out.firstPlan);
   if (out.started) out.firstPath = leg.path;
-  auto carrotAt = [&](double t) {
-    if (!out.started) return query.start;
+  // The carrot's arc length on the current leg at time t, and its point.
+  auto carrotArc = [&](double t) {
     const double remaining = 1.0 - leg.q0;
     const double u = remaining > 1e-12 ? (progress(t) - leg.q0) / remaining : 1.0;
-    return pointAtArcLength(leg.path, std::clamp(u, 0.0, 1.0) * leg.length);
+    return std::clamp(u, 0.0, 1.0) * leg.length;
+  };
+  auto carrotAt = [&](double t) {
+    if (!out.started) return query.start;
+    return pointAtArcLength(leg.path, carrotArc(t));
   };
 
   // Camera: critically damped spring on the carrot with its velocity fed forward, advanced
   // in closed form per frame (the carrot taken as linear between frames).
   const double w =
       params.positionHalfLife > 0.0 ? 1.6783469900166603 / params.positionHalfLife : 0.0;
+  const MotionValidator validator(planner.scene(), planner.roadmap().domain, query.cameraRadius);
   Vec3 position = query.start, velocity{};
   Vec3 carrot = query.start;
   double nextReplan = replanDt;
@@ -106,8 +111,17 @@ FlightResult fly(const Planner& planner, const Query& query, const std::vector<O
         const Vec3 c1 = v0 + e0 * w;
         const Vec3 e = (e0 + c1 * frameDt) * decay;
         const Vec3 ev = (c1 - (e0 + c1 * frameDt) * w) * decay;
+        const Vec3 before = position;
         position = next + e;
         velocity = carrotVelocity + ev;
+        // The clearance guard of camera_controller.h: no spring move that loses rc (back
+        // onto the current leg, which starts where the last replan did).
+        if (out.started) {
+          bool snapped = false;
+          position =
+              guardedMove(validator, leg.path, 0.0, carrotArc(t), before, position, &snapped);
+          if (snapped) velocity = carrotVelocity;
+        }
       } else {
         position = next;
         velocity = carrotVelocity;

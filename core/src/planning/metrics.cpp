@@ -42,6 +42,50 @@ double closestApproach(const Vec3& a0, const Vec3& a1, const Vec3& b0, const Vec
 
 }  // namespace
 
+double staticClearance(const RayScene& scene, std::span<const Vec3> path, double cap) {
+  double best = cap;
+  if (path.size() == 1) return scene.distanceToGeometry(path[0], cap);
+  for (std::size_t i = 0; i + 1 < path.size(); ++i)
+    best = std::min(best, scene.segmentDistance(path[i], path[i + 1], best));
+  return best;
+}
+
+double obstacleClearance(std::span<const Vec3> path, const std::vector<Obstacle>& obstacles,
+                         std::span<const double> times, double startTime) {
+  double best = std::numeric_limits<double>::infinity();
+  if (path.empty()) return best;
+  const auto timeAt = [&](std::size_t i) { return times.empty() ? startTime : times[i]; };
+  for (const Obstacle& o : obstacles) {
+    if (path.size() == 1) {
+      const Ball b = o.at(timeAt(0));
+      best = std::min(best, distance(path[0], b.center) - b.radius);
+      continue;
+    }
+    for (std::size_t i = 0; i + 1 < path.size(); ++i) {
+      // Split the segment's time span at the keyframes inside it: between two breaks both
+      // the path point and the obstacle move linearly, and the closest approach is exact.
+      const double t0 = timeAt(i), t1 = timeAt(i + 1);
+      if (!(t1 > t0)) {  // the whole segment at one time
+        const Vec3 c = o.at(t0).center;
+        best = std::min(best, closestApproach(path[i], path[i + 1], c, c) - o.ball.radius);
+        continue;
+      }
+      std::vector<double> breaks{t0};
+      for (const ObstacleKeyframe& k : o.keyframes)
+        if (k.t > t0 && k.t < t1) breaks.push_back(k.t);
+      breaks.push_back(t1);
+      const auto at = [&](double t) { return lerp(path[i], path[i + 1], (t - t0) / (t1 - t0)); };
+      for (std::size_t k = 0; k + 1 < breaks.size(); ++k) {
+        const double a = breaks[k], b = breaks[k + 1];
+        const double d =
+            closestApproach(at(a), at(b), o.at(a).center, o.at(b).center) - o.ball.radius;
+        best = std::min(best, d);
+      }
+    }
+  }
+  return best;
+}
+
 std::vector<Vec3> pathPoints(const CoarsePath& path) {
   std::vector<Vec3> out;
   out.reserve(path.nodes.size());
@@ -95,36 +139,8 @@ PathMetrics measurePath(std::span<const Vec3> path, const MetricsInput& in,
   m.visibility = static_cast<double>(visible) / n;
   m.visibilitySamples = n;
 
-  // Static clearance: dense samples along the arc and every vertex.
-  const double cap = params.clearanceCap;
-  double minStatic = cap;
-  for (const Vec3& p : path)
-    minStatic = std::min(minStatic, scene.distanceToGeometry(p, cap));
-  if (m.length > 0.0) {
-    const int c = std::clamp(static_cast<int>(std::ceil(m.length / params.clearanceStep)), 1,
-                             std::max(1, params.maxClearanceSamples));
-    for (int k = 1; k < c; ++k) {
-      Vec3 p;
-      double t = 0.0;
-      loc.at(k * m.length / c, p, t);
-      minStatic = std::min(minStatic, scene.distanceToGeometry(p, cap));
-    }
-  }
-  m.clearanceStatic = minStatic;
-
-  // Obstacle clearance: exact per segment (relative linear motion for timed paths).
-  for (const Obstacle& o : in.obstacles) {
-    if (path.size() == 1) {
-      const Ball b = o.at(loc.timeAt(0));
-      m.clearanceObstacles = std::min(m.clearanceObstacles, distance(path[0], b.center) - b.radius);
-      continue;
-    }
-    for (std::size_t i = 0; i + 1 < path.size(); ++i) {
-      const Ball b0 = o.at(loc.timeAt(i)), b1 = o.at(loc.timeAt(i + 1));
-      const double d = closestApproach(path[i], path[i + 1], b0.center, b1.center);
-      m.clearanceObstacles = std::min(m.clearanceObstacles, d - o.ball.radius);
-    }
-  }
+  m.clearanceStatic = staticClearance(scene, path, params.clearanceCap);
+  m.clearanceObstacles = obstacleClearance(path, in.obstacles, in.times, in.startTime);
 
   // Smoothness: total absolute turning over the length.
   if (m.length > 0.0) {

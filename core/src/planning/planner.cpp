@@ -17,6 +17,7 @@
 #include "vtp/geometry/double2.h"
 #include "vtp/planning/open_set.h"
 #include "vtp/scene/aabb.h"
+#include "vtp/scene/motion_validator.h"
 #include "vtp/visibility/visibility_table.h"
 
 namespace vtp {
@@ -428,23 +429,6 @@ struct PlannerIndex {
     }
     return inside != kNoIndex ? inside : nearest;
   }
-
-  // Whether the straight segment a-b is clear of static geometry with clearance rc:
-  // not occluded, and certified by sphere tracing (steps of at least kTraceStep, so each
-  // sample must clear rc + kTraceStep / 2 for the points between samples to clear rc).
-  bool clearSegment(const Vec3& a, const Vec3& b, double rc) const {
-    if (scene.occluded(a, b)) return false;
-    if (!(rc > 0.0)) return true;
-    constexpr double kTraceStep = 1e-3;
-    const double required = rc + 0.5 * kTraceStep;
-    const double len = distance(a, b);
-    for (double t = 0.0;;) {
-      const double d = scene.distanceToGeometry(len > 0.0 ? lerp(a, b, t / len) : a, 2.0 * rc);
-      if (d < required) return false;
-      if (t >= len) return true;
-      t = std::min(len, t + std::max(d - required, kTraceStep));
-    }
-  }
 };
 
 }  // namespace detail
@@ -615,7 +599,13 @@ class Search {
  public:
   Search(const detail::PlannerIndex& impl, const Query& q, SearchRecord* record, PlanResult& result,
          SearchScratch& scratch)
-      : impl_(impl), map_(impl.map), q_(q), record_(record), result_(result), scratch_(scratch) {}
+      : impl_(impl),
+        map_(impl.map),
+        q_(q),
+        record_(record),
+        result_(result),
+        scratch_(scratch),
+        validator_(impl.scene, impl.map.domain, q.cameraRadius) {}
 
   void run();
 
@@ -723,6 +713,7 @@ class Search {
   std::vector<FrustumReach> reach_;  // one per frustum
   std::uint32_t focusSphere_ = kNoIndex;
   SearchScratch& scratch_;
+  MotionValidator validator_;  // rc of the query, the roadmap's domain
   std::vector<std::uint32_t> obstaclePool_;
   std::vector<ShadowFrustum> frustumPool_;
   // The open set (a binary heap in scratch_) and the heuristic, used by relaxGroup.
@@ -1200,7 +1191,7 @@ std::vector<Attachment> Search::attach(const Vec3& p, bool isStart) {
   int added = 0;
   for (std::size_t i = 0; i < m && added < kAttachPortals; ++i) {
     const std::uint32_t k = byDistance[i].second;
-    if (!impl_.clearSegment(p, map_.portals[k].disk.center, q_.cameraRadius)) continue;
+    if (!validator_.segmentValid(p, map_.portals[k].disk.center)) continue;
     add(k, kNoIndex);
     ++added;
   }
@@ -1219,6 +1210,12 @@ bool Search::validate() {
   }
   if (!(q_.cameraRadius >= 0.0) || !std::isfinite(q_.cameraRadius)) {
     fail("invalid query: the camera radius must be a finite number >= 0");
+    return false;
+  }
+  if (q_.cameraRadius > map_.cameraRadius) {
+    fail("the roadmap was built for camera radius " + fmt(map_.cameraRadius) +
+         " m and serves queries up to that radius; the query's camera radius is " +
+         fmt(q_.cameraRadius) + " m (build a roadmap for it)");
     return false;
   }
   for (std::size_t k = 0; k < q_.obstacles.size(); ++k) {
@@ -1248,6 +1245,11 @@ bool Search::validate() {
              " m from it, closer than the camera radius " + fmt(rc) + " m");
         return false;
       }
+    }
+    if (!map_.domain.contains(p)) {
+      fail(std::string(label) + " " + pointText(p) + " is outside the roadmap's domain " +
+           pointText(map_.domain.lo) + " to " + pointText(map_.domain.hi));
+      return false;
     }
   }
   for (const auto& [label, p] : ends) {

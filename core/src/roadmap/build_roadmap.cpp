@@ -1,6 +1,7 @@
 #include "vtp/roadmap/build_roadmap.h"
 
 #include <chrono>
+#include <sstream>
 
 #include "vtp/roadmap/portal_graph.h"
 #include "vtp/roadmap/sphere_sampler.h"
@@ -24,32 +25,41 @@ Roadmap buildRoadmap(const RayScene& scene, const TriangleMesh& mesh, const Samp
   BuildStats local;
   Roadmap map;
   map.params = params;
+  map.params.cameraRadius = cameraRadius;
   map.cameraRadius = cameraRadius;
   map.sceneHash = mesh.hash();
   map.domain = params.domain ? *params.domain : mesh.bounds();
 
   // Stage `spheres`, then the independent coverage sample (stream 2).
-  SamplerResult sampled =
-      sampleSpheres(scene, map.domain, params, threads, progress, VisibilityTable::kMaxSpheres + 1);
+  SamplerResult sampled = sampleSpheres(scene, map.domain, map.params, threads, progress,
+                                        VisibilityTable::kMaxSpheres + 1);
   if (sampled.spheres.size() > VisibilityTable::kMaxSpheres && visibilityRays > 0) {
     throw CapacityError("the sampler reached " + std::to_string(sampled.spheres.size()) +
                         " spheres; the visibility table supports at most " +
                         std::to_string(VisibilityTable::kMaxSpheres) +
                         ": raise r_min or lower the coverage target");
   }
+  if (sampled.spheres.empty()) {
+    std::ostringstream m;
+    m << "no usable ball: no point of the domain is at least camera radius + r_min ("
+      << cameraRadius << " + " << params.rMin
+      << ") from the geometry and from the domain's faces; lower --r-min or --camera-radius"
+      << " (or check the scene's units and the domain)";
+    throw EmptyRoadmapError(m.str());
+  }
   map.spheres = std::move(sampled.spheres);
   map.insertions = std::move(sampled.insertions);
   map.counts = sampled.counts;
   map.stoppingCoverage = sampled.stoppingCoverage;
   map.coverage = estimateCoverage(scene, map.domain, map.spheres, params.coverageSamples,
-                                  params.seed, 2, threads);
+                                  params.seed, 2, threads, cameraRadius);
   local.samplingS = secondsSince(start);
 
   // Stages `portals` and `graph`.
   const auto tPortals = std::chrono::steady_clock::now();
   if (progress != nullptr && progress->cancelled()) throw BuildCancelled();
   if (progress != nullptr && progress->report) progress->report(0.0, "portals");
-  map.portals = computePortals(map.spheres, cameraRadius);
+  map.portals = computePortals(map.spheres, 0.0);  // every meeting of two usable balls
   if (progress != nullptr && progress->report) progress->report(1.0, "portals");
   map.edges = computeEdges(map.spheres, map.portals);
   map.componentCount = connectedComponents(map.portals.size(), map.edges, map.component);

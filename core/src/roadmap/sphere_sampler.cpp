@@ -50,14 +50,20 @@ std::vector<Vec3> uniformPoints(const Aabb& d, int count, std::uint64_t seed,
   return points;
 }
 
+// A point of the free configuration space: outside geometry and at least rc from it.
+bool configurationFree(const RayScene& scene, const Vec3& p, double cameraRadius) {
+  if (scene.inside(p)) return false;
+  return !(cameraRadius > 0.0) || scene.distanceToGeometry(p, cameraRadius) >= cameraRadius;
+}
+
 std::vector<std::uint8_t> freeFlags(const RayScene& scene, const std::vector<Vec3>& points,
-                                    tbb::task_arena& arena) {
+                                    double cameraRadius, tbb::task_arena& arena) {
   std::vector<std::uint8_t> free(points.size(), 0);
   arena.execute([&] {
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, points.size(), 256),
                       [&](const tbb::blocked_range<std::size_t>& r) {
                         for (std::size_t k = r.begin(); k != r.end(); ++k)
-                          free[k] = scene.inside(points[k]) ? 0 : 1;
+                          free[k] = configurationFree(scene, points[k], cameraRadius) ? 1 : 0;
                       });
   });
   return free;
@@ -94,10 +100,14 @@ SamplerResult sampleSpheres(const RayScene& scene, const Aabb& domain, const Sam
 
   // The stopping estimate: a fixed sample of free points (stream 1), covered flags.
   const std::vector<Vec3> samples = uniformPoints(domain, params.coverageSamples, params.seed, 1);
-  const std::vector<std::uint8_t> sampleFree = freeFlags(scene, samples, arena);
+  const double rc = std::max(0.0, params.cameraRadius);
+  const double diagonal = length(domain.size());
+  const double clearanceMargin = params.clearanceEpsilon * diagonal;
+  const double centerMargin = params.centerEpsilon * diagonal;
+  const std::vector<std::uint8_t> sampleFree = freeFlags(scene, samples, rc, arena);
   std::vector<std::uint8_t> covered(samples.size(), 0);
   std::size_t freeCount = 0, coveredCount = 0;
-  const double cell = params.rMax + params.centerEpsilon;
+  const double cell = params.rMax + centerMargin;
   detail::PointGrid sampleGrid(cell);
   for (std::size_t k = 0; k < samples.size(); ++k) {
     if (!sampleFree[k]) continue;
@@ -142,8 +152,8 @@ SamplerResult sampleSpheres(const RayScene& scene, const Aabb& domain, const Sam
                             if (c.insideSphere) continue;
                             c.insideGeometry = scene.inside(c.p);
                             if (c.insideGeometry) continue;
-                            c.clearance = scene.distanceToGeometry(
-                                c.p, params.rMax + params.clearanceEpsilon);
+                            c.clearance =
+                                scene.distanceToGeometry(c.p, params.rMax + rc + clearanceMargin);
                           }
                         });
     });
@@ -158,9 +168,10 @@ SamplerResult sampleSpheres(const RayScene& scene, const Aabb& domain, const Sam
       } else if (c.insideGeometry) {
         ++out.counts.insideGeometry;
       } else {
-        double r = std::min(c.clearance - params.clearanceEpsilon, params.rMax);
+        // The usable radius (SPEC 2.0): the clearance beyond rc_b.
+        double r = std::min(c.clearance - rc - clearanceMargin, params.rMax);
         centers.forEachNear(c.p, [&](std::uint32_t id) {
-          r = std::min(r, distance(out.spheres[id].center, c.p) - params.centerEpsilon);
+          r = std::min(r, distance(out.spheres[id].center, c.p) - centerMargin);
         });
         if (r >= params.rMin && r > 0.0) {
           accepted = true;
@@ -210,7 +221,8 @@ SamplerResult sampleSpheres(const RayScene& scene, const Aabb& domain, const Sam
 }
 
 double estimateCoverage(const RayScene& scene, const Aabb& domain, const std::vector<Ball>& spheres,
-                        int samples, std::uint64_t seed, std::uint64_t stream, int threads) {
+                        int samples, std::uint64_t seed, std::uint64_t stream, int threads,
+                        double cameraRadius) {
   if (samples <= 0 || domain.empty()) return 0.0;
   double maxRadius = 0.0;
   for (const Ball& b : spheres)
@@ -230,7 +242,7 @@ double estimateCoverage(const RayScene& scene, const Aabb& domain, const std::ve
         [&](const tbb::blocked_range<std::size_t>& r, Counts c) {
           for (std::size_t k = r.begin(); k != r.end(); ++k) {
             const Vec3& p = points[k];
-            if (scene.inside(p)) continue;
+            if (!configurationFree(scene, p, cameraRadius)) continue;
             ++c.free;
             bool in = false;
             grid.forEachNear(p, [&](std::uint32_t id) {

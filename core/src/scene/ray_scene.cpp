@@ -14,6 +14,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "vtp/geometry/triangle_distance.h"
 #include "vtp/scene/scene_loader.h"
 
 namespace vtp {
@@ -54,32 +55,11 @@ void onEmbreeError(void* user, RTCError code, const char* message) {
                 (message != nullptr ? message : "(no message)");
 }
 
-// --- closest point on a triangle (Ericson, Real-Time Collision Detection 5.1.5) ------------
-Vec3 closestPointOnTriangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c) {
-  const Vec3 ab = b - a;
-  const Vec3 ac = c - a;
-  const Vec3 ap = p - a;
-  const double d1 = dot(ab, ap);
-  const double d2 = dot(ac, ap);
-  if (d1 <= 0.0 && d2 <= 0.0) return a;
-  const Vec3 bp = p - b;
-  const double d3 = dot(ab, bp);
-  const double d4 = dot(ac, bp);
-  if (d3 >= 0.0 && d4 <= d3) return b;
-  const double vc = d1 * d4 - d3 * d2;
-  if (vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0) return a + ab * (d1 / (d1 - d3));
-  const Vec3 cp = p - c;
-  const double d5 = dot(ab, cp);
-  const double d6 = dot(ac, cp);
-  if (d6 >= 0.0 && d5 <= d6) return c;
-  const double vb = d5 * d2 - d1 * d6;
-  if (vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0) return a + ac * (d2 / (d2 - d6));
-  const double va = d3 * d6 - d5 * d4;
-  if (va <= 0.0 && (d4 - d3) >= 0.0 && (d5 - d6) >= 0.0) {
-    return b + (c - b) * ((d4 - d3) / ((d4 - d3) + (d5 - d6)));
-  }
-  const double denom = 1.0 / (va + vb + vc);
-  return a + ab * (vb * denom) + ac * (vc * denom);
+// The smallest float >= x (a search radius must never round down).
+float floatAtLeast(double x) {
+  const auto f = static_cast<float>(x);
+  return static_cast<double>(f) >= x ? f
+                                     : std::nextafter(f, std::numeric_limits<float>::infinity());
 }
 
 // Five fixed, generic (no axis-aligned, no coplanar-looking) directions for inside().
@@ -115,6 +95,15 @@ struct RayScene::Impl {
   std::size_t sharedEdges = 0;
   std::size_t inconsistentEdges = 0;
   bool twoSided = false;
+  double coordinateMax = 0.0;  // largest |coordinate| of a vertex
+
+  // What float rounding of the BVH's vertices and of a query centre near p can hide: a
+  // few float ulps of the largest coordinate involved. Point queries search this much
+  // farther, so that rounding never culls a triangle nearer than the radius asked for.
+  double floatSlack(const Vec3& p) const {
+    const double m = std::max({coordinateMax, std::abs(p.x), std::abs(p.y), std::abs(p.z)});
+    return m * 0x1.0p-20;
+  }
 
   ~Impl() {
     if (scene != nullptr) rtcReleaseScene(scene);
@@ -193,6 +182,8 @@ RayScene::RayScene(const TriangleMesh& mesh) : impl_(std::make_unique<Impl>()) {
   // Shared buffers owned here; the vertex buffer carries one pad float so that Embree's
   // 16-byte load of the last vertex stays inside the allocation.
   s.vertexBuffer.resize(s.vertices.size() * 3 + 1, 0.0f);
+  for (const Vec3& v : s.vertices)
+    s.coordinateMax = std::max({s.coordinateMax, std::abs(v.x), std::abs(v.y), std::abs(v.z)});
   for (std::size_t i = 0; i < s.vertices.size(); ++i) {
     s.vertexBuffer[3 * i + 0] = static_cast<float>(s.vertices[i].x);
     s.vertexBuffer[3 * i + 1] = static_cast<float>(s.vertices[i].y);
@@ -322,15 +313,15 @@ double RayScene::distanceToGeometry(const Vec3& p, double maxDistance) const {
     const Impl* s;
     Vec3 p;
     double best;
-  } data{impl_.get(), p, maxDistance};
+    double slack;
+  } data{impl_.get(), p, maxDistance, impl_->floatSlack(p)};
   RTCPointQuery q;
   q.x = static_cast<float>(p.x);
   q.y = static_cast<float>(p.y);
   q.z = static_cast<float>(p.z);
   q.time = 0.0f;
-  // Rounded up, so float rounding never culls a triangle nearer than maxDistance.
-  q.radius =
-      std::nextafter(static_cast<float>(maxDistance), std::numeric_limits<float>::infinity());
+  // Widened by the float slack, so rounding never culls a triangle nearer than maxDistance.
+  q.radius = floatAtLeast(maxDistance + data.slack);
   RTCPointQueryContext ctx;
   rtcInitPointQueryContext(&ctx);
   auto callback = [](RTCPointQueryFunctionArguments* args) -> bool {
@@ -341,12 +332,55 @@ double RayScene::distanceToGeometry(const Vec3& p, double maxDistance) const {
     const double dist = distance(d->p, c);
     if (dist >= d->best) return false;
     d->best = dist;
-    // Shrink the search ball (rounded up, see above).
-    args->query->radius =
-        std::nextafter(static_cast<float>(dist), std::numeric_limits<float>::infinity());
+    args->query->radius = floatAtLeast(dist + d->slack);  // shrink the search ball
     return true;
   };
   rtcPointQuery(impl_->scene, &q, &ctx, callback, &data);
+  return data.best;
+}
+
+double RayScene::segmentDistance(const Vec3& a, const Vec3& b, double maxDistance) const {
+  if (impl_->triangles.empty() || !(maxDistance > 0.0)) return std::max(0.0, maxDistance);
+  // An upper bound first (the end points), so that the pieces' search balls stay small.
+  double best = std::min(distanceToGeometry(a, maxDistance), distanceToGeometry(b, maxDistance));
+  const double len = distance(a, b);
+  if (!(len > 0.0) || best <= 0.0) return best;
+  const FlushToZeroScope ftz;
+  struct Data {
+    const Impl* s;
+    Vec3 p0, p1;
+    double half;
+    double best;
+    double slack;
+  } data{impl_.get(), a, b, 0.0, best, std::max(impl_->floatSlack(a), impl_->floatSlack(b))};
+  // Pieces about as long as twice the bound: each one's triangles within `best` lie in the
+  // ball around its middle of radius half length + best.
+  const int pieces = static_cast<int>(std::clamp(std::ceil(len / (2.0 * best)), 1.0, 4096.0));
+  for (int k = 0; k < pieces && data.best > 0.0; ++k) {
+    data.p0 = lerp(a, b, static_cast<double>(k) / pieces);
+    data.p1 = k + 1 == pieces ? b : lerp(a, b, static_cast<double>(k + 1) / pieces);
+    data.half = 0.5 * distance(data.p0, data.p1);
+    const Vec3 mid = (data.p0 + data.p1) * 0.5;
+    RTCPointQuery q;
+    q.x = static_cast<float>(mid.x);
+    q.y = static_cast<float>(mid.y);
+    q.z = static_cast<float>(mid.z);
+    q.time = 0.0f;
+    q.radius = floatAtLeast(data.half + data.best + data.slack);
+    RTCPointQueryContext ctx;
+    rtcInitPointQueryContext(&ctx);
+    auto callback = [](RTCPointQueryFunctionArguments* args) -> bool {
+      auto* d = static_cast<Data*>(args->userPtr);
+      const auto& t = d->s->triangles[args->primID];
+      const double dist = segmentTriangleDistance(d->p0, d->p1, d->s->vertices[t[0]],
+                                                  d->s->vertices[t[1]], d->s->vertices[t[2]]);
+      if (dist >= d->best) return false;
+      d->best = dist;
+      args->query->radius = floatAtLeast(d->half + dist + d->slack);
+      return true;
+    };
+    rtcPointQuery(impl_->scene, &q, &ctx, callback, &data);
+  }
   return data.best;
 }
 

@@ -1,5 +1,7 @@
 #include "vtp/smoothing/smoother.h"
 
+#include "vtp/scene/motion_validator.h"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -75,41 +77,6 @@ Vec3 minimiseOnDisk(const Disk& d, const Vec3& a, const Vec3& b) {
 
 namespace {
 
-// Sphere tracing along ab: every point within s of a sample whose distance is d has distance
-// at least d - s. Stops early (false) when a sample is below `required`.
-bool clearanceAtLeast(const RayScene& scene, const Vec3& a, const Vec3& b, double required,
-                      double minStep) {
-  if (required <= 0.0) return true;
-  const double len = distance(a, b);
-  const double query = required + len + 1.0;
-  double t = 0.0;
-  for (;;) {
-    const Vec3 p = len > 0.0 ? lerp(a, b, t / len) : a;
-    const double d = scene.distanceToGeometry(p, query);
-    if (d < required) return false;
-    if (t >= len) return true;
-    t = std::min(len, t + std::max(d - required, minStep));
-  }
-}
-
-}  // namespace
-
-double segmentClearance(const RayScene& scene, const Vec3& a, const Vec3& b, double enough,
-                        double step) {
-  const double len = distance(a, b);
-  const double query = enough + len + 1.0;
-  double best = enough, t = 0.0;
-  for (;;) {
-    const Vec3 p = len > 0.0 ? lerp(a, b, t / len) : a;
-    const double d = scene.distanceToGeometry(p, query);
-    best = std::min(best, d);
-    if (t >= len) return best;
-    t = std::min(len, t + std::max(d - best, step));
-  }
-}
-
-namespace {
-
 using Clock = std::chrono::steady_clock;
 using Step = SmoothingRecord::Step;
 
@@ -137,10 +104,17 @@ class Smoother {
       pt.movable = k > 0 && k + 1 < n && node.disk.has_value();
       points_.push_back(pt);
     }
-    // Sphere tracing with steps of at least clearanceStep certifies a clearance only to
-    // within half a step, so new segments are tested against rc plus that half step: a
-    // segment that passes has a true clearance of at least rc.
-    margin_ = 0.5 * params_.clearanceStep;
+    if (ctx_.scene != nullptr) {
+      // The camera stays in the roadmap's domain (SPEC 2.0); without a roadmap, anywhere.
+      Aabb domain;
+      if (ctx_.roadmap != nullptr) {
+        domain = ctx_.roadmap->domain;
+      } else {
+        const double inf = std::numeric_limits<double>::infinity();
+        domain = Aabb{{-inf, -inf, -inf}, {inf, inf, inf}};
+      }
+      validator_.emplace(*ctx_.scene, domain, ctx_.cameraRadius);
+    }
   }
 
   SmoothedPath run() {
@@ -437,7 +411,7 @@ class Smoother {
     return allowed(m.state(t.i, t.j), special);
   }
 
-  // New segments replacing old ones: static clearance at least min(rc, old clearance), no
+  // New segments replacing old ones: static clearance at least rc and inside the domain, no
   // obstacle approached deeper than before, and (frustumRule) no more frustum-covered length.
   bool acceptable(const std::vector<Vec3>& before, const std::vector<Vec3>& after, bool frustumRule,
                   double frustumSlack = 0.0) const {
@@ -448,27 +422,10 @@ class Smoother {
     if (frustumRule && !ctx_.frusta.empty() &&
         coveredLength(after) > coveredLength(before) + frustumSlack + 1e-9)
       return false;
-    if (ctx_.scene != nullptr) {
-      const double rc = ctx_.cameraRadius;
-      std::optional<double> oldClearance;
-      for (std::size_t k = 0; k + 1 < after.size(); ++k) {
-        if (clearanceAtLeast(*ctx_.scene, after[k], after[k + 1], rc + margin_,
-                             params_.clearanceStep))
-          continue;
-        // Not certified at rc: allowed only when the old segments were already closer than
-        // rc, and then only as close as they were (certified at their measured clearance).
-        if (!oldClearance) {
-          double c = rc;
-          for (std::size_t q = 0; q + 1 < before.size(); ++q)
-            c = std::min(c, segmentClearance(*ctx_.scene, before[q], before[q + 1], rc,
-                                             params_.clearanceStep));
-          oldClearance = c;
-        }
-        if (*oldClearance >= rc ||
-            !clearanceAtLeast(*ctx_.scene, after[k], after[k + 1], *oldClearance + margin_,
-                              params_.clearanceStep))
-          return false;
-      }
+    // Static clearance rc along every new segment, exact (motion_validator.h).
+    if (validator_) {
+      for (std::size_t k = 0; k + 1 < after.size(); ++k)
+        if (!validator_->segmentValid(after[k], after[k + 1])) return false;
     }
     return true;
   }
@@ -584,7 +541,7 @@ class Smoother {
   std::vector<std::optional<OcclusionMap>> maps_;
   std::vector<bool> mapDone_;
   std::uint32_t focusSphere_ = kNoIndex;
-  double margin_ = 0.0;
+  std::optional<MotionValidator> validator_;  // without a scene: no static clearance
   int iteration_ = 0;
   int subdivisions_ = 0;
 };

@@ -8,10 +8,13 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <limits>
 #include <random>
+#include <string>
 #include <thread>
 #include <vector>
 
+#include "vtp/geometry/triangle_distance.h"
 #include "vtp/scene/procedural.h"
 #include "vtp/scene/scene_loader.h"
 
@@ -160,6 +163,50 @@ TEST(RayScene, DistanceMatchesBruteForce) {
       ASSERT_DOUBLE_EQ(scene.distanceToGeometry(p, expected * 0.5), expected * 0.5);
       const double capped = scene.distanceToGeometry(p, expected + 0.25);
       ASSERT_NEAR(capped, expected, 1e-9);
+    }
+  }
+}
+
+// RayScene::segmentDistance against brute force over every triangle (the project's exact
+// segment-triangle distance on each), on procedural scenes and a real scene at three scales.
+TEST(RayScene, SegmentDistanceMatchesBruteForce) {
+  std::vector<std::pair<std::string, TriangleMesh>> meshes;
+  for (const char* name : {"rooms", "pillars"})
+    meshes.emplace_back(name, makeProceduralScene(name, 3));
+  const std::string office = std::string(VTP_SHARED_SCENES_DIR) + "/small_house_walls.dae";
+  if (std::filesystem::exists(office)) {
+    for (double scale : {0.001, 1.0, 1000.0}) {
+      TriangleMesh m = loadScene(office);
+      for (Vec3& v : m.vertices)
+        v *= scale;
+      meshes.emplace_back("small_house x" + std::to_string(scale), std::move(m));
+    }
+  }
+  for (const auto& [name, mesh] : meshes) {
+    const RayScene scene(mesh);
+    const Aabb b = mesh.bounds();
+    const double size = length(b.size());
+    for (int i = 0; i < 200; ++i) {
+      std::mt19937_64 rng(5000 + i);  // one seed per iteration, printed on failure
+      std::uniform_real_distribution<double> u(-0.1, 1.1);
+      auto point = [&] {
+        return Vec3{b.lo.x + u(rng) * (b.hi.x - b.lo.x), b.lo.y + u(rng) * (b.hi.y - b.lo.y),
+                    b.lo.z + u(rng) * (b.hi.z - b.lo.z)};
+      };
+      const Vec3 p = point();
+      // Short segments near walls and long ones across the scene.
+      const Vec3 q = i % 2 == 0 ? point() : p + (point() - p) * 0.02;
+      double expected = std::numeric_limits<double>::infinity();
+      for (const auto& t : mesh.triangles)
+        expected =
+            std::min(expected, segmentTriangleDistance(p, q, mesh.vertices[t[0]],
+                                                       mesh.vertices[t[1]], mesh.vertices[t[2]]));
+      ASSERT_NEAR(scene.segmentDistance(p, q, 10.0 * size), expected, 1e-12 * size)
+          << name << " seed " << 5000 + i;
+      const double cap = 0.5 * expected;
+      if (cap > 0.0) {
+        ASSERT_DOUBLE_EQ(scene.segmentDistance(p, q, cap), cap) << name;
+      }
     }
   }
 }

@@ -26,6 +26,7 @@
 #include <vector>
 
 #include "vtp/geometry/vec3.h"
+#include "vtp/scene/motion_validator.h"
 
 namespace vtp {
 
@@ -47,6 +48,10 @@ struct CameraParams {
   // Where the springs start; default: at rest, the position at the path's start and the
   // look-at on the focus.
   std::optional<CameraState> initial;
+  // The clearance guard (SPEC 2.0, guardedMove): when set, a frame whose move from the
+  // previous frame the validator rejects (a spring cutting a corner toward a wall or out of
+  // the domain) goes back onto the path instead, at the target's velocity.
+  const MotionValidator* validator = nullptr;
 };
 
 struct CameraFrame {
@@ -63,6 +68,14 @@ std::vector<CameraFrame> followPath(const std::vector<Vec3>& path, const Vec3& f
 
 // The spring state at a frame (to continue a flight from it).
 CameraState stateAt(const CameraFrame& frame, const Vec3& lookVelocity = {});
+
+// The clearance guard of both camera followers: where the camera goes from `from` when the
+// spring proposes `to` and the target moved along `path` from arc length s0 to s1. `to`
+// when that move is valid; else the first point, from the target back along the path (its
+// vertices between s0 and s1, then the target at s0), that a valid straight move reaches;
+// else `from` (no move this frame). A frame-to-frame move is then always certified.
+Vec3 guardedMove(const MotionValidator& validator, const std::vector<Vec3>& path, double s0,
+                 double s1, const Vec3& from, const Vec3& to, bool* snapped = nullptr);
 
 // Arc length of the polyline and the point at arc length s (clamped to [0, length]).
 double polylineLength(const std::vector<Vec3>& path);

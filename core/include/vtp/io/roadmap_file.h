@@ -25,8 +25,9 @@
 // Reading checks, in this order, and throws RoadmapFileError with the kind that failed:
 // Io (cannot open), Truncated (shorter than the header or header + payload), NotRoadmap
 // (magic), Corrupted (header CRC, payload CRC, trailing bytes, malformed section),
-// NewerVersion (version > kVersion), WrongScene (hash differs from the expected one).
-// Writing is atomic: a temporary file in the same folder, then rename.
+// NewerVersion (version > kVersion), OlderVersion (version 1: before usable balls), WrongScene
+// (hash differs from the expected one). Writing is atomic: a temporary file in the same folder,
+// then rename.
 
 #include <cstdint>
 #include <optional>
@@ -39,7 +40,7 @@ namespace vtp {
 
 class RoadmapFileError : public std::runtime_error {
  public:
-  enum class Kind { Io, Truncated, NotRoadmap, Corrupted, NewerVersion, WrongScene };
+  enum class Kind { Io, Truncated, NotRoadmap, Corrupted, NewerVersion, OlderVersion, WrongScene };
   RoadmapFileError(Kind kind, const std::string& message)
       : std::runtime_error(message), kind_(kind) {}
   Kind kind() const { return kind_; }
@@ -50,7 +51,9 @@ class RoadmapFileError : public std::runtime_error {
 
 const char* roadmapFileErrorName(RoadmapFileError::Kind kind);  // "truncated", ...
 
-inline constexpr std::uint32_t kRoadmapFileVersion = 1;
+// Version 2: the spheres are usable balls of the camera radius stored in PARM (SPEC 2.0).
+// Version 1 files (full spheres, narrow portals dropped) are refused as OlderVersion.
+inline constexpr std::uint32_t kRoadmapFileVersion = 2;
 inline constexpr std::size_t kRoadmapHeaderSize = 64;
 
 // The file's bytes, and back. `source` names the file in messages.

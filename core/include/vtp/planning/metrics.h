@@ -14,16 +14,14 @@ namespace vtp {
 struct MetricsParams {
   double visibilityStep = 0.05;     // arc length between visibility samples (m)
   int maxVisibilitySamples = 2000;  // the step grows so that the count stays within this
-  double clearanceStep = 0.02;      // arc length between static-clearance samples (m)
-  int maxClearanceSamples = 20000;
-  double clearanceCap = 1e3;  // distances beyond this are reported as this (m)
+  double clearanceCap = 1e3;        // distances beyond this are reported as this (m)
 };
 
 struct PathMetrics {
   double length = 0.0;      // arc length (m)
   double visibility = 0.0;  // fraction of arc length from which the focus is visible, [0, 1]
-  // Smallest distance to the static geometry (sampled every clearanceStep and at every
-  // vertex; capped at clearanceCap).
+  // Smallest distance to the static geometry: exact per segment (RayScene::segmentDistance),
+  // capped at clearanceCap.
   double clearanceStatic = 0.0;
   // Smallest distance to an obstacle's surface (uninflated balls); negative is an
   // intrusion; +infinity without obstacles. Exact per segment (for a timed path: exact
@@ -48,6 +46,15 @@ struct MetricsInput {
 // pieces, so each one stands for the same length. A zero-length path is one sample.
 PathMetrics measurePath(std::span<const Vec3> path, const MetricsInput& input,
                         const MetricsParams& params = {});
+
+// Smallest exact distance from the polyline (or its one point) to the geometry, at most cap.
+double staticClearance(const RayScene& scene, std::span<const Vec3> path, double cap);
+
+// Smallest distance from the polyline to an obstacle's surface (negative: an intrusion;
+// +infinity without obstacles). times: per vertex, linear in between, or empty (every
+// point at startTime). Exact: segments are split at the obstacles' keyframe times.
+double obstacleClearance(std::span<const Vec3> path, const std::vector<Obstacle>& obstacles,
+                         std::span<const double> times, double startTime);
 
 // The node points of a coarse path, start to goal.
 std::vector<Vec3> pathPoints(const CoarsePath& path);

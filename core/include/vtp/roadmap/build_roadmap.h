@@ -3,6 +3,7 @@
 // independent coverage, visibility table) with stage timings.
 
 #include <cstdint>
+#include <stdexcept>
 
 #include "vtp/roadmap/progress.h"
 #include "vtp/roadmap/roadmap.h"
@@ -23,9 +24,17 @@ struct BuildStats {
   std::uint64_t tableBytes = 0;
 };
 
+// The parameters give no usable roadmap (no usable ball at all); the message names the
+// parameter to change.
+class EmptyRoadmapError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 // threads <= 0: all cores. visibilityRays = K of SPEC 2.4 (0 skips the table).
 // Throws CapacityError when the sampler produced more spheres than the table supports
-// (VisibilityTable::kMaxSpheres), BuildCancelled when progress->cancel is set.
+// (VisibilityTable::kMaxSpheres), EmptyRoadmapError when it produced none, BuildCancelled
+// when progress->cancel is set.
 Roadmap buildRoadmap(const RayScene& scene, const TriangleMesh& mesh, const SamplerParams& params,
                      double cameraRadius, int visibilityRays, int threads,
                      Progress* progress = nullptr, BuildStats* stats = nullptr);

@@ -14,17 +14,22 @@
 namespace vtp {
 
 struct SamplerParams {
-  // Defaults sized for building-scale scenes in metres: on willowgarage_office (58 x 49 m)
-  // they give about 19k spheres; r_min 0.05 would pass the table's 92k-sphere limit.
-  double rMin = 0.25;     // smaller spheres are rejected
-  double rMax = 2.0;      // radius cap
-  double coverage = 0.9;  // target fraction of free domain volume
+  // Defaults sized for building-scale scenes in metres (scene_scale.h derives them for
+  // other units): on willowgarage_office (58 x 49 m) they give about 19k spheres.
+  double rMin = 0.25;     // usable balls of smaller radius are rejected
+  double rMax = 2.0;      // radius cap of the usable balls
+  double coverage = 0.9;  // target fraction of the free configuration space (SPEC 2.0)
   std::uint64_t seed = 1;
   int rejectionBudget = 20000;  // stop after this many consecutive rejections
-  double centerEpsilon = 1e-6;  // radius <= distance to nearest center - eps
-  // radius <= distance to geometry - clearanceEpsilon: absorbs the single-precision
-  // rounding of Embree's closest-point query (about 1e-7 of the coordinates).
-  double clearanceEpsilon = 1e-5;
+  // The camera radius rc_b of the configuration space: a sphere whose centre is d from the
+  // geometry is used through its usable ball of radius d - rc_b (SPEC 2.0). buildRoadmap
+  // sets it from its cameraRadius argument.
+  double cameraRadius = 0.0;
+  // Margins relative to the domain's diagonal L: radius <= distance to the nearest center
+  // - centerEpsilon L, and <= distance to geometry - rc_b - clearanceEpsilon L (so that
+  // double rounding of portal centres never brings a path below rc_b).
+  double centerEpsilon = 1e-8;
+  double clearanceEpsilon = 1e-7;
   std::optional<Aabb> domain;   // default: the scene bounds
   int coverageSamples = 20000;  // Monte Carlo points of the coverage estimate
 };
@@ -63,9 +68,17 @@ struct GraphEdge {
   double length = 0.0;       // distance between the portal centers
 };
 
+// The roadmap lives in the configuration space of a ball of radius cameraRadius (rc_b,
+// SPEC 2.0): `spheres` are the usable balls (centre, distance to geometry - rc_b, capped by
+// r_max and the nearest centre), so every point in them is at least rc_b from every
+// triangle. They are clipped to the domain: a path lives in ball ∩ domain, convex like the
+// ball; every centre lies in the domain, so do the portal centres (on the segment of two
+// centres) and the coarse path; smoothing moves and attachments are validated against the
+// domain (MotionValidator). The free ball around a usable ball, the space the camera's body
+// sweeps, is freeBall() below.
 struct Roadmap {
   SamplerParams params;
-  double cameraRadius = 0.1;  // portals narrower than this are dropped
+  double cameraRadius = 0.1;  // rc_b: serves every query with rc <= rc_b
   std::uint64_t sceneHash = 0;
   Aabb domain;
   std::vector<Ball> spheres;                // in insertion order
@@ -81,5 +94,11 @@ struct Roadmap {
   int earlyStopRays = 0;          // k0 of the early-stopping rule (0: never)
   VisibilityTable visibility;
 };
+
+// The ball the camera's body sweeps while its centre stays in usable ball `usable`: free of
+// geometry (the GUI draws it fainter, behind the usable balls).
+inline Ball freeBall(const Ball& usable, double cameraRadius) {
+  return {usable.center, usable.radius + cameraRadius};
+}
 
 }  // namespace vtp

@@ -2,9 +2,13 @@
 // The sphere sampler of SPEC 2.1: spheres of free space from a seeded low-discrepancy
 // sequence of candidates (R3 sequence of Roberts, with a seeded Cranley-Patterson shift).
 //
-// Candidate n is rejected when it lies inside an existing sphere or inside geometry, or
-// when its radius min(distance to geometry - clearanceEpsilon, r_max,
-// distance to the nearest center - centerEpsilon) is below r_min. Sampling stops when the
+// The spheres are usable balls of the configuration space of a camera of radius rc_b
+// (SamplerParams::cameraRadius, SPEC 2.0). Candidate n is rejected when it lies inside an
+// existing ball or inside geometry, or when its usable radius min(distance to geometry -
+// rc_b - clearanceEpsilon L, r_max, distance to the nearest center - centerEpsilon L) is
+// below r_min (L: the domain's diagonal). Coverage is
+// that of the free configuration space: domain points outside geometry and at least rc_b
+// from it. Sampling stops when the
 // stopping estimate of coverage (a fixed Monte Carlo sample, stream 1 of the seed) reaches
 // the target, after rejectionBudget consecutive rejections, or at maxSpheres.
 //
@@ -41,10 +45,12 @@ SamplerResult sampleSpheres(const RayScene& scene, const Aabb& domain, const Sam
                             int threads, Progress* progress = nullptr,
                             std::uint32_t maxSpheres = 0xffffffffu);
 
-// Fraction of free domain points (not inside geometry) covered by at least one sphere:
-// `samples` uniform pseudo-random points of stream `stream` of the seed. The roadmap
-// reports stream 2; the sampler stops on stream 1.
+// Fraction of free configuration-space points (domain points outside geometry and at
+// least cameraRadius from it) covered by at least one ball: `samples` uniform pseudo-random
+// points of stream `stream` of the seed. The roadmap reports stream 2; the sampler stops on
+// stream 1.
 double estimateCoverage(const RayScene& scene, const Aabb& domain, const std::vector<Ball>& spheres,
-                        int samples, std::uint64_t seed, std::uint64_t stream, int threads);
+                        int samples, std::uint64_t seed, std::uint64_t stream, int threads,
+                        double cameraRadius = 0.0);
 
 }  // namespace vtp

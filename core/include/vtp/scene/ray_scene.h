@@ -55,8 +55,15 @@ class RayScene {
                 std::span<std::uint8_t> blocked) const;
 
   // Distance from p to the nearest triangle, at most maxDistance (returned when none nearer).
-  // Embree point query with a closest-point-on-triangle callback that shrinks the radius.
+  // Embree point query with a closest-point-on-triangle callback that shrinks the radius;
+  // the search ball is widened by a few float ulps of the coordinates, so that the BVH's
+  // float rounding never hides a nearer triangle (the distance itself is in double).
   double distanceToGeometry(const Vec3& p, double maxDistance) const;
+  // Smallest distance from the closed segment ab to a triangle, at most maxDistance
+  // (returned when none is nearer): exact in double (segmentTriangleDistance) for every
+  // triangle the BVH finds near the segment, not a sampling. The certified clearance of
+  // a path (motion_validator.h) and the metrics' clearance_static use it.
+  double segmentDistance(const Vec3& a, const Vec3& b, double maxDistance) const;
 
   // SPEC 1: inside when the majority of 5 fixed-direction rays first hits a back face (the
   // triangle's normal, right-hand rule on its corner order, points along the ray). A mesh

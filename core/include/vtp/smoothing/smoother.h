@@ -12,18 +12,15 @@
 //    n_i within its disk to the minimiser of |n_{i-1} - x| + |x - n_{i+1}|, restricted to
 //    visible texels when the node has an occlusion map that restricts it.
 // Every move, skip and subDivide result is checked on its new segments: static clearance
-// at least rc, or, when the segments it replaces were already closer, at least
-// their clearance (so a coarse path that starts closer than rc never gets worse); no inflated
+// at least rc and inside the roadmap's domain (MotionValidator, exact); no inflated
 // obstacle met deeper than before (none when the old segments met none); and (outside cases
 // 1 to 3) no more frustum-covered length than before (plus adaptedFrustumSlack for subDivide). A
 // rejected move is halved toward the old position up to 4 times, then the old position is kept.
 // Occlusion maps are computed lazily, only for nodes whose parent spheres (of the segments
 // before and after) are partially visible from the focus sphere (0 < V < 1) or whose disk a
 // frustum may cut, and for any node subDivide needs.
-// Robustness: clearance is checked by sphere tracing along each segment with
-// RayScene::distanceToGeometry; a trace with steps of at least clearanceStep certifies a
-// clearance to within clearanceStep / 2, so segments are traced against the required
-// clearance plus clearanceStep / 2 and the accepted ones keep at least the clearance required.
+// Robustness: clearance is exact segment-to-triangle distance in double (motion_validator.h);
+// a coarse path in the roadmap's usable balls stays in the free configuration space.
 // Thread-safety: smoothPath is a pure function of its arguments (the scene is read-only).
 
 #include <cstdint>
@@ -43,7 +40,6 @@ struct SmoothingParams {
   int maxIterations = 50;
   int subdivideDepth = 4;            // recursion cap of subDivide
   double subdivideMinLength = 1e-2;  // subDivide's "threshold reached": shorter halves stop
-  double clearanceStep = 2e-3;       // smallest sphere-tracing step (metres)
   // Frustum-covered length (metres) a subDivide result may add: the thesis accepts "some
   // smaller segment parts still intersecting the cone" (texel resolution, chords).
   double adaptedFrustumSlack = 0.05;
@@ -117,10 +113,5 @@ SmoothedPath smoothPath(const CoarsePath& coarse, const SmoothingContext& contex
 // to b mirrored through the plane when both lie on one side) when it lies in the disk, else
 // the best rim point (dense sampling, then golden-section refinement; to about 1e-12 rad).
 Vec3 minimiseOnDisk(const Disk& d, const Vec3& a, const Vec3& b);
-
-// Smallest distance from the segment to the static geometry, traced up to `enough` (the
-// answer is min(true distance, enough) to within step / 2).
-double segmentClearance(const RayScene& scene, const Vec3& a, const Vec3& b, double enough,
-                        double step);
 
 }  // namespace vtp

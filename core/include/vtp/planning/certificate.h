@@ -1,0 +1,36 @@
+#pragma once
+// Certification of a path before it is reported (SPEC 2.0's contract): every point of the
+// polyline in the domain and at least rc from every triangle (exact, MotionValidator), and
+// at least rc from every obstacle's surface at its time (exact, metrics.h).
+// A static failure is a bug of the planner, smoother or camera (the CLI's exit 4); an
+// obstacle failure is a bug for the conservative `hull` strategy on a plan at one time, and
+// otherwise the known risk of a cheaper strategy or of obstacles that move between replans.
+// Thread-safety: a pure function of its arguments.
+
+#include <cstddef>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "vtp/planning/path.h"
+#include "vtp/scene/motion_validator.h"
+
+namespace vtp {
+
+struct PathCertificate {
+  enum class Verdict { Certified, Static, Domain, Obstacle };
+  Verdict verdict = Verdict::Certified;
+  double clearanceStatic =
+      0.0;  // exact smallest distance to the geometry, <= cap()(capped at 2 rc)
+  double clearanceObstacles = 0.0;  // smallest distance to an obstacle surface; +inf: none
+  std::size_t segment = 0;          // the first segment (or point) that failed
+  std::string message;              // what failed, with the numbers; empty when certified
+  bool certified() const { return verdict == Verdict::Certified; }
+};
+
+// times: per vertex (linear in between) or empty (every point at startTime).
+PathCertificate certifyPath(const MotionValidator& validator, std::span<const Vec3> path,
+                            const std::vector<Obstacle>& obstacles, std::span<const double> times,
+                            double startTime = 0.0);
+
+}  // namespace vtp
