@@ -1205,10 +1205,42 @@ void MainWindow::buildPlanDock() {
     planPanel_->showRecords(planController_->latest().get(), planController_->busy());
   });
   connect(planPanel_, &PlanPanel::parametersChanged, this,
-          [pc](Strategy s, double alpha, double rc) {
+          [this, pc](Strategy s, double alpha, double rc) {
             Query q = pc->query();
             q.strategy = s;
             q.alpha = alpha;
+            // A roadmap serves cameras up to its own radius (SPEC 2.0): a larger one needs a
+            // roadmap built for it; offer that, else keep the radius the query had.
+            if (roadmap_ && rc > roadmap_->cameraRadius) {
+              const QString text =
+                  QString(
+                      "The roadmap was built for camera radius %1 m and serves cameras up to "
+                      "that radius; a camera of %2 m needs a roadmap built for it.\n\n"
+                      "Rebuild the roadmap with camera radius %2 m?")
+                      .arg(roadmap_->cameraRadius, 0, 'g', 4)
+                      .arg(rc, 0, 'g', 4);
+              lastError_ = text;
+              const bool rebuild =
+                  !quiet_ &&
+                  QMessageBox::question(this, "Camera radius", text,
+                                        QMessageBox::Yes | QMessageBox::No) == QMessageBox::Yes;
+              if (rebuild) {
+                BuildSettings b = roadmapPanel_->settings();
+                b.cameraRadius = rc;
+                roadmapPanel_->setSettings(b);
+                q.cameraRadius = rc;
+                pc->setQuery(q, pc->obstacles());
+                startBuild();
+              } else {
+                statusBar()->showMessage("Camera radius: kept at " +
+                                         QString::number(q.cameraRadius, 'g', 4) +
+                                         " m (the roadmap's is " +
+                                         QString::number(roadmap_->cameraRadius, 'g', 4) + " m)");
+                pc->setQuery(q, pc->obstacles());
+                planPanel_->setQuery(pc->query(), pc->obstacles());
+              }
+              return;
+            }
             q.cameraRadius = rc;
             pc->setQuery(q, pc->obstacles());
           });

@@ -44,8 +44,10 @@ RoadmapPanel::RoadmapPanel(QWidget* parent) : QWidget(parent) {
   seed_ = intBox(this, "param.seed", 0, 2'000'000'000, "Seed of the candidate sequence.");
   budget_ = intBox(this, "param.rejectionBudget", 1, 100'000'000,
                    "Stop after this many consecutive rejected candidates.");
-  cameraRadius_ = doubleBox(this, "param.cameraRadius", 0.0, 100.0, 0.05, 3, " m",
-                            "Portals narrower than the camera radius are dropped.");
+  cameraRadius_ =
+      doubleBox(this, "param.cameraRadius", 0.0, 100.0, 0.05, 3, " m",
+                "Camera radius rc_b of the roadmap: its usable balls keep rc_b from the "
+                "geometry; it serves plans with a camera radius up to rc_b.");
   rays_ = intBox(this, "param.visibilityRays", 0, 65536,
                  "Visibility rays K per sphere pair (0 skips the table).");
   threads_ = intBox(this, "param.threads", 0, 1024,

@@ -26,9 +26,9 @@ add_screenshot_test(roadmap_portals ${scenarios}/maze-small.json portals 100)
 add_screenshot_test(roadmap_graph ${scenarios}/maze-small.json graph 400)
 add_screenshot_test(roadmap_visibility ${scenarios}/maze-small.json visibility 60)
 add_screenshot_test(roadmap_spheres_narrow ${scenarios}/maze-small.json spheres 118 SIZE 480x600)
-# Above the view's impostor threshold (kSphereImpostorsFrom, 500 spheres): all 1,332
+# Above the view's impostor threshold (kSphereImpostorsFrom, 500 spheres): all 1,226
 # spheres of maze-dense drawn as sphere impostors instead of glyphs.
-add_screenshot_test(roadmap_spheres_impostors ${scenarios}/maze-dense.json spheres 1332)
+add_screenshot_test(roadmap_spheres_impostors ${scenarios}/maze-dense.json spheres 1226)
 
 # The plan stages on maze-plan (maze-small's cells, a connected roadmap, two obstacles near
 # the path): A* after 60 expansions; edge test 396 (a blocked CCC, the camera zoomed on it);

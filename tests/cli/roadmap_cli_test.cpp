@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "run_vtp.h"
@@ -28,8 +29,17 @@ TEST(RoadmapCli, BuildJsonHasExactlyTheDocumentedKeys) {
   for (const auto& [k, v] : j.items())
     keys.push_back(k);
   std::sort(keys.begin(), keys.end());
-  EXPECT_EQ(keys, (std::vector<std::string>{"components", "coverage", "edges", "portals", "rays",
-                                            "rays_per_s", "spheres", "time_s"}));
+  EXPECT_EQ(keys, (std::vector<std::string>{"components", "coverage", "edges", "parameters",
+                                            "portals", "rays", "rays_per_s", "spheres", "time_s"}));
+  std::vector<std::string> parameters;
+  for (const auto& [k, v] : j["parameters"].items())
+    parameters.push_back(k);
+  std::sort(parameters.begin(), parameters.end());
+  EXPECT_EQ(parameters, (std::vector<std::string>{"camera_radius", "coverage_target",
+                                                  "median_clearance", "r_max", "r_min", "unit"}));
+  EXPECT_EQ(j["parameters"]["r_min"], 0.3);          // given
+  EXPECT_EQ(j["parameters"]["camera_radius"], 0.1);  // from the scale of a metre scene
+  EXPECT_EQ(j["parameters"]["unit"], 1.0);
   std::vector<std::string> times;
   for (const auto& [k, v] : j["time_s"].items())
     times.push_back(k);
@@ -91,6 +101,44 @@ TEST(RoadmapCli, BenchRaysReportsBothRatesAndTheRatio) {
   EXPECT_GT(j["raw_rays_per_s"].get<double>(), 0.0);
   EXPECT_GT(j["table_rays_per_s"].get<double>(), 0.0);
   EXPECT_GT(j["ratio"].get<double>(), 0.0);
+}
+
+// Defaults follow the scene's size (issue 11, item 4): a real scene and a procedural one,
+// scaled by 0.001, 1 and 1000, build with the defaults into roadmaps whose sphere counts
+// are within 25 % of the unscaled one; the parameters used are printed and scale with it.
+TEST(RoadmapCli, ScaledScenesBuildAlikeWithTheDefaults) {
+  const std::string dir = freshTempDir("roadmap_cli_scaled");
+  std::vector<std::string> scenes = {"gen:pillars:1"};
+  const std::string house = std::string(VTP_SHARED_SCENES_DIR) + "/small_house_walls.dae";
+  if (std::ifstream(house).good()) scenes.push_back(house);
+  for (const std::string& scene : scenes) {
+    double unscaled = 0.0;
+    for (const char* scale : {"1", "0.001", "1000"}) {
+      const ProcessResult r = runVtp({"build", scene, "--out", dir + "/s.vtpmap", "--json",
+                                      "--visibility-rays", "0", "--scale", scale});
+      ASSERT_EQ(r.exitCode, 0) << scene << " x" << scale << ": " << r.err;
+      const nlohmann::json j = nlohmann::json::parse(r.out);
+      const double s = std::stod(scale);
+      const double spheres = j["spheres"].get<double>();
+      EXPECT_NEAR(j["parameters"]["unit"].get<double>(), s, 1e-9 * s) << scene << " x" << scale;
+      EXPECT_NEAR(j["parameters"]["camera_radius"].get<double>(), 0.1 * s, 1e-9 * s);
+      EXPECT_NEAR(j["parameters"]["r_min"].get<double>(), 0.25 * s, 1e-9 * s);
+      if (unscaled == 0.0) unscaled = spheres;
+      EXPECT_NEAR(spheres, unscaled, 0.25 * unscaled) << scene << " x" << scale;
+      EXPECT_GE(j["coverage"].get<double>(), 0.85) << scene << " x" << scale;
+    }
+  }
+}
+
+// A build with no usable ball is exit 2 with a message naming the parameter, never success.
+TEST(RoadmapCli, EmptyRoadmapIsRefusedWithTheParameterToChange) {
+  const std::string dir = freshTempDir("roadmap_cli_empty");
+  const ProcessResult r = runVtp({"build", "gen:rooms:1", "--out", dir + "/e.vtpmap", "--r-min",
+                                  "50", "--r-max", "60", "--visibility-rays", "0"});
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_NE(r.err.find("no usable ball"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("--r-min"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::ifstream(dir + "/e.vtpmap").good()) << "no file for an empty roadmap";
 }
 
 }  // namespace

@@ -77,8 +77,8 @@ std::optional<RoadmapStage> roadmapStageFromName(std::string_view name) {
 
 std::vector<std::string> roadmapLayerNames() {
   using namespace roadmap_layer;
-  return {kMesh,  kDomain,    kSpheres,  kPortals, kNodes,
-          kEdges, kHighlight, kColorBar, kLegend,  kText};
+  return {kMesh,  kDomain,    kSpheres,  kFreeBalls, kPortals, kNodes,
+          kEdges, kHighlight, kColorBar, kLegend,    kText};
 }
 
 using view_text::fixed;
@@ -219,6 +219,11 @@ struct RoadmapView::Impl {
   vtkSmartPointer<vtkShaderProperty> glyphShading;  // the actor's own, for the glyphs
   vtkNew<vtkOpenGLShaderProperty> impostorShading;  // see setImpostorShading()
   std::optional<bool> impostorExact;                // its `exact`, once set
+  // The free balls (usable radius + rc_b: the space the camera's body sweeps), fainter.
+  vtkNew<vtkPolyData> freeData;
+  vtkNew<vtkSphereSource> freeSource;
+  vtkNew<vtkGlyph3DMapper> freeMapper;
+  vtkNew<vtkActor> freeActor;
   vtkNew<vtkPolyData> portalData;
   vtkNew<vtkRegularPolygonSource> diskSource;
   vtkNew<vtkGlyph3DMapper> portalMapper;
@@ -353,6 +358,26 @@ RoadmapView::Impl::Impl() {
   sphereActor->PickableOff();
   glyphShading = sphereActor->GetShaderProperty();
   scene->AddActor(sphereActor);
+
+  // Free balls: faint grey wireframes, off until the user asks (View > Layers).
+  freeSource->SetRadius(1.0);
+  freeSource->SetThetaResolution(12);
+  freeSource->SetPhiResolution(7);
+  freeMapper->SetInputData(freeData);
+  freeMapper->SetSourceConnection(freeSource->GetOutputPort());
+  freeMapper->SetScaleArray("radius");
+  freeMapper->SetScaleModeToScaleByMagnitude();
+  freeMapper->SetScaleFactor(1.0);
+  freeMapper->OrientOff();
+  freeMapper->ScalarVisibilityOff();
+  freeActor->SetMapper(freeMapper);
+  freeActor->PickableOff();
+  freeActor->GetProperty()->SetRepresentationToWireframe();
+  freeActor->GetProperty()->SetColor(0.55, 0.55, 0.6);
+  freeActor->GetProperty()->SetOpacity(0.35);
+  freeActor->GetProperty()->LightingOff();
+  scene->AddActor(freeActor);
+  hidden.insert(roadmap_layer::kFreeBalls);
 
   // Portals: unit disks (normal +x) oriented along the portal normal, scaled by radius.
   diskSource->SetNormal(1.0, 0.0, 0.0);
@@ -536,6 +561,9 @@ bool RoadmapView::Impl::wants(const std::string& layer) const {
     return sceneSet || layer == kText;
   if (layer == kSpheres)
     return has && (stage == RoadmapStage::Spheres || stage == RoadmapStage::Visibility);
+  if (layer == kFreeBalls)
+    return has && (stage == RoadmapStage::Spheres || stage == RoadmapStage::Portals ||
+                   stage == RoadmapStage::Graph);
   if (layer == kPortals) return has && stage == RoadmapStage::Portals;
   if (layer == kNodes || layer == kEdges) return has && stage == RoadmapStage::Graph;
   if (layer == kColorBar)
@@ -550,6 +578,7 @@ void RoadmapView::Impl::applyVisibility() {
   meshActor->SetVisibility(wants(kMesh));
   domainActor->SetVisibility(wants(kDomain));
   sphereActor->SetVisibility(wants(kSpheres));
+  freeActor->SetVisibility(wants(kFreeBalls));
   portalActor->SetVisibility(wants(kPortals));
   nodeActor->SetVisibility(wants(kNodes));
   edgeActor->SetVisibility(wants(kEdges));
@@ -609,6 +638,19 @@ void RoadmapView::Impl::fillSpheres(std::size_t count, bool byVisibility) {
     radius32->SetValue(id, static_cast<float>(b.radius));
     value->SetValue(id,
                     table ? map->visibility.get(source, static_cast<std::uint32_t>(i)) : b.radius);
+  }
+  // The free balls of the same spheres (radius + rc_b).
+  {
+    vtkNew<vtkDoubleArray> grown;
+    grown->SetName("radius");
+    grown->SetNumberOfValues(static_cast<vtkIdType>(count));
+    for (std::size_t i = 0; i < count; ++i)
+      grown->SetValue(static_cast<vtkIdType>(i),
+                      freeBall(map->spheres[i], map->cameraRadius).radius);
+    freeData->Initialize();
+    freeData->SetPoints(pts);
+    freeData->GetPointData()->AddArray(grown);
+    freeData->Modified();
   }
   sphereData->Initialize();
   sphereData->SetPoints(pts);
@@ -694,7 +736,7 @@ void RoadmapView::Impl::fillSpheres(std::size_t count, bool byVisibility) {
     impostorMapper->ScalarVisibilityOn();
     impostorMapper->SetLookupTable(radiusTable);
     colorBar->SetLookupTable(radiusTable);
-    colorBar->SetTitle("sphere radius\n(m)");
+    colorBar->SetTitle("usable radius\n(m)");
   }
 }
 
@@ -852,11 +894,15 @@ void RoadmapView::Impl::rebuildLegend() {
     entries.push_back({"sampling domain", palette::kDomain});
   }
   if (map) {
+    if (wants(roadmap_layer::kFreeBalls))
+      entries.push_back(
+          {"free balls (usable + camera radius " + fixed(map->cameraRadius, 2) + " m)",
+           rgb(0x8C8C99)});
     switch (stage) {
       case RoadmapStage::Scene:
         break;
       case RoadmapStage::Spheres:
-        entries.push_back({"spheres (by radius)", plasma(0.6)});
+        entries.push_back({"usable balls (by radius)", plasma(0.6)});
         if (step > 0) entries.push_back({"sphere inserted at this step", palette::kHighlight});
         break;
       case RoadmapStage::Portals:

@@ -1246,7 +1246,7 @@ bool Search::validate() {
         return false;
       }
     }
-    if (!map_.domain.contains(p)) {
+    if (!map_.domain.empty() && !map_.domain.contains(p)) {
       fail(std::string(label) + " " + pointText(p) + " is outside the roadmap's domain " +
            pointText(map_.domain.lo) + " to " + pointText(map_.domain.hi));
       return false;

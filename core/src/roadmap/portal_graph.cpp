@@ -23,7 +23,7 @@ std::optional<Disk> intersectionCircle(const Ball& a, const Ball& b) {
   return Disk{a.center + n * x, n, std::sqrt(r2)};
 }
 
-std::vector<Portal> computePortals(const std::vector<Ball>& spheres, double cameraRadius) {
+std::vector<Portal> computePortals(const std::vector<Ball>& spheres, double minPortalRadius) {
   std::vector<Portal> portals;
   if (spheres.size() < 2) return portals;
   double minRadius = std::numeric_limits<double>::infinity();
@@ -65,7 +65,7 @@ std::vector<Portal> computePortals(const std::vector<Ball>& spheres, double came
   std::sort(pairs.begin(), pairs.end());
   for (const auto& [a, b] : pairs) {
     const std::optional<Disk> disk = intersectionCircle(spheres[a], spheres[b]);
-    if (disk && disk->radius >= cameraRadius) portals.push_back({*disk, a, b});
+    if (disk && disk->radius >= minPortalRadius) portals.push_back({*disk, a, b});
   }
   return portals;
 }

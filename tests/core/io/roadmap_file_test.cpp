@@ -216,7 +216,15 @@ TEST(RoadmapFile, WrongSceneNewerVersionAndNotARoadmap) {
   putU32(newer, 8, kRoadmapFileVersion + 1);
   resealHeader(newer);
   EXPECT_EQ(decodeKind(newer, map.sceneHash, &message), Kind::NewerVersion);
-  EXPECT_NE(message.find("version 2 is newer"), std::string::npos) << message;
+  EXPECT_NE(message.find("version " + std::to_string(kRoadmapFileVersion + 1) + " is newer"),
+            std::string::npos)
+      << message;
+  // A version-1 file (full spheres, before usable balls) is refused as older, with the fix.
+  std::string older = bytes;
+  putU32(older, 8, 1);
+  resealHeader(older);
+  EXPECT_EQ(decodeKind(older, map.sceneHash, &message), Kind::OlderVersion);
+  EXPECT_NE(message.find("rebuild it with `vtp build`"), std::string::npos) << message;
   // A newer version may have a longer header; still recognised as newer.
   std::string longerHeader =
       bytes.substr(0, 60) + std::string(64, '\0') + "crc!" + bytes.substr(kRoadmapHeaderSize);

@@ -176,7 +176,9 @@ TEST(PlannerVisibility, AlphaAboveZeroRaisesMeasuredVisibility) {
   // The shipped scenarios' roadmap parameters (datasets/scenarios/rooms.json, pillars.json).
   auto scenarioWorld = [](const std::string& scene) {
     SamplerParams p;
-    p.rMin = scene == "rooms" ? 0.25 : 0.3;
+    p.rMin = scene == "rooms"
+                 ? 0.1
+                 : 0.3;  // usable radius: rooms' doors need r_min + rc <= half their width
     p.rMax = scene == "rooms" ? 1.5 : 2.0;
     p.coverage = 0.9;
     p.seed = 1;

@@ -90,17 +90,18 @@ TEST_P(RoadmapInvariants, EverySphereIsClearOfGeometryByCgal) {
   const std::vector<double> d = oracle::cgalDistances(mesh_, map_.spheres);
   std::size_t worst = 0;
   double worstGap = std::numeric_limits<double>::infinity();
+  // Usable balls (SPEC 2.0): every point of one is at least rc_b from the geometry.
   for (std::size_t i = 0; i < d.size(); ++i) {
-    const double gap = d[i] - map_.spheres[i].radius;
+    const double gap = d[i] - map_.cameraRadius - map_.spheres[i].radius;
     if (gap < worstGap) {
       worstGap = gap;
       worst = i;
     }
   }
-  // Clearance epsilon 1e-5 absorbs Embree's float rounding; the radius must never exceed
-  // the exact distance.
-  EXPECT_GE(worstGap, 0.0) << "sphere " << worst << " radius " << map_.spheres[worst].radius
-                           << " distance " << d[worst];
+  // The radius plus rc_b never exceeds the exact distance (the clearance margin of 1e-7 of
+  // the domain's diagonal keeps the gap positive).
+  EXPECT_GT(worstGap, 0.0) << "sphere " << worst << " radius " << map_.spheres[worst].radius
+                           << " distance " << d[worst] << " rc_b " << map_.cameraRadius;
   // Tight too: the nearest sphere limited by the geometry touches it within 1e-3.
   EXPECT_LT(worstGap, 1e-3);
   // No center inside solid geometry.
@@ -122,18 +123,19 @@ TEST_P(RoadmapInvariants, PortalsAreTheIntersectionCirclesOfTheirSpheres) {
     const Vec3 rim = p.disk.center + anyPerpendicular(p.disk.normal) * p.disk.radius;
     EXPECT_NEAR(distance(rim, a.center), a.radius, 1e-9);
     EXPECT_NEAR(distance(rim, b.center), b.radius, 1e-9);
-    EXPECT_GE(p.disk.radius, map_.cameraRadius);
+    EXPECT_GT(p.disk.radius, 0.0);
     have.insert({p.sphereA, p.sphereB});
   }
   EXPECT_EQ(have.size(), map_.portals.size()) << "duplicate portals";
-  // Complete: every overlapping pair whose circle is wide enough has its portal.
+  // Complete: every overlapping pair of usable balls has its portal (no width filter: the
+  // usable balls already keep rc_b).
   for (std::uint32_t i = 0; i < s.size(); ++i)
     for (std::uint32_t j = i + 1; j < s.size(); ++j) {
       const double d = distance(s[i].center, s[j].center);
       if (d >= s[i].radius + s[j].radius) continue;
       const double x = (d * d + s[i].radius * s[i].radius - s[j].radius * s[j].radius) / (2 * d);
       const double r = std::sqrt(std::max(0.0, s[i].radius * s[i].radius - x * x));
-      if (r >= map_.cameraRadius + 1e-12) {
+      if (r > 1e-12) {
         EXPECT_TRUE(have.count({i, j})) << i << " " << j;
       }
     }
@@ -192,7 +194,10 @@ TEST_P(RoadmapInvariants, CoverageMeetsTheTargetByAnIndependentSample) {
   for (int k = 0; k < 40000; ++k) {
     const Vec3 p{lo.x + rng.uniform() * size.x, lo.y + rng.uniform() * size.y,
                  lo.z + rng.uniform() * size.z};
-    if (scene_->inside(p)) continue;
+    // The free configuration space: outside geometry and at least rc_b from it (CGAL-free
+    // here: the scene's own exact point distance).
+    if (scene_->inside(p) || scene_->distanceToGeometry(p, map_.cameraRadius) < map_.cameraRadius)
+      continue;
     ++freePoints;
     for (const Ball& b : map_.spheres)
       if (contains(b, p)) {

@@ -16,10 +16,11 @@ namespace vtp {
 // or one lies inside the other (the surfaces do not meet).
 std::optional<Disk> intersectionCircle(const Ball& a, const Ball& b);
 
-// Every portal of radius >= cameraRadius, sorted by (sphereA, sphereB). Neighbours are
+// Every portal of radius >= minPortalRadius, sorted by (sphereA, sphereB) (buildRoadmap: 0, every
+// meeting of two usable balls). Neighbours are
 // found with one grid per radius level (powers of two), so the cost is about linear in
 // the number of overlapping pairs even when radii span orders of magnitude.
-std::vector<Portal> computePortals(const std::vector<Ball>& spheres, double cameraRadius);
+std::vector<Portal> computePortals(const std::vector<Ball>& spheres, double minPortalRadius);
 
 // Edges between portals that share a parent sphere, sorted by (sphere, portalA, portalB).
 std::vector<GraphEdge> computeEdges(const std::vector<Ball>& spheres,

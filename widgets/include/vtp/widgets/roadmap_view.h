@@ -67,6 +67,8 @@ namespace roadmap_layer {
 inline constexpr const char* kMesh = "scene mesh";
 inline constexpr const char* kDomain = "domain box";
 inline constexpr const char* kSpheres = "spheres";
+// The free ball of each usable ball (radius + the roadmap's camera radius), off by default.
+inline constexpr const char* kFreeBalls = "free balls (+ camera radius)";
 inline constexpr const char* kPortals = "portals";
 inline constexpr const char* kNodes = "graph nodes";
 inline constexpr const char* kEdges = "graph edges";
