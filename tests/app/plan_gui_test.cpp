@@ -70,6 +70,7 @@ class PlanGuiTest : public QObject {
   void addsAndDeletesObstacles();
   void compareModeShowsTwoSynchronisedViews();
   void timelineClickSeeksTheFrame();
+  void cameraRadiusAboveTheRoadmapsOffersARebuild();
 
  private:
   QString scenario() const { return QDir(scenariosFolder()).filePath("maze-plan.json"); }
@@ -366,6 +367,31 @@ void PlanGuiTest::timelineClickSeeksTheFrame() {
   // Other stages have no timeline.
   window_->stageBar()->setStage("search");
   QCOMPARE(pv.timelineFrameAt(x, y), -1);
+}
+
+// Typing a camera radius above the roadmap's into the Plan dock (real key events) does not
+// plan with it: the window offers a rebuild (quiet here: declined), says why, and the query
+// keeps the radius the roadmap serves. A radius below it is taken.
+void PlanGuiTest::cameraRadiusAboveTheRoadmapsOffersARebuild() {
+  PlanController* pc = window_->planController();
+  const double built = window_->roadmap()->cameraRadius;
+  const double before = pc->query().cameraRadius;
+  QVERIFY(before <= built);
+  auto* radius = child<QDoubleSpinBox>("plan.cameraRadius");
+  auto type = [&](const QString& text) {
+    radius->setFocus();
+    radius->selectAll();
+    QTest::keyClicks(radius, text);
+    QTest::keyClick(radius, Qt::Key_Enter);
+  };
+  type(QString::number(built + 0.2, 'f', 2));
+  QTRY_VERIFY(window_->lastError().contains("Rebuild the roadmap"));
+  QVERIFY2(window_->lastError().contains(QString::number(built, 'g', 4)),
+           qPrintable(window_->lastError()));
+  QCOMPARE(pc->query().cameraRadius, before);
+  QTRY_COMPARE(radius->value(), before);
+  type(QString::number(built - 0.1, 'f', 2));
+  QTRY_VERIFY(std::abs(pc->query().cameraRadius - (built - 0.1)) < 1e-9);
 }
 
 int main(int argc, char** argv) {
