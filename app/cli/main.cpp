@@ -18,6 +18,13 @@
 
 namespace {
 
+// --threads beyond this is refused up front (TBB crashes when asked for 100,000 threads).
+constexpr int kMaxThreads = 256;
+
+}  // namespace
+
+namespace {
+
 constexpr const char* kPredicateHelp =
     "Test connection volumes against obstacle balls with every strategy (thesis ch. 3).\n"
     "  vtp predicate CASES.json           print every strategy's verdict as JSON\n"
@@ -130,7 +137,9 @@ void addBuild(CLI::App& app, vtp::cli::BuildOptions& o) {
   cmd->add_option("--visibility-rays", o.visibilityRays,
                   "K rays per sphere pair (default 32; 0: no table)")
       ->type_name("K");
-  cmd->add_option("--threads", o.threads, "Threads (0: all cores)")->capture_default_str();
+  cmd->add_option("--threads", o.threads, "Threads (0: all cores; at most 256)")
+      ->capture_default_str()
+      ->check(CLI::Range(0, kMaxThreads));
   cmd->add_option("--camera-radius", o.cameraRadius,
                   "Camera radius rc_b of the configuration space; serves queries with rc <= "
                   "rc_b (default 0.1 u)")
@@ -160,7 +169,9 @@ void addBenchRays(CLI::App& app, vtp::cli::BenchRaysOptions& o) {
   cmd->add_option("--map", o.mapPath, "Roadmap file of that scene (its spheres are used)")
       ->type_name("MAP");
   cmd->add_option("--rays", o.rays, "Rays per measurement")->capture_default_str();
-  cmd->add_option("--threads", o.threads, "Threads (0: all cores)")->capture_default_str();
+  cmd->add_option("--threads", o.threads, "Threads (0: all cores; at most 256)")
+      ->capture_default_str()
+      ->check(CLI::Range(0, kMaxThreads));
   cmd->add_option("--seed", o.seed, "Seed of the pairs and rays")->capture_default_str();
   cmd->add_flag("--json", o.json, "Print the figures as JSON");
 }
@@ -211,8 +222,9 @@ void addPlan(CLI::App& app, vtp::cli::PlanOptions& o) {
   cmd->add_option("--cache", o.cachePath,
                   "Roadmap file: loaded when it matches, else built and written there")
       ->type_name("MAP");
-  cmd->add_option("--threads", o.threads, "Roadmap build threads (0: all cores)")
-      ->capture_default_str();
+  cmd->add_option("--threads", o.threads, "Roadmap build threads (0: all cores; at most 256)")
+      ->capture_default_str()
+      ->check(CLI::Range(0, kMaxThreads));
 }
 
 }  // namespace

@@ -141,5 +141,19 @@ TEST(RoadmapCli, EmptyRoadmapIsRefusedWithTheParameterToChange) {
   EXPECT_FALSE(std::ifstream(dir + "/e.vtpmap").good()) << "no file for an empty roadmap";
 }
 
+// --threads beyond 256 is refused up front with exit 2 naming the option (issue 12: TBB
+// segfaulted when asked for 100,000 threads).
+TEST(RoadmapCli, AbsurdThreadCountsAreRefusedUpFront) {
+  const std::string dir = freshTempDir("roadmap_cli_threads");
+  for (const char* command : {"build", "bench-rays"}) {
+    std::vector<std::string> a = {command, "gen:rooms:1", "--threads", "100000"};
+    if (std::string(command) == "build") a.insert(a.end(), {"--out", dir + "/t.vtpmap"});
+    const ProcessResult r = runVtp(a);
+    EXPECT_EQ(r.exitCode, 2) << command;
+    EXPECT_NE(r.err.find("--threads"), std::string::npos) << command << ": " << r.err;
+  }
+  EXPECT_FALSE(std::ifstream(dir + "/t.vtpmap").good());
+}
+
 }  // namespace
 }  // namespace vtp::test
