@@ -40,6 +40,7 @@ PathCertificate certifyPath(const MotionValidator& v, std::span<const Vec3> path
     }
   }
   const std::size_t segments = path.size() == 1 ? 1 : path.size() - 1;
+  double failedAt = 0.0;  // the first failing segment's own clearance
   for (std::size_t i = 0; i < segments; ++i) {
     const Vec3& a = path[i];
     const Vec3& b = path.size() == 1 ? path[0] : path[i + 1];
@@ -48,11 +49,13 @@ PathCertificate certifyPath(const MotionValidator& v, std::span<const Vec3> path
     if (c.certified() && !v.keeps(d)) {
       c.verdict = PathCertificate::Verdict::Static;
       c.segment = i;
+      failedAt = d;
     }
   }
   if (!c.certified()) {
-    m << "segment " << c.segment << " of the path comes " << c.clearanceStatic
-      << " m from the geometry, closer than the camera radius " << rc << " m";
+    m << "segment " << c.segment << " of the path comes " << failedAt
+      << " m from the geometry, closer than the camera radius " << rc << " m (the closest "
+      << "segment: " << c.clearanceStatic << " m)";
     c.message = m.str();
     return c;
   }

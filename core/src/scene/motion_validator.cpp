@@ -10,12 +10,6 @@ MotionValidator::MotionValidator(const RayScene& scene, const Aabb& domain, doub
       rc_(cameraRadius),
       cap_(cameraRadius > 0.0 ? 2.0 * cameraRadius : 1e-3 * length(domain.size())) {}
 
-bool MotionValidator::pointValid(const Vec3& p) const {
-  if (!isFinite(p) || !domain_.contains(p)) return false;
-  if (!(rc_ > 0.0)) return !scene_->inside(p);
-  return scene_->distanceToGeometry(p, rc_) >= rc_;
-}
-
 bool MotionValidator::segmentValid(const Vec3& a, const Vec3& b) const {
   if (!isFinite(a) || !isFinite(b) || !domain_.contains(a) || !domain_.contains(b)) return false;
   return keeps(segmentClearance(a, b));

@@ -8,9 +8,9 @@
 // reused by its next queries); the roadmap and scene must outlive the planner.
 //
 // Choices where SPEC 3 leaves room:
-// - Attachment of a point outside every sphere: to the kAttachPortals nearest portals
-//   whose straight segment is not occluded and keeps clearance rc (certified by sphere
-//   tracing against rc + 0.5 mm with 1 mm steps); such an edge has no parent sphere:
+// - Attachment of a point outside every usable ball: to the kAttachPortals nearest portals
+//   whose straight segment stays in the domain and keeps clearance rc (MotionValidator,
+//   exact segment-to-triangle distance); such an edge has no parent sphere:
 //   `sphere` tests its cone's bounding ball and v_static is that of the portal's parent
 //   sphere nearer to the point.
 // - Open-set order: smaller f, then smaller node (portals are numbered in
@@ -26,7 +26,8 @@
 //   distance of their centers; a roadmap file may hold fewer). Exact (paths and costs are
 //   those of the full relaxation; the tests compare with a textbook Dijkstra, on built and
 //   on thinned roadmaps); edges skipped this way are not counted in edgesTested.
-// - No path: start or goal inside geometry or closer than rc to it, inside an inflated
+// - No path: a camera radius above the roadmap's (rc_b), start or goal outside the
+//   domain, inside geometry or closer than rc to it, inside an inflated
 //   obstacle, the focus inside geometry, start or goal not attachable, every attachment
 //   blocked, different components, or obstacles cutting every path; `reason` says which.
 

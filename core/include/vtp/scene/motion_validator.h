@@ -3,8 +3,7 @@
 // 2.0), shared by the planner (attachments outside every usable ball), the smoother (skips
 // and moves), the metrics and the certification of every reported path (after OMPL's
 // base/MotionValidator.h).
-// A point is valid when it lies in the domain and at least rc from every triangle; a
-// straight segment when both ends lie in the domain (a box is convex) and its exact
+// A straight segment is valid when both ends lie in the domain (a box is convex) and its exact
 // distance to the geometry (RayScene::segmentDistance, segment-to-triangle in double) is at
 // least rc and above 0 (with rc = 0 a segment may touch a wall but not cross it).
 // Robustness: exact in double; no sampling, no tolerance.
@@ -21,7 +20,6 @@ class MotionValidator {
  public:
   MotionValidator(const RayScene& scene, const Aabb& domain, double cameraRadius);
 
-  bool pointValid(const Vec3& p) const;
   bool segmentValid(const Vec3& a, const Vec3& b) const;
   // Exact distance from the segment to the geometry, at most cap().
   double segmentClearance(const Vec3& a, const Vec3& b) const;
