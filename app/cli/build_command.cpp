@@ -52,6 +52,10 @@ int runBuild(const BuildOptions& o, std::ostream& out, std::ostream& err) {
     params.coverage = o.coverage.value_or(source.build ? fromScenario.coverage : params.coverage);
     params.seed = o.seed.value_or(source.build ? fromScenario.seed : params.seed);
     params.rejectionBudget = o.rejectionBudget;
+    // A default r_min may shrink where the free space is narrower; a given one is kept, and
+    // a build that falls short of its coverage target is refused either way.
+    params.rMinHalvings = rMin ? 0 : 3;
+    params.requireCoverage = true;
     const int visibilityRays =
         o.visibilityRays.value_or(source.build ? fromScenario.visibilityRays : 32);
     const double rc = cameraRadius.value_or(scale ? scale->cameraRadius() : kDefaultCameraRadius);
@@ -82,7 +86,7 @@ int runBuild(const BuildOptions& o, std::ostream& out, std::ostream& err) {
       using Json = nlohmann::ordered_json;
       Json j;
       j["parameters"] = {
-          {"r_min", params.rMin},
+          {"r_min", map.params.rMin},
           {"r_max", params.rMax},
           {"camera_radius", rc},
           {"coverage_target", params.coverage},
@@ -93,6 +97,7 @@ int runBuild(const BuildOptions& o, std::ostream& out, std::ostream& err) {
       j["edges"] = map.edges.size();
       j["components"] = map.componentCount;
       j["coverage"] = map.coverage;
+      j["stopping_coverage"] = map.stoppingCoverage;
       j["time_s"] = {{"sampling", stats.samplingS},
                      {"portals", stats.portalsS},
                      {"visibility", stats.visibilityS},
@@ -115,6 +120,10 @@ int runBuild(const BuildOptions& o, std::ostream& out, std::ostream& err) {
           << "time: sampling " << stats.samplingS << " s, portals " << stats.portalsS
           << " s, visibility " << stats.visibilityS << " s, total " << stats.totalS << " s\n"
           << "wrote " << o.outPath << '\n';
+      if (map.params.rMin < params.rMin)
+        out << "r_min: lowered from " << params.rMin << " to " << map.params.rMin
+            << " to reach the coverage target (free space narrower than camera radius + r_min "
+               "was left; a default r_min is halved up to 3 times)\n";
     }
     return kExitOk;
   } catch (const std::exception& e) {

@@ -96,11 +96,14 @@ constexpr const char* kBuildHelp =
     "Defaults follow the scene's size: u is the power of ten nearest to m / 1.2, where m is\n"
     "the median distance to the geometry of free domain points (u = 1 for scenes in metres);\n"
     "r_min 0.25 u, r_max 2 u, camera radius 0.1 u, coverage 0.9. The values used are printed.\n"
+    "Where the free space is narrower than a default r_min, r_min is halved (up to 3 times)\n"
+    "until the coverage target is met; a given r_min is kept.\n"
     "--json prints {\"spheres\",\"portals\",\"edges\",\"components\",\"coverage\",\n"
-    "\"time_s\":{\"sampling\",\"portals\",\"visibility\",\"total\"},\"rays\",\"rays_per_s\"},\n"
+    "\"stopping_coverage\",\"time_s\":{\"sampling\",\"portals\",\"visibility\",\"total\"},\"rays\",\"rays_per_s\"},\n"
     "and \"parameters\":{\"r_min\",\"r_max\",\"camera_radius\",\"coverage_target\",\"unit\",\n"
     "\"median_clearance\"}.\n"
-    "Exit code 0 on success, 2 on bad input or an empty roadmap (the message says what).";
+    "Exit code 0 on success, 2 on bad input, an empty roadmap or a coverage below the target\n"
+    "(the message says what and names the parameter to change).";
 
 constexpr const char* kExportHelp =
     "Write a roadmap file as JSON: {\"spheres\": [{\"center\", \"radius\"}], \"portals\":\n"

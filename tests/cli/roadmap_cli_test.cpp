@@ -30,7 +30,8 @@ TEST(RoadmapCli, BuildJsonHasExactlyTheDocumentedKeys) {
     keys.push_back(k);
   std::sort(keys.begin(), keys.end());
   EXPECT_EQ(keys, (std::vector<std::string>{"components", "coverage", "edges", "parameters",
-                                            "portals", "rays", "rays_per_s", "spheres", "time_s"}));
+                                            "portals", "rays", "rays_per_s", "spheres",
+                                            "stopping_coverage", "time_s"}));
   std::vector<std::string> parameters;
   for (const auto& [k, v] : j["parameters"].items())
     parameters.push_back(k);
@@ -112,7 +113,7 @@ TEST(RoadmapCli, ScaledScenesBuildAlikeWithTheDefaults) {
   const std::string house = std::string(VTP_SHARED_SCENES_DIR) + "/small_house_walls.dae";
   if (std::ifstream(house).good()) scenes.push_back(house);
   for (const std::string& scene : scenes) {
-    double unscaled = 0.0;
+    double unscaled = 0.0, unscaledRMin = 0.0;
     for (const char* scale : {"1", "0.001", "1000"}) {
       const ProcessResult r = runVtp({"build", scene, "--out", dir + "/s.vtpmap", "--json",
                                       "--visibility-rays", "0", "--scale", scale});
@@ -122,12 +123,42 @@ TEST(RoadmapCli, ScaledScenesBuildAlikeWithTheDefaults) {
       const double spheres = j["spheres"].get<double>();
       EXPECT_NEAR(j["parameters"]["unit"].get<double>(), s, 1e-9 * s) << scene << " x" << scale;
       EXPECT_NEAR(j["parameters"]["camera_radius"].get<double>(), 0.1 * s, 1e-9 * s);
-      EXPECT_NEAR(j["parameters"]["r_min"].get<double>(), 0.25 * s, 1e-9 * s);
-      if (unscaled == 0.0) unscaled = spheres;
+      const double rMin = j["parameters"]["r_min"].get<double>();  // the one in force
+      if (unscaled == 0.0) unscaled = spheres, unscaledRMin = rMin;
+      EXPECT_NEAR(rMin, unscaledRMin * s, 1e-9 * s) << scene << " x" << scale;
       EXPECT_NEAR(spheres, unscaled, 0.25 * unscaled) << scene << " x" << scale;
-      EXPECT_GE(j["coverage"].get<double>(), 0.85) << scene << " x" << scale;
+      EXPECT_GE(j["stopping_coverage"].get<double>(), 0.9) << scene << " x" << scale;
+      EXPECT_GE(j["coverage"].get<double>(), 0.89) << scene << " x" << scale;
     }
   }
+}
+
+// With the defaults, the coverage target is met on a real scene whose free space is partly
+// narrower than the default r_min (cafe.dae: 0.874 before r_min could shrink), and on the
+// procedural rooms (0.898); a given r_min that cannot meet it is refused with exit 2, the
+// parameters to change named, and no file written.
+TEST(RoadmapCli, CoverageTargetIsMetOrTheBuildIsRefused) {
+  const std::string dir = freshTempDir("roadmap_cli_coverage");
+  std::vector<std::string> scenes = {"gen:rooms:1"};
+  const std::string cafe = std::string(VTP_SHARED_SCENES_DIR) + "/cafe.dae";
+  if (std::ifstream(cafe).good()) scenes.push_back(cafe);
+  for (const std::string& scene : scenes) {
+    const ProcessResult r = runVtp(
+        {"build", scene, "--out", dir + "/c.vtpmap", "--json", "--visibility-rays", "0"});
+    ASSERT_EQ(r.exitCode, 0) << scene << ": " << r.err;
+    const nlohmann::json j = nlohmann::json::parse(r.out);
+    EXPECT_GE(j["stopping_coverage"].get<double>(), 0.9) << scene;
+    EXPECT_GE(j["coverage"].get<double>(), 0.89) << scene;
+    EXPECT_LE(j["parameters"]["r_min"].get<double>(), 0.25) << scene;
+  }
+  if (scenes.size() < 2) GTEST_SKIP() << "no shared scenes at " << VTP_SHARED_SCENES_DIR;
+  const ProcessResult given = runVtp({"build", cafe, "--out", dir + "/given.vtpmap", "--r-min",
+                                      "0.25", "--visibility-rays", "0"});
+  EXPECT_EQ(given.exitCode, 2);
+  EXPECT_NE(given.err.find("below the target 0.9"), std::string::npos) << given.err;
+  EXPECT_NE(given.err.find("--r-min"), std::string::npos) << given.err;
+  EXPECT_NE(given.err.find("--coverage"), std::string::npos) << given.err;
+  EXPECT_FALSE(std::ifstream(dir + "/given.vtpmap").good()) << "no file for a refused build";
 }
 
 // A build with no usable ball is exit 2 with a message naming the parameter, never success.

@@ -1,6 +1,7 @@
 #include "vtp/roadmap/build_roadmap.h"
 
 #include <chrono>
+#include <cmath>
 #include <sstream>
 
 #include "vtp/roadmap/portal_graph.h"
@@ -47,6 +48,19 @@ Roadmap buildRoadmap(const RayScene& scene, const TriangleMesh& mesh, const Samp
       << " (or check the scene's units and the domain)";
     throw EmptyRoadmapError(m.str());
   }
+  if (params.requireCoverage && sampled.stoppingCoverage < params.coverage &&
+      sampled.counts.stop != SamplerCounts::StopReason::Coverage) {
+    std::ostringstream m;
+    m << "coverage " << sampled.stoppingCoverage << " is below the target " << params.coverage
+      << ": " << sampled.spheres.size() << " usable balls, then "
+      << params.rejectionBudget << " candidates in a row were rejected (r_min " << sampled.rMin
+      << ": the free space left is narrower than camera radius " << cameraRadius
+      << " + r_min); lower --r-min (e.g. " << sampled.rMin / 2 << ") or --coverage (e.g. "
+      << std::floor(sampled.stoppingCoverage * 100) / 100 << "), or raise --rejection-budget";
+    throw CoverageShortError(m.str());
+  }
+  map.params.rMin = sampled.rMin;
+  map.params.rMinHalvings = 0;
   map.spheres = std::move(sampled.spheres);
   map.insertions = std::move(sampled.insertions);
   map.counts = sampled.counts;

@@ -95,6 +95,7 @@ Vec3 r3Point(std::uint64_t n, const Vec3& shift) {
 SamplerResult sampleSpheres(const RayScene& scene, const Aabb& domain, const SamplerParams& params,
                             int threads, Progress* progress, std::uint32_t maxSpheres) {
   SamplerResult out;
+  out.rMin = params.rMin;
   if (domain.empty() || !(params.rMax > 0.0) || params.rMin > params.rMax) return out;
   tbb::task_arena arena(threadCount(threads));
 
@@ -139,6 +140,8 @@ SamplerResult sampleSpheres(const RayScene& scene, const Aabb& domain, const Sam
   std::uint32_t consecutive = 0;
   std::uint32_t rejectedSinceLast = 0;
   int batchesSinceReport = 0;
+  double rMin = params.rMin;
+  int halvingsLeft = std::max(0, params.rMinHalvings);
   for (;;) {
     if (progress != nullptr && progress->cancelled()) throw BuildCancelled();
     // Geometry queries of the batch, in parallel; the sphere state is read-only here.
@@ -173,7 +176,7 @@ SamplerResult sampleSpheres(const RayScene& scene, const Aabb& domain, const Sam
         centers.forEachNear(c.p, [&](std::uint32_t id) {
           r = std::min(r, distance(out.spheres[id].center, c.p) - centerMargin);
         });
-        if (r >= params.rMin && r > 0.0) {
+        if (r >= rMin && r > 0.0) {
           accepted = true;
           const auto id = static_cast<std::uint32_t>(out.spheres.size());
           out.spheres.push_back({c.p, r});
@@ -198,6 +201,13 @@ SamplerResult sampleSpheres(const RayScene& scene, const Aabb& domain, const Sam
       // Stopping rules.
       if (accepted && coverage() >= params.coverage) {
         out.counts.stop = SamplerCounts::StopReason::Coverage;
+      } else if (consecutive >= static_cast<std::uint32_t>(std::max(1, params.rejectionBudget)) &&
+                 coverage() < params.coverage && halvingsLeft > 0) {
+        --halvingsLeft;  // the free space left is narrower than r_min: smaller balls
+        rMin *= 0.5;
+        out.rMin = rMin;
+        consecutive = 0;
+        continue;
       } else if (consecutive >= static_cast<std::uint32_t>(std::max(1, params.rejectionBudget))) {
         out.counts.stop = SamplerCounts::StopReason::RejectionBudget;
       } else if (out.spheres.size() >= maxSpheres) {

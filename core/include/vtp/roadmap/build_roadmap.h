@@ -31,9 +31,16 @@ class EmptyRoadmapError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// The sampler stopped below the coverage target (SamplerParams::requireCoverage); the
+// message names the parameters to change.
+class CoverageShortError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 // threads <= 0: all cores. visibilityRays = K of SPEC 2.4 (0 skips the table).
 // Throws CapacityError when the sampler produced more spheres than the table supports
-// (VisibilityTable::kMaxSpheres), EmptyRoadmapError when it produced none, BuildCancelled
+// (VisibilityTable::kMaxSpheres), EmptyRoadmapError when it produced none, CoverageShortError (see above), BuildCancelled
 // when progress->cancel is set.
 Roadmap buildRoadmap(const RayScene& scene, const TriangleMesh& mesh, const SamplerParams& params,
                      double cameraRadius, int visibilityRays, int threads,

@@ -17,6 +17,12 @@ struct SamplerParams {
   // Defaults sized for building-scale scenes in metres (scene_scale.h derives them for
   // other units): on willowgarage_office (58 x 49 m) they give about 19k spheres.
   double rMin = 0.25;     // usable balls of smaller radius are rejected
+  // When the rejection budget stops the sampler below the coverage target (free space
+  // narrower than r_min), it may halve r_min this many times and go on, keeping its balls:
+  // the narrow parts get smaller balls. The CLI allows 3 when r_min is a default.
+  int rMinHalvings = 0;
+  // buildRoadmap throws CoverageShortError when the sampler stops below the target.
+  bool requireCoverage = false;
   double rMax = 2.0;      // radius cap of the usable balls
   double coverage = 0.9;  // target fraction of the free configuration space (SPEC 2.0)
   std::uint64_t seed = 1;

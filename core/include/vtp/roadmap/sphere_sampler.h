@@ -10,7 +10,8 @@
 // that of the free configuration space: domain points outside geometry and at least rc_b
 // from it. Sampling stops when the
 // stopping estimate of coverage (a fixed Monte Carlo sample, stream 1 of the seed) reaches
-// the target, after rejectionBudget consecutive rejections, or at maxSpheres.
+// the target, after rejectionBudget consecutive rejections (unless r_min may still be
+// halved, SamplerParams::rMinHalvings), or at maxSpheres.
 //
 // Determinism: the geometry queries of a fixed-size batch of candidates run in parallel;
 // accept/reject is decided serially in candidate order, so the result depends on the seed
@@ -33,6 +34,7 @@ struct SamplerResult {
   std::vector<SphereInsertion> insertions;
   SamplerCounts counts;
   double stoppingCoverage = 0.0;
+  double rMin = 0.0;  // the r_min in force at the end (after SamplerParams::rMinHalvings)
 };
 
 // Point n of the shifted R3 sequence in the unit cube (the candidate before scaling).
