@@ -11,6 +11,8 @@ add_library(vtp_core
   src/geometry/connection_test.cpp
   src/geometry/predicate_case.cpp
   src/geometry/random_cases.cpp
+  src/files/file_paths.cpp
+  src/io/png_image.cpp
   src/io/predicate_json.cpp
   src/io/scenario.cpp
   src/io/scenario_query.cpp
@@ -45,4 +47,5 @@ target_compile_features(vtp_core PUBLIC cxx_std_20)
 find_package(assimp REQUIRED)
 find_package(embree 3 REQUIRED)
 find_package(TBB REQUIRED)
-target_link_libraries(vtp_core PRIVATE assimp::assimp embree TBB::tbb)
+find_package(PNG REQUIRED)
+target_link_libraries(vtp_core PRIVATE assimp::assimp embree TBB::tbb PNG::PNG)

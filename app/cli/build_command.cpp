@@ -8,6 +8,7 @@
 #include "exit_codes.h"
 #include "progress_bar.h"
 #include "scene_source.h"
+#include "vtp/files/file_paths.h"
 #include "vtp/io/predicate_json.h"
 #include "vtp/io/roadmap_file.h"
 #include "vtp/roadmap/build_roadmap.h"
@@ -18,7 +19,9 @@ namespace vtp::cli {
 
 int runBuild(const BuildOptions& o, std::ostream& out, std::ostream& err) {
   try {
+    requireOutputPath(o.outPath, "--out", {o.scene});
     SceneSource source = resolveScene(o.scene);
+    requireOutputPath(o.outPath, "--out", source.files);
     if (!(o.scale > 0.0) || !std::isfinite(o.scale)) throw InputError("--scale must be > 0");
     if (o.scale != 1.0) {
       for (Vec3& v : source.mesh.vertices)

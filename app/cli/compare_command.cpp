@@ -3,6 +3,7 @@
 #include <ostream>
 
 #include "exit_codes.h"
+#include "vtp/files/file_paths.h"
 
 #ifdef VTP_HAVE_WIDGETS
 #include "vtp/widgets/image_compare.h"
@@ -18,6 +19,8 @@ bool compareAvailable() {
 
 int runCompare(const CompareOptions& options, std::ostream& out, std::ostream& err) {
   try {
+    if (!options.diffPath.empty())
+      requireOutputPath(options.diffPath, "--diff", {options.imageA, options.imageB});
     const double threshold = options.threshold.value_or(kDefaultImageThreshold);
     const ImageComparison result =
         compareImages(options.imageA, options.imageB, threshold, options.diffPath);

@@ -47,6 +47,7 @@ std::vector<std::pair<std::uint32_t, std::uint32_t>> choosePairs(std::uint32_t n
 
 int runExport(const ExportOptions& o, std::ostream& out, std::ostream& err) {
   try {
+    requireOutputPath(o.jsonPath, "--json", {o.mapPath});
     const Roadmap map = readRoadmap(o.mapPath);
     nlohmann::ordered_json j;
     nlohmann::json spheres = nlohmann::json::array();

@@ -11,6 +11,8 @@
 #include "exit_codes.h"
 #include "progress_bar.h"
 #include "vtp/camera/camera_controller.h"
+#include "vtp/files/file_paths.h"
+#include "vtp/files/input_limits.h"
 #include "vtp/io/predicate_json.h"
 #include "vtp/io/roadmap_file.h"
 #include "vtp/io/scenario.h"
@@ -145,6 +147,14 @@ int runPlan(const PlanOptions& o, std::ostream& out, std::ostream& err) {
   try {
     const auto t0 = std::chrono::steady_clock::now();
     Scenario s = readScenario(o.scenario);
+    const std::vector<std::string> inputs = {o.scenario, s.scene.resolvedFile,
+                                             s.roadmap.resolvedFile};
+    if (!o.cachePath.empty()) requireOutputPath(o.cachePath, "--cache", inputs);
+    if (!o.trajectoryPath.empty()) {
+      std::vector<std::string> all = inputs;
+      all.push_back(o.cachePath);
+      requireOutputPath(o.trajectoryPath, "--trajectory", all);
+    }
     if (o.strategy) {
       const auto st = strategyFromName(*o.strategy);
       if (!st)
@@ -153,18 +163,18 @@ int runPlan(const PlanOptions& o, std::ostream& out, std::ostream& err) {
       s.strategy = *st;
     }
     if (o.alpha) {
-      if (!(*o.alpha >= 0.0) || !std::isfinite(*o.alpha))
-        throw InputError("--alpha must be a finite number >= 0");
+      if (!(*o.alpha >= 0.0) || !(*o.alpha <= kMaxAlpha))
+        throw InputError("--alpha must be a number in [0, 1e6]");
       s.alpha = *o.alpha;
     }
     const std::optional<Heuristic> heuristic = heuristicFromName(o.heuristic);
     if (!heuristic)
       throw InputError("--heuristic \"" + o.heuristic +
                        "\": expected visibility, euclidean or dijkstra");
-    if (o.playTime && !(*o.playTime > 0.0 && std::isfinite(*o.playTime)))
-      throw InputError("--time must be a positive number of seconds");
-    if (o.duration && !(*o.duration > 0.0 && std::isfinite(*o.duration)))
-      throw InputError("--duration must be a positive number of seconds");
+    if (o.playTime && !(*o.playTime > 0.0 && *o.playTime <= kMaxPlayTime))
+      throw InputError("--time must be a number of seconds in (0, 3600]");
+    if (o.duration && !(*o.duration > 0.0 && *o.duration <= kMaxPlayTime))
+      throw InputError("--duration must be a number of seconds in (0, 3600]");
 
     const TriangleMesh mesh = loadScenarioScene(s);
     const RayScene scene(mesh);

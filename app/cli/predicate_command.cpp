@@ -66,6 +66,7 @@ void emit(const PredicateOptions& o, const std::string& text, std::ostream& out)
 
 int runPredicate(const PredicateOptions& options, std::ostream& out, std::ostream& err) {
   try {
+    if (!options.outPath.empty()) requireOutputPath(options.outPath, "--out", {options.casesPath});
     const std::vector<PredicateCase> cases = loadCases(options);
     // Random cases are written, never evaluated: `vtp predicate FILE` does that.
     if (options.randomCount || options.printCases) {

@@ -63,10 +63,12 @@ SceneSource resolveScene(const std::string& arg) {
     s.cameraRadius = scenario.cameraRadius;
     s.description =
         "scenario \"" + arg + "\" (" + std::to_string(s.mesh.triangles.size()) + " triangles)";
+    s.files = {arg, scenario.scene.resolvedFile};
     return s;
   }
   s.mesh = loadScene(arg, {}, &report);
   s.description = "file \"" + arg + "\" (" + std::to_string(report.triangles) + " triangles)";
+  s.files = {arg};
   return s;
 }
 

@@ -6,6 +6,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "vtp/io/scenario.h"
 #include "vtp/scene/aabb.h"
@@ -20,6 +21,7 @@ struct SceneSource {
   // From a scenario file: its roadmap build parameters and camera radius.
   std::optional<ScenarioBuild> build;
   std::optional<double> cameraRadius;
+  std::vector<std::string> files;  // the input files read (scenario, mesh): never outputs
 };
 
 // Throws InputError or SceneError with a message naming the argument.

@@ -35,7 +35,17 @@ vtp_add_test(vtp_cli_plan_test
 target_compile_definitions(vtp_cli_plan_test PRIVATE
   VTP_SCENARIOS_DIR="${PROJECT_SOURCE_DIR}/datasets/scenarios")
 
-set(VTP_CLI_TESTS vtp_cli_test vtp_cli_oracle_test vtp_cli_roadmap_test vtp_cli_plan_test)
+# Hostile input (issue 12): the reproducers of the mutation campaign, never a crash or a
+# hang, never a changed input.
+vtp_add_test(vtp_cli_hostile_test
+  SOURCES hostile_input_test.cpp run_vtp.cpp
+  LABELS unit
+  LIBS nlohmann_json::nlohmann_json)
+target_compile_definitions(vtp_cli_hostile_test PRIVATE
+  VTP_SCENARIOS_DIR="${PROJECT_SOURCE_DIR}/datasets/scenarios"
+  VTP_BASELINES_DIR="${PROJECT_SOURCE_DIR}/tests/baselines")
+
+set(VTP_CLI_TESTS vtp_cli_test vtp_cli_hostile_test vtp_cli_oracle_test vtp_cli_roadmap_test vtp_cli_plan_test)
 
 # `vtp compare` exists only with the GUI (it needs VTK); its test draws PNGs with VTK.
 if(VTP_BUILD_GUI)

@@ -58,7 +58,8 @@ ProcessResult runVtp(const std::vector<std::string>& args) {
   const std::string dir = freshTempDir("run" + std::to_string(counter++));
   const std::string outPath = dir + "/stdout";
   const std::string errPath = dir + "/stderr";
-  std::string command = shellQuote(VTP_CLI_EXE);
+  // A hang is exit 124 (a failure of the test), not a stuck test run.
+  std::string command = "timeout -k 5 300 " + shellQuote(VTP_CLI_EXE);
   for (const std::string& a : args)
     command += " " + shellQuote(a);
   command += " >" + shellQuote(outPath) + " 2>" + shellQuote(errPath);

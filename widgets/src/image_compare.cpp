@@ -2,44 +2,52 @@
 
 #include <vtkImageData.h>
 #include <vtkImageDifference.h>
-#include <vtkImageExtractComponents.h>
 #include <vtkNew.h>
-#include <vtkPNGReader.h>
-#include <vtkPNGWriter.h>
 #include <vtkSmartPointer.h>
 
-#include <filesystem>
-#include <fstream>
+#include <cstring>
 #include <stdexcept>
+
+#include "vtp/io/png_image.h"
 
 namespace vtp {
 namespace {
 
-// Reads an 8-bit PNG as RGB; throws naming the file.
+// An 8-bit PNG as RGB image data (vtp::readPng: headers and sizes checked before decoding,
+// corrupt data refused); throws naming the file and its role.
 vtkSmartPointer<vtkImageData> readRgb(const std::string& path, const char* role) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec))
-    throw std::runtime_error(std::string(role) + " image not found: " + path);
-  vtkNew<vtkPNGReader> reader;
-  if (!reader->CanReadFile(path.c_str()))
-    throw std::runtime_error(std::string(role) + " image is not a readable PNG: " + path);
-  reader->SetFileName(path.c_str());
-  reader->Update();
-  vtkImageData* img = reader->GetOutput();
-  const int comps = img ? img->GetNumberOfScalarComponents() : 0;
-  int dims[3] = {0, 0, 0};
-  if (img) img->GetDimensions(dims);
-  if (reader->GetErrorCode() != 0 || comps < 1 || dims[0] <= 0 || dims[1] <= 0)
-    throw std::runtime_error(std::string(role) + " image cannot be decoded: " + path);
-  vtkNew<vtkImageExtractComponents> rgb;
-  rgb->SetInputData(img);
-  if (comps >= 3)
-    rgb->SetComponents(0, 1, 2);
-  else
-    rgb->SetComponents(0, 0, 0);  // grey (with or without alpha) as RGB
-  rgb->Update();
-  vtkSmartPointer<vtkImageData> out = rgb->GetOutput();
-  return out;
+  RgbImage png;
+  try {
+    png = readPng(path);
+  } catch (const InputError& e) {
+    throw std::runtime_error(std::string(role) + " " + e.what());
+  }
+  auto img = vtkSmartPointer<vtkImageData>::New();
+  img->SetDimensions(png.width, png.height, 1);
+  img->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
+  auto* dst = static_cast<unsigned char*>(img->GetScalarPointer());
+  for (int y = 0; y < png.height; ++y)  // VTK's rows run bottom to top
+    std::memcpy(dst + static_cast<std::size_t>(png.height - 1 - y) * png.width * 3, png.pixel(0, y),
+                static_cast<std::size_t>(png.width) * 3);
+  return img;
+}
+
+void writeRgb(vtkImageData* img, const std::string& path) {
+  int dims[3];
+  img->GetDimensions(dims);
+  if (img->GetScalarType() != VTK_UNSIGNED_CHAR || img->GetNumberOfScalarComponents() < 3)
+    throw std::runtime_error("cannot write the difference image " + path);
+  const int comps = img->GetNumberOfScalarComponents();
+  RgbImage out;
+  out.width = dims[0];
+  out.height = dims[1];
+  out.rgb.resize(static_cast<std::size_t>(dims[0]) * dims[1] * 3);
+  const auto* src = static_cast<const unsigned char*>(img->GetScalarPointer());
+  for (int y = 0; y < dims[1]; ++y)
+    for (int x = 0; x < dims[0]; ++x)
+      std::memcpy(out.pixel(x, dims[1] - 1 - y),
+                  src + (static_cast<std::size_t>(y) * dims[0] + x) * comps, 3);
+  writePng(path, out);
 }
 
 }  // namespace
@@ -66,14 +74,7 @@ ImageComparison compareImages(const std::string& a, const std::string& b, double
   r.score = diff->GetThresholdedError();
   r.passed = r.score <= threshold;
 
-  if (!diffOut.empty()) {
-    vtkNew<vtkPNGWriter> writer;
-    writer->SetFileName(diffOut.c_str());
-    writer->SetInputConnection(diff->GetOutputPort());
-    writer->Write();
-    if (writer->GetErrorCode() != 0)
-      throw std::runtime_error("cannot write the difference image " + diffOut);
-  }
+  if (!diffOut.empty()) writeRgb(diff->GetOutput(), diffOut);
   return r;
 }
 

@@ -9,6 +9,8 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "vtp/files/input_limits.h"
+
 namespace vtp {
 
 using nlohmann::json;
@@ -35,16 +37,32 @@ class CaseReader {
     if (!j.is_number()) fail(path, "expected a number");
     const double v = j.get<double>();
     if (!std::isfinite(v)) fail(path, "not a finite number");
+    if (v != 0.0 && std::abs(v) < kMinNormalNumber)
+      fail(path, "a subnormal number (magnitude below 2.2e-308); write 0");
+    return v;
+  }
+
+  // A coordinate or a radius: within the documented limit.
+  double coordinate(const json& j, const std::string& path) const {
+    const double v = number(j, path);
+    if (std::abs(v) > kMaxCoordinate) fail(path, "beyond the limit of 1e9 (README, \"Limits\")");
     return v;
   }
 
   Vec3 vec3(const json& j, const std::string& path) const {
     if (!j.is_array() || j.size() != 3) fail(path, "expected an array of 3 numbers");
+    return {coordinate(j[0], path + "[0]"), coordinate(j[1], path + "[1]"),
+            coordinate(j[2], path + "[2]")};
+  }
+
+  // A direction: any finite magnitude (scaled before normalising).
+  Vec3 direction(const json& j, const std::string& path) const {
+    if (!j.is_array() || j.size() != 3) fail(path, "expected an array of 3 numbers");
     return {number(j[0], path + "[0]"), number(j[1], path + "[1]"), number(j[2], path + "[2]")};
   }
 
   double radius(const json& obj, const std::string& path) const {
-    const double r = number(member(obj, "radius", path), path + ".radius");
+    const double r = coordinate(member(obj, "radius", path), path + ".radius");
     if (r < 0.0) fail(path + ".radius", "expected a non-negative number");
     return r;
   }
@@ -52,7 +70,7 @@ class CaseReader {
   Disk disk(const json& obj, const std::string& path) const {
     Disk d;
     d.center = vec3(member(obj, "center", path), path + ".center");
-    const Vec3 n = vec3(member(obj, "normal", path), path + ".normal");
+    const Vec3 n = direction(member(obj, "normal", path), path + ".normal");
     const double big = std::max({std::abs(n.x), std::abs(n.y), std::abs(n.z)});
     if (!(big > 0.0)) fail(path + ".normal", "zero vector");
     // |n|² of a tiny or huge n under- or overflows: then scale by the largest component.
@@ -150,12 +168,9 @@ std::vector<PredicateCase> parsePredicateCases(const std::string& text) {
 }
 
 std::vector<PredicateCase> readPredicateCases(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError("cannot open \"" + path + "\"");
-  std::ostringstream text;
-  text << in.rdbuf();
+  const std::string text = readInputFile(path, "case file", kMaxJsonBytes);
   try {
-    return parsePredicateCases(text.str());
+    return parsePredicateCases(text);
   } catch (const InputError& e) {
     throw InputError(path + ": " + e.what());
   }
@@ -218,35 +233,6 @@ std::string toJson(const std::vector<PredicateResult>& results) {
     arr.push_back(std::move(j));
   }
   return json{{"results", arr}}.dump(2) + "\n";
-}
-
-void writeFileAtomically(const std::string& path, const std::string& text) {
-  namespace fs = std::filesystem;
-  const fs::path target(path);
-  const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
-  std::string tmpName = target.filename().string();
-  tmpName.insert(0, 1, '.');
-  tmpName.append(".tmp").append(std::to_string(getpid()));
-  const fs::path tmp = dir / tmpName;
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out)
-      throw InputError("cannot write \"" + path + "\" (cannot create a file in " + dir.string() +
-                       ")");
-    out << text;
-    out.flush();
-    if (!out) {
-      std::error_code ec;
-      fs::remove(tmp, ec);
-      throw InputError("cannot write \"" + path + "\" (write failed; disk full?)");
-    }
-  }
-  std::error_code ec;
-  fs::rename(tmp, target, ec);
-  if (ec) {
-    fs::remove(tmp, ec);
-    throw InputError("cannot write \"" + path + "\": " + ec.message());
-  }
 }
 
 }  // namespace vtp

@@ -1,5 +1,7 @@
 #include "vtp/io/roadmap_file.h"
 
+#include "vtp/files/file_paths.h"
+
 #include <algorithm>
 #include <array>
 #include <bit>
@@ -485,8 +487,16 @@ Roadmap decodeRoadmap(const std::string& bytes, const std::string& source,
     if (!inPortal(e.portalA, e.sphere) || !inPortal(e.portalB, e.sphere))
       check.fail("edge's parent sphere is not a sphere of both its portals");
   if (map.component.size() != map.portals.size()) check.fail("components != portals");
-  for (const std::uint32_t c : map.component)
+  if (map.componentCount > map.portals.size())
+    check.fail("more components (" + std::to_string(map.componentCount) + ") than portals (" +
+               std::to_string(map.portals.size()) + ")");
+  std::vector<std::uint8_t> used(map.componentCount, 0);
+  for (const std::uint32_t c : map.component) {
     if (c >= map.componentCount) check.fail("component id out of range");
+    used[c] = 1;
+  }
+  if (std::find(used.begin(), used.end(), 0) != used.end())
+    check.fail("a component id without a portal");
   if (map.visibility.size() != 0 && map.visibility.size() != n) check.fail("table size != spheres");
   return map;
 }
@@ -500,23 +510,12 @@ void writeRoadmap(const std::string& path, const Roadmap& map) {
 }
 
 Roadmap readRoadmap(const std::string& path, std::optional<std::uint64_t> expectedSceneHash) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) {
-    throw RoadmapFileError(
-        RoadmapFileError::Kind::Io,
-        "\"" + path +
-            "\": " + (std::filesystem::exists(path, ec) ? "not a regular file" : "no such file"));
+  std::string bytes;
+  try {
+    bytes = readInputFile(path, "roadmap file");
+  } catch (const InputError& e) {
+    throw RoadmapFileError(RoadmapFileError::Kind::Io, e.what());
   }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw RoadmapFileError(RoadmapFileError::Kind::Io, "\"" + path + "\": cannot open");
-  std::error_code sizeError;
-  const auto size = std::filesystem::file_size(path, sizeError);
-  if (sizeError)
-    throw RoadmapFileError(RoadmapFileError::Kind::Io, "\"" + path + "\": cannot stat");
-  std::string bytes(static_cast<std::size_t>(size), '\0');
-  in.read(bytes.data(), static_cast<std::streamsize>(size));
-  if (in.gcount() != static_cast<std::streamsize>(size) || in.bad())
-    throw RoadmapFileError(RoadmapFileError::Kind::Io, "\"" + path + "\": read error");
   return decodeRoadmap(bytes, path, expectedSceneHash);
 }
 

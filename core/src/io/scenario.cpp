@@ -1,5 +1,8 @@
 #include "vtp/io/scenario.h"
 
+#include "vtp/files/file_paths.h"
+#include "vtp/files/input_limits.h"
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -60,6 +63,9 @@ class Reader {
     if (!j.is_number()) fail(path, "expected a number");
     const double v = j.get<double>();
     if (!std::isfinite(v)) fail(path, "not a finite number");
+    if (v != 0.0 && std::abs(v) < kMinNormalNumber)
+      fail(path, "a subnormal number (magnitude below 2.2e-308); write 0");
+    if (std::abs(v) > kMaxCoordinate) fail(path, "beyond the limit of 1e9 (README, \"Limits\")");
     return v;
   }
 
@@ -96,6 +102,16 @@ class Reader {
  private:
   std::string name_;
 };
+
+// nlohmann's message without its "[json.exception.parse_error.101] " prefix.
+std::string jsonMessage(const json::exception& e) {
+  std::string m = e.what();
+  if (m.rfind("[json.exception.", 0) == 0) {
+    const std::size_t end = m.find("] ");
+    if (end != std::string::npos) m = m.substr(end + 2);
+  }
+  return m;
+}
 
 std::string resolve(const std::string& file, const std::string& baseDir) {
   const fs::path p(file);
@@ -231,8 +247,8 @@ Scenario parseScenario(const std::string& text, const std::string& baseDir,
   json root;
   try {
     root = json::parse(text);
-  } catch (const json::parse_error& e) {
-    throw InputError("scenario \"" + name + "\": malformed JSON: " + e.what());
+  } catch (const json::exception& e) {  // parse_error, and out_of_range for 1e309
+    throw InputError("scenario \"" + name + "\": malformed JSON: " + jsonMessage(e));
   }
   if (!root.is_object()) throw InputError("scenario \"" + name + "\": expected a JSON object");
   r.onlyKnown(root, "",
@@ -262,6 +278,7 @@ Scenario parseScenario(const std::string& text, const std::string& baseDir,
   s.start = r.vec3(r.member(root, "start", ""), "start");
   s.goal = r.vec3(r.member(root, "goal", ""), "goal");
   if (root.contains("alpha")) s.alpha = r.nonNegative(root["alpha"], "alpha");
+  if (s.alpha > kMaxAlpha) r.fail("alpha", "above the limit of 1e6 (README, \"Limits\")");
   if (root.contains("strategy")) {
     const std::string st = r.string(root["strategy"], "strategy");
     const auto parsed = strategyFromName(st);
@@ -295,12 +312,9 @@ Scenario parseScenario(const std::string& text, const std::string& baseDir,
 }
 
 Scenario readScenario(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError("cannot open scenario \"" + path + "\"");
-  std::ostringstream text;
-  text << in.rdbuf();
+  const std::string text = readInputFile(path, "scenario", kMaxJsonBytes);
   const fs::path p(path);
-  return parseScenario(text.str(), p.has_parent_path() ? p.parent_path().string() : "", path);
+  return parseScenario(text, p.has_parent_path() ? p.parent_path().string() : "", path);
 }
 
 std::string toJson(const Scenario& s) {

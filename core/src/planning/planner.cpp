@@ -13,6 +13,7 @@
 #include <sstream>
 #include <string>
 
+#include "vtp/files/input_limits.h"
 #include "vtp/geometry/ccc.h"
 #include "vtp/geometry/double2.h"
 #include "vtp/planning/open_set.h"
@@ -1199,13 +1200,18 @@ std::vector<Attachment> Search::attach(const Vec3& p, bool isStart) {
 }
 
 bool Search::validate() {
-  auto finite = [](const Vec3& v) { return isFinite(v); };
+  // Finite and within the documented coordinate limit (Embree's float rays assert beyond
+  // about 1.8e18).
+  auto finite = [](const Vec3& v) {
+    return isFinite(v) && std::abs(v.x) <= kMaxCoordinate && std::abs(v.y) <= kMaxCoordinate &&
+           std::abs(v.z) <= kMaxCoordinate;
+  };
   if (!finite(q_.focus) || !finite(q_.start) || !finite(q_.goal)) {
-    fail("invalid query: focus, start and goal must be finite points");
+    fail("invalid query: focus, start and goal must be finite points within +-1e9");
     return false;
   }
-  if (!(q_.alpha >= 0.0) || !std::isfinite(q_.alpha)) {
-    fail("invalid query: alpha must be a finite number >= 0");
+  if (!(q_.alpha >= 0.0) || !(q_.alpha <= kMaxAlpha)) {
+    fail("invalid query: alpha must be a number in [0, 1e6]");
     return false;
   }
   if (!(q_.cameraRadius >= 0.0) || !std::isfinite(q_.cameraRadius)) {
@@ -1220,7 +1226,7 @@ bool Search::validate() {
   }
   for (std::size_t k = 0; k < q_.obstacles.size(); ++k) {
     const Ball& b = q_.obstacles[k];
-    if (!finite(b.center) || !(b.radius >= 0.0) || !std::isfinite(b.radius)) {
+    if (!finite(b.center) || !(b.radius >= 0.0) || !(b.radius <= kMaxCoordinate)) {
       fail("invalid query: obstacle " + std::to_string(k) +
            " needs a finite center and a finite radius >= 0");
       return false;

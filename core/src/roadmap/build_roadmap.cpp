@@ -52,11 +52,17 @@ Roadmap buildRoadmap(const RayScene& scene, const TriangleMesh& mesh, const Samp
       sampled.counts.stop != SamplerCounts::StopReason::Coverage) {
     std::ostringstream m;
     m << "coverage " << sampled.stoppingCoverage << " is below the target " << params.coverage
-      << ": " << sampled.spheres.size() << " usable balls, then "
-      << params.rejectionBudget << " candidates in a row were rejected (r_min " << sampled.rMin
-      << ": the free space left is narrower than camera radius " << cameraRadius
-      << " + r_min); lower --r-min (e.g. " << sampled.rMin / 2 << ") or --coverage (e.g. "
-      << std::floor(sampled.stoppingCoverage * 100) / 100 << "), or raise --rejection-budget";
+      << ": ";
+    if (sampled.counts.stop == SamplerCounts::StopReason::MaxSpheres) {
+      m << "the sampler reached the limit of " << sampled.spheres.size()
+        << " usable balls; raise --r-min (now " << sampled.rMin << ") or lower --coverage";
+    } else {
+      m << sampled.spheres.size() << " usable balls, then " << params.rejectionBudget
+        << " candidates in a row were rejected (r_min " << sampled.rMin
+        << ": the free space left is narrower than camera radius " << cameraRadius
+        << " + r_min); lower --r-min (e.g. " << sampled.rMin / 2 << ") or --coverage (e.g. "
+        << std::floor(sampled.stoppingCoverage * 100) / 100 << "), or raise --rejection-budget";
+    }
     throw CoverageShortError(m.str());
   }
   map.params.rMin = sampled.rMin;

@@ -3,12 +3,25 @@
 #include <assimp/config.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
+#include <fcntl.h>
+#include <poll.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <assimp/Importer.hpp>
+#include <cerrno>
+#include <chrono>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <system_error>
 #include <unordered_map>
+
+#include "vtp/files/file_paths.h"
+#include "vtp/files/input_limits.h"
 
 namespace vtp {
 
@@ -103,21 +116,9 @@ struct Collector {
   }
 };
 
-}  // namespace
-
-TriangleMesh loadScene(const std::string& path, const LoadOptions& options, LoadReport* report) {
-  namespace fs = std::filesystem;
-  const std::string where = "scene \"" + path + "\": ";
-  if (!(options.scale > 0.0) || !std::isfinite(options.scale)) {
-    throw SceneError(where + "scale must be a positive finite number");
-  }
-  std::error_code ec;
-  if (!fs::exists(path, ec)) throw SceneError(where + "file not found");
-  if (fs::is_directory(path, ec)) throw SceneError(where + "is a directory, not a file");
-  if (fs::file_size(path, ec) == 0 && !ec) throw SceneError(where + "empty file (0 bytes)");
-
-  checkPlyHeader(path, where);
-
+// The import itself (assimp, then the collector); runs in the child process when isolated.
+TriangleMesh importScene(const std::string& path, const LoadOptions& options, LoadReport* report,
+                         const std::string& where) {
   // One importer per call: no shared state between threads or calls.
   Assimp::Importer importer;
   // Keep positions only, so JoinIdenticalVertices can share corners across flat faces.
@@ -161,10 +162,206 @@ TriangleMesh loadScene(const std::string& path, const LoadOptions& options, Load
              ? " (all " + std::to_string(c.report.degenerateDropped) + " were degenerate)"
              : std::string()));
   }
+  for (const Vec3& v : c.mesh.vertices) {
+    if (std::abs(v.x) > kMaxCoordinate || std::abs(v.y) > kMaxCoordinate ||
+        std::abs(v.z) > kMaxCoordinate) {
+      std::ostringstream m;
+      m.precision(6);
+      m << where << "a vertex at (" << v.x << ", " << v.y << ", " << v.z
+        << ") is beyond the coordinate limit of 1e9 (README, \"Limits\")";
+      throw SceneError(m.str());
+    }
+  }
+  if (c.mesh.triangles.size() > kMaxTriangles)
+    throw SceneError(where + std::to_string(c.mesh.triangles.size()) +
+                     " triangles, above the limit of 50 million");
   c.report.triangles = c.mesh.triangles.size();
   c.report.bounds = c.mesh.bounds();
   if (report != nullptr) *report = c.report;
   return std::move(c.mesh);
+}
+
+// --- Isolation: the import runs in a child process, so a crash, an abort or a stack
+// overflow inside assimp (COLLADA with stride 4294967295, 100,000 nested nodes, a PLY whose
+// face count trips TriangulateProcess's assert) ends the child, not the caller. The child
+// sends the mesh and the report through a pipe, or an error message.
+
+enum class Reply : std::uint8_t { Mesh = 1, Error = 2 };
+
+template <class T>
+void put(std::string& out, const T& v) {
+  out.append(reinterpret_cast<const char*>(&v), sizeof v);
+}
+
+template <class T>
+bool get(const std::string& in, std::size_t& at, T& v) {
+  if (in.size() - at < sizeof v) return false;
+  std::memcpy(&v, in.data() + at, sizeof v);
+  at += sizeof v;
+  return true;
+}
+
+std::string encodeReply(const TriangleMesh& mesh, const LoadReport& r) {
+  std::string out;
+  put(out, Reply::Mesh);
+  put(out, static_cast<std::uint64_t>(mesh.vertices.size()));
+  put(out, static_cast<std::uint64_t>(mesh.triangles.size()));
+  out.append(reinterpret_cast<const char*>(mesh.vertices.data()),
+             mesh.vertices.size() * sizeof(Vec3));
+  out.append(reinterpret_cast<const char*>(mesh.triangles.data()),
+             mesh.triangles.size() * sizeof(mesh.triangles[0]));
+  put(out, static_cast<std::uint64_t>(r.triangles));
+  put(out, static_cast<std::uint64_t>(r.degenerateDropped));
+  put(out, static_cast<std::uint64_t>(r.meshes));
+  return out;
+}
+
+void writeAll(int fd, const std::string& bytes) {
+  std::size_t done = 0;
+  while (done < bytes.size()) {
+    const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) return;
+    done += static_cast<std::size_t>(n);
+  }
+}
+
+[[noreturn]] void runChild(int fd, const std::string& path, const LoadOptions& options,
+                           const std::string& where) {
+  std::string reply;
+  int code = 0;
+  try {
+    LoadReport r;
+    const TriangleMesh mesh = importScene(path, options, &r, where);
+    reply = encodeReply(mesh, r);
+  } catch (const std::bad_alloc&) {
+    reply.clear();
+    put(reply, Reply::Error);
+    reply += where + "out of memory while importing";
+    code = 1;
+  } catch (const std::exception& e) {
+    reply.clear();
+    put(reply, Reply::Error);
+    reply += e.what();
+    code = 1;
+  }
+  writeAll(fd, reply);
+  ::close(fd);
+  ::_exit(code);  // no atexit handlers or static destructors of the parent's libraries
+}
+
+std::string signalText(int sig) {
+  const char* name = ::strsignal(sig);
+  return "signal " + std::to_string(sig) + (name != nullptr ? std::string(", ") + name : "");
+}
+
+TriangleMesh importIsolated(const std::string& path, const LoadOptions& options, LoadReport* report,
+                            const std::string& where) {
+  int fds[2];
+  if (::pipe2(fds, O_CLOEXEC) != 0) return importScene(path, options, report, where);
+  const pid_t pid = ::fork();
+  if (pid < 0) {
+    ::close(fds[0]);
+    ::close(fds[1]);
+    return importScene(path, options, report, where);
+  }
+  if (pid == 0) {
+    ::close(fds[0]);
+    runChild(fds[1], path, options, where);
+  }
+  ::close(fds[1]);
+  std::string reply;
+  const auto deadline =
+      std::chrono::steady_clock::now() + std::chrono::duration<double>(options.timeoutS);
+  bool timedOut = false;
+  char buffer[1 << 16];
+  for (;;) {
+    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
+                          deadline - std::chrono::steady_clock::now())
+                          .count();
+    if (left <= 0) {
+      timedOut = true;
+      break;
+    }
+    pollfd p{fds[0], POLLIN, 0};
+    const int ready = ::poll(&p, 1, static_cast<int>(std::min<long long>(left, 1000)));
+    if (ready < 0 && errno == EINTR) continue;
+    if (ready == 0) {
+      if (options.cancel != nullptr && options.cancel->load()) {
+        timedOut = true;
+        break;
+      }
+      continue;
+    }
+    const ssize_t n = ::read(fds[0], buffer, sizeof buffer);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) break;
+    reply.append(buffer, static_cast<std::size_t>(n));
+  }
+  ::close(fds[0]);
+  if (timedOut) ::kill(pid, SIGKILL);
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  if (timedOut) {
+    if (options.cancel != nullptr && options.cancel->load()) throw SceneError(where + "cancelled");
+    throw SceneError(where + "import took longer than " + std::to_string(options.timeoutS) +
+                     " s and was stopped");
+  }
+  if (WIFSIGNALED(status)) {
+    throw SceneError(where + "the mesh importer (assimp) crashed on this file (" +
+                     signalText(WTERMSIG(status)) + "); the file is broken or not a mesh");
+  }
+  std::size_t at = 0;
+  Reply kind{};
+  if (!get(reply, at, kind)) {
+    throw SceneError(where + "the mesh importer (assimp) ended without a result (exit code " +
+                     std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) + ")");
+  }
+  if (kind == Reply::Error) throw SceneError(reply.substr(at));
+  std::uint64_t nv = 0, nt = 0;
+  TriangleMesh mesh;
+  LoadReport r;
+  bool ok = kind == Reply::Mesh && get(reply, at, nv) && get(reply, at, nt) &&
+            nv <= (reply.size() - at) / sizeof(Vec3) &&
+            nt <= (reply.size() - at - nv * sizeof(Vec3)) / sizeof(mesh.triangles[0]);
+  if (ok) {
+    mesh.vertices.resize(nv);
+    mesh.triangles.resize(nt);
+    std::memcpy(mesh.vertices.data(), reply.data() + at, nv * sizeof(Vec3));
+    at += nv * sizeof(Vec3);
+    std::memcpy(mesh.triangles.data(), reply.data() + at, nt * sizeof(mesh.triangles[0]));
+    at += nt * sizeof(mesh.triangles[0]);
+    std::uint64_t a = 0, b = 0, c = 0;
+    ok = get(reply, at, a) && get(reply, at, b) && get(reply, at, c);
+    r.triangles = a;
+    r.degenerateDropped = b;
+    r.meshes = c;
+  }
+  if (!ok) throw SceneError(where + "the mesh importer (assimp) sent a truncated result");
+  r.bounds = mesh.bounds();
+  if (report != nullptr) *report = r;
+  return mesh;
+}
+
+}  // namespace
+
+TriangleMesh loadScene(const std::string& path, const LoadOptions& options, LoadReport* report) {
+  const std::string where = "scene \"" + path + "\": ";
+  if (!(options.scale > 0.0) || !std::isfinite(options.scale)) {
+    throw SceneError(where + "scale must be a positive finite number");
+  }
+  try {
+    requireInputFile(path, "scene");
+  } catch (const InputError& e) {
+    throw SceneError(e.what());
+  }
+  std::error_code ec;
+  if (std::filesystem::file_size(path, ec) == 0 && !ec)
+    throw SceneError(where + "empty file (0 bytes)");
+  checkPlyHeader(path, where);
+  return options.isolate ? importIsolated(path, options, report, where)
+                         : importScene(path, options, report, where);
 }
 
 }  // namespace vtp

@@ -161,7 +161,7 @@ std::vector<PredicateCase> sampleCases() {
   pp.kind = CaseKind::PointPoint;
   pp.pointA = {1, 1, 1};
   pp.pointB = {1, 1, 1};  // zero length
-  pp.ball = {{1e300, -1e-300, 0}, 1e300};
+  pp.ball = {{1e9, -1e-300, 0}, 1e9};
   pp.parent = Ball{{1, 1, 1}, 2};
 
   PredicateCase sf;
@@ -289,15 +289,25 @@ TEST(PredicateJsonErrors, StringsInNumericFields) {
   expectInputError(ccCase({{"kind", 3}}), {"field \"kind\"", "expected a string"});
 }
 
-TEST(PredicateJsonErrors, VeryLargeNumbersAreAcceptedWhenFinite) {
-  const auto c = parsePredicateCases(ccCase(
-      {{"ball", {{"center", {1e308, -1.7976931348623157e308, 4.9e-324}}, {"radius", 1e308}}}}));
+// Coordinates and radii up to the documented limit 1e9 are read exactly; beyond it, and
+// subnormal numbers anywhere, are refused naming the field (issue 12: a ball centre at
+// 1e155 gave "gap 0" with "intersects: false"; subnormal normals changed verdicts).
+TEST(PredicateJsonErrors, NumbersWithinTheLimitsAreReadAndOthersRefused) {
+  const auto c =
+      parsePredicateCases(ccCase({{"ball", {{"center", {1e9, -1e9, 2.3e-308}}, {"radius", 1e9}}}}));
   ASSERT_EQ(c.size(), 1u);
-  EXPECT_EQ(c[0].ball.radius, 1e308);
-  EXPECT_EQ(c[0].ball.center.y, -1.7976931348623157e308);
-  // Large integers are numbers too.
-  const auto i = parsePredicateCases(ccCase({{"ball", {{"radius", 18446744073709551615ULL}}}}));
-  EXPECT_EQ(i[0].ball.radius, 18446744073709551615.0);
+  EXPECT_EQ(c[0].ball.radius, 1e9);
+  EXPECT_EQ(c[0].ball.center.y, -1e9);
+  EXPECT_EQ(c[0].ball.center.z, 2.3e-308);
+  expectInputError(ccCase({{"ball", {{"center", {1e155, 0, 0}}}}}),
+                   {"field \"ball.center[0]\"", "limit of 1e9"});
+  expectInputError(ccCase({{"ball", {{"radius", 18446744073709551615ULL}}}}),
+                   {"field \"ball.radius\"", "limit of 1e9"});
+  expectInputError(ccCase({{"a", {{"normal", {4.9e-324, 0, 1e-310}}}}}),
+                   {"field \"a.normal[0]\"", "subnormal"});
+  // Directions keep any normal magnitude: they are scaled, then normalised.
+  const auto n = parsePredicateCases(ccCase({{"a", {{"normal", {1e300, 0, 0}}}}}));
+  EXPECT_EQ(n[0].diskA.normal.x, 1.0);
 }
 
 TEST(PredicateJsonErrors, NumbersBeyondDoubleRangeAreRefused) {

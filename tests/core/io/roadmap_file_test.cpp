@@ -245,13 +245,32 @@ TEST(RoadmapFile, WrongSceneNewerVersionAndNotARoadmap) {
   EXPECT_EQ(decodeKind("xy"), Kind::NotRoadmap);
 }
 
+// A component count no portal set can have (0xffffffff, with valid checksums: issue 12's
+// reproducer segfaulted `vtp plan --cache` in PlannerIndex::buildLandmarks) or a component
+// id without a portal is corruption.
+TEST(RoadmapFile, ImpossibleComponentCountsAreCorruption) {
+  Roadmap map = sampleMap();
+  ASSERT_FALSE(map.portals.empty());
+  for (const std::uint32_t count :
+       {0xffffffffu, static_cast<std::uint32_t>(map.portals.size() + 1), map.componentCount + 1}) {
+    Roadmap bad = map;
+    bad.componentCount = count;
+    try {
+      decodeRoadmap(encodeRoadmap(bad), "bad.vtpmap");
+      FAIL() << "component count " << count << " accepted";
+    } catch (const RoadmapFileError& e) {
+      EXPECT_EQ(e.kind(), Kind::Corrupted) << e.what();
+    }
+  }
+}
+
 TEST(RoadmapFile, MissingFileAndUnwritablePath) {
   try {
     readRoadmap("/nonexistent/dir/map.vtpmap");
     FAIL();
   } catch (const RoadmapFileError& e) {
     EXPECT_EQ(e.kind(), Kind::Io);
-    EXPECT_NE(std::string(e.what()).find("no such file"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("not found"), std::string::npos) << e.what();
   }
   try {
     writeRoadmap("/nonexistent/dir/map.vtpmap", sampleMap());

@@ -6,14 +6,11 @@
 #include <string>
 #include <vector>
 
+#include "vtp/files/file_paths.h"
+#include "vtp/files/input_error.h"
 #include "vtp/geometry/predicate_case.h"
 
 namespace vtp {
-
-class InputError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
 
 // Throws InputError on malformed JSON, missing or ill-typed fields, NaN or infinite
 // numbers, zero normals, negative radii.
@@ -22,9 +19,5 @@ std::vector<PredicateCase> readPredicateCases(const std::string& path);
 
 std::string toJson(const std::vector<PredicateCase>& cases);
 std::string toJson(const std::vector<PredicateResult>& results);
-
-// Writes text to path atomically (temporary file in the same folder, then rename).
-// Throws InputError naming the path on failure.
-void writeFileAtomically(const std::string& path, const std::string& text);
 
 }  // namespace vtp

@@ -10,8 +10,13 @@
 // - Points and lines are ignored; degenerate triangles (non-finite corners, repeated
 //   corners, or area <= 1e-12 x the longest edge squared) are dropped and counted.
 // - Only the vertices of kept triangles are kept (bounds are the triangles' bounds).
+// - Untrusted files: assimp is not hardened against hostile input, so the import runs in a
+//   child process (LoadOptions::isolate). A crash, abort or stack overflow inside assimp
+//   ends the child and is reported as a SceneError naming the file and the signal; an
+//   import longer than LoadOptions::timeoutS is stopped.
 // Thread-safety: loadScene may run on several threads at once (one assimp importer per call).
 
+#include <atomic>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -32,6 +37,9 @@ struct LoadOptions {
   // The axis that is up in the geometry as assimp delivers it, when the file's own up axis
   // is wrong or missing (e.g. hospital_floor1_walls.dae needs Z); rotated to +Y. Unset: +Y.
   std::optional<UpAxis> up;
+  bool isolate = true;                        // import in a child process (false: in this process)
+  double timeoutS = 600.0;                    // of the isolated import
+  const std::atomic<bool>* cancel = nullptr;  // polled once a second by an isolated import
 };
 
 struct LoadReport {
@@ -41,8 +49,9 @@ struct LoadReport {
   Aabb bounds;                        // of the kept triangles, in world units
 };
 
-// Throws SceneError naming the file and what is wrong: not found, a directory, empty
-// (0 bytes), unreadable or broken (assimp's message included), no triangles. A PLY file
+// Throws SceneError naming the file and what is wrong: not found, a folder, pipe or device,
+// empty (0 bytes), unreadable or broken (assimp's message included), the importer crashed
+// or timed out, no triangles. A PLY file
 // without "end_header" is refused before assimp reads it (assimp 5.2 loops forever on it).
 TriangleMesh loadScene(const std::string& path, const LoadOptions& options = {},
                        LoadReport* report = nullptr);

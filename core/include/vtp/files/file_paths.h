@@ -1,0 +1,39 @@
+#pragma once
+// What the readers and writers require of a path, checked before any work: an input is an
+// existing regular file (a folder, named pipe, socket or device is refused by name, so a
+// FIFO never blocks a read), an output is not an input and not a folder, pipe or device,
+// and an output is written atomically (a temporary file in the same folder, then rename),
+// so it is either the old file or the whole new one.
+// Errors are InputError with the role and the path in the message.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "vtp/files/input_error.h"
+
+namespace vtp {
+
+// Documented size limits of the inputs (README, "Limits").
+inline constexpr std::uint64_t kMaxJsonBytes = std::uint64_t{256} << 20;  // scenarios, cases
+
+// Throws unless `path` is an existing regular file (symbolic links are followed) no larger
+// than maxBytes. `role` names it in the message: "scenario", "roadmap file", "mesh".
+void requireInputFile(const std::string& path, const std::string& role,
+                      std::uint64_t maxBytes = std::uint64_t{1} << 40);
+
+// The whole file, after requireInputFile.
+std::string readInputFile(const std::string& path, const std::string& role,
+                          std::uint64_t maxBytes = std::uint64_t{1} << 40);
+
+// Throws when `output` exists and is not a regular file, when its folder does not exist,
+// or when it is the same file as one of `inputs` (same path or same inode; empty entries
+// are skipped). `role` names the output: "--out", "--json", "--diff".
+void requireOutputPath(const std::string& output, const std::string& role,
+                       const std::vector<std::string>& inputs = {});
+
+// Writes bytes to path atomically (temporary file in the same folder, fsync'd, then
+// rename). Throws InputError naming the path and the reason.
+void writeFileAtomically(const std::string& path, const std::string& bytes);
+
+}  // namespace vtp

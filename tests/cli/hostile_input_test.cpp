@@ -1,0 +1,223 @@
+// Hostile input through the whole `vtp` command (issue 12): every reproducer of the
+// mutation campaign ends with exit code 2 and a message naming the file or the field,
+// never a crash (exit 128 + signal through the shell), a hang (124 from `timeout`) or a
+// changed input file. Reproducers live in tests/cli/fixtures/hostile (README there);
+// the large ones are generated here.
+
+#include <gtest/gtest.h>
+#include <sys/stat.h>
+
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "run_vtp.h"
+
+namespace vtp::test {
+namespace {
+
+std::string hostile(const std::string& name) {
+  return fixture("hostile/" + name);
+}
+
+std::string scenarioFile(const std::string& name) {
+  return std::string(VTP_SCENARIOS_DIR) + "/" + name;
+}
+
+std::string baseline(const std::string& name) {
+  return std::string(VTP_BASELINES_DIR) + "/" + name;
+}
+
+// Exit 2 with every part in the message (and no trace of a raw library message).
+void expectRefused(const ProcessResult& r, std::initializer_list<std::string> parts,
+                   const std::string& what) {
+  EXPECT_EQ(r.exitCode, 2) << what << ": " << r.err;
+  for (const std::string& p : parts)
+    EXPECT_NE(r.err.find(p), std::string::npos) << what << ": no \"" << p << "\" in: " << r.err;
+  EXPECT_EQ(r.err.find("json.exception"), std::string::npos) << what << ": " << r.err;
+  EXPECT_EQ(r.err.find(": Success"), std::string::npos) << what << ": " << r.err;
+}
+
+// assimp crashes inside the importer: the import runs in a child process, whose death is
+// exit 2 naming the file.
+TEST(HostileInput, MeshImporterCrashesEndInAMessage) {
+  const std::string dir = freshTempDir("hostile_mesh");
+  // 100,000 nested <node>s: assimp's recursive parser overflows its stack.
+  std::string deep = readText(hostile("collada_stride_4294967295.dae"));
+  deep.replace(deep.find("stride=\"4294967295\""), 19, "stride=\"3\"");
+  const std::size_t at = deep.find("<node id=\"n\"");
+  std::string nested;
+  for (int i = 0; i < 100000; ++i)
+    nested += "<node>";
+  deep.insert(at, nested);
+  const std::size_t close = deep.find("</visual_scene>");
+  std::string closing;
+  for (int i = 0; i < 100000; ++i)
+    closing += "</node>";
+  deep.insert(close, closing);
+  writeText(dir + "/deep.dae", deep);
+
+  for (const std::string& mesh : {hostile("collada_stride_4294967295.dae"), dir + "/deep.dae"}) {
+    const ProcessResult r =
+        runVtp({"build", mesh, "--out", dir + "/m.vtpmap", "--visibility-rays", "0"});
+    expectRefused(r, {mesh, "crashed"}, mesh);
+    EXPECT_FALSE(std::filesystem::exists(dir + "/m.vtpmap"));
+  }
+  const ProcessResult zero = runVtp({"build", hostile("collada_accessor_count_0.dae"), "--out",
+                                     dir + "/m.vtpmap", "--visibility-rays", "0"});
+  expectRefused(zero, {"collada_accessor_count_0.dae"}, "count 0");
+}
+
+// A needle 65,536 long and 1 wide: no coverage within the sphere limit, refused quickly
+// with the parameter to change.
+TEST(HostileInput, ANeedleSceneIsRefusedWithTheParameterToChange) {
+  const std::string dir = freshTempDir("hostile_needle");
+  const ProcessResult r = runVtp({"build", hostile("obj_needle_65536.obj"), "--out",
+                                  dir + "/n.vtpmap", "--visibility-rays", "0"});
+  expectRefused(r, {"below the target", "--r-min"}, "needle");
+}
+
+// PNG files that libpng rejects, that declare more pixels than they hold, or that are
+// 16-bit: exit 2 naming the image (VTK's reader segfaulted, allocated 2.6 GB, or said
+// DIFFERENT). Plus 120 seeded mutations of a real baseline (truncations, byte flips).
+TEST(HostileInput, BrokenPngFilesAreRefusedByName) {
+  const std::string dir = freshTempDir("hostile_png");
+  const std::string good = baseline("ball_in_region_1.png");
+  for (const std::string& png : {hostile("bad_filter_byte.png"),
+                                 hostile("declares_30000x30000.png"), hostile("rgb16_4x4.png")}) {
+    const ProcessResult r = runVtp({"compare", png, good});
+    expectRefused(r, {png}, png);
+  }
+  EXPECT_NE(runVtp({"compare", hostile("rgb16_4x4.png"), good}).err.find("16-bit"),
+            std::string::npos);
+  EXPECT_NE(runVtp({"compare", hostile("declares_30000x30000.png"), good}).err.find("limit"),
+            std::string::npos);
+
+  const std::string bytes = readText(good);
+  std::mt19937_64 rng(20261218);
+  int refused = 0, compared = 0;
+  for (int k = 0; k < 120; ++k) {
+    std::string m = bytes;
+    if (k % 4 == 0) {
+      m.resize(rng() % bytes.size());
+    } else {
+      for (int flips = 1 + static_cast<int>(rng() % 4); flips > 0; --flips)
+        m[rng() % m.size()] ^= static_cast<char>(1 + rng() % 255);
+    }
+    writeText(dir + "/m.png", m);
+    const ProcessResult r = runVtp({"compare", dir + "/m.png", good});
+    ASSERT_TRUE(r.exitCode == 0 || r.exitCode == 1 || r.exitCode == 2)
+        << "mutation " << k << " (seed 20261218): exit " << r.exitCode << ": " << r.err;
+    if (r.exitCode == 2) {
+      ++refused;
+      EXPECT_NE(r.err.find(dir + "/m.png"), std::string::npos) << "mutation " << k << r.err;
+    } else {
+      ++compared;  // a flip in an ancillary chunk or in the image data that still decodes
+    }
+  }
+  EXPECT_GT(refused, 60) << compared << " mutations compared";
+}
+
+// Coordinates beyond the documented limit, numbers beyond double range, alpha and --time
+// beyond theirs: exit 2 naming the field, before any work (Embree asserted at 9e18).
+TEST(HostileInput, NumbersBeyondTheLimitsAreRefusedByField) {
+  const std::string dir = freshTempDir("hostile_numbers");
+  const nlohmann::json base = nlohmann::json::parse(readText(scenarioFile("maze-plan.json")));
+  struct Case {
+    std::string field, text, expect;
+  };
+  const std::vector<Case> cases = {{"focus", "[9e18, 1.2, 3]", "focus[0]"},
+                                   {"start", "[9e18, 1, 1]", "start[0]"},
+                                   {"goal", "[1, 1, 1e309]", "number overflow"},
+                                   {"alpha", "1e307", "alpha"},
+                                   {"camera_radius", "4.9e-324", "subnormal"}};
+  for (const Case& c : cases) {
+    nlohmann::json j = base;
+    j[c.field] = "@@";
+    std::string text = j.dump();
+    text.replace(text.find("\"@@\""), 4, c.text);
+    const std::string file = dir + "/" + c.field + ".json";
+    writeText(file, text);
+    const ProcessResult r = runVtp({"plan", file});
+    expectRefused(r, {file, c.expect}, c.field);
+  }
+  const std::string plan = scenarioFile("maze-plan.json");
+  expectRefused(runVtp({"plan", plan, "--time", "100000"}), {"--time"}, "--time");
+  expectRefused(runVtp({"plan", plan, "--duration", "1e300"}), {"--duration"}, "--duration");
+  expectRefused(runVtp({"plan", plan, "--alpha", "1e307"}), {"--alpha"}, "--alpha");
+}
+
+// A named pipe, a folder or a device as an input: a message saying so, at once (the
+// commands blocked forever on a FIFO).
+TEST(HostileInput, PipesFoldersAndDevicesAreNotFiles) {
+  const std::string dir = freshTempDir("hostile_fifo");
+  const std::string fifo = dir + "/fifo";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  const std::vector<std::vector<std::string>> commands = {
+      {"predicate", fifo},
+      {"plan", fifo},
+      {"build", fifo, "--out", dir + "/x.vtpmap"},
+      {"build", fifo + ".json", "--out", dir + "/x.vtpmap"},
+      {"export", fifo, "--json", dir + "/x.json"},
+  };
+  std::filesystem::create_symlink(fifo, fifo + ".json");
+  for (const auto& c : commands)
+    expectRefused(runVtp(c), {"named pipe"}, c[0] + " " + c[1]);
+#ifdef VTP_HAVE_WIDGETS
+  expectRefused(runVtp({"compare", fifo, baseline("ball_in_region_1.png")}), {"named pipe"},
+                "compare");
+#endif
+  expectRefused(runVtp({"predicate", dir}), {"folder"}, "predicate on a folder");
+  expectRefused(runVtp({"plan", "/dev/zero"}), {"device"}, "plan on a device");
+  // Outputs: a folder or a device is refused before any work is done.
+  expectRefused(runVtp({"build", "gen:rooms:1", "--out", dir}), {"folder", "--out"}, "build out");
+  expectRefused(runVtp({"build", "gen:rooms:1", "--out", "/dev/null"}), {"device", "--out"},
+                "build out device");
+}
+
+// An output that is one of the inputs is refused, and the input keeps every byte.
+TEST(HostileInput, AnOutputNeverOverwritesAnInput) {
+  const std::string dir = freshTempDir("hostile_same");
+  const std::string cases = dir + "/cases.json";
+  std::filesystem::copy_file(fixture("cases.json"), cases);
+  const std::string mesh = dir + "/m.obj";
+  writeText(mesh, "v 0 0 0\nv 4 0 0\nv 0 4 0\nv 0 0 4\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n");
+  ASSERT_EQ(runVtp({"build", "gen:rooms:1", "--out", dir + "/r.vtpmap", "--r-min", "0.3",
+                    "--coverage", "0.6", "--visibility-rays", "2"})
+                .exitCode,
+            0);
+  const std::string scenario = dir + "/s.json";
+  std::filesystem::copy_file(scenarioFile("maze-plan.json"), scenario);
+  struct Case {
+    std::vector<std::string> args;
+    std::string input, option;
+  };
+  std::vector<Case> all = {
+      {{"predicate", cases, "--out", cases}, cases, "--out"},
+      {{"predicate", cases, "--out", dir + "/./cases.json"}, cases, "--out"},
+      {{"export", dir + "/r.vtpmap", "--json", dir + "/r.vtpmap"}, dir + "/r.vtpmap", "--json"},
+      {{"build", mesh, "--out", mesh}, mesh, "--out"},
+      {{"build", scenario, "--out", scenario}, scenario, "--out"},
+      {{"plan", scenario, "--trajectory", scenario}, scenario, "--trajectory"},
+      {{"plan", scenario, "--cache", scenario}, scenario, "--cache"},
+  };
+#ifdef VTP_HAVE_WIDGETS
+  const std::string image = dir + "/a.png";
+  std::filesystem::copy_file(baseline("ball_in_region_1.png"), image);
+  all.push_back(
+      {{"compare", image, baseline("ball_in_region_2.png"), "--diff", image}, image, "--diff"});
+#endif
+  for (const Case& c : all) {
+    const std::string before = readText(c.input);
+    const ProcessResult r = runVtp(c.args);
+    expectRefused(r, {c.option, "is also an input"}, c.args[0] + " " + c.option);
+    EXPECT_EQ(readText(c.input), before) << c.args[0] << " changed its input " << c.input;
+  }
+}
+
+}  // namespace
+}  // namespace vtp::test
