@@ -253,44 +253,27 @@ int runPlan(const PlanOptions& o, std::ostream& out, std::ostream& err) {
       std::vector<Vec3> framePoints;
       for (const CameraFrame& f : frames)
         framePoints.push_back(f.position);
-      struct Checked {
-        const char* what;
-        PathCertificate c;
-      };
-      std::vector<Checked> checks;
+      std::vector<PlanPart> parts;
       if (o.playTime) {
-        checks.push_back({"flight", certifyPath(validator, path, obstacles, measure.times)});
+        parts.push_back({"flight", path, measure.times});
       } else {
-        checks.push_back({"coarse path", certifyPath(validator, coarse, obstacles, {})});
-        checks.push_back({"smoothed path", certifyPath(validator, path, obstacles, {})});
-        checks.push_back({"camera frames", certifyPath(validator, framePoints, obstacles, {})});
+        parts.push_back({"coarse path", coarse, {}});
+        parts.push_back({"smoothed path", path, {}});
+        parts.push_back({"camera frames", framePoints, {}});
       }
-      double staticMin = std::numeric_limits<double>::infinity();
-      double obstacleMin = std::numeric_limits<double>::infinity();
-      for (const Checked& c : checks) {
-        staticMin = std::min(staticMin, c.c.clearanceStatic);
-        obstacleMin = std::min(obstacleMin, c.c.clearanceObstacles);
-      }
-      for (const Checked& c : checks) {
-        if (c.c.certified()) continue;
-        const bool obstacle = c.c.verdict == PathCertificate::Verdict::Obstacle;
-        const bool bug = !obstacle || (!o.playTime && q.strategy == Strategy::Hull);
-        if (bug) {
-          status = "internal_error";
-          reason = std::string("internal error: the ") + c.what +
-                   " failed its certification: " + c.c.message +
-                   " (a bug: please report it with the scenario)";
-          exitCode = kExitInternal;
-          break;
-        }
-        if (exitCode == kExitOk) {
-          status = "obstacle_hit";
-          reason = std::string("the ") + c.what + " meets an obstacle: " + c.c.message +
-                   (o.playTime ? " (an obstacle moved into the camera between replans)"
-                               : " (strategy " + std::string(name(q.strategy)) +
-                                     " is not conservative; hull is)");
-          exitCode = kExitObstacleHit;
-        }
+      const PlanVerdict verdict =
+          certifyPlan(validator, parts, obstacles, q.strategy == Strategy::Hull,
+                      o.playTime.has_value(), std::string(name(q.strategy)));
+      const double staticMin = verdict.clearanceStatic;
+      const double obstacleMin = verdict.clearanceObstacles;
+      if (verdict.status == PlanVerdict::Status::InternalError) {
+        status = "internal_error";
+        reason = verdict.reason;
+        exitCode = kExitInternal;
+      } else if (verdict.status == PlanVerdict::Status::ObstacleHit) {
+        status = "obstacle_hit";
+        reason = verdict.reason;
+        exitCode = kExitObstacleHit;
       }
       certificate = {{"clearance_static", number(staticMin)},
                      {"clearance_obstacles", number(obstacleMin)},

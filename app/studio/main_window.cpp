@@ -1363,7 +1363,13 @@ void MainWindow::onPlanned() {
   // A new plan shows its whole stage; the camera stage starts at frame 0.
   if (pv.stage() != PlanStage::Camera && pv.stage() != PlanStage::Cones) pv.setStep(pv.lastStep());
   updateStageBar();
-  statusBar()->showMessage(QString::fromStdString(pv.countsText()));
+  const PlanRecords* latest = planController_->latest().get();
+  if (latest != nullptr && latest->verdict.status != PlanVerdict::Status::Ok) {
+    lastError_ = QString::fromStdString(latest->verdict.reason);
+    statusBar()->showMessage(lastError_);
+  } else {
+    statusBar()->showMessage(QString::fromStdString(pv.countsText()));
+  }
   render();
 }
 

@@ -225,7 +225,14 @@ QString metricsHtml(const PlanRecords& r) {
     return "<tr><td>" + n + "</td><td align=right>" + a + "</td><td align=right>" + b +
            "</td></tr>";
   };
-  QString h = "<table cellspacing=3><tr><th></th><th>coarse</th><th>smoothed</th></tr>";
+  QString h;
+  if (r.verdict.status != PlanVerdict::Status::Ok) {
+    h += QString("<p style='color:#b00020'><b>%1</b>: %2</p>")
+             .arg(r.verdict.status == PlanVerdict::Status::InternalError ? "Certificate failed"
+                                                                         : "Obstacle hit")
+             .arg(QString::fromStdString(r.verdict.reason).toHtmlEscaped());
+  }
+  h += "<table cellspacing=3><tr><th></th><th>coarse</th><th>smoothed</th></tr>";
   h += row("length (m)", num(c.length), num(s.length));
   h += row("visibility", num(c.visibility * 100, 1) + " %", num(s.visibility * 100, 1) + " %");
   h += row("clearance static (m)", num(c.clearanceStatic, 3), num(s.clearanceStatic, 3));

@@ -5,8 +5,10 @@
 #include <limits>
 
 #include "vtp/camera/camera_controller.h"
+#include "vtp/planning/certificate.h"
 #include "vtp/planning/flight.h"
 #include "vtp/planning/metrics.h"
+#include "vtp/scene/motion_validator.h"
 #include "vtp/scene/ray_scene.h"
 #include "vtp/smoothing/smoother.h"
 
@@ -64,7 +66,11 @@ std::shared_ptr<PlanRecords> runPlan(const Planner& planner, const Query& q,
     SmoothingParams sp;
     sp.alwaysMap = true;
     r->smoothed = smoothPath(r->result.coarse, smoothingContext(planner, q), sp, &r->smoothing);
-    r->frames = followPath(r->smoothed.points, q.focus);
+    // The camera keeps the camera radius (the guard of camera_controller.h).
+    const MotionValidator validator(planner.scene(), planner.roadmap().domain, q.cameraRadius);
+    CameraParams cp;
+    cp.validator = &validator;
+    r->frames = followPath(r->smoothed.points, q.focus, cp);
     // Moving obstacles: the flight, replanning as they move.
     const bool moving = std::any_of(obstacles.begin(), obstacles.end(), [](const Obstacle& o) {
       return o.velocity.x != 0.0 || o.velocity.y != 0.0 || o.velocity.z != 0.0;
@@ -80,6 +86,24 @@ std::shared_ptr<PlanRecords> runPlan(const Planner& planner, const Query& q,
         r->flightFailedReplans = flight.failedReplans;
       }
     }
+    // Certified as `vtp plan` certifies it.
+    const std::vector<Vec3> coarsePoints = pathPoints(r->result.coarse);
+    std::vector<Vec3> framePoints;
+    std::vector<double> frameTimes;
+    for (const CameraFrame& f : r->cameraFrames()) {
+      framePoints.push_back(f.position);
+      frameTimes.push_back(f.t);
+    }
+    const bool flying = !r->flightFrames.empty();
+    std::vector<PlanPart> parts = {{"coarse path", coarsePoints, {}},
+                                   {"smoothed path", r->smoothed.points, {}}};
+    if (flying) {
+      parts.push_back({"flight", framePoints, frameTimes});
+    } else {
+      parts.push_back({"camera frames", framePoints, {}});
+    }
+    r->verdict = certifyPlan(validator, parts, obstacles, q.strategy == Strategy::Hull, flying,
+                             std::string(name(q.strategy)));
     for (const CameraFrame& f : r->cameraFrames()) {
       Query at = q;
       at.obstacles = obstaclesAt(obstacles, f.t);

@@ -46,6 +46,7 @@ class RoadmapGuiTest : public QObject {
   void stepsTheSpheresStage();
   void pickingShowsTheSphereInTheInspector();
   void badRoadmapFilesAreRefused();
+  void aMeshThatCrashesTheImporterIsRefused();
   void scenarioRoundTrip();
 
  private:
@@ -195,6 +196,20 @@ void RoadmapGuiTest::pickingShowsTheSphereInTheInspector() {
   QCOMPARE(window_->step(), static_cast<int>(hit->index));  // the new visibility source
   QCOMPARE(window_->roadmapView().shown().visibilitySource,
            std::optional<std::uint32_t>(hit->index));
+}
+
+// A COLLADA file on which assimp segfaults (issue 12): the import runs in a child process,
+// so the window reports it by name and keeps working.
+void RoadmapGuiTest::aMeshThatCrashesTheImporterIsRefused() {
+  QVERIFY(window_->openScenarioFile(scenario()));
+  const QString hostile = QString(VTP_HOSTILE_DIR) + "/collada_stride_4294967295.dae";
+  QVERIFY(!window_->openSceneFile(hostile));
+  QVERIFY2(window_->lastError().contains("crashed"), qPrintable(window_->lastError()));
+  QVERIFY2(window_->lastError().contains("collada_stride_4294967295.dae"),
+           qPrintable(window_->lastError()));
+  QVERIFY(!window_->openAnyFile(hostile));
+  QVERIFY2(window_->openScenarioFile(scenario()), qPrintable(window_->lastError()));
+  QVERIFY(window_->isVisible());
 }
 
 void RoadmapGuiTest::badRoadmapFilesAreRefused() {

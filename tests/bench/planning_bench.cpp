@@ -218,9 +218,11 @@ int main(int argc, char** argv) {
       ms(tp, Clock::now()));
   (void)tb;
   std::printf(
-      "parameters: r_min %.3g, r_max 2, coverage %.3g, seed 7, rejection budget 5000, "
-      "K 16, rc 0.1, %d threads\n",
-      rMin, coverage, threads);
+      "parameters%s: r_min %.3g, r_max %.3g, coverage %.3g, seed %llu, rejection budget %d, "
+      "K %d, rc_b %.3g, query rc 0.1, %d threads\n",
+      cached ? " (of the cached roadmap)" : "", map.params.rMin, map.params.rMax,
+      map.params.coverage, static_cast<unsigned long long>(map.params.seed),
+      map.params.rejectionBudget, map.visibilityRays, map.cameraRadius, threads);
 
   // Per strategy, 20 obstacles: search (obstacle tests + cones), search + smoothing.
   const std::vector<Query> base = makeQueries(map, scene, queries, 20, rc);

@@ -72,4 +72,31 @@ PathCertificate certifyPath(const MotionValidator& v, std::span<const Vec3> path
   return c;
 }
 
+PlanVerdict certifyPlan(const MotionValidator& validator, std::span<const PlanPart> parts,
+                        const std::vector<Obstacle>& obstacles, bool conservative, bool flight,
+                        const std::string& strategyName) {
+  PlanVerdict v;
+  v.clearanceStatic = std::numeric_limits<double>::infinity();
+  v.clearanceObstacles = std::numeric_limits<double>::infinity();
+  for (const PlanPart& part : parts) {
+    const PathCertificate c = certifyPath(validator, part.path, obstacles, part.times);
+    v.clearanceStatic = std::min(v.clearanceStatic, c.clearanceStatic);
+    v.clearanceObstacles = std::min(v.clearanceObstacles, c.clearanceObstacles);
+    if (c.certified() || v.status == PlanVerdict::Status::InternalError) continue;
+    const bool obstacle = c.verdict == PathCertificate::Verdict::Obstacle;
+    if (!obstacle || (conservative && !flight)) {
+      v.status = PlanVerdict::Status::InternalError;
+      v.reason = std::string("internal error: the ") + part.what +
+                 " failed its certification: " + c.message +
+                 " (a bug: please report it with the scenario)";
+    } else if (v.status == PlanVerdict::Status::Ok) {
+      v.status = PlanVerdict::Status::ObstacleHit;
+      v.reason = std::string("the ") + part.what + " meets an obstacle: " + c.message +
+                 (flight ? " (an obstacle moved into the camera between replans)"
+                         : " (strategy " + strategyName + " is not conservative; hull is)");
+    }
+  }
+  return v;
+}
+
 }  // namespace vtp

@@ -34,6 +34,10 @@ Vec3 upToY(const Vec3& p, const std::optional<UpAxis>& up) {
   return {-p.y, p.x, p.z};                        // X up: about Z by +90 degrees
 }
 
+Vec3 toVec3(const aiVector3D& v) {
+  return {static_cast<double>(v.x), static_cast<double>(v.y), static_cast<double>(v.z)};
+}
+
 // Zero-area (relative to the longest edge) or non-finite triangles.
 bool degenerate(const Vec3& a, const Vec3& b, const Vec3& c) {
   if (!isFinite(a) || !isFinite(b) || !isFinite(c)) return true;
@@ -75,7 +79,7 @@ struct Collector {
           remap.try_emplace(i, static_cast<std::uint32_t>(mesh.vertices.size()));
       if (fresh) {
         const aiVector3D w = m * am.mVertices[i];
-        const Vec3 p = upToY({w.x, w.y, w.z}, options->up) * options->scale;
+        const Vec3 p = upToY(toVec3(w), options->up) * options->scale;
         mesh.vertices.push_back(p);
       }
       return it->second;
@@ -91,8 +95,8 @@ struct Collector {
       const aiVector3D w0 = m * am.mVertices[idx[0]];
       const aiVector3D w1 = m * am.mVertices[idx[1]];
       const aiVector3D w2 = m * am.mVertices[idx[2]];
-      if (degenerate({w0.x, w0.y, w0.z}, {w1.x, w1.y, w1.z}, {w2.x, w2.y, w2.z}) ||
-          idx[0] == idx[1] || idx[1] == idx[2] || idx[0] == idx[2]) {
+      if (degenerate(toVec3(w0), toVec3(w1), toVec3(w2)) || idx[0] == idx[1] || idx[1] == idx[2] ||
+          idx[0] == idx[2]) {
         ++report.degenerateDropped;
         continue;
       }

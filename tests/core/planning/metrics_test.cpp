@@ -4,8 +4,11 @@
 
 #include <numbers>
 
+#include "vtp/planning/certificate.h"
 #include "vtp/planning/metrics.h"
+#include "vtp/scene/motion_validator.h"
 #include "vtp/scene/procedural.h"
+#include "vtp/scene/ray_scene.h"
 
 namespace vtp {
 namespace {
@@ -97,6 +100,48 @@ TEST(Metrics, KeyframedObstaclesHoldAtTheEnds) {
   Obstacle v{Ball{{1, 2, 3}, 0.5}, {1, 0, 0}, {}};
   EXPECT_EQ(v.at(2.0).center, Vec3(3, 2, 3));
   EXPECT_EQ(v.at(2.0).radius, 0.5);
+}
+
+}  // namespace
+}  // namespace vtp
+
+namespace vtp {
+namespace {
+
+// certifyPlan, the verdict the CLI and the GUI give (certificate.h): a path through an
+// obstacle is a bug for hull at one time, the known risk of a cheaper strategy, or of a
+// flight; a path closer than rc to a wall is always a bug; a clear path is Ok.
+TEST(CertifyPlan, VerdictsNameTheCauseWithTheNumbers) {
+  const TriangleMesh mesh = boxMesh();  // [-1, 1]^3
+  const RayScene scene(mesh);
+  const Aabb domain{{-4, -4, -4}, {4, 4, 4}};
+  const MotionValidator validator(scene, domain, 0.1);
+  const std::vector<Vec3> clear = {{-2, 2, 0}, {2, 2, 0}};  // 1 from the box
+  const std::vector<Obstacle> onPath = {{{{0, 2, 0}, 0.2}, {}, {}}};
+  const std::vector<Obstacle> away = {{{{0, -3, 0}, 0.2}, {}, {}}};
+  const PlanPart part{"smoothed path", clear, {}};
+
+  PlanVerdict ok = certifyPlan(validator, {&part, 1}, away, true, false, "hull");
+  EXPECT_EQ(ok.status, PlanVerdict::Status::Ok) << ok.reason;
+  EXPECT_NEAR(ok.clearanceStatic, 0.2, 1e-9);  // capped at 2 rc
+  EXPECT_NEAR(ok.clearanceObstacles, 5.0 - 0.2, 1e-9);
+
+  const PlanVerdict hull = certifyPlan(validator, {&part, 1}, onPath, true, false, "hull");
+  EXPECT_EQ(hull.status, PlanVerdict::Status::InternalError);
+  EXPECT_NE(hull.reason.find("smoothed path"), std::string::npos) << hull.reason;
+  const PlanVerdict thesis = certifyPlan(validator, {&part, 1}, onPath, false, false, "thesis");
+  EXPECT_EQ(thesis.status, PlanVerdict::Status::ObstacleHit);
+  EXPECT_NE(thesis.reason.find("thesis is not conservative"), std::string::npos) << thesis.reason;
+  const PlanVerdict flight = certifyPlan(validator, {&part, 1}, onPath, true, true, "hull");
+  EXPECT_EQ(flight.status, PlanVerdict::Status::ObstacleHit);
+  EXPECT_NE(flight.reason.find("between replans"), std::string::npos) << flight.reason;
+
+  const std::vector<Vec3> grazing = {{-2, 1.05, 0}, {2, 1.05, 0}};  // 0.05 from the box
+  const PlanPart wall{"coarse path", grazing, {}};
+  const PlanVerdict bug = certifyPlan(validator, {&wall, 1}, away, false, true, "thesis");
+  EXPECT_EQ(bug.status, PlanVerdict::Status::InternalError);
+  EXPECT_NE(bug.reason.find("coarse path"), std::string::npos) << bug.reason;
+  EXPECT_NEAR(bug.clearanceStatic, 0.05, 1e-9);
 }
 
 }  // namespace

@@ -33,4 +33,29 @@ PathCertificate certifyPath(const MotionValidator& validator, std::span<const Ve
                             const std::vector<Obstacle>& obstacles, std::span<const double> times,
                             double startTime = 0.0);
 
+// One polyline of a plan to certify: "coarse path", "smoothed path", "camera frames" or
+// "flight" (times: per vertex, or empty).
+struct PlanPart {
+  const char* what = "";
+  std::span<const Vec3> path;
+  std::span<const double> times;
+};
+
+// The verdict on everything a plan reports, as the CLI and the GUI give it.
+struct PlanVerdict {
+  enum class Status { Ok, ObstacleHit, InternalError };
+  Status status = Status::Ok;
+  std::string reason;               // empty when Ok: what failed, with the numbers
+  double clearanceStatic = 0.0;     // smallest over the parts
+  double clearanceObstacles = 0.0;  // +inf without obstacles
+};
+
+// Certifies every part. A static or domain failure is InternalError (a bug); an obstacle
+// failure is InternalError for a conservative plan at one time (hull, not a flight) and
+// ObstacleHit otherwise (the reason says why: a cheaper strategy or an obstacle that moved
+// between replans).
+PlanVerdict certifyPlan(const MotionValidator& validator, std::span<const PlanPart> parts,
+                        const std::vector<Obstacle>& obstacles, bool conservative, bool flight,
+                        const std::string& strategyName);
+
 }  // namespace vtp

@@ -45,14 +45,17 @@ class SegmentSampler {
     float x, y, z;
   };
   static const std::array<UnitPoint, kBallPoints>& ballPoints();  // 48 KB: stays in cache
+  static Vec3 toVec3(const UnitPoint& u) {
+    return {static_cast<double>(u.x), static_cast<double>(u.y), static_cast<double>(u.z)};
+  }
 
   void segment(const Ball& a, const Ball& b, Vec3& pa, Vec3& pb) {
     const std::array<UnitPoint, kBallPoints>& u = ballPoints();
     const std::uint64_t r = next();
     const UnitPoint& ua = u[r & (kBallPoints - 1)];
     const UnitPoint& ub = u[(r >> kBallBits) & (kBallPoints - 1)];
-    pa = a.center + Vec3{ua.x, ua.y, ua.z} * a.radius;
-    pb = b.center + Vec3{ub.x, ub.y, ub.z} * b.radius;
+    pa = a.center + toVec3(ua) * a.radius;
+    pb = b.center + toVec3(ub) * b.radius;
   }
   std::uint64_t state() const { return state_; }
 

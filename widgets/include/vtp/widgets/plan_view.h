@@ -45,6 +45,7 @@
 
 #include "vtp/camera/camera_controller.h"
 #include "vtp/geometry/predicate_case.h"
+#include "vtp/planning/certificate.h"
 #include "vtp/planning/metrics.h"
 #include "vtp/planning/path.h"
 #include "vtp/planning/planner.h"
@@ -101,6 +102,9 @@ struct PlanRecords {
   PathProfile smoothedProfile;
   double totalMs = 0.0;
   std::uint64_t generation = 0;  // the request that made it (latest request wins)
+  // The certificate of everything shown (coarse, smoothed, camera or flight frames), as
+  // `vtp plan` reports it; not Ok is shown as a warning.
+  PlanVerdict verdict;
 };
 
 // The search state after `expansions` expansions, replayed from the record: closed and
