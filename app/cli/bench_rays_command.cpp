@@ -12,6 +12,7 @@
 #include <ostream>
 #include <span>
 
+#include "error_text.h"
 #include "exit_codes.h"
 #include "scene_source.h"
 #include "vtp/io/predicate_json.h"
@@ -176,7 +177,7 @@ int runBenchRays(const BenchRaysOptions& o, std::ostream& out, std::ostream& err
     err << "vtp bench-rays: " << e.what() << " [" << roadmapFileErrorName(e.kind()) << "]\n";
     return kExitError;
   } catch (const std::exception& e) {
-    err << "vtp bench-rays: " << e.what() << '\n';
+    err << "vtp bench-rays: " << errorText(e) << '\n';
     return kExitError;
   }
 }

@@ -5,6 +5,7 @@
 #include <optional>
 #include <ostream>
 
+#include "error_text.h"
 #include "exit_codes.h"
 #include "progress_bar.h"
 #include "scene_source.h"
@@ -130,7 +131,7 @@ int runBuild(const BuildOptions& o, std::ostream& out, std::ostream& err) {
     }
     return kExitOk;
   } catch (const std::exception& e) {
-    err << "vtp build: " << e.what() << '\n';
+    err << "vtp build: " << errorText(e) << '\n';
     return kExitError;
   }
 }

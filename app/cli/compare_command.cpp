@@ -2,6 +2,7 @@
 
 #include <ostream>
 
+#include "error_text.h"
 #include "exit_codes.h"
 #include "vtp/files/file_paths.h"
 
@@ -28,7 +29,7 @@ int runCompare(const CompareOptions& options, std::ostream& out, std::ostream& e
         << (result.passed ? "within threshold" : "DIFFERENT") << '\n';
     return result.passed ? kExitOk : kExitDifferent;
   } catch (const std::exception& e) {
-    err << "vtp compare: " << e.what() << '\n';
+    err << "vtp compare: " << errorText(e) << '\n';
     return kExitError;
   }
 }

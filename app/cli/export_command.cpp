@@ -5,6 +5,7 @@
 #include <ostream>
 #include <unordered_set>
 
+#include "error_text.h"
 #include "exit_codes.h"
 #include "vtp/io/predicate_json.h"
 #include "vtp/io/roadmap_file.h"
@@ -79,7 +80,7 @@ int runExport(const ExportOptions& o, std::ostream& out, std::ostream& err) {
     err << "vtp export: " << e.what() << " [" << roadmapFileErrorName(e.kind()) << "]\n";
     return kExitError;
   } catch (const std::exception& e) {
-    err << "vtp export: " << e.what() << '\n';
+    err << "vtp export: " << errorText(e) << '\n';
     return kExitError;
   }
 }

@@ -8,6 +8,7 @@
 #include <ostream>
 #include <sstream>
 
+#include "error_text.h"
 #include "exit_codes.h"
 #include "progress_bar.h"
 #include "vtp/camera/camera_controller.h"
@@ -121,7 +122,7 @@ Roadmap obtainRoadmap(const Scenario& s, const TriangleMesh& mesh, const RayScen
       if (why.empty()) return map;
       err << "vtp plan: rebuilding the cache " << file << ": " << why << '\n';
     } catch (const RoadmapFileError& e) {
-      err << "vtp plan: rebuilding the cache " << file << ": " << e.what() << '\n';
+      err << "vtp plan: rebuilding the cache " << file << ": " << errorText(e) << '\n';
     }
   }
   const ScenarioBuild b = s.roadmap.build.value_or(ScenarioBuild{});
@@ -198,7 +199,6 @@ int runPlan(const PlanOptions& o, std::ostream& out, std::ostream& err) {
     double smoothingMs = 0.0, searchMs = 0.0;
     std::uint64_t expanded = 0, tested = 0, blocked = 0;
     std::uint64_t refinedProcessed = 0;  // the heuristic's refinement (planner.h, Heuristic)
-    PathMetrics flight;
     Json flightExtra;
     if (o.playTime) {
       // Play the moving obstacles: replans at 5 Hz from the camera's carrot.
@@ -345,7 +345,7 @@ int runPlan(const PlanOptions& o, std::ostream& out, std::ostream& err) {
     if (exitCode == kExitInternal) err << "vtp plan: " << reason << '\n';
     return exitCode;
   } catch (const std::exception& e) {
-    err << "vtp plan: " << e.what() << '\n';
+    err << "vtp plan: " << errorText(e) << '\n';
     return kExitError;
   }
 }

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "demo_cases.h"
+#include "error_text.h"
 #include "exit_codes.h"
 #include "vtp/geometry/predicate_case.h"
 #include "vtp/geometry/random_cases.h"
@@ -80,7 +81,7 @@ int runPredicate(const PredicateOptions& options, std::ostream& out, std::ostrea
     emit(options, toJson(results), out);
     return kExitOk;
   } catch (const std::exception& e) {
-    err << "vtp predicate: " << e.what() << '\n';
+    err << "vtp predicate: " << errorText(e) << '\n';
     return kExitError;
   }
 }

@@ -85,6 +85,9 @@ TEST(HostileInput, ANeedleSceneIsRefusedWithTheParameterToChange) {
 // 16-bit: exit 2 naming the image (VTK's reader segfaulted, allocated 2.6 GB, or said
 // DIFFERENT). Plus 120 seeded mutations of a real baseline (truncations, byte flips).
 TEST(HostileInput, BrokenPngFilesAreRefusedByName) {
+#ifndef VTP_HAVE_WIDGETS
+  GTEST_SKIP() << "vtp compare needs the GUI build (the PNG reader itself: PngImage tests)";
+#endif
   const std::string dir = freshTempDir("hostile_png");
   const std::string good = baseline("ball_in_region_1.png");
   for (const std::string& png : {hostile("bad_filter_byte.png"),

@@ -19,9 +19,11 @@ vtp_add_test(vtp_geometry_property_test
   LIBS vtp_core)
 
 vtp_add_test(vtp_io_test
-  SOURCES io/predicate_json_test.cpp geometry/random_cases_test.cpp
+  SOURCES io/predicate_json_test.cpp io/png_image_test.cpp geometry/random_cases_test.cpp
   LABELS unit
   LIBS vtp_core)
+target_compile_definitions(vtp_io_test PRIVATE
+  VTP_HOSTILE_DIR="${PROJECT_SOURCE_DIR}/tests/cli/fixtures/hostile")
 
 # Scenes (assimp, Embree), procedural scenes and scenario files. The real scenes come from
 # ../shared/datasets/scenes (tests skip when it is absent).

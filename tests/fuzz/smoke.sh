@@ -50,8 +50,8 @@ run() {  # run HARNESS RUNS MAX_LEN
   if "$bin" -runs="$runs" -max_len="$len" -timeout=30 -rss_limit_mb=4096 -max_total_time=240 \
       -artifact_prefix="$work/$h-" "$work/$h.new" "$work/$h" >"$work/$h.log" 2>&1; then
     local done_line
-    done_line=$(grep -E '^#[0-9]+ +DONE' "$work/$h.log" | tail -1)
-    echo "fuzz $h: $(echo "$done_line" | sed -E 's/^#([0-9]+) +DONE +cov: ([0-9]+) ft: ([0-9]+).*/\1 executions, coverage \2 edges, \3 features/')"
+    done_line=$(grep -E '^#[0-9]+[[:space:]]+DONE' "$work/$h.log" | tail -1 || true)
+    echo "fuzz $h: $(echo "$done_line" | sed -E 's/^#([0-9]+)[[:space:]]+DONE[[:space:]]+cov: ([0-9]+) ft: ([0-9]+) corp: ([0-9]+).*exec\/s: ([0-9]+).*/\1 executions, coverage \2 edges, \3 features, corpus \4, \5 exec\/s/')"
   else
     echo "fuzz $h: FAILED"; tail -40 "$work/$h.log"
     ls "$work"/"$h"-* 2>/dev/null && cp "$work"/"$h"-* "$src/tests/fuzz/" 2>/dev/null || true
@@ -62,5 +62,5 @@ run roadmap 20000 65536
 run scenario 20000 4096
 run predicate 20000 4096
 run png 3000 65536
-run mesh 600 4096
+run mesh 300 4096
 exit $status

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "json_message.h"
 #include "vtp/files/input_limits.h"
 
 namespace vtp {
@@ -112,7 +113,7 @@ std::vector<PredicateCase> parsePredicateCases(const std::string& text) {
   try {
     root = json::parse(text);
   } catch (const json::exception& e) {  // parse_error, and out_of_range for 1e309
-    throw InputError(std::string("malformed JSON: ") + e.what());
+    throw InputError("malformed JSON: " + detail::jsonMessage(e));
   }
   if (!root.is_object() || !root.contains("cases") || !root["cases"].is_array()) {
     throw InputError("expected an object with an array \"cases\"");

@@ -1,5 +1,6 @@
 #include "vtp/io/scenario.h"
 
+#include "json_message.h"
 #include "vtp/files/file_paths.h"
 #include "vtp/files/input_limits.h"
 
@@ -102,16 +103,6 @@ class Reader {
  private:
   std::string name_;
 };
-
-// nlohmann's message without its "[json.exception.parse_error.101] " prefix.
-std::string jsonMessage(const json::exception& e) {
-  std::string m = e.what();
-  if (m.rfind("[json.exception.", 0) == 0) {
-    const std::size_t end = m.find("] ");
-    if (end != std::string::npos) m = m.substr(end + 2);
-  }
-  return m;
-}
 
 std::string resolve(const std::string& file, const std::string& baseDir) {
   const fs::path p(file);
@@ -248,7 +239,7 @@ Scenario parseScenario(const std::string& text, const std::string& baseDir,
   try {
     root = json::parse(text);
   } catch (const json::exception& e) {  // parse_error, and out_of_range for 1e309
-    throw InputError("scenario \"" + name + "\": malformed JSON: " + jsonMessage(e));
+    throw InputError("scenario \"" + name + "\": malformed JSON: " + detail::jsonMessage(e));
   }
   if (!root.is_object()) throw InputError("scenario \"" + name + "\": expected a JSON object");
   r.onlyKnown(root, "",

@@ -319,8 +319,11 @@ TriangleMesh importIsolated(const std::string& path, const LoadOptions& options,
   std::size_t at = 0;
   Reply kind{};
   if (!get(reply, at, kind)) {
-    throw SceneError(where + "the mesh importer (assimp) ended without a result (exit code " +
-                     std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) + ")");
+    // No result: the child died inside the importer (a sanitizer's handler turns the signal
+    // into exit code 1).
+    throw SceneError(where + "the mesh importer (assimp) crashed on this file (exit code " +
+                     std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) +
+                     " without a result); the file is broken or not a mesh");
   }
   if (kind == Reply::Error) throw SceneError(reply.substr(at));
   std::uint64_t nv = 0, nt = 0;

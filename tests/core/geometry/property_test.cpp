@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdlib>
+
 #include <cstdio>
 #include <map>
 #include <vector>
@@ -18,7 +20,14 @@
 namespace vtp {
 namespace {
 
-constexpr int kCases = 100'000;
+// 100,000 per property; VTP_PROPERTY_CASES lowers it where each case is slow (the asan
+// preset's CI run uses 5,000).
+int propertyCases() {
+  const char* env = std::getenv("VTP_PROPERTY_CASES");
+  const int n = env != nullptr ? std::atoi(env) : 0;
+  return n > 0 ? n : 100'000;
+}
+const int kCases = propertyCases();
 // Verdicts within this distance of touching are not judged: a few times kTouchTolerance
 // (core counts distances below 1e-7 times the case's scale, at most about 3, as touching).
 constexpr double kBand = 1e-6;
@@ -162,7 +171,7 @@ TEST(RegionProperty, RegionOfPointsAndRegionHulls) {
   }
   std::printf("[ regions ] points judged %d, of them inside split volumes %d\n", checked,
               inRegions);
-  EXPECT_GT(inRegions, 1000);
+  EXPECT_GT(inRegions, kCases / 100);  // 13.6 % of 5,000 cases
 }
 
 TEST(Regions13Property, AgainstOracle) {

@@ -5,6 +5,7 @@
 #include "vtp/geometry/triangle_distance.h"
 
 #include <gtest/gtest.h>
+#include <limits>
 
 #include <algorithm>
 #include <cmath>
@@ -62,7 +63,7 @@ TEST(TriangleDistance, ParallelAndCollinearSegments) {
 // the true distance and within the grid's spacing of it.
 double sampled(const Vec3& p0, const Vec3& p1, const Vec3& a, const Vec3& b, const Vec3& c, int n,
                double* spacing) {
-  double best = INFINITY;
+  double best = std::numeric_limits<double>::infinity();
   for (int i = 0; i <= n; ++i) {
     const Vec3 s = lerp(p0, p1, static_cast<double>(i) / n);
     for (int u = 0; u <= n; ++u)

@@ -7,6 +7,7 @@
 // they do not, and agrees with the oracle.
 
 #include <gtest/gtest.h>
+#include <limits>
 
 #include <algorithm>
 #include <cmath>
@@ -62,7 +63,7 @@ double ballGap(const Vec3& a, const Vec3& b, const Ball& o) {
   return distance(a + d * t, o.center) - o.radius;
 }
 double polylineBallGap(const std::vector<Vec3>& path, const std::vector<Ball>& balls) {
-  double best = INFINITY;
+  double best = std::numeric_limits<double>::infinity();
   for (const Ball& o : balls) {
     if (path.size() == 1) best = std::min(best, distance(path[0], o.center) - o.radius);
     for (std::size_t i = 0; i + 1 < path.size(); ++i)

@@ -8,6 +8,8 @@
 
 #include <cstdio>
 #include <string>
+#include <thread>
+#include <vector>
 
 #include "planning_fixtures.h"
 #include "vtp/geometry/segment.h"
@@ -162,6 +164,42 @@ TEST(PlannerDeterminism, OneAndTwoBuildThreadsGiveTheSamePlans) {
     q.obstacles = randomObstacles(*one, rng, 4, 0.2, 0.6, {q.start, q.goal});
     EXPECT_TRUE(samePath(one->planner->plan(q), two->planner->plan(q))) << "query " << i;
   }
+}
+
+// One Planner shared by four threads (the GUI's worker and a batch run do this; planner.h:
+// plan() is const and thread-safe): every thread's plans equal the serial ones. Run under
+// the tsan preset, this is the planner's data-race check.
+TEST(PlannerDeterminism, ConcurrentPlansOnOnePlannerEqualSerialPlans) {
+  // The roadmap built on one thread: TBB's scheduler is not instrumented, so ThreadSanitizer
+  // sees its parallel_for as unsynchronised (the build's determinism is tested above).
+  const World* w = testing_support::world("rooms", false, 1);
+  std::vector<Query> queries;
+  for (int i = 0; i < 24; ++i) {
+    Rng rng(1300 + static_cast<std::uint64_t>(i));
+    Query q;
+    q.cameraRadius = w->rc;
+    q.strategy = kAllStrategies[static_cast<std::size_t>(i) % std::size(kAllStrategies)];
+    q.start = freePoint(*w, rng, 0.2);
+    q.goal = freePoint(*w, rng, 0.2);
+    q.focus = freePoint(*w, rng, 0.0);
+    q.obstacles = randomObstacles(*w, rng, 3, 0.2, 0.6, {q.start, q.goal});
+    queries.push_back(q);
+  }
+  std::vector<PlanResult> serial;
+  for (const Query& q : queries)
+    serial.push_back(w->planner->plan(q));
+  std::vector<PlanResult> parallel(queries.size());
+  std::vector<std::thread> threads;
+  for (int t = 0; t < 4; ++t) {
+    threads.emplace_back([&, t] {
+      for (std::size_t i = static_cast<std::size_t>(t); i < queries.size(); i += 4)
+        parallel[i] = w->planner->plan(queries[i]);
+    });
+  }
+  for (std::thread& t : threads)
+    t.join();
+  for (std::size_t i = 0; i < queries.size(); ++i)
+    EXPECT_TRUE(samePath(serial[i], parallel[i])) << "query " << i;
 }
 
 // --- visibility weighting pays ------------------------------------------------------------

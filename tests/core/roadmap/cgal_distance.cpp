@@ -4,6 +4,7 @@
 #include <CGAL/AABB_tree.h>
 #include <CGAL/AABB_triangle_primitive.h>
 #include <CGAL/Simple_cartesian.h>
+#include <limits>
 
 #include <algorithm>
 #include <cmath>
@@ -60,7 +61,7 @@ CgalClearance::CgalClearance(const TriangleMesh& mesh) : impl_(std::make_unique<
 CgalClearance::~CgalClearance() = default;
 
 double CgalClearance::point(const Vec3& p) const {
-  if (impl_->tris.empty()) return INFINITY;
+  if (impl_->tris.empty()) return std::numeric_limits<double>::infinity();
   return std::sqrt(impl_->tree.squared_distance(toPoint(p)));
 }
 
