@@ -11,7 +11,7 @@ add_library(vtp_core
   src/geometry/connection_test.cpp
   src/geometry/predicate_case.cpp
   src/geometry/random_cases.cpp
-  src/files/file_paths.cpp
+  src/support/file_paths.cpp
   src/io/png_image.cpp
   src/io/predicate_json.cpp
   src/io/scenario.cpp
@@ -35,7 +35,7 @@ add_library(vtp_core
   src/planning/planner.cpp
   src/planning/metrics.cpp
   src/planning/certificate.cpp
-  src/planning/flight.cpp
+  src/camera/flight.cpp
 )
 add_library(vtp::core ALIAS vtp_core)
 target_include_directories(vtp_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -9,12 +9,12 @@
 #include "exit_codes.h"
 #include "progress_bar.h"
 #include "scene_source.h"
-#include "vtp/files/file_paths.h"
 #include "vtp/io/predicate_json.h"
 #include "vtp/io/roadmap_file.h"
 #include "vtp/roadmap/build_roadmap.h"
 #include "vtp/roadmap/scene_scale.h"
 #include "vtp/scene/ray_scene.h"
+#include "vtp/support/file_paths.h"
 
 namespace vtp::cli {
 

@@ -4,7 +4,7 @@
 
 #include "error_text.h"
 #include "exit_codes.h"
-#include "vtp/files/file_paths.h"
+#include "vtp/support/file_paths.h"
 
 #ifdef VTP_HAVE_WIDGETS
 #include "vtp/widgets/image_compare.h"

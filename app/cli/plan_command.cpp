@@ -12,19 +12,19 @@
 #include "exit_codes.h"
 #include "progress_bar.h"
 #include "vtp/camera/camera_controller.h"
-#include "vtp/files/file_paths.h"
-#include "vtp/files/input_limits.h"
+#include "vtp/camera/flight.h"
 #include "vtp/io/predicate_json.h"
 #include "vtp/io/roadmap_file.h"
 #include "vtp/io/scenario.h"
 #include "vtp/io/scenario_query.h"
 #include "vtp/planning/certificate.h"
-#include "vtp/planning/flight.h"
 #include "vtp/planning/metrics.h"
 #include "vtp/planning/planner.h"
 #include "vtp/roadmap/build_roadmap.h"
 #include "vtp/scene/ray_scene.h"
 #include "vtp/smoothing/smoother.h"
+#include "vtp/support/file_paths.h"
+#include "vtp/support/input_limits.h"
 
 namespace vtp::cli {
 namespace {

@@ -6,7 +6,7 @@
 #include <string>
 #include <string_view>
 
-#include "vtp/roadmap/progress.h"
+#include "vtp/support/progress.h"
 
 namespace vtp::cli {
 

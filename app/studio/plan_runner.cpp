@@ -5,8 +5,8 @@
 #include <limits>
 
 #include "vtp/camera/camera_controller.h"
+#include "vtp/camera/flight.h"
 #include "vtp/planning/certificate.h"
-#include "vtp/planning/flight.h"
 #include "vtp/planning/metrics.h"
 #include "vtp/scene/motion_validator.h"
 #include "vtp/scene/ray_scene.h"

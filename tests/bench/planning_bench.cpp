@@ -29,8 +29,8 @@
 #include <string>
 #include <vector>
 
+#include "vtp/camera/flight.h"
 #include "vtp/io/roadmap_file.h"
-#include "vtp/planning/flight.h"
 #include "vtp/planning/planner.h"
 #include "vtp/roadmap/build_roadmap.h"
 #include "vtp/scene/ray_scene.h"

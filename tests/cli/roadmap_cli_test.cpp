@@ -143,8 +143,8 @@ TEST(RoadmapCli, CoverageTargetIsMetOrTheBuildIsRefused) {
   const std::string cafe = std::string(VTP_SHARED_SCENES_DIR) + "/cafe.dae";
   if (std::ifstream(cafe).good()) scenes.push_back(cafe);
   for (const std::string& scene : scenes) {
-    const ProcessResult r = runVtp(
-        {"build", scene, "--out", dir + "/c.vtpmap", "--json", "--visibility-rays", "0"});
+    const ProcessResult r =
+        runVtp({"build", scene, "--out", dir + "/c.vtpmap", "--json", "--visibility-rays", "0"});
     ASSERT_EQ(r.exitCode, 0) << scene << ": " << r.err;
     const nlohmann::json j = nlohmann::json::parse(r.out);
     EXPECT_GE(j["stopping_coverage"].get<double>(), 0.9) << scene;
@@ -152,8 +152,8 @@ TEST(RoadmapCli, CoverageTargetIsMetOrTheBuildIsRefused) {
     EXPECT_LE(j["parameters"]["r_min"].get<double>(), 0.25) << scene;
   }
   if (scenes.size() < 2) GTEST_SKIP() << "no shared scenes at " << VTP_SHARED_SCENES_DIR;
-  const ProcessResult given = runVtp({"build", cafe, "--out", dir + "/given.vtpmap", "--r-min",
-                                      "0.25", "--visibility-rays", "0"});
+  const ProcessResult given = runVtp(
+      {"build", cafe, "--out", dir + "/given.vtpmap", "--r-min", "0.25", "--visibility-rays", "0"});
   EXPECT_EQ(given.exitCode, 2);
   EXPECT_NE(given.err.find("below the target 0.9"), std::string::npos) << given.err;
   EXPECT_NE(given.err.find("--r-min"), std::string::npos) << given.err;

@@ -12,8 +12,8 @@
 #include <fstream>
 #include <string>
 
-#include "vtp/files/input_limits.h"
 #include "vtp/scene/scene_loader.h"
+#include "vtp/support/input_limits.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size == 0) return 0;

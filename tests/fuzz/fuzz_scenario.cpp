@@ -6,8 +6,8 @@
 #include <cstdlib>
 #include <string>
 
-#include "vtp/files/input_limits.h"
 #include "vtp/io/scenario.h"
+#include "vtp/support/input_limits.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);

@@ -9,20 +9,6 @@
 
 namespace vtp {
 
-std::uint64_t Rng::next() {
-  std::uint64_t z = (state_ += 0x9e3779b97f4a7c15ULL);
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-  return z ^ (z >> 31);
-}
-
-double Rng::uniform() {
-  return static_cast<double>(next() >> 11) * 0x1.0p-53;
-}
-double Rng::uniform(double lo, double hi) {
-  return lo + (hi - lo) * uniform();
-}
-
 double Rng::normal() {
   const double u1 = 1.0 - uniform();  // (0, 1]
   const double u2 = uniform();

@@ -4,8 +4,8 @@
 
 #include <cstring>
 
-#include "vtp/files/file_paths.h"
-#include "vtp/files/input_limits.h"
+#include "vtp/support/file_paths.h"
+#include "vtp/support/input_limits.h"
 
 namespace vtp {
 namespace {

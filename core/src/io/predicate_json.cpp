@@ -10,7 +10,7 @@
 #include <sstream>
 
 #include "json_message.h"
-#include "vtp/files/input_limits.h"
+#include "vtp/support/input_limits.h"
 
 namespace vtp {
 

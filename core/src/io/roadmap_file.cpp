@@ -1,6 +1,6 @@
 #include "vtp/io/roadmap_file.h"
 
-#include "vtp/files/file_paths.h"
+#include "vtp/support/file_paths.h"
 
 #include <algorithm>
 #include <array>

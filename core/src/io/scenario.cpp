@@ -1,8 +1,8 @@
 #include "vtp/io/scenario.h"
 
 #include "json_message.h"
-#include "vtp/files/file_paths.h"
-#include "vtp/files/input_limits.h"
+#include "vtp/support/file_paths.h"
+#include "vtp/support/input_limits.h"
 
 #include <algorithm>
 #include <cmath>

@@ -13,12 +13,12 @@
 #include <sstream>
 #include <string>
 
-#include "vtp/files/input_limits.h"
 #include "vtp/geometry/ccc.h"
 #include "vtp/geometry/double2.h"
 #include "vtp/planning/open_set.h"
 #include "vtp/scene/aabb.h"
 #include "vtp/scene/motion_validator.h"
+#include "vtp/support/input_limits.h"
 #include "vtp/visibility/visibility_table.h"
 
 namespace vtp {

@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "vtp/scene/ray_scene.h"
-#include "vtp/visibility/segment_sampler.h"
+#include "vtp/support/splitmix.h"
 
 namespace vtp {
 
@@ -14,7 +14,7 @@ SceneScale measureSceneScale(const RayScene& scene, const Aabb& domain, std::uin
   SceneScale out;
   if (domain.empty() || samples <= 0) return out;
   const double cap = length(domain.size());
-  SegmentSampler rng(pairSeed(seed, 0x5ca1eu, 3));
+  SplitMix64 rng(pairSeed(seed, 0x5ca1eu, 3));
   std::vector<double> clearance;
   clearance.reserve(static_cast<std::size_t>(samples));
   for (int k = 0; k < samples; ++k) {

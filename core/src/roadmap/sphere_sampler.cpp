@@ -11,7 +11,7 @@
 
 #include "sphere_grid.h"
 #include "vtp/scene/ray_scene.h"
-#include "vtp/visibility/segment_sampler.h"
+#include "vtp/support/splitmix.h"
 
 namespace vtp {
 namespace {
@@ -41,7 +41,7 @@ Vec3 inDomain(const Aabb& d, const Vec3& u) {
 // The stream-th independent sample of the seed: uniform pseudo-random domain points.
 std::vector<Vec3> uniformPoints(const Aabb& d, int count, std::uint64_t seed,
                                 std::uint64_t stream) {
-  SegmentSampler rng(pairSeed(seed, 0xc0febabeu, static_cast<std::uint32_t>(stream)));
+  SplitMix64 rng(pairSeed(seed, 0xc0febabeu, static_cast<std::uint32_t>(stream)));
   std::vector<Vec3> points(static_cast<std::size_t>(std::max(0, count)));
   for (Vec3& p : points) {
     const double x = rng.uniform(), y = rng.uniform(), z = rng.uniform();
@@ -79,7 +79,7 @@ struct Candidate {
 }  // namespace
 
 Vec3 r3Shift(std::uint64_t seed) {
-  SegmentSampler rng(pairSeed(seed, 0x5eedu, 0x3u));
+  SplitMix64 rng(pairSeed(seed, 0x5eedu, 0x3u));
   const double x = rng.uniform(), y = rng.uniform(), z = rng.uniform();
   return {x, y, z};
 }

@@ -6,6 +6,7 @@
 #include <unordered_map>
 
 #include "vtp/scene/scene_loader.h"
+#include "vtp/support/splitmix.h"
 
 namespace vtp {
 
@@ -13,22 +14,10 @@ namespace {
 
 // --- a portable seeded generator (SplitMix64; no std distributions, whose output differs
 // between standard libraries) --------------------------------------------------------------
-class Rng {
+class Rng : public SplitMix64 {
  public:
-  explicit Rng(std::uint64_t seed) : state_(seed ^ 0x5DEECE66Dull) {}
-  std::uint64_t next() {
-    std::uint64_t z = (state_ += 0x9E3779B97F4A7C15ull);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    return z ^ (z >> 31);
-  }
-  double uniform() { return static_cast<double>(next() >> 11) * 0x1p-53; }  // [0, 1)
-  double uniform(double a, double b) { return a + (b - a) * uniform(); }
-  int below(int n) { return static_cast<int>(next() % static_cast<std::uint64_t>(n)); }
+  explicit Rng(std::uint64_t seed) : SplitMix64(seed ^ 0x5DEECE66Dull) {}
   bool chance(double p) { return uniform() < p; }
-
- private:
-  std::uint64_t state_;
 };
 
 double snapMm(double v) {

@@ -20,8 +20,8 @@
 #include <system_error>
 #include <unordered_map>
 
-#include "vtp/files/file_paths.h"
-#include "vtp/files/input_limits.h"
+#include "vtp/support/file_paths.h"
+#include "vtp/support/input_limits.h"
 
 namespace vtp {
 

@@ -8,8 +8,8 @@
 #include <string>
 
 #include "planning_fixtures.h"
+#include "vtp/camera/flight.h"
 #include "vtp/geometry/segment.h"
-#include "vtp/planning/flight.h"
 #include "vtp/planning/metrics.h"
 #include "vtp/planning/planner.h"
 #include "vtp/smoothing/smoother.h"

@@ -12,9 +12,9 @@
 #include <vector>
 
 #include "planning_fixtures.h"
+#include "vtp/camera/flight.h"
 #include "vtp/geometry/segment.h"
 #include "vtp/io/roadmap_file.h"
-#include "vtp/planning/flight.h"
 #include "vtp/planning/metrics.h"
 #include "vtp/planning/planner.h"
 #include "vtp/roadmap/build_roadmap.h"

@@ -11,23 +11,18 @@
 #include <optional>
 
 #include "vtp/geometry/predicate_case.h"
+#include "vtp/support/splitmix.h"
 
 namespace vtp {
 
-// SplitMix64: small, fast, and the same sequence everywhere.
-class Rng {
+// The random cases' generator: SplitMix64 with the distributions the cases need.
+class Rng : public SplitMix64 {
  public:
-  explicit Rng(std::uint64_t seed) : state_(seed) {}
-  std::uint64_t next();
-  double uniform();                      // [0, 1)
-  double uniform(double lo, double hi);  // [lo, hi)
-  double normal();                       // standard normal (Box-Muller)
+  explicit Rng(std::uint64_t seed) : SplitMix64(seed) {}
+  double normal();  // standard normal (Box-Muller)
   Vec3 unitVector();
   Vec3 inBall(double radius);  // uniform in the ball of that radius around 0
-  int below(int n);            // uniform in [0, n)
-
- private:
-  std::uint64_t state_;
+  int below(int n);            // uniform in [0, n), from the high bits
 };
 
 // One case of the given kind (or of a random connection kind when kind is empty).

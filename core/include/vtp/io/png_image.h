@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "vtp/files/input_error.h"
+#include "vtp/support/input_error.h"
 
 namespace vtp {
 

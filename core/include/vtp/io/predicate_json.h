@@ -6,9 +6,9 @@
 #include <string>
 #include <vector>
 
-#include "vtp/files/file_paths.h"
-#include "vtp/files/input_error.h"
 #include "vtp/geometry/predicate_case.h"
+#include "vtp/support/file_paths.h"
+#include "vtp/support/input_error.h"
 
 namespace vtp {
 

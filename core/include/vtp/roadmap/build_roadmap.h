@@ -5,8 +5,8 @@
 #include <cstdint>
 #include <stdexcept>
 
-#include "vtp/roadmap/progress.h"
 #include "vtp/roadmap/roadmap.h"
+#include "vtp/support/progress.h"
 
 namespace vtp {
 
@@ -40,8 +40,8 @@ class CoverageShortError : public std::runtime_error {
 
 // threads <= 0: all cores. visibilityRays = K of SPEC 2.4 (0 skips the table).
 // Throws CapacityError when the sampler produced more spheres than the table supports
-// (VisibilityTable::kMaxSpheres), EmptyRoadmapError when it produced none, CoverageShortError (see above), BuildCancelled
-// when progress->cancel is set.
+// (VisibilityTable::kMaxSpheres), EmptyRoadmapError when it produced none, CoverageShortError (see
+// above), BuildCancelled when progress->cancel is set.
 Roadmap buildRoadmap(const RayScene& scene, const TriangleMesh& mesh, const SamplerParams& params,
                      double cameraRadius, int visibilityRays, int threads,
                      Progress* progress = nullptr, BuildStats* stats = nullptr);

@@ -16,7 +16,7 @@ namespace vtp {
 struct SamplerParams {
   // Defaults sized for building-scale scenes in metres (scene_scale.h derives them for
   // other units): on willowgarage_office (58 x 49 m) they give about 19k spheres.
-  double rMin = 0.25;     // usable balls of smaller radius are rejected
+  double rMin = 0.25;  // usable balls of smaller radius are rejected
   // When the rejection budget stops the sampler below the coverage target (free space
   // narrower than r_min), it may halve r_min this many times and go on, keeping its balls:
   // the narrow parts get smaller balls. The CLI allows 3 when r_min is a default.

@@ -21,9 +21,9 @@
 #include <vector>
 
 #include "vtp/geometry/ball.h"
-#include "vtp/roadmap/progress.h"
 #include "vtp/roadmap/roadmap.h"
 #include "vtp/scene/aabb.h"
+#include "vtp/support/progress.h"
 
 namespace vtp {
 

@@ -17,21 +17,13 @@
 #include <cstdint>
 
 #include "vtp/geometry/ball.h"
+#include "vtp/support/splitmix.h"
 
 namespace vtp {
 
-class SegmentSampler {
+class SegmentSampler : public SplitMix64 {
  public:
-  explicit SegmentSampler(std::uint64_t seed) : state_(seed) {}
-
-  std::uint64_t next() {  // SplitMix64
-    std::uint64_t z = (state_ += 0x9e3779b97f4a7c15ULL);
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-    return z ^ (z >> 31);
-  }
-  double uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }  // [0, 1)
-  double symmetric() { return 2.0 * uniform() - 1.0; }                        // [-1, 1)
+  explicit SegmentSampler(std::uint64_t seed) : SplitMix64(seed) {}
 
   Vec3 inBall(const Ball& b) {
     for (;;) {
@@ -57,10 +49,6 @@ class SegmentSampler {
     pa = a.center + toVec3(ua) * a.radius;
     pb = b.center + toVec3(ub) * b.radius;
   }
-  std::uint64_t state() const { return state_; }
-
- private:
-  std::uint64_t state_;
 };
 
 inline const std::array<SegmentSampler::UnitPoint, SegmentSampler::kBallPoints>&
@@ -83,11 +71,6 @@ SegmentSampler::ballPoints() {
     return out;
   }();
   return points;
-}
-
-inline std::uint64_t pairSeed(std::uint64_t seed, std::uint32_t i, std::uint32_t j) {
-  SegmentSampler mix(seed ^ ((static_cast<std::uint64_t>(i) << 32) | j) * 0xd1b54a32d192ed03ULL);
-  return mix.next();
 }
 
 }  // namespace vtp

@@ -19,7 +19,7 @@
 #include <vector>
 
 #include "vtp/geometry/ball.h"
-#include "vtp/roadmap/progress.h"
+#include "vtp/support/progress.h"
 #include "vtp/visibility/visibility_table.h"
 
 namespace vtp {

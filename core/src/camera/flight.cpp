@@ -1,4 +1,4 @@
-#include "vtp/planning/flight.h"
+#include "vtp/camera/flight.h"
 
 #include <algorithm>
 #include <cmath>

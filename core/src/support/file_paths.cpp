@@ -1,4 +1,4 @@
-#include "vtp/files/file_paths.h"
+#include "vtp/support/file_paths.h"
 
 #include <fcntl.h>
 #include <sys/stat.h>
