@@ -18,6 +18,12 @@ vtp_add_test(vtp_geometry_property_test
   LABELS property
   LIBS vtp_core)
 
+# The layering of core/ and widgets/ (README, "What is where").
+vtp_add_test(vtp_layers_test
+  SOURCES layers_test.cpp
+  LABELS unit)
+target_compile_definitions(vtp_layers_test PRIVATE VTP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
 vtp_add_test(vtp_io_test
   SOURCES io/predicate_json_test.cpp io/png_image_test.cpp geometry/random_cases_test.cpp
   LABELS unit
