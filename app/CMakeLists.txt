@@ -62,3 +62,8 @@ if(VTP_BUILD_GUI)
   set_target_properties(vtp-studio PROPERTIES AUTOMOC ON)
   target_link_libraries(vtp-studio PRIVATE vtp_studio_lib vtp_warnings)
 endif()
+
+install(TARGETS vtp RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+if(VTP_BUILD_GUI)
+  install(TARGETS vtp-studio RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endif()

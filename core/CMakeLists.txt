@@ -38,7 +38,8 @@ add_library(vtp_core
   src/camera/flight.cpp
 )
 add_library(vtp::core ALIAS vtp_core)
-target_include_directories(vtp_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(vtp_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                           $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(vtp_core PRIVATE vtp_warnings nlohmann_json::nlohmann_json)
 target_compile_features(vtp_core PUBLIC cxx_std_20)
 
@@ -49,3 +50,23 @@ find_package(embree 3 REQUIRED)
 find_package(TBB REQUIRED)
 find_package(PNG REQUIRED)
 target_link_libraries(vtp_core PRIVATE assimp::assimp embree TBB::tbb PNG::PNG)
+
+# --- The package: `cmake --install BUILD --prefix P` installs the library, its headers and
+# a CMake package, so another project uses it with find_package(vtp) and vtp::core
+# (tests/package builds such a project against an installed copy).
+include(CMakePackageConfigHelpers)
+set_target_properties(vtp_core PROPERTIES EXPORT_NAME core)
+set_target_properties(vtp_warnings PROPERTIES EXPORT_NAME warnings)
+install(TARGETS vtp_core vtp_warnings EXPORT vtpTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/vtp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT vtpTargets NAMESPACE vtp:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/vtp)
+configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/vtpConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/vtpConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/vtp)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/vtpConfigVersion.cmake
+  VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/vtpConfig.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/vtpConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/vtp)

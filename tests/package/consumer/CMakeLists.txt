@@ -1,0 +1,6 @@
+# A project outside this repository that uses the installed package (tests/package).
+cmake_minimum_required(VERSION 3.24)
+project(vtp_consumer LANGUAGES C CXX)
+find_package(vtp 0.1 REQUIRED)
+add_executable(consumer main.cpp)
+target_link_libraries(consumer PRIVATE vtp::core)
