@@ -283,6 +283,8 @@ int runPlan(const PlanOptions& o, std::ostream& out, std::ostream& err) {
 
     j["status"] = status;
     j["reason"] = reason;
+    j["reason_code"] =
+        ok || status != "no_path" ? Json(nullptr) : Json(std::string(name(plan.why)));
     j["certificate"] = certificate;
     j["coarse"] = points(coarse);
     j["path"] = points(path);

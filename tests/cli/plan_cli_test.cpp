@@ -53,7 +53,8 @@ TEST(PlanCli, JsonHasTheDocumentedSchemaAndAPathBetweenTheEnds) {
   ASSERT_EQ(r.exitCode, 0) << r.err;
   const nlohmann::json j = nlohmann::json::parse(r.out);
   EXPECT_EQ(keysOf(j), (std::vector<std::string>{"certificate", "coarse", "coarse_metrics", "cost",
-                                                 "metrics", "path", "reason", "status"}));
+                                                 "metrics", "path", "reason", "reason_code",
+                                                 "status"}));
   EXPECT_EQ(keysOf(j["certificate"]),
             (std::vector<std::string>{"camera_radius", "clearance_obstacles", "clearance_static",
                                       "roadmap_camera_radius"}));
@@ -168,6 +169,7 @@ TEST(PlanCli, BadInputExitsTwoAndNoPathExitsThree) {
   const nlohmann::json j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["status"], "no_path");
   EXPECT_NE(j["reason"].get<std::string>().find("start"), std::string::npos) << j["reason"];
+  EXPECT_EQ(j["reason_code"], "start_inside_geometry") << j["reason"];
 }
 
 // A roadmap file the scenario names is the user's: `vtp plan` loads it when it fits, refuses

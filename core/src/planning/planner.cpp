@@ -448,6 +448,44 @@ const Roadmap& Planner::roadmap() const {
 const RayScene& Planner::scene() const {
   return impl_->scene;
 }
+std::string_view name(NoPathReason r) {
+  switch (r) {
+    case NoPathReason::None:
+      return "none";
+    case NoPathReason::InvalidQuery:
+      return "invalid_query";
+    case NoPathReason::CameraRadiusAboveMap:
+      return "camera_radius_above_roadmap";
+    case NoPathReason::FocusInsideGeometry:
+      return "focus_inside_geometry";
+    case NoPathReason::StartInsideGeometry:
+      return "start_inside_geometry";
+    case NoPathReason::GoalInsideGeometry:
+      return "goal_inside_geometry";
+    case NoPathReason::StartOutsideDomain:
+      return "start_outside_domain";
+    case NoPathReason::GoalOutsideDomain:
+      return "goal_outside_domain";
+    case NoPathReason::StartInsideObstacle:
+      return "start_inside_obstacle";
+    case NoPathReason::GoalInsideObstacle:
+      return "goal_inside_obstacle";
+    case NoPathReason::StartNotConnected:
+      return "start_not_connected";
+    case NoPathReason::GoalNotConnected:
+      return "goal_not_connected";
+    case NoPathReason::StartBlocked:
+      return "start_blocked";
+    case NoPathReason::GoalBlocked:
+      return "goal_blocked";
+    case NoPathReason::DifferentComponents:
+      return "different_components";
+    case NoPathReason::ObstaclesBlockEveryPath:
+      return "obstacles_block_every_path";
+  }
+  return "unknown";
+}
+
 std::uint32_t Planner::focusSphere(const Vec3& p) const {
   return impl_->focusSphere(p);
 }
@@ -657,8 +695,9 @@ class Search {
   bool validate();
   void recordEdge(std::uint32_t from, std::uint32_t to, std::uint32_t sphere, int obstacle,
                   int step, double pen);
-  void fail(std::string reason) {
+  void fail(NoPathReason why, std::string reason) {
     result_.status = PlanResult::Status::NoPath;
+    result_.why = why;
     result_.reason = std::move(reason);
   }
 
@@ -1207,62 +1246,71 @@ bool Search::validate() {
            std::abs(v.z) <= kMaxCoordinate;
   };
   if (!finite(q_.focus) || !finite(q_.start) || !finite(q_.goal)) {
-    fail("invalid query: focus, start and goal must be finite points within +-1e9");
+    fail(NoPathReason::InvalidQuery,
+         "invalid query: focus, start and goal must be finite points within +-1e9");
     return false;
   }
   if (!(q_.alpha >= 0.0) || !(q_.alpha <= kMaxAlpha)) {
-    fail("invalid query: alpha must be a number in [0, 1e6]");
+    fail(NoPathReason::InvalidQuery, "invalid query: alpha must be a number in [0, 1e6]");
     return false;
   }
   if (!(q_.cameraRadius >= 0.0) || !std::isfinite(q_.cameraRadius)) {
-    fail("invalid query: the camera radius must be a finite number >= 0");
+    fail(NoPathReason::InvalidQuery,
+         "invalid query: the camera radius must be a finite number >= 0");
     return false;
   }
   if (q_.cameraRadius > map_.cameraRadius) {
-    fail("the roadmap was built for camera radius " + fmt(map_.cameraRadius) +
-         " m and serves queries up to that radius; the query's camera radius is " +
-         fmt(q_.cameraRadius) + " m (build a roadmap for it)");
+    fail(NoPathReason::CameraRadiusAboveMap,
+         "the roadmap was built for camera radius " + fmt(map_.cameraRadius) +
+             " m and serves queries up to that radius; the query's camera radius is " +
+             fmt(q_.cameraRadius) + " m (build a roadmap for it)");
     return false;
   }
   for (std::size_t k = 0; k < q_.obstacles.size(); ++k) {
     const Ball& b = q_.obstacles[k];
     if (!finite(b.center) || !(b.radius >= 0.0) || !(b.radius <= kMaxCoordinate)) {
-      fail("invalid query: obstacle " + std::to_string(k) +
-           " needs a finite center and a finite radius >= 0");
+      fail(NoPathReason::InvalidQuery, "invalid query: obstacle " + std::to_string(k) +
+                                           " needs a finite center and a finite radius >= 0");
       return false;
     }
   }
   const RayScene& scene = impl_.scene;
   const double rc = q_.cameraRadius;
   if (scene.inside(q_.focus)) {
-    fail("focus " + pointText(q_.focus) + " is inside geometry");
+    fail(NoPathReason::FocusInsideGeometry, "focus " + pointText(q_.focus) + " is inside geometry");
     return false;
   }
   const std::pair<const char*, Vec3> ends[] = {{"start", q_.start}, {"goal", q_.goal}};
   for (const auto& [label, p] : ends) {
+    const bool start = label == ends[0].first;
     if (scene.inside(p)) {
-      fail(std::string(label) + " " + pointText(p) + " is inside geometry");
+      fail(start ? NoPathReason::StartInsideGeometry : NoPathReason::GoalInsideGeometry,
+           std::string(label) + " " + pointText(p) + " is inside geometry");
       return false;
     }
     if (rc > 0.0) {
       const double d = scene.distanceToGeometry(p, rc);
       if (d < rc) {
-        fail(std::string(label) + " " + pointText(p) + " is inside geometry: " + fmt(d) +
-             " m from it, closer than the camera radius " + fmt(rc) + " m");
+        fail(start ? NoPathReason::StartInsideGeometry : NoPathReason::GoalInsideGeometry,
+             std::string(label) + " " + pointText(p) + " is inside geometry: " + fmt(d) +
+                 " m from it, closer than the camera radius " + fmt(rc) + " m");
         return false;
       }
     }
     if (!map_.domain.empty() && !map_.domain.contains(p)) {
-      fail(std::string(label) + " " + pointText(p) + " is outside the roadmap's domain " +
-           pointText(map_.domain.lo) + " to " + pointText(map_.domain.hi));
+      fail(start ? NoPathReason::StartOutsideDomain : NoPathReason::GoalOutsideDomain,
+           std::string(label) + " " + pointText(p) + " is outside the roadmap's domain " +
+               pointText(map_.domain.lo) + " to " + pointText(map_.domain.hi));
       return false;
     }
   }
   for (const auto& [label, p] : ends) {
     for (std::size_t k = 0; k < inflated_.size(); ++k) {
       if (distance(inflated_[k].center, p) < inflated_[k].radius) {
-        fail(std::string(label) + " " + pointText(p) + " is inside obstacle " + std::to_string(k) +
-             " (inflated by the camera radius)");
+        fail(label == ends[0].first ? NoPathReason::StartInsideObstacle
+                                    : NoPathReason::GoalInsideObstacle,
+             std::string(label) + " " + pointText(p) + " is inside obstacle " + std::to_string(k) +
+                 " (inflated by the camera radius)");
         return false;
       }
     }
@@ -1371,23 +1419,25 @@ void Search::run() {
   };
   if (!hasDirect || direct.blocked) {
     if (fromStart.empty()) {
-      fail("start " + pointText(q_.start) +
-           " is not connected to the roadmap: no sphere contains it and no portal is in clear "
-           "straight view");
+      fail(NoPathReason::StartNotConnected,
+           "start " + pointText(q_.start) +
+               " is not connected to the roadmap: no sphere contains it and no portal is in clear "
+               "straight view");
       return;
     }
     if (toGoal.empty()) {
-      fail("goal " + pointText(q_.goal) +
-           " is not connected to the roadmap: no sphere contains it and no portal is in clear "
-           "straight view");
+      fail(NoPathReason::GoalNotConnected,
+           "goal " + pointText(q_.goal) +
+               " is not connected to the roadmap: no sphere contains it and no portal is in clear "
+               "straight view");
       return;
     }
     if (!anyFree(fromStart)) {
-      fail("every connection from the start is blocked by obstacles");
+      fail(NoPathReason::StartBlocked, "every connection from the start is blocked by obstacles");
       return;
     }
     if (!anyFree(toGoal)) {
-      fail("every connection to the goal is blocked by obstacles");
+      fail(NoPathReason::GoalBlocked, "every connection to the goal is blocked by obstacles");
       return;
     }
     // Components: some free start portal must share one with some free goal portal.
@@ -1402,7 +1452,8 @@ void Search::run() {
     std::set_intersection(startComponents.begin(), startComponents.end(), goalComponents.begin(),
                           goalComponents.end(), std::back_inserter(common));
     if (common.empty()) {
-      fail("start and goal are in different components of the roadmap");
+      fail(NoPathReason::DifferentComponents,
+           "start and goal are in different components of the roadmap");
       return;
     }
   }
@@ -1475,7 +1526,7 @@ void Search::run() {
       relaxGroup(u, gu, spheres[1], impl_.adjacentSplit[u], impl_.adjacentBegin[u + 1]);
   }
   if (!sc.node(goalNode).closed) {
-    fail("obstacles block every path from start to goal");
+    fail(NoPathReason::ObstaclesBlockEveryPath, "obstacles block every path from start to goal");
     return;
   }
 

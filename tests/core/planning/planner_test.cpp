@@ -316,35 +316,42 @@ TEST(PlannerNoPath, SaysWhichPointIsTheProblem) {
   ASSERT_EQ(w->planner->plan(base).status, PlanResult::Status::Ok);
   const Vec3 solid = pointInsideGeometry(*w);
 
-  auto reasonOf = [&](const Query& q) {
+  // The reason code, and the words naming the point.
+  auto whyOf = [&](const Query& q, const char* words = "") {
     const PlanResult r = w->planner->plan(q);
     EXPECT_EQ(r.status, PlanResult::Status::NoPath);
     EXPECT_TRUE(r.coarse.nodes.empty());
-    return r.reason;
+    EXPECT_NE(r.reason.find(words), std::string::npos) << r.reason;
+    return r.why;
   };
   Query q = base;
   q.start = solid;
-  EXPECT_NE(reasonOf(q).find("start"), std::string::npos);
-  EXPECT_NE(reasonOf(q).find("inside geometry"), std::string::npos);
+  EXPECT_EQ(whyOf(q, "start"), NoPathReason::StartInsideGeometry);
   q = base;
   q.goal = solid;
-  EXPECT_NE(reasonOf(q).find("goal"), std::string::npos);
+  EXPECT_EQ(whyOf(q, "goal"), NoPathReason::GoalInsideGeometry);
   q = base;
   q.focus = solid;
-  EXPECT_NE(reasonOf(q).find("focus"), std::string::npos);
-  EXPECT_NE(reasonOf(q).find("inside geometry"), std::string::npos);
+  EXPECT_EQ(whyOf(q, "focus"), NoPathReason::FocusInsideGeometry);
   // Inside an obstacle once it is inflated by rc (not before).
   q = base;
   q.obstacles = {Ball{q.start + Vec3{0.25, 0, 0}, 0.2}};
-  EXPECT_NE(reasonOf(q).find("start"), std::string::npos);
-  EXPECT_NE(reasonOf(q).find("inside obstacle 0"), std::string::npos);
-  // Too close to the geometry to keep clearance rc.
+  EXPECT_EQ(whyOf(q, "inside obstacle 0"), NoPathReason::StartInsideObstacle);
+  // Too close to the geometry to keep clearance rc (the roadmap serves up to its rc_b).
   q = base;
-  q.cameraRadius = w->scene->distanceToGeometry(q.start, 10.0) * 1.5;
-  EXPECT_NE(reasonOf(q).find("camera radius"), std::string::npos);
+  for (int tries = 0; tries < 100000; ++tries) {
+    const Vec3 p =
+        freePoint(*w, rng, 0.0) + Vec3{rng.uniform(-0.3, 0.3), 0.0, rng.uniform(-0.3, 0.3)};
+    const double d = w->scene->distanceToGeometry(p, 1.0);
+    if (!w->scene->inside(p) && d > 0.0 && d < q.cameraRadius && w->map.domain.contains(p)) {
+      q.start = p;
+      break;
+    }
+  }
+  ASSERT_LT(w->scene->distanceToGeometry(q.start, 1.0), q.cameraRadius);
+  EXPECT_EQ(whyOf(q, "closer than the camera radius"), NoPathReason::StartInsideGeometry);
   // A wall of obstacles around the goal.
   q = base;
-  q.obstacles = {Ball{q.goal, 0.0}};
   q.obstacles.clear();
   for (int k = 0; k < 40; ++k) {
     const double a = k * 0.157, b = (k % 7) * 0.45 - 1.35;
@@ -354,15 +361,25 @@ TEST(PlannerNoPath, SaysWhichPointIsTheProblem) {
   }
   const PlanResult walled = w->planner->plan(q);
   if (walled.status == PlanResult::Status::NoPath) {
-    EXPECT_NE(walled.reason.find("blocked"), std::string::npos) << walled.reason;
+    EXPECT_TRUE(walled.why == NoPathReason::GoalBlocked ||
+                walled.why == NoPathReason::ObstaclesBlockEveryPath)
+        << name(walled.why) << ": " << walled.reason;
   }
+  // Above the roadmap's camera radius.
+  q = base;
+  q.cameraRadius = w->map.cameraRadius * 2;
+  EXPECT_EQ(whyOf(q, "camera radius"), NoPathReason::CameraRadiusAboveMap);
   // Invalid input never crashes.
   q = base;
   q.alpha = -1.0;
-  EXPECT_NE(reasonOf(q).find("alpha"), std::string::npos);
+  EXPECT_EQ(whyOf(q, "alpha"), NoPathReason::InvalidQuery);
   q = base;
   q.start.x = std::nan("");
-  EXPECT_NE(reasonOf(q).find("finite"), std::string::npos);
+  EXPECT_EQ(whyOf(q, "finite"), NoPathReason::InvalidQuery);
+  q = base;
+  q.focus.y = 2e9;
+  EXPECT_EQ(whyOf(q, "1e9"), NoPathReason::InvalidQuery);
+  EXPECT_EQ(name(NoPathReason::DifferentComponents), "different_components");
 }
 
 TEST(PlannerNoPath, EmptyRoadmapIsNoPathNotACrash) {
@@ -376,7 +393,7 @@ TEST(PlannerNoPath, EmptyRoadmapIsNoPathNotACrash) {
   q.focus = {10.2, 1.2, 6.6};
   const PlanResult r = planner.plan(q);
   EXPECT_EQ(r.status, PlanResult::Status::NoPath);
-  EXPECT_NE(r.reason.find("not connected"), std::string::npos) << r.reason;
+  EXPECT_EQ(r.why, NoPathReason::StartNotConnected) << r.reason;
 }
 
 TEST(PlannerFocus, FocusSphereIsTheContainingOneWithTheNearestCenter) {

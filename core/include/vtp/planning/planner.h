@@ -137,9 +137,33 @@ struct SearchRecord {
   std::vector<EdgeTest> edgeTests;
 };
 
+// Why there is no path: what tests, the CLI's JSON ("reason_code") and the GUI branch on;
+// PlanResult::reason says it in words with the numbers.
+enum class NoPathReason : std::uint8_t {
+  None,                  // a path was found
+  InvalidQuery,          // non-finite or out-of-limit numbers
+  CameraRadiusAboveMap,  // the query's camera radius exceeds the roadmap's rc_b
+  FocusInsideGeometry,
+  StartInsideGeometry,  // inside, or closer than the camera radius
+  GoalInsideGeometry,
+  StartOutsideDomain,
+  GoalOutsideDomain,
+  StartInsideObstacle,  // inside an obstacle inflated by the camera radius
+  GoalInsideObstacle,
+  StartNotConnected,  // no ball contains it and no portal is in clear straight view
+  GoalNotConnected,
+  StartBlocked,  // every connection from the start is blocked by obstacles
+  GoalBlocked,
+  DifferentComponents,      // start and goal in different components of the roadmap
+  ObstaclesBlockEveryPath,  // the search exhausted the graph
+};
+// snake_case names: "start_inside_geometry", "different_components", ...
+std::string_view name(NoPathReason r);
+
 struct PlanResult {
   enum class Status { Ok, NoPath };
   Status status = Status::NoPath;
+  NoPathReason why = NoPathReason::None;
   std::string reason;  // for NoPath: which of start, goal, focus is the problem, or why
   CoarsePath coarse;
   std::uint64_t expanded = 0;
