@@ -15,6 +15,7 @@
 #include "vtp/roadmap/scene_scale.h"
 #include "vtp/scene/ray_scene.h"
 #include "vtp/support/file_paths.h"
+#include "vtp/visibility/visibility_builder.h"
 
 namespace vtp::cli {
 
@@ -60,8 +61,8 @@ int runBuild(const BuildOptions& o, std::ostream& out, std::ostream& err) {
     // a build that falls short of its coverage target is refused either way.
     params.rMinHalvings = rMin ? 0 : 3;
     params.requireCoverage = true;
-    const int visibilityRays =
-        o.visibilityRays.value_or(source.build ? fromScenario.visibilityRays : 32);
+    const int visibilityRays = o.visibilityRays.value_or(source.build ? fromScenario.visibilityRays
+                                                                      : kDefaultVisibilityRays);
     const double rc = cameraRadius.value_or(scale ? scale->cameraRadius() : kDefaultCameraRadius);
     if (!(params.rMin > 0.0) || !(params.rMax >= params.rMin) || !std::isfinite(params.rMax))
       throw InputError("need 0 < --r-min <= --r-max");

@@ -12,6 +12,7 @@
 #include "vtp/roadmap/build_roadmap.h"
 #include "vtp/roadmap/roadmap.h"
 #include "vtp/scene/triangle_mesh.h"
+#include "vtp/visibility/visibility_builder.h"
 
 namespace vtp::studio {
 
@@ -19,8 +20,8 @@ namespace vtp::studio {
 struct BuildSettings {
   SamplerParams sampler;  // sampler.domain is set from the document when building
   double cameraRadius = 0.1;
-  int visibilityRays = 32;  // K; 0 skips the table
-  int threads = 0;          // <= 0: all cores (the result does not depend on it)
+  int visibilityRays = kDefaultVisibilityRays;  // K; 0 skips the table
+  int threads = 0;  // <= 0: all cores (the result does not depend on it)
 };
 
 struct SceneDocument {

@@ -36,6 +36,7 @@
 #include "vtp/scene/ray_scene.h"
 #include "vtp/scene/scene_loader.h"
 #include "vtp/smoothing/smoother.h"
+#include "vtp/support/splitmix.h"
 
 #ifndef VTP_SCENES_DIR
 #define VTP_SCENES_DIR ""
@@ -46,22 +47,7 @@ namespace {
 using namespace vtp;
 using Clock = std::chrono::steady_clock;
 
-class Rng {
- public:
-  explicit Rng(std::uint64_t seed) : s_(seed) {}
-  std::uint64_t next() {
-    std::uint64_t z = (s_ += 0x9e3779b97f4a7c15ull);
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-    return z ^ (z >> 31);
-  }
-  double uniform(double lo, double hi) {
-    return lo + (hi - lo) * (static_cast<double>(next() >> 11) * 0x1.0p-53);
-  }
-
- private:
-  std::uint64_t s_;
-};
+using Rng = SplitMix64;
 
 Vec3 freePoint(const Roadmap& map, const RayScene& scene, Rng& rng, double margin) {
   const Aabb& d = map.domain;

@@ -219,17 +219,7 @@ ScenarioObstacle readObstacle(const Reader& r, const json& j, const std::string&
 }  // namespace
 
 Vec3 ScenarioObstacle::centerAt(double t) const {
-  if (keyframes.empty()) return center + velocity * t;
-  if (t <= keyframes.front().t) return keyframes.front().center;
-  if (t >= keyframes.back().t) return keyframes.back().center;
-  for (std::size_t i = 1; i < keyframes.size(); ++i) {
-    if (t <= keyframes[i].t) {
-      const Keyframe& a = keyframes[i - 1];
-      const Keyframe& b = keyframes[i];
-      return lerp(a.center, b.center, (t - a.t) / (b.t - a.t));
-    }
-  }
-  return keyframes.back().center;
+  return Obstacle{Ball{center, radius}, velocity, keyframes}.at(t).center;  // one motion model
 }
 
 Scenario parseScenario(const std::string& text, const std::string& baseDir,

@@ -796,7 +796,7 @@ const SphereLists& Search::listsOf(std::uint32_t s) {
     for (std::size_t k = 0; k < frusta_.size(); ++k)
       if (reach_[k].mayReach(sphere)) frustumPool_.push_back(frusta_[k]);
   l.frustumEnd = static_cast<std::uint32_t>(frustumPool_.size());
-  l.factor = 1.0 + q_.alpha * (1.0 - vs);
+  l.factor = costPerMetre(q_.alpha, vs);
   return l;
 }
 
@@ -1098,7 +1098,7 @@ void Search::refine(const std::vector<Attachment>& fromStart,
   std::array<double, 256> factorOf{};
   for (int v = 0; v < 256; ++v)
     factorOf[static_cast<std::size_t>(v)] =
-        1.0 + q_.alpha * (1.0 - VisibilityTable::dequantise(static_cast<std::uint8_t>(v)));
+        costPerMetre(q_.alpha, VisibilityTable::dequantise(static_cast<std::uint8_t>(v)));
   auto factor = [&](std::uint32_t sphere) { return vRow_.empty() ? 1.0 : factorOf[vRow_[sphere]]; };
   // R: the end of the bucket after which the Dijkstra stopped (every cost below it is
   // final), when it has processed every start portal or covered the frontier; infinity
@@ -1208,7 +1208,7 @@ std::vector<Attachment> Search::attach(const Vec3& p, bool isStart) {
     const Ball region{(p + d.center) * 0.5, 0.5 * distance(p, d.center)};
     const double pen = a.blocked ? 1.0 : penalty(seg, sphere, &region);
     const double v = vStatic(vs) * pen;
-    a.cost = distance(p, d.center) * (1.0 + q_.alpha * (1.0 - v));
+    a.cost = distance(p, d.center) * costPerMetre(q_.alpha, v);
     recordEdge(isStart ? self : portal, isStart ? portal : self, sphere, blocker, step, pen);
     out.push_back(a);
   };

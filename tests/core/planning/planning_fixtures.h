@@ -11,25 +11,15 @@
 #include "vtp/roadmap/roadmap.h"
 #include "vtp/scene/ray_scene.h"
 #include "vtp/scene/triangle_mesh.h"
+#include "vtp/support/splitmix.h"
 
 namespace vtp::testing_support {
 
-// splitmix64: a tiny, portable, seeded generator (the same numbers on every platform).
-class Rng {
+// The project's seeded generator with the integers the tests draw.
+class Rng : public SplitMix64 {
  public:
-  explicit Rng(std::uint64_t seed) : s_(seed) {}
-  std::uint64_t next() {
-    std::uint64_t z = (s_ += 0x9e3779b97f4a7c15ull);
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-    return z ^ (z >> 31);
-  }
-  double uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
-  double uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
+  using SplitMix64::SplitMix64;
   int integer(int lo, int hi) { return lo + static_cast<int>(next() % (hi - lo + 1)); }
-
- private:
-  std::uint64_t s_;
 };
 
 struct World {

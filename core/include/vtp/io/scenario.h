@@ -14,8 +14,10 @@
 #include "vtp/geometry/connection_test.h"
 #include "vtp/geometry/vec3.h"
 #include "vtp/io/predicate_json.h"  // InputError
+#include "vtp/planning/path.h"
 #include "vtp/scene/aabb.h"
 #include "vtp/scene/scene_loader.h"
+#include "vtp/visibility/visibility_builder.h"
 
 namespace vtp {
 
@@ -34,7 +36,7 @@ struct ScenarioBuild {
   double rMax = 2.0;
   double coverage = 0.95;
   std::uint64_t seed = 1;
-  int visibilityRays = 32;
+  int visibilityRays = kDefaultVisibilityRays;
 };
 
 // Exactly one of file or build.
@@ -44,10 +46,7 @@ struct ScenarioRoadmap {
   std::optional<ScenarioBuild> build;
 };
 
-struct Keyframe {
-  double t = 0.0;  // seconds
-  Vec3 center;
-};
+using Keyframe = ObstacleKeyframe;  // t in seconds, the centre then (planning/path.h)
 
 // A moving obstacle ball: keyframes (piecewise linear, held before the first and after the
 // last) when present, else center + velocity * t.

@@ -137,6 +137,12 @@ struct SearchRecord {
   std::vector<EdgeTest> edgeTests;
 };
 
+// SPEC 3's cost of a metre of path seen from the focus with visibility v in [0, 1]:
+// 1 + alpha (1 - v). An edge costs its length times this (times the frusta's penalty).
+inline double costPerMetre(double alpha, double visibility) {
+  return 1.0 + alpha * (1.0 - visibility);
+}
+
 // Why there is no path: what tests, the CLI's JSON ("reason_code") and the GUI branch on;
 // PlanResult::reason says it in words with the numbers.
 enum class NoPathReason : std::uint8_t {

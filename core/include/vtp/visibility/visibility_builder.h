@@ -26,9 +26,12 @@ namespace vtp {
 
 class RayScene;
 
+// K of SPEC 2.4 by default: rays per sphere pair (the CLI, scenarios and the GUI use it).
+inline constexpr int kDefaultVisibilityRays = 32;
+
 struct VisibilityParams {
-  int rays = 32;           // K
-  int earlyStopRays = 16;  // k0; 0 or >= rays: never stop early
+  int rays = kDefaultVisibilityRays;  // K
+  int earlyStopRays = 16;             // k0; 0 or >= rays: never stop early
   std::uint64_t seed = 1;
 };
 
