@@ -20,6 +20,7 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QMimeData>
+#include <QMouseEvent>
 #include <QPlainTextEdit>
 #include <QProgressDialog>
 #include <QSettings>
@@ -171,25 +172,9 @@ const char* roleName(HandleRole r) {
 
 }  // namespace
 
-// A click (press and release within a few pixels) in the view picks in roadmap stages.
-struct PickObserver {
-  vtkNew<vtkCallbackCommand> command;
-  MainWindow* window = nullptr;
-  int pressX = 0;
-  int pressY = 0;
-  static void onEvent(vtkObject* caller, unsigned long event, void* self, void*) {
-    auto* o = static_cast<PickObserver*>(self);
-    auto* rwi = vtkRenderWindowInteractor::SafeDownCast(caller);
-    if (!rwi || !o->window) return;
-    const int* p = rwi->GetEventPosition();
-    if (event == vtkCommand::LeftButtonPressEvent) {
-      o->pressX = p[0];
-      o->pressY = p[1];
-    } else if (event == vtkCommand::LeftButtonReleaseEvent && o->window->stage() != "predicate" &&
-               std::abs(p[0] - o->pressX) + std::abs(p[1] - o->pressY) <= 3) {
-      o->window->pickAt(p[0], p[1]);
-    }
-  }
+// Where a press on the 3D view started (the click test of MainWindow::eventFilter).
+struct ClickStart {
+  QPoint press{-1000, -1000};
 };
 
 struct ViewHandles {
@@ -232,7 +217,7 @@ MainWindow::MainWindow(QWidget* parent)
       view_(std::make_unique<PredicateView>()),
       handles_(std::make_unique<ViewHandles>()),
       roadmapView_(std::make_unique<RoadmapView>()),
-      pickObserver_(std::make_unique<PickObserver>()) {
+      clickStart_(std::make_unique<ClickStart>()) {
   setWindowTitle("VTP Studio - Predicate Lab");
   setAcceptDrops(true);
   undo_ = new QUndoStack(this);
@@ -246,11 +231,9 @@ MainWindow::MainWindow(QWidget* parent)
   view_->attach(window);
   vtkNew<vtkInteractorStyleTrackballCamera> style;
   vtkWidget_->interactor()->SetInteractorStyle(style);
-  pickObserver_->window = this;
-  pickObserver_->command->SetCallback(&PickObserver::onEvent);
-  pickObserver_->command->SetClientData(pickObserver_.get());
-  vtkWidget_->interactor()->AddObserver(vtkCommand::LeftButtonPressEvent, pickObserver_->command);
-  vtkWidget_->interactor()->AddObserver(vtkCommand::LeftButtonReleaseEvent, pickObserver_->command);
+  // Picking listens to the widget's Qt events: a VTK observer on the interactor never sees
+  // the release, which the trackball style takes while it holds the mouse (issue 16).
+  vtkWidget_->installEventFilter(this);
   // The central area: the single view, or in compare mode plan A and plan B side by side.
   central_ = new QStackedWidget(this);
   central_->addWidget(vtkWidget_);
@@ -364,7 +347,6 @@ MainWindow::~MainWindow() {
   builder_ = nullptr;
   delete planController_;  // waits for its worker; draws on roadmapView_, so goes first
   planController_ = nullptr;
-  vtkWidget_->interactor()->RemoveObserver(pickObserver_->command);
   for (auto& h : handles_->handles) {
     h.widget->EnabledOff();
     h.widget->RemoveAllObservers();
@@ -1387,6 +1369,25 @@ void MainWindow::resetPlanQuery() {
     q.goal = c + Vec3{d.x * 0.4, 0.0, 0.0};
   }
   planController_->setQuery(q, obstacles);
+}
+
+bool MainWindow::eventFilter(QObject* watched, QEvent* event) {
+  if (watched == vtkWidget_ &&
+      (event->type() == QEvent::MouseButtonPress || event->type() == QEvent::MouseButtonRelease)) {
+    const auto* e = static_cast<QMouseEvent*>(event);
+    if (e->button() == Qt::LeftButton) {
+      if (event->type() == QEvent::MouseButtonPress) {
+        clickStart_->press = e->pos();
+      } else if (stage_ != "predicate" && (e->pos() - clickStart_->press).manhattanLength() <= 3) {
+        // VTK's display coordinates, as QVTKInteractorAdapter computes them.
+        const double ratio = vtkWidget_->devicePixelRatioF();
+        const int x = static_cast<int>(e->pos().x() * ratio);
+        const int y = static_cast<int>((vtkWidget_->height() - e->pos().y() - 1) * ratio);
+        pickAt(x, y);
+      }
+    }
+  }
+  return QMainWindow::eventFilter(watched, event);
 }
 
 RoadmapPick MainWindow::pickAt(int x, int y) {

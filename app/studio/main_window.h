@@ -51,7 +51,7 @@ class RoadmapPanel;
 class StageBar;
 class TimelineScrub;
 struct ViewHandles;
-struct PickObserver;
+struct ClickStart;
 
 // Which point of the case a view handle moves.
 enum class HandleRole { EndA, EndB, Ball, Focus };
@@ -144,6 +144,9 @@ class MainWindow : public QMainWindow {
   void handleMoved(HandleRole role, unsigned long event, const double position[3]);
 
  protected:
+  // Clicks on the 3D view (press and release within 3 px) pick: seen here, before VTK's
+  // trackball style grabs the mouse and swallows the release.
+  bool eventFilter(QObject* watched, QEvent* event) override;
   void dragEnterEvent(QDragEnterEvent* event) override;
   void dropEvent(QDropEvent* event) override;
 
@@ -192,7 +195,7 @@ class MainWindow : public QMainWindow {
   SceneDocument doc_;
   std::shared_ptr<const Roadmap> roadmap_;
   std::unique_ptr<RoadmapView> roadmapView_;
-  std::unique_ptr<PickObserver> pickObserver_;
+  std::unique_ptr<ClickStart> clickStart_;
   RoadmapBuilder* builder_ = nullptr;
   int buildGeneration_ = 0;  // a build started for an older scene is discarded
   int generation_ = 0;

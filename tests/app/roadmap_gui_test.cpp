@@ -185,10 +185,14 @@ void RoadmapGuiTest::pickingShowsTheSphereInTheInspector() {
     ren->SetWorldPoint(c.x, c.y, c.z, 1.0);
     ren->WorldToDisplay();
     const double* d = ren->GetDisplayPoint();
-    const RoadmapPick p = window_->pickAt(static_cast<int>(d[0]), static_cast<int>(d[1]));
+    // A real click (press and release) at that pixel; Qt's y runs down, VTK's up.
+    QWidget* view = window_->viewWidget();
+    const QPoint at(static_cast<int>(d[0]), view->height() - 1 - static_cast<int>(d[1]));
+    QTest::mouseClick(view, Qt::LeftButton, Qt::NoModifier, at);
+    const RoadmapPick p = window_->roadmapView().selection();
     if (p.kind == RoadmapPick::Kind::Sphere) hit = p;
   }
-  QVERIFY(hit);
+  QVERIFY2(hit, "no click on a sphere centre picked it");
   const QString text = window_->inspector()->toPlainText();
   QVERIFY2(text.startsWith(QString("sphere %1\n").arg(hit->index)), qPrintable(text));
   QVERIFY(text.contains("radius"));

@@ -52,9 +52,9 @@ TEST(PlanCli, JsonHasTheDocumentedSchemaAndAPathBetweenTheEnds) {
   const ProcessResult r = runVtp({"plan", file, "--json", "--cache", dir + "/maze.vtpmap"});
   ASSERT_EQ(r.exitCode, 0) << r.err;
   const nlohmann::json j = nlohmann::json::parse(r.out);
-  EXPECT_EQ(keysOf(j), (std::vector<std::string>{"certificate", "coarse", "coarse_metrics", "cost",
-                                                 "metrics", "path", "reason", "reason_code",
-                                                 "status"}));
+  EXPECT_EQ(keysOf(j),
+            (std::vector<std::string>{"certificate", "coarse", "coarse_metrics", "cost", "metrics",
+                                      "path", "reason", "reason_code", "status"}));
   EXPECT_EQ(keysOf(j["certificate"]),
             (std::vector<std::string>{"camera_radius", "clearance_obstacles", "clearance_static",
                                       "roadmap_camera_radius"}));
