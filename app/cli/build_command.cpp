@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <ostream>
+#include <sstream>
 
 #include "error_text.h"
 #include "exit_codes.h"
@@ -15,6 +16,7 @@
 #include "vtp/roadmap/scene_scale.h"
 #include "vtp/scene/ray_scene.h"
 #include "vtp/support/file_paths.h"
+#include "vtp/support/input_limits.h"
 #include "vtp/visibility/visibility_builder.h"
 
 namespace vtp::cli {
@@ -31,6 +33,15 @@ int runBuild(const BuildOptions& o, std::ostream& out, std::ostream& err) {
       if (source.domain)
         source.domain = Aabb{source.domain->lo * o.scale, source.domain->hi * o.scale};
     }
+    const Aabb bounds = source.mesh.bounds();
+    for (const double v :
+         {bounds.lo.x, bounds.lo.y, bounds.lo.z, bounds.hi.x, bounds.hi.y, bounds.hi.z})
+      if (!(std::abs(v) <= kMaxCoordinate)) {
+        std::ostringstream m;
+        m << "--scale " << o.scale << " puts the scene beyond the coordinate limit of 1e9 "
+          << "(README, \"Limits\")";
+        throw InputError(m.str());
+      }
     const RayScene scene(source.mesh);
     // Options given on the command line win over the scenario's, which win over defaults
     // that follow the scene's size.
@@ -64,12 +75,13 @@ int runBuild(const BuildOptions& o, std::ostream& out, std::ostream& err) {
     const int visibilityRays = o.visibilityRays.value_or(source.build ? fromScenario.visibilityRays
                                                                       : kDefaultVisibilityRays);
     const double rc = cameraRadius.value_or(scale ? scale->cameraRadius() : kDefaultCameraRadius);
-    if (!(params.rMin > 0.0) || !(params.rMax >= params.rMin) || !std::isfinite(params.rMax))
-      throw InputError("need 0 < --r-min <= --r-max");
+    if (!(params.rMin > 0.0) || !(params.rMax >= params.rMin) || !(params.rMax <= kMaxCoordinate))
+      throw InputError("need 0 < --r-min <= --r-max <= 1e9");
     if (!(params.coverage > 0.0 && params.coverage <= 1.0))
       throw InputError("--coverage must be in (0, 1]");
     if (visibilityRays < 0) throw InputError("--visibility-rays must be >= 0");
-    if (!(rc >= 0.0) || !std::isfinite(rc)) throw InputError("--camera-radius must be >= 0");
+    if (!(rc >= 0.0) || !(rc <= kMaxCoordinate))
+      throw InputError("--camera-radius must be in [0, 1e9]");
     if (scale && !o.json) {
       out << "scale: median clearance " << scale->medianClearance << " (" << scale->freeSamples
           << " free samples), unit " << scale->unit << ": r_min " << params.rMin << ", r_max "

@@ -152,6 +152,12 @@ TEST(HostileInput, NumbersBeyondTheLimitsAreRefusedByField) {
   expectRefused(runVtp({"plan", plan, "--time", "100000"}), {"--time"}, "--time");
   expectRefused(runVtp({"plan", plan, "--duration", "1e300"}), {"--duration"}, "--duration");
   expectRefused(runVtp({"plan", plan, "--alpha", "1e307"}), {"--alpha"}, "--alpha");
+  const std::string out = dir + "/o.vtpmap";
+  expectRefused(runVtp({"build", "gen:rooms:1", "--out", out, "--scale", "1e300"}),
+                {"--scale 1e+300", "limit of 1e9"}, "--scale");
+  expectRefused(runVtp({"build", "gen:rooms:1", "--out", out, "--camera-radius", "1e300"}),
+                {"--camera-radius"}, "--camera-radius");
+  EXPECT_FALSE(std::filesystem::exists(out));
 }
 
 // A named pipe, a folder or a device as an input: a message saying so, at once (the
