@@ -37,8 +37,10 @@ VerdictPanel::VerdictPanel(QWidget* parent) : QWidget(parent) {
   none_->setObjectName("stepNone");
   forward_ = new QPushButton("Forward >", this);
   forward_->setObjectName("stepForward");
-  back_->setShortcut(QKeySequence("Ctrl+Left"));
-  forward_->setShortcut(QKeySequence("Ctrl+Right"));
+  // Ctrl+Left / Ctrl+Right are the window's Tools > Step back / forward (one binding: a
+  // second one here made both ambiguous, so neither key did anything).
+  back_->setToolTip("Step back (Ctrl+Left)");
+  forward_->setToolTip("Step forward (Ctrl+Right)");
   buttons->addWidget(back_);
   buttons->addWidget(none_);
   buttons->addWidget(forward_);

@@ -3,12 +3,15 @@
 // dialog; steps the spheres stage; picks a sphere; refuses a corrupt roadmap file.
 
 #include <QVTKOpenGLNativeWidget.h>
+#include <QAbstractButton>
+#include <QAction>
 #include <QApplication>
 #include <QComboBox>
 #include <QDir>
 #include <QDoubleSpinBox>
 #include <QElapsedTimer>
 #include <QLabel>
+#include <QMap>
 #include <QPlainTextEdit>
 #include <QProgressDialog>
 #include <QPushButton>
@@ -47,6 +50,7 @@ class RoadmapGuiTest : public QObject {
   void pickingShowsTheSphereInTheInspector();
   void badRoadmapFilesAreRefused();
   void aMeshThatCrashesTheImporterIsRefused();
+  void everyShortcutIsBoundOnce();
   void scenarioRoundTrip();
 
  private:
@@ -200,6 +204,33 @@ void RoadmapGuiTest::pickingShowsTheSphereInTheInspector() {
   QCOMPARE(window_->step(), static_cast<int>(hit->index));  // the new visibility source
   QCOMPARE(window_->roadmapView().shown().visibilitySource,
            std::optional<std::uint32_t>(hit->index));
+}
+
+// Every keyboard shortcut of the window is bound once (issue 16: Ctrl+Right and Ctrl+Left
+// were bound to the Tools menu and to the Verdicts panel's buttons, so Qt found them
+// ambiguous and neither did anything), and Tools > Step forward / back step.
+void RoadmapGuiTest::everyShortcutIsBoundOnce() {
+  QMap<QString, QString> owner;
+  auto claim = [&](const QKeySequence& k, const QString& who) {
+    if (k.isEmpty()) return;
+    const QString key = k.toString();
+    QVERIFY2(!owner.contains(key),
+             qPrintable(key + " is bound to " + owner.value(key) + " and to " + who));
+    owner.insert(key, who);
+  };
+  for (QAction* a : window_->findChildren<QAction*>())
+    for (const QKeySequence& k : a->shortcuts())
+      claim(k, "action \"" + a->text() + "\"");
+  for (QAbstractButton* b : window_->findChildren<QAbstractButton*>())
+    claim(b->shortcut(), "button \"" + b->text() + "\"");
+  QVERIFY(owner.contains("Ctrl+Right"));
+
+  buildSmall();
+  window_->setStage("spheres");
+  window_->setStep(10);
+  for (QAction* a : window_->findChildren<QAction*>())
+    if (a->shortcuts().contains(QKeySequence("Ctrl+Right"))) a->trigger();
+  QCOMPARE(window_->step(), 11);
 }
 
 // A COLLADA file on which assimp segfaults (issue 12): the import runs in a child process,
