@@ -38,7 +38,6 @@ std::vector<PredicateCase> randomCases(const PredicateOptions& o) {
 std::vector<PredicateCase> fileCases(const std::string& path) {
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) throw InputError("\"" + path + "\": no such file");
-  if (std::filesystem::is_directory(path, ec)) throw InputError("\"" + path + "\": is a folder");
   return readPredicateCases(path);
 }
 

@@ -51,7 +51,6 @@ SceneSource resolveScene(const std::string& arg) {
     throw InputError("\"" + arg + "\": no such file, and not a procedural scene (" + names +
                      "; or gen:NAME[:SEED])");
   }
-  if (std::filesystem::is_directory(arg, ec)) throw InputError("\"" + arg + "\": is a folder");
   SceneSource s;
   LoadReport report;
   const std::string ext = std::filesystem::path(arg).extension().string();

@@ -172,11 +172,6 @@ const char* roleName(HandleRole r) {
 
 }  // namespace
 
-// Where a press on the 3D view started (the click test of MainWindow::eventFilter).
-struct ClickStart {
-  QPoint press{-1000, -1000};
-};
-
 struct ViewHandles {
   struct Handle {
     HandleRole role;
@@ -216,8 +211,7 @@ MainWindow::MainWindow(QWidget* parent)
     : QMainWindow(parent),
       view_(std::make_unique<PredicateView>()),
       handles_(std::make_unique<ViewHandles>()),
-      roadmapView_(std::make_unique<RoadmapView>()),
-      clickStart_(std::make_unique<ClickStart>()) {
+      roadmapView_(std::make_unique<RoadmapView>()) {
   setWindowTitle("VTP Studio - Predicate Lab");
   setAcceptDrops(true);
   undo_ = new QUndoStack(this);
@@ -1377,8 +1371,8 @@ bool MainWindow::eventFilter(QObject* watched, QEvent* event) {
     const auto* e = static_cast<QMouseEvent*>(event);
     if (e->button() == Qt::LeftButton) {
       if (event->type() == QEvent::MouseButtonPress) {
-        clickStart_->press = e->pos();
-      } else if (stage_ != "predicate" && (e->pos() - clickStart_->press).manhattanLength() <= 3) {
+        clickStart_ = e->pos();
+      } else if (stage_ != "predicate" && (e->pos() - clickStart_).manhattanLength() <= 3) {
         // VTK's display coordinates, as QVTKInteractorAdapter computes them.
         const double ratio = vtkWidget_->devicePixelRatioF();
         const int x = static_cast<int>(e->pos().x() * ratio);

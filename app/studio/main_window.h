@@ -12,6 +12,7 @@
 // Roadmaps are built on a worker thread with a progress dialog and Cancel.
 
 #include <QMainWindow>
+#include <QPoint>
 #include <QStringList>
 
 #include <memory>
@@ -51,7 +52,6 @@ class RoadmapPanel;
 class StageBar;
 class TimelineScrub;
 struct ViewHandles;
-struct ClickStart;
 
 // Which point of the case a view handle moves.
 enum class HandleRole { EndA, EndB, Ball, Focus };
@@ -195,7 +195,7 @@ class MainWindow : public QMainWindow {
   SceneDocument doc_;
   std::shared_ptr<const Roadmap> roadmap_;
   std::unique_ptr<RoadmapView> roadmapView_;
-  std::unique_ptr<ClickStart> clickStart_;
+  QPoint clickStart_{-1000, -1000};  // where a press on the 3D view started (eventFilter)
   RoadmapBuilder* builder_ = nullptr;
   int buildGeneration_ = 0;  // a build started for an older scene is discarded
   int generation_ = 0;

@@ -199,16 +199,17 @@ SamplerResult sampleSpheres(const RayScene& scene, const Aabb& domain, const Sam
         ++rejectedSinceLast;
       }
       // Stopping rules.
+      const bool budgetSpent =
+          consecutive >= static_cast<std::uint32_t>(std::max(1, params.rejectionBudget));
       if (accepted && coverage() >= params.coverage) {
         out.counts.stop = SamplerCounts::StopReason::Coverage;
-      } else if (consecutive >= static_cast<std::uint32_t>(std::max(1, params.rejectionBudget)) &&
-                 coverage() < params.coverage && halvingsLeft > 0) {
+      } else if (budgetSpent && coverage() < params.coverage && halvingsLeft > 0) {
         --halvingsLeft;  // the free space left is narrower than r_min: smaller balls
         rMin *= 0.5;
         out.rMin = rMin;
         consecutive = 0;
         continue;
-      } else if (consecutive >= static_cast<std::uint32_t>(std::max(1, params.rejectionBudget))) {
+      } else if (budgetSpent) {
         out.counts.stop = SamplerCounts::StopReason::RejectionBudget;
       } else if (out.spheres.size() >= maxSpheres) {
         out.counts.stop = SamplerCounts::StopReason::MaxSpheres;
