@@ -19,12 +19,6 @@ find_package(TBB REQUIRED)
 target_link_libraries(vtp PRIVATE vtp_core CLI11::CLI11 vtp_warnings nlohmann_json::nlohmann_json
                                   TBB::tbb)
 target_compile_definitions(vtp PRIVATE VTP_VERSION="${PROJECT_VERSION}")
-# `vtp compare` needs VTK (vtkImageDifference), so it comes with the GUI build only;
-# without it the subcommand says it is unavailable.
-if(VTP_BUILD_GUI)
-  target_link_libraries(vtp PRIVATE vtp_widgets)
-  target_compile_definitions(vtp PRIVATE VTP_HAVE_WIDGETS)
-endif()
 
 # --- vtp-studio: the GUI (main window, Predicate Lab) ------------------------------------
 if(VTP_BUILD_GUI)

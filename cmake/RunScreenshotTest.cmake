@@ -2,7 +2,9 @@
 
 get_filename_component(out_dir "${OUTPUT}" DIRECTORY)
 file(MAKE_DIRECTORY "${out_dir}")
-file(REMOVE "${OUTPUT}" "${DIFF}")
+string(REGEX REPLACE "\\.png$" ".text.json" OUTPUT_TEXT "${OUTPUT}")
+string(REGEX REPLACE "\\.png$" ".text.json" BASELINE_TEXT "${BASELINE}")
+file(REMOVE "${OUTPUT}" "${OUTPUT_TEXT}" "${DIFF}")
 
 # Render.
 set(case_args)
@@ -32,14 +34,15 @@ if(NOT render_rc EQUAL 0 OR NOT EXISTS "${OUTPUT}")
 endif()
 
 # A missing baseline: keep the output for a person to look at and commit.
-if(NOT EXISTS "${BASELINE}")
-  message(FATAL_ERROR "No baseline ${BASELINE}.\n"
-                      "The output is ${OUTPUT}; look at it, then copy it there and commit it.")
+if(NOT EXISTS "${BASELINE}" OR NOT EXISTS "${BASELINE_TEXT}")
+  message(FATAL_ERROR "No baseline ${BASELINE} or no ${BASELINE_TEXT}.\n"
+                      "The output is ${OUTPUT} with ${OUTPUT_TEXT}; look at both, then copy "
+                      "them there and commit them (docs/testing.md, \"Updating baselines\").")
 endif()
 
-# Compare: exit 0 within the threshold, 1 beyond it, anything else an error.
+# Compare: exit 0 when pixels and text match, 1 when not, anything else an error.
 execute_process(
-  COMMAND "${COMPARE}" compare "${OUTPUT}" "${BASELINE}" --threshold "${THRESHOLD}"
+  COMMAND "${COMPARE}" compare "${OUTPUT}" "${BASELINE}" --bound "${BOUND}"
           --diff "${DIFF}"
   RESULT_VARIABLE compare_rc
   OUTPUT_VARIABLE compare_out

@@ -13,6 +13,8 @@ add_library(vtp_core
   src/geometry/random_cases.cpp
   src/support/file_paths.cpp
   src/io/png_image.cpp
+  src/io/image_compare.cpp
+  src/io/screenshot_text.cpp
   src/io/predicate_json.cpp
   src/io/scenario.cpp
   src/io/scenario_query.cpp

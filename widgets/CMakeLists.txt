@@ -1,5 +1,5 @@
 # vtp_widgets: core records as VTK layers (Polyscope-like), the PredicateView of the lab,
-# and the screenshot comparison shared by the screenshot tests and `vtp compare`.
+# and the offscreen renderer of the screenshot tests (PNG and its text sidecar).
 # Knows no Qt: the Qt panels live in app/studio.
 find_package(VTK REQUIRED COMPONENTS
   CommonCore CommonDataModel CommonColor
@@ -11,7 +11,6 @@ find_package(VTK REQUIRED COMPONENTS
 add_library(vtp_widgets
   src/color.cpp
   src/convex_hull.cpp
-  src/image_compare.cpp
   src/layers.cpp
   src/predicate_view.cpp
   src/plan_view.cpp

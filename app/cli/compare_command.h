@@ -1,7 +1,7 @@
 #pragma once
-// `vtp compare`: compares two screenshots with the metric of the screenshot tests
-// (vtkImageDifference, Threshold 0, ThresholdedError; see vtp/widgets/image_compare.h).
-// Available only in builds with the GUI (VTP_BUILD_GUI), since it needs VTK.
+// `vtp compare`: compares a screenshot with its baseline, the pixels by the metric of
+// vtp/io/image_compare.h and, when the baseline has a text sidecar (NAME.text.json), every
+// text the picture shows (vtp/io/screenshot_text.h).
 
 #include <iosfwd>
 #include <optional>
@@ -10,17 +10,19 @@
 namespace vtp::cli {
 
 struct CompareOptions {
-  std::string imageA;
-  std::string imageB;
-  std::optional<double> threshold;  // empty: the screenshot tests' default
-  std::string diffPath;             // empty: no diff image
+  std::string imageA;                  // the output
+  std::string imageB;                  // the baseline
+  std::optional<double> bound;         // empty: the default (0.5 % of a window)
+  std::optional<int> tolerance;        // empty: the default (3 of 255)
+  std::optional<int> window;           // empty: the default (32 pixels)
+  std::optional<double> oldThreshold;  // --threshold: refused, the old metric's bound
+  bool noText = false;                 // --no-text: do not compare the sidecars
+  std::string diffPath;                // empty: no diff image
 };
 
-// Whether this build can compare images.
-bool compareAvailable();
-
-// Prints the score on out; returns kExitOk within the threshold, kExitDifferent beyond it,
-// kExitError (after a message on err) when a file is missing or the sizes differ.
+// Prints the score (and the changed regions and text differences) on out; returns kExitOk
+// when the images match, kExitDifferent when they do not, kExitError (after a message on
+// err) when a file is missing or malformed or the sizes differ.
 int runCompare(const CompareOptions& options, std::ostream& out, std::ostream& err);
 
 }  // namespace vtp::cli

@@ -1,5 +1,5 @@
 // `vtp`: the command-line face of VTP Studio. Thin: options in, one subcommand function
-// out; everything it computes comes from vtp_core (and vtp_widgets for `compare`).
+// out; everything it computes comes from vtp_core.
 
 #include <CLI/CLI.hpp>
 #include <iostream>
@@ -36,9 +36,16 @@ constexpr const char* kPredicateHelp =
     "and the field).";
 
 constexpr const char* kCompareHelp =
-    "Compare two screenshots with the screenshot tests' metric (vtkImageDifference,\n"
-    "threshold 0, ThresholdedError). Prints the score. Exit code 0 within the threshold,\n"
-    "1 beyond it, 2 on an error (missing file, size mismatch).";
+    "Compare a screenshot A with its baseline B, as the screenshot tests do.\n"
+    "Pixels: a pixel has changed when a channel differs by more than the tolerance (3 of\n"
+    "255); the score is the largest share of changed pixels in any 32 x 32 window, in per\n"
+    "cent, whatever the image size (a changed digit scores about 3 %, a 3 x 3 marker 0.9 %).\n"
+    "It passes at or below the bound (0.5 %). The changed regions are listed; --diff writes\n"
+    "a picture of them (the baseline dimmed, changes in heat colours, boxed in magenta).\n"
+    "Text: when B has a text sidecar (B.text.json, written by every vtp-studio screenshot),\n"
+    "A's must match it: every text exactly, numbers to a relative 1e-6.\n"
+    "Exit code 0 when both match, 1 when they differ, 2 on an error (missing or malformed\n"
+    "file, size mismatch).";
 
 void addPredicate(CLI::App& app, vtp::cli::PredicateOptions& o) {
   CLI::App* cmd = app.add_subcommand("predicate", kPredicateHelp);
@@ -77,11 +84,21 @@ void addCompare(CLI::App& app, vtp::cli::CompareOptions& o) {
   CLI::App* cmd = app.add_subcommand("compare", kCompareHelp);
   cmd->add_option("a", o.imageA, "First image")->type_name("A.png")->required();
   cmd->add_option("b", o.imageB, "Second image")->type_name("B.png")->required();
-  cmd->add_option("--threshold", o.threshold,
-                  "Largest ThresholdedError that passes (default: the screenshot tests' "
-                  "default)")
-      ->type_name("T")
-      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--bound", o.bound,
+                  "Largest score (per cent of a window) that passes (default 0.5)")
+      ->type_name("PERCENT")
+      ->check(CLI::Range(0.0, 100.0));
+  cmd->add_option("--tolerance", o.tolerance,
+                  "Largest channel difference (of 255) that leaves a pixel unchanged "
+                  "(default 3)")
+      ->type_name("N")
+      ->check(CLI::Range(0, 254));
+  cmd->add_option("--window", o.window, "Side of the scoring window in pixels (default 32)")
+      ->type_name("PIXELS")
+      ->check(CLI::Range(4, 4096));
+  cmd->add_flag("--no-text", o.noText, "Do not compare the text sidecars");
+  cmd->add_option("--threshold", o.oldThreshold, "Refused: the old metric's bound; see --bound")
+      ->type_name("T");
   cmd->add_option("--diff", o.diffPath, "Write the difference image to D.png")->type_name("D.png");
 }
 

@@ -5,9 +5,6 @@ set(VTP_CLI_TEST_DEFINITIONS
   VTP_CLI_EXE="$<TARGET_FILE:vtp>"
   VTP_CLI_FIXTURES="${CMAKE_CURRENT_SOURCE_DIR}/fixtures"
   VTP_SHARED_SCENES_DIR="${PROJECT_SOURCE_DIR}/../shared/datasets/scenes")
-if(VTP_BUILD_GUI)
-  list(APPEND VTP_CLI_TEST_DEFINITIONS VTP_HAVE_WIDGETS)
-endif()
 
 # Output schema, exit codes, messages, --random read back.
 vtp_add_test(vtp_cli_test
@@ -45,17 +42,13 @@ target_compile_definitions(vtp_cli_hostile_test PRIVATE
   VTP_SCENARIOS_DIR="${PROJECT_SOURCE_DIR}/datasets/scenarios"
   VTP_BASELINES_DIR="${PROJECT_SOURCE_DIR}/tests/baselines")
 
-set(VTP_CLI_TESTS vtp_cli_test vtp_cli_hostile_test vtp_cli_oracle_test vtp_cli_roadmap_test vtp_cli_plan_test)
+vtp_add_test(vtp_cli_compare_test
+  SOURCES compare_cli_test.cpp run_vtp.cpp
+  LABELS unit
+  LIBS vtp_core)
 
-# `vtp compare` exists only with the GUI (it needs VTK); its test draws PNGs with VTK.
-if(VTP_BUILD_GUI)
-  find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel IOImage)
-  vtp_add_test(vtp_cli_compare_test
-    SOURCES compare_cli_test.cpp run_vtp.cpp
-    LABELS unit
-    LIBS ${VTK_LIBRARIES})
-  list(APPEND VTP_CLI_TESTS vtp_cli_compare_test)
-endif()
+set(VTP_CLI_TESTS vtp_cli_test vtp_cli_hostile_test vtp_cli_oracle_test vtp_cli_roadmap_test
+                  vtp_cli_plan_test vtp_cli_compare_test)
 
 foreach(t IN LISTS VTP_CLI_TESTS)
   target_compile_definitions(${t} PRIVATE ${VTP_CLI_TEST_DEFINITIONS})

@@ -85,9 +85,6 @@ TEST(HostileInput, ANeedleSceneIsRefusedWithTheParameterToChange) {
 // 16-bit: exit 2 naming the image (VTK's reader segfaulted, allocated 2.6 GB, or said
 // DIFFERENT). Plus 120 seeded mutations of a real baseline (truncations, byte flips).
 TEST(HostileInput, BrokenPngFilesAreRefusedByName) {
-#ifndef VTP_HAVE_WIDGETS
-  GTEST_SKIP() << "vtp compare needs the GUI build (the PNG reader itself: PngImage tests)";
-#endif
   const std::string dir = freshTempDir("hostile_png");
   const std::string good = baseline("ball_in_region_1.png");
   for (const std::string& png : {hostile("bad_filter_byte.png"),
@@ -176,10 +173,8 @@ TEST(HostileInput, PipesFoldersAndDevicesAreNotFiles) {
   std::filesystem::create_symlink(fifo, fifo + ".json");
   for (const auto& c : commands)
     expectRefused(runVtp(c), {"named pipe"}, c[0] + " " + c[1]);
-#ifdef VTP_HAVE_WIDGETS
   expectRefused(runVtp({"compare", fifo, baseline("ball_in_region_1.png")}), {"named pipe"},
                 "compare");
-#endif
   expectRefused(runVtp({"predicate", dir}), {"folder"}, "predicate on a folder");
   expectRefused(runVtp({"plan", "/dev/zero"}), {"device"}, "plan on a device");
   // Outputs: a folder or a device is refused before any work is done.
@@ -214,12 +209,10 @@ TEST(HostileInput, AnOutputNeverOverwritesAnInput) {
       {{"plan", scenario, "--trajectory", scenario}, scenario, "--trajectory"},
       {{"plan", scenario, "--cache", scenario}, scenario, "--cache"},
   };
-#ifdef VTP_HAVE_WIDGETS
   const std::string image = dir + "/a.png";
   std::filesystem::copy_file(baseline("ball_in_region_1.png"), image);
   all.push_back(
       {{"compare", image, baseline("ball_in_region_2.png"), "--diff", image}, image, "--diff"});
-#endif
   for (const Case& c : all) {
     const std::string before = readText(c.input);
     const ProcessResult r = runVtp(c.args);

@@ -216,13 +216,5 @@ TEST(PredicateCli, ZeroRandomCasesIsAnEmptyList) {
   EXPECT_TRUE(json::parse(r.out).at("cases").empty());
 }
 
-#ifndef VTP_HAVE_WIDGETS
-TEST(CompareCli, UnavailableWithoutTheGui) {
-  const ProcessResult r = runVtp({"compare", "a.png", "b.png"});
-  EXPECT_EQ(r.exitCode, 2);
-  EXPECT_NE(r.err.find("unavailable"), std::string::npos) << r.err;
-}
-#endif
-
 }  // namespace
 }  // namespace vtp::test

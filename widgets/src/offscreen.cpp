@@ -1,12 +1,18 @@
 #include "vtp/widgets/offscreen.h"
 
+#include <vtkBillboardTextActor3D.h>
+#include <vtkCaptionActor2D.h>
 #include <vtkImageAppend.h>
 #include <vtkImageData.h>
+#include <vtkLegendBoxActor.h>
 #include <vtkNew.h>
 #include <vtkOpenGLRenderWindow.h>
 #include <vtkPNGWriter.h>
+#include <vtkPropCollection.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
+#include <vtkRendererCollection.h>
+#include <vtkScalarBarActor.h>
 #include <vtkTextActor.h>
 #include <vtkTextProperty.h>
 #include <vtkWindowToImageFilter.h>
@@ -17,6 +23,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "vtp/io/screenshot_text.h"
 #include "vtp/widgets/compare_view.h"
 #include "vtp/widgets/plan_view.h"
 #include "vtp/widgets/predicate_view.h"
@@ -51,6 +58,38 @@ vtkNew<vtkRenderWindow> offscreenWindow(int width, int height) {
   return window;
 }
 
+// Every text the window shows, renderer by renderer in drawing order: the sidecar.
+void collectTexts(vtkRenderWindow* window, std::vector<ShownText>& out) {
+  vtkRendererCollection* renderers = window->GetRenderers();
+  renderers->InitTraversal();
+  while (vtkRenderer* ren = renderers->GetNextItem()) {
+    vtkPropCollection* props = ren->GetViewProps();
+    props->InitTraversal();
+    while (vtkProp* prop = props->GetNextProp()) {
+      if (!prop->GetVisibility()) continue;
+      auto add = [&](const char* kind, const char* text) {
+        if (text != nullptr && *text != '\0') out.push_back({kind, text});
+      };
+      if (auto* t = vtkTextActor::SafeDownCast(prop)) {
+        add("text", t->GetInput());
+      } else if (auto* l = vtkBillboardTextActor3D::SafeDownCast(prop)) {
+        add("label", l->GetInput());
+      } else if (auto* c = vtkCaptionActor2D::SafeDownCast(prop)) {
+        add("caption", c->GetCaption());
+      } else if (auto* legend = vtkLegendBoxActor::SafeDownCast(prop)) {
+        for (int i = 0; i < legend->GetNumberOfEntries(); ++i)
+          add("legend", legend->GetEntryString(i));
+      } else if (auto* bar = vtkScalarBarActor::SafeDownCast(prop)) {
+        add("colorbar", bar->GetTitle());
+      }
+    }
+  }
+}
+
+void writeSidecar(const std::string& pngPath, int width, int height, std::vector<ShownText> texts) {
+  writeScreenshotText(screenshotTextPath(pngPath), ScreenshotText{width, height, std::move(texts)});
+}
+
 // Written next to the target, then renamed: a crash never leaves half a PNG.
 void writePngAtomically(vtkImageData* image, const std::string& path) {
   const std::string tmp = path + ".tmp.png";
@@ -77,9 +116,12 @@ void renderViewToPng(View& view, int width, int height, const std::string& path,
   if (plan != nullptr) plan->attachCameraView(window);
   prepare();
   const vtkSmartPointer<vtkImageData> image = grabWindow(window);
+  std::vector<ShownText> texts;
+  collectTexts(window, texts);
   if (plan != nullptr) plan->detachCameraView(window);
   view.detach(window);
   writePngAtomically(image, path);
+  writeSidecar(path, width, height, std::move(texts));
 }
 
 }  // namespace
@@ -103,7 +145,8 @@ namespace {
 
 // The compare picture's bottom strip: a title line and the metrics table in three
 // columns (names, A in A's colour, B in B's), right-aligned numbers.
-vtkSmartPointer<vtkImageData> tableStrip(CompareView& view, int width, int height) {
+vtkSmartPointer<vtkImageData> tableStrip(CompareView& view, int width, int height,
+                                         std::vector<ShownText>& texts) {
   auto window = offscreenWindow(width, height);
   vtkNew<vtkRenderer> ren;
   ren->SetBackground(0.08, 0.09, 0.11);
@@ -148,7 +191,9 @@ vtkSmartPointer<vtkImageData> tableStrip(CompareView& view, int width, int heigh
   text(names, x0, top, palette::kText, false, true);
   text(colA, xa, top, kCompareColor[0], true, true);
   text(colB, xb, top, kCompareColor[1], true, true);
-  return grabWindow(window);
+  auto image = grabWindow(window);
+  collectTexts(window, texts);
+  return image;
 }
 
 }  // namespace
@@ -163,19 +208,22 @@ void renderToPng(CompareView& view, int width, int height, const std::string& pa
   const int wa = width / 2, wb = width - wa;
   vtkNew<vtkImageAppend> sides;
   sides->SetAppendAxis(0);
+  std::vector<ShownText> texts;
   for (int side = 0; side < 2; ++side) {
     auto window = offscreenWindow(side == 0 ? wa : wb, viewH);
     view.attach(side, window);
     sides->AddInputData(grabWindow(window));
+    collectTexts(window, texts);
     view.detach(side, window);
   }
   sides->Update();
   vtkNew<vtkImageAppend> all;
   all->SetAppendAxis(1);  // image rows go up: the strip first, at the bottom
-  all->AddInputData(tableStrip(view, width, strip));
+  all->AddInputData(tableStrip(view, width, strip, texts));
   all->AddInputData(sides->GetOutput());
   all->Update();
   writePngAtomically(all->GetOutput(), path);
+  writeSidecar(path, width, height, std::move(texts));
 }
 
 void renderCaseToPng(const PredicateCase& c, int step, int width, int height,

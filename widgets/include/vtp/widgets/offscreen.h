@@ -19,7 +19,8 @@ class RoadmapView;
 void disableMultisampling();
 
 // Renders the view at width x height with the case's camera and writes RGB PNG to path
-// (atomically). Throws std::runtime_error on failure.
+// (atomically), with its text sidecar NAME.text.json (vtp/io/screenshot_text.h) beside it.
+// Throws std::runtime_error on failure.
 void renderToPng(PredicateView& view, int width, int height, const std::string& path);
 
 // Renders the roadmap view at width x height with its current camera (call resetCamera()

@@ -1,0 +1,174 @@
+#include "vtp/io/screenshot_text.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdlib>
+#include <nlohmann/json.hpp>
+
+#include "json_message.h"
+#include "vtp/support/file_paths.h"
+#include "vtp/support/input_error.h"
+
+namespace vtp {
+namespace {
+
+using nlohmann::json;
+constexpr const char* kFormat = "vtp-screenshot-text 1";
+
+// A text cut into alternating pieces: runs of other characters and numbers (an optional
+// sign, digits, a decimal point, an exponent).
+struct Piece {
+  bool number = false;
+  std::string text;
+  double value = 0.0;
+};
+
+std::vector<Piece> pieces(const std::string& s) {
+  std::vector<Piece> out;
+  std::size_t i = 0;
+  while (i < s.size()) {
+    const bool startsNumber = std::isdigit(static_cast<unsigned char>(s[i])) ||
+                              ((s[i] == '-' || s[i] == '.') && i + 1 < s.size() &&
+                               std::isdigit(static_cast<unsigned char>(s[i + 1])));
+    if (startsNumber) {
+      char* end = nullptr;
+      const double v = std::strtod(s.c_str() + i, &end);
+      const std::size_t len = static_cast<std::size_t>(end - (s.c_str() + i));
+      if (len > 0) {
+        out.push_back({true, s.substr(i, len), v});
+        i += len;
+        continue;
+      }
+    }
+    if (out.empty() || out.back().number) out.push_back({false, {}, 0.0});
+    out.back().text += s[i++];
+  }
+  return out;
+}
+
+bool sameNumber(double a, double b) {
+  if (std::isnan(a) || std::isnan(b)) return std::isnan(a) && std::isnan(b);
+  return std::fabs(a - b) <=
+         kTextAbsoluteTolerance + kTextRelativeTolerance * std::max(std::fabs(a), std::fabs(b));
+}
+
+bool sameLine(const std::string& a, const std::string& b) {
+  if (a == b) return true;
+  const std::vector<Piece> pa = pieces(a), pb = pieces(b);
+  if (pa.size() != pb.size()) return false;
+  for (std::size_t i = 0; i < pa.size(); ++i) {
+    if (pa[i].number != pb[i].number) return false;
+    if (pa[i].number ? !sameNumber(pa[i].value, pb[i].value) : pa[i].text != pb[i].text)
+      return false;
+  }
+  return true;
+}
+
+std::vector<std::string> lines(const std::string& s) {
+  std::vector<std::string> out(1);
+  for (char c : s) {
+    if (c == '\n')
+      out.emplace_back();
+    else
+      out.back() += c;
+  }
+  return out;
+}
+
+std::string quoted(const std::string& s) {
+  return "\"" + s + "\"";
+}
+
+}  // namespace
+
+std::string screenshotTextPath(const std::string& pngPath) {
+  std::string base = pngPath;
+  if (base.size() >= 4) {
+    std::string ext = base.substr(base.size() - 4);
+    std::transform(ext.begin(), ext.end(), ext.begin(),
+                   [](unsigned char c) { return std::tolower(c); });
+    if (ext == ".png") base.resize(base.size() - 4);
+  }
+  return base + ".text.json";
+}
+
+void writeScreenshotText(const std::string& path, const ScreenshotText& text) {
+  json texts = json::array();
+  for (const ShownText& t : text.texts)
+    texts.push_back({{"kind", t.kind}, {"text", t.text}});
+  const json j = {{"format", kFormat}, {"size", {text.width, text.height}}, {"texts", texts}};
+  writeFileAtomically(path, j.dump(2) + "\n");
+}
+
+ScreenshotText readScreenshotText(const std::string& path) {
+  const std::string bytes = readInputFile(path, "screenshot text", kMaxJsonBytes);
+  auto fail = [&](const std::string& what) -> void { throw InputError(path + ": " + what); };
+  json j;
+  try {
+    j = json::parse(bytes);
+  } catch (const json::exception& e) {
+    fail("not JSON: " + detail::jsonMessage(e));
+  }
+  if (!j.is_object() || !j.contains("format") || j["format"] != kFormat)
+    fail("not a screenshot text file (\"format\" must be \"" + std::string(kFormat) + "\")");
+  ScreenshotText out;
+  const json& size = j.value("size", json());
+  if (!size.is_array() || size.size() != 2 || !size[0].is_number_integer() ||
+      !size[1].is_number_integer())
+    fail("\"size\" must be [width, height]");
+  out.width = size[0].get<int>();
+  out.height = size[1].get<int>();
+  const json& texts = j.value("texts", json());
+  if (!texts.is_array()) fail("\"texts\" must be an array");
+  for (std::size_t i = 0; i < texts.size(); ++i) {
+    const json& t = texts[i];
+    if (!t.is_object() || !t.contains("kind") || !t["kind"].is_string() || !t.contains("text") ||
+        !t["text"].is_string())
+      fail("texts[" + std::to_string(i) + "] must be {\"kind\": string, \"text\": string}");
+    out.texts.push_back({t["kind"].get<std::string>(), t["text"].get<std::string>()});
+  }
+  return out;
+}
+
+std::vector<std::string> compareScreenshotText(const ScreenshotText& output,
+                                               const ScreenshotText& baseline) {
+  std::vector<std::string> diffs;
+  if (output.width != baseline.width || output.height != baseline.height)
+    diffs.push_back("size " + std::to_string(output.width) + "x" + std::to_string(output.height) +
+                    " where the baseline has " + std::to_string(baseline.width) + "x" +
+                    std::to_string(baseline.height));
+  const std::size_t n = std::min(output.texts.size(), baseline.texts.size());
+  for (std::size_t i = 0; i < n; ++i) {
+    const ShownText& o = output.texts[i];
+    const ShownText& b = baseline.texts[i];
+    const std::string where = "text " + std::to_string(i + 1) + " (" + b.kind + ")";
+    if (o.kind != b.kind) {
+      diffs.push_back(where + ": a " + o.kind + " " + quoted(o.text) + " where the baseline has " +
+                      quoted(b.text));
+      continue;
+    }
+    const std::vector<std::string> lo = lines(o.text), lb = lines(b.text);
+    for (std::size_t k = 0; k < std::max(lo.size(), lb.size()); ++k) {
+      const std::string* x = k < lo.size() ? &lo[k] : nullptr;
+      const std::string* y = k < lb.size() ? &lb[k] : nullptr;
+      if (x != nullptr && y != nullptr && sameLine(*x, *y)) continue;
+      const std::string line = where + ", line " + std::to_string(k + 1) + ": ";
+      if (x == nullptr)
+        diffs.push_back(line + "missing; the baseline has " + quoted(*y));
+      else if (y == nullptr)
+        diffs.push_back(line + quoted(*x) + " is not in the baseline");
+      else
+        diffs.push_back(line + quoted(*x) + " where the baseline has " + quoted(*y));
+    }
+  }
+  for (std::size_t i = n; i < output.texts.size(); ++i)
+    diffs.push_back("text " + std::to_string(i + 1) + " (" + output.texts[i].kind + ") " +
+                    quoted(output.texts[i].text) + " is not in the baseline");
+  for (std::size_t i = n; i < baseline.texts.size(); ++i)
+    diffs.push_back("text " + std::to_string(i + 1) + " (" + baseline.texts[i].kind + ") " +
+                    quoted(baseline.texts[i].text) + " is missing");
+  return diffs;
+}
+
+}  // namespace vtp
