@@ -36,7 +36,9 @@ std::string usage() {
          "  --compare STRATEGY:ALPHA (plan stages, with --screenshot): compare mode, the\n"
          "         query planned again with another strategy and/or alpha (\"sphere:0\",\n"
          "         \"segment\", \":0.5\"), A left and B right.\n"
-         "  --screenshot renders the view headless to OUT.png (needs an X server) and exits.\n";
+         "  --screenshot renders the view headless to OUT.png (needs an X server) and exits,\n"
+         "         with OUT.text.json beside it: every text the picture shows.\n"
+         "  Exit code 0 on success, 2 on an error (the message names the file or option).\n";
 }
 
 StudioOptions parseOptions(const std::vector<std::string>& args) {
@@ -243,7 +245,7 @@ int runScreenshot(const StudioOptions& o, std::ostream& err) {
     return 0;
   } catch (const std::exception& e) {
     err << "vtp-studio: " << e.what() << '\n';
-    return 1;
+    return 2;
   }
 }
 

@@ -48,31 +48,34 @@ add_screenshot_test(plan_compare ${scenarios}/maze-plan.json cones 0 COMPARE hul
 # (the second counts line), after which the search runs down the corridor to the goal.
 add_screenshot_test(plan_search_refined ${scenarios}/maze.json search 2538)
 
-# The headless mode's errors: a bad file or option exits non-zero with a message.
-add_test(NAME studio.screenshot_bad_file
-  COMMAND vtp-studio --scenario ${CMAKE_CURRENT_SOURCE_DIR}/no-such-file.json
-          --screenshot ${CMAKE_BINARY_DIR}/Testing/Temporary/never.png)
-set_tests_properties(studio.screenshot_bad_file PROPERTIES WILL_FAIL TRUE LABELS gui)
-add_test(NAME studio.bad_stage COMMAND vtp-studio --stage nonsense --scenario x.json --screenshot y.png)
-set_tests_properties(studio.bad_stage PROPERTIES WILL_FAIL TRUE LABELS gui)
-# A plan stage's step past the end is refused.
-add_test(NAME studio.plan_step_out_of_range
-  COMMAND vtp-studio --stage camera --step 100000 --scenario ${scenarios}/maze-plan.json
-          --screenshot ${CMAKE_BINARY_DIR}/Testing/Temporary/never.png)
-set_tests_properties(studio.plan_step_out_of_range PROPERTIES WILL_FAIL TRUE LABELS gui)
+# The headless mode's errors: a bad file or option exits 2 with a message naming it.
+include(ErrorTest)
+set(never ${CMAKE_BINARY_DIR}/Testing/Temporary/never.png)
+add_error_test(studio.screenshot_bad_file EXIT 2 LABELS gui
+  MATCH "file not found: .*no-such-file\\.json"
+  COMMAND $<TARGET_FILE:vtp-studio> --scenario ${CMAKE_CURRENT_SOURCE_DIR}/no-such-file.json
+          --screenshot ${never})
+add_error_test(studio.bad_stage EXIT 2 LABELS gui
+  MATCH "--stage nonsense: unknown stage \\(predicate, scene"
+  COMMAND $<TARGET_FILE:vtp-studio> --stage nonsense --scenario x.json --screenshot y.png)
+# A plan stage's step past the end is refused, naming the stage's range.
+add_error_test(studio.plan_step_out_of_range EXIT 2 LABELS gui
+  MATCH "--step 100000: the camera stage of .*maze-plan\\.json has steps 0 to 180"
+  COMMAND $<TARGET_FILE:vtp-studio> --stage camera --step 100000
+          --scenario ${scenarios}/maze-plan.json --screenshot ${never})
 # --compare needs a known strategy and a plan stage.
-add_test(NAME studio.compare_bad_strategy
-  COMMAND vtp-studio --stage search --compare nonsense:0 --scenario ${scenarios}/maze-plan.json
-          --screenshot ${CMAKE_BINARY_DIR}/Testing/Temporary/never.png)
-set_tests_properties(studio.compare_bad_strategy PROPERTIES WILL_FAIL TRUE LABELS gui)
-add_test(NAME studio.compare_needs_a_plan_stage
-  COMMAND vtp-studio --stage graph --compare hull:0 --scenario ${scenarios}/maze-plan.json
-          --screenshot ${CMAKE_BINARY_DIR}/Testing/Temporary/never.png)
-set_tests_properties(studio.compare_needs_a_plan_stage PROPERTIES WILL_FAIL TRUE LABELS gui)
-add_test(NAME studio.step_out_of_range
-  COMMAND vtp-studio --stage spheres --step 100000 --scenario ${scenarios}/maze-small.json
-          --screenshot ${CMAKE_BINARY_DIR}/Testing/Temporary/never.png)
-set_tests_properties(studio.step_out_of_range PROPERTIES WILL_FAIL TRUE LABELS gui)
+add_error_test(studio.compare_bad_strategy EXIT 2 LABELS gui
+  MATCH "--compare: unknown strategy \"nonsense\" \\(thesis, regions13, hull"
+  COMMAND $<TARGET_FILE:vtp-studio> --stage search --compare nonsense:0
+          --scenario ${scenarios}/maze-plan.json --screenshot ${never})
+add_error_test(studio.compare_needs_a_plan_stage EXIT 2 LABELS gui
+  MATCH "--compare needs a plan stage"
+  COMMAND $<TARGET_FILE:vtp-studio> --stage graph --compare hull:0
+          --scenario ${scenarios}/maze-plan.json --screenshot ${never})
+add_error_test(studio.step_out_of_range EXIT 2 LABELS gui
+  MATCH "--step 100000: the spheres stage of .*maze-small\\.json has steps 0 to 289"
+  COMMAND $<TARGET_FILE:vtp-studio> --stage spheres --step 100000
+          --scenario ${scenarios}/maze-small.json --screenshot ${never})
 
 find_package(Qt5 REQUIRED COMPONENTS Test)
 add_executable(vtp_predicate_lab_test predicate_lab_test.cpp)
