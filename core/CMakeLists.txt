@@ -10,6 +10,7 @@ add_library(vtp_core
   src/geometry/shadow_frustum.cpp
   src/geometry/connection_test.cpp
   src/geometry/predicate_case.cpp
+  src/geometry/case_claims.cpp
   src/geometry/random_cases.cpp
   src/support/file_paths.cpp
   src/io/png_image.cpp

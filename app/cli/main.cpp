@@ -30,10 +30,11 @@ constexpr const char* kPredicateHelp =
     "  vtp predicate CASES.json           print every strategy's verdict as JSON\n"
     "  vtp predicate --demo               the same on the built-in example cases\n"
     "  vtp predicate --random N --seed S  write N random cases in the input schema\n"
+    "  vtp predicate CASES.json --check   also check each case's claims (\"expect\")\n"
     "Schema: README.md, \"Predicate case schema\" ({\"cases\": [...]} in, {\"results\": [...]} "
     "out).\n"
-    "Exit code 0 on success, 2 on a missing or malformed file (the message names the case "
-    "and the field).";
+    "Exit code 0 on success, 1 when --check finds a claim that does not hold, 2 on a missing\n"
+    "or malformed file (the message names the case and the field).";
 
 constexpr const char* kCompareHelp =
     "Compare a screenshot A with its baseline B, as the screenshot tests do.\n"
@@ -71,6 +72,10 @@ void addPredicate(CLI::App& app, vtp::cli::PredicateOptions& o) {
       ->excludes(random);
   cmd->add_option("--out", o.outPath, "Write to FILE (atomically) instead of standard output")
       ->type_name("FILE");
+  cmd->add_flag("--check", o.check,
+                "Check the claims (\"expect\") of the cases against the results: exit 1 and "
+                "name every claim that does not hold")
+      ->excludes(random);
   file->excludes(demo)->excludes(random);
   demo->excludes(random);
   cmd->callback([file, demo, random] {

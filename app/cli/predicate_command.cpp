@@ -78,6 +78,23 @@ int runPredicate(const PredicateOptions& options, std::ostream& out, std::ostrea
     for (const PredicateCase& c : cases)
       results.push_back(evaluate(c));
     emit(options, toJson(results), out);
+    if (!options.check) return kExitOk;
+    int unmet = 0, claimed = 0;
+    for (std::size_t i = 0; i < cases.size(); ++i) {
+      if (cases[i].expect.empty()) continue;
+      ++claimed;
+      for (const std::string& u : unmetClaims(cases[i].expect, results[i])) {
+        err << "vtp predicate: case \"" << cases[i].id << "\": " << u << '\n';
+        ++unmet;
+      }
+    }
+    if (claimed == 0) {
+      err << "vtp predicate: --check: no case states claims (\"expect\")\n";
+      return kExitError;
+    }
+    if (unmet > 0) return kExitDifferent;
+    err << "vtp predicate: every claim of " << claimed << (claimed == 1 ? " case" : " cases")
+        << " holds\n";
     return kExitOk;
   } catch (const std::exception& e) {
     err << "vtp predicate: " << errorText(e) << '\n';

@@ -18,9 +18,11 @@ struct PredicateOptions {
   std::string kind;         // random: a case kind name; empty for any connection kind
   bool printCases = false;  // print the cases (input schema) instead of evaluating them
   std::string outPath;      // empty: standard output
+  bool check = false;       // check every case's claims ("expect"); exit 1 if one fails
 };
 
-// Runs the subcommand; returns kExitOk, or kExitError after a message on err.
+// Runs the subcommand; returns kExitOk, kExitDifferent when --check finds an unmet claim
+// (each named on err), or kExitError after a message on err.
 int runPredicate(const PredicateOptions& options, std::ostream& out, std::ostream& err);
 
 }  // namespace vtp::cli

@@ -413,9 +413,22 @@ void MainWindow::buildExamplesMenu(QMenu* menu) {
     menu->addAction("(no examples in " + dir.path() + ")")->setEnabled(false);
     return;
   }
+  menu->setToolTipsVisible(true);
   for (const QString& f : files) {
     const QString path = dir.filePath(f);
-    menu->addAction(QFileInfo(f).completeBaseName(), this, [this, path] { openCaseFile(path); });
+    QAction* action = menu->addAction(QFileInfo(f).completeBaseName(), this,
+                                      [this, path] { openCaseFile(path); });
+    // The example's description as its tooltip and status tip (the first case's).
+    try {
+      const std::vector<PredicateCase> cases = readPredicateCases(path.toStdString());
+      if (!cases.empty() && !cases.front().description.empty()) {
+        const QString d = QString::fromStdString(cases.front().description);
+        action->setToolTip("<p style='white-space:normal'>" + d.toHtmlEscaped() + "</p>");
+        action->setStatusTip(d);
+      }
+    } catch (const std::exception&) {
+      // A broken example still gets its entry: opening it shows the message.
+    }
   }
 }
 
@@ -572,6 +585,7 @@ void MainWindow::applyCase(const PredicateCase& c, bool resetCamera) {
   }
   casePanel_->setCase(c);
   verdictPanel_->showResult(view_->result(), view_->trace(), view_->step());
+  verdictPanel_->showClaims(c, view_->result());
   statusBar()->showMessage(QString::fromStdString(verdictSummary(view_->result())));
   if (stage_ == "predicate") stageBar_->setRange(view_->stepCount(), view_->step());
   updateHandles();
@@ -646,6 +660,7 @@ void MainWindow::handleMoved(HandleRole role, unsigned long event, const double 
     view_->setCase(c);
     casePanel_->setCase(c);
     verdictPanel_->showResult(view_->result(), view_->trace(), view_->step());
+    verdictPanel_->showClaims(c, view_->result());
     statusBar()->showMessage(QString::fromStdString(verdictSummary(view_->result())));
     return;
   }

@@ -14,6 +14,12 @@ namespace vtp::studio {
 
 VerdictPanel::VerdictPanel(QWidget* parent) : QWidget(parent) {
   auto* layout = new QVBoxLayout(this);
+  description_ = new QLabel(this);
+  description_->setObjectName("description");
+  description_->setWordWrap(true);
+  description_->setTextFormat(Qt::RichText);
+  description_->setVisible(false);
+  layout->addWidget(description_);
   verdicts_ = new QLabel(this);
   verdicts_->setObjectName("verdicts");
   verdicts_->setFont(QFontDatabase::systemFont(QFontDatabase::FixedFont));
@@ -54,6 +60,25 @@ VerdictPanel::VerdictPanel(QWidget* parent) : QWidget(parent) {
   connect(steps_, &QListWidget::currentRowChanged, this, [this](int row) {
     if (!updating_ && row >= 0) emit stepRequested(row + 1);
   });
+}
+
+void VerdictPanel::showClaims(const PredicateCase& c, const PredicateResult& r) {
+  QString html;
+  if (!c.description.empty()) html = QString::fromStdString(c.description).toHtmlEscaped();
+  if (!c.expect.empty()) {
+    const std::vector<std::string> unmet = unmetClaims(c.expect, r);
+    if (!html.isEmpty()) html += "<br>";
+    if (unmet.empty()) {
+      html += "<span style='color:#1b7f3b'><b>The example's claims hold.</b></span>";
+    } else {
+      html += "<span style='color:#b3261e'><b>Claims that do not hold now:</b>";
+      for (const std::string& u : unmet)
+        html += "<br>&nbsp;&nbsp;" + QString::fromStdString(u).toHtmlEscaped();
+      html += "</span>";
+    }
+  }
+  description_->setText(html);
+  description_->setVisible(!html.isEmpty());
 }
 
 void VerdictPanel::showResult(const PredicateResult& r, const ThesisTrace& trace, int step) {

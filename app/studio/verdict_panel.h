@@ -1,7 +1,8 @@
 #pragma once
 // VerdictPanel: every strategy's verdict on the lab's case, the gap, and the thesis's
 // steps as a list with back / forward buttons. Object names for tests: "verdicts"
-// (QLabel), "steps" (QListWidget), "stepBack", "stepForward", "stepNone" (buttons).
+// (QLabel), "steps" (QListWidget), "stepBack", "stepForward", "stepNone" (buttons),
+// "description" (QLabel: an example's description and whether its claims hold).
 
 #include <QWidget>
 
@@ -20,6 +21,8 @@ class VerdictPanel : public QWidget {
   explicit VerdictPanel(QWidget* parent = nullptr);
 
   void showResult(const PredicateResult& r, const ThesisTrace& trace, int step);
+  // The case's description and claims checked against r (hidden when it has neither).
+  void showClaims(const PredicateCase& c, const PredicateResult& r);
   QString verdictText() const;
 
  signals:
@@ -27,6 +30,7 @@ class VerdictPanel : public QWidget {
   void stepRequested(int step);
 
  private:
+  QLabel* description_ = nullptr;
   QLabel* verdicts_ = nullptr;
   QLabel* stepInfo_ = nullptr;
   QListWidget* steps_ = nullptr;

@@ -45,6 +45,7 @@ class PredicateLabTest : public QObject {
   void findDisagreementFindsOne();
   void draggingAHandleIsOneUndoStep();
   void examplesMenuListsTheDatasets();
+  void editingAnExampleShowsWhichClaimsNoLongerHold();
 
  private:
   QString example(const QString& name) const { return QDir(examplesFolder()).filePath(name); }
@@ -202,11 +203,36 @@ void PredicateLabTest::examplesMenuListsTheDatasets() {
   const QStringList files = QDir(examplesFolder()).entryList({"*.json"}, QDir::Files);
   QVERIFY(files.size() >= 10);
   QCOMPARE(examples->actions().size(), files.size());
+  auto* description = window_->findChild<QLabel*>("description");
+  QVERIFY(description);
   for (QAction* a : examples->actions()) {
     a->trigger();
     QVERIFY2(window_->lastError().isEmpty(), qPrintable(a->text() + ": " + window_->lastError()));
     QCOMPARE(QString::fromStdString(window_->currentCase().id), a->text());
+    // Each example says what it shows (the menu's tooltip and the Verdicts panel), and
+    // that its claims hold.
+    QVERIFY2(a->toolTip().size() > 40, qPrintable(a->text()));
+    QVERIFY2(description->isVisible(), qPrintable(a->text()));
+    QVERIFY2(description->text().contains("claims hold"), qPrintable(description->text()));
   }
+}
+
+// Typing a new ball center into the Case panel moves ball-in-region-2's ball out of the
+// hull: the panel then names the claims that no longer hold.
+void PredicateLabTest::editingAnExampleShowsWhichClaimsNoLongerHold() {
+  QVERIFY(window_->openCaseFile(example("ball-in-region-2.json")));
+  auto* description = window_->findChild<QLabel*>("description");
+  QVERIFY(description && description->text().contains("claims hold"));
+  auto* x = window_->findChild<QDoubleSpinBox*>("ball.x");
+  QVERIFY(x);
+  x->setFocus();
+  x->selectAll();
+  QTest::keyClicks(x, "9");
+  QTest::keyClick(x, Qt::Key_Return);
+  QCOMPARE(window_->currentCase().ball.center.x, 9.0);
+  QVERIFY2(description->text().contains("do not hold"), qPrintable(description->text()));
+  QVERIFY2(description->text().contains("hull: claimed HIT, got miss"),
+           qPrintable(description->text()));
 }
 
 int main(int argc, char** argv) {

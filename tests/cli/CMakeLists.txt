@@ -4,6 +4,7 @@ find_package(nlohmann_json 3 REQUIRED)
 set(VTP_CLI_TEST_DEFINITIONS
   VTP_CLI_EXE="$<TARGET_FILE:vtp>"
   VTP_CLI_FIXTURES="${CMAKE_CURRENT_SOURCE_DIR}/fixtures"
+  VTP_DATASETS_DIR="${PROJECT_SOURCE_DIR}/datasets"
   VTP_SHARED_SCENES_DIR="${PROJECT_SOURCE_DIR}/../shared/datasets/scenes")
 
 # Output schema, exit codes, messages, --random read back.

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <string>
@@ -214,6 +215,36 @@ TEST(PredicateCli, ZeroRandomCasesIsAnEmptyList) {
   const ProcessResult r = runVtp({"predicate", "--random", "0"});
   ASSERT_EQ(r.exitCode, 0) << r.err;
   EXPECT_TRUE(json::parse(r.out).at("cases").empty());
+}
+
+}  // namespace
+}  // namespace vtp::test
+
+namespace vtp::test {
+namespace {
+
+// --check: the examples' claims hold (exit 0); a file whose claim does not (a "false
+// negative" that the thesis gets right) exits 1 naming the case and the claim.
+TEST(PredicateCli, CheckNamesEveryClaimThatDoesNotHold) {
+  const std::string examples = std::string(VTP_DATASETS_DIR) + "/predicate/";
+  const ProcessResult ok =
+      runVtp({"predicate", examples + "thesis-false-negative.json", "--check"});
+  EXPECT_EQ(ok.exitCode, 0) << ok.err;
+  EXPECT_NE(ok.err.find("every claim of 1 case holds"), std::string::npos) << ok.err;
+
+  const std::string dir = freshTempDir("predicate_check");
+  const std::string wrong = dir + "/wrong.json";
+  std::ofstream(wrong) << R"({"cases": [{"id": "named-wrong", "kind": "point-point",
+      "a": {"point": [0, 0, 0]}, "b": {"point": [1, 0, 0]},
+      "ball": {"center": [0.5, 0, 0], "radius": 0.1},
+      "expect": {"thesis": false, "hull": true}}]})";
+  const ProcessResult bad = runVtp({"predicate", wrong, "--check"});
+  EXPECT_EQ(bad.exitCode, 1) << bad.err;
+  EXPECT_NE(bad.err.find("case \"named-wrong\": thesis: claimed miss, got HIT"), std::string::npos)
+      << bad.err;
+  // Without claims there is nothing to check: an error, not a silent pass.
+  const ProcessResult none = runVtp({"predicate", fixture("cases.json"), "--check"});
+  EXPECT_EQ(none.exitCode, 2) << none.err;
 }
 
 }  // namespace

@@ -26,11 +26,12 @@ target_compile_definitions(vtp_layers_test PRIVATE VTP_SOURCE_DIR="${PROJECT_SOU
 
 vtp_add_test(vtp_io_test
   SOURCES io/predicate_json_test.cpp io/png_image_test.cpp io/image_compare_test.cpp
-          io/screenshot_metric_test.cpp io/screenshot_text_test.cpp
+          io/screenshot_metric_test.cpp io/screenshot_text_test.cpp io/example_claims_test.cpp
           geometry/random_cases_test.cpp
   LABELS unit
   LIBS vtp_core)
 target_compile_definitions(vtp_io_test PRIVATE
+  VTP_DATASETS_DIR="${PROJECT_SOURCE_DIR}/datasets"
   VTP_HOSTILE_DIR="${PROJECT_SOURCE_DIR}/tests/cli/fixtures/hostile"
   VTP_BASELINES_DIR="${PROJECT_SOURCE_DIR}/tests/baselines")
 

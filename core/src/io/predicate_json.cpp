@@ -89,6 +89,52 @@ class CaseReader {
     return vec3(member(obj, "point", path), path + ".point");
   }
 
+  // "expect": the claims of an example (vtp/geometry/case_claims.h).
+  CaseClaims claims(const json& obj) const {
+    if (!obj.is_object()) fail("expect", "expected an object of claims");
+    CaseClaims c;
+    auto boolean = [&](const json& v, const std::string& key) {
+      if (!v.is_boolean()) fail("expect." + key, "expected true or false");
+      return v.get<bool>();
+    };
+    auto integer = [&](const json& v, const std::string& key, int lo, int hi) {
+      if (!v.is_number_integer() || v.get<long long>() < lo || v.get<long long>() > hi)
+        fail("expect." + key,
+             "expected an integer from " + std::to_string(lo) + " to " + std::to_string(hi));
+      return v.get<int>();
+    };
+    for (const auto& [key, v] : obj.items()) {
+      if (key == "overlapping")
+        c.overlapping = boolean(v, key);
+      else if (key == "point_region")
+        c.pointRegion = integer(v, key, 0, 4);
+      else if (key == "thesis")
+        c.thesis = boolean(v, key);
+      else if (key == "thesis_step")
+        c.thesisStep = integer(v, key, 1, 8);
+      else if (key == "thesis_region")
+        c.thesisRegion = integer(v, key, 0, 4);
+      else if (key == "regions13")
+        c.regions13 = boolean(v, key);
+      else if (key == "hull")
+        c.hull = boolean(v, key);
+      else if (key == "segment")
+        c.segment = boolean(v, key);
+      else if (key == "sphere")
+        c.sphere = boolean(v, key);
+      else if (key == "covered") {
+        const double f = number(v, "expect.covered");
+        if (f < 0.0 || f > 1.0) fail("expect.covered", "expected a fraction from 0 to 1");
+        c.covered = f;
+      } else {
+        fail("expect." + key,
+             "unknown claim (overlapping, point_region, thesis, thesis_step, thesis_region, "
+             "regions13, hull, segment, sphere, covered)");
+      }
+    }
+    return c;
+  }
+
  private:
   std::string caseName_;
 };
@@ -104,6 +150,23 @@ json toJson(const Disk& d) {
 }
 json pointJson(const Vec3& p) {
   return {{"point", toJson(p)}};
+}
+json claimsJson(const CaseClaims& c) {
+  json j = json::object();
+  auto put = [&](const char* key, const auto& v) {
+    if (v) j[key] = *v;
+  };
+  put("overlapping", c.overlapping);
+  put("point_region", c.pointRegion);
+  put("thesis", c.thesis);
+  put("thesis_step", c.thesisStep);
+  put("thesis_region", c.thesisRegion);
+  put("regions13", c.regions13);
+  put("hull", c.hull);
+  put("segment", c.segment);
+  put("sphere", c.sphere);
+  put("covered", c.covered);
+  return j;
 }
 
 }  // namespace
@@ -133,6 +196,11 @@ std::vector<PredicateCase> parsePredicateCases(const std::string& text) {
                          "\" (point-point, point-circle, circle-circle, segment-frustum)");
     }
     c.kind = *kind;
+    if (j.contains("description")) {
+      if (!j["description"].is_string()) r.fail("description", "expected a string");
+      c.description = j["description"].get<std::string>();
+    }
+    if (j.contains("expect")) c.expect = r.claims(j["expect"]);
     const json& a = r.member(j, "a", "");
     const json& b = r.member(j, "b", "");
     switch (c.kind) {
@@ -181,6 +249,8 @@ std::string toJson(const std::vector<PredicateCase>& cases) {
   json arr = json::array();
   for (const PredicateCase& c : cases) {
     json j = {{"id", c.id}, {"kind", std::string(kindName(c.kind))}};
+    if (!c.description.empty()) j["description"] = c.description;
+    if (!c.expect.empty()) j["expect"] = claimsJson(c.expect);
     switch (c.kind) {
       case CaseKind::CircleCircle:
         j["a"] = toJson(c.diskA);

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "vtp/geometry/case_claims.h"
 #include "vtp/geometry/connection_test.h"
 #include "vtp/geometry/shadow_frustum.h"
 
@@ -17,6 +18,8 @@ std::optional<CaseKind> caseKindFromName(std::string_view name);
 
 struct PredicateCase {
   std::string id;
+  std::string description;  // what the case shows, in a sentence or two (examples)
+  CaseClaims expect;        // what it exists to show, checked by the examples test
   CaseKind kind = CaseKind::CircleCircle;
   // End points; for the circle kinds a or b is a disk (radius > 0) instead.
   Vec3 pointA, pointB;
