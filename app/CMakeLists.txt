@@ -7,6 +7,7 @@ add_executable(vtp
   cli/main.cpp
   cli/predicate_command.cpp
   cli/compare_command.cpp
+  cli/compare_dir_command.cpp
   cli/demo_cases.cpp
   cli/scene_source.cpp
   cli/progress_bar.cpp
@@ -30,6 +31,7 @@ if(VTP_BUILD_GUI)
     studio/case_panel.cpp
     studio/compare_widget.cpp
     studio/disagreement.cpp
+    studio/headless.cpp
     studio/main_window.cpp
     studio/plan_controller.cpp
     studio/plan_panel.cpp
@@ -38,6 +40,7 @@ if(VTP_BUILD_GUI)
     studio/roadmap_builder.cpp
     studio/roadmap_panel.cpp
     studio/scene_document.cpp
+    studio/shot_manifest.cpp
     studio/stage_bar.cpp
     studio/studio_options.cpp
     studio/timeline_scrub.cpp
@@ -47,7 +50,7 @@ if(VTP_BUILD_GUI)
   target_include_directories(vtp_studio_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/studio)
   target_link_libraries(vtp_studio_lib
     PUBLIC vtp_widgets Qt5::Widgets Qt5::Charts VTK::GUISupportQt VTK::InteractionWidgets
-    PRIVATE vtp_warnings)
+    PRIVATE vtp_warnings nlohmann_json::nlohmann_json)
   target_compile_definitions(vtp_studio_lib PRIVATE
     VTP_DATASETS_DIR="${PROJECT_SOURCE_DIR}/datasets")
   vtk_module_autoinit(TARGETS vtp_studio_lib MODULES ${VTK_LIBRARIES})

@@ -16,6 +16,7 @@ add_library(vtp_core
   src/io/png_image.cpp
   src/io/image_compare.cpp
   src/io/screenshot_text.cpp
+  src/io/screenshot_compare.cpp
   src/io/predicate_json.cpp
   src/io/scenario.cpp
   src/io/scenario_query.cpp
@@ -72,4 +73,6 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/vtpConfigVersion.cm
   VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/vtpConfig.cmake
               ${CMAKE_CURRENT_BINARY_DIR}/vtpConfigVersion.cmake
+              ${PROJECT_SOURCE_DIR}/cmake/vtpScreenshots.cmake
+              ${PROJECT_SOURCE_DIR}/cmake/vtpRunShots.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/vtp)

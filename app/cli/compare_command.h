@@ -7,6 +7,8 @@
 #include <optional>
 #include <string>
 
+#include "vtp/io/screenshot_compare.h"
+
 namespace vtp::cli {
 
 struct CompareOptions {
@@ -24,5 +26,9 @@ struct CompareOptions {
 // when the images match, kExitDifferent when they do not, kExitError (after a message on
 // err) when a file is missing or malformed or the sizes differ.
 int runCompare(const CompareOptions& options, std::ostream& out, std::ostream& err);
+
+// The score, the changed regions and the text's differences, as `vtp compare` prints them.
+void printComparison(const ScreenshotComparison& c, const ImageCompareOptions& options,
+                     const std::string& baseline, std::ostream& out);
 
 }  // namespace vtp::cli

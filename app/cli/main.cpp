@@ -7,6 +7,7 @@
 #include "bench_rays_command.h"
 #include "build_command.h"
 #include "compare_command.h"
+#include "compare_dir_command.h"
 #include "exit_codes.h"
 #include "export_command.h"
 #include "plan_command.h"
@@ -47,6 +48,16 @@ constexpr const char* kCompareHelp =
     "A's must match it: every text exactly, numbers to a relative 1e-6.\n"
     "Exit code 0 when both match, 1 when they differ, 2 on an error (missing or malformed\n"
     "file, size mismatch).";
+
+constexpr const char* kCompareDirHelp =
+    "Compare a folder of screenshots (a suite rendered by `vtp-studio --shots MANIFEST --out\n"
+    "DIR`) with a folder of baselines, shot by shot as `vtp compare` does (pixels and text\n"
+    "sidecars). Prints one line per shot; --report writes an HTML page with the baseline, the\n"
+    "output and the difference image side by side, the score and the text differences.\n"
+    "Difference images go to DIR/NAME.diff.png. After reviewing the report, --update copies\n"
+    "the differing and new outputs (PNG and sidecar) over the baselines.\n"
+    "Exit code 0 when every shot matches, 1 when one differs, is missing, or has no baseline\n"
+    "(unless --allow-new), 2 on an error.";
 
 void addPredicate(CLI::App& app, vtp::cli::PredicateOptions& o) {
   CLI::App* cmd = app.add_subcommand("predicate", kPredicateHelp);
@@ -105,6 +116,28 @@ void addCompare(CLI::App& app, vtp::cli::CompareOptions& o) {
   cmd->add_option("--threshold", o.oldThreshold, "Refused: the old metric's bound; see --bound")
       ->type_name("T");
   cmd->add_option("--diff", o.diffPath, "Write the difference image to D.png")->type_name("D.png");
+}
+
+void addCompareDir(CLI::App& app, vtp::cli::CompareDirOptions& o) {
+  CLI::App* cmd = app.add_subcommand("compare-dir", kCompareDirHelp);
+  cmd->add_option("baselines", o.baselines, "Folder of baselines")
+      ->type_name("BASELINES")
+      ->required();
+  cmd->add_option("outputs", o.outputs, "Folder of rendered shots")->type_name("DIR")->required();
+  cmd->add_option("--report", o.report, "Write an HTML report to FILE (atomically)")
+      ->type_name("FILE.html");
+  cmd->add_option("--bound", o.bound, "Largest score (per cent of a window) that passes (0.5)")
+      ->type_name("PERCENT")
+      ->check(CLI::Range(0.0, 100.0));
+  cmd->add_option("--tolerance", o.tolerance, "Channel tolerance (of 255; default 3)")
+      ->type_name("N")
+      ->check(CLI::Range(0, 254));
+  cmd->add_option("--window", o.window, "Side of the scoring window in pixels (32)")
+      ->type_name("PIXELS")
+      ->check(CLI::Range(4, 4096));
+  cmd->add_flag("--allow-new", o.allowNew, "Outputs without a baseline do not fail");
+  cmd->add_flag("--update", o.update,
+                "Copy the differing and new outputs over the baselines (after review)");
 }
 
 constexpr const char* kBuildHelp =
@@ -265,6 +298,8 @@ int main(int argc, char** argv) {
   vtp::cli::CompareOptions compare;
   addPredicate(app, predicate);
   addCompare(app, compare);
+  vtp::cli::CompareDirOptions compareDir;
+  addCompareDir(app, compareDir);
   vtp::cli::BuildOptions build;
   vtp::cli::ExportOptions exportOptions;
   vtp::cli::BenchRaysOptions benchRays;
@@ -290,5 +325,7 @@ int main(int argc, char** argv) {
   if (app.got_subcommand("export")) return vtp::cli::runExport(exportOptions, std::cout, std::cerr);
   if (app.got_subcommand("bench-rays"))
     return vtp::cli::runBenchRays(benchRays, std::cout, std::cerr);
+  if (app.got_subcommand("compare-dir"))
+    return vtp::cli::runCompareDir(compareDir, std::cout, std::cerr);
   return vtp::cli::runCompare(compare, std::cout, std::cerr);
 }

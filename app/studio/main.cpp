@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "headless.h"
 #include "main_window.h"
 #include "studio_options.h"
 #include "vtp/widgets/offscreen.h"
@@ -27,6 +28,7 @@ int main(int argc, char** argv) {
     return 0;
   }
   if (!options.screenshot.empty()) return runScreenshot(options, std::cerr);
+  if (!options.shots.empty()) return runShots(options.shots, options.outDir, std::cout, std::cerr);
 
   // Before any window and before QApplication (STACK-NOTES).
   vtp::disableMultisampling();

@@ -4,12 +4,8 @@
 #include <optional>
 #include <ostream>
 
-#include "plan_runner.h"
-#include "scene_document.h"
+#include "shot_manifest.h"
 #include "vtp/io/predicate_json.h"
-#include "vtp/scene/ray_scene.h"
-#include "vtp/widgets/compare_view.h"
-#include "vtp/widgets/offscreen.h"
 #include "vtp/widgets/plan_view.h"
 #include "vtp/widgets/roadmap_view.h"
 
@@ -29,6 +25,7 @@ int toInt(const std::string& s, const std::string& option) {
 std::string usage() {
   return "usage: vtp-studio [FILE] [--scenario FILE] [--case ID] [--stage STAGE] [--step N]\n"
          "                  [--compare STRATEGY:ALPHA] [--screenshot OUT.png] [--size WxH]\n"
+         "       vtp-studio --shots MANIFEST.json --out DIR\n"
          "  STAGE: predicate (FILE: predicate cases) or scene, spheres, portals, graph,\n"
          "         visibility, or search, obstacles, cones, smoothing, camera (FILE: a\n"
          "         scenario; its roadmap is loaded or built from its build parameters,\n"
@@ -38,6 +35,9 @@ std::string usage() {
          "         \"segment\", \":0.5\"), A left and B right.\n"
          "  --screenshot renders the view headless to OUT.png (needs an X server) and exits,\n"
          "         with OUT.text.json beside it: every text the picture shows.\n"
+         "  --shots MANIFEST.json --out DIR renders every shot of a screenshot manifest in\n"
+         "         one process to DIR/NAME.png and DIR/NAME.text.json (docs/testing.md,\n"
+         "         \"Screenshot suites\"); compare with `vtp compare-dir BASELINES DIR`.\n"
          "  Exit code 0 on success, 2 on an error (the message names the file or option).\n";
 }
 
@@ -61,26 +61,12 @@ StudioOptions parseOptions(const std::vector<std::string>& args) {
       o.step = toInt(value(), a);
       if (o.step < 0) throw UsageError("--step: must be 0 or more");
     } else if (a == "--compare") {
-      const std::string& s = value();
-      const auto colon = s.find(':');
-      const std::string st = s.substr(0, colon);
-      if (!st.empty()) {
-        o.compareStrategy = strategyFromName(st);
-        if (!o.compareStrategy)
-          throw UsageError("--compare: unknown strategy \"" + st +
-                           "\" (thesis, regions13, hull, sphere, segment)");
-      }
-      if (colon != std::string::npos) {
-        const std::string al = s.substr(colon + 1);
-        double v = 0.0;
-        const auto [end, ec] = std::from_chars(al.data(), al.data() + al.size(), v);
-        if (ec != std::errc() || end != al.data() + al.size() || !(v >= 0.0))
-          throw UsageError("--compare: alpha must be a number >= 0, got \"" + al + "\"");
-        o.compareAlpha = v;
-      }
-      if (!o.compareStrategy && !o.compareAlpha)
-        throw UsageError("--compare: expected STRATEGY:ALPHA, STRATEGY or :ALPHA");
+      parseCompare(value(), "--compare", o.compareStrategy, o.compareAlpha);
       o.compare = true;
+    } else if (a == "--shots") {
+      o.shots = value();
+    } else if (a == "--out") {
+      o.outDir = value();
     } else if (a == "--screenshot") {
       o.screenshot = value();
     } else if (a == "--size") {
@@ -106,6 +92,10 @@ StudioOptions parseOptions(const std::vector<std::string>& args) {
                      "search, obstacles, cones, smoothing, camera)");
   if (!o.screenshot.empty() && o.scenario.empty())
     throw UsageError("--screenshot needs --scenario FILE");
+  if (!o.shots.empty() && (o.outDir.empty() || !o.screenshot.empty()))
+    throw UsageError("--shots MANIFEST needs --out DIR (and no --screenshot)");
+  if (!o.outDir.empty() && o.shots.empty())
+    throw UsageError("--out DIR goes with --shots MANIFEST");
   if (o.compare && !isPlanStage(o.stage))
     throw UsageError("--compare needs a plan stage (search, obstacles, cones, smoothing, camera)");
   return o;
@@ -125,128 +115,6 @@ bool isRoadmapStage(const std::string& stage) {
 
 bool isPlanStage(const std::string& stage) {
   return planStageFromName(stage).has_value();
-}
-
-namespace {
-
-// The scenario's camera; a stage that shows one edge test (obstacles) looks closely at it,
-// from the scenario's direction.
-template <class SetCamera>
-void scenarioCamera(const ScenarioView& v, const std::optional<Ball>& edge, SetCamera setCamera) {
-  setCamera(v.position, v.focalPoint, v.up);
-  if (edge) {
-    const Vec3 dir = normalized(v.position - v.focalPoint);
-    setCamera(edge->center + dir * (edge->radius * 6.0), edge->center, v.up);
-  }
-}
-
-// Compare mode of a plan stage: plan B is the scenario's query with --compare's strategy
-// and alpha; both sides share the scenario's camera (the obstacles stage: zoomed on A's edge
-// test).
-void renderCompareScreenshot(const StudioOptions& o, const SceneDocument& doc,
-                             const std::shared_ptr<const Roadmap>& map, const Planner& planner,
-                             std::shared_ptr<PlanRecords> a) {
-  Query qb = a->query;
-  if (o.compareStrategy) qb.strategy = *o.compareStrategy;
-  if (o.compareAlpha) qb.alpha = *o.compareAlpha;
-  const auto b = runPlan(planner, qb, scenarioObstacles(*doc.scenario));
-  CompareView view;
-  view.setScene(*doc.mesh, doc.domain, doc.name);
-  view.setRoadmap(map);
-  view.setPlans(std::move(a), b);
-  view.setStage(*planStageFromName(o.stage));
-  if (o.step > view.lastStep())
-    throw UsageError("--step " + std::to_string(o.step) + ": the " + o.stage + " stage of " +
-                     o.scenario + " compared has steps 0 to " + std::to_string(view.lastStep()));
-  view.setStep(o.step);
-  if (doc.scenario->view) {
-    scenarioCamera(*doc.scenario->view, view.view(0).shownEdgeExtent(),
-                   [&](const Vec3& p, const Vec3& f, const Vec3& up) { view.setCamera(p, f, up); });
-  } else {
-    view.resetCamera(0.5 * o.width / o.height);
-  }
-  renderToPng(view, o.width, o.height, o.screenshot);
-}
-
-// A plan stage of a scenario: its roadmap, its query planned, the stage's step rendered.
-void renderPlanScreenshot(const StudioOptions& o) {
-  const SceneDocument doc = scenarioDocument(o.scenario);
-  if (!doc.scenario) throw UsageError(o.scenario + ": the plan stages need a scenario file");
-  auto map = std::make_shared<const Roadmap>(scenarioRoadmap(doc));
-  const RayScene scene(*doc.mesh);
-  const Planner planner(*map, scene);
-  const auto records =
-      runPlan(planner, scenarioQuery(*doc.scenario), scenarioObstacles(*doc.scenario));
-  if (o.compare) {
-    renderCompareScreenshot(o, doc, map, planner, records);
-    return;
-  }
-  RoadmapView base;
-  base.setScene(*doc.mesh, doc.domain, doc.name);
-  base.setRoadmap(map);
-  base.setStage(RoadmapStage::Scene);
-  PlanView view(base);
-  view.setShown(true);
-  view.setStage(*planStageFromName(o.stage));
-  view.setPlan(records);
-  if (o.step > view.lastStep())
-    throw UsageError("--step " + std::to_string(o.step) + ": the " + o.stage + " stage of " +
-                     o.scenario + " has steps 0 to " + std::to_string(view.lastStep()));
-  view.setStep(o.step);
-  if (doc.scenario->view) {
-    // (Looking along the disks' crossing line would show the X of the regions, but inside a
-    // maze the walls hide it; the Predicate Lab shows that view.)
-    scenarioCamera(*doc.scenario->view, view.shownEdgeExtent(),
-                   [&](const Vec3& p, const Vec3& f, const Vec3& up) { base.setCamera(p, f, up); });
-  } else {
-    base.resetCamera(static_cast<double>(o.width) / o.height);
-  }
-  renderToPng(base, view, o.width, o.height, o.screenshot);
-}
-
-// A roadmap stage of a scenario, rendered off screen.
-void renderRoadmapScreenshot(const StudioOptions& o) {
-  const SceneDocument doc = scenarioDocument(o.scenario);
-  auto map = std::make_shared<const Roadmap>(scenarioRoadmap(doc));
-  RoadmapView view;
-  view.setScene(*doc.mesh, doc.domain, doc.name);
-  view.setRoadmap(map);
-  view.setStage(*roadmapStageFromName(o.stage));
-  if (o.step > view.lastStep())
-    throw UsageError("--step " + std::to_string(o.step) + ": the " + o.stage + " stage of " +
-                     o.scenario + " has steps 0 to " + std::to_string(view.lastStep()));
-  view.setStep(o.step);
-  if (doc.scenario && doc.scenario->view) {
-    const ScenarioView& v = *doc.scenario->view;
-    view.setCamera(v.position, v.focalPoint, v.up);
-  } else {
-    view.resetCamera(static_cast<double>(o.width) / o.height);
-  }
-  renderToPng(view, o.width, o.height, o.screenshot);
-}
-
-}  // namespace
-
-int runScreenshot(const StudioOptions& o, std::ostream& err) {
-  try {
-    if (isPlanStage(o.stage)) {
-      disableMultisampling();
-      renderPlanScreenshot(o);
-      return 0;
-    }
-    if (isRoadmapStage(o.stage)) {
-      disableMultisampling();
-      renderRoadmapScreenshot(o);
-      return 0;
-    }
-    const PredicateCase c = loadCase(o.scenario, o.caseId);
-    disableMultisampling();
-    renderCaseToPng(c, o.step, o.width, o.height, o.screenshot);
-    return 0;
-  } catch (const std::exception& e) {
-    err << "vtp-studio: " << e.what() << '\n';
-    return 2;
-  }
 }
 
 }  // namespace vtp::studio

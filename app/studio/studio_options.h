@@ -2,6 +2,7 @@
 // Command line of vtp-studio:
 //   vtp-studio [FILE] [--scenario FILE] [--case ID] [--stage STAGE] [--step N]
 //              [--compare STRATEGY:ALPHA] [--screenshot OUT.png] [--size WxH]
+//   vtp-studio --shots MANIFEST.json --out DIR
 // STAGE is `predicate` (FILE is a predicate cases file) or one of the roadmap stages
 // `scene`, `spheres`, `portals`, `graph`, `visibility` (FILE is a scenario: its roadmap
 // file, or a deterministic build with its parameters), or one of the plan stages `search`,
@@ -34,6 +35,9 @@ struct StudioOptions {
   bool compare = false;
   std::optional<Strategy> compareStrategy;
   std::optional<double> compareAlpha;
+  // --shots MANIFEST --out DIR: a screenshot suite (headless.h).
+  std::string shots;
+  std::string outDir;
 };
 
 class UsageError : public std::runtime_error {
@@ -54,8 +58,5 @@ bool isRoadmapStage(const std::string& stage);
 
 // Whether the stage is one of the plan stages (search, obstacles, cones, smoothing, camera).
 bool isPlanStage(const std::string& stage);
-
-// Headless screenshot mode: 0 on success, 1 after a message on err.
-int runScreenshot(const StudioOptions& options, std::ostream& err);
 
 }  // namespace vtp::studio

@@ -1,53 +1,18 @@
 # vtp-studio: screenshot tests (label `screenshot`) and a Qt Test driving the Predicate
 # Lab (label `gui`). Both need an X server: run ctest under
 #   xvfb-run -a -s "-screen 0 1280x1024x24" ctest ...
-include(ScreenshotTest)
+# The project's screenshots: tests/screenshots.json lists every shot (scenario, stage, step,
+# size, compare mode, with a line saying what it shows); the suite renders them in one
+# vtp-studio process and compares each with tests/baselines (pixels and text), then writes
+# Testing/screenshots/report.html. Update after review:
+#   build/release/app/vtp compare-dir tests/baselines build/release/Testing/screenshots --update
+include(vtpScreenshots)
+vtp_add_screenshot_suite(screenshot
+  MANIFEST ${PROJECT_SOURCE_DIR}/tests/screenshots.json
+  BASELINES ${PROJECT_SOURCE_DIR}/tests/baselines
+  OUTPUT_DIR ${CMAKE_BINARY_DIR}/Testing/screenshots)
 
-set(cases ${PROJECT_SOURCE_DIR}/datasets/predicate)
-add_screenshot_test(ccc_disjoint ${cases}/ccc-disjoint.json predicate 0)
-add_screenshot_test(ccc_four_regions ${cases}/ccc-four-regions.json predicate 0)
-add_screenshot_test(ball_in_region_1 ${cases}/ball-in-region-1.json predicate 0)
-add_screenshot_test(ball_in_region_2 ${cases}/ball-in-region-2.json predicate 0)
-add_screenshot_test(ball_in_region_3 ${cases}/ball-in-region-3.json predicate 0)
-add_screenshot_test(ball_in_region_4 ${cases}/ball-in-region-4.json predicate 0)
-add_screenshot_test(point_circle_cone ${cases}/point-circle-cone.json predicate 0)
-add_screenshot_test(shadow_frustum ${cases}/shadow-frustum.json predicate 0)
-add_screenshot_test(thesis_step_3 ${cases}/ball-in-region-1.json predicate 3)
-add_screenshot_test(segment_frustum ${cases}/segment-frustum.json predicate 0)
-add_screenshot_test(coplanar_disks ${cases}/coplanar-disks.json predicate 0)
-add_screenshot_test(tangent_ball_small ${cases}/tangent-ball.json predicate 1 SIZE 400x300)
-
-# The roadmap stages on the small maze scenario (coarse spheres: builds in well under a
-# second). Each renders one stage at one step; see SPEC 7 for the step semantics.
 set(scenarios ${PROJECT_SOURCE_DIR}/datasets/scenarios)
-add_screenshot_test(roadmap_scene ${scenarios}/maze-small.json scene 0)
-add_screenshot_test(roadmap_spheres ${scenarios}/maze-small.json spheres 50)
-add_screenshot_test(roadmap_portals ${scenarios}/maze-small.json portals 100)
-add_screenshot_test(roadmap_graph ${scenarios}/maze-small.json graph 400)
-add_screenshot_test(roadmap_visibility ${scenarios}/maze-small.json visibility 60)
-add_screenshot_test(roadmap_spheres_narrow ${scenarios}/maze-small.json spheres 118 SIZE 480x600)
-# Above the view's impostor threshold (kSphereImpostorsFrom, 500 spheres): all 1,226
-# spheres of maze-dense drawn as sphere impostors instead of glyphs.
-add_screenshot_test(roadmap_spheres_impostors ${scenarios}/maze-dense.json spheres 1226)
-
-# The plan stages on maze-plan (maze-small's cells, a connected roadmap, two obstacles near
-# the path): A* after 60 expansions; edge test 396 (a blocked CCC, the camera zoomed on it);
-# every frustum with the edges they shade; smoothing step 5 (a subDivide) with an occlusion
-# map; camera frame 60 of the flight (O0 moves at 0.2 m/s: replans), with the camera view and
-# the timeline. maze-cone: smoothing step 16, the first subDivide call on a map that O1's
-# frustum cuts (the conic in the 2D panel and on the disk). Compare mode: the cones stage
-# of plan A (hull, alpha 2) and plan B (hull, alpha 0) side by side, with the metrics table.
-add_screenshot_test(plan_search ${scenarios}/maze-plan.json search 60)
-add_screenshot_test(plan_obstacles ${scenarios}/maze-plan.json obstacles 124)
-add_screenshot_test(plan_cones ${scenarios}/maze-plan.json cones 0)
-add_screenshot_test(plan_smoothing ${scenarios}/maze-plan.json smoothing 5)
-add_screenshot_test(plan_camera ${scenarios}/maze-plan.json camera 60)
-add_screenshot_test(plan_smoothing_conic ${scenarios}/maze-cone.json smoothing 16)
-add_screenshot_test(plan_compare ${scenarios}/maze-plan.json cones 0 COMPARE hull:0 SIZE 1400x700)
-# maze.json's long query, the search's last step: the heuristic refined at expansion 2,500
-# (the second counts line), after which the search runs down the corridor to the goal.
-add_screenshot_test(plan_search_refined ${scenarios}/maze.json search 2538)
-
 # The headless mode's errors: a bad file or option exits 2 with a message naming it.
 include(ErrorTest)
 set(never ${CMAKE_BINARY_DIR}/Testing/Temporary/never.png)
@@ -100,3 +65,10 @@ target_link_libraries(vtp_plan_gui_test PRIVATE vtp_studio_lib Qt5::Test vtp_war
 add_test(NAME gui.plan COMMAND vtp_plan_gui_test)
 set_tests_properties(gui.plan PROPERTIES LABELS gui TIMEOUT 300
   ENVIRONMENT "VTP_DATASETS=${PROJECT_SOURCE_DIR}/datasets")
+
+# Screenshot suites: the manifest (unit) and rendering a suite in one process (gui).
+vtp_add_test(vtp_shots_test
+  SOURCES shots_test.cpp
+  LABELS gui
+  LIBS vtp_studio_lib)
+target_compile_definitions(vtp_shots_test PRIVATE VTP_DATASETS_DIR="${PROJECT_SOURCE_DIR}/datasets")

@@ -44,7 +44,7 @@ target_compile_definitions(vtp_cli_hostile_test PRIVATE
   VTP_BASELINES_DIR="${PROJECT_SOURCE_DIR}/tests/baselines")
 
 vtp_add_test(vtp_cli_compare_test
-  SOURCES compare_cli_test.cpp run_vtp.cpp
+  SOURCES compare_cli_test.cpp compare_dir_cli_test.cpp run_vtp.cpp
   LABELS unit
   LIBS vtp_core)
 

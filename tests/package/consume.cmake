@@ -16,3 +16,15 @@ message(STATUS "consumer: ${last_output}")
 if(NOT last_output MATCHES "spheres, status 0")
   message(FATAL_ERROR "the consumer planned no path: ${last_output}")
 endif()
+
+# The installed screenshot-suite function: the consumer's suite is defined (render, one
+# shot, report) against the installed executables.
+if(EXISTS ${WORK_DIR}/prefix/bin/vtp-studio)
+  run(${CMAKE_CTEST_COMMAND} -N --test-dir ${WORK_DIR}/build)
+  foreach(t consumer_shots.render consumer_shots.my_case consumer_shots.report)
+    if(NOT last_output MATCHES "${t}")
+      message(FATAL_ERROR "the consumer's screenshot suite lacks ${t}:\n${last_output}")
+    endif()
+  endforeach()
+  message(STATUS "consumer screenshot suite: ${last_output}")
+endif()

@@ -4,3 +4,10 @@ project(vtp_consumer LANGUAGES C CXX)
 find_package(vtp 0.1 REQUIRED)
 add_executable(consumer main.cpp)
 target_link_libraries(consumer PRIVATE vtp::core)
+
+# Screenshot tests of the consumer's own shots (needs the GUI installed; listed, not run,
+# by tests/package: they need an X server).
+if(VTP_STUDIO_EXECUTABLE)
+  enable_testing()
+  vtp_add_screenshot_suite(consumer_shots MANIFEST shots.json BASELINES baselines)
+endif()

@@ -1,0 +1,284 @@
+#include "compare_dir_command.h"
+
+#include <algorithm>
+#include <filesystem>
+#include <map>
+#include <ostream>
+#include <sstream>
+#include <vector>
+
+#include "compare_command.h"
+#include "error_text.h"
+#include "exit_codes.h"
+#include "vtp/io/screenshot_compare.h"
+#include "vtp/io/screenshot_text.h"
+#include "vtp/support/file_paths.h"
+#include "vtp/support/input_error.h"
+
+namespace vtp::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+enum class Status { Passed, Different, Missing, New, Error };
+
+const char* statusName(Status s) {
+  switch (s) {
+    case Status::Passed:
+      return "passed";
+    case Status::Different:
+      return "DIFFERENT";
+    case Status::Missing:
+      return "MISSING";
+    case Status::New:
+      return "NEW";
+    case Status::Error:
+      return "ERROR";
+  }
+  return "?";
+}
+
+struct ShotResult {
+  std::string name;
+  Status status = Status::Passed;
+  std::optional<ScreenshotComparison> comparison;
+  std::string message;  // an error, or what is missing
+  std::string details;  // vtp compare's lines
+};
+
+// The screenshots of a folder: NAME.png, without the difference images NAME.diff.png.
+std::vector<std::string> shotNames(const std::string& dir, const char* role, bool mayBeAbsent) {
+  if (mayBeAbsent && !fs::exists(dir)) return {};
+  if (!fs::is_directory(dir)) throw InputError(std::string(role) + " " + dir + ": not a folder");
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(dir)) {
+    const std::string f = e.path().filename().string();
+    if (!e.is_regular_file() || e.path().extension() != ".png") continue;
+    if (f.size() > 9 && f.compare(f.size() - 9, 9, ".diff.png") == 0) continue;
+    if (f.size() > 8 && f.compare(f.size() - 8, 8, ".tmp.png") == 0) continue;
+    names.push_back(e.path().stem().string());
+  }
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+std::string html(const std::string& s) {
+  std::string o;
+  for (char c : s) {
+    switch (c) {
+      case '&':
+        o += "&amp;";
+        break;
+      case '<':
+        o += "&lt;";
+        break;
+      case '>':
+        o += "&gt;";
+        break;
+      case '"':
+        o += "&quot;";
+        break;
+      default:
+        o += c;
+    }
+  }
+  return o;
+}
+
+// A path as the report (in reportDir) links to it.
+std::string link(const fs::path& file, const fs::path& reportDir) {
+  std::error_code ec;
+  const fs::path abs = fs::absolute(file, ec);
+  const fs::path rel = fs::relative(abs, fs::absolute(reportDir, ec), ec);
+  return html((ec || rel.empty() ? abs : rel).generic_string());
+}
+
+std::string reportPage(const std::vector<ShotResult>& results, const CompareDirOptions& o,
+                       const ImageCompareOptions& options) {
+  const fs::path reportDir =
+      fs::path(o.report).parent_path().empty() ? fs::path(".") : fs::path(o.report).parent_path();
+  std::map<Status, int> counts;
+  for (const auto& r : results)
+    ++counts[r.status];
+  std::ostringstream h;
+  h << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n"
+       "<title>Screenshot report: "
+    << html(o.outputs) << "</title>\n<style>\n"
+    << "body{font:14px/1.45 system-ui,sans-serif;margin:0;background:#f4f5f7;color:#1d2330}\n"
+       "header{background:#1d2330;color:#fff;padding:16px 24px}\n"
+       "header h1{margin:0 0 4px;font-size:20px}\n"
+       "header p{margin:0;color:#c9cfdb}\n"
+       ".shot{background:#fff;margin:16px 24px;padding:12px 16px;border-radius:6px;"
+       "border-left:6px solid #2e7d32}\n"
+       ".shot.bad{border-left-color:#c62828}\n"
+       ".shot h2{font-size:16px;margin:0 0 6px}\n"
+       ".badge{display:inline-block;padding:1px 8px;border-radius:10px;font-size:12px;"
+       "font-weight:600;margin-left:8px;vertical-align:middle;color:#fff;background:#2e7d32}\n"
+       ".bad .badge{background:#c62828}\n"
+       "pre{background:#f4f5f7;padding:8px;overflow-x:auto;margin:6px 0}\n"
+       ".images{display:flex;gap:12px;flex-wrap:wrap}\n"
+       ".images figure{margin:0;flex:1 1 30%;min-width:240px}\n"
+       ".images img{width:100%;border:1px solid #ccd;image-rendering:pixelated}\n"
+       "figcaption{font-size:12px;color:#556}\n"
+       "details{margin-top:4px}\n"
+    << "</style></head><body>\n<header><h1>Screenshot report</h1><p>" << results.size()
+    << " shots: " << counts[Status::Passed] << " passed, " << counts[Status::Different]
+    << " different, " << counts[Status::Missing] << " missing, " << counts[Status::New] << " new, "
+    << counts[Status::Error] << " errors. Baselines " << html(o.baselines) << ", outputs "
+    << html(o.outputs) << ". Score: the largest share of "
+    << "changed pixels in a " << options.window << " &times; " << options.window
+    << " window (channel tolerance " << options.tolerance << "), bound " << options.bound
+    << " %; text compared exactly.</p></header>\n";
+  // Failures first, then the passes (folded).
+  std::vector<const ShotResult*> order;
+  for (const auto& r : results)
+    if (r.status != Status::Passed) order.push_back(&r);
+  for (const auto& r : results)
+    if (r.status == Status::Passed) order.push_back(&r);
+  for (const ShotResult* r : order) {
+    const bool bad = r->status != Status::Passed;
+    h << "<section class=\"shot" << (bad ? " bad" : "") << "\" id=\"" << html(r->name) << "\"><h2>"
+      << html(r->name) << "<span class=\"badge\">" << statusName(r->status) << "</span></h2>\n";
+    if (!r->message.empty()) h << "<p>" << html(r->message) << "</p>\n";
+    if (!r->details.empty()) h << "<pre>" << html(r->details) << "</pre>\n";
+    const fs::path base = fs::path(o.baselines) / (r->name + ".png");
+    const fs::path out = fs::path(o.outputs) / (r->name + ".png");
+    const fs::path diff = fs::path(o.outputs) / (r->name + ".diff.png");
+    auto figure = [&](const fs::path& p, const char* caption) {
+      if (!fs::exists(p)) return;
+      h << "<figure><a href=\"" << link(p, reportDir) << "\"><img loading=\"lazy\" src=\""
+        << link(p, reportDir) << "\" alt=\"" << caption << "\"></a><figcaption>" << caption
+        << "</figcaption></figure>\n";
+    };
+    if (bad) {
+      h << "<div class=\"images\">";
+      figure(base, "baseline");
+      figure(out, "output");
+      figure(diff, "difference (changes in heat colours, boxed in magenta)");
+      h << "</div>\n";
+    } else {
+      h << "<details><summary>images</summary><div class=\"images\">";
+      figure(base, "baseline");
+      figure(out, "output");
+      h << "</div></details>\n";
+    }
+    h << "</section>\n";
+  }
+  h << "</body></html>\n";
+  return h.str();
+}
+
+void copyAtomically(const fs::path& from, const fs::path& to) {
+  writeFileAtomically(to.string(), readInputFile(from.string(), "screenshot"));
+}
+
+}  // namespace
+
+int runCompareDir(const CompareDirOptions& o, std::ostream& out, std::ostream& err) {
+  try {
+    ImageCompareOptions options;
+    if (o.bound) options.bound = *o.bound;
+    if (o.tolerance) options.tolerance = *o.tolerance;
+    if (o.window) options.window = *o.window;
+    if (!o.report.empty()) requireOutputPath(o.report, "--report");
+    // No baselines yet (a new suite): every output is new; --update creates the folder.
+    const std::vector<std::string> baselines = shotNames(o.baselines, "baselines", true);
+    const std::vector<std::string> outputs = shotNames(o.outputs, "outputs", false);
+    if (fs::exists(o.baselines) && fs::equivalent(o.baselines, o.outputs))
+      throw InputError("the baselines and the outputs are the same folder " + o.baselines);
+    if (baselines.empty() && outputs.empty())
+      throw InputError("neither " + o.baselines + " nor " + o.outputs + " holds a PNG file");
+
+    std::vector<ShotResult> results;
+    for (const std::string& name : baselines) {
+      ShotResult r;
+      r.name = name;
+      const fs::path base = fs::path(o.baselines) / (name + ".png");
+      const fs::path output = fs::path(o.outputs) / (name + ".png");
+      const fs::path diff = fs::path(o.outputs) / (name + ".diff.png");
+      std::error_code ec;
+      fs::remove(diff, ec);
+      if (!fs::exists(output)) {
+        r.status = Status::Missing;
+        r.message = "no output " + output.string() + " (the shot was not rendered, or failed)";
+      } else {
+        try {
+          r.comparison = compareScreenshot(output.string(), base.string(), options);
+          std::ostringstream lines;
+          printComparison(*r.comparison, options, base.string(), lines);
+          r.details = lines.str();
+          if (!r.comparison->passed) {
+            r.status = Status::Different;
+            compareImageFiles(output.string(), base.string(), options, diff.string());
+          }
+        } catch (const std::exception& e) {
+          r.status = Status::Error;
+          r.message = errorText(e);
+        }
+      }
+      results.push_back(std::move(r));
+    }
+    for (const std::string& name : outputs) {
+      if (std::binary_search(baselines.begin(), baselines.end(), name)) continue;
+      ShotResult r;
+      r.name = name;
+      r.status = o.allowNew ? Status::Passed : Status::New;
+      r.message = "no baseline " + (fs::path(o.baselines) / (name + ".png")).string() +
+                  (o.allowNew ? " (allowed by --allow-new)" : "");
+      results.push_back(std::move(r));
+    }
+
+    int failed = 0;
+    for (const ShotResult& r : results) {
+      out << statusName(r.status) << "  " << r.name;
+      if (r.comparison) {
+        std::ostringstream score;
+        score.precision(3);
+        score << r.comparison->pixels.score;
+        out << "  score " << score.str() << " %";
+        if (!r.comparison->textPassed) out << ", text differs";
+      }
+      if (!r.message.empty()) out << "  " << r.message;
+      out << '\n';
+      if (r.status != Status::Passed) ++failed;
+      if (r.status == Status::Different && !r.details.empty()) {
+        std::istringstream lines(r.details);
+        for (std::string line; std::getline(lines, line);)
+          out << "    " << line << '\n';
+      }
+    }
+    out << results.size() - failed << " of " << results.size() << " shots match";
+    if (!o.report.empty()) {
+      writeFileAtomically(o.report, reportPage(results, o, options));
+      out << "; report " << o.report;
+    }
+    out << '\n';
+
+    if (o.update) {
+      int updated = 0;
+      std::error_code ec;
+      fs::create_directories(o.baselines, ec);
+      for (const ShotResult& r : results) {
+        if (r.status != Status::Different && r.status != Status::New) continue;
+        const fs::path output = fs::path(o.outputs) / (r.name + ".png");
+        const fs::path base = fs::path(o.baselines) / (r.name + ".png");
+        copyAtomically(output, base);
+        const fs::path text = screenshotTextPath(output.string());
+        if (fs::exists(text)) copyAtomically(text, screenshotTextPath(base.string()));
+        out << "updated " << base.string() << '\n';
+        ++updated;
+      }
+      const bool unresolved = std::any_of(results.begin(), results.end(), [](const ShotResult& r) {
+        return r.status == Status::Missing || r.status == Status::Error;
+      });
+      out << updated << (updated == 1 ? " baseline" : " baselines") << " updated\n";
+      return unresolved ? kExitDifferent : kExitOk;
+    }
+    return failed == 0 ? kExitOk : kExitDifferent;
+  } catch (const std::exception& e) {
+    err << "vtp compare-dir: " << errorText(e) << '\n';
+    return kExitError;
+  }
+}
+
+}  // namespace vtp::cli

@@ -1,0 +1,240 @@
+#include "headless.h"
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <optional>
+#include <ostream>
+
+#include "plan_runner.h"
+#include "scene_document.h"
+#include "shot_manifest.h"
+#include "vtp/io/screenshot_text.h"
+#include "vtp/scene/ray_scene.h"
+#include "vtp/widgets/compare_view.h"
+#include "vtp/widgets/offscreen.h"
+#include "vtp/widgets/plan_view.h"
+#include "vtp/widgets/roadmap_view.h"
+
+namespace vtp::studio {
+namespace {
+
+// A scenario loaded once for every shot of it: the document, its roadmap, and (for the
+// plan stages) the planner and the query's plan.
+struct LoadedScenario {
+  SceneDocument doc;
+  std::shared_ptr<const Roadmap> map;
+  std::unique_ptr<RayScene> scene;
+  std::unique_ptr<Planner> planner;
+  std::shared_ptr<PlanRecords> plan;
+};
+
+class ScenarioCache {
+ public:
+  LoadedScenario& roadmap(const std::string& path) {
+    auto& slot = loaded_[path];
+    if (!slot) {
+      auto s = std::make_unique<LoadedScenario>();
+      s->doc = scenarioDocument(path);
+      s->map = std::make_shared<const Roadmap>(scenarioRoadmap(s->doc));
+      slot = std::move(s);
+    }
+    return *slot;
+  }
+  LoadedScenario& plan(const std::string& path) {
+    LoadedScenario& s = roadmap(path);
+    if (!s.doc.scenario) throw UsageError(path + ": the plan stages need a scenario file");
+    if (!s.plan) {
+      s.scene = std::make_unique<RayScene>(*s.doc.mesh);
+      s.planner = std::make_unique<Planner>(*s.map, *s.scene);
+      s.plan =
+          runPlan(*s.planner, scenarioQuery(*s.doc.scenario), scenarioObstacles(*s.doc.scenario));
+    }
+    return s;
+  }
+
+ private:
+  std::map<std::string, std::unique_ptr<LoadedScenario>> loaded_;
+};
+
+// The shot's camera (its own, else the scenario's); a stage that shows one edge test
+// (obstacles) looks closely at it, from that direction. False when there is none.
+template <class SetCamera>
+bool shotCamera(const Shot& shot, const SceneDocument& doc, const std::optional<Ball>& edge,
+                SetCamera setCamera) {
+  std::optional<ScenarioView> v = shot.camera;
+  if (!v && doc.scenario) v = doc.scenario->view;
+  if (!v) return false;
+  setCamera(v->position, v->focalPoint, v->up);
+  if (edge && !shot.camera) {
+    const Vec3 dir = normalized(v->position - v->focalPoint);
+    setCamera(edge->center + dir * (edge->radius * 6.0), edge->center, v->up);
+  }
+  return true;
+}
+
+void checkStep(int step, int last, const Shot& shot, const char* what) {
+  if (step > last)
+    throw UsageError("--step " + std::to_string(step) + ": the " + shot.stage + " stage of " +
+                     shot.scenario + what + " has steps 0 to " + std::to_string(last));
+}
+
+// Compare mode of a plan stage: plan B is the scenario's query with the shot's strategy
+// and alpha; both sides share the camera (the obstacles stage: zoomed on A's edge test).
+void renderCompare(const Shot& shot, LoadedScenario& s, const std::string& png) {
+  Query qb = s.plan->query;
+  if (shot.compareStrategy) qb.strategy = *shot.compareStrategy;
+  if (shot.compareAlpha) qb.alpha = *shot.compareAlpha;
+  const auto b = runPlan(*s.planner, qb, scenarioObstacles(*s.doc.scenario));
+  CompareView view;
+  view.setScene(*s.doc.mesh, s.doc.domain, s.doc.name);
+  view.setRoadmap(s.map);
+  view.setPlans(s.plan, b);
+  view.setStage(*planStageFromName(shot.stage));
+  checkStep(shot.step, view.lastStep(), shot, " compared");
+  view.setStep(shot.step);
+  if (!shotCamera(shot, s.doc, view.view(0).shownEdgeExtent(),
+                  [&](const Vec3& p, const Vec3& f, const Vec3& up) { view.setCamera(p, f, up); }))
+    view.resetCamera(0.5 * shot.width / shot.height);
+  renderToPng(view, shot.width, shot.height, png);
+}
+
+void renderPlan(const Shot& shot, ScenarioCache& cache, const std::string& png) {
+  LoadedScenario& s = cache.plan(shot.scenario);
+  if (shot.compare) {
+    renderCompare(shot, s, png);
+    return;
+  }
+  RoadmapView base;
+  base.setScene(*s.doc.mesh, s.doc.domain, s.doc.name);
+  base.setRoadmap(s.map);
+  base.setStage(RoadmapStage::Scene);
+  PlanView view(base);
+  view.setShown(true);
+  view.setStage(*planStageFromName(shot.stage));
+  view.setPlan(s.plan);
+  checkStep(shot.step, view.lastStep(), shot, "");
+  view.setStep(shot.step);
+  // (Looking along the disks' crossing line would show the X of the regions, but inside a
+  // maze the walls hide it; the Predicate Lab shows that view.)
+  if (!shotCamera(shot, s.doc, view.shownEdgeExtent(),
+                  [&](const Vec3& p, const Vec3& f, const Vec3& up) { base.setCamera(p, f, up); }))
+    base.resetCamera(static_cast<double>(shot.width) / shot.height);
+  renderToPng(base, view, shot.width, shot.height, png);
+}
+
+void renderRoadmap(const Shot& shot, ScenarioCache& cache, const std::string& png) {
+  LoadedScenario& s = cache.roadmap(shot.scenario);
+  RoadmapView view;
+  view.setScene(*s.doc.mesh, s.doc.domain, s.doc.name);
+  view.setRoadmap(s.map);
+  view.setStage(*roadmapStageFromName(shot.stage));
+  checkStep(shot.step, view.lastStep(), shot, "");
+  view.setStep(shot.step);
+  if (!shotCamera(shot, s.doc, std::nullopt,
+                  [&](const Vec3& p, const Vec3& f, const Vec3& up) { view.setCamera(p, f, up); }))
+    view.resetCamera(static_cast<double>(shot.width) / shot.height);
+  renderToPng(view, shot.width, shot.height, png);
+}
+
+void renderShot(const Shot& shot, ScenarioCache& cache, const std::string& png) {
+  if (isPlanStage(shot.stage)) {
+    renderPlan(shot, cache, png);
+  } else if (isRoadmapStage(shot.stage)) {
+    renderRoadmap(shot, cache, png);
+  } else {
+    renderCaseToPng(loadCase(shot.scenario, shot.caseId), shot.step, shot.width, shot.height, png);
+  }
+}
+
+// Debian's VTK renders through X only: without a display it aborts; say so instead.
+void requireDisplay() {
+  const char* display = std::getenv("DISPLAY");
+  if (display == nullptr || *display == '\0')
+    throw UsageError(
+        "headless rendering needs an X server and DISPLAY is not set; run under "
+        "xvfb-run -a -s \"-screen 0 1280x1024x24\" (Debian's VTK has no EGL or OSMesa)");
+}
+
+Shot shotOf(const StudioOptions& o) {
+  Shot s;
+  s.name = "screenshot";
+  s.scenario = o.scenario;
+  s.caseId = o.caseId;
+  s.stage = o.stage;
+  s.step = o.step;
+  s.width = o.width;
+  s.height = o.height;
+  s.compare = o.compare;
+  s.compareStrategy = o.compareStrategy;
+  s.compareAlpha = o.compareAlpha;
+  return s;
+}
+
+}  // namespace
+
+int runScreenshot(const StudioOptions& o, std::ostream& err) {
+  try {
+    requireDisplay();
+    disableMultisampling();
+    ScenarioCache cache;
+    renderShot(shotOf(o), cache, o.screenshot);
+    return 0;
+  } catch (const std::exception& e) {
+    err << "vtp-studio: " << e.what() << '\n';
+    return 2;
+  }
+}
+
+int runShots(const std::string& manifest, const std::string& outDir, std::ostream& out,
+             std::ostream& err) {
+  std::vector<Shot> shots;
+  try {
+    requireDisplay();
+    shots = readShotManifest(manifest);
+    std::error_code ec;
+    std::filesystem::create_directories(outDir, ec);
+    if (!std::filesystem::is_directory(outDir))
+      throw UsageError("--out " + outDir + ": not a folder and cannot be created" +
+                       (ec ? ": " + ec.message() : std::string()));
+  } catch (const std::exception& e) {
+    err << "vtp-studio: " << e.what() << '\n';
+    return 2;
+  }
+  disableMultisampling();
+  ScenarioCache cache;
+  int failed = 0;
+  const auto start = std::chrono::steady_clock::now();
+  for (std::size_t i = 0; i < shots.size(); ++i) {
+    const Shot& shot = shots[i];
+    const std::string png = (std::filesystem::path(outDir) / (shot.name + ".png")).string();
+    // An old output must not stand in for a shot that fails now.
+    std::error_code ec;
+    std::filesystem::remove(png, ec);
+    std::filesystem::remove(screenshotTextPath(png), ec);
+    const auto t0 = std::chrono::steady_clock::now();
+    try {
+      renderShot(shot, cache, png);
+      const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      char line[64];
+      std::snprintf(line, sizeof line, " (%.2f s)", s);
+      out << "[" << i + 1 << "/" << shots.size() << "] " << shot.name << line << std::endl;
+    } catch (const std::exception& e) {
+      ++failed;
+      err << "vtp-studio: shot \"" << shot.name << "\" (" << shot.scenario << "): " << e.what()
+          << '\n';
+    }
+  }
+  const double total =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  char line[96];
+  std::snprintf(line, sizeof line, "%zu of %zu shots rendered in %.1f s", shots.size() - failed,
+                shots.size(), total);
+  out << line << " to " << outDir << '\n';
+  return failed == 0 ? 0 : 2;
+}
+
+}  // namespace vtp::studio

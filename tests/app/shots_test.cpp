@@ -1,0 +1,142 @@
+// Screenshot suites: the manifest's reader names the shot and the field of every mistake;
+// `vtp-studio --shots` renders every shot in one process, a failing shot does not stop
+// the others and leaves no old output behind, and a shot's camera is its own.
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "headless.h"
+#include "shot_manifest.h"
+#include "vtp/io/image_compare.h"
+#include "vtp/io/screenshot_text.h"
+#include "vtp/support/input_error.h"
+
+namespace vtp::studio {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path tempDir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("vtp_shots_" + name);
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+std::string write(const fs::path& dir, const std::string& body) {
+  const std::string p = (dir / "shots.json").string();
+  std::ofstream(p) << body;
+  return p;
+}
+
+std::string refusal(const std::string& manifestBody) {
+  const fs::path d = tempDir("refusal");
+  try {
+    readShotManifest(write(d, manifestBody));
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "accepted";
+}
+
+TEST(ShotManifest, ReadsEveryFieldAndResolvesPathsAgainstItsFolder) {
+  const fs::path d = tempDir("read");
+  const auto shots = readShotManifest(write(d, R"({"shots": [
+    {"name": "a", "scenario": "sub/x.json"},
+    {"name": "b-2.v", "scenario": "/abs/y.json", "stage": "cones", "step": 3, "size": [400, 300],
+     "compare": "sphere:0.5", "bound": 2, "description": "d",
+     "camera": {"position": [1, 2, 3], "focal_point": [0, 0, 0], "up": [0, 0, 1]}}]})"));
+  ASSERT_EQ(shots.size(), 2u);
+  EXPECT_EQ(shots[0].scenario, (d / "sub/x.json").string());
+  EXPECT_EQ(shots[0].stage, "predicate");
+  EXPECT_EQ(shots[0].width, 800);
+  EXPECT_EQ(shots[1].scenario, "/abs/y.json");
+  EXPECT_EQ(shots[1].step, 3);
+  EXPECT_EQ(shots[1].height, 300);
+  EXPECT_TRUE(shots[1].compare);
+  EXPECT_EQ(shots[1].compareStrategy, Strategy::Sphere);
+  EXPECT_EQ(shots[1].compareAlpha, 0.5);
+  EXPECT_EQ(shots[1].bound, 2.0);
+  ASSERT_TRUE(shots[1].camera);
+  EXPECT_EQ(shots[1].camera->up.z, 1.0);
+}
+
+TEST(ShotManifest, MistakesAreNamedByShotAndField) {
+  struct Case {
+    const char* body;
+    const char* expected;
+  };
+  for (const Case& c : std::initializer_list<Case>{
+           {"{", "malformed JSON"},
+           {R"({"shots": []})", "no shots"},
+           {R"({"shots": [{"scenario": "x"}]})", "shot #1: field \"name\": missing"},
+           {R"({"shots": [{"name": "../x", "scenario": "x"}]})", "is not a file stem"},
+           {R"({"shots": [{"name": "a", "scenario": "x"}, {"name": "a", "scenario": "y"}]})",
+            "shot \"a\": a second shot of this name"},
+           {R"({"shots": [{"name": "a", "scenario": "x", "stage": "nope"}]})",
+            "shot \"a\": field \"stage\": unknown stage \"nope\""},
+           {R"({"shots": [{"name": "a", "scenario": "x", "size": [10, 10]}]})",
+            "field \"size[0]\": expected an integer from 16"},
+           {R"({"shots": [{"name": "a", "scenario": "x", "compare": "hull:0"}]})",
+            "\"compare\" needs a plan stage"},
+           {R"({"shots": [{"name": "a", "scenario": "x", "stage": "search", "compare": "zz"}]})",
+            "unknown strategy \"zz\""},
+           {R"({"shots": [{"name": "a", "scenario": "x", "stage": "graph",
+                "camera": {"position": [1, 2], "focal_point": [0, 0, 0]}}]})",
+            "field \"camera.position\": expected an array of 3 numbers"},
+           {R"({"shots": [{"name": "a", "scenario": "x", "camera": {"position": [1, 2, 3],
+                "focal_point": [0, 0, 0]}}]})",
+            "\"camera\" is for the roadmap and plan stages"},
+           {R"({"shots": [{"name": "a", "scenario": "x", "zoom": 2}]})", "field \"zoom\": unknown"},
+       }) {
+    const std::string m = refusal(c.body);
+    EXPECT_NE(m.find(c.expected), std::string::npos) << c.body << "\n -> " << m;
+  }
+}
+
+// Needs an X server (label gui).
+TEST(Shots, EveryShotRendersInOneProcessAndAFailingShotLeavesNoOldOutput) {
+  const fs::path d = tempDir("render");
+  const fs::path out = d / "out";
+  fs::create_directories(out);
+  std::ofstream(out / "broken.png") << "an old output that must not survive";
+  const std::string datasets = VTP_DATASETS_DIR;
+  const std::string manifest = write(d, R"({"shots": [
+    {"name": "case", "scenario": ")" + datasets +
+                                            R"(/predicate/ball-in-region-2.json",
+     "size": [320, 240]},
+    {"name": "graph", "scenario": ")" + datasets +
+                                            R"(/scenarios/maze-small.json",
+     "stage": "graph", "step": 10, "size": [320, 240]},
+    {"name": "graph_top", "scenario": ")" + datasets +
+                                            R"(/scenarios/maze-small.json",
+     "stage": "graph", "step": 10, "size": [320, 240],
+     "camera": {"position": [0, 0, 40], "focal_point": [0, 0, 0], "up": [0, 1, 0]}},
+    {"name": "broken", "scenario": ")" + datasets +
+                                            R"(/scenarios/maze-small.json",
+     "stage": "graph", "step": 99999999}]})");
+  std::ostringstream log, err;
+  EXPECT_EQ(runShots(manifest, out.string(), log, err), 2) << log.str() << err.str();
+  EXPECT_NE(err.str().find("shot \"broken\""), std::string::npos) << err.str();
+  EXPECT_NE(log.str().find("3 of 4 shots rendered"), std::string::npos) << log.str();
+  EXPECT_FALSE(fs::exists(out / "broken.png"));
+  for (const char* n : {"case", "graph", "graph_top"}) {
+    EXPECT_TRUE(fs::exists(out / (std::string(n) + ".png"))) << n;
+    EXPECT_TRUE(fs::exists(out / (std::string(n) + ".text.json"))) << n;
+  }
+  // The sidecar holds the case's verdict text; the shot's own camera changes the picture.
+  const ScreenshotText text = readScreenshotText((out / "case.text.json").string());
+  bool verdict = false;
+  for (const auto& t : text.texts)
+    verdict |= t.text.find("thesis     miss") != std::string::npos;
+  EXPECT_TRUE(verdict);
+  const ImageComparison c = compareImages(readPng((out / "graph_top.png").string()),
+                                          readPng((out / "graph.png").string()));
+  EXPECT_FALSE(c.passed) << "the camera of graph_top was not used";
+}
+
+}  // namespace
+}  // namespace vtp::studio

@@ -1,0 +1,116 @@
+// `vtp compare-dir` on a suite's folders: one line per shot, exit codes for CI, the HTML
+// report, and --update after review.
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "run_vtp.h"
+#include "vtp/io/png_image.h"
+#include "vtp/io/screenshot_text.h"
+
+namespace vtp::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+void writeShot(const std::string& dir, const std::string& name, int marker,
+               const std::string& text) {
+  RgbImage image;
+  image.width = 64;
+  image.height = 48;
+  image.rgb.assign(64 * 48 * 3, 100);
+  for (int y = 10; y < 10 + marker; ++y)
+    for (int x = 10; x < 10 + marker; ++x)
+      image.pixel(x, y)[0] = 250;
+  vtp::writePng(dir + "/" + name + ".png", image);
+  writeScreenshotText(dir + "/" + name + ".text.json", {64, 48, {{"text", text}}});
+}
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+class CompareDir : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    root_ = freshTempDir("compare_dir");
+    base_ = root_ + "/baselines";
+    out_ = root_ + "/out";
+    fs::create_directories(base_);
+    fs::create_directories(out_);
+    for (const char* n : {"same", "pixels", "verdict", "gone"})
+      writeShot(base_, n, 0, "thesis HIT");
+    writeShot(out_, "same", 0, "thesis HIT");
+    writeShot(out_, "pixels", 6, "thesis HIT");
+    writeShot(out_, "verdict", 0, "thesis miss");
+    writeShot(out_, "fresh", 0, "new shot");
+  }
+  std::string root_, base_, out_;
+};
+
+TEST_F(CompareDir, EveryShotGetsItsVerdictAndTheReportShowsThem) {
+  const std::string report = root_ + "/report.html";
+  const ProcessResult r = runVtp({"compare-dir", base_, out_, "--report", report});
+  EXPECT_EQ(r.exitCode, 1) << r.out << r.err;
+  EXPECT_NE(r.out.find("passed  same  score 0 %"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("DIFFERENT  pixels  score"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("DIFFERENT  verdict  score 0 %, text differs"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("\"thesis miss\" where the baseline has \"thesis HIT\""), std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("MISSING  gone"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("NEW  fresh"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("1 of 5 shots match"), std::string::npos) << r.out;
+  EXPECT_TRUE(fs::exists(out_ + "/pixels.diff.png"));
+  EXPECT_FALSE(fs::exists(out_ + "/same.diff.png"));
+  const std::string page = slurp(report);
+  EXPECT_NE(page.find("5 shots: 1 passed, 2 different, 1 missing, 1 new"), std::string::npos);
+  // Side by side: the baseline, the output and the difference image, linked relatively.
+  EXPECT_NE(page.find("src=\"baselines/pixels.png\""), std::string::npos) << page;
+  EXPECT_NE(page.find("src=\"out/pixels.png\""), std::string::npos);
+  EXPECT_NE(page.find("src=\"out/pixels.diff.png\""), std::string::npos);
+  EXPECT_NE(page.find("&quot;thesis miss&quot; where the baseline has"), std::string::npos);
+  // Failures come before the passes.
+  EXPECT_LT(page.find("id=\"pixels\""), page.find("id=\"same\""));
+}
+
+TEST_F(CompareDir, AllowNewAndUpdate) {
+  fs::remove(out_ + "/pixels.png");
+  writeShot(out_, "gone", 0, "thesis HIT");
+  writeShot(out_, "pixels", 0, "thesis HIT");
+  ProcessResult r = runVtp({"compare-dir", base_, out_, "--allow-new"});
+  EXPECT_EQ(r.exitCode, 1) << r.out;  // "verdict" still differs
+  r = runVtp({"compare-dir", base_, out_, "--update"});
+  EXPECT_EQ(r.exitCode, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("2 baselines updated"), std::string::npos) << r.out;
+  EXPECT_EQ(readScreenshotText(base_ + "/verdict.text.json").texts[0].text, "thesis miss");
+  EXPECT_TRUE(fs::exists(base_ + "/fresh.png"));
+  r = runVtp({"compare-dir", base_, out_});
+  EXPECT_EQ(r.exitCode, 0) << r.out;
+}
+
+TEST_F(CompareDir, ANewSuiteHasNoBaselinesYet) {
+  const std::string none = root_ + "/no_baselines_yet";
+  ProcessResult r = runVtp({"compare-dir", none, out_});
+  EXPECT_EQ(r.exitCode, 1) << r.out << r.err;
+  EXPECT_NE(r.out.find("NEW  fresh"), std::string::npos) << r.out;
+  r = runVtp({"compare-dir", none, out_, "--update"});
+  EXPECT_EQ(r.exitCode, 0) << r.out << r.err;
+  EXPECT_TRUE(fs::exists(none + "/same.png"));
+}
+
+TEST_F(CompareDir, BadFoldersAreErrors) {
+  EXPECT_EQ(runVtp({"compare-dir", base_, root_ + "/nothing"}).exitCode, 2);
+  const ProcessResult same = runVtp({"compare-dir", base_, base_});
+  EXPECT_EQ(same.exitCode, 2);
+  EXPECT_NE(same.err.find("same folder"), std::string::npos) << same.err;
+}
+
+}  // namespace
+}  // namespace vtp::test
