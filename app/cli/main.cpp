@@ -249,7 +249,11 @@ constexpr const char* kPlanHelp =
     "--time T plays the moving obstacles for T seconds, replanning at 5 Hz from the camera's\n"
     "position; \"path\" and \"metrics\" are then those of the whole flight (camera frames),\n"
     "\"coarse\" the first plan's, plus \"flight\": {\"time\", \"replans\",\n"
-    "\"failed_replans\", \"frames\"}.\n"
+    "\"failed_replans\", \"frames\"}, and \"roadmap\": {\"spheres\", \"portals\", \"edges\",\n"
+    "\"components\", \"coverage\", \"camera_radius\"}.\n"
+    "--check tests the scenario's claims (\"expect\": fields of this output, e.g.\n"
+    "\"status\": \"ok\", \"metrics.edges_blocked\": {\"at_least\": 1}): exit 0 when all hold,\n"
+    "1 naming each one that does not.\n"
     "Exit code 0 with a path, 3 when there is none (status no_path, the reason names start,\n"
     "goal or focus when one is the problem), 2 on bad input.";
 
@@ -281,6 +285,9 @@ void addPlan(CLI::App& app, vtp::cli::PlanOptions& o) {
   cmd->add_option("--cache", o.cachePath,
                   "Roadmap file: loaded when it matches, else built and written there")
       ->type_name("MAP");
+  cmd->add_flag("--check", o.check,
+                "Check the scenario's claims (\"expect\") against the result: exit 0 when all "
+                "hold, 1 naming each one that does not");
   cmd->add_option("--threads", o.threads, "Roadmap build threads (0: all cores; at most 256)")
       ->capture_default_str()
       ->check(CLI::Range(0, kMaxThreads));

@@ -144,6 +144,73 @@ Roadmap obtainRoadmap(const Scenario& s, const TriangleMesh& mesh, const RayScen
 
 }  // namespace
 
+namespace {
+
+// The output field at a dotted path ("metrics.visibility"), or nullptr.
+const Json* fieldAt(const Json& j, const std::string& path) {
+  const Json* at = &j;
+  std::size_t from = 0;
+  while (true) {
+    const std::size_t dot = path.find('.', from);
+    const std::string key = path.substr(from, dot == std::string::npos ? dot : dot - from);
+    if (!at->is_object() || !at->contains(key)) return nullptr;
+    at = &(*at)[key];
+    if (dot == std::string::npos) return at;
+    from = dot + 1;
+  }
+}
+
+// --check: every claim of the scenario against the output; exit 0 when all hold, 1 when
+// one does not (each named on err), 2 when the scenario states none.
+int checkClaims(const Scenario& s, const Json& j, const std::string& file, std::ostream& err) {
+  if (s.expect.empty()) {
+    err << "vtp plan: --check: " << file << " states no claims (\"expect\")\n";
+    return kExitError;
+  }
+  int unmet = 0;
+  for (const ScenarioClaim& c : s.expect) {
+    const Json* v = fieldAt(j, c.field);
+    std::string problem;
+    std::ostringstream want;
+    want.precision(6);
+    if (c.isText)
+      want << '"' << c.text << '"';
+    else if (c.isBool)
+      want << (c.number != 0.0 ? "true" : "false");
+    else if (c.kind == ScenarioClaim::Kind::AtLeast)
+      want << "at least " << c.number;
+    else if (c.kind == ScenarioClaim::Kind::AtMost)
+      want << "at most " << c.number;
+    else
+      want << c.number;
+    if (v == nullptr) {
+      problem = "not in the output";
+    } else if (c.isText) {
+      if (!v->is_string() || v->get<std::string>() != c.text) problem = "got " + v->dump();
+    } else if (c.isBool) {
+      if (!v->is_boolean() || v->get<bool>() != (c.number != 0.0)) problem = "got " + v->dump();
+    } else if (!v->is_number()) {
+      problem = "got " + v->dump();
+    } else {
+      const double x = v->get<double>();
+      const bool holds = c.kind == ScenarioClaim::Kind::AtLeast  ? x >= c.number
+                         : c.kind == ScenarioClaim::Kind::AtMost ? x <= c.number
+                                                                 : x == c.number;
+      if (!holds) problem = "got " + v->dump();
+    }
+    if (!problem.empty()) {
+      err << "vtp plan: " << file << ": claim " << c.field << ": " << want.str() << ", " << problem
+          << '\n';
+      ++unmet;
+    }
+  }
+  if (unmet > 0) return kExitDifferent;
+  err << "vtp plan: every claim of " << file << " holds (" << s.expect.size() << ")\n";
+  return kExitOk;
+}
+
+}  // namespace
+
 int runPlan(const PlanOptions& o, std::ostream& out, std::ostream& err) {
   try {
     const auto t0 = std::chrono::steady_clock::now();
@@ -236,6 +303,8 @@ int runPlan(const PlanOptions& o, std::ostream& out, std::ostream& err) {
         CameraParams cp;
         if (o.duration) cp.duration = *o.duration;
         cp.validator = &validator;
+        for (const Obstacle& ob : obstacles)
+          cp.keepOut.push_back(ob.at(0.0));
         frames = followPath(path, s.focus, cp);
       }
     }
@@ -315,6 +384,9 @@ int runPlan(const PlanOptions& o, std::ostream& out, std::ostream& err) {
       j["coarse_metrics"] = nullptr;
     }
     if (o.playTime) j["flight"] = flightExtra;
+    j["roadmap"] = {{"spheres", map.spheres.size()}, {"portals", map.portals.size()},
+                    {"edges", map.edges.size()},     {"components", map.componentCount},
+                    {"coverage", map.coverage},      {"camera_radius", map.cameraRadius}};
 
     if (!o.trajectoryPath.empty() && !frames.empty())
       writeFileAtomically(o.trajectoryPath, trajectoryCsv(frames));
@@ -345,6 +417,7 @@ int runPlan(const PlanOptions& o, std::ostream& out, std::ostream& err) {
       if (!o.trajectoryPath.empty() && !frames.empty()) out << "wrote " << o.trajectoryPath << '\n';
     }
     if (exitCode == kExitInternal) err << "vtp plan: " << reason << '\n';
+    if (o.check) return checkClaims(s, j, o.scenario, err);
     return exitCode;
   } catch (const std::exception& e) {
     err << "vtp plan: " << errorText(e) << '\n';

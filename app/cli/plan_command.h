@@ -18,6 +18,7 @@ struct PlanOptions {
   std::optional<double> duration;  // transition time (s)
   std::string cachePath;           // roadmap cache (load when it matches, else write)
   int threads = 0;                 // roadmap build threads (0: all cores)
+  bool check = false;              // check the scenario's claims ("expect"): exit 0 or 1
 };
 
 int runPlan(const PlanOptions& o, std::ostream& out, std::ostream& err);

@@ -910,6 +910,8 @@ bool MainWindow::loadDocument(SceneDocument doc, const QString& path) {
   resetPlanQuery();
   inspector_->clear();
   if (doc_.scenario) roadmapPanel_->setSettings(buildSettingsOf(*doc_.scenario));
+  roadmapPanel_->setDescription(doc_.scenario ? QString::fromStdString(doc_.scenario->description)
+                                              : QString());
   roadmapPanel_->setSummary(QString("%1 triangles. Press Build to compute the roadmap.")
                                 .arg(doc_.mesh->triangles.size()));
   if (!path.isEmpty()) addRecent(path);

@@ -70,6 +70,7 @@ std::shared_ptr<PlanRecords> runPlan(const Planner& planner, const Query& q,
     const MotionValidator validator(planner.scene(), planner.roadmap().domain, q.cameraRadius);
     CameraParams cp;
     cp.validator = &validator;
+    cp.keepOut = q.obstacles;
     r->frames = followPath(r->smoothed.points, q.focus, cp);
     // Moving obstacles: the flight, replanning as they move.
     const bool moving = std::any_of(obstacles.begin(), obstacles.end(), [](const Obstacle& o) {

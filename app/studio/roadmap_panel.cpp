@@ -70,7 +70,12 @@ RoadmapPanel::RoadmapPanel(QWidget* parent) : QWidget(parent) {
   summary_->setObjectName("buildSummary");
   summary_->setWordWrap(true);
   summary_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  description_ = new QLabel(this);
+  description_->setObjectName("scenarioDescription");
+  description_->setWordWrap(true);
+  description_->setVisible(false);
   auto* layout = new QVBoxLayout(this);
+  layout->addWidget(description_);
   layout->addLayout(form);
   layout->addWidget(build_);
   layout->addWidget(summary_);
@@ -106,6 +111,11 @@ void RoadmapPanel::setSettings(const BuildSettings& s) {
 void RoadmapPanel::setBuilding(bool building) {
   build_->setEnabled(!building);
   build_->setText(building ? "Building..." : "&Build roadmap");
+}
+
+void RoadmapPanel::setDescription(const QString& text) {
+  description_->setText(text.isEmpty() ? QString() : "<i>" + text.toHtmlEscaped() + "</i>");
+  description_->setVisible(!text.isEmpty());
 }
 
 void RoadmapPanel::setSummary(const QString& text) {

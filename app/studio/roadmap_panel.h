@@ -26,6 +26,8 @@ class RoadmapPanel : public QWidget {
   void setBuilding(bool building);
   // One line under the button: the last build's figures, or an error.
   void setSummary(const QString& text);
+  // The scenario's description above the parameters (hidden when empty).
+  void setDescription(const QString& text);
 
  signals:
   void buildRequested();
@@ -40,6 +42,7 @@ class RoadmapPanel : public QWidget {
   QSpinBox* rays_;
   QSpinBox* threads_;
   QPushButton* build_;
+  QLabel* description_ = nullptr;
   QLabel* summary_;
 };
 

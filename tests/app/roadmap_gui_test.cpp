@@ -286,13 +286,19 @@ void RoadmapGuiTest::badRoadmapFilesAreRefused() {
 }
 
 void RoadmapGuiTest::scenarioRoundTrip() {
+  // The scenario says what it shows, above the build parameters; a bare scene says nothing.
+  auto* description = child<QLabel>("scenarioDescription");
+  QVERIFY(description->isVisible());
+  QVERIFY2(description->text().contains("A small, fast roadmap"), qPrintable(description->text()));
   child<QDoubleSpinBox>("param.rMin")->setValue(0.45);
   QTemporaryDir dir;
   const QString path = dir.filePath("saved.json");
   QVERIFY2(window_->saveScenarioFile(path), qPrintable(window_->lastError()));
   QVERIFY(window_->openProceduralScene("rooms"));
+  QVERIFY(!description->isVisible());
   child<QDoubleSpinBox>("param.rMin")->setValue(0.2);
   QVERIFY(window_->openScenarioFile(path));
+  QVERIFY(description->text().contains("A small, fast roadmap"));  // saved with the scenario
   QCOMPARE(child<QDoubleSpinBox>("param.rMin")->value(), 0.45);
   QVERIFY(window_->document().domainFromScenario);
   QCOMPARE(window_->document().generator, std::string("maze"));

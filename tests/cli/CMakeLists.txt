@@ -55,3 +55,15 @@ foreach(t IN LISTS VTP_CLI_TESTS)
   target_compile_definitions(${t} PRIVATE ${VTP_CLI_TEST_DEFINITIONS})
   add_dependencies(${t} vtp)
 endforeach()
+
+# The shipped scenarios state what they show ("expect"); `vtp plan --check` requires every
+# claim (maze, pillars, rooms and city build for 3 to 25 s: label slow, out of the sanitizer runs).
+foreach(name city maze-cone maze-dense maze-plan maze-small rooms maze pillars)
+  add_test(NAME scenario_claims.${name}
+    COMMAND vtp plan ${PROJECT_SOURCE_DIR}/datasets/scenarios/${name}.json --check)
+  if(name MATCHES "^(maze|pillars|rooms|city)$")
+    set_tests_properties(scenario_claims.${name} PROPERTIES LABELS slow TIMEOUT 600)
+  else()
+    set_tests_properties(scenario_claims.${name} PROPERTIES LABELS unit TIMEOUT 300)
+  endif()
+endforeach()

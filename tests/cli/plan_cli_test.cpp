@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -54,7 +56,11 @@ TEST(PlanCli, JsonHasTheDocumentedSchemaAndAPathBetweenTheEnds) {
   const nlohmann::json j = nlohmann::json::parse(r.out);
   EXPECT_EQ(keysOf(j),
             (std::vector<std::string>{"certificate", "coarse", "coarse_metrics", "cost", "metrics",
-                                      "path", "reason", "reason_code", "status"}));
+                                      "path", "reason", "reason_code", "roadmap", "status"}));
+  EXPECT_EQ(keysOf(j["roadmap"]),
+            (std::vector<std::string>{"camera_radius", "components", "coverage", "edges", "portals",
+                                      "spheres"}));
+  EXPECT_GT(j["roadmap"]["spheres"].get<int>(), 0);
   EXPECT_EQ(keysOf(j["certificate"]),
             (std::vector<std::string>{"camera_radius", "clearance_obstacles", "clearance_static",
                                       "roadmap_camera_radius"}));
@@ -240,6 +246,43 @@ TEST(PlanCli, CacheIsRebuiltForALargerCameraAndSaysWhy) {
   const nlohmann::json j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["certificate"]["roadmap_camera_radius"], 0.35);
   EXPECT_GE(j["metrics"]["clearance_static"].get<double>(), 0.35);
+}
+
+}  // namespace
+}  // namespace vtp::test
+
+namespace vtp::test {
+namespace {
+
+// --check: a scenario's claims ("expect") against the output; a claim that fails is named
+// with what was claimed and what came out (exit 1); no claims is exit 2.
+TEST(PlanCli, CheckNamesEveryClaimThatDoesNotHold) {
+  const std::string dir = freshTempDir("plan_cli_check");
+  auto withClaims = [&](const nlohmann::json& expect) {
+    return scenario(dir, "maze", [&](nlohmann::json& j) { j["expect"] = expect; });
+  };
+  const std::string cache = dir + "/maze.vtpmap";
+  ProcessResult r =
+      runVtp({"plan", withClaims({{"status", "ok"}, {"metrics.expanded", {{"at_least", 1}}}}),
+              "--check", "--cache", cache});
+  EXPECT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.err.find("every claim"), std::string::npos) << r.err;
+  r = runVtp({"plan",
+              withClaims({{"status", "no_path"},
+                          {"metrics.visibility", {{"at_least", 1.5}}},
+                          {"roadmap.spheres", {{"at_most", 3}}},
+                          {"metrics.nonsense", 1}}),
+              "--check", "--cache", cache});
+  EXPECT_EQ(r.exitCode, 1) << r.err;
+  EXPECT_NE(r.err.find("claim status: \"no_path\", got \"ok\""), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("claim metrics.visibility: at least 1.5, got"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("claim roadmap.spheres: at most 3, got"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("claim metrics.nonsense: 1, not in the output"), std::string::npos) << r.err;
+  const std::string plain = scenario(dir, "maze", [](nlohmann::json& j) { j.erase("expect"); });
+  EXPECT_EQ(runVtp({"plan", plain, "--check", "--cache", cache}).exitCode, 2);
+  const ProcessResult bad = runVtp({"plan", withClaims({{"status", {{"about", 1}}}}), "--check"});
+  EXPECT_EQ(bad.exitCode, 2);
+  EXPECT_NE(bad.err.find("expect.status"), std::string::npos) << bad.err;
 }
 
 }  // namespace

@@ -1,5 +1,7 @@
 #include "vtp/camera/camera_controller.h"
 
+#include "vtp/geometry/segment.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -52,9 +54,16 @@ void springStep(Vec3& x, Vec3& v, const Vec3& g0, const Vec3& g1, double dt, dou
 }  // namespace
 
 Vec3 guardedMove(const MotionValidator& v, const std::vector<Vec3>& path, double s0, double s1,
-                 const Vec3& from, const Vec3& to, bool* snapped) {
+                 const Vec3& from, const Vec3& to, bool* snapped,
+                 const std::vector<Ball>& keepOut) {
+  const auto valid = [&](const Vec3& a, const Vec3& b) {
+    if (!v.segmentValid(a, b)) return false;
+    for (const Ball& o : keepOut)
+      if (distance(Segment{a, b}, o.center) - o.radius < v.cameraRadius()) return false;
+    return true;
+  };
   if (snapped != nullptr) *snapped = false;
-  if (v.segmentValid(from, to)) return to;
+  if (valid(from, to)) return to;
   if (snapped != nullptr) *snapped = true;
   const std::vector<double> cum = cumulative(path);
   if (path.empty()) return from;
@@ -63,7 +72,7 @@ Vec3 guardedMove(const MotionValidator& v, const std::vector<Vec3>& path, double
     if (cum[i] > s0 && cum[i] < s1) candidates.push_back(path[i]);
   candidates.push_back(pointAt(path, cum, s0));
   for (const Vec3& c : candidates)
-    if (v.segmentValid(from, c)) return c;
+    if (valid(from, c)) return c;
   return from;
 }
 
@@ -126,8 +135,8 @@ std::vector<CameraFrame> followPath(const std::vector<Vec3>& path, const Vec3& f
     springStep(s.position, s.velocity, g0, g1, dt, wPos);
     if (params.validator != nullptr) {
       bool snapped = false;
-      s.position =
-          guardedMove(*params.validator, path, arc(t - dt), arc(t), before, s.position, &snapped);
+      s.position = guardedMove(*params.validator, path, arc(t - dt), arc(t), before, s.position,
+                               &snapped, params.keepOut);
       if (snapped) s.velocity = (g1 - g0) / dt;
     }
     springStep(s.lookAt, s.lookVelocity, focus, focus, dt, wLook);

@@ -233,9 +233,41 @@ Scenario parseScenario(const std::string& text, const std::string& baseDir,
   }
   if (!root.is_object()) throw InputError("scenario \"" + name + "\": expected a JSON object");
   r.onlyKnown(root, "",
-              {"scene", "roadmap", "domain", "camera_radius", "focus", "start", "goal", "alpha",
-               "strategy", "obstacles", "view"});
+              {"description", "expect", "scene", "roadmap", "domain", "camera_radius", "focus",
+               "start", "goal", "alpha", "strategy", "obstacles", "view"});
   Scenario s;
+  if (root.contains("description")) s.description = r.string(root["description"], "description");
+  if (root.contains("expect")) {
+    const json& e = root["expect"];
+    r.object(e, "expect");
+    for (const auto& [key, v] : e.items()) {
+      const std::string field = "expect." + key;
+      bool good = !key.empty();
+      for (char c : key)
+        good = good && (std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '.');
+      if (!good) r.fail(field, "expected a dotted field name of vtp plan's JSON output");
+      ScenarioClaim c;
+      c.field = key;
+      if (v.is_string()) {
+        c.isText = true;
+        c.text = v.get<std::string>();
+      } else if (v.is_boolean()) {
+        c.isBool = true;
+        c.number = v.get<bool>() ? 1.0 : 0.0;
+      } else if (v.is_number()) {
+        c.number = r.number(v, field);
+      } else if (v.is_object() && v.size() == 1 &&
+                 (v.contains("at_least") || v.contains("at_most"))) {
+        c.kind =
+            v.contains("at_least") ? ScenarioClaim::Kind::AtLeast : ScenarioClaim::Kind::AtMost;
+        c.number = r.number(v.begin().value(), field + "." + v.begin().key());
+      } else {
+        r.fail(field,
+               "expected a string, a number, true/false, {\"at_least\": x} or {\"at_most\": x}");
+      }
+      s.expect.push_back(std::move(c));
+    }
+  }
   s.scene = readScene(r, r.member(root, "scene", ""), baseDir);
   if (root.contains("roadmap")) {
     s.roadmap = readRoadmap(r, root["roadmap"], baseDir);
@@ -320,6 +352,23 @@ std::string toJson(const Scenario& s) {
     root["roadmap"] = {{"file", s.roadmap.file}};
   }
   if (s.domain) root["domain"] = {{"lo", toJson(s.domain->lo)}, {"hi", toJson(s.domain->hi)}};
+  if (!s.description.empty()) root["description"] = s.description;
+  if (!s.expect.empty()) {
+    json e = json::object();
+    for (const ScenarioClaim& c : s.expect) {
+      if (c.isText)
+        e[c.field] = c.text;
+      else if (c.isBool)
+        e[c.field] = c.number != 0.0;
+      else if (c.kind == ScenarioClaim::Kind::AtLeast)
+        e[c.field] = {{"at_least", c.number}};
+      else if (c.kind == ScenarioClaim::Kind::AtMost)
+        e[c.field] = {{"at_most", c.number}};
+      else
+        e[c.field] = c.number;
+    }
+    root["expect"] = e;
+  }
   root["camera_radius"] = s.cameraRadius;
   root["focus"] = toJson(s.focus);
   root["start"] = toJson(s.start);

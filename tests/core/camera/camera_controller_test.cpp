@@ -11,6 +11,9 @@
 #include <sstream>
 
 #include "vtp/geometry/segment.h"
+#include "vtp/scene/motion_validator.h"
+#include "vtp/scene/ray_scene.h"
+#include "vtp/scene/triangle_mesh.h"
 
 namespace vtp {
 namespace {
@@ -151,6 +154,44 @@ TEST(Camera, CsvAndJson) {
   ASSERT_EQ(j.at("frames").size(), frames.size());
   EXPECT_DOUBLE_EQ(j["frames"].back()["position"][0].get<double>(), frames.back().position.x);
   EXPECT_DOUBLE_EQ(j["frames"][3]["t"].get<double>(), frames[3].t);
+}
+
+}  // namespace
+}  // namespace vtp
+
+namespace vtp {
+namespace {
+
+// The clearance guard keeps the camera radius from obstacles too: a fast turn round a
+// corner with a small ball inside it. The path keeps rc from the ball, the unguarded
+// spring cuts the corner to within rc of it (what maze-cone.json's camera did: 0.29935 m
+// from O1 at rc 0.3, an internal error of vtp plan), the guarded frames do not.
+TEST(CameraGuard, FramesKeepTheCameraRadiusFromObstacles) {
+  TriangleMesh far;  // one triangle far away: static clearance is no constraint
+  far.vertices = {{100, 100, 100}, {101, 100, 100}, {100, 101, 100}};
+  far.triangles = {{0, 1, 2}};
+  const RayScene scene(far);
+  const double rc = 0.05;
+  const MotionValidator validator(scene, Aabb{{-10, -10, -10}, {110, 110, 110}}, rc);
+  const std::vector<Vec3> path{{0, 0, 0}, {2, 0, 0}, {2, 2, 0}};
+  const Ball ball{{1.94, 0.06, 0.0}, 0.005};  // 0.055 from both legs: rc + 0.005
+  auto closest = [&](const std::vector<CameraFrame>& frames) {
+    double d = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i + 1 < frames.size(); ++i)
+      d = std::min(d, distance(Segment{frames[i].position, frames[i + 1].position}, ball.center) -
+                          ball.radius);
+    return d;
+  };
+  CameraParams p;
+  p.duration = 1.0;
+  p.validator = &validator;
+  const double unguarded = closest(followPath(path, {1, 1, 5}, p));
+  p.keepOut = {ball};
+  const auto frames = followPath(path, {1, 1, 5}, p);
+  const double guarded = closest(frames);
+  EXPECT_LT(unguarded, rc) << "the corner is not cut: the test shows nothing";
+  EXPECT_GE(guarded, rc) << "the guard let a frame within rc of the ball";
+  EXPECT_LT(distance(frames.back().position, path.back()), 1e-3);  // it still arrives
 }
 
 }  // namespace

@@ -190,3 +190,31 @@ TEST(Scenario, ShippedScenariosAreInFreeSpace) {
 
 }  // namespace
 }  // namespace vtp
+
+namespace vtp {
+namespace {
+
+// A scenario's description and claims are read, checked for form, and written back.
+TEST(Scenario, DescriptionAndClaimsRoundTrip) {
+  const std::string text = R"({"description": "what it shows", "scene": {"generator": "maze"},
+    "camera_radius": 0.3, "focus": [1, 1, 1], "start": [1, 1, 1], "goal": [2, 1, 2],
+    "expect": {"status": "ok", "roadmap.components": 1, "metrics.visibility": {"at_least": 0.5},
+               "roadmap.spheres": {"at_most": 900}, "flag": true}})";
+  const Scenario s = parseScenario(text);
+  EXPECT_EQ(s.description, "what it shows");
+  ASSERT_EQ(s.expect.size(), 5u);
+  const Scenario again = parseScenario(toJson(s));
+  EXPECT_EQ(again.description, s.description);
+  ASSERT_EQ(again.expect.size(), 5u);
+  EXPECT_EQ(toJson(again), toJson(s));
+  for (const char* bad : {R"("expect": {"status": {"about": 1}})", R"("expect": [1])",
+                          R"("expect": {"a b": 1})", R"("description": 7)"}) {
+    const std::string t = std::string(R"({"scene": {"generator": "maze"}, "camera_radius": 0.3,
+      "focus": [1, 1, 1], "start": [1, 1, 1], "goal": [2, 1, 2], )") +
+                          bad + "}";
+    EXPECT_THROW(parseScenario(t), InputError) << bad;
+  }
+}
+
+}  // namespace
+}  // namespace vtp

@@ -171,6 +171,7 @@ void runContract(const ContractScene& cs, double rcMetres, int queries, Tally& t
     const SmoothedPath sm = smoothPath(r.coarse, smoothingContext(planner, q));
     CameraParams cp;
     cp.validator = &validator;
+    cp.keepOut = q.obstacles;
     std::vector<Vec3> frames;
     for (const CameraFrame& f : followPath(sm.points, q.focus, cp))
       frames.push_back(f.position);
@@ -191,7 +192,7 @@ void runContract(const ContractScene& cs, double rcMetres, int queries, Tally& t
       for (const Ball& b : q.obstacles)
         moving.push_back(Obstacle{b, {}, {}});
       const PathCertificate withObstacles = certifyPath(validator, *path, moving, {});
-      if (q.strategy == Strategy::Hull && std::string(label) != "camera") {
+      if (q.strategy == Strategy::Hull) {
         EXPECT_GE(gap, rc - tolerance) << label << " path of " << where << " (hull)";
       }
       // Every strategy: the certificate flags a path exactly when the oracle finds it closer

@@ -25,6 +25,7 @@
 #include <string>
 #include <vector>
 
+#include "vtp/geometry/ball.h"
 #include "vtp/geometry/vec3.h"
 #include "vtp/scene/motion_validator.h"
 
@@ -52,6 +53,9 @@ struct CameraParams {
   // previous frame the validator rejects (a spring cutting a corner toward a wall or out of
   // the domain) goes back onto the path instead, at the target's velocity.
   const MotionValidator* validator = nullptr;
+  // Obstacle balls the guard keeps the camera radius from as well (the obstacles where the
+  // path was planned; the flight's replanning handles obstacles that move).
+  std::vector<Ball> keepOut;
 };
 
 struct CameraFrame {
@@ -73,9 +77,11 @@ CameraState stateAt(const CameraFrame& frame, const Vec3& lookVelocity = {});
 // spring proposes `to` and the target moved along `path` from arc length s0 to s1. `to`
 // when that move is valid; else the first point, from the target back along the path (its
 // vertices between s0 and s1, then the target at s0), that a valid straight move reaches;
-// else `from` (no move this frame). A frame-to-frame move is then always certified.
+// else `from` (no move this frame). A frame-to-frame move is then always certified. A
+// valid move also keeps the camera radius from every ball of keepOut.
 Vec3 guardedMove(const MotionValidator& validator, const std::vector<Vec3>& path, double s0,
-                 double s1, const Vec3& from, const Vec3& to, bool* snapped = nullptr);
+                 double s1, const Vec3& from, const Vec3& to, bool* snapped = nullptr,
+                 const std::vector<Ball>& keepOut = {});
 
 // Arc length of the polyline and the point at arc length s (clamped to [0, length]).
 double polylineLength(const std::vector<Vec3>& path);

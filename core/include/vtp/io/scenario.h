@@ -64,7 +64,22 @@ struct ScenarioView {
   Vec3 up{0, 1, 0};
 };
 
+// One claim of a scenario ("expect"): a field of `vtp plan --json`'s output, named by its
+// dotted path ("status", "metrics.visibility", "roadmap.spheres"), equal to a value or
+// within a bound: "status": "ok", "metrics.edges_blocked": {"at_least": 1}.
+struct ScenarioClaim {
+  enum class Kind { Equals, AtLeast, AtMost };
+  std::string field;
+  Kind kind = Kind::Equals;
+  std::string text;     // Equals a string
+  double number = 0.0;  // Equals a number, or the bound
+  bool isText = false;
+  bool isBool = false;  // Equals true/false (in number: 1 or 0)
+};
+
 struct Scenario {
+  std::string description;            // what the scenario shows, in a sentence or two
+  std::vector<ScenarioClaim> expect;  // what it exists to show (vtp plan --check)
   ScenarioScene scene;
   ScenarioRoadmap roadmap;
   std::optional<Aabb> domain;  // sampling domain; default: the scene bounds
