@@ -92,7 +92,7 @@ TestResult test(Strategy s, const Connection& c, const Ball& ball,
     case Strategy::Thesis: {
       ThesisVerdict v;
       if (const auto* pp = std::get_if<PointPoint>(&c)) {
-        const auto sr = thesisSegmentTest(Segment{pp->a, pp->b}, ball);
+        const auto sr = thesisSegmentTest(Segment{pp->a, pp->b}, ball, trace);
         v = {sr.intersects, sr.step, 0};
       } else if (const auto* pc = std::get_if<PointCircle>(&c)) {
         v = thesisTest(ObliqueCone{pc->a, pc->b}, ball, trace);

@@ -1,5 +1,7 @@
 #include "vtp/geometry/segment.h"
 
+#include "vtp/geometry/oblique_cone.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -35,14 +37,33 @@ std::optional<LineInterval> lineBallInterval(const Segment& s, const Ball& b) {
   return LineInterval{t0, t1};
 }
 
-SegmentThesisResult thesisSegmentTest(const Segment& s, const Ball& b) {
+SegmentThesisResult thesisSegmentTest(const Segment& s, const Ball& b,
+                                      std::vector<ThesisStep>* trace) {
+  auto record = [&](int number, const char* title, bool decided, bool result,
+                    std::vector<Vec3> points = {}) {
+    if (trace == nullptr) return;
+    ThesisStep step;
+    step.number = number;
+    step.title = title;
+    step.decided = decided;
+    step.result = result;
+    step.points = std::move(points);
+    step.segmentEnds = {s.a, s.b};
+    trace->push_back(std::move(step));
+  };
   // Step 1: an end point inside the sphere.
-  if (contains(b, s.a) || contains(b, s.b)) return {true, 1};
+  const bool endInside = contains(b, s.a) || contains(b, s.b);
+  record(1, "End point of the segment inside the obstacle", endInside, true);
+  if (endInside) return {true, 1};
   // Step 2: the line through distinct end points meets the sphere.
   const auto crossing = lineBallInterval(s, b);
+  record(2, "Line of the segment misses the obstacle", !crossing, false);
   if (!crossing) return {false, 2};
   // Step 3: with both end points outside, the crossings lie both inside [0, 1] or both out.
   const bool inside = crossing->t0 >= 0.0 && crossing->t1 <= 1.0;
+  const Vec3 d = s.b - s.a;
+  record(3, "Both line crossings within the segment", true, inside,
+         {s.a + d * crossing->t0, s.a + d * crossing->t1});
   return {inside, 3};
 }
 

@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <set>
 #include <string>
 #include <vector>
@@ -139,13 +141,28 @@ TEST(ConnectionTest, HullGapWhenAsked) {
 }
 
 TEST(ConnectionTest, ThesisReportsStepRegionAndTrace) {
-  // Segment kind: the steps of thesis 3.2.1 (the line misses: step 2), no trace.
+  // Segment kind: the steps of thesis 3.2.1 (the line misses: step 2), traced: step 1
+  // undecided, step 2 deciding a miss (the Predicate Lab lists them).
   ThesisTrace trace;
   const auto pp = test(Strategy::Thesis, PointPoint{{0, 0, 0}, {4, 0, 0}}, {{2, 3, 0}, 1.0},
                        std::nullopt, false, &trace);
   EXPECT_FALSE(pp.intersects);
   EXPECT_EQ(pp.step, 2);
-  EXPECT_TRUE(trace.empty());
+  ASSERT_EQ(trace.size(), 2u);
+  EXPECT_FALSE(trace[0].decided);
+  EXPECT_TRUE(trace[1].decided);
+  EXPECT_FALSE(trace[1].result);
+  // A crossing ball: step 3 decides a hit, with the two crossing points.
+  trace.clear();
+  const auto hit = test(Strategy::Thesis, PointPoint{{0, 0, 0}, {4, 0, 0}}, {{2, 0.5, 0}, 1.0},
+                        std::nullopt, false, &trace);
+  EXPECT_TRUE(hit.intersects);
+  ASSERT_EQ(trace.size(), 3u);
+  EXPECT_EQ(trace[2].number, 3);
+  EXPECT_TRUE(trace[2].decided && trace[2].result);
+  ASSERT_EQ(trace[2].points.size(), 2u);
+  EXPECT_NEAR(trace[2].points[0].x, 2.0 - std::sqrt(0.75), 1e-12);
+  trace.clear();
   // Cone kind: the ball on the axis inside is found at step 7, traced.
   const auto pc = test(Strategy::Thesis, PointCircle{{0, 0, 2}, kUnitZ0}, {{0, 0, 1}, 0.2},
                        std::nullopt, false, &trace);

@@ -3,6 +3,7 @@
 // Robustness: naive floating point; a zero-length segment is the point a.
 
 #include <optional>
+#include <vector>
 
 #include "vtp/geometry/ball.h"
 #include "vtp/geometry/vec3.h"
@@ -27,12 +28,15 @@ inline double distance(const Segment& s, const Vec3& p) {
 bool intersects(const Segment& s, const Ball& b);
 
 // The thesis's three steps (3.2.1): an end point inside, else the line's two crossings of
-// the sphere, one of them within [0, 1]. Returns the step (1 to 3) that decided.
+// the sphere, both within [0, 1]. Returns the step (1 to 3) that decided; records each step
+// it ran into *trace when given (the Predicate Lab lists and draws them).
 struct SegmentThesisResult {
   bool intersects = false;
   int step = 0;  // 1: an end point inside; 2: the line misses; 3: crossing parameters
 };
-SegmentThesisResult thesisSegmentTest(const Segment& s, const Ball& b);
+struct ThesisStep;  // vtp/geometry/oblique_cone.h
+SegmentThesisResult thesisSegmentTest(const Segment& s, const Ball& b,
+                                      std::vector<ThesisStep>* trace = nullptr);
 
 // Parameters [t0, t1] (unclamped, t0 <= t1) where the segment's line is inside the ball;
 // nullopt when the line misses it or the segment has zero length.
