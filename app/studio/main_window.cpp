@@ -23,6 +23,8 @@
 #include <QMouseEvent>
 #include <QPlainTextEdit>
 #include <QProgressDialog>
+#include <QScreen>
+#include <QScrollArea>
 #include <QSettings>
 #include <QSpinBox>
 #include <QStackedWidget>
@@ -182,6 +184,20 @@ struct ViewHandles {
   std::vector<Handle> handles;
 };
 
+namespace {
+
+// A dock's panel inside a scroll area: a tall or wide panel scrolls instead of growing
+// the window past the screen (at 1280 x 800 every stage fits).
+QScrollArea* scrolling(QWidget* panel) {
+  auto* area = new QScrollArea;
+  area->setWidget(panel);
+  area->setWidgetResizable(true);
+  area->setFrameShape(QFrame::NoFrame);
+  return area;
+}
+
+}  // namespace
+
 QString examplesFolder() {
   const QByteArray env = qgetenv("VTP_DATASETS");
   if (!env.isEmpty()) return QDir(QString::fromLocal8Bit(env)).filePath("predicate");
@@ -276,13 +292,13 @@ MainWindow::MainWindow(QWidget* parent)
   auto* caseDock = new QDockWidget("Case", this);
   caseDock_ = caseDock;
   caseDock->setObjectName("caseDock");
-  caseDock->setWidget(casePanel_);
+  caseDock->setWidget(scrolling(casePanel_));
   addDockWidget(Qt::LeftDockWidgetArea, caseDock);
   verdictPanel_ = new VerdictPanel(this);
   auto* verdictDock = new QDockWidget("Verdicts", this);
   verdictDock_ = verdictDock;
   verdictDock->setObjectName("verdictDock");
-  verdictDock->setWidget(verdictPanel_);
+  verdictDock->setWidget(scrolling(verdictPanel_));
   addDockWidget(Qt::RightDockWidgetArea, verdictDock);
   planController_ = new PlanController(*roadmapView_, vtkWidget_->interactor(), this);
   buildRoadmapDocks();
@@ -330,7 +346,10 @@ MainWindow::MainWindow(QWidget* parent)
     }
   });
 
-  resize(1400, 860);
+  // The default size, within the screen's available area.
+  const QRect screenArea =
+      screen() != nullptr ? screen()->availableGeometry() : QRect(0, 0, 1400, 860);
+  resize(std::min(1400, screenArea.width()), std::min(860, screenArea.height()));
   updateDocks();
   applyCase(defaultCase(), true);
   statusBar()->showMessage("Ready. " + QString::fromStdString(verdictSummary(view_->result())));
@@ -693,7 +712,7 @@ void MainWindow::buildRoadmapDocks() {
   roadmapPanel_ = new RoadmapPanel(this);
   roadmapDock_ = new QDockWidget("Roadmap parameters", this);
   roadmapDock_->setObjectName("roadmapDock");
-  roadmapDock_->setWidget(roadmapPanel_);
+  roadmapDock_->setWidget(scrolling(roadmapPanel_));
   addDockWidget(Qt::LeftDockWidgetArea, roadmapDock_);
   connect(roadmapPanel_, &RoadmapPanel::buildRequested, this, [this] { startBuild(); });
 
@@ -704,7 +723,7 @@ void MainWindow::buildRoadmapDocks() {
   inspector_->setPlaceholderText("Click a sphere, portal or edge in the view.");
   inspectorDock_ = new QDockWidget("Inspector", this);
   inspectorDock_->setObjectName("inspectorDock");
-  inspectorDock_->setWidget(inspector_);
+  inspectorDock_->setWidget(scrolling(inspector_));
   addDockWidget(Qt::RightDockWidgetArea, inspectorDock_);
 
   // Layer toggles and display options.
@@ -745,7 +764,7 @@ void MainWindow::buildRoadmapDocks() {
   box->addStretch(1);
   layersDock_ = new QDockWidget("Layers", this);
   layersDock_->setObjectName("layersDock");
-  layersDock_->setWidget(layers);
+  layersDock_->setWidget(scrolling(layers));
   addDockWidget(Qt::RightDockWidgetArea, layersDock_);
 
   connect(builder_, &RoadmapBuilder::progressed, this, &MainWindow::onBuildProgress);
@@ -1181,12 +1200,12 @@ void MainWindow::buildPlanDock() {
   planPanel_ = new PlanPanel(this);
   planDock_ = new QDockWidget("Plan", this);
   planDock_->setObjectName("planDock");
-  planDock_->setWidget(planPanel_);
+  planDock_->setWidget(scrolling(planPanel_));
   addDockWidget(Qt::RightDockWidgetArea, planDock_);
   plotPanel_ = new PlotPanel(this);
   plotDock_ = new QDockWidget("Plots", this);
   plotDock_->setObjectName("plotDock");
-  plotDock_->setWidget(plotPanel_);
+  plotDock_->setWidget(scrolling(plotPanel_));
   addDockWidget(Qt::RightDockWidgetArea, plotDock_);
   tabifyDockWidget(planDock_, plotDock_);
   planDock_->raise();

@@ -5,9 +5,11 @@
 // (two views with one camera, captions, leaving it); the camera stage's timeline seeks.
 
 #include <QVTKOpenGLNativeWidget.h>
+#include <QAction>
 #include <QApplication>
 #include <QComboBox>
 #include <QDir>
+#include <QDockWidget>
 #include <QDoubleSpinBox>
 #include <QLabel>
 #include <QListWidget>
@@ -71,6 +73,7 @@ class PlanGuiTest : public QObject {
   void compareModeShowsTwoSynchronisedViews();
   void timelineClickSeeksTheFrame();
   void cameraRadiusAboveTheRoadmapsOffersARebuild();
+  void windowFitsTheScreenInEveryStage();
 
  private:
   QString scenario() const { return QDir(scenariosFolder()).filePath("maze-plan.json"); }
@@ -404,3 +407,55 @@ int main(int argc, char** argv) {
 }
 
 #include "plan_gui_test.moc"
+
+// The window keeps the size it is given at 1280 x 800 and at 1920 x 1080 (docks scroll
+// instead of growing it): in every stage (stepped through with the keyboard on the Stage
+// box), after opening the shown edge test in the lab (a mouse click on its button), with
+// every dock shown from the View menu, and in compare mode. Before, it grew to 1,289 px
+// after the edge test, 1,386 after View > Layers, and at 1000 px the Plan dock overflowed
+// its own tab bar.
+void PlanGuiTest::windowFitsTheScreenInEveryStage() {
+  for (const QSize screen : {QSize(1280, 800), QSize(1920, 1080)}) {
+    window_->resize(screen);
+    QApplication::processEvents();
+    auto fits = [&](const QString& when) {
+      QApplication::processEvents();
+      const QSize size = window_->size(), least = window_->minimumSizeHint();
+      const QString what = QString("%1 at %2x%3: window %4x%5, minimum %6x%7")
+                               .arg(when)
+                               .arg(screen.width())
+                               .arg(screen.height())
+                               .arg(size.width())
+                               .arg(size.height())
+                               .arg(least.width())
+                               .arg(least.height());
+      QVERIFY2(size.width() <= screen.width() && size.height() <= screen.height(),
+               qPrintable(what));
+      QVERIFY2(least.width() <= screen.width() && least.height() <= screen.height(),
+               qPrintable(what));
+    };
+    auto* stages = child<QComboBox>("stageCombo");
+    stages->setFocus();
+    QTest::keyClick(stages, Qt::Key_Home);
+    for (int i = 0; i < stages->count(); ++i) {
+      if (i > 0) QTest::keyClick(stages, Qt::Key_Down);
+      QCOMPARE(stages->currentIndex(), i);
+      fits("stage " + stages->currentText());
+    }
+    // Every dock shown at once (the View menu's toggles).
+    for (QDockWidget* dock : window_->findChildren<QDockWidget*>()) {
+      if (!dock->isVisible()) dock->toggleViewAction()->trigger();
+    }
+    fits("every dock shown");
+    window_->stageBar()->setStage("obstacles");
+    waitForPlan();
+    QTest::mouseClick(child<QPushButton>("plan.openInLab"), Qt::LeftButton);
+    QCOMPARE(window_->stage(), QString("predicate"));
+    fits("the shown edge test opened in the lab");
+    window_->stageBar()->setStage("cones");
+    waitForPlan();
+    window_->setCompareMode(true);
+    fits("compare mode");
+    window_->setCompareMode(false);
+  }
+}
