@@ -1154,12 +1154,13 @@ void MainWindow::onBuildFinished(std::shared_ptr<const Roadmap> map, const Build
   }
   const QString text =
       QString(
-          "Built: %1 spheres, %2 portals, %3 edges, %4 components, coverage %5, in %6 s "
+          "Built: %1 spheres, %2 portals, %3 edges, %4, coverage %5, in %6 s "
           "(visibility %7 s, %8 Mrays/s).")
           .arg(map->spheres.size())
           .arg(map->portals.size())
           .arg(map->edges.size())
-          .arg(map->componentCount)
+          .arg(map->componentCount == 1 ? QString("1 component")
+                                        : QString("%1 components").arg(map->componentCount))
           .arg(map->coverage, 0, 'f', 3)
           .arg(stats.totalS, 0, 'f', 2)
           .arg(stats.visibilityS, 0, 'f', 2)

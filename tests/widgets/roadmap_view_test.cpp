@@ -165,3 +165,29 @@ TEST(RoadmapView, ImpostorsAreDrawnAndPickedWhereTheSpheresAre) {
 
 }  // namespace
 }  // namespace vtp
+
+namespace vtp {
+namespace {
+
+// The counts and step lines count in words ("1 component", not "1 components") and name
+// ids as ids: the step line of step k names the sphere it added, id k - 1.
+TEST(RoadmapView, CountsAndStepLinesReadRight) {
+  Grid g;
+  g.map->componentCount = 1;
+  g.map->portals.resize(1);
+  RoadmapView view;
+  view.setScene(g.floor, g.domain, "grid");
+  view.setRoadmap(g.map);
+  const std::string counts = view.countsText();
+  EXPECT_NE(counts.find("1 portal\n"), std::string::npos) << counts;
+  EXPECT_NE(counts.find("1 component,"), std::string::npos) << counts;
+  EXPECT_EQ(counts.find("1 components"), std::string::npos) << counts;
+  view.setStage(RoadmapStage::Spheres);
+  view.setStep(3);
+  const std::string step = view.stepText();
+  EXPECT_NE(step.find("step 3 of "), std::string::npos) << step;
+  EXPECT_NE(step.find("sphere id 2 added"), std::string::npos) << step;
+}
+
+}  // namespace
+}  // namespace vtp

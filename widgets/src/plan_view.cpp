@@ -42,6 +42,7 @@
 
 namespace vtp {
 
+using view_text::counted;
 using view_text::fixed;
 using view_text::makeTable;
 using view_text::styleText;
@@ -519,7 +520,9 @@ void PlanView::Impl::setup() {
 
   penaltyTable = makeTable(&viridis, 0.0, 1.0);
   colorBar->SetLookupTable(penaltyTable);
-  colorBar->SetTitle("cone penalty\n(1 - covered)");
+  // SPEC 3: v(e) = v_static * (1 - covered): the share of the edge's visibility its
+  // shadows leave (1: untouched, 0: in shadow all along).
+  colorBar->SetTitle("visibility kept\n(1 - shadowed)");
   colorBar->SetOrientationToVertical();
   colorBar->SetNumberOfLabels(5);
   colorBar->SetLabelFormat("%.2f");
@@ -852,9 +855,10 @@ void PlanView::Impl::drawCones() {
   }
   drawPolyline("coarse path", pathPoints(plan->result.coarse), palette::kHighlight, 1.8);
   entries.push_back({"coarse path", palette::kHighlight});
-  entries.push_back({"edges in shadow (by penalty)", viridis(0.3)});
+  entries.push_back({"edges in shadow (by visibility kept)", viridis(0.3)});
   colorBar->SetVisibility(true);
-  stepLine = step == 0 ? "all " + std::to_string(frusta.size()) + " frusta"
+  stepLine = step == 0 ? (frusta.size() == 1 ? std::string("the only frustum")
+                                             : "all " + std::to_string(frusta.size()) + " frusta")
                        : "frustum " + std::to_string(n) + " of " + std::to_string(frusta.size());
 }
 
@@ -1185,7 +1189,7 @@ void PlanView::Impl::drawCamera() {
           .color(palette::kHit)
           .opacity(0.7);
     entries.push_back({"obstacles at this frame's time", palette::kHit});
-    stepLine += "  (flight: " + std::to_string(plan->flightReplans) + " replans, " +
+    stepLine += "  (flight: " + counted(plan->flightReplans, "replan", "replans") + ", " +
                 std::to_string(plan->flightFailedReplans) + " failed)";
   }
   // The second view: every 3D actor of the scene seen from the frame's camera.

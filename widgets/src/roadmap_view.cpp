@@ -81,6 +81,7 @@ std::vector<std::string> roadmapLayerNames() {
           kEdges, kHighlight, kColorBar, kLegend,    kText};
 }
 
+using view_text::counted;
 using view_text::fixed;
 using view_text::makeTable;
 using view_text::styleText;
@@ -913,11 +914,11 @@ void RoadmapView::Impl::rebuildLegend() {
         const std::size_t shownComponents = std::min<std::size_t>(componentSize.size(), 4);
         for (std::size_t r = 0; r < shownComponents; ++r)
           entries.push_back({"component " + std::to_string(r + 1) + " (" +
-                                 std::to_string(componentSize[r]) + " nodes)",
+                                 counted(componentSize[r], "node", "nodes") + ")",
                              componentColor(r)});
         if (componentSize.size() > shownComponents)
           entries.push_back(
-              {std::to_string(componentSize.size() - shownComponents) + " more components",
+              {counted(componentSize.size() - shownComponents, "more component", "more components"),
                componentColor(shownComponents)});
         if (step > 0) entries.push_back({"this step's edge, parent", palette::kHighlight});
         break;
@@ -957,19 +958,19 @@ std::string RoadmapView::Impl::stepLine() const {
       return of + ": the mesh and the sampling domain";
     case RoadmapStage::Spheres:
       if (step == 0) return of + ": no spheres yet";
-      return of + ": " + std::to_string(step) + " spheres, sphere " + std::to_string(step - 1) +
-             " r = " + fixed(map->spheres[step - 1].radius) + " m, coverage estimate " +
+      return of + ": sphere id " + std::to_string(step - 1) +
+             " added (r = " + fixed(map->spheres[step - 1].radius) + " m), coverage estimate " +
              fixed(map->insertions.size() >= static_cast<std::size_t>(step)
                        ? static_cast<double>(map->insertions[step - 1].coverageEstimate)
                        : 0.0);
     case RoadmapStage::Portals:
       if (step == 0) return of + ": no portals yet";
-      return of + ": " + std::to_string(step) + " portals, portal " + std::to_string(step - 1) +
-             " r = " + fixed(map->portals[step - 1].disk.radius) + " m";
+      return of + ": portal id " + std::to_string(step - 1) +
+             " added (r = " + fixed(map->portals[step - 1].disk.radius) + " m)";
     case RoadmapStage::Graph:
       if (step == 0) return of + ": nodes only";
-      return of + ": " + std::to_string(step) + " edges, edge " + std::to_string(step - 1) +
-             " length " + fixed(map->edges[step - 1].length) + " m";
+      return of + ": edge id " + std::to_string(step - 1) + " added (length " +
+             fixed(map->edges[step - 1].length) + " m)";
     case RoadmapStage::Visibility:
       if (map->spheres.empty()) return of + ": no spheres";
       if (map->visibility.size() != map->spheres.size())
@@ -985,9 +986,10 @@ std::string RoadmapView::Impl::countsLine() const {
   if (!sceneSet) return "";
   std::string s = std::to_string(triangleCount) + " triangles";
   if (map) {
-    s += ", " + std::to_string(map->spheres.size()) + " spheres, " +
-         std::to_string(map->portals.size()) + " portals\n" + std::to_string(map->edges.size()) +
-         " edges, " + std::to_string(map->componentCount) + " components, coverage " +
+    s += ", " + counted(map->spheres.size(), "sphere", "spheres") + ", " +
+         counted(map->portals.size(), "portal", "portals") + "\n" +
+         counted(map->edges.size(), "edge", "edges") + ", " +
+         counted(map->componentCount, "component", "components") + ", coverage " +
          fixed(map->coverage);
   }
   return s;

@@ -34,6 +34,11 @@ inline std::string fixed(double v, int digits = 2) {
   return b;
 }
 
+// "1 node", "2 nodes".
+inline std::string counted(std::size_t n, const char* one, const char* many) {
+  return std::to_string(n) + " " + (n == 1 ? one : many);
+}
+
 inline std::string vec(const Vec3& v) {
   return "(" + fixed(v.x) + ", " + fixed(v.y) + ", " + fixed(v.z) + ")";
 }
