@@ -926,6 +926,7 @@ bool MainWindow::loadDocument(SceneDocument doc, const QString& path) {
   roadmap_.reset();
   roadmapView_->setScene(*doc_.mesh, doc_.domain, doc_.name);
   planController_->setScene(doc_.mesh);
+  planPanel_->clearComparison();
   resetPlanQuery();
   inspector_->clear();
   if (doc_.scenario) roadmapPanel_->setSettings(buildSettingsOf(*doc_.scenario));

@@ -258,7 +258,9 @@ QString comparisonHtml(const PlanRecords& a, const PlanRecords& b) {
            QString(kCompareLabel[side]) + ": " +
            QString::fromStdString(planLabel(r)).toHtmlEscaped() + "</th>";
   };
-  QString h = "<table cellspacing=3><tr><th></th>" + head(0, a) + head(1, b) + "</tr>";
+  // Padded cells: the two headers ("A: hull, alpha 2.0", "B: ...") never run together.
+  QString h =
+      "<table cellspacing=0 cellpadding=5><tr><th></th>" + head(0, a) + head(1, b) + "</tr>";
   for (const ComparisonRow& r : comparisonRows(a, b))
     h += "<tr><td>" + QString::fromStdString(r.name).toHtmlEscaped() + "</td><td align=right>" +
          QString::fromStdString(r.a) + "</td><td align=right>" + QString::fromStdString(r.b) +
@@ -273,6 +275,10 @@ void PlanPanel::requestCompare() {
 
 void PlanPanel::showComparison(const PlanRecords& a, const PlanRecords& b) {
   comparison_->setText(comparisonHtml(a, b));
+}
+
+void PlanPanel::clearComparison() {
+  comparison_->clear();
 }
 
 void PlanPanel::showRecords(const PlanRecords* records, bool busy) {

@@ -30,6 +30,8 @@ class PlanPanel : public QWidget {
   void showRecords(const PlanRecords* records, bool busy);
   // Compare mode: both plans' metrics side by side.
   void showComparison(const PlanRecords& a, const PlanRecords& b);
+  // Forgets the comparison (another scene or roadmap: its numbers no longer apply).
+  void clearComparison();
   // Emits compareRequested with the panel's strategy B and alpha B (the Compare button).
   void requestCompare();
   int selectedObstacle() const;

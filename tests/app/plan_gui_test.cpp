@@ -74,6 +74,7 @@ class PlanGuiTest : public QObject {
   void timelineClickSeeksTheFrame();
   void cameraRadiusAboveTheRoadmapsOffersARebuild();
   void windowFitsTheScreenInEveryStage();
+  void openingAnotherSceneForgetsTheComparison();
 
  private:
   QString scenario() const { return QDir(scenariosFolder()).filePath("maze-plan.json"); }
@@ -458,4 +459,15 @@ void PlanGuiTest::windowFitsTheScreenInEveryStage() {
     fits("compare mode");
     window_->setCompareMode(false);
   }
+}
+
+// The comparison's numbers belong to the scene they were planned on: opening another
+// scene clears them (they stayed).
+void PlanGuiTest::openingAnotherSceneForgetsTheComparison() {
+  child<QComboBox>("plan.compareStrategy")->setCurrentText("sphere");
+  QTest::mouseClick(child<QPushButton>("plan.compareButton"), Qt::LeftButton);
+  auto* comparison = child<QLabel>("plan.comparison");
+  QTRY_VERIFY_WITH_TIMEOUT(comparison->text().contains("B: sphere"), 30000);
+  QVERIFY(window_->openProceduralScene("rooms"));
+  QVERIFY2(comparison->text().isEmpty(), qPrintable(comparison->text()));
 }
