@@ -314,10 +314,14 @@ void PlanController::handleMoved(PlanHandle role, int index, unsigned long event
     case PlanHandle::Goal:
       q.goal = p;
       break;
-    case PlanHandle::Obstacle:
+    case PlanHandle::Obstacle: {
       if (index < 0 || index >= static_cast<int>(q.obstacles.size())) return;
-      q.obstacles[static_cast<std::size_t>(index)].center = p;
+      // An obstacle slides in the horizontal plane (+Y is up): a drag on the screen, whose
+      // plane faces the camera, would otherwise lift or sink it.
+      Vec3& c = q.obstacles[static_cast<std::size_t>(index)].center;
+      c = {p.x, c.y, p.z};
       break;
+    }
   }
   // Live: every move replans (coalesced while a plan runs).
   setQuery(q, obstacles_);

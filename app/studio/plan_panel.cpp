@@ -88,6 +88,9 @@ PlanPanel::PlanPanel(QWidget* parent) : QWidget(parent) {
   buttons->addWidget(add_);
   buttons->addWidget(delete_);
   auto* obs = new QGroupBox("Obstacles (drag the orange handles)", this);
+  obs->setToolTip(
+      "Drag an obstacle's orange handle in the view: it slides in the horizontal "
+      "plane and keeps its height.");
   auto* obsForm = new QFormLayout(obs);
   obsForm->addRow(obstacles_);
   obsForm->addRow("radius (m)", obstacleRadius_);
@@ -163,7 +166,10 @@ void PlanPanel::setQuery(const Query& q, const std::vector<Obstacle>& obstacles)
   heuristic_->setCurrentText(
       QString::fromUtf8(name(q.heuristic).data(), static_cast<int>(name(q.heuristic).size())));
   radius_->setValue(q.cameraRadius);
-  const int row = obstacles_->currentRow();
+  // One obstacle more (Add obstacle): select the new one, so the fields edit it.
+  const int row = obstacles.size() == shownObstacles_.size() + 1
+                      ? static_cast<int>(obstacles.size()) - 1
+                      : obstacles_->currentRow();
   shownObstacles_ = obstacles;
   obstacles_->clear();
   for (std::size_t k = 0; k < obstacles.size(); ++k) {

@@ -141,6 +141,8 @@ void PlanGuiTest::dragAnObstacleAcrossAnEdgeReplans() {
   }
   pc->handleMoved(PlanHandle::Obstacle, 0, vtkCommand::EndInteractionEvent, p);
   QCOMPARE(pc->query().obstacles[0].center.x, target.x);
+  // It slid in the horizontal plane: its height is kept (a drag used to lift it).
+  QCOMPARE(pc->query().obstacles[0].center.y, from.y);
   waitForPlan();
 
   const auto after = pc->latest();
@@ -212,11 +214,18 @@ void PlanGuiTest::addsAndDeletesObstacles() {
   QTest::mouseClick(child<QPushButton>("plan.addObstacle"), Qt::LeftButton);
   QCOMPARE(pc->query().obstacles.size(), n + 1);
   QCOMPARE(child<QListWidget>("plan.obstacles")->count(), static_cast<int>(n + 1));
+  // The new obstacle is the one selected: the fields edit it, not O0 (they did).
+  QCOMPARE(child<QListWidget>("plan.obstacles")->currentRow(), static_cast<int>(n));
   waitForPlan();
-  // A velocity edit is kept with the obstacle.
-  child<QListWidget>("plan.obstacles")->setCurrentRow(static_cast<int>(n));
-  child<QDoubleSpinBox>("plan.vx")->setValue(0.5);
+  // A velocity edit, typed into the field, is kept with the obstacle.
+  auto* vx = child<QDoubleSpinBox>("plan.vx");
+  const double o0vx = pc->obstacles()[0].velocity.x;
+  vx->setFocus();
+  vx->selectAll();
+  QTest::keyClicks(vx, "0.5");
+  QTest::keyClick(vx, Qt::Key_Return);
   QCOMPARE(pc->obstacles()[n].velocity.x, 0.5);
+  QCOMPARE(pc->obstacles()[0].velocity.x, o0vx);
   // Saved with the scenario.
   QTemporaryDir dir;
   const QString saved = dir.filePath("edited.json");
