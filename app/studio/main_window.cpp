@@ -17,6 +17,7 @@
 #include <QFontDatabase>
 #include <QFormLayout>
 #include <QInputDialog>
+#include <QKeyEvent>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QMimeData>
@@ -475,6 +476,7 @@ bool MainWindow::openCaseFile(const QString& path, const QString& caseId) {
     currentPath_ = path;
     setStage("predicate");
     loadCase(c, "Open " + QFileInfo(path).fileName());
+    setStep(0);  // a new case opens with no step highlighted, not at the last case's step
     addRecent(path);
     statusBar()->showMessage("Opened " + path + "   " +
                              QString::fromStdString(verdictSummary(view_->result())));
@@ -1404,6 +1406,18 @@ void MainWindow::resetPlanQuery() {
 }
 
 bool MainWindow::eventFilter(QObject* watched, QEvent* event) {
+  // The window's shortcuts (Ctrl+Right / Ctrl+Left step, Ctrl+B build, ...) also when the
+  // 3D view has the focus: there the key reached VTK's interactor and no action fired.
+  if (watched == vtkWidget_ && event->type() == QEvent::KeyPress) {
+    const auto* e = static_cast<QKeyEvent*>(event);
+    const QKeySequence pressed(static_cast<int>(e->modifiers()) | e->key());
+    for (QAction* a : findChildren<QAction*>()) {
+      if (a->isEnabled() && !a->shortcut().isEmpty() && a->shortcut() == pressed) {
+        a->trigger();
+        return true;
+      }
+    }
+  }
   if (watched == vtkWidget_ &&
       (event->type() == QEvent::MouseButtonPress || event->type() == QEvent::MouseButtonRelease)) {
     const auto* e = static_cast<QMouseEvent*>(event);

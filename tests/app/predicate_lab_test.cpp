@@ -46,6 +46,7 @@ class PredicateLabTest : public QObject {
   void draggingAHandleIsOneUndoStep();
   void examplesMenuListsTheDatasets();
   void editingAnExampleShowsWhichClaimsNoLongerHold();
+  void anExampleOpensWithNoStepHighlighted();
 
  private:
   QString example(const QString& name) const { return QDir(examplesFolder()).filePath(name); }
@@ -233,6 +234,21 @@ void PredicateLabTest::editingAnExampleShowsWhichClaimsNoLongerHold() {
   QVERIFY2(description->text().contains("do not hold"), qPrintable(description->text()));
   QVERIFY2(description->text().contains("hull: claimed HIT, got miss"),
            qPrintable(description->text()));
+}
+
+// Stepping one example with the keyboard (Ctrl+Right on the 3D view: the step keys did
+// nothing while the view had the focus), then opening another: the new one opens with no
+// step highlighted (it opened at "8 of 8").
+void PredicateLabTest::anExampleOpensWithNoStepHighlighted() {
+  QVERIFY(window_->openCaseFile(example("ball-in-region-1.json")));
+  QWidget* viewWidget = window_->findChild<QVTKOpenGLNativeWidget*>();
+  QVERIFY(viewWidget);
+  viewWidget->setFocus();
+  for (int k = 0; k < 8; ++k)
+    QTest::keyClick(viewWidget, Qt::Key_Right, Qt::ControlModifier);
+  QCOMPARE(window_->step(), 8);
+  QVERIFY(window_->openCaseFile(example("ball-in-region-2.json")));
+  QCOMPARE(window_->step(), 0);
 }
 
 int main(int argc, char** argv) {

@@ -98,6 +98,8 @@ TEST(RoadmapView, SpherePathFollowsTheCountAndStyle) {
   view.setScene(g.floor, g.domain, "grid");
   view.setRoadmap(g.map);
   view.setStage(RoadmapStage::Spheres);
+  EXPECT_EQ(view.step(), view.lastStep());  // a stage opens complete
+  view.setStep(0);
   EXPECT_EQ(view.sphereRenderingText(), "none");  // step 0
   view.setStep(static_cast<int>(kSphereImpostorsFrom) - 1);
   EXPECT_EQ(view.sphereRenderingText(), "glyphs 16x10");
@@ -119,6 +121,13 @@ TEST(RoadmapView, SpherePathFollowsTheCountAndStyle) {
   // The visibility stage shows every sphere: impostors.
   view.setStage(RoadmapStage::Visibility);
   EXPECT_EQ(view.sphereRenderingText(), "impostors");
+  // Each stage keeps its own step: back in the spheres stage at step 10, not at the
+  // visibility stage's step (the step used to carry over: portals at 238 of 877).
+  view.setStep(3);
+  view.setStage(RoadmapStage::Spheres);
+  EXPECT_EQ(view.step(), 10);
+  view.setStage(RoadmapStage::Visibility);
+  EXPECT_EQ(view.step(), 3);
 }
 
 // Impostors cover each sphere's disk and not the gaps between them, and a click on one

@@ -30,6 +30,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <numbers>
 
 #include "vtp/geometry/ccc.h"
@@ -425,6 +426,8 @@ struct PlanView::Impl {
   bool shown = false;
   PlanStage stage = PlanStage::Search;
   int step = 0;
+  // Each stage's own step; a stage not visited yet opens at its last step.
+  std::map<PlanStage, int> stageStep;
   int selectedEdge = -1;
   int selectedMap = -1;
   vtkNew<vtkTextActor> title;
@@ -1430,7 +1433,12 @@ bool PlanView::shown() const {
 }
 
 void PlanView::setStage(PlanStage s) {
-  impl_->stage = s;
+  if (s != impl_->stage) {
+    impl_->stageStep[impl_->stage] = impl_->step;
+    const auto it = impl_->stageStep.find(s);
+    impl_->stage = s;
+    impl_->step = it != impl_->stageStep.end() ? it->second : impl_->lastStep();
+  }
   impl_->step = std::clamp(impl_->step, 0, impl_->lastStep());
   impl_->rebuild();
 }

@@ -249,6 +249,9 @@ struct RoadmapView::Impl {
   std::vector<std::size_t> componentSize;    // by rank: number of portals
   RoadmapStage stage = RoadmapStage::Scene;
   int step = 0;
+  // Each stage's own step (a stage's step means nothing in another: spheres 238 is not
+  // portal 238); a stage not visited yet opens complete, at its last step.
+  std::map<RoadmapStage, int> stageStep;
   SphereStyle sphereStyle = SphereStyle::Translucent;
   SphereRendering sphereRendering = SphereRendering::Auto;
   std::string spherePath = "none";  // what fillSpheres chose, see sphereRenderingText()
@@ -1086,6 +1089,7 @@ bool RoadmapView::hasScene() const {
 void RoadmapView::setRoadmap(std::shared_ptr<const Roadmap> map) {
   impl_->map = std::move(map);
   impl_->selection = {};
+  impl_->stageStep.clear();
   impl_->rankComponents();
   impl_->rebuild();
 }
@@ -1096,7 +1100,11 @@ const Roadmap* RoadmapView::roadmap() const {
 
 void RoadmapView::setStage(RoadmapStage s) {
   if (impl_->stage == s) return;
+  impl_->stageStep[impl_->stage] = impl_->step;
   impl_->stage = s;
+  const auto it = impl_->stageStep.find(s);
+  impl_->step = std::clamp(it != impl_->stageStep.end() ? it->second : impl_->lastStep(), 0,
+                           impl_->lastStep());
   impl_->rebuild();
 }
 
