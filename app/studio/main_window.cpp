@@ -929,9 +929,12 @@ bool MainWindow::loadDocument(SceneDocument doc, const QString& path) {
   roadmapView_->setScene(*doc_.mesh, doc_.domain, doc_.name);
   planController_->setScene(doc_.mesh);
   planPanel_->clearComparison();
+  // The scenario's build parameters, else the defaults for this scene's size: never the
+  // previous scene's (they stayed).
+  roadmapPanel_->setSettings(doc_.scenario ? buildSettingsOf(*doc_.scenario)
+                                           : defaultBuildSettings(doc_));
   resetPlanQuery();
   inspector_->clear();
-  if (doc_.scenario) roadmapPanel_->setSettings(buildSettingsOf(*doc_.scenario));
   roadmapPanel_->setDescription(doc_.scenario ? QString::fromStdString(doc_.scenario->description)
                                               : QString());
   roadmapPanel_->setSummary(QString("%1 triangles. Press Build to compute the roadmap.")
@@ -1401,6 +1404,8 @@ void MainWindow::resetPlanQuery() {
     q.focus = c;
     q.start = c - Vec3{d.x * 0.4, 0.0, 0.0};
     q.goal = c + Vec3{d.x * 0.4, 0.0, 0.0};
+    // The camera radius the roadmap will be built for (the Roadmap and Plan docks agree).
+    q.cameraRadius = roadmapPanel_->settings().cameraRadius;
   }
   planController_->setQuery(q, obstacles);
 }

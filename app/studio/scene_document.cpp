@@ -1,5 +1,8 @@
 #include "scene_document.h"
 
+#include "vtp/roadmap/scene_scale.h"
+#include "vtp/scene/ray_scene.h"
+
 #include <filesystem>
 
 #include "vtp/io/roadmap_file.h"
@@ -54,6 +57,17 @@ BuildSettings buildSettingsOf(const Scenario& s) {
   b.sampler.seed = p.seed;
   b.visibilityRays = p.visibilityRays;
   b.cameraRadius = s.cameraRadius;
+  return b;
+}
+
+BuildSettings defaultBuildSettings(const SceneDocument& doc) {
+  BuildSettings b;
+  if (!doc.mesh || doc.mesh->triangles.empty() || doc.domain.empty()) return b;
+  const RayScene scene(*doc.mesh);
+  const SceneScale scale = measureSceneScale(scene, doc.domain);
+  b.sampler.rMin = scale.rMin();
+  b.sampler.rMax = scale.rMax();
+  b.cameraRadius = scale.cameraRadius();
   return b;
 }
 

@@ -44,6 +44,10 @@ SceneDocument scenarioDocument(const std::string& path);
 // The scenario's build parameters and camera radius (defaults where it has none).
 BuildSettings buildSettingsOf(const Scenario& s);
 
+// A scene without a scenario: the defaults that follow its size (vtp/roadmap/
+// scene_scale.h: r_min 0.25 u, r_max 2 u, camera radius 0.1 u), as `vtp build` uses.
+BuildSettings defaultBuildSettings(const SceneDocument& doc);
+
 // A scenario describing the document and the settings, to save: the loaded scenario's
 // query and obstacles are kept; a document without one gets the domain's center as focus,
 // start and goal.

@@ -296,6 +296,11 @@ void RoadmapGuiTest::scenarioRoundTrip() {
   QVERIFY2(window_->saveScenarioFile(path), qPrintable(window_->lastError()));
   QVERIFY(window_->openProceduralScene("rooms"));
   QVERIFY(!description->isVisible());
+  // A scene without a scenario gets the defaults for its size, not the previous scenario's
+  // parameters, and the Plan dock's camera radius is the Roadmap dock's.
+  QCOMPARE(child<QDoubleSpinBox>("param.rMin")->value(), 0.25);
+  QCOMPARE(child<QDoubleSpinBox>("param.cameraRadius")->value(), 0.1);
+  QCOMPARE(child<QDoubleSpinBox>("plan.cameraRadius")->value(), 0.1);
   child<QDoubleSpinBox>("param.rMin")->setValue(0.2);
   QVERIFY(window_->openScenarioFile(path));
   QVERIFY(description->text().contains("A small, fast roadmap"));  // saved with the scenario

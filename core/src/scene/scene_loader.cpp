@@ -9,6 +9,8 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <csignal>
+
 #include <assimp/Importer.hpp>
 #include <cerrno>
 #include <chrono>
@@ -271,6 +273,10 @@ TriangleMesh importIsolated(const std::string& path, const LoadOptions& options,
   }
   if (pid == 0) {
     ::close(fds[0]);
+    // A crash in the importer kills the child plainly: the parent's own crash handlers
+    // (Qt Test's, a GUI's reporter) must not run in it and print or act as if the parent
+    // had crashed.
+    for (const int sig : {SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT}) ::signal(sig, SIG_DFL);
     runChild(fds[1], path, options, where);
   }
   ::close(fds[1]);
