@@ -50,9 +50,11 @@ CasePanel::CasePanel(QWidget* parent) : QWidget(parent) {
   layout->addWidget(makeGroup("Obstacle ball (inflated)", "ball", false));
   parentBox_ = makeGroup("Parent sphere (for 'sphere')", "parent", false);
   parentBox_->setCheckable(true);
+  parentBox_->setObjectName("parentBox");
   layout->addWidget(parentBox_);
   focusBox_ = makeGroup("Focus point (shadow frustum)", "focus", false);
   focusBox_->setCheckable(true);
+  focusBox_->setObjectName("focusBox");
   layout->addWidget(focusBox_);
   note_ = new QLabel(this);
   note_->setWordWrap(true);
@@ -139,25 +141,38 @@ void CasePanel::setCase(const PredicateCase& c) {
     spinBox(p + ".nz")->setValue(d.normal.z);
     spinBox(p + ".radius")->setValue(d.radius);
   };
-  if (diskA)
+  // Every field shows this case: the disabled ones too (a disk's normal and radius for a
+  // point end, the parent sphere and focus when the case has none), so ticking a box uses
+  // a value made for this case, never the previous case's.
+  const Vec3 endA = diskA ? c.diskA.center : c.pointA;
+  const Vec3 endB = diskB ? c.diskB.center : c.pointB;
+  if (diskA) {
     setDisk("a", c.diskA);
-  else
+  } else {
+    setDisk("a", Disk{c.pointA, {0, 0, 1}, 0.0});
     setVec("a", c.pointA);
-  if (diskB)
+  }
+  if (diskB) {
     setDisk("b", c.diskB);
-  else
+  } else {
+    setDisk("b", Disk{c.pointB, {0, 0, 1}, 0.0});
     setVec("b", c.pointB);
+  }
+  const Vec3 mid = (endA + endB) * 0.5;
+  const double reach =
+      std::max(0.5, 0.5 * distance(endA, endB) +
+                        std::max(diskA ? c.diskA.radius : 0.0, diskB ? c.diskB.radius : 0.0));
   const Ball ball =
       c.kind == CaseKind::SegmentFrustum && !c.balls.empty() ? c.balls.front() : c.ball;
   setVec("ball", ball.center);
   spinBox("ball.radius")->setValue(ball.radius);
   parentBox_->setChecked(c.parent.has_value());
-  if (c.parent) {
-    setVec("parent", c.parent->center);
-    spinBox("parent.radius")->setValue(c.parent->radius);
-  }
+  const Ball parent = c.parent.value_or(Ball{mid, reach});  // default: around the connection
+  setVec("parent", parent.center);
+  spinBox("parent.radius")->setValue(parent.radius);
   focusBox_->setChecked(c.focus.has_value());
-  if (c.focus) setVec("focus", *c.focus);
+  // Default focus: above the connection's middle, two reaches up (+Z).
+  setVec("focus", c.focus.value_or(mid + Vec3{0, 0, 2.0 * reach}));
   updateEnabled();
   updating_ = false;
 }

@@ -5,6 +5,7 @@
 #include <QApplication>
 #include <QDir>
 #include <QDoubleSpinBox>
+#include <QGroupBox>
 #include <QLabel>
 #include <QListWidget>
 #include <QMenu>
@@ -18,6 +19,7 @@
 
 #include <vtkCommand.h>
 
+#include <cmath>
 #include <fstream>
 
 #include "case_panel.h"
@@ -47,6 +49,7 @@ class PredicateLabTest : public QObject {
   void examplesMenuListsTheDatasets();
   void editingAnExampleShowsWhichClaimsNoLongerHold();
   void anExampleOpensWithNoStepHighlighted();
+  void tickingFocusUsesAFocusMadeForThisCase();
 
  private:
   QString example(const QString& name) const { return QDir(examplesFolder()).filePath(name); }
@@ -249,6 +252,28 @@ void PredicateLabTest::anExampleOpensWithNoStepHighlighted() {
   QCOMPARE(window_->step(), 8);
   QVERIFY(window_->openCaseFile(example("ball-in-region-2.json")));
   QCOMPARE(window_->step(), 0);
+}
+
+// A case without a focus, opened after one with a focus: ticking "Focus point" (Space on
+// the box) gives a focus placed for this case, not the previous case's (it silently was).
+void PredicateLabTest::tickingFocusUsesAFocusMadeForThisCase() {
+  QVERIFY(window_->openCaseFile(example("shadow-frustum.json")));
+  QVERIFY(window_->currentCase().focus.has_value());
+  const Vec3 oldFocus = *window_->currentCase().focus;
+  QVERIFY(window_->openCaseFile(example("ball-in-region-1.json")));
+  QVERIFY(!window_->currentCase().focus.has_value());
+  auto* box = window_->findChild<QGroupBox*>("focusBox");
+  QVERIFY(box);
+  box->setFocus();
+  QTest::keyClick(box, Qt::Key_Space);
+  QVERIFY(box->isChecked());
+  QVERIFY(window_->currentCase().focus.has_value());
+  const Vec3 f = *window_->currentCase().focus;
+  QVERIFY2(distance(f, oldFocus) > 1e-6, "the previous case's focus was used");
+  const PredicateCase c = window_->currentCase();
+  const Vec3 mid = (c.diskA.center + c.diskB.center) * 0.5;
+  QVERIFY(std::abs(f.x - mid.x) < 1e-4 && std::abs(f.y - mid.y) < 1e-4);  // the fields' 4 decimals
+  QVERIFY(f.z > mid.z);
 }
 
 int main(int argc, char** argv) {
