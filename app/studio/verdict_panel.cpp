@@ -69,7 +69,7 @@ void VerdictPanel::showClaims(const PredicateCase& c, const PredicateResult& r) 
     const std::vector<std::string> unmet = unmetClaims(c.expect, r);
     if (!html.isEmpty()) html += "<br>";
     if (unmet.empty()) {
-      html += "<span style='color:#1b7f3b'><b>The example's claims hold.</b></span>";
+      html += "<span style='color:#166b31'><b>The example's claims hold.</b></span>";
     } else {
       html += "<span style='color:#b3261e'><b>Claims that do not hold now:</b>";
       for (const std::string& u : unmet)
@@ -86,13 +86,16 @@ void VerdictPanel::showResult(const PredicateResult& r, const ThesisTrace& trace
   step_ = step;
   count_ = static_cast<int>(trace.size());
 
-  // Verdict lines, HIT in the palette's hit colour.
+  // Verdict lines, HIT and miss in the palette's colours; on a light panel their darker
+  // variants (the 3D view's pale green and salmon are made for its dark background and
+  // read at a contrast of 1.6 and 2.0 on the panel; these keep WCAG AA, 4.5).
+  const bool light = palette().color(QPalette::Window).lightness() > 128;
+  const QString hit = light ? "#b3261e" : QString::fromStdString(hexName(palette::kHit));
+  const QString miss = light ? "#166b31" : QString::fromStdString(hexName(palette::kMiss));
   QString lines = QString::fromStdString(verdictLines(r)).toHtmlEscaped();
   lines.replace(" ", "&nbsp;").replace("\n", "<br>");
-  lines.replace("HIT&nbsp;", QString("<span style='color:%1'><b>HIT</b></span>&nbsp;")
-                                 .arg(QString::fromStdString(hexName(palette::kHit))));
-  lines.replace("miss", QString("<span style='color:%1'>miss</span>")
-                            .arg(QString::fromStdString(hexName(palette::kMiss))));
+  lines.replace("HIT&nbsp;", QString("<span style='color:%1'><b>HIT</b></span>&nbsp;").arg(hit));
+  lines.replace("miss", QString("<span style='color:%1'>miss</span>").arg(miss));
   QString head;
   if (r.kind == CaseKind::CircleCircle)
     head += QString("disks %1<br>").arg(r.overlapping ? "overlap" : "are disjoint");

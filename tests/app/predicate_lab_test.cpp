@@ -11,6 +11,7 @@
 #include <QMenu>
 #include <QMenuBar>
 #include <QPushButton>
+#include <QRegularExpression>
 #include <QSet>
 #include <QSurfaceFormat>
 #include <QTemporaryDir>
@@ -50,6 +51,7 @@ class PredicateLabTest : public QObject {
   void editingAnExampleShowsWhichClaimsNoLongerHold();
   void anExampleOpensWithNoStepHighlighted();
   void tickingFocusUsesAFocusMadeForThisCase();
+  void verdictColoursAreReadableOnThePanel();
 
  private:
   QString example(const QString& name) const { return QDir(examplesFolder()).filePath(name); }
@@ -274,6 +276,37 @@ void PredicateLabTest::tickingFocusUsesAFocusMadeForThisCase() {
   const Vec3 mid = (c.diskA.center + c.diskB.center) * 0.5;
   QVERIFY(std::abs(f.x - mid.x) < 1e-4 && std::abs(f.y - mid.y) < 1e-4);  // the fields' 4 decimals
   QVERIFY(f.z > mid.z);
+}
+
+// WCAG 2 contrast ratio of two colours.
+double contrast(const QColor& a, const QColor& b) {
+  auto luminance = [](const QColor& c) {
+    auto lin = [](double v) {
+      return v <= 0.03928 ? v / 12.92 : std::pow((v + 0.055) / 1.055, 2.4);
+    };
+    return 0.2126 * lin(c.redF()) + 0.7152 * lin(c.greenF()) + 0.0722 * lin(c.blueF());
+  };
+  const double la = luminance(a), lb = luminance(b);
+  return (std::max(la, lb) + 0.05) / (std::min(la, lb) + 0.05);
+}
+
+// The Verdicts panel's HIT and miss colours read on its background (WCAG AA, 4.5:1): the
+// pale green "miss" was 1.55:1 and the salmon "HIT" 1.98:1 on the panel.
+void PredicateLabTest::verdictColoursAreReadableOnThePanel() {
+  QVERIFY(window_->openCaseFile(example("ball-in-region-2.json")));  // HIT and miss both
+  auto* verdicts = window_->findChild<QLabel*>("verdicts");
+  QVERIFY(verdicts);
+  const QColor background = verdicts->palette().color(QPalette::Window);
+  const QRegularExpression colour("color:(#[0-9a-fA-F]{6})");
+  int seen = 0;
+  for (auto it = colour.globalMatch(verdicts->text()); it.hasNext(); ++seen) {
+    const QColor c(it.next().captured(1));
+    QVERIFY2(contrast(c, background) >= 4.5,
+             qPrintable(QString("%1 on %2: %3:1")
+                            .arg(c.name(), background.name())
+                            .arg(contrast(c, background), 0, 'f', 2)));
+  }
+  QVERIFY(seen >= 2);
 }
 
 int main(int argc, char** argv) {
