@@ -31,6 +31,10 @@ VerdictPanel::VerdictPanel(QWidget* parent) : QWidget(parent) {
       new QLabel("<b>Thesis steps</b> (select one to highlight what it computed)", this));
   steps_ = new QListWidget(this);
   steps_->setObjectName("steps");
+  // Long steps wrap ("=> HIT" at the end of a line must stay in view).
+  steps_->setWordWrap(true);
+  steps_->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  steps_->setResizeMode(QListView::Adjust);
   layout->addWidget(steps_, 1);
   stepInfo_ = new QLabel(this);
   stepInfo_->setWordWrap(true);

@@ -5,13 +5,16 @@
 // (two views with one camera, captions, leaving it); the camera stage's timeline seeks.
 
 #include <QVTKOpenGLNativeWidget.h>
+#include <QAbstractSpinBox>
 #include <QAction>
 #include <QApplication>
 #include <QComboBox>
 #include <QDir>
 #include <QDockWidget>
 #include <QDoubleSpinBox>
+#include <QFontMetrics>
 #include <QLabel>
+#include <QLineEdit>
 #include <QListWidget>
 #include <QPushButton>
 #include <QSpinBox>
@@ -75,6 +78,7 @@ class PlanGuiTest : public QObject {
   void cameraRadiusAboveTheRoadmapsOffersARebuild();
   void windowFitsTheScreenInEveryStage();
   void openingAnotherSceneForgetsTheComparison();
+  void noVisibleTextIsClipped();
 
  private:
   QString scenario() const { return QDir(scenariosFolder()).filePath("maze-plan.json"); }
@@ -479,4 +483,48 @@ void PlanGuiTest::openingAnotherSceneForgetsTheComparison() {
   QTRY_VERIFY_WITH_TIMEOUT(comparison->text().contains("B: sphere"), 30000);
   QVERIFY(window_->openProceduralScene("rooms"));
   QVERIFY2(comparison->text().isEmpty(), qPrintable(comparison->text()));
+}
+
+// Every visible spin box, button and single-line label shows its whole text at 1280 x 800,
+// in the lab and in every plan stage (spin boxes showed "-0.400" and "0.7071" cut).
+void PlanGuiTest::noVisibleTextIsClipped() {
+  window_->resize(1280, 800);
+  auto check = [&](const QString& where) {
+    QApplication::processEvents();
+    QStringList clipped;
+    for (QWidget* w : window_->findChildren<QWidget*>()) {
+      if (!w->isVisible() || w->width() <= 1) continue;
+      const QFontMetrics fm(w->font());
+      if (auto* spin = qobject_cast<QAbstractSpinBox*>(w)) {
+        auto* edit = spin->findChild<QLineEdit*>();
+        if (edit && fm.horizontalAdvance(edit->text()) > edit->width() - 4)
+          clipped << spin->objectName() + " \"" + edit->text() + "\"";
+      } else if (auto* list = qobject_cast<QListWidget*>(w)) {
+        // An item's text fits the visible width, or wraps onto more lines (the step list
+        // hid "=> HIT" behind a horizontal scroll bar).
+        const int visible = list->viewport()->width();
+        for (int i = 0; i < list->count(); ++i) {
+          const QRect row = list->visualItemRect(list->item(i));
+          const QRect need =
+              fm.boundingRect(QRect(0, 0, visible - 6, 10000),
+                              list->wordWrap() ? Qt::TextWordWrap : 0, list->item(i)->text());
+          if (need.width() > visible - 4 || need.height() > row.height() + 1)
+            clipped << list->objectName() + " item \"" + list->item(i)->text() + "\"";
+        }
+      } else if (auto* button = qobject_cast<QPushButton*>(w)) {
+        const QString t = button->text().remove('&');
+        if (!t.isEmpty() && fm.horizontalAdvance(t) > button->width() - 8)
+          clipped << "button \"" + t + "\"";
+      }
+    }
+    QVERIFY2(clipped.isEmpty(), qPrintable(where + ": " + clipped.join(", ")));
+  };
+  for (const char* stage : {"search", "obstacles", "cones", "smoothing", "camera"}) {
+    window_->stageBar()->setStage(stage);
+    waitForPlan();
+    check(QString("stage ") + stage);
+  }
+  window_->stageBar()->setStage("predicate");
+  QVERIFY(window_->openCaseFile(QDir(examplesFolder()).filePath("thesis-false-negative.json")));
+  check("the Predicate Lab");
 }

@@ -276,7 +276,8 @@ TriangleMesh importIsolated(const std::string& path, const LoadOptions& options,
     // A crash in the importer kills the child plainly: the parent's own crash handlers
     // (Qt Test's, a GUI's reporter) must not run in it and print or act as if the parent
     // had crashed.
-    for (const int sig : {SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT}) ::signal(sig, SIG_DFL);
+    for (const int sig : {SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT})
+      ::signal(sig, SIG_DFL);
     runChild(fds[1], path, options, where);
   }
   ::close(fds[1]);
