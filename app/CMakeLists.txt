@@ -32,6 +32,7 @@ if(VTP_BUILD_GUI)
     studio/compare_widget.cpp
     studio/disagreement.cpp
     studio/headless.cpp
+    studio/help_texts.cpp
     studio/main_window.cpp
     studio/plan_controller.cpp
     studio/plan_panel.cpp

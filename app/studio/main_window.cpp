@@ -30,6 +30,7 @@
 #include <QSpinBox>
 #include <QStackedWidget>
 #include <QStatusBar>
+#include <QTextBrowser>
 #include <QToolBar>
 #include <QUndoStack>
 #include <QUrl>
@@ -53,6 +54,7 @@
 #include "case_panel.h"
 #include "compare_widget.h"
 #include "disagreement.h"
+#include "help_texts.h"
 #include "plan_controller.h"
 #include "plan_panel.h"
 #include "plan_runner.h"
@@ -423,6 +425,31 @@ void MainWindow::buildMenus() {
   addItem(tools, "Step &forward", QKeySequence("Ctrl+Right"), this,
           [this] { setStep(step() + 1); });
   addItem(tools, "Step &back", QKeySequence("Ctrl+Left"), this, [this] { setStep(step() - 1); });
+
+  QMenu* help = menuBar()->addMenu("&Help");
+  addItem(help, "This &stage", QKeySequence(Qt::Key_F1), this, [this] {
+    showHelp("This stage: " + stage_,
+             stageTourHtml(stage_) + "<p>" + "Help &gt; Glossary explains the words.</p>");
+  });
+  addItem(help, "&Glossary", QKeySequence("Shift+F1"), this,
+          [this] { showHelp("Glossary", glossaryHtml()); });
+}
+
+void MainWindow::showHelp(const QString& title, const QString& html) {
+  auto* dialog = new QDialog(this);
+  dialog->setObjectName("helpDialog");
+  dialog->setAttribute(Qt::WA_DeleteOnClose);
+  dialog->setWindowTitle(title);
+  auto* text = new QTextBrowser(dialog);
+  text->setObjectName("helpText");
+  text->setHtml(html);
+  auto* buttons = new QDialogButtonBox(QDialogButtonBox::Close, dialog);
+  connect(buttons, &QDialogButtonBox::rejected, dialog, &QDialog::close);
+  auto* layout = new QVBoxLayout(dialog);
+  layout->addWidget(text);
+  layout->addWidget(buttons);
+  dialog->resize(560, 520);
+  dialog->show();
 }
 
 // One entry per JSON file of datasets/predicate, named after the file.

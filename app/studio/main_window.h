@@ -170,6 +170,8 @@ class MainWindow : public QMainWindow {
   void onBuildEnded(const QString& message);
   void buildMenus();
   void buildExamplesMenu(QMenu* menu);
+  // A Help dialog (object name "helpDialog", its text "helpText"), not modal.
+  void showHelp(const QString& title, const QString& html);
   void openDialog();
   void saveDialog();
   void exportDialog();

@@ -42,14 +42,17 @@ PlanPanel::PlanPanel(QWidget* parent) : QWidget(parent) {
   strategy_->setObjectName("plan.strategy");
   for (Strategy s : kAllStrategies)
     strategy_->addItem(QString::fromUtf8(name(s).data(), static_cast<int>(name(s).size())));
-  strategy_->setToolTip("Obstacle test of every edge (SPEC 3.2)");
+  strategy_->setToolTip(
+      "Obstacle test of every edge: hull (the convex hull of the disks, safe), thesis (its 8 "
+      "steps), regions13 (regions 1 and 3 exactly), sphere (the whole parent sphere), segment "
+      "(the segment between the nodes). Help > Glossary explains each.");
   heuristic_ = new QComboBox(this);
   heuristic_->setObjectName("plan.heuristic");
   for (Heuristic h : kAllHeuristics)
     heuristic_->addItem(QString::fromUtf8(name(h).data(), static_cast<int>(name(h).size())));
   heuristic_->setToolTip(
       "A* heuristic: all three find paths of the same cost; visibility expands the fewest "
-      "nodes, euclidean is SPEC 3's, dijkstra none (README, Planner heuristic)");
+      "nodes, euclidean uses the straight-line distance only, dijkstra none (docs/planning.md)");
   alpha_ = spin(this, "plan.alpha", 0.0, 100.0, 0.5, 2);
   alpha_->setToolTip("Visibility weight: cost = length * (1 + alpha * (1 - v))");
   radius_ = spin(this, "plan.cameraRadius", 0.01, 10.0, 0.05, 2);
@@ -103,7 +106,7 @@ PlanPanel::PlanPanel(QWidget* parent) : QWidget(parent) {
   metrics_->setTextInteractionFlags(Qt::TextSelectableByMouse);
   metrics_->setWordWrap(true);
   metrics_->setText("No plan yet.");
-  auto* metricsBox = new QGroupBox("Metrics (SPEC 6)", this);
+  auto* metricsBox = new QGroupBox("Metrics", this);
   auto* mb = new QVBoxLayout(metricsBox);
   mb->addWidget(metrics_);
 

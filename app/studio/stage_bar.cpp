@@ -17,7 +17,9 @@ namespace vtp::studio {
 StageBar::StageBar(QWidget* parent) : QWidget(parent) {
   stages_ = new QComboBox(this);
   stages_->setObjectName("stageCombo");
-  stages_->setToolTip("Stage (SPEC 7): the predicate lab, a stage of the roadmap or of the plan");
+  stages_->setToolTip(
+      "Stage: the Predicate Lab, a stage of the roadmap or of the plan (Help > "
+      "This stage explains the one shown)");
   for (const char* s : {"predicate", "scene", "spheres", "portals", "graph", "visibility", "search",
                         "obstacles", "cones", "smoothing", "camera"})
     stages_->addItem(s);

@@ -3,6 +3,7 @@
 
 #include <QVTKOpenGLNativeWidget.h>
 #include <QApplication>
+#include <QDialog>
 #include <QDir>
 #include <QDoubleSpinBox>
 #include <QGroupBox>
@@ -15,6 +16,7 @@
 #include <QSet>
 #include <QSurfaceFormat>
 #include <QTemporaryDir>
+#include <QTextBrowser>
 #include <QUndoStack>
 #include <QtTest>
 
@@ -52,6 +54,7 @@ class PredicateLabTest : public QObject {
   void anExampleOpensWithNoStepHighlighted();
   void tickingFocusUsesAFocusMadeForThisCase();
   void verdictColoursAreReadableOnThePanel();
+  void helpExplainsTheStageAndTheWords();
 
  private:
   QString example(const QString& name) const { return QDir(examplesFolder()).filePath(name); }
@@ -307,6 +310,39 @@ void PredicateLabTest::verdictColoursAreReadableOnThePanel() {
                             .arg(contrast(c, background), 0, 'f', 2)));
   }
   QVERIFY(seen >= 2);
+}
+
+// Help: F1 on the 3D view explains the stage shown; Shift+F1 opens the glossary, which
+// explains every word the issue lists. No visible text or tooltip speaks of "SPEC".
+void PredicateLabTest::helpExplainsTheStageAndTheWords() {
+  QWidget* viewWidget = window_->findChild<QVTKOpenGLNativeWidget*>();
+  viewWidget->setFocus();
+  auto shownHelp = [&]() -> QDialog* {
+    for (QDialog* d : window_->findChildren<QDialog*>("helpDialog"))
+      if (d->isVisible()) return d;
+    return nullptr;
+  };
+  QTest::keyClick(viewWidget, Qt::Key_F1);
+  auto* dialog = shownHelp();
+  QVERIFY(dialog);
+  auto* text = dialog->findChild<QTextBrowser*>("helpText");
+  QVERIFY(text->toPlainText().contains("Predicate Lab"));
+  dialog->close();
+  QApplication::processEvents();
+  QTest::keyClick(viewWidget, Qt::Key_F1, Qt::ShiftModifier);
+  dialog = shownHelp();
+  QVERIFY(dialog);
+  const QString glossary = dialog->findChild<QTextBrowser*>("helpText")->toPlainText();
+  for (const char* term : {"portal", "CCC", "regions 1 to 4", "frustum", "occlusion map", "texel",
+                           "subDivide", "alpha", "rc", "regions13", "hull"})
+    QVERIFY2(glossary.contains(term), term);
+  dialog->close();
+  for (QWidget* w : window_->findChildren<QWidget*>()) {
+    QString shown = w->toolTip();
+    if (auto* l = qobject_cast<QLabel*>(w)) shown += l->text();
+    if (auto* g = qobject_cast<QGroupBox*>(w)) shown += g->title();
+    QVERIFY2(!shown.contains("SPEC "), qPrintable(w->objectName() + ": " + shown));
+  }
 }
 
 int main(int argc, char** argv) {
