@@ -9,6 +9,7 @@
 #include <QStyle>
 #include <QTimer>
 #include <QToolButton>
+#include <cmath>
 
 #include <algorithm>
 
@@ -39,6 +40,14 @@ StageBar::StageBar(QWidget* parent) : QWidget(parent) {
   of_->setMinimumWidth(110);
   timer_ = new QTimer(this);
   timer_->setInterval(100);
+  speed_ = new QSpinBox(this);
+  speed_->setObjectName("playSpeed");
+  speed_->setRange(0, 1000);
+  speed_->setSpecialValueText("auto speed");
+  speed_->setSuffix(" steps/s");
+  speed_->setToolTip(
+      "Play speed in steps per second; auto plays any stage in about 20 s (a lecture may want "
+      "2 steps per second for the thesis steps, 50 for the sampler)");
 
   auto* layout = new QHBoxLayout(this);
   layout->setContentsMargins(4, 2, 4, 2);
@@ -46,6 +55,7 @@ StageBar::StageBar(QWidget* parent) : QWidget(parent) {
   layout->addWidget(stages_);
   layout->addSpacing(8);
   layout->addWidget(play_);
+  layout->addWidget(speed_);
   layout->addWidget(slider_, 1);
   layout->addWidget(spin_);
   layout->addWidget(of_);
@@ -62,6 +72,10 @@ StageBar::StageBar(QWidget* parent) : QWidget(parent) {
   });
   connect(play_, &QToolButton::toggled, this, &StageBar::setPlaying);
   connect(timer_, &QTimer::timeout, this, &StageBar::tick);
+  connect(speed_, qOverload<int>(&QSpinBox::valueChanged), this, [this](int perSecond) {
+    // At most 60 ticks a second; faster speeds take several steps a tick.
+    timer_->setInterval(perSecond <= 0 ? 100 : std::max(16, 1000 / perSecond));
+  });
   setRange(0, 0);
 }
 
@@ -121,7 +135,9 @@ void StageBar::setPlaying(bool on) {
 }
 
 int StageBar::playStride() const {
-  return std::max(1, slider_->maximum() / 200);
+  const int perSecond = speed_->value();
+  if (perSecond <= 0) return std::max(1, slider_->maximum() / 200);  // auto: 20 s a stage
+  return std::max(1, static_cast<int>(std::lround(perSecond * timer_->interval() / 1000.0)));
 }
 
 void StageBar::tick() {

@@ -1,7 +1,7 @@
 #pragma once
 // StageBar: the step player of SPEC 7 — a stage selector, a step slider, a step spin box,
-// play/pause (a QTimer that advances the step) and "k of n". Widgets are named
-// "stageCombo", "stepSlider", "stepSpin", "playButton", "stepOf" for tests.
+// play/pause (a QTimer that advances the step) at a chosen speed, and "k of n". Widgets are
+// named "stageCombo", "stepSlider", "stepSpin", "playButton", "playSpeed", "stepOf".
 
 #include <QWidget>
 
@@ -41,6 +41,7 @@ class StageBar : public QWidget {
   QComboBox* stages_;
   QSlider* slider_;
   QSpinBox* spin_;
+  QSpinBox* speed_ = nullptr;  // steps per second; 0: auto
   QToolButton* play_;
   QLabel* of_;
   QTimer* timer_;

@@ -52,6 +52,7 @@ class RoadmapGuiTest : public QObject {
   void aMeshThatCrashesTheImporterIsRefused();
   void everyShortcutIsBoundOnce();
   void scenarioRoundTrip();
+  void playSpeedIsStepsPerSecond();
 
  private:
   QString scenario() const { return QDir(scenariosFolder()).filePath("maze-small.json"); }
@@ -283,6 +284,25 @@ void RoadmapGuiTest::badRoadmapFilesAreRefused() {
   QVERIFY(window_->openAnyFile(good));
   QVERIFY(window_->roadmap());
   QVERIFY(window_->recentFiles().contains(QFileInfo(good).absoluteFilePath()));
+}
+
+// The play speed, typed into its box, is steps per second: 20 steps/s advances the spheres
+// stage by about 20 steps in a second (a wide band: the timer runs late under load).
+void RoadmapGuiTest::playSpeedIsStepsPerSecond() {
+  buildSmall();
+  window_->setStage("spheres");
+  window_->setStep(0);
+  auto* speed = child<QSpinBox>("playSpeed");
+  speed->setFocus();
+  speed->selectAll();
+  QTest::keyClicks(speed, "20");
+  QTest::keyClick(speed, Qt::Key_Return);
+  QCOMPARE(speed->value(), 20);
+  QTest::mouseClick(child<QToolButton>("playButton"), Qt::LeftButton);
+  QTest::qWait(1000);
+  QTest::mouseClick(child<QToolButton>("playButton"), Qt::LeftButton);
+  const int advanced = window_->step();
+  QVERIFY2(advanced >= 5 && advanced <= 30, qPrintable(QString::number(advanced)));
 }
 
 void RoadmapGuiTest::scenarioRoundTrip() {
