@@ -117,7 +117,7 @@ std::string reportPage(const std::vector<ShotResult>& results, const CompareDirO
        ".bad .badge{background:#c62828}\n"
        "pre{background:#f4f5f7;padding:8px;overflow-x:auto;margin:6px 0}\n"
        ".images{display:flex;gap:12px;flex-wrap:wrap}\n"
-       ".images figure{margin:0;flex:1 1 30%;min-width:240px}\n"
+       ".images figure{margin:0;flex:0 1 calc(33% - 8px);min-width:240px}\n"
        ".images img{width:100%;border:1px solid #ccd;image-rendering:pixelated}\n"
        "figcaption{font-size:12px;color:#556}\n"
        "details{margin-top:4px}\n"
