@@ -336,6 +336,16 @@ MainWindow::MainWindow(QWidget* parent)
       compareAction_->setChecked(false);
     }
   });
+  // Camera presets for a lecture: the same framing of any stage in one key.
+  QMenu* cameraMenu = viewMenu->addMenu("&Camera");
+  const std::pair<CameraPreset, const char*> presets[] = {{CameraPreset::Top, "&Top"},
+                                                          {CameraPreset::Front, "&Front"},
+                                                          {CameraPreset::Side, "&Side"},
+                                                          {CameraPreset::Isometric, "&Isometric"}};
+  int presetKey = 1;
+  for (const auto& [preset, label] : presets)
+    addItem(cameraMenu, label, QKeySequence(QString("Ctrl+%1").arg(presetKey++)), this,
+            [this, p = preset] { setCameraPreset(p); });
   viewMenu->addAction("Reset camera", this, [this] {
     if (stage_ == "predicate") {
       applyCase(case_, true);
@@ -433,6 +443,39 @@ void MainWindow::buildMenus() {
   });
   addItem(help, "&Glossary", QKeySequence("Shift+F1"), this,
           [this] { showHelp("Glossary", glossaryHtml()); });
+}
+
+void MainWindow::setCameraPreset(CameraPreset preset) {
+  vtkRenderer* ren = stage_ == "predicate" ? view_->renderer() : roadmapView_->renderer();
+  double b[6];
+  ren->ComputeVisiblePropBounds(b);
+  if (!(b[0] <= b[1])) return;  // nothing shown
+  const Vec3 c{(b[0] + b[1]) / 2, (b[2] + b[3]) / 2, (b[4] + b[5]) / 2};
+  // The lab's cases are drawn Z up, scenes Y up.
+  const bool zUp = stage_ == "predicate";
+  const Vec3 up = zUp ? Vec3{0, 0, 1} : Vec3{0, 1, 0};
+  const Vec3 front = zUp ? Vec3{0, -1, 0} : Vec3{0, 0, 1};
+  const Vec3 side{1, 0, 0};
+  Vec3 dir = up, viewUp = zUp ? Vec3{0, 1, 0} : Vec3{0, 0, -1};  // Top
+  if (preset == CameraPreset::Front) {
+    dir = front;
+    viewUp = up;
+  } else if (preset == CameraPreset::Side) {
+    dir = side;
+    viewUp = up;
+  } else if (preset == CameraPreset::Isometric) {
+    dir = normalized(up + front + side);
+    viewUp = up;
+  }
+  vtkCamera* cam = ren->GetActiveCamera();
+  cam->SetFocalPoint(c.x, c.y, c.z);
+  cam->SetPosition(c.x + dir.x, c.y + dir.y, c.z + dir.z);
+  cam->SetViewUp(viewUp.x, viewUp.y, viewUp.z);
+  ren->ResetCamera(b);  // keeps the direction, fits what is shown
+  if (compareMode_)
+    compare_->matchCamera(cam, static_cast<double>(std::max(1, vtkWidget_->width())) /
+                                   std::max(1, vtkWidget_->height()));
+  render();
 }
 
 void MainWindow::showHelp(const QString& title, const QString& html) {

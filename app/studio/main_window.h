@@ -170,6 +170,10 @@ class MainWindow : public QMainWindow {
   void onBuildEnded(const QString& message);
   void buildMenus();
   void buildExamplesMenu(QMenu* menu);
+  // View > Camera: look down, from the front, from the side or from a corner at what the
+  // stage shows (the lab's cases are Z up, scenes Y up).
+  enum class CameraPreset { Top, Front, Side, Isometric };
+  void setCameraPreset(CameraPreset preset);
   // A Help dialog (object name "helpDialog", its text "helpText"), not modal.
   void showHelp(const QString& title, const QString& html);
   void openDialog();

@@ -3,6 +3,7 @@
 // dialog; steps the spheres stage; picks a sphere; refuses a corrupt roadmap file.
 
 #include <QVTKOpenGLNativeWidget.h>
+#include <vtkCamera.h>
 #include <QAbstractButton>
 #include <QAction>
 #include <QApplication>
@@ -53,6 +54,7 @@ class RoadmapGuiTest : public QObject {
   void everyShortcutIsBoundOnce();
   void scenarioRoundTrip();
   void playSpeedIsStepsPerSecond();
+  void cameraPresetsFrameTheStage();
 
  private:
   QString scenario() const { return QDir(scenariosFolder()).filePath("maze-small.json"); }
@@ -303,6 +305,30 @@ void RoadmapGuiTest::playSpeedIsStepsPerSecond() {
   QTest::mouseClick(child<QToolButton>("playButton"), Qt::LeftButton);
   const int advanced = window_->step();
   QVERIFY2(advanced >= 5 && advanced <= 30, qPrintable(QString::number(advanced)));
+}
+
+// View > Camera presets, by their keys on the 3D view: Ctrl+1 looks straight down (scenes
+// are Y up), Ctrl+4 from a corner, and what the stage shows stays in view.
+void RoadmapGuiTest::cameraPresetsFrameTheStage() {
+  buildSmall();
+  window_->setStage("graph");
+  QWidget* viewWidget = window_->findChild<QVTKOpenGLNativeWidget*>();
+  viewWidget->setFocus();
+  vtkCamera* cam = window_->roadmapView().renderer()->GetActiveCamera();
+  auto direction = [&] {
+    double d[3];
+    cam->GetDirectionOfProjection(d);
+    return Vec3{d[0], d[1], d[2]};
+  };
+  QTest::keyClick(viewWidget, Qt::Key_1, Qt::ControlModifier);
+  QVERIFY2(dot(direction(), Vec3{0, -1, 0}) > 0.999, "Ctrl+1 does not look down");
+  QTest::keyClick(viewWidget, Qt::Key_4, Qt::ControlModifier);
+  QVERIFY(dot(direction(), normalized(Vec3{-1, -1, -1})) > 0.999);
+  // The scene's center is where the camera looks.
+  const Aabb& d = window_->document().domain;
+  double f[3];
+  cam->GetFocalPoint(f);
+  QVERIFY(f[0] > d.lo.x && f[0] < d.hi.x && f[2] > d.lo.z && f[2] < d.hi.z);
 }
 
 void RoadmapGuiTest::scenarioRoundTrip() {
