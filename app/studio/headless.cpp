@@ -1,9 +1,11 @@
 #include "headless.h"
 
+#include <unistd.h>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <iostream>
 #include <map>
 #include <memory>
 #include <optional>
@@ -176,12 +178,40 @@ Shot shotOf(const StudioOptions& o) {
 
 }  // namespace
 
+// OUT.png -> OUT_0042.png.
+std::string sequencePath(const std::string& png, int step) {
+  std::string stem = png;
+  if (stem.size() >= 4 && stem.compare(stem.size() - 4, 4, ".png") == 0)
+    stem.resize(stem.size() - 4);
+  char number[16];
+  std::snprintf(number, sizeof number, "_%04d.png", step);
+  return stem + number;
+}
+
 int runScreenshot(const StudioOptions& o, std::ostream& err) {
   try {
     requireDisplay();
     disableMultisampling();
     ScenarioCache cache;
-    renderShot(shotOf(o), cache, o.screenshot);
+    if (!o.stepsFrom) {
+      renderShot(shotOf(o), cache, o.screenshot);
+      return 0;
+    }
+    // An image sequence: the scenario is loaded and planned once for all of its steps.
+    Shot shot = shotOf(o);
+    const int count = (*o.stepsTo - *o.stepsFrom) / o.stepsBy + 1;
+    // Progress on a terminal only (a count that rewrites itself); the last line always.
+    const bool terminal = &err == &std::cerr && ::isatty(STDERR_FILENO) == 1;
+    int done = 0;
+    for (int step = *o.stepsFrom; step <= *o.stepsTo; step += o.stepsBy) {
+      shot.step = step;
+      renderShot(shot, cache, sequencePath(o.screenshot, step));
+      ++done;
+      if (terminal) err << "\rvtp-studio: " << done << " of " << count << " images" << std::flush;
+    }
+    if (terminal) err << '\n';
+    err << "vtp-studio: " << done << " images, " << sequencePath(o.screenshot, *o.stepsFrom)
+        << " to " << sequencePath(o.screenshot, *o.stepsFrom + (count - 1) * o.stepsBy) << '\n';
     return 0;
   } catch (const std::exception& e) {
     err << "vtp-studio: " << e.what() << '\n';

@@ -414,6 +414,12 @@ void MainWindow::buildMenus() {
   addItem(file, "&Open case...", QKeySequence::Open, this, &MainWindow::openDialog);
   addItem(file, "&Save case...", QKeySequence::Save, this, &MainWindow::saveDialog);
   addItem(file, "&Export screenshot...", QKeySequence("Ctrl+E"), this, &MainWindow::exportDialog);
+  addItem(file, "Export stage as &images...", QKeySequence("Ctrl+Shift+E"), this, [this] {
+    const QString folder = QFileDialog::getExistingDirectory(this, "Export the stage's steps to");
+    if (folder.isEmpty()) return;
+    const int last = stageBar_->last();
+    exportStageImages(folder, 0, last, std::max(1, (last + 299) / 300));  // at most 300
+  });
   file->addSeparator();
   addItem(file, "&Quit", QKeySequence::Quit, this, [this] { close(); });
 
@@ -583,6 +589,35 @@ bool MainWindow::exportScreenshot(const QString& path) {
   }
   statusBar()->showMessage("Exported " + path);
   return true;
+}
+
+int MainWindow::exportStageImages(const QString& folder, int from, int to, int by) {
+  const int original = step();
+  const int count = to >= from && by > 0 ? (to - from) / by + 1 : 0;
+  QProgressDialog progress("Exporting the " + stage_ + " stage as images...", "Cancel", 0, count,
+                           this);
+  progress.setWindowModality(Qt::WindowModal);
+  progress.setMinimumDuration(0);
+  int written = 0;
+  for (int k = 0; k < count && !progress.wasCanceled(); ++k) {
+    const int s = from + k * by;
+    setStep(s);
+    const QString path =
+        QDir(folder).filePath(QString("%1_%2.png").arg(stage_).arg(s, 4, 10, QChar('0')));
+    if (!grabView().save(path, "PNG")) {
+      showError("Cannot export images", "Writing " + path + " failed.");
+      break;
+    }
+    ++written;
+    progress.setValue(k + 1);
+    QApplication::processEvents();
+  }
+  setStep(original);
+  statusBar()->showMessage(QString("Exported %1 images of the %2 stage to %3 (make a video: "
+                                   "ffmpeg -framerate 10 -pattern_type glob -i '%2_*.png' out.mp4)")
+                               .arg(written)
+                               .arg(stage_, folder));
+  return written;
 }
 
 void MainWindow::openDialog() {

@@ -67,6 +67,9 @@ class MainWindow : public QMainWindow {
   bool openCaseFile(const QString& path, const QString& caseId = {});
   bool saveCaseFile(const QString& path);
   bool exportScreenshot(const QString& path);
+  // The current stage's steps from, from + by, ... to as FOLDER/STAGE_0042.png, with a
+  // progress dialog (Cancel stops); the step shown is restored. Returns the images written.
+  int exportStageImages(const QString& folder, int from, int to, int by = 1);
 
   // A new case (file, example, disagreement): undoable, resets the camera.
   void loadCase(const PredicateCase& c, const QString& undoText);

@@ -119,6 +119,10 @@ void StageBar::setStep(int step) {
   if (changed) emit stepChanged(step);
 }
 
+int StageBar::last() const {
+  return slider_->maximum();
+}
+
 bool StageBar::playing() const {
   return timer_->isActive();
 }

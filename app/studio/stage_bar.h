@@ -23,6 +23,7 @@ class StageBar : public QWidget {
   QString stage() const;
   void setStage(const QString& name);  // emits stageChanged when it changes
   int step() const;
+  int last() const;  // the last step of the range
   // The range 0..last and the current step, without emitting stepChanged.
   void setRange(int last, int step);
   void setStep(int step);  // emits stepChanged when it changes

@@ -25,6 +25,7 @@ int toInt(const std::string& s, const std::string& option) {
 std::string usage() {
   return "usage: vtp-studio [FILE] [--scenario FILE] [--case ID] [--stage STAGE] [--step N]\n"
          "                  [--compare STRATEGY:ALPHA] [--screenshot OUT.png] [--size WxH]\n"
+         "                  [--steps FROM:TO[:BY]]\n"
          "       vtp-studio --shots MANIFEST.json --out DIR\n"
          "  STAGE: predicate (FILE: predicate cases) or scene, spheres, portals, graph,\n"
          "         visibility, or search, obstacles, cones, smoothing, camera (FILE: a\n"
@@ -35,6 +36,9 @@ std::string usage() {
          "         \"segment\", \":0.5\"), A left and B right.\n"
          "  --screenshot renders the view headless to OUT.png (needs an X server) and exits,\n"
          "         with OUT.text.json beside it: every text the picture shows.\n"
+         "  --steps FROM:TO[:BY] (with --screenshot OUT.png) renders steps FROM to TO as an\n"
+         "         image sequence OUT_0000.png, ... (numbered by step; make a video with\n"
+         "         ffmpeg -framerate 10 -i OUT_%04d.png out.mp4).\n"
          "  --shots MANIFEST.json --out DIR renders every shot of a screenshot manifest in\n"
          "         one process to DIR/NAME.png and DIR/NAME.text.json (docs/testing.md,\n"
          "         \"Screenshot suites\"); compare with `vtp compare-dir BASELINES DIR`.\n"
@@ -67,6 +71,20 @@ StudioOptions parseOptions(const std::vector<std::string>& args) {
       o.shots = value();
     } else if (a == "--out") {
       o.outDir = value();
+    } else if (a == "--steps") {
+      const std::string& v = value();
+      const auto c1 = v.find(':');
+      if (c1 == std::string::npos)
+        throw UsageError("--steps: expected FROM:TO[:BY], got \"" + v + "\"");
+      const auto c2 = v.find(':', c1 + 1);
+      o.stepsFrom = toInt(v.substr(0, c1), a);
+      o.stepsTo =
+          toInt(v.substr(c1 + 1, c2 == std::string::npos ? std::string::npos : c2 - c1 - 1), a);
+      if (c2 != std::string::npos) o.stepsBy = toInt(v.substr(c2 + 1), a);
+      if (*o.stepsFrom < 0 || *o.stepsTo < *o.stepsFrom || o.stepsBy < 1 ||
+          (*o.stepsTo - *o.stepsFrom) / o.stepsBy >= 100000)
+        throw UsageError("--steps " + v +
+                         ": expected 0 <= FROM <= TO, BY >= 1, at most 100000 images");
     } else if (a == "--screenshot") {
       o.screenshot = value();
     } else if (a == "--size") {
@@ -92,6 +110,9 @@ StudioOptions parseOptions(const std::vector<std::string>& args) {
                      "search, obstacles, cones, smoothing, camera)");
   if (!o.screenshot.empty() && o.scenario.empty())
     throw UsageError("--screenshot needs --scenario FILE");
+  if (o.stepsFrom && o.screenshot.empty())
+    throw UsageError(
+        "--steps FROM:TO[:BY] needs --screenshot OUT.png (the images are OUT_0000.png, ...)");
   if (!o.shots.empty() && (o.outDir.empty() || !o.screenshot.empty()))
     throw UsageError("--shots MANIFEST needs --out DIR (and no --screenshot)");
   if (!o.outDir.empty() && o.shots.empty())

@@ -35,6 +35,10 @@ struct StudioOptions {
   bool compare = false;
   std::optional<Strategy> compareStrategy;
   std::optional<double> compareAlpha;
+  // --steps FROM:TO[:BY] with --screenshot OUT.png: an image sequence OUT_0000.png, ...
+  // (one per step, numbered by step), e.g. for slides or a video.
+  std::optional<int> stepsFrom, stepsTo;
+  int stepsBy = 1;
   // --shots MANIFEST --out DIR: a screenshot suite (headless.h).
   std::string shots;
   std::string outDir;

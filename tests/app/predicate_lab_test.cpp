@@ -55,6 +55,7 @@ class PredicateLabTest : public QObject {
   void tickingFocusUsesAFocusMadeForThisCase();
   void verdictColoursAreReadableOnThePanel();
   void helpExplainsTheStageAndTheWords();
+  void aStageExportsAsAnImageSequence();
 
  private:
   QString example(const QString& name) const { return QDir(examplesFolder()).filePath(name); }
@@ -343,6 +344,21 @@ void PredicateLabTest::helpExplainsTheStageAndTheWords() {
     if (auto* g = qobject_cast<QGroupBox*>(w)) shown += g->title();
     QVERIFY2(!shown.contains("SPEC "), qPrintable(w->objectName() + ": " + shown));
   }
+}
+
+// File > Export stage as images: every step of the lab's case as predicate_0000.png, ...;
+// the first and last differ (the highlighted step), and the step shown is kept.
+void PredicateLabTest::aStageExportsAsAnImageSequence() {
+  QVERIFY(window_->openCaseFile(example("ball-in-region-1.json")));
+  window_->setStep(3);
+  QTemporaryDir dir;
+  QCOMPARE(window_->exportStageImages(dir.path(), 0, 8), 9);
+  QCOMPARE(window_->step(), 3);
+  const QStringList files = QDir(dir.path()).entryList({"predicate_*.png"}, QDir::Files);
+  QCOMPARE(files.size(), 9);
+  const QImage first(dir.filePath("predicate_0000.png")), last(dir.filePath("predicate_0008.png"));
+  QVERIFY(!first.isNull() && first.size() == last.size());
+  QVERIFY(first != last);
 }
 
 int main(int argc, char** argv) {

@@ -138,5 +138,33 @@ TEST(Shots, EveryShotRendersInOneProcessAndAFailingShotLeavesNoOldOutput) {
   EXPECT_FALSE(c.passed) << "the camera of graph_top was not used";
 }
 
+// --steps FROM:TO:BY renders an image sequence numbered by step; each image is the same
+// as a single screenshot of its step, and different steps differ.
+TEST(Shots, AStepRangeIsAnImageSequence) {
+  const fs::path d = tempDir("sequence");
+  StudioOptions o;
+  o.scenario = std::string(VTP_DATASETS_DIR) + "/predicate/ball-in-region-1.json";
+  o.width = 320;
+  o.height = 240;
+  o.screenshot = (d / "seq.png").string();
+  o.stepsFrom = 0;
+  o.stepsTo = 8;
+  o.stepsBy = 4;
+  std::ostringstream err;
+  ASSERT_EQ(runScreenshot(o, err), 0) << err.str();
+  EXPECT_NE(err.str().find("3 images"), std::string::npos) << err.str();
+  for (const char* n : {"seq_0000.png", "seq_0004.png", "seq_0008.png"})
+    EXPECT_TRUE(fs::exists(d / n)) << n;
+  EXPECT_FALSE(fs::exists(d / "seq_0002.png"));
+  StudioOptions single = o;
+  single.stepsFrom.reset();
+  single.step = 4;
+  single.screenshot = (d / "single.png").string();
+  ASSERT_EQ(runScreenshot(single, err), 0) << err.str();
+  const RgbImage four = readPng((d / "seq_0004.png").string());
+  EXPECT_EQ(compareImages(four, readPng((d / "single.png").string())).score, 0.0);
+  EXPECT_FALSE(compareImages(four, readPng((d / "seq_0000.png").string())).passed);
+}
+
 }  // namespace
 }  // namespace vtp::studio
