@@ -203,14 +203,13 @@ int runCompareDir(const CompareDirOptions& o, std::ostream& out, std::ostream& e
         r.message = "no output " + output.string() + " (the shot was not rendered, or failed)";
       } else {
         try {
-          r.comparison = compareScreenshot(output.string(), base.string(), options);
+          // The difference image only for a shot that differs (each PNG read once).
+          r.comparison =
+              compareScreenshot(output.string(), base.string(), options, diff.string(), true, true);
           std::ostringstream lines;
           printComparison(*r.comparison, options, base.string(), lines);
           r.details = lines.str();
-          if (!r.comparison->passed) {
-            r.status = Status::Different;
-            compareImageFiles(output.string(), base.string(), options, diff.string());
-          }
+          if (!r.comparison->passed) r.status = Status::Different;
         } catch (const std::exception& e) {
           r.status = Status::Error;
           r.message = errorText(e);

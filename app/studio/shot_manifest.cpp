@@ -8,6 +8,7 @@
 #include "studio_options.h"
 #include "vtp/support/file_paths.h"
 #include "vtp/support/input_error.h"
+#include "vtp/support/json_error_text.h"
 
 namespace vtp::studio {
 namespace {
@@ -54,10 +55,7 @@ std::vector<Shot> readShotManifest(const std::string& path) {
   try {
     root = json::parse(text);
   } catch (const json::exception& e) {
-    std::string m = e.what();
-    if (const auto p = m.find("] "); m.rfind("[json.", 0) == 0 && p != std::string::npos)
-      m = m.substr(p + 2);
-    fail("", "malformed JSON: " + m);
+    fail("", "malformed JSON: " + jsonErrorText(e.what()));
   }
   if (!root.is_object() || !root.contains("shots") || !root["shots"].is_array())
     fail("", "expected an object with an array \"shots\"");

@@ -88,12 +88,13 @@ std::vector<ChangedRegion> regionsOf(const std::vector<std::uint8_t>& delta, int
 }  // namespace
 
 ImageComparison compareImages(const RgbImage& a, const RgbImage& b,
-                              const ImageCompareOptions& options) {
+                              const ImageCompareOptions& options, const std::string& nameA,
+                              const std::string& nameB) {
   checkOptions(options);
   if (a.width != b.width || a.height != b.height)
-    throw InputError("image sizes differ: the output is " + std::to_string(a.width) + "x" +
-                     std::to_string(a.height) + ", the baseline " + std::to_string(b.width) + "x" +
-                     std::to_string(b.height));
+    throw InputError("image sizes differ: " + nameA + " is " + std::to_string(a.width) + "x" +
+                     std::to_string(a.height) + ", " + nameB + " is " + std::to_string(b.width) +
+                     "x" + std::to_string(b.height));
   const int w = a.width, h = a.height;
   ImageComparison r;
   if (w == 0 || h == 0) {
@@ -135,22 +136,19 @@ ImageComparison compareImages(const RgbImage& a, const RgbImage& b,
   return r;
 }
 
+RgbImage readScreenshotPng(const std::string& path, const char* role) {
+  try {
+    return readPng(path);
+  } catch (const InputError& e) {
+    throw InputError(std::string(role) + " " + e.what());
+  }
+}
+
 ImageComparison compareImageFiles(const std::string& a, const std::string& b,
                                   const ImageCompareOptions& options, const std::string& diffOut) {
-  auto read = [](const std::string& path, const char* role) {
-    try {
-      return readPng(path);
-    } catch (const InputError& e) {
-      throw InputError(std::string(role) + " " + e.what());
-    }
-  };
-  const RgbImage ia = read(a, "output");
-  const RgbImage ib = read(b, "baseline");
-  if (ia.width != ib.width || ia.height != ib.height)
-    throw InputError("image sizes differ: " + a + " is " + std::to_string(ia.width) + "x" +
-                     std::to_string(ia.height) + ", " + b + " is " + std::to_string(ib.width) +
-                     "x" + std::to_string(ib.height));
-  const ImageComparison r = compareImages(ia, ib, options);
+  const RgbImage ia = readScreenshotPng(a, "output");
+  const RgbImage ib = readScreenshotPng(b, "baseline");
+  const ImageComparison r = compareImages(ia, ib, options, a, b);
   if (!diffOut.empty()) writePng(diffOut, differenceImage(ia, ib, r, options));
   return r;
 }

@@ -8,9 +8,12 @@ namespace vtp {
 
 ScreenshotComparison compareScreenshot(const std::string& output, const std::string& baseline,
                                        const ImageCompareOptions& options,
-                                       const std::string& diffOut, bool withText) {
+                                       const std::string& diffOut, bool withText,
+                                       bool diffOnlyWhenDifferent) {
   ScreenshotComparison r;
-  r.pixels = compareImageFiles(output, baseline, options, diffOut);
+  const RgbImage a = readScreenshotPng(output, "output");
+  const RgbImage b = readScreenshotPng(baseline, "baseline");
+  r.pixels = compareImages(a, b, options, output, baseline);
   bool textOk = true;
   if (withText) {
     const std::string textA = screenshotTextPath(output), textB = screenshotTextPath(baseline);
@@ -28,6 +31,8 @@ ScreenshotComparison compareScreenshot(const std::string& output, const std::str
   }
   r.textPassed = textOk;
   r.passed = r.pixels.passed && textOk;
+  if (!diffOut.empty() && (!diffOnlyWhenDifferent || !r.passed))
+    writePng(diffOut, differenceImage(a, b, r.pixels, options));
   return r;
 }
 

@@ -40,10 +40,16 @@ struct ImageComparison {
   std::vector<ChangedRegion> regions;  // largest first
 };
 
-// Compares a (the output) with b (the baseline). Throws InputError naming both images and
-// their sizes when the sizes differ, and std::invalid_argument on bad options.
+// Compares a (the output) with b (the baseline). Throws InputError naming both images
+// (nameA, nameB) and their sizes when the sizes differ, and std::invalid_argument on bad
+// options.
 ImageComparison compareImages(const RgbImage& a, const RgbImage& b,
-                              const ImageCompareOptions& options = {});
+                              const ImageCompareOptions& options = {},
+                              const std::string& nameA = "the output",
+                              const std::string& nameB = "the baseline");
+
+// readPng, with the file's role ("output", "baseline") in front of its errors.
+RgbImage readScreenshotPng(const std::string& path, const char* role);
 
 // The files a and b read by readPng (errors name the file and its role: output, baseline).
 // Writes the difference image to diffOut when it is not empty, whether or not they pass.

@@ -19,11 +19,14 @@ struct ScreenshotComparison {
   bool passed = false;                 // pixels within the bound, text equal (or not asked)
 };
 
-// compareImageFiles, then the sidecars: a baseline sidecar without an output sidecar is a
-// difference; an output sidecar without a baseline one is a note. withText false skips
-// the text. Throws InputError on unreadable or malformed files.
+// The pixels as compareImageFiles, then the sidecars: a baseline sidecar without an output
+// sidecar is a difference; an output sidecar without a baseline one is a note. withText
+// false skips the text. The difference image goes to diffOut when it is not empty: always,
+// or only when the shot differs (diffOnlyWhenDifferent). Each image is read once. Throws
+// InputError on unreadable or malformed files.
 ScreenshotComparison compareScreenshot(const std::string& output, const std::string& baseline,
                                        const ImageCompareOptions& options,
-                                       const std::string& diffOut = {}, bool withText = true);
+                                       const std::string& diffOut = {}, bool withText = true,
+                                       bool diffOnlyWhenDifferent = false);
 
 }  // namespace vtp
