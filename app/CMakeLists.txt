@@ -14,6 +14,7 @@ add_executable(vtp
   cli/build_command.cpp
   cli/export_command.cpp
   cli/bench_rays_command.cpp
+  cli/bench_table_command.cpp
   cli/plan_command.cpp
 )
 find_package(TBB REQUIRED)

@@ -121,6 +121,15 @@ int runBuild(const BuildOptions& o, std::ostream& out, std::ostream& err) {
                      {"total", stats.totalS}};
       j["rays"] = stats.rays;
       j["rays_per_s"] = stats.raysPerS;
+      j["table"] = {{"bytes", stats.tableBytes},
+                    {"blocks", stats.blocks},
+                    {"blocks_settled", stats.blocksSettled},
+                    {"quadrants_settled", stats.quadrantsSettled},
+                    {"quarters_settled", stats.subBlocksSettled},
+                    {"pairs_by_blocks", stats.pairsByBlocks},
+                    {"pairs_stopped_early", stats.pairsStoppedEarly},
+                    {"coded_blocks", stats.codedBlocks},
+                    {"dense_blocks", stats.denseBlocks}};
       out << j.dump() << '\n';
     } else {
       const char* stop[] = {"coverage target", "rejection budget", "sphere limit"};
@@ -132,8 +141,10 @@ int runBuild(const BuildOptions& o, std::ostream& out, std::ostream& err) {
           << "coverage: " << map.coverage << " (independent sample; stopping estimate "
           << map.stoppingCoverage << ")\n"
           << "visibility: " << stats.rays << " rays, " << stats.raysPerS / 1e6 << " Mrays/s, "
+          << stats.blocksSettled << " of " << stats.blocks << " blocks settled by one ray a pair, "
           << stats.pairsStoppedEarly << " pairs stopped early, table "
-          << stats.tableBytes / 1048576.0 << " MiB\n"
+          << stats.tableBytes / 1048576.0 << " MiB (" << stats.codedBlocks << " coded and "
+          << stats.denseBlocks << " dense blocks)\n"
           << "time: sampling " << stats.samplingS << " s, portals " << stats.portalsS
           << " s, visibility " << stats.visibilityS << " s, total " << stats.totalS << " s\n"
           << "wrote " << o.outPath << '\n';

@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "bench_rays_command.h"
+#include "bench_table_command.h"
 #include "build_command.h"
 #include "compare_command.h"
 #include "compare_dir_command.h"
@@ -157,7 +158,11 @@ constexpr const char* kBuildHelp =
     "\"stopping_coverage\",\"time_s\":{\"sampling\",\"portals\",\"visibility\",\"total\"},\"rays\","
     "\"rays_per_s\"},\n"
     "and \"parameters\":{\"r_min\",\"r_max\",\"camera_radius\",\"coverage_target\",\"unit\",\n"
-    "\"median_clearance\"}.\n"
+    "\"median_clearance\"}, "
+    "\"table\":{\"bytes\",\"blocks\",\"blocks_settled\",\"quadrants_settled\",\n"
+    "\"quarters_settled\",\"pairs_by_blocks\",\"pairs_stopped_early\",\"coded_blocks\",\"dense_"
+    "blocks\"}\n"
+    "(the visibility table's blocks, docs/visibility.md).\n"
     "Exit code 0 on success, 2 on bad input, an empty roadmap or a coverage below the target\n"
     "(the message says what and names the parameter to change).";
 
@@ -173,6 +178,13 @@ constexpr const char* kBenchRaysHelp =
     "between uniform points of random pairs of roadmap spheres), and the table's own rate\n"
     "on the same spheres and threads in the same run; prints both and their ratio.\n"
     "Spheres from --map MAP, or from a quick coarse sampler run (r_min 0.2, coverage 0.6).";
+
+constexpr const char* kBenchTableHelp =
+    "The accuracy of a roadmap's visibility table: on N seeded random sphere pairs, the\n"
+    "table's value and the pair rule's alone (every pair by its own K rays, the table before\n"
+    "blocks, computed ray for ray for those pairs), each against a brute force of B exactly\n"
+    "uniform rays; prints the mean absolute error, the 99th and 99.9th percentiles, the\n"
+    "largest error and the counts above 0.1 and 0.25 of both (docs/visibility.md).";
 
 void addBuild(CLI::App& app, vtp::cli::BuildOptions& o) {
   CLI::App* cmd = app.add_subcommand("build", kBuildHelp);
@@ -194,7 +206,8 @@ void addBuild(CLI::App& app, vtp::cli::BuildOptions& o) {
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
   cmd->add_option("--visibility-rays", o.visibilityRays,
-                  "K rays per sphere pair (default 32; 0: no table)")
+                  "K rays per sphere pair (default 32; 0: no table); the first min(16, K / 2) "
+                  "decide the pairs that stop early, the rest refine the others")
       ->type_name("K");
   cmd->add_option("--threads", o.threads, "Threads (0: all cores; at most 256)")
       ->capture_default_str()
@@ -232,6 +245,26 @@ void addBenchRays(CLI::App& app, vtp::cli::BenchRaysOptions& o) {
       ->capture_default_str()
       ->check(CLI::Range(0, kMaxThreads));
   cmd->add_option("--seed", o.seed, "Seed of the pairs and rays")->capture_default_str();
+  cmd->add_flag("--json", o.json, "Print the figures as JSON");
+}
+
+void addBenchTable(CLI::App& app, vtp::cli::BenchTableOptions& o) {
+  CLI::App* cmd = app.add_subcommand("bench-table", kBenchTableHelp);
+  cmd->add_option("scene", o.scene, "Mesh file or procedural scene")
+      ->type_name("SCENE")
+      ->required();
+  cmd->add_option("--map", o.mapPath, "Roadmap file of that scene")->type_name("MAP")->required();
+  cmd->add_option("--pairs", o.pairs, "Random sphere pairs")
+      ->capture_default_str()
+      ->check(CLI::Range(1u, 1'000'000u));
+  cmd->add_option("--brute", o.brute, "Brute-force rays per pair")
+      ->capture_default_str()
+      ->check(CLI::Range(16u, 1'000'000u));
+  cmd->add_option("--threads", o.threads, "Threads (0: all cores; at most 256)")
+      ->capture_default_str()
+      ->check(CLI::Range(0, kMaxThreads));
+  cmd->add_option("--seed", o.seed, "Seed of the pairs and the brute-force rays")
+      ->capture_default_str();
   cmd->add_flag("--json", o.json, "Print the figures as JSON");
 }
 
@@ -313,6 +346,8 @@ int main(int argc, char** argv) {
   addBuild(app, build);
   addExport(app, exportOptions);
   addBenchRays(app, benchRays);
+  vtp::cli::BenchTableOptions benchTable;
+  addBenchTable(app, benchTable);
   vtp::cli::PlanOptions plan;
   addPlan(app, plan);
 
@@ -330,6 +365,8 @@ int main(int argc, char** argv) {
   if (app.got_subcommand("plan")) return vtp::cli::runPlan(plan, std::cout, std::cerr);
   if (app.got_subcommand("build")) return vtp::cli::runBuild(build, std::cout, std::cerr);
   if (app.got_subcommand("export")) return vtp::cli::runExport(exportOptions, std::cout, std::cerr);
+  if (app.got_subcommand("bench-table"))
+    return vtp::cli::runBenchTable(benchTable, std::cout, std::cerr);
   if (app.got_subcommand("bench-rays"))
     return vtp::cli::runBenchRays(benchRays, std::cout, std::cerr);
   if (app.got_subcommand("compare-dir"))

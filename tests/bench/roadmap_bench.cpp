@@ -71,13 +71,14 @@ void BM_Table(benchmark::State& state) {
   for (auto _ : state) {
     const vtp::VisibilityTable t =
         vtp::computeVisibility(*o->scene, spheres, {}, gThreads, nullptr, &stats);
-    benchmark::DoNotOptimize(t.data().data());
+    benchmark::DoNotOptimize(t.storedBlocks());
   }
   state.counters["spheres"] = static_cast<double>(spheres.size());
   state.counters["Mrays_per_s"] = stats.raysPerS / 1e6;
   state.counters["rays_per_pair"] = static_cast<double>(stats.rays) / stats.pairs;
   state.counters["early_fraction"] = static_cast<double>(stats.stoppedEarly) / stats.pairs;
-  state.counters["table_MiB"] = vtp::VisibilityTable::bytesFor(spheres.size()) / 1048576.0;
+  state.counters["pairs_by_blocks"] = static_cast<double>(stats.pairsByBlocks) / stats.pairs;
+  state.counters["table_MiB"] = static_cast<double>(stats.tableBytes) / 1048576.0;
   state.counters["peak_rss_MiB"] = peakRssMiB();
 }
 

@@ -31,7 +31,15 @@ TEST(RoadmapCli, BuildJsonHasExactlyTheDocumentedKeys) {
   std::sort(keys.begin(), keys.end());
   EXPECT_EQ(keys, (std::vector<std::string>{"components", "coverage", "edges", "parameters",
                                             "portals", "rays", "rays_per_s", "spheres",
-                                            "stopping_coverage", "time_s"}));
+                                            "stopping_coverage", "table", "time_s"}));
+  std::vector<std::string> table;
+  for (const auto& [k, v] : j["table"].items())
+    table.push_back(k);
+  EXPECT_EQ(table,
+            (std::vector<std::string>{"blocks", "blocks_settled", "bytes", "coded_blocks",
+                                      "dense_blocks", "pairs_by_blocks", "pairs_stopped_early",
+                                      "quadrants_settled", "quarters_settled"}));
+  EXPECT_GT(j["table"]["bytes"].get<std::uint64_t>(), 0u);
   std::vector<std::string> parameters;
   for (const auto& [k, v] : j["parameters"].items())
     parameters.push_back(k);
@@ -102,6 +110,38 @@ TEST(RoadmapCli, BenchRaysReportsBothRatesAndTheRatio) {
   EXPECT_GT(j["raw_rays_per_s"].get<double>(), 0.0);
   EXPECT_GT(j["table_rays_per_s"].get<double>(), 0.0);
   EXPECT_GT(j["ratio"].get<double>(), 0.0);
+}
+
+// `vtp bench-table`: both tables' errors against brute force, on seeded pairs; the same
+// seed gives the same figures, and a missing map is exit 2.
+TEST(RoadmapCli, BenchTableReportsBothTablesErrors) {
+  const std::string dir = freshTempDir("roadmap_cli_bench_table");
+  const std::string map = dir + "/rooms.vtpmap";
+  ASSERT_EQ(runVtp(args({"build", "gen:rooms:2", "--out", map, "--visibility-rays", "32"},
+                        {"--r-min", "0.3", "--coverage", "0.6", "--threads", "2"}))
+                .exitCode,
+            0);
+  const std::vector<std::string> bench = {"bench-table", "gen:rooms:2", "--map",   map,
+                                          "--pairs",     "300",         "--brute", "256",
+                                          "--threads",   "2",           "--json"};
+  const ProcessResult r = runVtp(bench);
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["pairs"].get<int>(), 300);
+  for (const char* t : {"table", "pair_rule"}) {
+    const double mean = j[t]["mean"], p99 = j[t]["p99"], max = j[t]["max"];
+    EXPECT_GE(mean, 0.0) << t;
+    EXPECT_LE(mean, p99 + 1e-12) << t;
+    EXPECT_LE(p99, max) << t;
+    EXPECT_LE(max, 1.0) << t;
+    // The K = 32 estimates are within 0.5 of a 256-ray brute force on every pair.
+    EXPECT_LT(max, 0.5) << t;
+  }
+  EXPECT_EQ(runVtp(bench).out, r.out);
+  const ProcessResult missing =
+      runVtp({"bench-table", "gen:rooms:2", "--map", dir + "/none.vtpmap"});
+  EXPECT_EQ(missing.exitCode, 2);
+  EXPECT_NE(missing.err.find("none.vtpmap"), std::string::npos) << missing.err;
 }
 
 // Defaults follow the scene's size (issue 11, item 4): a real scene and a procedural one,

@@ -12,6 +12,7 @@
 #include <type_traits>
 
 #include "vtp/io/predicate_json.h"
+#include "vtp/visibility/visibility_builder.h"
 
 namespace vtp {
 namespace {
@@ -25,7 +26,8 @@ enum Tag : std::uint32_t {
   kPortals = 4,
   kEdges = 5,
   kComponents = 6,
-  kVisibility = 7,
+  kVisibility = 7,        // version 2: the dense table
+  kVisibilityBlocks = 8,  // version 3: the table in blocks
 };
 
 // --- little-endian writing ------------------------------------------------------------
@@ -100,14 +102,19 @@ class Reader {
   const char* section_;
 };
 
-std::array<std::uint32_t, 256> makeCrcTable() {
-  std::array<std::uint32_t, 256> t{};
+// Slicing-by-8 tables: t[0] the classic byte table, t[k][i] the CRC of byte i followed by k
+// zero bytes (Intel's method; 8 bytes per step, about 5 times the byte loop).
+std::array<std::array<std::uint32_t, 256>, 8> makeCrcTables() {
+  std::array<std::array<std::uint32_t, 256>, 8> t{};
   for (std::uint32_t i = 0; i < 256; ++i) {
     std::uint32_t c = i;
     for (int k = 0; k < 8; ++k)
       c = (c & 1u) ? 0xedb88320u ^ (c >> 1) : c >> 1;
-    t[i] = c;
+    t[0][i] = c;
   }
+  for (std::uint32_t i = 0; i < 256; ++i)
+    for (int k = 1; k < 8; ++k)
+      t[k][i] = (t[k - 1][i] >> 8) ^ t[0][t[k - 1][i] & 0xffu];
   return t;
 }
 
@@ -157,17 +164,75 @@ const char* roadmapFileErrorName(RoadmapFileError::Kind kind) {
 }
 
 std::uint32_t crc32(const void* data, std::size_t size, std::uint32_t crc) {
-  static const std::array<std::uint32_t, 256> table = makeCrcTable();
+  static const std::array<std::array<std::uint32_t, 256>, 8> t = makeCrcTables();
   const auto* p = static_cast<const unsigned char*>(data);
   crc = ~crc;
-  for (std::size_t k = 0; k < size; ++k)
-    crc = table[(crc ^ p[k]) & 0xffu] ^ (crc >> 8);
+  for (; size >= 8; size -= 8, p += 8) {
+    const std::uint32_t lo =
+        (static_cast<std::uint32_t>(p[0]) | static_cast<std::uint32_t>(p[1]) << 8 |
+         static_cast<std::uint32_t>(p[2]) << 16 | static_cast<std::uint32_t>(p[3]) << 24) ^
+        crc;
+    crc = t[7][lo & 0xffu] ^ t[6][(lo >> 8) & 0xffu] ^ t[5][(lo >> 16) & 0xffu] ^ t[4][lo >> 24] ^
+          t[3][p[4]] ^ t[2][p[5]] ^ t[1][p[6]] ^ t[0][p[7]];
+  }
+  for (; size > 0; --size, ++p)
+    crc = t[0][(crc ^ *p) & 0xffu] ^ (crc >> 8);
   return ~crc;
 }
 
-std::string encodeRoadmap(const Roadmap& map) {
-  std::string payload;
-  Writer pw(payload);
+namespace {
+
+// Where an encoded roadmap goes: a string, or a file written in pieces.
+class Sink {
+ public:
+  virtual ~Sink() = default;
+  virtual void write(const char* p, std::size_t n) = 0;
+  virtual void writeAt(std::uint64_t offset, const char* p, std::size_t n) = 0;
+};
+
+class StringSink : public Sink {
+ public:
+  std::string bytes;
+  void write(const char* p, std::size_t n) override { bytes.append(p, n); }
+  void writeAt(std::uint64_t offset, const char* p, std::size_t n) override {
+    bytes.replace(static_cast<std::size_t>(offset), n, p, n);
+  }
+};
+
+class FileSink : public Sink {
+ public:
+  explicit FileSink(AtomicFile& f) : file_(f) {}
+  void write(const char* p, std::size_t n) override { file_.write(p, n); }
+  void writeAt(std::uint64_t offset, const char* p, std::size_t n) override {
+    file_.writeAt(offset, p, n);
+  }
+
+ private:
+  AtomicFile& file_;
+};
+
+// The payload passes through `buffer` on its way to the sink (a MB at a time), which keeps
+// its size and CRC, so a roadmap file is never held twice in memory.
+struct PayloadStream {
+  explicit PayloadStream(Sink& s) : sink(s) {}
+  void flush(std::size_t atLeast = 0) {
+    if (buffer.size() < atLeast || buffer.empty()) return;
+    crc = crc32(buffer.data(), buffer.size(), crc);
+    size += buffer.size();
+    sink.write(buffer.data(), buffer.size());
+    buffer.clear();
+  }
+  Sink& sink;
+  std::string buffer;
+  std::uint64_t size = 0;
+  std::uint32_t crc = 0;
+};
+
+void encodeRoadmapTo(const Roadmap& map, Sink& sink) {
+  sink.write(std::string(kRoadmapHeaderSize, '\0').data(), kRoadmapHeaderSize);
+  PayloadStream stream(sink);
+  constexpr std::size_t kFlushBytes = 1u << 20;
+  Writer pw(stream.buffer);
   std::uint32_t sections = 0;
   std::string body;
 
@@ -195,98 +260,127 @@ std::string encodeRoadmap(const Roadmap& map) {
     w.put(map.coverage);
     w.put(map.stoppingCoverage);
     section(pw, kParams, body, sections);
+    stream.flush();
   }
-  // SPHR
-  {
-    body.clear();
-    Writer w(body);
-    w.put(static_cast<std::uint32_t>(map.spheres.size()));
-    for (const Ball& b : map.spheres) {
-      w.putVec(b.center);
-      w.put(b.radius);
-    }
-    section(pw, kSpheres, body, sections);
-  }
-  // INSR
-  {
-    body.clear();
-    Writer w(body);
-    w.put(static_cast<std::uint32_t>(map.insertions.size()));
-    for (const SphereInsertion& s : map.insertions) {
-      w.put(s.candidate);
-      w.put(s.rejectedBefore);
-      w.put(s.coverageEstimate);
-    }
-    w.put(map.counts.candidates);
-    w.put(map.counts.insideSphere);
-    w.put(map.counts.insideGeometry);
-    w.put(map.counts.tooSmall);
-    w.put(static_cast<std::uint8_t>(map.counts.stop));
-    section(pw, kInsertions, body, sections);
-  }
-  // PORT
-  {
-    body.clear();
-    Writer w(body);
-    w.put(static_cast<std::uint32_t>(map.portals.size()));
-    for (const Portal& p : map.portals) {
-      w.putVec(p.disk.center);
-      w.putVec(p.disk.normal);
-      w.put(p.disk.radius);
-      w.put(p.sphereA);
-      w.put(p.sphereB);
-    }
-    section(pw, kPortals, body, sections);
-  }
-  // EDGE
-  {
-    body.clear();
-    Writer w(body);
-    w.put(static_cast<std::uint32_t>(map.edges.size()));
-    for (const GraphEdge& e : map.edges) {
-      w.put(e.portalA);
-      w.put(e.portalB);
-      w.put(e.sphere);
-      w.put(e.length);
-    }
-    section(pw, kEdges, body, sections);
-  }
-  // COMP
-  {
-    body.clear();
-    Writer w(body);
-    w.put(map.componentCount);
-    w.put(static_cast<std::uint32_t>(map.component.size()));
-    for (const std::uint32_t c : map.component)
-      w.put(c);
-    section(pw, kComponents, body, sections);
-  }
-  // VISI: written in place, no copy of the (possibly GB-sized) table into `body`.
-  {
-    const std::vector<std::uint8_t>& q = map.visibility.data();
-    pw.put(static_cast<std::uint32_t>(kVisibility));
+  // The large sections go straight to the stream (their sizes known up front), a MB at a
+  // time.
+  std::uint64_t sectionEnd = 0;
+  const auto begin = [&](std::uint32_t tag, std::uint64_t size) {
+    pw.put(tag);
     pw.put(std::uint32_t{0});
-    pw.put(static_cast<std::uint64_t>(4 + q.size()));
-    pw.put(map.visibility.size());
-    pw.putBytes(q.data(), q.size());
+    pw.put(size);
+    sectionEnd = stream.size + stream.buffer.size() + size;
+  };
+  const auto end = [&] {
+    if (stream.size + stream.buffer.size() != sectionEnd)
+      throw std::logic_error("roadmap encoding: a section's size is wrong");
     ++sections;
+    stream.flush();
+  };
+  // SPHR
+  begin(kSpheres, 4 + 32ull * map.spheres.size());
+  pw.put(static_cast<std::uint32_t>(map.spheres.size()));
+  for (const Ball& b : map.spheres) {
+    pw.putVec(b.center);
+    pw.put(b.radius);
+    stream.flush(kFlushBytes);
+  }
+  end();
+  // INSR
+  begin(kInsertions, 4 + 16ull * map.insertions.size() + 33);
+  pw.put(static_cast<std::uint32_t>(map.insertions.size()));
+  for (const SphereInsertion& s : map.insertions) {
+    pw.put(s.candidate);
+    pw.put(s.rejectedBefore);
+    pw.put(s.coverageEstimate);
+    stream.flush(kFlushBytes);
+  }
+  pw.put(map.counts.candidates);
+  pw.put(map.counts.insideSphere);
+  pw.put(map.counts.insideGeometry);
+  pw.put(map.counts.tooSmall);
+  pw.put(static_cast<std::uint8_t>(map.counts.stop));
+  end();
+  // PORT
+  begin(kPortals, 4 + 64ull * map.portals.size());
+  pw.put(static_cast<std::uint32_t>(map.portals.size()));
+  for (const Portal& p : map.portals) {
+    pw.putVec(p.disk.center);
+    pw.putVec(p.disk.normal);
+    pw.put(p.disk.radius);
+    pw.put(p.sphereA);
+    pw.put(p.sphereB);
+    stream.flush(kFlushBytes);
+  }
+  end();
+  // EDGE
+  begin(kEdges, 4 + 20ull * map.edges.size());
+  pw.put(static_cast<std::uint32_t>(map.edges.size()));
+  for (const GraphEdge& e : map.edges) {
+    pw.put(e.portalA);
+    pw.put(e.portalB);
+    pw.put(e.sphere);
+    pw.put(e.length);
+    stream.flush(kFlushBytes);
+  }
+  end();
+  // COMP
+  begin(kComponents, 8 + 4ull * map.component.size());
+  pw.put(map.componentCount);
+  pw.put(static_cast<std::uint32_t>(map.component.size()));
+  for (const std::uint32_t c : map.component) {
+    pw.put(c);
+    stream.flush(kFlushBytes);
+  }
+  end();
+  // VISB: written in place, no copy of the (possibly GB-sized) blocks into `body`.
+  {
+    const VisibilityTable& t = map.visibility;
+    const std::uint64_t size = 4 + 4 + 4ull * t.size() + 8 + 4ull * t.entries().size() +
+                               8ull * t.clusterCount() + t.storedBytes();
+    pw.put(static_cast<std::uint32_t>(kVisibilityBlocks));
+    pw.put(std::uint32_t{0});
+    pw.put(size);
+    pw.put(t.size());
+    pw.put(VisibilityTable::kCluster);
+    for (const std::uint32_t s : t.order())
+      pw.put(s);
+    pw.put(static_cast<std::uint64_t>(t.entries().size()));
+    for (const std::uint32_t e : t.entries()) {
+      pw.put(e);
+      stream.flush(kFlushBytes);
+    }
+    for (const VisibilityTable::RowStore& row : t.rowStores())
+      pw.put(static_cast<std::uint64_t>(row.size()));
+    for (const VisibilityTable::RowStore& row : t.rowStores()) {
+      stream.flush(kFlushBytes);
+      pw.putBytes(row.data(), row.size());
+    }
+    ++sections;
+    stream.flush();
   }
 
   // Header.
   std::string out;
-  out.reserve(kRoadmapHeaderSize + payload.size());
   Writer hw(out);
   hw.putBytes(kMagic, 8);
   hw.put(kRoadmapFileVersion);
   hw.put(static_cast<std::uint32_t>(kRoadmapHeaderSize));
   hw.put(map.sceneHash);
-  hw.put(static_cast<std::uint64_t>(payload.size()));
+  hw.put(stream.size);
   hw.put(sections);
-  hw.put(crc32(payload.data(), payload.size()));
+  hw.put(stream.crc);
   out.append(20, '\0');
   hw.put(crc32(out.data(), out.size()));
-  out += payload;
-  return out;
+  sink.writeAt(0, out.data(), out.size());
+}
+
+}  // namespace
+
+std::string encodeRoadmap(const Roadmap& map) {
+  StringSink sink;
+  encodeRoadmapTo(map, sink);
+  return std::move(sink.bytes);
 }
 
 Roadmap decodeRoadmap(const std::string& bytes, const std::string& source,
@@ -329,7 +423,7 @@ Roadmap decodeRoadmap(const std::string& bytes, const std::string& source,
                                  std::to_string(kRoadmapFileVersion) + "); update vtp");
   }
   if (version == 0) fail(Kind::Corrupted, "corrupted roadmap file (version 0)");
-  if (version < kRoadmapFileVersion) {
+  if (version < 2) {
     fail(Kind::OlderVersion,
          "roadmap file version " + std::to_string(version) +
              " was built before the camera's configuration space (its spheres are not usable "
@@ -454,15 +548,70 @@ Roadmap decodeRoadmap(const std::string& bytes, const std::string& source,
           c = r.get<std::uint32_t>();
         break;
       }
-      case kVisibility: {
+      case kVisibility: {  // version 2's dense table: n (n - 1) / 2 bytes, row i contiguous
         Reader r(data, size, source, "VISI");
         const auto n = r.get<std::uint32_t>();
-        if (n > VisibilityTable::kMaxSpheres) r.fail("more spheres than supported");
-        if (VisibilityTable::bytesFor(n) != size - 4) r.fail("table size does not match n");
+        if (static_cast<std::uint64_t>(n) * (n - 1) / 2 != size - 4 && n > 1)
+          r.fail("table size does not match n");
+        if (n <= 1 && size != 4) r.fail("table size does not match n");
+        if (VisibilityTable::bytesAtLeast(n) > kDefaultTableBytes)
+          r.fail("more spheres than the table's memory limit");
+        const auto* q = reinterpret_cast<const std::uint8_t*>(r.bytes(size - 4));
         VisibilityTable t(n);
-        const char* table = r.bytes(size - 4);
-        if (size > 4) std::memcpy(t.data().data(), table, size - 4);  // empty: no pointer
+        std::uint8_t cells[VisibilityTable::kBlockCells];
+        const std::uint32_t kS = VisibilityTable::kCluster;
+        const auto at = [n](std::uint64_t i, std::uint64_t j) {  // i < j
+          return i * (2 * static_cast<std::uint64_t>(n) - i - 1) / 2 + (j - i - 1);
+        };
+        for (std::uint32_t a = 0; a < t.clusterCount(); ++a)
+          for (std::uint32_t b = a; b < t.clusterCount(); ++b) {
+            for (std::uint32_t ra = 0; ra < kS; ++ra)
+              for (std::uint32_t cb = 0; cb < kS; ++cb) {
+                const std::uint32_t i = a * kS + ra, j = b * kS + cb;
+                cells[ra * kS + cb] = (i < n && j < n && i < j) ? q[at(i, j)] : 0;
+              }
+            t.setBlock(a, b, cells);
+          }
         map.visibility = std::move(t);
+        break;
+      }
+      case kVisibilityBlocks: {
+        Reader r(data, size, source, "VISB");
+        const auto n = r.get<std::uint32_t>();
+        if (r.get<std::uint32_t>() != VisibilityTable::kCluster) r.fail("unknown cluster size");
+        if (n > (size - 8) / 4) r.fail("count exceeds the section");
+        std::vector<std::uint32_t> order(n);
+        for (std::uint32_t& o : order)
+          o = r.get<std::uint32_t>();
+        const auto entryCount = r.get<std::uint64_t>();
+        const std::uint64_t clusters = (static_cast<std::uint64_t>(n) + 15) / 16;
+        if (entryCount != clusters * (clusters + 1) / 2)
+          r.fail("block index size does not match n");
+        if (entryCount > (size - 16 - 4ull * n) / 4 || clusters > (size - 16 - 4ull * n) / 12)
+          r.fail("count exceeds the section");
+        std::vector<std::uint32_t> entries(entryCount);
+        for (std::uint32_t& e : entries)
+          e = r.get<std::uint32_t>();
+        std::vector<VisibilityTable::RowStore> rows(clusters);
+        std::vector<std::uint64_t> rowBytes(clusters);
+        std::uint64_t storedBytes = 0;
+        for (std::uint64_t& b : rowBytes) {
+          b = r.get<std::uint64_t>();
+          if (b > size) r.fail("a cluster row larger than the section");
+          storedBytes += b;
+        }
+        const std::uint64_t rest = size - (16 + 4ull * n + 4ull * entryCount + 8ull * clusters);
+        if (storedBytes != rest) r.fail("stored blocks do not fill the section");
+        for (std::uint64_t a = 0; a < clusters; ++a) {
+          const auto* p = reinterpret_cast<const std::uint8_t*>(r.bytes(rowBytes[a]));
+          rows[a].assign(p, p + rowBytes[a]);
+        }
+        try {
+          map.visibility =
+              VisibilityTable::fromParts(std::move(order), std::move(entries), std::move(rows));
+        } catch (const std::invalid_argument& e) {
+          r.fail(e.what());
+        }
         break;
       }
       default:
@@ -503,7 +652,10 @@ Roadmap decodeRoadmap(const std::string& bytes, const std::string& source,
 
 void writeRoadmap(const std::string& path, const Roadmap& map) {
   try {
-    writeFileAtomically(path, encodeRoadmap(map));
+    AtomicFile file(path);
+    FileSink sink(file);
+    encodeRoadmapTo(map, sink);
+    file.commit();
   } catch (const InputError& e) {
     throw RoadmapFileError(RoadmapFileError::Kind::Io, e.what());
   }

@@ -2,16 +2,20 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <memory>
 #include <new>
 #include <numbers>
+#include <optional>
 #include <queue>
 #include <span>
 #include <sstream>
 #include <string>
+#include <type_traits>
 
 #include "vtp/geometry/ccc.h"
 #include "vtp/geometry/double2.h"
@@ -181,7 +185,28 @@ struct PlannerIndex {
   std::vector<std::uint32_t> adjacentBegin, adjacentSplit;
   AlignedVector<Adjacent> adjacent;
   std::vector<std::array<std::uint32_t, 2>> nodeSpheres;  // per internal node: sphere A, B
-  std::vector<PreparedCcc> prepared;                      // one per roadmap edge
+  // The obstacle-independent part of each edge's CCC test, prepared when the edge is first
+  // tested (an edge in a sphere with obstacles): a large roadmap has ~800k edges, of which a
+  // query tests thousands, and preparing them all took a third of `vtp plan`'s start and
+  // 440 MB. State per edge: 0 empty, 1 being prepared, 2 ready (any thread may prepare).
+  static_assert(std::is_trivially_destructible_v<PreparedCcc>);
+  std::unique_ptr<std::atomic<std::uint8_t>[]> preparedState;
+  std::unique_ptr<unsigned char[]> preparedStore;  // raw: untouched until an edge is prepared
+
+  const PreparedCcc& preparedEdge(std::uint32_t e, std::optional<PreparedCcc>& scratch) const {
+    std::atomic<std::uint8_t>& state = preparedState[e];
+    auto* slot = reinterpret_cast<PreparedCcc*>(preparedStore.get()) + e;
+    std::uint8_t s = state.load(std::memory_order_acquire);
+    if (s == 2) return *std::launder(slot);
+    const GraphEdge& g = map.edges[e];
+    const Ccc ccc{map.portals[g.portalA].disk, map.portals[g.portalB].disk};
+    if (s == 0 && state.compare_exchange_strong(s, 1, std::memory_order_acq_rel)) {
+      new (slot) PreparedCcc(prepare(ccc));
+      state.store(2, std::memory_order_release);
+      return *std::launder(slot);
+    }
+    return scratch.emplace(prepare(ccc));  // another thread is preparing it right now
+  }
   // Landmarks for the length lower bound (ALT): graph distances (edge lengths) from each
   // landmark to every node, node-major (landmarkDist[internal * landmarkCount + l]);
   // infinity where the landmark's component does not reach.
@@ -269,10 +294,8 @@ struct PlannerIndex {
         if (edgesIn[i] != distinct[i] || distinct[i] != k * (k - 1) / 2) sphereMetric[i] = 0;
       }
     }
-    // One PreparedCcc per edge: the obstacle-independent part of every CCC test.
-    prepared.reserve(map.edges.size());
-    for (const GraphEdge& e : map.edges)
-      prepared.push_back(prepare(Ccc{map.portals[e.portalA].disk, map.portals[e.portalB].disk}));
+    preparedState = std::make_unique<std::atomic<std::uint8_t>[]>(map.edges.size());
+    preparedStore.reset(new unsigned char[map.edges.size() * sizeof(PreparedCcc)]);
     buildLandmarks();
     sphereGrid.build(map.spheres);
     double total = 0.0;
@@ -855,7 +878,8 @@ int Search::blockingObstacleForEdge(std::uint32_t edge, std::uint32_t sphere, in
   if (inflated_.empty()) return -1;
   const SphereLists& l = listsOf(sphere);
   if (l.obstacleBegin == l.obstacleEnd) return -1;
-  const PreparedCcc& p = impl_.prepared[edge];
+  std::optional<PreparedCcc> scratch;
+  const PreparedCcc& p = impl_.preparedEdge(edge, scratch);
   for (std::uint32_t i = l.obstacleBegin; i < l.obstacleEnd; ++i) {
     const std::uint32_t k = obstaclePool_[i];
     const Ball& b = inflated_[k];

@@ -1,5 +1,6 @@
 #include "vtp/roadmap/build_roadmap.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <sstream>
@@ -32,13 +33,18 @@ Roadmap buildRoadmap(const RayScene& scene, const TriangleMesh& mesh, const Samp
   map.domain = params.domain ? *params.domain : mesh.bounds();
 
   // Stage `spheres`, then the independent coverage sample (stream 2).
+  // The sampler stops one sphere beyond what the visibility table's memory limit allows.
+  const std::uint64_t maxSpheres =
+      std::min<std::uint64_t>(VisibilityTable::maxSpheresWithin(kDefaultTableBytes), 0xfffffffeu);
   SamplerResult sampled = sampleSpheres(scene, map.domain, map.params, threads, progress,
-                                        VisibilityTable::kMaxSpheres + 1);
-  if (sampled.spheres.size() > VisibilityTable::kMaxSpheres && visibilityRays > 0) {
-    throw CapacityError("the sampler reached " + std::to_string(sampled.spheres.size()) +
-                        " spheres; the visibility table supports at most " +
-                        std::to_string(VisibilityTable::kMaxSpheres) +
-                        ": raise r_min or lower the coverage target");
+                                        static_cast<std::uint32_t>(maxSpheres + 1));
+  if (sampled.spheres.size() > maxSpheres && visibilityRays > 0) {
+    throw CapacityError(
+        "the sampler reached " + std::to_string(sampled.spheres.size()) +
+        " spheres; their visibility table would need at least " +
+        std::to_string(VisibilityTable::bytesAtLeast(sampled.spheres.size()) >> 20) +
+        " MiB, over the limit of " + std::to_string(kDefaultTableBytes >> 20) +
+        " MiB: raise r_min or lower the coverage target");
   }
   if (sampled.spheres.empty()) {
     std::ostringstream m;
@@ -90,7 +96,9 @@ Roadmap buildRoadmap(const RayScene& scene, const TriangleMesh& mesh, const Samp
   if (visibilityRays > 0) {
     VisibilityParams vp;
     vp.rays = visibilityRays;
-    vp.earlyStopRays = visibilityRays >= 2 ? visibilityRays / 2 : 0;
+    // k0 = K / 2 up to 16: the early stop's bound depends on k0 alone; a larger K refines
+    // the pairs that are not stopped (docs/visibility.md).
+    vp.earlyStopRays = visibilityRays >= 2 ? std::min(16, visibilityRays / 2) : 0;
     vp.seed = params.seed;
     VisibilityStats vs;
     map.visibility = computeVisibility(scene, map.spheres, vp, threads, progress, &vs);
@@ -100,7 +108,14 @@ Roadmap buildRoadmap(const RayScene& scene, const TriangleMesh& mesh, const Samp
     local.rays = vs.rays;
     local.raysPerS = vs.raysPerS;
     local.pairsStoppedEarly = vs.stoppedEarly;
-    local.tableBytes = VisibilityTable::bytesFor(map.spheres.size());
+    local.tableBytes = vs.tableBytes;
+    local.blocksSettled = vs.blocksSettled;
+    local.quadrantsSettled = vs.quadrantsSettled;
+    local.pairsByBlocks = vs.pairsByBlocks;
+    local.codedBlocks = vs.codedBlocks;
+    local.denseBlocks = vs.denseBlocks;
+    local.subBlocksSettled = vs.subBlocksSettled;
+    local.blocks = vs.blocks;
   }
   local.totalS = secondsSince(start);
   if (stats != nullptr) *stats = local;

@@ -78,7 +78,11 @@ std::vector<GraphEdge> computeEdges(const std::vector<Ball>& spheres,
     incident[portals[p].sphereA].push_back(p);
     incident[portals[p].sphereB].push_back(p);
   }
+  std::size_t count = 0;  // reserved exactly: no spare capacity on a large roadmap
+  for (const std::vector<std::uint32_t>& ps : incident)
+    count += ps.size() * (ps.size() - (ps.empty() ? 0 : 1)) / 2;
   std::vector<GraphEdge> edges;
+  edges.reserve(count);
   for (std::uint32_t s = 0; s < spheres.size(); ++s) {
     const std::vector<std::uint32_t>& ps = incident[s];
     for (std::size_t u = 0; u < ps.size(); ++u)

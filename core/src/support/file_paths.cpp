@@ -108,7 +108,7 @@ void requireOutputPath(const std::string& output, const std::string& role,
   }
 }
 
-void writeFileAtomically(const std::string& path, const std::string& bytes) {
+AtomicFile::AtomicFile(const std::string& path) : path_(path) {
   const fs::path target(path);
   struct stat st {};
   if (::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode))
@@ -117,37 +117,75 @@ void writeFileAtomically(const std::string& path, const std::string& bytes) {
   std::string tmpName = target.filename().string();
   tmpName.insert(0, 1, '.');
   tmpName.append(".tmp").append(std::to_string(::getpid()));
-  const fs::path tmp = dir / tmpName;
-  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd < 0) {
+  tmp_ = (dir / tmpName).string();
+  fd_ = ::open(tmp_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd_ < 0) {
     const int e = errno;
     throw InputError("cannot write " + quoted(path) + " (cannot create a file in " +
                      quoted(dir.string()) + ": " + errnoText(e) + ")");
   }
+}
+
+AtomicFile::~AtomicFile() {
+  if (fd_ >= 0) {
+    ::close(fd_);
+    std::error_code ec;
+    fs::remove(tmp_, ec);
+  }
+}
+
+void AtomicFile::fail(int error) {
+  ::close(fd_);
+  fd_ = -1;
+  std::error_code ec;
+  fs::remove(tmp_, ec);
+  throw InputError("cannot write " + vtp::quoted(path_) + ": " + errnoText(error));
+}
+
+void AtomicFile::write(const void* data, std::size_t size) {
+  const auto* p = static_cast<const char*>(data);
   std::size_t done = 0;
-  int failure = 0;
-  while (done < bytes.size()) {
-    const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
+  while (done < size) {
+    const ssize_t n = ::write(fd_, p + done, size - done);
     if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) {
-      failure = n < 0 ? errno : ENOSPC;
-      break;
-    }
+    if (n <= 0) fail(n < 0 ? errno : ENOSPC);
     done += static_cast<std::size_t>(n);
   }
-  if (failure == 0 && ::fsync(fd) != 0 && errno != EINVAL) failure = errno;
-  if (::close(fd) != 0 && failure == 0) failure = errno;
-  std::error_code ec;
-  if (failure != 0) {
-    fs::remove(tmp, ec);
-    throw InputError("cannot write " + quoted(path) + ": " + errnoText(failure));
+}
+
+void AtomicFile::writeAt(std::uint64_t offset, const void* data, std::size_t size) {
+  const auto* p = static_cast<const char*>(data);
+  std::size_t done = 0;
+  while (done < size) {
+    const ssize_t n = ::pwrite(fd_, p + done, size - done, static_cast<off_t>(offset + done));
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) fail(n < 0 ? errno : ENOSPC);
+    done += static_cast<std::size_t>(n);
   }
-  fs::rename(tmp, target, ec);
+}
+
+void AtomicFile::commit() {
+  if (::fsync(fd_) != 0 && errno != EINVAL) fail(errno);
+  const int closed = ::close(fd_);
+  const int closeError = errno;
+  fd_ = -1;
+  std::error_code ec;
+  if (closed != 0) {
+    fs::remove(tmp_, ec);
+    throw InputError("cannot write " + vtp::quoted(path_) + ": " + errnoText(closeError));
+  }
+  fs::rename(tmp_, path_, ec);
   if (ec) {
     std::error_code ignored;
-    fs::remove(tmp, ignored);
-    throw InputError("cannot write " + quoted(path) + ": " + ec.message());
+    fs::remove(tmp_, ignored);
+    throw InputError("cannot write " + vtp::quoted(path_) + ": " + ec.message());
   }
+}
+
+void writeFileAtomically(const std::string& path, const std::string& bytes) {
+  AtomicFile file(path);
+  file.write(bytes.data(), bytes.size());
+  file.commit();
 }
 
 }  // namespace vtp

@@ -99,12 +99,34 @@ void expectEqual(const Roadmap& a, const Roadmap& b) {
   EXPECT_EQ(a.component, b.component);
   EXPECT_EQ(a.componentCount, b.componentCount);
   EXPECT_EQ(a.visibility.size(), b.visibility.size());
-  EXPECT_TRUE(a.visibility.data() == b.visibility.data());
+  EXPECT_TRUE(a.visibility == b.visibility);
 }
 
 TEST(RoadmapFile, Crc32MatchesZlib) {
   EXPECT_EQ(crc32("123456789", 9), 0xcbf43926u);
   EXPECT_EQ(crc32("", 0), 0u);
+  // The 8-bytes-a-step CRC against the bit-by-bit definition, every length and offset from
+  // 0 to 40, and chained in pieces as the roadmap writer does.
+  const auto bitwise = [](const unsigned char* p, std::size_t n) {
+    std::uint32_t c = 0xffffffffu;
+    for (std::size_t k = 0; k < n; ++k) {
+      c ^= p[k];
+      for (int b = 0; b < 8; ++b)
+        c = (c & 1u) ? 0xedb88320u ^ (c >> 1) : c >> 1;
+    }
+    return ~c;
+  };
+  std::vector<unsigned char> bytes(64);
+  std::uint64_t x = 7;
+  for (unsigned char& b : bytes)
+    b = static_cast<unsigned char>((x = x * 6364136223846793005ull + 1442695040888963407ull) >> 56);
+  for (std::size_t at = 0; at < 8; ++at)
+    for (std::size_t n = 0; at + n <= 48; ++n) {
+      ASSERT_EQ(crc32(bytes.data() + at, n), bitwise(bytes.data() + at, n)) << at << " " << n;
+      const std::size_t half = n / 3;
+      ASSERT_EQ(crc32(bytes.data() + at + half, n - half, crc32(bytes.data() + at, half)),
+                bitwise(bytes.data() + at, n));
+    }
 }
 
 TEST(RoadmapFile, RoundTripInMemoryAndOnDisk) {

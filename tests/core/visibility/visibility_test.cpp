@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <set>
@@ -13,6 +14,7 @@
 #include "vtp/roadmap/build_roadmap.h"
 #include "vtp/scene/procedural.h"
 #include "vtp/scene/ray_scene.h"
+#include "vtp/visibility/cluster_order.h"
 #include "vtp/visibility/segment_sampler.h"
 #include "vtp/visibility/visibility_builder.h"
 
@@ -58,17 +60,8 @@ TEST(VisibilityTable, RawRowMatchesRaw) {
   }
 }
 
-TEST(VisibilityTable, IndexQuantiseAndCapacity) {
+TEST(VisibilityTable, QuantiseAndCapacity) {
   VisibilityTable t(5);
-  EXPECT_EQ(t.data().size(), 10u);
-  std::set<std::uint64_t> seen;
-  for (std::uint32_t i = 0; i < 5; ++i)
-    for (std::uint32_t j = i + 1; j < 5; ++j) {
-      EXPECT_EQ(t.index(i, j), t.index(j, i));
-      seen.insert(t.index(i, j));
-    }
-  EXPECT_EQ(seen.size(), 10u);
-  EXPECT_EQ(*seen.rbegin(), 9u);
   t.set(1, 3, 0.5);
   EXPECT_EQ(t.raw(3, 1), 128);
   EXPECT_NEAR(t.get(1, 3), 0.5, 1.0 / 510);
@@ -81,22 +74,173 @@ TEST(VisibilityTable, IndexQuantiseAndCapacity) {
     EXPECT_LE(std::abs(VisibilityTable::dequantise(VisibilityTable::quantise(k / 32.0)) - k / 32.0),
               1.0 / 510 + 1e-15);
 
-  EXPECT_EQ(VisibilityTable::bytesFor(0), 0u);
-  EXPECT_EQ(VisibilityTable::bytesFor(1), 0u);
-  EXPECT_EQ(VisibilityTable::bytesFor(10000), 49'995'000u);
-  EXPECT_LT(VisibilityTable::bytesFor(VisibilityTable::kMaxSpheres), 4ull << 30);
-  // Beyond the limit: a clear refusal before any allocation.
-  try {
-    VisibilityTable big(VisibilityTable::kMaxSpheres + 1);
-    FAIL() << "no CapacityError";
-  } catch (const CapacityError& e) {
-    EXPECT_NE(std::string(e.what()).find("at most 92000 spheres"), std::string::npos) << e.what();
+  // The block index: 4 bytes per block of 16 x 16 pairs plus 8 bytes per sphere.
+  EXPECT_EQ(VisibilityTable::bytesAtLeast(0), 0u);
+  EXPECT_EQ(VisibilityTable::bytesAtLeast(16), 8u * 16 + 4u);
+  EXPECT_EQ(VisibilityTable::bytesAtLeast(17), 8u * 17 + 4u * 3);
+  EXPECT_EQ(VisibilityTable::bytesAtLeast(200'000), 8u * 200'000 + 4ull * 12'500 * 12'501 / 2);
+  for (const std::uint64_t bytes :
+       {std::uint64_t{0}, std::uint64_t{200}, std::uint64_t{1} << 20, kDefaultTableBytes}) {
+    const std::uint64_t n = VisibilityTable::maxSpheresWithin(bytes);
+    EXPECT_LE(VisibilityTable::bytesAtLeast(n), bytes);
+    EXPECT_GT(VisibilityTable::bytesAtLeast(n + 1), bytes);
   }
-  const std::vector<Ball> many(VisibilityTable::kMaxSpheres + 1, Ball{{0, 0, 0}, 1});
+  // The old refusal at 92,000 spheres is gone: the limit is bytes. 100,000 spheres in the
+  // default limit; a table above a given limit is refused before tracing, naming the bytes.
+  EXPECT_GT(VisibilityTable::maxSpheresWithin(kDefaultTableBytes), 700'000u);
+  const VisibilityTable big(100'000);
+  EXPECT_EQ(big.get(99'999, 0), 0.0);
+  EXPECT_EQ(big.bytes(), VisibilityTable::bytesAtLeast(100'000));
   TriangleMesh mesh;
   addSquare(mesh, 5, 1);
   const RayScene scene(mesh);
-  EXPECT_THROW(computeVisibility(scene, many, {}, 1), CapacityError);
+  const std::vector<Ball> many(2000, Ball{{0, 0, 0}, 1});
+  VisibilityParams small;
+  small.maxBytes = 10'000;
+  try {
+    computeVisibility(scene, many, small, 1);
+    FAIL() << "no CapacityError";
+  } catch (const CapacityError& e) {
+    EXPECT_NE(std::string(e.what()).find("needs at least 47500 bytes"), std::string::npos)
+        << e.what();
+    EXPECT_NE(std::string(e.what()).find("limit of 10000 bytes"), std::string::npos) << e.what();
+  }
+}
+
+// Blocks against a dense reference: random values in a shuffled cluster order, through
+// setRaw (which turns uniform blocks into mixed ones), raw, get and rawRow, then the file
+// form (fromParts) and its refusals.
+TEST(VisibilityTable, BlocksAgreeWithADenseReference) {
+  for (const std::uint32_t n : {1u, 2u, 15u, 16u, 17u, 40u, 100u}) {
+    Rng rng(n);
+    std::vector<std::uint32_t> order(n);
+    for (std::uint32_t k = 0; k < n; ++k)
+      order[k] = k;
+    for (std::uint32_t k = n; k > 1; --k)
+      std::swap(order[k - 1], order[static_cast<std::uint32_t>(rng.below(static_cast<int>(k)))]);
+    VisibilityTable t(order);
+    std::vector<std::uint8_t> dense(static_cast<std::size_t>(n) * n, 0);
+    for (std::uint32_t i = 0; i < n; ++i)
+      dense[i * n + i] = 255;
+    for (int k = 0; k < static_cast<int>(n * n / 3); ++k) {
+      const auto i = static_cast<std::uint32_t>(rng.below(static_cast<int>(n)));
+      const auto j = static_cast<std::uint32_t>(rng.below(static_cast<int>(n)));
+      if (i == j) continue;
+      // Mostly 0 or 255 (uniform blocks stay), some values in between.
+      const int pick = rng.below(10);
+      const auto q = static_cast<std::uint8_t>(pick < 6 ? 0 : pick < 8 ? 255 : rng.below(256));
+      t.setRaw(i, j, q);
+      dense[i * n + j] = dense[j * n + i] = q;
+    }
+    std::vector<std::uint8_t> row(n, 7);
+    for (std::uint32_t i = 0; i < n; ++i) {
+      t.rawRow(i, row.data());
+      for (std::uint32_t j = 0; j < n; ++j) {
+        ASSERT_EQ(t.raw(i, j), dense[i * n + j]) << "n " << n << " pair " << i << " " << j;
+        ASSERT_EQ(row[j], dense[i * n + j]) << "n " << n << " row " << i << " column " << j;
+      }
+    }
+    const VisibilityTable back = VisibilityTable::fromParts(t.order(), t.entries(), t.rowStores());
+    EXPECT_TRUE(back == t);
+    EXPECT_EQ(back.bytes(), t.bytes());
+  }
+  // setBlock keeps a uniform block as one value, a block of 0 and 1 as 64 bytes, each other
+  // value as one more byte, and a block of many such values as 256; rewriting a block frees
+  // its old storage (the blocks after it move down).
+  VisibilityTable t(40);
+  std::uint8_t cells[VisibilityTable::kBlockCells] = {};
+  t.setBlock(0, 2, cells);
+  EXPECT_TRUE(t.blockUniform(0, 2));
+  cells[3] = 255;
+  t.setBlock(0, 2, cells);
+  EXPECT_FALSE(t.blockUniform(2, 0));
+  EXPECT_EQ(t.storedBytes(), 64u);
+  EXPECT_EQ(t.raw(32 + 3, 0), 255);
+  EXPECT_EQ(t.raw(32 + 4, 0), 0);
+  cells[200] = 9;  // row 12 is beyond the 8 spheres of cluster 2: not stored
+  cells[7] = 9;
+  cells[70] = 200;
+  t.setBlock(0, 2, cells);
+  EXPECT_EQ(t.storedBytes(), 66u);
+  EXPECT_EQ(t.raw(32 + 7, 0), 9);
+  EXPECT_EQ(t.raw(32 + 6, 4), 200);
+  std::uint8_t other[VisibilityTable::kBlockCells];
+  for (std::uint32_t k = 0; k < VisibilityTable::kBlockCells; ++k)
+    other[k] = static_cast<std::uint8_t>(1 + k % 250);
+  t.setBlock(0, 1, other);  // dense: 256 bytes, stored after block (0, 2)
+  EXPECT_EQ(t.storedBytes(), 66u + 256u);
+  EXPECT_EQ(t.storedBlocks(), 2u);
+  EXPECT_EQ(t.raw(16 + 5, 3), other[3 * 16 + 5]);
+  cells[3] = cells[7] = cells[70] = 0;
+  t.setBlock(0, 2, cells);  // uniform again: block (0, 1) moves to offset 0
+  EXPECT_EQ(t.bytes(), VisibilityTable::bytesAtLeast(40) + 256u);
+  EXPECT_EQ(t.raw(16 + 5, 3), other[3 * 16 + 5]);
+  EXPECT_EQ(t.raw(32 + 7, 0), 0);
+  EXPECT_TRUE(VisibilityTable::fromParts(t.order(), t.entries(), t.rowStores()) == t);
+
+  // Refusals of a malformed file form.
+  using Store = VisibilityTable::RowStore;
+  const auto refuses = [](std::vector<std::uint32_t> o, std::vector<std::uint32_t> e,
+                          std::vector<Store> r, const char* what) {
+    try {
+      VisibilityTable::fromParts(std::move(o), std::move(e), std::move(r));
+      ADD_FAILURE() << "accepted: " << what;
+    } catch (const std::invalid_argument& x) {
+      EXPECT_NE(std::string(x.what()).find(what), std::string::npos) << x.what();
+    }
+  };
+  const std::vector<std::uint32_t> o2 = {0, 1}, uniform = {VisibilityTable::kUniform};
+  const std::uint32_t coded = VisibilityTable::kCoded;
+  Store codedBlock(64, 0);
+  codedBlock[0] = 1;  // cell 0 stored as a byte, but no byte follows
+  refuses({0, 0}, uniform, {Store{}}, "not a permutation");
+  refuses(o2, {}, {Store{}}, "block index has 0 entries, 1 expected");
+  refuses(o2, uniform, {}, "block stores for 0 cluster rows, 1 expected");
+  refuses(o2, {VisibilityTable::kUniform | 0x100}, {Store{}}, "stray bits");
+  refuses(o2, {0}, {Store{}}, "runs past its row's store");
+  refuses(o2, {coded}, {Store(63, 0)}, "runs past its row's store");
+  refuses(o2, {coded}, {codedBlock}, "runs past its row's store");
+  refuses(o2, {coded | 8}, {Store(72, 0)}, "overlap or leave gaps");
+  refuses(o2, uniform, {Store(256, 0)}, "no block names");
+  refuses(o2, {0}, {Store(256, 0)}, "not symmetric");  // its diagonal is 0
+  refuses(o2, {coded}, {Store(64, 0)}, "not symmetric");
+  Store symmetric(64, 0);
+  symmetric[32] = 0x01;  // cell 0 (the diagonal) is 1
+  symmetric[34] = 0x02;  // cell 17 is 1: the other diagonal cell
+  EXPECT_EQ(VisibilityTable::fromParts(o2, {coded}, {symmetric}).raw(0, 1), 0);
+}
+
+TEST(VisibilityTable, ClusterOrderGroupsNearbySpheres) {
+  Rng rng(5);
+  std::vector<Ball> spheres(1000);
+  for (Ball& b : spheres)
+    b = {{rng.uniform(0, 20), rng.uniform(0, 10), rng.uniform(0, 3)}, 0.2};
+  const std::vector<std::uint32_t> order = clusterOrder(spheres, 16);
+  std::vector<std::uint32_t> sorted = order;
+  std::sort(sorted.begin(), sorted.end());
+  for (std::uint32_t k = 0; k < sorted.size(); ++k)
+    ASSERT_EQ(sorted[k], k);
+  // The mean diagonal of a cluster's box, against the same grouping of the input order.
+  const auto meanDiagonal = [&](const std::vector<std::uint32_t>& o) {
+    double sum = 0;
+    int groups = 0;
+    for (std::size_t g = 0; g < o.size(); g += 16, ++groups) {
+      Vec3 lo = spheres[o[g]].center, hi = lo;
+      for (std::size_t k = g; k < std::min(o.size(), g + 16); ++k) {
+        const Vec3& c = spheres[o[k]].center;
+        lo = {std::min(lo.x, c.x), std::min(lo.y, c.y), std::min(lo.z, c.z)};
+        hi = {std::max(hi.x, c.x), std::max(hi.y, c.y), std::max(hi.z, c.z)};
+      }
+      sum += distance(lo, hi);
+    }
+    return sum / groups;
+  };
+  std::vector<std::uint32_t> identity(spheres.size());
+  for (std::uint32_t k = 0; k < identity.size(); ++k)
+    identity[k] = k;
+  const double clustered = meanDiagonal(order), unordered = meanDiagonal(identity);
+  std::printf("mean cluster diagonal %.2f m, input order %.2f m\n", clustered, unordered);
+  EXPECT_LT(clustered, 0.25 * unordered);
 }
 
 TEST(VisibilityBuilder, ExactCasesWallAndOpenSpace) {
@@ -157,7 +301,14 @@ TEST(VisibilityBuilder, AgreesWithBruteForceWithinTheStatedBound) {
   params.rMin = 0.2;
   params.coverage = 0.6;
   params.seed = 3;
-  const Roadmap map = buildRoadmap(scene, mesh, params, 0.1, 32, 2);
+  Roadmap map = buildRoadmap(scene, mesh, params, 0.1, 0, 2);
+  // The pair rule alone (the block rule is tested below).
+  VisibilityParams pairRule;
+  pairRule.blockRays = 0;
+  pairRule.seed = params.seed;
+  map.visibility = computeVisibility(scene, map.spheres, pairRule, 2);
+  map.visibilityRays = pairRule.rays;
+  map.earlyStopRays = pairRule.earlyStopRays;
   ASSERT_EQ(map.visibility.size(), map.spheres.size());
   const int n = static_cast<int>(map.spheres.size());
   ASSERT_GT(n, 100);
@@ -212,6 +363,81 @@ TEST(VisibilityBuilder, AgreesWithBruteForceWithinTheStatedBound) {
       << early << " early stops";
 }
 
+// The block rule (docs/visibility.md): on a scene with rooms, every pair either has the pair
+// rule's value, ray for ray, or was set by a settled block to 0 or 1; the blocks save rays;
+// and each uniform block of two clusters agrees with brute force on its mean (8 pairs of
+// the block, 128 exactly uniform rays each): a block at 0 has a mean visibility below 0.05
+// and one at 1 above 0.95, for all but 1 % of the blocks (the stated bound gives 3e-6 per
+// block at m = 256 rays, plus the brute force's own noise).
+TEST(VisibilityBuilder, BlockRuleAgreesWithThePairRuleAndBruteForce) {
+  const TriangleMesh mesh = makeProceduralScene("rooms", 1);
+  const RayScene scene(mesh);
+  SamplerParams params;
+  params.rMin = 0.12;
+  params.coverage = 0.8;
+  params.seed = 4;
+  const Roadmap map = buildRoadmap(scene, mesh, params, 0.1, 0, 2);
+  const auto n = static_cast<std::uint32_t>(map.spheres.size());
+  ASSERT_GT(n, 600u);
+  VisibilityParams blockRule, pairRule;
+  blockRule.seed = pairRule.seed = 4;
+  pairRule.blockRays = 0;
+  VisibilityStats bs, ps;
+  const VisibilityTable blocks = computeVisibility(scene, map.spheres, blockRule, 2, nullptr, &bs);
+  const VisibilityTable pairs = computeVisibility(scene, map.spheres, pairRule, 2, nullptr, &ps);
+  std::uint64_t differ = 0;
+  double sumError = 0;
+  for (std::uint32_t i = 0; i < n; ++i)
+    for (std::uint32_t j = i + 1; j < n; ++j) {
+      const std::uint8_t b = blocks.raw(i, j), p = pairs.raw(i, j);
+      if (b == p) continue;
+      ++differ;
+      sumError += std::abs(b - p) / 255.0;
+      ASSERT_TRUE(b == 0 || b == 255)
+          << "pair " << i << " " << j << ": " << int(b) << " " << int(p);
+    }
+  std::printf(
+      "%u spheres: block rule %llu rays (%llu of %llu blocks settled, %llu quadrants), pair rule "
+      "%llu rays; %llu of %llu pairs differ, mean difference %.2e\n",
+      n, static_cast<unsigned long long>(bs.rays),
+      static_cast<unsigned long long>(bs.blocksSettled), static_cast<unsigned long long>(bs.blocks),
+      static_cast<unsigned long long>(bs.quadrantsSettled),
+      static_cast<unsigned long long>(ps.rays), static_cast<unsigned long long>(differ),
+      static_cast<unsigned long long>(bs.pairs), sumError / static_cast<double>(bs.pairs));
+  EXPECT_GT(bs.blocksSettled, bs.blocks / 4);
+  EXPECT_LT(static_cast<double>(bs.rays), 0.6 * static_cast<double>(ps.rays));
+  EXPECT_LT(sumError / static_cast<double>(bs.pairs), 2e-3);
+  EXPECT_LT(blocks.bytes(), pairs.bytes());
+
+  // Uniform blocks against brute force.
+  Rng pick(17);
+  int uniform = 0, wrong = 0;
+  const auto& order = blocks.order();
+  const std::uint32_t c = blocks.clusterCount();
+  for (std::uint32_t a = 0; a < c; ++a)
+    for (std::uint32_t b = a + 1; b < c; ++b) {
+      if (!blocks.blockUniform(a, b)) continue;
+      const std::uint32_t rowsUsed = std::min(16u, n - a * 16),
+                          colsUsed = std::min(16u, n - b * 16);
+      double mean = 0;
+      const std::uint32_t i0 = order[a * 16], j0 = order[b * 16];
+      for (int k = 0; k < 8; ++k) {
+        const std::uint32_t i = order[a * 16 + pick.below(static_cast<int>(rowsUsed))];
+        const std::uint32_t j = order[b * 16 + pick.below(static_cast<int>(colsUsed))];
+        mean += bruteVisibility(scene, map.spheres[i], map.spheres[j], 128, 7919ULL * i + j) / 8;
+      }
+      ++uniform;
+      const double v = blocks.get(i0, j0);
+      if (v == 0.0 ? mean > 0.05 : mean < 0.95) {
+        ++wrong;
+        std::printf("block %u %u at %.0f: brute-force mean %.3f\n", a, b, v, mean);
+      }
+    }
+  std::printf("%d uniform blocks, %d beyond 0.05 of their value\n", uniform, wrong);
+  EXPECT_GT(uniform, 100);
+  EXPECT_LE(wrong, std::max(1, uniform / 100));
+}
+
 TEST(VisibilityBuilder, SameTableForOneAndTwoThreads) {
   const TriangleMesh mesh = makeProceduralScene("maze", 2);
   const RayScene scene(mesh);
@@ -223,11 +449,11 @@ TEST(VisibilityBuilder, SameTableForOneAndTwoThreads) {
   VisibilityStats s1, s2;
   const VisibilityTable one = computeVisibility(scene, map.spheres, vp, 1, nullptr, &s1);
   const VisibilityTable two = computeVisibility(scene, map.spheres, vp, 2, nullptr, &s2);
-  EXPECT_TRUE(one.data() == two.data());
+  EXPECT_TRUE(one == two);
   EXPECT_EQ(s1.rays, s2.rays);
   vp.seed = 2;
   const VisibilityTable other = computeVisibility(scene, map.spheres, vp, 2);
-  EXPECT_FALSE(one.data() == other.data());
+  EXPECT_FALSE(one == other);
 }
 
 TEST(VisibilityBuilder, WithoutEarlyStoppingEveryPairCastsK) {

@@ -1,7 +1,7 @@
 #pragma once
 // Roadmap files (SPEC 2.5): a versioned, checksummed little-endian binary format.
 //
-// Layout (version 1):
+// Layout (version 3):
 //   header, 64 bytes
 //     0  char[8]  magic "VTPROADM"
 //     8  u32      format version                  } offsets 0..15 are the same in every
@@ -19,7 +19,11 @@
 //     4 PORT  u32 n, n x {f64 center[3], normal[3], radius, u32 sphereA, sphereB}
 //     5 EDGE  u32 n, n x {u32 portalA, portalB, sphere, f64 length}
 //     6 COMP  u32 count, u32 n, n x u32 component
-//     7 VISI  u32 n spheres, then n (n - 1) / 2 bytes (VisibilityTable::data())
+//     7 VISI  (version 2) u32 n spheres, then n (n - 1) / 2 bytes, row i contiguous
+//     8 VISB  (version 3) the table in blocks (VisibilityTable): u32 n, u32 cluster size 16,
+//             n x u32 cluster order, u64 C (C + 1) / 2 block entries for C = ceil(n / 16)
+//             clusters, the entries (u32), C x u32 mixed blocks per cluster row, then the
+//             mixed blocks row by row, 256 bytes each
 //   Unknown tags are skipped, so a version-1 reader reads files with added sections.
 //
 // Reading checks, in this order, and throws RoadmapFileError with the kind that failed:
@@ -52,8 +56,10 @@ class RoadmapFileError : public std::runtime_error {
 const char* roadmapFileErrorName(RoadmapFileError::Kind kind);  // "truncated", ...
 
 // Version 2: the spheres are usable balls of the camera radius stored in PARM (SPEC 2.0).
-// Version 1 files (full spheres, narrow portals dropped) are refused as OlderVersion.
-inline constexpr std::uint32_t kRoadmapFileVersion = 2;
+// Version 3: the visibility table in blocks (VISB instead of VISI); version 2 files are still
+// read (their dense table is converted). Version 1 files (full spheres, narrow portals
+// dropped) are refused as OlderVersion.
+inline constexpr std::uint32_t kRoadmapFileVersion = 3;
 inline constexpr std::size_t kRoadmapHeaderSize = 64;
 
 // The file's bytes, and back. `source` names the file in messages.

@@ -6,6 +6,7 @@
 // so it is either the old file or the whole new one.
 // Errors are InputError with the role and the path in the message.
 
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -35,5 +36,25 @@ void requireOutputPath(const std::string& output, const std::string& role,
 // Writes bytes to path atomically (temporary file in the same folder, fsync'd, then
 // rename). Throws InputError naming the path and the reason.
 void writeFileAtomically(const std::string& path, const std::string& bytes);
+
+// The same, for a file written in pieces (a roadmap of many MB without its copy in memory):
+// write() appends, writeAt() overwrites bytes already written (a header patched at the end),
+// commit() fsyncs and renames. Destroyed without commit(), it removes its temporary file and
+// the target is untouched. Throws InputError naming the path and the reason.
+class AtomicFile {
+ public:
+  explicit AtomicFile(const std::string& path);
+  ~AtomicFile();
+  AtomicFile(const AtomicFile&) = delete;
+  AtomicFile& operator=(const AtomicFile&) = delete;
+  void write(const void* data, std::size_t size);
+  void writeAt(std::uint64_t offset, const void* data, std::size_t size);
+  void commit();
+
+ private:
+  [[noreturn]] void fail(int error);
+  std::string path_, tmp_;
+  int fd_ = -1;
+};
 
 }  // namespace vtp

@@ -1,13 +1,27 @@
 #pragma once
 // VisibilityTable: V[i][j], the fraction of K segments between uniform points of balls i
-// and j that the static geometry does not block (SPEC 2.4). Symmetric, V[i][i] = 1,
-// stored quantised to 8 bits (q = round(255 v), so the rounding error is at most 1/510)
-// in the upper triangle without the diagonal: n (n - 1) / 2 bytes for n spheres, row i
-// contiguous. 10,000 spheres need 50 MB; kMaxSpheres = 92,000 needs 3.94 GiB. Beyond it
-// the constructor throws CapacityError (before allocating), never an out-of-memory crash.
+// and j that the static geometry does not block (SPEC 2.4). Symmetric, V[i][i] = 1, values
+// quantised to 8 bits (q = round(255 v), rounding error at most 1/510).
 //
-// Thread-safety: const members from many threads; set() of distinct pairs from many
-// threads (each pair is its own byte).
+// Storage in blocks (docs/visibility.md): the spheres are put in a cluster order (`order()`,
+// position -> sphere) in which every run of kCluster = 16 positions is one spatial cluster.
+// The pairs of clusters a <= b form one block of 16 x 16 pairs, cells numbered row * 16 +
+// column (row = position in cluster a, column = position in b; a diagonal block holds both
+// halves). A block is stored in the smallest of three forms:
+//  - uniform: every pair hidden, or every pair visible (one value in its 4-byte index entry);
+//  - coded: the pairs that are 0 or 1 as bits, the others as bytes: a 32-byte mask of the
+//    cells stored as bytes, a 32-byte bitmap of the others' values (1 = visible), then one
+//    byte per masked cell in cell order (64 + x bytes for x such cells; chosen while x < 192);
+//  - dense: 256 bytes, one per pair.
+// get() and raw() are O(1): two position lookups, one index entry, at most four popcounts
+// and one byte. Memory: 8 n bytes of order, 4 bytes per block (n^2 / 128 bytes for the index)
+// and at most 256 bytes per stored block; bytes() tells, bytesAtLeast(n) is the index's
+// share, known before the build.
+//
+// Thread-safety: const members from many threads. setBlock()/setUniform() of different
+// blocks from many threads when each cluster row `a` is written by one thread at a time
+// (coded and dense blocks are appended to their row's store). setRaw() is for
+// single-threaded use.
 
 #include <cstdint>
 #include <stdexcept>
@@ -22,33 +36,88 @@ class CapacityError : public std::runtime_error {
 
 class VisibilityTable {
  public:
+  static constexpr std::uint32_t kCluster = 16;
+  static constexpr std::uint32_t kBlockCells = kCluster * kCluster;
+  static constexpr std::uint32_t kMaskBytes = kBlockCells / 8;
+  static constexpr std::uint32_t kCodedBytes = 2 * kMaskBytes;  // a coded block without bytes
+
   VisibilityTable() = default;
-  // All zero. Throws CapacityError when sphereCount > kMaxSpheres or the allocation fails.
+  // All zero (every block uniform 0) in the identity order.
   explicit VisibilityTable(std::uint32_t sphereCount);
+  // All zero in the given cluster order: a permutation of 0 .. order.size() - 1. Throws
+  // std::invalid_argument when it is not one.
+  explicit VisibilityTable(std::vector<std::uint32_t> order);
 
   std::uint32_t size() const { return n_; }
-  double get(std::uint32_t i, std::uint32_t j) const;
-  void set(std::uint32_t i, std::uint32_t j, double v);      // clamps to [0, 1], quantises
+  double get(std::uint32_t i, std::uint32_t j) const { return dequantise(raw(i, j)); }
   std::uint8_t raw(std::uint32_t i, std::uint32_t j) const;  // 255 on the diagonal
+  void set(std::uint32_t i, std::uint32_t j, double v);      // clamps to [0, 1], quantises
   void setRaw(std::uint32_t i, std::uint32_t j, std::uint8_t q);
-  // raw(i, j) for every j into out[0 .. size()) (one walk, no per-entry index arithmetic).
+  // raw(i, j) for every j into out[0 .. size()) (one walk over the blocks of i's cluster).
   void rawRow(std::uint32_t i, std::uint8_t* out) const;
-  const std::vector<std::uint8_t>& data() const { return q_; }
-  std::vector<std::uint8_t>& data() { return q_; }
 
   static std::uint8_t quantise(double v);
   static double dequantise(std::uint8_t q) { return q / 255.0; }
 
-  // Bytes a table of n spheres needs; the largest n supported.
-  static std::uint64_t bytesFor(std::uint64_t n) { return n < 2 ? 0 : n * (n - 1) / 2; }
-  static constexpr std::uint32_t kMaxSpheres = 92'000;  // about 4 GiB
+  // --- Blocks ---
+  std::uint32_t clusterCount() const { return clusters_; }
+  const std::vector<std::uint32_t>& order() const { return order_; }  // position -> sphere
+  std::uint32_t position(std::uint32_t sphere) const { return position_[sphere]; }
+  std::uint64_t blockCount() const { return entries_.size(); }
+  std::uint64_t blockIndex(std::uint32_t a, std::uint32_t b) const;  // a <= b
+  bool blockUniform(std::uint32_t a, std::uint32_t b) const;
+  std::uint64_t storedBlocks() const;  // coded or dense
+  std::uint64_t storedBytes() const;
+  // A block of cells[row * kCluster + column], stored in the smallest of the three forms.
+  void setBlock(std::uint32_t a, std::uint32_t b, const std::uint8_t* cells);
+  void setUniform(std::uint32_t a, std::uint32_t b, std::uint8_t q);
+  void shrinkToFit();  // gives back the stores' spare capacity
 
-  // Offset of pair (i, j), i != j, in data().
-  std::uint64_t index(std::uint32_t i, std::uint32_t j) const;
+  // Bytes held (order, index and mixed blocks); the index's bytes for n spheres, a lower
+  // bound on any table of n spheres.
+  std::uint64_t bytes() const;
+  static std::uint64_t bytesAtLeast(std::uint64_t n);
+  // The most spheres whose table's index fits in `bytes`.
+  static std::uint64_t maxSpheresWithin(std::uint64_t bytes);
+
+  // The file form (roadmap_file.cpp): index entries (kUniform | q for a uniform block, else
+  // the byte offset of the block in its cluster row's store, | kCoded for a coded one) and
+  // each cluster row's store, its blocks back to back.
+  static constexpr std::uint32_t kUniform = 0x8000'0000u;
+  static constexpr std::uint32_t kCoded = 0x4000'0000u;
+  using RowStore = std::vector<std::uint8_t>;
+  const std::vector<std::uint32_t>& entries() const { return entries_; }
+  const std::vector<RowStore>& rowStores() const { return rows_; }
+  // Rebuilds a table from its file form; throws std::invalid_argument naming what is wrong.
+  static VisibilityTable fromParts(std::vector<std::uint32_t> order,
+                                   std::vector<std::uint32_t> entries,
+                                   std::vector<RowStore> rowStores);
+
+  bool operator==(const VisibilityTable& o) const;
 
  private:
+  const std::uint8_t* stored(std::uint32_t a, std::uint32_t e) const {
+    return rows_[a].data() + (e & ~kCoded);
+  }
+  static std::uint8_t codedCell(const std::uint8_t* block, std::uint32_t k);
+  static std::uint32_t codedSize(const std::uint8_t* block);
+  std::uint8_t cell(std::uint32_t a, std::uint32_t e, std::uint32_t k) const {
+    if (e & kUniform) return static_cast<std::uint8_t>(e);
+    if (e & kCoded) return codedCell(stored(a, e), k);
+    return stored(a, e)[k];
+  }
+  std::uint32_t storedSize(std::uint32_t a, std::uint32_t e) const {
+    if (e & kUniform) return 0;
+    return (e & kCoded) ? codedSize(stored(a, e)) : kBlockCells;
+  }
+  void cellsOf(std::uint32_t a, std::uint32_t e, std::uint8_t* out) const;
+  void release(std::uint32_t a, std::uint32_t e);  // drops a stored block from row a
+
   std::uint32_t n_ = 0;
-  std::vector<std::uint8_t> q_;
+  std::uint32_t clusters_ = 0;
+  std::vector<std::uint32_t> order_, position_;
+  std::vector<std::uint32_t> entries_;
+  std::vector<RowStore> rows_;  // row a's coded and dense blocks
 };
 
 }  // namespace vtp
