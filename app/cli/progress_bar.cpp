@@ -10,7 +10,10 @@ ProgressBar::ProgressBar() : enabled_(isatty(2) != 0) {}
 
 Progress ProgressBar::progress() {
   Progress p;
-  if (enabled_) p.report = [this](double f, std::string_view stage) { draw(f, stage); };
+  if (enabled_) {
+    p.report = [this](double f, std::string_view stage) { draw(f, stage); };
+    p.note = [this](std::string_view detail) { note(detail); };
+  }
   return p;
 }
 
@@ -24,10 +27,20 @@ void ProgressBar::draw(double fraction, std::string_view stage) {
   const int filled = static_cast<int>(std::clamp(fraction, 0.0, 1.0) * kWidth);
   std::string bar(static_cast<std::size_t>(filled), '#');
   bar.append(static_cast<std::size_t>(kWidth - filled), '.');
-  std::fprintf(stderr, "\r%-10.*s [%s] %3d%%", static_cast<int>(stage.size()), stage.data(),
+  std::fprintf(stderr, "\r%-10.*s [%s] %3d%%\x1b[K", static_cast<int>(stage.size()), stage.data(),
                bar.c_str(), static_cast<int>(std::clamp(fraction, 0.0, 1.0) * 100.0));
   std::fflush(stderr);
   drawn_ = true;
+  justDrawn_ = true;
+}
+
+void ProgressBar::note(std::string_view detail) {
+  if (!justDrawn_) return;  // the bar was not redrawn for this report
+  justDrawn_ = false;
+  // After the bar, on the same line; the line is cleared to its end.
+  std::fprintf(stderr, "  %.*s\x1b[K", static_cast<int>(std::min<std::size_t>(detail.size(), 70)),
+               detail.data());
+  std::fflush(stderr);
 }
 
 void ProgressBar::finish() {

@@ -23,8 +23,10 @@ class ProgressBar {
 
  private:
   void draw(double fraction, std::string_view stage);
+  void note(std::string_view detail);
   bool enabled_ = false;
   bool drawn_ = false;
+  bool justDrawn_ = false;
   std::string stage_;
   std::chrono::steady_clock::time_point last_{};
 };

@@ -1245,10 +1245,14 @@ bool MainWindow::isBuilding() const {
 void MainWindow::onBuildProgress(double fraction, const QString& stage) {
   if (!progress_ || builder_->cancelRequested()) return;
   progress_->setValue(static_cast<int>(std::lround(fraction * 1000.0)));
-  const QString what = stage == "visibility" ? "visibility table" : stage;
-  progress_->setLabelText(QString("Building the roadmap of %1: %2 (%3 %)")
-                              .arg(QString::fromStdString(doc_.name), what)
-                              .arg(fraction * 100.0, 0, 'f', 0));
+  const bool table = stage == "visibility";
+  const QString what = table ? "visibility table" : stage;
+  QString label = QString("Building the roadmap of %1: %2 (%3 %)")
+                      .arg(QString::fromStdString(doc_.name), what)
+                      .arg(fraction * 100.0, 0, 'f', 0);
+  const QString note = table ? builder_->latestNote() : QString();
+  if (!note.isEmpty()) label += "\n" + note;
+  progress_->setLabelText(label);
 }
 
 void MainWindow::onBuildEnded(const QString& message) {

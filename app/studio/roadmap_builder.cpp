@@ -30,11 +30,19 @@ bool RoadmapBuilder::start(const SceneDocument& doc, const BuildSettings& settin
   if (worker_.joinable()) worker_.join();
   running_ = true;
   cancel_ = false;
+  {
+    std::lock_guard<std::mutex> lock(noteMutex_);
+    note_.clear();
+  }
   lastPermille_ = -1;
   // The worker owns copies (the mesh is shared, read-only) and only posts results back.
   worker_ = std::thread([this, doc, settings] {
     Progress progress;
     progress.cancel = &cancel_;
+    progress.note = [this](std::string_view detail) {
+      std::lock_guard<std::mutex> lock(noteMutex_);
+      note_ = QString::fromUtf8(detail.data(), static_cast<int>(detail.size()));
+    };
     progress.report = [this](double fraction, std::string_view stage) {
       const QString name = QString::fromUtf8(stage.data(), static_cast<int>(stage.size()));
       const double overall = overallFraction(fraction, name);
@@ -74,6 +82,11 @@ bool RoadmapBuilder::start(const SceneDocument& doc, const BuildSettings& settin
     }
   });
   return true;
+}
+
+QString RoadmapBuilder::latestNote() const {
+  std::lock_guard<std::mutex> lock(noteMutex_);
+  return note_;
 }
 
 void RoadmapBuilder::cancel() {

@@ -9,6 +9,7 @@
 
 #include <atomic>
 #include <memory>
+#include <mutex>
 #include <thread>
 
 #include "scene_document.h"
@@ -28,6 +29,8 @@ class RoadmapBuilder : public QObject {
   void cancel();
   bool running() const { return running_; }
   bool cancelRequested() const { return cancel_.load(); }
+  // The build's latest words on what it has done (Progress::note), or empty.
+  QString latestNote() const;
 
   // Overall fraction in [0, 1] from the stage fractions (weights: spheres 15 %, portals and
   // graph 5 %, visibility 80 %).
@@ -43,6 +46,8 @@ class RoadmapBuilder : public QObject {
   void done();
   std::thread worker_;
   std::atomic<bool> cancel_{false};
+  mutable std::mutex noteMutex_;
+  QString note_;
   std::atomic<int> lastPermille_{-1};
   bool running_ = false;
 };

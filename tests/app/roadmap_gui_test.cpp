@@ -16,6 +16,7 @@
 #include <QPlainTextEdit>
 #include <QProgressDialog>
 #include <QPushButton>
+#include <QRegularExpression>
 #include <QSlider>
 #include <QSpinBox>
 #include <QStatusBar>
@@ -47,6 +48,7 @@ class RoadmapGuiTest : public QObject {
   void init();
   void cleanup();
   void buildsThroughTheGuiAndCancelsALargerBuild();
+  void visibilityProgressShowsBlocksAndCancelsWithinASecond();
   void stepsTheSpheresStage();
   void pickingShowsTheSphereInTheInspector();
   void badRoadmapFilesAreRefused();
@@ -137,6 +139,33 @@ void RoadmapGuiTest::buildsThroughTheGuiAndCancelsALargerBuild() {
   QVERIFY(child<QPushButton>("buildButton")->isEnabled());
 }
 
+// The visibility table's phase: the progress dialog names it and counts the settled blocks;
+// Cancel, clicked there, ends the build within a second (the workers check it per block).
+void RoadmapGuiTest::visibilityProgressShowsBlocksAndCancelsWithinASecond() {
+  child<QDoubleSpinBox>("param.rMin")->setValue(0.15);
+  child<QDoubleSpinBox>("param.coverage")->setValue(0.8);
+  child<QSpinBox>("param.visibilityRays")->setValue(256);
+  QTest::mouseClick(child<QPushButton>("buildButton"), Qt::LeftButton);
+  QVERIFY(window_->isBuilding());
+  QProgressDialog* dialog = window_->progressDialog();
+  QVERIFY(dialog);
+  QTRY_VERIFY_WITH_TIMEOUT(dialog->labelText().contains("blocks settled by one ray a pair"), 60000);
+  const QString label = dialog->labelText();
+  qInfo("%s", qPrintable(label));
+  QVERIFY(label.contains("visibility table"));
+  QVERIFY(window_->isBuilding());
+  QPushButton* cancel = dialog->findChild<QPushButton*>();
+  QVERIFY(cancel);
+  QElapsedTimer clock;
+  clock.start();
+  QTest::mouseClick(cancel, Qt::LeftButton);
+  QTRY_VERIFY_WITH_TIMEOUT(!window_->isBuilding(), 5000);
+  const qint64 ms = clock.elapsed();
+  qInfo("cancelled in the visibility table after %lld ms", static_cast<long long>(ms));
+  QVERIFY2(ms < 1000, qPrintable(QString("cancel took %1 ms").arg(ms)));
+  QVERIFY(window_->statusBar()->currentMessage().contains("cancelled"));
+}
+
 void RoadmapGuiTest::stepsTheSpheresStage() {
   buildSmall();
   const std::size_t n = window_->roadmap()->spheres.size();
@@ -204,6 +233,21 @@ void RoadmapGuiTest::pickingShowsTheSphereInTheInspector() {
   QVERIFY2(text.startsWith(QString("sphere %1\n").arg(hit->index)), qPrintable(text));
   QVERIFY(text.contains("radius"));
   QVERIFY(text.contains("visibility row"));
+  // The table's blocks of the sphere's cluster, counted against the table itself.
+  const VisibilityTable& t = window_->roadmap()->visibility;
+  const std::uint32_t c = t.position(hit->index) / VisibilityTable::kCluster;
+  QVERIFY2(text.contains(QString("table cluster %1 (%2 clusters of 16): its blocks ")
+                             .arg(c)
+                             .arg(t.clusterCount())),
+           qPrintable(text));
+  QVERIFY2(text.contains(QRegularExpression(
+               QString("its blocks (\\d+) all hidden, (\\d+) all visible, (\\d+) pair by pair"))),
+           qPrintable(text));
+  const QRegularExpressionMatch m =
+      QRegularExpression("its blocks (\\d+) all hidden, (\\d+) all visible, (\\d+) pair by pair")
+          .match(text);
+  QCOMPARE(m.captured(1).toUInt() + m.captured(2).toUInt() + m.captured(3).toUInt(),
+           t.clusterCount());
   QCOMPARE(window_->step(), static_cast<int>(hit->index));  // the new visibility source
   QCOMPARE(window_->roadmapView().shown().visibilitySource,
            std::optional<std::uint32_t>(hit->index));

@@ -1398,6 +1398,25 @@ std::string describePick(const Roadmap& map, const RoadmapPick& p) {
         out << "visibility row (" << n - 1 << " other spheres): mean " << fixed(sum / (n - 1), 3)
             << ", min " << fixed(lo, 3) << ", max " << fixed(hi, 3) << "\n"
             << "  fully hidden " << zero << ", fully visible " << full << "\n";
+        // The table's blocks (docs/visibility.md): this sphere's cluster of 16 against each
+        // cluster, stored as one value (all hidden or all visible) or pair by pair.
+        const VisibilityTable& t = map.visibility;
+        const std::uint32_t c = t.position(p.index) / VisibilityTable::kCluster;
+        std::size_t hidden = 0, visible = 0, mixed = 0;
+        for (std::uint32_t other = 0; other < t.clusterCount(); ++other) {
+          const std::uint32_t e = t.entries()[t.blockIndex(std::min(other, c), std::max(other, c))];
+          if (!(e & VisibilityTable::kUniform))
+            ++mixed;
+          else if ((e & 0xffu) == 0)
+            ++hidden;
+          else if ((e & 0xffu) == 255)
+            ++visible;
+          else
+            ++mixed;
+        }
+        out << "table cluster " << c << " (" << t.clusterCount() << " clusters of "
+            << VisibilityTable::kCluster << "): its blocks " << hidden << " all hidden, " << visible
+            << " all visible, " << mixed << " pair by pair\n";
       } else {
         out << "no visibility table\n";
       }

@@ -8,6 +8,7 @@
 #include <array>
 #include <atomic>
 #include <chrono>
+#include <cstdio>
 #include <mutex>
 #include <span>
 #include <string>
@@ -318,12 +319,20 @@ VisibilityTable computeVisibility(const RayScene& scene, const std::vector<Ball>
   };
   const auto report = [&](std::uint64_t done) {
     if (progress == nullptr) return;
-    if (progress->cancelled()) cancelled = true;
     std::uint64_t expected = nextReport.load();
     if (progress->report && done >= expected &&
         nextReport.compare_exchange_strong(expected, done + reportEvery)) {
       std::lock_guard<std::mutex> lock(countsMutex);
       progress->report(static_cast<double>(done) / static_cast<double>(totalPairs), "visibility");
+      if (progress->note) {
+        const std::uint64_t blocks = std::uint64_t{clusters} * (clusters - 1) / 2;
+        char text[160];
+        std::snprintf(
+            text, sizeof text, "%llu of %llu blocks settled by one ray a pair, %.1f M rays",
+            static_cast<unsigned long long>(total.blocksSettled),
+            static_cast<unsigned long long>(blocks), static_cast<double>(total.rays) / 1e6);
+        progress->note(text);
+      }
     }
   };
   const auto addCounts = [&](const Counts& c) {
@@ -346,6 +355,7 @@ VisibilityTable computeVisibility(const RayScene& scene, const std::vector<Ball>
     std::uint64_t rowPairs = 0;
     std::uint8_t cells[VisibilityTable::kBlockCells];
     for (std::uint32_t b = a; b < clusters; ++b) {
+      if (progress != nullptr && progress->cancelled()) cancelled = true;
       if (cancelled.load(std::memory_order_relaxed)) return;
       rowPairs += pairsOf(a, b);
       if (a != b) ++c.blocks;

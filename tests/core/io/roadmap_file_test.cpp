@@ -6,6 +6,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <tuple>
 #include <utility>
 
@@ -284,6 +285,107 @@ TEST(RoadmapFile, ImpossibleComponentCountsAreCorruption) {
       EXPECT_EQ(e.kind(), Kind::Corrupted) << e.what();
     }
   }
+}
+
+// The sections of an encoded file: tag -> (offset of the body, body size).
+std::map<std::uint32_t, std::pair<std::size_t, std::size_t>> sectionsOf(const std::string& b) {
+  std::map<std::uint32_t, std::pair<std::size_t, std::size_t>> out;
+  std::size_t at = kRoadmapHeaderSize;
+  while (at + 16 <= b.size()) {
+    std::uint32_t tag;
+    std::uint64_t size;
+    std::memcpy(&tag, b.data() + at, 4);
+    std::memcpy(&size, b.data() + at + 8, 8);
+    out[tag] = {at + 16, static_cast<std::size_t>(size)};
+    at += 16 + size;
+  }
+  return out;
+}
+
+// Payload and header CRCs recomputed, so that a change inside a section reaches its reader.
+void resealAll(std::string& s) {
+  std::uint64_t payload = s.size() - kRoadmapHeaderSize;
+  std::memcpy(s.data() + 24, &payload, 8);
+  putU32(s, 36, crc32(s.data() + kRoadmapHeaderSize, payload));
+  resealHeader(s);
+}
+
+// The table in blocks (section VISB, tag 8): an entry naming a block beyond its row's store,
+// a uniform entry with stray bits, a cluster order that is not a permutation, a wrong
+// cluster size and a store size that does not fill the section are each refused as
+// corrupted, naming VISB and what is wrong, with valid checksums.
+TEST(RoadmapFile, MalformedVisibilityBlocksAreRefused) {
+  const Roadmap& map = sampleMap();
+  ASSERT_GT(map.visibility.storedBlocks(), 0u);
+  const std::string bytes = encodeRoadmap(map);
+  const auto sections = sectionsOf(bytes);
+  ASSERT_TRUE(sections.count(8));
+  const auto [at, size] = sections.at(8);
+  const std::uint32_t n = map.visibility.size();
+  const std::size_t order = at + 8, entries = order + 4ull * n + 8;
+  std::uint32_t stored = 0;  // the index of an entry that names a stored block
+  while ((map.visibility.entries()[stored] & VisibilityTable::kUniform) != 0)
+    ++stored;
+  std::uint32_t uniform = 0;
+  while ((map.visibility.entries()[uniform] & VisibilityTable::kUniform) == 0)
+    ++uniform;
+  const auto refused = [&](std::string b, const char* what) {
+    resealAll(b);
+    std::string message;
+    EXPECT_EQ(decodeKind(b, map.sceneHash, &message), Kind::Corrupted) << what;
+    EXPECT_NE(message.find("section VISB"), std::string::npos) << message;
+    EXPECT_NE(message.find(what), std::string::npos) << message;
+  };
+  std::string b = bytes;
+  putU32(b, entries + 4ull * stored, 0x3fff'fff0u);
+  refused(b, "stored blocks overlap or leave gaps");
+  b = bytes;
+  putU32(b, entries + 4ull * uniform, VisibilityTable::kUniform | 0x1234u);
+  refused(b, "stray bits");
+  b = bytes;
+  putU32(b, order + 4, map.visibility.order()[0]);
+  refused(b, "not a permutation");
+  b = bytes;
+  putU32(b, at + 4, 8);
+  refused(b, "unknown cluster size");
+  b = bytes;
+  putU32(b, at, n + 16);
+  refused(b, "");
+  (void)size;
+}
+
+// A version-2 file (the dense table, section VISI) is read and gives the same values.
+TEST(RoadmapFile, VersionTwoDenseTablesAreStillRead) {
+  const Roadmap& map = sampleMap();
+  const std::string bytes = encodeRoadmap(map);
+  const auto sections = sectionsOf(bytes);
+  const auto [at, size] = sections.at(8);
+  const std::uint32_t n = map.visibility.size();
+  std::string dense(4, '\0');
+  std::memcpy(dense.data(), &n, 4);
+  for (std::uint32_t i = 0; i < n; ++i)
+    for (std::uint32_t j = i + 1; j < n; ++j)
+      dense.push_back(static_cast<char>(map.visibility.raw(i, j)));
+  std::string v2 = bytes.substr(0, at - 16);
+  std::uint32_t tag = 7, zero = 0;
+  std::uint64_t denseSize = dense.size();
+  v2.append(reinterpret_cast<const char*>(&tag), 4);
+  v2.append(reinterpret_cast<const char*>(&zero), 4);
+  v2.append(reinterpret_cast<const char*>(&denseSize), 8);
+  v2 += dense;
+  v2 += bytes.substr(at + size);
+  putU32(v2, 8, 2);
+  resealAll(v2);
+  const Roadmap back = decodeRoadmap(v2, "v2.vtpmap", map.sceneHash);
+  ASSERT_EQ(back.visibility.size(), n);
+  for (std::uint32_t i = 0; i < n; ++i)
+    for (std::uint32_t j = 0; j < n; ++j)
+      ASSERT_EQ(back.visibility.raw(i, j), map.visibility.raw(i, j)) << i << " " << j;
+  // A dense section of the wrong size is corrupted.
+  std::string shortTable = v2;
+  putU32(shortTable, at, n + 1);
+  resealAll(shortTable);
+  EXPECT_EQ(decodeKind(shortTable, map.sceneHash), Kind::Corrupted);
 }
 
 TEST(RoadmapFile, MissingFileAndUnwritablePath) {

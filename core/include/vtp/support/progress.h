@@ -17,6 +17,9 @@ struct Progress {
   // fraction in [0, 1] of the named stage (SPEC 7 stage names: "spheres", "portals",
   // "graph", "visibility").
   std::function<void(double fraction, std::string_view stage)> report;
+  // Optional: what the stage has done so far, in words (the visibility table: "blocks 1,234
+  // of 5,678 settled, 12.3 M rays"); called right after report, under the same rules.
+  std::function<void(std::string_view detail)> note;
   std::atomic<bool>* cancel = nullptr;
 
   bool cancelled() const { return cancel != nullptr && cancel->load(std::memory_order_relaxed); }
