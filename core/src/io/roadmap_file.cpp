@@ -9,6 +9,9 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <memory>
+#include <span>
+#include <string_view>
 #include <type_traits>
 
 #include "vtp/io/predicate_json.h"
@@ -118,11 +121,11 @@ std::array<std::array<std::uint32_t, 256>, 8> makeCrcTables() {
   return t;
 }
 
-std::uint32_t readU32(const std::string& s, std::size_t at) {
+std::uint32_t readU32(std::string_view s, std::size_t at) {
   Reader r(s.data() + at, 4, "", "header");
   return r.get<std::uint32_t>();
 }
-std::uint64_t readU64(const std::string& s, std::size_t at) {
+std::uint64_t readU64(std::string_view s, std::size_t at) {
   Reader r(s.data() + at, 8, "", "header");
   return r.get<std::uint64_t>();
 }
@@ -350,11 +353,11 @@ void encodeRoadmapTo(const Roadmap& map, Sink& sink) {
       pw.put(e);
       stream.flush(kFlushBytes);
     }
-    for (const VisibilityTable::RowStore& row : t.rowStores())
-      pw.put(static_cast<std::uint64_t>(row.size()));
-    for (const VisibilityTable::RowStore& row : t.rowStores()) {
+    for (std::uint32_t a = 0; a < t.clusterCount(); ++a)
+      pw.put(static_cast<std::uint64_t>(t.rowStore(a).size()));
+    for (std::uint32_t a = 0; a < t.clusterCount(); ++a) {
       stream.flush(kFlushBytes);
-      pw.putBytes(row.data(), row.size());
+      pw.putBytes(t.rowStore(a).data(), t.rowStore(a).size());
     }
     ++sections;
     stream.flush();
@@ -383,8 +386,13 @@ std::string encodeRoadmap(const Roadmap& map) {
   return std::move(sink.bytes);
 }
 
-Roadmap decodeRoadmap(const std::string& bytes, const std::string& source,
-                      std::optional<std::uint64_t> expectedSceneHash) {
+namespace {
+
+// `backing`, when set, keeps `bytes` alive (a mapped file): the visibility table's stores
+// then stay in it instead of being copied.
+Roadmap decodeFrom(std::string_view bytes, const std::string& source,
+                   std::optional<std::uint64_t> expectedSceneHash,
+                   const std::shared_ptr<const MappedFile>& backing) {
   using Kind = RoadmapFileError::Kind;
   const std::string name = "\"" + source + "\": ";
   const auto fail = [&](Kind kind, const std::string& what) {
@@ -592,7 +600,6 @@ Roadmap decodeRoadmap(const std::string& bytes, const std::string& source,
         std::vector<std::uint32_t> entries(entryCount);
         for (std::uint32_t& e : entries)
           e = r.get<std::uint32_t>();
-        std::vector<VisibilityTable::RowStore> rows(clusters);
         std::vector<std::uint64_t> rowBytes(clusters);
         std::uint64_t storedBytes = 0;
         for (std::uint64_t& b : rowBytes) {
@@ -602,13 +609,23 @@ Roadmap decodeRoadmap(const std::string& bytes, const std::string& source,
         }
         const std::uint64_t rest = size - (16 + 4ull * n + 4ull * entryCount + 8ull * clusters);
         if (storedBytes != rest) r.fail("stored blocks do not fill the section");
-        for (std::uint64_t a = 0; a < clusters; ++a) {
-          const auto* p = reinterpret_cast<const std::uint8_t*>(r.bytes(rowBytes[a]));
-          rows[a].assign(p, p + rowBytes[a]);
-        }
         try {
-          map.visibility =
-              VisibilityTable::fromParts(std::move(order), std::move(entries), std::move(rows));
+          if (backing) {
+            std::vector<std::span<const std::uint8_t>> views(clusters);
+            for (std::uint64_t a = 0; a < clusters; ++a)
+              views[a] = {reinterpret_cast<const std::uint8_t*>(r.bytes(rowBytes[a])),
+                          static_cast<std::size_t>(rowBytes[a])};
+            map.visibility = VisibilityTable::fromViews(std::move(order), std::move(entries),
+                                                        std::move(views), backing);
+          } else {
+            std::vector<VisibilityTable::RowStore> rows(clusters);
+            for (std::uint64_t a = 0; a < clusters; ++a) {
+              const auto* p = reinterpret_cast<const std::uint8_t*>(r.bytes(rowBytes[a]));
+              rows[a].assign(p, p + rowBytes[a]);
+            }
+            map.visibility =
+                VisibilityTable::fromParts(std::move(order), std::move(entries), std::move(rows));
+          }
         } catch (const std::invalid_argument& e) {
           r.fail(e.what());
         }
@@ -650,6 +667,13 @@ Roadmap decodeRoadmap(const std::string& bytes, const std::string& source,
   return map;
 }
 
+}  // namespace
+
+Roadmap decodeRoadmap(std::string_view bytes, const std::string& source,
+                      std::optional<std::uint64_t> expectedSceneHash) {
+  return decodeFrom(bytes, source, expectedSceneHash, nullptr);
+}
+
 void writeRoadmap(const std::string& path, const Roadmap& map) {
   try {
     AtomicFile file(path);
@@ -662,13 +686,17 @@ void writeRoadmap(const std::string& path, const Roadmap& map) {
 }
 
 Roadmap readRoadmap(const std::string& path, std::optional<std::uint64_t> expectedSceneHash) {
-  std::string bytes;
+  std::shared_ptr<const MappedFile> file;
   try {
-    bytes = readInputFile(path, "roadmap file");
+    file = MappedFile::open(path, "roadmap file");
   } catch (const InputError& e) {
     throw RoadmapFileError(RoadmapFileError::Kind::Io, e.what());
   }
-  return decodeRoadmap(bytes, path, expectedSceneHash);
+  Roadmap map = decodeFrom(file->bytes(), path, expectedSceneHash, file);
+  // The checksum touched every page; the planner reads one row of the table per query, so
+  // only the pages it reads need to stay (they come back from the page cache on use).
+  file->release();
+  return map;
 }
 
 }  // namespace vtp

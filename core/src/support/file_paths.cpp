@@ -1,6 +1,7 @@
 #include "vtp/support/file_paths.h"
 
 #include <fcntl.h>
+#include <sys/mman.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -106,6 +107,42 @@ void requireOutputPath(const std::string& output, const std::string& role,
       throw InputError(role + " " + quoted(output) +
                        " is also an input; it would be overwritten (write somewhere else)");
   }
+}
+
+std::shared_ptr<const MappedFile> MappedFile::open(const std::string& path, const std::string& role,
+                                                   std::uint64_t maxBytes) {
+  requireInputFile(path, role, maxBytes);
+  const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+  if (fd < 0)
+    throw InputError("cannot open " + role + " " + quoted(path) + ": " + errnoText(errno));
+  struct stat st {};
+  if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
+    ::close(fd);
+    throw InputError(role + " " + quoted(path) + " is not a regular file");
+  }
+  std::shared_ptr<MappedFile> f(new MappedFile);
+  f->size_ = static_cast<std::size_t>(st.st_size);
+  if (f->size_ > 0) {
+    void* p = ::mmap(nullptr, f->size_, PROT_READ, MAP_PRIVATE, fd, 0);
+    if (p == MAP_FAILED) {
+      const int e = errno;
+      ::close(fd);
+      f->size_ = 0;
+      throw InputError("cannot read " + role + " " + quoted(path) + ": " + errnoText(e));
+    }
+    ::madvise(p, f->size_, MADV_SEQUENTIAL);
+    f->data_ = static_cast<const char*>(p);
+  }
+  ::close(fd);
+  return f;
+}
+
+void MappedFile::release() const {
+  if (data_ != nullptr) ::madvise(const_cast<char*>(data_), size_, MADV_DONTNEED);
+}
+
+MappedFile::~MappedFile() {
+  if (data_ != nullptr) ::munmap(const_cast<char*>(data_), size_);
 }
 
 AtomicFile::AtomicFile(const std::string& path) : path_(path) {

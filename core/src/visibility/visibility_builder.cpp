@@ -368,12 +368,12 @@ VisibilityTable computeVisibility(const RayScene& scene, const std::vector<Ball>
       }
       std::fill(std::begin(cells), std::end(cells), std::uint8_t{0});
       tracer.block(cells, c);
-      const std::size_t before = table.rowStores()[a].size();
+      const std::size_t before = table.rowStore(a).size();
       table.setBlock(a, b, cells);
       const std::uint32_t e = table.entries()[table.blockIndex(a, b)];
       if (!(e & VisibilityTable::kUniform)) {
         ++((e & VisibilityTable::kCoded) ? c.codedBlocks : c.denseBlocks);
-        if (indexBytes + (storedBytes += table.rowStores()[a].size() - before) > params.maxBytes) {
+        if (indexBytes + (storedBytes += table.rowStore(a).size() - before) > params.maxBytes) {
           overBudget = true;
           cancelled = true;
         }

@@ -43,6 +43,8 @@ VisibilityTable::VisibilityTable(std::vector<std::uint32_t> order)
   try {
     entries_.assign(entriesFor(clusters_), kUniform);
     rows_.resize(clusters_);
+    view_.resize(clusters_);
+    owned_.assign(clusters_, 1);
   } catch (const std::bad_alloc&) {
     throw CapacityError("cannot allocate the block index of the visibility table of " +
                         std::to_string(n_) + " spheres (" + std::to_string(bytesAtLeast(n_) >> 20) +
@@ -69,9 +71,47 @@ std::uint64_t VisibilityTable::storedBlocks() const {
 
 std::uint64_t VisibilityTable::storedBytes() const {
   std::uint64_t m = 0;
-  for (const RowStore& r : rows_)
+  for (const std::span<const std::uint8_t>& r : view_)
     m += r.size();
   return m;
+}
+
+VisibilityTable::VisibilityTable(const VisibilityTable& o)
+    : n_(o.n_),
+      clusters_(o.clusters_),
+      order_(o.order_),
+      position_(o.position_),
+      entries_(o.entries_),
+      rows_(o.rows_),
+      view_(o.view_),
+      owned_(o.owned_),
+      backing_(o.backing_) {
+  for (std::uint32_t a = 0; a < clusters_; ++a)
+    if (owned_[a]) rebind(a);  // the copies' own stores, not the original's
+}
+
+VisibilityTable& VisibilityTable::operator=(const VisibilityTable& o) {
+  if (this != &o) {
+    VisibilityTable copy(o);
+    *this = std::move(copy);
+  }
+  return *this;
+}
+
+std::vector<VisibilityTable::RowStore> VisibilityTable::rowStores() const {
+  std::vector<RowStore> out(clusters_);
+  for (std::uint32_t a = 0; a < clusters_; ++a)
+    out[a].assign(view_[a].begin(), view_[a].end());
+  return out;
+}
+
+VisibilityTable::RowStore& VisibilityTable::own(std::uint32_t a) {
+  if (!owned_[a]) {
+    rows_[a].assign(view_[a].begin(), view_[a].end());
+    owned_[a] = 1;
+    rebind(a);
+  }
+  return rows_[a];
 }
 
 namespace {
@@ -154,9 +194,10 @@ void VisibilityTable::cellsOf(std::uint32_t a, std::uint32_t e, std::uint8_t* ou
 void VisibilityTable::release(std::uint32_t a, std::uint32_t e) {
   if (e & kUniform) return;
   // Single-threaded use only (setRaw, rewriting a block): the blocks after it move down.
-  RowStore& store = rows_[a];
   const std::uint32_t offset = e & ~kCoded, size = storedSize(a, e);
+  RowStore& store = own(a);
   store.erase(store.begin() + offset, store.begin() + offset + size);
+  rebind(a);
   for (std::uint32_t c = a; c < clusters_; ++c) {
     std::uint32_t& x = entries_[blockIndex(a, c)];
     if (!(x & kUniform) && (x & ~kCoded) > offset) x -= size;
@@ -214,7 +255,7 @@ void VisibilityTable::setBlock(std::uint32_t a, std::uint32_t b, const std::uint
     e = kUniform | static_cast<std::uint8_t>(value < 0 ? 255 : value);
     return;
   }
-  RowStore& row = rows_[a];
+  RowStore& row = own(a);
   if (row.size() + kBlockCells > kCoded)
     throw CapacityError("a cluster row of the visibility table outgrew 1 GiB");
   std::uint32_t bytes = 0;
@@ -240,11 +281,15 @@ void VisibilityTable::setBlock(std::uint32_t a, std::uint32_t b, const std::uint
     row.insert(row.end(), c, c + kBlockCells);
     e = offset;
   }
+  rebind(a);
 }
 
 void VisibilityTable::shrinkToFit() {
-  for (RowStore& r : rows_)
-    r.shrink_to_fit();
+  for (std::uint32_t a = 0; a < clusters_; ++a)
+    if (owned_[a]) {
+      rows_[a].shrink_to_fit();
+      rebind(a);
+    }
 }
 
 std::uint64_t VisibilityTable::bytes() const {
@@ -269,18 +314,46 @@ VisibilityTable VisibilityTable::fromParts(std::vector<std::uint32_t> order,
                                            std::vector<std::uint32_t> entries,
                                            std::vector<RowStore> rowStores) {
   VisibilityTable t(std::move(order));
+  if (rowStores.size() != t.clusters_)
+    throw std::invalid_argument("block stores for " + std::to_string(rowStores.size()) +
+                                " cluster rows, " + std::to_string(t.clusters_) + " expected");
   if (entries.size() != t.entries_.size())
     throw std::invalid_argument("the block index has " + std::to_string(entries.size()) +
                                 " entries, " + std::to_string(t.entries_.size()) +
                                 " expected for " + std::to_string(t.n_) + " spheres");
+  t.entries_ = std::move(entries);
+  t.rows_ = std::move(rowStores);
+  for (std::uint32_t a = 0; a < t.clusters_; ++a)
+    t.rebind(a);
+  t.validate();
+  return t;
+}
+
+VisibilityTable VisibilityTable::fromViews(std::vector<std::uint32_t> order,
+                                           std::vector<std::uint32_t> entries,
+                                           std::vector<std::span<const std::uint8_t>> rowStores,
+                                           std::shared_ptr<const void> backing) {
+  VisibilityTable t(std::move(order));
   if (rowStores.size() != t.clusters_)
     throw std::invalid_argument("block stores for " + std::to_string(rowStores.size()) +
                                 " cluster rows, " + std::to_string(t.clusters_) + " expected");
+  if (entries.size() != t.entries_.size())
+    throw std::invalid_argument("the block index has " + std::to_string(entries.size()) +
+                                " entries, " + std::to_string(t.entries_.size()) +
+                                " expected for " + std::to_string(t.n_) + " spheres");
   t.entries_ = std::move(entries);
-  t.rows_ = std::move(rowStores);
+  t.view_ = std::move(rowStores);
+  t.owned_.assign(t.clusters_, 0);
+  t.backing_ = std::move(backing);
+  t.validate();
+  return t;
+}
+
+void VisibilityTable::validate() const {
+  const VisibilityTable& t = *this;
   std::vector<std::pair<std::uint32_t, std::uint32_t>> blocks;  // offset, entry
   for (std::uint32_t a = 0; a < t.clusters_; ++a) {
-    const RowStore& row = t.rows_[a];
+    const std::span<const std::uint8_t> row = t.view_[a];
     blocks.clear();
     for (std::uint32_t b = a; b < t.clusters_; ++b) {
       const std::uint32_t e = t.entries_[t.blockIndex(a, b)];
@@ -314,11 +387,14 @@ VisibilityTable VisibilityTable::fromParts(std::vector<std::uint32_t> order,
             throw std::invalid_argument("a diagonal block is not symmetric");
     }
   }
-  return t;
 }
 
 bool VisibilityTable::operator==(const VisibilityTable& o) const {
-  return n_ == o.n_ && order_ == o.order_ && entries_ == o.entries_ && rows_ == o.rows_;
+  if (n_ != o.n_ || order_ != o.order_ || entries_ != o.entries_) return false;
+  for (std::uint32_t a = 0; a < clusters_; ++a)
+    if (!std::equal(view_[a].begin(), view_[a].end(), o.view_[a].begin(), o.view_[a].end()))
+      return false;
+  return true;
 }
 
 }  // namespace vtp

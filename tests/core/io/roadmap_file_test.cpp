@@ -145,6 +145,27 @@ TEST(RoadmapFile, RoundTripInMemoryAndOnDisk) {
   writeRoadmap(path, map);
   writeRoadmap(path, map);  // overwrite
   expectEqual(map, readRoadmap(path, map.sceneHash));
+  {
+    // The table read from the mapped file: equal, usable after the file is replaced (the
+    // mapping keeps the old inode), and a copy that sets a pair copies its row first, leaving
+    // the original and the file's bytes alone.
+    const Roadmap mapped = readRoadmap(path, map.sceneHash);
+    writeRoadmap(path, map);
+    EXPECT_TRUE(mapped.visibility == map.visibility);
+    VisibilityTable copy = mapped.visibility;
+    const std::uint32_t n = copy.size();
+    ASSERT_GT(n, 40u);
+    for (std::uint32_t i = 0; i < n; i += 7)
+      copy.setRaw(i, (i * 13 + 5) % n, static_cast<std::uint8_t>(i % 200 + 1));
+    for (std::uint32_t i = 0; i < n; i += 7) {
+      if (i != (i * 13 + 5) % n) {
+        EXPECT_EQ(copy.raw(i, (i * 13 + 5) % n), static_cast<std::uint8_t>(i % 200 + 1));
+      }
+    }
+    EXPECT_TRUE(mapped.visibility == map.visibility);
+    EXPECT_FALSE(copy == map.visibility);
+    EXPECT_EQ(encodeRoadmap(mapped), encodeRoadmap(map));
+  }
   // Atomic: no temporary left next to it.
   int files = 0;
   for ([[maybe_unused]] const auto& e : std::filesystem::directory_iterator(dir))

@@ -37,6 +37,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 #include "vtp/roadmap/roadmap.h"
 
@@ -64,11 +65,13 @@ inline constexpr std::size_t kRoadmapHeaderSize = 64;
 
 // The file's bytes, and back. `source` names the file in messages.
 std::string encodeRoadmap(const Roadmap& map);
-Roadmap decodeRoadmap(const std::string& bytes, const std::string& source,
+Roadmap decodeRoadmap(std::string_view bytes, const std::string& source,
                       std::optional<std::uint64_t> expectedSceneHash = std::nullopt);
 
 // Throws RoadmapFileError(Io) when the file cannot be written.
 void writeRoadmap(const std::string& path, const Roadmap& map);
+// The file is mapped into memory, not copied: the table's blocks are read from it in place
+// (VisibilityTable::fromViews) and the mapping lives as long as the table.
 Roadmap readRoadmap(const std::string& path,
                     std::optional<std::uint64_t> expectedSceneHash = std::nullopt);
 

@@ -8,7 +8,9 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "vtp/support/input_error.h"
@@ -26,6 +28,28 @@ void requireInputFile(const std::string& path, const std::string& role,
 // The whole file, after requireInputFile.
 std::string readInputFile(const std::string& path, const std::string& role,
                           std::uint64_t maxBytes = std::uint64_t{1} << 40);
+
+// A regular file mapped read-only into memory (after requireInputFile): its pages are read
+// when first touched, so a large roadmap file is not copied into the heap. The bytes stay
+// valid while the object lives. An empty file has an empty view. (The tool's own writers
+// replace files by rename, which leaves a mapped file intact.)
+class MappedFile {
+ public:
+  static std::shared_ptr<const MappedFile> open(const std::string& path, const std::string& role,
+                                                std::uint64_t maxBytes = std::uint64_t{1} << 40);
+  ~MappedFile();
+  MappedFile(const MappedFile&) = delete;
+  MappedFile& operator=(const MappedFile&) = delete;
+  std::string_view bytes() const { return {data_, size_}; }
+  // Gives the pages back to the system (madvise DONTNEED); the bytes stay readable, read
+  // again from the page cache where they are touched next.
+  void release() const;
+
+ private:
+  MappedFile() = default;
+  const char* data_ = nullptr;
+  std::size_t size_ = 0;
+};
 
 // Throws when `output` exists and is not a regular file, when its folder does not exist,
 // or when it is the same file as one of `inputs` (same path or same inode; empty entries

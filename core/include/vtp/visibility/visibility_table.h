@@ -24,6 +24,8 @@
 // single-threaded use.
 
 #include <cstdint>
+#include <memory>
+#include <span>
 #include <stdexcept>
 #include <vector>
 
@@ -87,18 +89,33 @@ class VisibilityTable {
   static constexpr std::uint32_t kCoded = 0x4000'0000u;
   using RowStore = std::vector<std::uint8_t>;
   const std::vector<std::uint32_t>& entries() const { return entries_; }
-  const std::vector<RowStore>& rowStores() const { return rows_; }
+  std::span<const std::uint8_t> rowStore(std::uint32_t a) const { return view_[a]; }
+  std::vector<RowStore> rowStores() const;  // copies of every row's store
   // Rebuilds a table from its file form; throws std::invalid_argument naming what is wrong.
   static VisibilityTable fromParts(std::vector<std::uint32_t> order,
                                    std::vector<std::uint32_t> entries,
                                    std::vector<RowStore> rowStores);
+  // The same without copying the stores: each row's store stays where it is (in a mapped
+  // roadmap file), kept alive by `backing`; a row is copied only when a block of it is set.
+  static VisibilityTable fromViews(std::vector<std::uint32_t> order,
+                                   std::vector<std::uint32_t> entries,
+                                   std::vector<std::span<const std::uint8_t>> rowStores,
+                                   std::shared_ptr<const void> backing);
+
+  VisibilityTable(const VisibilityTable& o);
+  VisibilityTable& operator=(const VisibilityTable& o);
+  VisibilityTable(VisibilityTable&&) noexcept = default;
+  VisibilityTable& operator=(VisibilityTable&&) noexcept = default;
 
   bool operator==(const VisibilityTable& o) const;
 
  private:
   const std::uint8_t* stored(std::uint32_t a, std::uint32_t e) const {
-    return rows_[a].data() + (e & ~kCoded);
+    return view_[a].data() + (e & ~kCoded);
   }
+  RowStore& own(std::uint32_t a);  // row a's store, copied from its view first if need be
+  void rebind(std::uint32_t a) { view_[a] = {rows_[a].data(), rows_[a].size()}; }
+  void validate() const;
   static std::uint8_t codedCell(const std::uint8_t* block, std::uint32_t k);
   static std::uint32_t codedSize(const std::uint8_t* block);
   std::uint8_t cell(std::uint32_t a, std::uint32_t e, std::uint32_t k) const {
@@ -117,7 +134,12 @@ class VisibilityTable {
   std::uint32_t clusters_ = 0;
   std::vector<std::uint32_t> order_, position_;
   std::vector<std::uint32_t> entries_;
-  std::vector<RowStore> rows_;  // row a's coded and dense blocks
+  // Row a's coded and dense blocks: read through view_[a], which points into rows_[a] when
+  // owned_[a], else into `backing_` (a mapped file).
+  std::vector<RowStore> rows_;
+  std::vector<std::span<const std::uint8_t>> view_;
+  std::vector<std::uint8_t> owned_;
+  std::shared_ptr<const void> backing_;
 };
 
 }  // namespace vtp
