@@ -441,6 +441,12 @@ void MainWindow::buildMenus() {
   addItem(tools, "Step &forward", QKeySequence("Ctrl+Right"), this,
           [this] { setStep(step() + 1); });
   addItem(tools, "Step &back", QKeySequence("Ctrl+Left"), this, [this] { setStep(step() - 1); });
+  addItem(tools, "&Play from this step", QKeySequence("Ctrl+["), this,
+          [this] { stageBar_->setPlayFrom(step()); });
+  addItem(tools, "Play &to this step", QKeySequence("Ctrl+]"), this,
+          [this] { stageBar_->setPlayTo(step()); });
+  addItem(tools, "Play the &whole stage", QKeySequence("Ctrl+\\"), this,
+          [this] { stageBar_->clearPlayRange(); });
 
   QMenu* help = menuBar()->addMenu("&Help");
   addItem(help, "This &stage", QKeySequence(Qt::Key_F1), this, [this] {

@@ -62,6 +62,7 @@ StageBar::StageBar(QWidget* parent) : QWidget(parent) {
 
   connect(stages_, &QComboBox::currentTextChanged, this, [this](const QString& s) {
     setPlaying(false);
+    clearPlayRange();
     emit stageChanged(s);
   });
   connect(slider_, &QSlider::valueChanged, this, [this](int v) {
@@ -96,11 +97,16 @@ void StageBar::showStep(int step) {
   updating_ = true;
   slider_->setValue(step);
   spin_->setValue(step);
-  of_->setText(QString("%1 of %2").arg(step).arg(slider_->maximum()));
+  QString text = QString("%1 of %2").arg(step).arg(slider_->maximum());
+  if (hasPlayRange()) text += QString(", plays %1-%2").arg(playFrom_).arg(playTo_);
+  of_->setText(text);
   updating_ = false;
 }
 
 void StageBar::setRange(int last, int step) {
+  if (last != slider_->maximum() || playTo_ > last) {  // other steps: the range no longer applies
+    playFrom_ = playTo_ = -1;
+  }
   updating_ = true;
   slider_->setRange(0, std::max(0, last));
   spin_->setRange(0, std::max(0, last));
@@ -127,8 +133,28 @@ bool StageBar::playing() const {
   return timer_->isActive();
 }
 
+void StageBar::setPlayFrom(int step) {
+  step = std::clamp(step, 0, last());
+  playTo_ = hasPlayRange() && playTo_ > step ? playTo_ : last();
+  playFrom_ = step;
+  showStep(this->step());
+}
+
+void StageBar::setPlayTo(int step) {
+  step = std::clamp(step, 0, last());
+  playFrom_ = hasPlayRange() && playFrom_ < step ? playFrom_ : 0;
+  playTo_ = step;
+  showStep(this->step());
+}
+
+void StageBar::clearPlayRange() {
+  playFrom_ = playTo_ = -1;
+  showStep(step());
+}
+
 void StageBar::setPlaying(bool on) {
-  if (on && step() >= slider_->maximum()) setStep(0);  // replay from the start
+  // Play starts at the range's first step unless the step shown is inside it, before its end.
+  if (on && (step() < playFrom() || step() >= playTo())) setStep(playFrom());
   if (on)
     timer_->start();
   else
@@ -145,9 +171,9 @@ int StageBar::playStride() const {
 }
 
 void StageBar::tick() {
-  const int next = step() + playStride();
+  const int next = std::min(step() + playStride(), playTo());
   setStep(next);
-  if (next >= slider_->maximum()) setPlaying(false);
+  if (next >= playTo()) setPlaying(false);
 }
 
 }  // namespace vtp::studio

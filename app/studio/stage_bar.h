@@ -2,6 +2,8 @@
 // StageBar: the step player of SPEC 7 — a stage selector, a step slider, a step spin box,
 // play/pause (a QTimer that advances the step) at a chosen speed, and "k of n". Widgets are
 // named "stageCombo", "stepSlider", "stepSpin", "playButton", "playSpeed", "stepOf".
+// A play range (Tools > Play from here / Play to here) makes play start at its first step
+// and stop at its last; "k of n, plays a-b" shows it; a new stage or range of steps clears it.
 
 #include <QWidget>
 
@@ -31,6 +33,13 @@ class StageBar : public QWidget {
   void setPlaying(bool on);
   // Steps per timer tick while playing (a play of a stage takes about 200 ticks).
   int playStride() const;
+  // The steps play covers: [from, to], or the whole stage (no range: from 0, to last()).
+  void setPlayFrom(int step);  // keeps the end when it is after `step`, else plays to the last
+  void setPlayTo(int step);    // keeps the start when it is before `step`, else plays from 0
+  void clearPlayRange();
+  bool hasPlayRange() const { return playFrom_ >= 0; }
+  int playFrom() const { return playFrom_ >= 0 ? playFrom_ : 0; }
+  int playTo() const { return playFrom_ >= 0 ? playTo_ : last(); }
 
  signals:
   void stageChanged(const QString& name);
@@ -47,6 +56,7 @@ class StageBar : public QWidget {
   QLabel* of_;
   QTimer* timer_;
   bool updating_ = false;
+  int playFrom_ = -1, playTo_ = -1;  // -1: no range
 };
 
 }  // namespace vtp::studio

@@ -56,6 +56,7 @@ class RoadmapGuiTest : public QObject {
   void everyShortcutIsBoundOnce();
   void scenarioRoundTrip();
   void playSpeedIsStepsPerSecond();
+  void playRangeFromKeysOnTheView();
   void cameraPresetsFrameTheStage();
 
  private:
@@ -349,6 +350,45 @@ void RoadmapGuiTest::playSpeedIsStepsPerSecond() {
   QTest::mouseClick(child<QToolButton>("playButton"), Qt::LeftButton);
   const int advanced = window_->step();
   QVERIFY2(advanced >= 5 && advanced <= 30, qPrintable(QString::number(advanced)));
+}
+
+// Tools > Play from this step (Ctrl+[) and Play to this step (Ctrl+]), pressed on the 3D
+// view: play starts at the range's first step and stops at its last, the step label says
+// the range, Ctrl+\\ plays the whole stage again, and another stage has no range.
+void RoadmapGuiTest::playRangeFromKeysOnTheView() {
+  buildSmall();
+  window_->setStage("spheres");
+  StageBar* bar = window_->stageBar();
+  QVERIFY(bar->last() > 30);
+  QWidget* viewWidget = window_->findChild<QVTKOpenGLNativeWidget*>();
+  viewWidget->setFocus();
+  window_->setStep(10);
+  QTest::keyClick(viewWidget, Qt::Key_BracketLeft, Qt::ControlModifier);
+  window_->setStep(25);
+  QTest::keyClick(viewWidget, Qt::Key_BracketRight, Qt::ControlModifier);
+  QVERIFY(bar->hasPlayRange());
+  QCOMPARE(bar->playFrom(), 10);
+  QCOMPARE(bar->playTo(), 25);
+  auto* of = child<QLabel>("stepOf");
+  QCOMPARE(of->text(), QString("25 of %1, plays 10-25").arg(bar->last()));
+  child<QSpinBox>("playSpeed")->setValue(100);
+  std::vector<int> seen;
+  connect(bar, &StageBar::stepChanged, this, [&](int s) { seen.push_back(s); });
+  QTest::mouseClick(child<QToolButton>("playButton"), Qt::LeftButton);
+  QTRY_VERIFY_WITH_TIMEOUT(!bar->playing(), 5000);
+  QVERIFY(!seen.empty());
+  QCOMPARE(seen.front(), 10);  // started at the range's first step (25 was its end)
+  QCOMPARE(window_->step(), 25);
+  for (const int s : seen)
+    QVERIFY2(s >= 10 && s <= 25, qPrintable(QString::number(s)));
+  QTest::keyClick(viewWidget, Qt::Key_Backslash, Qt::ControlModifier);
+  QVERIFY(!bar->hasPlayRange());
+  QCOMPARE(of->text(), QString("25 of %1").arg(bar->last()));
+  window_->setStep(5);
+  QTest::keyClick(viewWidget, Qt::Key_BracketLeft, Qt::ControlModifier);
+  QCOMPARE(bar->playTo(), bar->last());
+  window_->setStage("portals");
+  QVERIFY(!bar->hasPlayRange());
 }
 
 // View > Camera presets, by their keys on the 3D view: Ctrl+1 looks straight down (scenes
