@@ -65,6 +65,7 @@
 #include "studio_options.h"
 #include "timeline_scrub.h"
 #include "verdict_panel.h"
+#include "vtp/camera/camera_controller.h"
 #include "vtp/io/predicate_json.h"
 #include "vtp/io/roadmap_file.h"
 #include "vtp/scene/procedural.h"
@@ -997,6 +998,8 @@ void MainWindow::setStage(const QString& name) {
 }
 
 void MainWindow::updateStageBar() {
+  // The camera stage's steps are the flight's frames (plan_runner.cpp: the default rate).
+  stageBar_->setNaturalRate(stage_ == "camera" ? CameraParams{}.frameRate : 0.0);
   if (isPlanStage() && compareMode_)
     stageBar_->setRange(compare_->view().lastStep(), compare_->view().step());
   else if (isPlanStage())

@@ -73,9 +73,12 @@ StageBar::StageBar(QWidget* parent) : QWidget(parent) {
   });
   connect(play_, &QToolButton::toggled, this, &StageBar::setPlaying);
   connect(timer_, &QTimer::timeout, this, &StageBar::tick);
-  connect(speed_, qOverload<int>(&QSpinBox::valueChanged), this, [this](int perSecond) {
-    // At most 60 ticks a second; faster speeds take several steps a tick.
-    timer_->setInterval(perSecond <= 0 ? 100 : std::max(16, 1000 / perSecond));
+  connect(speed_, qOverload<int>(&QSpinBox::valueChanged), this, [this](int) {
+    updateInterval();
+    if (playing()) {  // a new speed counts from now
+      clock_.restart();
+      playStart_ = step();
+    }
   });
   setRange(0, 0);
 }
@@ -133,6 +136,25 @@ bool StageBar::playing() const {
   return timer_->isActive();
 }
 
+bool StageBar::realTime() const {
+  return speed_->value() <= 0 && naturalRate_ > 0.0;
+}
+
+void StageBar::updateInterval() {
+  // At most 60 ticks a second; faster speeds take several steps a tick.
+  const int perSecond = speed_->value();
+  if (realTime())
+    timer_->setInterval(std::max(16, static_cast<int>(1000.0 / naturalRate_)));
+  else
+    timer_->setInterval(perSecond <= 0 ? 100 : std::max(16, 1000 / perSecond));
+}
+
+void StageBar::setNaturalRate(double stepsPerSecond) {
+  naturalRate_ = stepsPerSecond > 0.0 && std::isfinite(stepsPerSecond) ? stepsPerSecond : 0.0;
+  updateInterval();
+  speed_->setSpecialValueText(naturalRate_ > 0.0 ? "real time" : "auto speed");
+}
+
 void StageBar::setPlayFrom(int step) {
   step = std::clamp(step, 0, last());
   playTo_ = hasPlayRange() && playTo_ > step ? playTo_ : last();
@@ -155,10 +177,13 @@ void StageBar::clearPlayRange() {
 void StageBar::setPlaying(bool on) {
   // Play starts at the range's first step unless the step shown is inside it, before its end.
   if (on && (step() < playFrom() || step() >= playTo())) setStep(playFrom());
-  if (on)
+  if (on) {
+    clock_.start();
+    playStart_ = step();
     timer_->start();
-  else
+  } else {
     timer_->stop();
+  }
   const QSignalBlocker block(play_);
   play_->setChecked(on);
   play_->setIcon(style()->standardIcon(on ? QStyle::SP_MediaPause : QStyle::SP_MediaPlay));
@@ -171,7 +196,12 @@ int StageBar::playStride() const {
 }
 
 void StageBar::tick() {
-  const int next = std::min(step() + playStride(), playTo());
+  const int advanced =
+      realTime() ? static_cast<int>(
+                       std::floor(static_cast<double>(clock_.elapsed()) * naturalRate_ / 1000.0)) +
+                       playStart_
+                 : step() + playStride();
+  const int next = std::min(std::max(advanced, step()), playTo());
   setStep(next);
   if (next >= playTo()) setPlaying(false);
 }

@@ -5,6 +5,7 @@
 // A play range (Tools > Play from here / Play to here) makes play start at its first step
 // and stop at its last; "k of n, plays a-b" shows it; a new stage or range of steps clears it.
 
+#include <QElapsedTimer>
 #include <QWidget>
 
 class QComboBox;
@@ -37,6 +38,11 @@ class StageBar : public QWidget {
   void setPlayFrom(int step);  // keeps the end when it is after `step`, else plays to the last
   void setPlayTo(int step);    // keeps the start when it is before `step`, else plays from 0
   void clearPlayRange();
+  // The stage's own rate in steps per second (the camera stage: the flight's frame rate), or
+  // 0. With the speed on auto, play then runs in real time: the step follows the clock, not
+  // the timer's ticks, so a slow frame skips frames rather than slowing the flight down.
+  void setNaturalRate(double stepsPerSecond);
+  double naturalRate() const { return naturalRate_; }
   bool hasPlayRange() const { return playFrom_ >= 0; }
   int playFrom() const { return playFrom_ >= 0 ? playFrom_ : 0; }
   int playTo() const { return playFrom_ >= 0 ? playTo_ : last(); }
@@ -57,6 +63,11 @@ class StageBar : public QWidget {
   QTimer* timer_;
   bool updating_ = false;
   int playFrom_ = -1, playTo_ = -1;  // -1: no range
+  void updateInterval();
+  bool realTime() const;
+  double naturalRate_ = 0.0;
+  QElapsedTimer clock_;  // real-time play: since the play started at playStart_
+  int playStart_ = 0;
 };
 
 }  // namespace vtp::studio

@@ -12,6 +12,7 @@
 #include <QDir>
 #include <QDockWidget>
 #include <QDoubleSpinBox>
+#include <QElapsedTimer>
 #include <QFontMetrics>
 #include <QLabel>
 #include <QLineEdit>
@@ -21,6 +22,7 @@
 #include <QStatusBar>
 #include <QSurfaceFormat>
 #include <QTemporaryDir>
+#include <QToolButton>
 #include <QtTest>
 
 #include <cmath>
@@ -75,6 +77,7 @@ class PlanGuiTest : public QObject {
   void addsAndDeletesObstacles();
   void compareModeShowsTwoSynchronisedViews();
   void timelineClickSeeksTheFrame();
+  void cameraPlaysInRealTime();
   void cameraRadiusAboveTheRoadmapsOffersARebuild();
   void windowFitsTheScreenInEveryStage();
   void openingAnotherSceneForgetsTheComparison();
@@ -341,6 +344,35 @@ void PlanGuiTest::compareModeShowsTwoSynchronisedViews() {
   window_->stageBar()->setStage("graph");
   QVERIFY(!window_->compareMode());
   QVERIFY(!window_->setCompareMode(true));  // not in a roadmap stage
+}
+
+// The camera stage plays at the flight's own rate with the speed on auto ("real time"): after
+// a second of play the frame has moved on by about the frame rate, however long each frame
+// takes to draw; another stage's auto speed is not real time.
+void PlanGuiTest::cameraPlaysInRealTime() {
+  window_->stageBar()->setStage("camera");
+  StageBar* bar = window_->stageBar();
+  QVERIFY(bar->last() > 60);
+  QCOMPARE(bar->naturalRate(), 30.0);
+  auto* speed = child<QSpinBox>("playSpeed");
+  speed->setValue(0);
+  QCOMPARE(speed->specialValueText(), QString("real time"));
+  window_->setStep(0);
+  QElapsedTimer clock;
+  QTest::mouseClick(child<QToolButton>("playButton"), Qt::LeftButton);
+  clock.start();
+  QTest::qWait(1000);
+  QTest::mouseClick(child<QToolButton>("playButton"), Qt::LeftButton);
+  const double seconds = static_cast<double>(clock.elapsed()) / 1000.0;
+  const int frame = window_->step();
+  qInfo("%d frames in %.2f s of play", frame, seconds);
+  // The clock decides: within a tick (a frame) and a redraw of 30 frames per second.
+  QVERIFY2(frame >= static_cast<int>(30 * (seconds - 0.25)) &&
+               frame <= static_cast<int>(30 * seconds) + 1,
+           qPrintable(QString("%1 frames in %2 s").arg(frame).arg(seconds)));
+  bar->setStage("search");
+  QCOMPARE(bar->naturalRate(), 0.0);
+  QCOMPARE(speed->specialValueText(), QString("auto speed"));
 }
 
 void PlanGuiTest::timelineClickSeeksTheFrame() {
