@@ -38,6 +38,9 @@ add_library(vtp_core
   src/camera/camera_controller.cpp
   src/planning/path.cpp
   src/planning/planner.cpp
+  src/planning/search.cpp
+  src/planning/search_attach.cpp
+  src/planning/search_heuristic.cpp
   src/planning/metrics.cpp
   src/planning/certificate.cpp
   src/camera/flight.cpp
