@@ -68,6 +68,7 @@ int runBuild(const BuildOptions& o, std::ostream& out, std::ostream& err) {
     params.coverage = o.coverage.value_or(source.build ? fromScenario.coverage : params.coverage);
     params.seed = o.seed.value_or(source.build ? fromScenario.seed : params.seed);
     params.rejectionBudget = o.rejectionBudget;
+    params.maxSpheres = o.maxSpheres;
     // A default r_min may shrink where the free space is narrower; a given one is kept, and
     // a build that falls short of its coverage target is refused either way.
     params.rMinHalvings = rMin ? 0 : 3;

@@ -6,6 +6,8 @@
 #include <optional>
 #include <string>
 
+#include "vtp/roadmap/roadmap.h"
+
 namespace vtp::cli {
 
 struct BuildOptions {
@@ -19,6 +21,7 @@ struct BuildOptions {
   std::optional<double> coverage;
   std::optional<std::uint64_t> seed;
   int rejectionBudget = 20000;
+  std::uint32_t maxSpheres = kDefaultMaxSpheres;
   std::optional<int> visibilityRays;
   int threads = 0;  // 0: all cores
   std::optional<double> cameraRadius;

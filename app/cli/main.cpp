@@ -205,6 +205,11 @@ void addBuild(CLI::App& app, vtp::cli::BuildOptions& o) {
                   "Stop after this many consecutive rejected candidates")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
+  cmd->add_option("--max-spheres", o.maxSpheres,
+                  "Stop the sampler at this many usable balls (a guard against runaway sampling; "
+                  "the visibility table's own limit is 4 GiB)")
+      ->capture_default_str()
+      ->check(CLI::Range(1u, 0xfffffffeu));
   cmd->add_option("--visibility-rays", o.visibilityRays,
                   "K rays per sphere pair (default 32; 0: no table); the first min(16, K / 2) "
                   "decide the pairs that stop early, the rest refine the others")

@@ -78,7 +78,10 @@ TEST(HostileInput, ANeedleSceneIsRefusedWithTheParameterToChange) {
   const std::string dir = freshTempDir("hostile_needle");
   const ProcessResult r = runVtp({"build", hostile("obj_needle_65536.obj"), "--out",
                                   dir + "/n.vtpmap", "--visibility-rays", "0"});
-  expectRefused(r, {"below the target", "--r-min"}, "needle");
+  expectRefused(r,
+                {"below the target", "--r-min", "--max-spheres (now 100000)",
+                 "its limit of 100000 usable balls"},
+                "needle");
 }
 
 // PNG files that libpng rejects, that declare more pixels than they hold, or that are

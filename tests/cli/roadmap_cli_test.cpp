@@ -112,6 +112,25 @@ TEST(RoadmapCli, BenchRaysReportsBothRatesAndTheRatio) {
   EXPECT_GT(j["ratio"].get<double>(), 0.0);
 }
 
+// --max-spheres is the sampler's guard: a build stopped by it short of its coverage names
+// it; the same build with room for more spheres succeeds.
+TEST(RoadmapCli, MaxSpheresStopsTheSamplerAndIsNamed) {
+  const std::string dir = freshTempDir("roadmap_cli_max_spheres");
+  const ProcessResult r =
+      runVtp({"build", "gen:rooms:2", "--out", dir + "/r.vtpmap", "--r-min", "0.3", "--coverage",
+              "0.6", "--visibility-rays", "0", "--max-spheres", "20", "--threads", "2"});
+  EXPECT_EQ(r.exitCode, 2) << r.err;
+  EXPECT_NE(r.err.find("its limit of 20 usable balls"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("--max-spheres (now 20)"), std::string::npos) << r.err;
+  const ProcessResult ok =
+      runVtp({"build", "gen:rooms:2", "--out", dir + "/r.vtpmap", "--r-min", "0.3", "--coverage",
+              "0.6", "--visibility-rays", "0", "--max-spheres", "100000", "--threads", "2"});
+  EXPECT_EQ(ok.exitCode, 0) << ok.err;
+  EXPECT_EQ(
+      runVtp({"build", "gen:rooms:2", "--out", dir + "/r.vtpmap", "--max-spheres", "0"}).exitCode,
+      2);
+}
+
 // `vtp bench-table`: both tables' errors against brute force, on seeded pairs; the same
 // seed gives the same figures, and a missing map is exit 2.
 TEST(RoadmapCli, BenchTableReportsBothTablesErrors) {

@@ -33,12 +33,14 @@ Roadmap buildRoadmap(const RayScene& scene, const TriangleMesh& mesh, const Samp
   map.domain = params.domain ? *params.domain : mesh.bounds();
 
   // Stage `spheres`, then the independent coverage sample (stream 2).
-  // The sampler stops one sphere beyond what the visibility table's memory limit allows.
+  // The sampler stops one sphere beyond its limit, or beyond what the visibility table's
+  // memory limit allows.
+  const std::uint64_t tableMax = VisibilityTable::maxSpheresWithin(kDefaultTableBytes);
   const std::uint64_t maxSpheres =
-      std::min<std::uint64_t>(VisibilityTable::maxSpheresWithin(kDefaultTableBytes), 0xfffffffeu);
+      std::min<std::uint64_t>({params.maxSpheres, tableMax, 0xfffffffeu});
   SamplerResult sampled = sampleSpheres(scene, map.domain, map.params, threads, progress,
                                         static_cast<std::uint32_t>(maxSpheres + 1));
-  if (sampled.spheres.size() > maxSpheres && visibilityRays > 0) {
+  if (sampled.spheres.size() > maxSpheres && maxSpheres == tableMax && visibilityRays > 0) {
     throw CapacityError(
         "the sampler reached " + std::to_string(sampled.spheres.size()) +
         " spheres; their visibility table would need at least " +
@@ -60,8 +62,9 @@ Roadmap buildRoadmap(const RayScene& scene, const TriangleMesh& mesh, const Samp
     m << "coverage " << sampled.stoppingCoverage << " is below the target " << params.coverage
       << ": ";
     if (sampled.counts.stop == SamplerCounts::StopReason::MaxSpheres) {
-      m << "the sampler reached the limit of " << sampled.spheres.size()
-        << " usable balls; raise --r-min (now " << sampled.rMin << ") or lower --coverage";
+      m << "the sampler reached its limit of " << maxSpheres << " usable balls; raise --r-min (now "
+        << sampled.rMin << "), lower --coverage or raise --max-spheres (now " << params.maxSpheres
+        << ")";
     } else {
       m << sampled.spheres.size() << " usable balls, then " << params.rejectionBudget
         << " candidates in a row were rejected (r_min " << sampled.rMin

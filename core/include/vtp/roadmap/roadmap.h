@@ -13,6 +13,9 @@
 
 namespace vtp {
 
+// The sampler's default sphere limit (SamplerParams::maxSpheres).
+inline constexpr std::uint32_t kDefaultMaxSpheres = 100'000;
+
 struct SamplerParams {
   // Defaults sized for building-scale scenes in metres (scene_scale.h derives them for
   // other units): on willowgarage_office (58 x 49 m) they give about 19k spheres.
@@ -27,6 +30,10 @@ struct SamplerParams {
   double coverage = 0.9;  // target fraction of the free configuration space (SPEC 2.0)
   std::uint64_t seed = 1;
   int rejectionBudget = 20000;  // stop after this many consecutive rejections
+  // A guard against runaway sampling (a scene in other units, a needle-thin domain): the
+  // sampler stops here, and a build short of its coverage says to raise r_min or this. Not
+  // the table's limit, which is bytes (kDefaultTableBytes); `vtp build --max-spheres`.
+  std::uint32_t maxSpheres = kDefaultMaxSpheres;
   // The camera radius rc_b of the configuration space: a sphere whose centre is d from the
   // geometry is used through its usable ball of radius d - rc_b (SPEC 2.0). buildRoadmap
   // sets it from its cameraRadius argument.
