@@ -8,6 +8,7 @@ add_library(vtp_core
   src/geometry/ccc.cpp
   src/geometry/cone.cpp
   src/geometry/shadow_frustum.cpp
+  src/geometry/frustum_cut.cpp
   src/geometry/connection_test.cpp
   src/geometry/predicate_case.cpp
   src/geometry/case_claims.cpp
@@ -35,12 +36,14 @@ add_library(vtp_core
   src/io/roadmap_file.cpp
   src/smoothing/occlusion_map.cpp
   src/smoothing/smoother.cpp
+  src/smoothing/smoothing_replay.cpp
   src/camera/camera_controller.cpp
   src/planning/path.cpp
   src/planning/planner.cpp
   src/planning/search.cpp
   src/planning/search_attach.cpp
   src/planning/search_heuristic.cpp
+  src/planning/search_replay.cpp
   src/planning/metrics.cpp
   src/planning/certificate.cpp
   src/camera/flight.cpp

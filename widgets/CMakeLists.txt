@@ -14,6 +14,16 @@ add_library(vtp_widgets
   src/layers.cpp
   src/predicate_view.cpp
   src/plan_view.cpp
+  src/plan/plan_records.cpp
+  src/plan/plan_overlay.cpp
+  src/plan/plan_scene.cpp
+  src/plan/search_layer.cpp
+  src/plan/obstacles_layer.cpp
+  src/plan/cones_layer.cpp
+  src/plan/smoothing_layer.cpp
+  src/plan/occlusion_map_panel.cpp
+  src/plan/camera_layer.cpp
+  src/plan/timeline.cpp
   src/roadmap_view.cpp
   src/verdict_text.cpp
   src/offscreen.cpp

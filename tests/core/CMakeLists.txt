@@ -8,6 +8,7 @@ vtp_add_test(vtp_geometry_test
     geometry/ccc_test.cpp
     geometry/cone_test.cpp
     geometry/shadow_frustum_test.cpp
+    geometry/frustum_cut_test.cpp
     geometry/connection_test_test.cpp
   LABELS unit
   LIBS vtp_core)
@@ -76,6 +77,7 @@ vtp_add_test(vtp_planning_test
     planning/optimality_test.cpp
     planning/metrics_test.cpp
     planning/search_record_test.cpp
+    planning/search_replay_test.cpp
     planning/open_set_test.cpp
   LABELS unit
   LIBS vtp_core)

@@ -10,6 +10,7 @@
 
 #include "planning_fixtures.h"
 #include "vtp/planning/planner.h"
+#include "vtp/planning/search_replay.h"
 
 namespace vtp {
 namespace {
@@ -20,23 +21,10 @@ using testing_support::Rng;
 using testing_support::World;
 
 // The chain of search nodes from the start to expansion k's node, by the recorded parents
-// (empty when a parent was never expanded before it).
+// (searchStateAt, as the GUI draws it); the record's portals are its search nodes below the
+// start's.
 std::vector<std::uint32_t> parentChain(const SearchRecord& rec, std::size_t k) {
-  std::vector<std::uint32_t> parentOf(rec.goalNode + 1, kNoIndex);
-  std::vector<bool> closed(rec.goalNode + 1, false);
-  for (std::size_t i = 0; i <= k; ++i) {
-    const auto& e = rec.expansions[i];
-    if (e.parent != kNoIndex && !closed[e.parent]) return {};  // parents close first
-    parentOf[e.node] = e.parent;
-    closed[e.node] = true;
-  }
-  std::vector<std::uint32_t> chain;
-  for (std::uint32_t v = rec.expansions[k].node; v != kNoIndex; v = parentOf[v]) {
-    chain.push_back(v);
-    if (chain.size() > parentOf.size()) return {};  // a cycle
-  }
-  std::reverse(chain.begin(), chain.end());
-  return chain;
+  return searchStateAt(rec, rec.startNode, static_cast<int>(k) + 1).bestPath;
 }
 
 TEST(SearchRecord, ExpansionParentsGiveTheCoarsePath) {
@@ -62,6 +50,12 @@ TEST(SearchRecord, ExpansionParentsGiveTheCoarsePath) {
       EXPECT_EQ(rec.expansions.front().node, rec.startNode);
       EXPECT_EQ(rec.expansions.front().parent, kNoIndex);
       EXPECT_EQ(rec.expansions.back().node, rec.goalNode);
+      // Parents close first: each expansion's parent was expanded before it.
+      std::vector<bool> closed(rec.goalNode + 1, false);
+      for (const auto& e : rec.expansions) {
+        EXPECT_TRUE(e.parent == kNoIndex || closed[e.parent]) << "node " << e.node;
+        closed[e.node] = true;
+      }
       // Every expansion's chain starts at the start; the last one's is the coarse path.
       for (std::size_t k = 0; k < rec.expansions.size(); k += 7) {
         const auto chain = parentChain(rec, k);

@@ -10,6 +10,7 @@
 
 #include "disk_path.h"
 #include "vtp/smoothing/smoother.h"
+#include "vtp/smoothing/smoothing_replay.h"
 
 namespace vtp {
 namespace {
@@ -115,47 +116,39 @@ TEST(SmoothingRecord, SubDivideRecordsTheInsertedPointsAndWhetherTheyWereKept) {
   std::printf("[ subDivide records ] %d accepted, %d rejected\n", accepted, rejected);
 }
 
-// Replaying the record step by step (moves, skips, accepted subDivides) reproduces every
+// Replaying the record (smoothingPathAt: moves, skips, accepted subDivides) reproduces every
 // iteration's path exactly: what the GUI's smoothing stage draws.
 TEST(SmoothingRecord, ReplayGivesEveryIterationsPath) {
+  int subdivided = 0;
   for (const double shift : {0.0, 0.2, 0.45}) {
     const FrustumCase setup = frustumSetup(shift, 0.3);
     SmoothingParams params;
     params.threshold = 1e-12;
     params.maxIterations = 30;
-    SmoothingRecord record;
-    smoothPath(setup.coarse, setup.ctx, params, &record);
-    std::vector<Vec3> path = record.initial;
-    std::size_t next = 0;  // the next subdivision record
-    for (std::size_t k = 0; k < record.steps.size(); ++k) {
-      const Step& st = record.steps[k];
-      const auto i = static_cast<std::size_t>(st.node);
-      if (st.kind == Step::Kind::Move) {
-        path[i] = st.after;
-      } else if (st.kind == Step::Kind::Skip) {
-        path.erase(path.begin() + static_cast<std::ptrdiff_t>(i));
-      } else if (st.kind == Step::Kind::SubDivide) {
-        ASSERT_LT(next, record.subdivisions.size());
-        const auto& sd = record.subdivisions[next];
-        if (static_cast<int>(k) + 1 == sd.firstStep + sd.calls) {
-          ++next;
-          if (sd.accepted) {
-            path.erase(path.begin() + static_cast<std::ptrdiff_t>(i));
-            path.insert(path.begin() + static_cast<std::ptrdiff_t>(i), sd.points.begin(),
-                        sd.points.end());
-          }
-        }
-      }
-      const bool lastOfIteration =
-          k + 1 == record.steps.size() || record.steps[k + 1].iteration != st.iteration;
-      if (lastOfIteration) {
-        ASSERT_LT(static_cast<std::size_t>(st.iteration), record.iterations.size());
-        EXPECT_EQ(path, record.iterations[static_cast<std::size_t>(st.iteration)])
-            << "iteration " << st.iteration << " shift " << shift;
+    SmoothingRecord rec;
+    const SmoothedPath s = smoothPath(setup.coarse, setup.ctx, params, &rec);
+    subdivided += s.subdivisions;
+    EXPECT_EQ(smoothingPathAt(rec, 0), rec.initial);
+    for (std::size_t k = 0; k < rec.steps.size(); ++k) {
+      const bool last =
+          k + 1 == rec.steps.size() || rec.steps[k + 1].iteration != rec.steps[k].iteration;
+      if (!last) continue;
+      const auto it = static_cast<std::size_t>(rec.steps[k].iteration);
+      ASSERT_LT(it, rec.iterations.size());
+      EXPECT_EQ(smoothingPathAt(rec, static_cast<int>(k) + 1), rec.iterations[it])
+          << "shift " << shift << " step " << k + 1;
+    }
+    EXPECT_EQ(smoothingPathAt(rec, 1 << 20), s.points);
+    // Every subDivide step belongs to its adapted smoothing's record, no other step does.
+    for (std::size_t k = 0; k < rec.steps.size(); ++k) {
+      const auto* d = subdivisionOfStep(rec, static_cast<int>(k));
+      EXPECT_EQ(d != nullptr, rec.steps[k].kind == Step::Kind::SubDivide);
+      if (d != nullptr) {
+        EXPECT_EQ(d->node, rec.steps[k].node);
       }
     }
-    EXPECT_EQ(next, record.subdivisions.size());
   }
+  EXPECT_GT(subdivided, 0);
 }
 
 }  // namespace

@@ -11,20 +11,23 @@
 // Always shown: focus (marker + label), start, goal, obstacles (balls; the ball inflated
 // by the camera radius as a faint shell). Step semantics (one step = one add-only record):
 //   search     step N: after N expansions — closed set grey, open set blue, the best path
-//              to the N-th expanded node yellow (its recorded parent chain: exact; 0 =
-//              before the first expansion)
+//              to the N-th expanded node yellow (its recorded parent chain, replayed by
+//              searchStateAt in planning/search_replay.h: exact; 0 = before the first
+//              expansion)
 //   obstacles  step N: the first N edge tests, blocked ones vermillion, free ones green;
 //              the N-th (or the selected one) with its CCC regions 1 to 4 and, for the
 //              thesis strategy, the deciding step in the caption
 //   cones      step N: the first N shadow frusta (0 = all), edges tested coloured by
 //              penalty (colour bar), the coarse path
 //   smoothing  step N: the path after smoothing-record step N (0 = the coarse path, replayed
-//              exactly), the moved node highlighted, the frozen points of accepted
+//              exactly by smoothingPathAt, smoothing/smoothing_replay.h), the moved node
+//              highlighted, the frozen points of accepted
 //              subDivides; at a subDivide step its calls so far (midpoint -> point), the
 //              points inserted so far and, at its last call, accepted or rejected. The
 //              selected portal's occlusion map on its disk and face-on in a 2D panel (bottom
 //              left, with its own legend): texels, every frustum's conic cut of the disk's
-//              plane (frustumCut), the node's candidate and chosen points
+//              plane (frustumCut, geometry/frustum_cut.h), the node's candidate and chosen
+//              points
 //   camera     step N: frame N — the trajectory, the camera position, its view direction,
 //              the second view (attachCameraView) and a timeline strip along the bottom:
 //              time along the flight, per frame focus visible (green) or hidden (red), the
@@ -106,32 +109,6 @@ struct PlanRecords {
   // `vtp plan` reports it; not Ok is shown as a warning.
   PlanVerdict verdict;
 };
-
-// The search state after `expansions` expansions, replayed from the record: closed and
-// open search nodes (open: reached by a free tested edge from a closed node) and the best
-// path (search nodes, start first) to the last expanded node, by the expansions' recorded
-// parents.
-struct SearchState {
-  std::vector<std::uint32_t> closed;
-  std::vector<std::uint32_t> open;
-  std::vector<std::uint32_t> bestPath;
-};
-SearchState searchStateAt(const Roadmap& map, const PlanRecords& plan, int expansions);
-
-// The path after `steps` smoothing-record steps (0 = the coarse path): the previous
-// iteration's path with this iteration's moves, skips and accepted subDivides applied, exact.
-std::vector<Vec3> smoothingPathAt(const SmoothingRecord& rec, int steps);
-
-// The adapted smoothing whose subDivide calls include rec.steps[k]; nullptr for other steps.
-const SmoothingRecord::SubDivision* subdivisionOfStep(const SmoothingRecord& rec, int k);
-
-// A shadow frustum's cut of a disk's plane, clipped to the disk (thesis Fig. 5.1): the
-// conic where the cone's surface meets the plane, beyond the touching circle's plane, and the
-// chord of the touching circle's disk where that plane cuts the disk's plane. Polylines of
-// 3D points in the plane; the conic is sampled along the cone's generators (`samples` per
-// turn), its ends found by bisection. Empty when the frustum misses the disk or the plane
-// holds the apex. Naive floating point.
-std::vector<std::vector<Vec3>> frustumCut(const ShadowFrustum& s, const Disk& d, int samples = 720);
 
 // Compare mode's metrics, one row per metric: name, plan A's value, plan B's ("no path"
 // when a plan has none). Shared by the headless picture (without timings: they differ run

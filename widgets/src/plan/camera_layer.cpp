@@ -1,0 +1,104 @@
+// The camera stage (SPEC 7 `camera`): the trajectory, frame N's camera and view direction,
+// the obstacles at the frame's time for a flight, and the second view (what the camera sees).
+#include <vtkActor.h>
+#include <vtkCamera.h>
+#include <vtkPropCollection.h>
+#include <vtkRenderWindow.h>
+#include <vtkTextProperty.h>
+
+#include <algorithm>
+
+#include "../view_text.h"
+#include "plan_view_impl.h"
+
+namespace vtp {
+
+using namespace plan_palette;
+using view_text::counted;
+using view_text::fixed;
+using view_text::styleText;
+
+void PlanView::Impl::drawCamera() {
+  const auto& frames = plan->cameraFrames();
+  const bool flight = !plan->flightFrames.empty();
+  cameraView->SetDraw(!frames.empty());
+  drawPolyline("smoothed path", plan->smoothed.points, kClosed, 0.8);
+  entries.push_back({"smoothed path", kClosed});
+  if (frames.empty()) {
+    stepLine = "no frames";
+    return;
+  }
+  std::vector<Vec3> traj;
+  for (const auto& f : frames)
+    traj.push_back(f.position);
+  drawPolyline("trajectory", traj, kTrajectory, 1.4);
+  const auto& f = frames[static_cast<std::size_t>(std::clamp(step, 0, lastStep()))];
+  const Vec3 cam[1] = {f.position};
+  layers.addPoints("camera", cam, 2.0).color(palette::kHighlight);
+  const Vec3 dir = f.lookAt - f.position;
+  const double len = std::min(length(dir), scale() * 25.0);
+  const Vec3 tip = length(dir) > 0.0 ? f.position + dir * (len / length(dir)) : f.position;
+  const Vec3 view[2] = {f.position, tip};
+  layers.addSegments("view direction", view, 2.0).color(palette::kHighlight);
+  const Vec3 sight[2] = {tip, f.lookAt};
+  layers.addSegments("line of sight", sight, 0.5).color(kFocusMark);
+  entries.push_back({"camera trajectory", kTrajectory});
+  entries.push_back({"camera, view direction", palette::kHighlight});
+  timelineOn = true;
+  entries.push_back({"timeline: focus visible", kTimelineSeen});
+  entries.push_back({"timeline: focus hidden", kTimelineHidden});
+  stepLine = "frame " + std::to_string(step) + " of " + std::to_string(frames.size() - 1) +
+             ": t = " + fixed(f.t) + " s";
+  if (flight) {
+    // The moving obstacles where they are at the frame's time.
+    const std::vector<Ball> now = obstaclesAt(plan->obstacles, f.t);
+    for (std::size_t k = 0; k < now.size(); ++k)
+      layers.addBall("obstacle " + std::to_string(k) + " at t", now[k], 32)
+          .color(palette::kHit)
+          .opacity(0.7);
+    entries.push_back({"obstacles at this frame's time", palette::kHit});
+    stepLine += "  (flight: " + counted(plan->flightReplans, "replan", "replans") + ", " +
+                std::to_string(plan->flightFailedReplans) + " failed)";
+  }
+  // The second view: every 3D actor of the scene seen from the frame's camera.
+  cameraView->RemoveAllViewProps();
+  // (GetViewProps, not GetActors: that one updates billboard labels, which needs a window.)
+  // The camera's own marks (its point, view line, trajectory) would sit in its eye.
+  std::vector<vtkProp*> own;
+  for (const char* n : {"camera", "view direction", "line of sight", "trajectory", "smoothed path"})
+    if (Layer* l = layers.find(n))
+      for (const auto& p : l->props())
+        own.push_back(p.Get());
+  vtkPropCollection* props = base.renderer()->GetViewProps();
+  props->InitTraversal();
+  for (vtkProp* p = props->GetNextProp(); p != nullptr; p = props->GetNextProp())
+    if (auto* a = vtkActor::SafeDownCast(p);
+        a != nullptr && a->GetVisibility() && std::find(own.begin(), own.end(), p) == own.end())
+      cameraView->AddActor(a);
+  const std::size_t fi = static_cast<std::size_t>(std::clamp(step, 0, lastStep()));
+  const bool seen = fi < plan->frameFocusVisible.size() && plan->frameFocusVisible[fi] != 0;
+  insetText->SetInput(seen ? "camera view: focus visible" : "camera view: focus hidden");
+  const Color c = seen ? kFree : kBlocked;
+  insetText->GetTextProperty()->SetColor(c.r, c.g, c.b);
+  cameraView->AddViewProp(insetText);
+  cameraView->AddViewProp(insetFrame);
+  vtkCamera* eye = cameraView->GetActiveCamera();
+  eye->SetPosition(f.position.x, f.position.y, f.position.z);
+  eye->SetFocalPoint(f.lookAt.x, f.lookAt.y, f.lookAt.z);
+  eye->SetViewUp(0.0, 1.0, 0.0);
+  eye->SetViewAngle(60.0);
+  const double far = map() ? distance(map()->domain.lo, map()->domain.hi) * 2.0 : 100.0;
+  eye->SetClippingRange(std::max(plan->query.cameraRadius * 0.5, 0.02), far);
+  captionLine = std::string("focus ") + (seen ? "visible" : "hidden") +
+                " from the camera at frame " + std::to_string(fi);
+}
+
+void PlanView::attachCameraView(vtkRenderWindow* window) {
+  if (!window->HasRenderer(impl_->cameraView)) window->AddRenderer(impl_->cameraView);
+}
+
+void PlanView::detachCameraView(vtkRenderWindow* window) {
+  if (window->HasRenderer(impl_->cameraView)) window->RemoveRenderer(impl_->cameraView);
+}
+
+}  // namespace vtp

@@ -1,0 +1,250 @@
+// The smoothing stage's occlusion map: the selected map's texels on its disk with every
+// frustum's conic cut (frustumCut), and the same map face-on in a 2D panel at the bottom left
+// with the node's candidate and chosen points and the panel's own legend.
+#include <vtkActor.h>
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkPoints.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkPolyDataMapper2D.h>
+#include <vtkProperty.h>
+#include <vtkProperty2D.h>
+#include <vtkTextProperty.h>
+#include <vtkUnsignedCharArray.h>
+
+#include <algorithm>
+
+#include "colored_quads.h"
+#include "vtp/geometry/frustum_cut.h"
+
+#include "../view_text.h"
+#include "plan_view_impl.h"
+
+namespace vtp {
+
+using namespace plan_palette;
+using view_text::counted;
+using view_text::fixed;
+using view_text::styleText;
+
+void PlanView::Impl::drawOcclusionMap(const SmoothingRecord::Step* current, int n) {
+  using Kind = SmoothingRecord::Step::Kind;
+  const SmoothingRecord& rec = plan->smoothing;
+  // The selected occlusion map, on its disk: the current step's node's, else the most
+  // informative one (cut by a frustum, partly visible).
+  int m = selectedMap;
+  if (m < 0 || m >= static_cast<int>(rec.maps.size())) {
+    m = rec.maps.empty() ? -1 : 0;
+    int bestScore = -1;
+    for (std::size_t k = 0; k < rec.maps.size(); ++k) {
+      const OcclusionMap& om = rec.maps[k].map;
+      const int score =
+          2 * om.frustumCount() + std::min(om.visibleCount(), om.usedCount() - om.visibleCount());
+      if (score > bestScore) {
+        bestScore = score;
+        m = static_cast<int>(k);
+      }
+    }
+    if (current != nullptr && current->kind != Kind::Skip)
+      for (std::size_t k = 0; k < rec.maps.size(); ++k)
+        if (rec.maps[k].owner == current->owner) m = static_cast<int>(k);
+  }
+  if (m < 0) return;
+  const OcclusionMap& om = rec.maps[static_cast<std::size_t>(m)].map;
+  vtkNew<vtkPoints> pts;
+  vtkNew<vtkCellArray> quads;
+  vtkNew<vtkUnsignedCharArray> colors;
+  colors->SetNumberOfComponents(3);
+  colors->SetName("rgb");
+  const double h = om.texelSize() * 0.5;
+  const Vec3 lift = om.disk().normal * (h * 0.05);
+  for (int j = 0; j < om.texels(); ++j)
+    for (int i = 0; i < om.texels(); ++i) {
+      const TexelState st = om.state(i, j);
+      if (st == TexelState::Outside) continue;
+      const MapPoint c{(i + 0.5) * 2.0 * h - om.disk().radius,
+                       (j + 0.5) * 2.0 * h - om.disk().radius};
+      vtkIdType ids[4];
+      const double du[4] = {-h, h, h, -h}, dv[4] = {-h, -h, h, h};
+      for (int q = 0; q < 4; ++q) {
+        const Vec3 p = om.fromMap(MapPoint{c.u + du[q], c.v + dv[q]}) + lift;
+        ids[q] = pts->InsertNextPoint(p.x, p.y, p.z);
+      }
+      quads->InsertNextCell(4, ids);
+      const Color col = st == TexelState::Visible  ? kTexelVisible
+                        : st == TexelState::Static ? kTexelStatic
+                                                   : kTexelFrustum;
+      colors->InsertNextTuple3(col.r * 255, col.g * 255, col.b * 255);
+    }
+  vtkNew<vtkPolyData> poly;
+  poly->SetPoints(pts);
+  poly->SetPolys(quads);
+  poly->GetCellData()->SetScalars(colors);
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputData(poly);
+  mapper->SetColorModeToDirectScalars();
+  mapper->SetScalarModeToUseCellData();
+  vtkNew<vtkActor> actor;
+  actor->SetMapper(mapper);
+  actor->GetProperty()->LightingOff();
+  actor->PickableOff();
+  layers.addProps("occlusion map", {vtkSmartPointer<vtkProp>(actor.Get())});
+  // Every frustum's conic cut of the disk's plane, on the disk.
+  const Disk& disk = om.disk();
+  std::vector<std::vector<Vec3>> cuts;
+  for (const ShadowFrustum& f : plan->result.frusta)
+    for (auto& c : frustumCut(f, disk))
+      cuts.push_back(std::move(c));
+  std::vector<Vec3> cutEnds;
+  for (const auto& c : cuts) {
+    const std::vector<Vec3> e = polylineEnds(c);
+    cutEnds.insert(cutEnds.end(), e.begin(), e.end());
+  }
+  if (!cutEnds.empty()) {
+    layers.addSegments("frustum cut", cutEnds, 0.8).color(kConic);
+    entries.push_back({"frustum cut of the map's disk (conic)", kConic});
+  }
+  const int owner = rec.maps[static_cast<std::size_t>(m)].owner;
+  const bool currentHere = current != nullptr && current->owner == owner;
+  if (currentHere && (current->kind == Kind::Move || current->kind == Kind::Reject)) {
+    const Vec3 cand[1] = {current->candidate};
+    layers.addPoints("candidate", cand, 1.4).color(kEnds);
+    entries.push_back({"candidate (minimiser on the disk)", kEnds});
+  }
+  // The same map face-on as a 2D panel at the bottom left (pixels): texels, the conic cuts,
+  // the candidate and chosen points of its node's steps so far (this step's larger), and the
+  // panel's legend at its right.
+  {
+    constexpr double kInset = 170.0, kX0 = 12.0, kY0 = 40.0;
+    const double cell = kInset / om.texels();
+    ColoredQuads texels;
+    auto toPanel = [&](const Vec3& p, double& x, double& y) {
+      const MapPoint mp = om.toMap(p);
+      x = kX0 + (mp.u + disk.radius) / (2.0 * disk.radius) * kInset;
+      y = kY0 + (mp.v + disk.radius) / (2.0 * disk.radius) * kInset;
+    };
+    texels.add(kX0 - 3, kY0 - 3, kInset + 6, kInset + 6, rgb(0x15171B));
+    for (int j = 0; j < om.texels(); ++j)
+      for (int i = 0; i < om.texels(); ++i) {
+        const TexelState st = om.state(i, j);
+        if (st == TexelState::Outside) continue;
+        texels.add(kX0 + i * cell, kY0 + j * cell, cell, cell,
+                   st == TexelState::Visible  ? kTexelVisible
+                   : st == TexelState::Static ? kTexelStatic
+                                              : kTexelFrustum);
+      }
+    // The conic cuts: a dark outline under a coloured line.
+    vtkNew<vtkPoints> lp;
+    vtkNew<vtkCellArray> ll;
+    for (const auto& c : cuts) {
+      ll->InsertNextCell(static_cast<vtkIdType>(c.size()));
+      for (const Vec3& p : c) {
+        double x, y;
+        toPanel(p, x, y);
+        ll->InsertCellPoint(lp->InsertNextPoint(x, y, 0.0));
+      }
+    }
+    // Markers: a dark square under a coloured one.
+    ColoredQuads markers;
+    auto marker = [&](const Vec3& p, double size, const Color& col) {
+      double x, y;
+      toPanel(p, x, y);
+      // A point that projects off the disk (a subDivide midpoint) sits at the panel's edge.
+      x = std::clamp(x, kX0, kX0 + kInset);
+      y = std::clamp(y, kY0, kY0 + kInset);
+      for (int layer = 0; layer < 2; ++layer) {
+        const double w = layer == 0 ? size + 2.0 : size;
+        markers.add(x - 0.5 * w, y - 0.5 * w, w, w, layer == 0 ? rgb(0x101010) : col);
+      }
+    };
+    for (int k = 0; k < n; ++k) {
+      const auto& st = rec.steps[static_cast<std::size_t>(k)];
+      if (st.owner != owner) continue;
+      const double size = k + 1 == n ? 9.0 : 5.0;
+      if (st.kind == Kind::Move || st.kind == Kind::Reject) {
+        marker(st.candidate, size, kEnds);
+        if (st.kind == Kind::Move) marker(st.after, size, palette::kHighlight);
+      } else if (st.kind == Kind::SubDivide && st.depth == 1) {
+        marker(st.before, size, kSubDivide);  // the midpoint, projected
+        marker(st.after, size, palette::kHighlight);
+      }
+    }
+    auto actor2D = [](vtkPolyData* input, bool cellColors, double width, const Color& col) {
+      vtkNew<vtkPolyDataMapper2D> mapper2;
+      mapper2->SetInputData(input);
+      if (cellColors) {
+        mapper2->SetColorModeToDirectScalars();
+        mapper2->SetScalarModeToUseCellData();
+      } else {
+        mapper2->ScalarVisibilityOff();
+      }
+      auto a = vtkSmartPointer<vtkActor2D>::New();
+      a->SetMapper(mapper2);
+      a->GetProperty()->SetLineWidth(static_cast<float>(width));
+      a->GetProperty()->SetColor(col.r, col.g, col.b);
+      a->PickableOff();
+      return vtkSmartPointer<vtkProp>(a);
+    };
+    vtkNew<vtkPolyData> lines2;
+    lines2->SetPoints(lp);
+    lines2->SetLines(ll);
+    std::vector<vtkSmartPointer<vtkProp>> props = {
+        actor2D(texels.polyData(), true, 1.0, kEnds), actor2D(lines2, false, 4.5, rgb(0x101010)),
+        actor2D(lines2, false, 2.0, kConic), actor2D(markers.polyData(), true, 1.0, kEnds)};
+    vtkNew<vtkTextActor> insetTitle;
+    insetTitle->SetInput(("occlusion map, portal " +
+                          std::to_string(rec.maps[static_cast<std::size_t>(m)].portal) +
+                          " (face-on)")
+                             .c_str());
+    insetTitle->SetPosition(kX0, kY0 + kInset + 6);
+    styleText(insetTitle->GetTextProperty(), 13, palette::kText, true);
+    props.push_back(insetTitle);
+    // The panel's legend.
+    struct Row {
+      int swatch;  // 0 texel, 1 line, 2 marker
+      Color color;
+      const char* text;
+    };
+    const Row rows[] = {{0, kTexelVisible, "visible texel"},
+                        {0, kTexelStatic, "blocked by geometry"},
+                        {0, kTexelFrustum, "in a frustum"},
+                        {1, kConic, "frustum cut (conic)"},
+                        {2, kEnds, "candidate"},
+                        {2, palette::kHighlight, "chosen point"},
+                        {2, kSubDivide, "subDivide midpoint"}};
+    constexpr double kRowH = 16.0, kLx = kX0 + kInset + 10.0, kLw = 162.0;
+    const double top = kY0 + kInset + 3.0;
+    const double bottom = top - kRowH * std::size(rows) - 8.0;
+    ColoredQuads legendQuads;
+    legendQuads.add(kLx, bottom, kLw, top - bottom, rgb(0x15171B));
+    for (std::size_t r = 0; r < std::size(rows); ++r) {
+      const double y = top - 4.0 - kRowH * (static_cast<double>(r) + 1.0) + 3.0;
+      const Row& row = rows[r];
+      if (row.swatch == 0) {
+        legendQuads.add(kLx + 6, y, 12, 10, row.color);
+      } else if (row.swatch == 1) {
+        legendQuads.add(kLx + 5, y + 3, 14, 4, rgb(0x101010));
+        legendQuads.add(kLx + 5, y + 4, 14, 2, row.color);
+      } else {
+        legendQuads.add(kLx + 7, y + 1, 9, 9, rgb(0x101010));
+        legendQuads.add(kLx + 8, y + 2, 7, 7, row.color);
+      }
+      vtkNew<vtkTextActor> t;
+      t->SetInput(row.text);
+      t->SetPosition(kLx + 26, y - 1);
+      styleText(t->GetTextProperty(), 12, palette::kText, false);
+      t->GetTextProperty()->SetShadow(false);
+      props.push_back(t);
+    }
+    props.insert(props.begin() + 4, actor2D(legendQuads.polyData(), true, 1.0, kEnds));
+    layers.addProps("occlusion map inset", std::move(props));
+  }
+  entries.push_back({"occlusion map on its disk (panel: face-on)", kTexelVisible});
+  captionLine = "occlusion map of portal " +
+                std::to_string(rec.maps[static_cast<std::size_t>(m)].portal) + ": " +
+                std::to_string(om.visibleCount()) + " of " + std::to_string(om.usedCount()) +
+                " texels visible, " + std::to_string(om.frustumCount()) + " in frusta, " +
+                std::to_string(cuts.size()) + " conic cut" + (cuts.size() == 1 ? "" : "s");
+}
+
+}  // namespace vtp

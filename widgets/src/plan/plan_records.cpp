@@ -1,0 +1,71 @@
+// The free functions of plan_view.h over PlanRecords: stage names, search node points,
+// labels and compare mode's rows.
+#include <cmath>
+
+#include "../view_text.h"
+#include "vtp/widgets/plan_view.h"
+
+namespace vtp {
+
+using view_text::fixed;
+
+const char* stageName(PlanStage s) {
+  switch (s) {
+    case PlanStage::Search:
+      return "search";
+    case PlanStage::Obstacles:
+      return "obstacles";
+    case PlanStage::Cones:
+      return "cones";
+    case PlanStage::Smoothing:
+      return "smoothing";
+    case PlanStage::Camera:
+      return "camera";
+  }
+  return "search";
+}
+
+std::optional<PlanStage> planStageFromName(std::string_view name) {
+  for (PlanStage s : kPlanStages)
+    if (name == stageName(s)) return s;
+  return std::nullopt;
+}
+
+Vec3 searchNodePoint(const Roadmap& map, const PlanRecords& plan, std::uint32_t node) {
+  if (node < map.portals.size()) return map.portals[node].disk.center;
+  if (node == plan.search.startNode) return plan.query.start;
+  return plan.query.goal;
+}
+
+std::string planLabel(const PlanRecords& r) {
+  return std::string(name(r.query.strategy)) + ", alpha " + fixed(r.query.alpha, 1);
+}
+
+std::vector<ComparisonRow> comparisonRows(const PlanRecords& a, const PlanRecords& b,
+                                          bool timings) {
+  std::vector<ComparisonRow> rows;
+  auto ok = [](const PlanRecords& r) { return r.result.status == PlanResult::Status::Ok; };
+  auto cell = [&](const PlanRecords& r, double v, int digits) {
+    if (!ok(r)) return std::string("no path");
+    if (std::isinf(v)) return std::string("none");
+    return fixed(v, digits);
+  };
+  auto row = [&](const char* n, double va, double vb, int digits, double scale = 1.0) {
+    rows.push_back({n, cell(a, va * scale, digits), cell(b, vb * scale, digits)});
+  };
+  const PathMetrics& ma = a.smoothedMetrics;
+  const PathMetrics& mb = b.smoothedMetrics;
+  row("length (m)", ma.length, mb.length, 2);
+  row("visibility (%)", ma.visibility, mb.visibility, 1, 100.0);
+  row("clearance static (m)", ma.clearanceStatic, mb.clearanceStatic, 3);
+  row("clearance obstacles (m)", ma.clearanceObstacles, mb.clearanceObstacles, 3);
+  row("smoothness (rad/m)", ma.smoothness, mb.smoothness, 3);
+  row("expanded", static_cast<double>(a.result.expanded), static_cast<double>(b.result.expanded),
+      0);
+  row("edges blocked", static_cast<double>(a.result.edgesBlocked),
+      static_cast<double>(b.result.edgesBlocked), 0);
+  if (timings) row("search (ms)", a.result.searchMs, b.result.searchMs, 2);
+  return rows;
+}
+
+}  // namespace vtp

@@ -1,0 +1,135 @@
+// One step of PlanView drawn from scratch (rebuild): the query's markers (focus, start,
+// goal, obstacles with their camera-radius shells), then the current stage's layer, then the
+// counts line.
+#include <algorithm>
+
+#include "../view_text.h"
+#include "plan_view_impl.h"
+
+namespace vtp {
+
+using namespace plan_palette;
+using view_text::counted;
+using view_text::fixed;
+using view_text::styleText;
+
+double PlanView::Impl::scale() const {
+  if (const Roadmap* m = map()) {
+    const double d = distance(m->domain.lo, m->domain.hi);
+    if (d > 0.0) return d * 0.008;
+  }
+  return 0.05;
+}
+
+int PlanView::Impl::lastStep() const {
+  if (!plan) return 0;
+  switch (stage) {
+    case PlanStage::Search:
+      return static_cast<int>(plan->search.expansions.size());
+    case PlanStage::Obstacles:
+      return static_cast<int>(plan->search.edgeTests.size());
+    case PlanStage::Cones:
+      return static_cast<int>(plan->result.frusta.size());
+    case PlanStage::Smoothing:
+      return static_cast<int>(plan->smoothing.steps.size());
+    case PlanStage::Camera:
+      return std::max(0, static_cast<int>(plan->cameraFrames().size()) - 1);
+  }
+  return 0;
+}
+
+void PlanView::Impl::drawPolyline(const std::string& name, const std::vector<Vec3>& pts,
+                                  const Color& c, double width) {
+  if (pts.size() < 2) return;
+  const std::vector<Vec3> ends = polylineEnds(pts);
+  layers.addSegments(name, ends, width).color(c);
+}
+
+void PlanView::Impl::drawQuery(const Query& q) {
+  const Vec3 f[1] = {q.focus};
+  layers.addPoints("focus", f, 2.2).color(kFocusMark);
+  layers.addLabel("focus label", q.focus, "  focus", kFocusMark);
+  const Vec3 ends[2] = {q.start, q.goal};
+  layers.addPoints("start and goal", ends, 1.8).color(kEnds);
+  layers.addLabel("start label", q.start, "  start", kEnds);
+  layers.addLabel("goal label", q.goal, "  goal", kEnds);
+  for (std::size_t k = 0; k < q.obstacles.size(); ++k) {
+    const Ball& b = q.obstacles[k];
+    const std::string n = "obstacle " + std::to_string(k);
+    layers.addBall(n, b, 32).color(palette::kBall).specular(0.3);
+    layers.addBall(n + " inflated", Ball{b.center, b.radius + q.cameraRadius}, 32)
+        .color(palette::kBall)
+        .opacity(0.15);
+    layers.addLabel(n + " label", b.center + Vec3{0.0, b.radius + q.cameraRadius, 0.0},
+                    "O" + std::to_string(k), palette::kHit);
+  }
+  entries.push_back({"focus", kFocusMark});
+  entries.push_back({"start, goal", kEnds});
+  if (!q.obstacles.empty())
+    entries.push_back({"obstacles (shell: + camera radius)", palette::kBall});
+}
+
+void PlanView::Impl::rebuild() {
+  cameraView->SetDraw(false);
+  cameraView->RemoveAllViewProps();
+  timelineOn = false;
+  layers.clear();
+  entries.clear();
+  stepLine.clear();
+  countsLine.clear();
+  refineLine.clear();
+  captionLine.clear();
+  colorBar->SetVisibility(false);
+  if (!shown) {
+    updateTexts();
+    return;
+  }
+  layers.setGlyphScale(scale());
+  if (plan)
+    drawQuery(plan->query);
+  else if (preview)
+    drawQuery(*preview);
+  if (plan && map() != nullptr) {
+    const PlanResult& r = plan->result;
+    if (r.status == PlanResult::Status::Ok || stage == PlanStage::Search ||
+        stage == PlanStage::Obstacles) {
+      switch (stage) {
+        case PlanStage::Search:
+          drawSearch();
+          break;
+        case PlanStage::Obstacles:
+          drawObstacles();
+          break;
+        case PlanStage::Cones:
+          drawCones();
+          break;
+        case PlanStage::Smoothing:
+          drawSmoothing();
+          break;
+        case PlanStage::Camera:
+          drawCamera();
+          break;
+      }
+    }
+    if (r.status == PlanResult::Status::Ok) {
+      const PathMetrics& m = plan->smoothedMetrics;
+      countsLine = "length " + fixed(m.length) + " m   visibility " + fixed(m.visibility * 100, 0) +
+                   " %   expanded " + std::to_string(r.expanded) + "   edges " +
+                   std::to_string(r.edgesTested) + " tested, " + std::to_string(r.edgesBlocked) +
+                   " blocked";
+      // The heuristic's refinement (planner.h, Heuristic), when the search ran that long.
+      if (r.staticSettled > 0)
+        refineLine = "heuristic refined at expansion " +
+                     std::to_string(plan->query.staticRefineAfter) +
+                     ": exact static cost to the goal (" + std::to_string(r.staticSettled) +
+                     " portals settled)";
+    } else {
+      countsLine = "no path: " + r.reason;
+    }
+  } else if (!plan) {
+    stepLine = preview ? "planning..." : "no plan: set a query and press Plan";
+  }
+  updateTexts();
+}
+
+}  // namespace vtp

@@ -1,0 +1,139 @@
+#pragma once
+// PlanView's state, shared by the files that draw its stages (private to vtp_widgets):
+//   plan_overlay.cpp      texts, legend, colour bar, the compare frame, laid out per render
+//   plan_scene.cpp        one step's drawing: the query's markers, then the stage's layer
+//   search_layer.cpp, obstacles_layer.cpp, cones_layer.cpp, smoothing_layer.cpp,
+//   occlusion_map_panel.cpp, camera_layer.cpp, timeline.cpp   one stage (or panel) each
+//   plan_records.cpp      the free functions of plan_view.h over PlanRecords
+
+#include <vtkActor2D.h>
+#include <vtkCallbackCommand.h>
+#include <vtkLegendBoxActor.h>
+#include <vtkLookupTable.h>
+#include <vtkNew.h>
+#include <vtkPolyData.h>
+#include <vtkRenderer.h>
+#include <vtkScalarBarActor.h>
+#include <vtkSmartPointer.h>
+#include <vtkTextActor.h>
+
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "vtp/widgets/color.h"
+#include "vtp/widgets/layers.h"
+#include "vtp/widgets/plan_view.h"
+#include "vtp/widgets/roadmap_view.h"
+
+namespace vtp {
+
+namespace plan_palette {
+// Plan colours (Okabe-Ito where they carry meaning).
+inline constexpr Color kClosed = rgb(0x9A9A9A);
+inline constexpr Color kOpen = rgb(0x0072B2);
+inline constexpr Color kBlocked = rgb(0xD55E00);
+inline constexpr Color kFree = rgb(0x009E73);
+inline constexpr Color kFocusMark = rgb(0xCC79A7);
+inline constexpr Color kEnds = rgb(0xF2F2F2);
+inline constexpr Color kPath = rgb(0xF0F0F0);
+inline constexpr Color kTrajectory = rgb(0x56B4E9);
+inline constexpr Color kTexelVisible = rgb(0x009E73);
+inline constexpr Color kTexelStatic = rgb(0x4A4A4A);
+inline constexpr Color kTexelFrustum = rgb(0xE69F00);
+inline constexpr Color kSubDivide = rgb(0xCC79A7);
+inline constexpr Color kConic = rgb(0xD55E00);  // a frustum's cut of a disk's plane
+inline constexpr Color kTimelineSeen = rgb(0x009E73);
+inline constexpr Color kTimelineHidden = rgb(0xD55E00);
+
+}  // namespace plan_palette
+
+// The segments of a polyline as pairs of end points (Layers::addSegments).
+inline std::vector<Vec3> polylineEnds(const std::vector<Vec3>& pts) {
+  std::vector<Vec3> ends;
+  for (std::size_t i = 0; i + 1 < pts.size(); ++i) {
+    ends.push_back(pts[i]);
+    ends.push_back(pts[i + 1]);
+  }
+  return ends;
+}
+
+struct PlanView::Impl {
+  explicit Impl(RoadmapView& b) : base(b), layers(b.renderer()) {}
+
+  RoadmapView& base;
+  Layers layers;
+  std::shared_ptr<const PlanRecords> plan;
+  std::optional<Query> preview;
+  bool shown = false;
+  PlanStage stage = PlanStage::Search;
+  int step = 0;
+  // Each stage's own step; a stage not visited yet opens at its last step.
+  std::map<PlanStage, int> stageStep;
+  int selectedEdge = -1;
+  int selectedMap = -1;
+  vtkNew<vtkTextActor> title;
+  vtkNew<vtkTextActor> stepLabel;
+  vtkNew<vtkTextActor> counts;
+  vtkNew<vtkTextActor> caption;
+  vtkNew<vtkLegendBoxActor> legend;
+  vtkNew<vtkScalarBarActor> colorBar;
+  vtkSmartPointer<vtkLookupTable> penaltyTable;
+  struct Entry {
+    std::string text;
+    Color color;
+  };
+  std::vector<Entry> entries;
+  std::size_t legendChars = 8;
+  std::string stepLine, countsLine, captionLine;
+  std::string refineLine;          // under the counts: the heuristic's refinement, when it ran
+  vtkNew<vtkRenderer> cameraView;  // the camera stage's second view
+  vtkNew<vtkTextActor> insetText;
+  vtkNew<vtkActor2D> insetFrame;
+  vtkNew<vtkCallbackCommand> onStart;
+  unsigned long startTag = 0;
+  // The camera stage's timeline strip, laid out in pixels at render time (layoutTimeline).
+  bool timelineOn = false;
+  vtkNew<vtkPolyData> timelineCells;
+  vtkNew<vtkActor2D> timeline;
+  vtkNew<vtkTextActor> timelineTitle;
+  vtkNew<vtkTextActor> timelineTime;
+  double timelineRect[4] = {0.0, 0.0, 0.0, 0.0};  // x0, y0, x1, y1 (display pixels)
+  // Compare mode: the label before the title and a frame in its colour.
+  std::string compareLabel;
+  Color compareColor;
+  vtkNew<vtkActor2D> compareFrame;
+  // Frame times of the camera stage and the end of the last frame's cell.
+  double frameTime(std::size_t i) const;
+  double timelineEnd() const;
+  void layoutTimeline(double w, double k, double margin);
+
+  // Text, legend and colour bar placed in pixels at render time (designed at 800 x 600,
+  // scaled with the viewport like RoadmapView's).
+  static void layoutCallback(vtkObject*, unsigned long, void* self, void*) {
+    static_cast<Impl*>(self)->layout();
+  }
+  void layout();
+
+  void setup();
+  void rebuild();
+  void drawQuery(const Query& q);
+  void drawSearch();
+  void drawObstacles();
+  void drawCones();
+  void drawSmoothing();
+  // The smoothing stage's occlusion map (on its disk and face-on in a 2D panel) for step n
+  // (current: its record, nullptr at step 0).
+  void drawOcclusionMap(const SmoothingRecord::Step* current, int n);
+  void drawCamera();
+  void drawPolyline(const std::string& name, const std::vector<Vec3>& pts, const Color& c,
+                    double width);
+  void updateTexts();
+  int lastStep() const;
+  double scale() const;
+  const Roadmap* map() const { return base.roadmap(); }
+};
+
+}  // namespace vtp
