@@ -35,6 +35,11 @@ if(VTP_BUILD_GUI)
     studio/headless.cpp
     studio/help_texts.cpp
     studio/main_window.cpp
+    studio/main_window_builds.cpp
+    studio/main_window_documents.cpp
+    studio/main_window_lab.cpp
+    studio/main_window_plan.cpp
+    studio/main_window_stages.cpp
     studio/plan_controller.cpp
     studio/plan_panel.cpp
     studio/plan_runner.cpp

@@ -9,7 +9,10 @@
 // stage bar selects the stage and plays its steps. Menus: File (cases, scenes, scenarios,
 // roadmaps, recent files, screenshots), Edit, Scenes (procedural scenes and the scenarios
 // of datasets/scenarios/), Examples, Tools, View. Files can be dropped on the window.
-// Roadmaps are built on a worker thread with a progress dialog and Cancel.
+// Roadmaps are built on a worker thread with a progress dialog and Cancel. The definitions
+// are split by concern: main_window.cpp (layout, menus), main_window_lab.cpp,
+// main_window_documents.cpp, main_window_builds.cpp, main_window_stages.cpp and
+// main_window_plan.cpp.
 
 #include <QMainWindow>
 #include <QPoint>

@@ -1,0 +1,239 @@
+// MainWindow's plan stages: the Plan and Plots docks, the plans they ask for, compare
+// mode, and the obstacles stage's edge test opened in the Predicate Lab.
+
+#include "main_window.h"
+
+#include <QVTKOpenGLNativeWidget.h>
+#include <QAction>
+#include <QDockWidget>
+#include <QMessageBox>
+#include <QStackedWidget>
+#include <QStatusBar>
+
+#include <vtkCamera.h>
+#include <vtkRenderer.h>
+
+#include <cmath>
+
+#include "compare_widget.h"
+#include "plan_controller.h"
+#include "plan_panel.h"
+#include "plan_runner.h"
+#include "plot_panel.h"
+#include "roadmap_panel.h"
+#include "vtp/camera/camera_controller.h"
+#include "vtp/io/predicate_json.h"
+#include "vtp/io/roadmap_file.h"
+#include "vtp/widgets/verdict_text.h"
+#include "window_parts.h"
+
+namespace vtp::studio {
+
+void MainWindow::buildPlanDock() {
+  planPanel_ = new PlanPanel(this);
+  planDock_ = new QDockWidget("Plan", this);
+  planDock_->setObjectName("planDock");
+  planDock_->setWidget(scrolling(planPanel_));
+  addDockWidget(Qt::RightDockWidgetArea, planDock_);
+  plotPanel_ = new PlotPanel(this);
+  plotDock_ = new QDockWidget("Plots", this);
+  plotDock_->setObjectName("plotDock");
+  plotDock_->setWidget(scrolling(plotPanel_));
+  addDockWidget(Qt::RightDockWidgetArea, plotDock_);
+  tabifyDockWidget(planDock_, plotDock_);
+  planDock_->raise();
+  PlanController* pc = planController_;
+  connect(planPanel_, &PlanPanel::openInLabRequested, this, [this] { openEdgeTestInLab(); });
+  connect(planPanel_, &PlanPanel::planRequested, this, [this] {
+    if (!planController_->requestPlan())
+      showError("Plan", "There is no roadmap to plan on: build or open one first.");
+    planPanel_->showRecords(planController_->latest().get(), planController_->busy());
+  });
+  connect(planPanel_, &PlanPanel::parametersChanged, this,
+          [this, pc](Strategy s, double alpha, double rc) {
+            Query q = pc->query();
+            q.strategy = s;
+            q.alpha = alpha;
+            // A roadmap serves cameras up to its own radius (SPEC 2.0): a larger one needs a
+            // roadmap built for it; offer that, else keep the radius the query had.
+            if (roadmap_ && rc > roadmap_->cameraRadius) {
+              const QString text =
+                  QString(
+                      "The roadmap was built for camera radius %1 m and serves cameras up to "
+                      "that radius; a camera of %2 m needs a roadmap built for it.\n\n"
+                      "Rebuild the roadmap with camera radius %2 m?")
+                      .arg(roadmap_->cameraRadius, 0, 'g', 4)
+                      .arg(rc, 0, 'g', 4);
+              lastError_ = text;
+              const bool rebuild =
+                  !quiet_ &&
+                  QMessageBox::question(this, "Camera radius", text,
+                                        QMessageBox::Yes | QMessageBox::No) == QMessageBox::Yes;
+              if (rebuild) {
+                BuildSettings b = roadmapPanel_->settings();
+                b.cameraRadius = rc;
+                roadmapPanel_->setSettings(b);
+                q.cameraRadius = rc;
+                pc->setQuery(q, pc->obstacles());
+                startBuild();
+              } else {
+                statusBar()->showMessage("Camera radius: kept at " +
+                                         QString::number(q.cameraRadius, 'g', 4) +
+                                         " m (the roadmap's is " +
+                                         QString::number(roadmap_->cameraRadius, 'g', 4) + " m)");
+                pc->setQuery(q, pc->obstacles());
+                planPanel_->setQuery(pc->query(), pc->obstacles());
+              }
+              return;
+            }
+            q.cameraRadius = rc;
+            pc->setQuery(q, pc->obstacles());
+          });
+  connect(planPanel_, &PlanPanel::heuristicChanged, this, [pc](Heuristic h) {
+    Query q = pc->query();
+    q.heuristic = h;
+    pc->setQuery(q, pc->obstacles());
+  });
+  connect(planPanel_, &PlanPanel::addObstacleRequested, pc, &PlanController::addObstacle);
+  connect(planPanel_, &PlanPanel::deleteObstacleRequested, this, [this](int k) {
+    if (!planController_->deleteObstacle(k)) showError("Delete obstacle", "No obstacle selected.");
+  });
+  connect(planPanel_, &PlanPanel::obstacleEdited, this,
+          [this](int k, double radius, const Vec3& velocity) {
+            if (!planController_->setObstacle(k, radius, velocity))
+              showError("Obstacle", "The radius must be positive.");
+          });
+  connect(pc, &PlanController::queryChanged, this, [this] {
+    planPanel_->setQuery(planController_->query(), planController_->obstacles());
+    planPanel_->showRecords(planController_->latest().get(), planController_->busy());
+    render();
+  });
+  connect(pc, &PlanController::planned, this, [this] { onPlanned(); });
+  connect(planPanel_, &PlanPanel::compareRequested, this, [this](Strategy st, double alpha) {
+    if (!planController_->requestCompare(st, alpha)) {
+      showError("Compare", "There is no roadmap to plan on: build or open one first.");
+      return;
+    }
+    compareAsked_ = true;
+    compare_->setBusy(true);
+    statusBar()->showMessage("Comparing: planning the query with " +
+                             QString::fromUtf8(name(st).data()) +
+                             QString(", alpha %1 ...").arg(alpha, 0, 'f', 2));
+  });
+  connect(pc, &PlanController::compared, this, &MainWindow::onCompared);
+}
+
+void MainWindow::onCompared(std::shared_ptr<const PlanRecords> a,
+                            std::shared_ptr<const PlanRecords> b) {
+  planPanel_->showComparison(*a, *b);
+  compare_->setBusy(planController_->comparing());
+  if (!doc_.mesh || !roadmap_) return;
+  compare_->setScene(doc_.mesh, doc_.domain, doc_.name);
+  compare_->setRoadmap(roadmap_);
+  compare_->showPlans(std::move(a), std::move(b));
+  if (compareAsked_ && isPlanStage()) {
+    compareAsked_ = false;
+    setCompareMode(true);
+    return;
+  }
+  if (compareMode_) {
+    updateStageBar();
+    render();
+  }
+}
+
+bool MainWindow::setCompareMode(bool on) {
+  const auto planStage = planStageFromName(stage_.toStdString());
+  if (on && (!planStage || !compare_->view().plan(0) || !compare_->view().plan(1))) return false;
+  if (on == compareMode_) return true;
+  vtkCamera* single = roadmapView_->renderer()->GetActiveCamera();
+  CompareView& cv = compare_->view();
+  compareMode_ = on;
+  updateDocks();  // compare mode makes room: no roadmap parameters dock
+  if (on) {
+    // The same camera as the single view, the same stage and step.
+    central_->setCurrentWidget(compare_);
+    compare_->matchCamera(single, static_cast<double>(std::max(1, vtkWidget_->width())) /
+                                      std::max(1, vtkWidget_->height()));
+    cv.setStage(*planStage);
+    cv.setStep(planController_->view().step());
+  } else {
+    // Back to the single view, looking the way the comparison was orbited.
+    single->DeepCopy(cv.camera());
+    single->SetViewAngle(compare_->referenceAngle());
+    roadmapView_->renderer()->ResetCameraClippingRange();
+    central_->setCurrentWidget(vtkWidget_);
+  }
+  {
+    const QSignalBlocker block(compareAction_);
+    compareAction_->setChecked(on);
+  }
+  QString title = windowTitle();
+  title.remove(" - compare mode");
+  setWindowTitle(on ? title + " - compare mode" : title);
+  if (on)
+    statusBar()->showMessage("Compare mode: A " + QString::fromStdString(planLabel(*cv.plan(0))) +
+                             " (left) vs B " + QString::fromStdString(planLabel(*cv.plan(1))) +
+                             " (right). Leave compare mode (Esc) for the single view.");
+  else
+    statusBar()->showMessage("Left compare mode.");
+  updateStageBar();
+  render();
+  return true;
+}
+
+bool MainWindow::openEdgeTestInLab() {
+  PlanView& pv = planController_->view();
+  const int k = pv.shownEdgeTest();
+  std::optional<PredicateCase> c;
+  if (k >= 0 && roadmap_ && pv.plan()) c = edgeTestCase(*roadmap_, *pv.plan(), k);
+  if (!c) {
+    showError("Open in Predicate Lab",
+              "Show an edge test first: the obstacles stage, with a plan that has obstacles.");
+    return false;
+  }
+  setStage("predicate");
+  loadCase(*c, "Edge test " + QString::number(k + 1) + " from the plan");
+  return true;
+}
+
+void MainWindow::onPlanned() {
+  planPanel_->showRecords(planController_->latest().get(), planController_->busy());
+  plotPanel_->showRecords(planController_->latest().get());
+  if (compareMode_ && planController_->requestCompare(planController_->compareStrategy(),
+                                                      planController_->compareAlpha()))
+    compare_->setBusy(true);  // the query changed: compare it again
+  if (!isPlanStage()) return;
+  PlanView& pv = planController_->view();
+  // A new plan shows its whole stage; the camera stage starts at frame 0.
+  if (pv.stage() != PlanStage::Camera && pv.stage() != PlanStage::Cones) pv.setStep(pv.lastStep());
+  updateStageBar();
+  const PlanRecords* latest = planController_->latest().get();
+  if (latest != nullptr && latest->verdict.status != PlanVerdict::Status::Ok) {
+    lastError_ = QString::fromStdString(latest->verdict.reason);
+    statusBar()->showMessage(lastError_);
+  } else {
+    statusBar()->showMessage(QString::fromStdString(pv.countsText()));
+  }
+  render();
+}
+
+void MainWindow::resetPlanQuery() {
+  Query q;
+  std::vector<Obstacle> obstacles;
+  if (doc_.scenario) {
+    q = scenarioQuery(*doc_.scenario);
+    obstacles = scenarioObstacles(*doc_.scenario);
+  } else {
+    const Vec3 c = (doc_.domain.lo + doc_.domain.hi) * 0.5;
+    const Vec3 d = doc_.domain.hi - doc_.domain.lo;
+    q.focus = c;
+    q.start = c - Vec3{d.x * 0.4, 0.0, 0.0};
+    q.goal = c + Vec3{d.x * 0.4, 0.0, 0.0};
+    // The camera radius the roadmap will be built for (the Roadmap and Plan docks agree).
+    q.cameraRadius = roadmapPanel_->settings().cameraRadius;
+  }
+  planController_->setQuery(q, obstacles);
+}
+
+}  // namespace vtp::studio

@@ -1,0 +1,277 @@
+// MainWindow's stages: which stage and step the view shows, which docks go with it,
+// picking by clicks on the 3D view, screenshots and the stage exported as images.
+
+#include "main_window.h"
+
+#include <QVTKOpenGLNativeWidget.h>
+#include <QAction>
+#include <QApplication>
+#include <QDir>
+#include <QDockWidget>
+#include <QFile>
+#include <QFileDialog>
+#include <QKeyEvent>
+#include <QMouseEvent>
+#include <QPlainTextEdit>
+#include <QProgressDialog>
+#include <QStatusBar>
+
+#include <vtkCamera.h>
+#include <vtkRenderWindowInteractor.h>
+#include <vtkRenderer.h>
+
+#include <cmath>
+
+#include "compare_widget.h"
+#include "plan_controller.h"
+#include "plan_runner.h"
+#include "stage_bar.h"
+#include "studio_options.h"
+#include "verdict_panel.h"
+#include "vtp/camera/camera_controller.h"
+#include "vtp/io/predicate_json.h"
+#include "vtp/io/roadmap_file.h"
+#include "vtp/widgets/predicate_view.h"
+#include "vtp/widgets/verdict_text.h"
+#include "window_parts.h"
+
+namespace vtp::studio {
+
+void MainWindow::setStep(int step) {
+  if (isPlanStage()) {
+    PlanView& pv = planController_->view();
+    pv.setStep(step);
+    if (compareMode_) {
+      CompareView& cv = compare_->view();
+      cv.setStep(step);
+      stageBar_->setRange(cv.lastStep(), cv.step());
+      statusBar()->showMessage("A: " + QString::fromStdString(cv.view(0).stepText()) +
+                               "   |   B: " + QString::fromStdString(cv.view(1).stepText()));
+    } else {
+      stageBar_->setRange(pv.lastStep(), pv.step());
+      statusBar()->showMessage(QString::fromStdString(pv.stepText()));
+    }
+    render();
+    return;
+  }
+  if (stage_ != "predicate") {
+    roadmapView_->setStep(step);
+    stageBar_->setRange(roadmapView_->lastStep(), roadmapView_->step());
+    showRoadmapStatus();
+    render();
+    return;
+  }
+  view_->setStep(step);
+  stageBar_->setRange(view_->stepCount(), view_->step());
+  verdictPanel_->showResult(view_->result(), view_->trace(), view_->step());
+  const std::string t = stepText(view_->trace(), view_->step());
+  if (!t.empty()) statusBar()->showMessage(QString::fromStdString(t));
+  render();
+}
+
+bool MainWindow::isPlanStage() const {
+  return planStageFromName(stage_.toStdString()).has_value();
+}
+
+int MainWindow::step() const {
+  if (isPlanStage() && compareMode_) return compare_->view().step();
+  if (isPlanStage()) return planController_->view().step();
+  return stage_ == "predicate" ? view_->step() : roadmapView_->step();
+}
+
+void MainWindow::setStage(const QString& name) {
+  const auto planStage = planStageFromName(name.toStdString());
+  if (name != "predicate" && !roadmapStageFromName(name.toStdString()) && !planStage) {
+    showError("Stage", "unknown stage \"" + name + "\"");
+    return;
+  }
+  if (compareMode_ && !planStage) setCompareMode(false);  // compare mode is for plan stages
+  vtkRenderWindow* window = vtkWidget_->renderWindow();
+  const bool wasPredicate = stage_ == "predicate";
+  const bool toPredicate = name == "predicate";
+  if (wasPredicate != toPredicate) {
+    if (wasPredicate) {
+      view_->detach(window);
+      roadmapView_->attach(window);
+      planController_->view().attachCameraView(window);
+    } else {
+      planController_->view().detachCameraView(window);
+      roadmapView_->detach(window);
+      view_->attach(window);
+    }
+    vtkWidget_->interactor()->GetInteractorStyle()->SetDefaultRenderer(
+        toPredicate ? view_->renderer() : roadmapView_->renderer());
+  }
+  stage_ = name;
+  PlanView& pv = planController_->view();
+  if (planStage) {
+    roadmapView_->setStage(RoadmapStage::Scene);
+    pv.setShown(true);
+    pv.setStage(*planStage);
+    if (compareMode_) compare_->view().setStage(*planStage);
+    if (!pv.plan() && planController_->canPlan() && !planController_->busy())
+      planController_->requestPlan();
+    if (!planController_->canPlan())
+      statusBar()->showMessage("Build or open the roadmap first (Roadmap parameters > Build).");
+  } else {
+    pv.setShown(false);
+    if (!toPredicate) roadmapView_->setStage(*roadmapStageFromName(name.toStdString()));
+  }
+  setWindowTitle(toPredicate
+                     ? "VTP Studio - Predicate Lab"
+                     : "VTP Studio - " +
+                           QString::fromStdString(doc_.name.empty() ? "no scene" : doc_.name) +
+                           (compareMode_ ? " - compare mode" : ""));
+  {
+    const QSignalBlocker block(stageBar_);
+    stageBar_->setStage(name);
+  }
+  updateStageBar();
+  updateDocks();
+  updateHandles();
+  if (planStage)
+    statusBar()->showMessage(QString::fromStdString(pv.stepText()));
+  else if (!toPredicate)
+    showRoadmapStatus();
+  render();
+}
+
+void MainWindow::updateStageBar() {
+  // The camera stage's steps are the flight's frames (plan_runner.cpp: the default rate).
+  stageBar_->setNaturalRate(stage_ == "camera" ? CameraParams{}.frameRate : 0.0);
+  if (isPlanStage() && compareMode_)
+    stageBar_->setRange(compare_->view().lastStep(), compare_->view().step());
+  else if (isPlanStage())
+    stageBar_->setRange(planController_->view().lastStep(), planController_->view().step());
+  else if (stage_ == "predicate")
+    stageBar_->setRange(view_->stepCount(), view_->step());
+  else
+    stageBar_->setRange(roadmapView_->lastStep(), roadmapView_->step());
+}
+
+void MainWindow::updateDocks() {
+  const bool predicate = stage_ == "predicate";
+  caseDock_->setVisible(predicate);
+  verdictDock_->setVisible(predicate);
+  roadmapDock_->setVisible(!predicate && !compareMode_);
+  layersDock_->setVisible(!predicate && !isPlanStage());
+  inspectorDock_->setVisible(!predicate && !isPlanStage());
+  planDock_->setVisible(isPlanStage());
+  plotDock_->setVisible(isPlanStage());
+}
+
+QImage MainWindow::grabView() {
+  render();
+  if (compareMode_) return compare_->grab().toImage();  // both views, banner and table
+  return vtkWidget_->grabFramebuffer();
+}
+
+bool MainWindow::exportScreenshot(const QString& path) {
+  const QImage image = grabView();
+  if (image.isNull() || !image.save(path, "PNG")) {
+    showError("Cannot export screenshot", "Writing " + path + " failed.");
+    return false;
+  }
+  statusBar()->showMessage("Exported " + path);
+  return true;
+}
+
+int MainWindow::exportStageImages(const QString& folder, int from, int to, int by) {
+  const int original = step();
+  const int count = to >= from && by > 0 ? (to - from) / by + 1 : 0;
+  QProgressDialog progress("Exporting the " + stage_ + " stage as images...", "Cancel", 0, count,
+                           this);
+  progress.setWindowModality(Qt::WindowModal);
+  progress.setMinimumDuration(0);
+  int written = 0;
+  for (int k = 0; k < count && !progress.wasCanceled(); ++k) {
+    const int s = from + k * by;
+    setStep(s);
+    const QString path =
+        QDir(folder).filePath(QString("%1_%2.png").arg(stage_).arg(s, 4, 10, QChar('0')));
+    if (!grabView().save(path, "PNG")) {
+      showError("Cannot export images", "Writing " + path + " failed.");
+      break;
+    }
+    ++written;
+    progress.setValue(k + 1);
+    QApplication::processEvents();
+  }
+  setStep(original);
+  statusBar()->showMessage(QString("Exported %1 images of the %2 stage to %3 (make a video: "
+                                   "ffmpeg -framerate 10 -pattern_type glob -i '%2_*.png' out.mp4)")
+                               .arg(written)
+                               .arg(stage_, folder));
+  return written;
+}
+
+void MainWindow::exportDialog() {
+  const QString path = QFileDialog::getSaveFileName(
+      this, "Export screenshot", QString::fromStdString(case_.id) + ".png", "PNG images (*.png)");
+  if (!path.isEmpty()) exportScreenshot(path);
+}
+
+bool MainWindow::eventFilter(QObject* watched, QEvent* event) {
+  // The window's shortcuts (Ctrl+Right / Ctrl+Left step, Ctrl+B build, ...) also when the
+  // 3D view has the focus: there the key reached VTK's interactor and no action fired.
+  if (watched == vtkWidget_ && event->type() == QEvent::KeyPress) {
+    const auto* e = static_cast<QKeyEvent*>(event);
+    const QKeySequence pressed(static_cast<int>(e->modifiers()) | e->key());
+    for (QAction* a : findChildren<QAction*>()) {
+      if (a->isEnabled() && !a->shortcut().isEmpty() && a->shortcut() == pressed) {
+        a->trigger();
+        return true;
+      }
+    }
+  }
+  if (watched == vtkWidget_ &&
+      (event->type() == QEvent::MouseButtonPress || event->type() == QEvent::MouseButtonRelease)) {
+    const auto* e = static_cast<QMouseEvent*>(event);
+    if (e->button() == Qt::LeftButton) {
+      if (event->type() == QEvent::MouseButtonPress) {
+        clickStart_ = e->pos();
+      } else if (stage_ != "predicate" && (e->pos() - clickStart_).manhattanLength() <= 3) {
+        // VTK's display coordinates, as QVTKInteractorAdapter computes them.
+        const double ratio = vtkWidget_->devicePixelRatioF();
+        const int x = static_cast<int>(e->pos().x() * ratio);
+        const int y = static_cast<int>((vtkWidget_->height() - e->pos().y() - 1) * ratio);
+        pickAt(x, y);
+      }
+    }
+  }
+  return QMainWindow::eventFilter(watched, event);
+}
+
+RoadmapPick MainWindow::pickAt(int x, int y) {
+  if (stage_ == "predicate") return {};
+  if (isPlanStage()) {
+    // The obstacles stage: a click selects an edge test (its CCC and thesis step are shown).
+    PlanView& pv = planController_->view();
+    if (const int frame = pv.timelineFrameAt(x, y); frame >= 0) {
+      setStep(frame);  // the camera stage's timeline: seek
+      return {};
+    }
+    if (pv.stage() == PlanStage::Obstacles) {
+      const int k = pv.pickEdgeTest(x, y);
+      pv.setSelectedEdge(k);
+      statusBar()->showMessage(k >= 0 ? "Edge test " + QString::number(k + 1) + " selected."
+                                      : "No edge test there; showing the step's.");
+      render();
+    }
+    return {};
+  }
+  const RoadmapPick p = roadmapView_->pick(x, y);
+  if (p.kind == RoadmapPick::Kind::Sphere && roadmapView_->stage() == RoadmapStage::Visibility) {
+    setStep(static_cast<int>(p.index));
+  }
+  roadmapView_->setSelection(p);
+  inspector_->setPlainText(roadmap_ ? QString::fromStdString(describePick(*roadmap_, p)) : "");
+  if (p.kind == RoadmapPick::Kind::None)
+    statusBar()->showMessage("Nothing picked there.");
+  else
+    statusBar()->showMessage("Picked " + inspector_->toPlainText().section('\n', 0, 0));
+  render();
+  return p;
+}
+
+}  // namespace vtp::studio
