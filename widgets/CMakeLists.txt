@@ -25,6 +25,15 @@ add_library(vtp_widgets
   src/plan/camera_layer.cpp
   src/plan/timeline.cpp
   src/roadmap_view.cpp
+  src/roadmap/roadmap_setup.cpp
+  src/roadmap/roadmap_stages.cpp
+  src/roadmap/spheres_layer.cpp
+  src/roadmap/portals_layer.cpp
+  src/roadmap/graph_layer.cpp
+  src/roadmap/roadmap_highlight.cpp
+  src/roadmap/roadmap_texts.cpp
+  src/roadmap/roadmap_pick.cpp
+  src/roadmap/sphere_impostors.cpp
   src/verdict_text.cpp
   src/offscreen.cpp
   src/compare_view.cpp

@@ -34,8 +34,6 @@
 #include <vtkRenderer.h>
 #include <vtkSmartPointer.h>
 
-#include <cmath>
-
 #include "case_panel.h"
 #include "compare_widget.h"
 #include "disagreement.h"

@@ -17,8 +17,6 @@
 
 #include <vtkCamera.h>
 
-#include <cmath>
-
 #include "plan_controller.h"
 #include "plan_panel.h"
 #include "plan_runner.h"

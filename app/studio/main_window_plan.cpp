@@ -13,8 +13,6 @@
 #include <vtkCamera.h>
 #include <vtkRenderer.h>
 
-#include <cmath>
-
 #include "compare_widget.h"
 #include "plan_controller.h"
 #include "plan_panel.h"

@@ -20,8 +20,6 @@
 #include <vtkRenderWindowInteractor.h>
 #include <vtkRenderer.h>
 
-#include <cmath>
-
 #include "compare_widget.h"
 #include "plan_controller.h"
 #include "plan_runner.h"

@@ -75,4 +75,22 @@ TEST(Layers, WidgetsNeverIncludeTheApplications) {
     }
 }
 
+// One concept per file (issue 13): no source file of the library, the widgets or the apps
+// above 600 lines unless it says why at its top ("Over 600 lines: ..." in its first lines).
+TEST(Layers, NoSourceFileAbove600LinesWithoutAReason) {
+  int checked = 0;
+  for (const char* folder : {"core", "widgets", "app"})
+    for (const fs::path& file : sources(fs::path(VTP_SOURCE_DIR) / folder)) {
+      std::ifstream in(file);
+      int lines = 0;
+      bool reason = false;
+      for (std::string line; std::getline(in, line); ++lines)
+        if (lines < 12 && line.find("Over 600 lines:") != std::string::npos) reason = true;
+      ++checked;
+      EXPECT_TRUE(lines <= 600 || reason)
+          << file << " has " << lines << " lines and gives no reason at its top";
+    }
+  EXPECT_GT(checked, 150);
+}
+
 }  // namespace

@@ -1,3 +1,7 @@
+// The roadmap file (roadmap_file.h): the writer and the validating reader of every section.
+// Over 600 lines: one file format, its writer and reader kept together so that a field's
+// layout and its checks change in one place.
+
 #include "vtp/io/roadmap_file.h"
 
 #include "vtp/support/file_paths.h"

@@ -1,0 +1,285 @@
+// RoadmapView's persistent actors (mesh, domain, spheres, free balls, portals, graph),
+// its texts, legend, colour bar and axes marker, created once; and the layout of the texts in
+// pixels before each render.
+
+#include <vtkCaptionActor2D.h>
+#include <vtkLightKit.h>
+#include <vtkNew.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkProperty.h>
+#include <vtkProperty2D.h>
+#include <vtkTextActor.h>
+#include <vtkTextProperty.h>
+
+#include <algorithm>
+
+#include "../view_text.h"
+#include "roadmap_view_impl.h"
+
+namespace vtp {
+
+using view_text::counted;
+using view_text::fixed;
+using view_text::makeTable;
+using view_text::styleText;
+using view_text::vec;
+using namespace roadmap_detail;
+
+RoadmapView::Impl::Impl() {
+  scene->SetBackground(palette::kBackgroundBottom.r, palette::kBackgroundBottom.g,
+                       palette::kBackgroundBottom.b);
+  scene->SetBackground2(palette::kBackgroundTop.r, palette::kBackgroundTop.g,
+                        palette::kBackgroundTop.b);
+  scene->GradientBackgroundOn();
+  scene->SetUseDepthPeeling(false);
+  scene->SetMaximumNumberOfPeels(4);
+  scene->AutomaticLightCreationOff();
+  vtkNew<vtkLightKit> lights;
+  lights->SetKeyLightIntensity(0.85);
+  lights->AddLightsToRenderer(scene);
+
+  // Axes marker in the lower right corner, following the scene camera.
+  marker->SetViewport(0.88, 0.0, 1.0, 0.16);
+  marker->SetLayer(1);
+  marker->InteractiveOff();
+  marker->AddViewProp(axes);
+  axes->SetShaftTypeToCylinder();
+  axes->SetCylinderRadius(0.03);
+  axes->SetConeRadius(0.12);
+  for (vtkCaptionActor2D* c : {axes->GetXAxisCaptionActor2D(), axes->GetYAxisCaptionActor2D(),
+                               axes->GetZAxisCaptionActor2D()}) {
+    styleText(c->GetCaptionTextProperty(), 14, palette::kText, false);
+    c->GetTextActor()->SetTextScaleModeToNone();
+  }
+  onStart->SetCallback(&Impl::onSceneStart);
+  onStart->SetClientData(this);
+  scene->AddObserver(vtkCommand::StartEvent, onStart);
+
+  // Mesh: flat grey, back faces visible (open scenes are seen from inside too).
+  vtkNew<vtkPolyDataMapper> meshMapper;
+  meshMapper->SetInputData(meshData);
+  meshMapper->ScalarVisibilityOff();
+  meshActor->SetMapper(meshMapper);
+  vtkProperty* mp = meshActor->GetProperty();
+  mp->SetColor(palette::kMesh.r, palette::kMesh.g, palette::kMesh.b);
+  mp->SetInterpolationToFlat();
+  mp->SetAmbient(0.25);
+  mp->SetDiffuse(0.75);
+  mp->BackfaceCullingOff();
+  vtkNew<vtkProperty> back;
+  back->SetColor(palette::kMeshBack.r, palette::kMeshBack.g, palette::kMeshBack.b);
+  back->SetAmbient(0.25);
+  back->SetDiffuse(0.75);
+  meshActor->SetBackfaceProperty(back);
+  mp->SetEdgeColor(0.25, 0.27, 0.30);
+  scene->AddActor(meshActor);
+
+  vtkNew<vtkPolyDataMapper> boxMapper;
+  boxMapper->SetInputConnection(domainBox->GetOutputPort());
+  domainActor->SetMapper(boxMapper);
+  domainActor->GetProperty()->SetColor(palette::kDomain.r, palette::kDomain.g, palette::kDomain.b);
+  domainActor->GetProperty()->SetLineWidth(1.5);
+  domainActor->GetProperty()->LightingOff();
+  domainActor->PickableOff();
+  scene->AddActor(domainActor);
+
+  // Spheres: unit sphere glyphs scaled by the radius, coloured by an array.
+  sphereSource->SetRadius(1.0);
+  sphereSource->SetThetaResolution(kSphereTheta);
+  sphereSource->SetPhiResolution(kSpherePhi);
+  sphereMapper->SetInputData(sphereData);
+  sphereMapper->SetSourceConnection(sphereSource->GetOutputPort());
+  sphereMapper->SetScaleArray("radius");
+  sphereMapper->SetScaleModeToScaleByMagnitude();
+  sphereMapper->SetScaleFactor(1.0);
+  sphereMapper->OrientOff();
+  sphereMapper->SetScalarModeToUsePointFieldData();
+  sphereMapper->SelectColorArray("value");
+  sphereMapper->ScalarVisibilityOn();
+  sphereMapper->UseLookupTableScalarRangeOn();
+  // Impostors of the same points (its scale array must be floats), one actor for both:
+  // fillSpheres picks the mapper and its shader property. Picking never asks the mappers
+  // (pick() casts the ray against the spheres), so it is the same on both paths.
+  impostorMapper->SetInputData(sphereData);
+  impostorMapper->SetScaleArray("radius32");
+  impostorMapper->SetScalarModeToUsePointFieldData();
+  impostorMapper->SelectColorArray("value");
+  impostorMapper->ScalarVisibilityOn();
+  impostorMapper->UseLookupTableScalarRangeOn();
+  sphereActor->SetMapper(sphereMapper);
+  sphereActor->PickableOff();
+  glyphShading = sphereActor->GetShaderProperty();
+  scene->AddActor(sphereActor);
+
+  // Free balls: faint grey wireframes, off until the user asks (View > Layers).
+  freeSource->SetRadius(1.0);
+  freeSource->SetThetaResolution(12);
+  freeSource->SetPhiResolution(7);
+  freeMapper->SetInputData(freeData);
+  freeMapper->SetSourceConnection(freeSource->GetOutputPort());
+  freeMapper->SetScaleArray("radius");
+  freeMapper->SetScaleModeToScaleByMagnitude();
+  freeMapper->SetScaleFactor(1.0);
+  freeMapper->OrientOff();
+  freeMapper->ScalarVisibilityOff();
+  freeActor->SetMapper(freeMapper);
+  freeActor->PickableOff();
+  freeActor->GetProperty()->SetRepresentationToWireframe();
+  freeActor->GetProperty()->SetColor(0.55, 0.55, 0.6);
+  freeActor->GetProperty()->SetOpacity(0.35);
+  freeActor->GetProperty()->LightingOff();
+  scene->AddActor(freeActor);
+  hidden.insert(roadmap_layer::kFreeBalls);
+
+  // Portals: unit disks (normal +x) oriented along the portal normal, scaled by radius.
+  diskSource->SetNormal(1.0, 0.0, 0.0);
+  diskSource->SetRadius(1.0);
+  diskSource->SetNumberOfSides(24);
+  diskSource->GeneratePolygonOn();
+  diskSource->GeneratePolylineOff();
+  portalMapper->SetInputData(portalData);
+  portalMapper->SetSourceConnection(diskSource->GetOutputPort());
+  portalMapper->SetScaleArray("radius");
+  portalMapper->SetScaleModeToScaleByMagnitude();
+  portalMapper->SetOrientationArray("normal");
+  portalMapper->SetOrientationModeToDirection();
+  portalMapper->ScalarVisibilityOff();
+  portalActor->SetMapper(portalMapper);
+  portalActor->GetProperty()->SetColor(palette::kPortal.r, palette::kPortal.g, palette::kPortal.b);
+  portalActor->GetProperty()->SetOpacity(0.8);
+  portalActor->GetProperty()->BackfaceCullingOff();
+  portalActor->PickableOff();
+  scene->AddActor(portalActor);
+
+  // Graph: node glyphs and one polydata of lines, both with direct RGB colours.
+  nodeSource->SetThetaResolution(8);
+  nodeSource->SetPhiResolution(6);
+  nodeMapper->SetInputData(nodeData);
+  nodeMapper->SetSourceConnection(nodeSource->GetOutputPort());
+  nodeMapper->ScalingOff();
+  nodeMapper->OrientOff();
+  nodeMapper->SetScalarModeToUsePointFieldData();
+  nodeMapper->SelectColorArray("rgb");
+  nodeMapper->SetColorModeToDirectScalars();
+  nodeMapper->ScalarVisibilityOn();
+  nodeActor->SetMapper(nodeMapper);
+  nodeActor->PickableOff();
+  scene->AddActor(nodeActor);
+  edgeMapper->SetInputData(edgeData);
+  edgeMapper->SetScalarModeToUseCellFieldData();
+  edgeMapper->SelectColorArray("rgb");
+  edgeMapper->SetColorModeToDirectScalars();
+  edgeMapper->ScalarVisibilityOn();
+  edgeActor->SetMapper(edgeMapper);
+  edgeActor->GetProperty()->SetLineWidth(1.5);
+  edgeActor->GetProperty()->LightingOff();
+  edgeActor->PickableOff();
+  scene->AddActor(edgeActor);
+
+  radiusTable = makeTable(&plasma, 0.0, 1.0);
+  visibilityTable = makeTable(&viridis, 0.0, 1.0);
+  parentTable->SetNumberOfTableValues(1);
+  parentTable->SetTableValue(0, palette::kParent.r, palette::kParent.g, palette::kParent.b, 1.0);
+
+  // Texts: title, step line and counts at the top left; legend top right; colour bar on
+  // the right below it. Sizes and places are set at render time (onSceneStart).
+  for (vtkTextActor* t : {title.Get(), stepLabel.Get(), counts.Get()}) {
+    t->GetPositionCoordinate()->SetCoordinateSystemToDisplay();
+    t->GetTextProperty()->SetVerticalJustificationToTop();
+    scene->AddViewProp(t);
+  }
+  styleText(title->GetTextProperty(), 17, palette::kText, true);
+  styleText(stepLabel->GetTextProperty(), 15, palette::kHighlight, false);
+  styleText(counts->GetTextProperty(), 14, palette::kText, false);
+
+  legend->UseBackgroundOn();
+  legend->SetBackgroundColor(0.08, 0.09, 0.11);
+  legend->SetBackgroundOpacity(0.75);
+  legend->BorderOff();
+  legend->LockBorderOff();
+  legend->ScalarVisibilityOff();
+  legend->SetPadding(4);
+  styleText(legend->GetEntryTextProperty(), 14, palette::kText, false);
+  legend->GetEntryTextProperty()->SetShadow(false);
+  legend->PickableOff();
+  scene->AddViewProp(legend);
+
+  colorBar->SetOrientationToVertical();
+  colorBar->SetNumberOfLabels(5);
+  colorBar->SetLabelFormat("%.2f");
+  colorBar->UnconstrainedFontSizeOn();
+  colorBar->SetBarRatio(0.3);
+  colorBar->SetTextPositionToPrecedeScalarBar();
+  colorBar->SetVerticalTitleSeparation(8);
+  colorBar->SetMaximumWidthInPixels(140);
+  styleText(colorBar->GetTitleTextProperty(), 14, palette::kText, true);
+  styleText(colorBar->GetLabelTextProperty(), 13, palette::kText, false);
+  colorBar->GetTitleTextProperty()->SetShadow(false);
+  colorBar->GetLabelTextProperty()->SetShadow(false);
+  colorBar->DrawBackgroundOn();
+  colorBar->GetBackgroundProperty()->SetColor(0.08, 0.09, 0.11);
+  colorBar->GetBackgroundProperty()->SetOpacity(0.75);
+  colorBar->PickableOff();
+  scene->AddViewProp(colorBar);
+}
+
+void RoadmapView::Impl::onSceneStart(vtkObject*, unsigned long, void* self, void*) {
+  auto* impl = static_cast<Impl*>(self);
+  view_text::syncMarkerCamera(impl->scene, impl->marker);
+
+  // Text scales with the window (designed at 800 x 600).
+  const double k = view_text::textScale(impl->scene);
+  const int* size = impl->scene->GetSize();
+  const double w = std::max(size[0], 1), h = std::max(size[1], 1);
+  auto fit = [k](vtkTextProperty* tp, int base) { view_text::fitFont(tp, base, k); };
+  fit(impl->title->GetTextProperty(), 17);
+  fit(impl->stepLabel->GetTextProperty(), 15);
+  fit(impl->counts->GetTextProperty(), 14);
+  fit(impl->legend->GetEntryTextProperty(), 14);
+  fit(impl->colorBar->GetTitleTextProperty(), 14);
+  fit(impl->colorBar->GetLabelTextProperty(), 13);
+
+  // The text block at the top left, line by line; its bottom and right edge in pixels.
+  const double margin = 8.0 * k;
+  double y = h - margin;
+  double textRight = 0.0;
+  for (vtkTextActor* t : {impl->title.Get(), impl->stepLabel.Get(), impl->counts.Get()}) {
+    t->SetPosition(margin, y);
+    if (!t->GetVisibility() || t->GetInput() == nullptr || *t->GetInput() == '\0') continue;
+    double bb[4];
+    t->GetBoundingBox(impl->scene, bb);
+    y -= (bb[3] - bb[2]) + 4.0 * k;
+    textRight = std::max(textRight, margin + (bb[1] - bb[0]));
+  }
+  const double textBottom = y;
+
+  // The legend keeps its size in pixels at the top right; when the window is too narrow
+  // for it beside the text block, it moves below the text (never over the title).
+  const int entries = impl->legend->GetNumberOfEntries();
+  // Width from the longest entry, a little under the text's natural width, so that the
+  // height per entry (not the width) sets the font: the same size in every stage.
+  const double chars = static_cast<double>(std::max<std::size_t>(impl->legendChars, 8));
+  const double lw = (6.6 * chars + 30.0) * k;
+  const double lh = (19.0 * entries + 8.0) * k;
+  const double lx = w - lw - margin;
+  double ly = h - lh - margin;
+  if (lx < textRight + margin) ly = textBottom - lh - margin;
+  impl->legend->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
+  impl->legend->GetPosition2Coordinate()->SetCoordinateSystemToNormalizedViewport();
+  impl->legend->GetPositionCoordinate()->SetValue(lx / w, ly / h);
+  impl->legend->GetPosition2Coordinate()->SetValue(lw / w, lh / h);
+
+  // The colour bar on the right, below the legend when that is at the top right, above
+  // the axes marker.
+  const double bw = 110.0 * k;
+  const double top = (impl->legend->GetVisibility() ? ly : h) - margin;
+  const double bottom = std::max(0.18 * h, margin);
+  const double bh = std::clamp(top - bottom, 60.0 * k, 300.0 * k);
+  impl->colorBar->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
+  impl->colorBar->GetPositionCoordinate()->SetValue((w - bw - margin) / w, (top - bh) / h);
+  impl->colorBar->SetWidth(bw / w);
+  impl->colorBar->SetHeight(bh / h);
+}
+
+}  // namespace vtp

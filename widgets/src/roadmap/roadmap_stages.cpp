@@ -1,0 +1,147 @@
+// RoadmapView's stages (SPEC 7 `scene`, `spheres`, `portals`, `graph`, `visibility`):
+// their names, their steps, which layers each shows, and one step drawn (rebuild).
+
+#include <algorithm>
+
+#include "../view_text.h"
+#include "roadmap_view_impl.h"
+
+namespace vtp {
+
+using view_text::counted;
+using view_text::fixed;
+using view_text::makeTable;
+using view_text::styleText;
+using view_text::vec;
+using namespace roadmap_detail;
+
+const char* stageName(RoadmapStage s) {
+  switch (s) {
+    case RoadmapStage::Scene:
+      return "scene";
+    case RoadmapStage::Spheres:
+      return "spheres";
+    case RoadmapStage::Portals:
+      return "portals";
+    case RoadmapStage::Graph:
+      return "graph";
+    case RoadmapStage::Visibility:
+      return "visibility";
+  }
+  return "";
+}
+
+std::optional<RoadmapStage> roadmapStageFromName(std::string_view name) {
+  for (RoadmapStage s : kRoadmapStages)
+    if (name == stageName(s)) return s;
+  return std::nullopt;
+}
+
+std::vector<std::string> roadmapLayerNames() {
+  using namespace roadmap_layer;
+  return {kMesh,  kDomain,    kSpheres,  kFreeBalls, kPortals, kNodes,
+          kEdges, kHighlight, kColorBar, kLegend,    kText};
+}
+
+int RoadmapView::Impl::lastStep() const {
+  if (!map) return 0;
+  switch (stage) {
+    case RoadmapStage::Scene:
+      return 0;
+    case RoadmapStage::Spheres:
+      return static_cast<int>(map->spheres.size());
+    case RoadmapStage::Portals:
+      return static_cast<int>(map->portals.size());
+    case RoadmapStage::Graph:
+      return static_cast<int>(map->edges.size());
+    case RoadmapStage::Visibility:
+      return std::max(0, static_cast<int>(map->spheres.size()) - 1);
+  }
+  return 0;
+}
+
+double RoadmapView::Impl::glyphScale() const {
+  if (domain.empty()) return 0.05;
+  const Vec3 s = domain.size();
+  return std::max({s.x, s.y, s.z}) * 0.006;
+}
+
+// Whether a layer is shown: the stage uses it and the user has not switched it off.
+bool RoadmapView::Impl::wants(const std::string& layer) const {
+  using namespace roadmap_layer;
+  if (hidden.count(layer)) return false;
+  const bool has = map != nullptr;
+  if (layer == kMesh || layer == kDomain || layer == kText || layer == kLegend)
+    return sceneSet || layer == kText;
+  if (layer == kSpheres)
+    return has && (stage == RoadmapStage::Spheres || stage == RoadmapStage::Visibility);
+  if (layer == kFreeBalls)
+    return has && (stage == RoadmapStage::Spheres || stage == RoadmapStage::Portals ||
+                   stage == RoadmapStage::Graph);
+  if (layer == kPortals) return has && stage == RoadmapStage::Portals;
+  if (layer == kNodes || layer == kEdges) return has && stage == RoadmapStage::Graph;
+  if (layer == kColorBar)
+    return has && (stage == RoadmapStage::Spheres ||
+                   (stage == RoadmapStage::Visibility && map->visibility.size() > 0));
+  if (layer == kHighlight) return has && stage != RoadmapStage::Scene;
+  return true;
+}
+
+void RoadmapView::Impl::applyVisibility() {
+  using namespace roadmap_layer;
+  meshActor->SetVisibility(wants(kMesh));
+  domainActor->SetVisibility(wants(kDomain));
+  sphereActor->SetVisibility(wants(kSpheres));
+  freeActor->SetVisibility(wants(kFreeBalls));
+  portalActor->SetVisibility(wants(kPortals));
+  nodeActor->SetVisibility(wants(kNodes));
+  edgeActor->SetVisibility(wants(kEdges));
+  colorBar->SetVisibility(wants(kColorBar));
+  legend->SetVisibility(wants(kLegend) && legend->GetNumberOfEntries() > 0);
+  const bool text = wants(kText);
+  title->SetVisibility(text);
+  stepLabel->SetVisibility(text);
+  counts->SetVisibility(text);
+  const bool hl = wants(kHighlight);
+  for (const std::string& n :
+       {std::string("step"), std::string("step parent a"), std::string("step parent b"),
+        std::string("step label"), std::string("selection"), std::string("selection label")})
+    if (Layer* l = layers.find(n)) l->visible(n.rfind("selection", 0) == 0 || hl);
+}
+
+void RoadmapView::Impl::rankComponents() {
+  componentRank.clear();
+  componentSize.clear();
+  if (!map) return;
+  std::vector<std::size_t> size(map->componentCount, 0);
+  for (std::uint32_t c : map->component)
+    if (c < size.size()) ++size[c];
+  std::vector<std::uint32_t> order(size.size());
+  for (std::uint32_t i = 0; i < order.size(); ++i)
+    order[i] = i;
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::uint32_t a, std::uint32_t b) { return size[a] > size[b]; });
+  componentRank.assign(size.size(), 0);
+  for (std::uint32_t r = 0; r < order.size(); ++r) {
+    componentRank[order[r]] = r;
+    componentSize.push_back(size[order[r]]);
+  }
+}
+
+void RoadmapView::Impl::rebuild() {
+  step = std::clamp(step, 0, lastStep());
+  const auto n = static_cast<std::size_t>(step);
+  fillSpheres(stage == RoadmapStage::Visibility ? (map ? map->spheres.size() : 0)
+                                                : (stage == RoadmapStage::Spheres ? n : 0),
+              stage == RoadmapStage::Visibility);
+  fillPortals(stage == RoadmapStage::Portals ? n : 0);
+  fillGraph(stage == RoadmapStage::Graph ? n : 0);
+  rebuildHighlight();
+  rebuildLegend();
+  title->SetInput(titleLine().c_str());
+  stepLabel->SetInput(stepLine().c_str());
+  counts->SetInput(countsLine().c_str());
+  applyVisibility();
+}
+
+}  // namespace vtp
