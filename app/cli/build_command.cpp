@@ -120,20 +120,22 @@ int runBuild(const BuildOptions& o, std::ostream& out, std::ostream& err) {
                      {"portals", stats.portalsS},
                      {"visibility", stats.visibilityS},
                      {"total", stats.totalS}};
-      j["rays"] = stats.rays;
-      j["rays_per_s"] = stats.raysPerS;
-      j["table"] = {{"bytes", stats.tableBytes},
-                    {"blocks", stats.blocks},
-                    {"blocks_settled", stats.blocksSettled},
-                    {"quadrants_settled", stats.quadrantsSettled},
-                    {"quarters_settled", stats.subBlocksSettled},
-                    {"pairs_by_blocks", stats.pairsByBlocks},
-                    {"pairs_stopped_early", stats.pairsStoppedEarly},
-                    {"coded_blocks", stats.codedBlocks},
-                    {"dense_blocks", stats.denseBlocks}};
+      const VisibilityStats& t = stats.table;
+      j["rays"] = t.rays;
+      j["rays_per_s"] = t.raysPerS;
+      j["table"] = {{"bytes", t.tableBytes},
+                    {"blocks", t.blocks},
+                    {"blocks_settled", t.blocksSettled},
+                    {"quadrants_settled", t.quadrantsSettled},
+                    {"quarters_settled", t.subBlocksSettled},
+                    {"pairs_by_blocks", t.pairsByBlocks},
+                    {"pairs_stopped_early", t.stoppedEarly},
+                    {"coded_blocks", t.codedBlocks},
+                    {"dense_blocks", t.denseBlocks}};
       out << j.dump() << '\n';
     } else {
       const char* stop[] = {"coverage target", "rejection budget", "sphere limit"};
+      const VisibilityStats& t = stats.table;
       out << "scene: " << source.description << '\n'
           << "spheres: " << map.spheres.size() << " (" << map.counts.candidates
           << " candidates; stopped by the " << stop[static_cast<int>(map.counts.stop)] << ")\n"
@@ -141,11 +143,10 @@ int runBuild(const BuildOptions& o, std::ostream& out, std::ostream& err) {
           << ", components: " << map.componentCount << '\n'
           << "coverage: " << map.coverage << " (independent sample; stopping estimate "
           << map.stoppingCoverage << ")\n"
-          << "visibility: " << stats.rays << " rays, " << stats.raysPerS / 1e6 << " Mrays/s, "
-          << stats.blocksSettled << " of " << stats.blocks << " blocks settled by one ray a pair, "
-          << stats.pairsStoppedEarly << " pairs stopped early, table "
-          << stats.tableBytes / 1048576.0 << " MiB (" << stats.codedBlocks << " coded and "
-          << stats.denseBlocks << " dense blocks)\n"
+          << "visibility: " << t.rays << " rays, " << t.raysPerS / 1e6 << " Mrays/s, "
+          << t.blocksSettled << " of " << t.blocks << " blocks settled by one ray a pair, "
+          << t.stoppedEarly << " pairs stopped early, table " << t.tableBytes / 1048576.0
+          << " MiB (" << t.codedBlocks << " coded and " << t.denseBlocks << " dense blocks)\n"
           << "time: sampling " << stats.samplingS << " s, portals " << stats.portalsS
           << " s, visibility " << stats.visibilityS << " s, total " << stats.totalS << " s\n"
           << "wrote " << o.outPath << '\n';

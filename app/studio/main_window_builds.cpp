@@ -204,7 +204,7 @@ void MainWindow::onBuildFinished(std::shared_ptr<const Roadmap> map, const Build
           .arg(map->coverage, 0, 'f', 3)
           .arg(stats.totalS, 0, 'f', 2)
           .arg(stats.visibilityS, 0, 'f', 2)
-          .arg(stats.raysPerS / 1e6, 0, 'f', 1);
+          .arg(stats.table.raysPerS / 1e6, 0, 'f', 1);
   setRoadmap(std::move(map));
   onBuildEnded(text);
 }

@@ -136,8 +136,8 @@ void BM_Build(benchmark::State& state) {
   state.counters["sampling_s"] = stats.samplingS;
   state.counters["portals_s"] = stats.portalsS;
   state.counters["visibility_s"] = stats.visibilityS;
-  state.counters["Mrays_per_s"] = stats.raysPerS / 1e6;
-  state.counters["table_MiB"] = stats.tableBytes / 1048576.0;
+  state.counters["Mrays_per_s"] = stats.table.raysPerS / 1e6;
+  state.counters["table_MiB"] = stats.table.tableBytes / 1048576.0;
   state.counters["peak_rss_MiB"] = peakRssMiB();
 }
 

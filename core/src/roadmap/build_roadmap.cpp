@@ -103,22 +103,10 @@ Roadmap buildRoadmap(const RayScene& scene, const TriangleMesh& mesh, const Samp
     // the pairs that are not stopped (docs/visibility.md).
     vp.earlyStopRays = visibilityRays >= 2 ? std::min(16, visibilityRays / 2) : 0;
     vp.seed = params.seed;
-    VisibilityStats vs;
-    map.visibility = computeVisibility(scene, map.spheres, vp, threads, progress, &vs);
+    map.visibility = computeVisibility(scene, map.spheres, vp, threads, progress, &local.table);
     map.visibilityRays = vp.rays;
     map.earlyStopRays = vp.earlyStopRays;
-    local.visibilityS = vs.seconds;
-    local.rays = vs.rays;
-    local.raysPerS = vs.raysPerS;
-    local.pairsStoppedEarly = vs.stoppedEarly;
-    local.tableBytes = vs.tableBytes;
-    local.blocksSettled = vs.blocksSettled;
-    local.quadrantsSettled = vs.quadrantsSettled;
-    local.pairsByBlocks = vs.pairsByBlocks;
-    local.codedBlocks = vs.codedBlocks;
-    local.denseBlocks = vs.denseBlocks;
-    local.subBlocksSettled = vs.subBlocksSettled;
-    local.blocks = vs.blocks;
+    local.visibilityS = local.table.seconds;
   }
   local.totalS = secondsSince(start);
   if (stats != nullptr) *stats = local;

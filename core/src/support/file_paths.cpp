@@ -30,6 +30,22 @@ std::string errnoText(int e) {
   return e != 0 ? std::strerror(e) : "unknown error";
 }
 
+// requireInputFile, then the file opened read-only and checked again on its descriptor
+// (into st); the caller closes the descriptor.
+int openRegularFile(const std::string& path, const std::string& role, std::uint64_t maxBytes,
+                    struct stat& st) {
+  requireInputFile(path, role, maxBytes);
+  // O_NONBLOCK: a file swapped for a FIFO after the check still cannot block the open.
+  const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+  if (fd < 0)
+    throw InputError("cannot open " + role + " " + quoted(path) + ": " + errnoText(errno));
+  if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
+    ::close(fd);
+    throw InputError(role + " " + quoted(path) + " is not a regular file");
+  }
+  return fd;
+}
+
 }  // namespace
 
 void requireInputFile(const std::string& path, const std::string& role, std::uint64_t maxBytes) {
@@ -49,16 +65,8 @@ void requireInputFile(const std::string& path, const std::string& role, std::uin
 
 std::string readInputFile(const std::string& path, const std::string& role,
                           std::uint64_t maxBytes) {
-  requireInputFile(path, role, maxBytes);
-  // O_NONBLOCK: a file swapped for a FIFO after the check still cannot block the open.
-  const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
-  if (fd < 0)
-    throw InputError("cannot open " + role + " " + quoted(path) + ": " + errnoText(errno));
   struct stat st {};
-  if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
-    ::close(fd);
-    throw InputError(role + " " + quoted(path) + " is not a regular file");
-  }
+  const int fd = openRegularFile(path, role, maxBytes, st);
   std::string bytes;
   bytes.reserve(static_cast<std::size_t>(st.st_size));
   char buffer[1 << 16];
@@ -111,15 +119,8 @@ void requireOutputPath(const std::string& output, const std::string& role,
 
 std::shared_ptr<const MappedFile> MappedFile::open(const std::string& path, const std::string& role,
                                                    std::uint64_t maxBytes) {
-  requireInputFile(path, role, maxBytes);
-  const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
-  if (fd < 0)
-    throw InputError("cannot open " + role + " " + quoted(path) + ": " + errnoText(errno));
   struct stat st {};
-  if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
-    ::close(fd);
-    throw InputError(role + " " + quoted(path) + " is not a regular file");
-  }
+  const int fd = openRegularFile(path, role, maxBytes, st);
   std::shared_ptr<MappedFile> f(new MappedFile);
   f->size_ = static_cast<std::size_t>(st.st_size);
   if (f->size_ > 0) {

@@ -55,12 +55,6 @@ Rules rulesOf(const VisibilityParams& p) {
   return r;
 }
 
-struct Counts {
-  std::uint64_t rays = 0, stoppedEarly = 0, blocks = 0, blocksSettled = 0, quadrants = 0,
-                quadrantsSettled = 0, subBlocksSettled = 0, pairsByBlocks = 0, codedBlocks = 0,
-                denseBlocks = 0;
-};
-
 // Traces the pairs of one block of the table, rule by rule (see the header).
 class BlockTracer {
  public:
@@ -71,30 +65,23 @@ class BlockTracer {
   // free (1), or neither, or too few rays to settle (kMixed).
   static constexpr std::uint8_t kMixed = 2;
   std::uint8_t verdict(const VisibilityTable& t, std::uint64_t seed, std::uint32_t a,
-                       std::uint32_t b, Counts& c) {
+                       std::uint32_t b, VisibilityStats& c) {
     const std::span<const std::uint16_t> all = start(t, seed, a, b);
     if (rules_.blockRays <= 0) return kMixed;
     castTo(all, 1, c);
     if (a == b || static_cast<std::int64_t>(all.size()) < rules_.blockRays) return kMixed;
-    castTo(all, 1, c);
-    bool allBlocked = true, allFree = true;
-    for (const std::uint16_t k : all) {
-      allBlocked = allBlocked && pairs_[k].free == 0;
-      allFree = allFree && pairs_[k].free == 1;
-    }
-    return allBlocked ? 0 : allFree ? 1 : kMixed;
+    return agreement(all);
   }
 
   // After verdict() on the same block, when it did not settle the block: fills
   // cells[ra * kS + cb] for its pairs (only ra < cb when a == b) by the rules below the top
-  // level.
-  void block(std::uint8_t* cells, Counts& c) {
+  // level. With a block rule, verdict() has cast every pair's first ray.
+  void block(std::uint8_t* cells, VisibilityStats& c) {
     const std::span<const std::uint16_t> all(index_.data(), count_);
     if (rules_.blockRays <= 0) {
       pairRule(all, cells, c);
       return;
     }
-    castTo(all, 1, c);
     // Quadrants, 4 rays per pair, then their 4 x 4 quarters on the same rays.
     for (std::uint32_t qr = 0; qr < kS; qr += kHalf)
       for (std::uint32_t qc = 0; qc < kS; qc += kHalf) {
@@ -148,7 +135,7 @@ class BlockTracer {
   }
 
   // Casts rays until each pair of `which` has `target` of them, in one batch.
-  void castTo(std::span<const std::uint16_t> which, int target, Counts& c) {
+  void castTo(std::span<const std::uint16_t> which, int target, VisibilityStats& c) {
     std::size_t n = 0;
     for (const std::uint16_t k : which)
       n += static_cast<std::size_t>(std::max(0, target - pairs_[k].cast));
@@ -187,24 +174,31 @@ class BlockTracer {
     return n;
   }
 
-  // The block rule: at least `minRays` rays, all blocked or all free.
-  bool settled(std::span<const std::uint16_t> which, int raysPerPair, int minRays,
-               std::uint8_t* cells, Counts& c) {
-    if (minRays <= 0 || static_cast<std::int64_t>(which.size()) * raysPerPair < minRays)
-      return false;
+  // Whether the rays cast so far for the pairs of `which` agree: all blocked (0), all free
+  // (1), or not (kMixed). (Both at once only for pairs without rays, which no caller has.)
+  std::uint8_t agreement(std::span<const std::uint16_t> which) const {
     bool allBlocked = true, allFree = true;
     for (const std::uint16_t k : which) {
       allBlocked = allBlocked && pairs_[k].free == 0;
       allFree = allFree && pairs_[k].free == pairs_[k].cast;
     }
-    if (!allBlocked && !allFree) return false;
+    return allBlocked ? 0 : allFree ? 1 : kMixed;
+  }
+
+  // The block rule: at least `minRays` rays, all blocked or all free.
+  bool settled(std::span<const std::uint16_t> which, int raysPerPair, int minRays,
+               std::uint8_t* cells, VisibilityStats& c) {
+    if (minRays <= 0 || static_cast<std::int64_t>(which.size()) * raysPerPair < minRays)
+      return false;
+    const std::uint8_t v = agreement(which);
+    if (v == kMixed) return false;
     for (const std::uint16_t k : which)
-      cells[k] = allFree ? 255 : 0;
+      cells[k] = v == 1 ? 255 : 0;
     c.pairsByBlocks += which.size();
     return true;
   }
 
-  void pairRule(std::span<const std::uint16_t> which, std::uint8_t* cells, Counts& c) {
+  void pairRule(std::span<const std::uint16_t> which, std::uint8_t* cells, VisibilityStats& c) {
     castTo(which, rules_.k0, c);
     std::array<std::uint16_t, kS * kS> rest;
     std::uint32_t restCount = 0;
@@ -291,7 +285,7 @@ VisibilityTable computeVisibility(const RayScene& scene, const std::vector<Ball>
   std::atomic<std::uint64_t> pairsDone{0}, storedBytes{0};
   std::atomic<bool> cancelled{false}, overBudget{false};
   std::mutex countsMutex;
-  Counts total;
+  VisibilityStats total;  // the counters, summed over the cluster rows
   const std::uint64_t reportEvery = std::max<std::uint64_t>(1, totalPairs / 200);
   std::atomic<std::uint64_t> nextReport{reportEvery};
   const std::uint64_t indexBytes = VisibilityTable::bytesAtLeast(n);
@@ -335,23 +329,14 @@ VisibilityTable computeVisibility(const RayScene& scene, const std::vector<Ball>
       }
     }
   };
-  const auto addCounts = [&](const Counts& c) {
+  const auto addCounts = [&](const VisibilityStats& c) {
     std::lock_guard<std::mutex> lock(countsMutex);
-    total.rays += c.rays;
-    total.stoppedEarly += c.stoppedEarly;
-    total.blocks += c.blocks;
-    total.blocksSettled += c.blocksSettled;
-    total.quadrants += c.quadrants;
-    total.quadrantsSettled += c.quadrantsSettled;
-    total.subBlocksSettled += c.subBlocksSettled;
-    total.codedBlocks += c.codedBlocks;
-    total.pairsByBlocks += c.pairsByBlocks;
-    total.denseBlocks += c.denseBlocks;
+    total += c;
   };
 
   // Each block: the top level's verdict, then the levels below when it does not settle it.
   forRows([&](std::uint32_t a, BlockTracer& tracer) {
-    Counts c;
+    VisibilityStats c;
     std::uint64_t rowPairs = 0;
     std::uint8_t cells[VisibilityTable::kBlockCells];
     for (std::uint32_t b = a; b < clusters; ++b) {
@@ -395,17 +380,8 @@ VisibilityTable computeVisibility(const RayScene& scene, const std::vector<Ball>
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (stats != nullptr) {
+    *stats = total;
     stats->pairs = totalPairs;
-    stats->rays = total.rays;
-    stats->stoppedEarly = total.stoppedEarly;
-    stats->blocks = total.blocks;
-    stats->blocksSettled = total.blocksSettled;
-    stats->quadrants = total.quadrants;
-    stats->quadrantsSettled = total.quadrantsSettled;
-    stats->subBlocksSettled = total.subBlocksSettled;
-    stats->codedBlocks = total.codedBlocks;
-    stats->pairsByBlocks = total.pairsByBlocks;
-    stats->denseBlocks = total.denseBlocks;
     stats->tableBytes = table.bytes();
     stats->seconds = seconds;
     stats->raysPerS = seconds > 0.0 ? static_cast<double>(total.rays) / seconds : 0.0;

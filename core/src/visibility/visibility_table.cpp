@@ -58,8 +58,14 @@ std::uint64_t VisibilityTable::blockIndex(std::uint32_t a, std::uint32_t b) cons
 }
 
 bool VisibilityTable::blockUniform(std::uint32_t a, std::uint32_t b) const {
+  return uniformValue(a, b).has_value();
+}
+
+std::optional<std::uint8_t> VisibilityTable::uniformValue(std::uint32_t a, std::uint32_t b) const {
   if (a > b) std::swap(a, b);
-  return (entries_[blockIndex(a, b)] & kUniform) != 0;
+  const std::uint32_t e = entries_[blockIndex(a, b)];
+  if (!(e & kUniform)) return std::nullopt;
+  return static_cast<std::uint8_t>(e);
 }
 
 std::uint64_t VisibilityTable::storedBlocks() const {
@@ -310,17 +316,21 @@ std::uint64_t VisibilityTable::maxSpheresWithin(std::uint64_t bytes) {
   return lo;
 }
 
+void VisibilityTable::checkParts(std::size_t entryCount, std::size_t rowCount) const {
+  if (rowCount != clusters_)
+    throw std::invalid_argument("block stores for " + std::to_string(rowCount) + " cluster rows, " +
+                                std::to_string(clusters_) + " expected");
+  if (entryCount != entries_.size())
+    throw std::invalid_argument("the block index has " + std::to_string(entryCount) + " entries, " +
+                                std::to_string(entries_.size()) + " expected for " +
+                                std::to_string(n_) + " spheres");
+}
+
 VisibilityTable VisibilityTable::fromParts(std::vector<std::uint32_t> order,
                                            std::vector<std::uint32_t> entries,
                                            std::vector<RowStore> rowStores) {
   VisibilityTable t(std::move(order));
-  if (rowStores.size() != t.clusters_)
-    throw std::invalid_argument("block stores for " + std::to_string(rowStores.size()) +
-                                " cluster rows, " + std::to_string(t.clusters_) + " expected");
-  if (entries.size() != t.entries_.size())
-    throw std::invalid_argument("the block index has " + std::to_string(entries.size()) +
-                                " entries, " + std::to_string(t.entries_.size()) +
-                                " expected for " + std::to_string(t.n_) + " spheres");
+  t.checkParts(entries.size(), rowStores.size());
   t.entries_ = std::move(entries);
   t.rows_ = std::move(rowStores);
   for (std::uint32_t a = 0; a < t.clusters_; ++a)
@@ -334,13 +344,7 @@ VisibilityTable VisibilityTable::fromViews(std::vector<std::uint32_t> order,
                                            std::vector<std::span<const std::uint8_t>> rowStores,
                                            std::shared_ptr<const void> backing) {
   VisibilityTable t(std::move(order));
-  if (rowStores.size() != t.clusters_)
-    throw std::invalid_argument("block stores for " + std::to_string(rowStores.size()) +
-                                " cluster rows, " + std::to_string(t.clusters_) + " expected");
-  if (entries.size() != t.entries_.size())
-    throw std::invalid_argument("the block index has " + std::to_string(entries.size()) +
-                                " entries, " + std::to_string(t.entries_.size()) +
-                                " expected for " + std::to_string(t.n_) + " spheres");
+  t.checkParts(entries.size(), rowStores.size());
   t.entries_ = std::move(entries);
   t.view_ = std::move(rowStores);
   t.owned_.assign(t.clusters_, 0);

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <sstream>
 
 #include "../view_text.h"
@@ -188,12 +189,10 @@ std::string describePick(const Roadmap& map, const RoadmapPick& p) {
         const std::uint32_t c = t.position(p.index) / VisibilityTable::kCluster;
         std::size_t hidden = 0, visible = 0, mixed = 0;
         for (std::uint32_t other = 0; other < t.clusterCount(); ++other) {
-          const std::uint32_t e = t.entries()[t.blockIndex(std::min(other, c), std::max(other, c))];
-          if (!(e & VisibilityTable::kUniform))
-            ++mixed;
-          else if ((e & 0xffu) == 0)
+          const std::optional<std::uint8_t> q = t.uniformValue(other, c);
+          if (q == 0)
             ++hidden;
-          else if ((e & 0xffu) == 255)
+          else if (q == 255)
             ++visible;
           else
             ++mixed;

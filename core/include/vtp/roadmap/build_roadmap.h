@@ -7,6 +7,7 @@
 
 #include "vtp/roadmap/roadmap.h"
 #include "vtp/support/progress.h"
+#include "vtp/visibility/visibility_builder.h"
 
 namespace vtp {
 
@@ -18,17 +19,7 @@ struct BuildStats {
   double portalsS = 0.0;   // portals, graph, components
   double visibilityS = 0.0;
   double totalS = 0.0;
-  std::uint64_t rays = 0;               // occlusion rays cast for the visibility table
-  double raysPerS = 0.0;                // rays / visibilityS
-  std::uint64_t pairsStoppedEarly = 0;  // by the pair rule's first k0 rays
-  std::uint64_t tableBytes = 0;         // the table in memory (index and mixed blocks)
-  std::uint64_t blocks = 0;             // blocks of 16 x 16 pairs of two clusters
-  std::uint64_t blocksSettled = 0;      // settled by one ray per pair
-  std::uint64_t quadrantsSettled = 0;   // 8 x 8 quadrants settled by 4 rays per pair
-  std::uint64_t pairsByBlocks = 0;      // pairs set by a settled block or quadrant
-  std::uint64_t subBlocksSettled = 0;   // 4 x 4 quarters settled on the quadrant's rays
-  std::uint64_t codedBlocks = 0;        // blocks stored coded (VisibilityTable)
-  std::uint64_t denseBlocks = 0;        // blocks stored a byte per pair
+  VisibilityStats table;  // the visibility stage's rays and blocks (all 0 without a table)
 };
 
 // The parameters give no usable roadmap (no usable ball at all); the message names the

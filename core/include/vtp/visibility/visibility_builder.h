@@ -73,6 +73,22 @@ struct VisibilityStats {
   std::uint64_t tableBytes = 0;
   double seconds = 0.0;
   double raysPerS = 0.0;
+
+  // Adds the counters of `o` (rays through denseBlocks); pairs, tableBytes, seconds and
+  // raysPerS, which describe a whole table, stay.
+  VisibilityStats& operator+=(const VisibilityStats& o) {
+    rays += o.rays;
+    stoppedEarly += o.stoppedEarly;
+    blocks += o.blocks;
+    blocksSettled += o.blocksSettled;
+    quadrants += o.quadrants;
+    quadrantsSettled += o.quadrantsSettled;
+    subBlocksSettled += o.subBlocksSettled;
+    pairsByBlocks += o.pairsByBlocks;
+    codedBlocks += o.codedBlocks;
+    denseBlocks += o.denseBlocks;
+    return *this;
+  }
 };
 
 // threads <= 0: all cores. Throws CapacityError (the table would exceed params.maxBytes,

@@ -25,6 +25,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <span>
 #include <stdexcept>
 #include <vector>
@@ -67,7 +68,9 @@ class VisibilityTable {
   std::uint32_t position(std::uint32_t sphere) const { return position_[sphere]; }
   std::uint64_t blockCount() const { return entries_.size(); }
   std::uint64_t blockIndex(std::uint32_t a, std::uint32_t b) const;  // a <= b
-  bool blockUniform(std::uint32_t a, std::uint32_t b) const;
+  bool blockUniform(std::uint32_t a, std::uint32_t b) const;         // either order
+  // The value q of every pair of a uniform block (either order), nullopt for a stored one.
+  std::optional<std::uint8_t> uniformValue(std::uint32_t a, std::uint32_t b) const;
   std::uint64_t storedBlocks() const;  // coded or dense
   std::uint64_t storedBytes() const;
   // A block of cells[row * kCluster + column], stored in the smallest of the three forms.
@@ -116,6 +119,8 @@ class VisibilityTable {
   RowStore& own(std::uint32_t a);  // row a's store, copied from its view first if need be
   void rebind(std::uint32_t a) { view_[a] = {rows_[a].data(), rows_[a].size()}; }
   void validate() const;
+  // fromParts/fromViews: throws std::invalid_argument unless the file form's counts fit.
+  void checkParts(std::size_t entryCount, std::size_t rowCount) const;
   static std::uint8_t codedCell(const std::uint8_t* block, std::uint32_t k);
   static std::uint32_t codedSize(const std::uint8_t* block);
   std::uint8_t cell(std::uint32_t a, std::uint32_t e, std::uint32_t k) const {
