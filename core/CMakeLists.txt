@@ -61,6 +61,12 @@ find_package(embree 3 REQUIRED)
 find_package(TBB REQUIRED)
 find_package(PNG REQUIRED)
 target_link_libraries(vtp_core PRIVATE assimp::assimp embree TBB::tbb PNG::PNG)
+# The library's own parallel loops on std::thread instead of TBB (support/parallel.h): for
+# the ThreadSanitizer build, since Debian's TBB is not instrumented.
+option(VTP_PARALLEL_STD "Run vtp_core's parallel loops on std::thread instead of TBB" OFF)
+if(VTP_PARALLEL_STD)
+  target_compile_definitions(vtp_core PRIVATE VTP_PARALLEL_STD)
+endif()
 
 # --- The package: `cmake --install BUILD --prefix P` installs the library, its headers and
 # a CMake package, so another project uses it with find_package(vtp) and vtp::core

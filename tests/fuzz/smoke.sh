@@ -22,6 +22,7 @@ seed() {  # seed HARNESS FILES...: copy into the harness's corpus
 seed scenario "$src"/datasets/scenarios/*.json
 seed predicate "$src"/datasets/predicate/*.json "$src"/tests/cli/fixtures/*.json
 seed png "$src"/tests/cli/fixtures/hostile/*.png "$src"/tests/baselines/tangent_ball_small.png
+seed screenshot_text "$src"/tests/baselines/*.text.json
 mkdir -p "$work/roadmap" "$work/mesh"
 "$build/app/vtp" build gen:rooms:1 --r-min 0.6 --coverage 0.5 --visibility-rays 2 \
   --out "$work/roadmap/rooms.vtpmap" >/dev/null
@@ -63,4 +64,5 @@ run scenario 20000 4096
 run predicate 20000 4096
 run png 3000 65536
 run mesh 300 4096
+run screenshot_text 20000 8192
 exit $status

@@ -1,14 +1,11 @@
 #include "vtp/roadmap/sphere_sampler.h"
 
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
-#include <tbb/parallel_reduce.h>
-#include <tbb/task_arena.h>
-
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
 
+#include "../support/parallel.h"
 #include "sphere_grid.h"
 #include "vtp/scene/ray_scene.h"
 #include "vtp/support/splitmix.h"
@@ -24,10 +21,6 @@ constexpr std::size_t kBatch = 512;
 // so that point n is exact for every n.
 constexpr std::uint64_t kAlpha[3] = {0xd1b54a32d192ed03ULL, 0xabc98388fb8fac02ULL,
                                      0x8cb92ba72f3d8dd7ULL};
-
-int threadCount(int threads) {
-  return threads > 0 ? threads : tbb::this_task_arena::max_concurrency();
-}
 
 std::uint64_t fixedPoint(double u) {
   return static_cast<std::uint64_t>(u * 0x1.0p64);
@@ -57,14 +50,11 @@ bool configurationFree(const RayScene& scene, const Vec3& p, double cameraRadius
 }
 
 std::vector<std::uint8_t> freeFlags(const RayScene& scene, const std::vector<Vec3>& points,
-                                    double cameraRadius, tbb::task_arena& arena) {
+                                    double cameraRadius, const detail::ParallelRunner& runner) {
   std::vector<std::uint8_t> free(points.size(), 0);
-  arena.execute([&] {
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, points.size(), 256),
-                      [&](const tbb::blocked_range<std::size_t>& r) {
-                        for (std::size_t k = r.begin(); k != r.end(); ++k)
-                          free[k] = configurationFree(scene, points[k], cameraRadius) ? 1 : 0;
-                      });
+  runner.forChunks(points.size(), 256, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t k = begin; k != end; ++k)
+      free[k] = configurationFree(scene, points[k], cameraRadius) ? 1 : 0;
   });
   return free;
 }
@@ -97,7 +87,7 @@ SamplerResult sampleSpheres(const RayScene& scene, const Aabb& domain, const Sam
   SamplerResult out;
   out.rMin = params.rMin;
   if (domain.empty() || !(params.rMax > 0.0) || params.rMin > params.rMax) return out;
-  tbb::task_arena arena(threadCount(threads));
+  const detail::ParallelRunner runner(threads);
 
   // The stopping estimate: a fixed sample of free points (stream 1), covered flags.
   const std::vector<Vec3> samples = uniformPoints(domain, params.coverageSamples, params.seed, 1);
@@ -105,7 +95,7 @@ SamplerResult sampleSpheres(const RayScene& scene, const Aabb& domain, const Sam
   const double diagonal = length(domain.size());
   const double clearanceMargin = params.clearanceEpsilon * diagonal;
   const double centerMargin = params.centerEpsilon * diagonal;
-  const std::vector<std::uint8_t> sampleFree = freeFlags(scene, samples, rc, arena);
+  const std::vector<std::uint8_t> sampleFree = freeFlags(scene, samples, rc, runner);
   std::vector<std::uint8_t> covered(samples.size(), 0);
   std::size_t freeCount = 0, coveredCount = 0;
   const double cell = params.rMax + centerMargin;
@@ -145,20 +135,16 @@ SamplerResult sampleSpheres(const RayScene& scene, const Aabb& domain, const Sam
   for (;;) {
     if (progress != nullptr && progress->cancelled()) throw BuildCancelled();
     // Geometry queries of the batch, in parallel; the sphere state is read-only here.
-    arena.execute([&] {
-      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, kBatch, 16),
-                        [&](const tbb::blocked_range<std::size_t>& r) {
-                          for (std::size_t k = r.begin(); k != r.end(); ++k) {
-                            Candidate& c = batch[k];
-                            c = Candidate{inDomain(domain, r3Point(next + k, shift))};
-                            c.insideSphere = insideSphere(c.p);
-                            if (c.insideSphere) continue;
-                            c.insideGeometry = scene.inside(c.p);
-                            if (c.insideGeometry) continue;
-                            c.clearance =
-                                scene.distanceToGeometry(c.p, params.rMax + rc + clearanceMargin);
-                          }
-                        });
+    runner.forChunks(kBatch, 16, [&](std::size_t begin, std::size_t end) {
+      for (std::size_t k = begin; k != end; ++k) {
+        Candidate& c = batch[k];
+        c = Candidate{inDomain(domain, r3Point(next + k, shift))};
+        c.insideSphere = insideSphere(c.p);
+        if (c.insideSphere) continue;
+        c.insideGeometry = scene.inside(c.p);
+        if (c.insideGeometry) continue;
+        c.clearance = scene.distanceToGeometry(c.p, params.rMax + rc + clearanceMargin);
+      }
     });
 
     // Accept or reject in candidate order.
@@ -243,33 +229,25 @@ double estimateCoverage(const RayScene& scene, const Aabb& domain, const std::ve
     grid.insert(static_cast<std::uint32_t>(k), spheres[k].center);
 
   const std::vector<Vec3> points = uniformPoints(domain, samples, seed, stream);
-  tbb::task_arena arena(threadCount(threads));
-  struct Counts {
+  const detail::ParallelRunner runner(threads);
+  std::atomic<std::size_t> freeCount{0}, coveredCount{0};
+  runner.forChunks(points.size(), 256, [&](std::size_t begin, std::size_t end) {
     std::size_t free = 0, covered = 0;
-  };
-  const Counts total = arena.execute([&] {
-    return tbb::parallel_reduce(
-        tbb::blocked_range<std::size_t>(0, points.size(), 256), Counts{},
-        [&](const tbb::blocked_range<std::size_t>& r, Counts c) {
-          for (std::size_t k = r.begin(); k != r.end(); ++k) {
-            const Vec3& p = points[k];
-            if (!configurationFree(scene, p, cameraRadius)) continue;
-            ++c.free;
-            bool in = false;
-            grid.forEachNear(p, [&](std::uint32_t id) {
-              if (!in && contains(spheres[id], p)) in = true;
-            });
-            if (in) ++c.covered;
-          }
-          return c;
-        },
-        [](Counts a, const Counts& b) {
-          a.free += b.free;
-          a.covered += b.covered;
-          return a;
-        });
+    for (std::size_t k = begin; k != end; ++k) {
+      const Vec3& p = points[k];
+      if (!configurationFree(scene, p, cameraRadius)) continue;
+      ++free;
+      bool in = false;
+      grid.forEachNear(p, [&](std::uint32_t id) {
+        if (!in && contains(spheres[id], p)) in = true;
+      });
+      if (in) ++covered;
+    }
+    freeCount += free;
+    coveredCount += covered;
   });
-  return total.free == 0 ? 1.0 : static_cast<double>(total.covered) / total.free;
+  return freeCount == 0 ? 1.0
+                        : static_cast<double>(coveredCount.load()) / static_cast<double>(freeCount);
 }
 
 }  // namespace vtp

@@ -1,9 +1,5 @@
 #include "vtp/visibility/visibility_builder.h"
 
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
-#include <tbb/task_arena.h>
-
 #include <algorithm>
 #include <array>
 #include <atomic>
@@ -17,6 +13,7 @@
 #include <xmmintrin.h>
 #endif
 
+#include "../support/parallel.h"
 #include "vtp/scene/ray_scene.h"
 #include "vtp/visibility/cluster_order.h"
 #include "vtp/visibility/segment_sampler.h"
@@ -290,21 +287,17 @@ VisibilityTable computeVisibility(const RayScene& scene, const std::vector<Ball>
   std::atomic<std::uint64_t> nextReport{reportEvery};
   const std::uint64_t indexBytes = VisibilityTable::bytesAtLeast(n);
 
-  const int threadCount = threads > 0 ? threads : tbb::this_task_arena::max_concurrency();
-  tbb::task_arena arena(threadCount);
+  const detail::ParallelRunner runner(threads);
   const auto forRows = [&](auto&& body) {
-    arena.execute([&] {
-      tbb::parallel_for(tbb::blocked_range<std::uint32_t>(0, clusters, 1),
-                        [&](const tbb::blocked_range<std::uint32_t>& r) {
+    runner.forChunks(clusters, 1, [&](std::size_t begin, std::size_t end) {
 #if defined(__SSE__)
-                          // Embree: flush-to-zero and denormals-are-zero in every tracing thread.
-                          _MM_SET_FLUSH_ZERO_MODE(_MM_FLUSH_ZERO_ON);
-                          _MM_SET_DENORMALS_ZERO_MODE(_MM_DENORMALS_ZERO_ON);
+      // Embree: flush-to-zero and denormals-are-zero in every tracing thread.
+      _MM_SET_FLUSH_ZERO_MODE(_MM_FLUSH_ZERO_ON);
+      _MM_SET_DENORMALS_ZERO_MODE(_MM_DENORMALS_ZERO_ON);
 #endif
-                          BlockTracer tracer(scene, spheres, rules);
-                          for (std::uint32_t a = r.begin(); a != r.end(); ++a)
-                            body(a, tracer);
-                        });
+      BlockTracer tracer(scene, spheres, rules);
+      for (auto a = static_cast<std::uint32_t>(begin); a != end; ++a)
+        body(a, tracer);
     });
   };
   const auto pairsOf = [&](std::uint32_t a, std::uint32_t b) -> std::uint64_t {
