@@ -37,6 +37,7 @@ add_library(vtp_widgets
   src/verdict_text.cpp
   src/offscreen.cpp
   src/compare_view.cpp
+  src/explain.cpp
 )
 add_library(vtp::widgets ALIAS vtp_widgets)
 target_include_directories(vtp_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -133,6 +133,19 @@ MainWindow::MainWindow(QWidget* parent)
   verdictDock->setObjectName("verdictDock");
   verdictDock->setWidget(scrolling(verdictPanel_));
   addDockWidget(Qt::RightDockWidgetArea, verdictDock);
+  // Explain: the current step of any stage in words, with its numbers and thesis section.
+  explain_ = new QTextBrowser(this);
+  explain_->setObjectName("explainText");
+  explain_->setOpenLinks(false);
+  explainDock_ = new QDockWidget("Explain", this);
+  explainDock_->setObjectName("explainDock");
+  explainDock_->setWidget(explain_);
+  explainDock_->setToolTip(
+      "What the current step computed, the numbers that decided it, and "
+      "the thesis section it comes from");
+  addDockWidget(Qt::BottomDockWidgetArea, explainDock_);
+  connect(explainDock_, &QDockWidget::visibilityChanged, this, [this](bool) { updateExplain(); });
+  resizeDocks({explainDock_}, {130}, Qt::Vertical);
   planController_ = new PlanController(*roadmapView_, vtkWidget_->interactor(), this);
   buildRoadmapDocks();
   buildPlanDock();
@@ -149,6 +162,7 @@ MainWindow::MainWindow(QWidget* parent)
   viewMenu->addAction(layersDock_->toggleViewAction());
   viewMenu->addAction(planDock_->toggleViewAction());
   viewMenu->addAction(plotDock_->toggleViewAction());
+  viewMenu->addAction(explainDock_->toggleViewAction());
   compareAction_ = viewMenu->addAction("Compare mode");
   compareAction_->setCheckable(true);
   compareAction_->setShortcut(QKeySequence("Ctrl+M"));
@@ -344,6 +358,7 @@ void MainWindow::showError(const QString& title, const QString& text) {
 }
 
 void MainWindow::render() {
+  updateExplain();
   if (compareMode_)
     compare_->render();
   else

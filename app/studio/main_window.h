@@ -32,6 +32,7 @@ class QPlainTextEdit;
 class QProgressDialog;
 class QSettings;
 class QStackedWidget;
+class QTextBrowser;
 class QAction;
 class QUndoStack;
 class QVTKOpenGLNativeWidget;
@@ -140,6 +141,8 @@ class MainWindow : public QMainWindow {
   bool isPlanStage() const;
   QProgressDialog* progressDialog() const { return progress_; }
   QPlainTextEdit* inspector() const { return inspector_; }
+  // The Explain dock's text (HTML): the current step of the stage shown, in words.
+  QTextBrowser* explainPanel() const { return explain_; }
   QUndoStack* undoStack() const { return undo_; }
   QImage grabView();
   // Errors go to lastError() and the status bar instead of message boxes.
@@ -188,6 +191,8 @@ class MainWindow : public QMainWindow {
   void findDisagreementDialog();
   void showError(const QString& title, const QString& text);
   void updateHandles();
+  // Refreshes the Explain dock for the stage and step shown (render() calls it).
+  void updateExplain();
   void render();
 
   PredicateCase case_;
@@ -225,6 +230,9 @@ class MainWindow : public QMainWindow {
   PlanPanel* planPanel_ = nullptr;
   PlotPanel* plotPanel_ = nullptr;
   QDockWidget* plotDock_ = nullptr;
+  QDockWidget* explainDock_ = nullptr;
+  QTextBrowser* explain_ = nullptr;
+  QString explainHtml_;  // what explain_ shows
   QMenu* recentMenu_ = nullptr;
   QSettings* settings_ = nullptr;
 

@@ -15,6 +15,7 @@
 #include <QPlainTextEdit>
 #include <QProgressDialog>
 #include <QStatusBar>
+#include <QTextBrowser>
 
 #include <vtkCamera.h>
 #include <vtkRenderWindowInteractor.h>
@@ -29,6 +30,7 @@
 #include "vtp/camera/camera_controller.h"
 #include "vtp/io/predicate_json.h"
 #include "vtp/io/roadmap_file.h"
+#include "vtp/widgets/explain.h"
 #include "vtp/widgets/predicate_view.h"
 #include "vtp/widgets/verdict_text.h"
 #include "window_parts.h"
@@ -156,6 +158,37 @@ void MainWindow::updateDocks() {
   inspectorDock_->setVisible(!predicate && !isPlanStage());
   planDock_->setVisible(isPlanStage());
   plotDock_->setVisible(isPlanStage());
+}
+
+void MainWindow::updateExplain() {
+  if (explain_ == nullptr || !explainDock_->isVisible()) return;
+  Explanation e;
+  if (isPlanStage()) {
+    const PlanView& pv = planController_->view();
+    if (pv.plan() == nullptr || !roadmap_) {
+      e.title = "Plan: no plan yet";
+      e.text = roadmap_ ? "The Plan dock plans the query; the stage shows it when it is done."
+                        : "Build or open a roadmap first (Tools > Build roadmap, Ctrl+B).";
+    } else {
+      e = explainPlanStep(*roadmap_, *pv.plan(), pv.stage(), pv.step(), pv.shownEdgeTest());
+    }
+  } else if (stage_ != "predicate") {
+    if (roadmap_) {
+      e = explainRoadmapStep(*roadmap_, roadmapView_->stage(), roadmapView_->step());
+    } else {
+      e.title = "Scene";
+      e.text = doc_.mesh ? "Press Build in the Roadmap dock (Ctrl+B) to compute the roadmap, then "
+                           "step through its stages."
+                         : "Open a scene (File or Scenes menu).";
+    }
+  } else {
+    e = explainPredicateStep(case_, view_->result(), view_->trace(), view_->step());
+  }
+  const QString html = QString::fromStdString(explanationHtml(e));
+  if (html != explainHtml_) {  // setHtml resets the scroll position: only on a change
+    explain_->setHtml(html);
+    explainHtml_ = html;
+  }
 }
 
 QImage MainWindow::grabView() {

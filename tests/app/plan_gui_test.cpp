@@ -22,6 +22,7 @@
 #include <QStatusBar>
 #include <QSurfaceFormat>
 #include <QTemporaryDir>
+#include <QTextBrowser>
 #include <QToolButton>
 #include <QtTest>
 
@@ -82,6 +83,7 @@ class PlanGuiTest : public QObject {
   void windowFitsTheScreenInEveryStage();
   void openingAnotherSceneForgetsTheComparison();
   void noVisibleTextIsClipped();
+  void explainSaysWhatEachStepDecided();
 
  private:
   QString scenario() const { return QDir(scenariosFolder()).filePath("maze-plan.json"); }
@@ -441,6 +443,63 @@ void PlanGuiTest::cameraRadiusAboveTheRoadmapsOffersARebuild() {
   QTRY_COMPARE(radius->value(), before);
   type(QString::number(built - 0.1, 'f', 2));
   QTRY_VERIFY(std::abs(pc->query().cameraRadius - (built - 0.1)) < 1e-9);
+}
+
+// The Explain dock follows the step keys on the 3D view through the plan stages, with the
+// numbers of the records the views draw: a search step's g, h and f, a blocked edge test's
+// obstacle, a smoothing step's kind; and a roadmap stage's sphere and its radius.
+void PlanGuiTest::explainSaysWhatEachStepDecided() {
+  QTextBrowser* explain = window_->explainPanel();
+  QVERIFY(explain && explain->isVisible());
+  QWidget* viewWidget = window_->viewWidget();
+  PlanView& pv = window_->planController()->view();
+  const PlanRecords& plan = *pv.plan();
+  auto f3 = [](double v) { return QString::asprintf("%.3f", v); };
+  window_->stageBar()->setStage("search");
+  window_->setStep(4);
+  viewWidget->setFocus();
+  QTest::keyClick(viewWidget, Qt::Key_Right, Qt::ControlModifier);
+  QCOMPARE(pv.step(), 5);
+  const auto& x = plan.search.expansions.at(4);
+  QString text = explain->toPlainText();
+  QVERIFY2(text.contains("Search, step 5"), qPrintable(text));
+  QVERIFY2(text.contains("g = " + f3(x.g)), qPrintable(text));
+  QVERIFY2(text.contains("h = " + f3(x.f - x.g)), qPrintable(text));
+  QVERIFY2(text.contains("f = g + h = " + f3(x.f)), qPrintable(text));
+  QVERIFY2(text.contains("thesis 3.1 and 3.2"), qPrintable(text));
+
+  // The first blocked edge test names its obstacle.
+  window_->stageBar()->setStage("obstacles");
+  const auto& tests = plan.search.edgeTests;
+  const auto blocked =
+      std::find_if(tests.begin(), tests.end(), [](const auto& t) { return t.blocked; });
+  QVERIFY(blocked != tests.end());
+  const int b = static_cast<int>(blocked - tests.begin());
+  window_->setStep(b);
+  viewWidget->setFocus();
+  QTest::keyClick(viewWidget, Qt::Key_Right, Qt::ControlModifier);
+  QCOMPARE(pv.shownEdgeTest(), b);
+  text = explain->toPlainText();
+  QVERIFY2(text.contains("Edge test " + QString::number(b + 1)), qPrintable(text));
+  QVERIFY2(text.contains("Obstacle O" + QString::number(blocked->obstacle) + " meets it"),
+           qPrintable(text));
+
+  window_->stageBar()->setStage("smoothing");
+  window_->setStep(1);
+  text = explain->toPlainText();
+  using Kind = SmoothingRecord::Step::Kind;
+  const Kind kind = plan.smoothing.steps.at(0).kind;
+  const char* word = kind == Kind::Move        ? "moved"
+                     : kind == Kind::Skip      ? "skipped"
+                     : kind == Kind::SubDivide ? "subDivide"
+                                               : "rejected";
+  QVERIFY2(text.contains("Smoothing, step 1") && text.contains(word), qPrintable(text));
+
+  window_->stageBar()->setStage("spheres");
+  window_->setStep(5);
+  text = explain->toPlainText();
+  const Ball& s4 = window_->roadmap()->spheres.at(4);
+  QVERIFY2(text.contains("sphere 4") && text.contains("radius " + f3(s4.radius)), qPrintable(text));
 }
 
 int main(int argc, char** argv) {

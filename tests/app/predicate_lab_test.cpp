@@ -56,6 +56,7 @@ class PredicateLabTest : public QObject {
   void verdictColoursAreReadableOnThePanel();
   void helpExplainsTheStageAndTheWords();
   void aStageExportsAsAnImageSequence();
+  void explainGivesEachThesisStepsNumbers();
 
  private:
   QString example(const QString& name) const { return QDir(examplesFolder()).filePath(name); }
@@ -359,6 +360,48 @@ void PredicateLabTest::aStageExportsAsAnImageSequence() {
   const QImage first(dir.filePath("predicate_0000.png")), last(dir.filePath("predicate_0008.png"));
   QVERIFY(!first.isNull() && first.size() == last.size());
   QVERIFY(first != last);
+}
+
+// The Explain dock, stepped with the keyboard on the 3D view: each thesis step's words carry
+// the numbers that decided it, recomputed here from the step's recorded points (step 1: the
+// centers' distance against R + r; step 7: |Pm| against |PQ|, P the foot on the axis, Q the
+// closest approach), and say whether the step decides.
+void PredicateLabTest::explainGivesEachThesisStepsNumbers() {
+  QVERIFY(window_->openCaseFile(example("ball-in-region-1.json")));  // thesis HIT at step 8
+  QTextBrowser* explain = window_->explainPanel();
+  QVERIFY(explain);
+  QVERIFY(explain->isVisible());
+  QVERIFY2(explain->toPlainText().contains("The thesis's procedure says hit, decided at step 8"),
+           qPrintable(explain->toPlainText()));
+  const ThesisTrace& trace = window_->predicateView().trace();
+  QVERIFY(trace.size() >= 8);
+  const Ball& ball = window_->currentCase().ball;
+  auto g4 = [](double v) { return QString::asprintf("%.4g", v); };
+  QWidget* viewWidget = window_->findChild<QVTKOpenGLNativeWidget*>();
+  viewWidget->setFocus();
+  QTest::keyClick(viewWidget, Qt::Key_Right, Qt::ControlModifier);
+  QCOMPARE(window_->step(), 1);
+  QString text = explain->toPlainText();
+  QVERIFY2(text.contains("Thesis step 1: Bounding sphere"), qPrintable(text));
+  const Ball& bound = trace[0].balls.at(0);
+  QVERIFY2(text.contains("d = " + g4(distance(bound.center, ball.center))), qPrintable(text));
+  QVERIFY2(text.contains("R + r = " + g4(bound.radius + ball.radius)), qPrintable(text));
+  QVERIFY2(text.contains("does not decide"), qPrintable(text));
+  for (int k = 1; k < 7; ++k)
+    QTest::keyClick(viewWidget, Qt::Key_Right, Qt::ControlModifier);
+  QCOMPARE(window_->step(), 7);
+  text = explain->toPlainText();
+  const ThesisStep& seven = trace[6];
+  QCOMPARE(seven.number, 7);
+  QVERIFY(seven.points.size() >= 2);
+  const Vec3 p = seven.points[0], q = seven.points[1];
+  QVERIFY2(text.contains("|Pm| = " + g4(distance(p, ball.center))), qPrintable(text));
+  QVERIFY2(text.contains("|PQ| = " + g4(distance(p, q))), qPrintable(text));
+  QVERIFY2(text.contains("inside the volume"), qPrintable(text));
+  QVERIFY2(text.contains("thesis 3.4, step 7"), qPrintable(text));
+  QTest::keyClick(viewWidget, Qt::Key_Right, Qt::ControlModifier);
+  text = explain->toPlainText();
+  QVERIFY2(text.contains("region 1") && text.contains("This step decides: hit"), qPrintable(text));
 }
 
 int main(int argc, char** argv) {

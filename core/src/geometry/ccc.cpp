@@ -226,6 +226,10 @@ ThesisVerdict midpointAndRegion(const PreparedCcc& prepared, const Ball& b, cons
   bool inside = false;
   if (radial2 <= 1e-24 * (1.0 + axisLength2 + lengthSquared(b.center - c1.center))) {
     inside = along >= 0.0 && along <= 1.0;  // on the axis
+    rec.why([&] {
+      return std::string("The obstacle center lies on the axis, at ") + detail::num(along) +
+             " of its length: " + (inside ? "inside" : "outside") + " the volume";
+    });
   } else {
     // Closest approach of l1 (p1 + s e) and l2 (foot + t radial).
     const Vec3 e = p2 - p1;
@@ -240,6 +244,14 @@ ThesisVerdict midpointAndRegion(const PreparedCcc& prepared, const Ball& b, cons
       rec.point(q);
       rec.segment(foot, q);
       inside = radial2 < distanceSquared(foot, q);
+      rec.why([&] {
+        return "P is the obstacle center's foot on the axis from C1's center to C2's, Q the "
+               "closest approach of the line from P through the center and the line through "
+               "the closest rim points. |Pm| = " +
+               detail::num(std::sqrt(radial2)) + (inside ? " < " : " >= ") +
+               "|PQ| = " + detail::num(distance(foot, q)) + ": the center is " +
+               (inside ? "inside" : "outside") + " the volume";
+      });
     }
   }
   if (!inside) return rec.decide(7, false);
@@ -253,6 +265,12 @@ ThesisVerdict midpointAndRegion(const PreparedCcc& prepared, const Ball& b, cons
   const double s1 = sigma.s1 * planeOffset(c1, b.center);
   const double s2 = sigma.s2 * planeOffset(c2, b.center);
   const int k = (s1 >= 0.0 && s2 >= 0.0) ? 1 : (s1 <= 0.0 && s2 <= 0.0) ? 3 : (s1 < 0.0 ? 2 : 4);
+  rec.why([&] {
+    return "Signed distances of the center to the planes of C1 and C2 (toward region 1): " +
+           detail::num(s1) + " and " + detail::num(s2) + ", so region " + std::to_string(k) +
+           (k == 1 || k == 3 ? " (regions 1 and 3 count: hit)"
+                             : " (regions 2 and 4 do not count: miss)");
+  });
   return rec.decide(8, k == 1 || k == 3, k);
 }
 
@@ -309,17 +327,33 @@ ThesisVerdict thesisTest(const PreparedCcc& prepared, const Ball& b, ThesisTrace
   // Step 1: bounding sphere of the CCC.
   rec.begin(1, "Bounding sphere of the CCC against the obstacle");
   rec.ball(prepared.bound);
+  rec.why([&] {
+    return "Distance between the centers " +
+           detail::compared(distance(prepared.bound.center, b.center), "d",
+                            prepared.bound.radius + b.radius, "R + r") +
+           (intersects(prepared.bound, b) ? ": they meet, go on" : ": they miss, so the CCC does");
+  });
   if (!intersects(prepared.bound, b)) return rec.decide(1, false);
 
   // Steps 2 and 3: the rim points of C1 and C2 closest to the obstacle (A.1).
   rec.begin(2, "Closest rim point of C1 inside the obstacle");
   const Vec3 p1 = closestPointOnRim(c1, b.center);
   rec.point(p1);
+  rec.why([&] {
+    return "The rim point of C1 closest to the obstacle center: " +
+           detail::compared(distance(p1, b.center), "its distance", b.radius, "r") +
+           (contains(b, p1) ? ": inside, hit" : ": outside, go on");
+  });
   if (contains(b, p1)) return rec.decide(2, true);
 
   rec.begin(3, "Closest rim point of C2 inside the obstacle");
   const Vec3 p2 = closestPointOnRim(c2, b.center);
   rec.point(p2);
+  rec.why([&] {
+    return "The rim point of C2 closest to the obstacle center: " +
+           detail::compared(distance(p2, b.center), "its distance", b.radius, "r") +
+           (contains(b, p2) ? ": inside, hit" : ": outside, go on");
+  });
   if (contains(b, p2)) return rec.decide(3, true);
 
   // Step 4: the segment between them; when the line meets the sphere outside the
@@ -327,6 +361,17 @@ ThesisVerdict thesisTest(const PreparedCcc& prepared, const Ball& b, ThesisTrace
   rec.begin(4, "Segment between the closest rim points");
   rec.segment(p1, p2);
   const Segment rims{p1, p2};
+  rec.why([&] {
+    const bool within = segmentWithin(p1, p2, b.center, b.radius * b.radius);
+    std::string t =
+        "The segment between the two closest rim points: " +
+        detail::compared(distance(rims, b.center), "its distance to the center", b.radius, "r");
+    if (within) return t + ": it passes through the obstacle, hit";
+    if (!lineMeetsBall(rims, b)) return t + ": its line misses the obstacle, go on";
+    return t +
+           "; its line meets the obstacle beyond the segment, so the circle whose plane is "
+           "nearer decides";
+  });
   if (segmentWithin(p1, p2, b.center, b.radius * b.radius)) return rec.decide(4, true);
   if (lineMeetsBall(rims, b)) {
     const Disk& nearer =
@@ -345,6 +390,17 @@ ThesisVerdict thesisTest(const PreparedCcc& prepared, const Ball& b, ThesisTrace
     if (rec.active()) {
       rec.disk(detail::planeCut(*d, b));
       rec.point(cutCenter);
+      rec.why([&] {
+        const char* circle = number == 5 ? "C1" : "C2";
+        std::string t = std::string("The obstacle's distance to ") + circle +
+                        "'s plane |h| = " + detail::num(std::abs(h)) +
+                        (std::abs(h) <= b.radius ? " <= " : " > ") + "r = " + detail::num(b.radius);
+        if (std::abs(h) > b.radius) return t + ": it does not cut the plane, go on";
+        const double off = distance(cutCenter, d->center);
+        return t + "; the cut's center lies " + detail::num(off) + " from " + circle +
+               "'s center, " + (off <= d->radius ? "inside" : "outside") + " its radius " +
+               detail::num(d->radius) + (off <= d->radius ? ": hit" : ": go on");
+      });
     }
     if (std::abs(h) <= b.radius && distanceSquared(cutCenter, d->center) <= d->radius * d->radius) {
       return rec.decide(number, true);

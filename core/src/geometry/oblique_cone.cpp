@@ -47,11 +47,23 @@ ThesisVerdict thesisTest(const ObliqueCone& c, const Ball& b, ThesisTrace* trace
   rec.begin(1, "Bounding sphere of the cone against the obstacle");
   const Ball bound = boundingBall(c);
   rec.ball(bound);
+  rec.why([&] {
+    return "Distance between the centers " +
+           detail::compared(distance(bound.center, b.center), "d", bound.radius + b.radius,
+                            "R + r") +
+           (intersects(bound, b) ? ": they meet, go on" : ": they miss, so the cone does");
+  });
   if (!intersects(bound, b)) return rec.decide(1, false);
 
   // Step 2: the apex inside the obstacle.
   rec.begin(2, "Apex inside the obstacle");
   rec.point(c.apex);
+  rec.why([&] {
+    return "The apex (the point end): " +
+           detail::compared(distance(c.apex, b.center), "its distance to the center", b.radius,
+                            "r") +
+           (contains(b, c.apex) ? ": inside, hit" : ": outside, go on");
+  });
   if (contains(b, c.apex)) return rec.decide(2, true);
 
   // Step 3: segment from the apex to the rim point closest to the obstacle (A.1); when
@@ -61,6 +73,13 @@ ThesisVerdict thesisTest(const ObliqueCone& c, const Ball& b, ThesisTrace* trace
   rec.point(rim);
   rec.segment(c.apex, rim);
   const Segment toRim{c.apex, rim};
+  rec.why([&] {
+    return "The segment from the apex to the rim point closest to the obstacle: " +
+           detail::compared(distance(toRim, b.center), "its distance to the center", b.radius,
+                            "r") +
+           (intersects(toRim, b) ? ": hit"
+                                 : ": go on (or the circle, when the line meets the obstacle)");
+  });
   if (intersects(toRim, b)) return rec.decide(3, true);
   if (lineMeetsBall(toRim, b) && intersects(disk, b)) {
     rec.disk(detail::planeCut(disk, b));
@@ -73,6 +92,15 @@ ThesisVerdict thesisTest(const ObliqueCone& c, const Ball& b, ThesisTrace* trace
   const Disk cut = detail::planeCut(disk, b);
   rec.disk(cut);
   rec.point(cut.center);
+  rec.why([&] {
+    std::string t =
+        "The obstacle's distance to the circle's plane |h| = " + detail::num(std::abs(h)) +
+        (std::abs(h) <= b.radius ? " <= " : " > ") + "r = " + detail::num(b.radius);
+    if (std::abs(h) > b.radius) return t + ": no cut, go on";
+    const double off = distance(cut.center, disk.center);
+    return t + "; the cut's center lies " + detail::num(off) + " from the circle's center, " +
+           (off <= disk.radius ? "inside" : "outside") + " its radius " + detail::num(disk.radius);
+  });
   if (std::abs(h) <= b.radius && distance(cut.center, disk.center) <= disk.radius) {
     return rec.decide(4, true);
   }
@@ -88,8 +116,18 @@ ThesisVerdict thesisTest(const ObliqueCone& c, const Ball& b, ThesisTrace* trace
   const Vec3 hit = c.apex + w * s;
   rec.segment(c.apex, b.center);
   if (s > 0.0) rec.point(hit);
+  rec.why([&] {
+    return "The ray from the apex through the obstacle center meets the circle's plane at s = " +
+           detail::num(s) + " (s > 0: ahead of the apex; s >= 1: beyond the center)";
+  });
 
   rec.begin(6, "Obstacle center inside the infinite cone");
+  rec.why([&] {
+    if (!(s > 0.0)) return std::string("s <= 0: the center is behind the apex, outside the cone");
+    const double off = distance(hit, disk.center);
+    return "The ray's hit lies " + detail::num(off) + " from the circle's center, " +
+           (off <= disk.radius ? "inside" : "outside") + " its radius " + detail::num(disk.radius);
+  });
   if (!(s > 0.0) || distanceSquared(hit, disk.center) > disk.radius * disk.radius) {
     return rec.decide(6, false);
   }
@@ -97,6 +135,11 @@ ThesisVerdict thesisTest(const ObliqueCone& c, const Ball& b, ThesisTrace* trace
   // Step 7: on the apex's side of the circle (not beyond the cut).
   rec.begin(7, "Obstacle center between apex and circle");
   rec.point(b.center);
+  rec.why([&] {
+    return "s = " + detail::num(s) +
+           (s >= 1.0 ? " >= 1: the center lies between the apex and the circle, hit"
+                     : " < 1: the center lies beyond the circle, miss");
+  });
   return rec.decide(7, s >= 1.0);
 }
 

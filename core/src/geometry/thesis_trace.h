@@ -2,6 +2,9 @@
 // Recording helper for the thesis procedures: a no-op when no trace is wanted, so the
 // instrumented code path costs one branch per step in the fast case.
 
+#include <cstdio>
+#include <string>
+
 #include "vtp/geometry/oblique_cone.h"
 
 namespace vtp::detail {
@@ -14,7 +17,7 @@ class TraceRecorder {
 
   // Starts step `number`; later calls add to it.
   void begin(int number, const char* title) {
-    if (trace_) trace_->push_back(ThesisStep{number, title, false, false, {}, {}, {}, {}});
+    if (trace_) trace_->push_back(ThesisStep{number, title, false, false, {}, {}, {}, {}, {}});
   }
   void point(const Vec3& p) {
     if (trace_) trace_->back().points.push_back(p);
@@ -31,6 +34,11 @@ class TraceRecorder {
       trace_->back().segmentEnds.push_back(b);
     }
   }
+  // The step's numbers in words; `text` is called only when a trace is recorded.
+  template <class F>
+  void why(F&& text) {
+    if (trace_) trace_->back().why = text();
+  }
   // Marks the current step as the deciding one and returns the verdict.
   ThesisVerdict decide(int step, bool result, int region = 0) {
     if (trace_) {
@@ -43,6 +51,18 @@ class TraceRecorder {
  private:
   ThesisTrace* trace_;
 };
+
+// A number for a trace's words: 4 significant digits.
+inline std::string num(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.4g", v);
+  return buf;
+}
+
+// "a <= b" or "a > b" with both numbers, for a comparison that decided something.
+inline std::string compared(double a, const char* aName, double b, const char* bName) {
+  return std::string(aName) + " = " + num(a) + (a <= b ? " <= " : " > ") + bName + " = " + num(b);
+}
 
 // Plane cut of a ball by a disk's plane as a disk (radius 0 when the plane misses).
 inline Disk planeCut(const Disk& plane, const Ball& b) {

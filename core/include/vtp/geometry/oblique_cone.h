@@ -2,6 +2,7 @@
 // ObliqueCone: conv({apex} ∪ base), the point-to-circle connection volume (thesis 3.3).
 // The axis (base center to apex) need not be perpendicular to the base.
 
+#include <string>
 #include <vector>
 
 #include "vtp/geometry/ball.h"
@@ -33,6 +34,7 @@ struct ThesisStep {
   std::vector<Ball> balls;        // bounding spheres, plane cuts as balls of their radius
   std::vector<Disk> disks;        // circles the step computed (plane cuts)
   std::vector<Vec3> segmentEnds;  // pairs of end points of segments the step tested
+  std::string why;                // the numbers that decided the step, in words (Explain)
 };
 using ThesisTrace = std::vector<ThesisStep>;
 

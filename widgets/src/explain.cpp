@@ -1,0 +1,458 @@
+#include "vtp/widgets/explain.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+
+#include "vtp/planning/search_replay.h"
+#include "vtp/smoothing/smoothing_replay.h"
+
+namespace vtp {
+namespace {
+
+// 3 decimals, as the views print lengths.
+std::string num(double v, int digits = 3) {
+  char buf[48];
+  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
+  return buf;
+}
+
+std::string point(const Vec3& p) {
+  return "(" + num(p.x, 2) + ", " + num(p.y, 2) + ", " + num(p.z, 2) + ")";
+}
+
+std::string nodeName(const PlanRecords& plan, std::uint32_t v) {
+  if (v == plan.search.startNode) return "the start";
+  if (v == plan.search.goalNode) return "the goal";
+  return "portal " + std::to_string(v);
+}
+
+std::string kindText(CaseKind k) {
+  switch (k) {
+    case CaseKind::PointPoint:
+      return "a point-to-point connection (a segment)";
+    case CaseKind::PointCircle:
+      return "a point-to-circle connection (an oblique cone)";
+    case CaseKind::CircleCircle:
+      return "a circle-to-circle connection (CCC)";
+    case CaseKind::SegmentFrustum:
+      return "a camera segment against shadow frusta";
+  }
+  return "";
+}
+
+std::string html(const std::string& s) {
+  std::string out;
+  for (char ch : s) {
+    if (ch == '<')
+      out += "&lt;";
+    else if (ch == '>')
+      out += "&gt;";
+    else if (ch == '&')
+      out += "&amp;";
+    else
+      out += ch;
+  }
+  return out;
+}
+
+Explanation predicateSummary(const PredicateCase& c, const PredicateResult& r) {
+  Explanation e;
+  e.title = "Predicate Lab: " + (c.id.empty() ? std::string("the case") : c.id);
+  e.source = c.kind == CaseKind::CircleCircle  ? "thesis 3.4 (CCC, regions: Fig. 3.5)"
+             : c.kind == CaseKind::PointCircle ? "thesis 3.3.1 (oblique cone)"
+             : c.kind == CaseKind::PointPoint  ? "thesis 3.3 (segment)"
+                                               : "thesis 4.2 (shadow frusta)";
+  if (c.kind == CaseKind::SegmentFrustum) {
+    e.text =
+        "The camera moves along the segment; each obstacle ball hides the focus inside its "
+        "shadow frustum. The frusta cover " +
+        num(r.covered.fraction * 100.0, 1) + " % of the segment.";
+    return e;
+  }
+  e.text = "Does the obstacle ball (center " + point(c.ball.center) + ", radius " +
+           num(c.ball.radius) + ") meet " + kindText(c.kind) + "?\n\n";
+  e.text += "The thesis's procedure says " + std::string(r.thesis.intersects ? "hit" : "miss") +
+            ", decided at step " + std::to_string(r.thesis.step);
+  if (r.thesis.region > 0)
+    e.text += " (the center lies in region " + std::to_string(r.thesis.region) + ")";
+  e.text += ". The conservative hull test says " + std::string(r.hull ? "hit" : "miss") + " (gap " +
+            num(r.gap) +
+            " m: the distance from the ball to the volume's convex hull, 0 "
+            "when they touch or overlap).";
+  if (r.thesis.intersects != r.hull)
+    e.text +=
+        "\n\nThey disagree: step through the thesis's steps (Ctrl+Right) to see which "
+        "shortcut decides wrongly here.";
+  else
+    e.text +=
+        "\n\nSelect a step (Ctrl+Right) to see what it computed and the numbers that "
+        "decided it.";
+  return e;
+}
+
+}  // namespace
+
+Explanation explainPredicateStep(const PredicateCase& c, const PredicateResult& r,
+                                 const ThesisTrace& trace, int step) {
+  if (step <= 0 || step > static_cast<int>(trace.size())) return predicateSummary(c, r);
+  const ThesisStep& s = trace[static_cast<std::size_t>(step - 1)];
+  Explanation e;
+  e.title = "Thesis step " + std::to_string(s.number) + ": " + s.title;
+  e.source = (c.kind == CaseKind::CircleCircle ? "thesis 3.4, step " : "thesis 3.3.1, step ") +
+             std::to_string(s.number) + (s.number >= 7 ? " (appendix A.1 and A.3)" : "");
+  e.text = s.why.empty() ? std::string("(no numbers recorded for this step)") : s.why;
+  e.text += ".\n\n";
+  if (s.decided)
+    e.text += "This step decides: " + std::string(s.result ? "hit" : "miss") + ".";
+  else
+    e.text += "This step does not decide; the procedure goes on to step " +
+              std::to_string(s.number + 1) + ".";
+  return e;
+}
+
+Explanation explainRoadmapStep(const Roadmap& map, RoadmapStage stage, int step) {
+  Explanation e;
+  const double rc = map.cameraRadius;
+  switch (stage) {
+    case RoadmapStage::Scene: {
+      const Vec3 size = map.domain.size();
+      e.title = "Scene: the mesh and the sampling domain";
+      e.source = "thesis 2.1; SPEC 2.1";
+      e.text =
+          "The roadmap fills the sampling domain, a box of " + num(size.x, 2) + " x " +
+          num(size.y, 2) + " x " + num(size.z, 2) +
+          " m, with spheres of free space. It is built for a camera of radius rc_b = " + num(rc) +
+          " m: every path keeps that distance from the walls.";
+      return e;
+    }
+    case RoadmapStage::Spheres: {
+      e.source = "thesis 2.2; SPEC 2.2";
+      if (step <= 0 || step > static_cast<int>(map.spheres.size())) {
+        e.title = "Spheres: none yet";
+        e.text =
+            "Step forward to add the spheres one by one, in the order the sampler placed them.";
+        return e;
+      }
+      const auto k = static_cast<std::size_t>(step - 1);
+      const Ball& b = map.spheres[k];
+      e.title = "Spheres, step " + std::to_string(step) + ": sphere " + std::to_string(k);
+      e.text = "The sampler drew candidate points from a low-discrepancy sequence over the domain";
+      if (k < map.insertions.size()) {
+        const SphereInsertion& in = map.insertions[k];
+        e.text += "; candidate " + std::to_string(in.candidate) + " became this sphere, after " +
+                  std::to_string(in.rejectedBefore) +
+                  " rejected since the previous one (inside a sphere already, inside geometry, or "
+                  "too close to a wall)";
+      }
+      e.text += ".\n\nIts center " + point(b.center) + " is " + num(b.radius + rc) +
+                " m from the nearest wall; its usable ball, where the camera's center may go, "
+                "has radius " +
+                num(b.radius) + " m = that distance less rc_b = " + num(rc) +
+                " m (at most r_max = " + num(map.params.rMax, 2) + " m).";
+      if (k < map.insertions.size())
+        e.text +=
+            "\n\nThe coverage estimate (the share of free sample points inside a sphere) "
+            "is now " +
+            num(map.insertions[k].coverageEstimate, 3) + "; the sampler stops at " +
+            num(map.params.coverage, 2) + ".";
+      return e;
+    }
+    case RoadmapStage::Portals: {
+      e.source = "thesis 2.3; SPEC 2.3";
+      if (step <= 0 || step > static_cast<int>(map.portals.size())) {
+        e.title = "Portals: none yet";
+        e.text = "Step forward to add the portals, the circles where two usable balls meet.";
+        return e;
+      }
+      const auto k = static_cast<std::size_t>(step - 1);
+      const Portal& p = map.portals[k];
+      const Ball& a = map.spheres[p.sphereA];
+      const Ball& b = map.spheres[p.sphereB];
+      e.title = "Portals, step " + std::to_string(step) + ": portal " + std::to_string(k);
+      e.text = "The usable balls of spheres " + std::to_string(p.sphereA) + " (radius " +
+               num(a.radius) + " m) and " + std::to_string(p.sphereB) + " (radius " +
+               num(b.radius) + " m) overlap: their centers are " +
+               num(distance(a.center, b.center)) + " m apart, less than " +
+               num(a.radius + b.radius) +
+               " m. Where their surfaces meet is this circle, of radius " + num(p.disk.radius) +
+               " m around " + point(p.disk.center) +
+               ".\n\nThe camera passes from one sphere to the other through it. A gap narrower "
+               "than the camera has no portal, because the usable balls shrink by rc_b.";
+      return e;
+    }
+    case RoadmapStage::Graph: {
+      e.source = "thesis 2.3; SPEC 2.3";
+      if (step <= 0 || step > static_cast<int>(map.edges.size())) {
+        e.title = "Graph: nodes only";
+        e.text =
+            "The nodes are the portals. Step forward to add the edges, each joining two "
+            "portals of one sphere.";
+        return e;
+      }
+      const auto k = static_cast<std::size_t>(step - 1);
+      const GraphEdge& g = map.edges[k];
+      e.title = "Graph, step " + std::to_string(step) + ": edge " + std::to_string(k);
+      e.text = "Portals " + std::to_string(g.portalA) + " and " + std::to_string(g.portalB) +
+               " both lie on sphere " + std::to_string(g.sphere) +
+               ", so the camera can go straight from one to the other inside it: an edge of "
+               "length " +
+               num(g.length) + " m.";
+      if (g.portalA < map.component.size())
+        e.text += "\n\nThey belong to component " + std::to_string(map.component[g.portalA]) +
+                  " of " + std::to_string(map.componentCount) +
+                  "; a start and a goal in different components have no path.";
+      return e;
+    }
+    case RoadmapStage::Visibility: {
+      e.source = "thesis 2.4; SPEC 2.4";
+      const std::size_t n = map.spheres.size();
+      if (n == 0 || map.visibility.size() != n) {
+        e.title = "Visibility: no table";
+        e.text = "This roadmap has no visibility table (built with K = 0 rays).";
+        return e;
+      }
+      const auto src = static_cast<std::uint32_t>(std::clamp(step, 0, static_cast<int>(n) - 1));
+      std::size_t hidden = 0, seen = 0;
+      double sum = 0.0;
+      for (std::uint32_t j = 0; j < n; ++j) {
+        if (j == src) continue;
+        const double v = map.visibility.get(src, j);
+        sum += v;
+        if (v <= 0.0) ++hidden;
+        if (v >= 1.0) ++seen;
+      }
+      const std::size_t others = n - 1;
+      e.title = "Visibility from sphere " + std::to_string(src);
+      e.text = "Each other sphere is coloured by the share of rays between it and sphere " +
+               std::to_string(src) +
+               " that no wall blocks (up to K = " + std::to_string(map.visibilityRays) +
+               " rays per pair, fewer where a block of pairs agrees early).\n\n"
+               "Of the " +
+               std::to_string(others) + " other spheres, " + std::to_string(seen) +
+               " see it fully, " + std::to_string(hidden) + " not at all, and " +
+               std::to_string(others - seen - hidden) + " in part; the mean is " +
+               num(others > 0 ? sum / static_cast<double>(others) : 0.0, 2) +
+               ". A camera in a sphere that sees the focus's sphere well keeps the focus in "
+               "view: the search pays for the rest.";
+      return e;
+    }
+  }
+  return e;
+}
+
+Explanation explainPlanStep(const Roadmap& map, const PlanRecords& plan, PlanStage stage, int step,
+                            int edgeTest) {
+  Explanation e;
+  const Query& q = plan.query;
+  switch (stage) {
+    case PlanStage::Search: {
+      e.source = "thesis 3.1 and 3.2; SPEC 3";
+      const auto& ex = plan.search.expansions;
+      if (step <= 0 || step > static_cast<int>(ex.size())) {
+        e.title = "Search: before the first expansion";
+        e.text =
+            "A* starts from the start point, attached to the portals of its sphere. Each "
+            "step expands the open node with the smallest f = g + h.";
+        return e;
+      }
+      const auto& x = ex[static_cast<std::size_t>(step - 1)];
+      const SearchState before = searchStateAt(plan.search, map.portals.size(), step - 1);
+      e.title = "Search, step " + std::to_string(step) + ": expanded " + nodeName(plan, x.node);
+      if (step == 1)
+        e.text = "The search begins at the start, f = g + h = " + num(x.f) + ".\n\n";
+      else
+        e.text = "Of the " + std::to_string(before.open.size()) + " nodes open before this step, " +
+                 nodeName(plan, x.node) + " had the smallest f = g + h = " + num(x.f) +
+                 " (ties go to the smaller node number), so A* expanded it.\n\n";
+      e.text += "g = " + num(x.g) + ": the cost of the best path found to it";
+      if (x.parent != kNoIndex) e.text += ", reached from " + nodeName(plan, x.parent);
+      e.text +=
+          ". Each edge costs its length times 1 + alpha (1 - v), v its visibility of the "
+          "focus (alpha = " +
+          num(q.alpha, 1) + "), times the shadows' penalty.\n\nh = " + num(x.f - x.g) +
+          ": the heuristic's estimate of the cost still to the goal; it never exceeds the "
+          "true cost, so the first path to reach the goal is optimal.";
+      if (x.node == plan.search.goalNode)
+        e.text += "\n\nThe goal is expanded: the search ends, with cost " + num(x.g) + ".";
+      return e;
+    }
+    case PlanStage::Obstacles: {
+      e.source = "thesis 3.4; SPEC 3";
+      const auto& tests = plan.search.edgeTests;
+      if (edgeTest < 0 || edgeTest >= static_cast<int>(tests.size())) {
+        e.title = "Obstacles: no edge test shown";
+        e.text = q.obstacles.empty() ? "The query has no obstacles: no edge is tested."
+                                     : "Step forward to see the edge tests one by one.";
+        return e;
+      }
+      const auto& t = tests[static_cast<std::size_t>(edgeTest)];
+      e.title = "Edge test " + std::to_string(edgeTest + 1) + ": " + nodeName(plan, t.from) +
+                " to " + nodeName(plan, t.to);
+      e.text =
+          "When A* relaxes an edge it asks whether an obstacle ball, inflated by the camera "
+          "radius rc = " +
+          num(q.cameraRadius) +
+          " m, meets the volume the camera sweeps along the edge (the connection volume; "
+          "regions 1 to 4 for two portals). Strategy: " +
+          std::string(name(q.strategy)) + ".\n\n";
+      if (t.blocked) {
+        e.text += "Obstacle O" + std::to_string(t.obstacle) + " meets it: the edge is blocked";
+        if (q.strategy == Strategy::Thesis && t.thesisStep > 0)
+          e.text +=
+              ", decided at step " + std::to_string(t.thesisStep) + " of the thesis's procedure";
+        e.text += ". The search must go around.";
+      } else {
+        e.text += "No obstacle meets it: the edge is free";
+        if (t.penalty < 1.0)
+          e.text += ", but shadows cover part of it: it keeps " + num(t.penalty * 100.0, 0) +
+                    " % of its visibility";
+        e.text += ".";
+      }
+      if (const auto pc = edgeTestCase(map, plan, edgeTest)) {
+        const PredicateResult pr = evaluate(*pc);
+        e.text += "\n\nThe same edge against " +
+                  std::string(t.blocked ? "that obstacle" : "the nearest obstacle") +
+                  ": the thesis's procedure decides " + (pr.thesis.intersects ? "hit" : "miss") +
+                  " at step " + std::to_string(pr.thesis.step) + "; the hull test says " +
+                  (pr.hull ? "hit" : "miss") + ", gap " + num(pr.gap) + " m.";
+      }
+      e.text +=
+          "\n\n\"Open shown edge test in the Predicate Lab\" (Plan dock) opens it as a case, "
+          "to step through the test.";
+      return e;
+    }
+    case PlanStage::Cones: {
+      e.source = "thesis 4.1 and 4.2; SPEC 3";
+      const auto& fr = plan.result.frusta;
+      if (fr.empty()) {
+        e.title = "Cones: no shadow frusta";
+        e.text = "No obstacle casts a shadow from the focus (none, or the focus is inside one).";
+        return e;
+      }
+      std::size_t shaded = 0;
+      for (const auto& t : plan.search.edgeTests)
+        if (!t.blocked && t.penalty < 1.0) ++shaded;
+      if (step <= 0 || step > static_cast<int>(fr.size())) {
+        e.title = "Cones: all " + std::to_string(fr.size()) + " shadow frusta";
+        e.text = "Every obstacle hides a cone of space from the focus. " + std::to_string(shaded) +
+                 " of the tested edges pass through shadow; their cost rises with the share "
+                 "they spend in it, so the path prefers edges that keep the focus in view.";
+        return e;
+      }
+      const ShadowFrustum& s = fr[static_cast<std::size_t>(step - 1)];
+      const double d = distance(s.cone.vertex, s.occluder.center);
+      const double half =
+          std::acos(std::clamp(s.cone.cosHalfAngle, -1.0, 1.0)) * 180.0 / std::numbers::pi;
+      e.title = "Cones, step " + std::to_string(step) + ": frustum " + std::to_string(step);
+      e.text = "The obstacle at " + point(s.occluder.center) + " (radius " +
+               num(s.occluder.radius) + " m) is " + num(d) +
+               " m from the focus. Its shadow is the cone from the focus "
+               "around it, half-angle asin(r / d) = " +
+               num(half, 1) +
+               " degrees, beyond the circle where the cone touches the ball: a camera in it "
+               "cannot see the focus.\n\n" +
+               std::to_string(shaded) + " of the tested edges pass through some shadow.";
+      return e;
+    }
+    case PlanStage::Smoothing: {
+      e.source = "thesis 5.1 and 5.2; SPEC 4";
+      using Kind = SmoothingRecord::Step::Kind;
+      const SmoothingRecord& rec = plan.smoothing;
+      if (step <= 0 || step > static_cast<int>(rec.steps.size())) {
+        e.title = "Smoothing: the coarse path";
+        e.text =
+            "The coarse path runs through portal centers. Smoothing moves each inner point "
+            "within its portal to shorten the path, skips points that are not needed, and "
+            "splits segments that lose the focus (subDivide).";
+        return e;
+      }
+      const auto& s = rec.steps[static_cast<std::size_t>(step - 1)];
+      e.title = "Smoothing, step " + std::to_string(step) + ": iteration " +
+                std::to_string(s.iteration + 1) + ", node " + std::to_string(s.node);
+      const double moved = distance(s.before, s.after);
+      switch (s.kind) {
+        case Kind::Move:
+          e.text = "Node " + std::to_string(s.node) + " moved " + num(moved) +
+                   " m within its portal, toward the point of the disk that minimises the "
+                   "distance to its two neighbours (the candidate, " +
+                   num(distance(s.after, s.candidate)) + " m from where it went).";
+          if (distance(s.after, s.candidate) > 1e-9)
+            e.text +=
+                "\n\nIt stopped short of the candidate: the move is restricted to texels of "
+                "the occlusion map that see the focus, and halved until its new segments "
+                "keep rc from the walls, meet no inflated obstacle and gain no shadow.";
+          break;
+        case Kind::Skip:
+          e.text = "Node " + std::to_string(s.node) +
+                   " was skipped: the straight segment between its neighbours keeps rc from the "
+                   "walls, meets no inflated obstacle and enters no shadow, so the point is not "
+                   "needed.";
+          break;
+        case Kind::SubDivide: {
+          e.text = "subDivide, depth " + std::to_string(s.depth) +
+                   ": the segment's midpoint cannot see the focus, so it was projected onto a "
+                   "visible texel of the portal's occlusion map (" +
+                   num(moved) + " m away).";
+          if (const auto* d = subdivisionOfStep(rec, step - 1);
+              d != nullptr && step == d->firstStep + d->calls)
+            e.text += d->accepted
+                          ? "\n\nThe last call: the inserted points are accepted and frozen."
+                          : "\n\nThe last call: the result is rejected; the node is "
+                            "smoothed regularly instead.";
+          break;
+        }
+        case Kind::Reject:
+          e.text = "The move of node " + std::to_string(s.node) +
+                   " was rejected: halved four times toward the old position, its new segments "
+                   "still lost static clearance rc, met an inflated obstacle or gained shadow; "
+                   "the node stays.";
+          break;
+      }
+      return e;
+    }
+    case PlanStage::Camera: {
+      e.source = "thesis 6; SPEC 5";
+      const auto& frames = plan.cameraFrames();
+      if (frames.empty()) {
+        e.title = "Camera: no frames";
+        e.text = "There is no path to follow.";
+        return e;
+      }
+      const auto k =
+          static_cast<std::size_t>(std::clamp(step, 0, static_cast<int>(frames.size()) - 1));
+      const CameraFrame& f = frames[k];
+      const bool seen = k < plan.frameFocusVisible.size() && plan.frameFocusVisible[k] != 0;
+      e.title = "Camera, frame " + std::to_string(k) + ": t = " + num(f.t, 2) + " s";
+      e.text =
+          "The camera is at " + point(f.position) + ", " + num(distance(f.position, f.target)) +
+          " m behind the point it follows on the path, moving at " + num(length(f.velocity), 2) +
+          " m/s, looking at the focus. It " + (seen ? "sees" : "does not see") +
+          " the focus in this frame" + (seen ? "." : ": a wall or an obstacle is in between.");
+      if (!plan.flightFrames.empty())
+        e.text += "\n\nThe obstacles move: the planner replanned " +
+                  std::to_string(plan.flightReplans) + " times during the flight (" +
+                  std::to_string(plan.flightFailedReplans) + " failed).";
+      return e;
+    }
+  }
+  return e;
+}
+
+std::string explanationHtml(const Explanation& e) {
+  std::string out = "<h3>" + html(e.title) + "</h3>";
+  std::size_t at = 0;
+  while (at <= e.text.size()) {
+    const std::size_t end = e.text.find("\n\n", at);
+    out += "<p>" +
+           html(e.text.substr(at, end == std::string::npos ? std::string::npos : end - at)) +
+           "</p>";
+    if (end == std::string::npos) break;
+    at = end + 2;
+  }
+  if (!e.source.empty()) out += "<p><i>From " + html(e.source) + ".</i></p>";
+  return out;
+}
+
+}  // namespace vtp
