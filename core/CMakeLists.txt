@@ -46,7 +46,7 @@ add_library(vtp_core
   src/planning/search_replay.cpp
   src/planning/metrics.cpp
   src/planning/certificate.cpp
-  src/camera/flight.cpp
+  src/flight/flight.cpp
 )
 add_library(vtp::core ALIAS vtp_core)
 target_include_directories(vtp_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

@@ -12,7 +12,7 @@
 #include "exit_codes.h"
 #include "progress_bar.h"
 #include "vtp/camera/camera_controller.h"
-#include "vtp/camera/flight.h"
+#include "vtp/flight/flight.h"
 #include "vtp/io/predicate_json.h"
 #include "vtp/io/roadmap_file.h"
 #include "vtp/io/scenario.h"

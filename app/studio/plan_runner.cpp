@@ -5,7 +5,7 @@
 #include <limits>
 
 #include "vtp/camera/camera_controller.h"
-#include "vtp/camera/flight.h"
+#include "vtp/flight/flight.h"
 #include "vtp/planning/certificate.h"
 #include "vtp/planning/metrics.h"
 #include "vtp/scene/motion_validator.h"

@@ -29,7 +29,7 @@
 #include <string>
 #include <vector>
 
-#include "vtp/camera/flight.h"
+#include "vtp/flight/flight.h"
 #include "vtp/io/roadmap_file.h"
 #include "vtp/planning/planner.h"
 #include "vtp/roadmap/build_roadmap.h"

@@ -16,9 +16,9 @@ namespace {
 namespace fs = std::filesystem;
 
 // Lowest first: a folder may include itself and the folders before it.
-const std::vector<std::string> kLayers = {"support",    "geometry", "scene",
-                                          "visibility", "roadmap",  "planning",
-                                          "smoothing",  "camera",   "io"};
+const std::vector<std::string> kLayers = {"support", "geometry", "scene",     "visibility",
+                                          "roadmap", "planning", "smoothing", "camera",
+                                          "flight",  "io"};
 
 int rank(const std::string& folder) {
   const auto it = std::find(kLayers.begin(), kLayers.end(), folder);

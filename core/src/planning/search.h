@@ -41,7 +41,10 @@ inline std::string fmt(double v) {
 }
 
 inline std::string pointText(const Vec3& p) {
-  return "(" + fmt(p.x) + ", " + fmt(p.y) + ", " + fmt(p.z) + ")";
+  std::ostringstream s;
+  s.precision(3);
+  s << '(' << p.x << ", " << p.y << ", " << p.z << ')';
+  return s.str();
 }
 
 // An attachment edge (start to portal, portal to goal, start to goal), tested up front.

@@ -19,7 +19,7 @@
 #include "../roadmap/cgal_distance.h"
 #include "planning_fixtures.h"
 #include "vtp/camera/camera_controller.h"
-#include "vtp/camera/flight.h"
+#include "vtp/flight/flight.h"
 #include "vtp/geometry/segment.h"
 #include "vtp/planning/certificate.h"
 #include "vtp/planning/metrics.h"

@@ -8,7 +8,7 @@
 #include <string>
 
 #include "planning_fixtures.h"
-#include "vtp/camera/flight.h"
+#include "vtp/flight/flight.h"
 #include "vtp/geometry/segment.h"
 #include "vtp/planning/metrics.h"
 #include "vtp/planning/planner.h"

@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "planning_fixtures.h"
-#include "vtp/camera/flight.h"
+#include "vtp/flight/flight.h"
 #include "vtp/geometry/segment.h"
 #include "vtp/io/roadmap_file.h"
 #include "vtp/planning/metrics.h"

@@ -1,37 +1,8 @@
 #pragma once
-// Roadmap files (SPEC 2.5): a versioned, checksummed little-endian binary format.
-//
-// Layout (version 3):
-//   header, 64 bytes
-//     0  char[8]  magic "VTPROADM"
-//     8  u32      format version                  } offsets 0..15 are the same in every
-//     12 u32      header size (64)                } version, so any reader can tell them
-//     16 u64      scene hash (TriangleMesh::hash())
-//     24 u64      payload size in bytes
-//     32 u32      section count
-//     36 u32      CRC-32 of the payload (IEEE 802.3, as zlib's crc32)
-//     40 u8[20]   reserved, zero
-//     60 u32      CRC-32 of header bytes 0..59
-//   payload: sections, each { u32 tag, u32 0, u64 size, size bytes }; tags:
-//     1 PARM  sampler parameters, camera radius, K, k0, domain, both coverage figures
-//     2 SPHR  u32 n, n x {f64 x, y, z, r}
-//     3 INSR  u32 n, n x {u64 candidate, u32 rejectedBefore, f32 coverage} + sampler counts
-//     4 PORT  u32 n, n x {f64 center[3], normal[3], radius, u32 sphereA, sphereB}
-//     5 EDGE  u32 n, n x {u32 portalA, portalB, sphere, f64 length}
-//     6 COMP  u32 count, u32 n, n x u32 component
-//     7 VISI  (version 2) u32 n spheres, then n (n - 1) / 2 bytes, row i contiguous
-//     8 VISB  (version 3) the table in blocks (VisibilityTable): u32 n, u32 cluster size 16,
-//             n x u32 cluster order, u64 C (C + 1) / 2 block entries for C = ceil(n / 16)
-//             clusters, the entries (u32), C x u32 mixed blocks per cluster row, then the
-//             mixed blocks row by row, 256 bytes each
-//   Unknown tags are skipped, so a version-1 reader reads files with added sections.
-//
-// Reading checks, in this order, and throws RoadmapFileError with the kind that failed:
-// Io (cannot open), Truncated (shorter than the header or header + payload), NotRoadmap
-// (magic), Corrupted (header CRC, payload CRC, trailing bytes, malformed section),
-// NewerVersion (version > kVersion), OlderVersion (version 1: before usable balls), WrongScene
-// (hash differs from the expected one). Writing is atomic: a temporary file in the same folder,
-// then rename.
+// Roadmap files (SPEC 2.5): a versioned, checksummed little-endian binary format, written
+// atomically (a temporary file in the same folder, then rename) and read with every check
+// below; a failed check throws RoadmapFileError naming its kind. The byte layout of each
+// version and the order of the checks are in docs/roadmap.md ("The roadmap file").
 
 #include <cstdint>
 #include <optional>

@@ -6,30 +6,8 @@
 // the same, optimal cost). Thread-safety: plan() is const and may run on many threads
 // at once (each thread keeps its own search buffers, 32 bytes per portal and per sphere,
 // reused by its next queries); the roadmap and scene must outlive the planner.
-//
-// Choices where SPEC 3 leaves room:
-// - Attachment of a point outside every usable ball: to the kAttachPortals nearest portals
-//   whose straight segment stays in the domain and keeps clearance rc (MotionValidator,
-//   exact segment-to-triangle distance); such an edge has no parent sphere:
-//   `sphere` tests its cone's bounding ball and v_static is that of the portal's parent
-//   sphere nearer to the point.
-// - Open-set order: smaller f, then smaller node (portals are numbered in
-//   Morton order of their centers inside the planner, for memory locality).
-// - Obstacle tests run lazily when an edge is relaxed, only against the obstacles whose
-//   inflated ball meets the edge's parent sphere (the connection volume lies inside it);
-//   cones likewise only against the frusta that can reach the parent sphere.
-// - Uniform spheres: in a sphere that no inflated obstacle meets and no frustum reaches
-//   (or that the focus does not see at all), every edge costs its length times one factor,
-//   so edge costs obey the triangle inequality there; a node reached by such an edge skips
-//   the sphere's other edges, which its parent has offered at no more cost. Only in
-//   spheres whose edges are those the builder makes (every pair of portals once, at the
-//   distance of their centers; a roadmap file may hold fewer). Exact (paths and costs are
-//   those of the full relaxation; the tests compare with a textbook Dijkstra, on built and
-//   on thinned roadmaps); edges skipped this way are not counted in edgesTested.
-// - No path: a camera radius above the roadmap's (rc_b), start or goal outside the
-//   domain, inside geometry or closer than rc to it, inside an inflated
-//   obstacle, the focus inside geometry, start or goal not attachable, every attachment
-//   blocked, different components, or obstacles cutting every path; `reason` says which.
+// The choices where SPEC 3 leaves room (attachment outside every usable ball, open-set
+// order, lazy obstacle tests, uniform spheres, the no-path reasons) are in docs/planning.md.
 
 #include <cstdint>
 #include <memory>

@@ -8,34 +8,17 @@
 //   view.setStage(PlanStage::Search);
 //   view.setStep(20);                  // after 20 expansions
 //
-// Always shown: focus (marker + label), start, goal, obstacles (balls; the ball inflated
-// by the camera radius as a faint shell). Step semantics (one step = one add-only record):
-//   search     step N: after N expansions — closed set grey, open set blue, the best path
-//              to the N-th expanded node yellow (its recorded parent chain, replayed by
-//              searchStateAt in planning/search_replay.h: exact; 0 = before the first
-//              expansion)
-//   obstacles  step N: the first N edge tests, blocked ones vermillion, free ones green;
-//              the N-th (or the selected one) with its CCC regions 1 to 4 and, for the
-//              thesis strategy, the deciding step in the caption
-//   cones      step N: the first N shadow frusta (0 = all), edges tested coloured by
-//              penalty (colour bar), the coarse path
-//   smoothing  step N: the path after smoothing-record step N (0 = the coarse path, replayed
-//              exactly by smoothingPathAt, smoothing/smoothing_replay.h), the moved node
-//              highlighted, the frozen points of accepted
-//              subDivides; at a subDivide step its calls so far (midpoint -> point), the
-//              points inserted so far and, at its last call, accepted or rejected. The
-//              selected portal's occlusion map on its disk and face-on in a 2D panel (bottom
-//              left, with its own legend): texels, every frustum's conic cut of the disk's
-//              plane (frustumCut, geometry/frustum_cut.h), the node's candidate and chosen
-//              points
-//   camera     step N: frame N — the trajectory, the camera position, its view direction,
-//              the second view (attachCameraView) and a timeline strip along the bottom:
-//              time along the flight, per frame focus visible (green) or hidden (red), the
-//              current frame marked (timelineFrameAt: click to seek)
+// Always shown: focus, start, goal, obstacles (the ball and, faint, the ball inflated by the
+// camera radius). One step is one add-only record of the stage: search N = after N
+// expansions (replayed by searchStateAt, planning/search_replay.h); obstacles N = the first
+// N edge tests, the N-th (or the selected one) with its connection volume; cones N = the
+// first N shadow frusta (0 = all); smoothing N = the path after smoothing step N (replayed
+// by smoothingPathAt) with the node's occlusion map on its disk and face-on in a panel;
+// camera N = frame N, with the camera's own view (attachCameraView) and a timeline strip
+// (timelineFrameAt: click to seek). docs/user-guide.md shows each stage.
 //
 // Compare mode: two views of two plans of one query (CompareView, compare_view.h) carry a
 // label ("A", "B") in their title and a frame in the label's colour (setCompareLabel).
-//
 // While shown, the view hides the base view's own texts, legend and colour bar and draws
 // its own; setShown(false) gives them back. Not thread-safe: use from the render thread.
 

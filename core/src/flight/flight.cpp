@@ -1,4 +1,4 @@
-#include "vtp/camera/flight.h"
+#include "vtp/flight/flight.h"
 
 #include <algorithm>
 #include <cmath>
