@@ -398,7 +398,8 @@ void PredicateLabTest::explainGivesEachThesisStepsNumbers() {
   QVERIFY2(text.contains("|Pm| = " + g4(distance(p, ball.center))), qPrintable(text));
   QVERIFY2(text.contains("|PQ| = " + g4(distance(p, q))), qPrintable(text));
   QVERIFY2(text.contains("inside the volume"), qPrintable(text));
-  QVERIFY2(text.contains("thesis 3.4, step 7"), qPrintable(text));
+  QVERIFY2(text.contains("thesis 3.4.1, step 7") && text.contains("appendix A.3"),
+           qPrintable(text));
   QTest::keyClick(viewWidget, Qt::Key_Right, Qt::ControlModifier);
   text = explain->toPlainText();
   QVERIFY2(text.contains("region 1") && text.contains("This step decides: hit"), qPrintable(text));

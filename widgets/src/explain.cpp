@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <numbers>
 
+#include "view_text.h"
 #include "vtp/planning/search_replay.h"
 #include "vtp/smoothing/smoothing_replay.h"
 
@@ -61,13 +62,13 @@ Explanation predicateSummary(const PredicateCase& c, const PredicateResult& r) {
   Explanation e;
   e.title = "Predicate Lab: " + (c.id.empty() ? std::string("the case") : c.id);
   e.source = c.kind == CaseKind::CircleCircle  ? "thesis 3.4 (CCC, regions: Fig. 3.5)"
-             : c.kind == CaseKind::PointCircle ? "thesis 3.3.1 (oblique cone)"
-             : c.kind == CaseKind::PointPoint  ? "thesis 3.3 (segment)"
-                                               : "thesis 4.2 (shadow frusta)";
+             : c.kind == CaseKind::PointCircle ? "thesis 3.3 (oblique cone)"
+             : c.kind == CaseKind::PointPoint  ? "thesis 3.2 (segment)"
+                                               : "thesis 4.1 (shadow frusta)";
   if (c.kind == CaseKind::SegmentFrustum) {
     e.text =
-        "The camera moves along the segment; each obstacle ball hides the focus inside its "
-        "shadow frustum. The frusta cover " +
+        "The camera moves along the segment. Behind each obstacle ball, seen from the focus, "
+        "lies its shadow frustum: a camera there cannot see the focus. The frusta cover " +
         num(r.covered.fraction * 100.0, 1) + " % of the segment.";
     return e;
   }
@@ -81,7 +82,12 @@ Explanation predicateSummary(const PredicateCase& c, const PredicateResult& r) {
             num(r.gap) +
             " m: the distance from the ball to the volume's convex hull, 0 "
             "when they touch or overlap).";
-  if (r.thesis.intersects != r.hull)
+  if (r.thesis.intersects != r.hull && !r.thesis.intersects && r.regions13 == r.thesis.intersects)
+    e.text +=
+        "\n\nThey disagree by design: the thesis tests regions 1 and 3 only (thesis 3.4, "
+        "option 2), and the ball meets the volume elsewhere. Step through the thesis's steps "
+        "(Ctrl+Right) to see where it decides.";
+  else if (r.thesis.intersects != r.hull)
     e.text +=
         "\n\nThey disagree: step through the thesis's steps (Ctrl+Right) to see which "
         "shortcut decides wrongly here.";
@@ -100,8 +106,16 @@ Explanation explainPredicateStep(const PredicateCase& c, const PredicateResult& 
   const ThesisStep& s = trace[static_cast<std::size_t>(step - 1)];
   Explanation e;
   e.title = "Thesis step " + std::to_string(s.number) + ": " + s.title;
-  e.source = (c.kind == CaseKind::CircleCircle ? "thesis 3.4, step " : "thesis 3.3.1, step ") +
-             std::to_string(s.number) + (s.number >= 7 ? " (appendix A.1 and A.3)" : "");
+  e.source = (c.kind == CaseKind::CircleCircle  ? "thesis 3.4.1, step "
+              : c.kind == CaseKind::PointCircle ? "thesis 3.3.1, step "
+                                                : "thesis 3.2.1, step ") +
+             std::to_string(s.number);
+  if (c.kind == CaseKind::CircleCircle && s.number >= 2 && s.number <= 4)
+    e.source += " (closest point on a circle: appendix A.1)";
+  else if (c.kind == CaseKind::CircleCircle && s.number == 7)
+    e.source += " (midpoint test: appendix A.3)";
+  else if (c.kind == CaseKind::CircleCircle && s.number == 8)
+    e.source += " (regions: Fig. 3.5)";
   e.text = s.why.empty() ? std::string("(no numbers recorded for this step)") : s.why;
   e.text += ".\n\n";
   if (s.decided)
@@ -119,16 +133,17 @@ Explanation explainRoadmapStep(const Roadmap& map, RoadmapStage stage, int step)
     case RoadmapStage::Scene: {
       const Vec3 size = map.domain.size();
       e.title = "Scene: the mesh and the sampling domain";
-      e.source = "thesis 2.1; SPEC 2.1";
+      e.source = "thesis 3, Fig. 3.1; SPEC 1 and 2.0";
       e.text =
           "The roadmap fills the sampling domain, a box of " + num(size.x, 2) + " x " +
           num(size.y, 2) + " x " + num(size.z, 2) +
           " m, with spheres of free space. It is built for a camera of radius rc_b = " + num(rc) +
-          " m: every path keeps that distance from the walls.";
+          " m and serves any camera up to that radius: every path keeps the query's camera "
+          "radius rc (at most rc_b) from the walls.";
       return e;
     }
     case RoadmapStage::Spheres: {
-      e.source = "thesis 2.2; SPEC 2.2";
+      e.source = "thesis 3, Figs. 3.1 and 3.2; SPEC 2.1";
       if (step <= 0 || step > static_cast<int>(map.spheres.size())) {
         e.title = "Spheres: none yet";
         e.text =
@@ -146,11 +161,13 @@ Explanation explainRoadmapStep(const Roadmap& map, RoadmapStage stage, int step)
                   " rejected since the previous one (inside a sphere already, inside geometry, or "
                   "too close to a wall)";
       }
-      e.text += ".\n\nIts center " + point(b.center) + " is " + num(b.radius + rc) +
-                " m from the nearest wall; its usable ball, where the camera's center may go, "
-                "has radius " +
-                num(b.radius) + " m = that distance less rc_b = " + num(rc) +
-                " m (at most r_max = " + num(map.params.rMax, 2) + " m).";
+      e.text += ".\n\nIts usable ball, where the camera's center may go, has center " +
+                point(b.center) + " and radius " + num(b.radius) +
+                " m: the smallest of the distance to the nearest wall less rc_b = " + num(rc) +
+                " m, r_max = " + num(map.params.rMax, 2) +
+                " m, and the distance to the nearest earlier sphere's center (no sphere may "
+                "contain another's center, thesis Fig. 3.2). So the nearest wall is at least " +
+                num(b.radius + rc) + " m from the center.";
       if (k < map.insertions.size())
         e.text +=
             "\n\nThe coverage estimate (the share of free sample points inside a sphere) "
@@ -160,7 +177,7 @@ Explanation explainRoadmapStep(const Roadmap& map, RoadmapStage stage, int step)
       return e;
     }
     case RoadmapStage::Portals: {
-      e.source = "thesis 2.3; SPEC 2.3";
+      e.source = "thesis 3, Fig. 3.1; SPEC 2.2";
       if (step <= 0 || step > static_cast<int>(map.portals.size())) {
         e.title = "Portals: none yet";
         e.text = "Step forward to add the portals, the circles where two usable balls meet.";
@@ -183,7 +200,7 @@ Explanation explainRoadmapStep(const Roadmap& map, RoadmapStage stage, int step)
       return e;
     }
     case RoadmapStage::Graph: {
-      e.source = "thesis 2.3; SPEC 2.3";
+      e.source = "thesis 3, Fig. 3.1; SPEC 2.3";
       if (step <= 0 || step > static_cast<int>(map.edges.size())) {
         e.title = "Graph: nodes only";
         e.text =
@@ -201,12 +218,12 @@ Explanation explainRoadmapStep(const Roadmap& map, RoadmapStage stage, int step)
                num(g.length) + " m.";
       if (g.portalA < map.component.size())
         e.text += "\n\nThey belong to component " + std::to_string(map.component[g.portalA]) +
-                  " of " + std::to_string(map.componentCount) +
-                  "; a start and a goal in different components have no path.";
+                  " (of " + view_text::counted(map.componentCount, "component", "components") +
+                  "); a start and a goal in different components have no path.";
       return e;
     }
     case RoadmapStage::Visibility: {
-      e.source = "thesis 2.4; SPEC 2.4";
+      e.source = "thesis 3.1; SPEC 2.4";
       const std::size_t n = map.spheres.size();
       if (n == 0 || map.visibility.size() != n) {
         e.title = "Visibility: no table";
@@ -230,12 +247,14 @@ Explanation explainRoadmapStep(const Roadmap& map, RoadmapStage stage, int step)
                " that no wall blocks (up to K = " + std::to_string(map.visibilityRays) +
                " rays per pair, fewer where a block of pairs agrees early).\n\n"
                "Of the " +
-               std::to_string(others) + " other spheres, " + std::to_string(seen) +
-               " see it fully, " + std::to_string(hidden) + " not at all, and " +
-               std::to_string(others - seen - hidden) + " in part; the mean is " +
+               view_text::counted(others, "other sphere", "other spheres") + ", " +
+               std::to_string(seen) + " see it fully, " + std::to_string(hidden) +
+               " not at all, and " + std::to_string(others - seen - hidden) +
+               " in part; the mean is " +
                num(others > 0 ? sum / static_cast<double>(others) : 0.0, 2) +
-               ". A camera in a sphere that sees the focus's sphere well keeps the focus in "
-               "view: the search pays for the rest.";
+               ". The search reads the focus's sphere's row: an edge in a sphere that sees "
+               "it poorly costs more (alpha), so the path prefers spheres that keep the "
+               "focus in view.";
       return e;
     }
   }
@@ -248,7 +267,7 @@ Explanation explainPlanStep(const Roadmap& map, const PlanRecords& plan, PlanSta
   const Query& q = plan.query;
   switch (stage) {
     case PlanStage::Search: {
-      e.source = "thesis 3.1 and 3.2; SPEC 3";
+      e.source = "thesis 3.1 (search) and 4 (shadows); SPEC 3";
       const auto& ex = plan.search.expansions;
       if (step <= 0 || step > static_cast<int>(ex.size())) {
         e.title = "Search: before the first expansion";
@@ -263,23 +282,23 @@ Explanation explainPlanStep(const Roadmap& map, const PlanRecords& plan, PlanSta
       if (step == 1)
         e.text = "The search begins at the start, f = g + h = " + num(x.f) + ".\n\n";
       else
-        e.text = "Of the " + std::to_string(before.open.size()) + " nodes open before this step, " +
-                 nodeName(plan, x.node) + " had the smallest f = g + h = " + num(x.f) +
-                 " (ties go to the smaller node number), so A* expanded it.\n\n";
+        e.text = "Of the " + view_text::counted(before.open.size(), "node", "nodes") +
+                 " open before this step, " + nodeName(plan, x.node) +
+                 " had the smallest f = g + h = " + num(x.f) + ", so A* expanded it.\n\n";
       e.text += "g = " + num(x.g) + ": the cost of the best path found to it";
       if (x.parent != kNoIndex) e.text += ", reached from " + nodeName(plan, x.parent);
-      e.text +=
-          ". Each edge costs its length times 1 + alpha (1 - v), v its visibility of the "
-          "focus (alpha = " +
-          num(q.alpha, 1) + "), times the shadows' penalty.\n\nh = " + num(x.f - x.g) +
-          ": the heuristic's estimate of the cost still to the goal; it never exceeds the "
-          "true cost, so the first path to reach the goal is optimal.";
+      e.text += ". Each edge costs its length times 1 + alpha (1 - v) (alpha = " + num(q.alpha, 1) +
+                "), v its sphere's visibility of the focus's sphere, lowered by the share of the "
+                "edge inside obstacles' shadows.\n\nh = " +
+                num(x.f - x.g) + ": the " + std::string(name(q.heuristic)) +
+                " heuristic's estimate of the cost still to the goal; it never exceeds the true "
+                "cost, so the path is optimal when the goal is expanded.";
       if (x.node == plan.search.goalNode)
         e.text += "\n\nThe goal is expanded: the search ends, with cost " + num(x.g) + ".";
       return e;
     }
     case PlanStage::Obstacles: {
-      e.source = "thesis 3.4; SPEC 3";
+      e.source = "thesis 3.1 and 3.4; SPEC 3.1 and 3.2";
       const auto& tests = plan.search.edgeTests;
       if (edgeTest < 0 || edgeTest >= static_cast<int>(tests.size())) {
         e.title = "Obstacles: no edge test shown";
@@ -290,13 +309,17 @@ Explanation explainPlanStep(const Roadmap& map, const PlanRecords& plan, PlanSta
       const auto& t = tests[static_cast<std::size_t>(edgeTest)];
       e.title = "Edge test " + std::to_string(edgeTest + 1) + ": " + nodeName(plan, t.from) +
                 " to " + nodeName(plan, t.to);
+      const std::string volume = q.strategy == Strategy::Hull ? "the convex hull of its two portals"
+                                 : q.strategy == Strategy::Sphere ? "the edge's whole parent sphere"
+                                 : q.strategy == Strategy::Segment
+                                     ? "the segment between the portals' centers"
+                                     : "regions 1 and 3 of the volume between its portals";
       e.text =
-          "When A* relaxes an edge it asks whether an obstacle ball, inflated by the camera "
-          "radius rc = " +
-          num(q.cameraRadius) +
-          " m, meets the volume the camera sweeps along the edge (the connection volume; "
-          "regions 1 to 4 for two portals). Strategy: " +
-          std::string(name(q.strategy)) + ".\n\n";
+          "An edge is tested when the search reaches it (the start's and the goal's edges "
+          "before the search begins): does an obstacle ball, inflated by the camera radius "
+          "rc = " +
+          num(q.cameraRadius) + " m, meet the volume the camera may sweep along it? Strategy " +
+          std::string(name(q.strategy)) + " tests " + volume + ".\n\n";
       if (t.blocked) {
         e.text += "Obstacle O" + std::to_string(t.obstacle) + " meets it: the edge is blocked";
         if (q.strategy == Strategy::Thesis && t.thesisStep > 0)
@@ -306,14 +329,14 @@ Explanation explainPlanStep(const Roadmap& map, const PlanRecords& plan, PlanSta
       } else {
         e.text += "No obstacle meets it: the edge is free";
         if (t.penalty < 1.0)
-          e.text += ", but shadows cover part of it: it keeps " + num(t.penalty * 100.0, 0) +
-                    " % of its visibility";
+          e.text += ", but shadows cover part of it: its visibility is multiplied by " +
+                    num(t.penalty, 2);
         e.text += ".";
       }
       if (const auto pc = edgeTestCase(map, plan, edgeTest)) {
         const PredicateResult pr = evaluate(*pc);
         e.text += "\n\nThe same edge against " +
-                  std::string(t.blocked ? "that obstacle" : "the nearest obstacle") +
+                  std::string(t.blocked ? "that obstacle" : "the obstacle nearest its middle") +
                   ": the thesis's procedure decides " + (pr.thesis.intersects ? "hit" : "miss") +
                   " at step " + std::to_string(pr.thesis.step) + "; the hull test says " +
                   (pr.hull ? "hit" : "miss") + ", gap " + num(pr.gap) + " m.";
@@ -324,21 +347,24 @@ Explanation explainPlanStep(const Roadmap& map, const PlanRecords& plan, PlanSta
       return e;
     }
     case PlanStage::Cones: {
-      e.source = "thesis 4.1 and 4.2; SPEC 3";
+      e.source = "thesis 4 and 4.1; SPEC 3";
       const auto& fr = plan.result.frusta;
       if (fr.empty()) {
         e.title = "Cones: no shadow frusta";
-        e.text = "No obstacle casts a shadow from the focus (none, or the focus is inside one).";
+        e.text =
+            "No obstacle casts a shadow from the focus (there are none, or the focus is "
+            "inside them).";
         return e;
       }
       std::size_t shaded = 0;
       for (const auto& t : plan.search.edgeTests)
         if (!t.blocked && t.penalty < 1.0) ++shaded;
       if (step <= 0 || step > static_cast<int>(fr.size())) {
-        e.title = "Cones: all " + std::to_string(fr.size()) + " shadow frusta";
-        e.text = "Every obstacle hides a cone of space from the focus. " + std::to_string(shaded) +
-                 " of the tested edges pass through shadow; their cost rises with the share "
-                 "they spend in it, so the path prefers edges that keep the focus in view.";
+        e.title = "Cones: " + view_text::counted(fr.size(), "shadow frustum", "shadow frusta");
+        e.text = "Every obstacle that does not contain the focus hides a cone of space from it. " +
+                 view_text::counted(shaded, "tested edge passes", "tested edges pass") +
+                 " through shadow; their visibility drops with the share they spend in it, so "
+                 "with alpha > 0 the path prefers edges that keep the focus in view.";
         return e;
       }
       const ShadowFrustum& s = fr[static_cast<std::size_t>(step - 1)];
@@ -353,11 +379,12 @@ Explanation explainPlanStep(const Roadmap& map, const PlanRecords& plan, PlanSta
                num(half, 1) +
                " degrees, beyond the circle where the cone touches the ball: a camera in it "
                "cannot see the focus.\n\n" +
-               std::to_string(shaded) + " of the tested edges pass through some shadow.";
+               view_text::counted(shaded, "tested edge passes", "tested edges pass") +
+               " through some shadow.";
       return e;
     }
     case PlanStage::Smoothing: {
-      e.source = "thesis 5.1 and 5.2; SPEC 4";
+      e.source = "thesis 5 and 5.1; SPEC 4";
       using Kind = SmoothingRecord::Step::Kind;
       const SmoothingRecord& rec = plan.smoothing;
       if (step <= 0 || step > static_cast<int>(rec.steps.size())) {
@@ -365,7 +392,8 @@ Explanation explainPlanStep(const Roadmap& map, const PlanRecords& plan, PlanSta
         e.text =
             "The coarse path runs through portal centers. Smoothing moves each inner point "
             "within its portal to shorten the path, skips points that are not needed, and "
-            "splits segments that lose the focus (subDivide).";
+            "where the straight way past a point meets an obstacle or enters a shadow "
+            "frustum, inserts points around it (subDivide).";
         return e;
       }
       const auto& s = rec.steps[static_cast<std::size_t>(step - 1)];
@@ -380,21 +408,28 @@ Explanation explainPlanStep(const Roadmap& map, const PlanRecords& plan, PlanSta
                    num(distance(s.after, s.candidate)) + " m from where it went).";
           if (distance(s.after, s.candidate) > 1e-9)
             e.text +=
-                "\n\nIt stopped short of the candidate: the move is restricted to texels of "
-                "the occlusion map that see the focus, and halved until its new segments "
-                "keep rc from the walls, meet no inflated obstacle and gain no shadow.";
+                "\n\nIt did not reach the candidate: the target is the best texel of the "
+                "portal's occlusion map that sees the focus, and the move is halved (up to "
+                "four times) until the new point is on such a texel and its segments keep rc "
+                "from the walls, stay in the domain, go no deeper into an inflated obstacle and "
+                "spend no more length in shadow than before.";
           break;
         case Kind::Skip:
           e.text = "Node " + std::to_string(s.node) +
                    " was skipped: the straight segment between its neighbours keeps rc from the "
-                   "walls, meets no inflated obstacle and enters no shadow, so the point is not "
-                   "needed.";
+                   "walls, meets no inflated obstacle, spends no more length in shadow (unless a "
+                   "neighbour is inside a frustum: thesis 5.1, cases 1 to 3) and sees the focus "
+                   "no less, so the point is not needed.";
           break;
         case Kind::SubDivide: {
           e.text = "subDivide, depth " + std::to_string(s.depth) +
-                   ": the segment's midpoint cannot see the focus, so it was projected onto a "
-                   "visible texel of the portal's occlusion map (" +
-                   num(moved) + " m away).";
+                   ": the straight way from the previous to the next point meets an inflated "
+                   "obstacle or enters a shadow frustum, so a point is inserted: " +
+                   std::string(s.depth <= 1
+                                   ? "the closest texel of the portal's occlusion map that sees "
+                                     "the focus"
+                                   : "pushed out of the frusta and obstacles it met") +
+                   ", " + num(moved) + " m from the middle of the segment.";
           if (const auto* d = subdivisionOfStep(rec, step - 1);
               d != nullptr && step == d->firstStep + d->calls)
             e.text += d->accepted
@@ -405,15 +440,16 @@ Explanation explainPlanStep(const Roadmap& map, const PlanRecords& plan, PlanSta
         }
         case Kind::Reject:
           e.text = "The move of node " + std::to_string(s.node) +
-                   " was rejected: halved four times toward the old position, its new segments "
-                   "still lost static clearance rc, met an inflated obstacle or gained shadow; "
-                   "the node stays.";
+                   " was rejected: halved four times toward the old position, the new point was "
+                   "never both on a texel that sees the focus and with segments that keep rc "
+                   "from the walls, stay in the domain, go no deeper into an inflated obstacle "
+                   "and gain no shadow; the node stays.";
           break;
       }
       return e;
     }
     case PlanStage::Camera: {
-      e.source = "thesis 6; SPEC 5";
+      e.source = "thesis 2.1 (Oskam's camera control); SPEC 5";
       const auto& frames = plan.cameraFrames();
       if (frames.empty()) {
         e.title = "Camera: no frames";
@@ -425,14 +461,15 @@ Explanation explainPlanStep(const Roadmap& map, const PlanRecords& plan, PlanSta
       const CameraFrame& f = frames[k];
       const bool seen = k < plan.frameFocusVisible.size() && plan.frameFocusVisible[k] != 0;
       e.title = "Camera, frame " + std::to_string(k) + ": t = " + num(f.t, 2) + " s";
-      e.text =
-          "The camera is at " + point(f.position) + ", " + num(distance(f.position, f.target)) +
-          " m behind the point it follows on the path, moving at " + num(length(f.velocity), 2) +
-          " m/s, looking at the focus. It " + (seen ? "sees" : "does not see") +
-          " the focus in this frame" + (seen ? "." : ": a wall or an obstacle is in between.");
+      e.text = "The camera is at " + point(f.position) + ", " +
+               num(distance(f.position, f.target)) +
+               " m from the point it follows on the path (its spring), moving at " +
+               num(length(f.velocity), 2) + " m/s, looking at the focus. It " +
+               (seen ? "sees" : "does not see") + " the focus in this frame" +
+               (seen ? "." : ": a wall or an obstacle is in between.");
       if (!plan.flightFrames.empty())
         e.text += "\n\nThe obstacles move: the planner replanned " +
-                  std::to_string(plan.flightReplans) + " times during the flight (" +
+                  view_text::counted(plan.flightReplans, "time", "times") + " during the flight (" +
                   std::to_string(plan.flightFailedReplans) + " failed).";
       return e;
     }
