@@ -49,6 +49,7 @@ class CasePanel;
 class CompareWidget;
 class PlanController;
 class PlanPanel;
+struct PlanQueryState;
 class PlotPanel;
 class VerdictPanel;
 class RoadmapBuilder;
@@ -81,6 +82,13 @@ class MainWindow : public QMainWindow {
   void editCase(const PredicateCase& c, const QString& undoText);
   // Shows c everywhere, no undo entry (the undo commands call this).
   void applyCase(const PredicateCase& c, bool resetCamera);
+  // A plan edit done (query and obstacles now as the Plan dock shows them): one undo step
+  // back to `before`. Undoing it after another scene was opened does nothing (and drops it).
+  void recordPlanEdit(const QString& text, const PlanQueryState& before);
+  // Sets the plan's query and obstacles, no undo entry (the undo commands call this); false
+  // when a scene other than document `generation` is open now.
+  bool applyPlanState(const PlanQueryState& s, int generation);
+  int documentGeneration() const { return generation_; }
 
   // The current stage's step (the thesis step in the predicate stage).
   void setStep(int step);

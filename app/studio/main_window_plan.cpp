@@ -5,10 +5,13 @@
 
 #include <QVTKOpenGLNativeWidget.h>
 #include <QAction>
+#include <QDateTime>
 #include <QDockWidget>
 #include <QMessageBox>
 #include <QStackedWidget>
 #include <QStatusBar>
+#include <QUndoCommand>
+#include <QUndoStack>
 
 #include <vtkCamera.h>
 #include <vtkRenderer.h>
@@ -26,6 +29,83 @@
 #include "window_parts.h"
 
 namespace vtp::studio {
+
+namespace {
+
+bool sameBall(const Ball& a, const Ball& b) {
+  return a.center == b.center && a.radius == b.radius;
+}
+
+bool samePlanState(const PlanQueryState& a, const PlanQueryState& b) {
+  const Query &p = a.query, &q = b.query;
+  if (!(p.focus == q.focus && p.start == q.start && p.goal == q.goal && p.strategy == q.strategy &&
+        p.alpha == q.alpha && p.cameraRadius == q.cameraRadius && p.heuristic == q.heuristic &&
+        p.obstacles.size() == q.obstacles.size() && a.obstacles.size() == b.obstacles.size()))
+    return false;
+  for (std::size_t k = 0; k < p.obstacles.size(); ++k)
+    if (!sameBall(p.obstacles[k], q.obstacles[k])) return false;
+  for (std::size_t k = 0; k < a.obstacles.size(); ++k)
+    if (!(a.obstacles[k].velocity == b.obstacles[k].velocity)) return false;
+  return true;
+}
+
+// One undo step of the plan: the query and obstacles before and after an edit, in the scene
+// (document generation) where it was made. Edits of the same fields in quick succession
+// (typing "0.5" into a spin box is two value changes) merge into one step.
+class PlanEditCommand : public QUndoCommand {
+ public:
+  PlanEditCommand(MainWindow* w, PlanQueryState before, PlanQueryState after, const QString& text)
+      : QUndoCommand(text),
+        window_(w),
+        before_(std::move(before)),
+        after_(std::move(after)),
+        generation_(w->documentGeneration()),
+        time_(QDateTime::currentMSecsSinceEpoch()) {}
+  int id() const override { return 0x706c616e; }  // "plan"
+  bool mergeWith(const QUndoCommand* other) override {
+    const auto* o = static_cast<const PlanEditCommand*>(other);
+    if (o->text() != text() || o->generation_ != generation_ || o->text().startsWith("Move") ||
+        o->text().startsWith("Add") || o->text().startsWith("Delete") ||
+        o->time_ - time_ > kMergeMs)
+      return false;
+    after_ = o->after_;
+    time_ = o->time_;
+    return true;
+  }
+  void undo() override { apply(before_); }
+  void redo() override {
+    if (first_) {  // pushed after the edit was made
+      first_ = false;
+      return;
+    }
+    apply(after_);
+  }
+
+ private:
+  void apply(const PlanQueryState& s) {
+    if (!window_->applyPlanState(s, generation_)) setObsolete(true);  // another scene
+  }
+  MainWindow* window_;
+  PlanQueryState before_;
+  PlanQueryState after_;
+  static constexpr qint64 kMergeMs = 1500;
+  int generation_;
+  qint64 time_;
+  bool first_ = true;
+};
+
+}  // namespace
+
+void MainWindow::recordPlanEdit(const QString& text, const PlanQueryState& before) {
+  if (samePlanState(before, planController_->state())) return;  // nothing changed
+  undo_->push(new PlanEditCommand(this, before, planController_->state(), text));
+}
+
+bool MainWindow::applyPlanState(const PlanQueryState& s, int generation) {
+  if (generation != generation_) return false;
+  planController_->restore(s);
+  return true;
+}
 
 void MainWindow::buildPlanDock() {
   planPanel_ = new PlanPanel(this);
@@ -49,6 +129,7 @@ void MainWindow::buildPlanDock() {
   });
   connect(planPanel_, &PlanPanel::parametersChanged, this,
           [this, pc](Strategy s, double alpha, double rc) {
+            const PlanQueryState before = pc->state();
             Query q = pc->query();
             q.strategy = s;
             q.alpha = alpha;
@@ -82,16 +163,21 @@ void MainWindow::buildPlanDock() {
                 pc->setQuery(q, pc->obstacles());
                 planPanel_->setQuery(pc->query(), pc->obstacles());
               }
+              recordPlanEdit("Change plan parameters", before);
               return;
             }
             q.cameraRadius = rc;
             pc->setQuery(q, pc->obstacles());
+            recordPlanEdit("Change plan parameters", before);
           });
-  connect(planPanel_, &PlanPanel::heuristicChanged, this, [pc](Heuristic h) {
+  connect(planPanel_, &PlanPanel::heuristicChanged, this, [this, pc](Heuristic h) {
+    const PlanQueryState before = pc->state();
     Query q = pc->query();
     q.heuristic = h;
     pc->setQuery(q, pc->obstacles());
+    recordPlanEdit("Change heuristic", before);
   });
+  connect(pc, &PlanController::edited, this, &MainWindow::recordPlanEdit);
   connect(planPanel_, &PlanPanel::addObstacleRequested, pc, &PlanController::addObstacle);
   connect(planPanel_, &PlanPanel::deleteObstacleRequested, this, [this](int k) {
     if (!planController_->deleteObstacle(k)) showError("Delete obstacle", "No obstacle selected.");

@@ -210,7 +210,9 @@ void PlanController::addObstacle() {
   q.obstacles.push_back(Ball{c, std::max(0.2, q.cameraRadius)});
   std::vector<Obstacle> obs = obstacles_;
   obs.push_back(Obstacle{q.obstacles.back(), {}, {}});
+  const PlanQueryState before = state();
   setQuery(q, obs);
+  emit edited(QString("Add obstacle O%1").arg(q.obstacles.size() - 1), before);
 }
 
 bool PlanController::deleteObstacle(int k) {
@@ -219,7 +221,9 @@ bool PlanController::deleteObstacle(int k) {
   std::vector<Obstacle> obs = obstacles_;
   q.obstacles.erase(q.obstacles.begin() + k);
   obs.erase(obs.begin() + k);
+  const PlanQueryState before = state();
   setQuery(q, obs);
+  emit edited(QString("Delete obstacle O%1").arg(k), before);
   return true;
 }
 
@@ -229,7 +233,9 @@ bool PlanController::setObstacle(int k, double radius, const Vec3& velocity) {
   std::vector<Obstacle> obs = obstacles_;
   q.obstacles[static_cast<std::size_t>(k)].radius = radius;
   obs[static_cast<std::size_t>(k)].velocity = velocity;
+  const PlanQueryState before = state();
   setQuery(q, obs);
+  emit edited(QString("Edit obstacle O%1").arg(k), before);
   return true;
 }
 
@@ -301,6 +307,10 @@ void PlanController::setHandlesEnabled(bool on) {
 
 void PlanController::handleMoved(PlanHandle role, int index, unsigned long event,
                                  const double position[3]) {
+  if (!dragging_) {
+    dragBefore_ = state();
+    dragging_ = true;
+  }
   if (event == vtkCommand::StartInteractionEvent) return;
   const Vec3 p{position[0], position[1], position[2]};
   Query q = query_;
@@ -315,7 +325,10 @@ void PlanController::handleMoved(PlanHandle role, int index, unsigned long event
       q.goal = p;
       break;
     case PlanHandle::Obstacle: {
-      if (index < 0 || index >= static_cast<int>(q.obstacles.size())) return;
+      if (index < 0 || index >= static_cast<int>(q.obstacles.size())) {
+        if (event == vtkCommand::EndInteractionEvent) dragging_ = false;
+        return;
+      }
       // An obstacle slides in the horizontal plane (+Y is up): a drag on the screen, whose
       // plane faces the camera, would otherwise lift or sink it.
       Vec3& c = q.obstacles[static_cast<std::size_t>(index)].center;
@@ -325,6 +338,12 @@ void PlanController::handleMoved(PlanHandle role, int index, unsigned long event
   }
   // Live: every move replans (coalesced while a plan runs).
   setQuery(q, obstacles_);
+  if (event != vtkCommand::EndInteractionEvent) return;
+  dragging_ = false;
+  static const char* const kNames[] = {"focus", "start", "goal", "obstacle"};
+  QString text = QString("Move ") + kNames[static_cast<int>(role)];
+  if (role == PlanHandle::Obstacle) text += QString(" O%1").arg(index);
+  emit edited(text, dragBefore_);
 }
 
 }  // namespace vtp::studio

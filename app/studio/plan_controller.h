@@ -29,6 +29,12 @@ namespace vtp::studio {
 // Which point of the query a handle moves (index: the obstacle).
 enum class PlanHandle { Focus, Start, Goal, Obstacle };
 
+// Everything a plan edit can change: the query and the obstacles' velocities.
+struct PlanQueryState {
+  Query query;
+  std::vector<Obstacle> obstacles;
+};
+
 struct PlanHandles;
 
 class PlanController : public QObject {
@@ -50,6 +56,8 @@ class PlanController : public QObject {
   void setQuery(const Query& q, const std::vector<Obstacle>& obstacles);
   const Query& query() const { return query_; }
   const std::vector<Obstacle>& obstacles() const { return obstacles_; }
+  PlanQueryState state() const { return {query_, obstacles_}; }
+  void restore(const PlanQueryState& s) { setQuery(s.query, s.obstacles); }
 
   // Starts (or queues) a plan of the current query; false without a roadmap.
   bool requestPlan();
@@ -66,19 +74,23 @@ class PlanController : public QObject {
   Strategy compareStrategy() const { return compareStrategy_; }
   double compareAlpha() const { return compareAlpha_; }
 
-  // Query edits (each replans).
+  // Query edits (each replans and emits `edited`).
   void addObstacle();  // a ball at the middle of the current path (or of start and goal)
   bool deleteObstacle(int k);
   bool setObstacle(int k, double radius, const Vec3& velocity);
 
   // Handles: on in the plan stages.
   void setHandlesEnabled(bool on);
-  // A handle drag (the handle observers call this; tests too): Start/Interaction/End.
+  // A handle drag (the handle observers call this): Start/Interaction/End. The query
+  // follows the drag live; the end of the drag is one `edited`.
   void handleMoved(PlanHandle role, int index, unsigned long event, const double position[3]);
 
  signals:
   void planned(std::shared_ptr<const PlanRecords> records);
   void queryChanged();
+  // A user's edit is complete (obstacle added, deleted or edited, a handle dropped): `text`
+  // names it, `before` is the state before it (the window makes it an undo step).
+  void edited(const QString& text, const vtp::studio::PlanQueryState& before);
   void compared(std::shared_ptr<const PlanRecords> a, std::shared_ptr<const PlanRecords> b);
 
  private:
@@ -108,6 +120,8 @@ class PlanController : public QObject {
   bool running_ = false;
   bool pending_ = false;
   bool handlesOn_ = false;
+  bool dragging_ = false;
+  PlanQueryState dragBefore_;  // the state when the current drag began
   std::uint64_t requested_ = 0;
   std::uint64_t shown_ = 0;
 };

@@ -24,6 +24,7 @@
 #include <QTemporaryDir>
 #include <QTextBrowser>
 #include <QToolButton>
+#include <QUndoStack>
 #include <QtTest>
 
 #include <cmath>
@@ -84,6 +85,7 @@ class PlanGuiTest : public QObject {
   void openingAnotherSceneForgetsTheComparison();
   void noVisibleTextIsClipped();
   void explainSaysWhatEachStepDecided();
+  void planEditsUndoAndRedoWithTheKeyboard();
 
  private:
   QString scenario() const { return QDir(scenariosFolder()).filePath("maze-plan.json"); }
@@ -466,7 +468,7 @@ void PlanGuiTest::explainSaysWhatEachStepDecided() {
   QVERIFY2(text.contains("g = " + f3(x.g)), qPrintable(text));
   QVERIFY2(text.contains("h = " + f3(x.f - x.g)), qPrintable(text));
   QVERIFY2(text.contains("f = g + h = " + f3(x.f)), qPrintable(text));
-  QVERIFY2(text.contains("thesis 3.1 and 3.2"), qPrintable(text));
+  QVERIFY2(text.contains("thesis 3.1 (search)"), qPrintable(text));
 
   // The first blocked edge test names its obstacle.
   window_->stageBar()->setStage("obstacles");
@@ -500,6 +502,74 @@ void PlanGuiTest::explainSaysWhatEachStepDecided() {
   text = explain->toPlainText();
   const Ball& s4 = window_->roadmap()->spheres.at(4);
   QVERIFY2(text.contains("sphere 4") && text.contains("radius " + f3(s4.radius)), qPrintable(text));
+}
+
+// Plan edits are undo steps like the Lab's (they were not): an obstacle added with the Plan
+// dock's button, its velocity typed into a field (one step, not one per keystroke), the
+// start handle dragged with the mouse on the 3D view; Ctrl+Z on the view takes them back
+// one by one to the query as it was, Ctrl+Shift+Z redoes. After another scene is opened, an
+// old plan edit's undo leaves the new scene's query alone.
+void PlanGuiTest::planEditsUndoAndRedoWithTheKeyboard() {
+  PlanController* pc = window_->planController();
+  QUndoStack* undo = window_->undoStack();
+  const PlanQueryState original = pc->state();
+  const std::size_t n = original.query.obstacles.size();
+  const int steps = undo->count();
+
+  QTest::mouseClick(child<QPushButton>("plan.addObstacle"), Qt::LeftButton);
+  QCOMPARE(pc->query().obstacles.size(), n + 1);
+  QCOMPARE(undo->count(), steps + 1);
+  auto* vx = child<QDoubleSpinBox>("plan.vx");
+  vx->setFocus();
+  vx->selectAll();
+  QTest::keyClicks(vx, "0.5");
+  QTest::keyClick(vx, Qt::Key_Return);
+  QCOMPARE(pc->obstacles()[n].velocity.x, 0.5);
+  QCOMPARE(undo->count(), steps + 2);
+  waitForPlan();
+
+  // Drag the start handle 40 px to the right: press on it, move, release.
+  QVTKOpenGLNativeWidget* w = window_->viewWidget();
+  QVERIFY(!window_->grabView().isNull());  // rendered: the handles are placed
+  vtkRenderer* ren = window_->roadmapView().renderer();
+  const Vec3 s0 = pc->query().start;
+  ren->SetWorldPoint(s0.x, s0.y, s0.z, 1.0);
+  ren->WorldToDisplay();
+  const double* d = ren->GetDisplayPoint();
+  const double scale = w->devicePixelRatioF();
+  const QPoint at(static_cast<int>(std::lround(d[0] / scale)),
+                  static_cast<int>(std::lround(w->height() - 1 - d[1] / scale)));
+  QTest::mouseMove(w, at);
+  QTest::mousePress(w, Qt::LeftButton, Qt::NoModifier, at);
+  for (int k = 1; k <= 4; ++k)
+    QTest::mouseMove(w, at + QPoint(10 * k, 0));
+  QTest::mouseRelease(w, Qt::LeftButton, Qt::NoModifier, at + QPoint(40, 0));
+  QVERIFY2(distance(pc->query().start, s0) > 1e-3, "the start handle did not follow the drag");
+  QCOMPARE(undo->count(), steps + 3);
+  QCOMPARE(undo->text(steps + 2), QString("Move start"));
+  waitForPlan();
+
+  w->setFocus();
+  QTest::keyClick(w, Qt::Key_Z, Qt::ControlModifier);
+  QCOMPARE(pc->query().start, s0);
+  QCOMPARE(pc->obstacles()[n].velocity.x, 0.5);
+  QTest::keyClick(w, Qt::Key_Z, Qt::ControlModifier);
+  QCOMPARE(pc->obstacles()[n].velocity.x, 0.0);
+  QCOMPARE(pc->query().obstacles.size(), n + 1);
+  QTest::keyClick(w, Qt::Key_Z, Qt::ControlModifier);
+  QCOMPARE(pc->query().obstacles.size(), n);
+  QCOMPARE(pc->query().start, original.query.start);
+  QCOMPARE(child<QListWidget>("plan.obstacles")->count(), static_cast<int>(n));
+  QTest::keyClick(w, Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier);
+  QCOMPARE(pc->query().obstacles.size(), n + 1);
+  waitForPlan();
+
+  // Another scene: the old scene's plan edit is not applied to it.
+  QVERIFY2(window_->openProceduralScene("rooms"), qPrintable(window_->lastError()));
+  const PlanQueryState fresh = pc->state();
+  undo->undo();
+  QCOMPARE(pc->query().obstacles.size(), fresh.query.obstacles.size());
+  QCOMPARE(pc->query().start, fresh.query.start);
 }
 
 int main(int argc, char** argv) {
