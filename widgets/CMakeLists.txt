@@ -38,6 +38,7 @@ add_library(vtp_widgets
   src/offscreen.cpp
   src/compare_view.cpp
   src/explain.cpp
+  src/view_style.cpp
 )
 add_library(vtp::widgets ALIAS vtp_widgets)
 target_include_directories(vtp_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

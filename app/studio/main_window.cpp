@@ -7,6 +7,7 @@
 
 #include <QVTKOpenGLNativeWidget.h>
 #include <QAction>
+#include <QApplication>
 #include <QDialog>
 #include <QDialogButtonBox>
 #include <QDockWidget>
@@ -15,10 +16,13 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QScreen>
+#include <QScrollArea>
+#include <QScrollBar>
 #include <QSettings>
 #include <QStackedWidget>
 #include <QStatusBar>
 #include <QTextBrowser>
+#include <QTimer>
 #include <QUndoStack>
 #include <QVBoxLayout>
 
@@ -52,6 +56,7 @@
 #include "vtp/widgets/color.h"
 #include "vtp/widgets/predicate_view.h"
 #include "vtp/widgets/verdict_text.h"
+#include "vtp/widgets/view_style.h"
 #include "window_parts.h"
 
 namespace vtp::studio {
@@ -180,6 +185,13 @@ MainWindow::MainWindow(QWidget* parent)
       compareAction_->setChecked(false);
     }
   });
+  presentationAction_ = viewMenu->addAction("&Presentation mode");
+  presentationAction_->setObjectName("presentationAction");
+  presentationAction_->setCheckable(true);
+  presentationAction_->setShortcut(QKeySequence(Qt::Key_F5));
+  presentationAction_->setToolTip(
+      "For a projector: larger texts in the view and the docks, a black background");
+  connect(presentationAction_, &QAction::toggled, this, &MainWindow::setPresentationMode);
   // Camera presets for a lecture: the same framing of any stage in one key.
   QMenu* cameraMenu = viewMenu->addMenu("&Camera");
   const std::pair<CameraPreset, const char*> presets[] = {{CameraPreset::Top, "&Top"},
@@ -355,6 +367,51 @@ void MainWindow::showError(const QString& title, const QString& text) {
   lastError_ = text;
   statusBar()->showMessage(title + ": " + text);
   if (!quiet_) QMessageBox::warning(this, title, text);
+}
+
+void MainWindow::setPresentationMode(bool on) {
+  if (presentationAction_->isChecked() != on) {
+    presentationAction_->setChecked(on);  // toggled() calls this again
+    return;
+  }
+  static const QFont designed = QApplication::font();
+  // Leaving restores the docks as they were before.
+  if (on) layoutBeforePresentation_ = saveState();
+  QFont f = designed;
+  if (on) f.setPointSizeF(designed.pointSizeF() * kPresentationScale);
+  QApplication::setFont(f);
+  setViewStyle(ViewStyle{on ? kPresentationScale : 1.0, on});
+  // The docks' panels grew with the font: widen the side docks to them once laid out.
+  if (on)
+    QTimer::singleShot(0, this, [this] { fitSideDocks(); });
+  else if (!layoutBeforePresentation_.isEmpty())
+    restoreState(layoutBeforePresentation_);
+  statusBar()->showMessage(on ? "Presentation mode: larger texts, black background (F5 leaves it)"
+                              : "Presentation mode off");
+  render();
+}
+
+void MainWindow::fitSideDocks() {
+  QList<QDockWidget*> docks;
+  QList<int> widths;
+  const int most = width() / 3;  // the 3D view keeps at least a third of the window
+  for (QDockWidget* d : findChildren<QDockWidget*>()) {
+    const Qt::DockWidgetArea area = dockWidgetArea(d);
+    if (!d->isVisible() || d->isFloating() ||
+        (area != Qt::LeftDockWidgetArea && area != Qt::RightDockWidgetArea))
+      continue;
+    auto* scroll = qobject_cast<QScrollArea*>(d->widget());
+    if (scroll == nullptr || scroll->widget() == nullptr) continue;
+    const int need = scroll->widget()->minimumSizeHint().width() +
+                     scroll->verticalScrollBar()->sizeHint().width() + 2;
+    docks << d;
+    widths << std::min(need, most);
+  }
+  resizeDocks(docks, widths, Qt::Horizontal);
+}
+
+bool MainWindow::presentationMode() const {
+  return presentationAction_->isChecked();
 }
 
 void MainWindow::render() {

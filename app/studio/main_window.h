@@ -14,6 +14,7 @@
 // main_window_documents.cpp, main_window_builds.cpp, main_window_stages.cpp and
 // main_window_plan.cpp.
 
+#include <QByteArray>
 #include <QMainWindow>
 #include <QPoint>
 #include <QStringList>
@@ -152,6 +153,14 @@ class MainWindow : public QMainWindow {
   // The Explain dock's text (HTML): the current step of the stage shown, in words.
   QTextBrowser* explainPanel() const { return explain_; }
   QUndoStack* undoStack() const { return undo_; }
+  // Presentation mode (View menu, F5): texts in the view and the docks 1.4 times larger, a
+  // black background behind the scene.
+  void setPresentationMode(bool on);
+  bool presentationMode() const;
+  static constexpr double kPresentationScale = 1.4;
+  // Widens the visible side docks to their panels (no horizontal scrolling), each to at
+  // most a third of the window.
+  void fitSideDocks();
   QImage grabView();
   // Errors go to lastError() and the status bar instead of message boxes.
   void setQuiet(bool quiet) { quiet_ = quiet; }
@@ -211,6 +220,8 @@ class MainWindow : public QMainWindow {
   CasePanel* casePanel_ = nullptr;
   VerdictPanel* verdictPanel_ = nullptr;
   QUndoStack* undo_ = nullptr;
+  QAction* presentationAction_ = nullptr;
+  QByteArray layoutBeforePresentation_;  // saveState() when presentation mode began
   QString currentPath_;
   QString lastError_;
   bool quiet_ = false;

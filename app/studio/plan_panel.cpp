@@ -67,9 +67,11 @@ PlanPanel::PlanPanel(QWidget* parent) : QWidget(parent) {
   form->addRow("heuristic", heuristic_);
   form->addRow("camera radius (m)", radius_);
   form->addRow(plan_);
-  auto* lab = new QPushButton("Open shown edge test in the Predicate Lab", this);
+  auto* lab = new QPushButton("Open edge test in the Lab", this);
   lab->setObjectName("plan.openInLab");
-  lab->setToolTip("The obstacles stage's edge test, its obstacle and parent sphere as a case");
+  lab->setToolTip(
+      "Open the edge test shown in the obstacles stage (its portals, obstacle and parent sphere) "
+      "in the Predicate Lab as a case");
   form->addRow(lab);
   connect(lab, &QPushButton::clicked, this, &PlanPanel::openInLabRequested);
 
@@ -90,11 +92,15 @@ PlanPanel::PlanPanel(QWidget* parent) : QWidget(parent) {
   auto* buttons = new QHBoxLayout;
   buttons->addWidget(add_);
   buttons->addWidget(delete_);
-  auto* obs = new QGroupBox("Obstacles (drag the orange handles)", this);
+  auto* obs = new QGroupBox("Obstacles", this);
   obs->setToolTip(
       "Drag an obstacle's orange handle in the view: it slides in the horizontal "
       "plane and keeps its height.");
   auto* obsForm = new QFormLayout(obs);
+  obsForm->setRowWrapPolicy(QFormLayout::WrapLongRows);  // fields below labels when narrow
+  auto* dragHint = new QLabel("Drag the orange handles in the view to move them.", this);
+  dragHint->setWordWrap(true);
+  obsForm->addRow(dragHint);
   obsForm->addRow(obstacles_);
   obsForm->addRow("radius (m)", obstacleRadius_);
   obsForm->addRow("velocity (m/s)", vel);
@@ -122,8 +128,10 @@ PlanPanel::PlanPanel(QWidget* parent) : QWidget(parent) {
   comparison_->setObjectName("plan.comparison");
   comparison_->setTextFormat(Qt::RichText);
   comparison_->setTextInteractionFlags(Qt::TextSelectableByMouse);
-  auto* compareBox = new QGroupBox("Compare (same query, strategy B / alpha B)", this);
+  auto* compareBox = new QGroupBox("Compare with a plan B", this);
+  compareBox->setToolTip("The same query planned again with strategy B and alpha B");
   auto* cf = new QFormLayout(compareBox);
+  cf->setRowWrapPolicy(QFormLayout::WrapLongRows);
   cf->addRow("strategy B", compareStrategy_);
   cf->addRow("alpha B", compareAlpha_);
   cf->addRow(compare);

@@ -18,6 +18,8 @@
 #include <QLineEdit>
 #include <QListWidget>
 #include <QPushButton>
+#include <QScrollArea>
+#include <QScrollBar>
 #include <QSpinBox>
 #include <QStatusBar>
 #include <QSurfaceFormat>
@@ -29,10 +31,13 @@
 
 #include <cmath>
 
+#include <vtkActor2DCollection.h>
 #include <vtkCamera.h>
 #include <vtkCommand.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
+#include <vtkTextActor.h>
+#include <vtkTextProperty.h>
 
 #include "compare_widget.h"
 #include "main_window.h"
@@ -86,6 +91,7 @@ class PlanGuiTest : public QObject {
   void noVisibleTextIsClipped();
   void explainSaysWhatEachStepDecided();
   void planEditsUndoAndRedoWithTheKeyboard();
+  void presentationModeEnlargesTextsForAProjector();
 
  private:
   QString scenario() const { return QDir(scenariosFolder()).filePath("maze-plan.json"); }
@@ -97,6 +103,7 @@ class PlanGuiTest : public QObject {
   }
   // Waits until the newest request's plan is shown.
   void waitForPlan();
+  QString clippedTexts() const;
   MainWindow* window_ = nullptr;
 };
 
@@ -648,37 +655,43 @@ void PlanGuiTest::openingAnotherSceneForgetsTheComparison() {
 
 // Every visible spin box, button and single-line label shows its whole text at 1280 x 800,
 // in the lab and in every plan stage (spin boxes showed "-0.400" and "0.7071" cut).
+// The visible texts that do not fit their widget: spin boxes' values, list items (the step
+// list hid "=> HIT" behind a horizontal scroll bar), buttons' labels.
+QString PlanGuiTest::clippedTexts() const {
+  QApplication::processEvents();
+  QStringList clipped;
+  for (QWidget* w : window_->findChildren<QWidget*>()) {
+    if (!w->isVisible() || w->width() <= 1) continue;
+    const QFontMetrics fm(w->font());
+    if (auto* spin = qobject_cast<QAbstractSpinBox*>(w)) {
+      auto* edit = spin->findChild<QLineEdit*>();
+      if (edit && fm.horizontalAdvance(edit->text()) > edit->width() - 4)
+        clipped << spin->objectName() + " \"" + edit->text() + "\"";
+    } else if (auto* list = qobject_cast<QListWidget*>(w)) {
+      // An item's text fits the visible width, or wraps onto more lines.
+      const int visible = list->viewport()->width();
+      for (int i = 0; i < list->count(); ++i) {
+        const QRect row = list->visualItemRect(list->item(i));
+        const QRect need =
+            fm.boundingRect(QRect(0, 0, visible - 6, 10000),
+                            list->wordWrap() ? Qt::TextWordWrap : 0, list->item(i)->text());
+        if (need.width() > visible - 4 || need.height() > row.height() + 1)
+          clipped << list->objectName() + " item \"" + list->item(i)->text() + "\"";
+      }
+    } else if (auto* button = qobject_cast<QPushButton*>(w)) {
+      const QString t = button->text().remove('&');
+      if (!t.isEmpty() && fm.horizontalAdvance(t) > button->width() - 8)
+        clipped << "button \"" + t + "\"";
+    }
+  }
+  return clipped.join(", ");
+}
+
 void PlanGuiTest::noVisibleTextIsClipped() {
   window_->resize(1280, 800);
   auto check = [&](const QString& where) {
-    QApplication::processEvents();
-    QStringList clipped;
-    for (QWidget* w : window_->findChildren<QWidget*>()) {
-      if (!w->isVisible() || w->width() <= 1) continue;
-      const QFontMetrics fm(w->font());
-      if (auto* spin = qobject_cast<QAbstractSpinBox*>(w)) {
-        auto* edit = spin->findChild<QLineEdit*>();
-        if (edit && fm.horizontalAdvance(edit->text()) > edit->width() - 4)
-          clipped << spin->objectName() + " \"" + edit->text() + "\"";
-      } else if (auto* list = qobject_cast<QListWidget*>(w)) {
-        // An item's text fits the visible width, or wraps onto more lines (the step list
-        // hid "=> HIT" behind a horizontal scroll bar).
-        const int visible = list->viewport()->width();
-        for (int i = 0; i < list->count(); ++i) {
-          const QRect row = list->visualItemRect(list->item(i));
-          const QRect need =
-              fm.boundingRect(QRect(0, 0, visible - 6, 10000),
-                              list->wordWrap() ? Qt::TextWordWrap : 0, list->item(i)->text());
-          if (need.width() > visible - 4 || need.height() > row.height() + 1)
-            clipped << list->objectName() + " item \"" + list->item(i)->text() + "\"";
-        }
-      } else if (auto* button = qobject_cast<QPushButton*>(w)) {
-        const QString t = button->text().remove('&');
-        if (!t.isEmpty() && fm.horizontalAdvance(t) > button->width() - 8)
-          clipped << "button \"" + t + "\"";
-      }
-    }
-    QVERIFY2(clipped.isEmpty(), qPrintable(where + ": " + clipped.join(", ")));
+    const QString clipped = clippedTexts();
+    QVERIFY2(clipped.isEmpty(), qPrintable(where + ": " + clipped));
   };
   for (const char* stage : {"search", "obstacles", "cones", "smoothing", "camera"}) {
     window_->stageBar()->setStage(stage);
@@ -688,4 +701,73 @@ void PlanGuiTest::noVisibleTextIsClipped() {
   window_->stageBar()->setStage("predicate");
   QVERIFY(window_->openCaseFile(QDir(examplesFolder()).filePath("thesis-false-negative.json")));
   check("the Predicate Lab");
+}
+
+// Presentation mode (F5, pressed on the 3D view): the view's title and the docks' texts 1.4
+// times larger and a black background behind the scene; the window still fits a 1280 x 800
+// screen in every plan stage and no text is clipped; F5 again restores both.
+void PlanGuiTest::presentationModeEnlargesTextsForAProjector() {
+  window_->resize(1280, 800);
+  auto titleSize = [&]() -> int {
+    if (window_->grabView().isNull()) return -1;  // rendered: the texts are laid out
+    vtkActor2DCollection* actors = window_->roadmapView().renderer()->GetActors2D();
+    actors->InitTraversal();
+    while (vtkActor2D* a = actors->GetNextActor2D())
+      if (auto* t = vtkTextActor::SafeDownCast(a); t && t->GetVisibility() && t->GetInput() &&
+                                                   QString(t->GetInput()).startsWith("maze-plan"))
+        return t->GetTextProperty()->GetFontSize();
+    return -1;
+  };
+  const int before = titleSize();
+  QVERIFY2(before > 0, "no title in the view");
+  const double points = QApplication::font().pointSizeF();
+  QWidget* view = window_->viewWidget();
+  view->setFocus();
+  QTest::keyClick(view, Qt::Key_F5);
+  QVERIFY(window_->presentationMode());
+  const int after = titleSize();
+  QVERIFY2(after >= before * 1.3,
+           qPrintable(QString("title %1 pt, was %2").arg(after).arg(before)));
+  QVERIFY(qAbs(QApplication::font().pointSizeF() - points * MainWindow::kPresentationScale) < 0.01);
+  vtkRenderer* ren = window_->roadmapView().renderer();
+  double bg[3];
+  ren->GetBackground(bg);
+  QVERIFY(!ren->GetGradientBackground() && bg[0] == 0.0 && bg[1] == 0.0 && bg[2] == 0.0);
+  for (const char* stage : {"search", "obstacles", "cones", "smoothing", "camera"}) {
+    window_->stageBar()->setStage(stage);
+    waitForPlan();
+    QApplication::processEvents();
+    const QSize size = window_->size(), least = window_->minimumSizeHint();
+    QVERIFY2(size.width() <= 1280 && size.height() <= 800 && least.width() <= 1280 &&
+                 least.height() <= 800,
+             qPrintable(QString("stage %1: window %2x%3, minimum %4x%5")
+                            .arg(stage)
+                            .arg(size.width())
+                            .arg(size.height())
+                            .arg(least.width())
+                            .arg(least.height())));
+    const QString clipped = clippedTexts();
+    QVERIFY2(clipped.isEmpty(), qPrintable(QString("stage ") + stage + ": " + clipped));
+    // The side docks widened with their panels: none scrolls sideways.
+    for (QDockWidget* d : window_->findChildren<QDockWidget*>()) {
+      auto* scroll = qobject_cast<QScrollArea*>(d->widget());
+      if (!d->isVisible() || !scroll || window_->dockWidgetArea(d) == Qt::BottomDockWidgetArea)
+        continue;
+      QVERIFY2(
+          !scroll->horizontalScrollBar()->isVisible(),
+          qPrintable(QString("stage %1: the %2 dock scrolls sideways (panel %3 px, dock %4 px)")
+                         .arg(stage)
+                         .arg(d->windowTitle())
+                         .arg(scroll->widget()->minimumSizeHint().width())
+                         .arg(d->width())));
+    }
+  }
+  window_->stageBar()->setStage("search");
+  waitForPlan();
+  view->setFocus();
+  QTest::keyClick(view, Qt::Key_F5);
+  QVERIFY(!window_->presentationMode());
+  QCOMPARE(titleSize(), before);
+  QCOMPARE(QApplication::font().pointSizeF(), points);
+  QVERIFY(ren->GetGradientBackground());
 }

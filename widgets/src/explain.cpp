@@ -342,7 +342,7 @@ Explanation explainPlanStep(const Roadmap& map, const PlanRecords& plan, PlanSta
                   (pr.hull ? "hit" : "miss") + ", gap " + num(pr.gap) + " m.";
       }
       e.text +=
-          "\n\n\"Open shown edge test in the Predicate Lab\" (Plan dock) opens it as a case, "
+          "\n\n\"Open edge test in the Lab\" (Plan dock) opens it in the Predicate Lab as a case, "
           "to step through the test.";
       return e;
     }

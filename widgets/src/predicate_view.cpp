@@ -163,6 +163,7 @@ PredicateView::Impl::Impl() {
 void PredicateView::Impl::onSceneStart(vtkObject*, unsigned long, void* self, void*) {
   auto* impl = static_cast<Impl*>(self);
   view_text::syncMarkerCamera(impl->scene, impl->marker);
+  view_text::applyBackground(impl->scene);
 
   // Text scales with the window (designed at 800 x 600).
   const double k = view_text::textScale(impl->scene);

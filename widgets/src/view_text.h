@@ -17,6 +17,7 @@
 
 #include "vtp/geometry/vec3.h"
 #include "vtp/widgets/color.h"
+#include "vtp/widgets/view_style.h"
 
 namespace vtp::view_text {
 
@@ -57,11 +58,26 @@ inline vtkSmartPointer<vtkLookupTable> makeTable(Color (*map)(double), double lo
   return t;
 }
 
-// Scale of the views' texts for the renderer's size (designed at 800 x 600).
+// Scale of the views' texts for the renderer's size (designed at 800 x 600), times the
+// style's (presentation mode).
 inline double textScale(vtkRenderer* r) {
   const int* size = r->GetSize();
   const double w = std::max(size[0], 1), h = std::max(size[1], 1);
-  return std::clamp(std::min(h / 600.0, w / 800.0), 0.65, 2.0);
+  return std::clamp(std::min(h / 600.0, w / 800.0), 0.65, 2.0) * viewStyle().textScale;
+}
+
+// The scene renderer's background: the palette's gradient, or black in high contrast.
+inline void applyBackground(vtkRenderer* scene) {
+  if (viewStyle().highContrast) {
+    scene->GradientBackgroundOff();
+    scene->SetBackground(0.0, 0.0, 0.0);
+  } else {
+    scene->GradientBackgroundOn();
+    scene->SetBackground(palette::kBackgroundBottom.r, palette::kBackgroundBottom.g,
+                         palette::kBackgroundBottom.b);
+    scene->SetBackground2(palette::kBackgroundTop.r, palette::kBackgroundTop.g,
+                          palette::kBackgroundTop.b);
+  }
 }
 
 // Sets the font size to designed * k (rounded) when it differs.
