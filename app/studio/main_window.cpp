@@ -416,6 +416,7 @@ bool MainWindow::presentationMode() const {
 
 void MainWindow::render() {
   updateExplain();
+  updatePlotCursor();
   if (compareMode_)
     compare_->render();
   else

@@ -210,6 +210,8 @@ class MainWindow : public QMainWindow {
   void updateHandles();
   // Refreshes the Explain dock for the stage and step shown (render() calls it).
   void updateExplain();
+  // The Plots dock's cursor: in the camera stage, where along the path the camera is.
+  void updatePlotCursor();
   void render();
 
   PredicateCase case_;

@@ -24,6 +24,7 @@
 #include "compare_widget.h"
 #include "plan_controller.h"
 #include "plan_runner.h"
+#include "plot_panel.h"
 #include "stage_bar.h"
 #include "studio_options.h"
 #include "verdict_panel.h"
@@ -158,6 +159,22 @@ void MainWindow::updateDocks() {
   inspectorDock_->setVisible(!predicate && !isPlanStage());
   planDock_->setVisible(isPlanStage());
   plotDock_->setVisible(isPlanStage());
+}
+
+void MainWindow::updatePlotCursor() {
+  const PlanRecords* r = planController_ ? planController_->latest().get() : nullptr;
+  if (stage_ != "camera" || compareMode_ || r == nullptr || r->smoothed.points.empty()) {
+    plotPanel_->setCursor(std::nullopt);
+    return;
+  }
+  const auto& frames = r->cameraFrames();
+  const int k = planController_->view().step();
+  if (k < 0 || k >= static_cast<int>(frames.size())) {
+    plotPanel_->setCursor(std::nullopt);
+    return;
+  }
+  const CameraFrame& f = frames[static_cast<std::size_t>(k)];
+  plotPanel_->setCursor(arcLengthOfClosestPoint(r->smoothed.points, f.target), "camera");
 }
 
 void MainWindow::updateExplain() {

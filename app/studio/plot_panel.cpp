@@ -2,6 +2,8 @@
 
 #include <QtCharts/QChart>
 #include <QtCharts/QChartView>
+#include <QtCharts/QLegend>
+#include <QtCharts/QLegendMarker>
 #include <QtCharts/QLineSeries>
 #include <QtCharts/QValueAxis>
 
@@ -101,7 +103,17 @@ void PlotPanel::showRecords(const PlanRecords* r) {
   QChart* cc = clearance_->chart();
   clear(vc);
   clear(cc);
+  cursorLines_[0] = cursorLines_[1] = nullptr;
+  cursor_.reset();
   if (r == nullptr || r->result.status != PlanResult::Status::Ok) return;
+  // The cursor's lines, empty until setCursor, drawn last (on top).
+  auto cursorLine = [] {
+    auto* line = new QLineSeries;
+    QPen pen(QColor(0xCC, 0x79, 0xA7));  // reddish purple: not a path's colour
+    pen.setWidthF(2.0);
+    line->setPen(pen);
+    return line;
+  };
   const QColor coarse(0x9A, 0x9A, 0x9A), smoothed(0xE6, 0x9F, 0x00), obstacle(0xD5, 0x5E, 0x00);
   const PathProfile& c = r->coarseProfile;
   const PathProfile& s = r->smoothedProfile;
@@ -112,6 +124,10 @@ void PlotPanel::showRecords(const PlanRecords* r) {
       series(QString("smoothed (%1 %)").arg(r->smoothedMetrics.visibility * 100, 0, 'f', 0), s.s,
              s.visible, smoothed, false));
   const double xMax = std::max(c.s.empty() ? 0.0 : c.s.back(), s.s.empty() ? 0.0 : s.s.back());
+  cursorLines_[0] = cursorLine();
+  vc->addSeries(cursorLines_[0]);
+  cursorRange_[0][0] = -0.1;
+  cursorRange_[0][1] = 1.1;
   setAxes(vc, xMax, -0.1, 1.1, "visible");
   // Clearance: static geometry, and obstacles when there are some.
   double yMax = 0.5;
@@ -133,7 +149,31 @@ void PlotPanel::showRecords(const PlanRecords* r) {
   rc->append(0.0, r->query.cameraRadius);
   rc->append(xMax, r->query.cameraRadius);
   cc->addSeries(rc);
+  cursorLines_[1] = cursorLine();
+  cc->addSeries(cursorLines_[1]);
+  cursorRange_[1][0] = 0.0;
+  cursorRange_[1][1] = yMax * 1.05;
   setAxes(cc, xMax, 0.0, yMax * 1.05, "distance (m)");
+  for (QLineSeries* line : cursorLines_)  // no legend entry until it shows
+    for (QLegendMarker* m : line->chart()->legend()->markers(line))
+      m->setVisible(false);
+}
+
+void PlotPanel::setCursor(std::optional<double> s, const QString& label) {
+  cursor_ = cursorLines_[0] != nullptr ? s : std::nullopt;
+  for (int k = 0; k < 2; ++k) {
+    QLineSeries* line = cursorLines_[k];
+    if (line == nullptr) continue;
+    if (!cursor_) {
+      line->clear();
+    } else {
+      line->replace(
+          QVector<QPointF>{{*cursor_, cursorRange_[k][0]}, {*cursor_, cursorRange_[k][1]}});
+      line->setName(label);
+    }
+    for (QLegendMarker* m : line->chart()->legend()->markers(line))
+      m->setVisible(cursor_.has_value());
+  }
 }
 
 }  // namespace vtp::studio

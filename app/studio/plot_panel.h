@@ -2,15 +2,18 @@
 // PlotPanel: Qt Charts of the shown plan along the path (SPEC 6 quantities): whether the
 // focus is visible, and the clearance to the static geometry and to the obstacles, the
 // coarse path against the smoothed one. Chart views are named "plot.visibility" and
-// "plot.clearance" for tests.
+// "plot.clearance" for tests. A cursor marks the current step's place along the path.
 
 #include <QWidget>
+
+#include <optional>
 
 #include "vtp/widgets/plan_view.h"
 
 namespace QtCharts {
 class QChartView;
-}
+class QLineSeries;
+}  // namespace QtCharts
 
 namespace vtp::studio {
 
@@ -20,12 +23,20 @@ class PlotPanel : public QWidget {
  public:
   explicit PlotPanel(QWidget* parent = nullptr);
   void showRecords(const PlanRecords* records);
+  // The step's place along the path: a vertical line at arc length s in both charts,
+  // named `label` in their legends (the camera stage: the point the camera follows);
+  // nullopt hides it.
+  void setCursor(std::optional<double> s, const QString& label = {});
+  std::optional<double> cursor() const { return cursor_; }
   // Number of series in the charts (for tests).
   int seriesCount() const;
 
  private:
   QtCharts::QChartView* visibility_;
   QtCharts::QChartView* clearance_;
+  QtCharts::QLineSeries* cursorLines_[2] = {nullptr, nullptr};  // visibility, clearance
+  double cursorRange_[2][2] = {{0.0, 1.0}, {0.0, 1.0}};         // y from, to
+  std::optional<double> cursor_;
 };
 
 }  // namespace vtp::studio

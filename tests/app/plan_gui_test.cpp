@@ -45,6 +45,7 @@
 #include "plan_panel.h"
 #include "plot_panel.h"
 #include "stage_bar.h"
+#include "vtp/camera/camera_controller.h"
 #include "vtp/geometry/segment.h"
 #include "vtp/io/scenario.h"
 #include "vtp/planning/metrics.h"
@@ -92,6 +93,7 @@ class PlanGuiTest : public QObject {
   void explainSaysWhatEachStepDecided();
   void planEditsUndoAndRedoWithTheKeyboard();
   void presentationModeEnlargesTextsForAProjector();
+  void plotsMarkWhereTheCameraIs();
 
  private:
   QString scenario() const { return QDir(scenariosFolder()).filePath("maze-plan.json"); }
@@ -577,6 +579,49 @@ void PlanGuiTest::planEditsUndoAndRedoWithTheKeyboard() {
   undo->undo();
   QCOMPARE(pc->query().obstacles.size(), fresh.query.obstacles.size());
   QCOMPARE(pc->query().start, fresh.query.start);
+}
+
+// The Plots dock follows the step (it showed whole paths only): in the camera stage a cursor
+// marks the arc length of the point the camera follows, found independently here by dense
+// sampling of the smoothed path; Ctrl+Right on the 3D view moves it on; other stages have
+// none.
+void PlanGuiTest::plotsMarkWhereTheCameraIs() {
+  window_->stageBar()->setStage("camera");
+  waitForPlan();
+  PlotPanel* plots = window_->plotPanel();
+  const auto plan = window_->planController()->latest();
+  const std::vector<Vec3>& path = plan->smoothed.points;
+  auto oracle = [&](int k) {
+    const Vec3 target = plan->cameraFrames().at(static_cast<std::size_t>(k)).target;
+    const double total = polylineLength(path);
+    double bestD = std::numeric_limits<double>::infinity(), bestS = 0.0;
+    for (int i = 0; i <= 20000; ++i) {
+      const double s = total * i / 20000.0;
+      const double d = distance(pointAtArcLength(path, s), target);
+      if (d < bestD) {
+        bestD = d;
+        bestS = s;
+      }
+    }
+    return bestS;
+  };
+  window_->setStep(0);
+  QVERIFY(plots->cursor().has_value());
+  QVERIFY(std::abs(*plots->cursor() - oracle(0)) < 0.01);
+  QWidget* view = window_->viewWidget();
+  view->setFocus();
+  for (int i = 0; i < 40; ++i)
+    QTest::keyClick(view, Qt::Key_Right, Qt::ControlModifier);
+  const int k = window_->planController()->view().step();
+  QCOMPARE(k, 40);
+  QVERIFY(plots->cursor().has_value());
+  QVERIFY2(
+      std::abs(*plots->cursor() - oracle(k)) < 0.01,
+      qPrintable(
+          QString("cursor %1, the camera's point at %2").arg(*plots->cursor()).arg(oracle(k))));
+  QVERIFY(*plots->cursor() > oracle(0));  // it moved on with the camera
+  window_->stageBar()->setStage("search");
+  QVERIFY(!plots->cursor().has_value());
 }
 
 int main(int argc, char** argv) {

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <nlohmann/json.hpp>
 
 namespace vtp {
@@ -82,6 +83,23 @@ double polylineLength(const std::vector<Vec3>& path) {
 
 Vec3 pointAtArcLength(const std::vector<Vec3>& path, double s) {
   return pointAt(path, cumulative(path), s);
+}
+
+double arcLengthOfClosestPoint(const std::vector<Vec3>& path, const Vec3& p) {
+  if (path.size() < 2) return 0.0;
+  double best = std::numeric_limits<double>::infinity(), at = 0.0, walked = 0.0;
+  for (std::size_t i = 0; i + 1 < path.size(); ++i) {
+    const Segment seg{path[i], path[i + 1]};
+    const double t = closestParameter(seg, p);
+    const double d = distance(lerp(seg.a, seg.b, t), p);
+    const double len = distance(seg.a, seg.b);
+    if (d < best) {
+      best = d;
+      at = walked + t * len;
+    }
+    walked += len;
+  }
+  return at;
 }
 
 double easeProfile(double x) {

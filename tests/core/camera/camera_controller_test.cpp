@@ -14,6 +14,7 @@
 #include "vtp/scene/motion_validator.h"
 #include "vtp/scene/ray_scene.h"
 #include "vtp/scene/triangle_mesh.h"
+#include "vtp/support/splitmix.h"
 
 namespace vtp {
 namespace {
@@ -196,3 +197,39 @@ TEST(CameraGuard, FramesKeepTheCameraRadiusFromObstacles) {
 
 }  // namespace
 }  // namespace vtp
+
+// The arc length of the closest point against dense sampling: every polyline sampled every
+// 1e-4 of its length; the nearest sample's arc length (ties far apart excluded by checking
+// the distances, which must agree).
+TEST(Polyline, ArcLengthOfTheClosestPointAgreesWithDenseSampling) {
+  vtp::SplitMix64 rng(20261223);
+  for (int c = 0; c < 50; ++c) {
+    std::vector<vtp::Vec3> path;
+    const int n = 2 + rng.below(6);
+    for (int i = 0; i < n; ++i)
+      path.push_back({rng.uniform(-3, 3), rng.uniform(-3, 3), rng.uniform(-3, 3)});
+    const vtp::Vec3 p{rng.uniform(-4, 4), rng.uniform(-4, 4), rng.uniform(-4, 4)};
+    const double total = vtp::polylineLength(path);
+    double bestD = std::numeric_limits<double>::infinity(), bestS = 0.0;
+    for (int k = 0; k <= 10000; ++k) {
+      const double s = total * k / 10000.0;
+      const double d = vtp::distance(vtp::pointAtArcLength(path, s), p);
+      if (d < bestD) {
+        bestD = d;
+        bestS = s;
+      }
+    }
+    const double s = vtp::arcLengthOfClosestPoint(path, p);
+    const double d = vtp::distance(vtp::pointAtArcLength(path, s), p);
+    EXPECT_LE(d, bestD + 1e-9) << "case " << c << " (seed 20261223)";
+    EXPECT_NEAR(d, bestD, total * 1e-4 + 1e-9) << "case " << c;
+    // The same place unless two far-apart points are (nearly) as close.
+    if (std::abs(s - bestS) > total * 1e-3) {
+      EXPECT_NEAR(d, bestD, 1e-6) << "case " << c;
+    }
+  }
+  EXPECT_EQ(vtp::arcLengthOfClosestPoint({}, {1, 2, 3}), 0.0);
+  EXPECT_EQ(vtp::arcLengthOfClosestPoint({{1, 1, 1}}, {1, 2, 3}), 0.0);
+  // A point beyond the end: the whole length.
+  EXPECT_DOUBLE_EQ(vtp::arcLengthOfClosestPoint({{0, 0, 0}, {2, 0, 0}}, {5, 1, 0}), 2.0);
+}

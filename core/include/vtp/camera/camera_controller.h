@@ -86,6 +86,9 @@ Vec3 guardedMove(const MotionValidator& validator, const std::vector<Vec3>& path
 // Arc length of the polyline and the point at arc length s (clamped to [0, length]).
 double polylineLength(const std::vector<Vec3>& path);
 Vec3 pointAtArcLength(const std::vector<Vec3>& path, double s);
+// The arc length of the polyline's point closest to p (the first such point on a tie; 0 for
+// an empty path).
+double arcLengthOfClosestPoint(const std::vector<Vec3>& path, const Vec3& p);
 
 // The ease profile q(x) on [0, 1] (clamped outside) and its derivative.
 double easeProfile(double x);
