@@ -6,7 +6,7 @@ find_package(VTK REQUIRED COMPONENTS
   RenderingCore RenderingOpenGL2 RenderingFreeType RenderingAnnotation RenderingUI
   FiltersSources FiltersGeometry FiltersCore FiltersGeneral
   InteractionStyle InteractionWidgets
-  IOImage ImagingCore ImagingGeneral)
+  IOImage IOOggTheora ImagingCore ImagingGeneral)
 
 add_library(vtp_widgets
   src/color.cpp
@@ -39,6 +39,7 @@ add_library(vtp_widgets
   src/compare_view.cpp
   src/explain.cpp
   src/view_style.cpp
+  src/video_writer.cpp
 )
 add_library(vtp::widgets ALIAS vtp_widgets)
 target_include_directories(vtp_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -14,12 +14,14 @@
 #include "plan_runner.h"
 #include "scene_document.h"
 #include "shot_manifest.h"
+#include "vtp/io/png_image.h"
 #include "vtp/io/screenshot_text.h"
 #include "vtp/scene/ray_scene.h"
 #include "vtp/widgets/compare_view.h"
 #include "vtp/widgets/offscreen.h"
 #include "vtp/widgets/plan_view.h"
 #include "vtp/widgets/roadmap_view.h"
+#include "vtp/widgets/video_writer.h"
 
 namespace vtp::studio {
 namespace {
@@ -203,6 +205,34 @@ int runScreenshot(const StudioOptions& o, std::ostream& err) {
     // Progress on a terminal only (a count that rewrites itself); the last line always.
     const bool terminal = &err == &std::cerr && ::isatty(STDERR_FILENO) == 1;
     int done = 0;
+    if (isVideoPath(o.screenshot)) {
+      // One video: each step rendered to a temporary PNG, read back, then removed.
+      const int fps = o.fps > 0 ? o.fps : (o.stage == "camera" ? 30 : 10);
+      VideoWriter video(o.screenshot, fps);
+      const std::filesystem::path frame =
+          std::filesystem::temp_directory_path() /
+          ("vtp_video_frame_" + std::to_string(static_cast<long>(::getpid())) + ".png");
+      struct Remove {  // the temporary frame and its text sidecar, also on an error
+        std::filesystem::path png;
+        ~Remove() {
+          std::error_code ec;
+          std::filesystem::remove(png, ec);
+          std::filesystem::remove(screenshotTextPath(png.string()), ec);
+        }
+      } remove{frame};
+      for (int step = *o.stepsFrom; step <= *o.stepsTo; step += o.stepsBy) {
+        shot.step = step;
+        renderShot(shot, cache, frame.string());
+        video.add(readPng(frame.string()));
+        ++done;
+        if (terminal) err << "\rvtp-studio: " << done << " of " << count << " frames" << std::flush;
+      }
+      video.finish();
+      if (terminal) err << '\n';
+      err << "vtp-studio: " << done << " frames at " << fps << " per second, " << o.screenshot
+          << '\n';
+      return 0;
+    }
     for (int step = *o.stepsFrom; step <= *o.stepsTo; step += o.stepsBy) {
       shot.step = step;
       renderShot(shot, cache, sequencePath(o.screenshot, step));

@@ -276,6 +276,17 @@ void MainWindow::buildMenus() {
     const int last = stageBar_->last();
     exportStageImages(folder, 0, last, std::max(1, (last + 299) / 300));  // at most 300
   });
+  addItem(file, "Export stage as &video...", QKeySequence("Ctrl+Alt+E"), this, [this] {
+    QString path = QFileDialog::getSaveFileName(this, "Export the stage as a video",
+                                                stage_ + ".ogv", "Ogg Theora videos (*.ogv)");
+    if (path.isEmpty()) return;
+    if (!path.endsWith(".ogv")) path += ".ogv";
+    // The play range (Tools > Play from / to this step) at the play speed (auto: the stage's
+    // own rate), at most 1800 frames.
+    const int from = stageBar_->playFrom(), to = stageBar_->playTo();
+    exportStageVideo(path, from, to, std::max(1, (to - from + 1800) / 1800),
+                     std::min(stageBar_->stepsPerSecond(), 120));
+  });
   file->addSeparator();
   addItem(file, "&Quit", QKeySequence::Quit, this, [this] { close(); });
 

@@ -76,6 +76,10 @@ class MainWindow : public QMainWindow {
   // The current stage's steps from, from + by, ... to as FOLDER/STAGE_0042.png, with a
   // progress dialog (Cancel stops); the step shown is restored. Returns the images written.
   int exportStageImages(const QString& folder, int from, int to, int by = 1);
+  // The same steps as one video (Ogg Theora, .ogv) at fps frames per second (0: the stage's
+  // own rate, the camera stage's real time, else 10), with a progress dialog (Cancel leaves
+  // no file). Returns the frames written (0 when cancelled or on an error, with a message).
+  int exportStageVideo(const QString& path, int from, int to, int by = 1, int fps = 0);
 
   // A new case (file, example, disagreement): undoable, resets the camera.
   void loadCase(const PredicateCase& c, const QString& undoText);

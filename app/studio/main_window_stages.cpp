@@ -17,6 +17,8 @@
 #include <QStatusBar>
 #include <QTextBrowser>
 
+#include <cstring>
+
 #include <vtkCamera.h>
 #include <vtkRenderWindowInteractor.h>
 #include <vtkRenderer.h>
@@ -34,6 +36,7 @@
 #include "vtp/widgets/explain.h"
 #include "vtp/widgets/predicate_view.h"
 #include "vtp/widgets/verdict_text.h"
+#include "vtp/widgets/video_writer.h"
 #include "window_parts.h"
 
 namespace vtp::studio {
@@ -246,10 +249,56 @@ int MainWindow::exportStageImages(const QString& folder, int from, int to, int b
     QApplication::processEvents();
   }
   setStep(original);
-  statusBar()->showMessage(QString("Exported %1 images of the %2 stage to %3 (make a video: "
-                                   "ffmpeg -framerate 10 -pattern_type glob -i '%2_*.png' out.mp4)")
+  statusBar()->showMessage(QString("Exported %1 images of the %2 stage to %3 (File > Export "
+                                   "stage as video makes one video of them)")
                                .arg(written)
                                .arg(stage_, folder));
+  return written;
+}
+
+int MainWindow::exportStageVideo(const QString& path, int from, int to, int by, int fps) {
+  const int original = step();
+  const int count = to >= from && by > 0 ? (to - from) / by + 1 : 0;
+  if (fps <= 0) fps = stage_ == "camera" ? static_cast<int>(CameraParams{}.frameRate) : 10;
+  QProgressDialog progress("Exporting the " + stage_ + " stage as a video...", "Cancel", 0, count,
+                           this);
+  progress.setWindowModality(Qt::WindowModal);
+  progress.setMinimumDuration(0);
+  int written = 0;
+  try {
+    VideoWriter video(path.toStdString(), fps);
+    for (int k = 0; k < count; ++k) {
+      if (progress.wasCanceled()) break;
+      setStep(from + k * by);
+      const QImage shot = grabView().convertToFormat(QImage::Format_RGB888);
+      RgbImage frame;
+      frame.width = shot.width();
+      frame.height = shot.height();
+      frame.rgb.resize(static_cast<std::size_t>(frame.width) * frame.height * 3);
+      for (int y = 0; y < frame.height; ++y)
+        std::memcpy(frame.pixel(0, y), shot.constScanLine(y),
+                    static_cast<std::size_t>(frame.width) * 3);
+      video.add(frame);
+      progress.setValue(k + 1);
+      QApplication::processEvents();
+    }
+    if (progress.wasCanceled()) {
+      written = 0;  // the writer removes its temporary file; the target is untouched
+      statusBar()->showMessage("Video export cancelled: nothing written");
+    } else {
+      video.finish();
+      written = video.frames();
+      statusBar()->showMessage(QString("Exported %1 frames of the %2 stage at %3 per second to %4")
+                                   .arg(written)
+                                   .arg(stage_)
+                                   .arg(fps)
+                                   .arg(path));
+    }
+  } catch (const std::exception& e) {
+    written = 0;
+    showError("Cannot export the video", QString::fromStdString(e.what()));
+  }
+  setStep(original);
   return written;
 }
 

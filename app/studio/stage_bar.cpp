@@ -206,4 +206,8 @@ void StageBar::tick() {
   if (next >= playTo()) setPlaying(false);
 }
 
+int StageBar::stepsPerSecond() const {
+  return speed_ != nullptr ? speed_->value() : 0;
+}
+
 }  // namespace vtp::studio

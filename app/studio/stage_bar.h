@@ -46,6 +46,8 @@ class StageBar : public QWidget {
   bool hasPlayRange() const { return playFrom_ >= 0; }
   int playFrom() const { return playFrom_ >= 0 ? playFrom_ : 0; }
   int playTo() const { return playFrom_ >= 0 ? playTo_ : last(); }
+  // The speed box: steps per second, 0 on auto.
+  int stepsPerSecond() const;
 
  signals:
   void stageChanged(const QString& name);

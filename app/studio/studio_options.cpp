@@ -25,7 +25,7 @@ int toInt(const std::string& s, const std::string& option) {
 std::string usage() {
   return "usage: vtp-studio [FILE] [--scenario FILE] [--case ID] [--stage STAGE] [--step N]\n"
          "                  [--compare STRATEGY:ALPHA] [--screenshot OUT.png] [--size WxH]\n"
-         "                  [--steps FROM:TO[:BY]]\n"
+         "                  [--steps FROM:TO[:BY]] [--fps N]\n"
          "       vtp-studio --shots MANIFEST.json --out DIR\n"
          "  STAGE: predicate (FILE: predicate cases) or scene, spheres, portals, graph,\n"
          "         visibility, or search, obstacles, cones, smoothing, camera (FILE: a\n"
@@ -37,8 +37,9 @@ std::string usage() {
          "  --screenshot renders the view headless to OUT.png (needs an X server) and exits,\n"
          "         with OUT.text.json beside it: every text the picture shows.\n"
          "  --steps FROM:TO[:BY] (with --screenshot OUT.png) renders steps FROM to TO as an\n"
-         "         image sequence OUT_0000.png, ... (numbered by step; make a video with\n"
-         "         ffmpeg -framerate 10 -i OUT_%04d.png out.mp4).\n"
+         "         image sequence OUT_0000.png, ... (numbered by step); with --screenshot\n"
+         "         OUT.ogv as one video (Ogg Theora) at --fps N frames per second (1 to 120;\n"
+         "         default 10, the camera stage 30: its real time).\n"
          "  --shots MANIFEST.json --out DIR renders every shot of a screenshot manifest in\n"
          "         one process to DIR/NAME.png and DIR/NAME.text.json (docs/testing.md,\n"
          "         \"Screenshot suites\"); compare with `vtp compare-dir BASELINES DIR`.\n"
@@ -87,6 +88,9 @@ StudioOptions parseOptions(const std::vector<std::string>& args) {
                          ": expected 0 <= FROM <= TO, BY >= 1, at most 100000 images");
     } else if (a == "--screenshot") {
       o.screenshot = value();
+    } else if (a == "--fps") {
+      o.fps = toInt(value(), a);
+      if (o.fps < 1 || o.fps > 120) throw UsageError("--fps: must be 1 to 120");
     } else if (a == "--size") {
       const std::string& s = value();
       const auto x = s.find('x');
@@ -110,6 +114,13 @@ StudioOptions parseOptions(const std::vector<std::string>& args) {
                      "search, obstacles, cones, smoothing, camera)");
   if (!o.screenshot.empty() && o.scenario.empty())
     throw UsageError("--screenshot needs --scenario FILE");
+  if (isVideoPath(o.screenshot) && !o.stepsFrom)
+    throw UsageError("--screenshot " + o.screenshot +
+                     ": a video needs the steps it shows, --steps FROM:TO[:BY]");
+  if (o.fps != 0 && !isVideoPath(o.screenshot))
+    throw UsageError("--fps goes with a video, --screenshot OUT.ogv");
+  if (!o.screenshot.empty() && o.screenshot == o.scenario)
+    throw UsageError("--screenshot " + o.screenshot + ": the output would overwrite the input");
   if (o.stepsFrom && o.screenshot.empty())
     throw UsageError(
         "--steps FROM:TO[:BY] needs --screenshot OUT.png (the images are OUT_0000.png, ...)");
@@ -128,6 +139,10 @@ PredicateCase loadCase(const std::string& path, const std::string& id) {
   for (const PredicateCase& c : cases)
     if (id.empty() || c.id == id) return c;
   throw UsageError(path + ": no case with id \"" + id + "\"");
+}
+
+bool isVideoPath(const std::string& path) {
+  return path.size() > 4 && path.compare(path.size() - 4, 4, ".ogv") == 0;
 }
 
 bool isRoadmapStage(const std::string& stage) {

@@ -39,6 +39,9 @@ struct StudioOptions {
   // (one per step, numbered by step), e.g. for slides or a video.
   std::optional<int> stepsFrom, stepsTo;
   int stepsBy = 1;
+  // With --screenshot OUT.ogv and --steps: one video of the steps instead, at --fps frames
+  // per second (0: the stage's own rate, 30 for the camera stage, else 10).
+  int fps = 0;
   // --shots MANIFEST --out DIR: a screenshot suite (headless.h).
   std::string shots;
   std::string outDir;
@@ -56,6 +59,9 @@ std::string usage();
 // The case `id` of the file (the first one when id is empty). Throws InputError (bad
 // file) or UsageError (no such case, or a segment-frustum file for the connection lab).
 PredicateCase loadCase(const std::string& path, const std::string& id);
+
+// Whether an output path is a video (".ogv").
+bool isVideoPath(const std::string& path);
 
 // Whether the stage is one of the roadmap stages (not `predicate`).
 bool isRoadmapStage(const std::string& stage);

@@ -41,6 +41,15 @@ add_error_test(studio.step_out_of_range EXIT 2 LABELS gui
   MATCH "--step 100000: the spheres stage of .*maze-small\\.json has steps 0 to 289"
   COMMAND $<TARGET_FILE:vtp-studio> --stage spheres --step 100000
           --scenario ${scenarios}/maze-small.json --screenshot ${never})
+# A video needs its steps; --fps only goes with a video, within 1 to 120.
+add_error_test(studio.video_needs_steps EXIT 2 LABELS gui
+  MATCH "--screenshot .*never\\.ogv: a video needs the steps it shows, --steps FROM:TO"
+  COMMAND $<TARGET_FILE:vtp-studio> --stage camera --scenario ${scenarios}/maze-plan.json
+          --screenshot ${CMAKE_BINARY_DIR}/Testing/Temporary/never.ogv)
+add_error_test(studio.fps_out_of_range EXIT 2 LABELS gui
+  MATCH "--fps: must be 1 to 120"
+  COMMAND $<TARGET_FILE:vtp-studio> --stage camera --steps 0:3 --fps 500
+          --scenario ${scenarios}/maze-plan.json --screenshot ${CMAKE_BINARY_DIR}/Testing/Temporary/never.ogv)
 
 find_package(Qt5 REQUIRED COMPONENTS Test)
 add_executable(vtp_predicate_lab_test predicate_lab_test.cpp)

@@ -13,10 +13,12 @@
 #include <QDockWidget>
 #include <QDoubleSpinBox>
 #include <QElapsedTimer>
+#include <QFile>
 #include <QFontMetrics>
 #include <QLabel>
 #include <QLineEdit>
 #include <QListWidget>
+#include <QProgressDialog>
 #include <QPushButton>
 #include <QScrollArea>
 #include <QScrollBar>
@@ -25,6 +27,7 @@
 #include <QSurfaceFormat>
 #include <QTemporaryDir>
 #include <QTextBrowser>
+#include <QTimer>
 #include <QToolButton>
 #include <QUndoStack>
 #include <QtTest>
@@ -94,6 +97,7 @@ class PlanGuiTest : public QObject {
   void planEditsUndoAndRedoWithTheKeyboard();
   void presentationModeEnlargesTextsForAProjector();
   void plotsMarkWhereTheCameraIs();
+  void aStageExportsAsAVideoAndCancelLeavesNoFile();
 
  private:
   QString scenario() const { return QDir(scenariosFolder()).filePath("maze-plan.json"); }
@@ -622,6 +626,45 @@ void PlanGuiTest::plotsMarkWhereTheCameraIs() {
   QVERIFY(*plots->cursor() > oracle(0));  // it moved on with the camera
   window_->stageBar()->setStage("search");
   QVERIFY(!plots->cursor().has_value());
+}
+
+// File > Export stage as video: the camera stage's frames 0 to 60, every third, as one Ogg
+// Theora file of 21 frames (the unit test VideoWriter.* reads such files back); the step
+// shown is kept. Cancel in the progress dialog, clicked while a long export runs, leaves no
+// file and no temporary one.
+void PlanGuiTest::aStageExportsAsAVideoAndCancelLeavesNoFile() {
+  window_->stageBar()->setStage("camera");
+  waitForPlan();
+  window_->setStep(7);
+  QTemporaryDir dir;
+  const QString path = dir.filePath("camera.ogv");
+  QCOMPARE(window_->exportStageVideo(path, 0, 60, 3), 21);
+  QCOMPARE(window_->planController()->view().step(), 7);
+  QFile f(path);
+  QVERIFY(f.open(QIODevice::ReadOnly));
+  const QByteArray head = f.read(64);
+  QVERIFY(head.startsWith("OggS"));
+  QVERIFY(head.contains("theora"));
+  f.close();
+
+  const QString cancelled = dir.filePath("cancelled.ogv");
+  bool clicked = false;
+  QTimer::singleShot(0, this, [&] {  // runs in the export loop, after its first frame
+    QProgressDialog* progress = nullptr;
+    for (auto* d : window_->findChildren<QProgressDialog*>())
+      if (d->isVisible() && d->labelText().startsWith("Exporting")) progress = d;
+    if (progress == nullptr) return;
+    for (auto* b : progress->findChildren<QPushButton*>())
+      if (b->text().remove('&') == "Cancel") {
+        QTest::mouseClick(b, Qt::LeftButton);
+        clicked = true;
+      }
+  });
+  QCOMPARE(window_->exportStageVideo(cancelled, 0, window_->stageBar()->last(), 1), 0);
+  QVERIFY2(clicked, "the progress dialog had no Cancel button to click");
+  QVERIFY(!QFile::exists(cancelled));
+  QCOMPARE(QDir(dir.path()).entryList({"*.part-*"}, QDir::Files).size(), 0);
+  QCOMPARE(window_->planController()->view().step(), 7);
 }
 
 int main(int argc, char** argv) {

@@ -166,5 +166,29 @@ TEST(Shots, AStepRangeIsAnImageSequence) {
   EXPECT_FALSE(compareImages(four, readPng((d / "seq_0000.png").string())).passed);
 }
 
+// --steps with --screenshot OUT.ogv: one video of the steps at --fps (the VideoWriter tests
+// read such files back frame by frame); no frame image is left behind.
+TEST(Shots, AStepRangeToAnOgvFileIsOneVideo) {
+  const fs::path d = tempDir("video");
+  StudioOptions o;
+  o.scenario = std::string(VTP_DATASETS_DIR) + "/predicate/ball-in-region-1.json";
+  o.width = 320;
+  o.height = 240;
+  o.screenshot = (d / "steps.ogv").string();
+  o.stepsFrom = 0;
+  o.stepsTo = 8;
+  o.fps = 2;
+  std::ostringstream err;
+  ASSERT_EQ(runScreenshot(o, err), 0) << err.str();
+  EXPECT_NE(err.str().find("9 frames at 2 per second"), std::string::npos) << err.str();
+  std::ifstream in(o.screenshot, std::ios::binary);
+  std::string head(64, '\0');
+  in.read(head.data(), 64);
+  EXPECT_EQ(head.substr(0, 4), "OggS");
+  EXPECT_NE(head.find("theora"), std::string::npos);
+  for (const auto& e : fs::directory_iterator(d))
+    EXPECT_EQ(e.path().extension(), ".ogv") << e.path();
+}
+
 }  // namespace
 }  // namespace vtp::studio

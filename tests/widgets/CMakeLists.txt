@@ -1,5 +1,5 @@
 vtp_add_test(vtp_widgets_test
-  SOURCES convex_hull_test.cpp predicate_view_test.cpp plan_view_test.cpp
+  SOURCES convex_hull_test.cpp predicate_view_test.cpp plan_view_test.cpp video_writer_test.cpp
   LABELS unit
   LIBS vtp_widgets)
 
