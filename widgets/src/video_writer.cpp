@@ -35,8 +35,8 @@ VideoWriter::VideoWriter(std::string path, int framesPerSecond)
   const std::filesystem::path folder = std::filesystem::path(path_).parent_path();
   std::error_code ec;
   if (!folder.empty() && !std::filesystem::is_directory(folder, ec))
-    throw std::runtime_error("cannot write the video " + path_ + ": the folder " +
-                             folder.string() + " does not exist");
+    throw std::runtime_error("cannot write the video " + path_ + ": the folder " + folder.string() +
+                             " does not exist");
   if (std::filesystem::is_directory(path_, ec))
     throw std::runtime_error("cannot write the video " + path_ + ": it is a folder");
 }
