@@ -43,6 +43,24 @@ std::string kindText(CaseKind k) {
   return "";
 }
 
+// Why the smoother refused a move (SmoothingRecord::Step::refused), in words.
+std::string refusalText(SmoothingRecord::Step::Refusal r) {
+  using R = SmoothingRecord::Step::Refusal;
+  switch (r) {
+    case R::Texel:
+      return "the new point's texel of the occlusion map does not see the focus";
+    case R::Obstacle:
+      return "a new segment would go deeper into an obstacle inflated by rc";
+    case R::Shadow:
+      return "the new segments would spend more length in the shadow frusta";
+    case R::Clearance:
+      return "a new segment would come closer than rc to a wall, or leave the domain";
+    case R::None:
+      break;
+  }
+  return "no rule (the record says nothing refused it)";
+}
+
 std::string html(const std::string& s) {
   std::string out;
   for (char ch : s) {
@@ -401,19 +419,21 @@ Explanation explainPlanStep(const Roadmap& map, const PlanRecords& plan, PlanSta
                 std::to_string(s.iteration + 1) + ", node " + std::to_string(s.node);
       const double moved = distance(s.before, s.after);
       switch (s.kind) {
-        case Kind::Move:
+        case Kind::Move: {
           e.text = "Node " + std::to_string(s.node) + " moved " + num(moved) +
                    " m within its portal, toward the point of the disk that minimises the "
-                   "distance to its two neighbours (the candidate, " +
-                   num(distance(s.after, s.candidate)) + " m from where it went).";
-          if (distance(s.after, s.candidate) > 1e-9)
+                   "distance to its two neighbours (the candidate).";
+          if (distance(s.target, s.candidate) > 1e-9)
             e.text +=
-                "\n\nIt did not reach the candidate: the target is the best texel of the "
-                "portal's occlusion map that sees the focus, and the move is halved (up to "
-                "four times) until the new point is on such a texel and its segments keep rc "
-                "from the walls, stay in the domain, go no deeper into an inflated obstacle and "
-                "spend no more length in shadow than before.";
+                "\n\nThe candidate's texel of the occlusion map does not see the focus: "
+                "the move aimed at the best texel that does, " +
+                num(distance(s.target, s.candidate)) + " m from the candidate.";
+          if (s.halvings > 0)
+            e.text += "\n\nThe whole move was refused: " + refusalText(s.refused) + ". Halved " +
+                      view_text::counted(static_cast<std::size_t>(s.halvings), "time", "times") +
+                      " toward the old position, it was taken there.";
           break;
+        } break;
         case Kind::Skip:
           e.text = "Node " + std::to_string(s.node) +
                    " was skipped: the straight segment between its neighbours keeps rc from the "
@@ -440,10 +460,11 @@ Explanation explainPlanStep(const Roadmap& map, const PlanRecords& plan, PlanSta
         }
         case Kind::Reject:
           e.text = "The move of node " + std::to_string(s.node) +
-                   " was rejected: halved four times toward the old position, the new point was "
-                   "never both on a texel that sees the focus and with segments that keep rc "
-                   "from the walls, stay in the domain, go no deeper into an inflated obstacle "
-                   "and gain no shadow; the node stays.";
+                   " was rejected. The whole move was "
+                   "refused: " +
+                   refusalText(s.refused) +
+                   "; halved four times toward the old position it was still refused, so the "
+                   "node stays.";
           break;
       }
       return e;

@@ -79,6 +79,7 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 using Step = SmoothingRecord::Step;
+using Refusal = SmoothingRecord::Step::Refusal;
 
 struct Point {
   Vec3 p;
@@ -224,15 +225,24 @@ class Smoother {
 
     const std::vector<Vec3> before{prev, old, next};
     Vec3 x = target;
+    Refusal first = Refusal::None;  // what refused the full move
     for (int attempt = 0; attempt < 5; ++attempt, x = lerp(old, x, 0.5)) {
-      if (m != nullptr && !allowedAt(*m, x, special)) continue;
-      if (!acceptable(before, {prev, x, next}, !special)) continue;
+      const Refusal why = m != nullptr && !allowedAt(*m, x, special)
+                              ? Refusal::Texel
+                              : refusal(before, {prev, x, next}, !special);
+      if (why != Refusal::None) {
+        if (attempt == 0) first = why;
+        continue;
+      }
       Step s;
       s.node = static_cast<int>(i);
       s.kind = Step::Kind::Move;
       s.before = old;
       s.after = x;
       s.candidate = candidate;
+      s.target = target;
+      s.halvings = attempt;
+      s.refused = first;
       s.owner = n.owner;
       push(s);
       n.p = x;
@@ -244,6 +254,9 @@ class Smoother {
     s.before = old;
     s.after = target;
     s.candidate = candidate;
+    s.target = target;
+    s.halvings = 4;
+    s.refused = first;
     s.owner = n.owner;
     push(s);
     return 0.0;
@@ -415,19 +428,25 @@ class Smoother {
   // obstacle approached deeper than before, and (frustumRule) no more frustum-covered length.
   bool acceptable(const std::vector<Vec3>& before, const std::vector<Vec3>& after, bool frustumRule,
                   double frustumSlack = 0.0) const {
+    return refusal(before, after, frustumRule, frustumSlack) == Refusal::None;
+  }
+  // The first of the rules above that `after` breaks, in the order they are checked.
+  Refusal refusal(const std::vector<Vec3>& before, const std::vector<Vec3>& after, bool frustumRule,
+                  double frustumSlack = 0.0) const {
     for (const Ball& o : ctx_.obstacles) {
       const double dNew = chainDistance(after, o.center);
-      if (dNew <= o.radius && dNew < chainDistance(before, o.center) - 1e-12) return false;
+      if (dNew <= o.radius && dNew < chainDistance(before, o.center) - 1e-12)
+        return Refusal::Obstacle;
     }
     if (frustumRule && !ctx_.frusta.empty() &&
         coveredLength(after) > coveredLength(before) + frustumSlack + 1e-9)
-      return false;
+      return Refusal::Shadow;
     // Static clearance rc along every new segment, exact (motion_validator.h).
     if (validator_) {
       for (std::size_t k = 0; k + 1 < after.size(); ++k)
-        if (!validator_->segmentValid(after[k], after[k + 1])) return false;
+        if (!validator_->segmentValid(after[k], after[k + 1])) return Refusal::Clearance;
     }
-    return true;
+    return Refusal::None;
   }
 
   static double chainDistance(const std::vector<Vec3>& chain, const Vec3& p) {

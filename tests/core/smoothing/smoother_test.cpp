@@ -16,6 +16,7 @@
 
 #include "vtp/roadmap/build_roadmap.h"
 #include "vtp/scene/procedural.h"
+#include "vtp/smoothing/smoothing_replay.h"
 
 namespace vtp {
 namespace {
@@ -473,6 +474,131 @@ TEST_F(MazeSmoothing, KeepsClearanceAndObstaclesAndShortens) {
       "maze: %d paths (%d with obstacles), mean length ratio %.3f, worst clearance "
       "margin %.4f m, %d partial occlusion maps, %.2f ms per smoothing\n",
       paths, withObstacles, sumRatio / paths, worstMargin, partialMaps, sumMs / paths);
+}
+
+// Every move the smoother halved, and every move it rejected, records what refused the whole
+// move; checked here at the recorded target, against the path replayed up to that step:
+// an obstacle approached deeper (exact segment distances), more length in the frusta, a
+// segment closer than rc to the geometry (sampled every millimetre; 1 mm of slack, which
+// sampling cannot see below) or outside the domain, or a texel that does not see the focus.
+// A halved move lands at old + (target - old) / 2^halvings.
+TEST_F(MazeSmoothing, RecordsWhatRefusedEachMove) {
+  using Refusal = SmoothingRecord::Step::Refusal;
+  const Roadmap& m = *map_;
+  std::mt19937_64 rng(99);
+  std::uniform_int_distribution<std::uint32_t> pick(
+      0, static_cast<std::uint32_t>(m.portals.size() - 1));
+  int checked = 0, halved = 0, paths = 0;
+  int byKind[5] = {0, 0, 0, 0, 0};
+  for (int attempt = 0; attempt < 200 && paths < 20; ++attempt) {
+    const std::uint32_t a = pick(rng), b = pick(rng);
+    if (m.component[a] != m.component[b] || a == b) continue;
+    const auto coarse = bfs(a, b);
+    if (!coarse || coarse->nodes.size() < 6) continue;
+    ++paths;
+    SCOPED_TRACE(testing::Message() << "portals " << a << " -> " << b << " (seed 99)");
+    const std::vector<Vec3> before = points(*coarse);
+    SmoothingContext ctx;
+    ctx.roadmap = &m;
+    ctx.scene = scene_;
+    ctx.cameraRadius = kRc;
+    ctx.focus = m.spheres[coarse->nodes[coarse->nodes.size() / 2].sphereToNext].center;
+    std::uniform_real_distribution<double> off(-1.0, 1.0);
+    for (int k = 0; k < 6; ++k) {
+      const Vec3 at = before[1 + (k * 7) % (before.size() - 2)];
+      const Ball o{at + Vec3{off(rng), off(rng) * 0.3, off(rng)}, 0.2};
+      const Ball big = inflated(o, kRc);
+      if (chainMeets(before, big) || contains(big, ctx.focus)) continue;
+      ctx.obstacles.push_back(big);
+      if (auto f = makeShadowFrustum(ctx.focus, o)) ctx.frusta.push_back(*f);
+    }
+    SmoothingRecord record;
+    smoothPath(*coarse, ctx, {}, &record);
+    for (std::size_t k = 0; k < record.steps.size(); ++k) {
+      const auto& st = record.steps[k];
+      const bool isMove = st.kind == SmoothingRecord::Step::Kind::Move;
+      const bool isReject = st.kind == SmoothingRecord::Step::Kind::Reject;
+      if (!isMove && !isReject) continue;
+      if (isMove && st.halvings == 0) {
+        EXPECT_EQ(st.refused, Refusal::None);
+        EXPECT_LT(distance(st.after, st.target), 1e-12);
+        continue;
+      }
+      ++checked;
+      halved += isMove ? 1 : 0;
+      ASSERT_NE(st.refused, Refusal::None) << "step " << k;
+      ++byKind[static_cast<int>(st.refused)];
+      if (isMove) {
+        const Vec3 expect = st.before + (st.target - st.before) * std::ldexp(1.0, -st.halvings);
+        EXPECT_LT(distance(st.after, expect), 1e-9) << "step " << k;
+      }
+      const std::vector<Vec3> path = smoothingPathAt(record, static_cast<int>(k));
+      ASSERT_GT(st.node, 0);
+      ASSERT_LT(static_cast<std::size_t>(st.node) + 1, path.size());
+      const Vec3 prev = path[static_cast<std::size_t>(st.node) - 1];
+      const Vec3 next = path[static_cast<std::size_t>(st.node) + 1];
+      const Vec3 old = path[static_cast<std::size_t>(st.node)];
+      ASSERT_LT(distance(old, st.before), 1e-12) << "step " << k;
+      const Vec3 t = st.target;
+      auto segDist = [](const Vec3& p, const Vec3& q, const Vec3& c) {
+        return distance(Segment{p, q}, c);
+      };
+      switch (st.refused) {
+        case Refusal::Obstacle: {
+          bool deeper = false;
+          for (const Ball& o : ctx.obstacles) {
+            const double dNew = std::min(segDist(prev, t, o.center), segDist(t, next, o.center));
+            const double dOld =
+                std::min(segDist(prev, old, o.center), segDist(old, next, o.center));
+            deeper = deeper || (dNew <= o.radius && dNew < dOld);
+          }
+          EXPECT_TRUE(deeper) << "step " << k << ": no obstacle approached deeper";
+          break;
+        }
+        case Refusal::Shadow: {
+          auto covered = [&](const Vec3& p, const Vec3& q) {
+            return coveredFraction(ctx.frusta, Segment{p, q}).fraction * distance(p, q);
+          };
+          EXPECT_GT(covered(prev, t) + covered(t, next), covered(prev, old) + covered(old, next))
+              << "step " << k;
+          break;
+        }
+        case Refusal::Clearance: {
+          double least = std::numeric_limits<double>::infinity();
+          bool outside = false;
+          for (const auto& [p, q] : {std::pair{prev, t}, std::pair{t, next}}) {
+            const int n = std::max(1, static_cast<int>(distance(p, q) / 0.001));
+            for (int i = 0; i <= n; ++i) {
+              const Vec3 x = lerp(p, q, i / double(n));
+              least = std::min(least, scene_->distanceToGeometry(x, 1.0));
+              outside = outside || !m.domain.contains(x);
+            }
+          }
+          EXPECT_TRUE(outside || least < kRc + 1e-3)
+              << "step " << k << ": the new segments keep " << least << " m";
+          break;
+        }
+        case Refusal::Texel: {
+          const SmoothingRecord::Map* map = nullptr;
+          for (const auto& mm : record.maps)
+            if (mm.owner == st.owner) map = &mm;
+          ASSERT_NE(map, nullptr) << "step " << k;
+          const auto texel = map->map.texelAt(t);
+          EXPECT_NE(map->map.state(texel.i, texel.j), TexelState::Visible) << "step " << k;
+          break;
+        }
+        case Refusal::None:
+          break;
+      }
+    }
+  }
+  // The maze's obstacles and walls refuse moves: the check has something to check.
+  EXPECT_GT(checked, 10);
+  EXPECT_GT(halved, 0);
+  std::printf(
+      "refused moves: %d (%d halved, then taken); texel %d, obstacle %d, shadow %d, "
+      "clearance %d\n",
+      checked, halved, byKind[1], byKind[2], byKind[3], byKind[4]);
 }
 
 }  // namespace

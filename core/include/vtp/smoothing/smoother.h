@@ -69,6 +69,18 @@ struct SmoothingRecord {
     Vec3 candidate;      // Move: the unrestricted minimiser on the disk
     int depth = 0;       // subDivide recursion depth (1 for the first call)
     int owner = -1;      // index of the coarse node the point belongs to
+    // Move and Reject: where the move aimed (the candidate, or the occlusion map's best
+    // allowed texel), how often it was halved toward `before` (Reject: every try failed),
+    // and what refused the full move (None when it was taken whole).
+    Vec3 target;
+    int halvings = 0;
+    enum class Refusal {
+      None,
+      Texel,      // the new point's texel of the occlusion map is not allowed
+      Obstacle,   // a new segment goes deeper into an inflated obstacle
+      Shadow,     // the new segments spend more length in the frusta
+      Clearance,  // a new segment comes closer than rc to the geometry or leaves the domain
+    } refused = Refusal::None;
   };
   struct Map {
     int owner = -1;  // coarse node index
