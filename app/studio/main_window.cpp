@@ -13,6 +13,8 @@
 #include <QDockWidget>
 #include <QFile>
 #include <QFileDialog>
+#include <QInputDialog>
+#include <QLineEdit>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QScreen>
@@ -25,6 +27,8 @@
 #include <QTimer>
 #include <QUndoStack>
 #include <QVBoxLayout>
+
+#include <algorithm>
 
 #include <vtkCamera.h>
 #include <vtkCommand.h>
@@ -202,6 +206,8 @@ MainWindow::MainWindow(QWidget* parent)
   for (const auto& [preset, label] : presets)
     addItem(cameraMenu, label, QKeySequence(QString("Ctrl+%1").arg(presetKey++)), this,
             [this, p = preset] { setCameraPreset(p); });
+  bookmarksMenu_ = cameraMenu->addMenu("&Bookmarks");
+  rebuildBookmarksMenu();
   viewMenu->addAction("Reset camera", this, [this] {
     if (stage_ == "predicate") {
       applyCase(case_, true);
@@ -355,6 +361,79 @@ void MainWindow::setCameraPreset(CameraPreset preset) {
     compare_->matchCamera(cam, static_cast<double>(std::max(1, vtkWidget_->width())) /
                                    std::max(1, vtkWidget_->height()));
   render();
+}
+
+void MainWindow::rebuildBookmarksMenu() {
+  // Not clear(): the action being triggered may be one of these (Add bookmark rebuilds the
+  // menu from its own slot), so the old ones go later, disabled and without shortcuts.
+  for (QAction* old : bookmarksMenu_->actions()) {
+    bookmarksMenu_->removeAction(old);
+    old->setEnabled(false);
+    old->setShortcut({});
+    old->deleteLater();
+  }
+  addItem(bookmarksMenu_, "&Add bookmark...", QKeySequence("Ctrl+Shift+K"), this, [this] {
+    bool ok = false;
+    const QString name = QInputDialog::getText(
+        this, "Add bookmark",
+        "A name for this camera (saved with the scenario):", QLineEdit::Normal,
+        QString("view %1").arg(bookmarks_.size() + 1), &ok);
+    if (ok) addBookmark(name.trimmed());
+  });
+  if (!bookmarks_.empty()) bookmarksMenu_->addSeparator();
+  for (std::size_t k = 0; k < bookmarks_.size(); ++k) {
+    const QString name = QString::fromStdString(bookmarks_[k].name);
+    addItem(bookmarksMenu_, name,
+            k < 9 ? QKeySequence(QString("Alt+%1").arg(k + 1)) : QKeySequence(), this,
+            [this, name] { goToBookmark(name); });
+  }
+}
+
+bool MainWindow::addBookmark(const QString& name) {
+  if (stage_ == "predicate" || !doc_.mesh) {
+    showError("Add bookmark", "Bookmarks keep cameras of a scene: open a scene or a scenario.");
+    return false;
+  }
+  ScenarioBookmark b;
+  b.name = name.toStdString();
+  if (b.name.empty() || b.name.size() > 80) {
+    showError("Add bookmark", "A bookmark's name has 1 to 80 characters.");
+    return false;
+  }
+  vtkCamera* cam = roadmapView_->renderer()->GetActiveCamera();
+  double p[3], f[3], u[3];
+  cam->GetPosition(p);
+  cam->GetFocalPoint(f);
+  cam->GetViewUp(u);
+  b.view = {{p[0], p[1], p[2]}, {f[0], f[1], f[2]}, {u[0], u[1], u[2]}};
+  auto same = std::find_if(bookmarks_.begin(), bookmarks_.end(),
+                           [&](const ScenarioBookmark& o) { return o.name == b.name; });
+  if (same != bookmarks_.end()) {
+    *same = b;
+  } else if (bookmarks_.size() >= kMaxBookmarks) {
+    showError("Add bookmark", QString("A scenario keeps at most %1 bookmarks.").arg(kMaxBookmarks));
+    return false;
+  } else {
+    bookmarks_.push_back(b);
+  }
+  rebuildBookmarksMenu();
+  statusBar()->showMessage("Bookmark \"" + name + "\" kept (File > Save scenario saves it)");
+  return true;
+}
+
+bool MainWindow::goToBookmark(const QString& name) {
+  const std::string n = name.toStdString();
+  const auto it = std::find_if(bookmarks_.begin(), bookmarks_.end(),
+                               [&](const ScenarioBookmark& o) { return o.name == n; });
+  if (it == bookmarks_.end() || stage_ == "predicate") return false;
+  roadmapView_->setCamera(it->view.position, it->view.focalPoint, it->view.up);
+  if (compareMode_)
+    compare_->matchCamera(
+        roadmapView_->renderer()->GetActiveCamera(),
+        static_cast<double>(std::max(1, vtkWidget_->width())) / std::max(1, vtkWidget_->height()));
+  statusBar()->showMessage("Bookmark \"" + name + "\"");
+  render();
+  return true;
 }
 
 void MainWindow::showHelp(const QString& title, const QString& html) {

@@ -24,6 +24,7 @@
 
 #include "scene_document.h"
 #include "vtp/geometry/predicate_case.h"
+#include "vtp/io/scenario.h"
 #include "vtp/widgets/roadmap_view.h"
 
 class QDockWidget;
@@ -157,6 +158,13 @@ class MainWindow : public QMainWindow {
   // The Explain dock's text (HTML): the current step of the stage shown, in words.
   QTextBrowser* explainPanel() const { return explain_; }
   QUndoStack* undoStack() const { return undo_; }
+  // Camera bookmarks of the scene stages (View > Camera > Bookmarks; Alt+1 to Alt+9 go to
+  // the first nine), saved with the scenario. addBookmark keeps the roadmap view's camera
+  // under `name` (replacing a bookmark of that name); false, with a message, in the
+  // Predicate Lab or for a name the scenario format refuses.
+  bool addBookmark(const QString& name);
+  bool goToBookmark(const QString& name);
+  const std::vector<ScenarioBookmark>& bookmarks() const { return bookmarks_; }
   // Presentation mode (View menu, F5): texts in the view and the docks 1.4 times larger, a
   // black background behind the scene.
   void setPresentationMode(bool on);
@@ -227,6 +235,9 @@ class MainWindow : public QMainWindow {
   VerdictPanel* verdictPanel_ = nullptr;
   QUndoStack* undo_ = nullptr;
   QAction* presentationAction_ = nullptr;
+  std::vector<ScenarioBookmark> bookmarks_;
+  QMenu* bookmarksMenu_ = nullptr;
+  void rebuildBookmarksMenu();
   QByteArray layoutBeforePresentation_;  // saveState() when presentation mode began
   QString currentPath_;
   QString lastError_;

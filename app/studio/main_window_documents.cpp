@@ -107,6 +107,8 @@ bool MainWindow::loadDocument(SceneDocument doc, const QString& path) {
   roadmapPanel_->setSettings(doc_.scenario ? buildSettingsOf(*doc_.scenario)
                                            : defaultBuildSettings(doc_));
   resetPlanQuery();
+  bookmarks_ = doc_.scenario ? doc_.scenario->bookmarks : std::vector<ScenarioBookmark>{};
+  rebuildBookmarksMenu();
   inspector_->clear();
   roadmapPanel_->setDescription(doc_.scenario ? QString::fromStdString(doc_.scenario->description)
                                               : QString());
@@ -177,6 +179,7 @@ bool MainWindow::saveScenarioFile(const QString& path) {
         sc.obstacles.push_back(o);
       }
     }
+    sc.bookmarks = bookmarks_;
     writeScenario(path.toStdString(), sc);
     statusBar()->showMessage("Saved scenario " + path);
     addRecent(path);

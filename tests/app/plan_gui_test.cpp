@@ -15,6 +15,7 @@
 #include <QElapsedTimer>
 #include <QFile>
 #include <QFontMetrics>
+#include <QInputDialog>
 #include <QLabel>
 #include <QLineEdit>
 #include <QListWidget>
@@ -98,6 +99,7 @@ class PlanGuiTest : public QObject {
   void presentationModeEnlargesTextsForAProjector();
   void plotsMarkWhereTheCameraIs();
   void aStageExportsAsAVideoAndCancelLeavesNoFile();
+  void cameraBookmarksAreSavedWithTheScenario();
 
  private:
   QString scenario() const { return QDir(scenariosFolder()).filePath("maze-plan.json"); }
@@ -665,6 +667,57 @@ void PlanGuiTest::aStageExportsAsAVideoAndCancelLeavesNoFile() {
   QVERIFY(!QFile::exists(cancelled));
   QCOMPARE(QDir(dir.path()).entryList({"*.part-*"}, QDir::Files).size(), 0);
   QCOMPARE(window_->planController()->view().step(), 7);
+}
+
+// Camera bookmarks: Ctrl+Shift+K on the 3D view asks for a name (typed into the dialog) and
+// keeps the camera; after the camera moves (Ctrl+1, the top preset), Alt+1 brings it back;
+// saved with the scenario, the bookmark is there again, on Alt+1, when the file is reopened.
+void PlanGuiTest::cameraBookmarksAreSavedWithTheScenario() {
+  QWidget* view = window_->viewWidget();
+  vtkCamera* cam = window_->roadmapView().renderer()->GetActiveCamera();
+  auto position = [&] {
+    double p[3];
+    cam->GetPosition(p);
+    return Vec3{p[0], p[1], p[2]};
+  };
+  const Vec3 kept = position();
+  QTimer typer;
+  int tries = 0;
+  connect(&typer, &QTimer::timeout, this, [&] {
+    auto* dialog = qobject_cast<QInputDialog*>(QApplication::activeModalWidget());
+    if (dialog == nullptr) {
+      if (++tries > 100) typer.stop();
+      return;
+    }
+    typer.stop();
+    auto* edit = dialog->findChild<QLineEdit*>();
+    edit->selectAll();
+    QTest::keyClicks(edit, "overview");
+    QTest::keyClick(edit, Qt::Key_Return);
+  });
+  typer.start(20);
+  view->setFocus();
+  QTest::keyClick(view, Qt::Key_K, Qt::ControlModifier | Qt::ShiftModifier);
+  QCOMPARE(window_->bookmarks().size(), std::size_t{1});
+  QCOMPARE(QString::fromStdString(window_->bookmarks()[0].name), QString("overview"));
+
+  view->setFocus();
+  QTest::keyClick(view, Qt::Key_1, Qt::ControlModifier);  // the top preset
+  QVERIFY(distance(position(), kept) > 1e-3);
+  QTest::keyClick(view, Qt::Key_1, Qt::AltModifier);
+  QVERIFY2(distance(position(), kept) < 1e-9, "Alt+1 did not bring the bookmark's camera back");
+
+  QTemporaryDir dir;
+  const QString saved = dir.filePath("bookmarked.json");
+  QVERIFY2(window_->saveScenarioFile(saved), qPrintable(window_->lastError()));
+  QCOMPARE(readScenario(saved.toStdString()).bookmarks.size(), std::size_t{1});
+  QVERIFY2(window_->openScenarioFile(saved), qPrintable(window_->lastError()));
+  QCOMPARE(window_->bookmarks().size(), std::size_t{1});
+  view->setFocus();
+  QTest::keyClick(view, Qt::Key_2, Qt::ControlModifier);  // the front preset
+  QVERIFY(distance(position(), kept) > 1e-3);
+  QTest::keyClick(view, Qt::Key_1, Qt::AltModifier);
+  QVERIFY2(distance(position(), kept) < 1e-6, "the reopened scenario's bookmark is not on Alt+1");
 }
 
 int main(int argc, char** argv) {

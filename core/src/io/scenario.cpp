@@ -234,7 +234,7 @@ Scenario parseScenario(const std::string& text, const std::string& baseDir,
   if (!root.is_object()) throw InputError("scenario \"" + name + "\": expected a JSON object");
   r.onlyKnown(root, "",
               {"description", "expect", "scene", "roadmap", "domain", "camera_radius", "focus",
-               "start", "goal", "alpha", "strategy", "obstacles", "view"});
+               "start", "goal", "alpha", "strategy", "obstacles", "view", "bookmarks"});
   Scenario s;
   if (root.contains("description")) s.description = r.string(root["description"], "description");
   if (root.contains("expect")) {
@@ -321,6 +321,33 @@ Scenario parseScenario(const std::string& text, const std::string& baseDir,
     if (!(length(view.up) > 0.0)) r.fail("view.up", "zero vector");
     s.view = view;
   }
+  if (root.contains("bookmarks")) {
+    const json& list = root["bookmarks"];
+    if (!list.is_array()) r.fail("bookmarks", "expected an array");
+    if (list.size() > kMaxBookmarks)
+      r.fail("bookmarks", "at most " + std::to_string(kMaxBookmarks) + " bookmarks");
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      const std::string path = "bookmarks[" + std::to_string(i) + "]";
+      const json& b = list[i];
+      r.object(b, path);
+      r.onlyKnown(b, path, {"name", "position", "focal_point", "up"});
+      ScenarioBookmark mark;
+      const json& label = r.member(b, "name", path);
+      if (!label.is_string()) r.fail(path + ".name", "expected a string");
+      mark.name = label.get<std::string>();
+      if (mark.name.empty() || mark.name.size() > 80)
+        r.fail(path + ".name", "expected 1 to 80 characters");
+      for (const ScenarioBookmark& other : s.bookmarks)
+        if (other.name == mark.name) r.fail(path + ".name", "\"" + mark.name + "\" is there twice");
+      mark.view.position = r.vec3(r.member(b, "position", path), path + ".position");
+      mark.view.focalPoint = r.vec3(r.member(b, "focal_point", path), path + ".focal_point");
+      if (b.contains("up")) mark.view.up = r.vec3(b["up"], path + ".up");
+      if (!(length(mark.view.up) > 0.0)) r.fail(path + ".up", "zero vector");
+      if (!(distance(mark.view.position, mark.view.focalPoint) > 0.0))
+        r.fail(path + ".focal_point", "the same point as the position: no direction to look");
+      s.bookmarks.push_back(std::move(mark));
+    }
+  }
   return s;
 }
 
@@ -390,6 +417,14 @@ std::string toJson(const Scenario& s) {
     root["view"] = {{"position", toJson(s.view->position)},
                     {"focal_point", toJson(s.view->focalPoint)},
                     {"up", toJson(s.view->up)}};
+  }
+  if (!s.bookmarks.empty()) {
+    root["bookmarks"] = json::array();
+    for (const ScenarioBookmark& b : s.bookmarks)
+      root["bookmarks"].push_back({{"name", b.name},
+                                   {"position", toJson(b.view.position)},
+                                   {"focal_point", toJson(b.view.focalPoint)},
+                                   {"up", toJson(b.view.up)}});
   }
   return root.dump(2) + "\n";
 }

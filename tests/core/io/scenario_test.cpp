@@ -119,6 +119,56 @@ TEST(Scenario, ErrorsNameTheField) {
   EXPECT_THROW(readScenario("/nonexistent/x.json"), InputError);
 }
 
+// Camera bookmarks: read, written and read back the same; mistakes named by bookmark and field.
+TEST(Scenario, BookmarksRoundTripAndMistakesAreNamed) {
+  const std::string q =
+      R"("scene": {"generator": "maze"}, "camera_radius": 0.2, "focus": [0,0,0], "start": [0,0,0], "goal": [0,0,0])";
+  const Scenario s = parseScenario("{" + q + R"(, "bookmarks": [
+    {"name": "doorway", "position": [1, 2, 3], "focal_point": [4, 5, 6], "up": [0, 0, 1]},
+    {"name": "above", "position": [0, 9, 0], "focal_point": [0, 0, 0]}]})");
+  ASSERT_EQ(s.bookmarks.size(), 2u);
+  EXPECT_EQ(s.bookmarks[0].name, "doorway");
+  EXPECT_EQ(s.bookmarks[0].view.position, Vec3(1, 2, 3));
+  EXPECT_EQ(s.bookmarks[0].view.focalPoint, Vec3(4, 5, 6));
+  EXPECT_EQ(s.bookmarks[0].view.up, Vec3(0, 0, 1));
+  EXPECT_EQ(s.bookmarks[1].view.up, Vec3(0, 1, 0));  // the default
+  const Scenario back = parseScenario(toJson(s));
+  ASSERT_EQ(back.bookmarks.size(), 2u);
+  for (std::size_t i = 0; i < 2; ++i) {
+    EXPECT_EQ(back.bookmarks[i].name, s.bookmarks[i].name);
+    EXPECT_EQ(back.bookmarks[i].view.position, s.bookmarks[i].view.position);
+    EXPECT_EQ(back.bookmarks[i].view.focalPoint, s.bookmarks[i].view.focalPoint);
+    EXPECT_EQ(back.bookmarks[i].view.up, s.bookmarks[i].view.up);
+  }
+  EXPECT_EQ(toJson(parseScenario(kMinimal)).find("bookmarks"), std::string::npos);
+  const auto mark = [&](const std::string& body) {
+    return "{" + q + R"(, "bookmarks": )" + body + "}";
+  };
+  expectError(mark(R"({"name": "x"})"), "bookmarks");
+  expectError(mark(R"([{"position": [0,0,0], "focal_point": [1,0,0]}])"), "bookmarks[0].name");
+  expectError(mark(R"([{"name": "", "position": [0,0,0], "focal_point": [1,0,0]}])"),
+              "bookmarks[0].name");
+  expectError(mark(R"([{"name": 7, "position": [0,0,0], "focal_point": [1,0,0]}])"),
+              "bookmarks[0].name");
+  expectError(mark(R"([{"name": "a", "position": [0,0,0], "focal_point": [1,0,0]},
+                        {"name": "a", "position": [0,0,0], "focal_point": [2,0,0]}])"),
+              "bookmarks[1].name");
+  expectError(mark(R"([{"name": "a", "position": [1,1,1], "focal_point": [1,1,1]}])"),
+              "bookmarks[0].focal_point");
+  expectError(
+      mark(R"([{"name": "a", "position": [0,0,0], "focal_point": [1,0,0], "up": [0,0,0]}])"),
+      "bookmarks[0].up");
+  expectError(mark(R"([{"name": "a", "position": [0,0,0], "focal_point": [1,0,0], "zoom": 2}])"),
+              "bookmarks[0].zoom");
+  expectError(mark(R"([{"name": "a", "position": [0,"x",0], "focal_point": [1,0,0]}])"),
+              "bookmarks[0].position[1]");
+  std::string many = "[";
+  for (std::size_t i = 0; i <= kMaxBookmarks; ++i)
+    many += std::string(i ? "," : "") + R"({"name": "b)" + std::to_string(i) +
+            R"(", "position": [0,0,0], "focal_point": [1,0,0]})";
+  expectError(mark(many + "]"), "bookmarks");
+}
+
 TEST(Scenario, WriteReadRoundTripRebasesPaths) {
   const fs::path dir = fs::temp_directory_path() / "vtp_scenario_roundtrip";
   fs::remove_all(dir);

@@ -64,6 +64,15 @@ struct ScenarioView {
   Vec3 up{0, 1, 0};
 };
 
+// A named camera (the GUI's View > Camera > Bookmarks), saved with the scenario: "bookmarks":
+// [{"name": "doorway", "position": [...], "focal_point": [...], "up": [...]}]. Names are
+// unique, 1 to 80 characters; at most kMaxBookmarks.
+struct ScenarioBookmark {
+  std::string name;
+  ScenarioView view;
+};
+inline constexpr std::size_t kMaxBookmarks = 100;
+
 // One claim of a scenario ("expect"): a field of `vtp plan --json`'s output, named by its
 // dotted path ("status", "metrics.visibility", "roadmap.spheres"), equal to a value or
 // within a bound: "status": "ok", "metrics.edges_blocked": {"at_least": 1}.
@@ -91,6 +100,7 @@ struct Scenario {
   Strategy strategy = Strategy::Hull;
   std::vector<ScenarioObstacle> obstacles;
   std::optional<ScenarioView> view;
+  std::vector<ScenarioBookmark> bookmarks;
 };
 
 // Throws InputError naming the field. baseDir resolves relative paths ("" = the current
