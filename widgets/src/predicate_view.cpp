@@ -320,8 +320,12 @@ void PredicateView::Impl::rebuildStep() {
   const ThesisStep& s = trace[step - 1];
   const std::string n = std::to_string(s.number);
   if (!s.points.empty()) layers.addPoints("step points", s.points, 2.2).color(palette::kHighlight);
+  // Markers by the names the Explain text uses (P, Q, closest rim point of C1), else numbered.
   for (std::size_t i = 0; i < s.points.size(); ++i)
-    layers.addLabel("step label " + std::to_string(i), s.points[i], n + "." + std::to_string(i + 1),
+    layers.addLabel("step label " + std::to_string(i), s.points[i],
+                    i < s.pointNames.size() && !s.pointNames[i].empty()
+                        ? s.pointNames[i]
+                        : n + "." + std::to_string(i + 1),
                     palette::kHighlight);
   if (!s.segmentEnds.empty())
     layers.addSegments("step segments", s.segmentEnds, 1.4).color(palette::kHighlight);

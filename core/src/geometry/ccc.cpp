@@ -220,7 +220,7 @@ ThesisVerdict midpointAndRegion(const PreparedCcc& prepared, const Ball& b, cons
   const double axisLength2 = lengthSquared(axis);
   const double along = axisLength2 > 0.0 ? dot(b.center - c1.center, axis) / axisLength2 : 0.0;
   const Vec3 foot = c1.center + axis * along;
-  rec.point(foot);
+  rec.point(foot, "P");
   const Vec3 radial = b.center - foot;
   const double radial2 = lengthSquared(radial);
   bool inside = false;
@@ -241,7 +241,7 @@ ThesisVerdict midpointAndRegion(const PreparedCcc& prepared, const Ball& b, cons
       const double s = (ef * fr - ff * er) / denom;
       const double t = (ee * fr - ef * er) / denom;
       const Vec3 q = ((p1 + e * s) + (foot + radial * t)) * 0.5;
-      rec.point(q);
+      rec.point(q, "Q");
       rec.segment(foot, q);
       inside = radial2 < distanceSquared(foot, q);
       rec.why([&] {
@@ -260,7 +260,7 @@ ThesisVerdict midpointAndRegion(const PreparedCcc& prepared, const Ball& b, cons
 
   // Step 8: overlapping circles: the region of the center decides (regions 1 and 3 count).
   rec.begin(8, "Overlapping circles: region of the obstacle center");
-  rec.point(b.center);
+  rec.point(b.center, "obstacle center");
   const Signs sigma = unprepared ? regionSigns(c) : Signs{prepared.sigma1, prepared.sigma2};
   const double s1 = sigma.s1 * planeOffset(c1, b.center);
   const double s2 = sigma.s2 * planeOffset(c2, b.center);
@@ -338,7 +338,7 @@ ThesisVerdict thesisTest(const PreparedCcc& prepared, const Ball& b, ThesisTrace
   // Steps 2 and 3: the rim points of C1 and C2 closest to the obstacle (A.1).
   rec.begin(2, "Closest rim point of C1 inside the obstacle");
   const Vec3 p1 = closestPointOnRim(c1, b.center);
-  rec.point(p1);
+  rec.point(p1, "closest rim point of C1");
   rec.why([&] {
     return "The rim point of C1 closest to the obstacle center: " +
            detail::compared(distance(p1, b.center), "its distance", b.radius, "r") +
@@ -348,7 +348,7 @@ ThesisVerdict thesisTest(const PreparedCcc& prepared, const Ball& b, ThesisTrace
 
   rec.begin(3, "Closest rim point of C2 inside the obstacle");
   const Vec3 p2 = closestPointOnRim(c2, b.center);
-  rec.point(p2);
+  rec.point(p2, "closest rim point of C2");
   rec.why([&] {
     return "The rim point of C2 closest to the obstacle center: " +
            detail::compared(distance(p2, b.center), "its distance", b.radius, "r") +
@@ -389,7 +389,7 @@ ThesisVerdict thesisTest(const PreparedCcc& prepared, const Ball& b, ThesisTrace
     const Vec3 cutCenter = b.center - d->normal * h;
     if (rec.active()) {
       rec.disk(detail::planeCut(*d, b));
-      rec.point(cutCenter);
+      rec.point(cutCenter, number == 5 ? "cut center in C1's plane" : "cut center in C2's plane");
       rec.why([&] {
         const char* circle = number == 5 ? "C1" : "C2";
         std::string t = std::string("The obstacle's distance to ") + circle +

@@ -57,7 +57,7 @@ ThesisVerdict thesisTest(const ObliqueCone& c, const Ball& b, ThesisTrace* trace
 
   // Step 2: the apex inside the obstacle.
   rec.begin(2, "Apex inside the obstacle");
-  rec.point(c.apex);
+  rec.point(c.apex, "apex");
   rec.why([&] {
     return "The apex (the point end): " +
            detail::compared(distance(c.apex, b.center), "its distance to the center", b.radius,
@@ -70,7 +70,7 @@ ThesisVerdict thesisTest(const ObliqueCone& c, const Ball& b, ThesisTrace* trace
   // the line meets the sphere outside the segment, the disk itself (A.2).
   rec.begin(3, "Segment apex to closest rim point");
   const Vec3 rim = closestPointOnRim(disk, b.center);
-  rec.point(rim);
+  rec.point(rim, "closest rim point");
   rec.segment(c.apex, rim);
   const Segment toRim{c.apex, rim};
   rec.why([&] {
@@ -91,7 +91,7 @@ ThesisVerdict thesisTest(const ObliqueCone& c, const Ball& b, ThesisTrace* trace
   const double h = planeOffset(disk, b.center);
   const Disk cut = detail::planeCut(disk, b);
   rec.disk(cut);
-  rec.point(cut.center);
+  rec.point(cut.center, "cut center");
   rec.why([&] {
     std::string t =
         "The obstacle's distance to the circle's plane |h| = " + detail::num(std::abs(h)) +
@@ -115,7 +115,7 @@ ThesisVerdict thesisTest(const ObliqueCone& c, const Ball& b, ThesisTrace* trace
   const double s = wn != 0.0 ? toPlane / wn : -1.0;
   const Vec3 hit = c.apex + w * s;
   rec.segment(c.apex, b.center);
-  if (s > 0.0) rec.point(hit);
+  if (s > 0.0) rec.point(hit, "ray meets the plane");
   rec.why([&] {
     return "The ray from the apex through the obstacle center meets the circle's plane at s = " +
            detail::num(s) + " (s > 0: ahead of the apex; s >= 1: beyond the center)";
@@ -134,7 +134,7 @@ ThesisVerdict thesisTest(const ObliqueCone& c, const Ball& b, ThesisTrace* trace
 
   // Step 7: on the apex's side of the circle (not beyond the cut).
   rec.begin(7, "Obstacle center between apex and circle");
-  rec.point(b.center);
+  rec.point(b.center, "obstacle center");
   rec.why([&] {
     return "s = " + detail::num(s) +
            (s >= 1.0 ? " >= 1: the center lies between the apex and the circle, hit"

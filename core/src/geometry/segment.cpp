@@ -48,6 +48,7 @@ SegmentThesisResult thesisSegmentTest(const Segment& s, const Ball& b,
     step.decided = decided;
     step.result = result;
     step.points = std::move(points);
+    if (step.points.size() == 2) step.pointNames = {"first crossing", "second crossing"};
     step.segmentEnds = {s.a, s.b};
     trace->push_back(std::move(step));
   };

@@ -17,10 +17,12 @@ class TraceRecorder {
 
   // Starts step `number`; later calls add to it.
   void begin(int number, const char* title) {
-    if (trace_) trace_->push_back(ThesisStep{number, title, false, false, {}, {}, {}, {}, {}});
+    if (trace_) trace_->push_back(ThesisStep{number, title, false, false, {}, {}, {}, {}, {}, {}});
   }
-  void point(const Vec3& p) {
-    if (trace_) trace_->back().points.push_back(p);
+  void point(const Vec3& p, const char* name) {
+    if (!trace_) return;
+    trace_->back().points.push_back(p);
+    trace_->back().pointNames.emplace_back(name);
   }
   void ball(const Ball& b) {
     if (trace_) trace_->back().balls.push_back(b);

@@ -28,13 +28,14 @@ double gap(const ObliqueCone& c, const Ball& b);
 struct ThesisStep {
   int number = 0;
   const char* title = "";
-  bool decided = false;           // this step produced the answer
-  bool result = false;            // the answer, when decided
-  std::vector<Vec3> points;       // points the step computed (rim points, P, Q, ...)
-  std::vector<Ball> balls;        // bounding spheres, plane cuts as balls of their radius
-  std::vector<Disk> disks;        // circles the step computed (plane cuts)
-  std::vector<Vec3> segmentEnds;  // pairs of end points of segments the step tested
-  std::string why;                // the numbers that decided the step, in words (Explain)
+  bool decided = false;                 // this step produced the answer
+  bool result = false;                  // the answer, when decided
+  std::vector<Vec3> points;             // points the step computed (rim points, P, Q, ...)
+  std::vector<std::string> pointNames;  // their names as the Explain text uses them ("P")
+  std::vector<Ball> balls;              // bounding spheres, plane cuts as balls of their radius
+  std::vector<Disk> disks;              // circles the step computed (plane cuts)
+  std::vector<Vec3> segmentEnds;        // pairs of end points of segments the step tested
+  std::string why;                      // the numbers that decided the step, in words (Explain)
 };
 using ThesisTrace = std::vector<ThesisStep>;
 
