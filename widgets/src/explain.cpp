@@ -14,13 +14,11 @@ namespace {
 
 // 3 decimals, as the views print lengths.
 std::string num(double v, int digits = 3) {
-  char buf[48];
-  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
-  return buf;
+  return view_text::fixed(v, digits);
 }
 
 std::string point(const Vec3& p) {
-  return "(" + num(p.x, 2) + ", " + num(p.y, 2) + ", " + num(p.z, 2) + ")";
+  return view_text::vec(p);
 }
 
 std::string nodeName(const PlanRecords& plan, std::uint32_t v) {

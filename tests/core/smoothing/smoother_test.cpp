@@ -396,6 +396,28 @@ class MazeSmoothing : public testing::Test {
     return c;
   }
 
+  // The maze query around a coarse path: the focus in its middle sphere, up to six obstacles
+  // (inflated by rc) near the path but clear of it and of the focus, with their frusta.
+  static SmoothingContext contextNear(const CoarsePath& coarse, std::mt19937_64& rng) {
+    const Roadmap& m = *map_;
+    const std::vector<Vec3> before = points(coarse);
+    SmoothingContext ctx;
+    ctx.roadmap = &m;
+    ctx.scene = scene_;
+    ctx.cameraRadius = kRc;
+    ctx.focus = m.spheres[coarse.nodes[coarse.nodes.size() / 2].sphereToNext].center;
+    std::uniform_real_distribution<double> off(-1.0, 1.0);
+    for (int k = 0; k < 6; ++k) {
+      const Vec3 at = before[1 + (k * 7) % (before.size() - 2)];
+      const Ball o{at + Vec3{off(rng), off(rng) * 0.3, off(rng)}, 0.2};
+      const Ball big = inflated(o, kRc);
+      if (chainMeets(before, big) || contains(big, ctx.focus)) continue;
+      ctx.obstacles.push_back(big);
+      if (auto f = makeShadowFrustum(ctx.focus, o)) ctx.frusta.push_back(*f);
+    }
+    return ctx;
+  }
+
   // Smallest distance to the geometry, sampled every 5 mm.
   static double clearance(const std::vector<Vec3>& p) {
     double c = std::numeric_limits<double>::infinity();
@@ -431,21 +453,7 @@ TEST_F(MazeSmoothing, KeepsClearanceAndObstaclesAndShortens) {
     if (!coarse || coarse->nodes.size() < 6) continue;
     SCOPED_TRACE(testing::Message() << "portals " << a << " -> " << b);
     const std::vector<Vec3> before = points(*coarse);
-    SmoothingContext ctx;
-    ctx.roadmap = &m;
-    ctx.scene = scene_;
-    ctx.cameraRadius = kRc;
-    ctx.focus = m.spheres[coarse->nodes[coarse->nodes.size() / 2].sphereToNext].center;
-    // Obstacles near the path but clear of the coarse path.
-    std::uniform_real_distribution<double> off(-1.0, 1.0);
-    for (int k = 0; k < 6; ++k) {
-      const Vec3 at = before[1 + (k * 7) % (before.size() - 2)];
-      const Ball o{at + Vec3{off(rng), off(rng) * 0.3, off(rng)}, 0.2};
-      const Ball big = inflated(o, kRc);
-      if (chainMeets(before, big) || contains(big, ctx.focus)) continue;
-      ctx.obstacles.push_back(big);
-      if (auto f = makeShadowFrustum(ctx.focus, o)) ctx.frusta.push_back(*f);
-    }
+    const SmoothingContext ctx = contextNear(*coarse, rng);
     withObstacles += ctx.obstacles.empty() ? 0 : 1;
     SmoothingRecord record;
     const SmoothedPath s = smoothPath(*coarse, ctx, {}, &record);
@@ -497,21 +505,7 @@ TEST_F(MazeSmoothing, RecordsWhatRefusedEachMove) {
     if (!coarse || coarse->nodes.size() < 6) continue;
     ++paths;
     SCOPED_TRACE(testing::Message() << "portals " << a << " -> " << b << " (seed 99)");
-    const std::vector<Vec3> before = points(*coarse);
-    SmoothingContext ctx;
-    ctx.roadmap = &m;
-    ctx.scene = scene_;
-    ctx.cameraRadius = kRc;
-    ctx.focus = m.spheres[coarse->nodes[coarse->nodes.size() / 2].sphereToNext].center;
-    std::uniform_real_distribution<double> off(-1.0, 1.0);
-    for (int k = 0; k < 6; ++k) {
-      const Vec3 at = before[1 + (k * 7) % (before.size() - 2)];
-      const Ball o{at + Vec3{off(rng), off(rng) * 0.3, off(rng)}, 0.2};
-      const Ball big = inflated(o, kRc);
-      if (chainMeets(before, big) || contains(big, ctx.focus)) continue;
-      ctx.obstacles.push_back(big);
-      if (auto f = makeShadowFrustum(ctx.focus, o)) ctx.frusta.push_back(*f);
-    }
+    const SmoothingContext ctx = contextNear(*coarse, rng);
     SmoothingRecord record;
     smoothPath(*coarse, ctx, {}, &record);
     for (std::size_t k = 0; k < record.steps.size(); ++k) {
