@@ -84,42 +84,49 @@ int runBenchTable(const BenchTableOptions& o, std::ostream& out, std::ostream& e
     vp.rays = map.visibilityRays;
     vp.earlyStopRays = map.earlyStopRays;
     vp.seed = map.params.seed;
-    std::vector<double> brute(count), table(count), pairRule(count);
+    vp.stratified = false;  // the reference: the pair rule with independent rays
+    VisibilityParams stratifiedRule = vp;
+    stratifiedRule.stratified = true;
+    std::vector<double> brute(count), table(count), pairRule(count), stratifiedPairs(count);
     const int threads = o.threads > 0 ? o.threads : tbb::this_task_arena::max_concurrency();
     tbb::task_arena arena(threads);
     arena.execute([&] {
-      tbb::parallel_for(tbb::blocked_range<std::uint32_t>(0, count, 8),
-                        [&](const tbb::blocked_range<std::uint32_t>& r) {
-                          std::vector<Vec3> a(o.brute), b(o.brute);
-                          std::vector<std::uint8_t> blocked(o.brute);
-                          for (std::uint32_t k = r.begin(); k != r.end(); ++k) {
-                            const auto [i, j] = pairs[k];
-                            const Ball& bi = map.spheres[i];
-                            const Ball& bj = map.spheres[j];
-                            SegmentSampler rng(pairSeed(o.seed ^ 0xb2e7e5eedULL, i, j));
-                            for (std::uint32_t q = 0; q < o.brute; ++q) {
-                              a[q] = rng.inBall(bi);
-                              b[q] = rng.inBall(bj);
-                            }
-                            scene.occluded(a, b, blocked);
-                            std::uint32_t free = 0;
-                            for (const std::uint8_t x : blocked)
-                              free += x ? 0 : 1;
-                            brute[k] = static_cast<double>(free) / o.brute;
-                            table[k] = map.visibility.get(i, j);
-                            pairRule[k] = VisibilityTable::dequantise(VisibilityTable::quantise(
-                                pairVisibility(scene, bi, bj, pairSeed(vp.seed, i, j), vp)));
-                          }
-                        });
+      tbb::parallel_for(
+          tbb::blocked_range<std::uint32_t>(0, count, 8),
+          [&](const tbb::blocked_range<std::uint32_t>& r) {
+            std::vector<Vec3> a(o.brute), b(o.brute);
+            std::vector<std::uint8_t> blocked(o.brute);
+            for (std::uint32_t k = r.begin(); k != r.end(); ++k) {
+              const auto [i, j] = pairs[k];
+              const Ball& bi = map.spheres[i];
+              const Ball& bj = map.spheres[j];
+              SegmentSampler rng(pairSeed(o.seed ^ 0xb2e7e5eedULL, i, j));
+              for (std::uint32_t q = 0; q < o.brute; ++q) {
+                a[q] = rng.inBall(bi);
+                b[q] = rng.inBall(bj);
+              }
+              scene.occluded(a, b, blocked);
+              std::uint32_t free = 0;
+              for (const std::uint8_t x : blocked)
+                free += x ? 0 : 1;
+              brute[k] = static_cast<double>(free) / o.brute;
+              table[k] = map.visibility.get(i, j);
+              pairRule[k] = VisibilityTable::dequantise(VisibilityTable::quantise(
+                  pairVisibility(scene, bi, bj, pairSeed(vp.seed, i, j), vp)));
+              stratifiedPairs[k] = VisibilityTable::dequantise(VisibilityTable::quantise(
+                  pairVisibility(scene, bi, bj, pairSeed(vp.seed, i, j), stratifiedRule)));
+            }
+          });
     });
-    std::vector<double> eTable(count), ePair(count);
+    std::vector<double> eTable(count), ePair(count), eStratified(count);
     std::size_t differ = 0;
     for (std::uint32_t k = 0; k < count; ++k) {
       eTable[k] = std::abs(table[k] - brute[k]);
       ePair[k] = std::abs(pairRule[k] - brute[k]);
+      eStratified[k] = std::abs(stratifiedPairs[k] - brute[k]);
       differ += table[k] != pairRule[k] ? 1 : 0;
     }
-    const Errors t = summarise(eTable), p = summarise(ePair);
+    const Errors t = summarise(eTable), p = summarise(ePair), ps = summarise(eStratified);
     if (o.json) {
       nlohmann::ordered_json j;
       j["spheres"] = n;
@@ -128,6 +135,7 @@ int runBenchTable(const BenchTableOptions& o, std::ostream& out, std::ostream& e
       j["differ"] = differ;
       j["table"] = toJson(t);
       j["pair_rule"] = toJson(p);
+      j["pair_rule_stratified"] = toJson(ps);
       out << j.dump() << '\n';
     } else {
       const auto line = [&](const char* name, const Errors& e) {
@@ -139,6 +147,7 @@ int runBenchTable(const BenchTableOptions& o, std::ostream& out, std::ostream& e
       out << "absolute error against brute force\n";
       line("  table (blocks)", t);
       line("  pair rule alone", p);
+      line("  pair rule alone, stratified rays", ps);
     }
     return kExitOk;
   } catch (const RoadmapFileError& e) {

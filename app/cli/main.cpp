@@ -163,8 +163,12 @@ constexpr const char* kBuildHelp =
     "\"quarters_settled\",\"pairs_by_blocks\",\"pairs_stopped_early\",\"coded_blocks\",\"dense_"
     "blocks\"}\n"
     "(the visibility table's blocks, docs/visibility.md).\n"
-    "Exit code 0 on success, 2 on bad input, an empty roadmap or a coverage below the target\n"
-    "(the message says what and names the parameter to change).";
+    "Coverage: the sampler stops when its own estimate (\"stopping_coverage\") reaches the\n"
+    "target; \"coverage\" is a second, independent sample of the finished roadmap, with its own\n"
+    "noise (within about 0.01 of the target on the shared scenes; it runs a little lower, since\n"
+    "the sampler stops when its estimate first crosses the target).\n"
+    "Exit code 0 on success, 2 on bad input, an empty roadmap or a stopping coverage below the\n"
+    "target (the message says what and names the parameter to change).";
 
 constexpr const char* kExportHelp =
     "Write a roadmap file as JSON: {\"spheres\": [{\"center\", \"radius\"}], \"portals\":\n"

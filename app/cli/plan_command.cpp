@@ -346,6 +346,7 @@ int runPlan(const PlanOptions& o, std::ostream& out, std::ostream& err) {
       }
       certificate = {{"clearance_static", number(staticMin)},
                      {"clearance_obstacles", number(obstacleMin)},
+                     {"clearance_cap", 2.0 * q.cameraRadius},
                      {"camera_radius", q.cameraRadius},
                      {"roadmap_camera_radius", map.cameraRadius}};
     }
@@ -399,9 +400,11 @@ int runPlan(const PlanOptions& o, std::ostream& out, std::ostream& err) {
         const Json& mm = j["metrics"];
         out << "coarse: " << coarse.size() << " nodes, cost " << plan.coarse.cost << '\n'
             << "path: " << path.size() << " points, length " << mm["length"] << " m, visibility "
-            << mm["visibility"] << ", clearance " << mm["clearance_static"] << " m (static) "
-            << mm["clearance_obstacles"] << " m (obstacles), smoothness " << mm["smoothness"]
-            << " rad/m\n";
+            << mm["visibility"] << ", clearance " << mm["clearance_static"] << " m (static), "
+            << (mm["clearance_obstacles"].is_null()
+                    ? std::string("no obstacles")
+                    : mm["clearance_obstacles"].dump() + " m (obstacles)")
+            << ", smoothness " << mm["smoothness"] << " rad/m\n";
         if (o.playTime)
           out << "flight: " << flightExtra["replans"] << " replans ("
               << flightExtra["failed_replans"] << " without a path), " << frames.size()

@@ -62,9 +62,15 @@ TEST(PlanCli, JsonHasTheDocumentedSchemaAndAPathBetweenTheEnds) {
                                       "spheres"}));
   EXPECT_GT(j["roadmap"]["spheres"].get<int>(), 0);
   EXPECT_EQ(keysOf(j["certificate"]),
-            (std::vector<std::string>{"camera_radius", "clearance_obstacles", "clearance_static",
-                                      "roadmap_camera_radius"}));
+            (std::vector<std::string>{"camera_radius", "clearance_cap", "clearance_obstacles",
+                                      "clearance_static", "roadmap_camera_radius"}));
   EXPECT_EQ(j["status"], "ok");
+  // The certificate's static clearance is exact up to its cap (2 rc) and says so.
+  const double cap = j["certificate"]["clearance_cap"];
+  EXPECT_DOUBLE_EQ(cap, 2.0 * j["certificate"]["camera_radius"].get<double>());
+  EXPECT_LE(j["certificate"]["clearance_static"].get<double>(), cap);
+  EXPECT_GE(j["certificate"]["clearance_static"].get<double>(),
+            j["certificate"]["camera_radius"].get<double>());
   const std::vector<std::string> metricKeys{
       "clearance_obstacles", "clearance_static", "edges_blocked",
       "edges_tested",        "expanded",         "length",
@@ -236,7 +242,11 @@ TEST(PlanCli, NamedRoadmapFileIsNeverRewritten) {
 TEST(PlanCli, CacheIsRebuiltForALargerCameraAndSaysWhy) {
   const std::string dir = freshTempDir("plan_cli_cache_radius");
   const std::string cache = dir + "/cache.vtpmap";
-  ASSERT_EQ(runVtp({"plan", scenario(dir, "a"), "--cache", cache}).exitCode, 0);
+  const ProcessResult text = runVtp({"plan", scenario(dir, "a"), "--cache", cache});
+  ASSERT_EQ(text.exitCode, 0) << text.err;
+  // The text form without obstacles says so, not "null m (obstacles)".
+  EXPECT_NE(text.out.find("no obstacles"), std::string::npos) << text.out;
+  EXPECT_EQ(text.out.find("null"), std::string::npos) << text.out;
   const ProcessResult r =
       runVtp({"plan", scenario(dir, "b", [](nlohmann::json& j) { j["camera_radius"] = 0.35; }),
               "--cache", cache, "--json"});

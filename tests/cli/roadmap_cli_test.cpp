@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
@@ -161,6 +162,31 @@ TEST(RoadmapCli, BenchTableReportsBothTablesErrors) {
       runVtp({"bench-table", "gen:rooms:2", "--map", dir + "/none.vtpmap"});
   EXPECT_EQ(missing.exitCode, 2);
   EXPECT_NE(missing.err.find("none.vtpmap"), std::string::npos) << missing.err;
+}
+
+// The accuracy promise of issue 15 on a real scene nobody here modelled: the table a user
+// gets from `vtp build` with the defaults (blocks, stratified rays) is no worse against a
+// 1,024-ray brute force than the table before blocks (the pair rule with independent rays,
+// K = 32), in mean and 99th percentile, on 10,000 seeded pairs (docs/visibility.md).
+TEST(RoadmapCli, DefaultTableIsNoWorseThanThePairRuleOnARealScene) {
+  const std::string scene = std::string(VTP_SHARED_SCENES_DIR) + "/hospital_floor1_walls.dae";
+  if (!std::ifstream(scene).good()) GTEST_SKIP() << scene << " is absent";
+  const std::string dir = freshTempDir("roadmap_cli_table_accuracy");
+  const std::string map = dir + "/hospital.vtpmap";
+  const ProcessResult built = runVtp({"build", scene, "--out", map, "--threads", "2"});
+  ASSERT_EQ(built.exitCode, 0) << built.err;
+  const ProcessResult r =
+      runVtp({"bench-table", scene, "--map", map, "--pairs", "10000", "--threads", "2", "--json"});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  const double tableMean = j["table"]["mean"], pairMean = j["pair_rule"]["mean"];
+  const double tableP99 = j["table"]["p99"], pairP99 = j["pair_rule"]["p99"];
+  std::printf(
+      "hospital_floor1_walls, 10,000 pairs: table mean %.5f p99 %.4f; pair rule mean "
+      "%.5f p99 %.4f\n",
+      tableMean, tableP99, pairMean, pairP99);
+  EXPECT_LE(tableMean, pairMean) << r.out;
+  EXPECT_LE(tableP99, pairP99) << r.out;
 }
 
 // Defaults follow the scene's size (issue 11, item 4): a real scene and a procedural one,

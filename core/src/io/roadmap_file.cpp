@@ -16,6 +16,7 @@
 #include <memory>
 #include <span>
 #include <string_view>
+#include <thread>
 #include <type_traits>
 
 #include "vtp/io/predicate_json.h"
@@ -394,6 +395,12 @@ namespace {
 
 // `backing`, when set, keeps `bytes` alive (a mapped file): the visibility table's stores
 // then stay in it instead of being copied.
+Roadmap decodeSections(const char* payload, std::uint64_t payloadSize,
+                       std::uint32_t sectionCount, std::uint64_t sceneHash,
+                       const std::string& source, const std::string& name,
+                       std::optional<std::uint64_t> expectedSceneHash,
+                       const std::shared_ptr<const MappedFile>& backing);
+
 Roadmap decodeFrom(std::string_view bytes, const std::string& source,
                    std::optional<std::uint64_t> expectedSceneHash,
                    const std::shared_ptr<const MappedFile>& backing) {
@@ -456,9 +463,42 @@ Roadmap decodeFrom(std::string_view bytes, const std::string& source,
                               " bytes after the payload)");
   }
   const char* payload = bytes.data() + headerSize;
-  if (crc32(payload, payloadSize) != payloadCrc) {
-    fail(Kind::Corrupted, "corrupted roadmap file (payload checksum mismatch)");
+  // The payload's checksum on a second thread while the sections are read (half of a large
+  // file's load time each). A mismatch wins over anything the sections said: every error
+  // below is rethrown only after the checksum agreed.
+  std::uint32_t computedCrc = 0;
+  std::thread checksum([&] { computedCrc = crc32(payload, payloadSize); });
+  struct Join {
+    std::thread& t;
+    ~Join() {
+      if (t.joinable()) t.join();
+    }
+  } join{checksum};
+  const auto checksumAgrees = [&] {
+    checksum.join();
+    if (computedCrc != payloadCrc)
+      fail(Kind::Corrupted, "corrupted roadmap file (payload checksum mismatch)");
+  };
+  try {
+    Roadmap map = decodeSections(payload, payloadSize, sectionCount, sceneHash, source,
+                                 name, expectedSceneHash, backing);
+    checksumAgrees();
+    return map;
+  } catch (...) {
+    if (checksum.joinable()) checksumAgrees();
+    throw;
   }
+}
+
+Roadmap decodeSections(const char* payload, std::uint64_t payloadSize,
+                       std::uint32_t sectionCount, std::uint64_t sceneHash,
+                       const std::string& source, const std::string& name,
+                       std::optional<std::uint64_t> expectedSceneHash,
+                       const std::shared_ptr<const MappedFile>& backing) {
+  using Kind = RoadmapFileError::Kind;
+  const auto fail = [&](Kind kind, const std::string& what) {
+    throw RoadmapFileError(kind, name + what);
+  };
   if (expectedSceneHash && *expectedSceneHash != sceneHash) {
     fail(Kind::WrongScene, "roadmap file was built for another scene (scene hash " +
                                hex(sceneHash) + ", this scene " + hex(*expectedSceneHash) + ")");

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <array>
 #include <atomic>
+#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -17,6 +18,7 @@
 #include <utility>
 #include <vector>
 
+#include "../support/parallel.h"
 #include "ball_grid.h"
 #include "cache_aligned.h"
 #include "vtp/geometry/ccc.h"
@@ -137,41 +139,71 @@ struct PlannerIndex {
         for (std::uint32_t k = 0; k < portalCount; ++k)
           adjacentSplit[k] = at[k];
     }
-    // Spheres whose edges are those the roadmap builder makes (every pair of the sphere's
-    // portals once, at the distance of their centers): only there does the triangle
-    // inequality hold along edges, which the uniform-sphere rule needs; a roadmap file may
-    // hold fewer or other edges, and its spheres then relax every edge.
-    {
-      std::vector<std::array<std::uint32_t, 3>> pairs;
-      pairs.reserve(map.edges.size());
-      sphereMetric.assign(n, 1);
-      std::vector<std::uint64_t> edgesIn(n, 0), distinct(n, 0);
-      for (const GraphEdge& g : map.edges) {
-        const double d =
-            distance(map.portals[g.portalA].disk.center, map.portals[g.portalB].disk.center);
-        if (!(g.length == d)) sphereMetric[g.sphere] = 0;
-        ++edgesIn[g.sphere];
-        pairs.push_back({g.sphere, std::min(g.portalA, g.portalB), std::max(g.portalA, g.portalB)});
+    // The landmarks (most of the start: Dijkstras over the whole graph) on one thread, the
+    // rest on another; neither writes what the other reads.
+    const ParallelRunner runner(2);
+    runner.forChunks(2, 1, [&](std::size_t begin, std::size_t) {
+      if (begin == 0) {
+        buildLandmarks();
+        return;
       }
-      std::sort(pairs.begin(), pairs.end());
-      pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
-      for (const auto& pr : pairs)
-        if (pr[1] != pr[2]) ++distinct[pr[0]];
-      // Every pair once: as many distinct pairs as edges (no repeats, no loops), all of them.
-      for (std::size_t i = 0; i < n; ++i) {
-        const std::uint64_t k = count[i];
-        if (edgesIn[i] != distinct[i] || distinct[i] != k * (k - 1) / 2) sphereMetric[i] = 0;
-      }
+      buildSphereMetric(count);
+      preparedState = std::make_unique<std::atomic<std::uint8_t>[]>(map.edges.size());
+      preparedStore.reset(new unsigned char[map.edges.size() * sizeof(PreparedCcc)]);
+      sphereGrid.build(map.spheres);
+      double total = 0.0;
+      for (const GraphEdge& e : map.edges)
+        total += e.length;
+      if (!map.edges.empty() && total > 0.0 && std::isfinite(total))
+        reverseBucketLength = 0.25 * total / static_cast<double>(map.edges.size());
+    });
+  }
+
+  // Spheres whose edges are those the roadmap builder makes (every pair of the sphere's
+  // portals once, at the distance of their centers): only there does the triangle
+  // inequality hold along edges, which the uniform-sphere rule needs; a roadmap file may
+  // hold fewer or other edges, and its spheres then relax every edge. `count`: portals per
+  // sphere.
+  void buildSphereMetric(const std::vector<std::uint32_t>& count) {
+    const std::size_t n = map.spheres.size();
+    sphereMetric.assign(n, 1);
+    std::vector<std::uint64_t> edgesIn(n, 0), distinct(n, 0);
+    using Key = std::array<std::uint32_t, 3>;
+    const auto keyOf = [](const GraphEdge& g) -> Key {
+      return {g.sphere, std::min(g.portalA, g.portalB), std::max(g.portalA, g.portalB)};
+    };
+    for (const GraphEdge& g : map.edges) {
+      const double d =
+          distance(map.portals[g.portalA].disk.center, map.portals[g.portalB].disk.center);
+      if (!(g.length == d)) sphereMetric[g.sphere] = 0;
+      ++edgesIn[g.sphere];
     }
-    preparedState = std::make_unique<std::atomic<std::uint8_t>[]>(map.edges.size());
-    preparedStore.reset(new unsigned char[map.edges.size() * sizeof(PreparedCcc)]);
-    buildLandmarks();
-    sphereGrid.build(map.spheres);
-    double total = 0.0;
-    for (const GraphEdge& e : map.edges)
-      total += e.length;
-    if (!map.edges.empty() && total > 0.0 && std::isfinite(total))
-      reverseBucketLength = 0.25 * total / static_cast<double>(map.edges.size());
+    // Distinct (sphere, portal, portal) keys: in one pass when the edges come sorted by them
+    // (as the builder writes them), else after sorting a copy.
+    const auto countDistinct = [&](auto begin, auto end, auto key) {
+      for (auto it = begin; it != end; ++it) {
+        const Key k = key(*it);
+        if (k[1] != k[2] && (it == begin || key(*(it - 1)) != k)) ++distinct[k[0]];
+      }
+    };
+    const bool sorted =
+        std::is_sorted(map.edges.begin(), map.edges.end(),
+                       [&](const GraphEdge& x, const GraphEdge& y) { return keyOf(x) < keyOf(y); });
+    if (sorted) {
+      countDistinct(map.edges.begin(), map.edges.end(), keyOf);
+    } else {
+      std::vector<Key> keys;
+      keys.reserve(map.edges.size());
+      for (const GraphEdge& g : map.edges)
+        keys.push_back(keyOf(g));
+      std::sort(keys.begin(), keys.end());
+      countDistinct(keys.begin(), keys.end(), [](const Key& k) { return k; });
+    }
+    // Every pair once: as many distinct pairs as edges (no repeats, no loops), all of them.
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::uint64_t k = count[i];
+      if (edgesIn[i] != distinct[i] || distinct[i] != k * (k - 1) / 2) sphereMetric[i] = 0;
+    }
   }
 
   // Morton (Z-order) numbering of the portal centers on a 2^21 grid per axis; ties by index.
@@ -215,28 +247,68 @@ struct PlannerIndex {
     return out;
   }
 
-  // Graph distances (edge lengths) from node `from` to every node (internal indices).
+  // Graph distances (edge lengths) from node `from` to every node (internal indices). The
+  // queue is a radix heap on the bits of the (non-negative) distances, which order as the
+  // distances do; the distances are those of any exact Dijkstra, bit for bit (each is the
+  // least of final distance + edge length over the node's neighbours, in whatever order).
   std::vector<double> dijkstra(std::uint32_t from) const {
     std::vector<double> dist(portalCount, kInf);
-    using Item = std::pair<double, std::uint32_t>;
-    std::priority_queue<Item, std::vector<Item>, std::greater<>> heap;
+    RadixHeap heap;
     dist[from] = 0.0;
-    heap.push({0.0, from});
+    heap.push(0.0, from);
     while (!heap.empty()) {
-      const auto [d, u] = heap.top();
-      heap.pop();
+      const auto [d, u] = heap.pop();
       if (d > dist[u]) continue;
       for (std::uint32_t i = adjacentBegin[u]; i < adjacentBegin[u + 1]; ++i) {
         const Adjacent& a = adjacent[i];
         const double nd = d + a.length;
         if (nd < dist[a.other]) {
           dist[a.other] = nd;
-          heap.push({nd, a.other});
+          heap.push(nd, a.other);
         }
       }
     }
     return dist;
   }
+
+  // A monotone priority queue of (distance, node) (Ahuja et al. 1990): a popped key is never
+  // above a later push, as in Dijkstra. Bucket b holds the keys whose highest bit differing
+  // from the last popped key is bit b - 1.
+  class RadixHeap {
+   public:
+    bool empty() const { return size_ == 0; }
+    void push(double d, std::uint32_t v) {
+      const std::uint64_t k = std::bit_cast<std::uint64_t>(d);
+      buckets_[bucket(k)].push_back({k, v});
+      ++size_;
+    }
+    std::pair<double, std::uint32_t> pop() {
+      if (buckets_[0].empty()) {
+        std::size_t b = 1;
+        while (buckets_[b].empty())
+          ++b;
+        std::uint64_t least = buckets_[b][0].first;
+        for (const auto& item : buckets_[b])
+          least = std::min(least, item.first);
+        last_ = least;
+        for (const auto& item : buckets_[b])
+          buckets_[bucket(item.first)].push_back(item);
+        buckets_[b].clear();
+      }
+      const auto [k, v] = buckets_[0].back();
+      buckets_[0].pop_back();
+      --size_;
+      return {std::bit_cast<double>(k), v};
+    }
+
+   private:
+    std::size_t bucket(std::uint64_t k) const {
+      return k == last_ ? 0 : 64 - static_cast<std::size_t>(std::countl_zero(k ^ last_));
+    }
+    std::array<std::vector<std::pair<std::uint64_t, std::uint32_t>>, 65> buckets_;
+    std::uint64_t last_ = 0;
+    std::size_t size_ = 0;
+  };
 
   // Farthest-point landmarks: each next landmark is the node farthest (in graph distance)
   // from those chosen, among the components holding at least a tenth of the portals (a

@@ -39,6 +39,7 @@ struct Rules {
   int blockRays = 0;     // M; 0: no block rule
   int subBlockRays = 0;  // M' of the 4 x 4 quarters; 0: none
   int quadrantRaysPerPair = 0;
+  bool stratified = true;
 };
 
 Rules rulesOf(const VisibilityParams& p) {
@@ -49,6 +50,7 @@ Rules rulesOf(const VisibilityParams& p) {
   r.blockRays = r.early ? std::max(0, p.blockRays) : 0;
   r.subBlockRays = r.blockRays > 0 ? std::max(0, p.subBlockRays) : 0;
   r.quadrantRaysPerPair = std::min(4, r.k0);
+  r.stratified = p.stratified;
   return r;
 }
 
@@ -145,6 +147,12 @@ class BlockTracer {
     n = 0;
     for (const std::uint16_t k : which) {
       Pair& p = pairs_[k];
+      if (rules_.stratified) {
+        const StratifiedSegments rays(p.rng);
+        for (int r = p.cast; r < target; ++r, ++n)
+          rays.segment(static_cast<std::uint32_t>(r), spheres_[p.i], spheres_[p.j], pa_[n], pb_[n]);
+        continue;
+      }
       SegmentSampler rng(p.rng);
       for (int r = p.cast; r < target; ++r, ++n)
         rng.segment(spheres_[p.i], spheres_[p.j], pa_[n], pb_[n]);
@@ -235,11 +243,17 @@ std::string mib(std::uint64_t bytes) {
 double pairVisibility(const RayScene& scene, const Ball& a, const Ball& b, std::uint64_t seed,
                       const VisibilityParams& params, int* raysCast) {
   const Rules rules = rulesOf(params);
-  SegmentSampler rng(seed);
   std::vector<Vec3> pa(static_cast<std::size_t>(params.rays)), pb(pa.size());
   std::vector<std::uint8_t> blocked(pa.size());
-  for (int r = 0; r < params.rays; ++r)
-    rng.segment(a, b, pa[r], pb[r]);
+  if (rules.stratified) {
+    const StratifiedSegments rays(seed);
+    for (int r = 0; r < params.rays; ++r)
+      rays.segment(static_cast<std::uint32_t>(r), a, b, pa[r], pb[r]);
+  } else {
+    SegmentSampler rng(seed);
+    for (int r = 0; r < params.rays; ++r)
+      rng.segment(a, b, pa[r], pb[r]);
+  }
   const int k0 = rules.k0;
   scene.occluded(std::span<const Vec3>(pa.data(), k0), std::span<const Vec3>(pb.data(), k0),
                  std::span<std::uint8_t>(blocked.data(), k0));

@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <sstream>
 #include <string>
@@ -107,7 +108,9 @@ struct Tally {
 void runContract(const ContractScene& cs, double rcMetres, int queries, Tally& tally) {
   TriangleMesh mesh;
   if (cs.file) {
-    const std::string path = std::string(VTP_SCENES_DIR) + "/" + cs.name;
+    const std::string path = std::filesystem::path(cs.name).is_absolute()
+                                 ? cs.name
+                                 : std::string(VTP_SCENES_DIR) + "/" + cs.name;
     if (!std::filesystem::exists(path)) GTEST_SKIP() << path << " is absent";
     mesh = loadScene(path);
   } else {
@@ -236,6 +239,29 @@ INSTANTIATE_TEST_SUITE_P(
         if (std::isalnum(static_cast<unsigned char>(c))) out += c;
       return out + "_rc" + std::to_string(static_cast<int>(std::lround(std::get<1>(p.param) * 10)));
     });
+
+// Held-out scenes: VTP_CONTRACT_SCENES names mesh files (absolute paths, separated by ':')
+// that the contract is checked on as on the shared ones, so a user can run it on their own
+// scenes (docs/testing.md). Skipped when unset.
+TEST(ClearanceContractHeldOut, ScenesNamedByTheEnvironment) {
+  const char* list = std::getenv("VTP_CONTRACT_SCENES");
+  if (list == nullptr || *list == '\0') GTEST_SKIP() << "VTP_CONTRACT_SCENES is not set";
+  std::stringstream in(list);
+  std::string file;
+  while (std::getline(in, file, ':')) {
+    if (file.empty()) continue;
+    ASSERT_TRUE(std::filesystem::path(file).is_absolute()) << file << " is not an absolute path";
+    ASSERT_TRUE(std::filesystem::exists(file)) << file << " does not exist";
+    for (const double rc : {0.1, 0.2, 0.3}) {
+      Tally tally;
+      runContract(ContractScene{file, true}, rc, 34, tally);
+      std::cout << file << " rc " << rc << ": " << tally.ok << " of " << tally.queries
+                << " queries found a path (" << tally.withObstacles << " with obstacles; "
+                << tally.flagged << " obstacle contacts flagged)\n";
+      EXPECT_GE(tally.ok, tally.queries / 3) << file << " rc " << rc;
+    }
+  }
+}
 
 // A query whose camera radius exceeds the roadmap's is refused, naming both radii.
 TEST(ClearanceContractRefusal, QueryAboveTheRoadmapsRadius) {

@@ -5,9 +5,11 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <set>
+#include <tuple>
 #include <vector>
 
 #include "vtp/geometry/random_cases.h"
@@ -284,6 +286,99 @@ TEST(VisibilityBuilder, SegmentPointsAreInTheirBalls) {
   // would miss the cap by 5.7e-3 on average.)
   EXPECT_NEAR(inner / 4096.0, 0.125, 5e-3);
   EXPECT_NEAR(cap / 4096.0, 5.0 / 32, 5e-3);
+}
+
+// The Hilbert order of the stratified rays: the 4,096 cells of a 16^3 grid get the keys 0 to
+// 4,095 once each, and cells with consecutive keys are face neighbours (the curve's defining
+// property, checked on every step; a Morton order would jump).
+TEST(StratifiedSegments, HilbertIndexWalksFaceNeighbours) {
+  constexpr int bits = 4, side = 1 << bits;
+  std::vector<std::array<int, 3>> byKey(side * side * side, {-1, -1, -1});
+  for (int x = 0; x < side; ++x)
+    for (int y = 0; y < side; ++y)
+      for (int z = 0; z < side; ++z) {
+        const std::uint64_t k = detail::hilbertIndex3(x, y, z, bits);
+        ASSERT_LT(k, byKey.size()) << x << " " << y << " " << z;
+        ASSERT_EQ(byKey[k][0], -1) << "key " << k << " given twice";
+        byKey[k] = {x, y, z};
+      }
+  for (std::size_t k = 1; k < byKey.size(); ++k) {
+    int steps = 0;
+    for (int d = 0; d < 3; ++d)
+      steps += std::abs(byKey[k][d] - byKey[k - 1][d]);
+    ASSERT_EQ(steps, 1) << "keys " << k - 1 << " and " << k;
+  }
+}
+
+// Every stratified ray on its own is drawn from the same 4,096 points as SegmentSampler's
+// (the sorted table is a permutation of them), uniformly over seeds: ray 5 of 40,000 pairs
+// lands in the cap x > 0.5 of ball a (5/32 of its volume) and in the inner half-radius ball of
+// b (1/8) as often as a uniform point does.
+TEST(StratifiedSegments, EachRayIsUniformOverThePointSet) {
+  auto sorted = [](auto points) {
+    std::sort(points.begin(), points.end(), [](const auto& a, const auto& b) {
+      return std::tie(a.x, a.y, a.z) < std::tie(b.x, b.y, b.z);
+    });
+    return points;
+  };
+  const auto a = sorted(SegmentSampler::ballPoints()),
+             b = sorted(StratifiedSegments::hilbertPoints());
+  for (std::size_t k = 0; k < a.size(); ++k)
+    ASSERT_TRUE(a[k].x == b[k].x && a[k].y == b[k].y && a[k].z == b[k].z) << k;
+  const Ball ba{{1, 2, 3}, 0.5}, bb{{-4, 0, 1}, 2.0};
+  int cap = 0, inner = 0;
+  constexpr int kSeeds = 40000;
+  for (int s = 0; s < kSeeds; ++s) {
+    Vec3 pa, pb;
+    StratifiedSegments(pairSeed(9, s, s + 1)).segment(5, ba, bb, pa, pb);
+    ASSERT_LE(distance(pa, ba.center), ba.radius * (1 + 1e-6));
+    ASSERT_LE(distance(pb, bb.center), bb.radius * (1 + 1e-6));
+    cap += (pa.x - ba.center.x) / ba.radius > 0.5 ? 1 : 0;
+    inner += distance(pb, bb.center) <= 0.5 * bb.radius ? 1 : 0;
+  }
+  // 4 binomial sigma plus the point set's own 5e-3.
+  EXPECT_NEAR(cap / double(kSeeds), 5.0 / 32, 4 * std::sqrt(0.16 * 0.84 / kSeeds) + 5e-3);
+  EXPECT_NEAR(inner / double(kSeeds), 0.125, 4 * std::sqrt(0.125 * 0.875 / kSeeds) + 5e-3);
+}
+
+// What the stratification is for: on partly visible pairs (two balls seen through the edge of
+// a wall, p from about 0.2 to 0.8), the K = 32 estimate's error against brute force is smaller
+// with stratified rays than with independent ones, for the same pairs and the same number of
+// rays, and its mean is still unbiased. (Measured: an RMS error about 0.7 of the independent
+// one's; the test asks for below 0.85. Independent rays give 1 by construction.)
+TEST(StratifiedSegments, LowerTheErrorOfPartlyVisiblePairs) {
+  TriangleMesh mesh;
+  addSquare(mesh, 0.0, 4.0, -4.0);  // the wall x < 0 in the plane z = 0
+  const RayScene scene(mesh);
+  VisibilityParams independent, stratified;
+  independent.earlyStopRays = stratified.earlyStopRays = 0;  // every pair casts K rays
+  independent.stratified = false;
+  Rng pick(31);
+  double seIndependent = 0, seStratified = 0, biasStratified = 0;
+  int pairs = 0;
+  for (int t = 0; t < 400; ++t) {
+    const Ball a{{pick.uniform(-0.6, 0.6), pick.uniform(-1, 1), 1.5}, pick.uniform(0.3, 0.8)};
+    const Ball b{{pick.uniform(-0.6, 0.6), pick.uniform(-1, 1), -1.5}, pick.uniform(0.3, 0.8)};
+    const double p = bruteVisibility(scene, a, b, 4096, 1000 + t);
+    if (p < 0.2 || p > 0.8) continue;
+    ++pairs;
+    for (std::uint32_t s = 0; s < 8; ++s) {
+      const std::uint64_t seed = pairSeed(5, t, s);
+      const double vi = pairVisibility(scene, a, b, seed, independent);
+      const double vs = pairVisibility(scene, a, b, seed, stratified);
+      seIndependent += (vi - p) * (vi - p);
+      seStratified += (vs - p) * (vs - p);
+      biasStratified += vs - p;
+    }
+  }
+  ASSERT_GE(pairs, 100) << "too few partly visible pairs";
+  const double ratio = std::sqrt(seStratified / seIndependent);
+  const double bias = biasStratified / (8.0 * pairs);
+  std::printf("%d partly visible pairs: RMS error stratified / independent %.3f, bias %.4f\n",
+              pairs, ratio, bias);
+  EXPECT_LT(ratio, 0.85);
+  // Unbiased: the mean error is within 4 standard errors (at most 0.088 / sqrt(8 n) each).
+  EXPECT_LT(std::abs(bias), 4 * 0.088 / std::sqrt(8.0 * pairs) + 5e-3);
 }
 
 // The table against brute force (1,024 exactly uniform rays per pair).

@@ -20,8 +20,7 @@ namespace vtp {
 struct PathCertificate {
   enum class Verdict { Certified, Static, Domain, Obstacle };
   Verdict verdict = Verdict::Certified;
-  double clearanceStatic =
-      0.0;  // exact smallest distance to the geometry, <= cap()(capped at 2 rc)
+  double clearanceStatic = 0.0;     // exact smallest distance to the geometry, capped at 2 rc
   double clearanceObstacles = 0.0;  // smallest distance to an obstacle surface; +inf: none
   std::size_t segment = 0;          // the first segment (or point) that failed
   std::string message;              // what failed, with the numbers; empty when certified

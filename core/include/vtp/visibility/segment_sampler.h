@@ -13,6 +13,7 @@
 // visibility tests check it against exact uniform sampling (Rng::inBall).
 // Deterministic on every platform.
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 
@@ -68,6 +69,92 @@ SegmentSampler::ballPoints() {
         out[k++] = {static_cast<float>(p.x), static_cast<float>(p.y), static_cast<float>(p.z)};
       }
     }
+    return out;
+  }();
+  return points;
+}
+
+// The table's default ray order: ray r of a pair is point (sA + r g1) of ball a and point
+// (sB + r g2) of ball b, read from the same 4096 unit-ball points sorted along a 3D Hilbert
+// curve, where (g1, g2) is the R2 low-discrepancy generator (Roberts 2018) and (sA, sB) a
+// random shift drawn from the pair's seed (a Cranley-Patterson rotation). Every ray on its own
+// is uniform over the 4096 points, as with SegmentSampler, so every estimate stays unbiased;
+// but the first k rays of a pair are spread over both balls (each ball's points fall in
+// different stretches of the Hilbert curve, so in different parts of the ball) instead of
+// independent, which lowers the spread of the K-ray estimate of a partly visible pair and
+// makes a small free or blocked part harder to miss (docs/visibility.md has the figures).
+// Ray r does not depend on how many rays were cast before it.
+class StratifiedSegments {
+ public:
+  explicit StratifiedSegments(std::uint64_t seed) {
+    SplitMix64 mix(seed);
+    shiftA_ = mix.next();
+    shiftB_ = mix.next();
+  }
+  static const std::array<SegmentSampler::UnitPoint, SegmentSampler::kBallPoints>& hilbertPoints();
+
+  void segment(std::uint32_t r, const Ball& a, const Ball& b, Vec3& pa, Vec3& pb) const {
+    // R2: 1 / rho and 1 / rho^2 (rho the plastic number) in 64-bit fixed point.
+    constexpr std::uint64_t g1 = 0xC13FA9A902A6328FULL, g2 = 0x91E10DA5C79E7B1DULL;
+    constexpr int shift = 64 - SegmentSampler::kBallBits;
+    const std::array<SegmentSampler::UnitPoint, SegmentSampler::kBallPoints>& u = hilbertPoints();
+    const SegmentSampler::UnitPoint& ua = u[(shiftA_ + r * g1) >> shift];
+    const SegmentSampler::UnitPoint& ub = u[(shiftB_ + r * g2) >> shift];
+    pa = a.center + SegmentSampler::toVec3(ua) * a.radius;
+    pb = b.center + SegmentSampler::toVec3(ub) * b.radius;
+  }
+
+ private:
+  std::uint64_t shiftA_ = 0, shiftB_ = 0;
+};
+
+namespace detail {
+// The index of (x, y, z), each of `bits` bits, along the 3D Hilbert curve (Skilling 2004).
+inline std::uint64_t hilbertIndex3(std::uint32_t x, std::uint32_t y, std::uint32_t z, int bits) {
+  std::uint32_t X[3] = {x, y, z};
+  const std::uint32_t m = 1u << (bits - 1);
+  for (std::uint32_t q = m; q > 1; q >>= 1) {  // inverse undo
+    const std::uint32_t p = q - 1;
+    for (int i = 0; i < 3; ++i) {
+      if (X[i] & q) {
+        X[0] ^= p;
+      } else {
+        const std::uint32_t t = (X[0] ^ X[i]) & p;
+        X[0] ^= t;
+        X[i] ^= t;
+      }
+    }
+  }
+  for (int i = 1; i < 3; ++i)  // Gray encode
+    X[i] ^= X[i - 1];
+  std::uint32_t t = 0;
+  for (std::uint32_t q = m; q > 1; q >>= 1)
+    if (X[2] & q) t ^= q - 1;
+  for (std::uint32_t& v : X)
+    v ^= t;
+  std::uint64_t index = 0;
+  for (int bit = bits - 1; bit >= 0; --bit)
+    for (const std::uint32_t v : X)
+      index = (index << 1) | ((v >> bit) & 1u);
+  return index;
+}
+}  // namespace detail
+
+inline const std::array<SegmentSampler::UnitPoint, SegmentSampler::kBallPoints>&
+StratifiedSegments::hilbertPoints() {
+  static const std::array<SegmentSampler::UnitPoint, SegmentSampler::kBallPoints> points = [] {
+    std::array<SegmentSampler::UnitPoint, SegmentSampler::kBallPoints> out =
+        SegmentSampler::ballPoints();
+    constexpr int bits = 10;
+    const auto cell = [](float v) {
+      const auto c = static_cast<std::int64_t>((static_cast<double>(v) + 1.0) * 0.5 * (1 << bits));
+      return static_cast<std::uint32_t>(std::clamp<std::int64_t>(c, 0, (1 << bits) - 1));
+    };
+    const auto key = [&](const SegmentSampler::UnitPoint& p) {
+      return detail::hilbertIndex3(cell(p.x), cell(p.y), cell(p.z), bits);
+    };
+    std::stable_sort(out.begin(), out.end(),
+                     [&](const auto& a, const auto& b) { return key(a) < key(b); });
     return out;
   }();
   return points;

@@ -28,6 +28,9 @@ struct VisibilityParams {
   int earlyStopRays = 16;             // k0; 0 or >= rays: never stop early
   int blockRays = 256;                // M; 0: no block rule (every pair by the pair rule)
   int subBlockRays = 64;              // M' of the 4 x 4 quarters; 0: quarters not settled
+  // Ray order: the pair's rays spread over both balls (StratifiedSegments), or independent
+  // (SegmentSampler, the table before stratification; bench-table's reference).
+  bool stratified = true;
   std::uint64_t seed = 1;
   std::uint64_t maxBytes = kDefaultTableBytes;
 };
