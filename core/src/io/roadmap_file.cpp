@@ -395,9 +395,8 @@ namespace {
 
 // `backing`, when set, keeps `bytes` alive (a mapped file): the visibility table's stores
 // then stay in it instead of being copied.
-Roadmap decodeSections(const char* payload, std::uint64_t payloadSize,
-                       std::uint32_t sectionCount, std::uint64_t sceneHash,
-                       const std::string& source, const std::string& name,
+Roadmap decodeSections(const char* payload, std::uint64_t payloadSize, std::uint32_t sectionCount,
+                       std::uint64_t sceneHash, const std::string& source, const std::string& name,
                        std::optional<std::uint64_t> expectedSceneHash,
                        const std::shared_ptr<const MappedFile>& backing);
 
@@ -480,8 +479,8 @@ Roadmap decodeFrom(std::string_view bytes, const std::string& source,
       fail(Kind::Corrupted, "corrupted roadmap file (payload checksum mismatch)");
   };
   try {
-    Roadmap map = decodeSections(payload, payloadSize, sectionCount, sceneHash, source,
-                                 name, expectedSceneHash, backing);
+    Roadmap map = decodeSections(payload, payloadSize, sectionCount, sceneHash, source, name,
+                                 expectedSceneHash, backing);
     checksumAgrees();
     return map;
   } catch (...) {
@@ -490,9 +489,8 @@ Roadmap decodeFrom(std::string_view bytes, const std::string& source,
   }
 }
 
-Roadmap decodeSections(const char* payload, std::uint64_t payloadSize,
-                       std::uint32_t sectionCount, std::uint64_t sceneHash,
-                       const std::string& source, const std::string& name,
+Roadmap decodeSections(const char* payload, std::uint64_t payloadSize, std::uint32_t sectionCount,
+                       std::uint64_t sceneHash, const std::string& source, const std::string& name,
                        std::optional<std::uint64_t> expectedSceneHash,
                        const std::shared_ptr<const MappedFile>& backing) {
   using Kind = RoadmapFileError::Kind;
