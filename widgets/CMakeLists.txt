@@ -29,6 +29,7 @@ add_library(vtp_widgets
   src/roadmap/roadmap_stages.cpp
   src/roadmap/spheres_layer.cpp
   src/roadmap/portals_layer.cpp
+  src/roadmap/blocks_layer.cpp
   src/roadmap/graph_layer.cpp
   src/roadmap/roadmap_highlight.cpp
   src/roadmap/roadmap_texts.cpp

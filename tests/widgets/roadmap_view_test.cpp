@@ -10,9 +10,14 @@
 #include <vtkRenderer.h>
 #include <vtkWindowToImageFilter.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <memory>
+#include <set>
 
+#include "vtp/roadmap/build_roadmap.h"
+#include "vtp/scene/procedural.h"
+#include "vtp/scene/ray_scene.h"
 #include "vtp/widgets/offscreen.h"
 #include "vtp/widgets/roadmap_view.h"
 
@@ -196,6 +201,89 @@ TEST(RoadmapView, CountsAndStepLinesReadRight) {
   const std::string step = view.stepText();
   EXPECT_NE(step.find("step 3 of "), std::string::npos) << step;
   EXPECT_NE(step.find("sphere id 2 added"), std::string::npos) << step;
+}
+
+}  // namespace
+}  // namespace vtp
+
+namespace vtp {
+namespace {
+
+// The visibility stage's blocks layer (issue 15: the visibility stage shows a block's
+// verdict): for several source spheres of a real table (rooms, K = 32, the block rule on),
+// the counts of the source cluster's blocks by kind against the table's own cells (a block
+// of two clusters is uniform when all its pairs hold one value); the layer follows the
+// user's toggle, and above kBlocksShownUpTo spheres it waits to be asked for.
+TEST(RoadmapView, BlocksLayerCountsTheSourceClustersBlocksByTheirCells) {
+  const TriangleMesh mesh = makeProceduralScene("rooms", 1);
+  const RayScene scene(mesh);
+  SamplerParams params;
+  params.coverage = 0.7;
+  auto map = std::make_shared<Roadmap>(buildRoadmap(scene, mesh, params, 0.1, 32, 2));
+  const auto n = static_cast<std::uint32_t>(map->spheres.size());
+  ASSERT_GT(n, 64u);
+  ASSERT_LE(n, kBlocksShownUpTo);
+  RoadmapView view;
+  view.setScene(mesh, map->domain, "rooms");
+  view.setRoadmap(map);
+  view.setStage(RoadmapStage::Visibility);
+  const VisibilityTable& t = map->visibility;
+  constexpr std::uint32_t kS = VisibilityTable::kCluster;
+  std::size_t mixedSeen = 0, uniformSeen = 0;
+  for (const std::uint32_t source : {0u, n / 3, n / 2, n - 1}) {
+    view.setStep(static_cast<int>(source));
+    const RoadmapView::Shown s = view.shown();
+    const std::uint32_t a = t.position(source) / kS;
+    ASSERT_EQ(s.sourceCluster, std::optional<std::uint32_t>(a)) << "source " << source;
+    std::size_t hidden = 0, visible = 0, other = 0, mixed = 0;
+    for (std::uint32_t b = 0; b < t.clusterCount(); ++b) {
+      if (b == a) continue;
+      std::set<std::uint8_t> values;
+      for (std::uint32_t i = a * kS; i < std::min(n, (a + 1) * kS); ++i)
+        for (std::uint32_t j = b * kS; j < std::min(n, (b + 1) * kS); ++j)
+          values.insert(t.raw(t.order()[i], t.order()[j]));
+      if (values.size() > 1)
+        ++mixed;
+      else if (*values.begin() == 0)
+        ++hidden;
+      else if (*values.begin() == 255)
+        ++visible;
+      else
+        ++other;
+    }
+    EXPECT_EQ(s.blocksHidden, hidden) << "source " << source;
+    EXPECT_EQ(s.blocksVisible, visible) << "source " << source;
+    EXPECT_EQ(s.blocksOtherUniform, other) << "source " << source;
+    EXPECT_EQ(s.blocksMixed, mixed) << "source " << source;
+    EXPECT_EQ(hidden + visible + other + mixed, t.clusterCount() - 1);
+    mixedSeen += mixed;
+    uniformSeen += hidden + visible;
+  }
+  // Not vacuous: both kinds occur.
+  EXPECT_GT(mixedSeen, 0u);
+  EXPECT_GT(uniformSeen, 0u);
+  view.setLayerVisible(roadmap_layer::kBlocks, false);
+  EXPECT_FALSE(view.shown().sourceCluster);
+  view.setLayerVisible(roadmap_layer::kBlocks, true);
+  EXPECT_TRUE(view.shown().sourceCluster);
+  // Other stages draw no blocks.
+  view.setStage(RoadmapStage::Graph);
+  EXPECT_FALSE(view.shown().sourceCluster);
+
+  // A large roadmap: off by default, on when asked.
+  Grid g;
+  auto big = std::make_shared<Roadmap>(*g.map);
+  while (big->spheres.size() <= kBlocksShownUpTo)
+    big->spheres.push_back({{0.5, 0.5, 0.5}, kRadius});
+  big->insertions.resize(big->spheres.size());
+  big->visibility = VisibilityTable(static_cast<std::uint32_t>(big->spheres.size()));
+  RoadmapView large;
+  large.setScene(g.floor, g.domain, "grid");
+  large.setRoadmap(big);
+  large.setStage(RoadmapStage::Visibility);
+  EXPECT_FALSE(large.shown().sourceCluster);
+  large.setLayerVisible(roadmap_layer::kBlocks, true);
+  EXPECT_TRUE(large.shown().sourceCluster);
 }
 
 }  // namespace

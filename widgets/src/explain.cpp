@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <optional>
 
 #include "view_text.h"
 #include "vtp/planning/search_replay.h"
@@ -271,6 +272,38 @@ Explanation explainRoadmapStep(const Roadmap& map, RoadmapStage stage, int step)
                ". The search reads the focus's sphere's row: an edge in a sphere that sees "
                "it poorly costs more (alpha), so the path prefers spheres that keep the "
                "focus in view.";
+      // The table's blocks of the source's cluster row (docs/visibility.md).
+      const VisibilityTable& t = map.visibility;
+      const std::uint32_t cluster = t.position(src) / VisibilityTable::kCluster;
+      std::size_t hiddenBlocks = 0, visibleBlocks = 0, otherBlocks = 0, mixedBlocks = 0;
+      for (std::uint32_t b = 0; b < t.clusterCount(); ++b) {
+        if (b == cluster) continue;
+        const std::optional<std::uint8_t> u = t.uniformValue(cluster, b);
+        ++(!u ? mixedBlocks : *u == 0 ? hiddenBlocks : *u == 255 ? visibleBlocks : otherBlocks);
+      }
+      const std::size_t rowBlocks = t.clusterCount() - 1;
+      e.text += "\n\nThe table keeps the spheres in clusters of " +
+                std::to_string(VisibilityTable::kCluster) +
+                " neighbours and the pairs of two "
+                "clusters in one block. Sphere " +
+                std::to_string(src) + " is in cluster " + std::to_string(cluster) +
+                " (the white box). Of its " + view_text::counted(rowBlocks, "block", "blocks") +
+                " with the other clusters, " + std::to_string(hiddenBlocks) +
+                " hold one value, hidden (orange boxes), and " + std::to_string(visibleBlocks) +
+                " one value, visible (green)";
+      if (otherBlocks > 0) e.text += ", " + std::to_string(otherBlocks) + " another single value";
+      const bool blockRule = map.earlyStopRays > 0 && map.earlyStopRays < map.visibilityRays;
+      e.text += blockRule ? ": one number each, mostly settled by one ray per pair that all "
+                            "agreed. "
+                          : ": one number each, because all their pairs came out alike (this "
+                            "table was built without the block rule: K = " +
+                                std::to_string(map.visibilityRays) +
+                                " rays is no more than the early stop's " +
+                                std::to_string(map.earlyStopRays) + "). ";
+      e.text += std::to_string(mixedBlocks) + (mixedBlocks == 1 ? " is" : " are") +
+                (blockRule ? " mixed (blue): their pairs were refined by quadrants, quarters "
+                             "and the pair rule, and are stored a value per pair."
+                           : " mixed (blue), stored a value per pair.");
       return e;
     }
   }

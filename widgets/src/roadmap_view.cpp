@@ -161,6 +161,13 @@ RoadmapView::Shown RoadmapView::shown() const {
     case RoadmapStage::Visibility:
       s.spheres = i.map->spheres.size();
       if (!i.map->spheres.empty()) s.visibilitySource = static_cast<std::uint32_t>(i.step);
+      if (i.blockActor->GetVisibility() && i.blocks.cluster) {
+        s.sourceCluster = i.blocks.cluster;
+        s.blocksHidden = i.blocks.hidden;
+        s.blocksVisible = i.blocks.visible;
+        s.blocksOtherUniform = i.blocks.otherUniform;
+        s.blocksMixed = i.blocks.mixed;
+      }
       break;
   }
   return s;
@@ -204,10 +211,14 @@ void RoadmapView::setDepthPeeling(bool on) {
 }
 
 void RoadmapView::setLayerVisible(const std::string& layer, bool on) {
-  if (on)
+  if (on) {
     impl_->hidden.erase(layer);
-  else
+    impl_->shownByUser.insert(layer);
+  } else {
     impl_->hidden.insert(layer);
+    impl_->shownByUser.erase(layer);
+  }
+  impl_->rebuildLegend();
   impl_->applyVisibility();
 }
 

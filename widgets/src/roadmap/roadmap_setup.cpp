@@ -176,6 +176,16 @@ RoadmapView::Impl::Impl() {
   edgeActor->GetProperty()->LightingOff();
   edgeActor->PickableOff();
   scene->AddActor(edgeActor);
+  blockMapper->SetInputData(blockData);
+  blockMapper->SetScalarModeToUseCellFieldData();
+  blockMapper->SelectColorArray("rgb");
+  blockMapper->SetColorModeToDirectScalars();
+  blockMapper->ScalarVisibilityOn();
+  blockActor->SetMapper(blockMapper);
+  blockActor->GetProperty()->SetLineWidth(1.5);
+  blockActor->GetProperty()->LightingOff();
+  blockActor->PickableOff();
+  scene->AddActor(blockActor);
 
   radiusTable = makeTable(&plasma, 0.0, 1.0);
   visibilityTable = makeTable(&viridis, 0.0, 1.0);

@@ -39,8 +39,8 @@ std::optional<RoadmapStage> roadmapStageFromName(std::string_view name) {
 
 std::vector<std::string> roadmapLayerNames() {
   using namespace roadmap_layer;
-  return {kMesh,  kDomain,    kSpheres,  kFreeBalls, kPortals, kNodes,
-          kEdges, kHighlight, kColorBar, kLegend,    kText};
+  return {kMesh,  kDomain, kSpheres,   kFreeBalls, kPortals, kNodes,
+          kEdges, kBlocks, kHighlight, kColorBar,  kLegend,  kText};
 }
 
 int RoadmapView::Impl::lastStep() const {
@@ -80,6 +80,10 @@ bool RoadmapView::Impl::wants(const std::string& layer) const {
                    stage == RoadmapStage::Graph);
   if (layer == kPortals) return has && stage == RoadmapStage::Portals;
   if (layer == kNodes || layer == kEdges) return has && stage == RoadmapStage::Graph;
+  if (layer == kBlocks)
+    return has && stage == RoadmapStage::Visibility && !map->spheres.empty() &&
+           map->visibility.size() == map->spheres.size() &&
+           (map->spheres.size() <= kBlocksShownUpTo || shownByUser.count(layer) > 0);
   if (layer == kColorBar)
     return has && (stage == RoadmapStage::Spheres ||
                    (stage == RoadmapStage::Visibility && map->visibility.size() > 0));
@@ -96,6 +100,7 @@ void RoadmapView::Impl::applyVisibility() {
   portalActor->SetVisibility(wants(kPortals));
   nodeActor->SetVisibility(wants(kNodes));
   edgeActor->SetVisibility(wants(kEdges));
+  blockActor->SetVisibility(wants(kBlocks));
   colorBar->SetVisibility(wants(kColorBar));
   legend->SetVisibility(wants(kLegend) && legend->GetNumberOfEntries() > 0);
   const bool text = wants(kText);
@@ -136,6 +141,7 @@ void RoadmapView::Impl::rebuild() {
               stage == RoadmapStage::Visibility);
   fillPortals(stage == RoadmapStage::Portals ? n : 0);
   fillGraph(stage == RoadmapStage::Graph ? n : 0);
+  fillBlocks(stage == RoadmapStage::Visibility);
   rebuildHighlight();
   rebuildLegend();
   title->SetInput(titleLine().c_str());

@@ -58,6 +58,14 @@ void RoadmapView::Impl::rebuildLegend() {
       }
       case RoadmapStage::Visibility:
         entries.push_back({"source sphere", palette::kFocus});
+        if (wants(roadmap_layer::kBlocks) && blocks.cluster) {
+          entries.push_back({"its cluster's 16 spheres (a block row)", palette::kFocus});
+          entries.push_back({"block all hidden (one value: 0)", palette::kHit});
+          entries.push_back({"block all visible (one value: 1)", palette::kMiss});
+          if (blocks.otherUniform > 0)
+            entries.push_back({"block of one other value", palette::kHighlight});
+          entries.push_back({"mixed block (a value per pair)", palette::kPortal});
+        }
         break;
     }
     if (selection.kind != RoadmapPick::Kind::None && stage != RoadmapStage::Visibility)

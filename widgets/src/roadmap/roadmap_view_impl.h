@@ -86,6 +86,9 @@ struct RoadmapView::Impl {
   vtkNew<vtkPolyData> edgeData;
   vtkNew<vtkPolyDataMapper> edgeMapper;
   vtkNew<vtkActor> edgeActor;
+  vtkNew<vtkPolyData> blockData;  // box outlines, a colour per line
+  vtkNew<vtkPolyDataMapper> blockMapper;
+  vtkNew<vtkActor> blockActor;
   vtkSmartPointer<vtkLookupTable> radiusTable;
   vtkSmartPointer<vtkLookupTable> visibilityTable;
   vtkNew<vtkLookupTable> parentTable;  // one colour: impostors without a visibility table
@@ -104,9 +107,14 @@ struct RoadmapView::Impl {
   std::map<RoadmapStage, int> stageStep;
   SphereStyle sphereStyle = SphereStyle::Translucent;
   SphereRendering sphereRendering = SphereRendering::Auto;
-  std::string spherePath = "none";  // what fillSpheres chose, see sphereRenderingText()
-  std::set<std::string> hidden;     // layers the user switched off
+  std::string spherePath = "none";    // what fillSpheres chose, see sphereRenderingText()
+  std::set<std::string> hidden;       // layers the user switched off
+  std::set<std::string> shownByUser;  // layers the user switched on
   RoadmapPick selection;
+  struct BlockCounts {
+    std::optional<std::uint32_t> cluster;  // the source's; unset: nothing drawn
+    std::size_t hidden = 0, visible = 0, otherUniform = 0, mixed = 0;
+  } blocks;
   std::size_t legendChars = 0;  // longest legend entry, for the legend's width
 
   Impl();
@@ -117,6 +125,7 @@ struct RoadmapView::Impl {
   void fillSpheres(std::size_t count, bool byVisibility);
   void fillPortals(std::size_t count);
   void fillGraph(std::size_t edgeCount);
+  void fillBlocks(bool on);
   void rebuildHighlight();
   void rebuildLegend();
   void applyVisibility();

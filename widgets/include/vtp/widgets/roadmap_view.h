@@ -61,6 +61,7 @@ enum class SphereStyle { Translucent, Wireframe };
 enum class SphereRendering { Auto, Glyphs, Impostors };
 inline constexpr std::size_t kSphereImpostorsFrom = 500;  // spheres shown
 inline constexpr std::size_t kCoarseGlyphsFrom = 1000;    // spheres shown, forced glyphs
+inline constexpr std::size_t kBlocksShownUpTo = 2000;     // the blocks layer's default
 
 // Names of the view's layers, for the layer toggles.
 namespace roadmap_layer {
@@ -70,6 +71,10 @@ inline constexpr const char* kSpheres = "spheres";
 // The free ball of each usable ball (radius + the roadmap's camera radius), off by default.
 inline constexpr const char* kFreeBalls = "free balls (+ camera radius)";
 inline constexpr const char* kPortals = "portals";
+// Visibility stage: the visibility table's blocks of the source sphere's cluster row, one box
+// per cluster of 16 spheres, coloured by how the block with the source's cluster is stored.
+// Shown by default up to kBlocksShownUpTo spheres (a box per 16), above on request.
+inline constexpr const char* kBlocks = "table blocks";
 inline constexpr const char* kNodes = "graph nodes";
 inline constexpr const char* kEdges = "graph edges";
 inline constexpr const char* kHighlight = "current step";
@@ -118,6 +123,10 @@ class RoadmapView {
     std::size_t portals = 0;
     std::size_t edges = 0;
     std::optional<std::uint32_t> visibilitySource;
+    // Visibility stage, kBlocks: the source's cluster, and its blocks with every other
+    // cluster by kind (uniform at 0, uniform at 1, uniform at another value, mixed).
+    std::optional<std::uint32_t> sourceCluster;
+    std::size_t blocksHidden = 0, blocksVisible = 0, blocksOtherUniform = 0, blocksMixed = 0;
   };
   Shown shown() const;
   // The texts drawn in the view: title ("maze: spheres"), step line, counts line.
