@@ -58,7 +58,7 @@ endforeach()
 
 # The shipped scenarios state what they show ("expect"); `vtp plan --check` requires every
 # claim (maze, pillars, rooms and city build for 3 to 25 s: label slow, out of the sanitizer runs).
-foreach(name city maze-cone maze-dense maze-plan maze-small rooms maze pillars)
+foreach(name city maze-blocks maze-cone maze-dense maze-plan maze-small rooms maze pillars)
   add_test(NAME scenario_claims.${name}
     COMMAND vtp plan ${PROJECT_SOURCE_DIR}/datasets/scenarios/${name}.json --check)
   if(name MATCHES "^(maze|pillars|rooms|city)$")
