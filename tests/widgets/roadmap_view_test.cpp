@@ -11,6 +11,7 @@
 #include <vtkWindowToImageFilter.h>
 
 #include <algorithm>
+#include <array>
 #include <cstdlib>
 #include <memory>
 #include <set>
@@ -284,6 +285,79 @@ TEST(RoadmapView, BlocksLayerCountsTheSourceClustersBlocksByTheirCells) {
   EXPECT_FALSE(large.shown().sourceCluster);
   large.setLayerVisible(roadmap_layer::kBlocks, true);
   EXPECT_TRUE(large.shown().sourceCluster);
+}
+
+}  // namespace
+}  // namespace vtp
+
+namespace vtp {
+namespace {
+
+// Coplanar faces of opposite orientation (a double-sided floor modelled as two sheets with
+// different triangulations, as in willowgarage_office.dae): seen from above, every pixel of
+// the floor has the front faces' colour. With one actor and a back-face colour the two
+// sheets z-fought and the floor showed stripes of both colours (issue 16). A lone sheet seen
+// from behind keeps the darker back colour.
+TEST(RoadmapView, CoplanarOppositeFacesShowTheFrontColourWithoutStripes) {
+  const double w = kSide * kSpacing;
+  TriangleMesh down, up, both;
+  down.vertices = {{0, 0, 0}, {w, 0, 0}, {w, 0, w}, {0, 0, w}};
+  down.triangles = {{0, 1, 2}, {0, 2, 3}};  // normal -y: seen from above, a back face
+  up.vertices = down.vertices;
+  up.triangles = {{1, 0, 3}, {1, 3, 2}};  // normal +y, the other diagonal
+  both.vertices = down.vertices;
+  both.triangles = {down.triangles[0], down.triangles[1], up.triangles[0], up.triangles[1]};
+  Aabb domain;
+  domain.extend({0, 0, 0});
+  domain.extend({w, 1, w});
+  const auto centre = [&](const TriangleMesh& m, int x, int y) {
+    RoadmapView view;
+    view.setScene(m, domain, "floor");
+    for (const std::string& layer : roadmapLayerNames())
+      if (layer != roadmap_layer::kMesh) view.setLayerVisible(layer, false);
+    Frame f(view);
+    const Vec3 c{0.5 * w, 0.0, 0.5 * w};
+    view.setCamera(c + Vec3{0.3 * w, 0.9 * w, 1.1 * w}, c, {0, 1, 0});
+    f.render();
+    vtkImageData* img = f.grab->GetOutput();
+    const auto* p = static_cast<unsigned char*>(img->GetScalarPointer(x, y, 0));
+    return std::array<int, 3>{p[0], p[1], p[2]};
+  };
+  const int mid = kPixels / 2;
+  const std::array<int, 3> front = centre(up, mid, mid), back = centre(down, mid, mid);
+  const auto differ = [](const std::array<int, 3>& a, const std::array<int, 3>& b) {
+    return std::abs(a[0] - b[0]) + std::abs(a[1] - b[1]) + std::abs(a[2] - b[2]);
+  };
+  ASSERT_GT(differ(front, back), 30) << "the back colour is not darker than the front";
+  // Both sheets: every pixel of the floor's middle (clear of the axes marker) is the front colour.
+  RoadmapView view;
+  view.setScene(both, domain, "floor");
+  for (const std::string& layer : roadmapLayerNames())
+    if (layer != roadmap_layer::kMesh) view.setLayerVisible(layer, false);
+  Frame f(view);
+  // Oblique, so that depth varies across the floor and the two triangulations round it
+  // differently (seen straight down, every pixel had the same depth and nothing fought).
+  const Vec3 c{0.5 * w, 0.0, 0.5 * w};
+  view.setCamera(c + Vec3{0.3 * w, 0.9 * w, 1.1 * w}, c, {0, 1, 0});
+  f.render();
+  double x0, y0, x1, y1;
+  f.project({0.25 * w, 0, 0.25 * w}, x0, y0);
+  f.project({0.75 * w, 0, 0.75 * w}, x1, y1);
+  vtkImageData* img = f.grab->GetOutput();
+  int pixels = 0, striped = 0;
+  for (int y = static_cast<int>(std::min(y0, y1)); y <= static_cast<int>(std::max(y0, y1)); ++y)
+    for (int x = static_cast<int>(std::min(x0, x1)); x <= static_cast<int>(std::max(x0, x1)); ++x) {
+      const auto* p = static_cast<unsigned char*>(img->GetScalarPointer(x, y, 0));
+      ++pixels;
+      if (differ({p[0], p[1], p[2]}, front) > 6) {
+        if (striped < 8)
+          std::printf("pixel %d %d: %d %d %d (front %d %d %d)\n", x, y, p[0], p[1], p[2], front[0],
+                      front[1], front[2]);
+        ++striped;
+      }
+    }
+  ASSERT_GT(pixels, 10000);
+  EXPECT_EQ(striped, 0) << "of " << pixels << " floor pixels";
 }
 
 }  // namespace

@@ -203,6 +203,7 @@ std::string RoadmapView::sphereRenderingText() const {
 
 void RoadmapView::setMeshWireframe(bool on) {
   impl_->meshActor->GetProperty()->SetEdgeVisibility(on);
+  impl_->meshBackActor->GetProperty()->SetEdgeVisibility(on);
 }
 
 void RoadmapView::setDepthPeeling(bool on) {

@@ -24,8 +24,7 @@ void RoadmapView::Impl::fillBlocks(bool on) {
   blocks = {};
   blockData->Initialize();
   blockData->Modified();
-  if (!on || !map || map->spheres.empty() || map->visibility.size() != map->spheres.size())
-    return;
+  if (!on || !map || map->spheres.empty() || map->visibility.size() != map->spheres.size()) return;
   const VisibilityTable& table = map->visibility;
   constexpr std::uint32_t kS = VisibilityTable::kCluster;
   const auto n = static_cast<std::uint32_t>(map->spheres.size());

@@ -56,7 +56,11 @@ RoadmapView::Impl::Impl() {
   onStart->SetClientData(this);
   scene->AddObserver(vtkCommand::StartEvent, onStart);
 
-  // Mesh: flat grey, back faces visible (open scenes are seen from inside too).
+  // Mesh: flat grey, back faces visible and darker (open scenes are seen from inside too).
+  // Front and back faces are two actors, the back faces pushed away in depth: real scenes
+  // hold coplanar faces of opposite orientation (double-sided walls and floors modelled as
+  // two overlapping sheets, as on willowgarage_office), where one actor with a back-face
+  // colour showed stripes of both colours (z-fighting); now the front face always wins.
   vtkNew<vtkPolyDataMapper> meshMapper;
   meshMapper->SetInputData(meshData);
   meshMapper->ScalarVisibilityOff();
@@ -66,14 +70,24 @@ RoadmapView::Impl::Impl() {
   mp->SetInterpolationToFlat();
   mp->SetAmbient(0.25);
   mp->SetDiffuse(0.75);
-  mp->BackfaceCullingOff();
-  vtkNew<vtkProperty> back;
-  back->SetColor(palette::kMeshBack.r, palette::kMeshBack.g, palette::kMeshBack.b);
-  back->SetAmbient(0.25);
-  back->SetDiffuse(0.75);
-  meshActor->SetBackfaceProperty(back);
+  mp->BackfaceCullingOn();
   mp->SetEdgeColor(0.25, 0.27, 0.30);
   scene->AddActor(meshActor);
+  vtkNew<vtkPolyDataMapper> meshBackMapper;
+  meshBackMapper->SetInputData(meshData);
+  meshBackMapper->ScalarVisibilityOff();
+  meshBackMapper->SetResolveCoincidentTopologyToPolygonOffset();
+  meshBackMapper->SetRelativeCoincidentTopologyPolygonOffsetParameters(2.0, 4.0);
+  meshBackActor->SetMapper(meshBackMapper);
+  meshBackActor->PickableOff();
+  vtkProperty* bp = meshBackActor->GetProperty();
+  bp->SetColor(palette::kMeshBack.r, palette::kMeshBack.g, palette::kMeshBack.b);
+  bp->SetInterpolationToFlat();
+  bp->SetAmbient(0.25);
+  bp->SetDiffuse(0.75);
+  bp->FrontfaceCullingOn();
+  bp->SetEdgeColor(0.25, 0.27, 0.30);
+  scene->AddActor(meshBackActor);
 
   vtkNew<vtkPolyDataMapper> boxMapper;
   boxMapper->SetInputConnection(domainBox->GetOutputPort());

@@ -94,6 +94,7 @@ bool RoadmapView::Impl::wants(const std::string& layer) const {
 void RoadmapView::Impl::applyVisibility() {
   using namespace roadmap_layer;
   meshActor->SetVisibility(wants(kMesh));
+  meshBackActor->SetVisibility(wants(kMesh));
   domainActor->SetVisibility(wants(kDomain));
   sphereActor->SetVisibility(wants(kSpheres));
   freeActor->SetVisibility(wants(kFreeBalls));

@@ -59,7 +59,8 @@ struct RoadmapView::Impl {
 
   // Persistent layers: their data change with the step, the actors stay.
   vtkNew<vtkPolyData> meshData;
-  vtkNew<vtkActor> meshActor;
+  vtkNew<vtkActor> meshActor;      // front faces
+  vtkNew<vtkActor> meshBackActor;  // back faces, darker, behind coplanar front faces
   vtkNew<vtkOutlineSource> domainBox;
   vtkNew<vtkActor> domainActor;
   vtkNew<vtkPolyData> sphereData;
