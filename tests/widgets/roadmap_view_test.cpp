@@ -4,14 +4,18 @@
 // an X server (xvfb-run).
 
 #include <gtest/gtest.h>
+#include <vtkBillboardTextActor3D.h>
+#include <vtkCamera.h>
 #include <vtkImageData.h>
 #include <vtkNew.h>
+#include <vtkPropCollection.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 #include <vtkWindowToImageFilter.h>
 
 #include <algorithm>
 #include <array>
+#include <cstdio>
 #include <cstdlib>
 #include <memory>
 #include <set>
@@ -19,6 +23,7 @@
 #include "vtp/roadmap/build_roadmap.h"
 #include "vtp/scene/procedural.h"
 #include "vtp/scene/ray_scene.h"
+#include "vtp/widgets/layers.h"
 #include "vtp/widgets/offscreen.h"
 #include "vtp/widgets/roadmap_view.h"
 
@@ -358,6 +363,78 @@ TEST(RoadmapView, CoplanarOppositeFacesShowTheFrontColourWithoutStripes) {
     }
   ASSERT_GT(pixels, 10000);
   EXPECT_EQ(striped, 0) << "of " << pixels << " floor pixels";
+}
+
+}  // namespace
+}  // namespace vtp
+
+namespace vtp {
+namespace {
+
+// Labels are drawn on top of the geometry they name (issue 16: "focus" and "O0" were hidden
+// inside their own spheres, marker names cut by disk rims): a label anchored at the centre
+// of an opaque ball shows its colour through the ball when its Layers draw labels in a label
+// renderer (as every view's do), and is hidden without one. And the roadmap view's highlight
+// label goes to its label renderer, not to the scene's.
+TEST(RoadmapView, LabelsAreDrawnOnTopOfTheGeometryTheyName) {
+  const auto magentaPixels = [](bool onTop) {
+    vtkNew<vtkRenderWindow> window;
+    window->SetOffScreenRendering(1);
+    window->SetMultiSamples(0);
+    window->SetSize(200, 200);
+    window->SetNumberOfLayers(2);
+    vtkNew<vtkRenderer> scene, labels;
+    labels->SetLayer(1);
+    labels->SetActiveCamera(scene->GetActiveCamera());
+    window->AddRenderer(scene);
+    window->AddRenderer(labels);
+    Layers layers(scene);
+    if (onTop) layers.setLabelRenderer(labels);
+    layers.addBall("ball", Ball{{0, 0, 0}, 1.0}).color(rgb(0x808080)).opacity(1.0);
+    layers.addLabel("label", {0, 0, 0}, "MMMM", rgb(0xFF00FF));
+    vtkCamera* cam = scene->GetActiveCamera();
+    cam->SetPosition(0, 0, 6);
+    cam->SetFocalPoint(0, 0, 0);
+    cam->SetViewUp(0, 1, 0);
+    scene->ResetCameraClippingRange();
+    window->Render();
+    vtkNew<vtkWindowToImageFilter> grab;
+    grab->SetInput(window);
+    grab->SetInputBufferTypeToRGB();
+    grab->ReadFrontBufferOff();
+    grab->Update();
+    vtkImageData* img = grab->GetOutput();
+    int count = 0;
+    for (int y = 0; y < 200; ++y)
+      for (int x = 0; x < 200; ++x) {
+        const auto* p = static_cast<unsigned char*>(img->GetScalarPointer(x, y, 0));
+        if (p[0] > 200 && p[1] < 80 && p[2] > 200) ++count;
+      }
+    return count;
+  };
+  // (The end of the hidden label's text reaches just past the ball's outline: a few pixels.)
+  const int hidden = magentaPixels(false), onTop = magentaPixels(true);
+  std::printf("label pixels: %d without a label renderer, %d with\n", hidden, onTop);
+  EXPECT_GT(onTop, 100) << "the label renderer draws it on top";
+  EXPECT_LT(hidden * 10, onTop) << "a label inside an opaque ball is hidden by it";
+
+  // The roadmap view: the step's label is in the label renderer.
+  Grid g;
+  RoadmapView view;
+  view.setScene(g.floor, g.domain, "grid");
+  view.setRoadmap(g.map);
+  view.setStage(RoadmapStage::Spheres);
+  view.setStep(5);
+  const auto labelsIn = [](vtkRenderer* r) {
+    int n = 0;
+    vtkPropCollection* props = r->GetViewProps();
+    props->InitTraversal();
+    while (vtkProp* p = props->GetNextProp())
+      n += vtkBillboardTextActor3D::SafeDownCast(p) != nullptr ? 1 : 0;
+    return n;
+  };
+  EXPECT_GE(labelsIn(view.labelRenderer()), 1);
+  EXPECT_EQ(labelsIn(view.renderer()), 0);
 }
 
 }  // namespace

@@ -36,6 +36,7 @@ CompareView::CompareView() : impl_(std::make_unique<Impl>()) {
   }
   // One camera for both sides.
   impl_->bases[1].renderer()->SetActiveCamera(impl_->bases[0].renderer()->GetActiveCamera());
+  impl_->bases[1].labelRenderer()->SetActiveCamera(impl_->bases[0].renderer()->GetActiveCamera());
 }
 
 CompareView::~CompareView() {

@@ -117,10 +117,16 @@ Layers::~Layers() {
   clear();
 }
 
+vtkRenderer* Layers::rendererOf(vtkProp* p) const {
+  return labelRenderer_ != nullptr && vtkBillboardTextActor3D::SafeDownCast(p) != nullptr
+             ? labelRenderer_
+             : renderer_;
+}
+
 Layer& Layers::add(const std::string& name, std::vector<vtkSmartPointer<vtkProp>> props) {
   remove(name);
   for (auto& p : props)
-    renderer_->AddViewProp(p);
+    rendererOf(p)->AddViewProp(p);
   layers_.push_back(std::make_unique<Layer>(name, std::move(props)));
   return *layers_.back();
 }
@@ -136,14 +142,14 @@ void Layers::remove(const std::string& name) {
                          [&](const auto& l) { return l->name() == name; });
   if (it == layers_.end()) return;
   for (auto& p : (*it)->props())
-    renderer_->RemoveViewProp(p);
+    rendererOf(p)->RemoveViewProp(p);
   layers_.erase(it);
 }
 
 void Layers::clear() {
   for (auto& l : layers_)
     for (auto& p : l->props())
-      renderer_->RemoveViewProp(p);
+      rendererOf(p)->RemoveViewProp(p);
   layers_.clear();
 }
 

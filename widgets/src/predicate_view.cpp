@@ -72,6 +72,7 @@ Vec3 rimPoint(const Disk& d, const Vec3& toward) {
 struct PredicateView::Impl {
   vtkNew<vtkRenderer> scene;
   vtkNew<vtkRenderer> marker;
+  vtkNew<vtkRenderer> labels;  // labels on top (Layers::setLabelRenderer), the scene's camera
   vtkNew<vtkAxesActor> axes;
   vtkNew<vtkTextActor> title;
   vtkNew<vtkTextActor> caption;
@@ -107,6 +108,12 @@ PredicateView::Impl::Impl() {
   vtkNew<vtkLightKit> lights;
   lights->SetKeyLightIntensity(0.85);
   lights->AddLightsToRenderer(scene);
+
+  // Labels: drawn after the scene, with its camera, never hidden by its geometry.
+  labels->SetLayer(1);
+  labels->InteractiveOff();
+  labels->SetActiveCamera(scene->GetActiveCamera());
+  layers.setLabelRenderer(labels);
 
   // Axes marker in the lower right corner, following the scene camera's orientation.
   marker->SetViewport(0.86, 0.0, 1.0, 0.18);
@@ -490,11 +497,13 @@ void PredicateView::setShowCaption(bool on) {
 void PredicateView::attach(vtkRenderWindow* window) {
   window->SetNumberOfLayers(std::max(2, window->GetNumberOfLayers()));
   window->AddRenderer(impl_->scene);
+  window->AddRenderer(impl_->labels);
   window->AddRenderer(impl_->marker);
 }
 
 void PredicateView::detach(vtkRenderWindow* window) {
   window->RemoveRenderer(impl_->scene);
+  window->RemoveRenderer(impl_->labels);
   window->RemoveRenderer(impl_->marker);
 }
 

@@ -276,16 +276,22 @@ void RoadmapView::setCamera(const Vec3& position, const Vec3& focalPoint, const 
 void RoadmapView::attach(vtkRenderWindow* window) {
   window->SetNumberOfLayers(std::max(2, window->GetNumberOfLayers()));
   window->AddRenderer(impl_->scene);
+  window->AddRenderer(impl_->labels);
   window->AddRenderer(impl_->marker);
 }
 
 void RoadmapView::detach(vtkRenderWindow* window) {
   window->RemoveRenderer(impl_->scene);
+  window->RemoveRenderer(impl_->labels);
   window->RemoveRenderer(impl_->marker);
 }
 
 vtkRenderer* RoadmapView::renderer() const {
   return impl_->scene;
+}
+
+vtkRenderer* RoadmapView::labelRenderer() const {
+  return impl_->labels;
 }
 
 }  // namespace vtp

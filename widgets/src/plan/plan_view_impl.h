@@ -61,7 +61,9 @@ inline std::vector<Vec3> polylineEnds(const std::vector<Vec3>& pts) {
 }
 
 struct PlanView::Impl {
-  explicit Impl(RoadmapView& b) : base(b), layers(b.renderer()) {}
+  explicit Impl(RoadmapView& b) : base(b), layers(b.renderer()) {
+    layers.setLabelRenderer(b.labelRenderer());
+  }
 
   RoadmapView& base;
   Layers layers;

@@ -39,6 +39,12 @@ RoadmapView::Impl::Impl() {
   lights->SetKeyLightIntensity(0.85);
   lights->AddLightsToRenderer(scene);
 
+  // Labels: drawn after the scene, with its camera, never hidden by its geometry.
+  labels->SetLayer(1);
+  labels->InteractiveOff();
+  labels->SetActiveCamera(scene->GetActiveCamera());
+  layers.setLabelRenderer(labels);
+
   // Axes marker in the lower right corner, following the scene camera.
   marker->SetViewport(0.88, 0.0, 1.0, 0.16);
   marker->SetLayer(1);

@@ -48,6 +48,7 @@ inline constexpr int kSpherePhi = 10;
 struct RoadmapView::Impl {
   vtkNew<vtkRenderer> scene;
   vtkNew<vtkRenderer> marker;
+  vtkNew<vtkRenderer> labels;  // labels on top (Layers::setLabelRenderer), the scene's camera
   vtkNew<vtkAxesActor> axes;
   vtkNew<vtkCallbackCommand> onStart;
   vtkNew<vtkTextActor> title;

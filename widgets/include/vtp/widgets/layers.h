@@ -59,6 +59,12 @@ class Layers {
   Layers(const Layers&) = delete;
   Layers& operator=(const Layers&) = delete;
 
+  // Where labels go: a renderer drawn after the scene's with the same camera and a cleared
+  // depth buffer (labelRenderer()), so that a label is never hidden, or cut, by the geometry
+  // it names (a focus label inside its sphere, a marker name behind a disk's rim). nullptr:
+  // the scene's renderer.
+  void setLabelRenderer(vtkRenderer* r) { labelRenderer_ = r; }
+
   // World size of point glyphs; tubes are a third of it.
   void setGlyphScale(double s) { glyph_ = s; }
   double glyphScale() const { return glyph_; }
@@ -90,7 +96,9 @@ class Layers {
 
  private:
   Layer& add(const std::string& name, std::vector<vtkSmartPointer<vtkProp>> props);
+  vtkRenderer* rendererOf(vtkProp* p) const;
   vtkRenderer* renderer_;
+  vtkRenderer* labelRenderer_ = nullptr;
   double glyph_ = 0.02;
   std::vector<std::unique_ptr<Layer>> layers_;
 };

@@ -163,6 +163,8 @@ class RoadmapView {
   void attach(vtkRenderWindow* window);
   void detach(vtkRenderWindow* window);
   vtkRenderer* renderer() const;
+  // The renderer of the labels (Layers::setLabelRenderer): the scene's camera, on top.
+  vtkRenderer* labelRenderer() const;
 
  private:
   struct Impl;
