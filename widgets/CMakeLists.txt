@@ -43,7 +43,17 @@ add_library(vtp_widgets
   src/video_writer.cpp
 )
 add_library(vtp::widgets ALIAS vtp_widgets)
-target_include_directories(vtp_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(vtp_widgets PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                              $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(vtp_widgets PUBLIC vtp_core ${VTK_LIBRARIES} PRIVATE vtp_warnings)
 target_compile_features(vtp_widgets PUBLIC cxx_std_20)
 vtk_module_autoinit(TARGETS vtp_widgets MODULES ${VTK_LIBRARIES})
+
+# --- The package's widgets component: find_package(vtp COMPONENTS widgets) gives vtp::widgets
+# (its config then finds VTK with the modules below; core/CMakeLists.txt has the rest).
+set_target_properties(vtp_widgets PROPERTIES EXPORT_NAME widgets)
+install(TARGETS vtp_widgets EXPORT vtpWidgetsTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/vtp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT vtpWidgetsTargets NAMESPACE vtp:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/vtp)

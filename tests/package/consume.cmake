@@ -17,6 +17,19 @@ if(NOT last_output MATCHES "spheres, status 0")
   message(FATAL_ERROR "the consumer planned no path: ${last_output}")
 endif()
 
+# The widgets component: built and run against the installed vtp::widgets and VTK.
+file(GLOB_RECURSE widgets_targets ${WORK_DIR}/prefix/vtpWidgetsTargets.cmake)
+if(widgets_targets)
+  if(NOT EXISTS ${WORK_DIR}/build/consumer_widgets)
+    message(FATAL_ERROR "vtp::widgets is installed but the consumer did not build against it")
+  endif()
+  run(${WORK_DIR}/build/consumer_widgets)
+  message(STATUS "consumer_widgets: ${last_output}")
+  if(NOT last_output MATCHES "Visibility from sphere 0")
+    message(FATAL_ERROR "the widgets consumer printed no explanation: ${last_output}")
+  endif()
+endif()
+
 # The installed screenshot-suite function: the consumer's suite is defined (render, one
 # shot, report) against the installed executables.
 if(EXISTS ${WORK_DIR}/prefix/bin/vtp-studio)

@@ -5,6 +5,13 @@ find_package(vtp 0.1 REQUIRED)
 add_executable(consumer main.cpp)
 target_link_libraries(consumer PRIVATE vtp::core)
 
+# The widgets component, when the package has it (the GUI build installs it).
+find_package(vtp 0.1 COMPONENTS widgets)
+if(TARGET vtp::widgets)
+  add_executable(consumer_widgets widgets_main.cpp)
+  target_link_libraries(consumer_widgets PRIVATE vtp::widgets)
+endif()
+
 # Screenshot tests of the consumer's own shots (needs the GUI installed; listed, not run,
 # by tests/package: they need an X server).
 if(VTP_STUDIO_EXECUTABLE)
