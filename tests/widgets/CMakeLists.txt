@@ -1,7 +1,10 @@
 vtp_add_test(vtp_widgets_test
   SOURCES convex_hull_test.cpp predicate_view_test.cpp plan_view_test.cpp video_writer_test.cpp
+          explain_real_scene_test.cpp
   LABELS unit
   LIBS vtp_widgets)
+target_compile_definitions(vtp_widgets_test PRIVATE
+  VTP_SCENES_DIR="${PROJECT_SOURCE_DIR}/../shared/datasets/scenes")
 
 # Renders off screen: needs an X server (run ctest under xvfb-run), hence `gui`.
 vtp_add_test(vtp_roadmap_view_test
