@@ -102,7 +102,7 @@ void renderCompare(const Shot& shot, LoadedScenario& s, const std::string& png) 
   view.setStep(shot.step);
   if (!shotCamera(shot, s.doc, view.view(0).shownEdgeExtent(),
                   [&](const Vec3& p, const Vec3& f, const Vec3& up) { view.setCamera(p, f, up); }))
-    view.resetCamera(0.5 * shot.width / shot.height);
+    view.resetCamera(0.5 * shot.width / shot.height, shot.width / 2);
   renderToPng(view, shot.width, shot.height, png);
 }
 
@@ -126,7 +126,7 @@ void renderPlan(const Shot& shot, ScenarioCache& cache, const std::string& png) 
   // maze the walls hide it; the Predicate Lab shows that view.)
   if (!shotCamera(shot, s.doc, view.shownEdgeExtent(),
                   [&](const Vec3& p, const Vec3& f, const Vec3& up) { base.setCamera(p, f, up); }))
-    base.resetCamera(static_cast<double>(shot.width) / shot.height);
+    base.resetCamera(static_cast<double>(shot.width) / shot.height, shot.width);
   renderToPng(base, view, shot.width, shot.height, png);
 }
 
@@ -140,7 +140,7 @@ void renderRoadmap(const Shot& shot, ScenarioCache& cache, const std::string& pn
   view.setStep(shot.step);
   if (!shotCamera(shot, s.doc, std::nullopt,
                   [&](const Vec3& p, const Vec3& f, const Vec3& up) { view.setCamera(p, f, up); }))
-    view.resetCamera(static_cast<double>(shot.width) / shot.height);
+    view.resetCamera(static_cast<double>(shot.width) / shot.height, shot.width);
   renderToPng(view, shot.width, shot.height, png);
 }
 

@@ -112,8 +112,9 @@ void MainWindow::resetRoadmapCamera() {
     const ScenarioView& v = *doc_.scenario->view;
     roadmapView_->setCamera(v.position, v.focalPoint, v.up);
   } else {
-    roadmapView_->resetCamera(std::max(1, vtkWidget_->width()) /
-                              static_cast<double>(std::max(1, vtkWidget_->height())));
+    roadmapView_->resetCamera(
+        std::max(1, vtkWidget_->width()) / static_cast<double>(std::max(1, vtkWidget_->height())),
+        std::max(1, vtkWidget_->width()));
   }
 }
 

@@ -4,13 +4,18 @@
 // an X server (xvfb-run).
 
 #include <gtest/gtest.h>
+#include <vtkActor2D.h>
 #include <vtkBillboardTextActor3D.h>
 #include <vtkCamera.h>
+#include <vtkCoordinate.h>
 #include <vtkImageData.h>
+#include <vtkLegendBoxActor.h>
 #include <vtkNew.h>
 #include <vtkPropCollection.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
+#include <vtkScalarBarActor.h>
+#include <vtkTextActor.h>
 #include <vtkWindowToImageFilter.h>
 
 #include <algorithm>
@@ -19,6 +24,8 @@
 #include <cstdlib>
 #include <memory>
 #include <set>
+#include <string>
+#include <utility>
 
 #include "vtp/roadmap/build_roadmap.h"
 #include "vtp/scene/procedural.h"
@@ -435,6 +442,91 @@ TEST(RoadmapView, LabelsAreDrawnOnTopOfTheGeometryTheyName) {
   };
   EXPECT_GE(labelsIn(view.labelRenderer()), 1);
   EXPECT_EQ(labelsIn(view.renderer()), 0);
+}
+
+}  // namespace
+}  // namespace vtp
+
+namespace vtp {
+namespace {
+
+// Legends, the colour bar and the title lines avoid the scene (issue 16: they covered it):
+// with the default camera, at 800 x 600 and 1280 x 800, in every roadmap stage, none of the
+// overlays' rectangles meets the domain box as the camera projects it.
+TEST(RoadmapView, OverlaysAvoidTheScenesProjectedBox) {
+  const TriangleMesh mesh = makeProceduralScene("maze", 1);
+  const RayScene scene(mesh);
+  SamplerParams params;
+  params.rMin = 0.5;
+  params.coverage = 0.5;
+  auto map = std::make_shared<Roadmap>(buildRoadmap(scene, mesh, params, 0.1, 4, 2));
+  for (const auto& [w, h] : {std::pair{800, 600}, std::pair{1280, 800}}) {
+    RoadmapView view;
+    view.setScene(mesh, map->domain, "maze");
+    view.setRoadmap(map);
+    vtkNew<vtkRenderWindow> window;
+    window->SetOffScreenRendering(1);
+    window->SetMultiSamples(0);
+    window->SetSize(w, h);
+    view.attach(window);
+    for (const RoadmapStage stage : kRoadmapStages) {
+      view.setStage(stage);
+      view.resetCamera(static_cast<double>(w) / h, w);
+      window->Render();
+      vtkRenderer* ren = view.renderer();
+      // The domain's corners in display pixels.
+      double box[4] = {1e30, -1e30, 1e30, -1e30};
+      const Aabb& d = map->domain;
+      for (int c = 0; c < 8; ++c) {
+        ren->SetWorldPoint(c & 1 ? d.hi.x : d.lo.x, c & 2 ? d.hi.y : d.lo.y,
+                           c & 4 ? d.hi.z : d.lo.z, 1.0);
+        ren->WorldToDisplay();
+        const double* p = ren->GetDisplayPoint();
+        box[0] = std::min(box[0], p[0]);
+        box[1] = std::max(box[1], p[0]);
+        box[2] = std::min(box[2], p[1]);
+        box[3] = std::max(box[3], p[1]);
+      }
+      EXPECT_GE(box[0], 0.0);
+      EXPECT_LE(box[1], w);
+      const auto meets = [&](const double r[4]) {
+        return r[0] < box[1] && r[1] > box[0] && r[2] < box[3] && r[3] > box[2];
+      };
+      const std::string where =
+          std::string(stageName(stage)) + " at " + std::to_string(w) + " x " + std::to_string(h);
+      int overlays = 0;
+      vtkPropCollection* props = ren->GetViewProps();
+      props->InitTraversal();
+      while (vtkProp* p = props->GetNextProp()) {
+        if (!p->GetVisibility()) continue;
+        double r[4];
+        if (auto* a = vtkActor2D::SafeDownCast(p);
+            a != nullptr && (vtkLegendBoxActor::SafeDownCast(p) != nullptr ||
+                             vtkScalarBarActor::SafeDownCast(p) != nullptr)) {
+          const int* lo = a->GetPositionCoordinate()->GetComputedDisplayValue(ren);
+          const int* hi = a->GetPosition2Coordinate()->GetComputedDisplayValue(ren);
+          r[0] = lo[0], r[1] = hi[0], r[2] = lo[1], r[3] = hi[1];
+          if (auto* bar = vtkScalarBarActor::SafeDownCast(p)) {
+            r[1] = lo[0] + bar->GetWidth() * w;
+            r[3] = lo[1] + bar->GetHeight() * h;
+          }
+        } else if (auto* t = vtkTextActor::SafeDownCast(p);
+                   t != nullptr && t->GetInput() != nullptr && *t->GetInput() != '\0') {
+          double bb[4];
+          t->GetBoundingBox(ren, bb);
+          r[0] = bb[0], r[1] = bb[1], r[2] = bb[2], r[3] = bb[3];
+        } else {
+          continue;
+        }
+        ++overlays;
+        EXPECT_FALSE(meets(r)) << where << ": " << p->GetClassName() << " at x " << r[0] << "-"
+                               << r[1] << ", y " << r[2] << "-" << r[3] << "; the scene's box x "
+                               << box[0] << "-" << box[1] << ", y " << box[2] << "-" << box[3];
+      }
+      EXPECT_GE(overlays, 4) << where;  // title, step, counts, legend at least
+    }
+    view.detach(window);
+  }
 }
 
 }  // namespace

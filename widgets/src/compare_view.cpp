@@ -119,8 +119,8 @@ void CompareView::copyCamera(vtkCamera* from) {
     b.renderer()->ResetCameraClippingRange();
 }
 
-void CompareView::resetCamera(double aspect) {
-  impl_->bases[0].resetCamera(aspect);
+void CompareView::resetCamera(double aspect, int widthPx) {
+  impl_->bases[0].resetCamera(aspect, widthPx);
   impl_->bases[1].renderer()->ResetCameraClippingRange();
 }
 

@@ -4,6 +4,7 @@
 #include <vtkCamera.h>
 #include <vtkCellArray.h>
 #include <vtkClipPolyData.h>
+#include <vtkMatrix4x4.h>
 #include <vtkNew.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
@@ -13,10 +14,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "roadmap/roadmap_view_impl.h"
 #include "view_text.h"
+#include "vtp/widgets/view_style.h"
 
 // RoadmapView's API; its drawing is in roadmap/ (roadmap_view_impl.h lists the files).
 
@@ -238,7 +241,57 @@ const RoadmapPick& RoadmapView::selection() const {
   return impl_->selection;
 }
 
-void RoadmapView::resetCamera(double aspect) {
+namespace {
+
+// The domain's box as the camera projects it, in pixels of a w x h view.
+void projectedBox(vtkCamera& cam, const Aabb& d, double aspect, double w, double h, double box[4]) {
+  vtkMatrix4x4* m = cam.GetCompositeProjectionTransformMatrix(aspect, -1.0, 1.0);
+  box[0] = box[2] = std::numeric_limits<double>::infinity();
+  box[1] = box[3] = -std::numeric_limits<double>::infinity();
+  for (int c = 0; c < 8; ++c) {
+    const double p[4] = {c & 1 ? d.hi.x : d.lo.x, c & 2 ? d.hi.y : d.lo.y, c & 4 ? d.hi.z : d.lo.z,
+                         1.0};
+    double q[4];
+    m->MultiplyPoint(p, q);
+    if (!(q[3] > 0.0)) continue;  // behind the camera
+    const double x = (q[0] / q[3] + 1.0) * 0.5 * w, y = (q[1] / q[3] + 1.0) * 0.5 * h;
+    box[0] = std::min(box[0], x);
+    box[1] = std::max(box[1], x);
+    box[2] = std::min(box[2], y);
+    box[3] = std::max(box[3], y);
+  }
+}
+
+}  // namespace
+
+// The free part of the view: below the three text lines at the top left, left of the legend
+// and colour bar column at the right (the widest legend of the stages, 36 characters), above
+// a bottom margin for the caption lines; sizes as the overlay layout computes them
+// (roadmap_setup.cpp, plan_overlay.cpp). Zoom scales the projection about the view's centre,
+// the window centre shifts it: the box's centre goes to the free part's centre.
+void RoadmapView::fitDomainIntoFreeArea(vtkCamera& cam, const Aabb& d, double aspect, int widthPx) {
+  const double w = widthPx > 0 ? widthPx : 800.0, h = w / std::max(aspect, 1e-3);
+  const double k = std::clamp(std::min(h / 600.0, w / 800.0), 0.65, 2.0) * viewStyle().textScale;
+  const double margin = 8.0 * k;
+  const double column = (6.6 * 36.0 + 30.0) * k + 2.0 * margin;
+  const double free[4] = {margin, w - column, 0.06 * h,
+                          h - (24.0 + 22.0 + 21.0) * k - 2.0 * margin};
+  // Too narrow for a column beside the scene: the legend goes below the text block anyway.
+  if (free[1] - free[0] < 0.45 * w || free[3] - free[2] < 0.5 * h) return;
+  double box[4];
+  projectedBox(cam, d, aspect, w, h, box);
+  if (!(box[1] > box[0]) || !(box[3] > box[2])) return;
+  const double s =
+      std::min((free[1] - free[0]) / (box[1] - box[0]), (free[3] - free[2]) / (box[3] - box[2]));
+  cam.Zoom(s);
+  projectedBox(cam, d, aspect, w, h, box);
+  // Window centre (cx, cy) moves the image by (-cx, -cy) in normalized coordinates.
+  const double dx = 0.5 * (free[0] + free[1]) - 0.5 * (box[0] + box[1]);
+  const double dy = 0.5 * (free[2] + free[3]) - 0.5 * (box[2] + box[3]);
+  cam.SetWindowCenter(-2.0 * dx / w, -2.0 * dy / h);
+}
+
+void RoadmapView::resetCamera(double aspect, int widthPx) {
   const Aabb& d = impl_->domain;
   vtkCamera* cam = impl_->scene->GetActiveCamera();
   if (d.empty()) {
@@ -260,12 +313,15 @@ void RoadmapView::resetCamera(double aspect) {
   cam->SetPosition(pos.x, pos.y, pos.z);
   cam->SetViewUp(0.0, 1.0, 0.0);
   cam->OrthogonalizeViewUp();
+  cam->SetWindowCenter(0.0, 0.0);
+  fitDomainIntoFreeArea(*cam, d, aspect, widthPx > 0 ? widthPx : impl_->scene->GetSize()[0]);
   impl_->scene->ResetCameraClippingRange();
 }
 
 void RoadmapView::setCamera(const Vec3& position, const Vec3& focalPoint, const Vec3& up) {
   vtkCamera* cam = impl_->scene->GetActiveCamera();
   cam->SetViewAngle(30.0);
+  cam->SetWindowCenter(0.0, 0.0);
   cam->SetPosition(position.x, position.y, position.z);
   cam->SetFocalPoint(focalPoint.x, focalPoint.y, focalPoint.z);
   cam->SetViewUp(up.x, up.y, up.z);

@@ -102,7 +102,7 @@ void PlanView::Impl::drawOcclusionMap(const SmoothingRecord::Step* current, int 
   }
   if (!cutEnds.empty()) {
     layers.addSegments("frustum cut", cutEnds, 0.8).color(kConic);
-    entries.push_back({"frustum cut of the map's disk (conic)", kConic});
+    entries.push_back({"frustum cut of the disk (conic)", kConic});
   }
   const int owner = rec.maps[static_cast<std::size_t>(m)].owner;
   const bool currentHere = current != nullptr && current->owner == owner;
@@ -239,7 +239,7 @@ void PlanView::Impl::drawOcclusionMap(const SmoothingRecord::Step* current, int 
     props.insert(props.begin() + 4, actor2D(legendQuads.polyData(), true, 1.0, kEnds));
     layers.addProps("occlusion map inset", std::move(props));
   }
-  entries.push_back({"occlusion map on its disk (panel: face-on)", kTexelVisible});
+  entries.push_back({"occlusion map (panel: face-on)", kTexelVisible});
   captionLine = "occlusion map of portal " +
                 std::to_string(rec.maps[static_cast<std::size_t>(m)].portal) + ": " +
                 std::to_string(om.visibleCount()) + " of " + std::to_string(om.usedCount()) +

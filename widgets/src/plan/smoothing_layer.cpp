@@ -35,7 +35,7 @@ void PlanView::Impl::drawSmoothing() {
   entries.push_back({"path after this step", palette::kHighlight});
   if (!frozen.empty()) {
     layers.addPoints("subDivide points", frozen, 1.2).color(kSubDivide);
-    entries.push_back({"points of accepted subDivides (frozen)", kSubDivide});
+    entries.push_back({"frozen subDivide points", kSubDivide});
   }
   static const char* kinds[] = {"move", "skip", "subDivide", "rejected move"};
   if (current != nullptr) {
@@ -79,7 +79,7 @@ void PlanView::Impl::drawSmoothing() {
     }
     if (!inserted.empty()) {
       layers.addPoints("subDivide inserted", inserted, 1.5).color(kSubDivide);
-      entries.push_back({"this subDivide: inserted points, chain", kSubDivide});
+      entries.push_back({"this subDivide's points and chain", kSubDivide});
     }
     stepLine += " (call " + std::to_string(done) + " of " + std::to_string(call->calls) +
                 ", depth " + std::to_string(current->depth) +

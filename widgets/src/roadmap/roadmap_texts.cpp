@@ -30,8 +30,7 @@ void RoadmapView::Impl::rebuildLegend() {
   if (map) {
     if (wants(roadmap_layer::kFreeBalls))
       entries.push_back(
-          {"free balls (usable + camera radius " + fixed(map->cameraRadius, 2) + " m)",
-           rgb(0x8C8C99)});
+          {"free balls (+ camera radius " + fixed(map->cameraRadius, 2) + " m)", rgb(0x8C8C99)});
     switch (stage) {
       case RoadmapStage::Scene:
         break;
@@ -59,7 +58,7 @@ void RoadmapView::Impl::rebuildLegend() {
       case RoadmapStage::Visibility:
         entries.push_back({"source sphere", palette::kFocus});
         if (wants(roadmap_layer::kBlocks) && blocks.cluster) {
-          entries.push_back({"its cluster's 16 spheres (a block row)", palette::kFocus});
+          entries.push_back({"its cluster (16 spheres)", palette::kFocus});
           entries.push_back({"block all hidden (one value: 0)", palette::kHit});
           entries.push_back({"block all visible (one value: 1)", palette::kMiss});
           if (blocks.otherUniform > 0)

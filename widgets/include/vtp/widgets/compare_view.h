@@ -55,7 +55,7 @@ class CompareView {
   vtkCamera* camera() const;
   void setCamera(const Vec3& position, const Vec3& focalPoint, const Vec3& up);
   void copyCamera(vtkCamera* from);
-  void resetCamera(double aspect);
+  void resetCamera(double aspect, int widthPx = 0);  // one side's aspect and width
 
   // The side's renderers (scene, axes marker, the camera stage's second view).
   void attach(int side, vtkRenderWindow* window);

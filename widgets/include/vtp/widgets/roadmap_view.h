@@ -38,6 +38,7 @@
 #include "vtp/scene/aabb.h"
 #include "vtp/scene/triangle_mesh.h"
 
+class vtkCamera;
 class vtkRenderer;
 class vtkRenderWindow;
 
@@ -150,14 +151,19 @@ class RoadmapView {
   const RoadmapPick& selection() const;
 
   // A camera fit to the domain from a fixed oblique direction (south-west, above), for the
-  // given aspect ratio (width / height). Reproducible.
-  void resetCamera(double aspect = 4.0 / 3.0);
+  // given aspect ratio (width / height). Reproducible. The domain's projected box is fitted
+  // into the part of the view the overlays leave free (below the text block, left of the
+  // legend and colour bar column, laid out for a view `widthPx` pixels wide; 0: the
+  // renderer's width, or 800), so that legends and titles do not cover the scene.
+  void resetCamera(double aspect = 4.0 / 3.0, int widthPx = 0);
   void setCamera(const Vec3& position, const Vec3& focalPoint, const Vec3& up);
 
   // The element under display point (x, y) (pixels, origin bottom left) among those the
   // current step shows, in front of the mesh: spheres (spheres, visibility), portal disks
   // (portals), edges and nodes within a few pixels (graph). Needs a rendered window.
   RoadmapPick pick(double x, double y) const;
+  // resetCamera's fit (public for PlanView's and CompareView's cameras).
+  static void fitDomainIntoFreeArea(vtkCamera& cam, const Aabb& d, double aspect, int widthPx);
 
   // Adds the scene and marker renderers to the window (once per window).
   void attach(vtkRenderWindow* window);
