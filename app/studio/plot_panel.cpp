@@ -7,6 +7,8 @@
 #include <QtCharts/QLineSeries>
 #include <QtCharts/QValueAxis>
 
+#include <QLabel>
+#include <QStringList>
 #include <QVBoxLayout>
 
 #include <algorithm>
@@ -28,7 +30,9 @@ QChartView* makeView(QWidget* parent, const char* name, const QString& title) {
   QFont l;
   l.setPointSizeF(7.5);
   chart->legend()->setFont(l);
-  chart->legend()->setAlignment(Qt::AlignBottom);
+  // QtCharts lays a bottom legend out on one line and cuts its entries ("smoothed (6...")
+  // in a narrow dock: the legend is a wrapping label under the chart instead.
+  chart->legend()->hide();
   chart->setMargins(QMargins(2, 2, 2, 2));
   auto* view = new QChartView(chart, parent);
   view->setObjectName(name);
@@ -89,8 +93,44 @@ PlotPanel::PlotPanel(QWidget* parent) : QWidget(parent) {
   clearance_ = makeView(this, "plot.clearance", "Clearance along the path");
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(2, 2, 2, 2);
-  layout->addWidget(visibility_);
-  layout->addWidget(clearance_);
+  for (int k = 0; k < 2; ++k) {
+    legends_[k] = new QLabel(this);
+    legends_[k]->setObjectName(k == 0 ? "plot.visibility.legend" : "plot.clearance.legend");
+    legends_[k]->setWordWrap(true);
+    // As narrow as the dock: the words wrap (a long entry never widens the dock).
+    legends_[k]->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
+    legends_[k]->setTextFormat(Qt::RichText);
+    QFont f = legends_[k]->font();
+    f.setPointSizeF(8.0);
+    legends_[k]->setFont(f);
+    layout->addWidget(k == 0 ? static_cast<QWidget*>(visibility_) : clearance_);
+    layout->addWidget(legends_[k]);
+  }
+}
+
+// A chart's legend as a label: each visible series' line (solid, dashed or dotted, in its
+// colour) and name; the words wrap at the dock's width, none is cut.
+void PlotPanel::updateLegends() {
+  QChartView* views[2] = {visibility_, clearance_};
+  for (int k = 0; k < 2; ++k) {
+    QStringList items;
+    for (QAbstractSeries* a : views[k]->chart()->series()) {
+      auto* line = qobject_cast<QLineSeries*>(a);
+      if (line == nullptr || line->name().isEmpty()) continue;
+      if (line == cursorLines_[k] && !cursor_) continue;
+      const QPen pen = line->pen();
+      const QString stroke = pen.style() == Qt::DashLine  ? "-&nbsp;-&nbsp;-"
+                             : pen.style() == Qt::DotLine ? "&middot;&middot;&middot;&middot;"
+                                                          : "&#x2501;&#x2501;";
+      items << QString("<b style=\"color:%1\">%2</b>&nbsp;%3")
+                   .arg(pen.color().name(), stroke, line->name().toHtmlEscaped());
+    }
+    legends_[k]->setText(items.join("&nbsp;&nbsp; "));
+  }
+}
+
+QString PlotPanel::legendText(int chart) const {
+  return legends_[chart == 0 ? 0 : 1]->text();
 }
 
 int PlotPanel::seriesCount() const {
@@ -105,6 +145,7 @@ void PlotPanel::showRecords(const PlanRecords* r) {
   clear(cc);
   cursorLines_[0] = cursorLines_[1] = nullptr;
   cursor_.reset();
+  updateLegends();
   if (r == nullptr || r->result.status != PlanResult::Status::Ok) return;
   // The cursor's lines, empty until setCursor, drawn last (on top).
   auto cursorLine = [] {
@@ -154,9 +195,7 @@ void PlotPanel::showRecords(const PlanRecords* r) {
   cursorRange_[1][0] = 0.0;
   cursorRange_[1][1] = yMax * 1.05;
   setAxes(cc, xMax, 0.0, yMax * 1.05, "distance (m)");
-  for (QLineSeries* line : cursorLines_)  // no legend entry until it shows
-    for (QLegendMarker* m : line->chart()->legend()->markers(line))
-      m->setVisible(false);
+  updateLegends();  // the cursor has no entry until it shows
 }
 
 void PlotPanel::setCursor(std::optional<double> s, const QString& label) {
@@ -171,9 +210,8 @@ void PlotPanel::setCursor(std::optional<double> s, const QString& label) {
           QVector<QPointF>{{*cursor_, cursorRange_[k][0]}, {*cursor_, cursorRange_[k][1]}});
       line->setName(label);
     }
-    for (QLegendMarker* m : line->chart()->legend()->markers(line))
-      m->setVisible(cursor_.has_value());
   }
+  updateLegends();
 }
 
 }  // namespace vtp::studio

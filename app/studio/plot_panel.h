@@ -4,11 +4,14 @@
 // coarse path against the smoothed one. Chart views are named "plot.visibility" and
 // "plot.clearance" for tests. A cursor marks the current step's place along the path.
 
+#include <QString>
 #include <QWidget>
 
 #include <optional>
 
 #include "vtp/widgets/plan_view.h"
+
+class QLabel;
 
 namespace QtCharts {
 class QChartView;
@@ -30,9 +33,13 @@ class PlotPanel : public QWidget {
   std::optional<double> cursor() const { return cursor_; }
   // Number of series in the charts (for tests).
   int seriesCount() const;
+  // The legend under chart 0 (visibility) or 1 (clearance), as rich text (for tests).
+  QString legendText(int chart) const;
 
  private:
+  void updateLegends();
   QtCharts::QChartView* visibility_;
+  QLabel* legends_[2] = {nullptr, nullptr};  // under each chart: wraps, never cuts
   QtCharts::QChartView* clearance_;
   QtCharts::QLineSeries* cursorLines_[2] = {nullptr, nullptr};  // visibility, clearance
   double cursorRange_[2][2] = {{0.0, 1.0}, {0.0, 1.0}};         // y from, to

@@ -823,6 +823,12 @@ QString PlanGuiTest::clippedTexts() const {
       const QString t = button->text().remove('&');
       if (!t.isEmpty() && fm.horizontalAdvance(t) > button->width() - 8)
         clipped << "button \"" + t + "\"";
+    } else if (auto* label = qobject_cast<QLabel*>(w); label != nullptr &&
+                                                       label->objectName().startsWith("plot.") &&
+                                                       !label->text().isEmpty()) {
+      // The Plots legends (wrapping labels) are as tall as their text needs at their width.
+      if (label->heightForWidth(label->width()) > label->height() + 1)
+        clipped << label->objectName() + " \"" + label->text().left(60) + "\"";
     }
   }
   return clipped.join(", ");
@@ -839,6 +845,26 @@ void PlanGuiTest::noVisibleTextIsClipped() {
     waitForPlan();
     check(QString("stage ") + stage);
   }
+  // The Plots dock (tabbed with Plan): its legends are whole (QtCharts' own legend cut
+  // "smoothed (69 %)" to "smoothed (6..." at the default width), with every series named,
+  // the cursor's entry too in the camera stage.
+  QDockWidget* plotsDock = nullptr;
+  for (QDockWidget* d : window_->findChildren<QDockWidget*>())
+    if (d->windowTitle() == "Plots") plotsDock = d;
+  QVERIFY(plotsDock);
+  plotsDock->raise();
+  QTRY_VERIFY(plotsDock->isVisible());
+  auto* visibilityLegend = window_->findChild<QLabel*>("plot.visibility.legend");
+  auto* clearanceLegend = window_->findChild<QLabel*>("plot.clearance.legend");
+  QVERIFY(visibilityLegend && clearanceLegend);
+  QTRY_VERIFY(visibilityLegend->isVisible());
+  check("the Plots dock, camera stage");
+  const QString v = visibilityLegend->text(), c = clearanceLegend->text();
+  for (const QString& name : {QString("coarse ("), QString("smoothed ("), QString("camera")})
+    QVERIFY2(v.contains(name), qPrintable(v));
+  for (const QString& name : {QString("geom. coarse"), QString("geom. smoothed"), QString("rc")})
+    QVERIFY2(c.contains(name), qPrintable(c));
+  QVERIFY(plotsDock->width() < 400);  // a narrow dock: the entries wrap
   window_->stageBar()->setStage("predicate");
   QVERIFY(window_->openCaseFile(QDir(examplesFolder()).filePath("thesis-false-negative.json")));
   check("the Predicate Lab");
