@@ -54,7 +54,12 @@ int runCompare(const CompareOptions& o, std::ostream& out, std::ostream& err) {
           "--threshold was the bound on vtkImageDifference's ThresholdedError, which grew with "
           "the image and missed small changes; the score is now the largest share of changed "
           "pixels in a 32 x 32 window, in per cent: use --bound PERCENT (default 0.5)");
-    if (!o.diffPath.empty()) requireOutputPath(o.diffPath, "--diff", {o.imageA, o.imageB});
+    // The inputs are the two PNGs and their text sidecars (a --diff onto a sidecar replaced
+    // it with the difference image).
+    if (!o.diffPath.empty())
+      requireOutputPath(
+          o.diffPath, "--diff",
+          {o.imageA, o.imageB, screenshotTextPath(o.imageA), screenshotTextPath(o.imageB)});
     if (!std::filesystem::exists(o.imageB) && std::filesystem::exists(o.imageA))
       throw InputError("baseline image not found: \"" + o.imageB + "\"; a new shot? Look at " +
                        o.imageA +

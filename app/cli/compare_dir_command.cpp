@@ -180,10 +180,23 @@ int runCompareDir(const CompareDirOptions& o, std::ostream& out, std::ostream& e
     if (o.bound) options.bound = *o.bound;
     if (o.tolerance) options.tolerance = *o.tolerance;
     if (o.window) options.window = *o.window;
-    if (!o.report.empty()) requireOutputPath(o.report, "--report");
     // No baselines yet (a new suite): every output is new; --update creates the folder.
     const std::vector<std::string> baselines = shotNames(o.baselines, "baselines", true);
     const std::vector<std::string> outputs = shotNames(o.outputs, "outputs", false);
+    // The report is not one of the files it reports on (a --report onto a baseline replaced
+    // it with HTML): every PNG and sidecar of both folders is an input.
+    if (!o.report.empty()) {
+      std::vector<std::string> inputs;
+      for (const auto& [folder, names] :
+           {std::pair{&o.baselines, &baselines}, std::pair{&o.outputs, &outputs}})
+        for (const std::string& name : *names) {
+          const std::string png = (fs::path(*folder) / (name + ".png")).string();
+          inputs.push_back(png);
+          inputs.push_back(screenshotTextPath(png));
+          inputs.push_back((fs::path(*folder) / (name + ".diff.png")).string());
+        }
+      requireOutputPath(o.report, "--report", inputs);
+    }
     if (fs::exists(o.baselines) && fs::equivalent(o.baselines, o.outputs))
       throw InputError("the baselines and the outputs are the same folder " + o.baselines);
     if (baselines.empty() && outputs.empty())

@@ -122,6 +122,13 @@ Roadmap obtainRoadmap(const Scenario& s, const TriangleMesh& mesh, const RayScen
       if (why.empty()) return map;
       err << "vtp plan: rebuilding the cache " << file << ": " << why << '\n';
     } catch (const RoadmapFileError& e) {
+      // The cache is rebuilt only over a roadmap file (of another scene, version or radius,
+      // or damaged); a file that is not one, or one of a newer vtp, is somebody else's.
+      if (e.kind() == RoadmapFileError::Kind::NotRoadmap ||
+          e.kind() == RoadmapFileError::Kind::NewerVersion ||
+          e.kind() == RoadmapFileError::Kind::Io)
+        throw InputError("--cache " + file + ": " + e.what() +
+                         "; not overwriting it (name a roadmap file, or a new one)");
       err << "vtp plan: rebuilding the cache " << file << ": " << errorText(e) << '\n';
     }
   }

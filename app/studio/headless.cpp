@@ -15,8 +15,10 @@
 #include "scene_document.h"
 #include "shot_manifest.h"
 #include "vtp/io/png_image.h"
+#include "vtp/io/scenario.h"
 #include "vtp/io/screenshot_text.h"
 #include "vtp/scene/ray_scene.h"
+#include "vtp/support/file_paths.h"
 #include "vtp/widgets/compare_view.h"
 #include "vtp/widgets/offscreen.h"
 #include "vtp/widgets/plan_view.h"
@@ -190,8 +192,34 @@ std::string sequencePath(const std::string& png, int step) {
   return stem + number;
 }
 
+// Every file a --screenshot run writes is refused up front when it is a folder, pipe or
+// device (a PNG renamed over /dev/null replaced the device), or one of the run's inputs (the
+// scenario, its mesh and roadmap files; a cases file): PNG and text sidecar, each image of a
+// sequence, the video.
+void requireScreenshotOutputs(const StudioOptions& o) {
+  std::vector<std::string> inputs = {o.scenario};
+  try {
+    const Scenario s = readScenario(o.scenario);
+    inputs.push_back(s.scene.resolvedFile);
+    inputs.push_back(s.roadmap.resolvedFile);
+  } catch (const std::exception&) {
+    // Not a scenario (a cases file): the file itself is the input; its errors come later.
+  }
+  const auto require = [&](const std::string& png) {
+    requireOutputPath(png, "--screenshot", inputs);
+    if (!isVideoPath(png)) requireOutputPath(screenshotTextPath(png), "--screenshot", inputs);
+  };
+  if (!o.stepsFrom || isVideoPath(o.screenshot)) {
+    require(o.screenshot);
+    return;
+  }
+  for (int step = *o.stepsFrom; step <= *o.stepsTo; step += o.stepsBy)
+    require(sequencePath(o.screenshot, step));
+}
+
 int runScreenshot(const StudioOptions& o, std::ostream& err) {
   try {
+    requireScreenshotOutputs(o);
     requireDisplay();
     disableMultisampling();
     ScenarioCache cache;

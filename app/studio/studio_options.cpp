@@ -88,6 +88,7 @@ StudioOptions parseOptions(const std::vector<std::string>& args) {
                          ": expected 0 <= FROM <= TO, BY >= 1, at most 100000 images");
     } else if (a == "--screenshot") {
       o.screenshot = value();
+      if (o.screenshot.empty()) throw UsageError("--screenshot needs a file name (OUT.png)");
     } else if (a == "--fps") {
       o.fps = toInt(value(), a);
       if (o.fps < 1 || o.fps > 120) throw UsageError("--fps: must be 1 to 120");

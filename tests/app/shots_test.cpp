@@ -3,10 +3,14 @@
 // the others and leaves no old output behind, and a shot's camera is its own.
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <sstream>
+#include <tuple>
+#include <utility>
 
 #include "headless.h"
 #include "shot_manifest.h"
@@ -188,6 +192,77 @@ TEST(Shots, AStepRangeToAnOgvFileIsOneVideo) {
   EXPECT_NE(head.find("theora"), std::string::npos);
   for (const auto& e : fs::directory_iterator(d))
     EXPECT_EQ(e.path().extension(), ".ogv") << e.path();
+}
+
+}  // namespace
+}  // namespace vtp::studio
+
+namespace vtp::studio {
+namespace {
+
+// --screenshot never writes over a pipe, a device or one of the run's inputs (issue 12's
+// campaign: a PNG renamed over /dev/null replaced the device; the scenario's roadmap file, a
+// cases file's name as the sidecar, an input named like a sequence image were overwritten):
+// each is exit 2 with the option named, and the file keeps its kind and every byte.
+TEST(Shots, AScreenshotNeverReplacesAPipeADeviceOrAnInput) {
+  const fs::path d = tempDir("never_replaces");
+  const auto run = [](StudioOptions o) {
+    std::ostringstream err;
+    const int code = runScreenshot(o, err);
+    return std::make_pair(code, err.str());
+  };
+  const auto read = [](const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  StudioOptions o;
+  o.scenario = std::string(VTP_DATASETS_DIR) + "/predicate/ball-in-region-1.json";
+  o.width = 160;
+  o.height = 120;
+  // A named pipe (a device behaves the same; the tests do not touch /dev).
+  const fs::path fifo = d / "out.png";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  o.screenshot = fifo.string();
+  auto [code, err] = run(o);
+  EXPECT_EQ(code, 2) << err;
+  EXPECT_NE(err.find("--screenshot"), std::string::npos) << err;
+  EXPECT_TRUE(fs::is_fifo(fifo));
+  EXPECT_FALSE(fs::exists(d / "out.png.text.json"));
+  // The cases file named as the PNG's sidecar.
+  const fs::path cases = d / "p.text.json";
+  fs::copy_file(o.scenario, cases);
+  const std::string casesBytes = read(cases);
+  StudioOptions sidecar = o;
+  sidecar.scenario = cases.string();
+  sidecar.screenshot = (d / "p.png").string();
+  std::tie(code, err) = run(sidecar);
+  EXPECT_EQ(code, 2) << err;
+  EXPECT_EQ(read(cases), casesBytes);
+  // An input named like an image of the sequence.
+  const fs::path seqInput = d / "seq_0004.json";
+  fs::copy_file(o.scenario, seqInput);
+  StudioOptions sequence = o;
+  sequence.scenario = seqInput.string();
+  sequence.screenshot = (d / "seq_0004.json").string();
+  std::tie(code, err) = run(sequence);
+  EXPECT_EQ(code, 2) << err;
+  // A scenario's own roadmap file.
+  const fs::path map = d / "own.vtpmap";
+  { std::ofstream(map) << "VTPROADM not really"; }
+  const fs::path scenario = d / "s.json";
+  std::ofstream(scenario)
+      << R"({"scene": {"generator": "maze", "seed": 1}, "roadmap": {"file": "own.vtpmap"},
+    "camera_radius": 0.3, "focus": [7.65, 1.0, 7.65], "start": [1.65, 1.2, 1.65],
+    "goal": [10.65, 1.2, 10.65]})";
+  const std::string mapBytes = read(map);
+  StudioOptions own = o;
+  own.scenario = scenario.string();
+  own.stage = "scene";
+  own.screenshot = map.string();
+  std::tie(code, err) = run(own);
+  EXPECT_EQ(code, 2) << err;
+  EXPECT_NE(err.find("is also an input"), std::string::npos) << err;
+  EXPECT_EQ(read(map), mapBytes);
 }
 
 }  // namespace

@@ -216,12 +216,38 @@ TEST(HostileInput, AnOutputNeverOverwritesAnInput) {
   std::filesystem::copy_file(baseline("ball_in_region_1.png"), image);
   all.push_back(
       {{"compare", image, baseline("ball_in_region_2.png"), "--diff", image}, image, "--diff"});
+  // The text sidecars are inputs of compare too, and every file of both folders of
+  // compare-dir (the campaign's F1, F2: a --diff onto a sidecar, a --report onto a baseline).
+  const std::string b = dir + "/b.png";
+  std::filesystem::copy_file(baseline("ball_in_region_2.png"), b);
+  std::filesystem::copy_file(baseline("ball_in_region_2.text.json"), dir + "/b.text.json");
+  all.push_back(
+      {{"compare", image, b, "--diff", dir + "/b.text.json"}, dir + "/b.text.json", "--diff"});
+  std::filesystem::create_directories(dir + "/base");
+  std::filesystem::create_directories(dir + "/out");
+  for (const char* f : {"/base/b.png", "/out/b.png"})
+    std::filesystem::copy_file(b, dir + f);
+  std::filesystem::copy_file(dir + "/b.text.json", dir + "/base/b.text.json");
+  all.push_back({{"compare-dir", dir + "/base", dir + "/out", "--report", dir + "/base/b.png"},
+                 dir + "/base/b.png",
+                 "--report"});
+  all.push_back(
+      {{"compare-dir", dir + "/base", dir + "/out", "--report", dir + "/base/b.text.json"},
+       dir + "/base/b.text.json",
+       "--report"});
   for (const Case& c : all) {
     const std::string before = readText(c.input);
     const ProcessResult r = runVtp(c.args);
     expectRefused(r, {c.option, "is also an input"}, c.args[0] + " " + c.option);
     EXPECT_EQ(readText(c.input), before) << c.args[0] << " changed its input " << c.input;
   }
+  // --cache is rebuilt over a roadmap file only: a file that is not one (F5: notes.txt was
+  // replaced by a roadmap) is refused and kept.
+  const std::string notes = dir + "/notes.txt";
+  writeText(notes, "my notes, not a roadmap\n");
+  const ProcessResult cache = runVtp({"plan", scenario, "--cache", notes});
+  expectRefused(cache, {"--cache", notes, "not a roadmap", "not overwriting"}, "plan --cache");
+  EXPECT_EQ(readText(notes), "my notes, not a roadmap\n");
 }
 
 }  // namespace

@@ -5,10 +5,12 @@
 #include "vtp/io/roadmap_file.h"
 
 #include "vtp/support/file_paths.h"
+#include "vtp/support/input_limits.h"
 
 #include <algorithm>
 #include <array>
 #include <bit>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -93,6 +95,7 @@ class Reader {
     at_ += n;
     return p;
   }
+  std::size_t left() const { return n_ - at_; }
   [[noreturn]] void fail(const std::string& what) const {
     throw RoadmapFileError(
         RoadmapFileError::Kind::Corrupted,
@@ -141,6 +144,13 @@ void section(Writer& w, std::uint32_t tag, const std::string& body, std::uint32_
   w.put(static_cast<std::uint64_t>(body.size()));
   w.putBytes(body.data(), body.size());
   ++count;
+}
+
+// A number for a message: short, whatever its size (no 309-digit expansions).
+std::string fmt(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
 }
 
 std::string hex(std::uint64_t v) {
@@ -676,6 +686,49 @@ Roadmap decodeSections(const char* payload, std::uint64_t payloadSize, std::uint
       default:
         break;  // a section added later within this version
     }
+  }
+
+  // Nothing after the sections the header announces (a count one short hid the table).
+  if (all.left() != 0) all.fail(std::to_string(all.left()) + " bytes after the last section");
+
+  // Values (a file with valid checksums may still hold any bits): every number finite and
+  // within the documented limits, so that no NaN, infinity or 1e20 reaches Embree (which
+  // asserts), the search (a negative edge length never ends) or an output.
+  {
+    Reader values(nullptr, 0, source, "values");
+    const auto finiteVec = [](const Vec3& v) {
+      return std::abs(v.x) <= kMaxCoordinate && std::abs(v.y) <= kMaxCoordinate &&
+             std::abs(v.z) <= kMaxCoordinate;
+    };
+    const SamplerParams& p = map.params;
+    if (!(map.cameraRadius >= 0.0 && map.cameraRadius <= kMaxCoordinate))
+      values.fail("camera radius " + fmt(map.cameraRadius) + " is not a length");
+    if (map.visibilityRays < 0 || map.visibilityRays > 65536 || map.earlyStopRays < 0 ||
+        map.earlyStopRays > 65536)
+      values.fail("ray counts K = " + std::to_string(map.visibilityRays) +
+                  ", k0 = " + std::to_string(map.earlyStopRays) + " outside 0 to 65536");
+    if (!(p.rMin >= 0.0 && p.rMin <= kMaxCoordinate && p.rMax >= 0.0 && p.rMax <= kMaxCoordinate))
+      values.fail("r_min or r_max is not a length");
+    const Aabb none;  // an empty roadmap's domain: the empty box
+    const bool emptyBox = map.domain.lo == none.lo && map.domain.hi == none.hi;
+    if (!emptyBox && (!finiteVec(map.domain.lo) || !finiteVec(map.domain.hi)))
+      values.fail("the domain is not within +-" + fmt(kMaxCoordinate));
+    for (std::size_t i = 0; i < map.spheres.size(); ++i) {
+      const Ball& b = map.spheres[i];
+      if (!finiteVec(b.center) || !(b.radius > 0.0 && b.radius <= kMaxCoordinate))
+        values.fail("sphere " + std::to_string(i) + " is not a ball within +-" +
+                    fmt(kMaxCoordinate) + " (radius " + fmt(b.radius) + ")");
+    }
+    for (std::size_t i = 0; i < map.portals.size(); ++i) {
+      const Disk& d = map.portals[i].disk;
+      if (!finiteVec(d.center) || !(d.radius >= 0.0 && d.radius <= kMaxCoordinate) ||
+          !(std::abs(length(d.normal) - 1.0) <= 1e-6))
+        values.fail("portal " + std::to_string(i) + " is not a disk (radius " + fmt(d.radius) +
+                    ", normal of length " + fmt(length(d.normal)) + ")");
+    }
+    for (std::size_t i = 0; i < map.edges.size(); ++i)
+      if (!(map.edges[i].length >= 0.0 && map.edges[i].length <= kMaxCoordinate))
+        values.fail("edge " + std::to_string(i) + " has length " + fmt(map.edges[i].length));
   }
 
   // Cross-references.

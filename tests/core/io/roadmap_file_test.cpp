@@ -3,6 +3,10 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
+
+#include <functional>
+
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -247,6 +251,52 @@ TEST(RoadmapFile, InconsistentReferencesAreRefused) {
   std::tie(kind, message) = refusal(bad);
   EXPECT_EQ(kind, Kind::Corrupted) << message;
   EXPECT_NE(message.find("edge names a missing portal or sphere"), std::string::npos) << message;
+}
+
+// Values a file with valid checksums may hold (issue 12's campaign): a sphere at 1e20 made
+// Embree assert in `vtp bench-table`, an edge of length -1 made the search run forever, NaN
+// radii came out of `vtp export` as null. Each is refused as corrupted, naming the item.
+TEST(RoadmapFile, NumbersOutsideTheirRangeAreCorruption) {
+  const Roadmap& good = sampleMap();
+  ASSERT_FALSE(good.edges.empty());
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double inf = std::numeric_limits<double>::infinity();
+  struct Mutation {
+    const char* what;
+    std::function<void(Roadmap&)> apply;
+    const char* named;
+  };
+  const std::vector<Mutation> mutations = {
+      {"sphere at 1e20", [](Roadmap& m) { m.spheres[1].center.x = 1e20; }, "sphere 1"},
+      {"sphere radius NaN", [&](Roadmap& m) { m.spheres[2].radius = nan; }, "sphere 2"},
+      {"sphere radius negative", [](Roadmap& m) { m.spheres[0].radius = -1.0; }, "sphere 0"},
+      {"portal radius inf", [&](Roadmap& m) { m.portals[3].disk.radius = inf; }, "portal 3"},
+      {"portal normal zero", [](Roadmap& m) { m.portals[0].disk.normal = {}; }, "portal 0"},
+      {"edge length -1", [](Roadmap& m) { m.edges[4].length = -1.0; }, "edge 4"},
+      {"edge length NaN", [&](Roadmap& m) { m.edges[0].length = nan; }, "edge 0"},
+      {"camera radius NaN", [&](Roadmap& m) { m.cameraRadius = nan; }, "camera radius"},
+      {"K = -1", [](Roadmap& m) { m.visibilityRays = -1; }, "ray counts"},
+      {"domain at infinity", [&](Roadmap& m) { m.domain.hi.y = inf; }, "domain"},
+  };
+  for (const Mutation& mu : mutations) {
+    Roadmap bad = good;
+    mu.apply(bad);
+    std::string message;
+    EXPECT_EQ(decodeKind(encodeRoadmap(bad), std::nullopt, &message), Kind::Corrupted) << mu.what;
+    EXPECT_NE(message.find(mu.named), std::string::npos) << mu.what << ": " << message;
+    EXPECT_NE(message.find("section values"), std::string::npos) << mu.what << ": " << message;
+  }
+  // A header announcing one section fewer than the payload holds (checksums valid): the
+  // table was silently ignored.
+  std::string bytes = encodeRoadmap(good);
+  std::uint32_t sections = 0;
+  std::memcpy(&sections, bytes.data() + 32, 4);
+  ASSERT_GT(sections, 1u);
+  putU32(bytes, 32, sections - 1);
+  resealHeader(bytes);
+  std::string message;
+  EXPECT_EQ(decodeKind(bytes, std::nullopt, &message), Kind::Corrupted);
+  EXPECT_NE(message.find("after the last section"), std::string::npos) << message;
 }
 
 TEST(RoadmapFile, WrongSceneNewerVersionAndNotARoadmap) {
