@@ -259,6 +259,9 @@ int runCompareDir(const CompareDirOptions& o, std::ostream& out, std::ostream& e
           out << "    " << line << '\n';
       }
     }
+    const bool anyError = std::any_of(results.begin(), results.end(), [](const ShotResult& r) {
+      return r.status == Status::Error;
+    });
     out << results.size() - failed << " of " << results.size() << " shots match";
     if (!o.report.empty()) {
       writeFileAtomically(o.report, reportPage(results, o, options));
@@ -284,8 +287,11 @@ int runCompareDir(const CompareDirOptions& o, std::ostream& out, std::ostream& e
         return r.status == Status::Missing || r.status == Status::Error;
       });
       out << updated << (updated == 1 ? " baseline" : " baselines") << " updated\n";
+      if (anyError) return kExitError;
       return unresolved ? kExitDifferent : kExitOk;
     }
+    // An unreadable PNG or sidecar is an error (exit 2, as documented), not a difference.
+    if (anyError) return kExitError;
     return failed == 0 ? kExitOk : kExitDifferent;
   } catch (const std::exception& e) {
     err << "vtp compare-dir: " << errorText(e) << '\n';

@@ -139,6 +139,10 @@ Roadmap obtainRoadmap(const Scenario& s, const TriangleMesh& mesh, const RayScen
   p.coverage = b.coverage;
   p.seed = b.seed;
   p.domain = s.domain;
+  // As `vtp build`: a build that stops below its coverage target at the sampler's sphere
+  // limit (a domain far larger than the scene) is refused before the visibility table of
+  // 100,000 spheres is computed (the campaign's H2 ran for minutes).
+  p.refuseAtSphereLimit = true;
   Roadmap map;
   {
     ProgressBar bar;

@@ -107,6 +107,7 @@ Roadmap buildDocumentRoadmap(const SceneDocument& doc, const BuildSettings& sett
   const RayScene scene(*doc.mesh);
   SamplerParams params = settings.sampler;
   params.domain = doc.domain;
+  params.refuseAtSphereLimit = true;  // refused, not a table of 100,000 spheres
   return buildRoadmap(scene, *doc.mesh, params, settings.cameraRadius, settings.visibilityRays,
                       settings.threads, progress, stats);
 }

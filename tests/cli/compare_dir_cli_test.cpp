@@ -105,6 +105,17 @@ TEST_F(CompareDir, ANewSuiteHasNoBaselinesYet) {
   EXPECT_TRUE(fs::exists(none + "/same.png"));
 }
 
+// An unreadable shot (a truncated PNG) is an error, exit 2 as documented, not a difference
+// (it was exit 1); the other shots are still compared and listed.
+TEST_F(CompareDir, AnUnreadableShotIsAnError) {
+  const std::string bytes = slurp(out_ + "/same.png");
+  std::ofstream(out_ + "/same.png", std::ios::binary) << bytes.substr(0, bytes.size() / 2);
+  const ProcessResult r = runVtp({"compare-dir", base_, out_});
+  EXPECT_EQ(r.exitCode, 2) << r.out << r.err;
+  EXPECT_NE(r.out.find("ERROR"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("pixels"), std::string::npos) << r.out;
+}
+
 TEST_F(CompareDir, BadFoldersAreErrors) {
   EXPECT_EQ(runVtp({"compare-dir", base_, root_ + "/nothing"}).exitCode, 2);
   const ProcessResult same = runVtp({"compare-dir", base_, base_});

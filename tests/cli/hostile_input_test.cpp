@@ -252,3 +252,21 @@ TEST(HostileInput, AnOutputNeverOverwritesAnInput) {
 
 }  // namespace
 }  // namespace vtp::test
+
+namespace vtp::test {
+namespace {
+
+// A scenario whose domain is a billion metres long (inside the coordinate limit): the
+// sampler stops at its sphere limit far below the coverage target, and `vtp plan` refuses it
+// as `vtp build` does, in a second, instead of computing the visibility table of 100,000
+// spheres (the campaign's H2 ran past 60 s).
+TEST(HostileInput, AScenarioBuildStoppedBelowItsCoverageIsRefused) {
+  const std::string dir = freshTempDir("hostile_big_domain");
+  const std::string scenario = dir + "/s.json";
+  std::filesystem::copy_file(hostile("plan-domain-1e9-long.json"), scenario);
+  expectRefused(runVtp({"plan", scenario}), {"below the target", "usable balls", "r-min"},
+                "plan on a billion-metre domain");
+}
+
+}  // namespace
+}  // namespace vtp::test

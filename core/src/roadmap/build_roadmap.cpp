@@ -56,7 +56,9 @@ Roadmap buildRoadmap(const RayScene& scene, const TriangleMesh& mesh, const Samp
       << " (or check the scene's units and the domain)";
     throw EmptyRoadmapError(m.str());
   }
-  if (params.requireCoverage && sampled.stoppingCoverage < params.coverage &&
+  const bool atLimit = sampled.counts.stop == SamplerCounts::StopReason::MaxSpheres;
+  if ((params.requireCoverage || (params.refuseAtSphereLimit && atLimit)) &&
+      sampled.stoppingCoverage < params.coverage &&
       sampled.counts.stop != SamplerCounts::StopReason::Coverage) {
     std::ostringstream m;
     m << "coverage " << sampled.stoppingCoverage << " is below the target " << params.coverage

@@ -24,8 +24,11 @@ struct SamplerParams {
   // narrower than r_min), it may halve r_min this many times and go on, keeping its balls:
   // the narrow parts get smaller balls. The CLI allows 3 when r_min is a default.
   int rMinHalvings = 0;
-  // buildRoadmap throws CoverageShortError when the sampler stops below the target.
+  // buildRoadmap throws CoverageShortError when the sampler stops below the target;
+  // refuseAtSphereLimit only when it stopped there at its sphere limit (maxSpheres: the
+  // visibility table of that many spheres would take minutes).
   bool requireCoverage = false;
+  bool refuseAtSphereLimit = false;
   double rMax = 2.0;      // radius cap of the usable balls
   double coverage = 0.9;  // target fraction of the free configuration space (SPEC 2.0)
   std::uint64_t seed = 1;
