@@ -49,6 +49,9 @@ std::vector<Piece> pieces(const std::string& s) {
 
 bool sameNumber(double a, double b) {
   if (std::isnan(a) || std::isnan(b)) return std::isnan(a) && std::isnan(b);
+  // An overflowing number ("1e999" reads as infinity) equals only the same infinity: with
+  // the relative tolerance, inf - 15.61 <= 1e-6 * inf, and "1e999" matched any number.
+  if (std::isinf(a) || std::isinf(b)) return a == b;
   return std::fabs(a - b) <=
          kTextAbsoluteTolerance + kTextRelativeTolerance * std::max(std::fabs(a), std::fabs(b));
 }

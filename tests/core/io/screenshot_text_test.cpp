@@ -73,6 +73,13 @@ TEST(ScreenshotText, NumbersCompareWithinTheToleranceAndNotBeyond) {
   EXPECT_EQ(compareScreenshotText(a, b).size(), 1u);
   a.texts[0].text = "length 15.36 km, visibility 67 %";
   EXPECT_EQ(compareScreenshotText(a, b).size(), 1u);
+  // A number too large for a double (issue 12's campaign: "1e999" matched 15.61).
+  for (const char* huge : {"length 1e999 m, visibility 67 %", "length -1e999 m, visibility 67 %"}) {
+    a.texts[0].text = huge;
+    EXPECT_EQ(compareScreenshotText(a, b).size(), 1u) << huge;
+  }
+  b.texts[0].text = a.texts[0].text;
+  EXPECT_TRUE(compareScreenshotText(a, b).empty());
 }
 
 TEST(ScreenshotText, MissingExtraAndReorderedTextsAreDifferences) {
