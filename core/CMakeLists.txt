@@ -22,6 +22,7 @@ add_library(vtp_core
   src/io/scenario.cpp
   src/io/scenario_query.cpp
   src/scene/triangle_mesh.cpp
+  src/scene/mesh_header_checks.cpp
   src/scene/scene_loader.cpp
   src/scene/ray_scene.cpp
   src/scene/motion_validator.cpp

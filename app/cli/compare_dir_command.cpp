@@ -53,7 +53,11 @@ std::vector<std::string> shotNames(const std::string& dir, const char* role, boo
   std::vector<std::string> names;
   for (const auto& e : fs::directory_iterator(dir)) {
     const std::string f = e.path().filename().string();
-    if (!e.is_regular_file() || e.path().extension() != ".png") continue;
+    if (e.path().extension() != ".png") continue;
+    // A PNG name whose status cannot be read (a symlink loop) is a shot: it is reported as
+    // an error of its own, and the other shots are still compared.
+    std::error_code ec;
+    if (!e.is_regular_file(ec) && !ec) continue;
     if (f.size() > 9 && f.compare(f.size() - 9, 9, ".diff.png") == 0) continue;
     if (f.size() > 8 && f.compare(f.size() - 8, 8, ".tmp.png") == 0) continue;
     names.push_back(e.path().stem().string());
@@ -145,7 +149,8 @@ std::string reportPage(const std::vector<ShotResult>& results, const CompareDirO
     const fs::path out = fs::path(o.outputs) / (r->name + ".png");
     const fs::path diff = fs::path(o.outputs) / (r->name + ".diff.png");
     auto figure = [&](const fs::path& p, const char* caption) {
-      if (!fs::exists(p)) return;
+      std::error_code ec;
+      if (!fs::exists(p, ec)) return;
       h << "<figure><a href=\"" << link(p, reportDir) << "\"><img loading=\"lazy\" src=\""
         << link(p, reportDir) << "\" alt=\"" << caption << "\"></a><figcaption>" << caption
         << "</figcaption></figure>\n";
@@ -211,7 +216,7 @@ int runCompareDir(const CompareDirOptions& o, std::ostream& out, std::ostream& e
       const fs::path diff = fs::path(o.outputs) / (name + ".diff.png");
       std::error_code ec;
       fs::remove(diff, ec);
-      if (!fs::exists(output)) {
+      if (!fs::exists(output, ec) && !ec) {
         r.status = Status::Missing;
         r.message = "no output " + output.string() + " (the shot was not rendered, or failed)";
       } else {
@@ -237,6 +242,13 @@ int runCompareDir(const CompareDirOptions& o, std::ostream& out, std::ostream& e
       r.status = o.allowNew ? Status::Passed : Status::New;
       r.message = "no baseline " + (fs::path(o.baselines) / (name + ".png")).string() +
                   (o.allowNew ? " (allowed by --allow-new)" : "");
+      const fs::path output = fs::path(o.outputs) / (name + ".png");
+      std::error_code ec;
+      (void)fs::status(output, ec);
+      if (ec) {  // a symlink loop, a name that cannot be resolved
+        r.status = Status::Error;
+        r.message = "output image " + output.string() + ": cannot be read (" + ec.message() + ")";
+      }
       results.push_back(std::move(r));
     }
 
@@ -279,7 +291,7 @@ int runCompareDir(const CompareDirOptions& o, std::ostream& out, std::ostream& e
         const fs::path base = fs::path(o.baselines) / (r.name + ".png");
         copyAtomically(output, base);
         const fs::path text = screenshotTextPath(output.string());
-        if (fs::exists(text)) copyAtomically(text, screenshotTextPath(base.string()));
+        if (fs::exists(text, ec)) copyAtomically(text, screenshotTextPath(base.string()));
         out << "updated " << base.string() << '\n';
         ++updated;
       }

@@ -23,6 +23,19 @@ namespace {
 // --threads beyond this is refused up front (TBB crashes when asked for 100,000 threads).
 constexpr int kMaxThreads = 256;
 
+// A seed is a whole number from 0 to 2^64 - 1, checked as written: CLI11 turns "-5" into
+// 18446744073709551611 and clamps a number too big for 64 bits.
+const CLI::Validator kSeed(
+    [](std::string& text) -> std::string {
+      bool digits = !text.empty() && text.size() <= 20;
+      for (const char c : text)
+        digits = digits && c >= '0' && c <= '9';
+      if (digits && (text.size() < 20 || text <= "18446744073709551615")) return {};
+      return "a seed is a whole number from 0 to 18446744073709551615, not \"" +
+             text.substr(0, 24) + (text.size() > 24 ? "...\"" : "\"");
+    },
+    "SEED");
+
 }  // namespace
 
 namespace {
@@ -69,9 +82,10 @@ void addPredicate(CLI::App& app, vtp::cli::PredicateOptions& o) {
                                  "Write N random cases instead of evaluating (case i is "
                                  "randomCase(S * 1000003 + i, K))")
                      ->type_name("N")
-                     ->check(CLI::NonNegativeNumber);
+                     ->check(CLI::Range(0, 10'000'000));
   cmd->add_option("--seed", o.seed, "Seed of the random cases")
       ->type_name("S")
+      ->check(kSeed)
       ->capture_default_str()
       ->needs(random);
   cmd->add_option("--kind", o.kind, "Kind of the random cases (default: any connection kind)")
@@ -204,20 +218,22 @@ void addBuild(CLI::App& app, vtp::cli::BuildOptions& o) {
   cmd->add_option("--coverage", o.coverage, "Target fraction of free volume covered (default 0.9)")
       ->type_name("C");
   cmd->add_option("--seed", o.seed, "Seed of the sampler and the visibility rays (default 1)")
-      ->type_name("S");
+      ->type_name("S")
+      ->check(kSeed);
   cmd->add_option("--rejection-budget", o.rejectionBudget,
                   "Stop after this many consecutive rejected candidates")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::Range(1, 100'000'000));
   cmd->add_option("--max-spheres", o.maxSpheres,
                   "Stop the sampler at this many usable balls (a guard against runaway sampling; "
                   "the visibility table's own limit is 4 GiB)")
       ->capture_default_str()
       ->check(CLI::Range(1u, 0xfffffffeu));
   cmd->add_option("--visibility-rays", o.visibilityRays,
-                  "K rays per sphere pair (default 32; 0: no table); the first min(16, K / 2) "
-                  "decide the pairs that stop early, the rest refine the others")
-      ->type_name("K");
+                  "K rays per sphere pair (default 32, at most 65536; 0: no table); the first "
+                  "min(16, K / 2) decide the pairs that stop early, the rest refine the others")
+      ->type_name("K")
+      ->check(CLI::Range(0, 65536));
   cmd->add_option("--threads", o.threads, "Threads (0: all cores; at most 256)")
       ->capture_default_str()
       ->check(CLI::Range(0, kMaxThreads));
@@ -239,7 +255,9 @@ void addExport(CLI::App& app, vtp::cli::ExportOptions& o) {
       ->required();
   cmd->add_option("--pairs", o.pairs, "Export N distinct random visibility pairs, not all")
       ->type_name("N");
-  cmd->add_option("--seed", o.seed, "Seed of the random pairs")->capture_default_str();
+  cmd->add_option("--seed", o.seed, "Seed of the random pairs")
+      ->capture_default_str()
+      ->check(kSeed);
 }
 
 void addBenchRays(CLI::App& app, vtp::cli::BenchRaysOptions& o) {
@@ -253,7 +271,9 @@ void addBenchRays(CLI::App& app, vtp::cli::BenchRaysOptions& o) {
   cmd->add_option("--threads", o.threads, "Threads (0: all cores; at most 256)")
       ->capture_default_str()
       ->check(CLI::Range(0, kMaxThreads));
-  cmd->add_option("--seed", o.seed, "Seed of the pairs and rays")->capture_default_str();
+  cmd->add_option("--seed", o.seed, "Seed of the pairs and rays")
+      ->capture_default_str()
+      ->check(kSeed);
   cmd->add_flag("--json", o.json, "Print the figures as JSON");
 }
 
@@ -273,7 +293,8 @@ void addBenchTable(CLI::App& app, vtp::cli::BenchTableOptions& o) {
       ->capture_default_str()
       ->check(CLI::Range(0, kMaxThreads));
   cmd->add_option("--seed", o.seed, "Seed of the pairs and the brute-force rays")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(kSeed);
   cmd->add_flag("--json", o.json, "Print the figures as JSON");
 }
 

@@ -32,13 +32,15 @@ SceneSource resolveScene(const std::string& arg) {
     std::uint64_t seed = 1;
     if (colon != std::string::npos) {
       const std::string seedText = rest.substr(colon + 1);
-      try {
-        std::size_t used = 0;
-        seed = std::stoull(seedText, &used);
-        if (used != seedText.size()) throw std::invalid_argument(seedText);
-      } catch (const std::exception&) {
-        throw InputError("\"" + arg + "\": the seed after the second ':' must be a number");
-      }
+      // Digits only: std::stoull would take "-1" as 18446744073709551615.
+      bool digits = !seedText.empty() && seedText.size() <= 20;
+      for (const char c : seedText)
+        digits = digits && c >= '0' && c <= '9';
+      if (!digits || (seedText.size() == 20 && seedText > "18446744073709551615"))
+        throw InputError("\"" + arg.substr(0, 60) +
+                         "\": the seed after the second ':' must be a whole number from 0 to "
+                         "18446744073709551615");
+      seed = std::stoull(seedText);
     }
     return procedural(rest.substr(0, colon), seed);
   }

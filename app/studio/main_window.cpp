@@ -57,6 +57,7 @@
 #include "vtp/camera/camera_controller.h"
 #include "vtp/io/predicate_json.h"
 #include "vtp/io/roadmap_file.h"
+#include "vtp/support/utf8.h"
 #include "vtp/widgets/color.h"
 #include "vtp/widgets/predicate_view.h"
 #include "vtp/widgets/verdict_text.h"
@@ -396,7 +397,7 @@ bool MainWindow::addBookmark(const QString& name) {
   }
   ScenarioBookmark b;
   b.name = name.toStdString();
-  if (b.name.empty() || b.name.size() > 80) {
+  if (b.name.empty() || utf8Characters(b.name) > 80) {
     showError("Add bookmark", "A bookmark's name has 1 to 80 characters.");
     return false;
   }

@@ -176,7 +176,8 @@ void MainWindow::onBuildProgress(double fraction, const QString& stage) {
   QString label = QString("Building the roadmap of %1: %2 (%3 %)")
                       .arg(QString::fromStdString(doc_.name), what)
                       .arg(fraction * 100.0, 0, 'f', 0);
-  const QString note = table ? builder_->latestNote() : QString();
+  // The sampler and the table say what they have done (coverage so far, blocks settled).
+  const QString note = table || stage == "spheres" ? builder_->latestNote() : QString();
   if (!note.isEmpty()) label += "\n" + note;
   progress_->setLabelText(label);
 }

@@ -42,6 +42,8 @@ vtp_add_test(vtp_cli_hostile_test
 target_compile_definitions(vtp_cli_hostile_test PRIVATE
   VTP_SCENARIOS_DIR="${PROJECT_SOURCE_DIR}/datasets/scenarios"
   VTP_BASELINES_DIR="${PROJECT_SOURCE_DIR}/tests/baselines")
+# vtp/support/sanitizers.h (header only): whether vtp runs with an address-space limit.
+target_include_directories(vtp_cli_hostile_test PRIVATE "${PROJECT_SOURCE_DIR}/core/include")
 
 vtp_add_test(vtp_cli_compare_test
   SOURCES compare_cli_test.cpp compare_dir_cli_test.cpp run_vtp.cpp

@@ -116,6 +116,21 @@ TEST_F(CompareDir, AnUnreadableShotIsAnError) {
   EXPECT_NE(r.out.find("pixels"), std::string::npos) << r.out;
 }
 
+// A symlink loop among the shots (campaign U5) stopped the whole run with a raw
+// std::filesystem message. Now it is one shot's error, named, and the others are compared.
+TEST_F(CompareDir, ASymlinkLoopIsOneShotsErrorAndTheOthersAreCompared) {
+  fs::remove(out_ + "/gone.png");
+  fs::create_symlink("gone.png", out_ + "/gone.png");  // as a baseline's output
+  fs::create_symlink("loop.png", out_ + "/loop.png");  // as an output without a baseline
+  const ProcessResult r = runVtp({"compare-dir", base_, out_, "--report", root_ + "/r.html"});
+  EXPECT_EQ(r.exitCode, 2) << r.out << r.err;
+  EXPECT_EQ(r.err.find("filesystem error"), std::string::npos) << r.err;
+  for (const char* line : {"ERROR  gone", "ERROR  loop", "passed  same", "DIFFERENT  pixels",
+                           "DIFFERENT  verdict", "symbolic links"})
+    EXPECT_NE(r.out.find(line), std::string::npos) << line << " in:\n" << r.out;
+  EXPECT_TRUE(fs::exists(root_ + "/r.html"));
+}
+
 TEST_F(CompareDir, BadFoldersAreErrors) {
   EXPECT_EQ(runVtp({"compare-dir", base_, root_ + "/nothing"}).exitCode, 2);
   const ProcessResult same = runVtp({"compare-dir", base_, base_});

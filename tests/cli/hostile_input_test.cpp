@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "run_vtp.h"
+#include "vtp/support/sanitizers.h"
 
 namespace vtp::test {
 namespace {
@@ -70,6 +71,41 @@ TEST(HostileInput, MeshImporterCrashesEndInAMessage) {
   const ProcessResult zero = runVtp({"build", hostile("collada_accessor_count_0.dae"), "--out",
                                      dir + "/m.vtpmap", "--visibility-rays", "0"});
   expectRefused(zero, {"collada_accessor_count_0.dae"}, "count 0");
+}
+
+// Corrupt meshes that assimp imported without a word (campaign B1, B2, H5, H6, U4): a NaN or
+// 1e300 vertex (its triangles were dropped in silence), a face index beyond the vertices
+// (assimp's OFF reader clamps it), element counts the data cannot hold (assimp reserves
+// memory for them: 1.2e9 OFF faces grew to gigabytes, 4294967295 PLY vertices was
+// "std::bad_alloc"), and a letter inside a COLLADA <p> list (memory without end, now
+// stopped by the importer's address-space limit). Each is exit 2 naming the file and what
+// is wrong, and no roadmap is written.
+TEST(HostileInput, CorruptMeshesAreRefusedNotRepaired) {
+  const std::string dir = freshTempDir("hostile_corrupt_mesh");
+  const std::vector<std::pair<std::string, std::vector<std::string>>> cases = {
+      {"obj_vertex_nan.obj", {"vertex 2 is at (nan", "not a finite point"}},
+      {"obj_vertex_1e300.obj", {"vertex 2 is at (inf", "not a finite point"}},
+      {"collada_float_nan.dae", {"aws_HouseWallB_01_visual-lib", "not a finite point"}},
+      {"off_face_index_8_of_8.off", {"face 0 refers to vertex 8, but the file has 8 vertices"}},
+      {"off_face_count_1.2e9.off", {"1200000000 faces", "the data has 20 lines"}},
+      {"ply_vertex_count_9_of_8.ply", {"declares 9 vertex, 12 face (21 lines)", "20 lines"}},
+      {"ply_vertex_count_4294967295.ply", {"4294967295 vertex", "broken PLY file"}},
+      {"collada_letter_in_p.dae", {"memory limit of", "GiB"}},
+  };
+  for (const auto& [name, parts] : cases) {
+    // Sanitizer builds run without the address-space limit (sanitizers.h).
+    if (kSanitizedBuild && name == "collada_letter_in_p.dae") continue;
+    const std::string mesh = hostile(name);
+    const ProcessResult r =
+        runVtp({"build", mesh, "--out", dir + "/m.vtpmap", "--visibility-rays", "0"});
+    std::vector<std::string> all = parts;
+    all.push_back(mesh);
+    for (const std::string& p : all)
+      EXPECT_NE(r.err.find(p), std::string::npos) << name << ": no \"" << p << "\" in: " << r.err;
+    EXPECT_EQ(r.exitCode, 2) << name << ": " << r.err;
+    EXPECT_EQ(r.err.find("bad_alloc"), std::string::npos) << name << ": " << r.err;
+    EXPECT_FALSE(std::filesystem::exists(dir + "/m.vtpmap")) << name;
+  }
 }
 
 // A needle 65,536 long and 1 wide: no coverage within the sphere limit, refused quickly
@@ -157,6 +193,37 @@ TEST(HostileInput, NumbersBeyondTheLimitsAreRefusedByField) {
                 {"--scale 1e+300", "limit of 1e9"}, "--scale");
   expectRefused(runVtp({"build", "gen:rooms:1", "--out", out, "--camera-radius", "1e300"}),
                 {"--camera-radius"}, "--camera-radius");
+  EXPECT_FALSE(std::filesystem::exists(out));
+}
+
+// Messages a user can read (campaign U2, U3 and the seeds): a 401-digit number is not
+// quoted whole, a range does not print 1.8e308 in full, a negative or 21-digit seed is
+// refused instead of wrapping to 2^64 - 5 or clamping, K rays at most 65536.
+TEST(HostileInput, MessagesAreShortAndSeedsAreNotWrapped) {
+  const std::string dir = freshTempDir("hostile_messages");
+  const ProcessResult digits = runVtp({"predicate", hostile("case_401_digit_number.json")});
+  expectRefused(digits, {"case_401_digit_number.json", "number overflow", "(401 characters)"},
+                "401 digits");
+  EXPECT_LT(digits.err.size(), 300u) << digits.err;
+  const std::string out = dir + "/m.vtpmap";
+  const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
+      {{"predicate", "--random", "-1"}, "not in range 0 to 10000000"},
+      {{"build", "gen:rooms", "--out", out, "--rejection-budget", "0"}, "not in range 1 to"},
+      {{"build", "gen:rooms", "--out", out, "--seed", "-5"}, "a seed is a whole number"},
+      {{"build", "gen:rooms", "--out", out, "--seed", "99999999999999999999"}, "not \"9999"},
+      {{"predicate", "--random", "2", "--seed", "-1"}, "a seed is a whole number"},
+      {{"export", out, "--json", dir + "/e.json", "--seed", "1e3"}, "a seed is a whole number"},
+      {{"build", "gen:maze:-1", "--out", out}, "must be a whole number from 0 to"},
+      {{"build", "gen:maze:18446744073709551616", "--out", out}, "must be a whole number"},
+      {{"build", "gen:rooms", "--out", out, "--visibility-rays", "65537"},
+       "not in range 0 to 65536"},
+  };
+  for (const auto& [args, part] : cases) {
+    const ProcessResult r = runVtp(args);
+    expectRefused(r, {part}, args[0] + " " + args[args.size() - 1]);
+    EXPECT_LT(r.err.size(), 400u) << r.err;
+    EXPECT_EQ(r.err.find("179769"), std::string::npos) << r.err;
+  }
   EXPECT_FALSE(std::filesystem::exists(out));
 }
 

@@ -59,7 +59,11 @@ ProcessResult runVtp(const std::vector<std::string>& args) {
   const std::string outPath = dir + "/stdout";
   const std::string errPath = dir + "/stderr";
   // A hang is exit 124 (a failure of the test), not a stuck test run.
-  std::string command = "timeout -k 5 300 " + shellQuote(VTP_CLI_EXE);
+  // VTP_TEST_CLI_EXE runs the same tests against another build of vtp (an older one, to
+  // see a regression test fail on the code it guards against).
+  const char* other = std::getenv("VTP_TEST_CLI_EXE");
+  std::string command =
+      "timeout -k 5 300 " + shellQuote(other != nullptr && *other != 0 ? other : VTP_CLI_EXE);
   for (const std::string& a : args)
     command += " " + shellQuote(a);
   command += " >" + shellQuote(outPath) + " 2>" + shellQuote(errPath);

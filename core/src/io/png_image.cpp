@@ -2,6 +2,8 @@
 
 #include <png.h>
 
+#include <csetjmp>
+#include <cstdio>
 #include <cstring>
 
 #include "vtp/support/file_paths.h"
@@ -17,6 +19,103 @@ std::uint32_t bigEndian(const unsigned char* p) {
 
 [[noreturn]] void fail(const std::string& name, const std::string& what) {
   throw InputError("image \"" + name + "\": " + what);
+}
+
+// --- Palette images, decoded with libpng's low-level API: the simplified API maps an index
+// beyond the PLTE chunk's entries to black without a word; here every index is checked.
+// The libpng calls sit in a function with no C++ object in scope, since an error leaves it
+// by longjmp.
+
+struct MemoryReader {
+  const unsigned char* data;
+  std::size_t size;
+  std::size_t at;
+};
+
+struct PngFailure {
+  char message[200];
+  std::jmp_buf jump;
+};
+
+extern "C" void readFromMemory(png_structp png, png_bytep out, png_size_t n) {
+  auto* r = static_cast<MemoryReader*>(png_get_io_ptr(png));
+  if (r->size - r->at < n) png_error(png, "read beyond end of data");
+  std::memcpy(out, r->data + r->at, n);
+  r->at += n;
+}
+
+extern "C" void onPngError(png_structp png, png_const_charp message) {
+  auto* f = static_cast<PngFailure*>(png_get_error_ptr(png));
+  std::snprintf(f->message, sizeof f->message, "%s", message);
+  std::longjmp(f->jump, 1);
+}
+
+extern "C" void onPngWarning(png_structp, png_const_charp) {}
+
+// Fills rows (a byte per pixel, the palette index) and palette; false with failure->message.
+bool readPaletteIndices(const unsigned char* bytes, std::size_t size, std::uint32_t width,
+                        png_bytep* rows, png_color* palette, int* paletteSize,
+                        PngFailure* failure) {
+  png_structp png =
+      png_create_read_struct(PNG_LIBPNG_VER_STRING, failure, onPngError, onPngWarning);
+  if (png == nullptr) return false;
+  png_infop info = png_create_info_struct(png);
+  if (info == nullptr) {
+    png_destroy_read_struct(&png, nullptr, nullptr);
+    return false;
+  }
+  MemoryReader reader{bytes, size, 0};
+  if (setjmp(failure->jump) != 0) {
+    png_destroy_read_struct(&png, &info, nullptr);
+    return false;
+  }
+  png_set_read_fn(png, &reader, readFromMemory);
+  png_read_info(png, info);
+  png_set_packing(png);  // 1, 2 and 4-bit indices to a byte each
+  png_set_interlace_handling(png);
+  png_read_update_info(png, info);
+  if (png_get_rowbytes(png, info) != width) png_error(png, "unexpected row size");
+  png_colorp plte = nullptr;
+  int entries = 0;
+  if (png_get_PLTE(png, info, &plte, &entries) == 0 || entries <= 0)
+    png_error(png, "palette image without a PLTE chunk");
+  std::memcpy(palette, plte, sizeof(png_color) * static_cast<std::size_t>(entries));
+  *paletteSize = entries;
+  png_read_image(png, rows);
+  png_read_end(png, nullptr);
+  png_destroy_read_struct(&png, &info, nullptr);
+  return true;
+}
+
+RgbImage decodePalette(const std::string& bytes, const std::string& name, std::uint32_t width,
+                       std::uint32_t height) {
+  std::vector<std::uint8_t> indices(std::size_t{width} * height);
+  std::vector<png_bytep> rows(height);
+  for (std::uint32_t y = 0; y < height; ++y)
+    rows[y] = indices.data() + std::size_t{y} * width;
+  png_color palette[256];
+  int entries = 0;
+  PngFailure failure{};
+  if (!readPaletteIndices(reinterpret_cast<const unsigned char*>(bytes.data()), bytes.size(), width,
+                          rows.data(), palette, &entries, &failure))
+    fail(name, std::string("cannot decode: ") +
+                   (failure.message[0] != 0 ? failure.message : "out of memory"));
+  RgbImage out;
+  out.width = static_cast<int>(width);
+  out.height = static_cast<int>(height);
+  out.rgb.resize(indices.size() * 3);
+  for (std::size_t i = 0; i < indices.size(); ++i) {
+    if (indices[i] >= entries)
+      fail(name, "broken PNG: pixel (" + std::to_string(i % width) + ", " +
+                     std::to_string(i / width) + ") has palette index " +
+                     std::to_string(indices[i]) + ", but the palette has " +
+                     std::to_string(entries) + " colours");
+    const png_color& c = palette[indices[i]];
+    out.rgb[i * 3] = c.red;
+    out.rgb[i * 3 + 1] = c.green;
+    out.rgb[i * 3 + 2] = c.blue;
+  }
+  return out;
 }
 
 }  // namespace
@@ -41,6 +140,7 @@ RgbImage decodePng(const std::string& bytes, const std::string& name) {
   const bool validType =
       colourType == 0 || colourType == 2 || colourType == 3 || colourType == 4 || colourType == 6;
   if (!validType) fail(name, "broken PNG: colour type " + std::to_string(colourType));
+  if (colourType == 3) return decodePalette(bytes, name, width, height);
 
   png_image image;
   std::memset(&image, 0, sizeof image);

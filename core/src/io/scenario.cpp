@@ -3,6 +3,7 @@
 #include "json_message.h"
 #include "vtp/support/file_paths.h"
 #include "vtp/support/input_limits.h"
+#include "vtp/support/utf8.h"
 
 #include <algorithm>
 #include <cmath>
@@ -335,7 +336,7 @@ Scenario parseScenario(const std::string& text, const std::string& baseDir,
       const json& label = r.member(b, "name", path);
       if (!label.is_string()) r.fail(path + ".name", "expected a string");
       mark.name = label.get<std::string>();
-      if (mark.name.empty() || mark.name.size() > 80)
+      if (mark.name.empty() || utf8Characters(mark.name) > 80)
         r.fail(path + ".name", "expected 1 to 80 characters");
       for (const ScenarioBookmark& other : s.bookmarks)
         if (other.name == mark.name) r.fail(path + ".name", "\"" + mark.name + "\" is there twice");

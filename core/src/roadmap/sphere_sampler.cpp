@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 #include "../support/parallel.h"
@@ -210,9 +211,25 @@ SamplerResult sampleSpheres(const RayScene& scene, const Aabb& domain, const Sam
 
     if (progress != nullptr && progress->report && ++batchesSinceReport >= 8) {
       batchesSinceReport = 0;
+      // The last per cent of coverage takes longest: the bar follows the uncovered fraction
+      // on a log scale (0.9 of a 0.97 target is 65 %), the rejection budget and the sphere
+      // limit, whichever is furthest.
       const double budget = static_cast<double>(consecutive) / std::max(1, params.rejectionBudget);
-      progress->report(std::clamp(std::max(coverage() / params.coverage, budget), 0.0, 0.999),
+      const double c = coverage();
+      const double towardsTarget =
+          params.coverage < 1.0
+              ? std::log1p(-std::min(c, params.coverage)) / std::log1p(-params.coverage)
+              : c;
+      const double towardsLimit =
+          static_cast<double>(out.spheres.size()) / std::max(1u, maxSpheres);
+      progress->report(std::clamp(std::max({towardsTarget, budget, towardsLimit}), 0.0, 0.999),
                        "spheres");
+      if (progress->note) {
+        char text[128];
+        std::snprintf(text, sizeof text, "coverage %.3f of %.3f, %zu spheres, r_min %.3g", c,
+                      params.coverage, out.spheres.size(), rMin);
+        progress->note(text);
+      }
     }
   }
 }

@@ -6,6 +6,7 @@
 #include <fcntl.h>
 #include <poll.h>
 #include <signal.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -22,8 +23,10 @@
 #include <system_error>
 #include <unordered_map>
 
+#include "mesh_header_checks.h"
 #include "vtp/support/file_paths.h"
 #include "vtp/support/input_limits.h"
+#include "vtp/support/sanitizers.h"
 
 namespace vtp {
 
@@ -47,19 +50,6 @@ bool degenerate(const Vec3& a, const Vec3& b, const Vec3& c) {
       std::max({lengthSquared(b - a), lengthSquared(c - b), lengthSquared(a - c)});
   const double area2 = length(cross(b - a, c - a));
   return !(area2 > 1e-12 * longest);
-}
-
-// assimp 5.2's PLY reader loops forever on a header without "end_header" (found by this
-// project's tests): refuse such files before assimp sees them.
-void checkPlyHeader(const std::string& path, const std::string& where) {
-  std::ifstream in(path, std::ios::binary);
-  std::string head(1 << 16, '\0');
-  in.read(head.data(), static_cast<std::streamsize>(head.size()));
-  head.resize(static_cast<std::size_t>(in.gcount()));
-  if (head.rfind("ply", 0) != 0) return;  // not PLY by content
-  if (head.find("end_header") == std::string::npos) {
-    throw SceneError(where + "broken PLY file: no \"end_header\" in the first 64 KiB");
-  }
 }
 
 struct Collector {
@@ -86,13 +76,30 @@ struct Collector {
       }
       return it->second;
     };
+    const std::string meshName =
+        am.mName.length > 0 ? "mesh \"" + std::string(am.mName.C_Str()).substr(0, 60) + "\""
+                            : "mesh " + std::to_string(report.meshes - 1);
     for (unsigned f = 0; f < am.mNumFaces; ++f) {
       const aiFace& face = am.mFaces[f];
       if (face.mNumIndices != 3) continue;  // points and lines left by Triangulate
       unsigned idx[3] = {face.mIndices[0], face.mIndices[1], face.mIndices[2]};
-      if (idx[0] >= am.mNumVertices || idx[1] >= am.mNumVertices || idx[2] >= am.mNumVertices) {
-        ++report.degenerateDropped;
-        continue;
+      // A corrupt file, not a degenerate triangle: refused, never dropped in silence.
+      for (const unsigned i : idx) {
+        if (i >= am.mNumVertices)
+          throw SceneError(meshName + ": face " + std::to_string(f) + " refers to vertex " +
+                           std::to_string(i) + ", but the mesh has " +
+                           std::to_string(am.mNumVertices) + " vertices");
+        const Vec3 p = upToY(toVec3(m * am.mVertices[i]), options->up) * options->scale;
+        if (!isFinite(p) || std::abs(p.x) > kMaxCoordinate || std::abs(p.y) > kMaxCoordinate ||
+            std::abs(p.z) > kMaxCoordinate) {
+          std::ostringstream msg;
+          msg.precision(6);
+          msg << meshName << ": vertex " << i << " is at (" << p.x << ", " << p.y << ", " << p.z
+              << ")"
+              << (isFinite(p) ? ", beyond the coordinate limit of 1e9 (README, \"Limits\")"
+                              : ", not a finite point");
+          throw SceneError(msg.str());
+        }
       }
       const aiVector3D w0 = m * am.mVertices[idx[0]];
       const aiVector3D w1 = m * am.mVertices[idx[1]];
@@ -146,6 +153,8 @@ TriangleMesh importScene(const std::string& path, const LoadOptions& options, Lo
     if (error.find("No meshes remaining") != std::string::npos) {
       throw SceneError(where + "no triangles (assimp: " + error + ")");
     }
+    // assimp catches its own allocation failures and returns their text.
+    if (error.find("bad_alloc") != std::string::npos) throw std::bad_alloc();
     throw SceneError(where + "cannot read: " + error);
   }
   if (scene->mRootNode == nullptr || (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE)) {
@@ -168,16 +177,6 @@ TriangleMesh importScene(const std::string& path, const LoadOptions& options, Lo
              ? " (all " + std::to_string(c.report.degenerateDropped) + " were degenerate)"
              : std::string()));
   }
-  for (const Vec3& v : c.mesh.vertices) {
-    if (std::abs(v.x) > kMaxCoordinate || std::abs(v.y) > kMaxCoordinate ||
-        std::abs(v.z) > kMaxCoordinate) {
-      std::ostringstream m;
-      m.precision(6);
-      m << where << "a vertex at (" << v.x << ", " << v.y << ", " << v.z
-        << ") is beyond the coordinate limit of 1e9 (README, \"Limits\")";
-      throw SceneError(m.str());
-    }
-  }
   if (c.mesh.triangles.size() > kMaxTriangles)
     throw SceneError(where + std::to_string(c.mesh.triangles.size()) +
                      " triangles, above the limit of 50 million");
@@ -193,6 +192,33 @@ TriangleMesh importScene(const std::string& path, const LoadOptions& options, Lo
 // sends the mesh and the report through a pipe, or an error message.
 
 enum class Reply : std::uint8_t { Mesh = 1, Error = 2 };
+
+// The importer's address-space budget (LoadOptions::memoryLimitBytes).
+std::uint64_t importBudget(const LoadOptions& options, std::uint64_t fileSize) {
+  if (options.memoryLimitBytes > 0) return options.memoryLimitBytes;
+  const std::uint64_t budget = (std::uint64_t{2} << 30) + 32 * fileSize;
+  const long pages = ::sysconf(_SC_PHYS_PAGES), pageSize = ::sysconf(_SC_PAGESIZE);
+  if (pages <= 0 || pageSize <= 0) return budget;
+  const std::uint64_t physical =
+      static_cast<std::uint64_t>(pages) * static_cast<std::uint64_t>(pageSize);
+  return std::max<std::uint64_t>(std::uint64_t{1} << 30, std::min(budget, physical / 4 * 3));
+}
+
+// The caller's mapped address space (the child inherits it): /proc/self/statm, in bytes.
+std::uint64_t mappedBytes() {
+  std::ifstream statm("/proc/self/statm");
+  std::uint64_t pages = 0;
+  statm >> pages;
+  const long pageSize = ::sysconf(_SC_PAGESIZE);
+  return pageSize > 0 ? pages * static_cast<std::uint64_t>(pageSize) : 0;
+}
+
+std::string gibibytes(std::uint64_t bytes) {
+  std::ostringstream s;
+  s.precision(3);
+  s << static_cast<double>(bytes) / static_cast<double>(std::uint64_t{1} << 30) << " GiB";
+  return s.str();
+}
 
 template <class T>
 void put(std::string& out, const T& v) {
@@ -233,7 +259,7 @@ void writeAll(int fd, const std::string& bytes) {
 }
 
 [[noreturn]] void runChild(int fd, const std::string& path, const LoadOptions& options,
-                           const std::string& where) {
+                           const std::string& where, std::uint64_t budget) {
   std::string reply;
   int code = 0;
   try {
@@ -243,7 +269,8 @@ void writeAll(int fd, const std::string& bytes) {
   } catch (const std::bad_alloc&) {
     reply.clear();
     put(reply, Reply::Error);
-    reply += where + "out of memory while importing";
+    reply += where + "the mesh importer (assimp) needed more than its memory limit of " +
+             gibibytes(budget) + "; the file's counts are broken (or the mesh is too large)";
     code = 1;
   } catch (const std::exception& e) {
     reply.clear();
@@ -262,7 +289,9 @@ std::string signalText(int sig) {
 }
 
 TriangleMesh importIsolated(const std::string& path, const LoadOptions& options, LoadReport* report,
-                            const std::string& where) {
+                            const std::string& where, std::uint64_t fileSize) {
+  const std::uint64_t budget = importBudget(options, fileSize);
+  const std::uint64_t limit = mappedBytes() + budget;
   int fds[2];
   if (::pipe2(fds, O_CLOEXEC) != 0) return importScene(path, options, report, where);
   const pid_t pid = ::fork();
@@ -278,7 +307,11 @@ TriangleMesh importIsolated(const std::string& path, const LoadOptions& options,
     // had crashed.
     for (const int sig : {SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT})
       ::signal(sig, SIG_DFL);
-    runChild(fds[1], path, options, where);
+    if (!kSanitizedBuild) {
+      const rlimit lim{limit, limit};
+      ::setrlimit(RLIMIT_AS, &lim);
+    }
+    runChild(fds[1], path, options, where, budget);
   }
   ::close(fds[1]);
   std::string reply;
@@ -371,11 +404,17 @@ TriangleMesh loadScene(const std::string& path, const LoadOptions& options, Load
     throw SceneError(e.what());
   }
   std::error_code ec;
-  if (std::filesystem::file_size(path, ec) == 0 && !ec)
-    throw SceneError(where + "empty file (0 bytes)");
-  checkPlyHeader(path, where);
-  return options.isolate ? importIsolated(path, options, report, where)
-                         : importScene(path, options, report, where);
+  const std::uint64_t size = std::filesystem::file_size(path, ec);
+  if (size == 0 && !ec) throw SceneError(where + "empty file (0 bytes)");
+  if (!ec) detail::checkDeclaredCounts(path, size, where);
+  if (options.isolate) return importIsolated(path, options, report, where, ec ? 0 : size);
+  try {
+    return importScene(path, options, report, where);
+  } catch (const std::bad_alloc&) {
+    throw SceneError(where +
+                     "out of memory while importing; the file's counts are broken (or "
+                     "the mesh is too large)");
+  }
 }
 
 }  // namespace vtp

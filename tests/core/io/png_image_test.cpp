@@ -60,5 +60,36 @@ TEST(PngImage, BrokenFilesAreRefusedByName) {
   expectRefused(crc, "");
 }
 
+// Palette images go through libpng's low-level reader, which checks every index: the
+// simplified API decoded an index beyond the PLTE entries as black (campaign B5).
+TEST(PngImage, PaletteIndexBeyondThePaletteIsRefused) {
+  expectRefused(hostile("palette_index_out_of_range.png"), "palette index 5");
+  expectRefused(hostile("palette_index_out_of_range.png"), "the palette has 1 colours");
+}
+
+// Valid palette images decode to their palette colours exactly, packed 2-bit and Adam7
+// interlaced as well as 8-bit (made by a separate Python encoder, README of the fixtures).
+TEST(PngImage, PaletteImagesDecodeToTheirColours) {
+  const std::uint8_t palette[4][3] = {{10, 20, 30}, {200, 100, 50}, {0, 255, 128}, {255, 255, 255}};
+  const RgbImage a = decodePng(hostile("palette_2bit_adam7.png"), "a.png");
+  ASSERT_EQ(a.width, 7);
+  ASSERT_EQ(a.height, 5);
+  for (int y = 0; y < 5; ++y)
+    for (int x = 0; x < 7; ++x)
+      for (int k = 0; k < 3; ++k)
+        EXPECT_EQ(a.pixel(x, y)[k], palette[(x + 2 * y) % 3][k]) << x << ", " << y;
+  const RgbImage b = decodePng(hostile("palette_8bit.png"), "b.png");
+  ASSERT_EQ(b.width, 9);
+  ASSERT_EQ(b.height, 4);
+  for (int y = 0; y < 4; ++y)
+    for (int x = 0; x < 9; ++x)
+      for (int k = 0; k < 3; ++k)
+        EXPECT_EQ(b.pixel(x, y)[k], palette[(x * y + x) % 4][k]) << x << ", " << y;
+  // Truncated palette images are refused, as the others are.
+  const std::string whole = hostile("palette_8bit.png");
+  for (const std::size_t cut : {whole.size() / 2, whole.size() - 13})
+    expectRefused(whole.substr(0, cut), "cannot decode");
+}
+
 }  // namespace
 }  // namespace vtp

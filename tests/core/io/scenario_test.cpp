@@ -155,6 +155,17 @@ TEST(Scenario, BookmarksRoundTripAndMistakesAreNamed) {
               "bookmarks[1].name");
   expectError(mark(R"([{"name": "a", "position": [1,1,1], "focal_point": [1,1,1]}])"),
               "bookmarks[0].focal_point");
+  // The limit is 80 characters, not bytes (campaign U6): 80 CJK characters (240 bytes) are
+  // a name, 81 are not.
+  std::string cjk;
+  for (int i = 0; i < 80; ++i)
+    cjk += "\xe5\xb1\x8b";  // U+5C4B
+  const Scenario wide = parseScenario(
+      mark(R"([{"name": ")" + cjk + R"(", "position": [0,0,0], "focal_point": [1,0,0]}])"));
+  ASSERT_EQ(wide.bookmarks.size(), 1u);
+  EXPECT_EQ(wide.bookmarks[0].name, cjk);
+  expectError(mark(R"([{"name": ")" + cjk + R"(x", "position": [0,0,0], "focal_point": [1,0,0]}])"),
+              "bookmarks[0].name");
   expectError(
       mark(R"([{"name": "a", "position": [0,0,0], "focal_point": [1,0,0], "up": [0,0,0]}])"),
       "bookmarks[0].up");

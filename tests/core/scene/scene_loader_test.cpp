@@ -1,5 +1,6 @@
 // Loading scenes with assimp: real datasets, every common format, user transforms, errors.
 #include "vtp/scene/scene_loader.h"
+#include "vtp/support/sanitizers.h"
 
 #include <gtest/gtest.h>
 
@@ -287,8 +288,20 @@ TEST(SceneLoader, ClearErrors) {
                             "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n"
                             "property float y\nproperty float z\nelement face 1\n"
                             "property list uchar int vertex_indices\nend_header\n0 0 0\n1 0\n"),
-                   "no triangles");
-  expectSceneError(dir.file("truncated.off", "OFF\n8 12 0\n0 0 0\n1 0"), "cannot read");
+                   "broken PLY file: the header declares 3 vertex, 1 face (4 lines), but the data "
+                   "has 2 lines");
+  expectSceneError(dir.file("truncated.off", "OFF\n8 12 0\n0 0 0\n1 0"),
+                   "the header declares 8 vertices and 12 faces (20 lines), but the data has 2");
+  // assimp's OFF reader clamps a face index beyond the vertices to the last one.
+  expectSceneError(dir.file("index.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 3\n"),
+                   "face 0 refers to vertex 3, but the file has 3 vertices");
+  expectSceneError(dir.file("count.ply",
+                            "ply\nformat binary_little_endian 1.0\nelement vertex 100\n"
+                            "property float x\nproperty float y\nproperty float z\nend_header\n" +
+                                std::string(12, '\0')),
+                   "at least 1200 bytes, but the file has 12 bytes after its header");
+  // A NaN corner is a corrupt file, not a degenerate triangle.
+  expectSceneError(dir.file("nan.obj", cubeObj() + "v nan 0 0\nf 1 2 9\n"), "not a finite point");
   expectSceneError(dir.file("index.obj", "v 0 0 0\nv 1 0 0\nf 1 2 3\n"), "cannot read");
   expectSceneError(dir.file("truncated.gltf", R"({"asset":{"version":"2.0"},"meshes":[)"), "");
   expectSceneError(dir.file("unknown.xyz123", "hello"), "");
@@ -296,6 +309,25 @@ TEST(SceneLoader, ClearErrors) {
   // Only lines and points: no triangles.
   expectSceneError(dir.file("lines.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nl 1 2\nl 2 3\n"),
                    "no triangles");
+}
+
+// The isolated importer runs under an address-space limit: a file whose import needs more
+// is stopped with the limit named (a letter in a COLLADA <p> list grew without end).
+TEST(SceneLoader, AnImportBeyondItsMemoryLimitIsStopped) {
+  if (kSanitizedBuild) GTEST_SKIP() << "no address-space limit under a sanitizer";
+  const TempDir dir;
+  const std::string obj = dir.file("box.obj", cubeObj());
+  LoadOptions o;
+  o.memoryLimitBytes = std::uint64_t{1} << 20;  // 1 MiB beyond the caller's mappings
+  try {
+    loadScene(obj, o);
+    ADD_FAILURE() << "imported within 1 MiB";
+  } catch (const SceneError& e) {
+    EXPECT_NE(std::string(e.what()).find("memory limit of 0.000977 GiB"), std::string::npos)
+        << e.what();
+  }
+  o.memoryLimitBytes = 0;  // the default budget imports it
+  EXPECT_EQ(loadScene(obj, o).triangles.size(), 12u);
 }
 
 // --- the shared real scenes (../shared/datasets/scenes, datasets/README.md there) ---------
