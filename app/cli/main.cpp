@@ -2,6 +2,8 @@
 // out; everything it computes comes from vtp_core.
 
 #include <CLI/CLI.hpp>
+#include <cmath>
+#include <cstdlib>
 #include <iostream>
 
 #include "bench_rays_command.h"
@@ -25,6 +27,21 @@ constexpr int kMaxThreads = 256;
 
 // A seed is a whole number from 0 to 2^64 - 1, checked as written: CLI11 turns "-5" into
 // 18446744073709551611 and clamps a number too big for 64 bits.
+// A number for a length, a fraction or a time: finite and not subnormal (below 2.2e-308,
+// as the scenario reader refuses them; "write 0" where 0 is allowed). The ranges are
+// checked by the commands, which name the option.
+const CLI::Validator kNormalNumber(
+    [](std::string& text) -> std::string {
+      char* end = nullptr;
+      const double v = std::strtod(text.c_str(), &end);
+      if (end == text.c_str() || *end != 0) return {};  // CLI11's own message follows
+      if (std::isfinite(v) && (v == 0.0 || std::isnormal(v))) return {};
+      return std::isfinite(v) ? "\"" + text.substr(0, 24) +
+                                    "\" is subnormal (below 2.2e-308): write 0 or a larger number"
+                              : "\"" + text.substr(0, 24) + "\" is not a finite number";
+    },
+    "NUMBER");
+
 const CLI::Validator kSeed(
     [](std::string& text) -> std::string {
       bool digits = !text.empty() && text.size() <= 20;
@@ -118,7 +135,8 @@ void addCompare(CLI::App& app, vtp::cli::CompareOptions& o) {
   cmd->add_option("--bound", o.bound,
                   "Largest score (per cent of a window) that passes (default 0.5)")
       ->type_name("PERCENT")
-      ->check(CLI::Range(0.0, 100.0));
+      ->check(CLI::Range(0.0, 100.0))
+      ->check(kNormalNumber);
   cmd->add_option("--tolerance", o.tolerance,
                   "Largest channel difference (of 255) that leaves a pixel unchanged "
                   "(default 3)")
@@ -143,7 +161,8 @@ void addCompareDir(CLI::App& app, vtp::cli::CompareDirOptions& o) {
       ->type_name("FILE.html");
   cmd->add_option("--bound", o.bound, "Largest score (per cent of a window) that passes (0.5)")
       ->type_name("PERCENT")
-      ->check(CLI::Range(0.0, 100.0));
+      ->check(CLI::Range(0.0, 100.0))
+      ->check(kNormalNumber);
   cmd->add_option("--tolerance", o.tolerance, "Channel tolerance (of 255; default 3)")
       ->type_name("N")
       ->check(CLI::Range(0, 254));
@@ -213,10 +232,14 @@ void addBuild(CLI::App& app, vtp::cli::BuildOptions& o) {
       ->type_name("MAP")
       ->required();
   cmd->add_option("--r-min", o.rMin, "Smallest usable-ball radius (default 0.25 u)")
-      ->type_name("R");
-  cmd->add_option("--r-max", o.rMax, "Largest usable-ball radius (default 2 u)")->type_name("R");
+      ->type_name("R")
+      ->check(kNormalNumber);
+  cmd->add_option("--r-max", o.rMax, "Largest usable-ball radius (default 2 u)")
+      ->type_name("R")
+      ->check(kNormalNumber);
   cmd->add_option("--coverage", o.coverage, "Target fraction of free volume covered (default 0.9)")
-      ->type_name("C");
+      ->type_name("C")
+      ->check(kNormalNumber);
   cmd->add_option("--seed", o.seed, "Seed of the sampler and the visibility rays (default 1)")
       ->type_name("S")
       ->check(kSeed);
@@ -240,10 +263,12 @@ void addBuild(CLI::App& app, vtp::cli::BuildOptions& o) {
   cmd->add_option("--camera-radius", o.cameraRadius,
                   "Camera radius rc_b of the configuration space; serves queries with rc <= "
                   "rc_b (default 0.1 u)")
-      ->type_name("R");
+      ->type_name("R")
+      ->check(kNormalNumber);
   cmd->add_option("--scale", o.scale, "Multiply the scene's coordinates by S first")
       ->type_name("S")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(kNormalNumber);
   cmd->add_flag("--json", o.json, "Print the summary as JSON");
 }
 
@@ -330,7 +355,8 @@ void addPlan(CLI::App& app, vtp::cli::PlanOptions& o) {
                   "scenario's)")
       ->type_name("S");
   cmd->add_option("--alpha", o.alpha, "Visibility weight >= 0 (default: the scenario's)")
-      ->type_name("A");
+      ->type_name("A")
+      ->check(kNormalNumber);
   cmd->add_option("--heuristic", o.heuristic,
                   "A* heuristic: visibility (default), euclidean (SPEC 3) or dijkstra; all "
                   "three find paths of the same cost")
@@ -341,10 +367,12 @@ void addPlan(CLI::App& app, vtp::cli::PlanOptions& o) {
       ->type_name("OUT.csv");
   cmd->add_option("--time", o.playTime,
                   "Play the moving obstacles for T seconds, replanning at 5 Hz")
-      ->type_name("T");
+      ->type_name("T")
+      ->check(kNormalNumber);
   cmd->add_option("--duration", o.duration,
                   "Transition time of the camera in s (default 5; with --time: T)")
-      ->type_name("D");
+      ->type_name("D")
+      ->check(kNormalNumber);
   cmd->add_option("--cache", o.cachePath,
                   "Roadmap file: loaded when it matches, else built and written there")
       ->type_name("MAP");

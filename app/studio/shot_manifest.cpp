@@ -133,6 +133,11 @@ std::vector<Shot> readShotManifest(const std::string& path) {
         view.position = vec3(v["position"], "camera.position");
         view.focalPoint = vec3(v["focal_point"], "camera.focal_point");
         if (v.contains("up")) view.up = vec3(v["up"], "camera.up");
+        // A camera with no direction to look has no picture (VTK draws an empty view).
+        const Vec3 look = view.focalPoint - view.position;
+        if (!(length(look) > 0.0))
+          fail(where, "field \"camera.focal_point\": the same point as the position");
+        if (!(length(view.up) > 0.0)) fail(where, "field \"camera.up\": zero vector");
         for (const auto& [ck, cv] : v.items())
           if (ck != "position" && ck != "focal_point" && ck != "up")
             fail(where, "field \"camera." + ck + "\": unknown (position, focal_point, up)");

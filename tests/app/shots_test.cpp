@@ -95,6 +95,12 @@ TEST(ShotManifest, MistakesAreNamedByShotAndField) {
                 "focal_point": [0, 0, 0]}}]})",
             "\"camera\" is for the roadmap and plan stages"},
            {R"({"shots": [{"name": "a", "scenario": "x", "zoom": 2}]})", "field \"zoom\": unknown"},
+           {R"({"shots": [{"name": "a", "scenario": "x", "stage": "graph",
+                "camera": {"position": [1, 2, 3], "focal_point": [1, 2, 3]}}]})",
+            "field \"camera.focal_point\": the same point as the position"},
+           {R"({"shots": [{"name": "a", "scenario": "x", "stage": "graph",
+                "camera": {"position": [1, 2, 3], "focal_point": [0, 0, 0], "up": [0, 0, 0]}}]})",
+            "field \"camera.up\": zero vector"},
        }) {
     const std::string m = refusal(c.body);
     EXPECT_NE(m.find(c.expected), std::string::npos) << c.body << "\n -> " << m;

@@ -198,7 +198,8 @@ TEST(HostileInput, NumbersBeyondTheLimitsAreRefusedByField) {
 
 // Messages a user can read (campaign U2, U3 and the seeds): a 401-digit number is not
 // quoted whole, a range does not print 1.8e308 in full, a negative or 21-digit seed is
-// refused instead of wrapping to 2^64 - 5 or clamping, K rays at most 65536.
+// refused instead of wrapping to 2^64 - 5 or clamping, K rays at most 65536, subnormal
+// lengths and times refused as the scenario reader refuses them (r_min 1e-320 built).
 TEST(HostileInput, MessagesAreShortAndSeedsAreNotWrapped) {
   const std::string dir = freshTempDir("hostile_messages");
   const ProcessResult digits = runVtp({"predicate", hostile("case_401_digit_number.json")});

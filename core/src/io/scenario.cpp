@@ -320,6 +320,9 @@ Scenario parseScenario(const std::string& text, const std::string& baseDir,
     view.focalPoint = r.vec3(r.member(v, "focal_point", "view"), "view.focal_point");
     if (v.contains("up")) view.up = r.vec3(v["up"], "view.up");
     if (!(length(view.up) > 0.0)) r.fail("view.up", "zero vector");
+    const Vec3 look = view.focalPoint - view.position;
+    if (!(length(look) > 0.0))
+      r.fail("view.focal_point", "the same point as the position: no direction to look");
     s.view = view;
   }
   if (root.contains("bookmarks")) {

@@ -115,6 +115,11 @@ TEST(Scenario, ErrorsNameTheField) {
       R"({"scene": {"generator": "maze"}, "view": {"position": [0,0,0], "focal_point": [1,0,0], "up": [0,0,0]}, )" +
           q + "}",
       "view.up");
+  // A view with no direction to look has no picture.
+  expectError(
+      R"({"scene": {"generator": "maze"}, "view": {"position": [1,2,3], "focal_point": [1,2,3]}, )" +
+          q + "}",
+      "view.focal_point");
   EXPECT_THROW(parseScenario("{ not json"), InputError);
   EXPECT_THROW(readScenario("/nonexistent/x.json"), InputError);
 }
