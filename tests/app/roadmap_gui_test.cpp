@@ -237,18 +237,25 @@ void RoadmapGuiTest::pickingShowsTheSphereInTheInspector() {
   // The table's blocks of the sphere's cluster, counted against the table itself.
   const VisibilityTable& t = window_->roadmap()->visibility;
   const std::uint32_t c = t.position(hit->index) / VisibilityTable::kCluster;
-  QVERIFY2(text.contains(QString("table cluster %1 (%2 clusters of 16): its blocks ")
-                             .arg(c)
-                             .arg(t.clusterCount())),
-           qPrintable(text));
-  QVERIFY2(text.contains(QRegularExpression(
-               QString("its blocks (\\d+) all hidden, (\\d+) all visible, (\\d+) pair by pair"))),
-           qPrintable(text));
-  const QRegularExpressionMatch m =
-      QRegularExpression("its blocks (\\d+) all hidden, (\\d+) all visible, (\\d+) pair by pair")
-          .match(text);
-  QCOMPARE(m.captured(1).toUInt() + m.captured(2).toUInt() + m.captured(3).toUInt(),
-           t.clusterCount());
+  // Counted here from the blocks' values, the cluster's own block left out (the Inspector
+  // counted it, and called a block of one value other than 0 or 255 "pair by pair").
+  std::uint32_t hidden = 0, visible = 0, other = 0, stored = 0;
+  for (std::uint32_t b = 0; b < t.clusterCount(); ++b) {
+    if (b == c) continue;
+    const std::optional<std::uint8_t> u = t.uniformValue(c, b);
+    ++(!u ? stored : *u == 0 ? hidden : *u == 255 ? visible : other);
+  }
+  QString expected = QString(
+                         "table cluster %1 (%2 clusters of 16): its %3 blocks with the others "
+                         "%4 all hidden, %5 all visible, ")
+                         .arg(c)
+                         .arg(t.clusterCount())
+                         .arg(t.clusterCount() - 1)
+                         .arg(hidden)
+                         .arg(visible);
+  if (other > 0) expected += QString("%1 of one other value, ").arg(other);
+  expected += QString("%1 pair by pair").arg(stored);
+  QVERIFY2(text.contains(expected), qPrintable(expected + "\n in:\n" + text));
   QCOMPARE(window_->step(), static_cast<int>(hit->index));  // the new visibility source
   QCOMPARE(window_->roadmapView().shown().visibilitySource,
            std::optional<std::uint32_t>(hit->index));

@@ -275,12 +275,9 @@ Explanation explainRoadmapStep(const Roadmap& map, RoadmapStage stage, int step)
       // The table's blocks of the source's cluster row (docs/visibility.md).
       const VisibilityTable& t = map.visibility;
       const std::uint32_t cluster = t.position(src) / VisibilityTable::kCluster;
-      std::size_t hiddenBlocks = 0, visibleBlocks = 0, otherBlocks = 0, mixedBlocks = 0;
-      for (std::uint32_t b = 0; b < t.clusterCount(); ++b) {
-        if (b == cluster) continue;
-        const std::optional<std::uint8_t> u = t.uniformValue(cluster, b);
-        ++(!u ? mixedBlocks : *u == 0 ? hiddenBlocks : *u == 255 ? visibleBlocks : otherBlocks);
-      }
+      const VisibilityTable::BlockCounts counts = t.blockCounts(cluster);
+      const std::size_t hiddenBlocks = counts.hidden, visibleBlocks = counts.visible,
+                        otherBlocks = counts.otherUniform, mixedBlocks = counts.stored;
       const std::size_t rowBlocks = t.clusterCount() - 1;
       e.text += "\n\nThe table keeps the spheres in clusters of " +
                 std::to_string(VisibilityTable::kCluster) +

@@ -166,10 +166,10 @@ RoadmapView::Shown RoadmapView::shown() const {
       if (!i.map->spheres.empty()) s.visibilitySource = static_cast<std::uint32_t>(i.step);
       if (i.blockActor->GetVisibility() && i.blocks.cluster) {
         s.sourceCluster = i.blocks.cluster;
-        s.blocksHidden = i.blocks.hidden;
-        s.blocksVisible = i.blocks.visible;
-        s.blocksOtherUniform = i.blocks.otherUniform;
-        s.blocksMixed = i.blocks.mixed;
+        s.blocksHidden = i.blocks.counts.hidden;
+        s.blocksVisible = i.blocks.counts.visible;
+        s.blocksOtherUniform = i.blocks.counts.otherUniform;
+        s.blocksMixed = i.blocks.counts.stored;
       }
       break;
   }

@@ -68,6 +68,34 @@ std::optional<std::uint8_t> VisibilityTable::uniformValue(std::uint32_t a, std::
   return static_cast<std::uint8_t>(e);
 }
 
+VisibilityTable::BlockKind VisibilityTable::blockKind(std::uint32_t a, std::uint32_t b) const {
+  const std::optional<std::uint8_t> u = uniformValue(a, b);
+  if (!u) return BlockKind::Stored;
+  return *u == 0 ? BlockKind::Hidden : *u == 255 ? BlockKind::Visible : BlockKind::OtherUniform;
+}
+
+VisibilityTable::BlockCounts VisibilityTable::blockCounts(std::uint32_t a) const {
+  BlockCounts c;
+  for (std::uint32_t b = 0; b < clusters_; ++b) {
+    if (b == a) continue;
+    switch (blockKind(a, b)) {
+      case BlockKind::Hidden:
+        ++c.hidden;
+        break;
+      case BlockKind::Visible:
+        ++c.visible;
+        break;
+      case BlockKind::OtherUniform:
+        ++c.otherUniform;
+        break;
+      case BlockKind::Stored:
+        ++c.stored;
+        break;
+    }
+  }
+  return c;
+}
+
 std::uint64_t VisibilityTable::storedBlocks() const {
   std::uint64_t m = 0;
   for (const std::uint32_t e : entries_)

@@ -212,6 +212,26 @@ TEST(VisibilityTable, BlocksAgreeWithADenseReference) {
   EXPECT_EQ(VisibilityTable::fromParts(o2, {coded}, {symmetric}).raw(0, 1), 0);
 }
 
+// The block kinds the GUI draws and counts (blocks layer, Explain, Inspector): one value 0,
+// 255 or another, or pair by pair; a cluster's own block is not one of its row's.
+TEST(VisibilityTable, BlockCountsClassifyEveryOtherBlockOnce) {
+  VisibilityTable t(5 * VisibilityTable::kCluster);  // 5 clusters, all uniform 0
+  t.setUniform(0, 2, 255);
+  t.setUniform(3, 0, 100);
+  t.set(0, VisibilityTable::kCluster * 4 + 1, 0.5);  // one pair of block (0, 4): stored
+  EXPECT_EQ(t.blockKind(0, 1), VisibilityTable::BlockKind::Hidden);
+  EXPECT_EQ(t.blockKind(2, 0), VisibilityTable::BlockKind::Visible);
+  EXPECT_EQ(t.blockKind(0, 3), VisibilityTable::BlockKind::OtherUniform);
+  EXPECT_EQ(t.blockKind(4, 0), VisibilityTable::BlockKind::Stored);
+  const VisibilityTable::BlockCounts c = t.blockCounts(0);
+  EXPECT_EQ(c.hidden, 1u);
+  EXPECT_EQ(c.visible, 1u);
+  EXPECT_EQ(c.otherUniform, 1u);
+  EXPECT_EQ(c.stored, 1u);
+  EXPECT_EQ(c.total(), 4u);  // the own block (0, 0) left out
+  EXPECT_EQ(t.blockCounts(1).hidden, 4u);
+}
+
 TEST(VisibilityTable, ClusterOrderGroupsNearbySpheres) {
   Rng rng(5);
   std::vector<Ball> spheres(1000);

@@ -31,6 +31,7 @@ void RoadmapView::Impl::fillBlocks(bool on) {
   const auto source = static_cast<std::uint32_t>(std::clamp(step, 0, static_cast<int>(n) - 1));
   const std::uint32_t a = table.position(source) / kS;
   blocks.cluster = a;
+  blocks.counts = table.blockCounts(a);
 
   vtkNew<vtkPoints> pts;
   vtkNew<vtkCellArray> lines;
@@ -46,19 +47,19 @@ void RoadmapView::Impl::fillBlocks(bool on) {
     box.hi = box.hi + Vec3{pad, pad, pad};
     Color c = palette::kFocus;
     if (b != a) {
-      const std::optional<std::uint8_t> u = table.uniformValue(a, b);
-      if (!u) {
-        c = palette::kPortal;
-        ++blocks.mixed;
-      } else if (*u == 0) {
-        c = palette::kHit;
-        ++blocks.hidden;
-      } else if (*u == 255) {
-        c = palette::kMiss;
-        ++blocks.visible;
-      } else {
-        c = palette::kHighlight;
-        ++blocks.otherUniform;
+      switch (table.blockKind(a, b)) {
+        case VisibilityTable::BlockKind::Stored:
+          c = palette::kPortal;
+          break;
+        case VisibilityTable::BlockKind::Hidden:
+          c = palette::kHit;
+          break;
+        case VisibilityTable::BlockKind::Visible:
+          c = palette::kMiss;
+          break;
+        case VisibilityTable::BlockKind::OtherUniform:
+          c = palette::kHighlight;
+          break;
       }
     }
     const vtkIdType base = pts->GetNumberOfPoints();

@@ -187,19 +187,12 @@ std::string describePick(const Roadmap& map, const RoadmapPick& p) {
         // cluster, stored as one value (all hidden or all visible) or pair by pair.
         const VisibilityTable& t = map.visibility;
         const std::uint32_t c = t.position(p.index) / VisibilityTable::kCluster;
-        std::size_t hidden = 0, visible = 0, mixed = 0;
-        for (std::uint32_t other = 0; other < t.clusterCount(); ++other) {
-          const std::optional<std::uint8_t> q = t.uniformValue(other, c);
-          if (q == 0)
-            ++hidden;
-          else if (q == 255)
-            ++visible;
-          else
-            ++mixed;
-        }
+        const VisibilityTable::BlockCounts k = t.blockCounts(c);
         out << "table cluster " << c << " (" << t.clusterCount() << " clusters of "
-            << VisibilityTable::kCluster << "): its blocks " << hidden << " all hidden, " << visible
-            << " all visible, " << mixed << " pair by pair\n";
+            << VisibilityTable::kCluster << "): its " << k.total() << " blocks with the others "
+            << k.hidden << " all hidden, " << k.visible << " all visible, ";
+        if (k.otherUniform > 0) out << k.otherUniform << " of one other value, ";
+        out << k.stored << " pair by pair\n";
       } else {
         out << "no visibility table\n";
       }

@@ -61,7 +61,7 @@ void RoadmapView::Impl::rebuildLegend() {
           entries.push_back({"its cluster (16 spheres)", palette::kFocus});
           entries.push_back({"block all hidden (one value: 0)", palette::kHit});
           entries.push_back({"block all visible (one value: 1)", palette::kMiss});
-          if (blocks.otherUniform > 0)
+          if (blocks.counts.otherUniform > 0)
             entries.push_back({"block of one other value", palette::kHighlight});
           entries.push_back({"mixed block (a value per pair)", palette::kPortal});
         }

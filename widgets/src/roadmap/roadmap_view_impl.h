@@ -113,9 +113,9 @@ struct RoadmapView::Impl {
   std::set<std::string> hidden;       // layers the user switched off
   std::set<std::string> shownByUser;  // layers the user switched on
   RoadmapPick selection;
-  struct BlockCounts {
+  struct BlocksShown {
     std::optional<std::uint32_t> cluster;  // the source's; unset: nothing drawn
-    std::size_t hidden = 0, visible = 0, otherUniform = 0, mixed = 0;
+    VisibilityTable::BlockCounts counts;   // of its blocks with the other clusters
   } blocks;
   std::size_t legendChars = 0;  // longest legend entry, for the legend's width
 

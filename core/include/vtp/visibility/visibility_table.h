@@ -71,6 +71,16 @@ class VisibilityTable {
   bool blockUniform(std::uint32_t a, std::uint32_t b) const;         // either order
   // The value q of every pair of a uniform block (either order), nullopt for a stored one.
   std::optional<std::uint8_t> uniformValue(std::uint32_t a, std::uint32_t b) const;
+  // What a block holds, as the GUI draws and counts it: one value, hidden (0) or visible
+  // (255) or another; or pair by pair (stored).
+  enum class BlockKind { Hidden, Visible, OtherUniform, Stored };
+  BlockKind blockKind(std::uint32_t a, std::uint32_t b) const;
+  struct BlockCounts {
+    std::size_t hidden = 0, visible = 0, otherUniform = 0, stored = 0;
+    std::size_t total() const { return hidden + visible + otherUniform + stored; }
+  };
+  // The kinds of cluster a's blocks with every other cluster (its own block left out).
+  BlockCounts blockCounts(std::uint32_t a) const;
   std::uint64_t storedBlocks() const;  // coded or dense
   std::uint64_t storedBytes() const;
   // A block of cells[row * kCluster + column], stored in the smallest of the three forms.
