@@ -271,11 +271,13 @@ void projectedBox(vtkCamera& cam, const Aabb& d, double aspect, double w, double
 // the window centre shifts it: the box's centre goes to the free part's centre.
 void RoadmapView::fitDomainIntoFreeArea(vtkCamera& cam, const Aabb& d, double aspect, int widthPx) {
   const double w = widthPx > 0 ? widthPx : 800.0, h = w / std::max(aspect, 1e-3);
-  const double k = std::clamp(std::min(h / 600.0, w / 800.0), 0.65, 2.0) * viewStyle().textScale;
-  const double margin = 8.0 * k;
-  const double column = (6.6 * 36.0 + 30.0) * k + 2.0 * margin;
-  const double free[4] = {margin, w - column, 0.06 * h,
-                          h - (24.0 + 22.0 + 21.0) * k - 2.0 * margin};
+  namespace layout = view_text::layout;
+  const double k = view_text::textScale(w, h);
+  const double margin = layout::kMargin * k;
+  const double column = layout::legendWidth(layout::kWidestLegendChars, k) + 2.0 * margin;
+  const double textBlock =
+      (layout::kTextLines[0] + layout::kTextLines[1] + layout::kTextLines[2]) * k;
+  const double free[4] = {margin, w - column, 0.06 * h, h - textBlock - 2.0 * margin};
   // Too narrow for a column beside the scene: the legend goes below the text block anyway.
   if (free[1] - free[0] < 0.45 * w || free[3] - free[2] < 0.5 * h) return;
   double box[4];

@@ -60,11 +60,34 @@ inline vtkSmartPointer<vtkLookupTable> makeTable(Color (*map)(double), double lo
 
 // Scale of the views' texts for the renderer's size (designed at 800 x 600), times the
 // style's (presentation mode).
-inline double textScale(vtkRenderer* r) {
-  const int* size = r->GetSize();
-  const double w = std::max(size[0], 1), h = std::max(size[1], 1);
+// The text scale of a w x h pixel view (designed at 800 x 600).
+inline double textScale(double w, double h) {
   return std::clamp(std::min(h / 600.0, w / 800.0), 0.65, 2.0) * viewStyle().textScale;
 }
+
+inline double textScale(vtkRenderer* r) {
+  const int* size = r->GetSize();
+  return textScale(std::max(size[0], 1), std::max(size[1], 1));
+}
+
+// The overlay's layout in pixels at text scale 1 (multiply by textScale): every view's
+// overlay (roadmap_setup.cpp, plan_overlay.cpp) and the default camera that keeps the scene
+// out of it (RoadmapView::fitDomainIntoFreeArea) read these.
+namespace layout {
+inline constexpr double kMargin = 8.0;                       // around the text block and legend
+inline constexpr double kTextLines[3] = {24.0, 22.0, 21.0};  // title, step, counts lines
+inline constexpr double kLegendCharWidth = 6.6;              // per character of the longest entry
+inline constexpr double kLegendSwatch = 30.0;                // the symbol and its padding
+inline constexpr double kLegendEntryHeight = 19.0;
+inline constexpr double kLegendPadding = 8.0;
+inline constexpr double kWidestLegendChars = 36.0;  // the widest legend of the stages
+inline double legendWidth(double chars, double k) {
+  return (kLegendCharWidth * chars + kLegendSwatch) * k;
+}
+inline double legendHeight(double entries, double k) {
+  return (kLegendEntryHeight * entries + kLegendPadding) * k;
+}
+}  // namespace layout
 
 // The scene renderer's background: the palette's gradient, or black in high contrast.
 inline void applyBackground(vtkRenderer* scene) {

@@ -207,8 +207,10 @@ void PlanView::Impl::layout() {
   fit(legend->GetEntryTextProperty(), 14);
   fit(colorBar->GetTitleTextProperty(), 14);
   fit(colorBar->GetLabelTextProperty(), 13);
-  const double margin = 8.0 * k;
-  const double lineH[3] = {24.0 * k, 22.0 * k, 21.0 * k};
+  const double margin = view_text::layout::kMargin * k;
+  const double lineH[3] = {view_text::layout::kTextLines[0] * k,
+                           view_text::layout::kTextLines[1] * k,
+                           view_text::layout::kTextLines[2] * k};
   double y = h - margin;
   vtkTextActor* lines[3] = {title.Get(), stepLabel.Get(), counts.Get()};
   for (int i = 0; i < 3; ++i) {
@@ -221,8 +223,9 @@ void PlanView::Impl::layout() {
                                              (cameraView->GetDraw() ? 0.34 * h : 0.0) + margin);
   // The legend at the right below the text block, the colour bar below it.
   const double entriesN = static_cast<double>(legend->GetNumberOfEntries());
-  const double lw = std::min((6.6 * static_cast<double>(legendChars) + 30.0) * k, 0.5 * w);
-  const double lh = (19.0 * entriesN + 8.0) * k;
+  const double lw =
+      std::min(view_text::layout::legendWidth(static_cast<double>(legendChars), k), 0.5 * w);
+  const double lh = view_text::layout::legendHeight(entriesN, k);
   const double top = y - margin;
   legend->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
   legend->GetPosition2Coordinate()->SetCoordinateSystemToNormalizedViewport();

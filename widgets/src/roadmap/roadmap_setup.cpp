@@ -272,7 +272,7 @@ void RoadmapView::Impl::onSceneStart(vtkObject*, unsigned long, void* self, void
   fit(impl->colorBar->GetLabelTextProperty(), 13);
 
   // The text block at the top left, line by line; its bottom and right edge in pixels.
-  const double margin = 8.0 * k;
+  const double margin = view_text::layout::kMargin * k;
   double y = h - margin;
   double textRight = 0.0;
   for (vtkTextActor* t : {impl->title.Get(), impl->stepLabel.Get(), impl->counts.Get()}) {
@@ -291,8 +291,8 @@ void RoadmapView::Impl::onSceneStart(vtkObject*, unsigned long, void* self, void
   // Width from the longest entry, a little under the text's natural width, so that the
   // height per entry (not the width) sets the font: the same size in every stage.
   const double chars = static_cast<double>(std::max<std::size_t>(impl->legendChars, 8));
-  const double lw = (6.6 * chars + 30.0) * k;
-  const double lh = (19.0 * entries + 8.0) * k;
+  const double lw = view_text::layout::legendWidth(chars, k);
+  const double lh = view_text::layout::legendHeight(entries, k);
   const double lx = w - lw - margin;
   double ly = h - lh - margin;
   if (lx < textRight + margin) ly = textBottom - lh - margin;
