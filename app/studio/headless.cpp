@@ -20,8 +20,10 @@
 #include "vtp/scene/ray_scene.h"
 #include "vtp/support/file_paths.h"
 #include "vtp/widgets/compare_view.h"
+#include "vtp/widgets/explain.h"
 #include "vtp/widgets/offscreen.h"
 #include "vtp/widgets/plan_view.h"
+#include "vtp/widgets/predicate_view.h"
 #include "vtp/widgets/roadmap_view.h"
 #include "vtp/widgets/video_writer.h"
 
@@ -156,15 +158,6 @@ void renderShot(const Shot& shot, ScenarioCache& cache, const std::string& png) 
   }
 }
 
-// Debian's VTK renders through X only: without a display it aborts; say so instead.
-void requireDisplay() {
-  const char* display = std::getenv("DISPLAY");
-  if (display == nullptr || *display == '\0')
-    throw UsageError(
-        "headless rendering needs an X server and DISPLAY is not set; run under "
-        "xvfb-run -a -s \"-screen 0 1280x1024x24\" (Debian's VTK has no EGL or OSMesa)");
-}
-
 Shot shotOf(const StudioOptions& o) {
   Shot s;
   s.name = "screenshot";
@@ -178,6 +171,77 @@ Shot shotOf(const StudioOptions& o) {
   s.compareStrategy = o.compareStrategy;
   s.compareAlpha = o.compareAlpha;
   return s;
+}
+
+// The Explain panel's words for the shot's stage and step, from the views set up as for a
+// screenshot but not rendered (no X server needed). Compare mode: plan A's.
+Explanation explainShot(const Shot& shot, ScenarioCache& cache) {
+  if (isPlanStage(shot.stage)) {
+    LoadedScenario& s = cache.plan(shot.scenario);
+    RoadmapView base;
+    base.setScene(*s.doc.mesh, s.doc.domain, s.doc.name);
+    base.setRoadmap(s.map);
+    base.setStage(RoadmapStage::Scene);
+    PlanView view(base);
+    view.setShown(true);
+    view.setStage(*planStageFromName(shot.stage));
+    view.setPlan(s.plan);
+    checkStep(shot.step, view.lastStep(), shot, "");
+    view.setStep(shot.step);
+    return explainPlanStep(*s.map, *s.plan, view.stage(), view.step(), view.shownEdgeTest());
+  }
+  if (isRoadmapStage(shot.stage)) {
+    LoadedScenario& s = cache.roadmap(shot.scenario);
+    RoadmapView view;
+    view.setScene(*s.doc.mesh, s.doc.domain, s.doc.name);
+    view.setRoadmap(s.map);
+    view.setStage(*roadmapStageFromName(shot.stage));
+    checkStep(shot.step, view.lastStep(), shot, "");
+    view.setStep(shot.step);
+    return explainRoadmapStep(*s.map, view.stage(), view.step());
+  }
+  const PredicateCase c = loadCase(shot.scenario, shot.caseId);
+  PredicateView view;
+  view.setCase(c);
+  checkStep(shot.step, view.stepCount(), shot, "");
+  view.setStep(shot.step);
+  return explainPredicateStep(c, view.result(), view.trace(), view.step());
+}
+
+// Plain text: the title, the paragraphs, the source line.
+std::string explanationText(const Explanation& e) {
+  return e.title + "\n\n" + e.text + "\n\n" + (e.source.empty() ? "" : "From " + e.source + ".\n");
+}
+
+// The files a headless run reads: the scenario, its mesh and roadmap files (or a cases file).
+std::vector<std::string> runInputs(const StudioOptions& o) {
+  std::vector<std::string> inputs = {o.scenario};
+  try {
+    const Scenario s = readScenario(o.scenario);
+    inputs.push_back(s.scene.resolvedFile);
+    inputs.push_back(s.roadmap.resolvedFile);
+  } catch (const std::exception&) {
+    // Not a scenario (a cases file): the file itself is the input; its errors come later.
+  }
+  return inputs;
+}
+
+void writeExplanation(const StudioOptions& o, ScenarioCache& cache, std::ostream& out) {
+  const std::string text = explanationText(explainShot(shotOf(o), cache));
+  if (o.explain == "-") {
+    out << text << std::flush;
+  } else {
+    writeFileAtomically(o.explain, text);
+  }
+}
+
+// Debian's VTK renders through X only: without a display it aborts; say so instead.
+void requireDisplay() {
+  const char* display = std::getenv("DISPLAY");
+  if (display == nullptr || *display == '\0')
+    throw UsageError(
+        "headless rendering needs an X server and DISPLAY is not set; run under "
+        "xvfb-run -a -s \"-screen 0 1280x1024x24\" (Debian's VTK has no EGL or OSMesa)");
 }
 
 }  // namespace
@@ -197,14 +261,13 @@ std::string sequencePath(const std::string& png, int step) {
 // scenario, its mesh and roadmap files; a cases file): PNG and text sidecar, each image of a
 // sequence, the video.
 void requireScreenshotOutputs(const StudioOptions& o) {
-  std::vector<std::string> inputs = {o.scenario};
-  try {
-    const Scenario s = readScenario(o.scenario);
-    inputs.push_back(s.scene.resolvedFile);
-    inputs.push_back(s.roadmap.resolvedFile);
-  } catch (const std::exception&) {
-    // Not a scenario (a cases file): the file itself is the input; its errors come later.
+  const std::vector<std::string> inputs = runInputs(o);
+  if (!o.explain.empty() && o.explain != "-") {
+    requireOutputPath(o.explain, "--explain", inputs);
+    if (o.explain == o.screenshot || o.explain == screenshotTextPath(o.screenshot))
+      throw UsageError("--explain " + o.explain + ": the screenshot writes that file");
   }
+  if (o.screenshot.empty()) return;
   const auto require = [&](const std::string& png) {
     requireOutputPath(png, "--screenshot", inputs);
     if (!isVideoPath(png)) requireOutputPath(screenshotTextPath(png), "--screenshot", inputs);
@@ -225,6 +288,7 @@ int runScreenshot(const StudioOptions& o, std::ostream& err) {
     ScenarioCache cache;
     if (!o.stepsFrom) {
       renderShot(shotOf(o), cache, o.screenshot);
+      if (!o.explain.empty()) writeExplanation(o, cache, std::cout);
       return 0;
     }
     // An image sequence: the scenario is loaded and planned once for all of its steps.
@@ -270,6 +334,18 @@ int runScreenshot(const StudioOptions& o, std::ostream& err) {
     if (terminal) err << '\n';
     err << "vtp-studio: " << done << " images, " << sequencePath(o.screenshot, *o.stepsFrom)
         << " to " << sequencePath(o.screenshot, *o.stepsFrom + (count - 1) * o.stepsBy) << '\n';
+    return 0;
+  } catch (const std::exception& e) {
+    err << "vtp-studio: " << e.what() << '\n';
+    return 2;
+  }
+}
+
+int runExplain(const StudioOptions& o, std::ostream& out, std::ostream& err) {
+  try {
+    requireScreenshotOutputs(o);
+    ScenarioCache cache;
+    writeExplanation(o, cache, out);
     return 0;
   } catch (const std::exception& e) {
     err << "vtp-studio: " << e.what() << '\n';

@@ -14,6 +14,11 @@ namespace vtp::studio {
 // --screenshot: 0 on success, 2 after a message on err.
 int runScreenshot(const StudioOptions& options, std::ostream& err);
 
+// --explain without --screenshot: the Explain panel's text of the stage and step to the
+// file (atomically) or, for "-", to out; no X server needed. 0 on success, 2 after a
+// message on err.
+int runExplain(const StudioOptions& options, std::ostream& out, std::ostream& err);
+
 // --shots: renders every shot (a failing shot is named on err, its old output removed, and
 // the others still rendered); prints one line per shot on out. 0 when every shot rendered,
 // 2 otherwise.

@@ -28,6 +28,7 @@ int main(int argc, char** argv) {
     return 0;
   }
   if (!options.screenshot.empty()) return runScreenshot(options, std::cerr);
+  if (!options.explain.empty()) return runExplain(options, std::cout, std::cerr);
   if (!options.shots.empty()) return runShots(options.shots, options.outDir, std::cout, std::cerr);
 
   // Before any window and before QApplication (STACK-NOTES).

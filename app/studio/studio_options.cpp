@@ -25,7 +25,7 @@ int toInt(const std::string& s, const std::string& option) {
 std::string usage() {
   return "usage: vtp-studio [FILE] [--scenario FILE] [--case ID] [--stage STAGE] [--step N]\n"
          "                  [--compare STRATEGY:ALPHA] [--screenshot OUT.png] [--size WxH]\n"
-         "                  [--steps FROM:TO[:BY]] [--fps N]\n"
+         "                  [--steps FROM:TO[:BY]] [--fps N] [--explain OUT.txt]\n"
          "       vtp-studio --shots MANIFEST.json --out DIR\n"
          "  STAGE: predicate (FILE: predicate cases) or scene, spheres, portals, graph,\n"
          "         visibility, or search, obstacles, cones, smoothing, camera (FILE: a\n"
@@ -40,6 +40,9 @@ std::string usage() {
          "         image sequence OUT_0000.png, ... (numbered by step); with --screenshot\n"
          "         OUT.ogv as one video (Ogg Theora) at --fps N frames per second (1 to 120;\n"
          "         default 10, the camera stage 30: its real time).\n"
+         "  --explain OUT.txt writes the Explain panel's words for the stage and step (what\n"
+         "         was computed, its numbers, the thesis section) to OUT.txt, or to standard\n"
+         "         output for -; no X server needed (compare mode: plan A's).\n"
          "  --shots MANIFEST.json --out DIR renders every shot of a screenshot manifest in\n"
          "         one process to DIR/NAME.png and DIR/NAME.text.json (docs/testing.md,\n"
          "         \"Screenshot suites\"); compare with `vtp compare-dir BASELINES DIR`.\n"
@@ -89,6 +92,10 @@ StudioOptions parseOptions(const std::vector<std::string>& args) {
     } else if (a == "--screenshot") {
       o.screenshot = value();
       if (o.screenshot.empty()) throw UsageError("--screenshot needs a file name (OUT.png)");
+    } else if (a == "--explain") {
+      o.explain = value();
+      if (o.explain.empty())
+        throw UsageError("--explain needs a file name (OUT.txt, or - for standard output)");
     } else if (a == "--fps") {
       o.fps = toInt(value(), a);
       if (o.fps < 1 || o.fps > 120) throw UsageError("--fps: must be 1 to 120");
@@ -115,6 +122,11 @@ StudioOptions parseOptions(const std::vector<std::string>& args) {
                      "search, obstacles, cones, smoothing, camera)");
   if (!o.screenshot.empty() && o.scenario.empty())
     throw UsageError("--screenshot needs --scenario FILE");
+  if (!o.explain.empty() && o.scenario.empty()) throw UsageError("--explain needs --scenario FILE");
+  if (!o.explain.empty() && o.stepsFrom)
+    throw UsageError("--explain explains one step: use --step N, not --steps");
+  if (!o.explain.empty() && o.explain == o.scenario)
+    throw UsageError("--explain " + o.explain + ": the output would overwrite the input");
   if (isVideoPath(o.screenshot) && !o.stepsFrom)
     throw UsageError("--screenshot " + o.screenshot +
                      ": a video needs the steps it shows, --steps FROM:TO[:BY]");

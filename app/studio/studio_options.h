@@ -28,6 +28,9 @@ struct StudioOptions {
   std::string stage = "predicate";
   int step = 0;            // the stage's step (thesis step for predicate; 0 = none)
   std::string screenshot;  // headless mode when set
+  // --explain OUT.txt (or - for standard output): the Explain panel's text of the stage and
+  // step, written headless (no X server needed); with --screenshot as well, of that shot.
+  std::string explain;
   int width = 800;
   int height = 600;
   bool help = false;

@@ -41,6 +41,28 @@ add_error_test(studio.step_out_of_range EXIT 2 LABELS gui
   MATCH "--step 100000: the spheres stage of .*maze-small\\.json has steps 0 to 289"
   COMMAND $<TARGET_FILE:vtp-studio> --stage spheres --step 100000
           --scenario ${scenarios}/maze-small.json --screenshot ${never})
+# --explain: the Explain panel's words for a stage's step, headless and without an X server
+# (DISPLAY unset), for each kind of stage; refused with --steps and onto an input.
+add_error_test(studio.explain_plan_without_x EXIT 0 LABELS unit
+  MATCH "^Search, step 5: expanded portal [0-9]+\n\nOf the [0-9]+ nodes open before this step, portal [0-9]+ had the smallest f = g \\+ h = [0-9.]+, so A\\* expanded it\\..*From thesis 3.1"
+  COMMAND env -u DISPLAY $<TARGET_FILE:vtp-studio> --stage search --step 5
+          --scenario ${scenarios}/maze-plan.json --explain -)
+add_error_test(studio.explain_roadmap_without_x EXIT 0 LABELS unit
+  MATCH "^Portals, step 3: portal 2\n"
+  COMMAND env -u DISPLAY $<TARGET_FILE:vtp-studio> --stage portals --step 3
+          --scenario ${scenarios}/maze-small.json --explain -)
+add_error_test(studio.explain_predicate_without_x EXIT 0 LABELS unit
+  MATCH "^Thesis step 3: .*rim point of C2"
+  COMMAND env -u DISPLAY $<TARGET_FILE:vtp-studio> --stage predicate --step 3
+          ${PROJECT_SOURCE_DIR}/datasets/predicate/ball-in-region-2.json --explain -)
+add_error_test(studio.explain_one_step EXIT 2 LABELS unit
+  MATCH "--explain explains one step: use --step N, not --steps"
+  COMMAND $<TARGET_FILE:vtp-studio> --stage search --steps 0:3 --scenario
+          ${scenarios}/maze-plan.json --screenshot ${never} --explain x.txt)
+add_error_test(studio.explain_never_over_an_input EXIT 2 LABELS unit
+  MATCH "--explain .*maze-plan\\.json: the output would overwrite the input"
+  COMMAND $<TARGET_FILE:vtp-studio> --stage search --scenario ${scenarios}/maze-plan.json
+          --explain ${scenarios}/maze-plan.json)
 # A video needs its steps; --fps only goes with a video, within 1 to 120.
 add_error_test(studio.video_needs_steps EXIT 2 LABELS gui
   MATCH "--screenshot .*never\\.ogv: a video needs the steps it shows, --steps FROM:TO"
