@@ -302,8 +302,15 @@ int runCompareDir(const CompareDirOptions& o, std::ostream& out, std::ostream& e
       if (anyError) return kExitError;
       return unresolved ? kExitDifferent : kExitOk;
     }
-    // An unreadable PNG or sidecar is an error (exit 2, as documented), not a difference.
-    if (anyError) return kExitError;
+    // An unreadable PNG or sidecar is an error (exit 2, as documented), not a difference;
+    // stderr says so too (the per-shot lines are on stdout).
+    if (anyError) {
+      err << "vtp compare-dir: "
+          << std::count_if(results.begin(), results.end(),
+                           [](const ShotResult& r) { return r.status == Status::Error; })
+          << " shot(s) could not be compared (the ERROR lines above)\n";
+      return kExitError;
+    }
     return failed == 0 ? kExitOk : kExitDifferent;
   } catch (const std::exception& e) {
     err << "vtp compare-dir: " << errorText(e) << '\n';

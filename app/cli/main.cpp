@@ -25,13 +25,12 @@ namespace {
 // --threads beyond this is refused up front (TBB crashes when asked for 100,000 threads).
 constexpr int kMaxThreads = 256;
 
-// A seed is a whole number from 0 to 2^64 - 1, checked as written: CLI11 turns "-5" into
-// 18446744073709551611 and clamps a number too big for 64 bits.
 // A number for a length, a fraction or a time: finite and not subnormal (below 2.2e-308,
-// as the scenario reader refuses them; "write 0" where 0 is allowed). The ranges are
-// checked by the commands, which name the option.
+// as the scenario reader refuses them; "write 0" where 0 is allowed), and not empty (CLI11
+// took "" for "not given"). The ranges are checked by the commands, which name the option.
 const CLI::Validator kNormalNumber(
     [](std::string& text) -> std::string {
+      if (text.empty()) return "needs a number (an empty value is not one)";
       char* end = nullptr;
       const double v = std::strtod(text.c_str(), &end);
       if (end == text.c_str() || *end != 0) return {};  // CLI11's own message follows
@@ -42,16 +41,43 @@ const CLI::Validator kNormalNumber(
     },
     "NUMBER");
 
+// Digits as written, no leading zero (CLI11 reads "010" as octal 8), optionally a sign.
+bool wholeNumberText(const std::string& text, bool sign) {
+  const std::size_t from = sign && text.size() > 1 && text[0] == '-' ? 1 : 0;
+  bool ok = text.size() > from && (text.size() == from + 1 || text[from] != '0');
+  for (std::size_t i = from; i < text.size(); ++i)
+    ok = ok && text[i] >= '0' && text[i] <= '9';
+  return ok;
+}
+
+// A whole number before a Range check: CLI11 said "1e3" was "not in range 0 to 65536".
+const CLI::Validator kWholeNumber(
+    [](std::string& text) -> std::string {
+      if (wholeNumberText(text, true) && text.size() <= 12) return {};
+      return "expected a whole number (digits, no leading zeros), not \"" + text.substr(0, 24) +
+             (text.size() > 24 ? "...\"" : "\"");
+    },
+    "INTEGER");
+
+// A seed is a whole number from 0 to 2^64 - 1, checked as written: CLI11 turns "-5" into
+// 18446744073709551611, "010" into 8, and clamps a number too big for 64 bits.
 const CLI::Validator kSeed(
     [](std::string& text) -> std::string {
-      bool digits = !text.empty() && text.size() <= 20;
-      for (const char c : text)
-        digits = digits && c >= '0' && c <= '9';
-      if (digits && (text.size() < 20 || text <= "18446744073709551615")) return {};
-      return "a seed is a whole number from 0 to 18446744073709551615, not \"" +
+      if (wholeNumberText(text, false) &&
+          (text.size() < 20 || (text.size() == 20 && text <= "18446744073709551615")))
+        return {};
+      return "a seed is a whole number from 0 to 18446744073709551615 without leading zeros, "
+             "not \"" +
              text.substr(0, 24) + (text.size() > 24 ? "...\"" : "\"");
     },
     "SEED");
+
+// A file name given with the option: never empty.
+const CLI::Validator kFileName(
+    [](std::string& text) -> std::string {
+      return text.empty() ? "needs a file name (an empty value is not one)" : std::string();
+    },
+    "FILE");
 
 }  // namespace
 
@@ -99,7 +125,8 @@ void addPredicate(CLI::App& app, vtp::cli::PredicateOptions& o) {
                                  "Write N random cases instead of evaluating (case i is "
                                  "randomCase(S * 1000003 + i, K))")
                      ->type_name("N")
-                     ->check(CLI::Range(0, 10'000'000));
+                     ->check(kWholeNumber)
+                     ->check(CLI::Range(0, 100'000));
   cmd->add_option("--seed", o.seed, "Seed of the random cases")
       ->type_name("S")
       ->check(kSeed)
@@ -114,7 +141,8 @@ void addPredicate(CLI::App& app, vtp::cli::PredicateOptions& o) {
                 "`vtp predicate --demo --print-cases > my_cases.json`")
       ->excludes(random);
   cmd->add_option("--out", o.outPath, "Write to FILE (atomically) instead of standard output")
-      ->type_name("FILE");
+      ->type_name("FILE")
+      ->check(kFileName);
   cmd->add_flag("--check", o.check,
                 "Check the claims (\"expect\") of the cases against the results: exit 1 and "
                 "name every claim that does not hold")
@@ -141,14 +169,18 @@ void addCompare(CLI::App& app, vtp::cli::CompareOptions& o) {
                   "Largest channel difference (of 255) that leaves a pixel unchanged "
                   "(default 3)")
       ->type_name("N")
+      ->check(kWholeNumber)
       ->check(CLI::Range(0, 254));
   cmd->add_option("--window", o.window, "Side of the scoring window in pixels (default 32)")
       ->type_name("PIXELS")
+      ->check(kWholeNumber)
       ->check(CLI::Range(4, 4096));
   cmd->add_flag("--no-text", o.noText, "Do not compare the text sidecars");
   cmd->add_option("--threshold", o.oldThreshold, "Refused: the old metric's bound; see --bound")
       ->type_name("T");
-  cmd->add_option("--diff", o.diffPath, "Write the difference image to D.png")->type_name("D.png");
+  cmd->add_option("--diff", o.diffPath, "Write the difference image to D.png")
+      ->type_name("D.png")
+      ->check(kFileName);
 }
 
 void addCompareDir(CLI::App& app, vtp::cli::CompareDirOptions& o) {
@@ -158,16 +190,19 @@ void addCompareDir(CLI::App& app, vtp::cli::CompareDirOptions& o) {
       ->required();
   cmd->add_option("outputs", o.outputs, "Folder of rendered shots")->type_name("DIR")->required();
   cmd->add_option("--report", o.report, "Write an HTML report to FILE (atomically)")
-      ->type_name("FILE.html");
+      ->type_name("FILE.html")
+      ->check(kFileName);
   cmd->add_option("--bound", o.bound, "Largest score (per cent of a window) that passes (0.5)")
       ->type_name("PERCENT")
       ->check(CLI::Range(0.0, 100.0))
       ->check(kNormalNumber);
   cmd->add_option("--tolerance", o.tolerance, "Channel tolerance (of 255; default 3)")
       ->type_name("N")
+      ->check(kWholeNumber)
       ->check(CLI::Range(0, 254));
   cmd->add_option("--window", o.window, "Side of the scoring window in pixels (32)")
       ->type_name("PIXELS")
+      ->check(kWholeNumber)
       ->check(CLI::Range(4, 4096));
   cmd->add_flag("--allow-new", o.allowNew, "Outputs without a baseline do not fail");
   cmd->add_flag("--update", o.update,
@@ -230,7 +265,8 @@ void addBuild(CLI::App& app, vtp::cli::BuildOptions& o) {
       ->required();
   cmd->add_option("--out", o.outPath, "Roadmap file to write (atomically)")
       ->type_name("MAP")
-      ->required();
+      ->required()
+      ->check(kFileName);
   cmd->add_option("--r-min", o.rMin, "Smallest usable-ball radius (default 0.25 u)")
       ->type_name("R")
       ->check(kNormalNumber);
@@ -246,19 +282,23 @@ void addBuild(CLI::App& app, vtp::cli::BuildOptions& o) {
   cmd->add_option("--rejection-budget", o.rejectionBudget,
                   "Stop after this many consecutive rejected candidates")
       ->capture_default_str()
+      ->check(kWholeNumber)
       ->check(CLI::Range(1, 100'000'000));
   cmd->add_option("--max-spheres", o.maxSpheres,
                   "Stop the sampler at this many usable balls (a guard against runaway sampling; "
                   "the visibility table's own limit is 4 GiB)")
       ->capture_default_str()
+      ->check(kWholeNumber)
       ->check(CLI::Range(1u, 0xfffffffeu));
   cmd->add_option("--visibility-rays", o.visibilityRays,
                   "K rays per sphere pair (default 32, at most 65536; 0: no table); the first "
                   "min(16, K / 2) decide the pairs that stop early, the rest refine the others")
       ->type_name("K")
+      ->check(kWholeNumber)
       ->check(CLI::Range(0, 65536));
   cmd->add_option("--threads", o.threads, "Threads (0: all cores; at most 256)")
       ->capture_default_str()
+      ->check(kWholeNumber)
       ->check(CLI::Range(0, kMaxThreads));
   cmd->add_option("--camera-radius", o.cameraRadius,
                   "Camera radius rc_b of the configuration space; serves queries with rc <= "
@@ -277,7 +317,8 @@ void addExport(CLI::App& app, vtp::cli::ExportOptions& o) {
   cmd->add_option("map", o.mapPath, "Roadmap file")->type_name("MAP")->required();
   cmd->add_option("--json", o.jsonPath, "JSON file to write (atomically)")
       ->type_name("OUT")
-      ->required();
+      ->required()
+      ->check(kFileName);
   cmd->add_option("--pairs", o.pairs, "Export N distinct random visibility pairs, not all")
       ->type_name("N");
   cmd->add_option("--seed", o.seed, "Seed of the random pairs")
@@ -295,6 +336,7 @@ void addBenchRays(CLI::App& app, vtp::cli::BenchRaysOptions& o) {
   cmd->add_option("--rays", o.rays, "Rays per measurement")->capture_default_str();
   cmd->add_option("--threads", o.threads, "Threads (0: all cores; at most 256)")
       ->capture_default_str()
+      ->check(kWholeNumber)
       ->check(CLI::Range(0, kMaxThreads));
   cmd->add_option("--seed", o.seed, "Seed of the pairs and rays")
       ->capture_default_str()
@@ -310,12 +352,15 @@ void addBenchTable(CLI::App& app, vtp::cli::BenchTableOptions& o) {
   cmd->add_option("--map", o.mapPath, "Roadmap file of that scene")->type_name("MAP")->required();
   cmd->add_option("--pairs", o.pairs, "Random sphere pairs")
       ->capture_default_str()
+      ->check(kWholeNumber)
       ->check(CLI::Range(1u, 1'000'000u));
   cmd->add_option("--brute", o.brute, "Brute-force rays per pair")
       ->capture_default_str()
+      ->check(kWholeNumber)
       ->check(CLI::Range(16u, 1'000'000u));
   cmd->add_option("--threads", o.threads, "Threads (0: all cores; at most 256)")
       ->capture_default_str()
+      ->check(kWholeNumber)
       ->check(CLI::Range(0, kMaxThreads));
   cmd->add_option("--seed", o.seed, "Seed of the pairs and the brute-force rays")
       ->capture_default_str()
@@ -364,7 +409,8 @@ void addPlan(CLI::App& app, vtp::cli::PlanOptions& o) {
   cmd->add_flag("--json", o.json, "Print the result as JSON");
   cmd->add_option("--trajectory", o.trajectoryPath,
                   "Write the camera trajectory as CSV (t,x,y,z,look_x,look_y,look_z)")
-      ->type_name("OUT.csv");
+      ->type_name("OUT.csv")
+      ->check(kFileName);
   cmd->add_option("--time", o.playTime,
                   "Play the moving obstacles for T seconds, replanning at 5 Hz")
       ->type_name("T")
@@ -375,12 +421,14 @@ void addPlan(CLI::App& app, vtp::cli::PlanOptions& o) {
       ->check(kNormalNumber);
   cmd->add_option("--cache", o.cachePath,
                   "Roadmap file: loaded when it matches, else built and written there")
-      ->type_name("MAP");
+      ->type_name("MAP")
+      ->check(kFileName);
   cmd->add_flag("--check", o.check,
                 "Check the scenario's claims (\"expect\") against the result: exit 0 when all "
                 "hold, 1 naming each one that does not");
   cmd->add_option("--threads", o.threads, "Roadmap build threads (0: all cores; at most 256)")
       ->capture_default_str()
+      ->check(kWholeNumber)
       ->check(CLI::Range(0, kMaxThreads));
 }
 

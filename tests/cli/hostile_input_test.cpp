@@ -83,8 +83,19 @@ TEST(HostileInput, MeshImporterCrashesEndInAMessage) {
 TEST(HostileInput, CorruptMeshesAreRefusedNotRepaired) {
   const std::string dir = freshTempDir("hostile_corrupt_mesh");
   const std::vector<std::pair<std::string, std::vector<std::string>>> cases = {
-      {"obj_vertex_nan.obj", {"vertex 2 is at (nan", "not a finite point"}},
-      {"obj_vertex_1e300.obj", {"vertex 2 is at (inf", "not a finite point"}},
+      {"obj_vertex_nan.obj", {"line 2, vertex 2: \"nan\" is not a finite number"}},
+      {"obj_vertex_1e300.obj", {"vertex 2: \"1e300\" is not a finite number within float range"}},
+      // The third campaign: "end_headerX" and "comment end_header" hung assimp; a NaN in
+      // an ASCII PLY, a word for a face index, a list count beyond its line, two format
+      // lines, a truncated ASCII STL and a 300-digit OBJ coordinate were accepted.
+      {"ply_end_headerX.ply", {"no \"end_header\" line"}},
+      {"ply_comment_end_header.ply", {"no \"end_header\" line"}},
+      {"ply_vertex_nan.ply", {"PLY vertex 6: x \"nan\" is not a finite number"}},
+      {"off_face_index_word.off", {"face 0: \"two\" is not a vertex index"}},
+      {"ply_face_count_255.ply", {"the list count \"255\" does not match the 3 values after it"}},
+      {"ply_two_formats.ply", {"a second format line"}},
+      {"stl_ascii_truncated.stl", {"no \"endsolid\""}},
+      {"obj_vertex_300_digits.obj", {"is not a finite number within float range"}},
       {"collada_float_nan.dae", {"aws_HouseWallB_01_visual-lib", "not a finite point"}},
       {"off_face_index_8_of_8.off", {"face 0 refers to vertex 8, but the file has 8 vertices"}},
       {"off_face_count_1.2e9.off", {"1200000000 faces", "the data has 20 lines"}},
@@ -105,6 +116,20 @@ TEST(HostileInput, CorruptMeshesAreRefusedNotRepaired) {
     EXPECT_EQ(r.exitCode, 2) << name << ": " << r.err;
     EXPECT_EQ(r.err.find("bad_alloc"), std::string::npos) << name << ": " << r.err;
     EXPECT_FALSE(std::filesystem::exists(dir + "/m.vtpmap")) << name;
+  }
+}
+
+// Unusual but valid files the checks must not refuse (the third campaign's false
+// refusals): an OFF with two counts (no edge count), an nOFF with its dimension, an OFF
+// with a 70 KB comment.
+TEST(HostileInput, UnusualValidMeshesStillBuild) {
+  const std::string dir = freshTempDir("hostile_valid_mesh");
+  for (const std::string name :
+       {"valid_off_two_counts.off", "valid_noff_dimension_3.off", "valid_off_70k_comment.off"}) {
+    const ProcessResult r =
+        runVtp({"build", hostile(name), "--out", dir + "/m.vtpmap", "--visibility-rays", "0",
+                "--r-min", "0.2", "--coverage", "0.5"});
+    EXPECT_EQ(r.exitCode, 0) << name << ": " << r.err;
   }
 }
 
@@ -208,7 +233,11 @@ TEST(HostileInput, MessagesAreShortAndSeedsAreNotWrapped) {
   EXPECT_LT(digits.err.size(), 300u) << digits.err;
   const std::string out = dir + "/m.vtpmap";
   const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
-      {{"predicate", "--random", "-1"}, "not in range 0 to 10000000"},
+      {{"predicate", "--random", "-1"}, "not in range 0 to 100000"},
+      {{"predicate", "--random", "1e3"}, "expected a whole number (digits, no leading zeros)"},
+      {{"predicate", "--random", "1", "--seed", "010"}, "without leading zeros, not \"010\""},
+      {{"build", "gen:rooms", "--out", out, "--r-min", ""}, "--r-min: needs a number"},
+      {{"compare-dir", dir, dir + "/x", "--report", ""}, "--report: needs a file name"},
       {{"build", "gen:rooms", "--out", out, "--rejection-budget", "0"}, "not in range 1 to"},
       {{"build", "gen:rooms", "--out", out, "--seed", "-5"}, "a seed is a whole number"},
       {{"build", "gen:rooms", "--out", out, "--seed", "99999999999999999999"}, "not \"9999"},

@@ -1,6 +1,7 @@
 #include "vtp/widgets/explain.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
@@ -14,6 +15,16 @@ namespace vtp {
 namespace {
 
 // 3 decimals, as the views print lengths.
+// "Closest rim point of C1" -> "closest rim point of C1" (a name starting with a capital
+// letter and a lower-case one, so "C1's plane" keeps its capital).
+std::string lowerFirst(const std::string& t) {
+  std::string out = t;
+  if (out.size() > 1 && std::isupper(static_cast<unsigned char>(out[0])) &&
+      std::islower(static_cast<unsigned char>(out[1])))
+    out[0] = static_cast<char>(std::tolower(static_cast<unsigned char>(out[0])));
+  return out;
+}
+
 std::string num(double v, int digits = 3) {
   return view_text::fixed(v, digits);
 }
@@ -122,7 +133,11 @@ Explanation explainPredicateStep(const PredicateCase& c, const PredicateResult& 
   if (step <= 0 || step > static_cast<int>(trace.size())) return predicateSummary(c, r);
   const ThesisStep& s = trace[static_cast<std::size_t>(step - 1)];
   Explanation e;
-  e.title = "Thesis step " + std::to_string(s.number) + ": " + s.title;
+  // The title names the step's test and its outcome (the test's name alone read as a
+  // finding: "closest rim point of C2 inside the obstacle" over "outside, go on").
+  e.title = "Thesis step " + std::to_string(s.number) + " (" + lowerFirst(s.title) + "): " +
+            (s.decided ? std::string("decides ") + (s.result ? "hit" : "miss")
+                       : "goes on to step " + std::to_string(s.number + 1));
   e.source = (c.kind == CaseKind::CircleCircle  ? "thesis 3.4.1, step "
               : c.kind == CaseKind::PointCircle ? "thesis 3.3.1, step "
                                                 : "thesis 3.2.1, step ") +
@@ -135,7 +150,16 @@ Explanation explainPredicateStep(const PredicateCase& c, const PredicateResult& 
     e.source += " (regions: Fig. 3.5)";
   e.text = s.why.empty() ? std::string("(no numbers recorded for this step)") : s.why;
   e.text += ".\n\n";
-  if (s.decided)
+  // The exact answer for the same volume: regions 1 and 3 of a circle-circle connection
+  // (the thesis's volume), the convex hull otherwise.
+  const bool exact = c.kind == CaseKind::CircleCircle ? r.regions13 : r.hull;
+  if (s.decided && s.result != exact)
+    e.text += "This step decides: " + std::string(s.result ? "hit" : "miss") +
+              ". That is wrong here: the exact test of the same volume says " +
+              (exact ? std::string("hit") : "miss (gap " + num(r.gap) + " m)") +
+              ". The thesis's shortcut errs on this case: its false " +
+              (s.result ? "positive." : "negative.");
+  else if (s.decided)
     e.text += "This step decides: " + std::string(s.result ? "hit" : "miss") + ".";
   else
     e.text += "This step does not decide; the procedure goes on to step " +
@@ -150,7 +174,7 @@ Explanation explainRoadmapStep(const Roadmap& map, RoadmapStage stage, int step)
     case RoadmapStage::Scene: {
       const Vec3 size = map.domain.size();
       e.title = "Scene: the mesh and the sampling domain";
-      e.source = "thesis 3, Fig. 3.1; SPEC 1 and 2.0";
+      e.source = "thesis 3, Fig. 3.1";
       e.text =
           "The roadmap fills the sampling domain, a box of " + num(size.x, 2) + " x " +
           num(size.y, 2) + " x " + num(size.z, 2) +
@@ -160,7 +184,7 @@ Explanation explainRoadmapStep(const Roadmap& map, RoadmapStage stage, int step)
       return e;
     }
     case RoadmapStage::Spheres: {
-      e.source = "thesis 3, Figs. 3.1 and 3.2; SPEC 2.1";
+      e.source = "thesis 3, Figs. 3.1 and 3.2";
       if (step <= 0 || step > static_cast<int>(map.spheres.size())) {
         e.title = "Spheres: none yet";
         e.text =
@@ -194,7 +218,7 @@ Explanation explainRoadmapStep(const Roadmap& map, RoadmapStage stage, int step)
       return e;
     }
     case RoadmapStage::Portals: {
-      e.source = "thesis 3, Fig. 3.1; SPEC 2.2";
+      e.source = "thesis 3, Fig. 3.1";
       if (step <= 0 || step > static_cast<int>(map.portals.size())) {
         e.title = "Portals: none yet";
         e.text = "Step forward to add the portals, the circles where two usable balls meet.";
@@ -217,7 +241,7 @@ Explanation explainRoadmapStep(const Roadmap& map, RoadmapStage stage, int step)
       return e;
     }
     case RoadmapStage::Graph: {
-      e.source = "thesis 3, Fig. 3.1; SPEC 2.3";
+      e.source = "thesis 3, Fig. 3.1";
       if (step <= 0 || step > static_cast<int>(map.edges.size())) {
         e.title = "Graph: nodes only";
         e.text =
@@ -240,7 +264,7 @@ Explanation explainRoadmapStep(const Roadmap& map, RoadmapStage stage, int step)
       return e;
     }
     case RoadmapStage::Visibility: {
-      e.source = "thesis 3.1; SPEC 2.4";
+      e.source = "thesis 3.1";
       const std::size_t n = map.spheres.size();
       if (n == 0 || map.visibility.size() != n) {
         e.title = "Visibility: no table";
@@ -286,9 +310,11 @@ Explanation explainRoadmapStep(const Roadmap& map, RoadmapStage stage, int step)
                 std::to_string(src) + " is in cluster " + std::to_string(cluster) +
                 " (the white box). Of its " + view_text::counted(rowBlocks, "block", "blocks") +
                 " with the other clusters, " + std::to_string(hiddenBlocks) +
-                " hold one value, hidden (orange boxes), and " + std::to_string(visibleBlocks) +
-                " one value, visible (green)";
-      if (otherBlocks > 0) e.text += ", " + std::to_string(otherBlocks) + " another single value";
+                (hiddenBlocks == 1 ? " is" : " are") +
+                " all hidden (one value for every pair; orange boxes), " +
+                std::to_string(visibleBlocks) + " all visible (green)";
+      if (otherBlocks > 0)
+        e.text += ", " + std::to_string(otherBlocks) + " one other value for every pair";
       const bool blockRule = map.earlyStopRays > 0 && map.earlyStopRays < map.visibilityRays;
       e.text += blockRule ? ": one number each, mostly settled by one ray per pair that all "
                             "agreed. "
@@ -313,7 +339,7 @@ Explanation explainPlanStep(const Roadmap& map, const PlanRecords& plan, PlanSta
   const Query& q = plan.query;
   switch (stage) {
     case PlanStage::Search: {
-      e.source = "thesis 3.1 (search) and 4 (shadows); SPEC 3";
+      e.source = "thesis 3.1 (search) and 4 (shadows)";
       const auto& ex = plan.search.expansions;
       if (step <= 0 || step > static_cast<int>(ex.size())) {
         e.title = "Search: before the first expansion";
@@ -344,22 +370,34 @@ Explanation explainPlanStep(const Roadmap& map, const PlanRecords& plan, PlanSta
       return e;
     }
     case PlanStage::Obstacles: {
-      e.source = "thesis 3.1 and 3.4; SPEC 3.1 and 3.2";
+      e.source = "thesis 3.1 and 3.4";
       const auto& tests = plan.search.edgeTests;
       if (edgeTest < 0 || edgeTest >= static_cast<int>(tests.size())) {
         e.title = "Obstacles: no edge test shown";
-        e.text = q.obstacles.empty() ? "The query has no obstacles: no edge is tested."
-                                     : "Step forward to see the edge tests one by one.";
+        e.text = q.obstacles.empty()
+                     ? "The query has no obstacles: every edge the search reaches is still "
+                       "tested, and every test is free. Step forward to see them one by one."
+                     : "Step forward to see the edge tests one by one.";
         return e;
       }
       const auto& t = tests[static_cast<std::size_t>(edgeTest)];
       e.title = "Edge test " + std::to_string(edgeTest + 1) + ": " + nodeName(plan, t.from) +
                 " to " + nodeName(plan, t.to);
-      const std::string volume = q.strategy == Strategy::Hull ? "the convex hull of its two portals"
-                                 : q.strategy == Strategy::Sphere ? "the edge's whole parent sphere"
-                                 : q.strategy == Strategy::Segment
-                                     ? "the segment between the portals' centers"
-                                     : "regions 1 and 3 of the volume between its portals";
+      // An edge from the start or to the goal joins a point and a portal (a cone, thesis
+      // 3.3); start to goal directly, two points (a segment, thesis 3.2).
+      const bool fromPoint = t.from == plan.search.startNode || t.to == plan.search.goalNode;
+      const bool pointToPoint = t.from == plan.search.startNode && t.to == plan.search.goalNode;
+      const std::string volume =
+          q.strategy == Strategy::Sphere ? "the edge's whole parent sphere"
+          : pointToPoint                 ? "the segment from the start to the goal"
+          : q.strategy == Strategy::Segment
+              ? (fromPoint ? "the segment from the point to the portal's center"
+                           : "the segment between the portals' centers")
+          : fromPoint ? std::string(q.strategy == Strategy::Hull ? "the convex hull of"
+                                                                 : "by the thesis's steps,") +
+                            " the cone from the point to the portal's disk"
+          : q.strategy == Strategy::Hull ? "the convex hull of its two portals"
+                                         : "regions 1 and 3 of the volume between its portals";
       e.text =
           "An edge is tested when the search reaches it (the start's and the goal's edges "
           "before the search begins): does an obstacle ball, inflated by the camera radius "
@@ -393,7 +431,7 @@ Explanation explainPlanStep(const Roadmap& map, const PlanRecords& plan, PlanSta
       return e;
     }
     case PlanStage::Cones: {
-      e.source = "thesis 4 and 4.1; SPEC 3";
+      e.source = "thesis 4 and 4.1";
       const auto& fr = plan.result.frusta;
       if (fr.empty()) {
         e.title = "Cones: no shadow frusta";
@@ -422,15 +460,15 @@ Explanation explainPlanStep(const Roadmap& map, const PlanRecords& plan, PlanSta
                num(s.occluder.radius) + " m) is " + num(d) +
                " m from the focus. Its shadow is the cone from the focus "
                "around it, half-angle asin(r / d) = " +
-               num(half, 1) +
-               " degrees, beyond the circle where the cone touches the ball: a camera in it "
-               "cannot see the focus.\n\n" +
-               view_text::counted(shaded, "tested edge passes", "tested edges pass") +
-               " through some shadow.";
+               num(half, 1) + " degrees (" + num(half * std::numbers::pi / 180.0) +
+               " rad), beyond the circle where the cone touches the ball: a camera in it "
+               "cannot see the focus.\n\nOf all the search's tested edges, " +
+               view_text::counted(shaded, "passes", "pass") +
+               " through the shadow of this or another obstacle.";
       return e;
     }
     case PlanStage::Smoothing: {
-      e.source = "thesis 5 and 5.1; SPEC 4";
+      e.source = "thesis 5 and 5.1";
       using Kind = SmoothingRecord::Step::Kind;
       const SmoothingRecord& rec = plan.smoothing;
       if (step <= 0 || step > static_cast<int>(rec.steps.size())) {
@@ -443,14 +481,19 @@ Explanation explainPlanStep(const Roadmap& map, const PlanRecords& plan, PlanSta
         return e;
       }
       const auto& s = rec.steps[static_cast<std::size_t>(step - 1)];
-      e.title = "Smoothing, step " + std::to_string(step) + ": iteration " +
-                std::to_string(s.iteration + 1) + ", node " + std::to_string(s.node);
+      // (Node numbers count the path as it is at that moment: a skip removes a point, a
+      // subDivide inserts some; the coarse node it came from stays the same.)
+      e.title =
+          "Smoothing, step " + std::to_string(step) + ": iteration " +
+          std::to_string(s.iteration + 1) + ", node " + std::to_string(s.node) +
+          (s.owner >= 0 && s.owner != s.node ? " (coarse node " + std::to_string(s.owner) + ")"
+                                             : std::string());
       const double moved = distance(s.before, s.after);
       switch (s.kind) {
         case Kind::Move: {
           e.text = "Node " + std::to_string(s.node) + " moved " + num(moved) +
                    " m within its portal, toward the point of the disk that minimises the "
-                   "distance to its two neighbours (the candidate).";
+                   "sum of the distances to its two neighbours (the candidate).";
           if (distance(s.target, s.candidate) > 1e-9)
             e.text +=
                 "\n\nThe candidate's texel of the occlusion map does not see the focus: "
@@ -490,15 +533,15 @@ Explanation explainPlanStep(const Roadmap& map, const PlanRecords& plan, PlanSta
           e.text = "The move of node " + std::to_string(s.node) +
                    " was rejected. The whole move was "
                    "refused: " +
-                   refusalText(s.refused) +
-                   "; halved four times toward the old position it was still refused, so the "
-                   "node stays.";
+                   refusalText(s.refused) + "; halved " +
+                   view_text::counted(static_cast<std::size_t>(s.halvings), "time", "times") +
+                   " toward the old position it was still refused, so the node stays.";
           break;
       }
       return e;
     }
     case PlanStage::Camera: {
-      e.source = "thesis 2.1 (Oskam's camera control); SPEC 5";
+      e.source = "thesis 2.1 (Oskam's camera control)";
       const auto& frames = plan.cameraFrames();
       if (frames.empty()) {
         e.title = "Camera: no frames";

@@ -245,11 +245,11 @@ ThesisVerdict midpointAndRegion(const PreparedCcc& prepared, const Ball& b, cons
       rec.segment(foot, q);
       inside = radial2 < distanceSquared(foot, q);
       rec.why([&] {
-        return "P is the obstacle center's foot on the axis from C1's center to C2's, Q the "
-               "closest approach of the line from P through the center and the line through "
-               "the closest rim points. |Pm| = " +
+        return "m is the obstacle center, P its foot on the axis from C1's center to C2's, Q "
+               "the closest approach of the line from P through m and the line through the "
+               "closest rim points. |Pm| = " +
                detail::num(std::sqrt(radial2)) + (inside ? " < " : " >= ") +
-               "|PQ| = " + detail::num(distance(foot, q)) + ": the center is " +
+               "|PQ| = " + detail::num(distance(foot, q)) + ": the test takes the center as " +
                (inside ? "inside" : "outside") + " the volume";
       });
     }

@@ -50,10 +50,18 @@ Roadmap buildRoadmap(const RayScene& scene, const TriangleMesh& mesh, const Samp
   }
   if (sampled.spheres.empty()) {
     std::ostringstream m;
-    m << "no usable ball: no point of the domain is at least camera radius + r_min ("
-      << cameraRadius << " + " << params.rMin
-      << ") from the geometry and from the domain's faces; lower --r-min or --camera-radius"
-      << " (or check the scene's units and the domain)";
+    // The sampler gives up after rejection-budget misses in a row: with a small budget it
+    // may give up before it found free space that is there.
+    const bool smallBudget = params.rejectionBudget < SamplerParams{}.rejectionBudget;
+    m << "no usable ball: "
+      << (smallBudget
+              ? "the sampler found no point within its " + std::to_string(params.rejectionBudget) +
+                    " tries (--rejection-budget) that is"
+              : std::string("no point of the domain is"))
+      << " at least camera radius + r_min (" << cameraRadius << " + " << params.rMin
+      << ") from the geometry and from the domain's faces; "
+      << (smallBudget ? "raise --rejection-budget, or " : "")
+      << "lower --r-min or --camera-radius (or check the scene's units and the domain)";
     throw EmptyRoadmapError(m.str());
   }
   const bool atLimit = sampled.counts.stop == SamplerCounts::StopReason::MaxSpheres;

@@ -1,8 +1,11 @@
 #include "mesh_header_checks.h"
 
 #include <algorithm>
+#include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <vector>
 
@@ -19,32 +22,20 @@ std::string lowerExtension(const std::string& path) {
   return ext;
 }
 
-// Streams the file from byte `from` and counts its non-empty lines that do not start
-// with `comment` (0: none).
-std::uint64_t countDataLines(const std::string& path, std::uint64_t from, char comment) {
-  std::ifstream in(path, std::ios::binary);
-  in.seekg(static_cast<std::streamoff>(from));
-  std::vector<char> buffer(1 << 20);
-  std::uint64_t lines = 0;
-  bool atStart = true, content = false, skipped = false;
-  while (in) {
-    in.read(buffer.data(), static_cast<std::streamsize>(buffer.size()));
-    const std::streamsize n = in.gcount();
-    for (std::streamsize i = 0; i < n; ++i) {
-      const char ch = buffer[static_cast<std::size_t>(i)];
-      if (ch == '\n') {
-        if (content && !skipped) ++lines;
-        atStart = true;
-        content = skipped = false;
-      } else if (ch != ' ' && ch != '\t' && ch != '\r') {
-        if (atStart && comment != 0 && ch == comment) skipped = true;
-        atStart = false;
-        content = true;
-      }
-    }
-  }
-  if (content && !skipped) ++lines;
-  return lines;
+// A token as a message quotes it: at most 24 characters, control characters as '?'.
+std::string shownToken(const std::string& token) {
+  std::string t = token.substr(0, 24);
+  for (char& ch : t)
+    if (static_cast<unsigned char>(ch) < 0x20 || ch == 0x7f) ch = '?';
+  return "\"" + t + (token.size() > 24 ? "...\"" : "\"");
+}
+
+std::vector<std::string> words(const std::string& line) {
+  std::istringstream in(line);
+  std::vector<std::string> out;
+  for (std::string w; in >> w;)
+    out.push_back(w);
+  return out;
 }
 
 std::uint64_t parseCount(const std::string& token, const std::string& where,
@@ -55,139 +46,258 @@ std::uint64_t parseCount(const std::string& token, const std::string& where,
     ok = ok && ch >= '0' && ch <= '9';
   if (ok) v = std::stoull(token);
   if (!ok || v > 0xffffffffu)
-    throw SceneError(where + what + " \"" + token.substr(0, 24) +
-                     "\" is not a count from 0 to 4294967295");
+    throw SceneError(where + what + " " + shownToken(token) +
+                     " is not a count from 0 to 4294967295");
   return v;
 }
 
-// assimp 5.2 trusts the element counts of PLY and OFF headers: it loops forever on a PLY
-// header without "end_header", reserves memory for every declared element (an OFF claiming
-// 1.2e9 faces grew to gigabytes), and reads the lines of one element as another's when a
-// count is too big. The header's counts are checked against the data before assimp runs.
-void checkPlyCounts(const std::string& path, const std::string& head, std::uint64_t fileSize,
-                    const std::string& where) {
-  const std::size_t endHeader = head.find("end_header");
-  if (endHeader == std::string::npos)
-    throw SceneError(where + "broken PLY file: no \"end_header\" in the first 64 KiB");
-  const std::size_t dataStart = head.find('\n', endHeader);
-  if (dataStart == std::string::npos)
-    throw SceneError(where + "broken PLY file: nothing after end_header");
-  std::istringstream lines(head.substr(0, endHeader));
-  std::string line, format;
-  struct Element {
-    std::string name;
-    std::uint64_t count = 0;
-    std::uint64_t minBytes = 0;  // binary: scalars plus list counts
-  };
-  std::vector<Element> elements;
-  const auto typeSize = [&](const std::string& t) -> std::uint64_t {
+// A coordinate as assimp reads it (a float): a finite number of the whole token, within
+// float range ("nan" and 300 nines were read as something else without a word).
+bool coordinate(const std::string& token) {
+  char* end = nullptr;
+  const double v = std::strtod(token.c_str(), &end);
+  return end != token.c_str() && *end == 0 && std::isfinite(v) &&
+         std::abs(v) <= static_cast<double>(std::numeric_limits<float>::max());
+}
+
+// A whole number of the whole token (an index or a list count).
+bool integer(const std::string& token, long long& v) {
+  if (token.empty() || token.size() > 18) return false;
+  char* end = nullptr;
+  v = std::strtoll(token.c_str(), &end, 10);
+  return *end == 0;
+}
+
+// The next line that holds data: '#' comments (when `hash`) and blank lines skipped.
+bool nextDataLine(std::istream& in, std::string& line, bool hash) {
+  while (std::getline(in, line)) {
+    if (hash) {
+      const std::size_t at = line.find('#');
+      if (at != std::string::npos) line.erase(at);
+    }
+    if (line.find_first_not_of(" \t\r") != std::string::npos) return true;
+  }
+  return false;
+}
+
+// --- PLY ------------------------------------------------------------------------------
+
+struct PlyProperty {
+  std::string name;
+  bool list = false;
+  std::uint64_t size = 0;  // binary: the scalar's or the list count's bytes
+  bool floating = false;   // the scalar's (or the list items') type
+};
+
+struct PlyElement {
+  std::string name;
+  std::uint64_t count = 0;
+  std::vector<PlyProperty> properties;
+};
+
+void checkPly(const std::string& path, std::uint64_t fileSize, const std::string& where) {
+  std::ifstream in(path, std::ios::binary);
+  std::string line;
+  std::getline(in, line);  // "ply"
+  std::string format;
+  std::vector<PlyElement> elements;
+  bool ended = false;
+  const auto typeOf = [&](const std::string& t, bool& floating) -> std::uint64_t {
+    floating = t == "float" || t == "float32" || t == "double" || t == "float64";
     if (t == "char" || t == "uchar" || t == "int8" || t == "uint8") return 1;
     if (t == "short" || t == "ushort" || t == "int16" || t == "uint16") return 2;
     if (t == "int" || t == "uint" || t == "float" || t == "int32" || t == "uint32" ||
         t == "float32")
       return 4;
     if (t == "double" || t == "float64") return 8;
-    throw SceneError(where + "broken PLY header: unknown property type \"" + t.substr(0, 24) +
-                     "\"");
+    throw SceneError(where + "broken PLY header: unknown property type " + shownToken(t));
   };
-  while (std::getline(lines, line)) {
-    std::istringstream words(line);
-    std::string keyword;
-    words >> keyword;
-    if (keyword == "format") {
-      words >> format;
-    } else if (keyword == "element") {
-      Element e;
-      std::string count;
-      words >> e.name >> count;
-      e.count = parseCount(count, where, "PLY element \"" + e.name.substr(0, 24) + "\" count");
+  // The header: every line up to one that is exactly "end_header" (assimp 5.2 loops
+  // forever without it, and takes "end_headerX" or "comment end_header" for it).
+  std::uint64_t headerBytes = line.size() + 1;
+  while (std::getline(in, line)) {
+    headerBytes += line.size() + 1;
+    if (headerBytes > (std::uint64_t{1} << 20))
+      throw SceneError(where + "broken PLY file: no \"end_header\" line in the first MiB");
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    const std::vector<std::string> w = words(line);
+    if (w.empty()) continue;
+    if (w.size() == 1 && w[0] == "end_header" && line.find_first_not_of(' ') == 0) {
+      ended = true;
+      break;
+    }
+    if (w[0] == "format") {
+      if (!format.empty()) throw SceneError(where + "broken PLY header: a second format line");
+      if (w.size() < 2 ||
+          (w[1] != "ascii" && w[1] != "binary_little_endian" && w[1] != "binary_big_endian"))
+        throw SceneError(where + "broken PLY header: unknown format " +
+                         shownToken(w.size() < 2 ? std::string() : w[1]) +
+                         " (ascii, binary_little_endian, binary_big_endian)");
+      format = w[1];
+    } else if (w[0] == "element") {
+      PlyElement e;
+      if (w.size() < 3) throw SceneError(where + "broken PLY header: an element without a count");
+      e.name = w[1];
+      e.count = parseCount(w[2], where, "PLY element " + shownToken(e.name) + " count");
       elements.push_back(e);
-    } else if (keyword == "property" && !elements.empty()) {
-      std::string type;
-      words >> type;
-      if (type == "list") {
-        std::string countType;
-        words >> countType;
-        elements.back().minBytes += typeSize(countType);
+    } else if (w[0] == "property") {
+      if (elements.empty())
+        throw SceneError(where + "broken PLY header: a property before any element");
+      PlyProperty p;
+      if (w.size() >= 5 && w[1] == "list") {
+        bool countFloating = false;
+        p.list = true;
+        p.size = typeOf(w[2], countFloating);
+        typeOf(w[3], p.floating);
+        p.name = w[4];
+      } else if (w.size() >= 3) {
+        p.size = typeOf(w[1], p.floating);
+        p.name = w[2];
       } else {
-        elements.back().minBytes += typeSize(type);
+        throw SceneError(where + "broken PLY header: a property without a type and a name");
       }
+      elements.back().properties.push_back(p);
     }
   }
+  if (!ended) throw SceneError(where + "broken PLY file: no \"end_header\" line");
+  if (format.empty()) throw SceneError(where + "broken PLY header: no format line");
+  std::string counts;
   std::uint64_t declared = 0;
   long double declaredBytes = 0;
-  std::string counts;
-  for (const Element& e : elements) {
+  for (const PlyElement& e : elements) {
     declared += e.count;
-    declaredBytes += static_cast<long double>(e.count) * static_cast<long double>(e.minBytes);
+    std::uint64_t bytes = 0;
+    for (const PlyProperty& p : e.properties)
+      bytes += p.size;
+    declaredBytes += static_cast<long double>(e.count) * static_cast<long double>(bytes);
     counts += (counts.empty() ? "" : ", ") + std::to_string(e.count) + " " + e.name.substr(0, 24);
   }
-  const std::uint64_t dataBytes = fileSize - std::min<std::uint64_t>(fileSize, dataStart + 1);
-  if (format == "ascii") {
-    const std::uint64_t dataLines = countDataLines(path, dataStart + 1, 0);
-    if (declared > dataLines)
-      throw SceneError(where + "broken PLY file: the header declares " + counts + " (" +
-                       std::to_string(declared) + " lines), but the data has " +
-                       std::to_string(dataLines) + " lines");
-  } else if (declaredBytes > static_cast<long double>(dataBytes)) {
-    throw SceneError(
-        where + "broken PLY file: the header declares " + counts + ", at least " +
-        std::to_string(static_cast<std::uint64_t>(std::min<long double>(declaredBytes, 1e19L))) +
-        " bytes, but the file has " + std::to_string(dataBytes) + " bytes after its header");
+  const std::uint64_t dataBytes = fileSize - std::min(fileSize, headerBytes);
+  if (format != "ascii") {
+    if (declaredBytes > static_cast<long double>(dataBytes))
+      throw SceneError(
+          where + "broken PLY file: the header declares " + counts + ", at least " +
+          std::to_string(static_cast<std::uint64_t>(std::min<long double>(declaredBytes, 1e19L))) +
+          " bytes, but the file has " + std::to_string(dataBytes) + " bytes after its header");
+    return;
+  }
+  // ASCII: a line per element, each property a number of the whole token, list counts and
+  // indices whole numbers, vertex coordinates finite, face indices within the vertices.
+  std::uint64_t vertices = 0;
+  for (const PlyElement& e : elements)
+    if (e.name == "vertex") vertices = e.count;
+  std::uint64_t lines = 0;
+  for (const PlyElement& e : elements) {
+    for (std::uint64_t k = 0; k < e.count; ++k) {
+      if (!nextDataLine(in, line, false))
+        throw SceneError(where + "broken PLY file: the header declares " + counts + " (" +
+                         std::to_string(declared) + " lines), but the data has " +
+                         std::to_string(lines) + " lines");
+      ++lines;
+      const std::vector<std::string> w = words(line);
+      const std::string at = "PLY " + e.name.substr(0, 24) + " " + std::to_string(k);
+      std::size_t t = 0;
+      for (const PlyProperty& p : e.properties) {
+        if (t >= w.size())
+          throw SceneError(where + "broken PLY file: " + at + " has " + std::to_string(w.size()) +
+                           " values, fewer than its properties need");
+        if (!p.list) {
+          if (!coordinate(w[t]))
+            throw SceneError(where + "broken PLY file: " + at + ": " + p.name.substr(0, 24) + " " +
+                             shownToken(w[t]) +
+                             " is not a finite number within float range (at most 3.4e38)");
+          ++t;
+          continue;
+        }
+        long long n = 0;
+        if (!integer(w[t], n) || n < 0)
+          throw SceneError(where + "broken PLY file: " + at + ": the list count " +
+                           shownToken(w[t]) + " is not a whole number");
+        if (static_cast<std::uint64_t>(n) > w.size() - t - 1)
+          throw SceneError(where + "broken PLY file: " + at + ": the list count " +
+                           shownToken(w[t]) + " does not match the " +
+                           std::to_string(w.size() - t - 1) + " values after it");
+        ++t;
+        for (long long i = 0; i < n; ++i, ++t) {
+          long long index = 0;
+          if (p.floating ? !coordinate(w[t]) : !integer(w[t], index))
+            throw SceneError(where + "broken PLY file: " + at + ": " + shownToken(w[t]) + " in " +
+                             p.name.substr(0, 24) + " is not a " +
+                             (p.floating ? "finite number" : "whole number"));
+          if (e.name == "face" && !p.floating &&
+              (index < 0 || static_cast<std::uint64_t>(index) >= vertices))
+            throw SceneError(where + "broken PLY file: face " + std::to_string(k) +
+                             " refers to vertex " + std::to_string(index) + ", but the file has " +
+                             std::to_string(vertices) + " vertices");
+        }
+      }
+    }
   }
 }
 
-void checkOffCounts(const std::string& path, const std::string& head, const std::string& where) {
-  // Header: [ST][C][N][4][n]OFF, then "vertices faces edges" (on the same line or the next
-  // non-comment line). Binary OFF is left to assimp.
-  std::istringstream in(head);
+// --- OFF ------------------------------------------------------------------------------
+
+// Header: [ST][C][N][4][n]OFF (nOFF: then the dimension), then "vertices faces [edges]" on
+// the same line or the next data line. Binary OFF is left to assimp.
+void checkOff(const std::string& path, const std::string& where) {
+  std::ifstream in(path, std::ios::binary);
   std::string line;
-  std::vector<std::string> tokens;
-  std::uint64_t consumed = 0;
-  bool sawKeyword = false;
-  while (tokens.size() < 3 && std::getline(in, line)) {
-    consumed += line.size() + 1;
-    const std::size_t hash = line.find('#');
-    if (hash != std::string::npos) line.erase(hash);
-    std::istringstream words(line);
-    std::string w;
-    while (words >> w) {
-      if (!sawKeyword) {
-        sawKeyword = true;
-        if (w.size() >= 3 && w.compare(w.size() - 3, 3, "OFF") == 0) {
-          std::string rest;
-          if (words >> rest && rest == "BINARY") return;
-          if (!rest.empty()) tokens.push_back(rest);
-          continue;
-        }
-        return;  // no keyword: not an OFF file by content, assimp decides
-      }
-      tokens.push_back(w);
-    }
+  if (!nextDataLine(in, line, true)) return;
+  std::vector<std::string> tokens = words(line);
+  const std::string keyword = tokens.front();
+  if (keyword.size() < 3 || keyword.compare(keyword.size() - 3, 3, "OFF") != 0) return;
+  tokens.erase(tokens.begin());
+  if (!tokens.empty() && tokens.front() == "BINARY") return;
+  std::uint64_t dimension = keyword.find('4') != std::string::npos ? 4 : 3;
+  const bool nOff = keyword.find('n') != std::string::npos;
+  if (nOff && tokens.empty()) {
+    if (!nextDataLine(in, line, true))
+      throw SceneError(where + "broken OFF file: nOFF without its dimension");
+    tokens = words(line);
   }
-  if (tokens.size() < 3)
+  if (nOff) {
+    dimension = parseCount(tokens.front(), where, "nOFF dimension");
+    tokens.erase(tokens.begin());
+  }
+  if (tokens.empty()) {
+    if (!nextDataLine(in, line, true))
+      throw SceneError(where + "broken OFF file: no \"vertices faces edges\" counts in its header");
+    tokens = words(line);
+  }
+  if (tokens.size() < 2)
     throw SceneError(where + "broken OFF file: no \"vertices faces edges\" counts in its header");
   const std::uint64_t nv = parseCount(tokens[0], where, "OFF vertex count");
   const std::uint64_t nf = parseCount(tokens[1], where, "OFF face count");
-  // The data, a line per vertex then a line per face ("n i1 ... in"). assimp clamps a face
-  // index beyond the vertices to the last vertex, so indices are checked here.
-  std::ifstream data(path, std::ios::binary);
-  data.seekg(static_cast<std::streamoff>(consumed));
+  // A line per vertex (its first `dimension` values finite numbers), then a line per face
+  // ("n i1 ... in", then colours): assimp read "nan" as a number and dropped faces with a
+  // word for a count in silence, and clamps an index beyond the vertices to the last one.
   std::uint64_t vertices = 0, faces = 0;
-  while (faces < nf && std::getline(data, line)) {
-    const std::size_t hash = line.find('#');
-    if (hash != std::string::npos) line.erase(hash);
-    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
-    if (vertices < nv) {
-      ++vertices;
-      continue;
-    }
-    std::istringstream words(line);
+  while (vertices < nv && nextDataLine(in, line, true)) {
+    const std::vector<std::string> w = words(line);
+    for (std::uint64_t k = 0; k < dimension; ++k)
+      if (k >= w.size() || !coordinate(w[k]))
+        throw SceneError(
+            where + "broken OFF file: vertex " + std::to_string(vertices) +
+            (k >= w.size()
+                 ? " has fewer than " + std::to_string(dimension) + " coordinates"
+                 : ": " + shownToken(w[k]) + " is not a finite number within float range"));
+    ++vertices;
+  }
+  while (vertices == nv && faces < nf && nextDataLine(in, line, true)) {
+    const std::vector<std::string> w = words(line);
     long long n = 0;
-    if (!(words >> n) || n < 0) continue;  // assimp's own message for a broken face
-    for (long long k = 0; k < n; ++k) {
+    if (!integer(w[0], n))
+      throw SceneError(where + "broken OFF file: face " + std::to_string(faces) +
+                       ": the corner count " + shownToken(w[0]) + " is not a whole number");
+    if (n < 1 || static_cast<std::uint64_t>(n) > w.size() - 1)
+      throw SceneError(where + "broken OFF file: face " + std::to_string(faces) +
+                       ": the corner count " + shownToken(w[0]) + " does not match the " +
+                       std::to_string(w.size() - 1) + " values after it");
+    for (long long k = 1; k <= n; ++k) {
       long long index = 0;
-      if (!(words >> index)) break;
+      if (!integer(w[static_cast<std::size_t>(k)], index))
+        throw SceneError(where + "broken OFF file: face " + std::to_string(faces) + ": " +
+                         shownToken(w[static_cast<std::size_t>(k)]) + " is not a vertex index");
       if (index < 0 || static_cast<std::uint64_t>(index) >= nv)
         throw SceneError(where + "broken OFF file: face " + std::to_string(faces) +
                          " refers to vertex " + std::to_string(index) + ", but the file has " +
@@ -201,18 +311,63 @@ void checkOffCounts(const std::string& path, const std::string& head, const std:
                      " lines), but the data has " + std::to_string(vertices + faces) + " lines");
 }
 
+// --- OBJ and ASCII STL --------------------------------------------------------------------
+
+// OBJ vertex lines ("v x y z"): finite numbers within float range.
+void checkObj(const std::string& path, const std::string& where) {
+  std::ifstream in(path, std::ios::binary);
+  std::string line;
+  std::uint64_t number = 0, vertex = 0;
+  while (std::getline(in, line)) {
+    ++number;
+    if (line.size() < 2 || line[0] != 'v' || (line[1] != ' ' && line[1] != '\t')) continue;
+    const std::vector<std::string> w = words(line);
+    for (std::size_t k = 1; k < std::min<std::size_t>(w.size(), 4); ++k)
+      if (!coordinate(w[k]))
+        throw SceneError(where + "broken OBJ file: line " + std::to_string(number) + ", vertex " +
+                         std::to_string(vertex + 1) + ": " + shownToken(w[k]) +
+                         " is not a finite number within float range (at most 3.4e38)");
+    ++vertex;
+  }
+}
+
+// An ASCII STL ("solid ..." and not the size of a binary one) must end with "endsolid".
+void checkStl(const std::string& path, std::uint64_t fileSize, const std::string& where) {
+  std::ifstream in(path, std::ios::binary);
+  std::string head(84, '\0');
+  in.read(head.data(), 84);
+  if (in.gcount() == 84) {
+    const auto* p = reinterpret_cast<const unsigned char*>(head.data() + 80);
+    const std::uint64_t n = std::uint64_t{p[0]} | std::uint64_t{p[1]} << 8 |
+                            std::uint64_t{p[2]} << 16 | std::uint64_t{p[3]} << 24;
+    if (84 + 50 * n == fileSize) return;  // binary, whatever its first bytes say
+  }
+  if (head.rfind("solid", 0) != 0) return;
+  const std::uint64_t tail = std::min<std::uint64_t>(fileSize, 4096);
+  std::string end(tail, '\0');
+  in.clear();
+  in.seekg(static_cast<std::streamoff>(fileSize - tail));
+  in.read(end.data(), static_cast<std::streamsize>(tail));
+  if (end.find("endsolid") == std::string::npos)
+    throw SceneError(where + "broken ASCII STL file: no \"endsolid\" at its end (truncated?)");
+}
+
 }  // namespace
 
 void checkDeclaredCounts(const std::string& path, std::uint64_t fileSize,
                          const std::string& where) {
   std::ifstream in(path, std::ios::binary);
-  std::string head(1 << 16, '\0');
-  in.read(head.data(), static_cast<std::streamsize>(head.size()));
-  head.resize(static_cast<std::size_t>(in.gcount()));
-  if (head.rfind("ply", 0) == 0) {
-    checkPlyCounts(path, head, fileSize, where);
-  } else if (lowerExtension(path) == ".off") {
-    checkOffCounts(path, head, where);
+  char magic[4] = {};
+  in.read(magic, 4);
+  const std::string ext = lowerExtension(path);
+  if (in.gcount() >= 3 && std::string(magic, 3) == "ply") {
+    checkPly(path, fileSize, where);
+  } else if (ext == ".off") {
+    checkOff(path, where);
+  } else if (ext == ".obj") {
+    checkObj(path, where);
+  } else if (ext == ".stl") {
+    checkStl(path, fileSize, where);
   }
 }
 

@@ -89,15 +89,22 @@ struct Collector {
           throw SceneError(meshName + ": face " + std::to_string(f) + " refers to vertex " +
                            std::to_string(i) + ", but the mesh has " +
                            std::to_string(am.mNumVertices) + " vertices");
+        const Vec3 raw = toVec3(am.mVertices[i]);
         const Vec3 p = upToY(toVec3(m * am.mVertices[i]), options->up) * options->scale;
-        if (!isFinite(p) || std::abs(p.x) > kMaxCoordinate || std::abs(p.y) > kMaxCoordinate ||
-            std::abs(p.z) > kMaxCoordinate) {
+        if (!isFinite(raw) || !isFinite(p) || std::abs(p.x) > kMaxCoordinate ||
+            std::abs(p.y) > kMaxCoordinate || std::abs(p.z) > kMaxCoordinate) {
           std::ostringstream msg;
           msg.precision(6);
-          msg << meshName << ": vertex " << i << " is at (" << p.x << ", " << p.y << ", " << p.z
-              << ")"
-              << (isFinite(p) ? ", beyond the coordinate limit of 1e9 (README, \"Limits\")"
-                              : ", not a finite point");
+          if (!isFinite(raw)) {
+            msg << meshName << ": vertex " << i << " is (" << raw.x << ", " << raw.y << ", "
+                << raw.z << ") in the file, not a finite point";
+          } else if (!isFinite(p)) {
+            msg << meshName << ": vertex " << i << " (" << raw.x << ", " << raw.y << ", " << raw.z
+                << ") in the file is not a finite point after the node transforms and the scale";
+          } else {
+            msg << meshName << ": vertex " << i << " is at (" << p.x << ", " << p.y << ", " << p.z
+                << "), beyond the coordinate limit of 1e9 (README, \"Limits\")";
+          }
           throw SceneError(msg.str());
         }
       }
@@ -155,6 +162,12 @@ TriangleMesh importScene(const std::string& path, const LoadOptions& options, Lo
     }
     // assimp catches its own allocation failures and returns their text.
     if (error.find("bad_alloc") != std::string::npos) throw std::bad_alloc();
+    // assimp's own check of what its reader produced (ValidateDataStructure).
+    if (error.find("Validation failed") != std::string::npos)
+      throw SceneError(where +
+                       "broken file: it is truncated, or its counts or indices are wrong "
+                       "(assimp: " +
+                       error + ")");
     throw SceneError(where + "cannot read: " + error);
   }
   if (scene->mRootNode == nullptr || (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE)) {

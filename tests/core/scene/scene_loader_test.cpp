@@ -288,10 +288,9 @@ TEST(SceneLoader, ClearErrors) {
                             "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n"
                             "property float y\nproperty float z\nelement face 1\n"
                             "property list uchar int vertex_indices\nend_header\n0 0 0\n1 0\n"),
-                   "broken PLY file: the header declares 3 vertex, 1 face (4 lines), but the data "
-                   "has 2 lines");
+                   "broken PLY file: PLY vertex 1 has 2 values, fewer than its properties need");
   expectSceneError(dir.file("truncated.off", "OFF\n8 12 0\n0 0 0\n1 0"),
-                   "the header declares 8 vertices and 12 faces (20 lines), but the data has 2");
+                   "broken OFF file: vertex 1 has fewer than 3 coordinates");
   // assimp's OFF reader clamps a face index beyond the vertices to the last one.
   expectSceneError(dir.file("index.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 3\n"),
                    "face 0 refers to vertex 3, but the file has 3 vertices");
@@ -301,7 +300,8 @@ TEST(SceneLoader, ClearErrors) {
                                 std::string(12, '\0')),
                    "at least 1200 bytes, but the file has 12 bytes after its header");
   // A NaN corner is a corrupt file, not a degenerate triangle.
-  expectSceneError(dir.file("nan.obj", cubeObj() + "v nan 0 0\nf 1 2 9\n"), "not a finite point");
+  expectSceneError(dir.file("nan.obj", cubeObj() + "v nan 0 0\nf 1 2 9\n"),
+                   "broken OBJ file: line 22, vertex 9: \"nan\" is not a finite number");
   expectSceneError(dir.file("index.obj", "v 0 0 0\nv 1 0 0\nf 1 2 3\n"), "cannot read");
   expectSceneError(dir.file("truncated.gltf", R"({"asset":{"version":"2.0"},"meshes":[)"), "");
   expectSceneError(dir.file("unknown.xyz123", "hello"), "");
