@@ -131,6 +131,26 @@ TEST_F(CompareDir, ASymlinkLoopIsOneShotsErrorAndTheOthersAreCompared) {
   EXPECT_TRUE(fs::exists(root_ + "/r.html"));
 }
 
+// A shot name the file system takes but its sidecar's not (250 characters + ".text.json"):
+// that shot's error names the sidecar, with no raw std::filesystem message (campaign 3).
+TEST_F(CompareDir, ASidecarNameTooLongIsOneShotsError) {
+  const std::string name(250, 'a');
+  RgbImage image;
+  image.width = 16;
+  image.height = 16;
+  image.rgb.assign(16 * 16 * 3, 90);
+  // (Written directly: an atomic write's temporary name would be too long itself.)
+  for (const std::string& dir : {base_, out_})
+    std::ofstream(dir + "/" + name + ".png", std::ios::binary) << vtp::encodePng(image);
+  const ProcessResult r = runVtp({"compare-dir", base_, out_});
+  EXPECT_EQ(r.exitCode, 2) << r.out << r.err;
+  EXPECT_EQ(r.err.find("filesystem error"), std::string::npos) << r.err;
+  EXPECT_NE(r.out.find("ERROR  " + name), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("cannot be checked (File name too long)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("passed  same"), std::string::npos) << r.out;
+  EXPECT_NE(r.err.find("1 shot(s) could not be compared"), std::string::npos) << r.err;
+}
+
 TEST_F(CompareDir, BadFoldersAreErrors) {
   EXPECT_EQ(runVtp({"compare-dir", base_, root_ + "/nothing"}).exitCode, 2);
   const ProcessResult same = runVtp({"compare-dir", base_, base_});

@@ -96,6 +96,7 @@ TEST(HostileInput, CorruptMeshesAreRefusedNotRepaired) {
       {"ply_two_formats.ply", {"a second format line"}},
       {"stl_ascii_truncated.stl", {"no \"endsolid\""}},
       {"obj_vertex_300_digits.obj", {"is not a finite number within float range"}},
+      {"ply_vertex_without_xyz.ply", {"the vertex element has no property \"x\""}},
       {"collada_float_nan.dae", {"aws_HouseWallB_01_visual-lib", "not a finite point"}},
       {"off_face_index_8_of_8.off", {"face 0 refers to vertex 8, but the file has 8 vertices"}},
       {"off_face_count_1.2e9.off", {"1200000000 faces", "the data has 20 lines"}},

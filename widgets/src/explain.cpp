@@ -359,12 +359,21 @@ Explanation explainPlanStep(const Roadmap& map, const PlanRecords& plan, PlanSta
                  " had the smallest f = g + h = " + num(x.f) + ", so A* expanded it.\n\n";
       e.text += "g = " + num(x.g) + ": the cost of the best path found to it";
       if (x.parent != kNoIndex) e.text += ", reached from " + nodeName(plan, x.parent);
-      e.text += ". Each edge costs its length times 1 + alpha (1 - v) (alpha = " + num(q.alpha, 1) +
-                "), v its sphere's visibility of the focus's sphere, lowered by the share of the "
-                "edge inside obstacles' shadows.\n\nh = " +
-                num(x.f - x.g) + ": the " + std::string(name(q.heuristic)) +
-                " heuristic's estimate of the cost still to the goal; it never exceeds the true "
-                "cost, so the path is optimal when the goal is expanded.";
+      e.text +=
+          ". Each edge costs its length times (1 + alpha (1 - v)) (alpha = " + num(q.alpha, 1) +
+          "), v its sphere's visibility of the focus's sphere times the share of the edge "
+          "outside obstacles' shadows.\n\nh = " +
+          num(x.f - x.g) + ": the " + std::string(name(q.heuristic)) +
+          " heuristic's estimate of the cost still to the goal; it never exceeds the true "
+          "cost, so the path is optimal when the goal is expanded.";
+      if (q.heuristic == Heuristic::Visibility)
+        e.text +=
+            " It is the largest of three lower bounds: the straight-line distance to the goal; "
+            "graph distances measured from a few landmark portals (by the triangle "
+            "inequality); and, where the focus is poorly visible, the extra cost alpha (1 - v) "
+            "of the length that must pass there. After many expansions it is replaced by the "
+            "exact static cost from the goal (a Dijkstra without obstacles), so h can be much "
+            "larger than the straight-line distance.";
       if (x.node == plan.search.goalNode)
         e.text += "\n\nThe goal is expanded: the search ends, with cost " + num(x.g) + ".";
       return e;

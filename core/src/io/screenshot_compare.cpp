@@ -3,6 +3,7 @@
 #include <filesystem>
 
 #include "vtp/io/screenshot_text.h"
+#include "vtp/support/input_error.h"
 
 namespace vtp {
 
@@ -17,7 +18,16 @@ ScreenshotComparison compareScreenshot(const std::string& output, const std::str
   bool textOk = true;
   if (withText) {
     const std::string textA = screenshotTextPath(output), textB = screenshotTextPath(baseline);
-    const bool hasA = std::filesystem::exists(textA), hasB = std::filesystem::exists(textB);
+    // A name the file system cannot take (a 250-character shot's ".text.json") or a
+    // symlink loop is an error naming the sidecar, not a raw std::filesystem message.
+    const auto exists = [](const std::string& path) {
+      std::error_code ec;
+      const bool there = std::filesystem::exists(path, ec);
+      if (ec)
+        throw InputError("text sidecar \"" + path + "\": cannot be checked (" + ec.message() + ")");
+      return there;
+    };
+    const bool hasA = exists(textA), hasB = exists(textB);
     if (!hasB) {
       if (hasA) r.textNote = "the baseline has no " + textB + "; text not compared";
     } else if (!hasA) {

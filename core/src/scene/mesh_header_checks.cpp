@@ -181,6 +181,16 @@ void checkPly(const std::string& path, std::uint64_t fileSize, const std::string
           " bytes, but the file has " + std::to_string(dataBytes) + " bytes after its header");
     return;
   }
+  // A vertex element without x, y and z: assimp puts every vertex at the origin ("no
+  // triangles (all degenerate)" named the wrong cause).
+  for (const PlyElement& e : elements) {
+    if (e.name != "vertex") continue;
+    for (const char* axis : {"x", "y", "z"})
+      if (std::none_of(e.properties.begin(), e.properties.end(),
+                       [&](const PlyProperty& p) { return p.name == axis; }))
+        throw SceneError(where + "broken PLY header: the vertex element has no property \"" + axis +
+                         "\" (positions are x, y, z)");
+  }
   // ASCII: a line per element, each property a number of the whole token, list counts and
   // indices whole numbers, vertex coordinates finite, face indices within the vertices.
   std::uint64_t vertices = 0;
