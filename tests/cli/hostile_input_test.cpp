@@ -199,7 +199,9 @@ TEST(HostileInput, NumbersBeyondTheLimitsAreRefusedByField) {
                                    {"start", "[9e18, 1, 1]", "start[0]"},
                                    {"goal", "[1, 1, 1e309]", "number overflow"},
                                    {"alpha", "1e307", "alpha"},
-                                   {"camera_radius", "4.9e-324", "subnormal"}};
+                                   {"camera_radius", "4.9e-324", "subnormal"},
+                                   // Read as 0 by the JSON parser without a word.
+                                   {"alpha", "1e-400", "the number 1e-400 at line 1"}};
   for (const Case& c : cases) {
     nlohmann::json j = base;
     j[c.field] = "@@";

@@ -173,6 +173,7 @@ json claimsJson(const CaseClaims& c) {
 
 std::vector<PredicateCase> parsePredicateCases(const std::string& text) {
   json root;
+  if (const auto u = jsonNumberUnderflow(text)) throw InputError(*u);
   try {
     root = json::parse(text);
   } catch (const json::exception& e) {  // parse_error, and out_of_range for 1e309

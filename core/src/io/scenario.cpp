@@ -227,6 +227,8 @@ Scenario parseScenario(const std::string& text, const std::string& baseDir,
                        const std::string& name) {
   const Reader r(name);
   json root;
+  if (const auto u = jsonNumberUnderflow(text))
+    throw InputError("scenario \"" + name + "\": " + *u);
   try {
     root = json::parse(text);
   } catch (const json::exception& e) {  // parse_error, and out_of_range for 1e309

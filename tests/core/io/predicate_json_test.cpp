@@ -3,6 +3,7 @@
 // writer.
 
 #include "vtp/io/predicate_json.h"
+#include "vtp/support/json_error_text.h"
 
 #include <gtest/gtest.h>
 #include <sys/stat.h>
@@ -461,6 +462,28 @@ TEST(WriteFileAtomically, RefusesWhenTheTargetIsAFolder) {
   EXPECT_TRUE(fs::is_directory(target));
   EXPECT_EQ(readAll(target / "inner.txt"), "inner\n");
   EXPECT_EQ(dir.entries(), 1);
+}
+
+}  // namespace
+}  // namespace vtp
+
+namespace vtp {
+namespace {
+
+// A JSON number below double range is read as 0 by nlohmann without a word (alpha 1e-400
+// became 0; campaign 3): the readers refuse it by line and column first.
+TEST(JsonNumbers, AnUnderflowIsFoundByLineAndColumnOutsideStrings) {
+  EXPECT_EQ(jsonNumberUnderflow(R"({"a": 1e-300, "b": 0e-999, "c": 4.9e-324})"), std::nullopt);
+  EXPECT_EQ(jsonNumberUnderflow(R"({"a": "1e-400 inside a string \" 1e-400"})"), std::nullopt);
+  const auto u = jsonNumberUnderflow("{\n  \"alpha\": -2.5E-400}");
+  ASSERT_TRUE(u);
+  EXPECT_NE(u->find("the number -2.5E-400 at line 2, column 12"), std::string::npos) << *u;
+  try {
+    parsePredicateCases(R"({"cases": [{"id": "a", "kind": "point-point", "p": [1e-999, 0, 0]}]})");
+    ADD_FAILURE() << "1e-999 read as 0";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("the number 1e-999"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

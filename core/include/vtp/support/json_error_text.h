@@ -3,6 +3,9 @@
 // for messages that name the file and say what is wrong in words. Takes e.what(), so the
 // callers (core's readers, the studio's shot manifest) need not share nlohmann's types.
 
+#include <cerrno>
+#include <cstdlib>
+#include <optional>
 #include <string>
 
 namespace vtp {
@@ -28,6 +31,54 @@ inline std::string jsonErrorText(std::string what) {
     }
   }
   return what;
+}
+
+// A number of the JSON text that underflows double range (1e-400): the JSON parser reads
+// it as 0 without a word (alpha 1e-400 became 0). Returns "the number 1e-400 at line L,
+// column C ..." or nothing. Strings are skipped; the text need not be valid JSON.
+inline std::optional<std::string> jsonNumberUnderflow(const std::string& text) {
+  bool inString = false;
+  std::size_t line = 1, lineStart = 0;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (c == '\n') {
+      ++line;
+      lineStart = i + 1;
+    }
+    if (inString) {
+      if (c == '\\')
+        ++i;
+      else if (c == '"')
+        inString = false;
+      continue;
+    }
+    if (c == '"') {
+      inString = true;
+      continue;
+    }
+    if (!(c == '-' || (c >= '0' && c <= '9'))) continue;
+    std::size_t end = i + 1;
+    bool nonzero = c >= '1' && c <= '9', exponent = false;
+    while (end < text.size()) {
+      const char d = text[end];
+      if (d == 'e' || d == 'E') exponent = true;
+      if (!exponent && d >= '1' && d <= '9') nonzero = true;
+      if (!((d >= '0' && d <= '9') || d == '.' || d == 'e' || d == 'E' || d == '+' || d == '-'))
+        break;
+      ++end;
+    }
+    if (exponent && nonzero && end - i < 400) {
+      const std::string token = text.substr(i, end - i);
+      errno = 0;
+      const double v = std::strtod(token.c_str(), nullptr);
+      if (v == 0.0 && errno == ERANGE)
+        return "the number " + token.substr(0, 32) + " at line " + std::to_string(line) +
+               ", column " + std::to_string(i - lineStart + 1) +
+               " is below double range (it would be read as 0); write 0 or a larger number";
+    }
+    i = end - 1;
+  }
+  return std::nullopt;
 }
 
 }  // namespace vtp
