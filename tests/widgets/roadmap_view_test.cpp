@@ -7,6 +7,7 @@
 #include <vtkActor2D.h>
 #include <vtkBillboardTextActor3D.h>
 #include <vtkCamera.h>
+
 #include <vtkCoordinate.h>
 #include <vtkImageData.h>
 #include <vtkLegendBoxActor.h>
@@ -17,6 +18,7 @@
 #include <vtkScalarBarActor.h>
 #include <vtkTextActor.h>
 #include <vtkWindowToImageFilter.h>
+#include <cmath>
 
 #include <algorithm>
 #include <array>
@@ -527,6 +529,28 @@ TEST(RoadmapView, OverlaysAvoidTheScenesProjectedBox) {
     }
     view.detach(window);
   }
+}
+
+}  // namespace
+}  // namespace vtp
+
+namespace vtp {
+namespace {
+
+// A view straight down with up along the view direction (a scenario view or bookmark with
+// the default up; campaign 3): the camera gets a perpendicular up instead of a degenerate
+// view matrix, and a given up that is fine is kept.
+TEST(RoadmapView, AnUpAlongTheViewDirectionIsReplacedByAPerpendicularAxis) {
+  RoadmapView view;
+  view.setCamera({0, 10, 0}, {0, 0, 0}, {0, 1, 0});
+  double up[3];
+  view.renderer()->GetActiveCamera()->GetViewUp(up);
+  EXPECT_NEAR(up[1], 0.0, 1e-9);
+  EXPECT_NEAR(std::hypot(up[0], up[1], up[2]), 1.0, 1e-9);
+  EXPECT_NEAR(up[2], -1.0, 1e-9) << "a top view has -z up";
+  view.setCamera({0, 0, 10}, {0, 0, 0}, {0, 1, 0});
+  view.renderer()->GetActiveCamera()->GetViewUp(up);
+  EXPECT_NEAR(up[1], 1.0, 1e-9) << "a good up is kept";
 }
 
 }  // namespace

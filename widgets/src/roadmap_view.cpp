@@ -326,7 +326,18 @@ void RoadmapView::setCamera(const Vec3& position, const Vec3& focalPoint, const 
   cam->SetWindowCenter(0.0, 0.0);
   cam->SetPosition(position.x, position.y, position.z);
   cam->SetFocalPoint(focalPoint.x, focalPoint.y, focalPoint.z);
-  cam->SetViewUp(up.x, up.y, up.z);
+  // An up along the view direction (a view straight down with the default up +y) leaves
+  // the roll undefined and VTK's view matrix degenerate: the world axis most perpendicular
+  // to the direction takes its place (a top view then has -z up).
+  Vec3 u = up;
+  const Vec3 dir = focalPoint - position;
+  if (!(length(cross(dir, u)) > 1e-9 * length(dir) * length(u))) {
+    const Vec3 axes[3] = {{0, 0, -1}, {1, 0, 0}, {0, 1, 0}};
+    u = axes[0];
+    for (const Vec3& a : axes)
+      if (std::abs(dot(a, dir)) < std::abs(dot(u, dir))) u = a;
+  }
+  cam->SetViewUp(u.x, u.y, u.z);
   cam->OrthogonalizeViewUp();
   impl_->scene->ResetCameraClippingRange();
 }
