@@ -102,6 +102,20 @@ Explanation predicateSummary(const PredicateCase& c, const PredicateResult& r) {
   }
   e.text = "Does the obstacle ball (center " + point(c.ball.center) + ", radius " +
            num(c.ball.radius) + ") meet " + kindText(c.kind) + "?\n\n";
+  // A case with a focus also shows the ball's shadow frustum (thesis 4.1): the cone from
+  // the focus around the ball, beyond the circle where it touches the ball.
+  if (c.focus) {
+    const double d = distance(*c.focus, c.ball.center);
+    e.text += d > c.ball.radius
+                  ? "Seen from the focus " + point(*c.focus) + ", " + num(d) +
+                        " m away, the ball casts a shadow frustum of half-angle asin(r / d) = " +
+                        num(std::asin(c.ball.radius / d)) +
+                        " rad: a camera in it cannot see the focus. The volume tests below "
+                        "ask only whether the ball blocks the connection; the shadow lowers "
+                        "the visibility of the edges that pass through it (thesis 4.1).\n\n"
+                  : "The focus " + point(*c.focus) +
+                        " is inside the ball: it casts no shadow frustum.\n\n";
+  }
   e.text += "The thesis's procedure says " + std::string(r.thesis.intersects ? "hit" : "miss") +
             ", decided at step " + std::to_string(r.thesis.step);
   if (r.thesis.region > 0)
@@ -213,8 +227,16 @@ Explanation explainRoadmapStep(const Roadmap& map, RoadmapStage stage, int step)
         e.text +=
             "\n\nThe coverage estimate (the share of free sample points inside a sphere) "
             "is now " +
-            num(map.insertions[k].coverageEstimate, 3) + "; the sampler stops at " +
-            num(map.params.coverage, 2) + ".";
+            num(map.insertions[k].coverageEstimate, 5) + "; the sampler stops once it reaches " +
+            num(map.params.coverage, 5) + ".";
+      // (A ball may stick out of the domain: the planner uses it clipped to the domain.)
+      if (!map.domain.empty() &&
+          (b.center.x - b.radius < map.domain.lo.x || b.center.y - b.radius < map.domain.lo.y ||
+           b.center.z - b.radius < map.domain.lo.z || b.center.x + b.radius > map.domain.hi.x ||
+           b.center.y + b.radius > map.domain.hi.y || b.center.z + b.radius > map.domain.hi.z))
+        e.text +=
+            "\n\nThe ball reaches beyond the sampling domain: the planner uses only its part "
+            "inside the domain (paths never leave it).";
       return e;
     }
     case RoadmapStage::Portals: {
