@@ -39,6 +39,7 @@ add_library(vtp_widgets
   src/offscreen.cpp
   src/compare_view.cpp
   src/explain.cpp
+  src/explain_predicate.cpp
   src/view_style.cpp
   src/video_writer.cpp
 )
