@@ -110,6 +110,29 @@ void renderCompare(const Shot& shot, LoadedScenario& s, const std::string& png) 
   renderToPng(view, shot.width, shot.height, png);
 }
 
+// The views as a shot shows them (its screenshot and its Explain text share them): the
+// scenario's scene and roadmap at a stage; a roadmap stage at the shot's step; a plan stage
+// at the shot's step over a base view at the scene stage.
+void showScenario(RoadmapView& view, const LoadedScenario& s, RoadmapStage stage) {
+  view.setScene(*s.doc.mesh, s.doc.domain, s.doc.name);
+  view.setRoadmap(s.map);
+  view.setStage(stage);
+}
+
+void showRoadmapStep(RoadmapView& view, const Shot& shot, const LoadedScenario& s) {
+  showScenario(view, s, *roadmapStageFromName(shot.stage));
+  checkStep(shot.step, view.lastStep(), shot, "");
+  view.setStep(shot.step);
+}
+
+void showPlanStep(PlanView& view, const Shot& shot, const LoadedScenario& s) {
+  view.setShown(true);
+  view.setStage(*planStageFromName(shot.stage));
+  view.setPlan(s.plan);
+  checkStep(shot.step, view.lastStep(), shot, "");
+  view.setStep(shot.step);
+}
+
 void renderPlan(const Shot& shot, ScenarioCache& cache, const std::string& png) {
   LoadedScenario& s = cache.plan(shot.scenario);
   if (shot.compare) {
@@ -117,15 +140,9 @@ void renderPlan(const Shot& shot, ScenarioCache& cache, const std::string& png) 
     return;
   }
   RoadmapView base;
-  base.setScene(*s.doc.mesh, s.doc.domain, s.doc.name);
-  base.setRoadmap(s.map);
-  base.setStage(RoadmapStage::Scene);
+  showScenario(base, s, RoadmapStage::Scene);
   PlanView view(base);
-  view.setShown(true);
-  view.setStage(*planStageFromName(shot.stage));
-  view.setPlan(s.plan);
-  checkStep(shot.step, view.lastStep(), shot, "");
-  view.setStep(shot.step);
+  showPlanStep(view, shot, s);
   // (Looking along the disks' crossing line would show the X of the regions, but inside a
   // maze the walls hide it; the Predicate Lab shows that view.)
   if (!shotCamera(shot, s.doc, view.shownEdgeExtent(),
@@ -137,11 +154,7 @@ void renderPlan(const Shot& shot, ScenarioCache& cache, const std::string& png) 
 void renderRoadmap(const Shot& shot, ScenarioCache& cache, const std::string& png) {
   LoadedScenario& s = cache.roadmap(shot.scenario);
   RoadmapView view;
-  view.setScene(*s.doc.mesh, s.doc.domain, s.doc.name);
-  view.setRoadmap(s.map);
-  view.setStage(*roadmapStageFromName(shot.stage));
-  checkStep(shot.step, view.lastStep(), shot, "");
-  view.setStep(shot.step);
+  showRoadmapStep(view, shot, s);
   if (!shotCamera(shot, s.doc, std::nullopt,
                   [&](const Vec3& p, const Vec3& f, const Vec3& up) { view.setCamera(p, f, up); }))
     view.resetCamera(static_cast<double>(shot.width) / shot.height, shot.width);
@@ -179,25 +192,15 @@ Explanation explainShot(const Shot& shot, ScenarioCache& cache) {
   if (isPlanStage(shot.stage)) {
     LoadedScenario& s = cache.plan(shot.scenario);
     RoadmapView base;
-    base.setScene(*s.doc.mesh, s.doc.domain, s.doc.name);
-    base.setRoadmap(s.map);
-    base.setStage(RoadmapStage::Scene);
+    showScenario(base, s, RoadmapStage::Scene);
     PlanView view(base);
-    view.setShown(true);
-    view.setStage(*planStageFromName(shot.stage));
-    view.setPlan(s.plan);
-    checkStep(shot.step, view.lastStep(), shot, "");
-    view.setStep(shot.step);
+    showPlanStep(view, shot, s);
     return explainPlanStep(*s.map, *s.plan, view.stage(), view.step(), view.shownEdgeTest());
   }
   if (isRoadmapStage(shot.stage)) {
     LoadedScenario& s = cache.roadmap(shot.scenario);
     RoadmapView view;
-    view.setScene(*s.doc.mesh, s.doc.domain, s.doc.name);
-    view.setRoadmap(s.map);
-    view.setStage(*roadmapStageFromName(shot.stage));
-    checkStep(shot.step, view.lastStep(), shot, "");
-    view.setStep(shot.step);
+    showRoadmapStep(view, shot, s);
     return explainRoadmapStep(*s.map, view.stage(), view.step());
   }
   const PredicateCase c = loadCase(shot.scenario, shot.caseId);
