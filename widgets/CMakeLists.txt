@@ -40,6 +40,7 @@ add_library(vtp_widgets
   src/compare_view.cpp
   src/explain.cpp
   src/explain_predicate.cpp
+  src/view_overlay.cpp
   src/view_style.cpp
   src/video_writer.cpp
 )

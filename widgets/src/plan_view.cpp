@@ -18,14 +18,16 @@ PlanView::~PlanView() {
   impl_->layers.clear();
   vtkRenderer* ren = impl_->base.renderer();
   ren->RemoveObserver(impl_->startTag);
-  for (vtkProp* p :
-       {static_cast<vtkProp*>(impl_->title.Get()), static_cast<vtkProp*>(impl_->stepLabel.Get()),
-        static_cast<vtkProp*>(impl_->counts.Get()), static_cast<vtkProp*>(impl_->caption.Get()),
-        static_cast<vtkProp*>(impl_->legend.Get()), static_cast<vtkProp*>(impl_->colorBar.Get()),
-        static_cast<vtkProp*>(impl_->timeline.Get()),
-        static_cast<vtkProp*>(impl_->timelineTitle.Get()),
-        static_cast<vtkProp*>(impl_->timelineTime.Get()),
-        static_cast<vtkProp*>(impl_->compareFrame.Get())})
+  for (vtkProp* p : {static_cast<vtkProp*>(impl_->overlay.title.Get()),
+                     static_cast<vtkProp*>(impl_->overlay.stepLabel.Get()),
+                     static_cast<vtkProp*>(impl_->overlay.counts.Get()),
+                     static_cast<vtkProp*>(impl_->overlay.caption.Get()),
+                     static_cast<vtkProp*>(impl_->overlay.legend.Get()),
+                     static_cast<vtkProp*>(impl_->overlay.colorBar.Get()),
+                     static_cast<vtkProp*>(impl_->timeline.Get()),
+                     static_cast<vtkProp*>(impl_->timelineTitle.Get()),
+                     static_cast<vtkProp*>(impl_->timelineTime.Get()),
+                     static_cast<vtkProp*>(impl_->compareFrame.Get())})
     ren->RemoveViewProp(p);
 }
 
@@ -107,7 +109,7 @@ const std::string& PlanView::compareLabel() const {
 }
 
 std::string PlanView::titleText() const {
-  return impl_->title->GetInput() ? impl_->title->GetInput() : "";
+  return impl_->overlay.title->GetInput() ? impl_->overlay.title->GetInput() : "";
 }
 std::string PlanView::stepText() const {
   return impl_->stepLine;

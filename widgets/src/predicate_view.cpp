@@ -22,6 +22,7 @@
 #include <string>
 #include <vector>
 
+#include "view_overlay.h"
 #include "view_text.h"
 #include "vtp/geometry/ccc.h"
 #include "vtp/geometry/oblique_cone.h"
@@ -74,10 +75,7 @@ struct PredicateView::Impl {
   vtkNew<vtkRenderer> marker;
   vtkNew<vtkRenderer> labels;  // labels on top (Layers::setLabelRenderer), the scene's camera
   vtkNew<vtkAxesActor> axes;
-  vtkNew<vtkTextActor> title;
-  vtkNew<vtkTextActor> caption;
-  vtkNew<vtkTextActor> stepLabel;
-  vtkNew<vtkLegendBoxActor> legend;
+  ViewOverlay overlay;  // title and step line, the verdicts as its caption, the legend
   vtkNew<vtkCallbackCommand> syncMarker;
   Layers layers{scene};
   PredicateCase theCase;
@@ -133,38 +131,13 @@ PredicateView::Impl::Impl() {
   syncMarker->SetClientData(this);
   scene->AddObserver(vtkCommand::StartEvent, syncMarker);
 
-  // Title and step line at the top left, verdicts at the bottom left.
-  title->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
-  title->GetPositionCoordinate()->SetValue(0.012, 0.985);
-  styleText(title->GetTextProperty(), 17, palette::kText, false);
-  title->GetTextProperty()->SetBold(true);
-  title->GetTextProperty()->SetVerticalJustificationToTop();
-  stepLabel->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
-  stepLabel->GetPositionCoordinate()->SetValue(0.012, 0.935);
-  styleText(stepLabel->GetTextProperty(), 15, palette::kHighlight, false);
-  stepLabel->GetTextProperty()->SetVerticalJustificationToTop();
-  caption->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
-  caption->GetPositionCoordinate()->SetValue(0.012, 0.015);
-  styleText(caption->GetTextProperty(), 14, palette::kText, true);
-  caption->GetTextProperty()->SetBold(true);
-  caption->GetTextProperty()->SetVerticalJustificationToBottom();
-  scene->AddViewProp(title);
-  scene->AddViewProp(stepLabel);
-  scene->AddViewProp(caption);
-
-  legend->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
-  legend->GetPositionCoordinate()->SetValue(0.77, 0.70);
-  legend->GetPosition2Coordinate()->SetValue(0.22, 0.28);
-  legend->UseBackgroundOn();
-  legend->SetBackgroundColor(0.08, 0.09, 0.11);
-  legend->SetBackgroundOpacity(0.75);
-  legend->BorderOff();
-  legend->LockBorderOff();
-  legend->ScalarVisibilityOff();
-  legend->SetPadding(4);
-  styleText(legend->GetEntryTextProperty(), 14, palette::kText, false);
-  legend->GetEntryTextProperty()->SetShadow(false);
-  scene->AddViewProp(legend);
+  // Title and step line at the top left, verdicts at the bottom left (bold), the legend at
+  // the right; no counts, no colour bar.
+  overlay.attach(scene);
+  overlay.caption->GetTextProperty()->SetFontFamilyToCourier();  // the verdicts in columns
+  overlay.caption->GetTextProperty()->SetBold(true);
+  overlay.counts->SetVisibility(false);
+  overlay.colorBar->SetVisibility(false);
 }
 
 void PredicateView::Impl::onSceneStart(vtkObject*, unsigned long, void* self, void*) {
@@ -172,34 +145,9 @@ void PredicateView::Impl::onSceneStart(vtkObject*, unsigned long, void* self, vo
   view_text::syncMarkerCamera(impl->scene, impl->marker);
   view_text::applyBackground(impl->scene);
 
-  // Text scales with the window (designed at 800 x 600).
-  const double k = view_text::textScale(impl->scene);
-  const int* size = impl->scene->GetSize();
-  const double w = std::max(size[0], 1), h = std::max(size[1], 1);
-  auto fit = [k](vtkTextProperty* tp, int base) { view_text::fitFont(tp, base, k); };
-  fit(impl->title->GetTextProperty(), 17);
-  fit(impl->stepLabel->GetTextProperty(), 15);
-  fit(impl->caption->GetTextProperty(), 14);
-
-  // The legend keeps its size in pixels, in the top right corner; when the title or the
-  // step line would run into it (narrow views), it moves down below them.
-  const double lw = 190.0 * k, lh = (22.0 * impl->legend->GetNumberOfEntries() + 10.0) * k;
-  const double lx = w - lw - 8.0;
-  double ly = h - lh - 8.0;
-  double textBottom = h;
-  bool overlaps = false;
-  for (vtkTextActor* t : {impl->title.Get(), impl->stepLabel.Get()}) {
-    if (!t->GetVisibility() || t->GetInput() == nullptr || *t->GetInput() == '\0') continue;
-    // The bounding box is relative to the text's anchor.
-    double bb[4];
-    t->GetBoundingBox(impl->scene, bb);
-    const int* anchor = t->GetPositionCoordinate()->GetComputedDisplayValue(impl->scene);
-    textBottom = std::min(textBottom, anchor[1] + bb[2]);
-    overlaps = overlaps || anchor[0] + bb[1] + 8.0 > lx;
-  }
-  if (overlaps) ly = textBottom - lh - 6.0;
-  impl->legend->GetPositionCoordinate()->SetValue(lx / w, ly / h);
-  impl->legend->GetPosition2Coordinate()->SetValue(lw / w, lh / h);
+  ViewOverlay::Frame frame;
+  frame.scene = outline(impl->scene, impl->extent());
+  impl->overlay.layout(impl->scene, frame);
 }
 
 // Everything the view must keep in frame: the volume, the ball, the focus.
@@ -346,21 +294,17 @@ void PredicateView::Impl::rebuildStep() {
 }
 
 void PredicateView::Impl::rebuildText() {
-  title->SetInput(caseTitle(theCase, result).c_str());
-  caption->SetInput(verdictLines(result).c_str());
-  caption->SetVisibility(showCaption);
-  title->SetVisibility(showCaption);
+  overlay.title->SetInput(caseTitle(theCase, result).c_str());
+  overlay.caption->SetInput(verdictLines(result).c_str());
+  overlay.caption->SetVisibility(showCaption);
+  overlay.title->SetVisibility(showCaption);
   const std::string st = stepText(trace, step);
-  stepLabel->SetInput(st.c_str());
-  stepLabel->SetVisibility(showCaption && !st.empty());
+  overlay.stepLabel->SetInput(st.c_str());
+  overlay.stepLabel->SetVisibility(showCaption && !st.empty());
 }
 
 void PredicateView::Impl::rebuildLegend() {
-  struct Entry {
-    std::string text;
-    Color color;
-  };
-  std::vector<Entry> entries;
+  std::vector<ViewOverlay::Entry> entries;
   const bool regions =
       theCase.kind == CaseKind::CircleCircle && hasRegions(Ccc{theCase.diskA, theCase.diskB});
   if (regions) {
@@ -379,14 +323,8 @@ void PredicateView::Impl::rebuildLegend() {
   if (theCase.focus) entries.push_back({"shadow frustum", palette::kFrustum});
   if (step > 0) entries.push_back({"thesis step " + std::to_string(step), palette::kHighlight});
 
-  vtkNew<vtkPlaneSource> square;
-  square->Update();
-  legend->SetNumberOfEntries(static_cast<int>(entries.size()));
-  for (int i = 0; i < static_cast<int>(entries.size()); ++i) {
-    double rgbv[3] = {entries[i].color.r, entries[i].color.g, entries[i].color.b};
-    legend->SetEntry(i, square->GetOutput(), entries[i].text.c_str(), rgbv);
-  }
-  legend->SetVisibility(showLegend);  // placed and sized at render time (onSceneStart)
+  overlay.setLegend(entries);
+  overlay.legend->SetVisibility(showLegend);  // placed and sized at render time (onSceneStart)
 }
 
 PredicateView::PredicateView() : impl_(std::make_unique<Impl>()) {}
@@ -486,7 +424,7 @@ void PredicateView::resetCamera(double aspect) {
 
 void PredicateView::setShowLegend(bool on) {
   impl_->showLegend = on;
-  impl_->legend->SetVisibility(on);
+  impl_->overlay.legend->SetVisibility(on);
 }
 
 void PredicateView::setShowCaption(bool on) {

@@ -88,7 +88,7 @@ void PlanView::Impl::drawCones() {
   drawPolyline("coarse path", pathPoints(plan->result.coarse), palette::kHighlight, 1.8);
   entries.push_back({"coarse path", palette::kHighlight});
   entries.push_back({"edges in shadow (by visibility kept)", viridis(0.3)});
-  colorBar->SetVisibility(true);
+  overlay.colorBar->SetVisibility(true);
   stepLine = step == 0 ? (frusta.size() == 1 ? std::string("the only frustum")
                                              : "all " + std::to_string(frusta.size()) + " frusta")
                        : "frustum " + std::to_string(n) + " of " + std::to_string(frusta.size());

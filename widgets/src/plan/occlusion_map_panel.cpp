@@ -238,6 +238,7 @@ void PlanView::Impl::drawOcclusionMap(const SmoothingRecord::Step* current, int 
     }
     props.insert(props.begin() + 4, actor2D(legendQuads.polyData(), true, 1.0, kEnds));
     layers.addProps("occlusion map inset", std::move(props));
+    occlusionPanel = {0.0, 0.0, kLx + kLw + 4.0, kY0 + kInset + 26.0};
   }
   entries.push_back({"occlusion map (panel: face-on)", kTexelVisible});
   captionLine = "occlusion map of portal " +

@@ -79,7 +79,8 @@ void PlanView::Impl::rebuild() {
   countsLine.clear();
   refineLine.clear();
   captionLine.clear();
-  colorBar->SetVisibility(false);
+  overlay.colorBar->SetVisibility(false);
+  occlusionPanel = {};
   if (!shown) {
     updateTexts();
     return;

@@ -23,6 +23,7 @@
 #include <string>
 #include <vector>
 
+#include "../view_overlay.h"
 #include "vtp/widgets/color.h"
 #include "vtp/widgets/layers.h"
 #include "vtp/widgets/plan_view.h"
@@ -76,19 +77,10 @@ struct PlanView::Impl {
   std::map<PlanStage, int> stageStep;
   int selectedEdge = -1;
   int selectedMap = -1;
-  vtkNew<vtkTextActor> title;
-  vtkNew<vtkTextActor> stepLabel;
-  vtkNew<vtkTextActor> counts;
-  vtkNew<vtkTextActor> caption;
-  vtkNew<vtkLegendBoxActor> legend;
-  vtkNew<vtkScalarBarActor> colorBar;
+  ViewOverlay overlay;  // title, step line, counts, caption, legend, colour bar
   vtkSmartPointer<vtkLookupTable> penaltyTable;
-  struct Entry {
-    std::string text;
-    Color color;
-  };
-  std::vector<Entry> entries;
-  std::size_t legendChars = 8;
+  std::vector<ViewOverlay::Entry> entries;
+  OverlayRect occlusionPanel;  // the smoothing stage's 2D panel (pixels), empty when not shown
   std::string stepLine, countsLine, captionLine;
   std::string refineLine;          // under the counts: the heuristic's refinement, when it ran
   vtkNew<vtkRenderer> cameraView;  // the camera stage's second view

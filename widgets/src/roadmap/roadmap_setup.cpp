@@ -1,6 +1,5 @@
 // RoadmapView's persistent actors (mesh, domain, spheres, free balls, portals, graph),
-// its texts, legend, colour bar and axes marker, created once; and the layout of the texts in
-// pixels before each render.
+// its overlay and axes marker, created once; the overlay laid out before each render.
 
 #include <vtkCaptionActor2D.h>
 #include <vtkLightKit.h>
@@ -212,46 +211,9 @@ RoadmapView::Impl::Impl() {
   parentTable->SetNumberOfTableValues(1);
   parentTable->SetTableValue(0, palette::kParent.r, palette::kParent.g, palette::kParent.b, 1.0);
 
-  // Texts: title, step line and counts at the top left; legend top right; colour bar on
-  // the right below it. Sizes and places are set at render time (onSceneStart).
-  for (vtkTextActor* t : {title.Get(), stepLabel.Get(), counts.Get()}) {
-    t->GetPositionCoordinate()->SetCoordinateSystemToDisplay();
-    t->GetTextProperty()->SetVerticalJustificationToTop();
-    scene->AddViewProp(t);
-  }
-  styleText(title->GetTextProperty(), 17, palette::kText, true);
-  styleText(stepLabel->GetTextProperty(), 15, palette::kHighlight, false);
-  styleText(counts->GetTextProperty(), 14, palette::kText, false);
-
-  legend->UseBackgroundOn();
-  legend->SetBackgroundColor(0.08, 0.09, 0.11);
-  legend->SetBackgroundOpacity(0.75);
-  legend->BorderOff();
-  legend->LockBorderOff();
-  legend->ScalarVisibilityOff();
-  legend->SetPadding(4);
-  styleText(legend->GetEntryTextProperty(), 14, palette::kText, false);
-  legend->GetEntryTextProperty()->SetShadow(false);
-  legend->PickableOff();
-  scene->AddViewProp(legend);
-
-  colorBar->SetOrientationToVertical();
-  colorBar->SetNumberOfLabels(5);
-  colorBar->SetLabelFormat("%.2f");
-  colorBar->UnconstrainedFontSizeOn();
-  colorBar->SetBarRatio(0.3);
-  colorBar->SetTextPositionToPrecedeScalarBar();
-  colorBar->SetVerticalTitleSeparation(8);
-  colorBar->SetMaximumWidthInPixels(140);
-  styleText(colorBar->GetTitleTextProperty(), 14, palette::kText, true);
-  styleText(colorBar->GetLabelTextProperty(), 13, palette::kText, false);
-  colorBar->GetTitleTextProperty()->SetShadow(false);
-  colorBar->GetLabelTextProperty()->SetShadow(false);
-  colorBar->DrawBackgroundOn();
-  colorBar->GetBackgroundProperty()->SetColor(0.08, 0.09, 0.11);
-  colorBar->GetBackgroundProperty()->SetOpacity(0.75);
-  colorBar->PickableOff();
-  scene->AddViewProp(colorBar);
+  // Texts at the top left, the legend and colour bar at the right: placed at render time
+  // (onSceneStart).
+  overlay.attach(scene);
 }
 
 void RoadmapView::Impl::onSceneStart(vtkObject*, unsigned long, void* self, void*) {
@@ -259,58 +221,9 @@ void RoadmapView::Impl::onSceneStart(vtkObject*, unsigned long, void* self, void
   view_text::syncMarkerCamera(impl->scene, impl->marker);
   view_text::applyBackground(impl->scene);
 
-  // Text scales with the window (designed at 800 x 600).
-  const double k = view_text::textScale(impl->scene);
-  const int* size = impl->scene->GetSize();
-  const double w = std::max(size[0], 1), h = std::max(size[1], 1);
-  auto fit = [k](vtkTextProperty* tp, int base) { view_text::fitFont(tp, base, k); };
-  fit(impl->title->GetTextProperty(), 17);
-  fit(impl->stepLabel->GetTextProperty(), 15);
-  fit(impl->counts->GetTextProperty(), 14);
-  fit(impl->legend->GetEntryTextProperty(), 14);
-  fit(impl->colorBar->GetTitleTextProperty(), 14);
-  fit(impl->colorBar->GetLabelTextProperty(), 13);
-
-  // The text block at the top left, line by line; its bottom and right edge in pixels.
-  const double margin = view_text::layout::kMargin * k;
-  double y = h - margin;
-  double textRight = 0.0;
-  for (vtkTextActor* t : {impl->title.Get(), impl->stepLabel.Get(), impl->counts.Get()}) {
-    t->SetPosition(margin, y);
-    if (!t->GetVisibility() || t->GetInput() == nullptr || *t->GetInput() == '\0') continue;
-    double bb[4];
-    t->GetBoundingBox(impl->scene, bb);
-    y -= (bb[3] - bb[2]) + 4.0 * k;
-    textRight = std::max(textRight, margin + (bb[1] - bb[0]));
-  }
-  const double textBottom = y;
-
-  // The legend keeps its size in pixels at the top right; when the window is too narrow
-  // for it beside the text block, it moves below the text (never over the title).
-  const int entries = impl->legend->GetNumberOfEntries();
-  // Width from the longest entry, a little under the text's natural width, so that the
-  // height per entry (not the width) sets the font: the same size in every stage.
-  const double chars = static_cast<double>(std::max<std::size_t>(impl->legendChars, 8));
-  const double lw = view_text::layout::legendWidth(chars, k);
-  const double lh = view_text::layout::legendHeight(entries, k);
-  const double lx = w - lw - margin;
-  double ly = h - lh - margin;
-  if (lx < textRight + margin) ly = textBottom - lh - margin;
-  impl->legend->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
-  impl->legend->GetPosition2Coordinate()->SetCoordinateSystemToNormalizedViewport();
-  impl->legend->GetPositionCoordinate()->SetValue(lx / w, ly / h);
-  impl->legend->GetPosition2Coordinate()->SetValue(lw / w, lh / h);
-
-  // The colour bar on the right, below the legend when that is at the top right, above
-  // the axes marker.
-  const double bw = 110.0 * k;
-  const double top = (impl->legend->GetVisibility() ? ly : h) - margin;
-  const double bottom = std::max(0.18 * h, margin);
-  const double bh = std::clamp(top - bottom, 60.0 * k, 300.0 * k);
-  impl->colorBar->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
-  impl->colorBar->GetPositionCoordinate()->SetValue((w - bw - margin) / w, (top - bh) / h);
-  impl->colorBar->SetWidth(bw / w);
-  impl->colorBar->SetHeight(bh / h);
+  ViewOverlay::Frame frame;
+  if (impl->sceneSet && !impl->domain.empty()) frame.scene = corners(impl->domain);
+  impl->overlay.layout(impl->scene, frame);
 }
 
 }  // namespace vtp

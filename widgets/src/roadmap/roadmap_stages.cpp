@@ -102,12 +102,12 @@ void RoadmapView::Impl::applyVisibility() {
   nodeActor->SetVisibility(wants(kNodes));
   edgeActor->SetVisibility(wants(kEdges));
   blockActor->SetVisibility(wants(kBlocks));
-  colorBar->SetVisibility(wants(kColorBar));
-  legend->SetVisibility(wants(kLegend) && legend->GetNumberOfEntries() > 0);
+  overlay.colorBar->SetVisibility(wants(kColorBar));
+  overlay.legend->SetVisibility(wants(kLegend) && overlay.legend->GetNumberOfEntries() > 0);
   const bool text = wants(kText);
-  title->SetVisibility(text);
-  stepLabel->SetVisibility(text);
-  counts->SetVisibility(text);
+  overlay.title->SetVisibility(text);
+  overlay.stepLabel->SetVisibility(text);
+  overlay.counts->SetVisibility(text);
   const bool hl = wants(kHighlight);
   for (const std::string& n :
        {std::string("step"), std::string("step parent a"), std::string("step parent b"),
@@ -145,9 +145,9 @@ void RoadmapView::Impl::rebuild() {
   fillBlocks(stage == RoadmapStage::Visibility);
   rebuildHighlight();
   rebuildLegend();
-  title->SetInput(titleLine().c_str());
-  stepLabel->SetInput(stepLine().c_str());
-  counts->SetInput(countsLine().c_str());
+  overlay.title->SetInput(titleLine().c_str());
+  overlay.stepLabel->SetInput(stepLine().c_str());
+  overlay.counts->SetInput(countsLine().c_str());
   applyVisibility();
 }
 

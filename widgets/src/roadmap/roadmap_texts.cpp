@@ -18,11 +18,7 @@ using view_text::vec;
 using namespace roadmap_detail;
 
 void RoadmapView::Impl::rebuildLegend() {
-  struct Entry {
-    std::string text;
-    Color color;
-  };
-  std::vector<Entry> entries;
+  std::vector<ViewOverlay::Entry> entries;
   if (sceneSet) {
     entries.push_back({"scene geometry", palette::kMesh});
     entries.push_back({"sampling domain", palette::kDomain});
@@ -70,15 +66,7 @@ void RoadmapView::Impl::rebuildLegend() {
     if (selection.kind != RoadmapPick::Kind::None && stage != RoadmapStage::Visibility)
       entries.push_back({"picked", palette::kFocus});
   }
-  vtkNew<vtkPlaneSource> square;
-  square->Update();
-  legend->SetNumberOfEntries(static_cast<int>(entries.size()));
-  legendChars = 0;
-  for (int i = 0; i < static_cast<int>(entries.size()); ++i) {
-    double rgbv[3] = {entries[i].color.r, entries[i].color.g, entries[i].color.b};
-    legend->SetEntry(i, square->GetOutput(), entries[i].text.c_str(), rgbv);
-    legendChars = std::max(legendChars, entries[i].text.size());
-  }
+  overlay.setLegend(entries);
 }
 
 std::string RoadmapView::Impl::titleLine() const {

@@ -32,6 +32,7 @@
 #include <string>
 #include <vector>
 
+#include "../view_overlay.h"
 #include "vtp/widgets/layers.h"
 #include "vtp/widgets/roadmap_view.h"
 
@@ -51,11 +52,7 @@ struct RoadmapView::Impl {
   vtkNew<vtkRenderer> labels;  // labels on top (Layers::setLabelRenderer), the scene's camera
   vtkNew<vtkAxesActor> axes;
   vtkNew<vtkCallbackCommand> onStart;
-  vtkNew<vtkTextActor> title;
-  vtkNew<vtkTextActor> stepLabel;
-  vtkNew<vtkTextActor> counts;
-  vtkNew<vtkLegendBoxActor> legend;
-  vtkNew<vtkScalarBarActor> colorBar;
+  ViewOverlay overlay;   // title, step line, counts, legend, colour bar
   Layers layers{scene};  // the current step's highlight, rebuilt with the step
 
   // Persistent layers: their data change with the step, the actors stay.
@@ -117,7 +114,6 @@ struct RoadmapView::Impl {
     std::optional<std::uint32_t> cluster;  // the source's; unset: nothing drawn
     VisibilityTable::BlockCounts counts;   // of its blocks with the other clusters
   } blocks;
-  std::size_t legendChars = 0;  // longest legend entry, for the legend's width
 
   Impl();
   int lastStep() const;

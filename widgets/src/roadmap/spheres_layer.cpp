@@ -121,8 +121,8 @@ void RoadmapView::Impl::fillSpheres(std::size_t count, bool byVisibility) {
       sphereMapper->SetLookupTable(visibilityTable);
       impostorMapper->ScalarVisibilityOn();
       impostorMapper->SetLookupTable(visibilityTable);
-      colorBar->SetLookupTable(visibilityTable);
-      colorBar->SetTitle(("visibility from\nsphere " + std::to_string(source)).c_str());
+      overlay.colorBar->SetLookupTable(visibilityTable);
+      overlay.colorBar->SetTitle(("visibility from\nsphere " + std::to_string(source)).c_str());
     } else {
       sphereMapper->ScalarVisibilityOff();
       p->SetColor(palette::kParent.r, palette::kParent.g, palette::kParent.b);
@@ -145,8 +145,8 @@ void RoadmapView::Impl::fillSpheres(std::size_t count, bool byVisibility) {
     sphereMapper->SetLookupTable(radiusTable);
     impostorMapper->ScalarVisibilityOn();
     impostorMapper->SetLookupTable(radiusTable);
-    colorBar->SetLookupTable(radiusTable);
-    colorBar->SetTitle("usable radius\n(m)");
+    overlay.colorBar->SetLookupTable(radiusTable);
+    overlay.colorBar->SetTitle("usable radius\n(m)");
   }
 }
 
