@@ -35,7 +35,8 @@ if(VTP_BUILD_GUI)
     studio/headless.cpp
     studio/help_texts.cpp
     studio/main_window.cpp
-    studio/main_window_builds.cpp
+    studio/main_window_roadmap.cpp
+    studio/build_controller.cpp
     studio/main_window_documents.cpp
     studio/main_window_lab.cpp
     studio/main_window_plan.cpp

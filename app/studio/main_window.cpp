@@ -42,6 +42,7 @@
 #include <vtkRenderer.h>
 #include <vtkSmartPointer.h>
 
+#include "build_controller.h"
 #include "case_panel.h"
 #include "compare_widget.h"
 #include "disagreement.h"
@@ -49,7 +50,6 @@
 #include "plan_controller.h"
 #include "plan_panel.h"
 #include "plan_runner.h"
-#include "roadmap_builder.h"
 #include "stage_bar.h"
 #include "studio_options.h"
 #include "timeline_scrub.h"
@@ -75,7 +75,6 @@ MainWindow::MainWindow(QWidget* parent)
   setAcceptDrops(true);
   undo_ = new QUndoStack(this);
   settings_ = new QSettings(this);
-  builder_ = new RoadmapBuilder(this);
 
   // The 3D view.
   vtkWidget_ = new QVTKOpenGLNativeWidget(this);
@@ -232,8 +231,8 @@ MainWindow::MainWindow(QWidget* parent)
 }
 
 MainWindow::~MainWindow() {
-  delete builder_;  // cancels a running build and waits for its worker
-  builder_ = nullptr;
+  delete builds_;  // cancels a running build and waits for its worker
+  builds_ = nullptr;
   delete planController_;  // waits for its worker; draws on roadmapView_, so goes first
   planController_ = nullptr;
   for (auto& h : handles_->handles) {

@@ -9,9 +9,9 @@
 // stage bar selects the stage and plays its steps. Menus: File (cases, scenes, scenarios,
 // roadmaps, recent files, screenshots), Edit, Scenes (procedural scenes and the scenarios
 // of datasets/scenarios/), Examples, Tools, View. Files can be dropped on the window.
-// Roadmaps are built on a worker thread with a progress dialog and Cancel. The definitions
-// are split by concern: main_window.cpp (layout, menus), main_window_lab.cpp,
-// main_window_documents.cpp, main_window_builds.cpp, main_window_stages.cpp and
+// Roadmaps are built on a worker thread with a progress dialog and Cancel (BuildController).
+// The definitions are split by concern: main_window.cpp (layout, menus), main_window_lab.cpp,
+// main_window_documents.cpp, main_window_roadmap.cpp, main_window_stages.cpp and
 // main_window_plan.cpp.
 
 #include <QByteArray>
@@ -54,7 +54,7 @@ class PlanPanel;
 struct PlanQueryState;
 class PlotPanel;
 class VerdictPanel;
-class RoadmapBuilder;
+class BuildController;
 class RoadmapPanel;
 class StageBar;
 class TimelineScrub;
@@ -153,7 +153,7 @@ class MainWindow : public QMainWindow {
   bool compareMode() const { return compareMode_; }
   CompareWidget* compareWidget() const { return compare_; }
   bool isPlanStage() const;
-  QProgressDialog* progressDialog() const { return progress_; }
+  QProgressDialog* progressDialog() const;
   QPlainTextEdit* inspector() const { return inspector_; }
   // The Explain dock's text (HTML): the current step of the stage shown, in words.
   QTextBrowser* explainPanel() const { return explain_; }
@@ -203,9 +203,6 @@ class MainWindow : public QMainWindow {
   void updateDocks();
   void resetRoadmapCamera();
   void showRoadmapStatus();
-  void onBuildProgress(double fraction, const QString& stage);
-  void onBuildFinished(std::shared_ptr<const Roadmap> map, const BuildStats& stats);
-  void onBuildEnded(const QString& message);
   void buildMenus();
   void buildExamplesMenu(QMenu* menu);
   // View > Camera: look down, from the front, from the side or from a corner at what the
@@ -249,10 +246,8 @@ class MainWindow : public QMainWindow {
   std::shared_ptr<const Roadmap> roadmap_;
   std::unique_ptr<RoadmapView> roadmapView_;
   QPoint clickStart_{-1000, -1000};  // where a press on the 3D view started (eventFilter)
-  RoadmapBuilder* builder_ = nullptr;
-  int buildGeneration_ = 0;  // a build started for an older scene is discarded
+  BuildController* builds_ = nullptr;
   int generation_ = 0;
-  QProgressDialog* progress_ = nullptr;
   RoadmapPanel* roadmapPanel_ = nullptr;
   StageBar* stageBar_ = nullptr;
   QPlainTextEdit* inspector_ = nullptr;

@@ -58,6 +58,7 @@ class RoadmapGuiTest : public QObject {
   void playSpeedIsStepsPerSecond();
   void playRangeFromKeysOnTheView();
   void cameraPresetsFrameTheStage();
+  void aBuildThatCannotStartSaysWhy();
 
  private:
   QString scenario() const { return QDir(scenariosFolder()).filePath("maze-small.json"); }
@@ -138,6 +139,32 @@ void RoadmapGuiTest::buildsThroughTheGuiAndCancelsALargerBuild() {
   QVERIFY(window_->statusBar()->currentMessage().contains("cancelled"));
   QVERIFY(!dialog->isVisible());
   QVERIFY(child<QPushButton>("buildButton")->isEnabled());
+}
+
+// Build clicked with r max below r min, a second Ctrl+B while a build runs, Build with no
+// scene: each refused with its reason, no build started (BuildController::start).
+void RoadmapGuiTest::aBuildThatCannotStartSaysWhy() {
+  child<QDoubleSpinBox>("param.rMin")->setValue(0.5);
+  child<QDoubleSpinBox>("param.rMax")->setValue(0.3);
+  QTest::mouseClick(child<QPushButton>("buildButton"), Qt::LeftButton);
+  QVERIFY(!window_->isBuilding());
+  QCOMPARE(window_->lastError(), QString("r max must be at least r min."));
+  QVERIFY(!window_->roadmap());
+
+  child<QDoubleSpinBox>("param.rMax")->setValue(2.0);
+  child<QDoubleSpinBox>("param.rMin")->setValue(0.05);
+  child<QDoubleSpinBox>("param.coverage")->setValue(0.97);
+  QTest::mouseClick(child<QPushButton>("buildButton"), Qt::LeftButton);
+  QVERIFY(window_->isBuilding());
+  QTest::keyClick(window_->viewWidget(), Qt::Key_B, Qt::ControlModifier);
+  QCOMPARE(window_->lastError(), QString("A build is running; cancel it first."));
+  window_->cancelBuild();
+  QTRY_VERIFY_WITH_TIMEOUT(!window_->isBuilding(), 20000);
+
+  MainWindow empty;
+  empty.setQuiet(true);
+  QVERIFY(!empty.startBuild());
+  QCOMPARE(empty.lastError(), QString("There is no scene: open a scene or a scenario first."));
 }
 
 // The visibility table's phase: the progress dialog names it and counts the settled blocks;

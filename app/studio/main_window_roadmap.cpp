@@ -1,5 +1,5 @@
-// MainWindow's roadmap: the Roadmap, Inspector and Layers docks, builds on a worker
-// thread with a progress dialog and Cancel, and the built roadmap shown in the roadmap stages.
+// MainWindow's roadmap: the Roadmap, Inspector and Layers docks, and the built roadmap
+// shown in the roadmap stages; the builds themselves are BuildController's.
 
 #include "main_window.h"
 
@@ -17,9 +17,9 @@
 
 #include <cmath>
 
+#include "build_controller.h"
 #include "plan_controller.h"
 #include "plan_runner.h"
-#include "roadmap_builder.h"
 #include "roadmap_panel.h"
 #include "stage_bar.h"
 #include "vtp/camera/camera_controller.h"
@@ -97,14 +97,16 @@ void MainWindow::buildRoadmapDocks() {
   layersDock_->setWidget(scrolling(layers));
   addDockWidget(Qt::RightDockWidgetArea, layersDock_);
 
-  connect(builder_, &RoadmapBuilder::progressed, this, &MainWindow::onBuildProgress);
-  connect(builder_, &RoadmapBuilder::finished, this, &MainWindow::onBuildFinished);
-  connect(builder_, &RoadmapBuilder::cancelled, this,
-          [this] { onBuildEnded("Build cancelled; the previous roadmap is kept."); });
-  connect(builder_, &RoadmapBuilder::failed, this, [this](const QString& m) {
-    onBuildEnded("Build failed: " + m);
-    showError("Build failed", m);
-  });
+  builds_ = new BuildController(this, roadmapPanel_, [this] { return generation_; });
+  connect(
+      builds_, &BuildController::built, this,
+      [this](std::shared_ptr<const Roadmap> map, const QString&) { setRoadmap(std::move(map)); });
+  connect(builds_, &BuildController::ended, this,
+          [this](const QString& m) { statusBar()->showMessage(m); });
+  connect(builds_, &BuildController::status, this,
+          [this](const QString& m) { statusBar()->showMessage(m); });
+  connect(builds_, &BuildController::failed, this,
+          [this](const QString& m) { showError("Build failed", m); });
 }
 
 void MainWindow::resetRoadmapCamera() {
@@ -123,92 +125,22 @@ void MainWindow::showRoadmapStatus() {
 }
 
 bool MainWindow::startBuild() {
-  if (isBuilding()) {
-    showError("Build roadmap", "A build is running; cancel it first.");
-    return false;
-  }
-  if (!doc_.mesh) {
-    showError("Build roadmap", "There is no scene: open a scene or a scenario first.");
-    return false;
-  }
-  const BuildSettings s = roadmapPanel_->settings();
-  if (!(s.sampler.rMax >= s.sampler.rMin)) {
-    showError("Build roadmap", "r max must be at least r min.");
-    return false;
-  }
-  if (!builder_->start(doc_, s)) return false;
-  buildGeneration_ = generation_;
-  roadmapPanel_->setBuilding(true);
-  if (!progress_) {
-    progress_ = new QProgressDialog(this);
-    progress_->setObjectName("buildProgress");
-    progress_->setWindowTitle("Building roadmap");
-    progress_->setRange(0, 1000);
-    progress_->setWindowModality(Qt::NonModal);  // the window stays usable
-    progress_->setMinimumDuration(0);
-    progress_->setAutoClose(false);
-    progress_->setAutoReset(false);
-    connect(progress_, &QProgressDialog::canceled, this, &MainWindow::cancelBuild);
-  }
-  progress_->setLabelText("Building the roadmap of " + QString::fromStdString(doc_.name) + "...");
-  progress_->setValue(0);
-  progress_->show();
-  statusBar()->showMessage("Building the roadmap of " + QString::fromStdString(doc_.name) + "...");
-  return true;
+  QString why;
+  if (builds_->start(doc_, &why)) return true;
+  showError("Build roadmap", why);
+  return false;
 }
 
 void MainWindow::cancelBuild() {
-  if (!isBuilding()) return;
-  builder_->cancel();
-  if (progress_) progress_->setLabelText("Cancelling...");
-  statusBar()->showMessage("Cancelling the build...");
+  builds_->cancel();
 }
 
 bool MainWindow::isBuilding() const {
-  return builder_ && builder_->running();
+  return builds_ != nullptr && builds_->running();
 }
 
-void MainWindow::onBuildProgress(double fraction, const QString& stage) {
-  if (!progress_ || builder_->cancelRequested()) return;
-  progress_->setValue(static_cast<int>(std::lround(fraction * 1000.0)));
-  const bool table = stage == "visibility";
-  const QString what = table ? "visibility table" : stage;
-  QString label = QString("Building the roadmap of %1: %2 (%3 %)")
-                      .arg(QString::fromStdString(doc_.name), what)
-                      .arg(fraction * 100.0, 0, 'f', 0);
-  // The sampler and the table say what they have done (coverage so far, blocks settled).
-  const QString note = table || stage == "spheres" ? builder_->latestNote() : QString();
-  if (!note.isEmpty()) label += "\n" + note;
-  progress_->setLabelText(label);
-}
-
-void MainWindow::onBuildEnded(const QString& message) {
-  roadmapPanel_->setBuilding(false);
-  if (progress_) progress_->hide();
-  statusBar()->showMessage(message);
-  roadmapPanel_->setSummary(message);
-}
-
-void MainWindow::onBuildFinished(std::shared_ptr<const Roadmap> map, const BuildStats& stats) {
-  if (buildGeneration_ != generation_) {
-    onBuildEnded("A build for the previous scene finished; it was discarded.");
-    return;
-  }
-  const QString text =
-      QString(
-          "Built: %1 spheres, %2 portals, %3 edges, %4, coverage %5, in %6 s "
-          "(visibility %7 s, %8 Mrays/s).")
-          .arg(map->spheres.size())
-          .arg(map->portals.size())
-          .arg(map->edges.size())
-          .arg(map->componentCount == 1 ? QString("1 component")
-                                        : QString("%1 components").arg(map->componentCount))
-          .arg(map->coverage, 0, 'f', 3)
-          .arg(stats.totalS, 0, 'f', 2)
-          .arg(stats.visibilityS, 0, 'f', 2)
-          .arg(stats.table.raysPerS / 1e6, 0, 'f', 1);
-  setRoadmap(std::move(map));
-  onBuildEnded(text);
+QProgressDialog* MainWindow::progressDialog() const {
+  return builds_->progressDialog();
 }
 
 void MainWindow::setRoadmap(std::shared_ptr<const Roadmap> map) {
