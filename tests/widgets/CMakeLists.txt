@@ -1,5 +1,6 @@
 vtp_add_test(vtp_widgets_test
   SOURCES convex_hull_test.cpp predicate_view_test.cpp plan_view_test.cpp video_writer_test.cpp
+          explain_numbers_test.cpp
           explain_real_scene_test.cpp
   LABELS unit
   LIBS vtp_widgets)

@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <regex>
 #include <string>
 
 #include "vtp/camera/camera_controller.h"
@@ -21,6 +22,7 @@
 #include "vtp/scene/ray_scene.h"
 #include "vtp/scene/scene_loader.h"
 #include "vtp/smoothing/smoother.h"
+#include "vtp/smoothing/smoothing_replay.h"
 #include "vtp/widgets/explain.h"
 #include "vtp/widgets/plan_view.h"
 #include "vtp/widgets/roadmap_view.h"
@@ -124,6 +126,48 @@ TEST(ExplainOnARealScene, EveryStageOfAPlanAcrossTheHospitalFloor) {
       }
     }
   }
+  // Every smoothing step's numbers against the replayed path (smoothingPathAt): a skip's
+  // saved length from the point and its neighbours; a subDivide's obstacle, named and met by
+  // the way between the node's neighbours, and the length inside it (issue 16's review: the
+  // texts said "meets an obstacle or enters a frustum" and gave no numbers).
+  int skips = 0, subDivides = 0;
+  for (int k = 1; k <= static_cast<int>(plan->smoothing.steps.size()); ++k) {
+    const auto& st = plan->smoothing.steps[static_cast<std::size_t>(k - 1)];
+    const std::vector<Vec3> pts = smoothingPathAt(plan->smoothing, k - 1);
+    const auto n = static_cast<std::size_t>(st.node);
+    if (n == 0 || n + 1 >= pts.size()) continue;
+    const Explanation e = explainPlanStep(*map, *plan, PlanStage::Smoothing, k, -1);
+    const std::string where = "smoothing step " + std::to_string(k) + ": " + e.text;
+    std::smatch m;
+    if (st.kind == SmoothingRecord::Step::Kind::Skip) {
+      ++skips;
+      const double saved = distance(pts[n - 1], pts[n]) + distance(pts[n], pts[n + 1]) -
+                           distance(pts[n - 1], pts[n + 1]);
+      ASSERT_TRUE(std::regex_search(e.text, m, std::regex("The path is ([0-9.]+) m shorter")))
+          << where;
+      EXPECT_NEAR(std::stod(m[1]), saved, 6e-4) << where;
+    } else if (st.kind == SmoothingRecord::Step::Kind::SubDivide && st.depth == 1 &&
+               std::regex_search(
+                   e.text, m,
+                   std::regex("meets obstacle O([0-9]+) \\(inflated by rc\\) along ([0-9.]+) m"))) {
+      ++subDivides;
+      const auto o = static_cast<std::size_t>(std::stoi(m[1]));
+      ASSERT_LT(o, q.obstacles.size()) << where;
+      const Ball inflatedBall{q.obstacles[o].center, q.obstacles[o].radius + q.cameraRadius};
+      // The chord of the way through the inflated ball, from the foot of the center.
+      const Segment way{pts[n - 1], pts[n + 1]};
+      const Vec3 d = way.b - way.a;
+      const double len = length(d);
+      const double t = dot(inflatedBall.center - way.a, d) / (len * len);
+      const double h = distance(way.a + d * t, inflatedBall.center);
+      ASSERT_LT(h, inflatedBall.radius) << where;
+      const double half = std::sqrt(inflatedBall.radius * inflatedBall.radius - h * h) / len;
+      const double inside = (std::min(t + half, 1.0) - std::max(t - half, 0.0)) * len;
+      EXPECT_NEAR(std::stod(m[2]), inside, 6e-4) << where;
+    }
+  }
+  std::printf("smoothing: %d skips and %d first subDivides checked\n", skips, subDivides);
+  EXPECT_GT(skips + subDivides, 0);
   for (const RoadmapStage stage : kRoadmapStages) {
     base.setStage(stage);
     const int last = base.lastStep();

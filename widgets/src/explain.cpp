@@ -8,6 +8,8 @@
 #include <optional>
 
 #include "view_text.h"
+#include "vtp/geometry/segment.h"
+#include "vtp/planning/path.h"
 #include "vtp/planning/search_replay.h"
 #include "vtp/smoothing/smoothing_replay.h"
 
@@ -419,17 +421,42 @@ Explanation explainPlanStep(const Roadmap& map, const PlanRecords& plan, PlanSta
                       " toward the old position, it was taken there.";
           break;
         } break;
-        case Kind::Skip:
+        case Kind::Skip: {
+          const double saved = distance(s.wayFrom, s.before) + distance(s.before, s.wayTo) -
+                               distance(s.wayFrom, s.wayTo);
           e.text = "Node " + std::to_string(s.node) +
-                   " was skipped: the straight segment between its neighbours keeps rc from the "
-                   "walls, meets no inflated obstacle, spends no more length in shadow (unless a "
-                   "neighbour is inside a frustum: thesis 5.1, cases 1 to 3) and sees the focus "
-                   "no less, so the point is not needed.";
+                   " was skipped: the straight segment between its neighbours keeps the camera "
+                   "radius rc from the walls, meets no inflated obstacle and " +
+                   std::string(s.frustumRule
+                                   ? "enters no shadow frustum (thesis 5.1: a way that meets an "
+                                     "obstacle or its cone calls for subDivide instead)"
+                                   : "is not held to the frustum rule: a neighbour lies inside "
+                                     "a frustum (thesis 5.1, cases 1 to 3)") +
+                   ". The path is " + num(saved) + " m shorter without the point, which sat " +
+                   num(moved) + " m from that segment.";
+          if (s.visibilityKept)
+            e.text +=
+                "\n\nThe node's portal has an occlusion map, so the skip was also checked to "
+                "keep the path's static view of the focus (it does).";
           break;
+        }
         case Kind::SubDivide: {
-          e.text = "subDivide, depth " + std::to_string(s.depth) +
-                   ": the straight way from the previous to the next point meets an inflated "
-                   "obstacle or enters a shadow frustum, so a point is inserted: " +
+          std::string met;
+          if (s.metObstacle >= 0)
+            met = "meets obstacle O" + std::to_string(s.metObstacle) + " (inflated by rc) along " +
+                  num(s.obstacleLength) + " m";
+          if (s.metFrustum >= 0)
+            met += (met.empty() ? "" : " and ") + std::string("runs ") + num(s.frustumLength) +
+                   " m inside shadow frustum " + std::to_string(s.metFrustum + 1);
+          if (met.empty())
+            met =
+                "meets no obstacle or frustum any more (only the length limit "
+                "is left)";
+          e.text = "subDivide, depth " + std::to_string(s.depth) + ": the straight way from " +
+                   (s.depth <= 1 ? std::string("the previous to the next point")
+                                 : std::string("one end of this half to the other")) +
+                   " (" + num(distance(s.wayFrom, s.wayTo)) + " m) " + met +
+                   ", so a point is inserted: " +
                    std::string(s.depth <= 1
                                    ? "the closest texel of the portal's occlusion map that sees "
                                      "the focus"
@@ -469,10 +496,28 @@ Explanation explainPlanStep(const Roadmap& map, const PlanRecords& plan, PlanSta
       e.title = "Camera, frame " + std::to_string(k) + ": t = " + num(f.t, 2) + " s";
       e.text = "The camera is at " + point(f.position) + ", " +
                num(distance(f.position, f.target)) +
-               " m from the point it follows on the path (its spring), moving at " +
-               num(length(f.velocity), 2) + " m/s, looking at the focus. It " +
-               (seen ? "sees" : "does not see") + " the focus in this frame" +
-               (seen ? "." : ": a wall or an obstacle is in between.");
+               " m from the eased point on the path that it follows (a critically damped "
+               "spring pulls it there, so it never overshoots), moving at " +
+               num(length(f.velocity), 2) + " m/s. It looks at " + point(f.lookAt) +
+               ", a point that a second damped spring pulls toward the focus (" +
+               num(distance(f.lookAt, plan.query.focus)) + " m from it now). It " +
+               (seen ? "sees" : "does not see") + " the focus in this frame";
+      if (seen) {
+        e.text += ".";
+      } else {
+        // What is in between: an obstacle where it is at this frame's time, else the scene.
+        const std::vector<Ball> now = obstaclesAt(plan.obstacles, f.t);
+        int blocker = -1;
+        // (As the frames' visibility is judged: an obstacle holding the focus hides nothing.)
+        const Segment sight{f.position, plan.query.focus};
+        for (std::size_t o = 0; o < now.size() && blocker < 0; ++o)
+          if (distance(now[o].center, plan.query.focus) > now[o].radius &&
+              distance(sight, now[o].center) < now[o].radius)
+            blocker = static_cast<int>(o);
+        e.text += blocker >= 0 ? ": obstacle O" + std::to_string(blocker) +
+                                     " is in between, where it is at this time."
+                               : ": the scene's geometry (a wall) is in between.";
+      }
       if (!plan.flightFrames.empty())
         e.text += "\n\nThe obstacles move: the planner replanned " +
                   view_text::counted(plan.flightReplans, "time", "times") + " during the flight (" +

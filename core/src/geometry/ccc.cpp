@@ -367,10 +367,26 @@ ThesisVerdict thesisTest(const PreparedCcc& prepared, const Ball& b, ThesisTrace
         "The segment between the two closest rim points: " +
         detail::compared(distance(rims, b.center), "its distance to the center", b.radius, "r");
     if (within) return t + ": it passes through the obstacle, hit";
-    if (!lineMeetsBall(rims, b)) return t + ": its line misses the obstacle, go on";
+    // The line through the rim points, checked apart from the segment (thesis A.2).
+    const Vec3 d = p2 - p1;
+    const double dd = lengthSquared(d);
+    const double along = dd > 0.0 ? dot(b.center - p1, d) / dd : 0.0;
+    const double lineDistance = distance(p1 + d * along, b.center);
+    t += "; the line through them: distance " + detail::num(lineDistance) +
+         (lineDistance <= b.radius ? " <= r" : " > r") + ", closest at t = " + detail::num(along) +
+         " (the segment is t in [0, 1])";
+    if (!lineMeetsBall(rims, b)) return t + ": the line misses the obstacle too, go on";
+    const bool c1Nearer =
+        std::abs(planeOffset(c1, b.center)) <= std::abs(planeOffset(c2, b.center));
+    const Disk& nearer = c1Nearer ? c1 : c2;
+    const char* name = c1Nearer ? "C1" : "C2";
     return t +
-           "; its line meets the obstacle beyond the segment, so the circle whose plane is "
-           "nearer decides";
+           ": the line meets the obstacle beyond the segment, so the circle whose plane is "
+           "nearer decides: " +
+           name + " (|h| = " + detail::num(std::abs(planeOffset(nearer, b.center))) +
+           "); the obstacle " +
+           (intersects(nearer, b) ? std::string("meets ") + name + "'s disk, hit"
+                                  : std::string("does not meet ") + name + "'s disk, go on");
   });
   if (segmentWithin(p1, p2, b.center, b.radius * b.radius)) return rec.decide(4, true);
   if (lineMeetsBall(rims, b)) {

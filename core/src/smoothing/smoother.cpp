@@ -197,13 +197,19 @@ class Smoother {
     const Vec3 prev = points_[i - 1].p, next = points_[i + 1].p, cur = points_[i].p;
     const std::vector<Vec3> before{prev, cur, next}, after{prev, next};
     if (!acceptable(before, after, !special)) return false;
+    bool visibilityKept = false;
     if (const OcclusionMap* m = map(points_[i].owner, false);
         m != nullptr && ctx_.scene != nullptr && restricts(points_[i].owner)) {
       if (staticVisible(after) + 1e-9 < staticVisible(before)) return false;
+      visibilityKept = true;
     }
     Step s;
     s.node = static_cast<int>(i);
     s.kind = Step::Kind::Skip;
+    s.wayFrom = prev;
+    s.wayTo = next;
+    s.frustumRule = !special;
+    s.visibilityKept = visibilityKept;
     s.before = cur;
     s.after = closestPoint(Segment{prev, next}, cur);
     s.owner = points_[i].owner;
@@ -335,6 +341,7 @@ class Smoother {
     s.after = p;
     s.depth = depth;
     s.owner = owner;
+    if (record_ != nullptr) whatItMeets(prev, next, s);
     push(s);
     const double minLength = params_.subdivideMinLength;
     if (distance(p, prev) < minLength || distance(p, next) < minLength) return;
@@ -484,6 +491,23 @@ class Smoother {
     for (const Ball& o : ctx_.obstacles)
       if (intersects(Segment{a, b}, o)) return true;
     return false;
+  }
+  // For the record: the first inflated obstacle and frustum ab meets, the length in each.
+  void whatItMeets(const Vec3& a, const Vec3& b, Step& s) const {
+    s.wayFrom = a, s.wayTo = b;
+    const Segment seg{a, b};
+    const double len = distance(a, b);
+    for (std::size_t k = 0; k < ctx_.obstacles.size() && s.metObstacle < 0; ++k)
+      if (const auto in = lineBallInterval(seg, ctx_.obstacles[k]);
+          in && in->t1 >= 0.0 && in->t0 <= 1.0) {
+        s.metObstacle = static_cast<int>(k);
+        s.obstacleLength = (std::min(in->t1, 1.0) - std::max(in->t0, 0.0)) * len;
+      }
+    for (std::size_t k = 0; k < ctx_.frusta.size() && s.metFrustum < 0; ++k)
+      if (const auto in = segmentInterval(ctx_.frusta[k], seg)) {
+        s.metFrustum = static_cast<int>(k);
+        s.frustumLength = (in->t1 - in->t0) * len;
+      }
   }
   bool entersFrustum(const Vec3& a, const Vec3& b) const {
     for (const ShadowFrustum& f : ctx_.frusta)

@@ -81,6 +81,17 @@ struct SmoothingRecord {
       Shadow,     // the new segments spend more length in the frusta
       Clearance,  // a new segment comes closer than rc to the geometry or leaves the domain
     } refused = Refusal::None;
+    // Skip and SubDivide: the ends of the straight way they judged (a skip's neighbours, a
+    // subDivide call's half). SubDivide: what that way met first, the inflated obstacle and
+    // the shadow frustum (indices into the query's obstacles and frusta, -1: none) and the
+    // length it runs inside each.
+    Vec3 wayFrom, wayTo;
+    int metObstacle = -1, metFrustum = -1;
+    double obstacleLength = 0.0, frustumLength = 0.0;
+    // Skip: whether the frustum rule held (case 4: no neighbour inside a frustum), and
+    // whether the node's occlusion map made the skip keep the static visibility too.
+    bool frustumRule = true;
+    bool visibilityKept = false;
   };
   struct Map {
     int owner = -1;  // coarse node index
