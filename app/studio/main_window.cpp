@@ -69,7 +69,6 @@ namespace vtp::studio {
 MainWindow::MainWindow(QWidget* parent)
     : QMainWindow(parent),
       view_(std::make_unique<PredicateView>()),
-      handles_(std::make_unique<ViewHandles>()),
       roadmapView_(std::make_unique<RoadmapView>()) {
   setWindowTitle("VTP Studio - Predicate Lab");
   setAcceptDrops(true);
@@ -103,32 +102,6 @@ MainWindow::MainWindow(QWidget* parent)
       },
       [this](int frame) { setStep(frame); });
 
-  // Handles for the draggable points; colours say what they move.
-  const std::pair<HandleRole, Color> roles[] = {{HandleRole::EndA, palette::kDisk},
-                                                {HandleRole::EndB, palette::kDisk},
-                                                {HandleRole::Ball, palette::kBall},
-                                                {HandleRole::Focus, palette::kFocus}};
-  for (const auto& [role, color] : roles) {
-    ViewHandles::Handle h{role, vtkSmartPointer<vtkHandleWidget>::New(),
-                          vtkSmartPointer<vtkPointHandleRepresentation3D>::New(),
-                          vtkSmartPointer<HandleObserver>::New()};
-    h.rep->AllOff();
-    h.rep->SetHandleSize(36);
-    h.rep->GetProperty()->SetColor(color.r, color.g, color.b);
-    h.rep->GetProperty()->SetLineWidth(2.0);
-    h.rep->GetSelectedProperty()->SetColor(palette::kHighlight.r, palette::kHighlight.g,
-                                           palette::kHighlight.b);
-    h.widget->SetInteractor(vtkWidget_->interactor());
-    h.widget->SetCurrentRenderer(view_->renderer());
-    h.widget->SetRepresentation(h.rep);
-    h.observer->window = this;
-    h.observer->role = role;
-    for (unsigned long e : {vtkCommand::StartInteractionEvent, vtkCommand::InteractionEvent,
-                            vtkCommand::EndInteractionEvent})
-      h.widget->AddObserver(e, h.observer);
-    handles_->handles.push_back(h);
-  }
-
   // Docks.
   casePanel_ = new CasePanel(this);
   auto* caseDock = new QDockWidget("Case", this);
@@ -142,6 +115,18 @@ MainWindow::MainWindow(QWidget* parent)
   verdictDock->setObjectName("verdictDock");
   verdictDock->setWidget(scrolling(verdictPanel_));
   addDockWidget(Qt::RightDockWidgetArea, verdictDock);
+  lab_ =
+      new LabController(*view_, vtkWidget_->interactor(), casePanel_, verdictPanel_, undo_, this);
+  connect(lab_, &LabController::shown, this, [this](bool resetCamera, bool live) {
+    if (resetCamera)
+      view_->resetCamera(std::max(1, vtkWidget_->width()) /
+                         static_cast<double>(std::max(1, vtkWidget_->height())));
+    statusBar()->showMessage(QString::fromStdString(verdictSummary(view_->result())));
+    if (live) return;  // a drag: VTK renders it
+    if (stage_ == "predicate") stageBar_->setRange(view_->stepCount(), view_->step());
+    updateHandles();
+    render();
+  });
   // Explain: the current step of any stage in words, with its numbers and thesis section.
   explain_ = new QTextBrowser(this);
   explain_->setObjectName("explainText");
@@ -210,7 +195,7 @@ MainWindow::MainWindow(QWidget* parent)
   rebuildBookmarksMenu();
   viewMenu->addAction("Reset camera", this, [this] {
     if (stage_ == "predicate") {
-      applyCase(case_, true);
+      applyCase(lab_->current(), true);
     } else {
       resetRoadmapCamera();
       if (compareMode_)
@@ -235,10 +220,6 @@ MainWindow::~MainWindow() {
   builds_ = nullptr;
   delete planController_;  // waits for its worker; draws on roadmapView_, so goes first
   planController_ = nullptr;
-  for (auto& h : handles_->handles) {
-    h.widget->EnabledOff();
-    h.widget->RemoveAllObservers();
-  }
 }
 
 void MainWindow::buildMenus() {

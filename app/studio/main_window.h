@@ -22,6 +22,7 @@
 #include <memory>
 #include <vector>
 
+#include "lab_controller.h"
 #include "scene_document.h"
 #include "vtp/geometry/predicate_case.h"
 #include "vtp/io/scenario.h"
@@ -58,10 +59,7 @@ class BuildController;
 class RoadmapPanel;
 class StageBar;
 class TimelineScrub;
-struct ViewHandles;
-
-// Which point of the case a view handle moves.
-enum class HandleRole { EndA, EndB, Ball, Focus };
+class LabController;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -128,7 +126,7 @@ class MainWindow : public QMainWindow {
   // the inspector; in the visibility stage a picked sphere becomes the source.
   RoadmapPick pickAt(int x, int y);
   QStringList recentFiles() const;
-  const PredicateCase& currentCase() const { return case_; }
+  const PredicateCase& currentCase() const;
 
   // For tests and tools.
   CasePanel* casePanel() const { return casePanel_; }
@@ -178,9 +176,6 @@ class MainWindow : public QMainWindow {
   void setQuiet(bool quiet) { quiet_ = quiet; }
   const QString& lastError() const { return lastError_; }
 
-  // Handle drags (called by the handle observers).
-  void handleMoved(HandleRole role, unsigned long event, const double position[3]);
-
  protected:
   // Clicks on the 3D view (press and release within 3 px) pick: seen here, before VTK's
   // trackball style grabs the mouse and swallows the release.
@@ -223,10 +218,8 @@ class MainWindow : public QMainWindow {
   void updatePlotCursor();
   void render();
 
-  PredicateCase case_;
-  PredicateCase dragStart_;
   std::unique_ptr<PredicateView> view_;
-  std::unique_ptr<ViewHandles> handles_;
+  LabController* lab_ = nullptr;  // the case, its undo steps and handles
   QVTKOpenGLNativeWidget* vtkWidget_ = nullptr;
   CasePanel* casePanel_ = nullptr;
   VerdictPanel* verdictPanel_ = nullptr;
@@ -282,8 +275,5 @@ QString scenariosFolder();
 // The folder of the example cases (datasets/predicate): $VTP_DATASETS/predicate when set,
 // else the source tree's.
 QString examplesFolder();
-
-// The default case shown at start: overlapping disks with all four regions.
-PredicateCase defaultCase();
 
 }  // namespace vtp::studio

@@ -1,5 +1,5 @@
-// MainWindow's Predicate Lab: the case (undoable edits, case files, examples, the
-// disagreement search) and the draggable handles that move its points.
+// MainWindow's Predicate Lab: case files, the Examples menu and the disagreement search;
+// the case itself, its undo steps and handles are LabController's.
 
 #include "main_window.h"
 
@@ -38,95 +38,6 @@
 #include "window_parts.h"
 
 namespace vtp::studio {
-
-namespace {
-
-// One undo step: the whole case before and after.
-class SetCaseCommand : public QUndoCommand {
- public:
-  SetCaseCommand(MainWindow* w, PredicateCase before, PredicateCase after, const QString& text,
-                 bool resetCamera)
-      : QUndoCommand(text),
-        window_(w),
-        before_(std::move(before)),
-        after_(std::move(after)),
-        resetCamera_(resetCamera) {}
-  void undo() override { window_->applyCase(before_, resetCamera_); }
-  void redo() override { window_->applyCase(after_, resetCamera_); }
-
- private:
-  MainWindow* window_;
-  PredicateCase before_;
-  PredicateCase after_;
-  bool resetCamera_;
-};
-
-Vec3 handlePosition(const PredicateCase& c, HandleRole role) {
-  switch (role) {
-    case HandleRole::EndA:
-      return c.kind == CaseKind::CircleCircle ? c.diskA.center : c.pointA;
-    case HandleRole::EndB:
-      return c.kind == CaseKind::PointCircle || c.kind == CaseKind::CircleCircle ? c.diskB.center
-                                                                                 : c.pointB;
-    case HandleRole::Ball:
-      return c.kind == CaseKind::SegmentFrustum && !c.balls.empty() ? c.balls.front().center
-                                                                    : c.ball.center;
-    case HandleRole::Focus:
-      return c.focus.value_or(Vec3{});
-  }
-  return {};
-}
-
-void setHandlePosition(PredicateCase& c, HandleRole role, const Vec3& p) {
-  switch (role) {
-    case HandleRole::EndA:
-      c.pointA = p;
-      c.diskA.center = p;
-      break;
-    case HandleRole::EndB:
-      c.pointB = p;
-      c.diskB.center = p;
-      break;
-    case HandleRole::Ball:
-      if (c.kind == CaseKind::SegmentFrustum && !c.balls.empty())
-        c.balls.front().center = p;
-      else
-        c.ball.center = p;
-      break;
-    case HandleRole::Focus:
-      c.focus = p;
-      break;
-  }
-}
-
-const char* roleName(HandleRole r) {
-  switch (r) {
-    case HandleRole::EndA:
-      return "end A";
-    case HandleRole::EndB:
-      return "end B";
-    case HandleRole::Ball:
-      return "the ball";
-    case HandleRole::Focus:
-      return "the focus";
-  }
-  return "";
-}
-
-}  // namespace
-
-PredicateCase defaultCase() {
-  PredicateCase c;
-  c.id = "lab";
-  c.kind = CaseKind::CircleCircle;
-  const double s = std::sqrt(0.5);
-  c.diskA = {{-0.4, 0.0, 0.0}, {s, 0.0, s}, 1.0};
-  c.diskB = {{0.4, 0.0, 0.0}, {s, 0.0, -s}, 1.0};
-  c.pointA = c.diskA.center;
-  c.pointB = c.diskB.center;
-  c.ball = {{0.0, 0.9, 0.4}, 0.25};
-  return c;
-}
 
 // One entry per JSON file of datasets/predicate, named after the file.
 void MainWindow::buildExamplesMenu(QMenu* menu) {
@@ -186,7 +97,7 @@ bool MainWindow::openCaseFile(const QString& path, const QString& caseId) {
 
 bool MainWindow::saveCaseFile(const QString& path) {
   try {
-    writeFileAtomically(path.toStdString(), toJson(std::vector<PredicateCase>{case_}));
+    writeFileAtomically(path.toStdString(), toJson(std::vector<PredicateCase>{lab_->current()}));
     currentPath_ = path;
     statusBar()->showMessage("Saved " + path);
     return true;
@@ -205,7 +116,7 @@ void MainWindow::openDialog() {
 void MainWindow::saveDialog() {
   const QString path = QFileDialog::getSaveFileName(
       this, "Save case",
-      currentPath_.isEmpty() ? QString::fromStdString(case_.id) + ".json" : currentPath_,
+      currentPath_.isEmpty() ? QString::fromStdString(lab_->current().id) + ".json" : currentPath_,
       "Predicate cases (*.json)");
   if (!path.isEmpty()) saveCaseFile(path);
 }
@@ -265,63 +176,24 @@ void MainWindow::findDisagreementDialog() {
 }
 
 void MainWindow::loadCase(const PredicateCase& c, const QString& undoText) {
-  undo_->push(new SetCaseCommand(this, case_, c, undoText, true));
+  lab_->load(c, undoText);
 }
 
 void MainWindow::editCase(const PredicateCase& c, const QString& undoText) {
-  undo_->push(new SetCaseCommand(this, case_, c, undoText, false));
+  lab_->edit(c, undoText);
 }
 
 void MainWindow::applyCase(const PredicateCase& c, bool resetCamera) {
-  case_ = c;
-  view_->setCase(c);
-  if (resetCamera) {
-    const double h = std::max(1, vtkWidget_->height());
-    view_->resetCamera(std::max(1, vtkWidget_->width()) / h);
-  }
-  casePanel_->setCase(c);
-  verdictPanel_->showResult(view_->result(), view_->trace(), view_->step());
-  verdictPanel_->showClaims(c, view_->result());
-  statusBar()->showMessage(QString::fromStdString(verdictSummary(view_->result())));
-  if (stage_ == "predicate") stageBar_->setRange(view_->stepCount(), view_->step());
-  updateHandles();
-  render();
+  lab_->apply(c, resetCamera);
+}
+
+const PredicateCase& MainWindow::currentCase() const {
+  return lab_->current();
 }
 
 void MainWindow::updateHandles() {
-  for (auto& h : handles_->handles) {
-    const bool on =
-        stage_ == "predicate" && (h.role != HandleRole::Focus || case_.focus.has_value());
-    const Vec3 p = handlePosition(case_, h.role);
-    double pos[3] = {p.x, p.y, p.z};
-    h.rep->SetWorldPosition(pos);
-    h.rep->SetPlaceFactor(1.0);
-    h.widget->SetEnabled(on ? 1 : 0);
-  }
+  lab_->setActive(stage_ == "predicate");
   planController_->setHandlesEnabled(isPlanStage());
-}
-
-void MainWindow::handleMoved(HandleRole role, unsigned long event, const double position[3]) {
-  if (event == vtkCommand::StartInteractionEvent) {
-    dragStart_ = case_;
-    return;
-  }
-  PredicateCase c = case_;
-  setHandlePosition(c, role, {position[0], position[1], position[2]});
-  if (event == vtkCommand::InteractionEvent) {
-    // Live update while dragging; one undo step at the end.
-    case_ = c;
-    view_->setCase(c);
-    casePanel_->setCase(c);
-    verdictPanel_->showResult(view_->result(), view_->trace(), view_->step());
-    verdictPanel_->showClaims(c, view_->result());
-    statusBar()->showMessage(QString::fromStdString(verdictSummary(view_->result())));
-    return;
-  }
-  if (event == vtkCommand::EndInteractionEvent) {
-    case_ = dragStart_;
-    editCase(c, QString("Move ") + roleName(role));
-  }
 }
 
 }  // namespace vtp::studio

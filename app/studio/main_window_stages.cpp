@@ -20,6 +20,7 @@
 #include <cstring>
 
 #include <vtkCamera.h>
+#include <vtkInteractorObserver.h>
 #include <vtkRenderWindowInteractor.h>
 #include <vtkRenderer.h>
 
@@ -202,7 +203,7 @@ void MainWindow::updateExplain() {
                          : "Open a scene (File or Scenes menu).";
     }
   } else {
-    e = explainPredicateStep(case_, view_->result(), view_->trace(), view_->step());
+    e = explainPredicateStep(lab_->current(), view_->result(), view_->trace(), view_->step());
   }
   const QString html = QString::fromStdString(explanationHtml(e));
   if (html != explainHtml_) {  // setHtml resets the scroll position: only on a change
@@ -304,7 +305,8 @@ int MainWindow::exportStageVideo(const QString& path, int from, int to, int by, 
 
 void MainWindow::exportDialog() {
   const QString path = QFileDialog::getSaveFileName(
-      this, "Export screenshot", QString::fromStdString(case_.id) + ".png", "PNG images (*.png)");
+      this, "Export screenshot", QString::fromStdString(lab_->current().id) + ".png",
+      "PNG images (*.png)");
   if (!path.isEmpty()) exportScreenshot(path);
 }
 

@@ -21,6 +21,7 @@
 #include <QtTest>
 
 #include <vtkCommand.h>
+#include <vtkRenderer.h>
 
 #include <cmath>
 #include <fstream>
@@ -189,21 +190,36 @@ void PredicateLabTest::findDisagreementFindsOne() {
   QCOMPARE(again->tries, found->tries);
 }
 
+// The ball's handle dragged with the mouse on the 3D view (press on it, five moves,
+// release): the Case dock follows live, the drag is one undo step, Ctrl+Z takes it back.
 void PredicateLabTest::draggingAHandleIsOneUndoStep() {
   const int undoBefore = window_->undoStack()->count();
-  const double start[3] = {0.0, 0.0, 0.3};
-  window_->handleMoved(HandleRole::Ball, vtkCommand::StartInteractionEvent, start);
-  for (int i = 1; i <= 5; ++i) {
-    const double p[3] = {0.3 * i, 0.0, 0.3};
-    window_->handleMoved(HandleRole::Ball, vtkCommand::InteractionEvent, p);
+  QVTKOpenGLNativeWidget* w = window_->viewWidget();
+  QVERIFY(!window_->grabView().isNull());  // rendered: the handles are placed
+  vtkRenderer* ren = window_->predicateView().renderer();
+  const Vec3 b0 = window_->currentCase().ball.center;
+  ren->SetWorldPoint(b0.x, b0.y, b0.z, 1.0);
+  ren->WorldToDisplay();
+  const double* d = ren->GetDisplayPoint();
+  const double scale = w->devicePixelRatioF();
+  const QPoint at(static_cast<int>(std::lround(d[0] / scale)),
+                  static_cast<int>(std::lround(w->height() - 1 - d[1] / scale)));
+  QTest::mouseMove(w, at);
+  QTest::mousePress(w, Qt::LeftButton, Qt::NoModifier, at);
+  double live = b0.x;
+  for (int k = 1; k <= 5; ++k) {
+    QTest::mouseMove(w, at + QPoint(12 * k, 0));
+    live = window_->findChild<QDoubleSpinBox*>("ball.x")->value();
   }
-  QCOMPARE(window_->findChild<QDoubleSpinBox*>("ball.x")->value(), 1.5);
-  const double end[3] = {1.5, 0.0, 0.3};
-  window_->handleMoved(HandleRole::Ball, vtkCommand::EndInteractionEvent, end);
+  QTest::mouseRelease(w, Qt::LeftButton, Qt::NoModifier, at + QPoint(60, 0));
+  QVERIFY2(std::abs(live - b0.x) > 1e-3, "the Case dock did not follow the drag");
+  const Vec3 b1 = window_->currentCase().ball.center;
+  QVERIFY2(distance(b1, b0) > 1e-3, "the ball's handle did not follow the drag");
   QCOMPARE(window_->undoStack()->count(), undoBefore + 1);
-  QCOMPARE(window_->currentCase().ball.center.x, 1.5);
-  window_->undoStack()->undo();
-  QCOMPARE(window_->currentCase().ball.center.x, 0.0);
+  QCOMPARE(window_->undoStack()->text(undoBefore), QString("Move the ball"));
+  w->setFocus();
+  QTest::keyClick(w, Qt::Key_Z, Qt::ControlModifier);
+  QCOMPARE(window_->currentCase().ball.center, b0);
 }
 
 void PredicateLabTest::examplesMenuListsTheDatasets() {
