@@ -72,4 +72,9 @@ endif()
 install(TARGETS vtp RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 if(VTP_BUILD_GUI)
   install(TARGETS vtp-studio RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  # The Examples and Scenes menus of an installed vtp-studio read this copy (examplesFolder).
+  install(DIRECTORY ${PROJECT_SOURCE_DIR}/datasets/predicate ${PROJECT_SOURCE_DIR}/datasets/scenarios
+          DESTINATION ${CMAKE_INSTALL_DATADIR}/vtp/datasets)
+  install(FILES ${PROJECT_SOURCE_DIR}/datasets/README.md
+          DESTINATION ${CMAKE_INSTALL_DATADIR}/vtp/datasets)
 endif()

@@ -89,7 +89,8 @@ constexpr const char* kPredicateHelp =
     "  vtp predicate --demo               the same on the built-in example cases\n"
     "  vtp predicate --random N --seed S  write N random cases in the input schema\n"
     "  vtp predicate CASES.json --check   also check each case's claims (\"expect\")\n"
-    "Schema: docs/user-guide.md, \"Predicate case schema\" ({\"cases\": [...]} in, {\"results\": [...]} "
+    "Schema: docs/user-guide.md, \"Predicate case schema\" ({\"cases\": [...]} in, {\"results\": "
+    "[...]} "
     "out).\n"
     "Exit code 0 on success, 1 when --check finds a claim that does not hold, 2 on a missing\n"
     "or malformed file (the message names the case and the field).";

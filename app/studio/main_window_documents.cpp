@@ -4,6 +4,7 @@
 #include "main_window.h"
 
 #include <QAction>
+#include <QCoreApplication>
 #include <QDir>
 #include <QDragEnterEvent>
 #include <QDropEvent>
@@ -33,16 +34,21 @@
 
 namespace vtp::studio {
 
-QString examplesFolder() {
+// The datasets folder: $VTP_DATASETS when set; else the source tree's when it is there (a
+// build); else the installed copy, PREFIX/share/vtp/datasets beside PREFIX/bin.
+static QString datasetsFolder() {
   const QByteArray env = qgetenv("VTP_DATASETS");
-  if (!env.isEmpty()) return QDir(QString::fromLocal8Bit(env)).filePath("predicate");
-  return QDir(QStringLiteral(VTP_DATASETS_DIR)).filePath("predicate");
+  if (!env.isEmpty()) return QString::fromLocal8Bit(env);
+  if (QDir(QStringLiteral(VTP_DATASETS_DIR)).exists()) return QStringLiteral(VTP_DATASETS_DIR);
+  return QDir(QCoreApplication::applicationDirPath()).filePath("../share/vtp/datasets");
+}
+
+QString examplesFolder() {
+  return QDir(datasetsFolder()).filePath("predicate");
 }
 
 QString scenariosFolder() {
-  const QByteArray env = qgetenv("VTP_DATASETS");
-  if (!env.isEmpty()) return QDir(QString::fromLocal8Bit(env)).filePath("scenarios");
-  return QDir(QStringLiteral(VTP_DATASETS_DIR)).filePath("scenarios");
+  return QDir(datasetsFolder()).filePath("scenarios");
 }
 
 // Procedural scenes (seed 1) and the scenario files of datasets/scenarios.

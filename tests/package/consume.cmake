@@ -30,6 +30,16 @@ if(widgets_targets)
   endif()
 endif()
 
+# The GUI's Examples and Scenes menus read an installed copy of datasets/ when the source
+# tree is gone (examplesFolder): it is there.
+if(EXISTS ${WORK_DIR}/prefix/bin/vtp-studio)
+  foreach(f predicate/ccc-four-regions.json scenarios/maze-plan.json README.md)
+    if(NOT EXISTS ${WORK_DIR}/prefix/share/vtp/datasets/${f})
+      message(FATAL_ERROR "the install lacks share/vtp/datasets/${f}")
+    endif()
+  endforeach()
+endif()
+
 # The installed screenshot-suite function: the consumer's suite is defined (render, one
 # shot, report) against the installed executables.
 if(EXISTS ${WORK_DIR}/prefix/bin/vtp-studio)

@@ -1,6 +1,7 @@
 # A project outside this repository that uses the installed package (tests/package).
 cmake_minimum_required(VERSION 3.24)
-project(vtp_consumer LANGUAGES C CXX)
+# C++ only, as a consumer writes it: the package enables C for VTK's MPI when it must.
+project(vtp_consumer LANGUAGES CXX)
 find_package(vtp 0.1 REQUIRED)
 add_executable(consumer main.cpp)
 target_link_libraries(consumer PRIVATE vtp::core)
