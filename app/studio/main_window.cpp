@@ -25,6 +25,7 @@
 #include <QStatusBar>
 #include <QTextBrowser>
 #include <QTimer>
+#include <QUndoGroup>
 #include <QUndoStack>
 #include <QVBoxLayout>
 
@@ -72,7 +73,10 @@ MainWindow::MainWindow(QWidget* parent)
       roadmapView_(std::make_unique<RoadmapView>()) {
   setWindowTitle("VTP Studio - Predicate Lab");
   setAcceptDrops(true);
-  undo_ = new QUndoStack(this);
+  undoGroup_ = new QUndoGroup(this);
+  labUndo_ = new QUndoStack(undoGroup_);
+  sceneUndo_ = new QUndoStack(undoGroup_);
+  undoGroup_->setActiveStack(labUndo_);
   settings_ = new QSettings(this);
 
   // The 3D view.
@@ -115,8 +119,8 @@ MainWindow::MainWindow(QWidget* parent)
   verdictDock->setObjectName("verdictDock");
   verdictDock->setWidget(scrolling(verdictPanel_));
   addDockWidget(Qt::RightDockWidgetArea, verdictDock);
-  lab_ =
-      new LabController(*view_, vtkWidget_->interactor(), casePanel_, verdictPanel_, undo_, this);
+  lab_ = new LabController(*view_, vtkWidget_->interactor(), casePanel_, verdictPanel_, labUndo_,
+                           this);
   connect(lab_, &LabController::shown, this, [this](bool resetCamera, bool live) {
     if (resetCamera)
       view_->resetCamera(std::max(1, vtkWidget_->width()) /
@@ -278,9 +282,9 @@ void MainWindow::buildMenus() {
   addItem(file, "&Quit", QKeySequence::Quit, this, [this] { close(); });
 
   QMenu* edit = menuBar()->addMenu("&Edit");
-  QAction* undo = undo_->createUndoAction(this, "&Undo");
+  QAction* undo = undoGroup_->createUndoAction(this, "&Undo");
   undo->setShortcut(QKeySequence::Undo);
-  QAction* redo = undo_->createRedoAction(this, "&Redo");
+  QAction* redo = undoGroup_->createRedoAction(this, "&Redo");
   redo->setShortcut(QKeySequence::Redo);
   edit->addAction(undo);
   edit->addAction(redo);

@@ -37,6 +37,7 @@ class QSettings;
 class QStackedWidget;
 class QTextBrowser;
 class QAction;
+class QUndoGroup;
 class QUndoStack;
 class QVTKOpenGLNativeWidget;
 class QMenu;
@@ -155,7 +156,12 @@ class MainWindow : public QMainWindow {
   QPlainTextEdit* inspector() const { return inspector_; }
   // The Explain dock's text (HTML): the current step of the stage shown, in words.
   QTextBrowser* explainPanel() const { return explain_; }
-  QUndoStack* undoStack() const { return undo_; }
+  // The undo history of what the window shows: the Predicate Lab's cases in the `predicate`
+  // stage, the scene's edits (plan query, obstacles, roadmap parameters) in the others.
+  // Edit > Undo and Ctrl+Z act on it; the other history waits for its stages.
+  QUndoStack* undoStack() const;
+  QUndoStack* labUndoStack() const { return labUndo_; }
+  QUndoStack* sceneUndoStack() const { return sceneUndo_; }
   // Camera bookmarks of the scene stages (View > Camera > Bookmarks; Alt+1 to Alt+9 go to
   // the first nine), saved with the scenario. addBookmark keeps the roadmap view's camera
   // under `name` (replacing a bookmark of that name); false, with a message, in the
@@ -223,7 +229,9 @@ class MainWindow : public QMainWindow {
   QVTKOpenGLNativeWidget* vtkWidget_ = nullptr;
   CasePanel* casePanel_ = nullptr;
   VerdictPanel* verdictPanel_ = nullptr;
-  QUndoStack* undo_ = nullptr;
+  QUndoGroup* undoGroup_ = nullptr;
+  QUndoStack* labUndo_ = nullptr;
+  QUndoStack* sceneUndo_ = nullptr;
   QAction* presentationAction_ = nullptr;
   std::vector<ScenarioBookmark> bookmarks_;
   QMenu* bookmarksMenu_ = nullptr;

@@ -98,7 +98,7 @@ class PlanEditCommand : public QUndoCommand {
 
 void MainWindow::recordPlanEdit(const QString& text, const PlanQueryState& before) {
   if (samePlanState(before, planController_->state())) return;  // nothing changed
-  undo_->push(new PlanEditCommand(this, before, planController_->state(), text));
+  sceneUndo_->push(new PlanEditCommand(this, before, planController_->state(), text));
 }
 
 bool MainWindow::applyPlanState(const PlanQueryState& s, int generation) {

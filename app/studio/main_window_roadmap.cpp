@@ -5,12 +5,15 @@
 
 #include <QVTKOpenGLNativeWidget.h>
 #include <QCheckBox>
+#include <QDateTime>
 #include <QDockWidget>
 #include <QFontDatabase>
 #include <QPlainTextEdit>
 #include <QProgressDialog>
 #include <QStatusBar>
 #include <QToolBar>
+#include <QUndoCommand>
+#include <QUndoStack>
 #include <QVBoxLayout>
 
 #include <vtkCamera.h>
@@ -27,6 +30,67 @@
 #include "window_parts.h"
 
 namespace vtp::studio {
+
+namespace {
+
+bool sameSettings(const BuildSettings& a, const BuildSettings& b) {
+  return a.sampler.rMin == b.sampler.rMin && a.sampler.rMax == b.sampler.rMax &&
+         a.sampler.coverage == b.sampler.coverage && a.sampler.seed == b.sampler.seed &&
+         a.sampler.rejectionBudget == b.sampler.rejectionBudget &&
+         a.cameraRadius == b.cameraRadius && a.visibilityRays == b.visibilityRays &&
+         a.threads == b.threads;
+}
+
+// One undo step of the Roadmap dock: its parameters before and after an edit of one field,
+// in the scene (document generation) where it was made; quick edits of the same field
+// (typing "0.25" is several value changes) merge into one.
+class BuildSettingsCommand : public QUndoCommand {
+ public:
+  BuildSettingsCommand(RoadmapPanel* panel, BuildSettings before, BuildSettings after,
+                       const QString& field, int generation, const MainWindow* window)
+      : QUndoCommand("Edit " + field),
+        panel_(panel),
+        window_(window),
+        before_(before),
+        after_(after),
+        generation_(generation),
+        time_(QDateTime::currentMSecsSinceEpoch()) {}
+  int id() const override { return 0x726f6164; }  // "road"
+  bool mergeWith(const QUndoCommand* other) override {
+    const auto* o = static_cast<const BuildSettingsCommand*>(other);
+    if (o->text() != text() || o->generation_ != generation_ || o->time_ - time_ > 1500)
+      return false;
+    after_ = o->after_;
+    time_ = o->time_;
+    if (sameSettings(before_, after_)) setObsolete(true);
+    return true;
+  }
+  void undo() override { apply(before_); }
+  void redo() override {
+    if (first_) {  // pushed after the edit was made
+      first_ = false;
+      return;
+    }
+    apply(after_);
+  }
+
+ private:
+  void apply(const BuildSettings& s) {
+    if (window_->documentGeneration() != generation_) {
+      setObsolete(true);  // another scene is open: its parameters stay
+      return;
+    }
+    panel_->setSettings(s);
+  }
+  RoadmapPanel* panel_;
+  const MainWindow* window_;
+  BuildSettings before_, after_;
+  int generation_;
+  qint64 time_;
+  bool first_ = true;
+};
+
+}  // namespace
 
 void MainWindow::buildRoadmapDocks() {
   // The stage bar above the view.
@@ -45,6 +109,11 @@ void MainWindow::buildRoadmapDocks() {
   roadmapDock_->setWidget(scrolling(roadmapPanel_));
   addDockWidget(Qt::LeftDockWidgetArea, roadmapDock_);
   connect(roadmapPanel_, &RoadmapPanel::buildRequested, this, [this] { startBuild(); });
+  connect(roadmapPanel_, &RoadmapPanel::settingsEdited, this,
+          [this](const BuildSettings& before, const QString& field) {
+            sceneUndo_->push(new BuildSettingsCommand(
+                roadmapPanel_, before, roadmapPanel_->settings(), field, generation_, this));
+          });
 
   inspector_ = new QPlainTextEdit(this);
   inspector_->setObjectName("inspector");

@@ -16,6 +16,7 @@
 #include <QProgressDialog>
 #include <QStatusBar>
 #include <QTextBrowser>
+#include <QUndoGroup>
 
 #include <cstring>
 
@@ -78,6 +79,10 @@ bool MainWindow::isPlanStage() const {
   return planStageFromName(stage_.toStdString()).has_value();
 }
 
+QUndoStack* MainWindow::undoStack() const {
+  return undoGroup_->activeStack();
+}
+
 int MainWindow::step() const {
   if (isPlanStage() && compareMode_) return compare_->view().step();
   if (isPlanStage()) return planController_->view().step();
@@ -108,6 +113,8 @@ void MainWindow::setStage(const QString& name) {
         toPredicate ? view_->renderer() : roadmapView_->renderer());
   }
   stage_ = name;
+  // Ctrl+Z undoes what the stage shows: the lab's cases or the scene's edits.
+  undoGroup_->setActiveStack(toPredicate ? labUndo_ : sceneUndo_);
   PlanView& pv = planController_->view();
   if (planStage) {
     roadmapView_->setStage(RoadmapStage::Scene);

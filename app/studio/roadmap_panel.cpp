@@ -81,6 +81,22 @@ RoadmapPanel::RoadmapPanel(QWidget* parent) : QWidget(parent) {
   layout->addWidget(summary_);
   layout->addStretch(1);
   connect(build_, &QPushButton::clicked, this, &RoadmapPanel::buildRequested);
+  auto edited = [this](const QString& field) {
+    if (setting_) return;
+    const BuildSettings before = shown_;
+    shown_ = settings();
+    emit settingsEdited(before, field);
+  };
+  for (const auto& [box, field] :
+       {std::pair{rMin_, "r min"}, std::pair{rMax_, "r max"}, std::pair{coverage_, "coverage"},
+        std::pair{cameraRadius_, "camera radius"}})
+    connect(box, qOverload<double>(&QDoubleSpinBox::valueChanged), this,
+            [edited, f = QString(field)] { edited(f); });
+  for (const auto& [box, field] :
+       {std::pair{seed_, "seed"}, std::pair{budget_, "rejection budget"},
+        std::pair{rays_, "visibility rays K"}, std::pair{threads_, "threads"}})
+    connect(box, qOverload<int>(&QSpinBox::valueChanged), this,
+            [edited, f = QString(field)] { edited(f); });
   setSettings(BuildSettings{});
 }
 
@@ -98,6 +114,7 @@ BuildSettings RoadmapPanel::settings() const {
 }
 
 void RoadmapPanel::setSettings(const BuildSettings& s) {
+  setting_ = true;
   rMin_->setValue(s.sampler.rMin);
   rMax_->setValue(s.sampler.rMax);
   coverage_->setValue(s.sampler.coverage);
@@ -106,6 +123,8 @@ void RoadmapPanel::setSettings(const BuildSettings& s) {
   cameraRadius_->setValue(s.cameraRadius);
   rays_->setValue(s.visibilityRays);
   threads_->setValue(s.threads);
+  setting_ = false;
+  shown_ = settings();
 }
 
 void RoadmapPanel::setBuilding(bool building) {

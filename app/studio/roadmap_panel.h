@@ -1,7 +1,8 @@
 #pragma once
 // RoadmapPanel: the roadmap build parameters (r_min, r_max, coverage, seed, rejection
 // budget, camera radius, visibility rays K, threads) and the Build button. Widgets are
-// named "param.<field>" and "buildButton" for tests.
+// named "param.<field>" and "buildButton" for tests. A user's edit of a field says what the
+// parameters were before it (settingsEdited: the window's undo step); setSettings does not.
 
 #include <QWidget>
 
@@ -31,6 +32,8 @@ class RoadmapPanel : public QWidget {
 
  signals:
   void buildRequested();
+  // The user changed `field` (its label, "r min"); `before` is the parameters before.
+  void settingsEdited(const vtp::studio::BuildSettings& before, const QString& field);
 
  private:
   QDoubleSpinBox* rMin_;
@@ -44,6 +47,8 @@ class RoadmapPanel : public QWidget {
   QPushButton* build_;
   QLabel* description_ = nullptr;
   QLabel* summary_;
+  BuildSettings shown_;   // what the fields held after the last edit or setSettings
+  bool setting_ = false;  // setSettings is filling the fields
 };
 
 }  // namespace vtp::studio

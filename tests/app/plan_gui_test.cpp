@@ -19,6 +19,8 @@
 #include <QLabel>
 #include <QLineEdit>
 #include <QListWidget>
+#include <QMenu>
+#include <QMenuBar>
 #include <QProgressDialog>
 #include <QPushButton>
 #include <QScrollArea>
@@ -96,6 +98,7 @@ class PlanGuiTest : public QObject {
   void noVisibleTextIsClipped();
   void explainSaysWhatEachStepDecided();
   void planEditsUndoAndRedoWithTheKeyboard();
+  void theLabAndTheSceneKeepTheirOwnUndoHistories();
   void presentationModeEnlargesTextsForAProjector();
   void plotsMarkWhereTheCameraIs();
   void aStageExportsAsAVideoAndCancelLeavesNoFile();
@@ -517,6 +520,46 @@ void PlanGuiTest::explainSaysWhatEachStepDecided() {
   text = explain->toPlainText();
   const Ball& s4 = window_->roadmap()->spheres.at(4);
   QVERIFY2(text.contains("sphere 4") && text.contains("radius " + f3(s4.radius)), qPrintable(text));
+}
+
+// Ctrl+Z undoes what the stage shows (the newcomer's walk-through: in a plan stage, a
+// second Ctrl+Z silently took back a Lab edit made before). A case edit typed in the Lab,
+// an obstacle added in the search stage: there Ctrl+Z removes the obstacle, and again does
+// nothing (Edit > Undo is disabled) while the Lab keeps its edit; back in the Lab, Ctrl+Z
+// takes the case edit back.
+void PlanGuiTest::theLabAndTheSceneKeepTheirOwnUndoHistories() {
+  window_->stageBar()->setStage("predicate");
+  const double x0 = window_->currentCase().ball.center.x;
+  auto* bx = child<QDoubleSpinBox>("ball.x");
+  bx->setFocus();
+  bx->selectAll();
+  QTest::keyClicks(bx, "0.7");
+  QTest::keyClick(bx, Qt::Key_Return);
+  QCOMPARE(window_->currentCase().ball.center.x, 0.7);
+
+  window_->stageBar()->setStage("search");
+  PlanController* pc = window_->planController();
+  const std::size_t n = pc->query().obstacles.size();
+  QTest::mouseClick(child<QPushButton>("plan.addObstacle"), Qt::LeftButton);
+  QCOMPARE(pc->query().obstacles.size(), n + 1);
+  waitForPlan();
+  QVTKOpenGLNativeWidget* w = window_->viewWidget();
+  w->setFocus();
+  QTest::keyClick(w, Qt::Key_Z, Qt::ControlModifier);
+  QCOMPARE(pc->query().obstacles.size(), n);
+  QTest::keyClick(w, Qt::Key_Z, Qt::ControlModifier);
+  QCOMPARE(window_->currentCase().ball.center.x, 0.7);  // the Lab's edit stays
+  QAction* undo = nullptr;
+  for (QAction* a : window_->menuBar()->actions())
+    if (a->text().remove('&') == "Edit") undo = a->menu()->actions().value(0);
+  QVERIFY(undo);
+  QVERIFY2(!undo->isEnabled(), qPrintable(undo->text()));
+
+  window_->stageBar()->setStage("predicate");
+  QVERIFY(undo->isEnabled());
+  w->setFocus();
+  QTest::keyClick(w, Qt::Key_Z, Qt::ControlModifier);
+  QCOMPARE(window_->currentCase().ball.center.x, x0);
 }
 
 // Plan edits are undo steps like the Lab's (they were not): an obstacle added with the Plan

@@ -24,6 +24,7 @@
 #include <QTemporaryDir>
 #include <QTimer>
 #include <QToolButton>
+#include <QUndoStack>
 #include <QtTest>
 
 #include <vtkRenderer.h>
@@ -59,6 +60,7 @@ class RoadmapGuiTest : public QObject {
   void playRangeFromKeysOnTheView();
   void cameraPresetsFrameTheStage();
   void aBuildThatCannotStartSaysWhy();
+  void roadmapParameterEditsUndoAndRedo();
 
  private:
   QString scenario() const { return QDir(scenariosFolder()).filePath("maze-small.json"); }
@@ -139,6 +141,47 @@ void RoadmapGuiTest::buildsThroughTheGuiAndCancelsALargerBuild() {
   QVERIFY(window_->statusBar()->currentMessage().contains("cancelled"));
   QVERIFY(!dialog->isVisible());
   QVERIFY(child<QPushButton>("buildButton")->isEnabled());
+}
+
+// The Roadmap dock's parameters are undo steps like the plan's (issue 16: they were not):
+// "0.25" typed into r min is one step, a coverage typed after it another; Ctrl+Z on the 3D
+// view takes them back one by one, Ctrl+Shift+Z redoes. Opening a scenario sets its
+// parameters without an undo step.
+void RoadmapGuiTest::roadmapParameterEditsUndoAndRedo() {
+  QUndoStack* undo = window_->undoStack();
+  const int steps = undo->count();
+  auto* rMin = child<QDoubleSpinBox>("param.rMin");
+  auto* coverage = child<QDoubleSpinBox>("param.coverage");
+  const double rMin0 = rMin->value(), coverage0 = coverage->value();
+  rMin->setFocus();
+  rMin->selectAll();
+  QTest::keyClicks(rMin, "0.25");
+  QTest::keyClick(rMin, Qt::Key_Return);
+  QCOMPARE(rMin->value(), 0.25);
+  QCOMPARE(undo->count(), steps + 1);
+  QCOMPARE(undo->text(steps), QString("Edit r min"));
+  coverage->setFocus();
+  coverage->selectAll();
+  QTest::keyClicks(coverage, "0.55");
+  QTest::keyClick(coverage, Qt::Key_Return);
+  QCOMPARE(coverage->value(), 0.55);
+  QCOMPARE(undo->count(), steps + 2);
+
+  QVTKOpenGLNativeWidget* w = window_->viewWidget();
+  w->setFocus();
+  QTest::keyClick(w, Qt::Key_Z, Qt::ControlModifier);
+  QCOMPARE(coverage->value(), coverage0);
+  QCOMPARE(rMin->value(), 0.25);
+  QTest::keyClick(w, Qt::Key_Z, Qt::ControlModifier);
+  QCOMPARE(rMin->value(), rMin0);
+  QTest::keyClick(w, Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier);
+  QCOMPARE(rMin->value(), 0.25);
+  // The parameters the build uses are the ones shown.
+  QCOMPARE(window_->roadmapPanel()->settings().sampler.rMin, 0.25);
+
+  const int before = undo->count();
+  QVERIFY(window_->openScenarioFile(scenario()));
+  QCOMPARE(window_->undoStack()->count(), before);  // a scenario's parameters: no undo step
 }
 
 // Build clicked with r max below r min, a second Ctrl+B while a build runs, Build with no
