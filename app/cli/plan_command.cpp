@@ -131,6 +131,8 @@ Roadmap obtainRoadmap(const Scenario& s, const TriangleMesh& mesh, const RayScen
                          "; not overwriting it (name a roadmap file, or a new one)");
       err << "vtp plan: rebuilding the cache " << file << ": " << errorText(e) << '\n';
     }
+  } else if (cache) {
+    err << "vtp plan: building the cache " << file << ": it does not exist yet\n";
   }
   const ScenarioBuild b = s.roadmap.build.value_or(ScenarioBuild{});
   SamplerParams p;

@@ -63,6 +63,7 @@
 #include "vtp/widgets/predicate_view.h"
 #include "vtp/widgets/verdict_text.h"
 #include "vtp/widgets/view_style.h"
+#include "wheel_guard.h"
 #include "window_parts.h"
 
 namespace vtp::studio {
@@ -73,6 +74,8 @@ MainWindow::MainWindow(QWidget* parent)
       roadmapView_(std::make_unique<RoadmapView>()) {
   setWindowTitle("VTP Studio - Predicate Lab");
   setAcceptDrops(true);
+  // Fields take the wheel only when focused; else it scrolls their dock.
+  qApp->installEventFilter(new WheelGuard(this));
   undoGroup_ = new QUndoGroup(this);
   labUndo_ = new QUndoStack(undoGroup_);
   sceneUndo_ = new QUndoStack(undoGroup_);
@@ -303,8 +306,12 @@ void MainWindow::buildMenus() {
           [this] { stageBar_->setPlayFrom(step()); });
   addItem(tools, "Play &to this step", QKeySequence("Ctrl+]"), this,
           [this] { stageBar_->setPlayTo(step()); });
-  addItem(tools, "Play the &whole stage", QKeySequence("Ctrl+\\"), this,
-          [this] { stageBar_->clearPlayRange(); });
+  addItem(tools, "Play the &whole stage", QKeySequence("Ctrl+\\"), this, [this] {
+    // The range goes, and play starts again from the stage's first step.
+    stageBar_->clearPlayRange();
+    stageBar_->setStep(0);
+    stageBar_->setPlaying(true);
+  });
 
   QMenu* help = menuBar()->addMenu("&Help");
   addItem(help, "This &stage", QKeySequence(Qt::Key_F1), this, [this] {
@@ -480,7 +487,8 @@ void MainWindow::fitSideDocks() {
     const int need = scroll->widget()->minimumSizeHint().width() +
                      scroll->verticalScrollBar()->sizeHint().width() + 2;
     docks << d;
-    widths << std::min(need, most);
+    // Wider where the panel needs it (up to a third of the window), never narrower.
+    widths << std::max(d->width(), std::min(need, most));
   }
   resizeDocks(docks, widths, Qt::Horizontal);
 }

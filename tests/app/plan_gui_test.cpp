@@ -19,6 +19,7 @@
 #include <QLabel>
 #include <QLineEdit>
 #include <QListWidget>
+#include <QMap>
 #include <QMenu>
 #include <QMenuBar>
 #include <QProgressDialog>
@@ -33,6 +34,7 @@
 #include <QTimer>
 #include <QToolButton>
 #include <QUndoStack>
+#include <QWheelEvent>
 #include <QtTest>
 
 #include <cmath>
@@ -99,6 +101,7 @@ class PlanGuiTest : public QObject {
   void explainSaysWhatEachStepDecided();
   void planEditsUndoAndRedoWithTheKeyboard();
   void theLabAndTheSceneKeepTheirOwnUndoHistories();
+  void theWheelScrollsTheDockUnlessAFieldHasTheFocus();
   void presentationModeEnlargesTextsForAProjector();
   void plotsMarkWhereTheCameraIs();
   void aStageExportsAsAVideoAndCancelLeavesNoFile();
@@ -522,6 +525,38 @@ void PlanGuiTest::explainSaysWhatEachStepDecided() {
   QVERIFY2(text.contains("sphere 4") && text.contains("radius " + f3(s4.radius)), qPrintable(text));
 }
 
+// A wheel turn over the obstacle radius field of the Plan dock (the newcomer's walk-through:
+// scrolling the dock edited the radius under the pointer and replanned): without the
+// focus the field keeps its value, no undo step is made, and the dock scrolls instead.
+void PlanGuiTest::theWheelScrollsTheDockUnlessAFieldHasTheFocus() {
+  auto* radius = child<QDoubleSpinBox>("plan.obstacleRadius");
+  QVERIFY(radius->isEnabled());
+  const double r0 = radius->value();
+  const int steps = window_->undoStack()->count();
+  window_->viewWidget()->setFocus();
+  QVERIFY(!radius->hasFocus());
+  auto wheel = [radius](int delta) {
+    const QPointF at(radius->width() / 2.0, radius->height() / 2.0);
+    QWheelEvent e(at, radius->mapToGlobal(at.toPoint()), QPoint(), QPoint(0, delta), Qt::NoButton,
+                  Qt::NoModifier, Qt::NoScrollPhase, false);
+    QApplication::sendEvent(radius, &e);
+  };
+  QScrollArea* area = nullptr;
+  for (QWidget* p = radius->parentWidget(); p != nullptr && area == nullptr; p = p->parentWidget())
+    area = qobject_cast<QScrollArea*>(p);
+  QVERIFY(area);
+  area->verticalScrollBar()->setValue(0);
+  wheel(-120);
+  wheel(-120);
+  QCOMPARE(radius->value(), r0);
+  QCOMPARE(window_->undoStack()->count(), steps);
+  QCOMPARE(radius->focusPolicy(), Qt::StrongFocus);  // the wheel gives it no focus
+  // The dock scrolled instead, when it has anything to scroll.
+  if (area->verticalScrollBar()->maximum() > 0) QVERIFY(area->verticalScrollBar()->value() > 0);
+  // (With the focus the field takes the wheel; a window under Xvfb without a window manager
+  // cannot be made active, so that half is not driven here.)
+}
+
 // Ctrl+Z undoes what the stage shows (the newcomer's walk-through: in a plan stage, a
 // second Ctrl+Z silently took back a Lab edit made before). A case edit typed in the Lab,
 // an obstacle added in the search stage: there Ctrl+Z removes the obstacle, and again does
@@ -879,9 +914,12 @@ QString PlanGuiTest::clippedTexts() const {
 
 void PlanGuiTest::noVisibleTextIsClipped() {
   window_->resize(1280, 800);
+  // (Retried for two seconds: under load a wrapping label gets its height a layout pass
+  // later; a text that is clipped stays clipped.)
   auto check = [&](const QString& where) {
-    const QString clipped = clippedTexts();
-    QVERIFY2(clipped.isEmpty(), qPrintable(where + ": " + clipped));
+    QString clipped;
+    QTRY_VERIFY2_WITH_TIMEOUT((clipped = clippedTexts()).isEmpty(),
+                              qPrintable(where + ": " + clipped), 2000);
   };
   for (const char* stage : {"search", "obstacles", "cones", "smoothing", "camera"}) {
     window_->stageBar()->setStage(stage);
@@ -932,9 +970,24 @@ void PlanGuiTest::presentationModeEnlargesTextsForAProjector() {
   QVERIFY2(before > 0, "no title in the view");
   const double points = QApplication::font().pointSizeF();
   QWidget* view = window_->viewWidget();
+  QMap<QString, int> dockWidths;
+  for (QDockWidget* d : window_->findChildren<QDockWidget*>())
+    if (d->isVisible() && !d->isFloating()) dockWidths[d->objectName()] = d->width();
   view->setFocus();
   QTest::keyClick(view, Qt::Key_F5);
   QVERIFY(window_->presentationMode());
+  // The docks' texts grew: no side dock got narrower (the newcomer saw them shrink).
+  QApplication::processEvents();
+  for (QDockWidget* d : window_->findChildren<QDockWidget*>()) {
+    const Qt::DockWidgetArea area = window_->dockWidgetArea(d);
+    if (dockWidths.contains(d->objectName()) && d->isVisible() &&
+        (area == Qt::LeftDockWidgetArea || area == Qt::RightDockWidgetArea))
+      QVERIFY2(d->width() >= dockWidths[d->objectName()],
+               qPrintable(QString("%1: %2 px, was %3")
+                              .arg(d->objectName())
+                              .arg(d->width())
+                              .arg(dockWidths[d->objectName()])));
+  }
   const int after = titleSize();
   QVERIFY2(after >= before * 1.3,
            qPrintable(QString("title %1 pt, was %2").arg(after).arg(before)));

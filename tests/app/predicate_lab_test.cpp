@@ -5,10 +5,12 @@
 #include <QApplication>
 #include <QDialog>
 #include <QDir>
+#include <QDockWidget>
 #include <QDoubleSpinBox>
 #include <QGroupBox>
 #include <QLabel>
 #include <QListWidget>
+#include <QMap>
 #include <QMenu>
 #include <QMenuBar>
 #include <QPushButton>
@@ -58,6 +60,7 @@ class PredicateLabTest : public QObject {
   void helpExplainsTheStageAndTheWords();
   void aStageExportsAsAnImageSequence();
   void explainGivesEachThesisStepsNumbers();
+  void presentationModeNeverNarrowsTheDocks();
 
  private:
   QString example(const QString& name) const { return QDir(examplesFolder()).filePath(name); }
@@ -429,6 +432,49 @@ int main(int argc, char** argv) {
   QApplication app(argc, argv);
   PredicateLabTest test;
   return QTest::qExec(&test, argc, argv);
+}
+
+// F5 in the Lab at 1280 x 800 (the newcomer's walk-through: the Case and Verdicts docks got
+// narrower, 410 to 330 px, and their texts were cut): every side dock is at least as wide
+// as before; F5 again restores the layout.
+void PredicateLabTest::presentationModeNeverNarrowsTheDocks() {
+  window_->resize(1280, 800);
+  QApplication::processEvents();
+  // The user widened the docks (as the newcomer's were, 410 and 390 px).
+  QList<QDockWidget*> sides;
+  for (QDockWidget* d : window_->findChildren<QDockWidget*>()) {
+    const Qt::DockWidgetArea area = window_->dockWidgetArea(d);
+    if (d->isVisible() && (area == Qt::LeftDockWidgetArea || area == Qt::RightDockWidgetArea))
+      sides << d;
+  }
+  QList<int> wide;
+  for (int k = 0; k < sides.size(); ++k)
+    wide << 400;
+  window_->resizeDocks(sides, wide, Qt::Horizontal);
+  QApplication::processEvents();
+  QMap<QString, int> before;
+  for (QDockWidget* d : window_->findChildren<QDockWidget*>()) {
+    const Qt::DockWidgetArea area = window_->dockWidgetArea(d);
+    if (d->isVisible() && (area == Qt::LeftDockWidgetArea || area == Qt::RightDockWidgetArea))
+      before[d->objectName()] = d->width();
+  }
+  QVERIFY(!before.isEmpty());
+  QWidget* view = window_->viewWidget();
+  view->setFocus();
+  QTest::keyClick(view, Qt::Key_F5);
+  QVERIFY(window_->presentationMode());
+  QTest::qWait(50);  // the docks are fitted once laid out
+  for (auto it = before.begin(); it != before.end(); ++it) {
+    auto* d = window_->findChild<QDockWidget*>(it.key());
+    QVERIFY2(
+        d->width() >= it.value(),
+        qPrintable(QString("%1: %2 px, was %3").arg(it.key()).arg(d->width()).arg(it.value())));
+  }
+  QTest::keyClick(view, Qt::Key_F5);
+  QVERIFY(!window_->presentationMode());
+  QTest::qWait(50);
+  for (auto it = before.begin(); it != before.end(); ++it)
+    QCOMPARE(window_->findChild<QDockWidget*>(it.key())->width(), it.value());
 }
 
 #include "predicate_lab_test.moc"

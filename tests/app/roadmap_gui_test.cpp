@@ -458,9 +458,15 @@ void RoadmapGuiTest::playRangeFromKeysOnTheView() {
   QCOMPARE(window_->step(), 25);
   for (const int s : seen)
     QVERIFY2(s >= 10 && s <= 25, qPrintable(QString::number(s)));
+  // Ctrl+\ plays the whole stage again: no range, from the first step (the newcomer's
+  // walk-through: it only cleared the range).
   QTest::keyClick(viewWidget, Qt::Key_Backslash, Qt::ControlModifier);
   QVERIFY(!bar->hasPlayRange());
-  QCOMPARE(of->text(), QString("25 of %1").arg(bar->last()));
+  QVERIFY(bar->playing());
+  QVERIFY(window_->step() < 10);
+  QTRY_VERIFY_WITH_TIMEOUT(window_->step() > 25, 10000);  // beyond the old range's end
+  bar->setPlaying(false);
+  QCOMPARE(of->text(), QString("%1 of %2").arg(window_->step()).arg(bar->last()));
   window_->setStep(5);
   QTest::keyClick(viewWidget, Qt::Key_BracketLeft, Qt::ControlModifier);
   QCOMPARE(bar->playTo(), bar->last());

@@ -244,6 +244,10 @@ TEST(PlanCli, CacheIsRebuiltForALargerCameraAndSaysWhy) {
   const std::string cache = dir + "/cache.vtpmap";
   const ProcessResult text = runVtp({"plan", scenario(dir, "a"), "--cache", cache});
   ASSERT_EQ(text.exitCode, 0) << text.err;
+  // A missing cache is built, and the user is told so (the newcomer saw no message).
+  EXPECT_NE(text.err.find("building the cache " + cache + ": it does not exist yet"),
+            std::string::npos)
+      << text.err;
   // The text form without obstacles says so, not "null m (obstacles)".
   EXPECT_NE(text.out.find("no obstacles"), std::string::npos) << text.out;
   EXPECT_EQ(text.out.find("null"), std::string::npos) << text.out;

@@ -192,3 +192,57 @@ TEST(ViewOverlay, TheLegendLeavesASceneShownWhereItStands) {
 
 }  // namespace
 }  // namespace vtp
+
+namespace vtp {
+namespace {
+
+// The domain's corners in normalized device x (-1 left, 1 right) as r's camera sees them.
+std::vector<double> cornersNdcX(vtkRenderer* ren, const Aabb& d) {
+  std::vector<double> xs;
+  const int* size = ren->GetSize();
+  for (const Vec3& c : corners(d)) {
+    ren->SetWorldPoint(c.x, c.y, c.z, 1.0);
+    ren->WorldToDisplay();
+    xs.push_back(2.0 * ren->GetDisplayPoint()[0] / size[0] - 1.0);
+  }
+  return xs;
+}
+
+// A scenario's view (RoadmapView::setCamera) made for 800 x 600 keeps its horizontal field
+// in a portrait view between docks (the newcomer's walk-through: maze-plan opened with its
+// goal cut off at the right edge): every corner of the domain lands at the same horizontal
+// place as at 800 x 600; wider than 4:3 the view keeps its 30 degrees high.
+TEST(RoadmapView, AGivenViewKeepsItsWidthInAPortraitWindow) {
+  const TriangleMesh mesh = makeProceduralScene("maze", 1);
+  Aabb d;
+  for (const Vec3& v : mesh.vertices)
+    d.extend(v);
+  const Vec3 c = d.center();
+  std::vector<double> designed;
+  for (const auto& [w, h] : {std::pair{800, 600}, std::pair{450, 600}, std::pair{1200, 600}}) {
+    RoadmapView view;
+    view.setScene(mesh, d, "maze");
+    vtkNew<vtkRenderWindow> window;
+    window->SetOffScreenRendering(1);
+    window->SetSize(w, h);
+    view.attach(window);
+    view.setCamera(c + Vec3{-6.0, 14.0, 9.0}, c, {0.0, 1.0, 0.0});
+    window->Render();
+    const std::vector<double> xs = cornersNdcX(view.renderer(), d);
+    const double angle = view.renderer()->GetActiveCamera()->GetViewAngle();
+    if (w == 800) {
+      designed = xs;
+      EXPECT_DOUBLE_EQ(angle, 30.0);
+    } else if (w == 450) {
+      for (std::size_t k = 0; k < xs.size(); ++k)
+        EXPECT_NEAR(xs[k], designed[k], 1e-6) << "corner " << k << " at 450 x 600";
+      EXPECT_GT(angle, 30.0);
+    } else {
+      EXPECT_DOUBLE_EQ(angle, 30.0) << "wider than 4:3: 30 degrees high";
+    }
+    view.detach(window);
+  }
+}
+
+}  // namespace
+}  // namespace vtp

@@ -296,6 +296,7 @@ void RoadmapView::fitDomainIntoFreeArea(vtkCamera& cam, const Aabb& d, double as
 void RoadmapView::resetCamera(double aspect, int widthPx) {
   const Aabb& d = impl_->domain;
   vtkCamera* cam = impl_->scene->GetActiveCamera();
+  impl_->explicitView = false;
   if (d.empty()) {
     impl_->scene->ResetCamera();
     return;
@@ -322,6 +323,7 @@ void RoadmapView::resetCamera(double aspect, int widthPx) {
 
 void RoadmapView::setCamera(const Vec3& position, const Vec3& focalPoint, const Vec3& up) {
   vtkCamera* cam = impl_->scene->GetActiveCamera();
+  impl_->explicitView = true;
   cam->SetViewAngle(30.0);
   cam->SetWindowCenter(0.0, 0.0);
   cam->SetPosition(position.x, position.y, position.z);

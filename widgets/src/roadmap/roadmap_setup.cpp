@@ -1,6 +1,7 @@
 // RoadmapView's persistent actors (mesh, domain, spheres, free balls, portals, graph),
 // its overlay and axes marker, created once; the overlay laid out before each render.
 
+#include <vtkCamera.h>
 #include <vtkCaptionActor2D.h>
 #include <vtkLightKit.h>
 #include <vtkNew.h>
@@ -12,6 +13,8 @@
 #include <vtkTextProperty.h>
 
 #include <algorithm>
+#include <cmath>
+#include <numbers>
 
 #include "../view_text.h"
 #include "roadmap_view_impl.h"
@@ -221,6 +224,23 @@ void RoadmapView::Impl::onSceneStart(vtkObject*, unsigned long, void* self, void
   view_text::syncMarkerCamera(impl->scene, impl->marker);
   view_text::applyBackground(impl->scene);
 
+  if (impl->explicitView) {
+    // 30 degrees high at 4:3 and wider; narrower (a portrait view between docks) the same
+    // horizontal field, so that the sides the view was made to show are not cut off.
+    const int* size = impl->scene->GetSize();
+    const double aspect = std::max(size[0], 1) / static_cast<double>(std::max(size[1], 1));
+    constexpr double kDesigned = 4.0 / 3.0;
+    const double angle =
+        aspect >= kDesigned
+            ? 30.0
+            : 2.0 * std::atan(std::tan(15.0 * std::numbers::pi / 180.0) * kDesigned / aspect) *
+                  180.0 / std::numbers::pi;
+    vtkCamera* cam = impl->scene->GetActiveCamera();
+    if (std::abs(cam->GetViewAngle() - angle) > 1e-9) {
+      cam->SetViewAngle(angle);
+      impl->scene->ResetCameraClippingRange();
+    }
+  }
   ViewOverlay::Frame frame;
   if (impl->sceneSet && !impl->domain.empty()) frame.scene = corners(impl->domain);
   impl->overlay.layout(impl->scene, frame);

@@ -93,6 +93,9 @@ struct RoadmapView::Impl {
   vtkNew<vtkLookupTable> parentTable;  // one colour: impostors without a visibility table
 
   bool sceneSet = false;
+  // The camera was given (setCamera: a scenario's view, a bookmark, a preset): it keeps at
+  // least the horizontal field it has at 4:3 in a narrower view (onSceneStart).
+  bool explicitView = false;
   std::string sceneName;
   Aabb domain;
   std::size_t triangleCount = 0;
