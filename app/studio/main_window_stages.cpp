@@ -273,6 +273,7 @@ int MainWindow::exportStageVideo(const QString& path, int from, int to, int by, 
   progress.setWindowModality(Qt::WindowModal);
   progress.setMinimumDuration(0);
   int written = 0;
+  QString done;  // the status bar's last words
   try {
     VideoWriter video(path.toStdString(), fps);
     for (int k = 0; k < count; ++k) {
@@ -292,21 +293,23 @@ int MainWindow::exportStageVideo(const QString& path, int from, int to, int by, 
     }
     if (progress.wasCanceled()) {
       written = 0;  // the writer removes its temporary file; the target is untouched
-      statusBar()->showMessage("Video export cancelled: nothing written");
+      done = "Video export cancelled: nothing written";
     } else {
       video.finish();
       written = video.frames();
-      statusBar()->showMessage(QString("Exported %1 frames of the %2 stage at %3 per second to %4")
-                                   .arg(written)
-                                   .arg(stage_)
-                                   .arg(fps)
-                                   .arg(path));
+      done = QString("Exported %1 frames of the %2 stage at %3 per second to %4")
+                 .arg(written)
+                 .arg(stage_)
+                 .arg(fps)
+                 .arg(path);
     }
   } catch (const std::exception& e) {
     written = 0;
     showError("Cannot export the video", QString::fromStdString(e.what()));
   }
   setStep(original);
+  // After the step is back: showing it writes the status bar too.
+  if (!done.isEmpty()) statusBar()->showMessage(done);
   return written;
 }
 

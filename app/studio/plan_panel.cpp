@@ -270,10 +270,12 @@ QString metricsHtml(const PlanRecords& r) {
 }
 
 QString comparisonHtml(const PlanRecords& a, const PlanRecords& b) {
+  // A header on two lines ("A: hull," over "alpha 2.0"): the table stays as narrow as the
+  // dock (on one line it could give the Plan dock a horizontal scroll bar).
   auto head = [](int side, const PlanRecords& r) {
     return "<th style='color:" + QString::fromStdString(hexName(kCompareColor[side])) + "'>" +
            QString(kCompareLabel[side]) + ": " +
-           QString::fromStdString(planLabel(r)).toHtmlEscaped() + "</th>";
+           QString::fromStdString(planLabel(r)).toHtmlEscaped().replace(", ", ",<br>") + "</th>";
   };
   // Padded cells: the two headers ("A: hull, alpha 2.0", "B: ...") never run together.
   QString h =

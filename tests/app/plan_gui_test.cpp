@@ -42,8 +42,10 @@
 #include <vtkActor2DCollection.h>
 #include <vtkCamera.h>
 #include <vtkCommand.h>
+#include <vtkPropCollection.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
+#include <vtkRendererCollection.h>
 #include <vtkTextActor.h>
 #include <vtkTextProperty.h>
 
@@ -327,6 +329,15 @@ void PlanGuiTest::compareModeShowsTwoSynchronisedViews() {
   QVERIFY(!cv.view(0).countsText().empty() && !cv.view(1).countsText().empty());
   QVERIFY(child<QLabel>("compare.table")->text().contains("B: segment"));
   QVERIFY(child<QLabel>("compare.table")->text().contains("visibility"));
+  // The Plan dock's own copy of the table fits the dock at 1280 x 800: no horizontal scroll
+  // bar (the newcomer's walk-through: one-line headers widened it, "Delete obstacle" cut).
+  window_->resize(1280, 800);
+  QScrollArea* planArea = nullptr;
+  for (QWidget* p = child<QLabel>("plan.comparison")->parentWidget();
+       p != nullptr && planArea == nullptr; p = p->parentWidget())
+    planArea = qobject_cast<QScrollArea*>(p);
+  QVERIFY(planArea);
+  QTRY_COMPARE(planArea->horizontalScrollBar()->maximum(), 0);
   // One camera: orbiting A moves B, and B is rendered again.
   vtkCamera* camA = cv.base(0).renderer()->GetActiveCamera();
   QCOMPARE(camA, cv.base(1).renderer()->GetActiveCamera());
@@ -720,6 +731,9 @@ void PlanGuiTest::aStageExportsAsAVideoAndCancelLeavesNoFile() {
   const QString path = dir.filePath("camera.ogv");
   QCOMPARE(window_->exportStageVideo(path, 0, 60, 3), 21);
   QCOMPARE(window_->planController()->view().step(), 7);
+  // The status bar says so (the newcomer saw the step's line there instead).
+  QVERIFY2(window_->statusBar()->currentMessage().startsWith("Exported 21 frames"),
+           qPrintable(window_->statusBar()->currentMessage()));
   QFile f(path);
   QVERIFY(f.open(QIODevice::ReadOnly));
   const QByteArray head = f.read(64);
@@ -745,6 +759,8 @@ void PlanGuiTest::aStageExportsAsAVideoAndCancelLeavesNoFile() {
   QVERIFY(!QFile::exists(cancelled));
   QCOMPARE(QDir(dir.path()).entryList({"*.part-*"}, QDir::Files).size(), 0);
   QCOMPARE(window_->planController()->view().step(), 7);
+  QCOMPARE(window_->statusBar()->currentMessage(),
+           QString("Video export cancelled: nothing written"));
 }
 
 // Camera bookmarks: Ctrl+Shift+K on the 3D view asks for a name (typed into the dialog) and
@@ -926,6 +942,30 @@ void PlanGuiTest::noVisibleTextIsClipped() {
     waitForPlan();
     check(QString("stage ") + stage);
   }
+  // The camera stage's inset (a third of the view, 0.34 wide) holds its whole title
+  // (the newcomer saw "camera view: focus hidd" in a portrait view between docks).
+  QVERIFY(!window_->grabView().isNull());
+  vtkRendererCollection* renderers = window_->viewWidget()->renderWindow()->GetRenderers();
+  renderers->InitTraversal();
+  int insets = 0;
+  while (vtkRenderer* r = renderers->GetNextItem()) {
+    const double* vp = r->GetViewport();
+    if (!(vp[2] < 0.5 && vp[3] < 0.5) || !r->GetDraw()) continue;  // not the inset
+    vtkPropCollection* props = r->GetViewProps();
+    props->InitTraversal();
+    while (vtkProp* p = props->GetNextProp())
+      if (auto* t = vtkTextActor::SafeDownCast(p); t != nullptr && t->GetInput() != nullptr) {
+        double bb[4];
+        t->GetBoundingBox(r, bb);
+        const int* px = r->GetSize();
+        QVERIFY2(bb[1] - bb[0] <= px[0], qPrintable(QString("\"%1\" is %2 px wide in a %3 px inset")
+                                                        .arg(t->GetInput())
+                                                        .arg(bb[1] - bb[0])
+                                                        .arg(px[0])));
+        ++insets;
+      }
+  }
+  QCOMPARE(insets, 1);
   // The Plots dock (tabbed with Plan): its legends are whole (QtCharts' own legend cut
   // "smoothed (69 %)" to "smoothed (6..." at the default width), with every series named,
   // the cursor's entry too in the camera stage.

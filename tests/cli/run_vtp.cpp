@@ -62,11 +62,17 @@ ProcessResult runVtp(const std::vector<std::string>& args) {
   // VTP_TEST_CLI_EXE runs the same tests against another build of vtp (an older one, to
   // see a regression test fail on the code it guards against).
   const char* other = std::getenv("VTP_TEST_CLI_EXE");
-  std::string command =
-      "timeout -k 5 300 " + shellQuote(other != nullptr && *other != 0 ? other : VTP_CLI_EXE);
-  for (const std::string& a : args)
-    command += " " + shellQuote(a);
-  command += " >" + shellQuote(outPath) + " 2>" + shellQuote(errPath);
+  // (Appended piece by piece: GCC 12 warns, falsely, on "literal" + std::string&&.)
+  std::string command = "timeout -k 5 300 ";
+  command += shellQuote(other != nullptr && *other != 0 ? other : VTP_CLI_EXE);
+  for (const std::string& a : args) {
+    command += ' ';
+    command += shellQuote(a);
+  }
+  command += " >";
+  command += shellQuote(outPath);
+  command += " 2>";
+  command += shellQuote(errPath);
 
   ProcessResult r;
   const int status = std::system(command.c_str());

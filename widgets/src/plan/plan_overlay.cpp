@@ -10,6 +10,7 @@
 #include <vtkTextProperty.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include "../view_text.h"
 #include "plan_view_impl.h"
@@ -164,6 +165,19 @@ void PlanView::Impl::layout() {
       {timelineRect[0], timelineRect[1], timelineRect[2], timelineRect[3] + 20.0 * k});
   frame.keepClear.push_back(occlusionPanel);
   overlay.layout(ren, frame);
+  if (cameraView->GetDraw() && insetText->GetInput() != nullptr) {
+    // The inset's title at the text scale, smaller where the inset is too narrow for it (a
+    // portrait view between docks cut "focus hidden" to "focus hidd").
+    vtkTextProperty* tp = insetText->GetTextProperty();
+    const double room = 0.34 * w * 0.94;
+    int font = static_cast<int>(std::lround(13.0 * k));
+    for (;; --font) {
+      tp->SetFontSize(font);
+      double bb[4];
+      insetText->GetBoundingBox(cameraView, bb);
+      if (bb[1] - bb[0] <= room || font <= 7) break;
+    }
+  }
 }
 
 }  // namespace vtp
