@@ -38,6 +38,7 @@ if(VTP_BUILD_GUI)
     studio/main_window_roadmap.cpp
     studio/build_controller.cpp
     studio/lab_controller.cpp
+    studio/compare_controller.cpp
     studio/main_window_documents.cpp
     studio/main_window_lab.cpp
     studio/main_window_plan.cpp

@@ -45,6 +45,7 @@
 
 #include "build_controller.h"
 #include "case_panel.h"
+#include "compare_controller.h"
 #include "compare_widget.h"
 #include "disagreement.h"
 #include "help_texts.h"
@@ -93,19 +94,17 @@ MainWindow::MainWindow(QWidget* parent)
   // the release, which the trackball style takes while it holds the mouse (issue 16).
   vtkWidget_->installEventFilter(this);
   // The central area: the single view, or in compare mode plan A and plan B side by side.
-  central_ = new QStackedWidget(this);
-  central_->addWidget(vtkWidget_);
-  compare_ = new CompareWidget(central_);
-  central_->addWidget(compare_);
-  central_->setCurrentWidget(vtkWidget_);
-  setCentralWidget(central_);
-  connect(compare_, &CompareWidget::leaveRequested, this, [this] { setCompareMode(false); });
-  connect(compare_, &CompareWidget::seekRequested, this, [this](int frame) { setStep(frame); });
+  compare_ = new CompareController(
+      vtkWidget_, [this] { return roadmapView_->renderer()->GetActiveCamera(); }, this);
+  setCentralWidget(compare_->central());
+  connect(compare_, &CompareController::leaveRequested, this, [this] { setCompareMode(false); });
+  connect(compare_, &CompareController::seekRequested, this, [this](int frame) { setStep(frame); });
   // The camera stage's timeline: click or drag on it to seek.
   scrub_ = std::make_unique<TimelineScrub>(
       vtkWidget_->interactor(),
       [this](int x, int y) {
-        return isPlanStage() && !compareMode_ ? planController_->view().timelineFrameAt(x, y) : -1;
+        return isPlanStage() && !compare_->active() ? planController_->view().timelineFrameAt(x, y)
+                                                    : -1;
       },
       [this](int frame) { setStep(frame); });
 
@@ -164,22 +163,14 @@ MainWindow::MainWindow(QWidget* parent)
   viewMenu->addAction(planDock_->toggleViewAction());
   viewMenu->addAction(plotDock_->toggleViewAction());
   viewMenu->addAction(explainDock_->toggleViewAction());
-  compareAction_ = viewMenu->addAction("Compare mode");
-  compareAction_->setCheckable(true);
-  compareAction_->setShortcut(QKeySequence("Ctrl+M"));
-  compareAction_->setToolTip("Plan A and plan B of the same query side by side (plan stages)");
-  connect(compareAction_, &QAction::triggered, this, [this](bool on) {
-    if (!on) {
+  viewMenu->addAction(compare_->action());
+  connect(compare_, &CompareController::toggleRequested, this, [this](bool on) {
+    if (!on)
       setCompareMode(false);
-    } else if (!compare_->view().plan(0)) {
-      // No comparison yet: run the Plan dock's; compare mode opens when it is done.
-      const QSignalBlocker block(compareAction_);
-      compareAction_->setChecked(false);
-      planPanel_->requestCompare();
-    } else if (!setCompareMode(true)) {
-      const QSignalBlocker block(compareAction_);
-      compareAction_->setChecked(false);
-    }
+    else if (!compare_->hasPlans())
+      planPanel_->requestCompare();  // no comparison yet: compare mode opens when it is done
+    else
+      setCompareMode(true);
   });
   presentationAction_ = viewMenu->addAction("&Presentation mode");
   presentationAction_->setObjectName("presentationAction");
@@ -205,10 +196,8 @@ MainWindow::MainWindow(QWidget* parent)
       applyCase(lab_->current(), true);
     } else {
       resetRoadmapCamera();
-      if (compareMode_)
-        compare_->matchCamera(roadmapView_->renderer()->GetActiveCamera(),
-                              static_cast<double>(std::max(1, vtkWidget_->width())) /
-                                  std::max(1, vtkWidget_->height()));
+      compare_->followSingleCamera(static_cast<double>(std::max(1, vtkWidget_->width())) /
+                                   std::max(1, vtkWidget_->height()));
       render();
     }
   });
@@ -349,9 +338,8 @@ void MainWindow::setCameraPreset(CameraPreset preset) {
   cam->SetPosition(c.x + dir.x, c.y + dir.y, c.z + dir.z);
   cam->SetViewUp(viewUp.x, viewUp.y, viewUp.z);
   ren->ResetCamera(b);  // keeps the direction, fits what is shown
-  if (compareMode_)
-    compare_->matchCamera(cam, static_cast<double>(std::max(1, vtkWidget_->width())) /
-                                   std::max(1, vtkWidget_->height()));
+  compare_->followSingleCamera(static_cast<double>(std::max(1, vtkWidget_->width())) /
+                               std::max(1, vtkWidget_->height()));
   render();
 }
 
@@ -419,10 +407,8 @@ bool MainWindow::goToBookmark(const QString& name) {
                                [&](const ScenarioBookmark& o) { return o.name == n; });
   if (it == bookmarks_.end() || stage_ == "predicate") return false;
   roadmapView_->setCamera(it->view.position, it->view.focalPoint, it->view.up);
-  if (compareMode_)
-    compare_->matchCamera(
-        roadmapView_->renderer()->GetActiveCamera(),
-        static_cast<double>(std::max(1, vtkWidget_->width())) / std::max(1, vtkWidget_->height()));
+  compare_->followSingleCamera(static_cast<double>(std::max(1, vtkWidget_->width())) /
+                               std::max(1, vtkWidget_->height()));
   statusBar()->showMessage("Bookmark \"" + name + "\"");
   render();
   return true;
@@ -500,7 +486,7 @@ bool MainWindow::presentationMode() const {
 void MainWindow::render() {
   updateExplain();
   updatePlotCursor();
-  if (compareMode_)
+  if (compare_->active())
     compare_->render();
   else
     vtkWidget_->renderWindow()->Render();

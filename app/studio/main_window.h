@@ -50,6 +50,7 @@ struct PlanRecords;
 namespace vtp::studio {
 
 class CasePanel;
+class CompareController;
 class CompareWidget;
 class PlanController;
 class PlanPanel;
@@ -149,8 +150,8 @@ class MainWindow : public QMainWindow {
   // camera as it was orbited. Entering needs a comparison (Plan dock > Compare): false
   // without one, or outside the plan stages.
   bool setCompareMode(bool on);
-  bool compareMode() const { return compareMode_; }
-  CompareWidget* compareWidget() const { return compare_; }
+  bool compareMode() const;
+  CompareWidget* compareWidget() const;
   bool isPlanStage() const;
   QProgressDialog* progressDialog() const;
   QPlainTextEdit* inspector() const { return inspector_; }
@@ -269,11 +270,7 @@ class MainWindow : public QMainWindow {
   QSettings* settings_ = nullptr;
 
   // Compare mode and the camera stage's timeline.
-  QStackedWidget* central_ = nullptr;
-  CompareWidget* compare_ = nullptr;
-  QAction* compareAction_ = nullptr;
-  bool compareMode_ = false;
-  bool compareAsked_ = false;  // the user asked for a comparison: show it when it comes
+  CompareController* compare_ = nullptr;
   std::unique_ptr<TimelineScrub> scrub_;
 };
 

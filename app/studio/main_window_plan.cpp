@@ -16,6 +16,7 @@
 #include <vtkCamera.h>
 #include <vtkRenderer.h>
 
+#include "compare_controller.h"
 #include "compare_widget.h"
 #include "plan_controller.h"
 #include "plan_panel.h"
@@ -198,8 +199,7 @@ void MainWindow::buildPlanDock() {
       showError("Compare", "There is no roadmap to plan on: build or open one first.");
       return;
     }
-    compareAsked_ = true;
-    compare_->setBusy(true);
+    compare_->asked();
     statusBar()->showMessage("Comparing: planning the query with " +
                              QString::fromUtf8(name(st).data()) +
                              QString(", alpha %1 ...").arg(alpha, 0, 'f', 2));
@@ -210,51 +210,42 @@ void MainWindow::buildPlanDock() {
 void MainWindow::onCompared(std::shared_ptr<const PlanRecords> a,
                             std::shared_ptr<const PlanRecords> b) {
   planPanel_->showComparison(*a, *b);
-  compare_->setBusy(planController_->comparing());
-  if (!doc_.mesh || !roadmap_) return;
-  compare_->setScene(doc_.mesh, doc_.domain, doc_.name);
-  compare_->setRoadmap(roadmap_);
-  compare_->showPlans(std::move(a), std::move(b));
-  if (compareAsked_ && isPlanStage()) {
-    compareAsked_ = false;
+  compare_->busy(planController_->comparing());
+  if (compare_->showPlans(std::move(a), std::move(b), doc_, roadmap_, isPlanStage())) {
     setCompareMode(true);
     return;
   }
-  if (compareMode_) {
+  if (compare_->active()) {
     updateStageBar();
     render();
   }
 }
 
+bool MainWindow::compareMode() const {
+  return compare_->active();
+}
+
+CompareWidget* MainWindow::compareWidget() const {
+  return compare_->widget();
+}
+
 bool MainWindow::setCompareMode(bool on) {
   const auto planStage = planStageFromName(stage_.toStdString());
-  if (on && (!planStage || !compare_->view().plan(0) || !compare_->view().plan(1))) return false;
-  if (on == compareMode_) return true;
-  vtkCamera* single = roadmapView_->renderer()->GetActiveCamera();
-  CompareView& cv = compare_->view();
-  compareMode_ = on;
-  updateDocks();  // compare mode makes room: no roadmap parameters dock
+  if (on && (!planStage || !compare_->hasPlans())) return false;
+  if (on == compare_->active()) return true;
   if (on) {
-    // The same camera as the single view, the same stage and step.
-    central_->setCurrentWidget(compare_);
-    compare_->matchCamera(single, static_cast<double>(std::max(1, vtkWidget_->width())) /
-                                      std::max(1, vtkWidget_->height()));
-    cv.setStage(*planStage);
-    cv.setStep(planController_->view().step());
+    compare_->enter(
+        *planStage, planController_->view().step(),
+        static_cast<double>(std::max(1, vtkWidget_->width())) / std::max(1, vtkWidget_->height()));
   } else {
-    // Back to the single view, looking the way the comparison was orbited.
-    single->DeepCopy(cv.camera());
-    single->SetViewAngle(compare_->referenceAngle());
+    compare_->leave();
     roadmapView_->renderer()->ResetCameraClippingRange();
-    central_->setCurrentWidget(vtkWidget_);
   }
-  {
-    const QSignalBlocker block(compareAction_);
-    compareAction_->setChecked(on);
-  }
+  updateDocks();  // compare mode makes room: no roadmap parameters dock
   QString title = windowTitle();
   title.remove(" - compare mode");
   setWindowTitle(on ? title + " - compare mode" : title);
+  CompareView& cv = compare_->view();
   if (on)
     statusBar()->showMessage("Compare mode: A " + QString::fromStdString(planLabel(*cv.plan(0))) +
                              " (left) vs B " + QString::fromStdString(planLabel(*cv.plan(1))) +
@@ -284,9 +275,9 @@ bool MainWindow::openEdgeTestInLab() {
 void MainWindow::onPlanned() {
   planPanel_->showRecords(planController_->latest().get(), planController_->busy());
   plotPanel_->showRecords(planController_->latest().get());
-  if (compareMode_ && planController_->requestCompare(planController_->compareStrategy(),
-                                                      planController_->compareAlpha()))
-    compare_->setBusy(true);  // the query changed: compare it again
+  if (compare_->active() && planController_->requestCompare(planController_->compareStrategy(),
+                                                            planController_->compareAlpha()))
+    compare_->busy(true);  // the query changed: compare it again
   if (!isPlanStage()) return;
   PlanView& pv = planController_->view();
   // A new plan shows its whole stage; the camera stage starts at frame 0.

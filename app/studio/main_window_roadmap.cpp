@@ -21,6 +21,7 @@
 #include <cmath>
 
 #include "build_controller.h"
+#include "compare_controller.h"
 #include "plan_controller.h"
 #include "plan_runner.h"
 #include "roadmap_panel.h"
@@ -213,7 +214,7 @@ QProgressDialog* MainWindow::progressDialog() const {
 }
 
 void MainWindow::setRoadmap(std::shared_ptr<const Roadmap> map) {
-  if (compareMode_) setCompareMode(false);  // its plans are of the previous roadmap
+  if (compare_->active()) setCompareMode(false);  // its plans are of the previous roadmap
   roadmap_ = std::move(map);
   roadmapView_->setRoadmap(roadmap_);
   try {

@@ -3,6 +3,8 @@
 
 #include "main_window.h"
 
+#include "compare_controller.h"
+
 #include <QVTKOpenGLNativeWidget.h>
 #include <QAction>
 #include <QApplication>
@@ -47,7 +49,7 @@ void MainWindow::setStep(int step) {
   if (isPlanStage()) {
     PlanView& pv = planController_->view();
     pv.setStep(step);
-    if (compareMode_) {
+    if (compare_->active()) {
       CompareView& cv = compare_->view();
       cv.setStep(step);
       stageBar_->setRange(cv.lastStep(), cv.step());
@@ -84,7 +86,7 @@ QUndoStack* MainWindow::undoStack() const {
 }
 
 int MainWindow::step() const {
-  if (isPlanStage() && compareMode_) return compare_->view().step();
+  if (isPlanStage() && compare_->active()) return compare_->view().step();
   if (isPlanStage()) return planController_->view().step();
   return stage_ == "predicate" ? view_->step() : roadmapView_->step();
 }
@@ -95,7 +97,7 @@ void MainWindow::setStage(const QString& name) {
     showError("Stage", "unknown stage \"" + name + "\"");
     return;
   }
-  if (compareMode_ && !planStage) setCompareMode(false);  // compare mode is for plan stages
+  if (compare_->active() && !planStage) setCompareMode(false);  // compare mode is for plan stages
   vtkRenderWindow* window = vtkWidget_->renderWindow();
   const bool wasPredicate = stage_ == "predicate";
   const bool toPredicate = name == "predicate";
@@ -120,7 +122,7 @@ void MainWindow::setStage(const QString& name) {
     roadmapView_->setStage(RoadmapStage::Scene);
     pv.setShown(true);
     pv.setStage(*planStage);
-    if (compareMode_) compare_->view().setStage(*planStage);
+    if (compare_->active()) compare_->view().setStage(*planStage);
     if (!pv.plan() && planController_->canPlan() && !planController_->busy())
       planController_->requestPlan();
     if (!planController_->canPlan())
@@ -133,7 +135,7 @@ void MainWindow::setStage(const QString& name) {
                      ? "VTP Studio - Predicate Lab"
                      : "VTP Studio - " +
                            QString::fromStdString(doc_.name.empty() ? "no scene" : doc_.name) +
-                           (compareMode_ ? " - compare mode" : ""));
+                           (compare_->active() ? " - compare mode" : ""));
   {
     const QSignalBlocker block(stageBar_);
     stageBar_->setStage(name);
@@ -151,7 +153,7 @@ void MainWindow::setStage(const QString& name) {
 void MainWindow::updateStageBar() {
   // The camera stage's steps are the flight's frames (plan_runner.cpp: the default rate).
   stageBar_->setNaturalRate(stage_ == "camera" ? CameraParams{}.frameRate : 0.0);
-  if (isPlanStage() && compareMode_)
+  if (isPlanStage() && compare_->active())
     stageBar_->setRange(compare_->view().lastStep(), compare_->view().step());
   else if (isPlanStage())
     stageBar_->setRange(planController_->view().lastStep(), planController_->view().step());
@@ -165,7 +167,7 @@ void MainWindow::updateDocks() {
   const bool predicate = stage_ == "predicate";
   caseDock_->setVisible(predicate);
   verdictDock_->setVisible(predicate);
-  roadmapDock_->setVisible(!predicate && !compareMode_);
+  roadmapDock_->setVisible(!predicate && !compare_->active());
   layersDock_->setVisible(!predicate && !isPlanStage());
   inspectorDock_->setVisible(!predicate && !isPlanStage());
   planDock_->setVisible(isPlanStage());
@@ -174,7 +176,7 @@ void MainWindow::updateDocks() {
 
 void MainWindow::updatePlotCursor() {
   const PlanRecords* r = planController_ ? planController_->latest().get() : nullptr;
-  if (stage_ != "camera" || compareMode_ || r == nullptr || r->smoothed.points.empty()) {
+  if (stage_ != "camera" || compare_->active() || r == nullptr || r->smoothed.points.empty()) {
     plotPanel_->setCursor(std::nullopt);
     return;
   }
@@ -221,7 +223,8 @@ void MainWindow::updateExplain() {
 
 QImage MainWindow::grabView() {
   render();
-  if (compareMode_) return compare_->grab().toImage();  // both views, banner and table
+  if (compare_->active())
+    return compare_->widget()->grab().toImage();  // both views, banner and table
   return vtkWidget_->grabFramebuffer();
 }
 

@@ -74,11 +74,14 @@ add_error_test(studio.fps_out_of_range EXIT 2 LABELS gui
           --scenario ${scenarios}/maze-plan.json --screenshot ${CMAKE_BINARY_DIR}/Testing/Temporary/never.ogv)
 
 find_package(Qt5 REQUIRED COMPONENTS Test)
+# The GUI tests drive the real window, and QTest's mouse moves warp the display's real
+# pointer: two of them at once on one X display (ctest -j2 under one xvfb-run) take each
+# other's pointer, and a drag lands in the other window. They hold one lock, the display.
 add_executable(vtp_predicate_lab_test predicate_lab_test.cpp)
 set_target_properties(vtp_predicate_lab_test PROPERTIES AUTOMOC ON)
 target_link_libraries(vtp_predicate_lab_test PRIVATE vtp_studio_lib Qt5::Test vtp_warnings)
 add_test(NAME gui.predicate_lab COMMAND vtp_predicate_lab_test)
-set_tests_properties(gui.predicate_lab PROPERTIES LABELS gui TIMEOUT 300
+set_tests_properties(gui.predicate_lab PROPERTIES LABELS gui TIMEOUT 300 RESOURCE_LOCK x_display_pointer
   ENVIRONMENT "VTP_DATASETS=${PROJECT_SOURCE_DIR}/datasets")
 
 add_executable(vtp_roadmap_gui_test roadmap_gui_test.cpp)
@@ -87,14 +90,14 @@ target_link_libraries(vtp_roadmap_gui_test PRIVATE vtp_studio_lib Qt5::Test vtp_
 target_compile_definitions(vtp_roadmap_gui_test PRIVATE
   VTP_HOSTILE_DIR="${PROJECT_SOURCE_DIR}/tests/cli/fixtures/hostile")
 add_test(NAME gui.roadmap COMMAND vtp_roadmap_gui_test)
-set_tests_properties(gui.roadmap PROPERTIES LABELS gui TIMEOUT 300
+set_tests_properties(gui.roadmap PROPERTIES LABELS gui TIMEOUT 300 RESOURCE_LOCK x_display_pointer
   ENVIRONMENT "VTP_DATASETS=${PROJECT_SOURCE_DIR}/datasets")
 
 add_executable(vtp_plan_gui_test plan_gui_test.cpp)
 set_target_properties(vtp_plan_gui_test PROPERTIES AUTOMOC ON)
 target_link_libraries(vtp_plan_gui_test PRIVATE vtp_studio_lib Qt5::Test vtp_warnings)
 add_test(NAME gui.plan COMMAND vtp_plan_gui_test)
-set_tests_properties(gui.plan PROPERTIES LABELS gui TIMEOUT 300
+set_tests_properties(gui.plan PROPERTIES LABELS gui TIMEOUT 300 RESOURCE_LOCK x_display_pointer
   ENVIRONMENT "VTP_DATASETS=${PROJECT_SOURCE_DIR}/datasets")
 
 # Screenshot suites: the manifest (unit) and rendering a suite in one process (gui).

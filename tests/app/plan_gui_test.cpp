@@ -640,9 +640,11 @@ void PlanGuiTest::planEditsUndoAndRedoWithTheKeyboard() {
   ren->SetWorldPoint(s0.x, s0.y, s0.z, 1.0);
   ren->WorldToDisplay();
   const double* d = ren->GetDisplayPoint();
+  // Flipped with the size VTK rendered at (under load Qt's may already be newer).
   const double scale = w->devicePixelRatioF();
+  const int renderedHeight = ren->GetRenderWindow()->GetSize()[1];
   const QPoint at(static_cast<int>(std::lround(d[0] / scale)),
-                  static_cast<int>(std::lround(w->height() - 1 - d[1] / scale)));
+                  static_cast<int>(std::lround((renderedHeight - 1 - d[1]) / scale)));
   QTest::mouseMove(w, at);
   QTest::mousePress(w, Qt::LeftButton, Qt::NoModifier, at);
   for (int k = 1; k <= 4; ++k)

@@ -23,6 +23,7 @@
 #include <QtTest>
 
 #include <vtkCommand.h>
+#include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 
 #include <cmath>
@@ -204,9 +205,11 @@ void PredicateLabTest::draggingAHandleIsOneUndoStep() {
   ren->SetWorldPoint(b0.x, b0.y, b0.z, 1.0);
   ren->WorldToDisplay();
   const double* d = ren->GetDisplayPoint();
+  // Flipped with the size VTK rendered at (under load Qt's may already be newer).
   const double scale = w->devicePixelRatioF();
+  const int renderedHeight = ren->GetRenderWindow()->GetSize()[1];
   const QPoint at(static_cast<int>(std::lround(d[0] / scale)),
-                  static_cast<int>(std::lround(w->height() - 1 - d[1] / scale)));
+                  static_cast<int>(std::lround((renderedHeight - 1 - d[1]) / scale)));
   QTest::mouseMove(w, at);
   QTest::mousePress(w, Qt::LeftButton, Qt::NoModifier, at);
   double live = b0.x;
