@@ -39,6 +39,7 @@ if(VTP_BUILD_GUI)
     studio/build_controller.cpp
     studio/lab_controller.cpp
     studio/compare_controller.cpp
+    studio/document_controller.cpp
     studio/main_window_documents.cpp
     studio/main_window_lab.cpp
     studio/main_window_plan.cpp

@@ -48,6 +48,7 @@
 #include "compare_controller.h"
 #include "compare_widget.h"
 #include "disagreement.h"
+#include "document_controller.h"
 #include "help_texts.h"
 #include "plan_controller.h"
 #include "plan_panel.h"
@@ -82,6 +83,8 @@ MainWindow::MainWindow(QWidget* parent)
   sceneUndo_ = new QUndoStack(undoGroup_);
   undoGroup_->setActiveStack(labUndo_);
   settings_ = new QSettings(this);
+  docs_ = new DocumentController(settings_, this);
+  connect(docs_, &DocumentController::recentChanged, this, &MainWindow::rebuildRecentMenu);
 
   // The 3D view.
   vtkWidget_ = new QVTKOpenGLNativeWidget(this);
@@ -234,7 +237,8 @@ void MainWindow::buildMenus() {
   });
   addItem(file, "Save scenario...", QKeySequence(), this, [this] {
     const QString path = QFileDialog::getSaveFileName(
-        this, "Save scenario", QString::fromStdString(doc_.name) + ".json", "Scenarios (*.json)");
+        this, "Save scenario", QString::fromStdString(docs_->current().name) + ".json",
+        "Scenarios (*.json)");
     if (!path.isEmpty()) saveScenarioFile(path);
   });
   addItem(file, "Open &roadmap...", QKeySequence("Ctrl+Shift+R"), this, [this] {
@@ -244,7 +248,8 @@ void MainWindow::buildMenus() {
   });
   addItem(file, "Save roadm&ap...", QKeySequence(), this, [this] {
     const QString path = QFileDialog::getSaveFileName(
-        this, "Save roadmap", QString::fromStdString(doc_.name) + ".vtpmap", "Roadmaps (*.vtpmap)");
+        this, "Save roadmap", QString::fromStdString(docs_->current().name) + ".vtpmap",
+        "Roadmaps (*.vtpmap)");
     if (!path.isEmpty()) saveRoadmapFile(path);
   });
   recentMenu_ = file->addMenu("Recent &files");
@@ -357,12 +362,12 @@ void MainWindow::rebuildBookmarksMenu() {
     const QString name = QInputDialog::getText(
         this, "Add bookmark",
         "A name for this camera (saved with the scenario):", QLineEdit::Normal,
-        QString("view %1").arg(bookmarks_.size() + 1), &ok);
+        QString("view %1").arg(docs_->bookmarks().size() + 1), &ok);
     if (ok) addBookmark(name.trimmed());
   });
-  if (!bookmarks_.empty()) bookmarksMenu_->addSeparator();
-  for (std::size_t k = 0; k < bookmarks_.size(); ++k) {
-    const QString name = QString::fromStdString(bookmarks_[k].name);
+  if (!docs_->bookmarks().empty()) bookmarksMenu_->addSeparator();
+  for (std::size_t k = 0; k < docs_->bookmarks().size(); ++k) {
+    const QString name = QString::fromStdString(docs_->bookmarks()[k].name);
     addItem(bookmarksMenu_, name,
             k < 9 ? QKeySequence(QString("Alt+%1").arg(k + 1)) : QKeySequence(), this,
             [this, name] { goToBookmark(name); });
@@ -370,7 +375,7 @@ void MainWindow::rebuildBookmarksMenu() {
 }
 
 bool MainWindow::addBookmark(const QString& name) {
-  if (stage_ == "predicate" || !doc_.mesh) {
+  if (stage_ == "predicate" || !docs_->current().mesh) {
     showError("Add bookmark", "Bookmarks keep cameras of a scene: open a scene or a scenario.");
     return false;
   }
@@ -386,15 +391,15 @@ bool MainWindow::addBookmark(const QString& name) {
   cam->GetFocalPoint(f);
   cam->GetViewUp(u);
   b.view = {{p[0], p[1], p[2]}, {f[0], f[1], f[2]}, {u[0], u[1], u[2]}};
-  auto same = std::find_if(bookmarks_.begin(), bookmarks_.end(),
+  auto same = std::find_if(docs_->bookmarks().begin(), docs_->bookmarks().end(),
                            [&](const ScenarioBookmark& o) { return o.name == b.name; });
-  if (same != bookmarks_.end()) {
+  if (same != docs_->bookmarks().end()) {
     *same = b;
-  } else if (bookmarks_.size() >= kMaxBookmarks) {
+  } else if (docs_->bookmarks().size() >= kMaxBookmarks) {
     showError("Add bookmark", QString("A scenario keeps at most %1 bookmarks.").arg(kMaxBookmarks));
     return false;
   } else {
-    bookmarks_.push_back(b);
+    docs_->bookmarks().push_back(b);
   }
   rebuildBookmarksMenu();
   statusBar()->showMessage("Bookmark \"" + name + "\" kept (File > Save scenario saves it)");
@@ -403,9 +408,9 @@ bool MainWindow::addBookmark(const QString& name) {
 
 bool MainWindow::goToBookmark(const QString& name) {
   const std::string n = name.toStdString();
-  const auto it = std::find_if(bookmarks_.begin(), bookmarks_.end(),
+  const auto it = std::find_if(docs_->bookmarks().begin(), docs_->bookmarks().end(),
                                [&](const ScenarioBookmark& o) { return o.name == n; });
-  if (it == bookmarks_.end() || stage_ == "predicate") return false;
+  if (it == docs_->bookmarks().end() || stage_ == "predicate") return false;
   roadmapView_->setCamera(it->view.position, it->view.focalPoint, it->view.up);
   compare_->followSingleCamera(static_cast<double>(std::max(1, vtkWidget_->width())) /
                                std::max(1, vtkWidget_->height()));

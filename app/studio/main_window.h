@@ -51,6 +51,7 @@ namespace vtp::studio {
 
 class CasePanel;
 class CompareController;
+class DocumentController;
 class CompareWidget;
 class PlanController;
 class PlanPanel;
@@ -94,7 +95,7 @@ class MainWindow : public QMainWindow {
   // Sets the plan's query and obstacles, no undo entry (the undo commands call this); false
   // when a scene other than document `generation` is open now.
   bool applyPlanState(const PlanQueryState& s, int generation);
-  int documentGeneration() const { return generation_; }
+  int documentGeneration() const;
 
   // The current stage's step (the thesis step in the predicate stage).
   void setStep(int step);
@@ -122,7 +123,7 @@ class MainWindow : public QMainWindow {
   bool isBuilding() const;
   void setRoadmap(std::shared_ptr<const Roadmap> map);
   const std::shared_ptr<const Roadmap>& roadmap() const { return roadmap_; }
-  const SceneDocument& document() const { return doc_; }
+  const SceneDocument& document() const;
 
   // Picks at a display point of the view (VTK pixels, origin bottom left), shows it in
   // the inspector; in the visibility stage a picked sphere becomes the source.
@@ -169,7 +170,7 @@ class MainWindow : public QMainWindow {
   // Predicate Lab or for a name the scenario format refuses.
   bool addBookmark(const QString& name);
   bool goToBookmark(const QString& name);
-  const std::vector<ScenarioBookmark>& bookmarks() const { return bookmarks_; }
+  const std::vector<ScenarioBookmark>& bookmarks() const;
   // Presentation mode (View menu, F5): texts in the view and the docks 1.4 times larger, a
   // black background behind the scene.
   void setPresentationMode(bool on);
@@ -234,7 +235,6 @@ class MainWindow : public QMainWindow {
   QUndoStack* labUndo_ = nullptr;
   QUndoStack* sceneUndo_ = nullptr;
   QAction* presentationAction_ = nullptr;
-  std::vector<ScenarioBookmark> bookmarks_;
   QMenu* bookmarksMenu_ = nullptr;
   void rebuildBookmarksMenu();
   QByteArray layoutBeforePresentation_;  // saveState() when presentation mode began
@@ -244,12 +244,11 @@ class MainWindow : public QMainWindow {
 
   // Roadmap stages.
   QString stage_ = "predicate";
-  SceneDocument doc_;
+  DocumentController* docs_ = nullptr;  // the scene, its generation, bookmarks, recent files
   std::shared_ptr<const Roadmap> roadmap_;
   std::unique_ptr<RoadmapView> roadmapView_;
   QPoint clickStart_{-1000, -1000};  // where a press on the 3D view started (eventFilter)
   BuildController* builds_ = nullptr;
-  int generation_ = 0;
   RoadmapPanel* roadmapPanel_ = nullptr;
   StageBar* stageBar_ = nullptr;
   QPlainTextEdit* inspector_ = nullptr;

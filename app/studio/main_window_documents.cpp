@@ -18,6 +18,7 @@
 
 #include <vtkCamera.h>
 
+#include "document_controller.h"
 #include "plan_controller.h"
 #include "plan_panel.h"
 #include "plan_runner.h"
@@ -69,18 +70,23 @@ void MainWindow::buildScenesMenu(QMenu* menu) {
 }
 
 QStringList MainWindow::recentFiles() const {
-  return settings_->value("recentFiles").toStringList();
+  return docs_->recent();
 }
 
 void MainWindow::addRecent(const QString& path) {
-  const QString abs = QFileInfo(path).absoluteFilePath();
-  QStringList list = recentFiles();
-  list.removeAll(abs);
-  list.prepend(abs);
-  while (list.size() > 10)
-    list.removeLast();
-  settings_->setValue("recentFiles", list);
-  rebuildRecentMenu();
+  docs_->addRecent(path);  // recentChanged rebuilds the menu
+}
+
+int MainWindow::documentGeneration() const {
+  return docs_->generation();
+}
+
+const SceneDocument& MainWindow::document() const {
+  return docs_->current();
+}
+
+const std::vector<ScenarioBookmark>& MainWindow::bookmarks() const {
+  return docs_->bookmarks();
 }
 
 void MainWindow::rebuildRecentMenu() {
@@ -93,42 +99,38 @@ void MainWindow::rebuildRecentMenu() {
                            [this, f] { openAnyFile(f); });
   if (!list.isEmpty()) {
     recentMenu_->addSeparator();
-    recentMenu_->addAction("Clear list", this, [this] {
-      settings_->remove("recentFiles");
-      rebuildRecentMenu();
-    });
+    recentMenu_->addAction("Clear list", this, [this] { docs_->clearRecent(); });
   }
 }
 
-bool MainWindow::loadDocument(SceneDocument doc, const QString& path) {
+bool MainWindow::loadDocument(SceneDocument opened, const QString& path) {
   if (isBuilding()) cancelBuild();
-  ++generation_;
-  doc_ = std::move(doc);
+  docs_->replace(std::move(opened));  // a new generation: the old scene's builds are dropped
+  const SceneDocument& doc = docs_->current();
   roadmap_.reset();
-  roadmapView_->setScene(*doc_.mesh, doc_.domain, doc_.name);
-  planController_->setScene(doc_.mesh);
+  roadmapView_->setScene(*doc.mesh, doc.domain, doc.name);
+  planController_->setScene(doc.mesh);
   planPanel_->clearComparison();
   // The scenario's build parameters, else the defaults for this scene's size: never the
   // previous scene's (they stayed).
-  roadmapPanel_->setSettings(doc_.scenario ? buildSettingsOf(*doc_.scenario)
-                                           : defaultBuildSettings(doc_));
+  roadmapPanel_->setSettings(doc.scenario ? buildSettingsOf(*doc.scenario)
+                                          : defaultBuildSettings(doc));
   resetPlanQuery();
-  bookmarks_ = doc_.scenario ? doc_.scenario->bookmarks : std::vector<ScenarioBookmark>{};
   rebuildBookmarksMenu();
   inspector_->clear();
-  roadmapPanel_->setDescription(doc_.scenario ? QString::fromStdString(doc_.scenario->description)
-                                              : QString());
-  roadmapPanel_->setSummary(QString("%1 triangles. Press Build to compute the roadmap.")
-                                .arg(doc_.mesh->triangles.size()));
+  roadmapPanel_->setDescription(doc.scenario ? QString::fromStdString(doc.scenario->description)
+                                             : QString());
+  roadmapPanel_->setSummary(
+      QString("%1 triangles. Press Build to compute the roadmap.").arg(doc.mesh->triangles.size()));
   if (!path.isEmpty()) addRecent(path);
   setStage("scene");
   resetRoadmapCamera();
-  statusBar()->showMessage("Opened " + QString::fromStdString(doc_.name) + ": " +
-                           QString::number(doc_.mesh->triangles.size()) + " triangles");
+  statusBar()->showMessage("Opened " + QString::fromStdString(doc.name) + ": " +
+                           QString::number(doc.mesh->triangles.size()) + " triangles");
   render();
   // A scenario that names a roadmap file: open it too.
-  if (doc_.scenario && !doc_.scenario->roadmap.file.empty())
-    openRoadmapFile(QString::fromStdString(doc_.scenario->roadmap.resolvedFile));
+  if (doc.scenario && !doc.scenario->roadmap.file.empty())
+    openRoadmapFile(QString::fromStdString(doc.scenario->roadmap.resolvedFile));
   return true;
 }
 
@@ -160,32 +162,13 @@ bool MainWindow::openScenarioFile(const QString& path) {
 }
 
 bool MainWindow::saveScenarioFile(const QString& path) {
-  if (!doc_.mesh) {
+  if (!docs_->current().mesh) {
     showError("Cannot save scenario", "There is no scene: open a scene or a scenario first.");
     return false;
   }
   try {
-    // The plan's query as edited in the plan stages (handles, panel); the camera radius
-    // stays the build's (the roadmap's portals depend on it).
-    Scenario sc = scenarioOf(doc_, roadmapPanel_->settings());
-    const Query& q = planController_->query();
-    if (doc_.scenario) {
-      sc.focus = q.focus;
-      sc.start = q.start;
-      sc.goal = q.goal;
-      sc.alpha = q.alpha;
-      sc.strategy = q.strategy;
-      sc.obstacles.clear();
-      for (std::size_t k = 0; k < q.obstacles.size(); ++k) {
-        ScenarioObstacle o;
-        o.center = q.obstacles[k].center;
-        o.radius = q.obstacles[k].radius;
-        if (k < planController_->obstacles().size())
-          o.velocity = planController_->obstacles()[k].velocity;
-        sc.obstacles.push_back(o);
-      }
-    }
-    sc.bookmarks = bookmarks_;
+    const Scenario sc = docs_->scenarioToSave(roadmapPanel_->settings(), planController_->query(),
+                                              planController_->obstacles());
     writeScenario(path.toStdString(), sc);
     statusBar()->showMessage("Saved scenario " + path);
     addRecent(path);
@@ -197,13 +180,14 @@ bool MainWindow::saveScenarioFile(const QString& path) {
 }
 
 bool MainWindow::openRoadmapFile(const QString& path) {
-  if (!doc_.mesh) {
+  if (!docs_->current().mesh) {
     showError("Cannot open roadmap",
               "Open the roadmap's scene first (File > Open scene, or the Scenes menu).");
     return false;
   }
   try {
-    auto map = std::make_shared<const Roadmap>(readRoadmap(path.toStdString(), doc_.mesh->hash()));
+    auto map = std::make_shared<const Roadmap>(
+        readRoadmap(path.toStdString(), docs_->current().mesh->hash()));
     BuildSettings s = roadmapPanel_->settings();
     s.sampler.rMin = map->params.rMin;
     s.sampler.rMax = map->params.rMax;
@@ -240,19 +224,21 @@ bool MainWindow::saveRoadmapFile(const QString& path) {
 }
 
 bool MainWindow::openAnyFile(const QString& path) {
-  QFile f(path);
-  if (!f.open(QIODevice::ReadOnly)) {
-    showError("Cannot open file", path + ": " + f.errorString());
-    return false;
+  try {
+    switch (DocumentController::kindOf(path)) {
+      case DocumentController::FileKind::Roadmap:
+        return openRoadmapFile(path);
+      case DocumentController::FileKind::Cases:
+        return openCaseFile(path);
+      case DocumentController::FileKind::Scenario:
+        return openScenarioFile(path);
+      case DocumentController::FileKind::Mesh:
+        return openSceneFile(path);
+    }
+  } catch (const std::exception& e) {
+    showError("Cannot open file", QString::fromUtf8(e.what()));
   }
-  const QByteArray head = f.read(4096);
-  f.close();
-  if (head.startsWith("VTPROADM")) return openRoadmapFile(path);
-  if (path.endsWith(".json", Qt::CaseInsensitive)) {
-    if (head.contains("\"cases\"")) return openCaseFile(path);
-    return openScenarioFile(path);
-  }
-  return openSceneFile(path);
+  return false;
 }
 
 void MainWindow::dragEnterEvent(QDragEnterEvent* event) {

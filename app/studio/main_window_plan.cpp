@@ -18,6 +18,7 @@
 
 #include "compare_controller.h"
 #include "compare_widget.h"
+#include "document_controller.h"
 #include "plan_controller.h"
 #include "plan_panel.h"
 #include "plan_runner.h"
@@ -103,7 +104,7 @@ void MainWindow::recordPlanEdit(const QString& text, const PlanQueryState& befor
 }
 
 bool MainWindow::applyPlanState(const PlanQueryState& s, int generation) {
-  if (generation != generation_) return false;
+  if (generation != docs_->generation()) return false;
   planController_->restore(s);
   return true;
 }
@@ -211,7 +212,7 @@ void MainWindow::onCompared(std::shared_ptr<const PlanRecords> a,
                             std::shared_ptr<const PlanRecords> b) {
   planPanel_->showComparison(*a, *b);
   compare_->busy(planController_->comparing());
-  if (compare_->showPlans(std::move(a), std::move(b), doc_, roadmap_, isPlanStage())) {
+  if (compare_->showPlans(std::move(a), std::move(b), docs_->current(), roadmap_, isPlanStage())) {
     setCompareMode(true);
     return;
   }
@@ -296,12 +297,13 @@ void MainWindow::onPlanned() {
 void MainWindow::resetPlanQuery() {
   Query q;
   std::vector<Obstacle> obstacles;
-  if (doc_.scenario) {
-    q = scenarioQuery(*doc_.scenario);
-    obstacles = scenarioObstacles(*doc_.scenario);
+  const SceneDocument& doc = docs_->current();
+  if (doc.scenario) {
+    q = scenarioQuery(*doc.scenario);
+    obstacles = scenarioObstacles(*doc.scenario);
   } else {
-    const Vec3 c = (doc_.domain.lo + doc_.domain.hi) * 0.5;
-    const Vec3 d = doc_.domain.hi - doc_.domain.lo;
+    const Vec3 c = (doc.domain.lo + doc.domain.hi) * 0.5;
+    const Vec3 d = doc.domain.hi - doc.domain.lo;
     q.focus = c;
     q.start = c - Vec3{d.x * 0.4, 0.0, 0.0};
     q.goal = c + Vec3{d.x * 0.4, 0.0, 0.0};

@@ -22,6 +22,7 @@
 
 #include "build_controller.h"
 #include "compare_controller.h"
+#include "document_controller.h"
 #include "plan_controller.h"
 #include "plan_runner.h"
 #include "roadmap_panel.h"
@@ -110,11 +111,12 @@ void MainWindow::buildRoadmapDocks() {
   roadmapDock_->setWidget(scrolling(roadmapPanel_));
   addDockWidget(Qt::LeftDockWidgetArea, roadmapDock_);
   connect(roadmapPanel_, &RoadmapPanel::buildRequested, this, [this] { startBuild(); });
-  connect(roadmapPanel_, &RoadmapPanel::settingsEdited, this,
-          [this](const BuildSettings& before, const QString& field) {
-            sceneUndo_->push(new BuildSettingsCommand(
-                roadmapPanel_, before, roadmapPanel_->settings(), field, generation_, this));
-          });
+  connect(
+      roadmapPanel_, &RoadmapPanel::settingsEdited, this,
+      [this](const BuildSettings& before, const QString& field) {
+        sceneUndo_->push(new BuildSettingsCommand(roadmapPanel_, before, roadmapPanel_->settings(),
+                                                  field, docs_->generation(), this));
+      });
 
   inspector_ = new QPlainTextEdit(this);
   inspector_->setObjectName("inspector");
@@ -167,7 +169,7 @@ void MainWindow::buildRoadmapDocks() {
   layersDock_->setWidget(scrolling(layers));
   addDockWidget(Qt::RightDockWidgetArea, layersDock_);
 
-  builds_ = new BuildController(this, roadmapPanel_, [this] { return generation_; });
+  builds_ = new BuildController(this, roadmapPanel_, [this] { return docs_->generation(); });
   connect(
       builds_, &BuildController::built, this,
       [this](std::shared_ptr<const Roadmap> map, const QString&) { setRoadmap(std::move(map)); });
@@ -180,8 +182,8 @@ void MainWindow::buildRoadmapDocks() {
 }
 
 void MainWindow::resetRoadmapCamera() {
-  if (doc_.scenario && doc_.scenario->view) {
-    const ScenarioView& v = *doc_.scenario->view;
+  if (docs_->current().scenario && docs_->current().scenario->view) {
+    const ScenarioView& v = *docs_->current().scenario->view;
     roadmapView_->setCamera(v.position, v.focalPoint, v.up);
   } else {
     roadmapView_->resetCamera(
@@ -196,7 +198,7 @@ void MainWindow::showRoadmapStatus() {
 
 bool MainWindow::startBuild() {
   QString why;
-  if (builds_->start(doc_, &why)) return true;
+  if (builds_->start(docs_->current(), &why)) return true;
   showError("Build roadmap", why);
   return false;
 }

@@ -4,6 +4,7 @@
 #include "main_window.h"
 
 #include "compare_controller.h"
+#include "document_controller.h"
 
 #include <QVTKOpenGLNativeWidget.h>
 #include <QAction>
@@ -134,7 +135,8 @@ void MainWindow::setStage(const QString& name) {
   setWindowTitle(toPredicate
                      ? "VTP Studio - Predicate Lab"
                      : "VTP Studio - " +
-                           QString::fromStdString(doc_.name.empty() ? "no scene" : doc_.name) +
+                           QString::fromStdString(
+                               docs_->current().name.empty() ? "no scene" : docs_->current().name) +
                            (compare_->active() ? " - compare mode" : ""));
   {
     const QSignalBlocker block(stageBar_);
@@ -207,9 +209,10 @@ void MainWindow::updateExplain() {
       e = explainRoadmapStep(*roadmap_, roadmapView_->stage(), roadmapView_->step());
     } else {
       e.title = "Scene";
-      e.text = doc_.mesh ? "Press Build in the Roadmap dock (Ctrl+B) to compute the roadmap, then "
-                           "step through its stages."
-                         : "Open a scene (File or Scenes menu).";
+      e.text = docs_->current().mesh
+                   ? "Press Build in the Roadmap dock (Ctrl+B) to compute the roadmap, then "
+                     "step through its stages."
+                   : "Open a scene (File or Scenes menu).";
     }
   } else {
     e = explainPredicateStep(lab_->current(), view_->result(), view_->trace(), view_->step());

@@ -100,6 +100,12 @@ add_test(NAME gui.plan COMMAND vtp_plan_gui_test)
 set_tests_properties(gui.plan PROPERTIES LABELS gui TIMEOUT 300 RESOURCE_LOCK x_display_pointer
   ENVIRONMENT "VTP_DATASETS=${PROJECT_SOURCE_DIR}/datasets")
 
+# The window's document model: file kinds, generations, bookmarks, recent files (no X).
+vtp_add_test(vtp_document_controller_test
+  SOURCES document_controller_test.cpp
+  LABELS unit
+  LIBS vtp_studio_lib)
+
 # Screenshot suites: the manifest (unit) and rendering a suite in one process (gui).
 vtp_add_test(vtp_shots_test
   SOURCES shots_test.cpp

@@ -1,0 +1,123 @@
+// DocumentController (app/studio/document_controller.h): what a file holds, judged by its
+// content; the generation and bookmarks of a replaced document; the scenario saved from the
+// edited query; the recent files list (newest first, no duplicates, ten at most).
+
+#include <gtest/gtest.h>
+
+#include <QSettings>
+#include <QTemporaryDir>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "document_controller.h"
+
+namespace vtp::studio {
+namespace {
+
+std::string writeFile(const QTemporaryDir& dir, const char* name, const std::string& body) {
+  const std::string p = dir.filePath(name).toStdString();
+  std::ofstream(p, std::ios::binary) << body;
+  return p;
+}
+
+TEST(DocumentController, AFileIsJudgedByItsContent) {
+  QTemporaryDir dir;
+  using Kind = DocumentController::FileKind;
+  // A roadmap by its magic whatever its name, cases and scenarios by their JSON, else a mesh.
+  EXPECT_EQ(DocumentController::kindOf(
+                QString::fromStdString(writeFile(dir, "map.json", "VTPROADM\x01\x02"))),
+            Kind::Roadmap);
+  EXPECT_EQ(DocumentController::kindOf(
+                QString::fromStdString(writeFile(dir, "c.json", R"({"cases": []})"))),
+            Kind::Cases);
+  EXPECT_EQ(DocumentController::kindOf(
+                QString::fromStdString(writeFile(dir, "s.JSON", R"({"scene": {}})"))),
+            Kind::Scenario);
+  EXPECT_EQ(
+      DocumentController::kindOf(QString::fromStdString(writeFile(dir, "m.obj", "v 0 0 0\n"))),
+      Kind::Mesh);
+  const QString missing = dir.filePath("nothing-here.obj");
+  try {
+    DocumentController::kindOf(missing);
+    FAIL() << "a missing file was judged";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("nothing-here.obj"), std::string::npos) << e.what();
+  }
+}
+
+TEST(DocumentController, ReplacingTheDocumentStartsAGenerationWithItsBookmarks) {
+  QTemporaryDir dir;
+  QSettings settings(dir.filePath("s.ini"), QSettings::IniFormat);
+  DocumentController docs(&settings, nullptr);
+  EXPECT_EQ(docs.generation(), 0);
+  SceneDocument a;
+  a.name = "a";
+  a.scenario = Scenario{};
+  a.scenario->bookmarks.push_back({"door", {{1, 2, 3}, {0, 0, 0}, {0, 1, 0}}});
+  docs.replace(a);
+  EXPECT_EQ(docs.generation(), 1);
+  ASSERT_EQ(docs.bookmarks().size(), 1u);
+  EXPECT_EQ(docs.bookmarks()[0].name, "door");
+  docs.bookmarks().push_back({"hall", {{4, 5, 6}, {0, 0, 0}, {0, 1, 0}}});
+  SceneDocument b;
+  b.name = "b";  // a bare scene: no bookmarks
+  docs.replace(b);
+  EXPECT_EQ(docs.generation(), 2);
+  EXPECT_EQ(docs.current().name, "b");
+  EXPECT_TRUE(docs.bookmarks().empty());
+}
+
+TEST(DocumentController, TheSavedScenarioCarriesTheEditedQueryAndTheBookmarks) {
+  QTemporaryDir dir;
+  QSettings settings(dir.filePath("s.ini"), QSettings::IniFormat);
+  DocumentController docs(&settings, nullptr);
+  SceneDocument d;
+  d.name = "maze";
+  d.generator = "maze";
+  d.scenario = Scenario{};
+  d.scenario->alpha = 1.0;
+  docs.replace(d);
+  docs.bookmarks().push_back({"top", {{0, 9, 0}, {0, 0, 0}, {0, 0, -1}}});
+  Query q;
+  q.start = {1, 1, 1};
+  q.goal = {2, 1, 2};
+  q.focus = {3, 1, 3};
+  q.alpha = 4.0;
+  q.obstacles = {{{5, 1, 5}, 0.5}};
+  std::vector<Obstacle> moving = {Obstacle{{{5, 1, 5}, 0.5}, {0.2, 0, 0}, {}}};
+  const Scenario sc = docs.scenarioToSave(BuildSettings{}, q, moving);
+  EXPECT_EQ(sc.start, q.start);
+  EXPECT_EQ(sc.goal, q.goal);
+  EXPECT_EQ(sc.focus, q.focus);
+  EXPECT_EQ(sc.alpha, 4.0);
+  ASSERT_EQ(sc.obstacles.size(), 1u);
+  EXPECT_EQ(sc.obstacles[0].radius, 0.5);
+  EXPECT_EQ(sc.obstacles[0].velocity.x, 0.2);
+  ASSERT_EQ(sc.bookmarks.size(), 1u);
+  EXPECT_EQ(sc.bookmarks[0].name, "top");
+}
+
+TEST(DocumentController, RecentFilesAreNewestFirstWithoutRepeatsAndAtMostTen) {
+  QTemporaryDir dir;
+  QSettings settings(dir.filePath("s.ini"), QSettings::IniFormat);
+  DocumentController docs(&settings, nullptr);
+  int changes = 0;
+  QObject::connect(&docs, &DocumentController::recentChanged, [&] { ++changes; });
+  for (int k = 0; k < 12; ++k)
+    docs.addRecent(dir.filePath(QString("f%1.json").arg(k)));
+  docs.addRecent(dir.filePath("f5.json"));  // again: moves to the front
+  const QStringList list = docs.recent();
+  ASSERT_EQ(list.size(), 10);
+  EXPECT_TRUE(list[0].endsWith("f5.json"));
+  EXPECT_TRUE(list[1].endsWith("f11.json"));
+  EXPECT_EQ(list.filter("f5.json").size(), 1);
+  EXPECT_EQ(changes, 13);
+  docs.clearRecent();
+  EXPECT_TRUE(docs.recent().isEmpty());
+  EXPECT_EQ(changes, 14);
+}
+
+}  // namespace
+}  // namespace vtp::studio
