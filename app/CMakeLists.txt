@@ -40,6 +40,7 @@ if(VTP_BUILD_GUI)
     studio/lab_controller.cpp
     studio/compare_controller.cpp
     studio/document_controller.cpp
+    studio/stage_controller.cpp
     studio/main_window_documents.cpp
     studio/main_window_lab.cpp
     studio/main_window_plan.cpp

@@ -54,6 +54,7 @@
 #include "plan_panel.h"
 #include "plan_runner.h"
 #include "stage_bar.h"
+#include "stage_controller.h"
 #include "studio_options.h"
 #include "timeline_scrub.h"
 #include "verdict_panel.h"
@@ -132,7 +133,7 @@ MainWindow::MainWindow(QWidget* parent)
                          static_cast<double>(std::max(1, vtkWidget_->height())));
     statusBar()->showMessage(QString::fromStdString(verdictSummary(view_->result())));
     if (live) return;  // a drag: VTK renders it
-    if (stage_ == "predicate") stageBar_->setRange(view_->stepCount(), view_->step());
+    if (stage() == "predicate") stageBar_->setRange(view_->stepCount(), view_->step());
     updateHandles();
     render();
   });
@@ -150,6 +151,8 @@ MainWindow::MainWindow(QWidget* parent)
   connect(explainDock_, &QDockWidget::visibilityChanged, this, [this](bool) { updateExplain(); });
   resizeDocks({explainDock_}, {130}, Qt::Vertical);
   planController_ = new PlanController(*roadmapView_, vtkWidget_->interactor(), this);
+  stages_ = std::make_unique<StageController>(*view_, *roadmapView_, planController_->view(),
+                                              *compare_, vtkWidget_);
   buildRoadmapDocks();
   buildPlanDock();
   connect(casePanel_, &CasePanel::caseEdited, this,
@@ -195,7 +198,7 @@ MainWindow::MainWindow(QWidget* parent)
   bookmarksMenu_ = cameraMenu->addMenu("&Bookmarks");
   rebuildBookmarksMenu();
   viewMenu->addAction("Reset camera", this, [this] {
-    if (stage_ == "predicate") {
+    if (stage() == "predicate") {
       applyCase(lab_->current(), true);
     } else {
       resetRoadmapCamera();
@@ -266,7 +269,7 @@ void MainWindow::buildMenus() {
   });
   addItem(file, "Export stage as &video...", QKeySequence("Ctrl+Alt+E"), this, [this] {
     QString path = QFileDialog::getSaveFileName(this, "Export the stage as a video",
-                                                stage_ + ".ogv", "Ogg Theora videos (*.ogv)");
+                                                stage() + ".ogv", "Ogg Theora videos (*.ogv)");
     if (path.isEmpty()) return;
     if (!path.endsWith(".ogv")) path += ".ogv";
     // The play range (Tools > Play from / to this step) at the play speed (auto: the stage's
@@ -309,21 +312,21 @@ void MainWindow::buildMenus() {
 
   QMenu* help = menuBar()->addMenu("&Help");
   addItem(help, "This &stage", QKeySequence(Qt::Key_F1), this, [this] {
-    showHelp("This stage: " + stage_,
-             stageTourHtml(stage_) + "<p>" + "Help &gt; Glossary explains the words.</p>");
+    showHelp("This stage: " + stage(),
+             stageTourHtml(stage()) + "<p>" + "Help &gt; Glossary explains the words.</p>");
   });
   addItem(help, "&Glossary", QKeySequence("Shift+F1"), this,
           [this] { showHelp("Glossary", glossaryHtml()); });
 }
 
 void MainWindow::setCameraPreset(CameraPreset preset) {
-  vtkRenderer* ren = stage_ == "predicate" ? view_->renderer() : roadmapView_->renderer();
+  vtkRenderer* ren = stage() == "predicate" ? view_->renderer() : roadmapView_->renderer();
   double b[6];
   ren->ComputeVisiblePropBounds(b);
   if (!(b[0] <= b[1])) return;  // nothing shown
   const Vec3 c{(b[0] + b[1]) / 2, (b[2] + b[3]) / 2, (b[4] + b[5]) / 2};
   // The lab's cases are drawn Z up, scenes Y up.
-  const bool zUp = stage_ == "predicate";
+  const bool zUp = stage() == "predicate";
   const Vec3 up = zUp ? Vec3{0, 0, 1} : Vec3{0, 1, 0};
   const Vec3 front = zUp ? Vec3{0, -1, 0} : Vec3{0, 0, 1};
   const Vec3 side{1, 0, 0};
@@ -375,7 +378,7 @@ void MainWindow::rebuildBookmarksMenu() {
 }
 
 bool MainWindow::addBookmark(const QString& name) {
-  if (stage_ == "predicate" || !docs_->current().mesh) {
+  if (stage() == "predicate" || !docs_->current().mesh) {
     showError("Add bookmark", "Bookmarks keep cameras of a scene: open a scene or a scenario.");
     return false;
   }
@@ -410,7 +413,7 @@ bool MainWindow::goToBookmark(const QString& name) {
   const std::string n = name.toStdString();
   const auto it = std::find_if(docs_->bookmarks().begin(), docs_->bookmarks().end(),
                                [&](const ScenarioBookmark& o) { return o.name == n; });
-  if (it == docs_->bookmarks().end() || stage_ == "predicate") return false;
+  if (it == docs_->bookmarks().end() || stage() == "predicate") return false;
   roadmapView_->setCamera(it->view.position, it->view.focalPoint, it->view.up);
   compare_->followSingleCamera(static_cast<double>(std::max(1, vtkWidget_->width())) /
                                std::max(1, vtkWidget_->height()));

@@ -9,10 +9,13 @@
 // stage bar selects the stage and plays its steps. Menus: File (cases, scenes, scenarios,
 // roadmaps, recent files, screenshots), Edit, Scenes (procedural scenes and the scenarios
 // of datasets/scenarios/), Examples, Tools, View. Files can be dropped on the window.
-// Roadmaps are built on a worker thread with a progress dialog and Cancel (BuildController).
-// The definitions are split by concern: main_window.cpp (layout, menus), main_window_lab.cpp,
-// main_window_documents.cpp, main_window_roadmap.cpp, main_window_stages.cpp and
-// main_window_plan.cpp.
+// The window keeps the layout, the menus and the docks in step; the work is its
+// controllers': LabController (the lab's case, undo, handles), DocumentController (the scene
+// shown, bookmarks, recent files), BuildController (roadmap builds with progress and Cancel),
+// StageController (stage and step, which view shows them), CompareController (compare
+// mode) and PlanController (queries, live replans). Its definitions are split by concern:
+// main_window.cpp (layout, menus), main_window_lab.cpp, main_window_documents.cpp,
+// main_window_roadmap.cpp, main_window_stages.cpp and main_window_plan.cpp.
 
 #include <QByteArray>
 #include <QMainWindow>
@@ -52,6 +55,7 @@ namespace vtp::studio {
 class CasePanel;
 class CompareController;
 class DocumentController;
+class StageController;
 class CompareWidget;
 class PlanController;
 class PlanPanel;
@@ -103,7 +107,7 @@ class MainWindow : public QMainWindow {
 
   // Stages: "predicate", a roadmap stage or a plan stage (SPEC 7 names).
   void setStage(const QString& name);
-  const QString& stage() const { return stage_; }
+  const QString& stage() const;
 
   // Scenes, scenarios and roadmaps; on error a message box (or, when quiet, lastError())
   // and false. A new scene clears the roadmap and shows the `scene` stage.
@@ -243,8 +247,8 @@ class MainWindow : public QMainWindow {
   bool quiet_ = false;
 
   // Roadmap stages.
-  QString stage_ = "predicate";
-  DocumentController* docs_ = nullptr;  // the scene, its generation, bookmarks, recent files
+  std::unique_ptr<StageController> stages_;  // the stage shown, its step, which view shows it
+  DocumentController* docs_ = nullptr;       // the scene, its generation, bookmarks, recent files
   std::shared_ptr<const Roadmap> roadmap_;
   std::unique_ptr<RoadmapView> roadmapView_;
   QPoint clickStart_{-1000, -1000};  // where a press on the 3D view started (eventFilter)

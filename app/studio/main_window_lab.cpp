@@ -192,7 +192,7 @@ const PredicateCase& MainWindow::currentCase() const {
 }
 
 void MainWindow::updateHandles() {
-  lab_->setActive(stage_ == "predicate");
+  lab_->setActive(stage() == "predicate");
   planController_->setHandlesEnabled(isPlanStage());
 }
 

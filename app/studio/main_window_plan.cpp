@@ -231,7 +231,7 @@ CompareWidget* MainWindow::compareWidget() const {
 }
 
 bool MainWindow::setCompareMode(bool on) {
-  const auto planStage = planStageFromName(stage_.toStdString());
+  const auto planStage = planStageFromName(stage().toStdString());
   if (on && (!planStage || !compare_->hasPlans())) return false;
   if (on == compare_->active()) return true;
   if (on) {

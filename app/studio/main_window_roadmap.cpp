@@ -232,7 +232,7 @@ void MainWindow::setRoadmap(std::shared_ptr<const Roadmap> map) {
     render();
     return;
   }
-  if (stage_ == "predicate" || stage_ == "scene") setStage("spheres");
+  if (stage() == "predicate" || stage() == "scene") setStage("spheres");
   // A new roadmap shows the whole stage (every sphere, portal, edge).
   if (roadmapView_->stage() != RoadmapStage::Visibility)
     roadmapView_->setStep(roadmapView_->lastStep());

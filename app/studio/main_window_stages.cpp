@@ -5,6 +5,7 @@
 
 #include "compare_controller.h"
 #include "document_controller.h"
+#include "stage_controller.h"
 
 #include <QVTKOpenGLNativeWidget.h>
 #include <QAction>
@@ -47,39 +48,28 @@
 namespace vtp::studio {
 
 void MainWindow::setStep(int step) {
+  stages_->setStep(step);
+  stageBar_->setRange(stages_->lastStep(), stages_->step());
   if (isPlanStage()) {
-    PlanView& pv = planController_->view();
-    pv.setStep(step);
     if (compare_->active()) {
       CompareView& cv = compare_->view();
-      cv.setStep(step);
-      stageBar_->setRange(cv.lastStep(), cv.step());
       statusBar()->showMessage("A: " + QString::fromStdString(cv.view(0).stepText()) +
                                "   |   B: " + QString::fromStdString(cv.view(1).stepText()));
     } else {
-      stageBar_->setRange(pv.lastStep(), pv.step());
-      statusBar()->showMessage(QString::fromStdString(pv.stepText()));
+      statusBar()->showMessage(QString::fromStdString(planController_->view().stepText()));
     }
-    render();
-    return;
-  }
-  if (stage_ != "predicate") {
-    roadmapView_->setStep(step);
-    stageBar_->setRange(roadmapView_->lastStep(), roadmapView_->step());
+  } else if (stage() != "predicate") {
     showRoadmapStatus();
-    render();
-    return;
+  } else {
+    verdictPanel_->showResult(view_->result(), view_->trace(), view_->step());
+    const std::string t = stepText(view_->trace(), view_->step());
+    if (!t.empty()) statusBar()->showMessage(QString::fromStdString(t));
   }
-  view_->setStep(step);
-  stageBar_->setRange(view_->stepCount(), view_->step());
-  verdictPanel_->showResult(view_->result(), view_->trace(), view_->step());
-  const std::string t = stepText(view_->trace(), view_->step());
-  if (!t.empty()) statusBar()->showMessage(QString::fromStdString(t));
   render();
 }
 
 bool MainWindow::isPlanStage() const {
-  return planStageFromName(stage_.toStdString()).has_value();
+  return stages_->isPlan();
 }
 
 QUndoStack* MainWindow::undoStack() const {
@@ -87,50 +77,30 @@ QUndoStack* MainWindow::undoStack() const {
 }
 
 int MainWindow::step() const {
-  if (isPlanStage() && compare_->active()) return compare_->view().step();
-  if (isPlanStage()) return planController_->view().step();
-  return stage_ == "predicate" ? view_->step() : roadmapView_->step();
+  return stages_->step();
+}
+
+const QString& MainWindow::stage() const {
+  return stages_->stage();
 }
 
 void MainWindow::setStage(const QString& name) {
-  const auto planStage = planStageFromName(name.toStdString());
-  if (name != "predicate" && !roadmapStageFromName(name.toStdString()) && !planStage) {
+  if (!StageController::known(name)) {
     showError("Stage", "unknown stage \"" + name + "\"");
     return;
   }
-  if (compare_->active() && !planStage) setCompareMode(false);  // compare mode is for plan stages
-  vtkRenderWindow* window = vtkWidget_->renderWindow();
-  const bool wasPredicate = stage_ == "predicate";
   const bool toPredicate = name == "predicate";
-  if (wasPredicate != toPredicate) {
-    if (wasPredicate) {
-      view_->detach(window);
-      roadmapView_->attach(window);
-      planController_->view().attachCameraView(window);
-    } else {
-      planController_->view().detachCameraView(window);
-      roadmapView_->detach(window);
-      view_->attach(window);
-    }
-    vtkWidget_->interactor()->GetInteractorStyle()->SetDefaultRenderer(
-        toPredicate ? view_->renderer() : roadmapView_->renderer());
-  }
-  stage_ = name;
+  const auto planStage = planStageFromName(name.toStdString());
+  if (compare_->active() && !planStage) setCompareMode(false);  // compare mode is for plan stages
+  stages_->show(name);
   // Ctrl+Z undoes what the stage shows: the lab's cases or the scene's edits.
   undoGroup_->setActiveStack(toPredicate ? labUndo_ : sceneUndo_);
   PlanView& pv = planController_->view();
   if (planStage) {
-    roadmapView_->setStage(RoadmapStage::Scene);
-    pv.setShown(true);
-    pv.setStage(*planStage);
-    if (compare_->active()) compare_->view().setStage(*planStage);
     if (!pv.plan() && planController_->canPlan() && !planController_->busy())
       planController_->requestPlan();
     if (!planController_->canPlan())
       statusBar()->showMessage("Build or open the roadmap first (Roadmap parameters > Build).");
-  } else {
-    pv.setShown(false);
-    if (!toPredicate) roadmapView_->setStage(*roadmapStageFromName(name.toStdString()));
   }
   setWindowTitle(toPredicate
                      ? "VTP Studio - Predicate Lab"
@@ -154,19 +124,12 @@ void MainWindow::setStage(const QString& name) {
 
 void MainWindow::updateStageBar() {
   // The camera stage's steps are the flight's frames (plan_runner.cpp: the default rate).
-  stageBar_->setNaturalRate(stage_ == "camera" ? CameraParams{}.frameRate : 0.0);
-  if (isPlanStage() && compare_->active())
-    stageBar_->setRange(compare_->view().lastStep(), compare_->view().step());
-  else if (isPlanStage())
-    stageBar_->setRange(planController_->view().lastStep(), planController_->view().step());
-  else if (stage_ == "predicate")
-    stageBar_->setRange(view_->stepCount(), view_->step());
-  else
-    stageBar_->setRange(roadmapView_->lastStep(), roadmapView_->step());
+  stageBar_->setNaturalRate(stage() == "camera" ? CameraParams{}.frameRate : 0.0);
+  stageBar_->setRange(stages_->lastStep(), stages_->step());
 }
 
 void MainWindow::updateDocks() {
-  const bool predicate = stage_ == "predicate";
+  const bool predicate = stage() == "predicate";
   caseDock_->setVisible(predicate);
   verdictDock_->setVisible(predicate);
   roadmapDock_->setVisible(!predicate && !compare_->active());
@@ -178,7 +141,7 @@ void MainWindow::updateDocks() {
 
 void MainWindow::updatePlotCursor() {
   const PlanRecords* r = planController_ ? planController_->latest().get() : nullptr;
-  if (stage_ != "camera" || compare_->active() || r == nullptr || r->smoothed.points.empty()) {
+  if (stage() != "camera" || compare_->active() || r == nullptr || r->smoothed.points.empty()) {
     plotPanel_->setCursor(std::nullopt);
     return;
   }
@@ -204,7 +167,7 @@ void MainWindow::updateExplain() {
     } else {
       e = explainPlanStep(*roadmap_, *pv.plan(), pv.stage(), pv.step(), pv.shownEdgeTest());
     }
-  } else if (stage_ != "predicate") {
+  } else if (stage() != "predicate") {
     if (roadmap_) {
       e = explainRoadmapStep(*roadmap_, roadmapView_->stage(), roadmapView_->step());
     } else {
@@ -244,7 +207,7 @@ bool MainWindow::exportScreenshot(const QString& path) {
 int MainWindow::exportStageImages(const QString& folder, int from, int to, int by) {
   const int original = step();
   const int count = to >= from && by > 0 ? (to - from) / by + 1 : 0;
-  QProgressDialog progress("Exporting the " + stage_ + " stage as images...", "Cancel", 0, count,
+  QProgressDialog progress("Exporting the " + stage() + " stage as images...", "Cancel", 0, count,
                            this);
   progress.setWindowModality(Qt::WindowModal);
   progress.setMinimumDuration(0);
@@ -253,7 +216,7 @@ int MainWindow::exportStageImages(const QString& folder, int from, int to, int b
     const int s = from + k * by;
     setStep(s);
     const QString path =
-        QDir(folder).filePath(QString("%1_%2.png").arg(stage_).arg(s, 4, 10, QChar('0')));
+        QDir(folder).filePath(QString("%1_%2.png").arg(stage()).arg(s, 4, 10, QChar('0')));
     if (!grabView().save(path, "PNG")) {
       showError("Cannot export images", "Writing " + path + " failed.");
       break;
@@ -266,15 +229,15 @@ int MainWindow::exportStageImages(const QString& folder, int from, int to, int b
   statusBar()->showMessage(QString("Exported %1 images of the %2 stage to %3 (File > Export "
                                    "stage as video makes one video of them)")
                                .arg(written)
-                               .arg(stage_, folder));
+                               .arg(stage(), folder));
   return written;
 }
 
 int MainWindow::exportStageVideo(const QString& path, int from, int to, int by, int fps) {
   const int original = step();
   const int count = to >= from && by > 0 ? (to - from) / by + 1 : 0;
-  if (fps <= 0) fps = stage_ == "camera" ? static_cast<int>(CameraParams{}.frameRate) : 10;
-  QProgressDialog progress("Exporting the " + stage_ + " stage as a video...", "Cancel", 0, count,
+  if (fps <= 0) fps = stage() == "camera" ? static_cast<int>(CameraParams{}.frameRate) : 10;
+  QProgressDialog progress("Exporting the " + stage() + " stage as a video...", "Cancel", 0, count,
                            this);
   progress.setWindowModality(Qt::WindowModal);
   progress.setMinimumDuration(0);
@@ -305,7 +268,7 @@ int MainWindow::exportStageVideo(const QString& path, int from, int to, int by, 
       written = video.frames();
       done = QString("Exported %1 frames of the %2 stage at %3 per second to %4")
                  .arg(written)
-                 .arg(stage_)
+                 .arg(stage())
                  .arg(fps)
                  .arg(path);
     }
@@ -345,7 +308,7 @@ bool MainWindow::eventFilter(QObject* watched, QEvent* event) {
     if (e->button() == Qt::LeftButton) {
       if (event->type() == QEvent::MouseButtonPress) {
         clickStart_ = e->pos();
-      } else if (stage_ != "predicate" && (e->pos() - clickStart_).manhattanLength() <= 3) {
+      } else if (stage() != "predicate" && (e->pos() - clickStart_).manhattanLength() <= 3) {
         // VTK's display coordinates, as QVTKInteractorAdapter computes them.
         const double ratio = vtkWidget_->devicePixelRatioF();
         const int x = static_cast<int>(e->pos().x() * ratio);
@@ -358,7 +321,7 @@ bool MainWindow::eventFilter(QObject* watched, QEvent* event) {
 }
 
 RoadmapPick MainWindow::pickAt(int x, int y) {
-  if (stage_ == "predicate") return {};
+  if (stage() == "predicate") return {};
   if (isPlanStage()) {
     // The obstacles stage: a click selects an edge test (its CCC and thesis step are shown).
     PlanView& pv = planController_->view();
