@@ -10,6 +10,7 @@
 #include <QApplication>
 #include <QDialog>
 #include <QDialogButtonBox>
+#include <QDir>
 #include <QDockWidget>
 #include <QFile>
 #include <QFileDialog>
@@ -269,7 +270,8 @@ void MainWindow::buildMenus() {
   });
   addItem(file, "Export stage as &video...", QKeySequence("Ctrl+Alt+E"), this, [this] {
     QString path = QFileDialog::getSaveFileName(this, "Export the stage as a video",
-                                                stage() + ".ogv", "Ogg Theora videos (*.ogv)");
+                                                QDir::home().filePath(stage() + ".ogv"),
+                                                "Ogg Theora videos (*.ogv)");
     if (path.isEmpty()) return;
     if (!path.endsWith(".ogv")) path += ".ogv";
     // The play range (Tools > Play from / to this step) at the play speed (auto: the stage's

@@ -283,9 +283,13 @@ int MainWindow::exportStageVideo(const QString& path, int from, int to, int by, 
 }
 
 void MainWindow::exportDialog() {
+  // Named after what is shown, in the home folder (not the working directory: started from
+  // a clone, that was the source tree).
+  const QString name = stage() == "predicate"
+                           ? QString::fromStdString(lab_->current().id)
+                           : QString::fromStdString(docs_->current().name) + "_" + stage();
   const QString path = QFileDialog::getSaveFileName(
-      this, "Export screenshot", QString::fromStdString(lab_->current().id) + ".png",
-      "PNG images (*.png)");
+      this, "Export screenshot", QDir::home().filePath(name + ".png"), "PNG images (*.png)");
   if (!path.isEmpty()) exportScreenshot(path);
 }
 

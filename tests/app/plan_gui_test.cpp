@@ -42,6 +42,7 @@
 #include <vtkActor2DCollection.h>
 #include <vtkCamera.h>
 #include <vtkCommand.h>
+#include <vtkCoordinate.h>
 #include <vtkPropCollection.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
@@ -1053,6 +1054,45 @@ void PlanGuiTest::presentationModeEnlargesTextsForAProjector() {
                             .arg(least.height())));
     const QString clipped = clippedTexts();
     QVERIFY2(clipped.isEmpty(), qPrintable(QString("stage ") + stage + ": " + clipped));
+    // The view's own texts at 1.4 times their size in the narrow view between the docks (the
+    // second reader: the counts line ran off the view's edge, "timeline (click to seek)"
+    // ran into the time): each inside the view, none over another.
+    QVERIFY(!window_->grabView().isNull());
+    vtkRenderer* scene = window_->roadmapView().renderer();
+    const int viewWidth = scene->GetSize()[0];
+    std::vector<std::pair<QString, std::array<double, 4>>> boxes;
+    vtkPropCollection* props = scene->GetViewProps();
+    props->InitTraversal();
+    while (vtkProp* p = props->GetNextProp()) {
+      auto* t = vtkTextActor::SafeDownCast(p);
+      if (t == nullptr || !t->GetVisibility() || t->GetInput() == nullptr || !*t->GetInput())
+        continue;
+      std::array<double, 4> bb{};
+      t->GetBoundingBox(scene, bb.data());  // relative to the text's anchor
+      const int* anchor = t->GetPositionCoordinate()->GetComputedDisplayValue(scene);
+      bb = {anchor[0] + bb[0], anchor[0] + bb[1], anchor[1] + bb[2], anchor[1] + bb[3]};
+      QVERIFY2(bb[0] >= -1.0 && bb[1] <= viewWidth + 1.0,
+               qPrintable(QString("stage %1: \"%2\" spans x %3 to %4 in a %5 px view")
+                              .arg(stage)
+                              .arg(t->GetInput())
+                              .arg(bb[0])
+                              .arg(bb[1])
+                              .arg(viewWidth)));
+      for (const auto& [other, ob] : boxes)
+        QVERIFY2(bb[1] <= ob[0] || ob[1] <= bb[0] || bb[3] <= ob[2] || ob[3] <= bb[2],
+                 qPrintable(QString("stage %1: \"%2\" (x %4-%5, y %6-%7) overlaps \"%3\" (x "
+                                    "%8-%9, y %10-%11)")
+                                .arg(stage, t->GetInput(), other)
+                                .arg(bb[0])
+                                .arg(bb[1])
+                                .arg(bb[2])
+                                .arg(bb[3])
+                                .arg(ob[0])
+                                .arg(ob[1])
+                                .arg(ob[2])
+                                .arg(ob[3])));
+      boxes.push_back({QString(t->GetInput()).left(40), bb});
+    }
     // The side docks widened with their panels: none scrolls sideways.
     for (QDockWidget* d : window_->findChildren<QDockWidget*>()) {
       auto* scroll = qobject_cast<QScrollArea*>(d->widget());

@@ -515,8 +515,10 @@ TEST(RoadmapView, OverlaysAvoidTheScenesProjectedBox) {
         } else if (auto* t = vtkTextActor::SafeDownCast(p);
                    t != nullptr && t->GetInput() != nullptr && *t->GetInput() != '\0') {
           double bb[4];
-          t->GetBoundingBox(ren, bb);
-          r[0] = bb[0], r[1] = bb[1], r[2] = bb[2], r[3] = bb[3];
+          t->GetBoundingBox(ren, bb);  // relative to the text's anchor
+          const int* anchor = t->GetPositionCoordinate()->GetComputedDisplayValue(ren);
+          r[0] = anchor[0] + bb[0], r[1] = anchor[0] + bb[1];
+          r[2] = anchor[1] + bb[2], r[3] = anchor[1] + bb[3];
         } else {
           continue;
         }

@@ -201,14 +201,23 @@ void ViewOverlay::layout(vtkRenderer* r, const Frame& frame) {
   view_text::fitFont(colorBar->GetLabelTextProperty(), 13, k);
   const double margin = view_text::layout::kMargin * k;
 
-  // The text block at the top left, line by line, as tall as each text is.
+  // The text block at the top left, line by line, as tall as each text is. A line wider
+  // than the view (a narrow view between docks, presentation mode) takes a smaller font,
+  // down to 60 % of its size, rather than run off the edge.
   double y = h - margin;
   text_ = {};
+  const int designed[3] = {17, 15, 14};
+  int line = 0;
   for (vtkTextActor* t : {title.Get(), stepLabel.Get(), counts.Get()}) {
     t->SetPosition(margin, y);
+    const int full = static_cast<int>(std::lround(designed[line++] * k));
     if (!hasText(t)) continue;
     double bb[4];
     t->GetBoundingBox(r, bb);
+    for (int font = full; bb[1] - bb[0] > w - 2.0 * margin && font > std::max(8, full * 6 / 10);) {
+      t->GetTextProperty()->SetFontSize(--font);
+      t->GetBoundingBox(r, bb);
+    }
     const double right = margin + (bb[1] - bb[0]);
     y -= (bb[3] - bb[2]) + 4.0 * k;
     text_ = {margin, y, std::max(text_.x1, right), h - margin};

@@ -73,6 +73,18 @@ void PlanView::Impl::layoutTimeline(double w, double k, double margin) {
   timelineTime->GetPositionCoordinate()->SetValue(x1, y1 + 5.0 * k);
   timelineTime->SetInput(
       ("t = " + fixed(frames[f].t) + " of " + fixed(frames.back().t) + " s").c_str());
+  // A narrow view (or presentation mode's larger font): the title shortens, then goes,
+  // before it runs into the time at the right.
+  vtkRenderer* ren = base.renderer();
+  double tb[4];
+  timelineTime->GetBoundingBox(ren, tb);
+  const double room = (tb[1] - tb[0] > 0.0 ? x1 - (tb[1] - tb[0]) : x1) - 8.0 * k - x0;
+  for (const char* title : {"timeline (click to seek)", "timeline", ""}) {
+    timelineTitle->SetInput(title);
+    double bb[4];
+    timelineTitle->GetBoundingBox(ren, bb);
+    if (*title == '\0' || bb[1] - bb[0] <= room) break;
+  }
 }
 
 int PlanView::timelineFrameAt(double x, double y) const {
