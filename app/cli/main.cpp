@@ -89,6 +89,7 @@ constexpr const char* kPredicateHelp =
     "  vtp predicate --demo               the same on the built-in example cases\n"
     "  vtp predicate --random N --seed S  write N random cases in the input schema\n"
     "  vtp predicate CASES.json --check   also check each case's claims (\"expect\")\n"
+    "  vtp predicate CASES.json --tally   a table of hits and disagreements per strategy\n"
     "Schema: docs/user-guide.md, \"Predicate case schema\" ({\"cases\": [...]} in, {\"results\": "
     "[...]} "
     "out).\n"
@@ -144,6 +145,10 @@ void addPredicate(CLI::App& app, vtp::cli::PredicateOptions& o) {
   cmd->add_option("--out", o.outPath, "Write to FILE (atomically) instead of standard output")
       ->type_name("FILE")
       ->check(kFileName);
+  cmd->add_flag("--tally", o.tally,
+                "Print a table instead of the verdicts: each strategy's hits, and for each "
+                "pair of strategies the cases they judge differently")
+      ->excludes(random);
   cmd->add_flag("--check", o.check,
                 "Check the claims (\"expect\") of the cases against the results: exit 1 and "
                 "name every claim that does not hold")

@@ -1,6 +1,8 @@
 #include "predicate_command.h"
 
+#include <cstdio>
 #include <filesystem>
+#include <iterator>
 #include <ostream>
 #include <vector>
 
@@ -62,6 +64,62 @@ void emit(const PredicateOptions& o, const std::string& text, std::ostream& out)
   }
 }
 
+// For a statistics exercise: per strategy, how many connection cases it calls a hit; per
+// pair of strategies, how many cases both judge and judge differently.
+std::string tallyText(const std::vector<PredicateResult>& results) {
+  constexpr int n = static_cast<int>(std::size(kAllStrategies));
+  std::size_t connections = 0, frusta = 0;
+  std::size_t judged[n] = {}, hits[n] = {}, differ[n][n] = {};
+  for (const PredicateResult& r : results) {
+    if (r.kind == CaseKind::SegmentFrustum) {
+      ++frusta;
+      continue;
+    }
+    ++connections;
+    for (int a = 0; a < n; ++a) {
+      const auto va = verdictOf(r, kAllStrategies[a]);
+      if (!va) continue;
+      ++judged[a];
+      hits[a] += *va ? 1 : 0;
+      for (int b = a + 1; b < n; ++b)
+        differ[a][b] += strategiesDisagree(r, kAllStrategies[a], kAllStrategies[b]) ? 1 : 0;
+    }
+  }
+  char line[160];
+  std::string t =
+      std::to_string(connections) + (connections == 1 ? " connection case" : " connection cases");
+  if (frusta > 0)
+    t += " (and " + std::to_string(frusta) +
+         (frusta == 1 ? " segment-frustum case" : " segment-frustum cases") + ", not tallied)";
+  t += "\n\nstrategy    cases judged    hits\n";
+  for (int a = 0; a < n; ++a) {
+    std::snprintf(line, sizeof line, "%-10s  %12zu  %6zu\n",
+                  std::string(name(kAllStrategies[a])).c_str(), judged[a], hits[a]);
+    t += line;
+  }
+  t += "\ndisagreements (cases both strategies judge, with different verdicts)\n";
+  std::snprintf(line, sizeof line, "%-10s", "");
+  t += line;
+  for (int b = 1; b < n; ++b) {
+    std::snprintf(line, sizeof line, "  %9s", std::string(name(kAllStrategies[b])).c_str());
+    t += line;
+  }
+  t += "\n";
+  for (int a = 0; a + 1 < n; ++a) {
+    std::snprintf(line, sizeof line, "%-10s", std::string(name(kAllStrategies[a])).c_str());
+    t += line;
+    for (int b = 1; b < n; ++b) {
+      if (b <= a)
+        std::snprintf(line, sizeof line, "  %9s", "");
+      else
+        std::snprintf(line, sizeof line, "  %9zu", differ[a][b]);
+      t += line;
+    }
+    t += "\n";
+  }
+  return t;
+}
+
 }  // namespace
 
 int runPredicate(const PredicateOptions& options, std::ostream& out, std::ostream& err) {
@@ -77,7 +135,7 @@ int runPredicate(const PredicateOptions& options, std::ostream& out, std::ostrea
     results.reserve(cases.size());
     for (const PredicateCase& c : cases)
       results.push_back(evaluate(c));
-    emit(options, toJson(results), out);
+    emit(options, options.tally ? tallyText(results) : toJson(results), out);
     if (!options.check) return kExitOk;
     int unmet = 0, claimed = 0;
     for (std::size_t i = 0; i < cases.size(); ++i) {

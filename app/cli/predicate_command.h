@@ -19,6 +19,7 @@ struct PredicateOptions {
   bool printCases = false;  // print the cases (input schema) instead of evaluating them
   std::string outPath;      // empty: standard output
   bool check = false;       // check every case's claims ("expect"); exit 1 if one fails
+  bool tally = false;       // a table of hits and disagreements instead of the verdicts
 };
 
 // Runs the subcommand; returns kExitOk, kExitDifferent when --check finds an unmet claim

@@ -5,9 +5,14 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
+#include <regex>
 #include <set>
+#include <sstream>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "run_vtp.h"
 
@@ -245,6 +250,87 @@ TEST(PredicateCli, CheckNamesEveryClaimThatDoesNotHold) {
   // Without claims there is nothing to check: an error, not a silent pass.
   const ProcessResult none = runVtp({"predicate", fixture("cases.json"), "--check"});
   EXPECT_EQ(none.exitCode, 2) << none.err;
+}
+
+}  // namespace
+}  // namespace vtp::test
+
+namespace vtp::test {
+namespace {
+
+using nlohmann::json;
+
+// --tally (a teaching guide's statistics exercise: the verdicts alone were 460,000 lines):
+// its table of hits and pairwise disagreements is what counting the JSON verdicts of the
+// same file gives, on 600 seeded random cases of every connection kind.
+TEST(PredicateCli, TheTallyCountsWhatTheVerdictsSay) {
+  const std::string dir = freshTempDir("predicate_tally");
+  const std::string cases = dir + "/cases.json";
+  ASSERT_EQ(runVtp({"predicate", "--random", "600", "--seed", "11", "--out", cases}).exitCode, 0);
+  const ProcessResult verdicts = runVtp({"predicate", cases});
+  ASSERT_EQ(verdicts.exitCode, 0) << verdicts.err;
+  const ProcessResult tally = runVtp({"predicate", cases, "--tally"});
+  ASSERT_EQ(tally.exitCode, 0) << tally.err;
+  // The oracle: count from the JSON.
+  const char* names[] = {"thesis", "regions13", "hull", "sphere", "segment"};
+  std::map<std::string, std::size_t> judged, hits;
+  std::map<std::pair<std::string, std::string>, std::size_t> differ;
+  std::size_t connections = 0;
+  const json parsed = json::parse(verdicts.out);
+  for (const json& r : parsed.at("results")) {
+    if (!r.contains("hull")) continue;  // a segment-frustum case
+    ++connections;
+    for (const char* a : names) {
+      if (!r.contains(a)) continue;
+      ++judged[a];
+      hits[a] += r[a]["intersects"].get<bool>() ? 1 : 0;
+      for (const char* b : names)
+        if (std::string(a) < std::string(b) && r.contains(b) &&
+            r[a]["intersects"] != r[b]["intersects"])
+          ++differ[{a, b}];
+    }
+  }
+  ASSERT_GT(connections, 300u);
+  const std::string& t = tally.out;
+  EXPECT_NE(t.find(std::to_string(connections) + " connection cases"), std::string::npos) << t;
+  for (const char* a : names) {
+    // "hull   600   312": the row of a strategy.
+    const std::regex row(std::string("\n") + a + " +([0-9]+) +([0-9]+)\n");
+    std::smatch m;
+    ASSERT_TRUE(std::regex_search(t, m, row)) << a << "\n" << t;
+    EXPECT_EQ(std::stoul(m[1]), judged[a]) << a;
+    EXPECT_EQ(std::stoul(m[2]), hits[a]) << a;
+  }
+  // The disagreement matrix: the header names the columns, each row its strategy.
+  const std::size_t table = t.find("disagreements");
+  ASSERT_NE(table, std::string::npos) << t;
+  std::istringstream lines(t.substr(table));
+  std::string line;
+  std::getline(lines, line);  // the heading
+  std::getline(lines, line);  // the columns
+  std::vector<std::string> columns;
+  {
+    std::istringstream c(line);
+    for (std::string w; c >> w;)
+      columns.push_back(w);
+  }
+  int cells = 0;
+  while (std::getline(lines, line)) {
+    std::istringstream c(line);
+    std::string rowName;
+    if (!(c >> rowName)) continue;
+    std::vector<std::size_t> values;
+    for (std::size_t v; c >> v;)
+      values.push_back(v);
+    // The row's numbers fill its last columns (the lower triangle is blank).
+    for (std::size_t k = 0; k < values.size(); ++k) {
+      const std::string& col = columns[columns.size() - values.size() + k];
+      const auto key = rowName < col ? std::pair{rowName, col} : std::pair{col, rowName};
+      EXPECT_EQ(values[k], differ[key]) << rowName << " vs " << col << "\n" << t;
+      ++cells;
+    }
+  }
+  EXPECT_EQ(cells, 10);  // every pair of the five strategies once
 }
 
 }  // namespace

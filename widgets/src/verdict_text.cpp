@@ -14,28 +14,6 @@ std::string format(const char* fmt, double v) {
 
 }  // namespace
 
-std::optional<bool> verdictOf(const PredicateResult& r, Strategy s) {
-  switch (s) {
-    case Strategy::Thesis:
-      return r.thesis.intersects;
-    case Strategy::Regions13:
-      return r.regions13;
-    case Strategy::Hull:
-      return r.hull;
-    case Strategy::Segment:
-      return r.segment;
-    case Strategy::Sphere:
-      return r.sphere;
-  }
-  return std::nullopt;
-}
-
-bool strategiesDisagree(const PredicateResult& r, Strategy a, Strategy b) {
-  const auto va = verdictOf(r, a);
-  const auto vb = verdictOf(r, b);
-  return va && vb && *va != *vb;
-}
-
 std::string verdictLines(const PredicateResult& r) {
   std::ostringstream out;
   if (r.kind == CaseKind::SegmentFrustum) {

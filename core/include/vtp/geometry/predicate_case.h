@@ -55,4 +55,9 @@ struct PredicateResult {
 
 PredicateResult evaluate(const PredicateCase& c, ThesisTrace* trace = nullptr);
 
+// A strategy's verdict on a connection case; Sphere without a parent gives nullopt.
+std::optional<bool> verdictOf(const PredicateResult& r, Strategy s);
+// Whether both strategies give a verdict and the verdicts differ.
+bool strategiesDisagree(const PredicateResult& r, Strategy a, Strategy b);
+
 }  // namespace vtp

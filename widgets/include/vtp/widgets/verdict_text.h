@@ -31,9 +31,6 @@ std::string caseTitle(const PredicateCase& c, const PredicateResult& r);
 // "Step 3 of 8: <title>: decided HIT" or "...: undecided".
 std::string stepText(const ThesisTrace& trace, int step);
 
-// Whether the strategies that apply to the case disagree (hull is the reference).
-bool strategiesDisagree(const PredicateResult& r, Strategy a, Strategy b);
-// A strategy's verdict on the case; Sphere without a parent gives nullopt.
-std::optional<bool> verdictOf(const PredicateResult& r, Strategy s);
+// (verdictOf and strategiesDisagree are the core's: vtp/geometry/predicate_case.h.)
 
 }  // namespace vtp
