@@ -135,8 +135,7 @@ MainWindow::MainWindow(QWidget* parent)
     statusBar()->showMessage(QString::fromStdString(verdictSummary(view_->result())));
     if (live) return;  // a drag: VTK renders it
     if (stage() == "predicate") stageBar_->setRange(view_->stepCount(), view_->step());
-    updateHandles();
-    render();
+    render();  // (the lab placed its handles in apply)
   });
   // Explain: the current step of any stage in words, with its numbers and thesis section.
   explain_ = new QTextBrowser(this);

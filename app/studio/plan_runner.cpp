@@ -6,6 +6,7 @@
 
 #include "vtp/camera/camera_controller.h"
 #include "vtp/flight/flight.h"
+#include "vtp/geometry/segment.h"
 #include "vtp/planning/certificate.h"
 #include "vtp/planning/metrics.h"
 #include "vtp/scene/motion_validator.h"
@@ -29,12 +30,7 @@ PathProfile pathProfile(const RayScene& scene, const std::vector<Vec3>& path, co
     double obstacle = std::numeric_limits<double>::infinity();
     for (const Ball& b : q.obstacles) {
       obstacle = std::min(obstacle, distance(p, b.center) - b.radius);
-      if (!visible || distance(b.center, q.focus) <= b.radius) continue;  // holds the focus
-      // Segment p -> focus against the ball.
-      const Vec3 d = q.focus - p;
-      const double l2 = dot(d, d);
-      const double t = l2 > 0.0 ? std::clamp(dot(b.center - p, d) / l2, 0.0, 1.0) : 0.0;
-      if (distance(p + d * t, b.center) < b.radius) visible = false;
+      if (visible && blocksSight(b, p, q.focus)) visible = false;
     }
     out.s.push_back(s);
     out.visible.push_back(visible ? 1.0 : 0.0);

@@ -508,12 +508,8 @@ Explanation explainPlanStep(const Roadmap& map, const PlanRecords& plan, PlanSta
         // What is in between: an obstacle where it is at this frame's time, else the scene.
         const std::vector<Ball> now = obstaclesAt(plan.obstacles, f.t);
         int blocker = -1;
-        // (As the frames' visibility is judged: an obstacle holding the focus hides nothing.)
-        const Segment sight{f.position, plan.query.focus};
         for (std::size_t o = 0; o < now.size() && blocker < 0; ++o)
-          if (distance(now[o].center, plan.query.focus) > now[o].radius &&
-              distance(sight, now[o].center) < now[o].radius)
-            blocker = static_cast<int>(o);
+          if (blocksSight(now[o], f.position, plan.query.focus)) blocker = static_cast<int>(o);
         e.text += blocker >= 0 ? ": obstacle O" + std::to_string(blocker) +
                                      " is in between, where it is at this time."
                                : ": the scene's geometry (a wall) is in between.";

@@ -127,9 +127,7 @@ PathMetrics measurePath(std::span<const Vec3> path, const MetricsInput& in,
     if (blocked[k]) continue;
     bool hidden = false;
     for (const Obstacle& o : in.obstacles) {
-      const Ball b = o.at(sampleTimes[k]);
-      if (contains(b, in.focus)) continue;  // a target's own ball is no occluder
-      if (intersects(Segment{samples[k], in.focus}, b)) {
+      if (blocksSight(o.at(sampleTimes[k]), samples[k], in.focus)) {
         hidden = true;
         break;
       }

@@ -27,6 +27,13 @@ inline double distance(const Segment& s, const Vec3& p) {
 // Exact segment against ball: the closest segment point lies in the ball. Touching counts.
 bool intersects(const Segment& s, const Ball& b);
 
+// Whether ball b hides `target` from `eye`: the line of sight meets it, unless it holds the
+// target itself (a target's own ball is no occluder). Metrics, the GUI's flight frames and
+// Explain judge an obstacle's shadow with it.
+inline bool blocksSight(const Ball& b, const Vec3& eye, const Vec3& target) {
+  return !contains(b, target) && intersects(Segment{eye, target}, b);
+}
+
 // The thesis's three steps (3.2.1): an end point inside, else the line's two crossings of
 // the sphere, both within [0, 1]. Returns the step (1 to 3) that decided; records each step
 // it ran into *trace when given (the Predicate Lab lists and draws them).
