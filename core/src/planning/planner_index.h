@@ -87,7 +87,7 @@ struct PlannerIndex {
   // Per sphere and landmark, the range of d_l over the sphere's portals (sphere-major,
   // lo then hi); an empty range (lo > hi) where no portal of the sphere is reached.
   std::vector<double> sphereLandmarkRange;
-  // A quarter of the mean edge length: the refinement's bucket width per unit of cost
+  // An eighth of the mean edge length: the refinement's bucket width per unit of cost
   // factor (Search::refine; any width > 0 gives the same costs).
   double reverseBucketLength = 1.0;
   BallGrid sphereGrid;                     // point location: the spheres containing a point
@@ -155,7 +155,7 @@ struct PlannerIndex {
       for (const GraphEdge& e : map.edges)
         total += e.length;
       if (!map.edges.empty() && total > 0.0 && std::isfinite(total))
-        reverseBucketLength = 0.25 * total / static_cast<double>(map.edges.size());
+        reverseBucketLength = 0.125 * total / static_cast<double>(map.edges.size());
     });
   }
 

@@ -221,7 +221,7 @@ void Search::run() {
       if (n.goalEdge < 0 || toGoal[i].cost < toGoal[static_cast<std::size_t>(n.goalEdge)].cost)
         n.goalEdge = static_cast<std::int32_t>(i);
     }
-  prepareHeuristic(toGoal);
+  prepareHeuristic(fromStart, toGoal);
   OpenSet& open = sc.open;
   {
     NodeState& s0 = sc.node(startNode);
@@ -232,7 +232,8 @@ void Search::run() {
   }
   const bool mayRefine = q_.heuristic == Heuristic::Visibility;
   while (!open.empty()) {
-    if (mayRefine && !refined_ && result_.expanded >= q_.staticRefineAfter) {
+    if (mayRefine && !refined_ &&
+        result_.expanded >= std::max<std::uint64_t>(q_.staticRefineAfter, 1)) {
       refine(fromStart, toGoal);
       if (open.empty()) break;
     }

@@ -81,10 +81,11 @@ struct SphereLists {
   bool simple() const { return obstacleBegin == obstacleEnd && frustumBegin == frustumEnd; }
 };
 
-// The refinement's Dijkstra queue (Search::refine): Dial's buckets of width w with label
-// correction, as in delta-stepping. Entries leave a bucket in any order; a node whose cost
-// drops within the bucket being processed is pushed there again and processed again, so
-// once bucket b is empty every cost below (b + 1) w is final (edge costs are >= 0).
+// The refinement's queue (Search::refine): Dial's buckets of width w with label correction,
+// as in delta-stepping, over keys (cost + a consistent heuristic). Entries leave a bucket in
+// any order; a node whose cost drops within the bucket being processed is pushed there
+// again and processed again, so once bucket b is empty every key below (b + 1) w is final
+// (reduced edge costs are >= 0).
 // Cheaper per entry than a heap (a push is an index and a push_back). Costs from bucket
 // kMaxBuckets - 1 up share it (processed the same way, only slower). Memory is kept.
 class BucketQueue {
@@ -103,10 +104,14 @@ class BucketQueue {
   }
   double width() const { return width_; }
   std::size_t used() const { return used_; }  // buckets 0 to used() - 1 may hold entries
-  void push(double cost, std::uint32_t node) {
-    const double x = cost * inverse_;
+  // An entry of cost `cost` goes to the bucket of `key` (cost + the reverse heuristic), not
+  // before bucket `floor`, the one being processed (rounding can put a key a little below
+  // the last one taken out; it is processed again there).
+  void push(double key, double cost, std::uint32_t node, std::size_t floor = 0) {
+    const double x = key * inverse_;
     const std::size_t b =
-        x < static_cast<double>(kMaxBuckets - 1) ? static_cast<std::size_t>(x) : kMaxBuckets - 1;
+        std::max(floor, x < static_cast<double>(kMaxBuckets - 1) ? static_cast<std::size_t>(x)
+                                                                 : kMaxBuckets - 1);
     if (b >= buckets_.size())
       buckets_.resize(std::max(b + 1, std::min(2 * buckets_.size(), kMaxBuckets)));
     buckets_[b].push_back({cost, node});
@@ -130,6 +135,7 @@ class SearchScratch {
       nodes_.assign(nodes, NodeState{});
       reverseCost_.assign(nodes, kInf);
       reverseVia_.assign(nodes, kNoVia);
+      reverseBound_.assign(nodes, -1.0);
       spheres_.assign(spheres, SphereState{});
       obstacleMet_.assign(spheres, 0);
       generation_ = 0;
@@ -149,8 +155,8 @@ class SearchScratch {
     if (n.stamp != generation) n = {kInf, -1.0, kNoIndex, -1, generation, 0, 0, 0};
     return n;
   }
-  // The refinement's static Dijkstra from the goal (Search::refine), reset as a whole when
-  // it starts (a refinement settles most of the roadmap; no stamp test per edge): per node
+  // The refinement's static A* from the goal (Search::refine), reset as a whole when it
+  // starts (a refinement settles much of the roadmap; no stamp test per edge): per node
   // its tentative cost, and the sphere whose edges it need not relax (the uniform-sphere
   // rule: under static costs every sphere as built is uniform), | kWanted while it is a
   // start portal not yet processed, | kFrontier when it is in the search's open set. Valid
@@ -160,8 +166,11 @@ class SearchScratch {
   void resetReverse() {
     std::fill(reverseCost_.begin(), reverseCost_.end(), kInf);
     std::fill(reverseVia_.begin(), reverseVia_.end(), kNoVia);
+    std::fill(reverseBound_.begin(), reverseBound_.end(), -1.0);
   }
   double* reverseCosts() { return reverseCost_.data(); }
+  // Per node, H(x) (Search::reverseBound) once computed, else < 0.
+  double* reverseBounds() { return reverseBound_.data(); }
   std::uint32_t* reverseVias() { return reverseVia_.data(); }
   double reverseCost(std::uint32_t i) const { return reverseCost_[i]; }
   // Per sphere: the generation that tested it against the obstacles << 1 | whether one met
@@ -180,7 +189,8 @@ class SearchScratch {
   }
   OpenSet open;
   BucketQueue reverseQueue;                         // the refinement's
-  std::vector<std::pair<double, double>> frontier;  // the refinement's (f, g) of open nodes
+  std::vector<BucketQueue::Entry> improved;         // the refinement's, per node processed
+  std::vector<std::pair<double, double>> frontier;  // the refinement's (f, g - H) of open nodes
 
  private:
   struct SphereState {
@@ -190,7 +200,7 @@ class SearchScratch {
   const void* owner_ = nullptr;
   std::uint32_t generation_ = 0;
   AlignedVector<NodeState> nodes_;
-  AlignedVector<double> reverseCost_;
+  AlignedVector<double> reverseCost_, reverseBound_;
   std::vector<std::uint32_t> reverseVia_;
   std::vector<std::uint64_t> obstacleMet_;
   AlignedVector<SphereState> spheres_;
@@ -268,13 +278,20 @@ class Search {
   double vStatic(std::uint32_t s) const {
     return s == kNoIndex || vRow_.empty() ? 1.0 : VisibilityTable::dequantise(vRow_[s]);
   }
-  void prepareHeuristic(const std::vector<Attachment>& toGoal);
+  void prepareHeuristic(const std::vector<Attachment>& fromStart,
+                        const std::vector<Attachment>& toGoal);
   double heuristic(std::uint32_t node) const;  // of an internal node
-  // The refinement (Heuristic in planner.h): the static Dijkstra from the goal, then the
-  // open set re-keyed with the refined heuristic.
+  // The refinement (Heuristic in planner.h): the static A* from the goal towards the start,
+  // then the open set re-keyed with the refined heuristic.
   void refine(const std::vector<Attachment>& fromStart, const std::vector<Attachment>& toGoal);
   bool refined_ = false;
-  double radius_ = 0.0;  // R: every node not settled has C >= R
+  // K: the refinement's A* from the goal is keyed C + H, H a lower bound on the static cost
+  // from the start; a node x with C(x) + H(x) <= K is settled (C exact), every other has
+  // C(x) >= K - H(x).
+  double settledKey_ = 0.0;
+  // H(x) = max(|x - start|, the landmark bounds on the graph length from the start's
+  // attachments): consistent (every edge costs at least its length), computed once per node.
+  double reverseBound(std::uint32_t node) const;
 
   const detail::PlannerIndex& impl_;
   const Roadmap& map_;
@@ -290,21 +307,32 @@ class Search {
   struct Level {
     std::uint8_t raw = 255;  // spheres with raw V at least this form U
     double weight = 0.0;     // A = alpha (1 - level)
-    double goalToU = 0.0;
-    std::vector<double> range;
-    // Dense over the kLandmarks slots of Dense below: the range of landmark slot m over U's
-    // portals, (-big, +big) where it is empty or the slot unused (then it bounds nothing).
-    std::array<double, detail::PlannerIndex::kLandmarks> lo{}, hi{};
+    // Per end point (goal; start, for the refinement's H): the bound from U to the point,
+    // and the range of landmark slot m (of the point's Dense below) over U's portals,
+    // (-big, +big) where it is empty or the slot unused (then it bounds nothing).
+    struct Side {
+      double toU = 0.0;
+      std::array<double, detail::PlannerIndex::kLandmarks> lo{}, hi{};
+    };
+    Side goal, start;
   };
   std::vector<Level> levels_;
   std::vector<Landmark> landmarks_;
+  // The landmarks usable towards point p, reached through the attachments `at`.
+  std::vector<Landmark> landmarksToward(const std::vector<Attachment>& at, const Vec3& p) const;
   // landmarks_ laid out in fixed slots so that heuristic()'s loops have a constant trip
   // count (the compiler unrolls and vectorises them); unused slots read 0 and bound nothing.
   struct Dense {
     std::array<std::uint32_t, detail::PlannerIndex::kLandmarks> index{};
     std::array<double, detail::PlannerIndex::kLandmarks> mid{}, half{};
     bool identity = false;  // index[m] == m for every slot (all landmarks kept)
-  } dense_;
+  };
+  static Dense denseOf(const std::vector<Landmark>& landmarks);
+  Dense dense_, startDense_;  // towards the goal, towards the start
+  bool startLevels_ = false;  // the levels' start sides are set (the start lies in a sphere)
+  // The bound above (the landmarks of d and the levels' side of the point) on the cost
+  // between the node and p, the goal or (towardStart) the start.
+  double lowerBound(std::uint32_t node, const Vec3& p, const Dense& d, bool towardStart) const;
   SearchRecord* record_;
   PlanResult& result_;
 

@@ -120,10 +120,10 @@ void PlanView::Impl::rebuild() {
                    " blocked";
       // The heuristic's refinement (planner.h, Heuristic), when the search ran that long.
       if (r.staticSettled > 0)
-        refineLine = "heuristic refined at expansion " +
-                     std::to_string(plan->query.staticRefineAfter) +
+        refineLine = "heuristic refined after expansion " +
+                     std::to_string(std::max<std::uint64_t>(plan->query.staticRefineAfter, 1)) +
                      ": exact static cost to the goal (" + std::to_string(r.staticSettled) +
-                     " portals settled)";
+                     " portals processed)";
     } else {
       countsLine = "no path: " + r.reason;
     }

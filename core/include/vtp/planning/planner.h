@@ -42,20 +42,20 @@ inline constexpr int kAttachCandidates = 64;
 //   them to the goal (g_t = 0 when the goal lies in U_t). The visibility part is left out
 //   when the roadmap has no visibility table, alpha is 0, or the goal lies outside every
 //   sphere.
-//   Refinement: a search still open after Query::staticRefineAfter expansions (the long
-//   ones, whose paths cross much of the roadmap where the focus is hidden, so that h falls
-//   well short) computes C(x), the exact cost to the goal over the static costs (each edge
+//   Refinement: after Query::staticRefineAfter expansions (by default after the start's)
+//   the search computes C(x), the exact cost to the goal over the static costs (each edge
 //   at length * (1 + alpha (1 - v_static)), which no obstacle or frustum lowers; the goal's
-//   attachments at their costs; the same products the search computes): a Dijkstra from the
-//   goal (Dial's buckets with label correction; with Strategy::Sphere the spheres an
-//   obstacle meets left out, as that test blocks all their edges) up to a radius R, where
+//   attachments at their costs; the same products the search computes): an A* from the
+//   goal towards the start (Dial's buckets with label correction, keyed C + H, with H the
+//   bound above towards the start instead of the goal; with Strategy::Sphere the spheres
+//   an obstacle meets left out, as that test blocks all their edges) up to a key K, where
 //   every free start portal is settled or the search's frontier is covered (each open
-//   node settled, or with max(f, g + R) at least the least g + C of the settled ones).
-//   Then h(x) = C(x) where C(x) <= R, else max(h(x), R) (C(x) >= R there), consistent
-//   again, and the open set is re-keyed.
-//   Costs are unchanged; a search across the roadmap, where the focus is hidden, expands a
-//   few hundred nodes more instead of most of it. What the static costs cannot know (an
-//   obstacle that blocks a passage, a shadow) still costs expansions.
+//   node settled, or with max(f, g + K - H) at least the least g + C of the settled ones).
+//   Then h(x) = C(x) where C(x) + H(x) <= K, else max(h(x), K - H(x)) (C(x) >= K - H(x)
+//   there), consistent again, and the open set is re-keyed.
+//   Costs are unchanged; the search expands little more than the path where the static
+//   costs are right. What they cannot know (an obstacle that blocks a passage, a shadow)
+//   still costs expansions.
 // - Zero: Dijkstra (h = 0), the oracle the tests compare the other two against.
 enum class Heuristic { Visibility, Euclidean, Zero };
 inline constexpr Heuristic kAllHeuristics[] = {Heuristic::Visibility, Heuristic::Euclidean,
@@ -72,8 +72,9 @@ inline std::optional<Heuristic> heuristicFromName(std::string_view text) {
   return std::nullopt;
 }
 inline constexpr double kVisibleLevels[] = {0.002, 0.25, 0.5};  // t: V > 0, 0.25, 0.5
-// The default Query::staticRefineAfter (README, "Planner heuristic": how it was chosen).
-inline constexpr std::uint64_t kStaticRefineAfter = 2500;
+// The default Query::staticRefineAfter (docs/planning.md, "Planner heuristic": how it was
+// chosen): after the start's expansion, when the search's frontier is the start's portals.
+inline constexpr std::uint64_t kStaticRefineAfter = 1;
 inline constexpr std::uint64_t kNeverRefine = ~std::uint64_t{0};
 
 struct Query {
@@ -86,7 +87,8 @@ struct Query {
   double cameraRadius = 0.1;  // rc
   Heuristic heuristic = Heuristic::Visibility;
   // Heuristic::Visibility: expansions before the refinement with the exact static cost to
-  // the goal (see Heuristic); 0 refines before the first, kNeverRefine never.
+  // the goal (see Heuristic); 0 and 1 refine after the first (the start's), kNeverRefine
+  // never.
   std::uint64_t staticRefineAfter = kStaticRefineAfter;
 };
 
