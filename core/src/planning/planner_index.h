@@ -86,7 +86,9 @@ struct PlannerIndex {
   AlignedVector<double> landmarkDist;
   // Per sphere and landmark, the range of d_l over the sphere's portals (sphere-major,
   // lo then hi); an empty range (lo > hi) where no portal of the sphere is reached.
-  std::vector<double> sphereLandmarkRange;
+  // Stored as floats rounded outwards (lo down, hi up): a wider range only weakens the
+  // bounds taken from it (Search::prepareHeuristic), and each query scans it whole.
+  std::vector<float> sphereLandmarkRange;
   // An eighth of the mean edge length: the refinement's bucket width per unit of cost
   // factor (Search::refine; any width > 0 gives the same costs).
   double reverseBucketLength = 1.0;
@@ -357,10 +359,10 @@ struct PlannerIndex {
         landmarkDist[k * L + l] = rows[l][k];
     const std::size_t n = map.spheres.size();
     sphereLandmarkRange.resize(2 * n * L);
+    std::vector<double> range(2 * L);
     for (std::size_t sp = 0; sp < n; ++sp) {
-      double* range = sphereLandmarkRange.data() + 2 * sp * L;
-      std::fill(range, range + L, kInf);
-      std::fill(range + L, range + 2 * L, -kInf);
+      std::fill(range.begin(), range.begin() + static_cast<std::ptrdiff_t>(L), kInf);
+      std::fill(range.begin() + static_cast<std::ptrdiff_t>(L), range.end(), -kInf);
       for (std::uint32_t i = spherePortalBegin[sp]; i < spherePortalBegin[sp + 1]; ++i)
         for (std::size_t l = 0; l < L; ++l) {
           const double v = landmarkDist[rank[spherePortals[i]] * L + l];
@@ -368,6 +370,15 @@ struct PlannerIndex {
           range[l] = std::min(range[l], v);
           range[L + l] = std::max(range[L + l], v);
         }
+      float* out = sphereLandmarkRange.data() + 2 * sp * L;
+      for (std::size_t l = 0; l < 2 * L; ++l) {
+        float f = static_cast<float>(range[l]);
+        if (l<L&& static_cast<double>(f)> range[l])
+          f = std::nextafter(f, -std::numeric_limits<float>::infinity());
+        if (l >= L && static_cast<double>(f) < range[l])
+          f = std::nextafter(f, std::numeric_limits<float>::infinity());
+        out[l] = f;
+      }
     }
   }
 

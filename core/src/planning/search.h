@@ -136,6 +136,7 @@ class SearchScratch {
       reverseCost_.assign(nodes, kInf);
       reverseVia_.assign(nodes, kNoVia);
       reverseBound_.assign(nodes, -1.0);
+      reverseTouched_.clear();
       spheres_.assign(spheres, SphereState{});
       obstacleMet_.assign(spheres, 0);
       generation_ = 0;
@@ -155,22 +156,35 @@ class SearchScratch {
     if (n.stamp != generation) n = {kInf, -1.0, kNoIndex, -1, generation, 0, 0, 0};
     return n;
   }
-  // The refinement's static A* from the goal (Search::refine), reset as a whole when it
-  // starts (a refinement settles much of the roadmap; no stamp test per edge): per node
-  // its tentative cost, and the sphere whose edges it need not relax (the uniform-sphere
-  // rule: under static costs every sphere as built is uniform), | kWanted while it is a
-  // start portal not yet processed, | kFrontier when it is in the search's open set. Valid
-  // only in a query that refined.
+  // The refinement's static A* from the goal (Search::refine): per node its tentative cost,
+  // H (Search::reverseBound) once computed, and the sphere whose edges it need not relax
+  // (the uniform-sphere rule: under static costs every sphere as built is uniform),
+  // | kWanted while it is a start portal not yet processed, | kFrontier when it is in the
+  // search's open set. Valid only in a query that refined. No stamp test per edge: a node's
+  // three entries are first written when its H is computed (the A* computes H for every
+  // node it gives a cost or a flag), which lists it, and the next refinement resets the
+  // nodes listed (a fifth of the roadmap, where a whole reset wrote 1.5 MB per query).
   static constexpr std::uint32_t kWanted = 0x80000000u, kFrontier = 0x40000000u,
                                  kFlags = kWanted | kFrontier, kNoVia = 0x3fffffffu;
   void resetReverse() {
-    std::fill(reverseCost_.begin(), reverseCost_.end(), kInf);
-    std::fill(reverseVia_.begin(), reverseVia_.end(), kNoVia);
-    std::fill(reverseBound_.begin(), reverseBound_.end(), -1.0);
+    for (const std::uint32_t n : reverseTouched_) {
+      reverseCost_[n] = kInf;
+      reverseVia_[n] = kNoVia;
+      reverseBound_[n] = -1.0;
+    }
+    reverseTouched_.clear();
   }
   double* reverseCosts() { return reverseCost_.data(); }
-  // Per node, H(x) (Search::reverseBound) once computed, else < 0.
-  double* reverseBounds() { return reverseBound_.data(); }
+  // Node n's H, computed by h(n) on first use.
+  template <class F>
+  double reverseBound(std::uint32_t n, F&& h) {
+    double& b = reverseBound_[n];
+    if (b < 0.0) {
+      b = h(n);
+      reverseTouched_.push_back(n);
+    }
+    return b;
+  }
   std::uint32_t* reverseVias() { return reverseVia_.data(); }
   double reverseCost(std::uint32_t i) const { return reverseCost_[i]; }
   // Per sphere: the generation that tested it against the obstacles << 1 | whether one met
@@ -201,7 +215,7 @@ class SearchScratch {
   std::uint32_t generation_ = 0;
   AlignedVector<NodeState> nodes_;
   AlignedVector<double> reverseCost_, reverseBound_;
-  std::vector<std::uint32_t> reverseVia_;
+  std::vector<std::uint32_t> reverseVia_, reverseTouched_;
   std::vector<std::uint64_t> obstacleMet_;
   AlignedVector<SphereState> spheres_;
 };

@@ -76,9 +76,8 @@ static double slotBound(const double* row, int landmarkCount,
 }
 
 double Search::reverseBound(std::uint32_t node) const {
-  double& h = scratch_.reverseBounds()[node];
-  if (h < 0.0) h = lowerBound(node, q_.start, startDense_, true);
-  return h;
+  return scratch_.reverseBound(
+      node, [&](std::uint32_t n) { return lowerBound(n, q_.start, startDense_, true); });
 }
 
 void Search::prepareHeuristic(const std::vector<Attachment>& fromStart,
@@ -129,7 +128,7 @@ void Search::prepareHeuristic(const std::vector<Attachment>& fromStart,
     const double goalGap = std::max(0.0, distance(b.center, q_.goal) - b.radius);
     const double startGap =
         startLevels_ ? std::max(0.0, distance(b.center, q_.start) - b.radius) : kInf;
-    const double* sphereRange =
+    const float* sphereRange =
         impl_.sphereLandmarkRange.data() + 2 * static_cast<std::size_t>(s) * L;
     // Only into the highest level whose U holds the sphere; the levels' U are nested, so
     // each U's figures are the union over its level and the higher ones (below).
@@ -141,8 +140,8 @@ void Search::prepareHeuristic(const std::vector<Attachment>& fromStart,
     double* lo = range[k].data();
     double* hi = lo + L;
     for (int l = 0; l < L; ++l) {
-      lo[l] = std::min(lo[l], sphereRange[l]);
-      hi[l] = std::max(hi[l], sphereRange[L + l]);
+      lo[l] = std::min(lo[l], static_cast<double>(sphereRange[l]));
+      hi[l] = std::max(hi[l], static_cast<double>(sphereRange[L + l]));
     }
   }
   for (std::size_t k = levels_.size() - 1; k-- > 0;) {
@@ -228,7 +227,7 @@ void Search::refine(const std::vector<Attachment>& fromStart,
   BucketQueue& queue = sc.reverseQueue;
   // Bucket width: an eighth of the mean edge cost where the focus is hidden (edges cost
   // between 1 and 1 + alpha times their length). Keyed C + H, many reduced edge costs are
-  // near 0, and a wider bucket processes more nodes again (a quarter: 38 % more per query
+  // near 0, and a wider bucket processes more nodes again (a quarter: 26 % more per query
   // on the default willowgarage map; a sixteenth: 9 % fewer, no faster).
   queue.reset(impl_.reverseBucketLength * (1.0 + q_.alpha));
   sc.resetReverse();
@@ -248,6 +247,7 @@ void Search::refine(const std::vector<Attachment>& fromStart,
   for (const Attachment& a : fromStart) {
     if (a.blocked) continue;
     const std::uint32_t n = impl_.rank[a.portal];
+    (void)reverseBound(n);  // lists n for the next reset (SearchScratch::resetReverse)
     if ((via[n] & kWanted) == 0) {
       via[n] |= kWanted;
       ++wanted;
