@@ -62,6 +62,7 @@
 #include "vtp/planning/metrics.h"
 #include "vtp/widgets/offscreen.h"
 #include "vtp/widgets/plan_view.h"
+#include "widget_point.h"
 
 using namespace vtp;
 using namespace vtp::studio;
@@ -638,14 +639,7 @@ void PlanGuiTest::planEditsUndoAndRedoWithTheKeyboard() {
   QVERIFY(!window_->grabView().isNull());  // rendered: the handles are placed
   vtkRenderer* ren = window_->roadmapView().renderer();
   const Vec3 s0 = pc->query().start;
-  ren->SetWorldPoint(s0.x, s0.y, s0.z, 1.0);
-  ren->WorldToDisplay();
-  const double* d = ren->GetDisplayPoint();
-  // Flipped with the size VTK rendered at (under load Qt's may already be newer).
-  const double scale = w->devicePixelRatioF();
-  const int renderedHeight = ren->GetRenderWindow()->GetSize()[1];
-  const QPoint at(static_cast<int>(std::lround(d[0] / scale)),
-                  static_cast<int>(std::lround((renderedHeight - 1 - d[1]) / scale)));
+  const QPoint at = testing_support::widgetPointOf(ren, w, s0);
   QTest::mouseMove(w, at);
   QTest::mousePress(w, Qt::LeftButton, Qt::NoModifier, at);
   for (int k = 1; k <= 4; ++k)

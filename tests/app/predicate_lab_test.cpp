@@ -36,6 +36,7 @@
 #include "vtp/widgets/offscreen.h"
 #include "vtp/widgets/predicate_view.h"
 #include "vtp/widgets/verdict_text.h"
+#include "widget_point.h"
 
 using namespace vtp;
 using namespace vtp::studio;
@@ -202,14 +203,7 @@ void PredicateLabTest::draggingAHandleIsOneUndoStep() {
   QVERIFY(!window_->grabView().isNull());  // rendered: the handles are placed
   vtkRenderer* ren = window_->predicateView().renderer();
   const Vec3 b0 = window_->currentCase().ball.center;
-  ren->SetWorldPoint(b0.x, b0.y, b0.z, 1.0);
-  ren->WorldToDisplay();
-  const double* d = ren->GetDisplayPoint();
-  // Flipped with the size VTK rendered at (under load Qt's may already be newer).
-  const double scale = w->devicePixelRatioF();
-  const int renderedHeight = ren->GetRenderWindow()->GetSize()[1];
-  const QPoint at(static_cast<int>(std::lround(d[0] / scale)),
-                  static_cast<int>(std::lround((renderedHeight - 1 - d[1]) / scale)));
+  const QPoint at = testing_support::widgetPointOf(ren, w, b0);
   QTest::mouseMove(w, at);
   QTest::mousePress(w, Qt::LeftButton, Qt::NoModifier, at);
   double live = b0.x;

@@ -38,6 +38,7 @@
 #include "vtp/widgets/offscreen.h"
 #include "vtp/widgets/predicate_view.h"
 #include "vtp/widgets/roadmap_view.h"
+#include "widget_point.h"
 
 using namespace vtp;
 using namespace vtp::studio;
@@ -288,13 +289,9 @@ void RoadmapGuiTest::pickingShowsTheSphereInTheInspector() {
   vtkRenderer* ren = window_->roadmapView().renderer();
   std::optional<RoadmapPick> hit;
   for (std::uint32_t i = 0; i < map.spheres.size() && !hit; ++i) {
-    const Vec3 c = map.spheres[i].center;
-    ren->SetWorldPoint(c.x, c.y, c.z, 1.0);
-    ren->WorldToDisplay();
-    const double* d = ren->GetDisplayPoint();
-    // A real click (press and release) at that pixel; Qt's y runs down, VTK's up.
+    // A real click (press and release) at the pixel of the sphere's center.
     QWidget* view = window_->viewWidget();
-    const QPoint at(static_cast<int>(d[0]), view->height() - 1 - static_cast<int>(d[1]));
+    const QPoint at = testing_support::widgetPointOf(ren, view, map.spheres[i].center);
     QTest::mouseClick(view, Qt::LeftButton, Qt::NoModifier, at);
     const RoadmapPick p = window_->roadmapView().selection();
     if (p.kind == RoadmapPick::Kind::Sphere) hit = p;

@@ -29,6 +29,7 @@
 #include <string>
 #include <utility>
 
+#include "coarse_maze.h"
 #include "vtp/roadmap/build_roadmap.h"
 #include "vtp/scene/procedural.h"
 #include "vtp/scene/ray_scene.h"
@@ -456,12 +457,9 @@ namespace {
 // with the default camera, at 800 x 600 and 1280 x 800, in every roadmap stage, none of the
 // overlays' rectangles meets the domain box as the camera projects it.
 TEST(RoadmapView, OverlaysAvoidTheScenesProjectedBox) {
-  const TriangleMesh mesh = makeProceduralScene("maze", 1);
-  const RayScene scene(mesh);
-  SamplerParams params;
-  params.rMin = 0.5;
-  params.coverage = 0.5;
-  auto map = std::make_shared<Roadmap>(buildRoadmap(scene, mesh, params, 0.1, 4, 2));
+  const testing_support::CoarseMaze maze;
+  const TriangleMesh& mesh = maze.mesh;
+  const std::shared_ptr<Roadmap>& map = maze.map;
   for (const auto& [w, h] : {std::pair{800, 600}, std::pair{1280, 800}}) {
     RoadmapView view;
     view.setScene(mesh, map->domain, "maze");

@@ -20,6 +20,7 @@
 #include <random>
 #include <string>
 
+#include "coarse_maze.h"
 #include "view_overlay.h"
 #include "vtp/roadmap/build_roadmap.h"
 #include "vtp/scene/procedural.h"
@@ -148,12 +149,9 @@ Shown legendAndScene(RoadmapView& view, const Aabb& d) {
 // bookmark or the scenario's camera can): the legend moves out of it. A view from inside
 // the scene (it covers everything): the legend stays at the top right.
 TEST(ViewOverlay, TheLegendLeavesASceneShownWhereItStands) {
-  const TriangleMesh mesh = makeProceduralScene("maze", 1);
-  const RayScene scene(mesh);
-  SamplerParams params;
-  params.rMin = 0.5;
-  params.coverage = 0.5;
-  auto map = std::make_shared<Roadmap>(buildRoadmap(scene, mesh, params, 0.1, 4, 2));
+  const testing_support::CoarseMaze maze;
+  const TriangleMesh& mesh = maze.mesh;
+  const std::shared_ptr<Roadmap>& map = maze.map;
   for (const auto& [w, h] : {std::pair{800, 600}, std::pair{1280, 800}}) {
     const std::string where = std::to_string(w) + " x " + std::to_string(h);
     RoadmapView view;

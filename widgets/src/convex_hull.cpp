@@ -29,48 +29,52 @@ double scaleOf(std::span<const Vec3> pts) {
   return s;
 }
 
-// 2D hull (Andrew's monotone chain) of points in the plane through o spanned by u, v.
-HullMesh flatHull(std::span<const Vec3> pts, const Vec3& o, const Vec3& u, const Vec3& v,
-                  const Vec3& n) {
-  struct P2 {
-    double x, y;
-    int i;
-  };
-  std::vector<P2> q;
+// The 2D hull of points in the plane through o spanned by u, v, as one fan of triangles.
+HullMesh flatHull(std::span<const Vec3> pts, const Vec3& o, const Vec3& u, const Vec3& v) {
+  std::vector<std::array<double, 2>> q;
   q.reserve(pts.size());
-  for (int i = 0; i < static_cast<int>(pts.size()); ++i) {
-    const Vec3 d = pts[i] - o;
-    q.push_back({dot(d, u), dot(d, v), i});
-  }
-  std::sort(q.begin(), q.end(),
-            [](const P2& a, const P2& b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
-  auto turn = [](const P2& a, const P2& b, const P2& c) {
-    return (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
-  };
-  std::vector<P2> h(2 * q.size());
-  std::size_t k = 0;
-  for (std::size_t i = 0; i < q.size(); ++i) {
-    while (k >= 2 && turn(h[k - 2], h[k - 1], q[i]) <= 0)
-      --k;
-    h[k++] = q[i];
-  }
-  for (std::size_t i = q.size() - 1, t = k + 1; i-- > 0;) {
-    while (k >= t && turn(h[k - 2], h[k - 1], q[i]) <= 0)
-      --k;
-    h[k++] = q[i];
-  }
-  h.resize(k > 0 ? k - 1 : 0);
+  for (const Vec3& p : pts)
+    q.push_back({dot(p - o, u), dot(p - o, v)});
   HullMesh m;
   m.flat = true;
-  for (const P2& p : h)
-    m.vertices.push_back(pts[p.i]);
+  for (const std::size_t i : convexHull2d(q))
+    m.vertices.push_back(pts[i]);
   for (int i = 1; i + 1 < static_cast<int>(m.vertices.size()); ++i)
     m.triangles.push_back({0, i, i + 1});
-  (void)n;
   return m;
 }
 
 }  // namespace
+
+std::vector<std::size_t> convexHull2d(std::span<const std::array<double, 2>> points) {
+  std::vector<std::size_t> order(points.size());
+  for (std::size_t i = 0; i < order.size(); ++i)
+    order[i] = i;
+  std::sort(order.begin(), order.end(),
+            [&](std::size_t a, std::size_t b) { return points[a] < points[b]; });
+  order.erase(std::unique(order.begin(), order.end(),
+                          [&](std::size_t a, std::size_t b) { return points[a] == points[b]; }),
+              order.end());
+  if (order.size() < 3) return order;
+  auto turn = [&](std::size_t o, std::size_t a, std::size_t b) {
+    const std::array<double, 2>&p = points[o], &q = points[a], &r = points[b];
+    return (q[0] - p[0]) * (r[1] - p[1]) - (q[1] - p[1]) * (r[0] - p[0]);
+  };
+  std::vector<std::size_t> hull(2 * order.size());
+  std::size_t n = 0;
+  for (const std::size_t i : order) {  // the lower chain, left to right
+    while (n >= 2 && turn(hull[n - 2], hull[n - 1], i) <= 0.0)
+      --n;
+    hull[n++] = i;
+  }
+  for (std::size_t k = order.size() - 1, lower = n + 1; k-- > 0;) {  // the upper, back
+    while (n >= lower && turn(hull[n - 2], hull[n - 1], order[k]) <= 0.0)
+      --n;
+    hull[n++] = order[k];
+  }
+  hull.resize(n - 1);  // the last is the first again
+  return hull;
+}
 
 HullMesh convexHull(std::span<const Vec3> input) {
   HullMesh out;
@@ -108,7 +112,7 @@ HullMesh convexHull(std::span<const Vec3> input) {
   int i3 = i0;
   for (int i = 0; i < n; ++i)
     if (std::abs(planeDist(i)) > std::abs(planeDist(i3))) i3 = i;
-  if (std::abs(planeDist(i3)) <= flatEps) return flatHull(input, p[i0], dir, cross(nrm, dir), nrm);
+  if (std::abs(planeDist(i3)) <= flatEps) return flatHull(input, p[i0], dir, cross(nrm, dir));
 
   // Tetrahedron with outward faces; `owner` maps each directed edge to its face.
   std::vector<Face> faces;

@@ -1,5 +1,7 @@
 #include "view_overlay.h"
 
+#include "vtp/widgets/convex_hull.h"
+
 #include <vtkCamera.h>
 #include <vtkCoordinate.h>
 #include <vtkMatrix4x4.h>
@@ -61,26 +63,9 @@ OverlayPolygon projectedHull(vtkRenderer* r, const std::vector<Vec3>& points) {
     if (!(q[3] > 1e-12)) return whole;  // behind the camera: the scene surrounds the view
     pts.push_back({(q[0] / q[3] + 1.0) * 0.5 * w, (q[1] / q[3] + 1.0) * 0.5 * h});
   }
-  // Andrew's monotone chain.
-  std::sort(pts.begin(), pts.end());
-  pts.erase(std::unique(pts.begin(), pts.end()), pts.end());
-  if (pts.size() < 3) return pts;
-  auto turn = [](const auto& o, const auto& a, const auto& b) {
-    return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0]);
-  };
-  OverlayPolygon hull(2 * pts.size());
-  std::size_t n = 0;
-  for (std::size_t i = 0; i < pts.size(); ++i) {
-    while (n >= 2 && turn(hull[n - 2], hull[n - 1], pts[i]) <= 0.0)
-      --n;
-    hull[n++] = pts[i];
-  }
-  for (std::size_t i = pts.size() - 1, lower = n + 1; i-- > 0;) {
-    while (n >= lower && turn(hull[n - 2], hull[n - 1], pts[i]) <= 0.0)
-      --n;
-    hull[n++] = pts[i];
-  }
-  hull.resize(n - 1);
+  OverlayPolygon hull;
+  for (const std::size_t i : convexHull2d(pts))
+    hull.push_back(pts[i]);
   return hull;
 }
 
@@ -212,12 +197,8 @@ void ViewOverlay::layout(vtkRenderer* r, const Frame& frame) {
     t->SetPosition(margin, y);
     const int full = static_cast<int>(std::lround(designed[line++] * k));
     if (!hasText(t)) continue;
-    double bb[4];
-    t->GetBoundingBox(r, bb);
-    for (int font = full; bb[1] - bb[0] > w - 2.0 * margin && font > std::max(8, full * 6 / 10);) {
-      t->GetTextProperty()->SetFontSize(--font);
-      t->GetBoundingBox(r, bb);
-    }
+    const std::array<double, 4> bb =
+        view_text::shrinkToFit(t, r, full, std::max(8, full * 6 / 10), w - 2.0 * margin);
     const double right = margin + (bb[1] - bb[0]);
     y -= (bb[3] - bb[2]) + 4.0 * k;
     text_ = {margin, y, std::max(text_.x1, right), h - margin};

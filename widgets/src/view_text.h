@@ -7,12 +7,14 @@
 #include <string>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include <vtkCamera.h>
 #include <vtkLookupTable.h>
 #include <vtkRenderer.h>
 #include <vtkSmartPointer.h>
+#include <vtkTextActor.h>
 #include <vtkTextProperty.h>
 
 #include "vtp/geometry/vec3.h"
@@ -107,6 +109,22 @@ inline void applyBackground(vtkRenderer* scene) {
 inline void fitFont(vtkTextProperty* tp, int designed, double k) {
   const int want = static_cast<int>(std::lround(designed * k));
   if (tp->GetFontSize() != want) tp->SetFontSize(want);
+}
+
+// A text at font `full`, one point smaller at a time while it is wider than `room` pixels,
+// down to `smallest`: the overlay's lines in a narrow view, the camera inset's title.
+// Returns its bounding box (pixels, relative to its anchor) at the font it keeps.
+inline std::array<double, 4> shrinkToFit(vtkTextActor* t, vtkViewport* v, int full, int smallest,
+                                         double room) {
+  std::array<double, 4> bb{};
+  int font = full;
+  t->GetTextProperty()->SetFontSize(font);
+  t->GetBoundingBox(v, bb.data());
+  while (bb[1] - bb[0] > room && font > smallest) {
+    t->GetTextProperty()->SetFontSize(--font);
+    t->GetBoundingBox(v, bb.data());
+  }
+  return bb;
 }
 
 // Points the orientation marker's camera (axes around (0.35, 0.35, 0.35)) the way the

@@ -168,15 +168,8 @@ void PlanView::Impl::layout() {
   if (cameraView->GetDraw() && insetText->GetInput() != nullptr) {
     // The inset's title at the text scale, smaller where the inset is too narrow for it (a
     // portrait view between docks cut "focus hidden" to "focus hidd").
-    vtkTextProperty* tp = insetText->GetTextProperty();
-    const double room = 0.34 * w * 0.94;
-    int font = static_cast<int>(std::lround(13.0 * k));
-    for (;; --font) {
-      tp->SetFontSize(font);
-      double bb[4];
-      insetText->GetBoundingBox(cameraView, bb);
-      if (bb[1] - bb[0] <= room || font <= 7) break;
-    }
+    view_text::shrinkToFit(insetText, cameraView, static_cast<int>(std::lround(13.0 * k)), 7,
+                           0.34 * w * 0.94);
   }
 }
 

@@ -25,6 +25,12 @@ struct HullMesh {
 // Incremental 3D convex hull (Clarkson-Shor order: input order). O(n * faces).
 HullMesh convexHull(std::span<const Vec3> points);
 
+// 2D convex hull (Andrew's monotone chain): the indices of its vertices, counter-clockwise
+// from the least point (by x, then y), collinear and repeated points left out. Fewer than
+// three distinct points give those, in that order. Used by the flat 3D hulls and by the
+// view overlay's projected scene outline.
+std::vector<std::size_t> convexHull2d(std::span<const std::array<double, 2>> points);
+
 // Boundary samples of a piece: rim points inside the clip half-plane and the chord's two
 // end points; a point piece gives itself, an empty piece nothing.
 std::vector<Vec3> boundarySamples(const ClippedDisk& piece, int rimSamples = 96);
