@@ -12,11 +12,15 @@
 //                                                [--clock wall|cpu] [--cache FILE]
 //                                                [--only strategies|heuristics|obstacles]
 //                                                [--worst N] [--refine-after T]
+//                                                [--scene MESH --map FILE]
 // (--repeat R: each timed call runs R times and the fastest counts; --clock cpu: thread CPU
 // time. Both make the figures robust on a shared machine; the defaults are 1 and wall.
 // --worst N: the N slowest queries per heuristic, with their expansions and costs;
 // --refine-after T: Query::staticRefineAfter of the strategy runs and of the heuristics
-// table's first row, default kStaticRefineAfter.)
+// table's first row, default kStaticRefineAfter.
+// --scene MESH --map FILE: another scene (any format vtp reads) and its roadmap as it is,
+// read only (e.g. `vtp build MESH --out FILE` with the defaults); the roadmap must be the
+// scene's and built for a camera radius of at least 0.1.)
 
 #include <algorithm>
 #include <chrono>
@@ -149,6 +153,7 @@ int main(int argc, char** argv) {
   int queries = 1000, threads = 2, worst = 0;
   std::uint64_t refineAfter = kStaticRefineAfter;
   std::string cachePath, only;  // --only strategies|heuristics|obstacles: one table
+  std::string scenePath = std::string(VTP_SCENES_DIR) + "/willowgarage_office.dae", mapPath;
   double coverage = 0.8, rMin = 0.25;
   for (int i = 1; i + 1 < argc; ++i) {
     if (std::strcmp(argv[i], "--queries") == 0) queries = std::atoi(argv[i + 1]);
@@ -162,9 +167,16 @@ int main(int argc, char** argv) {
     if (std::strcmp(argv[i], "--worst") == 0) worst = std::atoi(argv[i + 1]);
     if (std::strcmp(argv[i], "--refine-after") == 0)
       refineAfter = std::strtoull(argv[i + 1], nullptr, 10);
+    if (std::strcmp(argv[i], "--scene") == 0) scenePath = argv[i + 1];
+    if (std::strcmp(argv[i], "--map") == 0) mapPath = argv[i + 1];
   }
-  const std::string path = std::string(VTP_SCENES_DIR) + "/willowgarage_office.dae";
+  const std::string& path = scenePath;
+  const bool defaultScene = path == std::string(VTP_SCENES_DIR) + "/willowgarage_office.dae";
   if (!std::filesystem::exists(path)) {
+    if (!defaultScene) {  // the user's scene: an error, not a skip
+      std::fprintf(stderr, "vtp_bench_planning: %s not found\n", path.c_str());
+      return 2;
+    }
     std::printf("skipped: %s not found\n", path.c_str());
     return 0;
   }
@@ -183,7 +195,20 @@ int main(int argc, char** argv) {
   // written there (repeated runs then skip the 15 s build).
   Roadmap map;
   bool cached = false;
-  if (!cachePath.empty() && std::filesystem::exists(cachePath)) {
+  if (!mapPath.empty()) {  // --map: as it is, or not at all
+    try {
+      map = readRoadmap(mapPath, mesh.hash());
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "vtp_bench_planning: %s: %s\n", mapPath.c_str(), e.what());
+      return 2;
+    }
+    if (map.cameraRadius < rc) {
+      std::fprintf(stderr, "vtp_bench_planning: %s was built for camera radius %g, below 0.1\n",
+                   mapPath.c_str(), map.cameraRadius);
+      return 2;
+    }
+    cached = true;
+  } else if (!cachePath.empty() && std::filesystem::exists(cachePath)) {
     try {
       map = readRoadmap(cachePath, mesh.hash());
       cached = map.params.rMin == p.rMin && map.params.coverage == p.coverage;
