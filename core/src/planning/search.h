@@ -175,6 +175,8 @@ class SearchScratch {
     reverseTouched_.clear();
   }
   double* reverseCosts() { return reverseCost_.data(); }
+  // The nodes whose refinement entries were written since the last reset.
+  const std::vector<std::uint32_t>& reverseTouched() const { return reverseTouched_; }
   // Node n's H, computed by h(n) on first use.
   template <class F>
   double reverseBound(std::uint32_t n, F&& h) {

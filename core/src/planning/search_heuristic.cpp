@@ -356,6 +356,17 @@ void Search::refine(const std::vector<Attachment>& fromStart,
     }
   }
   settledKey_ = settledKey;
+  if (record_ != nullptr) {  // what the refinement knows exactly, for the search stage
+    record_->refinedAfter = result_.expanded;
+    record_->settledByRefinement.clear();
+    for (const std::uint32_t n : sc.reverseTouched())
+      if (cost[n] + reverseBound(n) <= settledKey)
+        record_->settledByRefinement.push_back({impl_.order[n], cost[n]});
+    std::sort(record_->settledByRefinement.begin(), record_->settledByRefinement.end(),
+              [](const SearchRecord::Settled& a, const SearchRecord::Settled& b) {
+                return a.cost < b.cost || (a.cost == b.cost && a.portal < b.portal);
+              });
+  }
   // The open set re-keyed: each open node once, with its refined heuristic (never smaller,
   // up to rounding, which push() absorbs by raising a key below the last one taken out);
   // closed nodes and entries left behind by improvements drop out.

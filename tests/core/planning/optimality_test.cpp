@@ -65,9 +65,10 @@ class EdgePricer {
   bool hasTable_ = false;
 };
 
-// The cheapest start-goal cost over the whole graph (infinity: no path). Nodes: portals,
-// then start (P) and goal (P + 1).
-double dijkstraCost(const World& w, const Query& q) {
+// The cheapest costs from node `from` over the whole graph, up to node `stopAt` (infinity:
+// not reached). Nodes: portals, then start (P) and goal (P + 1).
+std::vector<double> dijkstraFrom(const World& w, const Query& q, std::uint32_t from,
+                                 std::uint32_t stopAt) {
   const Roadmap& m = w.map;
   const std::uint32_t P = static_cast<std::uint32_t>(m.portals.size());
   const EdgePricer price(w, q);
@@ -100,20 +101,26 @@ double dijkstraCost(const World& w, const Query& q) {
   std::vector<double> dist(P + 2, kInf);
   using Item = std::pair<double, std::uint32_t>;
   std::priority_queue<Item, std::vector<Item>, std::greater<>> heap;
-  dist[P] = 0.0;
-  heap.push({0.0, P});
+  dist[from] = 0.0;
+  heap.push({0.0, from});
   while (!heap.empty()) {
     const auto [d, u] = heap.top();
     heap.pop();
     if (d > dist[u]) continue;
-    if (u == P + 1) return d;
+    if (u == stopAt) break;
     for (const Arc& a : arcs[u])
       if (d + a.cost < dist[a.to]) {
         dist[a.to] = d + a.cost;
         heap.push({dist[a.to], a.to});
       }
   }
-  return kInf;
+  return dist;
+}
+
+// The cheapest start-goal cost over the whole graph (infinity: no path).
+double dijkstraCost(const World& w, const Query& q) {
+  const std::uint32_t P = static_cast<std::uint32_t>(w.map.portals.size());
+  return dijkstraFrom(w, q, P, P + 1)[P + 1];
 }
 
 bool inSomeSphere(const World& w, const Vec3& p) {
@@ -193,6 +200,47 @@ Counts compareWithOracle(const World& w, int count, std::uint64_t seed0) {
     }
   }
   return n;
+}
+
+// The portals the refinement reports settled (SearchRecord::settledByRefinement, drawn in
+// the search stage) carry the exact static cost to the goal: the oracle's Dijkstra from the
+// goal, on queries without obstacles (where every cost is static), alpha 0 to 4.
+TEST(PlannerOptimality, TheRefinementsSettledPortalsCarryTheStaticCostToTheGoal) {
+  const double alphas[] = {0.0, 1.0, 2.0, 4.0};
+  for (const std::string& name : proceduralSceneNames()) {
+    const World* w = testing_support::world(name);
+    ASSERT_NE(w, nullptr);
+    const std::uint32_t P = static_cast<std::uint32_t>(w->map.portals.size());
+    std::size_t checked = 0;
+    int refined = 0;
+    for (int i = 0; i < 24; ++i) {
+      const std::uint64_t seed = 47000 + static_cast<std::uint64_t>(i);
+      Rng rng(seed);
+      Query q;
+      q.cameraRadius = w->rc;
+      q.alpha = alphas[i % 4];
+      q.focus = freePoint(*w, rng, 0.0);
+      q.start = freePoint(*w, rng, 0.2);
+      q.goal = freePoint(*w, rng, 0.2);
+      if (!inSomeSphere(*w, q.goal) || shareASphere(*w, q.start, q.goal)) continue;
+      SearchRecord record;
+      const PlanResult r = w->planner->plan(q, &record);
+      if (r.status != PlanResult::Status::Ok) continue;
+      if (!record.settledByRefinement.empty()) ++refined;
+      const std::vector<double> oracle = dijkstraFrom(*w, q, P + 1, kNoIndex);
+      for (const SearchRecord::Settled& s : record.settledByRefinement) {
+        ASSERT_LT(s.portal, P);
+        EXPECT_NEAR(s.cost, oracle[s.portal], 1e-9 * std::max(1.0, oracle[s.portal]))
+            << name << " seed " << seed << " portal " << s.portal;
+        ++checked;
+      }
+      EXPECT_EQ(record.refinedAfter, 1u) << name << " seed " << seed;
+    }
+    std::printf("%-8s %d plans refined, %zu settled portals checked\n", name.c_str(), refined,
+                checked);
+    EXPECT_GT(refined, 5) << name;
+    EXPECT_GT(checked, 100u) << name;
+  }
 }
 
 TEST(PlannerOptimality, CostEqualsATextbookDijkstraOnEveryProceduralScene) {

@@ -35,6 +35,7 @@ namespace plan_palette {
 // Plan colours (Okabe-Ito where they carry meaning).
 inline constexpr Color kClosed = rgb(0x9A9A9A);
 inline constexpr Color kOpen = rgb(0x0072B2);
+inline constexpr Color kStaticKnown = rgb(0x8FD5C0);  // the refinement's settled portals
 inline constexpr Color kBlocked = rgb(0xD55E00);
 inline constexpr Color kFree = rgb(0x009E73);
 inline constexpr Color kFocusMark = rgb(0xCC79A7);

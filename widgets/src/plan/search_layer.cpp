@@ -22,6 +22,18 @@ void PlanView::Impl::drawSearch() {
     open.push_back(searchNodePoint(*map(), *plan, v));
   for (auto v : st.bestPath)
     best.push_back(searchNodePoint(*map(), *plan, v));
+  // From the refinement on: the portals whose exact static cost to the goal it knows, small
+  // and pale under the closed and open sets (planner.h, Heuristic).
+  const auto& settled = plan->search.settledByRefinement;
+  const bool refined =
+      !settled.empty() && static_cast<std::uint64_t>(step) >= plan->search.refinedAfter;
+  if (refined) {
+    std::vector<Vec3> known;
+    known.reserve(settled.size());
+    for (const SearchRecord::Settled& s : settled)
+      known.push_back(map()->portals[s.portal].disk.center);
+    layers.addPoints("exact static cost known", known, 0.4).color(kStaticKnown);
+  }
   if (!closed.empty()) layers.addPoints("closed set", closed, 0.9).color(kClosed);
   if (!open.empty()) layers.addPoints("open set", open, 1.1).color(kOpen);
   drawPolyline("best path", best, palette::kHighlight, 2.2);
@@ -32,6 +44,10 @@ void PlanView::Impl::drawSearch() {
   entries.push_back({"closed set (" + std::to_string(closed.size()) + ")", kClosed});
   entries.push_back({"open set (" + std::to_string(open.size()) + ")", kOpen});
   entries.push_back({"best path to the expanded node", palette::kHighlight});
+  if (refined)
+    entries.push_back(
+        {"exact static cost to the goal known (" + std::to_string(settled.size()) + ")",
+         kStaticKnown});
   const auto& ex = plan->search.expansions;
   if (step > 0 && step <= static_cast<int>(ex.size())) {
     const auto& e = ex[static_cast<std::size_t>(step - 1)];

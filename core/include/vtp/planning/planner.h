@@ -115,6 +115,14 @@ struct SearchRecord {
   };
   std::vector<Expansion> expansions;
   std::vector<EdgeTest> edgeTests;
+  // The refinement (Heuristic), when it ran: the expansions before it, and the portals whose
+  // exact static cost to the goal it settled (C + H <= K), cheapest first.
+  std::uint64_t refinedAfter = 0;
+  struct Settled {
+    std::uint32_t portal = 0;
+    double cost = 0.0;  // C, over the static costs
+  };
+  std::vector<Settled> settledByRefinement;
 };
 
 // SPEC 3's cost of a metre of path seen from the focus with visibility v in [0, 1]:
