@@ -9,7 +9,7 @@ std::vector<Search::Landmark> Search::landmarksToward(const std::vector<Attachme
   std::vector<Landmark> kept;
   const int L = impl_.landmarkCount;
   const double* dist = impl_.landmarkDist.data();
-  // Landmarks (README, "Planner heuristic"): with a = max(d_l(n) - len_n) and
+  // Landmarks (docs/planning.md, "Planner heuristic"): with a = max(d_l(n) - len_n) and
   // b = min(d_l(n) + len_n) over the attachments (portal n, length len_n to p),
   // h_l(x) = max(0, |d_l(x) - (a + b) / 2| + (b - a) / 2) is 1-Lipschitz along the graph and
   // at most len_n at every attached portal, so it bounds the length between x and p from

@@ -30,7 +30,7 @@ inline constexpr int kAttachPortals = 8;
 inline constexpr int kAttachCandidates = 64;
 
 // The A* heuristic. All three are consistent, so they find paths of equal (optimal) cost;
-// they differ in how many nodes the search expands (README, "Planner heuristic").
+// they differ in how many nodes the search expands (docs/planning.md, "Planner heuristic").
 // - Euclidean: |x - goal| (SPEC 3; admissible because cost >= length).
 // - Visibility (default): a tighter lower bound. L(x) = max(|x - g|, landmark bounds on the
 //   graph length to the goal); for each level t of kVisibleLevels, U_t = the spheres with
