@@ -425,8 +425,8 @@ int runPlan(const PlanOptions& o, std::ostream& out, std::ostream& err) {
       }
       out << "search: " << expanded << " expansions";
       if (refinedProcessed > 0)
-        out << " (heuristic refined after " << std::max<std::uint64_t>(q.staticRefineAfter, 1)
-            << ": " << refinedProcessed << " nodes processed by the static A* from the goal)";
+        out << " (heuristic refined after " << refinementStart(q.staticRefineAfter) << ": "
+            << refinedProcessed << " nodes processed by the static A* from the goal)";
       out << ", " << tested << " edges tested, " << blocked << " blocked; time " << searchMs
           << " ms search, " << smoothingMs << " ms smoothing, " << m["time_ms"]["total"]
           << " ms total\n";

@@ -153,7 +153,8 @@ int main(int argc, char** argv) {
   int queries = 1000, threads = 2, worst = 0;
   std::uint64_t refineAfter = kStaticRefineAfter;
   std::string cachePath, only;  // --only strategies|heuristics|obstacles: one table
-  std::string scenePath = std::string(VTP_SCENES_DIR) + "/willowgarage_office.dae", mapPath;
+  const std::string defaultScene = std::string(VTP_SCENES_DIR) + "/willowgarage_office.dae";
+  std::string path = defaultScene, mapPath;  // --scene, --map
   double coverage = 0.8, rMin = 0.25;
   for (int i = 1; i + 1 < argc; ++i) {
     if (std::strcmp(argv[i], "--queries") == 0) queries = std::atoi(argv[i + 1]);
@@ -167,13 +168,11 @@ int main(int argc, char** argv) {
     if (std::strcmp(argv[i], "--worst") == 0) worst = std::atoi(argv[i + 1]);
     if (std::strcmp(argv[i], "--refine-after") == 0)
       refineAfter = std::strtoull(argv[i + 1], nullptr, 10);
-    if (std::strcmp(argv[i], "--scene") == 0) scenePath = argv[i + 1];
+    if (std::strcmp(argv[i], "--scene") == 0) path = argv[i + 1];
     if (std::strcmp(argv[i], "--map") == 0) mapPath = argv[i + 1];
   }
-  const std::string& path = scenePath;
-  const bool defaultScene = path == std::string(VTP_SCENES_DIR) + "/willowgarage_office.dae";
   if (!std::filesystem::exists(path)) {
-    if (!defaultScene) {  // the user's scene: an error, not a skip
+    if (path != defaultScene) {  // the user's scene: an error, not a skip
       std::fprintf(stderr, "vtp_bench_planning: %s not found\n", path.c_str());
       return 2;
     }

@@ -152,8 +152,10 @@ std::string CompareView::tableText() const {
     return right ? fill + s : s + fill;
   };
   std::string out = pad("", wn, false) + "   " + pad(ha, wa, true) + "   " + pad(hb, wb, true);
-  for (const auto& r : rows)
-    out += "\n" + pad(r.name, wn, false) + "   " + pad(r.a, wa, true) + "   " + pad(r.b, wb, true);
+  for (const auto& r : rows) {  // appended: GCC 12 warns of a false -Wrestrict for "\n" + ...
+    out += '\n';
+    out += pad(r.name, wn, false) + "   " + pad(r.a, wa, true) + "   " + pad(r.b, wb, true);
+  }
   return out;
 }
 

@@ -177,9 +177,7 @@ void ViewOverlay::layout(vtkRenderer* r, const Frame& frame) {
   const double k = view_text::textScale(r);
   const int* size = r->GetSize();
   const double w = std::max(size[0], 1), h = std::max(size[1], 1);
-  view_text::fitFont(title->GetTextProperty(), 17, k);
-  view_text::fitFont(stepLabel->GetTextProperty(), 15, k);
-  view_text::fitFont(counts->GetTextProperty(), 14, k);
+  // (The title, step and counts lines take their fonts below, as they fit.)
   view_text::fitFont(caption->GetTextProperty(), 14, k);
   view_text::fitFont(legend->GetEntryTextProperty(), 14, k);
   view_text::fitFont(colorBar->GetTitleTextProperty(), 14, k);

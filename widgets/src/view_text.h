@@ -43,7 +43,14 @@ inline std::string counted(std::size_t n, const char* one, const char* many) {
 }
 
 inline std::string vec(const Vec3& v) {
-  return "(" + fixed(v.x) + ", " + fixed(v.y) + ", " + fixed(v.z) + ")";
+  std::string s = "(";  // appended: GCC 12 warns of a false -Wrestrict for "(" + ...
+  s += fixed(v.x);
+  s += ", ";
+  s += fixed(v.y);
+  s += ", ";
+  s += fixed(v.z);
+  s += ')';
+  return s;
 }
 
 // A lookup table sampled from a colour map function.

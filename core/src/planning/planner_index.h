@@ -371,13 +371,12 @@ struct PlannerIndex {
           range[L + l] = std::max(range[L + l], v);
         }
       float* out = sphereLandmarkRange.data() + 2 * sp * L;
-      for (std::size_t l = 0; l < 2 * L; ++l) {
-        float f = static_cast<float>(range[l]);
-        if (l<L&& static_cast<double>(f)> range[l])
-          f = std::nextafter(f, -std::numeric_limits<float>::infinity());
-        if (l >= L && static_cast<double>(f) < range[l])
-          f = std::nextafter(f, std::numeric_limits<float>::infinity());
-        out[l] = f;
+      constexpr float kFloatInf = std::numeric_limits<float>::infinity();
+      for (std::size_t l = 0; l < L; ++l) {
+        const double lo = range[l], hi = range[L + l];
+        const float down = static_cast<float>(lo), up = static_cast<float>(hi);
+        out[l] = static_cast<double>(down) > lo ? std::nextafter(down, -kFloatInf) : down;
+        out[L + l] = static_cast<double>(up) < hi ? std::nextafter(up, kFloatInf) : up;
       }
     }
   }

@@ -232,8 +232,7 @@ void Search::run() {
   }
   const bool mayRefine = q_.heuristic == Heuristic::Visibility;
   while (!open.empty()) {
-    if (mayRefine && !refined_ &&
-        result_.expanded >= std::max<std::uint64_t>(q_.staticRefineAfter, 1)) {
+    if (mayRefine && !refined_ && result_.expanded >= refinementStart(q_.staticRefineAfter)) {
       refine(fromStart, toGoal);
       if (open.empty()) break;
     }

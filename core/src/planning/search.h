@@ -305,8 +305,8 @@ class Search {
   // from the start; a node x with C(x) + H(x) <= K is settled (C exact), every other has
   // C(x) >= K - H(x).
   double settledKey_ = 0.0;
-  // H(x) = max(|x - start|, the landmark bounds on the graph length from the start's
-  // attachments): consistent (every edge costs at least its length), computed once per node.
+  // H(x): the heuristic's bound (lowerBound) towards the start instead of the goal, on the
+  // static cost between the start and x; consistent, computed once per node.
   double reverseBound(std::uint32_t node) const;
 
   const detail::PlannerIndex& impl_;
@@ -333,11 +333,11 @@ class Search {
     Side goal, start;
   };
   std::vector<Level> levels_;
-  std::vector<Landmark> landmarks_;
   // The landmarks usable towards point p, reached through the attachments `at`.
   std::vector<Landmark> landmarksToward(const std::vector<Attachment>& at, const Vec3& p) const;
-  // landmarks_ laid out in fixed slots so that heuristic()'s loops have a constant trip
-  // count (the compiler unrolls and vectorises them); unused slots read 0 and bound nothing.
+  // The landmarks kept for an end point laid out in fixed slots so that heuristic()'s loops have a
+  // constant trip count (the compiler unrolls and vectorises them); unused slots read 0 and bound
+  // nothing.
   struct Dense {
     std::array<std::uint32_t, detail::PlannerIndex::kLandmarks> index{};
     std::array<double, detail::PlannerIndex::kLandmarks> mid{}, half{};

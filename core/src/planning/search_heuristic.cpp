@@ -83,12 +83,11 @@ double Search::reverseBound(std::uint32_t node) const {
 void Search::prepareHeuristic(const std::vector<Attachment>& fromStart,
                               const std::vector<Attachment>& toGoal) {
   levels_.clear();
-  landmarks_.clear();
   startLevels_ = false;
   if (q_.heuristic != Heuristic::Visibility) return;
   const int L = impl_.landmarkCount;
-  landmarks_ = landmarksToward(toGoal, q_.goal);
-  dense_ = denseOf(landmarks_);
+  const std::vector<Landmark> goalLandmarks = landmarksToward(toGoal, q_.goal);
+  dense_ = denseOf(goalLandmarks);
   // The refinement's bound H towards the start is the same bound with the roles of start
   // and goal exchanged (costs are symmetric).
   const bool mayRefine = q_.staticRefineAfter != kNeverRefine;
@@ -177,7 +176,7 @@ void Search::prepareHeuristic(const std::vector<Attachment>& fromStart,
     }
   };
   for (std::size_t k = 0; k < levels_.size(); ++k) {
-    finish(levels_[k].goal, range[k], landmarks_, goalSpheres, levels_[k].raw, goalToU[k]);
+    finish(levels_[k].goal, range[k], goalLandmarks, goalSpheres, levels_[k].raw, goalToU[k]);
     if (startLevels_)
       finish(levels_[k].start, range[k], startLandmarks, startSpheres, levels_[k].raw, startToU[k]);
   }

@@ -60,8 +60,10 @@ void PlanView::Impl::drawQuery(const Query& q) {
     layers.addBall(n + " inflated", Ball{b.center, b.radius + q.cameraRadius}, 32)
         .color(palette::kBall)
         .opacity(0.15);
-    layers.addLabel(n + " label", b.center + Vec3{0.0, b.radius + q.cameraRadius, 0.0},
-                    "O" + std::to_string(k), palette::kHit);
+    std::string name = "O";  // (appended: GCC 12 warns of a false -Wrestrict for "O" + ...)
+    name += std::to_string(k);
+    layers.addLabel(n + " label", b.center + Vec3{0.0, b.radius + q.cameraRadius, 0.0}, name,
+                    palette::kHit);
   }
   entries.push_back({"focus", kFocusMark});
   entries.push_back({"start, goal", kEnds});
@@ -121,7 +123,7 @@ void PlanView::Impl::rebuild() {
       // The heuristic's refinement (planner.h, Heuristic), when the search ran that long.
       if (r.staticSettled > 0)
         refineLine = "heuristic refined after expansion " +
-                     std::to_string(std::max<std::uint64_t>(plan->query.staticRefineAfter, 1)) +
+                     std::to_string(refinementStart(plan->query.staticRefineAfter)) +
                      ": exact static cost to the goal (" + std::to_string(r.staticSettled) +
                      " portals processed)";
     } else {

@@ -44,10 +44,12 @@ void PlanView::Impl::drawSearch() {
   entries.push_back({"closed set (" + std::to_string(closed.size()) + ")", kClosed});
   entries.push_back({"open set (" + std::to_string(open.size()) + ")", kOpen});
   entries.push_back({"best path to the expanded node", palette::kHighlight});
-  if (refined)
-    entries.push_back(
-        {"exact static cost to the goal known (" + std::to_string(settled.size()) + ")",
-         kStaticKnown});
+  if (refined) {  // (appended piece by piece: GCC 12 warns of a false -Wrestrict otherwise)
+    std::string known = "exact static cost to the goal known (";
+    known += std::to_string(settled.size());
+    known += ')';
+    entries.push_back({known, kStaticKnown});
+  }
   const auto& ex = plan->search.expansions;
   if (step > 0 && step <= static_cast<int>(ex.size())) {
     const auto& e = ex[static_cast<std::size_t>(step - 1)];

@@ -76,6 +76,11 @@ inline constexpr double kVisibleLevels[] = {0.002, 0.25, 0.5};  // t: V > 0, 0.2
 // chosen): after the start's expansion, when the search's frontier is the start's portals.
 inline constexpr std::uint64_t kStaticRefineAfter = 1;
 inline constexpr std::uint64_t kNeverRefine = ~std::uint64_t{0};
+// The expansions after which a query's refinement starts: 0 counts as 1 (its stop rule needs
+// the start's portals open).
+inline std::uint64_t refinementStart(std::uint64_t staticRefineAfter) {
+  return staticRefineAfter == 0 ? 1 : staticRefineAfter;
+}
 
 struct Query {
   Vec3 focus;
