@@ -29,6 +29,14 @@ target_link_libraries(vtp_bench_planning PRIVATE vtp_core vtp_warnings)
 target_compile_definitions(vtp_bench_planning PRIVATE
   VTP_SCENES_DIR="${PROJECT_SOURCE_DIR}/../shared/datasets/scenes")
 
+# --scene MESH --map FILE reads the roadmap as it is: never written, never created, another
+# scene's refused with exit 2.
+add_test(NAME vtp_bench_planning_map
+  COMMAND ${CMAKE_COMMAND} -DVTP=$<TARGET_FILE:vtp> -DBENCH=$<TARGET_FILE:vtp_bench_planning>
+    -DSCENES=${PROJECT_SOURCE_DIR}/../shared/datasets/scenes
+    -DWORK=${CMAKE_CURRENT_BINARY_DIR}/bench_map_test -P ${CMAKE_CURRENT_SOURCE_DIR}/bench_map_test.cmake)
+set_tests_properties(vtp_bench_planning_map PROPERTIES LABELS unit SKIP_REGULAR_EXPRESSION "skipped: ")
+
 # Frame time of the roadmap view (needs widgets and an X server; not a ctest test).
 if(VTP_BUILD_GUI)
   find_package(VTK REQUIRED COMPONENTS RenderingCore RenderingOpenGL2)

@@ -223,7 +223,10 @@ TEST(Scenario, WriteReadRoundTripRebasesPaths) {
 }
 
 // The shipped scenarios: they parse, and focus, start and goal lie in free space with
-// clearance at least the camera radius, inside the sampling domain.
+// clearance at least the camera radius, inside the sampling domain. Each has its own view
+// but maze, the default, which the GUI frames itself (RoadmapView::resetCamera fits the
+// domain into the area the title lines and the legend leave free; its hand-made view had
+// the goal outside the picture and the start under the title lines).
 TEST(Scenario, ShippedScenariosAreInFreeSpace) {
   const fs::path dir = fs::path(VTP_DATASETS_DIR) / "scenarios";
   for (const char* name : {"city", "maze", "rooms", "pillars"}) {
@@ -233,7 +236,7 @@ TEST(Scenario, ShippedScenariosAreInFreeSpace) {
     ASSERT_TRUE(s.roadmap.build.has_value());
     EXPECT_GE(s.obstacles.size(), 2u);
     EXPECT_LE(s.obstacles.size(), 4u);
-    ASSERT_TRUE(s.view.has_value());
+    EXPECT_EQ(s.view.has_value(), std::string(name) != "maze");
     LoadReport report;
     const TriangleMesh mesh = loadScenarioScene(s, &report);
     EXPECT_EQ(report.triangles, mesh.triangles.size());

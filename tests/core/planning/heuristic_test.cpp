@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -145,6 +146,77 @@ TEST(PlannerHeuristic, SameCostAsDijkstraOnWillowgarageAndFewerExpansions) {
   EXPECT_LT(static_cast<double>(t.unrefined), 0.9 * static_cast<double>(t.euclidean));
   EXPECT_GT(t.settled, 0u);
   EXPECT_LT(static_cast<double>(t.visibility), 0.8 * static_cast<double>(t.unrefined));
+}
+
+// A goal outside every sphere attaches by view to the portals it sees, which may belong to
+// several roadmap components; the landmarks lie in the large components only (planner
+// index, buildLandmarks). A landmark that reaches some of the goal's attached portals but
+// not others must be dropped for that goal: bounding with it from the portals it reaches
+// alone put every node of the other components at an infinite distance, and a start there
+// found no path (undo the rule in Search::landmarksToward and this test fails). Each
+// start is a portal center of a component with a portal near the goal; the oracle is
+// Dijkstra (Heuristic::Zero).
+TEST(PlannerHeuristic, AGoalAttachedToSeveralComponentsIsReachedFromEach) {
+  std::vector<const World*> worlds;
+  for (const std::string& name : proceduralSceneNames())
+    worlds.push_back(testing_support::world(name));
+  if (const World* w = testing_support::world("willowgarage_office.dae", true)) worlds.push_back(w);
+  int goalsFromSeveral = 0, pairs = 0;
+  for (const World* w : worlds) {
+    ASSERT_NE(w, nullptr);
+    const Roadmap& m = w->map;
+    std::vector<std::uint32_t> size(m.componentCount, 0);
+    for (const std::uint32_t c : m.component)
+      ++size[c];
+    Rng rng(7300);
+    for (int g = 0; g < 60; ++g) {
+      constexpr double kNone = std::numeric_limits<double>::infinity();
+      const Vec3 goal = pointOutsideSpheres(*w, rng, 0.2, Vec3{kNone, kNone, kNone});
+      if (!std::isfinite(goal.x)) break;
+      // Per component, its portal nearest the goal, when within 3 m.
+      std::vector<std::uint32_t> nearest(m.componentCount, kNoIndex);
+      for (std::uint32_t k = 0; k < m.portals.size(); ++k) {
+        const double d = distance(m.portals[k].disk.center, goal);
+        std::uint32_t& best = nearest[m.component[k]];
+        if (d < 3.0 && (best == kNoIndex || d < distance(m.portals[best].disk.center, goal)))
+          best = k;
+      }
+      // Where the goal attaches to a large component and a small one, both ends matter.
+      bool large = false, small = false;
+      for (std::uint32_t c = 0; c < m.componentCount; ++c) {
+        if (nearest[c] == kNoIndex) continue;
+        (10 * size[c] >= m.portals.size() ? large : small) = true;
+      }
+      if (!large || !small) continue;
+      int reached = 0;
+      for (std::uint32_t c = 0; c < m.componentCount; ++c) {
+        if (nearest[c] == kNoIndex) continue;
+        Query q;
+        q.cameraRadius = w->rc;
+        q.alpha = 2.0;
+        q.strategy = Strategy::Hull;
+        q.start = m.portals[nearest[c]].disk.center;
+        q.goal = goal;
+        q.focus = goal;
+        q.heuristic = Heuristic::Zero;
+        const PlanResult oracle = w->planner->plan(q);
+        q.heuristic = Heuristic::Visibility;
+        const PlanResult r = w->planner->plan(q);
+        SCOPED_TRACE(w->name + " goal " + std::to_string(g) + " component " + std::to_string(c) +
+                     " of " + std::to_string(size[c]) + " portals");
+        EXPECT_EQ(r.status, oracle.status) << r.reason << " | " << oracle.reason;
+        if (oracle.status != PlanResult::Status::Ok || r.status != oracle.status) continue;
+        EXPECT_NEAR(r.coarse.cost, oracle.coarse.cost, 1e-9 * std::max(1.0, oracle.coarse.cost));
+        ++reached;
+        ++pairs;
+      }
+      if (reached >= 2) ++goalsFromSeveral;
+    }
+  }
+  std::printf("goals reached from two or more components: %d (%d start-goal pairs)\n",
+              goalsFromSeveral, pairs);
+  EXPECT_GT(goalsFromSeveral, 0)
+      << "no goal attaches to several components: the test shows nothing";
 }
 
 }  // namespace
