@@ -21,6 +21,7 @@ add_library(vtp_core
   src/io/predicate_json.cpp
   src/io/scenario.cpp
   src/io/scenario_query.cpp
+  src/io/build_recipe.cpp
   src/scene/triangle_mesh.cpp
   src/scene/mesh_header_checks.cpp
   src/scene/scene_loader.cpp

@@ -10,6 +10,7 @@
 #include "exit_codes.h"
 #include "progress_bar.h"
 #include "scene_source.h"
+#include "vtp/io/build_recipe.h"
 #include "vtp/io/predicate_json.h"
 #include "vtp/io/roadmap_file.h"
 #include "vtp/roadmap/build_roadmap.h"
@@ -44,50 +45,35 @@ int runBuild(const BuildOptions& o, std::ostream& out, std::ostream& err) {
       }
     const RayScene scene(source.mesh);
     // Options given on the command line win over the scenario's, which win over defaults
-    // that follow the scene's size.
-    SamplerParams params;
-    const ScenarioBuild fromScenario = source.build.value_or(ScenarioBuild{});
-    params.domain = source.domain;
+    // that follow the scene's size (vtp/io/build_recipe.h: the rule `vtp plan` and the GUI
+    // build with too).
+    BuildChoices given;
+    given.rMin = o.rMin;
+    given.rMax = o.rMax;
+    given.coverage = o.coverage;
+    given.seed = o.seed;
+    given.visibilityRays = o.visibilityRays;
+    given.cameraRadius = o.cameraRadius;
+    given.rejectionBudget = o.rejectionBudget;
+    given.maxSpheres = o.maxSpheres;
+    std::optional<ScenarioBuild> fromScenario = source.build;
+    if (fromScenario && o.scale != 1.0) {
+      if (fromScenario->rMin) *fromScenario->rMin *= o.scale;
+      if (fromScenario->rMax) *fromScenario->rMax *= o.scale;
+    }
+    std::optional<double> scenarioRadius = source.cameraRadius;
+    if (scenarioRadius) *scenarioRadius *= o.scale;
     const Aabb domain = source.domain ? *source.domain : source.mesh.bounds();
-    std::optional<double> rMin = o.rMin, rMax = o.rMax, cameraRadius = o.cameraRadius;
-    if (source.build) {
-      rMin = rMin.value_or(fromScenario.rMin * o.scale);
-      rMax = rMax.value_or(fromScenario.rMax * o.scale);
-    }
-    if (source.cameraRadius && !cameraRadius) cameraRadius = *source.cameraRadius * o.scale;
-    std::optional<SceneScale> scale;
-    if (!rMin || !rMax || !cameraRadius) {
-      scale = measureSceneScale(scene, domain, o.seed.value_or(1));
-      if (scale->freeSamples == 0)
-        throw InputError(
-            "the domain has no free space (every sample point is inside geometry); "
-            "give --r-min, --r-max and --camera-radius, or check the domain");
-    }
-    params.rMin = rMin.value_or(scale ? scale->rMin() : params.rMin);
-    params.rMax = rMax.value_or(scale ? scale->rMax() : params.rMax);
-    params.coverage = o.coverage.value_or(source.build ? fromScenario.coverage : params.coverage);
-    params.seed = o.seed.value_or(source.build ? fromScenario.seed : params.seed);
-    params.rejectionBudget = o.rejectionBudget;
-    params.maxSpheres = o.maxSpheres;
-    // A default r_min may shrink where the free space is narrower; a given one is kept, and
-    // a build that falls short of its coverage target is refused either way.
-    params.rMinHalvings = rMin ? 0 : 3;
-    params.requireCoverage = true;
-    const int visibilityRays = o.visibilityRays.value_or(source.build ? fromScenario.visibilityRays
-                                                                      : kDefaultVisibilityRays);
-    const double rc = cameraRadius.value_or(scale ? scale->cameraRadius() : kDefaultCameraRadius);
-    if (!(params.rMin > 0.0) || !(params.rMax >= params.rMin) || !(params.rMax <= kMaxCoordinate))
-      throw InputError("need 0 < --r-min <= --r-max <= 1e9");
-    if (!(params.coverage > 0.0 && params.coverage <= 1.0))
-      throw InputError("--coverage must be in (0, 1]");
-    if (visibilityRays < 0) throw InputError("--visibility-rays must be >= 0");
-    if (!(rc >= 0.0) || !(rc <= kMaxCoordinate))
-      throw InputError("--camera-radius must be in [0, 1e9]");
+    const BuildRecipe recipe = buildRecipe(scene, domain, source.domain.has_value(),
+                                           withScenario(given, fromScenario, scenarioRadius));
+    const SamplerParams& params = recipe.sampler;
+    const double rc = recipe.cameraRadius;
+    const int visibilityRays = recipe.visibilityRays;
+    const std::optional<SceneScale>& scale = recipe.scale;
     if (scale && !o.json) {
       out << "scale: median clearance " << scale->medianClearance << " (" << scale->freeSamples
           << " free samples), unit " << scale->unit << ": r_min " << params.rMin << ", r_max "
-          << params.rMax << ", camera radius " << rc
-          << (rMin && rMax && cameraRadius ? "" : " (the unset ones from the scale)") << '\n';
+          << params.rMax << ", camera radius " << rc << " (the unset ones from the scale)\n";
     }
 
     BuildStats stats;

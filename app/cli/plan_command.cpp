@@ -13,6 +13,7 @@
 #include "progress_bar.h"
 #include "vtp/camera/camera_controller.h"
 #include "vtp/flight/flight.h"
+#include "vtp/io/build_recipe.h"
 #include "vtp/io/predicate_json.h"
 #include "vtp/io/roadmap_file.h"
 #include "vtp/io/scenario.h"
@@ -133,23 +134,29 @@ Roadmap obtainRoadmap(const Scenario& s, const TriangleMesh& mesh, const RayScen
     }
   } else if (cache) {
     err << "vtp plan: building the cache " << file << ": it does not exist yet\n";
+  } else if (!file.empty()) {
+    err << "vtp plan: building the scenario's roadmap file " << file << ": it does not exist yet\n";
+  } else {
+    err << "vtp plan: building the roadmap (the scenario names no file; --cache FILE keeps it)\n";
   }
-  const ScenarioBuild b = s.roadmap.build.value_or(ScenarioBuild{});
-  SamplerParams p;
-  p.rMin = b.rMin;
-  p.rMax = b.rMax;
-  p.coverage = b.coverage;
-  p.seed = b.seed;
-  p.domain = s.domain;
+  // The rule `vtp build` follows (vtp/io/build_recipe.h), for the query's camera radius: a
+  // scenario's r_min and r_max, else the scene's size; refused when short of coverage.
+  BuildChoices given;
+  given.cameraRadius = s.cameraRadius;
+  const Aabb domain = s.domain.value_or(mesh.bounds());
+  BuildRecipe recipe =
+      buildRecipe(scene, domain, s.domain.has_value(), withScenario(given, s.roadmap.build, {}));
   // As `vtp build`: a build that stops below its coverage target at the sampler's sphere
   // limit (a domain far larger than the scene) is refused before the visibility table of
   // 100,000 spheres is computed (the campaign's H2 ran for minutes).
-  p.refuseAtSphereLimit = true;
+  recipe.sampler.refuseAtSphereLimit = true;
+  err << "vtp plan: building with " << recipe.summary() << '\n';
   Roadmap map;
   {
     ProgressBar bar;
     Progress progress = bar.progress();
-    map = buildRoadmap(scene, mesh, p, s.cameraRadius, b.visibilityRays, o.threads, &progress);
+    map = buildRoadmap(scene, mesh, recipe.sampler, recipe.cameraRadius, recipe.visibilityRays,
+                       o.threads, &progress);
   }
   if (!file.empty()) writeRoadmap(file, map);
   return map;

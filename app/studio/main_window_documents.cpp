@@ -2,6 +2,7 @@
 // files, opened by menu, by recent files or by dropping them on the window.
 
 #include "main_window.h"
+#include "vtp/support/input_error.h"
 
 #include <QAction>
 #include <QCoreApplication>
@@ -111,10 +112,15 @@ bool MainWindow::loadDocument(SceneDocument opened, const QString& path) {
   roadmapView_->setScene(*doc.mesh, doc.domain, doc.name);
   planController_->setScene(doc.mesh);
   planPanel_->clearComparison();
-  // The scenario's build parameters, else the defaults for this scene's size: never the
-  // previous scene's (they stayed).
-  roadmapPanel_->setSettings(doc.scenario ? buildSettingsOf(*doc.scenario)
-                                          : defaultBuildSettings(doc));
+  // The scenario's build parameters, the unset ones from this scene's size: never the
+  // previous scene's (they stayed). A domain with no free space keeps the plain defaults
+  // (the build then says what is wrong).
+  BuildSettings settings;
+  try {
+    settings = buildSettingsOf(doc);
+  } catch (const InputError&) {
+  }
+  roadmapPanel_->setSettings(settings);
   resetPlanQuery();
   rebuildBookmarksMenu();
   inspector_->clear();

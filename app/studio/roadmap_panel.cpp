@@ -103,6 +103,7 @@ RoadmapPanel::RoadmapPanel(QWidget* parent) : QWidget(parent) {
 BuildSettings RoadmapPanel::settings() const {
   BuildSettings s;
   s.sampler.rMin = rMin_->value();
+  s.sampler.rMinHalvings = s.sampler.rMin == given_.sampler.rMin ? given_.sampler.rMinHalvings : 0;
   s.sampler.rMax = rMax_->value();
   s.sampler.coverage = coverage_->value();
   s.sampler.seed = static_cast<std::uint64_t>(seed_->value());
@@ -115,6 +116,7 @@ BuildSettings RoadmapPanel::settings() const {
 
 void RoadmapPanel::setSettings(const BuildSettings& s) {
   setting_ = true;
+  given_ = s;
   rMin_->setValue(s.sampler.rMin);
   rMax_->setValue(s.sampler.rMax);
   coverage_->setValue(s.sampler.coverage);

@@ -47,7 +47,10 @@ class RoadmapPanel : public QWidget {
   QPushButton* build_;
   QLabel* description_ = nullptr;
   QLabel* summary_;
-  BuildSettings shown_;   // what the fields held after the last edit or setSettings
+  BuildSettings shown_;  // what the fields held after the last edit or setSettings
+  // What setSettings was given: a default r_min (one that may be halved where the free
+  // space is narrower, build_recipe.h) stays one while its field is not edited.
+  BuildSettings given_;
   bool setting_ = false;  // setSettings is filling the fields
 };
 

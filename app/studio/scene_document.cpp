@@ -5,6 +5,7 @@
 
 #include <filesystem>
 
+#include "vtp/io/build_recipe.h"
 #include "vtp/io/roadmap_file.h"
 #include "vtp/scene/procedural.h"
 #include "vtp/scene/ray_scene.h"
@@ -48,26 +49,18 @@ SceneDocument scenarioDocument(const std::string& path) {
   return d;
 }
 
-BuildSettings buildSettingsOf(const Scenario& s) {
-  BuildSettings b;
-  const ScenarioBuild p = s.roadmap.build.value_or(ScenarioBuild{});
-  b.sampler.rMin = p.rMin;
-  b.sampler.rMax = p.rMax;
-  b.sampler.coverage = p.coverage;
-  b.sampler.seed = p.seed;
-  b.visibilityRays = p.visibilityRays;
-  b.cameraRadius = s.cameraRadius;
-  return b;
-}
-
-BuildSettings defaultBuildSettings(const SceneDocument& doc) {
+BuildSettings buildSettingsOf(const SceneDocument& doc) {
   BuildSettings b;
   if (!doc.mesh || doc.mesh->triangles.empty() || doc.domain.empty()) return b;
   const RayScene scene(*doc.mesh);
-  const SceneScale scale = measureSceneScale(scene, doc.domain);
-  b.sampler.rMin = scale.rMin();
-  b.sampler.rMax = scale.rMax();
-  b.cameraRadius = scale.cameraRadius();
+  BuildChoices given;
+  if (doc.scenario)
+    given = withScenario(given, doc.scenario->roadmap.build, doc.scenario->cameraRadius);
+  const BuildRecipe recipe = buildRecipe(scene, doc.domain, doc.domainFromScenario, given);
+  b.sampler = recipe.sampler;
+  b.sampler.domain.reset();  // set from the document when building
+  b.cameraRadius = recipe.cameraRadius;
+  b.visibilityRays = recipe.visibilityRays;
   return b;
 }
 
@@ -108,6 +101,7 @@ Roadmap buildDocumentRoadmap(const SceneDocument& doc, const BuildSettings& sett
   SamplerParams params = settings.sampler;
   params.domain = doc.domain;
   params.refuseAtSphereLimit = true;  // refused, not a table of 100,000 spheres
+  params.requireCoverage = true;      // as `vtp build` and `vtp plan` (build_recipe.h)
   return buildRoadmap(scene, *doc.mesh, params, settings.cameraRadius, settings.visibilityRays,
                       settings.threads, progress, stats);
 }
@@ -115,8 +109,7 @@ Roadmap buildDocumentRoadmap(const SceneDocument& doc, const BuildSettings& sett
 Roadmap scenarioRoadmap(const SceneDocument& doc) {
   if (doc.scenario && !doc.scenario->roadmap.file.empty())
     return readRoadmap(doc.scenario->roadmap.resolvedFile, doc.mesh->hash());
-  const BuildSettings settings = doc.scenario ? buildSettingsOf(*doc.scenario) : BuildSettings{};
-  return buildDocumentRoadmap(doc, settings);
+  return buildDocumentRoadmap(doc, buildSettingsOf(doc));
 }
 
 }  // namespace vtp::studio

@@ -41,12 +41,12 @@ SceneDocument proceduralDocument(const std::string& generator, std::uint64_t see
 SceneDocument meshDocument(const std::string& path);
 SceneDocument scenarioDocument(const std::string& path);
 
-// The scenario's build parameters and camera radius (defaults where it has none).
-BuildSettings buildSettingsOf(const Scenario& s);
-
-// A scene without a scenario: the defaults that follow its size (vtp/roadmap/
-// scene_scale.h: r_min 0.25 u, r_max 2 u, camera radius 0.1 u), as `vtp build` uses.
-BuildSettings defaultBuildSettings(const SceneDocument& doc);
+// The document's build settings by the rule `vtp build` and `vtp plan` follow
+// (vtp/io/build_recipe.h): its scenario's parameters and camera radius, the unset ones (or
+// all, without a scenario) from the scene's size (r_min 0.25 u, r_max 2 u, camera radius
+// 0.1 u); a default r_min may be halved where the free space is narrower. Throws InputError
+// when the domain has no free space.
+BuildSettings buildSettingsOf(const SceneDocument& doc);
 
 // A scenario describing the document and the settings, to save: the loaded scenario's
 // query and obstacles are kept; a document without one gets the domain's center as focus,

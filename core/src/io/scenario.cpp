@@ -176,7 +176,7 @@ ScenarioRoadmap readRoadmap(const Reader& r, const json& j, const std::string& b
   ScenarioBuild p;
   if (b.contains("r_min")) p.rMin = r.positive(b["r_min"], "roadmap.build.r_min");
   if (b.contains("r_max")) p.rMax = r.positive(b["r_max"], "roadmap.build.r_max");
-  if (p.rMax < p.rMin) r.fail("roadmap.build.r_max", "smaller than r_min");
+  if (p.rMin && p.rMax && *p.rMax < *p.rMin) r.fail("roadmap.build.r_max", "smaller than r_min");
   if (b.contains("coverage")) {
     p.coverage = r.positive(b["coverage"], "roadmap.build.coverage");
     if (p.coverage > 1.0) r.fail("roadmap.build.coverage", "expected a number in (0, 1]");
@@ -375,12 +375,13 @@ std::string toJson(const Scenario& s) {
   }
   if (s.roadmap.build) {
     const ScenarioBuild& b = *s.roadmap.build;
-    root["roadmap"] = {{"build",
-                        {{"r_min", b.rMin},
-                         {"r_max", b.rMax},
-                         {"coverage", b.coverage},
-                         {"seed", b.seed},
-                         {"visibility_rays", b.visibilityRays}}}};
+    json build = json::object();
+    if (b.rMin) build["r_min"] = *b.rMin;
+    if (b.rMax) build["r_max"] = *b.rMax;
+    build["coverage"] = b.coverage;
+    build["seed"] = b.seed;
+    build["visibility_rays"] = b.visibilityRays;
+    root["roadmap"] = {{"build", build}};
   } else {
     root["roadmap"] = {{"file", s.roadmap.file}};
   }

@@ -30,11 +30,13 @@ struct ScenarioScene {
   LoadOptions load;          // "scale", "up"
 };
 
-// Roadmap build parameters (they map onto SamplerParams and the visibility table's K).
+// Roadmap build parameters as written (they map onto SamplerParams and the visibility
+// table's K). An r_min or r_max left out follows the scene's size, as in `vtp build`
+// (vtp/io/build_recipe.h); coverage, seed and K default to SamplerParams's.
 struct ScenarioBuild {
-  double rMin = 0.05;
-  double rMax = 2.0;
-  double coverage = 0.95;
+  std::optional<double> rMin;
+  std::optional<double> rMax;
+  double coverage = 0.9;
   std::uint64_t seed = 1;
   int visibilityRays = kDefaultVisibilityRays;
 };

@@ -1,0 +1,82 @@
+#include "vtp/io/build_recipe.h"
+
+#include <sstream>
+
+#include "vtp/scene/ray_scene.h"
+#include "vtp/support/input_error.h"
+#include "vtp/support/input_limits.h"
+
+namespace vtp {
+
+BuildChoices withScenario(BuildChoices given, const std::optional<ScenarioBuild>& build,
+                          std::optional<double> cameraRadius) {
+  if (build) {
+    if (!given.rMin) given.rMin = build->rMin;
+    if (!given.rMax) given.rMax = build->rMax;
+    if (!given.coverage) given.coverage = build->coverage;
+    if (!given.seed) given.seed = build->seed;
+    if (!given.visibilityRays) given.visibilityRays = build->visibilityRays;
+  }
+  if (!given.cameraRadius) given.cameraRadius = cameraRadius;
+  return given;
+}
+
+BuildRecipe buildRecipe(const RayScene& scene, const Aabb& domain, bool explicitDomain,
+                        const BuildChoices& c) {
+  BuildRecipe r;
+  SamplerParams& p = r.sampler;
+  if (explicitDomain) p.domain = domain;
+  if (!c.rMin || !c.rMax || !c.cameraRadius) {
+    r.scale = measureSceneScale(scene, domain, c.seed.value_or(1));
+    if (r.scale->freeSamples == 0)
+      throw InputError(
+          "the domain has no free space (every sample point is inside geometry); "
+          "give --r-min, --r-max and --camera-radius, or check the domain");
+  }
+  p.rMin = c.rMin.value_or(r.scale ? r.scale->rMin() : kDefaultRMin);
+  p.rMax = c.rMax.value_or(r.scale ? r.scale->rMax() : kDefaultRMax);
+  p.coverage = c.coverage.value_or(p.coverage);
+  p.seed = c.seed.value_or(p.seed);
+  p.rejectionBudget = c.rejectionBudget;
+  p.maxSpheres = c.maxSpheres;
+  // A default r_min may shrink where the free space is narrower; a given one is kept, and
+  // a build that falls short of its coverage target is refused either way.
+  p.rMinHalvings = c.rMin ? 0 : 3;
+  p.requireCoverage = true;
+  r.visibilityRays = c.visibilityRays.value_or(kDefaultVisibilityRays);
+  r.cameraRadius =
+      c.cameraRadius.value_or(r.scale ? r.scale->cameraRadius() : kDefaultCameraRadius);
+  // Named as the command line (--r-min) and the scenario (roadmap.build.r_min) name them.
+  auto number = [](double v) {
+    std::ostringstream m;
+    m << v;
+    return m.str();
+  };
+  if (!(p.rMin > 0.0) || !(p.rMax >= p.rMin) || !(p.rMax <= kMaxCoordinate))
+    throw InputError(
+        "need 0 < r_min <= r_max <= 1e9 (--r-min, --r-max; roadmap.build.r_min, "
+        "r_max): r_min " +
+        number(p.rMin) + ", r_max " + number(p.rMax));
+  if (!(p.coverage > 0.0 && p.coverage <= 1.0))
+    throw InputError("the coverage (--coverage) must be in (0, 1], not " + number(p.coverage));
+  if (r.visibilityRays < 0)
+    throw InputError("the visibility rays (--visibility-rays) must be >= 0, not " +
+                     std::to_string(r.visibilityRays));
+  if (!(r.cameraRadius >= 0.0) || !(r.cameraRadius <= kMaxCoordinate))
+    throw InputError(
+        "the camera radius (--camera-radius, camera_radius) must be in [0, 1e9], not " +
+        number(r.cameraRadius));
+  return r;
+}
+
+std::string BuildRecipe::summary() const {
+  std::ostringstream m;
+  m << "r_min " << sampler.rMin << ", r_max " << sampler.rMax << ", camera radius " << cameraRadius
+    << ", coverage " << sampler.coverage;
+  if (scale)
+    m << " (the unset ones from the scene's size: median clearance " << scale->medianClearance
+      << ", unit " << scale->unit << ")";
+  return m.str();
+}
+
+}  // namespace vtp
