@@ -2,8 +2,11 @@
 // out; everything it computes comes from vtp_core.
 
 #include <CLI/CLI.hpp>
+#include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <iostream>
 
 #include "bench_rays_command.h"
@@ -54,6 +57,9 @@ bool wholeNumberText(const std::string& text, bool sign) {
 const CLI::Validator kWholeNumber(
     [](std::string& text) -> std::string {
       if (wholeNumberText(text, true) && text.size() <= 12) return {};
+      if (wholeNumberText(text, true))  // digits, but more than any limit allows
+        return "the number " + text.substr(0, 24) + (text.size() > 24 ? "..." : "") +
+               " is too large (at most 12 digits)";
       return "expected a whole number (digits, no leading zeros), not \"" + text.substr(0, 24) +
              (text.size() > 24 ? "...\"" : "\"");
     },
@@ -326,7 +332,9 @@ void addExport(CLI::App& app, vtp::cli::ExportOptions& o) {
       ->required()
       ->check(kFileName);
   cmd->add_option("--pairs", o.pairs, "Export N distinct random visibility pairs, not all")
-      ->type_name("N");
+      ->type_name("N")
+      ->check(kWholeNumber)
+      ->check(CLI::Range(std::uint64_t{1}, std::uint64_t{1'000'000'000'000}));
   cmd->add_option("--seed", o.seed, "Seed of the random pairs")
       ->capture_default_str()
       ->check(kSeed);
@@ -339,7 +347,11 @@ void addBenchRays(CLI::App& app, vtp::cli::BenchRaysOptions& o) {
       ->required();
   cmd->add_option("--map", o.mapPath, "Roadmap file of that scene (its spheres are used)")
       ->type_name("MAP");
-  cmd->add_option("--rays", o.rays, "Rays per measurement")->capture_default_str();
+  // (At most 1e9: two 24-byte points and a flag per ray, 49 GB at the limit.)
+  cmd->add_option("--rays", o.rays, "Rays per measurement (1,000 to 1e9)")
+      ->capture_default_str()
+      ->check(kWholeNumber)
+      ->check(CLI::Range(std::uint64_t{1000}, std::uint64_t{1'000'000'000}));
   cmd->add_option("--threads", o.threads, "Threads (0: all cores; at most 256)")
       ->capture_default_str()
       ->check(kWholeNumber)
@@ -463,25 +475,40 @@ int main(int argc, char** argv) {
   vtp::cli::PlanOptions plan;
   addPlan(app, plan);
 
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    const int code = app.exit(e);
-    // Help and version exit 0; every usage error is exit code 2.
-    return code == 0 ? vtp::cli::kExitOk : vtp::cli::kExitError;
+  auto run = [&]() -> int {
+    try {
+      app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+      const int code = app.exit(e);
+      // Help and version exit 0; every usage error is exit code 2.
+      return code == 0 ? vtp::cli::kExitOk : vtp::cli::kExitError;
+    }
+    if (app.got_subcommand("predicate"))
+      return vtp::cli::runPredicate(predicate, std::cout, std::cerr);
+    if (app.got_subcommand("plan")) return vtp::cli::runPlan(plan, std::cout, std::cerr);
+    if (app.got_subcommand("build")) return vtp::cli::runBuild(build, std::cout, std::cerr);
+    if (app.got_subcommand("export"))
+      return vtp::cli::runExport(exportOptions, std::cout, std::cerr);
+    if (app.got_subcommand("bench-table"))
+      return vtp::cli::runBenchTable(benchTable, std::cout, std::cerr);
+    if (app.got_subcommand("bench-rays"))
+      return vtp::cli::runBenchRays(benchRays, std::cout, std::cerr);
+    if (app.got_subcommand("compare-dir"))
+      return vtp::cli::runCompareDir(compareDir, std::cout, std::cerr);
+    return vtp::cli::runCompare(compare, std::cout, std::cerr);
+  };
+  const int code = run();
+  // What went to standard output must have arrived: a full disk or /dev/full behind `>`
+  // fails only when the buffer is flushed, and exit 0 would pass a truncated JSON on.
+  std::cout.flush();
+  errno = 0;
+  const bool flushed = std::fflush(stdout) == 0 && std::ferror(stdout) == 0;
+  if (!std::cout || !flushed) {
+    const int why = errno;
+    std::cerr << "vtp: cannot write the standard output"
+              << (why != 0 ? std::string(": ") + std::strerror(why) : std::string())
+              << " (the output is incomplete)\n";
+    return code == vtp::cli::kExitOk ? vtp::cli::kExitError : code;
   }
-
-  if (app.got_subcommand("predicate")) {
-    return vtp::cli::runPredicate(predicate, std::cout, std::cerr);
-  }
-  if (app.got_subcommand("plan")) return vtp::cli::runPlan(plan, std::cout, std::cerr);
-  if (app.got_subcommand("build")) return vtp::cli::runBuild(build, std::cout, std::cerr);
-  if (app.got_subcommand("export")) return vtp::cli::runExport(exportOptions, std::cout, std::cerr);
-  if (app.got_subcommand("bench-table"))
-    return vtp::cli::runBenchTable(benchTable, std::cout, std::cerr);
-  if (app.got_subcommand("bench-rays"))
-    return vtp::cli::runBenchRays(benchRays, std::cout, std::cerr);
-  if (app.got_subcommand("compare-dir"))
-    return vtp::cli::runCompareDir(compareDir, std::cout, std::cerr);
-  return vtp::cli::runCompare(compare, std::cout, std::cerr);
+  return code;
 }

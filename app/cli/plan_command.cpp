@@ -86,6 +86,24 @@ std::string misfit(const Roadmap& map, const Scenario& s, const TriangleMesh& me
   return {};
 }
 
+// The first sphere whose usable ball would let a camera of the roadmap's radius closer to
+// the geometry than that radius ("sphere 12 (radius 0.75) is 0.4 from the geometry, less
+// than its radius + 0.3"), or nothing. Every sphere, exactly: only on a failed certificate.
+std::string brokenClaim(const Roadmap& map, const RayScene& scene) {
+  for (std::size_t i = 0; i < map.spheres.size(); ++i) {
+    const Ball& b = map.spheres[i];
+    const double need = b.radius + map.cameraRadius;
+    const double d = scene.distanceToGeometry(b.center, need);
+    if (d < need * (1.0 - 1e-9) - 1e-12) {
+      std::ostringstream m;
+      m << "sphere " << i << " (radius " << b.radius << ") is " << d
+        << " from the geometry, less than its radius + " << map.cameraRadius;
+      return m.str();
+    }
+  }
+  return {};
+}
+
 // The scenario's roadmap (README "vtp plan"):
 // - a file the scenario names is the user's: loaded when it fits, refused (exit 2, with
 //   the command that builds a fitting one) when it does not, never rewritten; built and
@@ -93,7 +111,7 @@ std::string misfit(const Roadmap& map, const Scenario& s, const TriangleMesh& me
 // - a --cache file is the tool's: rebuilt, with a message saying why, when it is missing,
 //   unreadable, of another scene, domain or a smaller camera radius.
 Roadmap obtainRoadmap(const Scenario& s, const TriangleMesh& mesh, const RayScene& scene,
-                      const PlanOptions& o, std::ostream& err) {
+                      const PlanOptions& o, std::ostream& err, std::string& loadedFrom) {
   const bool cache = !o.cachePath.empty();
   const std::string file = cache ? o.cachePath : s.roadmap.resolvedFile;
   const std::string buildHint = "build a fitting one with: vtp build " + o.scenario +
@@ -115,12 +133,16 @@ Roadmap obtainRoadmap(const Scenario& s, const TriangleMesh& mesh, const RayScen
       if (!why.empty())
         throw InputError("the scenario's roadmap file " + file + " does not fit: " + why +
                          " (the file is left as it is; " + buildHint + ")");
+      loadedFrom = file;
       return map;
     }
     try {
       Roadmap map = readRoadmap(file, mesh.hash());
       const std::string why = misfit(map, s, mesh);
-      if (why.empty()) return map;
+      if (why.empty()) {
+        loadedFrom = file;
+        return map;
+      }
       err << "vtp plan: rebuilding the cache " << file << ": " << why << '\n';
     } catch (const RoadmapFileError& e) {
       // The cache is rebuilt only over a roadmap file (of another scene, version or radius,
@@ -266,7 +288,8 @@ int runPlan(const PlanOptions& o, std::ostream& out, std::ostream& err) {
 
     const TriangleMesh mesh = loadScenarioScene(s);
     const RayScene scene(mesh);
-    const Roadmap map = obtainRoadmap(s, mesh, scene, o, err);
+    std::string loadedFrom;  // the file the roadmap was read from; empty: built now
+    const Roadmap map = obtainRoadmap(s, mesh, scene, o, err, loadedFrom);
     const Planner planner(map, scene);
     const std::vector<Obstacle> obstacles = scenarioObstacles(s);
 
@@ -356,6 +379,16 @@ int runPlan(const PlanOptions& o, std::ostream& out, std::ostream& err) {
       const double staticMin = verdict.clearanceStatic;
       const double obstacleMin = verdict.clearanceObstacles;
       if (verdict.status == PlanVerdict::Status::InternalError) {
+        // A roadmap read from a file may claim a camera radius its spheres do not keep (a
+        // file edited, or written by another tool, with valid checksums): then the file is
+        // at fault, not the planner (exit 2, naming it).
+        if (!loadedFrom.empty()) {
+          const std::string broken = brokenClaim(map, scene);
+          if (!broken.empty())
+            throw InputError("the roadmap file " + loadedFrom +
+                             " does not keep the camera radius " + fmtNumber(map.cameraRadius) +
+                             " it was built for: " + broken + " (rebuild it with vtp build)");
+        }
         status = "internal_error";
         reason = verdict.reason;
         exitCode = kExitInternal;

@@ -52,7 +52,7 @@ std::vector<Shot> readShotManifest(const std::string& path) {
     throw InputError(path + ": " + where + (where.empty() ? "" : ": ") + what);
   };
   json root;
-  if (const auto u = jsonNumberUnderflow(text)) fail("", *u);
+  if (const auto u = jsonNumberOutOfRange(text)) fail("", *u);
   try {
     root = json::parse(text);
   } catch (const json::exception& e) {

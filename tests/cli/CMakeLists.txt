@@ -38,7 +38,7 @@ target_compile_definitions(vtp_cli_plan_test PRIVATE
 vtp_add_test(vtp_cli_hostile_test
   SOURCES hostile_input_test.cpp run_vtp.cpp
   LABELS unit
-  LIBS nlohmann_json::nlohmann_json)
+  LIBS vtp_core nlohmann_json::nlohmann_json)
 target_compile_definitions(vtp_cli_hostile_test PRIVATE
   VTP_SCENARIOS_DIR="${PROJECT_SOURCE_DIR}/datasets/scenarios"
   VTP_BASELINES_DIR="${PROJECT_SOURCE_DIR}/tests/baselines")

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "run_vtp.h"
+#include "vtp/io/roadmap_file.h"
 #include "vtp/support/sanitizers.h"
 
 namespace vtp::test {
@@ -197,7 +198,8 @@ TEST(HostileInput, NumbersBeyondTheLimitsAreRefusedByField) {
   };
   const std::vector<Case> cases = {{"focus", "[9e18, 1.2, 3]", "focus[0]"},
                                    {"start", "[9e18, 1, 1]", "start[0]"},
-                                   {"goal", "[1, 1, 1e309]", "number overflow"},
+                                   // Located, not only "number overflow".
+                                   {"goal", "[1, 1, 1e309]", "the number 1e309 at line 1"},
                                    {"alpha", "1e307", "alpha"},
                                    {"camera_radius", "4.9e-324", "subnormal"},
                                    // Read as 0 by the JSON parser without a word.
@@ -284,6 +286,78 @@ TEST(HostileInput, PipesFoldersAndDevicesAreNotFiles) {
   expectRefused(runVtp({"build", "gen:rooms:1", "--out", dir}), {"folder", "--out"}, "build out");
   expectRefused(runVtp({"build", "gen:rooms:1", "--out", "/dev/null"}), {"device", "--out"},
                 "build out device");
+}
+
+// Standard output that cannot be written (a full disk, /dev/full behind `>`) is an error:
+// exit 0 passed a truncated JSON on (the campaign: `vtp predicate --random 100 > /dev/full`
+// exited 0, and on a full disk left 57 KB of a JSON).
+TEST(HostileInput, AStandardOutputThatCannotBeWrittenIsAnError) {
+  const std::string dir = freshTempDir("hostile_full");
+  const std::string scenario = scenarioFile("maze-small.json");
+  const std::vector<std::vector<std::string>> commands = {
+      {"predicate", "--random", "100"},
+      {"--help"},
+      {"plan", scenario, "--json", "--cache", dir + "/small.vtpmap"},
+      {"build", scenario, "--out", dir + "/built.vtpmap", "--json"},
+  };
+  for (const auto& c : commands)
+    expectRefused(runVtp(c, "/dev/full"), {"cannot write the standard output"}, c[0]);
+  // The same commands to a file exit 0 (the test's own control).
+  EXPECT_EQ(runVtp({"predicate", "--random", "100"}).exitCode, 0);
+}
+
+// The second campaign's findings, each accepted before (exit 0 or exit 4):
+// - a key twice in one scenario object: the last one won (a second camera_radius of 0.05
+//   after 0.3 planned with 0.05);
+// - a flat scene (one triangle): 65,756 balls sticking out of a domain of no volume;
+// - a roadmap file claiming a camera radius its spheres do not keep (checksums valid): the
+//   certificate caught the path and `vtp plan` reported its own bug (exit 4), where the
+//   file is at fault (exit 2, naming it);
+// - `export --pairs -1` and `--pairs ''` exported every pair; `bench-rays --rays -1` said
+//   "cannot create std::vector larger than max_size()".
+TEST(HostileInput, TheSecondCampaignsFindingsAreRefusedByName) {
+  const std::string dir = freshTempDir("hostile_second");
+  {
+    std::string text = readText(scenarioFile("maze-small.json"));
+    const std::size_t at = text.find("\"camera_radius\"");
+    ASSERT_NE(at, std::string::npos);
+    text.insert(at, "\"camera_radius\": 0.05, ");
+    const std::string file = dir + "/twice.json";
+    writeText(file, text);
+    expectRefused(runVtp({"plan", file}), {"key \"camera_radius\" twice"}, "duplicate key");
+  }
+  {
+    const std::string mesh = dir + "/one_triangle.obj";
+    writeText(mesh, "v 0 0 0\nv 10 0 0\nv 0 0 10\nf 1 2 3\n");
+    const std::string out = dir + "/flat.vtpmap";
+    expectRefused(runVtp({"build", mesh, "--out", out}), {"flat in y", "domain"}, "flat scene");
+    EXPECT_FALSE(std::filesystem::exists(out));
+  }
+  {
+    const std::string built = dir + "/small.vtpmap";
+    ASSERT_EQ(runVtp({"build", scenarioFile("maze-small.json"), "--out", built}).exitCode, 0);
+    Roadmap map = readRoadmap(built);
+    map.cameraRadius = 5.0;  // its spheres keep 0.3
+    const std::string claimed = dir + "/claims.vtpmap";
+    writeRoadmap(claimed, map);
+    nlohmann::json j = nlohmann::json::parse(readText(scenarioFile("maze-small.json")));
+    j["roadmap"] = {{"file", claimed}};
+    j["camera_radius"] = 0.9;
+    const std::string file = dir + "/claims.json";
+    writeText(file, j.dump());
+    const std::string before = readText(claimed);
+    const ProcessResult r = runVtp({"plan", file});
+    expectRefused(r, {claimed, "does not keep the camera radius 5", "vtp build"}, "claimed radius");
+    EXPECT_EQ(r.err.find("internal error"), std::string::npos) << r.err;
+    EXPECT_EQ(readText(claimed), before);
+    for (const char* pairs : {"-1", "", "18446744073709551616", "0"})
+      expectRefused(runVtp({"export", built, "--json", dir + "/pairs.json", "--pairs", pairs}),
+                    {"--pairs"}, std::string("--pairs ") + pairs);
+    EXPECT_FALSE(std::filesystem::exists(dir + "/pairs.json"));
+  }
+  for (const char* rays : {"-1", "", "18446744073709551616", "99999999999999"})
+    expectRefused(runVtp({"bench-rays", "gen:maze", "--rays", rays}), {"--rays"},
+                  std::string("--rays ") + rays);
 }
 
 // An output that is one of the inputs is refused, and the input keeps every byte.

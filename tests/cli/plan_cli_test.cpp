@@ -238,6 +238,71 @@ TEST(PlanCli, NamedRoadmapFileIsNeverRewritten) {
   }
 }
 
+// One rule for a roadmap build (vtp/io/build_recipe.h): `vtp plan` builds the roadmap
+// `vtp build SCENARIO` builds, whatever the scenario leaves out (no roadmap block: both
+// take r_min and r_max from the scene's size; before, plan took 0.05 and 0.95 and built
+// 3,963 spheres in 36 components where build made 626 in 1), and refuses what build
+// refuses (before, plan built and used the default scenario's roadmap, 0.862 of its 0.9
+// coverage target, that build refused).
+TEST(PlanCli, BuildsTheRoadmapVtpBuildBuildsAndRefusesWhatItRefuses) {
+  const std::string dir = freshTempDir("plan_cli_one_rule");
+  struct Case {
+    const char* name;
+    std::function<void(nlohmann::json&)> edit;
+  };
+  const Case cases[] = {
+      {"no_build_block", [](nlohmann::json& j) { j.erase("roadmap"); }},
+      {"seed_only",
+       [](nlohmann::json& j) {
+         j["roadmap"] = {{"build", {{"seed", 2}}}};
+       }},
+      {"as_shipped", {}},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.name);
+    const std::string file = scenario(dir, c.name, c.edit);
+    const ProcessResult built =
+        runVtp({"build", file, "--out", dir + "/" + c.name + ".vtpmap", "--json"});
+    ASSERT_EQ(built.exitCode, 0) << built.err;
+    const nlohmann::json b = nlohmann::json::parse(built.out);
+    const ProcessResult planned =
+        runVtp({"plan", file, "--json", "--cache", dir + "/" + c.name + ".cache.vtpmap"});
+    ASSERT_EQ(planned.exitCode, 0) << planned.err;
+    const nlohmann::json p = nlohmann::json::parse(planned.out);
+    EXPECT_EQ(p["roadmap"]["spheres"], b["spheres"]);
+    EXPECT_EQ(p["roadmap"]["portals"], b["portals"]);
+    EXPECT_EQ(p["roadmap"]["components"], b["components"]);
+    EXPECT_EQ(p["roadmap"]["coverage"], b["coverage"]);
+    EXPECT_NE(planned.err.find("building with r_min"), std::string::npos) << planned.err;
+  }
+  // A coverage target the scene cannot reach with the scenario's r_min: refused by both,
+  // with the parameter to change.
+  const std::string shortOf =
+      scenario(dir, "short", [](nlohmann::json& j) { j["roadmap"]["build"]["coverage"] = 0.995; });
+  const ProcessResult built = runVtp({"build", shortOf, "--out", dir + "/short.vtpmap"});
+  const ProcessResult planned = runVtp({"plan", shortOf, "--cache", dir + "/short.cache.vtpmap"});
+  for (const ProcessResult* r : {&built, &planned}) {
+    EXPECT_EQ(r->exitCode, 2) << r->err;
+    EXPECT_NE(r->err.find("below the target 0.995"), std::string::npos) << r->err;
+    EXPECT_NE(r->err.find("--coverage"), std::string::npos) << r->err;
+  }
+  EXPECT_FALSE(std::filesystem::exists(dir + "/short.cache.vtpmap"));
+}
+
+// Every shipped scenario builds with `vtp build` as it is (the default one did not: its
+// coverage target was out of reach).
+TEST(PlanCli, EveryShippedScenarioBuildsWithVtpBuild) {
+  const std::string dir = freshTempDir("plan_cli_shipped_build");
+  for (const auto& entry : std::filesystem::directory_iterator(VTP_SCENARIOS_DIR)) {
+    if (entry.path().extension() != ".json") continue;
+    SCOPED_TRACE(entry.path().filename().string());
+    const ProcessResult r =
+        runVtp({"build", entry.path().string(), "--out",
+                dir + "/" + entry.path().stem().string() + ".vtpmap", "--visibility-rays", "0"});
+    EXPECT_EQ(r.exitCode, 0) << r.err;
+  }
+}
+
 // A --cache file is the tool's: rebuilt for a larger camera, with a message saying why.
 TEST(PlanCli, CacheIsRebuiltForALargerCameraAndSaysWhy) {
   const std::string dir = freshTempDir("plan_cli_cache_radius");

@@ -52,7 +52,7 @@ std::string fixture(const std::string& name) {
   return std::string(VTP_CLI_FIXTURES) + "/" + name;
 }
 
-ProcessResult runVtp(const std::vector<std::string>& args) {
+ProcessResult runVtp(const std::vector<std::string>& args, const std::string& stdoutTo) {
   // Output goes to files: both streams are kept apart and nothing can block on a pipe.
   static int counter = 0;
   const std::string dir = freshTempDir("run" + std::to_string(counter++));
@@ -70,14 +70,14 @@ ProcessResult runVtp(const std::vector<std::string>& args) {
     command += shellQuote(a);
   }
   command += " >";
-  command += shellQuote(outPath);
+  command += shellQuote(stdoutTo.empty() ? outPath : stdoutTo);
   command += " 2>";
   command += shellQuote(errPath);
 
   ProcessResult r;
   const int status = std::system(command.c_str());
   r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = readText(outPath);
+  r.out = stdoutTo.empty() ? readText(outPath) : std::string();
   r.err = readText(errPath);
   std::filesystem::remove_all(dir);
   return r;

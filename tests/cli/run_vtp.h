@@ -13,7 +13,8 @@ struct ProcessResult {
 };
 
 // Runs `vtp ARGS...` (each argument is quoted for the shell).
-ProcessResult runVtp(const std::vector<std::string>& args);
+// stdoutTo: where standard output goes instead (e.g. /dev/full); out is then empty.
+ProcessResult runVtp(const std::vector<std::string>& args, const std::string& stdoutTo = "");
 
 // A fresh, empty folder for one test's files.
 std::string freshTempDir(const std::string& name);

@@ -25,6 +25,18 @@ BuildRecipe buildRecipe(const RayScene& scene, const Aabb& domain, bool explicit
                         const BuildChoices& c) {
   BuildRecipe r;
   SamplerParams& p = r.sampler;
+  // A flat scene (one triangle, a floor) has bounds of no volume: every ball would stick
+  // out of the domain (the campaign's one-triangle mesh built 65,756 of them in 28 s).
+  const Vec3 size = domain.size();
+  const char* flatAxis = !(size.x > 0.0)   ? "x"
+                         : !(size.y > 0.0) ? "y"
+                         : !(size.z > 0.0) ? "z"
+                                           : nullptr;
+  if (flatAxis != nullptr)
+    throw InputError(std::string("the sampling domain is flat in ") + flatAxis + " (" +
+                     (explicitDomain ? "the domain given" : "the scene's bounds") +
+                     " have no volume); give a domain with room for the camera (a scenario's "
+                     "\"domain\")");
   if (explicitDomain) p.domain = domain;
   if (!c.rMin || !c.rMax || !c.cameraRadius) {
     r.scale = measureSceneScale(scene, domain, c.seed.value_or(1));

@@ -173,12 +173,14 @@ json claimsJson(const CaseClaims& c) {
 
 std::vector<PredicateCase> parsePredicateCases(const std::string& text) {
   json root;
-  if (const auto u = jsonNumberUnderflow(text)) throw InputError(*u);
+  if (const auto u = jsonNumberOutOfRange(text)) throw InputError(*u);
+  std::string duplicate;
   try {
-    root = json::parse(text);
+    root = detail::parseJsonOnce(text, duplicate);
   } catch (const json::exception& e) {  // parse_error, and out_of_range for 1e309
     throw InputError("malformed JSON: " + detail::jsonMessage(e));
   }
+  if (!duplicate.empty()) throw InputError(duplicate + " (which one is meant?)");
   if (!root.is_object() || !root.contains("cases") || !root["cases"].is_array()) {
     throw InputError("expected an object with an array \"cases\"");
   }

@@ -709,6 +709,18 @@ Roadmap decodeSections(const char* payload, std::uint64_t payloadSize, std::uint
                   ", k0 = " + std::to_string(map.earlyStopRays) + " outside 0 to 65536");
     if (!(p.rMin >= 0.0 && p.rMin <= kMaxCoordinate && p.rMax >= 0.0 && p.rMax <= kMaxCoordinate))
       values.fail("r_min or r_max is not a length");
+    if (!(p.rMin <= p.rMax))
+      values.fail("r_min " + fmt(p.rMin) + " is larger than r_max " + fmt(p.rMax));
+    const auto fraction = [](double v) { return v >= 0.0 && v <= 1.0; };
+    if (!fraction(p.coverage) || !fraction(map.coverage) || !fraction(map.stoppingCoverage))
+      values.fail("a coverage is not a fraction in [0, 1] (target " + fmt(p.coverage) +
+                  ", measured " + fmt(map.coverage) + ", stopping estimate " +
+                  fmt(map.stoppingCoverage) + ")");
+    if (p.coverageSamples < 0 || p.rejectionBudget < 0)
+      values.fail("a negative count (coverage samples " + std::to_string(p.coverageSamples) +
+                  ", rejection budget " + std::to_string(p.rejectionBudget) + ")");
+    if (p.domain && (!finiteVec(p.domain->lo) || !finiteVec(p.domain->hi)))
+      values.fail("the sampler's domain is not within +-" + fmt(kMaxCoordinate));
     const Aabb none;  // an empty roadmap's domain: the empty box
     const bool emptyBox = map.domain.lo == none.lo && map.domain.hi == none.hi;
     if (!emptyBox && (!finiteVec(map.domain.lo) || !finiteVec(map.domain.hi)))
@@ -759,6 +771,11 @@ Roadmap decodeSections(const char* payload, std::uint64_t payloadSize, std::uint
   if (std::find(used.begin(), used.end(), 0) != used.end())
     check.fail("a component id without a portal");
   if (map.visibility.size() != 0 && map.visibility.size() != n) check.fail("table size != spheres");
+  // A roadmap built with K > 0 rays has its table: without it every sphere would read as
+  // fully visible, and the planner would plan another query (the campaign cut VISB out).
+  if (map.visibilityRays > 0 && n > 0 && map.visibility.size() != n)
+    check.fail("built with K = " + std::to_string(map.visibilityRays) +
+               " visibility rays, but it holds no visibility table");
   return map;
 }
 

@@ -227,13 +227,16 @@ Scenario parseScenario(const std::string& text, const std::string& baseDir,
                        const std::string& name) {
   const Reader r(name);
   json root;
-  if (const auto u = jsonNumberUnderflow(text))
+  if (const auto u = jsonNumberOutOfRange(text))
     throw InputError("scenario \"" + name + "\": " + *u);
+  std::string duplicate;
   try {
-    root = json::parse(text);
+    root = detail::parseJsonOnce(text, duplicate);
   } catch (const json::exception& e) {  // parse_error, and out_of_range for 1e309
     throw InputError("scenario \"" + name + "\": malformed JSON: " + detail::jsonMessage(e));
   }
+  if (!duplicate.empty())
+    throw InputError("scenario \"" + name + "\": " + duplicate + " (which one is meant?)");
   if (!root.is_object()) throw InputError("scenario \"" + name + "\": expected a JSON object");
   r.onlyKnown(root, "",
               {"description", "expect", "scene", "roadmap", "domain", "camera_radius", "focus",

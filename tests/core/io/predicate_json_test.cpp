@@ -473,9 +473,9 @@ namespace {
 // A JSON number below double range is read as 0 by nlohmann without a word (alpha 1e-400
 // became 0; campaign 3): the readers refuse it by line and column first.
 TEST(JsonNumbers, AnUnderflowIsFoundByLineAndColumnOutsideStrings) {
-  EXPECT_EQ(jsonNumberUnderflow(R"({"a": 1e-300, "b": 0e-999, "c": 4.9e-324})"), std::nullopt);
-  EXPECT_EQ(jsonNumberUnderflow(R"({"a": "1e-400 inside a string \" 1e-400"})"), std::nullopt);
-  const auto u = jsonNumberUnderflow("{\n  \"alpha\": -2.5E-400}");
+  EXPECT_EQ(jsonNumberOutOfRange(R"({"a": 1e-300, "b": 0e-999, "c": 4.9e-324})"), std::nullopt);
+  EXPECT_EQ(jsonNumberOutOfRange(R"({"a": "1e-400 inside a string \" 1e-400"})"), std::nullopt);
+  const auto u = jsonNumberOutOfRange("{\n  \"alpha\": -2.5E-400}");
   ASSERT_TRUE(u);
   EXPECT_NE(u->find("the number -2.5E-400 at line 2, column 12"), std::string::npos) << *u;
   try {

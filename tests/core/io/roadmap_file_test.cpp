@@ -253,6 +253,22 @@ TEST(RoadmapFile, InconsistentReferencesAreRefused) {
   EXPECT_NE(message.find("edge names a missing portal or sphere"), std::string::npos) << message;
 }
 
+// A roadmap built with K > 0 rays whose visibility table was cut out (checksums valid): every
+// sphere read as fully visible and `vtp plan` planned another query (cost 15.7 against 26.0)
+// with exit 0. Refused as corrupted; K = 0 without a table stays valid.
+TEST(RoadmapFile, ARoadmapBuiltWithRaysNeedsItsVisibilityTable) {
+  Roadmap bad = sampleMap();
+  ASSERT_GT(bad.visibilityRays, 0);
+  ASSERT_EQ(bad.visibility.size(), bad.spheres.size());
+  bad.visibility = VisibilityTable{};
+  std::string message;
+  EXPECT_EQ(decodeKind(encodeRoadmap(bad), std::nullopt, &message), Kind::Corrupted);
+  EXPECT_NE(message.find("holds no visibility table"), std::string::npos) << message;
+  bad.visibilityRays = 0;
+  bad.earlyStopRays = 0;
+  EXPECT_NO_THROW(decodeRoadmap(encodeRoadmap(bad), "k0.vtpmap", std::nullopt));
+}
+
 // Values a file with valid checksums may hold (issue 12's campaign): a sphere at 1e20 made
 // Embree assert in `vtp bench-table`, an edge of length -1 made the search run forever, NaN
 // radii came out of `vtp export` as null. Each is refused as corrupted, naming the item.
@@ -277,6 +293,15 @@ TEST(RoadmapFile, NumbersOutsideTheirRangeAreCorruption) {
       {"camera radius NaN", [&](Roadmap& m) { m.cameraRadius = nan; }, "camera radius"},
       {"K = -1", [](Roadmap& m) { m.visibilityRays = -1; }, "ray counts"},
       {"domain at infinity", [&](Roadmap& m) { m.domain.hi.y = inf; }, "domain"},
+      // The second campaign (all accepted before): coverages that are no fractions, r_min
+      // above r_max, a sampler domain at infinity, a negative count.
+      {"coverage NaN", [&](Roadmap& m) { m.coverage = nan; }, "coverage"},
+      {"coverage inf", [&](Roadmap& m) { m.coverage = inf; }, "coverage"},
+      {"stopping coverage 1.5", [](Roadmap& m) { m.stoppingCoverage = 1.5; }, "coverage"},
+      {"coverage target -0.1", [](Roadmap& m) { m.params.coverage = -0.1; }, "coverage"},
+      {"r_min above r_max", [](Roadmap& m) { m.params.rMin = m.params.rMax + 1.0; }, "r_min"},
+      {"sampler domain NaN", [&](Roadmap& m) { m.params.domain->lo.x = nan; }, "sampler's domain"},
+      {"coverage samples -5", [](Roadmap& m) { m.params.coverageSamples = -5; }, "negative count"},
   };
   for (const Mutation& mu : mutations) {
     Roadmap bad = good;

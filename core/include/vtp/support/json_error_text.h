@@ -4,6 +4,7 @@
 // callers (core's readers, the studio's shot manifest) need not share nlohmann's types.
 
 #include <cerrno>
+#include <cmath>
 #include <cstdlib>
 #include <optional>
 #include <string>
@@ -33,10 +34,11 @@ inline std::string jsonErrorText(std::string what) {
   return what;
 }
 
-// A number of the JSON text that underflows double range (1e-400): the JSON parser reads
-// it as 0 without a word (alpha 1e-400 became 0). Returns "the number 1e-400 at line L,
-// column C ..." or nothing. Strings are skipped; the text need not be valid JSON.
-inline std::optional<std::string> jsonNumberUnderflow(const std::string& text) {
+// A number of the JSON text outside double range: one that underflows (1e-400), which the
+// JSON parser reads as 0 without a word (alpha 1e-400 became 0), or overflows (1e400),
+// which it refuses without saying where. Returns "the number 1e-400 at line L, column C
+// ..." or nothing. Strings are skipped; the text need not be valid JSON.
+inline std::optional<std::string> jsonNumberOutOfRange(const std::string& text) {
   bool inString = false;
   std::size_t line = 1, lineStart = 0;
   for (std::size_t i = 0; i < text.size(); ++i) {
@@ -67,14 +69,17 @@ inline std::optional<std::string> jsonNumberUnderflow(const std::string& text) {
         break;
       ++end;
     }
-    if (exponent && nonzero && end - i < 400) {
+    if (nonzero && end - i < 400) {
       const std::string token = text.substr(i, end - i);
       errno = 0;
       const double v = std::strtod(token.c_str(), nullptr);
-      if (v == 0.0 && errno == ERANGE)
-        return "the number " + token.substr(0, 32) + " at line " + std::to_string(line) +
-               ", column " + std::to_string(i - lineStart + 1) +
-               " is below double range (it would be read as 0); write 0 or a larger number";
+      const std::string where = "the number " + token.substr(0, 32) + " at line " +
+                                std::to_string(line) + ", column " +
+                                std::to_string(i - lineStart + 1);
+      if (exponent && v == 0.0 && errno == ERANGE)
+        return where + " is below double range (it would be read as 0); write 0 or a larger number";
+      if (errno == ERANGE && (v == HUGE_VAL || v == -HUGE_VAL))
+        return where + " is beyond double range (about 1.8e308)";
     }
     i = end - 1;
   }
