@@ -388,25 +388,35 @@ void addBenchTable(CLI::App& app, vtp::cli::BenchTableOptions& o) {
 
 constexpr const char* kPlanHelp =
     "Plan a scenario's query (SPEC 3), smooth the path (SPEC 4), follow it with the camera\n"
-    "(SPEC 5) and print the metrics of SPEC 6. The roadmap: the scenario's roadmap file (or\n"
-    "--cache MAP) when it exists and matches the scene and camera radius, else built from\n"
-    "the scenario's build parameters (and written to that file when one is named).\n"
-    "--json prints {\"status\": \"ok\" | \"no_path\", \"reason\", \"coarse\": [[x,y,z],...],\n"
-    "\"path\": [[x,y,z],...], \"cost\", \"metrics\": {\"length\", \"visibility\",\n"
-    "\"clearance_static\", \"clearance_obstacles\", \"smoothness\", \"expanded\",\n"
-    "\"edges_tested\", \"edges_blocked\", \"time_ms\": {\"search\", \"smoothing\", \"total\"}},\n"
-    "\"coarse_metrics\": {the same keys, of the coarse path}}; clearance_obstacles is null\n"
-    "without obstacles. --heuristic: visibility (default), euclidean or dijkstra.\n"
-    "--time T plays the moving obstacles for T seconds, replanning at 5 Hz from the camera's\n"
-    "position; \"path\" and \"metrics\" are then those of the whole flight (camera frames),\n"
-    "\"coarse\" the first plan's, plus \"flight\": {\"time\", \"replans\",\n"
-    "\"failed_replans\", \"frames\"}, and \"roadmap\": {\"spheres\", \"portals\", \"edges\",\n"
-    "\"components\", \"coverage\", \"camera_radius\"}.\n"
+    "(SPEC 5) and print the metrics of SPEC 6. The roadmap: the scenario's roadmap file when\n"
+    "it exists and fits (same scene and domain, built for a camera radius at least the\n"
+    "scenario's; else exit 2, the file is never rewritten), or --cache MAP (rebuilt when it\n"
+    "does not fit), else built as `vtp build` builds (the scenario's parameters, the unset\n"
+    "ones from the scene's size) and written to the file the scenario names.\n"
+    "--json prints {\"status\": \"ok\" | \"no_path\" | \"obstacle_hit\" | \"internal_error\",\n"
+    "\"reason\", \"reason_code\" (with no_path: start_inside_geometry, ...), \"coarse\":\n"
+    "[[x,y,z],...], \"path\": [[x,y,z],...], \"cost\", \"metrics\": {\"length\",\n"
+    "\"visibility\", \"clearance_static\", \"clearance_obstacles\", \"smoothness\",\n"
+    "\"expanded\", \"edges_tested\", \"edges_blocked\", \"time_ms\": {\"search\",\n"
+    "\"smoothing\", \"total\"}}, \"coarse_metrics\": {the same keys, of the coarse path},\n"
+    "\"certificate\": {\"clearance_static\", \"clearance_obstacles\", \"clearance_cap\",\n"
+    "\"camera_radius\", \"roadmap_camera_radius\"} (exact clearances of everything reported),\n"
+    "\"roadmap\": {\"spheres\", \"portals\", \"edges\", \"components\", \"coverage\",\n"
+    "\"camera_radius\"}}; clearance_obstacles is null without obstacles.\n"
+    "--heuristic: visibility (default), euclidean or dijkstra.\n"
+    "--time T plays the moving obstacles for T seconds: a carrot follows the path over the\n"
+    "transition (--duration, default T, at most T), the planner replans at 5 Hz from the\n"
+    "carrot's position, the camera follows the carrot; \"path\" and \"metrics\" are then\n"
+    "those of the whole flight (camera frames), \"coarse\" the first plan's, plus \"flight\":\n"
+    "{\"time\", \"replans\", \"failed_replans\", \"frames\"}.\n"
     "--check tests the scenario's claims (\"expect\": fields of this output, e.g.\n"
     "\"status\": \"ok\", \"metrics.edges_blocked\": {\"at_least\": 1}): exit 0 when all hold,\n"
-    "1 naming each one that does not.\n"
-    "Exit code 0 with a path, 3 when there is none (status no_path, the reason names start,\n"
-    "goal or focus when one is the problem), 2 on bad input.";
+    "1 naming each one that does not, 2 when the scenario states none.\n"
+    "Exit code 0 with a path, 2 on bad input, 3 when there is no path (status no_path, the\n"
+    "reason names start, goal or focus when one is the problem), 4 when a path failed its\n"
+    "certificate (a bug: status internal_error, with the numbers), 5 when the path meets an\n"
+    "obstacle (status obstacle_hit: a cheaper strategy than hull, or an obstacle that moved\n"
+    "between replans).";
 
 void addPlan(CLI::App& app, vtp::cli::PlanOptions& o) {
   CLI::App* cmd = app.add_subcommand("plan", kPlanHelp);
@@ -434,7 +444,7 @@ void addPlan(CLI::App& app, vtp::cli::PlanOptions& o) {
       ->type_name("T")
       ->check(kNormalNumber);
   cmd->add_option("--duration", o.duration,
-                  "Transition time of the camera in s (default 5; with --time: T)")
+                  "Transition time of the camera in s (default 5; with --time: T, and at most T)")
       ->type_name("D")
       ->check(kNormalNumber);
   cmd->add_option("--cache", o.cachePath,
@@ -456,7 +466,6 @@ int main(int argc, char** argv) {
   CLI::App app{"vtp: the command-line tool of VTP Studio (visibility transition planning)."};
   app.set_version_flag("--version", std::string("vtp ") + VTP_VERSION);
   app.require_subcommand(1);
-  app.footer("Run `vtp SUBCOMMAND --help` for the options of one subcommand.");
 
   vtp::cli::PredicateOptions predicate;
   vtp::cli::CompareOptions compare;
@@ -474,6 +483,8 @@ int main(int argc, char** argv) {
   addBenchTable(app, benchTable);
   vtp::cli::PlanOptions plan;
   addPlan(app, plan);
+  // After the subcommands: CLI11 copies a parent's footer into subcommands added later.
+  app.footer("Run `vtp SUBCOMMAND --help` for the options of one subcommand.");
 
   auto run = [&]() -> int {
     try {

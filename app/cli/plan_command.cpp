@@ -123,9 +123,8 @@ Roadmap obtainRoadmap(const Scenario& s, const TriangleMesh& mesh, const RayScen
       try {
         map = readRoadmap(file, mesh.hash());
       } catch (const RoadmapFileError& e) {
-        if (e.kind() != RoadmapFileError::Kind::WrongScene &&
-            e.kind() != RoadmapFileError::Kind::OlderVersion)
-          throw;
+        // (A file that cannot be read at all is named as it is: no build would help.)
+        if (e.kind() == RoadmapFileError::Kind::Io) throw;
         throw InputError("the scenario's roadmap file " + file + ": " + e.what() +
                          " (the file is left as it is; " + buildHint + ")");
       }
@@ -285,6 +284,14 @@ int runPlan(const PlanOptions& o, std::ostream& out, std::ostream& err) {
       throw InputError("--time must be a number of seconds in (0, 3600]");
     if (o.duration && !(*o.duration > 0.0 && *o.duration <= kMaxPlayTime))
       throw InputError("--duration must be a number of seconds in (0, 3600]");
+    // A flight that ends before its transition does stops halfway, and its metrics describe
+    // half a path (the goal never reached).
+    if (o.playTime && o.duration && *o.duration > *o.playTime) {
+      std::ostringstream m;
+      m << "--duration " << *o.duration << " s is longer than the flight (--time " << *o.playTime
+        << " s): the camera would stop before the goal; give --time at least --duration";
+      throw InputError(m.str());
+    }
 
     const TriangleMesh mesh = loadScenarioScene(s);
     const RayScene scene(mesh);
@@ -449,15 +456,24 @@ int runPlan(const PlanOptions& o, std::ostream& out, std::ostream& err) {
       out << j.dump() << '\n';
     } else {
       out << "status: " << status << (reason.empty() ? "" : " (" + reason + ")") << '\n';
+      // Six significant digits for a reader (the JSON keeps every digit).
+      auto shown = [](const Json& v) {
+        if (!v.is_number()) return v.dump();
+        std::ostringstream t;
+        t.precision(6);
+        t << v.get<double>();
+        return t.str();
+      };
       if (ok) {
         const Json& mm = j["metrics"];
-        out << "coarse: " << coarse.size() << " nodes, cost " << plan.coarse.cost << '\n'
-            << "path: " << path.size() << " points, length " << mm["length"] << " m, visibility "
-            << mm["visibility"] << ", clearance " << mm["clearance_static"] << " m (static), "
+        out << "coarse: " << coarse.size() << " nodes, cost " << shown(plan.coarse.cost) << '\n'
+            << "path: " << path.size() << " points, length " << shown(mm["length"])
+            << " m, visibility " << shown(mm["visibility"]) << ", clearance "
+            << shown(mm["clearance_static"]) << " m (static), "
             << (mm["clearance_obstacles"].is_null()
                     ? std::string("no obstacles")
-                    : mm["clearance_obstacles"].dump() + " m (obstacles)")
-            << ", smoothness " << mm["smoothness"] << " rad/m\n";
+                    : shown(mm["clearance_obstacles"]) + " m (obstacles)")
+            << ", smoothness " << shown(mm["smoothness"]) << " rad/m\n";
         if (o.playTime)
           out << "flight: " << flightExtra["replans"] << " replans ("
               << flightExtra["failed_replans"] << " without a path), " << frames.size()
@@ -467,9 +483,10 @@ int runPlan(const PlanOptions& o, std::ostream& out, std::ostream& err) {
       if (refinedProcessed > 0)
         out << " (heuristic refined after " << refinementStart(q.staticRefineAfter) << ": "
             << refinedProcessed << " nodes processed by the static A* from the goal)";
-      out << ", " << tested << " edges tested, " << blocked << " blocked; time " << searchMs
-          << " ms search, " << smoothingMs << " ms smoothing, " << m["time_ms"]["total"]
-          << " ms total\n";
+      out << ", " << tested << " edges tested, " << blocked << " blocked; time " << shown(searchMs)
+          << " ms search, " << shown(smoothingMs) << " ms smoothing, "
+          << shown(m["time_ms"]["total"])
+          << " ms in all (the roadmap's reading or building included)\n";
       if (!o.trajectoryPath.empty() && !frames.empty()) out << "wrote " << o.trajectoryPath << '\n';
     }
     if (exitCode == kExitInternal) err << "vtp plan: " << reason << '\n';

@@ -106,7 +106,7 @@ TEST(ExplainOnARealScene, EveryStageOfAPlanAcrossTheHospitalFloor) {
   PlanView view(base);
   view.setShown(true);
   view.setPlan(plan);
-  int explained = 0;
+  int explained = 0, afterRefinement = 0, exactH = 0;
   for (const PlanStage stage : kPlanStages) {
     view.setStage(stage);
     const int last = view.lastStep();
@@ -123,6 +123,29 @@ TEST(ExplainOnARealScene, EveryStageOfAPlanAcrossTheHospitalFloor) {
         const auto& x = plan->search.expansions[static_cast<std::size_t>(k - 1)];
         EXPECT_NE(e.text.find("g = " + f3(x.g)), std::string::npos) << where << ": " << e.text;
         EXPECT_NE(e.text.find("f = g + h = " + f3(x.f)), std::string::npos) << where;
+        // After the refinement the text says whether this node's h is the exact static cost
+        // the refinement settled, and that cost is the h the search used (the texts spoke
+        // of a Dijkstra after many expansions, from another version of the search).
+        const SearchRecord& r = plan->search;
+        if (static_cast<std::uint64_t>(k) > r.refinedAfter && r.refinedAfter > 0 &&
+            x.node != r.goalNode) {
+          ++afterRefinement;
+          const auto settled =
+              std::find_if(r.settledByRefinement.begin(), r.settledByRefinement.end(),
+                           [&](const SearchRecord::Settled& t) { return t.portal == x.node; });
+          std::smatch m;
+          if (settled != r.settledByRefinement.end()) {
+            ++exactH;
+            ASSERT_TRUE(
+                std::regex_search(e.text, m, std::regex("its h is that exact cost, ([0-9.]+)")))
+                << where << ": " << e.text;
+            EXPECT_NEAR(std::stod(m[1]), settled->cost, 6e-4) << where;
+            EXPECT_NEAR(x.f - x.g, settled->cost, 1e-9 * std::max(1.0, settled->cost)) << where;
+          } else {
+            EXPECT_NE(e.text.find("This node is not one of them"), std::string::npos)
+                << where << ": " << e.text;
+          }
+        }
       }
     }
   }
@@ -166,6 +189,9 @@ TEST(ExplainOnARealScene, EveryStageOfAPlanAcrossTheHospitalFloor) {
       EXPECT_NEAR(std::stod(m[2]), inside, 6e-4) << where;
     }
   }
+  std::printf("search: %d steps after the refinement, %d with the exact static cost as h\n",
+              afterRefinement, exactH);
+  EXPECT_GT(exactH, 0);
   std::printf("smoothing: %d skips and %d first subDivides checked\n", skips, subDivides);
   EXPECT_GT(skips + subDivides, 0);
   for (const RoadmapStage stage : kRoadmapStages) {
@@ -183,6 +209,27 @@ TEST(ExplainOnARealScene, EveryStageOfAPlanAcrossTheHospitalFloor) {
       map->spheres.size(), plan->search.expansions.size(), plan->search.edgeTests.size(),
       plan->smoothing.steps.size(), explained);
   EXPECT_GT(plan->search.edgeTests.size(), 0u);
+
+  // A query without a path: every stage's text says why first (headless --explain said "A*
+  // starts from the start point..." for a start inside a wall).
+  Vec3 walled = q.start;
+  for (const auto& t : mesh.triangles) {
+    const Vec3 c = (mesh.vertices[t[0]] + mesh.vertices[t[1]] + mesh.vertices[t[2]]) / 3.0;
+    if (map->domain.contains(c)) {
+      walled = c;  // on the geometry: closer than the camera radius to it
+      break;
+    }
+  }
+  auto failed = std::make_shared<PlanRecords>(*plan);
+  failed->query.start = walled;
+  failed->result = planner.plan(failed->query, &failed->search);
+  ASSERT_NE(failed->result.status, PlanResult::Status::Ok);
+  ASSERT_FALSE(failed->result.reason.empty());
+  for (const PlanStage stage : kPlanStages) {
+    const Explanation e = explainPlanStep(*map, *failed, stage, 0, -1);
+    EXPECT_EQ(e.text.rfind("This query has no path: " + failed->result.reason, 0), 0u)
+        << stageName(stage) << ": " << e.text;
+  }
 }
 
 }  // namespace

@@ -240,8 +240,29 @@ Explanation explainRoadmapStep(const Roadmap& map, RoadmapStage stage, int step)
   return e;
 }
 
+namespace {
+Explanation explainPlanStepOf(const Roadmap& map, const PlanRecords& plan, PlanStage stage,
+                              int step, int edgeTest);
+}  // namespace
+
 Explanation explainPlanStep(const Roadmap& map, const PlanRecords& plan, PlanStage stage, int step,
                             int edgeTest) {
+  Explanation e = explainPlanStepOf(map, plan, stage, step, edgeTest);
+  // A query without a path says so first, whatever the stage: its steps end early (or
+  // there are none) for that reason, as the view's overlay says.
+  if (plan.result.status != PlanResult::Status::Ok) {
+    const std::string why =
+        "This query has no path: " +
+        (plan.result.reason.empty() ? std::string("the search found none") : plan.result.reason) +
+        ".";
+    e.text = e.text.empty() ? why : why + "\n\n" + e.text;
+  }
+  return e;
+}
+
+namespace {
+Explanation explainPlanStepOf(const Roadmap& map, const PlanRecords& plan, PlanStage stage,
+                              int step, int edgeTest) {
   Explanation e;
   const Query& q = plan.query;
   switch (stage) {
@@ -273,14 +294,38 @@ Explanation explainPlanStep(const Roadmap& map, const PlanRecords& plan, PlanSta
           num(x.f - x.g) + ": the " + std::string(name(q.heuristic)) +
           " heuristic's estimate of the cost still to the goal; it never exceeds the true "
           "cost, so the path is optimal when the goal is expanded.";
-      if (q.heuristic == Heuristic::Visibility)
+      if (q.heuristic == Heuristic::Visibility) {
         e.text +=
             " It is the largest of three lower bounds: the straight-line distance to the goal; "
             "graph distances measured from a few landmark portals (by the triangle "
             "inequality); and, where the focus is poorly visible, the extra cost alpha (1 - v) "
-            "of the length that must pass there. After many expansions it is replaced by the "
-            "exact static cost from the goal (a Dijkstra without obstacles), so h can be much "
-            "larger than the straight-line distance.";
+            "of the length that must pass there.";
+        const SearchRecord& r = plan.search;
+        const bool refined = !r.settledByRefinement.empty() || r.refinedAfter > 0;
+        if (refined && static_cast<std::uint64_t>(step) > r.refinedAfter) {
+          // The refinement ran before this step: is this node's h its exact static cost?
+          const auto settled =
+              std::find_if(r.settledByRefinement.begin(), r.settledByRefinement.end(),
+                           [&](const SearchRecord::Settled& t) { return t.portal == x.node; });
+          e.text += " After expansion " + std::to_string(r.refinedAfter) +
+                    " the search refined it: an A* from the goal towards the start over the "
+                    "static costs (no obstacles, no shadows, which only raise costs) gave " +
+                    view_text::counted(r.settledByRefinement.size(), "portal", "portals") +
+                    " their exact static cost to the goal (the pale green points).";
+          if (settled != r.settledByRefinement.end())
+            e.text +=
+                " This node is one of them: its h is that exact cost, " + num(settled->cost) + ".";
+          else if (x.node != r.goalNode)
+            e.text +=
+                " This node is not one of them: its h is the larger of the bound above "
+                "and what the refinement proved (its cost to the goal is at least the "
+                "refinement's last key minus the bound towards the start).";
+        } else if (refined) {
+          e.text += " After expansion " + std::to_string(r.refinedAfter) +
+                    " the search refines it with the exact static cost to the goal, computed "
+                    "by an A* from the goal towards the start (no obstacles, no shadows).";
+        }
+      }
       if (x.node == plan.search.goalNode)
         e.text += "\n\nThe goal is expanded: the search ends, with cost " + num(x.g) + ".";
       return e;
@@ -523,6 +568,7 @@ Explanation explainPlanStep(const Roadmap& map, const PlanRecords& plan, PlanSta
   }
   return e;
 }
+}  // namespace
 
 std::string explanationHtml(const Explanation& e) {
   std::string out = "<h3>" + html(e.title) + "</h3>";

@@ -10,8 +10,8 @@
 namespace vtp {
 namespace {
 
-// "Closest rim point of C1" -> "closest rim point of C1" (a name starting with a capital
-// letter and a lower-case one, so "C1's plane" keeps its capital).
+// "Closest rim point of D1" -> "closest rim point of D1" (a name starting with a capital
+// letter and a lower-case one, so "D1's plane" keeps its capital).
 std::string lowerFirst(const std::string& t) {
   std::string out = t;
   if (out.size() > 1 && std::isupper(static_cast<unsigned char>(out[0])) &&
@@ -97,7 +97,7 @@ Explanation explainPredicateStep(const PredicateCase& c, const PredicateResult& 
   const ThesisStep& s = trace[static_cast<std::size_t>(step - 1)];
   Explanation e;
   // The title names the step's test and its outcome (the test's name alone read as a
-  // finding: "closest rim point of C2 inside the obstacle" over "outside, go on").
+  // finding: "closest rim point of D2 inside the obstacle" over "outside, go on").
   e.title = "Thesis step " + std::to_string(s.number) + " (" + lowerFirst(s.title) + "): " +
             (s.decided ? std::string("decides ") + (s.result ? "hit" : "miss")
                        : "goes on to step " + std::to_string(s.number + 1));

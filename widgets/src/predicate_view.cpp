@@ -275,7 +275,7 @@ void PredicateView::Impl::rebuildStep() {
   const ThesisStep& s = trace[step - 1];
   const std::string n = std::to_string(s.number);
   if (!s.points.empty()) layers.addPoints("step points", s.points, 2.2).color(palette::kHighlight);
-  // Markers by the names the Explain text uses (P, Q, closest rim point of C1), else numbered.
+  // Markers by the names the Explain text uses (P, Q, closest rim point of D1), else numbered.
   for (std::size_t i = 0; i < s.points.size(); ++i)
     layers.addLabel("step label " + std::to_string(i), s.points[i],
                     i < s.pointNames.size() && !s.pointNames[i].empty()

@@ -47,8 +47,10 @@ std::string verdictSummary(const PredicateResult& r) {
 }
 
 std::string caseTitle(const PredicateCase& c, const PredicateResult& r) {
-  std::string t =
-      (c.id.empty() ? std::string("case") : c.id) + ": " + std::string(kindName(c.kind));
+  // "segment-frustum: segment-frustum" said nothing twice: an id that is the kind's name
+  // stands alone.
+  const std::string kind(kindName(c.kind));
+  std::string t = c.id == kind ? kind : (c.id.empty() ? std::string("case") : c.id) + ": " + kind;
   if (c.kind == CaseKind::CircleCircle)
     t += r.overlapping ? ", overlapping disks" : ", disjoint disks";
   if (c.kind != CaseKind::SegmentFrustum) {
@@ -63,7 +65,7 @@ std::string stepText(const ThesisTrace& trace, int step) {
   const ThesisStep& s = trace[step - 1];
   std::string t = "Step " + std::to_string(s.number) + " (" + std::to_string(step) + " of " +
                   std::to_string(trace.size()) + "): " + s.title;
-  t += s.decided ? (s.result ? "  -> decided HIT" : "  -> decided miss") : "  -> undecided";
+  t += s.decided ? (s.result ? " -> decided HIT" : " -> decided miss") : " -> undecided";
   return t;
 }
 

@@ -114,6 +114,12 @@ void ViewOverlay::attach(vtkRenderer* r) {
   styleText(stepLabel->GetTextProperty(), 15, palette::kHighlight, false);
   styleText(counts->GetTextProperty(), 14, palette::kText, false);
   styleText(caption->GetTextProperty(), 14, palette::kText, false);
+  // The title lines and the caption on the legend's plate: a wall or the domain box behind
+  // them no longer runs through the words.
+  for (vtkTextActor* t : {title.Get(), stepLabel.Get(), counts.Get(), caption.Get()}) {
+    t->GetTextProperty()->SetBackgroundColor(0.08, 0.09, 0.11);
+    t->GetTextProperty()->SetBackgroundOpacity(0.6);
+  }
 
   legend->UseBackgroundOn();
   legend->SetBackgroundColor(0.08, 0.09, 0.11);

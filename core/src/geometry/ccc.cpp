@@ -245,7 +245,7 @@ ThesisVerdict midpointAndRegion(const PreparedCcc& prepared, const Ball& b, cons
       rec.segment(foot, q);
       inside = radial2 < distanceSquared(foot, q);
       rec.why([&] {
-        return "m is the obstacle center, P its foot on the axis from C1's center to C2's, Q "
+        return "m is the obstacle center, P its foot on the axis from D1's center to D2's, Q "
                "the closest approach of the line from P through m and the line through the "
                "closest rim points. |Pm| = " +
                detail::num(std::sqrt(radial2)) + (inside ? " < " : " >= ") +
@@ -266,7 +266,7 @@ ThesisVerdict midpointAndRegion(const PreparedCcc& prepared, const Ball& b, cons
   const double s2 = sigma.s2 * planeOffset(c2, b.center);
   const int k = (s1 >= 0.0 && s2 >= 0.0) ? 1 : (s1 <= 0.0 && s2 <= 0.0) ? 3 : (s1 < 0.0 ? 2 : 4);
   rec.why([&] {
-    return "Signed distances of the center to the planes of C1 and C2 (toward region 1): " +
+    return "Signed distances of the center to the planes of D1 and D2 (toward region 1): " +
            detail::num(s1) + " and " + detail::num(s2) + ", so region " + std::to_string(k) +
            (k == 1 || k == 3 ? " (regions 1 and 3 count: hit)"
                              : " (regions 2 and 4 do not count: miss)");
@@ -335,22 +335,22 @@ ThesisVerdict thesisTest(const PreparedCcc& prepared, const Ball& b, ThesisTrace
   });
   if (!intersects(prepared.bound, b)) return rec.decide(1, false);
 
-  // Steps 2 and 3: the rim points of C1 and C2 closest to the obstacle (A.1).
-  rec.begin(2, "Closest rim point of C1 inside the obstacle");
+  // Steps 2 and 3: the rim points of D1 and D2 closest to the obstacle (A.1).
+  rec.begin(2, "Closest rim point of D1 inside the obstacle");
   const Vec3 p1 = closestPointOnRim(c1, b.center);
-  rec.point(p1, "closest rim point of C1");
+  rec.point(p1, "closest rim point of D1");
   rec.why([&] {
-    return "The rim point of C1 closest to the obstacle center: " +
+    return "The rim point of D1 closest to the obstacle center: " +
            detail::compared(distance(p1, b.center), "its distance", b.radius, "r") +
            (contains(b, p1) ? ": inside, hit" : ": outside, go on");
   });
   if (contains(b, p1)) return rec.decide(2, true);
 
-  rec.begin(3, "Closest rim point of C2 inside the obstacle");
+  rec.begin(3, "Closest rim point of D2 inside the obstacle");
   const Vec3 p2 = closestPointOnRim(c2, b.center);
-  rec.point(p2, "closest rim point of C2");
+  rec.point(p2, "closest rim point of D2");
   rec.why([&] {
-    return "The rim point of C2 closest to the obstacle center: " +
+    return "The rim point of D2 closest to the obstacle center: " +
            detail::compared(distance(p2, b.center), "its distance", b.radius, "r") +
            (contains(b, p2) ? ": inside, hit" : ": outside, go on");
   });
@@ -379,7 +379,7 @@ ThesisVerdict thesisTest(const PreparedCcc& prepared, const Ball& b, ThesisTrace
     const bool c1Nearer =
         std::abs(planeOffset(c1, b.center)) <= std::abs(planeOffset(c2, b.center));
     const Disk& nearer = c1Nearer ? c1 : c2;
-    const char* name = c1Nearer ? "C1" : "C2";
+    const char* name = c1Nearer ? "D1" : "D2";
     return t +
            ": the line meets the obstacle beyond the segment, so the circle whose plane is "
            "nearer decides: " +
@@ -399,15 +399,15 @@ ThesisVerdict thesisTest(const PreparedCcc& prepared, const Ball& b, ThesisTrace
   // Steps 5 and 6: the obstacle cuts a circle's plane with its cut center inside the circle.
   int number = 5;
   for (const Disk* d : {&c1, &c2}) {
-    rec.begin(number, number == 5 ? "Obstacle cuts C1's plane inside C1"
-                                  : "Obstacle cuts C2's plane inside C2");
+    rec.begin(number, number == 5 ? "Obstacle cuts D1's plane inside D1"
+                                  : "Obstacle cuts D2's plane inside D2");
     const double h = planeOffset(*d, b.center);
     const Vec3 cutCenter = b.center - d->normal * h;
     if (rec.active()) {
       rec.disk(detail::planeCut(*d, b));
-      rec.point(cutCenter, number == 5 ? "cut center in C1's plane" : "cut center in C2's plane");
+      rec.point(cutCenter, number == 5 ? "cut center in D1's plane" : "cut center in D2's plane");
       rec.why([&] {
-        const char* circle = number == 5 ? "C1" : "C2";
+        const char* circle = number == 5 ? "D1" : "D2";
         std::string t = std::string("The obstacle's distance to ") + circle +
                         "'s plane |h| = " + detail::num(std::abs(h)) +
                         (std::abs(h) <= b.radius ? " <= " : " > ") + "r = " + detail::num(b.radius);

@@ -40,9 +40,10 @@ inline std::string fmt(double v) {
   return s.str();
 }
 
+// As written in a scenario (13.65, not 13.7): six significant digits.
 inline std::string pointText(const Vec3& p) {
   std::ostringstream s;
-  s.precision(3);
+  s.precision(6);
   s << '(' << p.x << ", " << p.y << ", " << p.z << ')';
   return s.str();
 }

@@ -114,8 +114,9 @@ bool Search::validate() {
       const double d = scene.distanceToGeometry(p, rc);
       if (d < rc) {
         fail(start ? NoPathReason::StartInsideGeometry : NoPathReason::GoalInsideGeometry,
-             std::string(label) + " " + pointText(p) + " is inside geometry: " + fmt(d) +
-                 " m from it, closer than the camera radius " + fmt(rc) + " m");
+             std::string(label) + " " + pointText(p) + " is " + fmt(d) +
+                 " m from the geometry, closer than the camera radius " + fmt(rc) +
+                 " m: move it at least " + fmt(rc - d) + " m farther away");
         return false;
       }
     }
