@@ -68,6 +68,16 @@ int runExport(const ExportOptions& o, std::ostream& out, std::ostream& err) {
     j["edges"] = std::move(edges);
 
     nlohmann::json pairs = nlohmann::json::array();
+    // Every pair of a large roadmap does not fit in memory as JSON (a box at coverage 0.99,
+    // 50k spheres: 1.2e9 pairs, and the command was killed): all of them only up to the
+    // limit, else a sample (--pairs).
+    const std::uint64_t n = map.visibility.size();
+    const std::uint64_t total = n < 2 ? 0 : n * (n - 1) / 2;
+    if (!o.pairs && total > kMaxExportPairs)
+      throw InputError("the roadmap has " + std::to_string(total) +
+                       " sphere pairs, more than the " + std::to_string(kMaxExportPairs) +
+                       " an export holds; give --pairs N (up to " +
+                       std::to_string(kMaxExportPairs) + ") for N random pairs");
     if (map.visibility.size() == map.spheres.size()) {
       for (const auto& [a, b] : choosePairs(map.visibility.size(), o.pairs, o.seed))
         pairs.push_back({a, b, map.visibility.get(a, b)});

@@ -8,6 +8,10 @@
 
 namespace vtp::cli {
 
+// At most this many visibility pairs in one export (about 0.5 GB of JSON in memory): all
+// pairs of a roadmap up to about 3,160 spheres, a --pairs sample beyond.
+inline constexpr std::uint64_t kMaxExportPairs = 5'000'000;
+
 struct ExportOptions {
   std::string mapPath;
   std::string jsonPath;

@@ -334,7 +334,7 @@ void addExport(CLI::App& app, vtp::cli::ExportOptions& o) {
   cmd->add_option("--pairs", o.pairs, "Export N distinct random visibility pairs, not all")
       ->type_name("N")
       ->check(kWholeNumber)
-      ->check(CLI::Range(std::uint64_t{1}, std::uint64_t{1'000'000'000'000}));
+      ->check(CLI::Range(std::uint64_t{1}, vtp::cli::kMaxExportPairs));
   cmd->add_option("--seed", o.seed, "Seed of the random pairs")
       ->capture_default_str()
       ->check(kSeed);
@@ -436,7 +436,8 @@ void addPlan(CLI::App& app, vtp::cli::PlanOptions& o) {
       ->type_name("H");
   cmd->add_flag("--json", o.json, "Print the result as JSON");
   cmd->add_option("--trajectory", o.trajectoryPath,
-                  "Write the camera trajectory as CSV (t,x,y,z,look_x,look_y,look_z)")
+                  "Write the camera trajectory as CSV (t,x,y,z,look_x,look_y,look_z: the time, the "
+                  "camera's position and the point it looks at, the focus)")
       ->type_name("OUT.csv")
       ->check(kFileName);
   cmd->add_option("--time", o.playTime,

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <regex>
+
 #include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -130,6 +132,61 @@ TEST(RoadmapCli, MaxSpheresStopsTheSamplerAndIsNamed) {
   EXPECT_EQ(
       runVtp({"build", "gen:rooms:2", "--out", dir + "/r.vtpmap", "--max-spheres", "0"}).exitCode,
       2);
+}
+
+// A coverage target the sphere limit cannot reach is refused as soon as the coverage's gain
+// says so, not at the limit: a closed 10 m box (12 triangles) at coverage 1 sampled for
+// minutes towards 100,000 balls (the second hostile campaign). With r_min 0.05 and a limit
+// of 30,000 the old sampler stopped at the limit; now it stops at a window's end, below it,
+// and names the spheres the target needs at least. A target within reach is untouched.
+TEST(RoadmapCli, AnUnreachableCoverageIsRefusedBeforeTheSphereLimit) {
+  const std::string dir = freshTempDir("roadmap_cli_unreachable");
+  const std::string box = dir + "/box.obj";
+  writeText(box,
+            "v 0 0 0\nv 10 0 0\nv 10 10 0\nv 0 10 0\nv 0 0 10\nv 10 0 10\nv 10 10 10\n"
+            "v 0 10 10\nf 1 2 3\nf 1 3 4\nf 5 8 7\nf 5 7 6\nf 1 5 6\nf 1 6 2\nf 2 6 7\n"
+            "f 2 7 3\nf 3 7 8\nf 3 8 4\nf 4 8 5\nf 4 5 1\n");
+  const std::vector<std::string> common = {"--r-min",           "0.05", "--max-spheres", "30000",
+                                           "--visibility-rays", "0",    "--threads",     "2"};
+  auto build = [&](const std::string& coverage) {
+    std::vector<std::string> args = {"build",      box,     "--out", dir + "/box.vtpmap",
+                                     "--coverage", coverage};
+    args.insert(args.end(), common.begin(), common.end());
+    return runVtp(args);
+  };
+  const ProcessResult r = build("1");
+  EXPECT_EQ(r.exitCode, 2) << r.err;
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(r.err, m,
+                                std::regex("at ([0-9]+) usable balls the coverage grew so slowly "
+                                           "that the target needs at least ([0-9]+), beyond the "
+                                           "limit of 30000")))
+      << r.err;
+  EXPECT_LT(std::stoul(m[1]), 30000ul) << r.err;
+  EXPECT_GT(std::stoul(m[2]), 30000ul) << r.err;
+  EXPECT_NE(r.err.find("--max-spheres"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/box.vtpmap"));
+  const ProcessResult ok = build("0.95");
+  EXPECT_EQ(ok.exitCode, 0) << ok.err;
+}
+
+// `vtp export` of a roadmap with more sphere pairs than an export holds (5,000,000) is refused
+// with the option that samples them; before, it built every pair as JSON, and on a roadmap
+// of 50k spheres (1.2e9 pairs) the system killed it. A sample of them is exported.
+TEST(RoadmapCli, ExportOfTooManyPairsAsksForASample) {
+  const std::string dir = freshTempDir("roadmap_cli_export_pairs");
+  const std::string map = dir + "/rooms.vtpmap";
+  ASSERT_EQ(runVtp({"build", "gen:rooms", "--out", map, "--visibility-rays", "4"}).exitCode, 0);
+  const ProcessResult all = runVtp({"export", map, "--json", dir + "/all.json"});
+  EXPECT_EQ(all.exitCode, 2) << all.err;
+  EXPECT_NE(all.err.find("more than the 5000000 an export holds"), std::string::npos) << all.err;
+  EXPECT_NE(all.err.find("--pairs"), std::string::npos) << all.err;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/all.json"));
+  const ProcessResult some =
+      runVtp({"export", map, "--json", dir + "/some.json", "--pairs", "500"});
+  ASSERT_EQ(some.exitCode, 0) << some.err;
+  const nlohmann::json j = nlohmann::json::parse(readText(dir + "/some.json"));
+  EXPECT_EQ(j["visibility"]["pairs"].size(), 500u);
 }
 
 // `vtp bench-table`: both tables' errors against brute force, on seeded pairs; the same

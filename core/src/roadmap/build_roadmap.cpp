@@ -72,9 +72,15 @@ Roadmap buildRoadmap(const RayScene& scene, const TriangleMesh& mesh, const Samp
     m << "coverage " << sampled.stoppingCoverage << " is below the target " << params.coverage
       << ": ";
     if (sampled.counts.stop == SamplerCounts::StopReason::MaxSpheres) {
-      m << "the sampler reached its limit of " << maxSpheres << " usable balls; raise --r-min (now "
-        << sampled.rMin << "), lower --coverage or raise --max-spheres (now " << params.maxSpheres
-        << ")";
+      if (sampled.projectedSpheres > 0)
+        m << "at " << sampled.spheres.size() << " usable balls the coverage grew so slowly that "
+          << "the target needs at least " << sampled.projectedSpheres << ", beyond the limit of "
+          << maxSpheres << "; raise --r-min (now " << sampled.rMin
+          << "), lower --coverage or raise --max-spheres (now " << params.maxSpheres << ")";
+      else
+        m << "the sampler reached its limit of " << maxSpheres
+          << " usable balls; raise --r-min (now " << sampled.rMin
+          << "), lower --coverage or raise --max-spheres (now " << params.maxSpheres << ")";
     } else {
       m << sampled.spheres.size() << " usable balls, then " << params.rejectionBudget
         << " candidates in a row were rejected (r_min " << sampled.rMin

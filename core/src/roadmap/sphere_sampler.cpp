@@ -133,6 +133,15 @@ SamplerResult sampleSpheres(const RayScene& scene, const Aabb& domain, const Sam
   int batchesSinceReport = 0;
   double rMin = params.rMin;
   int halvingsLeft = std::max(0, params.rMinHalvings);
+  // A build that refuses a coverage short of its target at the sphere limit need not
+  // sample up to the limit to learn that (a 12-triangle box at coverage 0.99 sampled for
+  // minutes towards 100,000 balls): once r_min can shrink no more, every `window` balls the
+  // coverage gained over the window, extrapolated linearly, says how many balls the target
+  // needs at least; beyond 1.5 times the limit the sampler stops there.
+  const bool refusesShort = params.requireCoverage || params.refuseAtSphereLimit;
+  const std::size_t window = std::max<std::size_t>(2000, maxSpheres / 50);
+  std::size_t windowStart = 0;
+  double windowCoverage = 0.0;
   for (;;) {
     if (progress != nullptr && progress->cancelled()) throw BuildCancelled();
     // Geometry queries of the batch, in parallel; the sphere state is read-only here.
@@ -199,6 +208,17 @@ SamplerResult sampleSpheres(const RayScene& scene, const Aabb& domain, const Sam
       } else if (budgetSpent) {
         out.counts.stop = SamplerCounts::StopReason::RejectionBudget;
       } else if (out.spheres.size() >= maxSpheres) {
+        out.counts.stop = SamplerCounts::StopReason::MaxSpheres;
+      } else if (accepted && refusesShort && halvingsLeft == 0 &&
+                 out.spheres.size() >= windowStart + window) {
+        const double gained = coverage() - windowCoverage;
+        const double perSphere = gained / static_cast<double>(out.spheres.size() - windowStart);
+        const double needed = perSphere > 0.0 ? (params.coverage - coverage()) / perSphere : 1e18;
+        windowStart = out.spheres.size();
+        windowCoverage = coverage();
+        if (static_cast<double>(out.spheres.size()) + needed <= 1.5 * maxSpheres) continue;
+        out.projectedSpheres = static_cast<std::uint64_t>(
+            std::min(1e18, static_cast<double>(out.spheres.size()) + needed));
         out.counts.stop = SamplerCounts::StopReason::MaxSpheres;
       } else {
         continue;

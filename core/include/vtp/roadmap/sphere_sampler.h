@@ -35,6 +35,11 @@ struct SamplerResult {
   SamplerCounts counts;
   double stoppingCoverage = 0.0;
   double rMin = 0.0;  // the r_min in force at the end (after SamplerParams::rMinHalvings)
+  // When the sampler stopped early because the sphere limit could not be enough (a build
+  // that refuses a short coverage, SamplerParams::requireCoverage or refuseAtSphereLimit):
+  // the spheres a linear extrapolation of the last window's coverage gain needs in all (a
+  // lower bound: the gain per sphere only falls as the free space fills). Else 0.
+  std::uint64_t projectedSpheres = 0;
 };
 
 // Point n of the shifted R3 sequence in the unit cube (the candidate before scaling).
