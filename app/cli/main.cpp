@@ -34,6 +34,10 @@ constexpr int kMaxThreads = 256;
 const CLI::Validator kNormalNumber(
     [](std::string& text) -> std::string {
       if (text.empty()) return "needs a number (an empty value is not one)";
+      // strtod and CLI11 read "0x10" as 16 and "inf" or "nan" as numbers: decimal only.
+      if (text.find_first_of("xXpP") != std::string::npos ||
+          text.find_first_not_of("0123456789+-.eE") != std::string::npos)
+        return "\"" + text.substr(0, 24) + "\" is not a decimal number";
       char* end = nullptr;
       const double v = std::strtod(text.c_str(), &end);
       if (end == text.c_str() || *end != 0) return {};  // CLI11's own message follows

@@ -12,6 +12,10 @@
 #include <string>
 
 #include "document_controller.h"
+#include "scene_document.h"
+#include "vtp/io/build_recipe.h"
+#include "vtp/io/scenario.h"
+#include "vtp/scene/ray_scene.h"
 
 namespace vtp::studio {
 namespace {
@@ -20,6 +24,35 @@ std::string writeFile(const QTemporaryDir& dir, const char* name, const std::str
   const std::string p = dir.filePath(name).toStdString();
   std::ofstream(p, std::ios::binary) << body;
   return p;
+}
+
+// The Roadmap dock's settings for a document follow the rule `vtp build` and `vtp plan` use
+// (build_recipe.h): a scenario that leaves r_min and r_max out gets the scene's size (0.25
+// and 2 for a scene in metres; before, 0.05 and coverage 0.95 from ScenarioBuild's
+// defaults), a default r_min may be halved, a given one is kept, and its coverage and
+// camera radius are the scenario's.
+TEST(SceneDocumentSettings, FollowTheRuleOfVtpBuild) {
+  QTemporaryDir dir;
+  const std::string bare = writeFile(dir, "bare.json", R"({"scene": {"generator": "rooms"},
+      "camera_radius": 0.2, "focus": [5, 1.2, 5], "start": [2, 1.2, 2], "goal": [8, 1.2, 8]})");
+  const SceneDocument doc = scenarioDocument(bare);
+  const BuildSettings b = buildSettingsOf(doc);
+  const RayScene scene(*doc.mesh);
+  const BuildRecipe cli = buildRecipe(scene, doc.domain, false, withScenario({}, {}, 0.2));
+  EXPECT_EQ(b.sampler.rMin, cli.sampler.rMin);
+  EXPECT_EQ(b.sampler.rMax, cli.sampler.rMax);
+  EXPECT_EQ(b.sampler.rMin, 0.25);
+  EXPECT_EQ(b.sampler.coverage, 0.9);
+  EXPECT_EQ(b.sampler.rMinHalvings, 3);
+  EXPECT_EQ(b.cameraRadius, 0.2);
+  const std::string given = writeFile(dir, "given.json", R"({"scene": {"generator": "rooms"},
+      "roadmap": {"build": {"r_min": 0.4, "coverage": 0.7}}, "camera_radius": 0.2,
+      "focus": [5, 1.2, 5], "start": [2, 1.2, 2], "goal": [8, 1.2, 8]})");
+  const BuildSettings g = buildSettingsOf(scenarioDocument(given));
+  EXPECT_EQ(g.sampler.rMin, 0.4);
+  EXPECT_EQ(g.sampler.rMinHalvings, 0);
+  EXPECT_EQ(g.sampler.rMax, 2.0);
+  EXPECT_EQ(g.sampler.coverage, 0.7);
 }
 
 TEST(DocumentController, AFileIsJudgedByItsContent) {

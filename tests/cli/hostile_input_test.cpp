@@ -358,6 +358,24 @@ TEST(HostileInput, TheSecondCampaignsFindingsAreRefusedByName) {
   for (const char* rays : {"-1", "", "18446744073709551616", "99999999999999"})
     expectRefused(runVtp({"bench-rays", "gen:maze", "--rays", rays}), {"--rays"},
                   std::string("--rays ") + rays);
+  // Smaller gaps: two motions for one obstacle, a comment that is not a string, a hex number.
+  {
+    nlohmann::json j = nlohmann::json::parse(readText(scenarioFile("maze-plan.json")));
+    j["obstacles"][0]["velocity"] = {0.1, 0.0, 0.0};
+    j["obstacles"][0]["keyframes"] = {{{"t", 0.0}, {"center", {7.0, 1.6, 7.7}}},
+                                      {{"t", 5.0}, {"center", {8.0, 1.6, 7.7}}}};
+    const std::string two = dir + "/two_motions.json";
+    writeText(two, j.dump());
+    expectRefused(runVtp({"plan", two}), {"obstacles[0]", "both \"velocity\" and \"keyframes\""},
+                  "two motions");
+    j = nlohmann::json::parse(readText(scenarioFile("maze-plan.json")));
+    j["comment"] = 42;
+    const std::string comment = dir + "/comment.json";
+    writeText(comment, j.dump());
+    expectRefused(runVtp({"plan", comment}), {"comment", "expected a string"}, "comment");
+  }
+  expectRefused(runVtp({"build", "gen:rooms:1", "--out", dir + "/hex.vtpmap", "--scale", "0x10"}),
+                {"--scale", "not a decimal number"}, "--scale 0x10");
 }
 
 // An output that is one of the inputs is refused, and the input keeps every byte.

@@ -40,6 +40,7 @@ class Reader {
                  std::initializer_list<const char*> known) const {
     for (auto it = obj.begin(); it != obj.end(); ++it) {
       bool ok = it.key() == "comment";
+      if (ok && !it->is_string()) fail(join(path, it.key()), "expected a string");
       for (const char* k : known)
         ok = ok || it.key() == k;
       if (!ok) {
@@ -197,6 +198,8 @@ ScenarioObstacle readObstacle(const Reader& r, const json& j, const std::string&
   ScenarioObstacle o;
   o.center = r.vec3(r.member(j, "center", path), path + ".center");
   o.radius = r.nonNegative(r.member(j, "radius", path), path + ".radius");
+  if (j.contains("velocity") && j.contains("keyframes"))
+    r.fail(path, "has both \"velocity\" and \"keyframes\": give one motion");
   if (j.contains("velocity")) o.velocity = r.vec3(j["velocity"], path + ".velocity");
   if (j.contains("keyframes")) {
     const json& k = j["keyframes"];
