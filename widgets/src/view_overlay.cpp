@@ -158,7 +158,17 @@ void ViewOverlay::setLegend(const std::vector<Entry>& entries) {
   legend->SetNumberOfEntries(static_cast<int>(entries.size()));
   legendChars_ = 8;
   for (int i = 0; i < static_cast<int>(entries.size()); ++i) {
-    double rgb[3] = {entries[i].color.r, entries[i].color.g, entries[i].color.b};
+    // vtkLegendBoxActor draws an entry's swatch and text in one colour: one too dark to read
+    // on the plate (the open set's blue, shadowed edges' navy, the geometry's grey) is lifted
+    // a third of the way to white, swatch and text, keeping its hue.
+    const Color c = entries[i].color;
+    const auto linear = [](double v) {
+      return v <= 0.04045 ? v / 12.92 : std::pow((v + 0.055) / 1.055, 2.4);
+    };
+    const double luminance =
+        0.2126 * linear(c.r) + 0.7152 * linear(c.g) + 0.0722 * linear(c.b);  // relative (WCAG)
+    const double lift = luminance < 0.2 ? 1.0 / 3.0 : 0.0;
+    double rgb[3] = {c.r + (1.0 - c.r) * lift, c.g + (1.0 - c.g) * lift, c.b + (1.0 - c.b) * lift};
     legend->SetEntry(i, square->GetOutput(), entries[i].text.c_str(), rgb);
     legendChars_ = std::max(legendChars_, entries[i].text.size());
   }
