@@ -36,9 +36,9 @@ double msSince(std::chrono::steady_clock::time_point t) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
 }
 
-std::string fmtNumber(double v) {
+std::string fmtNumber(double v, int digits = 9) {
   std::ostringstream s;
-  s.precision(9);
+  s.precision(digits);
   s << v;
   return s.str();
 }
@@ -458,11 +458,7 @@ int runPlan(const PlanOptions& o, std::ostream& out, std::ostream& err) {
       out << "status: " << status << (reason.empty() ? "" : " (" + reason + ")") << '\n';
       // Six significant digits for a reader (the JSON keeps every digit).
       auto shown = [](const Json& v) {
-        if (!v.is_number()) return v.dump();
-        std::ostringstream t;
-        t.precision(6);
-        t << v.get<double>();
-        return t.str();
+        return v.is_number() ? fmtNumber(v.get<double>(), 6) : v.dump();
       };
       if (ok) {
         const Json& mm = j["metrics"];
