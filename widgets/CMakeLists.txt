@@ -11,6 +11,7 @@ find_package(VTK REQUIRED COMPONENTS
 add_library(vtp_widgets
   src/color.cpp
   src/convex_hull.cpp
+  src/label_placement.cpp
   src/layers.cpp
   src/predicate_view.cpp
   src/plan_view.cpp

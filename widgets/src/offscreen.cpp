@@ -1,7 +1,9 @@
 #include "vtp/widgets/offscreen.h"
 
+#include <vtkAxesActor.h>
 #include <vtkBillboardTextActor3D.h>
 #include <vtkCaptionActor2D.h>
+#include <vtkCoordinate.h>
 #include <vtkImageAppend.h>
 #include <vtkImageData.h>
 #include <vtkLegendBoxActor.h>
@@ -15,11 +17,14 @@
 #include <vtkScalarBarActor.h>
 #include <vtkTextActor.h>
 #include <vtkTextProperty.h>
+#include <vtkTextRenderer.h>
 #include <vtkWindowToImageFilter.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 #include <stdexcept>
 #include <vector>
 
@@ -58,29 +63,108 @@ vtkNew<vtkRenderWindow> offscreenWindow(int width, int height) {
   return window;
 }
 
-// Every text the window shows, renderer by renderer in drawing order: the sidecar.
-void collectTexts(vtkRenderWindow* window, std::vector<ShownText>& out) {
+// Where a window's pixels go in the image: its offset (x right, y down) and height.
+struct Placement {
+  int dx = 0, dy = 0, height = 0;
+};
+
+// A box in display coordinates (VTK's: x right, y up from the window's bottom-left) as
+// image pixels.
+PixelBox imageBox(double xmin, double xmax, double ymin, double ymax, const Placement& p) {
+  return {p.dx + static_cast<int>(std::floor(xmin)),
+          p.dy + p.height - static_cast<int>(std::ceil(ymax)),
+          p.dx + static_cast<int>(std::ceil(xmax)),
+          p.dy + p.height - static_cast<int>(std::floor(ymin))};
+}
+
+// A 2D actor's rectangle (its position and position 2 coordinates).
+PixelBox actorBox(vtkActor2D* a, vtkRenderer* ren, const Placement& p) {
+  const int* lo = a->GetPositionCoordinate()->GetComputedDisplayValue(ren);
+  const double x0 = lo[0], y0 = lo[1];
+  const int* hi = a->GetPosition2Coordinate()->GetComputedDisplayValue(ren);
+  return imageBox(std::min(x0, double(hi[0])), std::max(x0, double(hi[0])),
+                  std::min(y0, double(hi[1])), std::max(y0, double(hi[1])), p);
+}
+
+// A billboard label's letters: its anchor and the text's extent,
+// without the leading spaces that keep it off its marker ("  focus"). None when it is not
+// drawn: the anchor outside the view's depth range, or the text wholly outside the window.
+std::optional<PixelBox> labelBox(vtkBillboardTextActor3D* l, vtkRenderer* ren,
+                                 vtkRenderWindow* window, const Placement& p) {
+  // The anchor as vtkBillboardTextActor3D places it (its AnchorDC is not updated for a
+  // label outside the view): the position in display pixels, rounded down, plus the offset.
+  const double* at = l->GetPosition();
+  ren->SetWorldPoint(at[0], at[1], at[2], 1.0);
+  ren->WorldToDisplay();
+  double anchor[3];
+  ren->GetDisplayPoint(anchor);
+  if (!(anchor[2] >= 0.0 && anchor[2] <= 1.0)) return std::nullopt;  // not between the planes
+  anchor[0] = std::floor(anchor[0]) + l->GetDisplayOffset()[0];
+  anchor[1] = std::floor(anchor[1]) + l->GetDisplayOffset()[1];
+  const std::string text = l->GetInput();
+  const std::size_t first = text.find_first_not_of(' ');
+  if (first == std::string::npos) return std::nullopt;
+  vtkTextRenderer* tr = vtkTextRenderer::GetInstance();
+  int full[4] = {0, 0, 0, 0}, letters[4] = {0, 0, 0, 0};
+  if (!tr->GetBoundingBox(l->GetTextProperty(), text, full, window->GetDPI()) ||
+      !tr->GetBoundingBox(l->GetTextProperty(), text.substr(first), letters, window->GetDPI()))
+    return std::nullopt;
+  const double x = anchor[0], y = anchor[1];
+  const PixelBox box =
+      imageBox(x + full[1] - (letters[1] - letters[0]), x + full[1], y + full[2], y + full[3], p);
+  // Wholly outside the window: not drawn (partly outside: drawn, and cut).
+  const int* size = window->GetSize();
+  if (box.right <= p.dx || box.left >= p.dx + size[0] || box.bottom <= p.dy ||
+      box.top >= p.dy + size[1])
+    return std::nullopt;
+  return box;
+}
+
+// Whether the renderer draws an axes marker (the orientation inset).
+bool holdsAxes(vtkRenderer* ren) {
+  vtkPropCollection* props = ren->GetViewProps();
+  props->InitTraversal();
+  while (vtkProp* prop = props->GetNextProp())
+    if (vtkAxesActor::SafeDownCast(prop) != nullptr) return true;
+  return false;
+}
+
+// Every text the window shows, renderer by renderer in drawing order, with where it is
+// drawn, and the insets (views smaller than half the window): the sidecar.
+void collectTexts(vtkRenderWindow* window, std::vector<ShownText>& out, Placement place = {}) {
+  const int* size = window->GetSize();
+  if (place.height == 0) place.height = size[1];
   vtkRendererCollection* renderers = window->GetRenderers();
   renderers->InitTraversal();
   while (vtkRenderer* ren = renderers->GetNextItem()) {
+    const double* vp = ren->GetViewport();
+    if ((vp[2] - vp[0]) * (vp[3] - vp[1]) < 0.5 && ren->VisibleActorCount() > 0)
+      out.push_back(
+          {"inset", holdsAxes(ren) ? "axes" : "view",
+           imageBox(vp[0] * size[0], vp[2] * size[0], vp[1] * size[1], vp[3] * size[1], place)});
     vtkPropCollection* props = ren->GetViewProps();
     props->InitTraversal();
     while (vtkProp* prop = props->GetNextProp()) {
       if (!prop->GetVisibility()) continue;
-      auto add = [&](const char* kind, const char* text) {
-        if (text != nullptr && *text != '\0') out.push_back({kind, text});
+      auto add = [&](const char* kind, const char* text, std::optional<PixelBox> box) {
+        if (text != nullptr && *text != '\0') out.push_back({kind, text, box});
       };
       if (auto* t = vtkTextActor::SafeDownCast(prop)) {
-        add("text", t->GetInput());
+        double bb[4];  // relative to the actor's position
+        t->GetBoundingBox(ren, bb);
+        const int* at = t->GetPositionCoordinate()->GetComputedDisplayValue(ren);
+        add("text", t->GetInput(),
+            imageBox(at[0] + bb[0], at[0] + bb[1], at[1] + bb[2], at[1] + bb[3], place));
       } else if (auto* l = vtkBillboardTextActor3D::SafeDownCast(prop)) {
-        add("label", l->GetInput());
+        add("label", l->GetInput(), labelBox(l, ren, window, place));
       } else if (auto* c = vtkCaptionActor2D::SafeDownCast(prop)) {
-        add("caption", c->GetCaption());
+        add("caption", c->GetCaption(), actorBox(c, ren, place));
       } else if (auto* legend = vtkLegendBoxActor::SafeDownCast(prop)) {
+        const PixelBox box = actorBox(legend, ren, place);
         for (int i = 0; i < legend->GetNumberOfEntries(); ++i)
-          add("legend", legend->GetEntryString(i));
+          add("legend", legend->GetEntryString(i), box);
       } else if (auto* bar = vtkScalarBarActor::SafeDownCast(prop)) {
-        add("colorbar", bar->GetTitle());
+        add("colorbar", bar->GetTitle(), actorBox(bar, ren, place));
       }
     }
   }
@@ -145,7 +229,7 @@ namespace {
 
 // The compare picture's bottom strip: a title line and the metrics table in three
 // columns (names, A in A's colour, B in B's), right-aligned numbers.
-vtkSmartPointer<vtkImageData> tableStrip(CompareView& view, int width, int height,
+vtkSmartPointer<vtkImageData> tableStrip(CompareView& view, int width, int height, int yOffset,
                                          std::vector<ShownText>& texts) {
   auto window = offscreenWindow(width, height);
   vtkNew<vtkRenderer> ren;
@@ -192,7 +276,7 @@ vtkSmartPointer<vtkImageData> tableStrip(CompareView& view, int width, int heigh
   text(colA, xa, top, kCompareColor[0], true, true);
   text(colB, xb, top, kCompareColor[1], true, true);
   auto image = grabWindow(window);
-  collectTexts(window, texts);
+  collectTexts(window, texts, Placement{0, yOffset, height});
   return image;
 }
 
@@ -213,13 +297,13 @@ void renderToPng(CompareView& view, int width, int height, const std::string& pa
     auto window = offscreenWindow(side == 0 ? wa : wb, viewH);
     view.attach(side, window);
     sides->AddInputData(grabWindow(window));
-    collectTexts(window, texts);
+    collectTexts(window, texts, Placement{side == 0 ? 0 : wa, 0, viewH});
     view.detach(side, window);
   }
   sides->Update();
   vtkNew<vtkImageAppend> all;
   all->SetAppendAxis(1);  // image rows go up: the strip first, at the bottom
-  all->AddInputData(tableStrip(view, width, strip, texts));
+  all->AddInputData(tableStrip(view, width, strip, viewH, texts));
   all->AddInputData(sides->GetOutput());
   all->Update();
   writePngAtomically(all->GetOutput(), path);

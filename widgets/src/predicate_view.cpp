@@ -22,6 +22,7 @@
 #include <string>
 #include <vector>
 
+#include "label_placement.h"
 #include "view_overlay.h"
 #include "view_text.h"
 #include "vtp/geometry/ccc.h"
@@ -112,6 +113,7 @@ PredicateView::Impl::Impl() {
   labels->InteractiveOff();
   labels->SetActiveCamera(scene->GetActiveCamera());
   layers.setLabelRenderer(labels);
+  installLabelPlacer(labels);  // clear of the overlays, scaled with the view
 
   // Axes marker in the lower right corner, following the scene camera's orientation.
   marker->SetViewport(0.86, 0.0, 1.0, 0.18);
@@ -250,6 +252,8 @@ void PredicateView::Impl::rebuildConnection(const Vec3& up) {
 
   if (c.kind != CaseKind::SegmentFrustum) {
     layers.addBall("ball", c.ball).color(palette::kBall).opacity(kBallOpacity).specular(0.4);
+    // Named on top: behind a disk and inside a translucent region the ball's colour is lost.
+    layers.addLabel("label ball", c.ball.center + up * c.ball.radius, "ball", palette::kBall);
     if (c.parent)
       layers.addBall("parent", *c.parent, 28).color(palette::kParent).opacity(0.1).wireframe(true);
     if (c.focus) {
@@ -314,7 +318,11 @@ void PredicateView::Impl::rebuildLegend() {
     entries.push_back({"region 4 (behind D2)", palette::kRegion[4]});
   } else if (theCase.kind != CaseKind::SegmentFrustum) {
     entries.push_back({"connection volume", palette::kRegion[1]});
-  } else {
+  }
+  if (theCase.kind == CaseKind::CircleCircle || theCase.kind == CaseKind::PointCircle) {
+    entries.push_back({"axis (centre to centre)", palette::kSegment});
+  } else if (theCase.kind == CaseKind::SegmentFrustum) {
+    entries.push_back({"segment (not covered)", palette::kSegment});
     entries.push_back({"covered part", palette::kCovered});
   }
   entries.push_back({"obstacle ball", palette::kBall});

@@ -59,19 +59,24 @@ void RoadmapView::setScene(const TriangleMesh& mesh, const Aabb& domain, const s
   full->SetPolys(tris);
   impl_->meshData->Initialize();
   // A domain smaller than the scene: the mesh is cut a margin outside it, so the rest of
-  // the scene does not crowd the picture.
+  // the scene does not crowd the picture; and at the domain's top (y), so that a ceiling or
+  // a roof above the space the camera may use does not hide the roadmap from above (the
+  // pillars hall showed its ceiling slab and nothing else).
   const Aabb bounds = mesh.bounds();
   const Aabb& dom = impl_->domain;
   const double margin = 0.08 * std::max({dom.size().x, dom.size().y, dom.size().z});
   const bool inside = bounds.lo.x >= dom.lo.x - margin && bounds.lo.y >= dom.lo.y - margin &&
                       bounds.lo.z >= dom.lo.z - margin && bounds.hi.x <= dom.hi.x + margin &&
-                      bounds.hi.y <= dom.hi.y + margin && bounds.hi.z <= dom.hi.z + margin;
-  if (inside || dom.empty()) {
+                      bounds.hi.z <= dom.hi.z + margin;
+  impl_->cutAtTop = !dom.empty() && bounds.hi.y > dom.hi.y;
+  if ((inside && !impl_->cutAtTop) || dom.empty()) {
     impl_->meshData->ShallowCopy(full);
   } else {
+    // Just below the top: a ceiling's underside lying in it goes too.
+    const double top = impl_->cutAtTop ? dom.hi.y - 1e-4 * dom.size().y : dom.hi.y + margin;
     vtkNew<vtkBox> box;
-    box->SetBounds(dom.lo.x - margin, dom.hi.x + margin, dom.lo.y - margin, dom.hi.y + margin,
-                   dom.lo.z - margin, dom.hi.z + margin);
+    box->SetBounds(dom.lo.x - margin, dom.hi.x + margin, dom.lo.y - margin, top, dom.lo.z - margin,
+                   dom.hi.z + margin);
     vtkNew<vtkClipPolyData> clip;
     clip->SetInputData(full);
     clip->SetClipFunction(box);

@@ -83,6 +83,40 @@ std::string quoted(const std::string& s) {
   return "\"" + s + "\"";
 }
 
+std::string boxText(const PixelBox& b) {
+  std::string s = "[";  // appended: GCC 12 warns of a false -Wrestrict for "[" + ...
+  s += std::to_string(b.left);
+  s += ", ";
+  s += std::to_string(b.top);
+  s += ", ";
+  s += std::to_string(b.right);
+  s += ", ";
+  s += std::to_string(b.bottom);
+  s += ']';
+  return s;
+}
+
+bool nearBox(const PixelBox& a, const PixelBox& b) {
+  return std::abs(a.left - b.left) <= kTextBoxTolerance &&
+         std::abs(a.top - b.top) <= kTextBoxTolerance &&
+         std::abs(a.right - b.right) <= kTextBoxTolerance &&
+         std::abs(a.bottom - b.bottom) <= kTextBoxTolerance;
+}
+
+// The pixels two boxes share.
+long overlapArea(const PixelBox& a, const PixelBox& b) {
+  const long w = std::min(a.right, b.right) - std::max(a.left, b.left);
+  const long h = std::min(a.bottom, b.bottom) - std::max(a.top, b.top);
+  return w > 0 && h > 0 ? w * h : 0;
+}
+
+// A label's box trimmed to its letters: a label starts with spaces that keep it off its
+// marker ("  focus"), which cover nothing.
+std::string trimmed(const std::string& s) {
+  const std::size_t a = s.find_first_not_of(' ');
+  return a == std::string::npos ? std::string() : s.substr(a);
+}
+
 }  // namespace
 
 std::string screenshotTextPath(const std::string& pngPath) {
@@ -98,8 +132,11 @@ std::string screenshotTextPath(const std::string& pngPath) {
 
 void writeScreenshotText(const std::string& path, const ScreenshotText& text) {
   json texts = json::array();
-  for (const ShownText& t : text.texts)
-    texts.push_back({{"kind", t.kind}, {"text", t.text}});
+  for (const ShownText& t : text.texts) {
+    json e = {{"kind", t.kind}, {"text", t.text}};
+    if (t.box) e["box"] = {t.box->left, t.box->top, t.box->right, t.box->bottom};
+    texts.push_back(std::move(e));
+  }
   const json j = {{"format", kFormat}, {"size", {text.width, text.height}}, {"texts", texts}};
   writeFileAtomically(path, j.dump(2) + "\n");
 }
@@ -129,7 +166,21 @@ ScreenshotText readScreenshotText(const std::string& path) {
     if (!t.is_object() || !t.contains("kind") || !t["kind"].is_string() || !t.contains("text") ||
         !t["text"].is_string())
       fail("texts[" + std::to_string(i) + "] must be {\"kind\": string, \"text\": string}");
-    out.texts.push_back({t["kind"].get<std::string>(), t["text"].get<std::string>()});
+    ShownText shown{t["kind"].get<std::string>(), t["text"].get<std::string>(), std::nullopt};
+    if (t.contains("box")) {
+      const json& b = t["box"];
+      const bool integers =
+          b.is_array() && b.size() == 4 && std::all_of(b.begin(), b.end(), [](const json& v) {
+            return v.is_number_integer() && v.get<std::int64_t>() >= -100000 &&
+                   v.get<std::int64_t>() <= 100000;
+          });
+      if (!integers || b[0].get<int>() > b[2].get<int>() || b[1].get<int>() > b[3].get<int>())
+        fail("texts[" + std::to_string(i) +
+             "].box must be [left, top, right, bottom], whole pixels, left <= right, top <= "
+             "bottom");
+      shown.box = PixelBox{b[0].get<int>(), b[1].get<int>(), b[2].get<int>(), b[3].get<int>()};
+    }
+    out.texts.push_back(std::move(shown));
   }
   return out;
 }
@@ -164,6 +215,12 @@ std::vector<std::string> compareScreenshotText(const ScreenshotText& output,
       else
         diffs.push_back(line + quoted(*x) + " where the baseline has " + quoted(*y));
     }
+    if (b.box && !o.box)
+      diffs.push_back(where + " " + quoted(b.text) + ": no position where the baseline has " +
+                      boxText(*b.box));
+    else if (b.box && !nearBox(*o.box, *b.box))
+      diffs.push_back(where + " " + quoted(b.text) + ": drawn at " + boxText(*o.box) +
+                      " where the baseline has " + boxText(*b.box));
   }
   for (std::size_t i = n; i < output.texts.size(); ++i)
     diffs.push_back("text " + std::to_string(i + 1) + " (" + output.texts[i].kind + ") " +
@@ -172,6 +229,38 @@ std::vector<std::string> compareScreenshotText(const ScreenshotText& output,
     diffs.push_back("text " + std::to_string(i + 1) + " (" + baseline.texts[i].kind + ") " +
                     quoted(baseline.texts[i].text) + " is missing");
   return diffs;
+}
+
+std::vector<std::string> screenshotLayoutProblems(const ScreenshotText& shot) {
+  std::vector<std::string> problems;
+  auto isLabel = [](const ShownText& t) { return t.kind == "label" || t.kind == "caption"; };
+  std::vector<const ShownText*> labels, overlays;
+  for (const ShownText& t : shot.texts) {
+    if (!t.box) continue;
+    (isLabel(t) ? labels : overlays).push_back(&t);
+  }
+  const PixelBox image{0, 0, shot.width, shot.height};
+  for (std::size_t i = 0; i < labels.size(); ++i) {
+    const ShownText& a = *labels[i];
+    const std::string name = a.kind + " " + quoted(trimmed(a.text)) + " " + boxText(*a.box);
+    const long area = overlapArea(*a.box, *a.box);
+    if (area == 0) continue;  // nothing drawn
+    if (overlapArea(*a.box, image) < area) problems.push_back(name + " runs off the image");
+    bool legendNamed = false;  // the legend's entries share one box: named once
+    for (const ShownText* o : overlays) {
+      if (overlapArea(*a.box, *o->box) == 0 || (o->kind == "legend" && legendNamed)) continue;
+      legendNamed = legendNamed || o->kind == "legend";
+      problems.push_back(
+          name + " lies under the " +
+          (o->kind == "legend" ? std::string("legend") : o->kind + " " + quoted(trimmed(o->text))) +
+          " " + boxText(*o->box));
+    }
+    for (std::size_t k = i + 1; k < labels.size(); ++k)
+      if (overlapArea(*a.box, *labels[k]->box) > 0)
+        problems.push_back(name + " overlaps " + labels[k]->kind + " " +
+                           quoted(trimmed(labels[k]->text)) + " " + boxText(*labels[k]->box));
+  }
+  return problems;
 }
 
 }  // namespace vtp

@@ -1,3 +1,5 @@
+// Over 600 lines: the smoother is one procedure (thesis 5.1: moves, skips and subDivide,
+// each certified), whose parts share its state; split, each part would need all of it.
 #include "vtp/smoothing/smoother.h"
 
 #include "vtp/scene/motion_validator.h"
@@ -122,6 +124,9 @@ class Smoother {
     const auto t0 = Clock::now();
     SmoothedPath out;
     if (record_ != nullptr) record_->initial = positions();
+    if (params_.alwaysMap)  // every inner node's map, for the record (moves unchanged)
+      for (std::size_t k = 1; k + 1 < points_.size(); ++k)
+        if (points_[k].movable) map(points_[k].owner, true);
     for (int it = 0; it < params_.maxIterations && points_.size() > 2; ++it) {
       iteration_ = it;
       const double moved = iterate();
@@ -539,7 +544,8 @@ class Smoother {
       if (mayMeet(f, Ball{disk->center, disk->radius})) return true;
     return false;
   }
-  bool restricts(int k) const { return params_.alwaysMap || partial(k) || frustumMayCut(k); }
+  // Where node k's map restricts its moves (thesis 5.1); alwaysMap only shows the maps.
+  bool restricts(int k) const { return partial(k) || frustumMayCut(k); }
 
   // The lazily computed map of coarse node k; force: also when nothing asks for one.
   const OcclusionMap* map(int k, bool force) {

@@ -18,10 +18,10 @@ namespace fs = std::filesystem;
 ScreenshotText sample() {
   return {800,
           600,
-          {{"text", "ball-in-region-1: circle-circle"},
-           {"text", "thesis     HIT   step 8, region 1\nhull       HIT   gap 0"},
-           {"legend", "region 1 (axis)"},
-           {"label", "D1"}}};
+          {{"text", "ball-in-region-1: circle-circle", PixelBox{8, 4, 300, 28}},
+           {"text", "thesis     HIT   step 8, region 1\nhull       HIT   gap 0", std::nullopt},
+           {"legend", "region 1 (axis)", PixelBox{600, 10, 790, 60}},
+           {"label", "D1", PixelBox{400, 300, 420, 315}}}};
 }
 
 std::string joined(const std::vector<std::string>& lines) {
@@ -48,6 +48,8 @@ TEST(ScreenshotText, WrittenAndReadBack) {
   ASSERT_EQ(back.texts.size(), 4u);
   EXPECT_EQ(back.texts[1].text, sample().texts[1].text);
   EXPECT_EQ(back.texts[2].kind, "legend");
+  EXPECT_EQ(back.texts[3].box, (PixelBox{400, 300, 420, 315}));
+  EXPECT_FALSE(back.texts[1].box.has_value());
   EXPECT_TRUE(compareScreenshotText(back, sample()).empty());
   fs::remove_all(dir);
 }
@@ -106,7 +108,13 @@ TEST(ScreenshotText, MalformedFilesAreRefusedByName) {
   for (const char* body :
        {"{", "[]", R"({"format": "other"})",
         R"({"format": "vtp-screenshot-text 1", "size": [1], "texts": []})",
-        R"({"format": "vtp-screenshot-text 1", "size": [1, 2], "texts": [3]})"}) {
+        R"({"format": "vtp-screenshot-text 1", "size": [1, 2], "texts": [3]})",
+        R"({"format": "vtp-screenshot-text 1", "size": [1, 2], "texts": [{"kind": "label",
+            "text": "O1", "box": [1, 2, 3]}]})",
+        R"({"format": "vtp-screenshot-text 1", "size": [1, 2], "texts": [{"kind": "label",
+            "text": "O1", "box": [5, 2, 3, 4]}]})",
+        R"({"format": "vtp-screenshot-text 1", "size": [1, 2], "texts": [{"kind": "label",
+            "text": "O1", "box": [1, 2, 3, 4.5]}]})"}) {
     std::ofstream(path) << body;
     try {
       readScreenshotText(path);
@@ -116,6 +124,95 @@ TEST(ScreenshotText, MalformedFilesAreRefusedByName) {
     }
   }
   fs::remove_all(dir);
+}
+
+// A text drawn elsewhere is a difference (beyond kTextBoxTolerance pixels), named with both
+// boxes; within it, none.
+TEST(ScreenshotText, AMovedTextIsADifference) {
+  ScreenshotText moved = sample();
+  moved.texts[3].box = PixelBox{400 + kTextBoxTolerance, 300, 420, 315 - kTextBoxTolerance};
+  EXPECT_TRUE(compareScreenshotText(moved, sample()).empty());
+  moved.texts[3].box = PixelBox{410, 300, 430, 315};
+  const auto d = compareScreenshotText(moved, sample());
+  ASSERT_EQ(d.size(), 1u) << joined(d);
+  EXPECT_NE(d[0].find("\"D1\": drawn at [410, 300, 430, 315] where the baseline has [400, 300, "
+                      "420, 315]"),
+            std::string::npos)
+      << d[0];
+  moved.texts[3].box.reset();
+  EXPECT_EQ(compareScreenshotText(moved, sample()).size(), 1u);
+}
+
+ScreenshotText layout(std::vector<ShownText> texts) {
+  return {200, 100, std::move(texts)};
+}
+
+TEST(ScreenshotLayout, ALabelUnderAnOverlayOffTheImageOrOnAnotherLabelIsNamed) {
+  const ShownText title{"text", "maze: search", PixelBox{0, 0, 120, 20}};
+  const ShownText legend1{"legend", "focus", PixelBox{140, 0, 200, 40}};
+  const ShownText legend2{"legend", "start, goal", PixelBox{140, 0, 200, 40}};
+  const ShownText axes{"inset", "axes", PixelBox{170, 80, 200, 100}};
+  // Clear of everything: no problem.
+  EXPECT_TRUE(
+      screenshotLayoutProblems(
+          layout({title, legend1, legend2, axes, {"label", "  O1", PixelBox{50, 50, 70, 62}}}))
+          .empty());
+  // Under the title.
+  auto p =
+      screenshotLayoutProblems(layout({title, {"label", "  start", PixelBox{100, 15, 130, 28}}}));
+  ASSERT_EQ(p.size(), 1u);
+  EXPECT_EQ(p[0],
+            "label \"start\" [100, 15, 130, 28] lies under the text \"maze: search\" [0, 0, "
+            "120, 20]");
+  // Under the legend: named once, though two entries share its box.
+  p = screenshotLayoutProblems(
+      layout({legend1, legend2, {"label", "goal", PixelBox{150, 30, 180, 45}}}));
+  ASSERT_EQ(p.size(), 1u);
+  EXPECT_NE(p[0].find("lies under the legend [140, 0, 200, 40]"), std::string::npos) << p[0];
+  // Under the axes inset, and cut by the image's right edge.
+  p = screenshotLayoutProblems(layout({axes, {"label", "O2", PixelBox{185, 85, 210, 98}}}));
+  ASSERT_EQ(p.size(), 2u);
+  EXPECT_NE(p[0].find("runs off the image"), std::string::npos) << p[0];
+  EXPECT_NE(p[1].find("lies under the inset \"axes\""), std::string::npos) << p[1];
+  // Two labels on each other; a caption counts as a label.
+  p = screenshotLayoutProblems(layout(
+      {{"label", "focus", PixelBox{10, 40, 40, 52}}, {"caption", "O1", PixelBox{35, 45, 55, 57}}}));
+  ASSERT_EQ(p.size(), 1u);
+  EXPECT_NE(p[0].find("overlaps caption \"O1\""), std::string::npos) << p[0];
+  // Touching is not overlapping; texts without a box are not checked.
+  EXPECT_TRUE(screenshotLayoutProblems(layout({{"label", "a", PixelBox{10, 40, 40, 52}},
+                                               {"label", "b", PixelBox{40, 40, 60, 52}},
+                                               {"text", "no box", std::nullopt},
+                                               {"label", "c", std::nullopt}}))
+                  .empty());
+}
+
+// Every committed baseline shows where each text is drawn, and no 3D label lies under an
+// overlay, runs off the picture or covers another label. The screenshot tests render every
+// shot and require its texts within kTextBoxTolerance pixels of these, so this holds for
+// what the GUI draws. Before labels were placed clear of the overlays (label_placement.h),
+// plan_compare's "start" lay under its counts lines in both panes, and nothing could tell.
+TEST(ScreenshotLayout, NoBaselineHidesALabel) {
+  int shots = 0, labels = 0;
+  for (const auto& entry : fs::directory_iterator(VTP_BASELINES_DIR)) {
+    const std::string name = entry.path().filename().string();
+    if (name.size() < 10 || name.substr(name.size() - 10) != ".text.json") continue;
+    const ScreenshotText shot = readScreenshotText(entry.path().string());
+    ++shots;
+    for (const ShownText& t : shot.texts) {
+      const bool label = t.kind == "label" || t.kind == "caption";
+      // (A label has none where it is not drawn: behind the camera, or outside the view.)
+      if (!label) {
+        EXPECT_TRUE(t.box.has_value())
+            << name << ": " << t.kind << " \"" << t.text << "\" has no box";
+      }
+      labels += label && t.box ? 1 : 0;
+    }
+    for (const std::string& problem : screenshotLayoutProblems(shot))
+      ADD_FAILURE() << name << ": " << problem;
+  }
+  EXPECT_GE(shots, 20);
+  EXPECT_GE(labels, 50);
 }
 
 }  // namespace

@@ -484,6 +484,44 @@ TEST_F(MazeSmoothing, KeepsClearanceAndObstaclesAndShortens) {
       paths, withObstacles, sumRatio / paths, worstMargin, partialMaps, sumMs / paths);
 }
 
+// The GUI smooths with alwaysMap (every inner node's occlusion map, to show them): the path
+// it draws must be the one `vtp plan` reports, smoothed without. Before, alwaysMap also made
+// every map restrict its node's moves: the default maze scenario's path was 51.99 m in the
+// GUI and 51.464 m in `vtp plan`.
+TEST_F(MazeSmoothing, EveryMapShownChangesNoPath) {
+  const Roadmap& m = *map_;
+  std::mt19937_64 rng(5);
+  std::uniform_int_distribution<std::uint32_t> pick(
+      0, static_cast<std::uint32_t>(m.portals.size() - 1));
+  int paths = 0, moreMaps = 0;
+  for (int attempt = 0; attempt < 400 && paths < 30; ++attempt) {
+    const std::uint32_t a = pick(rng), b = pick(rng);
+    if (m.component[a] != m.component[b] || a == b) continue;
+    const auto coarse = bfs(a, b);
+    if (!coarse || coarse->nodes.size() < 6) continue;
+    SCOPED_TRACE(testing::Message()
+                 << "seed 5, attempt " << attempt << ": portals " << a << " -> " << b);
+    const SmoothingContext ctx = contextNear(*coarse, rng);
+    SmoothingRecord planned, shown;
+    const SmoothedPath s = smoothPath(*coarse, ctx, {}, &planned);
+    SmoothingParams every;
+    every.alwaysMap = true;
+    const SmoothedPath g = smoothPath(*coarse, ctx, every, &shown);
+    ++paths;
+    ASSERT_EQ(g.points.size(), s.points.size());
+    for (std::size_t k = 0; k < s.points.size(); ++k)
+      EXPECT_EQ(distance(g.points[k], s.points[k]), 0.0) << "point " << k;
+    // The record shows a map for every inner node with a disk.
+    std::size_t inner = 0;
+    for (std::size_t k = 1; k + 1 < coarse->nodes.size(); ++k)
+      inner += coarse->nodes[k].disk ? 1 : 0;
+    EXPECT_EQ(shown.maps.size(), inner);
+    moreMaps += shown.maps.size() > planned.maps.size() ? 1 : 0;
+  }
+  ASSERT_GE(paths, 20);
+  EXPECT_GT(moreMaps, 0);  // else alwaysMap showed nothing more, and this tested nothing
+}
+
 // Every move the smoother halved, and every move it rejected, records what refused the whole
 // move; checked here at the recorded target, against the path replayed up to that step:
 // an obstacle approached deeper (exact segment distances), more length in the frusta, a

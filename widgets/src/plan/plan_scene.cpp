@@ -124,8 +124,8 @@ void PlanView::Impl::rebuild() {
       if (r.staticSettled > 0)
         refineLine = "heuristic refined after expansion " +
                      std::to_string(refinementStart(plan->query.staticRefineAfter)) +
-                     ": exact static cost to the goal (" + std::to_string(r.staticSettled) +
-                     " portals processed)";
+                     " by a static A* from the goal: " + std::to_string(r.staticSettled) +
+                     " portals processed";
     } else {
       countsLine = "no path: " + r.reason;
     }

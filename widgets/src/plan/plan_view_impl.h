@@ -36,7 +36,7 @@ namespace plan_palette {
 inline constexpr Color kClosed = rgb(0x9A9A9A);
 inline constexpr Color kOpen = rgb(0x0072B2);
 inline constexpr Color kStaticKnown = rgb(0x8FD5C0);  // the refinement's settled portals
-inline constexpr Color kBlocked = rgb(0xD55E00);
+inline constexpr Color kBlocked = rgb(0xE7298A);      // magenta: not the obstacles' vermillion
 inline constexpr Color kFree = rgb(0x009E73);
 inline constexpr Color kFocusMark = rgb(0xCC79A7);
 inline constexpr Color kEnds = rgb(0xF2F2F2);
@@ -45,10 +45,10 @@ inline constexpr Color kTrajectory = rgb(0x56B4E9);
 inline constexpr Color kTexelVisible = rgb(0x009E73);
 inline constexpr Color kTexelStatic = rgb(0x4A4A4A);
 inline constexpr Color kTexelFrustum = rgb(0xE69F00);
-inline constexpr Color kSubDivide = rgb(0xCC79A7);
-inline constexpr Color kConic = rgb(0xD55E00);  // a frustum's cut of a disk's plane
+inline constexpr Color kSubDivide = rgb(0x56B4E9);  // sky blue: not the focus's purple
+inline constexpr Color kConic = rgb(0xFFFFFF);      // a frustum's cut of a disk's plane, on texels
 inline constexpr Color kTimelineSeen = rgb(0x009E73);
-inline constexpr Color kTimelineHidden = rgb(0xD55E00);
+inline constexpr Color kTimelineHidden = rgb(0x7A7F88);  // grey: not seen (not an obstacle)
 
 }  // namespace plan_palette
 

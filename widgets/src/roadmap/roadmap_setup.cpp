@@ -16,6 +16,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "../label_placement.h"
 #include "../view_text.h"
 #include "roadmap_view_impl.h"
 
@@ -46,6 +47,7 @@ RoadmapView::Impl::Impl() {
   labels->InteractiveOff();
   labels->SetActiveCamera(scene->GetActiveCamera());
   layers.setLabelRenderer(labels);
+  installLabelPlacer(labels);  // clear of the overlays, scaled with the view
 
   // Axes marker in the lower right corner, following the scene camera.
   marker->SetViewport(0.88, 0.0, 1.0, 0.16);

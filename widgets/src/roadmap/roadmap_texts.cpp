@@ -20,7 +20,8 @@ using namespace roadmap_detail;
 void RoadmapView::Impl::rebuildLegend() {
   std::vector<ViewOverlay::Entry> entries;
   if (sceneSet) {
-    entries.push_back({"scene geometry", palette::kMesh});
+    entries.push_back(
+        {cutAtTop ? "scene geometry (cut at the domain's top)" : "scene geometry", palette::kMesh});
     entries.push_back({"sampling domain", palette::kDomain});
   }
   if (map) {

@@ -59,6 +59,7 @@ struct RoadmapView::Impl {
   vtkNew<vtkPolyData> meshData;
   vtkNew<vtkActor> meshActor;      // front faces
   vtkNew<vtkActor> meshBackActor;  // back faces, darker, behind coplanar front faces
+  bool cutAtTop = false;           // the mesh is cut at the domain's top (setScene)
   vtkNew<vtkOutlineSource> domainBox;
   vtkNew<vtkActor> domainActor;
   vtkNew<vtkPolyData> sphereData;

@@ -44,7 +44,10 @@ struct SmoothingParams {
   // smaller segment parts still intersecting the cone" (texel resolution, chords).
   double adaptedFrustumSlack = 0.05;
   bool allowSkips = true;
-  bool alwaysMap = false;  // compute an occlusion map for every inner node (tests, GUI)
+  // Compute an occlusion map for every inner node, for the record (tests, GUI); the path is
+  // the same as without (a map restricts a node's moves only where the focus is partly
+  // seen or a frustum may cut its disk).
+  bool alwaysMap = false;
 };
 
 struct SmoothingContext {
