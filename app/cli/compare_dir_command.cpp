@@ -1,8 +1,10 @@
 #include "compare_dir_command.h"
 
+#include <unistd.h>
 #include <algorithm>
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <ostream>
 #include <sstream>
 #include <vector>
@@ -173,8 +175,41 @@ std::string reportPage(const std::vector<ShotResult>& results, const CompareDirO
   return h.str();
 }
 
-void copyAtomically(const fs::path& from, const fs::path& to) {
-  writeFileAtomically(to.string(), readInputFile(from.string(), "screenshot"));
+// A shot's PNG and its sidecar over the baseline's, both or neither: a sidecar that could
+// not be replaced (an immutable file) left the new PNG beside the old sidecar, a mismatched
+// pair, and the message did not say so (the fourth hostile campaign). Both are written
+// first; the old PNG is kept under a second name (a hard link) until the sidecar is in.
+void updateShot(const fs::path& png, const fs::path& basePng, const std::optional<fs::path>& text,
+                const fs::path& baseText) {
+  AtomicFile image(basePng.string());
+  const std::string pngBytes = readInputFile(png.string(), "screenshot");
+  image.write(pngBytes.data(), pngBytes.size());
+  std::optional<AtomicFile> sidecar;
+  if (text) {
+    sidecar.emplace(baseText.string());
+    const std::string textBytes = readInputFile(text->string(), "screenshot text");
+    sidecar->write(textBytes.data(), textBytes.size());
+  }
+  std::string keptName = ".";  // appended: GCC 12 warns of a false -Wrestrict for "." + ...
+  keptName += basePng.filename().string();
+  keptName += ".old";
+  keptName += std::to_string(::getpid());
+  const fs::path old = basePng.parent_path() / keptName;
+  std::error_code ec;
+  fs::remove(old, ec);
+  const bool kept = ::link(basePng.c_str(), old.c_str()) == 0;
+  image.commit();
+  try {
+    if (sidecar) sidecar->commit();
+  } catch (const InputError& e) {
+    if (kept)
+      fs::rename(old, basePng, ec);
+    else
+      fs::remove(basePng, ec);
+    throw InputError(std::string(e.what()) + "; " + basePng.string() +
+                     (ec ? " could not be put back: " + ec.message() : " was left as it was"));
+  }
+  if (kept) fs::remove(old, ec);
 }
 
 }  // namespace
@@ -289,9 +324,10 @@ int runCompareDir(const CompareDirOptions& o, std::ostream& out, std::ostream& e
         if (r.status != Status::Different && r.status != Status::New) continue;
         const fs::path output = fs::path(o.outputs) / (r.name + ".png");
         const fs::path base = fs::path(o.baselines) / (r.name + ".png");
-        copyAtomically(output, base);
         const fs::path text = screenshotTextPath(output.string());
-        if (fs::exists(text, ec)) copyAtomically(text, screenshotTextPath(base.string()));
+        updateShot(output, base,
+                   fs::exists(text, ec) ? std::optional<fs::path>(text) : std::nullopt,
+                   screenshotTextPath(base.string()));
         out << "updated " << base.string() << '\n';
         ++updated;
       }

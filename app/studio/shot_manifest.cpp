@@ -53,6 +53,7 @@ std::vector<Shot> readShotManifest(const std::string& path) {
   };
   json root;
   if (const auto u = jsonNumberOutOfRange(text)) fail("", *u);
+  if (const auto d = jsonNestedTooDeep(text)) fail("", *d);
   try {
     root = json::parse(text);
   } catch (const json::exception& e) {

@@ -95,6 +95,19 @@ TEST_F(CompareDir, AllowNewAndUpdate) {
   EXPECT_EQ(r.exitCode, 0) << r.out;
 }
 
+// --update writes a shot's PNG and sidecar both or neither: a sidecar that cannot be
+// replaced left the new PNG beside the old sidecar (the fourth hostile campaign). Here the
+// new shot's sidecar path in the baselines is taken by a folder.
+TEST_F(CompareDir, UpdateWritesAShotsPngAndSidecarBothOrNeither) {
+  fs::create_directories(base_ + "/fresh.text.json/taken");
+  const ProcessResult r = runVtp({"compare-dir", base_, out_, "--update"});
+  EXPECT_EQ(r.exitCode, 2) << r.out << r.err;
+  EXPECT_NE(r.err.find("fresh.text.json"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(base_ + "/fresh.png"));
+  for (const auto& e : fs::directory_iterator(base_))  // no temporary or kept file left
+    EXPECT_NE(e.path().filename().string()[0], '.') << e.path();
+}
+
 TEST_F(CompareDir, ANewSuiteHasNoBaselinesYet) {
   const std::string none = root_ + "/no_baselines_yet";
   ProcessResult r = runVtp({"compare-dir", none, out_});

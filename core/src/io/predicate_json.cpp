@@ -174,6 +174,7 @@ json claimsJson(const CaseClaims& c) {
 std::vector<PredicateCase> parsePredicateCases(const std::string& text) {
   json root;
   if (const auto u = jsonNumberOutOfRange(text)) throw InputError(*u);
+  if (const auto d = jsonNestedTooDeep(text)) throw InputError("malformed JSON: " + *d);
   std::string duplicate;
   try {
     root = detail::parseJsonOnce(text, duplicate);

@@ -232,6 +232,8 @@ Scenario parseScenario(const std::string& text, const std::string& baseDir,
   json root;
   if (const auto u = jsonNumberOutOfRange(text))
     throw InputError("scenario \"" + name + "\": " + *u);
+  if (const auto d = jsonNestedTooDeep(text))
+    throw InputError("scenario \"" + name + "\": malformed JSON: " + *d);
   std::string duplicate;
   try {
     root = detail::parseJsonOnce(text, duplicate);

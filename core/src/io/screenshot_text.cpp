@@ -9,6 +9,7 @@
 #include "json_message.h"
 #include "vtp/support/file_paths.h"
 #include "vtp/support/input_error.h"
+#include "vtp/support/json_error_text.h"
 
 namespace vtp {
 namespace {
@@ -145,6 +146,7 @@ ScreenshotText readScreenshotText(const std::string& path) {
   const std::string bytes = readInputFile(path, "screenshot text", kMaxJsonBytes);
   auto fail = [&](const std::string& what) -> void { throw InputError(path + ": " + what); };
   json j;
+  if (const auto d = jsonNestedTooDeep(bytes)) fail("not JSON: " + *d);
   try {
     j = json::parse(bytes);
   } catch (const json::exception& e) {

@@ -6,12 +6,14 @@
 #include <fcntl.h>
 #include <poll.h>
 #include <signal.h>
+#include <sys/prctl.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <csignal>
 
+#include <algorithm>
 #include <assimp/Importer.hpp>
 #include <cerrno>
 #include <chrono>
@@ -171,8 +173,10 @@ TriangleMesh importScene(const std::string& path, const LoadOptions& options, Lo
     throw SceneError(where + "cannot read: " + error);
   }
   if (scene->mRootNode == nullptr || (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE)) {
-    throw SceneError(where + "incomplete scene (assimp: " + std::string(importer.GetErrorString()) +
-                     ")");
+    const std::string error = importer.GetErrorString();
+    // assimp marks a file whose scene graph holds no mesh incomplete, without a word.
+    throw SceneError(where + (error.empty() ? std::string("no triangles (no mesh in its scene)")
+                                            : "incomplete scene (assimp: " + error + ")"));
   }
 
   Collector c;
@@ -195,6 +199,14 @@ TriangleMesh importScene(const std::string& path, const LoadOptions& options, Lo
                      " triangles, above the limit of 50 million");
   c.report.triangles = c.mesh.triangles.size();
   c.report.bounds = c.mesh.bounds();
+  const Vec3 size = c.report.bounds.size();
+  if (const double extent = std::max({size.x, size.y, size.z}); !(extent >= kMinSceneExtent)) {
+    std::ostringstream msg;
+    msg.precision(3);
+    msg << where << "the scene is " << extent << " units across, below the smallest of "
+        << kMinSceneExtent << " (user guide, \"Limits\"); scale it up with --scale";
+    throw SceneError(msg.str());
+  }
   if (report != nullptr) *report = c.report;
   return std::move(c.mesh);
 }
@@ -307,6 +319,7 @@ TriangleMesh importIsolated(const std::string& path, const LoadOptions& options,
   const std::uint64_t limit = mappedBytes() + budget;
   int fds[2];
   if (::pipe2(fds, O_CLOEXEC) != 0) return importScene(path, options, report, where);
+  const pid_t parent = ::getpid();
   const pid_t pid = ::fork();
   if (pid < 0) {
     ::close(fds[0]);
@@ -320,6 +333,11 @@ TriangleMesh importIsolated(const std::string& path, const LoadOptions& options,
     // had crashed.
     for (const int sig : {SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT})
       ::signal(sig, SIG_DFL);
+    // The child dies with its parent: a `vtp build` killed by its pid left the importer
+    // running on its own, without the parent's time limit (the fourth hostile campaign).
+    // (The parent may have died before this line: then the child ends now.)
+    ::prctl(PR_SET_PDEATHSIG, SIGKILL);
+    if (::getppid() != parent) ::_exit(1);
     if (!kSanitizedBuild) {
       const rlimit lim{limit, limit};
       ::setrlimit(RLIMIT_AS, &lim);

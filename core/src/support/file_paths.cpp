@@ -1,13 +1,17 @@
 #include "vtp/support/file_paths.h"
 
 #include <fcntl.h>
+#include <signal.h>
 #include <sys/mman.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <cerrno>
+#include <csignal>
 #include <cstring>
 #include <filesystem>
+#include <mutex>
 
 namespace vtp {
 namespace fs = std::filesystem;
@@ -90,10 +94,51 @@ std::string readInputFile(const std::string& path, const std::string& role,
   return bytes;
 }
 
-void requireOutputPath(const std::string& output, const std::string& role,
+namespace {
+
+// Whether p lies in a system folder of devices or process files (/dev/stdout is a link to
+// /proc/self/fd/1: replaced by a regular file, it was gone for every program).
+bool systemPath(const fs::path& p) {
+  const std::string s = p.lexically_normal().string();
+  for (const char* root : {"/dev/", "/proc/", "/sys/"})
+    if (s.rfind(root, 0) == 0) return true;
+  return false;
+}
+
+// The file an output path names: the path itself, or, where it is a symbolic link, the end
+// of its chain of links (the link is kept and its target replaced, as an editor does).
+// Refuses a path, or a link, into /dev, /proc or /sys, and a loop of links.
+std::string outputTarget(const std::string& path, const std::string& role) {
+  fs::path p(path);
+  for (int links = 0;; ++links) {
+    if (systemPath(p) || systemPath(fs::absolute(p)))
+      throw InputError(role + " " + quoted(path) +
+                       (links == 0 ? std::string(" is") : " leads to " + quoted(p.string()) + ",") +
+                       " a device or a process's file; write to a file, or to standard output "
+                       "by the command's own option");
+    struct stat st {};
+    if (::lstat(p.c_str(), &st) != 0 || !S_ISLNK(st.st_mode)) return p.string();
+    if (links == 40) throw InputError(role + " " + quoted(path) + ": too many levels of links");
+    std::error_code ec;
+    const fs::path next = fs::read_symlink(p, ec);
+    if (ec) throw InputError(role + " " + quoted(path) + ": " + ec.message());
+    p = next.is_absolute() ? next : p.parent_path() / next;
+  }
+}
+
+}  // namespace
+
+void requireOutputPath(const std::string& given, const std::string& role,
                        const std::vector<std::string>& inputs) {
-  if (output.empty()) throw InputError(role + ": no output file given");
-  if (output.back() == '/') throw InputError(role + " " + quoted(output) + " names a folder");
+  if (given.empty()) throw InputError(role + ": no output file given");
+  if (given.back() == '/') throw InputError(role + " " + quoted(given) + " names a folder");
+  if (given.size() >= 4096)  // PATH_MAX: it was "folder ... does not exist"
+    throw InputError(role + " " + quoted(given.substr(0, 60) + "...") + ": the path is " +
+                     std::to_string(given.size()) + " bytes, longer than the 4095 a path holds");
+  const std::string output = outputTarget(given, role);
+  if (fs::path(output).filename().string().size() > 255)
+    throw InputError(role + " " + quoted(given) +
+                     ": its file name is longer than 255 bytes, the most a folder holds");
   struct stat st {};
   if (::stat(output.c_str(), &st) == 0) {
     if (!S_ISREG(st.st_mode))
@@ -146,21 +191,93 @@ MappedFile::~MappedFile() {
   if (data_ != nullptr) ::munmap(const_cast<char*>(data_), size_);
 }
 
-AtomicFile::AtomicFile(const std::string& path) : path_(path) {
-  const fs::path target(path);
+namespace {
+
+// The temporary files being written, removed by the handler of a terminating signal
+// (SIGINT, SIGTERM, SIGHUP) before the signal ends the process: a build stopped while its
+// roadmap was being written left a 15 MB ".office.vtpmap.tmp4572" (the fourth hostile
+// campaign). Slots of pointers into the AtomicFiles' own strings, set and cleared
+// atomically; the handler calls only unlink, signal and raise (async-signal-safe).
+constexpr int kTempSlots = 16;
+std::atomic<const char*> gTemps[kTempSlots];
+
+extern "C" void removeTempsAndDie(int sig) {
+  for (std::atomic<const char*>& slot : gTemps)
+    if (const char* p = slot.load()) ::unlink(p);
+  ::signal(sig, SIG_DFL);
+  ::raise(sig);
+}
+
+// Installed once, for the signals whose action is still the default (a program's own
+// handler, or an ignored signal, is left alone).
+void installTempCleanup() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    for (const int sig : {SIGINT, SIGTERM, SIGHUP}) {
+      struct sigaction old {};
+      if (::sigaction(sig, nullptr, &old) != 0 || old.sa_handler != SIG_DFL) continue;
+      struct sigaction act {};
+      act.sa_handler = &removeTempsAndDie;
+      sigemptyset(&act.sa_mask);
+      ::sigaction(sig, &act, nullptr);
+    }
+  });
+}
+
+int registerTemp(const char* path) {
+  for (int i = 0; i < kTempSlots; ++i) {
+    const char* empty = nullptr;
+    if (gTemps[i].compare_exchange_strong(empty, path)) return i;
+  }
+  return -1;  // more than 16 at once: not removed on a signal
+}
+
+void unregisterTemp(int slot) {
+  if (slot >= 0) gTemps[slot].store(nullptr);
+}
+
+}  // namespace
+
+AtomicFile::AtomicFile(const std::string& given) : path_(outputTarget(given, "cannot write")) {
+  const fs::path target(path_);
   struct stat st {};
-  if (::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode))
-    throw InputError("cannot write " + quoted(path) + ": it is " + kindOf(st.st_mode));
+  const bool exists = ::stat(path_.c_str(), &st) == 0;
+  if (exists && !S_ISREG(st.st_mode))
+    throw InputError("cannot write " + quoted(given) + ": it is " + kindOf(st.st_mode));
   const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
-  std::string tmpName = target.filename().string();
-  tmpName.insert(0, 1, '.');
-  tmpName.append(".tmp").append(std::to_string(::getpid()));
-  tmp_ = (dir / tmpName).string();
-  fd_ = ::open(tmp_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  // "." + name + ".tmp" + pid [+ "-" + attempt], the name cut so that it stays within a
+  // folder's 255 bytes. Created exclusively and never through a link: a file or a link
+  // planted at that name (to have the roadmap written over another file) is left alone,
+  // and another name taken.
+  std::string stem = target.filename().string();
+  if (stem.size() > 200) stem.resize(200);
+  installTempCleanup();
+  int error = 0;
+  for (int attempt = 0; attempt < 100; ++attempt) {
+    std::string name = ".";  // appended: GCC 12 warns of a false -Wrestrict for "." + ...
+    name += stem;
+    name += ".tmp";
+    name += std::to_string(::getpid());
+    if (attempt > 0) {
+      name += '-';
+      name += std::to_string(attempt);
+    }
+    tmp_ = (dir / name).string();
+    fd_ = ::open(tmp_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0644);
+    if (fd_ >= 0 || errno != EEXIST) break;
+  }
   if (fd_ < 0) {
-    const int e = errno;
-    throw InputError("cannot write " + quoted(path) + " (cannot create a file in " +
-                     quoted(dir.string()) + ": " + errnoText(e) + ")");
+    error = errno;
+    throw InputError("cannot write " + quoted(given) + " (cannot create a file in " +
+                     quoted(dir.string()) + ": " + errnoText(error) + ")");
+  }
+  slot_ = registerTemp(tmp_.c_str());
+  // A file replaced keeps its permissions and, where allowed, its owner (a private 0600
+  // file became world-readable).
+  if (exists) {
+    (void)::fchmod(fd_, st.st_mode & 07777);
+    if (st.st_uid != ::geteuid() || st.st_gid != ::getegid())
+      (void)!::fchown(fd_, st.st_uid, st.st_gid);
   }
 }
 
@@ -170,6 +287,7 @@ AtomicFile::~AtomicFile() {
     std::error_code ec;
     fs::remove(tmp_, ec);
   }
+  unregisterTemp(slot_);
 }
 
 void AtomicFile::fail(int error) {
@@ -177,6 +295,8 @@ void AtomicFile::fail(int error) {
   fd_ = -1;
   std::error_code ec;
   fs::remove(tmp_, ec);
+  unregisterTemp(slot_);
+  slot_ = -1;
   throw InputError("cannot write " + vtp::quoted(path_) + ": " + errnoText(error));
 }
 
@@ -210,9 +330,13 @@ void AtomicFile::commit() {
   std::error_code ec;
   if (closed != 0) {
     fs::remove(tmp_, ec);
+    unregisterTemp(slot_);
+    slot_ = -1;
     throw InputError("cannot write " + vtp::quoted(path_) + ": " + errnoText(closeError));
   }
   fs::rename(tmp_, path_, ec);
+  unregisterTemp(slot_);
+  slot_ = -1;
   if (ec) {
     std::error_code ignored;
     fs::remove(tmp_, ignored);

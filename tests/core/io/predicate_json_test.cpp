@@ -3,11 +3,16 @@
 // writer.
 
 #include "vtp/io/predicate_json.h"
+#include "vtp/io/scenario.h"
+#include "vtp/support/file_paths.h"
 #include "vtp/support/json_error_text.h"
 
 #include <gtest/gtest.h>
 #include <sys/stat.h>
+#include <sys/wait.h>
 #include <unistd.h>
+
+#include <csignal>
 
 #include <cmath>
 #include <filesystem>
@@ -249,6 +254,31 @@ TEST(PredicateJsonErrors, MalformedJson) {
                    {"malformed JSON"});
 }
 
+// Deep nesting is refused before the parser builds it: 50 MB of "[" took 3.7 GB and 17 s
+// (the fourth hostile campaign); a depth of 256 is 64 times what the files use.
+TEST(PredicateJsonErrors, NestingDeeperThanTheLimitIsRefusedByPlace) {
+  const std::string deep =
+      "{\"cases\": " + std::string(100000, '[') + std::string(100000, ']') + "}";
+  for (int parser = 0; parser < 2; ++parser) {
+    try {
+      if (parser == 0)
+        parsePredicateCases(deep);
+      else
+        parseScenario(deep, "", "deep");
+      ADD_FAILURE() << "accepted";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("nested deeper than 256 levels (at line 1, column 266)"),
+                std::string::npos)
+          << e.what();
+    }
+  }
+  // 256 levels, and brackets inside strings, are no problem for the scan.
+  std::string ok = std::string(255, '[') + "\"[[[[\"" + std::string(255, ']');
+  EXPECT_FALSE(jsonNestedTooDeep(ok).has_value());
+  EXPECT_FALSE(jsonNestedTooDeep("[" + ok + "]").has_value());
+  EXPECT_TRUE(jsonNestedTooDeep("[[" + ok + "]]").has_value());
+}
+
 TEST(PredicateJsonErrors, WrongTopLevel) {
   expectInputError("[]", {"\"cases\""});
   expectInputError(R"({"case": []})", {"\"cases\""});
@@ -462,6 +492,110 @@ TEST(WriteFileAtomically, RefusesWhenTheTargetIsAFolder) {
   EXPECT_TRUE(fs::is_directory(target));
   EXPECT_EQ(readAll(target / "inner.txt"), "inner\n");
   EXPECT_EQ(dir.entries(), 1);
+}
+
+// The fourth hostile campaign: a link planted at the temporary file's name made the roadmap
+// land in the link's target; now the temporary file is created exclusively, never through
+// a link, and another name is taken.
+TEST(WriteFileAtomically, APlantedLinkAtTheTemporaryNameIsLeftAlone) {
+  TempDir dir;
+  const fs::path victim = dir.path() / "victim.txt", out = dir.path() / "out.json";
+  writeFileAtomically(victim.string(), "VICTIM\n");
+  const fs::path planted = dir.path() / (".out.json.tmp" + std::to_string(::getpid()));
+  fs::create_symlink(victim, planted);
+  const fs::path hard = dir.path() / (".out.json.tmp" + std::to_string(::getpid()) + "-1");
+  fs::create_hard_link(victim, hard);
+  writeFileAtomically(out.string(), "the output\n");
+  EXPECT_EQ(readAll(victim), "VICTIM\n");
+  EXPECT_EQ(readAll(out), "the output\n");
+  EXPECT_FALSE(fs::is_symlink(out));
+  EXPECT_TRUE(fs::is_symlink(planted));
+}
+
+// An output that is a link writes its target and keeps the link (it was replaced by a
+// regular file, the target left stale); a link or a path into /dev or /proc is refused
+// (/dev/stdout, a link to /proc/self/fd/1, became a regular file for every program).
+TEST(WriteFileAtomically, ALinkWritesItsTargetAndSystemFilesAreRefused) {
+  TempDir dir;
+  const fs::path target = dir.path() / "important.txt", link = dir.path() / "link.json";
+  writeFileAtomically(target.string(), "old\n");
+  fs::create_symlink("important.txt", link);  // relative, as `ln -s` makes it
+  writeFileAtomically(link.string(), "new\n");
+  EXPECT_TRUE(fs::is_symlink(link));
+  EXPECT_EQ(readAll(target), "new\n");
+  const fs::path toStdout = dir.path() / "stdout.json";
+  fs::create_symlink("/dev/stdout", toStdout);
+  for (const std::string& path :
+       {std::string("/dev/stdout"), std::string("/proc/self/fd/1"), toStdout.string()}) {
+    try {
+      writeFileAtomically(path, "x");
+      ADD_FAILURE() << "wrote " << path;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("a device or a process's file"), std::string::npos)
+          << e.what();
+    }
+    EXPECT_THROW(requireOutputPath(path, "--out"), InputError) << path;
+  }
+  EXPECT_TRUE(fs::is_symlink("/dev/stdout"));
+}
+
+// A file replaced keeps its permissions (a private 0600 roadmap became 0644).
+TEST(WriteFileAtomically, AReplacedFileKeepsItsPermissions) {
+  TempDir dir;
+  const fs::path file = dir.path() / "private.json";
+  writeFileAtomically(file.string(), "old\n");
+  ASSERT_EQ(::chmod(file.c_str(), 0600), 0);
+  writeFileAtomically(file.string(), "new\n");
+  struct stat st {};
+  ASSERT_EQ(::stat(file.c_str(), &st), 0);
+  EXPECT_EQ(st.st_mode & 0777, 0600u);
+}
+
+// A legal name of 250 bytes is written (its temporary name, "." + name + ".tmp" + pid, was
+// longer than a folder allows); one of 256 bytes is refused by requireOutputPath, before
+// any work.
+TEST(WriteFileAtomically, LongNamesWithinTheLimitAreWritten) {
+  TempDir dir;
+  const fs::path file = dir.path() / std::string(250, 'a');
+  writeFileAtomically(file.string(), "long\n");
+  EXPECT_EQ(readAll(file), "long\n");
+  EXPECT_EQ(dir.entries(), 1);
+  try {
+    requireOutputPath((dir.path() / std::string(256, 'b')).string(), "--out");
+    ADD_FAILURE() << "a 256-byte name accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("longer than 255 bytes"), std::string::npos) << e.what();
+  }
+  std::string deep = dir.path().string();
+  while (deep.size() < 5000)
+    deep += "/" + std::string(200, 'c');
+  try {
+    requireOutputPath(deep + "/out.json", "--out");
+    ADD_FAILURE() << "a 5000-byte path accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("longer than the 4095 a path holds"), std::string::npos)
+        << e.what();
+  }
+}
+
+// SIGTERM while a file is being written: the process ends as the signal says, and no
+// temporary file is left (a stopped build left 15 MB of ".office.vtpmap.tmp4572").
+TEST(WriteFileAtomically, ATerminatingSignalLeavesNoTemporaryFile) {
+  TempDir dir;
+  const fs::path file = dir.path() / "out.bin";
+  const pid_t child = ::fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    AtomicFile f(file.string());
+    const std::string chunk(4096, 'x');
+    f.write(chunk.data(), chunk.size());
+    ::raise(SIGTERM);  // as `kill -TERM` would, mid-write
+    ::_exit(0);        // not reached
+  }
+  int status = 0;
+  ASSERT_EQ(::waitpid(child, &status, 0), child);
+  EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGTERM) << "status " << status;
+  EXPECT_EQ(dir.entries(), 0);
 }
 
 }  // namespace

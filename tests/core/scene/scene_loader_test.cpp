@@ -249,6 +249,20 @@ TEST(SceneLoader, UserScaleAndUpAxis) {
   expectBox(loadScene(obj, o).bounds(), {0, 0, 0}, {1, 2, 3});
   o.scale = 0.0;
   EXPECT_THROW(loadScene(obj, o), SceneError);
+  // Smaller than a millionth across (3e-7 here) is refused by name: a box scaled by 1e-14
+  // got spheres inside its solid (the fourth hostile campaign).
+  o.scale = 1e-7;
+  try {
+    loadScene(obj, o);
+    ADD_FAILURE() << "a scene 3e-7 across accepted";
+  } catch (const SceneError& e) {
+    EXPECT_NE(std::string(e.what()).find("the scene is 3e-07 units across, below the smallest "
+                                         "of 1e-06"),
+              std::string::npos)
+        << e.what();
+  }
+  o.scale = 1e-6;
+  expectBox(loadScene(obj, o).bounds(), {0, 0, 0}, {1e-6, 2e-6, 3e-6});
 }
 
 TEST(SceneLoader, DegenerateTrianglesAreDroppedAndCounted) {

@@ -58,7 +58,10 @@ void requireOutputPath(const std::string& output, const std::string& role,
                        const std::vector<std::string>& inputs = {});
 
 // Writes bytes to path atomically (temporary file in the same folder, fsync'd, then
-// rename). Throws InputError naming the path and the reason.
+// rename). Throws InputError naming the path and the reason. A path that is a symbolic
+// link writes its target (the link stays); a path or link into /dev, /proc or /sys is
+// refused; a file replaced keeps its permissions; a terminating signal (SIGINT, SIGTERM,
+// SIGHUP, when the program has no handler of its own) removes the temporary file first.
 void writeFileAtomically(const std::string& path, const std::string& bytes);
 
 // The same, for a file written in pieces (a roadmap of many MB without its copy in memory):
@@ -79,6 +82,7 @@ class AtomicFile {
   [[noreturn]] void fail(int error);
   std::string path_, tmp_;
   int fd_ = -1;
+  int slot_ = -1;  // in the table of temporary files removed on a terminating signal
 };
 
 }  // namespace vtp

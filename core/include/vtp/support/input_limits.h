@@ -17,6 +17,10 @@ inline constexpr double kMinNormalNumber = DBL_MIN;
 inline constexpr double kMaxAlpha = 1e6;
 // Seconds of `vtp plan --time` and `--duration` (one hour).
 inline constexpr double kMaxPlayTime = 3600.0;
+// The smallest scene, by the longest side of its bounding box: below about 1e-13 the
+// inside test of the sampler failed (a closed box scaled by 1e-14 got spheres inside its
+// solid; the fourth hostile campaign). A millionth keeps seven orders of magnitude clear.
+inline constexpr double kMinSceneExtent = 1e-6;
 // Triangles of a mesh (about 3 GiB of mesh and BVH).
 inline constexpr std::uint64_t kMaxTriangles = 50'000'000;
 // Pixels of a PNG image (8K UHD is 33.2 million) and pixels per side.

@@ -86,4 +86,40 @@ inline std::optional<std::string> jsonNumberOutOfRange(const std::string& text) 
   return std::nullopt;
 }
 
+// How deep arrays and objects may nest in the files the tools read: theirs nest 4 deep.
+inline constexpr int kMaxJsonDepth = 256;
+
+// The first bracket that opens level kMaxJsonDepth + 1: "nested deeper than 256 levels (at
+// line L, column C)", or nothing. The JSON parser builds a value per level, about 76 bytes
+// per byte of "[[[[...": a 50 MB file took 3.7 GB and 17 s before it failed (the fourth
+// hostile campaign); this scan takes no memory. Strings are skipped; the text need not be
+// valid JSON.
+inline std::optional<std::string> jsonNestedTooDeep(const std::string& text) {
+  bool inString = false;
+  int depth = 0;
+  std::size_t line = 1, lineStart = 0;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (c == '\n') {
+      ++line;
+      lineStart = i + 1;
+    }
+    if (inString) {
+      if (c == '\\')
+        ++i;
+      else if (c == '"')
+        inString = false;
+    } else if (c == '"') {
+      inString = true;
+    } else if (c == '[' || c == '{') {
+      if (++depth > kMaxJsonDepth)
+        return "nested deeper than " + std::to_string(kMaxJsonDepth) + " levels (at line " +
+               std::to_string(line) + ", column " + std::to_string(i - lineStart + 1) + ")";
+    } else if (c == ']' || c == '}') {
+      --depth;
+    }
+  }
+  return std::nullopt;
+}
+
 }  // namespace vtp
