@@ -270,7 +270,8 @@ vtkSmartPointer<vtkImageData> tableStrip(CompareView& view, int width, int heigh
   };
   std::string title = "compare mode: the same query planned twice";
   if (a != nullptr && b != nullptr)
-    title += "; left A (" + planLabel(*a) + "), right B (" + planLabel(*b) + ")";
+    title += "; left A (" + planLabel(*a) + "), right B (" + planLabel(*b) +
+             "); the table measures the smoothed paths";
   text(title, x0, height - 8.0, palette::kText, false, false);
   text(names, x0, top, palette::kText, false, true);
   text(colA, xa, top, kCompareColor[0], true, true);

@@ -328,7 +328,16 @@ void PredicateView::Impl::rebuildLegend() {
   entries.push_back({"obstacle ball", palette::kBall});
   if (theCase.parent && theCase.kind != CaseKind::SegmentFrustum)
     entries.push_back({"parent sphere", palette::kParent});
-  if (theCase.focus) entries.push_back({"shadow frustum", palette::kFrustum});
+  // Named only where one is drawn (a focus inside the ball casts none).
+  bool frustum = false;
+  if (theCase.focus) {
+    if (theCase.kind != CaseKind::SegmentFrustum)
+      frustum = makeShadowFrustum(*theCase.focus, theCase.ball).has_value();
+    for (const Ball& b :
+         theCase.kind == CaseKind::SegmentFrustum ? theCase.balls : std::vector<Ball>{})
+      frustum = frustum || makeShadowFrustum(*theCase.focus, b).has_value();
+  }
+  if (frustum) entries.push_back({"shadow frustum", palette::kFrustum});
   if (step > 0) entries.push_back({"thesis step " + std::to_string(step), palette::kHighlight});
 
   overlay.setLegend(entries);

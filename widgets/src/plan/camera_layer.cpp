@@ -44,6 +44,7 @@ void PlanView::Impl::drawCamera() {
   layers.addSegments("line of sight", sight, 0.5).color(kFocusMark);
   entries.push_back({"camera trajectory", kTrajectory});
   entries.push_back({"camera, view direction", palette::kHighlight});
+  entries.push_back({"line of sight (to the focus)", kFocusMark});
   timelineOn = true;
   entries.push_back({"timeline: focus visible", kTimelineSeen});
   entries.push_back({"timeline: focus hidden", kTimelineHidden});
@@ -52,10 +53,17 @@ void PlanView::Impl::drawCamera() {
   if (flight) {
     // The moving obstacles where they are at the frame's time.
     const std::vector<Ball> now = obstaclesAt(plan->obstacles, f.t);
-    for (std::size_t k = 0; k < now.size(); ++k)
+    for (std::size_t k = 0; k < now.size(); ++k) {
       layers.addBall("obstacle " + std::to_string(k) + " at t", now[k], 32)
           .color(palette::kHit)
           .opacity(0.7);
+      // Named too: the copy at time 0 carries "O0", this one moved on from it.
+      if (k < plan->query.obstacles.size() &&
+          distance(now[k].center, plan->query.obstacles[k].center) > now[k].radius)
+        layers.addLabel("obstacle label " + std::to_string(k) + " at t",
+                        now[k].center + Vec3{0, now[k].radius, 0},
+                        "O" + std::to_string(k) + " at " + fixed(f.t, 1) + " s", palette::kHit);
+    }
     entries.push_back({"obstacles at this frame's time", palette::kHit});
     stepLine += "  (flight: " + counted(plan->flightReplans, "replan", "replans") + ", " +
                 std::to_string(plan->flightFailedReplans) + " failed)";

@@ -85,8 +85,11 @@ void PlanView::Impl::drawCones() {
     actor->PickableOff();
     layers.addProps("edges by penalty", {vtkSmartPointer<vtkProp>(actor.Get())});
   }
-  drawPolyline("coarse path", pathPoints(plan->result.coarse), palette::kHighlight, 1.8);
-  entries.push_back({"coarse path", palette::kHighlight});
+  // Dark: yellow is the colour bar's 1 (an edge no frustum reaches), beside the path, and
+  // white the start and goal; the path runs on the floor.
+  constexpr Color kCoarseDark = rgb(0x1E1F26);
+  drawPolyline("coarse path", pathPoints(plan->result.coarse), kCoarseDark, 1.8);
+  entries.push_back({"coarse path", kCoarseDark});
   entries.push_back({"edges in shadow (by visibility kept)", viridis(0.3)});
   overlay.colorBar->SetVisibility(true);
   stepLine = step == 0 ? (frusta.size() == 1 ? std::string("the only frustum")

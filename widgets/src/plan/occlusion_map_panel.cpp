@@ -157,16 +157,22 @@ void PlanView::Impl::drawOcclusionMap(const SmoothingRecord::Step* current, int 
         markers.add(x - 0.5 * w, y - 0.5 * w, w, w, layer == 0 ? rgb(0x101010) : col);
       }
     };
+    bool candidates = false, chosen = false, midpoints = false;  // what the legend names
     for (int k = 0; k < n; ++k) {
       const auto& st = rec.steps[static_cast<std::size_t>(k)];
       if (st.owner != owner) continue;
       const double size = k + 1 == n ? 9.0 : 5.0;
       if (st.kind == Kind::Move || st.kind == Kind::Reject) {
         marker(st.candidate, size, kEnds);
-        if (st.kind == Kind::Move) marker(st.after, size, palette::kHighlight);
+        candidates = true;
+        if (st.kind == Kind::Move) {
+          marker(st.after, size, palette::kHighlight);
+          chosen = true;
+        }
       } else if (st.kind == Kind::SubDivide && st.depth == 1) {
         marker(st.before, size, kSubDivide);  // the midpoint, projected
         marker(st.after, size, palette::kHighlight);
+        midpoints = chosen = true;
       }
     }
     auto actor2D = [](vtkPolyData* input, bool cellColors, double width, const Color& col) {
@@ -205,19 +211,20 @@ void PlanView::Impl::drawOcclusionMap(const SmoothingRecord::Step* current, int 
       Color color;
       const char* text;
     };
-    const Row rows[] = {{0, kTexelVisible, "visible texel"},
-                        {0, kTexelStatic, "blocked by geometry"},
-                        {0, kTexelFrustum, "in a frustum"},
-                        {1, kConic, "frustum cut (conic)"},
-                        {2, kEnds, "candidate"},
-                        {2, palette::kHighlight, "chosen point"},
-                        {2, kSubDivide, "subDivide midpoint"}};
+    // The texels' kinds always; the lines and markers only where drawn.
+    std::vector<Row> rows = {{0, kTexelVisible, "visible texel"},
+                             {0, kTexelStatic, "blocked by geometry"},
+                             {0, kTexelFrustum, "in a frustum"}};
+    if (ll->GetNumberOfCells() > 0) rows.push_back({1, kConic, "frustum cut (conic)"});
+    if (candidates) rows.push_back({2, kEnds, "candidate"});
+    if (chosen) rows.push_back({2, palette::kHighlight, "chosen point"});
+    if (midpoints) rows.push_back({2, kSubDivide, "subDivide midpoint"});
     constexpr double kRowH = 16.0, kLx = kX0 + kInset + 10.0, kLw = 162.0;
     const double top = kY0 + kInset + 3.0;
-    const double bottom = top - kRowH * std::size(rows) - 8.0;
+    const double bottom = top - kRowH * static_cast<double>(rows.size()) - 8.0;
     ColoredQuads legendQuads;
     legendQuads.add(kLx, bottom, kLw, top - bottom, rgb(0x15171B));
-    for (std::size_t r = 0; r < std::size(rows); ++r) {
+    for (std::size_t r = 0; r < rows.size(); ++r) {
       const double y = top - 4.0 - kRowH * (static_cast<double>(r) + 1.0) + 3.0;
       const Row& row = rows[r];
       if (row.swatch == 0) {

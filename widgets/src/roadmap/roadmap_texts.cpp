@@ -56,11 +56,15 @@ void RoadmapView::Impl::rebuildLegend() {
         entries.push_back({"source sphere", palette::kFocus});
         if (wants(roadmap_layer::kBlocks) && blocks.cluster) {
           entries.push_back({"its cluster (16 spheres)", palette::kFocus});
-          entries.push_back({"block all hidden (one value: 0)", palette::kHit});
-          entries.push_back({"block all visible (one value: 1)", palette::kMiss});
+          // Only the kinds this row has: a legend names what is drawn.
+          if (blocks.counts.hidden > 0)
+            entries.push_back({"block all hidden (one value: 0)", palette::kHit});
+          if (blocks.counts.visible > 0)
+            entries.push_back({"block all visible (one value: 1)", palette::kMiss});
           if (blocks.counts.otherUniform > 0)
             entries.push_back({"block of one other value", palette::kHighlight});
-          entries.push_back({"mixed block (a value per pair)", palette::kPortal});
+          if (blocks.counts.stored > 0)
+            entries.push_back({"mixed block (a value per pair)", palette::kPortal});
         }
         break;
     }
