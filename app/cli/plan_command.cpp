@@ -464,13 +464,13 @@ int runPlan(const PlanOptions& o, std::ostream& out, std::ostream& err) {
         const Json& mm = j["metrics"];
         out << "coarse: " << coarse.size() << " nodes, cost " << shown(plan.coarse.cost) << '\n'
             << "path: " << path.size() << " points, length " << shown(mm["length"])
-            << " m, visibility " << shown(mm["visibility"]) << ", clearance "
-            << shown(mm["clearance_static"]) << " m to the geometry"
+            << " m, visibility " << shown(mm["visibility"]) << ", the camera's centre "
+            << shown(mm["clearance_static"]) << " m from the geometry"
             << (mm["clearance_obstacles"].is_null()
                     ? std::string(" (no obstacles)")
-                    : " and " + shown(mm["clearance_obstacles"]) + " m to the obstacles")
-            << " (the camera's centre; its radius is " << fmtNumber(q.cameraRadius, 6)
-            << " m), smoothness " << shown(mm["smoothness"]) << " rad/m\n";
+                    : " and " + shown(mm["clearance_obstacles"]) + " m from the obstacles")
+            << " (camera radius " << fmtNumber(q.cameraRadius, 6) << " m), smoothness "
+            << shown(mm["smoothness"]) << " rad/m\n";
         if (o.playTime)
           out << "flight: " << flightExtra["replans"] << " replans ("
               << flightExtra["failed_replans"] << " without a path), " << frames.size()
