@@ -351,6 +351,13 @@ void checkStl(const std::string& path, std::uint64_t fileSize, const std::string
     const std::uint64_t n = std::uint64_t{p[0]} | std::uint64_t{p[1]} << 8 |
                             std::uint64_t{p[2]} << 16 | std::uint64_t{p[3]} << 24;
     if (84 + 50 * n == fileSize) return;  // binary, whatever its first bytes say
+    // Binary (no "solid" word) and shorter than its count: named here, where assimp said
+    // "Failed to determine STL storage representation" (a header of 4e9 triangles in 584
+    // bytes; the fourth hostile campaign). Longer is accepted, as assimp does.
+    if (head.rfind("solid", 0) != 0 && 84 + 50 * n > fileSize)
+      throw SceneError(where + "broken binary STL file: its header declares " + std::to_string(n) +
+                       " triangles (" + std::to_string(84 + 50 * n) + " bytes), but the file has " +
+                       std::to_string(fileSize) + " bytes (truncated?)");
   }
   if (head.rfind("solid", 0) != 0) return;
   const std::uint64_t tail = std::min<std::uint64_t>(fileSize, 4096);

@@ -62,6 +62,14 @@ void requireInputFile(const std::string& path, const std::string& role, std::uin
   }
   if (!S_ISREG(st.st_mode))
     throw InputError(role + " " + quoted(path) + " is " + kindOf(st.st_mode) + ", not a file");
+  // /proc and /sys files say 0 bytes and are made as they are read (/proc/self/maps was
+  // "empty file (0 bytes)"): none is an input.
+  std::error_code ec;
+  const std::string real = fs::weakly_canonical(path, ec).string();
+  for (const char* root : {"/proc/", "/sys/"})
+    if (!ec && real.rfind(root, 0) == 0)
+      throw InputError(role + " " + quoted(path) + " is a process's or the system's file, not " +
+                       "a file to read");
   if (static_cast<std::uint64_t>(st.st_size) > maxBytes)
     throw InputError(role + " " + quoted(path) + " is " + std::to_string(st.st_size) +
                      " bytes, above the limit of " + std::to_string(maxBytes));

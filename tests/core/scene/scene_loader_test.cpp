@@ -323,6 +323,15 @@ TEST(SceneLoader, ClearErrors) {
   // Only lines and points: no triangles.
   expectSceneError(dir.file("lines.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nl 1 2\nl 2 3\n"),
                    "no triangles");
+  // The fourth hostile campaign: a binary STL whose header claims 4e9 triangles in 584 bytes
+  // (assimp: "Failed to determine STL storage representation"), and a process's file.
+  std::string stl(80, '\0');
+  stl += std::string("\x00\x28\x6b\xee", 4);  // 4,000,000,000 little-endian
+  stl += std::string(500, '\0');
+  expectSceneError(dir.file("claims.stl", stl),
+                   "broken binary STL file: its header declares 4000000000 triangles "
+                   "(200000000084 bytes), but the file has 584 bytes");
+  expectSceneError("/proc/self/maps", "is a process's or the system's file");
 }
 
 // The isolated importer runs under an address-space limit: a file whose import needs more
