@@ -142,15 +142,30 @@ void Layers::remove(const std::string& name) {
                          [&](const auto& l) { return l->name() == name; });
   if (it == layers_.end()) return;
   for (auto& p : (*it)->props())
-    rendererOf(p)->RemoveViewProp(p);
+    detach(p);
   layers_.erase(it);
 }
 
 void Layers::clear() {
   for (auto& l : layers_)
     for (auto& p : l->props())
-      rendererOf(p)->RemoveViewProp(p);
+      detach(p);
   layers_.clear();
+}
+
+// From whichever renderer holds it (raise() moves props to the label renderer).
+void Layers::detach(vtkProp* p) {
+  renderer_->RemoveViewProp(p);
+  if (labelRenderer_ != nullptr) labelRenderer_->RemoveViewProp(p);
+}
+
+void Layers::raise(const std::string& name) {
+  Layer* l = find(name);
+  if (l == nullptr || labelRenderer_ == nullptr) return;
+  for (auto& p : l->props()) {
+    renderer_->RemoveViewProp(p);
+    labelRenderer_->AddViewProp(p);
+  }
 }
 
 // Hull mesh: smooth shading on the ruled sides, sharp edges at the disks.

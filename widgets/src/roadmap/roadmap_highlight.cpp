@@ -28,6 +28,7 @@ void RoadmapView::Impl::rebuildHighlight() {
         if (s >= 1 && s <= static_cast<int>(map->spheres.size())) {
           const Ball& b = map->spheres[s - 1];
           layers.addBall("step", b, 24).color(palette::kHighlight).wireframe(true);
+          layers.raise("step");  // not lost among the solid balls of plasma's yellow
           layers.addLabel("step label", b.center + Vec3{0, b.radius, 0},
                           "sphere " + std::to_string(s - 1), palette::kHighlight);
         }
@@ -36,6 +37,7 @@ void RoadmapView::Impl::rebuildHighlight() {
         if (s >= 1 && s <= static_cast<int>(map->portals.size())) {
           const Portal& p = map->portals[s - 1];
           layers.addCircle("step", p.disk).color(palette::kHighlight);
+          layers.raise("step");  // a small portal inside its parents' wireframes
           layers.addBall("step parent a", map->spheres[p.sphereA], 20)
               .color(palette::kHighlight)
               .opacity(0.5)
@@ -57,6 +59,7 @@ void RoadmapView::Impl::rebuildHighlight() {
           const Vec3 ends[2] = {map->portals[e.portalA].disk.center,
                                 map->portals[e.portalB].disk.center};
           layers.addSegments("step", ends, 2.0).color(palette::kHighlight);
+          layers.raise("step");  // an edge among thousands, inside its parent's wireframe
           layers.addBall("step parent a", map->spheres[e.sphere], 20)
               .color(palette::kHighlight)
               .opacity(0.5)

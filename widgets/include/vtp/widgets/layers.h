@@ -90,6 +90,9 @@ class Layers {
   }
 
   Layer* find(const std::string& name);
+  // Draws the layer over the scene (in the label renderer, whose depth starts cleared): the
+  // step's own element, which its parents' wireframes or the geometry in front would hide.
+  void raise(const std::string& name);
   void remove(const std::string& name);
   void clear();
   std::size_t size() const { return layers_.size(); }
@@ -97,6 +100,7 @@ class Layers {
  private:
   Layer& add(const std::string& name, std::vector<vtkSmartPointer<vtkProp>> props);
   vtkRenderer* rendererOf(vtkProp* p) const;
+  void detach(vtkProp* p);
   vtkRenderer* renderer_;
   vtkRenderer* labelRenderer_ = nullptr;
   double glyph_ = 0.02;
