@@ -108,9 +108,11 @@ std::string RoadmapView::Impl::stepLine() const {
       if (map->spheres.empty()) return of + ": no spheres";
       if (map->visibility.size() != map->spheres.size())
         return of + ": no visibility table (built with K = 0)";
-      return "step " + std::to_string(step) + " of " + std::to_string(lastStep()) +
-             ": visibility from sphere " + std::to_string(step) +
-             " (K = " + std::to_string(map->visibilityRays) + " rays per pair)";
+      // The steps are the sphere ids (from 0), unlike the building stages' (from 1): said
+      // as ids, not as "step 60 of 288" beside "step 50 of 289: sphere id 49".
+      return "visibility from sphere id " + std::to_string(step) + " (ids 0 to " +
+             std::to_string(lastStep()) + "; K = " + std::to_string(map->visibilityRays) +
+             " rays per pair)";
   }
   return of;
 }
