@@ -12,6 +12,7 @@ add_library(vtp_widgets
   src/color.cpp
   src/convex_hull.cpp
   src/label_placement.cpp
+  src/text_extent.cpp
   src/layers.cpp
   src/predicate_view.cpp
   src/plan_view.cpp

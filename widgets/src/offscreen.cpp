@@ -3,7 +3,6 @@
 #include <vtkAxesActor.h>
 #include <vtkBillboardTextActor3D.h>
 #include <vtkCaptionActor2D.h>
-#include <vtkCoordinate.h>
 #include <vtkImageAppend.h>
 #include <vtkImageData.h>
 #include <vtkLegendBoxActor.h>
@@ -17,7 +16,6 @@
 #include <vtkScalarBarActor.h>
 #include <vtkTextActor.h>
 #include <vtkTextProperty.h>
-#include <vtkTextRenderer.h>
 #include <vtkWindowToImageFilter.h>
 
 #include <algorithm>
@@ -33,6 +31,8 @@
 #include "vtp/widgets/plan_view.h"
 #include "vtp/widgets/predicate_view.h"
 #include "vtp/widgets/roadmap_view.h"
+
+#include "text_extent.h"
 
 namespace vtp {
 
@@ -68,56 +68,23 @@ struct Placement {
   int dx = 0, dy = 0, height = 0;
 };
 
-// A box in display coordinates (VTK's: x right, y up from the window's bottom-left) as
-// image pixels.
-PixelBox imageBox(double xmin, double xmax, double ymin, double ymax, const Placement& p) {
-  return {p.dx + static_cast<int>(std::floor(xmin)),
-          p.dy + p.height - static_cast<int>(std::ceil(ymax)),
-          p.dx + static_cast<int>(std::ceil(xmax)),
-          p.dy + p.height - static_cast<int>(std::floor(ymin))};
+// A rectangle in display coordinates (text_extent.h) as image pixels.
+PixelBox imageBox(const OverlayRect& r, const Placement& p) {
+  return {p.dx + static_cast<int>(std::floor(r.x0)),
+          p.dy + p.height - static_cast<int>(std::ceil(r.y1)),
+          p.dx + static_cast<int>(std::ceil(r.x1)),
+          p.dy + p.height - static_cast<int>(std::floor(r.y0))};
 }
 
-// A 2D actor's rectangle (its position and position 2 coordinates).
-PixelBox actorBox(vtkActor2D* a, vtkRenderer* ren, const Placement& p) {
-  const int* lo = a->GetPositionCoordinate()->GetComputedDisplayValue(ren);
-  const double x0 = lo[0], y0 = lo[1];
-  const int* hi = a->GetPosition2Coordinate()->GetComputedDisplayValue(ren);
-  return imageBox(std::min(x0, double(hi[0])), std::max(x0, double(hi[0])),
-                  std::min(y0, double(hi[1])), std::max(y0, double(hi[1])), p);
-}
-
-// A billboard label's letters: its anchor and the text's extent,
-// without the leading spaces that keep it off its marker ("  focus"). None when it is not
-// drawn: the anchor outside the view's depth range, or the text wholly outside the window.
-std::optional<PixelBox> labelBox(vtkBillboardTextActor3D* l, vtkRenderer* ren,
-                                 vtkRenderWindow* window, const Placement& p) {
-  // The anchor as vtkBillboardTextActor3D places it (its AnchorDC is not updated for a
-  // label outside the view): the position in display pixels, rounded down, plus the offset.
-  const double* at = l->GetPosition();
-  ren->SetWorldPoint(at[0], at[1], at[2], 1.0);
-  ren->WorldToDisplay();
-  double anchor[3];
-  ren->GetDisplayPoint(anchor);
-  if (!(anchor[2] >= 0.0 && anchor[2] <= 1.0)) return std::nullopt;  // not between the planes
-  anchor[0] = std::floor(anchor[0]) + l->GetDisplayOffset()[0];
-  anchor[1] = std::floor(anchor[1]) + l->GetDisplayOffset()[1];
-  const std::string text = l->GetInput();
-  const std::size_t first = text.find_first_not_of(' ');
-  if (first == std::string::npos) return std::nullopt;
-  vtkTextRenderer* tr = vtkTextRenderer::GetInstance();
-  int full[4] = {0, 0, 0, 0}, letters[4] = {0, 0, 0, 0};
-  if (!tr->GetBoundingBox(l->GetTextProperty(), text, full, window->GetDPI()) ||
-      !tr->GetBoundingBox(l->GetTextProperty(), text.substr(first), letters, window->GetDPI()))
-    return std::nullopt;
-  const double x = anchor[0], y = anchor[1];
-  const PixelBox box =
-      imageBox(x + full[1] - (letters[1] - letters[0]), x + full[1], y + full[2], y + full[3], p);
-  // Wholly outside the window: not drawn (partly outside: drawn, and cut).
-  const int* size = window->GetSize();
-  if (box.right <= p.dx || box.left >= p.dx + size[0] || box.bottom <= p.dy ||
-      box.top >= p.dy + size[1])
-    return std::nullopt;
-  return box;
+// A billboard label's letters where the label placement put them; none when it is not
+// drawn (LabelExtent::of), or wholly outside the window (partly outside: drawn, and cut).
+std::optional<PixelBox> labelBox(vtkBillboardTextActor3D* l, vtkRenderer* ren, const Placement& p) {
+  const std::optional<LabelExtent> extent = LabelExtent::of(l, ren);
+  if (!extent) return std::nullopt;
+  const int* size = ren->GetRenderWindow()->GetSize();
+  const OverlayRect box = extent->letters();
+  if (box.overlap({0.0, 0.0, double(size[0]), double(size[1])}) <= 0.0) return std::nullopt;
+  return imageBox(box, p);
 }
 
 // Whether the renderer draws an axes marker (the orientation inset).
@@ -137,11 +104,8 @@ void collectTexts(vtkRenderWindow* window, std::vector<ShownText>& out, Placemen
   vtkRendererCollection* renderers = window->GetRenderers();
   renderers->InitTraversal();
   while (vtkRenderer* ren = renderers->GetNextItem()) {
-    const double* vp = ren->GetViewport();
-    if ((vp[2] - vp[0]) * (vp[3] - vp[1]) < 0.5 && ren->VisibleActorCount() > 0)
-      out.push_back(
-          {"inset", holdsAxes(ren) ? "axes" : "view",
-           imageBox(vp[0] * size[0], vp[2] * size[0], vp[1] * size[1], vp[3] * size[1], place)});
+    if (const auto inset = insetRect(ren))
+      out.push_back({"inset", holdsAxes(ren) ? "axes" : "view", imageBox(*inset, place)});
     vtkPropCollection* props = ren->GetViewProps();
     props->InitTraversal();
     while (vtkProp* prop = props->GetNextProp()) {
@@ -150,21 +114,17 @@ void collectTexts(vtkRenderWindow* window, std::vector<ShownText>& out, Placemen
         if (text != nullptr && *text != '\0') out.push_back({kind, text, box});
       };
       if (auto* t = vtkTextActor::SafeDownCast(prop)) {
-        double bb[4];  // relative to the actor's position
-        t->GetBoundingBox(ren, bb);
-        const int* at = t->GetPositionCoordinate()->GetComputedDisplayValue(ren);
-        add("text", t->GetInput(),
-            imageBox(at[0] + bb[0], at[0] + bb[1], at[1] + bb[2], at[1] + bb[3], place));
+        add("text", t->GetInput(), imageBox(textRect(t, ren), place));
       } else if (auto* l = vtkBillboardTextActor3D::SafeDownCast(prop)) {
-        add("label", l->GetInput(), labelBox(l, ren, window, place));
+        add("label", l->GetInput(), labelBox(l, ren, place));
       } else if (auto* c = vtkCaptionActor2D::SafeDownCast(prop)) {
-        add("caption", c->GetCaption(), actorBox(c, ren, place));
+        add("caption", c->GetCaption(), imageBox(actorRect(c, ren), place));
       } else if (auto* legend = vtkLegendBoxActor::SafeDownCast(prop)) {
-        const PixelBox box = actorBox(legend, ren, place);
+        const PixelBox box = imageBox(actorRect(legend, ren), place);
         for (int i = 0; i < legend->GetNumberOfEntries(); ++i)
           add("legend", legend->GetEntryString(i), box);
       } else if (auto* bar = vtkScalarBarActor::SafeDownCast(prop)) {
-        add("colorbar", bar->GetTitle(), actorBox(bar, ren, place));
+        add("colorbar", bar->GetTitle(), imageBox(actorRect(bar, ren), place));
       }
     }
   }

@@ -11,11 +11,26 @@
 #include <csignal>
 #include <cstring>
 #include <filesystem>
+#include <initializer_list>
 #include <mutex>
 
 namespace vtp {
 namespace fs = std::filesystem;
 namespace {
+
+// Whether p lies in one of the folders `roots` ("/proc/", ...), lexically.
+bool under(const fs::path& p, std::initializer_list<const char*> roots) {
+  const std::string s = p.lexically_normal().string();
+  for (const char* root : roots)
+    if (s.rfind(root, 0) == 0) return true;
+  return false;
+}
+
+// Whether p lies in a system folder of devices or process files (/dev/stdout is a link to
+// /proc/self/fd/1: replaced by a regular file, it was gone for every program).
+bool systemPath(const fs::path& p) {
+  return under(p, {"/dev/", "/proc/", "/sys/"});
+}
 
 std::string quoted(const std::string& path) {
   return "\"" + path + "\"";
@@ -65,11 +80,10 @@ void requireInputFile(const std::string& path, const std::string& role, std::uin
   // /proc and /sys files say 0 bytes and are made as they are read (/proc/self/maps was
   // "empty file (0 bytes)"): none is an input.
   std::error_code ec;
-  const std::string real = fs::weakly_canonical(path, ec).string();
-  for (const char* root : {"/proc/", "/sys/"})
-    if (!ec && real.rfind(root, 0) == 0)
-      throw InputError(role + " " + quoted(path) + " is a process's or the system's file, not " +
-                       "a file to read");
+  const fs::path real = fs::weakly_canonical(path, ec);
+  if (!ec && under(real, {"/proc/", "/sys/"}))
+    throw InputError(role + " " + quoted(path) + " is a process's or the system's file, not " +
+                     "a file to read");
   if (static_cast<std::uint64_t>(st.st_size) > maxBytes)
     throw InputError(role + " " + quoted(path) + " is " + std::to_string(st.st_size) +
                      " bytes, above the limit of " + std::to_string(maxBytes));
@@ -103,15 +117,6 @@ std::string readInputFile(const std::string& path, const std::string& role,
 }
 
 namespace {
-
-// Whether p lies in a system folder of devices or process files (/dev/stdout is a link to
-// /proc/self/fd/1: replaced by a regular file, it was gone for every program).
-bool systemPath(const fs::path& p) {
-  const std::string s = p.lexically_normal().string();
-  for (const char* root : {"/dev/", "/proc/", "/sys/"})
-    if (s.rfind(root, 0) == 0) return true;
-  return false;
-}
 
 // The file an output path names: the path itself, or, where it is a symbolic link, the end
 // of its chain of links (the link is kept and its target replaced, as an editor does).
