@@ -6,6 +6,7 @@
 #include "vtp/io/predicate_json.h"
 #include "vtp/scene/procedural.h"
 #include "vtp/scene/scene_loader.h"
+#include "vtp/support/file_paths.h"
 
 namespace vtp::cli {
 namespace {
@@ -47,10 +48,15 @@ SceneSource resolveScene(const std::string& arg) {
   std::error_code ec;
   if (!std::filesystem::exists(arg, ec)) {
     if (isProceduralName(arg)) return procedural(arg, 1);
+    // Not "no such file" when the path cannot be looked up at all (a name over 255 bytes,
+    // a path over 4095, a folder it may not enter): the check names the reason.
+    if (ec && ec != std::errc::no_such_file_or_directory && ec != std::errc::not_a_directory)
+      requireInputFile(arg, "scene");
     std::string names;
     for (const std::string& n : proceduralSceneNames())
       names += (names.empty() ? "" : ", ") + n;
-    throw InputError("\"" + arg + "\": no such file, and not a procedural scene (" + names +
+    throw InputError("\"" + (arg.size() > 200 ? arg.substr(0, 100) + "..." : arg) +
+                     "\": no such file, and not a procedural scene (" + names +
                      "; or gen:NAME[:SEED])");
   }
   SceneSource s;

@@ -112,3 +112,15 @@ vtp_add_test(vtp_shots_test
   LABELS gui
   LIBS vtp_studio_lib)
 target_compile_definitions(vtp_shots_test PRIVATE VTP_DATASETS_DIR="${PROJECT_SOURCE_DIR}/datasets")
+
+# The window's path is `vtp plan`'s, on a real scene (../shared/datasets; skipped without).
+add_executable(vtp_plan_matches_cli_test plan_matches_cli_test.cpp)
+set_target_properties(vtp_plan_matches_cli_test PROPERTIES AUTOMOC ON)
+target_link_libraries(vtp_plan_matches_cli_test PRIVATE vtp_studio_lib Qt5::Test vtp_warnings)
+target_compile_definitions(vtp_plan_matches_cli_test PRIVATE
+  VTP_SCENES_DIR="${PROJECT_SOURCE_DIR}/../shared/datasets/scenes"
+  VTP_CLI_EXE="$<TARGET_FILE:vtp>")
+add_dependencies(vtp_plan_matches_cli_test vtp)
+add_test(NAME gui.plan_matches_cli COMMAND vtp_plan_matches_cli_test)
+set_tests_properties(gui.plan_matches_cli PROPERTIES LABELS gui TIMEOUT 300
+  RESOURCE_LOCK x_display_pointer)

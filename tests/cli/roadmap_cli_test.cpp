@@ -86,6 +86,18 @@ TEST(RoadmapCli, BadInputExitsTwoAndSaysWhy) {
   EXPECT_NE(r.err.find("no such file"), std::string::npos) << r.err;
   r = runVtp(args({"build", "gen:nowhere", "--out", dir + "/x"}, kCoarse));
   EXPECT_EQ(r.exitCode, 2);
+  // A path that cannot be looked up is not "no such file": the reason is named, and the
+  // message quotes the path cut to a readable length (before: 4,205 bytes, "no such file").
+  std::string deep;
+  for (int i = 0; i < 2100; ++i)
+    deep += "a/";
+  for (const std::string& path : {deep + "x.obj", dir + "/" + std::string(300, 'b') + ".obj"}) {
+    r = runVtp(args({"build", path, "--out", dir + "/x"}, kCoarse));
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_NE(r.err.find("File name too long"), std::string::npos) << r.err.substr(0, 400);
+    EXPECT_EQ(r.err.find("no such file"), std::string::npos) << r.err.substr(0, 400);
+    EXPECT_LT(r.err.size(), 400u) << r.err.substr(0, 400);
+  }
 
   ASSERT_EQ(runVtp(args({"build", "maze", "--out", dir + "/m.vtpmap"}, kCoarse)).exitCode, 0);
   std::string bytes = readText(dir + "/m.vtpmap");

@@ -14,3 +14,5 @@ vtp_add_test(vtp_roadmap_view_test
   LIBS vtp_widgets)
 # view_overlay_test.cpp tests the views' private overlay header.
 target_include_directories(vtp_roadmap_view_test PRIVATE ${PROJECT_SOURCE_DIR}/widgets/src)
+target_compile_definitions(vtp_roadmap_view_test PRIVATE
+  VTP_SCENES_DIR="${PROJECT_SOURCE_DIR}/../shared/datasets/scenes")

@@ -15,6 +15,7 @@
 #include <vtkPropCollection.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
+#include <vtkRendererCollection.h>
 #include <vtkScalarBarActor.h>
 #include <vtkTextActor.h>
 #include <vtkWindowToImageFilter.h>
@@ -24,15 +25,18 @@
 #include <array>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <memory>
 #include <set>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "coarse_maze.h"
 #include "vtp/roadmap/build_roadmap.h"
 #include "vtp/scene/procedural.h"
 #include "vtp/scene/ray_scene.h"
+#include "vtp/scene/scene_loader.h"
 #include "vtp/widgets/layers.h"
 #include "vtp/widgets/offscreen.h"
 #include "vtp/widgets/roadmap_view.h"
@@ -551,6 +555,77 @@ TEST(RoadmapView, AnUpAlongTheViewDirectionIsReplacedByAPerpendicularAxis) {
   view.setCamera({0, 0, 10}, {0, 0, 0}, {0, 1, 0});
   view.renderer()->GetActiveCamera()->GetViewUp(up);
   EXPECT_NEAR(up[1], 1.0, 1e-9) << "a good up is kept";
+}
+
+}  // namespace
+}  // namespace vtp
+
+namespace vtp {
+namespace {
+
+// A ceiling above the domain is cut away (a review found the pillars hall showing its
+// ceiling slab and nothing else), on a real scene nobody here modelled, in metres and
+// scaled by 1/1000: parking_garage's decks above a domain that holds its lowest third.
+// From straight above, every pixel the mesh covers lies at or below the domain's top
+// (read back from the depth buffer), and the ground level below is still drawn.
+TEST(RoadmapView, AMeshAboveTheDomainsTopIsCutThereOnARealScene) {
+  const std::string path = std::string(VTP_SCENES_DIR) + "/parking_garage.dae";
+  if (!std::filesystem::exists(path)) GTEST_SKIP() << path << " is absent";
+  const TriangleMesh original = loadScene(path);
+  for (const double scale : {1.0, 0.001}) {
+    TriangleMesh mesh = original;
+    for (Vec3& v : mesh.vertices)
+      v = v * scale;
+    const Aabb b = mesh.bounds();
+    Aabb domain = b;
+    domain.hi.y = b.lo.y + 0.3 * (b.hi.y - b.lo.y);
+    RoadmapView view;
+    view.setScene(mesh, domain, "garage");
+    view.setStage(RoadmapStage::Scene);
+    for (const char* layer : {roadmap_layer::kDomain, roadmap_layer::kLegend, roadmap_layer::kText})
+      view.setLayerVisible(layer, false);
+    vtkNew<vtkRenderWindow> window;
+    window->SetOffScreenRendering(1);
+    window->SetMultiSamples(0);
+    constexpr int kSize = 300;
+    window->SetSize(kSize, kSize);
+    view.attach(window);
+    const Vec3 c = b.center();
+    view.setCamera(c + Vec3{0, 3 * b.size().y, 0}, c, {0, 0, -1});
+    // The scene's renderer alone: the label renderer and the insets clear the depth buffer.
+    window->Render();
+    std::vector<vtkRenderer*> others;
+    vtkRendererCollection* all = window->GetRenderers();
+    all->InitTraversal();
+    while (vtkRenderer* r = all->GetNextItem())
+      if (r != view.renderer()) others.push_back(r);
+    for (vtkRenderer* r : others)
+      window->RemoveRenderer(r);
+    window->Render();
+    std::vector<float> depth(kSize * kSize);
+    window->GetZbufferData(0, 0, kSize - 1, kSize - 1, depth.data());
+    vtkRenderer* ren = view.renderer();
+    double highest = -1e300;
+    int drawn = 0;
+    for (int y = 0; y < kSize; ++y)
+      for (int x = 0; x < kSize; ++x) {
+        const float z = depth[static_cast<std::size_t>(y) * kSize + x];
+        if (z >= 1.0f) continue;  // background
+        ren->SetDisplayPoint(x, y, z);
+        ren->DisplayToWorld();
+        const double* w = ren->GetWorldPoint();
+        highest = std::max(highest, w[1] / w[3]);
+        ++drawn;
+      }
+    view.detach(window);
+    const double height = b.size().y;
+    std::printf(
+        "scale %g: %d pixels drawn, highest at %.4g of the height (the domain's top %.4g)\n", scale,
+        drawn, (highest - b.lo.y) / height, (domain.hi.y - b.lo.y) / height);
+    EXPECT_GT(drawn, kSize * kSize / 10) << "scale " << scale << ": the ground level is drawn";
+    // The depth buffer's resolution: a few thousandths of the depth range.
+    EXPECT_LE(highest, domain.hi.y + 0.01 * height) << "scale " << scale;
+  }
 }
 
 }  // namespace

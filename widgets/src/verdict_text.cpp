@@ -27,7 +27,7 @@ std::string verdictLines(const PredicateResult& r) {
   if (r.thesis.region > 0) out << ", region " << r.thesis.region;
   out << "\n";
   out << "regions13  " << hitWord(r.regions13) << "\n";
-  out << "hull       " << hitWord(r.hull) << "  gap " << format("%.4g", r.gap) << "\n";
+  out << "hull       " << hitWord(r.hull) << "  gap " << format("%.4g", r.gap) << " m\n";
   out << "segment    " << hitWord(r.segment) << "\n";
   out << "sphere     " << (r.sphere ? hitWord(*r.sphere) : "-   ")
       << (r.sphere ? "" : "  (no parent)");
@@ -41,7 +41,7 @@ std::string verdictSummary(const PredicateResult& r) {
   auto word = [](bool b) { return b ? "HIT" : "miss"; };
   out << "thesis " << word(r.thesis.intersects) << " (step " << r.thesis.step << ")"
       << " | regions13 " << word(r.regions13) << " | hull " << word(r.hull) << " (gap "
-      << format("%.3g", r.gap) << ") | segment " << word(r.segment);
+      << format("%.3g", r.gap) << " m) | segment " << word(r.segment);
   if (r.sphere) out << " | sphere " << word(*r.sphere);
   return out.str();
 }

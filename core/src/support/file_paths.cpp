@@ -32,8 +32,12 @@ bool systemPath(const fs::path& p) {
   return under(p, {"/dev/", "/proc/", "/sys/"});
 }
 
+// A path of thousands of bytes is cut in the middle: the message stays readable.
 std::string quoted(const std::string& path) {
-  return "\"" + path + "\"";
+  std::string q = "\"";
+  if (path.size() <= 200) return q.append(path).append("\"");
+  q.append(path, 0, 100).append("...").append(path, path.size() - 60, 60);
+  return q.append("\" (").append(std::to_string(path.size())).append(" bytes)");
 }
 
 // "a folder", "a named pipe", ... for what is not a regular file.

@@ -1,0 +1,171 @@
+// The path the GUI draws is the path `vtp plan` reports, on a real scene nobody here
+// modelled (a review found the GUI's maze path 51.99 m against the CLI's 51.464 m: the GUI
+// smooths with every occlusion map recorded, and that had changed the moves). The roadmap
+// of hospital_floor1_walls is built by `vtp build` with the defaults; each of several
+// queries across the floor, with obstacles on the straight line, is written as a scenario
+// naming that roadmap file, opened in the real window and planned there, and planned by
+// `vtp plan --json`: the coarse and smoothed points must be the same doubles.
+
+#include <QDir>
+#include <QFile>
+#include <QProcess>
+#include <QStatusBar>
+#include <QTemporaryDir>
+#include <QtTest>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "main_window.h"
+#include "plan_controller.h"
+#include "stage_bar.h"
+#include "vtp/io/roadmap_file.h"
+#include "vtp/planning/path.h"
+#include "vtp/widgets/plan_view.h"
+
+using namespace vtp;
+using namespace vtp::studio;
+
+namespace {
+
+nlohmann::json point(const Vec3& p) {
+  return nlohmann::json::array({p.x, p.y, p.z});
+}
+
+// Runs the vtp CLI; its standard output, and the exit code in `code`.
+QByteArray runVtp(const QStringList& args, int& code) {
+  QProcess p;
+  p.start(QStringLiteral(VTP_CLI_EXE), args);
+  if (!p.waitForFinished(300000)) {
+    code = -1;
+    return {};
+  }
+  code = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1;
+  if (code != 0)
+    std::fprintf(stderr, "vtp %s: %s\n", qPrintable(args.join(' ')),
+                 p.readAllStandardError().constData());
+  return p.readAllStandardOutput();
+}
+
+}  // namespace
+
+class PlanMatchesCliTest : public QObject {
+  Q_OBJECT
+
+ private slots:
+  void theWindowsPathIsVtpPlansOnARealScene();
+};
+
+void PlanMatchesCliTest::theWindowsPathIsVtpPlansOnARealScene() {
+  const std::string scene = std::string(VTP_SCENES_DIR) + "/hospital_floor1_walls.dae";
+  if (!std::filesystem::exists(scene)) QSKIP("the shared hospital_floor1_walls.dae is absent");
+  QTemporaryDir dir;
+  QVERIFY(dir.isValid());
+  const QString mapPath = dir.filePath("hospital.vtpmap");
+  int code = 0;
+  runVtp({"build", QString::fromStdString(scene), "--out", mapPath}, code);
+  QCOMPARE(code, 0);
+  const Roadmap map = readRoadmap(mapPath.toStdString());
+
+  // Queries: pairs of sphere centres of the largest component, far apart along the floor's
+  // long axis, the focus at a sphere midway, two obstacles on the straight line.
+  std::vector<std::size_t> count(map.componentCount, 0);
+  for (const std::uint32_t c : map.component)
+    ++count[c];
+  const auto biggest =
+      static_cast<std::uint32_t>(std::max_element(count.begin(), count.end()) - count.begin());
+  std::vector<std::uint32_t> spheres;
+  for (std::size_t p = 0; p < map.portals.size(); ++p)
+    if (map.component[p] == biggest) spheres.push_back(map.portals[p].sphereA);
+  std::sort(spheres.begin(), spheres.end());
+  spheres.erase(std::unique(spheres.begin(), spheres.end()), spheres.end());
+  const Vec3 ext = map.domain.size();
+  const int axis = ext.x >= ext.z ? 0 : 2;
+  const auto along = [&](std::uint32_t s) {
+    return axis == 0 ? map.spheres[s].center.x : map.spheres[s].center.z;
+  };
+  std::sort(spheres.begin(), spheres.end(),
+            [&](std::uint32_t a, std::uint32_t b) { return along(a) < along(b); });
+  QVERIFY(spheres.size() > 200);
+
+  MainWindow window;
+  window.setQuiet(true);
+  window.resize(1200, 800);
+  window.show();
+  QVERIFY(QTest::qWaitForWindowExposed(&window));
+  constexpr int kQueries = 6;
+  int compared = 0, withMaps = 0;
+  for (int k = 0; k < kQueries; ++k) {
+    // Start from the first tenth, goal from the last, each query another pair.
+    const std::size_t n = spheres.size();
+    const std::uint32_t a = spheres[(k * 37) % (n / 10)];
+    const std::uint32_t b = spheres[n - 1 - (k * 53) % (n / 10)];
+    const std::uint32_t f = spheres[n / 2 + (k * 71) % (n / 5) - n / 10];
+    const Vec3 start = map.spheres[a].center, goal = map.spheres[b].center;
+    nlohmann::json s = {{"scene", {{"file", scene}}},
+                        {"roadmap", {{"file", "hospital.vtpmap"}}},
+                        {"camera_radius", map.cameraRadius},
+                        {"start", point(start)},
+                        {"goal", point(goal)},
+                        {"focus", point(map.spheres[f].center)},
+                        {"alpha", 2.0},
+                        {"strategy", "hull"},
+                        {"obstacles", nlohmann::json::array()}};
+    for (const double t : {0.35, 0.65})
+      s["obstacles"].push_back({{"center", point(start + (goal - start) * t)}, {"radius", 0.4}});
+    const QString scenario = dir.filePath(QString("query%1.json").arg(k));
+    {
+      QFile file(scenario);
+      QVERIFY(file.open(QIODevice::WriteOnly));
+      file.write(QByteArray::fromStdString(s.dump(1)));
+    }
+    const QByteArray out = runVtp({"plan", scenario, "--json"}, code);
+    if (code == 3) continue;  // no path: nothing to compare
+    QCOMPARE(code, 0);
+    const nlohmann::json cli = nlohmann::json::parse(out.toStdString());
+
+    QVERIFY2(window.openScenarioFile(scenario), qPrintable(window.lastError()));
+    QTRY_VERIFY_WITH_TIMEOUT(window.roadmap() != nullptr, 30000);
+    window.stageBar()->setStage("smoothing");
+    PlanController* pc = window.planController();
+    QTRY_VERIFY_WITH_TIMEOUT(
+        !pc->busy() && pc->latest() && pc->latest()->generation == pc->requestedGeneration(),
+        30000);
+    const PlanRecords& gui = *pc->latest();
+    const std::string where = "query " + std::to_string(k) + " (spheres " + std::to_string(a) +
+                              " -> " + std::to_string(b) + ", focus " + std::to_string(f) + ")";
+    const auto same = [&](const std::vector<Vec3>& shown, const nlohmann::json& reported,
+                          const char* what) {
+      QVERIFY2(shown.size() == reported.size(),
+               qPrintable(QString("%1: %2 points in the window, %3 from vtp plan")
+                              .arg(QString::fromStdString(where + ", " + what))
+                              .arg(shown.size())
+                              .arg(reported.size())));
+      for (std::size_t i = 0; i < shown.size(); ++i) {
+        const Vec3 r{reported[i][0].get<double>(), reported[i][1].get<double>(),
+                     reported[i][2].get<double>()};
+        QVERIFY2(distance(shown[i], r) == 0.0,
+                 qPrintable(QString::fromStdString(where + ", " + what + ": point " +
+                                                   std::to_string(i) + " differs by " +
+                                                   std::to_string(distance(shown[i], r)))));
+      }
+    };
+    same(pathPoints(gui.result.coarse), cli["coarse"], "coarse");
+    same(gui.smoothed.points, cli["path"], "smoothed");
+    ++compared;
+    withMaps += gui.smoothing.maps.size() > 0 ? 1 : 0;
+  }
+  std::printf("%d of %d queries compared, %d with occlusion maps shown\n", compared, kQueries,
+              withMaps);
+  QVERIFY(compared >= 4);
+  QVERIFY(withMaps >= 1);  // else the GUI's extra maps were never in play
+}
+
+QTEST_MAIN(PlanMatchesCliTest)
+#include "plan_matches_cli_test.moc"
