@@ -13,6 +13,10 @@
 #include <sstream>
 #include <string>
 
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 namespace vtp {
 namespace {
 
@@ -351,6 +355,67 @@ TEST(SceneLoader, AnImportBeyondItsMemoryLimitIsStopped) {
   }
   o.memoryLimitBytes = 0;  // the default budget imports it
   EXPECT_EQ(loadScene(obj, o).triangles.size(), 12u);
+}
+
+// The importer runs in a child process; the child dies with its parent. Before, a `vtp
+// build` killed by its pid left the importer running on its own, without the parent's
+// time limit (the fourth hostile campaign). Here a process imports a mesh that takes
+// assimp seconds, is killed with SIGKILL as soon as its importer child exists, and the
+// child must be gone (or a zombie) within 1 s.
+bool alive(pid_t pid) {
+  std::ifstream stat("/proc/" + std::to_string(pid) + "/stat");
+  std::string text;
+  if (!std::getline(stat, text)) return false;
+  const std::size_t close = text.rfind(')');
+  return close != std::string::npos && close + 2 < text.size() && text[close + 2] != 'Z' &&
+         text[close + 2] != 'X';
+}
+
+TEST(SceneLoader, TheImporterDiesWithItsParent) {
+  const TempDir dir;
+  // A 1000 x 1000 grid of quads: 1M vertices, 2M triangles, about 60 MB of OBJ (assimp
+  // takes seconds).
+  std::ostringstream obj;
+  constexpr int kN = 1000;
+  for (int i = 0; i < kN; ++i)
+    for (int j = 0; j < kN; ++j)
+      obj << "v " << i << " " << ((i * 7 + j * 3) % 5) * 0.1 << " " << j << "\n";
+  for (int i = 0; i + 1 < kN; ++i)
+    for (int j = 0; j + 1 < kN; ++j) {
+      const int a = i * kN + j + 1, b = a + 1, c = a + kN, d = c + 1;
+      obj << "f " << a << " " << b << " " << d << "\nf " << a << " " << d << " " << c << "\n";
+    }
+  const std::string path = dir.file("grid.obj", obj.str());
+  const pid_t parent = ::fork();
+  ASSERT_GE(parent, 0);
+  if (parent == 0) {
+    try {
+      loadScene(path);
+    } catch (...) {
+    }
+    ::_exit(0);
+  }
+  // Its importer child, from /proc (the parent's only child).
+  pid_t child = 0;
+  const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+  while (child == 0 && std::chrono::steady_clock::now() < until) {
+    std::ifstream children("/proc/" + std::to_string(parent) + "/task/" + std::to_string(parent) +
+                           "/children");
+    if (!(children >> child)) child = 0;
+    if (child == 0) ::usleep(2000);
+  }
+  // Into its import (past the child's check that its parent still lives), then killed.
+  ::usleep(300000);
+  ::kill(parent, SIGKILL);
+  int status = 0;
+  ::waitpid(parent, &status, 0);
+  ASSERT_NE(child, 0) << "no importer child appeared";
+  const auto killed = std::chrono::steady_clock::now();
+  while (alive(child) && std::chrono::steady_clock::now() - killed < std::chrono::seconds(1))
+    ::usleep(5000);
+  const bool survived = alive(child);
+  if (survived) ::kill(child, SIGKILL);
+  EXPECT_FALSE(survived) << "the importer " << child << " outlived its parent by 1 s";
 }
 
 // --- the shared real scenes (../shared/datasets/scenes, datasets/README.md there) ---------
