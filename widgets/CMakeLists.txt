@@ -40,6 +40,7 @@ add_library(vtp_widgets
   src/verdict_text.cpp
   src/offscreen.cpp
   src/compare_view.cpp
+  src/component_rank.cpp
   src/explain.cpp
   src/explain_predicate.cpp
   src/view_overlay.cpp

@@ -167,7 +167,13 @@ void renderShot(const Shot& shot, ScenarioCache& cache, const std::string& png) 
   } else if (isRoadmapStage(shot.stage)) {
     renderRoadmap(shot, cache, png);
   } else {
-    renderCaseToPng(loadCase(shot.scenario, shot.caseId), shot.step, shot.width, shot.height, png);
+    // A step past the case's last is refused, as in the other stages (it was drawn as the
+    // last step, so "step 99" showed step 4 and said so only in the picture).
+    const PredicateCase c = loadCase(shot.scenario, shot.caseId);
+    PredicateView steps;
+    steps.setCase(c);
+    checkStep(shot.step, steps.stepCount(), shot, "");
+    renderCaseToPng(c, shot.step, shot.width, shot.height, png);
   }
 }
 

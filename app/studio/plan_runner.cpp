@@ -81,6 +81,19 @@ std::shared_ptr<PlanRecords> runPlan(const Planner& planner, const Query& q,
         r->flightFrames = flight.frames;
         r->flightReplans = flight.replans;
         r->flightFailedReplans = flight.failedReplans;
+        r->flightExpanded = flight.expanded;
+        r->flightEdgesTested = flight.edgesTested;
+        r->flightEdgesBlocked = flight.edgesBlocked;
+        MetricsInput fm;
+        fm.scene = &planner.scene();
+        fm.focus = q.focus;
+        fm.obstacles = obstacles;
+        std::vector<Vec3> points;
+        for (const CameraFrame& f : flight.frames) {
+          points.push_back(f.position);
+          fm.times.push_back(f.t);
+        }
+        r->flightMetrics = measurePath(points, fm);
       }
     }
     // Certified as `vtp plan` certifies it.

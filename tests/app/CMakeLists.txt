@@ -28,6 +28,11 @@ add_error_test(studio.plan_step_out_of_range EXIT 2 LABELS gui
   MATCH "--step 100000: the camera stage of .*maze-plan\\.json has steps 0 to 180"
   COMMAND $<TARGET_FILE:vtp-studio> --stage camera --step 100000
           --scenario ${scenarios}/maze-plan.json --screenshot ${never})
+# So is a predicate step past the case's last (it was drawn as the last step).
+add_error_test(studio.predicate_step_out_of_range EXIT 2 LABELS gui
+  MATCH "--step 99: the predicate stage of .*ccc-disjoint\\.json has steps 0 to 4"
+  COMMAND $<TARGET_FILE:vtp-studio> --stage predicate --step 99
+          ${PROJECT_SOURCE_DIR}/datasets/predicate/ccc-disjoint.json --screenshot ${never})
 # --compare needs a known strategy and a plan stage.
 add_error_test(studio.compare_bad_strategy EXIT 2 LABELS gui
   MATCH "--compare: unknown strategy \"nonsense\" \\(thesis, regions13, hull"

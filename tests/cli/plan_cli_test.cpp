@@ -184,6 +184,24 @@ TEST(PlanCli, BadInputExitsTwoAndNoPathExitsThree) {
   EXPECT_EQ(j["reason_code"], "start_inside_geometry") << j["reason"];
 }
 
+// The sphere strategy closes whole spheres, mostly before any edge is tested: its "obstacles
+// block every path" beside "0 edges blocked" read as a contradiction (a review), so the
+// reason counts the closed spheres. maze-plan's two obstacles close its one passage.
+TEST(PlanCli, TheSphereStrategysNoPathCountsTheSpheresItCloses) {
+  const std::string dir = freshTempDir("plan_cli_sphere");
+  const ProcessResult r =
+      runVtp({"plan", VTP_SCENARIOS_DIR "/maze-plan.json", "--strategy", "sphere", "--alpha", "0",
+              "--json", "--cache", dir + "/maze-plan.vtpmap"});
+  ASSERT_EQ(r.exitCode, 3) << r.out << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["reason_code"], "obstacles_block_every_path") << j["reason"];
+  const std::string reason = j["reason"].get<std::string>();
+  const std::size_t at = reason.find(" meets, ");
+  ASSERT_NE(at, std::string::npos) << reason;
+  EXPECT_GT(std::stoi(reason.substr(at + 8)), 0) << reason;
+  EXPECT_NE(reason.find("spheres here"), std::string::npos) << reason;
+}
+
 // A roadmap file the scenario names is the user's: `vtp plan` loads it when it fits, refuses
 // it (exit 2, naming both radii or the scene, and the command that builds a fitting one)
 // when it does not, and never rewrites it: its bytes are the same after every run.

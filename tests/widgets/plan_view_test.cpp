@@ -30,6 +30,20 @@ TEST(ComparisonRows, NoPathAndValues) {
   EXPECT_EQ(rows[0].b, "no path");
   EXPECT_EQ(rows[1].a, "50.0");
   EXPECT_EQ(planLabel(a), "thesis, alpha 2.0");
+  // A plan without a path still shows how far its search went (the sphere strategy's "no
+  // path" rows hid its 1 expansion and 45 edge tests).
+  b.result.expanded = 1;
+  b.result.edgesTested = 45;
+  const auto again = comparisonRows(a, b);
+  const auto find = [&](const std::string& name) {
+    for (const ComparisonRow& r : again)
+      if (r.name == name) return r.b;
+    return std::string("absent");
+  };
+  EXPECT_EQ(find("expanded"), "1");
+  EXPECT_EQ(find("edges tested"), "45");
+  EXPECT_EQ(find("edges blocked"), "0");
+  EXPECT_EQ(find("length (m)"), "no path");
 }
 
 TEST(CompareView, TwoLabelledSidesShareOneCameraAndStep) {

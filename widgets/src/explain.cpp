@@ -7,6 +7,7 @@
 #include <numbers>
 #include <optional>
 
+#include "component_rank.h"
 #include "view_text.h"
 #include "vtp/geometry/segment.h"
 #include "vtp/planning/path.h"
@@ -165,9 +166,10 @@ Explanation explainRoadmapStep(const Roadmap& map, RoadmapStage stage, int step)
                "length " +
                num(g.length) + " m.";
       if (g.portalA < map.component.size())
-        e.text += "\n\nThey belong to component " + std::to_string(map.component[g.portalA]) +
-                  " (of " + view_text::counted(map.componentCount, "component", "components") +
-                  "); a start and a goal in different components have no path.";
+        e.text += "\n\nThey belong to " + componentOfPortal(map, rankComponents(map), g.portalA) +
+                  ", of " + view_text::counted(map.componentCount, "component", "components") +
+                  " numbered by size as in the legend; a start and a goal in different "
+                  "components have no path.";
       return e;
     }
     case RoadmapStage::Visibility: {

@@ -278,7 +278,19 @@ void Search::run() {
       relaxGroup(u, gu, spheres[1], impl_.adjacentSplit[u], impl_.adjacentBegin[u + 1]);
   }
   if (!sc.node(goalNode).closed) {
-    fail(NoPathReason::ObstaclesBlockEveryPath, "obstacles block every path from start to goal");
+    std::string why = "obstacles block every path from start to goal";
+    // The sphere strategy closes whole spheres, mostly before any edge test runs (the
+    // refinement leaves them out): "0 edges blocked" beside this reason needs the count.
+    if (q_.strategy == Strategy::Sphere && !inflated_.empty()) {
+      std::size_t closed = 0;
+      for (std::uint32_t sphere = 0; sphere < map_.spheres.size(); ++sphere)
+        closed += meetsObstacle(sphere) ? 1 : 0;
+      why +=
+          "; the sphere strategy closes every sphere an obstacle (inflated by the camera "
+          "radius) meets, " +
+          std::to_string(closed) + (closed == 1 ? " sphere" : " spheres") + " here";
+    }
+    fail(NoPathReason::ObstaclesBlockEveryPath, why);
     return;
   }
 

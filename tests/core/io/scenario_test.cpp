@@ -257,6 +257,31 @@ TEST(Scenario, ShippedScenariosAreInFreeSpace) {
   }
 }
 
+// Every shipped scenario's obstacles start in free space: a ball that starts inside a wall
+// (rooms' O2 did, by 0.2 m, and the pictures showed it through the partition) is no scene
+// a student should be shown.
+TEST(Scenario, ShippedObstaclesStartClearOfTheGeometry) {
+  const fs::path dir = fs::path(VTP_DATASETS_DIR) / "scenarios";
+  int checked = 0;
+  for (const fs::directory_entry& e : fs::directory_iterator(dir)) {
+    if (e.path().extension() != ".json") continue;
+    SCOPED_TRACE(e.path().filename().string());
+    const Scenario s = readScenario(e.path().string());
+    const TriangleMesh mesh = loadScenarioScene(s);
+    const RayScene scene(mesh);
+    for (std::size_t i = 0; i < s.obstacles.size(); ++i) {
+      const Vec3 c = s.obstacles[i].centerAt(0.0);
+      const double r = s.obstacles[i].radius;
+      EXPECT_FALSE(scene.inside(c)) << "obstacle " << i;
+      const double gap = scene.distanceToGeometry(c, 100.0) - r;
+      EXPECT_GE(gap, 0.0) << "obstacle " << i << " at (" << c.x << ", " << c.y << ", " << c.z
+                          << "), radius " << r << ": " << -gap << " m into the geometry";
+      ++checked;
+    }
+  }
+  EXPECT_GE(checked, 10);
+}
+
 }  // namespace
 }  // namespace vtp
 

@@ -33,7 +33,12 @@ void PlanView::Impl::drawOcclusionMap(const SmoothingRecord::Step* current, int 
   // The selected occlusion map, on its disk: the current step's node's, else the most
   // informative one (cut by a frustum, partly visible).
   int m = selectedMap;
+  // Why this map: the caption says whose it is (a review found a skip step showing the map
+  // of a node moved steps before, as if it were the step's own).
+  std::string why = " (selected)";
   if (m < 0 || m >= static_cast<int>(rec.maps.size())) {
+    why = " (most telling of " + std::to_string(rec.maps.size()) +
+          (current != nullptr && current->kind == Kind::Skip ? "; skips use none)" : ")");
     m = rec.maps.empty() ? -1 : 0;
     int bestScore = -1;
     for (std::size_t k = 0; k < rec.maps.size(); ++k) {
@@ -47,7 +52,10 @@ void PlanView::Impl::drawOcclusionMap(const SmoothingRecord::Step* current, int 
     }
     if (current != nullptr && current->kind != Kind::Skip)
       for (std::size_t k = 0; k < rec.maps.size(); ++k)
-        if (rec.maps[k].owner == current->owner) m = static_cast<int>(k);
+        if (rec.maps[k].owner == current->owner) {
+          m = static_cast<int>(k);
+          why = " (this step's node)";
+        }
   }
   if (m < 0) return;
   const OcclusionMap& om = rec.maps[static_cast<std::size_t>(m)].map;
@@ -249,10 +257,14 @@ void PlanView::Impl::drawOcclusionMap(const SmoothingRecord::Step* current, int 
   }
   entries.push_back({"occlusion map (panel: face-on)", kTexelVisible});
   captionLine = "occlusion map of portal " +
-                std::to_string(rec.maps[static_cast<std::size_t>(m)].portal) + ": " +
+                std::to_string(rec.maps[static_cast<std::size_t>(m)].portal) + why + ": " +
                 std::to_string(om.visibleCount()) + " of " + std::to_string(om.usedCount()) +
-                " texels visible, " + std::to_string(om.frustumCount()) + " in frusta, " +
-                std::to_string(cuts.size()) + " conic cut" + (cuts.size() == 1 ? "" : "s");
+                " texels visible";
+  // Frusta and cuts where there are any (the panel's legend names their colours).
+  if (om.frustumCount() > 0) captionLine += ", " + std::to_string(om.frustumCount()) + " in frusta";
+  if (!cuts.empty())
+    captionLine +=
+        ", " + std::to_string(cuts.size()) + " conic cut" + (cuts.size() == 1 ? "" : "s");
 }
 
 }  // namespace vtp

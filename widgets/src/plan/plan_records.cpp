@@ -45,13 +45,16 @@ std::vector<ComparisonRow> comparisonRows(const PlanRecords& a, const PlanRecord
                                           bool timings) {
   std::vector<ComparisonRow> rows;
   auto ok = [](const PlanRecords& r) { return r.result.status == PlanResult::Status::Ok; };
-  auto cell = [&](const PlanRecords& r, double v, int digits) {
-    if (!ok(r)) return std::string("no path");
+  // The path's metrics need a path; the search's counts are there either way (a plan
+  // without a path still says how far its search went).
+  auto cell = [&](const PlanRecords& r, double v, int digits, bool search = false) {
+    if (!ok(r) && !search) return std::string("no path");
     if (std::isinf(v)) return std::string("none");
     return fixed(v, digits);
   };
-  auto row = [&](const char* n, double va, double vb, int digits, double scale = 1.0) {
-    rows.push_back({n, cell(a, va * scale, digits), cell(b, vb * scale, digits)});
+  auto row = [&](const char* n, double va, double vb, int digits, double scale = 1.0,
+                 bool search = false) {
+    rows.push_back({n, cell(a, va * scale, digits, search), cell(b, vb * scale, digits, search)});
   };
   const PathMetrics& ma = a.smoothedMetrics;
   const PathMetrics& mb = b.smoothedMetrics;
@@ -60,11 +63,13 @@ std::vector<ComparisonRow> comparisonRows(const PlanRecords& a, const PlanRecord
   row("clearance static (m)", ma.clearanceStatic, mb.clearanceStatic, 3);
   row("clearance obstacles (m)", ma.clearanceObstacles, mb.clearanceObstacles, 3);
   row("smoothness (rad/m)", ma.smoothness, mb.smoothness, 3);
-  row("expanded", static_cast<double>(a.result.expanded), static_cast<double>(b.result.expanded),
-      0);
+  row("expanded", static_cast<double>(a.result.expanded), static_cast<double>(b.result.expanded), 0,
+      1.0, true);
+  row("edges tested", static_cast<double>(a.result.edgesTested),
+      static_cast<double>(b.result.edgesTested), 0, 1.0, true);
   row("edges blocked", static_cast<double>(a.result.edgesBlocked),
-      static_cast<double>(b.result.edgesBlocked), 0);
-  if (timings) row("search (ms)", a.result.searchMs, b.result.searchMs, 2);
+      static_cast<double>(b.result.edgesBlocked), 0, 1.0, true);
+  if (timings) row("search (ms)", a.result.searchMs, b.result.searchMs, 2, 1.0, true);
   return rows;
 }
 

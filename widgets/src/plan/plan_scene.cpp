@@ -115,13 +115,34 @@ void PlanView::Impl::rebuild() {
       }
     }
     if (r.status == PlanResult::Status::Ok) {
+      // What each number measures is named: the stages draw the coarse path, the smoothed
+      // one or the camera's flight, and the counts line said "length" of the smoothed path
+      // beside a coarse path drawn.
+      const auto pct = [](double v) { return fixed(v * 100, 0) + " % visible"; };
+      const PathMetrics& c = plan->coarseMetrics;
       const PathMetrics& m = plan->smoothedMetrics;
-      countsLine = "length " + fixed(m.length) + " m   visibility " + fixed(m.visibility * 100, 0) +
-                   " %   expanded " + std::to_string(r.expanded) + "   edges " +
-                   std::to_string(r.edgesTested) + " tested, " + std::to_string(r.edgesBlocked) +
-                   " blocked";
+      if (stage == PlanStage::Camera && plan->flightMetrics) {
+        const PathMetrics& f = *plan->flightMetrics;
+        std::size_t seen = 0;
+        for (const std::uint8_t v : plan->frameFocusVisible)
+          seen += v;
+        const double frames =
+            static_cast<double>(std::max<std::size_t>(1, plan->frameFocusVisible.size()));
+        countsLine = "flight " + fixed(f.length) + " m, " + pct(f.visibility) + " (focus seen in " +
+                     fixed(100.0 * static_cast<double>(seen) / frames, 0) + " % of the frames)   " +
+                     std::to_string(plan->flightReplans) + " replans: expanded " +
+                     std::to_string(plan->flightExpanded) + ", edges " +
+                     std::to_string(plan->flightEdgesTested) + " tested, " +
+                     std::to_string(plan->flightEdgesBlocked) + " blocked";
+      } else {
+        countsLine = "coarse " + fixed(c.length) + " m, " + pct(c.visibility) + "   smoothed " +
+                     fixed(m.length) + " m, " + pct(m.visibility) + "   expanded " +
+                     std::to_string(r.expanded) + "   edges " + std::to_string(r.edgesTested) +
+                     " tested, " + std::to_string(r.edgesBlocked) + " blocked";
+      }
       // The heuristic's refinement (planner.h, Heuristic), when the search ran that long.
-      if (r.staticSettled > 0)
+      const bool flightShown = stage == PlanStage::Camera && plan->flightMetrics.has_value();
+      if (r.staticSettled > 0 && !flightShown)
         refineLine = "heuristic refined after expansion " +
                      std::to_string(refinementStart(plan->query.staticRefineAfter)) +
                      " by a static A* from the goal: " + std::to_string(r.staticSettled) +

@@ -10,6 +10,7 @@
 #include <optional>
 #include <sstream>
 
+#include "../component_rank.h"
 #include "../view_text.h"
 #include "roadmap_view_impl.h"
 
@@ -206,7 +207,8 @@ std::string describePick(const Roadmap& map, const RoadmapPick& p) {
           << "center " << vec(q.disk.center) << "\n"
           << "normal " << vec(q.disk.normal) << "\n"
           << "radius " << fixed(q.disk.radius, 3) << " m\n";
-      if (p.index < map.component.size()) out << "component " << map.component[p.index] << "\n";
+      if (p.index < map.component.size())
+        out << componentOfPortal(map, rankComponents(map), p.index) << "\n";
       std::size_t degree = 0;
       for (const GraphEdge& e : map.edges)
         if (e.portalA == p.index || e.portalB == p.index) ++degree;
@@ -223,7 +225,8 @@ std::string describePick(const Roadmap& map, const RoadmapPick& p) {
           << "portals " << e.portalA << " and " << e.portalB << "\n"
           << "parent sphere " << e.sphere << "\n"
           << "length " << fixed(e.length, 3) << " m\n";
-      if (e.portalA < map.component.size()) out << "component " << map.component[e.portalA] << "\n";
+      if (e.portalA < map.component.size())
+        out << componentOfPortal(map, rankComponents(map), e.portalA) << "\n";
       break;
     }
   }

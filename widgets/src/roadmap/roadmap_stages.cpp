@@ -3,6 +3,7 @@
 
 #include <algorithm>
 
+#include "../component_rank.h"
 #include "../view_text.h"
 #include "roadmap_view_impl.h"
 
@@ -119,19 +120,9 @@ void RoadmapView::Impl::rankComponents() {
   componentRank.clear();
   componentSize.clear();
   if (!map) return;
-  std::vector<std::size_t> size(map->componentCount, 0);
-  for (std::uint32_t c : map->component)
-    if (c < size.size()) ++size[c];
-  std::vector<std::uint32_t> order(size.size());
-  for (std::uint32_t i = 0; i < order.size(); ++i)
-    order[i] = i;
-  std::stable_sort(order.begin(), order.end(),
-                   [&](std::uint32_t a, std::uint32_t b) { return size[a] > size[b]; });
-  componentRank.assign(size.size(), 0);
-  for (std::uint32_t r = 0; r < order.size(); ++r) {
-    componentRank[order[r]] = r;
-    componentSize.push_back(size[order[r]]);
-  }
+  ComponentRanks ranks = vtp::rankComponents(*map);  // the numbering Explain and picks use
+  componentRank = std::move(ranks.rank);
+  componentSize = std::move(ranks.size);
 }
 
 void RoadmapView::Impl::rebuild() {

@@ -84,6 +84,10 @@ struct PlanRecords {
   }
   PathMetrics coarseMetrics;
   PathMetrics smoothedMetrics;
+  // With a flight: its frames measured as `vtp plan --time` measures them (the obstacles at
+  // each frame's time), and the search counts over all its plans.
+  std::optional<PathMetrics> flightMetrics;
+  std::uint64_t flightExpanded = 0, flightEdgesTested = 0, flightEdgesBlocked = 0;
   PathProfile coarseProfile;
   PathProfile smoothedProfile;
   double totalMs = 0.0;
