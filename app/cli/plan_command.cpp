@@ -487,7 +487,23 @@ int runPlan(const PlanOptions& o, std::ostream& out, std::ostream& err) {
       if (!o.trajectoryPath.empty() && !frames.empty()) out << "wrote " << o.trajectoryPath << '\n';
     }
     if (exitCode == kExitInternal) err << "vtp plan: " << reason << '\n';
-    if (o.check) return checkClaims(s, j, o.scenario, err);
+    if (o.check) {
+      const int claims = checkClaims(s, j, o.scenario, err);
+      // A failed certificate (4) or an obstacle hit (5) is not for the claims to pass over:
+      // it wins unless a claim expects exactly that status (a scenario that shows a cheaper
+      // strategy hitting an obstacle). Before, claims on other fields exited 0.
+      if (exitCode == kExitInternal || exitCode == kExitObstacleHit) {
+        const bool expected = std::any_of(s.expect.begin(), s.expect.end(), [&](const ScenarioClaim& c) {
+          return c.field == "status" && c.isText && c.text == status;
+        });
+        if (!expected) {
+          err << "vtp plan: --check: the plan's status is " << status << " (exit " << exitCode
+              << "), which no claim of " << o.scenario << " expects\n";
+          return exitCode;
+        }
+      }
+      return claims;
+    }
     return exitCode;
   } catch (const std::exception& e) {
     err << "vtp plan: " << errorText(e) << '\n';

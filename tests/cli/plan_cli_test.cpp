@@ -184,6 +184,34 @@ TEST(PlanCli, BadInputExitsTwoAndNoPathExitsThree) {
   EXPECT_EQ(j["reason_code"], "start_inside_geometry") << j["reason"];
 }
 
+// --check does not pass over a failed plan: a flight whose camera meets an obstacle
+// (exit 5) exited 0 under --check when the scenario's claims were about other fields (the
+// fifth hostile campaign). Exit 5 stands unless a claim expects status "obstacle_hit".
+TEST(PlanCli, CheckKeepsTheExitCodeOfAFailedPlan) {
+  const std::string dir = freshTempDir("plan_cli_check_fail");
+  const auto edit = [](const char* status) {
+    return [status](nlohmann::json& j) {
+      j["obstacles"] = nlohmann::json::parse(R"([
+        {"center": [5.3, 1.2, 7.5], "radius": 0.4, "velocity": [0.2, 0, 0]},
+        {"center": [8, 1.2, 8], "radius": 0.4,
+         "keyframes": [{"t": 0, "center": [8, 1.2, 8]}, {"t": 5, "center": [8, 1.2, 3]}]}])");
+      j["expect"] = {{"roadmap.spheres", {{"at_most", 400}}}};
+      if (status != nullptr) j["expect"]["status"] = status;
+    };
+  };
+  const std::string cache = dir + "/maze-small.vtpmap";
+  ProcessResult r = runVtp({"plan", scenario(dir, "other", edit(nullptr)), "--time", "3", "--json",
+                            "--cache", cache});
+  ASSERT_EQ(r.exitCode, 5) << "the flight this test needs: " << r.out.substr(0, 300) << r.err;
+  r = runVtp({"plan", scenario(dir, "other", edit(nullptr)), "--time", "3", "--check", "--cache",
+              cache});
+  EXPECT_EQ(r.exitCode, 5) << r.err;
+  EXPECT_NE(r.err.find("which no claim"), std::string::npos) << r.err;
+  r = runVtp({"plan", scenario(dir, "expected", edit("obstacle_hit")), "--time", "3", "--check",
+              "--cache", cache});
+  EXPECT_EQ(r.exitCode, 0) << r.err;
+}
+
 // The sphere strategy closes whole spheres, mostly before any edge is tested: its "obstacles
 // block every path" beside "0 edges blocked" read as a contradiction (a review), so the
 // reason counts the closed spheres. maze-plan's two obstacles close its one passage.
