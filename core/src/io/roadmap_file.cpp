@@ -22,6 +22,7 @@
 #include <type_traits>
 
 #include "vtp/io/predicate_json.h"
+#include "vtp/roadmap/portal_graph.h"
 #include "vtp/visibility/visibility_builder.h"
 
 namespace vtp {
@@ -410,6 +411,78 @@ Roadmap decodeSections(const char* payload, std::uint64_t payloadSize, std::uint
                        std::optional<std::uint64_t> expectedSceneHash,
                        const std::shared_ptr<const MappedFile>& backing);
 
+// Geometry (a file with valid checksums may still hold any values): what the builder
+// derives is what the file says. Every portal is where its two spheres meet, every edge as
+// long as its portals lie apart, the components are the edges' own, the spheres within
+// r_max and with centres in the domain. A file whose portal centres were moved far away made
+// the planner's heuristic inconsistent (7 minutes in the search, then "a bug"); edges of
+// length 0 planned a path of a tenth of its cost; one component per portal said "different
+// components" for a connected pair (the fifth hostile campaign).
+void checkGeometry(const Roadmap& map, const std::string& source) {
+  Reader geo(nullptr, 0, source, "geometry");
+  const auto near = [](double a, double b, double scale) {
+    return std::abs(a - b) <= 1e-9 * (1.0 + scale);
+  };
+  const double rMax = map.params.rMax;
+  const Aabb& d = map.domain;
+  const double slack =
+      1e-9 * (1.0 + std::max({std::abs(d.lo.x), std::abs(d.lo.y), std::abs(d.lo.z),
+                              std::abs(d.hi.x), std::abs(d.hi.y), std::abs(d.hi.z)}));
+  for (std::size_t i = 0; i < map.spheres.size(); ++i) {
+    const Ball& b = map.spheres[i];
+    if (b.radius > rMax * (1.0 + 1e-9))
+      geo.fail("sphere " + std::to_string(i) + "'s radius " + fmt(b.radius) + " is above r_max " +
+               fmt(rMax));
+    const Vec3& c = b.center;
+    if (c.x < d.lo.x - slack || c.y < d.lo.y - slack || c.z < d.lo.z - slack ||
+        c.x > d.hi.x + slack || c.y > d.hi.y + slack || c.z > d.hi.z + slack)
+      geo.fail("sphere " + std::to_string(i) + "'s centre (" + fmt(c.x) + ", " + fmt(c.y) + ", " +
+               fmt(c.z) + ") lies outside the domain");
+  }
+  for (std::size_t i = 0; i < map.portals.size(); ++i) {
+    const Portal& p = map.portals[i];
+    const Ball& a = map.spheres[p.sphereA];
+    const Ball& b = map.spheres[p.sphereB];
+    const std::optional<Disk> meet =
+        p.sphereA == p.sphereB ? std::nullopt : intersectionCircle(a, b);
+    const double scale = std::max({a.radius, b.radius, length(a.center), length(b.center)});
+    if (!meet || !(distance(meet->center, p.disk.center) <= 1e-9 * (1.0 + scale)) ||
+        !near(meet->radius, p.disk.radius, scale) ||
+        !(distance(meet->normal, p.disk.normal) <= 1e-9))
+      geo.fail("portal " + std::to_string(i) + " is not where its spheres " +
+               std::to_string(p.sphereA) + " and " + std::to_string(p.sphereB) + " meet" +
+               (meet ? " (its centre is " + fmt(distance(meet->center, p.disk.center)) +
+                           " from their circle's, radius " + fmt(p.disk.radius) + " against " +
+                           fmt(meet->radius) + ")"
+                     : " (they do not meet)"));
+  }
+  for (std::size_t i = 0; i < map.edges.size(); ++i) {
+    const GraphEdge& e = map.edges[i];
+    if (e.portalA == e.portalB)
+      geo.fail("edge " + std::to_string(i) + " joins portal " + std::to_string(e.portalA) +
+               " to itself");
+    const Vec3& pa = map.portals[e.portalA].disk.center;
+    const Vec3& pb = map.portals[e.portalB].disk.center;
+    const double apart = distance(pa, pb);
+    if (!near(e.length, apart, std::max(length(pa), length(pb))))
+      geo.fail("edge " + std::to_string(i) + " has length " + fmt(e.length) + ", but its portals " +
+               std::to_string(e.portalA) + " and " + std::to_string(e.portalB) + " lie " +
+               fmt(apart) + " apart");
+    if (map.component[e.portalA] != map.component[e.portalB])
+      geo.fail("edge " + std::to_string(i) + " joins portals " + std::to_string(e.portalA) +
+               " and " + std::to_string(e.portalB) + " of different components (" +
+               std::to_string(map.component[e.portalA]) + " and " +
+               std::to_string(map.component[e.portalB]) + ")");
+  }
+  // No edge crosses a component, so each stored component is a union of the edges' own:
+  // equal counts make them the same.
+  std::vector<std::uint32_t> own;
+  const std::uint32_t count = connectedComponents(map.portals.size(), map.edges, own);
+  if (count != map.componentCount)
+    geo.fail(std::to_string(map.componentCount) + " components, but the edges make " +
+             std::to_string(count));
+}
+
 Roadmap decodeFrom(std::string_view bytes, const std::string& source,
                    std::optional<std::uint64_t> expectedSceneHash,
                    const std::shared_ptr<const MappedFile>& backing) {
@@ -516,12 +589,19 @@ Roadmap decodeSections(const char* payload, std::uint64_t payloadSize, std::uint
   Roadmap map;
   map.sceneHash = sceneHash;
   Reader all(payload, payloadSize, source, "list");
-  bool haveSpheres = false;
+  bool haveSpheres = false, haveParams = false;
+  std::array<bool, 16> seen{};
   for (std::uint32_t s = 0; s < sectionCount; ++s) {
     const auto tag = all.get<std::uint32_t>();
     all.get<std::uint32_t>();
     const auto size = all.get<std::uint64_t>();
     if (size > payloadSize) all.fail("section size exceeds the payload");
+    // A known section twice: the second one silently won (the fifth hostile campaign).
+    if (tag < seen.size()) {
+      if (seen[tag]) all.fail("section " + std::to_string(tag) + " appears twice");
+      seen[tag] = true;
+    }
+    haveParams = haveParams || tag == kParams;
     const char* data = all.bytes(size);
     switch (tag) {
       case kParams: {
@@ -746,6 +826,7 @@ Roadmap decodeSections(const char* payload, std::uint64_t payloadSize, std::uint
   // Cross-references.
   Reader check(nullptr, 0, source, "references");
   if (!haveSpheres) check.fail("no spheres section");
+  if (!haveParams) check.fail("no parameters section (PARM)");
   const std::size_t n = map.spheres.size();
   if (!map.insertions.empty() && map.insertions.size() != n) check.fail("insertions != spheres");
   for (const Portal& p : map.portals)
@@ -776,6 +857,7 @@ Roadmap decodeSections(const char* payload, std::uint64_t payloadSize, std::uint
   if (map.visibilityRays > 0 && n > 0 && map.visibility.size() != n)
     check.fail("built with K = " + std::to_string(map.visibilityRays) +
                " visibility rays, but it holds no visibility table");
+  checkGeometry(map, source);
   return map;
 }
 

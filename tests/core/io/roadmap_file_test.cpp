@@ -253,6 +253,47 @@ TEST(RoadmapFile, InconsistentReferencesAreRefused) {
   EXPECT_NE(message.find("edge names a missing portal or sphere"), std::string::npos) << message;
 }
 
+// What the builder derives is what a file must say, checksums valid or not (the fifth
+// hostile campaign: portal centres moved far away made `vtp plan` search for 7 minutes and
+// then report a bug; edges of length 0 planned a path at a tenth of its cost; one component
+// per portal said "different components" for a connected pair; a sphere at x = 1e8 was
+// planned through).
+TEST(RoadmapFile, GeometryTheFileCannotHaveIsRefused) {
+  const Roadmap& good = sampleMap();
+  ASSERT_GT(good.edges.size(), 2u);
+  ASSERT_GT(good.componentCount, 0u);
+  const auto refused = [](const Roadmap& bad, const std::string& words) {
+    std::string message;
+    const Kind kind = decodeKind(encodeRoadmap(bad), std::nullopt, &message);
+    EXPECT_EQ(kind, Kind::Corrupted) << message;
+    EXPECT_NE(message.find(words), std::string::npos) << message;
+  };
+  EXPECT_NO_THROW(decodeRoadmap(encodeRoadmap(good), "good.vtpmap"));
+  Roadmap bad = good;
+  bad.portals[3].disk.center = bad.portals[3].disk.center * 10.0;
+  refused(bad, "portal 3 is not where its spheres");
+  bad = good;
+  bad.portals[5].disk.radius *= 1.01;
+  refused(bad, "portal 5 is not where its spheres");
+  bad = good;
+  bad.edges[1].length = 0.0;
+  refused(bad, "edge 1 has length 0, but its portals");
+  bad = good;
+  bad.edges[2].portalB = bad.edges[2].portalA;
+  refused(bad, "edge 2 joins portal");
+  bad = good;
+  for (std::size_t p = 0; p < bad.component.size(); ++p)
+    bad.component[p] = static_cast<std::uint32_t>(p);
+  bad.componentCount = static_cast<std::uint32_t>(bad.component.size());
+  refused(bad, "of different components");
+  bad = good;
+  bad.spheres[0].center.x = 1e8;
+  refused(bad, "sphere 0's centre");
+  bad = good;
+  bad.params.rMin = bad.params.rMax = 0.0;
+  refused(bad, "is above r_max 0");
+}
+
 // A roadmap built with K > 0 rays whose visibility table was cut out (checksums valid): every
 // sphere read as fully visible and `vtp plan` planned another query (cost 15.7 against 26.0)
 // with exit 0. Refused as corrupted; K = 0 without a table stays valid.
