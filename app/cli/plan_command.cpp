@@ -293,7 +293,14 @@ int runPlan(const PlanOptions& o, std::ostream& out, std::ostream& err) {
       throw InputError(m.str());
     }
 
-    const TriangleMesh mesh = loadScenarioScene(s);
+    LoadReport loaded;
+    const TriangleMesh mesh = loadScenarioScene(s, &loaded);
+    // The files the mesh refers to are inputs too (known once it is read).
+    if (!loaded.filesRead.empty()) {
+      if (!o.cachePath.empty()) requireOutputPath(o.cachePath, "--cache", loaded.filesRead);
+      if (!o.trajectoryPath.empty())
+        requireOutputPath(o.trajectoryPath, "--trajectory", loaded.filesRead);
+    }
     const RayScene scene(mesh);
     std::string loadedFrom;  // the file the roadmap was read from; empty: built now
     const Roadmap map = obtainRoadmap(s, mesh, scene, o, err, loadedFrom);
@@ -493,9 +500,10 @@ int runPlan(const PlanOptions& o, std::ostream& out, std::ostream& err) {
       // it wins unless a claim expects exactly that status (a scenario that shows a cheaper
       // strategy hitting an obstacle). Before, claims on other fields exited 0.
       if (exitCode == kExitInternal || exitCode == kExitObstacleHit) {
-        const bool expected = std::any_of(s.expect.begin(), s.expect.end(), [&](const ScenarioClaim& c) {
-          return c.field == "status" && c.isText && c.text == status;
-        });
+        const bool expected =
+            std::any_of(s.expect.begin(), s.expect.end(), [&](const ScenarioClaim& c) {
+              return c.field == "status" && c.isText && c.text == status;
+            });
         if (!expected) {
           err << "vtp plan: --check: the plan's status is " << status << " (exit " << exitCode
               << "), which no claim of " << o.scenario << " expects\n";

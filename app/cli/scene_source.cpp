@@ -71,11 +71,13 @@ SceneSource resolveScene(const std::string& arg) {
     s.description =
         "scenario \"" + arg + "\" (" + std::to_string(s.mesh.triangles.size()) + " triangles)";
     s.files = {arg, scenario.scene.resolvedFile};
+    s.files.insert(s.files.end(), report.filesRead.begin(), report.filesRead.end());
     return s;
   }
   s.mesh = loadScene(arg, {}, &report);
   s.description = "file \"" + arg + "\" (" + std::to_string(report.triangles) + " triangles)";
-  s.files = {arg};
+  s.files = {arg};  // and what the mesh refers to (a glTF's buffers, an OBJ's mtllib)
+  s.files.insert(s.files.end(), report.filesRead.begin(), report.filesRead.end());
   return s;
 }
 

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 
+#include <chrono>
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
@@ -286,6 +287,37 @@ TEST(HostileInput, PipesFoldersAndDevicesAreNotFiles) {
   expectRefused(runVtp({"build", "gen:rooms:1", "--out", dir}), {"folder", "--out"}, "build out");
   expectRefused(runVtp({"build", "gen:rooms:1", "--out", "/dev/null"}), {"device", "--out"},
                 "build out device");
+}
+
+// The files a mesh refers to are inputs too (the fifth campaign): a glTF's buffer or an
+// OBJ's mtllib as the output is refused with the file's bytes kept, and a named pipe there
+// is refused at once instead of blocking the import until its time limit.
+TEST(HostileInput, TheFilesAMeshRefersToAreInputs) {
+  const std::string dir = freshTempDir("hostile_companions");
+  const std::string gltf = dir + "/gltf_box.gltf", buffer = dir + "/gltf_box.bin";
+  writeText(gltf, readText(hostile("gltf_box.gltf")));
+  const std::string bytes = readText(hostile("gltf_box.bin"));
+  writeText(buffer, bytes);
+  ASSERT_EQ(runVtp({"build", gltf, "--out", dir + "/ok.vtpmap"}).exitCode, 0);
+  expectRefused(runVtp({"build", gltf, "--out", buffer}), {"gltf_box.bin", "input"},
+                "build over the glTF's buffer");
+  EXPECT_TRUE(readText(buffer) == bytes) << "the buffer was changed";
+  // An OBJ and its material library.
+  writeText(dir + "/box.mtl", "newmtl m\nKd 1 0 0\n");
+  writeText(dir + "/box.obj",
+            "mtllib box.mtl\nusemtl m\nv 0 0 0\nv 4 0 0\nv 4 3 0\nv 0 3 0\nv 0 0 5\nv 4 0 5\n"
+            "v 4 3 5\nv 0 3 5\nf 1 3 2\nf 1 4 3\nf 5 6 7\nf 5 7 8\nf 1 2 6\nf 1 6 5\n"
+            "f 4 8 7\nf 4 7 3\nf 1 5 8\nf 1 8 4\nf 2 3 7\nf 2 7 6\n");
+  expectRefused(runVtp({"build", dir + "/box.obj", "--out", dir + "/box.mtl"}),
+                {"box.mtl", "input"}, "build over the OBJ's mtllib");
+  EXPECT_EQ(readText(dir + "/box.mtl"), "newmtl m\nKd 1 0 0\n");
+  // The buffer a named pipe: refused by name, at once.
+  std::filesystem::remove(buffer);
+  ASSERT_EQ(::mkfifo(buffer.c_str(), 0600), 0);
+  const auto t0 = std::chrono::steady_clock::now();
+  expectRefused(runVtp({"build", gltf, "--out", dir + "/x.vtpmap"}), {"gltf_box.bin", "named pipe"},
+                "a glTF whose buffer is a pipe");
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 30.0);
 }
 
 // Standard output that cannot be written (a full disk, /dev/full behind `>`) is an error:

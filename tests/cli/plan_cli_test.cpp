@@ -200,11 +200,11 @@ TEST(PlanCli, CheckKeepsTheExitCodeOfAFailedPlan) {
     };
   };
   const std::string cache = dir + "/maze-small.vtpmap";
-  ProcessResult r = runVtp({"plan", scenario(dir, "other", edit(nullptr)), "--time", "3", "--json",
-                            "--cache", cache});
+  ProcessResult r = runVtp(
+      {"plan", scenario(dir, "other", edit(nullptr)), "--time", "3", "--json", "--cache", cache});
   ASSERT_EQ(r.exitCode, 5) << "the flight this test needs: " << r.out.substr(0, 300) << r.err;
-  r = runVtp({"plan", scenario(dir, "other", edit(nullptr)), "--time", "3", "--check", "--cache",
-              cache});
+  r = runVtp(
+      {"plan", scenario(dir, "other", edit(nullptr)), "--time", "3", "--check", "--cache", cache});
   EXPECT_EQ(r.exitCode, 5) << r.err;
   EXPECT_NE(r.err.find("which no claim"), std::string::npos) << r.err;
   r = runVtp({"plan", scenario(dir, "expected", edit("obstacle_hit")), "--time", "3", "--check",

@@ -1,5 +1,6 @@
 #include "vtp/scene/scene_loader.h"
 
+#include <assimp/DefaultIOSystem.h>
 #include <assimp/config.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
@@ -138,11 +139,54 @@ struct Collector {
   }
 };
 
+// assimp's file access, guarded: a file the mesh refers to (a glTF buffer, an OBJ's mtllib,
+// a COLLADA image) is opened only when it is a regular file (a named pipe there blocked the
+// import until its time limit: assimp's own Exists() opens the file), and every file it
+// opens is recorded, so that an output cannot replace one of them (`vtp build scene.gltf
+// --out buffer.bin` overwrote the scene's buffer: the fifth hostile campaign).
+class GuardedIO : public Assimp::DefaultIOSystem {
+ public:
+  explicit GuardedIO(const std::string& mainFile) : main_(mainFile) {}
+  bool Exists(const char* file) const override {
+    struct stat st {};
+    return file != nullptr && ::stat(file, &st) == 0 && S_ISREG(st.st_mode);
+  }
+  Assimp::IOStream* Open(const char* file, const char* mode) override {
+    if (file == nullptr) return nullptr;
+    struct stat st {};
+    if (::stat(file, &st) != 0) return nullptr;  // assimp says the file is missing
+    if (!S_ISREG(st.st_mode)) {
+      const std::string why = std::string("\"") + file + "\" is " +
+                              (S_ISFIFO(st.st_mode)  ? "a named pipe"
+                               : S_ISDIR(st.st_mode) ? "a folder"
+                                                     : "not a regular file") +
+                              ", not a file to read";
+      if (refused_.find(why) == std::string::npos) refused_ += (refused_.empty() ? "" : "; ") + why;
+      return nullptr;
+    }
+    std::error_code ec;
+    const std::string real = std::filesystem::weakly_canonical(file, ec).string();
+    if (!ec && real != main_ && std::find(opened_.begin(), opened_.end(), real) == opened_.end())
+      opened_.push_back(real);
+    return Assimp::DefaultIOSystem::Open(file, mode);
+  }
+  const std::vector<std::string>& opened() const { return opened_; }
+  const std::string& refused() const { return refused_; }
+
+ private:
+  std::string main_;
+  std::vector<std::string> opened_;
+  std::string refused_;
+};
+
 // The import itself (assimp, then the collector); runs in the child process when isolated.
 TriangleMesh importScene(const std::string& path, const LoadOptions& options, LoadReport* report,
                          const std::string& where) {
   // One importer per call: no shared state between threads or calls.
   Assimp::Importer importer;
+  std::error_code canonicalError;
+  auto* io = new GuardedIO(std::filesystem::weakly_canonical(path, canonicalError).string());
+  importer.SetIOHandler(io);  // the importer owns it
   // Keep positions only, so JoinIdenticalVertices can share corners across flat faces.
   importer.SetPropertyInteger(AI_CONFIG_PP_RVC_FLAGS,
                               aiComponent_NORMALS | aiComponent_TANGENTS_AND_BITANGENTS |
@@ -158,6 +202,9 @@ TriangleMesh importScene(const std::string& path, const LoadOptions& options, Lo
   const aiScene* scene = importer.ReadFile(path, flags);
   if (scene == nullptr) {
     const std::string error = importer.GetErrorString();
+    if (!io->refused().empty())
+      throw SceneError(where + "a file the mesh refers to is refused: " + io->refused() +
+                       " (assimp: " + error + ")");
     // SortByPType removed every mesh: the file has only points and lines.
     if (error.find("No meshes remaining") != std::string::npos) {
       throw SceneError(where + "no triangles (assimp: " + error + ")");
@@ -207,7 +254,10 @@ TriangleMesh importScene(const std::string& path, const LoadOptions& options, Lo
         << kMinSceneExtent << " (user guide, \"Limits\"); scale it up with --scale";
     throw SceneError(msg.str());
   }
-  if (report != nullptr) *report = c.report;
+  if (report != nullptr) {
+    *report = c.report;
+    report->filesRead = io->opened();
+  }
   return std::move(c.mesh);
 }
 
@@ -270,6 +320,11 @@ std::string encodeReply(const TriangleMesh& mesh, const LoadReport& r) {
   put(out, static_cast<std::uint64_t>(r.triangles));
   put(out, static_cast<std::uint64_t>(r.degenerateDropped));
   put(out, static_cast<std::uint64_t>(r.meshes));
+  put(out, static_cast<std::uint64_t>(r.filesRead.size()));
+  for (const std::string& f : r.filesRead) {
+    put(out, static_cast<std::uint64_t>(f.size()));
+    out += f;
+  }
   return out;
 }
 
@@ -415,6 +470,16 @@ TriangleMesh importIsolated(const std::string& path, const LoadOptions& options,
     r.triangles = a;
     r.degenerateDropped = b;
     r.meshes = c;
+    std::uint64_t files = 0;
+    ok = ok && get(reply, at, files) && files <= 100000;
+    for (std::uint64_t k = 0; ok && k < files; ++k) {
+      std::uint64_t size = 0;
+      ok = get(reply, at, size) && size <= reply.size() - at;
+      if (ok) {
+        r.filesRead.push_back(reply.substr(at, size));
+        at += size;
+      }
+    }
   }
   if (!ok) throw SceneError(where + "the mesh importer (assimp) sent a truncated result");
   r.bounds = mesh.bounds();

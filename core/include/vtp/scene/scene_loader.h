@@ -27,6 +27,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "vtp/scene/triangle_mesh.h"
 
@@ -58,6 +59,9 @@ struct LoadReport {
   std::size_t degenerateDropped = 0;  // zero-area or non-finite triangles
   std::size_t meshes = 0;             // mesh instances visited (after instancing)
   Aabb bounds;                        // of the kept triangles, in world units
+  // The other files the import read (a glTF's buffers, an OBJ's mtllib), canonical: inputs
+  // too, which no output may replace.
+  std::vector<std::string> filesRead;
 };
 
 // Throws SceneError naming the file and what is wrong: not found, a folder, pipe or device,
