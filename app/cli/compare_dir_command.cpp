@@ -210,6 +210,9 @@ void updateShot(const fs::path& png, const fs::path& basePng, const std::optiona
                      (ec ? " could not be put back: " + ec.message() : " was left as it was"));
   }
   if (kept) fs::remove(old, ec);
+  // A shot without a sidecar: the baseline's old one described another picture (the next
+  // comparison failed on its texts: the fifth hostile campaign).
+  if (!text) fs::remove(baseText, ec);
 }
 
 }  // namespace

@@ -456,8 +456,9 @@ int runPlan(const PlanOptions& o, std::ostream& out, std::ostream& err) {
                     {"edges", map.edges.size()},     {"components", map.componentCount},
                     {"coverage", map.coverage},      {"camera_radius", map.cameraRadius}};
 
-    if (!o.trajectoryPath.empty() && !frames.empty())
-      writeFileAtomically(o.trajectoryPath, trajectoryCsv(frames));
+    // Without a path the file still says this run's result, its header and no frame: an
+    // earlier run's frames were left in it (the fifth hostile campaign).
+    if (!o.trajectoryPath.empty()) writeFileAtomically(o.trajectoryPath, trajectoryCsv(frames));
 
     if (o.json) {
       out << j.dump() << '\n';
@@ -491,7 +492,8 @@ int runPlan(const PlanOptions& o, std::ostream& out, std::ostream& err) {
           << " ms search, " << shown(smoothingMs) << " ms smoothing, "
           << shown(m["time_ms"]["total"])
           << " ms in all (the roadmap's reading or building included)\n";
-      if (!o.trajectoryPath.empty() && !frames.empty()) out << "wrote " << o.trajectoryPath << '\n';
+      if (!o.trajectoryPath.empty())
+        out << "wrote " << o.trajectoryPath << " (" << frames.size() << " frames)\n";
     }
     if (exitCode == kExitInternal) err << "vtp plan: " << reason << '\n';
     if (o.check) {

@@ -334,7 +334,13 @@ int runScreenshot(const StudioOptions& o, std::ostream& err) {
           << '\n';
       return 0;
     }
-    for (int step = *o.stepsFrom; step <= *o.stepsTo; step += o.stepsBy) {
+    // The last step first: a range past the stage's end is refused before any image is
+    // written (it left images 286 to 289 of 286:300 behind).
+    const int last = *o.stepsFrom + (count - 1) * o.stepsBy;
+    shot.step = last;
+    renderShot(shot, cache, sequencePath(o.screenshot, last));
+    ++done;
+    for (int step = *o.stepsFrom; step < last; step += o.stepsBy) {
       shot.step = step;
       renderShot(shot, cache, sequencePath(o.screenshot, step));
       ++done;

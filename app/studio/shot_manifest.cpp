@@ -96,6 +96,11 @@ std::vector<Shot> readShotManifest(const std::string& path) {
       fail(where,
            "field \"name\": \"" + s.name +
                "\" is not a file stem (letters, digits, '_', '-', '.'; not starting with '.')");
+    // NAME.diff.png is the difference picture of shot NAME (vtp compare-dir writes and
+    // clears it): a shot of that name was never compared, then deleted as a stale diff.
+    if (s.name.size() >= 5 && s.name.compare(s.name.size() - 5, 5, ".diff") == 0)
+      fail(where, "field \"name\": \"" + s.name +
+                      "\" ends in \".diff\", the name of another shot's difference picture");
     where = "shot \"" + s.name + "\"";
     if (!names.insert(s.name).second) fail(where, "a second shot of this name");
     if (!j.contains("scenario")) fail(where, "field \"scenario\": missing");

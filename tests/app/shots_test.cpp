@@ -78,6 +78,9 @@ TEST(ShotManifest, MistakesAreNamedByShotAndField) {
            {R"({"shots": []})", "no shots"},
            {R"({"shots": [{"scenario": "x"}]})", "shot #1: field \"name\": missing"},
            {R"({"shots": [{"name": "../x", "scenario": "x"}]})", "is not a file stem"},
+           // Another shot's difference picture (compare-dir deleted it as a stale diff).
+           {R"({"shots": [{"name": "x.diff", "scenario": "x"}]})",
+            "ends in \".diff\", the name of another shot's difference picture"},
            {R"({"shots": [{"name": "a", "scenario": "x"}, {"name": "a", "scenario": "y"}]})",
             "shot \"a\": a second shot of this name"},
            {R"({"shots": [{"name": "a", "scenario": "x", "stage": "nope"}]})",

@@ -108,6 +108,19 @@ TEST_F(CompareDir, UpdateWritesAShotsPngAndSidecarBothOrNeither) {
     EXPECT_NE(e.path().filename().string()[0], '.') << e.path();
 }
 
+// A shot rendered without a sidecar replaces a baseline that had one: the old sidecar
+// described another picture, and the next comparison failed on its texts (the fifth
+// hostile campaign). It goes, so that the baseline is the shot, PNG and texts alike.
+TEST_F(CompareDir, UpdateWithoutASidecarRemovesTheBaselinesOldOne) {
+  writeShot(out_, "gone", 0, "thesis HIT");  // every baseline has its shot
+  fs::remove(out_ + "/pixels.text.json");
+  ProcessResult r = runVtp({"compare-dir", base_, out_, "--update"});
+  EXPECT_EQ(r.exitCode, 0) << r.out << r.err;
+  EXPECT_FALSE(fs::exists(base_ + "/pixels.text.json"));
+  r = runVtp({"compare-dir", base_, out_});
+  EXPECT_EQ(r.exitCode, 0) << r.out << r.err;
+}
+
 TEST_F(CompareDir, ANewSuiteHasNoBaselinesYet) {
   const std::string none = root_ + "/no_baselines_yet";
   ProcessResult r = runVtp({"compare-dir", none, out_});

@@ -182,6 +182,15 @@ TEST(PlanCli, BadInputExitsTwoAndNoPathExitsThree) {
   EXPECT_EQ(j["status"], "no_path");
   EXPECT_NE(j["reason"].get<std::string>().find("start"), std::string::npos) << j["reason"];
   EXPECT_EQ(j["reason_code"], "start_inside_geometry") << j["reason"];
+
+  // --trajectory says this run's result: no path, no frames (an earlier run's were kept).
+  const std::string csv = dir + "/trajectory.csv";
+  ASSERT_EQ(runVtp({"plan", file, "--cache", dir + "/maze.vtpmap", "--trajectory", csv}).exitCode,
+            0);
+  ASSERT_GT(readText(csv).size(), 100u);
+  EXPECT_EQ(runVtp({"plan", walled, "--cache", dir + "/maze.vtpmap", "--trajectory", csv}).exitCode,
+            3);
+  EXPECT_EQ(readText(csv), "t,x,y,z,look_x,look_y,look_z\n");
 }
 
 // --check does not pass over a failed plan: a flight whose camera meets an obstacle
