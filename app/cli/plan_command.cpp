@@ -110,6 +110,27 @@ std::string brokenClaim(const Roadmap& map, const RayScene& scene) {
 //   written only when it does not exist yet;
 // - a --cache file is the tool's: rebuilt, with a message saying why, when it is missing,
 //   unreadable, of another scene, domain or a smaller camera radius.
+// Why a cached roadmap was built with other parameters than the scenario's build asks for
+// (empty when they agree): the cache is the tool's, so it is rebuilt (it was used as it was:
+// a scenario asking for coverage 0.9 planned on a cache of 0.756; the fifth campaign). An
+// r_min or r_max the scenario leaves out follows the scene and is not compared.
+std::string buildMisfit(const Roadmap& map, const Scenario& s) {
+  const ScenarioBuild want = s.roadmap.build.value_or(ScenarioBuild{});
+  std::string why;
+  const auto differs = [&](const char* name, const std::string& built, const std::string& asked) {
+    if (built == asked) return;
+    why += (why.empty() ? "it was built with " : ", ") + std::string(name) + " " + built +
+           " where the scenario asks for " + asked;
+  };
+  differs("coverage", fmtNumber(map.params.coverage), fmtNumber(want.coverage));
+  differs("seed", std::to_string(map.params.seed), std::to_string(want.seed));
+  differs("visibility_rays", std::to_string(map.visibilityRays),
+          std::to_string(want.visibilityRays));
+  if (want.rMin) differs("r_min", fmtNumber(map.params.rMin), fmtNumber(*want.rMin));
+  if (want.rMax) differs("r_max", fmtNumber(map.params.rMax), fmtNumber(*want.rMax));
+  return why;
+}
+
 Roadmap obtainRoadmap(const Scenario& s, const TriangleMesh& mesh, const RayScene& scene,
                       const PlanOptions& o, std::ostream& err, std::string& loadedFrom) {
   const bool cache = !o.cachePath.empty();
@@ -137,7 +158,8 @@ Roadmap obtainRoadmap(const Scenario& s, const TriangleMesh& mesh, const RayScen
     }
     try {
       Roadmap map = readRoadmap(file, mesh.hash());
-      const std::string why = misfit(map, s, mesh);
+      std::string why = misfit(map, s, mesh);
+      if (why.empty()) why = buildMisfit(map, s);
       if (why.empty()) {
         loadedFrom = file;
         return map;

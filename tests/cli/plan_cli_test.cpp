@@ -382,6 +382,28 @@ TEST(PlanCli, CacheIsRebuiltForALargerCameraAndSaysWhy) {
   EXPECT_GE(j["metrics"]["clearance_static"].get<double>(), 0.35);
 }
 
+// A cache built with other build parameters than the scenario asks for is rebuilt, saying
+// which (it was used as it was: coverage 0.756 for a scenario asking 0.9, the fifth
+// hostile campaign); the same parameters load it again.
+TEST(PlanCli, CacheIsRebuiltForOtherBuildParameters) {
+  const std::string dir = freshTempDir("plan_cli_cache_params");
+  const std::string cache = dir + "/cache.vtpmap";
+  ASSERT_EQ(runVtp({"plan", scenario(dir, "a"), "--cache", cache}).exitCode, 0);
+  const std::string more = scenario(dir, "b", [](nlohmann::json& j) {
+    j["roadmap"]["build"]["seed"] = 2;
+    j["roadmap"]["build"]["visibility_rays"] = 8;
+  });
+  ProcessResult r = runVtp({"plan", more, "--cache", cache, "--json"});
+  EXPECT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.err.find("rebuilding the cache"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("seed 1 where the scenario asks for 2"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("visibility_rays 16 where the scenario asks for 8"), std::string::npos)
+      << r.err;
+  r = runVtp({"plan", more, "--cache", cache});
+  EXPECT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_EQ(r.err.find("rebuilding"), std::string::npos) << r.err;
+}
+
 }  // namespace
 }  // namespace vtp::test
 
