@@ -363,10 +363,17 @@ int runPlan(const PlanOptions& o, std::ostream& out, std::ostream& err) {
       expanded = f.expanded;
       tested = f.edgesTested;
       blocked = f.edgesBlocked;
+      // Where the camera ends: a transition too short for the camera to follow the path
+      // (--time 1 over 15 m) ends short of the goal, or past it, and that was "ok" in
+      // silence (the fifth hostile campaign). Within the camera radius counts as reached.
+      const double endToGoal =
+          frames.empty() ? distance(q.start, q.goal) : distance(frames.back().position, q.goal);
       flightExtra = {{"time", *o.playTime},
                      {"replans", f.replans},
                      {"failed_replans", f.failedReplans},
-                     {"frames", frames.size()}};
+                     {"frames", frames.size()},
+                     {"end_to_goal", endToGoal},
+                     {"reached_goal", endToGoal <= std::max(q.cameraRadius, 1e-9)}};
       if (!f.started) path.clear(), frames.clear(), measure.times.clear();
     } else {
       plan = planner.plan(q);
@@ -501,10 +508,17 @@ int runPlan(const PlanOptions& o, std::ostream& out, std::ostream& err) {
                     : " and " + shown(mm["clearance_obstacles"]) + " m from the obstacles")
             << " (camera radius " << fmtNumber(q.cameraRadius, 6) << " m), smoothness "
             << shown(mm["smoothness"]) << " rad/m\n";
-        if (o.playTime)
+        if (o.playTime) {
           out << "flight: " << flightExtra["replans"] << " replans ("
               << flightExtra["failed_replans"] << " without a path), " << frames.size()
-              << " frames\n";
+              << " frames";
+          if (flightExtra["reached_goal"].get<bool>())
+            out << ", the camera at the goal\n";
+          else
+            out << "; the camera ends " << shown(flightExtra["end_to_goal"])
+                << " m from the goal, not at it: the transition is too short for the camera to "
+                   "follow the path (give a longer --time or --duration)\n";
+        }
       }
       out << "search: " << expanded << " expansions";
       if (refinedProcessed > 0)

@@ -148,6 +148,21 @@ TEST(PlanCli, TrajectoryCsvAndAFlightWithAMovingObstacle) {
     last = t;
   }
   EXPECT_EQ(rows, j["flight"]["frames"].get<int>());
+  // Where the camera ends, checked here against the last frame and the goal; a transition
+  // too short for the camera to follow the path says so (it was "ok" in silence).
+
+  const std::vector<double> goal = nlohmann::json::parse(readText(file))["goal"];
+  EXPECT_NEAR(j["flight"]["end_to_goal"].get<double>(), distance3(j["path"].back(), goal), 1e-9);
+  EXPECT_EQ(j["flight"]["reached_goal"].get<bool>(),
+            j["flight"]["end_to_goal"].get<double>() <= 0.3);
+  const ProcessResult rushed =
+      runVtp({"plan", file, "--json", "--cache", dir + "/maze.vtpmap", "--time", "1"});
+  ASSERT_EQ(rushed.exitCode, 0) << rushed.err;
+  const nlohmann::json k = nlohmann::json::parse(rushed.out);
+  EXPECT_FALSE(k["flight"]["reached_goal"].get<bool>()) << k["flight"];
+  EXPECT_GT(k["flight"]["end_to_goal"].get<double>(), 0.3) << k["flight"];
+  const ProcessResult text = runVtp({"plan", file, "--cache", dir + "/maze.vtpmap", "--time", "1"});
+  EXPECT_NE(text.out.find("m from the goal, not at it"), std::string::npos) << text.out;
 }
 
 TEST(PlanCli, BadInputExitsTwoAndNoPathExitsThree) {
