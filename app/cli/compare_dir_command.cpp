@@ -2,6 +2,8 @@
 
 #include <unistd.h>
 #include <algorithm>
+#include <cctype>
+#include <cstdio>
 #include <filesystem>
 #include <map>
 #include <optional>
@@ -92,11 +94,25 @@ std::string html(const std::string& s) {
 }
 
 // A path as the report (in reportDir) links to it.
+// A relative URL to the file: its path percent-encoded (a shot named "a#b" or "p%41" linked
+// to "a" or "pA": another picture; the fifth campaign), then HTML-escaped.
 std::string link(const fs::path& file, const fs::path& reportDir) {
   std::error_code ec;
   const fs::path abs = fs::absolute(file, ec);
   const fs::path rel = fs::relative(abs, fs::absolute(reportDir, ec), ec);
-  return html((ec || rel.empty() ? abs : rel).generic_string());
+  const std::string path = (ec || rel.empty() ? abs : rel).generic_string();
+  std::string url;
+  for (const char c : path) {
+    const auto u = static_cast<unsigned char>(c);
+    if (std::isalnum(u) || c == '/' || c == '.' || c == '-' || c == '_' || c == '~') {
+      url += c;
+    } else {
+      char hex[4];
+      std::snprintf(hex, sizeof hex, "%%%02X", u);
+      url += hex;
+    }
+  }
+  return html(url);
 }
 
 std::string reportPage(const std::vector<ShotResult>& results, const CompareDirOptions& o,

@@ -80,6 +80,22 @@ TEST_F(CompareDir, EveryShotGetsItsVerdictAndTheReportShowsThem) {
   EXPECT_LT(page.find("id=\"pixels\""), page.find("id=\"same\""));
 }
 
+// The report's links are URLs: a shot named "a#b" linked to "a", and one named "p%41" to
+// "pA", another picture (the fifth hostile campaign). Percent-encoded now.
+TEST_F(CompareDir, TheReportLinksEveryNameToItsOwnPicture) {
+  for (const char* n : {"a#b", "p%41", "q?x"}) {
+    writeShot(base_, n, 0, "thesis HIT");
+    writeShot(out_, n, 6, "thesis HIT");
+  }
+  const std::string report = root_ + "/report.html";
+  runVtp({"compare-dir", base_, out_, "--report", report});
+  const std::string page = slurp(report);
+  for (const char* encoded :
+       {"src=\"baselines/a%23b.png\"", "src=\"out/p%2541.png\"", "src=\"out/q%3Fx.diff.png\""})
+    EXPECT_NE(page.find(encoded), std::string::npos) << encoded;
+  EXPECT_EQ(page.find("src=\"baselines/a#b.png\""), std::string::npos);
+}
+
 TEST_F(CompareDir, AllowNewAndUpdate) {
   fs::remove(out_ + "/pixels.png");
   writeShot(out_, "gone", 0, "thesis HIT");

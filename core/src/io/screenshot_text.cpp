@@ -33,14 +33,32 @@ std::vector<Piece> pieces(const std::string& s) {
                               ((s[i] == '-' || s[i] == '.') && i + 1 < s.size() &&
                                std::isdigit(static_cast<unsigned char>(s[i + 1])));
     if (startsNumber) {
-      char* end = nullptr;
-      const double v = std::strtod(s.c_str() + i, &end);
-      const std::size_t len = static_cast<std::size_t>(end - (s.c_str() + i));
-      if (len > 0) {
-        out.push_back({true, s.substr(i, len), v});
-        i += len;
-        continue;
+      // Decimal only, scanned here: strtod also reads hexadecimal ("0x10" matched "16") and
+      // would take more than the documented form.
+      const auto digit = [&](std::size_t k) {
+        return k < s.size() && std::isdigit(static_cast<unsigned char>(s[k]));
+      };
+      std::size_t k = i + (s[i] == '-' ? 1 : 0);
+      while (digit(k))
+        ++k;
+      if (k < s.size() && s[k] == '.' && digit(k + 1)) {
+        ++k;
+        while (digit(k))
+          ++k;
       }
+      if (k < s.size() && (s[k] == 'e' || s[k] == 'E')) {
+        std::size_t e = k + 1;
+        if (e < s.size() && (s[e] == '+' || s[e] == '-')) ++e;
+        if (digit(e)) {
+          k = e;
+          while (digit(k))
+            ++k;
+        }
+      }
+      const std::string token = s.substr(i, k - i);
+      out.push_back({true, token, std::strtod(token.c_str(), nullptr)});
+      i = k;
+      continue;
     }
     if (out.empty() || out.back().number) out.push_back({false, {}, 0.0});
     out.back().text += s[i++];

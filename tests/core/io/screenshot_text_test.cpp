@@ -82,6 +82,13 @@ TEST(ScreenshotText, NumbersCompareWithinTheToleranceAndNotBeyond) {
   }
   b.texts[0].text = a.texts[0].text;
   EXPECT_TRUE(compareScreenshotText(a, b).empty());
+  // Numbers are decimal: "0x10" is not 16 (strtod read it so: the fifth campaign).
+  a.texts[0].text = "gap 0x10 m";
+  b.texts[0].text = "gap 16 m";
+  EXPECT_EQ(compareScreenshotText(a, b).size(), 1u);
+  a.texts[0].text = "gap 1.5e+1 m, .5 and -2.50";
+  b.texts[0].text = "gap 15 m, 0.5 and -2.5";
+  EXPECT_TRUE(compareScreenshotText(a, b).empty()) << joined(compareScreenshotText(a, b));
 }
 
 TEST(ScreenshotText, MissingExtraAndReorderedTextsAreDifferences) {
