@@ -122,6 +122,35 @@ TEST(HostileInput, CorruptMeshesAreRefusedNotRepaired) {
   }
 }
 
+// A COLLADA unit or up axis assimp cannot use is refused by name (the fifth campaign:
+// "abc", "-1" and "W_UP" were ignored in silence, meter="0" and "1e-300" collapsed the scene
+// to "no triangles (all 36 were degenerate)"); the valid file builds.
+TEST(HostileInput, AColladaUnitOrUpAxisThatIsNoneIsRefusedByName) {
+  const std::string dir = freshTempDir("hostile_collada_asset");
+  std::string valid = readText(hostile("collada_stride_4294967295.dae"));
+  valid.replace(valid.find("stride=\"4294967295\""), 19, "stride=\"3\"");
+  writeText(dir + "/valid.dae", valid);
+  ASSERT_EQ(
+      runVtp({"build", dir + "/valid.dae", "--out", dir + "/v.vtpmap", "--visibility-rays", "0"})
+          .exitCode,
+      0);
+  const auto mutated = [&](const std::string& from, const std::string& to) {
+    std::string text = valid;
+    const std::size_t at = text.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    if (at != std::string::npos) text.replace(at, from.size(), to);
+    const std::string path = dir + "/m.dae";
+    writeText(path, text);
+    return runVtp({"build", path, "--out", dir + "/m.vtpmap", "--visibility-rays", "0"});
+  };
+  for (const char* meter : {"0", "1e-300", "abc", "-1", "1e300"})
+    expectRefused(mutated("meter=\"1\"", std::string("meter=\"") + meter + "\""),
+                  {"COLLADA <unit meter=\"" + std::string(meter) + "\">", "fix the unit"}, meter);
+  expectRefused(mutated("<up_axis>Y_UP", "<up_axis>W_UP"),
+                {"COLLADA <up_axis>: \"W_UP\" is not X_UP, Y_UP or Z_UP"}, "W_UP");
+  EXPECT_FALSE(std::filesystem::exists(dir + "/m.vtpmap"));
+}
+
 // Unusual but valid files the checks must not refuse (the third campaign's false
 // refusals): an OFF with two counts (no edge count), an nOFF with its dimension, an OFF
 // with a 70 KB comment.

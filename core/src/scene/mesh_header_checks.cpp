@@ -369,6 +369,48 @@ void checkStl(const std::string& path, std::uint64_t fileSize, const std::string
     throw SceneError(where + "broken ASCII STL file: no \"endsolid\" at its end (truncated?)");
 }
 
+// A COLLADA file's <asset>: <unit meter="..."> must be a length assimp can scale by, and
+// <up_axis> one of X_UP, Y_UP, Z_UP. assimp ignored "abc", "-1" and "W_UP" in silence, and
+// meter="0" or "1e-300" collapsed every vertex: "no triangles (all 36 were degenerate)"
+// named no unit (the fifth hostile campaign). Read from the file's first 64 KiB (the asset
+// comes first).
+void checkColladaAsset(const std::string& path, const std::string& where) {
+  std::ifstream in(path, std::ios::binary);
+  std::string head(64 * 1024, '\0');
+  in.read(head.data(), static_cast<std::streamsize>(head.size()));
+  head.resize(static_cast<std::size_t>(in.gcount()));
+  const std::size_t assetEnd = head.find("</asset>");
+  const std::string asset = head.substr(0, assetEnd);
+  if (const std::size_t unit = asset.find("<unit"); unit != std::string::npos) {
+    const std::size_t close = asset.find('>', unit);
+    const std::string tag = asset.substr(unit, close == std::string::npos ? 200 : close - unit);
+    const std::size_t m = tag.find("meter=");
+    if (m != std::string::npos && m + 7 <= tag.size()) {
+      const char quote = tag[m + 6];
+      const std::size_t end = tag.find(quote, m + 7);
+      const std::string value =
+          tag.substr(m + 7, end == std::string::npos ? std::string::npos : end - m - 7);
+      char* stop = nullptr;
+      const double meter = std::strtod(value.c_str(), &stop);
+      const bool number = !value.empty() && stop == value.c_str() + value.size();
+      if (!number || !(meter >= 1e-6 && meter <= 1e6))
+        throw SceneError(where + "COLLADA <unit meter=" + shownToken(value) +
+                         ">: not a length from 1e-6 to 1e6 metres; fix the unit in the file "
+                         "(a scale of the scene can then be given with --scale)");
+    }
+  }
+  if (const std::size_t up = asset.find("<up_axis>"); up != std::string::npos) {
+    const std::size_t end = asset.find("</up_axis>", up);
+    std::string axis = asset.substr(up + 9, end == std::string::npos ? 20 : end - up - 9);
+    axis.erase(0, axis.find_first_not_of(" \t\r\n"));
+    axis.erase(axis.find_last_not_of(" \t\r\n") + 1);
+    if (axis != "X_UP" && axis != "Y_UP" && axis != "Z_UP")
+      throw SceneError(where + "COLLADA <up_axis>: " + shownToken(axis) +
+                       " is not X_UP, Y_UP or Z_UP (a scenario can give the up "
+                       "axis: \"scene\": {\"up\": \"z\"})");
+  }
+}
+
 }  // namespace
 
 void checkDeclaredCounts(const std::string& path, std::uint64_t fileSize,
@@ -385,6 +427,8 @@ void checkDeclaredCounts(const std::string& path, std::uint64_t fileSize,
     checkObj(path, where);
   } else if (ext == ".stl") {
     checkStl(path, fileSize, where);
+  } else if (ext == ".dae") {
+    checkColladaAsset(path, where);
   }
 }
 
