@@ -7,6 +7,9 @@
 #include <vtkActor2D.h>
 #include <vtkBillboardTextActor3D.h>
 #include <vtkCamera.h>
+#include <vtkPolyData.h>
+#include <vtkMapper.h>
+#include <vtkActorCollection.h>
 
 #include <vtkCoordinate.h>
 #include <vtkImageData.h>
@@ -601,6 +604,17 @@ TEST(RoadmapView, AMeshAboveTheDomainsTopIsCutThereOnARealScene) {
       if (r != view.renderer()) others.push_back(r);
     for (vtkRenderer* r : others)
       window->RemoveRenderer(r);
+    // The faces only: a crease line seen end-on (a wall's vertical corner from above) gets
+    // depths the rasteriser extrapolates past its ends, metres above the wall.
+    vtkActorCollection* actors = view.renderer()->GetActors();
+    actors->InitTraversal();
+    while (vtkActor* a = actors->GetNextActor()) {
+      auto* data = a->GetMapper() != nullptr
+                       ? vtkPolyData::SafeDownCast(a->GetMapper()->GetInputDataObject(0, 0))
+                       : nullptr;
+      if (data != nullptr && data->GetNumberOfPolys() == 0 && data->GetNumberOfLines() > 0)
+        a->VisibilityOff();
+    }
     window->Render();
     std::vector<float> depth(kSize * kSize);
     window->GetZbufferData(0, 0, kSize - 1, kSize - 1, depth.data());

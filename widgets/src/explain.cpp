@@ -13,6 +13,7 @@
 #include "vtp/planning/path.h"
 #include "vtp/planning/search_replay.h"
 #include "vtp/smoothing/smoothing_replay.h"
+#include "vtp/widgets/roadmap_view.h"
 
 namespace vtp {
 namespace {
@@ -212,6 +213,14 @@ Explanation explainRoadmapStep(const Roadmap& map, RoadmapStage stage, int step)
       const std::size_t hiddenBlocks = counts.hidden, visibleBlocks = counts.visible,
                         otherBlocks = counts.otherUniform, mixedBlocks = counts.stored;
       const std::size_t rowBlocks = t.clusterCount() - 1;
+      // The boxes are drawn by default only up to kBlocksShownUpTo spheres: say so where
+      // the colours below name nothing drawn (a review of the cafe's 4,992 spheres).
+      const std::string boxesNote =
+          map.spheres.size() > kBlocksShownUpTo
+              ? " (The boxes are drawn by default up to " + std::to_string(kBlocksShownUpTo) +
+                    " spheres, and this roadmap has " + std::to_string(map.spheres.size()) +
+                    ": turn on the layer \"" + roadmap_layer::kBlocks + "\" to see them.)"
+              : std::string();
       e.text += "\n\nThe table keeps the spheres in clusters of " +
                 std::to_string(VisibilityTable::kCluster) +
                 " neighbours and the pairs of two "
@@ -236,6 +245,7 @@ Explanation explainRoadmapStep(const Roadmap& map, RoadmapStage stage, int step)
                 (blockRule ? " mixed (blue): their pairs were refined by quadrants, quarters "
                              "and the pair rule, and are stored a value per pair."
                            : " mixed (blue), stored a value per pair.");
+      e.text += boxesNote;
       return e;
     }
   }

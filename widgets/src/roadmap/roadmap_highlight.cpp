@@ -58,8 +58,11 @@ void RoadmapView::Impl::rebuildHighlight() {
           const GraphEdge& e = map->edges[s - 1];
           const Vec3 ends[2] = {map->portals[e.portalA].disk.center,
                                 map->portals[e.portalB].disk.center};
-          layers.addSegments("step", ends, 2.0).color(palette::kHighlight);
-          layers.raise("step");  // an edge among thousands, inside its parent's wireframe
+          // An edge among thousands, inside its parent's wireframe: drawn on top and wide, so
+          // that it stands out of the component's edges (a review could not find it in the
+          // last graph steps).
+          layers.addSegments("step", ends, 5.0).color(palette::kHighlight);
+          layers.raise("step");
           layers.addBall("step parent a", map->spheres[e.sphere], 20)
               .color(palette::kHighlight)
               .opacity(0.5)

@@ -3,6 +3,7 @@
 
 #include <vtkCamera.h>
 #include <vtkCaptionActor2D.h>
+#include <vtkFeatureEdges.h>
 #include <vtkLightKit.h>
 #include <vtkNew.h>
 #include <vtkPolyData.h>
@@ -98,6 +99,28 @@ RoadmapView::Impl::Impl() {
   bp->FrontfaceCullingOn();
   bp->SetEdgeColor(0.25, 0.27, 0.30);
   scene->AddActor(meshBackActor);
+  // The mesh's creases and borders as dark lines: flat-lit faces of one orientation have one
+  // grey, so from above a wall's top was the floor's colour and the walls that hid a path
+  // could not be seen (a review). Lines drawn just in front of the faces they lie on.
+  meshEdges->SetInputData(meshData);
+  meshEdges->BoundaryEdgesOn();
+  meshEdges->FeatureEdgesOn();
+  meshEdges->SetFeatureAngle(40.0);
+  meshEdges->NonManifoldEdgesOff();
+  meshEdges->ManifoldEdgesOff();
+  meshEdges->ColoringOff();
+  vtkNew<vtkPolyDataMapper> creaseMapper;
+  creaseMapper->SetInputConnection(meshEdges->GetOutputPort());
+  creaseMapper->ScalarVisibilityOff();
+  creaseMapper->SetResolveCoincidentTopologyToPolygonOffset();
+  creaseMapper->SetRelativeCoincidentTopologyLineOffsetParameters(0.0, -4.0);
+  meshEdgeActor->SetMapper(creaseMapper);
+  meshEdgeActor->PickableOff();
+  vtkProperty* ep = meshEdgeActor->GetProperty();
+  ep->SetColor(palette::kMeshEdge.r, palette::kMeshEdge.g, palette::kMeshEdge.b);
+  ep->SetLineWidth(1.0);
+  ep->LightingOff();
+  scene->AddActor(meshEdgeActor);
 
   vtkNew<vtkPolyDataMapper> boxMapper;
   boxMapper->SetInputConnection(domainBox->GetOutputPort());

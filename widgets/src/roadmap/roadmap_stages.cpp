@@ -96,6 +96,7 @@ void RoadmapView::Impl::applyVisibility() {
   using namespace roadmap_layer;
   meshActor->SetVisibility(wants(kMesh));
   meshBackActor->SetVisibility(wants(kMesh));
+  meshEdgeActor->SetVisibility(wants(kMesh));
   domainActor->SetVisibility(wants(kDomain));
   sphereActor->SetVisibility(wants(kSpheres));
   freeActor->SetVisibility(wants(kFreeBalls));

@@ -11,6 +11,7 @@
 #include <vtkActor.h>
 #include <vtkAxesActor.h>
 #include <vtkCallbackCommand.h>
+#include <vtkFeatureEdges.h>
 #include <vtkGlyph3DMapper.h>
 #include <vtkLegendBoxActor.h>
 #include <vtkLookupTable.h>
@@ -57,9 +58,11 @@ struct RoadmapView::Impl {
 
   // Persistent layers: their data change with the step, the actors stay.
   vtkNew<vtkPolyData> meshData;
-  vtkNew<vtkActor> meshActor;      // front faces
-  vtkNew<vtkActor> meshBackActor;  // back faces, darker, behind coplanar front faces
-  bool cutAtTop = false;           // the mesh is cut at the domain's top (setScene)
+  vtkNew<vtkActor> meshActor;         // front faces
+  vtkNew<vtkActor> meshBackActor;     // back faces, darker, behind coplanar front faces
+  vtkNew<vtkFeatureEdges> meshEdges;  // creases and borders of the mesh, as lines
+  vtkNew<vtkActor> meshEdgeActor;
+  bool cutAtTop = false;  // the mesh is cut at the domain's top (setScene)
   vtkNew<vtkOutlineSource> domainBox;
   vtkNew<vtkActor> domainActor;
   vtkNew<vtkPolyData> sphereData;

@@ -40,6 +40,7 @@ inline constexpr Color kHit = rgb(0xFF8C69);
 inline constexpr Color kMiss = rgb(0x8FD19E);
 inline constexpr Color kMesh = rgb(0x8C9096);      // scene geometry, flat grey
 inline constexpr Color kMeshBack = rgb(0x5A5E66);  // its back faces, darker
+inline constexpr Color kMeshEdge = rgb(0x33363C);  // its creases and borders
 inline constexpr Color kDomain = rgb(0xC8C8C8);    // sampling domain box
 inline constexpr Color kPortal = rgb(0x56B4E9);    // portal disks, sky blue
 inline constexpr Color kNode = rgb(0xF2F2F2);      // graph nodes
