@@ -62,7 +62,8 @@ void MainWindow::setStep(int step) {
     showRoadmapStatus();
   } else {
     verdictPanel_->showResult(view_->result(), view_->trace(), view_->step());
-    const std::string t = stepText(view_->trace(), view_->step());
+    const std::string t =
+        stepText(view_->trace(), view_->step(), thesisStepCount(view_->result().kind));
     if (!t.empty()) statusBar()->showMessage(QString::fromStdString(t));
   }
   render();

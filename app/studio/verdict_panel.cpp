@@ -115,10 +115,11 @@ void VerdictPanel::showResult(const PredicateResult& r, const ThesisTrace& trace
     steps_->addItem(t);
   }
   steps_->setCurrentRow(step - 1);
-  stepInfo_->setText(step > 0 ? QString::fromStdString(stepText(trace, step))
-                              : QString("No step highlighted (%1 %2).")
-                                    .arg(count_)
-                                    .arg(count_ == 1 ? "step" : "steps"));
+  stepInfo_->setText(step > 0
+                         ? QString::fromStdString(stepText(trace, step, thesisStepCount(r.kind)))
+                         : QString("No step highlighted (%1 %2).")
+                               .arg(count_)
+                               .arg(count_ == 1 ? "step" : "steps"));
   back_->setEnabled(step > 0);
   forward_->setEnabled(step < count_);
   none_->setEnabled(step > 0);

@@ -302,7 +302,7 @@ void PredicateView::Impl::rebuildText() {
   overlay.caption->SetInput(verdictLines(result).c_str());
   overlay.caption->SetVisibility(showCaption);
   overlay.title->SetVisibility(showCaption);
-  const std::string st = stepText(trace, step);
+  const std::string st = stepText(trace, step, thesisStepCount(theCase.kind));
   overlay.stepLabel->SetInput(st.c_str());
   overlay.stepLabel->SetVisibility(showCaption && !st.empty());
 }

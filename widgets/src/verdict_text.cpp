@@ -60,12 +60,41 @@ std::string caseTitle(const PredicateCase& c, const PredicateResult& r) {
   return t;
 }
 
-std::string stepText(const ThesisTrace& trace, int step) {
+int thesisStepCount(CaseKind kind) {
+  switch (kind) {
+    case CaseKind::CircleCircle:
+      return 8;  // thesis 3.3.2, with the midpoint test and the regions of overlapping disks
+    case CaseKind::PointCircle:
+      return 7;  // 3.3.1
+    case CaseKind::PointPoint:
+      return 3;  // the segment test
+    case CaseKind::SegmentFrustum:
+      return 0;
+  }
+  return 0;
+}
+
+std::string stepText(const ThesisTrace& trace, int step, int procedureSteps) {
   if (step <= 0 || step > static_cast<int>(trace.size())) return {};
-  const ThesisStep& s = trace[step - 1];
-  std::string t = "Step " + std::to_string(s.number) + " (" + std::to_string(step) + " of " +
-                  std::to_string(trace.size()) + "): " + s.title;
-  t += s.decided ? (s.result ? " -> decided HIT" : " -> decided miss") : " -> undecided";
+  const ThesisStep& s = trace[static_cast<std::size_t>(step - 1)];
+  // "Step 7 of 8", the thesis's numbering; "(7 of 7)" counted the steps this case took and
+  // hid the procedure's length, and "obstacle center inside the volume -> decided miss"
+  // read as a contradiction (a review): a deciding test now says its answer.
+  std::string t = "Step " + std::to_string(s.number) +
+                  (procedureSteps > 0 ? " of " + std::to_string(procedureSteps) : "") + ": " +
+                  s.title;
+  const bool regionStep = s.number == 8 && procedureSteps == 8;  // decided by a region
+  if (s.decided) {
+    const std::string verdict = s.result ? "HIT" : "miss";
+    t += regionStep ? " -> decides " + verdict
+                    : std::string(" -> ") + (s.result ? "yes" : "no") + ", so " + verdict +
+                          " (decided here)";
+  } else if (step < static_cast<int>(trace.size())) {
+    t += " -> not decided here; on to step " +
+         std::to_string(trace[static_cast<std::size_t>(step)].number);
+  } else {
+    t += " -> not decided";
+  }
   return t;
 }
 
