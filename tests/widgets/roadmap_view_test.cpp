@@ -5,11 +5,11 @@
 
 #include <gtest/gtest.h>
 #include <vtkActor2D.h>
+#include <vtkActorCollection.h>
 #include <vtkBillboardTextActor3D.h>
 #include <vtkCamera.h>
-#include <vtkPolyData.h>
 #include <vtkMapper.h>
-#include <vtkActorCollection.h>
+#include <vtkPolyData.h>
 
 #include <vtkCoordinate.h>
 #include <vtkImageData.h>

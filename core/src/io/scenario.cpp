@@ -243,6 +243,12 @@ Scenario parseScenario(const std::string& text, const std::string& baseDir,
   if (!duplicate.empty())
     throw InputError("scenario \"" + name + "\": " + duplicate + " (which one is meant?)");
   if (!root.is_object()) throw InputError("scenario \"" + name + "\": expected a JSON object");
+  // A predicate case file given where a scenario is meant said 'field "cases": unknown
+  // field' (the fifth campaign): say what the file is.
+  if (root.contains("cases") && !root.contains("scene"))
+    throw InputError("scenario \"" + name +
+                     "\": this is a predicate case file (it has \"cases\"), not a scenario; "
+                     "open it in the Predicate Lab (stage predicate) or with vtp predicate");
   r.onlyKnown(root, "",
               {"description", "expect", "scene", "roadmap", "domain", "camera_radius", "focus",
                "start", "goal", "alpha", "strategy", "obstacles", "view", "bookmarks"});

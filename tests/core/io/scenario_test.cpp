@@ -83,6 +83,14 @@ TEST(Scenario, ErrorsNameTheField) {
       R"({"scene": {"generator": "maze"}, "focus": [0,0,0], "start": [0,0,0], "goal": [0,0,0]})",
       "camera_radius");
   expectError(R"({"scene": {"generator": "castle"}, )" + q + "}", "scene.generator");
+  // A predicate case file where a scenario is meant says what it is ("this is a predicate
+  // case file (it has "cases"), not a scenario"; it said: field "cases": unknown field).
+  expectError(R"({"cases": [{"id": "a", "kind": "point-point"}]})", "cases");
+  try {
+    parseScenario(R"({"cases": []})", "", "t.json");
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("predicate case file"), std::string::npos) << e.what();
+  }
   expectError(R"({"scene": {"generator": "maze", "file": "a.obj"}, )" + q + "}", "scene");
   expectError(R"({"scene": {"generator": "maze", "seed": -1}, )" + q + "}", "scene.seed");
   expectError(R"({"scene": {"file": "a.obj", "up": "w"}, )" + q + "}", "scene.up");
