@@ -18,7 +18,6 @@
 
 #include "run_vtp.h"
 #include "vtp/io/roadmap_file.h"
-#include "vtp/support/sanitizers.h"
 
 namespace vtp::test {
 namespace {
@@ -104,11 +103,11 @@ TEST(HostileInput, CorruptMeshesAreRefusedNotRepaired) {
       {"off_face_count_1.2e9.off", {"1200000000 faces", "the data has 20 lines"}},
       {"ply_vertex_count_9_of_8.ply", {"declares 9 vertex, 12 face (21 lines)", "20 lines"}},
       {"ply_vertex_count_4294967295.ply", {"4294967295 vertex", "broken PLY file"}},
-      {"collada_letter_in_p.dae", {"memory limit of", "GiB"}},
+      // A letter in a face list: assimp grew by 1 GB in 6 s (then its memory limit stopped
+      // it); now the face list check names the token.
+      {"collada_letter_in_p.dae", {"face list 1 (<p>) holds \"1M3\", which is not a vertex index"}},
   };
   for (const auto& [name, parts] : cases) {
-    // Sanitizer builds run without the address-space limit (sanitizers.h).
-    if (kSanitizedBuild && name == "collada_letter_in_p.dae") continue;
     const std::string mesh = hostile(name);
     const ProcessResult r =
         runVtp({"build", mesh, "--out", dir + "/m.vtpmap", "--visibility-rays", "0"});
@@ -146,6 +145,20 @@ TEST(HostileInput, AColladaUnitOrUpAxisThatIsNoneIsRefusedByName) {
   for (const char* meter : {"0", "1e-300", "abc", "-1", "1e300"})
     expectRefused(mutated("meter=\"1\"", std::string("meter=\"") + meter + "\""),
                   {"COLLADA <unit meter=\"" + std::string(meter) + "\">", "fix the unit"}, meter);
+  // Face indices that are no vertex index: 4294967300 was read as 4 (a triangle the file
+  // does not have), -1 and 2147483648 dropped faces in silence.
+  for (const char* index : {"4294967300", "-1", "2147483648", "1e23"}) {
+    const std::size_t p = valid.find("<p>");
+    ASSERT_NE(p, std::string::npos);
+    std::string text = valid;
+    const std::size_t first = text.find_first_of("0123456789", p + 3);
+    const std::size_t firstEnd = text.find_first_not_of("0123456789", first);
+    text.replace(first, firstEnd - first, index);
+    writeText(dir + "/i.dae", text);
+    expectRefused(
+        runVtp({"build", dir + "/i.dae", "--out", dir + "/m.vtpmap", "--visibility-rays", "0"}),
+        {"face list 1 (<p>) holds \"" + std::string(index) + "\""}, index);
+  }
   expectRefused(mutated("<up_axis>Y_UP", "<up_axis>W_UP"),
                 {"COLLADA <up_axis>: \"W_UP\" is not X_UP, Y_UP or Z_UP"}, "W_UP");
   EXPECT_FALSE(std::filesystem::exists(dir + "/m.vtpmap"));

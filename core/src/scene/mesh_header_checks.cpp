@@ -1,6 +1,7 @@
 #include "mesh_header_checks.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -411,6 +412,76 @@ void checkColladaAsset(const std::string& path, const std::string& where) {
   }
 }
 
+// A COLLADA face list (<p>) holds vertex indices: whole numbers from 0. assimp read
+// 4294967300 as 4 (a triangle the file does not have) and dropped faces with -1, -20,
+// 2147483648 or 1e23 in silence (the fifth hostile campaign); an index beyond the vertices
+// but within range its own validation refuses. Streamed: the lists may be hundreds of MB.
+void checkColladaIndices(const std::string& path, const std::string& where) {
+  std::ifstream in(path, std::ios::binary);
+  std::string carry;  // an unfinished tag or number from the last chunk
+  std::vector<char> chunk(1 << 20);
+  bool inList = false;
+  std::uint64_t list = 0;  // <p> lists seen
+  while (in) {
+    in.read(chunk.data(), static_cast<std::streamsize>(chunk.size()));
+    const auto got = static_cast<std::size_t>(in.gcount());
+    if (got == 0) break;
+    std::string text = carry + std::string(chunk.data(), got);
+    carry.clear();
+    const bool last = !in;
+    std::size_t i = 0;
+    while (i < text.size()) {
+      if (!inList) {
+        const std::size_t open = text.find("<p>", i);
+        if (open == std::string::npos) {
+          // Keep the last bytes: "<p>" may straddle the chunks.
+          if (!last && text.size() >= 2) carry = text.substr(text.size() - 2);
+          break;
+        }
+        inList = true;
+        ++list;
+        i = open + 3;
+        continue;
+      }
+      const char c = text[i];
+      if (c == '<') {
+        if (text.compare(i, 4, "</p>") == 0) {
+          inList = false;
+          i += 4;
+          continue;
+        }
+        if (!last && text.size() - i < 4) {
+          carry = text.substr(i);
+          break;
+        }
+        throw SceneError(where + "broken COLLADA file: face list " + std::to_string(list) +
+                         " (<p>) holds markup");
+      }
+      if (std::isspace(static_cast<unsigned char>(c))) {
+        ++i;
+        continue;
+      }
+      std::size_t end = i;
+      while (end < text.size() && !std::isspace(static_cast<unsigned char>(text[end])) &&
+             text[end] != '<')
+        ++end;
+      if (end == text.size() && !last) {
+        carry = text.substr(i);
+        break;
+      }
+      const std::string token = text.substr(i, end - i);
+      bool whole = token.size() <= 10;
+      for (const char d : token)
+        whole = whole && d >= '0' && d <= '9';
+      if (!whole || std::stoull(token) > 2147483647ull)
+        throw SceneError(where + "broken COLLADA file: face list " + std::to_string(list) +
+                         " (<p>) holds " + shownToken(token) +
+                         ", which is not a vertex index (a whole number from 0 to 2147483647)");
+      i = end;
+    }
+  }
+}
+
 }  // namespace
 
 void checkDeclaredCounts(const std::string& path, std::uint64_t fileSize,
@@ -429,6 +500,7 @@ void checkDeclaredCounts(const std::string& path, std::uint64_t fileSize,
     checkStl(path, fileSize, where);
   } else if (ext == ".dae") {
     checkColladaAsset(path, where);
+    checkColladaIndices(path, where);
   }
 }
 
