@@ -316,6 +316,10 @@ Layer& Layers::addLabel(const std::string& name, const Vec3& p, const std::strin
   tp->SetShadow(true);
   tp->SetColor(c.r, c.g, c.b);
   tp->SetFontFamilyToArial();
+  // On a dark plate: a pink "focus" on the light grey floor, crossed by a path or an edge,
+  // was hard to read (a review).
+  tp->SetBackgroundColor(0.08, 0.09, 0.11);
+  tp->SetBackgroundOpacity(0.6);
   return add(name, {label});
 }
 

@@ -85,6 +85,9 @@ void PlanView::Impl::setup() {
     ren->AddViewProp(timeline);
     for (vtkTextActor* t : {timelineTitle.Get(), timelineTime.Get()}) {
       styleText(t->GetTextProperty(), 13, palette::kText, false);
+      // On the title lines' plate: white on the light floor was hard to read (a review).
+      t->GetTextProperty()->SetBackgroundColor(0.08, 0.09, 0.11);
+      t->GetTextProperty()->SetBackgroundOpacity(0.6);
       t->GetPositionCoordinate()->SetCoordinateSystemToDisplay();
       t->PickableOff();
       t->SetVisibility(false);
