@@ -33,6 +33,11 @@ add_error_test(studio.predicate_step_out_of_range EXIT 2 LABELS gui
   MATCH "--step 99: the predicate stage of .*ccc-disjoint\\.json has steps 0 to 4"
   COMMAND $<TARGET_FILE:vtp-studio> --stage predicate --step 99
           ${PROJECT_SOURCE_DIR}/datasets/predicate/ccc-disjoint.json --screenshot ${never})
+# An image sequence past the stage's end writes no image (it left 286 to 289 of 286:300).
+set(partial ${CMAKE_BINARY_DIR}/Testing/Temporary/partial_sequence)
+add_test(NAME studio.steps_past_the_end_write_nothing
+  COMMAND sh -c "rm -rf '${partial}' && mkdir -p '${partial}' && ! '$<TARGET_FILE:vtp-studio>' --scenario '${scenarios}/maze-small.json' --stage spheres --steps 286:300 --screenshot '${partial}/a.png' && test -z \"$(ls -A '${partial}')\"")
+set_tests_properties(studio.steps_past_the_end_write_nothing PROPERTIES LABELS gui)
 # --compare needs a known strategy and a plan stage.
 add_error_test(studio.compare_bad_strategy EXIT 2 LABELS gui
   MATCH "--compare: unknown strategy \"nonsense\" \\(thesis, regions13, hull"

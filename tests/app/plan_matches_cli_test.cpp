@@ -158,11 +158,69 @@ void PlanMatchesCliTest::theWindowsPathIsVtpPlansOnARealScene() {
     };
     same(pathPoints(gui.result.coarse), cli["coarse"], "coarse");
     same(gui.smoothed.points, cli["path"], "smoothed");
+    // The numbers the window prints are vtp plan's: the counts line names the coarse path
+    // and the smoothed one (it printed the smoothed length beside a coarse path drawn).
+    QCOMPARE(gui.coarseMetrics.length, cli["coarse_metrics"]["length"].get<double>());
+    QCOMPARE(gui.smoothedMetrics.length, cli["metrics"]["length"].get<double>());
+    QCOMPARE(gui.smoothedMetrics.visibility, cli["metrics"]["visibility"].get<double>());
+    const std::string counts = pc->view().countsText();
+    char coarseText[64], smoothedText[64];
+    std::snprintf(coarseText, sizeof coarseText, "coarse %.2f m",
+                  cli["coarse_metrics"]["length"].get<double>());
+    std::snprintf(smoothedText, sizeof smoothedText, "smoothed %.2f m",
+                  cli["metrics"]["length"].get<double>());
+    QVERIFY2(counts.find(coarseText) != std::string::npos, counts.c_str());
+    QVERIFY2(counts.find(smoothedText) != std::string::npos, counts.c_str());
     ++compared;
     withMaps += gui.smoothing.maps.size() > 0 ? 1 : 0;
   }
   std::printf("%d of %d queries compared, %d with occlusion maps shown\n", compared, kQueries,
               withMaps);
+
+  // A flight (a moving obstacle): the camera stage's figures are `vtp plan --time 6`'s (it
+  // printed the static plan's beside the flight).
+  {
+    const std::size_t n = spheres.size();
+    const Vec3 start = map.spheres[spheres[3]].center, goal = map.spheres[spheres[n - 4]].center;
+    nlohmann::json s = {{"scene", {{"file", scene}}},
+                        {"roadmap", {{"file", "hospital.vtpmap"}}},
+                        {"camera_radius", map.cameraRadius},
+                        {"start", point(start)},
+                        {"goal", point(goal)},
+                        {"focus", point(map.spheres[spheres[n / 2]].center)},
+                        {"alpha", 2.0},
+                        {"strategy", "hull"},
+                        {"obstacles",
+                         {{{"center", point(start + (goal - start) * 0.5)},
+                           {"radius", 0.3},
+                           {"velocity", {0.3, 0.0, 0.0}}}}}};
+    const QString scenario = dir.filePath("flight.json");
+    {
+      QFile file(scenario);
+      QVERIFY(file.open(QIODevice::WriteOnly));
+      file.write(QByteArray::fromStdString(s.dump(1)));
+    }
+    const QByteArray out = runVtp({"plan", scenario, "--json", "--time", "6"}, code);
+    QCOMPARE(code, 0);
+    const nlohmann::json cli = nlohmann::json::parse(out.toStdString());
+    QVERIFY2(window.openScenarioFile(scenario), qPrintable(window.lastError()));
+    QTRY_VERIFY_WITH_TIMEOUT(window.roadmap() != nullptr, 30000);
+    window.stageBar()->setStage("camera");
+    PlanController* pc = window.planController();
+    QTRY_VERIFY_WITH_TIMEOUT(
+        !pc->busy() && pc->latest() && pc->latest()->generation == pc->requestedGeneration(),
+        30000);
+    const PlanRecords& gui = *pc->latest();
+    QVERIFY(gui.flightMetrics.has_value());
+    QCOMPARE(gui.flightMetrics->length, cli["metrics"]["length"].get<double>());
+    QCOMPARE(gui.flightMetrics->visibility, cli["metrics"]["visibility"].get<double>());
+    QCOMPARE(static_cast<double>(gui.flightExpanded), cli["metrics"]["expanded"].get<double>());
+    char flightText[64];
+    std::snprintf(flightText, sizeof flightText, "flight %.2f m",
+                  cli["metrics"]["length"].get<double>());
+    const std::string counts = pc->view().countsText();
+    QVERIFY2(counts.find(flightText) != std::string::npos, counts.c_str());
+  }
   QVERIFY(compared >= 4);
   QVERIFY(withMaps >= 1);  // else the GUI's extra maps were never in play
 }
