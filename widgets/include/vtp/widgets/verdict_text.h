@@ -31,8 +31,8 @@ std::string caseTitle(const PredicateCase& c, const PredicateResult& r);
 // The thesis procedure's length for a case kind: 8 steps for circle-circle, 7 for
 // point-circle, 3 for the segment test, 0 for segment-frustum (no procedure).
 int thesisStepCount(CaseKind kind);
-// "Step 7 of 8: <title> -> no, so miss (decided here)", "... -> not decided here; on to
-// step 4"; procedureSteps 0 leaves "of N" out.
+// "Step 7 of 8: <title> -> no, so miss (decided here)", "... -> on to step 4" (not decided
+// there); procedureSteps 0 leaves "of N" out.
 std::string stepText(const ThesisTrace& trace, int step, int procedureSteps);
 
 // (verdictOf and strategiesDisagree are the core's: vtp/geometry/predicate_case.h.)
