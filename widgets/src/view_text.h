@@ -71,7 +71,7 @@ inline vtkSmartPointer<vtkLookupTable> makeTable(Color (*map)(double), double lo
 // style's (presentation mode).
 // The text scale of a w x h pixel view (designed at 800 x 600).
 inline double textScale(double w, double h) {
-  return std::clamp(std::min(h / 600.0, w / 800.0), 0.8, 2.0) * viewStyle().textScale;
+  return std::clamp(std::min(h / 600.0, w / 800.0), 0.65, 2.0) * viewStyle().textScale;
 }
 
 inline double textScale(vtkRenderer* r) {
