@@ -90,8 +90,7 @@ std::string stepText(const ThesisTrace& trace, int step, int procedureSteps) {
                     : std::string(" -> ") + (s.result ? "yes" : "no") + ", so " + verdict +
                           " (decided here)";
   } else if (step < static_cast<int>(trace.size())) {
-    t += " -> on to step " +
-         std::to_string(trace[static_cast<std::size_t>(step)].number);
+    t += " -> on to step " + std::to_string(trace[static_cast<std::size_t>(step)].number);
   } else {
     t += " -> not decided";
   }
