@@ -53,6 +53,11 @@ QByteArray runVtp(const QStringList& args, int& code) {
   return p.readAllStandardOutput();
 }
 
+bool writeJson(const QString& path, const nlohmann::json& j) {
+  QFile file(path);
+  return file.open(QIODevice::WriteOnly) && file.write(QByteArray::fromStdString(j.dump(1))) > 0;
+}
+
 }  // namespace
 
 class PlanMatchesCliTest : public QObject {
@@ -60,7 +65,24 @@ class PlanMatchesCliTest : public QObject {
 
  private slots:
   void theWindowsPathIsVtpPlansOnARealScene();
+
+ private:
+  // Opens the scenario in the window, shows `stage` and waits for its plan (in `shown`).
+  static void planInTheWindow(MainWindow& window, const QString& scenario, const char* stage,
+                              const PlanRecords*& shown);
 };
+
+void PlanMatchesCliTest::planInTheWindow(MainWindow& window, const QString& scenario,
+                                         const char* stage, const PlanRecords*& shown) {
+  shown = nullptr;
+  QVERIFY2(window.openScenarioFile(scenario), qPrintable(window.lastError()));
+  QTRY_VERIFY_WITH_TIMEOUT(window.roadmap() != nullptr, 30000);
+  window.stageBar()->setStage(stage);
+  PlanController* pc = window.planController();
+  QTRY_VERIFY_WITH_TIMEOUT(
+      !pc->busy() && pc->latest() && pc->latest()->generation == pc->requestedGeneration(), 30000);
+  shown = pc->latest().get();
+}
 
 void PlanMatchesCliTest::theWindowsPathIsVtpPlansOnARealScene() {
   const std::string scene = std::string(VTP_SCENES_DIR) + "/hospital_floor1_walls.dae";
@@ -120,24 +142,17 @@ void PlanMatchesCliTest::theWindowsPathIsVtpPlansOnARealScene() {
     for (const double t : {0.35, 0.65})
       s["obstacles"].push_back({{"center", point(start + (goal - start) * t)}, {"radius", 0.4}});
     const QString scenario = dir.filePath(QString("query%1.json").arg(k));
-    {
-      QFile file(scenario);
-      QVERIFY(file.open(QIODevice::WriteOnly));
-      file.write(QByteArray::fromStdString(s.dump(1)));
-    }
+    QVERIFY(writeJson(scenario, s));
     const QByteArray out = runVtp({"plan", scenario, "--json"}, code);
     if (code == 3) continue;  // no path: nothing to compare
     QCOMPARE(code, 0);
     const nlohmann::json cli = nlohmann::json::parse(out.toStdString());
 
-    QVERIFY2(window.openScenarioFile(scenario), qPrintable(window.lastError()));
-    QTRY_VERIFY_WITH_TIMEOUT(window.roadmap() != nullptr, 30000);
-    window.stageBar()->setStage("smoothing");
+    const PlanRecords* planned = nullptr;
+    planInTheWindow(window, scenario, "smoothing", planned);
+    QVERIFY(planned != nullptr);
+    const PlanRecords& gui = *planned;
     PlanController* pc = window.planController();
-    QTRY_VERIFY_WITH_TIMEOUT(
-        !pc->busy() && pc->latest() && pc->latest()->generation == pc->requestedGeneration(),
-        30000);
-    const PlanRecords& gui = *pc->latest();
     const std::string where = "query " + std::to_string(k) + " (spheres " + std::to_string(a) +
                               " -> " + std::to_string(b) + ", focus " + std::to_string(f) + ")";
     const auto same = [&](const std::vector<Vec3>& shown, const nlohmann::json& reported,
@@ -195,22 +210,15 @@ void PlanMatchesCliTest::theWindowsPathIsVtpPlansOnARealScene() {
                            {"radius", 0.3},
                            {"velocity", {0.3, 0.0, 0.0}}}}}};
     const QString scenario = dir.filePath("flight.json");
-    {
-      QFile file(scenario);
-      QVERIFY(file.open(QIODevice::WriteOnly));
-      file.write(QByteArray::fromStdString(s.dump(1)));
-    }
+    QVERIFY(writeJson(scenario, s));
     const QByteArray out = runVtp({"plan", scenario, "--json", "--time", "6"}, code);
     QCOMPARE(code, 0);
     const nlohmann::json cli = nlohmann::json::parse(out.toStdString());
-    QVERIFY2(window.openScenarioFile(scenario), qPrintable(window.lastError()));
-    QTRY_VERIFY_WITH_TIMEOUT(window.roadmap() != nullptr, 30000);
-    window.stageBar()->setStage("camera");
+    const PlanRecords* planned = nullptr;
+    planInTheWindow(window, scenario, "camera", planned);
+    QVERIFY(planned != nullptr);
+    const PlanRecords& gui = *planned;
     PlanController* pc = window.planController();
-    QTRY_VERIFY_WITH_TIMEOUT(
-        !pc->busy() && pc->latest() && pc->latest()->generation == pc->requestedGeneration(),
-        30000);
-    const PlanRecords& gui = *pc->latest();
     QVERIFY(gui.flightMetrics.has_value());
     QCOMPARE(gui.flightMetrics->length, cli["metrics"]["length"].get<double>());
     QCOMPARE(gui.flightMetrics->visibility, cli["metrics"]["visibility"].get<double>());
