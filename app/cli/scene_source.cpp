@@ -55,8 +55,7 @@ SceneSource resolveScene(const std::string& arg) {
     std::string names;
     for (const std::string& n : proceduralSceneNames())
       names += (names.empty() ? "" : ", ") + n;
-    throw InputError("\"" + (arg.size() > 200 ? arg.substr(0, 100) + "..." : arg) +
-                     "\": no such file, and not a procedural scene (" + names +
+    throw InputError(quotedPath(arg) + ": no such file, and not a procedural scene (" + names +
                      "; or gen:NAME[:SEED])");
   }
   SceneSource s;

@@ -169,11 +169,11 @@ void renderShot(const Shot& shot, ScenarioCache& cache, const std::string& png) 
   } else {
     // A step past the case's last is refused, as in the other stages (it was drawn as the
     // last step, so "step 99" showed step 4 and said so only in the picture).
-    const PredicateCase c = loadCase(shot.scenario, shot.caseId);
-    PredicateView steps;
-    steps.setCase(c);
-    checkStep(shot.step, steps.stepCount(), shot, "");
-    renderCaseToPng(c, shot.step, shot.width, shot.height, png);
+    PredicateView view;
+    view.setCase(loadCase(shot.scenario, shot.caseId));
+    checkStep(shot.step, view.stepCount(), shot, "");
+    view.setStep(shot.step);
+    renderToPng(view, shot.width, shot.height, png);
   }
 }
 

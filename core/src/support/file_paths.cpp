@@ -32,14 +32,6 @@ bool systemPath(const fs::path& p) {
   return under(p, {"/dev/", "/proc/", "/sys/"});
 }
 
-// A path of thousands of bytes is cut in the middle: the message stays readable.
-std::string quoted(const std::string& path) {
-  std::string q = "\"";
-  if (path.size() <= 200) return q.append(path).append("\"");
-  q.append(path, 0, 100).append("...").append(path, path.size() - 60, 60);
-  return q.append("\" (").append(std::to_string(path.size())).append(" bytes)");
-}
-
 // "a folder", "a named pipe", ... for what is not a regular file.
 std::string kindOf(mode_t mode) {
   if (S_ISDIR(mode)) return "a folder";
@@ -61,35 +53,42 @@ int openRegularFile(const std::string& path, const std::string& role, std::uint6
   // O_NONBLOCK: a file swapped for a FIFO after the check still cannot block the open.
   const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
   if (fd < 0)
-    throw InputError("cannot open " + role + " " + quoted(path) + ": " + errnoText(errno));
+    throw InputError("cannot open " + role + " " + quotedPath(path) + ": " + errnoText(errno));
   if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
     ::close(fd);
-    throw InputError(role + " " + quoted(path) + " is not a regular file");
+    throw InputError(role + " " + quotedPath(path) + " is not a regular file");
   }
   return fd;
 }
 
 }  // namespace
 
+std::string quotedPath(const std::string& path) {
+  std::string q = "\"";
+  if (path.size() <= 200) return q.append(path).append("\"");
+  q.append(path, 0, 100).append("...").append(path, path.size() - 60, 60);
+  return q.append("\" (").append(std::to_string(path.size())).append(" bytes)");
+}
+
 void requireInputFile(const std::string& path, const std::string& role, std::uint64_t maxBytes) {
   if (path.empty()) throw InputError(role + ": no file given");
   struct stat st {};
   if (::stat(path.c_str(), &st) != 0) {
     const int e = errno;
-    if (e == ENOENT || e == ENOTDIR) throw InputError(role + " not found: " + quoted(path));
-    throw InputError("cannot open " + role + " " + quoted(path) + ": " + errnoText(e));
+    if (e == ENOENT || e == ENOTDIR) throw InputError(role + " not found: " + quotedPath(path));
+    throw InputError("cannot open " + role + " " + quotedPath(path) + ": " + errnoText(e));
   }
   if (!S_ISREG(st.st_mode))
-    throw InputError(role + " " + quoted(path) + " is " + kindOf(st.st_mode) + ", not a file");
+    throw InputError(role + " " + quotedPath(path) + " is " + kindOf(st.st_mode) + ", not a file");
   // /proc and /sys files say 0 bytes and are made as they are read (/proc/self/maps was
   // "empty file (0 bytes)"): none is an input.
   std::error_code ec;
   const fs::path real = fs::weakly_canonical(path, ec);
   if (!ec && under(real, {"/proc/", "/sys/"}))
-    throw InputError(role + " " + quoted(path) + " is a process's or the system's file, not " +
+    throw InputError(role + " " + quotedPath(path) + " is a process's or the system's file, not " +
                      "a file to read");
   if (static_cast<std::uint64_t>(st.st_size) > maxBytes)
-    throw InputError(role + " " + quoted(path) + " is " + std::to_string(st.st_size) +
+    throw InputError(role + " " + quotedPath(path) + " is " + std::to_string(st.st_size) +
                      " bytes, above the limit of " + std::to_string(maxBytes));
 }
 
@@ -107,12 +106,12 @@ std::string readInputFile(const std::string& path, const std::string& role,
       if (errno == EINTR) continue;
       const int e = errno;
       ::close(fd);
-      throw InputError("cannot read " + role + " " + quoted(path) + ": " + errnoText(e));
+      throw InputError("cannot read " + role + " " + quotedPath(path) + ": " + errnoText(e));
     }
     bytes.append(buffer, static_cast<std::size_t>(n));
     if (bytes.size() > maxBytes) {
       ::close(fd);
-      throw InputError(role + " " + quoted(path) + " is above the limit of " +
+      throw InputError(role + " " + quotedPath(path) + " is above the limit of " +
                        std::to_string(maxBytes) + " bytes");
     }
   }
@@ -129,16 +128,17 @@ std::string outputTarget(const std::string& path, const std::string& role) {
   fs::path p(path);
   for (int links = 0;; ++links) {
     if (systemPath(p) || systemPath(fs::absolute(p)))
-      throw InputError(role + " " + quoted(path) +
-                       (links == 0 ? std::string(" is") : " leads to " + quoted(p.string()) + ",") +
-                       " a device or a process's file; write to a file, or to standard output "
-                       "by the command's own option");
+      throw InputError(
+          role + " " + quotedPath(path) +
+          (links == 0 ? std::string(" is") : " leads to " + quotedPath(p.string()) + ",") +
+          " a device or a process's file; write to a file, or to standard output "
+          "by the command's own option");
     struct stat st {};
     if (::lstat(p.c_str(), &st) != 0 || !S_ISLNK(st.st_mode)) return p.string();
-    if (links == 40) throw InputError(role + " " + quoted(path) + ": too many levels of links");
+    if (links == 40) throw InputError(role + " " + quotedPath(path) + ": too many levels of links");
     std::error_code ec;
     const fs::path next = fs::read_symlink(p, ec);
-    if (ec) throw InputError(role + " " + quoted(path) + ": " + ec.message());
+    if (ec) throw InputError(role + " " + quotedPath(path) + ": " + ec.message());
     p = next.is_absolute() ? next : p.parent_path() / next;
   }
 }
@@ -148,24 +148,24 @@ std::string outputTarget(const std::string& path, const std::string& role) {
 void requireOutputPath(const std::string& given, const std::string& role,
                        const std::vector<std::string>& inputs) {
   if (given.empty()) throw InputError(role + ": no output file given");
-  if (given.back() == '/') throw InputError(role + " " + quoted(given) + " names a folder");
+  if (given.back() == '/') throw InputError(role + " " + quotedPath(given) + " names a folder");
   if (given.size() >= 4096)  // PATH_MAX: it was "folder ... does not exist"
-    throw InputError(role + " " + quoted(given.substr(0, 60) + "...") + ": the path is " +
+    throw InputError(role + " " + quotedPath(given.substr(0, 60) + "...") + ": the path is " +
                      std::to_string(given.size()) + " bytes, longer than the 4095 a path holds");
   const std::string output = outputTarget(given, role);
   if (fs::path(output).filename().string().size() > 255)
-    throw InputError(role + " " + quoted(given) +
+    throw InputError(role + " " + quotedPath(given) +
                      ": its file name is longer than 255 bytes, the most a folder holds");
   struct stat st {};
   if (::stat(output.c_str(), &st) == 0) {
     if (!S_ISREG(st.st_mode))
-      throw InputError(role + " " + quoted(output) + " is " + kindOf(st.st_mode) +
+      throw InputError(role + " " + quotedPath(output) + " is " + kindOf(st.st_mode) +
                        ", not a file it can replace");
   } else {
     const fs::path parent = fs::path(output).parent_path();
     std::error_code ec;
     if (!parent.empty() && !fs::is_directory(parent, ec))
-      throw InputError(role + " " + quoted(output) + ": folder " + quoted(parent.string()) +
+      throw InputError(role + " " + quotedPath(output) + ": folder " + quotedPath(parent.string()) +
                        " does not exist");
   }
   for (const std::string& input : inputs) {
@@ -174,7 +174,7 @@ void requireOutputPath(const std::string& given, const std::string& role,
     const bool same = fs::weakly_canonical(input, ec) == fs::weakly_canonical(output, ec) ||
                       fs::equivalent(input, output, ec);
     if (same)
-      throw InputError(role + " " + quoted(output) +
+      throw InputError(role + " " + quotedPath(output) +
                        " is also an input; it would be overwritten (write somewhere else)");
   }
 }
@@ -191,7 +191,7 @@ std::shared_ptr<const MappedFile> MappedFile::open(const std::string& path, cons
       const int e = errno;
       ::close(fd);
       f->size_ = 0;
-      throw InputError("cannot read " + role + " " + quoted(path) + ": " + errnoText(e));
+      throw InputError("cannot read " + role + " " + quotedPath(path) + ": " + errnoText(e));
     }
     ::madvise(p, f->size_, MADV_SEQUENTIAL);
     f->data_ = static_cast<const char*>(p);
@@ -260,7 +260,7 @@ AtomicFile::AtomicFile(const std::string& given) : path_(outputTarget(given, "ca
   struct stat st {};
   const bool exists = ::stat(path_.c_str(), &st) == 0;
   if (exists && !S_ISREG(st.st_mode))
-    throw InputError("cannot write " + quoted(given) + ": it is " + kindOf(st.st_mode));
+    throw InputError("cannot write " + quotedPath(given) + ": it is " + kindOf(st.st_mode));
   const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
   // "." + name + ".tmp" + pid [+ "-" + attempt], the name cut so that it stays within a
   // folder's 255 bytes. Created exclusively and never through a link: a file or a link
@@ -285,8 +285,8 @@ AtomicFile::AtomicFile(const std::string& given) : path_(outputTarget(given, "ca
   }
   if (fd_ < 0) {
     error = errno;
-    throw InputError("cannot write " + quoted(given) + " (cannot create a file in " +
-                     quoted(dir.string()) + ": " + errnoText(error) + ")");
+    throw InputError("cannot write " + quotedPath(given) + " (cannot create a file in " +
+                     quotedPath(dir.string()) + ": " + errnoText(error) + ")");
   }
   slot_ = registerTemp(tmp_.c_str());
   // A file replaced keeps its permissions and, where allowed, its owner (a private 0600
@@ -314,7 +314,7 @@ void AtomicFile::fail(int error) {
   fs::remove(tmp_, ec);
   unregisterTemp(slot_);
   slot_ = -1;
-  throw InputError("cannot write " + vtp::quoted(path_) + ": " + errnoText(error));
+  throw InputError("cannot write " + vtp::quotedPath(path_) + ": " + errnoText(error));
 }
 
 void AtomicFile::write(const void* data, std::size_t size) {
@@ -349,7 +349,7 @@ void AtomicFile::commit() {
     fs::remove(tmp_, ec);
     unregisterTemp(slot_);
     slot_ = -1;
-    throw InputError("cannot write " + vtp::quoted(path_) + ": " + errnoText(closeError));
+    throw InputError("cannot write " + vtp::quotedPath(path_) + ": " + errnoText(closeError));
   }
   fs::rename(tmp_, path_, ec);
   unregisterTemp(slot_);
@@ -357,7 +357,7 @@ void AtomicFile::commit() {
   if (ec) {
     std::error_code ignored;
     fs::remove(tmp_, ignored);
-    throw InputError("cannot write " + vtp::quoted(path_) + ": " + ec.message());
+    throw InputError("cannot write " + vtp::quotedPath(path_) + ": " + ec.message());
   }
 }
 

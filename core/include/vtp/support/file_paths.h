@@ -20,6 +20,10 @@ namespace vtp {
 // Documented size limits of the inputs (README, "Limits").
 inline constexpr std::uint64_t kMaxJsonBytes = std::uint64_t{256} << 20;  // scenarios, cases
 
+// A path in quotes for a message; one of thousands of bytes is cut in the middle, with its
+// length, so that the message stays readable.
+std::string quotedPath(const std::string& path);
+
 // Throws unless `path` is an existing regular file (symbolic links are followed) no larger
 // than maxBytes. `role` names it in the message: "scenario", "roadmap file", "mesh".
 void requireInputFile(const std::string& path, const std::string& role,
