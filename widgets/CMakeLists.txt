@@ -25,6 +25,7 @@ add_library(vtp_widgets
   src/plan/smoothing_layer.cpp
   src/plan/occlusion_map_panel.cpp
   src/plan/camera_layer.cpp
+  src/plan/view_frustum.cpp
   src/plan/timeline.cpp
   src/roadmap_view.cpp
   src/roadmap/roadmap_setup.cpp

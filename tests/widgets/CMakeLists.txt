@@ -1,9 +1,11 @@
 vtp_add_test(vtp_widgets_test
   SOURCES convex_hull_test.cpp predicate_view_test.cpp plan_view_test.cpp video_writer_test.cpp
           explain_numbers_test.cpp
-          explain_real_scene_test.cpp
+          explain_real_scene_test.cpp view_frustum_test.cpp
   LABELS unit
   LIBS vtp_widgets)
+# view_frustum_test.cpp tests the plan view's private frustum header.
+target_include_directories(vtp_widgets_test PRIVATE ${PROJECT_SOURCE_DIR}/widgets/src)
 target_compile_definitions(vtp_widgets_test PRIVATE
   VTP_SCENES_DIR="${PROJECT_SOURCE_DIR}/../shared/datasets/scenes")
 

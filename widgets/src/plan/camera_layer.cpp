@@ -7,9 +7,11 @@
 #include <vtkTextProperty.h>
 
 #include <algorithm>
+#include <optional>
 
 #include "../view_text.h"
 #include "plan_view_impl.h"
+#include "view_frustum.h"
 
 namespace vtp {
 
@@ -42,8 +44,12 @@ void PlanView::Impl::drawCamera() {
   layers.addSegments("view direction", view, 2.0).color(palette::kHighlight);
   const Vec3 sight[2] = {tip, f.lookAt};
   layers.addSegments("line of sight", sight, 0.5).color(kFocusMark);
+  // The view frustum of the inset (the same eye as below: 60 degrees vertical, up +y, the
+  // inset's aspect), cut at the view line's length: what the camera view shows.
+  const bool framed = addViewFrustum(f.position, f.lookAt, len);
   entries.push_back({"camera trajectory", kTrajectory});
-  entries.push_back({"camera, view direction", palette::kHighlight});
+  entries.push_back({framed ? "camera, view direction and frustum" : "camera, view direction",
+                     palette::kHighlight});
   entries.push_back({"line of sight (to the focus)", kFocusMark});
   timelineOn = true;
   entries.push_back({"timeline: focus visible", kTimelineSeen});
@@ -73,7 +79,8 @@ void PlanView::Impl::drawCamera() {
   // (GetViewProps, not GetActors: that one updates billboard labels, which needs a window.)
   // The camera's own marks (its point, view line, trajectory) would sit in its eye.
   std::vector<vtkProp*> own;
-  for (const char* n : {"camera", "view direction", "line of sight", "trajectory", "smoothed path"})
+  for (const char* n : {"camera", "view direction", "line of sight", "view frustum",
+                        "view frustum faces", "trajectory", "smoothed path"})
     if (Layer* l = layers.find(n))
       for (const auto& p : l->props())
         own.push_back(p.Get());
@@ -94,11 +101,33 @@ void PlanView::Impl::drawCamera() {
   eye->SetPosition(f.position.x, f.position.y, f.position.z);
   eye->SetFocalPoint(f.lookAt.x, f.lookAt.y, f.lookAt.z);
   eye->SetViewUp(0.0, 1.0, 0.0);
-  eye->SetViewAngle(60.0);
+  eye->SetViewAngle(kCameraViewAngle);
   const double far = map() ? distance(map()->domain.lo, map()->domain.hi) * 2.0 : 100.0;
   eye->SetClippingRange(std::max(plan->query.cameraRadius * 0.5, 0.02), far);
   captionLine = std::string("focus ") + (seen ? "visible" : "hidden") +
                 " from the camera at frame " + std::to_string(fi);
+}
+
+bool PlanView::Impl::addViewFrustum(const Vec3& eye, const Vec3& at, double depth) {
+  // The inset fills the same fraction of the window's width and height: the window's aspect.
+  double aspect = 4.0 / 3.0;
+  if (vtkRenderWindow* w = base.renderer()->GetRenderWindow()) {
+    const int* size = w->GetSize();
+    if (size[0] > 0 && size[1] > 0) aspect = static_cast<double>(size[0]) / size[1];
+  }
+  const std::optional<ViewFrustum> f = viewFrustum(eye, at, depth, kCameraViewAngle, aspect);
+  if (!f) return false;
+  std::vector<Vec3> edges;
+  for (std::size_t k = 0; k < 4; ++k) {
+    edges.insert(edges.end(), {f->eye, f->corners[k]});
+    edges.insert(edges.end(), {f->corners[k], f->corners[(k + 1) % 4]});
+  }
+  layers.addSegments("view frustum", edges, 0.8).color(palette::kHighlight);
+  HullMesh pyramid;
+  pyramid.vertices = {f->eye, f->corners[0], f->corners[1], f->corners[2], f->corners[3]};
+  pyramid.triangles = {{0, 2, 1}, {0, 3, 2}, {0, 4, 3}, {0, 1, 4}, {1, 2, 3}, {1, 3, 4}};
+  layers.addHull("view frustum faces", pyramid).color(palette::kHighlight).opacity(0.12);
+  return true;
 }
 
 void PlanView::attachCameraView(vtkRenderWindow* window) {

@@ -42,6 +42,8 @@ inline constexpr Color kFocusMark = rgb(0xCC79A7);
 inline constexpr Color kEnds = rgb(0xF2F2F2);
 inline constexpr Color kPath = rgb(0xF0F0F0);
 inline constexpr Color kTrajectory = rgb(0x56B4E9);
+// The camera view's vertical view angle in degrees (the inset and its frustum in 3D).
+inline constexpr double kCameraViewAngle = 60.0;
 inline constexpr Color kTexelVisible = rgb(0x009E73);
 inline constexpr Color kTexelStatic = rgb(0x4A4A4A);
 inline constexpr Color kTexelFrustum = rgb(0xE69F00);
@@ -123,6 +125,9 @@ struct PlanView::Impl {
   // (current: its record, nullptr at step 0).
   void drawOcclusionMap(const SmoothingRecord::Step* current, int n);
   void drawCamera();
+  // The camera view's frustum from eye towards at, `depth` deep (two layers: its edges and
+  // faint faces); false where it has none to draw (no direction, or straight up or down).
+  bool addViewFrustum(const Vec3& eye, const Vec3& at, double depth);
   void drawPolyline(const std::string& name, const std::vector<Vec3>& pts, const Color& c,
                     double width);
   void updateTexts();
