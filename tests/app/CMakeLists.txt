@@ -62,7 +62,7 @@ add_error_test(studio.explain_roadmap_without_x EXIT 0 LABELS unit
   COMMAND env -u DISPLAY $<TARGET_FILE:vtp-studio> --stage portals --step 3
           --scenario ${scenarios}/maze-small.json --explain -)
 add_error_test(studio.explain_predicate_without_x EXIT 0 LABELS unit
-  MATCH "^Thesis step 3 \\(closest rim point of D2 inside the obstacle\\): goes on to step 4"
+  MATCH "^Thesis step 3 \\(closest rim point of D2 inside the obstacle\\): outside; goes on to step 4"
   COMMAND env -u DISPLAY $<TARGET_FILE:vtp-studio> --stage predicate --step 3
           ${PROJECT_SOURCE_DIR}/datasets/predicate/ball-in-region-2.json --explain -)
 add_error_test(studio.explain_one_step EXIT 2 LABELS unit

@@ -398,8 +398,9 @@ void PredicateLabTest::explainGivesEachThesisStepsNumbers() {
   QTest::keyClick(viewWidget, Qt::Key_Right, Qt::ControlModifier);
   QCOMPARE(window_->step(), 1);
   QString text = explain->toPlainText();
-  QVERIFY2(text.contains("Thesis step 1 (bounding sphere of the CCC against the obstacle): goes "
-                         "on to step 2"),
+  QVERIFY2(text.contains(
+               "Thesis step 1 (bounding sphere of the CCC against the obstacle): they meet; goes "
+               "on to step 2"),
            qPrintable(text));
   const Ball& bound = trace[0].balls.at(0);
   QVERIFY2(text.contains("d = " + g4(distance(bound.center, ball.center))), qPrintable(text));

@@ -7,6 +7,7 @@
 
 #include <cmath>
 
+#include "vtp/geometry/random_cases.h"
 #include "vtp/widgets/verdict_text.h"
 
 namespace vtp {
@@ -67,6 +68,50 @@ TEST(VerdictText, LinesNameEveryStrategy) {
     EXPECT_NE(lines.find(s), std::string::npos) << s;
   EXPECT_NE(caseTitle(c, view.result()).find("region 1"), std::string::npos);
   EXPECT_FALSE(strategiesDisagree(view.result(), Strategy::Hull, Strategy::Hull));
+}
+
+}  // namespace
+}  // namespace vtp
+
+namespace vtp {
+namespace {
+
+// A step that does not decide says what it found, and that finding is the geometry's: the
+// closest rim points of circle-circle steps 2 and 3 (and the cone's apex at step 2) are
+// outside the obstacle exactly when the line says "outside" (the name of the test alone,
+// "closest rim point of D2 inside the obstacle -> on to step 4", read as its finding).
+TEST(VerdictText, AStepThatGoesOnSaysWhatItFound) {
+  const std::uint64_t seed = 424242;
+  int checked = 0;
+  for (std::uint64_t i = 0; i < 400; ++i) {
+    const PredicateCase c = randomCase(seed * 1'000'003 + i,
+                                       i % 2 == 0 ? CaseKind::CircleCircle : CaseKind::PointCircle);
+    ThesisTrace trace;
+    evaluate(c, &trace);
+    const int n = thesisStepCount(c.kind);
+    for (int k = 1; k < static_cast<int>(trace.size()); ++k) {
+      const ThesisStep& s = trace[static_cast<std::size_t>(k - 1)];
+      const std::string line = stepText(trace, k, n);
+      ASSERT_FALSE(s.decided) << "seed " << seed << " case " << i << ": " << line;
+      // Every step that goes on names a finding before "-> on to step".
+      const std::size_t arrow = line.find(" -> on to step ");
+      ASSERT_NE(arrow, std::string::npos) << line;
+      const std::string head = std::string(s.title) + ": ";
+      ASSERT_EQ(line.find(head), line.find(": ") + 2)
+          << "seed " << seed << " case " << i << ": " << line;
+      EXPECT_GT(arrow, line.find(head) + head.size())
+          << "seed " << seed << " case " << i << ": " << line;
+      const bool rimStep = c.kind == CaseKind::CircleCircle && (s.number == 2 || s.number == 3);
+      const bool apexStep = c.kind == CaseKind::PointCircle && s.number == 2;
+      if ((rimStep || apexStep) && !s.points.empty()) {
+        EXPECT_FALSE(contains(c.ball, s.points[0])) << "seed " << seed << " case " << i;
+        EXPECT_NE(line.find(": outside -> on to step"), std::string::npos)
+            << "seed " << seed << " case " << i << ": " << line;
+        ++checked;
+      }
+    }
+  }
+  EXPECT_GT(checked, 50);
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 
 #include "view_text.h"
 #include "vtp/widgets/explain.h"
+#include "vtp/widgets/verdict_text.h"
 
 namespace vtp {
 namespace {
@@ -100,7 +101,8 @@ Explanation explainPredicateStep(const PredicateCase& c, const PredicateResult& 
   // finding: "closest rim point of D2 inside the obstacle" over "outside, go on").
   e.title = "Thesis step " + std::to_string(s.number) + " (" + lowerFirst(s.title) + "): " +
             (s.decided ? std::string("decides ") + (s.result ? "hit" : "miss")
-                       : "goes on to step " + std::to_string(s.number + 1));
+                       : (passOutcome(s).empty() ? std::string() : passOutcome(s) + "; ") +
+                             "goes on to step " + std::to_string(s.number + 1));
   e.source = (c.kind == CaseKind::CircleCircle  ? "thesis 3.4.1, step "
               : c.kind == CaseKind::PointCircle ? "thesis 3.3.1, step "
                                                 : "thesis 3.2.1, step ") +

@@ -1,6 +1,7 @@
 #include "vtp/widgets/verdict_text.h"
 
 #include <cstdio>
+#include <cstring>
 #include <sstream>
 
 namespace vtp {
@@ -74,6 +75,23 @@ int thesisStepCount(CaseKind kind) {
   return 0;
 }
 
+std::string passOutcome(const ThesisStep& s) {
+  if (s.decided) return {};
+  // The recorded numbers end ": <finding>, go on" (geometry/ccc.cpp, oblique_cone.cpp,
+  // segment.cpp).
+  const std::size_t colon = s.why.rfind(": ");
+  if (colon == std::string::npos) return {};
+  std::string found = s.why.substr(colon + 2);
+  for (const char* tail : {", go on", "go on"})
+    if (found.size() >= std::strlen(tail) &&
+        found.compare(found.size() - std::strlen(tail), std::string::npos, tail) == 0) {
+      found.erase(found.size() - std::strlen(tail));
+      break;
+    }
+  if (found.empty() || found.size() > 60 || found.find('\n') != std::string::npos) return {};
+  return found;
+}
+
 std::string stepText(const ThesisTrace& trace, int step, int procedureSteps) {
   if (step <= 0 || step > static_cast<int>(trace.size())) return {};
   const ThesisStep& s = trace[static_cast<std::size_t>(step - 1)];
@@ -90,6 +108,8 @@ std::string stepText(const ThesisTrace& trace, int step, int procedureSteps) {
                     : std::string(" -> ") + (s.result ? "yes" : "no") + ", so " + verdict +
                           " (decided here)";
   } else if (step < static_cast<int>(trace.size())) {
+    const std::string found = passOutcome(s);
+    if (!found.empty()) t += ": " + found;
     t += " -> on to step " + std::to_string(trace[static_cast<std::size_t>(step)].number);
   } else {
     t += " -> not decided";

@@ -3,11 +3,17 @@
 #include "vtp/widgets/convex_hull.h"
 
 #include <vtkCamera.h>
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
 #include <vtkCoordinate.h>
 #include <vtkMatrix4x4.h>
 #include <vtkPlaneSource.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
 #include <vtkProperty2D.h>
+#include <vtkSmartPointer.h>
 #include <vtkTextProperty.h>
+#include <vtkUnsignedCharArray.h>
 
 #include <algorithm>
 #include <array>
@@ -126,7 +132,7 @@ void ViewOverlay::attach(vtkRenderer* r) {
   legend->SetBackgroundOpacity(0.75);
   legend->BorderOff();
   legend->LockBorderOff();
-  legend->ScalarVisibilityOff();
+  legend->ScalarVisibilityOn();  // swatches with their own colours (swatch() in setLegend)
   legend->SetPadding(4);
   styleText(legend->GetEntryTextProperty(), 14, palette::kText, false);
   legend->GetEntryTextProperty()->SetShadow(false);
@@ -152,16 +158,51 @@ void ViewOverlay::attach(vtkRenderer* r) {
   r->AddViewProp(colorBar);
 }
 
+namespace {
+
+// A legend swatch with its own colours (the legend box draws a symbol's colour scalars):
+// the colour framed in light grey (the plate is nearly as dark as it), or a strip of the
+// colour map. Unit square about the origin, as vtkPlaneSource's; quads paint in order.
+vtkSmartPointer<vtkPolyData> swatch(const Color& fill, Color (*ramp)(double)) {
+  auto pts = vtkSmartPointer<vtkPoints>::New();
+  auto polys = vtkSmartPointer<vtkCellArray>::New();
+  auto colors = vtkSmartPointer<vtkUnsignedCharArray>::New();
+  colors->SetNumberOfComponents(3);
+  const auto quad = [&](double x0, double y0, double x1, double y1, const Color& c) {
+    const vtkIdType ids[4] = {pts->InsertNextPoint(x0, y0, 0), pts->InsertNextPoint(x1, y0, 0),
+                              pts->InsertNextPoint(x1, y1, 0), pts->InsertNextPoint(x0, y1, 0)};
+    polys->InsertNextCell(4, ids);
+    colors->InsertNextTuple3(std::round(c.r * 255), std::round(c.g * 255), std::round(c.b * 255));
+  };
+  if (ramp != nullptr) {
+    constexpr int kStrips = 8;
+    for (int k = 0; k < kStrips; ++k)
+      quad(-0.5 + static_cast<double>(k) / kStrips, -0.5,
+           -0.5 + static_cast<double>(k + 1) / kStrips, 0.5, ramp((k + 0.5) / kStrips));
+  } else {
+    quad(-0.5, -0.5, 0.5, 0.5, rgb(0xB0B4BC));
+    quad(-0.3, -0.3, 0.3, 0.3, fill);
+  }
+  auto poly = vtkSmartPointer<vtkPolyData>::New();
+  poly->SetPoints(pts);
+  poly->SetPolys(polys);
+  poly->GetCellData()->SetScalars(colors);
+  return poly;
+}
+
+}  // namespace
+
 void ViewOverlay::setLegend(const std::vector<Entry>& entries) {
   vtkNew<vtkPlaneSource> square;
   square->Update();
   legend->SetNumberOfEntries(static_cast<int>(entries.size()));
   legendChars_ = 8;
   for (int i = 0; i < static_cast<int>(entries.size()); ++i) {
-    // vtkLegendBoxActor draws an entry's swatch and text in one colour: one too dark to read
-    // on the plate (the open set's blue, shadowed edges' navy, the geometry's grey) is lifted
-    // a third of the way to white, swatch and text, keeping its hue.
-    const Color c = entries[i].color;
+    // vtkLegendBoxActor draws an entry's text in its colour: one too dark to read on the
+    // plate (the open set's blue, shadowed edges' navy, the cones stage's dark path) is
+    // lifted a third of the way to white, keeping its hue; its swatch keeps the colour the
+    // view draws (a lifted swatch named a grey the view did not show), outlined.
+    const Color c = entries[i].ramp != nullptr ? entries[i].ramp(0.6) : entries[i].color;
     const auto linear = [](double v) {
       return v <= 0.04045 ? v / 12.92 : std::pow((v + 0.055) / 1.055, 2.4);
     };
@@ -169,7 +210,10 @@ void ViewOverlay::setLegend(const std::vector<Entry>& entries) {
         0.2126 * linear(c.r) + 0.7152 * linear(c.g) + 0.0722 * linear(c.b);  // relative (WCAG)
     const double lift = luminance < 0.2 ? 1.0 / 3.0 : 0.0;
     double rgb[3] = {c.r + (1.0 - c.r) * lift, c.g + (1.0 - c.g) * lift, c.b + (1.0 - c.b) * lift};
-    legend->SetEntry(i, square->GetOutput(), entries[i].text.c_str(), rgb);
+    if (entries[i].ramp != nullptr || lift > 0.0)
+      legend->SetEntry(i, swatch(c, entries[i].ramp).Get(), entries[i].text.c_str(), rgb);
+    else
+      legend->SetEntry(i, square->GetOutput(), entries[i].text.c_str(), rgb);
     legendChars_ = std::max(legendChars_, entries[i].text.size());
   }
 }

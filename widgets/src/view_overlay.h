@@ -54,6 +54,9 @@ class ViewOverlay {
   struct Entry {
     std::string text;
     Color color;
+    // A colour-mapped layer: its swatch is a strip of the map (0 to 1, left to right) and
+    // its text the map's colour at 0.6; nullptr: one colour.
+    Color (*ramp)(double) = nullptr;
   };
 
   vtkNew<vtkTextActor> title;
@@ -66,7 +69,8 @@ class ViewOverlay {
   // Styles the actors and adds them to r. Visibility stays the caller's: layout() places
   // what is visible.
   void attach(vtkRenderer* r);
-  // The legend's entries (a square swatch each); its width follows the longest text.
+  // The legend's entries (a square swatch each, in the colour drawn, outlined where that is
+  // too dark for the plate; a strip for a colour map); its width follows the longest text.
   void setLegend(const std::vector<Entry>& entries);
 
   struct Frame {

@@ -415,7 +415,10 @@ ThesisVerdict thesisTest(const PreparedCcc& prepared, const Ball& b, ThesisTrace
         const double off = distance(cutCenter, d->center);
         return t + "; the cut's center lies " + detail::num(off) + " from " + circle +
                "'s center, " + (off <= d->radius ? "inside" : "outside") + " its radius " +
-               detail::num(d->radius) + (off <= d->radius ? ": hit" : ": go on");
+               detail::num(d->radius) +
+               (off <= d->radius
+                    ? std::string(": hit")
+                    : std::string(": the cut's center lies outside ") + circle + ", go on");
       });
     }
     if (std::abs(h) <= b.radius && distanceSquared(cutCenter, d->center) <= d->radius * d->radius) {

@@ -99,7 +99,8 @@ ThesisVerdict thesisTest(const ObliqueCone& c, const Ball& b, ThesisTrace* trace
     if (std::abs(h) > b.radius) return t + ": no cut, go on";
     const double off = distance(cut.center, disk.center);
     return t + "; the cut's center lies " + detail::num(off) + " from the circle's center, " +
-           (off <= disk.radius ? "inside" : "outside") + " its radius " + detail::num(disk.radius);
+           (off <= disk.radius ? "inside" : "outside") + " its radius " + detail::num(disk.radius) +
+           (off <= disk.radius ? ": hit" : ": the cut's center lies outside the circle, go on");
   });
   if (std::abs(h) <= b.radius && distance(cut.center, disk.center) <= disk.radius) {
     return rec.decide(4, true);
@@ -126,7 +127,8 @@ ThesisVerdict thesisTest(const ObliqueCone& c, const Ball& b, ThesisTrace* trace
     if (!(s > 0.0)) return std::string("s <= 0: the center is behind the apex, outside the cone");
     const double off = distance(hit, disk.center);
     return "The ray's hit lies " + detail::num(off) + " from the circle's center, " +
-           (off <= disk.radius ? "inside" : "outside") + " its radius " + detail::num(disk.radius);
+           (off <= disk.radius ? "inside" : "outside") + " its radius " + detail::num(disk.radius) +
+           (off <= disk.radius ? ": hit" : ": the cut's center lies outside the circle, go on");
   });
   if (!(s > 0.0) || distanceSquared(hit, disk.center) > disk.radius * disk.radius) {
     return rec.decide(6, false);

@@ -90,7 +90,7 @@ void PlanView::Impl::drawCones() {
   constexpr Color kCoarseDark = rgb(0x1E1F26);
   drawPolyline("coarse path", pathPoints(plan->result.coarse), kCoarseDark, 1.8);
   entries.push_back({"coarse path", kCoarseDark});
-  entries.push_back({"edges in shadow (by visibility kept)", viridis(0.3)});
+  entries.push_back({"edges in shadow (by visibility kept)", viridis(0.3), &viridis});
   overlay.colorBar->SetVisibility(true);
   stepLine = step == 0 ? (frusta.size() == 1 ? std::string("the only frustum")
                                              : "all " + std::to_string(frusta.size()) + " frusta")

@@ -71,14 +71,14 @@ void PlanView::Impl::drawObstacles() {
     dst.push_back(searchNodePoint(*map(), *plan, t.from));
     dst.push_back(searchNodePoint(*map(), *plan, t.to));
   }
-  if (!freeEnds.empty()) layers.addSegments("free edges", freeEnds, 0.8).color(kFree);
+  if (!freeEnds.empty()) layers.addSegments("free edges", freeEnds, 0.8).color(kFreeEdge);
   if (!blocked.empty()) layers.addSegments("blocked edges", blocked, 1.4).color(kBlocked);
   // Named where drawn besides the step's own test (the highlight covers that one: at step 1
   // the legend named colours nothing showed).
   std::size_t freeShown = 0, blockedShown = 0;
   for (int k = 0; k + 1 < n; ++k)
     (tests[static_cast<std::size_t>(k)].blocked ? blockedShown : freeShown) += 1;
-  if (freeShown > 0) entries.push_back({"edges tested: free", kFree});
+  if (freeShown > 0) entries.push_back({"edges tested: free", kFreeEdge});
   if (blockedShown > 0) entries.push_back({"edges tested: blocked", kBlocked});
   const int sel =
       selectedEdge >= 0 && selectedEdge < static_cast<int>(tests.size()) ? selectedEdge : n - 1;

@@ -36,9 +36,15 @@ void PlanView::Impl::drawOcclusionMap(const SmoothingRecord::Step* current, int 
   // Why this map: the caption says whose it is (a review found a skip step showing the map
   // of a node moved steps before, as if it were the step's own).
   std::string why = " (selected)";
-  if (m < 0 || m >= static_cast<int>(rec.maps.size())) {
-    why = " (most telling of " + std::to_string(rec.maps.size()) +
-          (current != nullptr && current->kind == Kind::Skip ? "; skips use none)" : ")");
+  const bool selected = m >= 0 && m < static_cast<int>(rec.maps.size());
+  if (!selected && current != nullptr && current->kind == Kind::Skip) {
+    // A skip judges the straight way between the node's neighbours and uses no map: a map
+    // shown here (with its candidate and chosen points) read as this step's.
+    captionLine = "a skip uses no occlusion map: the node leaves the path";
+    return;
+  }
+  if (!selected) {
+    why = " (most telling of " + std::to_string(rec.maps.size()) + ")";
     m = rec.maps.empty() ? -1 : 0;
     int bestScore = -1;
     for (std::size_t k = 0; k < rec.maps.size(); ++k) {

@@ -128,8 +128,10 @@ void PlanView::Impl::rebuild() {
           seen += v;
         const double frames =
             static_cast<double>(std::max<std::size_t>(1, plan->frameFocusVisible.size()));
-        countsLine = "flight " + fixed(f.length) + " m, " + pct(f.visibility) + " (focus seen in " +
-                     fixed(100.0 * static_cast<double>(seen) / frames, 0) + " % of the frames)   " +
+        // Of the length and of the time: a slow stretch in view counts more frames.
+        countsLine = "flight " + fixed(f.length) + " m, " + fixed(f.visibility * 100, 0) +
+                     " % visible by length, " +
+                     fixed(100.0 * static_cast<double>(seen) / frames, 0) + " % by time   " +
                      std::to_string(plan->flightReplans) + " replans: expanded " +
                      std::to_string(plan->flightExpanded) + ", edges " +
                      std::to_string(plan->flightEdgesTested) + " tested, " +
@@ -145,8 +147,10 @@ void PlanView::Impl::rebuild() {
       if (r.staticSettled > 0 && !flightShown)
         refineLine = "heuristic refined after expansion " +
                      std::to_string(refinementStart(plan->query.staticRefineAfter)) +
-                     " by a static A* from the goal: " + std::to_string(r.staticSettled) +
-                     " portals processed";
+                     " by a static A* from the goal: " +
+                     counted(plan->search.settledByRefinement.size(), "portal", "portals") +
+                     " settled in " + std::to_string(r.staticSettled) +
+                     " steps";  // (a portal whose cost drops is processed again)
     } else {
       countsLine = "no path: " + r.reason;
     }

@@ -38,6 +38,9 @@ inline constexpr Color kOpen = rgb(0x0072B2);
 inline constexpr Color kStaticKnown = rgb(0x8FD5C0);  // the refinement's settled portals
 inline constexpr Color kBlocked = rgb(0xE7298A);      // magenta: not the obstacles' vermillion
 inline constexpr Color kFree = rgb(0x009E73);
+// Edges tested free: the Lab's "miss" green, lighter than CCC region 3's bluish green, which
+// the selected test's volume shows beside them.
+inline constexpr Color kFreeEdge = palette::kMiss;
 inline constexpr Color kFocusMark = rgb(0xCC79A7);
 inline constexpr Color kEnds = rgb(0xF2F2F2);
 inline constexpr Color kPath = rgb(0xF0F0F0);

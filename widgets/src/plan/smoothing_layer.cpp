@@ -16,6 +16,28 @@ using view_text::counted;
 using view_text::fixed;
 using view_text::styleText;
 
+namespace {
+
+// What refused a whole move (and its four halvings), as the step line says it.
+std::string refusedBecause(SmoothingRecord::Step::Refusal r) {
+  using R = SmoothingRecord::Step::Refusal;
+  switch (r) {
+    case R::Texel:
+      return " (refused: its texel does not see the focus)";
+    case R::Obstacle:
+      return " (refused: deeper into an obstacle)";
+    case R::Shadow:
+      return " (refused: more length in the shadows)";
+    case R::Clearance:
+      return " (refused: closer than rc to a wall, or out of the domain)";
+    case R::None:
+      break;
+  }
+  return "";
+}
+
+}  // namespace
+
 void PlanView::Impl::drawSmoothing() {
   using Kind = SmoothingRecord::Step::Kind;
   const SmoothingRecord& rec = plan->smoothing;
@@ -40,14 +62,30 @@ void PlanView::Impl::drawSmoothing() {
   static const char* kinds[] = {"move", "skip", "subDivide", "rejected move"};
   if (current != nullptr) {
     const Vec3 moved[2] = {current->before, current->after};
-    layers.addPoints("moved node", std::span<const Vec3>(moved + 1, 1), 1.8).color(palette::kHit);
-    layers.addSegments("move", moved, 1.2).color(palette::kHit);
-    entries.push_back(
-        {current->kind == Kind::SubDivide ? "this call: midpoint -> point" : "this step's node",
-         palette::kHit});
+    if (current->kind == Kind::Reject) {
+      // The node stays where it was; the move it aimed at is drawn apart, thin, as refused.
+      layers.addPoints("moved node", std::span<const Vec3>(moved, 1), 1.8).color(palette::kHit);
+      // Over the disk and the candidate's mark (often the very target), so it shows.
+      layers.addPoints("refused target", std::span<const Vec3>(moved + 1, 1), 1.8).color(kBlocked);
+      layers.addSegments("move", moved, 0.8).color(kBlocked);
+      layers.raise("refused target");
+      layers.raise("move");
+      entries.push_back({"this step's node (it stays)", palette::kHit});
+      entries.push_back({distance(current->target, current->candidate) < 1e-12
+                             ? "the move refused, and its target (the candidate)"
+                             : "the move refused, and its target",
+                         kBlocked});
+    } else {
+      layers.addPoints("moved node", std::span<const Vec3>(moved + 1, 1), 1.8).color(palette::kHit);
+      layers.addSegments("move", moved, 1.2).color(palette::kHit);
+      entries.push_back(
+          {current->kind == Kind::SubDivide ? "this call: midpoint -> point" : "this step's node",
+           palette::kHit});
+    }
     stepLine = "step " + std::to_string(n) + " of " + std::to_string(rec.steps.size()) +
                ": iteration " + std::to_string(current->iteration + 1) + ", " +
                kinds[static_cast<int>(current->kind)] + " of node " + std::to_string(current->node);
+    if (current->kind == Kind::Reject) stepLine += refusedBecause(current->refused);
   } else {
     stepLine = "step 0 of " + std::to_string(rec.steps.size()) + ": the coarse path";
   }

@@ -32,7 +32,7 @@ void RoadmapView::Impl::rebuildLegend() {
       case RoadmapStage::Scene:
         break;
       case RoadmapStage::Spheres:
-        entries.push_back({"usable balls (by radius)", plasma(0.6)});
+        entries.push_back({"usable balls (by radius)", plasma(0.6), &plasma});
         if (step > 0) entries.push_back({"sphere inserted at this step", palette::kHighlight});
         break;
       case RoadmapStage::Portals:
