@@ -42,15 +42,17 @@ void PlanView::Impl::drawCamera() {
   const Vec3 tip = length(dir) > 0.0 ? f.position + dir * (len / length(dir)) : f.position;
   const Vec3 view[2] = {f.position, tip};
   layers.addSegments("view direction", view, 2.0).color(palette::kHighlight);
+  // The rest of the way to the focus, where the view line stops short of it.
+  const bool beyond = distance(tip, f.lookAt) > 1e-9;
   const Vec3 sight[2] = {tip, f.lookAt};
-  layers.addSegments("line of sight", sight, 0.5).color(kFocusMark);
+  if (beyond) layers.addSegments("line of sight", sight, 0.5).color(kFocusMark);
   // The view frustum of the inset (the same eye as below: 60 degrees vertical, up +y, the
   // inset's aspect), cut at the view line's length: what the camera view shows.
   const bool framed = addViewFrustum(f.position, f.lookAt, len);
   entries.push_back({"camera trajectory", kTrajectory});
   entries.push_back({framed ? "camera, view direction and frustum" : "camera, view direction",
                      palette::kHighlight});
-  entries.push_back({"line of sight (to the focus)", kFocusMark});
+  if (beyond) entries.push_back({"line of sight (on to the focus)", kFocusMark});
   timelineOn = true;
   entries.push_back({"timeline: focus visible", kTimelineSeen});
   entries.push_back({"timeline: focus hidden", kTimelineHidden});

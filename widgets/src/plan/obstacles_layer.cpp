@@ -117,6 +117,8 @@ void PlanView::Impl::drawObstacles() {
   const Vec3 ends[2] = {a, b};
   layers.addSegments("selected edge", ends, 2.0).color(palette::kHighlight);
   layers.raise("selected edge");  // over the fan of tested edges around it
+  entries.push_back({selectedEdge >= 0 ? "the selected edge test" : "this step's edge test",
+                     palette::kHighlight});
   // Named where it is: among hundreds of tested edges a small volume is hard to find.
   layers.addLabel("selected edge label", (a + b) * 0.5, "test " + std::to_string(sel + 1),
                   palette::kHighlight);
