@@ -60,6 +60,7 @@
 #include "vtp/geometry/segment.h"
 #include "vtp/io/scenario.h"
 #include "vtp/planning/metrics.h"
+#include "vtp/smoothing/smoothing_replay.h"
 #include "vtp/widgets/offscreen.h"
 #include "vtp/widgets/plan_view.h"
 #include "widget_point.h"
@@ -110,6 +111,7 @@ class PlanGuiTest : public QObject {
   void plotsMarkWhereTheCameraIs();
   void aStageExportsAsAVideoAndCancelLeavesNoFile();
   void cameraBookmarksAreSavedWithTheScenario();
+  void aRefusedMoveShowsTheNodeWhereItStays();
 
  private:
   QString scenario() const { return QDir(scenariosFolder()).filePath("maze-plan.json"); }
@@ -809,6 +811,68 @@ void PlanGuiTest::cameraBookmarksAreSavedWithTheScenario() {
   QVERIFY(distance(position(), kept) > 1e-3);
   QTest::keyClick(view, Qt::Key_1, Qt::AltModifier);
   QVERIFY2(distance(position(), kept) < 1e-6, "the reopened scenario's bookmark is not on Alt+1");
+}
+
+// A smoothing move refused whole (and at its four halvings) leaves its node where it was: the
+// view marks the node there and the refused target apart, in the colours its legend names
+// (it drew the node at the target, where the path never goes). Pixels of the real window.
+void PlanGuiTest::aRefusedMoveShowsTheNodeWhereItStays() {
+  // maze-cone: node 3's move toward its disk's rim is refused (the segments would come
+  // closer than rc to a wall), a move longer than the marks on screen.
+  QVERIFY2(window_->openScenarioFile(QDir(scenariosFolder()).filePath("maze-cone.json")),
+           qPrintable(window_->lastError()));
+  QVERIFY(window_->startBuild());
+  QTRY_VERIFY_WITH_TIMEOUT(!window_->isBuilding(), 60000);
+  window_->stageBar()->setStage("smoothing");
+  waitForPlan();
+  PlanView& pv = window_->planController()->view();
+  const SmoothingRecord& rec = pv.plan()->smoothing;
+  int refused = -1;
+  for (std::size_t k = 0; k < rec.steps.size() && refused < 0; ++k)
+    if (rec.steps[k].kind == SmoothingRecord::Step::Kind::Reject) refused = static_cast<int>(k);
+  QVERIFY2(refused >= 0, "maze-cone's smoothing refuses no move");
+  child<QSpinBox>("stepSpin")->setValue(refused + 1);
+  QCOMPARE(pv.step(), refused + 1);
+  QVERIFY(QString::fromStdString(pv.stepText()).contains("rejected move of node"));
+  QVERIFY(QString::fromStdString(pv.stepText()).contains("(refused: "));
+  const SmoothingRecord::Step& st = rec.steps[static_cast<std::size_t>(refused)];
+  // The smoothed path after this step still runs through the node's old place.
+  const std::vector<Vec3> path = smoothingPathAt(rec, refused + 1);
+  QVERIFY(std::any_of(path.begin(), path.end(),
+                      [&](const Vec3& p) { return distance(p, st.before) < 1e-12; }));
+  vtkRenderer* ren = window_->roadmapView().renderer();
+  const QImage img = window_->grabView().convertToFormat(QImage::Format_RGB32);
+  QVERIFY(!img.isNull());
+  auto pixelOf = [&](const Vec3& p) {
+    ren->SetWorldPoint(p.x, p.y, p.z, 1.0);
+    ren->WorldToDisplay();
+    const double* d = ren->GetDisplayPoint();
+    return QPoint(static_cast<int>(std::lround(d[0])),
+                  static_cast<int>(std::lround(img.height() - 1 - d[1])));
+  };
+  // Whether a pixel within 2 of q has the hue of c (the glyphs are lit: value varies).
+  auto near = [&](const QPoint& q, const Color& c) {
+    const QColor want = QColor::fromRgbF(c.r, c.g, c.b);
+    for (int dy = -2; dy <= 2; ++dy)
+      for (int dx = -2; dx <= 2; ++dx) {
+        const QPoint p = q + QPoint(dx, dy);
+        if (!img.rect().contains(p)) continue;
+        const QColor got(img.pixel(p));
+        if (std::abs(got.hsvHue() - want.hsvHue()) <= 12 && got.hsvSaturation() > 90 &&
+            got.value() > 90)
+          return true;
+      }
+    return false;
+  };
+  const QPoint stay = pixelOf(st.before), target = pixelOf(st.after);
+  qInfo("node at (%d, %d), refused target at (%d, %d) in a %d x %d view", stay.x(), stay.y(),
+        target.x(), target.y(), img.width(), img.height());
+  QVERIFY2((stay - target).manhattanLength() > 12, "the two points overlap on screen");
+  const Color refusedMark = rgb(0xE7298A);  // the plan palette's blocked magenta
+  QVERIFY2(near(stay, palette::kHit), "no node mark where the node stays");
+  QVERIFY2(!near(stay, refusedMark), "the refused mark over the node");
+  QVERIFY2(near(target, refusedMark), "no refused-target mark at the target");
+  QVERIFY2(!near(target, palette::kHit), "a node mark at the refused target");
 }
 
 int main(int argc, char** argv) {

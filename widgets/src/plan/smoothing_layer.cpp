@@ -65,11 +65,13 @@ void PlanView::Impl::drawSmoothing() {
     if (current->kind == Kind::Reject) {
       // The node stays where it was; the move it aimed at is drawn apart, thin, as refused.
       layers.addPoints("moved node", std::span<const Vec3>(moved, 1), 1.8).color(palette::kHit);
-      // Over the disk and the candidate's mark (often the very target), so it shows.
-      layers.addPoints("refused target", std::span<const Vec3>(moved + 1, 1), 1.8).color(kBlocked);
+      // Over the disk and the candidate's mark (often the very target), so it shows; the
+      // node over both (a refused move shorter than the marks still shows the node).
+      layers.addPoints("refused target", std::span<const Vec3>(moved + 1, 1), 1.5).color(kBlocked);
       layers.addSegments("move", moved, 0.8).color(kBlocked);
-      layers.raise("refused target");
       layers.raise("move");
+      layers.raise("refused target");
+      layers.raise("moved node");
       entries.push_back({"this step's node (it stays)", palette::kHit});
       entries.push_back({distance(current->target, current->candidate) < 1e-12
                              ? "the move refused, and its target (the candidate)"
