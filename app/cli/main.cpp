@@ -39,8 +39,14 @@ const CLI::Validator kNormalNumber(
           text.find_first_not_of("0123456789+-.eE") != std::string::npos)
         return "\"" + text.substr(0, 24) + "\" is not a decimal number";
       char* end = nullptr;
+      errno = 0;
       const double v = std::strtod(text.c_str(), &end);
       if (end == text.c_str() || *end != 0) return {};  // CLI11's own message follows
+      // "1e-400" underflows to 0 (ERANGE): it is no more 0 than 1e-300 is.
+      if (v == 0.0 && errno == ERANGE)
+        return "\"" + text.substr(0, 24) +
+               "\" is below the smallest number (2.2e-308) and would be read as 0: write 0 or a "
+               "larger number";
       if (std::isfinite(v) && (v == 0.0 || std::isnormal(v))) return {};
       return std::isfinite(v) ? "\"" + text.substr(0, 24) +
                                     "\" is subnormal (below 2.2e-308): write 0 or a larger number"

@@ -481,6 +481,17 @@ int runPlan(const PlanOptions& o, std::ostream& out, std::ostream& err) {
       j["coarse_metrics"] = nullptr;
     }
     if (o.playTime) j["flight"] = flightExtra;
+    // The camera along the static path ends where its frames end: a --duration too short for
+    // it to follow the path stopped 5 m short of the goal with "status: ok" and nothing said
+    // (the sixth hostile campaign). Within the camera radius counts as reached.
+    Json cameraExtra = nullptr;
+    if (!o.playTime && ok && !frames.empty()) {
+      const double endToGoal = distance(frames.back().position, q.goal);
+      cameraExtra = {{"frames", frames.size()},
+                     {"end_to_goal", endToGoal},
+                     {"reached_goal", endToGoal <= std::max(q.cameraRadius, 1e-9)}};
+    }
+    j["camera"] = cameraExtra;
     j["roadmap"] = {{"spheres", map.spheres.size()}, {"portals", map.portals.size()},
                     {"edges", map.edges.size()},     {"components", map.componentCount},
                     {"coverage", map.coverage},      {"camera_radius", map.cameraRadius}};
@@ -508,6 +519,11 @@ int runPlan(const PlanOptions& o, std::ostream& out, std::ostream& err) {
                     : " and " + shown(mm["clearance_obstacles"]) + " m from the obstacles")
             << " (camera radius " << fmtNumber(q.cameraRadius, 6) << " m), smoothness "
             << shown(mm["smoothness"]) << " rad/m\n";
+        if (!cameraExtra.is_null() && !cameraExtra["reached_goal"].get<bool>())
+          out << "camera: " << frames.size() << " frames; the camera ends "
+              << shown(cameraExtra["end_to_goal"])
+              << " m from the goal, not at it: the transition is too short for the camera to "
+                 "follow the path (give a longer --duration)\n";
         if (o.playTime) {
           out << "flight: " << flightExtra["replans"] << " replans ("
               << flightExtra["failed_replans"] << " without a path), " << frames.size()

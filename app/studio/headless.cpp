@@ -1,9 +1,11 @@
 #include "headless.h"
 
 #include <unistd.h>
+#include <cerrno>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <iostream>
 #include <map>
@@ -223,10 +225,10 @@ std::string explanationText(const Explanation& e) {
 }
 
 // The files a headless run reads: the scenario, its mesh and roadmap files (or a cases file).
-std::vector<std::string> runInputs(const StudioOptions& o) {
-  std::vector<std::string> inputs = {o.scenario};
+std::vector<std::string> inputsOf(const std::string& scenario) {
+  std::vector<std::string> inputs = {scenario};
   try {
-    const Scenario s = readScenario(o.scenario);
+    const Scenario s = readScenario(scenario);
     inputs.push_back(s.scene.resolvedFile);
     inputs.push_back(s.roadmap.resolvedFile);
   } catch (const std::exception&) {
@@ -270,7 +272,7 @@ std::string sequencePath(const std::string& png, int step) {
 // scenario, its mesh and roadmap files; a cases file): PNG and text sidecar, each image of a
 // sequence, the video.
 void requireScreenshotOutputs(const StudioOptions& o) {
-  const std::vector<std::string> inputs = runInputs(o);
+  const std::vector<std::string> inputs = inputsOf(o.scenario);
   if (!o.explain.empty() && o.explain != "-") {
     requireOutputPath(o.explain, "--explain", inputs);
     if (o.explain == o.screenshot || o.explain == screenshotTextPath(o.screenshot))
@@ -310,17 +312,21 @@ int runScreenshot(const StudioOptions& o, std::ostream& err) {
       // One video: each step rendered to a temporary PNG, read back, then removed.
       const int fps = o.fps > 0 ? o.fps : (o.stage == "camera" ? 30 : 10);
       VideoWriter video(o.screenshot, fps);
-      const std::filesystem::path frame =
-          std::filesystem::temp_directory_path() /
-          ("vtp_video_frame_" + std::to_string(static_cast<long>(::getpid())) + ".png");
-      struct Remove {  // the temporary frame and its text sidecar, also on an error
-        std::filesystem::path png;
+      // In a folder of its own (mkdtemp: created exclusively, mode 0700): a fixed name in
+      // /tmp ("vtp_video_frame_<pid>.png") wrote through a link planted there.
+      std::string folder = (std::filesystem::temp_directory_path() / "vtp_video_XXXXXX").string();
+      if (::mkdtemp(folder.data()) == nullptr)
+        throw std::runtime_error("cannot make a temporary folder for the video's frames in " +
+                                 std::filesystem::temp_directory_path().string() + ": " +
+                                 std::strerror(errno));
+      const std::filesystem::path frame = std::filesystem::path(folder) / "frame.png";
+      struct Remove {  // the folder with its frame and text sidecar, also on an error
+        std::filesystem::path dir;
         ~Remove() {
           std::error_code ec;
-          std::filesystem::remove(png, ec);
-          std::filesystem::remove(screenshotTextPath(png.string()), ec);
+          std::filesystem::remove_all(dir, ec);
         }
-      } remove{frame};
+      } remove{folder};
       for (int step = *o.stepsFrom; step <= *o.stepsTo; step += o.stepsBy) {
         shot.step = step;
         renderShot(shot, cache, frame.string());
@@ -379,6 +385,19 @@ int runShots(const std::string& manifest, const std::string& outDir, std::ostrea
     if (!std::filesystem::is_directory(outDir))
       throw UsageError("--out " + outDir + ": not a folder and cannot be created" +
                        (ec ? ": " + ec.message() : std::string()));
+    // Before any shot: no output (a PNG, a sidecar, or the stale ones removed first) may be
+    // an input (the manifest, a shot's scenario or cases file, its mesh and roadmap): the
+    // stale-sidecar removal deleted a scenario named like a sidecar, and a manifest named
+    // like one was overwritten by a shot's text.
+    std::vector<std::string> inputs = {manifest};
+    for (const Shot& shot : shots)
+      for (const std::string& in : inputsOf(shot.scenario))
+        inputs.push_back(in);
+    for (const Shot& shot : shots) {
+      const std::string png = (std::filesystem::path(outDir) / (shot.name + ".png")).string();
+      requireOutputPath(png, "--out", inputs);
+      requireOutputPath(screenshotTextPath(png), "--out", inputs);
+    }
   } catch (const std::exception& e) {
     err << "vtp-studio: " << e.what() << '\n';
     return 2;

@@ -274,5 +274,61 @@ TEST(Shots, AScreenshotNeverReplacesAPipeADeviceOrAnInput) {
   EXPECT_EQ(read(map), mapBytes);
 }
 
+// --shots never deletes or overwrites an input: a scenario named like a shot's sidecar (the
+// stale-output removal deleted it), the manifest named like one (a shot's text replaced
+// it); every output is checked before the first shot, so nothing is written.
+TEST(Shots, AShotNeverDeletesOrReplacesAnInput) {
+  const fs::path d = tempDir("inputs");
+  const auto read = [](const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  const std::string cases = std::string(VTP_DATASETS_DIR) + "/predicate/ball-in-region-1.json";
+  fs::copy_file(cases, d / "ms2.text.json");
+  const fs::path manifest = d / "manifest.json";
+  std::ofstream(manifest) << R"({"shots": [{"name": "ok", "scenario": ")" << cases
+                          << R"(", "size": [160, 120]},
+    {"name": "ms2", "scenario": "ms2.text.json", "size": [160, 120]}]})";
+  const std::string before = read(d / "ms2.text.json");
+  std::ostringstream log, err;
+  EXPECT_EQ(runShots(manifest.string(), d.string(), log, err), 2) << log.str() << err.str();
+  EXPECT_NE(err.str().find("is also an input"), std::string::npos) << err.str();
+  ASSERT_TRUE(fs::exists(d / "ms2.text.json"));
+  EXPECT_EQ(read(d / "ms2.text.json"), before);
+  EXPECT_FALSE(fs::exists(d / "ok.png")) << "a shot was rendered before the refusal";
+  // The manifest itself named like a shot's sidecar.
+  const fs::path selfNamed = d / "s.text.json";
+  std::ofstream(selfNamed) << R"({"shots": [{"name": "s", "scenario": ")" << cases
+                           << R"(", "size": [160, 120]}]})";
+  const std::string manifestBytes = read(selfNamed);
+  std::ostringstream log2, err2;
+  EXPECT_EQ(runShots(selfNamed.string(), d.string(), log2, err2), 2) << err2.str();
+  EXPECT_EQ(read(selfNamed), manifestBytes);
+}
+
+// A screenshot is written through an exclusive temporary file: a link planted at the old
+// fixed temporary name ("OUT.png.tmp.png") is left alone, and so is the file it names.
+TEST(Shots, APlantedLinkAtATemporaryNameWritesNothingThrough) {
+  const fs::path d = tempDir("planted");
+  const auto read = [](const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  std::ofstream(d / "victim.txt") << "keep me";
+  fs::create_symlink(d / "victim.txt", d / "out.png.tmp.png");
+  StudioOptions o;
+  o.scenario = std::string(VTP_DATASETS_DIR) + "/predicate/ball-in-region-1.json";
+  o.width = 160;
+  o.height = 120;
+  o.screenshot = (d / "out.png").string();
+  std::ostringstream err;
+  ASSERT_EQ(runScreenshot(o, err), 0) << err.str();
+  EXPECT_TRUE(read(d / "victim.txt") == "keep me")
+      << "the file the planted link names was overwritten";
+  EXPECT_TRUE(fs::is_symlink(d / "out.png.tmp.png"));
+  EXPECT_FALSE(fs::is_symlink(d / "out.png"));
+  EXPECT_EQ(read(d / "out.png").substr(1, 3), "PNG");
+}
+
 }  // namespace
 }  // namespace vtp::studio

@@ -295,6 +295,16 @@ TEST(HostileInput, MessagesAreShortAndSeedsAreNotWrapped) {
       {{"build", "gen:maze:18446744073709551616", "--out", out}, "must be a whole number"},
       {{"build", "gen:rooms", "--out", out, "--visibility-rays", "65537"},
        "not in range 0 to 65536"},
+      // Underflow to 0 (campaign 6: a camera radius of 1e-400 built with radius 0).
+      {{"build", "gen:rooms", "--out", out, "--camera-radius", "1e-400"},
+       "below the smallest number (2.2e-308) and would be read as 0"},
+      {{"compare", dir + "/a.png", dir + "/b.png", "--bound", "1e-400"}, "read as 0"},
+      // A sampler that can never stop (coverage 1 ran 359 s, then failed).
+      {{"build", "gen:rooms", "--out", out, "--coverage", "1"}, "--coverage"},
+      // std::filesystem's text printed a 256-byte name whole after "filesystem error: status:".
+      {{"compare", dir + "/" + std::string(256, 'b') + ".png", dir + "/b.png"},
+       "(" + std::to_string(dir.size() + 261) + " bytes): File name too long"},
+      {{"compare-dir", dir + "/" + std::string(256, 'b'), dir}, "File name too long"},
   };
   for (const auto& [args, part] : cases) {
     const ProcessResult r = runVtp(args);

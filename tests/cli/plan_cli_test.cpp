@@ -55,8 +55,9 @@ TEST(PlanCli, JsonHasTheDocumentedSchemaAndAPathBetweenTheEnds) {
   ASSERT_EQ(r.exitCode, 0) << r.err;
   const nlohmann::json j = nlohmann::json::parse(r.out);
   EXPECT_EQ(keysOf(j),
-            (std::vector<std::string>{"certificate", "coarse", "coarse_metrics", "cost", "metrics",
-                                      "path", "reason", "reason_code", "roadmap", "status"}));
+            (std::vector<std::string>{"camera", "certificate", "coarse", "coarse_metrics", "cost",
+                                      "metrics", "path", "reason", "reason_code", "roadmap",
+                                      "status"}));
   EXPECT_EQ(keysOf(j["roadmap"]),
             (std::vector<std::string>{"camera_radius", "components", "coverage", "edges", "portals",
                                       "spheres"}));
@@ -163,6 +164,24 @@ TEST(PlanCli, TrajectoryCsvAndAFlightWithAMovingObstacle) {
   EXPECT_GT(k["flight"]["end_to_goal"].get<double>(), 0.3) << k["flight"];
   const ProcessResult text = runVtp({"plan", file, "--cache", dir + "/maze.vtpmap", "--time", "1"});
   EXPECT_NE(text.out.find("m from the goal, not at it"), std::string::npos) << text.out;
+  // The same without a flight: the camera along the static path, its frames' end against
+  // the goal (a --duration of 0.1 s ended 5 m short with "ok" and nothing said).
+  const ProcessResult still = runVtp(
+      {"plan", file, "--json", "--cache", dir + "/maze.vtpmap", "--trajectory", dir + "/s.csv"});
+  ASSERT_EQ(still.exitCode, 0) << still.err;
+  const nlohmann::json c = nlohmann::json::parse(still.out)["camera"];
+  ASSERT_TRUE(c.is_object()) << still.out;
+  EXPECT_TRUE(c["reached_goal"].get<bool>()) << c;
+  const ProcessResult shortDuration =
+      runVtp({"plan", file, "--cache", dir + "/maze.vtpmap", "--duration", "0.1", "--json"});
+  ASSERT_EQ(shortDuration.exitCode, 0) << shortDuration.err;
+  const nlohmann::json d = nlohmann::json::parse(shortDuration.out)["camera"];
+  EXPECT_FALSE(d["reached_goal"].get<bool>()) << d;
+  EXPECT_GT(d["end_to_goal"].get<double>(), 1.0) << d;
+  const ProcessResult shortText =
+      runVtp({"plan", file, "--cache", dir + "/maze.vtpmap", "--duration", "0.1"});
+  EXPECT_NE(shortText.out.find("camera: "), std::string::npos) << shortText.out;
+  EXPECT_NE(shortText.out.find("give a longer --duration"), std::string::npos) << shortText.out;
 }
 
 TEST(PlanCli, BadInputExitsTwoAndNoPathExitsThree) {

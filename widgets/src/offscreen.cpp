@@ -16,6 +16,7 @@
 #include <vtkScalarBarActor.h>
 #include <vtkTextActor.h>
 #include <vtkTextProperty.h>
+#include <vtkUnsignedCharArray.h>
 #include <vtkWindowToImageFilter.h>
 
 #include <algorithm>
@@ -27,6 +28,7 @@
 #include <vector>
 
 #include "vtp/io/screenshot_text.h"
+#include "vtp/support/file_paths.h"
 #include "vtp/widgets/compare_view.h"
 #include "vtp/widgets/plan_view.h"
 #include "vtp/widgets/predicate_view.h"
@@ -134,18 +136,20 @@ void writeSidecar(const std::string& pngPath, int width, int height, std::vector
   writeScreenshotText(screenshotTextPath(pngPath), ScreenshotText{width, height, std::move(texts)});
 }
 
-// Written next to the target, then renamed: a crash never leaves half a PNG.
+// Encoded in memory, then written as every output is (writeFileAtomically: an exclusive,
+// unguessable temporary file beside the target, fsync'd and renamed; a file replaced keeps
+// its permissions; /dev, /proc and /sys refused). A fixed "<path>.tmp.png" followed a link
+// planted there and overwrote what it named.
 void writePngAtomically(vtkImageData* image, const std::string& path) {
-  const std::string tmp = path + ".tmp.png";
   vtkNew<vtkPNGWriter> writer;
-  writer->SetFileName(tmp.c_str());
+  writer->WriteToMemoryOn();
   writer->SetInputData(image);
   writer->Write();
-  std::error_code ec;
-  if (writer->GetErrorCode() != 0 || !std::filesystem::exists(tmp, ec))
-    throw std::runtime_error("cannot write " + path);
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) throw std::runtime_error("cannot write " + path + ": " + ec.message());
+  vtkUnsignedCharArray* bytes = writer->GetResult();
+  if (writer->GetErrorCode() != 0 || bytes == nullptr || bytes->GetNumberOfValues() == 0)
+    throw std::runtime_error("cannot encode the PNG for " + path);
+  writeFileAtomically(path, std::string(reinterpret_cast<const char*>(bytes->GetPointer(0)),
+                                        static_cast<std::size_t>(bytes->GetNumberOfValues())));
 }
 
 // One off-screen render of the renderers `attach` adds, written to path atomically.

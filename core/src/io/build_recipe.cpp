@@ -69,8 +69,11 @@ BuildRecipe buildRecipe(const RayScene& scene, const Aabb& domain, bool explicit
         "need 0 < r_min <= r_max <= 1e9 (--r-min, --r-max; roadmap.build.r_min, "
         "r_max): r_min " +
         number(p.rMin) + ", r_max " + number(p.rMax));
-  if (!(p.coverage > 0.0 && p.coverage <= 1.0))
-    throw InputError("the coverage (--coverage) must be in (0, 1], not " + number(p.coverage));
+  // Below 1: the sampler's estimate never reaches 1 (a target of 1 sampled until the
+  // rejection budget ran out, minutes on a room, then failed the target).
+  if (!(p.coverage > 0.0 && p.coverage < 1.0))
+    throw InputError("the coverage (--coverage) must be in (0, 1), not " + number(p.coverage) +
+                     (p.coverage == 1.0 ? " (a sampled estimate never reaches 1; try 0.95)" : ""));
   if (r.visibilityRays < 0)
     throw InputError("the visibility rays (--visibility-rays) must be >= 0, not " +
                      std::to_string(r.visibilityRays));

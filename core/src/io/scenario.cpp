@@ -180,7 +180,10 @@ ScenarioRoadmap readRoadmap(const Reader& r, const json& j, const std::string& b
   if (p.rMin && p.rMax && *p.rMax < *p.rMin) r.fail("roadmap.build.r_max", "smaller than r_min");
   if (b.contains("coverage")) {
     p.coverage = r.positive(b["coverage"], "roadmap.build.coverage");
-    if (p.coverage > 1.0) r.fail("roadmap.build.coverage", "expected a number in (0, 1]");
+    if (p.coverage >= 1.0)
+      r.fail("roadmap.build.coverage",
+             "expected a number in (0, 1) (a sampled estimate never "
+             "reaches 1)");
   }
   if (b.contains("seed")) p.seed = r.unsignedInt(b["seed"], "roadmap.build.seed");
   if (b.contains("visibility_rays")) {
