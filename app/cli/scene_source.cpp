@@ -74,7 +74,15 @@ SceneSource resolveScene(const std::string& arg) {
     return s;
   }
   s.mesh = loadScene(arg, {}, &report);
-  s.description = "file \"" + arg + "\" (" + std::to_string(report.triangles) + " triangles)";
+  // What the reader dropped, said (a coincident copy or a zero-area triangle changes what a
+  // user counts in the file).
+  std::string dropped;
+  if (report.duplicateDropped > 0)
+    dropped += ", " + std::to_string(report.duplicateDropped) + " duplicate dropped";
+  if (report.degenerateDropped > 0)
+    dropped += ", " + std::to_string(report.degenerateDropped) + " degenerate dropped";
+  s.description =
+      "file \"" + arg + "\" (" + std::to_string(report.triangles) + " triangles" + dropped + ")";
   s.files = {arg};  // and what the mesh refers to (a glTF's buffers, an OBJ's mtllib)
   s.files.insert(s.files.end(), report.filesRead.begin(), report.filesRead.end());
   return s;

@@ -54,10 +54,9 @@ TEST(PlanCli, JsonHasTheDocumentedSchemaAndAPathBetweenTheEnds) {
   const ProcessResult r = runVtp({"plan", file, "--json", "--cache", dir + "/maze.vtpmap"});
   ASSERT_EQ(r.exitCode, 0) << r.err;
   const nlohmann::json j = nlohmann::json::parse(r.out);
-  EXPECT_EQ(keysOf(j),
-            (std::vector<std::string>{"camera", "certificate", "coarse", "coarse_metrics", "cost",
-                                      "metrics", "path", "reason", "reason_code", "roadmap",
-                                      "status"}));
+  EXPECT_EQ(keysOf(j), (std::vector<std::string>{"camera", "certificate", "coarse",
+                                                 "coarse_metrics", "cost", "metrics", "path",
+                                                 "reason", "reason_code", "roadmap", "status"}));
   EXPECT_EQ(keysOf(j["roadmap"]),
             (std::vector<std::string>{"camera_radius", "components", "coverage", "edges", "portals",
                                       "spheres"}));

@@ -166,7 +166,11 @@ TEST(RoadmapCli, AnUnreachableCoverageIsRefusedBeforeTheSphereLimit) {
     args.insert(args.end(), common.begin(), common.end());
     return runVtp(args);
   };
-  const ProcessResult r = build("1");
+  // (A target of 1 is refused at once: a sampled estimate never reaches it.)
+  const ProcessResult one = build("1");
+  EXPECT_EQ(one.exitCode, 2) << one.err;
+  EXPECT_NE(one.err.find("must be in (0, 1)"), std::string::npos) << one.err;
+  const ProcessResult r = build("0.999");
   EXPECT_EQ(r.exitCode, 2) << r.err;
   std::smatch m;
   ASSERT_TRUE(std::regex_search(r.err, m,

@@ -15,7 +15,9 @@
 #include <csignal>
 
 #include <algorithm>
+#include <array>
 #include <assimp/Importer.hpp>
+#include <bit>
 #include <cerrno>
 #include <chrono>
 #include <cmath>
@@ -24,6 +26,7 @@
 #include <fstream>
 #include <sstream>
 #include <system_error>
+#include <tuple>
 #include <unordered_map>
 
 #include "mesh_header_checks.h"
@@ -47,6 +50,70 @@ Vec3 toVec3(const aiVector3D& v) {
 }
 
 // Zero-area (relative to the longest edge) or non-finite triangles.
+// Removes every copy of a triangle after its first: the same three corner positions in the
+// same turn (a rotation of the corners; the opposite turn is another face, kept). Hashes
+// first, then compares the positions of equal hashes; keeps the order. Returns the count.
+std::size_t dropDuplicateTriangles(TriangleMesh& mesh) {
+  const std::size_t n = mesh.triangles.size();
+  if (n < 2) return 0;
+  using Key = std::array<std::uint64_t, 9>;
+  auto keyOf = [&](std::size_t t) {
+    const auto& tri = mesh.triangles[t];
+    std::array<Vec3, 3> v = {mesh.vertices[tri[0]], mesh.vertices[tri[1]], mesh.vertices[tri[2]]};
+    const auto less = [](const Vec3& a, const Vec3& b) {
+      return std::tie(a.x, a.y, a.z) < std::tie(b.x, b.y, b.z);
+    };
+    // The rotation that puts the least corner first (the turn stays).
+    const int first = less(v[1], v[0]) ? (less(v[2], v[1]) ? 2 : 1) : (less(v[2], v[0]) ? 2 : 0);
+    std::rotate(v.begin(), v.begin() + first, v.end());
+    Key k{};
+    for (int i = 0; i < 3; ++i) {
+      // +0.0 for -0.0: the same point.
+      k[3 * i] = std::bit_cast<std::uint64_t>(v[i].x + 0.0);
+      k[3 * i + 1] = std::bit_cast<std::uint64_t>(v[i].y + 0.0);
+      k[3 * i + 2] = std::bit_cast<std::uint64_t>(v[i].z + 0.0);
+    }
+    return k;
+  };
+  auto hashOf = [](const Key& k) {
+    std::uint64_t h = 1469598103934665603ull;
+    for (const std::uint64_t w : k) {
+      h ^= w + 0x9e3779b97f4a7c15ull + (h << 6) + (h >> 2);
+      h *= 1099511628211ull;
+    }
+    return h;
+  };
+  std::vector<std::pair<std::uint64_t, std::uint32_t>> hashes(n);
+  for (std::size_t t = 0; t < n; ++t)
+    hashes[t] = {hashOf(keyOf(t)), static_cast<std::uint32_t>(t)};
+  std::sort(hashes.begin(), hashes.end());
+  std::vector<std::uint8_t> drop(n, 0);
+  std::size_t dropped = 0;
+  for (std::size_t i = 0; i < n;) {
+    std::size_t j = i + 1;
+    while (j < n && hashes[j].first == hashes[i].first)
+      ++j;
+    // Within a run of equal hashes (sorted by index): each triangle against the earlier
+    // kept ones of the run.
+    for (std::size_t a = i + 1; a < j; ++a) {
+      const Key ka = keyOf(hashes[a].second);
+      for (std::size_t b = i; b < a; ++b)
+        if (drop[hashes[b].second] == 0 && keyOf(hashes[b].second) == ka) {
+          drop[hashes[a].second] = 1;
+          ++dropped;
+          break;
+        }
+    }
+    i = j;
+  }
+  if (dropped == 0) return 0;
+  std::size_t out = 0;
+  for (std::size_t t = 0; t < n; ++t)
+    if (drop[t] == 0) mesh.triangles[out++] = mesh.triangles[t];
+  mesh.triangles.resize(out);
+  return dropped;
+}
+
 bool degenerate(const Vec3& a, const Vec3& b, const Vec3& c) {
   if (!isFinite(a) || !isFinite(b) || !isFinite(c)) return true;
   const double longest =
@@ -234,6 +301,7 @@ TriangleMesh importScene(const std::string& path, const LoadOptions& options, Lo
   } catch (const SceneError& e) {
     throw SceneError(where + e.what());
   }
+  c.report.duplicateDropped = dropDuplicateTriangles(c.mesh);
   if (c.mesh.triangles.empty()) {
     throw SceneError(
         where + "no triangles" +
@@ -320,6 +388,7 @@ std::string encodeReply(const TriangleMesh& mesh, const LoadReport& r) {
   put(out, static_cast<std::uint64_t>(r.triangles));
   put(out, static_cast<std::uint64_t>(r.degenerateDropped));
   put(out, static_cast<std::uint64_t>(r.meshes));
+  put(out, static_cast<std::uint64_t>(r.duplicateDropped));
   put(out, static_cast<std::uint64_t>(r.filesRead.size()));
   for (const std::string& f : r.filesRead) {
     put(out, static_cast<std::uint64_t>(f.size()));
@@ -465,11 +534,12 @@ TriangleMesh importIsolated(const std::string& path, const LoadOptions& options,
     at += nv * sizeof(Vec3);
     std::memcpy(mesh.triangles.data(), reply.data() + at, nt * sizeof(mesh.triangles[0]));
     at += nt * sizeof(mesh.triangles[0]);
-    std::uint64_t a = 0, b = 0, c = 0;
-    ok = get(reply, at, a) && get(reply, at, b) && get(reply, at, c);
+    std::uint64_t a = 0, b = 0, c = 0, d = 0;
+    ok = get(reply, at, a) && get(reply, at, b) && get(reply, at, c) && get(reply, at, d);
     r.triangles = a;
     r.degenerateDropped = b;
     r.meshes = c;
+    r.duplicateDropped = d;
     std::uint64_t files = 0;
     ok = ok && get(reply, at, files) && files <= 100000;
     for (std::uint64_t k = 0; ok && k < files; ++k) {

@@ -4,14 +4,17 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <optional>
+#include <set>
 #include <sstream>
 #include <string>
+#include <tuple>
 
 #include <signal.h>
 #include <sys/wait.h>
@@ -281,6 +284,49 @@ TEST(SceneLoader, DegenerateTrianglesAreDroppedAndCounted) {
   expectBox(m.bounds(), {0, 0, 0}, {1, 2, 3});  // vertices of dropped triangles do not count
 }
 
+// Coincident copies of a triangle (the same corners, in any rotation, in the same turn) are
+// dropped and counted: 100,000 instanced copies at one spot made every ray of the sampler
+// test them all, and a 4.5 MB file never finished building. The opposite turn is another
+// face (a wall seen from its other side) and stays.
+TEST(SceneLoader, DuplicateTrianglesAreDroppedAndCounted) {
+  const TempDir dir;
+  std::string obj = cubeObj();
+  // The box's faces twice more: once on the same vertices, rotated, once on copies of them.
+  for (const auto& f : kFaces)
+    obj += "f " + std::to_string(f[1] + 1) + " " + std::to_string(f[2] + 1) + " " +
+           std::to_string(f[0] + 1) + "\n";
+  for (const Vec3& v : kCorners) {
+    std::ostringstream line;
+    line << "v " << v.x << " " << v.y << " " << v.z << "\n";
+    obj += line.str();
+  }
+  for (const auto& f : kFaces)
+    obj += "f " + std::to_string(f[0] + 9) + " " + std::to_string(f[1] + 9) + " " +
+           std::to_string(f[2] + 9) + "\n";
+  // One face in the opposite turn: kept.
+  obj += "f " + std::to_string(kFaces[0][0] + 1) + " " + std::to_string(kFaces[0][2] + 1) + " " +
+         std::to_string(kFaces[0][1] + 1) + "\n";
+  LoadReport report;
+  const TriangleMesh m = loadScene(dir.file("copies.obj", obj), {}, &report);
+  EXPECT_EQ(report.duplicateDropped, 2 * std::size(kFaces));
+  EXPECT_EQ(m.triangles.size(), std::size(kFaces) + 1);
+  EXPECT_EQ(report.triangles, std::size(kFaces) + 1);
+  // What is left is the box, each face once, and the one reversed face.
+  std::set<std::array<double, 9>> seen;
+  for (const auto& t : m.triangles) {
+    std::array<Vec3, 3> v = {m.vertices[t[0]], m.vertices[t[1]], m.vertices[t[2]]};
+    const auto least = std::min_element(v.begin(), v.end(), [](const Vec3& a, const Vec3& b) {
+      return std::tie(a.x, a.y, a.z) < std::tie(b.x, b.y, b.z);
+    });
+    std::rotate(v.begin(), least, v.end());
+    EXPECT_TRUE(
+        seen.insert({v[0].x, v[0].y, v[0].z, v[1].x, v[1].y, v[1].z, v[2].x, v[2].y, v[2].z})
+            .second)
+        << "a triangle kept twice";
+  }
+  expectBox(m.bounds(), {0, 0, 0}, {1, 2, 3});
+}
+
 void expectSceneError(const std::string& path, const std::string& needle) {
   try {
     loadScene(path);
@@ -457,11 +503,11 @@ TEST(SceneLoader, SharedRealScenes) {
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     const Vec3 e = report.bounds.size();
     std::printf(
-        "[ scene    ] %-26s %6zu triangles (%zu degenerate dropped) in %3zu meshes, "
-        "extent %.2f x %.2f x %.2f, y %.2f..%.2f, %.0f ms\n",
-        s.file, report.triangles, report.degenerateDropped, report.meshes, e.x, e.y, e.z,
-        report.bounds.lo.y, report.bounds.hi.y, ms);
-    EXPECT_EQ(report.triangles + report.degenerateDropped, s.triangles);
+        "[ scene    ] %-26s %6zu triangles (%zu degenerate, %zu duplicate dropped) in %3zu "
+        "meshes, extent %.2f x %.2f x %.2f, y %.2f..%.2f, %.0f ms\n",
+        s.file, report.triangles, report.degenerateDropped, report.duplicateDropped, report.meshes,
+        e.x, e.y, e.z, report.bounds.lo.y, report.bounds.hi.y, ms);
+    EXPECT_EQ(report.triangles + report.degenerateDropped + report.duplicateDropped, s.triangles);
     EXPECT_EQ(m.triangles.size(), report.triangles);
     EXPECT_NEAR(e.x, s.extent.x, 0.1);
     EXPECT_NEAR(e.y, s.extent.y, 0.1);

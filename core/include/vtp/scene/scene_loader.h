@@ -57,8 +57,12 @@ struct LoadOptions {
 struct LoadReport {
   std::size_t triangles = 0;          // kept
   std::size_t degenerateDropped = 0;  // zero-area or non-finite triangles
-  std::size_t meshes = 0;             // mesh instances visited (after instancing)
-  Aabb bounds;                        // of the kept triangles, in world units
+  // Copies of a kept triangle (the same three corners in the same turn, e.g. an instanced
+  // node placed twice at one spot): a coincident copy adds nothing a ray or a distance can
+  // tell, and 100,000 of them made every ray test them all (a build that never ended).
+  std::size_t duplicateDropped = 0;
+  std::size_t meshes = 0;  // mesh instances visited (after instancing)
+  Aabb bounds;             // of the kept triangles, in world units
   // The other files the import read (a glTF's buffers, an OBJ's mtllib), canonical: inputs
   // too, which no output may replace.
   std::vector<std::string> filesRead;
