@@ -106,6 +106,15 @@ TEST(HostileInput, CorruptMeshesAreRefusedNotRepaired) {
       // A letter in a face list: assimp grew by 1 GB in 6 s (then its memory limit stopped
       // it); now the face list check names the token.
       {"collada_letter_in_p.dae", {"face list 1 (<p>) holds \"1M3\", which is not a vertex index"}},
+      // The sixth campaign: numbers assimp reads as 0 (a 20-digit whole part, hexadecimal),
+      // an ASCII STL's numbers unchecked, a <vcount> of 2^32 + 3 read as 3, a second
+      // <unit meter="-1"/> (assimp keeps the last) that mirrored the scene.
+      {"obj_vertex_20_digits.obj", {"\"99999999999999999999\" is not a finite number"}},
+      {"obj_vertex_hex.obj", {"\"0x10\" is not a finite number", "decimal"}},
+      {"stl_vertex_20_digits.stl", {"broken ASCII STL file", "\"99999999999999999999\""}},
+      {"collada_vcount_4294967299.dae",
+       {"(<vcount>) holds \"4294967299\", which is not a polygon's corner count"}},
+      {"collada_second_unit_negative.dae", {"<unit meter=\"-1\">"}},
   };
   for (const auto& [name, parts] : cases) {
     const std::string mesh = hostile(name);

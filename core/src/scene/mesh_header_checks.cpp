@@ -4,6 +4,7 @@
 #include <cctype>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -54,7 +55,15 @@ std::uint64_t parseCount(const std::string& token, const std::string& where,
 
 // A coordinate as assimp reads it (a float): a finite number of the whole token, within
 // float range ("nan" and 300 nines were read as something else without a word).
+// Decimal only, and at most 19 digits before the point: assimp's reader takes "0x10",
+// "0x1p3" and a 20-digit whole part (beyond 2^64) as 0 where strtod reads 16, 8 and 1e20
+// (the sixth hostile campaign: such a scene loaded with every one of them at 0).
 bool coordinate(const std::string& token) {
+  if (token.empty() || token.find_first_not_of("0123456789+-.eE") != std::string::npos)
+    return false;
+  const std::size_t from = token[0] == '+' || token[0] == '-' ? 1 : 0;
+  const std::size_t whole = token.find_first_not_of("0123456789", from);
+  if ((whole == std::string::npos ? token.size() : whole) - from > 19) return false;
   char* end = nullptr;
   const double v = std::strtod(token.c_str(), &end);
   return end != token.c_str() && *end == 0 && std::isfinite(v) &&
@@ -337,7 +346,8 @@ void checkObj(const std::string& path, const std::string& where) {
       if (!coordinate(w[k]))
         throw SceneError(where + "broken OBJ file: line " + std::to_string(number) + ", vertex " +
                          std::to_string(vertex + 1) + ": " + shownToken(w[k]) +
-                         " is not a finite number within float range (at most 3.4e38)");
+                         " is not a finite number within float range (at most 3.4e38; decimal, "
+                         "at most 19 digits before the point)");
     ++vertex;
   }
 }
@@ -368,6 +378,28 @@ void checkStl(const std::string& path, std::uint64_t fileSize, const std::string
   in.read(end.data(), static_cast<std::streamsize>(tail));
   if (end.find("endsolid") == std::string::npos)
     throw SceneError(where + "broken ASCII STL file: no \"endsolid\" at its end (truncated?)");
+  // Its "vertex x y z" lines: decimal numbers, as for OBJ (assimp read "1_0" as 1 and
+  // "1,5" as 1 in silence).
+  in.clear();
+  in.seekg(0);
+  std::string line;
+  std::uint64_t number = 0, vertex = 0;
+  while (std::getline(in, line)) {
+    ++number;
+    const std::vector<std::string> w = words(line);
+    if (w.empty() || w[0] != "vertex") continue;
+    if (w.size() != 4)
+      throw SceneError(where + "broken ASCII STL file: line " + std::to_string(number) +
+                       ": a vertex needs three numbers, the line has " +
+                       std::to_string(w.size() - 1));
+    for (std::size_t k = 1; k < 4; ++k)
+      if (!coordinate(w[k]))
+        throw SceneError(where + "broken ASCII STL file: line " + std::to_string(number) +
+                         ", vertex " + std::to_string(vertex + 1) + ": " + shownToken(w[k]) +
+                         " is not a finite number within float range (at most 3.4e38; decimal, "
+                         "at most 19 digits before the point)");
+    ++vertex;
+  }
 }
 
 // A COLLADA file's <asset>: <unit meter="..."> must be a length assimp can scale by, and
@@ -382,7 +414,10 @@ void checkColladaAsset(const std::string& path, const std::string& where) {
   head.resize(static_cast<std::size_t>(in.gcount()));
   const std::size_t assetEnd = head.find("</asset>");
   const std::string asset = head.substr(0, assetEnd);
-  if (const std::size_t unit = asset.find("<unit"); unit != std::string::npos) {
+  // Every one of them: assimp keeps the last, and a second <unit meter="-1"/> mirrored the
+  // scene in silence when only the first was checked (the sixth hostile campaign).
+  for (std::size_t unit = asset.find("<unit"); unit != std::string::npos;
+       unit = asset.find("<unit", unit + 5)) {
     const std::size_t close = asset.find('>', unit);
     const std::string tag = asset.substr(unit, close == std::string::npos ? 200 : close - unit);
     const std::size_t m = tag.find("meter=");
@@ -400,7 +435,8 @@ void checkColladaAsset(const std::string& path, const std::string& where) {
                          "(a scale of the scene can then be given with --scale)");
     }
   }
-  if (const std::size_t up = asset.find("<up_axis>"); up != std::string::npos) {
+  for (std::size_t up = asset.find("<up_axis>"); up != std::string::npos;
+       up = asset.find("<up_axis>", up + 9)) {
     const std::size_t end = asset.find("</up_axis>", up);
     std::string axis = asset.substr(up + 9, end == std::string::npos ? 20 : end - up - 9);
     axis.erase(0, axis.find_first_not_of(" \t\r\n"));
@@ -420,8 +456,10 @@ void checkColladaIndices(const std::string& path, const std::string& where) {
   std::ifstream in(path, std::ios::binary);
   std::string carry;  // an unfinished tag or number from the last chunk
   std::vector<char> chunk(1 << 20);
-  bool inList = false;
-  std::uint64_t list = 0;  // <p> lists seen
+  // The list being read: none, a face list <p>, or a polygon's corner counts <vcount>
+  // (assimp read a count of 4294967299 as 3, as it read such an index; the sixth campaign).
+  enum class List { None, Faces, Counts } inList = List::None;
+  std::uint64_t faceLists = 0, countLists = 0, list = 0;  // seen; the one being read
   while (in) {
     in.read(chunk.data(), static_cast<std::streamsize>(chunk.size()));
     const auto got = static_cast<std::size_t>(in.gcount());
@@ -431,31 +469,35 @@ void checkColladaIndices(const std::string& path, const std::string& where) {
     const bool last = !in;
     std::size_t i = 0;
     while (i < text.size()) {
-      if (!inList) {
-        const std::size_t open = text.find("<p>", i);
-        if (open == std::string::npos) {
-          // Keep the last bytes: "<p>" may straddle the chunks.
-          if (!last && text.size() >= 2) carry = text.substr(text.size() - 2);
+      if (inList == List::None) {
+        const std::size_t faces = text.find("<p>", i), counts = text.find("<vcount>", i);
+        if (faces == std::string::npos && counts == std::string::npos) {
+          // Keep the last bytes: "<vcount>" may straddle the chunks.
+          if (!last && text.size() >= 7) carry = text.substr(text.size() - 7);
           break;
         }
-        inList = true;
-        ++list;
-        i = open + 3;
+        inList = counts < faces ? List::Counts : List::Faces;
+        list = inList == List::Counts ? ++countLists : ++faceLists;
+        i = inList == List::Counts ? counts + 8 : faces + 3;
         continue;
       }
+      const char* close = inList == List::Counts ? "</vcount>" : "</p>";
+      const char* name = inList == List::Counts ? "corner counts (<vcount>)" : "(<p>)";
       const char c = text[i];
       if (c == '<') {
-        if (text.compare(i, 4, "</p>") == 0) {
-          inList = false;
-          i += 4;
+        const std::size_t n = std::strlen(close);
+        if (text.compare(i, n, close) == 0) {
+          inList = List::None;
+          i += n;
           continue;
         }
-        if (!last && text.size() - i < 4) {
+        if (!last && text.size() - i < n) {
           carry = text.substr(i);
           break;
         }
-        throw SceneError(where + "broken COLLADA file: face list " + std::to_string(list) +
-                         " (<p>) holds markup");
+        throw SceneError(where + "broken COLLADA file: " +
+                         (inList == List::Counts ? std::string("list ") : "face list ") +
+                         std::to_string(list) + " " + name + " holds markup");
       }
       if (std::isspace(static_cast<unsigned char>(c))) {
         ++i;
@@ -474,9 +516,13 @@ void checkColladaIndices(const std::string& path, const std::string& where) {
       for (const char d : token)
         whole = whole && d >= '0' && d <= '9';
       if (!whole || std::stoull(token) > 2147483647ull)
-        throw SceneError(where + "broken COLLADA file: face list " + std::to_string(list) +
-                         " (<p>) holds " + shownToken(token) +
-                         ", which is not a vertex index (a whole number from 0 to 2147483647)");
+        throw SceneError(
+            where + "broken COLLADA file: " +
+            (inList == List::Counts ? std::string("list ") : "face list ") + std::to_string(list) +
+            " " + name + " holds " + shownToken(token) +
+            (inList == List::Counts
+                 ? ", which is not a polygon's corner count (a whole number from 0 to 2147483647)"
+                 : ", which is not a vertex index (a whole number from 0 to 2147483647)"));
       i = end;
     }
   }
