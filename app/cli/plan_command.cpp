@@ -176,8 +176,12 @@ Roadmap obtainRoadmap(const Scenario& s, const TriangleMesh& mesh, const RayScen
       err << "vtp plan: rebuilding the cache " << file << ": " << errorText(e) << '\n';
     }
   } else if (cache) {
+    // Where it will be written, checked before the build (a folder that does not exist, a
+    // device: refused after minutes of building, the sixth hostile campaign).
+    requireOutputPath(file, "--cache");
     err << "vtp plan: building the cache " << file << ": it does not exist yet\n";
   } else if (!file.empty()) {
+    requireOutputPath(file, "the scenario's roadmap.file");
     err << "vtp plan: building the scenario's roadmap file " << file << ": it does not exist yet\n";
   } else {
     err << "vtp plan: building the roadmap (the scenario names no file; --cache FILE keeps it)\n";

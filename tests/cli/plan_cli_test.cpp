@@ -183,6 +183,25 @@ TEST(PlanCli, TrajectoryCsvAndAFlightWithAMovingObstacle) {
   EXPECT_NE(shortText.out.find("give a longer --duration"), std::string::npos) << shortText.out;
 }
 
+// Where a roadmap will be written is checked before it is built: a scenario's roadmap.file
+// or a --cache in a folder that does not exist was refused after the build (the sixth
+// hostile campaign; a /dev/shm file the same way, which the tests do not touch).
+TEST(PlanCli, AnUnwritableRoadmapIsRefusedBeforeTheBuild) {
+  const std::string dir = freshTempDir("plan_cli_unwritable");
+  const std::string file = scenario(dir, "nowhere", [&](nlohmann::json& j) {
+    j["roadmap"] = {{"file", dir + "/no/such/folder/m.vtpmap"}};
+  });
+  ProcessResult r = runVtp({"plan", file});
+  EXPECT_EQ(r.exitCode, 2) << r.err;
+  EXPECT_NE(r.err.find("roadmap.file"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("does not exist"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("building"), std::string::npos) << "built first: " << r.err;
+  r = runVtp({"plan", scenario(dir, "cached"), "--cache", dir + "/missing/c.vtpmap"});
+  EXPECT_EQ(r.exitCode, 2) << r.err;
+  EXPECT_NE(r.err.find("--cache"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("building"), std::string::npos) << "built first: " << r.err;
+}
+
 TEST(PlanCli, BadInputExitsTwoAndNoPathExitsThree) {
   const std::string dir = freshTempDir("plan_cli_bad");
   ProcessResult r = runVtp({"plan", dir + "/missing.json"});
