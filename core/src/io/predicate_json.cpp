@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <sstream>
 
 #include "json_message.h"
@@ -186,12 +187,19 @@ std::vector<PredicateCase> parsePredicateCases(const std::string& text) {
     throw InputError("expected an object with an array \"cases\"");
   }
   std::vector<PredicateCase> out;
+  std::set<std::string> ids;
   int index = 0;
   for (const json& j : root["cases"]) {
     PredicateCase c;
     c.id = j.is_object() && j.contains("id") && j["id"].is_string() ? j["id"].get<std::string>()
                                                                     : std::to_string(index);
     const CaseReader r("\"" + c.id + "\" (#" + std::to_string(index) + ")");
+    // An id names a case (the Lab's list, --case, a screenshot's shot): a number or null
+    // was replaced by the index in silence, and two cases could share one.
+    if (j.is_object() && j.contains("id") && !j["id"].is_string())
+      r.fail("id", "expected a string");
+    if (!ids.insert(c.id).second)
+      r.fail("id", "another case before it has the id \"" + c.id + "\" (ids name one case each)");
     const json& kindJson = r.member(j, "kind", "");
     if (!kindJson.is_string()) r.fail("kind", "expected a string");
     const auto kind = caseKindFromName(kindJson.get<std::string>());

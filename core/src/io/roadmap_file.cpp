@@ -647,6 +647,11 @@ Roadmap decodeSections(const char* payload, std::uint64_t payloadSize, std::uint
           i.candidate = r.get<std::uint64_t>();
           i.rejectedBefore = r.get<std::uint32_t>();
           i.coverageEstimate = r.get<float>();
+          // A fraction (the spheres stage printed "coverage estimate ... is now nan").
+          if (!(i.coverageEstimate >= 0.0f && i.coverageEstimate <= 1.0f))
+            r.fail("insertion " + std::to_string(&i - map.insertions.data()) +
+                   " has the coverage estimate " + fmt(i.coverageEstimate) +
+                   ", not a fraction in [0, 1]");
         }
         map.counts.candidates = r.get<std::uint64_t>();
         map.counts.insideSphere = r.get<std::uint64_t>();

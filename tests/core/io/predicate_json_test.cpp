@@ -308,6 +308,22 @@ TEST(PredicateJsonErrors, ErrorNamesTheRightCase) {
   expectInputError(text, {"case \"b\"", "#1", "field \"ball.center\""});
 }
 
+// An id is a string and names one case (the sixth campaign: a number, null or an array was
+// replaced by the index in silence, and two cases could share an id).
+TEST(PredicateJsonErrors, AnIdIsAStringThatNamesOneCase) {
+  nlohmann::json good = nlohmann::json::parse(ccCase())["cases"][0];
+  for (const nlohmann::json& id : {nlohmann::json(7), nlohmann::json(nullptr),
+                                   nlohmann::json::array({1}), nlohmann::json::object()}) {
+    nlohmann::json bad = good;
+    bad["id"] = id;
+    expectInputError(nlohmann::json{{"cases", {bad}}}.dump(),
+                     {"field \"id\"", "expected a string"});
+  }
+  nlohmann::json twin = good;
+  expectInputError(nlohmann::json{{"cases", {good, twin}}}.dump(),
+                   {"#1", "field \"id\"", "another case before it has the id"});
+}
+
 TEST(PredicateJsonErrors, StringsInNumericFields) {
   expectInputError(ccCase({{"ball", {{"radius", "1.0"}}}}),
                    {"field \"ball.radius\"", "expected a number"});

@@ -352,6 +352,17 @@ TEST(RoadmapFile, NumbersOutsideTheirRangeAreCorruption) {
     EXPECT_NE(message.find(mu.named), std::string::npos) << mu.what << ": " << message;
     EXPECT_NE(message.find("section values"), std::string::npos) << mu.what << ": " << message;
   }
+  // The sixth campaign: a NaN coverage estimate in the sampling record (INSR), which the
+  // spheres stage printed as "coverage estimate ... is now nan".
+  for (const float v : {std::numeric_limits<float>::quiet_NaN(), -0.5f, 1.5f}) {
+    Roadmap bad = good;
+    ASSERT_GT(bad.insertions.size(), 1u);
+    bad.insertions[1].coverageEstimate = v;
+    std::string message;
+    EXPECT_EQ(decodeKind(encodeRoadmap(bad), std::nullopt, &message), Kind::Corrupted) << v;
+    EXPECT_NE(message.find("insertion 1 has the coverage estimate"), std::string::npos)
+        << v << ": " << message;
+  }
   // A header announcing one section fewer than the payload holds (checksums valid): the
   // table was silently ignored.
   std::string bytes = encodeRoadmap(good);
