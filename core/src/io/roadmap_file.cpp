@@ -650,7 +650,7 @@ Roadmap decodeSections(const char* payload, std::uint64_t payloadSize, std::uint
           // A fraction (the spheres stage printed "coverage estimate ... is now nan").
           if (!(i.coverageEstimate >= 0.0f && i.coverageEstimate <= 1.0f))
             r.fail("insertion " + std::to_string(&i - map.insertions.data()) +
-                   " has the coverage estimate " + fmt(i.coverageEstimate) +
+                   " has the coverage estimate " + fmt(static_cast<double>(i.coverageEstimate)) +
                    ", not a fraction in [0, 1]");
         }
         map.counts.candidates = r.get<std::uint64_t>();
