@@ -30,6 +30,12 @@ fs::path tempDir(const std::string& name) {
   return d;
 }
 
+// A file's bytes (empty when it cannot be read).
+std::string read(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
 std::string write(const fs::path& dir, const std::string& body) {
   const std::string p = (dir / "shots.json").string();
   std::ofstream(p) << body;
@@ -220,10 +226,6 @@ TEST(Shots, AScreenshotNeverReplacesAPipeADeviceOrAnInput) {
     const int code = runScreenshot(o, err);
     return std::make_pair(code, err.str());
   };
-  const auto read = [](const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    return std::string(std::istreambuf_iterator<char>(in), {});
-  };
   StudioOptions o;
   o.scenario = std::string(VTP_DATASETS_DIR) + "/predicate/ball-in-region-1.json";
   o.width = 160;
@@ -279,10 +281,6 @@ TEST(Shots, AScreenshotNeverReplacesAPipeADeviceOrAnInput) {
 // it); every output is checked before the first shot, so nothing is written.
 TEST(Shots, AShotNeverDeletesOrReplacesAnInput) {
   const fs::path d = tempDir("inputs");
-  const auto read = [](const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    return std::string(std::istreambuf_iterator<char>(in), {});
-  };
   const std::string cases = std::string(VTP_DATASETS_DIR) + "/predicate/ball-in-region-1.json";
   fs::copy_file(cases, d / "ms2.text.json");
   const fs::path manifest = d / "manifest.json";
@@ -310,10 +308,6 @@ TEST(Shots, AShotNeverDeletesOrReplacesAnInput) {
 // fixed temporary name ("OUT.png.tmp.png") is left alone, and so is the file it names.
 TEST(Shots, APlantedLinkAtATemporaryNameWritesNothingThrough) {
   const fs::path d = tempDir("planted");
-  const auto read = [](const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    return std::string(std::istreambuf_iterator<char>(in), {});
-  };
   std::ofstream(d / "victim.txt") << "keep me";
   fs::create_symlink(d / "victim.txt", d / "out.png.tmp.png");
   StudioOptions o;

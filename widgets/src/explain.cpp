@@ -8,6 +8,7 @@
 #include <optional>
 
 #include "component_rank.h"
+#include "refusal_text.h"
 #include "view_text.h"
 #include "vtp/geometry/segment.h"
 #include "vtp/planning/path.h"
@@ -31,24 +32,6 @@ std::string nodeName(const PlanRecords& plan, std::uint32_t v) {
   if (v == plan.search.startNode) return "the start";
   if (v == plan.search.goalNode) return "the goal";
   return "portal " + std::to_string(v);
-}
-
-// Why the smoother refused a move (SmoothingRecord::Step::refused), in words.
-std::string refusalText(SmoothingRecord::Step::Refusal r) {
-  using R = SmoothingRecord::Step::Refusal;
-  switch (r) {
-    case R::Texel:
-      return "the new point's texel of the occlusion map does not see the focus";
-    case R::Obstacle:
-      return "a new segment would go deeper into an obstacle inflated by rc";
-    case R::Shadow:
-      return "the new segments would spend more length in the shadow frusta";
-    case R::Clearance:
-      return "a new segment would come closer than rc to a wall, or leave the domain";
-    case R::None:
-      break;
-  }
-  return "no rule (the record says nothing refused it)";
 }
 
 std::string html(const std::string& s) {

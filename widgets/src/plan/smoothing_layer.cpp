@@ -6,6 +6,7 @@
 
 #include "vtp/smoothing/smoothing_replay.h"
 
+#include "../refusal_text.h"
 #include "../view_text.h"
 #include "plan_view_impl.h"
 
@@ -15,28 +16,6 @@ using namespace plan_palette;
 using view_text::counted;
 using view_text::fixed;
 using view_text::styleText;
-
-namespace {
-
-// What refused a whole move (and its four halvings), as the step line says it.
-std::string refusedBecause(SmoothingRecord::Step::Refusal r) {
-  using R = SmoothingRecord::Step::Refusal;
-  switch (r) {
-    case R::Texel:
-      return " (refused: its texel does not see the focus)";
-    case R::Obstacle:
-      return " (refused: deeper into an obstacle)";
-    case R::Shadow:
-      return " (refused: more length in the shadows)";
-    case R::Clearance:
-      return " (refused: closer than rc to a wall, or out of the domain)";
-    case R::None:
-      break;
-  }
-  return "";
-}
-
-}  // namespace
 
 void PlanView::Impl::drawSmoothing() {
   using Kind = SmoothingRecord::Step::Kind;
@@ -87,7 +66,8 @@ void PlanView::Impl::drawSmoothing() {
     stepLine = "step " + std::to_string(n) + " of " + std::to_string(rec.steps.size()) +
                ": iteration " + std::to_string(current->iteration + 1) + ", " +
                kinds[static_cast<int>(current->kind)] + " of node " + std::to_string(current->node);
-    if (current->kind == Kind::Reject) stepLine += refusedBecause(current->refused);
+    if (current->kind == Kind::Reject && current->refused != SmoothingRecord::Step::Refusal::None)
+      stepLine += " (refused: " + refusalText(current->refused, true) + ")";
   } else {
     stepLine = "step 0 of " + std::to_string(rec.steps.size()) + ": the coarse path";
   }
