@@ -24,6 +24,7 @@ add_library(vtp_core
   src/io/build_recipe.cpp
   src/scene/triangle_mesh.cpp
   src/scene/mesh_header_checks.cpp
+  src/scene/gltf_checks.cpp
   src/scene/scene_loader.cpp
   src/scene/ray_scene.cpp
   src/scene/motion_validator.cpp

@@ -11,6 +11,7 @@
 #include <sstream>
 #include <vector>
 
+#include "gltf_checks.h"
 #include "vtp/scene/scene_loader.h"
 
 namespace vtp::detail {
@@ -547,6 +548,8 @@ void checkDeclaredCounts(const std::string& path, std::uint64_t fileSize,
   } else if (ext == ".dae") {
     checkColladaAsset(path, where);
     checkColladaIndices(path, where);
+  } else {
+    checkGltf(path, fileSize, where);  // .gltf, or a .glb by its magic
   }
 }
 

@@ -386,6 +386,148 @@ TEST(SceneLoader, ClearErrors) {
 
 // The isolated importer runs under an address-space limit: a file whose import needs more
 // is stopped with the limit named (a letter in a COLLADA <p> list grew without end).
+// The cube's glTF with `from` replaced by `to` (once; the text must hold it).
+std::string cubeGltfWith(const std::string& from, const std::string& to) {
+  std::string s = cubeGltf();
+  const std::size_t at = s.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  if (at != std::string::npos) s.replace(at, from.size(), to);
+  return s;
+}
+
+// The cube as a GLB: the JSON chunk (its buffer without a uri, padded with spaces), then the
+// BIN chunk; `declared` replaces the header's total length when given.
+std::string cubeGlb(std::optional<std::uint32_t> declared = std::nullopt) {
+  std::string bin;
+  for (const Vec3& v : kCorners) {
+    const float f[3] = {static_cast<float>(v.x), static_cast<float>(v.y), static_cast<float>(v.z)};
+    bin.append(reinterpret_cast<const char*>(f), sizeof f);
+  }
+  for (const auto& f : kFaces)
+    for (int k = 0; k < 3; ++k) {
+      const auto i = static_cast<std::uint16_t>(f[k]);
+      bin.append(reinterpret_cast<const char*>(&i), 2);
+    }
+  std::string text = cubeGltf();
+  const std::size_t uri = text.find(R"(,"uri":")");
+  text.erase(uri, text.find('"', uri + 8) + 1 - uri);
+  while (text.size() % 4 != 0)
+    text += ' ';
+  while (bin.size() % 4 != 0)
+    bin += '\0';
+  auto u32 = [](std::uint32_t v) {
+    return std::string{static_cast<char>(v & 0xff), static_cast<char>((v >> 8) & 0xff),
+                       static_cast<char>((v >> 16) & 0xff), static_cast<char>(v >> 24)};
+  };
+  const auto total = static_cast<std::uint32_t>(12 + 8 + text.size() + 8 + bin.size());
+  return "glTF" + u32(2) + u32(declared.value_or(total)) +
+         u32(static_cast<std::uint32_t>(text.size())) + "JSON" + text +
+         u32(static_cast<std::uint32_t>(bin.size())) + std::string("BIN\0", 4) + bin;
+}
+
+// The sixth hostile campaign: assimp read float positions through a bufferView byteStride
+// of 4 (overlapping 12-byte elements) and the build exited 0 on a roadmap of garbage. Each
+// layout rule of the glTF specification that assimp does not check is refused by name;
+// layouts the rules allow (an explicit stride of 12 or 16, a GLB) load the same box.
+TEST(SceneLoader, GltfLayoutsTheSpecificationForbidsAreRefused) {
+  const TempDir dir;
+  const std::string view0 = R"({"buffer":0,"byteOffset":0,"byteLength":96})";
+  for (const auto& [name, text] : std::vector<std::pair<std::string, std::string>>{
+           {"stride12.gltf",
+            cubeGltfWith(view0, R"({"buffer":0,"byteOffset":0,"byteLength":96,"byteStride":12})")},
+           {"box.glb", cubeGlb()}}) {
+    SCOPED_TRACE(name);
+    LoadReport report;
+    const TriangleMesh m = loadScene(dir.file(name, text), {}, &report);
+    EXPECT_EQ(m.triangles.size(), 12u);
+    EXPECT_EQ(report.degenerateDropped, 0u);
+    expectBox(m.bounds(), {0, 0, 0}, {1, 2, 3});
+  }
+  {  // 16-byte stride: 8 positions, each followed by 4 spare bytes, in a 128-byte view.
+    std::string bin;
+    for (const Vec3& v : kCorners) {
+      const float f[4] = {static_cast<float>(v.x), static_cast<float>(v.y), static_cast<float>(v.z),
+                          -7.0f};
+      bin.append(reinterpret_cast<const char*>(f), sizeof f);
+    }
+    for (const auto& f : kFaces)
+      for (int k = 0; k < 3; ++k) {
+        const auto i = static_cast<std::uint16_t>(f[k]);
+        bin.append(reinterpret_cast<const char*>(&i), 2);
+      }
+    std::string text = cubeGltf();
+    const std::size_t b64 = text.find("base64,") + 7;
+    text.replace(b64, text.find('"', b64) - b64, base64(bin));
+    text.replace(text.find(R"("byteLength":168)"), 16, R"("byteLength":200)");
+    text.replace(text.find(view0), view0.size(),
+                 R"({"buffer":0,"byteOffset":0,"byteLength":128,"byteStride":16})");
+    text.replace(text.find(R"("byteOffset":96,"byteLength":72)"), 31,
+                 R"("byteOffset":128,"byteLength":72)");
+    const TriangleMesh m = loadScene(dir.file("stride16.gltf", text));
+    EXPECT_EQ(m.triangles.size(), 12u);
+    expectBox(m.bounds(), {0, 0, 0}, {1, 2, 3});
+  }
+  expectSceneError(
+      dir.file(
+          "stride4.gltf",
+          cubeGltfWith(view0, R"({"buffer":0,"byteOffset":0,"byteLength":96,"byteStride":4})")),
+      "broken glTF file: accessor 0 (POSITION of mesh 0, primitive 0) reads bufferView 0 with "
+      "byteStride 4, less than its 12-byte elements (VEC3 of floats)");
+  expectSceneError(
+      dir.file(
+          "stride13.gltf",
+          cubeGltfWith(view0, R"({"buffer":0,"byteOffset":0,"byteLength":96,"byteStride":13})")),
+      "bufferView 0's byteStride 13 is not a multiple of 4 from 4 to 252");
+  expectSceneError(dir.file("indexstride.gltf",
+                            cubeGltfWith(R"("byteOffset":96,"byteLength":72})",
+                                         R"("byteOffset":96,"byteLength":72,"byteStride":4})")),
+                   "accessor 1 (indices of mesh 0, primitive 0) reads bufferView 1, which has a "
+                   "byteStride");
+  expectSceneError(dir.file("count.gltf", cubeGltfWith(R"("count":8,)", R"("count":9,)")),
+                   "accessor 0 (POSITION of mesh 0, primitive 0) needs 108 bytes of bufferView "
+                   "0, which has 96");
+  expectSceneError(dir.file("view.gltf", cubeGltfWith(R"("byteOffset":96,"byteLength":72)",
+                                                      R"("byteOffset":97,"byteLength":72)")),
+                   "bufferView 1 spans bytes 97 to 169 of buffer 0, which has 168");
+  expectSceneError(
+      dir.file("short.gltf", cubeGltfWith(R"("byteLength":168)", R"("byteLength":171)")),
+      "buffer 0 declares 171 bytes, but its data hold 168 (truncated?)");
+  expectSceneError(dir.file("vec2.gltf", cubeGltfWith(R"("type":"VEC3")", R"("type":"VEC2")")),
+                   "accessor 0 (POSITION of mesh 0, primitive 0) is VEC2 of floats; positions are "
+                   "VEC3 of floats");
+  expectSceneError(dir.file("floatindex.gltf",
+                            cubeGltfWith(R"("componentType":5123)", R"("componentType":5126)")),
+                   "accessor 1 (indices of mesh 0, primitive 0) is SCALAR of floats; indices are "
+                   "SCALAR unsigned");
+  expectSceneError(
+      dir.file("type.gltf", cubeGltfWith(R"("componentType":5123)", R"("componentType":5124)")),
+      "has componentType 5124, which is none of");
+  expectSceneError(dir.file("missing.gltf", cubeGltfWith(R"("indices":1)", R"("indices":7)")),
+                   "indices of mesh 0, primitive 0 names accessor 7, but the file has 2 accessors");
+  expectSceneError(dir.file("negative.gltf", cubeGltfWith(R"("indices":1)", R"("indices":-1)")),
+                   "names accessor -1, which is not an index");
+  expectSceneError(
+      dir.file("offset.gltf", cubeGltfWith(R"("count":36,)", R"("count":36,"byteOffset":1,)")),
+      "accessor 1 (indices of mesh 0, primitive 0)'s byteOffset 1 is not a multiple "
+      "of its 2-byte components");
+  expectSceneError(
+      dir.file(
+          "sparse.gltf",
+          cubeGltfWith(
+              R"("count":8,)",
+              R"("count":8,"sparse":{"count":4,"indices":{"bufferView":1,"byteOffset":70,"componentType":5123},"values":{"bufferView":0}},)")),
+      "accessor 0 (POSITION of mesh 0, primitive 0)'s sparse indices needs 78 bytes "
+      "of bufferView 1, which has 72");
+  const std::string glb = cubeGlb();
+  expectSceneError(dir.file("length.glb", cubeGlb(static_cast<std::uint32_t>(glb.size() + 4))),
+                   "broken GLB file: its header says " + std::to_string(glb.size() + 4) +
+                       " bytes, but the file has " + std::to_string(glb.size()));
+  expectSceneError(
+      dir.file("truncated.glb",
+               cubeGlb(static_cast<std::uint32_t>(glb.size() - 8)).substr(0, glb.size() - 8)),
+      "broken GLB file: its BIN chunk of");
+}
+
 TEST(SceneLoader, AnImportBeyondItsMemoryLimitIsStopped) {
   if (kSanitizedBuild) GTEST_SKIP() << "no address-space limit under a sanitizer";
   const TempDir dir;

@@ -1,0 +1,357 @@
+#include "gltf_checks.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <optional>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "vtp/scene/scene_loader.h"
+#include "vtp/support/json_error_text.h"
+
+namespace vtp::detail {
+
+namespace {
+
+using nlohmann::json;
+
+std::string lowerExtension(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  for (char& ch : ext)
+    ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+  return ext;
+}
+
+std::uint32_t littleEndian32(const unsigned char* p) {
+  return std::uint32_t{p[0]} | std::uint32_t{p[1]} << 8 | std::uint32_t{p[2]} << 16 |
+         std::uint32_t{p[3]} << 24;
+}
+
+// The glTF specification's component types and element types.
+int componentSize(std::int64_t componentType) {
+  switch (componentType) {
+    case 5120:  // BYTE
+    case 5121:  // UNSIGNED_BYTE
+      return 1;
+    case 5122:  // SHORT
+    case 5123:  // UNSIGNED_SHORT
+      return 2;
+    case 5125:  // UNSIGNED_INT
+    case 5126:  // FLOAT
+      return 4;
+    default:
+      return 0;
+  }
+}
+
+const char* componentName(std::int64_t componentType) {
+  switch (componentType) {
+    case 5120:
+      return "bytes";
+    case 5121:
+      return "unsigned bytes";
+    case 5122:
+      return "shorts";
+    case 5123:
+      return "unsigned shorts";
+    case 5125:
+      return "unsigned ints";
+    default:
+      return "floats";
+  }
+}
+
+int components(const std::string& type) {
+  static const std::map<std::string, int> kCount = {
+      {"SCALAR", 1}, {"VEC2", 2}, {"VEC3", 3}, {"VEC4", 4}, {"MAT2", 4}, {"MAT3", 9}, {"MAT4", 16}};
+  const auto it = kCount.find(type);
+  return it == kCount.end() ? 0 : it->second;
+}
+
+// A quoted JSON value as a message shows it: at most 24 characters.
+std::string shown(const json& v) {
+  std::string t = v.dump();
+  if (t.size() > 24) t = t.substr(0, 24) + "...";
+  return t;
+}
+
+class GltfChecker {
+ public:
+  GltfChecker(const json& doc, std::string where, std::optional<std::uint64_t> binChunk,
+              std::filesystem::path folder)
+      : doc_(doc), where_(std::move(where)), binChunk_(binChunk), folder_(std::move(folder)) {}
+
+  void run() {
+    if (!doc_.is_object()) fail("its JSON is not an object");
+    quantized_ = false;
+    if (const json* used = member(doc_, "extensionsUsed"); used != nullptr && used->is_array())
+      for (const json& e : *used)
+        quantized_ =
+            quantized_ || (e.is_string() && e.get<std::string>() == "KHR_mesh_quantization");
+    const json* meshes = member(doc_, "meshes");
+    if (meshes == nullptr) return;
+    if (!meshes->is_array()) fail("\"meshes\" is not an array");
+    for (std::size_t m = 0; m < meshes->size(); ++m) {
+      const json& mesh = (*meshes)[m];
+      const json* primitives = mesh.is_object() ? member(mesh, "primitives") : nullptr;
+      if (primitives == nullptr || !primitives->is_array())
+        fail("mesh " + std::to_string(m) + " has no \"primitives\" array");
+      for (std::size_t p = 0; p < primitives->size(); ++p) {
+        const json& primitive = (*primitives)[p];
+        const std::string of = "of mesh " + std::to_string(m) + ", primitive " + std::to_string(p);
+        if (!primitive.is_object())
+          fail("primitive " + std::to_string(p) + " of mesh " + std::to_string(m) +
+               " is not an object");
+        if (const json* attributes = member(primitive, "attributes")) {
+          if (!attributes->is_object()) fail("the attributes " + of + " are not an object");
+          for (const auto& [name, index] : attributes->items())
+            checkAccessor(index, name + " " + of, name == "POSITION" ? Use::Position : Use::Other);
+        }
+        if (const json* indices = member(primitive, "indices"))
+          checkAccessor(*indices, "indices " + of, Use::Indices);
+      }
+    }
+  }
+
+ private:
+  enum class Use { Position, Indices, Other };
+
+  [[noreturn]] void fail(const std::string& what) const {
+    throw SceneError(where_ + "broken glTF file: " + what);
+  }
+  static const json* member(const json& object, const char* key) {
+    const auto it = object.find(key);
+    return it == object.end() ? nullptr : &*it;
+  }
+  // Element `index` of the top-level array `array` ("accessors", ...), as `who` names it.
+  const json& element(const char* array, const json& index, const std::string& who) const {
+    const json* list = member(doc_, array);
+    const std::string name = std::string(array).substr(0, std::strlen(array) - 1);
+    if (!index.is_number_unsigned())
+      fail(who + " names " + name + " " + shown(index) +
+           ", which is not an index (a whole number from 0)");
+    const std::uint64_t i = index.get<std::uint64_t>();
+    if (list == nullptr || !list->is_array() || i >= list->size())
+      fail(who + " names " + name + " " + std::to_string(i) + ", but the file has " +
+           std::to_string(list != nullptr && list->is_array() ? list->size() : 0) + " " + array);
+    const json& e = (*list)[i];
+    if (!e.is_object()) fail(name + " " + std::to_string(i) + " is not an object");
+    return e;
+  }
+  // A whole number >= 0 (`minimum` and up) at key, or `fallback` when absent.
+  std::uint64_t whole(const json& object, const char* key, std::uint64_t fallback,
+                      const std::string& who, std::uint64_t minimum = 0) const {
+    const json* v = member(object, key);
+    if (v == nullptr) return fallback;
+    if (!v->is_number_unsigned() || v->get<std::uint64_t>() < minimum)
+      fail(who + "'s " + key + " " + shown(*v) + " is not a whole number from " +
+           std::to_string(minimum));
+    return v->get<std::uint64_t>();
+  }
+
+  // The bytes buffer `b` really holds, where the file or its chunk says (nothing where the
+  // data are elsewhere: a missing file is assimp's to report).
+  std::optional<std::uint64_t> bufferBytes(const json& buffer, std::uint64_t index) const {
+    const json* uri = member(buffer, "uri");
+    if (uri == nullptr) return index == 0 ? binChunk_ : std::nullopt;
+    if (!uri->is_string()) return std::nullopt;
+    const std::string u = uri->get<std::string>();
+    if (u.rfind("data:", 0) == 0) {
+      const std::size_t comma = u.find(',');
+      if (comma == std::string::npos || u.find(";base64", 0) > comma) return std::nullopt;
+      const std::size_t chars = u.size() - comma - 1;
+      std::size_t pad = 0;
+      while (pad < 2 && pad < chars && u[u.size() - 1 - pad] == '=')
+        ++pad;
+      return chars / 4 * 3 - pad;
+    }
+    if (u.find("://") != std::string::npos || u.find('%') != std::string::npos) return std::nullopt;
+    std::error_code ec;
+    const std::uint64_t size = std::filesystem::file_size(folder_ / u, ec);
+    return ec ? std::nullopt : std::optional<std::uint64_t>(size);
+  }
+
+  // BufferView `index` holds `bytes` bytes from `offset`, for `who`; returns the view.
+  const json& checkView(const json& index, std::uint64_t offset, std::uint64_t bytes,
+                        const std::string& who) {
+    const json& view = element("bufferViews", index, who);
+    const std::string name = "bufferView " + std::to_string(index.get<std::uint64_t>());
+    const std::uint64_t length = whole(view, "byteLength", 0, name, 1);
+    if (member(view, "byteLength") == nullptr) fail(name + " has no byteLength");
+    if (offset + bytes > length)
+      fail(who + " needs " + std::to_string(offset + bytes) + " bytes of " + name + ", which has " +
+           std::to_string(length));
+    const std::uint64_t viewOffset = whole(view, "byteOffset", 0, name);
+    const json* bufferIndex = member(view, "buffer");
+    if (bufferIndex == nullptr) fail(name + " names no buffer");
+    const json& buffer = element("buffers", *bufferIndex, name);
+    const std::string bufferName = "buffer " + std::to_string(bufferIndex->get<std::uint64_t>());
+    const std::uint64_t declared = whole(buffer, "byteLength", 0, bufferName, 1);
+    if (viewOffset + length > declared)
+      fail(name + " spans bytes " + std::to_string(viewOffset) + " to " +
+           std::to_string(viewOffset + length) + " of " + bufferName + ", which has " +
+           std::to_string(declared));
+    const std::optional<std::uint64_t> held =
+        bufferBytes(buffer, bufferIndex->get<std::uint64_t>());
+    if (held && *held < declared)
+      fail(bufferName + " declares " + std::to_string(declared) + " bytes, but its data hold " +
+           std::to_string(*held) + " (truncated?)");
+    return view;
+  }
+
+  void checkAccessor(const json& index, const std::string& who, Use use) {
+    const json& accessor = element("accessors", index, who);
+    const std::string name =
+        "accessor " + std::to_string(index.get<std::uint64_t>()) + " (" + who + ")";
+    const json* componentType = member(accessor, "componentType");
+    const std::int64_t ct = componentType != nullptr && componentType->is_number_integer()
+                                ? componentType->get<std::int64_t>()
+                                : 0;
+    const int size = componentSize(ct);
+    if (size == 0)
+      fail(name + " has componentType " + (componentType ? shown(*componentType) : "(none)") +
+           ", which is none of 5120, 5121, 5122, 5123, 5125, 5126");
+    const json* type = member(accessor, "type");
+    const int n = type != nullptr && type->is_string() ? components(type->get<std::string>()) : 0;
+    if (n == 0)
+      fail(name + " has type " + (type ? shown(*type) : "(none)") +
+           ", which is none of SCALAR, VEC2, VEC3, VEC4, MAT2, MAT3, MAT4");
+    const std::string typeName = type->get<std::string>();
+    if (use == Use::Position && (typeName != "VEC3" || (ct != 5126 && !quantized_)))
+      fail(name + " is " + typeName + " of " + componentName(ct) +
+           "; positions are VEC3 of floats (5126)");
+    if (use == Use::Indices && (typeName != "SCALAR" || (ct != 5121 && ct != 5123 && ct != 5125)))
+      fail(name + " is " + typeName + " of " + componentName(ct) +
+           "; indices are SCALAR unsigned bytes, shorts or ints (5121, 5123, 5125)");
+    const std::uint64_t count = whole(accessor, "count", 0, name, 1);
+    if (member(accessor, "count") == nullptr) fail(name + " has no count");
+    const std::uint64_t offset = whole(accessor, "byteOffset", 0, name);
+    if (offset % static_cast<std::uint64_t>(size) != 0)
+      fail(name + "'s byteOffset " + std::to_string(offset) + " is not a multiple of its " +
+           std::to_string(size) + "-byte components");
+    const std::uint64_t elementBytes =
+        static_cast<std::uint64_t>(size) * static_cast<std::uint64_t>(n);
+    if (count > (std::uint64_t{1} << 40))
+      fail(name + "'s count " + std::to_string(count) + " is beyond any buffer");
+    if (const json* view = member(accessor, "bufferView")) {
+      std::uint64_t stride = elementBytes;
+      const json& v = element("bufferViews", *view, name);
+      const std::string viewName = "bufferView " + std::to_string(view->get<std::uint64_t>());
+      if (const json* s = member(v, "byteStride")) {
+        stride = whole(v, "byteStride", 0, viewName);
+        if (stride < 4 || stride > 252 || stride % 4 != 0)
+          fail(viewName + "'s byteStride " + std::to_string(stride) +
+               " is not a multiple of 4 from 4 to 252");
+        if (use == Use::Indices)
+          fail(name + " reads " + viewName +
+               ", which has a byteStride; index data are tightly packed");
+        if (stride < elementBytes)
+          fail(name + " reads " + viewName + " with byteStride " + std::to_string(stride) +
+               ", less than its " + std::to_string(elementBytes) + "-byte elements (" + typeName +
+               " of " + componentName(ct) + "): the elements would overlap");
+        (void)s;
+      }
+      checkView(*view, offset, stride * (count - 1) + elementBytes, name);
+    }
+    if (const json* sparse = member(accessor, "sparse")) {
+      if (!sparse->is_object()) fail(name + "'s sparse is not an object");
+      const std::string sparseName = name + "'s sparse";
+      const std::uint64_t k = whole(*sparse, "count", 0, sparseName, 1);
+      if (k > count)
+        fail(sparseName + " count " + std::to_string(k) + " exceeds the accessor's count " +
+             std::to_string(count));
+      const json* indices = member(*sparse, "indices");
+      const json* values = member(*sparse, "values");
+      if (indices == nullptr || !indices->is_object() || values == nullptr || !values->is_object())
+        fail(sparseName + " needs \"indices\" and \"values\" objects");
+      const json* ict = member(*indices, "componentType");
+      const std::int64_t ic =
+          ict != nullptr && ict->is_number_integer() ? ict->get<std::int64_t>() : 0;
+      if (ic != 5121 && ic != 5123 && ic != 5125)
+        fail(sparseName + " indices have componentType " + (ict ? shown(*ict) : "(none)") +
+             ", which is none of 5121, 5123, 5125");
+      const json* iv = member(*indices, "bufferView");
+      const json* vv = member(*values, "bufferView");
+      if (iv == nullptr || vv == nullptr)
+        fail(sparseName + " indices and values each need a bufferView");
+      checkView(*iv, whole(*indices, "byteOffset", 0, sparseName + " indices"),
+                k * static_cast<std::uint64_t>(componentSize(ic)), sparseName + " indices");
+      checkView(*vv, whole(*values, "byteOffset", 0, sparseName + " values"), k * elementBytes,
+                sparseName + " values");
+    }
+  }
+
+  const json& doc_;
+  std::string where_;
+  std::optional<std::uint64_t> binChunk_;
+  std::filesystem::path folder_;
+  bool quantized_ = false;
+};
+
+}  // namespace
+
+void checkGltf(const std::string& path, std::uint64_t fileSize, const std::string& where) {
+  std::ifstream in(path, std::ios::binary);
+  unsigned char head[20] = {};
+  in.read(reinterpret_cast<char*>(head), sizeof head);
+  const std::size_t got = static_cast<std::size_t>(in.gcount());
+  const bool glb = got >= 4 && std::memcmp(head, "glTF", 4) == 0;
+  const std::string ext = lowerExtension(path);
+  if (!glb && ext != ".gltf") return;
+  const std::string broken = where + (glb ? "broken GLB file: " : "broken glTF file: ");
+  std::string text;
+  std::optional<std::uint64_t> binChunk;
+  if (glb) {
+    // 12-byte header (magic, version, length), then chunks of (length, type, data): the
+    // first JSON, an optional second BIN.
+    if (got < 20)
+      throw SceneError(broken + "shorter than its 12-byte header and first chunk header");
+    const std::uint32_t version = littleEndian32(head + 4), length = littleEndian32(head + 8);
+    if (version != 2)
+      throw SceneError(broken + "version " + std::to_string(version) + "; vtp reads glTF 2.0");
+    if (length != fileSize)
+      throw SceneError(broken + "its header says " + std::to_string(length) +
+                       " bytes, but the file has " + std::to_string(fileSize) + " (truncated?)");
+    const std::uint32_t jsonLength = littleEndian32(head + 12);
+    if (littleEndian32(head + 16) != 0x4E4F534Au)
+      throw SceneError(broken + "its first chunk is not JSON");
+    if (20 + std::uint64_t{jsonLength} > fileSize)
+      throw SceneError(broken + "its JSON chunk of " + std::to_string(jsonLength) +
+                       " bytes runs past the end of the file");
+    text.resize(jsonLength);
+    in.read(text.data(), jsonLength);
+    const std::uint64_t binAt = 20 + std::uint64_t{jsonLength};
+    if (binAt + 8 <= fileSize) {
+      unsigned char chunk[8] = {};
+      in.read(reinterpret_cast<char*>(chunk), 8);
+      if (littleEndian32(chunk + 4) == 0x004E4942u) {
+        const std::uint32_t binLength = littleEndian32(chunk);
+        if (binAt + 8 + binLength > fileSize)
+          throw SceneError(broken + "its BIN chunk of " + std::to_string(binLength) +
+                           " bytes runs past the end of the file (truncated?)");
+        binChunk = binLength;
+      }
+    }
+  } else {
+    text.assign(fileSize, '\0');
+    in.seekg(0);
+    in.read(text.data(), static_cast<std::streamsize>(fileSize));
+    text.resize(static_cast<std::size_t>(in.gcount()));
+  }
+  if (const std::optional<std::string> deep = jsonNestedTooDeep(text))
+    throw SceneError(broken + "its JSON is " + *deep);
+  json doc;
+  try {
+    doc = json::parse(text);
+  } catch (const json::exception& e) {
+    throw SceneError(broken + "its JSON does not parse: " + jsonErrorText(e.what()));
+  }
+  GltfChecker(doc, where, binChunk, std::filesystem::path(path).parent_path()).run();
+}
+
+}  // namespace vtp::detail
