@@ -399,6 +399,42 @@ TEST(HostileInput, AStandardOutputThatCannotBeWrittenIsAnError) {
   EXPECT_EQ(runVtp({"predicate", "--random", "100"}).exitCode, 0);
 }
 
+// An output in a folder that takes no new file (every output is a temporary file there,
+// then renamed) is refused before the work: `vtp build` built the whole roadmap first and
+// failed at its write (the sixth hostile campaign). Run without root's rights, for whom a
+// folder's permissions do not apply.
+TEST(HostileInput, AnOutputInAFolderThatTakesNoFileIsRefusedBeforeTheWork) {
+  const std::string dir = freshTempDir("hostile_readonly");
+  const std::string readOnly = dir + "/read-only", open = dir + "/open";
+  std::filesystem::create_directories(readOnly);
+  std::filesystem::create_directories(open);
+  std::filesystem::permissions(readOnly, std::filesystem::perms(0555));
+  std::filesystem::permissions(open, std::filesystem::perms(0777));
+  const std::string scenario = scenarioFile("maze-small.json");
+  // Each command with the option its message must name (the old message came from the
+  // write: "cannot write ... (cannot create a file in ...)", after the build).
+  const std::vector<std::pair<std::string, std::vector<std::string>>> commands = {
+      {"--out", {"build", scenario, "--out", readOnly + "/m.vtpmap"}},
+      {"--cache", {"plan", scenario, "--cache", readOnly + "/m.vtpmap"}},
+      {"--trajectory",
+       {"plan", scenario, "--cache", open + "/m.vtpmap", "--trajectory", readOnly + "/t.csv"}},
+      {"--out", {"predicate", "--random", "10", "--out", readOnly + "/cases.json"}}};
+  for (const auto& [option, c] : commands) {
+    const ProcessResult r = runVtpWithoutRoot(c);
+    expectRefused(r,
+                  {option + " \"" + readOnly, "cannot create a file in folder \"" + readOnly,
+                   "Permission denied"},
+                  c[0] + " " + option);
+    EXPECT_EQ(r.err.find("building"), std::string::npos) << "built first: " << r.err;
+  }
+  EXPECT_FALSE(std::filesystem::exists(readOnly + "/m.vtpmap"));
+  // The same user writes into a folder that takes files (the test's own control).
+  const ProcessResult r = runVtpWithoutRoot({"build", scenario, "--out", open + "/m.vtpmap"});
+  EXPECT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_TRUE(std::filesystem::exists(open + "/m.vtpmap"));
+  std::filesystem::permissions(readOnly, std::filesystem::perms(0755));
+}
+
 // The second campaign's findings, each accepted before (exit 0 or exit 4):
 // - a key twice in one scenario object: the last one won (a second camera_radius of 0.05
 //   after 0.3 planned with 0.05);

@@ -26,6 +26,9 @@ std::string shellQuote(const std::string& s) {
 
 }  // namespace
 
+ProcessResult runVtpPrefixed(const std::string& prefix, const std::vector<std::string>& args,
+                             const std::string& stdoutTo);
+
 std::string readText(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error("cannot read " + path);
@@ -53,6 +56,16 @@ std::string fixture(const std::string& name) {
 }
 
 ProcessResult runVtp(const std::vector<std::string>& args, const std::string& stdoutTo) {
+  return runVtpPrefixed("", args, stdoutTo);
+}
+
+ProcessResult runVtpWithoutRoot(const std::vector<std::string>& args) {
+  return runVtpPrefixed(
+      ::geteuid() == 0 ? "setpriv --reuid=65534 --regid=65534 --clear-groups " : "", args, "");
+}
+
+ProcessResult runVtpPrefixed(const std::string& prefix, const std::vector<std::string>& args,
+                             const std::string& stdoutTo) {
   // Output goes to files: both streams are kept apart and nothing can block on a pipe.
   static int counter = 0;
   const std::string dir = freshTempDir("run" + std::to_string(counter++));
@@ -64,6 +77,7 @@ ProcessResult runVtp(const std::vector<std::string>& args, const std::string& st
   const char* other = std::getenv("VTP_TEST_CLI_EXE");
   // (Appended piece by piece: GCC 12 warns, falsely, on "literal" + std::string&&.)
   std::string command = "timeout -k 5 300 ";
+  command += prefix;
   command += shellQuote(other != nullptr && *other != 0 ? other : VTP_CLI_EXE);
   for (const std::string& a : args) {
     command += ' ';

@@ -16,6 +16,10 @@ struct ProcessResult {
 // stdoutTo: where standard output goes instead (e.g. /dev/full); out is then empty.
 ProcessResult runVtp(const std::vector<std::string>& args, const std::string& stdoutTo = "");
 
+// runVtp as a user without root's rights: as root, through `setpriv` as nobody (65534), so
+// that a folder's permissions apply (root writes into a read-only folder); else as is.
+ProcessResult runVtpWithoutRoot(const std::vector<std::string>& args);
+
 // A fresh, empty folder for one test's files.
 std::string freshTempDir(const std::string& name);
 

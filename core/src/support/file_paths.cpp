@@ -168,6 +168,15 @@ void requireOutputPath(const std::string& given, const std::string& role,
       throw InputError(role + " " + quotedPath(output) + ": folder " + quotedPath(parent.string()) +
                        " does not exist");
   }
+  // The file is written as a temporary file in its folder, then renamed: the folder must
+  // take a new file, whether or not the output exists (a read-only folder was found only at
+  // the write, after the work: the sixth hostile campaign). access() knows a read-only file
+  // system also for root.
+  const fs::path folder = fs::path(output).parent_path();
+  const std::string folderText = folder.empty() ? std::string(".") : folder.string();
+  if (::access(folderText.c_str(), W_OK | X_OK) != 0)
+    throw InputError(role + " " + quotedPath(output) + ": cannot create a file in folder " +
+                     quotedPath(folderText) + " (" + errnoText(errno) + ")");
   for (const std::string& input : inputs) {
     if (input.empty()) continue;
     std::error_code ec;
