@@ -587,6 +587,18 @@ TEST(HostileInput, AScenarioBuildStoppedBelowItsCoverageIsRefused) {
   std::filesystem::copy_file(hostile("plan-domain-1e9-long.json"), scenario);
   expectRefused(runVtp({"plan", scenario}), {"below the target", "usable balls", "r-min"},
                 "plan on a billion-metre domain");
+  // What is wrong is the domain, and the message says so first (it said only "raise
+  // --r-min, lower --coverage or raise --max-spheres", the sixth hostile campaign).
+  for (const std::string command : {"plan", "build"}) {
+    std::vector<std::string> c = {command, scenario};
+    if (command == "build") c.insert(c.end(), {"--out", dir + "/m.vtpmap"});
+    const ProcessResult r = runVtp(c);
+    expectRefused(r,
+                  {"the domain is 1e+09 long along z, more than 100 times the scene's largest "
+                   "side (30.3): give a domain that fits the scene"},
+                  command + " on a billion-metre domain");
+    EXPECT_LT(r.err.find("the domain is"), r.err.find("raise --r-min")) << r.err;
+  }
 }
 
 }  // namespace

@@ -18,6 +18,27 @@ double secondsSince(std::chrono::steady_clock::time_point t) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
 }
 
+// When a given domain reaches far beyond the scene (one side more than 100 times the scene's
+// largest side), that is what a sphere limit met says first: a maze with a domain 1e9 long
+// was told to raise --r-min or --max-spheres (the sixth hostile campaign). Empty otherwise.
+std::string domainBeyondScene(const Aabb& domain, const Aabb& scene) {
+  if (domain.empty() || scene.empty()) return {};
+  const Vec3 d = domain.size(), s = scene.size();
+  const double side = std::max({s.x, s.y, s.z});
+  const char* axes[3] = {"x", "y", "z"};
+  const double sides[3] = {d.x, d.y, d.z};
+  int widest = 0;
+  for (int k = 1; k < 3; ++k)
+    if (sides[k] > sides[widest]) widest = k;
+  if (!(side > 0.0) || !(sides[widest] > 100.0 * side)) return {};
+  std::ostringstream m;
+  m.precision(3);
+  m << "the domain is " << sides[widest] << " long along " << axes[widest]
+    << ", more than 100 times the scene's largest side (" << side
+    << "): give a domain that fits the scene (the scenario's \"domain\"), or ";
+  return m.str();
+}
+
 }  // namespace
 
 Roadmap buildRoadmap(const RayScene& scene, const TriangleMesh& mesh, const SamplerParams& params,
@@ -72,14 +93,16 @@ Roadmap buildRoadmap(const RayScene& scene, const TriangleMesh& mesh, const Samp
     m << "coverage " << sampled.stoppingCoverage << " is below the target " << params.coverage
       << ": ";
     if (sampled.counts.stop == SamplerCounts::StopReason::MaxSpheres) {
+      const std::string domain =
+          params.domain ? domainBeyondScene(*params.domain, mesh.bounds()) : std::string();
       if (sampled.projectedSpheres > 0)
         m << "at " << sampled.spheres.size() << " usable balls the coverage grew so slowly that "
           << "the target needs at least " << sampled.projectedSpheres << ", beyond the limit of "
-          << maxSpheres << "; raise --r-min (now " << sampled.rMin
+          << maxSpheres << "; " << domain << "raise --r-min (now " << sampled.rMin
           << "), lower --coverage or raise --max-spheres (now " << params.maxSpheres << ")";
       else
-        m << "the sampler reached its limit of " << maxSpheres
-          << " usable balls; raise --r-min (now " << sampled.rMin
+        m << "the sampler reached its limit of " << maxSpheres << " usable balls; " << domain
+          << "raise --r-min (now " << sampled.rMin
           << "), lower --coverage or raise --max-spheres (now " << params.maxSpheres << ")";
     } else {
       m << sampled.spheres.size() << " usable balls, then " << params.rejectionBudget
