@@ -10,7 +10,7 @@
 #include <set>
 #include <sstream>
 
-#include "json_message.h"
+#include "../support/json_message.h"
 #include "vtp/support/input_limits.h"
 
 namespace vtp {

@@ -1,6 +1,6 @@
 #include "vtp/io/scenario.h"
 
-#include "json_message.h"
+#include "../support/json_message.h"
 #include "vtp/support/file_paths.h"
 #include "vtp/support/input_limits.h"
 #include "vtp/support/utf8.h"

@@ -6,7 +6,7 @@
 #include <cstdlib>
 #include <nlohmann/json.hpp>
 
-#include "json_message.h"
+#include "../support/json_message.h"
 #include "vtp/support/file_paths.h"
 #include "vtp/support/input_error.h"
 #include "vtp/support/json_error_text.h"
@@ -165,11 +165,16 @@ ScreenshotText readScreenshotText(const std::string& path) {
   auto fail = [&](const std::string& what) -> void { throw InputError(path + ": " + what); };
   json j;
   if (const auto d = jsonNestedTooDeep(bytes)) fail("not JSON: " + *d);
+  if (const auto u = jsonNumberOutOfRange(bytes)) fail(*u);
+  std::string duplicate;
   try {
-    j = json::parse(bytes);
+    j = detail::parseJsonOnce(bytes, duplicate);
   } catch (const json::exception& e) {
     fail("not JSON: " + detail::jsonMessage(e));
   }
+  // A second "format" (or any key) silently replaced the first: the message then said
+  // "format must be ..." of a file whose first format was right (the sixth hostile campaign).
+  if (!duplicate.empty()) fail(duplicate + " (which one is meant?)");
   if (!j.is_object() || !j.contains("format") || j["format"] != kFormat)
     fail("not a screenshot text file (\"format\" must be \"" + std::string(kFormat) + "\")");
   ScreenshotText out;

@@ -11,6 +11,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "../support/json_message.h"
+
 #include "vtp/scene/scene_loader.h"
 #include "vtp/support/json_error_text.h"
 
@@ -346,11 +348,15 @@ void checkGltf(const std::string& path, std::uint64_t fileSize, const std::strin
   if (const std::optional<std::string> deep = jsonNestedTooDeep(text))
     throw SceneError(broken + "its JSON is " + *deep);
   json doc;
+  std::string duplicate;
   try {
-    doc = json::parse(text);
+    doc = parseJsonOnce(text, duplicate);
   } catch (const json::exception& e) {
     throw SceneError(broken + "its JSON does not parse: " + jsonErrorText(e.what()));
   }
+  // JSON keys are unique in glTF: this check reads the last of two, assimp's reader the first,
+  // so a file could pass here with one byteStride and be read with another.
+  if (!duplicate.empty()) throw SceneError(broken + "its JSON has " + duplicate);
   GltfChecker(doc, where, binChunk, std::filesystem::path(path).parent_path()).run();
 }
 

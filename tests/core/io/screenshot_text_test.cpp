@@ -7,6 +7,9 @@
 
 #include <filesystem>
 #include <fstream>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "vtp/support/input_error.h"
 
@@ -128,6 +131,25 @@ TEST(ScreenshotText, MalformedFilesAreRefusedByName) {
       ADD_FAILURE() << "accepted " << body;
     } catch (const InputError& e) {
       EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+    }
+  }
+  // A key twice: the reader kept the last and blamed a right "format" (the sixth hostile
+  // campaign); now the message names the key. Text values twice the same way.
+  for (const auto& [body, needle] : std::vector<std::pair<std::string, std::string>>{
+           {R"({"format": "vtp-screenshot-text 1", "format": "x", "size": [1, 2], "texts": []})",
+            R"(key "format" twice in the same object)"},
+           {R"({"format": "vtp-screenshot-text 1", "size": [1, 2], "texts": [{"kind": "label",
+            "text": "HIT", "text": "miss", "box": [1, 2, 3, 4]}]})",
+            R"(key "text" twice in the same object (inside "texts"))"},
+           {R"({"format": "vtp-screenshot-text 1", "size": [1, 2], "texts": [{"kind": "label",
+            "text": "O1", "box": [1e-400, 2, 3, 4]}]})",
+            "below double range"}}) {
+    std::ofstream(path) << body;
+    try {
+      readScreenshotText(path);
+      ADD_FAILURE() << "accepted " << body;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
     }
   }
   fs::remove_all(dir);

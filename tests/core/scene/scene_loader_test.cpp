@@ -518,6 +518,14 @@ TEST(SceneLoader, GltfLayoutsTheSpecificationForbidsAreRefused) {
               R"("count":8,"sparse":{"count":4,"indices":{"bufferView":1,"byteOffset":70,"componentType":5123},"values":{"bufferView":0}},)")),
       "accessor 0 (POSITION of mesh 0, primitive 0)'s sparse indices needs 78 bytes "
       "of bufferView 1, which has 72");
+  // Keys are unique in glTF JSON: this check reads the last of two, assimp the first.
+  expectSceneError(
+      dir.file(
+          "twice.gltf",
+          cubeGltfWith(
+              view0,
+              R"({"buffer":0,"byteOffset":0,"byteLength":96,"byteStride":12,"byteStride":4})")),
+      R"(broken glTF file: its JSON has key "byteStride" twice in the same object (inside "bufferViews"))");
   const std::string glb = cubeGlb();
   expectSceneError(dir.file("length.glb", cubeGlb(static_cast<std::uint32_t>(glb.size() + 4))),
                    "broken GLB file: its header says " + std::to_string(glb.size() + 4) +

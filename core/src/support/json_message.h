@@ -1,5 +1,7 @@
 #pragma once
-// nlohmann::json's exception text in words (vtp/support/json_error_text.h).
+// nlohmann::json's exception text in words (vtp/support/json_error_text.h), and a parse that
+// refuses a key written twice (internal to core: scenarios, predicate cases, screenshot text
+// sidecars, glTF files).
 
 #include <nlohmann/json.hpp>
 #include <set>
