@@ -3,10 +3,12 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "run_vtp.h"
 #include "vtp/io/png_image.h"
@@ -94,6 +96,51 @@ TEST_F(CompareDir, TheReportLinksEveryNameToItsOwnPicture) {
        {"src=\"baselines/a%23b.png\"", "src=\"out/p%2541.png\"", "src=\"out/q%3Fx.diff.png\""})
     EXPECT_NE(page.find(encoded), std::string::npos) << encoded;
   EXPECT_EQ(page.find("src=\"baselines/a#b.png\""), std::string::npos);
+}
+
+// Whether s is valid UTF-8 (an independent check: the shortest form of every code point,
+// no surrogates, nothing above U+10FFFF).
+bool validUtf8(const std::string& s) {
+  for (std::size_t i = 0; i < s.size();) {
+    const auto c = static_cast<unsigned char>(s[i]);
+    std::size_t n = 1;
+    std::uint32_t cp = c;
+    if (c >= 0x80) {
+      n = (c & 0xe0) == 0xc0 ? 2 : (c & 0xf0) == 0xe0 ? 3 : (c & 0xf8) == 0xf0 ? 4 : 0;
+      if (n == 0 || i + n > s.size()) return false;
+      cp = c & (0x7f >> n);
+      for (std::size_t k = 1; k < n; ++k) {
+        const auto d = static_cast<unsigned char>(s[i + k]);
+        if ((d & 0xc0) != 0x80) return false;
+        cp = cp << 6 | (d & 0x3f);
+      }
+      const std::uint32_t least[5] = {0, 0, 0x80, 0x800, 0x10000};
+      if (cp < least[n] || cp > 0x10ffff || (cp >= 0xd800 && cp <= 0xdfff)) return false;
+    }
+    i += n;
+  }
+  return true;
+}
+
+// A shot's file name that is not UTF-8 (Latin-1 "\xe9", a stray continuation byte, a cut
+// sequence, a surrogate) was written raw into a page that says it is UTF-8 (the sixth
+// hostile campaign): now each such byte shows as U+FFFD, and the page stays valid.
+TEST_F(CompareDir, TheReportIsValidUtf8WhateverTheShotsAreNamed) {
+  const std::vector<std::string> names = {"caf\xe9", "x\x80y", "cut\xe2\x82", "sur\xed\xa0\x80",
+                                          "ok-\xc3\xa9t\xc3\xa9"};
+  for (const std::string& n : names) {
+    writeShot(base_, n, 0, "thesis HIT");
+    writeShot(out_, n, 6, "thesis HIT");
+  }
+  const std::string report = root_ + "/report.html";
+  runVtp({"compare-dir", base_, out_, "--report", report});
+  const std::string page = slurp(report);
+  EXPECT_TRUE(validUtf8(page)) << "the report is not valid UTF-8";
+  EXPECT_NE(page.find("caf&#xFFFD;"), std::string::npos);
+  EXPECT_NE(page.find("sur&#xFFFD;&#xFFFD;&#xFFFD;"), std::string::npos);
+  EXPECT_NE(page.find("ok-\xc3\xa9t\xc3\xa9"), std::string::npos) << "valid UTF-8 kept as it is";
+  // The links still name each file, byte for byte (percent-encoded).
+  EXPECT_NE(page.find("src=\"out/caf%E9.diff.png\""), std::string::npos);
 }
 
 TEST_F(CompareDir, AllowNewAndUpdate) {
