@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <optional>
 #include <vector>
@@ -84,17 +86,14 @@ std::string shown(const json& v) {
 
 class GltfChecker {
  public:
-  GltfChecker(const json& doc, std::string where, std::optional<std::uint64_t> binChunk,
+  GltfChecker(const json& doc, std::string where, const std::optional<std::string>* binChunk,
               std::filesystem::path folder)
       : doc_(doc), where_(std::move(where)), binChunk_(binChunk), folder_(std::move(folder)) {}
 
   void run() {
     if (!doc_.is_object()) fail("its JSON is not an object");
-    quantized_ = false;
-    if (const json* used = member(doc_, "extensionsUsed"); used != nullptr && used->is_array())
-      for (const json& e : *used)
-        quantized_ =
-            quantized_ || (e.is_string() && e.get<std::string>() == "KHR_mesh_quantization");
+    checkAssetAndExtensions();
+    checkNodes();
     const json* meshes = member(doc_, "meshes");
     if (meshes == nullptr) return;
     if (!meshes->is_array()) fail("\"meshes\" is not an array");
@@ -116,6 +115,7 @@ class GltfChecker {
         }
         if (const json* indices = member(primitive, "indices"))
           checkAccessor(*indices, "indices " + of, Use::Indices);
+        checkIndexData(primitive, of);
       }
     }
   }
@@ -125,6 +125,10 @@ class GltfChecker {
 
   [[noreturn]] void fail(const std::string& what) const {
     throw SceneError(where_ + "broken glTF file: " + what);
+  }
+  // A file that may well be valid, but not one this reader can build faithfully.
+  [[noreturn]] void unsupported(const std::string& what) const {
+    throw SceneError(where_ + "a glTF file vtp cannot read as written: " + what);
   }
   static const json* member(const json& object, const char* key) {
     const auto it = object.find(key);
@@ -160,7 +164,10 @@ class GltfChecker {
   // data are elsewhere: a missing file is assimp's to report).
   std::optional<std::uint64_t> bufferBytes(const json& buffer, std::uint64_t index) const {
     const json* uri = member(buffer, "uri");
-    if (uri == nullptr) return index == 0 ? binChunk_ : std::nullopt;
+    if (uri == nullptr)
+      return index == 0 && binChunk_ != nullptr && *binChunk_
+                 ? std::optional<std::uint64_t>((*binChunk_)->size())
+                 : std::nullopt;
     if (!uri->is_string()) return std::nullopt;
     const std::string u = uri->get<std::string>();
     if (u.rfind("data:", 0) == 0) {
@@ -224,7 +231,7 @@ class GltfChecker {
       fail(name + " has type " + (type ? shown(*type) : "(none)") +
            ", which is none of SCALAR, VEC2, VEC3, VEC4, MAT2, MAT3, MAT4");
     const std::string typeName = type->get<std::string>();
-    if (use == Use::Position && (typeName != "VEC3" || (ct != 5126 && !quantized_)))
+    if (use == Use::Position && (typeName != "VEC3" || ct != 5126))
       fail(name + " is " + typeName + " of " + componentName(ct) +
            "; positions are VEC3 of floats (5126)");
     if (use == Use::Indices && (typeName != "SCALAR" || (ct != 5121 && ct != 5123 && ct != 5125)))
@@ -288,11 +295,213 @@ class GltfChecker {
     }
   }
 
+  // asset.version 2.x, and no required extension this reader cannot honour. assimp 5.2
+  // ignores extensionsRequired: a file requiring an unknown extension built as if it were
+  // plain, and EXT_mesh_gpu_instancing's instances were dropped (one of three built: the
+  // seventh hostile campaign).
+  void checkAssetAndExtensions() const {
+    const json* asset = member(doc_, "asset");
+    const json* version =
+        asset != nullptr && asset->is_object() ? member(*asset, "version") : nullptr;
+    if (version == nullptr || !version->is_string())
+      fail("it has no \"asset\": {\"version\": \"2.0\"} (vtp reads glTF 2.0)");
+    const std::string v = version->get<std::string>();
+    if (v.rfind("2.", 0) != 0)
+      unsupported("its asset.version is \"" + v.substr(0, 16) + "\"; vtp reads glTF 2.0");
+    // Extensions that leave the geometry as a plain reader sees it (materials, textures,
+    // lights), and Draco, which the reader decodes.
+    const auto harmless = [](const std::string& e) {
+      return e == "KHR_draco_mesh_compression" || e == "KHR_lights_punctual" ||
+             e.rfind("KHR_materials_", 0) == 0 || e.rfind("KHR_texture_", 0) == 0;
+    };
+    if (const json* required = member(doc_, "extensionsRequired")) {
+      if (!required->is_array()) fail("\"extensionsRequired\" is not an array");
+      for (const json& e : *required) {
+        if (!e.is_string()) fail("\"extensionsRequired\" holds " + shown(e) + ", not a name");
+        if (!harmless(e.get<std::string>()))
+          unsupported(
+              "it requires extension \"" + e.get<std::string>().substr(0, 60) +
+              "\", which vtp's glTF reader does not support (it reads Draco compression, and "
+              "ignores material, texture and light extensions)");
+      }
+    }
+    if (const json* nodes = member(doc_, "nodes"); nodes != nullptr && nodes->is_array())
+      for (std::size_t n = 0; n < nodes->size(); ++n) {
+        const json& node = (*nodes)[n];
+        const json* ext = node.is_object() ? member(node, "extensions") : nullptr;
+        if (ext != nullptr && ext->is_object() && ext->contains("EXT_mesh_gpu_instancing"))
+          unsupported(
+              "node " + std::to_string(n) +
+              " uses EXT_mesh_gpu_instancing, whose instances vtp's glTF reader would drop (it "
+              "would build the node's mesh once); expand the instances into nodes");
+      }
+  }
+
+  // Each node's transform as the specification has it: a matrix of 16 finite numbers whose
+  // last row is 0 0 0 1 (an affine map), or translation (3), rotation (4, a unit quaternion)
+  // and scale (3), not both. assimp read a 15-number matrix, a zero quaternion and a
+  // projective last row in silence (the seventh hostile campaign).
+  void checkNodes() const {
+    const json* nodes = member(doc_, "nodes");
+    if (nodes == nullptr) return;
+    if (!nodes->is_array()) fail("\"nodes\" is not an array");
+    for (std::size_t n = 0; n < nodes->size(); ++n) {
+      const json& node = (*nodes)[n];
+      const std::string name = "node " + std::to_string(n);
+      if (!node.is_object()) fail(name + " is not an object");
+      const auto numbers = [&](const char* key, std::size_t count) -> std::vector<double> {
+        const json* v = member(node, key);
+        if (v == nullptr) return {};
+        bool ok = v->is_array() && v->size() == count;
+        std::vector<double> out;
+        for (std::size_t k = 0; ok && k < count; ++k) {
+          ok = (*v)[k].is_number() && std::isfinite((*v)[k].get<double>());
+          if (ok) out.push_back((*v)[k].get<double>());
+        }
+        if (!ok) fail(name + "'s " + key + " is not " + std::to_string(count) + " finite numbers");
+        return out;
+      };
+      const std::vector<double> matrix = numbers("matrix", 16);
+      const std::vector<double> t = numbers("translation", 3), r = numbers("rotation", 4),
+                                sc = numbers("scale", 3);
+      if (!matrix.empty() && !(t.empty() && r.empty() && sc.empty()))
+        fail(name + " has both a matrix and translation, rotation or scale");
+      // Column-major: elements 3, 7, 11 and 15 form the last row.
+      if (!matrix.empty() &&
+          (matrix[3] != 0.0 || matrix[7] != 0.0 || matrix[11] != 0.0 || matrix[15] != 1.0))
+        fail(name + "'s matrix has the last row (" + shown(matrix[3]) + ", " + shown(matrix[7]) +
+             ", " + shown(matrix[11]) + ", " + shown(matrix[15]) +
+             "), not (0, 0, 0, 1): it is not an affine transform");
+      if (!r.empty()) {
+        const double norm = std::sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2] + r[3] * r[3]);
+        if (!(std::abs(norm - 1.0) <= 1e-3))
+          fail(name + "'s rotation quaternion has length " + shown(norm) +
+               "; a rotation is a unit quaternion");
+      }
+    }
+  }
+
+  // The bytes of buffer `index` (a data URI decoded, a file beside the scene, the GLB's BIN
+  // chunk), read once; nothing where they cannot be read here (assimp reports it).
+  const std::string* bufferData(std::uint64_t index) {
+    const auto known = buffers_.find(index);
+    if (known != buffers_.end()) return known->second ? &*known->second : nullptr;
+    std::optional<std::string>& slot = buffers_[index];
+    const json* list = member(doc_, "buffers");
+    if (list == nullptr || !list->is_array() || index >= list->size()) return nullptr;
+    const json& buffer = (*list)[index];
+    const json* uri = buffer.is_object() ? member(buffer, "uri") : nullptr;
+    if (uri == nullptr) {
+      if (index == 0 && binChunk_ != nullptr && *binChunk_) slot = **binChunk_;
+    } else if (uri->is_string()) {
+      const std::string u = uri->get<std::string>();
+      if (u.rfind("data:", 0) == 0) {
+        const std::size_t comma = u.find(',');
+        if (comma != std::string::npos && u.find(";base64", 0) < comma)
+          slot = base64Decode(u.substr(comma + 1));
+      } else if (u.find("://") == std::string::npos && u.find('%') == std::string::npos) {
+        const std::filesystem::path file = folder_ / u;
+        std::error_code ec;
+        if (std::filesystem::is_regular_file(file, ec)) {
+          std::ifstream in(file, std::ios::binary);
+          std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+          slot = std::move(bytes);
+        }
+      }
+    }
+    return slot ? &*slot : nullptr;
+  }
+  static std::optional<std::string> base64Decode(const std::string& text) {
+    std::string out;
+    std::uint32_t bits = 0;
+    int count = 0;
+    for (const char ch : text) {
+      int v = -1;
+      if (ch >= 'A' && ch <= 'Z')
+        v = ch - 'A';
+      else if (ch >= 'a' && ch <= 'z')
+        v = ch - 'a' + 26;
+      else if (ch >= '0' && ch <= '9')
+        v = ch - '0' + 52;
+      else if (ch == '+')
+        v = 62;
+      else if (ch == '/')
+        v = 63;
+      else if (ch == '=')
+        break;
+      else
+        return std::nullopt;
+      bits = bits << 6 | static_cast<std::uint32_t>(v);
+      if ((count += 6) >= 8) {
+        count -= 8;
+        out.push_back(static_cast<char>((bits >> count) & 0xff));
+      }
+    }
+    return out;
+  }
+
+  // A triangle primitive's vertex indices within its POSITION accessor, and (mode 4) a
+  // whole number of triangles. assimp dropped the triangles of an index beyond the vertices
+  // in silence (3 of 36 triangles were left of a GLB with one byte inserted; the seventh
+  // hostile campaign). Draco primitives and sparse index accessors are the decoder's.
+  void checkIndexData(const json& primitive, const std::string& of) {
+    const json* attributes = member(primitive, "attributes");
+    const json* position = attributes != nullptr && attributes->is_object()
+                               ? member(*attributes, "POSITION")
+                               : nullptr;
+    if (position == nullptr) return;
+    if (const json* ext = member(primitive, "extensions");
+        ext != nullptr && ext->is_object() && ext->contains("KHR_draco_mesh_compression"))
+      return;
+    const json* modeValue = member(primitive, "mode");
+    const std::int64_t mode = modeValue == nullptr             ? 4
+                              : modeValue->is_number_integer() ? modeValue->get<std::int64_t>()
+                                                               : -1;
+    if (mode < 4 || mode > 6) return;  // points and lines: no triangles, which is said later
+    const json& positions = element("accessors", *position, "POSITION " + of);
+    const std::uint64_t vertices = whole(positions, "count", 0, "POSITION " + of);
+    const json* indices = member(primitive, "indices");
+    if (indices == nullptr) {
+      if (mode == 4 && vertices % 3 != 0)
+        fail("POSITION " + of + " has " + std::to_string(vertices) +
+             " vertices and no indices: not a whole number of triangles (a multiple of 3)");
+      return;
+    }
+    const json& accessor = element("accessors", *indices, "indices " + of);
+    const std::string name =
+        "accessor " + std::to_string(indices->get<std::uint64_t>()) + " (indices " + of + ")";
+    const std::uint64_t count = whole(accessor, "count", 0, name);
+    if (mode == 4 && count % 3 != 0)
+      fail(name + " has " + std::to_string(count) +
+           " indices: not a whole number of triangles (a multiple of 3)");
+    const json* view = member(accessor, "bufferView");
+    if (view == nullptr || accessor.contains("sparse")) return;
+    const json& v = element("bufferViews", *view, name);
+    const std::uint64_t bufferIndex = v.at("buffer").get<std::uint64_t>();
+    const std::string* data = bufferData(bufferIndex);
+    if (data == nullptr) return;
+    const std::uint64_t at =
+        whole(v, "byteOffset", 0, "bufferView") + whole(accessor, "byteOffset", 0, name);
+    const int size = componentSize(accessor.at("componentType").get<std::int64_t>());
+    if (at + count * static_cast<std::uint64_t>(size) > data->size()) return;  // said above
+    const auto* bytes = reinterpret_cast<const unsigned char*>(data->data()) + at;
+    for (std::uint64_t i = 0; i < count; ++i) {
+      std::uint64_t value = 0;
+      for (int k = size - 1; k >= 0; --k)
+        value = value << 8 |
+                bytes[i * static_cast<std::uint64_t>(size) + static_cast<std::uint64_t>(k)];
+      if (value >= vertices)
+        fail("index " + std::to_string(i) + " of " + name + " is " + std::to_string(value) +
+             ", but POSITION (accessor " + std::to_string(position->get<std::uint64_t>()) +
+             ") has " + std::to_string(vertices) + " vertices");
+    }
+  }
+
   const json& doc_;
   std::string where_;
-  std::optional<std::uint64_t> binChunk_;
+  const std::optional<std::string>* binChunk_;
   std::filesystem::path folder_;
-  bool quantized_ = false;
+  std::map<std::uint64_t, std::optional<std::string>> buffers_;
 };
 
 }  // namespace
@@ -307,7 +516,7 @@ void checkGltf(const std::string& path, std::uint64_t fileSize, const std::strin
   if (!glb && ext != ".gltf") return;
   const std::string broken = where + (glb ? "broken GLB file: " : "broken glTF file: ");
   std::string text;
-  std::optional<std::uint64_t> binChunk;
+  std::optional<std::string> binChunk;
   if (glb) {
     // 12-byte header (magic, version, length), then chunks of (length, type, data): the
     // first JSON, an optional second BIN.
@@ -336,7 +545,8 @@ void checkGltf(const std::string& path, std::uint64_t fileSize, const std::strin
         if (binAt + 8 + binLength > fileSize)
           throw SceneError(broken + "its BIN chunk of " + std::to_string(binLength) +
                            " bytes runs past the end of the file (truncated?)");
-        binChunk = binLength;
+        binChunk.emplace(binLength, '\0');
+        in.read(binChunk->data(), binLength);
       }
     }
   } else {
@@ -347,6 +557,9 @@ void checkGltf(const std::string& path, std::uint64_t fileSize, const std::strin
   }
   if (const std::optional<std::string> deep = jsonNestedTooDeep(text))
     throw SceneError(broken + "its JSON is " + *deep);
+  // 1e-400 read as 0 (a translation vanished in silence: the seventh hostile campaign).
+  if (const std::optional<std::string> range = jsonNumberOutOfRange(text))
+    throw SceneError(broken + *range);
   json doc;
   std::string duplicate;
   try {
@@ -357,7 +570,7 @@ void checkGltf(const std::string& path, std::uint64_t fileSize, const std::strin
   // JSON keys are unique in glTF: this check reads the last of two, assimp's reader the first,
   // so a file could pass here with one byteStride and be read with another.
   if (!duplicate.empty()) throw SceneError(broken + "its JSON has " + duplicate);
-  GltfChecker(doc, where, binChunk, std::filesystem::path(path).parent_path()).run();
+  GltfChecker(doc, where, &binChunk, std::filesystem::path(path).parent_path()).run();
 }
 
 }  // namespace vtp::detail

@@ -429,7 +429,7 @@ std::string cubeGlb(std::optional<std::uint32_t> declared = std::nullopt) {
 // of 4 (overlapping 12-byte elements) and the build exited 0 on a roadmap of garbage. Each
 // layout rule of the glTF specification that assimp does not check is refused by name;
 // layouts the rules allow (an explicit stride of 12 or 16, a GLB) load the same box.
-TEST(SceneLoader, GltfLayoutsTheSpecificationForbidsAreRefused) {
+TEST(SceneLoader, GltfFilesTheSpecificationForbidsAreRefused) {
   const TempDir dir;
   const std::string view0 = R"({"buffer":0,"byteOffset":0,"byteLength":96})";
   for (const auto& [name, text] : std::vector<std::pair<std::string, std::string>>{
@@ -526,6 +526,54 @@ TEST(SceneLoader, GltfLayoutsTheSpecificationForbidsAreRefused) {
               view0,
               R"({"buffer":0,"byteOffset":0,"byteLength":96,"byteStride":12,"byteStride":4})")),
       R"(broken glTF file: its JSON has key "byteStride" twice in the same object (inside "bufferViews"))");
+  // The seventh hostile campaign: what assimp read in silence (index data, transforms,
+  // numbers) or built as if it were plain (required extensions, instancing).
+  expectSceneError(dir.file("index.gltf", cubeGltfWith(R"("count":8,)", R"("count":7,)")),
+                   "broken glTF file: index 11 of accessor 1 (indices of mesh 0, primitive 0) is "
+                   "7, but POSITION (accessor 0) has 7 vertices");
+  expectSceneError(dir.file("thirds.gltf", cubeGltfWith(R"("count":36,)", R"("count":35,)")),
+                   "accessor 1 (indices of mesh 0, primitive 0) has 35 indices: not a whole "
+                   "number of triangles");
+  const std::string node = R"("nodes":[{"mesh":0}])";
+  expectSceneError(
+      dir.file(
+          "matrix15.gltf",
+          cubeGltfWith(node, R"("nodes":[{"mesh":0,"matrix":[1,0,0,0,0,1,0,0,0,0,1,0,0,0,0]}])")),
+      "node 0's matrix is not 16 finite numbers");
+  expectSceneError(
+      dir.file("projective.gltf",
+               cubeGltfWith(
+                   node, R"("nodes":[{"mesh":0,"matrix":[1,0,0,0.5,0,1,0,0,0,0,1,0,0,0,0,1]}])")),
+      "node 0's matrix has the last row (0.5, 0.0, 0.0, 1.0), not (0, 0, 0, 1)");
+  expectSceneError(dir.file("quaternion.gltf",
+                            cubeGltfWith(node, R"("nodes":[{"mesh":0,"rotation":[0,0,0,0]}])")),
+                   "node 0's rotation quaternion has length 0.0; a rotation is a unit quaternion");
+  expectSceneError(
+      dir.file("underflow.gltf",
+               cubeGltfWith(node, R"("nodes":[{"mesh":0,"translation":[1e-400,0,0]}])")),
+      "the number 1e-400 at line 1, column");
+  expectSceneError(
+      dir.file("required.gltf",
+               cubeGltfWith(R"({"asset":{"version":"2.0"},)",
+                            R"({"asset":{"version":"2.0"},"extensionsRequired":["EXT_bogus"],)")),
+      "a glTF file vtp cannot read as written: it requires extension \"EXT_bogus\"");
+  expectSceneError(
+      dir.file(
+          "instances.gltf",
+          cubeGltfWith(
+              node,
+              R"("nodes":[{"mesh":0,"extensions":{"EXT_mesh_gpu_instancing":{"attributes":{}}}}])")),
+      "node 0 uses EXT_mesh_gpu_instancing, whose instances vtp's glTF reader would drop");
+  expectSceneError(
+      dir.file("version1.gltf", cubeGltfWith(R"("version":"2.0")", R"("version":"1.0")")),
+      "its asset.version is \"1.0\"; vtp reads glTF 2.0");
+  {  // A unit quaternion (90 degrees about z) is read and applied.
+    const TriangleMesh m = loadScene(dir.file(
+        "rotated.gltf",
+        cubeGltfWith(node, R"("nodes":[{"mesh":0,"rotation":[0,0,0.70710678,0.70710678]}])")));
+    EXPECT_EQ(m.triangles.size(), 12u);
+    expectBox(m.bounds(), {-2, 0, 0}, {0, 1, 3}, 1e-6);
+  }
   const std::string glb = cubeGlb();
   expectSceneError(dir.file("length.glb", cubeGlb(static_cast<std::uint32_t>(glb.size() + 4))),
                    "broken GLB file: its header says " + std::to_string(glb.size() + 4) +
