@@ -372,6 +372,52 @@ TEST(HostileInput, TheFilesAMeshRefersToAreInputs) {
   expectRefused(runVtp({"build", dir + "/box.obj", "--out", dir + "/box.mtl"}),
                 {"box.mtl", "input"}, "build over the OBJ's mtllib");
   EXPECT_EQ(readText(dir + "/box.mtl"), "newmtl m\nKd 1 0 0\n");
+  // Files the mesh names that assimp does not open (the seventh hostile campaign: each was
+  // replaced by a roadmap, exit 0): an OBJ's second material library and the texture map
+  // it names, a glTF's image and a buffer no mesh reads, a COLLADA image.
+  writeText(dir + "/a.mtl", "newmtl a\n");
+  writeText(dir + "/b.mtl", "newmtl b\nmap_Kd -s 1 1 1 wall.jpg\n");
+  writeText(dir + "/two.obj", "mtllib a.mtl b.mtl\n" + readText(dir + "/box.obj").substr(15));
+  nlohmann::json textured = nlohmann::json::parse(readText(gltf));
+  textured["images"] = {{{"uri", "tex.png"}}};
+  textured["textures"] = {{{"source", 0}}};
+  textured["materials"] = {{{"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}}}}};
+  textured["meshes"][0]["primitives"][0]["material"] = 0;
+  textured["buffers"].push_back({{"uri", "spare.bin"}, {"byteLength", 8}});
+  writeText(dir + "/textured.gltf", textured.dump());
+  writeText(dir + "/house.dae", R"(<?xml version="1.0" encoding="utf-8"?>
+<COLLADA xmlns="http://www.collada.org/2005/11/COLLADASchema" version="1.4.1">
+  <asset><unit name="meter" meter="1"/><up_axis>Y_UP</up_axis></asset>
+  <library_images><image id="i"><init_from>plaster.jpg</init_from></image></library_images>
+  <library_geometries><geometry id="box"><mesh>
+    <source id="p"><float_array id="pa" count="24">0 0 0 4 0 0 4 3 0 0 3 0 0 0 5 4 0 5 4 3 5 0 3 5</float_array>
+      <technique_common><accessor source="#pa" count="8" stride="3">
+        <param name="X" type="float"/><param name="Y" type="float"/><param name="Z" type="float"/>
+      </accessor></technique_common></source>
+    <vertices id="v"><input semantic="POSITION" source="#p"/></vertices>
+    <triangles count="12"><input semantic="VERTEX" source="#v" offset="0"/>
+      <p>0 2 1 0 3 2 4 5 6 4 6 7 0 1 5 0 5 4 3 7 6 3 6 2 0 4 7 0 7 3 1 2 6 1 6 5</p></triangles>
+  </mesh></geometry></library_geometries>
+  <library_visual_scenes><visual_scene id="s"><node id="n"><instance_geometry url="#box"/></node>
+  </visual_scene></library_visual_scenes>
+  <scene><instance_visual_scene url="#s"/></scene>
+</COLLADA>
+)");
+  for (const auto& [mesh, named] :
+       std::vector<std::pair<std::string, std::string>>{{"two.obj", "wall.jpg"},  // b.mtl names it
+                                                        {"two.obj", "b.mtl"},
+                                                        {"textured.gltf", "tex.png"},
+                                                        {"textured.gltf", "spare.bin"},
+                                                        {"house.dae", "plaster.jpg"}}) {
+    writeText(dir + "/" + named, "PRECIOUS\n");
+    expectRefused(runVtp({"build", dir + "/" + mesh, "--out", dir + "/" + named}),
+                  {named, "is also an input"}, "build " + mesh + " over " + named);
+    EXPECT_EQ(readText(dir + "/" + named), "PRECIOUS\n") << named << " was replaced";
+  }
+  // Not an input (the test's own control; the closed box has no free space to build in).
+  EXPECT_EQ(runVtp({"build", dir + "/house.dae", "--out", dir + "/house.vtpmap"})
+                .err.find("is also an input"),
+            std::string::npos);
   // The buffer a named pipe: refused by name, at once.
   std::filesystem::remove(buffer);
   ASSERT_EQ(::mkfifo(buffer.c_str(), 0600), 0);

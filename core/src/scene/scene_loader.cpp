@@ -30,6 +30,7 @@
 #include <unordered_map>
 
 #include "mesh_header_checks.h"
+#include "named_files.h"
 #include "vtp/support/file_paths.h"
 #include "vtp/support/input_limits.h"
 #include "vtp/support/sanitizers.h"
@@ -324,7 +325,37 @@ TriangleMesh importScene(const std::string& path, const LoadOptions& options, Lo
   }
   if (report != nullptr) {
     *report = c.report;
+    // Inputs an output must not replace: what assimp opened, what the file names (named
+    // _files.h), and the texture files its materials name.
     report->filesRead = io->opened();
+    std::vector<std::string> named = detail::namedFiles(path);
+    const std::filesystem::path folder =
+        std::filesystem::absolute(path, canonicalError).parent_path();
+    for (unsigned m = 0; m < scene->mNumMaterials; ++m) {
+      const aiMaterial* material = scene->mMaterials[m];
+      if (material == nullptr) continue;
+      for (int type = aiTextureType_NONE; type <= AI_TEXTURE_TYPE_MAX; ++type) {
+        const auto t = static_cast<aiTextureType>(type);
+        for (unsigned k = 0; k < material->GetTextureCount(t); ++k) {
+          aiString file;
+          if (material->GetTexture(t, k, &file) != AI_SUCCESS || file.length == 0 ||
+              file.data[0] == '*')  // "*N": a texture embedded in the file
+            continue;
+          std::string name(file.C_Str());
+          std::replace(name.begin(), name.end(), '\\', '/');
+          std::error_code ec;
+          const std::filesystem::path p = std::filesystem::path(name).is_absolute()
+                                              ? std::filesystem::path(name)
+                                              : folder / name;
+          named.push_back(std::filesystem::weakly_canonical(p, ec).string());
+        }
+      }
+    }
+    const std::string self = std::filesystem::weakly_canonical(path, canonicalError).string();
+    for (const std::string& f : named)
+      if (f != self && std::find(report->filesRead.begin(), report->filesRead.end(), f) ==
+                           report->filesRead.end())
+        report->filesRead.push_back(f);
   }
   return std::move(c.mesh);
 }
