@@ -70,10 +70,15 @@ int runBuild(const BuildOptions& o, std::ostream& out, std::ostream& err) {
     const double rc = recipe.cameraRadius;
     const int visibilityRays = recipe.visibilityRays;
     const std::optional<SceneScale>& scale = recipe.scale;
-    if (scale && !o.json) {
-      out << "scale: median clearance " << scale->medianClearance << " (" << scale->freeSamples
-          << " free samples), unit " << scale->unit << ": r_min " << params.rMin << ", r_max "
-          << params.rMax << ", camera radius " << rc << " (the unset ones from the scale)\n";
+    if (!o.json) {
+      out << "scene: " << source.description << '\n';
+      if (scale)
+        out << "scale: median clearance " << scale->medianClearance << " (" << scale->freeSamples
+            << " free samples), unit " << scale->unit << ": r_min " << params.rMin << ", r_max "
+            << params.rMax << ", camera radius " << rc << " (the unset ones from the scale)\n";
+      // Before the long work, also into a file or pipe (where the stream is fully buffered:
+      // a redirected build showed nothing for minutes, the seventh hostile campaign).
+      out << std::flush;
     }
 
     BuildStats stats;
@@ -122,8 +127,7 @@ int runBuild(const BuildOptions& o, std::ostream& out, std::ostream& err) {
     } else {
       const char* stop[] = {"coverage target", "rejection budget", "sphere limit"};
       const VisibilityStats& t = stats.table;
-      out << "scene: " << source.description << '\n'
-          << "spheres: " << map.spheres.size() << " (" << map.counts.candidates
+      out << "spheres: " << map.spheres.size() << " (" << map.counts.candidates
           << " candidates; stopped by the " << stop[static_cast<int>(map.counts.stop)] << ")\n"
           << "portals: " << map.portals.size() << ", edges: " << map.edges.size()
           << ", components: " << map.componentCount << '\n'

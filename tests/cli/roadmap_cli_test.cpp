@@ -2,10 +2,15 @@
 // exit code 2 with a message that names the failed check.
 
 #include <gtest/gtest.h>
+#include <signal.h>
+#include <unistd.h>
 
 #include <regex>
 
+#include <csignal>
 #include <cstdio>
+#include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
@@ -342,6 +347,42 @@ TEST(RoadmapCli, AbsurdThreadCountsAreRefusedUpFront) {
     EXPECT_NE(r.err.find("--threads"), std::string::npos) << command << ": " << r.err;
   }
   EXPECT_FALSE(std::ifstream(dir + "/t.vtpmap").good());
+}
+
+}  // namespace
+}  // namespace vtp::test
+
+namespace vtp::test {
+namespace {
+
+// A build whose output goes to a file or a pipe says what it builds before the work: the
+// stream is fully buffered there, and a redirected build wrote nothing until its end (a
+// 24 s build showed an empty log for 24 s: the seventh hostile campaign). The procedural
+// maze builds for about 15 s with the defaults; its first lines must be in the file while
+// it still runs.
+TEST(RoadmapCli, ARedirectedBuildSaysWhatItBuildsBeforeTheWork) {
+  const std::string dir = freshTempDir("roadmap_cli_redirected");
+  const char* other = std::getenv("VTP_TEST_CLI_EXE");
+  const std::string exe = other != nullptr && *other != 0 ? other : VTP_CLI_EXE;
+  const std::string log = dir + "/log.txt", pidFile = dir + "/pid";
+  const std::string command = "'" + exe + "' build gen:maze:1 --out '" + dir + "/m.vtpmap' > '" +
+                              log + "' 2>&1 & echo $! > '" + pidFile + "'";
+  ASSERT_EQ(std::system(command.c_str()), 0);
+  const int pid = std::stoi(readText(pidFile));
+  std::string seen;
+  bool running = true;
+  for (int tenth = 0; tenth < 100 && running; ++tenth) {
+    seen = std::filesystem::exists(log) ? readText(log) : std::string();
+    if (seen.find("scale: ") != std::string::npos) break;
+    running = ::kill(pid, 0) == 0;
+    ::usleep(100000);
+  }
+  running = ::kill(pid, 0) == 0;
+  ::kill(pid, SIGTERM);
+  EXPECT_TRUE(running) << "the build ended before the test could look (it takes ~15 s)";
+  EXPECT_NE(seen.find("scene: procedural \"maze\" seed 1"), std::string::npos) << seen;
+  EXPECT_NE(seen.find("scale: median clearance"), std::string::npos) << seen;
+  EXPECT_EQ(seen.find("spheres: "), std::string::npos) << "the build had ended: " << seen;
 }
 
 }  // namespace
