@@ -334,15 +334,34 @@ void checkOff(const std::string& path, const std::string& where) {
 
 // --- OBJ and ASCII STL --------------------------------------------------------------------
 
-// OBJ vertex lines ("v x y z"): finite numbers within float range.
+// OBJ vertex lines ("v x y z"): 3, 4, 6 or 7 finite numbers within float range, and no
+// byte order mark before the first line.
 void checkObj(const std::string& path, const std::string& where) {
   std::ifstream in(path, std::ios::binary);
   std::string line;
   std::uint64_t number = 0, vertex = 0;
   while (std::getline(in, line)) {
     ++number;
-    if (line.size() < 2 || line[0] != 'v' || (line[1] != ' ' && line[1] != '\t')) continue;
+    // assimp's reader takes a byte order mark for part of the first line: its vertex was
+    // lost, and the faces were blamed ("vertex index out of range"; the seventh campaign).
+    if (number == 1 && line.rfind("\xEF\xBB\xBF", 0) == 0)
+      throw SceneError(where +
+                       "the OBJ file starts with a UTF-8 byte order mark, which the OBJ reader "
+                       "takes for part of its first line; save it without one");
+    if (line.empty() || line[0] != 'v' ||
+        (line.size() > 1 && line[1] != ' ' && line[1] != '\t' && line[1] != '\r'))
+      continue;  // not a "v" line (vn, vt and vp are other records)
     const std::vector<std::string> w = words(line);
+    // x y z, with w, or with a colour r g b (a common extension): 3, 4, 6 or 7 numbers.
+    // One, two or five were read as a vertex short of its coordinates and reported as
+    // "vertex index out of range" at the faces (the seventh hostile campaign).
+    const std::size_t n = w.size() - 1;
+    if (n != 3 && n != 4 && n != 6 && n != 7)
+      throw SceneError(where + "broken OBJ file: line " + std::to_string(number) + ", vertex " +
+                       std::to_string(vertex + 1) + ": " + std::to_string(n) +
+                       (n == 1 ? " number" : " numbers") +
+                       "; a vertex is x y z (3 numbers), optionally with w (4) or a colour r g b "
+                       "(6 or 7)");
     for (std::size_t k = 1; k < std::min<std::size_t>(w.size(), 4); ++k)
       if (!coordinate(w[k]))
         throw SceneError(where + "broken OBJ file: line " + std::to_string(number) + ", vertex " +

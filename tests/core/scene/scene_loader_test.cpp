@@ -367,6 +367,29 @@ TEST(SceneLoader, ClearErrors) {
   expectSceneError(dir.file("nan.obj", cubeObj() + "v nan 0 0\nf 1 2 9\n"),
                    "broken OBJ file: line 22, vertex 9: \"nan\" is not a finite number");
   expectSceneError(dir.file("index.obj", "v 0 0 0\nv 1 0 0\nf 1 2 3\n"), "cannot read");
+  // The seventh hostile campaign: vertex lines short of coordinates, and a byte order mark,
+  // were reported as "vertex index out of range" at the faces.
+  const std::string box = cubeObj();
+  const std::string second = box.substr(box.find("v 1 0 0"), 8);  // "v 1 0 0\n"
+  ASSERT_EQ(second, "v 1 0 0\n");
+  for (const auto& [name, line, count] :
+       std::vector<std::tuple<std::string, std::string, std::string>>{
+           {"two.obj", "v 1 0\n", "2 numbers"},
+           {"five.obj", "v 1 0 0 1 1\n", "5 numbers"},
+           {"none.obj", "v\n", "0 numbers"}}) {
+    std::string text = box;
+    text.replace(text.find(second), second.size(), line);
+    expectSceneError(dir.file(name, text), "broken OBJ file: line 3, vertex 2: " + count +
+                                               "; a vertex is x y z (3 numbers)");
+  }
+  expectSceneError(dir.file("bom.obj", "\xEF\xBB\xBF" + box),
+                   "starts with a UTF-8 byte order mark");
+  {  // Vertex colours (x y z r g b) and a w are vertices as well.
+    std::string text = box;
+    text.replace(text.find(second), second.size(), "v 1 0 0 0.5 0.5 0.5\n");
+    text.replace(text.find("v 0 0 0"), 7, "v 0 0 0 1");
+    EXPECT_EQ(loadScene(dir.file("colours.obj", text)).triangles.size(), 12u);
+  }
   expectSceneError(dir.file("truncated.gltf", R"({"asset":{"version":"2.0"},"meshes":[)"), "");
   expectSceneError(dir.file("unknown.xyz123", "hello"), "");
   expectSceneError(dir.path(""), "");  // the folder itself
