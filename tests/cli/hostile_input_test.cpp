@@ -344,6 +344,20 @@ TEST(HostileInput, PipesFoldersAndDevicesAreNotFiles) {
                 "compare");
   expectRefused(runVtp({"predicate", dir}), {"folder"}, "predicate on a folder");
   expectRefused(runVtp({"plan", "/dev/zero"}), {"device"}, "plan on a device");
+  // An OBJ whose material library is a device, a folder or a pipe: the import went on
+  // without the library and exited 0 (the seventh hostile campaign); refused by name now.
+  const std::string box =
+      "v 0 0 0\nv 4 0 0\nv 4 3 0\nv 0 3 0\nv 0 0 5\nv 4 0 5\nv 4 3 5\nv 0 3 5\nf 1 3 2\n"
+      "f 1 4 3\nf 5 6 7\nf 5 7 8\nf 1 2 6\nf 1 6 5\nf 4 8 7\nf 4 7 3\nf 1 5 8\nf 1 8 4\n"
+      "f 2 3 7\nf 2 7 6\n";
+  std::filesystem::create_symlink("/dev/zero", dir + "/zero.mtl");
+  std::filesystem::create_directories(dir + "/folder.mtl");
+  for (const auto& [library, kind] : std::vector<std::pair<std::string, std::string>>{
+           {"zero.mtl", "a device"}, {"folder.mtl", "a folder"}, {"fifo", "a named pipe"}}) {
+    writeText(dir + "/m.obj", "mtllib " + library + "\n" + box);
+    expectRefused(runVtp({"build", dir + "/m.obj", "--out", dir + "/m.vtpmap"}),
+                  {"a file the mesh refers to is refused", library, kind}, "mtllib " + library);
+  }
   // Outputs: a folder or a device is refused before any work is done.
   expectRefused(runVtp({"build", "gen:rooms:1", "--out", dir}), {"folder", "--out"}, "build out");
   expectRefused(runVtp({"build", "gen:rooms:1", "--out", "/dev/null"}), {"device", "--out"},

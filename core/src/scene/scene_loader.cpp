@@ -215,21 +215,21 @@ struct Collector {
 class GuardedIO : public Assimp::DefaultIOSystem {
  public:
   explicit GuardedIO(const std::string& mainFile) : main_(mainFile) {}
+  // A file that is there but not a regular file is refused (recorded) whether assimp asks
+  // whether it exists or opens it: its OBJ reader asks first and went on without the
+  // material library in silence (the seventh hostile campaign).
   bool Exists(const char* file) const override {
     struct stat st {};
-    return file != nullptr && ::stat(file, &st) == 0 && S_ISREG(st.st_mode);
+    if (file == nullptr || ::stat(file, &st) != 0) return false;
+    if (!S_ISREG(st.st_mode)) refuse(file, st);
+    return S_ISREG(st.st_mode);
   }
   Assimp::IOStream* Open(const char* file, const char* mode) override {
     if (file == nullptr) return nullptr;
     struct stat st {};
     if (::stat(file, &st) != 0) return nullptr;  // assimp says the file is missing
     if (!S_ISREG(st.st_mode)) {
-      const std::string why = std::string("\"") + file + "\" is " +
-                              (S_ISFIFO(st.st_mode)  ? "a named pipe"
-                               : S_ISDIR(st.st_mode) ? "a folder"
-                                                     : "not a regular file") +
-                              ", not a file to read";
-      if (refused_.find(why) == std::string::npos) refused_ += (refused_.empty() ? "" : "; ") + why;
+      refuse(file, st);
       return nullptr;
     }
     std::error_code ec;
@@ -242,9 +242,18 @@ class GuardedIO : public Assimp::DefaultIOSystem {
   const std::string& refused() const { return refused_; }
 
  private:
+  void refuse(const char* file, const struct stat& st) const {
+    const std::string why = std::string("\"") + file + "\" is " +
+                            (S_ISFIFO(st.st_mode)                         ? "a named pipe"
+                             : S_ISDIR(st.st_mode)                        ? "a folder"
+                             : S_ISCHR(st.st_mode) || S_ISBLK(st.st_mode) ? "a device"
+                                                                          : "not a regular file") +
+                            ", not a file to read";
+    if (refused_.find(why) == std::string::npos) refused_ += (refused_.empty() ? "" : "; ") + why;
+  }
   std::string main_;
   std::vector<std::string> opened_;
-  std::string refused_;
+  mutable std::string refused_;  // Exists() is const in assimp's interface
 };
 
 // The import itself (assimp, then the collector); runs in the child process when isolated.
@@ -287,6 +296,11 @@ TriangleMesh importScene(const std::string& path, const LoadOptions& options, Lo
                        error + ")");
     throw SceneError(where + "cannot read: " + error);
   }
+  // A refused file the reader could do without (an OBJ's mtllib naming /dev/zero, a folder
+  // or a pipe) is refused all the same, as the user guide says: the file is not what it
+  // claims to be (the import went on without a word: the seventh hostile campaign).
+  if (!io->refused().empty())
+    throw SceneError(where + "a file the mesh refers to is refused: " + io->refused());
   if (scene->mRootNode == nullptr || (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE)) {
     const std::string error = importer.GetErrorString();
     // assimp marks a file whose scene graph holds no mesh incomplete, without a word.
