@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 #include <random>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "run_vtp.h"
@@ -521,6 +522,30 @@ TEST(HostileInput, TheSecondCampaignsFindingsAreRefusedByName) {
     const std::string out = dir + "/flat.vtpmap";
     expectRefused(runVtp({"build", mesh, "--out", out}), {"flat in y", "domain"}, "flat scene");
     EXPECT_FALSE(std::filesystem::exists(out));
+    // Nearly flat: a box 4e-12 thick (the seventh campaign: 16 balls of radius up to 1.3
+    // standing out of it, exit 0), and one thinner than the camera it is built for.
+    const std::string box =
+        "v 0 0 0\nv 9 0 0\nv 9 3 0\nv 0 3 0\nv 0 0 T\nv 9 0 T\nv 9 3 T\nv 0 3 T\nf 1 3 2\n"
+        "f 1 4 3\nf 5 6 7\nf 5 7 8\nf 1 2 6\nf 1 6 5\nf 4 8 7\nf 4 7 3\nf 2 3 7\nf 2 7 6\n";
+    // (open at x = 0, so that its inside is free space)
+    for (const auto& [thickness, radius, words] :
+         std::vector<std::tuple<std::string, std::string, std::string>>{
+             {"4e-12", "",
+              "flat in z: 4e-12 thick (the scene's bounds), less than a millionth of its "
+              "width 3"},
+             {"0.5", "0.3",
+              "flat in z: 0.5 thick (the scene's bounds), less than the camera's "
+              "diameter (2 x 0.3)"}}) {
+      std::string text = box;
+      for (std::size_t at = text.find('T'); at != std::string::npos; at = text.find('T'))
+        text.replace(at, 1, thickness);
+      writeText(mesh, text);
+      std::vector<std::string> c = {"build", mesh, "--out", out};
+      if (!radius.empty())
+        c.insert(c.end(), {"--camera-radius", radius, "--r-min", "0.05", "--r-max", "1"});
+      expectRefused(runVtp(c), {words}, "a box " + thickness + " thick");
+      EXPECT_FALSE(std::filesystem::exists(out));
+    }
   }
   {
     const std::string built = dir + "/small.vtpmap";

@@ -1,5 +1,6 @@
 #include "vtp/io/build_recipe.h"
 
+#include <algorithm>
 #include <sstream>
 
 #include "vtp/scene/ray_scene.h"
@@ -37,6 +38,20 @@ BuildRecipe buildRecipe(const RayScene& scene, const Aabb& domain, bool explicit
                      (explicitDomain ? "the domain given" : "the scene's bounds") +
                      " have no volume); give a domain with room for the camera (a scenario's "
                      "\"domain\")");
+  // Nearly flat: thinner than a millionth of its middle side (a plate, not a needle: a
+  // domain 1e9 long is refused later, by what its sphere limit says).
+  const double sides[3] = {size.x, size.y, size.z};
+  double sorted[3] = {size.x, size.y, size.z};
+  std::sort(sorted, sorted + 3);
+  for (int k = 0; k < 3; ++k)
+    if (sides[k] < 1e-6 * sorted[1]) {
+      std::ostringstream m;
+      m << "the sampling domain is flat in " << "xyz"[k] << ": " << sides[k] << " thick ("
+        << (explicitDomain ? "the domain given" : "the scene's bounds")
+        << "), less than a millionth of its width " << sorted[1]
+        << "; give a domain with room for the camera (a scenario's \"domain\")";
+      throw InputError(m.str());
+    }
   if (explicitDomain) p.domain = domain;
   if (!c.rMin || !c.rMax || !c.cameraRadius) {
     r.scale = measureSceneScale(scene, domain, c.seed.value_or(1));
@@ -81,6 +96,16 @@ BuildRecipe buildRecipe(const RayScene& scene, const Aabb& domain, bool explicit
     throw InputError(
         "the camera radius (--camera-radius, camera_radius) must be in [0, 1e9], not " +
         number(r.cameraRadius));
+  // Thinner than the camera it is built for, a domain is flat as well (a box 4e-12 thick
+  // built 16 balls of radius up to 1.3 standing out of it, exit 0: the seventh hostile
+  // campaign; below, the thinness relative to the domain's length is refused first).
+  for (int k = 0; k < 3; ++k)
+    if (sides[k] < 2.0 * r.cameraRadius)
+      throw InputError(std::string("the sampling domain is flat in ") + "xyz"[k] + ": " +
+                       number(sides[k]) + " thick (" +
+                       (explicitDomain ? "the domain given" : "the scene's bounds") +
+                       "), less than the camera's diameter (2 x " + number(r.cameraRadius) +
+                       "); give a domain with room for the camera (a scenario's \"domain\")");
   return r;
 }
 
