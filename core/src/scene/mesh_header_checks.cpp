@@ -382,14 +382,37 @@ void checkStl(const std::string& path, std::uint64_t fileSize, const std::string
     const std::uint64_t n = std::uint64_t{p[0]} | std::uint64_t{p[1]} << 8 |
                             std::uint64_t{p[2]} << 16 | std::uint64_t{p[3]} << 24;
     if (84 + 50 * n == fileSize) return;  // binary, whatever its first bytes say
-    // Binary (no "solid" word) and shorter than its count: named here, where assimp said
-    // "Failed to determine STL storage representation" (a header of 4e9 triangles in 584
-    // bytes; the fourth hostile campaign). Longer is accepted, as assimp does.
-    if (head.rfind("solid", 0) != 0 && 84 + 50 * n > fileSize)
+    // Binary: no "solid" word, or a NUL byte in its first 4 KiB (an ASCII STL has none; some
+    // exporters begin a binary header with "solid", and it was blamed for a missing
+    // "endsolid": the seventh hostile campaign). Its size must be its count's: assimp said
+    // "Failed to determine STL storage representation" for a header of 4e9 triangles in 584
+    // bytes (the fourth hostile campaign), for 35 triangles declared of 36 and for half a
+    // triangle at the end.
+    std::string start(4096, '\0');
+    in.seekg(0);
+    in.read(start.data(), static_cast<std::streamsize>(start.size()));
+    start.resize(static_cast<std::size_t>(in.gcount()));
+    const bool binary = head.rfind("solid", 0) != 0 || start.find('\0') != std::string::npos;
+    if (binary) {
+      const std::uint64_t need = 84 + 50 * n;
+      const std::string sizes = " triangles (" + std::to_string(need) +
+                                " bytes), but the file has " + std::to_string(fileSize) + " bytes";
+      if (need > fileSize)
+        throw SceneError(where + "broken binary STL file: its header declares " +
+                         std::to_string(n) + sizes + " (truncated?)");
       throw SceneError(where + "broken binary STL file: its header declares " + std::to_string(n) +
-                       " triangles (" + std::to_string(84 + 50 * n) + " bytes), but the file has " +
-                       std::to_string(fileSize) + " bytes (truncated?)");
+                       sizes + ": " + std::to_string(fileSize - need) +
+                       " bytes more than its triangles (" +
+                       ((fileSize - 84) % 50 == 0
+                            ? "the data hold " + std::to_string((fileSize - 84) / 50) + " triangles"
+                            : std::string("not a whole number of 50-byte triangles")) +
+                       ")");
+    }
   }
+  in.clear();
+  if (fileSize < 84 && head.rfind("solid", 0) != 0)
+    throw SceneError(where + "broken binary STL file: " + std::to_string(fileSize) +
+                     " bytes, shorter than its 84-byte header (80 bytes and a triangle count)");
   if (head.rfind("solid", 0) != 0) return;
   const std::uint64_t tail = std::min<std::uint64_t>(fileSize, 4096);
   std::string end(tail, '\0');

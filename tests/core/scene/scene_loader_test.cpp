@@ -607,6 +607,49 @@ TEST(SceneLoader, GltfFilesTheSpecificationForbidsAreRefused) {
       "broken GLB file: its BIN chunk of");
 }
 
+// The box as a binary STL: an 80-byte header (`header`, padded with NULs), the count
+// `declared`, the 12 triangles and `extra` bytes after them.
+std::string cubeBinaryStl(const std::string& header, std::uint32_t declared,
+                          std::size_t extra = 0) {
+  std::string out =
+      header.substr(0, 80) + std::string(80 - std::min<std::size_t>(80, header.size()), '\0');
+  for (int k = 0; k < 4; ++k)
+    out += static_cast<char>((declared >> (8 * k)) & 0xff);
+  for (const auto& f : kFaces) {
+    float v[12] = {};
+    for (int c = 0; c < 3; ++c) {
+      v[3 + 3 * c] = static_cast<float>(kCorners[f[c]].x);
+      v[4 + 3 * c] = static_cast<float>(kCorners[f[c]].y);
+      v[5 + 3 * c] = static_cast<float>(kCorners[f[c]].z);
+    }
+    out.append(reinterpret_cast<const char*>(v), sizeof v);
+    out += std::string(2, '\0');
+  }
+  return out + std::string(extra, '\0');
+}
+
+// The seventh hostile campaign: a binary STL whose count and size disagree was "Failed to
+// determine STL storage representation", and one whose header begins "solid" (as some
+// exporters write) was blamed for a missing "endsolid".
+TEST(SceneLoader, BinaryStlCountsAndSizesMustAgree) {
+  const TempDir dir;
+  for (const std::string& header : {std::string("binary box"), std::string("solid box, binary")}) {
+    SCOPED_TRACE(header);
+    EXPECT_EQ(loadScene(dir.file("ok.stl", cubeBinaryStl(header, 12))).triangles.size(), 12u);
+    expectSceneError(dir.file("more.stl", cubeBinaryStl(header, 11)),
+                     "broken binary STL file: its header declares 11 triangles (634 bytes), but "
+                     "the file has 684 bytes: 50 bytes more than its triangles (the data hold 12 "
+                     "triangles)");
+    expectSceneError(dir.file("half.stl", cubeBinaryStl(header, 12, 25)),
+                     "25 bytes more than its triangles (not a whole number of 50-byte triangles)");
+    expectSceneError(dir.file("fewer.stl", cubeBinaryStl(header, 13)),
+                     "its header declares 13 triangles (734 bytes), but the file has 684 bytes "
+                     "(truncated?)");
+  }
+  expectSceneError(dir.file("short.stl", std::string(83, '\0')),
+                   "broken binary STL file: 83 bytes, shorter than its 84-byte header");
+}
+
 TEST(SceneLoader, AnImportBeyondItsMemoryLimitIsStopped) {
   if (kSanitizedBuild) GTEST_SKIP() << "no address-space limit under a sanitizer";
   const TempDir dir;
