@@ -25,6 +25,7 @@ add_library(vtp_core
   src/scene/triangle_mesh.cpp
   src/scene/mesh_header_checks.cpp
   src/scene/gltf_checks.cpp
+  src/scene/ply_checks.cpp
   src/scene/named_files.cpp
   src/scene/scene_loader.cpp
   src/scene/ray_scene.cpp

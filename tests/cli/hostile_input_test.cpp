@@ -116,6 +116,22 @@ TEST(HostileInput, CorruptMeshesAreRefusedNotRepaired) {
       {"collada_vcount_4294967299.dae",
        {"(<vcount>) holds \"4294967299\", which is not a polygon's corner count"}},
       {"collada_second_unit_negative.dae", {"<unit meter=\"-1\">"}},
+      // The seventh campaign, each built from garbage or with triangles dropped, exit 0:
+      // an accessor's offset or a sparse range past its view (assimp read past its buffer,
+      // valgrind), a stride under the element, an index beyond the vertices, a GLB one byte
+      // longer than its header says, a required extension or instancing it ignored, a
+      // 15-number matrix; and messages that blamed the wrong thing (OBJ, binary STL).
+      {"gltf_accessor_offset_past_view.gltf", {"needs 296 bytes of bufferView 0, which has 288"}},
+      {"gltf_sparse_values_past_view.gltf", {"sparse values needs 36 bytes of bufferView 3"}},
+      {"gltf_stride_4.gltf", {"byteStride 4, less than its 12-byte elements"}},
+      {"gltf_index_24_of_24.gltf", {"is 24, but POSITION (accessor 0) has 24 vertices"}},
+      {"glb_one_byte_inserted.glb", {"its header says 1272 bytes, but the file has 1273"}},
+      {"gltf_required_extension.gltf", {"it requires extension \"EXT_bogus\""}},
+      {"gltf_gpu_instancing.gltf", {"\"EXT_mesh_gpu_instancing\""}},
+      {"gltf_matrix_15_numbers.gltf", {"node 0's matrix is not 16 finite numbers"}},
+      {"obj_vertex_2_numbers.obj", {"line 1, vertex 1: 2 numbers; a vertex is x y z"}},
+      {"stl_binary_35_of_36.stl", {"declares 35 triangles", "(the data hold 36 triangles)"}},
+      {"stl_binary_solid_header_1000.stl", {"broken binary STL file", "1000 triangles"}},
   };
   for (const auto& [name, parts] : cases) {
     const std::string mesh = hostile(name);

@@ -650,6 +650,48 @@ TEST(SceneLoader, BinaryStlCountsAndSizesMustAgree) {
                    "broken binary STL file: 83 bytes, shorter than its 84-byte header");
 }
 
+// The box as a binary little-endian PLY (float x y z, uchar-counted int indices); `face`
+// replaces the last face's list (count and indices), `faces` the declared face count,
+// `extra` bytes follow the data.
+std::string cubeBinaryPly(const std::vector<int>& face = {}, int faces = 12,
+                          std::size_t extra = 0) {
+  std::string out =
+      "ply\nformat binary_little_endian 1.0\nelement vertex 8\nproperty float x\n"
+      "property float y\nproperty float z\nelement face " +
+      std::to_string(faces) + "\nproperty list uchar int vertex_indices\nend_header\n";
+  for (const Vec3& v : kCorners) {
+    const float f[3] = {static_cast<float>(v.x), static_cast<float>(v.y), static_cast<float>(v.z)};
+    out.append(reinterpret_cast<const char*>(f), sizeof f);
+  }
+  for (int k = 0; k < 12; ++k) {
+    std::vector<int> list(kFaces[k], kFaces[k] + 3);
+    if (k == 11 && !face.empty()) list = face;
+    out += static_cast<char>(list.size());
+    for (const int i : list)
+      out.append(reinterpret_cast<const char*>(&i), 4);
+  }
+  return out + std::string(extra, '\0');
+}
+
+// The seventh hostile campaign: assimp dropped a 2-vertex face of a binary PLY and ignored
+// a face behind a header declaring one fewer (exit 0); now its data are read element by
+// element.
+TEST(SceneLoader, BinaryPlyDataAreReadAsTheHeaderDeclares) {
+  const TempDir dir;
+  EXPECT_EQ(loadScene(dir.file("ok.ply", cubeBinaryPly())).triangles.size(), 12u);
+  expectSceneError(dir.file("two.ply", cubeBinaryPly({1, 6})),
+                   "broken PLY file: face 11 has 2 vertices; a face needs at least 3");
+  expectSceneError(dir.file("index.ply", cubeBinaryPly({1, 6, 8})),
+                   "face 11 refers to vertex 8, but the file has 8 vertices");
+  expectSceneError(dir.file("negative.ply", cubeBinaryPly({1, 6, -1})),
+                   "face 11 refers to vertex below 0");
+  expectSceneError(dir.file("fewer.ply", cubeBinaryPly({}, 11)),
+                   "13 bytes after the elements its header declares (8 vertex, 11 face)");
+  expectSceneError(dir.file("trailing.ply", cubeBinaryPly({}, 12, 5)),
+                   "5 bytes after the elements its header declares");
+  expectSceneError(dir.file("more.ply", cubeBinaryPly({}, 13)), "the data end inside PLY face 12");
+}
+
 TEST(SceneLoader, AnImportBeyondItsMemoryLimitIsStopped) {
   if (kSanitizedBuild) GTEST_SKIP() << "no address-space limit under a sanitizer";
   const TempDir dir;
