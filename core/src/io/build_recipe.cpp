@@ -46,7 +46,8 @@ BuildRecipe buildRecipe(const RayScene& scene, const Aabb& domain, bool explicit
   for (int k = 0; k < 3; ++k)
     if (sides[k] < 1e-6 * sorted[1]) {
       std::ostringstream m;
-      m << "the sampling domain is flat in " << "xyz"[k] << ": " << sides[k] << " thick ("
+      m << "the sampling domain is flat in "
+        << "xyz"[k] << ": " << sides[k] << " thick ("
         << (explicitDomain ? "the domain given" : "the scene's bounds")
         << "), less than a millionth of its width " << sorted[1]
         << "; give a domain with room for the camera (a scenario's \"domain\")";
