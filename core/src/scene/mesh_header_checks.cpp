@@ -112,6 +112,16 @@ void checkObj(const std::string& path, const std::string& where) {
       throw SceneError(where +
                        "the OBJ file starts with a UTF-8 byte order mark, which the OBJ reader "
                        "takes for part of its first line; save it without one");
+    if (line.size() >= 1 && line[0] == 'f' &&
+        (line.size() == 1 || line[1] == ' ' || line[1] == '\t')) {
+      const std::size_t corners = words(line).size() - 1;
+      if (corners < 3)
+        throw SceneError(where + "broken OBJ file: line " + std::to_string(number) +
+                         ": a face of " + std::to_string(corners) +
+                         (corners == 1 ? " vertex" : " vertices") +
+                         "; a face needs at least 3 (a line is an \"l\" record)");
+      continue;
+    }
     if (line.empty() || line[0] != 'v' ||
         (line.size() > 1 && line[1] != ' ' && line[1] != '\t' && line[1] != '\r'))
       continue;  // not a "v" line (vn, vt and vp are other records)
@@ -340,10 +350,42 @@ void checkColladaIndices(const std::string& path, const std::string& where) {
 void checkDeclaredCounts(const std::string& path, std::uint64_t fileSize,
                          const std::string& where) {
   std::ifstream in(path, std::ios::binary);
-  char magic[4] = {};
-  in.read(magic, 4);
+  char magic[8] = {};
+  in.read(magic, 8);
   const std::string ext = lowerExtension(path);
-  if (in.gcount() >= 3 && std::string(magic, 3) == "ply") {
+  // A file that is something else by its first bytes, named like a mesh (a PNG, a zip or a
+  // gzip named .obj said "broken file: it is truncated, or its counts or indices are
+  // wrong": the seventh hostile campaign).
+  static const std::pair<std::string, const char*> kKinds[] = {
+      {std::string("\x89PNG\r\n\x1a\n", 8), "a PNG image"},
+      {std::string("\xff\xd8\xff", 3), "a JPEG image"},
+      {std::string("PK\x03\x04", 4), "a zip archive (unpack it first)"},
+      {std::string("\x1f\x8b", 2), "gzip-compressed (unpack it first)"},
+      {std::string("%PDF", 4), "a PDF document"},
+      {std::string("\x7f"
+                   "ELF",
+                   4),
+       "a program"},
+      {std::string("VTPROADM", 8), "a vtp roadmap"}};
+  const std::string head(magic, static_cast<std::size_t>(in.gcount()));
+  // (A binary STL's 80-byte header is free text: one of its exact size is an STL.)
+  bool binaryStl = false;
+  if (ext == ".stl" && fileSize >= 84) {
+    unsigned char count[4] = {};
+    in.clear();
+    in.seekg(80);
+    in.read(reinterpret_cast<char*>(count), 4);
+    const std::uint64_t n = std::uint64_t{count[0]} | std::uint64_t{count[1]} << 8 |
+                            std::uint64_t{count[2]} << 16 | std::uint64_t{count[3]} << 24;
+    binaryStl = 84 + 50 * n == fileSize;
+  }
+  for (const auto& [bytes, kind] : kKinds)
+    if (!binaryStl && head.rfind(bytes, 0) == 0)
+      throw SceneError(where + "the file is " + kind + ", not a mesh");
+  if (head.rfind("glTF", 0) == 0 && ext != ".glb")
+    throw SceneError(where + "the file is a binary glTF (GLB) named " + ext +
+                     "; name it .glb (the reader is chosen by the name)");
+  if (head.size() >= 3 && head.rfind("ply", 0) == 0) {
     checkPly(path, fileSize, where);
   } else if (ext == ".off") {
     checkOff(path, where);

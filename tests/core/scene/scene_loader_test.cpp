@@ -384,6 +384,29 @@ TEST(SceneLoader, ClearErrors) {
   }
   expectSceneError(dir.file("bom.obj", "\xEF\xBB\xBF" + box),
                    "starts with a UTF-8 byte order mark");
+  expectSceneError(dir.file("segment.obj", box + "f 1 2\n"),
+                   "broken OBJ file: line 22: a face of 2 vertices; a face needs at least 3");
+  // Files that are something else by their first bytes (the seventh campaign: "broken
+  // file: it is truncated, or its counts or indices are wrong").
+  expectSceneError(dir.file("picture.obj", std::string("\x89PNG\r\n\x1a\n", 8) + "rest"),
+                   "the file is a PNG image, not a mesh");
+  expectSceneError(dir.file("archive.ply", std::string("PK\x03\x04", 4) + "rest"),
+                   "the file is a zip archive (unpack it first), not a mesh");
+  expectSceneError(dir.file("binary.gltf", "glTF" + std::string(30, '\0')),
+                   "the file is a binary glTF (GLB) named .gltf; name it .glb");
+  {  // A binary STL whose free header happens to begin like a zip is still an STL.
+    std::string stl = "PK\x03\x04" + std::string(76, ' ') + std::string(4, '\0');
+    EXPECT_THROW(
+        {
+          try {
+            loadScene(dir.file("freetext.stl", stl));
+          } catch (const SceneError& e) {
+            EXPECT_EQ(std::string(e.what()).find("zip"), std::string::npos) << e.what();
+            throw;
+          }
+        },
+        SceneError);  // no triangles, but not called a zip
+  }
   {  // Vertex colours (x y z r g b) and a w are vertices as well.
     std::string text = box;
     text.replace(text.find(second), second.size(), "v 1 0 0 0.5 0.5 0.5\n");
