@@ -312,7 +312,8 @@ class GltfChecker {
     // lights), and Draco, which the reader decodes.
     const auto harmless = [](const std::string& e) {
       return e == "KHR_draco_mesh_compression" || e == "KHR_lights_punctual" ||
-             e.rfind("KHR_materials_", 0) == 0 || e.rfind("KHR_texture_", 0) == 0;
+             e == "KHR_xmp_json_ld" || e.rfind("KHR_materials_", 0) == 0 ||
+             e.rfind("KHR_texture_", 0) == 0 || e.rfind("EXT_texture_", 0) == 0;
     };
     if (const json* required = member(doc_, "extensionsRequired")) {
       if (!required->is_array()) fail("\"extensionsRequired\" is not an array");
@@ -322,7 +323,7 @@ class GltfChecker {
           unsupported(
               "it requires extension \"" + e.get<std::string>().substr(0, 60) +
               "\", which vtp's glTF reader does not support (it reads Draco compression, and "
-              "ignores material, texture and light extensions)");
+              "ignores material, texture, light and metadata extensions)");
       }
     }
     if (const json* nodes = member(doc_, "nodes"); nodes != nullptr && nodes->is_array())
@@ -570,7 +571,11 @@ void checkGltf(const std::string& path, std::uint64_t fileSize, const std::strin
   // JSON keys are unique in glTF: this check reads the last of two, assimp's reader the first,
   // so a file could pass here with one byteStride and be read with another.
   if (!duplicate.empty()) throw SceneError(broken + "its JSON has " + duplicate);
-  GltfChecker(doc, where, &binChunk, std::filesystem::path(path).parent_path()).run();
+  try {
+    GltfChecker(doc, where, &binChunk, std::filesystem::path(path).parent_path()).run();
+  } catch (const json::exception& e) {  // a value of another type than the rules read
+    throw SceneError(broken + jsonErrorText(e.what()));
+  }
 }
 
 }  // namespace vtp::detail
