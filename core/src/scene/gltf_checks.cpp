@@ -84,6 +84,15 @@ std::string shown(const json& v) {
   return t;
 }
 
+// A whole number from 0, also written as a float ("indices": 0.0 is valid JSON Schema
+// "integer"; the Khronos validator takes it).
+bool wholeNumber(const json& v) {
+  if (v.is_number_unsigned()) return true;
+  if (!v.is_number_float()) return false;
+  const double d = v.get<double>();
+  return d >= 0.0 && d < 9007199254740992.0 && d == std::floor(d);
+}
+
 class GltfChecker {
  public:
   GltfChecker(const json& doc, std::string where, const std::optional<std::string>* binChunk,
@@ -138,7 +147,7 @@ class GltfChecker {
   const json& element(const char* array, const json& index, const std::string& who) const {
     const json* list = member(doc_, array);
     const std::string name = std::string(array).substr(0, std::strlen(array) - 1);
-    if (!index.is_number_unsigned())
+    if (!wholeNumber(index))
       fail(who + " names " + name + " " + shown(index) +
            ", which is not an index (a whole number from 0)");
     const std::uint64_t i = index.get<std::uint64_t>();
@@ -154,7 +163,7 @@ class GltfChecker {
                       const std::string& who, std::uint64_t minimum = 0) const {
     const json* v = member(object, key);
     if (v == nullptr) return fallback;
-    if (!v->is_number_unsigned() || v->get<std::uint64_t>() < minimum)
+    if (!wholeNumber(*v) || v->get<std::uint64_t>() < minimum)
       fail(who + "'s " + key + " " + shown(*v) + " is not a whole number from " +
            std::to_string(minimum));
     return v->get<std::uint64_t>();
@@ -304,16 +313,17 @@ class GltfChecker {
     const json* version =
         asset != nullptr && asset->is_object() ? member(*asset, "version") : nullptr;
     if (version == nullptr || !version->is_string())
-      fail("it has no \"asset\": {\"version\": \"2.0\"} (vtp reads glTF 2.0)");
+      fail("it has no \"asset\": {\"version\": \"2.0\"} (vtp reads glTF 2.0 and 1.0)");
     const std::string v = version->get<std::string>();
     if (v.rfind("2.", 0) != 0)
-      unsupported("its asset.version is \"" + v.substr(0, 16) + "\"; vtp reads glTF 2.0");
+      unsupported("its asset.version is \"" + v.substr(0, 16) + "\"; vtp reads glTF 2.0 and 1.0");
     // Extensions that leave the geometry as a plain reader sees it (materials, textures,
     // lights), and Draco, which the reader decodes.
     const auto harmless = [](const std::string& e) {
       return e == "KHR_draco_mesh_compression" || e == "KHR_lights_punctual" ||
-             e == "KHR_xmp_json_ld" || e.rfind("KHR_materials_", 0) == 0 ||
-             e.rfind("KHR_texture_", 0) == 0 || e.rfind("EXT_texture_", 0) == 0;
+             e == "KHR_xmp_json_ld" || e == "KHR_techniques_webgl" || e == "KHR_technique_webgl" ||
+             e.rfind("KHR_materials_", 0) == 0 || e.rfind("KHR_texture_", 0) == 0 ||
+             e.rfind("EXT_texture_", 0) == 0;
     };
     if (const json* required = member(doc_, "extensionsRequired")) {
       if (!required->is_array()) fail("\"extensionsRequired\" is not an array");
@@ -524,11 +534,17 @@ void checkGltf(const std::string& path, std::uint64_t fileSize, const std::strin
     if (got < 20)
       throw SceneError(broken + "shorter than its 12-byte header and first chunk header");
     const std::uint32_t version = littleEndian32(head + 4), length = littleEndian32(head + 8);
+    // glTF 1.0 (KHR_binary_glTF) is assimp's own older reader's, unchecked here.
+    if (version == 1) return;
     if (version != 2)
-      throw SceneError(broken + "version " + std::to_string(version) + "; vtp reads glTF 2.0");
+      throw SceneError(where + "a glTF file vtp cannot read as written: its GLB version is " +
+                       std::to_string(version) + "; vtp reads glTF 2.0 (and 1.0)");
     if (length != fileSize)
       throw SceneError(broken + "its header says " + std::to_string(length) +
-                       " bytes, but the file has " + std::to_string(fileSize) + " (truncated?)");
+                       " bytes, but the file has " + std::to_string(fileSize) +
+                       (length > fileSize ? std::string(" (truncated?)")
+                                          : " (" + std::to_string(fileSize - length) +
+                                                " bytes after what its header declares)"));
     const std::uint32_t jsonLength = littleEndian32(head + 12);
     if (littleEndian32(head + 16) != 0x4E4F534Au)
       throw SceneError(broken + "its first chunk is not JSON");
@@ -571,6 +587,14 @@ void checkGltf(const std::string& path, std::uint64_t fileSize, const std::strin
   // JSON keys are unique in glTF: this check reads the last of two, assimp's reader the first,
   // so a file could pass here with one byteStride and be read with another.
   if (!duplicate.empty()) throw SceneError(broken + "its JSON has " + duplicate);
+  // glTF 1.0 (asset.version "1.x", or the number 1 of early exporters) is assimp's older
+  // reader's: its layout rules differ, and it is read as before, unchecked.
+  if (doc.is_object() && doc.contains("asset") && doc["asset"].is_object()) {
+    const json& v = doc["asset"].value("version", json());
+    if ((v.is_number() && v.get<double>() >= 1.0 && v.get<double>() < 2.0) ||
+        (v.is_string() && v.get<std::string>().rfind("1", 0) == 0))
+      return;
+  }
   try {
     GltfChecker(doc, where, &binChunk, std::filesystem::path(path).parent_path()).run();
   } catch (const json::exception& e) {  // a value of another type than the rules read

@@ -151,11 +151,22 @@ void checkStl(const std::string& path, std::uint64_t fileSize, const std::string
   std::ifstream in(path, std::ios::binary);
   std::string head(84, '\0');
   in.read(head.data(), 84);
+  // "solid" after spaces and tabs, as assimp's reader looks for it; a line end before it
+  // makes the file binary to that reader (the regression hunt after the seventh campaign:
+  // an ASCII STL with leading spaces was called a binary one of 1.7e9 triangles).
+  const std::size_t lead = std::min(head.find_first_not_of(" \t"), head.size());
+  const bool solid = head.compare(lead, 5, "solid") == 0;
   if (in.gcount() == 84) {
     const auto* p = reinterpret_cast<const unsigned char*>(head.data() + 80);
     const std::uint64_t n = std::uint64_t{p[0]} | std::uint64_t{p[1]} << 8 |
                             std::uint64_t{p[2]} << 16 | std::uint64_t{p[3]} << 24;
     if (84 + 50 * n == fileSize) return;  // binary, whatever its first bytes say
+    const std::size_t blank = std::min(head.find_first_not_of(" \t\r\n"), head.size());
+    if (!solid && head.compare(blank, 5, "solid") == 0)
+      throw SceneError(
+          where +
+          "broken ASCII STL file: a line end before its first word \"solid\" (the STL "
+          "reader takes such a file for a binary one); remove the blank lines before it");
     // Binary: no "solid" word, or a NUL byte in its first 4 KiB (an ASCII STL has none; some
     // exporters begin a binary header with "solid", and it was blamed for a missing
     // "endsolid": the seventh hostile campaign). Its size must be its count's: assimp said
@@ -166,7 +177,7 @@ void checkStl(const std::string& path, std::uint64_t fileSize, const std::string
     in.seekg(0);
     in.read(start.data(), static_cast<std::streamsize>(start.size()));
     start.resize(static_cast<std::size_t>(in.gcount()));
-    const bool binary = head.rfind("solid", 0) != 0 || start.find('\0') != std::string::npos;
+    const bool binary = !solid || start.find('\0') != std::string::npos;
     if (binary) {
       const std::uint64_t need = 84 + 50 * n;
       const std::string sizes = " triangles (" + std::to_string(need) +
@@ -184,10 +195,10 @@ void checkStl(const std::string& path, std::uint64_t fileSize, const std::string
     }
   }
   in.clear();
-  if (fileSize < 84 && head.rfind("solid", 0) != 0)
+  if (fileSize < 84 && !solid)
     throw SceneError(where + "broken binary STL file: " + std::to_string(fileSize) +
                      " bytes, shorter than its 84-byte header (80 bytes and a triangle count)");
-  if (head.rfind("solid", 0) != 0) return;
+  if (!solid) return;
   const std::uint64_t tail = std::min<std::uint64_t>(fileSize, 4096);
   std::string end(tail, '\0');
   in.clear();
@@ -379,10 +390,13 @@ void checkDeclaredCounts(const std::string& path, std::uint64_t fileSize,
                             std::uint64_t{count[2]} << 16 | std::uint64_t{count[3]} << 24;
     binaryStl = 84 + 50 * n == fileSize;
   }
+  // Only for formats that are never such containers (a .zae or .3mf is a zip by definition).
+  const bool plain = ext == ".obj" || ext == ".ply" || ext == ".stl" || ext == ".off" ||
+                     ext == ".dae" || ext == ".gltf" || ext == ".glb";
   for (const auto& [bytes, kind] : kKinds)
-    if (!binaryStl && head.rfind(bytes, 0) == 0)
+    if (plain && !binaryStl && head.rfind(bytes, 0) == 0)
       throw SceneError(where + "the file is " + kind + ", not a mesh");
-  if (head.rfind("glTF", 0) == 0 && ext != ".glb")
+  if (plain && head.rfind("glTF", 0) == 0 && ext != ".glb")
     throw SceneError(where + "the file is a binary glTF (GLB) named " + ext +
                      "; name it .glb (the reader is chosen by the name)");
   if (head.size() >= 3 && head.rfind("ply", 0) == 0) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <cstdlib>
 #include <fstream>
 #include <string>
 #include <vector>
@@ -94,8 +95,15 @@ void checkBinaryPlyData(std::istream& in, const std::vector<PlyElement>& element
       }
     }
   }
-  if (consumed < dataBytes)
-    throw SceneError(where + "broken PLY file: " + std::to_string(dataBytes - consumed) +
+  // Trailing white space (an exporter's closing line end) is no data.
+  const std::uint64_t after = dataBytes - std::min(dataBytes, consumed);
+  bool blank = true;
+  for (std::uint64_t k = 0; blank && k < after; ++k) {
+    std::uint64_t v = 0;
+    blank = next(1, v) && (v == '\n' || v == '\r' || v == ' ' || v == '\t');
+  }
+  if (!blank)
+    throw SceneError(where + "broken PLY file: " + std::to_string(after) +
                      " bytes after the elements its header declares (" + counts +
                      "): a count is short, or the file is not what its header says");
 }
@@ -106,6 +114,12 @@ void checkPly(const std::string& path, std::uint64_t fileSize, const std::string
   std::ifstream in(path, std::ios::binary);
   std::string line;
   std::getline(in, line);  // "ply"
+  // Header lines ended by a carriage return alone (Rhinoceros 6 writes them): the whole
+  // header reads as one line here and in assimp, which was "no end_header line".
+  if (line.size() > 4 && line.find('\r') != std::string::npos && line.find('\r') + 1 < line.size())
+    throw SceneError(where +
+                     "the PLY header's lines end in a carriage return alone (old Mac line ends); "
+                     "the PLY reader needs \\n or \\r\\n line ends: convert them");
   std::string format;
   std::vector<PlyElement> elements;
   bool ended = false;
@@ -225,10 +239,19 @@ void checkPly(const std::string& path, std::uint64_t fileSize, const std::string
           throw SceneError(where + "broken PLY file: " + at + " has " + std::to_string(w.size()) +
                            " values, fewer than its properties need");
         if (!p.list) {
-          if (!coordinate(w[t]))
+          // Positions must be finite; another property (a normal, a colour, a confidence)
+          // only a number, nan and inf included (a scanner's nan normals are not wrong
+          // geometry; the regression hunt after the seventh campaign).
+          const bool position =
+              e.name == "vertex" && (p.name == "x" || p.name == "y" || p.name == "z");
+          char* end = nullptr;
+          const bool number = !w[t].empty() && (std::strtod(w[t].c_str(), &end), *end == 0);
+          if (position ? !coordinate(w[t]) : !number)
             throw SceneError(where + "broken PLY file: " + at + ": " + p.name.substr(0, 24) + " " +
                              shownToken(w[t]) +
-                             " is not a finite number within float range (at most 3.4e38)");
+                             (position
+                                  ? " is not a finite number within float range (at most 3.4e38)"
+                                  : " is not a number"));
           ++t;
           continue;
         }

@@ -611,8 +611,33 @@ TEST(SceneLoader, GltfFilesTheSpecificationForbidsAreRefused) {
               R"("nodes":[{"mesh":0,"extensions":{"EXT_mesh_gpu_instancing":{"attributes":{}}}}])")),
       "node 0 uses EXT_mesh_gpu_instancing, whose instances vtp's glTF reader would drop");
   expectSceneError(
-      dir.file("version1.gltf", cubeGltfWith(R"("version":"2.0")", R"("version":"1.0")")),
-      "its asset.version is \"1.0\"; vtp reads glTF 2.0");
+      dir.file("version3.gltf", cubeGltfWith(R"("version":"2.0")", R"("version":"3.0")")),
+      "its asset.version is \"3.0\"; vtp reads glTF 2.0 and 1.0");
+  // glTF 1.0 goes to assimp's own 1.0 reader unchecked (the regression hunt: 17 valid 1.0
+  // files from collada2gltf and gltf-pipeline were refused); this 2.0 layout under a 1.0
+  // version is that reader's to refuse, in its words.
+  {
+    const std::string v1 =
+        dir.file("version1.gltf", cubeGltfWith(R"("version":"2.0")", R"("version":"1.0")"));
+    try {
+      loadScene(v1);
+      ADD_FAILURE() << "a 2.0 layout read as 1.0";
+    } catch (const SceneError& e) {
+      EXPECT_EQ(std::string(e.what()).find("vtp reads glTF"), std::string::npos) << e.what();
+    }
+  }
+  // Whole numbers written as floats are whole numbers to this check (JSON Schema's
+  // "integer"); assimp's reader still refuses them, in its words, not as a broken file.
+  expectSceneError(dir.file("floats.gltf", cubeGltfWith(R"("indices":1)", R"("indices":1.0)")),
+                   "cannot read: Member \"indices\" was not of type \"uint\"");
+  // A GLB longer than its header says is told so, not "truncated".
+  {
+    const std::string glb = cubeGlb();
+    expectSceneError(dir.file("longer.glb", glb + std::string(4, '\0')),
+                     "its header says " + std::to_string(glb.size()) + " bytes, but the file has " +
+                         std::to_string(glb.size() + 4) +
+                         " (4 bytes after what its header declares)");
+  }
   {  // A unit quaternion (90 degrees about z) is read and applied.
     const TriangleMesh m = loadScene(dir.file(
         "rotated.gltf",
@@ -713,6 +738,50 @@ TEST(SceneLoader, BinaryPlyDataAreReadAsTheHeaderDeclares) {
   expectSceneError(dir.file("trailing.ply", cubeBinaryPly({}, 12, 5)),
                    "5 bytes after the elements its header declares");
   expectSceneError(dir.file("more.ply", cubeBinaryPly({}, 13)), "the data end inside PLY face 12");
+}
+
+// Valid files the first version of the seventh campaign's checks refused (a hunt over
+// 1,007 real files from exporters): each must build, or fail for its own reasons.
+TEST(SceneLoader, ValidFilesTheChecksOnceRefusedStillLoad) {
+  const TempDir dir;
+  // An ASCII STL indented (assimp skips spaces before "solid"), a binary PLY ending in a
+  // line end, an ASCII PLY with nan normals.
+  EXPECT_EQ(loadScene(dir.file("indented.stl", "  " + cubeStl())).triangles.size(), 12u);
+  EXPECT_EQ(loadScene(dir.file("newline.ply", cubeBinaryPly() + "\n")).triangles.size(), 12u);
+  std::string normals = cubePly();
+  normals.replace(normals.find("property float z\n"), 17, "property float z\nproperty float nx\n");
+  for (std::size_t at = normals.find("end_header\n") + 11, k = 0; k < 8; ++k) {
+    at = normals.find('\n', at);
+    normals.insert(at, " nan");
+    at = normals.find('\n', at) + 1;
+  }
+  EXPECT_EQ(loadScene(dir.file("normals.ply", normals)).triangles.size(), 12u);
+  // Required extensions of materials and textures only.
+  for (const char* extension : {"KHR_techniques_webgl", "EXT_texture_webp", "KHR_materials_unlit"})
+    EXPECT_EQ(
+        loadScene(
+            dir.file(
+                std::string(extension) + ".gltf",
+                cubeGltfWith(R"({"asset":{"version":"2.0"},)",
+                             std::string(R"({"asset":{"version":"2.0"},"extensionsRequired":[")") +
+                                 extension + R"("],)")))
+            .triangles.size(),
+        12u)
+        << extension;
+  // Zip containers by definition (.3mf, .zae) are not "a zip archive" to unpack.
+  try {
+    loadScene(dir.file("printer.3mf", std::string("PK\x03\x04", 4) + std::string(40, '\0')));
+  } catch (const SceneError& e) {
+    EXPECT_EQ(std::string(e.what()).find("unpack it first"), std::string::npos) << e.what();
+  }
+  // What stays refused, named truly: a blank line before "solid", old Mac line ends.
+  expectSceneError(dir.file("blank.stl", "\n" + cubeStl()),
+                   "broken ASCII STL file: a line end before its first word \"solid\"");
+  std::string mac = cubePly();
+  for (char& ch : mac)
+    if (ch == '\n') ch = '\r';
+  expectSceneError(dir.file("mac.ply", mac),
+                   "the PLY header's lines end in a carriage return alone");
 }
 
 TEST(SceneLoader, AnImportBeyondItsMemoryLimitIsStopped) {
