@@ -14,6 +14,8 @@
 #include <nlohmann/json.hpp>
 
 #include "../support/json_message.h"
+#include "gltf_values.h"
+#include "mesh_tokens.h"
 
 #include "vtp/scene/scene_loader.h"
 #include "vtp/support/json_error_text.h"
@@ -22,76 +24,13 @@ namespace vtp::detail {
 
 namespace {
 
+using gltf::componentName;
+using gltf::components;
+using gltf::componentSize;
+using gltf::littleEndian32;
+using gltf::shown;
+using gltf::wholeNumber;
 using nlohmann::json;
-
-std::string lowerExtension(const std::string& path) {
-  std::string ext = std::filesystem::path(path).extension().string();
-  for (char& ch : ext)
-    ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
-  return ext;
-}
-
-std::uint32_t littleEndian32(const unsigned char* p) {
-  return std::uint32_t{p[0]} | std::uint32_t{p[1]} << 8 | std::uint32_t{p[2]} << 16 |
-         std::uint32_t{p[3]} << 24;
-}
-
-// The glTF specification's component types and element types.
-int componentSize(std::int64_t componentType) {
-  switch (componentType) {
-    case 5120:  // BYTE
-    case 5121:  // UNSIGNED_BYTE
-      return 1;
-    case 5122:  // SHORT
-    case 5123:  // UNSIGNED_SHORT
-      return 2;
-    case 5125:  // UNSIGNED_INT
-    case 5126:  // FLOAT
-      return 4;
-    default:
-      return 0;
-  }
-}
-
-const char* componentName(std::int64_t componentType) {
-  switch (componentType) {
-    case 5120:
-      return "bytes";
-    case 5121:
-      return "unsigned bytes";
-    case 5122:
-      return "shorts";
-    case 5123:
-      return "unsigned shorts";
-    case 5125:
-      return "unsigned ints";
-    default:
-      return "floats";
-  }
-}
-
-int components(const std::string& type) {
-  static const std::map<std::string, int> kCount = {
-      {"SCALAR", 1}, {"VEC2", 2}, {"VEC3", 3}, {"VEC4", 4}, {"MAT2", 4}, {"MAT3", 9}, {"MAT4", 16}};
-  const auto it = kCount.find(type);
-  return it == kCount.end() ? 0 : it->second;
-}
-
-// A quoted JSON value as a message shows it: at most 24 characters.
-std::string shown(const json& v) {
-  std::string t = v.dump();
-  if (t.size() > 24) t = t.substr(0, 24) + "...";
-  return t;
-}
-
-// A whole number from 0, also written as a float ("indices": 0.0 is valid JSON Schema
-// "integer"; the Khronos validator takes it).
-bool wholeNumber(const json& v) {
-  if (v.is_number_unsigned()) return true;
-  if (!v.is_number_float()) return false;
-  const double d = v.get<double>();
-  return d >= 0.0 && d < 9007199254740992.0 && d == std::floor(d);
-}
 
 class GltfChecker {
  public:
