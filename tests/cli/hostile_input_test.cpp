@@ -132,6 +132,10 @@ TEST(HostileInput, CorruptMeshesAreRefusedNotRepaired) {
       {"obj_vertex_2_numbers.obj", {"line 1, vertex 1: 2 numbers; a vertex is x y z"}},
       {"stl_binary_35_of_36.stl", {"declares 35 triangles", "(the data hold 36 triangles)"}},
       {"stl_binary_solid_header_1000.stl", {"broken binary STL file", "1000 triangles"}},
+      // Found by the fuzzing of the in-process checks (tests/fuzz/fuzz_mesh_checks.cpp):
+      // an OFF file of vertical tabs, "data" of no word to the OFF check, crashed vtp
+      // itself (segmentation fault, exit 139), before the isolated import.
+      {"off_vertical_tabs.off", {"cannot read"}},
   };
   for (const auto& [name, parts] : cases) {
     const std::string mesh = hostile(name);

@@ -37,6 +37,17 @@ printf '\x00v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3
   > "$work/mesh/tetra.obj"
 printf '\x03OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n' \
   > "$work/mesh/tetra.off"
+# The in-process checks (fuzz_mesh_checks): every hostile mesh fixture, its first byte
+# picking the extension as the harness does (.obj .ply .stl .off .dae .gltf .glb).
+mkdir -p "$work/mesh_checks"
+i=0
+for f in "$src"/tests/cli/fixtures/hostile/*.{obj,ply,stl,off,dae,gltf,glb}; do
+  [ -f "$f" ] || continue
+  case "$f" in *.obj) p='\x00';; *.ply) p='\x01';; *.stl) p='\x02';; *.off) p='\x03';;
+    *.dae) p='\x04';; *.gltf) p='\x05';; *.glb) p='\x06';; esac
+  { printf "$p"; cat "$f"; } > "$work/mesh_checks/seed$i"; i=$((i + 1))
+done
+cp "$work"/mesh/* "$work/mesh_checks/"
 
 status=0
 run() {  # run HARNESS RUNS MAX_LEN
@@ -64,5 +75,6 @@ run scenario 20000 4096
 run predicate 20000 4096
 run png 3000 65536
 run mesh 300 4096
+run mesh_checks 20000 8192
 run screenshot_text 20000 8192
 exit $status

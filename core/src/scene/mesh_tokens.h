@@ -86,7 +86,9 @@ inline bool nextDataLine(std::istream& in, std::string& line, bool hash) {
       const std::size_t at = line.find('#');
       if (at != std::string::npos) line.erase(at);
     }
-    if (line.find_first_not_of(" \t\r") != std::string::npos) return true;
+    // White space as words() splits on it (a line of vertical tabs was "data" of no word:
+    // the fuzzing of the in-process checks).
+    if (line.find_first_not_of(" \t\r\n\v\f") != std::string::npos) return true;
   }
   return false;
 }
