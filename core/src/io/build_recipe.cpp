@@ -26,33 +26,32 @@ BuildRecipe buildRecipe(const RayScene& scene, const Aabb& domain, bool explicit
                         const BuildChoices& c) {
   BuildRecipe r;
   SamplerParams& p = r.sampler;
+  // Named as the command line (--r-min) and the scenario (roadmap.build.r_min) name them.
+  auto number = [](double v) {
+    std::ostringstream m;
+    m << v;
+    return m.str();
+  };
+  // The domain is flat along axis k, for the reason `why`.
+  const std::string whose = explicitDomain ? "the domain given" : "the scene's bounds";
+  const auto flat = [&](int k, const std::string& why) {
+    throw InputError(std::string("the sampling domain is flat in ") + "xyz"[k] + why +
+                     "; give a domain with room for the camera (a scenario's \"domain\")");
+  };
   // A flat scene (one triangle, a floor) has bounds of no volume: every ball would stick
   // out of the domain (the campaign's one-triangle mesh built 65,756 of them in 28 s).
   const Vec3 size = domain.size();
-  const char* flatAxis = !(size.x > 0.0)   ? "x"
-                         : !(size.y > 0.0) ? "y"
-                         : !(size.z > 0.0) ? "z"
-                                           : nullptr;
-  if (flatAxis != nullptr)
-    throw InputError(std::string("the sampling domain is flat in ") + flatAxis + " (" +
-                     (explicitDomain ? "the domain given" : "the scene's bounds") +
-                     " have no volume); give a domain with room for the camera (a scenario's "
-                     "\"domain\")");
+  const double sides[3] = {size.x, size.y, size.z};
+  for (int k = 0; k < 3; ++k)
+    if (!(sides[k] > 0.0)) flat(k, " (" + whose + " have no volume)");
   // Nearly flat: thinner than a millionth of its middle side (a plate, not a needle: a
   // domain 1e9 long is refused later, by what its sphere limit says).
-  const double sides[3] = {size.x, size.y, size.z};
   double sorted[3] = {size.x, size.y, size.z};
   std::sort(sorted, sorted + 3);
   for (int k = 0; k < 3; ++k)
-    if (sides[k] < 1e-6 * sorted[1]) {
-      std::ostringstream m;
-      m << "the sampling domain is flat in "
-        << "xyz"[k] << ": " << sides[k] << " thick ("
-        << (explicitDomain ? "the domain given" : "the scene's bounds")
-        << "), less than a millionth of its width " << sorted[1]
-        << "; give a domain with room for the camera (a scenario's \"domain\")";
-      throw InputError(m.str());
-    }
+    if (sides[k] < 1e-6 * sorted[1])
+      flat(k, ": " + number(sides[k]) + " thick (" + whose +
+                  "), less than a millionth of its width " + number(sorted[1]));
   if (explicitDomain) p.domain = domain;
   if (!c.rMin || !c.rMax || !c.cameraRadius) {
     r.scale = measureSceneScale(scene, domain, c.seed.value_or(1));
@@ -74,12 +73,6 @@ BuildRecipe buildRecipe(const RayScene& scene, const Aabb& domain, bool explicit
   r.visibilityRays = c.visibilityRays.value_or(kDefaultVisibilityRays);
   r.cameraRadius =
       c.cameraRadius.value_or(r.scale ? r.scale->cameraRadius() : kDefaultCameraRadius);
-  // Named as the command line (--r-min) and the scenario (roadmap.build.r_min) name them.
-  auto number = [](double v) {
-    std::ostringstream m;
-    m << v;
-    return m.str();
-  };
   if (!(p.rMin > 0.0) || !(p.rMax >= p.rMin) || !(p.rMax <= kMaxCoordinate))
     throw InputError(
         "need 0 < r_min <= r_max <= 1e9 (--r-min, --r-max; roadmap.build.r_min, "
@@ -102,11 +95,8 @@ BuildRecipe buildRecipe(const RayScene& scene, const Aabb& domain, bool explicit
   // campaign; below, the thinness relative to the domain's length is refused first).
   for (int k = 0; k < 3; ++k)
     if (sides[k] < 2.0 * r.cameraRadius)
-      throw InputError(std::string("the sampling domain is flat in ") + "xyz"[k] + ": " +
-                       number(sides[k]) + " thick (" +
-                       (explicitDomain ? "the domain given" : "the scene's bounds") +
-                       "), less than the camera's diameter (2 x " + number(r.cameraRadius) +
-                       "); give a domain with room for the camera (a scenario's \"domain\")");
+      flat(k, ": " + number(sides[k]) + " thick (" + whose +
+                  "), less than the camera's diameter (2 x " + number(r.cameraRadius) + ")");
   return r;
 }
 

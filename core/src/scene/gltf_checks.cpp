@@ -27,16 +27,23 @@ namespace {
 using gltf::componentName;
 using gltf::components;
 using gltf::componentSize;
-using gltf::littleEndian32;
 using gltf::shown;
 using gltf::wholeNumber;
 using nlohmann::json;
 
 class GltfChecker {
  public:
-  GltfChecker(const json& doc, std::string where, const std::optional<std::string>* binChunk,
+  // The GLB's BIN chunk, where the file has one: its place in the file.
+  struct BinChunk {
+    std::string file;
+    std::uint64_t offset = 0, length = 0;
+  };
+  GltfChecker(const json& doc, std::string where, std::optional<BinChunk> binChunk,
               std::filesystem::path folder)
-      : doc_(doc), where_(std::move(where)), binChunk_(binChunk), folder_(std::move(folder)) {}
+      : doc_(doc),
+        where_(std::move(where)),
+        binChunk_(std::move(binChunk)),
+        folder_(std::move(folder)) {}
 
   void run() {
     if (!doc_.is_object()) fail("its JSON is not an object");
@@ -108,29 +115,59 @@ class GltfChecker {
     return v->get<std::uint64_t>();
   }
 
-  // The bytes buffer `b` really holds, where the file or its chunk says (nothing where the
-  // data are elsewhere: a missing file is assimp's to report).
-  std::optional<std::uint64_t> bufferBytes(const json& buffer, std::uint64_t index) const {
-    const json* uri = member(buffer, "uri");
-    if (uri == nullptr)
-      return index == 0 && binChunk_ != nullptr && *binChunk_
-                 ? std::optional<std::uint64_t>((*binChunk_)->size())
-                 : std::nullopt;
-    if (!uri->is_string()) return std::nullopt;
+  // Where a buffer's bytes are: the GLB's BIN chunk (buffer 0 without a uri), a base64 data
+  // URI (its text after the comma), or a file beside the scene; nowhere this check can read
+  // (a remote or percent-encoded uri, a missing file: assimp's to report).
+  struct BufferSource {
+    enum class Kind { None, Chunk, Base64, File } kind = Kind::None;
+    std::string base64;
+    std::filesystem::path file;
+  };
+  BufferSource sourceOf(const json& buffer, std::uint64_t index) const {
+    BufferSource out;
+    const json* uri = buffer.is_object() ? member(buffer, "uri") : nullptr;
+    if (uri == nullptr) {
+      if (index == 0 && binChunk_) out.kind = BufferSource::Kind::Chunk;
+      return out;
+    }
+    if (!uri->is_string()) return out;
     const std::string u = uri->get<std::string>();
     if (u.rfind("data:", 0) == 0) {
       const std::size_t comma = u.find(',');
-      if (comma == std::string::npos || u.find(";base64", 0) > comma) return std::nullopt;
-      const std::size_t chars = u.size() - comma - 1;
-      std::size_t pad = 0;
-      while (pad < 2 && pad < chars && u[u.size() - 1 - pad] == '=')
-        ++pad;
-      return chars / 4 * 3 - pad;
+      if (comma != std::string::npos && u.find(";base64", 0) < comma) {
+        out.kind = BufferSource::Kind::Base64;
+        out.base64 = u.substr(comma + 1);
+      }
+    } else if (u.find("://") == std::string::npos && u.find('%') == std::string::npos) {
+      out.kind = BufferSource::Kind::File;
+      out.file = folder_ / u;
     }
-    if (u.find("://") != std::string::npos || u.find('%') != std::string::npos) return std::nullopt;
-    std::error_code ec;
-    const std::uint64_t size = std::filesystem::file_size(folder_ / u, ec);
-    return ec ? std::nullopt : std::optional<std::uint64_t>(size);
+    return out;
+  }
+
+  // The bytes buffer `index` really holds, without reading them (nothing where this check
+  // cannot tell).
+  std::optional<std::uint64_t> bufferBytes(const json& buffer, std::uint64_t index) const {
+    const BufferSource source = sourceOf(buffer, index);
+    switch (source.kind) {
+      case BufferSource::Kind::Chunk:
+        return binChunk_->length;
+      case BufferSource::Kind::Base64: {
+        const std::string& t = source.base64;
+        std::size_t pad = 0;
+        while (pad < 2 && pad < t.size() && t[t.size() - 1 - pad] == '=')
+          ++pad;
+        return t.size() / 4 * 3 - pad;
+      }
+      case BufferSource::Kind::File: {
+        std::error_code ec;
+        const std::uint64_t size = std::filesystem::file_size(source.file, ec);
+        return ec ? std::nullopt : std::optional<std::uint64_t>(size);
+      }
+      case BufferSource::Kind::None:
+        break;
+    }
+    return std::nullopt;
   }
 
   // BufferView `index` holds `bytes` bytes from `offset`, for `who`; returns the view.
@@ -331,35 +368,47 @@ class GltfChecker {
     }
   }
 
-  // The bytes of buffer `index` (a data URI decoded, a file beside the scene, the GLB's BIN
-  // chunk), read once; nothing where they cannot be read here (assimp reports it).
-  const std::string* bufferData(std::uint64_t index) {
-    const auto known = buffers_.find(index);
-    if (known != buffers_.end()) return known->second ? &*known->second : nullptr;
-    std::optional<std::string>& slot = buffers_[index];
+  // Bytes [offset, offset + length) of buffer `index`: read from the GLB's BIN chunk or the
+  // buffer's file (only these bytes), or cut from its data URI (decoded once); nothing where
+  // they cannot be read here or the buffer is shorter.
+  std::optional<std::string> bufferRange(std::uint64_t index, std::uint64_t offset,
+                                         std::uint64_t length) {
     const json* list = member(doc_, "buffers");
-    if (list == nullptr || !list->is_array() || index >= list->size()) return nullptr;
-    const json& buffer = (*list)[index];
-    const json* uri = buffer.is_object() ? member(buffer, "uri") : nullptr;
-    if (uri == nullptr) {
-      if (index == 0 && binChunk_ != nullptr && *binChunk_) slot = **binChunk_;
-    } else if (uri->is_string()) {
-      const std::string u = uri->get<std::string>();
-      if (u.rfind("data:", 0) == 0) {
-        const std::size_t comma = u.find(',');
-        if (comma != std::string::npos && u.find(";base64", 0) < comma)
-          slot = base64Decode(u.substr(comma + 1));
-      } else if (u.find("://") == std::string::npos && u.find('%') == std::string::npos) {
-        const std::filesystem::path file = folder_ / u;
+    if (list == nullptr || !list->is_array() || index >= list->size()) return std::nullopt;
+    const BufferSource source = sourceOf((*list)[index], index);
+    const auto fromFile = [&](const std::filesystem::path& file, std::uint64_t start,
+                              std::uint64_t end) -> std::optional<std::string> {
+      std::error_code ec;
+      if (!std::filesystem::is_regular_file(file, ec) || start + length > end) return std::nullopt;
+      std::ifstream in(file, std::ios::binary);
+      std::string bytes(length, '\0');
+      in.seekg(static_cast<std::streamoff>(start));
+      in.read(bytes.data(), static_cast<std::streamsize>(length));
+      if (static_cast<std::uint64_t>(in.gcount()) != length) return std::nullopt;
+      return bytes;
+    };
+    switch (source.kind) {
+      case BufferSource::Kind::Chunk:
+        return fromFile(binChunk_->file, binChunk_->offset + offset,
+                        binChunk_->offset + binChunk_->length);
+      case BufferSource::Kind::File: {
         std::error_code ec;
-        if (std::filesystem::is_regular_file(file, ec)) {
-          std::ifstream in(file, std::ios::binary);
-          std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-          slot = std::move(bytes);
-        }
+        const std::uint64_t size = std::filesystem::file_size(source.file, ec);
+        return ec ? std::nullopt : fromFile(source.file, offset, size);
       }
+      case BufferSource::Kind::Base64: {
+        const auto known = decoded_.find(index);
+        const std::optional<std::string>& data =
+            known != decoded_.end()
+                ? known->second
+                : decoded_.emplace(index, base64Decode(source.base64)).first->second;
+        if (!data || offset + length > data->size()) return std::nullopt;
+        return data->substr(offset, length);
+      }
+      case BufferSource::Kind::None:
+        break;
     }
-    return slot ? &*slot : nullptr;
+    return std::nullopt;
   }
   static std::optional<std::string> base64Decode(const std::string& text) {
     std::string out;
@@ -428,13 +477,13 @@ class GltfChecker {
     if (view == nullptr || accessor.contains("sparse")) return;
     const json& v = element("bufferViews", *view, name);
     const std::uint64_t bufferIndex = v.at("buffer").get<std::uint64_t>();
-    const std::string* data = bufferData(bufferIndex);
-    if (data == nullptr) return;
     const std::uint64_t at =
         whole(v, "byteOffset", 0, "bufferView") + whole(accessor, "byteOffset", 0, name);
     const int size = componentSize(accessor.at("componentType").get<std::int64_t>());
-    if (at + count * static_cast<std::uint64_t>(size) > data->size()) return;  // said above
-    const auto* bytes = reinterpret_cast<const unsigned char*>(data->data()) + at;
+    const std::optional<std::string> data =
+        bufferRange(bufferIndex, at, count * static_cast<std::uint64_t>(size));
+    if (!data) return;  // unreadable here, or short (said above)
+    const auto* bytes = reinterpret_cast<const unsigned char*>(data->data());
     for (std::uint64_t i = 0; i < count; ++i) {
       std::uint64_t value = 0;
       for (int k = size - 1; k >= 0; --k)
@@ -449,9 +498,9 @@ class GltfChecker {
 
   const json& doc_;
   std::string where_;
-  const std::optional<std::string>* binChunk_;
+  std::optional<BinChunk> binChunk_;
   std::filesystem::path folder_;
-  std::map<std::uint64_t, std::optional<std::string>> buffers_;
+  std::map<std::uint64_t, std::optional<std::string>> decoded_;  // data URIs, per buffer
 };
 
 }  // namespace
@@ -466,7 +515,7 @@ void checkGltf(const std::string& path, std::uint64_t fileSize, const std::strin
   if (!glb && ext != ".gltf") return;
   const std::string broken = where + (glb ? "broken GLB file: " : "broken glTF file: ");
   std::string text;
-  std::optional<std::string> binChunk;
+  std::optional<GltfChecker::BinChunk> binChunk;
   if (glb) {
     // 12-byte header (magic, version, length), then chunks of (length, type, data): the
     // first JSON, an optional second BIN.
@@ -501,8 +550,7 @@ void checkGltf(const std::string& path, std::uint64_t fileSize, const std::strin
         if (binAt + 8 + binLength > fileSize)
           throw SceneError(broken + "its BIN chunk of " + std::to_string(binLength) +
                            " bytes runs past the end of the file (truncated?)");
-        binChunk.emplace(binLength, '\0');
-        in.read(binChunk->data(), binLength);
+        binChunk = GltfChecker::BinChunk{path, binAt + 8, binLength};
       }
     }
   } else {
@@ -535,7 +583,7 @@ void checkGltf(const std::string& path, std::uint64_t fileSize, const std::strin
       return;
   }
   try {
-    GltfChecker(doc, where, &binChunk, std::filesystem::path(path).parent_path()).run();
+    GltfChecker(doc, where, binChunk, std::filesystem::path(path).parent_path()).run();
   } catch (const json::exception& e) {  // a value of another type than the rules read
     throw SceneError(broken + jsonErrorText(e.what()));
   }

@@ -13,11 +13,6 @@ namespace vtp::detail::gltf {
 
 using nlohmann::json;
 
-inline std::uint32_t littleEndian32(const unsigned char* p) {
-  return std::uint32_t{p[0]} | std::uint32_t{p[1]} << 8 | std::uint32_t{p[2]} << 16 |
-         std::uint32_t{p[3]} << 24;
-}
-
 // The glTF specification's component types and element types.
 inline int componentSize(std::int64_t componentType) {
   switch (componentType) {

@@ -157,10 +157,9 @@ void checkStl(const std::string& path, std::uint64_t fileSize, const std::string
   const std::size_t lead = std::min(head.find_first_not_of(" \t"), head.size());
   const bool solid = head.compare(lead, 5, "solid") == 0;
   if (in.gcount() == 84) {
-    const auto* p = reinterpret_cast<const unsigned char*>(head.data() + 80);
-    const std::uint64_t n = std::uint64_t{p[0]} | std::uint64_t{p[1]} << 8 |
-                            std::uint64_t{p[2]} << 16 | std::uint64_t{p[3]} << 24;
-    if (84 + 50 * n == fileSize) return;  // binary, whatever its first bytes say
+    if (binaryStlOfItsSize(head, fileSize)) return;  // binary, whatever its first bytes say
+    const std::uint64_t n =
+        littleEndian32(reinterpret_cast<const unsigned char*>(head.data()) + 80);
     const std::size_t blank = std::min(head.find_first_not_of(" \t\r\n"), head.size());
     if (!solid && head.compare(blank, 5, "solid") == 0)
       throw SceneError(
@@ -361,8 +360,9 @@ void checkColladaIndices(const std::string& path, const std::string& where) {
 void checkDeclaredCounts(const std::string& path, std::uint64_t fileSize,
                          const std::string& where) {
   std::ifstream in(path, std::ios::binary);
-  char magic[8] = {};
-  in.read(magic, 8);
+  std::string head(84, '\0');
+  in.read(head.data(), 84);
+  head.resize(static_cast<std::size_t>(in.gcount()));
   const std::string ext = lowerExtension(path);
   // A file that is something else by its first bytes, named like a mesh (a PNG, a zip or a
   // gzip named .obj said "broken file: it is truncated, or its counts or indices are
@@ -378,18 +378,8 @@ void checkDeclaredCounts(const std::string& path, std::uint64_t fileSize,
                    4),
        "a program"},
       {std::string("VTPROADM", 8), "a vtp roadmap"}};
-  const std::string head(magic, static_cast<std::size_t>(in.gcount()));
   // (A binary STL's 80-byte header is free text: one of its exact size is an STL.)
-  bool binaryStl = false;
-  if (ext == ".stl" && fileSize >= 84) {
-    unsigned char count[4] = {};
-    in.clear();
-    in.seekg(80);
-    in.read(reinterpret_cast<char*>(count), 4);
-    const std::uint64_t n = std::uint64_t{count[0]} | std::uint64_t{count[1]} << 8 |
-                            std::uint64_t{count[2]} << 16 | std::uint64_t{count[3]} << 24;
-    binaryStl = 84 + 50 * n == fileSize;
-  }
+  const bool binaryStl = ext == ".stl" && binaryStlOfItsSize(head, fileSize);
   // Only for formats that are never such containers (a .zae or .3mf is a zip by definition).
   const bool plain = ext == ".obj" || ext == ".ply" || ext == ".stl" || ext == ".off" ||
                      ext == ".dae" || ext == ".gltf" || ext == ".glb";

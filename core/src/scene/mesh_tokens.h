@@ -1,6 +1,7 @@
 #pragma once
-// Tokens of text mesh files as the header checks read them (internal to the scene loader:
-// mesh_header_checks.cpp, ply_checks.cpp).
+// Tokens of text mesh files, and the few binary fields, as the header checks read them
+// (internal to the scene loader: mesh_header_checks.cpp, ply_checks.cpp, gltf_checks.cpp,
+// named_files.cpp).
 
 #include <cctype>
 #include <cmath>
@@ -91,6 +92,22 @@ inline bool nextDataLine(std::istream& in, std::string& line, bool hash) {
     if (line.find_first_not_of(" \t\r\n\v\f") != std::string::npos) return true;
   }
   return false;
+}
+
+// Four bytes as an unsigned little-endian number (binary STL and GLB headers).
+inline std::uint32_t littleEndian32(const unsigned char* p) {
+  return std::uint32_t{p[0]} | std::uint32_t{p[1]} << 8 | std::uint32_t{p[2]} << 16 |
+         std::uint32_t{p[3]} << 24;
+}
+
+// Whether a file of `fileSize` bytes whose first 84 bytes are `head` is a binary STL of
+// exactly its header's triangle count (80 free bytes, the count, 50 bytes a triangle):
+// then it is binary whatever those free bytes say.
+inline bool binaryStlOfItsSize(const std::string& head, std::uint64_t fileSize) {
+  return head.size() >= 84 &&
+         84 + 50 * std::uint64_t{littleEndian32(
+                       reinterpret_cast<const unsigned char*>(head.data()) + 80)} ==
+             fileSize;
 }
 
 }  // namespace vtp::detail

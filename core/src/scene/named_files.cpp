@@ -10,6 +10,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "mesh_tokens.h"
+
 namespace vtp::detail {
 
 namespace {
@@ -17,13 +19,6 @@ namespace {
 namespace fs = std::filesystem;
 
 constexpr std::uint64_t kMaxRead = std::uint64_t{256} << 20;
-
-std::string lowerExtension(const std::string& path) {
-  std::string ext = fs::path(path).extension().string();
-  for (char& ch : ext)
-    ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
-  return ext;
-}
 
 // The first kMaxRead bytes of a regular file; empty when it is not one.
 std::string readHead(const fs::path& file) {
@@ -59,14 +54,6 @@ class Names {
   fs::path folder_;
   std::vector<std::string> out_;
 };
-
-std::vector<std::string> words(const std::string& line) {
-  std::istringstream in(line);
-  std::vector<std::string> out;
-  for (std::string w; in >> w;)
-    out.push_back(w);
-  return out;
-}
 
 // "mtllib a.mtl b.mtl" names every library; each library's map_*, bump, disp, decal, refl
 // and norm lines name a texture (their last word: options such as -s 1 1 1 come first).
@@ -127,11 +114,14 @@ void colladaNames(const std::string& text, Names& names) {
 
 }  // namespace
 
-std::vector<std::string> namedFiles(const std::string& path) {
+std::vector<std::string> namedFiles(const std::string& path,
+                                    const std::vector<std::string>& alsoNamed) {
   std::error_code ec;
   Names names(fs::absolute(path, ec).parent_path());
+  for (const std::string& name : alsoNamed)
+    names.add(name);
   const std::string ext = lowerExtension(path);
-  if (ext != ".obj" && ext != ".gltf" && ext != ".glb" && ext != ".dae") return {};
+  if (ext != ".obj" && ext != ".gltf" && ext != ".glb" && ext != ".dae") return names.take();
   const std::string text = readHead(path);
   if (ext == ".obj") {
     objNames(text, names);
@@ -140,9 +130,8 @@ std::vector<std::string> namedFiles(const std::string& path) {
   } else if (ext == ".glb") {
     // The JSON chunk: 12-byte header, then its length and type.
     if (text.size() >= 20 && std::memcmp(text.data(), "glTF", 4) == 0) {
-      const auto* p = reinterpret_cast<const unsigned char*>(text.data()) + 12;
-      const std::uint64_t length = std::uint64_t{p[0]} | std::uint64_t{p[1]} << 8 |
-                                   std::uint64_t{p[2]} << 16 | std::uint64_t{p[3]} << 24;
+      const std::uint64_t length =
+          littleEndian32(reinterpret_cast<const unsigned char*>(text.data()) + 12);
       if (20 + length <= text.size()) gltfNames(text.substr(20, length), names);
     }
   } else {

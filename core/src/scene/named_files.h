@@ -12,8 +12,10 @@
 namespace vtp::detail {
 
 // The paths (resolved against the mesh's folder, made canonical) that the mesh file at
-// `path` names, whether or not they exist; none for a format that names no files. Reads at
-// most the first 256 MiB of the file and of each material library.
-std::vector<std::string> namedFiles(const std::string& path);
+// `path` names, whether or not they exist, and those of `alsoNamed` (names as a file writes
+// them, such as its materials' texture files, resolved the same way). Reads at most the
+// first 256 MiB of the file and of each material library.
+std::vector<std::string> namedFiles(const std::string& path,
+                                    const std::vector<std::string>& alsoNamed = {});
 
 }  // namespace vtp::detail

@@ -295,9 +295,7 @@ TriangleMesh importScene(const std::string& path, const LoadOptions& options, Lo
     // Inputs an output must not replace: what assimp opened, what the file names (named
     // _files.h), and the texture files its materials name.
     report->filesRead = io->opened();
-    std::vector<std::string> named = detail::namedFiles(path);
-    const std::filesystem::path folder =
-        std::filesystem::absolute(path, canonicalError).parent_path();
+    std::vector<std::string> textures;
     for (unsigned m = 0; m < scene->mNumMaterials; ++m) {
       const aiMaterial* material = scene->mMaterials[m];
       if (material == nullptr) continue;
@@ -305,19 +303,13 @@ TriangleMesh importScene(const std::string& path, const LoadOptions& options, Lo
         const auto t = static_cast<aiTextureType>(type);
         for (unsigned k = 0; k < material->GetTextureCount(t); ++k) {
           aiString file;
-          if (material->GetTexture(t, k, &file) != AI_SUCCESS || file.length == 0 ||
-              file.data[0] == '*')  // "*N": a texture embedded in the file
-            continue;
-          std::string name(file.C_Str());
-          std::replace(name.begin(), name.end(), '\\', '/');
-          std::error_code ec;
-          const std::filesystem::path p = std::filesystem::path(name).is_absolute()
-                                              ? std::filesystem::path(name)
-                                              : folder / name;
-          named.push_back(std::filesystem::weakly_canonical(p, ec).string());
+          if (material->GetTexture(t, k, &file) == AI_SUCCESS && file.length > 0 &&
+              file.data[0] != '*')  // "*N": a texture embedded in the file
+            textures.emplace_back(file.C_Str());
         }
       }
     }
+    const std::vector<std::string> named = detail::namedFiles(path, textures);
     const std::string self = std::filesystem::weakly_canonical(path, canonicalError).string();
     for (const std::string& f : named)
       if (f != self && std::find(report->filesRead.begin(), report->filesRead.end(), f) ==

@@ -156,23 +156,22 @@ void requireOutputPath(const std::string& given, const std::string& role,
   if (fs::path(output).filename().string().size() > 255)
     throw InputError(role + " " + quotedPath(given) +
                      ": its file name is longer than 255 bytes, the most a folder holds");
+  const fs::path folder = fs::path(output).parent_path();
   struct stat st {};
   if (::stat(output.c_str(), &st) == 0) {
     if (!S_ISREG(st.st_mode))
       throw InputError(role + " " + quotedPath(output) + " is " + kindOf(st.st_mode) +
                        ", not a file it can replace");
   } else {
-    const fs::path parent = fs::path(output).parent_path();
     std::error_code ec;
-    if (!parent.empty() && !fs::is_directory(parent, ec))
-      throw InputError(role + " " + quotedPath(output) + ": folder " + quotedPath(parent.string()) +
+    if (!folder.empty() && !fs::is_directory(folder, ec))
+      throw InputError(role + " " + quotedPath(output) + ": folder " + quotedPath(folder.string()) +
                        " does not exist");
   }
   // The file is written as a temporary file in its folder, then renamed: the folder must
   // take a new file, whether or not the output exists (a read-only folder was found only at
   // the write, after the work: the sixth hostile campaign). access() knows a read-only file
   // system also for root.
-  const fs::path folder = fs::path(output).parent_path();
   const std::string folderText = folder.empty() ? std::string(".") : folder.string();
   if (::access(folderText.c_str(), W_OK | X_OK) != 0)
     throw InputError(role + " " + quotedPath(output) + ": cannot create a file in folder " +

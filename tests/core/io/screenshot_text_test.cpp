@@ -115,6 +115,16 @@ TEST(ScreenshotText, MalformedFilesAreRefusedByName) {
   const fs::path dir = fs::temp_directory_path() / "vtp_screenshot_text_bad";
   fs::create_directories(dir);
   const std::string path = (dir / "bad.text.json").string();
+  // The sidecar `body` is refused with `needle` in the message.
+  const auto expectRefused = [&](const std::string& body, const std::string& needle) {
+    std::ofstream(path) << body;
+    try {
+      readScreenshotText(path);
+      ADD_FAILURE() << "accepted " << body;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+    }
+  };
   for (const char* body :
        {"{", "[]", R"({"format": "other"})",
         R"({"format": "vtp-screenshot-text 1", "size": [1], "texts": []})",
@@ -124,15 +134,8 @@ TEST(ScreenshotText, MalformedFilesAreRefusedByName) {
         R"({"format": "vtp-screenshot-text 1", "size": [1, 2], "texts": [{"kind": "label",
             "text": "O1", "box": [5, 2, 3, 4]}]})",
         R"({"format": "vtp-screenshot-text 1", "size": [1, 2], "texts": [{"kind": "label",
-            "text": "O1", "box": [1, 2, 3, 4.5]}]})"}) {
-    std::ofstream(path) << body;
-    try {
-      readScreenshotText(path);
-      ADD_FAILURE() << "accepted " << body;
-    } catch (const InputError& e) {
-      EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
-    }
-  }
+            "text": "O1", "box": [1, 2, 3, 4.5]}]})"})
+    expectRefused(body, path);
   // A key twice: the reader kept the last and blamed a right "format" (the sixth hostile
   // campaign); now the message names the key. Text values twice the same way.
   for (const auto& [body, needle] : std::vector<std::pair<std::string, std::string>>{
@@ -143,15 +146,8 @@ TEST(ScreenshotText, MalformedFilesAreRefusedByName) {
             R"(key "text" twice in the same object (inside "texts"))"},
            {R"({"format": "vtp-screenshot-text 1", "size": [1, 2], "texts": [{"kind": "label",
             "text": "O1", "box": [1e-400, 2, 3, 4]}]})",
-            "below double range"}}) {
-    std::ofstream(path) << body;
-    try {
-      readScreenshotText(path);
-      ADD_FAILURE() << "accepted " << body;
-    } catch (const InputError& e) {
-      EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
-    }
-  }
+            "below double range"}})
+    expectRefused(body, needle);
   fs::remove_all(dir);
 }
 

@@ -124,12 +124,14 @@ std::string base64(const std::string& bytes) {
   return out;
 }
 
-// glTF 2.0 with the buffer as a data URI: 8 float3 positions then 36 uint16 indices.
-std::string cubeGltf() {
+// The box's glTF buffer: 8 float3 positions (each followed by a spare float -7 when
+// `padded`, a 16-byte stride), then 36 uint16 indices.
+std::string cubeBuffer(bool padded = false) {
   std::string bin;
   for (const Vec3& v : kCorners) {
-    const float f[3] = {static_cast<float>(v.x), static_cast<float>(v.y), static_cast<float>(v.z)};
-    bin.append(reinterpret_cast<const char*>(f), sizeof f);
+    const float f[4] = {static_cast<float>(v.x), static_cast<float>(v.y), static_cast<float>(v.z),
+                        -7.0f};
+    bin.append(reinterpret_cast<const char*>(f), padded ? 16 : 12);
   }
   for (const auto& f : kFaces) {
     for (int k = 0; k < 3; ++k) {
@@ -137,6 +139,12 @@ std::string cubeGltf() {
       bin.append(reinterpret_cast<const char*>(&i), 2);
     }
   }
+  return bin;
+}
+
+// glTF 2.0 with the buffer as a data URI: 8 float3 positions then 36 uint16 indices.
+std::string cubeGltf() {
+  const std::string bin = cubeBuffer();
   std::ostringstream s;
   s << R"({"asset":{"version":"2.0"},"scene":0,"scenes":[{"nodes":[0]}],"nodes":[{"mesh":0}],)"
     << R"("meshes":[{"primitives":[{"attributes":{"POSITION":0},"indices":1,"mode":4}]}],)"
@@ -444,16 +452,7 @@ std::string cubeGltfWith(const std::string& from, const std::string& to) {
 // The cube as a GLB: the JSON chunk (its buffer without a uri, padded with spaces), then the
 // BIN chunk; `declared` replaces the header's total length when given.
 std::string cubeGlb(std::optional<std::uint32_t> declared = std::nullopt) {
-  std::string bin;
-  for (const Vec3& v : kCorners) {
-    const float f[3] = {static_cast<float>(v.x), static_cast<float>(v.y), static_cast<float>(v.z)};
-    bin.append(reinterpret_cast<const char*>(f), sizeof f);
-  }
-  for (const auto& f : kFaces)
-    for (int k = 0; k < 3; ++k) {
-      const auto i = static_cast<std::uint16_t>(f[k]);
-      bin.append(reinterpret_cast<const char*>(&i), 2);
-    }
+  std::string bin = cubeBuffer();
   std::string text = cubeGltf();
   const std::size_t uri = text.find(R"(,"uri":")");
   text.erase(uri, text.find('"', uri + 8) + 1 - uri);
@@ -490,17 +489,7 @@ TEST(SceneLoader, GltfFilesTheSpecificationForbidsAreRefused) {
     expectBox(m.bounds(), {0, 0, 0}, {1, 2, 3});
   }
   {  // 16-byte stride: 8 positions, each followed by 4 spare bytes, in a 128-byte view.
-    std::string bin;
-    for (const Vec3& v : kCorners) {
-      const float f[4] = {static_cast<float>(v.x), static_cast<float>(v.y), static_cast<float>(v.z),
-                          -7.0f};
-      bin.append(reinterpret_cast<const char*>(f), sizeof f);
-    }
-    for (const auto& f : kFaces)
-      for (int k = 0; k < 3; ++k) {
-        const auto i = static_cast<std::uint16_t>(f[k]);
-        bin.append(reinterpret_cast<const char*>(&i), 2);
-      }
+    const std::string bin = cubeBuffer(true);
     std::string text = cubeGltf();
     const std::size_t b64 = text.find("base64,") + 7;
     text.replace(b64, text.find('"', b64) - b64, base64(bin));
