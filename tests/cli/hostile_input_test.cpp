@@ -491,7 +491,10 @@ TEST(HostileInput, AnOutputInAFolderThatTakesNoFileIsRefusedBeforeTheWork) {
   std::filesystem::create_directories(open);
   std::filesystem::permissions(readOnly, std::filesystem::perms(0555));
   std::filesystem::permissions(open, std::filesystem::perms(0777));
-  const std::string scenario = scenarioFile("maze-small.json");
+  std::filesystem::permissions(dir, std::filesystem::perms(0755));
+  const std::string scenario = dir + "/maze-small.json";  // nobody may not reach the clone
+  std::filesystem::copy_file(scenarioFile("maze-small.json"), scenario);
+  std::filesystem::permissions(scenario, std::filesystem::perms(0644));
   // Each command with the option its message must name (the old message came from the
   // write: "cannot write ... (cannot create a file in ...)", after the build).
   const std::vector<std::pair<std::string, std::vector<std::string>>> commands = {

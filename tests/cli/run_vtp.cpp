@@ -27,7 +27,7 @@ std::string shellQuote(const std::string& s) {
 }  // namespace
 
 ProcessResult runVtpPrefixed(const std::string& prefix, const std::vector<std::string>& args,
-                             const std::string& stdoutTo);
+                             const std::string& stdoutTo, const std::string& exe = "");
 
 std::string readText(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -60,12 +60,25 @@ ProcessResult runVtp(const std::vector<std::string>& args, const std::string& st
 }
 
 ProcessResult runVtpWithoutRoot(const std::vector<std::string>& args) {
-  return runVtpPrefixed(
-      ::geteuid() == 0 ? "setpriv --reuid=65534 --regid=65534 --clear-groups " : "", args, "");
+  if (::geteuid() != 0) return runVtpPrefixed("", args, "");
+  // nobody may not reach the build tree (a clone in a folder only root may enter): run a
+  // copy of the executable from a fresh folder anyone may enter.
+  const char* other = std::getenv("VTP_TEST_CLI_EXE");
+  const std::string exe = other != nullptr && *other != 0 ? other : VTP_CLI_EXE;
+  static int copies = 0;
+  const std::string dir = freshTempDir("exe" + std::to_string(copies++));
+  std::filesystem::permissions(dir, std::filesystem::perms(0755));
+  const std::string copy = dir + "/vtp";
+  std::filesystem::copy_file(exe, copy);
+  std::filesystem::permissions(copy, std::filesystem::perms(0755));
+  const ProcessResult r =
+      runVtpPrefixed("setpriv --reuid=65534 --regid=65534 --clear-groups ", args, "", copy);
+  std::filesystem::remove_all(dir);
+  return r;
 }
 
 ProcessResult runVtpPrefixed(const std::string& prefix, const std::vector<std::string>& args,
-                             const std::string& stdoutTo) {
+                             const std::string& stdoutTo, const std::string& exe) {
   // Output goes to files: both streams are kept apart and nothing can block on a pipe.
   static int counter = 0;
   const std::string dir = freshTempDir("run" + std::to_string(counter++));
@@ -78,7 +91,9 @@ ProcessResult runVtpPrefixed(const std::string& prefix, const std::vector<std::s
   // (Appended piece by piece: GCC 12 warns, falsely, on "literal" + std::string&&.)
   std::string command = "timeout -k 5 300 ";
   command += prefix;
-  command += shellQuote(other != nullptr && *other != 0 ? other : VTP_CLI_EXE);
+  command += shellQuote(!exe.empty()                      ? exe
+                        : other != nullptr && *other != 0 ? std::string(other)
+                                                          : std::string(VTP_CLI_EXE));
   for (const std::string& a : args) {
     command += ' ';
     command += shellQuote(a);

@@ -16,8 +16,10 @@ struct ProcessResult {
 // stdoutTo: where standard output goes instead (e.g. /dev/full); out is then empty.
 ProcessResult runVtp(const std::vector<std::string>& args, const std::string& stdoutTo = "");
 
-// runVtp as a user without root's rights: as root, through `setpriv` as nobody (65534), so
-// that a folder's permissions apply (root writes into a read-only folder); else as is.
+// runVtp as a user without root's rights: as root, a copy of the executable in a folder
+// anyone may enter, through `setpriv` as nobody (65534), so that a folder's permissions
+// apply (root writes into a read-only folder); else as is. Its inputs must be readable by
+// nobody (a copy in a freshTempDir folder).
 ProcessResult runVtpWithoutRoot(const std::vector<std::string>& args);
 
 // A fresh, empty folder for one test's files.
