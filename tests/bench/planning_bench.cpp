@@ -10,14 +10,17 @@
 // program (no Google Benchmark loop: percentiles over fixed queries are the figures wanted):
 //   build/release/tests/bench/vtp_bench_planning [--queries N] [--threads T] [--repeat R]
 //                                                [--clock wall|cpu] [--cache FILE]
-//                                                [--only strategies|heuristics|obstacles]
-//                                                [--worst N] [--refine-after T]
+//                                                [--only
+//                                                strategies|heuristics|visibility|obstacles]
+//                                                [--worst N] [--refine-after T] [--pick I,J,...]
 //                                                [--scene MESH --map FILE]
 // (--repeat R: each timed call runs R times and the fastest counts; --clock cpu: thread CPU
 // time. Both make the figures robust on a shared machine; the defaults are 1 and wall.
 // --worst N: the N slowest queries per heuristic, with their expansions and costs;
 // --refine-after T: Query::staticRefineAfter of the strategy runs and of the heuristics
-// table's first row, default kStaticRefineAfter.
+// table's first row, default kStaticRefineAfter. --only visibility: that first row alone.
+// --pick I,J,...: only these of the N seeded queries, with their seeds (query 227 of 300 is
+// the same query alone), e.g. the slowest that --worst names, to profile them.
 // --scene MESH --map FILE: another scene (any format vtp reads) and its roadmap as it is,
 // read only (e.g. `vtp build MESH --out FILE` with the defaults); the roadmap must be the
 // scene's and built for a camera radius of at least 0.1.)
@@ -155,6 +158,7 @@ int main(int argc, char** argv) {
   std::string cachePath, only;  // --only strategies|heuristics|obstacles: one table
   const std::string defaultScene = std::string(VTP_SCENES_DIR) + "/willowgarage_office.dae";
   std::string path = defaultScene, mapPath;  // --scene, --map
+  std::string pick;                          // --pick I,J,...: only these of the seeded queries
   double coverage = 0.8, rMin = 0.25;
   for (int i = 1; i + 1 < argc; ++i) {
     if (std::strcmp(argv[i], "--queries") == 0) queries = std::atoi(argv[i + 1]);
@@ -170,6 +174,7 @@ int main(int argc, char** argv) {
       refineAfter = std::strtoull(argv[i + 1], nullptr, 10);
     if (std::strcmp(argv[i], "--scene") == 0) path = argv[i + 1];
     if (std::strcmp(argv[i], "--map") == 0) mapPath = argv[i + 1];
+    if (std::strcmp(argv[i], "--pick") == 0) pick = argv[i + 1];
   }
   if (!std::filesystem::exists(path)) {
     if (path != defaultScene) {  // the user's scene: an error, not a skip
@@ -235,7 +240,28 @@ int main(int argc, char** argv) {
       map.params.rejectionBudget, map.visibilityRays, map.cameraRadius, threads);
 
   // Per strategy, 20 obstacles: search (obstacle tests + cones), search + smoothing.
-  const std::vector<Query> base = makeQueries(map, scene, queries, 20, rc);
+  std::vector<Query> base = makeQueries(map, scene, queries, 20, rc);
+  std::vector<std::size_t> seedOf(base.size());  // a query's index among the seeded ones
+  for (std::size_t i = 0; i < seedOf.size(); ++i)
+    seedOf[i] = i;
+  if (!pick.empty()) {  // the queries keep their seeds: query 227 is the same with or without
+    std::vector<Query> picked;
+    seedOf.clear();
+    for (const char* c = pick.c_str(); *c != '\0';) {
+      char* end = nullptr;
+      const long i = std::strtol(c, &end, 10);
+      if (end == c || i < 0 || i >= static_cast<long>(base.size())) {
+        std::fprintf(stderr, "vtp_bench_planning: --pick %s: not query indices below %d\n",
+                     pick.c_str(), queries);
+        return 2;
+      }
+      picked.push_back(base[static_cast<std::size_t>(i)]);
+      seedOf.push_back(static_cast<std::size_t>(i));
+      c = *end == ',' ? end + 1 : end;
+    }
+    base = picked;
+    queries = static_cast<int>(base.size());
+  }
   std::printf("\n%d queries, 20 obstacles, alpha 2; %s clock, fastest of %d\n", queries,
               gCpuClock ? "thread CPU" : "wall", gRepeat);
   std::printf("%-10s %8s %8s %8s %8s | %10s %10s | %6s %9s %9s %8s\n", "strategy", "p50 ms",
@@ -289,7 +315,7 @@ int main(int argc, char** argv) {
                       {"zero", Heuristic::Zero, kNeverRefine}};
   std::vector<double> firstCost;
   for (const Row& row : rows) {
-    if (!only.empty() && only != "heuristics") break;
+    if (!only.empty() && only != "heuristics" && !(only == "visibility" && &row == rows)) break;
     std::vector<double> t, costOf;
     std::vector<PlanResult> results;
     double mean = 0, expanded = 0, settled = 0;
@@ -333,7 +359,7 @@ int main(int argc, char** argv) {
         std::printf(
             "  query %4zu  %7.3f ms  %6llu expanded  %6llu settled  cost %8.3f  |start - goal| "
             "%6.2f\n",
-            i, t[i], static_cast<unsigned long long>(results[i].expanded),
+            seedOf[i], t[i], static_cast<unsigned long long>(results[i].expanded),
             static_cast<unsigned long long>(results[i].staticSettled), costOf[i],
             distance(base[i].start, base[i].goal));
       }

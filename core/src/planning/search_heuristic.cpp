@@ -306,6 +306,21 @@ void Search::refine(const std::vector<Attachment>& fromStart,
       const BucketQueue::Entry top = bucket.back();
       bucket.pop_back();
       const std::uint32_t u = top.node;
+      // The next two entries' adjacency lists (their first two cache lines) and the two
+      // after them's offsets and spheres, fetched ahead: the first load of a processed node's
+      // list was the refinement's main stall (docs/benchmarks.md; 3 to 5 % off the search).
+      const std::size_t depth = bucket.size();
+      for (std::size_t d = 1; d <= 2 && d <= depth; ++d) {
+        const PlannerIndex::Adjacent* list = adjacent + impl_.adjacentBegin[bucket[depth - d].node];
+        __builtin_prefetch(list);
+        __builtin_prefetch(list + 4);
+      }
+      for (std::size_t d = 3; d <= 4 && d <= depth; ++d) {
+        const std::uint32_t w = bucket[depth - d].node;
+        __builtin_prefetch(&impl_.adjacentBegin[w]);
+        __builtin_prefetch(&impl_.adjacentSplit[w]);
+        __builtin_prefetch(&impl_.nodeSpheres[w]);
+      }
       if (top.cost > cost[u]) continue;  // left behind by an improvement
       ++result_.staticSettled;
       if ((via[u] & kWanted) != 0) {
