@@ -551,6 +551,15 @@ int runPlan(const PlanOptions& o, std::ostream& out, std::ostream& err) {
       if (!o.trajectoryPath.empty())
         out << "wrote " << o.trajectoryPath << " (" << frames.size() << " frames)\n";
     }
+    // A static plan's frames have times, but its obstacles stood still at their places at
+    // time 0: flown at those times past moving obstacles, the camera may meet them (a new
+    // user's exported trajectory came within 0.1 m of one, under its camera radius).
+    if (!o.trajectoryPath.empty() && !o.playTime && ok &&
+        std::any_of(obstacles.begin(), obstacles.end(),
+                    [](const Obstacle& b) { return b.moves(); }))
+      err << "vtp plan: note: " << o.trajectoryPath
+          << "'s frames avoid the obstacles where they are at time 0, not as they move; give "
+             "--time T to fly while they move and replan\n";
     if (exitCode == kExitInternal) err << "vtp plan: " << reason << '\n';
     if (o.check) {
       const int claims = checkClaims(s, j, o.scenario, err);

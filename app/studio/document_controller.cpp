@@ -44,7 +44,12 @@ Scenario DocumentController::scenarioToSave(const BuildSettings& build, const Qu
       ScenarioObstacle o;
       o.center = q.obstacles[k].center;
       o.radius = q.obstacles[k].radius;
-      if (k < obstacles.size()) o.velocity = obstacles[k].velocity;
+      if (k < obstacles.size()) {  // its motion, keyframes moved with a drag (movedTo)
+        const Obstacle moved = movedTo(obstacles[k], q.obstacles[k]);
+        o.velocity = moved.keyframes.empty() ? moved.velocity : Vec3{};  // one motion
+        for (const ObstacleKeyframe& f : moved.keyframes)
+          o.keyframes.push_back({f.t, f.center});
+      }
       sc.obstacles.push_back(o);
     }
   }

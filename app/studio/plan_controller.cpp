@@ -103,7 +103,7 @@ void PlanController::setQuery(const Query& q, const std::vector<Obstacle>& obsta
   obstacles_ = obstacles;
   obstacles_.resize(query_.obstacles.size());
   for (std::size_t k = 0; k < obstacles_.size(); ++k)
-    obstacles_[k].ball = query_.obstacles[k];
+    obstacles_[k] = movedTo(obstacles_[k], query_.obstacles[k]);
   if (countChanged || handles_->handles.empty()) rebuildHandles();
   placeHandles();
   emit queryChanged();
@@ -232,7 +232,11 @@ bool PlanController::setObstacle(int k, double radius, const Vec3& velocity) {
   Query q = query_;
   std::vector<Obstacle> obs = obstacles_;
   q.obstacles[static_cast<std::size_t>(k)].radius = radius;
-  obs[static_cast<std::size_t>(k)].velocity = velocity;
+  Obstacle& o = obs[static_cast<std::size_t>(k)];
+  o.velocity = velocity;
+  // A velocity replaces the keyframes (the panel shows a keyframed obstacle's as 0: editing
+  // its radius keeps them).
+  if (!(velocity == Vec3{})) o.keyframes.clear();
   const PlanQueryState before = state();
   setQuery(q, obs);
   emit edited(QString("Edit obstacle O%1").arg(k), before);

@@ -104,6 +104,10 @@ PlanPanel::PlanPanel(QWidget* parent) : QWidget(parent) {
   obsForm->addRow(obstacles_);
   obsForm->addRow("radius (m)", obstacleRadius_);
   obsForm->addRow("velocity (m/s)", vel);
+  motion_ = new QLabel(this);
+  motion_->setObjectName("plan.motion");
+  motion_->setWordWrap(true);
+  obsForm->addRow(motion_);
   obsForm->addRow(buttons);
 
   metrics_ = new QLabel(this);
@@ -212,6 +216,20 @@ void PlanPanel::showObstacle(int k) {
     velocity_[0]->setValue(o.velocity.x);
     velocity_[1]->setValue(o.velocity.y);
     velocity_[2]->setValue(o.velocity.z);
+  }
+  // A keyframed obstacle shows a velocity of 0: say how it moves instead.
+  if (on && !shownObstacles_[static_cast<std::size_t>(k)].keyframes.empty()) {
+    const auto& f = shownObstacles_[static_cast<std::size_t>(k)].keyframes;
+    motion_->setText(QString("Moves along %1 keyframe%2 (t = %3 to %4 s); a velocity replaces "
+                             "them.")
+                         .arg(f.size())
+                         .arg(f.size() == 1 ? "" : "s")
+                         .arg(f.front().t, 0, 'g', 4)
+                         .arg(f.back().t, 0, 'g', 4));
+    motion_->show();
+  } else {
+    motion_->clear();
+    motion_->hide();
   }
   updating_ = was;
 }

@@ -59,6 +59,7 @@ class PlanPanel : public QWidget {
   QListWidget* obstacles_;
   QDoubleSpinBox* obstacleRadius_;
   QDoubleSpinBox* velocity_[3];
+  QLabel* motion_;  // how a keyframed obstacle moves (its velocity boxes read 0)
   QPushButton* add_;
   QPushButton* delete_;
   QLabel* metrics_;

@@ -51,11 +51,10 @@ std::shared_ptr<PlanRecords> runPlan(const Planner& planner, const Query& q,
     for (const Ball& b : q.obstacles)
       obstacles.push_back(Obstacle{b, {}, {}});
   }
-  // The plan's obstacles are where the query has them (a drag moves them).
-  for (std::size_t k = 0; k < obstacles.size(); ++k) {
-    obstacles[k].ball = q.obstacles[k];
-    obstacles[k].keyframes.clear();
-  }
+  // The plan's obstacles are where the query has them at time 0 (a drag moves them, with
+  // their keyframes).
+  for (std::size_t k = 0; k < obstacles.size(); ++k)
+    obstacles[k] = movedTo(obstacles[k], q.obstacles[k]);
   r->obstacles = obstacles;
   r->result = planner.plan(q, &r->search);
   if (r->result.status == PlanResult::Status::Ok) {
@@ -69,9 +68,8 @@ std::shared_ptr<PlanRecords> runPlan(const Planner& planner, const Query& q,
     cp.keepOut = q.obstacles;
     r->frames = followPath(r->smoothed.points, q.focus, cp);
     // Moving obstacles: the flight, replanning as they move.
-    const bool moving = std::any_of(obstacles.begin(), obstacles.end(), [](const Obstacle& o) {
-      return o.velocity.x != 0.0 || o.velocity.y != 0.0 || o.velocity.z != 0.0;
-    });
+    const bool moving = std::any_of(obstacles.begin(), obstacles.end(),
+                                    [](const Obstacle& o) { return o.moves(); });
     if (moving) {
       FlightParams fp;
       fp.playTime = 6.0;

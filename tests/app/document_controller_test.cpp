@@ -132,6 +132,31 @@ TEST(DocumentController, TheSavedScenarioCarriesTheEditedQueryAndTheBookmarks) {
   EXPECT_EQ(sc.bookmarks[0].name, "top");
 }
 
+// A keyframed obstacle keeps its keyframes in the saved scenario, moved with a drag (the
+// saved file had lost them: the obstacle stood still when the file was opened again).
+TEST(DocumentController, TheSavedScenarioKeepsAKeyframedObstaclesMotion) {
+  QTemporaryDir dir;
+  QSettings settings(dir.filePath("s.ini"), QSettings::IniFormat);
+  DocumentController docs(&settings, nullptr);
+  SceneDocument d;
+  d.name = "maze";
+  d.generator = "maze";
+  d.scenario = Scenario{};
+  docs.replace(d);
+  const Obstacle moving{{{5, 1, 5}, 0.5}, {}, {{0.0, {5, 1, 5}}, {2.0, {7, 1, 5}}}};
+  Query q;
+  q.obstacles = {{{6, 1, 4}, 0.5}};  // dragged by (1, 0, -1) at time 0
+  const Scenario sc = docs.scenarioToSave(BuildSettings{}, q, {moving});
+  ASSERT_EQ(sc.obstacles.size(), 1u);
+  const ScenarioObstacle& o = sc.obstacles[0];
+  EXPECT_EQ(o.velocity, Vec3{});  // one motion: the keyframes
+  ASSERT_EQ(o.keyframes.size(), 2u);
+  EXPECT_EQ(o.keyframes[0].center, (Vec3{6, 1, 4}));
+  EXPECT_EQ(o.keyframes[1].t, 2.0);
+  EXPECT_EQ(o.keyframes[1].center, (Vec3{8, 1, 4}));
+  EXPECT_EQ(o.centerAt(1.0), (Vec3{7, 1, 4}));
+}
+
 TEST(DocumentController, RecentFilesAreNewestFirstWithoutRepeatsAndAtMostTen) {
   QTemporaryDir dir;
   QSettings settings(dir.filePath("s.ini"), QSettings::IniFormat);

@@ -112,6 +112,7 @@ class PlanGuiTest : public QObject {
   void aStageExportsAsAVideoAndCancelLeavesNoFile();
   void cameraBookmarksAreSavedWithTheScenario();
   void aRefusedMoveShowsTheNodeWhereItStays();
+  void theCameraViewShowsTheObstaclesAtTheFramesTimeOnly();
 
  private:
   QString scenario() const { return QDir(scenariosFolder()).filePath("maze-plan.json"); }
@@ -873,6 +874,58 @@ void PlanGuiTest::aRefusedMoveShowsTheNodeWhereItStays() {
   QVERIFY2(!near(stay, refusedMark), "the refused mark over the node");
   QVERIFY2(near(target, refusedMark), "no refused-target mark at the target");
   QVERIFY2(!near(target, palette::kHit), "a node mark at the refused target");
+}
+
+// The camera view (the inset) shows a flight's obstacles where they are at the frame's time,
+// and not also where they were at time 0 (a new user saw maze-plan's O0 twice in it).
+void PlanGuiTest::theCameraViewShowsTheObstaclesAtTheFramesTimeOnly() {
+  window_->stageBar()->setStage("camera");
+  waitForPlan();
+  PlanView& pv = window_->planController()->view();
+  const PlanRecords& plan = *pv.plan();
+  QVERIFY(!plan.flightFrames.empty());  // maze-plan's O0 moves: a flight
+  window_->setStep(pv.lastStep());
+  QVERIFY(!window_->grabView().isNull());
+  const double t = plan.cameraFrames().back().t;
+  const std::vector<Ball> now = obstaclesAt(plan.obstacles, t);
+  // The balls drawn in the inset, by their bounds.
+  std::vector<Ball> drawn;
+  vtkRendererCollection* renderers = window_->viewWidget()->renderWindow()->GetRenderers();
+  renderers->InitTraversal();
+  int insets = 0;
+  while (vtkRenderer* r = renderers->GetNextItem()) {
+    const double* vp = r->GetViewport();
+    if (!(vp[2] < 0.5 && vp[3] < 0.5) || !r->GetDraw()) continue;  // not the inset
+    ++insets;
+    vtkPropCollection* props = r->GetViewProps();
+    props->InitTraversal();
+    while (vtkProp* p = props->GetNextProp())
+      if (auto* a = vtkActor::SafeDownCast(p); a != nullptr && a->GetVisibility()) {
+        const double* b = a->GetBounds();
+        const Vec3 half{(b[1] - b[0]) / 2, (b[3] - b[2]) / 2, (b[5] - b[4]) / 2};
+        if (std::abs(half.x - half.y) < 1e-3 * half.x && std::abs(half.x - half.z) < 1e-3 * half.x)
+          drawn.push_back({{(b[0] + b[1]) / 2, (b[2] + b[3]) / 2, (b[4] + b[5]) / 2}, half.x});
+      }
+  }
+  QCOMPARE(insets, 1);
+  auto shown = [&](const Vec3& c, double radius) {
+    return std::any_of(drawn.begin(), drawn.end(), [&](const Ball& d) {
+      return distance(d.center, c) < 1e-2 * radius && std::abs(d.radius - radius) < 2e-2 * radius;
+    });
+  };
+  int moved = 0;
+  for (std::size_t k = 0; k < now.size(); ++k) {
+    const Ball& atZero = plan.query.obstacles[k];
+    QVERIFY2(shown(now[k].center, now[k].radius),
+             qPrintable(QString("O%1 not in the camera view at t = %2 s").arg(k).arg(t)));
+    if (distance(now[k].center, atZero.center) <= 2.0 * atZero.radius) continue;
+    ++moved;
+    QVERIFY2(
+        !shown(atZero.center, atZero.radius) &&
+            !shown(atZero.center, atZero.radius + plan.query.cameraRadius),
+        qPrintable(QString("O%1 also drawn in the camera view where it was at time 0").arg(k)));
+  }
+  QVERIFY(moved >= 1);  // else the test shows nothing
 }
 
 int main(int argc, char** argv) {

@@ -209,25 +209,47 @@ void PlanMatchesCliTest::theWindowsPathIsVtpPlansOnARealScene() {
                          {{{"center", point(start + (goal - start) * 0.5)},
                            {"radius", 0.3},
                            {"velocity", {0.3, 0.0, 0.0}}}}}};
-    const QString scenario = dir.filePath("flight.json");
-    QVERIFY(writeJson(scenario, s));
-    const QByteArray out = runVtp({"plan", scenario, "--json", "--time", "6"}, code);
-    QCOMPARE(code, 0);
-    const nlohmann::json cli = nlohmann::json::parse(out.toStdString());
-    const PlanRecords* planned = nullptr;
-    planInTheWindow(window, scenario, "camera", planned);
-    QVERIFY(planned != nullptr);
-    const PlanRecords& gui = *planned;
-    PlanController* pc = window.planController();
-    QVERIFY(gui.flightMetrics.has_value());
-    QCOMPARE(gui.flightMetrics->length, cli["metrics"]["length"].get<double>());
-    QCOMPARE(gui.flightMetrics->visibility, cli["metrics"]["visibility"].get<double>());
-    QCOMPARE(static_cast<double>(gui.flightExpanded), cli["metrics"]["expanded"].get<double>());
-    char flightText[64];
-    std::snprintf(flightText, sizeof flightText, "flight %.2f m",
-                  cli["metrics"]["length"].get<double>());
-    const std::string counts = pc->view().countsText();
-    QVERIFY2(counts.find(flightText) != std::string::npos, counts.c_str());
+    // The same with a second obstacle that moves along keyframes, and with that one alone
+    // (the GUI had dropped keyframes: it flew the first past a still second, and with the
+    // second alone it flew nothing).
+    const Vec3 mid = start + (goal - start) * 0.5;
+    const nlohmann::json keyframed = {
+        {"center", point(mid + Vec3{0.0, 0.0, 0.8})},
+        {"radius", 0.3},
+        {"keyframes",
+         {{{"t", 0.0}, {"center", point(mid + Vec3{0.0, 0.0, 0.8})}},
+          {{"t", 3.0}, {"center", point(mid + Vec3{-0.8, 0.0, 0.0})}},
+          {{"t", 6.0}, {"center", point(mid + Vec3{0.0, 0.0, -0.8})}}}}};
+    nlohmann::json both = s, keyframesOnly = s;
+    both["obstacles"].push_back(keyframed);
+    keyframesOnly["obstacles"] = nlohmann::json::array({keyframed});
+    const std::pair<const char*, nlohmann::json> flights[] = {
+        {"flight.json", s},
+        {"flight_keyframes.json", both},
+        {"flight_keyframes_only.json", keyframesOnly}};
+    for (const auto& [file, scenarioJson] : flights) {
+      const QString scenario = dir.filePath(file);
+      QVERIFY(writeJson(scenario, scenarioJson));
+      const QByteArray out = runVtp({"plan", scenario, "--json", "--time", "6"}, code);
+      QCOMPARE(code, 0);
+      const nlohmann::json cli = nlohmann::json::parse(out.toStdString());
+      const PlanRecords* planned = nullptr;
+      planInTheWindow(window, scenario, "camera", planned);
+      QVERIFY(planned != nullptr);
+      const PlanRecords& gui = *planned;
+      PlanController* pc = window.planController();
+      QVERIFY2(gui.flightMetrics.has_value(), file);
+      QCOMPARE(gui.flightMetrics->length, cli["metrics"]["length"].get<double>());
+      QCOMPARE(gui.flightMetrics->visibility, cli["metrics"]["visibility"].get<double>());
+      QCOMPARE(static_cast<double>(gui.flightExpanded), cli["metrics"]["expanded"].get<double>());
+      QCOMPARE(static_cast<double>(gui.flightEdgesTested),
+               cli["metrics"]["edges_tested"].get<double>());
+      char flightText[64];
+      std::snprintf(flightText, sizeof flightText, "flight %.2f m",
+                    cli["metrics"]["length"].get<double>());
+      const std::string counts = pc->view().countsText();
+      QVERIFY2(counts.find(flightText) != std::string::npos, counts.c_str());
+    }
   }
   QVERIFY(compared >= 4);
   QVERIFY(withMaps >= 1);  // else the GUI's extra maps were never in play

@@ -168,6 +168,15 @@ TEST(PlanCli, TrajectoryCsvAndAFlightWithAMovingObstacle) {
   const ProcessResult still = runVtp(
       {"plan", file, "--json", "--cache", dir + "/maze.vtpmap", "--trajectory", dir + "/s.csv"});
   ASSERT_EQ(still.exitCode, 0) << still.err;
+  // Its frames have times but passed the obstacle where it is at time 0: said (a new user's
+  // exported trajectory came within 0.1 m of a moving obstacle, "ok" and nothing said);
+  // with --time, and without --trajectory, nothing to say.
+  EXPECT_NE(still.err.find("s.csv's frames avoid the obstacles where they are at time 0, not as "
+                           "they move; give --time T"),
+            std::string::npos)
+      << still.err;
+  EXPECT_EQ(r.err.find("not as they move"), std::string::npos) << r.err;
+  EXPECT_EQ(rushed.err.find("not as they move"), std::string::npos) << rushed.err;
   const nlohmann::json c = nlohmann::json::parse(still.out)["camera"];
   ASSERT_TRUE(c.is_object()) << still.out;
   EXPECT_TRUE(c["reached_goal"].get<bool>()) << c;
@@ -237,8 +246,10 @@ TEST(PlanCli, BadInputExitsTwoAndNoPathExitsThree) {
 
   // --trajectory says this run's result: no path, no frames (an earlier run's were kept).
   const std::string csv = dir + "/trajectory.csv";
-  ASSERT_EQ(runVtp({"plan", file, "--cache", dir + "/maze.vtpmap", "--trajectory", csv}).exitCode,
-            0);
+  const ProcessResult wrote =
+      runVtp({"plan", file, "--cache", dir + "/maze.vtpmap", "--trajectory", csv});
+  ASSERT_EQ(wrote.exitCode, 0) << wrote.err;
+  EXPECT_EQ(wrote.err.find("not as they move"), std::string::npos) << wrote.err;  // none moves
   ASSERT_GT(readText(csv).size(), 100u);
   EXPECT_EQ(runVtp({"plan", walled, "--cache", dir + "/maze.vtpmap", "--trajectory", csv}).exitCode,
             3);

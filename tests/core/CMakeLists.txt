@@ -79,6 +79,7 @@ vtp_add_test(vtp_planning_test
     planning/search_record_test.cpp
     planning/search_replay_test.cpp
     planning/open_set_test.cpp
+    planning/obstacle_motion_test.cpp
   LABELS unit
   LIBS vtp_core)
 target_compile_definitions(vtp_planning_test PRIVATE

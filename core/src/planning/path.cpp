@@ -18,6 +18,21 @@ Ball Obstacle::at(double time) const {
   return {lerp(a.center, b.center, u), ball.radius};
 }
 
+bool Obstacle::moves() const {
+  if (keyframes.empty()) return velocity.x != 0.0 || velocity.y != 0.0 || velocity.z != 0.0;
+  return std::any_of(keyframes.begin(), keyframes.end(), [&](const ObstacleKeyframe& k) {
+    return !(k.center == keyframes.front().center);
+  });
+}
+
+Obstacle movedTo(Obstacle o, const Ball& atZero) {
+  const Vec3 shift = atZero.center - o.at(0.0).center;
+  for (ObstacleKeyframe& k : o.keyframes)
+    k.center = k.center + shift;
+  o.ball = atZero;
+  return o;
+}
+
 std::vector<Ball> obstaclesAt(const std::vector<Obstacle>& obstacles, double time) {
   std::vector<Ball> out;
   out.reserve(obstacles.size());

@@ -81,8 +81,16 @@ void PlanView::Impl::drawCamera() {
   // (GetViewProps, not GetActors: that one updates billboard labels, which needs a window.)
   // The camera's own marks (its point, view line, trajectory) would sit in its eye.
   std::vector<vtkProp*> own;
-  for (const char* n : {"camera", "view direction", "line of sight", "view frustum",
-                        "view frustum faces", "trajectory", "smoothed path"})
+  std::vector<std::string> ownNames = {"camera",       "view direction",     "line of sight",
+                                       "view frustum", "view frustum faces", "trajectory",
+                                       "smoothed path"};
+  // In a flight the camera sees the obstacles where they are at the frame's time only, not
+  // also where they were at time 0.
+  if (flight)
+    for (std::size_t k = 0; k < plan->query.obstacles.size(); ++k)
+      for (const char* part : {"", " inflated"})
+        ownNames.push_back("obstacle " + std::to_string(k) + part);
+  for (const std::string& n : ownNames)
     if (Layer* l = layers.find(n))
       for (const auto& p : l->props())
         own.push_back(p.Get());

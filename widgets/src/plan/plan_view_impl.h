@@ -51,7 +51,9 @@ inline constexpr Color kTexelVisible = rgb(0x009E73);
 inline constexpr Color kTexelStatic = rgb(0x4A4A4A);
 inline constexpr Color kTexelFrustum = rgb(0xE69F00);
 inline constexpr Color kSubDivide = rgb(0x56B4E9);  // sky blue: not the focus's purple
-inline constexpr Color kConic = rgb(0xFFFFFF);      // a frustum's cut of a disk's plane, on texels
+// The points earlier subDivides froze: Okabe-Ito blue, darker than this subDivide's.
+inline constexpr Color kFrozen = rgb(0x0072B2);
+inline constexpr Color kConic = rgb(0xFFFFFF);  // a frustum's cut of a disk's plane, on texels
 inline constexpr Color kTimelineSeen = rgb(0x009E73);
 inline constexpr Color kTimelineHidden = rgb(0x7A7F88);  // grey: not seen (not an obstacle)
 

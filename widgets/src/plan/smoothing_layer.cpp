@@ -35,8 +35,8 @@ void PlanView::Impl::drawSmoothing() {
   entries.push_back({"coarse path", kClosed});
   entries.push_back({"path after this step", palette::kHighlight});
   if (!frozen.empty()) {
-    layers.addPoints("subDivide points", frozen, 1.2).color(kSubDivide);
-    entries.push_back({"frozen subDivide points", kSubDivide});
+    layers.addPoints("subDivide points", frozen, 1.2).color(kFrozen);
+    entries.push_back({"frozen subDivide points", kFrozen});
   }
   static const char* kinds[] = {"move", "skip", "subDivide", "rejected move"};
   if (current != nullptr) {

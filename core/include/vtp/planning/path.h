@@ -39,7 +39,14 @@ struct Obstacle {
   Vec3 velocity;                            // used when keyframes is empty
   std::vector<ObstacleKeyframe> keyframes;  // strictly increasing t
   Ball at(double time) const;
+  // Whether it ever leaves its place at time 0 (a velocity, or keyframes that differ).
+  bool moves() const;
 };
+
+// The obstacle with its ball at time 0 put at `atZero` (and its radius taken from it): a
+// keyframed obstacle's keyframes move by the same displacement, so that an obstacle dragged
+// in the GUI takes its motion with it; a velocity goes on from the new place.
+Obstacle movedTo(Obstacle o, const Ball& atZero);
 
 // The obstacles' balls at one time.
 std::vector<Ball> obstaclesAt(const std::vector<Obstacle>& obstacles, double time);
