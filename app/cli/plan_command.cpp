@@ -22,6 +22,7 @@
 #include "vtp/planning/metrics.h"
 #include "vtp/planning/planner.h"
 #include "vtp/roadmap/build_roadmap.h"
+#include "vtp/roadmap/scene_scale.h"
 #include "vtp/scene/ray_scene.h"
 #include "vtp/smoothing/smoother.h"
 #include "vtp/support/file_paths.h"
@@ -341,6 +342,8 @@ int runPlan(const PlanOptions& o, std::ostream& out, std::ostream& err) {
     measure.scene = &scene;
     measure.focus = s.focus;
     measure.obstacles = obstacles;
+    const double unit = lengthUnitOf(map.params);  // the scene's (scene_scale.h)
+    measure.lengthUnit = unit;
 
     Json j;
     PlanResult plan;
@@ -391,6 +394,7 @@ int runPlan(const PlanOptions& o, std::ostream& out, std::ostream& err) {
         smoothingMs = sm.ms;
         path = sm.points;
         CameraParams cp;
+        cp.settleTolerance *= unit;
         if (o.duration) cp.duration = *o.duration;
         cp.validator = &validator;
         for (const Obstacle& ob : obstacles)

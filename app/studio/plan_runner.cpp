@@ -9,6 +9,7 @@
 #include "vtp/geometry/segment.h"
 #include "vtp/planning/certificate.h"
 #include "vtp/planning/metrics.h"
+#include "vtp/roadmap/scene_scale.h"
 #include "vtp/scene/motion_validator.h"
 #include "vtp/scene/ray_scene.h"
 #include "vtp/smoothing/smoother.h"
@@ -63,7 +64,9 @@ std::shared_ptr<PlanRecords> runPlan(const Planner& planner, const Query& q,
     r->smoothed = smoothPath(r->result.coarse, smoothingContext(planner, q), sp, &r->smoothing);
     // The camera keeps the camera radius (the guard of camera_controller.h).
     const MotionValidator validator(planner.scene(), planner.roadmap().domain, q.cameraRadius);
+    const double unit = lengthUnitOf(planner.roadmap().params);  // the scene's (scene_scale.h)
     CameraParams cp;
+    cp.settleTolerance *= unit;
     cp.validator = &validator;
     cp.keepOut = q.obstacles;
     r->frames = followPath(r->smoothed.points, q.focus, cp);
@@ -86,6 +89,7 @@ std::shared_ptr<PlanRecords> runPlan(const Planner& planner, const Query& q,
         fm.scene = &planner.scene();
         fm.focus = q.focus;
         fm.obstacles = obstacles;
+        fm.lengthUnit = unit;
         std::vector<Vec3> points;
         for (const CameraFrame& f : flight.frames) {
           points.push_back(f.position);
@@ -121,6 +125,7 @@ std::shared_ptr<PlanRecords> runPlan(const Planner& planner, const Query& q,
     MetricsInput mi;
     mi.scene = &planner.scene();
     mi.focus = q.focus;
+    mi.lengthUnit = unit;
     for (const Ball& b : q.obstacles)
       mi.obstacles.push_back(Obstacle{b, {}, {}});
     const std::vector<Vec3> coarse = pathPoints(r->result.coarse);

@@ -504,5 +504,71 @@ TEST(PlanCli, CheckNamesEveryClaimThatDoesNotHold) {
   EXPECT_NE(bad.err.find("expect.status"), std::string::npos) << bad.err;
 }
 
+// A scene in other units is planned, smoothed and measured alike (issue 11, item 4): a real
+// house nobody here modelled, in metres and scaled by 1000 and by 0.001 with every length of
+// the scenario scaled alike, gives the same path scaled, the same visibility and the same
+// camera frames, and so does a flight past a moving obstacle. (The smoothing and the metrics
+// had fixed lengths in metres: the millimetre house was smoothed to 8 points against 12.)
+TEST(PlanCli, AScaledSceneIsPlannedSmoothedAndMeasuredAlike) {
+  const std::string house = std::string(VTP_SHARED_SCENES_DIR) + "/small_house_walls.dae";
+  if (!std::ifstream(house).good()) GTEST_SKIP() << "no shared scenes at " << VTP_SHARED_SCENES_DIR;
+  const std::string dir = freshTempDir("plan_cli_scaled");
+  auto scaled = [](const std::vector<double>& p, double s) {
+    return nlohmann::json::array({p[0] * s, p[1] * s, p[2] * s});
+  };
+  auto plan = [&](double s, bool flight) {
+    nlohmann::json j = {{"scene", {{"file", house}, {"scale", s}}},
+                        {"camera_radius", 0.15 * s},
+                        {"focus", scaled({-6.0, 1.2, 1.0}, s)},
+                        {"start", scaled({1.0, 1.5, -4.8}, s)},
+                        {"goal", scaled({8.5, 1.5, 4.8}, s)},
+                        {"alpha", 2.0},
+                        {"strategy", "hull"},
+                        {"obstacles",
+                         {{{"center", scaled({0.5, 1.2, -2.0}, s)},
+                           {"radius", 0.4 * s},
+                           {"velocity", scaled({0.3, 0.0, 0.0}, s)}}}}};
+    const std::string name = "house_x" + std::to_string(s);
+    writeText(dir + "/" + name + ".json", j.dump(1));
+    std::vector<std::string> args = {"plan", dir + "/" + name + ".json", "--json", "--cache",
+                                     dir + "/" + name + ".vtpmap"};
+    if (flight) args.insert(args.end(), {"--time", "3"});
+    const ProcessResult r = runVtp(args);
+    EXPECT_EQ(r.exitCode, 0) << name << ": " << r.err;
+    return r.exitCode == 0 ? nlohmann::json::parse(r.out) : nlohmann::json::object();
+  };
+  for (const bool flight : {false, true}) {
+    const nlohmann::json one = plan(1.0, flight);
+    ASSERT_TRUE(one.contains("path")) << one;
+    for (const double s : {1000.0, 0.001}) {
+      if (flight && s < 1.0) continue;  // one flight suffices
+      const nlohmann::json j = plan(s, flight);
+      ASSERT_TRUE(j.contains("path")) << "x" << s;
+      const std::string what = std::string(flight ? "flight" : "plan") + " x" + std::to_string(s);
+      ASSERT_EQ(j["path"].size(), one["path"].size()) << what;
+      for (std::size_t k = 0; k < one["path"].size(); ++k)
+        for (int i = 0; i < 3; ++i)
+          EXPECT_NEAR(j["path"][k][i].get<double>(), one["path"][k][i].get<double>() * s, 1e-7 * s)
+              << what << ", point " << k;
+      const nlohmann::json &m = j["metrics"], &m1 = one["metrics"];
+      EXPECT_NEAR(m["length"].get<double>(), m1["length"].get<double>() * s, 1e-9 * s) << what;
+      EXPECT_EQ(m["visibility"].get<double>(), m1["visibility"].get<double>()) << what;
+      EXPECT_NEAR(m["clearance_static"].get<double>(), m1["clearance_static"].get<double>() * s,
+                  1e-7 * s)
+          << what;
+      EXPECT_NEAR(m["clearance_obstacles"].get<double>(),
+                  m1["clearance_obstacles"].get<double>() * s, 1e-7 * s)
+          << what;
+      EXPECT_NEAR(m["smoothness"].get<double>() * s, m1["smoothness"].get<double>(),
+                  1e-6 * m1["smoothness"].get<double>())
+          << what;
+      EXPECT_EQ(m["expanded"], m1["expanded"]) << what;
+      if (!flight) {
+        EXPECT_EQ(j["camera"]["frames"], one["camera"]["frames"]) << what;
+      }
+    }
+  }
+}
+
 }  // namespace
 }  // namespace vtp::test

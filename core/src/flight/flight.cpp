@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "vtp/roadmap/scene_scale.h"
+
 namespace vtp {
 
 SmoothingContext smoothingContext(const Planner& planner, const Query& query) {
@@ -11,6 +13,7 @@ SmoothingContext smoothingContext(const Planner& planner, const Query& query) {
   c.scene = &planner.scene();
   c.focus = query.focus;
   c.cameraRadius = query.cameraRadius;
+  c.lengthUnit = lengthUnitOf(planner.roadmap().params);
   for (const Ball& b : query.obstacles)
     c.obstacles.push_back(inflated(b, query.cameraRadius));
   c.frusta = shadowFrusta(query.focus, query.obstacles);

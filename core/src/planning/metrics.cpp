@@ -111,10 +111,12 @@ PathMetrics measurePath(std::span<const Vec3> path, const MetricsInput& in,
   m.length = loc.cum.back();
 
   // Visibility: equal arc-length pieces, one ray (and the obstacle balls) per middle.
-  const int n = m.length > 0.0
-                    ? std::clamp(static_cast<int>(std::ceil(m.length / params.visibilityStep)), 1,
-                                 std::max(1, params.maxVisibilitySamples))
-                    : 1;
+  const int n =
+      m.length > 0.0
+          ? std::clamp(
+                static_cast<int>(std::ceil(m.length / (params.visibilityStep * in.lengthUnit))), 1,
+                std::max(1, params.maxVisibilitySamples))
+          : 1;
   std::vector<Vec3> samples(static_cast<std::size_t>(n)), focus(samples.size(), in.focus);
   std::vector<double> sampleTimes(samples.size());
   for (int k = 0; k < n; ++k)
@@ -137,7 +139,7 @@ PathMetrics measurePath(std::span<const Vec3> path, const MetricsInput& in,
   m.visibility = static_cast<double>(visible) / n;
   m.visibilitySamples = n;
 
-  m.clearanceStatic = staticClearance(scene, path, params.clearanceCap);
+  m.clearanceStatic = staticClearance(scene, path, params.clearanceCap * in.lengthUnit);
   m.clearanceObstacles = obstacleClearance(path, in.obstacles, in.times, in.startTime);
 
   // Smoothness: total absolute turning over the length.

@@ -90,11 +90,19 @@ struct Point {
   bool movable = false;  // has a disk and is neither start nor goal
 };
 
+// The parameters' lengths in the scene's unit (SmoothingContext::lengthUnit).
+SmoothingParams inUnit(SmoothingParams p, double unit) {
+  p.threshold *= unit;
+  p.subdivideMinLength *= unit;
+  p.adaptedFrustumSlack *= unit;
+  return p;
+}
+
 class Smoother {
  public:
   Smoother(const CoarsePath& coarse, const SmoothingContext& ctx, const SmoothingParams& params,
            SmoothingRecord* record)
-      : coarse_(coarse), ctx_(ctx), params_(params), record_(record) {
+      : coarse_(coarse), ctx_(ctx), params_(inUnit(params, ctx.lengthUnit)), record_(record) {
     const std::size_t n = coarse_.nodes.size();
     maps_.resize(n);
     mapDone_.assign(n, false);
@@ -374,10 +382,10 @@ class Smoother {
   }
 
   // The nearest point outside every frustum and inflated obstacle (a few rounds of pushing
-  // out of whichever contains the point, by a 1 mm margin; the last round may still be
-  // inside when the regions overlap).
+  // out of whichever contains the point, by a margin of 1 mm in a metre scene; the last round may
+  // still be inside when the regions overlap).
   Vec3 pushOut(Vec3 p) const {
-    constexpr double kMargin = 1e-3;
+    const double margin = 1e-3 * ctx_.lengthUnit;
     for (int round = 0; round < 8; ++round) {
       bool moved = false;
       for (const ShadowFrustum& f : ctx_.frusta) {
@@ -390,9 +398,9 @@ class Smoother {
         const double c = f.cone.cosHalfAngle, sn = std::sqrt(std::max(0.0, 1.0 - c * c));
         // Lateral surface: foot on the boundary line, then outward along its normal.
         const Vec3 w = a * c + r * sn, out = r * c - a * sn;
-        const Vec3 lateral = f.cone.vertex + w * std::max(0.0, dot(q, w)) + out * kMargin;
+        const Vec3 lateral = f.cone.vertex + w * std::max(0.0, dot(q, w)) + out * margin;
         // Near plane: back toward the focus just past the touching circle's plane.
-        const Vec3 front = p - a * (along - f.nearOffset + kMargin);
+        const Vec3 front = p - a * (along - f.nearOffset + margin);
         p = distanceSquared(lateral, p) <= distanceSquared(front, p) ? lateral : front;
         moved = true;
       }
@@ -400,7 +408,7 @@ class Smoother {
         const Vec3 d = p - o.center;
         const double l = length(d);
         if (l > o.radius) continue;
-        p = o.center + (l > 0.0 ? d / l : Vec3{0, 0, 1}) * (o.radius + kMargin);
+        p = o.center + (l > 0.0 ? d / l : Vec3{0, 0, 1}) * (o.radius + margin);
         moved = true;
       }
       if (!moved) break;
@@ -476,12 +484,13 @@ class Smoother {
     return l;
   }
 
-  // Fraction of samples (about every 0.1 m, at most 32 per segment) that see the focus past
-  // the static geometry.
+  // Fraction of samples (about every 0.1 m in a metre scene, at most 32 per segment) that
+  // see the focus past the static geometry.
   double staticVisible(const std::vector<Vec3>& chain) const {
     std::vector<Vec3> from;
     for (std::size_t k = 0; k + 1 < chain.size(); ++k) {
-      const int n = std::clamp(static_cast<int>(distance(chain[k], chain[k + 1]) / 0.1), 1, 32);
+      const int n = std::clamp(
+          static_cast<int>(distance(chain[k], chain[k + 1]) / (0.1 * ctx_.lengthUnit)), 1, 32);
       for (int q = 0; q < n; ++q)
         from.push_back(lerp(chain[k], chain[k + 1], (q + 0.5) / n));
     }
@@ -584,7 +593,7 @@ class Smoother {
 
   const CoarsePath& coarse_;
   const SmoothingContext& ctx_;
-  const SmoothingParams& params_;
+  const SmoothingParams params_;  // lengths in the scene unit (inUnit)
   SmoothingRecord* record_;
   std::vector<Point> points_;
   std::vector<std::optional<OcclusionMap>> maps_;

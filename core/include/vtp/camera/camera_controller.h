@@ -44,7 +44,7 @@ struct CameraParams {
   double frameRate = 30.0;         // frames per second
   double positionHalfLife = 0.15;  // spring response (s) of the position
   double lookHalfLife = 0.25;      // spring response (s) of the look-at point
-  double settleTolerance = 1e-4;   // metres
+  double settleTolerance = 1e-4;   // metres in a metre scene (scale it by the scene's unit)
   double maxSettle = 3.0;          // seconds sampled past the duration at most
   // Where the springs start; default: at rest, the position at the path's start and the
   // look-at on the focus.

@@ -11,10 +11,11 @@
 
 namespace vtp {
 
+// Lengths in the scene's unit (MetricsInput::lengthUnit; metres in a metre scene).
 struct MetricsParams {
-  double visibilityStep = 0.05;     // arc length between visibility samples (m)
+  double visibilityStep = 0.05;     // arc length between visibility samples
   int maxVisibilitySamples = 2000;  // the step grows so that the count stays within this
-  double clearanceCap = 1e3;        // distances beyond this are reported as this (m)
+  double clearanceCap = 1e3;        // distances beyond this are reported as this
 };
 
 struct PathMetrics {
@@ -38,6 +39,9 @@ struct MetricsInput {
   // Time at each path vertex (linear in between), or empty: every point at startTime.
   std::vector<double> times;
   double startTime = 0.0;
+  // The scene's length unit (lengthUnitOf, roadmap/scene_scale.h): MetricsParams' lengths
+  // are in it.
+  double lengthUnit = 1.0;
 };
 
 // Visibility: a sample sees the focus when the segment to it is blocked neither by the

@@ -35,12 +35,13 @@
 namespace vtp {
 
 struct SmoothingParams {
-  int texels = 32;          // occlusion map resolution (texels per side)
-  double threshold = 1e-3;  // stop when the largest move is below this (metres)
+  int texels = 32;  // occlusion map resolution (texels per side)
+  // Lengths in the scene's unit (SmoothingContext::lengthUnit; metres in a metre scene).
+  double threshold = 1e-3;  // stop when the largest move is below this
   int maxIterations = 50;
   int subdivideDepth = 4;            // recursion cap of subDivide
   double subdivideMinLength = 1e-2;  // subDivide's "threshold reached": shorter halves stop
-  // Frustum-covered length (metres) a subDivide result may add: the thesis accepts "some
+  // Frustum-covered length a subDivide result may add: the thesis accepts "some
   // smaller segment parts still intersecting the cone" (texel resolution, chords).
   double adaptedFrustumSlack = 0.05;
   bool allowSkips = true;
@@ -57,6 +58,9 @@ struct SmoothingContext {
   std::vector<Ball> obstacles;        // inflated by the camera radius
   std::vector<ShadowFrustum> frusta;  // of the (uninflated) obstacles from the focus
   double cameraRadius = 0.1;
+  // The scene's length unit (lengthUnitOf, roadmap/scene_scale.h): SmoothingParams' lengths
+  // (threshold, subdivideMinLength, adaptedFrustumSlack) and the push-out margin are in it.
+  double lengthUnit = 1.0;
   // The focus sphere of SPEC 3; kNoIndex: found here (the containing sphere with the
   // nearest center, else the nearest sphere).
   std::uint32_t focusSphere = kNoIndex;
