@@ -14,6 +14,7 @@ add_library(vtp_core
   src/geometry/case_claims.cpp
   src/geometry/random_cases.cpp
   src/support/file_paths.cpp
+  src/support/json_checks.cpp
   src/io/png_image.cpp
   src/io/image_compare.cpp
   src/io/screenshot_text.cpp

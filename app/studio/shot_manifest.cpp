@@ -8,6 +8,7 @@
 #include "studio_options.h"
 #include "vtp/support/file_paths.h"
 #include "vtp/support/input_error.h"
+#include "vtp/support/json_checks.h"
 #include "vtp/support/json_error_text.h"
 
 namespace vtp::studio {
@@ -54,6 +55,9 @@ std::vector<Shot> readShotManifest(const std::string& path) {
   json root;
   if (const auto u = jsonNumberOutOfRange(text)) fail("", *u);
   if (const auto d = jsonNestedTooDeep(text)) fail("", *d);
+  // A key twice (the last won in silence: "stage" spheres then camera rendered the camera),
+  // a NUL byte (the rest was dropped): the eighth hostile campaign.
+  if (const auto o = jsonReadsOtherwise(text)) fail("", *o);
   try {
     root = json::parse(text);
   } catch (const json::exception& e) {
@@ -61,6 +65,9 @@ std::vector<Shot> readShotManifest(const std::string& path) {
   }
   if (!root.is_object() || !root.contains("shots") || !root["shots"].is_array())
     fail("", "expected an object with an array \"shots\"");
+  for (const auto& item : root.items())
+    if (item.key() != "shots")
+      fail("", "field \"" + item.key() + "\": unknown (a manifest holds \"shots\" only)");
   const std::filesystem::path base = std::filesystem::path(path).parent_path();
   std::vector<Shot> shots;
   std::set<std::string> names;

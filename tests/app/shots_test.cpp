@@ -82,6 +82,14 @@ TEST(ShotManifest, MistakesAreNamedByShotAndField) {
   for (const Case& c : std::initializer_list<Case>{
            {"{", "malformed JSON"},
            {R"({"shots": []})", "no shots"},
+           // The eighth hostile campaign: a key twice (the last won in silence), another
+           // top-level key, a NUL byte (the rest dropped).
+           {R"({"shots": [{"name": "a", "scenario": "x", "stage": "spheres", "stage": "camera"}]})",
+            "key \"stage\" twice in the same object (inside \"shots\")"},
+           {R"({"shots": [{"name": "a", "scenario": "x"}], "shots": []})",
+            "key \"shots\" twice in the same object"},
+           {R"({"shots": [{"name": "a", "scenario": "x"}], "shot": []})",
+            "field \"shot\": unknown (a manifest holds \"shots\" only)"},
            {R"({"shots": [{"scenario": "x"}]})", "shot #1: field \"name\": missing"},
            {R"({"shots": [{"name": "../x", "scenario": "x"}]})", "is not a file stem"},
            // Another shot's difference picture (compare-dir deleted it as a stale diff).
@@ -114,6 +122,11 @@ TEST(ShotManifest, MistakesAreNamedByShotAndField) {
     const std::string m = refusal(c.body);
     EXPECT_NE(m.find(c.expected), std::string::npos) << c.body << "\n -> " << m;
   }
+  // A second shot after a NUL byte: nlohmann's parse stopped at the NUL and rendered one.
+  const std::string nul = std::string(R"({"shots": [{"name": "a", "scenario": "x"}]})") + '\0' +
+                          R"(, {"name": "b", "scenario": "y"}]})";
+  const std::string m = refusal(nul);
+  EXPECT_NE(m.find("a NUL byte at line 1, column 44: not JSON text"), std::string::npos) << m;
 }
 
 // Needs an X server (label gui).

@@ -28,6 +28,22 @@ class CaseReader {
     throw InputError("case " + caseName_ + ": field \"" + field + "\": " + what);
   }
 
+  // A field the reader does not know is refused, with the known ones: a typo "parnet"
+  // took the sphere strategy's parent ball away in silence (the eighth hostile campaign).
+  void onlyKnown(const json& obj, const std::string& path,
+                 std::initializer_list<const char*> known) const {
+    if (!obj.is_object()) fail(path, "expected an object");
+    for (const auto& item : obj.items()) {
+      if (std::any_of(known.begin(), known.end(), [&](const char* k) { return item.key() == k; }))
+        continue;
+      std::string list;
+      for (const char* k : known)
+        list += std::string(list.empty() ? "" : ", ") + k;
+      fail(path.empty() ? item.key() : path + "." + item.key(),
+           "unknown field (known: " + list + ")");
+    }
+  }
+
   const json& member(const json& obj, const std::string& key, const std::string& path) const {
     if (!obj.is_object()) fail(path, "expected an object");
     const auto it = obj.find(key);
@@ -79,15 +95,20 @@ class CaseReader {
     const double l = length(n);
     d.normal = l > 1e-150 && l < 1e150 ? normalized(n) : normalized(n / big);
     d.radius = radius(obj, path);
+    onlyKnown(obj, path, {"center", "normal", "radius"});  // (a missing one named first)
     return d;
   }
 
   Ball ball(const json& obj, const std::string& path) const {
-    return {vec3(member(obj, "center", path), path + ".center"), radius(obj, path)};
+    const Ball b{vec3(member(obj, "center", path), path + ".center"), radius(obj, path)};
+    onlyKnown(obj, path, {"center", "radius"});
+    return b;
   }
 
   Vec3 point(const json& obj, const std::string& path) const {
-    return vec3(member(obj, "point", path), path + ".point");
+    const Vec3 p = vec3(member(obj, "point", path), path + ".point");
+    onlyKnown(obj, path, {"point"});
+    return p;
   }
 
   // "expect": the claims of an example (vtp/geometry/case_claims.h).
@@ -186,6 +207,9 @@ std::vector<PredicateCase> parsePredicateCases(const std::string& text) {
   if (!root.is_object() || !root.contains("cases") || !root["cases"].is_array()) {
     throw InputError("expected an object with an array \"cases\"");
   }
+  for (const auto& item : root.items())
+    if (item.key() != "cases")
+      throw InputError("field \"" + item.key() + "\": unknown (a case file holds \"cases\" only)");
   std::vector<PredicateCase> out;
   std::set<std::string> ids;
   int index = 0;
@@ -208,6 +232,11 @@ std::vector<PredicateCase> parsePredicateCases(const std::string& text) {
                          "\" (point-point, point-circle, circle-circle, segment-frustum)");
     }
     c.kind = *kind;
+    if (c.kind == CaseKind::SegmentFrustum)
+      r.onlyKnown(j, "", {"id", "kind", "description", "expect", "a", "b", "focus", "balls"});
+    else
+      r.onlyKnown(j, "",
+                  {"id", "kind", "description", "expect", "a", "b", "ball", "parent", "focus"});
     if (j.contains("description")) {
       if (!j["description"].is_string()) r.fail("description", "expected a string");
       c.description = j["description"].get<std::string>();
