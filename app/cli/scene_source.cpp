@@ -37,10 +37,13 @@ SceneSource resolveScene(const std::string& arg) {
       bool digits = !seedText.empty() && seedText.size() <= 20;
       for (const char c : seedText)
         digits = digits && c >= '0' && c <= '9';
-      if (!digits || (seedText.size() == 20 && seedText > "18446744073709551615"))
+      // No leading zero, as for --seed (which CLI11 would read as octal): "010" was read as
+      // 10 here and refused there (the eighth hostile campaign).
+      if (!digits || (seedText.size() == 20 && seedText > "18446744073709551615") ||
+          (seedText.size() > 1 && seedText[0] == '0'))
         throw InputError("\"" + arg.substr(0, 60) +
                          "\": the seed after the second ':' must be a whole number from 0 to "
-                         "18446744073709551615");
+                         "18446744073709551615, written without a leading zero");
       seed = std::stoull(seedText);
     }
     return procedural(rest.substr(0, colon), seed);

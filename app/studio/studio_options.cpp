@@ -3,6 +3,7 @@
 #include <charconv>
 #include <optional>
 #include <ostream>
+#include <set>
 
 #include "shot_manifest.h"
 #include "vtp/io/predicate_json.h"
@@ -51,16 +52,24 @@ std::string usage() {
 
 StudioOptions parseOptions(const std::vector<std::string>& args) {
   StudioOptions o;
+  // An option given twice is refused, as vtp's are: the last one won in silence
+  // (`--step 3 --step 4` showed step 4: the eighth hostile campaign).
+  std::set<std::string> given;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     auto value = [&]() -> const std::string& {
       if (i + 1 >= args.size()) throw UsageError(a + ": missing value");
+      if (!given.insert(a).second) throw UsageError(a + " given twice (which one is meant?)");
       return args[++i];
     };
     if (a == "--help" || a == "-h") {
       o.help = true;
     } else if (a == "--scenario") {
-      o.scenario = value();
+      const std::string& v = value();
+      if (!o.scenario.empty())
+        throw UsageError("--scenario " + v + ": the file " + o.scenario +
+                         " is already given (which one is meant?)");
+      o.scenario = v;
     } else if (a == "--case") {
       o.caseId = value();
     } else if (a == "--stage") {
@@ -139,6 +148,9 @@ StudioOptions parseOptions(const std::vector<std::string>& args) {
         "--steps FROM:TO[:BY] needs --screenshot OUT.png (the images are OUT_0000.png, ...)");
   if (!o.shots.empty() && (o.outDir.empty() || !o.screenshot.empty()))
     throw UsageError("--shots MANIFEST needs --out DIR (and no --screenshot)");
+  if (!o.shots.empty() && !o.scenario.empty())
+    throw UsageError("--shots MANIFEST renders the scenarios its shots name: no scenario " +
+                     o.scenario);
   if (!o.outDir.empty() && o.shots.empty())
     throw UsageError("--out DIR goes with --shots MANIFEST");
   if (o.compare && !isPlanStage(o.stage))

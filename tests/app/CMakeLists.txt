@@ -23,6 +23,21 @@ add_error_test(studio.screenshot_bad_file EXIT 2 LABELS gui
 add_error_test(studio.bad_stage EXIT 2 LABELS gui
   MATCH "--stage nonsense: unknown stage \\(predicate, scene"
   COMMAND $<TARGET_FILE:vtp-studio> --stage nonsense --scenario x.json --screenshot y.png)
+# An option given twice, a scenario given twice, a manifest beside a scenario: refused (the
+# last one won in silence: the eighth hostile campaign).
+add_error_test(studio.an_option_given_twice EXIT 2 LABELS gui
+  MATCH "--step given twice \\(which one is meant\\?\\)"
+  COMMAND $<TARGET_FILE:vtp-studio> --scenario ${scenarios}/maze-plan.json --stage search
+          --step 3 --step 4 --explain -)
+add_error_test(studio.a_scenario_given_twice EXIT 2 LABELS gui
+  MATCH "--scenario .*maze-plan\\.json: the file .*maze-small\\.json is already given"
+  COMMAND $<TARGET_FILE:vtp-studio> ${scenarios}/maze-small.json
+          --scenario ${scenarios}/maze-plan.json --stage search --explain -)
+add_error_test(studio.shots_beside_a_scenario EXIT 2 LABELS gui
+  MATCH "--shots MANIFEST renders the scenarios its shots name: no scenario"
+  COMMAND $<TARGET_FILE:vtp-studio> --shots ${PROJECT_SOURCE_DIR}/tests/screenshots.json
+          --out ${CMAKE_BINARY_DIR}/Testing/Temporary/never_shots
+          --scenario ${scenarios}/maze-plan.json)
 # A plan stage's step past the end is refused, naming the stage's range.
 add_error_test(studio.plan_step_out_of_range EXIT 2 LABELS gui
   MATCH "--step 100000: the camera stage of .*maze-plan\\.json has steps 0 to 180"

@@ -323,6 +323,8 @@ TEST(HostileInput, MessagesAreShortAndSeedsAreNotWrapped) {
       {{"export", out, "--json", dir + "/e.json", "--seed", "1e3"}, "a seed is a whole number"},
       {{"build", "gen:maze:-1", "--out", out}, "must be a whole number from 0 to"},
       {{"build", "gen:maze:18446744073709551616", "--out", out}, "must be a whole number"},
+      // As --seed 010 (campaign 8: gen:maze:010 was read as 10).
+      {{"build", "gen:maze:010", "--out", out}, "written without a leading zero"},
       {{"build", "gen:rooms", "--out", out, "--visibility-rays", "65537"},
        "not in range 0 to 65536"},
       // Underflow to 0 (campaign 6: a camera radius of 1e-400 built with radius 0).

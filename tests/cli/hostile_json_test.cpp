@@ -110,5 +110,17 @@ TEST(HostileJson, ACaseFilesUnknownFieldsAreRefused) {
   }
 }
 
+// A scenario that names another scenario as its scene's file: said so (it was "broken file:
+// it is truncated, or its counts or indices are wrong").
+TEST(HostileJson, AScenarioNamedAsAMeshIsToldWhatItIs) {
+  const std::string dir = freshTempDir("hostile_json_scene");
+  writeBytes(dir + "/inner.json", mazeSmall().dump(1));
+  nlohmann::json outer = mazeSmall();
+  outer["scene"] = {{"file", "inner.json"}};
+  writeBytes(dir + "/outer.json", outer.dump(1));
+  expectRefused(runVtp({"plan", dir + "/outer.json"}), "the file is a vtp scenario, not a mesh",
+                "a scenario as a scene");
+}
+
 }  // namespace
 }  // namespace vtp::test

@@ -386,6 +386,24 @@ void checkDeclaredCounts(const std::string& path, std::uint64_t fileSize,
   for (const auto& [bytes, kind] : kKinds)
     if (plain && !binaryStl && head.rfind(bytes, 0) == 0)
       throw SceneError(where + "the file is " + kind + ", not a mesh");
+  // No reader takes .json (a scenario named as a scene's file said "broken file: it is
+  // truncated ...": the eighth hostile campaign); say what the JSON is.
+  if (ext == ".json") {
+    std::ifstream text(path, std::ios::binary);
+    std::string start(4096, '\0');
+    text.read(start.data(), 4096);
+    start.resize(static_cast<std::size_t>(text.gcount()));
+    const char* kind = start.find("\"asset\"") != std::string::npos
+                           ? "a glTF file named .json; name it .gltf (the reader is chosen by "
+                             "the name)"
+                       : start.find("\"cases\"") != std::string::npos
+                           ? "a vtp case file, not a mesh"
+                       : start.find("\"start\"") != std::string::npos ||
+                               start.find("\"scene\"") != std::string::npos
+                           ? "a vtp scenario, not a mesh (open it as a scenario: vtp plan FILE)"
+                           : "JSON, not a mesh";
+    throw SceneError(where + "the file is " + kind);
+  }
   if (plain && head.rfind("glTF", 0) == 0 && ext != ".glb")
     throw SceneError(where + "the file is a binary glTF (GLB) named " + ext +
                      "; name it .glb (the reader is chosen by the name)");
