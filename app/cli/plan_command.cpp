@@ -22,7 +22,6 @@
 #include "vtp/planning/metrics.h"
 #include "vtp/planning/planner.h"
 #include "vtp/roadmap/build_roadmap.h"
-#include "vtp/roadmap/scene_scale.h"
 #include "vtp/scene/ray_scene.h"
 #include "vtp/smoothing/smoother.h"
 #include "vtp/support/file_paths.h"
@@ -342,7 +341,7 @@ int runPlan(const PlanOptions& o, std::ostream& out, std::ostream& err) {
     measure.scene = &scene;
     measure.focus = s.focus;
     measure.obstacles = obstacles;
-    const double unit = lengthUnitOf(map.params);  // the scene's (scene_scale.h)
+    const double unit = planner.lengthUnit();  // the scene's (Planner::lengthUnit)
     measure.lengthUnit = unit;
 
     Json j;

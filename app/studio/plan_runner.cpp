@@ -9,7 +9,6 @@
 #include "vtp/geometry/segment.h"
 #include "vtp/planning/certificate.h"
 #include "vtp/planning/metrics.h"
-#include "vtp/roadmap/scene_scale.h"
 #include "vtp/scene/motion_validator.h"
 #include "vtp/scene/ray_scene.h"
 #include "vtp/smoothing/smoother.h"
@@ -17,7 +16,8 @@
 namespace vtp::studio {
 
 PathProfile pathProfile(const RayScene& scene, const std::vector<Vec3>& path, const Query& q,
-                        double step, int maxSamples) {
+                        double unit, int maxSamples) {
+  const double step = 0.05 * unit;
   PathProfile out;
   const double total = polylineLength(path);
   if (path.empty()) return out;
@@ -35,7 +35,7 @@ PathProfile pathProfile(const RayScene& scene, const std::vector<Vec3>& path, co
     }
     out.s.push_back(s);
     out.visible.push_back(visible ? 1.0 : 0.0);
-    out.clearanceStatic.push_back(scene.distanceToGeometry(p, 10.0));
+    out.clearanceStatic.push_back(scene.distanceToGeometry(p, 10.0 * unit));
     if (!q.obstacles.empty()) out.clearanceObstacles.push_back(obstacle);
   }
   return out;
@@ -64,7 +64,7 @@ std::shared_ptr<PlanRecords> runPlan(const Planner& planner, const Query& q,
     r->smoothed = smoothPath(r->result.coarse, smoothingContext(planner, q), sp, &r->smoothing);
     // The camera keeps the camera radius (the guard of camera_controller.h).
     const MotionValidator validator(planner.scene(), planner.roadmap().domain, q.cameraRadius);
-    const double unit = lengthUnitOf(planner.roadmap().params);  // the scene's (scene_scale.h)
+    const double unit = planner.lengthUnit();  // the scene's (Planner::lengthUnit)
     CameraParams cp;
     cp.settleTolerance *= unit;
     cp.validator = &validator;
@@ -119,7 +119,7 @@ std::shared_ptr<PlanRecords> runPlan(const Planner& planner, const Query& q,
     for (const CameraFrame& f : r->cameraFrames()) {
       Query at = q;
       at.obstacles = obstaclesAt(obstacles, f.t);
-      const PathProfile one = pathProfile(planner.scene(), {f.position}, at, 1.0, 1);
+      const PathProfile one = pathProfile(planner.scene(), {f.position}, at, unit, 1);
       r->frameFocusVisible.push_back(!one.visible.empty() && one.visible[0] > 0.5 ? 1 : 0);
     }
     MetricsInput mi;
@@ -131,8 +131,8 @@ std::shared_ptr<PlanRecords> runPlan(const Planner& planner, const Query& q,
     const std::vector<Vec3> coarse = pathPoints(r->result.coarse);
     r->coarseMetrics = measurePath(coarse, mi);
     r->smoothedMetrics = measurePath(r->smoothed.points, mi);
-    r->coarseProfile = pathProfile(planner.scene(), coarse, q);
-    r->smoothedProfile = pathProfile(planner.scene(), r->smoothed.points, q);
+    r->coarseProfile = pathProfile(planner.scene(), coarse, q, unit);
+    r->smoothedProfile = pathProfile(planner.scene(), r->smoothed.points, q, unit);
   }
   r->totalMs =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();

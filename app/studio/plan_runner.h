@@ -14,10 +14,11 @@
 
 namespace vtp::studio {
 
-// Samples of the path every `step` metres (at most maxSamples): SPEC 6's visibility test and
-// clearances, for the plot panel.
+// Samples of the path every 0.05 units (5 cm in a metre scene; `unit`: the scene's length
+// unit, Planner::lengthUnit), at most maxSamples: SPEC 6's visibility test and clearances
+// (capped at 10 units), for the plot panel.
 PathProfile pathProfile(const RayScene& scene, const std::vector<Vec3>& path, const Query& q,
-                        double step = 0.05, int maxSamples = 600);
+                        double unit = 1.0, int maxSamples = 600);
 
 // Plans q (records on), smooths (every occlusion map kept for display), samples the camera
 // and measures coarse and smoothed paths. obstacles: q.obstacles with velocities (may be

@@ -117,8 +117,14 @@ StudioOptions parseOptions(const std::vector<std::string>& args) {
       if (o.width < 16 || o.height < 16 || o.width > 8192 || o.height > 8192)
         throw UsageError("--size: " + s + " is out of range (16 to 8192)");
     } else if (!a.empty() && a[0] == '-') {
-      // Qt's own options (-platform, -style, ...) pass through in GUI mode.
+      // Qt's own options (-platform, -style, ...) pass through in GUI mode; their values are
+      // not a scenario file (`-platform offscreen --scenario S` took "offscreen" for one).
       if (a.rfind("--", 0) == 0) throw UsageError("unknown option " + a);
+      static const std::set<std::string> kQtValued = {
+          "-platform",    "-platformpluginpath", "-platformtheme", "-plugin", "-qwindowgeometry",
+          "-qwindowicon", "-qwindowtitle",       "-session",       "-style",  "-stylesheet",
+          "-display",     "-geometry",           "-title",         "-name",   "-qmljsdebugger"};
+      if (kQtValued.count(a) != 0 && i + 1 < args.size()) ++i;
     } else if (o.scenario.empty()) {
       o.scenario = a;
     } else {

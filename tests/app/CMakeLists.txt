@@ -38,6 +38,11 @@ add_error_test(studio.shots_beside_a_scenario EXIT 2 LABELS gui
   COMMAND $<TARGET_FILE:vtp-studio> --shots ${PROJECT_SOURCE_DIR}/tests/screenshots.json
           --out ${CMAKE_BINARY_DIR}/Testing/Temporary/never_shots
           --scenario ${scenarios}/maze-plan.json)
+# A Qt option's value is not a scenario file (-platform offscreen took "offscreen" for one).
+add_error_test(studio.a_qt_options_value_is_not_a_scenario EXIT 0 LABELS unit
+  MATCH "^Search, step 5: expanded portal"
+  COMMAND env -u DISPLAY $<TARGET_FILE:vtp-studio> -platform offscreen
+          --scenario ${scenarios}/maze-plan.json --stage search --step 5 --explain -)
 # A plan stage's step past the end is refused, naming the stage's range.
 add_error_test(studio.plan_step_out_of_range EXIT 2 LABELS gui
   MATCH "--step 100000: the camera stage of .*maze-plan\\.json has steps 0 to 180"

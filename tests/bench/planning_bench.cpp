@@ -240,6 +240,7 @@ int main(int argc, char** argv) {
       map.params.rejectionBudget, map.visibilityRays, map.cameraRadius, threads);
 
   // Per strategy, 20 obstacles: search (obstacle tests + cones), search + smoothing.
+  const int seeded = queries;  // the queries made; --pick runs some of them
   std::vector<Query> base = makeQueries(map, scene, queries, 20, rc);
   std::vector<std::size_t> seedOf(base.size());  // a query's index among the seeded ones
   for (std::size_t i = 0; i < seedOf.size(); ++i)
@@ -371,7 +372,11 @@ int main(int argc, char** argv) {
               "p99 ms", "mean ms");
   for (int n : {0, 1, 10, 20, 100}) {
     if (!only.empty() && only != "obstacles") break;
-    const std::vector<Query> qs = makeQueries(map, scene, queries, n, rc);
+    // The same seeded queries (--pick: the picked ones) with n obstacles.
+    const std::vector<Query> all = makeQueries(map, scene, seeded, n, rc);
+    std::vector<Query> qs;
+    for (const std::size_t i : seedOf)
+      qs.push_back(all[i]);
     std::vector<double> t;
     double mean = 0;
     for (const Query& q : qs) {

@@ -1,5 +1,5 @@
 // JSON texts are read as written (the eighth hostile campaign): a long array of objects is
-// read in linear time (the duplicate-key parse rescanned an array after each object: a
+// read in linear time (the duplicate-key parse rescanned an array after each object: three
 // million empty obstacles, 9 MB, ran past 120 s), a NUL byte or a \u0000 in a string is
 // refused where it stands (nlohmann stops at a NUL: an obstacle written after "}\0" was
 // dropped and the plan said ok; a message quoting "hull\u0000" ended at the NUL), and a
@@ -31,12 +31,18 @@ void expectRefused(const ProcessResult& r, const std::string& part, const std::s
   EXPECT_EQ(r.err.find("json.exception"), std::string::npos) << what << ": " << r.err;
 }
 
-TEST(HostileJson, AMillionObjectsInOneArrayAreReadInLinearTime) {
+// Three million empty objects (9 MB, far below the 256 MiB input limit): quadratic, that
+// is past runVtp's 300 s limit (exit 124: the campaign's 1 million took 149 s, 3 million ran
+// past 120 s unfinished); linear, about a second.
+TEST(HostileJson, MillionsOfObjectsInOneArrayAreReadInLinearTime) {
   const std::string dir = freshTempDir("hostile_json_many");
-  std::string many = "[{}";
-  for (int i = 1; i < 1000000; ++i)
-    many += ",{}";
-  many += "]";
+  auto emptyObjects = [](int n) {
+    std::string a = "[{}";
+    for (int i = 1; i < n; ++i)
+      a += ",{}";
+    return a + "]";
+  };
+  const std::string many = emptyObjects(3000000);
   std::string scenario = mazeSmall().dump();
   scenario.insert(scenario.size() - 1, ",\"obstacles\":" + many);
   writeBytes(dir + "/many.json", scenario);
@@ -46,7 +52,8 @@ TEST(HostileJson, AMillionObjectsInOneArrayAreReadInLinearTime) {
   expectRefused(runVtp({"predicate", dir + "/cases.json"}), "field \"kind\": missing",
                 "a million empty cases");
   // A glTF file's JSON goes through the same parse (its checks run before assimp).
-  writeBytes(dir + "/nodes.gltf", "{\"asset\":{\"version\":\"2.0\"},\"nodes\":" + many + "}");
+  writeBytes(dir + "/nodes.gltf",
+             "{\"asset\":{\"version\":\"2.0\"},\"nodes\":" + emptyObjects(1000000) + "}");
   const ProcessResult g = runVtp({"build", dir + "/nodes.gltf", "--out", dir + "/g.vtpmap"});
   EXPECT_EQ(g.exitCode, 2) << g.err;
   EXPECT_NE(g.err.find("nodes.gltf"), std::string::npos) << g.err;
@@ -67,7 +74,7 @@ TEST(HostileJson, ANulIsRefusedWhereItStands) {
   writeBytes(dir + "/escaped.json", s.dump(1));  // dump writes it as \u0000
   ASSERT_NE(readText(dir + "/escaped.json").find("\\u0000"), std::string::npos);
   expectRefused(runVtp({"plan", dir + "/escaped.json", "--cache", dir + "/m.vtpmap"}),
-                "a NUL (\\u0000) in a string at line", "a NUL in the strategy's name");
+                "a NUL (\\u0000) in a string or key at line", "a NUL in the strategy's name");
   writeBytes(dir + "/cases.json",
              std::string(R"({"cases": [{"kind": "point-point", "a": {"point": [0, 0, 0]},)") +
                  R"( "b": {"point": [1, 0, 0]}, "ball": {"center": [5, 5, 5], "radius": 1}}]})" +

@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "vtp/roadmap/scene_scale.h"
-
 namespace vtp {
 
 SmoothingContext smoothingContext(const Planner& planner, const Query& query) {
@@ -13,7 +11,7 @@ SmoothingContext smoothingContext(const Planner& planner, const Query& query) {
   c.scene = &planner.scene();
   c.focus = query.focus;
   c.cameraRadius = query.cameraRadius;
-  c.lengthUnit = lengthUnitOf(planner.roadmap().params);
+  c.lengthUnit = planner.lengthUnit();
   for (const Ball& b : query.obstacles)
     c.obstacles.push_back(inflated(b, query.cameraRadius));
   c.frusta = shadowFrusta(query.focus, query.obstacles);

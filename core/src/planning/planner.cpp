@@ -21,6 +21,7 @@
 #include "vtp/geometry/ccc.h"
 #include "vtp/geometry/double2.h"
 #include "vtp/planning/open_set.h"
+#include "vtp/roadmap/scene_scale.h"
 #include "vtp/scene/aabb.h"
 #include "vtp/scene/motion_validator.h"
 #include "vtp/support/input_limits.h"
@@ -42,7 +43,8 @@ struct Planner::Impl : detail::PlannerIndex {
 };
 
 Planner::Planner(const Roadmap& roadmap, const RayScene& scene)
-    : impl_(std::make_unique<Impl>(roadmap, scene)) {}
+    : impl_(std::make_unique<Impl>(roadmap, scene)),
+      lengthUnit_(measureSceneScale(scene, roadmap.domain, roadmap.params.seed).unit) {}
 Planner::~Planner() = default;
 
 const Roadmap& Planner::roadmap() const {

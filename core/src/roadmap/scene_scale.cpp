@@ -4,7 +4,6 @@
 #include <cmath>
 #include <vector>
 
-#include "vtp/roadmap/roadmap.h"
 #include "vtp/scene/ray_scene.h"
 #include "vtp/support/splitmix.h"
 
@@ -35,12 +34,6 @@ SceneScale measureSceneScale(const RayScene& scene, const Aabb& domain, std::uin
     out.unit = std::pow(10.0, std::clamp(decades, -300.0, 300.0));
   }
   return out;
-}
-
-double lengthUnitOf(const SamplerParams& built) {
-  if (!(built.rMax > 0.0) || !std::isfinite(built.rMax)) return 1.0;
-  const double decades = std::round(std::log10(built.rMax / kDefaultRMax));
-  return std::pow(10.0, std::clamp(decades, -300.0, 300.0));
 }
 
 }  // namespace vtp

@@ -541,6 +541,10 @@ void checkGltf(const std::string& path, std::uint64_t fileSize, const std::strin
                        " bytes runs past the end of the file");
     text.resize(jsonLength);
     in.read(text.data(), jsonLength);
+    // The chunk is padded to 4 bytes with spaces; some exporters pad with NUL bytes, which
+    // assimp reads and the NUL check of the JSON parse would refuse: only trailing ones go.
+    while (!text.empty() && text.back() == '\0')
+      text.pop_back();
     const std::uint64_t binAt = 20 + std::uint64_t{jsonLength};
     if (binAt + 8 <= fileSize) {
       unsigned char chunk[8] = {};

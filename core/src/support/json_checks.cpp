@@ -5,16 +5,13 @@
 namespace vtp {
 
 std::optional<std::string> jsonReadsOtherwise(const std::string& text) {
-  std::string duplicate;
+  std::string duplicate, nul;
   try {
-    (void)detail::parseJsonOnce(text, duplicate);
-  } catch (const nlohmann::json::parse_error& e) {
-    const std::string what = detail::jsonMessage(e);
-    if (what.find("a NUL") != std::string::npos) return what;
-    return std::nullopt;  // not JSON: the caller's parse says why
+    (void)detail::parseJsonChecked(text, duplicate, nul);
   } catch (const nlohmann::json::exception&) {
-    return std::nullopt;
+    return std::nullopt;  // not JSON: the caller's parse says why
   }
+  if (!nul.empty()) return nul;
   if (!duplicate.empty()) return duplicate;
   return std::nullopt;
 }

@@ -21,56 +21,95 @@ inline std::string jsonMessage(const nlohmann::json::exception& e) {
 // dupkey.json planned with 0.05 where the file said 0.3 first). Returns the duplicate's
 // description ("key \"camera_radius\" twice in the same object (inside \"obstacles\")")
 // in `duplicate`, or leaves it empty; throws what json::parse throws, and a parse error for
-// a NUL byte: nlohmann reads one as the end of the input, so an obstacle written after
-// "}\0" was dropped in silence (the eighth hostile campaign).
-// A SAX parser that builds the document as json::parse does and watches the keys: the
-// callback parse it replaces rescans an array's elements after each object in it, quadratic
-// (an array of a million empty objects, 3 MB, took 149 s).
-class DuplicateKeyParser : public nlohmann::detail::json_sax_dom_parser<nlohmann::json> {
+// a NUL byte (nlohmann reads one as the end of the input, so an obstacle written after
+// "}\0" was dropped in silence: the eighth hostile campaign) or a NUL in a string or key
+// (written \u0000: a message that quoted it was cut there).
+// A SAX handler on nlohmann's public SAX interface that builds the document as json::parse
+// does (the last of two keys wins there too) and watches the keys: the callback parse it
+// replaces rescanned an array's elements after each object in it, quadratic (an array of a
+// million empty objects, 3 MB, took 149 s).
+class DocumentBuilder {
  public:
-  using Base = nlohmann::detail::json_sax_dom_parser<nlohmann::json>;
-  DuplicateKeyParser(nlohmann::json& document, std::string& duplicate)
-      : Base(document, true), duplicate_(duplicate) {}
-  bool start_object(std::size_t n) {
+  using json = nlohmann::json;
+  DocumentBuilder(json& document, std::string& duplicate)
+      : document_(document), duplicate_(duplicate) {}
+  bool null() { return put(nullptr); }
+  bool boolean(bool v) { return put(v); }
+  bool number_integer(json::number_integer_t v) { return put(v); }
+  bool number_unsigned(json::number_unsigned_t v) { return put(v); }
+  bool number_float(json::number_float_t v, const json::string_t&) { return put(v); }
+  bool string(json::string_t& v) {
+    if (v.find('\0') != std::string::npos) return nulInString_ = true, false;
+    return put(std::move(v));
+  }
+  bool binary(json::binary_t& v) { return put(json::binary(std::move(v))); }
+  bool start_object(std::size_t) {
+    open_.push_back(put(json::object()));
     levels_.emplace_back();
-    return Base::start_object(n);
+    return true;
+  }
+  bool key(json::string_t& k) {
+    if (k.find('\0') != std::string::npos) return nulInString_ = true, false;
+    Level& level = levels_.back();
+    if (!level.keys.insert(k).second && duplicate_.empty()) {
+      duplicate_ = "key \"" + k + "\" twice in the same object";
+      if (levels_.size() > 1 && !levels_[levels_.size() - 2].lastKey.empty())
+        duplicate_ += " (inside \"" + levels_[levels_.size() - 2].lastKey + "\")";
+    }
+    level.lastKey = k;
+    member_ = &(*open_.back())[k];
+    return true;
   }
   bool end_object() {
-    if (!levels_.empty()) levels_.pop_back();
-    return Base::end_object();
+    open_.pop_back();
+    levels_.pop_back();
+    return true;
   }
-  // A NUL in a string or key (written \u0000) is refused too: a message that quotes it
-  // was cut there ("unknown strategy \"hull").
-  bool string(std::string& v) { return v.find('\0') == std::string::npos && Base::string(v); }
-  bool key(std::string& k) {
-    if (k.find('\0') != std::string::npos) return false;
-    if (!levels_.empty()) {
-      if (!levels_.back().keys.insert(k).second && duplicate_.empty()) {
-        duplicate_ = "key \"" + k + "\" twice in the same object";
-        if (levels_.size() > 1 && !levels_[levels_.size() - 2].lastKey.empty())
-          duplicate_ += " (inside \"" + levels_[levels_.size() - 2].lastKey + "\")";
-      }
-      levels_.back().lastKey = k;
-    }
-    return Base::key(k);
+  bool start_array(std::size_t) {
+    open_.push_back(put(json::array()));
+    return true;
   }
+  bool end_array() {
+    open_.pop_back();
+    return true;
+  }
+  template <class Exception>
+  bool parse_error(std::size_t, const std::string&, const Exception& e) {
+    throw e;  // as json::parse throws it (parse_error, or out_of_range for 1e400)
+  }
+  bool nulInString() const { return nulInString_; }
 
  private:
+  // The value in its place: the document, the open array's next element, or the open
+  // object's member named by the last key. Returns where it went.
+  json* put(json v) {
+    if (open_.empty()) {
+      document_ = std::move(v);
+      return &document_;
+    }
+    if (open_.back()->is_array()) {
+      open_.back()->push_back(std::move(v));
+      return &open_.back()->back();
+    }
+    *member_ = std::move(v);
+    return member_;
+  }
   struct Level {
     std::set<std::string> keys;
     std::string lastKey;
   };
-  std::vector<Level> levels_;  // the objects open at this point of the text
+  json& document_;
   std::string& duplicate_;
+  std::vector<json*> open_;    // the arrays and objects open at this point of the text
+  std::vector<Level> levels_;  // the open objects' keys
+  json* member_ = nullptr;     // where the open object's next value goes
+  bool nulInString_ = false;
 };
 
-// The parse error for a NUL at byte `at`: a raw one ends the text for nlohmann's reader
-// (a NUL is never JSON text, not even in a string), and an escaped one in a string cut the
-// messages that quote the string.
-[[noreturn]] inline void refuseNul(const std::string& text, std::size_t at, const char* subject,
-                                   const char* why) {
+// Where a NUL byte is, as "line L, column C".
+inline std::string lineAndColumn(const std::string& text, std::size_t at) {
   std::size_t line = 1, column = 1;
-  for (std::size_t i = 0; i < at; ++i) {
+  for (std::size_t i = 0; i < at && i < text.size(); ++i) {
     if (text[i] == '\n') {
       ++line;
       column = 1;
@@ -78,25 +117,46 @@ class DuplicateKeyParser : public nlohmann::detail::json_sax_dom_parser<nlohmann
       ++column;
     }
   }
-  throw nlohmann::json::parse_error::create(101, at + 1,
-                                            std::string(subject) + " at line " +
-                                                std::to_string(line) + ", column " +
-                                                std::to_string(column) + ": " + why,
-                                            nullptr);
+  return "line " + std::to_string(line) + ", column " + std::to_string(column);
+}
+
+// A NUL byte in the text, in words, or empty.
+inline std::string nulByteProblem(const std::string& text) {
+  const std::size_t at = text.find('\0');
+  if (at == std::string::npos) return {};
+  return "a NUL byte at " + lineAndColumn(text, at) +
+         ": not JSON text (a reader would stop there and drop the rest)";
+}
+
+// The parse with its checks; `nul` gets a NUL's description (then the result is null).
+inline nlohmann::json parseJsonChecked(const std::string& text, std::string& duplicate,
+                                       std::string& nul) {
+  duplicate.clear();
+  nul = nulByteProblem(text);
+  if (!nul.empty()) return nullptr;
+  nlohmann::json document;
+  DocumentBuilder sax(document, duplicate);
+  if (!nlohmann::json::sax_parse(text, &sax) && sax.nulInString()) {
+    // The first \u0000 that is an escape (its backslash not itself escaped).
+    std::size_t at = text.find("\\u0000");
+    while (at != std::string::npos) {
+      std::size_t backslashes = 0;
+      while (at > backslashes && text[at - backslashes - 1] == '\\')
+        ++backslashes;
+      if (backslashes % 2 == 0) break;
+      at = text.find("\\u0000", at + 1);
+    }
+    nul = "a NUL (\\u0000) in a string or key at " + lineAndColumn(text, at) + ": not allowed";
+    return nullptr;
+  }
+  return document;
 }
 
 inline nlohmann::json parseJsonOnce(const std::string& text, std::string& duplicate) {
-  duplicate.clear();
-  if (const std::size_t at = text.find('\0'); at != std::string::npos)
-    refuseNul(text, at, "a NUL byte",
-              "not JSON text (a reader would stop there and drop the rest)");
-  nlohmann::json root;
-  DuplicateKeyParser sax(root, duplicate);
-  if (!nlohmann::json::sax_parse(text, &sax)) {   // a string or key with a NUL (else it throws)
-    const std::size_t at = text.find("\\u0000");  // the first (JSON's \u is lowercase)
-    refuseNul(text, at == std::string::npos ? 0 : at, "a NUL (\\u0000) in a string", "not allowed");
-  }
-  return root;
+  std::string nul;
+  nlohmann::json document = parseJsonChecked(text, duplicate, nul);
+  if (!nul.empty()) throw nlohmann::json::parse_error::create(101, 0, nul, nullptr);
+  return document;
 }
 
 }  // namespace vtp::detail

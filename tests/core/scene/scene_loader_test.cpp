@@ -450,14 +450,16 @@ std::string cubeGltfWith(const std::string& from, const std::string& to) {
 }
 
 // The cube as a GLB: the JSON chunk (its buffer without a uri, padded with spaces), then the
-// BIN chunk; `declared` replaces the header's total length when given.
-std::string cubeGlb(std::optional<std::uint32_t> declared = std::nullopt) {
+// BIN chunk; `declared` replaces the header's total length when given. `pad` pads the JSON
+// chunk (spaces, as the specification says; a NUL pads it by at least one byte).
+std::string cubeGlb(std::optional<std::uint32_t> declared = std::nullopt, char pad = ' ') {
   std::string bin = cubeBuffer();
   std::string text = cubeGltf();
   const std::size_t uri = text.find(R"(,"uri":")");
   text.erase(uri, text.find('"', uri + 8) + 1 - uri);
+  if (pad == '\0') text += pad;
   while (text.size() % 4 != 0)
-    text += ' ';
+    text += pad;
   while (bin.size() % 4 != 0)
     bin += '\0';
   auto u32 = [](std::uint32_t v) {
@@ -480,7 +482,10 @@ TEST(SceneLoader, GltfFilesTheSpecificationForbidsAreRefused) {
   for (const auto& [name, text] : std::vector<std::pair<std::string, std::string>>{
            {"stride12.gltf",
             cubeGltfWith(view0, R"({"buffer":0,"byteOffset":0,"byteLength":96,"byteStride":12})")},
-           {"box.glb", cubeGlb()}}) {
+           {"box.glb", cubeGlb()},
+           // Padded with NUL bytes, as some exporters do and assimp reads (the NUL check of
+           // the JSON parse must not refuse it).
+           {"box_nul_padded.glb", cubeGlb(std::nullopt, '\0')}}) {
     SCOPED_TRACE(name);
     LoadReport report;
     const TriangleMesh m = loadScene(dir.file(name, text), {}, &report);

@@ -39,7 +39,7 @@ struct MetricsInput {
   // Time at each path vertex (linear in between), or empty: every point at startTime.
   std::vector<double> times;
   double startTime = 0.0;
-  // The scene's length unit (lengthUnitOf, roadmap/scene_scale.h): MetricsParams' lengths
+  // The scene's length unit (Planner::lengthUnit): MetricsParams' lengths
   // are in it.
   double lengthUnit = 1.0;
 };

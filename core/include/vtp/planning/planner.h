@@ -195,10 +195,18 @@ class Planner {
 
   const Roadmap& roadmap() const;
   const RayScene& scene() const;
+  // The scene's length unit, as `vtp build` measures it (roadmap/scene_scale.h, on the
+  // roadmap's domain with its seed): 1 for a scene in metres, 1000 for one in millimetres,
+  // whatever r_min and r_max were chosen. The smoothing's and the metrics' fixed lengths
+  // (their tolerances, steps and margins) are in it, so that a scaled copy of a scene is
+  // smoothed and measured alike (a millimetre copy of a house got 4 smoothed points where
+  // the metre one got 12).
+  double lengthUnit() const { return lengthUnit_; }
 
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
+  double lengthUnit_ = 1.0;
 };
 
 }  // namespace vtp

@@ -16,7 +16,6 @@
 namespace vtp {
 
 class RayScene;
-struct SamplerParams;
 
 // About the median clearance of the shared scenes in metres (0.5 to 3.4 m; docs/roadmap.md).
 inline constexpr double kReferenceClearance = 1.2;
@@ -30,14 +29,6 @@ struct SceneScale {
   double rMax() const { return kDefaultRMax * unit; }
   double cameraRadius() const { return kDefaultCameraRadius * unit; }
 };
-
-// The length unit of a roadmap's scene: the power of ten nearest to its r_max / 2 m, so 1 for
-// every roadmap built with the defaults in metres and 1000 for one in millimetres (its r_max
-// is the default times the unit). The smoothing's and the metrics' fixed lengths (their
-// tolerances, steps and margins) are in it, so that a scaled copy of a scene is smoothed and
-// measured alike (a millimetre copy of a house got 4 smoothed points where the metre one
-// got 12).
-double lengthUnitOf(const SamplerParams& built);
 
 // `samples` uniform points of the domain (seeded, stream 3 of the sampler's seed).
 SceneScale measureSceneScale(const RayScene& scene, const Aabb& domain, std::uint64_t seed = 1,

@@ -58,7 +58,7 @@ struct SmoothingContext {
   std::vector<Ball> obstacles;        // inflated by the camera radius
   std::vector<ShadowFrustum> frusta;  // of the (uninflated) obstacles from the focus
   double cameraRadius = 0.1;
-  // The scene's length unit (lengthUnitOf, roadmap/scene_scale.h): SmoothingParams' lengths
+  // The scene's length unit (Planner::lengthUnit): SmoothingParams' lengths
   // (threshold, subdivideMinLength, adaptedFrustumSlack) and the push-out margin are in it.
   double lengthUnit = 1.0;
   // The focus sphere of SPEC 3; kNoIndex: found here (the containing sphere with the
