@@ -102,14 +102,20 @@ TEST(DocumentController, ReplacingTheDocumentStartsAGenerationWithItsBookmarks) 
   EXPECT_TRUE(docs.bookmarks().empty());
 }
 
-TEST(DocumentController, TheSavedScenarioCarriesTheEditedQueryAndTheBookmarks) {
-  QTemporaryDir dir;
-  QSettings settings(dir.filePath("s.ini"), QSettings::IniFormat);
-  DocumentController docs(&settings, nullptr);
+// The procedural maze with a scenario, as the plan stages edit it.
+SceneDocument mazeScenario() {
   SceneDocument d;
   d.name = "maze";
   d.generator = "maze";
   d.scenario = Scenario{};
+  return d;
+}
+
+TEST(DocumentController, TheSavedScenarioCarriesTheEditedQueryAndTheBookmarks) {
+  QTemporaryDir dir;
+  QSettings settings(dir.filePath("s.ini"), QSettings::IniFormat);
+  DocumentController docs(&settings, nullptr);
+  SceneDocument d = mazeScenario();
   d.scenario->alpha = 1.0;
   docs.replace(d);
   docs.bookmarks().push_back({"top", {{0, 9, 0}, {0, 0, 0}, {0, 0, -1}}});
@@ -138,11 +144,7 @@ TEST(DocumentController, TheSavedScenarioKeepsAKeyframedObstaclesMotion) {
   QTemporaryDir dir;
   QSettings settings(dir.filePath("s.ini"), QSettings::IniFormat);
   DocumentController docs(&settings, nullptr);
-  SceneDocument d;
-  d.name = "maze";
-  d.generator = "maze";
-  d.scenario = Scenario{};
-  docs.replace(d);
+  docs.replace(mazeScenario());
   const Obstacle moving{{{5, 1, 5}, 0.5}, {}, {{0.0, {5, 1, 5}}, {2.0, {7, 1, 5}}}};
   Query q;
   q.obstacles = {{{6, 1, 4}, 0.5}};  // dragged by (1, 0, -1) at time 0

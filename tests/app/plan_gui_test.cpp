@@ -125,6 +125,17 @@ class PlanGuiTest : public QObject {
   // Waits until the newest request's plan is shown.
   void waitForPlan();
   QString clippedTexts() const;
+  // The renderers drawn in the view's bottom-left inset (the camera stage's camera view).
+  std::vector<vtkRenderer*> insetRenderers() const {
+    std::vector<vtkRenderer*> insets;
+    vtkRendererCollection* renderers = window_->viewWidget()->renderWindow()->GetRenderers();
+    renderers->InitTraversal();
+    while (vtkRenderer* r = renderers->GetNextItem()) {
+      const double* vp = r->GetViewport();
+      if (vp[2] < 0.5 && vp[3] < 0.5 && r->GetDraw()) insets.push_back(r);
+    }
+    return insets;
+  }
   MainWindow* window_ = nullptr;
 };
 
@@ -890,13 +901,8 @@ void PlanGuiTest::theCameraViewShowsTheObstaclesAtTheFramesTimeOnly() {
   const std::vector<Ball> now = obstaclesAt(plan.obstacles, t);
   // The balls drawn in the inset, by their bounds.
   std::vector<Ball> drawn;
-  vtkRendererCollection* renderers = window_->viewWidget()->renderWindow()->GetRenderers();
-  renderers->InitTraversal();
-  int insets = 0;
-  while (vtkRenderer* r = renderers->GetNextItem()) {
-    const double* vp = r->GetViewport();
-    if (!(vp[2] < 0.5 && vp[3] < 0.5) || !r->GetDraw()) continue;  // not the inset
-    ++insets;
+  const std::vector<vtkRenderer*> insets = insetRenderers();
+  for (vtkRenderer* r : insets) {
     vtkPropCollection* props = r->GetViewProps();
     props->InitTraversal();
     while (vtkProp* p = props->GetNextProp())
@@ -907,7 +913,7 @@ void PlanGuiTest::theCameraViewShowsTheObstaclesAtTheFramesTimeOnly() {
           drawn.push_back({{(b[0] + b[1]) / 2, (b[2] + b[3]) / 2, (b[4] + b[5]) / 2}, half.x});
       }
   }
-  QCOMPARE(insets, 1);
+  QCOMPARE(insets.size(), std::size_t{1});
   auto shown = [&](const Vec3& c, double radius) {
     return std::any_of(drawn.begin(), drawn.end(), [&](const Ball& d) {
       return distance(d.center, c) < 1e-2 * radius && std::abs(d.radius - radius) < 2e-2 * radius;
@@ -1059,12 +1065,8 @@ void PlanGuiTest::noVisibleTextIsClipped() {
   // The camera stage's inset (a third of the view, 0.34 wide) holds its whole title
   // (the newcomer saw "camera view: focus hidd" in a portrait view between docks).
   QVERIFY(!window_->grabView().isNull());
-  vtkRendererCollection* renderers = window_->viewWidget()->renderWindow()->GetRenderers();
-  renderers->InitTraversal();
   int insets = 0;
-  while (vtkRenderer* r = renderers->GetNextItem()) {
-    const double* vp = r->GetViewport();
-    if (!(vp[2] < 0.5 && vp[3] < 0.5) || !r->GetDraw()) continue;  // not the inset
+  for (vtkRenderer* r : insetRenderers()) {
     vtkPropCollection* props = r->GetViewProps();
     props->InitTraversal();
     while (vtkProp* p = props->GetNextProp())

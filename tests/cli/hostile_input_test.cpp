@@ -35,16 +35,6 @@ std::string baseline(const std::string& name) {
   return std::string(VTP_BASELINES_DIR) + "/" + name;
 }
 
-// Exit 2 with every part in the message (and no trace of a raw library message).
-void expectRefused(const ProcessResult& r, std::initializer_list<std::string> parts,
-                   const std::string& what) {
-  EXPECT_EQ(r.exitCode, 2) << what << ": " << r.err;
-  for (const std::string& p : parts)
-    EXPECT_NE(r.err.find(p), std::string::npos) << what << ": no \"" << p << "\" in: " << r.err;
-  EXPECT_EQ(r.err.find("json.exception"), std::string::npos) << what << ": " << r.err;
-  EXPECT_EQ(r.err.find(": Success"), std::string::npos) << what << ": " << r.err;
-}
-
 // assimp crashes inside the importer: the import runs in a child process, whose death is
 // exit 2 naming the file.
 TEST(HostileInput, MeshImporterCrashesEndInAMessage) {

@@ -17,18 +17,8 @@
 namespace vtp::test {
 namespace {
 
-void writeBytes(const std::string& path, const std::string& bytes) {
-  std::ofstream(path, std::ios::binary) << bytes;
-}
-
 nlohmann::json mazeSmall() {
   return nlohmann::json::parse(readText(std::string(VTP_SCENARIOS_DIR) + "/maze-small.json"));
-}
-
-void expectRefused(const ProcessResult& r, const std::string& part, const std::string& what) {
-  EXPECT_EQ(r.exitCode, 2) << what << ": " << r.err;
-  EXPECT_NE(r.err.find(part), std::string::npos) << what << ": no \"" << part << "\" in: " << r.err;
-  EXPECT_EQ(r.err.find("json.exception"), std::string::npos) << what << ": " << r.err;
 }
 
 // Three million empty objects (9 MB, far below the 256 MiB input limit): quadratic, that
@@ -45,15 +35,15 @@ TEST(HostileJson, MillionsOfObjectsInOneArrayAreReadInLinearTime) {
   const std::string many = emptyObjects(3000000);
   std::string scenario = mazeSmall().dump();
   scenario.insert(scenario.size() - 1, ",\"obstacles\":" + many);
-  writeBytes(dir + "/many.json", scenario);
+  writeText(dir + "/many.json", scenario);
   expectRefused(runVtp({"plan", dir + "/many.json", "--cache", dir + "/m.vtpmap"}),
-                "field \"obstacles[0].center\": missing", "a million empty obstacles");
-  writeBytes(dir + "/cases.json", "{\"cases\":" + many + "}");
-  expectRefused(runVtp({"predicate", dir + "/cases.json"}), "field \"kind\": missing",
+                {"field \"obstacles[0].center\": missing"}, "a million empty obstacles");
+  writeText(dir + "/cases.json", "{\"cases\":" + many + "}");
+  expectRefused(runVtp({"predicate", dir + "/cases.json"}), {"field \"kind\": missing"},
                 "a million empty cases");
   // A glTF file's JSON goes through the same parse (its checks run before assimp).
-  writeBytes(dir + "/nodes.gltf",
-             "{\"asset\":{\"version\":\"2.0\"},\"nodes\":" + emptyObjects(1000000) + "}");
+  writeText(dir + "/nodes.gltf",
+            "{\"asset\":{\"version\":\"2.0\"},\"nodes\":" + emptyObjects(1000000) + "}");
   const ProcessResult g = runVtp({"build", dir + "/nodes.gltf", "--out", dir + "/g.vtpmap"});
   EXPECT_EQ(g.exitCode, 2) << g.err;
   EXPECT_NE(g.err.find("nodes.gltf"), std::string::npos) << g.err;
@@ -66,20 +56,20 @@ TEST(HostileJson, ANulIsRefusedWhereItStands) {
   const std::string head = j.dump(1);
   j["obstacles"] = {{{"center", j["start"]}, {"radius", 0.5}}};
   const std::string tail = j.dump(1);
-  writeBytes(dir + "/nul.json", head.substr(0, head.size() - 2) + "\n}" + '\0' + tail);
+  writeText(dir + "/nul.json", head.substr(0, head.size() - 2) + "\n}" + '\0' + tail);
   expectRefused(runVtp({"plan", dir + "/nul.json", "--cache", dir + "/m.vtpmap"}),
-                "a NUL byte at line", "a NUL byte after the document");
+                {"a NUL byte at line"}, "a NUL byte after the document");
   nlohmann::json s = mazeSmall();
   s["strategy"] = std::string("hull") + '\0' + "x";
-  writeBytes(dir + "/escaped.json", s.dump(1));  // dump writes it as \u0000
+  writeText(dir + "/escaped.json", s.dump(1));  // dump writes it as \u0000
   ASSERT_NE(readText(dir + "/escaped.json").find("\\u0000"), std::string::npos);
   expectRefused(runVtp({"plan", dir + "/escaped.json", "--cache", dir + "/m.vtpmap"}),
-                "a NUL (\\u0000) in a string or key at line", "a NUL in the strategy's name");
-  writeBytes(dir + "/cases.json",
-             std::string(R"({"cases": [{"kind": "point-point", "a": {"point": [0, 0, 0]},)") +
-                 R"( "b": {"point": [1, 0, 0]}, "ball": {"center": [5, 5, 5], "radius": 1}}]})" +
-                 '\0' + "garbage");
-  expectRefused(runVtp({"predicate", dir + "/cases.json"}), "a NUL byte at line 1",
+                {"a NUL (\\u0000) in a string or key at line"}, "a NUL in the strategy's name");
+  writeText(dir + "/cases.json",
+            std::string(R"({"cases": [{"kind": "point-point", "a": {"point": [0, 0, 0]},)") +
+                R"( "b": {"point": [1, 0, 0]}, "ball": {"center": [5, 5, 5], "radius": 1}}]})" +
+                '\0' + "garbage");
+  expectRefused(runVtp({"predicate", dir + "/cases.json"}), {"a NUL byte at line 1"},
                 "a case file with a NUL");
 }
 
@@ -106,8 +96,8 @@ TEST(HostileJson, ACaseFilesUnknownFieldsAreRefused) {
                     R"("ball": {"centre": [1, 0, 0], "center": [1, 0, 0], "radius": 0.1}}]})",
                 "field \"ball.centre\": unknown field (known: center, radius)"},
        }) {
-    writeBytes(dir + "/c.json", c.body);
-    expectRefused(runVtp({"predicate", dir + "/c.json"}), c.expected, c.name);
+    writeText(dir + "/c.json", c.body);
+    expectRefused(runVtp({"predicate", dir + "/c.json"}), {c.expected}, c.name);
   }
   // The shipped examples still read.
   for (const auto& e :
@@ -121,11 +111,11 @@ TEST(HostileJson, ACaseFilesUnknownFieldsAreRefused) {
 // it is truncated, or its counts or indices are wrong").
 TEST(HostileJson, AScenarioNamedAsAMeshIsToldWhatItIs) {
   const std::string dir = freshTempDir("hostile_json_scene");
-  writeBytes(dir + "/inner.json", mazeSmall().dump(1));
+  writeText(dir + "/inner.json", mazeSmall().dump(1));
   nlohmann::json outer = mazeSmall();
   outer["scene"] = {{"file", "inner.json"}};
-  writeBytes(dir + "/outer.json", outer.dump(1));
-  expectRefused(runVtp({"plan", dir + "/outer.json"}), "the file is a vtp scenario, not a mesh",
+  writeText(dir + "/outer.json", outer.dump(1));
+  expectRefused(runVtp({"plan", dir + "/outer.json"}), {"the file is a vtp scenario, not a mesh"},
                 "a scenario as a scene");
 }
 

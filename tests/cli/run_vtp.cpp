@@ -1,5 +1,7 @@
 #include "run_vtp.h"
 
+#include <gtest/gtest.h>
+
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -41,6 +43,15 @@ void writeText(const std::string& path, const std::string& text) {
   std::ofstream out(path, std::ios::binary);
   out << text;
   if (!out) throw std::runtime_error("cannot write " + path);
+}
+
+void expectRefused(const ProcessResult& r, std::initializer_list<std::string> parts,
+                   const std::string& what) {
+  EXPECT_EQ(r.exitCode, 2) << what << ": " << r.err;
+  for (const std::string& p : parts)
+    EXPECT_NE(r.err.find(p), std::string::npos) << what << ": no \"" << p << "\" in: " << r.err;
+  EXPECT_EQ(r.err.find("json.exception"), std::string::npos) << what << ": " << r.err;
+  EXPECT_EQ(r.err.find(": Success"), std::string::npos) << what << ": " << r.err;
 }
 
 std::string freshTempDir(const std::string& name) {

@@ -1,6 +1,7 @@
 #pragma once
 // Runs the `vtp` executable under test as a child process and captures what it printed.
 
+#include <initializer_list>
 #include <string>
 #include <vector>
 
@@ -21,6 +22,11 @@ ProcessResult runVtp(const std::vector<std::string>& args, const std::string& st
 // apply (root writes into a read-only folder); else as is. Its inputs must be readable by
 // nobody (a copy in a freshTempDir folder).
 ProcessResult runVtpWithoutRoot(const std::vector<std::string>& args);
+
+// Exit 2 with every part in the message (and no trace of a raw library message); `what`
+// names the input in the failure.
+void expectRefused(const ProcessResult& r, std::initializer_list<std::string> parts,
+                   const std::string& what);
 
 // A fresh, empty folder for one test's files.
 std::string freshTempDir(const std::string& name);

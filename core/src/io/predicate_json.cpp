@@ -33,15 +33,10 @@ class CaseReader {
   void onlyKnown(const json& obj, const std::string& path,
                  std::initializer_list<const char*> known) const {
     if (!obj.is_object()) fail(path, "expected an object");
-    for (const auto& item : obj.items()) {
-      if (std::any_of(known.begin(), known.end(), [&](const char* k) { return item.key() == k; }))
-        continue;
-      std::string list;
-      for (const char* k : known)
-        list += std::string(list.empty() ? "" : ", ") + k;
-      fail(path.empty() ? item.key() : path + "." + item.key(),
-           "unknown field (known: " + list + ")");
-    }
+    for (const auto& item : obj.items())
+      if (!detail::isKnownKey(item.key(), known))
+        fail(path.empty() ? item.key() : path + "." + item.key(),
+             detail::unknownFieldMessage(known));
   }
 
   const json& member(const json& obj, const std::string& key, const std::string& path) const {

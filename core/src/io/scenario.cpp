@@ -39,16 +39,10 @@ class Reader {
   void onlyKnown(const json& obj, const std::string& path,
                  std::initializer_list<const char*> known) const {
     for (auto it = obj.begin(); it != obj.end(); ++it) {
-      bool ok = it.key() == "comment";
-      if (ok && !it->is_string()) fail(join(path, it.key()), "expected a string");
-      for (const char* k : known)
-        ok = ok || it.key() == k;
-      if (!ok) {
-        std::string list;
-        for (const char* k : known)
-          list += std::string(list.empty() ? "" : ", ") + k;
-        fail(join(path, it.key()), "unknown field (known: " + list + ")");
-      }
+      const bool comment = it.key() == "comment";
+      if (comment && !it->is_string()) fail(join(path, it.key()), "expected a string");
+      if (!comment && !detail::isKnownKey(it.key(), known))
+        fail(join(path, it.key()), detail::unknownFieldMessage(known));
     }
   }
 

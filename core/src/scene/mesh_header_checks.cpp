@@ -388,11 +388,11 @@ void checkDeclaredCounts(const std::string& path, std::uint64_t fileSize,
       throw SceneError(where + "the file is " + kind + ", not a mesh");
   // No reader takes .json (a scenario named as a scene's file said "broken file: it is
   // truncated ...": the eighth hostile campaign); say what the JSON is.
-  if (ext == ".json") {
-    std::ifstream text(path, std::ios::binary);
-    std::string start(4096, '\0');
-    text.read(start.data(), 4096);
-    start.resize(static_cast<std::size_t>(text.gcount()));
+  if (ext == ".json") {  // its first 4 KB: the 84 bytes read, and the rest
+    std::string start = head;
+    start.resize(4096);
+    in.read(start.data() + head.size(), static_cast<std::streamsize>(4096 - head.size()));
+    start.resize(head.size() + static_cast<std::size_t>(in.gcount()));
     const char* kind = start.find("\"asset\"") != std::string::npos
                            ? "a glTF file named .json; name it .gltf (the reader is chosen by "
                              "the name)"

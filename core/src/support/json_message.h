@@ -3,6 +3,7 @@
 // refuses a key written twice (internal to core: scenarios, predicate cases, screenshot text
 // sidecars, glTF files).
 
+#include <initializer_list>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <string>
@@ -14,6 +15,20 @@ namespace vtp::detail {
 
 inline std::string jsonMessage(const nlohmann::json::exception& e) {
   return jsonErrorText(e.what());
+}
+
+// For the readers' refusal of fields they do not know (scenarios, case files): whether
+// `key` is one of `known`, and the message that lists them.
+inline bool isKnownKey(const std::string& key, std::initializer_list<const char*> known) {
+  for (const char* k : known)
+    if (key == k) return true;
+  return false;
+}
+inline std::string unknownFieldMessage(std::initializer_list<const char*> known) {
+  std::string list;
+  for (const char* k : known)
+    list += std::string(list.empty() ? "" : ", ") + k;
+  return "unknown field (known: " + list + ")";
 }
 
 // json::parse that refuses a key written twice in one object: nlohmann keeps the last one
