@@ -34,6 +34,7 @@ if(VTP_BUILD_GUI)
     studio/disagreement.cpp
     studio/headless.cpp
     studio/help_texts.cpp
+    studio/length_field.cpp
     studio/main_window.cpp
     studio/main_window_roadmap.cpp
     studio/build_controller.cpp

@@ -22,6 +22,7 @@
 #include "vtp/planning/metrics.h"
 #include "vtp/planning/planner.h"
 #include "vtp/roadmap/build_roadmap.h"
+#include "vtp/roadmap/scene_scale.h"
 #include "vtp/scene/ray_scene.h"
 #include "vtp/smoothing/smoother.h"
 #include "vtp/support/file_paths.h"
@@ -67,13 +68,16 @@ Json metricsJson(const PathMetrics& m) {
 
 // Why map cannot serve the scenario (empty when it can): its camera radius rc_b is below
 // the scenario's, or its domain is another.
-std::string misfit(const Roadmap& map, const Scenario& s, const TriangleMesh& mesh) {
+std::string misfit(const Roadmap& map, const Scenario& s, const TriangleMesh& mesh,
+                   const RayScene& scene) {
   std::ostringstream m;
   m.precision(9);
   if (map.cameraRadius < s.cameraRadius) {
-    m << "it was built for camera radius " << map.cameraRadius
-      << " m and serves queries up to that radius; the scenario's camera radius is "
-      << s.cameraRadius << " m";
+    // (The unit as the planner measures it: Planner::lengthUnit.)
+    const char* units = lengthUnitName(measureSceneScale(scene, map.domain, map.params.seed).unit);
+    m << "it was built for camera radius " << map.cameraRadius << ' ' << units
+      << " and serves queries up to that radius; the scenario's camera radius is " << s.cameraRadius
+      << ' ' << units;
     return m.str();
   }
   const Aabb domain = s.domain ? *s.domain : mesh.bounds();
@@ -149,7 +153,7 @@ Roadmap obtainRoadmap(const Scenario& s, const TriangleMesh& mesh, const RayScen
         throw InputError("the scenario's roadmap file " + file + ": " + e.what() +
                          " (the file is left as it is; " + buildHint + ")");
       }
-      const std::string why = misfit(map, s, mesh);
+      const std::string why = misfit(map, s, mesh, scene);
       if (!why.empty())
         throw InputError("the scenario's roadmap file " + file + " does not fit: " + why +
                          " (the file is left as it is; " + buildHint + ")");
@@ -158,7 +162,7 @@ Roadmap obtainRoadmap(const Scenario& s, const TriangleMesh& mesh, const RayScen
     }
     try {
       Roadmap map = readRoadmap(file, mesh.hash());
-      std::string why = misfit(map, s, mesh);
+      std::string why = misfit(map, s, mesh, scene);
       if (why.empty()) why = buildMisfit(map, s);
       if (why.empty()) {
         loadedFrom = file;
@@ -425,7 +429,7 @@ int runPlan(const PlanOptions& o, std::ostream& out, std::ostream& err) {
       }
       const PlanVerdict verdict =
           certifyPlan(validator, parts, obstacles, q.strategy == Strategy::Hull,
-                      o.playTime.has_value(), std::string(name(q.strategy)));
+                      o.playTime.has_value(), std::string(name(q.strategy)), unit);
       const double staticMin = verdict.clearanceStatic;
       const double obstacleMin = verdict.clearanceObstacles;
       if (verdict.status == PlanVerdict::Status::InternalError) {
@@ -502,6 +506,7 @@ int runPlan(const PlanOptions& o, std::ostream& out, std::ostream& err) {
     j["roadmap"] = {{"spheres", map.spheres.size()}, {"portals", map.portals.size()},
                     {"edges", map.edges.size()},     {"components", map.componentCount},
                     {"coverage", map.coverage},      {"camera_radius", map.cameraRadius}};
+    j["length_unit"] = unit;  // the scene's (Planner::lengthUnit): 1 in metres
 
     // Without a path the file still says this run's result, its header and no frame: an
     // earlier run's frames were left in it (the fifth hostile campaign).
@@ -517,19 +522,22 @@ int runPlan(const PlanOptions& o, std::ostream& out, std::ostream& err) {
       };
       if (ok) {
         const Json& mm = j["metrics"];
+        // Lengths in the scene's unit: "m" in a metre scene, "units" in any other.
+        const std::string units = lengthUnitName(unit);
         out << "coarse: " << coarse.size() << " nodes, cost " << shown(plan.coarse.cost) << '\n'
-            << "path: " << path.size() << " points, length " << shown(mm["length"])
-            << " m, visibility " << shown(mm["visibility"]) << ", the camera's centre "
-            << shown(mm["clearance_static"]) << " m from the geometry"
-            << (mm["clearance_obstacles"].is_null()
-                    ? std::string(" (no obstacles)")
-                    : " and " + shown(mm["clearance_obstacles"]) + " m from the obstacles")
-            << " (camera radius " << fmtNumber(q.cameraRadius, 6) << " m), smoothness "
-            << shown(mm["smoothness"]) << " rad/m\n";
+            << "path: " << path.size() << " points, length " << shown(mm["length"]) << ' ' << units
+            << ", visibility " << shown(mm["visibility"]) << ", the camera's centre "
+            << shown(mm["clearance_static"]) << ' ' << units << " from the geometry"
+            << (mm["clearance_obstacles"].is_null() ? std::string(" (no obstacles)")
+                                                    : " and " + shown(mm["clearance_obstacles"]) +
+                                                          ' ' + units + " from the obstacles")
+            << " (camera radius " << fmtNumber(q.cameraRadius, 6) << ' ' << units
+            << "), smoothness " << shown(mm["smoothness"]) << " rad/" << perLengthUnitName(unit)
+            << '\n';
         if (!cameraExtra.is_null() && !cameraExtra["reached_goal"].get<bool>())
           out << "camera: " << frames.size() << " frames; the camera ends "
-              << shown(cameraExtra["end_to_goal"])
-              << " m from the goal, not at it: the transition is too short for the camera to "
+              << shown(cameraExtra["end_to_goal"]) << ' ' << units
+              << " from the goal, not at it: the transition is too short for the camera to "
                  "follow the path (give a longer --duration)\n";
         if (o.playTime) {
           out << "flight: " << flightExtra["replans"] << " replans ("
@@ -538,8 +546,8 @@ int runPlan(const PlanOptions& o, std::ostream& out, std::ostream& err) {
           if (flightExtra["reached_goal"].get<bool>())
             out << ", the camera at the goal\n";
           else
-            out << "; the camera ends " << shown(flightExtra["end_to_goal"])
-                << " m from the goal, not at it: the transition is too short for the camera to "
+            out << "; the camera ends " << shown(flightExtra["end_to_goal"]) << ' ' << units
+                << " from the goal, not at it: the transition is too short for the camera to "
                    "follow the path (give a longer --time or --duration)\n";
         }
       }

@@ -209,7 +209,7 @@ Explanation explainShot(const Shot& shot, ScenarioCache& cache) {
     LoadedScenario& s = cache.roadmap(shot.scenario);
     RoadmapView view;
     showRoadmapStep(view, shot, s);
-    return explainRoadmapStep(*s.map, view.stage(), view.step());
+    return explainRoadmapStep(*s.map, view.stage(), view.step(), lengthUnitOf(s.doc));
   }
   const PredicateCase c = loadCase(shot.scenario, shot.caseId);
   PredicateView view;

@@ -245,6 +245,8 @@ class MainWindow : public QMainWindow {
   QString currentPath_;
   QString lastError_;
   bool quiet_ = false;
+  // The open scene's length unit (lengthUnitOf): the panels' lengths and the texts in it.
+  double lengthUnit_ = 1.0;
 
   // Roadmap stages.
   std::unique_ptr<StageController> stages_;  // the stage shown, its step, which view shows it

@@ -116,10 +116,15 @@ bool MainWindow::loadDocument(SceneDocument opened, const QString& path) {
   // previous scene's (they stayed). A domain with no free space keeps the plain defaults
   // (the build then says what is wrong).
   BuildSettings settings;
+  lengthUnit_ = 1.0;
   try {
-    settings = buildSettingsOf(doc);
+    settings = buildSettingsOf(doc, &lengthUnit_);
   } catch (const InputError&) {
   }
+  // The panels' lengths in the scene's unit, before their values (a millimetre scene's were
+  // clamped to ranges made for metres).
+  roadmapPanel_->setLengthUnit(lengthUnit_);
+  planPanel_->setLengthUnit(lengthUnit_);
   roadmapPanel_->setSettings(settings);
   resetPlanQuery();
   rebuildBookmarksMenu();

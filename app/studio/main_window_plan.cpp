@@ -19,6 +19,7 @@
 #include "compare_controller.h"
 #include "compare_widget.h"
 #include "document_controller.h"
+#include "length_field.h"
 #include "plan_controller.h"
 #include "plan_panel.h"
 #include "plan_runner.h"
@@ -140,11 +141,12 @@ void MainWindow::buildPlanDock() {
             if (roadmap_ && rc > roadmap_->cameraRadius) {
               const QString text =
                   QString(
-                      "The roadmap was built for camera radius %1 m and serves cameras up to "
-                      "that radius; a camera of %2 m needs a roadmap built for it.\n\n"
-                      "Rebuild the roadmap with camera radius %2 m?")
+                      "The roadmap was built for camera radius %1 %3 and serves cameras up to "
+                      "that radius; a camera of %2 %3 needs a roadmap built for it.\n\n"
+                      "Rebuild the roadmap with camera radius %2 %3?")
                       .arg(roadmap_->cameraRadius, 0, 'g', 4)
-                      .arg(rc, 0, 'g', 4);
+                      .arg(rc, 0, 'g', 4)
+                      .arg(lengthUnitText(lengthUnit_));
               lastError_ = text;
               const bool rebuild =
                   !quiet_ &&
@@ -159,9 +161,10 @@ void MainWindow::buildPlanDock() {
                 startBuild();
               } else {
                 statusBar()->showMessage("Camera radius: kept at " +
-                                         QString::number(q.cameraRadius, 'g', 4) +
-                                         " m (the roadmap's is " +
-                                         QString::number(roadmap_->cameraRadius, 'g', 4) + " m)");
+                                         QString::number(q.cameraRadius, 'g', 4) + " " +
+                                         lengthUnitText(lengthUnit_) + " (the roadmap's is " +
+                                         QString::number(roadmap_->cameraRadius, 'g', 4) + " " +
+                                         lengthUnitText(lengthUnit_) + ")");
                 pc->setQuery(q, pc->obstacles());
                 planPanel_->setQuery(pc->query(), pc->obstacles());
               }

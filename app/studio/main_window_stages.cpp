@@ -170,7 +170,7 @@ void MainWindow::updateExplain() {
     }
   } else if (stage() != "predicate") {
     if (roadmap_) {
-      e = explainRoadmapStep(*roadmap_, roadmapView_->stage(), roadmapView_->step());
+      e = explainRoadmapStep(*roadmap_, roadmapView_->stage(), roadmapView_->step(), lengthUnit_);
     } else {
       e.title = "Scene";
       e.text = docs_->current().mesh

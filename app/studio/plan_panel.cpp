@@ -13,6 +13,9 @@
 
 #include <cmath>
 
+#include "length_field.h"
+#include "vtp/roadmap/scene_scale.h"
+
 #include "vtp/widgets/compare_view.h"
 
 namespace vtp::studio {
@@ -29,6 +32,11 @@ QDoubleSpinBox* spin(QWidget* parent, const char* name, double lo, double hi, do
   s->setKeyboardTracking(false);
   return s;
 }
+
+// The length fields in a scene in metres (PlanPanel::setLengthUnit scales them).
+constexpr LengthField kRadiusField{0.01, 10.0, 0.05, 3};
+constexpr LengthField kObstacleRadiusField{0.01, 20.0, 0.05, 2};
+constexpr LengthField kVelocityField{-50.0, 50.0, 0.1, 2};
 
 QString num(double v, int digits = 2) {
   if (std::isinf(v)) return "none";
@@ -55,7 +63,8 @@ PlanPanel::PlanPanel(QWidget* parent) : QWidget(parent) {
       "nodes, euclidean uses the straight-line distance only, dijkstra none (docs/planning.md)");
   alpha_ = spin(this, "plan.alpha", 0.0, 100.0, 0.5, 2);
   alpha_->setToolTip("Visibility weight: cost = length * (1 + alpha * (1 - v))");
-  radius_ = spin(this, "plan.cameraRadius", 0.01, 10.0, 0.05, 2);
+  radius_ = spin(this, "plan.cameraRadius", kRadiusField.lo, kRadiusField.hi, kRadiusField.step,
+                 kRadiusField.decimals);
   radius_->setToolTip("Camera radius rc: obstacles are inflated by it");
   plan_ = new QPushButton("Plan", this);
   plan_->setObjectName("plan.planButton");
@@ -65,7 +74,8 @@ PlanPanel::PlanPanel(QWidget* parent) : QWidget(parent) {
   form->addRow("strategy", strategy_);
   form->addRow("alpha", alpha_);
   form->addRow("heuristic", heuristic_);
-  form->addRow("camera radius (m)", radius_);
+  radiusLabel_ = new QLabel("camera radius (m)", this);
+  form->addRow(radiusLabel_, radius_);
   form->addRow(plan_);
   auto* lab = new QPushButton("Open edge test in the Lab", this);
   lab->setObjectName("plan.openInLab");
@@ -78,11 +88,14 @@ PlanPanel::PlanPanel(QWidget* parent) : QWidget(parent) {
   obstacles_ = new QListWidget(this);
   obstacles_->setObjectName("plan.obstacles");
   obstacles_->setMaximumHeight(110);
-  obstacleRadius_ = spin(this, "plan.obstacleRadius", 0.01, 20.0, 0.05, 2);
+  obstacleRadius_ =
+      spin(this, "plan.obstacleRadius", kObstacleRadiusField.lo, kObstacleRadiusField.hi,
+           kObstacleRadiusField.step, kObstacleRadiusField.decimals);
   auto* vel = new QHBoxLayout;
   const char* vnames[3] = {"plan.vx", "plan.vy", "plan.vz"};
   for (int i = 0; i < 3; ++i) {
-    velocity_[i] = spin(this, vnames[i], -50.0, 50.0, 0.1, 2);
+    velocity_[i] = spin(this, vnames[i], kVelocityField.lo, kVelocityField.hi, kVelocityField.step,
+                        kVelocityField.decimals);
     vel->addWidget(velocity_[i]);
   }
   add_ = new QPushButton("Add obstacle", this);
@@ -102,8 +115,10 @@ PlanPanel::PlanPanel(QWidget* parent) : QWidget(parent) {
   dragHint->setWordWrap(true);
   obsForm->addRow(dragHint);
   obsForm->addRow(obstacles_);
-  obsForm->addRow("radius (m)", obstacleRadius_);
-  obsForm->addRow("velocity (m/s)", vel);
+  obstacleRadiusLabel_ = new QLabel("radius (m)", this);
+  velocityLabel_ = new QLabel("velocity (m/s)", this);
+  obsForm->addRow(obstacleRadiusLabel_, obstacleRadius_);
+  obsForm->addRow(velocityLabel_, vel);
   motion_ = new QLabel(this);
   motion_->setObjectName("plan.motion");
   motion_->setWordWrap(true);
@@ -171,6 +186,20 @@ PlanPanel::PlanPanel(QWidget* parent) : QWidget(parent) {
   connect(delete_, &QPushButton::clicked, this, [this] {
     if (obstacles_->currentRow() >= 0) emit deleteObstacleRequested(obstacles_->currentRow());
   });
+}
+
+void PlanPanel::setLengthUnit(double unit) {
+  const bool was = updating_;
+  updating_ = true;  // a range that clamps a value is not the user's edit
+  applyLengthUnit(radius_, kRadiusField, unit, false);
+  applyLengthUnit(obstacleRadius_, kObstacleRadiusField, unit, false);
+  for (auto* v : velocity_)
+    applyLengthUnit(v, kVelocityField, unit, false);
+  const QString u = lengthUnitText(unit);
+  radiusLabel_->setText("camera radius (" + u + ")");
+  obstacleRadiusLabel_->setText("radius (" + u + ")");
+  velocityLabel_->setText("velocity (" + u + "/s)");
+  updating_ = was;
 }
 
 void PlanPanel::setQuery(const Query& q, const std::vector<Obstacle>& obstacles) {
@@ -268,11 +297,14 @@ QString metricsHtml(const PlanRecords& r) {
              .arg(QString::fromStdString(r.verdict.reason).toHtmlEscaped());
   }
   h += "<table cellspacing=3><tr><th></th><th>coarse</th><th>smoothed</th></tr>";
-  h += row("length (m)", num(c.length), num(s.length));
+  const QString u = lengthUnitText(r.lengthUnit);
+  const QString per = QString::fromLatin1(perLengthUnitName(r.lengthUnit));
+  h += row("length (" + u + ")", num(c.length), num(s.length));
   h += row("visibility", num(c.visibility * 100, 1) + " %", num(s.visibility * 100, 1) + " %");
-  h += row("clearance static (m)", num(c.clearanceStatic, 3), num(s.clearanceStatic, 3));
-  h += row("clearance obstacles (m)", num(c.clearanceObstacles, 3), num(s.clearanceObstacles, 3));
-  h += row("smoothness (rad/m)", num(c.smoothness, 3), num(s.smoothness, 3));
+  h += row("clearance static (" + u + ")", num(c.clearanceStatic, 3), num(s.clearanceStatic, 3));
+  h += row("clearance obstacles (" + u + ")", num(c.clearanceObstacles, 3),
+           num(s.clearanceObstacles, 3));
+  h += row("smoothness (rad/" + per + ")", num(c.smoothness, 3), num(s.smoothness, 3));
   h += "</table><p>";
   h += QString("expanded %1, edges tested %2, blocked %3<br>")
            .arg(p.expanded)

@@ -25,6 +25,9 @@ class PlanPanel : public QWidget {
  public:
   explicit PlanPanel(QWidget* parent = nullptr);
 
+  // The scene's length unit (lengthUnitOf): the camera radius, obstacle radius and velocity
+  // fields in it (ranges, steps, labels). Before setQuery; no signal.
+  void setLengthUnit(double unit);
   // Shows the query's parameters and obstacles (no signals).
   void setQuery(const Query& q, const std::vector<Obstacle>& obstacles);
   void showRecords(const PlanRecords* records, bool busy);
@@ -55,10 +58,13 @@ class PlanPanel : public QWidget {
   QComboBox* heuristic_;
   QDoubleSpinBox* alpha_;
   QDoubleSpinBox* radius_;
+  QLabel* radiusLabel_;
   QPushButton* plan_;
   QListWidget* obstacles_;
   QDoubleSpinBox* obstacleRadius_;
   QDoubleSpinBox* velocity_[3];
+  QLabel* obstacleRadiusLabel_;
+  QLabel* velocityLabel_;
   QLabel* motion_;  // how a keyframed obstacle moves (its velocity boxes read 0)
   QPushButton* add_;
   QPushButton* delete_;

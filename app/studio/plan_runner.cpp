@@ -57,6 +57,7 @@ std::shared_ptr<PlanRecords> runPlan(const Planner& planner, const Query& q,
   for (std::size_t k = 0; k < obstacles.size(); ++k)
     obstacles[k] = movedTo(obstacles[k], q.obstacles[k]);
   r->obstacles = obstacles;
+  r->lengthUnit = planner.lengthUnit();
   r->result = planner.plan(q, &r->search);
   if (r->result.status == PlanResult::Status::Ok) {
     SmoothingParams sp;
@@ -115,7 +116,7 @@ std::shared_ptr<PlanRecords> runPlan(const Planner& planner, const Query& q,
       parts.push_back({"camera frames", framePoints, {}});
     }
     r->verdict = certifyPlan(validator, parts, obstacles, q.strategy == Strategy::Hull, flying,
-                             std::string(name(q.strategy)));
+                             std::string(name(q.strategy)), unit);
     for (const CameraFrame& f : r->cameraFrames()) {
       Query at = q;
       at.obstacles = obstaclesAt(obstacles, f.t);

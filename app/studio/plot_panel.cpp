@@ -14,6 +14,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "length_field.h"
+
 namespace vtp::studio {
 
 using namespace QtCharts;
@@ -55,19 +57,26 @@ QLineSeries* series(const QString& name, const std::vector<double>& s, const std
   return out;
 }
 
-void setAxes(QChart* chart, double xMax, double yMin, double yMax, const QString& yTitle) {
+// Labels with as many decimals as the axis's span needs (a scene in millimetres has arc
+// lengths in the thousands, one scaled by 0.001 below 1).
+QString labelFormat(double span) {
+  return span >= 10.0 ? "%.0f" : span >= 1.0 ? "%.1f" : "%.3g";
+}
+
+void setAxes(QChart* chart, double xMax, double yMin, double yMax, const QString& yTitle,
+             const QString& units) {
   QFont small;
   small.setPointSizeF(7.5);
   auto* x = new QValueAxis;
   x->setLabelsFont(small);
   x->setTitleFont(small);
   x->setRange(0.0, std::max(xMax, 1e-3));
-  x->setTitleText("arc length (m)");
-  x->setLabelFormat("%.0f");
+  x->setTitleText("arc length (" + units + ")");
+  x->setLabelFormat(labelFormat(xMax));
   auto* y = new QValueAxis;
   y->setLabelsFont(small);
   y->setTitleFont(small);
-  y->setLabelFormat("%.1f");
+  y->setLabelFormat(yMax - yMin >= 2.0 ? labelFormat(yMax - yMin) : QString("%.1f"));
   y->setRange(yMin, yMax);
   y->setTitleText(yTitle);
   chart->addAxis(x, Qt::AlignBottom);
@@ -169,13 +178,17 @@ void PlotPanel::showRecords(const PlanRecords* r) {
   vc->addSeries(cursorLines_[0]);
   cursorRange_[0][0] = -0.1;
   cursorRange_[0][1] = 1.1;
-  setAxes(vc, xMax, -0.1, 1.1, "visible");
+  const double unit = r->lengthUnit;  // the scene's (Planner::lengthUnit)
+  const QString units = lengthUnitText(unit);
+  setAxes(vc, xMax, -0.1, 1.1, "visible", units);
   // Clearance: static geometry, and obstacles when there are some.
-  double yMax = 0.5;
+  // (At least 0.5 and at most 5 units: a scene in millimetres drew its clearances of 700
+  // above an axis that ended at 5.)
+  double yMax = 0.5 * unit;
   for (const auto* v :
        {&c.clearanceStatic, &s.clearanceStatic, &c.clearanceObstacles, &s.clearanceObstacles})
     for (double x : *v)
-      if (std::isfinite(x)) yMax = std::max(yMax, std::min(x, 5.0));
+      if (std::isfinite(x)) yMax = std::max(yMax, std::min(x, 5.0 * unit));
   cc->addSeries(series("geom. coarse", c.s, c.clearanceStatic, coarse, true));
   cc->addSeries(series("geom. smoothed", s.s, s.clearanceStatic, smoothed, false));
   if (!s.clearanceObstacles.empty()) {
@@ -194,7 +207,7 @@ void PlotPanel::showRecords(const PlanRecords* r) {
   cc->addSeries(cursorLines_[1]);
   cursorRange_[1][0] = 0.0;
   cursorRange_[1][1] = yMax * 1.05;
-  setAxes(cc, xMax, 0.0, yMax * 1.05, "distance (m)");
+  setAxes(cc, xMax, 0.0, yMax * 1.05, "distance (" + units + ")", units);
   updateLegends();  // the cursor has no entry until it shows
 }
 

@@ -8,6 +8,8 @@
 #include <QThread>
 #include <QVBoxLayout>
 
+#include "length_field.h"
+
 namespace vtp::studio {
 namespace {
 
@@ -24,6 +26,18 @@ QDoubleSpinBox* doubleBox(QWidget* parent, const char* name, double lo, double h
   return b;
 }
 
+// The length fields in a scene in metres (applyLengthUnit scales them).
+constexpr LengthField kRMinField{0.001, 100.0, 0.05, 3};
+constexpr LengthField kRMaxField{0.001, 1000.0, 0.1, 3};
+constexpr LengthField kCameraRadiusField{0.0, 100.0, 0.05, 3};
+
+QDoubleSpinBox* doubleBox(QWidget* parent, const char* name, const LengthField& f,
+                          const QString& tip) {
+  QDoubleSpinBox* b = doubleBox(parent, name, f.lo, f.hi, f.step, f.decimals, "", tip);
+  applyLengthUnit(b, f, 1.0, true);
+  return b;
+}
+
 QSpinBox* intBox(QWidget* parent, const char* name, int lo, int hi, const QString& tip) {
   auto* b = new QSpinBox(parent);
   b->setObjectName(name);
@@ -36,16 +50,16 @@ QSpinBox* intBox(QWidget* parent, const char* name, int lo, int hi, const QStrin
 }  // namespace
 
 RoadmapPanel::RoadmapPanel(QWidget* parent) : QWidget(parent) {
-  rMin_ = doubleBox(this, "param.rMin", 0.001, 100.0, 0.05, 3, " m",
-                    "Spheres smaller than this are rejected (r_min).");
-  rMax_ = doubleBox(this, "param.rMax", 0.001, 1000.0, 0.1, 3, " m", "Radius cap (r_max).");
+  rMin_ =
+      doubleBox(this, "param.rMin", kRMinField, "Spheres smaller than this are rejected (r_min).");
+  rMax_ = doubleBox(this, "param.rMax", kRMaxField, "Radius cap (r_max).");
   coverage_ = doubleBox(this, "param.coverage", 0.01, 1.0, 0.05, 2, "",
                         "Target fraction of free domain volume inside a sphere.");
   seed_ = intBox(this, "param.seed", 0, 2'000'000'000, "Seed of the candidate sequence.");
   budget_ = intBox(this, "param.rejectionBudget", 1, 100'000'000,
                    "Stop after this many consecutive rejected candidates.");
   cameraRadius_ =
-      doubleBox(this, "param.cameraRadius", 0.0, 100.0, 0.05, 3, " m",
+      doubleBox(this, "param.cameraRadius", kCameraRadiusField,
                 "Camera radius rc_b of the roadmap: its usable balls keep rc_b from the "
                 "geometry; it serves plans with a camera radius up to rc_b.");
   rays_ = intBox(this, "param.visibilityRays", 0, 65536,
@@ -112,6 +126,14 @@ BuildSettings RoadmapPanel::settings() const {
   s.visibilityRays = rays_->value();
   s.threads = threads_->value();
   return s;
+}
+
+void RoadmapPanel::setLengthUnit(double unit) {
+  setting_ = true;  // a range that clamps a value is not the user's edit
+  applyLengthUnit(rMin_, kRMinField, unit, true);
+  applyLengthUnit(rMax_, kRMaxField, unit, true);
+  applyLengthUnit(cameraRadius_, kCameraRadiusField, unit, true);
+  setting_ = false;
 }
 
 void RoadmapPanel::setSettings(const BuildSettings& s) {

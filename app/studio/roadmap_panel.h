@@ -23,6 +23,9 @@ class RoadmapPanel : public QWidget {
 
   BuildSettings settings() const;
   void setSettings(const BuildSettings& s);
+  // The scene's length unit (lengthUnitOf): r_min, r_max and the camera radius in it
+  // (ranges, steps and the " m" or " units" suffix). Before setSettings; no signal.
+  void setLengthUnit(double unit);
   // While a build runs the button is disabled.
   void setBuilding(bool building);
   // One line under the button: the last build's figures, or an error.

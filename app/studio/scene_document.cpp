@@ -49,8 +49,9 @@ SceneDocument scenarioDocument(const std::string& path) {
   return d;
 }
 
-BuildSettings buildSettingsOf(const SceneDocument& doc) {
+BuildSettings buildSettingsOf(const SceneDocument& doc, double* lengthUnit) {
   BuildSettings b;
+  if (lengthUnit != nullptr) *lengthUnit = 1.0;
   if (!doc.mesh || doc.mesh->triangles.empty() || doc.domain.empty()) return b;
   const RayScene scene(*doc.mesh);
   BuildChoices given;
@@ -61,7 +62,19 @@ BuildSettings buildSettingsOf(const SceneDocument& doc) {
   b.sampler.domain.reset();  // set from the document when building
   b.cameraRadius = recipe.cameraRadius;
   b.visibilityRays = recipe.visibilityRays;
+  if (lengthUnit != nullptr)
+    *lengthUnit = recipe.scale ? recipe.scale->unit  // measured with the sampler's seed
+                               : measureSceneScale(scene, doc.domain, recipe.sampler.seed).unit;
   return b;
+}
+
+double lengthUnitOf(const SceneDocument& doc) {
+  double unit = 1.0;
+  try {
+    buildSettingsOf(doc, &unit);
+  } catch (const InputError&) {
+  }
+  return unit;
 }
 
 Scenario scenarioOf(const SceneDocument& doc, const BuildSettings& settings) {

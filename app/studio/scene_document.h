@@ -45,8 +45,13 @@ SceneDocument scenarioDocument(const std::string& path);
 // (vtp/io/build_recipe.h): its scenario's parameters and camera radius, the unset ones (or
 // all, without a scenario) from the scene's size (r_min 0.25 u, r_max 2 u, camera radius
 // 0.1 u); a default r_min may be halved where the free space is narrower. Throws InputError
-// when the domain has no free space.
-BuildSettings buildSettingsOf(const SceneDocument& doc);
+// when the domain has no free space. lengthUnit, when given, gets the scene's length unit
+// as the planner will measure it (Planner::lengthUnit, on the domain with the settings'
+// seed): 1 in metres, 1000 in millimetres.
+BuildSettings buildSettingsOf(const SceneDocument& doc, double* lengthUnit = nullptr);
+
+// The scene's length unit (buildSettingsOf's), 1 when the domain has no free space.
+double lengthUnitOf(const SceneDocument& doc);
 
 // A scenario describing the document and the settings, to save: the loaded scenario's
 // query and obstacles are kept; a document without one gets the domain's center as focus,

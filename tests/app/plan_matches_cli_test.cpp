@@ -7,6 +7,7 @@
 // `vtp plan --json`: the coarse and smoothed points must be the same doubles.
 
 #include <QDir>
+#include <QDoubleSpinBox>
 #include <QFile>
 #include <QProcess>
 #include <QStatusBar>
@@ -65,6 +66,7 @@ class PlanMatchesCliTest : public QObject {
 
  private slots:
   void theWindowsPathIsVtpPlansOnARealScene();
+  void aSceneInMillimetresIsShownAndPlannedInItsUnit();
 
  private:
   // Opens the scenario in the window, shows `stage` and waits for its plan (in `shown`).
@@ -253,6 +255,90 @@ void PlanMatchesCliTest::theWindowsPathIsVtpPlansOnARealScene() {
   }
   QVERIFY(compared >= 4);
   QVERIFY(withMaps >= 1);  // else the GUI's extra maps were never in play
+}
+
+// small_house_walls in millimetres (scale 1000): the panels hold the scenario's lengths
+// (their ranges were made for metres: the camera radius of 100 read 10, an obstacle's
+// radius of 400 read 20, r_min 250 read 100), an edit of another field plans with them
+// (alpha typed in the Plan dock planned with the clamped camera radius), and the texts say
+// "units", not "m".
+void PlanMatchesCliTest::aSceneInMillimetresIsShownAndPlannedInItsUnit() {
+  const std::string scene = std::string(VTP_SCENES_DIR) + "/small_house_walls.dae";
+  if (!std::filesystem::exists(scene)) QSKIP("the shared small_house_walls.dae is absent");
+  QTemporaryDir dir;
+  QVERIFY(dir.isValid());
+  const QString mapPath = dir.filePath("house_mm.vtpmap");
+  int code = 0;
+  runVtp({"build", QString::fromStdString(scene), "--scale", "1000", "--out", mapPath}, code);
+  QCOMPARE(code, 0);
+  const Roadmap map = readRoadmap(mapPath.toStdString());
+  QCOMPARE(map.cameraRadius, 100.0);  // 0.1 u, u = 1000 (scene_scale.h)
+  const nlohmann::json s = {
+      {"scene", {{"file", scene}, {"scale", 1000.0}}},
+      {"roadmap", {{"file", "house_mm.vtpmap"}}},
+      {"camera_radius", map.cameraRadius},
+      {"start", {1000.0, 1500.0, -4800.0}},
+      {"goal", {8500.0, 1500.0, 4800.0}},
+      {"focus", {-6000.0, 1200.0, 1000.0}},
+      {"alpha", 2.0},
+      {"strategy", "hull"},
+      {"obstacles",
+       {{{"center", {500.0, 1200.0, -2000.0}}, {"radius", 400.0}, {"velocity", {300.0, 0.0, 0.0}}},
+        {{"center", {6000.0, 1200.0, 3000.0}}, {"radius", 500.0}}}}};
+  const QString scenario = dir.filePath("house_mm.json");
+  QVERIFY(writeJson(scenario, s));
+
+  MainWindow window;
+  window.setQuiet(true);
+  window.resize(1200, 800);
+  window.show();
+  QVERIFY(QTest::qWaitForWindowExposed(&window));
+  const PlanRecords* planned = nullptr;
+  planInTheWindow(window, scenario, "smoothing", planned);
+  QVERIFY(planned != nullptr);
+  QCOMPARE(planned->lengthUnit, 1000.0);
+  auto box = [&](const char* name) {
+    auto* b = window.findChild<QDoubleSpinBox*>(name);
+    if (b == nullptr) qFatal("no field %s", name);
+    return b;
+  };
+  QCOMPARE(box("plan.cameraRadius")->value(), 100.0);
+  QCOMPARE(box("plan.obstacleRadius")->value(), 400.0);  // O0, selected
+  QCOMPARE(box("plan.vx")->value(), 300.0);
+  QCOMPARE(box("param.rMin")->value(), map.params.rMin);
+  QCOMPARE(box("param.rMax")->value(), map.params.rMax);
+  QCOMPARE(box("param.cameraRadius")->value(), map.cameraRadius);
+  QVERIFY2(box("param.rMin")->suffix() == " units", qPrintable(box("param.rMin")->suffix()));
+
+  // Alpha typed in the Plan dock: the window plans what `vtp plan --alpha 3` plans.
+  QDoubleSpinBox* alpha = box("plan.alpha");
+  alpha->setFocus();
+  alpha->selectAll();
+  QTest::keyClicks(alpha, "3");
+  QTest::keyClick(alpha, Qt::Key_Enter);
+  PlanController* pc = window.planController();
+  QTRY_VERIFY_WITH_TIMEOUT(pc->query().alpha == 3.0, 5000);
+  QCOMPARE(pc->query().cameraRadius, 100.0);
+  QTRY_VERIFY_WITH_TIMEOUT(
+      !pc->busy() && pc->latest() && pc->latest()->generation == pc->requestedGeneration(), 30000);
+  const PlanRecords& gui = *pc->latest();
+  const QByteArray out = runVtp({"plan", scenario, "--alpha", "3", "--json"}, code);
+  QCOMPARE(code, 0);
+  const nlohmann::json cli = nlohmann::json::parse(out.toStdString());
+  QCOMPARE(cli["length_unit"].get<double>(), 1000.0);
+  const std::vector<Vec3> smoothed = gui.smoothed.points;
+  QCOMPARE(smoothed.size(), cli["path"].size());
+  for (std::size_t i = 0; i < smoothed.size(); ++i) {
+    const Vec3 r{cli["path"][i][0].get<double>(), cli["path"][i][1].get<double>(),
+                 cli["path"][i][2].get<double>()};
+    QVERIFY2(distance(smoothed[i], r) == 0.0, qPrintable(QString("point %1 differs").arg(i)));
+  }
+  QCOMPARE(gui.smoothedMetrics.length, cli["metrics"]["length"].get<double>());
+  char smoothedText[64];
+  std::snprintf(smoothedText, sizeof smoothedText, "smoothed %.2f units",
+                cli["metrics"]["length"].get<double>());
+  const std::string counts = pc->view().countsText();
+  QVERIFY2(counts.find(smoothedText) != std::string::npos, counts.c_str());
 }
 
 QTEST_MAIN(PlanMatchesCliTest)

@@ -54,9 +54,10 @@ TEST(PlanCli, JsonHasTheDocumentedSchemaAndAPathBetweenTheEnds) {
   const ProcessResult r = runVtp({"plan", file, "--json", "--cache", dir + "/maze.vtpmap"});
   ASSERT_EQ(r.exitCode, 0) << r.err;
   const nlohmann::json j = nlohmann::json::parse(r.out);
-  EXPECT_EQ(keysOf(j), (std::vector<std::string>{"camera", "certificate", "coarse",
-                                                 "coarse_metrics", "cost", "metrics", "path",
-                                                 "reason", "reason_code", "roadmap", "status"}));
+  EXPECT_EQ(keysOf(j),
+            (std::vector<std::string>{"camera", "certificate", "coarse", "coarse_metrics", "cost",
+                                      "length_unit", "metrics", "path", "reason", "reason_code",
+                                      "roadmap", "status"}));
   EXPECT_EQ(keysOf(j["roadmap"]),
             (std::vector<std::string>{"camera_radius", "components", "coverage", "edges", "portals",
                                       "spheres"}));
@@ -566,6 +567,53 @@ TEST(PlanCli, AScaledSceneIsPlannedSmoothedAndMeasuredAlike) {
       if (!flight) {
         EXPECT_EQ(j["camera"]["frames"], one["camera"]["frames"]) << what;
       }
+    }
+  }
+}
+
+// Lengths are printed in the scene's unit: "m" in metres, "units" in any other (the
+// millimetre house printed "length 12791.5 m" and "smoothness 0.00015 rad/m"); the JSON
+// says the unit. A camera radius above the millimetre roadmap's is refused in units too.
+TEST(PlanCli, LengthsAreNamedInTheScenesUnit) {
+  const std::string house = std::string(VTP_SHARED_SCENES_DIR) + "/small_house_walls.dae";
+  if (!std::ifstream(house).good()) GTEST_SKIP() << "no shared scenes at " << VTP_SHARED_SCENES_DIR;
+  const std::string dir = freshTempDir("plan_cli_units");
+  for (const double s : {1.0, 1000.0}) {
+    const auto at = [s](double x, double y, double z) {
+      return nlohmann::json::array({x * s, y * s, z * s});
+    };
+    nlohmann::json j = {{"scene", {{"file", house}, {"scale", s}}},
+                        {"camera_radius", 0.1 * s},
+                        {"focus", at(-6.0, 1.2, 1.0)},
+                        {"start", at(1.0, 1.5, -4.8)},
+                        {"goal", at(8.5, 1.5, 4.8)},
+                        {"obstacles", {{{"center", at(0.5, 1.2, -2.0)}, {"radius", 0.4 * s}}}}};
+    const std::string scenario = dir + "/house" + std::to_string(int(s)) + ".json";
+    const std::string map = dir + "/house" + std::to_string(int(s)) + ".vtpmap";
+    writeText(scenario, j.dump(1));
+    const ProcessResult text = runVtp({"plan", scenario, "--cache", map});
+    ASSERT_EQ(text.exitCode, 0) << text.err;
+    const ProcessResult js = runVtp({"plan", scenario, "--cache", map, "--json"});
+    ASSERT_EQ(js.exitCode, 0) << js.err;
+    EXPECT_EQ(nlohmann::json::parse(js.out).value("length_unit", 0.0), s) << js.out;
+    const std::string u = s == 1.0 ? " m" : " units";
+    for (const std::string& want :
+         {u + ", visibility", u + " from the geometry", u + " from the obstacles",
+          std::string(s == 1.0 ? "(camera radius 0.1 m)" : "(camera radius 100 units)")})
+      EXPECT_NE(text.out.find(want), std::string::npos)
+          << "x" << s << ": no \"" << want << "\" in\n"
+          << text.out;
+    EXPECT_NE(text.out.find(s == 1.0 ? " rad/m\n" : " rad/unit\n"), std::string::npos) << text.out;
+    if (s != 1.0) {
+      EXPECT_EQ(text.out.find(" m from"), std::string::npos) << text.out;
+      // A camera radius above the roadmap's (100 units) is refused in units.
+      j["camera_radius"] = 150.0;
+      j["roadmap"] = {{"file", map}};
+      writeText(scenario, j.dump(1));
+      const ProcessResult refused = runVtp({"plan", scenario});
+      EXPECT_EQ(refused.exitCode, 2) << refused.err;
+      EXPECT_NE(refused.err.find("camera radius 100 units"), std::string::npos) << refused.err;
+      EXPECT_NE(refused.err.find("camera radius is 150 units"), std::string::npos) << refused.err;
     }
   }
 }

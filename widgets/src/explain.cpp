@@ -13,6 +13,7 @@
 #include "vtp/geometry/segment.h"
 #include "vtp/planning/path.h"
 #include "vtp/planning/search_replay.h"
+#include "vtp/roadmap/scene_scale.h"
 #include "vtp/smoothing/smoothing_replay.h"
 #include "vtp/widgets/roadmap_view.h"
 
@@ -51,7 +52,9 @@ std::string html(const std::string& s) {
 
 }  // namespace
 
-Explanation explainRoadmapStep(const Roadmap& map, RoadmapStage stage, int step) {
+Explanation explainRoadmapStep(const Roadmap& map, RoadmapStage stage, int step,
+                               double lengthUnit) {
+  const std::string u = lengthUnitName(lengthUnit);  // "m" in a metre scene
   Explanation e;
   const double rc = map.cameraRadius;
   switch (stage) {
@@ -61,9 +64,10 @@ Explanation explainRoadmapStep(const Roadmap& map, RoadmapStage stage, int step)
       e.source = "thesis 3, Fig. 3.1";
       e.text =
           "The roadmap fills the sampling domain, a box of " + num(size.x, 2) + " x " +
-          num(size.y, 2) + " x " + num(size.z, 2) +
-          " m, with spheres of free space. It is built for a camera of radius rc_b = " + num(rc) +
-          " m and serves any camera up to that radius: every path keeps the query's camera "
+          num(size.y, 2) + " x " + num(size.z, 2) + " " + u +
+          ", with spheres of free space. It is built for a camera of radius rc_b = " + num(rc) +
+          " " + u +
+          " and serves any camera up to that radius: every path keeps the query's camera "
           "radius rc (at most rc_b) from the walls.";
       return e;
     }
@@ -87,12 +91,12 @@ Explanation explainRoadmapStep(const Roadmap& map, RoadmapStage stage, int step)
                   "too close to a wall)";
       }
       e.text += ".\n\nIts usable ball, where the camera's center may go, has center " +
-                point(b.center) + " and radius " + num(b.radius) +
-                " m: the smallest of the distance to the nearest wall less rc_b = " + num(rc) +
-                " m, r_max = " + num(map.params.rMax, 2) +
-                " m, and the distance to the nearest earlier sphere's center (no sphere may "
+                point(b.center) + " and radius " + num(b.radius) + " " + u +
+                ": the smallest of the distance to the nearest wall less rc_b = " + num(rc) + " " +
+                u + ", r_max = " + num(map.params.rMax, 2) + " " + u +
+                ", and the distance to the nearest earlier sphere's center (no sphere may "
                 "contain another's center, thesis Fig. 3.2). So the nearest wall is at least " +
-                num(b.radius + rc) + " m from the center.";
+                num(b.radius + rc) + " " + u + " from the center.";
       if (k < map.insertions.size())
         e.text +=
             "\n\nThe coverage estimate (the share of free sample points inside a sphere) "
@@ -122,12 +126,12 @@ Explanation explainRoadmapStep(const Roadmap& map, RoadmapStage stage, int step)
       const Ball& b = map.spheres[p.sphereB];
       e.title = "Portals, step " + std::to_string(step) + ": portal " + std::to_string(k);
       e.text = "The usable balls of spheres " + std::to_string(p.sphereA) + " (radius " +
-               num(a.radius) + " m) and " + std::to_string(p.sphereB) + " (radius " +
-               num(b.radius) + " m) overlap: their centers are " +
-               num(distance(a.center, b.center)) + " m apart, less than " +
-               num(a.radius + b.radius) +
-               " m. Where their surfaces meet is this circle, of radius " + num(p.disk.radius) +
-               " m around " + point(p.disk.center) +
+               num(a.radius) + " " + u + ") and " + std::to_string(p.sphereB) + " (radius " +
+               num(b.radius) + " " + u + ") overlap: their centers are " +
+               num(distance(a.center, b.center)) + " " + u + " apart, less than " +
+               num(a.radius + b.radius) + " " + u +
+               ". Where their surfaces meet is this circle, of radius " + num(p.disk.radius) + " " +
+               u + " around " + point(p.disk.center) +
                ".\n\nThe camera passes from one sphere to the other through it. A gap narrower "
                "than the camera has no portal, because the usable balls shrink by rc_b.";
       return e;
@@ -148,7 +152,7 @@ Explanation explainRoadmapStep(const Roadmap& map, RoadmapStage stage, int step)
                " both lie on sphere " + std::to_string(g.sphere) +
                ", so the camera can go straight from one to the other inside it: an edge of "
                "length " +
-               num(g.length) + " m.";
+               num(g.length) + " " + u + ".";
       if (g.portalA < map.component.size())
         e.text += "\n\nThey belong to " + componentOfPortal(map, rankComponents(map), g.portalA) +
                   ", of " + view_text::counted(map.componentCount, "component", "components") +
@@ -258,6 +262,7 @@ Explanation explainPlanStep(const Roadmap& map, const PlanRecords& plan, PlanSta
 namespace {
 Explanation explainPlanStepOf(const Roadmap& map, const PlanRecords& plan, PlanStage stage,
                               int step, int edgeTest) {
+  const std::string u = lengthUnitName(plan.lengthUnit);  // "m" in a metre scene
   Explanation e;
   const Query& q = plan.query;
   switch (stage) {
@@ -358,7 +363,8 @@ Explanation explainPlanStepOf(const Roadmap& map, const PlanRecords& plan, PlanS
           "An edge is tested when the search reaches it (the start's and the goal's edges "
           "before the search begins): does an obstacle ball, inflated by the camera radius "
           "rc = " +
-          num(q.cameraRadius) + " m, meet the volume the camera may sweep along it? Strategy " +
+          num(q.cameraRadius) + " " + u +
+          ", meet the volume the camera may sweep along it? Strategy " +
           std::string(name(q.strategy)) + " tests " + volume + ".\n\n";
       if (t.blocked) {
         e.text += "Obstacle O" + std::to_string(t.obstacle) + " meets it: the edge is blocked";
@@ -379,7 +385,7 @@ Explanation explainPlanStepOf(const Roadmap& map, const PlanRecords& plan, PlanS
                   std::string(t.blocked ? "that obstacle" : "the obstacle nearest its middle") +
                   ": the thesis's procedure decides " + (pr.thesis.intersects ? "hit" : "miss") +
                   " at step " + std::to_string(pr.thesis.step) + "; the hull test says " +
-                  (pr.hull ? "hit" : "miss") + ", gap " + num(pr.gap) + " m.";
+                  (pr.hull ? "hit" : "miss") + ", gap " + num(pr.gap) + " " + u + ".";
       }
       e.text +=
           "\n\n\"Open edge test in the Lab\" (Plan dock) opens it in the Predicate Lab as a case, "
@@ -413,8 +419,8 @@ Explanation explainPlanStepOf(const Roadmap& map, const PlanRecords& plan, PlanS
           std::acos(std::clamp(s.cone.cosHalfAngle, -1.0, 1.0)) * 180.0 / std::numbers::pi;
       e.title = "Cones, step " + std::to_string(step) + ": frustum " + std::to_string(step);
       e.text = "The obstacle at " + point(s.occluder.center) + " (radius " +
-               num(s.occluder.radius) + " m) is " + num(d) +
-               " m from the focus. Its shadow is the cone from the focus "
+               num(s.occluder.radius) + " " + u + ") is " + num(d) + " " + u +
+               " from the focus. Its shadow is the cone from the focus "
                "around it, half-angle asin(r / d) = " +
                num(half, 1) + " degrees (" + num(half * std::numbers::pi / 180.0) +
                " rad), beyond the circle where the cone touches the ball: a camera in it "
@@ -447,14 +453,14 @@ Explanation explainPlanStepOf(const Roadmap& map, const PlanRecords& plan, PlanS
       const double moved = distance(s.before, s.after);
       switch (s.kind) {
         case Kind::Move: {
-          e.text = "Node " + std::to_string(s.node) + " moved " + num(moved) +
-                   " m within its portal, toward the point of the disk that minimises the "
+          e.text = "Node " + std::to_string(s.node) + " moved " + num(moved) + " " + u +
+                   " within its portal, toward the point of the disk that minimises the "
                    "sum of the distances to its two neighbours (the candidate).";
           if (distance(s.target, s.candidate) > 1e-9)
             e.text +=
                 "\n\nThe candidate's texel of the occlusion map does not see the focus: "
                 "the move aimed at the best texel that does, " +
-                num(distance(s.target, s.candidate)) + " m from the candidate.";
+                num(distance(s.target, s.candidate)) + " " + u + " from the candidate.";
           if (s.halvings > 0)
             e.text += "\n\nThe whole move was refused: " + refusalText(s.refused) + ". Halved " +
                       view_text::counted(static_cast<std::size_t>(s.halvings), "time", "times") +
@@ -472,8 +478,9 @@ Explanation explainPlanStepOf(const Roadmap& map, const PlanRecords& plan, PlanS
                                      "obstacle or its cone calls for subDivide instead)"
                                    : "is not held to the frustum rule: a neighbour lies inside "
                                      "a frustum (thesis 5.1, cases 1 to 3)") +
-                   ". The path is " + num(saved) + " m shorter without the point, which sat " +
-                   num(moved) + " m from that segment.";
+                   ". The path is " + num(saved) + " " + u +
+                   " shorter without the point, which sat " + num(moved) + " " + u +
+                   " from that segment.";
           if (s.visibilityKept)
             e.text +=
                 "\n\nThe node's portal has an occlusion map, so the skip was also checked to "
@@ -484,10 +491,10 @@ Explanation explainPlanStepOf(const Roadmap& map, const PlanRecords& plan, PlanS
           std::string met;
           if (s.metObstacle >= 0)
             met = "meets obstacle O" + std::to_string(s.metObstacle) + " (inflated by rc) along " +
-                  num(s.obstacleLength) + " m";
+                  num(s.obstacleLength) + " " + u;
           if (s.metFrustum >= 0)
             met += (met.empty() ? "" : " and ") + std::string("runs ") + num(s.frustumLength) +
-                   " m inside shadow frustum " + std::to_string(s.metFrustum + 1);
+                   " " + u + " inside shadow frustum " + std::to_string(s.metFrustum + 1);
           if (met.empty())
             met =
                 "meets no obstacle or frustum any more (only the length limit "
@@ -495,13 +502,13 @@ Explanation explainPlanStepOf(const Roadmap& map, const PlanRecords& plan, PlanS
           e.text = "subDivide, depth " + std::to_string(s.depth) + ": the straight way from " +
                    (s.depth <= 1 ? std::string("the previous to the next point")
                                  : std::string("one end of this half to the other")) +
-                   " (" + num(distance(s.wayFrom, s.wayTo)) + " m) " + met +
+                   " (" + num(distance(s.wayFrom, s.wayTo)) + " " + u + ") " + met +
                    ", so a point is inserted: " +
                    std::string(s.depth <= 1
                                    ? "the closest texel of the portal's occlusion map that sees "
                                      "the focus"
                                    : "pushed out of the frusta and obstacles it met") +
-                   ", " + num(moved) + " m from the middle of the segment.";
+                   ", " + num(moved) + " " + u + " from the middle of the segment.";
           if (const auto* d = subdivisionOfStep(rec, step - 1);
               d != nullptr && step == d->firstStep + d->calls)
             e.text += d->accepted
@@ -535,12 +542,12 @@ Explanation explainPlanStepOf(const Roadmap& map, const PlanRecords& plan, PlanS
       const bool seen = k < plan.frameFocusVisible.size() && plan.frameFocusVisible[k] != 0;
       e.title = "Camera, frame " + std::to_string(k) + ": t = " + num(f.t, 2) + " s";
       e.text = "The camera is at " + point(f.position) + ", " +
-               num(distance(f.position, f.target)) +
-               " m from the eased point on the path that it follows (a critically damped "
+               num(distance(f.position, f.target)) + " " + u +
+               " from the eased point on the path that it follows (a critically damped "
                "spring pulls it there, so it never overshoots), moving at " +
-               num(length(f.velocity), 2) + " m/s. It looks at " + point(f.lookAt) +
+               num(length(f.velocity), 2) + " " + u + "/s. It looks at " + point(f.lookAt) +
                ", a point that a second damped spring pulls toward the focus (" +
-               num(distance(f.lookAt, plan.query.focus)) + " m from it now). It " +
+               num(distance(f.lookAt, plan.query.focus)) + " " + u + " from it now). It " +
                (seen ? "sees" : "does not see") + " the focus in this frame";
       if (seen) {
         e.text += ".";

@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "vtp/planning/metrics.h"
+#include "vtp/roadmap/scene_scale.h"
 #include "vtp/scene/ray_scene.h"
 
 namespace vtp {
@@ -20,8 +21,9 @@ std::string pointText(const Vec3& p) {
 
 PathCertificate certifyPath(const MotionValidator& v, std::span<const Vec3> path,
                             const std::vector<Obstacle>& obstacles, std::span<const double> times,
-                            double startTime) {
+                            double startTime, double lengthUnit) {
   PathCertificate c;
+  const char* units = lengthUnitName(lengthUnit);
   const double rc = v.cameraRadius();
   c.clearanceStatic = v.cap();
   c.clearanceObstacles = std::numeric_limits<double>::infinity();
@@ -53,9 +55,9 @@ PathCertificate certifyPath(const MotionValidator& v, std::span<const Vec3> path
     }
   }
   if (!c.certified()) {
-    m << "segment " << c.segment << " of the path comes " << failedAt
-      << " m from the geometry, closer than the camera radius " << rc << " m (the closest "
-      << "segment: " << c.clearanceStatic << " m)";
+    m << "segment " << c.segment << " of the path comes " << failedAt << ' ' << units
+      << " from the geometry, closer than the camera radius " << rc << ' ' << units
+      << " (the closest segment: " << c.clearanceStatic << ' ' << units << ')';
     c.message = m.str();
     return c;
   }
@@ -65,8 +67,8 @@ PathCertificate certifyPath(const MotionValidator& v, std::span<const Vec3> path
   const double slack = 1e-12 * length(v.domain().size());
   if (c.clearanceObstacles < rc - slack) {
     c.verdict = PathCertificate::Verdict::Obstacle;
-    m << "the path comes " << c.clearanceObstacles
-      << " m from an obstacle's surface, closer than the camera radius " << rc << " m";
+    m << "the path comes " << c.clearanceObstacles << ' ' << units
+      << " from an obstacle's surface, closer than the camera radius " << rc << ' ' << units;
     c.message = m.str();
   }
   return c;
@@ -74,12 +76,13 @@ PathCertificate certifyPath(const MotionValidator& v, std::span<const Vec3> path
 
 PlanVerdict certifyPlan(const MotionValidator& validator, std::span<const PlanPart> parts,
                         const std::vector<Obstacle>& obstacles, bool conservative, bool flight,
-                        const std::string& strategyName) {
+                        const std::string& strategyName, double lengthUnit) {
   PlanVerdict v;
   v.clearanceStatic = std::numeric_limits<double>::infinity();
   v.clearanceObstacles = std::numeric_limits<double>::infinity();
   for (const PlanPart& part : parts) {
-    const PathCertificate c = certifyPath(validator, part.path, obstacles, part.times);
+    const PathCertificate c =
+        certifyPath(validator, part.path, obstacles, part.times, 0.0, lengthUnit);
     v.clearanceStatic = std::min(v.clearanceStatic, c.clearanceStatic);
     v.clearanceObstacles = std::min(v.clearanceObstacles, c.clearanceObstacles);
     if (c.certified() || v.status == PlanVerdict::Status::InternalError) continue;

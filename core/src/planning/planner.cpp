@@ -44,7 +44,9 @@ struct Planner::Impl : detail::PlannerIndex {
 
 Planner::Planner(const Roadmap& roadmap, const RayScene& scene)
     : impl_(std::make_unique<Impl>(roadmap, scene)),
-      lengthUnit_(measureSceneScale(scene, roadmap.domain, roadmap.params.seed).unit) {}
+      lengthUnit_(measureSceneScale(scene, roadmap.domain, roadmap.params.seed).unit) {
+  impl_->lengthUnit = lengthUnit_;
+}
 Planner::~Planner() = default;
 
 const Roadmap& Planner::roadmap() const {

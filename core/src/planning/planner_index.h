@@ -94,6 +94,7 @@ struct PlannerIndex {
   double reverseBucketLength = 1.0;
   BallGrid sphereGrid;                     // point location: the spheres containing a point
   std::vector<std::uint8_t> sphereMetric;  // per sphere: 1 where its edges are as built
+  double lengthUnit = 1.0;  // the scene's (Planner::lengthUnit), for the messages' lengths
 
   PlannerIndex(const Roadmap& m, const RayScene& s) : map(m), scene(s) {
     portalCount = static_cast<std::uint32_t>(map.portals.size());

@@ -2,6 +2,8 @@
 
 #include "search.h"
 
+#include "vtp/roadmap/scene_scale.h"
+
 namespace vtp::detail {
 
 std::vector<Attachment> Search::attach(const Vec3& p, bool isStart) {
@@ -61,6 +63,7 @@ std::vector<Attachment> Search::attach(const Vec3& p, bool isStart) {
 }
 
 bool Search::validate() {
+  const std::string units = lengthUnitName(impl_.lengthUnit);
   // Finite and within the documented coordinate limit (Embree's float rays assert beyond
   // about 1.8e18).
   auto finite = [](const Vec3& v) {
@@ -83,9 +86,9 @@ bool Search::validate() {
   }
   if (q_.cameraRadius > map_.cameraRadius) {
     fail(NoPathReason::CameraRadiusAboveMap,
-         "the roadmap was built for camera radius " + fmt(map_.cameraRadius) +
-             " m and serves queries up to that radius; the query's camera radius is " +
-             fmt(q_.cameraRadius) + " m (build a roadmap for it)");
+         "the roadmap was built for camera radius " + fmt(map_.cameraRadius) + " " + units +
+             " and serves queries up to that radius; the query's camera radius is " +
+             fmt(q_.cameraRadius) + " " + units + " (build a roadmap for it)");
     return false;
   }
   for (std::size_t k = 0; k < q_.obstacles.size(); ++k) {
@@ -114,9 +117,9 @@ bool Search::validate() {
       const double d = scene.distanceToGeometry(p, rc);
       if (d < rc) {
         fail(start ? NoPathReason::StartInsideGeometry : NoPathReason::GoalInsideGeometry,
-             std::string(label) + " " + pointText(p) + " is " + fmt(d) +
-                 " m from the geometry, closer than the camera radius " + fmt(rc) +
-                 " m: move it at least " + fmt(rc - d) + " m farther away");
+             std::string(label) + " " + pointText(p) + " is " + fmt(d) + " " + units +
+                 " from the geometry, closer than the camera radius " + fmt(rc) + " " + units +
+                 ": move it at least " + fmt(rc - d) + " " + units + " farther away");
         return false;
       }
     }

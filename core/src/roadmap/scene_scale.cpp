@@ -36,4 +36,12 @@ SceneScale measureSceneScale(const RayScene& scene, const Aabb& domain, std::uin
   return out;
 }
 
+const char* lengthUnitName(double unit) {
+  return unit == 1.0 ? "m" : "units";
+}
+
+const char* perLengthUnitName(double unit) {
+  return unit == 1.0 ? "m" : "unit";
+}
+
 }  // namespace vtp

@@ -12,6 +12,7 @@
 
 #include "../view_text.h"
 #include "plan_view_impl.h"
+#include "vtp/roadmap/scene_scale.h"
 
 namespace vtp {
 
@@ -138,8 +139,8 @@ void PlanView::Impl::drawObstacles() {
                    (pr.thesis.intersects ? "hit" : "miss");
     if (pr.thesis.region > 0)
       captionLine += " (ball center in region " + std::to_string(pr.thesis.region) + ")";
-    captionLine +=
-        ";  hull: " + std::string(pr.hull ? "hit" : "miss") + ", gap " + fixed(pr.gap, 3) + " m";
+    captionLine += ";  hull: " + std::string(pr.hull ? "hit" : "miss") + ", gap " +
+                   fixed(pr.gap, 3) + " " + lengthUnitName(plan->lengthUnit);
   }
 }
 

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "../view_text.h"
+#include "vtp/roadmap/scene_scale.h"
 #include "vtp/widgets/plan_view.h"
 
 namespace vtp {
@@ -58,11 +59,13 @@ std::vector<ComparisonRow> comparisonRows(const PlanRecords& a, const PlanRecord
   };
   const PathMetrics& ma = a.smoothedMetrics;
   const PathMetrics& mb = b.smoothedMetrics;
-  row("length (m)", ma.length, mb.length, 2);
+  // In the scene's unit ("m" when it is 1): both plans are of one scene.
+  const std::string u = lengthUnitName(a.lengthUnit), per = perLengthUnitName(a.lengthUnit);
+  row(("length (" + u + ")").c_str(), ma.length, mb.length, 2);
   row("visibility (%)", ma.visibility, mb.visibility, 1, 100.0);
-  row("clearance static (m)", ma.clearanceStatic, mb.clearanceStatic, 3);
-  row("clearance obstacles (m)", ma.clearanceObstacles, mb.clearanceObstacles, 3);
-  row("smoothness (rad/m)", ma.smoothness, mb.smoothness, 3);
+  row(("clearance static (" + u + ")").c_str(), ma.clearanceStatic, mb.clearanceStatic, 3);
+  row(("clearance obstacles (" + u + ")").c_str(), ma.clearanceObstacles, mb.clearanceObstacles, 3);
+  row(("smoothness (rad/" + per + ")").c_str(), ma.smoothness, mb.smoothness, 3);
   row("expanded", static_cast<double>(a.result.expanded), static_cast<double>(b.result.expanded), 0,
       1.0, true);
   row("edges tested", static_cast<double>(a.result.edgesTested),

@@ -5,6 +5,7 @@
 
 #include "../view_text.h"
 #include "plan_view_impl.h"
+#include "vtp/roadmap/scene_scale.h"
 
 namespace vtp {
 
@@ -119,6 +120,7 @@ void PlanView::Impl::rebuild() {
       // one or the camera's flight, and the counts line said "length" of the smoothed path
       // beside a coarse path drawn.
       const auto pct = [](double v) { return fixed(v * 100, 0) + " % visible"; };
+      const std::string units = std::string(" ") + lengthUnitName(plan->lengthUnit);
       const PathMetrics& c = plan->coarseMetrics;
       const PathMetrics& m = plan->smoothedMetrics;
       if (stage == PlanStage::Camera && plan->flightMetrics) {
@@ -129,7 +131,7 @@ void PlanView::Impl::rebuild() {
         const double frames =
             static_cast<double>(std::max<std::size_t>(1, plan->frameFocusVisible.size()));
         // Of the length and of the time: a slow stretch in view counts more frames.
-        countsLine = "flight " + fixed(f.length) + " m, " + fixed(f.visibility * 100, 0) +
+        countsLine = "flight " + fixed(f.length) + units + ", " + fixed(f.visibility * 100, 0) +
                      " % visible by length, " +
                      fixed(100.0 * static_cast<double>(seen) / frames, 0) + " % by time   " +
                      std::to_string(plan->flightReplans) + " replans: expanded " +
@@ -137,10 +139,11 @@ void PlanView::Impl::rebuild() {
                      std::to_string(plan->flightEdgesTested) + " tested, " +
                      std::to_string(plan->flightEdgesBlocked) + " blocked";
       } else {
-        countsLine = "coarse " + fixed(c.length) + " m, " + pct(c.visibility) + "   smoothed " +
-                     fixed(m.length) + " m, " + pct(m.visibility) + "   expanded " +
-                     std::to_string(r.expanded) + "   edges " + std::to_string(r.edgesTested) +
-                     " tested, " + std::to_string(r.edgesBlocked) + " blocked";
+        countsLine = "coarse " + fixed(c.length) + units + ", " + pct(c.visibility) +
+                     "   smoothed " + fixed(m.length) + units + ", " + pct(m.visibility) +
+                     "   expanded " + std::to_string(r.expanded) + "   edges " +
+                     std::to_string(r.edgesTested) + " tested, " + std::to_string(r.edgesBlocked) +
+                     " blocked";
       }
       // The heuristic's refinement (planner.h, Heuristic), when the search ran that long.
       const bool flightShown = stage == PlanStage::Camera && plan->flightMetrics.has_value();

@@ -27,10 +27,11 @@ struct PathCertificate {
   bool certified() const { return verdict == Verdict::Certified; }
 };
 
-// times: per vertex (linear in between) or empty (every point at startTime).
+// times: per vertex (linear in between) or empty (every point at startTime). lengthUnit:
+// the scene's (Planner::lengthUnit), for the message's word for lengths (lengthUnitName).
 PathCertificate certifyPath(const MotionValidator& validator, std::span<const Vec3> path,
                             const std::vector<Obstacle>& obstacles, std::span<const double> times,
-                            double startTime = 0.0);
+                            double startTime = 0.0, double lengthUnit = 1.0);
 
 // One polyline of a plan to certify: "coarse path", "smoothed path", "camera frames" or
 // "flight" (times: per vertex, or empty).
@@ -55,6 +56,6 @@ struct PlanVerdict {
 // between replans).
 PlanVerdict certifyPlan(const MotionValidator& validator, std::span<const PlanPart> parts,
                         const std::vector<Obstacle>& obstacles, bool conservative, bool flight,
-                        const std::string& strategyName);
+                        const std::string& strategyName, double lengthUnit = 1.0);
 
 }  // namespace vtp

@@ -34,4 +34,10 @@ struct SceneScale {
 SceneScale measureSceneScale(const RayScene& scene, const Aabb& domain, std::uint64_t seed = 1,
                              int samples = 2000);
 
+// The word lengths are printed with in a scene of this unit: "m" for unit 1 (a scene in
+// metres), else "units", the scene's own (a scene in millimetres said "12791.5 m").
+// perLengthUnitName: "m" or "unit", after a slash ("rad/m", "rad/unit").
+const char* lengthUnitName(double unit);
+const char* perLengthUnitName(double unit);
+
 }  // namespace vtp

@@ -24,11 +24,14 @@ struct Explanation {
 Explanation explainPredicateStep(const PredicateCase& c, const PredicateResult& r,
                                  const ThesisTrace& trace, int step);
 
-// A roadmap stage at `step`, as RoadmapView shows it.
-Explanation explainRoadmapStep(const Roadmap& map, RoadmapStage stage, int step);
+// A roadmap stage at `step`, as RoadmapView shows it; lengths in the scene's unit
+// (Planner::lengthUnit: "m" when it is 1, "units" otherwise).
+Explanation explainRoadmapStep(const Roadmap& map, RoadmapStage stage, int step,
+                               double lengthUnit = 1.0);
 
 // A plan stage at `step`, as PlanView shows it; `edgeTest` is the obstacles stage's shown
-// test (PlanView::shownEdgeTest, -1 for none).
+// test (PlanView::shownEdgeTest, -1 for none). Lengths in the plan's unit
+// (PlanRecords::lengthUnit).
 Explanation explainPlanStep(const Roadmap& map, const PlanRecords& plan, PlanStage stage, int step,
                             int edgeTest);
 

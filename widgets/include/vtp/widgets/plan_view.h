@@ -95,6 +95,9 @@ struct PlanRecords {
   // The certificate of everything shown (coarse, smoothed, camera or flight frames), as
   // `vtp plan` reports it; not Ok is shown as a warning.
   PlanVerdict verdict;
+  // The scene's length unit (Planner::lengthUnit): lengths are shown in it, as "m" when it
+  // is 1 and "units" otherwise (lengthUnitName).
+  double lengthUnit = 1.0;
 };
 
 // Compare mode's metrics, one row per metric: name, plan A's value, plan B's ("no path"
