@@ -25,6 +25,7 @@ target_compile_definitions(vtp PRIVATE VTP_VERSION="${PROJECT_VERSION}")
 # --- vtp-studio: the GUI (main window, Predicate Lab) ------------------------------------
 if(VTP_BUILD_GUI)
   find_package(Qt5 REQUIRED COMPONENTS Widgets Charts)
+  find_package(X11 REQUIRED)  # x_display.cpp: is there an X server before VTK aborts?
   find_package(VTK REQUIRED COMPONENTS GUISupportQt RenderingOpenGL2 InteractionWidgets
                                        InteractionStyle)
   # The window and panels as a library, so the Qt Test drives the same code as the app.
@@ -58,12 +59,13 @@ if(VTP_BUILD_GUI)
     studio/studio_options.cpp
     studio/timeline_scrub.cpp
     studio/verdict_panel.cpp
+    studio/x_display.cpp
   )
   set_target_properties(vtp_studio_lib PROPERTIES AUTOMOC ON)
   target_include_directories(vtp_studio_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/studio)
   target_link_libraries(vtp_studio_lib
     PUBLIC vtp_widgets Qt5::Widgets Qt5::Charts VTK::GUISupportQt VTK::InteractionWidgets
-    PRIVATE vtp_warnings nlohmann_json::nlohmann_json)
+    PRIVATE vtp_warnings nlohmann_json::nlohmann_json X11::X11)
   target_compile_definitions(vtp_studio_lib PRIVATE
     VTP_DATASETS_DIR="${PROJECT_SOURCE_DIR}/datasets")
   vtk_module_autoinit(TARGETS vtp_studio_lib MODULES ${VTK_LIBRARIES})

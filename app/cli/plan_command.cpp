@@ -139,10 +139,14 @@ Roadmap obtainRoadmap(const Scenario& s, const TriangleMesh& mesh, const RayScen
                       const PlanOptions& o, std::ostream& err, std::string& loadedFrom) {
   const bool cache = !o.cachePath.empty();
   const std::string file = cache ? o.cachePath : s.roadmap.resolvedFile;
+  // Whether the file was there to begin with: a file that appears during the build is the
+  // user's (their own `vtp build` finished first) and is kept (the ninth hostile campaign:
+  // it was renamed over).
+  const bool existed = !file.empty() && std::filesystem::exists(file);
   const std::string buildHint = "build a fitting one with: vtp build " + o.scenario +
                                 " --camera-radius " + fmtNumber(s.cameraRadius) + " --out " +
                                 (file.empty() ? std::string("MAP") : file + ".new");
-  if (!file.empty() && std::filesystem::exists(file)) {
+  if (existed) {
     if (!cache) {
       Roadmap map;
       try {
@@ -209,7 +213,10 @@ Roadmap obtainRoadmap(const Scenario& s, const TriangleMesh& mesh, const RayScen
     map = buildRoadmap(scene, mesh, recipe.sampler, recipe.cameraRadius, recipe.visibilityRays,
                        o.threads, &progress);
   }
-  if (!file.empty()) writeRoadmap(file, map);
+  if (!file.empty() && !writeRoadmap(file, map, existed))
+    err << "vtp plan: " << file
+        << " appeared while this run built it: it is left as it is, and this run's roadmap "
+           "is planned on without being written\n";
   return map;
 }
 

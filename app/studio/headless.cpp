@@ -19,6 +19,7 @@
 #include "vtp/io/png_image.h"
 #include "vtp/io/scenario.h"
 #include "vtp/io/screenshot_text.h"
+#include "vtp/roadmap/scene_scale.h"
 #include "vtp/scene/ray_scene.h"
 #include "vtp/support/file_paths.h"
 #include "vtp/widgets/compare_view.h"
@@ -28,6 +29,7 @@
 #include "vtp/widgets/predicate_view.h"
 #include "vtp/widgets/roadmap_view.h"
 #include "vtp/widgets/video_writer.h"
+#include "x_display.h"
 
 namespace vtp::studio {
 namespace {
@@ -40,6 +42,7 @@ struct LoadedScenario {
   std::unique_ptr<RayScene> scene;
   std::unique_ptr<Planner> planner;
   std::shared_ptr<PlanRecords> plan;
+  double lengthUnit = 1.0;  // the scene's, as the planner measures it (Planner::lengthUnit)
 };
 
 class ScenarioCache {
@@ -50,6 +53,8 @@ class ScenarioCache {
       auto s = std::make_unique<LoadedScenario>();
       s->doc = scenarioDocument(path);
       s->map = std::make_shared<const Roadmap>(scenarioRoadmap(s->doc));
+      s->lengthUnit =
+          measureSceneScale(RayScene(*s->doc.mesh), s->map->domain, s->map->params.seed).unit;
       slot = std::move(s);
     }
     return *slot;
@@ -117,6 +122,7 @@ void renderCompare(const Shot& shot, LoadedScenario& s, const std::string& png) 
 // at the shot's step over a base view at the scene stage.
 void showScenario(RoadmapView& view, const LoadedScenario& s, RoadmapStage stage) {
   view.setScene(*s.doc.mesh, s.doc.domain, s.doc.name);
+  view.setLengthUnit(s.lengthUnit);
   view.setRoadmap(s.map);
   view.setStage(stage);
 }
@@ -209,7 +215,7 @@ Explanation explainShot(const Shot& shot, ScenarioCache& cache) {
     LoadedScenario& s = cache.roadmap(shot.scenario);
     RoadmapView view;
     showRoadmapStep(view, shot, s);
-    return explainRoadmapStep(*s.map, view.stage(), view.step(), lengthUnitOf(s.doc));
+    return explainRoadmapStep(*s.map, view.stage(), view.step(), s.lengthUnit);
   }
   const PredicateCase c = loadCase(shot.scenario, shot.caseId);
   PredicateView view;
@@ -241,6 +247,8 @@ void writeExplanation(const StudioOptions& o, ScenarioCache& cache, std::ostream
   const std::string text = explanationText(explainShot(shotOf(o), cache));
   if (o.explain == "-") {
     out << text << std::flush;
+    // (Standard output full or closed: the words were lost and the exit was 0.)
+    if (!out) throw std::runtime_error("cannot write the explanation to standard output");
   } else {
     writeFileAtomically(o.explain, text);
   }
@@ -248,11 +256,8 @@ void writeExplanation(const StudioOptions& o, ScenarioCache& cache, std::ostream
 
 // Debian's VTK renders through X only: without a display it aborts; say so instead.
 void requireDisplay() {
-  const char* display = std::getenv("DISPLAY");
-  if (display == nullptr || *display == '\0')
-    throw UsageError(
-        "headless rendering needs an X server and DISPLAY is not set; run under "
-        "xvfb-run -a -s \"-screen 0 1280x1024x24\" (Debian's VTK has no EGL or OSMesa)");
+  const std::string problem = xDisplayProblem();
+  if (!problem.empty()) throw UsageError("headless " + problem);
 }
 
 }  // namespace

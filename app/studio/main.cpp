@@ -5,6 +5,8 @@
 #include <QApplication>
 #include <QSurfaceFormat>
 
+#include <algorithm>
+#include <cstdlib>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -13,6 +15,7 @@
 #include "main_window.h"
 #include "studio_options.h"
 #include "vtp/widgets/offscreen.h"
+#include "x_display.h"
 
 int main(int argc, char** argv) {
   using namespace vtp::studio;
@@ -31,6 +34,19 @@ int main(int argc, char** argv) {
   if (!options.explain.empty()) return runExplain(options, std::cout, std::cerr);
   if (!options.shots.empty()) return runShots(options.shots, options.outDir, std::cout, std::cerr);
 
+  // The window on X (Qt's default platform here): without an X server Qt aborts.
+  const char* platform = std::getenv("QT_QPA_PLATFORM");
+  const bool otherPlatform =
+      (platform != nullptr && *platform != '\0' && std::string(platform) != "xcb") ||
+      std::any_of(argv + 1, argv + argc,
+                  [](const char* a) { return std::string(a) == "-platform"; });
+  if (!otherPlatform) {
+    const std::string problem = xDisplayProblem();
+    if (!problem.empty()) {
+      std::cerr << "vtp-studio: the window's " << problem << '\n';
+      return 2;
+    }
+  }
   // Before any window and before QApplication (STACK-NOTES).
   vtp::disableMultisampling();
   QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());

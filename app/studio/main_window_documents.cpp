@@ -125,6 +125,7 @@ bool MainWindow::loadDocument(SceneDocument opened, const QString& path) {
   // clamped to ranges made for metres).
   roadmapPanel_->setLengthUnit(lengthUnit_);
   planPanel_->setLengthUnit(lengthUnit_);
+  roadmapView_->setLengthUnit(lengthUnit_);
   roadmapPanel_->setSettings(settings);
   resetPlanQuery();
   rebuildBookmarksMenu();

@@ -348,7 +348,8 @@ RoadmapPick MainWindow::pickAt(int x, int y) {
     setStep(static_cast<int>(p.index));
   }
   roadmapView_->setSelection(p);
-  inspector_->setPlainText(roadmap_ ? QString::fromStdString(describePick(*roadmap_, p)) : "");
+  inspector_->setPlainText(
+      roadmap_ ? QString::fromStdString(describePick(*roadmap_, p, lengthUnit_)) : "");
   if (p.kind == RoadmapPick::Kind::None)
     statusBar()->showMessage("Nothing picked there.");
   else

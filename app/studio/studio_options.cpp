@@ -1,6 +1,7 @@
 #include "studio_options.h"
 
 #include <charconv>
+#include <fstream>
 #include <optional>
 #include <ostream>
 #include <set>
@@ -12,6 +13,18 @@
 
 namespace vtp::studio {
 namespace {
+
+// Whether the file reads as a predicate cases file ("cases" in its first 4 KB, as the
+// window's File > Open tells them apart: DocumentController::kindOf); an unreadable file
+// counts as one (its error is the case reader's).
+bool isCasesFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return true;
+  std::string head(4096, '\0');
+  in.read(head.data(), static_cast<std::streamsize>(head.size()));
+  head.resize(static_cast<std::size_t>(in.gcount()));
+  return head.find("\"cases\"") != std::string::npos;
+}
 
 int toInt(const std::string& s, const std::string& option) {
   int v = 0;
@@ -31,7 +44,8 @@ std::string usage() {
          "  STAGE: predicate (FILE: predicate cases) or scene, spheres, portals, graph,\n"
          "         visibility, or search, obstacles, cones, smoothing, camera (FILE: a\n"
          "         scenario; its roadmap is loaded or built from its build parameters,\n"
-         "         deterministically; the plan stages plan its query).\n"
+         "         deterministically; the plan stages plan its query). Without --stage:\n"
+         "         predicate for a cases file (or with --case), else scene.\n"
          "  --compare STRATEGY:ALPHA (plan stages, with --screenshot): compare mode, the\n"
          "         query planned again with another strategy and/or alpha (\"sphere:0\",\n"
          "         \"segment\", \":0.5\"), A left and B right.\n"
@@ -55,6 +69,7 @@ StudioOptions parseOptions(const std::vector<std::string>& args) {
   // An option given twice is refused, as vtp's are: the last one won in silence
   // (`--step 3 --step 4` showed step 4: the eighth hostile campaign).
   std::set<std::string> given;
+  bool stageGiven = false;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     auto value = [&]() -> const std::string& {
@@ -74,6 +89,7 @@ StudioOptions parseOptions(const std::vector<std::string>& args) {
       o.caseId = value();
     } else if (a == "--stage") {
       o.stage = value();
+      stageGiven = true;
     } else if (a == "--step") {
       o.step = toInt(value(), a);
       if (o.step < 0) throw UsageError("--step: must be 0 or more");
@@ -131,6 +147,11 @@ StudioOptions parseOptions(const std::vector<std::string>& args) {
       throw UsageError("unexpected argument " + a);
     }
   }
+  // Without --stage the file says which: a cases file opens the Predicate Lab, anything else
+  // (a scenario, a mesh, a roadmap) the scene stage (a scenario was read as cases: "expected
+  // an object with an array "cases"", a new user's first contact).
+  if (!stageGiven && !o.scenario.empty() && o.caseId.empty() && !isCasesFile(o.scenario))
+    o.stage = "scene";
   if (o.stage != "predicate" && !isRoadmapStage(o.stage) && !isPlanStage(o.stage))
     throw UsageError("--stage " + o.stage +
                      ": unknown stage (predicate, scene, spheres, portals, graph, visibility, "

@@ -4,6 +4,7 @@
 //              [--compare STRATEGY:ALPHA] [--screenshot OUT.png] [--size WxH]
 //   vtp-studio --shots MANIFEST.json --out DIR
 // STAGE is `predicate` (FILE is a predicate cases file) or one of the roadmap stages
+// (without --stage: `predicate` for a cases file or with --case, else `scene`)
 // `scene`, `spheres`, `portals`, `graph`, `visibility` (FILE is a scenario: its roadmap
 // file, or a deterministic build with its parameters), or one of the plan stages `search`,
 // `obstacles`, `cones`, `smoothing`, `camera` (the scenario's query planned on it). With

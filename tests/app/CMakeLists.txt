@@ -38,6 +38,23 @@ add_error_test(studio.shots_beside_a_scenario EXIT 2 LABELS gui
   COMMAND $<TARGET_FILE:vtp-studio> --shots ${PROJECT_SOURCE_DIR}/tests/screenshots.json
           --out ${CMAKE_BINARY_DIR}/Testing/Temporary/never_shots
           --scenario ${scenarios}/maze-plan.json)
+# Without --stage a scenario opens at the scene stage (it was read as predicate cases:
+# "expected an object with an array "cases"", a new user's first contact).
+add_error_test(studio.a_scenario_without_a_stage_opens_the_scene EXIT 0 LABELS unit
+  MATCH "^Scene: the mesh and the sampling domain"
+  COMMAND env -u DISPLAY $<TARGET_FILE:vtp-studio> ${scenarios}/maze-small.json --explain -)
+# An X server that does not answer is named (VTK aborted with SIGABRT), headless and for the
+# window; the Explain text onto a full standard output is an error (it exited 0).
+add_error_test(studio.an_x_server_that_does_not_answer_is_named EXIT 2 LABELS unit
+  MATCH "headless rendering needs an X server and none answers at DISPLAY=:9871"
+  COMMAND env DISPLAY=:9871 $<TARGET_FILE:vtp-studio> --scenario ${scenarios}/maze-small.json
+          --stage spheres --step 3 --screenshot ${never})
+add_error_test(studio.the_window_without_an_x_server_is_refused EXIT 2 LABELS unit
+  MATCH "the window's rendering needs an X server and none answers at DISPLAY=:9871"
+  COMMAND env -u QT_QPA_PLATFORM DISPLAY=:9871 $<TARGET_FILE:vtp-studio>)
+add_error_test(studio.explain_onto_a_full_output_is_an_error EXIT 2 LABELS unit
+  MATCH "cannot write the explanation to standard output"
+  COMMAND sh -c "env -u DISPLAY '$<TARGET_FILE:vtp-studio>' --scenario '${scenarios}/maze-small.json' --stage spheres --step 3 --explain - > /dev/full")
 # A Qt option's value is not a scenario file (-platform offscreen took "offscreen" for one).
 add_error_test(studio.a_qt_options_value_is_not_a_scenario EXIT 0 LABELS unit
   MATCH "^Search, step 5: expanded portal"

@@ -36,7 +36,7 @@ target_compile_definitions(vtp_cli_plan_test PRIVATE
 # Hostile input (issue 12): the reproducers of the mutation campaign, never a crash or a
 # hang, never a changed input.
 vtp_add_test(vtp_cli_hostile_test
-  SOURCES hostile_input_test.cpp hostile_json_test.cpp run_vtp.cpp
+  SOURCES hostile_input_test.cpp hostile_json_test.cpp hostile_files_test.cpp run_vtp.cpp
   LABELS unit
   LIBS vtp_core nlohmann_json::nlohmann_json)
 target_compile_definitions(vtp_cli_hostile_test PRIVATE

@@ -28,9 +28,6 @@ std::string shellQuote(const std::string& s) {
 
 }  // namespace
 
-ProcessResult runVtpPrefixed(const std::string& prefix, const std::vector<std::string>& args,
-                             const std::string& stdoutTo, const std::string& exe = "");
-
 std::string readText(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error("cannot read " + path);

@@ -17,6 +17,11 @@ struct ProcessResult {
 // stdoutTo: where standard output goes instead (e.g. /dev/full); out is then empty.
 ProcessResult runVtp(const std::vector<std::string>& args, const std::string& stdoutTo = "");
 
+// runVtp with `prefix` before the executable: a wrapper command that ends by running its
+// arguments ("sh -c 'ulimit -f 100; exec \"$0\" \"$@\"' "). exe: another executable.
+ProcessResult runVtpPrefixed(const std::string& prefix, const std::vector<std::string>& args,
+                             const std::string& stdoutTo = "", const std::string& exe = "");
+
 // runVtp as a user without root's rights: as root, a copy of the executable in a folder
 // anyone may enter, through `setpriv` as nobody (65534), so that a folder's permissions
 // apply (root writes into a read-only folder); else as is. Its inputs must be readable by

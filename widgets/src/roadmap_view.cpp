@@ -108,6 +108,12 @@ bool RoadmapView::hasScene() const {
   return impl_->sceneSet;
 }
 
+void RoadmapView::setLengthUnit(double unit) {
+  if (impl_->lengthUnit == unit) return;
+  impl_->lengthUnit = unit;
+  impl_->rebuild();
+}
+
 void RoadmapView::setRoadmap(std::shared_ptr<const Roadmap> map) {
   impl_->map = std::move(map);
   impl_->selection = {};

@@ -873,12 +873,12 @@ Roadmap decodeRoadmap(std::string_view bytes, const std::string& source,
   return decodeFrom(bytes, source, expectedSceneHash, nullptr);
 }
 
-void writeRoadmap(const std::string& path, const Roadmap& map) {
+bool writeRoadmap(const std::string& path, const Roadmap& map, bool replace) {
   try {
     AtomicFile file(path);
     FileSink sink(file);
     encodeRoadmapTo(map, sink);
-    file.commit();
+    return file.commit(replace ? AtomicFile::WhenExists::Replace : AtomicFile::WhenExists::Keep);
   } catch (const InputError& e) {
     throw RoadmapFileError(RoadmapFileError::Kind::Io, e.what());
   }

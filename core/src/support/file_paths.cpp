@@ -9,6 +9,7 @@
 #include <atomic>
 #include <cerrno>
 #include <csignal>
+#include <cstdio>  // renameat2, RENAME_NOREPLACE
 #include <cstring>
 #include <filesystem>
 #include <initializer_list>
@@ -219,9 +220,9 @@ MappedFile::~MappedFile() {
 namespace {
 
 // The temporary files being written, removed by the handler of a terminating signal
-// (SIGINT, SIGTERM, SIGHUP) before the signal ends the process: a build stopped while its
-// roadmap was being written left a 15 MB ".office.vtpmap.tmp4572" (the fourth hostile
-// campaign). Slots of pointers into the AtomicFiles' own strings, set and cleared
+// (SIGINT, SIGTERM, SIGHUP, SIGQUIT, SIGALRM, SIGUSR1, SIGUSR2) before the signal ends the process:
+// a build stopped while its roadmap was being written left a 15 MB ".office.vtpmap.tmp4572" (the
+// fourth hostile campaign). Slots of pointers into the AtomicFiles' own strings, set and cleared
 // atomically; the handler calls only unlink, signal and raise (async-signal-safe).
 constexpr int kTempSlots = 16;
 std::atomic<const char*> gTemps[kTempSlots];
@@ -238,7 +239,9 @@ extern "C" void removeTempsAndDie(int sig) {
 void installTempCleanup() {
   static std::once_flag once;
   std::call_once(once, [] {
-    for (const int sig : {SIGINT, SIGTERM, SIGHUP}) {
+    // (SIGQUIT is Ctrl+\; SIGALRM, SIGUSR1 and SIGUSR2 end a process too: each left the
+    // temporary file, the ninth hostile campaign.)
+    for (const int sig : {SIGINT, SIGTERM, SIGHUP, SIGQUIT, SIGALRM, SIGUSR1, SIGUSR2}) {
       struct sigaction old {};
       if (::sigaction(sig, nullptr, &old) != 0 || old.sa_handler != SIG_DFL) continue;
       struct sigaction act {};
@@ -246,6 +249,11 @@ void installTempCleanup() {
       sigemptyset(&act.sa_mask);
       ::sigaction(sig, &act, nullptr);
     }
+    // Past a file-size limit (ulimit -f) the write fails with EFBIG, which is reported,
+    // instead of SIGXFSZ ending the process with the temporary file left (exit 153).
+    struct sigaction old {};
+    if (::sigaction(SIGXFSZ, nullptr, &old) == 0 && old.sa_handler == SIG_DFL)
+      ::signal(SIGXFSZ, SIG_IGN);
   });
 }
 
@@ -347,7 +355,7 @@ void AtomicFile::writeAt(std::uint64_t offset, const void* data, std::size_t siz
   }
 }
 
-void AtomicFile::commit() {
+bool AtomicFile::commit(WhenExists whenExists) {
   if (::fsync(fd_) != 0 && errno != EINVAL) fail(errno);
   const int closed = ::close(fd_);
   const int closeError = errno;
@@ -359,6 +367,24 @@ void AtomicFile::commit() {
     slot_ = -1;
     throw InputError("cannot write " + vtp::quotedPath(path_) + ": " + errnoText(closeError));
   }
+  if (whenExists == WhenExists::Keep) {
+    int error = 0;
+    if (::renameat2(AT_FDCWD, tmp_.c_str(), AT_FDCWD, path_.c_str(), RENAME_NOREPLACE) != 0) {
+      error = errno;
+      if (error == EINVAL || error == ENOSYS) {  // no RENAME_NOREPLACE here: link, then unlink
+        error = ::link(tmp_.c_str(), path_.c_str()) == 0 ? 0 : errno;
+        if (error == 0) ::unlink(tmp_.c_str());
+      }
+    }
+    unregisterTemp(slot_);
+    slot_ = -1;
+    if (error != 0) {
+      fs::remove(tmp_, ec);
+      if (error == EEXIST) return false;
+      throw InputError("cannot write " + vtp::quotedPath(path_) + ": " + errnoText(error));
+    }
+    return true;
+  }
   fs::rename(tmp_, path_, ec);
   unregisterTemp(slot_);
   slot_ = -1;
@@ -367,6 +393,7 @@ void AtomicFile::commit() {
     fs::remove(tmp_, ignored);
     throw InputError("cannot write " + vtp::quotedPath(path_) + ": " + ec.message());
   }
+  return true;
 }
 
 void writeFileAtomically(const std::string& path, const std::string& bytes) {

@@ -13,6 +13,7 @@
 #include "../component_rank.h"
 #include "../view_text.h"
 #include "roadmap_view_impl.h"
+#include "vtp/roadmap/scene_scale.h"
 
 namespace vtp {
 
@@ -147,7 +148,8 @@ RoadmapPick RoadmapView::pick(double x, double y) const {
   return best;
 }
 
-std::string describePick(const Roadmap& map, const RoadmapPick& p) {
+std::string describePick(const Roadmap& map, const RoadmapPick& p, double lengthUnit) {
+  const std::string u = std::string(" ") + lengthUnitName(lengthUnit);
   std::ostringstream out;
   switch (p.kind) {
     case RoadmapPick::Kind::None:
@@ -157,7 +159,7 @@ std::string describePick(const Roadmap& map, const RoadmapPick& p) {
       const Ball& b = map.spheres[p.index];
       out << "sphere " << p.index << "\n"
           << "center " << vec(b.center) << "\n"
-          << "radius " << fixed(b.radius, 3) << " m\n";
+          << "radius " << fixed(b.radius, 3) << u << "\n";
       if (p.index < map.insertions.size()) {
         const SphereInsertion& in = map.insertions[p.index];
         out << "inserted at step " << p.index + 1 << " (candidate " << in.candidate << ", "
@@ -206,7 +208,7 @@ std::string describePick(const Roadmap& map, const RoadmapPick& p) {
           << "parents: spheres " << q.sphereA << " and " << q.sphereB << "\n"
           << "center " << vec(q.disk.center) << "\n"
           << "normal " << vec(q.disk.normal) << "\n"
-          << "radius " << fixed(q.disk.radius, 3) << " m\n";
+          << "radius " << fixed(q.disk.radius, 3) << u << "\n";
       if (p.index < map.component.size())
         out << componentOfPortal(map, rankComponents(map), p.index) << "\n";
       std::size_t degree = 0;
@@ -224,7 +226,7 @@ std::string describePick(const Roadmap& map, const RoadmapPick& p) {
       out << "edge " << p.index << "\n"
           << "portals " << e.portalA << " and " << e.portalB << "\n"
           << "parent sphere " << e.sphere << "\n"
-          << "length " << fixed(e.length, 3) << " m\n";
+          << "length " << fixed(e.length, 3) << u << "\n";
       if (e.portalA < map.component.size())
         out << componentOfPortal(map, rankComponents(map), e.portalA) << "\n";
       break;

@@ -34,6 +34,7 @@
 #include <vector>
 
 #include "../view_overlay.h"
+#include "vtp/roadmap/scene_scale.h"
 #include "vtp/widgets/layers.h"
 #include "vtp/widgets/roadmap_view.h"
 
@@ -62,7 +63,8 @@ struct RoadmapView::Impl {
   vtkNew<vtkActor> meshBackActor;     // back faces, darker, behind coplanar front faces
   vtkNew<vtkFeatureEdges> meshEdges;  // creases and borders of the mesh, as lines
   vtkNew<vtkActor> meshEdgeActor;
-  bool cutAtTop = false;  // the mesh is cut at the domain's top (setScene)
+  bool cutAtTop = false;    // the mesh is cut at the domain's top (setScene)
+  double lengthUnit = 1.0;  // the scene's (setLengthUnit), for the texts' lengths
   vtkNew<vtkOutlineSource> domainBox;
   vtkNew<vtkActor> domainActor;
   vtkNew<vtkPolyData> sphereData;

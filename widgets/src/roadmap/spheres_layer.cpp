@@ -146,7 +146,8 @@ void RoadmapView::Impl::fillSpheres(std::size_t count, bool byVisibility) {
     impostorMapper->ScalarVisibilityOn();
     impostorMapper->SetLookupTable(radiusTable);
     overlay.colorBar->SetLookupTable(radiusTable);
-    overlay.colorBar->SetTitle("usable radius\n(m)");
+    overlay.colorBar->SetTitle(
+        (std::string("usable radius\n(") + lengthUnitName(lengthUnit) + ")").c_str());
   }
 }
 

@@ -39,8 +39,10 @@ std::string encodeRoadmap(const Roadmap& map);
 Roadmap decodeRoadmap(std::string_view bytes, const std::string& source,
                       std::optional<std::uint64_t> expectedSceneHash = std::nullopt);
 
-// Throws RoadmapFileError(Io) when the file cannot be written.
-void writeRoadmap(const std::string& path, const Roadmap& map);
+// Throws RoadmapFileError(Io) when the file cannot be written. With replace false, a file
+// of that name made while this one was written is kept and false returned
+// (AtomicFile::commit(Keep)).
+bool writeRoadmap(const std::string& path, const Roadmap& map, bool replace = true);
 // The file is mapped into memory, not copied: the table's blocks are read from it in place
 // (VisibilityTable::fromViews) and the mapping lives as long as the table.
 Roadmap readRoadmap(const std::string& path,

@@ -65,13 +65,18 @@ void requireOutputPath(const std::string& output, const std::string& role,
 // rename). Throws InputError naming the path and the reason. A path that is a symbolic
 // link writes its target (the link stays); a path or link into /dev, /proc or /sys is
 // refused; a file replaced keeps its permissions; a terminating signal (SIGINT, SIGTERM,
-// SIGHUP, when the program has no handler of its own) removes the temporary file first.
+// SIGHUP, SIGQUIT, SIGALRM, SIGUSR1, SIGUSR2, when the program has no handler of its own)
+// removes the temporary file first, and a file-size limit is an error (SIGXFSZ ignored).
 void writeFileAtomically(const std::string& path, const std::string& bytes);
 
 // The same, for a file written in pieces (a roadmap of many MB without its copy in memory):
 // write() appends, writeAt() overwrites bytes already written (a header patched at the end),
 // commit() fsyncs and renames. Destroyed without commit(), it removes its temporary file and
 // the target is untouched. Throws InputError naming the path and the reason.
+// commit(Keep) renames only where no file of that name exists at that moment (renameat2's
+// RENAME_NOREPLACE, or link where a file system lacks it) and returns false, the temporary
+// file removed, where one does: a file the user made while this one was written (vtp plan
+// building a scenario's missing roadmap.file while the user's `vtp build` wrote it) is kept.
 class AtomicFile {
  public:
   explicit AtomicFile(const std::string& path);
@@ -80,7 +85,8 @@ class AtomicFile {
   AtomicFile& operator=(const AtomicFile&) = delete;
   void write(const void* data, std::size_t size);
   void writeAt(std::uint64_t offset, const void* data, std::size_t size);
-  void commit();
+  enum class WhenExists { Replace, Keep };
+  bool commit(WhenExists whenExists = WhenExists::Replace);
 
  private:
   [[noreturn]] void fail(int error);

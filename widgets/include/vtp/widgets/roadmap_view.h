@@ -106,6 +106,9 @@ class RoadmapView {
   void setScene(const TriangleMesh& mesh, const Aabb& domain, const std::string& name);
   void clearScene();
   bool hasScene() const;
+  // The scene's length unit (Planner::lengthUnit): the texts name lengths "m" when it is 1
+  // and "units" otherwise (lengthUnitName). 1 until set; setScene keeps it.
+  void setLengthUnit(double unit);
   // The roadmap of the current scene (shared, read-only); nullptr clears it. Keeps the
   // stage, clamps the step.
   void setRoadmap(std::shared_ptr<const Roadmap> map);
@@ -179,6 +182,6 @@ class RoadmapView {
 
 // Plain-text description of a picked element for the inspector: index, geometry, parents,
 // insertion record, visibility row statistics. Empty for Kind::None.
-std::string describePick(const Roadmap& map, const RoadmapPick& p);
+std::string describePick(const Roadmap& map, const RoadmapPick& p, double lengthUnit = 1.0);
 
 }  // namespace vtp

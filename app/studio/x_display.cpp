@@ -1,0 +1,23 @@
+#include "x_display.h"
+
+#include <X11/Xlib.h>
+
+#include <cstdlib>
+
+namespace vtp::studio {
+
+std::string xDisplayProblem() {
+  const std::string fix =
+      "run under xvfb-run -a -s \"-screen 0 1280x1024x24\" (Debian's VTK has no EGL or OSMesa)";
+  const char* display = std::getenv("DISPLAY");
+  if (display == nullptr || *display == '\0')
+    return "rendering needs an X server and DISPLAY is not set; " + fix;
+  ::Display* d = XOpenDisplay(nullptr);
+  if (d == nullptr)
+    return "rendering needs an X server and none answers at DISPLAY=" + std::string(display) +
+           "; " + fix;
+  XCloseDisplay(d);
+  return {};
+}
+
+}  // namespace vtp::studio
