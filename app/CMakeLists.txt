@@ -16,6 +16,7 @@ add_executable(vtp
   cli/bench_rays_command.cpp
   cli/bench_table_command.cpp
   cli/plan_command.cpp
+  cli/scenario_roadmap.cpp
 )
 find_package(TBB REQUIRED)
 target_link_libraries(vtp PRIVATE vtp_core CLI11::CLI11 vtp_warnings nlohmann_json::nlohmann_json

@@ -138,12 +138,13 @@ int runBuild(const BuildOptions& o, std::ostream& out, std::ostream& err) {
           << t.stoppedEarly << " pairs stopped early, table " << t.tableBytes / 1048576.0
           << " MiB (" << t.codedBlocks << " coded and " << t.denseBlocks << " dense blocks)\n"
           << "time: sampling " << stats.samplingS << " s, portals " << stats.portalsS
-          << " s, visibility " << stats.visibilityS << " s, total " << stats.totalS << " s\n"
-          << "wrote " << o.outPath << '\n';
+          << " s, visibility " << stats.visibilityS << " s, total " << stats.totalS << " s\n";
+      // (Before "wrote": the line above said r_min 0.25 and this one came after the file.)
       if (map.params.rMin < params.rMin)
         out << "r_min: lowered from " << params.rMin << " to " << map.params.rMin
             << " to reach the coverage target (free space narrower than camera radius + r_min "
                "was left; a default r_min is halved up to 3 times)\n";
+      out << "wrote " << o.outPath << '\n';
     }
     return kExitOk;
   } catch (const std::exception& e) {

@@ -69,5 +69,27 @@ TEST(HostileFiles, AFileSizeLimitIsAnErrorAndLeavesNoTemporaryFile) {
   EXPECT_EQ(temporaryFiles(dir), 0);
 }
 
+// Messages that named the wrong limit or hid the difference they were about: alpha 1.5e9
+// was "beyond the limit of 1e9" (the coordinates'; alpha's is 1e6), and a cache built for
+// camera radius 0.3 rebuilt for 0.30000000000000004 said "0.3 ... the scenario's is 0.3".
+TEST(HostileFiles, MessagesNameTheLimitAndTheDifference) {
+  const std::string dir = freshTempDir("hostile_files_messages");
+  nlohmann::json j = nlohmann::json::parse(readText(VTP_SCENARIOS_DIR "/maze-small.json"));
+  j["alpha"] = 1.5e9;
+  writeText(dir + "/alpha.json", j.dump(1));
+  expectRefused(runVtp({"plan", dir + "/alpha.json"}), {"\"alpha\"", "above the limit of 1e6"},
+                "alpha 1.5e9");
+  j.erase("alpha");
+  const std::string cache = dir + "/c.vtpmap";
+  writeText(dir + "/rc.json", j.dump(1));
+  ASSERT_EQ(runVtp({"plan", dir + "/rc.json", "--cache", cache}).exitCode, 0);
+  j["camera_radius"] = j["camera_radius"].get<double>() + 5.551115123125783e-17;
+  ASSERT_NE(j["camera_radius"].get<double>(), 0.3);
+  writeText(dir + "/rc.json", j.dump(1));
+  const ProcessResult r = runVtp({"plan", dir + "/rc.json", "--cache", cache});
+  EXPECT_NE(r.err.find("the scenario's camera radius is 0.30000000000000004"), std::string::npos)
+      << r.err;
+}
+
 }  // namespace
 }  // namespace vtp::test

@@ -6,6 +6,7 @@
 #include "vtp/widgets/video_writer.h"
 
 #include <gtest/gtest.h>
+#include <sys/resource.h>
 
 #include <cstdint>
 #include <filesystem>
@@ -147,6 +148,61 @@ TEST(VideoWriter, AnAbandonedExportLeavesTheOldFileAndNoTemporary) {
     v.add(frame(32, 32, 0));
     v.add(frame(32, 32, 1));
   }  // cancelled: no finish()
+  std::ifstream in(out);
+  std::string text;
+  std::getline(in, text);
+  EXPECT_EQ(text, "the old video");
+  EXPECT_FALSE(partFilesIn(d));
+}
+
+// The check finish() makes before the video replaces anything: a whole stream passes, and
+// every cut, a changed byte or bytes after the end do not (VTK's encoder does not check its
+// writes: a full disk left a cut or empty file that the export called done).
+TEST(VideoWriter, OnlyAWholeOggStreamCountsAsWritten) {
+  const fs::path d = tempDir("whole");
+  const fs::path out = d / "whole.ogv";
+  VideoWriter v(out.string(), 10);
+  for (int k = 0; k < 12; ++k)
+    v.add(frame(64, 48, k));
+  v.finish();
+  std::ifstream in(out, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const std::string whole = ss.str();
+  ASSERT_TRUE(oggStreamComplete(whole));
+  for (const std::size_t cut : {std::size_t{0}, std::size_t{1}, std::size_t{27}, whole.size() / 3,
+                                whole.size() / 2, whole.size() - 1})
+    EXPECT_FALSE(oggStreamComplete(whole.substr(0, cut))) << "cut at " << cut;
+  std::string changed = whole;
+  changed[whole.size() / 2] = static_cast<char>(changed[whole.size() / 2] ^ 0x10);
+  EXPECT_FALSE(oggStreamComplete(changed));
+  EXPECT_FALSE(oggStreamComplete(whole + "x"));
+}
+
+// Out of room while encoding (a file-size limit here, a full disk for a user): finish()
+// names the file and the old video stays as it was, with no temporary file.
+TEST(VideoWriter, RunningOutOfRoomLeavesTheOldVideo) {
+  const fs::path d = tempDir("room");
+  const fs::path out = d / "talk.ogv";
+  std::ofstream(out) << "the old video";
+  rlimit before{};
+  ASSERT_EQ(::getrlimit(RLIMIT_FSIZE, &before), 0);
+  std::string message;
+  {
+    VideoWriter v(out.string(), 10);  // (SIGXFSZ is ignored from here: writes fail instead)
+    rlimit small = before;
+    small.rlim_cur = 20000;
+    ASSERT_EQ(::setrlimit(RLIMIT_FSIZE, &small), 0);
+    try {
+      for (int k = 0; k < 40; ++k)
+        v.add(frame(320, 240, k));
+      v.finish();
+    } catch (const std::runtime_error& e) {
+      message = e.what();
+    }
+    ASSERT_EQ(::setrlimit(RLIMIT_FSIZE, &before), 0);
+  }
+  EXPECT_NE(message.find("talk.ogv"), std::string::npos) << "no error: " << message;
   std::ifstream in(out);
   std::string text;
   std::getline(in, text);

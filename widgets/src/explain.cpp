@@ -541,14 +541,16 @@ Explanation explainPlanStepOf(const Roadmap& map, const PlanRecords& plan, PlanS
       const CameraFrame& f = frames[k];
       const bool seen = k < plan.frameFocusVisible.size() && plan.frameFocusVisible[k] != 0;
       e.title = "Camera, frame " + std::to_string(k) + ": t = " + num(f.t, 2) + " s";
-      e.text = "The camera is at " + point(f.position) + ", " +
-               num(distance(f.position, f.target)) + " " + u +
-               " from the eased point on the path that it follows (a critically damped "
-               "spring pulls it there, so it never overshoots), moving at " +
-               num(length(f.velocity), 2) + " " + u + "/s. It looks at " + point(f.lookAt) +
-               ", a point that a second damped spring pulls toward the focus (" +
-               num(distance(f.lookAt, plan.query.focus)) + " " + u + " from it now). It " +
-               (seen ? "sees" : "does not see") + " the focus in this frame";
+      e.text =
+          "The camera is at " + point(f.position) + ", " + num(distance(f.position, f.target)) +
+          " " + u +
+          " from the eased point on the path that it follows (a critically damped "
+          "spring pulls it there: it does not oscillate, but it lags a moving point and may pass "
+          "it by a little where that point stops, as at the goal), moving at " +
+          num(length(f.velocity), 2) + " " + u + "/s. It looks at " + point(f.lookAt) +
+          ", a point that a second damped spring pulls toward the focus (" +
+          num(distance(f.lookAt, plan.query.focus)) + " " + u + " from it now). It " +
+          (seen ? "sees" : "does not see") + " the focus in this frame";
       if (seen) {
         e.text += ".";
       } else {

@@ -4,11 +4,19 @@
 #include <vtkNew.h>
 #include <vtkOggTheoraWriter.h>
 
+#include <array>
+#include <cstdint>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <map>
 #include <random>
 #include <stdexcept>
 #include <system_error>
+
+#include "vtp/support/file_paths.h"
+#include "vtp/support/input_error.h"
 
 namespace vtp {
 
@@ -17,18 +25,84 @@ struct VideoWriter::Encoder {
   vtkNew<vtkImageData> image;
 };
 
+struct VideoWriter::Guard {
+  explicit Guard(const std::string& path) : guard(path) {}
+  TemporaryFileGuard guard;  // the encoder's file, removed on a terminating signal
+};
+
 namespace {
 
-// A name beside the target that no other export uses.
+// A hidden name beside the target that no other export uses.
 std::string temporaryBeside(const std::string& path) {
   std::random_device rd;
-  return path + ".part-" + std::to_string(rd()) + ".ogv";
+  const std::filesystem::path p(path);
+  return (p.parent_path() /
+          ("." + p.filename().string() + ".part-" + std::to_string(rd()) + ".ogv"))
+      .string();
+}
+
+// The CRC of Ogg pages (RFC 3533: polynomial 0x04c11db7, not reflected, initial 0).
+std::uint32_t oggCrc(std::uint32_t crc, const unsigned char* data, std::size_t size) {
+  static const auto table = [] {
+    std::array<std::uint32_t, 256> t{};
+    for (std::uint32_t i = 0; i < 256; ++i) {
+      std::uint32_t r = i << 24;
+      for (int k = 0; k < 8; ++k)
+        r = (r & 0x80000000u) != 0 ? (r << 1) ^ 0x04c11db7u : r << 1;
+      t[i] = r;
+    }
+    return t;
+  }();
+  for (std::size_t i = 0; i < size; ++i)
+    crc = (crc << 8) ^ table[((crc >> 24) ^ data[i]) & 0xFF];
+  return crc;
 }
 
 }  // namespace
 
+bool oggStreamComplete(const std::string& bytes) {
+  const auto* d = reinterpret_cast<const unsigned char*>(bytes.data());
+  std::size_t at = 0;
+  bool ended = false;
+  std::map<std::uint32_t, std::uint32_t> nextSequence;  // per stream serial
+  while (at < bytes.size()) {
+    if (ended || bytes.size() - at < 27 || std::memcmp(d + at, "OggS", 4) != 0 || d[at + 4] != 0)
+      return false;
+    const unsigned char type = d[at + 5];
+    std::uint32_t serial = 0, sequence = 0, crc = 0;
+    for (int k = 3; k >= 0; --k) {
+      serial = (serial << 8) | d[at + 14 + k];
+      sequence = (sequence << 8) | d[at + 18 + k];
+      crc = (crc << 8) | d[at + 22 + k];
+    }
+    const std::size_t segments = d[at + 26];
+    if (bytes.size() - at < 27 + segments) return false;
+    std::size_t body = 0;
+    for (std::size_t k = 0; k < segments; ++k)
+      body += d[at + 27 + k];
+    const std::size_t page = 27 + segments + body;
+    if (bytes.size() - at < page) return false;
+    // (The checksum is of the page with its own field as zeros.)
+    static constexpr unsigned char kZeros[4] = {0, 0, 0, 0};
+    const std::uint32_t sum =
+        oggCrc(oggCrc(oggCrc(0, d + at, 22), kZeros, 4), d + at + 26, page - 26);
+    if (sum != crc) return false;
+    const auto it = nextSequence.find(serial);
+    if ((it == nextSequence.end() ? 0u : it->second) != sequence) return false;
+    nextSequence[serial] = sequence + 1;
+    if ((type & 0x04) != 0) ended = true;  // end of stream: the last page (one stream)
+    at += page;
+  }
+  return ended;
+}
+
+namespace {}  // namespace
+
 VideoWriter::VideoWriter(std::string path, int framesPerSecond)
-    : path_(std::move(path)), temporary_(temporaryBeside(path_)), rate_(framesPerSecond) {
+    : path_(std::move(path)),
+      temporary_(temporaryBeside(path_)),
+      rate_(framesPerSecond),
+      guard_(std::make_unique<Guard>(temporary_)) {
   if (rate_ < 1 || rate_ > 120)
     throw std::invalid_argument("video frame rate " + std::to_string(rate_) +
                                 " per second: it must be 1 to 120");
@@ -92,8 +166,28 @@ void VideoWriter::finish() {
   std::error_code ec;
   if (failed || !std::filesystem::exists(temporary_, ec))
     throw std::runtime_error("cannot write the video " + path_);
-  std::filesystem::rename(temporary_, path_, ec);
-  if (ec) throw std::runtime_error("cannot write the video " + path_ + ": " + ec.message());
+  // VTK's encoder does not check its writes: on a full disk it left an empty or cut file and
+  // the export said it was done (the ninth hostile campaign). Its stream must be whole (every
+  // Ogg page there, checksums right, the end-of-stream page last); then it is written as any
+  // output is (writeFileAtomically: fsync'd, errors named, a link's target written, the old
+  // file's permissions kept, the old file intact on failure).
+  std::string bytes;
+  {
+    std::ifstream in(temporary_, std::ios::binary);
+    bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    if (!in.good() && !in.eof()) bytes.clear();
+  }
+  std::filesystem::remove(temporary_, ec);
+  if (!oggStreamComplete(bytes))
+    throw std::runtime_error("cannot write the video " + path_ +
+                             ": the encoder's stream is incomplete (" +
+                             std::to_string(bytes.size()) +
+                             " bytes written; is the disk full?); the old file is left as it is");
+  try {
+    writeFileAtomically(path_, bytes);
+  } catch (const InputError& e) {
+    throw std::runtime_error(std::string("the video: ") + e.what());
+  }
 }
 
 }  // namespace vtp

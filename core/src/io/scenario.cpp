@@ -304,8 +304,11 @@ Scenario parseScenario(const std::string& text, const std::string& baseDir,
   s.focus = r.vec3(r.member(root, "focus", ""), "focus");
   s.start = r.vec3(r.member(root, "start", ""), "start");
   s.goal = r.vec3(r.member(root, "goal", ""), "goal");
+  // (Alpha's own limit first: 1.5e9 was told "beyond the limit of 1e9", the coordinates'.)
+  if (root.contains("alpha") && root["alpha"].is_number() &&
+      root["alpha"].get<double>() > kMaxAlpha)
+    r.fail("alpha", "above the limit of 1e6 (README, \"Limits\")");
   if (root.contains("alpha")) s.alpha = r.nonNegative(root["alpha"], "alpha");
-  if (s.alpha > kMaxAlpha) r.fail("alpha", "above the limit of 1e6 (README, \"Limits\")");
   if (root.contains("strategy")) {
     const std::string st = r.string(root["strategy"], "strategy");
     const auto parsed = strategyFromName(st);

@@ -271,6 +271,15 @@ void unregisterTemp(int slot) {
 
 }  // namespace
 
+TemporaryFileGuard::TemporaryFileGuard(std::string path) : path_(std::move(path)) {
+  installTempCleanup();
+  slot_ = registerTemp(path_.c_str());
+}
+
+TemporaryFileGuard::~TemporaryFileGuard() {
+  unregisterTemp(slot_);
+}
+
 AtomicFile::AtomicFile(const std::string& given) : path_(outputTarget(given, "cannot write")) {
   const fs::path target(path_);
   struct stat st {};

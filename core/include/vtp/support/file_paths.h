@@ -69,6 +69,21 @@ void requireOutputPath(const std::string& output, const std::string& role,
 // removes the temporary file first, and a file-size limit is an error (SIGXFSZ ignored).
 void writeFileAtomically(const std::string& path, const std::string& bytes);
 
+// A temporary file written by other code (VTK's video encoder), removed by the handler of a
+// terminating signal as AtomicFile's are, for as long as the guard lives (the file itself
+// is not removed by the guard).
+class TemporaryFileGuard {
+ public:
+  explicit TemporaryFileGuard(std::string path);
+  ~TemporaryFileGuard();
+  TemporaryFileGuard(const TemporaryFileGuard&) = delete;
+  TemporaryFileGuard& operator=(const TemporaryFileGuard&) = delete;
+
+ private:
+  std::string path_;
+  int slot_ = -1;
+};
+
 // The same, for a file written in pieces (a roadmap of many MB without its copy in memory):
 // write() appends, writeAt() overwrites bytes already written (a header patched at the end),
 // commit() fsyncs and renames. Destroyed without commit(), it removes its temporary file and

@@ -3,8 +3,10 @@
 // vtkOggTheoraWriter; LibreOffice, browsers and VLC play it). The GUI's File > Export stage
 // as video and `vtp-studio --steps FROM:TO --screenshot OUT.ogv` use it. Every frame has the
 // first frame's size (odd sizes lose their last column or row: Theora's 4:2:0 needs even
-// ones). The video is written to a temporary file beside the target and renamed by
-// finish(), so an export that fails or is cancelled leaves no half video.
+// ones). The encoder writes a hidden temporary file beside the target (removed on a
+// terminating signal); finish() checks that its stream is whole and writes it as any output
+// (writeFileAtomically), so an export that fails, is cancelled or runs out of disk leaves no
+// half video and the old file as it was.
 
 #include <memory>
 #include <string>
@@ -12,6 +14,10 @@
 #include "vtp/io/png_image.h"
 
 namespace vtp {
+
+// Whether the bytes are one whole Ogg stream: pages from the start, each with its capture
+// pattern, checksum and next sequence number, the end-of-stream page last and nothing after.
+bool oggStreamComplete(const std::string& bytes);
 
 class VideoWriter {
  public:
@@ -32,9 +38,11 @@ class VideoWriter {
 
  private:
   struct Encoder;
+  struct Guard;
   std::string path_;
   std::string temporary_;
   int rate_;
+  std::unique_ptr<Guard> guard_;
   int frames_ = 0;
   int width_ = 0, height_ = 0;
   std::unique_ptr<Encoder> encoder_;
