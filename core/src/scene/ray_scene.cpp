@@ -95,13 +95,22 @@ struct RayScene::Impl {
   std::size_t sharedEdges = 0;
   std::size_t inconsistentEdges = 0;
   bool twoSided = false;
-  double coordinateMax = 0.0;  // largest |coordinate| of a vertex
+  // Embree's vertices and queries are floats, relative to this point: the centre of the
+  // vertices' bounds when the scene lies farther from the origin than its own size (a
+  // building in UTM coordinates, 5e6 m out, had floats 0.5 m apart: a goal 1 m inside a
+  // room offset by 1e8 was "inside geometry", the ninth hostile campaign), else the origin
+  // (a scene around the origin is queried exactly as before).
+  Vec3 origin;
+  double coordinateMax = 0.0;  // largest |coordinate| of a vertex, relative to origin
+
+  Vec3 local(const Vec3& p) const { return p - origin; }
 
   // What float rounding of the BVH's vertices and of a query centre near p can hide: a
   // few float ulps of the largest coordinate involved. Point queries search this much
   // farther, so that rounding never culls a triangle nearer than the radius asked for.
   double floatSlack(const Vec3& p) const {
-    const double m = std::max({coordinateMax, std::abs(p.x), std::abs(p.y), std::abs(p.z)});
+    const Vec3 q = local(p);
+    const double m = std::max({coordinateMax, std::abs(q.x), std::abs(q.y), std::abs(q.z)});
     return m * 0x1.0p-20;
   }
 
@@ -182,12 +191,26 @@ RayScene::RayScene(const TriangleMesh& mesh) : impl_(std::make_unique<Impl>()) {
   // Shared buffers owned here; the vertex buffer carries one pad float so that Embree's
   // 16-byte load of the last vertex stays inside the allocation.
   s.vertexBuffer.resize(s.vertices.size() * 3 + 1, 0.0f);
-  for (const Vec3& v : s.vertices)
-    s.coordinateMax = std::max({s.coordinateMax, std::abs(v.x), std::abs(v.y), std::abs(v.z)});
+  if (!s.vertices.empty()) {
+    Vec3 lo = s.vertices[0], hi = s.vertices[0];
+    for (const Vec3& v : s.vertices) {
+      lo = {std::min(lo.x, v.x), std::min(lo.y, v.y), std::min(lo.z, v.z)};
+      hi = {std::max(hi.x, v.x), std::max(hi.y, v.y), std::max(hi.z, v.z)};
+    }
+    const Vec3 centre = (lo + hi) * 0.5;
+    const double size = length(hi - lo);
+    if (std::max({std::abs(centre.x), std::abs(centre.y), std::abs(centre.z)}) > size)
+      s.origin = centre;
+  }
+  for (const Vec3& v : s.vertices) {
+    const Vec3 q = s.local(v);
+    s.coordinateMax = std::max({s.coordinateMax, std::abs(q.x), std::abs(q.y), std::abs(q.z)});
+  }
   for (std::size_t i = 0; i < s.vertices.size(); ++i) {
-    s.vertexBuffer[3 * i + 0] = static_cast<float>(s.vertices[i].x);
-    s.vertexBuffer[3 * i + 1] = static_cast<float>(s.vertices[i].y);
-    s.vertexBuffer[3 * i + 2] = static_cast<float>(s.vertices[i].z);
+    const Vec3 q = s.local(s.vertices[i]);
+    s.vertexBuffer[3 * i + 0] = static_cast<float>(q.x);
+    s.vertexBuffer[3 * i + 1] = static_cast<float>(q.y);
+    s.vertexBuffer[3 * i + 2] = static_cast<float>(q.z);
   }
   s.indexBuffer.reserve(s.triangles.size() * 3);
   for (const auto& t : s.triangles)
@@ -221,7 +244,8 @@ namespace {
 // Fills one ray for the open segment (a, b); false when the segment is too short to block.
 // The end gap scales with the segment and its coordinates so it stays above float
 // resolution (about 16 ulps) where the scene's coordinates are large.
-bool segmentRay(const Vec3& a, const Vec3& b, RTCRay& r) {
+bool segmentRay(const Vec3& ga, const Vec3& gb, const Vec3& origin, RTCRay& r) {
+  const Vec3 a = ga - origin, b = gb - origin;  // the scene's float frame (Impl::origin)
   const Vec3 d = b - a;
   const double len = length(d);
   if (!isFinite(a) || !isFinite(b)) return false;
@@ -248,7 +272,7 @@ bool segmentRay(const Vec3& a, const Vec3& b, RTCRay& r) {
 
 bool RayScene::occluded(const Vec3& a, const Vec3& b) const {
   RTCRay r;
-  if (!segmentRay(a, b, r)) return false;
+  if (!segmentRay(a, b, impl_->origin, r)) return false;
   const FlushToZeroScope ftz;
   RTCIntersectContext ctx;
   rtcInitIntersectContext(&ctx);
@@ -272,7 +296,7 @@ void RayScene::occluded(std::span<const Vec3> a, std::span<const Vec3> b,
     bool any = false;
     for (std::size_t k = 0; k < 8; ++k) {
       RTCRay r;
-      const bool ok = k < n && segmentRay(a[base + k], b[base + k], r);
+      const bool ok = k < n && segmentRay(a[base + k], b[base + k], impl_->origin, r);
       valid[k] = ok ? -1 : 0;
       if (!ok) {
         // Inactive lanes still get finite data.
@@ -316,9 +340,10 @@ double RayScene::distanceToGeometry(const Vec3& p, double maxDistance) const {
     double slack;
   } data{impl_.get(), p, maxDistance, impl_->floatSlack(p)};
   RTCPointQuery q;
-  q.x = static_cast<float>(p.x);
-  q.y = static_cast<float>(p.y);
-  q.z = static_cast<float>(p.z);
+  const Vec3 lp = impl_->local(p);
+  q.x = static_cast<float>(lp.x);
+  q.y = static_cast<float>(lp.y);
+  q.z = static_cast<float>(lp.z);
   q.time = 0.0f;
   // Widened by the float slack, so rounding never culls a triangle nearer than maxDistance.
   q.radius = floatAtLeast(maxDistance + data.slack);
@@ -362,9 +387,10 @@ double RayScene::segmentDistance(const Vec3& a, const Vec3& b, double maxDistanc
     data.half = 0.5 * distance(data.p0, data.p1);
     const Vec3 mid = (data.p0 + data.p1) * 0.5;
     RTCPointQuery q;
-    q.x = static_cast<float>(mid.x);
-    q.y = static_cast<float>(mid.y);
-    q.z = static_cast<float>(mid.z);
+    const Vec3 lm = impl_->local(mid);
+    q.x = static_cast<float>(lm.x);
+    q.y = static_cast<float>(lm.y);
+    q.z = static_cast<float>(lm.z);
     q.time = 0.0f;
     q.radius = floatAtLeast(data.half + data.best + data.slack);
     RTCPointQueryContext ctx;
@@ -391,9 +417,10 @@ bool RayScene::inside(const Vec3& p) const {
   for (int i = 0; i < 5; ++i) {
     const Vec3 d = normalized(kInsideDirections[i]);
     RTCRayHit rh;
-    rh.ray.org_x = static_cast<float>(p.x);
-    rh.ray.org_y = static_cast<float>(p.y);
-    rh.ray.org_z = static_cast<float>(p.z);
+    const Vec3 lp = impl_->local(p);
+    rh.ray.org_x = static_cast<float>(lp.x);
+    rh.ray.org_y = static_cast<float>(lp.y);
+    rh.ray.org_z = static_cast<float>(lp.z);
     rh.ray.dir_x = static_cast<float>(d.x);
     rh.ray.dir_y = static_cast<float>(d.y);
     rh.ray.dir_z = static_cast<float>(d.z);

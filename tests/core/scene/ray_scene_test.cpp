@@ -253,6 +253,77 @@ TEST(RayScene, InsideUnionOfBoxesMatchesTheBoxes) {
   EXPECT_GT(insideCount, 100);
 }
 
+// A scene far from the origin (a city block in UTM coordinates, 5e6 m out, or a room
+// offset by 1e8) answers as its copy at the origin does: inside, occlusion and distances
+// against the boxes themselves. Embree's floats are 0.5 m apart at 5e6 and 8 m at 1e8: a
+// goal 1 m inside a room offset by 1e8 was "inside geometry" (the ninth hostile campaign).
+TEST(RayScene, AFarSceneIsResolvedAsFinelyAsOneAtTheOrigin) {
+  const auto boxes = proceduralSceneBoxes("city", 2);
+  for (const Vec3 offset : {Vec3{5e5, 0.0, 5e6}, Vec3{1e8, 0.0, 0.0}}) {
+    std::vector<SolidBox> moved = boxes;
+    for (SolidBox& b : moved) {
+      b.lo = b.lo + offset;
+      b.hi = b.hi + offset;
+    }
+    const TriangleMesh mesh = meshBoxUnion(moved);
+    const RayScene scene(mesh);
+    const Aabb bounds = mesh.bounds();
+    std::mt19937_64 rng(5);
+    std::uniform_real_distribution<double> ux(bounds.lo.x, bounds.hi.x),
+        uy(bounds.lo.y, bounds.hi.y), uz(bounds.lo.z, bounds.hi.z);
+    auto inBoxes = [&](const Vec3& p) {
+      for (const SolidBox& b : moved)
+        if (p.x > b.lo.x && p.x < b.hi.x && p.y > b.lo.y && p.y < b.hi.y && p.z > b.lo.z &&
+            p.z < b.hi.z)
+          return true;
+      return false;
+    };
+    // Outside the boxes, the distance to their union's surface is the nearest box's.
+    auto boxDistance = [&](const Vec3& p) {
+      double best = std::numeric_limits<double>::infinity();
+      for (const SolidBox& b : moved) {
+        const Vec3 d{std::max({b.lo.x - p.x, 0.0, p.x - b.hi.x}),
+                     std::max({b.lo.y - p.y, 0.0, p.y - b.hi.y}),
+                     std::max({b.lo.z - p.z, 0.0, p.z - b.hi.z})};
+        best = std::min(best, length(d));
+      }
+      return best;
+    };
+    int checked = 0;
+    for (int i = 0; i < 3000; ++i) {
+      const Vec3 p{ux(rng), uy(rng), uz(rng)};
+      const bool in = inBoxes(p);
+      ASSERT_EQ(scene.inside(p), in) << "offset " << offset.x << ", point " << i;
+      if (!in) {
+        const double d = boxDistance(p);
+        ASSERT_NEAR(scene.distanceToGeometry(p, 1e3), std::min(d, 1e3), 1e-6 * (1.0 + d))
+            << "offset " << offset.x << ", point " << i;
+      }
+      ++checked;
+    }
+    EXPECT_GT(checked, 1000);
+    // Occlusion: segments between free points, against a dense sampling of each segment.
+    int segments = 0, blockedCount = 0;
+    for (int i = 0; i < 4000 && segments < 300; ++i) {
+      const Vec3 a{ux(rng), uy(rng), uz(rng)}, b{ux(rng), uy(rng), uz(rng)};
+      if (inBoxes(a) || inBoxes(b) || boxDistance(a) < 0.05 || boxDistance(b) < 0.05) continue;
+      bool through = false, grazes = false;
+      for (int k = 1; k < 2000; ++k) {
+        const Vec3 q = a + (b - a) * (k / 2000.0);
+        const bool qin = inBoxes(q);
+        through = through || qin;
+        grazes = grazes || (!qin && boxDistance(q) < 0.02);
+      }
+      if (grazes && !through) continue;  // too close to a wall for the sampling to tell
+      ASSERT_EQ(scene.occluded(a, b), through) << "offset " << offset.x << ", segment " << i;
+      ++segments;
+      blockedCount += through;
+    }
+    EXPECT_GT(segments, 100);
+    EXPECT_GT(blockedCount, 10);
+  }
+}
+
 TEST(RayScene, OneFlippedFaceMakesTheCubeTwoSided) {
   TriangleMesh m = box({0, 0, 0}, {2, 2, 2});
   ASSERT_EQ(m.triangles.size(), 12u);
