@@ -29,6 +29,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <memory>
 #include <set>
 #include <string>
@@ -208,6 +209,30 @@ namespace {
 
 // The counts and step lines count in words ("1 component", not "1 components") and name
 // ids as ids: the step line of step k names the sphere it added, id k - 1.
+// A screenshot and its sidecar are written both or neither: when the sidecar cannot be
+// written (here a folder at its name; a full disk for the campaign), the old picture stays
+// (it was replaced, beside the old text: the ninth hostile campaign).
+TEST(RoadmapView, APictureAndItsTextAreWrittenBothOrNeither) {
+  Grid g;
+  RoadmapView view;
+  view.setScene(g.floor, g.domain, "grid");
+  view.setRoadmap(g.map);
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "vtp_widgets_png_pair";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir / "shot.text.json");
+  const std::string png = (dir / "shot.png").string();
+  { std::ofstream(png) << "the old picture"; }
+  EXPECT_ANY_THROW(renderToPng(view, 160, 120, png));
+  std::ifstream in(png);
+  std::string text;
+  std::getline(in, text);
+  EXPECT_EQ(text, "the old picture");
+  std::filesystem::remove(dir / "shot.text.json");
+  renderToPng(view, 160, 120, png);  // and with room for both, both
+  EXPECT_TRUE(std::filesystem::exists(dir / "shot.text.json"));
+  EXPECT_GT(std::filesystem::file_size(png), 100u);
+}
+
 TEST(RoadmapView, CountsAndStepLinesReadRight) {
   Grid g;
   g.map->componentCount = 1;

@@ -132,15 +132,8 @@ void collectTexts(vtkRenderWindow* window, std::vector<ShownText>& out, Placemen
   }
 }
 
-void writeSidecar(const std::string& pngPath, int width, int height, std::vector<ShownText> texts) {
-  writeScreenshotText(screenshotTextPath(pngPath), ScreenshotText{width, height, std::move(texts)});
-}
-
-// Encoded in memory, then written as every output is (writeFileAtomically: an exclusive,
-// unguessable temporary file beside the target, fsync'd and renamed; a file replaced keeps
-// its permissions; /dev, /proc and /sys refused). A fixed "<path>.tmp.png" followed a link
-// planted there and overwrote what it named.
-void writePngAtomically(vtkImageData* image, const std::string& path) {
+// The PNG encoded in memory.
+std::string encodePng(vtkImageData* image, const std::string& path) {
   vtkNew<vtkPNGWriter> writer;
   writer->WriteToMemoryOn();
   writer->SetInputData(image);
@@ -148,8 +141,27 @@ void writePngAtomically(vtkImageData* image, const std::string& path) {
   vtkUnsignedCharArray* bytes = writer->GetResult();
   if (writer->GetErrorCode() != 0 || bytes == nullptr || bytes->GetNumberOfValues() == 0)
     throw std::runtime_error("cannot encode the PNG for " + path);
-  writeFileAtomically(path, std::string(reinterpret_cast<const char*>(bytes->GetPointer(0)),
-                                        static_cast<std::size_t>(bytes->GetNumberOfValues())));
+  return std::string(reinterpret_cast<const char*>(bytes->GetPointer(0)),
+                     static_cast<std::size_t>(bytes->GetNumberOfValues()));
+}
+
+// The picture and its sidecar, both or neither, each written as every output is
+// (AtomicFile: an exclusive, unguessable temporary file beside the target, fsync'd and
+// renamed; a file replaced keeps its permissions; /dev, /proc and /sys refused; a fixed
+// "<path>.tmp.png" had followed a link planted there). Both are written and synced before
+// either is renamed: a disk that filled at the sidecar had left the new picture beside the
+// old text (the ninth hostile campaign).
+void writePngWithSidecar(vtkImageData* image, const std::string& path, int width, int height,
+                         std::vector<ShownText> texts) {
+  const std::string png = encodePng(image, path);
+  const std::string text = screenshotTextBytes(ScreenshotText{width, height, std::move(texts)});
+  AtomicFile pngFile(path), textFile(screenshotTextPath(path));
+  pngFile.write(png.data(), png.size());
+  textFile.write(text.data(), text.size());
+  pngFile.sync();
+  textFile.sync();
+  pngFile.commit();
+  textFile.commit();
 }
 
 // One off-screen render of the renderers `attach` adds, written to path atomically.
@@ -168,8 +180,7 @@ void renderViewToPng(View& view, int width, int height, const std::string& path,
   collectTexts(window, texts);
   if (plan != nullptr) plan->detachCameraView(window);
   view.detach(window);
-  writePngAtomically(image, path);
-  writeSidecar(path, width, height, std::move(texts));
+  writePngWithSidecar(image, path, width, height, std::move(texts));
 }
 
 }  // namespace
@@ -271,8 +282,7 @@ void renderToPng(CompareView& view, int width, int height, const std::string& pa
   all->AddInputData(tableStrip(view, width, strip, viewH, texts));
   all->AddInputData(sides->GetOutput());
   all->Update();
-  writePngAtomically(all->GetOutput(), path);
-  writeSidecar(path, width, height, std::move(texts));
+  writePngWithSidecar(all->GetOutput(), path, width, height, std::move(texts));
 }
 
 void renderCaseToPng(const PredicateCase& c, int step, int width, int height,

@@ -150,6 +150,10 @@ std::string screenshotTextPath(const std::string& pngPath) {
 }
 
 void writeScreenshotText(const std::string& path, const ScreenshotText& text) {
+  writeFileAtomically(path, screenshotTextBytes(text));
+}
+
+std::string screenshotTextBytes(const ScreenshotText& text) {
   json texts = json::array();
   for (const ShownText& t : text.texts) {
     json e = {{"kind", t.kind}, {"text", t.text}};
@@ -157,7 +161,7 @@ void writeScreenshotText(const std::string& path, const ScreenshotText& text) {
     texts.push_back(std::move(e));
   }
   const json j = {{"format", kFormat}, {"size", {text.width, text.height}}, {"texts", texts}};
-  writeFileAtomically(path, j.dump(2) + "\n");
+  return j.dump(2) + "\n";
 }
 
 ScreenshotText readScreenshotText(const std::string& path) {

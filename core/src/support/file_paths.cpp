@@ -364,6 +364,10 @@ void AtomicFile::writeAt(std::uint64_t offset, const void* data, std::size_t siz
   }
 }
 
+void AtomicFile::sync() {
+  if (::fsync(fd_) != 0 && errno != EINVAL) fail(errno);
+}
+
 bool AtomicFile::commit(WhenExists whenExists) {
   if (::fsync(fd_) != 0 && errno != EINVAL) fail(errno);
   const int closed = ::close(fd_);

@@ -40,7 +40,10 @@ struct ScreenshotText {
 std::string screenshotTextPath(const std::string& pngPath);
 
 // Writes atomically / reads (InputError naming the file and field on a malformed one).
+// screenshotTextBytes: the bytes writeScreenshotText writes (for a PNG and its sidecar
+// written together, both or neither).
 void writeScreenshotText(const std::string& path, const ScreenshotText& text);
+std::string screenshotTextBytes(const ScreenshotText& text);
 ScreenshotText readScreenshotText(const std::string& path);
 
 // Numbers inside texts compare equal when |a - b| <= kTextAbsoluteTolerance +

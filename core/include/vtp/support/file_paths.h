@@ -100,6 +100,9 @@ class AtomicFile {
   AtomicFile& operator=(const AtomicFile&) = delete;
   void write(const void* data, std::size_t size);
   void writeAt(std::uint64_t offset, const void* data, std::size_t size);
+  // fsync without the rename (a pair of files synced, then both committed: a full disk
+  // fails them before either replaces its target).
+  void sync();
   enum class WhenExists { Replace, Keep };
   bool commit(WhenExists whenExists = WhenExists::Replace);
 
