@@ -214,6 +214,50 @@ ScreenshotText readScreenshotText(const std::string& path) {
   return out;
 }
 
+namespace {
+
+// Two texts agree when their kinds and every line do (sameLine: numbers within tolerance).
+bool sameText(const ShownText& a, const ShownText& b) {
+  if (a.kind != b.kind) return false;
+  const std::vector<std::string> la = lines(a.text), lb = lines(b.text);
+  if (la.size() != lb.size()) return false;
+  for (std::size_t k = 0; k < la.size(); ++k)
+    if (!sameLine(la[k], lb[k])) return false;
+  return true;
+}
+
+// The pairs (output index, baseline index) of a longest common subsequence of agreeing
+// texts, in order; positional pairs when the lists are too long for the table (a hostile
+// sidecar of a million texts).
+std::vector<std::pair<std::size_t, std::size_t>> alignedTexts(const std::vector<ShownText>& o,
+                                                              const std::vector<ShownText>& b) {
+  std::vector<std::pair<std::size_t, std::size_t>> pairs;
+  const std::size_t n = o.size(), m = b.size();
+  if (n * m > 4'000'000) {
+    for (std::size_t i = 0; i < std::min(n, m); ++i)
+      if (sameText(o[i], b[i])) pairs.emplace_back(i, i);
+    return pairs;
+  }
+  // len[i][j]: the common subsequence of o[i..] and b[j..].
+  std::vector<std::uint32_t> len((n + 1) * (m + 1), 0);
+  auto at = [&](std::size_t i, std::size_t j) -> std::uint32_t& { return len[i * (m + 1) + j]; };
+  for (std::size_t i = n; i-- > 0;)
+    for (std::size_t j = m; j-- > 0;)
+      at(i, j) = sameText(o[i], b[j]) ? at(i + 1, j + 1) + 1 : std::max(at(i + 1, j), at(i, j + 1));
+  for (std::size_t i = 0, j = 0; i < n && j < m;) {
+    if (sameText(o[i], b[j]) && at(i, j) == at(i + 1, j + 1) + 1) {
+      pairs.emplace_back(i++, j++);
+    } else if (at(i + 1, j) >= at(i, j + 1)) {
+      ++i;
+    } else {
+      ++j;
+    }
+  }
+  return pairs;
+}
+
+}  // namespace
+
 std::vector<std::string> compareScreenshotText(const ScreenshotText& output,
                                                const ScreenshotText& baseline) {
   std::vector<std::string> diffs;
@@ -221,15 +265,17 @@ std::vector<std::string> compareScreenshotText(const ScreenshotText& output,
     diffs.push_back("size " + std::to_string(output.width) + "x" + std::to_string(output.height) +
                     " where the baseline has " + std::to_string(baseline.width) + "x" +
                     std::to_string(baseline.height));
-  const std::size_t n = std::min(output.texts.size(), baseline.texts.size());
-  for (std::size_t i = 0; i < n; ++i) {
+  // Output text i against baseline text j: its lines, then its position (the legend's box
+  // once: its entries share it, and one entry more moved it for all of them).
+  bool legendMoved = false;
+  auto comparePair = [&](std::size_t i, std::size_t j) {
     const ShownText& o = output.texts[i];
-    const ShownText& b = baseline.texts[i];
+    const ShownText& b = baseline.texts[j];
     const std::string where = "text " + std::to_string(i + 1) + " (" + b.kind + ")";
     if (o.kind != b.kind) {
       diffs.push_back(where + ": a " + o.kind + " " + quoted(o.text) + " where the baseline has " +
                       quoted(b.text));
-      continue;
+      return;
     }
     const std::vector<std::string> lo = lines(o.text), lb = lines(b.text);
     for (std::size_t k = 0; k < std::max(lo.size(), lb.size()); ++k) {
@@ -247,16 +293,35 @@ std::vector<std::string> compareScreenshotText(const ScreenshotText& output,
     if (b.box && !o.box)
       diffs.push_back(where + " " + quoted(b.text) + ": no position where the baseline has " +
                       boxText(*b.box));
-    else if (b.box && !nearBox(*o.box, *b.box))
+    else if (b.box && !nearBox(*o.box, *b.box) && !(b.kind == "legend" && legendMoved)) {
       diffs.push_back(where + " " + quoted(b.text) + ": drawn at " + boxText(*o.box) +
-                      " where the baseline has " + boxText(*b.box));
+                      " where the baseline has " + boxText(*b.box) +
+                      (b.kind == "legend" ? " (the legend's box, shared by its entries)" : ""));
+      legendMoved = legendMoved || b.kind == "legend";
+    }
+  };
+  // The texts that agree are aligned first (a longest common subsequence), so that one text
+  // more or less is one difference: matched by position, an extra legend entry made every
+  // later text a difference (a new user's camera shots: 37). Between two aligned texts, the
+  // others pair by position (a changed text is one difference, with both versions), and
+  // what is left over is extra or missing.
+  std::vector<std::pair<std::size_t, std::size_t>> aligned =
+      alignedTexts(output.texts, baseline.texts);
+  aligned.emplace_back(output.texts.size(), baseline.texts.size());  // the end
+  std::size_t i = 0, j = 0;
+  for (const auto& [ai, aj] : aligned) {
+    for (; i < ai && j < aj; ++i, ++j)
+      comparePair(i, j);
+    for (; i < ai; ++i)
+      diffs.push_back("text " + std::to_string(i + 1) + " (" + output.texts[i].kind + ") " +
+                      quoted(output.texts[i].text) + " is not in the baseline");
+    for (; j < aj; ++j)
+      diffs.push_back("text " + std::to_string(j + 1) + " (" + baseline.texts[j].kind + ") " +
+                      quoted(baseline.texts[j].text) + " is missing");
+    if (ai < output.texts.size()) comparePair(ai, aj);  // agreeing text: its position
+    i = ai + 1;
+    j = aj + 1;
   }
-  for (std::size_t i = n; i < output.texts.size(); ++i)
-    diffs.push_back("text " + std::to_string(i + 1) + " (" + output.texts[i].kind + ") " +
-                    quoted(output.texts[i].text) + " is not in the baseline");
-  for (std::size_t i = n; i < baseline.texts.size(); ++i)
-    diffs.push_back("text " + std::to_string(i + 1) + " (" + baseline.texts[i].kind + ") " +
-                    quoted(baseline.texts[i].text) + " is missing");
   return diffs;
 }
 

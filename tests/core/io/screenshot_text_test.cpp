@@ -94,6 +94,28 @@ TEST(ScreenshotText, NumbersCompareWithinTheToleranceAndNotBeyond) {
   EXPECT_TRUE(compareScreenshotText(a, b).empty()) << joined(compareScreenshotText(a, b));
 }
 
+// One text more or less is one difference: the texts that agree are aligned first. Matched
+// by position, one legend entry inserted made every later text a difference (a new user's
+// camera shots: 37 differences for one entry), and a change after it was lost among them.
+TEST(ScreenshotText, AnInsertedTextIsOneDifferenceAndLaterChangesStillShow) {
+  ScreenshotText more = sample();
+  more.texts.insert(more.texts.begin() + 2, ShownText{"legend", "line of sight (on to the focus)",
+                                                      PixelBox{600, 10, 790, 60}});
+  const auto d = compareScreenshotText(more, sample());
+  ASSERT_EQ(d.size(), 1u) << joined(d);
+  EXPECT_NE(d[0].find("\"line of sight (on to the focus)\" is not in the baseline"),
+            std::string::npos)
+      << d[0];
+  // The same, and the label after it moved: that is the one other difference.
+  more.texts.back().box = PixelBox{500, 300, 520, 315};
+  const auto moved = compareScreenshotText(more, sample());
+  ASSERT_EQ(moved.size(), 2u) << joined(moved);
+  EXPECT_NE(moved[1].find("\"D1\": drawn at"), std::string::npos) << moved[1];
+  // One removed: one difference, "missing".
+  const auto fewer = compareScreenshotText(sample(), more);
+  EXPECT_EQ(fewer.size(), 2u) << joined(fewer);
+}
+
 TEST(ScreenshotText, MissingExtraAndReorderedTextsAreDifferences) {
   ScreenshotText fewer = sample();
   fewer.texts.pop_back();
