@@ -418,6 +418,13 @@ int runPlan(const PlanOptions& o, std::ostream& out, std::ostream& err) {
       err << "vtp plan: note: " << o.trajectoryPath
           << "'s frames avoid the obstacles where they are at time 0, not as they move; give "
              "--time T to fly while they move and replan\n";
+    // A focus outside the domain is allowed (the thing looked at may stand outside the space
+    // the camera may use), but one below the floor or far away is more often a typo: it was
+    // planned at visibility 0 with nothing said (a new user's trial).
+    if (!map.domain.empty() && !map.domain.contains(s.focus))
+      err << "vtp plan: note: the focus (" << fmtNumber(s.focus.x, 6) << ", "
+          << fmtNumber(s.focus.y, 6) << ", " << fmtNumber(s.focus.z, 6)
+          << ") is outside the roadmap's domain; the camera looks at it from inside the domain\n";
     if (exitCode == kExitInternal) err << "vtp plan: " << reason << '\n';
     if (o.check) {
       const int claims = checkClaims(s, j, o.scenario, err);

@@ -1,8 +1,10 @@
 #include "headless.h"
 
 #include <unistd.h>
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -315,7 +317,13 @@ int runScreenshot(const StudioOptions& o, std::ostream& err) {
     int done = 0;
     if (isVideoPath(o.screenshot)) {
       // One video: each step rendered to a temporary PNG, read back, then removed.
-      const int fps = o.fps > 0 ? o.fps : (o.stage == "camera" ? 30 : 10);
+      // The camera stage's frames are 1/30 s apart: every BY-th of them at 30 / BY per second
+      // is its real time (at 30, `--steps 0:180:3` played a 6 s flight in 2 s).
+      const int fps =
+          o.fps > 0
+              ? o.fps
+              : (o.stage == "camera" ? std::max(1, static_cast<int>(std::lround(30.0 / o.stepsBy)))
+                                     : 10);
       VideoWriter video(o.screenshot, fps);
       // In a folder of its own (mkdtemp: created exclusively, mode 0700): a fixed name in
       // /tmp ("vtp_video_frame_<pid>.png") wrote through a link planted there.

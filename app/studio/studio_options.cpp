@@ -54,7 +54,7 @@ std::string usage() {
          "  --steps FROM:TO[:BY] (with --screenshot OUT.png) renders steps FROM to TO as an\n"
          "         image sequence OUT_0000.png, ... (numbered by step); with --screenshot\n"
          "         OUT.ogv as one video (Ogg Theora) at --fps N frames per second (1 to 120;\n"
-         "         default 10, the camera stage 30: its real time).\n"
+         "         default 10, the camera stage 30 / BY: its real time).\n"
          "  --explain OUT.txt writes the Explain panel's words for the stage and step (what\n"
          "         was computed, its numbers, the thesis section) to OUT.txt, or to standard\n"
          "         output for -; no X server needed (compare mode: plan A's).\n"

@@ -110,6 +110,13 @@ add_error_test(studio.explain_never_over_an_input EXIT 2 LABELS unit
   MATCH "--explain .*maze-plan\\.json: the output would overwrite the input"
   COMMAND $<TARGET_FILE:vtp-studio> --stage search --scenario ${scenarios}/maze-plan.json
           --explain ${scenarios}/maze-plan.json)
+# The camera stage's video is in real time whatever BY (30 / BY frames per second: at 30
+# a 6 s flight at --steps 0:180:3 played in 2 s).
+add_error_test(studio.a_camera_video_plays_in_real_time EXIT 0 LABELS gui
+  MATCH "11 frames at 10 per second"
+  COMMAND $<TARGET_FILE:vtp-studio> --stage camera --steps 0:30:3 --size 160x120
+          --scenario ${scenarios}/maze-plan.json
+          --screenshot ${CMAKE_BINARY_DIR}/Testing/Temporary/real_time.ogv)
 # A video needs its steps; --fps only goes with a video, within 1 to 120.
 add_error_test(studio.video_needs_steps EXIT 2 LABELS gui
   MATCH "--screenshot .*never\\.ogv: a video needs the steps it shows, --steps FROM:TO"

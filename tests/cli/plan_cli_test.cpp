@@ -571,6 +571,22 @@ TEST(PlanCli, AScaledSceneIsPlannedSmoothedAndMeasuredAlike) {
   }
 }
 
+// A focus outside the roadmap's domain (below the floor, a typo) is planned, with a note
+// (it was planned at visibility 0 with nothing said); one inside gets no note.
+TEST(PlanCli, AFocusOutsideTheDomainIsNoted) {
+  const std::string dir = freshTempDir("plan_cli_focus_out");
+  const std::string inside = scenario(dir, "inside");
+  const std::string below = scenario(dir, "below", [](nlohmann::json& j) { j["focus"][1] = -1.0; });
+  const ProcessResult a = runVtp({"plan", inside, "--cache", dir + "/m.vtpmap"});
+  ASSERT_EQ(a.exitCode, 0) << a.err;
+  EXPECT_EQ(a.err.find("outside the roadmap's domain"), std::string::npos) << a.err;
+  const ProcessResult b = runVtp({"plan", below, "--cache", dir + "/m.vtpmap"});
+  EXPECT_EQ(b.exitCode, 0) << b.err;
+  EXPECT_NE(b.err.find("note: the focus ("), std::string::npos) << b.err;
+  EXPECT_NE(b.err.find(", -1, "), std::string::npos) << b.err;
+  EXPECT_NE(b.err.find("is outside the roadmap's domain"), std::string::npos) << b.err;
+}
+
 // Lengths are printed in the scene's unit: "m" in metres, "units" in any other (the
 // millimetre house printed "length 12791.5 m" and "smoothness 0.00015 rad/m"); the JSON
 // says the unit. A camera radius above the millimetre roadmap's is refused in units too.
