@@ -38,8 +38,9 @@ int main(int argc, char** argv) {
   const char* platform = std::getenv("QT_QPA_PLATFORM");
   const bool otherPlatform =
       (platform != nullptr && *platform != '\0' && std::string(platform) != "xcb") ||
-      std::any_of(argv + 1, argv + argc,
-                  [](const char* a) { return std::string(a) == "-platform"; });
+      std::any_of(argv + 1, argv + argc, [](const char* a) {
+        return std::string(a) == "-platform" || std::string(a) == "-display";  // Qt's
+      });
   if (!otherPlatform) {
     const std::string problem = xDisplayProblem();
     if (!problem.empty()) {

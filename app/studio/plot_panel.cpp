@@ -76,7 +76,7 @@ void setAxes(QChart* chart, double xMax, double yMin, double yMax, const QString
   auto* y = new QValueAxis;
   y->setLabelsFont(small);
   y->setTitleFont(small);
-  y->setLabelFormat(yMax - yMin >= 2.0 ? labelFormat(yMax - yMin) : QString("%.1f"));
+  y->setLabelFormat(labelFormat(yMax - yMin));
   y->setRange(yMin, yMax);
   y->setTitleText(yTitle);
   chart->addAxis(x, Qt::AlignBottom);

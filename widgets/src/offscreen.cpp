@@ -150,7 +150,8 @@ std::string encodePng(vtkImageData* image, const std::string& path) {
 // renamed; a file replaced keeps its permissions; /dev, /proc and /sys refused; a fixed
 // "<path>.tmp.png" had followed a link planted there). Both are written and synced before
 // either is renamed: a disk that filled at the sidecar had left the new picture beside the
-// old text (the ninth hostile campaign).
+// old text (the ninth hostile campaign). Only a close or rename of the sidecar failing after
+// the picture's rename can still part them.
 void writePngWithSidecar(vtkImageData* image, const std::string& path, int width, int height,
                          std::vector<ShownText> texts) {
   const std::string png = encodePng(image, path);

@@ -9,7 +9,6 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <iterator>
 #include <map>
 #include <random>
 #include <stdexcept>
@@ -174,8 +173,10 @@ void VideoWriter::finish() {
   std::string bytes;
   {
     std::ifstream in(temporary_, std::ios::binary);
-    bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-    if (!in.good() && !in.eof()) bytes.clear();
+    char chunk[65536];
+    while (in.read(chunk, sizeof chunk) || in.gcount() > 0)
+      bytes.append(chunk, static_cast<std::size_t>(in.gcount()));
+    if (!in.is_open() || in.bad()) bytes.clear();  // unreadable: not taken as a video
   }
   std::filesystem::remove(temporary_, ec);
   if (!oggStreamComplete(bytes))

@@ -191,12 +191,15 @@ RayScene::RayScene(const TriangleMesh& mesh) : impl_(std::make_unique<Impl>()) {
   // Shared buffers owned here; the vertex buffer carries one pad float so that Embree's
   // 16-byte load of the last vertex stays inside the allocation.
   s.vertexBuffer.resize(s.vertices.size() * 3 + 1, 0.0f);
-  if (!s.vertices.empty()) {
-    Vec3 lo = s.vertices[0], hi = s.vertices[0];
-    for (const Vec3& v : s.vertices) {
-      lo = {std::min(lo.x, v.x), std::min(lo.y, v.y), std::min(lo.z, v.z)};
-      hi = {std::max(hi.x, v.x), std::max(hi.y, v.y), std::max(hi.z, v.z)};
-    }
+  if (!s.triangles.empty()) {
+    // (Over the triangles' corners: a stray vertex at (0, 0, 0) must not undo the shift.)
+    Vec3 lo = s.vertices[s.triangles[0][0]], hi = lo;
+    for (const auto& t : s.triangles)
+      for (const std::uint32_t i : t) {
+        const Vec3& v = s.vertices[i];
+        lo = {std::min(lo.x, v.x), std::min(lo.y, v.y), std::min(lo.z, v.z)};
+        hi = {std::max(hi.x, v.x), std::max(hi.y, v.y), std::max(hi.z, v.z)};
+      }
     const Vec3 centre = (lo + hi) * 0.5;
     const double size = length(hi - lo);
     if (std::max({std::abs(centre.x), std::abs(centre.y), std::abs(centre.z)}) > size)

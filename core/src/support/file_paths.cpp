@@ -387,25 +387,30 @@ bool AtomicFile::commit(WhenExists whenExists) {
       if (error == EINVAL || error == ENOSYS) {  // no RENAME_NOREPLACE here: link, then unlink
         error = ::link(tmp_.c_str(), path_.c_str()) == 0 ? 0 : errno;
         if (error == 0) ::unlink(tmp_.c_str());
+        // No hard links either (vboxsf, 9p, some FUSE): a rename where nothing is there now
+        // (a file made between the test and the rename is replaced: the small race left).
+        struct stat st {};
+        if ((error == EPERM || error == EOPNOTSUPP || error == ENOSYS) &&
+            ::lstat(path_.c_str(), &st) != 0 && errno == ENOENT)
+          error = ::rename(tmp_.c_str(), path_.c_str()) == 0 ? 0 : errno;
       }
     }
+    if (error != 0) fs::remove(tmp_, ec);  // (removed before unregistered: no window)
     unregisterTemp(slot_);
     slot_ = -1;
-    if (error != 0) {
-      fs::remove(tmp_, ec);
-      if (error == EEXIST) return false;
+    if (error == EEXIST) return false;
+    if (error != 0)
       throw InputError("cannot write " + vtp::quotedPath(path_) + ": " + errnoText(error));
-    }
     return true;
   }
   fs::rename(tmp_, path_, ec);
-  unregisterTemp(slot_);
-  slot_ = -1;
   if (ec) {
     std::error_code ignored;
     fs::remove(tmp_, ignored);
-    throw InputError("cannot write " + vtp::quotedPath(path_) + ": " + ec.message());
   }
+  unregisterTemp(slot_);
+  slot_ = -1;
+  if (ec) throw InputError("cannot write " + vtp::quotedPath(path_) + ": " + ec.message());
   return true;
 }
 

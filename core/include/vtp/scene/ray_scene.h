@@ -44,11 +44,11 @@ class RayScene {
   RayScene& operator=(RayScene&&) noexcept;
 
   // Whether the open segment (a, b) hits a triangle. The open segment leaves out a gap of
-  // kSegmentEpsilon x max(1, |b - a|, largest |coordinate| of a and b) at each end (1 um per
-  // metre of scale, above float resolution), so an endpoint on a surface does not block
-  // itself. A segment shorter than two gaps is never occluded. (Coordinates are taken
-  // relative to the scene's float origin: the centre of its bounds when the scene lies
-  // farther from the origin than its own size, else the origin; so a scene far out, in
+  // kSegmentEpsilon x max(1, |b - a|, largest |coordinate| of a and b, relative to the float
+  // origin below) at each end (1 um per metre of scale, above float resolution), so an
+  // endpoint on a surface does not block itself. A segment shorter than two gaps is never occluded.
+  // (Coordinates are taken relative to the scene's float origin: the centre of its bounds when the
+  // scene lies farther from the origin than its own size, else the origin; so a scene far out, in
   // UTM coordinates, is resolved as finely as one around the origin.)
   bool occluded(const Vec3& a, const Vec3& b) const;
   // Batch form (8-wide Embree packets, rtcOccluded8, on the calling thread);
