@@ -43,6 +43,7 @@ add_library(vtp_widgets
   src/compare_view.cpp
   src/component_rank.cpp
   src/explain.cpp
+  src/explain_plan.cpp
   src/explain_predicate.cpp
   src/view_overlay.cpp
   src/view_style.cpp

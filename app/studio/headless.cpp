@@ -315,10 +315,28 @@ int runScreenshot(const StudioOptions& o, std::ostream& err) {
     // Progress on a terminal only (a count that rewrites itself); the last line always.
     const bool terminal = &err == &std::cerr && ::isatty(STDERR_FILENO) == 1;
     int done = 0;
+    // The last step checked first, named as the range given (a video past the stage's end
+    // failed after every frame before it, as "--step 182", a number never typed).
+    const int last = *o.stepsFrom + (count - 1) * o.stepsBy;
+    try {
+      Shot probe = shot;
+      probe.step = last;
+      (void)explainShot(probe, cache);  // the views set up as for the shot, not rendered
+    } catch (const UsageError& e) {
+      const std::string what = e.what();
+      const auto colon = what.find(": ");
+      const std::string range = std::to_string(*o.stepsFrom) + ":" + std::to_string(*o.stepsTo) +
+                                (o.stepsBy > 1 ? ":" + std::to_string(o.stepsBy) : "");
+      throw UsageError("--steps " + range + " (last step " + std::to_string(last) + ")" +
+                       (what.rfind("--step ", 0) == 0 && colon != std::string::npos
+                            ? what.substr(colon)
+                            : ": " + what));
+    }
     if (isVideoPath(o.screenshot)) {
       // One video: each step rendered to a temporary PNG, read back, then removed.
       // The camera stage's frames are 1/30 s apart: every BY-th of them at 30 / BY per second
-      // is its real time (at 30, `--steps 0:180:3` played a 6 s flight in 2 s).
+      // is its real time (at 30, `--steps 0:180:3` played a 6 s flight in 2 s), rounded to a
+      // whole number (the encoder's rate is an integer): exact when BY divides 30.
       const int fps =
           o.fps > 0
               ? o.fps
@@ -355,7 +373,6 @@ int runScreenshot(const StudioOptions& o, std::ostream& err) {
     }
     // The last step first: a range past the stage's end is refused before any image is
     // written (it left images 286 to 289 of 286:300 behind).
-    const int last = *o.stepsFrom + (count - 1) * o.stepsBy;
     shot.step = last;
     renderShot(shot, cache, sequencePath(o.screenshot, last));
     ++done;

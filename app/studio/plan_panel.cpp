@@ -299,11 +299,12 @@ QString metricsHtml(const PlanRecords& r) {
   h += "<table cellspacing=3><tr><th></th><th>coarse</th><th>smoothed</th></tr>";
   const QString u = lengthUnitText(r.lengthUnit);
   const QString per = QString::fromLatin1(perLengthUnitName(r.lengthUnit));
-  h += row("length (" + u + ")", num(c.length), num(s.length));
+  const int d2 = lengthDecimals(2, r.lengthUnit), d3 = lengthDecimals(3, r.lengthUnit);
+  h += row("length (" + u + ")", num(c.length, d2), num(s.length, d2));
   h += row("visibility", num(c.visibility * 100, 1) + " %", num(s.visibility * 100, 1) + " %");
-  h += row("clearance static (" + u + ")", num(c.clearanceStatic, 3), num(s.clearanceStatic, 3));
-  h += row("clearance obstacles (" + u + ")", num(c.clearanceObstacles, 3),
-           num(s.clearanceObstacles, 3));
+  h += row("clearance static (" + u + ")", num(c.clearanceStatic, d3), num(s.clearanceStatic, d3));
+  h += row("clearance obstacles (" + u + ")", num(c.clearanceObstacles, d3),
+           num(s.clearanceObstacles, d3));
   h += row("smoothness (rad/" + per + ")", num(c.smoothness, 3), num(s.smoothness, 3));
   h += "</table><p>";
   h += QString("expanded %1, edges tested %2, blocked %3<br>")

@@ -14,8 +14,8 @@ std::string xDisplayProblem() {
     return "rendering needs an X server and DISPLAY is not set; " + fix;
   ::Display* d = XOpenDisplay(nullptr);
   if (d == nullptr)
-    return "rendering needs an X server and none answers at DISPLAY=" + std::string(display) +
-           "; " + fix;
+    return "rendering needs an X server and none can be reached at DISPLAY=" +
+           std::string(display) + " (none answers there, or it refuses this user); " + fix;
   XCloseDisplay(d);
   return {};
 }

@@ -46,11 +46,11 @@ add_error_test(studio.a_scenario_without_a_stage_opens_the_scene EXIT 0 LABELS u
 # An X server that does not answer is named (VTK aborted with SIGABRT), headless and for the
 # window; the Explain text onto a full standard output is an error (it exited 0).
 add_error_test(studio.an_x_server_that_does_not_answer_is_named EXIT 2 LABELS unit
-  MATCH "headless rendering needs an X server and none answers at DISPLAY=:9871"
+  MATCH "headless rendering needs an X server and none can be reached at DISPLAY=:9871"
   COMMAND env DISPLAY=:9871 $<TARGET_FILE:vtp-studio> --scenario ${scenarios}/maze-small.json
           --stage spheres --step 3 --screenshot ${never})
 add_error_test(studio.the_window_without_an_x_server_is_refused EXIT 2 LABELS unit
-  MATCH "the window's rendering needs an X server and none answers at DISPLAY=:9871"
+  MATCH "the window's rendering needs an X server and none can be reached at DISPLAY=:9871"
   COMMAND env -u QT_QPA_PLATFORM DISPLAY=:9871 $<TARGET_FILE:vtp-studio>)
 add_error_test(studio.explain_onto_a_full_output_is_an_error EXIT 2 LABELS unit
   MATCH "cannot write the explanation to standard output"
@@ -117,6 +117,13 @@ add_error_test(studio.a_camera_video_plays_in_real_time EXIT 0 LABELS gui
   COMMAND $<TARGET_FILE:vtp-studio> --stage camera --steps 0:30:3 --size 160x120
           --scenario ${scenarios}/maze-plan.json
           --screenshot ${CMAKE_BINARY_DIR}/Testing/Temporary/real_time.ogv)
+# A range past the stage's end is named as given, before any frame is rendered (a video
+# failed after every frame before it, as "--step 182").
+add_error_test(studio.a_range_past_the_stages_end_is_named_as_given EXIT 2 LABELS gui
+  MATCH "--steps 0:400:2 \\(last step 400\\): the camera stage of .*maze-plan\\.json has steps 0 to"
+  COMMAND $<TARGET_FILE:vtp-studio> --stage camera --steps 0:400:2 --size 160x120
+          --scenario ${scenarios}/maze-plan.json
+          --screenshot ${CMAKE_BINARY_DIR}/Testing/Temporary/past_the_end.ogv)
 # A video needs its steps; --fps only goes with a video, within 1 to 120.
 add_error_test(studio.video_needs_steps EXIT 2 LABELS gui
   MATCH "--screenshot .*never\\.ogv: a video needs the steps it shows, --steps FROM:TO"

@@ -6,6 +6,11 @@
 // naming that roadmap file, opened in the real window and planned there, and planned by
 // `vtp plan --json`: the coarse and smoothed points must be the same doubles.
 
+#include <QVTKOpenGLNativeWidget.h>
+#include <vtkCamera.h>
+#include <vtkRenderWindow.h>
+#include <vtkRenderer.h>
+#include <vtkRendererCollection.h>
 #include <QDir>
 #include <QDoubleSpinBox>
 #include <QFile>
@@ -67,6 +72,7 @@ class PlanMatchesCliTest : public QObject {
  private slots:
   void theWindowsPathIsVtpPlansOnARealScene();
   void aSceneInMillimetresIsShownAndPlannedInItsUnit();
+  void aSceneScaledDownIsShownWithTheDecimalsItNeeds();
 
  private:
   // Opens the scenario in the window, shows `stage` and waits for its plan (in `shown`).
@@ -339,6 +345,70 @@ void PlanMatchesCliTest::aSceneInMillimetresIsShownAndPlannedInItsUnit() {
                 cli["metrics"]["length"].get<double>());
   const std::string counts = pc->view().countsText();
   QVERIFY2(counts.find(smoothedText) != std::string::npos, counts.c_str());
+}
+
+// small_house_walls scaled by 0.001: the fields hold lengths below their metre ranges'
+// ends (the camera radius of 0.0001 read 0.01, the range's start), and the texts carry the
+// decimals the unit needs (the counts line read "smoothed 0.01 units", the title "rc 0.00").
+void PlanMatchesCliTest::aSceneScaledDownIsShownWithTheDecimalsItNeeds() {
+  const std::string scene = std::string(VTP_SCENES_DIR) + "/small_house_walls.dae";
+  if (!std::filesystem::exists(scene)) QSKIP("the shared small_house_walls.dae is absent");
+  QTemporaryDir dir;
+  QVERIFY(dir.isValid());
+  const QString mapPath = dir.filePath("house_small.vtpmap");
+  int code = 0;
+  runVtp({"build", QString::fromStdString(scene), "--scale", "0.001", "--out", mapPath}, code);
+  QCOMPARE(code, 0);
+  const Roadmap map = readRoadmap(mapPath.toStdString());
+  const double s = 0.001;
+  const nlohmann::json j = {
+      {"scene", {{"file", scene}, {"scale", s}}},
+      {"roadmap", {{"file", "house_small.vtpmap"}}},
+      {"camera_radius", map.cameraRadius},
+      {"start", {1.0 * s, 1.5 * s, -4.8 * s}},
+      {"goal", {8.5 * s, 1.5 * s, 4.8 * s}},
+      {"focus", {-6.0 * s, 1.2 * s, 1.0 * s}},
+      {"obstacles", {{{"center", {6.0 * s, 1.2 * s, 3.0 * s}}, {"radius", 0.5 * s}}}}};
+  const QString scenario = dir.filePath("house_small.json");
+  QVERIFY(writeJson(scenario, j));
+  MainWindow window;
+  window.setQuiet(true);
+  window.resize(1200, 800);
+  window.show();
+  QVERIFY(QTest::qWaitForWindowExposed(&window));
+  const PlanRecords* planned = nullptr;
+  planInTheWindow(window, scenario, "smoothing", planned);
+  QVERIFY(planned != nullptr);
+  QCOMPARE(planned->lengthUnit, 0.001);
+  auto* radius = window.findChild<QDoubleSpinBox*>("plan.cameraRadius");
+  QVERIFY(radius != nullptr);
+  QCOMPARE(radius->value(), map.cameraRadius);  // 0.0001
+  auto* obstacle = window.findChild<QDoubleSpinBox*>("plan.obstacleRadius");
+  QVERIFY(obstacle != nullptr);
+  QCOMPARE(obstacle->value(), 0.5 * s);
+  const QByteArray out = runVtp({"plan", scenario, "--json"}, code);
+  QCOMPARE(code, 0);
+  const nlohmann::json cli = nlohmann::json::parse(out.toStdString());
+  char smoothedText[64];
+  std::snprintf(smoothedText, sizeof smoothedText, "smoothed %.5f units",
+                cli["metrics"]["length"].get<double>());
+  const std::string counts = window.planController()->view().countsText();
+  QVERIFY2(counts.find(smoothedText) != std::string::npos, counts.c_str());
+  // The camera stage's inset: its near plane inside the house (2 cm fixed clipped it whole,
+  // the inset was black).
+  window.stageBar()->setStage("camera");
+  QTRY_VERIFY_WITH_TIMEOUT(!window.planController()->busy(), 30000);
+  window.setStep(30);
+  QApplication::processEvents();
+  double nearest = 1e9;
+  vtkRendererCollection* renderers = window.viewWidget()->renderWindow()->GetRenderers();
+  renderers->InitTraversal();
+  while (vtkRenderer* r = renderers->GetNextItem()) {
+    const double* vp = r->GetViewport();
+    if (vp[2] < 0.5 && vp[3] < 0.5 && r->GetDraw())
+      nearest = std::min(nearest, r->GetActiveCamera()->GetClippingRange()[0]);
+  }
+  QVERIFY2(nearest < 0.001, qPrintable(QString("the inset's near plane is at %1").arg(nearest)));
 }
 
 QTEST_MAIN(PlanMatchesCliTest)

@@ -42,13 +42,13 @@ inline std::string counted(std::size_t n, const char* one, const char* many) {
   return std::to_string(n) + " " + (n == 1 ? one : many);
 }
 
-inline std::string vec(const Vec3& v) {
+inline std::string vec(const Vec3& v, int digits = 2) {
   std::string s = "(";  // appended: GCC 12 warns of a false -Wrestrict for "(" + ...
-  s += fixed(v.x);
+  s += fixed(v.x, digits);
   s += ", ";
-  s += fixed(v.y);
+  s += fixed(v.y, digits);
   s += ", ";
-  s += fixed(v.z);
+  s += fixed(v.z, digits);
   s += ')';
   return s;
 }

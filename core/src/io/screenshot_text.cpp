@@ -278,6 +278,7 @@ std::vector<std::string> compareScreenshotText(const ScreenshotText& output,
       return;
     }
     const std::vector<std::string> lo = lines(o.text), lb = lines(b.text);
+    const std::size_t before = diffs.size();
     for (std::size_t k = 0; k < std::max(lo.size(), lb.size()); ++k) {
       const std::string* x = k < lo.size() ? &lo[k] : nullptr;
       const std::string* y = k < lb.size() ? &lb[k] : nullptr;
@@ -290,6 +291,7 @@ std::vector<std::string> compareScreenshotText(const ScreenshotText& output,
       else
         diffs.push_back(line + quoted(*x) + " where the baseline has " + quoted(*y));
     }
+    if (diffs.size() > before) return;  // a changed text: its new box is no news
     if (b.box && !o.box)
       diffs.push_back(where + " " + quoted(b.text) + ": no position where the baseline has " +
                       boxText(*b.box));
@@ -316,8 +318,8 @@ std::vector<std::string> compareScreenshotText(const ScreenshotText& output,
       diffs.push_back("text " + std::to_string(i + 1) + " (" + output.texts[i].kind + ") " +
                       quoted(output.texts[i].text) + " is not in the baseline");
     for (; j < aj; ++j)
-      diffs.push_back("text " + std::to_string(j + 1) + " (" + baseline.texts[j].kind + ") " +
-                      quoted(baseline.texts[j].text) + " is missing");
+      diffs.push_back("baseline text " + std::to_string(j + 1) + " (" + baseline.texts[j].kind +
+                      ") " + quoted(baseline.texts[j].text) + " is missing");
     if (ai < output.texts.size()) comparePair(ai, aj);  // agreeing text: its position
     i = ai + 1;
     j = aj + 1;

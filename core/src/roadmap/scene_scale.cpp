@@ -44,4 +44,9 @@ const char* perLengthUnitName(double unit) {
   return unit == 1.0 ? "m" : "unit";
 }
 
+int lengthDecimals(int digits, double unit) {
+  return unit >= 1.0 || !(unit > 0.0) ? digits
+                                      : digits + static_cast<int>(std::lround(-std::log10(unit)));
+}
+
 }  // namespace vtp

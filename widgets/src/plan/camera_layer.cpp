@@ -113,7 +113,8 @@ void PlanView::Impl::drawCamera() {
   eye->SetViewUp(0.0, 1.0, 0.0);
   eye->SetViewAngle(kCameraViewAngle);
   const double far = map() ? distance(map()->domain.lo, map()->domain.hi) * 2.0 : 100.0;
-  eye->SetClippingRange(std::max(plan->query.cameraRadius * 0.5, 0.02), far);
+  // (The near plane in the scene's unit: 2 cm fixed clipped a house scaled by 0.001 whole.)
+  eye->SetClippingRange(std::max(plan->query.cameraRadius * 0.5, 0.02 * plan->lengthUnit), far);
   captionLine = std::string("focus ") + (seen ? "visible" : "hidden") +
                 " from the camera at frame " + std::to_string(fi);
 }

@@ -140,7 +140,8 @@ void PlanView::Impl::drawObstacles() {
     if (pr.thesis.region > 0)
       captionLine += " (ball center in region " + std::to_string(pr.thesis.region) + ")";
     captionLine += ";  hull: " + std::string(pr.hull ? "hit" : "miss") + ", gap " +
-                   fixed(pr.gap, 3) + " " + lengthUnitName(plan->lengthUnit);
+                   fixed(pr.gap, lengthDecimals(3, plan->lengthUnit)) + " " +
+                   lengthUnitName(plan->lengthUnit);
   }
 }
 

@@ -14,6 +14,7 @@
 
 #include "../view_text.h"
 #include "plan_view_impl.h"
+#include "vtp/roadmap/scene_scale.h"
 
 namespace vtp {
 
@@ -58,6 +59,7 @@ void PlanView::Impl::setup() {
   // SPEC 3: v(e) = v_static * (1 - covered): the share of the edge's visibility its
   // shadows leave (1: untouched, 0: in shadow all along).
   overlay.colorBar->SetTitle("visibility kept\n(1 - shadowed)");
+  overlay.colorBar->SetLabelFormat("%.2f");
   cameraView->SetViewport(0.0, 0.0, 0.34, 0.34);
   cameraView->SetLayer(0);
   cameraView->SetBackground(0.06, 0.07, 0.09);
@@ -132,7 +134,8 @@ void PlanView::Impl::updateTexts() {
         fixed(plan->query.cameraRadius) + ")";
   } else if (plan) {
     t += "  (" + std::string(name(plan->query.strategy)) + ", alpha " +
-         fixed(plan->query.alpha, 1) + ", rc " + fixed(plan->query.cameraRadius) + ")";
+         fixed(plan->query.alpha, 1) + ", rc " +
+         fixed(plan->query.cameraRadius, lengthDecimals(2, plan->lengthUnit)) + ")";
   }
   const Color tc = compareLabel.empty() ? palette::kText : compareColor;
   overlay.title->GetTextProperty()->SetColor(tc.r, tc.g, tc.b);

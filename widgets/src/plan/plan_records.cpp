@@ -61,10 +61,12 @@ std::vector<ComparisonRow> comparisonRows(const PlanRecords& a, const PlanRecord
   const PathMetrics& mb = b.smoothedMetrics;
   // In the scene's unit ("m" when it is 1): both plans are of one scene.
   const std::string u = lengthUnitName(a.lengthUnit), per = perLengthUnitName(a.lengthUnit);
-  row(("length (" + u + ")").c_str(), ma.length, mb.length, 2);
+  const int d2 = lengthDecimals(2, a.lengthUnit), d3 = lengthDecimals(3, a.lengthUnit);
+  row(("length (" + u + ")").c_str(), ma.length, mb.length, d2);
   row("visibility (%)", ma.visibility, mb.visibility, 1, 100.0);
-  row(("clearance static (" + u + ")").c_str(), ma.clearanceStatic, mb.clearanceStatic, 3);
-  row(("clearance obstacles (" + u + ")").c_str(), ma.clearanceObstacles, mb.clearanceObstacles, 3);
+  row(("clearance static (" + u + ")").c_str(), ma.clearanceStatic, mb.clearanceStatic, d3);
+  row(("clearance obstacles (" + u + ")").c_str(), ma.clearanceObstacles, mb.clearanceObstacles,
+      d3);
   row(("smoothness (rad/" + per + ")").c_str(), ma.smoothness, mb.smoothness, 3);
   row("expanded", static_cast<double>(a.result.expanded), static_cast<double>(b.result.expanded), 0,
       1.0, true);

@@ -121,6 +121,7 @@ void PlanView::Impl::rebuild() {
       // beside a coarse path drawn.
       const auto pct = [](double v) { return fixed(v * 100, 0) + " % visible"; };
       const std::string units = std::string(" ") + lengthUnitName(plan->lengthUnit);
+      const int digits = lengthDecimals(2, plan->lengthUnit);
       const PathMetrics& c = plan->coarseMetrics;
       const PathMetrics& m = plan->smoothedMetrics;
       if (stage == PlanStage::Camera && plan->flightMetrics) {
@@ -131,16 +132,16 @@ void PlanView::Impl::rebuild() {
         const double frames =
             static_cast<double>(std::max<std::size_t>(1, plan->frameFocusVisible.size()));
         // Of the length and of the time: a slow stretch in view counts more frames.
-        countsLine = "flight " + fixed(f.length) + units + ", " + fixed(f.visibility * 100, 0) +
-                     " % visible by length, " +
+        countsLine = "flight " + fixed(f.length, digits) + units + ", " +
+                     fixed(f.visibility * 100, 0) + " % visible by length, " +
                      fixed(100.0 * static_cast<double>(seen) / frames, 0) + " % by time   " +
                      std::to_string(plan->flightReplans) + " replans: expanded " +
                      std::to_string(plan->flightExpanded) + ", edges " +
                      std::to_string(plan->flightEdgesTested) + " tested, " +
                      std::to_string(plan->flightEdgesBlocked) + " blocked";
       } else {
-        countsLine = "coarse " + fixed(c.length) + units + ", " + pct(c.visibility) +
-                     "   smoothed " + fixed(m.length) + units + ", " + pct(m.visibility) +
+        countsLine = "coarse " + fixed(c.length, digits) + units + ", " + pct(c.visibility) +
+                     "   smoothed " + fixed(m.length, digits) + units + ", " + pct(m.visibility) +
                      "   expanded " + std::to_string(r.expanded) + "   edges " +
                      std::to_string(r.edgesTested) + " tested, " + std::to_string(r.edgesBlocked) +
                      " blocked";

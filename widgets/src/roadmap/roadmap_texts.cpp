@@ -26,7 +26,8 @@ void RoadmapView::Impl::rebuildLegend() {
   }
   if (map) {
     if (wants(roadmap_layer::kFreeBalls))
-      entries.push_back({"free balls (+ camera radius " + fixed(map->cameraRadius, 2) + " " +
+      entries.push_back({"free balls (+ camera radius " +
+                             fixed(map->cameraRadius, lengthDecimals(2, lengthUnit)) + " " +
                              lengthUnitName(lengthUnit) + ")",
                          rgb(0x8C8C99)});
     switch (stage) {
@@ -93,20 +94,21 @@ std::string RoadmapView::Impl::stepLine() const {
     case RoadmapStage::Spheres:
       if (step == 0) return of + ": no spheres yet";
       return of + ": sphere id " + std::to_string(step - 1) +
-             " added (r = " + fixed(map->spheres[step - 1].radius) + " " +
-             lengthUnitName(lengthUnit) + "), coverage estimate " +
+             " added (r = " + fixed(map->spheres[step - 1].radius, lengthDecimals(2, lengthUnit)) +
+             " " + lengthUnitName(lengthUnit) + "), coverage estimate " +
              fixed(map->insertions.size() >= static_cast<std::size_t>(step)
                        ? static_cast<double>(map->insertions[step - 1].coverageEstimate)
                        : 0.0);
     case RoadmapStage::Portals:
       if (step == 0) return of + ": no portals yet";
-      return of + ": portal id " + std::to_string(step - 1) +
-             " added (r = " + fixed(map->portals[step - 1].disk.radius) + " " +
+      return of + ": portal id " + std::to_string(step - 1) + " added (r = " +
+             fixed(map->portals[step - 1].disk.radius, lengthDecimals(2, lengthUnit)) + " " +
              lengthUnitName(lengthUnit) + ")";
     case RoadmapStage::Graph:
       if (step == 0) return of + ": nodes only";
       return of + ": edge id " + std::to_string(step - 1) + " added (length " +
-             fixed(map->edges[step - 1].length) + " " + lengthUnitName(lengthUnit) + ")";
+             fixed(map->edges[step - 1].length, lengthDecimals(2, lengthUnit)) + " " +
+             lengthUnitName(lengthUnit) + ")";
     case RoadmapStage::Visibility:
       if (map->spheres.empty()) return of + ": no spheres";
       if (map->visibility.size() != map->spheres.size())

@@ -123,6 +123,7 @@ void RoadmapView::Impl::fillSpheres(std::size_t count, bool byVisibility) {
       impostorMapper->SetLookupTable(visibilityTable);
       overlay.colorBar->SetLookupTable(visibilityTable);
       overlay.colorBar->SetTitle(("visibility from\nsphere " + std::to_string(source)).c_str());
+      overlay.colorBar->SetLabelFormat("%.2f");
     } else {
       sphereMapper->ScalarVisibilityOff();
       p->SetColor(palette::kParent.r, palette::kParent.g, palette::kParent.b);
@@ -146,6 +147,9 @@ void RoadmapView::Impl::fillSpheres(std::size_t count, bool byVisibility) {
     impostorMapper->ScalarVisibilityOn();
     impostorMapper->SetLookupTable(radiusTable);
     overlay.colorBar->SetLookupTable(radiusTable);
+    // Radii in the scene's unit, with the decimals a unit below 1 needs (view_text.h).
+    overlay.colorBar->SetLabelFormat(
+        ("%." + std::to_string(lengthDecimals(2, lengthUnit)) + "f").c_str());
     overlay.colorBar->SetTitle(
         (std::string("usable radius\n(") + lengthUnitName(lengthUnit) + ")").c_str());
   }

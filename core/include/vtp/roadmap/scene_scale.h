@@ -40,4 +40,9 @@ SceneScale measureSceneScale(const RayScene& scene, const Aabb& domain, std::uin
 const char* lengthUnitName(double unit);
 const char* perLengthUnitName(double unit);
 
+// The decimals of a length shown with `digits` in a scene in metres, in a scene of `unit`:
+// as many more as the unit lies below 1 (a house scaled by 0.001 read "rc 0.00" and
+// "flight 0.01 units"); a unit of 1 or more keeps them.
+int lengthDecimals(int digits, double unit);
+
 }  // namespace vtp
