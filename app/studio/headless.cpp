@@ -55,8 +55,8 @@ class ScenarioCache {
       auto s = std::make_unique<LoadedScenario>();
       s->doc = scenarioDocument(path);
       s->map = std::make_shared<const Roadmap>(scenarioRoadmap(s->doc));
-      s->lengthUnit =
-          measureSceneScale(RayScene(*s->doc.mesh), s->map->domain, s->map->params.seed).unit;
+      s->scene = std::make_unique<RayScene>(*s->doc.mesh);  // the unit's, then the planner's
+      s->lengthUnit = measureSceneScale(*s->scene, s->map->domain, s->map->params.seed).unit;
       slot = std::move(s);
     }
     return *slot;
@@ -65,7 +65,6 @@ class ScenarioCache {
     LoadedScenario& s = roadmap(path);
     if (!s.doc.scenario) throw UsageError(path + ": the plan stages need a scenario file");
     if (!s.plan) {
-      s.scene = std::make_unique<RayScene>(*s.doc.mesh);
       s.planner = std::make_unique<Planner>(*s.map, *s.scene);
       s.plan =
           runPlan(*s.planner, scenarioQuery(*s.doc.scenario), scenarioObstacles(*s.doc.scenario));

@@ -245,7 +245,7 @@ class MainWindow : public QMainWindow {
   QString currentPath_;
   QString lastError_;
   bool quiet_ = false;
-  // The open scene's length unit (lengthUnitOf): the panels' lengths and the texts in it.
+  // The open scene's length unit (buildSettingsOf's): the panels' lengths and the texts in it.
   double lengthUnit_ = 1.0;
 
   // Roadmap stages.

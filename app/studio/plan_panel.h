@@ -25,7 +25,7 @@ class PlanPanel : public QWidget {
  public:
   explicit PlanPanel(QWidget* parent = nullptr);
 
-  // The scene's length unit (lengthUnitOf): the camera radius, obstacle radius and velocity
+  // The scene's length unit (buildSettingsOf's): the camera radius, obstacle radius and velocity
   // fields in it (ranges, steps, labels). Before setQuery; no signal.
   void setLengthUnit(double unit);
   // Shows the query's parameters and obstacles (no signals).

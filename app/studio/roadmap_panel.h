@@ -23,7 +23,7 @@ class RoadmapPanel : public QWidget {
 
   BuildSettings settings() const;
   void setSettings(const BuildSettings& s);
-  // The scene's length unit (lengthUnitOf): r_min, r_max and the camera radius in it
+  // The scene's length unit (buildSettingsOf's): r_min, r_max and the camera radius in it
   // (ranges, steps and the " m" or " units" suffix). Before setSettings; no signal.
   void setLengthUnit(double unit);
   // While a build runs the button is disabled.

@@ -68,15 +68,6 @@ BuildSettings buildSettingsOf(const SceneDocument& doc, double* lengthUnit) {
   return b;
 }
 
-double lengthUnitOf(const SceneDocument& doc) {
-  double unit = 1.0;
-  try {
-    buildSettingsOf(doc, &unit);
-  } catch (const InputError&) {
-  }
-  return unit;
-}
-
 Scenario scenarioOf(const SceneDocument& doc, const BuildSettings& settings) {
   Scenario s;
   if (doc.scenario) {

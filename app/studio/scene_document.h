@@ -50,9 +50,6 @@ SceneDocument scenarioDocument(const std::string& path);
 // seed): 1 in metres, 1000 in millimetres.
 BuildSettings buildSettingsOf(const SceneDocument& doc, double* lengthUnit = nullptr);
 
-// The scene's length unit (buildSettingsOf's), 1 when the domain has no free space.
-double lengthUnitOf(const SceneDocument& doc);
-
 // A scenario describing the document and the settings, to save: the loaded scenario's
 // query and obstacles are kept; a document without one gets the domain's center as focus,
 // start and goal.

@@ -78,7 +78,29 @@ class PlanMatchesCliTest : public QObject {
   // Opens the scenario in the window, shows `stage` and waits for its plan (in `shown`).
   static void planInTheWindow(MainWindow& window, const QString& scenario, const char* stage,
                               const PlanRecords*& shown);
+  // The window as every test here shows it.
+  static void showWindow(MainWindow& window);
+  // `vtp build SCENE --scale SCALE --out MAP` with the defaults, and its roadmap read back.
+  static void buildScaledScene(const std::string& scene, double scale, const QString& mapPath,
+                               Roadmap& map);
 };
+
+void PlanMatchesCliTest::showWindow(MainWindow& window) {
+  window.setQuiet(true);
+  window.resize(1200, 800);
+  window.show();
+  QVERIFY(QTest::qWaitForWindowExposed(&window));
+}
+
+void PlanMatchesCliTest::buildScaledScene(const std::string& scene, double scale,
+                                          const QString& mapPath, Roadmap& map) {
+  int code = 0;
+  runVtp({"build", QString::fromStdString(scene), "--scale", QString::number(scale, 'g', 17),
+          "--out", mapPath},
+         code);
+  QCOMPARE(code, 0);
+  map = readRoadmap(mapPath.toStdString());
+}
 
 void PlanMatchesCliTest::planInTheWindow(MainWindow& window, const QString& scenario,
                                          const char* stage, const PlanRecords*& shown) {
@@ -125,10 +147,8 @@ void PlanMatchesCliTest::theWindowsPathIsVtpPlansOnARealScene() {
   QVERIFY(spheres.size() > 200);
 
   MainWindow window;
-  window.setQuiet(true);
-  window.resize(1200, 800);
-  window.show();
-  QVERIFY(QTest::qWaitForWindowExposed(&window));
+  showWindow(window);
+  if (QTest::currentTestFailed()) return;
   constexpr int kQueries = 6;
   int compared = 0, withMaps = 0;
   for (int k = 0; k < kQueries; ++k) {
@@ -273,11 +293,10 @@ void PlanMatchesCliTest::aSceneInMillimetresIsShownAndPlannedInItsUnit() {
   if (!std::filesystem::exists(scene)) QSKIP("the shared small_house_walls.dae is absent");
   QTemporaryDir dir;
   QVERIFY(dir.isValid());
-  const QString mapPath = dir.filePath("house_mm.vtpmap");
+  Roadmap map;
+  buildScaledScene(scene, 1000.0, dir.filePath("house_mm.vtpmap"), map);
+  if (QTest::currentTestFailed()) return;
   int code = 0;
-  runVtp({"build", QString::fromStdString(scene), "--scale", "1000", "--out", mapPath}, code);
-  QCOMPARE(code, 0);
-  const Roadmap map = readRoadmap(mapPath.toStdString());
   QCOMPARE(map.cameraRadius, 100.0);  // 0.1 u, u = 1000 (scene_scale.h)
   const nlohmann::json s = {
       {"scene", {{"file", scene}, {"scale", 1000.0}}},
@@ -295,10 +314,8 @@ void PlanMatchesCliTest::aSceneInMillimetresIsShownAndPlannedInItsUnit() {
   QVERIFY(writeJson(scenario, s));
 
   MainWindow window;
-  window.setQuiet(true);
-  window.resize(1200, 800);
-  window.show();
-  QVERIFY(QTest::qWaitForWindowExposed(&window));
+  showWindow(window);
+  if (QTest::currentTestFailed()) return;
   const PlanRecords* planned = nullptr;
   planInTheWindow(window, scenario, "smoothing", planned);
   QVERIFY(planned != nullptr);
@@ -355,11 +372,10 @@ void PlanMatchesCliTest::aSceneScaledDownIsShownWithTheDecimalsItNeeds() {
   if (!std::filesystem::exists(scene)) QSKIP("the shared small_house_walls.dae is absent");
   QTemporaryDir dir;
   QVERIFY(dir.isValid());
-  const QString mapPath = dir.filePath("house_small.vtpmap");
+  Roadmap map;
+  buildScaledScene(scene, 0.001, dir.filePath("house_small.vtpmap"), map);
+  if (QTest::currentTestFailed()) return;
   int code = 0;
-  runVtp({"build", QString::fromStdString(scene), "--scale", "0.001", "--out", mapPath}, code);
-  QCOMPARE(code, 0);
-  const Roadmap map = readRoadmap(mapPath.toStdString());
   const double s = 0.001;
   const nlohmann::json j = {
       {"scene", {{"file", scene}, {"scale", s}}},
@@ -372,10 +388,8 @@ void PlanMatchesCliTest::aSceneScaledDownIsShownWithTheDecimalsItNeeds() {
   const QString scenario = dir.filePath("house_small.json");
   QVERIFY(writeJson(scenario, j));
   MainWindow window;
-  window.setQuiet(true);
-  window.resize(1200, 800);
-  window.show();
-  QVERIFY(QTest::qWaitForWindowExposed(&window));
+  showWindow(window);
+  if (QTest::currentTestFailed()) return;
   const PlanRecords* planned = nullptr;
   planInTheWindow(window, scenario, "smoothing", planned);
   QVERIFY(planned != nullptr);
