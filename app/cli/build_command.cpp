@@ -9,6 +9,7 @@
 #include "error_text.h"
 #include "exit_codes.h"
 #include "progress_bar.h"
+#include "scenario_roadmap.h"
 #include "scene_source.h"
 #include "vtp/io/build_recipe.h"
 #include "vtp/io/predicate_json.h"
@@ -27,6 +28,8 @@ int runBuild(const BuildOptions& o, std::ostream& out, std::ostream& err) {
     requireOutputPath(o.outPath, "--out", {o.scene});
     SceneSource source = resolveScene(o.scene);
     requireOutputPath(o.outPath, "--out", source.files);
+    // Somebody else's file is not overwritten (as `vtp plan --cache` refuses it).
+    refuseForeignFile(o.outPath, "--out");
     if (!(o.scale > 0.0) || !std::isfinite(o.scale)) throw InputError("--scale must be > 0");
     if (o.scale != 1.0) {
       for (Vec3& v : source.mesh.vertices)
@@ -70,6 +73,7 @@ int runBuild(const BuildOptions& o, std::ostream& out, std::ostream& err) {
     const double rc = recipe.cameraRadius;
     const int visibilityRays = recipe.visibilityRays;
     const std::optional<SceneScale>& scale = recipe.scale;
+    if (!source.note.empty()) err << "vtp build: note: " << source.note << '\n';
     if (!o.json) {
       out << "scene: " << source.description << '\n';
       if (scale)

@@ -256,8 +256,8 @@ int runPlan(const PlanOptions& o, std::ostream& out, std::ostream& err) {
     const std::vector<Vec3> coarse = pathPoints(plan.coarse);
 
     // Certification (certificate.h) of everything reported: the coarse path, the smoothed
-    // path and the camera's frames with the obstacles at time 0, or a flight's frames with
-    // the obstacles at each frame's time.
+    // path and the camera's frames with the obstacles at time 0, or the first coarse path
+    // (time 0) and a flight's frames with the obstacles at each frame's time.
     std::string status = ok ? "ok" : "no_path";
     std::string reason = plan.reason;
     int exitCode = ok ? kExitOk : kExitNoPath;
@@ -268,6 +268,9 @@ int runPlan(const PlanOptions& o, std::ostream& out, std::ostream& err) {
         framePoints.push_back(f.position);
       std::vector<PlanPart> parts;
       if (o.playTime) {
+        // The first plan's coarse path is reported too ("coarse", "coarse_metrics"), with
+        // the obstacles where they were when it was planned (time 0).
+        parts.push_back({"coarse path", coarse, {}});
         parts.push_back({"flight", path, measure.times});
       } else {
         parts.push_back({"coarse path", coarse, {}});

@@ -1,6 +1,7 @@
 #include "scenario_roadmap.h"
 
 #include <filesystem>
+#include <fstream>
 #include <ostream>
 #include <sstream>
 
@@ -102,6 +103,39 @@ std::string buildMisfit(const Roadmap& map, const Scenario& s) {
 
 }  // namespace
 
+namespace {
+
+// A file that is not a roadmap, or one of a newer vtp: somebody else's.
+bool foreign(const RoadmapFileError& e) {
+  return e.kind() == RoadmapFileError::Kind::NotRoadmap ||
+         e.kind() == RoadmapFileError::Kind::NewerVersion;
+}
+
+InputError notOverwriting(const std::string& option, const std::string& file,
+                          const RoadmapFileError& e) {
+  std::string what = e.what();  // "\"FILE\": not a roadmap file ...": named once
+  const std::string named = "\"" + file + "\": ";
+  if (what.rfind(named, 0) == 0) what.erase(0, named.size());
+  return InputError(option + " " + file + ": " + what +
+                    "; not overwriting it (name a roadmap file, or a new one)");
+}
+
+}  // namespace
+
+void refuseForeignFile(const std::string& path, const std::string& option) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return;                               // absent (an unreadable one is named by the write)
+  std::string head(std::size_t{1} << 20, '\0');  // past any header (decodeRoadmap)
+  in.read(head.data(), static_cast<std::streamsize>(head.size()));
+  head.resize(static_cast<std::size_t>(in.gcount()));
+  if (head.empty()) return;
+  try {
+    (void)decodeRoadmap(head, path);
+  } catch (const RoadmapFileError& e) {
+    if (foreign(e)) throw notOverwriting(option, path, e);
+  }
+}
+
 Roadmap obtainRoadmap(const Scenario& s, const TriangleMesh& mesh, const RayScene& scene,
                       const PlanOptions& o, std::ostream& err, std::string& loadedFrom) {
   const bool cache = !o.cachePath.empty();
@@ -143,11 +177,8 @@ Roadmap obtainRoadmap(const Scenario& s, const TriangleMesh& mesh, const RayScen
     } catch (const RoadmapFileError& e) {
       // The cache is rebuilt only over a roadmap file (of another scene, version or radius,
       // or damaged); a file that is not one, or one of a newer vtp, is somebody else's.
-      if (e.kind() == RoadmapFileError::Kind::NotRoadmap ||
-          e.kind() == RoadmapFileError::Kind::NewerVersion ||
-          e.kind() == RoadmapFileError::Kind::Io)
-        throw InputError("--cache " + file + ": " + e.what() +
-                         "; not overwriting it (name a roadmap file, or a new one)");
+      if (foreign(e) || e.kind() == RoadmapFileError::Kind::Io)
+        throw notOverwriting("--cache", file, e);
       err << "vtp plan: rebuilding the cache " << file << ": " << errorText(e) << '\n';
     }
   } else if (cache) {

@@ -23,6 +23,11 @@ std::string fmtNumber(double v, int digits = 9);
 Roadmap obtainRoadmap(const Scenario& s, const TriangleMesh& mesh, const RayScene& scene,
                       const PlanOptions& o, std::ostream& err, std::string& loadedFrom);
 
+// Throws InputError when `path` holds a file that is not a roadmap file (or one of a newer
+// vtp): somebody else's, which `option` (e.g. "--out") must not overwrite. Reads the file's
+// first bytes only; an absent or empty file passes.
+void refuseForeignFile(const std::string& path, const std::string& option);
+
 // The first sphere whose usable ball would let a camera of the roadmap's radius closer to
 // the geometry than that radius, or nothing (every sphere, exactly).
 std::string brokenClaim(const Roadmap& map, const RayScene& scene);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <sstream>
 
 #include "vtp/io/predicate_json.h"
 #include "vtp/scene/procedural.h"
@@ -86,9 +87,25 @@ SceneSource resolveScene(const std::string& arg) {
     dropped += ", " + std::to_string(report.degenerateDropped) + " degenerate dropped";
   s.description =
       "file \"" + arg + "\" (" + std::to_string(report.triangles) + " triangles" + dropped + ")";
+  s.note = upAxisNote(report.bounds, arg);
   s.files = {arg};  // and what the mesh refers to (a glTF's buffers, an OBJ's mtllib)
   s.files.insert(s.files.end(), report.filesRead.begin(), report.filesRead.end());
   return s;
+}
+
+std::string upAxisNote(const Aabb& bounds, const std::string& file) {
+  if (bounds.empty()) return {};
+  const Vec3 e = bounds.size();
+  const bool zThin = e.z <= e.x;
+  const double thin = zThin ? e.z : e.x, wide = zThin ? e.x : e.z;
+  if (!(e.y >= 8.0 * thin) || !(e.y >= wide) || !(thin > 0.0)) return {};
+  std::ostringstream m;
+  m.precision(3);
+  m << "the scene is " << e.y << " tall along its up axis (y, as the file says or assimp assumes)"
+    << " and " << thin << " along " << (zThin ? 'z' : 'x') << ": a floor plan standing on its"
+    << " side? If " << (zThin ? 'z' : 'x') << " is its up axis, build from a scenario with"
+    << " \"scene\": {\"file\": \"" << file << "\", \"up\": \"" << (zThin ? 'z' : 'x') << "\"}";
+  return m.str();
 }
 
 }  // namespace vtp::cli

@@ -22,7 +22,16 @@ struct SceneSource {
   std::optional<ScenarioBuild> build;
   std::optional<double> cameraRadius;
   std::vector<std::string> files;  // the input files read (scenario, mesh): never outputs
+  // A mesh file that stands on its side, as far as its extents tell (upAxisNote); empty
+  // otherwise.
+  std::string note;
 };
+
+// A note when a mesh is far taller along +Y (its up axis, as the file declares or assimp
+// assumes) than along one of the others, as a floor plan whose file names the wrong up axis
+// (hospital_floor1_walls.dae says Y_UP; its walls stand along Z): the scenario option that
+// turns it. Empty for a plausible scene (a tower too: at most 8 times taller than wide).
+std::string upAxisNote(const Aabb& bounds, const std::string& file);
 
 // Throws InputError or SceneError with a message naming the argument.
 SceneSource resolveScene(const std::string& arg);

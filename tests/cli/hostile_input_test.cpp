@@ -669,6 +669,12 @@ TEST(HostileInput, AnOutputNeverOverwritesAnInput) {
   const ProcessResult cache = runVtp({"plan", scenario, "--cache", notes});
   expectRefused(cache, {"--cache", notes, "not a roadmap", "not overwriting"}, "plan --cache");
   EXPECT_EQ(readText(notes), "my notes, not a roadmap\n");
+  // And so is `vtp build --out` (it replaced a CSV by a roadmap with exit 0, the 31st stop's
+  // trial), before any building, the file named once.
+  const ProcessResult build = runVtp({"build", scenario, "--out", notes});
+  expectRefused(build, {"--out " + notes + ": not a roadmap", "not overwriting"}, "build --out");
+  EXPECT_EQ(readText(notes), "my notes, not a roadmap\n");
+  EXPECT_EQ(build.err.find("sampling"), std::string::npos) << build.err;
 }
 
 }  // namespace

@@ -118,6 +118,30 @@ TEST(PlanCli, EveryHeuristicFindsTheSameCost) {
   EXPECT_LE(expanded[1], expanded[2]);
 }
 
+// A flight's certificate covers everything the flight reports, the first plan's coarse path
+// included: on the maze's flight of 10 s that path passes 0.645 m from an obstacle (at time
+// 0) and the certificate said 0.785, the flight's frames alone.
+TEST(PlanCli, AFlightsCertificateCoversItsCoarsePath) {
+  const std::string dir = freshTempDir("plan_cli_flight_certificate");
+  const std::string file = dir + "/maze.json";
+  writeText(file, readText(VTP_SCENARIOS_DIR "/maze.json"));
+  const ProcessResult r =
+      runVtp({"plan", file, "--json", "--cache", dir + "/maze.vtpmap", "--time", "10"});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  const nlohmann::json& c = j["certificate"];
+  for (const char* part : {"coarse_metrics", "metrics"}) {
+    EXPECT_LE(c["clearance_obstacles"].get<double>(),
+              j[part]["clearance_obstacles"].get<double>() + 1e-9)
+        << part << ": " << r.out;
+    EXPECT_LE(
+        c["clearance_static"].get<double>(),
+        std::min(j[part]["clearance_static"].get<double>(), c["clearance_cap"].get<double>()) +
+            1e-9)
+        << part << ": " << r.out;
+  }
+}
+
 TEST(PlanCli, TrajectoryCsvAndAFlightWithAMovingObstacle) {
   const std::string dir = freshTempDir("plan_cli_flight");
   const std::string file = scenario(dir, "moving", [](nlohmann::json& j) {
@@ -184,13 +208,17 @@ TEST(PlanCli, TrajectoryCsvAndAFlightWithAMovingObstacle) {
   const ProcessResult shortDuration =
       runVtp({"plan", file, "--cache", dir + "/maze.vtpmap", "--duration", "0.1", "--json"});
   ASSERT_EQ(shortDuration.exitCode, 0) << shortDuration.err;
+  // A transition of 0.1 s: the target is at the goal after three frames, the spring cuts the
+  // corners and the clearance guard takes the camera on along the path, so it arrives in the
+  // settle time. It ended 5 m short: the guard kept a camera it could not bring back into the
+  // target's window where it was, behind a corner, for every later frame (the parking garage
+  // of the 31st stop's trial: 32 m short after a 5 s transition).
   const nlohmann::json d = nlohmann::json::parse(shortDuration.out)["camera"];
-  EXPECT_FALSE(d["reached_goal"].get<bool>()) << d;
-  EXPECT_GT(d["end_to_goal"].get<double>(), 1.0) << d;
+  EXPECT_TRUE(d["reached_goal"].get<bool>()) << d;
+  EXPECT_LE(d["end_to_goal"].get<double>(), 0.3) << d;
   const ProcessResult shortText =
       runVtp({"plan", file, "--cache", dir + "/maze.vtpmap", "--duration", "0.1"});
-  EXPECT_NE(shortText.out.find("camera: "), std::string::npos) << shortText.out;
-  EXPECT_NE(shortText.out.find("give a longer --duration"), std::string::npos) << shortText.out;
+  EXPECT_EQ(shortText.out.find("from the goal, not at it"), std::string::npos) << shortText.out;
 }
 
 // Where a roadmap will be written is checked before it is built: a scenario's roadmap.file

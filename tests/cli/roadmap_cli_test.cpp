@@ -387,3 +387,34 @@ TEST(RoadmapCli, ARedirectedBuildSaysWhatItBuildsBeforeTheWork) {
 
 }  // namespace
 }  // namespace vtp::test
+
+namespace vtp::test {
+namespace {
+
+// A floor plan whose file names the wrong up axis (hospital_floor1_walls.dae says Y_UP; its
+// walls stand along Z) is built on its side: a note says so and names the scenario option
+// that turns it (it built in silence: the 31st stop's trial). The shared scenes whose up
+// axis is right get no note.
+TEST(RoadmapCli, AFloorPlanOnItsSideIsNoted) {
+  const std::string dir = std::string(VTP_SHARED_SCENES_DIR);
+  if (!std::ifstream(dir + "/hospital_floor1_walls.dae").good())
+    GTEST_SKIP() << "no shared scenes at " << dir;
+  const std::string out = freshTempDir("up_axis_note") + "/m.vtpmap";
+  const std::vector<std::string> quick = {"--r-min",           "1", "--coverage", "0.3",
+                                          "--visibility-rays", "4"};
+  ProcessResult r =
+      runVtp(args({"build", dir + "/hospital_floor1_walls.dae", "--out", out}, quick));
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.err.find("note: the scene is 56.1 tall along its up axis (y"), std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("\"up\": \"z\""), std::string::npos) << r.err;
+  for (const char* scene : {"willowgarage_office.dae", "cafe.dae", "truss_bridge.dae",
+                            "small_house_walls.dae", "parking_garage.dae"}) {
+    r = runVtp(args({"build", dir + "/" + scene, "--out", out, "--max-spheres", "50"}, quick));
+    EXPECT_NE(r.out.find("scene: file"), std::string::npos) << scene << ": " << r.out << r.err;
+    EXPECT_EQ(r.err.find("note: the scene is"), std::string::npos) << scene << ": " << r.err;
+  }
+}
+
+}  // namespace
+}  // namespace vtp::test

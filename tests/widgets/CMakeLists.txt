@@ -11,7 +11,7 @@ target_compile_definitions(vtp_widgets_test PRIVATE
 
 # Renders off screen: needs an X server (run ctest under xvfb-run), hence `gui`.
 vtp_add_test(vtp_roadmap_view_test
-  SOURCES roadmap_view_test.cpp view_overlay_test.cpp
+  SOURCES roadmap_view_test.cpp view_overlay_test.cpp camera_stage_test.cpp
   LABELS gui
   LIBS vtp_widgets)
 # view_overlay_test.cpp tests the views' private overlay header.

@@ -304,6 +304,14 @@ void ViewOverlay::layout(vtkRenderer* r, const Frame& frame) {
                                                         {leftX, textBottom - margin},
                                                         {leftX, captionTop + margin + columnH}}};
   const OverlayPolygon scene = projectedHull(r, frame.scene);  // empty without a scene
+  // Each mark with its label (drawn to its right), in display pixels; behind the camera: none.
+  std::vector<OverlayRect> marks;
+  for (const Vec3& v : frame.marks) {
+    const OverlayPolygon at = projectedHull(r, {v});
+    if (at.size() != 1) continue;
+    const double mx = at[0][0], my = at[0][1];
+    marks.push_back({mx - 8.0 * k, my - 10.0 * k, mx + 60.0 * k, my + 10.0 * k});
+  }
   // Right-aligned in the column at the right, left-aligned at the left.
   auto rectsAt = [&](double x, double yTop) {
     const bool right = x > 0.5 * w;
@@ -327,7 +335,10 @@ void ViewOverlay::layout(vtkRenderer* r, const Frame& frame) {
         fits = fits && !column.meets(keep);
       if (!fits) continue;
     }
-    const double cost = overlapArea(l, scene) + overlapArea(b, scene);
+    double covered = 0.0;
+    for (const OverlayRect& m : marks)
+      covered += m.meets(l) || m.meets(b) ? 1.0 : 0.0;
+    const double cost = covered * 1e12 + overlapArea(l, scene) + overlapArea(b, scene);
     if (i == 0) firstCost = cost;
     if (cost < bestCost - 1e-6) best = i, bestCost = cost;
     if (bestCost <= 0.0) break;

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <limits>
 #include <nlohmann/json.hpp>
 
@@ -66,14 +67,26 @@ Vec3 guardedMove(const MotionValidator& v, const std::vector<Vec3>& path, double
   if (snapped != nullptr) *snapped = false;
   if (valid(from, to)) return to;
   if (snapped != nullptr) *snapped = true;
-  const std::vector<double> cum = cumulative(path);
   if (path.empty()) return from;
-  std::vector<Vec3> candidates{pointAt(path, cum, s1)};
-  for (std::size_t i = path.size(); i-- > 0;)
-    if (cum[i] > s0 && cum[i] < s1) candidates.push_back(path[i]);
-  candidates.push_back(pointAt(path, cum, s0));
-  for (const Vec3& c : candidates)
+  const std::vector<double> cum = cumulative(path);
+  // The candidates, furthest along the path first: the target, the vertices it passed, the
+  // target's last place, and also the path's point closest to the camera and the vertices
+  // from there on. Without those, a camera that no straight move could bring back into the
+  // target's window (behind a corner it had cut, the target gone on) stayed where it was
+  // for every later frame. A camera on the path always reaches its next vertex (the path's
+  // own segment), so it then catches up a vertex a frame at least.
+  const double closest = arcLengthOfClosestPoint(path, from);
+  const double low = std::min(s0, closest);
+  std::vector<double> arcs{s1, s0, closest};
+  for (std::size_t i = 0; i < path.size(); ++i)
+    if (cum[i] > low && cum[i] < s1) arcs.push_back(cum[i]);
+  std::sort(arcs.begin(), arcs.end(), std::greater<>());
+  arcs.erase(std::unique(arcs.begin(), arcs.end()), arcs.end());
+  for (const double s : arcs) {
+    if (s > s1) continue;  // (the closest point beyond the target: not ahead of it)
+    const Vec3 c = pointAt(path, cum, s);
     if (valid(from, c)) return c;
+  }
   return from;
 }
 

@@ -69,6 +69,10 @@ std::string_view name(NoPathReason r) {
       return "start_inside_geometry";
     case NoPathReason::GoalInsideGeometry:
       return "goal_inside_geometry";
+    case NoPathReason::StartNearGeometry:
+      return "start_near_geometry";
+    case NoPathReason::GoalNearGeometry:
+      return "goal_near_geometry";
     case NoPathReason::StartOutsideDomain:
       return "start_outside_domain";
     case NoPathReason::GoalOutsideDomain:

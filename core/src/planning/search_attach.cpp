@@ -116,7 +116,7 @@ bool Search::validate() {
     if (rc > 0.0) {
       const double d = scene.distanceToGeometry(p, rc);
       if (d < rc) {
-        fail(start ? NoPathReason::StartInsideGeometry : NoPathReason::GoalInsideGeometry,
+        fail(start ? NoPathReason::StartNearGeometry : NoPathReason::GoalNearGeometry,
              std::string(label) + " " + pointText(p) + " is " + fmt(d) + " " + units +
                  " from the geometry, closer than the camera radius " + fmt(rc) + " " + units +
                  ": move it at least " + fmt(rc - d) + " " + units + " farther away");

@@ -233,3 +233,72 @@ TEST(Polyline, ArcLengthOfTheClosestPointAgreesWithDenseSampling) {
   // A point beyond the end: the whole length.
   EXPECT_DOUBLE_EQ(vtp::arcLengthOfClosestPoint({{0, 0, 0}, {2, 0, 0}}, {5, 1, 0}), 2.0);
 }
+
+namespace vtp {
+namespace {
+
+// An axis-aligned box's twelve triangles, appended to the mesh.
+void addBox(TriangleMesh& mesh, const Vec3& lo, const Vec3& hi) {
+  const auto base = static_cast<std::uint32_t>(mesh.vertices.size());
+  for (int k = 0; k < 8; ++k)
+    mesh.vertices.push_back({(k & 1) ? hi.x : lo.x, (k & 2) ? hi.y : lo.y, (k & 4) ? hi.z : lo.z});
+  const std::uint32_t faces[6][4] = {{0, 1, 3, 2}, {4, 6, 7, 5}, {0, 4, 5, 1},
+                                     {2, 3, 7, 6}, {0, 2, 6, 4}, {1, 5, 7, 3}};
+  for (const auto& f : faces) {
+    mesh.triangles.push_back({base + f[0], base + f[1], base + f[2]});
+    mesh.triangles.push_back({base + f[0], base + f[2], base + f[3]});
+  }
+}
+
+// The guard brings a camera the target has left behind a corner back onto the path: the
+// camera on the first leg, the target's window wholly on the second, a block filling the
+// inside of the corner. No straight move reaches the window (what the parking garage's
+// camera met: it stayed 2.6 s into a 5 s transition, 32 m short of the goal, for every
+// later frame); the corner's vertex, along the path's own segment, is reached.
+TEST(CameraGuard, ACameraLeftBehindACornerGoesOnAlongThePath) {
+  TriangleMesh mesh;
+  addBox(mesh, {0, 0.3, -1}, {3.7, 4, 1});
+  const RayScene scene(mesh);
+  const MotionValidator validator(scene, Aabb{{-1, -1, -2}, {6, 6, 2}}, 0.05);
+  const std::vector<Vec3> path{{0, 0, 0}, {4, 0, 0}, {4, 3, 0}};
+  const Vec3 from{3.5, 0, 0}, proposed{3.6, 1.2, 0};  // the spring: into the block
+  ASSERT_FALSE(validator.segmentValid(from, proposed));
+  ASSERT_FALSE(validator.segmentValid(from, {4, 1, 0}));  // the window: out of reach
+  bool snapped = false;
+  const Vec3 to = guardedMove(validator, path, 5.0, 5.5, from, proposed, &snapped);
+  EXPECT_TRUE(snapped);
+  EXPECT_EQ(to, Vec3(4, 0, 0)) << "the camera stays behind the corner";
+  EXPECT_TRUE(validator.segmentValid(from, to));
+  // From the vertex the window is in reach again.
+  EXPECT_EQ(guardedMove(validator, path, 5.5, 6.0, to, {3.6, 2.1, 0}, &snapped), Vec3(4, 2, 0));
+}
+
+// The whole flight: a zigzag corridor of three corners flown in a second, so fast that the
+// spring cuts every corner; the guarded camera still arrives at the goal, every move certified.
+TEST(CameraGuard, AFastFlightRoundCornersArrives) {
+  TriangleMesh mesh;
+  addBox(mesh, {-1, 0.3, -1}, {3.7, 5, 1});
+  addBox(mesh, {4.3, -1, -1}, {9, 3.7, 1});
+  addBox(mesh, {4.3, 4.3, -1}, {7.7, 9, 1});
+  const RayScene scene(mesh);
+  const double rc = 0.05;
+  const MotionValidator validator(scene, Aabb{{-2, -2, -2}, {10, 10, 2}}, rc);
+  const std::vector<Vec3> path{{0, 0, 0}, {4, 0, 0}, {4, 4, 0}, {8, 4, 0}, {8, 8, 0}};
+  for (std::size_t i = 0; i + 1 < path.size(); ++i)
+    ASSERT_TRUE(validator.segmentValid(path[i], path[i + 1]));
+  for (const double duration : {0.4, 0.6, 1.0, 2.0}) {
+    CameraParams p;
+    p.duration = duration;
+    p.validator = &validator;
+    const auto frames = followPath(path, {2, 6, 3}, p);
+    for (std::size_t i = 0; i + 1 < frames.size(); ++i)
+      ASSERT_TRUE(validator.segmentValid(frames[i].position, frames[i + 1].position))
+          << "duration " << duration << ", frame " << i;
+    EXPECT_LE(distance(frames.back().position, path.back()), 1e-3)
+        << "duration " << duration << ": the camera ends at " << frames.back().position.x << ", "
+        << frames.back().position.y;
+  }
+}
+
+}  // namespace
+}  // namespace vtp

@@ -349,7 +349,12 @@ TEST(PlannerNoPath, SaysWhichPointIsTheProblem) {
     }
   }
   ASSERT_LT(w->scene->distanceToGeometry(q.start, 1.0), q.cameraRadius);
-  EXPECT_EQ(whyOf(q, "closer than the camera radius"), NoPathReason::StartInsideGeometry);
+  // Outside the geometry: not "inside" (vtp plan's reason_code said start_inside_geometry
+  // for a start 0.1 m from a wall, the 31st stop's trial).
+  EXPECT_EQ(whyOf(q, "closer than the camera radius"), NoPathReason::StartNearGeometry);
+  EXPECT_EQ(name(NoPathReason::StartNearGeometry), "start_near_geometry");
+  std::swap(q.start, q.goal);
+  EXPECT_EQ(whyOf(q, "closer than the camera radius"), NoPathReason::GoalNearGeometry);
   // A wall of obstacles around the goal.
   q = base;
   q.obstacles.clear();

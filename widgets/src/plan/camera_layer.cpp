@@ -2,7 +2,12 @@
 // the obstacles at the frame's time for a flight, and the second view (what the camera sees).
 #include <vtkActor.h>
 #include <vtkCamera.h>
+#include <vtkCellArray.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataMapper.h>
 #include <vtkPropCollection.h>
+#include <vtkProperty.h>
 #include <vtkRenderWindow.h>
 #include <vtkTextProperty.h>
 
@@ -12,6 +17,7 @@
 #include "../view_text.h"
 #include "plan_view_impl.h"
 #include "view_frustum.h"
+#include "vtp/roadmap/scene_scale.h"
 
 namespace vtp {
 
@@ -81,9 +87,12 @@ void PlanView::Impl::drawCamera() {
   // (GetViewProps, not GetActors: that one updates billboard labels, which needs a window.)
   // The camera's own marks (its point, view line, trajectory) would sit in its eye.
   std::vector<vtkProp*> own;
-  std::vector<std::string> ownNames = {"camera",       "view direction",     "line of sight",
-                                       "view frustum", "view frustum faces", "trajectory",
-                                       "smoothed path"};
+  // The start and goal marks too (the camera starts inside the one and ends inside the other:
+  // the first and last frames showed a grey wash), and the focus's ball, which filled the
+  // view near the focus: a mark of fixed size in pixels stands for it (below).
+  std::vector<std::string> ownNames = {"camera",        "view direction",     "line of sight",
+                                       "view frustum",  "view frustum faces", "trajectory",
+                                       "smoothed path", "start and goal",     "focus"};
   // In a flight the camera sees the obstacles where they are at the frame's time only, not
   // also where they were at time 0.
   if (flight)
@@ -105,6 +114,7 @@ void PlanView::Impl::drawCamera() {
   insetText->SetInput(seen ? "camera view: focus visible" : "camera view: focus hidden");
   const Color c = seen ? kFree : kBlocked;
   insetText->GetTextProperty()->SetColor(c.r, c.g, c.b);
+  cameraView->AddViewProp(focusMarkOf(plan->query.focus));
   cameraView->AddViewProp(insetText);
   cameraView->AddViewProp(insetFrame);
   vtkCamera* eye = cameraView->GetActiveCamera();
@@ -117,6 +127,34 @@ void PlanView::Impl::drawCamera() {
   eye->SetClippingRange(std::max(plan->query.cameraRadius * 0.5, 0.02 * plan->lengthUnit), far);
   captionLine = std::string("focus ") + (seen ? "visible" : "hidden") +
                 " from the camera at frame " + std::to_string(fi);
+  // A camera that ends short of the goal says so, as `vtp plan` does (the picture of the
+  // last frame showed a camera halfway, and nothing said it never arrived).
+  const double short_ = distance(frames.back().position, plan->query.goal);
+  if (short_ > std::max(plan->query.cameraRadius, 1e-9 * plan->lengthUnit))
+    stepLine += "  (the camera ends " + fixed(short_, lengthDecimals(2, plan->lengthUnit)) + " " +
+                lengthUnitName(plan->lengthUnit) + " from the goal: the transition is too short)";
+}
+
+// A point drawn the same size in pixels however near the camera is: the focus in the
+// camera's own view.
+vtkSmartPointer<vtkActor> PlanView::Impl::focusMarkOf(const Vec3& p) {
+  vtkNew<vtkPoints> pts;
+  pts->InsertNextPoint(p.x, p.y, p.z);
+  vtkNew<vtkCellArray> verts;
+  const vtkIdType id = 0;
+  verts->InsertNextCell(1, &id);
+  vtkNew<vtkPolyData> poly;
+  poly->SetPoints(pts);
+  poly->SetVerts(verts);
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputData(poly);
+  auto actor = vtkSmartPointer<vtkActor>::New();
+  actor->SetMapper(mapper);
+  actor->GetProperty()->SetColor(kFocusMark.r, kFocusMark.g, kFocusMark.b);
+  actor->GetProperty()->SetPointSize(9.0);
+  actor->GetProperty()->SetRenderPointsAsSpheres(true);
+  actor->GetProperty()->LightingOff();
+  return actor;
 }
 
 bool PlanView::Impl::addViewFrustum(const Vec3& eye, const Vec3& at, double depth) {

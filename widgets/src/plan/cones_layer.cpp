@@ -85,11 +85,11 @@ void PlanView::Impl::drawCones() {
     actor->PickableOff();
     layers.addProps("edges by penalty", {vtkSmartPointer<vtkProp>(actor.Get())});
   }
-  // Dark: yellow is the colour bar's 1 (an edge no frustum reaches), beside the path, and
-  // white the start and goal; the path runs on the floor.
-  constexpr Color kCoarseDark = rgb(0x1E1F26);
-  drawPolyline("coarse path", pathPoints(plan->result.coarse), kCoarseDark, 1.8);
-  entries.push_back({"coarse path", kCoarseDark});
+  // White, as the start and goal it joins: not yellow, the colour bar's 1 (an edge no frustum
+  // reaches), beside the path; not dark, which a scene without a floor (a real building
+  // seen from above) hid against the background.
+  drawPolyline("coarse path", pathPoints(plan->result.coarse), kPath, 1.8);
+  entries.push_back({"coarse path", kPath});
   entries.push_back({"edges in shadow (by visibility kept)", viridis(0.3), &viridis});
   overlay.colorBar->SetVisibility(true);
   stepLine = step == 0 ? (frusta.size() == 1 ? std::string("the only frustum")

@@ -161,6 +161,11 @@ void PlanView::Impl::layout() {
   ViewOverlay::Frame frame;
   if (const Roadmap* m = map(); m != nullptr && !m->domain.empty())
     frame.scene = corners(m->domain);
+  if (shown && plan) {
+    frame.marks = {plan->query.start, plan->query.goal, plan->query.focus};
+    for (const Ball& b : plan->query.obstacles)
+      frame.marks.push_back(b.center);
+  }
   frame.barWidth = 120.0;
   frame.barMaxHeight = 260.0;
   if (cameraView->GetDraw()) {

@@ -132,6 +132,7 @@ struct PlanView::Impl {
   void drawCamera();
   // The camera view's frustum from eye towards at, `depth` deep (two layers: its edges and
   // faint faces); false where it has none to draw (no direction, or straight up or down).
+  vtkSmartPointer<vtkActor> focusMarkOf(const Vec3& p);
   bool addViewFrustum(const Vec3& eye, const Vec3& at, double depth);
   void drawPolyline(const std::string& name, const std::vector<Vec3>& pts, const Color& c,
                     double width);

@@ -143,8 +143,10 @@ enum class NoPathReason : std::uint8_t {
   InvalidQuery,          // non-finite or out-of-limit numbers
   CameraRadiusAboveMap,  // the query's camera radius exceeds the roadmap's rc_b
   FocusInsideGeometry,
-  StartInsideGeometry,  // inside, or closer than the camera radius
+  StartInsideGeometry,
   GoalInsideGeometry,
+  StartNearGeometry,  // outside the geometry, but closer to it than the camera radius
+  GoalNearGeometry,
   StartOutsideDomain,
   GoalOutsideDomain,
   StartInsideObstacle,  // inside an obstacle inflated by the camera radius

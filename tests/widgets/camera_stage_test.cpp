@@ -1,0 +1,118 @@
+// The camera stage rendered off screen: the second view (what the camera sees) shows the
+// focus as a mark of a few pixels (its ball filled the view as the camera came near), and the
+// step line says when the camera ends short of the goal.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <string>
+
+#include "coarse_maze.h"
+#include "vtp/camera/camera_controller.h"
+#include "vtp/flight/flight.h"
+#include "vtp/io/png_image.h"
+#include "vtp/planning/planner.h"
+#include "vtp/scene/motion_validator.h"
+#include "vtp/smoothing/smoother.h"
+#include "vtp/widgets/offscreen.h"
+#include "vtp/widgets/plan_view.h"
+#include "vtp/widgets/roadmap_view.h"
+
+namespace vtp {
+namespace {
+
+// The share of the bottom-left inset (a third of the width and height; below its title, which
+// is magenta when the focus is hidden) drawn in the focus mark's reddish purple (#CC79A7, lit
+// or not: red and blue well above green).
+double focusShareOfTheInset(const RgbImage& img) {
+  int pink = 0, total = 0;
+  const int w = img.width * 34 / 100, h = img.height * 34 / 100;
+  for (int y = img.height - h * 8 / 10; y < img.height - 4; ++y)
+    for (int x = 4; x < w - 4; ++x) {
+      const std::uint8_t* p = img.pixel(x, y);
+      pink += p[0] > p[1] + 50 && p[2] > p[1] + 25 ? 1 : 0;
+      ++total;
+    }
+  return total > 0 ? static_cast<double>(pink) / total : 0.0;
+}
+
+TEST(CameraStage, TheFocusIsAMarkInTheCameraViewAndAShortFlightIsNamed) {
+  const testing_support::CoarseMaze maze;
+  const RayScene scene(maze.mesh);
+  const Planner planner(*maze.map, scene);
+  // Start and goal: sphere centres of the largest component farthest apart along x.
+  const Roadmap& map = *maze.map;
+  std::vector<std::size_t> size(map.componentCount, 0);
+  for (const std::uint32_t c : map.component)
+    ++size[c];
+  const auto biggest =
+      static_cast<std::uint32_t>(std::max_element(size.begin(), size.end()) - size.begin());
+  std::uint32_t lo = 0, hi = 0;
+  bool first = true;
+  for (std::size_t k = 0; k < map.portals.size(); ++k) {
+    if (map.component[k] != biggest) continue;
+    for (const std::uint32_t s : {map.portals[k].sphereA, map.portals[k].sphereB}) {
+      if (first || map.spheres[s].center.x < map.spheres[lo].center.x) lo = s;
+      if (first || map.spheres[s].center.x > map.spheres[hi].center.x) hi = s;
+      first = false;
+    }
+  }
+  auto plan = std::make_shared<PlanRecords>();
+  Query& q = plan->query;
+  q.start = map.spheres[lo].center;
+  q.goal = map.spheres[hi].center;
+  q.cameraRadius = 0.1;
+  q.focus = q.goal;  // for the plan; then on the path, which the camera flies through
+  plan->result = planner.plan(q, &plan->search);
+  ASSERT_EQ(plan->result.status, PlanResult::Status::Ok) << plan->result.reason;
+  plan->smoothed = smoothPath(plan->result.coarse, smoothingContext(planner, q));
+  const MotionValidator validator(scene, maze.map->domain, q.cameraRadius);
+  CameraParams cp;
+  cp.validator = &validator;
+  plan->frames = followPath(plan->smoothed.points, q.focus, cp);
+  ASSERT_GT(plan->frames.size(), 10u);
+
+  RoadmapView base;
+  base.setScene(maze.mesh, maze.map->domain, "maze");
+  base.setRoadmap(maze.map);
+  PlanView view(base);
+  view.setShown(true);
+  view.setPlan(plan);
+  view.setStage(PlanStage::Camera);
+  // The focus on the smoothed path, a third of the way: the camera passes through it.
+  q.focus = pointAtArcLength(plan->smoothed.points, polylineLength(plan->smoothed.points) / 3.0);
+  plan->frames = followPath(plan->smoothed.points, q.focus, cp);
+  view.setPlan(plan);
+  const std::string png =
+      (std::filesystem::temp_directory_path() / "vtp_camera_stage_test.png").string();
+  double most = 0.0;
+  int at = 0;
+  for (int step = 0; step <= view.lastStep(); step += 6) {
+    view.setStep(step);
+    base.resetCamera(800.0 / 600.0, 800);
+    renderToPng(base, view, 800, 600, png);
+    const double share = focusShareOfTheInset(readPng(png));
+    if (share > most) most = share, at = step;
+  }
+  // The focus's ball filled the camera's view as the camera came near it (a third of the
+  // inset and more); its mark of fixed size in pixels takes a few pixels.
+  EXPECT_LT(most, 0.01) << "frame " << at << ": the focus covers " << most * 100
+                        << " % of the camera view";
+  view.setStep(view.lastStep());
+  EXPECT_EQ(view.stepText().find("from the goal"), std::string::npos) << view.stepText();
+  // Frames that stop early: the step line says how far from the goal the camera ends.
+  plan->frames.resize(plan->frames.size() / 5);
+  view.setPlan(plan);
+  view.setStep(view.lastStep());
+  const double away = distance(plan->frames.back().position, q.goal);
+  ASSERT_GT(away, 2.0 * q.cameraRadius);
+  EXPECT_NE(view.stepText().find("the camera ends"), std::string::npos) << view.stepText();
+  EXPECT_NE(view.stepText().find("from the goal: the transition is too short"), std::string::npos)
+      << view.stepText();
+  std::filesystem::remove(png);
+}
+
+}  // namespace
+}  // namespace vtp
