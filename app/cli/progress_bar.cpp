@@ -3,18 +3,49 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cmath>
+#include <cstdlib>
 
 namespace vtp::cli {
 
-ProgressBar::ProgressBar() : enabled_(isatty(2) != 0) {}
+namespace {
+
+// VTP_PROGRESS_EVERY_S: the plain lines' interval in seconds (default 10; 0.1 to 3600).
+std::chrono::steady_clock::duration logInterval() {
+  double s = 10.0;
+  if (const char* v = std::getenv("VTP_PROGRESS_EVERY_S")) {
+    char* end = nullptr;
+    const double x = std::strtod(v, &end);
+    if (end != v && *end == '\0' && x >= 0.1 && x <= 3600.0) s = x;
+  }
+  return std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+      std::chrono::duration<double>(s));
+}
+
+}  // namespace
+
+ProgressBar::ProgressBar() : enabled_(isatty(2) != 0), every_(logInterval()) {}
 
 Progress ProgressBar::progress() {
   Progress p;
   if (enabled_) {
     p.report = [this](double f, std::string_view stage) { draw(f, stage); };
     p.note = [this](std::string_view detail) { note(detail); };
+  } else {
+    p.report = [this](double f, std::string_view stage) { log(f, stage); };
   }
   return p;
+}
+
+void ProgressBar::log(double fraction, std::string_view stage) {
+  using namespace std::chrono;
+  const auto now = steady_clock::now();
+  if (now - start_ < every_ || now - logged_ < every_) return;
+  logged_ = now;
+  std::fprintf(stderr, "progress: %.*s %d %% after %lld s\n", static_cast<int>(stage.size()),
+               stage.data(), static_cast<int>(std::clamp(fraction, 0.0, 1.0) * 100.0),
+               static_cast<long long>(std::llround(duration<double>(now - start_).count())));
+  std::fflush(stderr);
 }
 
 void ProgressBar::draw(double fraction, std::string_view stage) {

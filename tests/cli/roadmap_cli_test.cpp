@@ -418,3 +418,33 @@ TEST(RoadmapCli, AFloorPlanOnItsSideIsNoted) {
 
 }  // namespace
 }  // namespace vtp::test
+
+namespace vtp::test {
+namespace {
+
+// Standard error not a terminal (a log file, a pipe, a batch job): long work prints a plain
+// progress line at intervals instead of the bar (a 9-minute build of the parking garage said
+// nothing until it ended: the 31st stop's trial). The interval set to half a second here.
+TEST(RoadmapCli, ABuildIntoALogSaysHowFarItIs) {
+  const std::string out = freshTempDir("progress_log") + "/m.vtpmap";
+  const ProcessResult r =
+      runVtpPrefixed("env VTP_PROGRESS_EVERY_S=0.5 ", {"build", "maze", "--out", out});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const std::regex line(R"(progress: visibility (\d+) % after (\d+) s)");
+  int lines = 0, last = -1;
+  for (std::sregex_iterator it(r.err.begin(), r.err.end(), line), end; it != end; ++it) {
+    const int percent = std::stoi((*it)[1]);
+    EXPECT_GE(percent, last) << r.err;
+    last = percent;
+    ++lines;
+  }
+  EXPECT_GE(lines, 2) << r.err;
+  EXPECT_EQ(r.err.find('\r'), std::string::npos) << "a terminal's bar in a log";
+  // The default interval: a build shorter than 10 s says nothing.
+  const ProcessResult quiet = runVtp(args({"build", "maze", "--out", out}, kCoarse));
+  ASSERT_EQ(quiet.exitCode, 0) << quiet.err;
+  EXPECT_EQ(quiet.err.find("progress:"), std::string::npos) << quiet.err;
+}
+
+}  // namespace
+}  // namespace vtp::test
