@@ -65,6 +65,7 @@ int main(int argc, char** argv) {
         !window.roadmap())
       window.startBuild();
     window.setStage(QString::fromStdString(options.stage));
+    if (options.stepGiven) window.setStepOfNextPlan(options.step);
   } else if (!options.scenario.empty()) {
     window.openCaseFile(QString::fromStdString(options.scenario),
                         QString::fromStdString(options.caseId));

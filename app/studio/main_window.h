@@ -23,6 +23,7 @@
 #include <QStringList>
 
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "lab_controller.h"
@@ -104,6 +105,9 @@ class MainWindow : public QMainWindow {
   // The current stage's step (the thesis step in the predicate stage).
   void setStep(int step);
   int step() const;
+  // The step a plan stage shows when its next plan arrives, once (--step N at start-up: the
+  // plan is computed after the window opens, and a new plan showed its stage's end).
+  void setStepOfNextPlan(int step) { stepOfNextPlan_ = step; }
 
   // Stages: "predicate", a roadmap stage or a plan stage (SPEC 7 names).
   void setStage(const QString& name);
@@ -244,6 +248,7 @@ class MainWindow : public QMainWindow {
   QByteArray layoutBeforePresentation_;  // saveState() when presentation mode began
   QString currentPath_;
   QString lastError_;
+  std::optional<int> stepOfNextPlan_;
   bool quiet_ = false;
   // The open scene's length unit (buildSettingsOf's): the panels' lengths and the texts in it.
   double lengthUnit_ = 1.0;

@@ -284,8 +284,14 @@ void MainWindow::onPlanned() {
     compare_->busy(true);  // the query changed: compare it again
   if (!isPlanStage()) return;
   PlanView& pv = planController_->view();
-  // A new plan shows its whole stage; the camera stage starts at frame 0.
-  if (pv.stage() != PlanStage::Camera && pv.stage() != PlanStage::Cones) pv.setStep(pv.lastStep());
+  // A new plan shows its whole stage; the camera stage starts at frame 0; the first plan
+  // after start-up at the --step given.
+  if (stepOfNextPlan_) {
+    pv.setStep(std::min(*stepOfNextPlan_, pv.lastStep()));
+    stepOfNextPlan_.reset();
+  } else if (pv.stage() != PlanStage::Camera && pv.stage() != PlanStage::Cones) {
+    pv.setStep(pv.lastStep());
+  }
   updateStageBar();
   const PlanRecords* latest = planController_->latest().get();
   if (latest != nullptr && latest->verdict.status != PlanVerdict::Status::Ok) {

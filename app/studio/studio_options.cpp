@@ -93,6 +93,7 @@ StudioOptions parseOptions(const std::vector<std::string>& args) {
     } else if (a == "--step") {
       o.step = toInt(value(), a);
       if (o.step < 0) throw UsageError("--step: must be 0 or more");
+      o.stepGiven = true;
     } else if (a == "--compare") {
       parseCompare(value(), "--compare", o.compareStrategy, o.compareAlpha);
       o.compare = true;

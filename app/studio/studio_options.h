@@ -28,6 +28,7 @@ struct StudioOptions {
   std::string caseId;    // empty: the first case
   std::string stage = "predicate";
   int step = 0;            // the stage's step (thesis step for predicate; 0 = none)
+  bool stepGiven = false;  // --step was given (a plan stage then opens at it)
   std::string screenshot;  // headless mode when set
   // --explain OUT.txt (or - for standard output): the Explain panel's text of the stage and
   // step, written headless (no X server needed); with --screenshot as well, of that shot.

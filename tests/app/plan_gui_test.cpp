@@ -113,6 +113,7 @@ class PlanGuiTest : public QObject {
   void cameraBookmarksAreSavedWithTheScenario();
   void aRefusedMoveShowsTheNodeWhereItStays();
   void theCameraViewShowsTheObstaclesAtTheFramesTimeOnly();
+  void theStepGivenAtStartUpIsTheFirstPlansStep();
 
  private:
   QString scenario() const { return QDir(scenariosFolder()).filePath("maze-plan.json"); }
@@ -932,6 +933,28 @@ void PlanGuiTest::theCameraViewShowsTheObstaclesAtTheFramesTimeOnly() {
         qPrintable(QString("O%1 also drawn in the camera view where it was at time 0").arg(k)));
   }
   QVERIFY(moved >= 1);  // else the test shows nothing
+}
+
+// `vtp-studio --scenario S --stage smoothing --step 3` opens the window before its plan is
+// computed: the plan then shows step 3 (it showed the stage's last step, "20 of 20"); the plans
+// after it show their stage's end again.
+void PlanGuiTest::theStepGivenAtStartUpIsTheFirstPlansStep() {
+  window_->stageBar()->setStage("smoothing");
+  window_->setStepOfNextPlan(3);
+  auto* alpha = child<QDoubleSpinBox>("plan.alpha");
+  auto type = [&](const QString& text) {
+    alpha->setFocus();
+    alpha->selectAll();
+    QTest::keyClicks(alpha, text);
+    QTest::keyClick(alpha, Qt::Key_Enter);
+  };
+  type("3");
+  waitForPlan();
+  QVERIFY(window_->planController()->view().lastStep() > 3);
+  QCOMPARE(window_->step(), 3);
+  type("2");
+  waitForPlan();
+  QCOMPARE(window_->step(), window_->planController()->view().lastStep());
 }
 
 int main(int argc, char** argv) {

@@ -34,6 +34,8 @@ namespace vtp {
 namespace plan_palette {
 // Plan colours (Okabe-Ito where they carry meaning).
 inline constexpr Color kClosed = rgb(0x9A9A9A);
+// The search's closed set: dark, as the grey one was lost on the grey floor (#8C9096).
+inline constexpr Color kClosedSet = rgb(0x3A3E45);
 inline constexpr Color kOpen = rgb(0x0072B2);
 inline constexpr Color kStaticKnown = rgb(0x8FD5C0);  // the refinement's settled portals
 inline constexpr Color kBlocked = rgb(0xE7298A);      // magenta: not the obstacles' vermillion

@@ -34,14 +34,14 @@ void PlanView::Impl::drawSearch() {
       known.push_back(map()->portals[s.portal].disk.center);
     layers.addPoints("exact static cost known", known, 0.4).color(kStaticKnown);
   }
-  if (!closed.empty()) layers.addPoints("closed set", closed, 0.9).color(kClosed);
+  if (!closed.empty()) layers.addPoints("closed set", closed, 0.9).color(kClosedSet);
   if (!open.empty()) layers.addPoints("open set", open, 1.1).color(kOpen);
   drawPolyline("best path", best, palette::kHighlight, 2.2);
   if (!best.empty()) {
     const Vec3 cur[1] = {best.back()};
     layers.addPoints("current node", cur, 1.6).color(palette::kHighlight);
   }
-  entries.push_back({"closed set (" + std::to_string(closed.size()) + ")", kClosed});
+  entries.push_back({"closed set (" + std::to_string(closed.size()) + ")", kClosedSet});
   entries.push_back({"open set (" + std::to_string(open.size()) + ")", kOpen});
   entries.push_back({"best path to the expanded node", palette::kHighlight});
   if (refined) {  // (appended piece by piece: GCC 12 warns of a false -Wrestrict otherwise)
