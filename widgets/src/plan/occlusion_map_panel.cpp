@@ -13,6 +13,7 @@
 #include <vtkUnsignedCharArray.h>
 
 #include <algorithm>
+#include <array>
 
 #include "colored_quads.h"
 #include "vtp/geometry/frustum_cut.h"
@@ -72,10 +73,12 @@ void PlanView::Impl::drawOcclusionMap(const SmoothingRecord::Step* current, int 
   colors->SetName("rgb");
   const double h = om.texelSize() * 0.5;
   const Vec3 lift = om.disk().normal * (h * 0.05);
+  std::array<std::size_t, 4> ofState{};  // texels drawn per state (the legend names these)
   for (int j = 0; j < om.texels(); ++j)
     for (int i = 0; i < om.texels(); ++i) {
       const TexelState st = om.state(i, j);
       if (st == TexelState::Outside) continue;
+      ++ofState[static_cast<std::size_t>(st)];
       const MapPoint c{(i + 0.5) * 2.0 * h - om.disk().radius,
                        (j + 0.5) * 2.0 * h - om.disk().radius};
       vtkIdType ids[4];
@@ -225,10 +228,15 @@ void PlanView::Impl::drawOcclusionMap(const SmoothingRecord::Step* current, int 
       Color color;
       const char* text;
     };
-    // The texels' kinds always; the lines and markers only where drawn.
-    std::vector<Row> rows = {{0, kTexelVisible, "visible texel"},
-                             {0, kTexelStatic, "blocked by geometry"},
-                             {0, kTexelFrustum, "in a frustum"}};
+    // The texels' kinds, the lines and the markers where drawn (the legend said "in a frustum"
+    // beside a map no frustum cuts).
+    std::vector<Row> rows;
+    if (ofState[static_cast<std::size_t>(TexelState::Visible)] > 0)
+      rows.push_back({0, kTexelVisible, "visible texel"});
+    if (ofState[static_cast<std::size_t>(TexelState::Static)] > 0)
+      rows.push_back({0, kTexelStatic, "blocked by geometry"});
+    if (ofState[static_cast<std::size_t>(TexelState::Frustum)] > 0)
+      rows.push_back({0, kTexelFrustum, "in a frustum"});
     if (ll->GetNumberOfCells() > 0) rows.push_back({1, kConic, "frustum cut (conic)"});
     if (candidates) rows.push_back({2, kEnds, "candidate"});
     if (chosen) rows.push_back({2, palette::kHighlight, "chosen point"});
