@@ -244,3 +244,55 @@ TEST(RoadmapView, AGivenViewKeepsItsWidthInAPortraitWindow) {
 
 }  // namespace
 }  // namespace vtp
+
+namespace vtp {
+namespace {
+
+// A scene that fills the view covers every place the legend can take as much as any other,
+// so the legend kept its first place, the top right, over whatever stood there: rooms' goal
+// under the colour bar. With the goal among the frame's marks it goes where no mark is, and
+// without it the test would show nothing (the legend stays on the mark).
+TEST(ViewOverlay, TheLegendLeavesTheMarksInSight) {
+  vtkNew<vtkRenderWindow> window;
+  window->SetOffScreenRendering(1);
+  window->SetMultiSamples(0);
+  window->SetSize(800, 600);
+  vtkNew<vtkRenderer> ren;
+  window->AddRenderer(ren);
+  ren->GetActiveCamera()->SetPosition(0.0, 0.0, 10.0);
+  ren->GetActiveCamera()->SetFocalPoint(0.0, 0.0, 0.0);
+  ren->GetActiveCamera()->SetViewAngle(30.0);
+  ren->ResetCameraClippingRange(-20, 20, -20, 20, -20, 20);
+  ViewOverlay overlay;
+  overlay.attach(ren);
+  overlay.setLegend({{"focus", rgb(0xCC79A7)},
+                     {"start, goal", rgb(0xF2F2F2)},
+                     {"obstacles", rgb(0xD55E00)},
+                     {"coarse path", rgb(0xF0F0F0)}});
+  overlay.legend->SetVisibility(true);
+  window->Render();
+  ViewOverlay::Frame frame;
+  Aabb all;
+  all.extend({-20, -20, -1});
+  all.extend({20, 20, 1});
+  frame.scene = corners(all);      // beyond the view on every side
+  const Vec3 goal{3.0, 2.2, 0.0};  // near the top right corner (about 736, 546)
+  ren->SetWorldPoint(goal.x, goal.y, goal.z, 1.0);
+  ren->WorldToDisplay();
+  const double gx = ren->GetDisplayPoint()[0], gy = ren->GetDisplayPoint()[1];
+  ASSERT_GT(gx, 600.0);
+  ASSERT_GT(gy, 450.0);
+  const OverlayRect at{gx - 2, gy - 2, gx + 2, gy + 2};
+  overlay.layout(ren, frame);
+  ASSERT_FALSE(overlay.legendRect().empty());
+  EXPECT_TRUE(overlay.legendRect().meets(at)) << "the legend is not on the goal without marks";
+  frame.marks = {goal};
+  overlay.layout(ren, frame);
+  EXPECT_FALSE(overlay.legendRect().meets(at))
+      << "the legend on the goal at " << gx << ", " << gy << ": x " << overlay.legendRect().x0
+      << "-" << overlay.legendRect().x1 << ", y " << overlay.legendRect().y0 << "-"
+      << overlay.legendRect().y1;
+}
+
+}  // namespace
+}  // namespace vtp
