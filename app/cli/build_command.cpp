@@ -30,6 +30,8 @@ int runBuild(const BuildOptions& o, std::ostream& out, std::ostream& err) {
     requireOutputPath(o.outPath, "--out", source.files);
     // Somebody else's file is not overwritten (as `vtp plan --cache` refuses it).
     refuseForeignFile(o.outPath, "--out");
+    // Before anything that can fail on a scene on its side (its free space, its scale).
+    if (!source.note.empty()) err << "vtp build: note: " << source.note << '\n';
     if (!(o.scale > 0.0) || !std::isfinite(o.scale)) throw InputError("--scale must be > 0");
     if (o.scale != 1.0) {
       for (Vec3& v : source.mesh.vertices)
@@ -73,7 +75,6 @@ int runBuild(const BuildOptions& o, std::ostream& out, std::ostream& err) {
     const double rc = recipe.cameraRadius;
     const int visibilityRays = recipe.visibilityRays;
     const std::optional<SceneScale>& scale = recipe.scale;
-    if (!source.note.empty()) err << "vtp build: note: " << source.note << '\n';
     if (!o.json) {
       out << "scene: " << source.description << '\n';
       if (scale)

@@ -24,8 +24,9 @@ Roadmap obtainRoadmap(const Scenario& s, const TriangleMesh& mesh, const RayScen
                       const PlanOptions& o, std::ostream& err, std::string& loadedFrom);
 
 // Throws InputError when `path` holds a file that is not a roadmap file (or one of a newer
-// vtp): somebody else's, which `option` (e.g. "--out") must not overwrite. Reads the file's
-// first bytes only; an absent or empty file passes.
+// vtp): somebody else's, which `option` (e.g. "--out") must not overwrite. Reads at most the
+// file's first MiB (a roadmap that small is decoded whole); an absent or empty file passes.
+// Checked before the build: a file made during it is replaced (the build's own output).
 void refuseForeignFile(const std::string& path, const std::string& option);
 
 // The first sphere whose usable ball would let a camera of the roadmap's radius closer to

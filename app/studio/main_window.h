@@ -106,7 +106,8 @@ class MainWindow : public QMainWindow {
   void setStep(int step);
   int step() const;
   // The step a plan stage shows when its next plan arrives, once (--step N at start-up: the
-  // plan is computed after the window opens, and a new plan showed its stage's end).
+  // plan is computed after the window opens, and a new plan showed its stage's end). Call it
+  // after setStage: a change of stage forgets it.
   void setStepOfNextPlan(int step) { stepOfNextPlan_ = step; }
 
   // Stages: "predicate", a roadmap stage or a plan stage (SPEC 7 names).

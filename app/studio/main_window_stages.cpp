@@ -90,6 +90,7 @@ void MainWindow::setStage(const QString& name) {
     showError("Stage", "unknown stage \"" + name + "\"");
     return;
   }
+  stepOfNextPlan_.reset();  // a step given at start-up was for the stage given with it
   const bool toPredicate = name == "predicate";
   const auto planStage = planStageFromName(name.toStdString());
   if (compare_->active() && !planStage) setCompareMode(false);  // compare mode is for plan stages

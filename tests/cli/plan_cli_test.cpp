@@ -142,6 +142,28 @@ TEST(PlanCli, AFlightsCertificateCoversItsCoarsePath) {
   }
 }
 
+// A flight's camera keeps the camera radius from the obstacles where they are at each frame's
+// time: the spring cut a corner past a still ball the path went round (0.29998 m from it at
+// rc 0.3: "obstacle_hit ... an obstacle moved into the camera between replans", though it
+// never moved; the flight's guard knew only the geometry). Found by the review of stop 31.
+TEST(PlanCli, AFlightsCameraKeepsClearOfAStillObstacle) {
+  const std::string dir = freshTempDir("plan_cli_flight_still");
+  nlohmann::json j = nlohmann::json::parse(readText(VTP_SCENARIOS_DIR "/maze.json"));
+  j.erase("expect");
+  j["obstacles"].push_back({{"center", {1.8881869829798292, 1.3586758995499677, 3.692502624113776}},
+                            {"radius", 0.25},
+                            {"velocity", {0, 0, 0}}});
+  const std::string file = dir + "/still.json";
+  writeText(file, j.dump(2));
+  const ProcessResult r = runVtp({"plan", file, "--json", "--cache", dir + "/maze.vtpmap", "--time",
+                                  "10", "--strategy", "segment"});
+  EXPECT_EQ(r.exitCode, 0) << r.out << r.err;
+  const nlohmann::json out = nlohmann::json::parse(r.out);
+  EXPECT_EQ(out["status"], "ok") << out["reason"];
+  ASSERT_TRUE(out["certificate"].is_object()) << r.out;
+  EXPECT_GE(out["certificate"]["clearance_obstacles"].get<double>(), 0.3) << out["certificate"];
+}
+
 TEST(PlanCli, TrajectoryCsvAndAFlightWithAMovingObstacle) {
   const std::string dir = freshTempDir("plan_cli_flight");
   const std::string file = scenario(dir, "moving", [](nlohmann::json& j) {
@@ -292,10 +314,12 @@ TEST(PlanCli, CheckKeepsTheExitCodeOfAFailedPlan) {
   const std::string dir = freshTempDir("plan_cli_check_fail");
   const auto edit = [](const char* status) {
     return [status](nlohmann::json& j) {
+      // A ball at 4 m/s onto where the camera is a sixth of a second later: faster than
+      // the replans (5 Hz) can dodge. (The flight this test had hit a still ball the camera's
+      // guard did not know of; the guard keeps clear of it now.)
       j["obstacles"] = nlohmann::json::parse(R"([
-        {"center": [5.3, 1.2, 7.5], "radius": 0.4, "velocity": [0.2, 0, 0]},
-        {"center": [8, 1.2, 8], "radius": 0.4,
-         "keyframes": [{"t": 0, "center": [8, 1.2, 8]}, {"t": 5, "center": [8, 1.2, 3]}]}])");
+        {"center": [0.9917021044112092, 1.1990645498522243, 1.6639024378149694],
+         "radius": 0.3, "velocity": [4, 0, 0]}])");
       j["expect"] = {{"roadmap.spheres", {{"at_most", 400}}}};
       if (status != nullptr) j["expect"]["status"] = status;
     };

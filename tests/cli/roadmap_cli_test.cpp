@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <regex>
+#include <tuple>
 
 #include <csignal>
 #include <cstdio>
@@ -408,6 +409,31 @@ TEST(RoadmapCli, AFloorPlanOnItsSideIsNoted) {
   EXPECT_NE(r.err.find("note: the scene is 56.1 tall along its up axis (y"), std::string::npos)
       << r.err;
   EXPECT_NE(r.err.find("\"up\": \"z\""), std::string::npos) << r.err;
+  // Boxes as OBJ files: a plan on its side either way round is noted; a tower, a single wall
+  // and a plan lying flat are not (the first rule missed the plan 100 x 50 x 3 and called the
+  // tower a floor plan, the review of stop 31).
+  const std::string tmp = freshTempDir("up_axis_boxes");
+  const auto box = [&](const std::string& name, double x, double y, double z) {
+    std::string obj;
+    for (int k = 0; k < 8; ++k)
+      obj += "v " + std::to_string((k & 1) ? x : 0.0) + " " + std::to_string((k & 2) ? y : 0.0) +
+             " " + std::to_string((k & 4) ? z : 0.0) + "\n";
+    obj += "f 1 3 4 2\nf 5 6 8 7\nf 1 2 6 5\nf 3 7 8 4\nf 1 5 7 3\nf 2 4 8 6\n";
+    writeText(tmp + "/" + name + ".obj", obj);
+    return tmp + "/" + name + ".obj";
+  };
+  for (const auto& [name, x, y, z, noted] :
+       std::vector<std::tuple<std::string, double, double, double, bool>>{
+           {"plan_y_long", 50, 100, 3, true},
+           {"plan_x_long", 100, 50, 3, true},
+           {"plan_x_thin", 3, 60, 40, true},
+           {"tower", 10, 100, 10, false},
+           {"wall", 100, 3, 0.2, false},
+           {"flat_plan", 100, 3, 50, false}}) {
+    r = runVtp({"build", box(name, x, y, z), "--out", out, "--max-spheres", "10"});
+    EXPECT_EQ(r.err.find("note: the scene is") != std::string::npos, noted)
+        << name << ": " << r.err;
+  }
   for (const char* scene : {"willowgarage_office.dae", "cafe.dae", "truss_bridge.dae",
                             "small_house_walls.dae", "parking_garage.dae"}) {
     r = runVtp(args({"build", dir + "/" + scene, "--out", out, "--max-spheres", "50"}, quick));

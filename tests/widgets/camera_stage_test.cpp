@@ -100,6 +100,7 @@ TEST(CameraStage, TheFocusIsAMarkInTheCameraViewAndAShortFlightIsNamed) {
   // inset and more); its mark of fixed size in pixels takes a few pixels.
   EXPECT_LT(most, 0.01) << "frame " << at << ": the focus covers " << most * 100
                         << " % of the camera view";
+  EXPECT_GT(most, 0.0) << "the focus's mark is never seen";
   view.setStep(view.lastStep());
   EXPECT_EQ(view.stepText().find("from the goal"), std::string::npos) << view.stepText();
   // Frames that stop early: the step line says how far from the goal the camera ends.
@@ -109,8 +110,7 @@ TEST(CameraStage, TheFocusIsAMarkInTheCameraViewAndAShortFlightIsNamed) {
   const double away = distance(plan->frames.back().position, q.goal);
   ASSERT_GT(away, 2.0 * q.cameraRadius);
   EXPECT_NE(view.stepText().find("the camera ends"), std::string::npos) << view.stepText();
-  EXPECT_NE(view.stepText().find("from the goal: the transition is too short"), std::string::npos)
-      << view.stepText();
+  EXPECT_NE(view.stepText().find("from the goal, not at it"), std::string::npos) << view.stepText();
   std::filesystem::remove(png);
 }
 

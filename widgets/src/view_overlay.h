@@ -79,9 +79,10 @@ class ViewOverlay {
     std::vector<Vec3> scene;
     // Display rectangles they must not cover at all (an inset view, a timeline).
     std::vector<OverlayRect> keepClear;
-    // Points they should leave in sight with their labels (the query's start, goal and
-    // focus): a place that covers fewer of them wins over any area of the scene (the colour
-    // bar sat on rooms' goal in the view its scenario gives).
+    // Points they should leave in sight with their labels (the plan view's: the query's
+    // start, goal, focus and obstacles' centres at time 0): a place that covers fewer of them
+    // wins over any area of the scene (the colour bar sat on rooms' goal in the view its
+    // scenario gave).
     std::vector<Vec3> marks;
     double captionLift = 0.0;     // pixels below the caption: an inset under it
     double barWidth = 110.0;      // designed width of the colour bar (times the text scale)

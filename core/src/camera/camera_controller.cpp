@@ -69,24 +69,40 @@ Vec3 guardedMove(const MotionValidator& v, const std::vector<Vec3>& path, double
   if (snapped != nullptr) *snapped = true;
   if (path.empty()) return from;
   const std::vector<double> cum = cumulative(path);
-  // The candidates, furthest along the path first: the target, the vertices it passed, the
-  // target's last place, and also the path's point closest to the camera and the vertices
-  // from there on. Without those, a camera that no straight move could bring back into the
-  // target's window (behind a corner it had cut, the target gone on) stayed where it was
-  // for every later frame. A camera on the path always reaches its next vertex (the path's
-  // own segment), so it then catches up a vertex a frame at least.
-  const double closest = arcLengthOfClosestPoint(path, from);
-  const double low = std::min(s0, closest);
-  std::vector<double> arcs{s1, s0, closest};
+  // The candidates, furthest along the path first: the target, the vertices it passed, and
+  // the target's last place; then, when none of those is in straight reach, the path's point
+  // closest to the camera and the few vertices after it. Without those, a camera that no
+  // straight move could bring back into the target's window (behind a corner it had cut, the
+  // target gone on) stayed where it was for every later frame. A camera on the path always
+  // reaches its next vertex (the path's own segment), so it then catches up a vertex a frame
+  // at least. At most kAhead vertices after the closest point are tried: a camera far behind
+  // on a path of thousands of vertices tested them all, every frame.
+  constexpr std::size_t kAhead = 8;
+  const auto tryArcs = [&](std::vector<double>& arcs, Vec3& out) {
+    std::sort(arcs.begin(), arcs.end(), std::greater<>());
+    arcs.erase(std::unique(arcs.begin(), arcs.end()), arcs.end());
+    for (const double s : arcs) {
+      const Vec3 c = pointAt(path, cum, s);
+      if (valid(from, c)) {
+        out = c;
+        return true;
+      }
+    }
+    return false;
+  };
+  Vec3 to2;
+  std::vector<double> arcs{s1};
   for (std::size_t i = 0; i < path.size(); ++i)
-    if (cum[i] > low && cum[i] < s1) arcs.push_back(cum[i]);
-  std::sort(arcs.begin(), arcs.end(), std::greater<>());
-  arcs.erase(std::unique(arcs.begin(), arcs.end()), arcs.end());
-  for (const double s : arcs) {
-    if (s > s1) continue;  // (the closest point beyond the target: not ahead of it)
-    const Vec3 c = pointAt(path, cum, s);
-    if (valid(from, c)) return c;
-  }
+    if (cum[i] > s0 && cum[i] < s1) arcs.push_back(cum[i]);
+  if (s0 <= s1) arcs.push_back(s0);
+  if (tryArcs(arcs, to2)) return to2;
+  const double closest = arcLengthOfClosestPoint(path, from);
+  if (!(closest <= s1)) return from;  // (not ahead of the target)
+  arcs = {closest};
+  const auto next = std::upper_bound(cum.begin(), cum.end(), closest);
+  for (auto it = next; it != cum.end() && *it < s1 && arcs.size() <= kAhead; ++it)
+    arcs.push_back(*it);
+  if (tryArcs(arcs, to2)) return to2;
   return from;
 }
 

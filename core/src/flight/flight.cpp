@@ -116,11 +116,13 @@ FlightResult fly(const Planner& planner, const Query& query, const std::vector<O
         position = next + e;
         velocity = carrotVelocity + ev;
         // The clearance guard of camera_controller.h: no spring move that loses rc (back
-        // onto the current leg, which starts where the last replan did).
+        // onto the current leg, which starts where the last replan did), from the geometry
+        // nor from the obstacles where they are at the frame's time (without them a spring
+        // cutting a corner met an obstacle that never moved: "obstacle_hit").
         if (out.started) {
           bool snapped = false;
-          position =
-              guardedMove(validator, leg.path, 0.0, carrotArc(t), before, position, &snapped);
+          position = guardedMove(validator, leg.path, 0.0, carrotArc(t), before, position, &snapped,
+                                 obstaclesAt(obstacles, t));
           if (snapped) velocity = carrotVelocity;
         }
       } else {

@@ -87,7 +87,10 @@ PlanVerdict certifyPlan(const MotionValidator& validator, std::span<const PlanPa
     v.clearanceObstacles = std::min(v.clearanceObstacles, c.clearanceObstacles);
     if (c.certified() || v.status == PlanVerdict::Status::InternalError) continue;
     const bool obstacle = c.verdict == PathCertificate::Verdict::Obstacle;
-    if (!obstacle || (conservative && !flight)) {
+    // A part without times was planned at one time (a flight's first coarse path too): there
+    // a conservative strategy's path meeting an obstacle is a bug, whatever follows.
+    const bool atOneTime = !flight || part.times.empty();
+    if (!obstacle || (conservative && atOneTime)) {
       v.status = PlanVerdict::Status::InternalError;
       v.reason = std::string("internal error: the ") + part.what +
                  " failed its certification: " + c.message +
@@ -95,8 +98,8 @@ PlanVerdict certifyPlan(const MotionValidator& validator, std::span<const PlanPa
     } else if (v.status == PlanVerdict::Status::Ok) {
       v.status = PlanVerdict::Status::ObstacleHit;
       v.reason = std::string("the ") + part.what + " meets an obstacle: " + c.message +
-                 (flight ? " (an obstacle moved into the camera between replans)"
-                         : " (strategy " + strategyName + " is not conservative; hull is)");
+                 (!atOneTime ? " (an obstacle moved into the camera between replans)"
+                             : " (strategy " + strategyName + " is not conservative; hull is)");
     }
   }
   return v;

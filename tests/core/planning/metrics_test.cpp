@@ -132,9 +132,17 @@ TEST(CertifyPlan, VerdictsNameTheCauseWithTheNumbers) {
   const PlanVerdict thesis = certifyPlan(validator, {&part, 1}, onPath, false, false, "thesis");
   EXPECT_EQ(thesis.status, PlanVerdict::Status::ObstacleHit);
   EXPECT_NE(thesis.reason.find("thesis is not conservative"), std::string::npos) << thesis.reason;
-  const PlanVerdict flight = certifyPlan(validator, {&part, 1}, onPath, true, true, "hull");
+  // A flight's frames (times per vertex): the obstacles move between replans.
+  const std::vector<double> times = {0.0, 1.0};
+  const PlanPart frames{"flight", clear, times};
+  const PlanVerdict flight = certifyPlan(validator, {&frames, 1}, onPath, true, true, "hull");
   EXPECT_EQ(flight.status, PlanVerdict::Status::ObstacleHit);
   EXPECT_NE(flight.reason.find("between replans"), std::string::npos) << flight.reason;
+  // A flight's first coarse path (no times: planned at time 0) is judged as a plan at one
+  // time: for hull a bug (it said "an obstacle moved into the camera between replans").
+  const PlanVerdict first = certifyPlan(validator, {&part, 1}, onPath, true, true, "hull");
+  EXPECT_EQ(first.status, PlanVerdict::Status::InternalError) << first.reason;
+  EXPECT_EQ(first.reason.find("between replans"), std::string::npos) << first.reason;
 
   const std::vector<Vec3> grazing = {{-2, 1.05, 0}, {2, 1.05, 0}};  // 0.05 from the box
   const PlanPart wall{"coarse path", grazing, {}};

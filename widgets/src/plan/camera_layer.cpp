@@ -132,7 +132,7 @@ void PlanView::Impl::drawCamera() {
   const double short_ = distance(frames.back().position, plan->query.goal);
   if (short_ > std::max(plan->query.cameraRadius, 1e-9 * plan->lengthUnit))
     stepLine += "  (the camera ends " + fixed(short_, lengthDecimals(2, plan->lengthUnit)) + " " +
-                lengthUnitName(plan->lengthUnit) + " from the goal: the transition is too short)";
+                lengthUnitName(plan->lengthUnit) + " from the goal, not at it)";
 }
 
 // A point drawn the same size in pixels however near the camera is: the focus in the

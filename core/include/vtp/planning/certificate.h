@@ -51,9 +51,9 @@ struct PlanVerdict {
 };
 
 // Certifies every part. A static or domain failure is InternalError (a bug); an obstacle
-// failure is InternalError for a conservative plan at one time (hull, not a flight) and
-// ObstacleHit otherwise (the reason says why: a cheaper strategy or an obstacle that moved
-// between replans).
+// failure is InternalError for a conservative plan at one time (hull; in a flight, the parts
+// without times, planned at time 0) and ObstacleHit otherwise (the reason says why: a
+// cheaper strategy or an obstacle that moved between replans).
 PlanVerdict certifyPlan(const MotionValidator& validator, std::span<const PlanPart> parts,
                         const std::vector<Obstacle>& obstacles, bool conservative, bool flight,
                         const std::string& strategyName, double lengthUnit = 1.0);
