@@ -125,6 +125,13 @@ class PlanGuiTest : public QObject {
   }
   // Waits until the newest request's plan is shown.
   void waitForPlan();
+  // Replaces a field's text by typing, then Enter (real key events).
+  static void typeInto(QAbstractSpinBox* box, const QString& text) {
+    box->setFocus();
+    box->selectAll();
+    QTest::keyClicks(box, text);
+    QTest::keyClick(box, Qt::Key_Enter);
+  }
   QString clippedTexts() const;
   // The renderers drawn in the view's bottom-left inset (the camera stage's camera view).
   std::vector<vtkRenderer*> insetRenderers() const {
@@ -480,12 +487,7 @@ void PlanGuiTest::cameraRadiusAboveTheRoadmapsOffersARebuild() {
   const double before = pc->query().cameraRadius;
   QVERIFY(before <= built);
   auto* radius = child<QDoubleSpinBox>("plan.cameraRadius");
-  auto type = [&](const QString& text) {
-    radius->setFocus();
-    radius->selectAll();
-    QTest::keyClicks(radius, text);
-    QTest::keyClick(radius, Qt::Key_Enter);
-  };
+  auto type = [&](const QString& text) { typeInto(radius, text); };
   type(QString::number(built + 0.2, 'f', 2));
   QTRY_VERIFY(window_->lastError().contains("Rebuild the roadmap"));
   QVERIFY2(window_->lastError().contains(QString::number(built, 'g', 4)),
@@ -942,12 +944,7 @@ void PlanGuiTest::theStepGivenAtStartUpIsTheFirstPlansStep() {
   window_->stageBar()->setStage("smoothing");
   window_->setStepOfNextPlan(3);
   auto* alpha = child<QDoubleSpinBox>("plan.alpha");
-  auto type = [&](const QString& text) {
-    alpha->setFocus();
-    alpha->selectAll();
-    QTest::keyClicks(alpha, text);
-    QTest::keyClick(alpha, Qt::Key_Enter);
-  };
+  auto type = [&](const QString& text) { typeInto(alpha, text); };
   type("3");
   waitForPlan();
   QVERIFY(window_->planController()->view().lastStep() > 3);
