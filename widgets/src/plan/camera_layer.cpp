@@ -30,8 +30,9 @@ void PlanView::Impl::drawCamera() {
   const auto& frames = plan->cameraFrames();
   const bool flight = !plan->flightFrames.empty();
   cameraView->SetDraw(!frames.empty());
-  drawPolyline("smoothed path", plan->smoothed.points, kClosed, 0.8);
-  entries.push_back({"smoothed path", kClosed});
+  // White, the path the camera follows (grey, it was lost on the grey floor).
+  drawPolyline("smoothed path", plan->smoothed.points, kPath, 0.8);
+  entries.push_back({"smoothed path", kPath});
   if (frames.empty()) {
     stepLine = "no frames";
     return;

@@ -30,9 +30,10 @@ void PlanView::Impl::drawSmoothing() {
   for (const auto& d : rec.subdivisions)
     if (d.accepted && d.firstStep + d.calls <= n && &d != call)
       frozen.insert(frozen.end(), d.points.begin(), d.points.end());
-  drawPolyline("coarse path", rec.initial, kClosed, 0.8);
+  // The coarse path white, as in the cones stage (grey, it was lost on the grey floor).
+  drawPolyline("coarse path", rec.initial, kPath, 0.8);
   drawPolyline("smoothed path", path, palette::kHighlight, 2.0);
-  entries.push_back({"coarse path", kClosed});
+  entries.push_back({"coarse path", kPath});
   entries.push_back({"path after this step", palette::kHighlight});
   if (!frozen.empty()) {
     layers.addPoints("subDivide points", frozen, 1.2).color(kFrozen);
