@@ -12,6 +12,7 @@
 
 #include "vtp/geometry/segment.h"
 #include "vtp/scene/motion_validator.h"
+#include "vtp/scene/procedural.h"
 #include "vtp/scene/ray_scene.h"
 #include "vtp/scene/triangle_mesh.h"
 #include "vtp/support/splitmix.h"
@@ -237,27 +238,13 @@ TEST(Polyline, ArcLengthOfTheClosestPointAgreesWithDenseSampling) {
 namespace vtp {
 namespace {
 
-// An axis-aligned box's twelve triangles, appended to the mesh.
-void addBox(TriangleMesh& mesh, const Vec3& lo, const Vec3& hi) {
-  const auto base = static_cast<std::uint32_t>(mesh.vertices.size());
-  for (int k = 0; k < 8; ++k)
-    mesh.vertices.push_back({(k & 1) ? hi.x : lo.x, (k & 2) ? hi.y : lo.y, (k & 4) ? hi.z : lo.z});
-  const std::uint32_t faces[6][4] = {{0, 1, 3, 2}, {4, 6, 7, 5}, {0, 4, 5, 1},
-                                     {2, 3, 7, 6}, {0, 2, 6, 4}, {1, 5, 7, 3}};
-  for (const auto& f : faces) {
-    mesh.triangles.push_back({base + f[0], base + f[1], base + f[2]});
-    mesh.triangles.push_back({base + f[0], base + f[2], base + f[3]});
-  }
-}
-
 // The guard brings a camera the target has left behind a corner back onto the path: the
 // camera on the first leg, the target's window wholly on the second, a block filling the
 // inside of the corner. No straight move reaches the window (what the parking garage's
 // camera met: it stayed 2.6 s into a 5 s transition, 32 m short of the goal, for every
 // later frame); the corner's vertex, along the path's own segment, is reached.
 TEST(CameraGuard, ACameraLeftBehindACornerGoesOnAlongThePath) {
-  TriangleMesh mesh;
-  addBox(mesh, {0, 0.3, -1}, {3.7, 4, 1});
+  const TriangleMesh mesh = meshBoxUnion({SolidBox{{0, 0.3, -1}, {3.7, 4, 1}}});
   const RayScene scene(mesh);
   const MotionValidator validator(scene, Aabb{{-1, -1, -2}, {6, 6, 2}}, 0.05);
   const std::vector<Vec3> path{{0, 0, 0}, {4, 0, 0}, {4, 3, 0}};
@@ -276,10 +263,9 @@ TEST(CameraGuard, ACameraLeftBehindACornerGoesOnAlongThePath) {
 // The whole flight: a zigzag corridor of three corners flown in a second, so fast that the
 // spring cuts every corner; the guarded camera still arrives at the goal, every move certified.
 TEST(CameraGuard, AFastFlightRoundCornersArrives) {
-  TriangleMesh mesh;
-  addBox(mesh, {-1, 0.3, -1}, {3.7, 5, 1});
-  addBox(mesh, {4.3, -1, -1}, {9, 3.7, 1});
-  addBox(mesh, {4.3, 4.3, -1}, {7.7, 9, 1});
+  const TriangleMesh mesh =
+      meshBoxUnion({SolidBox{{-1, 0.3, -1}, {3.7, 5, 1}}, SolidBox{{4.3, -1, -1}, {9, 3.7, 1}},
+                    SolidBox{{4.3, 4.3, -1}, {7.7, 9, 1}}});
   const RayScene scene(mesh);
   const double rc = 0.05;
   const MotionValidator validator(scene, Aabb{{-2, -2, -2}, {10, 10, 2}}, rc);

@@ -130,9 +130,9 @@ void PlanView::Impl::drawCamera() {
                 " from the camera at frame " + std::to_string(fi);
   // A camera that ends short of the goal says so, as `vtp plan` does (the picture of the
   // last frame showed a camera halfway, and nothing said it never arrived).
-  const double short_ = distance(frames.back().position, plan->query.goal);
-  if (short_ > std::max(plan->query.cameraRadius, 1e-9 * plan->lengthUnit))
-    stepLine += "  (the camera ends " + fixed(short_, lengthDecimals(2, plan->lengthUnit)) + " " +
+  const double away = distance(frames.back().position, plan->query.goal);
+  if (away > std::max(plan->query.cameraRadius, 1e-9 * plan->lengthUnit))
+    stepLine += "  (the camera ends " + fixed(away, lengthDecimals(2, plan->lengthUnit)) + " " +
                 lengthUnitName(plan->lengthUnit) + " from the goal, not at it)";
 }
 
