@@ -4,7 +4,9 @@
 // cgal_distance.h) on every shared real scene and every procedural scene, at rc 0.1, 0.2
 // and 0.3, with and without obstacles, every strategy. With the hull strategy the paths also
 // keep rc from every obstacle; with the others the certificate (certificate.h) says when
-// they do not, and agrees with the oracle.
+// they do not, and agrees with the oracle. And the camera arrives: its last frame lies
+// within the camera radius of the goal (a guard that kept the camera clear by stopping it
+// behind a corner left it up to 52 m short on these scenes).
 
 #include <gtest/gtest.h>
 #include <limits>
@@ -178,6 +180,12 @@ void runContract(const ContractScene& cs, double rcMetres, int queries, Tally& t
     std::vector<Vec3> frames;
     for (const CameraFrame& f : followPath(sm.points, q.focus, cp))
       frames.push_back(f.position);
+    // The camera arrives: its last frame within the camera radius of the goal (what `vtp
+    // plan` reports as "reached_goal"), the default transition and settle time.
+    ASSERT_FALSE(frames.empty()) << where;
+    EXPECT_LE(distance(frames.back(), sm.points.back()), rc)
+        << "camera of " << where << " ends " << distance(frames.back(), sm.points.back())
+        << " from the goal (path length " << polylineLength(sm.points) << ")";
 
     const std::pair<const char*, const std::vector<Vec3>*> paths[] = {
         {"coarse", &coarse}, {"smoothed", &sm.points}, {"camera", &frames}};
