@@ -29,6 +29,7 @@ add_library(vtp_core
   src/scene/ply_checks.cpp
   src/scene/named_files.cpp
   src/scene/scene_loader.cpp
+  src/scene/up_axis_check.cpp
   src/scene/ray_scene.cpp
   src/scene/motion_validator.cpp
   src/scene/procedural.cpp

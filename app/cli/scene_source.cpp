@@ -8,6 +8,7 @@
 #include "vtp/io/predicate_json.h"
 #include "vtp/scene/procedural.h"
 #include "vtp/scene/scene_loader.h"
+#include "vtp/scene/up_axis_check.h"
 #include "vtp/support/file_paths.h"
 
 namespace vtp::cli {
@@ -95,22 +96,17 @@ SceneSource resolveScene(const std::string& arg) {
 }
 
 std::string upAxisNote(const Aabb& bounds, const std::string& file) {
-  if (bounds.empty()) return {};
-  const Vec3 e = bounds.size();
-  // A floor plan on its side: its real height (the thinner of x and z) far below both its
-  // real length and width (y and the other one); a tower or a single wall is not one.
-  const bool zThin = e.z <= e.x;
-  const double thin = zThin ? e.z : e.x, wide = zThin ? e.x : e.z;
-  if (!(thin > 0.0) || !(e.y >= 8.0 * thin) || !(wide >= 3.0 * thin) || !(e.y >= 0.5 * wide))
-    return {};
-  const char axis = zThin ? 'z' : 'x';
+  const std::optional<SidewaysPlan> plan = sidewaysFloorPlan(bounds);
+  if (!plan) return {};
+  const char* axis = axisName(plan->axis);
   std::error_code ec;
   const std::filesystem::path absolute = std::filesystem::absolute(file, ec);
   const nlohmann::json shown = ec ? file : absolute.string();  // quoted and escaped by dump()
   std::ostringstream m;
   m.precision(3);
-  m << "the scene is " << e.y << " tall along its up axis (y, as the file says or assimp assumes)"
-    << " and " << thin << " along " << axis << ": a floor plan standing on its side? If " << axis
+  m << "the scene is " << plan->height
+    << " tall along its up axis (y, as the file says or assimp assumes) and " << plan->thin
+    << " along " << axis << ": a floor plan standing on its side? If " << axis
     << " is its up axis, build from a scenario with \"scene\": {\"file\": " << shown.dump()
     << ", \"up\": \"" << axis << "\"}";
   return m.str();

@@ -27,11 +27,9 @@ struct SceneSource {
   std::string note;
 };
 
-// A note when a mesh looks like a floor plan standing on its side: far thinner along x or z
-// than along +Y (its up axis, as the file declares or assimp assumes) and the other one, as
-// when the file names the wrong up axis (hospital_floor1_walls.dae says Y_UP; its walls stand
-// along Z): the scenario option that turns it, with the mesh's absolute path. Empty for a
-// plausible scene (a tower, a single wall, a floor plan lying flat).
+// A note when a mesh looks like a floor plan standing on its side (vtp::sidewaysFloorPlan):
+// the scenario option that turns it, with the mesh's absolute path. Empty for a plausible
+// scene (a tower, a single wall, a floor plan lying flat).
 std::string upAxisNote(const Aabb& bounds, const std::string& file);
 
 // Throws InputError or SceneError with a message naming the argument.

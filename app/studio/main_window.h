@@ -117,6 +117,9 @@ class MainWindow : public QMainWindow {
   // Scenes, scenarios and roadmaps; on error a message box (or, when quiet, lastError())
   // and false. A new scene clears the roadmap and shows the `scene` stage.
   bool openSceneFile(const QString& path);
+  // The mesh opened again with the up axis the Roadmap dock's notice names (a floor plan
+  // standing on its side); false when there is none or it cannot be read.
+  bool turnSceneUp();
   bool openProceduralScene(const QString& name, std::uint64_t seed = 1);
   bool openScenarioFile(const QString& path);
   bool saveScenarioFile(const QString& path);

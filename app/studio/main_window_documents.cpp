@@ -20,6 +20,7 @@
 #include <vtkCamera.h>
 
 #include "document_controller.h"
+#include "length_field.h"
 #include "plan_controller.h"
 #include "plan_panel.h"
 #include "plan_runner.h"
@@ -134,6 +135,19 @@ bool MainWindow::loadDocument(SceneDocument opened, const QString& path) {
                                              : QString());
   roadmapPanel_->setSummary(
       QString("%1 triangles. Press Build to compute the roadmap.").arg(doc.mesh->triangles.size()));
+  if (doc.sideways) {
+    const QString unit = lengthUnitText(lengthUnit_), axis = axisName(doc.sideways->axis);
+    roadmapPanel_->setNotice(
+        QString("the scene is %1 %2 tall along y, the up axis, and %3 %2 along %4: a floor plan "
+                "standing on its side? (Its file names the wrong up axis or none.)")
+            .arg(doc.sideways->height, 0, 'g', 3)
+            .arg(unit)
+            .arg(doc.sideways->thin, 0, 'g', 3)
+            .arg(axis),
+        "Turn it: " + axis + " is up");
+  } else {
+    roadmapPanel_->setNotice({}, {});
+  }
   if (!path.isEmpty()) addRecent(path);
   setStage("scene");
   resetRoadmapCamera();
@@ -153,6 +167,23 @@ bool MainWindow::openSceneFile(const QString& path) {
     showError("Cannot open scene", QString::fromUtf8(e.what()));
     return false;
   }
+}
+
+bool MainWindow::turnSceneUp() {
+  const SceneDocument& doc = docs_->current();
+  if (!doc.sideways || doc.meshPath.empty()) return false;
+  LoadOptions load = doc.load;
+  load.up = doc.sideways->axis;
+  const QString path = QString::fromStdString(doc.meshPath), axis = axisName(*load.up);
+  try {
+    if (!loadDocument(meshDocument(doc.meshPath, load), path)) return false;
+  } catch (const std::exception& e) {
+    showError("Cannot open scene", QString::fromUtf8(e.what()));
+    return false;
+  }
+  statusBar()->showMessage("Opened " + QFileInfo(path).fileName() + " with " + axis +
+                           " up (File > Save scenario keeps it as \"up\": \"" + axis + "\")");
+  return true;
 }
 
 bool MainWindow::openProceduralScene(const QString& name, std::uint64_t seed) {

@@ -111,6 +111,7 @@ void MainWindow::buildRoadmapDocks() {
   roadmapDock_->setWidget(scrolling(roadmapPanel_));
   addDockWidget(Qt::LeftDockWidgetArea, roadmapDock_);
   connect(roadmapPanel_, &RoadmapPanel::buildRequested, this, [this] { startBuild(); });
+  connect(roadmapPanel_, &RoadmapPanel::noticeAccepted, this, [this] { turnSceneUp(); });
   connect(
       roadmapPanel_, &RoadmapPanel::settingsEdited, this,
       [this](const BuildSettings& before, const QString& field) {

@@ -88,13 +88,23 @@ RoadmapPanel::RoadmapPanel(QWidget* parent) : QWidget(parent) {
   description_->setObjectName("scenarioDescription");
   description_->setWordWrap(true);
   description_->setVisible(false);
+  notice_ = new QLabel(this);
+  notice_->setObjectName("upAxisNotice");
+  notice_->setWordWrap(true);
+  notice_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  noticeAction_ = new QPushButton(this);
+  noticeAction_->setObjectName("upAxisButton");
   auto* layout = new QVBoxLayout(this);
+  layout->addWidget(notice_);
+  layout->addWidget(noticeAction_);
   layout->addWidget(description_);
   layout->addLayout(form);
   layout->addWidget(build_);
   layout->addWidget(summary_);
   layout->addStretch(1);
   connect(build_, &QPushButton::clicked, this, &RoadmapPanel::buildRequested);
+  connect(noticeAction_, &QPushButton::clicked, this, &RoadmapPanel::noticeAccepted);
+  setNotice({}, {});
   auto edited = [this](const QString& field) {
     if (setting_) return;
     const BuildSettings before = shown_;
@@ -159,6 +169,13 @@ void RoadmapPanel::setBuilding(bool building) {
 void RoadmapPanel::setDescription(const QString& text) {
   description_->setText(text.isEmpty() ? QString() : "<i>" + text.toHtmlEscaped() + "</i>");
   description_->setVisible(!text.isEmpty());
+}
+
+void RoadmapPanel::setNotice(const QString& text, const QString& action) {
+  notice_->setText(text.isEmpty() ? QString() : "<b>Note:</b> " + text.toHtmlEscaped());
+  notice_->setVisible(!text.isEmpty());
+  noticeAction_->setText(action);
+  noticeAction_->setVisible(!text.isEmpty() && !action.isEmpty());
 }
 
 void RoadmapPanel::setSummary(const QString& text) {

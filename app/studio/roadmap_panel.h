@@ -32,9 +32,14 @@ class RoadmapPanel : public QWidget {
   void setSummary(const QString& text);
   // The scenario's description above the parameters (hidden when empty).
   void setDescription(const QString& text);
+  // A notice about the scene at the top ("upAxisNotice") with a button that acts on it
+  // ("upAxisButton", `action` its text; noticeAccepted when pressed); hidden when `text` is
+  // empty.
+  void setNotice(const QString& text, const QString& action);
 
  signals:
   void buildRequested();
+  void noticeAccepted();
   // The user changed `field` (its label, "r min"); `before` is the parameters before.
   void settingsEdited(const vtp::studio::BuildSettings& before, const QString& field);
 
@@ -49,6 +54,8 @@ class RoadmapPanel : public QWidget {
   QSpinBox* threads_;
   QPushButton* build_;
   QLabel* description_ = nullptr;
+  QLabel* notice_ = nullptr;
+  QPushButton* noticeAction_ = nullptr;
   QLabel* summary_;
   BuildSettings shown_;  // what the fields held after the last edit or setSettings
   // What setSettings was given: a default r_min (one that may be halved where the free

@@ -25,12 +25,14 @@ SceneDocument proceduralDocument(const std::string& generator, std::uint64_t see
   return d;
 }
 
-SceneDocument meshDocument(const std::string& path) {
+SceneDocument meshDocument(const std::string& path, const LoadOptions& load) {
   SceneDocument d;
-  d.mesh = std::make_shared<const TriangleMesh>(loadScene(path));
+  d.mesh = std::make_shared<const TriangleMesh>(loadScene(path, load));
   d.name = fs::path(path).filename().string();
   d.meshPath = path;
+  d.load = load;
   d.domain = d.mesh->bounds();
+  if (!load.up) d.sideways = sidewaysFloorPlan(d.domain);
   return d;
 }
 
@@ -83,7 +85,7 @@ Scenario scenarioOf(const SceneDocument& doc, const BuildSettings& settings) {
   } else {
     s.scene.file = doc.meshPath;
     s.scene.resolvedFile = doc.meshPath;
-    if (doc.scenario) s.scene.load = doc.scenario->scene.load;
+    s.scene.load = doc.scenario ? doc.scenario->scene.load : doc.load;
   }
   ScenarioBuild b;
   b.rMin = settings.sampler.rMin;

@@ -11,7 +11,9 @@
 #include "vtp/io/scenario.h"
 #include "vtp/roadmap/build_roadmap.h"
 #include "vtp/roadmap/roadmap.h"
+#include "vtp/scene/scene_loader.h"
 #include "vtp/scene/triangle_mesh.h"
+#include "vtp/scene/up_axis_check.h"
 #include "vtp/visibility/visibility_builder.h"
 
 namespace vtp::studio {
@@ -31,14 +33,18 @@ struct SceneDocument {
   bool domainFromScenario = false;
   std::optional<Scenario> scenario;  // when opened from a scenario file
   std::string scenarioPath;
-  std::string meshPath;   // when opened from a mesh file
+  std::string meshPath;  // when opened from a mesh file
+  LoadOptions load;      // a mesh file's (its up axis and scale; a scenario's are its own)
+  // A mesh file opened without an up axis that looks like a floor plan on its side
+  // (vtp::sidewaysFloorPlan): the window offers to turn it.
+  std::optional<SidewaysPlan> sideways;
   std::string generator;  // when procedural
   std::uint64_t seed = 1;
 };
 
 // Loaders; throw SceneError or InputError with a message naming the file.
 SceneDocument proceduralDocument(const std::string& generator, std::uint64_t seed = 1);
-SceneDocument meshDocument(const std::string& path);
+SceneDocument meshDocument(const std::string& path, const LoadOptions& load = {});
 SceneDocument scenarioDocument(const std::string& path);
 
 // The document's build settings by the rule `vtp build` and `vtp plan` follow

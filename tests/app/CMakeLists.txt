@@ -149,7 +149,8 @@ add_executable(vtp_roadmap_gui_test roadmap_gui_test.cpp)
 set_target_properties(vtp_roadmap_gui_test PROPERTIES AUTOMOC ON)
 target_link_libraries(vtp_roadmap_gui_test PRIVATE vtp_studio_lib Qt5::Test vtp_warnings)
 target_compile_definitions(vtp_roadmap_gui_test PRIVATE
-  VTP_HOSTILE_DIR="${PROJECT_SOURCE_DIR}/tests/cli/fixtures/hostile")
+  VTP_HOSTILE_DIR="${PROJECT_SOURCE_DIR}/tests/cli/fixtures/hostile"
+  VTP_SCENES_DIR="${PROJECT_SOURCE_DIR}/../shared/datasets/scenes")
 add_test(NAME gui.roadmap COMMAND vtp_roadmap_gui_test)
 set_tests_properties(gui.roadmap PROPERTIES LABELS gui TIMEOUT 300 RESOURCE_LOCK x_display_pointer
   ENVIRONMENT "VTP_DATASETS=${PROJECT_SOURCE_DIR}/datasets")

@@ -62,6 +62,7 @@ class RoadmapGuiTest : public QObject {
   void cameraPresetsFrameTheStage();
   void aBuildThatCannotStartSaysWhy();
   void roadmapParameterEditsUndoAndRedo();
+  void aFloorPlanOnItsSideIsTurnedByItsButton();
 
  private:
   QString scenario() const { return QDir(scenariosFolder()).filePath("maze-small.json"); }
@@ -517,6 +518,45 @@ void RoadmapGuiTest::scenarioRoundTrip() {
   QCOMPARE(child<QDoubleSpinBox>("param.rMin")->value(), 0.45);
   QVERIFY(window_->document().domainFromScenario);
   QCOMPARE(window_->document().generator, std::string("maze"));
+}
+
+// hospital_floor1_walls.dae says Y_UP, and its walls stand along Z: the Roadmap dock says so
+// and its button opens the mesh again with z up, which a saved scenario keeps.
+void RoadmapGuiTest::aFloorPlanOnItsSideIsTurnedByItsButton() {
+  auto* notice = child<QLabel>("upAxisNotice");
+  auto* turn = child<QPushButton>("upAxisButton");
+  QVERIFY(!notice->isVisible());  // the maze scenario
+  const QString hospital = QString(VTP_SCENES_DIR) + "/hospital_floor1_walls.dae";
+  QVERIFY2(window_->openSceneFile(hospital), qPrintable(window_->lastError()));
+  QVERIFY(notice->isVisible());
+  QVERIFY2(notice->text().contains("standing on its side") && notice->text().contains("along z"),
+           qPrintable(notice->text()));
+  QVERIFY(turn->isVisible());
+  QCOMPARE(turn->text(), QString("Turn it: z is up"));
+  const Vec3 before = window_->document().mesh->bounds().size();
+  QVERIFY2(before.y > 8.0 * before.z, qPrintable(QString::number(before.y)));
+  QTest::mouseClick(turn, Qt::LeftButton);
+  QVERIFY(window_->document().load.up == UpAxis::Z);
+  const Vec3 after = window_->document().mesh->bounds().size();
+  QVERIFY2(std::abs(after.y - before.z) < 1e-6 * before.y, qPrintable(QString::number(after.y)));
+  QVERIFY(!notice->isVisible());
+  QVERIFY(!turn->isVisible());
+  QVERIFY2(window_->statusBar()->currentMessage().contains("with z up"),
+           qPrintable(window_->statusBar()->currentMessage()));
+  // Saved and opened again: still z up, no notice.
+  QTemporaryDir dir;
+  const QString path = dir.filePath("turned.json");
+  QVERIFY2(window_->saveScenarioFile(path), qPrintable(window_->lastError()));
+  QFile f(path);
+  QVERIFY(f.open(QIODevice::ReadOnly));
+  QVERIFY2(f.readAll().contains("\"up\": \"z\""), qPrintable(path));
+  QVERIFY(window_->openProceduralScene("rooms"));
+  QVERIFY(window_->openScenarioFile(path));
+  QVERIFY(std::abs(window_->document().mesh->bounds().size().y - before.z) < 1e-6 * before.y);
+  QVERIFY(!notice->isVisible());
+  // A plan lying flat says nothing.
+  QVERIFY(window_->openSceneFile(QString(VTP_SCENES_DIR) + "/small_house_walls.dae"));
+  QVERIFY(!notice->isVisible());
 }
 
 int main(int argc, char** argv) {

@@ -110,10 +110,6 @@ json toJson(const Vec3& v) {
   return json::array({v.x, v.y, v.z});
 }
 
-const char* upName(UpAxis a) {
-  return a == UpAxis::X ? "x" : (a == UpAxis::Y ? "y" : "z");
-}
-
 ScenarioScene readScene(const Reader& r, const json& j, const std::string& baseDir) {
   const std::string path = "scene";
   r.object(j, path);
@@ -384,7 +380,7 @@ std::string toJson(const Scenario& s) {
   } else {
     json sc = {{"file", s.scene.file}};
     if (s.scene.load.scale != 1.0) sc["scale"] = s.scene.load.scale;
-    if (s.scene.load.up) sc["up"] = upName(*s.scene.load.up);
+    if (s.scene.load.up) sc["up"] = axisName(*s.scene.load.up);
     root["scene"] = sc;
   }
   if (s.roadmap.build) {

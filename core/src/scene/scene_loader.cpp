@@ -573,4 +573,8 @@ TriangleMesh loadScene(const std::string& path, const LoadOptions& options, Load
   }
 }
 
+const char* axisName(UpAxis axis) {
+  return axis == UpAxis::X ? "x" : (axis == UpAxis::Y ? "y" : "z");
+}
+
 }  // namespace vtp

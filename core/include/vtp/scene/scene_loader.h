@@ -39,6 +39,8 @@ class SceneError : public std::runtime_error {
 };
 
 enum class UpAxis { X, Y, Z };
+// "x", "y" or "z".
+const char* axisName(UpAxis axis);
 
 struct LoadOptions {
   double scale = 1.0;  // applied after the file's own unit
