@@ -94,6 +94,20 @@ int runBuild(const BuildOptions& o, std::ostream& out, std::ostream& err) {
       map = buildRoadmap(scene, source.mesh, params, rc, visibilityRays, o.threads, &progress,
                          &stats);
     }
+    // Again: a file that is not a roadmap may have been made there during the build (a
+    // 9-minute build replaced it). It is kept, and the roadmap goes beside it.
+    try {
+      refuseForeignFile(o.outPath, "--out");
+    } catch (const InputError& e) {
+      const std::string beside = o.outPath + ".new";
+      requireOutputPath(beside, "--out", source.files);
+      refuseForeignFile(beside, "--out");
+      if (!writeRoadmap(beside, map, false))
+        throw InputError(std::string(e.what()) + " (it appeared during the build; " +
+                         quotedPath(beside) + " appeared too: the roadmap was not written)");
+      throw InputError(std::string(e.what()) + " (it appeared during the build); the roadmap " +
+                       "was written to " + quotedPath(beside));
+    }
     writeRoadmap(o.outPath, map);
 
     if (o.json) {

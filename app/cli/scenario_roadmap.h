@@ -26,7 +26,7 @@ Roadmap obtainRoadmap(const Scenario& s, const TriangleMesh& mesh, const RayScen
 // Throws InputError when `path` holds a file that is not a roadmap file (or one of a newer
 // vtp): somebody else's, which `option` (e.g. "--out") must not overwrite. Reads at most the
 // file's first MiB (a roadmap that small is decoded whole); an absent or empty file passes.
-// Checked before the build: a file made during it is replaced (the build's own output).
+// `vtp build` checks before and after the build (a file made during it is kept).
 void refuseForeignFile(const std::string& path, const std::string& option);
 
 // The first sphere whose usable ball would let a camera of the roadmap's radius closer to

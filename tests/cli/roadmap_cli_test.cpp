@@ -472,5 +472,24 @@ TEST(RoadmapCli, ABuildIntoALogSaysHowFarItIs) {
   EXPECT_EQ(quiet.err.find("progress:"), std::string::npos) << quiet.err;
 }
 
+// A file that is not a roadmap, made at --out while the roadmap is built, is kept: the
+// roadmap goes beside it, and the exit code says that --out was not written (it was renamed
+// over: a user's CSV lost after the build).
+TEST(RoadmapCli, AFileMadeAtTheOutputDuringTheBuildIsKept) {
+  const std::string dir = freshTempDir("made_during_build");
+  const std::string out = dir + "/m.vtpmap";
+  // The build of the maze with its defaults takes seconds (its visibility table); the file
+  // appears 1 s in, after the check before the build.
+  const std::string prefix = "sh -c '(sleep 1; printf \"a,b\\n1,2\\n\" > " + out +
+                             ") & \"$0\" \"$@\"; code=$?; wait; exit $code' ";
+  const ProcessResult r = runVtpPrefixed(prefix, {"build", "maze", "--out", out, "--threads", "1"});
+  EXPECT_EQ(r.exitCode, 2) << r.err;
+  EXPECT_TRUE(readText(out) == "a,b\n1,2\n")
+      << "the CSV was replaced (it begins " << readText(out).substr(0, 8) << ")";
+  EXPECT_NE(r.err.find("not overwriting it"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("written to \"" + out + ".new\""), std::string::npos) << r.err;
+  EXPECT_EQ(readText(out + ".new").substr(0, 8), "VTPROADM");
+}
+
 }  // namespace
 }  // namespace vtp::test
