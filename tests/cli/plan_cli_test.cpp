@@ -164,6 +164,27 @@ TEST(PlanCli, AFlightsCameraKeepsClearOfAStillObstacle) {
   EXPECT_GE(out["certificate"]["clearance_obstacles"].get<double>(), 0.3) << out["certificate"];
 }
 
+// A flight's camera that fell behind the carrot's place at a replan, around a corner, went
+// on along the way the carrot came (it reached no point of the new leg in a straight move and
+// stayed there: maze-small, --time 2, frozen 2.4 m short from 1.37 s on, exit 0).
+TEST(PlanCli, AFlightsCameraLeftBehindAtAReplanArrives) {
+  const std::string dir = freshTempDir("plan_cli_flight_behind");
+  const std::string file = scenario(dir, "still");
+  for (const std::vector<std::string>& times : {std::vector<std::string>{"--time", "2"},
+                                                {"--time", "1.6"},
+                                                {"--time", "5", "--duration", "2"},
+                                                {"--time", "5", "--duration", "0.5"}}) {
+    std::vector<std::string> a = {"plan", file, "--json", "--cache", dir + "/maze.vtpmap"};
+    a.insert(a.end(), times.begin(), times.end());
+    const ProcessResult r = runVtp(a);
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const nlohmann::json j = nlohmann::json::parse(r.out);
+    EXPECT_TRUE(j["flight"]["reached_goal"].get<bool>())
+        << times[1] << (times.size() > 2 ? " --duration " + times[3] : std::string())
+        << ": the camera ends " << j["flight"]["end_to_goal"] << " from the goal";
+  }
+}
+
 TEST(PlanCli, TrajectoryCsvAndAFlightWithAMovingObstacle) {
   const std::string dir = freshTempDir("plan_cli_flight");
   const std::string file = scenario(dir, "moving", [](nlohmann::json& j) {

@@ -65,10 +65,15 @@ Vec3 guardedMove(const MotionValidator& v, const std::vector<Vec3>& path, double
     return true;
   };
   if (snapped != nullptr) *snapped = false;
-  if (valid(from, to)) return to;
-  if (snapped != nullptr) *snapped = true;
-  if (path.empty()) return from;
+  if (path.empty()) return valid(from, to) ? to : from;
   const std::vector<double> cum = cumulative(path);
+  // A spring move is taken only to where the target lies in straight reach: the next frame's
+  // window starts at this target (its s0), so the camera always has a way back onto the path.
+  // Without it a spring that had glided past a corner left the camera where neither the
+  // target's window nor the path's closest point could be reached, for good (the maze, a
+  // 0.5 s flight: 5.8 m short of the goal from 0.57 s on).
+  if (valid(from, to) && valid(to, pointAt(path, cum, s1))) return to;
+  if (snapped != nullptr) *snapped = true;
   // The candidates, furthest along the path first: the target, the vertices it passed, and
   // the target's last place; then, when none of those is in straight reach, the path's point
   // closest to the camera and the few vertices after it. Without those, a camera that no

@@ -27,6 +27,18 @@ struct Leg {
   double q0 = 0.0;  // ease progress when the leg started
 };
 
+// Appends to `trail` the part of `path` from arc length a to b (a <= b): its vertices
+// strictly between, then the point at b (the trail already ends at the point at a).
+void appendPiece(std::vector<Vec3>& trail, const std::vector<Vec3>& path, double a, double b) {
+  double walked = 0.0;
+  for (std::size_t i = 0; i + 1 < path.size(); ++i) {
+    walked += distance(path[i], path[i + 1]);
+    if (walked > a && walked < b) trail.push_back(path[i + 1]);
+  }
+  const Vec3 end = pointAtArcLength(path, b);
+  if (trail.empty() || !(trail.back() == end)) trail.push_back(end);
+}
+
 }  // namespace
 
 FlightResult fly(const Planner& planner, const Query& query, const std::vector<Obstacle>& obstacles,
@@ -41,6 +53,9 @@ FlightResult fly(const Planner& planner, const Query& query, const std::vector<O
   auto planLeg = [&](const Vec3& from, double t, Leg& leg, PlanResult* keep) {
     Query q = query;
     q.start = from;
+    // A replan starts at the carrot, on a path the planner returned (an attachment of the
+    // first plan's start included).
+    q.startInFreeSpace = q.startInFreeSpace || t > 0.0;
     q.obstacles = obstaclesAt(obstacles, t);
     PlanResult r = planner.plan(q);
     out.expanded += r.expanded;
@@ -88,6 +103,21 @@ FlightResult fly(const Planner& planner, const Query& query, const std::vector<O
   Vec3 position = query.start, velocity{};
   Vec3 carrot = query.start;
   double nextReplan = replanDt;
+  // The carrot's way so far, piece by piece of the legs it followed (each a certified
+  // path), and where the current leg begins on it: the guard takes the camera along it. With
+  // the current leg alone, a camera that had fallen behind the leg's start (the carrot's
+  // place at the last replan) around a corner could reach no point of it and stayed there
+  // for every later frame (maze-small, --time 2: frozen 2.4 m short, exit 0).
+  std::vector<Vec3> trail{query.start};
+  double legOnTrail = 0.0, trailLength = 0.0, consumed = 0.0;  // consumed: arc on the leg
+  auto extendTrail = [&](double arc) {
+    if (!(arc > consumed)) return;
+    const std::size_t from = trail.size() - 1;
+    appendPiece(trail, leg.path, consumed, arc);
+    for (std::size_t i = from; i + 1 < trail.size(); ++i)
+      trailLength += distance(trail[i], trail[i + 1]);
+    consumed = arc;
+  };
   const int frames = static_cast<int>(std::floor(params.playTime / frameDt + 1e-9));
   for (int k = 0; k <= frames; ++k) {
     const double t = k * frameDt;
@@ -97,10 +127,14 @@ FlightResult fly(const Planner& planner, const Query& query, const std::vector<O
         const Vec3 from = carrotAt(nextReplan);
         Leg fresh;
         ++out.replans;
-        if (planLeg(from, nextReplan, fresh, nullptr))
+        if (planLeg(from, nextReplan, fresh, nullptr)) {
+          extendTrail(carrotArc(nextReplan));
           leg = std::move(fresh);
-        else
+          legOnTrail = trailLength;
+          consumed = 0.0;
+        } else {
           ++out.failedReplans;
+        }
         nextReplan += replanDt;
       }
       const Vec3 next = carrotAt(t);
@@ -121,8 +155,10 @@ FlightResult fly(const Planner& planner, const Query& query, const std::vector<O
         // cutting a corner met an obstacle that never moved: "obstacle_hit").
         if (out.started) {
           bool snapped = false;
-          position = guardedMove(validator, leg.path, 0.0, carrotArc(t), before, position, &snapped,
-                                 obstaclesAt(obstacles, t));
+          const double previous = trailLength;  // the last frame's carrot (in straight reach)
+          extendTrail(carrotArc(t));
+          position = guardedMove(validator, trail, std::min(legOnTrail, previous), trailLength,
+                                 before, position, &snapped, obstaclesAt(obstacles, t));
           if (snapped) velocity = carrotVelocity;
         }
       } else {

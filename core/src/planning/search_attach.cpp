@@ -101,14 +101,21 @@ bool Search::validate() {
   }
   const RayScene& scene = impl_.scene;
   const double rc = q_.cameraRadius;
-  if (scene.inside(q_.focus)) {
+  // A point in a roadmap sphere is in free space: the sphere holds no geometry and its centre
+  // was sampled outside (SPEC 2.1), so the five rays' majority vote of RayScene::inside,
+  // which a mesh that is not closed can fool, is not asked there (on willowgarage_office it
+  // called a flight's carrot on its own smoothed path "inside geometry": the replan failed).
+  const auto inside = [&](const Vec3& p) {
+    return impl_.spheresContaining(p).empty() && scene.inside(p);
+  };
+  if (inside(q_.focus)) {
     fail(NoPathReason::FocusInsideGeometry, "focus " + pointText(q_.focus) + " is inside geometry");
     return false;
   }
   const std::pair<const char*, Vec3> ends[] = {{"start", q_.start}, {"goal", q_.goal}};
   for (const auto& [label, p] : ends) {
     const bool start = label == ends[0].first;
-    if (scene.inside(p)) {
+    if (!(start && q_.startInFreeSpace) && inside(p)) {
       fail(start ? NoPathReason::StartInsideGeometry : NoPathReason::GoalInsideGeometry,
            std::string(label) + " " + pointText(p) + " is inside geometry");
       return false;

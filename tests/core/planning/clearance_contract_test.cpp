@@ -107,28 +107,40 @@ struct Tally {
 };
 
 // One scene at one camera radius: `queries` seeded queries.
-void runContract(const ContractScene& cs, double rcMetres, int queries, Tally& tally) {
-  TriangleMesh mesh;
+// The scene's mesh; false (the test skipped) when its file is absent.
+bool contractMesh(const ContractScene& cs, TriangleMesh& mesh) {
   if (cs.file) {
     const std::string path = std::filesystem::path(cs.name).is_absolute()
                                  ? cs.name
                                  : std::string(VTP_SCENES_DIR) + "/" + cs.name;
-    if (!std::filesystem::exists(path)) GTEST_SKIP() << path << " is absent";
+    if (!std::filesystem::exists(path)) return false;
     mesh = loadScene(path);
   } else {
     mesh = makeProceduralScene(cs.name, 1);
   }
-  const RayScene scene(mesh);
-  const oracle::CgalClearance cgal(mesh);
-  // The defaults a user gets, at the scene's scale, a coarser coverage for the test's time.
+  return true;
+}
+
+// The defaults a user gets, at the scene's scale, a coarser coverage for the test's time.
+Roadmap contractRoadmap(const ContractScene& cs, const TriangleMesh& mesh, const RayScene& scene,
+                        double rc) {
   const SceneScale scale = measureSceneScale(scene, mesh.bounds());
   SamplerParams params;
   params.rMin = scale.rMin();
   params.rMax = scale.rMax();
   params.coverage = 0.8;
-  const double rc = rcMetres * scale.unit;
   const int rays = cs.file ? 0 : 4;  // a visibility table where it is affordable
-  const Roadmap map = buildRoadmap(scene, mesh, params, rc, rays, 2);
+  return buildRoadmap(scene, mesh, params, rc, rays, 2);
+}
+
+void runContract(const ContractScene& cs, double rcMetres, int queries, Tally& tally) {
+  TriangleMesh mesh;
+  if (!contractMesh(cs, mesh)) GTEST_SKIP() << cs.name << " is absent";
+  const RayScene scene(mesh);
+  const oracle::CgalClearance cgal(mesh);
+  const SceneScale scale = measureSceneScale(scene, mesh.bounds());
+  const double rc = rcMetres * scale.unit;
+  const Roadmap map = contractRoadmap(cs, mesh, scene, rc);
   ASSERT_FALSE(map.spheres.empty()) << cs.name;
   const Planner planner(map, scene);
   const double tolerance = 1e-9 * length(map.domain.size());
@@ -339,6 +351,119 @@ TEST(ClearanceContractFlight, MovingObstaclesKeepStaticClearance) {
   }
   EXPECT_GE(flown, 6);
 }
+
+// A point of a roadmap sphere is in free space (the sphere holds no geometry, its centre was
+// sampled outside), whatever the inside vote of RayScene::inside says there: five rays'
+// majority, which the open meshes of real scenes fool. Such a start or goal is planned from.
+TEST(ClearanceContractPoints, APointInARoadmapSphereIsNeverInsideGeometry) {
+  int fooled = 0;
+  for (const ContractScene& cs : contractScenes()) {
+    if (!cs.file) continue;
+    TriangleMesh mesh;
+    if (!contractMesh(cs, mesh)) continue;
+    const RayScene scene(mesh);
+    const SceneScale scale = measureSceneScale(scene, mesh.bounds());
+    const double rc = 0.2 * scale.unit;
+    const Roadmap map = contractRoadmap(cs, mesh, scene, rc);
+    const Planner planner(map, scene);
+    Rng rng(std::hash<std::string>{}(cs.name));
+    for (int k = 0; k < 4000; ++k) {
+      const Ball& b = map.spheres[rng.next() % map.spheres.size()];
+      Vec3 d{rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1)};
+      if (!(length(d) > 1e-3) || length(d) > 1.0) continue;
+      const Vec3 p = b.center + d * b.radius;
+      if (!scene.inside(p)) continue;
+      ++fooled;
+      Query q;
+      q.start = p;
+      q.goal = b.center;
+      q.focus = b.center;
+      q.cameraRadius = rc;
+      const PlanResult r = planner.plan(q);
+      EXPECT_NE(r.why, NoPathReason::StartInsideGeometry)
+          << cs.name << " point " << p.x << ", " << p.y << ", " << p.z << " of sphere centre "
+          << b.center.x << ", " << b.center.y << ", " << b.center.z << ": " << r.reason;
+      q.start = b.center;
+      q.goal = p;
+      EXPECT_NE(planner.plan(q).why, NoPathReason::GoalInsideGeometry) << cs.name;
+    }
+  }
+  std::cout << fooled << " points of roadmap spheres the inside vote calls inside\n";
+}
+
+// Flights on every scene, without obstacles and past still ones, transitions of 0.5 to 8 s:
+// the camera arrives (within rc of the goal, 3 s after the transition) and every frame
+// keeps rc (CGAL). A camera that fell behind the carrot's place at a replan, around a
+// corner, had stayed there for every later frame (maze-small, --time 2: 2.4 m short).
+class FlightContract : public ::testing::TestWithParam<int> {};
+
+TEST_P(FlightContract, TheCameraArrives) {
+  const ContractScene& cs = contractScenes()[static_cast<std::size_t>(GetParam())];
+  TriangleMesh mesh;
+  if (!contractMesh(cs, mesh)) GTEST_SKIP() << cs.name << " is absent";
+  const RayScene scene(mesh);
+  const oracle::CgalClearance cgal(mesh);
+  const SceneScale scale = measureSceneScale(scene, mesh.bounds());
+  const double rc = 0.2 * scale.unit;
+  const Roadmap map = contractRoadmap(cs, mesh, scene, rc);
+  ASSERT_FALSE(map.spheres.empty()) << cs.name;
+  const Planner planner(map, scene);
+  const double durations[] = {0.5, 1.5, 4.0, 8.0};
+  int flown = 0;
+  for (int k = 0; k < 8; ++k) {
+    const std::uint64_t seed =
+        std::hash<std::string>{}(cs.name) ^ (77u + static_cast<std::uint64_t>(k));
+    Rng rng(seed);
+    Query q;
+    q.start = queryPoint(scene, map, rc, rng);
+    q.goal = queryPoint(scene, map, rc, rng);
+    const long component = componentAt(map, q.start);
+    for (int tries = 0; tries < 50 && component >= 0 && componentAt(map, q.goal) != component;
+         ++tries)
+      q.goal = queryPoint(scene, map, rc, rng);
+    q.focus = queryPoint(scene, map, rc, rng);
+    q.alpha = 2.0;
+    q.cameraRadius = rc;
+    q.strategy = kAllStrategies[k % 5];
+    std::vector<Obstacle> still;
+    if (k % 2 == 1) {
+      for (int i = 0; i < 40 && still.size() < 2; ++i) {
+        const Ball b{lerp(q.start, q.goal, rng.uniform(0.2, 0.8)),
+                     rng.uniform(0.2, 0.5) * scale.unit};
+        const Ball grown = inflated(b, rc);
+        if (contains(grown, q.start) || contains(grown, q.goal) || contains(b, q.focus)) continue;
+        still.push_back(Obstacle{b, {}, {}});
+      }
+    }
+    FlightParams fp;
+    fp.duration = durations[k % 4];
+    fp.playTime = fp.duration + 3.0;
+    const FlightResult f = fly(planner, q, still, fp);
+    if (!f.started || f.failedReplans > 0) continue;
+    ++flown;
+    std::vector<Vec3> frames;
+    for (const CameraFrame& c : f.frames)
+      frames.push_back(c.position);
+    const std::string where = cs.name + " flight " + std::to_string(k) + " (" +
+                              std::to_string(still.size()) + " still obstacles, transition " +
+                              std::to_string(fp.duration) + " s) seed " + std::to_string(seed);
+    EXPECT_LE(distance(frames.back(), q.goal), rc)
+        << where << ": the camera ends " << distance(frames.back(), q.goal) << " from the goal";
+    const double c = cgal.polyline(frames, 2.0 * rc);
+    EXPECT_GE(c, rc - 1e-9 * length(map.domain.size())) << where << ": CGAL clearance " << c;
+    EXPECT_TRUE(inDomain(frames, map.domain)) << where;
+  }
+  EXPECT_GE(flown, 4) << cs.name;
+}
+
+INSTANTIATE_TEST_SUITE_P(AllScenes, FlightContract, ::testing::Range(0, 10),
+                         [](const ::testing::TestParamInfo<int>& p) {
+                           std::string n = contractScenes()[static_cast<std::size_t>(p.param)].name;
+                           std::string out;
+                           for (char c : n.substr(0, n.find('.')))
+                             if (std::isalnum(static_cast<unsigned char>(c))) out += c;
+                           return out;
+                         });
 
 }  // namespace
 }  // namespace vtp
