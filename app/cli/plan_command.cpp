@@ -387,18 +387,28 @@ int runPlan(const PlanOptions& o, std::ostream& out, std::ostream& err) {
         if (!cameraExtra.is_null() && !cameraExtra["reached_goal"].get<bool>())
           out << "camera: " << frames.size() << " frames; the camera ends "
               << shown(cameraExtra["end_to_goal"]) << ' ' << units
-              << " from the goal, not at it: the transition is too short for the camera to "
-                 "follow the path (give a longer --duration)\n";
+              << " from the goal, not at it, after its transition and 3 s of settling (a longer "
+                 "--duration gives it a slower target)\n";
         if (o.playTime) {
           out << "flight: " << flightExtra["replans"] << " replans ("
               << flightExtra["failed_replans"] << " without a path), " << frames.size()
               << " frames";
           if (flightExtra["reached_goal"].get<bool>())
             out << ", the camera at the goal\n";
-          else
+          else {
+            // What the run shows, not a guess: how long the camera had after the transition,
+            // and the replans that found no path.
+            const double settle = *o.playTime - o.duration.value_or(*o.playTime);
             out << "; the camera ends " << shown(flightExtra["end_to_goal"]) << ' ' << units
-                << " from the goal, not at it: the transition is too short for the camera to "
-                   "follow the path (give a longer --time or --duration)\n";
+                << " from the goal, not at it, " << fmtNumber(settle, 3)
+                << " s after its transition";
+            if (flightExtra["failed_replans"].get<int>() > 0)
+              out << " (" << flightExtra["failed_replans"] << " replans found no path: an obstacle "
+                  << "across the way?)";
+            if (settle < 1.0)
+              out << " (a --duration 1 s or more shorter than --time lets it settle)";
+            out << '\n';
+          }
         }
       }
       out << "search: " << expanded << " expansions";

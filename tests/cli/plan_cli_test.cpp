@@ -230,7 +230,9 @@ TEST(PlanCli, TrajectoryCsvAndAFlightWithAMovingObstacle) {
   EXPECT_FALSE(k["flight"]["reached_goal"].get<bool>()) << k["flight"];
   EXPECT_GT(k["flight"]["end_to_goal"].get<double>(), 0.3) << k["flight"];
   const ProcessResult text = runVtp({"plan", file, "--cache", dir + "/maze.vtpmap", "--time", "1"});
-  EXPECT_NE(text.out.find("m from the goal, not at it"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("m from the goal, not at it, 0 s after its transition"),
+            std::string::npos)
+      << text.out;
   // The same without a flight: the camera along the static path, its frames' end against
   // the goal (a --duration of 0.1 s ended 5 m short with "ok" and nothing said).
   const ProcessResult still = runVtp(
