@@ -438,6 +438,16 @@ int runPlan(const PlanOptions& o, std::ostream& out, std::ostream& err) {
       err << "vtp plan: note: the focus (" << fmtNumber(s.focus.x, 6) << ", "
           << fmtNumber(s.focus.y, 6) << ", " << fmtNumber(s.focus.z, 6)
           << ") is outside the roadmap's domain; the camera looks at it from inside the domain\n";
+    // A ball holding the focus casts no shadow (SPEC 3: a target's own bounding ball is no
+    // occluder), so the visibility can rise as such a ball moves onto the focus: said (the
+    // hostile campaign took it for a wrong result).
+    for (std::size_t k = 0; k < obstacles.size(); ++k)
+      if (contains(obstacles[k].at(0.0), s.focus)) {
+        err << "vtp plan: note: the focus lies inside obstacle " << k
+            << " (at time 0): a ball that holds the focus is taken for its own bounding ball "
+               "and casts no shadow (SPEC 3, visibility cones)\n";
+        break;
+      }
     if (exitCode == kExitInternal) err << "vtp plan: " << reason << '\n';
     if (o.check) {
       const int claims = checkClaims(s, j, o.scenario, err);

@@ -185,6 +185,27 @@ TEST(PlanCli, AFlightsCameraLeftBehindAtAReplanArrives) {
   }
 }
 
+// A ball that holds the focus casts no shadow (SPEC 3): the visibility then rises as the
+// ball moves onto the focus, which vtp plan says (the hostile campaign took it for a bug).
+TEST(PlanCli, AnObstacleHoldingTheFocusIsNamed) {
+  const std::string dir = freshTempDir("plan_cli_focus_ball");
+  const std::vector<double> focus =
+      nlohmann::json::parse(readText(VTP_SCENARIOS_DIR "/maze-small.json"))["focus"];
+  const std::string on = scenario(dir, "on", [&](nlohmann::json& j) {
+    j["obstacles"] = nlohmann::json::array({{{"center", focus}, {"radius", 0.5}}});
+  });
+  const ProcessResult r = runVtp({"plan", on, "--cache", dir + "/maze.vtpmap"});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.err.find("the focus lies inside obstacle 0"), std::string::npos) << r.err;
+  const std::string beside = scenario(dir, "beside", [&](nlohmann::json& j) {
+    j["obstacles"] = nlohmann::json::array(
+        {{{"center", {focus[0], focus[1], focus[2] + 0.6}}, {"radius", 0.5}}});
+  });
+  const ProcessResult b = runVtp({"plan", beside, "--cache", dir + "/maze.vtpmap"});
+  ASSERT_EQ(b.exitCode, 0) << b.err;
+  EXPECT_EQ(b.err.find("inside obstacle"), std::string::npos) << b.err;
+}
+
 TEST(PlanCli, TrajectoryCsvAndAFlightWithAMovingObstacle) {
   const std::string dir = freshTempDir("plan_cli_flight");
   const std::string file = scenario(dir, "moving", [](nlohmann::json& j) {
