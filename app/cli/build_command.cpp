@@ -1,5 +1,6 @@
 #include "build_command.h"
 
+#include <algorithm>
 #include <cmath>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -40,12 +41,22 @@ int runBuild(const BuildOptions& o, std::ostream& out, std::ostream& err) {
         source.domain = Aabb{source.domain->lo * o.scale, source.domain->hi * o.scale};
     }
     const Aabb bounds = source.mesh.bounds();
+    // The reader's smallest scene, after the scale too (a 4 m scene at --scale 1e-12 built
+    // balls of 1e-13, exit 0, where the same scale in a scenario was refused).
+    if (const Vec3 size = bounds.size(); !(std::max({size.x, size.y, size.z}) >= kMinSceneExtent)) {
+      std::ostringstream m;
+      m.precision(3);
+      m << "--scale " << o.scale << " makes the scene " << std::max({size.x, size.y, size.z})
+        << " units across, below the smallest of " << kMinSceneExtent
+        << " (user guide, \"Limits\")";
+      throw InputError(m.str());
+    }
     for (const double v :
          {bounds.lo.x, bounds.lo.y, bounds.lo.z, bounds.hi.x, bounds.hi.y, bounds.hi.z})
       if (!(std::abs(v) <= kMaxCoordinate)) {
         std::ostringstream m;
         m << "--scale " << o.scale << " puts the scene beyond the coordinate limit of 1e9 "
-          << "(README, \"Limits\")";
+          << "(user guide, \"Limits\")";
         throw InputError(m.str());
       }
     const RayScene scene(source.mesh);

@@ -284,6 +284,12 @@ TEST(HostileInput, NumbersBeyondTheLimitsAreRefusedByField) {
   const std::string out = dir + "/o.vtpmap";
   expectRefused(runVtp({"build", "gen:rooms:1", "--out", out, "--scale", "1e300"}),
                 {"--scale 1e+300", "limit of 1e9"}, "--scale");
+  // And below the smallest scene (a scenario's "scale" was refused, --scale built balls of
+  // 1e-13: the twelfth hostile campaign).
+  expectRefused(runVtp({"build", "gen:rooms:1", "--out", out, "--scale", "1e-12"}),
+                {"--scale 1e-12", "below the smallest of 1e-06"}, "--scale 1e-12");
+  expectRefused(runVtp({"build", "maze", "--out", out, "--scale", "1e-8"}),
+                {"--scale 1e-08", "below the smallest"}, "--scale 1e-8");
   expectRefused(runVtp({"build", "gen:rooms:1", "--out", out, "--camera-radius", "1e300"}),
                 {"--camera-radius"}, "--camera-radius");
   EXPECT_FALSE(std::filesystem::exists(out));

@@ -287,7 +287,8 @@ TriangleMesh importScene(const std::string& path, const LoadOptions& options, Lo
     std::ostringstream msg;
     msg.precision(3);
     msg << where << "the scene is " << extent << " units across, below the smallest of "
-        << kMinSceneExtent << " (user guide, \"Limits\"); scale it up with --scale";
+        << kMinSceneExtent << " (user guide, \"Limits\"); scale it up (vtp build --scale, or "
+        << "a scenario's \"scene\": {\"scale\": ...})";
     throw SceneError(msg.str());
   }
   if (report != nullptr) {
