@@ -491,5 +491,15 @@ TEST(RoadmapCli, AFileMadeAtTheOutputDuringTheBuildIsKept) {
   EXPECT_EQ(readText(out + ".new").substr(0, 8), "VTPROADM");
 }
 
+// A build stopped by a tiny rejection budget names the budget, and never advises a coverage
+// that --coverage refuses ("lower --coverage (e.g. 0)": the twelfth hostile campaign).
+TEST(RoadmapCli, ATinyRejectionBudgetIsNamedAndNoAdviceIsRefused) {
+  const std::string out = freshTempDir("tiny_budget") + "/m.vtpmap";
+  const ProcessResult r = runVtp({"build", "maze", "--out", out, "--rejection-budget", "1"});
+  expectRefused(r, {"raise --rejection-budget (the default is 20000)"}, "--rejection-budget 1");
+  EXPECT_EQ(r.err.find("e.g. 0)"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(out));
+}
+
 }  // namespace
 }  // namespace vtp::test

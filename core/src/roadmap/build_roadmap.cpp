@@ -106,10 +106,20 @@ Roadmap buildRoadmap(const RayScene& scene, const TriangleMesh& mesh, const Samp
           << "), lower --coverage or raise --max-spheres (now " << params.maxSpheres << ")";
     } else {
       m << sampled.spheres.size() << " usable balls, then " << params.rejectionBudget
-        << " candidates in a row were rejected (r_min " << sampled.rMin
-        << ": the free space left is narrower than camera radius " << cameraRadius
-        << " + r_min); lower --r-min (e.g. " << sampled.rMin / 2 << ") or --coverage (e.g. "
-        << std::floor(sampled.stoppingCoverage * 100) / 100 << "), or raise --rejection-budget";
+        << " candidates in a row were rejected";
+      const int usual = SamplerParams{}.rejectionBudget;
+      // Only advice that can be followed: a coverage that is a valid target (it said "e.g.
+      // 0", which --coverage refuses), and a budget far below the default named first.
+      const double lower = std::floor(sampled.stoppingCoverage * 100) / 100;
+      if (params.rejectionBudget < usual / 10) {
+        m << " (a budget that small stops the sampler early): raise --rejection-budget (the "
+          << "default is " << usual << ")";
+      } else {
+        m << " (r_min " << sampled.rMin << ": the free space left is narrower than camera radius "
+          << cameraRadius << " + r_min); lower --r-min (e.g. " << sampled.rMin / 2 << ")";
+        if (lower > 0.0) m << " or --coverage (e.g. " << lower << ")";
+        m << ", or raise --rejection-budget";
+      }
     }
     throw CoverageShortError(m.str());
   }
