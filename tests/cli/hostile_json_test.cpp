@@ -119,5 +119,13 @@ TEST(HostileJson, AScenarioNamedAsAMeshIsToldWhatItIs) {
                 "a scenario as a scene");
 }
 
+// A scenario where predicate cases are meant says what the file is (it said: expected an
+// object with an array "cases"; the twelfth hostile campaign).
+TEST(HostileJson, AScenarioGivenAsPredicateCasesIsToldWhatItIs) {
+  const ProcessResult r = runVtp({"predicate", VTP_SCENARIOS_DIR "/maze-small.json"});
+  expectRefused(r, {"maze-small.json", "this is a scenario", "not a file of predicate cases"},
+                "a scenario as cases");
+}
+
 }  // namespace
 }  // namespace vtp::test

@@ -200,6 +200,13 @@ std::vector<PredicateCase> parsePredicateCases(const std::string& text) {
   }
   if (!duplicate.empty()) throw InputError(duplicate + " (which one is meant?)");
   if (!root.is_object() || !root.contains("cases") || !root["cases"].is_array()) {
+    // A scenario given where cases are meant (vtp-studio SCENARIO --stage predicate): say
+    // what the file is, as a scenario's reader does of a case file.
+    if (root.is_object() && root.contains("scene") && !root.contains("cases"))
+      throw InputError(
+          "this is a scenario (it has \"scene\"), not a file of predicate cases (as in "
+          "datasets/predicate/); a scenario is for vtp plan, vtp build and the roadmap and "
+          "plan stages");
     throw InputError("expected an object with an array \"cases\"");
   }
   for (const auto& item : root.items())
