@@ -43,8 +43,9 @@ namespace {
 // Rotation taking the file's up axis to +Y (proper rotations, so windings are kept).
 Vec3 upToY(const Vec3& p, const std::optional<UpAxis>& up) {
   if (!up || *up == UpAxis::Y) return p;
-  if (*up == UpAxis::Z) return {p.x, p.z, -p.y};  // about X by -90 degrees
-  return {-p.y, p.x, p.z};                        // X up: about Z by +90 degrees
+  // (+ 0.0: a negated 0 is +0, not the -0 that messages printed as "(-0, 4, 4)".)
+  if (*up == UpAxis::Z) return {p.x, p.z, -p.y + 0.0};  // about X by -90 degrees
+  return {-p.y + 0.0, p.x, p.z};                        // X up: about Z by +90 degrees
 }
 
 Vec3 toVec3(const aiVector3D& v) {

@@ -260,6 +260,14 @@ TEST(SceneLoader, UserScaleAndUpAxis) {
   m = loadScene(obj, o);
   expectBox(m.bounds(), {-2, 0, 0}, {0, 1, 3});
   EXPECT_NEAR(signedVolume(m), 6.0, 1e-9);
+  // A negated 0 is +0: a domain's corner printed as "(-0, 1, 3)" (the hostile campaign).
+  for (const UpAxis up : {UpAxis::X, UpAxis::Z}) {
+    o.up = up;
+    for (const Vec3& v : loadScene(obj, o).vertices)
+      for (const double c : {v.x, v.y, v.z})
+        EXPECT_FALSE(c == 0.0 && std::signbit(c)) << v.x << ", " << v.y << ", " << v.z;
+  }
+  o.up = UpAxis::X;
   o.up = UpAxis::Y;
   expectBox(loadScene(obj, o).bounds(), {0, 0, 0}, {1, 2, 3});
   o.scale = 0.0;
