@@ -363,7 +363,16 @@ int runCompareDir(const CompareDirOptions& o, std::ostream& out, std::ostream& e
     const bool anyError = std::any_of(results.begin(), results.end(), [](const ShotResult& r) {
       return r.status == Status::Error;
     });
-    out << results.size() - failed << " of " << results.size() << " shots match";
+    // Shots without a baseline that --allow-new lets pass are counted apart: they were
+    // counted as matching (a mistyped baselines folder: "1 of 1 shots match").
+    const auto allowedNew = std::count_if(results.begin(), results.end(), [](const ShotResult& r) {
+      return r.status == Status::Passed && !r.comparison;
+    });
+    out << results.size() - failed - static_cast<std::size_t>(allowedNew) << " of "
+        << results.size() << " shots match";
+    if (allowedNew > 0) out << ", " << allowedNew << " new (allowed by --allow-new)";
+    if (!fs::exists(o.baselines))
+      out << "; the baselines folder " << o.baselines << " does not exist";
     if (!o.report.empty()) {
       writeFileAtomically(o.report, reportPage(results, o, options));
       out << "; report " << o.report;

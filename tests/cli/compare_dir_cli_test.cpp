@@ -158,6 +158,19 @@ TEST_F(CompareDir, AllowNewAndUpdate) {
   EXPECT_EQ(r.exitCode, 0) << r.out;
 }
 
+// Shots that --allow-new lets pass are counted as new, not as matching, and a baselines
+// folder that does not exist is said ("1 of 1 shots match" for a mistyped folder).
+TEST_F(CompareDir, NewShotsAreNotCountedAsMatching) {
+  const std::string fresh = freshTempDir("compare_dir_new_only");
+  writeShot(fresh, "only", 0, "thesis HIT");
+  const ProcessResult r = runVtp({"compare-dir", fresh + "/typo", fresh, "--allow-new"});
+  EXPECT_EQ(r.exitCode, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("0 of 1 shots match, 1 new (allowed by --allow-new)"), std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("the baselines folder " + fresh + "/typo does not exist"), std::string::npos)
+      << r.out;
+}
+
 // --update writes a shot's PNG and sidecar both or neither: a sidecar that cannot be
 // replaced left the new PNG beside the old sidecar (the fourth hostile campaign). Here the
 // new shot's sidecar path in the baselines is taken by a folder.
