@@ -9,6 +9,7 @@
 #include "../support/json_message.h"
 #include "vtp/support/file_paths.h"
 #include "vtp/support/input_error.h"
+#include "vtp/support/input_limits.h"
 #include "vtp/support/json_error_text.h"
 
 namespace vtp {
@@ -183,9 +184,14 @@ ScreenshotText readScreenshotText(const std::string& path) {
     fail("not a screenshot text file (\"format\" must be \"" + std::string(kFormat) + "\")");
   ScreenshotText out;
   const json& size = j.value("size", json());
-  if (!size.is_array() || size.size() != 2 || !size[0].is_number_integer() ||
-      !size[1].is_number_integer())
-    fail("\"size\" must be [width, height]");
+  // Positive and within the images' limit (input_limits.h; a size of [-1, -1] was read, then
+  // reported as a text difference, the hostile campaign).
+  const auto side = [](const json& v) {
+    return v.is_number_integer() && v.get<long long>() >= 1 &&
+           v.get<long long>() <= static_cast<long long>(kMaxImageSide);
+  };
+  if (!size.is_array() || size.size() != 2 || !side(size[0]) || !side(size[1]))
+    fail("\"size\" must be [width, height], each from 1 to " + std::to_string(kMaxImageSide));
   out.width = size[0].get<int>();
   out.height = size[1].get<int>();
   const json& texts = j.value("texts", json());

@@ -150,6 +150,9 @@ TEST(ScreenshotText, MalformedFilesAreRefusedByName) {
   for (const char* body :
        {"{", "[]", R"({"format": "other"})",
         R"({"format": "vtp-screenshot-text 1", "size": [1], "texts": []})",
+        R"({"format": "vtp-screenshot-text 1", "size": [-1, -1], "texts": []})",
+        R"({"format": "vtp-screenshot-text 1", "size": [0, 600], "texts": []})",
+        R"({"format": "vtp-screenshot-text 1", "size": [800, 100000], "texts": []})",
         R"({"format": "vtp-screenshot-text 1", "size": [1, 2], "texts": [3]})",
         R"({"format": "vtp-screenshot-text 1", "size": [1, 2], "texts": [{"kind": "label",
             "text": "O1", "box": [1, 2, 3]}]})",
