@@ -83,8 +83,14 @@ int runExport(const ExportOptions& o, std::ostream& out, std::ostream& err) {
         pairs.push_back({a, b, map.visibility.get(a, b)});
     }
     j["visibility"] = {{"rays", map.visibilityRays}, {"pairs", std::move(pairs)}};
+    const std::size_t written = j["visibility"]["pairs"].size();
     writeFileAtomically(o.jsonPath, j.dump() + "\n");
-    out << "wrote " << o.jsonPath << '\n';
+    out << "wrote " << o.jsonPath;
+    // --pairs beyond the roadmap's pairs gives them all: said, not in silence.
+    if (o.pairs && *o.pairs > total && written == total)
+      out << " (--pairs " << *o.pairs << ": the roadmap has " << written << " sphere pairs, all "
+          << "written)";
+    out << '\n';
     return kExitOk;
   } catch (const RoadmapFileError& e) {
     err << "vtp export: " << e.what() << " [" << roadmapFileErrorName(e.kind()) << "]\n";

@@ -83,6 +83,16 @@ TEST(RoadmapCli, BuildJsonHasExactlyTheDocumentedKeys) {
                 .exitCode,
             0);
   EXPECT_EQ(nlohmann::json::parse(readText(dir + "/some.json"))["visibility"]["pairs"].size(), 25u);
+  // More pairs asked for than the roadmap has: all of them, and said.
+  const ProcessResult more =
+      runVtp({"export", dir + "/rooms.vtpmap", "--json", dir + "/more.json", "--pairs", "5000000"});
+  ASSERT_EQ(more.exitCode, 0) << more.err;
+  EXPECT_EQ(nlohmann::json::parse(readText(dir + "/more.json"))["visibility"]["pairs"].size(),
+            n * (n - 1) / 2);
+  EXPECT_NE(more.out.find("--pairs 5000000: the roadmap has " + std::to_string(n * (n - 1) / 2) +
+                          " sphere pairs, all written"),
+            std::string::npos)
+      << more.out;
 }
 
 TEST(RoadmapCli, BadInputExitsTwoAndSaysWhy) {
