@@ -126,6 +126,9 @@ TEST(HostileInput, CorruptMeshesAreRefusedNotRepaired) {
       // an OFF file of vertical tabs, "data" of no word to the OFF check, crashed vtp
       // itself (segmentation fault, exit 139), before the isolated import.
       {"off_vertical_tabs.off", {"cannot read"}},
+      // The twelfth campaign: a glTF 2.0 file that says asset.version "1.0" got assimp's "No
+      // suitable reader found" alone.
+      {"gltf_2_layout_says_1.gltf", {"a glTF 2.0 file must say \"2.0\""}},
   };
   for (const auto& [name, parts] : cases) {
     const std::string mesh = hostile(name);

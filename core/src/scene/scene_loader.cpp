@@ -15,6 +15,7 @@
 #include <csignal>
 
 #include <algorithm>
+#include <cctype>
 #include <array>
 #include <assimp/Importer.hpp>
 #include <bit>
@@ -248,6 +249,16 @@ TriangleMesh importScene(const std::string& path, const LoadOptions& options, Lo
                        "broken file: it is truncated, or its counts or indices are wrong "
                        "(assimp: " +
                        error + ")");
+    // A glTF file that says it is glTF 1.0 goes to assimp's 1.0 reader, which finds no
+    // format it knows in a 2.0 layout: say what the file says (the hostile campaign).
+    std::string ext = std::filesystem::path(path).extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(),
+                   [](unsigned char ch) { return static_cast<char>(std::tolower(ch)); });
+    if ((ext == ".gltf" || ext == ".glb") && error.find("No suitable reader") != std::string::npos)
+      throw SceneError(where + "cannot read: " + error +
+                       " (assimp's glTF 1.0 reader found no glTF 1.0 layout in it: a file that "
+                       "says asset.version \"1.0\" or a GLB of version 1 is read as glTF 1.0; "
+                       "a glTF 2.0 file must say \"2.0\")");
     throw SceneError(where + "cannot read: " + error);
   }
   // A refused file the reader could do without (an OBJ's mtllib naming /dev/zero, a folder
