@@ -91,9 +91,9 @@ void PlanView::Impl::drawCamera() {
   // The start and goal marks too (the camera starts inside the one and ends inside the other:
   // the first and last frames showed a grey wash), and the focus's ball, which filled the
   // view near the focus: a mark of fixed size in pixels stands for it (below).
-  std::vector<std::string> ownNames = {"camera",        "view direction",     "line of sight",
-                                       "view frustum",  "view frustum faces", "trajectory",
-                                       "smoothed path", "start and goal",     "focus"};
+  std::vector<std::string> ownNames = {
+      "camera",     "view direction", "line of sight",  "view frustum", "view frustum faces",
+      "trajectory", "smoothed path",  "start and goal", "focus",        "focus cross"};
   // In a flight the camera sees the obstacles where they are at the frame's time only, not
   // also where they were at time 0.
   if (flight)

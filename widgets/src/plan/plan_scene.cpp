@@ -49,6 +49,13 @@ void PlanView::Impl::drawPolyline(const std::string& name, const std::vector<Vec
 void PlanView::Impl::drawQuery(const Query& q) {
   const Vec3 f[1] = {q.focus};
   layers.addPoints("focus", f, 2.2).color(kFocusMark);
+  // And a cross through it along the three axes: a shape of its own, since its colour is
+  // also CCC region 4's and component 4's (the picture review).
+  const double arm = 2.6 * layers.glyphScale();
+  const Vec3 cross[6] = {q.focus - Vec3{arm, 0, 0}, q.focus + Vec3{arm, 0, 0},
+                         q.focus - Vec3{0, arm, 0}, q.focus + Vec3{0, arm, 0},
+                         q.focus - Vec3{0, 0, arm}, q.focus + Vec3{0, 0, arm}};
+  layers.addSegments("focus cross", cross, 2.0).color(kFocusMark);
   layers.addLabel("focus label", q.focus, "  focus", kFocusMark);
   const Vec3 ends[2] = {q.start, q.goal};
   layers.addPoints("start and goal", ends, 1.8).color(kEnds);
@@ -66,7 +73,7 @@ void PlanView::Impl::drawQuery(const Query& q) {
     layers.addLabel(n + " label", b.center + Vec3{0.0, b.radius + q.cameraRadius, 0.0}, name,
                     palette::kHit);
   }
-  entries.push_back({"focus", kFocusMark});
+  entries.push_back({"focus (cross)", kFocusMark});
   entries.push_back({"start, goal", kEnds});
   if (!q.obstacles.empty())
     entries.push_back({"obstacles (shell: + camera radius)", palette::kBall});
