@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <ostream>
@@ -106,20 +107,36 @@ int runBuild(const BuildOptions& o, std::ostream& out, std::ostream& err) {
                          &stats);
     }
     // Again: a file that is not a roadmap may have been made there during the build (a
-    // 9-minute build replaced it). It is kept, and the roadmap goes beside it.
+    // 9-minute build replaced it). It is kept, and the roadmap goes beside it, under a name
+    // nothing holds. An --out that was absent at this check is written only if it is still
+    // absent when the write ends (a file made during the write is kept too); one that held
+    // a roadmap is replaced, as asked.
+    const auto besideIt = [&](const std::string& why) -> InputError {
+      for (int n = 1; n <= 100; ++n) {
+        const std::string beside = o.outPath + ".new" + (n > 1 ? "." + std::to_string(n) : "");
+        std::error_code ec;
+        if (std::filesystem::exists(beside, ec) || ec) continue;
+        try {
+          requireOutputPath(beside, "--out", source.files);
+          if (writeRoadmap(beside, map, false))
+            return InputError("--out " + quotedPath(o.outPath) + ": " + why +
+                              "; it is kept, and the roadmap was written to " + quotedPath(beside));
+        } catch (const std::exception&) {  // that name will not do: the next one
+        }
+      }
+      return InputError("--out " + quotedPath(o.outPath) + ": " + why + "; it is kept, and no " +
+                        "name beside it could be written: the roadmap was not written");
+    };
+    bool replace = false;
     try {
       refuseForeignFile(o.outPath, "--out");
-    } catch (const InputError& e) {
-      const std::string beside = o.outPath + ".new";
-      requireOutputPath(beside, "--out", source.files);
-      refuseForeignFile(beside, "--out");
-      if (!writeRoadmap(beside, map, false))
-        throw InputError(std::string(e.what()) + " (it appeared during the build; " +
-                         quotedPath(beside) + " appeared too: the roadmap was not written)");
-      throw InputError(std::string(e.what()) + " (it appeared during the build); the roadmap " +
-                       "was written to " + quotedPath(beside));
+      std::error_code ec;
+      replace = std::filesystem::exists(o.outPath, ec);
+    } catch (const InputError&) {
+      throw besideIt("a file that is not a roadmap file appeared there during the build");
     }
-    writeRoadmap(o.outPath, map);
+    if (!writeRoadmap(o.outPath, map, replace))
+      throw besideIt("a file appeared there while the roadmap was written");
 
     if (o.json) {
       using Json = nlohmann::ordered_json;

@@ -371,7 +371,8 @@ int runCompareDir(const CompareDirOptions& o, std::ostream& out, std::ostream& e
     out << results.size() - failed - static_cast<std::size_t>(allowedNew) << " of "
         << results.size() << " shots match";
     if (allowedNew > 0) out << ", " << allowedNew << " new (allowed by --allow-new)";
-    if (!fs::exists(o.baselines))
+    std::error_code absent;
+    if (!fs::exists(o.baselines, absent) && !absent)
       out << "; the baselines folder " << o.baselines << " does not exist";
     if (!o.report.empty()) {
       writeFileAtomically(o.report, reportPage(results, o, options));

@@ -488,6 +488,8 @@ TEST(RoadmapCli, ABuildIntoALogSaysHowFarItIs) {
 TEST(RoadmapCli, AFileMadeAtTheOutputDuringTheBuildIsKept) {
   const std::string dir = freshTempDir("made_during_build");
   const std::string out = dir + "/m.vtpmap";
+  // A file of an earlier run already holds OUT.new: kept too, the next free name is taken.
+  writeText(out + ".new", "an earlier run's\n");
   // The build of the maze with its defaults takes seconds (its visibility table); the file
   // appears 1 s in, after the check before the build.
   const std::string prefix = "sh -c '(sleep 1; printf \"a,b\\n1,2\\n\" > " + out +
@@ -496,9 +498,13 @@ TEST(RoadmapCli, AFileMadeAtTheOutputDuringTheBuildIsKept) {
   EXPECT_EQ(r.exitCode, 2) << r.err;
   EXPECT_TRUE(readText(out) == "a,b\n1,2\n")
       << "the CSV was replaced (it begins " << readText(out).substr(0, 8) << ")";
-  EXPECT_NE(r.err.find("not overwriting it"), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("written to \"" + out + ".new\""), std::string::npos) << r.err;
-  EXPECT_EQ(readText(out + ".new").substr(0, 8), "VTPROADM");
+  EXPECT_EQ(readText(out + ".new"), "an earlier run's\n");
+  EXPECT_NE(r.err.find("appeared there during the build; it is kept, and the roadmap was "
+                       "written to \"" +
+                       out + ".new.2\""),
+            std::string::npos)
+      << r.err;
+  EXPECT_EQ(readText(out + ".new.2").substr(0, 8), "VTPROADM");
 }
 
 // A build stopped by a tiny rejection budget names the budget, and never advises a coverage

@@ -72,7 +72,8 @@ Vec3 guardedMove(const MotionValidator& v, const std::vector<Vec3>& path, double
   // Without it a spring that had glided past a corner left the camera where neither the
   // target's window nor the path's closest point could be reached, for good (the maze, a
   // 0.5 s flight: 5.8 m short of the goal from 0.57 s on).
-  if (valid(from, to) && valid(to, pointAt(path, cum, s1))) return to;
+  const bool clear = valid(from, to);
+  if (clear && valid(to, pointAt(path, cum, s1))) return to;
   if (snapped != nullptr) *snapped = true;
   // The candidates, furthest along the path first: the target, the vertices it passed, and
   // the target's last place; then, when none of those is in straight reach, the path's point
@@ -83,17 +84,24 @@ Vec3 guardedMove(const MotionValidator& v, const std::vector<Vec3>& path, double
   // at least. At most kAhead vertices after the closest point are tried: a camera far behind
   // on a path of thousands of vertices tested them all, every frame.
   constexpr std::size_t kAhead = 8;
+  // When the spring's move was clear (only the target out of its sight), the candidate
+  // nearest to where the spring went, so that the camera jumps as little as it can;
+  // else the furthest along, so that a camera held back catches up.
   const auto tryArcs = [&](std::vector<double>& arcs, Vec3& out) {
     std::sort(arcs.begin(), arcs.end(), std::greater<>());
     arcs.erase(std::unique(arcs.begin(), arcs.end()), arcs.end());
+    bool found = false;
+    double best = std::numeric_limits<double>::infinity();
     for (const double s : arcs) {
       const Vec3 c = pointAt(path, cum, s);
-      if (valid(from, c)) {
-        out = c;
-        return true;
-      }
+      if (clear && !(distance(c, to) < best)) continue;
+      if (!valid(from, c)) continue;
+      out = c;
+      found = true;
+      if (!clear) return true;
+      best = distance(c, to);
     }
-    return false;
+    return found;
   };
   Vec3 to2;
   std::vector<double> arcs{s1};

@@ -27,6 +27,10 @@ struct Leg {
   double q0 = 0.0;  // ease progress when the leg started
 };
 
+// The flight's trail is cut back when it holds more vertices than this, to kTrailMargin
+// vertices before the camera's closest point and the guard's window.
+constexpr std::size_t kTrailKept = 4096, kTrailMargin = 64;
+
 // Appends to `trail` the part of `path` from arc length a to b (a <= b): its vertices
 // strictly between, then the point at b (the trail already ends at the point at a).
 void appendPiece(std::vector<Vec3>& trail, const std::vector<Vec3>& path, double a, double b) {
@@ -104,12 +108,12 @@ FlightResult fly(const Planner& planner, const Query& query, const std::vector<O
   Vec3 carrot = query.start;
   double nextReplan = replanDt;
   // The carrot's way so far, piece by piece of the legs it followed (each a certified
-  // path), and where the current leg begins on it: the guard takes the camera along it. With
-  // the current leg alone, a camera that had fallen behind the leg's start (the carrot's
-  // place at the last replan) around a corner could reach no point of it and stayed there
-  // for every later frame (maze-small, --time 2: frozen 2.4 m short, exit 0).
+  // path): the guard takes the camera along it. With the current leg alone, a camera that had
+  // fallen behind the leg's start (the carrot's place at the last replan) around a corner could
+  // reach no point of it and stayed there for every later frame (maze-small, --time 2: frozen 2.4 m
+  // short, exit 0).
   std::vector<Vec3> trail{query.start};
-  double legOnTrail = 0.0, trailLength = 0.0, consumed = 0.0;  // consumed: arc on the leg
+  double trailLength = 0.0, consumed = 0.0;  // consumed: the arc of the leg on the trail
   auto extendTrail = [&](double arc) {
     if (!(arc > consumed)) return;
     const std::size_t from = trail.size() - 1;
@@ -122,6 +126,9 @@ FlightResult fly(const Planner& planner, const Query& query, const std::vector<O
   for (int k = 0; k <= frames; ++k) {
     const double t = k * frameDt;
     if (k > 0) {
+      // The last frame's carrot on the trail: the guard's window starts there (before a
+      // replan below extends the trail to its own start).
+      const double previous = trailLength;
       // Replans due in (t0, t]: from the carrot's position at the replan time.
       while (out.started && nextReplan <= t + 1e-12) {
         const Vec3 from = carrotAt(nextReplan);
@@ -130,7 +137,6 @@ FlightResult fly(const Planner& planner, const Query& query, const std::vector<O
         if (planLeg(from, nextReplan, fresh, nullptr)) {
           extendTrail(carrotArc(nextReplan));
           leg = std::move(fresh);
-          legOnTrail = trailLength;
           consumed = 0.0;
         } else {
           ++out.failedReplans;
@@ -150,16 +156,33 @@ FlightResult fly(const Planner& planner, const Query& query, const std::vector<O
         position = next + e;
         velocity = carrotVelocity + ev;
         // The clearance guard of camera_controller.h: no spring move that loses rc (back
-        // onto the current leg, which starts where the last replan did), from the geometry
-        // nor from the obstacles where they are at the frame's time (without them a spring
-        // cutting a corner met an obstacle that never moved: "obstacle_hit").
+        // onto the carrot's way, from its place at the last frame to its place now), from
+        // the geometry nor from the obstacles where they are at the frame's time (without
+        // them a spring cutting a corner met an obstacle that never moved: "obstacle_hit").
         if (out.started) {
           bool snapped = false;
-          const double previous = trailLength;  // the last frame's carrot (in straight reach)
           extendTrail(carrotArc(t));
-          position = guardedMove(validator, trail, std::min(legOnTrail, previous), trailLength,
-                                 before, position, &snapped, obstaclesAt(obstacles, t));
+          position = guardedMove(validator, trail, previous, trailLength, before, position,
+                                 &snapped, obstaclesAt(obstacles, t));
           if (snapped) velocity = carrotVelocity;
+          // The trail's far past is dropped (the guard reads it whole every frame: an hour's
+          // flight made that quadratic), up to some vertices before the camera's closest
+          // point and the window's start, which are all the guard can need.
+          if (trail.size() > kTrailKept) {
+            const double keep = std::min(previous, arcLengthOfClosestPoint(trail, position));
+            std::size_t first = 0;
+            double walked = 0.0;
+            for (std::size_t i = 0; i + 1 < trail.size(); ++i) {
+              walked += distance(trail[i], trail[i + 1]);
+              if (walked >= keep) break;
+              first = i + 1;
+            }
+            first = first > kTrailMargin ? first - kTrailMargin : 0;
+            if (first > 0) {
+              trail.erase(trail.begin(), trail.begin() + static_cast<std::ptrdiff_t>(first));
+              trailLength = polylineLength(trail);  // summed as the guard sums it
+            }
+          }
         }
       } else {
         position = next;

@@ -101,10 +101,13 @@ bool Search::validate() {
   }
   const RayScene& scene = impl_.scene;
   const double rc = q_.cameraRadius;
-  // A point in a roadmap sphere is in free space: the sphere holds no geometry and its centre
-  // was sampled outside (SPEC 2.1), so the five rays' majority vote of RayScene::inside,
-  // which a mesh that is not closed can fool, is not asked there (on willowgarage_office it
-  // called a flight's carrot on its own smoothed path "inside geometry": the replan failed).
+  // A point in a roadmap sphere is in the planner's own free space: the sphere holds no
+  // geometry, so all its points are on its centre's side, and the centre was sampled outside
+  // (SPEC 2.1, by the same vote). So the five rays' majority vote of RayScene::inside, which
+  // a mesh that is not closed can fool point by point, is not asked there again (on
+  // willowgarage_office it called points of the roadmap's own spheres "inside geometry", and
+  // a flight's replans from its carrot failed). Where the vote was fooled at a centre (a
+  // closed solid amid open geometry), the roadmap itself holds that space, and so does this.
   const auto inside = [&](const Vec3& p) {
     return impl_.spheresContaining(p).empty() && scene.inside(p);
   };

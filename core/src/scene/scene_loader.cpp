@@ -15,10 +15,10 @@
 #include <csignal>
 
 #include <algorithm>
-#include <cctype>
 #include <array>
 #include <assimp/Importer.hpp>
 #include <bit>
+#include <cctype>
 #include <cerrno>
 #include <chrono>
 #include <cmath>

@@ -389,6 +389,7 @@ TEST(ClearanceContractPoints, APointInARoadmapSphereIsNeverInsideGeometry) {
     }
   }
   std::cout << fooled << " points of roadmap spheres the inside vote calls inside\n";
+  EXPECT_GT(fooled, 0) << "the test would hold vacuously";
 }
 
 // Flights on every scene, without obstacles and past still ones, transitions of 0.5 to 8 s:

@@ -267,7 +267,6 @@ TEST(SceneLoader, UserScaleAndUpAxis) {
       for (const double c : {v.x, v.y, v.z})
         EXPECT_FALSE(c == 0.0 && std::signbit(c)) << v.x << ", " << v.y << ", " << v.z;
   }
-  o.up = UpAxis::X;
   o.up = UpAxis::Y;
   expectBox(loadScene(obj, o).bounds(), {0, 0, 0}, {1, 2, 3});
   o.scale = 0.0;

@@ -74,14 +74,19 @@ std::vector<CameraFrame> followPath(const std::vector<Vec3>& path, const Vec3& f
 CameraState stateAt(const CameraFrame& frame, const Vec3& lookVelocity = {});
 
 // The clearance guard of both camera followers: where the camera goes from `from` when the
-// spring proposes `to` and the target moved along `path` from arc length s0 to s1. `to`
-// when that move is valid and the straight way from `to` to the target (the point at s1) is
-// too (so that the next frame, whose window starts there, can always go back); else the first
-// point, from the target back along the path (its vertices between s0 and s1, then the target at
-// s0), that a valid straight move reaches; else the furthest of the path's point closest to `from`
-// and the 8 vertices after it (up to s1) that one reaches (a camera left behind a corner goes on
-// along the path); else `from` (no move this frame). A frame-to-frame move is then always
-// certified. A valid move also keeps the camera radius from every ball of keepOut.
+// spring proposes `to` and the target moved along `path` from arc length s0 to s1.
+// - `to`, when that move is valid and so is the straight way from `to` to the target (the
+//   point at s1): the next frame's window starts there, so a camera the spring took can
+//   always go back onto the path.
+// - Else a point of the path that a valid straight move reaches: among the target, the
+//   path's vertices between s0 and s1 and the target's last place (s0), the one nearest to
+//   `to` when the spring's move itself was valid (the least jump), else the furthest along
+//   (a camera held back catches up); then the path's point closest to `from` and the 8
+//   vertices after it (up to s1), the same way (a camera left behind a corner goes on along
+//   the path).
+// - Else `from` (no move this frame).
+// A frame-to-frame move is then always certified. A valid move also keeps the camera radius
+// from every ball of keepOut.
 Vec3 guardedMove(const MotionValidator& validator, const std::vector<Vec3>& path, double s0,
                  double s1, const Vec3& from, const Vec3& to, bool* snapped = nullptr,
                  const std::vector<Ball>& keepOut = {});

@@ -95,11 +95,12 @@ struct Query {
   // the goal (see Heuristic); 0 and 1 refine after the first (the start's), kNeverRefine
   // never.
   std::uint64_t staticRefineAfter = kStaticRefineAfter;
-  // The start is known to lie in free space (a point of a path this planner returned: a
-  // flight's replan from its carrot), so the inside vote of RayScene::inside is not asked of
-  // it; its distance to the geometry still is. The vote, five rays' majority, is fooled by
-  // a mesh that is not closed: it called points of willowgarage_office's own returned paths
-  // "inside geometry".
+  // For fly() (flight.h): the start is a point of a path this planner returned (a replan
+  // from the carrot), joined to a checked start by certified segments, so the inside vote of
+  // RayScene::inside is not asked of it; its distance to the geometry still is. The vote,
+  // five rays' majority, is fooled by a mesh that is not closed: it called points of
+  // willowgarage_office's own returned paths "inside geometry". A caller that sets it vouches
+  // for the start.
   bool startInFreeSpace = false;
 };
 
