@@ -32,8 +32,10 @@ Scenario DocumentController::scenarioToSave(const BuildSettings& build, const Qu
                                             const std::vector<Obstacle>& obstacles) const {
   // The plan's query as edited in the plan stages (handles, panel); the camera radius stays
   // the build's (the roadmap's portals depend on it).
+  // Also for a scene opened without a scenario: its saved query was the domain's centre
+  // three times over, whatever the window showed and planned (a new user's trial).
   Scenario sc = scenarioOf(doc_, build);
-  if (doc_.scenario) {
+  {
     sc.focus = q.focus;
     sc.start = q.start;
     sc.goal = q.goal;

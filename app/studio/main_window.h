@@ -256,6 +256,9 @@ class MainWindow : public QMainWindow {
   bool quiet_ = false;
   // The open scene's length unit (buildSettingsOf's): the panels' lengths and the texts in it.
   double lengthUnit_ = 1.0;
+  // The query a scene without a scenario started with, until a roadmap moves it onto free
+  // space (queryOnRoadmap) or the user edits it.
+  std::optional<Query> placeholderQuery_;
 
   // Roadmap stages.
   std::unique_ptr<StageController> stages_;  // the stage shown, its step, which view shows it

@@ -320,6 +320,8 @@ void MainWindow::resetPlanQuery() {
     q.cameraRadius = roadmapPanel_->settings().cameraRadius;
   }
   planController_->setQuery(q, obstacles);
+  placeholderQuery_.reset();
+  if (!doc.scenario) placeholderQuery_ = q;
 }
 
 }  // namespace vtp::studio

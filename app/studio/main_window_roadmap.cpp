@@ -225,6 +225,17 @@ void MainWindow::setRoadmap(std::shared_ptr<const Roadmap> map) {
   } catch (const std::exception& e) {
     showError("Planner", QString::fromStdString(e.what()));
   }
+  // A scene without a scenario: its placeholder query (the domain's centre and a line
+  // through it), while the user has not changed it, onto the roadmap's free space.
+  if (placeholderQuery_ && roadmap_) {
+    const Query& now = planController_->query();
+    const Query& was = *placeholderQuery_;
+    if (now.start == was.start && now.goal == was.goal && now.focus == was.focus) {
+      const Query moved = queryOnRoadmap(*roadmap_, now);
+      planController_->setQuery(moved, planController_->obstacles());
+      placeholderQuery_ = moved;
+    }
+  }
   inspector_->clear();
   if (isPlanStage()) {
     planController_->requestPlan();

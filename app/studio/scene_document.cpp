@@ -4,6 +4,7 @@
 #include "vtp/scene/ray_scene.h"
 
 #include <filesystem>
+#include <limits>
 
 #include "vtp/io/build_recipe.h"
 #include "vtp/io/roadmap_file.h"
@@ -116,6 +117,38 @@ Roadmap scenarioRoadmap(const SceneDocument& doc) {
   if (doc.scenario && !doc.scenario->roadmap.file.empty())
     return readRoadmap(doc.scenario->roadmap.resolvedFile, doc.mesh->hash());
   return buildDocumentRoadmap(doc, buildSettingsOf(doc));
+}
+
+Query queryOnRoadmap(const Roadmap& map, const Query& placeholder) {
+  constexpr std::uint32_t kNone = 0xFFFFFFFFu;
+  std::vector<std::uint32_t> component(map.spheres.size(), kNone);
+  for (std::size_t p = 0; p < map.portals.size(); ++p) {
+    component[map.portals[p].sphereA] = map.component[p];
+    component[map.portals[p].sphereB] = map.component[p];
+  }
+  // The ball nearest to p (by its centre) among those `keep` accepts; kNone when none does.
+  const auto nearest = [&](const Vec3& p, const auto& keep) {
+    std::uint32_t best = kNone;
+    double bestD = std::numeric_limits<double>::infinity();
+    for (std::uint32_t s = 0; s < map.spheres.size(); ++s)
+      if (component[s] != kNone && keep(s) && distance(map.spheres[s].center, p) < bestD) {
+        bestD = distance(map.spheres[s].center, p);
+        best = s;
+      }
+    return best;
+  };
+  const std::uint32_t start = nearest(placeholder.start, [](std::uint32_t) { return true; });
+  if (start == kNone) return placeholder;
+  std::uint32_t goal = nearest(placeholder.goal, [&](std::uint32_t s) {
+    return s != start && component[s] == component[start];
+  });
+  if (goal == kNone) goal = start;  // a component of one ball
+  const std::uint32_t focus = nearest(placeholder.focus, [](std::uint32_t) { return true; });
+  Query q = placeholder;
+  q.start = map.spheres[start].center;
+  q.goal = map.spheres[goal].center;
+  q.focus = map.spheres[focus].center;
+  return q;
 }
 
 }  // namespace vtp::studio

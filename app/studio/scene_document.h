@@ -9,6 +9,7 @@
 #include <string>
 
 #include "vtp/io/scenario.h"
+#include "vtp/planning/planner.h"
 #include "vtp/roadmap/build_roadmap.h"
 #include "vtp/roadmap/roadmap.h"
 #include "vtp/scene/scene_loader.h"
@@ -60,6 +61,14 @@ BuildSettings buildSettingsOf(const SceneDocument& doc, double* lengthUnit = nul
 // query and obstacles are kept; a document without one gets the domain's center as focus,
 // start and goal.
 Scenario scenarioOf(const SceneDocument& doc, const BuildSettings& settings);
+
+// The query a scene opened without a scenario starts with, moved onto the roadmap once
+// there is one: start, goal and focus at the centres of the usable balls nearest to where
+// `placeholder` put them (the goal's in the start's component, another ball than the start's
+// when the component has one), so that the first plan has free ends (the domain's centre and
+// a line through it had put the hospital's focus inside a wall: "focus ... is inside
+// geometry"). `placeholder` unchanged when the roadmap has no portal.
+Query queryOnRoadmap(const Roadmap& map, const Query& placeholder);
 
 // buildRoadmap on the document's scene (its RayScene is built here). Throws BuildCancelled,
 // CapacityError, SceneError.

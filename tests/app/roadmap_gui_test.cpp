@@ -32,9 +32,11 @@
 #include <fstream>
 
 #include "main_window.h"
+#include "plan_controller.h"
 #include "roadmap_panel.h"
 #include "stage_bar.h"
 #include "vtp/io/roadmap_file.h"
+#include "vtp/io/scenario.h"
 #include "vtp/widgets/offscreen.h"
 #include "vtp/widgets/predicate_view.h"
 #include "vtp/widgets/roadmap_view.h"
@@ -63,6 +65,7 @@ class RoadmapGuiTest : public QObject {
   void aBuildThatCannotStartSaysWhy();
   void roadmapParameterEditsUndoAndRedo();
   void aFloorPlanOnItsSideIsTurnedByItsButton();
+  void aSceneWithoutAScenarioPlansFromFreeEndsAndSavesItsQuery();
 
  private:
   QString scenario() const { return QDir(scenariosFolder()).filePath("maze-small.json"); }
@@ -557,6 +560,29 @@ void RoadmapGuiTest::aFloorPlanOnItsSideIsTurnedByItsButton() {
   // A plan lying flat says nothing.
   QVERIFY(window_->openSceneFile(QString(VTP_SCENES_DIR) + "/small_house_walls.dae"));
   QVERIFY(!notice->isVisible());
+}
+
+// A scene opened without a scenario starts with a placeholder query; its roadmap moves it
+// onto usable balls (the hospital's focus was inside a wall), and Save scenario writes the
+// query the window plans (it wrote the domain's centre three times over).
+void RoadmapGuiTest::aSceneWithoutAScenarioPlansFromFreeEndsAndSavesItsQuery() {
+  QVERIFY(window_->openProceduralScene("rooms"));
+  buildSmall();
+  const Query q = window_->planController()->query();
+  const Roadmap& map = *window_->roadmap();
+  const auto aCentre = [&](const Vec3& p) {
+    return std::any_of(map.spheres.begin(), map.spheres.end(),
+                       [&](const Ball& b) { return b.center == p; });
+  };
+  QVERIFY2(aCentre(q.start) && aCentre(q.goal) && aCentre(q.focus), "ends off the roadmap");
+  QVERIFY(!(q.start == q.goal));
+  QTemporaryDir dir;
+  const QString path = dir.filePath("rooms.json");
+  QVERIFY2(window_->saveScenarioFile(path), qPrintable(window_->lastError()));
+  const Scenario saved = readScenario(path.toStdString());
+  QVERIFY(saved.start == q.start);
+  QVERIFY(saved.goal == q.goal);
+  QVERIFY(saved.focus == q.focus);
 }
 
 int main(int argc, char** argv) {
