@@ -10,10 +10,12 @@
 #include <QVTKOpenGLNativeWidget.h>
 #include <QAction>
 #include <QApplication>
+#include <QCoreApplication>
 #include <QDir>
 #include <QDockWidget>
 #include <QFile>
 #include <QFileDialog>
+#include <QFileInfo>
 #include <QKeyEvent>
 #include <QMouseEvent>
 #include <QPlainTextEdit>
@@ -23,6 +25,7 @@
 #include <QUndoGroup>
 
 #include <cstring>
+#include <filesystem>
 
 #include <vtkCamera.h>
 #include <vtkInteractorObserver.h>
@@ -213,26 +216,64 @@ int MainWindow::exportStageImages(const QString& folder, int from, int to, int b
                            this);
   progress.setWindowModality(Qt::WindowModal);
   progress.setMinimumDuration(0);
-  int written = 0;
+  // Each image goes to a temporary name beside its own, and all are renamed into place only
+  // when every one is written: a Cancel or an error leaves the folder as it was (Cancel had
+  // left the images written so far and said "Exported 49 images", a new user's trial).
+  std::vector<std::pair<std::string, std::string>> written;  // temporary, final
+  const auto removeTemporaries = [&] {
+    for (const auto& [temporary, final] : written) {
+      std::error_code ec;
+      std::filesystem::remove(temporary, ec);
+    }
+  };
+  bool failed = false;
   for (int k = 0; k < count && !progress.wasCanceled(); ++k) {
     const int s = from + k * by;
     setStep(s);
     const QString path =
         QDir(folder).filePath(QString("%1_%2.png").arg(stage()).arg(s, 4, 10, QChar('0')));
-    if (!grabView().save(path, "PNG")) {
-      showError("Cannot export images", "Writing " + path + " failed.");
+    const QString temporary = QDir(folder).filePath(QString(".%1.%2.tmp")
+                                                        .arg(QFileInfo(path).fileName())
+                                                        .arg(QCoreApplication::applicationPid()));
+    if (!grabView().save(temporary, "PNG")) {
+      std::error_code ec;
+      std::filesystem::remove(temporary.toStdString(), ec);
+      showError("Cannot export images", "Writing " + path + " failed; no image was exported.");
+      failed = true;
       break;
     }
-    ++written;
+    written.emplace_back(temporary.toStdString(), path.toStdString());
     progress.setValue(k + 1);
     QApplication::processEvents();
   }
   setStep(original);
+  if (failed || progress.wasCanceled()) {
+    removeTemporaries();
+    if (!failed)
+      statusBar()->showMessage("Export of the " + stage() + " stage cancelled: no image written");
+    return 0;
+  }
+  for (std::size_t i = 0; i < written.size(); ++i) {
+    std::error_code ec;
+    std::filesystem::rename(written[i].first, written[i].second, ec);
+    if (ec) {
+      for (std::size_t j = i; j < written.size(); ++j) {
+        std::error_code ignored;
+        std::filesystem::remove(written[j].first, ignored);
+      }
+      showError("Cannot export images", QString::fromStdString("Renaming to " + written[i].second +
+                                                               " failed (" + ec.message() + "); ") +
+                                            QString::number(i) + " of " +
+                                            QString::number(written.size()) +
+                                            " images were exported.");
+      return static_cast<int>(i);
+    }
+  }
   statusBar()->showMessage(QString("Exported %1 images of the %2 stage to %3 (File > Export "
                                    "stage as video makes one video of them)")
-                               .arg(written)
+                               .arg(written.size())
                                .arg(stage(), folder));
-  return written;
+  return static_cast<int>(written.size());
 }
 
 int MainWindow::exportStageVideo(const QString& path, int from, int to, int by, int fps) {

@@ -13,14 +13,18 @@
 #include <QMap>
 #include <QMenu>
 #include <QMenuBar>
+#include <QProgressDialog>
 #include <QPushButton>
 #include <QRegularExpression>
 #include <QSet>
+#include <QStatusBar>
 #include <QSurfaceFormat>
 #include <QTemporaryDir>
 #include <QTextBrowser>
+#include <QTimer>
 #include <QUndoStack>
 #include <QtTest>
+#include <functional>
 
 #include <vtkCommand.h>
 #include <vtkRenderWindow.h>
@@ -376,6 +380,35 @@ void PredicateLabTest::aStageExportsAsAnImageSequence() {
   const QImage first(dir.filePath("predicate_0000.png")), last(dir.filePath("predicate_0008.png"));
   QVERIFY(!first.isNull() && first.size() == last.size());
   QVERIFY(first != last);
+  // Cancelled part way (the dialog's Cancel clicked after a few images): the folder is as
+  // it was, the earlier export's images untouched, no new image and no temporary left
+  // (Cancel had left the images written so far and said "Exported 49 images").
+  const QByteArray before = [&] {
+    QFile f(dir.filePath("predicate_0002.png"));
+    return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
+  }();
+  QTemporaryDir fresh;
+  bool clicked = false;
+  std::function<void()> cancelSoon = [&] {
+    auto* dialog = window_->findChild<QProgressDialog*>();
+    if (dialog != nullptr && dialog->isVisible() && dialog->value() >= 3) {
+      for (QPushButton* b : dialog->findChildren<QPushButton*>())
+        if (b->text().contains("Cancel")) {
+          QTest::mouseClick(b, Qt::LeftButton);
+          clicked = true;
+          return;
+        }
+    }
+    QTimer::singleShot(5, cancelSoon);
+  };
+  QTimer::singleShot(0, cancelSoon);
+  QCOMPARE(window_->exportStageImages(fresh.path(), 0, 7, 1), 0);
+  QVERIFY(clicked);
+  QCOMPARE(QDir(fresh.path()).entryList(QDir::Files | QDir::Hidden).size(), 0);
+  QVERIFY2(window_->statusBar()->currentMessage().contains("cancelled"),
+           qPrintable(window_->statusBar()->currentMessage()));
+  QFile again(dir.filePath("predicate_0002.png"));
+  QVERIFY(again.open(QIODevice::ReadOnly) && again.readAll() == before);
 }
 
 // The Explain dock, stepped with the keyboard on the 3D view: each thesis step's words carry
