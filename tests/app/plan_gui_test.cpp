@@ -114,6 +114,7 @@ class PlanGuiTest : public QObject {
   void aRefusedMoveShowsTheNodeWhereItStays();
   void theCameraViewShowsTheObstaclesAtTheFramesTimeOnly();
   void theStepGivenAtStartUpIsTheFirstPlansStep();
+  void aPlanStageWithoutARoadmapSaysSo();
 
  private:
   QString scenario() const { return QDir(scenariosFolder()).filePath("maze-plan.json"); }
@@ -952,6 +953,26 @@ void PlanGuiTest::theStepGivenAtStartUpIsTheFirstPlansStep() {
   type("2");
   waitForPlan();
   QCOMPARE(window_->step(), window_->planController()->view().lastStep());
+}
+
+// A plan stage picked before any roadmap exists says that one is needed (it said
+// "planning..." for ever, while nothing planned: a new user's trial).
+void PlanGuiTest::aPlanStageWithoutARoadmapSaysSo() {
+  QVERIFY(window_->openProceduralScene("rooms"));
+  QVERIFY(!window_->roadmap());
+  auto* stages = child<QComboBox>("stageCombo");
+  stages->setFocus();
+  const int search = stages->findText("search");
+  QVERIFY(search >= 0);
+  while (stages->currentIndex() != search) {
+    const int before = stages->currentIndex();
+    QTest::keyClick(stages, before < search ? Qt::Key_Down : Qt::Key_Up);
+    QVERIFY(stages->currentIndex() != before);
+  }
+  QCOMPARE(window_->stage(), QString("search"));
+  const QString shown = window_->statusBar()->currentMessage();
+  QVERIFY2(shown.contains("no roadmap: build one") && !shown.contains("planning"),
+           qPrintable(shown));
 }
 
 int main(int argc, char** argv) {

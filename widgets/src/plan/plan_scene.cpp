@@ -166,7 +166,11 @@ void PlanView::Impl::rebuild() {
       countsLine = "no path: " + r.reason;
     }
   } else if (!plan) {
-    stepLine = preview ? "planning..." : "no plan: set a query and press Plan";
+    // Without a roadmap nothing plans: said, not "planning..." for ever (a new user's trial).
+    stepLine = map() == nullptr ? "no roadmap: build one (Roadmap dock, Ctrl+B) or open one to "
+                                  "plan the query"
+               : preview        ? "planning..."
+                                : "no plan: set a query and press Plan";
   }
   updateTexts();
 }
