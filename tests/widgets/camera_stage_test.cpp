@@ -114,5 +114,40 @@ TEST(CameraStage, TheFocusIsAMarkInTheCameraViewAndAShortFlightIsNamed) {
   std::filesystem::remove(png);
 }
 
+// The plan stages say what vtp plan notes of the focus: outside the roadmap's domain (a
+// drag had taken it below the floor, nothing said: a new user's trial), or held by an
+// obstacle, which then casts no shadow.
+TEST(PlanStages, TheFocusOutsideTheDomainOrInAnObstacleIsNoted) {
+  const testing_support::CoarseMaze maze;
+  const RayScene scene(maze.mesh);
+  const Planner planner(*maze.map, scene);
+  const Roadmap& map = *maze.map;
+  RoadmapView base;
+  base.setScene(maze.mesh, map.domain, "maze");
+  base.setRoadmap(maze.map);
+  PlanView view(base);
+  view.setShown(true);
+  view.setStage(PlanStage::Search);
+  const auto planned = [&](const Query& q) {
+    auto plan = std::make_shared<PlanRecords>();
+    plan->query = q;
+    plan->result = planner.plan(q, &plan->search);
+    view.setPlan(plan);
+    return view.countsText();
+  };
+  Query q;
+  q.start = map.spheres.front().center;
+  q.goal = map.spheres.front().center;
+  q.cameraRadius = 0.1;
+  q.focus = map.spheres.back().center;
+  EXPECT_EQ(planned(q).find("note:"), std::string::npos) << view.countsText();
+  q.focus.y = map.domain.lo.y - 0.25;
+  EXPECT_NE(planned(q).find("note: the focus is outside the roadmap's domain"), std::string::npos)
+      << view.countsText();
+  q.focus = map.spheres.back().center;
+  q.obstacles = {Ball{q.focus, 0.2}};
+  EXPECT_NE(planned(q).find("O0 holds the focus"), std::string::npos) << view.countsText();
+}
+
 }  // namespace
 }  // namespace vtp

@@ -165,6 +165,19 @@ void PlanView::Impl::rebuild() {
     } else {
       countsLine = "no path: " + r.reason;
     }
+    // What vtp plan notes of the focus, said here too (a drag had taken it below the floor
+    // with nothing said: a new user's trial).
+    std::string note;
+    const Vec3& focus = plan->query.focus;
+    if (map() != nullptr && !map()->domain.empty() && !map()->domain.contains(focus))
+      note =
+          "note: the focus is outside the roadmap's domain; the camera looks at it from "
+          "inside the domain";
+    for (std::size_t k = 0; k < plan->query.obstacles.size() && note.empty(); ++k)
+      if (contains(plan->query.obstacles[k], focus))
+        note = "note: O" + std::to_string(k) +
+               " holds the focus: a ball holding the focus casts no shadow (SPEC 3)";
+    if (!note.empty()) refineLine = refineLine.empty() ? note : refineLine + "\n" + note;
   } else if (!plan) {
     // Without a roadmap nothing plans: said, not "planning..." for ever (a new user's trial).
     stepLine = map() == nullptr ? "no roadmap: build one (Roadmap dock, Ctrl+B) or open one to "
