@@ -131,6 +131,9 @@ void MainWindow::updateStageBar() {
   // The camera stage's steps are the flight's frames (plan_runner.cpp: the default rate).
   stageBar_->setNaturalRate(stage() == "camera" ? CameraParams{}.frameRate : 0.0);
   stageBar_->setRange(stages_->lastStep(), stages_->step());
+  // The Lab's steps are those the case takes; its caption numbers them as the thesis does
+  // ("3 of 7" beside "Step 3 of 8" read as a contradiction: a new user's trial).
+  stageBar_->setCountNote(stage() == "predicate" ? " steps taken" : QString());
 }
 
 void MainWindow::updateDocks() {

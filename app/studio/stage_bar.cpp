@@ -96,11 +96,16 @@ int StageBar::step() const {
   return spin_->value();
 }
 
+void StageBar::setCountNote(const QString& note) {
+  countNote_ = note;
+  showStep(step());
+}
+
 void StageBar::showStep(int step) {
   updating_ = true;
   slider_->setValue(step);
   spin_->setValue(step);
-  QString text = QString("%1 of %2").arg(step).arg(slider_->maximum());
+  QString text = QString("%1 of %2").arg(step).arg(slider_->maximum()) + countNote_;
   if (hasPlayRange()) text += QString(", plays %1-%2").arg(playFrom_).arg(playTo_);
   of_->setText(text);
   updating_ = false;

@@ -42,6 +42,9 @@ class StageBar : public QWidget {
   // 0. With the speed on auto, play then runs in real time: the step follows the clock, not
   // the timer's ticks, so a slow frame skips frames rather than slowing the flight down.
   void setNaturalRate(double stepsPerSecond);
+  // A word after the count ("3 of 7 steps taken"): what the steps are where they are not
+  // the stage's own numbering (the Lab's caption says "Step 7 of 8", the thesis's numbers).
+  void setCountNote(const QString& note);
   double naturalRate() const { return naturalRate_; }
   bool hasPlayRange() const { return playFrom_ >= 0; }
   int playFrom() const { return playFrom_ >= 0 ? playFrom_ : 0; }
@@ -54,6 +57,7 @@ class StageBar : public QWidget {
   void stepChanged(int step);
 
  private:
+  QString countNote_;
   void tick();
   void showStep(int step);
   QComboBox* stages_;

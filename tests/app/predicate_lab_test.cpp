@@ -277,6 +277,11 @@ void PredicateLabTest::anExampleOpensWithNoStepHighlighted() {
   for (int k = 0; k < 8; ++k)
     QTest::keyClick(viewWidget, Qt::Key_Right, Qt::ControlModifier);
   QCOMPARE(window_->step(), 8);
+  // The count is of the steps the case takes (the caption numbers them as the thesis does:
+  // "3 of 7" beside "Step 3 of 8" read as a contradiction).
+  auto* of = window_->findChild<QLabel*>("stepOf");
+  QVERIFY(of);
+  QVERIFY2(of->text().endsWith("of 8 steps taken"), qPrintable(of->text()));
   QVERIFY(window_->openCaseFile(example("ball-in-region-2.json")));
   QCOMPARE(window_->step(), 0);
 }
