@@ -15,7 +15,7 @@
 
 #include "length_field.h"
 #include "vtp/roadmap/scene_scale.h"
-
+#include "vtp/support/input_limits.h"
 #include "vtp/widgets/compare_view.h"
 
 namespace vtp::studio {
@@ -34,8 +34,12 @@ QDoubleSpinBox* spin(QWidget* parent, const char* name, double lo, double hi, do
 }
 
 // The length fields in a scene in metres (PlanPanel::setLengthUnit scales them).
-constexpr LengthField kRadiusField{0.01, 10.0, 0.05, 3};
-constexpr LengthField kObstacleRadiusField{0.01, 20.0, 0.05, 2};
+// Ranges as wide as a scenario's values are likely to be (a scenario's alpha of 150 or
+// obstacle of radius 30 m was clamped by the field, and the window planned another query than
+// vtp plan). Velocities stay within 50 m/s a component: three wider fields in a row made the
+// dock scroll sideways in presentation mode.
+constexpr LengthField kRadiusField{0.01, 1000.0, 0.05, 3};
+constexpr LengthField kObstacleRadiusField{0.01, 1000.0, 0.05, 2};
 constexpr LengthField kVelocityField{-50.0, 50.0, 0.1, 2};
 
 QString num(double v, int digits = 2) {
@@ -61,7 +65,7 @@ PlanPanel::PlanPanel(QWidget* parent) : QWidget(parent) {
   heuristic_->setToolTip(
       "A* heuristic: all three find paths of the same cost; visibility expands the fewest "
       "nodes, euclidean uses the straight-line distance only, dijkstra none (docs/planning.md)");
-  alpha_ = spin(this, "plan.alpha", 0.0, 100.0, 0.5, 2);
+  alpha_ = spin(this, "plan.alpha", 0.0, kMaxAlpha, 0.5, 2);  // vtp plan's limit
   alpha_->setToolTip("Visibility weight: cost = length * (1 + alpha * (1 - v))");
   radius_ = spin(this, "plan.cameraRadius", kRadiusField.lo, kRadiusField.hi, kRadiusField.step,
                  kRadiusField.decimals);
@@ -140,7 +144,7 @@ PlanPanel::PlanPanel(QWidget* parent) : QWidget(parent) {
   for (Strategy st : kAllStrategies)
     compareStrategy_->addItem(
         QString::fromUtf8(name(st).data(), static_cast<int>(name(st).size())));
-  compareAlpha_ = spin(this, "plan.compareAlpha", 0.0, 100.0, 0.5, 2);
+  compareAlpha_ = spin(this, "plan.compareAlpha", 0.0, kMaxAlpha, 0.5, 2);
   auto* compare = new QPushButton("Compare", this);
   compare->setObjectName("plan.compareButton");
   comparison_ = new QLabel(this);

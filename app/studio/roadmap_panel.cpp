@@ -27,9 +27,9 @@ QDoubleSpinBox* doubleBox(QWidget* parent, const char* name, double lo, double h
 }
 
 // The length fields in a scene in metres (applyLengthUnit scales them).
-constexpr LengthField kRMinField{0.001, 100.0, 0.05, 3};
-constexpr LengthField kRMaxField{0.001, 1000.0, 0.1, 3};
-constexpr LengthField kCameraRadiusField{0.0, 100.0, 0.05, 3};
+constexpr LengthField kRMinField{0.001, 1000.0, 0.05, 3};
+constexpr LengthField kRMaxField{0.001, 10000.0, 0.1, 3};
+constexpr LengthField kCameraRadiusField{0.0, 1000.0, 0.05, 3};
 
 QDoubleSpinBox* doubleBox(QWidget* parent, const char* name, const LengthField& f,
                           const QString& tip) {

@@ -115,6 +115,7 @@ class PlanGuiTest : public QObject {
   void theCameraViewShowsTheObstaclesAtTheFramesTimeOnly();
   void theStepGivenAtStartUpIsTheFirstPlansStep();
   void aPlanStageWithoutARoadmapSaysSo();
+  void aScenariosAlphaBeyondAHundredIsPlannedAsWritten();
 
  private:
   QString scenario() const { return QDir(scenariosFolder()).filePath("maze-plan.json"); }
@@ -973,6 +974,23 @@ void PlanGuiTest::aPlanStageWithoutARoadmapSaysSo() {
   const QString shown = window_->statusBar()->currentMessage();
   QVERIFY2(shown.contains("no roadmap: build one") && !shown.contains("planning"),
            qPrintable(shown));
+}
+
+// The Plan dock's fields hold what a scenario may say (vtp plan takes alpha up to 1e6): an
+// alpha of 150 was clamped to 100 by the field and planned so, unlike vtp plan.
+void PlanGuiTest::aScenariosAlphaBeyondAHundredIsPlannedAsWritten() {
+  Scenario s = readScenario(scenario().toStdString());
+  s.alpha = 150.0;
+  QTemporaryDir dir;
+  const QString path = dir.filePath("alpha150.json");
+  // The roadmap as maze-plan.json names it (its folder is the datasets').
+  s.roadmap.file = s.roadmap.resolvedFile;
+  writeScenario(path.toStdString(), s);
+  QVERIFY2(window_->openScenarioFile(path), qPrintable(window_->lastError()));
+  QCOMPARE(child<QDoubleSpinBox>("plan.alpha")->value(), 150.0);
+  QCOMPARE(window_->planController()->query().alpha, 150.0);
+  typeInto(child<QDoubleSpinBox>("plan.alpha"), "2500");
+  QCOMPARE(window_->planController()->query().alpha, 2500.0);
 }
 
 int main(int argc, char** argv) {
