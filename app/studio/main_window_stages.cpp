@@ -97,6 +97,13 @@ void MainWindow::setStage(const QString& name) {
   const bool toPredicate = name == "predicate";
   const auto planStage = planStageFromName(name.toStdString());
   if (compare_->active() && !planStage) setCompareMode(false);  // compare mode is for plan stages
+  // A sphere, portal or edge picked in a roadmap stage is the roadmap stages' (their
+  // Inspector): in the plan stages it stayed drawn, a white ball with no legend and no
+  // Inspector to say what it was (a new user's trial).
+  if ((planStage || toPredicate) && roadmapView_->selection().kind != RoadmapPick::Kind::None) {
+    roadmapView_->setSelection({});
+    inspector_->clear();
+  }
   stages_->show(name);
   // Ctrl+Z undoes what the stage shows: the lab's cases or the scene's edits.
   undoGroup_->setActiveStack(toPredicate ? labUndo_ : sceneUndo_);

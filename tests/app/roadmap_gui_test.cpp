@@ -330,6 +330,12 @@ void RoadmapGuiTest::pickingShowsTheSphereInTheInspector() {
   QCOMPARE(window_->step(), static_cast<int>(hit->index));  // the new visibility source
   QCOMPARE(window_->roadmapView().shown().visibilitySource,
            std::optional<std::uint32_t>(hit->index));
+  // Kept in another roadmap stage; not drawn in the plan stages, which have no Inspector to
+  // say what it is (it stayed a white ball with no legend).
+  window_->setStage("portals");
+  QVERIFY(window_->roadmapView().selection().kind == RoadmapPick::Kind::Sphere);
+  window_->setStage("search");
+  QVERIFY(window_->roadmapView().selection().kind == RoadmapPick::Kind::None);
 }
 
 // Every keyboard shortcut of the window is bound once (issue 16: Ctrl+Right and Ctrl+Left
