@@ -84,12 +84,13 @@ bool BuildController::running() const {
 
 void BuildController::onProgress(double fraction, const QString& stage) {
   if (!progress_ || builder_->cancelRequested()) return;
-  progress_->setValue(static_cast<int>(std::lround(fraction * 1000.0)));
+  const int permille = static_cast<int>(std::lround(fraction * 1000.0));
+  progress_->setValue(permille);
   const bool table = stage == "visibility";
   const QString what = table ? "visibility table" : stage;
-  QString label = QString("Building the roadmap of %1: %2 (%3 %)")
-                      .arg(sceneName_, what)
-                      .arg(fraction * 100.0, 0, 'f', 0);
+  // The per cent the bar shows (it truncates; the label had rounded: 48 % over a bar at 46).
+  QString label =
+      QString("Building the roadmap of %1: %2 (%3 %)").arg(sceneName_, what).arg(permille / 10);
   // The sampler and the table say what they have done (coverage so far, blocks settled).
   const QString note = table || stage == "spheres" ? builder_->latestNote() : QString();
   if (!note.isEmpty()) label += "\n" + note;

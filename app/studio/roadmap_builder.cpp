@@ -33,6 +33,7 @@ bool RoadmapBuilder::start(const SceneDocument& doc, const BuildSettings& settin
   {
     std::lock_guard<std::mutex> lock(noteMutex_);
     note_.clear();
+    noteStage_.clear();
   }
   lastPermille_ = -1;
   // The worker owns copies (the mesh is shared, read-only) and only posts results back.
@@ -45,6 +46,15 @@ bool RoadmapBuilder::start(const SceneDocument& doc, const BuildSettings& settin
     };
     progress.report = [this](double fraction, std::string_view stage) {
       const QString name = QString::fromUtf8(stage.data(), static_cast<int>(stage.size()));
+      {
+        // A note is of the stage it came in: the table's first reports came with the
+        // sampler's last note ("visibility table" over "coverage 0.742 of 0.800").
+        std::lock_guard<std::mutex> lock(noteMutex_);
+        if (name != noteStage_) {
+          note_.clear();
+          noteStage_ = name;
+        }
+      }
       const double overall = overallFraction(fraction, name);
       const int permille = static_cast<int>(std::lround(overall * 1000.0));
       if (lastPermille_.exchange(permille) == permille) return;  // throttle the event queue

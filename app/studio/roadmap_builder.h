@@ -48,6 +48,7 @@ class RoadmapBuilder : public QObject {
   std::atomic<bool> cancel_{false};
   mutable std::mutex noteMutex_;
   QString note_;
+  QString noteStage_;  // the stage of the last report (note_ is that stage's)
   std::atomic<int> lastPermille_{-1};
   bool running_ = false;
 };

@@ -225,7 +225,25 @@ void RoadmapGuiTest::visibilityProgressShowsBlocksAndCancelsWithinASecond() {
   QVERIFY(window_->isBuilding());
   QProgressDialog* dialog = window_->progressDialog();
   QVERIFY(dialog);
+  // Each label says the stage it names and that stage's figures only, and the per cent the
+  // bar shows (the table's first labels carried the sampler's "coverage ... spheres"; 48 %
+  // was written over a bar at 46 %).
+  bool mixed = false, apart = false;
+  const auto check = [&] {
+    const QString l = dialog->labelText();
+    if (l.contains("visibility table") && l.contains("coverage")) mixed = true;
+    const QRegularExpressionMatch m = QRegularExpression("\\((\\d+) %\\)").match(l);
+    if (m.hasMatch() && dialog->maximum() > 0 &&
+        m.captured(1).toInt() != dialog->value() * 100 / dialog->maximum())
+      apart = true;
+  };
+  QTimer poll;
+  QObject::connect(&poll, &QTimer::timeout, check);
+  poll.start(1);
   QTRY_VERIFY_WITH_TIMEOUT(dialog->labelText().contains("blocks settled by one ray a pair"), 60000);
+  poll.stop();
+  QVERIFY2(!mixed, "a label of the table with the sampler's figures");
+  QVERIFY2(!apart, "a label's per cent other than the bar's");
   const QString label = dialog->labelText();
   qInfo("%s", qPrintable(label));
   QVERIFY(label.contains("visibility table"));
