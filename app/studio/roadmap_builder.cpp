@@ -16,6 +16,27 @@ RoadmapBuilder::~RoadmapBuilder() {
   if (worker_.joinable()) worker_.join();
 }
 
+namespace {
+
+// The build's messages name vtp build's options; the window's Roadmap dock has fields (the
+// message said "lower --r-min or --camera-radius" to a user who had typed into "r min").
+QString inFieldNames(QString m) {
+  static const std::pair<const char*, const char*> kNames[] = {
+      {"--r-min", "r min"},
+      {"--r-max", "r max"},
+      {"--coverage", "coverage"},
+      {"--camera-radius", "camera radius"},
+      {"--rejection-budget", "rejection budget"},
+      {"--visibility-rays", "visibility rays K"},
+      {"--threads", "threads"},
+      {"--max-spheres", "the sphere limit (vtp build --max-spheres)"}};
+  for (const auto& [option, field] : kNames)
+    m.replace(QString::fromLatin1(option), QString::fromLatin1(field));
+  return m;
+}
+
+}  // namespace
+
 double RoadmapBuilder::overallFraction(double f, const QString& stage) {
   f = std::clamp(f, 0.0, 1.0);
   if (stage == "spheres") return 0.15 * f;
@@ -81,7 +102,7 @@ bool RoadmapBuilder::start(const SceneDocument& doc, const BuildSettings& settin
           },
           Qt::QueuedConnection);
     } catch (const std::exception& e) {
-      const QString message = QString::fromUtf8(e.what());
+      const QString message = inFieldNames(QString::fromUtf8(e.what()));
       QMetaObject::invokeMethod(
           this,
           [this, message] {

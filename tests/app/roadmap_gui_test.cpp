@@ -66,6 +66,7 @@ class RoadmapGuiTest : public QObject {
   void roadmapParameterEditsUndoAndRedo();
   void aFloorPlanOnItsSideIsTurnedByItsButton();
   void aSceneWithoutAScenarioPlansFromFreeEndsAndSavesItsQuery();
+  void aFailedBuildNamesTheDocksFields();
 
  private:
   QString scenario() const { return QDir(scenariosFolder()).filePath("maze-small.json"); }
@@ -607,6 +608,22 @@ void RoadmapGuiTest::aSceneWithoutAScenarioPlansFromFreeEndsAndSavesItsQuery() {
   QVERIFY(saved.start == q.start);
   QVERIFY(saved.goal == q.goal);
   QVERIFY(saved.focus == q.focus);
+}
+
+// A build that fails says what to change in the Roadmap dock's words, not vtp build's
+// options ("lower --r-min or --camera-radius" to a user who had typed into "r min").
+void RoadmapGuiTest::aFailedBuildNamesTheDocksFields() {
+  auto* budget = child<QSpinBox>("param.rejectionBudget");
+  budget->setFocus();
+  budget->selectAll();
+  QTest::keyClicks(budget, "1");
+  QTest::keyClick(budget, Qt::Key_Enter);
+  QCOMPARE(budget->value(), 1);
+  QTest::mouseClick(child<QPushButton>("buildButton"), Qt::LeftButton);
+  QTRY_VERIFY_WITH_TIMEOUT(!window_->isBuilding(), 60000);
+  const QString error = window_->lastError();
+  QVERIFY2(error.contains("raise rejection budget"), qPrintable(error));
+  QVERIFY2(!error.contains("--"), qPrintable(error));
 }
 
 int main(int argc, char** argv) {
