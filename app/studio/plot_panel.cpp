@@ -1,5 +1,6 @@
 #include "plot_panel.h"
 
+#include <QtCharts/QCategoryAxis>
 #include <QtCharts/QChart>
 #include <QtCharts/QChartView>
 #include <QtCharts/QLegend>
@@ -78,6 +79,7 @@ void setAxes(QChart* chart, double xMax, double yMin, double yMax, const QString
   y->setTitleFont(small);
   y->setLabelFormat(labelFormat(yMax - yMin));
   y->setRange(yMin, yMax);
+  y->applyNiceNumbers();  // ticks at 0, 1, 2, ... (they fell at 1.2, 2.3, 3.5, 4.6)
   y->setTitleText(yTitle);
   chart->addAxis(x, Qt::AlignBottom);
   chart->addAxis(y, Qt::AlignLeft);
@@ -181,6 +183,23 @@ void PlotPanel::showRecords(const PlanRecords* r) {
   const double unit = r->lengthUnit;  // the scene's (Planner::lengthUnit)
   const QString units = lengthUnitText(unit);
   setAxes(vc, xMax, -0.1, 1.1, "visible", units);
+  // The steps are 0 or 1: named, not on a scale whose ticks at -0.1, 0.2, ..., 1.1 made the
+  // coarse path's line (drawn just below 1) read as 96 % (a new user's trial).
+  for (QAbstractAxis* a : vc->axes(Qt::Vertical)) {
+    vc->removeAxis(a);
+    delete a;
+  }
+  auto* seen = new QCategoryAxis;
+  QFont small;
+  small.setPointSizeF(7.5);
+  seen->setLabelsFont(small);
+  seen->setRange(-0.1, 1.1);
+  seen->append("hidden", 0.0);
+  seen->append("seen", 1.0);
+  seen->setLabelsPosition(QCategoryAxis::AxisLabelsPositionOnValue);
+  vc->addAxis(seen, Qt::AlignLeft);
+  for (QAbstractSeries* series : vc->series())
+    series->attachAxis(seen);
   // Clearance: static geometry, and obstacles when there are some.
   // (At least 0.5 and at most 5 units: a scene in millimetres drew its clearances of 700
   // above an axis that ended at 5.)
@@ -205,9 +224,11 @@ void PlotPanel::showRecords(const PlanRecords* r) {
   cc->addSeries(rc);
   cursorLines_[1] = cursorLine();
   cc->addSeries(cursorLines_[1]);
-  cursorRange_[1][0] = 0.0;
-  cursorRange_[1][1] = yMax * 1.05;
   setAxes(cc, xMax, 0.0, yMax * 1.05, "distance (" + units + ")", units);
+  // The cursor spans the axis as its nice numbers made it.
+  const auto* axis = qobject_cast<const QValueAxis*>(cc->axes(Qt::Vertical).value(0));
+  cursorRange_[1][0] = axis != nullptr ? axis->min() : 0.0;
+  cursorRange_[1][1] = axis != nullptr ? axis->max() : yMax * 1.05;
   updateLegends();  // the cursor has no entry until it shows
 }
 

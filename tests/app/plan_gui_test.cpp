@@ -35,6 +35,8 @@
 #include <QToolButton>
 #include <QUndoStack>
 #include <QWheelEvent>
+#include <QtCharts/QCategoryAxis>
+#include <QtCharts/QChartView>
 #include <QtTest>
 
 #include <cmath>
@@ -1160,6 +1162,15 @@ void PlanGuiTest::noVisibleTextIsClipped() {
     QVERIFY2(v.contains(name), qPrintable(v));
   for (const QString& name : {QString("geom. coarse"), QString("geom. smoothed"), QString("rc")})
     QVERIFY2(c.contains(name), qPrintable(c));
+  // The visibility plot's steps are named "hidden" and "seen" (ticks at -0.1, 0.2, ..., 1.1
+  // made the coarse line just below 1 read as 96 %: a new user's trial).
+  auto* visibilityView = window_->findChild<QtCharts::QChartView*>("plot.visibility");
+  QVERIFY(visibilityView);
+  const auto vertical = visibilityView->chart()->axes(Qt::Vertical);
+  QCOMPARE(vertical.size(), 1);
+  auto* steps = qobject_cast<QtCharts::QCategoryAxis*>(vertical.front());
+  QVERIFY(steps);
+  QCOMPARE(steps->categoriesLabels(), (QStringList{"hidden", "seen"}));
   QVERIFY(plotsDock->width() < 400);  // a narrow dock: the entries wrap
   window_->stageBar()->setStage("predicate");
   QVERIFY(window_->openCaseFile(QDir(examplesFolder()).filePath("thesis-false-negative.json")));
