@@ -124,12 +124,14 @@ void ViewOverlay::attach(vtkRenderer* r) {
   // them no longer runs through the words.
   for (vtkTextActor* t : {title.Get(), stepLabel.Get(), counts.Get(), caption.Get()}) {
     t->GetTextProperty()->SetBackgroundColor(0.08, 0.09, 0.11);
-    t->GetTextProperty()->SetBackgroundOpacity(0.6);
+    t->GetTextProperty()->SetBackgroundOpacity(0.75);
   }
 
+  // Plates nearly opaque: at 0.75 the domain box and the walls behind ran through the
+  // legend's and the colour bar's words (a new user's trial).
   legend->UseBackgroundOn();
   legend->SetBackgroundColor(0.08, 0.09, 0.11);
-  legend->SetBackgroundOpacity(0.75);
+  legend->SetBackgroundOpacity(0.9);
   legend->BorderOff();
   legend->LockBorderOff();
   legend->ScalarVisibilityOn();  // swatches with their own colours (swatch() in setLegend)
@@ -153,7 +155,7 @@ void ViewOverlay::attach(vtkRenderer* r) {
   colorBar->GetLabelTextProperty()->SetShadow(false);
   colorBar->DrawBackgroundOn();
   colorBar->GetBackgroundProperty()->SetColor(0.08, 0.09, 0.11);
-  colorBar->GetBackgroundProperty()->SetOpacity(0.75);
+  colorBar->GetBackgroundProperty()->SetOpacity(0.9);
   colorBar->PickableOff();
   r->AddViewProp(colorBar);
 }
@@ -206,9 +208,15 @@ void ViewOverlay::setLegend(const std::vector<Entry>& entries) {
     const auto linear = [](double v) {
       return v <= 0.04045 ? v / 12.92 : std::pow((v + 0.055) / 1.055, 2.4);
     };
-    const double luminance =
-        0.2126 * linear(c.r) + 0.7152 * linear(c.g) + 0.0722 * linear(c.b);  // relative (WCAG)
-    const double lift = luminance < 0.2 ? 1.0 / 3.0 : 0.0;
+    const auto luminanceOf = [&](double lift) {  // relative (WCAG), lifted towards white
+      return 0.2126 * linear(c.r + (1.0 - c.r) * lift) + 0.7152 * linear(c.g + (1.0 - c.g) * lift) +
+             0.0722 * linear(c.b + (1.0 - c.b) * lift);
+    };
+    // Lifted until it reads at 5 : 1 against the plate at least (a third of the way had
+    // left the closed set's and the scene's greys hard to read: a new user's trial).
+    double lift = 0.0;
+    while (luminanceOf(lift) < 0.25 && lift < 0.9)
+      lift += 0.05;
     double rgb[3] = {c.r + (1.0 - c.r) * lift, c.g + (1.0 - c.g) * lift, c.b + (1.0 - c.b) * lift};
     if (entries[i].ramp != nullptr || lift > 0.0)
       legend->SetEntry(i, swatch(c, entries[i].ramp).Get(), entries[i].text.c_str(), rgb);
