@@ -262,16 +262,19 @@ void MainWindow::buildMenus() {
   addItem(file, "&Save case...", QKeySequence::Save, this, &MainWindow::saveDialog);
   addItem(file, "&Export screenshot...", QKeySequence("Ctrl+E"), this, &MainWindow::exportDialog);
   addItem(file, "Export stage as &images...", QKeySequence("Ctrl+Shift+E"), this, [this] {
-    const QString folder = QFileDialog::getExistingDirectory(this, "Export the stage's steps to");
+    const QString folder =
+        QFileDialog::getExistingDirectory(this, "Export the stage's steps to", exportFolder());
     if (folder.isEmpty()) return;
+    rememberExportFolder(folder + "/");
     const int last = stageBar_->last();
     exportStageImages(folder, 0, last, std::max(1, (last + 299) / 300));  // at most 300
   });
   addItem(file, "Export stage as &video...", QKeySequence("Ctrl+Alt+E"), this, [this] {
     QString path = QFileDialog::getSaveFileName(this, "Export the stage as a video",
-                                                QDir::home().filePath(stage() + ".ogv"),
+                                                QDir(exportFolder()).filePath(stage() + ".ogv"),
                                                 "Ogg Theora videos (*.ogv)");
     if (path.isEmpty()) return;
+    rememberExportFolder(path);
     if (!path.endsWith(".ogv")) path += ".ogv";
     // The play range (Tools > Play from / to this step) at the play speed (auto: the stage's
     // own rate), at most 1800 frames.

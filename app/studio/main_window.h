@@ -120,6 +120,10 @@ class MainWindow : public QMainWindow {
   // The mesh opened again with the up axis the Roadmap dock's notice names (a floor plan
   // standing on its side); false when there is none or it cannot be read.
   bool turnSceneUp();
+  // Where the export dialogs start: the last export's folder (QSettings), else the home
+  // folder; rememberExportFolder keeps the folder of `path` (a file, or a folder ending "/").
+  QString exportFolder() const;
+  void rememberExportFolder(const QString& path);
   bool openProceduralScene(const QString& name, std::uint64_t seed = 1);
   bool openScenarioFile(const QString& path);
   bool saveScenarioFile(const QString& path);

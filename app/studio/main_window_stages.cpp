@@ -20,6 +20,7 @@
 #include <QMouseEvent>
 #include <QPlainTextEdit>
 #include <QProgressDialog>
+#include <QSettings>
 #include <QStatusBar>
 #include <QTextBrowser>
 #include <QUndoGroup>
@@ -341,9 +342,24 @@ void MainWindow::exportDialog() {
   const QString name = stage() == "predicate"
                            ? QString::fromStdString(lab_->current().id)
                            : QString::fromStdString(docs_->current().name) + "_" + stage();
-  const QString path = QFileDialog::getSaveFileName(
-      this, "Export screenshot", QDir::home().filePath(name + ".png"), "PNG images (*.png)");
-  if (!path.isEmpty()) exportScreenshot(path);
+  const QString path = QFileDialog::getSaveFileName(this, "Export screenshot",
+                                                    QDir(exportFolder()).filePath(name + ".png"),
+                                                    "PNG images (*.png)");
+  if (path.isEmpty()) return;
+  rememberExportFolder(path);
+  exportScreenshot(path);
+}
+
+// The folder of the last export (screenshot, images, video), kept across sessions; the home
+// folder at first (not the working folder, often the source tree). Each dialog had started
+// in its own place and none remembered the last (a new user's trial).
+QString MainWindow::exportFolder() const {
+  const QString last = QSettings().value("lastExportFolder").toString();
+  return !last.isEmpty() && QDir(last).exists() ? last : QDir::homePath();
+}
+
+void MainWindow::rememberExportFolder(const QString& path) {
+  QSettings().setValue("lastExportFolder", QFileInfo(path).absolutePath());
 }
 
 bool MainWindow::eventFilter(QObject* watched, QEvent* event) {

@@ -414,6 +414,11 @@ void PredicateLabTest::aStageExportsAsAnImageSequence() {
            qPrintable(window_->statusBar()->currentMessage()));
   QFile again(dir.filePath("predicate_0002.png"));
   QVERIFY(again.open(QIODevice::ReadOnly) && again.readAll() == before);
+  // The export dialogs start where the last export went (each began in its own place).
+  window_->rememberExportFolder(fresh.filePath("shot.png"));
+  QCOMPARE(QDir(window_->exportFolder()), QDir(fresh.path()));
+  window_->rememberExportFolder(dir.path() + "/");
+  QCOMPARE(QDir(window_->exportFolder()), QDir(dir.path()));
 }
 
 // The Explain dock, stepped with the keyboard on the 3D view: each thesis step's words carry
