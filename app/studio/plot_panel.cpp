@@ -64,23 +64,33 @@ QString labelFormat(double span) {
   return span >= 10.0 ? "%.0f" : span >= 1.0 ? "%.1f" : "%.3g";
 }
 
-void setAxes(QChart* chart, double xMax, double yMin, double yMax, const QString& yTitle,
-             const QString& units) {
+QFont axisFont() {
   QFont small;
   small.setPointSizeF(7.5);
+  return small;
+}
+
+// A value axis from yMin to yMax at nice numbers (ticks at 0, 1, 2, ...: they fell at 1.2,
+// 2.3, 3.5, 4.6).
+QValueAxis* valueAxis(double yMin, double yMax, const QString& title) {
+  auto* y = new QValueAxis;
+  y->setLabelsFont(axisFont());
+  y->setTitleFont(axisFont());
+  y->setLabelFormat(labelFormat(yMax - yMin));
+  y->setRange(yMin, yMax);
+  y->applyNiceNumbers();
+  y->setTitleText(title);
+  return y;
+}
+
+// The arc-length axis and `y`, attached to every series of the chart.
+void setAxes(QChart* chart, double xMax, QAbstractAxis* y, const QString& units) {
   auto* x = new QValueAxis;
-  x->setLabelsFont(small);
-  x->setTitleFont(small);
+  x->setLabelsFont(axisFont());
+  x->setTitleFont(axisFont());
   x->setRange(0.0, std::max(xMax, 1e-3));
   x->setTitleText("arc length (" + units + ")");
   x->setLabelFormat(labelFormat(xMax));
-  auto* y = new QValueAxis;
-  y->setLabelsFont(small);
-  y->setTitleFont(small);
-  y->setLabelFormat(labelFormat(yMax - yMin));
-  y->setRange(yMin, yMax);
-  y->applyNiceNumbers();  // ticks at 0, 1, 2, ... (they fell at 1.2, 2.3, 3.5, 4.6)
-  y->setTitleText(yTitle);
   chart->addAxis(x, Qt::AlignBottom);
   chart->addAxis(y, Qt::AlignLeft);
   for (QAbstractSeries* s : chart->series()) {
@@ -182,24 +192,15 @@ void PlotPanel::showRecords(const PlanRecords* r) {
   cursorRange_[0][1] = 1.1;
   const double unit = r->lengthUnit;  // the scene's (Planner::lengthUnit)
   const QString units = lengthUnitText(unit);
-  setAxes(vc, xMax, -0.1, 1.1, "visible", units);
   // The steps are 0 or 1: named, not on a scale whose ticks at -0.1, 0.2, ..., 1.1 made the
   // coarse path's line (drawn just below 1) read as 96 % (a new user's trial).
-  for (QAbstractAxis* a : vc->axes(Qt::Vertical)) {
-    vc->removeAxis(a);
-    delete a;
-  }
   auto* seen = new QCategoryAxis;
-  QFont small;
-  small.setPointSizeF(7.5);
-  seen->setLabelsFont(small);
+  seen->setLabelsFont(axisFont());
   seen->setRange(-0.1, 1.1);
   seen->append("hidden", 0.0);
   seen->append("seen", 1.0);
   seen->setLabelsPosition(QCategoryAxis::AxisLabelsPositionOnValue);
-  vc->addAxis(seen, Qt::AlignLeft);
-  for (QAbstractSeries* series : vc->series())
-    series->attachAxis(seen);
+  setAxes(vc, xMax, seen, units);
   // Clearance: static geometry, and obstacles when there are some.
   // (At least 0.5 and at most 5 units: a scene in millimetres drew its clearances of 700
   // above an axis that ended at 5.)
@@ -224,11 +225,11 @@ void PlotPanel::showRecords(const PlanRecords* r) {
   cc->addSeries(rc);
   cursorLines_[1] = cursorLine();
   cc->addSeries(cursorLines_[1]);
-  setAxes(cc, xMax, 0.0, yMax * 1.05, "distance (" + units + ")", units);
+  QValueAxis* distanceAxis = valueAxis(0.0, yMax * 1.05, "distance (" + units + ")");
+  setAxes(cc, xMax, distanceAxis, units);
   // The cursor spans the axis as its nice numbers made it.
-  const auto* axis = qobject_cast<const QValueAxis*>(cc->axes(Qt::Vertical).value(0));
-  cursorRange_[1][0] = axis != nullptr ? axis->min() : 0.0;
-  cursorRange_[1][1] = axis != nullptr ? axis->max() : yMax * 1.05;
+  cursorRange_[1][0] = distanceAxis->min();
+  cursorRange_[1][1] = distanceAxis->max();
   updateLegends();  // the cursor has no entry until it shows
 }
 

@@ -58,6 +58,7 @@
 #include "plan_panel.h"
 #include "plot_panel.h"
 #include "stage_bar.h"
+#include "typing.h"
 #include "vtp/camera/camera_controller.h"
 #include "vtp/geometry/segment.h"
 #include "vtp/io/scenario.h"
@@ -69,6 +70,7 @@
 
 using namespace vtp;
 using namespace vtp::studio;
+using vtp::testing_support::typeInto;
 
 namespace {
 
@@ -129,13 +131,6 @@ class PlanGuiTest : public QObject {
   }
   // Waits until the newest request's plan is shown.
   void waitForPlan();
-  // Replaces a field's text by typing, then Enter (real key events).
-  static void typeInto(QAbstractSpinBox* box, const QString& text) {
-    box->setFocus();
-    box->selectAll();
-    QTest::keyClicks(box, text);
-    QTest::keyClick(box, Qt::Key_Enter);
-  }
   QString clippedTexts() const;
   // The renderers drawn in the view's bottom-left inset (the camera stage's camera view).
   std::vector<vtkRenderer*> insetRenderers() const {

@@ -35,6 +35,7 @@
 #include "plan_controller.h"
 #include "roadmap_panel.h"
 #include "stage_bar.h"
+#include "typing.h"
 #include "vtp/io/roadmap_file.h"
 #include "vtp/io/scenario.h"
 #include "vtp/widgets/offscreen.h"
@@ -443,10 +444,7 @@ void RoadmapGuiTest::playSpeedIsStepsPerSecond() {
   window_->setStage("spheres");
   window_->setStep(0);
   auto* speed = child<QSpinBox>("playSpeed");
-  speed->setFocus();
-  speed->selectAll();
-  QTest::keyClicks(speed, "20");
-  QTest::keyClick(speed, Qt::Key_Return);
+  testing_support::typeInto(speed, "20");
   QCOMPARE(speed->value(), 20);
   QTest::mouseClick(child<QToolButton>("playButton"), Qt::LeftButton);
   QTest::qWait(1000);
@@ -614,10 +612,7 @@ void RoadmapGuiTest::aSceneWithoutAScenarioPlansFromFreeEndsAndSavesItsQuery() {
 // options ("lower --r-min or --camera-radius" to a user who had typed into "r min").
 void RoadmapGuiTest::aFailedBuildNamesTheDocksFields() {
   auto* budget = child<QSpinBox>("param.rejectionBudget");
-  budget->setFocus();
-  budget->selectAll();
-  QTest::keyClicks(budget, "1");
-  QTest::keyClick(budget, Qt::Key_Enter);
+  testing_support::typeInto(budget, "1");
   QCOMPARE(budget->value(), 1);
   QTest::mouseClick(child<QPushButton>("buildButton"), Qt::LeftButton);
   QTRY_VERIFY_WITH_TIMEOUT(!window_->isBuilding(), 60000);

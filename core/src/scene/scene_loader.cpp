@@ -18,7 +18,6 @@
 #include <array>
 #include <assimp/Importer.hpp>
 #include <bit>
-#include <cctype>
 #include <cerrno>
 #include <chrono>
 #include <cmath>
@@ -32,6 +31,7 @@
 
 #include "guarded_io.h"
 #include "mesh_header_checks.h"
+#include "mesh_tokens.h"
 #include "named_files.h"
 #include "vtp/support/file_paths.h"
 #include "vtp/support/input_limits.h"
@@ -251,9 +251,7 @@ TriangleMesh importScene(const std::string& path, const LoadOptions& options, Lo
                        error + ")");
     // A glTF file that says it is glTF 1.0 goes to assimp's 1.0 reader, which finds no
     // format it knows in a 2.0 layout: say what the file says (the hostile campaign).
-    std::string ext = std::filesystem::path(path).extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(),
-                   [](unsigned char ch) { return static_cast<char>(std::tolower(ch)); });
+    const std::string ext = detail::lowerExtension(path);
     if ((ext == ".gltf" || ext == ".glb") && error.find("No suitable reader") != std::string::npos)
       throw SceneError(where + "cannot read: " + error +
                        " (assimp's glTF 1.0 reader found no glTF 1.0 layout in it: a file that "
