@@ -30,6 +30,8 @@ struct Leg {
 // The flight's trail is cut back when it holds more vertices than this, to kTrailMargin
 // vertices before the camera's closest point and the guard's window.
 constexpr std::size_t kTrailKept = 4096, kTrailMargin = 64;
+// How many points ahead on the path a replan whose start is blocked tries (replanAhead).
+constexpr int kAheadSteps = 8;
 
 // Appends to `trail` the part of `path` from arc length a to b (a <= b): its vertices
 // strictly between, then the point at b (the trail already ends at the point at a).
@@ -54,7 +56,8 @@ FlightResult fly(const Planner& planner, const Query& query, const std::vector<O
   auto progress = [&](double t) { return easeProfile(t / duration); };
 
   // Plans from `from` at time t; fills leg when a path is found.
-  auto planLeg = [&](const Vec3& from, double t, Leg& leg, PlanResult* keep) {
+  auto planLeg = [&](const Vec3& from, double t, Leg& leg, PlanResult* keep,
+                     NoPathReason* why = nullptr) {
     Query q = query;
     q.start = from;
     // A replan starts at the carrot, on a path the planner returned (an attachment of the
@@ -81,6 +84,7 @@ FlightResult fly(const Planner& planner, const Query& query, const std::vector<O
       leg.length = polylineLength(leg.path);
       leg.q0 = progress(t);
     }
+    if (why != nullptr) *why = r.why;
     if (keep != nullptr) *keep = std::move(r);
     return ok;
   };
@@ -97,6 +101,38 @@ FlightResult fly(const Planner& planner, const Query& query, const std::vector<O
   auto carrotAt = [&](double t) {
     if (!out.started) return query.start;
     return pointAtArcLength(leg.path, carrotArc(t));
+  };
+
+  // A replan from a carrot passing an obstacle at rc finds every connection from it blocked
+  // (the cone from the carrot to each portal of its balls meets the inflated obstacle, SPEC 3),
+  // though the current path is a way on. So it replans from a point further along that path,
+  // the first of kAheadSteps at 1, 2, 4, ... times the step ahead whose stretch from the carrot
+  // keeps rc from the obstacles at time t, and the new leg keeps that stretch. (Past still
+  // obstacles, 7 of the contract's 80 flights had failed 1 to 12 replans this way.)
+  auto replanAhead = [&](double arc, double t, Leg& fresh) {
+    const double unit = std::max(query.cameraRadius, 0.1 * planner.lengthUnit());
+    const std::vector<Ball> balls = obstaclesAt(obstacles, t);
+    std::vector<Vec3> stretch{pointAtArcLength(leg.path, arc)};
+    double reached = arc;
+    for (int i = 0; i < kAheadSteps && reached < leg.length; ++i) {
+      const double next = std::min(arc + unit * std::ldexp(1.0, i), leg.length);
+      const std::size_t from = stretch.size() - 1;
+      appendPiece(stretch, leg.path, reached, next);
+      reached = next;
+      for (std::size_t k = from; k + 1 < stretch.size(); ++k)
+        for (const Ball& o : balls)
+          if (distance(Segment{stretch[k], stretch[k + 1]}, o.center) - o.radius <
+              query.cameraRadius)
+            return false;  // the stretch itself meets an obstacle where it is now
+      if (!planLeg(stretch.back(), t, fresh, nullptr)) continue;
+      std::vector<Vec3> joined = stretch;
+      const bool same = !fresh.path.empty() && fresh.path.front() == stretch.back();
+      joined.insert(joined.end(), fresh.path.begin() + (same ? 1 : 0), fresh.path.end());
+      fresh.path = std::move(joined);
+      fresh.length = polylineLength(fresh.path);
+      return true;
+    }
+    return false;
   };
 
   // Camera: critically damped spring on the carrot with its velocity fed forward, advanced
@@ -134,7 +170,11 @@ FlightResult fly(const Planner& planner, const Query& query, const std::vector<O
         const Vec3 from = carrotAt(nextReplan);
         Leg fresh;
         ++out.replans;
-        if (planLeg(from, nextReplan, fresh, nullptr)) {
+        NoPathReason why = NoPathReason::None;
+        bool planned = planLeg(from, nextReplan, fresh, nullptr, &why);
+        if (!planned && why == NoPathReason::StartBlocked)
+          planned = replanAhead(carrotArc(nextReplan), nextReplan, fresh);
+        if (planned) {
           extendTrail(carrotArc(nextReplan));
           leg = std::move(fresh);
           consumed = 0.0;

@@ -393,9 +393,10 @@ TEST(ClearanceContractPoints, APointInARoadmapSphereIsNeverInsideGeometry) {
 }
 
 // Flights on every scene, without obstacles and past still ones, transitions of 0.5 to 8 s:
-// the camera arrives (within rc of the goal, 3 s after the transition) and every frame
-// keeps rc (CGAL). A camera that fell behind the carrot's place at a replan, around a
-// corner, had stayed there for every later frame (maze-small, --time 2: 2.4 m short).
+// every replan finds a path, the camera arrives (within rc of the goal, 3 s after the
+// transition) and every frame keeps rc (CGAL). A camera that fell behind the carrot's place at a
+// replan, around a corner, had stayed there for every later frame (maze-small, --time 2: 2.4 m
+// short).
 class FlightContract : public ::testing::TestWithParam<int> {};
 
 TEST_P(FlightContract, TheCameraArrives) {
@@ -440,7 +441,7 @@ TEST_P(FlightContract, TheCameraArrives) {
     fp.duration = durations[k % 4];
     fp.playTime = fp.duration + 3.0;
     const FlightResult f = fly(planner, q, still, fp);
-    if (!f.started || f.failedReplans > 0) continue;
+    if (!f.started) continue;
     ++flown;
     std::vector<Vec3> frames;
     for (const CameraFrame& c : f.frames)
@@ -448,6 +449,10 @@ TEST_P(FlightContract, TheCameraArrives) {
     const std::string where = cs.name + " flight " + std::to_string(k) + " (" +
                               std::to_string(still.size()) + " still obstacles, transition " +
                               std::to_string(fp.duration) + " s) seed " + std::to_string(seed);
+    // The obstacles stand still, so the path being flown is a way on from every carrot: each
+    // replan finds one (a carrot passing an obstacle at rc had every connection blocked).
+    EXPECT_EQ(f.failedReplans, 0) << where << ": " << f.failedReplans << " of " << f.replans
+                                  << " replans found no path";
     EXPECT_LE(distance(frames.back(), q.goal), rc)
         << where << ": the camera ends " << distance(frames.back(), q.goal) << " from the goal";
     const double c = cgal.polyline(frames, 2.0 * rc);

@@ -8,7 +8,11 @@
 //   P_k (from x_k to the goal, length L_k) is traversed as
 //   s(t) = L_k (q(t) - q(t_k)) / (1 - q(t_k)), so the carrot is continuous across replans
 //   (s(t_k) = 0 is x_k) and arrives at the goal at the transition's end.
-// - Replans every 1 / replanRate seconds with the obstacles where they are at that time; a
+// - Replans every 1 / replanRate seconds with the obstacles where they are at that time. A
+//   carrot passing an obstacle at rc can find every connection from it blocked (SPEC 3's cone
+//   to each portal meets the inflated obstacle); that replan starts from a point further along
+//   the current path instead (rc, 2 rc, ... 128 rc ahead, the first that plans), keeping the
+//   stretch up to it when that stretch keeps rc from the obstacles where they are then. A
 //   replan that finds no path keeps the previous path (counted in failedReplans).
 // - The camera follows the carrot through the position spring of the camera controller
 //   (a critically damped spring with the carrot's velocity fed forward), and looks at the
