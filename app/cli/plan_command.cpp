@@ -228,6 +228,7 @@ int runPlan(const PlanOptions& o, std::ostream& out, std::ostream& err) {
       flightExtra = {{"time", *o.playTime},
                      {"replans", f.replans},
                      {"failed_replans", f.failedReplans},
+                     {"replans_from_camera", f.cameraReplans},
                      {"frames", frames.size()},
                      {"end_to_goal", endToGoal},
                      {"reached_goal", endToGoal <= std::max(q.cameraRadius, 1e-9)}};

@@ -32,6 +32,8 @@ struct Leg {
 constexpr std::size_t kTrailKept = 4096, kTrailMargin = 64;
 // How many points ahead on the path a replan whose start is blocked tries (replanAhead).
 constexpr int kAheadSteps = 8;
+// A camera farther than this many camera radii from the carrot replans from where it is.
+constexpr double kBehindRadii = 4.0;
 
 // Appends to `trail` the part of `path` from arc length a to b (a <= b): its vertices
 // strictly between, then the point at b (the trail already ends at the point at a).
@@ -158,18 +160,34 @@ FlightResult fly(const Planner& planner, const Query& query, const std::vector<O
       trailLength += distance(trail[i], trail[i + 1]);
     consumed = arc;
   };
+  // How far the camera may trail the carrot before it replans from its own place.
+  const double behind = kBehindRadii * std::max(query.cameraRadius, 0.1 * planner.lengthUnit());
   const int frames = static_cast<int>(std::floor(params.playTime / frameDt + 1e-9));
   for (int k = 0; k <= frames; ++k) {
     const double t = k * frameDt;
     if (k > 0) {
       // The last frame's carrot on the trail: the guard's window starts there (before a
       // replan below extends the trail to its own start).
-      const double previous = trailLength;
-      // Replans due in (t0, t]: from the carrot's position at the replan time.
+      double previous = trailLength;
+      // Replans due in (t0, t]: from the carrot's position at the replan time, or from the
+      // camera's when it has fallen behind.
       while (out.started && nextReplan <= t + 1e-12) {
         const Vec3 from = carrotAt(nextReplan);
         Leg fresh;
         ++out.replans;
+        // A camera held back (an obstacle in its way, one moving along its corridor) was left
+        // following a path from the carrot, far ahead, that led through the obstacle: it
+        // replans from where it is (SPEC 5), and the carrot and the trail restart there.
+        if (w > 0.0 && distance(position, from) > behind &&
+            planLeg(position, nextReplan, fresh, nullptr)) {
+          leg = std::move(fresh);
+          trail.assign(1, position);
+          trailLength = previous = consumed = 0.0;
+          carrot = position;
+          ++out.cameraReplans;
+          nextReplan += replanDt;
+          continue;
+        }
         NoPathReason why = NoPathReason::None;
         bool planned = planLeg(from, nextReplan, fresh, nullptr, &why);
         if (!planned && why == NoPathReason::StartBlocked)

@@ -462,6 +462,82 @@ TEST_P(FlightContract, TheCameraArrives) {
   EXPECT_GE(flown, 4) << cs.name;
 }
 
+// Flights past three moving obstacles on every scene (6 s transitions, 3 s to settle):
+// every frame keeps rc from the geometry (CGAL) and stays in the domain, and a camera no
+// obstacle ran into arrives. A camera held back by an obstacle moving along its corridor had
+// followed a path from the carrot, far ahead, through the obstacle, and ended up to 20 m short
+// (hospital); it now replans from where it is. (An obstacle can run into a camera that has
+// no way out: `vtp plan` then reports obstacle_hit, so such flights are counted, not judged.)
+TEST_P(FlightContract, TheCameraKeepsItsRadiusPastMovingObstacles) {
+  const ContractScene& cs = contractScenes()[static_cast<std::size_t>(GetParam())];
+  TriangleMesh mesh;
+  if (!contractMesh(cs, mesh)) GTEST_SKIP() << cs.name << " is absent";
+  const RayScene scene(mesh);
+  const oracle::CgalClearance cgal(mesh);
+  const SceneScale scale = measureSceneScale(scene, mesh.bounds());
+  const double rc = 0.2 * scale.unit;
+  const Roadmap map = contractRoadmap(cs, mesh, scene, rc);
+  ASSERT_FALSE(map.spheres.empty()) << cs.name;
+  const Planner planner(map, scene);
+  int flown = 0, runInto = 0;
+  for (int k = 0; k < 16; ++k) {
+    const std::uint64_t seed =
+        std::hash<std::string>{}(cs.name) ^ (177u + static_cast<std::uint64_t>(k));
+    Rng rng(seed);
+    Query q;
+    q.start = queryPoint(scene, map, rc, rng);
+    q.goal = queryPoint(scene, map, rc, rng);
+    const long component = componentAt(map, q.start);
+    for (int tries = 0; tries < 50 && component >= 0 && componentAt(map, q.goal) != component;
+         ++tries)
+      q.goal = queryPoint(scene, map, rc, rng);
+    q.focus = queryPoint(scene, map, rc, rng);
+    q.alpha = 2.0;
+    q.cameraRadius = rc;
+    q.strategy = kAllStrategies[k % 5];
+    std::vector<Obstacle> moving;
+    for (int i = 0; i < 40 && moving.size() < 3; ++i) {
+      Obstacle o;
+      o.ball =
+          Ball{lerp(q.start, q.goal, rng.uniform(0.2, 0.8)), rng.uniform(0.2, 0.5) * scale.unit};
+      o.velocity =
+          Vec3{rng.uniform(-0.4, 0.4), rng.uniform(-0.4, 0.4), rng.uniform(-0.1, 0.1)} * scale.unit;
+      const Ball grown = inflated(o.ball, rc);
+      if (contains(grown, q.start) || contains(grown, q.goal)) continue;
+      moving.push_back(o);
+    }
+    FlightParams fp;
+    fp.duration = 6.0;
+    fp.playTime = 9.0;
+    const FlightResult f = fly(planner, q, moving, fp);
+    if (!f.started) continue;
+    ++flown;
+    std::vector<Vec3> frames;
+    double nearest = std::numeric_limits<double>::infinity();  // camera to an obstacle's surface
+    for (const CameraFrame& c : f.frames) {
+      frames.push_back(c.position);
+      for (const Ball& b : obstaclesAt(moving, c.t))
+        nearest = std::min(nearest, distance(c.position, b.center) - b.radius);
+    }
+    const std::string where = cs.name + " flight " + std::to_string(k) + " seed " +
+                              std::to_string(seed) + " (" + std::to_string(f.cameraReplans) +
+                              " replans from the camera)";
+    const double c = cgal.polyline(frames, 2.0 * rc);
+    EXPECT_GE(c, rc - 1e-9 * length(map.domain.size())) << where << ": CGAL clearance " << c;
+    EXPECT_TRUE(inDomain(frames, map.domain)) << where;
+    if (nearest < rc) {
+      ++runInto;
+      continue;
+    }
+    EXPECT_LE(distance(frames.back(), q.goal), rc)
+        << where << ": the camera ends " << distance(frames.back(), q.goal) << " from the goal";
+  }
+  std::cout << cs.name << ": " << flown << " flights, " << runInto
+            << " with an obstacle closer than rc to the camera\n";
+  EXPECT_GE(flown, 8) << cs.name;
+  EXPECT_LE(runInto, flown / 2) << cs.name << ": most flights unjudged";
+}
+
 INSTANTIATE_TEST_SUITE_P(AllScenes, FlightContract, ::testing::Range(0, 10),
                          [](const ::testing::TestParamInfo<int>& p) {
                            std::string n = contractScenes()[static_cast<std::size_t>(p.param)].name;

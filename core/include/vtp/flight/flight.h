@@ -13,7 +13,11 @@
 //   to each portal meets the inflated obstacle); that replan starts from a point further along
 //   the current path instead (rc, 2 rc, ... 128 rc ahead, the first that plans), keeping the
 //   stretch up to it when that stretch keeps rc from the obstacles where they are then. A
-//   replan that finds no path keeps the previous path (counted in failedReplans).
+//   replan that finds no path keeps the previous path (counted in failedReplans). A camera
+//   more than 4 rc from the carrot (held back by an obstacle in its way) replans from its
+//   own place instead (SPEC 5's rule; counted in cameraReplans), and the carrot and the
+//   guard's trail restart there; while it keeps up, the carrot, where the camera is going, is
+//   the start, so that the carrot's way stays one continuous path.
 // - The camera follows the carrot through the position spring of the camera controller
 //   (a critically damped spring with the carrot's velocity fed forward), and looks at the
 //   focus. Frames at the frame rate over [0, playTime].
@@ -45,6 +49,7 @@ struct FlightResult {
   std::vector<CameraFrame> frames;
   int replans = 0;  // plans after the first
   int failedReplans = 0;
+  int cameraReplans = 0;  // replans from the camera's place, fallen behind (counted in replans)
   std::uint64_t expanded = 0, edgesTested = 0, edgesBlocked = 0;  // over every plan
   double searchMs = 0.0, smoothingMs = 0.0;                       // over every plan
 };
