@@ -56,6 +56,7 @@ class RoadmapGuiTest : public QObject {
   void visibilityProgressShowsBlocksAndCancelsWithinASecond();
   void stepsTheSpheresStage();
   void pickingShowsTheSphereInTheInspector();
+  void aPickedPortalStandsOutInTheView();
   void badRoadmapFilesAreRefused();
   void aMeshThatCrashesTheImporterIsRefused();
   void everyShortcutIsBoundOnce();
@@ -356,6 +357,44 @@ void RoadmapGuiTest::pickingShowsTheSphereInTheInspector() {
   QVERIFY(window_->roadmapView().selection().kind == RoadmapPick::Kind::Sphere);
   window_->setStage("search");
   QVERIFY(window_->roadmapView().selection().kind == RoadmapPick::Kind::None);
+}
+
+// A portal picked by a real click is drawn filled in white over everything (it had been a
+// thin white ring among hundreds of blue portals, which a new user could not find).
+void RoadmapGuiTest::aPickedPortalStandsOutInTheView() {
+  buildSmall();
+  window_->setStage("portals");
+  window_->grabView();  // a rendered frame for the pick
+  const Roadmap& map = *window_->roadmap();
+  vtkRenderer* ren = window_->roadmapView().renderer();
+  QWidget* view = window_->viewWidget();
+  std::optional<RoadmapPick> hit;
+  for (std::uint32_t i = 0; i < map.portals.size() && !hit; i += 7) {
+    const QPoint at = testing_support::widgetPointOf(ren, view, map.portals[i].disk.center);
+    if (!view->rect().adjusted(20, 20, -20, -20).contains(at)) continue;
+    QTest::mouseClick(view, Qt::LeftButton, Qt::NoModifier, at);
+    const RoadmapPick p = window_->roadmapView().selection();
+    if (p.kind == RoadmapPick::Kind::Portal) hit = p;
+  }
+  QVERIFY2(hit, "no click on a portal's centre picked a portal");
+  const QImage image = window_->grabView();
+  const QPoint at = testing_support::widgetPointOf(ren, view, map.portals[hit->index].disk.center);
+  // The disk's middle, a few pixels round its centre: white (the portals are blue).
+  int white = 0, seen = 0;
+  for (int dy = -2; dy <= 2; ++dy)
+    for (int dx = -2; dx <= 2; ++dx) {
+      const QPoint q = at + QPoint(dx, dy);
+      if (!image.rect().contains(q)) continue;
+      ++seen;
+      const QColor c = image.pixelColor(q);
+      if (c.red() >= 200 && c.green() >= 200 && c.blue() >= 200) ++white;
+    }
+  QVERIFY2(seen > 0 && white * 2 > seen,
+           qPrintable(QString("portal %1: %2 of %3 pixels round its centre white, centre %4")
+                          .arg(hit->index)
+                          .arg(white)
+                          .arg(seen)
+                          .arg(image.pixelColor(at).name())));
 }
 
 // Every keyboard shortcut of the window is bound once (issue 16: Ctrl+Right and Ctrl+Left

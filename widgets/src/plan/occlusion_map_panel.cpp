@@ -132,7 +132,9 @@ void PlanView::Impl::drawOcclusionMap(const SmoothingRecord::Step* current, int 
   // the candidate and chosen points of its node's steps so far (this step's larger), and the
   // panel's legend at its right.
   {
-    constexpr double kInset = 170.0, kX0 = 12.0, kY0 = 40.0;
+    // kPad: the backdrop's margin round the disk, so that a marker on the rim (9 px and its
+    // outline) stays on it (with 3 px, candidates on the rim stuck out over the scene).
+    constexpr double kInset = 170.0, kPad = 7.0, kX0 = 16.0, kY0 = 44.0;
     const double cell = kInset / om.texels();
     ColoredQuads texels;
     auto toPanel = [&](const Vec3& p, double& x, double& y) {
@@ -140,7 +142,7 @@ void PlanView::Impl::drawOcclusionMap(const SmoothingRecord::Step* current, int 
       x = kX0 + (mp.u + disk.radius) / (2.0 * disk.radius) * kInset;
       y = kY0 + (mp.v + disk.radius) / (2.0 * disk.radius) * kInset;
     };
-    texels.add(kX0 - 3, kY0 - 3, kInset + 6, kInset + 6, rgb(0x15171B));
+    texels.add(kX0 - kPad, kY0 - kPad, kInset + 2 * kPad, kInset + 2 * kPad, rgb(0x15171B));
     for (int j = 0; j < om.texels(); ++j)
       for (int i = 0; i < om.texels(); ++i) {
         const TexelState st = om.state(i, j);
@@ -219,7 +221,7 @@ void PlanView::Impl::drawOcclusionMap(const SmoothingRecord::Step* current, int 
                           std::to_string(rec.maps[static_cast<std::size_t>(m)].portal) +
                           " (face-on)")
                              .c_str());
-    insetTitle->SetPosition(kX0, kY0 + kInset + 6);
+    insetTitle->SetPosition(kX0 - kPad, kY0 + kInset + kPad + 3);
     styleText(insetTitle->GetTextProperty(), 13, palette::kText, true);
     props.push_back(insetTitle);
     // The panel's legend.
@@ -241,8 +243,8 @@ void PlanView::Impl::drawOcclusionMap(const SmoothingRecord::Step* current, int 
     if (candidates) rows.push_back({2, kEnds, "candidate"});
     if (chosen) rows.push_back({2, palette::kHighlight, "chosen point"});
     if (midpoints) rows.push_back({2, kSubDivide, "subDivide midpoint"});
-    constexpr double kRowH = 16.0, kLx = kX0 + kInset + 10.0, kLw = 162.0;
-    const double top = kY0 + kInset + 3.0;
+    constexpr double kRowH = 16.0, kLx = kX0 + kInset + kPad + 6.0, kLw = 162.0;
+    const double top = kY0 + kInset + kPad;
     const double bottom = top - kRowH * static_cast<double>(rows.size()) - 8.0;
     ColoredQuads legendQuads;
     legendQuads.add(kLx, bottom, kLw, top - bottom, rgb(0x15171B));
@@ -267,7 +269,7 @@ void PlanView::Impl::drawOcclusionMap(const SmoothingRecord::Step* current, int 
     }
     props.insert(props.begin() + 4, actor2D(legendQuads.polyData(), true, 1.0, kEnds));
     layers.addProps("occlusion map inset", std::move(props));
-    occlusionPanel = {0.0, 0.0, kLx + kLw + 4.0, kY0 + kInset + 26.0};
+    occlusionPanel = {0.0, 0.0, kLx + kLw + 4.0, kY0 + kInset + kPad + 23.0};
   }
   entries.push_back({"occlusion map (panel: face-on)", kTexelVisible});
   captionLine = "occlusion map of portal " +

@@ -1,6 +1,9 @@
 // The current step's highlight (the newest sphere, portal or edge, the visibility source)
 // and the picked element.
 
+#include <vtkActor.h>
+#include <vtkProperty.h>
+
 #include <algorithm>
 
 #include "../view_text.h"
@@ -82,17 +85,36 @@ void RoadmapView::Impl::rebuildHighlight() {
         break;
     }
 
-    // The picked element, in white.
+    // The picked element, in white, drawn on top and named like the step's own (a thin
+    // ring alone was lost among thousands of portals: a new user's trial).
     const RoadmapPick& p = selection;
     if (p.kind == RoadmapPick::Kind::Sphere && p.index < map->spheres.size()) {
-      layers.addBall("selection", map->spheres[p.index], 24).color(palette::kFocus).wireframe(true);
+      const Ball& b = map->spheres[p.index];
+      layers.addBall("selection", b, 24).color(palette::kFocus).wireframe(true);
+      layers.addLabel("selection label", b.center + Vec3{0, b.radius, 0},
+                      "picked sphere " + std::to_string(p.index), palette::kFocus);
     } else if (p.kind == RoadmapPick::Kind::Portal && p.index < map->portals.size()) {
-      layers.addCircle("selection", map->portals[p.index].disk).color(palette::kFocus);
+      const Portal& portal = map->portals[p.index];
+      const Disk& d = portal.disk;
+      Layer& disk = layers.addDisk("selection", d).color(palette::kFocus).opacity(0.85);
+      // Unlit: seen edge-on to the light a lit white face read grey, like the scene's walls.
+      for (const auto& prop : disk.props())
+        if (auto* actor = vtkActor::SafeDownCast(prop)) actor->GetProperty()->LightingOff();
+      layers.raise("selection");
+      // Above its parents, as the step's portal is labelled (clear of the disk itself).
+      const Ball& a = map->spheres[portal.sphereA];
+      const Ball& b = map->spheres[portal.sphereB];
+      const double top = std::max(a.center.y + a.radius, b.center.y + b.radius);
+      layers.addLabel("selection label", {d.center.x, top, d.center.z},
+                      "picked portal " + std::to_string(p.index), palette::kFocus);
     } else if (p.kind == RoadmapPick::Kind::Edge && p.index < map->edges.size()) {
       const GraphEdge& e = map->edges[p.index];
       const Vec3 ends[2] = {map->portals[e.portalA].disk.center,
                             map->portals[e.portalB].disk.center};
-      layers.addSegments("selection", ends, 2.0).color(palette::kFocus);
+      layers.addSegments("selection", ends, 5.0).color(palette::kFocus);
+      layers.raise("selection");
+      layers.addLabel("selection label", (ends[0] + ends[1]) * 0.5,
+                      "picked edge " + std::to_string(p.index), palette::kFocus);
     }
   }
 }
