@@ -392,8 +392,11 @@ int runPlan(const PlanOptions& o, std::ostream& out, std::ostream& err) {
                  "--duration gives it a slower target)\n";
         if (o.playTime) {
           out << "flight: " << flightExtra["replans"] << " replans ("
-              << flightExtra["failed_replans"] << " without a path), " << frames.size()
-              << " frames";
+              << flightExtra["failed_replans"] << " without a path";
+          if (flightExtra["replans_from_camera"].get<int>() > 0)
+            out << ", " << flightExtra["replans_from_camera"]
+                << " from the camera, held back by an obstacle";
+          out << "), " << frames.size() << " frames";
           if (flightExtra["reached_goal"].get<bool>())
             out << ", the camera at the goal\n";
           else {

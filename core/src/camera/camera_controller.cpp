@@ -58,21 +58,42 @@ void springStep(Vec3& x, Vec3& v, const Vec3& g0, const Vec3& g1, double dt, dou
 Vec3 guardedMove(const MotionValidator& v, const std::vector<Vec3>& path, double s0, double s1,
                  const Vec3& from, const Vec3& to, bool* snapped,
                  const std::vector<Ball>& keepOut) {
+  // How near each ball a move may come: rc, or, for a ball that has already come closer to
+  // `from` than rc (an obstacle moving into the camera), no nearer than it is now. With rc
+  // for those too no move at all was valid, and the camera stood while the obstacle ran into
+  // it, even where the path led away.
+  std::vector<double> keep(keepOut.size());
+  bool invaded = false;
+  for (std::size_t k = 0; k < keepOut.size(); ++k) {
+    const double now = distance(from, keepOut[k].center) - keepOut[k].radius;
+    keep[k] = std::min(v.cameraRadius(), now);
+    invaded = invaded || now < v.cameraRadius();
+  }
   const auto valid = [&](const Vec3& a, const Vec3& b) {
     if (!v.segmentValid(a, b)) return false;
-    for (const Ball& o : keepOut)
-      if (distance(Segment{a, b}, o.center) - o.radius < v.cameraRadius()) return false;
+    for (std::size_t k = 0; k < keepOut.size(); ++k)
+      if (distance(Segment{a, b}, keepOut[k].center) - keepOut[k].radius < keep[k]) return false;
+    return true;
+  };
+  // A move from `from`: valid, and, while a ball is closer than rc, ending farther from it
+  // (standing still, or sliding round it, let it run into the camera).
+  const auto moveValid = [&](const Vec3& b) {
+    if (!valid(from, b)) return false;
+    for (std::size_t k = 0; k < keepOut.size(); ++k)
+      if (keep[k] < v.cameraRadius() &&
+          !(distance(b, keepOut[k].center) - keepOut[k].radius > keep[k]))
+        return false;
     return true;
   };
   if (snapped != nullptr) *snapped = false;
-  if (path.empty()) return valid(from, to) ? to : from;
+  if (path.empty()) return moveValid(to) ? to : from;
   const std::vector<double> cum = cumulative(path);
   // A spring move is taken only to where the target lies in straight reach: the next frame's
   // window starts at this target (its s0), so the camera always has a way back onto the path.
   // Without it a spring that had glided past a corner left the camera where neither the
   // target's window nor the path's closest point could be reached, for good (the maze, a
   // 0.5 s flight: 5.8 m short of the goal from 0.57 s on).
-  const bool clear = valid(from, to);
+  const bool clear = moveValid(to);
   if (clear && valid(to, pointAt(path, cum, s1))) return to;
   if (snapped != nullptr) *snapped = true;
   // The candidates, furthest along the path first: the target, the vertices it passed, and
@@ -95,7 +116,7 @@ Vec3 guardedMove(const MotionValidator& v, const std::vector<Vec3>& path, double
     for (const double s : arcs) {
       const Vec3 c = pointAt(path, cum, s);
       if (clear && !(distance(c, to) < best)) continue;
-      if (!valid(from, c)) continue;
+      if (!moveValid(c)) continue;
       out = c;
       found = true;
       if (!clear) return true;
@@ -116,6 +137,16 @@ Vec3 guardedMove(const MotionValidator& v, const std::vector<Vec3>& path, double
   for (auto it = next; it != cum.end() && *it < s1 && arcs.size() <= kAhead; ++it)
     arcs.push_back(*it);
   if (tryArcs(arcs, to2)) return to2;
+  if (!invaded) return from;
+  // An obstacle closing in, and no way on: back along the path (the way the camera came is
+  // clear of the geometry), up to kAhead vertices, the nearest first.
+  for (auto it = std::lower_bound(cum.begin(), cum.end(), closest); it != cum.begin();) {
+    --it;
+    const Vec3 c = path[static_cast<std::size_t>(it - cum.begin())];
+    if (moveValid(c)) return c;
+    if (static_cast<std::size_t>(std::lower_bound(cum.begin(), cum.end(), closest) - it) >= kAhead)
+      break;
+  }
   return from;
 }
 

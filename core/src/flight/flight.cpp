@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace vtp {
 
@@ -25,6 +26,10 @@ struct Leg {
   std::vector<Vec3> path;
   double length = 0.0;
   double q0 = 0.0;  // ease progress when the leg started
+  // A leg from a camera held back: the carrot goes no faster than speedCap from time t0 (the
+  // ease alone, nearly done late in the flight, put it at the goal at once: a 5.5 m jump).
+  double t0 = 0.0;
+  double speedCap = std::numeric_limits<double>::infinity();
 };
 
 // The flight's trail is cut back when it holds more vertices than this, to kTrailMargin
@@ -34,6 +39,8 @@ constexpr std::size_t kTrailKept = 4096, kTrailMargin = 64;
 constexpr int kAheadSteps = 8;
 // A camera farther than this many camera radii from the carrot replans from where it is.
 constexpr double kBehindRadii = 4.0;
+// The camera moves at most this many times the first leg's top carrot speed.
+constexpr double kTopSpeeds = 2.0;
 
 // Appends to `trail` the part of `path` from arc length a to b (a <= b): its vertices
 // strictly between, then the point at b (the trail already ends at the point at a).
@@ -98,7 +105,7 @@ FlightResult fly(const Planner& planner, const Query& query, const std::vector<O
   auto carrotArc = [&](double t) {
     const double remaining = 1.0 - leg.q0;
     const double u = remaining > 1e-12 ? (progress(t) - leg.q0) / remaining : 1.0;
-    return std::clamp(u, 0.0, 1.0) * leg.length;
+    return std::min(std::clamp(u, 0.0, 1.0) * leg.length, leg.speedCap * std::max(t - leg.t0, 0.0));
   };
   auto carrotAt = [&](double t) {
     if (!out.started) return query.start;
@@ -160,8 +167,18 @@ FlightResult fly(const Planner& planner, const Query& query, const std::vector<O
       trailLength += distance(trail[i], trail[i + 1]);
     consumed = arc;
   };
-  // How far the camera may trail the carrot before it replans from its own place.
+  // How far the camera may trail the carrot before it replans from its own place, when an
+  // obstacle is that near it (spring lag and corners alone, with no obstacle about, restarted
+  // fast flights and left them farther from the goal: the review).
   const double behind = kBehindRadii * std::max(query.cameraRadius, 0.1 * planner.lengthUnit());
+  auto obstacleNear = [&](const Vec3& p, double t) {
+    for (const Ball& b : obstaclesAt(obstacles, t))
+      if (distance(p, b.center) - b.radius < query.cameraRadius + behind) return true;
+    return false;
+  };
+  // The first leg's top carrot speed (the ease's derivative peaks at 1.875): a restarted leg's.
+  const double topSpeed = std::max(1.875 * leg.length / duration, behind);
+  const double maxStep = kTopSpeeds * topSpeed * frameDt;  // the camera's, per frame
   const int frames = static_cast<int>(std::floor(params.playTime / frameDt + 1e-9));
   for (int k = 0; k <= frames; ++k) {
     const double t = k * frameDt;
@@ -178,8 +195,10 @@ FlightResult fly(const Planner& planner, const Query& query, const std::vector<O
         // A camera held back (an obstacle in its way, one moving along its corridor) was left
         // following a path from the carrot, far ahead, that led through the obstacle: it
         // replans from where it is (SPEC 5), and the carrot and the trail restart there.
-        if (w > 0.0 && distance(position, from) > behind &&
+        if (w > 0.0 && distance(position, from) > behind && obstacleNear(position, nextReplan) &&
             planLeg(position, nextReplan, fresh, nullptr)) {
+          fresh.t0 = nextReplan;
+          fresh.speedCap = topSpeed;
           leg = std::move(fresh);
           trail.assign(1, position);
           trailLength = previous = consumed = 0.0;
@@ -223,6 +242,15 @@ FlightResult fly(const Planner& planner, const Query& query, const std::vector<O
           position = guardedMove(validator, trail, previous, trailLength, before, position,
                                  &snapped, obstaclesAt(obstacles, t));
           if (snapped) velocity = carrotVelocity;
+          // No faster than twice the carrot's top speed: a camera freed after an obstacle had
+          // held it back, or the spring far behind its carrot, had jumped up to 1.8 m in a
+          // frame (18 times the carrot's top step). The guard certified the straight move;
+          // a stretch of it keeps what the whole did.
+          const double step = distance(before, position);
+          if (step > maxStep) {
+            position = lerp(before, position, maxStep / step);
+            velocity = (position - before) / frameDt;
+          }
           // The trail's far past is dropped (the guard reads it whole every frame: an hour's
           // flight made that quadratic), up to some vertices before the camera's closest
           // point and the window's start, which are all the guard can need.

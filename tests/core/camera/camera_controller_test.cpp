@@ -260,6 +260,36 @@ TEST(CameraGuard, ACameraLeftBehindACornerGoesOnAlongThePath) {
   EXPECT_EQ(guardedMove(validator, path, 5.5, 6.0, to, {3.6, 2.1, 0}, &snapped), Vec3(4, 2, 0));
 }
 
+// An obstacle that has moved closer to the camera than rc: a move that goes no nearer to it
+// is taken (one from behind: on along the path; one ahead, where the path goes: back the way
+// the camera came). With rc required of every move, none was valid, and the camera stood
+// while the obstacle ran into it (7 % of the contract's flights past moving obstacles).
+TEST(CameraGuard, ACameraGivesWayToAnObstacleClosingIn) {
+  const TriangleMesh mesh = meshBoxUnion({SolidBox{{0, 2, -1}, {1, 3, 1}}});  // far off
+  const RayScene scene(mesh);
+  const double rc = 0.3;
+  const MotionValidator validator(scene, Aabb{{-2, -2, -2}, {12, 2, 2}}, rc);
+  const std::vector<Vec3> path{{0, 0, 0}, {2, 0, 0}, {4, 0, 0}, {6, 0, 0}, {8, 0, 0}};
+  const Vec3 from{4, 0, 0};
+  bool snapped = false;
+  // From behind, 0.1 from the camera (inside its radius): on along the path, never nearer.
+  const Ball behind{{3.5, 0, 0}, 0.4};
+  const Vec3 ahead = guardedMove(validator, path, 8.0, 8.3, from, {4.3, 0, 0}, &snapped, {behind});
+  EXPECT_GT(distance(ahead, behind.center), distance(from, behind.center))
+      << "the camera stays while the obstacle runs into it";
+  // Ahead, where the path goes: back along the path.
+  const Ball front{{4.5, 0, 0}, 0.4};
+  const Vec3 back = guardedMove(validator, path, 8.0, 8.3, from, {4.3, 0, 0}, &snapped, {front});
+  EXPECT_GT(distance(back, front.center), distance(from, front.center))
+      << "the camera stays while the obstacle runs into it";
+  EXPECT_TRUE(validator.segmentValid(from, back));
+  EXPECT_LT(back.x, from.x);
+  // An obstacle farther than rc still keeps every move rc away from it.
+  const Ball clear{{5.0, 0, 0}, 0.4};
+  const Vec3 held = guardedMove(validator, path, 8.0, 8.3, from, {4.5, 0, 0}, &snapped, {clear});
+  EXPECT_GE(distance(Segment{from, held}, clear.center) - clear.radius, rc - 1e-12);
+}
+
 // The whole flight: a zigzag corridor of three corners flown in a second, so fast that the
 // spring cuts every corner; the guarded camera still arrives at the goal, every move certified.
 TEST(CameraGuard, AFastFlightRoundCornersArrives) {

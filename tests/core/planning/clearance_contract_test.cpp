@@ -392,6 +392,26 @@ TEST(ClearanceContractPoints, APointInARoadmapSphereIsNeverInsideGeometry) {
   EXPECT_GT(fooled, 0) << "the test would hold vacuously";
 }
 
+// No frame-to-frame move of the camera longer than twice the carrot's top step on the first
+// leg (the ease's peak speed, 1.875 L / duration, floored at 4 rc a second, flight.h). A
+// camera freed after an obstacle had held it back jumped up to 18 times that in one frame.
+void expectNoJump(const std::vector<Vec3>& frames, const FlightResult& f, const FlightParams& fp,
+                  double rc, double unit, const std::string& where) {
+  const double top =
+      std::max(1.875 * polylineLength(f.firstPath) / fp.duration, 4.0 * std::max(rc, 0.1 * unit));
+  const double allowed = 2.0 * top / fp.frameRate;
+  double longest = 0.0;
+  std::size_t at = 0;
+  for (std::size_t i = 1; i < frames.size(); ++i)
+    if (distance(frames[i], frames[i - 1]) > longest) {
+      longest = distance(frames[i], frames[i - 1]);
+      at = i;
+    }
+  EXPECT_LE(longest, allowed * (1.0 + 1e-9))
+      << where << ": the camera jumps " << longest << " into frame " << at << " (at most "
+      << allowed << ", twice the carrot's top step)";
+}
+
 // Flights on every scene, without obstacles and past still ones, transitions of 0.5 to 8 s:
 // every replan finds a path, the camera arrives (within rc of the goal, 3 s after the
 // transition) and every frame keeps rc (CGAL). A camera that fell behind the carrot's place at a
@@ -458,6 +478,7 @@ TEST_P(FlightContract, TheCameraArrives) {
     const double c = cgal.polyline(frames, 2.0 * rc);
     EXPECT_GE(c, rc - 1e-9 * length(map.domain.size())) << where << ": CGAL clearance " << c;
     EXPECT_TRUE(inDomain(frames, map.domain)) << where;
+    expectNoJump(frames, f, fp, rc, planner.lengthUnit(), where);
   }
   EXPECT_GE(flown, 4) << cs.name;
 }
@@ -525,6 +546,7 @@ TEST_P(FlightContract, TheCameraKeepsItsRadiusPastMovingObstacles) {
     const double c = cgal.polyline(frames, 2.0 * rc);
     EXPECT_GE(c, rc - 1e-9 * length(map.domain.size())) << where << ": CGAL clearance " << c;
     EXPECT_TRUE(inDomain(frames, map.domain)) << where;
+    expectNoJump(frames, f, fp, rc, planner.lengthUnit(), where);
     if (nearest < rc) {
       ++runInto;
       continue;

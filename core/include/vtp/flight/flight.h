@@ -14,13 +14,15 @@
 //   the current path instead (rc, 2 rc, ... 128 rc ahead, the first that plans), keeping the
 //   stretch up to it when that stretch keeps rc from the obstacles where they are then. A
 //   replan that finds no path keeps the previous path (counted in failedReplans). A camera
-//   more than 4 rc from the carrot (held back by an obstacle in its way) replans from its
-//   own place instead (SPEC 5's rule; counted in cameraReplans), and the carrot and the
-//   guard's trail restart there; while it keeps up, the carrot, where the camera is going, is
-//   the start, so that the carrot's way stays one continuous path.
+//   more than 4 rc from the carrot with an obstacle within 5 rc of it (held back by the
+//   obstacle) replans from its own place instead (SPEC 5's rule; counted in cameraReplans),
+//   and the carrot and the guard's trail restart there, the carrot then no faster than the
+//   first leg's top speed (1.875 L / duration); while the camera keeps up, the carrot, where
+//   it is going, is the start, so that the carrot's way stays one continuous path.
 // - The camera follows the carrot through the position spring of the camera controller
-//   (a critically damped spring with the carrot's velocity fed forward), and looks at the
-//   focus. Frames at the frame rate over [0, playTime].
+//   (a critically damped spring with the carrot's velocity fed forward), no faster than
+//   twice the first leg's top carrot speed, and looks at the focus. Frames at the frame rate
+//   over [0, playTime].
 // Thread-safety: a pure function of its arguments (planner and scene are read-only).
 
 #include <cstdint>
