@@ -1271,6 +1271,22 @@ void PlanGuiTest::presentationModeEnlargesTextsForAProjector() {
                                 .arg(ob[3])));
       boxes.push_back({QString(t->GetInput()).left(40), bb});
     }
+    // The counts line keeps its size: broken where its items part rather than shrunk (it
+    // had fallen to 60 %, smaller than without presentation mode), relative to the title.
+    int titleFont = 0, countsFont = 0;
+    props->InitTraversal();
+    while (vtkProp* p = props->GetNextProp()) {
+      auto* t = vtkTextActor::SafeDownCast(p);
+      if (t == nullptr || !t->GetVisibility() || t->GetInput() == nullptr) continue;
+      const QString text = t->GetInput();
+      if (text.startsWith("maze-plan")) titleFont = t->GetTextProperty()->GetFontSize();
+      if (text.contains("expanded")) countsFont = t->GetTextProperty()->GetFontSize();
+    }
+    QVERIFY2(titleFont > 0 && countsFont >= 0.9 * titleFont * 14.0 / 17.0,
+             qPrintable(QString("stage %1: counts line %2 pt beside a %3 pt title")
+                            .arg(stage)
+                            .arg(countsFont)
+                            .arg(titleFont)));
     // The side docks widened with their panels: none scrolls sideways.
     for (QDockWidget* d : window_->findChildren<QDockWidget*>()) {
       auto* scroll = qobject_cast<QScrollArea*>(d->widget());

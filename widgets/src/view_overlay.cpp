@@ -253,16 +253,24 @@ void ViewOverlay::layout(vtkRenderer* r, const Frame& frame) {
   const double margin = view_text::layout::kMargin * k;
 
   // The text block at the top left, line by line, as tall as each text is. A line wider
-  // than the view (a narrow view between docks, presentation mode) takes a smaller font,
-  // down to 60 % of its size, rather than run off the edge.
+  // than the view (a narrow view between docks, presentation mode) is broken where its
+  // items part (view_text::wrapToFit), and what is still too wide takes a smaller font, down to
+  // 60 % of its size, rather than run off the edge (the counts line alone had shrunk to 60 %
+  // in presentation mode, smaller than without it).
   double y = h - margin;
   text_ = {};
   const int designed[3] = {17, 15, 14};
   int line = 0;
   for (vtkTextActor* t : {title.Get(), stepLabel.Get(), counts.Get()}) {
     t->SetPosition(margin, y);
+    const std::size_t i = static_cast<std::size_t>(line);
     const int full = static_cast<int>(std::lround(designed[line++] * k));
     if (!hasText(t)) continue;
+    if (wrapped_[i] != t->GetInput()) unwrapped_[i] = t->GetInput();
+    t->SetInput(unwrapped_[i].c_str());
+    t->GetTextProperty()->SetFontSize(full);
+    wrapped_[i] = view_text::wrapToFit(t, r, w - 2.0 * margin);
+    t->SetInput(wrapped_[i].c_str());
     const std::array<double, 4> bb =
         view_text::shrinkToFit(t, r, full, std::max(8, full * 6 / 10), w - 2.0 * margin);
     const double right = margin + (bb[1] - bb[0]);

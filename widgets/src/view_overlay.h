@@ -100,6 +100,9 @@ class ViewOverlay {
 
  private:
   std::size_t legendChars_ = 8;
+  // The top-left lines as the view set them, and as layout() wrapped them to fit (a line
+  // set again, different from what layout() left, is new).
+  std::array<std::string, 3> unwrapped_, wrapped_;
   OverlayRect text_, captionRect_, legendRect_, barRect_;
 };
 

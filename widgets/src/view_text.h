@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <utility>
 
 #include <vtkCamera.h>
 #include <vtkLookupTable.h>
@@ -132,6 +133,50 @@ inline std::array<double, 4> shrinkToFit(vtkTextActor* t, vtkViewport* v, int fu
     t->GetBoundingBox(v, bb.data());
   }
   return bb;
+}
+
+// The text of t (at its font) with its lines broken where their items part, "   " first,
+// else after ", " or ": ", else at a space, so that each line fits in `room` pixels where a
+// break can make it fit. Widths
+// are measured once per line and taken as proportional to the characters.
+inline std::string wrapToFit(vtkTextActor* t, vtkViewport* v, double room) {
+  const std::string text = t->GetInput() != nullptr ? t->GetInput() : "";
+  std::array<double, 4> bb{};
+  t->GetBoundingBox(v, bb.data());
+  if (bb[1] - bb[0] <= room || text.empty()) return text;
+  std::string out;
+  std::size_t from = 0;
+  while (from <= text.size()) {
+    const std::size_t end = std::min(text.find('\n', from), text.size());
+    const std::string line = text.substr(from, end - from);
+    t->SetInput(line.c_str());
+    t->GetBoundingBox(v, bb.data());
+    const double perChar = line.empty() ? 0.0 : (bb[1] - bb[0]) / static_cast<double>(line.size());
+    std::string rest = line;
+    while (perChar * static_cast<double>(rest.size()) > room) {
+      const std::size_t fit = static_cast<std::size_t>(room / std::max(perChar, 1e-9));
+      std::size_t cut = std::string::npos, skip = 0;
+      // keep: the separator's characters that stay at the line's end (a comma, a colon).
+      for (const auto& [sep, keep] :
+           {std::pair<const char*, std::size_t>{"   ", 0}, {", ", 1}, {": ", 1}, {" ", 0}}) {
+        const std::size_t at = rest.rfind(sep, fit);
+        if (at != std::string::npos && at > 0) {
+          cut = at;
+          skip = std::string(sep).size();
+          out += rest.substr(0, cut + keep) + "\n";
+          break;
+        }
+      }
+      if (cut == std::string::npos) break;  // no break left: shrinkToFit's font does the rest
+      rest = rest.substr(cut + skip);
+    }
+    out += rest;
+    if (end >= text.size()) break;
+    out += "\n";
+    from = end + 1;
+  }
+  t->SetInput(text.c_str());
+  return out;
 }
 
 // Points the orientation marker's camera (axes around (0.35, 0.35, 0.35)) the way the
