@@ -83,6 +83,7 @@ std::shared_ptr<PlanRecords> runPlan(const Planner& planner, const Query& q,
         r->flightFrames = flight.frames;
         r->flightReplans = flight.replans;
         r->flightFailedReplans = flight.failedReplans;
+        r->flightCameraReplans = flight.cameraReplans;
         r->flightExpanded = flight.expanded;
         r->flightEdgesTested = flight.edgesTested;
         r->flightEdgesBlocked = flight.edgesBlocked;

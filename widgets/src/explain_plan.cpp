@@ -347,7 +347,12 @@ Explanation explainPlanStepOf(const Roadmap& map, const PlanRecords& plan, PlanS
       if (!plan.flightFrames.empty())
         e.text += "\n\nThe obstacles move: the planner replanned " +
                   view_text::counted(plan.flightReplans, "time", "times") + " during the flight (" +
-                  std::to_string(plan.flightFailedReplans) + " failed).";
+                  std::to_string(plan.flightFailedReplans) + " failed), from the carrot's place " +
+                  "on the path" +
+                  (plan.flightCameraReplans > 0
+                       ? "; " + std::to_string(plan.flightCameraReplans) +
+                             " of them from the camera's, where an obstacle held it back."
+                       : ".");
       return e;
     }
   }

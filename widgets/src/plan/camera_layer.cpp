@@ -81,7 +81,10 @@ void PlanView::Impl::drawCamera() {
     }
     entries.push_back({"obstacles at this frame's time", palette::kHit});
     stepLine += "  (flight: " + counted(plan->flightReplans, "replan", "replans") + ", " +
-                std::to_string(plan->flightFailedReplans) + " failed)";
+                std::to_string(plan->flightFailedReplans) + " failed";
+    if (plan->flightCameraReplans > 0)
+      stepLine += ", " + std::to_string(plan->flightCameraReplans) + " from the camera";
+    stepLine += ")";
   }
   // The second view: every 3D actor of the scene seen from the frame's camera.
   cameraView->RemoveAllViewProps();

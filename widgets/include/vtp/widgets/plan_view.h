@@ -77,6 +77,7 @@ struct PlanRecords {
   std::vector<CameraFrame> flightFrames;
   int flightReplans = 0;
   int flightFailedReplans = 0;
+  int flightCameraReplans = 0;  // of flightReplans: from the camera, held back by an obstacle
   // Per shown camera frame: 1 when the camera sees the focus (obstacles at the frame's time).
   std::vector<std::uint8_t> frameFocusVisible;
   const std::vector<CameraFrame>& cameraFrames() const {
