@@ -73,11 +73,37 @@ FlightResult fly(const Planner& planner, const Query& query, const std::vector<O
     // first plan's start included).
     q.startInFreeSpace = q.startInFreeSpace || t > 0.0;
     q.obstacles = obstaclesAt(obstacles, t);
-    PlanResult r = planner.plan(q);
-    out.expanded += r.expanded;
-    out.edgesTested += r.edgesTested;
-    out.edgesBlocked += r.edgesBlocked;
-    out.searchMs += r.searchMs;
+    auto plan = [&](const Query& qq) {
+      PlanResult r = planner.plan(qq);
+      out.expanded += r.expanded;
+      out.edgesTested += r.edgesTested;
+      out.edgesBlocked += r.edgesBlocked;
+      out.searchMs += r.searchMs;
+      return r;
+    };
+    // A replan keeps the camera radius from each moving obstacle over the interval until the
+    // next one: first with each ball grown by the way it goes in that time (planned where it
+    // is, a path the obstacle then moved onto ran into the camera: 17 of a review's 394
+    // flights against 12), else, when that finds no path, where they are.
+    PlanResult r;
+    bool swept = false;
+    if (t > 0.0) {
+      Query grown = q;
+      const std::vector<Ball> later = obstaclesAt(obstacles, t + replanDt);
+      for (std::size_t k = 0; k < grown.obstacles.size(); ++k) {
+        const double way = distance(grown.obstacles[k].center, later[k].center);
+        grown.obstacles[k].radius += way;
+        swept = swept || way > 0.0;
+      }
+      if (swept) {
+        r = plan(grown);
+        if (r.status == PlanResult::Status::Ok)
+          q = std::move(grown);
+        else
+          swept = false;
+      }
+    }
+    if (!swept) r = plan(q);
     const bool ok = r.status == PlanResult::Status::Ok;
     if (ok) {
       std::vector<Vec3> pts;

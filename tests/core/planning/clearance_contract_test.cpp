@@ -488,7 +488,8 @@ TEST_P(FlightContract, TheCameraArrives) {
 // obstacle ran into arrives. A camera held back by an obstacle moving along its corridor had
 // followed a path from the carrot, far ahead, through the obstacle, and ended up to 20 m short
 // (hospital); it now replans from where it is. (An obstacle can run into a camera that has
-// no way out: `vtp plan` then reports obstacle_hit, so such flights are counted, not judged.)
+// no way out: `vtp plan` then reports obstacle_hit, so such flights are counted, at most 2 a
+// scene, and their arrival not judged.)
 TEST_P(FlightContract, TheCameraKeepsItsRadiusPastMovingObstacles) {
   const ContractScene& cs = contractScenes()[static_cast<std::size_t>(GetParam())];
   TriangleMesh mesh;
@@ -557,7 +558,11 @@ TEST_P(FlightContract, TheCameraKeepsItsRadiusPastMovingObstacles) {
   std::cout << cs.name << ": " << flown << " flights, " << runInto
             << " with an obstacle closer than rc to the camera\n";
   EXPECT_GE(flown, 8) << cs.name;
-  EXPECT_LE(runInto, flown / 2) << cs.name << ": most flights unjudged";
+  // Few: a camera an obstacle closes in on gives way, and a replan keeps rc from where each
+  // obstacle goes until the next one (of the 139 flights: 16 on 6199e03, 9 with the first, 4
+  // with both). An obstacle can still run into a camera that has no way out.
+  EXPECT_LE(runInto, 2) << cs.name << ": " << runInto << " of " << flown
+                        << " cameras an obstacle came within rc of";
 }
 
 INSTANTIATE_TEST_SUITE_P(AllScenes, FlightContract, ::testing::Range(0, 10),

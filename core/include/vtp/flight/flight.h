@@ -8,7 +8,9 @@
 //   P_k (from x_k to the goal, length L_k) is traversed as
 //   s(t) = L_k (q(t) - q(t_k)) / (1 - q(t_k)), so the carrot is continuous across replans
 //   (s(t_k) = 0 is x_k) and arrives at the goal at the transition's end.
-// - Replans every 1 / replanRate seconds with the obstacles where they are at that time. A
+// - Replans every 1 / replanRate seconds with the obstacles where they are at that time, each
+//   grown by the way it goes until the next replan (so that the path keeps rc from it over
+//   that interval; where that finds no path, with the obstacles as they are). A
 //   carrot passing an obstacle at rc can find every connection from it blocked (SPEC 3's cone
 //   to each portal meets the inflated obstacle); that replan starts from a point further along
 //   the current path instead (rc, 2 rc, ... 128 rc ahead, the first that plans), keeping the
