@@ -219,6 +219,10 @@ TEST(PlanCli, TrajectoryCsvAndAFlightWithAMovingObstacle) {
   const nlohmann::json j = nlohmann::json::parse(r.out);
   ASSERT_TRUE(j.contains("flight")) << r.out;
   EXPECT_GE(j["flight"]["replans"].get<int>(), 10);  // 5 Hz for 3 s
+  // The replans from the camera (held back by an obstacle) are some of the replans.
+  ASSERT_TRUE(j["flight"].contains("replans_from_camera")) << j["flight"];
+  EXPECT_GE(j["flight"]["replans_from_camera"].get<int>(), 0);
+  EXPECT_LE(j["flight"]["replans_from_camera"].get<int>(), j["flight"]["replans"].get<int>());
   EXPECT_GT(j["flight"]["frames"].get<int>(), 10);
   EXPECT_FALSE(j["metrics"]["clearance_obstacles"].is_null());
   // The CSV: a header and one row per frame, seven numbers each, time increasing.

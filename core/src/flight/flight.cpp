@@ -157,8 +157,9 @@ FlightResult fly(const Planner& planner, const Query& query, const std::vector<O
       for (std::size_t k = from; k + 1 < stretch.size(); ++k)
         for (const Ball& o : balls)
           if (distance(Segment{stretch[k], stretch[k + 1]}, o.center) - o.radius <
-              query.cameraRadius)
-            return false;  // the stretch itself meets an obstacle where it is now
+              query.cameraRadius * (1.0 - 1e-9))
+            return false;  // the stretch itself meets an obstacle where it is now (a path
+                           // at rc exactly from a still one, rounding aside, does not)
       if (!planLeg(stretch.back(), t, fresh, nullptr)) continue;
       std::vector<Vec3> joined = stretch;
       const bool same = !fresh.path.empty() && fresh.path.front() == stretch.back();

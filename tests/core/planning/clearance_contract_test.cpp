@@ -412,6 +412,23 @@ void expectNoJump(const std::vector<Vec3>& frames, const FlightResult& f, const 
       << allowed << ", twice the carrot's top step)";
 }
 
+// A flight's query: start and goal at free points of one component, a free focus, alpha 2,
+// the k-th strategy.
+Query flightQuery(const RayScene& scene, const Roadmap& map, double rc, int k, Rng& rng) {
+  Query q;
+  q.start = queryPoint(scene, map, rc, rng);
+  q.goal = queryPoint(scene, map, rc, rng);
+  const long component = componentAt(map, q.start);
+  for (int tries = 0; tries < 50 && component >= 0 && componentAt(map, q.goal) != component;
+       ++tries)
+    q.goal = queryPoint(scene, map, rc, rng);
+  q.focus = queryPoint(scene, map, rc, rng);
+  q.alpha = 2.0;
+  q.cameraRadius = rc;
+  q.strategy = kAllStrategies[static_cast<std::size_t>(k % 5)];
+  return q;
+}
+
 // Flights on every scene, without obstacles and past still ones, transitions of 0.5 to 8 s:
 // every replan finds a path, the camera arrives (within rc of the goal, 3 s after the
 // transition) and every frame keeps rc (CGAL). A camera that fell behind the carrot's place at a
@@ -436,17 +453,7 @@ TEST_P(FlightContract, TheCameraArrives) {
     const std::uint64_t seed =
         std::hash<std::string>{}(cs.name) ^ (77u + static_cast<std::uint64_t>(k));
     Rng rng(seed);
-    Query q;
-    q.start = queryPoint(scene, map, rc, rng);
-    q.goal = queryPoint(scene, map, rc, rng);
-    const long component = componentAt(map, q.start);
-    for (int tries = 0; tries < 50 && component >= 0 && componentAt(map, q.goal) != component;
-         ++tries)
-      q.goal = queryPoint(scene, map, rc, rng);
-    q.focus = queryPoint(scene, map, rc, rng);
-    q.alpha = 2.0;
-    q.cameraRadius = rc;
-    q.strategy = kAllStrategies[k % 5];
+    const Query q = flightQuery(scene, map, rc, k, rng);
     std::vector<Obstacle> still;
     if (k % 2 == 1) {
       for (int i = 0; i < 40 && still.size() < 2; ++i) {
@@ -506,17 +513,7 @@ TEST_P(FlightContract, TheCameraKeepsItsRadiusPastMovingObstacles) {
     const std::uint64_t seed =
         std::hash<std::string>{}(cs.name) ^ (177u + static_cast<std::uint64_t>(k));
     Rng rng(seed);
-    Query q;
-    q.start = queryPoint(scene, map, rc, rng);
-    q.goal = queryPoint(scene, map, rc, rng);
-    const long component = componentAt(map, q.start);
-    for (int tries = 0; tries < 50 && component >= 0 && componentAt(map, q.goal) != component;
-         ++tries)
-      q.goal = queryPoint(scene, map, rc, rng);
-    q.focus = queryPoint(scene, map, rc, rng);
-    q.alpha = 2.0;
-    q.cameraRadius = rc;
-    q.strategy = kAllStrategies[k % 5];
+    const Query q = flightQuery(scene, map, rc, k, rng);
     std::vector<Obstacle> moving;
     for (int i = 0; i < 40 && moving.size() < 3; ++i) {
       Obstacle o;
