@@ -373,6 +373,28 @@ void PlanGuiTest::compareModeShowsTwoSynchronisedViews() {
   QTRY_VERIFY(cw->syncRenders() > synced);
   cv.base(1).renderer()->GetActiveCamera()->GetPosition(after);
   QVERIFY(std::abs(after[0] - before[0]) + std::abs(after[2] - before[2]) > 1e-3);
+  // The smoothing stage's occlusion-map panel leaves each small view its scene: scaled with
+  // the view (at its designed 170 px it had covered most of each view's height).
+  window_->stageBar()->setStage("smoothing");
+  QVERIFY(!window_->grabView().isNull());
+  for (int side = 0; side < 2; ++side) {
+    vtkRenderer* ren = cv.base(side).renderer();
+    double panelTop = -1.0;
+    vtkPropCollection* props = ren->GetViewProps();
+    props->InitTraversal();
+    while (vtkProp* p = props->GetNextProp()) {
+      auto* t = vtkTextActor::SafeDownCast(p);
+      if (t && t->GetVisibility() && t->GetInput() &&
+          QString(t->GetInput()).startsWith("occlusion map, portal"))
+        panelTop = t->GetPosition()[1];
+    }
+    QVERIFY2(panelTop > 0.0, "no occlusion-map panel in a compare view");
+    QVERIFY2(panelTop <= 0.6 * ren->GetSize()[1],
+             qPrintable(QString("view %1: the panel reaches %2 px up a %3 px view")
+                            .arg(side)
+                            .arg(panelTop)
+                            .arg(ren->GetSize()[1])));
+  }
   // The stage bar steps both sides (each clamped to its own steps).
   window_->stageBar()->setStage("search");
   QCOMPARE(cv.stage(), PlanStage::Search);

@@ -9,6 +9,7 @@
 #include <vtkPolyDataMapper2D.h>
 #include <vtkProperty.h>
 #include <vtkProperty2D.h>
+#include <vtkRenderer.h>
 #include <vtkTextProperty.h>
 #include <vtkUnsignedCharArray.h>
 
@@ -132,9 +133,24 @@ void PlanView::Impl::drawOcclusionMap(const SmoothingRecord::Step* current, int 
   // the candidate and chosen points of its node's steps so far (this step's larger), and the
   // panel's legend at its right.
   {
+    // Sizes at text scale 1, times u: the view's text scale, and at most what leaves the
+    // scene a view (in compare mode's two small views the panel had covered most of each).
     // kPad: the backdrop's margin round the disk, so that a marker on the rim (9 px and its
     // outline) stays on it (with 3 px, candidates on the rim stuck out over the scene).
-    constexpr double kInset = 170.0, kPad = 7.0, kX0 = 16.0, kY0 = 44.0;
+    // (Scaled as the view is when it is drawn; a view not laid out yet, as a screenshot's
+    // before its size is set, takes the sizes as designed.)
+    vtkRenderer* ren = base.renderer();
+    const int* viewSize = ren->GetSize();
+    const bool sized = viewSize[0] >= 64 && viewSize[1] >= 64;
+    const double u =
+        sized
+            ? std::min({view_text::textScale(ren), 0.55 * viewSize[1] / (44.0 + 170.0 + 7.0 + 23.0),
+                        0.75 * viewSize[0] / (16.0 + 170.0 + 7.0 + 6.0 + 166.0)})
+            : 1.0;
+    const double kInset = 170.0 * u, kPad = 7.0 * u, kX0 = 16.0 * u, kY0 = 44.0 * u;
+    auto font = [&](double points) {
+      return std::max(7, static_cast<int>(std::lround(points * u)));
+    };
     const double cell = kInset / om.texels();
     ColoredQuads texels;
     auto toPanel = [&](const Vec3& p, double& x, double& y) {
@@ -180,7 +196,7 @@ void PlanView::Impl::drawOcclusionMap(const SmoothingRecord::Step* current, int 
     for (int k = 0; k < n; ++k) {
       const auto& st = rec.steps[static_cast<std::size_t>(k)];
       if (st.owner != owner) continue;
-      const double size = k + 1 == n ? 9.0 : 5.0;
+      const double size = (k + 1 == n ? 9.0 : 5.0) * std::max(u, 0.7);
       if (st.kind == Kind::Move || st.kind == Kind::Reject) {
         marker(st.candidate, size, kEnds);
         candidates = true;
@@ -221,8 +237,8 @@ void PlanView::Impl::drawOcclusionMap(const SmoothingRecord::Step* current, int 
                           std::to_string(rec.maps[static_cast<std::size_t>(m)].portal) +
                           " (face-on)")
                              .c_str());
-    insetTitle->SetPosition(kX0 - kPad, kY0 + kInset + kPad + 3);
-    styleText(insetTitle->GetTextProperty(), 13, palette::kText, true);
+    insetTitle->SetPosition(kX0 - kPad, kY0 + kInset + kPad + 3.0 * u);
+    styleText(insetTitle->GetTextProperty(), font(13), palette::kText, true);
     props.push_back(insetTitle);
     // The panel's legend.
     struct Row {
@@ -243,33 +259,33 @@ void PlanView::Impl::drawOcclusionMap(const SmoothingRecord::Step* current, int 
     if (candidates) rows.push_back({2, kEnds, "candidate"});
     if (chosen) rows.push_back({2, palette::kHighlight, "chosen point"});
     if (midpoints) rows.push_back({2, kSubDivide, "subDivide midpoint"});
-    constexpr double kRowH = 16.0, kLx = kX0 + kInset + kPad + 6.0, kLw = 162.0;
+    const double kRowH = 16.0 * u, kLx = kX0 + kInset + kPad + 6.0 * u, kLw = 162.0 * u;
     const double top = kY0 + kInset + kPad;
-    const double bottom = top - kRowH * static_cast<double>(rows.size()) - 8.0;
+    const double bottom = top - kRowH * static_cast<double>(rows.size()) - 8.0 * u;
     ColoredQuads legendQuads;
     legendQuads.add(kLx, bottom, kLw, top - bottom, rgb(0x15171B));
     for (std::size_t r = 0; r < rows.size(); ++r) {
-      const double y = top - 4.0 - kRowH * (static_cast<double>(r) + 1.0) + 3.0;
+      const double y = top - 4.0 * u - kRowH * (static_cast<double>(r) + 1.0) + 3.0 * u;
       const Row& row = rows[r];
       if (row.swatch == 0) {
-        legendQuads.add(kLx + 6, y, 12, 10, row.color);
+        legendQuads.add(kLx + 6 * u, y, 12 * u, 10 * u, row.color);
       } else if (row.swatch == 1) {
-        legendQuads.add(kLx + 5, y + 3, 14, 4, rgb(0x101010));
-        legendQuads.add(kLx + 5, y + 4, 14, 2, row.color);
+        legendQuads.add(kLx + 5 * u, y + 3 * u, 14 * u, 4 * u, rgb(0x101010));
+        legendQuads.add(kLx + 5 * u, y + 4 * u, 14 * u, 2 * u, row.color);
       } else {
-        legendQuads.add(kLx + 7, y + 1, 9, 9, rgb(0x101010));
-        legendQuads.add(kLx + 8, y + 2, 7, 7, row.color);
+        legendQuads.add(kLx + 7 * u, y + 1 * u, 9 * u, 9 * u, rgb(0x101010));
+        legendQuads.add(kLx + 8 * u, y + 2 * u, 7 * u, 7 * u, row.color);
       }
       vtkNew<vtkTextActor> t;
       t->SetInput(row.text);
-      t->SetPosition(kLx + 26, y - 1);
-      styleText(t->GetTextProperty(), 12, palette::kText, false);
+      t->SetPosition(kLx + 26 * u, y - 1 * u);
+      styleText(t->GetTextProperty(), font(12), palette::kText, false);
       t->GetTextProperty()->SetShadow(false);
       props.push_back(t);
     }
     props.insert(props.begin() + 4, actor2D(legendQuads.polyData(), true, 1.0, kEnds));
     layers.addProps("occlusion map inset", std::move(props));
-    occlusionPanel = {0.0, 0.0, kLx + kLw + 4.0, kY0 + kInset + kPad + 23.0};
+    occlusionPanel = {0.0, 0.0, kLx + kLw + 4.0 * u, kY0 + kInset + kPad + 23.0 * u};
   }
   entries.push_back({"occlusion map (panel: face-on)", kTexelVisible});
   captionLine = "occlusion map of portal " +
