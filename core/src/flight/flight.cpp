@@ -143,7 +143,7 @@ FlightResult fly(const Planner& planner, const Query& query, const std::vector<O
   // though the current path is a way on. So it replans from a point further along that path,
   // the first of kAheadSteps at 1, 2, 4, ... times the step ahead whose stretch from the carrot
   // keeps rc from the obstacles at time t, and the new leg keeps that stretch. (Past still
-  // obstacles, 7 of the contract's 80 flights had failed 1 to 12 replans this way.)
+  // obstacles, 6 of the contract's 80 flights had failed 1 to 12 replans this way.)
   auto replanAhead = [&](double arc, double t, Leg& fresh) {
     const double unit = std::max(query.cameraRadius, 0.1 * planner.lengthUnit());
     const std::vector<Ball> balls = obstaclesAt(obstacles, t);
