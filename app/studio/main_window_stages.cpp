@@ -367,6 +367,15 @@ bool MainWindow::eventFilter(QObject* watched, QEvent* event) {
   // 3D view has the focus: there the key reached VTK's interactor and no action fired.
   if (watched == vtkWidget_ && event->type() == QEvent::KeyPress) {
     const auto* e = static_cast<QKeyEvent*>(event);
+    // Escape on the view lets go of a pick in a roadmap stage (as a click on empty space).
+    if (e->key() == Qt::Key_Escape && e->modifiers() == Qt::NoModifier && !isPlanStage() &&
+        stage() != "predicate" && roadmapView_->selection().kind != RoadmapPick::Kind::None) {
+      roadmapView_->setSelection({});
+      inspector_->clear();
+      statusBar()->showMessage("Pick cleared.");
+      render();
+      return true;
+    }
     const QKeySequence pressed(static_cast<int>(e->modifiers()) | e->key());
     for (QAction* a : findChildren<QAction*>()) {
       if (a->isEnabled() && !a->shortcut().isEmpty() && a->shortcut() == pressed) {

@@ -395,6 +395,11 @@ void RoadmapGuiTest::aPickedPortalStandsOutInTheView() {
                           .arg(white)
                           .arg(seen)
                           .arg(image.pixelColor(at).name())));
+  // Escape on the view lets go of it.
+  view->setFocus();
+  QTest::keyClick(view, Qt::Key_Escape);
+  QVERIFY(window_->roadmapView().selection().kind == RoadmapPick::Kind::None);
+  QVERIFY(window_->inspector()->toPlainText().isEmpty());
 }
 
 // Every keyboard shortcut of the window is bound once (issue 16: Ctrl+Right and Ctrl+Left
