@@ -266,13 +266,22 @@ void ViewOverlay::layout(vtkRenderer* r, const Frame& frame) {
     const std::size_t i = static_cast<std::size_t>(line);
     const int full = static_cast<int>(std::lround(designed[line++] * k));
     if (!hasText(t)) continue;
-    if (wrapped_[i] != t->GetInput()) unwrapped_[i] = t->GetInput();
-    t->SetInput(unwrapped_[i].c_str());
-    t->GetTextProperty()->SetFontSize(full);
-    wrapped_[i] = view_text::wrapToFit(t, r, w - 2.0 * margin);
-    t->SetInput(wrapped_[i].c_str());
+    // Wrapped again only when the text, its font or the room changed (layout runs every frame;
+    // setting the text back and forth made VTK draw its texture anew each time).
+    const double room = w - 2.0 * margin;
+    if (wrapped_[i] != t->GetInput()) {
+      unwrapped_[i] = t->GetInput();
+      wrappedFor_[i] = {};
+    }
+    if (wrappedFor_[i] != std::pair<int, double>{full, room}) {
+      t->SetInput(unwrapped_[i].c_str());
+      t->GetTextProperty()->SetFontSize(full);
+      wrapped_[i] = view_text::wrapToFit(t, r, room);
+      t->SetInput(wrapped_[i].c_str());
+      wrappedFor_[i] = {full, room};
+    }
     const std::array<double, 4> bb =
-        view_text::shrinkToFit(t, r, full, std::max(8, full * 6 / 10), w - 2.0 * margin);
+        view_text::shrinkToFit(t, r, full, std::max(8, full * 6 / 10), room);
     const double right = margin + (bb[1] - bb[0]);
     y -= (bb[3] - bb[2]) + 4.0 * k;
     text_ = {margin, y, std::max(text_.x1, right), h - margin};

@@ -19,6 +19,7 @@
 #include <array>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "vtp/geometry/ball.h"
@@ -103,6 +104,7 @@ class ViewOverlay {
   // The top-left lines as the view set them, and as layout() wrapped them to fit (a line
   // set again, different from what layout() left, is new).
   std::array<std::string, 3> unwrapped_, wrapped_;
+  std::array<std::pair<int, double>, 3> wrappedFor_{};  // the font and room of wrapped_
   OverlayRect text_, captionRect_, legendRect_, barRect_;
 };
 

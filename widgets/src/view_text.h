@@ -137,8 +137,8 @@ inline std::array<double, 4> shrinkToFit(vtkTextActor* t, vtkViewport* v, int fu
 
 // The text of t (at its font) with its lines broken where their items part, "   " first,
 // else after ", " or ": ", else at a space, so that each line fits in `room` pixels where a
-// break can make it fit. Widths
-// are measured once per line and taken as proportional to the characters.
+// break can make it fit. Widths are measured once per line and taken as proportional to the
+// characters.
 inline std::string wrapToFit(vtkTextActor* t, vtkViewport* v, double room) {
   const std::string text = t->GetInput() != nullptr ? t->GetInput() : "";
   std::array<double, 4> bb{};

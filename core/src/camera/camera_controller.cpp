@@ -140,13 +140,10 @@ Vec3 guardedMove(const MotionValidator& v, const std::vector<Vec3>& path, double
   if (!invaded) return from;
   // An obstacle closing in, and no way on: back along the path (the way the camera came is
   // clear of the geometry), up to kAhead vertices, the nearest first.
-  for (auto it = std::lower_bound(cum.begin(), cum.end(), closest); it != cum.begin();) {
-    --it;
-    const Vec3 c = path[static_cast<std::size_t>(it - cum.begin())];
-    if (moveValid(c)) return c;
-    if (static_cast<std::size_t>(std::lower_bound(cum.begin(), cum.end(), closest) - it) >= kAhead)
-      break;
-  }
+  const auto behind = static_cast<std::size_t>(std::lower_bound(cum.begin(), cum.end(), closest) -
+                                               cum.begin());  // vertices before it
+  for (std::size_t i = behind; i > 0 && behind - i < kAhead; --i)
+    if (moveValid(path[i - 1])) return path[i - 1];
   return from;
 }
 

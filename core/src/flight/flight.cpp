@@ -144,13 +144,14 @@ FlightResult fly(const Planner& planner, const Query& query, const std::vector<O
   // the first of kAheadSteps at 1, 2, 4, ... times the step ahead whose stretch from the carrot
   // keeps rc from the obstacles at time t, and the new leg keeps that stretch. (Past still
   // obstacles, 6 of the contract's 80 flights had failed 1 to 12 replans this way.)
+  // The flight's length scale: the camera radius, at least a tenth of the scene's unit.
+  const double radius = std::max(query.cameraRadius, 0.1 * planner.lengthUnit());
   auto replanAhead = [&](double arc, double t, Leg& fresh) {
-    const double unit = std::max(query.cameraRadius, 0.1 * planner.lengthUnit());
     const std::vector<Ball> balls = obstaclesAt(obstacles, t);
     std::vector<Vec3> stretch{pointAtArcLength(leg.path, arc)};
     double reached = arc;
     for (int i = 0; i < kAheadSteps && reached < leg.length; ++i) {
-      const double next = std::min(arc + unit * std::ldexp(1.0, i), leg.length);
+      const double next = std::min(arc + radius * std::ldexp(1.0, i), leg.length);
       const std::size_t from = stretch.size() - 1;
       appendPiece(stretch, leg.path, reached, next);
       reached = next;
@@ -197,7 +198,7 @@ FlightResult fly(const Planner& planner, const Query& query, const std::vector<O
   // How far the camera may trail the carrot before it replans from its own place, when an
   // obstacle is that near it (spring lag and corners alone, with no obstacle about, restarted
   // fast flights and left them farther from the goal: the review).
-  const double behind = kBehindRadii * std::max(query.cameraRadius, 0.1 * planner.lengthUnit());
+  const double behind = kBehindRadii * radius;
   auto obstacleNear = [&](const Vec3& p, double t) {
     for (const Ball& b : obstaclesAt(obstacles, t))
       if (distance(p, b.center) - b.radius < query.cameraRadius + behind) return true;

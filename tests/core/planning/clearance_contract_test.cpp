@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 #include <limits>
+#include <memory>
 
 #include <algorithm>
 #include <cmath>
@@ -434,19 +435,38 @@ Query flightQuery(const RayScene& scene, const Roadmap& map, double rc, int k, R
 // transition) and every frame keeps rc (CGAL). A camera that fell behind the carrot's place at a
 // replan, around a corner, had stayed there for every later frame (maze-small, --time 2: 2.4 m
 // short).
-class FlightContract : public ::testing::TestWithParam<int> {};
+class FlightContract : public ::testing::TestWithParam<int> {
+ protected:
+  // The scene, its roadmap at rc 0.2 of the scene's unit, and the oracle, for every flight.
+  void SetUp() override {
+    cs_ = &contractScenes()[static_cast<std::size_t>(GetParam())];
+    if (!contractMesh(*cs_, mesh_)) GTEST_SKIP() << cs_->name << " is absent";
+    scene_ = std::make_unique<RayScene>(mesh_);
+    cgal_ = std::make_unique<oracle::CgalClearance>(mesh_);
+    scale_ = measureSceneScale(*scene_, mesh_.bounds());
+    rc_ = 0.2 * scale_.unit;
+    map_ = contractRoadmap(*cs_, mesh_, *scene_, rc_);
+    ASSERT_FALSE(map_.spheres.empty()) << cs_->name;
+    planner_ = std::make_unique<Planner>(map_, *scene_);
+  }
+  const ContractScene* cs_ = nullptr;
+  TriangleMesh mesh_;
+  std::unique_ptr<RayScene> scene_;
+  std::unique_ptr<oracle::CgalClearance> cgal_;
+  SceneScale scale_;
+  double rc_ = 0.0;
+  Roadmap map_;
+  std::unique_ptr<Planner> planner_;
+};
 
 TEST_P(FlightContract, TheCameraArrives) {
-  const ContractScene& cs = contractScenes()[static_cast<std::size_t>(GetParam())];
-  TriangleMesh mesh;
-  if (!contractMesh(cs, mesh)) GTEST_SKIP() << cs.name << " is absent";
-  const RayScene scene(mesh);
-  const oracle::CgalClearance cgal(mesh);
-  const SceneScale scale = measureSceneScale(scene, mesh.bounds());
-  const double rc = 0.2 * scale.unit;
-  const Roadmap map = contractRoadmap(cs, mesh, scene, rc);
-  ASSERT_FALSE(map.spheres.empty()) << cs.name;
-  const Planner planner(map, scene);
+  const ContractScene& cs = *cs_;
+  const RayScene& scene = *scene_;
+  const oracle::CgalClearance& cgal = *cgal_;
+  const SceneScale& scale = scale_;
+  const double rc = rc_;
+  const Roadmap& map = map_;
+  const Planner& planner = *planner_;
   const double durations[] = {0.5, 1.5, 4.0, 8.0};
   int flown = 0;
   for (int k = 0; k < 8; ++k) {
@@ -498,16 +518,13 @@ TEST_P(FlightContract, TheCameraArrives) {
 // no way out: `vtp plan` then reports obstacle_hit, so such flights are counted, at most 2 a
 // scene, and their arrival not judged.)
 TEST_P(FlightContract, TheCameraKeepsItsRadiusPastMovingObstacles) {
-  const ContractScene& cs = contractScenes()[static_cast<std::size_t>(GetParam())];
-  TriangleMesh mesh;
-  if (!contractMesh(cs, mesh)) GTEST_SKIP() << cs.name << " is absent";
-  const RayScene scene(mesh);
-  const oracle::CgalClearance cgal(mesh);
-  const SceneScale scale = measureSceneScale(scene, mesh.bounds());
-  const double rc = 0.2 * scale.unit;
-  const Roadmap map = contractRoadmap(cs, mesh, scene, rc);
-  ASSERT_FALSE(map.spheres.empty()) << cs.name;
-  const Planner planner(map, scene);
+  const ContractScene& cs = *cs_;
+  const RayScene& scene = *scene_;
+  const oracle::CgalClearance& cgal = *cgal_;
+  const SceneScale& scale = scale_;
+  const double rc = rc_;
+  const Roadmap& map = map_;
+  const Planner& planner = *planner_;
   int flown = 0, runInto = 0;
   for (int k = 0; k < 16; ++k) {
     const std::uint64_t seed =
