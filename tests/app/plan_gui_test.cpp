@@ -39,6 +39,7 @@
 #include <QtCharts/QChartView>
 #include <QtTest>
 
+#include <array>
 #include <cmath>
 
 #include <vtkActor2DCollection.h>
@@ -82,6 +83,19 @@ double pointSegment(const Vec3& p, const Vec3& a, const Vec3& b) {
   return distance(p, a + d * t);
 }
 
+// The smoothing stage's occlusion-map panel title in a renderer (nullptr when not shown).
+vtkTextActor* occlusionPanelTitle(vtkRenderer* ren) {
+  vtkPropCollection* props = ren->GetViewProps();
+  props->InitTraversal();
+  while (vtkProp* p = props->GetNextProp()) {
+    auto* t = vtkTextActor::SafeDownCast(p);
+    if (t && t->GetVisibility() && t->GetInput() &&
+        QString(t->GetInput()).startsWith("occlusion map, portal"))
+      return t;
+  }
+  return nullptr;
+}
+
 double pathDistance(const std::vector<Vec3>& path, const Vec3& p) {
   double best = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i + 1 < path.size(); ++i)
@@ -101,6 +115,7 @@ class PlanGuiTest : public QObject {
   void stepsEveryPlanStage();
   void addsAndDeletesObstacles();
   void compareModeShowsTwoSynchronisedViews();
+  void theOcclusionPanelFollowsAResizedWindow();
   void timelineClickSeeksTheFrame();
   void cameraPlaysInRealTime();
   void cameraRadiusAboveTheRoadmapsOffersARebuild();
@@ -379,15 +394,8 @@ void PlanGuiTest::compareModeShowsTwoSynchronisedViews() {
   QVERIFY(!window_->grabView().isNull());
   for (int side = 0; side < 2; ++side) {
     vtkRenderer* ren = cv.base(side).renderer();
-    double panelTop = -1.0;
-    vtkPropCollection* props = ren->GetViewProps();
-    props->InitTraversal();
-    while (vtkProp* p = props->GetNextProp()) {
-      auto* t = vtkTextActor::SafeDownCast(p);
-      if (t && t->GetVisibility() && t->GetInput() &&
-          QString(t->GetInput()).startsWith("occlusion map, portal"))
-        panelTop = t->GetPosition()[1];
-    }
+    vtkTextActor* title = occlusionPanelTitle(ren);
+    const double panelTop = title != nullptr ? title->GetPosition()[1] : -1.0;
     QVERIFY2(panelTop > 0.0, "no occlusion-map panel in a compare view");
     QVERIFY2(panelTop <= 0.6 * ren->GetSize()[1],
              qPrintable(QString("view %1: the panel reaches %2 px up a %3 px view")
@@ -454,6 +462,50 @@ void PlanGuiTest::cameraPlaysInRealTime() {
   bar->setStage("search");
   QCOMPARE(bar->naturalRate(), 0.0);
   QCOMPARE(speed->specialValueText(), QString("auto speed"));
+}
+
+void PlanGuiTest::theOcclusionPanelFollowsAResizedWindow() {
+  // The panel is drawn in pixels for the view's size. A window made smaller and then larger
+  // shows it as a step drawn afresh at that size does (before, it kept the size it was
+  // drawn at: 170 px of disk in a view of 330 px, or small in a large one).
+  window_->stageBar()->setStage("smoothing");
+  auto* spin = child<QSpinBox>("stepSpin");
+  spin->setValue(spin->maximum());
+  vtkRenderer* ren = window_->roadmapView().renderer();
+  auto panel = [&]() {
+    window_->grabView();  // renders: the layout runs
+    vtkTextActor* t = occlusionPanelTitle(ren);
+    return t == nullptr ? std::array<double, 3>{-1.0, -1.0, -1.0}
+                        : std::array<double, 3>{t->GetPosition()[0], t->GetPosition()[1],
+                                                double(t->GetTextProperty()->GetFontSize())};
+  };
+  for (const QSize size : {QSize(760, 560), QSize(1500, 980), QSize(1200, 800)}) {
+    window_->resize(size);
+    QTRY_VERIFY(std::abs(window_->viewWidget()->width() - ren->GetSize()[0]) <= 2);
+    const std::array<double, 3> shown = panel();
+    // The same step drawn afresh: away and back.
+    spin->setValue(spin->maximum() - 1);
+    spin->setValue(spin->maximum());
+    const std::array<double, 3> fresh = panel();
+    QVERIFY2(fresh[1] > 0.0, "no occlusion-map panel at the last smoothing step");
+    QVERIFY2(shown == fresh,
+             qPrintable(QString("window %1 x %2 (view %3 x %4): the panel's title at (%5, %6), "
+                                "%7 pt; drawn afresh at (%8, %9), %10 pt")
+                            .arg(size.width())
+                            .arg(size.height())
+                            .arg(ren->GetSize()[0])
+                            .arg(ren->GetSize()[1])
+                            .arg(shown[0])
+                            .arg(shown[1])
+                            .arg(shown[2])
+                            .arg(fresh[0])
+                            .arg(fresh[1])
+                            .arg(fresh[2])));
+    QVERIFY2(fresh[1] <= 0.6 * ren->GetSize()[1],
+             qPrintable(QString("the panel reaches %1 px up a %2 px view")
+                            .arg(fresh[1])
+                            .arg(ren->GetSize()[1])));
+  }
 }
 
 void PlanGuiTest::timelineClickSeeksTheFrame() {

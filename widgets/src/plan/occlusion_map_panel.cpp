@@ -29,6 +29,18 @@ using view_text::counted;
 using view_text::fixed;
 using view_text::styleText;
 
+double PlanView::Impl::occlusionPanelScale() const {
+  // Sizes at text scale 1, times this: the view's text scale, and at most what leaves the
+  // scene a view (in compare mode's two small views the panel had covered most of each). A
+  // view not laid out yet (a screenshot's, before its size is set) takes the sizes as
+  // designed; layout() draws the step again once it has its size.
+  vtkRenderer* ren = base.renderer();
+  const int* viewSize = ren->GetSize();
+  if (viewSize[0] < 64 || viewSize[1] < 64) return 1.0;
+  return std::min({view_text::textScale(ren), 0.55 * viewSize[1] / (44.0 + 170.0 + 7.0 + 23.0),
+                   0.75 * viewSize[0] / (16.0 + 170.0 + 7.0 + 6.0 + 166.0)});
+}
+
 void PlanView::Impl::drawOcclusionMap(const SmoothingRecord::Step* current, int n) {
   using Kind = SmoothingRecord::Step::Kind;
   const SmoothingRecord& rec = plan->smoothing;
@@ -133,20 +145,11 @@ void PlanView::Impl::drawOcclusionMap(const SmoothingRecord::Step* current, int 
   // the candidate and chosen points of its node's steps so far (this step's larger), and the
   // panel's legend at its right.
   {
-    // Sizes at text scale 1, times u: the view's text scale, and at most what leaves the
-    // scene a view (in compare mode's two small views the panel had covered most of each).
-    // kPad: the backdrop's margin round the disk, so that a marker on the rim (9 px and its
-    // outline) stays on it (with 3 px, candidates on the rim stuck out over the scene).
-    // (Scaled as the view is when it is drawn; a view not laid out yet, as a screenshot's
-    // before its size is set, takes the sizes as designed.)
-    vtkRenderer* ren = base.renderer();
-    const int* viewSize = ren->GetSize();
-    const bool sized = viewSize[0] >= 64 && viewSize[1] >= 64;
-    const double u =
-        sized
-            ? std::min({view_text::textScale(ren), 0.55 * viewSize[1] / (44.0 + 170.0 + 7.0 + 23.0),
-                        0.75 * viewSize[0] / (16.0 + 170.0 + 7.0 + 6.0 + 166.0)})
-            : 1.0;
+    // Sizes at text scale 1, times u (occlusionPanelScale). kPad: the backdrop's margin round the
+    // disk, so that a marker on the rim (9 px and its outline) stays on it (with 3 px, candidates
+    // on the rim stuck out over the scene).
+    const double u = occlusionPanelScale();
+    occlusionPanelDrawnAt = u;
     const double kInset = 170.0 * u, kPad = 7.0 * u, kX0 = 16.0 * u, kY0 = 44.0 * u;
     auto font = [&](double points) {
       return std::max(7, static_cast<int>(std::lround(points * u)));

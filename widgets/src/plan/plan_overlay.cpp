@@ -150,6 +150,13 @@ void PlanView::Impl::updateTexts() {
 
 void PlanView::Impl::layout() {
   vtkRenderer* ren = base.renderer();
+  // The occlusion map's panel is drawn in pixels for the view's size: a resized view draws
+  // the step again (before this render's props are gathered), so the panel keeps its place
+  // and proportions instead of the size it had when the step was drawn.
+  if (!occlusionPanel.empty()) {
+    const double u = occlusionPanelScale();
+    if (std::abs(u - occlusionPanelDrawnAt) > 1e-3 * occlusionPanelDrawnAt) rebuild();
+  }
   const double k = view_text::textScale(ren);
   const int* size = ren->GetSize();
   const double w = std::max(size[0], 1), h = std::max(size[1], 1);

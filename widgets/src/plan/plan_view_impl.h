@@ -91,6 +91,10 @@ struct PlanView::Impl {
   vtkSmartPointer<vtkLookupTable> penaltyTable;
   std::vector<ViewOverlay::Entry> entries;
   OverlayRect occlusionPanel;  // the smoothing stage's 2D panel (pixels), empty when not shown
+  // The scale the panel was drawn at (occlusionPanelScale): layout() draws the step again
+  // when the view's size asks for another, so the panel follows a resized window.
+  double occlusionPanelDrawnAt = 0.0;
+  double occlusionPanelScale() const;
   std::string stepLine, countsLine, captionLine;
   std::string refineLine;          // under the counts: the heuristic's refinement, when it ran
   vtkNew<vtkRenderer> cameraView;  // the camera stage's second view
