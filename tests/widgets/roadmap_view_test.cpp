@@ -669,3 +669,110 @@ TEST(RoadmapView, AMeshAboveTheDomainsTopIsCutThereOnARealScene) {
 
 }  // namespace
 }  // namespace vtp
+
+namespace vtp {
+namespace {
+
+// The area of a polygon clipped to a box (Sutherland-Hodgman, plane by plane).
+double areaInBox(std::vector<Vec3> poly, const Aabb& box) {
+  for (int axis = 0; axis < 3; ++axis)
+    for (const int side : {1, -1}) {
+      const double bound = side > 0 ? box.lo[axis] : box.hi[axis];
+      auto inside = [&](const Vec3& p) { return side * (p[axis] - bound) >= 0.0; };
+      std::vector<Vec3> out;
+      for (std::size_t i = 0; i < poly.size(); ++i) {
+        const Vec3& a = poly[i];
+        const Vec3& b = poly[(i + 1) % poly.size()];
+        if (inside(a)) out.push_back(a);
+        if (inside(a) != inside(b))
+          out.push_back(lerp(a, b, (bound - a[axis]) / (b[axis] - a[axis])));
+      }
+      poly = std::move(out);
+      if (poly.size() < 3) return 0.0;
+    }
+  Vec3 sum{};
+  for (std::size_t i = 1; i + 1 < poly.size(); ++i)
+    sum = sum + cross(poly[i] - poly[0], poly[i + 1] - poly[0]);
+  return 0.5 * length(sum);
+}
+
+// The scene mesh as the view shows it, at the scene stage with every other layer hidden.
+vtkPolyData* shownMesh(RoadmapView& view) {
+  for (const std::string& layer : roadmapLayerNames())
+    view.setLayerVisible(layer, layer == roadmap_layer::kMesh);
+  vtkActorCollection* actors = view.renderer()->GetActors();
+  actors->InitTraversal();
+  while (vtkActor* a = actors->GetNextActor()) {
+    if (!a->GetVisibility() || a->GetMapper() == nullptr) continue;
+    a->GetMapper()->Update();
+    auto* data = vtkPolyData::SafeDownCast(a->GetMapper()->GetInputDataObject(0, 0));
+    if (data != nullptr && data->GetNumberOfPolys() > 0) return data;
+  }
+  return nullptr;
+}
+
+// A domain smaller than the scene: the view cuts the mesh a margin outside it, and keeps all
+// of it inside. The area of the shown mesh inside the domain equals the area of the scene's
+// own triangles there (clipped here independently), on the procedural maze with maze-plan's
+// domain and on real scenes nobody here modelled, scaled by 1/1000 and rotated 30 degrees
+// about the vertical. Before, a clip by the box's distance (not linear along an edge) dropped
+// every triangle whose corners all lay outside the box: maze-plan's floor, under the whole
+// domain, showed black holes.
+TEST(RoadmapView, ADomainSmallerThanTheSceneShowsAllOfTheMeshInsideIt) {
+  struct Case {
+    std::string name;
+    TriangleMesh mesh;
+    Aabb domain;
+  };
+  std::vector<Case> cases;
+  cases.push_back({"maze (maze-plan's domain)", makeProceduralScene("maze", 1),
+                   Aabb{{0.0, 0.0, 0.0}, {12.3, 2.5, 12.3}}});
+  for (const char* file : {"willowgarage_office.dae", "small_house_walls.dae"}) {
+    const std::string path = std::string(VTP_SCENES_DIR) + "/" + file;
+    if (!std::filesystem::exists(path)) continue;
+    TriangleMesh mesh = loadScene(path);
+    const double c = std::cos(M_PI / 6), s = std::sin(M_PI / 6);
+    for (Vec3& v : mesh.vertices)
+      v = Vec3{c * v.x + s * v.z, v.y, -s * v.x + c * v.z} * 0.001;
+    const Aabb b = mesh.bounds();
+    const Vec3 lo = b.lo + b.size() * 0.2, hi = b.lo + b.size() * 0.6;
+    cases.push_back({std::string(file) + " (1/1000, rotated)", mesh, Aabb{lo, hi}});
+  }
+  for (Case& k : cases) {
+    RoadmapView view;
+    view.setScene(k.mesh, k.domain, "scene");
+    view.setStage(RoadmapStage::Scene);
+    vtkPolyData* shown = shownMesh(view);
+    ASSERT_NE(shown, nullptr) << k.name;
+    // A hair inside the domain, so that faces lying on its walls count on neither side, and
+    // below the cut just under its top (a ceiling's underside lying in the top goes too).
+    const Vec3 hair = k.domain.size() * 1e-6;
+    const Aabb inner{k.domain.lo + hair,
+                     k.domain.hi - hair - Vec3{0.0, 2e-4 * k.domain.size().y, 0.0}};
+    double expected = 0.0;
+    for (const auto& t : k.mesh.triangles)
+      expected +=
+          areaInBox({k.mesh.vertices[t[0]], k.mesh.vertices[t[1]], k.mesh.vertices[t[2]]}, inner);
+    double got = 0.0;
+    vtkCellArray* polys = shown->GetPolys();
+    polys->InitTraversal();
+    vtkIdType n = 0;
+    const vtkIdType* ids = nullptr;
+    while (polys->GetNextCell(n, ids)) {
+      std::vector<Vec3> poly;
+      for (vtkIdType i = 0; i < n; ++i) {
+        double p[3];
+        shown->GetPoint(ids[i], p);
+        poly.push_back({p[0], p[1], p[2]});
+      }
+      got += areaInBox(poly, inner);
+    }
+    std::printf("%s: %.6g of %.6g (area units) inside the domain shown\n", k.name.c_str(), got,
+                expected);
+    ASSERT_GT(expected, 0.0) << k.name;
+    EXPECT_NEAR(got, expected, 1e-6 * expected) << k.name;
+  }
+}
+
+}  // namespace
+}  // namespace vtp

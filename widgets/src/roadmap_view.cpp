@@ -1,11 +1,11 @@
 #include "vtp/widgets/roadmap_view.h"
 
-#include <vtkBox.h>
 #include <vtkCamera.h>
 #include <vtkCellArray.h>
 #include <vtkClipPolyData.h>
 #include <vtkMatrix4x4.h>
 #include <vtkNew.h>
+#include <vtkPlane.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkProperty.h>
@@ -74,15 +74,27 @@ void RoadmapView::setScene(const TriangleMesh& mesh, const Aabb& domain, const s
   } else {
     // Just below the top: a ceiling's underside lying in it goes too.
     const double top = impl_->cutAtTop ? dom.hi.y - 1e-4 * dom.size().y : dom.hi.y + margin;
-    vtkNew<vtkBox> box;
-    box->SetBounds(dom.lo.x - margin, dom.hi.x + margin, dom.lo.y - margin, top, dom.lo.z - margin,
-                   dom.hi.z + margin);
-    vtkNew<vtkClipPolyData> clip;
-    clip->SetInputData(full);
-    clip->SetClipFunction(box);
-    clip->InsideOutOn();
-    clip->Update();
-    impl_->meshData->ShallowCopy(clip->GetOutput());
+    // One plane at a time: a clip interpolates its function linearly along each edge, which
+    // is exact for a plane, while a box's distance is not linear: a floor triangle larger than
+    // the box, all its corners outside it, was dropped whole (holes in maze-plan's floor).
+    const double lo[3] = {dom.lo.x - margin, dom.lo.y - margin, dom.lo.z - margin};
+    const double hi[3] = {dom.hi.x + margin, top, dom.hi.z + margin};
+    vtkSmartPointer<vtkPolyData> cut = full.Get();
+    for (int axis = 0; axis < 3; ++axis)
+      for (const int side : {1, -1}) {
+        vtkNew<vtkPlane> plane;
+        double origin[3] = {0.0, 0.0, 0.0}, normal[3] = {0.0, 0.0, 0.0};
+        origin[axis] = side > 0 ? lo[axis] : hi[axis];
+        normal[axis] = side;  // kept: the side the normal points to
+        plane->SetOrigin(origin);
+        plane->SetNormal(normal);
+        vtkNew<vtkClipPolyData> clip;
+        clip->SetInputData(cut);
+        clip->SetClipFunction(plane);
+        clip->Update();
+        cut = clip->GetOutput();
+      }
+    impl_->meshData->ShallowCopy(cut);
   }
   impl_->meshData->Modified();
   const Aabb& d = impl_->domain;

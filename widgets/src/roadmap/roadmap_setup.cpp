@@ -124,6 +124,10 @@ RoadmapView::Impl::Impl() {
 
   vtkNew<vtkPolyDataMapper> boxMapper;
   boxMapper->SetInputConnection(domainBox->GetOutputPort());
+  // The box's lower edges often lie on a floor (the domain's bottom at the ground): drawn in
+  // front of it, as the creases are, not half hidden in it.
+  boxMapper->SetResolveCoincidentTopologyToPolygonOffset();
+  boxMapper->SetRelativeCoincidentTopologyLineOffsetParameters(0.0, -4.0);
   domainActor->SetMapper(boxMapper);
   domainActor->GetProperty()->SetColor(palette::kDomain.r, palette::kDomain.g, palette::kDomain.b);
   domainActor->GetProperty()->SetLineWidth(1.5);
