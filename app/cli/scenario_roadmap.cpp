@@ -1,9 +1,12 @@
 #include "scenario_roadmap.h"
 
+#include <algorithm>
+#include <cctype>
 #include <filesystem>
 #include <fstream>
 #include <ostream>
 #include <sstream>
+#include <string_view>
 
 #include "error_text.h"
 #include "progress_bar.h"
@@ -136,6 +139,22 @@ void refuseForeignFile(const std::string& path, const std::string& option) {
   }
 }
 
+namespace {
+// A path as one shell word: as it is when it holds only characters no shell reads, else in
+// single quotes (a quote inside closed, escaped and opened again).
+std::string shellWord(const std::string& path) {
+  const bool plain = !path.empty() && std::all_of(path.begin(), path.end(), [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) != 0 ||
+           std::string_view("_./-+=:,@%").find(c) != std::string_view::npos;
+  });
+  if (plain) return path;
+  std::string q = "'";
+  for (const char c : path)
+    q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+}  // namespace
+
 Roadmap obtainRoadmap(const Scenario& s, const TriangleMesh& mesh, const RayScene& scene,
                       const PlanOptions& o, std::ostream& err, std::string& loadedFrom) {
   const bool cache = !o.cachePath.empty();
@@ -144,9 +163,18 @@ Roadmap obtainRoadmap(const Scenario& s, const TriangleMesh& mesh, const RayScen
   // user's (their own `vtp build` finished first) and is kept (the ninth hostile campaign:
   // it was renamed over).
   const bool existed = !file.empty() && std::filesystem::exists(file);
-  const std::string buildHint = "build a fitting one with: vtp build " + o.scenario +
-                                " --camera-radius " + fmtNumber(s.cameraRadius) + " --out " +
-                                (file.empty() ? std::string("MAP") : file + ".new");
+  // Two commands that each make this scenario plan, as they can be pasted: one rebuilds the
+  // named file (the user's to replace; before, the advice wrote FILE.new, which the scenario
+  // does not name, so the next plan failed again), one keeps it and plans on a cache.
+  const std::string named = file.empty() ? std::string("MAP") : file;
+  const std::string stem = named.size() > 7 && named.compare(named.size() - 7, 7, ".vtpmap") == 0
+                               ? named.substr(0, named.size() - 7)
+                               : named;
+  const std::string buildHint = "to rebuild it for this scenario (replacing it): vtp build " +
+                                shellWord(o.scenario) + " --camera-radius " +
+                                fmtNumber(s.cameraRadius) + " --out " + shellWord(named) +
+                                "; or, to keep it: vtp plan " + shellWord(o.scenario) +
+                                " --cache " + shellWord(stem + "-fit.vtpmap");
   if (existed) {
     if (!cache) {
       Roadmap map;

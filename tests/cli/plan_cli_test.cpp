@@ -457,6 +457,63 @@ TEST(PlanCli, NamedRoadmapFileIsNeverRewritten) {
   }
 }
 
+// The refusal of a named roadmap file that does not fit gives two commands, and each, run as
+// it is printed, makes the scenario plan: one rebuilds the named file for the scenario, one
+// keeps it and plans on a cache beside it. (The advice had been `vtp build ... --out
+// FILE.new`, a file the scenario does not name: the next plan failed again, the newcomer's
+// walk-through.) Both misfits: a camera larger than the roadmap's, and another scene's file.
+TEST(PlanCli, TheCommandsARefusalGivesMakeTheScenarioPlan) {
+  const std::string dir = freshTempDir("plan_cli_refusal_commands");
+  const std::string map = dir + "/map.vtpmap";
+  auto named = [&](const std::string& name, const std::function<void(nlohmann::json&)>& edit) {
+    return scenario(dir, name, [&](nlohmann::json& j) {
+      j["roadmap"] = {{"file", "map.vtpmap"}};
+      edit(j);
+    });
+  };
+  const std::string built = scenario(dir, "built", [](nlohmann::json&) {});
+  const std::string larger = named("larger", [](nlohmann::json& j) { j["camera_radius"] = 0.35; });
+  const std::string other = named("other", [](nlohmann::json& j) {
+    j["scene"] = {{"generator", "rooms"}, {"seed", 1}};
+    j.erase("domain");
+  });
+  // "vtp ARGS" up to the first of `ends` after `lead`, split into its words.
+  auto command = [](const std::string& err, const std::string& lead, const std::string& ends) {
+    std::vector<std::string> words;
+    const std::size_t at = err.find(lead);
+    if (at == std::string::npos) return words;
+    const std::size_t from = at + lead.size();
+    const std::string text = err.substr(from, err.find_first_of(ends, from) - from);
+    std::istringstream in(text);
+    for (std::string w; in >> w;)
+      words.push_back(w);
+    if (!words.empty() && words.front() == "vtp") words.erase(words.begin());
+    return words;
+  };
+  for (const std::string& scen : {larger, other}) {
+    ASSERT_EQ(runVtp({"build", built, "--out", map}).exitCode, 0);
+    const std::string bytes = readText(map);
+    const ProcessResult refused = runVtp({"plan", scen});
+    ASSERT_EQ(refused.exitCode, 2) << refused.err;
+    const std::vector<std::string> keep = command(refused.err, "to keep it: ", ")\n");
+    const std::vector<std::string> rebuild = command(refused.err, "(replacing it): ", ";");
+    ASSERT_GE(keep.size(), 3u) << refused.err;
+    ASSERT_GE(rebuild.size(), 3u) << refused.err;
+    EXPECT_EQ(keep.front(), "plan") << refused.err;
+    EXPECT_EQ(rebuild.front(), "build") << refused.err;
+    // Kept: planned on the cache, the named file as it was.
+    const ProcessResult kept = runVtp(keep);
+    EXPECT_EQ(kept.exitCode, 0) << scen << ": " << kept.err;
+    EXPECT_EQ(readText(map), bytes) << scen;
+    // Rebuilt: the named file replaced, and the scenario plans on it as it is.
+    const ProcessResult rebuilt = runVtp(rebuild);
+    ASSERT_EQ(rebuilt.exitCode, 0) << scen << ": " << rebuilt.err;
+    const ProcessResult planned = runVtp({"plan", scen});
+    EXPECT_EQ(planned.exitCode, 0) << scen << ": " << planned.err;
+    EXPECT_NE(readText(map), bytes) << scen;
+  }
+}
+
 // One rule for a roadmap build (vtp/io/build_recipe.h): `vtp plan` builds the roadmap
 // `vtp build SCENARIO` builds, whatever the scenario leaves out (no roadmap block: both
 // take r_min and r_max from the scene's size; before, plan took 0.05 and 0.95 and built
