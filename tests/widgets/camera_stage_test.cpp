@@ -2,6 +2,8 @@
 // focus as a mark of a few pixels (its ball filled the view as the camera came near), and the
 // step line says when the camera ends short of the goal.
 #include <gtest/gtest.h>
+#include <vtkPropCollection.h>
+#include <vtkRenderer.h>
 
 #include <algorithm>
 #include <filesystem>
@@ -147,6 +149,63 @@ TEST(PlanStages, TheFocusOutsideTheDomainOrInAnObstacleIsNoted) {
   q.focus = map.spheres.back().center;
   q.obstacles = {Ball{q.focus, 0.2}};
   EXPECT_NE(planned(q).find("O0 holds the focus"), std::string::npos) << view.countsText();
+}
+
+}  // namespace
+}  // namespace vtp
+
+namespace vtp {
+namespace {
+
+// Thousands of obstacles are drawn as one layer, and only the first ones are labelled: 10,000
+// obstacles as separate actors and labels took 147 s and 3.5 GB to show one picture (the
+// hostile campaign). Counted: the props in the view's two renderers stay few however many
+// obstacles there are, in the plan stages and in a flight's camera stage.
+TEST(PlanStages, ThousandsOfObstaclesAreOneLayerWithTheFirstLabelled) {
+  const testing_support::CoarseMaze maze;
+  const Roadmap& map = *maze.map;
+  RoadmapView base;
+  base.setScene(maze.mesh, map.domain, "maze");
+  base.setRoadmap(maze.map);
+  PlanView view(base);
+  view.setShown(true);
+  auto props = [&]() {
+    return base.renderer()->GetViewProps()->GetNumberOfItems() +
+           base.labelRenderer()->GetViewProps()->GetNumberOfItems();
+  };
+  auto plan = std::make_shared<PlanRecords>();
+  plan->query.start = map.spheres.front().center;
+  plan->query.goal = map.spheres.back().center;
+  plan->query.focus = map.spheres[map.spheres.size() / 2].center;
+  plan->query.cameraRadius = 0.1;
+  view.setPlan(plan);
+  view.setStage(PlanStage::Search);
+  const int without = props();
+  const Vec3 lo = map.domain.lo, span = map.domain.size();
+  for (int k = 0; k < 2000; ++k) {
+    const double u = (k % 47) / 47.0, v = (k % 31) / 31.0, w = (k % 13) / 13.0;
+    Obstacle o;
+    o.ball = {lo + Vec3{u * span.x, v * span.y, w * span.z}, 0.05};
+    o.velocity = {0.1, 0.0, 0.0};
+    plan->obstacles.push_back(o);
+    plan->query.obstacles.push_back(o.ball);
+  }
+  for (const PlanStage stage : {PlanStage::Search, PlanStage::Obstacles, PlanStage::Camera}) {
+    if (stage == PlanStage::Camera) {  // a flight's frames: the obstacles where they are then
+      CameraFrame f;
+      f.position = f.target = plan->query.start;
+      f.lookAt = plan->query.focus;
+      plan->flightFrames = {f, f};
+      plan->flightFrames[1].t = 1.0;
+      plan->result.status = PlanResult::Status::Ok;
+    }
+    view.setPlan(plan);
+    view.setStage(stage);
+    view.setStep(view.lastStep());
+    const int with = props();
+    EXPECT_LT(with - without, 3 * 64 + 10)
+        << stageName(stage) << ": " << with - without << " props for 2000 obstacles";
+  }
 }
 
 }  // namespace

@@ -3,8 +3,10 @@
 #include <vtkActor.h>
 #include <vtkBillboardTextActor3D.h>
 #include <vtkCellArray.h>
+#include <vtkDoubleArray.h>
 #include <vtkGlyph3D.h>
 #include <vtkNew.h>
+#include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
@@ -206,6 +208,34 @@ Layer& Layers::addBall(const std::string& name, const Ball& b, int resolution) {
     s->SetRadius(glyph_ * 0.6);
   }
   return add(name, {actor});
+}
+
+Layer& Layers::addBalls(const std::string& name, std::span<const Ball> balls, int resolution) {
+  vtkNew<vtkPoints> centers;
+  vtkNew<vtkDoubleArray> radii;
+  radii->SetName("radius");
+  for (const Ball& b : balls) {
+    centers->InsertNextPoint(b.center.x, b.center.y, b.center.z);
+    radii->InsertNextValue(b.radius > 0.0 ? b.radius : glyph_ * 0.6);
+  }
+  vtkNew<vtkPolyData> at;
+  at->SetPoints(centers);
+  at->GetPointData()->SetScalars(radii);
+  vtkNew<vtkSphereSource> unit;
+  unit->SetRadius(1.0);
+  unit->SetThetaResolution(resolution);
+  unit->SetPhiResolution(resolution / 2 + 1);
+  vtkNew<vtkGlyph3D> glyphs;
+  glyphs->SetInputData(at);
+  glyphs->SetSourceConnection(unit->GetOutputPort());
+  glyphs->SetScaleModeToScaleByScalar();
+  glyphs->SetScaleFactor(1.0);
+  glyphs->OrientOff();
+  glyphs->SetColorModeToColorByScale();
+  glyphs->Update();
+  vtkSmartPointer<vtkPolyData> mesh = glyphs->GetOutput();
+  mesh->GetPointData()->SetScalars(nullptr);  // one colour (Layer::color)
+  return add(name, {actorFor(mesh)});
 }
 
 Layer& Layers::addDisk(const std::string& name, const Disk& d) {

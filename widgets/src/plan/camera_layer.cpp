@@ -68,10 +68,13 @@ void PlanView::Impl::drawCamera() {
   if (flight) {
     // The moving obstacles where they are at the frame's time.
     const std::vector<Ball> now = obstaclesAt(plan->obstacles, f.t);
-    for (std::size_t k = 0; k < now.size(); ++k) {
-      layers.addBall("obstacle " + std::to_string(k) + " at t", now[k], 32)
-          .color(palette::kHit)
-          .opacity(0.7);
+    const bool apart = now.size() <= kObstaclesDrawnApart;
+    if (!apart) layers.addBalls("obstacles at t", now).color(palette::kHit).opacity(0.7);
+    for (std::size_t k = 0; k < now.size() && k < kObstaclesDrawnApart; ++k) {
+      if (apart)
+        layers.addBall("obstacle " + std::to_string(k) + " at t", now[k], 32)
+            .color(palette::kHit)
+            .opacity(0.7);
       // Named too: the copy at time 0 carries "O0", this one moved on from it.
       if (k < plan->query.obstacles.size() &&
           distance(now[k].center, plan->query.obstacles[k].center) > now[k].radius)
@@ -99,10 +102,13 @@ void PlanView::Impl::drawCamera() {
       "trajectory", "smoothed path",  "start and goal", "focus",        "focus cross"};
   // In a flight the camera sees the obstacles where they are at the frame's time only, not
   // also where they were at time 0.
-  if (flight)
-    for (std::size_t k = 0; k < plan->query.obstacles.size(); ++k)
+  if (flight) {
+    ownNames.push_back("obstacles");
+    ownNames.push_back("obstacles inflated");
+    for (std::size_t k = 0; k < plan->query.obstacles.size() && k < kObstaclesDrawnApart; ++k)
       for (const char* part : {"", " inflated"})
         ownNames.push_back("obstacle " + std::to_string(k) + part);
+  }
   for (const std::string& n : ownNames)
     if (Layer* l = layers.find(n))
       for (const auto& p : l->props())

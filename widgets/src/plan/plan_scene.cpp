@@ -61,13 +61,23 @@ void PlanView::Impl::drawQuery(const Query& q) {
   layers.addPoints("start and goal", ends, 1.8).color(kEnds);
   layers.addLabel("start label", q.start, "  start", kEnds);
   layers.addLabel("goal label", q.goal, "  goal", kEnds);
-  for (std::size_t k = 0; k < q.obstacles.size(); ++k) {
+  const bool apart = q.obstacles.size() <= kObstaclesDrawnApart;
+  if (!apart) {
+    std::vector<Ball> inflated;
+    for (const Ball& b : q.obstacles)
+      inflated.push_back({b.center, b.radius + q.cameraRadius});
+    layers.addBalls("obstacles", q.obstacles).color(palette::kBall).specular(0.3);
+    layers.addBalls("obstacles inflated", inflated).color(palette::kBall).opacity(0.15);
+  }
+  for (std::size_t k = 0; k < q.obstacles.size() && k < kObstaclesDrawnApart; ++k) {
     const Ball& b = q.obstacles[k];
     const std::string n = "obstacle " + std::to_string(k);
-    layers.addBall(n, b, 32).color(palette::kBall).specular(0.3);
-    layers.addBall(n + " inflated", Ball{b.center, b.radius + q.cameraRadius}, 32)
-        .color(palette::kBall)
-        .opacity(0.15);
+    if (apart) {
+      layers.addBall(n, b, 32).color(palette::kBall).specular(0.3);
+      layers.addBall(n + " inflated", Ball{b.center, b.radius + q.cameraRadius}, 32)
+          .color(palette::kBall)
+          .opacity(0.15);
+    }
     std::string name = "O";  // (appended: GCC 12 warns of a false -Wrestrict for "O" + ...)
     name += std::to_string(k);
     layers.addLabel(n + " label", b.center + Vec3{0.0, b.radius + q.cameraRadius, 0.0}, name,
@@ -75,8 +85,13 @@ void PlanView::Impl::drawQuery(const Query& q) {
   }
   entries.push_back({"focus (cross)", kFocusMark});
   entries.push_back({"start, goal", kEnds});
-  if (!q.obstacles.empty())
+  if (apart && !q.obstacles.empty())
     entries.push_back({"obstacles (shell: + camera radius)", palette::kBall});
+  else if (!apart)
+    entries.push_back({std::to_string(q.obstacles.size()) + " obstacles (shell: + camera " +
+                           "radius), O0 to O" + std::to_string(kObstaclesDrawnApart - 1) +
+                           " labelled",
+                       palette::kBall});
 }
 
 void PlanView::Impl::rebuild() {

@@ -61,6 +61,11 @@ inline constexpr Color kTimelineHidden = rgb(0x7A7F88);  // grey: not seen (not 
 
 }  // namespace plan_palette
 
+// Obstacles drawn one by one, each with its label "Ok", up to this many; a query with more
+// draws them all as one layer (Layers::addBalls) and labels the first this many (10,000
+// obstacles as separate actors and labels took minutes to draw and to release).
+inline constexpr std::size_t kObstaclesDrawnApart = 64;
+
 // The segments of a polyline as pairs of end points (Layers::addSegments).
 inline std::vector<Vec3> polylineEnds(const std::vector<Vec3>& pts) {
   std::vector<Vec3> ends;

@@ -71,6 +71,9 @@ class Layers {
 
   Layer& addHull(const std::string& name, const HullMesh& mesh);
   Layer& addBall(const std::string& name, const Ball& b, int resolution = 48);
+  // Many balls as one actor (glyphs of one sphere scaled by each radius): thousands of
+  // obstacles as separate actors took minutes to draw and to release.
+  Layer& addBalls(const std::string& name, std::span<const Ball> balls, int resolution = 16);
   // The disk as a translucent face with a tube along its rim.
   Layer& addDisk(const std::string& name, const Disk& d);
   // The rim only (circles computed by a step, plane cuts).
