@@ -18,6 +18,7 @@
 #include <QLineEdit>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QResizeEvent>
 #include <QScreen>
 #include <QScrollArea>
 #include <QScrollBar>
@@ -464,11 +465,29 @@ void MainWindow::setPresentationMode(bool on) {
   // The docks' panels grew with the font: widen the side docks to them once laid out.
   if (on)
     QTimer::singleShot(0, this, [this] { fitSideDocks(); });
-  else if (!layoutBeforePresentation_.isEmpty())
-    restoreState(layoutBeforePresentation_);
+  else if (!layoutBeforePresentation_.isEmpty()) {
+    restoreState(layoutBeforePresentation_);  // as it was: not fitted again (resizeEvent)
+    if (fitDocksTimer_ != nullptr) fitDocksTimer_->stop();
+  }
   statusBar()->showMessage(on ? "Presentation mode: larger texts, black background (F5 leaves it)"
                               : "Presentation mode off");
   render();
+}
+
+void MainWindow::resizeEvent(QResizeEvent* event) {
+  QMainWindow::resizeEvent(event);
+  // Only a shown window that got wider (a smaller one squeezes the docks itself; the first
+  // size, and a layout restored as it was, are kept as they are).
+  if (!isVisible() || !event->oldSize().isValid() ||
+      event->size().width() <= event->oldSize().width())
+    return;
+  if (fitDocksTimer_ == nullptr) {
+    fitDocksTimer_ = new QTimer(this);
+    fitDocksTimer_->setSingleShot(true);
+    fitDocksTimer_->setInterval(80);
+    connect(fitDocksTimer_, &QTimer::timeout, this, [this] { fitSideDocks(); });
+  }
+  fitDocksTimer_->start();
 }
 
 void MainWindow::fitSideDocks() {

@@ -39,6 +39,7 @@ class QPlainTextEdit;
 class QProgressDialog;
 class QSettings;
 class QStackedWidget;
+class QTimer;
 class QTextBrowser;
 class QAction;
 class QUndoGroup;
@@ -204,6 +205,9 @@ class MainWindow : public QMainWindow {
   // Clicks on the 3D view (press and release within 3 px) pick: seen here, before VTK's
   // trackball style grabs the mouse and swallows the release.
   bool eventFilter(QObject* watched, QEvent* event) override;
+  // A window made larger again widens the side docks to their panels (fitSideDocks, once
+  // the resizes have settled): they had stayed as narrow as a smaller window had made them.
+  void resizeEvent(QResizeEvent* event) override;
   void dragEnterEvent(QDragEnterEvent* event) override;
   void dropEvent(QDropEvent* event) override;
 
@@ -269,6 +273,7 @@ class MainWindow : public QMainWindow {
   DocumentController* docs_ = nullptr;       // the scene, its generation, bookmarks, recent files
   std::shared_ptr<const Roadmap> roadmap_;
   std::unique_ptr<RoadmapView> roadmapView_;
+  QTimer* fitDocksTimer_ = nullptr;  // resizeEvent: fitSideDocks once the resizes settle
   QPoint clickStart_{-1000, -1000};  // where a press on the 3D view started (eventFilter)
   BuildController* builds_ = nullptr;
   RoadmapPanel* roadmapPanel_ = nullptr;

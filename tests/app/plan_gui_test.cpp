@@ -116,6 +116,7 @@ class PlanGuiTest : public QObject {
   void addsAndDeletesObstacles();
   void compareModeShowsTwoSynchronisedViews();
   void theOcclusionPanelFollowsAResizedWindow();
+  void theSideDocksWidenAgainWhenTheWindowGrows();
   void timelineClickSeeksTheFrame();
   void cameraPlaysInRealTime();
   void cameraRadiusAboveTheRoadmapsOffersARebuild();
@@ -506,6 +507,35 @@ void PlanGuiTest::theOcclusionPanelFollowsAResizedWindow() {
                             .arg(fresh[1])
                             .arg(ren->GetSize()[1])));
   }
+}
+
+void PlanGuiTest::theSideDocksWidenAgainWhenTheWindowGrows() {
+  // A window made small squeezes the side docks; made large again, they widen to their
+  // panels (the newcomer's walk-through: the Plan dock stayed narrow, its buttons cut and
+  // scrolled sideways, while the 3D view took all of the new width).
+  window_->stageBar()->setStage("obstacles");
+  auto sidewaysScrollers = [&]() {
+    QStringList scrolling;
+    for (QDockWidget* d : window_->findChildren<QDockWidget*>()) {
+      if (!d->isVisible() || d->isFloating()) continue;
+      const Qt::DockWidgetArea area = window_->dockWidgetArea(d);
+      if (area != Qt::LeftDockWidgetArea && area != Qt::RightDockWidgetArea) continue;
+      auto* scroll = qobject_cast<QScrollArea*>(d->widget());
+      if (scroll != nullptr && scroll->horizontalScrollBar()->maximum() > 0)
+        scrolling << QString("%1 (%2 px, its panel needs %3)")
+                         .arg(d->windowTitle())
+                         .arg(d->width())
+                         .arg(scroll->widget()->minimumSizeHint().width());
+    }
+    return scrolling.join(", ");
+  };
+  window_->resize(1600, 1000);
+  QTRY_VERIFY2(sidewaysScrollers().isEmpty(), qPrintable(sidewaysScrollers()));
+  window_->resize(900, 650);
+  QTest::qWait(200);
+  window_->resize(1600, 1000);
+  QTRY_VERIFY_WITH_TIMEOUT(window_->width() == 1600, 2000);
+  QTRY_VERIFY2_WITH_TIMEOUT(sidewaysScrollers().isEmpty(), qPrintable(sidewaysScrollers()), 3000);
 }
 
 void PlanGuiTest::timelineClickSeeksTheFrame() {

@@ -481,6 +481,7 @@ int main(int argc, char** argv) {
 void PredicateLabTest::presentationModeNeverNarrowsTheDocks() {
   window_->resize(1280, 800);
   QApplication::processEvents();
+  QTest::qWait(200);  // a wider window fits its side docks once the resizes settle (80 ms)
   // The user widened the docks (as the newcomer's were, 410 and 390 px).
   QList<QDockWidget*> sides;
   for (QDockWidget* d : window_->findChildren<QDockWidget*>()) {
