@@ -143,8 +143,13 @@ void PlotPanel::updateLegends() {
       const QString stroke = pen.style() == Qt::DashLine  ? "-&nbsp;-&nbsp;-"
                              : pen.style() == Qt::DotLine ? "&middot;&middot;&middot;&middot;"
                                                           : "&#x2501;&#x2501;";
-      items << QString("<b style=\"color:%1\">%2</b>&nbsp;%3")
-                   .arg(pen.color().name(), stroke, line->name().toHtmlEscaped());
+      // One unbreakable item: the line's mark was left at a line's end with its name on the
+      // next (a new user's trial: an orange dash and "obst. coarse" below it).
+      QString name = line->name().toHtmlEscaped();
+      name.replace(' ', "&nbsp;");
+      items << QString(
+                   "<span style=\"white-space:nowrap\"><b style=\"color:%1\">%2</b>&nbsp;%3</span>")
+                   .arg(pen.color().name(), stroke, name);
     }
     legends_[k]->setText(items.join("&nbsp;&nbsp; "));
   }
@@ -176,7 +181,10 @@ void PlotPanel::showRecords(const PlanRecords* r) {
     line->setPen(pen);
     return line;
   };
-  const QColor coarse(0x9A, 0x9A, 0x9A), smoothed(0xE6, 0x9F, 0x00), obstacle(0xD5, 0x5E, 0x00);
+  // Grey dashed: the coarse path, orange: the smoothed one; the obstacles' clearance blue
+  // (dashed coarse, solid smoothed): its vermilion beside the smoothed orange was hard to
+  // tell apart (a new user's trial).
+  const QColor coarse(0x9A, 0x9A, 0x9A), smoothed(0xE6, 0x9F, 0x00), obstacle(0x00, 0x72, 0xB2);
   const PathProfile& c = r->coarseProfile;
   const PathProfile& s = r->smoothedProfile;
   // Visibility: 0/1 steps, the coarse one drawn slightly lower so both stay readable.
@@ -204,11 +212,14 @@ void PlotPanel::showRecords(const PlanRecords* r) {
   // Clearance: static geometry, and obstacles when there are some.
   // (At least 0.5 and at most 5 units: a scene in millimetres drew its clearances of 700
   // above an axis that ended at 5.)
-  double yMax = 0.5 * unit;
+  double yMax = 0.5 * unit, highest = 0.0;
   for (const auto* v :
        {&c.clearanceStatic, &s.clearanceStatic, &c.clearanceObstacles, &s.clearanceObstacles})
     for (double x : *v)
-      if (std::isfinite(x)) yMax = std::max(yMax, std::min(x, 5.0 * unit));
+      if (std::isfinite(x)) {
+        yMax = std::max(yMax, std::min(x, 5.0 * unit));
+        highest = std::max(highest, x);
+      }
   cc->addSeries(series("geom. coarse", c.s, c.clearanceStatic, coarse, true));
   cc->addSeries(series("geom. smoothed", s.s, s.clearanceStatic, smoothed, false));
   if (!s.clearanceObstacles.empty()) {
@@ -226,6 +237,9 @@ void PlotPanel::showRecords(const PlanRecords* r) {
   cursorLines_[1] = cursorLine();
   cc->addSeries(cursorLines_[1]);
   QValueAxis* distanceAxis = valueAxis(0.0, yMax * 1.05, "distance (" + units + ")");
+  if (highest > distanceAxis->max())  // (its end after its nice numbers): the title says so
+    distanceAxis->setTitleText(
+        QString("distance (%1; above %2 cut)").arg(units).arg(distanceAxis->max(), 0, 'g', 3));
   setAxes(cc, xMax, distanceAxis, units);
   // The cursor spans the axis as its nice numbers made it.
   cursorRange_[1][0] = distanceAxis->min();

@@ -30,13 +30,17 @@
 #include <QStatusBar>
 #include <QSurfaceFormat>
 #include <QTemporaryDir>
+#include <QTextBlock>
 #include <QTextBrowser>
+#include <QTextDocument>
+#include <QTextLayout>
 #include <QTimer>
 #include <QToolButton>
 #include <QUndoStack>
 #include <QWheelEvent>
 #include <QtCharts/QCategoryAxis>
 #include <QtCharts/QChartView>
+#include <QtCharts/QValueAxis>
 #include <QtTest>
 
 #include <array>
@@ -129,6 +133,7 @@ class PlanGuiTest : public QObject {
   void theWheelScrollsTheDockUnlessAFieldHasTheFocus();
   void presentationModeEnlargesTextsForAProjector();
   void plotsMarkWhereTheCameraIs();
+  void thePlotsSayWhereTheyCutAndKeepEachLegendEntryWhole();
   void aStageExportsAsAVideoAndCancelLeavesNoFile();
   void cameraBookmarksAreSavedWithTheScenario();
   void aRefusedMoveShowsTheNodeWhereItStays();
@@ -834,6 +839,73 @@ void PlanGuiTest::plotsMarkWhereTheCameraIs() {
   QVERIFY(*plots->cursor() > oracle(0));  // it moved on with the camera
   window_->stageBar()->setStage("search");
   QVERIFY(!plots->cursor().has_value());
+}
+
+// The clearance plot's axis ends at 5 units or below (the clearances near the walls are what
+// it is for): a clearance above its end is cut, and the axis's title says so (a new user's
+// trial: the obstacles' curves ran off the top of a plot that ended at 6.0, nothing said).
+// And each legend entry, its line's mark and its name, stays on one line at any dock width
+// (the mark had ended a line with its name on the next).
+void PlanGuiTest::thePlotsSayWhereTheyCutAndKeepEachLegendEntryWhole() {
+  for (const double far : {4.0, 9.0}) {
+    PlanRecords r;
+    r.result.status = PlanResult::Status::Ok;
+    r.query.cameraRadius = 0.2;
+    r.coarseMetrics.visibility = 0.63;
+    r.smoothedMetrics.visibility = 0.67;
+    for (PathProfile* p : {&r.coarseProfile, &r.smoothedProfile})
+      for (int i = 0; i <= 170; ++i) {
+        const double s = 0.1 * i;
+        p->s.push_back(s);
+        p->visible.push_back(s > 4.0 && s < 15.0 ? 1.0 : 0.0);
+        p->clearanceStatic.push_back(s > 4.0 && s < 13.0 ? 0.8 : 2.0);
+        p->clearanceObstacles.push_back(far - std::abs(s - 8.5) * 0.3);
+      }
+    PlotPanel panel;
+    panel.resize(260, 600);
+    panel.show();
+    panel.showRecords(&r);
+    QVERIFY(QTest::qWaitForWindowExposed(&panel));
+    auto* view = panel.findChild<QtCharts::QChartView*>("plot.clearance");
+    QVERIFY(view);
+    const auto vertical = view->chart()->axes(Qt::Vertical);
+    QCOMPARE(vertical.size(), 1);
+    auto* axis = qobject_cast<QtCharts::QValueAxis*>(vertical.front());
+    QVERIFY(axis);
+    const bool cut = far > axis->max();
+    QVERIFY2(axis->titleText().contains("cut") == cut,
+             qPrintable(QString("clearances up to %1 on an axis to %2, titled \"%3\"")
+                            .arg(far)
+                            .arg(axis->max())
+                            .arg(axis->titleText())));
+    QVERIFY(far < 5.0 || cut);
+    // Each entry whole: laid out as the label lays it out, at widths from narrow to wide, no
+    // line ends with a mark (the dashes, the solid bar or the dots).
+    auto* legend = panel.findChild<QLabel*>("plot.clearance.legend");
+    QVERIFY(legend);
+    for (int width = 120; width <= 420; width += 4) {
+      QTextDocument doc;
+      doc.setDefaultFont(legend->font());
+      doc.setDocumentMargin(0);
+      QTextOption wrap = doc.defaultTextOption();  // as a word-wrapping QLabel wraps
+      wrap.setWrapMode(QTextOption::WrapAtWordBoundaryOrAnywhere);
+      doc.setDefaultTextOption(wrap);
+      doc.setHtml(legend->text());
+      doc.setTextWidth(width);
+      for (QTextBlock b = doc.begin(); b.isValid(); b = b.next()) {
+        QTextLayout* layout = b.layout();
+        for (int i = 0; i < layout->lineCount(); ++i) {
+          const QTextLine line = layout->lineAt(i);
+          const QString text = b.text().mid(line.textStart(), line.textLength()).trimmed();
+          const QString last = text.right(1);
+          QVERIFY2(!text.isEmpty() && last != "-" && last != QString(QChar(0x2501)) &&
+                       last != QString(QChar(0x00B7)),
+                   qPrintable(
+                       QString("width %1: the line \"%2\" ends with a mark").arg(width).arg(text)));
+        }
+      }
+    }
+  }
 }
 
 // File > Export stage as video: the camera stage's frames 0 to 60, every third, as one Ogg
