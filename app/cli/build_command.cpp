@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -24,6 +25,21 @@
 #include "vtp/visibility/visibility_builder.h"
 
 namespace vtp::cli {
+
+namespace {
+// A duration for a reader: three significant digits, at least two decimals below 10 s
+// ("0.0354 s", "1.40 s", "35.2 s"; the JSON keeps every digit).
+std::string seconds(double s) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf,
+                s >= 100.0  ? "%.0f s"
+                : s >= 10.0 ? "%.1f s"
+                : s >= 0.1  ? "%.2f s"
+                            : "%.3g s",
+                s);
+  return buf;
+}
+}  // namespace
 
 int runBuild(const BuildOptions& o, std::ostream& out, std::ostream& err) {
   try {
@@ -90,9 +106,10 @@ int runBuild(const BuildOptions& o, std::ostream& out, std::ostream& err) {
     if (!o.json) {
       out << "scene: " << source.description << '\n';
       if (scale)
-        out << "scale: median clearance " << scale->medianClearance << " (" << scale->freeSamples
-            << " free samples), unit " << scale->unit << ": r_min " << params.rMin << ", r_max "
-            << params.rMax << ", camera radius " << rc << " (the unset ones from the scale)\n";
+        out << "scale: median clearance " << fmtNumber(scale->medianClearance, 4) << " ("
+            << scale->freeSamples << " free samples), unit " << scale->unit << ": r_min "
+            << params.rMin << ", r_max " << params.rMax << ", camera radius " << rc
+            << " (the unset ones from the scale)\n";
       // Before the long work, also into a file or pipe (where the stream is fully buffered:
       // a redirected build showed nothing for minutes, the seventh hostile campaign).
       out << std::flush;
@@ -178,14 +195,16 @@ int runBuild(const BuildOptions& o, std::ostream& out, std::ostream& err) {
           << " candidates; stopped by the " << stop[static_cast<int>(map.counts.stop)] << ")\n"
           << "portals: " << map.portals.size() << ", edges: " << map.edges.size()
           << ", components: " << map.componentCount << '\n'
-          << "coverage: " << map.coverage << " (independent sample; stopping estimate "
-          << map.stoppingCoverage << ")\n"
-          << "visibility: " << t.rays << " rays, " << t.raysPerS / 1e6 << " Mrays/s, "
+          << "coverage: " << fmtNumber(map.coverage, 4) << " (independent sample; stopping "
+          << "estimate " << fmtNumber(map.stoppingCoverage, 4) << ")\n"
+          << "visibility: " << t.rays << " rays, " << fmtNumber(t.raysPerS / 1e6, 3) << " Mrays/s, "
           << t.blocksSettled << " of " << t.blocks << " blocks settled by one ray a pair, "
-          << t.stoppedEarly << " pairs stopped early, table " << t.tableBytes / 1048576.0
-          << " MiB (" << t.codedBlocks << " coded and " << t.denseBlocks << " dense blocks)\n"
-          << "time: sampling " << stats.samplingS << " s, portals " << stats.portalsS
-          << " s, visibility " << stats.visibilityS << " s, total " << stats.totalS << " s\n";
+          << t.stoppedEarly << " pairs stopped early, table "
+          << fmtNumber(t.tableBytes / 1048576.0, 3) << " MiB (" << t.codedBlocks << " coded and "
+          << t.denseBlocks << " dense blocks)\n"
+          << "time: sampling " << seconds(stats.samplingS) << ", portals "
+          << seconds(stats.portalsS) << ", visibility " << seconds(stats.visibilityS) << ", total "
+          << seconds(stats.totalS) << '\n';
       // (Before "wrote": the line above said r_min 0.25 and this one came after the file.)
       if (map.params.rMin < params.rMin)
         out << "r_min: lowered from " << params.rMin << " to " << map.params.rMin

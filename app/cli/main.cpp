@@ -141,7 +141,7 @@ void addPredicate(CLI::App& app, vtp::cli::PredicateOptions& o) {
   auto* demo = cmd->add_flag("--demo", o.demo, "Evaluate the built-in example cases");
   auto* random = cmd->add_option("--random", o.randomCount,
                                  "Write N random cases instead of evaluating (case i is "
-                                 "randomCase(S * 1000003 + i, K))")
+                                 "randomCase(S * 1000003 + i, K); at most 100000)")
                      ->type_name("N")
                      ->check(kWholeNumber)
                      ->check(CLI::Range(0, 100'000));
@@ -189,11 +189,12 @@ void addCompare(CLI::App& app, vtp::cli::CompareOptions& o) {
       ->check(kNormalNumber);
   cmd->add_option("--tolerance", o.tolerance,
                   "Largest channel difference (of 255) that leaves a pixel unchanged "
-                  "(default 3)")
+                  "(default 3; 0 to 254)")
       ->type_name("N")
       ->check(kWholeNumber)
       ->check(CLI::Range(0, 254));
-  cmd->add_option("--window", o.window, "Side of the scoring window in pixels (default 32)")
+  cmd->add_option("--window", o.window,
+                  "Side of the scoring window in pixels (default 32; 4 to 4096)")
       ->type_name("PIXELS")
       ->check(kWholeNumber)
       ->check(CLI::Range(4, 4096));
@@ -302,7 +303,7 @@ void addBuild(CLI::App& app, vtp::cli::BuildOptions& o) {
       ->type_name("S")
       ->check(kSeed);
   cmd->add_option("--rejection-budget", o.rejectionBudget,
-                  "Stop after this many consecutive rejected candidates")
+                  "Stop after this many consecutive rejected candidates (1 to 100000000)")
       ->capture_default_str()
       ->check(kWholeNumber)
       ->check(CLI::Range(1, 100'000'000));
@@ -478,6 +479,27 @@ void addPlan(CLI::App& app, vtp::cli::PlanOptions& o) {
 
 }  // namespace
 
+// The help's option lines name their value as the option gives it (N, R, FILE, ...), not
+// with CLI11's type and every check appended ("--threads INT:INTEGER:INT in [0 - 256]=0", a
+// new user's trial); the help texts state the ranges, and a value out of one is still
+// refused with the check's message.
+void plainTypeNames(CLI::App& app) {
+  for (CLI::Option* opt : app.get_options()) {
+    for (int i = 0;; ++i) {
+      try {
+        opt->get_validator(i)->description("");
+      } catch (const CLI::OptionNotFound&) {
+        break;
+      }
+    }
+    const std::string type = opt->get_type_name();
+    if (type == "INT" || type == "UINT") opt->type_name("N");
+    if (type == "FLOAT") opt->type_name("X");
+  }
+  for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; }))
+    plainTypeNames(*sub);
+}
+
 int main(int argc, char** argv) {
   CLI::App app{"vtp: the command-line tool of VTP Studio (visibility transition planning)."};
   app.set_version_flag("--version", std::string("vtp ") + VTP_VERSION);
@@ -501,6 +523,7 @@ int main(int argc, char** argv) {
   addPlan(app, plan);
   // After the subcommands: CLI11 copies a parent's footer into subcommands added later.
   app.footer("Run `vtp SUBCOMMAND --help` for the options of one subcommand.");
+  plainTypeNames(app);
 
   auto run = [&]() -> int {
     try {

@@ -367,9 +367,10 @@ int runPlan(const PlanOptions& o, std::ostream& out, std::ostream& err) {
       out << j.dump() << '\n';
     } else {
       out << "status: " << status << (reason.empty() ? "" : " (" + reason + ")") << '\n';
-      // Six significant digits for a reader (the JSON keeps every digit).
+      // Four significant digits for a reader ("0.799999 m" read as noise; the JSON keeps
+      // every digit).
       auto shown = [](const Json& v) {
-        return v.is_number() ? fmtNumber(v.get<double>(), 6) : v.dump();
+        return v.is_number() ? fmtNumber(v.get<double>(), 4) : v.dump();
       };
       if (ok) {
         const Json& mm = j["metrics"];
