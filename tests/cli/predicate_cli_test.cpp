@@ -177,6 +177,29 @@ TEST(PredicateCli, VersionAndHelp) {
   EXPECT_NE(h.out.find("--random"), std::string::npos) << h.out;
 }
 
+// Every subcommand's help names its option values as the options do (N, R, FILE, ...): no
+// CLI11 type with its checks appended ("--threads INT:INTEGER:INT in [0 - 256]=0", a new
+// user's trial), and a value out of a range is still refused, exit 2, naming the range.
+TEST(PredicateCli, HelpNamesValuesPlainly) {
+  for (const char* sub : {"predicate", "compare", "compare-dir", "build", "export", "bench-rays",
+                          "bench-table", "plan"}) {
+    const ProcessResult h = runVtp({sub, "--help"});
+    EXPECT_EQ(h.exitCode, 0) << sub;
+    std::istringstream lines(h.out);
+    int options = 0;
+    for (std::string line; std::getline(lines, line);) {
+      if (line.rfind("  -", 0) != 0) continue;  // an option's line
+      ++options;
+      for (const char* raw : {":INTEGER", ":NUMBER", ":FILE", ":SEED", " in [", "INT:", "UINT"})
+        EXPECT_EQ(line.find(raw), std::string::npos) << sub << ": \"" << raw << "\" in " << line;
+    }
+    EXPECT_GT(options, 1) << sub << ":\n" << h.out;
+  }
+  const ProcessResult out = runVtp({"build", "maze", "--out", "/tmp/x.vtpmap", "--threads", "999"});
+  EXPECT_EQ(out.exitCode, 2) << out.err;
+  EXPECT_NE(out.err.find("256"), std::string::npos) << out.err;
+}
+
 TEST(PredicateCli, RandomCasesAreReadBack) {
   const std::string dir = freshTempDir("random");
   const std::string path = dir + "/cases.json";
