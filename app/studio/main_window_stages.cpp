@@ -175,13 +175,17 @@ void MainWindow::updateExplain() {
   if (explain_ == nullptr || !explainDock_->isVisible()) return;
   Explanation e;
   if (isPlanStage()) {
-    const PlanView& pv = planController_->view();
+    // In compare mode the words are plan A's, as its view shows it (they had kept the single
+    // view's selected edge test: "Edge test 865" beside A's 1320 and B's 1125).
+    const bool comparing = compare_->active() && compare_->view().view(0).plan() != nullptr;
+    const PlanView& pv = comparing ? compare_->view().view(0) : planController_->view();
     if (pv.plan() == nullptr || !roadmap_) {
       e.title = "Plan: no plan yet";
       e.text = roadmap_ ? "The Plan dock plans the query; the stage shows it when it is done."
                         : "Build or open a roadmap first (Tools > Build roadmap, Ctrl+B).";
     } else {
       e = explainPlanStep(*roadmap_, *pv.plan(), pv.stage(), pv.step(), pv.shownEdgeTest());
+      if (comparing) e.title = "A (" + planLabel(*pv.plan()) + "): " + e.title;
     }
   } else if (stage() != "predicate") {
     if (roadmap_) {

@@ -409,6 +409,23 @@ void PlanGuiTest::compareModeShowsTwoSynchronisedViews() {
                             .arg(panelTop)
                             .arg(ren->GetSize()[1])));
   }
+  // Explain says what plan A's view shows, and says it is A's (it had kept the single
+  // view's step and selected edge test: "Edge test 865" beside A's 1320 and B's 1125).
+  window_->stageBar()->setStage("obstacles");
+  {
+    auto* steps = child<QSpinBox>("stepSpin");
+    steps->setValue(std::min(37, cv.view(0).lastStep()));
+    const int shown = cv.view(0).shownEdgeTest();
+    QVERIFY(shown >= 0);
+    const QString want = QString("Edge test %1:").arg(shown + 1);  // numbered from 1
+    QTRY_VERIFY2_WITH_TIMEOUT(
+        window_->explainPanel()->toPlainText().contains(want),
+        qPrintable(QString("view A shows edge test %1; Explain says: %2")
+                       .arg(shown + 1)
+                       .arg(window_->explainPanel()->toPlainText().left(120))),
+        2000);
+    QVERIFY(window_->explainPanel()->toPlainText().startsWith("A (hull"));
+  }
   // The stage bar steps both sides (each clamped to its own steps).
   window_->stageBar()->setStage("search");
   QCOMPARE(cv.stage(), PlanStage::Search);
