@@ -33,6 +33,7 @@
 #include <QTextBlock>
 #include <QTextBrowser>
 #include <QTextDocument>
+#include <QTextDocumentFragment>
 #include <QTextLayout>
 #include <QTimer>
 #include <QToolButton>
@@ -1345,7 +1346,11 @@ void PlanGuiTest::noVisibleTextIsClipped() {
   QVERIFY(visibilityLegend && clearanceLegend);
   QTRY_VERIFY(visibilityLegend->isVisible());
   check("the Plots dock, camera stage");
-  const QString v = visibilityLegend->text(), c = clearanceLegend->text();
+  // (As read: the rich text's words, its non-breaking spaces as spaces.)
+  auto read = [](const QLabel* l) {
+    return QTextDocumentFragment::fromHtml(l->text()).toPlainText().replace(QChar(0x00A0), ' ');
+  };
+  const QString v = read(visibilityLegend), c = read(clearanceLegend);
   for (const QString& name : {QString("coarse ("), QString("smoothed ("), QString("camera")})
     QVERIFY2(v.contains(name), qPrintable(v));
   for (const QString& name : {QString("geom. coarse"), QString("geom. smoothed"), QString("rc")})
