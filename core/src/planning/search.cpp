@@ -204,8 +204,27 @@ void Search::run() {
     std::set_intersection(startComponents.begin(), startComponents.end(), goalComponents.begin(),
                           goalComponents.end(), std::back_inserter(common));
     if (common.empty()) {
+      // Which components, and how large (portals): a small one is a pocket the sampler
+      // reached without a way out, which a user fixes by moving the point or by a finer
+      // roadmap (with 16 components, "different components" alone left them guessing).
+      std::vector<std::uint32_t> size(map_.componentCount, 0);
+      for (const std::uint32_t c : map_.component)
+        ++size[c];
+      auto list = [&](std::vector<std::uint32_t> cs) {
+        cs.erase(std::unique(cs.begin(), cs.end()), cs.end());
+        std::string t;
+        for (std::size_t i = 0; i < cs.size() && i < 4; ++i)
+          t += (i > 0 ? ", " : "") + std::to_string(cs[i]) + " (" + std::to_string(size[cs[i]]) +
+               (size[cs[i]] == 1 ? " portal)" : " portals)");
+        return t + (cs.size() > 4 ? ", ..." : "");
+      };
       fail(NoPathReason::DifferentComponents,
-           "start and goal are in different components of the roadmap");
+           "start and goal are in different components of the roadmap (of its " +
+               std::to_string(map_.componentCount) + "): the start's connections lie in " +
+               list(startComponents) + ", the goal's in " + list(goalComponents) +
+               "; no way through the free space joins them (a passage narrower than the "
+               "camera radius and r_min, or one the sampler left uncovered): move the point, or "
+               "build the roadmap with a smaller r_min or a higher coverage");
       return;
     }
   }

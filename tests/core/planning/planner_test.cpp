@@ -305,6 +305,50 @@ Vec3 pointInsideGeometry(const World& w) {
   return {};
 }
 
+// Start and goal in different components: the reason names each end's components with their
+// sizes (counted here) and what to change ("different components" alone left a user of a
+// 16-component roadmap guessing), on the procedural scenes whose roadmap has more than one.
+TEST(PlannerNoPath, DifferentComponentsAreNamedWithTheirSizes) {
+  int tried = 0;
+  for (const std::string& name : proceduralSceneNames()) {
+    const World* w = testing_support::world(name);
+    const Roadmap& map = w->map;
+    if (map.componentCount < 2) continue;
+    std::vector<std::uint32_t> size(map.componentCount, 0);
+    for (const std::uint32_t c : map.component)
+      ++size[c];
+    // The first portal of the largest component and of another, as start and goal (a
+    // portal's centre lies in its two spheres only if no third sphere holds it: checked by
+    // the plan's own answer below).
+    const auto largest =
+        static_cast<std::uint32_t>(std::max_element(size.begin(), size.end()) - size.begin());
+    std::uint32_t a = 0, b = 0;
+    bool haveA = false, haveB = false;
+    for (std::uint32_t k = 0; k < map.portals.size(); ++k) {
+      if (!haveA && map.component[k] == largest) a = k, haveA = true;
+      if (!haveB && map.component[k] != largest) b = k, haveB = true;
+    }
+    ASSERT_TRUE(haveA && haveB) << name;
+    Query q;
+    q.cameraRadius = w->rc;
+    q.start = map.portals[a].disk.center;
+    q.goal = map.portals[b].disk.center;
+    q.focus = q.start;
+    const PlanResult r = w->planner->plan(q);
+    if (r.why != NoPathReason::DifferentComponents) continue;  // another sphere joined them
+    ++tried;
+    const std::uint32_t ca = map.component[a], cb = map.component[b];
+    for (const std::string& words :
+         {"the start's connections lie in " + std::to_string(ca) + " (" + std::to_string(size[ca]) +
+              " portals)",
+          "the goal's in " + std::to_string(cb) + " (" + std::to_string(size[cb]) + " portal",
+          std::string("smaller r_min"), "of its " + std::to_string(map.componentCount) + ")"})
+      EXPECT_NE(r.reason.find(words), std::string::npos)
+          << name << ": no \"" << words << "\" in: " << r.reason;
+  }
+  EXPECT_GT(tried, 0) << "no procedural scene has two components to plan between";
+}
+
 TEST(PlannerNoPath, SaysWhichPointIsTheProblem) {
   const World* w = testing_support::world("maze");
   Rng rng(5);
