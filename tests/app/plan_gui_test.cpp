@@ -122,6 +122,7 @@ class PlanGuiTest : public QObject {
   void compareModeShowsTwoSynchronisedViews();
   void theOcclusionPanelFollowsAResizedWindow();
   void theSideDocksWidenAgainWhenTheWindowGrows();
+  void aClickedEdgeTestIsSaidInTheStepLine();
   void timelineClickSeeksTheFrame();
   void cameraPlaysInRealTime();
   void cameraRadiusAboveTheRoadmapsOffersARebuild();
@@ -559,6 +560,43 @@ void PlanGuiTest::theSideDocksWidenAgainWhenTheWindowGrows() {
   window_->resize(1600, 1000);
   QTRY_VERIFY_WITH_TIMEOUT(window_->width() == 1600, 2000);
   QTRY_VERIFY2_WITH_TIMEOUT(sidewaysScrollers().isEmpty(), qPrintable(sidewaysScrollers()), 3000);
+}
+
+void PlanGuiTest::aClickedEdgeTestIsSaidInTheStepLine() {
+  // A real click on an edge test's segment in the obstacles stage selects it, and the step
+  // line says so (the caption alone had named it, beside "step 1320 of 1320 edge tests");
+  // a click on empty space goes back to the step's own test.
+  window_->stageBar()->setStage("obstacles");
+  auto* spin = child<QSpinBox>("stepSpin");
+  spin->setValue(spin->maximum());
+  QVERIFY(!window_->grabView().isNull());
+  PlanView& pv = window_->planController()->view();
+  const auto plan = window_->planController()->latest();
+  QWidget* view = window_->viewWidget();
+  vtkRenderer* ren = window_->roadmapView().renderer();
+  const std::vector<SearchRecord::EdgeTest>& tests = plan->search.edgeTests;
+  int picked = -1;
+  QPoint at;
+  for (int k = 0; k + 1 < static_cast<int>(tests.size()) && picked < 0; k += 7) {
+    const Vec3 a = searchNodePoint(*window_->roadmap(), *plan, tests[k].from);
+    const Vec3 b = searchNodePoint(*window_->roadmap(), *plan, tests[k].to);
+    const QPoint p = testing_support::widgetPointOf(ren, view, (a + b) * 0.5);
+    if (!view->rect().adjusted(40, 40, -40, -40).contains(p)) continue;
+    const double ratio = view->devicePixelRatioF();
+    if (pv.pickEdgeTest(p.x() * ratio, (view->height() - p.y() - 1) * ratio) != k) continue;
+    picked = k;
+    at = p;
+  }
+  QVERIFY2(picked >= 0, "no edge test to click whose midpoint picks it");
+  QTest::mouseClick(view, Qt::LeftButton, Qt::NoModifier, at);
+  QTRY_COMPARE(pv.shownEdgeTest(), picked);
+  const QString selected = QString("selected: edge test %1").arg(picked + 1);
+  QVERIFY2(QString::fromStdString(pv.stepText()).contains(selected),
+           qPrintable(QString::fromStdString(pv.stepText())));
+  // Empty space: the top-left corner of the view is the title's, above the scene.
+  QTest::mouseClick(view, Qt::LeftButton, Qt::NoModifier, QPoint(3, view->height() - 3));
+  QTRY_VERIFY(!QString::fromStdString(pv.stepText()).contains("selected:"));
+  QCOMPARE(pv.shownEdgeTest(), static_cast<int>(tests.size()) - 1);
 }
 
 void PlanGuiTest::timelineClickSeeksTheFrame() {

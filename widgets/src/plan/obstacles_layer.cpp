@@ -84,6 +84,11 @@ void PlanView::Impl::drawObstacles() {
   const int sel =
       selectedEdge >= 0 && selectedEdge < static_cast<int>(tests.size()) ? selectedEdge : n - 1;
   stepLine = "step " + std::to_string(n) + " of " + std::to_string(tests.size()) + " edge tests";
+  // A test picked by a click is said where the step is (the caption alone named it, beside a
+  // step line that still read as the step's own test: a new user's trial).
+  if (selectedEdge >= 0 && sel != n - 1)
+    stepLine +=
+        ";  selected: edge test " + std::to_string(sel + 1) + " (click empty space for the step's)";
   if (sel < 0) return;
   const auto& t = tests[static_cast<std::size_t>(sel)];
   const std::size_t P = map()->portals.size();
