@@ -5,6 +5,7 @@
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QPushButton>
+#include <QScrollArea>
 #include <QSplitter>
 #include <QTimer>
 #include <QVBoxLayout>
@@ -92,12 +93,31 @@ CompareWidget::CompareWidget(QWidget* parent)
   table_->setTextInteractionFlags(Qt::TextSelectableByMouse);
   table_->setAlignment(Qt::AlignHCenter | Qt::AlignTop);
 
+  // The table under the views in a pane of its own, which scrolls: below the views at its
+  // full height it left them some 290 px square at the default window (a new user's trial:
+  // legends over half of each, texts too small to read). The views take three quarters of
+  // the height to begin with; the splitter's handle gives the table more. (The Plan dock
+  // carries the same table.)
+  auto* tableArea = new QScrollArea(this);
+  tableArea->setObjectName("compare.tableArea");
+  tableArea->setWidget(table_);
+  tableArea->setWidgetResizable(true);
+  tableArea->setFrameShape(QFrame::NoFrame);
+  tableArea->setMinimumHeight(60);
+  auto* stack = new QSplitter(Qt::Vertical, this);
+  stack->setObjectName("compare.stack");
+  stack->setChildrenCollapsible(false);
+  stack->addWidget(split);
+  stack->addWidget(tableArea);
+  stack->setStretchFactor(0, 3);
+  stack->setStretchFactor(1, 1);
+  stack->setSizes({3000, 1000});
+
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
   layout->setSpacing(2);
   layout->addWidget(bannerBox);
-  layout->addWidget(split, 1);
-  layout->addWidget(table_);
+  layout->addWidget(stack, 1);
   showPlans(nullptr, nullptr);
 }
 

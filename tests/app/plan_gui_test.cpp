@@ -384,6 +384,12 @@ void PlanGuiTest::compareModeShowsTwoSynchronisedViews() {
     planArea = qobject_cast<QScrollArea*>(p);
   QVERIFY(planArea);
   QTRY_COMPARE(planArea->horizontalScrollBar()->maximum(), 0);
+  // The two views take most of the comparison's height (the table below them at its full
+  // height had left each some 290 px square at the default window: a new user's trial).
+  QTRY_VERIFY2(
+      viewA->height() >= 0.62 * cw->height(),
+      qPrintable(
+          QString("view A %1 px of the comparison's %2").arg(viewA->height()).arg(cw->height())));
   // One camera: orbiting A moves B, and B is rendered again.
   vtkCamera* camA = cv.base(0).renderer()->GetActiveCamera();
   QCOMPARE(camA, cv.base(1).renderer()->GetActiveCamera());
