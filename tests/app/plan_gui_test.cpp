@@ -46,11 +46,13 @@
 
 #include <array>
 #include <cmath>
+#include <set>
 
 #include <vtkActor2DCollection.h>
 #include <vtkCamera.h>
 #include <vtkCommand.h>
 #include <vtkCoordinate.h>
+#include <vtkLegendBoxActor.h>
 #include <vtkPropCollection.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
@@ -123,6 +125,7 @@ class PlanGuiTest : public QObject {
   void theOcclusionPanelFollowsAResizedWindow();
   void theSideDocksWidenAgainWhenTheWindowGrows();
   void aClickedEdgeTestIsSaidInTheStepLine();
+  void theCameraStagesLegendKeepsItsRowsFromFrameToFrame();
   void timelineClickSeeksTheFrame();
   void cameraPlaysInRealTime();
   void cameraRadiusAboveTheRoadmapsOffersARebuild();
@@ -603,6 +606,30 @@ void PlanGuiTest::aClickedEdgeTestIsSaidInTheStepLine() {
   QTest::mouseClick(view, Qt::LeftButton, Qt::NoModifier, QPoint(3, view->height() - 3));
   QTRY_VERIFY(!QString::fromStdString(pv.stepText()).contains("selected:"));
   QCOMPARE(pv.shownEdgeTest(), static_cast<int>(tests.size()) - 1);
+}
+
+void PlanGuiTest::theCameraStagesLegendKeepsItsRowsFromFrameToFrame() {
+  // Stepping the camera stage frame by frame, the legend keeps its rows (it had gained and
+  // lost "line of sight" as the camera came near the focus, and jumped in size).
+  window_->stageBar()->setStage("camera");
+  waitForPlan();
+  auto* spin = child<QSpinBox>("stepSpin");
+  vtkRenderer* ren = window_->roadmapView().renderer();
+  std::set<int> rows;
+  QStringList seen;
+  for (int k = 0; k <= spin->maximum(); k += 3) {
+    spin->setValue(k);
+    QVERIFY(!window_->grabView().isNull());
+    int n = -1;
+    vtkPropCollection* props = ren->GetViewProps();
+    props->InitTraversal();
+    while (vtkProp* p = props->GetNextProp())
+      if (auto* l = vtkLegendBoxActor::SafeDownCast(p); l != nullptr && l->GetVisibility())
+        n = l->GetNumberOfEntries();
+    QVERIFY2(n > 0, "no legend in the camera stage");
+    if (rows.insert(n).second) seen << QString("frame %1: %2 rows").arg(k).arg(n);
+  }
+  QVERIFY2(rows.size() == 1, qPrintable(seen.join("; ")));
 }
 
 void PlanGuiTest::timelineClickSeeksTheFrame() {

@@ -59,7 +59,12 @@ void PlanView::Impl::drawCamera() {
   entries.push_back({"camera trajectory", kTrajectory});
   entries.push_back({framed ? "camera, view direction and frustum" : "camera, view direction",
                      palette::kHighlight});
-  if (beyond) entries.push_back({"line of sight (on to the focus)", kFocusMark});
+  // Listed on every frame of a flight that draws it on some (the legend had gained and lost
+  // the row from frame to frame, and jumped in size: a new user's trial).
+  const bool anyBeyond = std::any_of(frames.begin(), frames.end(), [&](const CameraFrame& g) {
+    return length(g.lookAt - g.position) > scale() * 25.0 + 1e-9;
+  });
+  if (beyond || anyBeyond) entries.push_back({"line of sight (on to the focus)", kFocusMark});
   timelineOn = true;
   entries.push_back({"timeline: focus visible", kTimelineSeen});
   entries.push_back({"timeline: focus hidden", kTimelineHidden});
