@@ -296,3 +296,31 @@ TEST(ViewOverlay, TheLegendLeavesTheMarksInSight) {
 
 }  // namespace
 }  // namespace vtp
+
+namespace vtp {
+namespace {
+
+// The graph stage's components: the four largest in four colours, every smaller one in the
+// one colour of the legend's "N more components", which none of the four has (cycling seven
+// colours had drawn the eighth largest in the largest's sky blue). Colours differ by at
+// least a fifth of the RGB range in some channel.
+TEST(ComponentColors, TheFourLargestAreDistinctAndEverySmallerOneSharesTheRestsColour) {
+  auto apart = [](const Color& a, const Color& b) {
+    return std::max({std::abs(a.r - b.r), std::abs(a.g - b.g), std::abs(a.b - b.b)}) >= 0.2;
+  };
+  for (std::size_t i = 0; i < kNamedComponents; ++i) {
+    for (std::size_t j = i + 1; j < kNamedComponents; ++j)
+      EXPECT_TRUE(apart(componentColor(i), componentColor(j))) << i << " and " << j;
+    EXPECT_TRUE(apart(componentColor(i), palette::kHighlight)) << i << ": the step's yellow";
+  }
+  const Color rest = componentColor(kNamedComponents);
+  for (std::size_t k = kNamedComponents; k < 40; ++k) {
+    const Color c = componentColor(k);
+    EXPECT_TRUE(c.r == rest.r && c.g == rest.g && c.b == rest.b) << "rank " << k;
+    for (std::size_t i = 0; i < kNamedComponents; ++i)
+      EXPECT_TRUE(apart(c, componentColor(i))) << "rank " << k << " looks like rank " << i;
+  }
+}
+
+}  // namespace
+}  // namespace vtp

@@ -37,10 +37,9 @@ Color plasma(double t) {
   return sample(kPoints, 8, t);
 }
 
-Color componentColor(std::size_t k) {
-  static constexpr unsigned kColors[] = {0x56B4E9, 0xE69F00, 0x009E73, 0xCC79A7,
-                                         0x0072B2, 0xD55E00, 0xBBBBBB};
-  return rgb(kColors[k % 7]);
+Color componentColor(std::size_t rank) {
+  static constexpr unsigned kColors[kNamedComponents] = {0x56B4E9, 0xE69F00, 0x009E73, 0xCC79A7};
+  return rank < kNamedComponents ? rgb(kColors[rank]) : rgb(0xD55E00);  // vermilion: the rest
 }
 
 }  // namespace vtp

@@ -42,7 +42,8 @@ void RoadmapView::Impl::rebuildLegend() {
         if (step > 0) entries.push_back({"this step's portal, parents", palette::kHighlight});
         break;
       case RoadmapStage::Graph: {
-        const std::size_t shownComponents = std::min<std::size_t>(componentSize.size(), 4);
+        const std::size_t shownComponents =
+            std::min<std::size_t>(componentSize.size(), kNamedComponents);
         for (std::size_t r = 0; r < shownComponents; ++r)
           entries.push_back({"component " + std::to_string(r + 1) + " (" +
                                  counted(componentSize[r], "node", "nodes") + ")",

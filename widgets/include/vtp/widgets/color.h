@@ -57,8 +57,11 @@ std::string hexName(const Color& c);
 Color viridis(double t);  // visibility: dark purple (0) to yellow (1)
 Color plasma(double t);   // sphere radius: deep blue (small) to yellow (large)
 
-// Distinct colours for connected components (Okabe-Ito without yellow, which marks the
-// current step); index k cycles.
-Color componentColor(std::size_t k);
+// Colours for connected components by rank (0: the largest): the four largest in four
+// Okabe-Ito colours (no yellow, which marks the current step), every smaller one in one
+// colour of its own, the legend's "N more components" (cycling had drawn the eighth in the
+// largest's sky blue: willowgarage's pockets looked part of the building's component).
+inline constexpr std::size_t kNamedComponents = 4;
+Color componentColor(std::size_t rank);
 
 }  // namespace vtp
