@@ -106,7 +106,7 @@ int runBuild(const BuildOptions& o, std::ostream& out, std::ostream& err) {
     if (!o.json) {
       out << "scene: " << source.description << '\n';
       if (scale)
-        out << "scale: median clearance " << fmtNumber(scale->medianClearance, 4) << " ("
+        out << "scale: median clearance " << fmtReadable(scale->medianClearance, 4) << " ("
             << scale->freeSamples << " free samples), unit " << scale->unit << ": r_min "
             << params.rMin << ", r_max " << params.rMax << ", camera radius " << rc
             << " (the unset ones from the scale)\n";
@@ -197,11 +197,11 @@ int runBuild(const BuildOptions& o, std::ostream& out, std::ostream& err) {
           << ", components: " << map.componentCount << '\n'
           << "coverage: " << fmtNumber(map.coverage, 4) << " (independent sample; stopping "
           << "estimate " << fmtNumber(map.stoppingCoverage, 4) << ")\n"
-          << "visibility: " << t.rays << " rays, " << fmtNumber(t.raysPerS / 1e6, 3) << " Mrays/s, "
-          << t.blocksSettled << " of " << t.blocks << " blocks settled by one ray a pair, "
-          << t.stoppedEarly << " pairs stopped early, table "
-          << fmtNumber(t.tableBytes / 1048576.0, 3) << " MiB (" << t.codedBlocks << " coded and "
-          << t.denseBlocks << " dense blocks)\n"
+          << "visibility: " << t.rays << " rays, " << fmtReadable(t.raysPerS / 1e6, 3)
+          << " Mrays/s, " << t.blocksSettled << " of " << t.blocks
+          << " blocks settled by one ray a pair, " << t.stoppedEarly
+          << " pairs stopped early, table " << fmtReadable(t.tableBytes / 1048576.0, 3) << " MiB ("
+          << t.codedBlocks << " coded and " << t.denseBlocks << " dense blocks)\n"
           << "time: sampling " << seconds(stats.samplingS) << ", portals "
           << seconds(stats.portalsS) << ", visibility " << seconds(stats.visibilityS) << ", total "
           << seconds(stats.totalS) << '\n';

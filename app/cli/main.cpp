@@ -482,13 +482,15 @@ void addPlan(CLI::App& app, vtp::cli::PlanOptions& o) {
 
 // The help's option lines name their value as the option gives it (N, R, FILE, ...), not
 // with CLI11's type and every check appended ("--threads INT:INTEGER:INT in [0 - 256]=0", a
-// new user's trial); the help texts state the ranges, and a value out of one is still
-// refused with the check's message.
+// new user's trial); the help texts state the ranges, a set of allowed words stays listed,
+// and a value out of a range is still refused with the check's message.
 void plainTypeNames(CLI::App& app) {
   for (CLI::Option* opt : app.get_options()) {
     for (int i = 0;; ++i) {
       try {
-        opt->get_validator(i)->description("");
+        // (A set of allowed words, "{point-point,...}", is kept: the help's only list of them.)
+        CLI::Validator* v = opt->get_validator(i);
+        if (v->get_description().rfind('{', 0) != 0) v->description("");
       } catch (const CLI::OptionNotFound&) {
         break;
       }

@@ -370,7 +370,7 @@ int runPlan(const PlanOptions& o, std::ostream& out, std::ostream& err) {
       // Four significant digits for a reader ("0.799999 m" read as noise; the JSON keeps
       // every digit).
       auto shown = [](const Json& v) {
-        return v.is_number() ? fmtNumber(v.get<double>(), 4) : v.dump();
+        return v.is_number() ? fmtReadable(v.get<double>(), 4) : v.dump();
       };
       if (ok) {
         const Json& mm = j["metrics"];

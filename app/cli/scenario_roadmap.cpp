@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <ostream>
@@ -24,6 +25,17 @@ std::string fmtNumber(double v, int digits) {
   s.precision(digits);
   s << v;
   return s.str();
+}
+
+std::string fmtReadable(double v, int digits) {
+  if (std::isfinite(v) && std::abs(v) >= std::pow(10.0, digits)) {
+    std::ostringstream s;
+    s << std::fixed;
+    s.precision(0);
+    s << v;
+    return s.str();
+  }
+  return fmtNumber(v, digits);
 }
 
 namespace {
@@ -163,18 +175,21 @@ Roadmap obtainRoadmap(const Scenario& s, const TriangleMesh& mesh, const RayScen
   // user's (their own `vtp build` finished first) and is kept (the ninth hostile campaign:
   // it was renamed over).
   const bool existed = !file.empty() && std::filesystem::exists(file);
-  // Two commands that each make this scenario plan, as they can be pasted: one rebuilds the
+  // Commands that each make this scenario plan, as they can be pasted: one rebuilds the
   // named file (the user's to replace; before, the advice wrote FILE.new, which the scenario
-  // does not name, so the next plan failed again), one keeps it and plans on a cache.
+  // does not name, so the next plan failed again), with the scenario's own camera radius (a
+  // rounded copy on the command line could still fall short of it); one keeps it and plans
+  // on a cache. A file that is not a roadmap (or one of a newer vtp) gets the second only:
+  // `vtp build` will not overwrite it.
   const std::string named = file.empty() ? std::string("MAP") : file;
   const std::string stem = named.size() > 7 && named.compare(named.size() - 7, 7, ".vtpmap") == 0
                                ? named.substr(0, named.size() - 7)
                                : named;
+  const std::string keepHint = "to keep it: vtp plan " + shellWord(o.scenario) + " --cache " +
+                               shellWord(stem + "-fit.vtpmap");
   const std::string buildHint = "to rebuild it for this scenario (replacing it): vtp build " +
-                                shellWord(o.scenario) + " --camera-radius " +
-                                fmtNumber(s.cameraRadius) + " --out " + shellWord(named) +
-                                "; or, to keep it: vtp plan " + shellWord(o.scenario) +
-                                " --cache " + shellWord(stem + "-fit.vtpmap");
+                                shellWord(o.scenario) + " --out " + shellWord(named) + "; or, " +
+                                keepHint;
   if (existed) {
     if (!cache) {
       Roadmap map;
@@ -184,7 +199,8 @@ Roadmap obtainRoadmap(const Scenario& s, const TriangleMesh& mesh, const RayScen
         // (A file that cannot be read at all is named as it is: no build would help.)
         if (e.kind() == RoadmapFileError::Kind::Io) throw;
         throw InputError("the scenario's roadmap file " + file + ": " + e.what() +
-                         " (the file is left as it is; " + buildHint + ")");
+                         " (the file is left as it is; " + (foreign(e) ? keepHint : buildHint) +
+                         ")");
       }
       const std::string why = misfit(map, s, mesh, scene);
       if (!why.empty())

@@ -16,6 +16,9 @@ namespace vtp::cli {
 
 // A number as the CLI's messages print it: `digits` significant digits.
 std::string fmtNumber(double v, int digits = 9);
+// For a reader: `digits` significant digits, and a number with more digits before the point
+// whole, never in exponent form ("12346 ms", not "1.235e+04").
+std::string fmtReadable(double v, int digits);
 
 // The roadmap for the scenario (loadedFrom: the file it was read from; empty when built
 // now). Throws InputError (exit 2) for a named file that does not fit, naming the command

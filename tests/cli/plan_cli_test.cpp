@@ -490,7 +490,11 @@ TEST(PlanCli, TheCommandsARefusalGivesMakeTheScenarioPlan) {
     if (!words.empty() && words.front() == "vtp") words.erase(words.begin());
     return words;
   };
-  for (const std::string& scen : {larger, other}) {
+  // A camera a hair larger than the roadmap's (0.3 + 1 ulp): the rebuild uses the scenario's
+  // own radius (a command line with it rounded to 0.3 rebuilt a file that still did not fit).
+  const std::string hair =
+      named("hair", [](nlohmann::json& j) { j["camera_radius"] = 0.30000000000000004; });
+  for (const std::string& scen : {larger, other, hair}) {
     ASSERT_EQ(runVtp({"build", built, "--out", map}).exitCode, 0);
     const std::string bytes = readText(map);
     const ProcessResult refused = runVtp({"plan", scen});
@@ -512,6 +516,16 @@ TEST(PlanCli, TheCommandsARefusalGivesMakeTheScenarioPlan) {
     EXPECT_EQ(planned.exitCode, 0) << scen << ": " << planned.err;
     EXPECT_NE(readText(map), bytes) << scen;
   }
+  // A named file that is not a roadmap: only the command that keeps it (vtp build will not
+  // overwrite it), and that one plans.
+  writeText(map, "hello\n");
+  const ProcessResult refused = runVtp({"plan", larger});
+  ASSERT_EQ(refused.exitCode, 2) << refused.err;
+  EXPECT_EQ(refused.err.find("(replacing it)"), std::string::npos) << refused.err;
+  const std::vector<std::string> keep = command(refused.err, "to keep it: ", ")\n");
+  ASSERT_GE(keep.size(), 3u) << refused.err;
+  EXPECT_EQ(runVtp(keep).exitCode, 0) << refused.err;
+  EXPECT_EQ(readText(map), "hello\n");
 }
 
 // One rule for a roadmap build (vtp/io/build_recipe.h): `vtp plan` builds the roadmap
@@ -777,6 +791,8 @@ TEST(PlanCli, LengthsAreNamedInTheScenesUnit) {
           << "x" << s << ": no \"" << want << "\" in\n"
           << text.out;
     EXPECT_NE(text.out.find(s == 1.0 ? " rad/m\n" : " rad/unit\n"), std::string::npos) << text.out;
+    // Lengths of thousands of units are printed whole, not in exponent form ("1.451e+04").
+    EXPECT_EQ(text.out.find("e+0"), std::string::npos) << text.out;
     if (s != 1.0) {
       EXPECT_EQ(text.out.find(" m from"), std::string::npos) << text.out;
       // A camera radius above the roadmap's (100 units) is refused in units.

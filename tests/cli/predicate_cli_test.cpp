@@ -195,6 +195,9 @@ TEST(PredicateCli, HelpNamesValuesPlainly) {
     }
     EXPECT_GT(options, 1) << sub << ":\n" << h.out;
   }
+  // A set of allowed words is still listed.
+  const ProcessResult kinds = runVtp({"predicate", "--help"});
+  EXPECT_NE(kinds.out.find("point-circle"), std::string::npos) << kinds.out;
   const ProcessResult out = runVtp({"build", "maze", "--out", "/tmp/x.vtpmap", "--threads", "999"});
   EXPECT_EQ(out.exitCode, 2) << out.err;
   EXPECT_NE(out.err.find("256"), std::string::npos) << out.err;

@@ -2,6 +2,8 @@
 
 #include "search.h"
 
+#include <numeric>
+
 namespace vtp::detail {
 
 const SphereLists& Search::listsOf(std::uint32_t s) {
@@ -204,18 +206,29 @@ void Search::run() {
     std::set_intersection(startComponents.begin(), startComponents.end(), goalComponents.begin(),
                           goalComponents.end(), std::back_inserter(common));
     if (common.empty()) {
-      // Which components, and how large (portals): a small one is a pocket the sampler
-      // reached without a way out, which a user fixes by moving the point or by a finer
-      // roadmap (with 16 components, "different components" alone left them guessing).
+      // Which components, and how large (portals), numbered by size as the graph stage
+      // numbers them (1: the largest): a small one is a pocket the sampler reached without a
+      // way out, which a user fixes by moving the point or by a finer roadmap (with 16
+      // components, "different components" alone left them guessing).
       std::vector<std::uint32_t> size(map_.componentCount, 0);
       for (const std::uint32_t c : map_.component)
-        ++size[c];
+        if (c < size.size()) ++size[c];
+      std::vector<std::uint32_t> bySize(size.size()), rankOf(size.size());
+      std::iota(bySize.begin(), bySize.end(), 0u);
+      std::stable_sort(bySize.begin(), bySize.end(),
+                       [&](std::uint32_t a, std::uint32_t b) { return size[a] > size[b]; });
+      for (std::uint32_t r = 0; r < bySize.size(); ++r)
+        rankOf[bySize[r]] = r;
       auto list = [&](std::vector<std::uint32_t> cs) {
         cs.erase(std::unique(cs.begin(), cs.end()), cs.end());
         std::string t;
-        for (std::size_t i = 0; i < cs.size() && i < 4; ++i)
-          t += (i > 0 ? ", " : "") + std::to_string(cs[i]) + " (" + std::to_string(size[cs[i]]) +
-               (size[cs[i]] == 1 ? " portal)" : " portals)");
+        for (std::size_t i = 0; i < cs.size() && i < 4; ++i) {
+          const std::uint32_t c = cs[i];
+          const std::uint32_t n = c < size.size() ? size[c] : 0;
+          t += (i > 0 ? ", " : "") + std::string("component ") +
+               std::to_string(c < rankOf.size() ? rankOf[c] + 1 : c + 1) + " (" +
+               std::to_string(n) + (n == 1 ? " portal)" : " portals)");
+        }
         return t + (cs.size() > 4 ? ", ..." : "");
       };
       fail(NoPathReason::DifferentComponents,

@@ -337,11 +337,19 @@ TEST(PlannerNoPath, DifferentComponentsAreNamedWithTheirSizes) {
     const PlanResult r = w->planner->plan(q);
     if (r.why != NoPathReason::DifferentComponents) continue;  // another sphere joined them
     ++tried;
+    // Numbered by size as the graph stage numbers them (1: the largest; ties by id).
+    auto rankOf = [&](std::uint32_t c) {
+      std::uint32_t rank = 1;
+      for (std::uint32_t o = 0; o < size.size(); ++o)
+        if (size[o] > size[c] || (size[o] == size[c] && o < c)) ++rank;
+      return rank;
+    };
     const std::uint32_t ca = map.component[a], cb = map.component[b];
+    EXPECT_EQ(rankOf(ca), 1u) << name;
     for (const std::string& words :
-         {"the start's connections lie in " + std::to_string(ca) + " (" + std::to_string(size[ca]) +
-              " portals)",
-          "the goal's in " + std::to_string(cb) + " (" + std::to_string(size[cb]) + " portal",
+         {"the start's connections lie in component 1 (" + std::to_string(size[ca]) + " portals)",
+          "the goal's in component " + std::to_string(rankOf(cb)) + " (" +
+              std::to_string(size[cb]) + " portal",
           std::string("smaller r_min"), "of its " + std::to_string(map.componentCount) + ")"})
       EXPECT_NE(r.reason.find(words), std::string::npos)
           << name << ": no \"" << words << "\" in: " << r.reason;
