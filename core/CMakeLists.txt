@@ -37,6 +37,7 @@ add_library(vtp_core
   src/roadmap/portal_graph.cpp
   src/roadmap/build_roadmap.cpp
   src/roadmap/scene_scale.cpp
+  src/roadmap/component_ranks.cpp
   src/visibility/cluster_order.cpp
   src/visibility/visibility_table.cpp
   src/visibility/visibility_builder.cpp

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -25,21 +24,6 @@
 #include "vtp/visibility/visibility_builder.h"
 
 namespace vtp::cli {
-
-namespace {
-// A duration for a reader: three significant digits, at least two decimals below 10 s
-// ("0.0354 s", "1.40 s", "35.2 s"; the JSON keeps every digit).
-std::string seconds(double s) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf,
-                s >= 100.0  ? "%.0f s"
-                : s >= 10.0 ? "%.1f s"
-                : s >= 0.1  ? "%.2f s"
-                            : "%.3g s",
-                s);
-  return buf;
-}
-}  // namespace
 
 int runBuild(const BuildOptions& o, std::ostream& out, std::ostream& err) {
   try {
@@ -202,9 +186,10 @@ int runBuild(const BuildOptions& o, std::ostream& out, std::ostream& err) {
           << " blocks settled by one ray a pair, " << t.stoppedEarly
           << " pairs stopped early, table " << fmtReadable(t.tableBytes / 1048576.0, 3) << " MiB ("
           << t.codedBlocks << " coded and " << t.denseBlocks << " dense blocks)\n"
-          << "time: sampling " << seconds(stats.samplingS) << ", portals "
-          << seconds(stats.portalsS) << ", visibility " << seconds(stats.visibilityS) << ", total "
-          << seconds(stats.totalS) << '\n';
+          << "time: sampling " << fmtReadable(stats.samplingS, 3) << " s, portals "
+          << fmtReadable(stats.portalsS, 3) << " s, visibility "
+          << fmtReadable(stats.visibilityS, 3) << " s, total " << fmtReadable(stats.totalS, 3)
+          << " s\n";
       // (Before "wrote": the line above said r_min 0.25 and this one came after the file.)
       if (map.params.rMin < params.rMin)
         out << "r_min: lowered from " << params.rMin << " to " << map.params.rMin

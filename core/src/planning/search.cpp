@@ -2,7 +2,7 @@
 
 #include "search.h"
 
-#include <numeric>
+#include "vtp/roadmap/component_ranks.h"
 
 namespace vtp::detail {
 
@@ -210,23 +210,15 @@ void Search::run() {
       // numbers them (1: the largest): a small one is a pocket the sampler reached without a
       // way out, which a user fixes by moving the point or by a finer roadmap (with 16
       // components, "different components" alone left them guessing).
-      std::vector<std::uint32_t> size(map_.componentCount, 0);
-      for (const std::uint32_t c : map_.component)
-        if (c < size.size()) ++size[c];
-      std::vector<std::uint32_t> bySize(size.size()), rankOf(size.size());
-      std::iota(bySize.begin(), bySize.end(), 0u);
-      std::stable_sort(bySize.begin(), bySize.end(),
-                       [&](std::uint32_t a, std::uint32_t b) { return size[a] > size[b]; });
-      for (std::uint32_t r = 0; r < bySize.size(); ++r)
-        rankOf[bySize[r]] = r;
+      const ComponentRanks ranks = rankComponents(map_);
       auto list = [&](std::vector<std::uint32_t> cs) {
         cs.erase(std::unique(cs.begin(), cs.end()), cs.end());
         std::string t;
         for (std::size_t i = 0; i < cs.size() && i < 4; ++i) {
-          const std::uint32_t c = cs[i];
-          const std::uint32_t n = c < size.size() ? size[c] : 0;
-          t += (i > 0 ? ", " : "") + std::string("component ") +
-               std::to_string(c < rankOf.size() ? rankOf[c] + 1 : c + 1) + " (" +
+          if (cs[i] >= ranks.rank.size()) continue;
+          const std::uint32_t r = ranks.rank[cs[i]];
+          const std::size_t n = ranks.size[r];
+          t += (t.empty() ? "" : ", ") + std::string("component ") + std::to_string(r + 1) + " (" +
                std::to_string(n) + (n == 1 ? " portal)" : " portals)");
         }
         return t + (cs.size() > 4 ? ", ..." : "");
